@@ -1,0 +1,92 @@
+"""swarm-env: a PettingZoo environment for swarm formation control of small mobile robots.
+
+Quick start::
+
+    import swarm_env
+    env = swarm_env.parallel_env()                     # default scenario "four_nodes_10"
+    obs, infos = env.reset(seed=0)
+    while env.agents:
+        actions = {a: env.action_space(a).sample() for a in env.agents}
+        obs, rewards, terminations, truncations, infos = env.step(actions)
+
+``parallel_env(scenario=..., n_robots=..., **overrides)`` builds any named scenario (see
+``swarm_env.SCENARIOS``) with any config field overridden by its flat name
+(``activation="simultaneous"``, ``noise=False``, ``max_cycles=300``).  ``env(...)`` gives the
+AEC form.  The environment is registered as ``swarm_env/SwarmFormation-v0`` for
+``pettingzoo.make("parallel", ...)`` where the installed PettingZoo has a registry.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pettingzoo
+from pettingzoo.utils.conversions import parallel_to_aec
+
+from .config import SwarmConfig
+from .env import ENV_NAME, SwarmEnv
+from .observation import ObsLayout
+from .scenarios import DEFAULT_SCENARIO, SCENARIOS, scenario_config
+
+__all__ = [
+    "ENV_NAME",
+    "ENV_ID",
+    "SCENARIOS",
+    "ObsLayout",
+    "SwarmConfig",
+    "SwarmEnv",
+    "env",
+    "make_config",
+    "parallel_env",
+]
+__version__ = "0.1.0"
+
+ENV_ID = "swarm_env/SwarmFormation-v0"
+
+
+def make_config(
+    scenario: str = DEFAULT_SCENARIO,
+    *,
+    n_robots: int | None = None,
+    config: SwarmConfig | None = None,
+    **overrides: Any,
+) -> SwarmConfig:
+    """The configuration ``parallel_env`` would use: a preset (or ``config``) plus overrides."""
+    base = config if config is not None else scenario_config(scenario, n_robots)
+    if config is not None and n_robots is not None and n_robots != config.n_robots:
+        from .scenarios import scale
+
+        base = scale(config, n_robots)
+    return base.with_overrides(**overrides) if overrides else base
+
+
+def parallel_env(
+    scenario: str = DEFAULT_SCENARIO,
+    *,
+    n_robots: int | None = None,
+    render_mode: str | None = None,
+    config: SwarmConfig | None = None,
+    **overrides: Any,
+) -> SwarmEnv:
+    """A new parallel environment of the named scenario (or ``config``) with overrides."""
+    return SwarmEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), render_mode=render_mode)
+
+
+def env(
+    scenario: str = DEFAULT_SCENARIO,
+    *,
+    n_robots: int | None = None,
+    render_mode: str | None = None,
+    config: SwarmConfig | None = None,
+    **overrides: Any,
+) -> pettingzoo.AECEnv:
+    """The AEC form of :func:`parallel_env` (via ``parallel_to_aec``)."""
+    return parallel_to_aec(
+        parallel_env(scenario, n_robots=n_robots, render_mode=render_mode, config=config, **overrides)
+    )
+
+
+if hasattr(pettingzoo, "register"):  # the registry arrived in PettingZoo 1.28
+    if ENV_ID not in pettingzoo.parallel_registry:
+        pettingzoo.register("parallel", ENV_ID, entry_point=parallel_env)
+        pettingzoo.register("aec", ENV_ID, entry_point=env)

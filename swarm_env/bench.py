@@ -1,0 +1,107 @@
+"""Throughput benchmark: env-steps/s and agent-steps/s with random actions and full sensing.
+
+    python -m swarm_env.bench [--json FILE] [--robots 4 10 20 100 500] [--seconds 2]
+
+Each row times the parallel env on ``four_nodes_10`` scaled to N robots (default noise, every
+sensor on), with actions drawn beforehand from a seeded generator so that sampling is not
+timed.  When ``mpe2`` is installed, MPE2's ``simple_formation_v2`` with the same N runs in the
+same process right after, the same way, so the two can be compared as a ratio: absolute figures
+drift with the machine's load.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import parallel_env
+
+DEFAULT_ROBOTS = (4, 10, 20, 100, 500)
+_ACTION_POOL = 64
+
+
+def _time_env(make: Callable[[], Any], seconds: float, seed: int = 0) -> float:
+    """Env-steps per second of ``make()`` under random actions, over about ``seconds``."""
+    env = make()
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    agents = list(env.agents)
+    spaces = [env.action_space(a) for a in agents]
+    pool = [
+        {a: rng.uniform(s.low, s.high).astype(s.dtype) for a, s in zip(agents, spaces)}
+        for _ in range(_ACTION_POOL)
+    ]
+    for k in range(3):  # warm-up: imports, caches, first allocations
+        env.step(pool[k])
+    steps, start = 0, time.perf_counter()
+    deadline = start + seconds
+    while True:
+        if not env.agents:
+            env.reset()
+        env.step(pool[steps % _ACTION_POOL])
+        steps += 1
+        if steps % 8 == 0 and time.perf_counter() >= deadline:
+            break
+    elapsed = time.perf_counter() - start
+    env.close()
+    return steps / elapsed
+
+
+def _mpe2_factory(n_robots: int) -> Callable[[], Any] | None:
+    try:
+        from mpe2 import simple_formation_v2
+    except ImportError:
+        return None
+    return lambda: simple_formation_v2.parallel_env(N=n_robots, continuous_actions=True, max_cycles=100)
+
+
+def run(robots: tuple[int, ...] = DEFAULT_ROBOTS, seconds: float = 2.0, **overrides: Any) -> list[dict[str, Any]]:
+    """One row per robot count: our throughput and, when available, MPE2's."""
+    rows = []
+    for n in robots:
+        ours = _time_env(lambda: parallel_env("four_nodes_10", n_robots=n, **overrides), seconds)
+        row: dict[str, Any] = {
+            "n_robots": n,
+            "env_steps_per_s": round(ours, 1),
+            "agent_steps_per_s": round(ours * n, 1),
+        }
+        mpe2 = _mpe2_factory(n)
+        if mpe2 is not None:
+            theirs = _time_env(mpe2, seconds)
+            row["mpe2_env_steps_per_s"] = round(theirs, 1)
+            row["ratio_vs_mpe2"] = round(ours / theirs, 2)
+        rows.append(row)
+        print(_format_row(row), flush=True)
+    return rows
+
+
+def _format_row(row: dict[str, Any]) -> str:
+    text = f"N={row['n_robots']:>4}  {row['env_steps_per_s']:>10.1f} env-steps/s  {row['agent_steps_per_s']:>11.1f} agent-steps/s"
+    if "mpe2_env_steps_per_s" in row:
+        text += f"  | MPE2 simple_formation_v2 {row['mpe2_env_steps_per_s']:>8.1f} env-steps/s  ratio {row['ratio_vs_mpe2']:.1f}x"
+    return text
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--json", type=Path, help="write the rows to this JSON file")
+    parser.add_argument("--robots", type=int, nargs="+", default=list(DEFAULT_ROBOTS), help="robot counts")
+    parser.add_argument("--seconds", type=float, default=2.0, help="timing budget per row, s")
+    parser.add_argument("--dynamics", choices=["kinematic", "dynamic"], default="kinematic")
+    args = parser.parse_args(argv)
+    if args.json is not None:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.touch()  # fail on an unwritable path before spending minutes measuring
+    rows = run(tuple(args.robots), args.seconds, dynamics=args.dynamics)
+    if args.json is not None:
+        args.json.write_text(json.dumps({"dynamics": args.dynamics, "rows": rows}, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()

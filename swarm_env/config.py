@@ -1,0 +1,850 @@
+"""Configuration: one frozen dataclass per concern, SI units throughout.
+
+Every field carries a one-line docstring with its unit.  Values are validated once, in
+``__post_init__``; an invalid value raises ``ValueError`` naming the field, the value and what
+is allowed.  Strings given for enum fields (``activation="simultaneous"``) are converted to the
+enum there, so the rest of the code only ever sees enums.
+
+``SwarmConfig`` aggregates the concerns and round-trips through plain dicts, YAML and JSON
+(:meth:`SwarmConfig.to_dict`, :meth:`SwarmConfig.from_dict`, :meth:`SwarmConfig.to_yaml`,
+:meth:`SwarmConfig.from_yaml`).  :meth:`SwarmConfig.with_overrides` applies flat keyword
+overrides (``noise=False``, ``switch_interval_s=2.0``): every field name is unique across the
+sub-configs, so a flat name always identifies one field.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import json
+import math
+import typing
+from dataclasses import dataclass, field
+from typing import Any
+
+# ----------------------------------------------------------------------------------------------
+# Enumerations (never stringly-typed switches)
+# ----------------------------------------------------------------------------------------------
+
+
+class Activation(str, enum.Enum):
+    """Which nodes may move at a given time."""
+
+    ALTERNATING = "alternating"  #: one node at a time, in sequence (the paper's mechanism)
+    SIMULTANEOUS = "simultaneous"  #: every node always active (the paper's baseline)
+
+
+class Fusion(str, enum.Enum):
+    """How RSSI and IR distances are combined (eq. 1)."""
+
+    INVERSE_VARIANCE = "inverse_variance"  #: alpha = var_IR / (var_IR + var_RSSI)
+    FIXED = "fixed"  #: alpha = ``fusion_alpha`` (the paper)
+
+
+class Shape(str, enum.Enum):
+    """Slot pattern of the robots of one node around its ghost node."""
+
+    RING = "ring"  #: robots equally spaced on a circle around the ghost node
+    TRIANGLE = "triangle"  #: robots on the perimeter of an equilateral triangle
+    SQUARE = "square"  #: robots on the perimeter of a square
+    LINE = "line"  #: robots on a line through the ghost node
+    POINTS = "points"  #: explicit slot offsets given in ``NodeSpec.points_m``
+
+
+class Assignment(str, enum.Enum):
+    """How robots are matched to slots at reset."""
+
+    INDEX = "index"  #: robot i takes slot i
+    HUNGARIAN = "hungarian"  #: minimum total distance from the initial positions
+
+
+class ObstacleKind(str, enum.Enum):
+    """Geometry of a static obstacle."""
+
+    CIRCLE = "circle"
+    BOX = "box"
+
+
+class Dynamics(str, enum.Enum):
+    """Robot motion model inside the physics engine."""
+
+    KINEMATIC = "kinematic"  #: commands tracked through joints with bounded force
+    DYNAMIC = "dynamic"  #: differential drive with wheel forces, mass and inertia
+
+
+class LowLevel(str, enum.Enum):
+    """Low-level tracking controller between the action and the wheels (dynamic model only)."""
+
+    NONE = "none"  #: raw commands mapped to wheel forces with the nominal parameters
+    NOMINAL = "nominal"  #: feedback on the velocity error with nominal parameters
+    NOMINAL_ADAPTIVE = "nominal+adaptive"  #: plus RLS estimates and Lyapunov adaptive gain
+    ADAPTIVE = "adaptive"  #: plus the sliding-mode robust term (eq. 14)
+
+
+# ----------------------------------------------------------------------------------------------
+# Validation helpers: each raises ValueError naming the field, the value and what is allowed
+# ----------------------------------------------------------------------------------------------
+
+
+def _fail(owner: str, name: str, value: Any, allowed: str) -> None:
+    raise ValueError(f"{owner}.{name} = {value!r} is invalid: {allowed}")
+
+
+def _positive(obj: Any, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        if not _is_real(value) or not value > 0:
+            _fail(type(obj).__name__, name, value, "must be a finite number > 0")
+
+
+def _non_negative(obj: Any, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        if not _is_real(value) or value < 0:
+            _fail(type(obj).__name__, name, value, "must be a finite number >= 0")
+
+
+def _probability(obj: Any, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        if not _is_real(value) or not 0.0 <= value <= 1.0:
+            _fail(type(obj).__name__, name, value, "must be a probability in [0, 1]")
+
+
+def _positive_int(obj: Any, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            _fail(type(obj).__name__, name, value, "must be an integer >= 1")
+
+
+def _is_real(value: Any) -> bool:
+    return (
+        isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    )
+
+
+def _coerce_enum(obj: Any, name: str, enum_type: type[enum.Enum]) -> None:
+    value = getattr(obj, name)
+    if isinstance(value, enum_type):
+        return
+    try:
+        object.__setattr__(obj, name, enum_type(value))
+    except ValueError:
+        allowed = ", ".join(repr(member.value) for member in enum_type)
+        _fail(type(obj).__name__, name, value, f"allowed values are {allowed}")
+
+
+def _coerce_point(obj: Any, name: str) -> None:
+    value = getattr(obj, name)
+    try:
+        point = tuple(float(v) for v in value)
+    except (TypeError, ValueError):
+        point = ()
+    if len(point) != 2 or not all(math.isfinite(v) for v in point):
+        _fail(type(obj).__name__, name, value, "must be a pair of finite numbers (x, y) in metres")
+    object.__setattr__(obj, name, point)
+
+
+def _coerce_points(obj: Any, name: str) -> None:
+    value = getattr(obj, name)
+    try:
+        points = tuple(tuple(float(v) for v in p) for p in value)
+    except (TypeError, ValueError):
+        points = ((math.nan,),)
+    if not all(len(p) == 2 and all(math.isfinite(v) for v in p) for p in points):
+        _fail(type(obj).__name__, name, value, "must be a sequence of finite (x, y) pairs in metres")
+    object.__setattr__(obj, name, points)
+
+
+# ----------------------------------------------------------------------------------------------
+# The concerns
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    """A small differential-drive robot (defaults: GRITSbot / Robotarium)."""
+
+    diameter_m: float = 0.11
+    """Robot body diameter, m."""
+    mass_kg: float = 0.25
+    """Robot mass, kg."""
+    max_speed_mps: float = 0.20
+    """Largest forward (and reverse) speed, m/s."""
+    max_turn_rate_radps: float = 3.6
+    """Largest turn rate, rad/s (2 v_max / axle length)."""
+    max_drive_force_n: float = 2.0
+    """Largest force the drive exerts to track the commanded velocity, N."""
+    max_drive_torque_nm: float = 0.05
+    """Largest torque the drive exerts to track the commanded turn rate, N m."""
+    axle_length_m: float = 0.11
+    """Distance between the wheels, m (dynamic model)."""
+    wheel_radius_m: float = 0.016
+    """Wheel radius, m (dynamic model)."""
+    motor_gain_n_per_unit: float = 1.0
+    """Wheel force per unit of motor command, N (dynamic model)."""
+
+    def __post_init__(self) -> None:
+        _positive(
+            self,
+            "diameter_m",
+            "mass_kg",
+            "max_speed_mps",
+            "max_turn_rate_radps",
+            "max_drive_force_n",
+            "max_drive_torque_nm",
+            "axle_length_m",
+            "wheel_radius_m",
+            "motor_gain_n_per_unit",
+        )
+
+    @property
+    def radius_m(self) -> float:
+        """Body radius, m."""
+        return self.diameter_m / 2.0
+
+    @property
+    def moment_kgm2(self) -> float:
+        """Moment of inertia of a uniform disc about its centre, kg m^2."""
+        return 0.5 * self.mass_kg * self.radius_m**2
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """A static obstacle: a circle (``radius_m``) or a box (``size_xy_m``, ``angle_rad``)."""
+
+    kind: ObstacleKind = ObstacleKind.CIRCLE
+    """Geometry: ``"circle"`` or ``"box"``."""
+    center_xy_m: tuple[float, float] = (0.0, 0.0)
+    """Centre in the arena frame, m."""
+    radius_m: float = 0.1
+    """Radius of a circle, m (ignored for boxes)."""
+    size_xy_m: tuple[float, float] = (0.2, 0.2)
+    """Full width and height of a box, m (ignored for circles)."""
+    angle_rad: float = 0.0
+    """Rotation of a box, rad (ignored for circles)."""
+
+    def __post_init__(self) -> None:
+        _coerce_enum(self, "kind", ObstacleKind)
+        _coerce_point(self, "center_xy_m")
+        _coerce_point(self, "size_xy_m")
+        _positive(self, "radius_m")
+        if min(self.size_xy_m) <= 0:
+            _fail("Obstacle", "size_xy_m", self.size_xy_m, "both sides must be > 0")
+        if not _is_real(self.angle_rad):
+            _fail("Obstacle", "angle_rad", self.angle_rad, "must be a finite number")
+
+
+@dataclass(frozen=True)
+class ArenaConfig:
+    """The rectangular arena, with walls on its border, from (0, 0) to (width, height)."""
+
+    width_m: float = 3.2
+    """Arena width (x extent), m."""
+    height_m: float = 2.0
+    """Arena height (y extent), m."""
+    wall_thickness_m: float = 0.05
+    """Half-thickness of the wall segments (their collision radius), m."""
+    obstacles: tuple[Obstacle, ...] = ()
+    """Static obstacles inside the arena."""
+
+    def __post_init__(self) -> None:
+        _positive(self, "width_m", "height_m", "wall_thickness_m")
+        obstacles = tuple(
+            o if isinstance(o, Obstacle) else Obstacle(**o) for o in self.obstacles
+        )
+        object.__setattr__(self, "obstacles", obstacles)
+
+    @property
+    def diagonal_m(self) -> float:
+        """Length of the arena diagonal, m (bounds every distance inside it)."""
+        return math.hypot(self.width_m, self.height_m)
+
+
+@dataclass(frozen=True)
+class PhysicsConfig:
+    """Time stepping and the pymunk solver, tuned for metre units."""
+
+    dt_s: float = 0.1
+    """Control period: one env step, s (the policy acts at 1 / dt_s Hz)."""
+    substeps: int = 2
+    """Physics substeps per env step; 2 x 0.05 s moves a robot at most 1 cm (0.18 radius) per substep."""
+    collision_slop_m: float = 0.001
+    """Allowed overlap before the solver corrects it, m (pymunk's default 0.1 suits pixels)."""
+    solver_iterations: int = 10
+    """Iterations of the pymunk constraint solver per substep."""
+
+    def __post_init__(self) -> None:
+        _positive(self, "dt_s", "collision_slop_m")
+        _positive_int(self, "substeps", "solver_iterations")
+
+    @property
+    def substep_s(self) -> float:
+        """Duration of one physics substep, s."""
+        return self.dt_s / self.substeps
+
+
+@dataclass(frozen=True)
+class SensorConfig:
+    """Range, bearing and heading sensing; defaults from the design notes (section 2)."""
+
+    noise: bool = True
+    """False gives ideal sensors: exact ranges, bearings and headings, no dropout."""
+    comm_range_m: float = 2.0
+    """Radio range: beacons and robots farther than this are not sensed, m."""
+    n_neighbours: int = 6
+    """Number of nearest neighbours in each observation (padded, with a validity mask)."""
+    ir_min_range_m: float = 0.10
+    """Shortest valid IR reading (surface to surface), m; closer targets fold back."""
+    ir_max_range_m: float = 0.80
+    """Longest valid IR reading, m."""
+    ir_noise_frac: float = 0.03
+    """Standard deviation of IR noise as a fraction of the range, 1."""
+    ir_dropout_prob: float = 0.035
+    """Probability that an IR reading is missing, 1."""
+    ir_outlier_prob: float = 0.014
+    """Probability that an IR reading is a uniform outlier over the valid band, 1."""
+    ir_foldback: bool = True
+    """Model the Sharp sensor's fold-back: a gap below the minimum reads as min^2 / gap."""
+    ir_occlusion: bool = True
+    """Block IR by robots, walls and obstacles on the line of sight."""
+    rssi_ref_dbm: float = -59.0
+    """RSSI at the 1 m reference distance (A in eq. 2), dBm."""
+    rssi_path_loss_exp: float = 2.0
+    """Path-loss exponent (n in eq. 2), 1."""
+    rssi_shadowing_db: float = 3.0
+    """Standard deviation of the static per-link shadowing, dB."""
+    rssi_fading_db: float = 3.0
+    """Standard deviation of the fast fading, redrawn every step, dB."""
+    kalman_process_var_db2: float = 0.01
+    """Kalman process noise Q of the RSSI random walk, dB^2 per step."""
+    kalman_meas_var_db2: float = 9.0
+    """Kalman measurement noise R of one RSSI sample, dB^2."""
+    fusion: Fusion = Fusion.INVERSE_VARIANCE
+    """How IR and RSSI distances combine (eq. 1): ``"inverse_variance"`` or ``"fixed"``."""
+    fusion_alpha: float = 0.5
+    """Weight of the RSSI distance when ``fusion="fixed"`` (alpha in eq. 1), 1."""
+    fusion_gate_sigma: float = 3.0
+    """Reject an IR reading that disagrees with RSSI by more than this many sigmas, 1 (0 = off)."""
+    bearing_noise_rad: float = math.radians(3.0)
+    """Standard deviation of the relative bearing (eq. 4), rad."""
+    heading_noise_rad: float = math.radians(3.0)
+    """Standard deviation of the magnetometer's white noise, rad."""
+    heading_bias_rms_rad: float = 0.0
+    """RMS of the smooth spatial magnetometer bias field, rad (0 = none; indoor about 0.26)."""
+    heading_bias_wavelength_m: float = 1.5
+    """Typical wavelength of the spatial bias field, m."""
+
+    def __post_init__(self) -> None:
+        _positive(
+            self,
+            "comm_range_m",
+            "ir_min_range_m",
+            "ir_max_range_m",
+            "rssi_path_loss_exp",
+            "kalman_meas_var_db2",
+            "heading_bias_wavelength_m",
+        )
+        _non_negative(
+            self,
+            "ir_noise_frac",
+            "rssi_shadowing_db",
+            "rssi_fading_db",
+            "kalman_process_var_db2",
+            "bearing_noise_rad",
+            "heading_noise_rad",
+            "heading_bias_rms_rad",
+            "fusion_gate_sigma",
+        )
+        _probability(self, "ir_dropout_prob", "ir_outlier_prob", "fusion_alpha")
+        _positive_int(self, "n_neighbours")
+        _coerce_enum(self, "fusion", Fusion)
+        if not isinstance(self.noise, bool):
+            _fail("SensorConfig", "noise", self.noise, "must be True or False")
+        if self.ir_max_range_m <= self.ir_min_range_m:
+            _fail(
+                "SensorConfig",
+                "ir_max_range_m",
+                self.ir_max_range_m,
+                f"must exceed ir_min_range_m = {self.ir_min_range_m}",
+            )
+        if not _is_real(self.rssi_ref_dbm):
+            _fail("SensorConfig", "rssi_ref_dbm", self.rssi_ref_dbm, "must be a finite number")
+
+
+@dataclass(frozen=True)
+class ActivationConfig:
+    """The node-activation timer (paper, section 4)."""
+
+    activation: Activation = Activation.ALTERNATING
+    """Schedule: ``"alternating"`` (one node at a time) or ``"simultaneous"`` (all)."""
+    switch_interval_s: float = 3.0
+    """How long each node stays active before the timer moves on, s."""
+    activation_order: tuple[int, ...] = ()
+    """Sequence of node indices the timer walks through; empty = 0, 1, ..., n_nodes - 1."""
+    inactive_command_scale: float = 0.0
+    """Factor on the commands of robots whose node is inactive, 1 (0 = hold position)."""
+
+    def __post_init__(self) -> None:
+        _coerce_enum(self, "activation", Activation)
+        _positive(self, "switch_interval_s")
+        _probability(self, "inactive_command_scale")
+        order = tuple(self.activation_order)
+        if any(isinstance(i, bool) or not isinstance(i, int) or i < 0 for i in order):
+            _fail(
+                "ActivationConfig",
+                "activation_order",
+                self.activation_order,
+                "must be a sequence of node indices >= 0",
+            )
+        object.__setattr__(self, "activation_order", order)
+
+
+@dataclass(frozen=True)
+class NodeSpec:
+    """One node: a ghost node (beacon) and the slots of its robots around it."""
+
+    beacon_xy_m: tuple[float, float] = (1.6, 1.0)
+    """Initial position of the node's ghost node / beacon, m."""
+    n_robots: int = 4
+    """Number of robots (and slots) in the node."""
+    shape: Shape = Shape.RING
+    """Slot pattern around the ghost node."""
+    spacing_m: float = 0.30
+    """Distance between neighbouring slots, m (the desired inter-robot distance)."""
+    rotation_rad: float = 0.0
+    """Rotation of the slot pattern about the ghost node, rad."""
+    points_m: tuple[tuple[float, float], ...] = ()
+    """Explicit slot offsets from the ghost node, m (``shape="points"`` only)."""
+    waypoints_m: tuple[tuple[float, float], ...] = ()
+    """Beacon trajectory: points visited in order after the start, m (empty = static)."""
+    beacon_speed_mps: float = 0.0
+    """Beacon speed along its waypoints, m/s."""
+    loop_waypoints: bool = True
+    """Return to the start after the last waypoint and repeat."""
+
+    def __post_init__(self) -> None:
+        _coerce_point(self, "beacon_xy_m")
+        _coerce_enum(self, "shape", Shape)
+        _positive_int(self, "n_robots")
+        _positive(self, "spacing_m")
+        _non_negative(self, "beacon_speed_mps")
+        _coerce_points(self, "points_m")
+        _coerce_points(self, "waypoints_m")
+        if not _is_real(self.rotation_rad):
+            _fail("NodeSpec", "rotation_rad", self.rotation_rad, "must be a finite number")
+        if self.shape is Shape.POINTS and len(self.points_m) != self.n_robots:
+            _fail(
+                "NodeSpec",
+                "n_robots",
+                self.n_robots,
+                f"shape 'points' has {len(self.points_m)} explicit slots; n_robots must equal it",
+            )
+        if self.waypoints_m and self.beacon_speed_mps <= 0:
+            _fail("NodeSpec", "beacon_speed_mps", self.beacon_speed_mps, "must be > 0 with waypoints")
+
+
+@dataclass(frozen=True)
+class FormationConfig:
+    """The formation: its nodes, slot assignment and where robots start."""
+
+    nodes: tuple[NodeSpec, ...] = (NodeSpec(),)
+    """The nodes (groups of robots), each with its ghost node and slot pattern."""
+    assignment: Assignment = Assignment.INDEX
+    """Robot-to-slot assignment at reset: ``"index"`` or ``"hungarian"``."""
+    spawn_region_m: tuple[float, float, float, float] = ()  # type: ignore[assignment]
+    """Box (x_min, y_min, x_max, y_max) robots start in, m; empty = the whole arena."""
+    spawn_clearance_m: float = 0.04
+    """Smallest gap between robot bodies at the start, m."""
+
+    def __post_init__(self) -> None:
+        nodes = tuple(n if isinstance(n, NodeSpec) else NodeSpec(**n) for n in self.nodes)
+        if not nodes:
+            _fail("FormationConfig", "nodes", self.nodes, "at least one node is required")
+        object.__setattr__(self, "nodes", nodes)
+        _coerce_enum(self, "assignment", Assignment)
+        _non_negative(self, "spawn_clearance_m")
+        region = tuple(float(v) for v in self.spawn_region_m)
+        if region and (
+            len(region) != 4
+            or not all(math.isfinite(v) for v in region)
+            or region[2] <= region[0]
+            or region[3] <= region[1]
+        ):
+            _fail(
+                "FormationConfig",
+                "spawn_region_m",
+                self.spawn_region_m,
+                "must be empty or (x_min, y_min, x_max, y_max) with x_max > x_min, y_max > y_min",
+            )
+        object.__setattr__(self, "spawn_region_m", region)
+
+    @property
+    def n_robots(self) -> int:
+        """Total number of robots (= slots)."""
+        return sum(n.n_robots for n in self.nodes)
+
+    @property
+    def n_nodes(self) -> int:
+        """Number of nodes."""
+        return len(self.nodes)
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    """Weights of the per-robot reward terms (see ``rewards.py``)."""
+
+    formation_weight: float = 10.0
+    """Weight of the potential-based shaping on the own slot distance, 1/m."""
+    deviation_weight: float = 1.0
+    """Penalty per metre of own slot distance per second, 1/(m s)."""
+    distance_weight: float = 0.5
+    """Penalty per metre travelled, 1/m."""
+    near_miss_weight: float = 1.0
+    """Penalty per near-miss event the robot takes part in, 1."""
+    collision_weight: float = 5.0
+    """Penalty per physical contact the robot takes part in, 1."""
+    team_mix: float = 0.0
+    """Share of the team mean in each robot's reward, 1 (0 = own terms only, 1 = all shared)."""
+    shaping_gamma: float = 0.99
+    """Discount used in the potential-based shaping term, 1 (match the learner's gamma)."""
+    success_bonus: float = 0.0
+    """Reward given to every robot when the episode terminates on success, 1."""
+
+    def __post_init__(self) -> None:
+        _non_negative(
+            self,
+            "formation_weight",
+            "deviation_weight",
+            "distance_weight",
+            "near_miss_weight",
+            "collision_weight",
+            "success_bonus",
+        )
+        _probability(self, "team_mix", "shaping_gamma")
+
+
+@dataclass(frozen=True)
+class MetricsConfig:
+    """Thresholds of the metrics (design notes, section 3)."""
+
+    near_miss_m: float = 0.15
+    """Centre distance below which a pair has a near-miss event, m."""
+    near_miss_rearm_m: float = 0.17
+    """Centre distance above which a pair's near-miss detector re-arms, m."""
+    convergence_tol_m: float = 0.05
+    """Deviation below which the formation counts as settled, m."""
+
+    def __post_init__(self) -> None:
+        _positive(self, "near_miss_m", "near_miss_rearm_m", "convergence_tol_m")
+        if self.near_miss_rearm_m < self.near_miss_m:
+            _fail(
+                "MetricsConfig",
+                "near_miss_rearm_m",
+                self.near_miss_rearm_m,
+                f"must be >= near_miss_m = {self.near_miss_m}",
+            )
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    """When an episode ends."""
+
+    max_cycles: int = 600
+    """Steps before truncation (600 x 0.1 s = 60 s)."""
+    terminate_on_success: bool = False
+    """End the episode (termination) once the formation deviation is below the tolerance."""
+
+    def __post_init__(self) -> None:
+        _positive_int(self, "max_cycles")
+        if not isinstance(self.terminate_on_success, bool):
+            _fail("EpisodeConfig", "terminate_on_success", self.terminate_on_success, "must be a bool")
+
+
+@dataclass(frozen=True)
+class ControlConfig:
+    """Robot motion model and the low-level tracking controller (paper, section 2.4)."""
+
+    dynamics: Dynamics = Dynamics.KINEMATIC
+    """Motion model: ``"kinematic"`` or ``"dynamic"`` (wheel forces)."""
+    low_level: LowLevel = LowLevel.ADAPTIVE
+    """Low-level controller of the dynamic model: none, nominal, nominal+adaptive, adaptive."""
+    param_uncertainty: float = 0.0
+    """Half-width u of the per-episode parameter draw nominal x U[1 - u, 1 + u], 1."""
+    disturbance_frac: float = 0.0
+    """Magnitude of external disturbances as a fraction of the control input, 1."""
+    ll_drag_linear_nspm: float = 0.5
+    """Nominal linear drag b_v of the plant m v' = F - b_v v + d (see ``lowlevel.py``), N s/m."""
+    ll_drag_angular_nmsprad: float = 0.002
+    """Nominal angular drag b_w of the plant I w' = tau - b_w w + d, N m s/rad."""
+    ll_bandwidth_radps: float = 12.0
+    """Bandwidth of the proportional velocity feedback (gain = nominal inertia x this), rad/s."""
+    ll_adapt_rate_per_s: float = 50.0
+    """Adaptation rate Gamma of the Lyapunov gain law (eq. 13), per-unit, 1/s."""
+    ll_adapt_sigma_per_s: float = 0.5
+    """Sigma-modification leakage pulling the adaptive gain back to 0, 1/s."""
+    ll_adapt_gain_max: float = 0.3
+    """Largest per-unit adaptive gain |K| (input-limit fraction per speed-limit error), 1."""
+    ll_robust_gain_frac: float = 0.15
+    """Sliding-mode gain eta (eq. 15) as a fraction of the input limits, 1."""
+    ll_boundary_layer_frac: float = 0.3
+    """Boundary-layer half-width of the sliding term, fraction of the speed limits, 1 (0 = sign)."""
+    ll_sliding_lambda_per_s: float = 5.0
+    """Weight lambda_s of the error integral in the sliding surface s = e + lambda_s int(e), 1/s."""
+    rls_memory_s: float = 5.0
+    """Forgetting time constant of the RLS estimator (lambda = exp(-dt / memory)), s."""
+    rls_initial_cov: float = 1.0
+    """Initial RLS covariance of the per-unit parameters (diagonal), 1."""
+    rls_max_cov_trace: float = 10.0
+    """Largest trace of the RLS covariance; larger is scaled down (no wind-up), 1."""
+    rls_min_excitation: float = 0.05
+    """Smallest per-unit regressor norm that triggers an RLS update, 1."""
+    rls_param_min_frac: float = 0.5
+    """Lower projection bound of the RLS estimates, fraction of nominal, 1."""
+    rls_param_max_frac: float = 2.0
+    """Upper projection bound of the RLS estimates, fraction of nominal, 1."""
+
+    def __post_init__(self) -> None:
+        _coerce_enum(self, "dynamics", Dynamics)
+        _coerce_enum(self, "low_level", LowLevel)
+        _probability(self, "param_uncertainty", "disturbance_frac")
+        _positive(
+            self,
+            "ll_drag_linear_nspm",
+            "ll_drag_angular_nmsprad",
+            "ll_bandwidth_radps",
+            "rls_memory_s",
+            "rls_initial_cov",
+            "rls_max_cov_trace",
+            "rls_param_min_frac",
+            "rls_param_max_frac",
+        )
+        _non_negative(
+            self,
+            "ll_adapt_rate_per_s",
+            "ll_adapt_sigma_per_s",
+            "ll_adapt_gain_max",
+            "ll_robust_gain_frac",
+            "ll_boundary_layer_frac",
+            "ll_sliding_lambda_per_s",
+            "rls_min_excitation",
+        )
+        if self.rls_param_min_frac > 1.0:
+            _fail("ControlConfig", "rls_param_min_frac", self.rls_param_min_frac, "must be <= 1")
+        if self.rls_param_max_frac < 1.0:
+            _fail("ControlConfig", "rls_param_max_frac", self.rls_param_max_frac, "must be >= 1")
+        if self.rls_max_cov_trace < 2.0 * self.rls_initial_cov:
+            _fail(
+                "ControlConfig",
+                "rls_max_cov_trace",
+                self.rls_max_cov_trace,
+                f"must be >= 2 x rls_initial_cov = {2.0 * self.rls_initial_cov}",
+            )
+
+
+@dataclass(frozen=True)
+class RenderConfig:
+    """Rendering (pygame-ce)."""
+
+    width_px: int = 640
+    """Frame width, px (rounded up to a multiple of 16 for video codecs)."""
+    trail_steps: int = 30
+    """Length of the trails drawn behind robots, steps."""
+    render_fps: int = 10
+    """Frame rate of ``render_mode="human"`` and of written animations, 1/s."""
+
+    def __post_init__(self) -> None:
+        _positive_int(self, "width_px", "trail_steps", "render_fps")
+
+
+# ----------------------------------------------------------------------------------------------
+# The aggregate
+# ----------------------------------------------------------------------------------------------
+
+_SECTIONS: dict[str, type] = {
+    "robot": RobotConfig,
+    "arena": ArenaConfig,
+    "physics": PhysicsConfig,
+    "sensors": SensorConfig,
+    "activation": ActivationConfig,
+    "formation": FormationConfig,
+    "reward": RewardConfig,
+    "metrics": MetricsConfig,
+    "episode": EpisodeConfig,
+    "control": ControlConfig,
+    "render": RenderConfig,
+}
+
+
+@dataclass(frozen=True)
+class SwarmConfig:
+    """The whole configuration of a swarm environment: one section per concern."""
+
+    scenario: str = "custom"
+    """Name of the preset this configuration was built from (informational)."""
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    """The robots' body and drive."""
+    arena: ArenaConfig = field(default_factory=ArenaConfig)
+    """Arena size, walls and obstacles."""
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+    """Time step and physics engine settings."""
+    sensors: SensorConfig = field(default_factory=SensorConfig)
+    """Sensing and its noise."""
+    activation: ActivationConfig = field(default_factory=ActivationConfig)
+    """Node-activation schedule."""
+    formation: FormationConfig = field(default_factory=FormationConfig)
+    """Nodes, ghost nodes, slots and spawn region."""
+    reward: RewardConfig = field(default_factory=RewardConfig)
+    """Reward weights."""
+    metrics: MetricsConfig = field(default_factory=MetricsConfig)
+    """Metric thresholds."""
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+    """Episode length and termination."""
+    control: ControlConfig = field(default_factory=ControlConfig)
+    """Motion model and low-level controller."""
+    render: RenderConfig = field(default_factory=RenderConfig)
+    """Rendering."""
+
+    def __post_init__(self) -> None:
+        for name, cls in _SECTIONS.items():
+            value = getattr(self, name)
+            if isinstance(value, dict):
+                object.__setattr__(self, name, _from_dict(cls, value, name))
+            elif not isinstance(value, cls):
+                _fail("SwarmConfig", name, value, f"must be a {cls.__name__} or a dict of its fields")
+        order = self.activation.activation_order
+        if order and (sorted(set(order)) != list(range(self.n_nodes))):
+            _fail(
+                "ActivationConfig",
+                "activation_order",
+                order,
+                f"must visit every node index 0..{self.n_nodes - 1} at least once",
+            )
+
+    # -- derived values --------------------------------------------------------------------
+
+    @property
+    def n_robots(self) -> int:
+        """Total number of robots."""
+        return self.formation.n_robots
+
+    @property
+    def n_nodes(self) -> int:
+        """Number of nodes."""
+        return self.formation.n_nodes
+
+    # -- overrides -------------------------------------------------------------------------
+
+    def with_overrides(self, **overrides: Any) -> SwarmConfig:
+        """Return a copy with fields replaced by flat name (``noise=False``) or by section.
+
+        A section name (``sensors=SensorConfig(...)`` or ``sensors={"noise": False}``) replaces
+        or updates a whole section.  Unknown names raise ``ValueError`` listing what is allowed.
+        """
+        sections: dict[str, Any] = {}
+        updates: dict[str, dict[str, Any]] = {}
+        field_owner = _field_owners()
+        for key, value in overrides.items():
+            if key in _SECTIONS:
+                if isinstance(value, dict):
+                    updates.setdefault(key, {}).update(value)
+                else:
+                    sections[key] = value
+            elif key in field_owner:
+                updates.setdefault(field_owner[key], {})[key] = value
+            elif key == "scenario":
+                sections[key] = value
+            else:
+                allowed = ", ".join(sorted([*field_owner, *_SECTIONS]))
+                raise ValueError(f"unknown config field {key!r}; allowed fields: {allowed}")
+        for section, changes in updates.items():
+            base = sections.get(section, getattr(self, section))
+            known = {f.name for f in dataclasses.fields(base)}
+            unknown = set(changes) - known
+            if unknown:
+                raise ValueError(
+                    f"unknown field(s) {sorted(unknown)} in section {section!r}; "
+                    f"allowed: {sorted(known)}"
+                )
+            sections[section] = dataclasses.replace(base, **changes)
+        return dataclasses.replace(self, **sections)
+
+    # -- serialisation ---------------------------------------------------------------------
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain nested dict of built-in types (enums as their values, tuples as lists)."""
+        return _to_plain(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> SwarmConfig:
+        """Inverse of :meth:`to_dict`; unknown keys raise ``ValueError``."""
+        return _from_dict(cls, data, "SwarmConfig")
+
+    def to_json(self) -> str:
+        """JSON text of :meth:`to_dict`."""
+        return json.dumps(self.to_dict(), indent=2)
+
+    @classmethod
+    def from_json(cls, text: str) -> SwarmConfig:
+        """Inverse of :meth:`to_json`."""
+        return cls.from_dict(json.loads(text))
+
+    def to_yaml(self) -> str:
+        """YAML text of :meth:`to_dict`."""
+        import yaml
+
+        return yaml.safe_dump(self.to_dict(), sort_keys=False)
+
+    @classmethod
+    def from_yaml(cls, text: str) -> SwarmConfig:
+        """Inverse of :meth:`to_yaml` (safe loader: plain data only)."""
+        import yaml
+
+        return cls.from_dict(yaml.safe_load(text))
+
+
+def _field_owners() -> dict[str, str]:
+    """Map every leaf field name to the section that owns it (names are unique)."""
+    owners: dict[str, str] = {}
+    for section, cls in _SECTIONS.items():
+        for f in dataclasses.fields(cls):
+            if f.name in owners:  # pragma: no cover - guarded by a test
+                raise RuntimeError(f"field name {f.name!r} is not unique across sections")
+            owners[f.name] = section
+    return owners
+
+
+def _to_plain(value: Any) -> Any:
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _to_plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if isinstance(value, enum.Enum):
+        return value.value
+    if isinstance(value, (tuple, list)):
+        return [_to_plain(v) for v in value]
+    return value
+
+
+def _from_dict(cls: type, data: Any, where: str) -> Any:
+    if not isinstance(data, dict):
+        raise ValueError(f"{where}: expected a mapping of {cls.__name__} fields, got {data!r}")
+    hints = typing.get_type_hints(cls)
+    known = {f.name for f in dataclasses.fields(cls)}
+    unknown = set(data) - known
+    if unknown:
+        raise ValueError(f"{where}: unknown field(s) {sorted(unknown)}; allowed: {sorted(known)}")
+    kwargs = {}
+    for name, value in data.items():
+        kwargs[name] = _convert(hints[name], value, f"{where}.{name}")
+    return cls(**kwargs)
+
+
+def _convert(hint: Any, value: Any, where: str) -> Any:
+    origin = typing.get_origin(hint)
+    if dataclasses.is_dataclass(hint):
+        return value if isinstance(value, hint) else _from_dict(hint, value, where)
+    if origin is tuple:
+        args = typing.get_args(hint)
+        item_hint = args[0] if args else Any
+        return tuple(_convert(item_hint, v, where) for v in value)
+    return value

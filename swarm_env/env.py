@@ -1,0 +1,476 @@
+"""Swarm formation control as a PettingZoo ``ParallelEnv``.
+
+This docstring is the environment's contract.
+
+Description
+-----------
+N small differential-drive robots (diameter 0.11 m, top speed 0.2 m/s) move in a walled arena
+simulated with pymunk, in SI units.  They are grouped into nodes; each node has a ghost node
+(a beacon) and one slot per robot around it.  An activation timer lets the nodes move in
+alternation (or all at once).  Each robot senses only its own beacon and its K nearest
+neighbours, through RSSI (log-distance model, Kalman-filtered) fused with infrared ranging,
+bearings and a magnetometer, all noisy.  Implements the setting of "Swarm Control of Mobile
+Robots Using an Alternating Signal-Based Activation Algorithm".
+
+Agents
+------
+``robot_0`` ... ``robot_{N-1}``; all act at every step and none leaves before the episode ends.
+
+Action space
+------------
+``Box(-1, 1, (2,), float32)`` per robot; values outside are clipped.
+
+| index | meaning                     | maps to                                  |
+|-------|-----------------------------|------------------------------------------|
+| 0     | forward speed (fraction)    | `a0 * max_speed_mps` (0.2 m/s), reverse allowed |
+| 1     | turn rate (fraction)        | `a1 * max_turn_rate_radps` (3.6 rad/s), counter-clockwise positive |
+
+Robots of an inactive node have their commands multiplied by ``inactive_command_scale``
+(default 0: they hold position).
+
+Observation space
+-----------------
+``Box(low, high, (12 + 5 K,), float32)``, identical for every robot; read fields by name with
+``env.obs_layout`` (:class:`~swarm_env.observation.ObsLayout`).  K = ``n_neighbours`` (6).
+
+| field                                  | width | range          | meaning                                     |
+|----------------------------------------|-------|----------------|---------------------------------------------|
+| `heading_sin`, `heading_cos`           | 1 + 1 | [-1, 1]        | magnetometer heading                        |
+| `command_speed`, `command_turn`        | 1 + 1 | [-1, 1]        | last applied command (after activation scaling) |
+| `node_active`                          | 1     | {0, 1}         | own node active now                         |
+| `activation_phase`                     | 1     | [0, 1)         | elapsed fraction of the timer interval      |
+| `beacon_range_m`                       | 1     | [0, R]         | fused distance to own beacon                |
+| `beacon_bearing_sin`, `beacon_bearing_cos` | 1 + 1 | [-1, 1]    | relative bearing to own beacon              |
+| `beacon_valid`                         | 1     | {0, 1}         | beacon within radio range                   |
+| `slot_body_x_m`, `slot_body_y_m`       | 1 + 1 | [-V, V]        | estimated vector to own slot, body frame    |
+| `nbr_range_m`                          | K     | [0, R]         | fused distance per neighbour, nearest first |
+| `nbr_bearing_sin`, `nbr_bearing_cos`   | K + K | [-1, 1]        | relative bearing per neighbour              |
+| `nbr_valid`                            | K     | {0, 1}         | neighbour slot filled                       |
+| `nbr_same_node`                        | K     | {0, 1}         | neighbour in the own node                   |
+
+R = 2 x ``comm_range_m`` (noisy RSSI can over-read), V = R + the largest slot offset.  ``state()``
+(``state_space``) is the centralised-critic view: true positions (N x 2), heading cos/sin
+(N x 2) and ghost-node positions (n_nodes x 2), flattened.
+
+Rewards
+-------
+Per robot, the sum of the terms in :mod:`swarm_env.rewards` (potential-based formation shaping,
+own slot distance, distance travelled, near-miss events, physical collisions, success bonus),
+optionally mixed with the team mean.  Every term is logged in ``infos[agent]`` as
+``reward_<term>``, together with the step's metrics (``slot_distance_m``, ``near_miss_events``,
+``contacts``, ``team_deviation_m``, ``team_min_separation_m``, ``team_near_miss_events``,
+``team_collisions``).
+
+Starting state
+--------------
+Robots start at random non-overlapping positions in the scenario's spawn region with uniform
+random headings; slots are assigned by index or by the Hungarian method on those positions.
+
+Episode end
+-----------
+Truncation after ``max_cycles`` steps (600 = 60 s).  With ``terminate_on_success`` the episode
+terminates for all robots once the mean slot distance is below ``convergence_tol_m``.  After
+the last step ``agents`` is empty; ``step`` then raises until ``reset`` is called.
+
+Seeding
+-------
+``reset(seed=s)`` seeds one ``SeedSequence`` from which independent generators for the layout,
+the sensor noise and the disturbances are spawned; ``reset()`` without a seed continues the
+sequence.  No global random state is used.  Same seed, same trajectory, bit for bit.
+"""
+
+from __future__ import annotations
+
+import collections
+from typing import Any
+
+import gymnasium
+import numpy as np
+from pettingzoo import ParallelEnv
+
+from . import metrics, proximity
+from .activation import make_schedule
+from .actuation import Commands, commands_from_actions
+from .config import Dynamics, SwarmConfig
+from .formations import Formation, build_formation, slot_offsets, spawn_positions
+from .observation import ObsLayout, build_observations
+from .rewards import reward_terms, total_reward
+from .scenarios import scenario_config
+from .sensors import Readings, init_sensor_state, occlusion_geometry, sense
+from .world import World
+
+ENV_NAME = "swarm_formation_v0"
+
+
+class SwarmEnv(ParallelEnv):
+    """PettingZoo parallel environment of a robot swarm keeping a formation."""
+
+    metadata = {
+        "name": ENV_NAME,
+        "render_modes": ["human", "rgb_array"],
+        "render_fps": 10,
+        "is_parallelizable": True,
+    }
+
+    def __init__(self, config: SwarmConfig | None = None, render_mode: str | None = None) -> None:
+        if config is None:
+            config = scenario_config()
+        if not isinstance(config, SwarmConfig):
+            raise ValueError(f"config must be a SwarmConfig, got {type(config).__name__}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(
+                f"render_mode = {render_mode!r} is invalid; allowed: None, "
+                + ", ".join(repr(m) for m in self.metadata["render_modes"])
+            )
+        self.config = config
+        self.render_mode = render_mode
+        self.metadata = {**self.metadata, "render_fps": config.render.render_fps}
+        n = config.n_robots
+        self.possible_agents = [f"robot_{i}" for i in range(n)]
+        self.agents: list[str] = []
+        self._agent_set = frozenset(self.possible_agents)
+
+        sensors = config.sensors
+        range_bound = 2.0 * sensors.comm_range_m
+        largest_offset = max(float(np.max(np.linalg.norm(slot_offsets(node), axis=1))) for node in config.formation.nodes)
+        self.obs_layout = ObsLayout(
+            n_neighbours=sensors.n_neighbours,
+            range_bound_m=range_bound,
+            vector_bound_m=range_bound + largest_offset,
+        )
+        low, high = self.obs_layout.bounds
+        observation_space = gymnasium.spaces.Box(low=low, high=high, dtype=np.float32)
+        action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        # One space object per agent, built once: PettingZoo expects the same object every call.
+        self.observation_spaces = {a: observation_space for a in self.possible_agents}
+        self.action_spaces = {a: action_space for a in self.possible_agents}
+        self.state_space = self._build_state_space()
+
+        self._geometry = occlusion_geometry(config.arena)
+        self._keep_out = self._obstacle_circles()
+        self._schedule = make_schedule(config.activation, config.n_nodes)
+        self._seed_sequence: np.random.SeedSequence | None = None
+        self._renderer: Any = None
+        self._world: World | None = None
+
+    # -- PettingZoo API --------------------------------------------------------------------
+
+    def observation_space(self, agent: str) -> gymnasium.spaces.Box:
+        return self.observation_spaces[agent]
+
+    def action_space(self, agent: str) -> gymnasium.spaces.Box:
+        return self.action_spaces[agent]
+
+    def reset(
+        self, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, np.ndarray], dict[str, dict[str, Any]]]:
+        """Start an episode.  Unknown ``options`` keys are ignored (PettingZoo's tests pass some)."""
+        if seed is not None:
+            if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+                raise ValueError(f"seed = {seed!r} is invalid: must be a non-negative integer or None")
+            self._seed_sequence = np.random.SeedSequence(int(seed))
+        elif self._seed_sequence is None:
+            self._seed_sequence = np.random.SeedSequence()
+        layout_seq, sensor_seq, control_seq = self._seed_sequence.spawn(3)
+        self._layout_rng = np.random.Generator(np.random.PCG64(layout_seq))
+        self._sensor_rng = np.random.Generator(np.random.PCG64(sensor_seq))
+        self._control_rng = np.random.Generator(np.random.PCG64(control_seq))
+
+        cfg = self.config
+        n = cfg.n_robots
+        region = cfg.formation.spawn_region_m or (0.0, 0.0, cfg.arena.width_m, cfg.arena.height_m)
+        positions = spawn_positions(
+            n, region, cfg.robot.diameter_m, cfg.formation.spawn_clearance_m, self._layout_rng, self._keep_out
+        )
+        headings = self._layout_rng.uniform(-np.pi, np.pi, size=n)
+        self._formation: Formation = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
+        self._world = World(cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings)
+        self._sensor_state = init_sensor_state(cfg.sensors, n, self._sensor_rng)
+        self._near_miss = metrics.NearMissTracker(n, cfg.metrics.near_miss_m, cfg.metrics.near_miss_rearm_m)
+        node = self._formation.node_of_robot
+        self._same_node = node[:, None] == node[None, :]
+        self._step_count = 0
+        self._time_s = 0.0
+        self._commands = commands_from_actions(
+            np.zeros((n, 2)), cfg.robot, np.ones(n, dtype=bool), cfg.activation.inactive_command_scale
+        )
+        self._observe()
+        self._slot_distance = metrics.slot_distances(self._positions, self._slots)
+        self._trail: collections.deque[np.ndarray] = collections.deque(maxlen=cfg.render.trail_steps)
+        self.agents = self.possible_agents[:]
+        obs = self._observation_dict()
+        infos = {a: {"slot_distance_m": float(d)} for a, d in zip(self.agents, self._slot_distance)}
+        if self.render_mode == "human":
+            self.render()
+        return obs, infos
+
+    def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
+        """Advance the swarm by one control period ``dt_s``."""
+        if not self.agents:
+            raise RuntimeError("the episode has ended (or reset() was never called): call reset() first")
+        action_array = self._validate_actions(actions)
+        cfg = self.config
+        world = self._world
+        assert world is not None
+
+        active = self._schedule.active_nodes(self._time_s)[self._formation.node_of_robot]
+        self._commands = commands_from_actions(
+            action_array, cfg.robot, active, cfg.activation.inactive_command_scale
+        )
+        previous_positions = self._positions
+        if cfg.control.dynamics is Dynamics.KINEMATIC:
+            for _ in range(cfg.physics.substeps):
+                world.substep_kinematic(self._commands.speed_mps, self._commands.turn_rate_radps)
+        else:  # pragma: no cover - wired with the low-level controller
+            raise NotImplementedError("dynamics='dynamic' needs the low-level controller")
+        self._step_count += 1
+        self._time_s = self._step_count * cfg.physics.dt_s
+        self._observe()
+
+        # -- metrics ---------------------------------------------------------------------
+        slot_distance = metrics.slot_distances(self._positions, self._slots)
+        path_increment = np.linalg.norm(self._positions - previous_positions, axis=1)
+        prox = self._proximity
+        near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m)
+        contacts, _ = world.pop_contacts()
+        deviation = float(np.mean(slot_distance))
+        success = deviation < cfg.metrics.convergence_tol_m
+        terminated = cfg.episode.terminate_on_success and success
+        truncated = self._step_count >= cfg.episode.max_cycles
+
+        # -- reward ----------------------------------------------------------------------
+        terms = reward_terms(
+            cfg.reward,
+            slot_distance_before_m=self._slot_distance,
+            slot_distance_m=slot_distance,
+            path_increment_m=path_increment,
+            near_miss_events=near_miss,
+            contacts=contacts,
+            success=terminated,
+            dt_s=cfg.physics.dt_s,
+        )
+        reward = total_reward(cfg.reward, terms)
+        self._slot_distance = slot_distance
+
+        agents = self.agents
+        obs = self._observation_dict()
+        rewards = dict(zip(agents, reward.tolist()))
+        terminations = dict.fromkeys(agents, terminated)
+        truncations = dict.fromkeys(agents, truncated)
+        team = {
+            "team_deviation_m": deviation,
+            "team_min_separation_m": float(np.min(prox.nearest_dist_m)),
+            "team_near_miss_events": int(near_miss.sum() // 2),
+            "team_collisions": int(contacts.sum() // 2),
+        }
+        columns = {f"reward_{name}": value.tolist() for name, value in terms.items()}
+        columns["slot_distance_m"] = slot_distance.tolist()
+        columns["near_miss_events"] = near_miss.tolist()
+        columns["contacts"] = contacts.tolist()
+        names = list(columns)
+        infos = {
+            agent: {**dict(zip(names, row)), **team}
+            for agent, row in zip(agents, zip(*columns.values()))
+        }
+        if terminated or truncated:
+            self.agents = []
+        if self.render_mode is not None:
+            self._trail.append(self._positions)
+            if self.render_mode == "human":
+                self.render()
+        return obs, rewards, terminations, truncations, infos
+
+    def state(self) -> np.ndarray:
+        """Centralised view: true positions, heading cos/sin and ghost positions, flattened."""
+        return np.concatenate(
+            [
+                self._positions.ravel(),
+                np.stack([np.cos(self._headings), np.sin(self._headings)], axis=1).ravel(),
+                self._beacons.ravel(),
+            ]
+        ).astype(np.float32)
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            gymnasium.logger.warn("render() called without render_mode; pass render_mode='rgb_array' or 'human'")
+            return None
+        if self._world is None:
+            raise RuntimeError("call reset() before render()")
+        from .render import Frame, Renderer
+
+        if self._renderer is None:
+            self._renderer = Renderer(self.config.render, self.config.arena, self.render_mode)
+        readings = self._readings
+        rows, cols = np.nonzero(readings.nbr_valid)
+        links = np.stack([rows, self._proximity.neighbour_idx[rows, cols]], axis=1)
+        frame = Frame(
+            positions_m=self._positions,
+            headings_rad=self._headings,
+            robot_radius_m=self.config.robot.radius_m,
+            node_of_robot=self._formation.node_of_robot,
+            active_nodes=self._schedule.active_nodes(self._time_s),
+            ghost_m=self._beacons,
+            slots_m=self._slots,
+            links=links,
+            trails_m=np.array(self._trail) if self._trail else np.zeros((0, self.num_agents_total, 2)),
+            time_s=self._time_s,
+            step=self._step_count,
+            title=f"{self.config.scenario} | {self.config.activation.activation.value}",
+        )
+        return self._renderer.draw(frame)
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    # -- read-only views for evaluation, baselines and tests -------------------------------
+
+    @property
+    def num_agents_total(self) -> int:
+        """N, the number of robots."""
+        return len(self.possible_agents)
+
+    @property
+    def positions_m(self) -> np.ndarray:
+        """(N, 2) true robot positions, m."""
+        return self._positions.copy()
+
+    @property
+    def headings_rad(self) -> np.ndarray:
+        """(N,) true headings wrapped to (-pi, pi], rad."""
+        return np.angle(np.exp(1j * self._headings))
+
+    @property
+    def slots_m(self) -> np.ndarray:
+        """(N, 2) each robot's current target slot, m."""
+        return self._slots.copy()
+
+    @property
+    def ghost_m(self) -> np.ndarray:
+        """(n_nodes, 2) current ghost node / beacon positions, m."""
+        return self._beacons.copy()
+
+    @property
+    def node_of_robot(self) -> np.ndarray:
+        """(N,) node index of each robot."""
+        return self._formation.node_of_robot.copy()
+
+    @property
+    def active_nodes(self) -> np.ndarray:
+        """(n_nodes,) bool: nodes active at the current time."""
+        return self._schedule.active_nodes(self._time_s)
+
+    @property
+    def time_s(self) -> float:
+        """Simulated time since reset, s."""
+        return self._time_s
+
+    @property
+    def readings(self) -> Readings:
+        """The latest sensor readings (diagnostics; policies should use observations)."""
+        return self._readings
+
+    @property
+    def sensed_neighbours(self) -> np.ndarray:
+        """(N, K) indices of the robots listed in each observation (-1 = empty)."""
+        return self._proximity.neighbour_idx.copy()
+
+    @property
+    def commands(self) -> Commands:
+        """The commands applied in the last step."""
+        return self._commands
+
+    # -- internals -------------------------------------------------------------------------
+
+    def _observe(self) -> None:
+        """Read the world and sense it: the stages from physics state to observation."""
+        cfg = self.config
+        assert self._world is not None
+        body = self._world.read_state()
+        self._positions = body.positions_m
+        self._headings = body.headings_rad
+        self._velocities = body.velocities_mps
+        self._beacons = self._formation.beacons(self._time_s)
+        self._slots = self._formation.slots(self._beacons)
+        self._proximity = proximity.query(
+            self._positions, cfg.sensors.n_neighbours, cfg.sensors.comm_range_m, cfg.metrics.near_miss_rearm_m
+        )
+        self._readings = sense(
+            cfg.sensors,
+            self._sensor_state,
+            self._sensor_rng,
+            positions_m=self._positions,
+            headings_rad=self._headings,
+            beacon_m=self._beacons[self._formation.node_of_robot],
+            neighbour_idx=self._proximity.neighbour_idx,
+            occluder_idx=self._proximity.occluder_idx,
+            robot_radius_m=cfg.robot.radius_m,
+            geometry=self._geometry,
+            step=self._step_count,
+        )
+        active = self._schedule.active_nodes(self._time_s)[self._formation.node_of_robot]
+        nbr = self._proximity.neighbour_idx
+        same_node = np.take_along_axis(self._same_node, np.maximum(nbr, 0), axis=1)
+        self._obs = build_observations(
+            self.obs_layout,
+            self._readings,
+            commands_normalised=self._commands.normalised,
+            active_robot=active,
+            phase=self._schedule.phase(self._time_s),
+            slot_offsets_m=self._formation.offsets_m,
+            same_node=same_node,
+        )
+
+    def _observation_dict(self) -> dict[str, np.ndarray]:
+        return dict(zip(self.possible_agents, self._obs))
+
+    def _validate_actions(self, actions: dict[str, Any]) -> np.ndarray:
+        """(N, 2) float64 actions in agent order, or ValueError naming the offending agents."""
+        if not isinstance(actions, dict):
+            raise ValueError(f"actions must be a dict agent -> action, got {type(actions).__name__}")
+        if len(actions) != len(self.agents) or actions.keys() != self._agent_set:
+            missing = sorted(self._agent_set - actions.keys())
+            unknown = sorted(map(str, actions.keys() - self._agent_set))
+            raise ValueError(
+                "actions must have exactly one entry per live agent; "
+                f"missing: {missing or 'none'}; unknown: {unknown or 'none'}"
+            )
+        try:
+            stacked = np.asarray([actions[a] for a in self.possible_agents], dtype=np.float64)
+        except (ValueError, TypeError):
+            stacked = None
+        if stacked is None or stacked.shape != (len(self.possible_agents), 2):
+            bad = [a for a in self.possible_agents if np.shape(actions[a]) != (2,)]
+            raise ValueError(f"each action must have shape (2,); wrong shape for agents {bad}")
+        if not np.all(np.isfinite(stacked)):
+            bad_rows = np.nonzero(~np.all(np.isfinite(stacked), axis=1))[0]
+            raise ValueError(
+                f"actions must be finite; NaN or inf for agents {[self.possible_agents[i] for i in bad_rows]}"
+            )
+        return stacked
+
+    def _build_state_space(self) -> gymnasium.spaces.Box:
+        cfg = self.config
+        n, n_nodes = cfg.n_robots, cfg.n_nodes
+        margin = cfg.arena.wall_thickness_m + cfg.robot.diameter_m
+        position_low = np.tile([-margin, -margin], n)
+        position_high = np.tile([cfg.arena.width_m + margin, cfg.arena.height_m + margin], n)
+        # Moving beacons stay within the arena plus their slot offsets; bound them generously.
+        ghost_bound = cfg.arena.diagonal_m
+        low = np.concatenate([position_low, -np.ones(2 * n), np.full(2 * n_nodes, -ghost_bound)])
+        high = np.concatenate([position_high, np.ones(2 * n), np.full(2 * n_nodes, cfg.arena.diagonal_m + ghost_bound)])
+        return gymnasium.spaces.Box(low=low.astype(np.float32), high=high.astype(np.float32), dtype=np.float32)
+
+    def _obstacle_circles(self) -> np.ndarray:
+        """(C, 3) bounding circles of the obstacles, for spawning robots clear of them."""
+        circles = [
+            (*o.center_xy_m, o.radius_m if o.kind.value == "circle" else 0.5 * float(np.hypot(*o.size_xy_m)))
+            for o in self.config.arena.obstacles
+        ]
+        return np.asarray(circles, dtype=np.float64).reshape(-1, 3)
+
+    def __getstate__(self) -> dict[str, Any]:
+        state = self.__dict__.copy()
+        state["_renderer"] = None  # windows and fonts do not pickle
+        return state

@@ -1,0 +1,199 @@
+"""Ghost nodes, beacons and slots: formation specs turned into arrays.
+
+A formation is a tuple of nodes (``NodeSpec``).  Each node has a ghost node - the beacon, a
+reference point the robots sense - and one slot per robot, given as offsets from the ghost node
+in the arena frame.  The formation's slots at time t are ``beacon(t)[node_of_slot] + offsets``;
+beacons either stay put or move along waypoints at constant speed.
+
+Robot-to-slot assignment is fixed at reset (``Assignment.INDEX`` or ``Assignment.HUNGARIAN`` on
+the initial positions); a robot belongs to the node of its slot.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from .config import Assignment, NodeSpec, Shape
+
+
+def slot_offsets(node: NodeSpec) -> np.ndarray:
+    """(n_robots, 2) slot offsets of one node from its ghost node, m.
+
+    Ring: equally spaced on a circle whose chord between neighbours is ``spacing_m``.  Triangle
+    and square: equally spaced along the perimeter (arc spacing ``spacing_m``), starting at the
+    top vertex, so 3 robots sit on the vertices of a triangle with side ``spacing_m``.  Line:
+    centred on the ghost node along x.  A single robot sits on the ghost node.
+    """
+    n = node.n_robots
+    if node.shape is Shape.POINTS:
+        offsets = np.asarray(node.points_m, dtype=np.float64).reshape(n, 2)
+    elif n == 1:
+        offsets = np.zeros((1, 2))
+    elif node.shape is Shape.RING:
+        radius = node.spacing_m / (2.0 * math.sin(math.pi / n))
+        angles = math.pi / 2 + 2 * math.pi * np.arange(n) / n
+        offsets = radius * np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    elif node.shape is Shape.LINE:
+        offsets = np.stack([(np.arange(n) - (n - 1) / 2) * node.spacing_m, np.zeros(n)], axis=1)
+    else:
+        sides = 3 if node.shape is Shape.TRIANGLE else 4
+        offsets = _on_polygon(sides, n, node.spacing_m)
+    c, s = math.cos(node.rotation_rad), math.sin(node.rotation_rad)
+    return offsets @ np.array([[c, s], [-s, c]])
+
+
+def _on_polygon(sides: int, n: int, spacing_m: float) -> np.ndarray:
+    """n points equally spaced along a regular polygon's perimeter, perimeter = n * spacing."""
+    side_m = n * spacing_m / sides
+    circumradius = side_m / (2.0 * math.sin(math.pi / sides))
+    start = math.pi / 2 if sides == 3 else math.pi / 4 + math.pi / 2
+    vertex_angles = start + 2 * math.pi * np.arange(sides + 1) / sides
+    vertices = circumradius * np.stack([np.cos(vertex_angles), np.sin(vertex_angles)], axis=1)
+    arc = np.arange(n) * spacing_m / side_m  # position along the perimeter in units of sides
+    edge = np.minimum(arc.astype(int), sides - 1)
+    frac = (arc - edge)[:, None]
+    return vertices[edge] * (1 - frac) + vertices[edge + 1] * frac
+
+
+@dataclass(frozen=True)
+class BeaconPaths:
+    """Piecewise-linear beacon trajectories of all nodes, padded to one array for speed."""
+
+    vertices_m: np.ndarray
+    """(n_nodes, V, 2) path vertices, start first; static nodes repeat their start."""
+    cumulative_m: np.ndarray
+    """(n_nodes, V) arc length at each vertex, m."""
+    speed_mps: np.ndarray
+    """(n_nodes,) beacon speed, m/s."""
+    loop: np.ndarray
+    """(n_nodes,) bool: restart the path after its end."""
+
+    @functools.cached_property
+    def moving(self) -> bool:
+        """True if any beacon moves."""
+        return bool(np.any(self.speed_mps > 0))
+
+    def positions(self, time_s: float) -> np.ndarray:
+        """(n_nodes, 2) beacon positions at ``time_s``."""
+        if not self.moving:
+            return self.vertices_m[:, 0]
+        total = self.cumulative_m[:, -1]
+        travelled = self.speed_mps * time_s
+        safe_total = np.where(total > 0, total, 1.0)
+        travelled = np.where(self.loop, np.mod(travelled, safe_total), np.minimum(travelled, total))
+        segment = np.sum(self.cumulative_m[:, 1:] <= travelled[:, None], axis=1)
+        segment = np.minimum(segment, self.vertices_m.shape[1] - 2)
+        rows = np.arange(len(segment))
+        seg_start = self.cumulative_m[rows, segment]
+        seg_len = self.cumulative_m[rows, segment + 1] - seg_start
+        frac = np.where(seg_len > 0, (travelled - seg_start) / np.where(seg_len > 0, seg_len, 1.0), 0.0)
+        a = self.vertices_m[rows, segment]
+        b = self.vertices_m[rows, segment + 1]
+        return a + (b - a) * frac[:, None]
+
+
+def beacon_paths(nodes: tuple[NodeSpec, ...]) -> BeaconPaths:
+    """Build the padded path arrays of every node's beacon."""
+    paths = []
+    for node in nodes:
+        points = [node.beacon_xy_m, *node.waypoints_m]
+        if node.waypoints_m and node.loop_waypoints:
+            points.append(node.beacon_xy_m)
+        if len(points) == 1:
+            points.append(node.beacon_xy_m)
+        paths.append(np.asarray(points, dtype=np.float64))
+    longest = max(len(p) for p in paths)
+    vertices = np.stack([np.concatenate([p, np.repeat(p[-1:], longest - len(p), 0)]) for p in paths])
+    lengths = np.linalg.norm(np.diff(vertices, axis=1), axis=2)
+    cumulative = np.concatenate([np.zeros((len(paths), 1)), np.cumsum(lengths, axis=1)], axis=1)
+    vertices.flags.writeable = False  # positions() hands out views of it for static beacons
+    return BeaconPaths(
+        vertices_m=vertices,
+        cumulative_m=cumulative,
+        speed_mps=np.array([n.beacon_speed_mps if n.waypoints_m else 0.0 for n in nodes]),
+        loop=np.array([n.loop_waypoints for n in nodes]),
+    )
+
+
+@dataclass(frozen=True)
+class Formation:
+    """The formation of one episode, with robots already assigned to slots."""
+
+    paths: BeaconPaths
+    """Beacon trajectories."""
+    node_of_robot: np.ndarray
+    """(N,) node index of each robot (the node of its slot)."""
+    offsets_m: np.ndarray
+    """(N, 2) each robot's slot offset from its node's ghost node, m."""
+
+    @property
+    def n_nodes(self) -> int:
+        """Number of nodes."""
+        return int(self.paths.speed_mps.shape[0])
+
+    def beacons(self, time_s: float) -> np.ndarray:
+        """(n_nodes, 2) ghost node / beacon positions, m."""
+        return self.paths.positions(time_s)
+
+    def slots(self, beacons_m: np.ndarray) -> np.ndarray:
+        """(N, 2) each robot's slot, given the beacon positions, m."""
+        return beacons_m[self.node_of_robot] + self.offsets_m
+
+
+def build_formation(
+    nodes: tuple[NodeSpec, ...], assignment: Assignment, initial_positions_m: np.ndarray
+) -> Formation:
+    """Lay out slots and assign the robots at their initial positions to them."""
+    offsets = np.concatenate([slot_offsets(node) for node in nodes])
+    node_of_slot = np.repeat(np.arange(len(nodes)), [node.n_robots for node in nodes])
+    paths = beacon_paths(nodes)
+    if assignment is Assignment.HUNGARIAN:
+        slots0 = paths.positions(0.0)[node_of_slot] + offsets
+        cost = np.linalg.norm(initial_positions_m[:, None, :] - slots0[None, :, :], axis=2)
+        _, slot_of_robot = linear_sum_assignment(cost)
+    else:
+        slot_of_robot = np.arange(len(offsets))
+    return Formation(
+        paths=paths, node_of_robot=node_of_slot[slot_of_robot], offsets_m=offsets[slot_of_robot]
+    )
+
+
+def spawn_positions(
+    n_robots: int,
+    region_m: tuple[float, float, float, float],
+    diameter_m: float,
+    clearance_m: float,
+    rng: np.random.Generator,
+    keep_out_m: np.ndarray | None = None,
+) -> np.ndarray:
+    """(N, 2) random non-overlapping start positions: a jittered grid, sampled without replacement.
+
+    Cells are one diameter plus clearance wide; each robot gets its own cell and a uniform
+    jitter inside it, so bodies never overlap and no rejection loop is needed.  ``keep_out_m``
+    is a (C, 3) array of circles (x, y, radius) that no robot may start inside (obstacles).
+    """
+    x_min, y_min, x_max, y_max = region_m
+    pitch = diameter_m + clearance_m
+    cols = max(int((x_max - x_min) // pitch), 0)
+    rows = max(int((y_max - y_min) // pitch), 0)
+    x0 = x_min + (x_max - x_min - cols * pitch) / 2.0
+    y0 = y_min + (y_max - y_min - rows * pitch) / 2.0
+    col, row = np.meshgrid(np.arange(cols), np.arange(rows), indexing="xy")
+    centres = np.stack([x0 + (col.ravel() + 0.5) * pitch, y0 + (row.ravel() + 0.5) * pitch], axis=1)
+    if keep_out_m is not None and len(keep_out_m):
+        gap = np.linalg.norm(centres[:, None, :] - keep_out_m[None, :, :2], axis=2)
+        centres = centres[np.all(gap > keep_out_m[None, :, 2] + pitch / 2, axis=1)]
+    if len(centres) < n_robots:
+        raise ValueError(
+            f"FormationConfig.spawn_region_m = {region_m} holds only {len(centres)} robots "
+            f"of diameter {diameter_m} m with clearance {clearance_m} m; {n_robots} are needed"
+        )
+    cells = rng.choice(len(centres), size=n_robots, replace=False)
+    slack = (pitch - diameter_m) / 2.0
+    jitter = rng.uniform(-slack, slack, size=(n_robots, 2))
+    return centres[cells] + jitter

@@ -1,0 +1,593 @@
+"""Formation metrics: what "good formation control" means, in numbers (SI units).
+
+Pure numpy / scipy, no physics engine.  The environment calls the per-step functions every
+control step; the evaluation CLI calls the trajectory functions on whole episodes.  The
+definitions below follow the design notes (section 3) exactly; thresholds come from
+:class:`swarm_env.config.MetricsConfig`.
+
+Notation: ``p_i(t)`` is the centre of robot ``i`` and ``s_i(t)`` the ghost slot it is assigned to
+(both in the arena frame, metres), ``N`` robots, ``T`` samples, sample ``k`` taken at time
+``t_k = k * dt_s`` (sample 0 is the first one recorded, normally the state after reset).
+
+=============================  =================================================================
+metric                         definition
+=============================  =================================================================
+slot distance ``e_i``          ``||p_i - s_i||``, m
+deviation (fixed assignment)   ``D = (1/N) sum_i ||p_i - s_i||``, m: the paper's "deviation from
+                               the ideal positions"; robot ``i`` is judged against its own slot
+deviation (optimal)            ``D* = (1/N) min_pi sum_i ||p_i - s_pi(i)||`` over permutations
+                               ``pi`` (Hungarian method on the ``N x N`` distance matrix; it
+                               minimises the sum of distances, not of squares).  ``D* <= D``;
+                               ``D - D*`` is the part of the error due to robots in wrong slots
+shape error                    centre both point sets, rotate the robots' set onto the slots'
+                               by the Kabsch rotation with ``det(R) = +1`` (no reflection, no
+                               scaling), keep robot ``i`` matched to slot ``i``, then
+                               ``sqrt((1/N) sum_i ||R (p_i - p_bar) - (s_i - s_bar)||^2)``, m.
+                               Invariant to translation and rotation of the whole formation; a
+                               mirror image or a scaled copy is *not* a match
+convergence time               the first sample time ``t_k`` such that ``D(t_j) < tol`` for every
+                               ``j >= k`` up to and including the last sample; if the last
+                               sample is not below ``tol`` the episode is *censored*: time
+                               ``nan``, converged ``False``.  Default ``tol`` 0.05 m
+near-miss event                a pair's centre distance drops below ``near_miss_m`` (0.15 m);
+                               counted once per entry, and the pair can count again only after
+                               its distance has exceeded ``near_miss_rearm_m`` (0.17 m)
+                               (hysteresis, so jitter around the threshold is not recounted).
+                               An event counts once for the team and once for each of its two
+                               robots
+collision                      centre distance below one robot diameter (counted by the env,
+                               together with physical contacts from the engine)
+minimum separation             ``min_{i<j} ||p_i - p_j||``, m (``inf`` for fewer than 2 robots)
+distance travelled             ``L_i = sum_k ||p_i(t_{k+1}) - p_i(t_k)||`` per robot; team total
+                               ``sum_i L_i``, m.  Sampled at the control period, so motion
+                               between samples is taken as straight
+node centroid                  ``c_n = mean of p_i over the robots of node n``, m
+inter-node distance            ``||c_a - c_b||`` for node pairs ``a < b`` (``np.triu_indices``
+                               order), m
+inter-node stability           population standard deviation over time (``ddof=0``) of each
+                               inter-node distance, averaged over node pairs, m; 0 for one node.
+                               Computed over the samples given: pass ``positions_t[k:]`` to leave
+                               out the transient before sample ``k``
+=============================  =================================================================
+
+Episode summary (:func:`summarize_episode`): the end-of-episode deviation, optimal deviation and
+shape error are means over the samples of the last ``final_window_s`` seconds (default 1 s, i.e.
+``round(final_window_s / dt_s)`` samples, at least one): a single last sample is dominated by
+sensor noise and by whichever node happens to be moving, while a 1 s window is short enough to
+still describe the final formation.
+
+Across episodes (:func:`mean_ci95`, :func:`censored_convergence`): every figure is reported as a
+mean with a two-sided 95 % Student-t confidence interval over seeds.  Convergence times are
+censored data, so they are never summarised by the mean over successful episodes alone: the
+success fraction (with a Wilson interval) always goes with them, and so does the *restricted
+mean*, which counts every censored episode at the horizon (episode length).  The restricted mean
+is a lower bound of the true mean time and depends on the horizon: compare it only between runs
+of equal length.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+from scipy.spatial import cKDTree
+from scipy.spatial.distance import cdist
+from scipy.stats import norm as _normal
+from scipy.stats import t as _student_t
+
+__all__ = [
+    "EpisodeSummary",
+    "NearMissTracker",
+    "censored_convergence",
+    "convergence_time",
+    "deviation_fixed",
+    "deviation_optimal",
+    "deviation_optimal_series",
+    "deviation_series",
+    "inter_node_distance_series",
+    "inter_node_distances",
+    "inter_node_stability",
+    "mean_ci95",
+    "min_separation",
+    "node_centroids",
+    "pair_events",
+    "path_length",
+    "shape_error",
+    "shape_error_series",
+    "slot_distances",
+    "summarize_episode",
+]
+
+# ----------------------------------------------------------------------------------------------
+# Input checks (cheap: they run every env step, and a silent broadcast would corrupt a metric)
+# ----------------------------------------------------------------------------------------------
+
+
+def _points(values: np.ndarray, name: str) -> np.ndarray:
+    """``values`` as a float array of shape (N, 2), N >= 1."""
+    points = np.asarray(values, dtype=float)
+    if points.ndim != 2 or points.shape[1] != 2 or points.shape[0] == 0:
+        raise ValueError(f"{name} must have shape (N, 2) with N >= 1, got {points.shape}")
+    return points
+
+
+def _matched_points(positions_m: np.ndarray, slots_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    positions = _points(positions_m, "positions_m")
+    slots = _points(slots_m, "slots_m")
+    if positions.shape != slots.shape:
+        raise ValueError(
+            f"positions_m {positions.shape} and slots_m {slots.shape} must have the same shape"
+        )
+    return positions, slots
+
+
+def _trajectory(values: np.ndarray, name: str) -> np.ndarray:
+    """``values`` as a float array of shape (T, N, 2), T >= 1, N >= 1."""
+    traj = np.asarray(values, dtype=float)
+    if traj.ndim != 3 or traj.shape[2] != 2 or traj.shape[0] == 0 or traj.shape[1] == 0:
+        raise ValueError(f"{name} must have shape (T, N, 2) with T, N >= 1, got {traj.shape}")
+    return traj
+
+
+def _matched_trajectories(
+    positions_t: np.ndarray, slots_t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Positions (T, N, 2) and slots broadcast to the same shape.
+
+    ``slots_t`` may also be (N, 2): static slots, the same at every sample.
+    """
+    positions = _trajectory(positions_t, "positions_t")
+    slots = np.asarray(slots_t, dtype=float)
+    if slots.ndim == 2:
+        slots = slots[np.newaxis]
+    if slots.ndim != 3 or slots.shape[1:] != positions.shape[1:] or slots.shape[0] not in (
+        1,
+        positions.shape[0],
+    ):
+        raise ValueError(
+            f"slots_t {np.shape(slots_t)} must have shape (T, N, 2) or (N, 2) matching "
+            f"positions_t {positions.shape}"
+        )
+    return positions, np.broadcast_to(slots, positions.shape)
+
+
+def _pair_array(pairs: np.ndarray, pair_dist_m: np.ndarray, n_robots: int):
+    """Pairs as an int64 (P, 2) array and distances as a float (P,) array, checked."""
+    pair_idx = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+    dist = np.asarray(pair_dist_m, dtype=float).reshape(-1)
+    if dist.shape[0] != pair_idx.shape[0]:
+        raise ValueError(
+            f"pairs has {pair_idx.shape[0]} rows but pair_dist_m has {dist.shape[0]} values"
+        )
+    if pair_idx.size and (
+        pair_idx.min() < 0 or pair_idx.max() >= n_robots or np.any(pair_idx[:, 0] == pair_idx[:, 1])
+    ):
+        raise ValueError(f"pairs must hold two different robot indices in [0, {n_robots})")
+    return pair_idx, dist
+
+
+def _node_membership(node_of_robot: np.ndarray, n_robots: int, n_nodes: int) -> np.ndarray:
+    """Node index per robot as int64 (N,), every node with at least one robot."""
+    nodes = np.asarray(node_of_robot)
+    if nodes.shape != (n_robots,) or not np.issubdtype(nodes.dtype, np.integer):
+        raise ValueError(
+            f"node_of_robot must be an integer array of shape ({n_robots},), got "
+            f"{nodes.dtype} {nodes.shape}"
+        )
+    if n_nodes < 1 or nodes.min() < 0 or nodes.max() >= n_nodes:
+        raise ValueError(f"node_of_robot must hold node indices in [0, n_nodes={n_nodes})")
+    counts = np.bincount(nodes, minlength=n_nodes)
+    if np.any(counts == 0):
+        # an empty node has no centroid; the config forbids it, so this is a caller bug
+        raise ValueError(f"nodes {np.flatnonzero(counts == 0).tolist()} have no robots")
+    return nodes.astype(np.int64, copy=False)
+
+
+# ----------------------------------------------------------------------------------------------
+# Per step (cheap; called every env step)
+# ----------------------------------------------------------------------------------------------
+
+
+def slot_distances(positions_m: np.ndarray, slots_m: np.ndarray) -> np.ndarray:
+    """Distance of each robot to its own slot, ``||p_i - s_i||``, m, shape (N,)."""
+    positions, slots = _matched_points(positions_m, slots_m)
+    return np.linalg.norm(positions - slots, axis=1)
+
+
+def deviation_fixed(positions_m: np.ndarray, slots_m: np.ndarray) -> float:
+    """Mean distance of the robots to their own slots, m (the paper's deviation)."""
+    return float(slot_distances(positions_m, slots_m).mean())
+
+
+def deviation_optimal(positions_m: np.ndarray, slots_m: np.ndarray) -> float:
+    """Mean robot-slot distance under the assignment that minimises the total distance, m."""
+    positions, slots = _matched_points(positions_m, slots_m)
+    return _optimal_mean_distance(positions, slots)
+
+
+def _optimal_mean_distance(positions: np.ndarray, slots: np.ndarray) -> float:
+    cost = cdist(positions, slots)
+    rows, cols = linear_sum_assignment(cost)
+    return float(cost[rows, cols].mean())
+
+
+def shape_error(positions_m: np.ndarray, slots_m: np.ndarray) -> float:
+    """RMS residual after removing translation and a proper rotation (Kabsch, det R = +1), m."""
+    positions, slots = _matched_points(positions_m, slots_m)
+    return float(_kabsch_rms(positions[np.newaxis], slots[np.newaxis])[0])
+
+
+def _kabsch_rms(positions_t: np.ndarray, slots_t: np.ndarray) -> np.ndarray:
+    """Kabsch RMS residual for every sample of (T, N, 2) arrays, shape (T,)."""
+    p = positions_t - positions_t.mean(axis=1, keepdims=True)
+    s = slots_t - slots_t.mean(axis=1, keepdims=True)
+    # R maximising tr(R H) with H = sum_i p_i s_i^T = U S V^T is R = V diag(1, d) U^T, where
+    # d = det(V U^T) = +-1 flips the weaker axis whenever the best orthogonal map is a mirror
+    cross_cov = np.swapaxes(p, 1, 2) @ s
+    u, _, vt = np.linalg.svd(cross_cov)
+    d = np.where(np.linalg.det(u) * np.linalg.det(vt) < 0.0, -1.0, 1.0)
+    u_d = u.copy()
+    u_d[:, :, 1] *= d[:, np.newaxis]
+    # rows are points, so p R^T = p U diag(1, d) V^T
+    rotated = p @ u_d @ vt
+    # residuals computed explicitly (not from singular values) so an exact match gives ~1e-16
+    return np.sqrt(np.mean(np.sum((rotated - s) ** 2, axis=2), axis=1))
+
+
+def pair_events(
+    pairs: np.ndarray, pair_dist_m: np.ndarray, n_robots: int, threshold_m: float
+) -> np.ndarray:
+    """Per robot, how many of the given pairs closer than ``threshold_m`` it belongs to, (N,).
+
+    ``pairs`` is (P, 2) robot indices (e.g. from ``cKDTree.query_pairs(r, output_type="ndarray")``
+    with ``r >= threshold_m``), ``pair_dist_m`` the (P,) centre distances.  A pair counts for
+    both of its robots, so the number of close pairs is ``result.sum() // 2``.
+    """
+    pair_idx, dist = _pair_array(pairs, pair_dist_m, n_robots)
+    close = pair_idx[dist < threshold_m]
+    return np.bincount(close.ravel(), minlength=n_robots)
+
+
+def _sorted_contains(sorted_values: np.ndarray, queries: np.ndarray) -> np.ndarray:
+    """Boolean mask: which ``queries`` occur in the sorted array ``sorted_values``."""
+    if sorted_values.size == 0:
+        return np.zeros(queries.shape, dtype=bool)
+    idx = np.searchsorted(sorted_values, queries)
+    idx[idx == sorted_values.size] = 0  # past the end: cannot match, any valid index will do
+    return sorted_values[idx] == queries
+
+
+class NearMissTracker:
+    """Counts near-miss events with hysteresis, per robot and for the team.
+
+    A pair is *armed* until its centre distance drops below ``near_miss_m``: that is one event,
+    and the pair is *disarmed*.  It re-arms once its distance exceeds ``rearm_m``; while it
+    hovers in between it is not counted again.
+
+    Every :meth:`update` must list **all** pairs with distance ``<= rearm_m`` this step (e.g.
+    ``cKDTree.query_pairs(rearm_m, output_type="ndarray")``, which is inclusive): a pair absent
+    from the list is taken to be farther than ``rearm_m`` and hence re-armed.  Listing farther
+    pairs as well is harmless.
+    """
+
+    def __init__(self, n_robots: int, near_miss_m: float, rearm_m: float) -> None:
+        if n_robots < 1:
+            raise ValueError(f"n_robots = {n_robots} must be >= 1")
+        if not 0.0 < near_miss_m <= rearm_m:
+            raise ValueError(
+                f"need 0 < near_miss_m <= rearm_m, got near_miss_m={near_miss_m}, rearm_m={rearm_m}"
+            )
+        self.n_robots = int(n_robots)
+        self.near_miss_m = float(near_miss_m)
+        self.rearm_m = float(rearm_m)
+        self.reset()
+
+    def reset(self) -> None:
+        """Re-arm every pair and zero the team total (call at episode start)."""
+        # disarmed pairs as sorted unique codes i * N + j (i < j): membership by binary search
+        self._disarmed = np.empty(0, dtype=np.int64)
+        self._total_events = 0
+
+    @property
+    def total_events(self) -> int:
+        """Team near-miss events since the last :meth:`reset` (each pair event once)."""
+        return self._total_events
+
+    @property
+    def n_disarmed(self) -> int:
+        """Number of pairs currently disarmed (inside the hysteresis band or closer)."""
+        return int(self._disarmed.size)
+
+    def update(self, pairs: np.ndarray, pair_dist_m: np.ndarray) -> np.ndarray:
+        """Advance one step; return the (N,) int events per robot that happened in it.
+
+        A pair event counts for both of its robots, so the team count of the step is
+        ``result.sum() // 2`` (also accumulated in :attr:`total_events`).
+        """
+        pair_idx, dist = _pair_array(pairs, pair_dist_m, self.n_robots)
+        lo = np.minimum(pair_idx[:, 0], pair_idx[:, 1])
+        hi = np.maximum(pair_idx[:, 0], pair_idx[:, 1])
+        codes = lo * self.n_robots + hi
+        # np.unique sorts the codes (needed for the next step's searchsorted) and drops a pair
+        # listed twice, which would otherwise count two events
+        codes, first = np.unique(codes, return_index=True)
+        dist = dist[first]
+        was_disarmed = _sorted_contains(self._disarmed, codes)
+        new_event = (dist < self.near_miss_m) & ~was_disarmed
+        # a pair stays disarmed until its distance exceeds rearm_m (nan: not known to be
+        # close, so re-armed like an unlisted pair)
+        stays_disarmed = was_disarmed & (dist <= self.rearm_m)
+        self._disarmed = codes[new_event | stays_disarmed]
+        event_codes = codes[new_event]
+        self._total_events += int(event_codes.size)
+        robots = np.concatenate((event_codes // self.n_robots, event_codes % self.n_robots))
+        return np.bincount(robots, minlength=self.n_robots)
+
+
+def min_separation(positions_m: np.ndarray) -> float:
+    """Smallest centre distance over all pairs of robots, m (``inf`` for fewer than 2)."""
+    positions = np.asarray(positions_m, dtype=float)
+    if positions.ndim == 2 and positions.shape[0] < 2 and positions.shape[1] == 2:
+        return math.inf
+    positions = _points(positions, "positions_m")
+    # k=2: the nearest point to each robot is itself, the second nearest its closest neighbour
+    dist, _ = cKDTree(positions).query(positions, k=2)
+    return float(dist[:, 1].min())
+
+
+def node_centroids(positions_m: np.ndarray, node_of_robot: np.ndarray, n_nodes: int) -> np.ndarray:
+    """Centroid of each node's robots, m, shape (n_nodes, 2)."""
+    positions = _points(positions_m, "positions_m")
+    nodes = _node_membership(node_of_robot, positions.shape[0], n_nodes)
+    counts = np.bincount(nodes, minlength=n_nodes)
+    sum_x = np.bincount(nodes, weights=positions[:, 0], minlength=n_nodes)
+    sum_y = np.bincount(nodes, weights=positions[:, 1], minlength=n_nodes)
+    return np.stack((sum_x, sum_y), axis=1) / counts[:, np.newaxis]
+
+
+def inter_node_distances(
+    positions_m: np.ndarray, node_of_robot: np.ndarray, n_nodes: int
+) -> np.ndarray:
+    """Distances between node centroids, pairs ``a < b`` in ``np.triu_indices`` order, m."""
+    centroids = node_centroids(positions_m, node_of_robot, n_nodes)
+    a, b = np.triu_indices(n_nodes, k=1)
+    return np.linalg.norm(centroids[a] - centroids[b], axis=1)
+
+
+# ----------------------------------------------------------------------------------------------
+# Over trajectories (evaluation; leading time axis T)
+# ----------------------------------------------------------------------------------------------
+
+
+def deviation_series(positions_t: np.ndarray, slots_t: np.ndarray) -> np.ndarray:
+    """Fixed-assignment deviation at every sample, m, shape (T,).
+
+    ``slots_t`` is (T, N, 2), or (N, 2) for slots that do not move.
+    """
+    positions, slots = _matched_trajectories(positions_t, slots_t)
+    return np.linalg.norm(positions - slots, axis=2).mean(axis=1)
+
+
+def deviation_optimal_series(positions_t: np.ndarray, slots_t: np.ndarray) -> np.ndarray:
+    """Optimal-assignment (Hungarian) deviation at every sample, m, shape (T,)."""
+    positions, slots = _matched_trajectories(positions_t, slots_t)
+    # linear_sum_assignment has no batched form: one call per sample (not per robot)
+    return np.array([_optimal_mean_distance(p, s) for p, s in zip(positions, slots)])
+
+
+def shape_error_series(positions_t: np.ndarray, slots_t: np.ndarray) -> np.ndarray:
+    """Kabsch shape error at every sample, m, shape (T,)."""
+    positions, slots = _matched_trajectories(positions_t, slots_t)
+    return _kabsch_rms(positions, slots)
+
+
+def convergence_time(deviation_t: np.ndarray, dt_s: float, tol_m: float) -> tuple[float, bool]:
+    """First time after which the deviation stays below ``tol_m`` to the end, s.
+
+    Returns ``(k * dt_s, True)`` for the smallest ``k`` with ``deviation_t[k:] < tol_m``
+    everywhere (the last sample included), or ``(nan, False)`` when the last sample is not
+    below ``tol_m`` (censored: it never settled within the episode).  A nan deviation counts
+    as not settled.
+    """
+    deviation = np.asarray(deviation_t, dtype=float).reshape(-1)
+    if deviation.size == 0:
+        raise ValueError("deviation_t is empty")
+    if not dt_s > 0 or not tol_m > 0:
+        raise ValueError(f"dt_s = {dt_s} and tol_m = {tol_m} must be > 0")
+    outside = ~(deviation < tol_m)
+    if outside[-1]:
+        return math.nan, False
+    unsettled = np.flatnonzero(outside)
+    k = int(unsettled[-1]) + 1 if unsettled.size else 0
+    return k * float(dt_s), True
+
+
+def path_length(positions_t: np.ndarray) -> np.ndarray:
+    """Length of each robot's sampled path, m, shape (N,); the team total is its sum."""
+    positions = _trajectory(positions_t, "positions_t")
+    steps = np.linalg.norm(np.diff(positions, axis=0), axis=2)
+    return steps.sum(axis=0)
+
+
+def inter_node_distance_series(
+    positions_t: np.ndarray, node_of_robot: np.ndarray, n_nodes: int
+) -> np.ndarray:
+    """Inter-node centroid distances at every sample, m, shape (T, n_nodes*(n_nodes-1)/2)."""
+    positions = _trajectory(positions_t, "positions_t")
+    nodes = _node_membership(node_of_robot, positions.shape[1], n_nodes)
+    # averaging matrix (n_nodes, N): one matmul gives every centroid at every sample
+    membership = (nodes[np.newaxis, :] == np.arange(n_nodes)[:, np.newaxis]).astype(float)
+    membership /= membership.sum(axis=1, keepdims=True)
+    centroids = membership @ positions  # (T, n_nodes, 2)
+    a, b = np.triu_indices(n_nodes, k=1)
+    return np.linalg.norm(centroids[:, a] - centroids[:, b], axis=2)
+
+
+def inter_node_stability(positions_t: np.ndarray, node_of_robot: np.ndarray, n_nodes: int) -> float:
+    """Std over time (ddof=0) of each inter-node centroid distance, mean over node pairs, m.
+
+    0.0 for a single node.  Uses every sample given; slice ``positions_t`` to skip a transient.
+    """
+    distances = inter_node_distance_series(positions_t, node_of_robot, n_nodes)
+    if distances.shape[1] == 0:
+        return 0.0
+    return float(distances.std(axis=0).mean())
+
+
+@dataclass(frozen=True)
+class EpisodeSummary:
+    """Team metrics of one episode (see the module docstring for the definitions)."""
+
+    deviation_m: float
+    """Fixed-assignment deviation, mean over the final window, m."""
+    deviation_opt_m: float
+    """Optimal-assignment (Hungarian) deviation, mean over the final window, m."""
+    shape_error_m: float
+    """Kabsch shape error, mean over the final window, m."""
+    convergence_time_s: float
+    """Time after which the deviation stays below the tolerance, s (nan if censored)."""
+    converged: bool
+    """Whether the deviation settled below the tolerance before the episode ended."""
+    distance_travelled_m: float
+    """Sum over robots of the sampled path length, m."""
+    near_miss_events: int
+    """Team near-miss events (each pair event once)."""
+    collisions: int
+    """Team collisions, as counted by the environment."""
+    min_separation_m: float
+    """Smallest centre distance between two robots during the episode, m."""
+    inter_node_stability_m: float
+    """Mean over node pairs of the std over time of the centroid distance, m."""
+
+
+def summarize_episode(
+    positions_t: np.ndarray,
+    slots_t: np.ndarray,
+    node_of_robot: np.ndarray,
+    n_nodes: int,
+    dt_s: float,
+    *,
+    near_miss_events: int,
+    collisions: int,
+    min_separation_m: float,
+    tol_m: float,
+    final_window_s: float = 1.0,
+) -> EpisodeSummary:
+    """Summarise one episode recorded as (T, N, 2) positions and slots sampled every ``dt_s``.
+
+    The event counts and the minimum separation are accumulated by the environment at every
+    step (they need every step, not a subsample) and passed through.  The final-window metrics
+    average the last ``max(1, round(final_window_s / dt_s))`` samples (all if fewer).
+    """
+    positions, slots = _matched_trajectories(positions_t, slots_t)
+    if not dt_s > 0 or not final_window_s >= 0:
+        raise ValueError(f"need dt_s > 0 and final_window_s >= 0, got {dt_s}, {final_window_s}")
+    n_final = min(positions.shape[0], max(1, int(round(final_window_s / dt_s))))
+    deviation_t = deviation_series(positions, slots)
+    final = slice(positions.shape[0] - n_final, None)
+    time_s, converged = convergence_time(deviation_t, dt_s, tol_m)
+    return EpisodeSummary(
+        deviation_m=float(deviation_t[final].mean()),
+        deviation_opt_m=float(deviation_optimal_series(positions[final], slots[final]).mean()),
+        shape_error_m=float(shape_error_series(positions[final], slots[final]).mean()),
+        convergence_time_s=time_s,
+        converged=converged,
+        distance_travelled_m=float(path_length(positions).sum()),
+        near_miss_events=int(near_miss_events),
+        collisions=int(collisions),
+        min_separation_m=float(min_separation_m),
+        inter_node_stability_m=inter_node_stability(positions, node_of_robot, n_nodes),
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# Across episodes (seeds)
+# ----------------------------------------------------------------------------------------------
+
+
+def mean_ci95(values, omit_nan: bool = False) -> tuple[float, float, float]:
+    """Mean and two-sided 95 % Student-t confidence interval: ``(mean, low, high)``.
+
+    ``low, high = mean -+ t_{0.975, n-1} * s / sqrt(n)`` with the sample standard deviation
+    ``s`` (ddof=1).  One value gives ``(v, v, v)``; no values give three nans.  A nan among the
+    values makes all three nan unless ``omit_nan=True``, which drops nans first.
+    """
+    data = np.asarray(values, dtype=float).reshape(-1)
+    if omit_nan:
+        data = data[~np.isnan(data)]
+    elif np.isnan(data).any():
+        return math.nan, math.nan, math.nan
+    n = data.size
+    if n == 0:
+        return math.nan, math.nan, math.nan
+    mean = float(data.mean())
+    if n == 1:
+        return mean, mean, mean
+    half = float(_student_t.ppf(0.975, n - 1) * data.std(ddof=1) / math.sqrt(n))
+    return mean, mean - half, mean + half
+
+
+def _wilson_ci95(successes: int, n: int) -> tuple[float, float]:
+    """Wilson score 95 % interval of a proportion (sane at 0 % and 100 %, unlike t / Wald)."""
+    if n == 0:
+        return math.nan, math.nan
+    z = float(_normal.ppf(0.975))
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def censored_convergence(times, converged, *, episode_length_s: float) -> dict[str, float]:
+    """Summarise convergence times over episodes, some of which never converged (censored).
+
+    ``times`` are the convergence times in s (ignored where not converged, e.g. nan),
+    ``converged`` the matching flags, ``episode_length_s`` the horizon at which an episode is
+    censored (the episode duration).  Returns a flat dict (counts as int, the rest float):
+
+    ``n_episodes``, ``n_converged``
+    ``success_fraction``, ``success_ci95_low``, ``success_ci95_high``
+        share of converged episodes, Wilson 95 % interval
+    ``time_converged_mean_s``, ``time_converged_ci95_low_s``, ``time_converged_ci95_high_s``
+        mean time over converged episodes only (nan if none): read it only beside the success
+        fraction, it says nothing about the episodes that failed
+    ``restricted_mean_time_s``, ``restricted_mean_ci95_low_s``, ``restricted_mean_ci95_high_s``
+        mean of ``min(time, horizon)`` with censored episodes counted at the horizon: a lower
+        bound of the true mean that penalises failures; comparable only at equal horizons
+    ``horizon_s``
+        the ``episode_length_s`` used
+    """
+    flags = np.asarray(converged, dtype=bool).reshape(-1)
+    durations = np.asarray(times, dtype=float).reshape(-1)
+    if durations.shape != flags.shape:
+        raise ValueError(f"times {durations.shape} and converged {flags.shape} differ in length")
+    if not episode_length_s > 0:
+        raise ValueError(f"episode_length_s = {episode_length_s} must be > 0")
+    converged_times = durations[flags]
+    if np.any(~np.isfinite(converged_times)) or np.any(converged_times < 0):
+        raise ValueError("every converged episode needs a finite time >= 0")
+    if np.any(converged_times > episode_length_s):
+        raise ValueError(
+            f"a converged time exceeds episode_length_s = {episode_length_s}: wrong horizon?"
+        )
+    n, n_ok = int(flags.size), int(flags.sum())
+    success_low, success_high = _wilson_ci95(n_ok, n)
+    ok_mean, ok_low, ok_high = mean_ci95(converged_times)
+    restricted = np.where(flags, durations, float(episode_length_s))
+    rm_mean, rm_low, rm_high = mean_ci95(restricted)
+    return {
+        "n_episodes": n,
+        "n_converged": n_ok,
+        "success_fraction": n_ok / n if n else math.nan,
+        "success_ci95_low": success_low,
+        "success_ci95_high": success_high,
+        "time_converged_mean_s": ok_mean,
+        "time_converged_ci95_low_s": ok_low,
+        "time_converged_ci95_high_s": ok_high,
+        "restricted_mean_time_s": rm_mean,
+        "restricted_mean_ci95_low_s": rm_low,
+        "restricted_mean_ci95_high_s": rm_high,
+        "horizon_s": float(episode_length_s),
+    }

@@ -1,0 +1,159 @@
+"""Observations: the public named layout, and assembly from the sensor readings.
+
+Every robot gets the same fixed-size float32 vector.  Read it through :class:`ObsLayout`, never
+by magic indices::
+
+    layout = env.obs_layout
+    rng = layout.get(obs_batch, "beacon_range_m")          # (B,)
+    nbr = layout.get(obs_batch, "nbr_range_m")             # (B, K)
+
+Scalar fields come back with shape ``(B,)``, neighbour fields with shape ``(B, K)``.  Neighbour
+fields hold the K nearest robots within radio range, nearest first; empty slots are zero with
+``nbr_valid = 0``.  Ranges are fused RSSI/IR estimates (eq. 1) of centre distances; bearings are
+relative to the robot's heading (eq. 4), given as sine and cosine so they are continuous.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .sensors import Readings
+
+# (name, width kind, low, high, description); width "1" = scalar, "K" = one per neighbour.
+_SCALAR_FIELDS: tuple[tuple[str, str, str], ...] = (
+    ("heading_sin", "unit", "sine of the magnetometer heading"),
+    ("heading_cos", "unit", "cosine of the magnetometer heading"),
+    ("command_speed", "unit", "last applied forward-speed command, fraction of the limit"),
+    ("command_turn", "unit", "last applied turn-rate command, fraction of the limit"),
+    ("node_active", "flag", "1 if the robot's node is active now"),
+    ("activation_phase", "flag", "elapsed fraction of the activation timer's interval"),
+    ("beacon_range_m", "range", "fused distance to the own node's beacon, m"),
+    ("beacon_bearing_sin", "unit", "sine of the relative bearing to the own beacon"),
+    ("beacon_bearing_cos", "unit", "cosine of the relative bearing to the own beacon"),
+    ("beacon_valid", "flag", "1 if the own beacon is sensed"),
+    ("slot_body_x_m", "vector", "estimated vector to the own slot, body frame forward, m"),
+    ("slot_body_y_m", "vector", "estimated vector to the own slot, body frame left, m"),
+)
+_NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
+    ("nbr_range_m", "range", "fused distance to each neighbour, m"),
+    ("nbr_bearing_sin", "unit", "sine of the relative bearing to each neighbour"),
+    ("nbr_bearing_cos", "unit", "cosine of the relative bearing to each neighbour"),
+    ("nbr_valid", "flag", "1 if the neighbour slot holds a sensed robot"),
+    ("nbr_same_node", "flag", "1 if the neighbour belongs to the robot's own node"),
+)
+
+
+@dataclass(frozen=True)
+class ObsLayout:
+    """Named slices of the observation vector."""
+
+    n_neighbours: int
+    """K, the number of neighbour entries."""
+    range_bound_m: float
+    """Upper bound of every range field, m (fused readings are clipped to it)."""
+    vector_bound_m: float
+    """Bound of the slot-vector components, m."""
+    slices: dict[str, slice] = field(init=False, repr=False)
+    """Field name -> slice of the observation vector."""
+
+    def __post_init__(self) -> None:
+        slices: dict[str, slice] = {}
+        start = 0
+        for name, _, _ in _SCALAR_FIELDS:
+            slices[name] = slice(start, start + 1)
+            start += 1
+        for name, _, _ in _NEIGHBOUR_FIELDS:
+            slices[name] = slice(start, start + self.n_neighbours)
+            start += self.n_neighbours
+        object.__setattr__(self, "slices", slices)
+
+    @property
+    def size(self) -> int:
+        """Length of the observation vector."""
+        return len(_SCALAR_FIELDS) + len(_NEIGHBOUR_FIELDS) * self.n_neighbours
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """All field names, in vector order."""
+        return tuple(self.slices)
+
+    @staticmethod
+    def describe() -> dict[str, str]:
+        """Field name -> one-line description (for docs and the README table)."""
+        return {name: text for name, _, text in (*_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS)}
+
+    def get(self, obs: np.ndarray, name: str) -> np.ndarray:
+        """The field ``name`` of a (..., size) observation array: (...,) or (..., K)."""
+        if name not in self.slices:
+            raise KeyError(f"unknown observation field {name!r}; fields: {', '.join(self.slices)}")
+        if name.startswith("nbr_"):
+            return obs[..., self.slices[name]]
+        return obs[..., self.slices[name].start]
+
+    @functools.cached_property
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) float32 vectors of the observation space (computed once)."""
+        limits = {
+            "unit": (-1.0, 1.0),
+            "flag": (0.0, 1.0),
+            "range": (0.0, self.range_bound_m),
+            "vector": (-self.vector_bound_m, self.vector_bound_m),
+        }
+        low = np.empty(self.size, dtype=np.float32)
+        high = np.empty(self.size, dtype=np.float32)
+        for name, kind, _ in (*_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS):
+            low[self.slices[name]], high[self.slices[name]] = limits[kind]
+        low.flags.writeable = False
+        high.flags.writeable = False
+        return low, high
+
+
+def build_observations(
+    layout: ObsLayout,
+    readings: Readings,
+    *,
+    commands_normalised: np.ndarray,
+    active_robot: np.ndarray,
+    phase: float,
+    slot_offsets_m: np.ndarray,
+    same_node: np.ndarray,
+) -> np.ndarray:
+    """(N, size) float32 observations, clipped into the layout's bounds.
+
+    ``slot_offsets_m`` are the slots' offsets from the beacon in the arena frame (part of the
+    formation definition every robot knows); they are rotated into the body frame with the
+    *sensed* heading, so magnetometer error shows up in the slot estimate as it would on a robot.
+    """
+    n = readings.heading_rad.shape[0]
+    s = layout.slices
+    obs = np.empty((n, layout.size), dtype=np.float64)
+    sin_h, cos_h = np.sin(readings.heading_rad), np.cos(readings.heading_rad)
+    sin_b, cos_b = np.sin(readings.beacon_bearing_rad), np.cos(readings.beacon_bearing_rad)
+    beacon_valid = readings.beacon_valid
+    obs[:, s["heading_sin"].start] = sin_h
+    obs[:, s["heading_cos"].start] = cos_h
+    obs[:, s["command_speed"].start] = commands_normalised[:, 0]
+    obs[:, s["command_turn"].start] = commands_normalised[:, 1]
+    obs[:, s["node_active"].start] = active_robot
+    obs[:, s["activation_phase"].start] = phase
+    obs[:, s["beacon_range_m"].start] = readings.beacon_range_m
+    obs[:, s["beacon_bearing_sin"].start] = np.where(beacon_valid, sin_b, 0.0)
+    obs[:, s["beacon_bearing_cos"].start] = np.where(beacon_valid, cos_b, 0.0)
+    obs[:, s["beacon_valid"].start] = beacon_valid
+    # Slot = beacon vector (body frame) + offset rotated from the arena into the body frame.
+    off_x, off_y = slot_offsets_m[:, 0], slot_offsets_m[:, 1]
+    slot_x = readings.beacon_range_m * cos_b + cos_h * off_x + sin_h * off_y
+    slot_y = readings.beacon_range_m * sin_b - sin_h * off_x + cos_h * off_y
+    obs[:, s["slot_body_x_m"].start] = np.where(beacon_valid, slot_x, 0.0)
+    obs[:, s["slot_body_y_m"].start] = np.where(beacon_valid, slot_y, 0.0)
+    valid = readings.nbr_valid
+    obs[:, s["nbr_range_m"]] = readings.nbr_range_m
+    obs[:, s["nbr_bearing_sin"]] = np.where(valid, np.sin(readings.nbr_bearing_rad), 0.0)
+    obs[:, s["nbr_bearing_cos"]] = np.where(valid, np.cos(readings.nbr_bearing_rad), 0.0)
+    obs[:, s["nbr_valid"]] = valid
+    obs[:, s["nbr_same_node"]] = same_node & valid
+    low, high = layout.bounds
+    return np.clip(obs, low, high).astype(np.float32)

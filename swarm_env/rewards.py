@@ -1,0 +1,48 @@
+"""Rewards: per-robot terms computed from the step's metrics, each returned under its own name.
+
+| term          | value per robot and step                                                    |
+|---------------|-----------------------------------------------------------------------------|
+| `formation`   | `formation_weight * (gamma * Phi(s') - Phi(s))`, `Phi = -(own slot distance)`: potential-based shaping, so it does not change the optimal policy (Ng et al., 1999) |
+| `deviation`   | `-deviation_weight * (own slot distance) * dt`                               |
+| `distance`    | `-distance_weight * (path length this step)`                                  |
+| `near_miss`   | `-near_miss_weight * (near-miss events the robot took part in)`               |
+| `collision`   | `-collision_weight * (physical robot-robot contacts begun)`                   |
+| `success`     | `success_bonus` on the step the episode terminates on success                 |
+
+The total is ``(1 - team_mix) * own + team_mix * mean over robots``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .config import RewardConfig
+
+
+def reward_terms(
+    config: RewardConfig,
+    *,
+    slot_distance_before_m: np.ndarray,
+    slot_distance_m: np.ndarray,
+    path_increment_m: np.ndarray,
+    near_miss_events: np.ndarray,
+    contacts: np.ndarray,
+    success: bool,
+    dt_s: float,
+) -> dict[str, np.ndarray]:
+    """Each reward term as an (N,) array, by name."""
+    shaping = config.shaping_gamma * -slot_distance_m + slot_distance_before_m
+    return {
+        "formation": config.formation_weight * shaping,
+        "deviation": -config.deviation_weight * slot_distance_m * dt_s,
+        "distance": -config.distance_weight * path_increment_m,
+        "near_miss": -config.near_miss_weight * near_miss_events,
+        "collision": -config.collision_weight * contacts,
+        "success": np.full(slot_distance_m.shape, config.success_bonus if success else 0.0),
+    }
+
+
+def total_reward(config: RewardConfig, terms: dict[str, np.ndarray]) -> np.ndarray:
+    """(N,) reward: the sum of the terms, mixed with the team mean by ``team_mix``."""
+    own = sum(terms.values())
+    return (1.0 - config.team_mix) * own + config.team_mix * np.mean(own)

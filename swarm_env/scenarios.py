@@ -1,0 +1,186 @@
+"""Named scenario presets (the paper's experiments) and a generator that scales them.
+
+| name            | robots | nodes | formation                                                     |
+|-----------------|--------|-------|---------------------------------------------------------------|
+| `one_node_4`    | 4      | 1     | one beacon, 4 robots on a ring around it (paper Fig. 2, 5, 6)   |
+| `four_nodes_10` | 10     | 4     | a large triangle of small triangles: 3 + 3 + 3 corner nodes and a 1-robot centre node (Fig. 3, 7, 8) |
+| `square_10`     | 10     | 4     | 4 beacons at the corners of a 1.2 m square, sub-formations of 3, 3, 2, 2 |
+| `dense_20`      | 20     | 4     | 4 rings of 5 robots (0.22 m apart) on a 0.7 m grid, spawned packed in the middle |
+| `moving_four_nodes_10` | 10 | 4  | `four_nodes_10` whose beacons circle the arena centre at 0.03 m/s |
+
+``scenario_config(name, n_robots=k)`` scales any preset: fewer robots are dealt out over the
+preset's nodes; more robots tile copies of the preset's formation on a grid, and the arena grows
+to hold them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+
+from .config import (
+    ArenaConfig,
+    FormationConfig,
+    NodeSpec,
+    Shape,
+    SwarmConfig,
+)
+
+_SPACING_M = 0.30
+_ARENA = ArenaConfig(width_m=3.2, height_m=2.0)
+
+
+def _one_node_4() -> SwarmConfig:
+    node = NodeSpec(beacon_xy_m=(1.6, 1.0), n_robots=4, shape=Shape.RING, spacing_m=_SPACING_M)
+    formation = FormationConfig(nodes=(node,), spawn_region_m=(0.6, 0.3, 2.6, 1.7))
+    return SwarmConfig(scenario="one_node_4", arena=_ARENA, formation=formation)
+
+
+def _triangle_of_triangles(center: tuple[float, float], spacing_m: float) -> tuple[NodeSpec, ...]:
+    """Ten lattice points in rows of 1, 2, 3, 4: three corner triangles and the centre point."""
+    height = spacing_m * math.sqrt(3) / 2
+
+    def lattice(row: int, col: int) -> tuple[float, float]:
+        # Row 0 is the apex; the lattice centroid (row 2, col 1) lands on ``center``.
+        return (center[0] + (col - row / 2) * spacing_m, center[1] + (2 - row) * height)
+
+    corners = (((0, 0), (1, 0), (1, 1)), ((2, 0), (3, 0), (3, 1)), ((2, 2), (3, 2), (3, 3)))
+    nodes = []
+    for triangle in corners:
+        points = [lattice(r, c) for r, c in triangle]
+        beacon = (sum(p[0] for p in points) / 3, sum(p[1] for p in points) / 3)
+        offsets = tuple((p[0] - beacon[0], p[1] - beacon[1]) for p in points)
+        nodes.append(NodeSpec(beacon_xy_m=beacon, n_robots=3, shape=Shape.POINTS, spacing_m=spacing_m, points_m=offsets))
+    nodes.append(NodeSpec(beacon_xy_m=lattice(2, 1), n_robots=1, shape=Shape.RING, spacing_m=spacing_m))
+    return tuple(nodes)
+
+
+def _four_nodes_10() -> SwarmConfig:
+    nodes = _triangle_of_triangles((1.6, 1.0), _SPACING_M)
+    formation = FormationConfig(nodes=nodes, spawn_region_m=(0.3, 0.3, 2.9, 1.7))
+    return SwarmConfig(scenario="four_nodes_10", arena=_ARENA, formation=formation)
+
+
+def _square_10() -> SwarmConfig:
+    half = 0.6
+    corners = ((1.6 - half, 1.0 - half), (1.6 + half, 1.0 - half), (1.6 + half, 1.0 + half), (1.6 - half, 1.0 + half))
+    sizes = (3, 3, 2, 2)
+    nodes = tuple(
+        NodeSpec(
+            beacon_xy_m=corner,
+            n_robots=size,
+            shape=Shape.TRIANGLE if size == 3 else Shape.LINE,
+            spacing_m=_SPACING_M,
+        )
+        for corner, size in zip(corners, sizes)
+    )
+    formation = FormationConfig(nodes=nodes, spawn_region_m=(0.3, 0.2, 2.9, 1.8))
+    return SwarmConfig(scenario="square_10", arena=_ARENA, formation=formation)
+
+
+def _dense_20() -> SwarmConfig:
+    half = 0.35
+    centres = ((1.6 - half, 1.0 - half), (1.6 + half, 1.0 - half), (1.6 + half, 1.0 + half), (1.6 - half, 1.0 + half))
+    nodes = tuple(
+        NodeSpec(beacon_xy_m=c, n_robots=5, shape=Shape.RING, spacing_m=0.22) for c in centres
+    )
+    formation = FormationConfig(nodes=nodes, spawn_region_m=(0.95, 0.4, 2.25, 1.6), spawn_clearance_m=0.02)
+    return SwarmConfig(scenario="dense_20", arena=_ARENA, formation=formation)
+
+
+def _moving_four_nodes_10() -> SwarmConfig:
+    base = _four_nodes_10()
+    radius, centre, corners = 0.35, (1.6, 1.0), 12
+    nodes = []
+    for node in base.formation.nodes:
+        # Every beacon follows the same circle, shifted by its own position: the formation translates.
+        dx, dy = node.beacon_xy_m[0] - centre[0], node.beacon_xy_m[1] - centre[1]
+        start = (centre[0] + dx + radius, centre[1] + dy)
+        ring = tuple(
+            (centre[0] + dx + radius * math.cos(2 * math.pi * k / corners), centre[1] + dy + radius * math.sin(2 * math.pi * k / corners))
+            for k in range(1, corners)
+        )
+        nodes.append(dataclasses.replace(node, beacon_xy_m=start, waypoints_m=ring, beacon_speed_mps=0.03))
+    formation = dataclasses.replace(base.formation, nodes=tuple(nodes))
+    return dataclasses.replace(base, scenario="moving_four_nodes_10", formation=formation)
+
+
+SCENARIOS: dict[str, Callable[[], SwarmConfig]] = {
+    "one_node_4": _one_node_4,
+    "four_nodes_10": _four_nodes_10,
+    "square_10": _square_10,
+    "dense_20": _dense_20,
+    "moving_four_nodes_10": _moving_four_nodes_10,
+}
+"""Scenario presets by name."""
+
+DEFAULT_SCENARIO = "four_nodes_10"
+
+
+def scenario_config(name: str = DEFAULT_SCENARIO, n_robots: int | None = None) -> SwarmConfig:
+    """The preset ``name``, scaled to ``n_robots`` if given."""
+    if name not in SCENARIOS:
+        raise ValueError(f"unknown scenario {name!r}; valid names: {', '.join(sorted(SCENARIOS))}")
+    config = SCENARIOS[name]()
+    if n_robots is None or n_robots == config.n_robots:
+        return config
+    if isinstance(n_robots, bool) or not isinstance(n_robots, int) or n_robots < 1:
+        raise ValueError(f"n_robots = {n_robots!r} is invalid: must be an integer >= 1")
+    return scale(config, n_robots)
+
+
+def scale(config: SwarmConfig, n_robots: int) -> SwarmConfig:
+    """Scale a configuration's formation to ``n_robots`` robots (see module docstring)."""
+    nodes = config.formation.nodes
+    if n_robots <= config.n_robots:
+        counts = _deal(n_robots, [n.n_robots for n in nodes])
+        scaled = tuple(_resize(n, c) for n, c in zip(nodes, counts) if c > 0)
+        formation = dataclasses.replace(config.formation, nodes=scaled)
+        return dataclasses.replace(config, formation=formation)
+    copies = math.ceil(n_robots / config.n_robots)
+    cols = math.ceil(math.sqrt(copies * config.arena.width_m / config.arena.height_m))
+    rows = math.ceil(copies / cols)
+    width, height = config.arena.width_m, config.arena.height_m
+    tiled: list[NodeSpec] = []
+    for k in range(copies):
+        dx, dy = (k % cols) * width, (k // cols) * height
+        for node in nodes:
+            tiled.append(
+                dataclasses.replace(
+                    node,
+                    beacon_xy_m=(node.beacon_xy_m[0] + dx, node.beacon_xy_m[1] + dy),
+                    waypoints_m=tuple((x + dx, y + dy) for x, y in node.waypoints_m),
+                )
+            )
+    counts = _deal(n_robots, [n.n_robots for n in tiled])
+    tiled_nodes = tuple(_resize(n, c) for n, c in zip(tiled, counts) if c > 0)
+    arena = dataclasses.replace(config.arena, width_m=cols * width, height_m=rows * height, obstacles=())
+    margin = 0.2
+    formation = dataclasses.replace(
+        config.formation,
+        nodes=tiled_nodes,
+        spawn_region_m=(margin, margin, arena.width_m - margin, arena.height_m - margin),
+    )
+    return dataclasses.replace(config, arena=arena, formation=formation)
+
+
+def _deal(total: int, capacities: list[int]) -> list[int]:
+    """Spread ``total`` robots over nodes in proportion to their capacities (largest remainder)."""
+    capacity = sum(capacities)
+    exact = [total * c / capacity for c in capacities]
+    counts = [int(math.floor(e)) for e in exact]
+    by_remainder = sorted(range(len(exact)), key=lambda i: (counts[i] - exact[i], i))
+    for i in by_remainder[: total - sum(counts)]:
+        counts[i] += 1
+    return counts
+
+
+def _resize(node: NodeSpec, n_robots: int) -> NodeSpec:
+    if n_robots == node.n_robots:
+        return node
+    if node.shape is Shape.POINTS:
+        if n_robots < node.n_robots:
+            return dataclasses.replace(node, n_robots=n_robots, points_m=node.points_m[:n_robots])
+        return dataclasses.replace(node, n_robots=n_robots, shape=Shape.RING, points_m=())
+    return dataclasses.replace(node, n_robots=n_robots)

@@ -1,0 +1,237 @@
+"""The physical world: the only module that touches pymunk.
+
+A fresh ``pymunk.Space`` is built per episode from the config.  Robots are dynamic discs.  In the
+kinematic model each robot is dragged by a kinematic *control body* through a ``PivotJoint`` and
+a ``GearJoint`` whose ``max_force`` is bounded (as in pymunk's ``examples/tank.py``): the
+commanded velocity is tracked as long as the drive is strong enough, and contacts with walls,
+obstacles and other robots push back physically.  Both joints have ``max_bias = 0`` so they only
+match velocities and never yank a robot back to a drifted control body.  In the dynamic model
+(``dynamics="dynamic"``) the world instead applies a forward force and a torque per robot, and
+wheel friction removes lateral slip up to a friction limit.
+
+Everything crosses the boundary as numpy arrays, through ``pymunk.batch`` (one call per
+substep, not one per robot).  Metre units: ``collision_slop`` is set to a millimetre, not
+pymunk's pixel-sized default, and the baseline (non-SIMD) solver is selected because the SIMD
+solver gives different results.  Same inputs give bitwise-identical trajectories.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pymunk
+import pymunk.batch as pmb
+
+from .config import ArenaConfig, Dynamics, ObstacleKind, PhysicsConfig, RobotConfig
+
+ROBOT_COLLISION_TYPE = 1
+STATIC_COLLISION_TYPE = 2
+
+_STATE_FIELDS = (
+    pmb.BodyFields.ANGLE
+    | pmb.BodyFields.POSITION
+    | pmb.BodyFields.VELOCITY
+    | pmb.BodyFields.ANGULAR_VELOCITY
+)
+_VELOCITY_FIELDS = pmb.BodyFields.VELOCITY | pmb.BodyFields.ANGULAR_VELOCITY
+_FORCE_FIELDS = pmb.BodyFields.FORCE | pmb.BodyFields.TORQUE
+# Coulomb limit of the wheels' sideways grip: mu * g with mu ~ 0.8 (rubber on floor).
+_LATERAL_GRIP_MPS2 = 0.8 * 9.81
+
+
+@dataclass(frozen=True)
+class BodyState:
+    """Kinematic state of every robot, read after a (sub)step."""
+
+    positions_m: np.ndarray
+    """(N, 2) centre positions, m."""
+    headings_rad: np.ndarray
+    """(N,) headings (unwrapped, as pymunk integrates them), rad."""
+    velocities_mps: np.ndarray
+    """(N, 2) world-frame velocities, m/s."""
+    turn_rates_radps: np.ndarray
+    """(N,) angular velocities, rad/s."""
+
+
+class World:
+    """A pymunk space holding the arena, obstacles and N robots."""
+
+    def __init__(
+        self,
+        robot: RobotConfig,
+        arena: ArenaConfig,
+        physics: PhysicsConfig,
+        dynamics: Dynamics,
+        positions_m: np.ndarray,
+        headings_rad: np.ndarray,
+    ) -> None:
+        self._robot = robot
+        self._physics = physics
+        self._dynamics = Dynamics(dynamics)
+        self.n_robots = int(positions_m.shape[0])
+        self.robot_contacts = np.zeros(self.n_robots, dtype=np.int64)
+        """Physical robot-robot contacts begun since the last ``pop_contacts``, per robot."""
+        self.static_contacts = np.zeros(self.n_robots, dtype=np.int64)
+        """Contacts with walls or obstacles begun since the last ``pop_contacts``, per robot."""
+
+        space = pymunk.Space()
+        space.solver_mode = pymunk.SolverMode.BASELINE
+        space.iterations = physics.solver_iterations
+        space.collision_slop = physics.collision_slop_m
+        space.gravity = (0.0, 0.0)
+        self.space = space
+        self._add_arena(arena)
+        self._add_robots(positions_m, headings_rad)
+        space.on_collision(ROBOT_COLLISION_TYPE, ROBOT_COLLISION_TYPE, begin=self._on_robot_contact)
+        space.on_collision(ROBOT_COLLISION_TYPE, STATIC_COLLISION_TYPE, begin=self._on_static_contact)
+        self._init_batch()
+
+    # -- construction ----------------------------------------------------------------------
+
+    def _add_arena(self, arena: ArenaConfig) -> None:
+        static = self.space.static_body
+        t, w, h = arena.wall_thickness_m, arena.width_m, arena.height_m
+        # Segments lie one radius outside the border so that their inner faces are the border.
+        corners = [(-t, -t), (w + t, -t), (w + t, h + t), (-t, h + t)]
+        shapes: list[pymunk.Shape] = [
+            pymunk.Segment(static, corners[k], corners[(k + 1) % 4], t) for k in range(4)
+        ]
+        for obstacle in arena.obstacles:
+            if obstacle.kind is ObstacleKind.CIRCLE:
+                shapes.append(pymunk.Circle(static, obstacle.radius_m, obstacle.center_xy_m))
+            else:
+                half_w, half_h = obstacle.size_xy_m[0] / 2, obstacle.size_xy_m[1] / 2
+                c, s = np.cos(obstacle.angle_rad), np.sin(obstacle.angle_rad)
+                cx, cy = obstacle.center_xy_m
+                vertices = [
+                    (cx + c * x - s * y, cy + s * x + c * y)
+                    for x, y in ((-half_w, -half_h), (half_w, -half_h), (half_w, half_h), (-half_w, half_h))
+                ]
+                shapes.append(pymunk.Poly(static, vertices))
+        for shape in shapes:
+            shape.collision_type = STATIC_COLLISION_TYPE
+            shape.friction = 0.5
+            shape.elasticity = 0.0
+        self.space.add(*shapes)
+
+    def _add_robots(self, positions_m: np.ndarray, headings_rad: np.ndarray) -> None:
+        robot = self._robot
+        self._robot_bodies: list[pymunk.Body] = []
+        for index in range(self.n_robots):
+            body = pymunk.Body(robot.mass_kg, robot.moment_kgm2)
+            body.position = (float(positions_m[index, 0]), float(positions_m[index, 1]))
+            body.angle = float(headings_rad[index])
+            shape = pymunk.Circle(body, robot.radius_m)
+            shape.collision_type = ROBOT_COLLISION_TYPE
+            shape.friction = 0.3
+            shape.elasticity = 0.0
+            shape.robot_index = index
+            self.space.add(body, shape)
+            self._robot_bodies.append(body)
+        if self._dynamics is Dynamics.KINEMATIC:
+            for body in self._robot_bodies:
+                control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+                control.position = body.position
+                control.angle = body.angle
+                pivot = pymunk.PivotJoint(control, body, (0.0, 0.0), (0.0, 0.0))
+                pivot.max_bias = 0.0
+                pivot.max_force = robot.max_drive_force_n
+                gear = pymunk.GearJoint(control, body, 0.0, 1.0)
+                gear.max_bias = 0.0
+                gear.max_force = robot.max_drive_torque_nm
+                self.space.add(control, pivot, gear)
+
+    def _init_batch(self) -> None:
+        """Locate robot and control rows in pymunk's native body order (checked, not assumed)."""
+        ids = pmb.Buffer()
+        pmb.get_space_bodies(self.space, pmb.BodyFields.BODY_ID, ids)
+        native_ids = np.frombuffer(ids.int_buf(), dtype=np.int64)
+        row_of_id = {int(body_id): row for row, body_id in enumerate(native_ids)}
+        self._robot_rows = np.array([row_of_id[b.id] for b in self._robot_bodies], dtype=np.intp)
+        self._n_bodies = len(native_ids)
+        controls = [b for b in self.space.bodies if b.body_type == pymunk.Body.KINEMATIC]
+        self._control_rows = np.array([row_of_id[b.id] for b in controls], dtype=np.intp)
+        self._buffer = pmb.Buffer()
+
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        del state["_buffer"]  # cffi buffers do not pickle; rebuilt on load
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._buffer = pmb.Buffer()
+
+    # -- contact events --------------------------------------------------------------------
+
+    def _on_robot_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+        shape_a, shape_b = arbiter.shapes
+        self.robot_contacts[shape_a.robot_index] += 1
+        self.robot_contacts[shape_b.robot_index] += 1
+
+    def _on_static_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+        for shape in arbiter.shapes:
+            if shape.collision_type == ROBOT_COLLISION_TYPE:
+                self.static_contacts[shape.robot_index] += 1
+
+    def pop_contacts(self) -> tuple[np.ndarray, np.ndarray]:
+        """Return and clear the per-robot (robot-robot, robot-static) contact counts."""
+        robot, static = self.robot_contacts.copy(), self.static_contacts.copy()
+        self.robot_contacts[:] = 0
+        self.static_contacts[:] = 0
+        return robot, static
+
+    # -- reading and driving ---------------------------------------------------------------
+
+    def _read_all(self) -> np.ndarray:
+        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order."""
+        self._buffer.clear()
+        pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
+        return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
+
+    def read_state(self) -> BodyState:
+        """Positions, headings and velocities of all robots."""
+        rows = self._read_all()[self._robot_rows]
+        return BodyState(
+            positions_m=rows[:, 1:3].copy(),
+            headings_rad=rows[:, 0].copy(),
+            velocities_mps=rows[:, 3:5].copy(),
+            turn_rates_radps=rows[:, 5].copy(),
+        )
+
+    def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
+        """Drive the control bodies at the commanded unicycle velocities for one substep."""
+        rows = self._read_all()
+        headings = rows[self._robot_rows, 0]
+        velocities = rows[:, 3:6].copy()  # vx, vy, omega of every body; dynamic rows unchanged
+        control = self._control_rows
+        velocities[control, 0] = speed_mps * np.cos(headings)
+        velocities[control, 1] = speed_mps * np.sin(headings)
+        velocities[control, 2] = turn_rate_radps
+        self._write(_VELOCITY_FIELDS, velocities)
+        self.space.step(self._physics.substep_s)
+
+    def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray) -> None:
+        """Apply forward force and torque per robot, plus lateral wheel grip, for one substep."""
+        rows = self._read_all()[self._robot_rows]
+        heading = rows[:, 0]
+        forward = np.stack([np.cos(heading), np.sin(heading)], axis=1)
+        lateral = np.stack([-forward[:, 1], forward[:, 0]], axis=1)
+        lateral_speed = np.einsum("ij,ij->i", rows[:, 3:5], lateral)
+        mass = self._robot.mass_kg
+        # Force that cancels the sideways slip within one substep, bounded by the tyres' grip.
+        grip_limit = mass * _LATERAL_GRIP_MPS2
+        grip = np.clip(-mass * lateral_speed / self._physics.substep_s, -grip_limit, grip_limit)
+        force = forward * force_n[:, None] + lateral * grip[:, None]
+        forces = np.zeros((self._n_bodies, 3))
+        forces[self._robot_rows, 0:2] = force
+        forces[self._robot_rows, 2] = torque_nm
+        self._write(_FORCE_FIELDS, forces)
+        self.space.step(self._physics.substep_s)
+
+    def _write(self, fields: pmb.BodyFields, values: np.ndarray) -> None:
+        data = np.ascontiguousarray(values, dtype=np.float64).ravel()
+        buffer = pmb.Buffer()
+        buffer.set_float_buf(data)
+        pmb.set_space_bodies(self.space, fields, buffer)

@@ -1,0 +1,425 @@
+"""Tests of swarm_env.metrics: hand-computed cases first, then properties against brute force."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+from scipy import stats
+from scipy.spatial.distance import pdist
+
+from swarm_env import metrics as m
+from swarm_env.config import MetricsConfig
+
+NEAR = MetricsConfig().near_miss_m  # 0.15 m
+REARM = MetricsConfig().near_miss_rearm_m  # 0.17 m
+
+
+def rotation(angle_rad: float) -> np.ndarray:
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    return np.array([[c, -s], [s, c]])
+
+
+def brute_force_shape_error(positions, slots, n_angles=20_000):
+    """Min over a fine grid of proper rotations of the RMS residual of the centred sets."""
+    p = positions - positions.mean(axis=0)
+    s = slots - slots.mean(axis=0)
+    angles = np.linspace(0.0, 2 * np.pi, n_angles, endpoint=False)
+    c, sn = np.cos(angles)[:, None], np.sin(angles)[:, None]
+    rx = c * p[:, 0] - sn * p[:, 1]
+    ry = sn * p[:, 0] + c * p[:, 1]
+    rms = np.sqrt(np.mean((rx - s[:, 0]) ** 2 + (ry - s[:, 1]) ** 2, axis=1))
+    return rms.min()
+
+
+# ----------------------------------------------------------------------------------------------
+# Deviation
+# ----------------------------------------------------------------------------------------------
+
+
+def test_deviation_fixed_three_robots_by_hand():
+    slots = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    positions = slots + np.array([[0.3, 0.4], [0.0, 0.0], [-0.6, 0.8]])  # offsets 0.5, 0, 1.0
+    np.testing.assert_allclose(m.slot_distances(positions, slots), [0.5, 0.0, 1.0])
+    assert m.deviation_fixed(positions, slots) == pytest.approx(0.5)
+
+
+def test_hungarian_finds_the_swap():
+    slots = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [0.0, 2.0]])
+    positions = slots[[1, 0, 3, 2]]  # every robot sits exactly on someone else's slot
+    assert m.deviation_fixed(positions, slots) == pytest.approx((1 + 1 + 2 * math.sqrt(8)) / 4)
+    assert m.deviation_optimal(positions, slots) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_hungarian_keeps_the_right_assignment_when_it_is_best():
+    slots = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    positions = slots + [[0.0, 0.1], [0.0, -0.2], [0.0, 0.3]]
+    assert m.deviation_optimal(positions, slots) == pytest.approx(0.2)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    arrays(float, (6, 2), elements=st.floats(-2, 2)),
+    arrays(float, (6, 2), elements=st.floats(-2, 2)),
+)
+def test_optimal_deviation_never_exceeds_fixed(positions, slots):
+    assert m.deviation_optimal(positions, slots) <= m.deviation_fixed(positions, slots) + 1e-12
+
+
+def test_mismatched_shapes_are_rejected():
+    with pytest.raises(ValueError, match="same shape"):
+        m.deviation_fixed(np.zeros((3, 2)), np.zeros((4, 2)))
+    with pytest.raises(ValueError, match=r"\(N, 2\)"):
+        m.slot_distances(np.zeros(6), np.zeros(6))
+
+
+# ----------------------------------------------------------------------------------------------
+# Shape error (Kabsch, proper rotations only)
+# ----------------------------------------------------------------------------------------------
+
+TRIANGLE = np.array([[0.0, 0.0], [0.4, 0.0], [0.0, 0.2]])  # scalene: no mirror symmetry
+
+
+def test_shape_error_zero_for_rotated_and_translated_copy():
+    positions = TRIANGLE @ rotation(math.radians(37.0)).T + [1.3, -0.7]
+    assert m.shape_error(positions, TRIANGLE) == pytest.approx(0.0, abs=1e-12)
+    assert m.deviation_fixed(positions, TRIANGLE) > 0.5  # the deviation does see the offset
+
+
+def test_shape_error_mirror_image_is_not_a_match():
+    mirrored = TRIANGLE * [-1.0, 1.0]  # reflection about the y axis
+    error = m.shape_error(mirrored, TRIANGLE)
+    assert error > 0.05
+    # it is the best a proper rotation can do, found by brute force over angles
+    assert error == pytest.approx(brute_force_shape_error(mirrored, TRIANGLE), abs=1e-6)
+
+
+def test_shape_error_penalises_scale():
+    scaled = 2.0 * TRIANGLE
+    centred = TRIANGLE - TRIANGLE.mean(axis=0)
+    # best rotation is the identity; residual of robot i is |centred_i|
+    expected = math.sqrt(np.mean(np.sum(centred**2, axis=1)))
+    assert m.shape_error(scaled, TRIANGLE) == pytest.approx(expected)
+    assert expected > 0.1
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    arrays(float, (5, 2), elements=st.floats(-1, 1)),
+    arrays(float, (5, 2), elements=st.floats(-1, 1)),
+    st.floats(-math.pi, math.pi),
+    st.tuples(st.floats(-5, 5), st.floats(-5, 5)),
+)
+def test_shape_error_is_the_best_proper_rotation(positions, slots, angle, shift):
+    error = m.shape_error(positions, slots)
+    # grid step 2 pi / 20000 moves a point at radius <= 1.5 by < 5e-4 m
+    assert error == pytest.approx(brute_force_shape_error(positions, slots), abs=1e-3)
+    assert error <= brute_force_shape_error(positions, slots) + 1e-9
+    moved = positions @ rotation(angle).T + np.array(shift)
+    assert m.shape_error(moved, slots) == pytest.approx(error, abs=1e-9)
+
+
+def test_shape_error_series_matches_per_step():
+    rng = np.random.default_rng(3)
+    positions_t = rng.uniform(-1, 1, (7, 5, 2))
+    slots_t = rng.uniform(-1, 1, (7, 5, 2))
+    expected = [m.shape_error(p, s) for p, s in zip(positions_t, slots_t)]
+    np.testing.assert_allclose(m.shape_error_series(positions_t, slots_t), expected)
+
+
+def test_deviation_series_match_per_step_and_accept_static_slots():
+    rng = np.random.default_rng(4)
+    positions_t = rng.uniform(-1, 1, (6, 4, 2))
+    slots = rng.uniform(-1, 1, (4, 2))
+    np.testing.assert_allclose(
+        m.deviation_series(positions_t, slots), [m.deviation_fixed(p, slots) for p in positions_t]
+    )
+    np.testing.assert_allclose(
+        m.deviation_optimal_series(positions_t, np.broadcast_to(slots, positions_t.shape)),
+        [m.deviation_optimal(p, slots) for p in positions_t],
+    )
+    with pytest.raises(ValueError, match="slots_t"):
+        m.deviation_series(positions_t, slots[:3])
+
+
+# ----------------------------------------------------------------------------------------------
+# Convergence time
+# ----------------------------------------------------------------------------------------------
+
+
+def test_convergence_time_settles():
+    deviation = [0.30, 0.20, 0.10, 0.04, 0.03, 0.02]
+    assert m.convergence_time(deviation, 0.1, 0.05) == (pytest.approx(0.3), True)
+
+
+def test_convergence_time_dip_then_leave_counts_the_later_entry():
+    deviation = [0.30, 0.04, 0.03, 0.08, 0.04, 0.02, 0.01]
+    time_s, ok = m.convergence_time(deviation, 0.5, 0.05)
+    assert ok and time_s == pytest.approx(2.0)  # sample 4, not the dip at sample 1
+
+
+def test_convergence_time_never_settles_is_censored():
+    time_s, ok = m.convergence_time([0.3, 0.2, 0.04, 0.06], 0.1, 0.05)
+    assert math.isnan(time_s) and ok is False
+
+
+def test_convergence_time_at_the_last_sample_only():
+    time_s, ok = m.convergence_time([0.3, 0.2, 0.1, 0.049], 0.1, 0.05)
+    assert ok and time_s == pytest.approx(0.3)
+
+
+def test_convergence_time_edges():
+    assert m.convergence_time([0.01, 0.02], 0.1, 0.05) == (0.0, True)
+    assert m.convergence_time([0.01, 0.05], 0.1, 0.05)[1] is False  # strict: = tol is not below
+    assert m.convergence_time([0.01, math.nan, 0.01], 0.1, 0.05) == (pytest.approx(0.2), True)
+
+
+# ----------------------------------------------------------------------------------------------
+# Near misses and pair events
+# ----------------------------------------------------------------------------------------------
+
+
+def one_pair(d):
+    return np.array([[0, 1]]), np.array([d])
+
+
+def test_near_miss_one_event_per_entry_and_hysteresis():
+    tracker = m.NearMissTracker(3, NEAR, REARM)
+    sequence = [0.16, 0.14, 0.10, 0.16, 0.149, 0.169, 0.17, 0.14, 0.171, 0.12]
+    per_step = [int(tracker.update(*one_pair(d))[0]) for d in sequence]
+    # enter at 0.14; hovering in (0.15, 0.17], even dipping back below 0.15, is not recounted;
+    # 0.17 itself does not re-arm; 0.171 re-arms, so 0.12 is a new event
+    assert per_step == [0, 1, 0, 0, 0, 0, 0, 0, 0, 1]
+    assert tracker.total_events == 2
+
+
+def test_near_miss_event_counts_for_both_robots():
+    tracker = m.NearMissTracker(4, NEAR, REARM)
+    events = tracker.update(np.array([[1, 3]]), np.array([0.1]))
+    np.testing.assert_array_equal(events, [0, 1, 0, 1])
+    assert events.sum() // 2 == 1 == tracker.total_events
+
+
+def test_near_miss_pair_absent_from_query_is_rearmed():
+    tracker = m.NearMissTracker(3, NEAR, REARM)
+    assert tracker.update(*one_pair(0.10)).sum() == 2
+    assert tracker.update(*one_pair(0.16)).sum() == 0  # still disarmed
+    empty = tracker.update(np.empty((0, 2), dtype=np.int64), np.empty(0))
+    np.testing.assert_array_equal(empty, [0, 0, 0])
+    assert tracker.n_disarmed == 0
+    assert tracker.update(*one_pair(0.10)).sum() == 2  # new event
+    assert tracker.total_events == 2
+
+
+def test_near_miss_other_pairs_do_not_rearm_a_pair_and_reset_clears():
+    tracker = m.NearMissTracker(3, NEAR, REARM)
+    tracker.update(np.array([[0, 1], [1, 2]]), np.array([0.1, 0.16]))
+    # pair (0, 1) hovers while (1, 2) enters; pair given as (j, i) and duplicated
+    events = tracker.update(np.array([[1, 0], [2, 1], [1, 2]]), np.array([0.16, 0.1, 0.1]))
+    np.testing.assert_array_equal(events, [0, 1, 1])
+    assert tracker.total_events == 2
+    tracker.reset()
+    assert tracker.total_events == 0
+    np.testing.assert_array_equal(tracker.update(*one_pair(0.1)), [1, 1, 0])
+
+
+def test_near_miss_rejects_bad_pairs():
+    tracker = m.NearMissTracker(3, NEAR, REARM)
+    with pytest.raises(ValueError):
+        tracker.update(np.array([[0, 3]]), np.array([0.1]))
+    with pytest.raises(ValueError):
+        tracker.update(np.array([[1, 1]]), np.array([0.1]))
+    with pytest.raises(ValueError):
+        tracker.update(np.array([[0, 1]]), np.array([0.1, 0.2]))
+    with pytest.raises(ValueError):
+        m.NearMissTracker(3, 0.2, 0.1)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(arrays(float, 6, elements=st.floats(0.05, 0.3)), min_size=1, max_size=25))
+def test_near_miss_tracker_matches_a_per_pair_state_machine(distance_steps):
+    n = 4
+    codes = [(i, j) for i in range(n) for j in range(i + 1, n)]  # 6 pairs
+    tracker = m.NearMissTracker(n, NEAR, REARM)
+    armed = {pair: True for pair in codes}
+    for dists in distance_steps:
+        expected = np.zeros(n, dtype=int)
+        for pair, d in zip(codes, dists):
+            if armed[pair] and d < NEAR:
+                armed[pair] = False
+                expected[list(pair)] += 1
+            elif d > REARM:
+                armed[pair] = True
+        listed = dists <= REARM  # what a query_pairs(REARM) would return
+        got = tracker.update(np.array(codes)[listed], dists[listed])
+        np.testing.assert_array_equal(got, expected)
+
+
+def test_pair_events_counts_both_robots():
+    pairs = np.array([[0, 1], [1, 2], [0, 2], [2, 3]])
+    dist = np.array([0.05, 0.20, 0.08, 0.11])
+    counts = m.pair_events(pairs, dist, 4, threshold_m=0.11)  # 0.11 itself is not below
+    np.testing.assert_array_equal(counts, [2, 1, 1, 0])
+    assert counts.sum() // 2 == 2
+    np.testing.assert_array_equal(m.pair_events(np.empty((0, 2)), np.empty(0), 3, 0.11), [0, 0, 0])
+
+
+# ----------------------------------------------------------------------------------------------
+# Minimum separation
+# ----------------------------------------------------------------------------------------------
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    st.integers(2, 30).flatmap(
+        lambda n: arrays(float, (n, 2), elements=st.floats(-3, 3, allow_subnormal=False))
+    )
+)
+def test_min_separation_matches_brute_force(points):
+    assert m.min_separation(points) == pytest.approx(pdist(points).min(), abs=1e-12)
+
+
+def test_min_separation_fewer_than_two_robots():
+    assert m.min_separation(np.zeros((1, 2))) == math.inf
+    assert m.min_separation(np.zeros((0, 2))) == math.inf
+
+
+# ----------------------------------------------------------------------------------------------
+# Nodes
+# ----------------------------------------------------------------------------------------------
+
+NODE_POSITIONS = np.array(
+    [[0.0, 0.0], [2.0, 0.0], [3.0, 1.0], [3.0, -1.0], [0.0, 5.0], [0.0, 3.0], [-1.0, 4.0]]
+)
+NODE_OF_ROBOT = np.array([0, 0, 1, 1, 2, 2, 2])
+
+
+def test_node_centroids_and_inter_node_distances_by_hand():
+    centroids = m.node_centroids(NODE_POSITIONS, NODE_OF_ROBOT, 3)
+    np.testing.assert_allclose(centroids, [[1.0, 0.0], [3.0, 0.0], [-1 / 3, 4.0]])
+    distances = m.inter_node_distances(NODE_POSITIONS, NODE_OF_ROBOT, 3)
+    # order (0, 1), (0, 2), (1, 2)
+    np.testing.assert_allclose(
+        distances, [2.0, math.hypot(4 / 3, 4.0), math.hypot(10 / 3, 4.0)]
+    )
+
+
+def test_node_checks():
+    with pytest.raises(ValueError, match="no robots"):
+        m.node_centroids(NODE_POSITIONS, NODE_OF_ROBOT, 4)
+    with pytest.raises(ValueError):
+        m.node_centroids(NODE_POSITIONS, NODE_OF_ROBOT[:-1], 3)
+
+
+def test_inter_node_stability_by_hand():
+    # two one-robot nodes 1 m apart, then 3 m apart: distances (1, 3), std (ddof=0) = 1
+    positions_t = np.array([[[0.0, 0.0], [1.0, 0.0]], [[0.0, 0.0], [0.0, 3.0]]])
+    assert m.inter_node_stability(positions_t, np.array([0, 1]), 2) == pytest.approx(1.0)
+    # a rigid motion of the whole formation keeps every inter-node distance: spread 0
+    shifted = np.stack([NODE_POSITIONS @ rotation(a).T + a for a in (0.0, 0.5, 1.0)])
+    assert m.inter_node_stability(shifted, NODE_OF_ROBOT, 3) == pytest.approx(0.0, abs=1e-12)
+    assert m.inter_node_stability(shifted, np.zeros(7, dtype=int), 1) == 0.0
+
+
+def test_inter_node_distance_series_matches_per_step():
+    rng = np.random.default_rng(5)
+    positions_t = rng.uniform(-1, 1, (4, 7, 2))
+    expected = [m.inter_node_distances(p, NODE_OF_ROBOT, 3) for p in positions_t]
+    series = m.inter_node_distance_series(positions_t, NODE_OF_ROBOT, 3)
+    np.testing.assert_allclose(series, expected)
+
+
+# ----------------------------------------------------------------------------------------------
+# Path length and the episode summary
+# ----------------------------------------------------------------------------------------------
+
+
+def test_path_length_of_a_known_polyline():
+    robot0 = [[0.0, 0.0], [3.0, 0.0], [3.0, 4.0], [0.0, 0.0]]  # 3 + 4 + 5
+    robot1 = [[1.0, 1.0]] * 4  # stands still
+    positions_t = np.stack([robot0, robot1], axis=1)
+    np.testing.assert_allclose(m.path_length(positions_t), [12.0, 0.0])
+    np.testing.assert_array_equal(m.path_length(positions_t[:1]), [0.0, 0.0])
+
+
+def test_summarize_episode():
+    dt = 0.1
+    slots = np.array([[0.0, 0.0], [1.0, 0.0]])
+    # the robots approach their slots along x from 1 m outside, 0.1 m per step, 20 samples
+    offsets = np.clip(1.0 - 0.1 * np.arange(20), 0.0, None)
+    positions_t = np.stack([slots + [[-o, 0.0], [o, 0.0]] for o in offsets])
+    summary = m.summarize_episode(
+        positions_t, slots, np.array([0, 1]), 2, dt,
+        near_miss_events=3, collisions=1, min_separation_m=0.2, tol_m=0.05,
+    )
+    assert summary.deviation_m == pytest.approx(0.0)
+    assert summary.converged and summary.convergence_time_s == pytest.approx(1.0)  # sample 10
+    assert summary.distance_travelled_m == pytest.approx(2.0)
+    assert summary.near_miss_events == 3 and summary.collisions == 1
+    assert summary.min_separation_m == 0.2
+    # centroid distance goes 3, 2.8, ..., 1, then stays at 1 for 10 samples
+    assert summary.inter_node_stability_m == pytest.approx(np.std(1 + 2 * offsets))
+    # a 0.5 s window with a late disturbance: the mean of the last 5 samples
+    disturbed = positions_t.copy()
+    disturbed[-1, 0] += [0.5, 0.0]
+    late = m.summarize_episode(
+        disturbed, slots, np.array([0, 1]), 2, dt,
+        near_miss_events=0, collisions=0, min_separation_m=0.2, tol_m=0.05, final_window_s=0.5,
+    )
+    assert late.deviation_m == pytest.approx(0.25 / 5)
+    assert not late.converged and math.isnan(late.convergence_time_s)
+
+
+# ----------------------------------------------------------------------------------------------
+# Across episodes
+# ----------------------------------------------------------------------------------------------
+
+
+def test_mean_ci95_against_scipy():
+    values = np.array([2.1, 2.5, 1.9, 3.0, 2.2, 2.8])
+    mean, low, high = m.mean_ci95(values)
+    ref_low, ref_high = stats.t.interval(
+        0.95, len(values) - 1, loc=values.mean(), scale=stats.sem(values)
+    )
+    assert mean == pytest.approx(values.mean())
+    assert (low, high) == (pytest.approx(ref_low), pytest.approx(ref_high))
+
+
+def test_mean_ci95_edges_and_nan():
+    assert m.mean_ci95([4.0]) == (4.0, 4.0, 4.0)
+    assert all(math.isnan(v) for v in m.mean_ci95([]))
+    assert all(math.isnan(v) for v in m.mean_ci95([1.0, math.nan, 3.0]))
+    mean, low, high = m.mean_ci95([1.0, math.nan, 3.0], omit_nan=True)
+    assert mean == 2.0
+    reference = stats.t.interval(0.95, 1, loc=2.0, scale=stats.sem([1.0, 3.0]))
+    assert (low, high) == pytest.approx(reference)
+
+
+def test_censored_convergence_never_averages_only_successes():
+    times = [5.0, math.nan, math.nan, math.nan]
+    converged = [True, False, False, False]
+    summary = m.censored_convergence(times, converged, episode_length_s=60.0)
+    assert summary["success_fraction"] == 0.25
+    assert summary["n_episodes"] == 4 and summary["n_converged"] == 1
+    assert summary["time_converged_mean_s"] == 5.0
+    assert summary["restricted_mean_time_s"] == pytest.approx((5.0 + 3 * 60.0) / 4)
+    assert summary["restricted_mean_time_s"] > summary["time_converged_mean_s"]
+    low, high = summary["success_ci95_low"], summary["success_ci95_high"]
+    assert 0.0 < low < 0.25 < high < 1.0
+    ref = stats.binomtest(1, 4).proportion_ci(0.95, method="wilson")
+    assert (low, high) == (pytest.approx(ref.low), pytest.approx(ref.high))
+
+
+def test_censored_convergence_no_successes_and_bad_input():
+    summary = m.censored_convergence([math.nan] * 3, [False] * 3, episode_length_s=30.0)
+    assert summary["success_fraction"] == 0.0
+    assert math.isnan(summary["time_converged_mean_s"])
+    assert summary["restricted_mean_time_s"] == 30.0
+    with pytest.raises(ValueError, match="exceeds"):
+        m.censored_convergence([40.0], [True], episode_length_s=30.0)
+    with pytest.raises(ValueError, match="finite"):
+        m.censored_convergence([math.nan], [True], episode_length_s=30.0)

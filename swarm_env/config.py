@@ -383,8 +383,8 @@ class ActivationConfig:
     """How long each node stays active before the timer moves on, s."""
     activation_order: tuple[int, ...] = ()
     """Sequence of node indices the timer walks through; empty = 0, 1, ..., n_nodes - 1."""
-    inactive_command_scale: float = 0.0
-    """Factor on the commands of robots whose node is inactive, 1 (0 = hold position)."""
+    inactive_command_scale: float = 0.25
+    """Factor on the commands of inactive robots, 1 (0 = hold; paper Fig. 4: small adjustments)."""
 
     def __post_init__(self) -> None:
         _coerce_enum(self, "activation", Activation)

@@ -181,7 +181,7 @@ def test_info_logs_every_reward_term_and_they_sum_to_the_reward():
 
 
 def test_inactive_nodes_hold_position_under_alternation():
-    env = swarm_env.parallel_env("four_nodes_10", noise=False)
+    env = swarm_env.parallel_env("four_nodes_10", noise=False, inactive_command_scale=0.0)
     env.reset(seed=0)
     before = env.positions_m
     active = env.active_nodes[env.node_of_robot]

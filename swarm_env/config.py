@@ -268,8 +268,8 @@ class PhysicsConfig:
 
     dt_s: float = 0.1
     """Control period: one env step, s (the policy acts at 1 / dt_s Hz)."""
-    substeps: int = 2
-    """Physics substeps per env step; 2 x 0.05 s moves a robot at most 1 cm (0.18 radius) per substep."""
+    substeps: int = 4
+    """Physics substeps per env step; pymunk detects contacts only after a substep's move."""
     collision_slop_m: float = 0.001
     """Allowed overlap before the solver corrects it, m (pymunk's default 0.1 suits pixels)."""
     solver_iterations: int = 10
@@ -746,11 +746,11 @@ class SwarmConfig:
         updates: dict[str, dict[str, Any]] = {}
         field_owner = _field_owners()
         for key, value in overrides.items():
-            if key in _SECTIONS:
-                if isinstance(value, dict):
-                    updates.setdefault(key, {}).update(value)
-                else:
-                    sections[key] = value
+            # "activation" names both a section and its mode field: the value's type decides.
+            if key in _SECTIONS and isinstance(value, dict):
+                updates.setdefault(key, {}).update(value)
+            elif key in _SECTIONS and (isinstance(value, _SECTIONS[key]) or key not in field_owner):
+                sections[key] = value
             elif key in field_owner:
                 updates.setdefault(field_owner[key], {})[key] = value
             elif key == "scenario":

@@ -129,7 +129,17 @@ def test_presets_match_the_paper():
 @pytest.mark.parametrize("n", [2, 3, 4, 7])
 def test_slot_shapes_keep_the_spacing(shape, n):
     offsets = slot_offsets(C.NodeSpec(shape=shape, n_robots=n, spacing_m=0.3))
-    d = np.linalg.norm(offsets[:, None] - offsets[None], axis=2) + np.eye(n) * 9
-    assert d.min() == pytest.approx(0.3, rel=0.15)  # corners of polygons shorten some gaps
+    consecutive = np.linalg.norm(np.diff(offsets, axis=0), axis=1)
     if shape in ("ring", "line"):
-        assert d.min() == pytest.approx(0.3)
+        assert np.allclose(consecutive, 0.3)
+    else:
+        # Spaced 0.3 m along the perimeter: straight gaps shrink only where they cut a corner.
+        assert np.all(consecutive <= 0.3 + 1e-9) and np.all(consecutive >= 0.15)
+    assert np.allclose(offsets.mean(axis=0), 0.0, atol=0.3)
+
+
+def test_triangle_of_three_is_equilateral_with_the_spacing():
+    offsets = slot_offsets(C.NodeSpec(shape="triangle", n_robots=3, spacing_m=0.3))
+    d = np.linalg.norm(offsets[:, None] - offsets[None], axis=2)
+    assert np.allclose(d[np.triu_indices(3, 1)], 0.3)
+    assert np.allclose(offsets.mean(axis=0), 0.0, atol=1e-12)

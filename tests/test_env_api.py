@@ -197,7 +197,8 @@ def test_simultaneous_moves_everyone():
     env.reset(seed=0)
     before = env.positions_m
     env.step({a: np.array([1.0, 0.0], np.float32) for a in env.agents})
-    assert np.all(np.linalg.norm(env.positions_m - before, axis=1) > 0.01)
+    env.step({a: np.array([1.0, 0.0], np.float32) for a in env.agents})
+    assert np.all(np.linalg.norm(env.positions_m - before, axis=1) > 0.02)
 
 
 @pytest.mark.parametrize("mode", ["rgb_array"])

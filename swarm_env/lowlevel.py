@@ -1,0 +1,790 @@
+"""Low-level velocity tracking for the dynamic motion model (paper, section 2.4, eqs. 12-15).
+
+The policy commands per robot a forward speed ``v_ref`` (m/s) and a turn rate ``omega_ref``
+(rad/s).  In ``dynamics="dynamic"`` the world applies per robot a forward force ``F`` (N, along
+the heading) and a torque ``tau`` (N m) every physics substep and removes lateral slip.  This
+module turns the commands into ``(F, tau)``; it is pure numpy, vectorised over the N robots
+(no per-robot Python loop), and scipy is used once, at construction, for the Lyapunov solve.
+
+Plant model (per robot, two decoupled first-order channels)
+------------------------------------------------------------
+::
+
+    m v'     = F   - b_v v     + d_F        (linear channel,  index 0)
+    I omega' = tau - b_w omega + d_tau      (angular channel, index 1)
+
+with the *true* ``m, I, b_v, b_w`` drawn per episode as nominal x U[1 - u, 1 + u]
+(:func:`draw_true_parameters`; ``u = param_uncertainty``; factors are floored at 0.1 so u = 1
+cannot make a massless robot).  Nominal ``m = RobotConfig.mass_kg``, ``I =
+RobotConfig.moment_kgm2``, ``b_v = ControlConfig.ll_drag_linear_nspm``, ``b_w =
+ControlConfig.ll_drag_angular_nmsprad``.  ``d`` are external disturbances (:class:`Disturbance`:
+constant bias + slow sinusoid + bounded noise), ``|d| <= disturbance_frac x U_c`` where the
+*characteristic input* ``U_c = b_nom x speed limit`` is the input that holds full speed under the
+nominal model (0.1 N and 0.0072 N m at the defaults) -- our reading of the paper's "30 % of the
+control input".  :class:`ReferencePlant` integrates this plant exactly for inputs held over a
+step (zero-order hold); :func:`simulate_tracking` closes the loop with a controller.
+
+Wheels and saturation
+---------------------
+``F = F_l + F_r`` and ``tau = (F_r - F_l) L / 2`` with ``L = axle_length_m``, i.e. ``F_l = F/2 -
+tau/L``, ``F_r = F/2 + tau/L`` (:func:`wheel_forces`; wheel torque = ``wheel_radius_m x`` wheel
+force; motor command = wheel force / ``motor_gain_n_per_unit``).  :func:`saturate_wrench` bounds
+``|tau| <= min(max_drive_torque_nm, max_drive_force_n L / 2)`` first, then gives the force what
+is left of each wheel's ``max_drive_force_n / 2``: ``|F| <= max_drive_force_n - 2 |tau| / L``.
+Turning has priority over speed (a robot that cannot turn cannot avoid anything); every output
+of the controller satisfies both body limits and both wheel limits.
+
+Sign conventions
+----------------
+Per channel ``x`` is the measured velocity, ``r`` the command.  The tracking error is
+``e = x - r_prev`` (measured minus desired), where the *desired* velocity at a call is the command
+of the previous call: the feedforward issued with command ``r_k`` is designed to reach ``r_k``
+one step later (zero-order hold = one step of actuation delay), so comparing ``x_k`` with ``r_k``
+would double-count the step and make feedforward and feedback overshoot together.  Every
+feedback term pushes ``e`` towards zero: ``e > 0`` (too fast) gives a negative contribution.
+
+Control law (eq. 14): ``u = u_nominal + u_adaptive + u_robust`` per channel
+--------------------------------------------------------------------------
+- ``u_nominal = J_hat (r_k - r_prev) / dt + b_hat r_k - k_p e`` -- model feedforward (finite
+  difference of the command) plus proportional feedback ``k_p = J_nom x ll_bandwidth_radps``.
+  ``J_hat, b_hat`` are the nominal values, or the RLS estimates when adaptation is on.
+- RLS (eq. 12): ``theta(k) = theta(k-1) + P(k) phi(k) [y(k) - phi(k)^T theta(k-1)]`` with
+  forgetting ``lambda = exp(-dt / rls_memory_s)``.  Regressor ``phi = [a, v]`` from the last
+  interval: ``a = (x_k - x_{k-1}) / dt`` (finite difference) and ``v = (x_k + x_{k-1}) / 2``
+  (interval mean: the trapezoid makes ``m a + b v = u`` hold to O(dt^2) over a ZOH step);
+  ``y = u_{k-1}``, the *saturated* input actually applied.  Per-unit scaling (``phi`` and ``y``
+  divided by ``U_c``, the parameters by their nominal values, so ``theta ~ [1, 1]``) makes one
+  set of RLS settings serve both channels.  Anti-wind-up: no update unless the per-unit ``|phi| >=
+  rls_min_excitation`` (a parked robot teaches nothing), the covariance trace is clamped to
+  ``rls_max_cov_trace`` (cruising at constant speed excites only ``b``; without the clamp ``P``
+  would grow as lambda^-k in the ``m`` direction), and ``theta`` is projected onto
+  ``[rls_param_min_frac, rls_param_max_frac] x nominal`` (box projection).  The bias of ``d`` is
+  not in the regressor: a constant disturbance is partly absorbed into ``b_hat`` (the integral of
+  the sliding surface removes the rest).
+- Lyapunov adaptive gain (eq. 13).  Per channel, per unit (``eps = e / x_max``, ``mu = u /
+  U_max``) the nominal error dynamics under the P feedback are ``eps' = A eps + B mu`` with ``A =
+  -(b_nom + k_p) / J_nom`` and ``B = U_max / (J_nom x_max)``; ``P`` solves ``A^T P + P A = -Q``,
+  ``Q = 1`` (``scipy.linalg.solve_continuous_lyapunov``).  The paper prints ``dK/dt = -Gamma e
+  P^T B`` without the regressor of the gain; with ``u_adaptive = K e`` the regressor is ``e``
+  itself, so we use the standard MRAC form ``dK/dt = -Gamma eps (eps P B) - sigma K``
+  (sigma-modification), integrated by explicit Euler with ``dt`` and projected onto
+  ``[-ll_adapt_gain_max, 0]``.  ``K <= 0`` always, so ``u_adaptive = U_max K eps`` only ever
+  adds damping: the gain grows while the error is large and leaks back to 0 when it is small.
+  ``K`` is per unit (fraction of the input limit per speed-limit error);
+  :attr:`TrackingController.gain_physical` gives N s/m and N m s/rad.
+- Sliding mode (eq. 15) with a boundary layer: ``s = e + lambda_s int(e)``, ``u_robust = -eta
+  sat(s / phi_b)`` with ``eta = ll_robust_gain_frac x U_max`` and ``phi_b =
+  ll_boundary_layer_frac x x_max`` (``phi_b = 0`` gives the paper's pure ``sign(s)``, which
+  chatters).  The integral is frozen while the previous output was saturated in the direction it
+  pushes and clamped to ``|lambda_s int(e)| <= max(phi_b, 0.05 x_max)`` (anti-wind-up: a robot held
+  against a wall does not store a surge).  Inside the layer the term is a PI controller; outside,
+  a bounded push of ``eta``.
+
+Modes (``ControlConfig.low_level``): ``none`` = nominal feedforward only (no feedback);
+``nominal`` = feedforward + P feedback with nominal parameters; ``nominal+adaptive`` = RLS
+parameters in the feedforward + P feedback + adaptive gain; ``adaptive`` = all three terms of
+eq. 14.
+
+Known limits.  The regression is the inverse one (input on measured motion), so white
+*process* noise, which also moves the finite-difference acceleration, biases the inertia
+estimate low (errors in variables): about 2 % at the white level of a 30 % :class:`Disturbance`,
+27 % (angular) at five times that.  Contacts with walls and robots are unmodelled forces and
+corrupt the estimates the same way; the projection bounds the damage and forgetting repairs it.
+
+Call the controller once per physics substep with ``dt_s = PhysicsConfig.substep_s``: at the
+defaults a full drive force reaches full speed in about 25 ms, so a 10 Hz loop cannot close the
+feedback stably; the constructor raises ``ValueError`` when the worst-case discrete loop gain
+would be unstable.  The controller holds no randomness; the plant draws and disturbances take an
+explicit ``np.random.Generator``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import solve_continuous_lyapunov
+
+from .config import ControlConfig, LowLevel, RobotConfig
+
+__all__ = [
+    "ANGULAR",
+    "LINEAR",
+    "Disturbance",
+    "PlantParameters",
+    "RecursiveLeastSquares",
+    "ReferencePlant",
+    "TrackingController",
+    "TrackingResult",
+    "characteristic_input",
+    "draw_true_parameters",
+    "input_limits",
+    "motor_commands",
+    "nominal_drag",
+    "nominal_inertia",
+    "saturate_wrench",
+    "simulate_tracking",
+    "speed_limits",
+    "wheel_forces",
+    "wrench_from_wheels",
+]
+
+LINEAR = 0
+"""Index of the linear channel (forward speed, force) on every channel axis."""
+ANGULAR = 1
+"""Index of the angular channel (turn rate, torque) on every channel axis."""
+
+_MIN_PARAM_FACTOR = 0.1  # floor of the per-episode parameter factor (u = 1 would allow 0)
+_STABLE_LOOP_GAIN = 2.0  # explicit discrete loop: pole 1 - g dt / T_acc must stay above -1
+
+
+# ----------------------------------------------------------------------------------------------
+# Nominal quantities per channel: arrays of shape (2,) = (linear, angular)
+# ----------------------------------------------------------------------------------------------
+
+
+def nominal_inertia(robot: RobotConfig) -> np.ndarray:
+    """(2,) nominal mass (kg) and moment of inertia (kg m^2)."""
+    return np.array([robot.mass_kg, robot.moment_kgm2])
+
+
+def nominal_drag(control: ControlConfig) -> np.ndarray:
+    """(2,) nominal linear (N s/m) and angular (N m s/rad) drag coefficients."""
+    return np.array([control.ll_drag_linear_nspm, control.ll_drag_angular_nmsprad])
+
+
+def speed_limits(robot: RobotConfig) -> np.ndarray:
+    """(2,) largest forward speed (m/s) and turn rate (rad/s)."""
+    return np.array([robot.max_speed_mps, robot.max_turn_rate_radps])
+
+
+def input_limits(robot: RobotConfig) -> np.ndarray:
+    """(2,) largest force (N) and torque (N m) the drive can exert (body and wheel limits)."""
+    wheel_torque_limit = robot.max_drive_force_n * robot.axle_length_m / 2.0
+    return np.array([robot.max_drive_force_n, min(robot.max_drive_torque_nm, wheel_torque_limit)])
+
+
+def characteristic_input(robot: RobotConfig, control: ControlConfig) -> np.ndarray:
+    """(2,) input that holds full speed under the nominal model, b_nom x speed limit (N, N m).
+
+    The scale of the disturbances (``disturbance_frac`` of it) and of the RLS per-unit system.
+    """
+    return nominal_drag(control) * speed_limits(robot)
+
+
+# ----------------------------------------------------------------------------------------------
+# Wheels and saturation
+# ----------------------------------------------------------------------------------------------
+
+
+def saturate_wrench(
+    force_n: np.ndarray, torque_nm: np.ndarray, robot: RobotConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    """Bound (F, tau) by the drive: torque first, then the force within the wheels' headroom.
+
+    ``|tau| <= min(max_drive_torque_nm, max_drive_force_n L / 2)`` and ``|F| <=
+    max_drive_force_n - 2 |tau| / L``, so each wheel force ``F/2 +- tau/L`` stays within
+    ``max_drive_force_n / 2``.
+    """
+    limits = input_limits(robot)
+    torque = np.clip(torque_nm, -limits[ANGULAR], limits[ANGULAR])
+    force_room = np.maximum(
+        robot.max_drive_force_n - 2.0 * np.abs(torque) / robot.axle_length_m, 0.0
+    )
+    force = np.clip(force_n, -force_room, force_room)
+    return force, torque
+
+
+def wheel_forces(
+    force_n: np.ndarray, torque_nm: np.ndarray, robot: RobotConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    """Left and right wheel forces (N) giving forward force F and torque tau (no saturation)."""
+    half_force = 0.5 * np.asarray(force_n, dtype=float)
+    differential = np.asarray(torque_nm, dtype=float) / robot.axle_length_m
+    return half_force - differential, half_force + differential
+
+
+def wrench_from_wheels(
+    left_n: np.ndarray, right_n: np.ndarray, robot: RobotConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    """Forward force (N) and torque (N m) of the wheel forces: inverse of :func:`wheel_forces`."""
+    left = np.asarray(left_n, dtype=float)
+    right = np.asarray(right_n, dtype=float)
+    return left + right, (right - left) * robot.axle_length_m / 2.0
+
+
+def motor_commands(
+    force_n: np.ndarray, torque_nm: np.ndarray, robot: RobotConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    """Left and right motor commands (units) = wheel force / ``motor_gain_n_per_unit``."""
+    left, right = wheel_forces(force_n, torque_nm, robot)
+    return left / robot.motor_gain_n_per_unit, right / robot.motor_gain_n_per_unit
+
+
+# ----------------------------------------------------------------------------------------------
+# The plant: true parameters, disturbances and an exact reference integrator
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class PlantParameters:
+    """True per-robot plant parameters, each an (N,) array."""
+
+    mass_kg: np.ndarray
+    """Mass, kg."""
+    moment_kgm2: np.ndarray
+    """Moment of inertia about the centre, kg m^2."""
+    linear_drag_nspm: np.ndarray
+    """Linear drag coefficient b_v, N s/m."""
+    angular_drag_nmsprad: np.ndarray
+    """Angular drag coefficient b_w, N m s/rad."""
+
+    @property
+    def n_robots(self) -> int:
+        """Number of robots."""
+        return int(np.shape(self.mass_kg)[0])
+
+    @property
+    def inertia(self) -> np.ndarray:
+        """(N, 2) mass and moment of inertia per channel."""
+        return np.stack([self.mass_kg, self.moment_kgm2], axis=-1)
+
+    @property
+    def drag(self) -> np.ndarray:
+        """(N, 2) linear and angular drag per channel."""
+        return np.stack([self.linear_drag_nspm, self.angular_drag_nmsprad], axis=-1)
+
+    def subset(self, index: np.ndarray | slice | int) -> PlantParameters:
+        """Parameters of some robots (``index`` as for a numpy array; an int keeps one robot)."""
+        if isinstance(index, (int, np.integer)):
+            index = slice(int(index), int(index) + 1)
+        return PlantParameters(
+            self.mass_kg[index],
+            self.moment_kgm2[index],
+            self.linear_drag_nspm[index],
+            self.angular_drag_nmsprad[index],
+        )
+
+    @classmethod
+    def nominal(cls, robot: RobotConfig, control: ControlConfig, n_robots: int) -> PlantParameters:
+        """Every robot at the nominal values."""
+        inertia, drag = nominal_inertia(robot), nominal_drag(control)
+        ones = np.ones(n_robots)
+        return cls(ones * inertia[0], ones * inertia[1], ones * drag[0], ones * drag[1])
+
+
+def draw_true_parameters(
+    robot: RobotConfig,
+    n: int,
+    uncertainty: float,
+    rng: np.random.Generator,
+    *,
+    control: ControlConfig | None = None,
+) -> PlantParameters:
+    """Draw per-robot m, I, b_v, b_w as nominal x U[1 - u, 1 + u] (factors floored at 0.1).
+
+    ``control`` supplies the nominal drag (default ``ControlConfig()``).  The four factors are
+    independent; the draw order is fixed (mass, moment, linear drag, angular drag).
+    """
+    if not 0.0 <= uncertainty <= 1.0:
+        raise ValueError(f"uncertainty = {uncertainty!r} is invalid: must lie in [0, 1]")
+    control = ControlConfig() if control is None else control
+    factors = rng.uniform(1.0 - uncertainty, 1.0 + uncertainty, size=(4, n))
+    factors = np.maximum(factors, _MIN_PARAM_FACTOR)
+    inertia, drag = nominal_inertia(robot), nominal_drag(control)
+    return PlantParameters(
+        mass_kg=inertia[0] * factors[0],
+        moment_kgm2=inertia[1] * factors[1],
+        linear_drag_nspm=drag[0] * factors[2],
+        angular_drag_nmsprad=drag[1] * factors[3],
+    )
+
+
+class Disturbance:
+    """External force and torque per robot: constant bias + slow sinusoid + bounded noise.
+
+    Per robot and channel: ``d(t) = bias + A_s sin(2 pi f t + phase) + noise``, with ``bias ~
+    U[-1, 1] x bias_share x amplitude``, ``A_s = sine_share x amplitude``, ``f ~
+    U[freq_range_hz]``, ``phase ~ U[0, 2 pi)``, all drawn once at construction, and ``noise ~
+    U[-1, 1] x noise_share x amplitude`` drawn at every call.  The shares sum to at most 1, so
+    ``|d| <= amplitude`` always.  All randomness comes from ``rng``.
+    """
+
+    def __init__(
+        self,
+        n_robots: int,
+        amplitude: np.ndarray | tuple[float, float],
+        rng: np.random.Generator,
+        *,
+        bias_share: float = 0.5,
+        sine_share: float = 0.3,
+        noise_share: float = 0.2,
+        freq_range_hz: tuple[float, float] = (0.05, 0.5),
+    ) -> None:
+        shares = (bias_share, sine_share, noise_share)
+        if min(shares) < 0 or sum(shares) > 1.0 + 1e-12:
+            raise ValueError(f"shares {shares} must be >= 0 and sum to at most 1")
+        if not 0.0 <= freq_range_hz[0] <= freq_range_hz[1]:
+            raise ValueError(f"freq_range_hz = {freq_range_hz!r} must be 0 <= low <= high")
+        self.amplitude = np.broadcast_to(np.asarray(amplitude, dtype=float), (n_robots, 2)).copy()
+        """(N, 2) bound on |d_F| (N) and |d_tau| (N m)."""
+        if np.any(self.amplitude < 0):
+            raise ValueError("amplitude must be >= 0")
+        self._rng = rng
+        shape = (n_robots, 2)
+        self.bias = self.amplitude * bias_share * rng.uniform(-1.0, 1.0, size=shape)
+        """(N, 2) constant part, N and N m."""
+        self.sine_amplitude = self.amplitude * sine_share
+        """(N, 2) amplitude of the sinusoid, N and N m."""
+        self.frequency_hz = rng.uniform(freq_range_hz[0], freq_range_hz[1], size=shape)
+        """(N, 2) frequency of the sinusoid, Hz."""
+        self.phase_rad = rng.uniform(0.0, 2.0 * math.pi, size=shape)
+        """(N, 2) phase of the sinusoid, rad."""
+        self.noise_amplitude = self.amplitude * noise_share
+        """(N, 2) half-width of the uniform noise, N and N m."""
+
+    @classmethod
+    def from_config(
+        cls,
+        control: ControlConfig,
+        robot: RobotConfig,
+        n_robots: int,
+        rng: np.random.Generator,
+        **kwargs: float,
+    ) -> Disturbance:
+        """Amplitude ``disturbance_frac x characteristic_input`` (see the module docstring)."""
+        amplitude = control.disturbance_frac * characteristic_input(robot, control)
+        return cls(n_robots, amplitude, rng, **kwargs)
+
+    def __call__(self, t_s: float) -> np.ndarray:
+        """(N, 2) disturbance force (N) and torque (N m) at time ``t_s``; draws fresh noise."""
+        angle = 2.0 * math.pi * self.frequency_hz * t_s + self.phase_rad
+        sine = self.sine_amplitude * np.sin(angle)
+        noise = self.noise_amplitude * self._rng.uniform(-1.0, 1.0, size=self.amplitude.shape)
+        return self.bias + sine + noise
+
+
+class ReferencePlant:
+    """Vectorised first-order plant per robot and channel, integrated exactly under ZOH.
+
+    ``x+ = x e^{-b dt / J} + (1 - e^{-b dt / J}) (u + d) / b``: exact when the input and the
+    disturbance are constant over the step.  State ``velocity`` (N, 2): forward speed (m/s),
+    turn rate (rad/s).
+    """
+
+    def __init__(
+        self,
+        params: PlantParameters,
+        dt_s: float,
+        v0_mps: np.ndarray | float = 0.0,
+        omega0_radps: np.ndarray | float = 0.0,
+    ) -> None:
+        if not dt_s > 0:
+            raise ValueError(f"dt_s = {dt_s!r} must be > 0")
+        self.params = params
+        self.dt_s = float(dt_s)
+        rate = params.drag * self.dt_s / params.inertia
+        self._decay = np.exp(-rate)
+        self._input_gain = -np.expm1(-rate) / params.drag
+        n = params.n_robots
+        self.velocity = np.stack(
+            [np.broadcast_to(v0_mps, (n,)), np.broadcast_to(omega0_radps, (n,))], axis=-1
+        ).astype(float)
+
+    @property
+    def v(self) -> np.ndarray:
+        """(N,) forward speeds, m/s."""
+        return self.velocity[:, LINEAR].copy()
+
+    @property
+    def omega(self) -> np.ndarray:
+        """(N,) turn rates, rad/s."""
+        return self.velocity[:, ANGULAR].copy()
+
+    def step(
+        self,
+        force_n: np.ndarray,
+        torque_nm: np.ndarray,
+        disturbance: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """Advance one step with (N,) force and torque and an optional (N, 2) disturbance."""
+        u = np.stack(np.broadcast_arrays(force_n, torque_nm), axis=-1).astype(float)
+        if disturbance is not None:
+            u = u + disturbance
+        self.velocity = self._decay * self.velocity + self._input_gain * u
+        return self.velocity.copy()
+
+
+# ----------------------------------------------------------------------------------------------
+# Recursive least squares (eq. 12)
+# ----------------------------------------------------------------------------------------------
+
+
+class RecursiveLeastSquares:
+    """Vectorised RLS with forgetting, excitation gating, trace clamp and box projection.
+
+    Estimates ``theta`` (..., n) of ``y = phi^T theta`` from samples ``phi`` (..., n), ``y``
+    (...), independently for every leading index.  ``cov`` is (..., n, n).  Arithmetic is
+    elementwise, so a batch gives bitwise the same numbers as its members run one by one.
+    """
+
+    def __init__(
+        self,
+        shape: tuple[int, ...],
+        n_params: int,
+        *,
+        forgetting: float,
+        initial_cov: float,
+        max_cov_trace: float,
+        min_excitation: float,
+        theta0: np.ndarray | float = 0.0,
+        theta_min: np.ndarray | float = -np.inf,
+        theta_max: np.ndarray | float = np.inf,
+    ) -> None:
+        if not 0.0 < forgetting <= 1.0:
+            raise ValueError(f"forgetting = {forgetting!r} must lie in (0, 1]")
+        if not (initial_cov > 0 and max_cov_trace >= n_params * initial_cov):
+            raise ValueError("need initial_cov > 0 and max_cov_trace >= n_params x initial_cov")
+        self.shape = tuple(shape)
+        self.n_params = int(n_params)
+        self.forgetting = float(forgetting)
+        self.initial_cov = float(initial_cov)
+        self.max_cov_trace = float(max_cov_trace)
+        self.min_excitation = float(min_excitation)
+        full = (*self.shape, self.n_params)
+        self._theta0 = np.broadcast_to(np.asarray(theta0, dtype=float), full).copy()
+        self.theta_min = np.broadcast_to(np.asarray(theta_min, dtype=float), full).copy()
+        self.theta_max = np.broadcast_to(np.asarray(theta_max, dtype=float), full).copy()
+        self.theta = np.empty(full)
+        self.cov = np.empty((*full, self.n_params))
+        self.n_updates = np.zeros(self.shape, dtype=np.int64)
+        """Number of accepted updates per estimator."""
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to ``theta0`` and ``initial_cov x I``."""
+        self.theta[...] = np.clip(self._theta0, self.theta_min, self.theta_max)
+        self.cov[...] = self.initial_cov * np.eye(self.n_params)
+        self.n_updates[...] = 0
+
+    def update(self, phi: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """One step of eq. 12 where ``|phi| >= min_excitation``; returns the (...) update mask."""
+        phi = np.asarray(phi, dtype=float)
+        y = np.asarray(y, dtype=float)
+        excited = np.sqrt((phi * phi).sum(axis=-1)) >= self.min_excitation
+        cov_phi = (self.cov * phi[..., None, :]).sum(axis=-1)
+        denom = self.forgetting + (phi * cov_phi).sum(axis=-1)
+        gain = cov_phi / denom[..., None]  # = P(k) phi(k)
+        residual = y - (phi * self.theta).sum(axis=-1)
+        theta = np.clip(self.theta + gain * residual[..., None], self.theta_min, self.theta_max)
+        cov = (self.cov - gain[..., :, None] * cov_phi[..., None, :]) / self.forgetting
+        cov = 0.5 * (cov + np.swapaxes(cov, -1, -2))
+        trace = np.trace(cov, axis1=-2, axis2=-1)
+        cov = cov * np.minimum(1.0, self.max_cov_trace / trace)[..., None, None]
+        self.theta = np.where(excited[..., None], theta, self.theta)
+        self.cov = np.where(excited[..., None, None], cov, self.cov)
+        self.n_updates += excited
+        return excited
+
+
+# ----------------------------------------------------------------------------------------------
+# The tracking controller (eqs. 12-15)
+# ----------------------------------------------------------------------------------------------
+
+
+class TrackingController:
+    """Velocity-tracking low level for N robots: ``(v_ref, omega_ref, v, omega) -> (F, tau)``.
+
+    Channel axis last everywhere: index 0 (:data:`LINEAR`) = speed / force, 1 (:data:`ANGULAR`) =
+    turn rate / torque.  Diagnostics after each call:
+
+    - :attr:`theta_hat` (N, 2, 2): ``[robot, channel, (inertia, drag)]`` in SI units (kg, N s/m |
+      kg m^2, N m s/rad): the parameters the feedforward uses (nominal unless adaptive).
+    - :attr:`gain` (N, 2): per-unit adaptive gain K (<= 0); :attr:`gain_physical` in SI units.
+    - :attr:`sliding_surface` (N, 2): last ``s`` (m/s, rad/s); :attr:`error` (N, 2): last ``e``.
+    - :attr:`terms`: the last ``u_nominal``, ``u_adaptive``, ``u_robust`` and unsaturated ``u``
+      (each (N, 2), N and N m).
+    - :attr:`rls`: the :class:`RecursiveLeastSquares` (per-unit ``theta``, ``cov`` (N, 2, 2, 2)).
+    - :attr:`lyapunov_p`, :attr:`lyapunov_a`, :attr:`lyapunov_b` (2,): the per-unit eq. 13 system.
+    """
+
+    def __init__(
+        self, control: ControlConfig, robot: RobotConfig, n_robots: int, dt_s: float
+    ) -> None:
+        if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)):
+            raise ValueError(f"n_robots = {n_robots!r} must be an integer >= 1")
+        if n_robots < 1:
+            raise ValueError(f"n_robots = {n_robots!r} must be an integer >= 1")
+        if not (isinstance(dt_s, (int, float)) and math.isfinite(dt_s) and dt_s > 0):
+            raise ValueError(f"dt_s = {dt_s!r} must be a finite number > 0")
+        self.control = control
+        self.robot = robot
+        self.mode = LowLevel(control.low_level)
+        self.n_robots = int(n_robots)
+        self.dt_s = float(dt_s)
+
+        self.inertia_nom = nominal_inertia(robot)
+        self.drag_nom = nominal_drag(control)
+        self.speed_max = speed_limits(robot)
+        self.input_max = input_limits(robot)
+        self.input_char = characteristic_input(robot, control)
+        # (channel, param): nominal [[m, b_v], [I, b_w]]
+        self._theta_nominal = np.stack([self.inertia_nom, self.drag_nom], axis=-1)
+        self.kp = self.inertia_nom * control.ll_bandwidth_radps
+        """(2,) proportional feedback gains, N s/m and N m s/rad."""
+
+        # eq. 13 in per-unit form: eps' = A eps + B mu, P from A^T P + P A = -Q (Q = 1)
+        self.lyapunov_a = -(self.drag_nom + self.kp) / self.inertia_nom
+        self.lyapunov_b = self.input_max / (self.inertia_nom * self.speed_max)
+        self.lyapunov_p = np.array(
+            [
+                solve_continuous_lyapunov(np.array([[a]]), np.array([[-1.0]]))[0, 0]
+                for a in self.lyapunov_a
+            ]
+        )
+        self._gain_rate = control.ll_adapt_rate_per_s * self.lyapunov_p * self.lyapunov_b
+        self.eta = control.ll_robust_gain_frac * self.input_max
+        """(2,) sliding-mode gain, N and N m."""
+        self.boundary_layer = control.ll_boundary_layer_frac * self.speed_max
+        """(2,) boundary-layer half-width, m/s and rad/s (0 = pure sign)."""
+        lam_s = control.ll_sliding_lambda_per_s
+        self._integral_max = (
+            np.maximum(self.boundary_layer, 0.05 * self.speed_max) / lam_s
+            if lam_s > 0
+            else np.zeros(2)
+        )
+        self._check_discrete_stability()
+
+        self.rls = RecursiveLeastSquares(
+            (self.n_robots, 2),
+            2,
+            forgetting=math.exp(-self.dt_s / control.rls_memory_s),
+            initial_cov=control.rls_initial_cov,
+            max_cov_trace=control.rls_max_cov_trace,
+            min_excitation=control.rls_min_excitation,
+            theta0=1.0,
+            theta_min=control.rls_param_min_frac,
+            theta_max=control.rls_param_max_frac,
+        )
+        shape = (self.n_robots, 2)
+        self.gain = np.zeros(shape)
+        self.error = np.zeros(shape)
+        self.error_integral = np.zeros(shape)
+        self.sliding_surface = np.zeros(shape)
+        self.terms: dict[str, np.ndarray] = {}
+        self._x_prev: np.ndarray | None = None
+        self._r_prev: np.ndarray | None = None
+        self._u_prev = np.zeros(shape)
+        self._u_unsat_prev = np.zeros(shape)
+        self.reset()
+
+    # -- set-up ----------------------------------------------------------------------------
+
+    def _check_discrete_stability(self) -> None:
+        """Raise if the worst-case explicit loop gain per step could be unstable."""
+        if self.mode is LowLevel.NONE:
+            return
+        c = self.control
+        loop = (self.drag_nom + self.kp) * self.speed_max / self.input_max  # per-unit P + drag
+        if self.mode in (LowLevel.NOMINAL_ADAPTIVE, LowLevel.ADAPTIVE):
+            loop = loop + c.ll_adapt_gain_max
+        if self.mode is LowLevel.ADAPTIVE and c.ll_boundary_layer_frac > 0:
+            loop = loop + c.ll_robust_gain_frac / c.ll_boundary_layer_frac
+        t_acc = self.inertia_nom * self.speed_max / self.input_max  # full input to full speed
+        worst = loop * self.dt_s / t_acc
+        if np.any(worst >= _STABLE_LOOP_GAIN):
+            dt_max = float(np.min(_STABLE_LOOP_GAIN * t_acc / loop))
+            raise ValueError(
+                f"dt_s = {self.dt_s} is too long for the low-level gains (discrete loop gain "
+                f"{worst.max():.2f} >= {_STABLE_LOOP_GAIN}); call the controller once per physics "
+                f"substep with dt_s < {dt_max:.4f} s or lower the ll_* gains"
+            )
+
+    def reset(self) -> None:
+        """Forget everything: nominal estimates, zero gain, integral and history."""
+        self.rls.reset()
+        self.gain[...] = 0.0
+        self.error[...] = 0.0
+        self.error_integral[...] = 0.0
+        self.sliding_surface[...] = 0.0
+        self._x_prev = None
+        self._r_prev = None
+        self._u_prev[...] = 0.0
+        self._u_unsat_prev[...] = 0.0
+        zeros = np.zeros((self.n_robots, 2))
+        self.terms = {"nominal": zeros, "adaptive": zeros, "robust": zeros, "unsaturated": zeros}
+
+    # -- diagnostics -----------------------------------------------------------------------
+
+    @property
+    def adaptive(self) -> bool:
+        """Whether the RLS estimates and the adaptive gain are in use."""
+        return self.mode in (LowLevel.NOMINAL_ADAPTIVE, LowLevel.ADAPTIVE)
+
+    @property
+    def theta_hat(self) -> np.ndarray:
+        """(N, 2, 2) feedforward parameters ``[robot, channel, (inertia, drag)]``, SI units."""
+        if not self.adaptive:
+            return np.broadcast_to(self._theta_nominal, (self.n_robots, 2, 2)).copy()
+        return self.rls.theta * self._theta_nominal
+
+    @property
+    def gain_physical(self) -> np.ndarray:
+        """(N, 2) adaptive gain K in SI units: N s/m and N m s/rad (<= 0)."""
+        return self.gain * self.input_max / self.speed_max
+
+    # -- the control law -------------------------------------------------------------------
+
+    def __call__(
+        self,
+        v_ref: np.ndarray | float,
+        omega_ref: np.ndarray | float,
+        v_meas: np.ndarray | float,
+        omega_meas: np.ndarray | float,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """One control step: (N,) force (N) and torque (N m), saturated by the drive limits."""
+        n = self.n_robots
+        r = np.stack([np.broadcast_to(v_ref, (n,)), np.broadcast_to(omega_ref, (n,))], axis=-1)
+        x = np.stack([np.broadcast_to(v_meas, (n,)), np.broadcast_to(omega_meas, (n,))], axis=-1)
+        r = r.astype(float)
+        x = x.astype(float)
+        r_prev = r if self._r_prev is None else self._r_prev
+        dt = self.dt_s
+
+        if self.adaptive and self._x_prev is not None:
+            accel = (x - self._x_prev) / dt
+            v_mid = 0.5 * (x + self._x_prev)
+            phi = np.stack([self.inertia_nom * accel, self.drag_nom * v_mid], axis=-1)
+            phi = phi / self.input_char[:, None]
+            self.rls.update(phi, self._u_prev / self.input_char)
+
+        theta = self.theta_hat
+        e = x - r_prev
+        u_nominal = theta[..., 0] * (r - r_prev) / dt + theta[..., 1] * r
+        u_adaptive = np.zeros_like(e)
+        u_robust = np.zeros_like(e)
+        if self.mode is not LowLevel.NONE:
+            u_nominal = u_nominal - self.kp * e
+        if self.adaptive:
+            eps = e / self.speed_max
+            dgain = -self._gain_rate * eps * eps - self.control.ll_adapt_sigma_per_s * self.gain
+            self.gain = np.clip(self.gain + dt * dgain, -self.control.ll_adapt_gain_max, 0.0)
+            u_adaptive = self.input_max * self.gain * eps
+        if self.mode is LowLevel.ADAPTIVE:
+            # conditional integration: freeze where the last output saturated in the direction
+            # the integral pushes (its push on u has the sign of -e)
+            pushing_into_limit = (self._u_unsat_prev - self._u_prev) * (-e) > 0
+            integral = np.where(
+                pushing_into_limit, self.error_integral, self.error_integral + e * dt
+            )
+            self.error_integral = np.clip(integral, -self._integral_max, self._integral_max)
+            s = e + self.control.ll_sliding_lambda_per_s * self.error_integral
+            if self.control.ll_boundary_layer_frac > 0:
+                u_robust = -self.eta * np.clip(s / self.boundary_layer, -1.0, 1.0)
+            else:
+                u_robust = -self.eta * np.sign(s)
+            self.sliding_surface = s
+        else:
+            self.sliding_surface = e.copy()
+
+        u = u_nominal + u_adaptive + u_robust
+        force, torque = saturate_wrench(u[:, LINEAR], u[:, ANGULAR], self.robot)
+        applied = np.stack([force, torque], axis=-1)
+
+        self.error = e
+        self.terms = {
+            "nominal": u_nominal,
+            "adaptive": u_adaptive,
+            "robust": u_robust,
+            "unsaturated": u,
+        }
+        self._x_prev = x
+        self._r_prev = r
+        self._u_prev = applied
+        self._u_unsat_prev = u
+        return force.copy(), torque.copy()
+
+
+# ----------------------------------------------------------------------------------------------
+# Closed-loop simulation on the reference plant (tests, tracking experiments)
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class TrackingResult:
+    """A closed-loop run of :func:`simulate_tracking`; T steps, N robots, channel axis last."""
+
+    dt_s: float
+    """Step, s."""
+    reference: np.ndarray
+    """(T, N, 2) commands (m/s, rad/s)."""
+    velocity: np.ndarray
+    """(T + 1, N, 2) plant velocities, starting with the initial state."""
+    wrench: np.ndarray
+    """(T, N, 2) applied force (N) and torque (N m)."""
+    disturbance: np.ndarray
+    """(T, N, 2) disturbance force and torque."""
+    gain: np.ndarray
+    """(T, N, 2) per-unit adaptive gain after each step."""
+    theta_hat: np.ndarray
+    """(T, N, 2, 2) feedforward parameters after each step (SI units)."""
+
+    @property
+    def error(self) -> np.ndarray:
+        """(T, N, 2) tracking error x_{k+1} - r_k: where the robot got versus what it was told."""
+        return self.velocity[1:] - self.reference
+
+    def rms_error(self, start_s: float = 0.0) -> np.ndarray:
+        """(N, 2) RMS tracking error from ``start_s`` on, m/s and rad/s."""
+        k0 = int(round(start_s / self.dt_s))
+        return np.sqrt(np.mean(self.error[k0:] ** 2, axis=0))
+
+
+def simulate_tracking(
+    controller: TrackingController,
+    plant: ReferencePlant,
+    v_ref: np.ndarray,
+    omega_ref: np.ndarray,
+    disturbance: Disturbance | Callable[[float], np.ndarray] | np.ndarray | None = None,
+) -> TrackingResult:
+    """Run controller and plant in closed loop over T steps of ``plant.dt_s``.
+
+    ``v_ref`` and ``omega_ref`` are (T,) or (T, N).  ``disturbance`` is a callable of the time
+    (a :class:`Disturbance`), a precomputed (T, N, 2) array, or None.  The controller is not reset.
+    """
+    n = plant.params.n_robots
+    if controller.n_robots != n:
+        raise ValueError(f"controller has {controller.n_robots} robots, plant {n}")
+    v_ref = np.asarray(v_ref, dtype=float)
+    n_steps = v_ref.shape[0]
+    ref = np.stack(
+        [
+            np.broadcast_to(v_ref.reshape(n_steps, -1), (n_steps, n)),
+            np.broadcast_to(np.asarray(omega_ref, dtype=float).reshape(n_steps, -1), (n_steps, n)),
+        ],
+        axis=-1,
+    )
+    velocity = np.empty((n_steps + 1, n, 2))
+    wrench = np.empty((n_steps, n, 2))
+    dist = np.zeros((n_steps, n, 2))
+    gain = np.empty((n_steps, n, 2))
+    theta = np.empty((n_steps, n, 2, 2))
+    velocity[0] = plant.velocity
+    for k in range(n_steps):
+        force, torque = controller(
+            ref[k, :, 0], ref[k, :, 1], plant.velocity[:, 0], plant.velocity[:, 1]
+        )
+        if disturbance is None:
+            d = None
+        elif callable(disturbance):
+            d = dist[k] = disturbance(k * plant.dt_s)
+        else:
+            d = dist[k] = disturbance[k]
+        velocity[k + 1] = plant.step(force, torque, d)
+        wrench[k, :, 0] = force
+        wrench[k, :, 1] = torque
+        gain[k] = controller.gain
+        theta[k] = controller.theta_hat
+    return TrackingResult(plant.dt_s, ref, velocity, wrench, dist, gain, theta)

@@ -12,7 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import RobotConfig
+from .config import ControlConfig, RobotConfig
+from .lowlevel import Disturbance, PlantParameters, TrackingController, draw_true_parameters
+from .world import BodyState
 
 
 @dataclass(frozen=True)
@@ -38,3 +40,44 @@ def commands_from_actions(
         speed_mps=normalised[:, 0] * robot.max_speed_mps,
         turn_rate_radps=normalised[:, 1] * robot.max_turn_rate_radps,
     )
+
+
+class DynamicDrive:
+    """The dynamic motion model's drive: low-level tracking control, true plant, disturbances.
+
+    Each physics substep turns the commanded (v, omega) into a forward force and a torque with
+    the :class:`~swarm_env.lowlevel.TrackingController` (eq. 14), then adds what the controller
+    does not know: the true robots' drag (parameters drawn per episode as nominal x U[1 - u,
+    1 + u]) and external disturbances up to ``disturbance_frac`` of the control input.
+    """
+
+    def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, substep_s: float) -> None:
+        self._control = control
+        self._robot = robot
+        self._n = n_robots
+        # Built here so that a substep too long for the low-level gains fails at construction.
+        self.tracker = TrackingController(control, robot, n_robots, substep_s)
+        self.plant = PlantParameters.nominal(robot, control, n_robots)
+        self._disturbance: Disturbance | None = None
+
+    def reset(self, rng: np.random.Generator) -> PlantParameters:
+        """Draw this episode's true parameters and disturbances; returns the parameters."""
+        self.tracker.reset()
+        self.plant = draw_true_parameters(
+            self._robot, self._n, self._control.param_uncertainty, rng, control=self._control
+        )
+        self._disturbance = Disturbance.from_config(self._control, self._robot, self._n, rng)
+        return self.plant
+
+    def wrench(self, commands: Commands, body: BodyState, time_s: float) -> tuple[np.ndarray, np.ndarray]:
+        """(N,) force along the heading (N) and (N,) torque (N m) acting on each robot body."""
+        assert self._disturbance is not None, "reset() first"
+        forward_speed = body.velocities_mps[:, 0] * np.cos(body.headings_rad) + body.velocities_mps[
+            :, 1
+        ] * np.sin(body.headings_rad)
+        turn_rate = body.turn_rates_radps
+        force, torque = self.tracker(commands.speed_mps, commands.turn_rate_radps, forward_speed, turn_rate)
+        disturbance = self._disturbance(time_s)
+        force = force + disturbance[:, 0] - self.plant.linear_drag_nspm * forward_speed
+        torque = torque + disturbance[:, 1] - self.plant.angular_drag_nmsprad * turn_rate
+        return force, torque

@@ -90,7 +90,7 @@ from pettingzoo import ParallelEnv
 
 from . import metrics, proximity
 from .activation import make_schedule
-from .actuation import Commands, commands_from_actions
+from .actuation import Commands, DynamicDrive, commands_from_actions
 from .config import Dynamics, SwarmConfig
 from .formations import Formation, build_formation, slot_offsets, spawn_positions
 from .observation import ObsLayout, build_observations
@@ -152,6 +152,11 @@ class SwarmEnv(ParallelEnv):
         self._seed_sequence: np.random.SeedSequence | None = None
         self._renderer: Any = None
         self._world: World | None = None
+        self._drive = (
+            DynamicDrive(config.control, config.robot, n, config.physics.substep_s)
+            if config.control.dynamics is Dynamics.DYNAMIC
+            else None
+        )
 
     # -- PettingZoo API --------------------------------------------------------------------
 
@@ -184,7 +189,13 @@ class SwarmEnv(ParallelEnv):
         )
         headings = self._layout_rng.uniform(-np.pi, np.pi, size=n)
         self._formation: Formation = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
-        self._world = World(cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings)
+        masses = moments = None
+        if self._drive is not None:
+            plant = self._drive.reset(self._control_rng)
+            masses, moments = plant.mass_kg, plant.moment_kgm2
+        self._world = World(
+            cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
+        )
         self._sensor_state = init_sensor_state(cfg.sensors, n, self._sensor_rng)
         self._near_miss = metrics.NearMissTracker(n, cfg.metrics.near_miss_m, cfg.metrics.near_miss_rearm_m)
         node = self._formation.node_of_robot
@@ -218,11 +229,14 @@ class SwarmEnv(ParallelEnv):
             action_array, cfg.robot, active, cfg.activation.inactive_command_scale
         )
         previous_positions = self._positions
-        if cfg.control.dynamics is Dynamics.KINEMATIC:
+        if self._drive is None:
             for _ in range(cfg.physics.substeps):
                 world.substep_kinematic(self._commands.speed_mps, self._commands.turn_rate_radps)
-        else:  # pragma: no cover - wired with the low-level controller
-            raise NotImplementedError("dynamics='dynamic' needs the low-level controller")
+        else:
+            for k in range(cfg.physics.substeps):
+                substep_time = self._time_s + k * cfg.physics.substep_s
+                force, torque = self._drive.wrench(self._commands, world.read_state(), substep_time)
+                world.substep_dynamic(force, torque)
         self._step_count += 1
         self._time_s = self._step_count * cfg.physics.dt_s
         self._observe()

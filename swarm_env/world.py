@@ -65,7 +65,10 @@ class World:
         dynamics: Dynamics,
         positions_m: np.ndarray,
         headings_rad: np.ndarray,
+        masses_kg: np.ndarray | None = None,
+        moments_kgm2: np.ndarray | None = None,
     ) -> None:
+        """``masses_kg`` / ``moments_kgm2`` (N,) give each robot its own true parameters."""
         self._robot = robot
         self._physics = physics
         self._dynamics = Dynamics(dynamics)
@@ -82,7 +85,10 @@ class World:
         space.gravity = (0.0, 0.0)
         self.space = space
         self._add_arena(arena)
-        self._add_robots(positions_m, headings_rad)
+        n = self.n_robots
+        self._masses_kg = np.full(n, robot.mass_kg) if masses_kg is None else np.asarray(masses_kg, float)
+        moments = np.full(n, robot.moment_kgm2) if moments_kgm2 is None else np.asarray(moments_kgm2, float)
+        self._add_robots(positions_m, headings_rad, moments)
         space.on_collision(ROBOT_COLLISION_TYPE, ROBOT_COLLISION_TYPE, begin=self._on_robot_contact)
         space.on_collision(ROBOT_COLLISION_TYPE, STATIC_COLLISION_TYPE, begin=self._on_static_contact)
         self._init_batch()
@@ -115,11 +121,11 @@ class World:
             shape.elasticity = 0.0
         self.space.add(*shapes)
 
-    def _add_robots(self, positions_m: np.ndarray, headings_rad: np.ndarray) -> None:
+    def _add_robots(self, positions_m: np.ndarray, headings_rad: np.ndarray, moments_kgm2: np.ndarray) -> None:
         robot = self._robot
         self._robot_bodies: list[pymunk.Body] = []
         for index in range(self.n_robots):
-            body = pymunk.Body(robot.mass_kg, robot.moment_kgm2)
+            body = pymunk.Body(float(self._masses_kg[index]), float(moments_kgm2[index]))
             body.position = (float(positions_m[index, 0]), float(positions_m[index, 1]))
             body.angle = float(headings_rad[index])
             shape = pymunk.Circle(body, robot.radius_m)
@@ -219,7 +225,7 @@ class World:
         forward = np.stack([np.cos(heading), np.sin(heading)], axis=1)
         lateral = np.stack([-forward[:, 1], forward[:, 0]], axis=1)
         lateral_speed = np.einsum("ij,ij->i", rows[:, 3:5], lateral)
-        mass = self._robot.mass_kg
+        mass = self._masses_kg
         # Force that cancels the sideways slip within one substep, bounded by the tyres' grip.
         grip_limit = mass * _LATERAL_GRIP_MPS2
         grip = np.clip(-mass * lateral_speed / self._physics.substep_s, -grip_limit, grip_limit)

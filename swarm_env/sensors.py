@@ -1,0 +1,704 @@
+"""Sensing: what each robot measures about its own beacon, its neighbours and its heading.
+
+One pipeline stage, pure numpy, vectorised over robots and links; every random number comes from
+the ``np.random.Generator`` passed in.  The env calls :func:`occlusion_geometry` once per arena,
+:func:`init_sensor_state` at every reset and :func:`sense` at every step.
+
+Sensor model (paper, section 2.1; defaults from the design notes, section 2)
+----------------------------------------------------------------------------
+Every robot senses one *link* to its own beacon (ghost node) and one to each of the K robots the
+caller listed for it.  Per link:
+
+===========  ======================================================================================
+RSSI         log-distance model ``RSSI = A - 10 n log10(d) + shadowing + fading``.  Shadowing is
+             static per pair (symmetric, drawn at reset), fading is redrawn every step.
+Kalman       eq. (3): a scalar random-walk filter per directed link on the RSSI in dB, process
+             noise Q = ``kalman_process_var_db2`` per step, measurement noise R =
+             ``kalman_meas_var_db2``.  A link not observed for m steps predicts ``P += m Q``;
+             a link never observed, or unseen for longer than the filter's memory ``1 / K``
+             steps (K its steady-state gain: about 30 steps for the defaults), restarts at
+             ``x = z, P = R``.
+Inversion    eq. (2): ``D_RSSI = 10 ** ((A - x) / (10 n))``.  Its variance, for the fusion, is
+             ``D_RSSI^2 (ln 10 / (10 n))^2 (shadowing^2 + P)``: filtering averages the fading away
+             but cannot remove the static shadowing.
+IR           Sharp GP2Y0A21: measures the surface-to-surface gap (``d - 2r`` to a robot,
+             ``d - r`` to a beacon, which is a point emitter).  A gap below the minimum folds back
+             and reads ``min^2 / gap`` (the sensor reads "far" when very close and cannot tell);
+             multiplicative noise ``gap (1 + frac N(0, 1))``; uniform outliers over the valid
+             band; dropouts; readings outside ``[ir_min_range_m, ir_max_range_m]`` are invalid,
+             and so are occluded ones.  The line of sight is blocked by another robot whose
+             centre projects strictly between its ends and lies within the robot radius of it,
+             by a static circle it comes within the radius of, or by a static segment it comes
+             within the segment's half-thickness of.  The reported IR distance is centre to
+             centre again (reading + 2r, or + r).
+Fusion       eq. (1): ``D = alpha D_RSSI + (1 - alpha) D_IR`` with inverse-variance
+             ``alpha = var_IR / (var_IR + var_RSSI)``, ``var_IR = (frac gap_reading)^2``, or the
+             paper's fixed alpha.  ``alpha = 1`` wherever the IR reading is invalid, including one
+             that disagrees with RSSI by more than ``fusion_gate_sigma`` combined sigmas.
+Bearing      eq. (4): ``atan2(dy, dx) - true heading + N(0, bearing_noise_rad)``, in the body
+             frame (the bearing sensor is mounted on the body, so it does not see magnetometer
+             error).
+===========  ======================================================================================
+
+Heading: magnetometer, ``true heading + bias(position) + N(0, heading_noise_rad)``, where the bias
+is a smooth random field (a sum of ``BIAS_FIELD_WAVES`` plane waves with random directions,
+wavelengths around ``heading_bias_wavelength_m`` and phases) with RMS ``heading_bias_rms_rad``
+over the plane.
+
+All angles are wrapped to (-pi, pi].  Entries of invalid links (padding, beacon out of radio range)
+are 0 in every float field.  With ``noise=False`` the sensors are ideal: exact centre distances,
+bearings and headings, and no random number is drawn at all (the generator stream is untouched);
+the diagnostics then report every listed link as IR-valid, the exact distance as the RSSI range,
+and alpha = ``fusion_alpha`` (fixed) or 0.5 (inverse variance: both variances are zero).
+
+Implementation notes: planar points are handled as complex numbers (``x + 1j y``), so one product
+``conj(a) * b`` yields both the dot (real part) and the cross product (imaginary part) of two
+vectors; this keeps the number of numpy calls per step small, which is what a step costs for
+small swarms.  The Kalman filters live in dense (N, N + 2) arrays indexed by (receiver, sender):
+columns 0..N-1 are robots, column N is the robot's own beacon and column N + 1 is a scratch slot
+that absorbs the writes of unobserved links, so the sparse update needs no boolean compaction.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .config import ArenaConfig, Fusion, ObstacleKind, SensorConfig
+
+MIN_RSSI_DISTANCE_M = 0.01
+"""Distances are clamped to this before the log of the path-loss model, m (log10(0) = -inf)."""
+MIN_IR_GAP_M = 1e-3
+"""Fold-back guard, m: touching or overlapping bodies read ``min^2 / MIN_IR_GAP_M`` (invalid)."""
+BIAS_FIELD_WAVES = 8
+"""Number of plane waves summed into the magnetometer bias field."""
+BIAS_WAVELENGTH_SPREAD = 2.0
+"""Ratio of the longest to the shortest bias wavelength (log-uniform around the configured one)."""
+
+_LN10 = math.log(10.0)
+# Relative margin at the far end of a sight line inside which a robot centre is taken to be the
+# target itself (rounding puts the target's own projection within ~1e-15 of the end).
+_END_MARGIN = 1.0e-9
+# Guard for the squared length of a degenerate (zero-length) line of sight, m^2.
+_MIN_LINK_LEN2_M2 = 1.0e-18
+
+
+# ----------------------------------------------------------------------------------------------
+# Static occluders
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class OcclusionGeometry:
+    """Static geometry that blocks IR lines of sight (walls, box edges, circular obstacles)."""
+
+    segments: np.ndarray
+    """(S, 4) x0, y0, x1, y1 of static line segments (walls, box edges), m."""
+    segment_radius_m: np.ndarray
+    """(S,) half-thickness of each segment, m."""
+    circles: np.ndarray
+    """(C, 3) x, y, radius of static circular obstacles, m."""
+
+    # Derived once here so that `sense` does not redo it every step.
+    _seg_start: np.ndarray = field(init=False, repr=False)  # (S,) complex
+    _seg_edge: np.ndarray = field(init=False, repr=False)  # (S,) complex, end - start
+    _seg_len2: np.ndarray = field(init=False, repr=False)  # (S,) |edge|^2
+    _seg_half_width: np.ndarray = field(init=False, repr=False)  # (S,) radius * |edge|
+    _disc_centre: np.ndarray = field(init=False, repr=False)  # (D,) complex
+    _disc_radius: np.ndarray = field(init=False, repr=False)  # (D,)
+    _bounds: np.ndarray = field(init=False, repr=False)  # (4, S + D) x_lo, y_lo, -x_hi, -y_hi
+
+    def __post_init__(self) -> None:
+        segments = _as_table(self.segments, 4, "segments")
+        radius = np.array(self.segment_radius_m, dtype=np.float64).reshape(-1)
+        circles = _as_table(self.circles, 3, "circles")
+        if radius.shape != (segments.shape[0],):
+            raise ValueError(
+                f"OcclusionGeometry.segment_radius_m has shape {radius.shape}; "
+                f"expected ({segments.shape[0]},), one radius per segment"
+            )
+        if np.any(radius < 0) or np.any(circles[:, 2] <= 0):
+            raise ValueError("OcclusionGeometry: segment radii must be >= 0 and circle radii > 0")
+        start = segments[:, 0] + 1j * segments[:, 1]
+        edge = (segments[:, 2] + 1j * segments[:, 3]) - start
+        # A thick segment is a capsule: the rectangle around it is tested in `_blocked_by_segments`,
+        # its round ends are tested as discs together with the circles.  Walls share corners, so
+        # duplicate ends are dropped.
+        thick = radius > 0
+        ends = np.concatenate([segments[thick, :2], segments[thick, 2:]])
+        end_radius = np.concatenate([radius[thick], radius[thick]])
+        discs = np.unique(np.vstack([circles, np.column_stack([ends, end_radius])]), axis=0)
+        seg_lo = np.minimum(segments[:, :2], segments[:, 2:]) - radius[:, None]
+        seg_hi = np.maximum(segments[:, :2], segments[:, 2:]) + radius[:, None]
+        bounds = np.vstack(
+            [
+                np.hstack([seg_lo, -seg_hi]),
+                np.hstack([discs[:, :2] - discs[:, 2:], -(discs[:, :2] + discs[:, 2:])]),
+            ]
+        ).T.copy()
+        derived = {
+            "segments": segments,
+            "segment_radius_m": radius,
+            "circles": circles,
+            "_seg_start": start,
+            "_seg_edge": edge,
+            "_seg_len2": np.abs(edge) ** 2,
+            "_seg_half_width": radius * np.abs(edge),
+            "_disc_centre": discs[:, 0] + 1j * discs[:, 1],
+            "_disc_radius": discs[:, 2].copy(),
+            "_bounds": bounds,
+        }
+        for name, value in derived.items():
+            value.setflags(write=False)
+            object.__setattr__(self, name, value)
+
+    def _near(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Masks of the segments and discs whose bounding boxes meet the box ``lo``-``hi``.
+
+        Nothing outside the bounding box of all sight-line endpoints can block one of them;
+        for a swarm inside the arena this removes the border walls from the per-link tests.
+        """
+        near = (self._bounds <= np.concatenate([hi, -lo])[:, None]).all(axis=0)
+        n_seg = self._seg_start.shape[0]
+        return near[:n_seg], near[n_seg:]
+
+
+def _as_table(value: object, width: int, name: str) -> np.ndarray:
+    table = np.array(value, dtype=np.float64)
+    if table.size == 0:
+        return np.zeros((0, width))
+    if table.ndim != 2 or table.shape[1] != width or not np.all(np.isfinite(table)):
+        raise ValueError(
+            f"OcclusionGeometry.{name} has shape {table.shape}; expected finite (n, {width})"
+        )
+    return table
+
+
+def occlusion_geometry(arena: ArenaConfig) -> OcclusionGeometry:
+    """The static IR occluders of ``arena``: its 4 border walls, box edges and circles."""
+    w, h = arena.width_m, arena.height_m
+    corners = np.array([[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]])
+    segments = [np.hstack([corners, np.roll(corners, -1, axis=0)])]
+    radius = [np.full(4, arena.wall_thickness_m)]
+    circles = []
+    for obstacle in arena.obstacles:
+        cx, cy = obstacle.center_xy_m
+        if obstacle.kind is ObstacleKind.CIRCLE:
+            circles.append([cx, cy, obstacle.radius_m])
+            continue
+        half_x, half_y = obstacle.size_xy_m[0] / 2.0, obstacle.size_xy_m[1] / 2.0
+        local = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]]) * (half_x, half_y)
+        c, s = math.cos(obstacle.angle_rad), math.sin(obstacle.angle_rad)
+        box = local @ np.array([[c, s], [-s, c]]) + (cx, cy)
+        segments.append(np.hstack([box, np.roll(box, -1, axis=0)]))
+        radius.append(np.zeros(4))
+    return OcclusionGeometry(
+        segments=np.vstack(segments),
+        segment_radius_m=np.concatenate(radius),
+        circles=np.array(circles, dtype=np.float64).reshape(-1, 3),
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# Per-episode state
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(eq=False)
+class SensorState:
+    """Per-episode sensor state, created by :func:`init_sensor_state` and mutated by :func:`sense`.
+
+    The link arrays are (N, N + 2), indexed (receiving robot, sender): columns 0..N-1 are the
+    other robots, column N is the robot's own beacon, column N + 1 is scratch (see the module
+    notes).  Use the ``pair_*`` and ``beacon_*`` views rather than the raw columns.
+    """
+
+    n_robots: int
+    """Number of robots N."""
+    shadowing_db: np.ndarray
+    """(N, N + 2) static shadowing per link, dB; the robot-robot block is symmetric."""
+    rssi_estimate_dbm: np.ndarray
+    """(N, N + 2) Kalman estimate x of each link's RSSI, dBm."""
+    rssi_variance_db2: np.ndarray
+    """(N, N + 2) Kalman variance P of each estimate, dB^2 (inf: never observed)."""
+    last_update_step: np.ndarray
+    """(N, N + 2) env step at which each link was last observed (int64)."""
+    bias_wavevectors_radpm: np.ndarray
+    """(M, 2) wave vectors of the magnetometer bias field, rad/m."""
+    bias_phases_rad: np.ndarray
+    """(M,) phases of the bias waves, rad."""
+    bias_amplitudes_rad: np.ndarray
+    """(M,) amplitudes of the bias waves, rad (all 0 = no bias)."""
+
+    _row_offset: np.ndarray = field(init=False, repr=False)  # (N, 1) flat index of each row
+    _beacon_col: np.ndarray = field(init=False, repr=False)  # (N, 1) filled with N
+    _has_bias: bool = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        n = self.n_robots
+        self._row_offset = (np.arange(n, dtype=np.intp) * (n + 2))[:, None]
+        self._beacon_col = np.full((n, 1), n, dtype=np.intp)
+        self._has_bias = bool(np.any(self.bias_amplitudes_rad != 0))
+
+    @property
+    def pair_shadowing_db(self) -> np.ndarray:
+        """(N, N) symmetric static shadowing of the robot-robot links, dB (view)."""
+        return self.shadowing_db[:, : self.n_robots]
+
+    @property
+    def beacon_shadowing_db(self) -> np.ndarray:
+        """(N,) static shadowing of each robot's link to its own beacon, dB (view)."""
+        return self.shadowing_db[:, self.n_robots]
+
+    @property
+    def pair_estimate_dbm(self) -> np.ndarray:
+        """(N, N) Kalman RSSI estimate of robot j's signal at robot i, dBm (view)."""
+        return self.rssi_estimate_dbm[:, : self.n_robots]
+
+    @property
+    def beacon_estimate_dbm(self) -> np.ndarray:
+        """(N,) Kalman RSSI estimate of each robot's own beacon, dBm (view)."""
+        return self.rssi_estimate_dbm[:, self.n_robots]
+
+    @property
+    def pair_variance_db2(self) -> np.ndarray:
+        """(N, N) Kalman variance of the robot-robot estimates, dB^2 (view)."""
+        return self.rssi_variance_db2[:, : self.n_robots]
+
+    @property
+    def beacon_variance_db2(self) -> np.ndarray:
+        """(N,) Kalman variance of the beacon estimates, dB^2 (view)."""
+        return self.rssi_variance_db2[:, self.n_robots]
+
+
+def init_sensor_state(cfg: SensorConfig, n_robots: int, rng: np.random.Generator) -> SensorState:
+    """Fresh sensor state for an episode of ``n_robots``: shadowing, empty filters, bias field.
+
+    With ``cfg.noise`` every draw happens whatever the sigmas are, so changing one noise level
+    does not shift the random numbers of the others; without it nothing is drawn.
+    """
+    n = int(n_robots)
+    if n < 1:
+        raise ValueError(f"init_sensor_state: n_robots = {n_robots!r} must be >= 1")
+    shadowing = np.zeros((n, n + 2))
+    waves = BIAS_FIELD_WAVES
+    wavevectors = np.zeros((waves, 2))
+    phases = np.zeros(waves)
+    amplitudes = np.zeros(waves)
+    if cfg.noise:
+        pair = np.triu(rng.standard_normal((n, n)), 1)
+        shadowing[:, :n] = cfg.rssi_shadowing_db * (pair + pair.T)
+        shadowing[:, n] = cfg.rssi_shadowing_db * rng.standard_normal(n)
+        direction, log_spread, phase = rng.random((3, waves))
+        wavelength = cfg.heading_bias_wavelength_m * BIAS_WAVELENGTH_SPREAD ** (log_spread - 0.5)
+        angle = 2.0 * math.pi * direction
+        direction_xy = np.column_stack([np.cos(angle), np.sin(angle)])
+        wavevectors = (2.0 * math.pi / wavelength)[:, None] * direction_xy
+        phases = 2.0 * math.pi * phase
+        # Distinct plane waves are orthogonal over the plane, each contributing amplitude^2 / 2.
+        amplitudes = np.full(waves, cfg.heading_bias_rms_rad * math.sqrt(2.0 / waves))
+    return SensorState(
+        n_robots=n,
+        shadowing_db=shadowing,
+        rssi_estimate_dbm=np.zeros((n, n + 2)),
+        rssi_variance_db2=np.full((n, n + 2), np.inf),
+        last_update_step=np.zeros((n, n + 2), dtype=np.int64),
+        bias_wavevectors_radpm=wavevectors,
+        bias_phases_rad=phases,
+        bias_amplitudes_rad=amplitudes,
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# Readings
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class Readings:
+    """What the robots sensed in one step (float64 / bool arrays; invalid entries are 0)."""
+
+    heading_rad: np.ndarray
+    """(N,) magnetometer heading, rad, wrapped to (-pi, pi]."""
+    beacon_range_m: np.ndarray
+    """(N,) fused centre distance to the own beacon, m (0 where invalid)."""
+    beacon_bearing_rad: np.ndarray
+    """(N,) bearing of the own beacon in the body frame, rad, wrapped (0 where invalid)."""
+    beacon_valid: np.ndarray
+    """(N,) bool: the own beacon is within radio range."""
+    nbr_range_m: np.ndarray
+    """(N, K) fused centre distance to each listed neighbour, m (0 where invalid)."""
+    nbr_bearing_rad: np.ndarray
+    """(N, K) bearing of each neighbour in the body frame, rad, wrapped (0 where invalid)."""
+    nbr_valid: np.ndarray
+    """(N, K) bool: a neighbour is listed in this slot."""
+    nbr_ir_valid: np.ndarray
+    """(N, K) bool: the IR reading entered the fusion (diagnostic)."""
+    nbr_rssi_range_m: np.ndarray
+    """(N, K) Kalman-filtered RSSI distance, m (diagnostic; 0 where invalid)."""
+    nbr_alpha: np.ndarray
+    """(N, K) weight on the RSSI distance actually used in eq. (1) (diagnostic; 0 where invalid)."""
+
+
+# ----------------------------------------------------------------------------------------------
+# Small pure functions
+# ----------------------------------------------------------------------------------------------
+
+
+def wrap_angle(angle_rad: np.ndarray) -> np.ndarray:
+    """Angles wrapped to (-pi, pi]."""
+    # atan2(y, x) is -pi only for y = -0.0 and x < 0; sin is -0.0 only at -0.0, where cos is 1.
+    return np.arctan2(np.sin(angle_rad), np.cos(angle_rad))
+
+
+def path_loss_rssi_dbm(distance_m: np.ndarray, ref_dbm: float, path_loss_exp: float) -> np.ndarray:
+    """Noise-free log-distance RSSI ``A - 10 n log10(d)`` (d clamped to ``MIN_RSSI_DISTANCE_M``)."""
+    return ref_dbm - 10.0 * path_loss_exp * np.log10(np.maximum(distance_m, MIN_RSSI_DISTANCE_M))
+
+
+def rssi_distance_m(rssi_dbm: np.ndarray, ref_dbm: float, path_loss_exp: float) -> np.ndarray:
+    """Eq. (2): the distance with noise-free RSSI ``rssi_dbm``, ``10 ** ((A - RSSI) / (10 n))``."""
+    return np.exp((ref_dbm - rssi_dbm) * (_LN10 / (10.0 * path_loss_exp)))
+
+
+def steady_state_gain(process_var: float, meas_var: float) -> float:
+    """Gain K of the scalar random-walk filter at steady state (the predicted P solves
+    ``P^2 = Q (P + R)``); 0 when Q = 0."""
+    predicted = (process_var + math.sqrt(process_var**2 + 4.0 * process_var * meas_var)) / 2.0
+    return predicted / (predicted + meas_var)
+
+
+def kalman_memory_steps(process_var: float, meas_var: float) -> float:
+    """How far back, in steps, a settled filter effectively remembers: ``1 / K`` (inf if Q = 0).
+
+    A link unseen for longer than this restarts from its next sample (see `kalman_update`).
+    """
+    gain = steady_state_gain(process_var, meas_var)
+    return math.inf if gain == 0.0 else 1.0 / gain
+
+
+def kalman_update(
+    estimate: np.ndarray,
+    variance: np.ndarray,
+    measurement: np.ndarray,
+    steps_since_update: np.ndarray,
+    process_var: float,
+    meas_var: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One predict + update of scalar random-walk filters (eq. 3); returns (x, P, gain).
+
+    Predict ``P += Q * steps``; update ``K = P / (P + R)``, ``x += K (z - x)``, ``P = (1 - K) P``.
+    A filter never updated (``P = inf``) or not updated for more than
+    :func:`kalman_memory_steps` restarts with ``K = 1``: ``x = z``, ``P = R``.  (The robots have
+    moved since; an estimate older than the filter's own memory would only bias the first
+    readings of a link that comes back into view.)
+    """
+    predicted = variance + process_var * steps_since_update
+    continuing = steps_since_update <= kalman_memory_steps(process_var, meas_var)
+    # R where the filter continues, 0 where it restarts: 1 - that / (P + that) is P / (P + R)
+    # or exactly 1, and a never-seen link gives R / inf = 0, with no inf / inf evaluated.
+    continuing_r = meas_var * continuing
+    gain = 1.0 - continuing_r / (predicted + continuing_r)
+    new_estimate = estimate + gain * (measurement - estimate)
+    # (1 - K) P equals K R; the latter also gives P = R on restart, where P may be inf.
+    return new_estimate, gain * meas_var, gain
+
+
+def heading_bias_rad(state: SensorState, positions_m: np.ndarray) -> np.ndarray:
+    """The magnetometer bias field at ``positions_m`` (..., 2), rad."""
+    phase = np.asarray(positions_m, dtype=np.float64) @ state.bias_wavevectors_radpm.T
+    return np.cos(phase + state.bias_phases_rad) @ state.bias_amplitudes_rad
+
+
+def ir_gap_reading_m(true_gap_m: np.ndarray, cfg: SensorConfig) -> np.ndarray:
+    """Noise-free IR reading of a surface gap: ``min^2 / gap`` below the minimum (fold-back)."""
+    if not cfg.ir_foldback:
+        return true_gap_m
+    folded = cfg.ir_min_range_m**2 / np.maximum(true_gap_m, MIN_IR_GAP_M)
+    return np.where(true_gap_m < cfg.ir_min_range_m, folded, true_gap_m)
+
+
+# ----------------------------------------------------------------------------------------------
+# Line of sight
+# ----------------------------------------------------------------------------------------------
+
+
+def _blocked_by_robots(
+    link: np.ndarray, link_len2: np.ndarray, rel_centre: np.ndarray, radius_m: float
+) -> np.ndarray:
+    """(N, L, C) True where the sight line 0 -> link passes within ``radius_m`` of a robot centre.
+
+    ``link`` (N, L) and ``rel_centre`` (N, C) are complex, relative to the observing robot.  Only
+    centres projecting strictly between the two ends count.  That alone excludes the observer
+    (its centre projects to exactly 0) and, with a relative margin of ``_END_MARGIN``, the
+    link's own target (it projects to the far end up to rounding); a genuine blocker that close
+    to an end would overlap that robot's body.
+    """
+    product = np.conj(link)[:, :, None] * rel_centre[:, None, :]
+    along, across = product.real, product.imag
+    len2 = link_len2[:, :, None]
+    return (
+        (along > 0.0)
+        & (along < (1.0 - _END_MARGIN) * len2)
+        & (across * across < (radius_m * radius_m) * len2)
+    )
+
+
+def _blocked_by_discs(
+    link: np.ndarray, link_len2: np.ndarray, rel_centre: np.ndarray, radius_m: np.ndarray
+) -> np.ndarray:
+    """(N, L, D) True where the sight line 0 -> link comes within ``radius_m`` of a disc centre.
+
+    Unlike `_blocked_by_robots` this is the true point-to-segment distance, so a sight line
+    ending inside a disc (a beacon placed in an obstacle) is blocked too.
+    """
+    link3 = link[:, :, None]
+    along = (np.conj(link3) * rel_centre[:, None, :]).real / link_len2[:, :, None]
+    closest = np.minimum(np.maximum(along, 0.0), 1.0) * link3
+    return np.abs(rel_centre[:, None, :] - closest) < radius_m
+
+
+def _blocked_by_segments(
+    origin: np.ndarray,
+    target: np.ndarray,
+    link: np.ndarray,
+    start: np.ndarray,
+    edge: np.ndarray,
+    len2: np.ndarray,
+    half_width: np.ndarray,
+) -> np.ndarray:
+    """(N, L, S) True where a sight line crosses a segment or ends in the rectangle around it.
+
+    The round ends of thick segments are left to `_blocked_by_discs`: together the two tests
+    find every sight line that comes within the segment's radius.  (A sight line that enters
+    the rectangle and leaves it through a long side crosses the segment; through a short side
+    it passes through an end disc.)
+    """
+    edge_conj = np.conj(edge)
+    target_rel = edge_conj * (target[:, :, None] - start)  # real: along the edge, imag: across
+    origin_rel = origin[:, None] - start
+    origin_across = (edge_conj * origin_rel).imag[:, None, :]
+    link_conj = np.conj(link)[:, :, None]
+    start_side = (link_conj * origin_rel[:, None, :]).imag
+    end_side = (link_conj * (origin_rel - edge)[:, None, :]).imag
+    crossing = (origin_across * target_rel.imag < 0.0) & (start_side * end_side < 0.0)
+    along = target_rel.real
+    inside = (np.abs(target_rel.imag) < half_width) & (along > 0.0) & (along < len2)
+    return crossing | inside
+
+
+def _line_of_sight_blocked(
+    origin: np.ndarray,
+    target: np.ndarray,
+    link: np.ndarray,
+    link_len2: np.ndarray,
+    occluder_idx: np.ndarray,
+    robot_radius_m: float,
+    geometry: OcclusionGeometry,
+    endpoints_m: np.ndarray,
+) -> np.ndarray:
+    """(N, L) True where another robot, a static circle or a static segment blocks the link.
+
+    ``endpoints_m`` (M, 2) holds every sight-line end (robot positions and beacons); static
+    items outside their bounding box are skipped.
+    """
+    if occluder_idx.shape[1]:
+        # Padding (-1) indexes the last robot: checking a real robot that was not listed is
+        # harmless, and the observer and the target exclude themselves (see _blocked_by_robots).
+        robot_rel = origin[occluder_idx] - origin[:, None]
+        blocked = _blocked_by_robots(link, link_len2, robot_rel, robot_radius_m).any(axis=2)
+    else:
+        blocked = np.zeros(link.shape, dtype=bool)
+    if geometry._bounds.shape[1] == 0:
+        return blocked
+    seg_near, disc_near = geometry._near(endpoints_m.min(axis=0), endpoints_m.max(axis=0))
+    if disc_near.any():
+        rel_centre = geometry._disc_centre[disc_near] - origin[:, None]
+        hit = _blocked_by_discs(link, link_len2, rel_centre, geometry._disc_radius[disc_near])
+        blocked |= hit.any(axis=2)
+    if seg_near.any():
+        hit = _blocked_by_segments(
+            origin,
+            target,
+            link,
+            geometry._seg_start[seg_near],
+            geometry._seg_edge[seg_near],
+            geometry._seg_len2[seg_near],
+            geometry._seg_half_width[seg_near],
+        )
+        blocked |= hit.any(axis=2)
+    return blocked
+
+
+# ----------------------------------------------------------------------------------------------
+# The stage
+# ----------------------------------------------------------------------------------------------
+
+
+def _as_complex(points_m: np.ndarray) -> np.ndarray:
+    """(N, 2) float points as an (N,) complex view ``x + 1j y`` (copies only if needed)."""
+    return np.ascontiguousarray(points_m, dtype=np.float64).view(np.complex128)[:, 0]
+
+
+def sense(
+    cfg: SensorConfig,
+    state: SensorState,
+    rng: np.random.Generator,
+    *,
+    positions_m: np.ndarray,
+    headings_rad: np.ndarray,
+    beacon_m: np.ndarray,
+    neighbour_idx: np.ndarray,
+    occluder_idx: np.ndarray,
+    robot_radius_m: float,
+    geometry: OcclusionGeometry,
+    step: int,
+) -> Readings:
+    """Sense one step: beacon and neighbour ranges and bearings, and the heading of every robot.
+
+    ``neighbour_idx`` (N, K) lists the robots to sense (-1 = padding; the caller has applied the
+    radio range); ``occluder_idx`` (N, C) lists robots that may block robot i's lines of sight
+    (-1 = padding; i itself and each link's target are ignored).  ``state`` is updated in place:
+    the Kalman filters of the observed links advance to ``step``, which must not decrease
+    within an episode.
+    """
+    positions = np.ascontiguousarray(positions_m, dtype=np.float64)
+    beacons = np.ascontiguousarray(beacon_m, dtype=np.float64)
+    origin = _as_complex(positions)
+    heading = np.asarray(headings_rad, dtype=np.float64)
+    nbr = np.asarray(neighbour_idx, dtype=np.intp)
+    n, k = nbr.shape
+    if origin.shape[0] != n or state.n_robots != n:
+        raise ValueError(
+            f"sense: {origin.shape[0]} positions, {n} neighbour rows and a state for "
+            f"{state.n_robots} robots must agree"
+        )
+    # Links: columns 0..K-1 are the listed neighbours, column K is the own beacon.
+    target = np.concatenate([origin[nbr], _as_complex(beacons)[:, None]], axis=1)
+    link = target - origin[:, None]
+    dist = np.abs(link)
+    beacon_valid = dist[:, k] <= cfg.comm_range_m
+    link_valid = np.concatenate([nbr >= 0, beacon_valid[:, None]], axis=1)
+
+    if not cfg.noise:
+        return _ideal_readings(cfg, heading, link, dist, link_valid)
+
+    n_links = k + 1
+    # Fixed-size draws, whatever the validity, so the stream depends only on N and K.
+    normal = rng.standard_normal(3 * n * n_links + n)
+    planes = normal[: 3 * n * n_links].reshape(3, n, n_links)
+    fading, ir_noise, bearing_noise = planes[0], planes[1], planes[2]
+    uniform = rng.random((3, n, n_links))
+    uniform_drop, uniform_outlier, uniform_value = uniform[0], uniform[1], uniform[2]
+
+    # RSSI through the per-link Kalman filters; unobserved links write to the scratch column.
+    target_col = np.concatenate([nbr, state._beacon_col], axis=1)
+    flat = state._row_offset + np.where(link_valid, target_col, n + 1)
+    rssi = (
+        path_loss_rssi_dbm(dist, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
+        + state.shadowing_db.reshape(-1)[flat]
+        + cfg.rssi_fading_db * fading
+    )
+    estimates = state.rssi_estimate_dbm.reshape(-1)
+    variances = state.rssi_variance_db2.reshape(-1)
+    last_step = state.last_update_step.reshape(-1)
+    estimate, variance, _ = kalman_update(
+        estimates[flat],
+        variances[flat],
+        rssi,
+        # A step counter that went backwards (a caller bug) must not make a variance negative.
+        np.maximum(step - last_step[flat], 0),
+        cfg.kalman_process_var_db2,
+        cfg.kalman_meas_var_db2,
+    )
+    estimates[flat] = estimate
+    variances[flat] = variance
+    last_step[flat] = step
+    rssi_range = rssi_distance_m(estimate, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
+    log_scale2 = (_LN10 / (10.0 * cfg.rssi_path_loss_exp)) ** 2
+    rssi_var = (rssi_range * rssi_range) * (log_scale2 * (cfg.rssi_shadowing_db**2 + variance))
+
+    # IR on the surface gap: fold-back -> noise -> outlier, then band, dropout, line of sight.
+    surface_offset = np.full(n_links, 2.0 * robot_radius_m)
+    surface_offset[k] = robot_radius_m
+    gap = ir_gap_reading_m(dist - surface_offset, cfg)
+    gap = gap + (cfg.ir_noise_frac * gap) * ir_noise
+    band_low, band_high = cfg.ir_min_range_m, cfg.ir_max_range_m
+    outlier = band_low + (band_high - band_low) * uniform_value
+    gap = np.where(uniform_outlier < cfg.ir_outlier_prob, outlier, gap)
+    ir_ok = (uniform_drop >= cfg.ir_dropout_prob) & (gap >= band_low) & (gap <= band_high)
+    ir_ok &= link_valid
+    if cfg.ir_occlusion:
+        ir_ok &= ~_line_of_sight_blocked(
+            origin,
+            target,
+            link,
+            np.maximum(dist * dist, _MIN_LINK_LEN2_M2),
+            np.asarray(occluder_idx, dtype=np.intp).reshape(n, -1),
+            robot_radius_m,
+            geometry,
+            np.concatenate([positions, beacons]),
+        )
+    ir_range = gap + surface_offset
+    ir_var = (cfg.ir_noise_frac * gap) ** 2
+    # rssi_var > 0 always (P > 0 after any update), so the sum never vanishes.
+    total_var = ir_var + rssi_var
+    if cfg.fusion_gate_sigma > 0:
+        ir_ok &= np.abs(ir_range - rssi_range) <= cfg.fusion_gate_sigma * np.sqrt(total_var)
+    alpha = ir_var / total_var if cfg.fusion is Fusion.INVERSE_VARIANCE else cfg.fusion_alpha
+    alpha = np.where(ir_ok, alpha, 1.0)
+    # This form gives D_RSSI exactly where alpha = 1 (D_IR is always finite).
+    fused = alpha * rssi_range + (1.0 - alpha) * ir_range
+    bearing = wrap_angle(np.angle(link) - heading[:, None] + cfg.bearing_noise_rad * bearing_noise)
+    # Invalid links read 0 everywhere (a multiply by a float mask is the cheapest way).
+    valid = link_valid.astype(np.float64)
+    fused *= valid
+    bearing *= valid
+    rssi_range *= valid
+    alpha *= valid
+
+    sensed_heading = heading + cfg.heading_noise_rad * normal[3 * n * n_links :]
+    if state._has_bias:
+        sensed_heading += heading_bias_rad(state, positions)
+    return Readings(
+        heading_rad=wrap_angle(sensed_heading),
+        beacon_range_m=fused[:, k],
+        beacon_bearing_rad=bearing[:, k],
+        beacon_valid=beacon_valid,
+        nbr_range_m=fused[:, :k],
+        nbr_bearing_rad=bearing[:, :k],
+        nbr_valid=link_valid[:, :k],
+        nbr_ir_valid=ir_ok[:, :k],
+        nbr_rssi_range_m=rssi_range[:, :k],
+        nbr_alpha=alpha[:, :k],
+    )
+
+
+def _ideal_readings(
+    cfg: SensorConfig,
+    heading: np.ndarray,
+    link: np.ndarray,
+    dist: np.ndarray,
+    link_valid: np.ndarray,
+) -> Readings:
+    """Readings of ideal sensors (``noise=False``): exact, and no random number drawn."""
+    k = link.shape[1] - 1
+    valid = link_valid.astype(np.float64)
+    bearing = wrap_angle(np.angle(link) - heading[:, None]) * valid
+    exact = dist * valid
+    # Both sources are exact, so any weight gives the same fused range; report a neutral one.
+    alpha = (cfg.fusion_alpha if cfg.fusion is Fusion.FIXED else 0.5) * valid
+    return Readings(
+        heading_rad=wrap_angle(heading),
+        beacon_range_m=exact[:, k],
+        beacon_bearing_rad=bearing[:, k],
+        beacon_valid=link_valid[:, k],
+        nbr_range_m=exact[:, :k],
+        nbr_bearing_rad=bearing[:, :k],
+        nbr_valid=link_valid[:, :k],
+        nbr_ir_valid=link_valid[:, :k],
+        nbr_rssi_range_m=exact[:, :k],
+        nbr_alpha=alpha[:, :k],
+    )

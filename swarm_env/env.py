@@ -247,7 +247,7 @@ class SwarmEnv(ParallelEnv):
         prox = self._proximity
         near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m)
         contacts, _ = world.pop_contacts()
-        deviation = float(np.mean(slot_distance))
+        deviation = float(slot_distance.sum()) / len(slot_distance)
         success = deviation < cfg.metrics.convergence_tol_m
         terminated = cfg.episode.terminate_on_success and success
         truncated = self._step_count >= cfg.episode.max_cycles

@@ -306,6 +306,8 @@ class NearMissTracker:
         A pair event counts for both of its robots, so the team count of the step is
         ``result.sum() // 2`` (also accumulated in :attr:`total_events`).
         """
+        if len(pairs) == 0 and self._disarmed.size == 0:  # the common case: nobody close
+            return np.zeros(self.n_robots, dtype=np.int64)
         pair_idx, dist = _pair_array(pairs, pair_dist_m, self.n_robots)
         lo = np.minimum(pair_idx[:, 0], pair_idx[:, 1])
         hi = np.maximum(pair_idx[:, 0], pair_idx[:, 1])

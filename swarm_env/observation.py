@@ -129,7 +129,7 @@ def build_observations(
     """
     n = readings.heading_rad.shape[0]
     s = layout.slices
-    obs = np.empty((n, layout.size), dtype=np.float64)
+    obs = np.empty((n, layout.size), dtype=np.float32)
     sin_h, cos_h = np.sin(readings.heading_rad), np.cos(readings.heading_rad)
     sin_b, cos_b = np.sin(readings.beacon_bearing_rad), np.cos(readings.beacon_bearing_rad)
     beacon_valid = readings.beacon_valid
@@ -156,4 +156,4 @@ def build_observations(
     obs[:, s["nbr_valid"]] = valid
     obs[:, s["nbr_same_node"]] = same_node & valid
     low, high = layout.bounds
-    return np.clip(obs, low, high).astype(np.float32)
+    return np.clip(obs, low, high, out=obs)

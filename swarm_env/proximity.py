@@ -6,6 +6,7 @@ Small swarms use a dense distance matrix (cheaper than building a tree); larger 
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,33 +43,51 @@ def query(
     n = positions_m.shape[0]
     k_candidates = min(n - 1, n_neighbours + _EXTRA_OCCLUDERS)
     if n <= _DENSE_MAX_ROBOTS:
-        delta = positions_m[:, None, :] - positions_m[None, :, :]
-        dist = np.sqrt(np.sum(delta * delta, axis=2))
-        np.fill_diagonal(dist, np.inf)
+        points = positions_m[:, 0] + 1j * positions_m[:, 1]
+        dist = np.abs(points[:, None] - points[None, :])
+        dist.flat[:: n + 1] = np.inf
         order = np.argsort(dist, axis=1, kind="stable")[:, :k_candidates]
-        cand_dist = np.take_along_axis(dist, order, axis=1)
-        i, j = np.nonzero(np.triu(dist <= pair_radius_m, 1))
-        pairs = np.stack([i, j], axis=1)
-        pair_dist = dist[i, j]
+        cand_dist = dist[_row_index(n), order]
+        upper_pairs = _upper_pairs(n)
+        upper_dist = dist[upper_pairs[:, 0], upper_pairs[:, 1]]
+        close = upper_dist <= pair_radius_m
+        pairs, pair_dist = upper_pairs[close], upper_dist[close]
     else:
         tree = cKDTree(positions_m)
         cand_dist, order = tree.query(positions_m, k=k_candidates + 1)
-        cand_dist, order = cand_dist[:, 1:], order[:, 1:]
-        pairs = tree.query_pairs(pair_radius_m, output_type="ndarray").astype(np.intp)
-        pairs = pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))] if len(pairs) else pairs.reshape(0, 2)
+        cand_dist, order = cand_dist[:, 1:], order[:, 1:].astype(np.intp)
+        pairs = tree.query_pairs(pair_radius_m, output_type="ndarray").astype(np.intp).reshape(-1, 2)
+        pairs = pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
         pair_dist = np.linalg.norm(positions_m[pairs[:, 0]] - positions_m[pairs[:, 1]], axis=1)
-    neighbour_idx = np.full((n, n_neighbours), -1, dtype=np.intp)
-    neighbour_dist = np.full((n, n_neighbours), np.inf)
     k = min(n_neighbours, k_candidates)
     in_range = cand_dist[:, :k] <= comm_range_m
-    neighbour_idx[:, :k] = np.where(in_range, order[:, :k], -1)
-    neighbour_dist[:, :k] = np.where(in_range, cand_dist[:, :k], np.inf)
+    neighbour_idx = np.where(in_range, order[:, :k], -1)
+    neighbour_dist = np.where(in_range, cand_dist[:, :k], np.inf)
+    if k < n_neighbours:  # fewer robots than neighbour slots: pad
+        pad = n_neighbours - k
+        neighbour_idx = np.pad(neighbour_idx, ((0, 0), (0, pad)), constant_values=-1)
+        neighbour_dist = np.pad(neighbour_dist, ((0, 0), (0, pad)), constant_values=np.inf)
     nearest = cand_dist[:, 0] if k_candidates > 0 else np.full(n, np.inf)
     return Proximity(
         neighbour_idx=neighbour_idx,
         neighbour_dist_m=neighbour_dist,
-        occluder_idx=order.astype(np.intp) if k_candidates > 0 else np.full((n, 0), -1, dtype=np.intp),
-        close_pairs=pairs.reshape(-1, 2).astype(np.intp),
+        occluder_idx=order if k_candidates > 0 else np.full((n, 0), -1, dtype=np.intp),
+        close_pairs=pairs,
         close_dist_m=pair_dist,
         nearest_dist_m=nearest,
     )
+
+
+@functools.lru_cache(maxsize=16)
+def _upper_pairs(n: int) -> np.ndarray:
+    """(n (n - 1) / 2, 2) index pairs i < j in row-major order (cached per swarm size)."""
+    pairs = np.stack(np.triu_indices(n, 1), axis=1).astype(np.intp)
+    pairs.flags.writeable = False
+    return pairs
+
+
+@functools.lru_cache(maxsize=16)
+def _row_index(n: int) -> np.ndarray:
+    rows = np.arange(n, dtype=np.intp)[:, None]
+    rows.flags.writeable = False
+    return rows

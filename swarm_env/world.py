@@ -154,20 +154,28 @@ class World:
         pmb.get_space_bodies(self.space, pmb.BodyFields.BODY_ID, ids)
         native_ids = np.frombuffer(ids.int_buf(), dtype=np.int64)
         row_of_id = {int(body_id): row for row, body_id in enumerate(native_ids)}
-        self._robot_rows = np.array([row_of_id[b.id] for b in self._robot_bodies], dtype=np.intp)
         self._n_bodies = len(native_ids)
         controls = [b for b in self.space.bodies if b.body_type == pymunk.Body.KINEMATIC]
-        self._control_rows = np.array([row_of_id[b.id] for b in controls], dtype=np.intp)
+        self._robot_rows = _as_slice([row_of_id[b.id] for b in self._robot_bodies])
+        self._control_rows = _as_slice([row_of_id[b.id] for b in controls])
+        self._make_buffers()
+
+    def _make_buffers(self) -> None:
+        # Persistent arrays bound to pymunk buffers once: each substep fills them in place.
         self._buffer = pmb.Buffer()
+        self._write_values = np.zeros((self._n_bodies, 3))
+        self._write_buffer = pmb.Buffer()
+        self._write_buffer.set_float_buf(self._write_values.reshape(-1))
 
     def __getstate__(self) -> dict:
         state = self.__dict__.copy()
-        del state["_buffer"]  # cffi buffers do not pickle; rebuilt on load
+        for name in ("_buffer", "_write_buffer"):  # cffi buffers do not pickle; rebuilt on load
+            del state[name]
         return state
 
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
-        self._buffer = pmb.Buffer()
+        self._make_buffers()
 
     # -- contact events --------------------------------------------------------------------
 
@@ -210,34 +218,35 @@ class World:
         """Drive the control bodies at the commanded unicycle velocities for one substep."""
         rows = self._read_all()
         headings = rows[self._robot_rows, 0]
-        velocities = rows[:, 3:6].copy()  # vx, vy, omega of every body; dynamic rows unchanged
+        velocities = self._write_values
+        velocities[:] = rows[:, 3:6]  # dynamic rows keep their own velocities
         control = self._control_rows
         velocities[control, 0] = speed_mps * np.cos(headings)
         velocities[control, 1] = speed_mps * np.sin(headings)
         velocities[control, 2] = turn_rate_radps
-        self._write(_VELOCITY_FIELDS, velocities)
+        pmb.set_space_bodies(self.space, _VELOCITY_FIELDS, self._write_buffer)
         self.space.step(self._physics.substep_s)
 
     def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray) -> None:
         """Apply forward force and torque per robot, plus lateral wheel grip, for one substep."""
         rows = self._read_all()[self._robot_rows]
-        heading = rows[:, 0]
-        forward = np.stack([np.cos(heading), np.sin(heading)], axis=1)
-        lateral = np.stack([-forward[:, 1], forward[:, 0]], axis=1)
-        lateral_speed = np.einsum("ij,ij->i", rows[:, 3:5], lateral)
+        cos_h, sin_h = np.cos(rows[:, 0]), np.sin(rows[:, 0])
+        lateral_speed = -sin_h * rows[:, 3] + cos_h * rows[:, 4]
         mass = self._masses_kg
         # Force that cancels the sideways slip within one substep, bounded by the tyres' grip.
         grip_limit = mass * _LATERAL_GRIP_MPS2
         grip = np.clip(-mass * lateral_speed / self._physics.substep_s, -grip_limit, grip_limit)
-        force = forward * force_n[:, None] + lateral * grip[:, None]
-        forces = np.zeros((self._n_bodies, 3))
-        forces[self._robot_rows, 0:2] = force
-        forces[self._robot_rows, 2] = torque_nm
-        self._write(_FORCE_FIELDS, forces)
+        forces = self._write_values
+        robots = self._robot_rows
+        forces[robots, 0] = cos_h * force_n - sin_h * grip
+        forces[robots, 1] = sin_h * force_n + cos_h * grip
+        forces[robots, 2] = torque_nm
+        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
         self.space.step(self._physics.substep_s)
 
-    def _write(self, fields: pmb.BodyFields, values: np.ndarray) -> None:
-        data = np.ascontiguousarray(values, dtype=np.float64).ravel()
-        buffer = pmb.Buffer()
-        buffer.set_float_buf(data)
-        pmb.set_space_bodies(self.space, fields, buffer)
+
+def _as_slice(rows: list[int]) -> slice | np.ndarray:
+    """Rows as a slice when they are contiguous (the usual case): cheaper than fancy indexing."""
+    if rows and rows == list(range(rows[0], rows[0] + len(rows))):
+        return slice(rows[0], rows[0] + len(rows))
+    return np.asarray(rows, dtype=np.intp)

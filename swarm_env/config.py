@@ -848,3 +848,40 @@ def _convert(hint: Any, value: Any, where: str) -> Any:
         item_hint = args[0] if args else Any
         return tuple(_convert(item_hint, v, where) for v in value)
     return value
+
+
+def reference_markdown() -> str:
+    """Markdown tables of every config field with its default and docstring (docs/config.md)."""
+    import ast
+    import inspect
+    import sys
+
+    module = sys.modules[__name__]
+    tree = ast.parse(inspect.getsource(module))
+    docs: dict[tuple[str, str], str] = {}
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef):
+            for here, after in zip(node.body, node.body[1:]):
+                if isinstance(here, ast.AnnAssign) and isinstance(after, ast.Expr):
+                    docs[(node.name, here.target.id)] = str(after.value.value).strip()
+    lines = [
+        "# Configuration reference",
+        "",
+        "Generated from `swarm_env/config.py` by `swarm_env.config.reference_markdown()`; every field can be",
+        "overridden by its flat name: `swarm_env.parallel_env(scenario, **{field: value})`.",
+    ]
+    for section, cls in _SECTIONS.items():
+        lines += ["", f"## `{section}` ({cls.__name__})", "", "| field | default | meaning |", "|---|---|---|"]
+        for f in dataclasses.fields(cls):
+            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
+            shown = _to_plain(default)
+            if isinstance(shown, float):
+                shown = f"{shown:.6g}"
+            text = docs.get((cls.__name__, f.name), "").replace("|", "\\|")
+            lines.append(f"| `{f.name}` | `{shown}` | {text} |")
+    lines += ["", "Node specs (`formation.nodes`) are `NodeSpec` entries:", "", "| field | default | meaning |", "|---|---|---|"]
+    for f in dataclasses.fields(NodeSpec):
+        text = docs.get(("NodeSpec", f.name), "").replace("|", "\\|")
+        lines.append(f"| `{f.name}` | `{_to_plain(f.default)}` | {text} |")
+    return "\n".join(lines) + "\n"
+

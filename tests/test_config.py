@@ -143,3 +143,12 @@ def test_triangle_of_three_is_equilateral_with_the_spacing():
     d = np.linalg.norm(offsets[:, None] - offsets[None], axis=2)
     assert np.allclose(d[np.triu_indices(3, 1)], 0.3)
     assert np.allclose(offsets.mean(axis=0), 0.0, atol=1e-12)
+
+
+def test_docs_config_reference_is_up_to_date():
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "docs" / "config.md"
+    assert path.read_text() == C.reference_markdown(), (
+        "regenerate: python -c \"from swarm_env.config import reference_markdown as r; print(r(), end='')\" > docs/config.md"
+    )

@@ -9,8 +9,8 @@
 | `moving_four_nodes_10` | 10 | 4  | `four_nodes_10` whose beacons circle the arena centre at 0.03 m/s |
 
 ``scenario_config(name, n_robots=k)`` scales any preset: fewer robots are dealt out over the
-preset's nodes; more robots tile copies of the preset's formation on a grid, and the arena grows
-to hold them.
+preset's nodes; more robots tile copies of the preset's formation on a grid, the arena grows to
+hold them, and slots are assigned by the Hungarian method on the initial positions.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from collections.abc import Callable
 
 from .config import (
     ArenaConfig,
+    Assignment,
     FormationConfig,
     NodeSpec,
     Shape,
@@ -157,10 +158,13 @@ def scale(config: SwarmConfig, n_robots: int) -> SwarmConfig:
     tiled_nodes = tuple(_resize(n, c) for n, c in zip(tiled, counts) if c > 0)
     arena = dataclasses.replace(config.arena, width_m=cols * width, height_m=rows * height, obstacles=())
     margin = 0.2
+    # Robots spawn anywhere in the grown arena, so they take the nearest free slots (Hungarian):
+    # with index assignment most would start beyond radio range of their own beacon.
     formation = dataclasses.replace(
         config.formation,
         nodes=tiled_nodes,
         spawn_region_m=(margin, margin, arena.width_m - margin, arena.height_m - margin),
+        assignment=Assignment.HUNGARIAN,
     )
     return dataclasses.replace(config, arena=arena, formation=formation)
 

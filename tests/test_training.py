@@ -1,0 +1,270 @@
+"""Training stack: the SB3 adapter, SuperSuit's conversion, swarm-train and the policy loader."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+pytest.importorskip("stable_baselines3")
+pytest.importorskip("torch")
+
+import swarm_env  # noqa: E402
+from stable_baselines3 import PPO  # noqa: E402
+from training import train as train_cli  # noqa: E402
+from training.policies import PolicyLayoutError, load_policy  # noqa: E402
+from training.sb3_adapter import SwarmVecEnv, copy_seeds, make_supersuit_vec_env  # noqa: E402
+
+BIN = Path(sys.executable).parent
+TINY_PPO = dict(n_steps=16, batch_size=32, n_epochs=1, device="cpu")
+
+
+def _cfg(scenario="one_node_4", **overrides):
+    return swarm_env.make_config(scenario, **{"max_cycles": 30, **overrides})
+
+
+def _script(name: str) -> list[str]:
+    path = BIN / name
+    if path.exists():
+        return [str(path)]
+    found = shutil.which(name)
+    return [found] if found else []
+
+
+# ------------------------------------------------------------------------------------------------
+# swarm-train end to end (one tiny run shared by several tests)
+# ------------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("runs") / "tiny"
+    command = _script("swarm-train")
+    assert command, "the swarm-train console script is not installed (pip install -e .)"
+    result = subprocess.run(
+        [*command, "--scenario", "one_node_4", "--algo", "ppo", "--timesteps", "512", "--seed", "0",
+         "--n-envs", "2", "--out", str(out), "--set", "max_cycles=40", "--hp", "ppo.n_steps=32",
+         "--hp", "ppo.batch_size=64", "--hp", "eval.episodes=1"],
+        capture_output=True, text=True, timeout=240,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "env-steps/s" in result.stdout and "env share" in result.stdout
+    assert "512/512" in result.stderr  # the tqdm progress bar ran to the end
+    return out
+
+
+def test_swarm_train_writes_the_run_folder(run_dir):
+    for name in ("config.yml", "args.yml", "command.txt", "hyperparams.yml", "policy.yml", "model.zip",
+                 "best_model.zip", "vecnormalize.pkl", "best_vecnormalize.pkl", "timing.yml", "evaluations.yml"):
+        assert (run_dir / name).is_file(), name
+    assert any((run_dir / "tb").rglob("events.out.tfevents.*"))
+    config = swarm_env.SwarmConfig.from_yaml((run_dir / "config.yml").read_text())
+    assert config == swarm_env.make_config("one_node_4", max_cycles=40)
+    args = yaml.safe_load((run_dir / "args.yml").read_text())
+    assert args["timesteps"] == 512 and args["n_envs"] == 2 and args["residual"] is False
+    assert (run_dir / "command.txt").read_text().startswith("swarm-train --scenario one_node_4")
+    hp = yaml.safe_load((run_dir / "hyperparams.yml").read_text())
+    assert hp["ppo"]["n_steps"] == 32 and hp["policy"]["activation_fn"] == "tanh"
+    timing = yaml.safe_load((run_dir / "timing.yml").read_text())
+    assert timing["agent_steps"] >= 512 and timing["env_steps"] * 4 == timing["agent_steps"]
+    assert 0.0 < timing["env_fraction"] < 1.0 and timing["env_steps_per_s"] > 0
+    evaluations = yaml.safe_load((run_dir / "evaluations.yml").read_text())
+    assert evaluations["evaluations"][-1]["best"] is True
+    policy = yaml.safe_load((run_dir / "policy.yml").read_text())
+    assert policy["observation"]["obs_size"] == swarm_env.parallel_env("one_node_4").obs_layout.size
+
+
+def test_swarm_eval_runs_the_saved_model(run_dir):
+    command = _script("swarm-eval")
+    if not command:
+        pytest.skip("swarm-eval console script not installed yet (evaluation engineer's entry point)")
+    result = subprocess.run(
+        [*command, "--policy", f"ppo:{run_dir / 'model.zip'}", "--policy", "zero", "--scenario", "one_node_4",
+         "--episodes", "2", "--set", "max_cycles=40"],
+        capture_output=True, text=True, timeout=240,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "ppo:" in result.stdout
+
+
+def test_loader_is_registered_and_acts(run_dir):
+    import training.sb3_adapter  # noqa: F401  (rollout.LOADER_MODULES["ppo"] imports this)
+    from training import rollout
+
+    assert rollout.POLICY_LOADERS["ppo"] is load_policy
+    env = swarm_env.parallel_env("four_nodes_10")  # 10 robots, same layout: a per-robot policy runs
+    obs, _ = env.reset(seed=3)
+    controller = load_policy(str(run_dir / "model.zip"), env)
+    controller.reset(env.num_agents_total, seed=3)
+    batch = np.stack([obs[a] for a in env.agents])
+    first, second = controller.act(batch), controller.act(batch)
+    assert first.shape == (10, 2) and first.dtype == np.float32
+    assert np.array_equal(first, second) and np.all(np.abs(first) <= 1.0)
+
+
+def test_layout_mismatch_fails_clearly(run_dir):
+    env = swarm_env.parallel_env("one_node_4", n_neighbours=4)
+    with pytest.raises(PolicyLayoutError, match=r"n_neighbours 6 \(model\) != 4 \(env\)"):
+        load_policy(str(run_dir / "model.zip"), env)
+
+
+# ------------------------------------------------------------------------------------------------
+# The adapter
+# ------------------------------------------------------------------------------------------------
+
+
+def _weights(model) -> np.ndarray:
+    return np.concatenate([p.detach().numpy().ravel() for p in model.policy.parameters()])
+
+
+def _tiny_learn(seed: int) -> np.ndarray:
+    venv = SwarmVecEnv(_cfg(max_cycles=20), n_copies=2)
+    model = PPO("MlpPolicy", venv, seed=seed, **TINY_PPO)
+    model.learn(64)
+    venv.close()
+    return _weights(model)
+
+
+def test_same_seed_same_weights_different_seed_different_weights():
+    a, b, c = _tiny_learn(1), _tiny_learn(1), _tiny_learn(2)
+    assert np.array_equal(a, b)
+    assert not np.allclose(a, c)
+
+
+def test_copies_get_distinct_reproducible_seeds():
+    seeds = copy_seeds(7, 4)
+    assert len(set(seeds)) == 4 and seeds == copy_seeds(7, 4)
+    assert not set(seeds) & set(copy_seeds(8, 4))  # neighbouring run seeds share no copy seed
+    venv = SwarmVecEnv(_cfg(), n_copies=3, seed=7)
+    obs = venv.reset().reshape(3, 4, -1)
+    assert not np.array_equal(obs[0], obs[1]) and not np.array_equal(obs[1], obs[2])
+    again = SwarmVecEnv(_cfg(), n_copies=3)
+    assert venv.seed(7)[0] == again.seed(7)[0] == copy_seeds(7, 3)[0]
+    assert np.array_equal(again.reset(), venv.reset())
+
+
+def test_worker_processes_give_the_same_data():
+    cfg = _cfg(max_cycles=12)
+    local, remote = SwarmVecEnv(cfg, 3, seed=5), SwarmVecEnv(cfg, 3, seed=5, workers=2)
+    try:
+        assert np.array_equal(local.reset(), remote.reset())
+        rng = np.random.default_rng(0)
+        for _ in range(15):  # crosses an auto-reset
+            actions = rng.uniform(-1, 1, (12, 2)).astype(np.float32)
+            a, b = local.step(actions), remote.step(actions)
+            for x, y in zip(a[:3], b[:3]):
+                assert np.array_equal(x, y)
+    finally:
+        remote.close()
+
+
+def test_time_limit_sets_truncation_and_terminal_observation():
+    venv = SwarmVecEnv(_cfg(max_cycles=5), n_copies=2, seed=0)
+    venv.reset()
+    zeros = np.zeros((8, 2), dtype=np.float32)
+    for _ in range(4):
+        _, _, dones, infos = venv.step(zeros)
+        assert not dones.any() and all(not info for info in infos)
+    obs, _, dones, infos = venv.step(zeros)
+    assert dones.all()
+    assert all(info["TimeLimit.truncated"] is True for info in infos)
+    terminal = np.stack([info["terminal_observation"] for info in infos])
+    assert terminal.shape == obs.shape and not np.array_equal(terminal, obs)  # obs is the next episode's
+    assert all(info["episode"]["l"] == 5 for info in infos)
+    teams = [info["team"] for info in infos if "team" in info]
+    assert len(teams) == 2 and all(t["length"] == 5 and t["deviation_m"] > 0 for t in teams)
+
+
+def test_success_termination_is_not_a_truncation():
+    venv = SwarmVecEnv(_cfg(terminate_on_success=True, convergence_tol_m=100.0), n_copies=1, seed=0)
+    venv.reset()
+    _, _, dones, infos = venv.step(np.zeros((4, 2), dtype=np.float32))
+    assert dones.all() and all(info["TimeLimit.truncated"] is False for info in infos)
+
+
+def test_residual_mode_adds_the_scaled_policy_to_the_controller():
+    cfg = _cfg(activation="simultaneous")
+    venv = SwarmVecEnv(cfg, n_copies=1, seed=0, reference="zero", residual_scale=0.25)
+    venv.reset()
+    venv.step(np.ones((4, 2), dtype=np.float32))
+    (commands,) = venv.get_attr("commands", indices=[0])
+    np.testing.assert_allclose(commands.normalised, 0.25)
+
+    from baselines import REGISTRY, make_controller
+
+    if "potential-field" not in REGISTRY:
+        pytest.skip("potential-field controller not registered yet")
+    venv = SwarmVecEnv(cfg, n_copies=1, seed=0, reference="potential-field", residual_scale=0.5)
+    obs = venv.reset()
+    env = swarm_env.SwarmEnv(cfg)
+    controller = make_controller("potential-field", env.obs_layout, cfg)
+    controller.reset(4, seed=None)
+    expected = np.clip(controller.act(obs) + 0.5 * 0.4, -1, 1)
+    venv.step(np.full((4, 2), 0.4, dtype=np.float32))
+    (commands,) = venv.get_attr("commands", indices=[0])
+    np.testing.assert_allclose(commands.normalised, expected, atol=1e-6)
+
+
+def test_supersuit_conversion_trains_a_few_ppo_steps():
+    cfg = _cfg(max_cycles=10)
+    venv = make_supersuit_vec_env(cfg, n_copies=2)
+    model = PPO("MlpPolicy", venv, seed=0, **TINY_PPO)  # seed= works through SuperSuitFixes
+    model.learn(64)
+    assert model.num_timesteps >= 64
+    venv.reset()
+    for _ in range(10):
+        _, _, dones, infos = venv.step(np.zeros((venv.num_envs, 2), dtype=np.float32))
+    assert dones.all() and all(info["TimeLimit.truncated"] for info in infos)
+    assert all("terminal_observation" in info for info in infos)
+
+
+# ------------------------------------------------------------------------------------------------
+# Hyperparameters and behaviour cloning
+# ------------------------------------------------------------------------------------------------
+
+
+def test_hyperparams_merge_and_reject_unknown_keys(tmp_path):
+    hp = train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("ppo.n_epochs", 3)])
+    assert hp["ppo"]["n_epochs"] == 3 and hp["ppo"]["batch_size"] == 512  # scenario key over default
+    with pytest.raises(ValueError, match="unknown key 'n_epoch'"):
+        train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("ppo.n_epoch", 3)])
+    bad = tmp_path / "bad.yml"
+    bad.write_text("default:\n  ppo: {learning_rate: 'lambda f: f', clip_range: 0.2}\n  policy: {activation_fn: tanh}\n")
+    with pytest.raises(ValueError, match="plain number"):
+        train_cli.load_hyperparams(bad, "one_node_4")
+
+
+def test_behaviour_cloning_fits_the_reference():
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from baselines import REGISTRY
+
+    reference = "potential-field" if "potential-field" in REGISTRY else "random"
+    cfg = _cfg(max_cycles=25)
+    hp = train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4")
+    venv = VecNormalize(SwarmVecEnv(cfg, n_copies=2), norm_reward=False)
+    model = PPO("MlpPolicy", venv, seed=0, **TINY_PPO)
+    info = train_cli.behaviour_clone(model, venv, cfg, 2, reference, 60, hp, seed=0)
+    assert info["samples"] == 2 * 25 * 4
+    assert info["action_mse_last"] < info["action_mse_first"]
+    assert np.allclose(model.policy.log_std.detach().numpy(), hp["bc"]["log_std_init"])
+
+
+def test_residual_run_folder_loads_as_controller_plus_scaled_policy(run_dir, tmp_path):
+    residual_dir = tmp_path / "residual"
+    shutil.copytree(run_dir, residual_dir, ignore=shutil.ignore_patterns("tb"))
+    args = yaml.safe_load((residual_dir / "args.yml").read_text())
+    args.update(residual=True, reference="zero", residual_scale=0.5)
+    (residual_dir / "args.yml").write_text(yaml.safe_dump(args))
+    env = swarm_env.parallel_env("one_node_4")
+    obs, _ = env.reset(seed=0)
+    batch = np.stack([obs[a] for a in env.agents])
+    plain = load_policy(str(run_dir / "model.zip"), env)
+    residual = load_policy(str(residual_dir / "model.zip"), env)
+    residual.reset(4, seed=0)
+    np.testing.assert_allclose(residual.act(batch), 0.5 * plain.act(batch), atol=1e-6)

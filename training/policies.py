@@ -1,0 +1,254 @@
+"""Learned policies as controllers: a saved PPO run folder -> :class:`baselines.base.Controller`.
+
+``load_policy("runs/NAME/model.zip", env)`` returns a controller that
+
+1. checks that ``env``'s observation layout is the one the model was trained on (size, field
+   names and ``n_neighbours``, stored in the run folder's ``policy.yml``; for run folders without
+   it, derived from ``config.yml``) and raises :class:`PolicyLayoutError` naming both otherwise.
+   The policy is per robot, so a different robot count with the same layout (e.g. zero-shot on
+   ``dense_20``) is fine;
+2. normalises observations with the saved ``VecNormalize`` statistics that belong to the model
+   file (``model.zip`` -> ``vecnormalize.pkl``, ``best_model.zip`` -> ``best_vecnormalize.pkl``);
+3. takes the deterministic PPO action (the Gaussian mean, clipped to [-1, 1], as ``model.predict(obs,
+   deterministic=True)`` gives it);
+4. if the run was residual (``args.yml``: ``residual: true``), adds it, scaled by the run's
+   ``residual_scale``, to the reference controller's action on the same observation and clips:
+   ``clip(reference(obs) + scale * policy(obs), -1, 1)``, exactly as in training.
+
+Importing this module registers :func:`load_policy` as ``training.rollout.POLICY_LOADERS["ppo"]``
+(so ``swarm-eval --policy ppo:runs/NAME/model.zip`` works).
+"""
+
+from __future__ import annotations
+
+import pickle
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from swarm_env import ObsLayout, SwarmConfig, SwarmEnv, metrics
+
+__all__ = [
+    "POLICY_FILE",
+    "PPOController",
+    "PolicyLayoutError",
+    "layout_record",
+    "load_policy",
+    "rollout_summary",
+    "stats_path_for",
+]
+
+POLICY_FILE = "policy.yml"
+"""Run-folder file with the observation layout (and action semantics) the model expects."""
+
+
+class PolicyLayoutError(ValueError):
+    """The env's observation layout differs from the one a saved model was trained on."""
+
+
+def layout_record(layout: ObsLayout) -> dict[str, Any]:
+    """What a model depends on in the observation layout (written to ``policy.yml``)."""
+    return {
+        "obs_size": int(layout.size),
+        "n_neighbours": int(layout.n_neighbours),
+        "obs_fields": list(layout.names),
+        "range_bound_m": float(layout.range_bound_m),
+        "vector_bound_m": float(layout.vector_bound_m),
+    }
+
+
+def stats_path_for(model_path: Path) -> Path:
+    """The ``VecNormalize`` statistics saved with ``model_path`` (``<prefix>vecnormalize.pkl``)."""
+    name = model_path.name
+    prefix = name[: -len("model.zip")] if name.endswith("model.zip") else f"{model_path.stem}_"
+    return model_path.with_name(f"{prefix}vecnormalize.pkl")
+
+
+def check_layout(expected: dict[str, Any], layout: ObsLayout, model_path: Path | str) -> None:
+    """Raise :class:`PolicyLayoutError` unless ``layout`` matches the stored ``expected`` one."""
+    actual = layout_record(layout)
+    problems = []
+    for key in ("obs_size", "n_neighbours"):
+        if int(expected[key]) != actual[key]:
+            problems.append(f"{key} {expected[key]} (model) != {actual[key]} (env)")
+    if list(expected["obs_fields"]) != actual["obs_fields"]:
+        problems.append("observation field names/order differ")
+    if problems:
+        raise PolicyLayoutError(
+            f"cannot run the model {str(model_path)!r} on this env: it was trained on observations of size "
+            f"{expected['obs_size']} with n_neighbours={expected['n_neighbours']}, but the env gives size "
+            f"{actual['obs_size']} with n_neighbours={actual['n_neighbours']} ({'; '.join(problems)}). "
+            f"Build the env with n_neighbours={expected['n_neighbours']} (e.g. --set n_neighbours="
+            f"{expected['n_neighbours']}); a different robot count with the same layout is fine."
+        )
+
+
+class PPOController:
+    """A PPO policy (shared by all robots) behind the Controller interface.
+
+    ``obs_stats`` is ``(mean, var, clip_obs, epsilon)`` from ``VecNormalize`` or None.  With
+    ``reference`` and ``residual_scale`` set, actions are residuals on that controller.
+    """
+
+    def __init__(
+        self,
+        model: Any,
+        *,
+        obs_stats: tuple[np.ndarray, np.ndarray, float, float] | None = None,
+        reference: Any = None,
+        residual_scale: float | None = None,
+        name: str = "ppo",
+    ) -> None:
+        if (reference is None) != (residual_scale is None):
+            raise ValueError("reference and residual_scale go together (both set for a residual policy)")
+        self.model = model
+        self.obs_stats = obs_stats
+        self.reference = reference
+        self.residual_scale = residual_scale
+        self.name = name
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        if self.reference is not None:
+            self.reference.reset(n_robots, seed)
+
+    def normalise(self, obs: np.ndarray) -> np.ndarray:
+        if self.obs_stats is None:
+            return np.asarray(obs, dtype=np.float32)
+        mean, var, clip, eps = self.obs_stats
+        return np.clip((obs - mean) / np.sqrt(var + eps), -clip, clip).astype(np.float32)
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        import torch as th
+
+        obs = np.asarray(obs, dtype=np.float32)
+        with th.no_grad():  # the Gaussian mean: what model.predict(deterministic=True) returns, less overhead
+            action = self.model.policy.get_distribution(th.as_tensor(self.normalise(obs))).get_actions(deterministic=True)
+        action = np.clip(action.numpy().astype(np.float64), -1.0, 1.0)
+        if self.reference is not None:
+            action = np.clip(np.asarray(self.reference.act(obs), dtype=np.float64) + self.residual_scale * action, -1.0, 1.0)
+        return action.astype(np.float32)
+
+
+def _read_yaml(path: Path) -> dict[str, Any]:
+    with open(path, encoding="utf-8") as handle:
+        return yaml.safe_load(handle) or {}
+
+
+def _expected_layout(folder: Path) -> dict[str, Any]:
+    record = folder / POLICY_FILE
+    if record.exists():
+        return _read_yaml(record)["observation"]
+    config_file = folder / "config.yml"
+    if not config_file.exists():
+        raise FileNotFoundError(
+            f"run folder {str(folder)!r} has neither {POLICY_FILE} nor config.yml: cannot tell which "
+            "observation layout the model expects"
+        )
+    config = SwarmConfig.from_yaml(config_file.read_text(encoding="utf-8"))
+    return layout_record(SwarmEnv(config).obs_layout)
+
+
+def load_obs_stats(path: Path) -> tuple[np.ndarray, np.ndarray, float, float] | None:
+    """``(mean, var, clip_obs, epsilon)`` from a saved ``VecNormalize`` (None if absent or off)."""
+    if not path.exists():
+        return None
+    with open(path, "rb") as handle:
+        vecnorm = pickle.load(handle)
+    if not getattr(vecnorm, "norm_obs", True):
+        return None
+    rms = vecnorm.obs_rms
+    return (
+        np.asarray(rms.mean, dtype=np.float32),
+        np.asarray(rms.var, dtype=np.float32),
+        float(vecnorm.clip_obs),
+        float(vecnorm.epsilon),
+    )
+
+
+def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
+    """The saved PPO model at ``path`` as a controller for ``env`` (see the module docstring).
+
+    Sets torch to one intra-op thread for this process: the policy is a small MLP on N rows,
+    for which extra threads only add synchronisation (10x slower on a loaded 2-core machine).
+    """
+    import torch as th
+    from stable_baselines3 import PPO
+
+    th.set_num_threads(1)
+    model_path = Path(path)
+    if model_path.is_dir():
+        model_path = model_path / "model.zip"
+    if not model_path.exists():
+        raise FileNotFoundError(f"no model file at {str(model_path)!r}")
+    folder = model_path.parent
+    check_layout(_expected_layout(folder), env.obs_layout, model_path)
+    model = PPO.load(model_path, device="cpu")
+    if model.observation_space.shape != (env.obs_layout.size,):
+        raise PolicyLayoutError(
+            f"model {str(model_path)!r} takes observations of shape {model.observation_space.shape}, "
+            f"the env gives ({env.obs_layout.size},)"
+        )
+    args = _read_yaml(folder / "args.yml") if (folder / "args.yml").exists() else {}
+    reference = residual_scale = None
+    if args.get("residual"):
+        from baselines import make_controller
+
+        reference = make_controller(args["reference"], env.obs_layout, env.config)
+        residual_scale = float(args["residual_scale"])
+    return PPOController(
+        model,
+        obs_stats=load_obs_stats(stats_path_for(model_path)),
+        reference=reference,
+        residual_scale=residual_scale,
+        name=f"ppo:{model_path}",
+    )
+
+
+def rollout_summary(config: SwarmConfig, controller: Any, seed: int) -> metrics.EpisodeSummary:
+    """One episode of ``controller`` from ``seed``, summarised by the team metrics.
+
+    The same recording and :func:`swarm_env.metrics.summarize_episode` call as the evaluation's
+    ``run_episode``, without keeping the trajectory beyond what the summary needs.
+    """
+    env = SwarmEnv(config)
+    obs, _ = env.reset(seed=seed)
+    agents = env.possible_agents
+    controller.reset(len(agents), seed)
+    positions, slots = [env.positions_m], [env.slots_m]
+    near_miss = collisions = 0
+    min_sep = metrics.min_separation(positions[0])
+    while env.agents:
+        actions = controller.act(np.stack([obs[a] for a in agents]))
+        obs, _, _, _, infos = env.step(dict(zip(agents, actions)))
+        team = infos[agents[0]]
+        near_miss += team["team_near_miss_events"]
+        collisions += team["team_collisions"]
+        min_sep = min(min_sep, team["team_min_separation_m"])
+        positions.append(env.positions_m)
+        slots.append(env.slots_m)
+    summary = metrics.summarize_episode(
+        np.asarray(positions),
+        np.asarray(slots),
+        env.node_of_robot,
+        config.n_nodes,
+        config.physics.dt_s,
+        near_miss_events=near_miss,
+        collisions=collisions,
+        min_separation_m=min_sep,
+        tol_m=config.metrics.convergence_tol_m,
+    )
+    env.close()
+    return summary
+
+
+def _register() -> None:
+    try:
+        from training import rollout
+    except ImportError:  # the evaluation package is optional for training
+        return
+    rollout.POLICY_LOADERS["ppo"] = load_policy
+
+
+_register()

@@ -1,0 +1,590 @@
+"""Stable-Baselines3 ``VecEnv`` over copies of the swarm ParallelEnv, one slot per robot.
+
+This docstring is the adapter's contract.
+
+Layout
+------
+``SwarmVecEnv(config, n_copies=M)`` builds M independent copies of
+:class:`swarm_env.SwarmEnv`, each by a fresh construction from the (plain-data) ``SwarmConfig``
+(never a pickled or deep-copied env).  Every robot of every copy is one SB3 "environment"
+slot, so ``num_envs = M * N`` and one shared policy acts for all robots (parameter sharing).
+Slot ``k * N + i`` is robot ``i`` of copy ``k``; observations are ``(M * N, obs_size)``
+float32, actions ``(M * N, 2)``.
+
+Seeding
+-------
+``seed(s)`` (called by ``PPO(..., seed=s)``) or the constructor's ``seed`` gives copy ``k`` the
+first-reset seed ``copy_seeds(s, M)[k]``: the first 64-bit word of the ``k``-th child of
+``np.random.SeedSequence(s).spawn(M)``.  Children of one ``SeedSequence`` are independent
+streams, so copies never share noise, and neighbouring run seeds (``s`` and ``s + 1``) do not
+share copy seeds either (unlike ``seed + k``).  Later episodes of a copy call ``reset()``
+without a seed, which continues that copy's own sequence (see ``swarm_env.env``).  The seeds do
+not depend on how copies are split over worker processes, and pymunk is bitwise reproducible
+across processes, so ``workers=0`` and ``workers=2`` give identical data.  ``seed=None`` with no
+``seed()`` call seeds from OS entropy (not reproducible).
+
+Episode end
+-----------
+Copies end together for all their robots (the env truncates after ``max_cycles``, or
+terminates on success).  At the end of a copy's episode all its N slots get ``done = True``,
+``infos[slot]["terminal_observation"]`` (the last observation of the finished episode),
+``infos[slot]["TimeLimit.truncated"] = truncated and not terminated`` (so PPO bootstraps the
+value at the time limit) and ``infos[slot]["episode"] = {"r": robot's return, "l": length,
+"t": wall time}`` (what SB3's ``Monitor`` would add, for ``rollout/ep_rew_mean``); the copy is
+reset at once and the returned observation is the first of the next episode.  The first slot of
+the copy also gets ``infos[slot]["team"]``: the episode's team metrics, computed from the
+env's infos by the definitions of :mod:`swarm_env.metrics` (``deviation_m`` = mean over the
+last ``final_window_s`` of the fixed-assignment deviation, ``near_miss_events``,
+``collisions``, ``min_separation_m``, ``distance_travelled_m``, ``return_mean``).  Other steps
+have empty info dicts unless ``full_infos=True`` (then each slot carries its robot's env info).
+
+Reference controller and residual mode
+--------------------------------------
+``reference="potential-field"`` keeps one instance of that controller from
+:data:`baselines.REGISTRY` per copy (reset with the copy at every episode start, so its per-robot
+state belongs to the copy).  With ``residual_scale=c`` the env receives
+``clip(controller(obs) + c * clip(policy_action, -1, 1), -1, 1)``, where ``obs`` is the
+observation the policy saw.  :meth:`SwarmVecEnv.expert_step` steps every copy with the
+controller's own actions and returns them (behaviour-cloning data).
+
+Workers
+-------
+``workers=K > 0`` runs the copies in K subprocesses (copies dealt out contiguously, one group per
+process), each of which builds its own envs from the config dict; ``workers=0`` steps them in
+this process.  With 2 cores one process usually wins: the envs are cheap next to PPO's update.
+
+Timing
+------
+``env_time_s`` accumulates the wall time spent in ``reset`` and ``step_async`` + ``step_wait``
+(including waiting for workers), ``env_steps`` the number of copy steps; :meth:`timing` reports
+them.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import time
+import traceback
+from collections import deque
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import gymnasium
+import numpy as np
+from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvStepReturn
+
+from swarm_env import SwarmConfig, SwarmEnv
+
+__all__ = ["SwarmVecEnv", "SuperSuitFixes", "copy_seeds", "make_supersuit_vec_env"]
+
+FINAL_WINDOW_S = 1.0
+"""Window at the episode end over which the team deviation is averaged, s (as in metrics)."""
+
+
+def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
+    """First-reset seed of each copy: word 0 of child k of ``SeedSequence(seed).spawn(n)``."""
+    if seed is None:
+        return [None] * n_copies
+    children = np.random.SeedSequence(int(seed)).spawn(n_copies)
+    return [int(c.generate_state(1, np.uint64)[0]) for c in children]
+
+
+def _controller_seed(copy_seed: int | None, episode: int) -> int | None:
+    """Seed for the reference controller in episode ``episode`` of a copy (None if unseeded)."""
+    if copy_seed is None:
+        return None
+    return int(np.random.SeedSequence(copy_seed, spawn_key=(episode,)).generate_state(1)[0])
+
+
+class _Copy:
+    """One env copy with its episode bookkeeping and optional reference controller."""
+
+    def __init__(self, config: SwarmConfig, reference: str | None, full_infos: bool) -> None:
+        self.env = SwarmEnv(config)
+        self.agents = list(self.env.possible_agents)
+        self.n = len(self.agents)
+        self.full_infos = full_infos
+        self.controller = None
+        if reference is not None:
+            from baselines import make_controller
+
+            self.controller = make_controller(reference, self.env.obs_layout, config)
+        self.seed: int | None = None
+        self.episode = 0
+        self.window = max(1, int(round(FINAL_WINDOW_S / config.physics.dt_s)))
+
+    def reset(self, seed: int | None) -> np.ndarray:
+        if seed is not None:
+            self.seed = seed
+            self.episode = 0
+        obs, _ = self.env.reset(seed=seed)
+        if self.controller is not None:
+            self.controller.reset(self.n, seed=_controller_seed(self.seed, self.episode))
+        self.episode += 1
+        self.obs = np.stack([obs[a] for a in self.agents])
+        self.ep_return = np.zeros(self.n)
+        self.ep_len = 0
+        self.ep_start = time.perf_counter()
+        self.deviations: deque[float] = deque(maxlen=self.window)
+        self.near_miss = 0
+        self.collisions = 0
+        self.min_sep = float("inf")
+        self.distance = 0.0
+        self.positions = self.env.positions_m
+        return self.obs
+
+    def reference_actions(self) -> np.ndarray:
+        assert self.controller is not None, "no reference controller configured"
+        return np.asarray(self.controller.act(self.obs), dtype=np.float64)
+
+    def step(self, env_actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, list[dict[str, Any]]]:
+        env_actions = np.clip(env_actions, -1.0, 1.0)
+        obs_d, rew_d, term_d, trunc_d, info_d = self.env.step(dict(zip(self.agents, env_actions)))
+        a0 = self.agents[0]
+        obs = np.stack([obs_d[a] for a in self.agents])
+        rewards = np.array([rew_d[a] for a in self.agents], dtype=np.float64)
+        team = info_d[a0]
+        self.ep_return += rewards
+        self.ep_len += 1
+        self.deviations.append(team["team_deviation_m"])
+        self.near_miss += team["team_near_miss_events"]
+        self.collisions += team["team_collisions"]
+        self.min_sep = min(self.min_sep, team["team_min_separation_m"])
+        positions = self.env.positions_m
+        self.distance += float(np.linalg.norm(positions - self.positions, axis=1).sum())
+        self.positions = positions
+        infos: list[dict[str, Any]] = (
+            [dict(info_d[a]) for a in self.agents] if self.full_infos else [{} for _ in self.agents]
+        )
+        terminated, truncated = bool(term_d[a0]), bool(trunc_d[a0])
+        done = terminated or truncated
+        if done:
+            elapsed = time.perf_counter() - self.ep_start
+            for i, info in enumerate(infos):
+                info["terminal_observation"] = obs[i]
+                info["TimeLimit.truncated"] = truncated and not terminated
+                info["episode"] = {"r": float(self.ep_return[i]), "l": self.ep_len, "t": round(elapsed, 6)}
+            infos[0]["team"] = {
+                "deviation_m": float(np.mean(self.deviations)),
+                "near_miss_events": int(self.near_miss),
+                "collisions": int(self.collisions),
+                "min_separation_m": float(self.min_sep),
+                "distance_travelled_m": self.distance,
+                "return_mean": float(self.ep_return.mean()),
+                "length": self.ep_len,
+            }
+            obs = self.reset(None)
+        else:
+            self.obs = obs
+        return obs, rewards, done, infos
+
+
+class _CopyGroup:
+    """Copies stepped in lockstep, in this process or inside one worker process."""
+
+    def __init__(
+        self,
+        config: dict[str, Any],
+        n_copies: int,
+        reference: str | None,
+        residual_scale: float | None,
+        full_infos: bool,
+    ) -> None:
+        cfg = SwarmConfig.from_dict(config)
+        self.copies = [_Copy(cfg, reference, full_infos) for _ in range(n_copies)]
+        self.n = self.copies[0].n
+        self.residual_scale = residual_scale
+
+    def reset(self, seeds: Sequence[int | None]) -> np.ndarray:
+        return np.concatenate([c.reset(s) for c, s in zip(self.copies, seeds)]).astype(np.float32)
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
+        actions = np.asarray(actions, dtype=np.float64).reshape(len(self.copies), self.n, 2)
+        scale = self.residual_scale
+        results = []
+        for copy, act in zip(self.copies, actions):
+            if scale is not None:
+                act = copy.reference_actions() + scale * np.clip(act, -1.0, 1.0)
+            results.append(copy.step(act))
+        return self._collect(results)
+
+    def expert_step(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]], np.ndarray]:
+        """Step every copy with its reference controller's actions; also return those actions."""
+        expert = [np.clip(c.reference_actions(), -1.0, 1.0) for c in self.copies]
+        results = [c.step(a) for c, a in zip(self.copies, expert)]
+        return (*self._collect(results), np.concatenate(expert).astype(np.float32))
+
+    def _collect(self, results):
+        obs = np.concatenate([r[0] for r in results]).astype(np.float32)
+        rewards = np.concatenate([r[1] for r in results]).astype(np.float32)
+        dones = np.repeat([r[2] for r in results], self.n)
+        infos = [info for r in results for info in r[3]]
+        return obs, rewards, dones, infos
+
+    def get_attr(self, name: str) -> list[Any]:
+        return [getattr(c.env, name) for c in self.copies]
+
+    def set_attr(self, name: str, value: Any) -> None:
+        for c in self.copies:
+            setattr(c.env, name, value)
+
+    def env_method(self, name: str, args: tuple, kwargs: dict) -> list[Any]:
+        return [getattr(c.env, name)(*args, **kwargs) for c in self.copies]
+
+    def close(self) -> None:
+        for c in self.copies:
+            c.env.close()
+
+
+def _worker(remote, parent_remote, group_args: tuple) -> None:  # pragma: no cover - subprocess
+    parent_remote.close()
+    try:
+        group = _CopyGroup(*group_args)
+    except Exception:
+        remote.send(("error", traceback.format_exc()))
+        remote.close()
+        return
+    remote.send(("ok", None))
+    while True:
+        try:
+            command, data = remote.recv()
+        except EOFError:
+            break
+        try:
+            if command == "close":
+                group.close()
+                remote.send(("ok", None))
+                break
+            if command == "env_method":
+                result = group.env_method(*data)
+            elif command == "set_attr":
+                result = group.set_attr(*data)
+            else:
+                method = getattr(group, command)
+                result = method() if data is None else method(data)
+            remote.send(("ok", result))
+        except Exception:
+            remote.send(("error", traceback.format_exc()))
+    remote.close()
+
+
+class _RemoteGroup:
+    """A ``_CopyGroup`` in a worker process, driven through a pipe."""
+
+    def __init__(self, group_args: tuple, context: Any) -> None:
+        self.remote, work_remote = context.Pipe()
+        self.process = context.Process(target=_worker, args=(work_remote, self.remote, group_args), daemon=True)
+        self.process.start()
+        work_remote.close()
+        self.closed = False
+
+    def wait_ready(self) -> None:
+        self._receive()
+
+    def send(self, command: str, data: Any = None) -> None:
+        self.remote.send((command, data))
+
+    def _receive(self) -> Any:
+        status, result = self.remote.recv()
+        if status == "error":
+            raise RuntimeError(f"swarm env worker failed:\n{result}")
+        return result
+
+    def call(self, command: str, data: Any = None) -> Any:
+        self.send(command, data)
+        return self._receive()
+
+    receive = _receive
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        try:
+            self.call("close")
+        except (BrokenPipeError, EOFError, RuntimeError):
+            pass
+        self.process.join(timeout=5)
+        if self.process.is_alive():  # pragma: no cover
+            self.process.terminate()
+        self.closed = True
+
+
+class SwarmVecEnv(VecEnv):
+    """SB3 vector env: M copies of the swarm env, one slot per robot (see module docstring)."""
+
+    def __init__(
+        self,
+        config: SwarmConfig,
+        n_copies: int = 4,
+        seed: int | None = None,
+        *,
+        reference: str | None = None,
+        residual_scale: float | None = None,
+        workers: int = 0,
+        full_infos: bool = False,
+        start_method: str = "forkserver",
+    ) -> None:
+        if not isinstance(config, SwarmConfig):
+            raise ValueError(f"config must be a SwarmConfig, got {type(config).__name__}")
+        if isinstance(n_copies, bool) or not isinstance(n_copies, int) or n_copies < 1:
+            raise ValueError(f"n_copies = {n_copies!r} is invalid: must be an integer >= 1")
+        if isinstance(workers, bool) or not isinstance(workers, int) or not 0 <= workers <= n_copies:
+            raise ValueError(f"workers = {workers!r} is invalid: must be an integer in [0, n_copies = {n_copies}]")
+        if residual_scale is not None:
+            if reference is None:
+                raise ValueError("residual_scale needs a reference controller (reference='potential-field')")
+            if not residual_scale > 0:
+                raise ValueError(f"residual_scale = {residual_scale!r} is invalid: must be > 0")
+        self.config = config
+        self.n_copies = n_copies
+        self.reference = reference
+        self.residual_scale = residual_scale
+        probe = SwarmEnv(config)
+        self.n_robots = probe.num_agents_total
+        self.obs_layout = probe.obs_layout
+        agent = probe.possible_agents[0]
+        observation_space = probe.observation_space(agent)
+        action_space = probe.action_space(agent)
+        probe.close()
+
+        group_sizes = [len(part) for part in np.array_split(np.arange(n_copies), max(workers, 1))]
+        data = config.to_dict()
+        self._groups: list[Any]
+        if workers == 0:
+            self._groups = [_CopyGroup(data, n_copies, reference, residual_scale, full_infos)]
+            self._remote = False
+        else:
+            context = mp.get_context(start_method)
+            self._groups = [
+                _RemoteGroup((data, size, reference, residual_scale, full_infos), context) for size in group_sizes
+            ]
+            for group in self._groups:
+                group.wait_ready()
+            self._remote = True
+        self._group_sizes = group_sizes if workers else [n_copies]
+        self._pending_actions: np.ndarray | None = None
+        self.env_time_s = 0.0
+        self.env_steps = 0
+        self.closed = False
+        self._copy_seeds: list[int | None] = copy_seeds(seed, n_copies)
+        self._pending_seeds: list[int | None] | None = self._copy_seeds if seed is not None else None
+        super().__init__(n_copies * self.n_robots, observation_space, action_space)
+
+    # -- seeding -----------------------------------------------------------------------------
+
+    def seed(self, seed: int | None = None) -> list[int | None]:
+        """Seed the copies at the next ``reset``; returns each slot's copy seed."""
+        seeds = copy_seeds(seed, self.n_copies)
+        self._copy_seeds = seeds
+        self._pending_seeds = seeds if seed is not None else None
+        return [s for s in seeds for _ in range(self.n_robots)]
+
+    @property
+    def copy_seed_list(self) -> list[int | None]:
+        """The first-reset seed of each copy (after the latest ``seed``)."""
+        return list(self._copy_seeds)
+
+    # -- VecEnv API ----------------------------------------------------------------------------
+
+    def reset(self) -> np.ndarray:
+        start = time.perf_counter()
+        seeds = self._pending_seeds or [None] * self.n_copies
+        self._pending_seeds = None
+        parts = []
+        offset = 0
+        if self._remote:
+            for group, size in zip(self._groups, self._group_sizes):
+                group.send("reset", seeds[offset : offset + size])
+                offset += size
+            parts = [group.receive() for group in self._groups]
+        else:
+            parts = [self._groups[0].reset(seeds)]
+        self.reset_infos = [{} for _ in range(self.num_envs)]
+        self._reset_seeds()
+        self._reset_options()
+        self.env_time_s += time.perf_counter() - start
+        return np.concatenate(parts)
+
+    def step_async(self, actions: np.ndarray) -> None:
+        start = time.perf_counter()
+        actions = np.asarray(actions)
+        if actions.shape != (self.num_envs, 2):
+            raise ValueError(f"actions must have shape ({self.num_envs}, 2), got {actions.shape}")
+        if self._remote:
+            offset = 0
+            for group, size in zip(self._groups, self._group_sizes):
+                rows = size * self.n_robots
+                group.send("step", actions[offset : offset + rows])
+                offset += rows
+        else:
+            self._pending_actions = actions
+        self.env_time_s += time.perf_counter() - start
+
+    def step_wait(self) -> VecEnvStepReturn:
+        start = time.perf_counter()
+        if self._remote:
+            results = [group.receive() for group in self._groups]
+        else:
+            assert self._pending_actions is not None, "step_async must be called before step_wait"
+            results = [self._groups[0].step(self._pending_actions)]
+            self._pending_actions = None
+        out = self._merge(results)
+        self.env_steps += self.n_copies
+        self.env_time_s += time.perf_counter() - start
+        return out
+
+    def expert_step(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]], np.ndarray]:
+        """Step every copy with the reference controller's actions: (obs, rew, dones, infos, actions)."""
+        if self.reference is None:
+            raise ValueError("expert_step needs a reference controller (reference='potential-field')")
+        start = time.perf_counter()
+        if self._remote:
+            for group in self._groups:
+                group.send("expert_step")
+            results = [group.receive() for group in self._groups]
+        else:
+            results = [self._groups[0].expert_step()]
+        obs, rewards, dones, infos = self._merge([r[:4] for r in results])
+        actions = np.concatenate([r[4] for r in results])
+        self.env_steps += self.n_copies
+        self.env_time_s += time.perf_counter() - start
+        return obs, rewards, dones, infos, actions
+
+    @staticmethod
+    def _merge(results: list[tuple]) -> VecEnvStepReturn:
+        obs = np.concatenate([r[0] for r in results])
+        rewards = np.concatenate([r[1] for r in results])
+        dones = np.concatenate([r[2] for r in results])
+        infos = [info for r in results for info in r[3]]
+        return obs, rewards, dones, infos
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        for group in self._groups:
+            group.close()
+        self.closed = True
+
+    def timing(self) -> dict[str, float]:
+        """Wall time spent inside the envs and the number of copy steps so far."""
+        return {"env_time_s": self.env_time_s, "env_steps": self.env_steps}
+
+    # -- attribute access: indices are slots, mapped to their copies ---------------------------
+
+    def _copies_of(self, indices: VecEnvIndices) -> list[int]:
+        return [i // self.n_robots for i in self._get_indices(indices)]
+
+    def _per_copy(self, command: str, data: Any = None) -> list[Any]:
+        if self._remote:
+            out: list[Any] = []
+            for group in self._groups:
+                out.extend(group.call(command, data) or [])
+            return out
+        group = self._groups[0]
+        if command == "get_attr":
+            return group.get_attr(data)
+        if command == "env_method":
+            return group.env_method(*data)
+        group.set_attr(*data)
+        return []
+
+    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
+        if attr_name == "render_mode":
+            return [None] * len(list(self._get_indices(indices)))
+        values = self._per_copy("get_attr", attr_name)
+        return [values[c] for c in self._copies_of(indices)]
+
+    def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
+        if indices is not None and set(self._copies_of(indices)) != set(range(self.n_copies)):
+            raise ValueError("set_attr acts on whole copies: pass indices=None")
+        self._per_copy("set_attr", (attr_name, value))
+
+    def env_method(self, method_name: str, *method_args, indices: VecEnvIndices = None, **method_kwargs) -> list[Any]:
+        values = self._per_copy("env_method", (method_name, method_args, method_kwargs))
+        return [values[c] for c in self._copies_of(indices)]
+
+    def env_is_wrapped(self, wrapper_class: type[gymnasium.Wrapper], indices: VecEnvIndices = None) -> list[bool]:
+        return [False] * len(list(self._get_indices(indices)))
+
+    def get_images(self) -> Sequence[np.ndarray | None]:
+        return [None] * self.num_envs
+
+    def __del__(self) -> None:
+        try:
+            self.close()
+        except Exception:  # pragma: no cover - interpreter shutdown
+            pass
+
+
+# ------------------------------------------------------------------------------------------------
+# SuperSuit's standard conversion, with the three traps of design notes section 4 worked around
+# ------------------------------------------------------------------------------------------------
+
+
+class SuperSuitFixes(VecEnvWrapper):
+    """Wraps SuperSuit's ``concat_vec_envs_v1(..., base_class="stable_baselines3")`` output.
+
+    * ``seed(s)`` works (SuperSuit's ``ConcatVecEnv`` has no ``seed``, so ``PPO(seed=...)``
+      crashes): the seed is kept and passed to the next ``reset`` as ``reset(seed=s)``, which
+      SuperSuit hands to copy ``k`` as ``s + k`` (distinct within a run; use ``num_cpus=0``: with
+      ``num_cpus >= 2`` SuperSuit's process copies get overlapping seeds).
+    * ``TimeLimit.truncated`` is set: SuperSuit merges terminations and truncations into
+      ``dones``; a done at step ``max_cycles`` that is not a success termination is a truncation.
+    """
+
+    def __init__(self, venv: VecEnv, config: SwarmConfig) -> None:
+        super().__init__(venv)
+        self._max_cycles = config.episode.max_cycles
+        self._success_ends = config.episode.terminate_on_success
+        self._tol = config.metrics.convergence_tol_m
+        self._steps = np.zeros(venv.num_envs, dtype=np.int64)
+        self._pending_seed: int | None = None
+
+    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
+        if attr_name == "render_mode":  # SuperSuit's ConcatVecEnv does not answer it
+            return [None] * len(list(self._get_indices(indices)))
+        return self.venv.get_attr(attr_name, indices)
+
+    def seed(self, seed: int | None = None) -> list[int | None]:
+        self._pending_seed = seed
+        return [None if seed is None else seed + k for k in range(self.num_envs)]
+
+    def reset(self) -> np.ndarray:
+        self._steps[:] = 0
+        inner = self.venv
+        if self._pending_seed is not None:
+            concat = inner.venv  # SB3VecEnvWrapper -> ConcatVecEnv
+            obs, inner.reset_infos = concat.reset(seed=self._pending_seed)
+            self._pending_seed = None
+            return obs
+        return inner.reset()
+
+    def step_wait(self) -> VecEnvStepReturn:
+        obs, rewards, dones, infos = self.venv.step_wait()
+        self._steps += 1
+        for i in np.nonzero(dones)[0]:
+            info = infos[i]
+            success = self._success_ends and info.get("team_deviation_m", np.inf) < self._tol
+            info["TimeLimit.truncated"] = bool(self._steps[i] >= self._max_cycles and not success)
+            self._steps[i] = 0
+        return obs, rewards, dones, infos
+
+
+def make_supersuit_vec_env(config: SwarmConfig, n_copies: int = 2) -> VecEnv:
+    """SuperSuit's standard conversion of the ParallelEnv, wrapped in :class:`SuperSuitFixes`."""
+    import supersuit
+
+    vec = supersuit.pettingzoo_env_to_vec_env_v1(SwarmEnv(config))
+    vec = supersuit.concat_vec_envs_v1(vec, n_copies, num_cpus=0, base_class="stable_baselines3")
+    return SuperSuitFixes(vec, config)
+
+
+def iter_team_infos(infos: Iterable[dict[str, Any]]) -> Iterable[dict[str, Any]]:
+    """The ``team`` episode summaries contained in one step's infos."""
+    for info in infos:
+        team = info.get("team")
+        if team is not None:
+            yield team
+
+from . import policies as _policies  # noqa: E402,F401  registers training.rollout.POLICY_LOADERS["ppo"]

@@ -1,0 +1,566 @@
+"""``swarm-train``: train a shared per-robot PPO policy on a swarm scenario; one folder per run.
+
+Usage::
+
+    swarm-train --scenario four_nodes_10 --algo ppo --timesteps 500000 --seed 0 --n-envs 4 \\
+                --out runs/NAME [--residual] [--bc-steps N] [--set FIELD=VALUE ...] \\
+                [--hp KEY=VALUE ...] [--workers K]
+
+Read top to bottom: parse arguments -> environment config (scenario + ``--set`` overrides) ->
+hyperparameters (``training/hyperparams/ppo.yml``: ``default`` merged with the scenario's key,
+then ``--hp``) -> the run folder's records -> vector env (:class:`SwarmVecEnv`, one slot per
+robot, ``n_copies`` env copies) wrapped in ``VecNormalize`` -> PPO -> optional behaviour-cloning
+warm start -> ``learn`` with the callbacks -> models, statistics and timing.
+
+Variants
+--------
+plain
+    PPO from scratch.
+``--residual``
+    the env receives ``clip(reference(obs) + scale * policy(obs), -1, 1)``; the reference is the
+    potential-field controller, ``scale`` = ``residual.scale`` (``--residual-scale``).  The
+    policy's output layer starts at zero, so training starts from the reference's behaviour.
+``--bc-steps N``
+    behaviour-cloning warm start: roll out the reference controller on ``bc.episodes_per_copy``
+    episodes per copy (separate env copies, seed ``--seed + 1``), then N Adam steps on the MSE
+    between the policy mean and the expert actions (plus ``bc.value_weight`` times the MSE of the
+    critic against the expert's discounted returns-to-go, so PPO does not start with a random
+    critic), then ``log_std`` = ``bc.log_std_init``.  Observation statistics of ``VecNormalize``
+    are initialised from the expert data.
+
+Run folder (``--out``)
+----------------------
+``config.yml`` (the env's ``SwarmConfig.to_yaml``), ``args.yml`` (arguments, resolved),
+``command.txt``, ``hyperparams.yml`` (the merged hyperparameters), ``policy.yml`` (observation
+layout the model needs; checked when loading), ``model.zip`` + ``vecnormalize.pkl`` (final),
+``best_model.zip`` + ``best_vecnormalize.pkl`` (best evaluation), ``evaluations.yml``,
+``timing.yml``, ``tb/`` (TensorBoard; ``--no-tb`` skips it), ``bc.yml`` (with ``--bc-steps``).
+
+Evaluation and the best checkpoint
+----------------------------------
+Every ``eval.freq_timesteps`` and once at the end, the policy (deterministic actions, current
+normalisation statistics) runs ``eval.episodes`` full episodes on a separate env from seeds
+``eval.seed + k`` (kept apart from ``swarm-eval``'s seeds 0..19) and the team metrics of
+``swarm_env.metrics`` (end deviation, near-miss events, collisions, distance) go to TensorBoard
+under ``eval/``.  The reference controller is evaluated once on the same seeds at the start; its
+mean near-miss and collision counts are the safety budget.  A checkpoint becomes the best when
+its key ``(excess, deviation, near_misses)`` is lexicographically smaller than the best one's,
+where ``excess = max(0, collisions - ref_collisions) + max(0, near_misses - ref_near_misses)``
+(means per episode): first stay within the controller's safety events, then lowest mean end
+deviation, ties broken by fewer near-misses.
+
+Timing (``timing.yml``, printed at the end)
+-------------------------------------------
+``learn_wall_s`` is the wall time of ``PPO.learn`` (rollouts, updates, callbacks, evaluations);
+``env_time_s`` the time inside the adapter's ``reset``/``step_async``/``step_wait`` during it;
+``env_fraction`` = ``env_time_s / (learn_wall_s - eval_time_s)``: the share of the training loop
+spent in the environment (the evaluations step their own env and are reported apart).
+``env_steps_per_s`` counts steps of one env copy (all N robots), ``agent_steps_per_s`` robot-steps
+(= SB3 timesteps).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import os
+import shlex
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+import swarm_env
+from swarm_env import SCENARIOS, SwarmConfig
+
+HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "ppo.yml"
+PROG = "swarm-train"
+
+
+def _activations() -> dict[str, Any]:
+    from torch import nn
+
+    return {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU, "silu": nn.SiLU}
+
+
+ACTIVATION_NAMES = ("tanh", "relu", "elu", "leaky_relu", "silu")
+"""Names accepted for ``policy.activation_fn`` (mapped to ``torch.nn`` classes)."""
+
+
+# ------------------------------------------------------------------------------------------------
+# Arguments and hyperparameters
+# ------------------------------------------------------------------------------------------------
+
+
+def parse_assignment(text: str, flag: str) -> tuple[str, Any]:
+    """``KEY=VALUE`` with the value read as a YAML scalar (``false``, ``3.0``, ``[1, 2]``)."""
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"{flag} expects KEY=VALUE, got {text!r}")
+    try:
+        return key.strip(), yaml.safe_load(value)
+    except yaml.YAMLError as exc:
+        raise argparse.ArgumentTypeError(f"{flag} {text!r}: value is not valid YAML: {exc}") from exc
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scenario", default="four_nodes_10", choices=sorted(SCENARIOS))
+    parser.add_argument("--algo", default="ppo", choices=["ppo"], help="learning algorithm (PPO only)")
+    parser.add_argument("--timesteps", type=int, default=500_000, help="robot-steps to train (SB3 timesteps)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--n-envs", type=int, default=None, help="env copies (default: hyperparams n_copies)")
+    parser.add_argument("--n-robots", type=int, default=None, help="scale the scenario to this many robots")
+    parser.add_argument("--out", required=True, help="run folder (created; files in it are overwritten)")
+    parser.add_argument("--residual", action="store_true", help="learn a residual on the reference controller")
+    parser.add_argument("--residual-scale", type=float, default=None, help="bound of the residual (default: hyperparams)")
+    parser.add_argument("--bc-steps", type=int, default=0, help="behaviour-cloning gradient steps before PPO")
+    parser.add_argument(
+        "--set", dest="overrides", action="append", default=[], metavar="FIELD=VALUE",
+        type=lambda t: parse_assignment(t, "--set"), help="env config override by flat field name (repeatable)",
+    )
+    parser.add_argument(
+        "--hp", dest="hp_overrides", action="append", default=[], metavar="KEY=VALUE",
+        type=lambda t: parse_assignment(t, "--hp"), help="hyperparameter override, dotted key: ppo.n_steps=64",
+    )
+    parser.add_argument("--hyperparams", default=str(HYPERPARAMS_FILE), help="hyperparameter YAML file")
+    parser.add_argument("--workers", type=int, default=0, help="env worker processes (0 = in this process)")
+    parser.add_argument("--torch-threads", type=int, default=1, help="torch intra-op threads")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--no-tb", action="store_true", help="no TensorBoard logs")
+    parser.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (1 prints the logger table)")
+    return parser
+
+
+def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
+    out = copy.deepcopy(base)
+    for key, value in (update or {}).items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
+    """``default`` merged with ``scenario``'s entry, then dotted ``overrides`` applied."""
+    with open(path, encoding="utf-8") as handle:
+        table = yaml.safe_load(handle) or {}
+    if "default" not in table:
+        raise ValueError(f"{path}: hyperparameter file needs a 'default' key")
+    hp = deep_merge(table["default"], table.get(scenario) or {})
+    for dotted, value in overrides:
+        node = hp
+        *parents, leaf = dotted.split(".")
+        for key in parents:
+            if not isinstance(node.get(key), dict):
+                raise ValueError(f"--hp {dotted}: {key!r} is not a section; sections: {sorted(k for k, v in hp.items() if isinstance(v, dict))}")
+            node = node[key]
+        if leaf not in node:
+            raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
+        node[leaf] = value
+    activation = hp["policy"].get("activation_fn", "tanh")
+    if activation not in ACTIVATION_NAMES:
+        raise ValueError(f"policy.activation_fn = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
+    for key in ("learning_rate", "clip_range"):
+        if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
+            raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
+    return hp
+
+
+def _write_yaml(path: Path, data: Any) -> None:
+    path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+
+
+# ------------------------------------------------------------------------------------------------
+# Callbacks
+# ------------------------------------------------------------------------------------------------
+
+
+def _callbacks():
+    """Callback classes (built here so that importing this module does not import torch)."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    from .policies import PPOController, rollout_summary
+    from .sb3_adapter import iter_team_infos
+
+    class TqdmProgress(BaseCallback):
+        """A tqdm progress bar (SB3's own ``progress_bar=True`` needs ``rich``)."""
+
+        def _on_training_start(self) -> None:
+            from tqdm import tqdm
+
+            total = self.locals["total_timesteps"] - self.model.num_timesteps
+            self.bar = tqdm(total=total, unit="step", unit_scale=True, desc=PROG, dynamic_ncols=True, mininterval=1.0)
+
+        def _on_step(self) -> bool:
+            # SB3 overshoots total_timesteps to the end of the rollout: keep the bar at 100 %
+            self.bar.update(min(self.training_env.num_envs, self.bar.total - self.bar.n))
+            return True
+
+        def _on_training_end(self) -> None:
+            self.bar.close()
+
+    class TeamMetrics(BaseCallback):
+        """Logs the team metrics of training episodes (``infos[...]["team"]``) under ``team/``."""
+
+        def _on_rollout_start(self) -> None:
+            self.teams: list[dict[str, Any]] = []
+
+        def _on_step(self) -> bool:
+            self.teams.extend(iter_team_infos(self.locals["infos"]))
+            return True
+
+        def _on_rollout_end(self) -> None:
+            if self.teams:
+                for key in self.teams[0]:
+                    self.logger.record(f"team/{key}", float(np.mean([t[key] for t in self.teams])))
+
+    class TeamEval(BaseCallback):
+        """Periodic team evaluation; keeps the best checkpoint (rule: module docstring)."""
+
+        def __init__(self, config: SwarmConfig, out: Path, hp: dict[str, Any], reference: str | None,
+                     residual_scale: float | None, vecnorm: Any) -> None:
+            super().__init__()
+            self.config = config
+            self.out = out
+            self.freq = int(hp["eval"]["freq_timesteps"])
+            self.seeds = [int(hp["eval"]["seed"]) + k for k in range(int(hp["eval"]["episodes"]))]
+            self.reference = reference
+            self.residual_scale = residual_scale
+            self.vecnorm = vecnorm
+            self.last_eval = 0
+            self.best_key: tuple | None = None
+            self.history: list[dict[str, Any]] = []
+            self.eval_time_s = 0.0
+            self.budget = {"collisions": 0.0, "near_miss_events": 0.0, "source": "none (no reference controller)"}
+
+        def _reference(self):
+            from baselines import REGISTRY, make_controller
+
+            name = self.reference or "potential-field"
+            if name not in REGISTRY:
+                return None, name
+            layout = swarm_env.SwarmEnv(self.config).obs_layout
+            return make_controller(name, layout, self.config), name
+
+        def _on_training_start(self) -> None:
+            start = time.perf_counter()
+            controller, name = self._reference()
+            if controller is not None:
+                summaries = [rollout_summary(self.config, controller, s) for s in self.seeds]
+                self.budget = {
+                    "collisions": float(np.mean([s.collisions for s in summaries])),
+                    "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
+                    "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
+                    "source": name,
+                }
+            self.eval_time_s += time.perf_counter() - start
+
+        def _on_step(self) -> bool:
+            if self.num_timesteps - self.last_eval >= self.freq:
+                self.evaluate()
+            return True
+
+        def _on_training_end(self) -> None:
+            if self.last_eval != self.num_timesteps or self.best_key is None:
+                self.evaluate()
+
+        def evaluate(self) -> None:
+            start = time.perf_counter()
+            self.last_eval = self.num_timesteps
+            stats = None
+            if self.vecnorm is not None and self.vecnorm.norm_obs:
+                rms = self.vecnorm.obs_rms
+                stats = (rms.mean.astype(np.float32).copy(), rms.var.astype(np.float32).copy(),
+                         float(self.vecnorm.clip_obs), float(self.vecnorm.epsilon))
+            reference = None
+            if self.residual_scale is not None:
+                reference, _ = self._reference()
+            controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale)
+            summaries = [rollout_summary(self.config, controller, s) for s in self.seeds]
+            row = {
+                "timesteps": int(self.num_timesteps),
+                "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
+                "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
+                "collisions": float(np.mean([s.collisions for s in summaries])),
+                "distance_travelled_m": float(np.mean([s.distance_travelled_m for s in summaries])),
+                "min_separation_m": float(np.min([s.min_separation_m for s in summaries])),
+            }
+            excess = max(0.0, row["collisions"] - self.budget["collisions"]) + max(
+                0.0, row["near_miss_events"] - self.budget["near_miss_events"]
+            )
+            key = (round(excess, 9), row["deviation_m"], row["near_miss_events"])
+            row["excess_safety_events"] = excess
+            row["best"] = self.best_key is None or key < self.best_key
+            if row["best"]:
+                self.best_key = key
+                self.model.save(self.out / "best_model.zip")
+                if self.vecnorm is not None:
+                    self.vecnorm.save(self.out / "best_vecnormalize.pkl")
+            for name in ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m", "excess_safety_events"):
+                self.logger.record(f"eval/{name}", row[name])
+            self.history.append(row)
+            _write_yaml(self.out / "evaluations.yml", {"rule": BEST_RULE, "budget": self.budget, "evaluations": self.history})
+            self.eval_time_s += time.perf_counter() - start
+
+    return TqdmProgress, TeamMetrics, TeamEval
+
+
+BEST_RULE = (
+    "best = lexicographically smallest (excess, deviation_m, near_miss_events), "
+    "excess = max(0, collisions - budget.collisions) + max(0, near_miss_events - budget.near_miss_events), "
+    "all means per episode over the eval seeds; budget = the reference controller on the same seeds"
+)
+
+
+# ------------------------------------------------------------------------------------------------
+# Behaviour cloning
+# ------------------------------------------------------------------------------------------------
+
+
+def behaviour_clone(model: Any, vecnorm: Any, config: SwarmConfig, n_copies: int, reference: str,
+                    steps: int, hp: dict[str, Any], seed: int, workers: int = 0) -> dict[str, Any]:
+    """Warm-start ``model``'s policy on the reference controller (see the module docstring)."""
+    import torch as th
+
+    from .sb3_adapter import SwarmVecEnv
+
+    start = time.perf_counter()
+    bc = hp["bc"]
+    gamma = float(hp["ppo"]["gamma"])
+    expert_env = SwarmVecEnv(config, n_copies, seed=seed + 1, reference=reference, workers=workers)
+    obs = expert_env.reset()
+    horizon = int(bc["episodes_per_copy"]) * config.episode.max_cycles
+    obs_buf, act_buf, rew_buf, done_buf = [], [], [], []
+    for _ in range(horizon):
+        next_obs, rewards, dones, infos, actions = expert_env.expert_step()
+        obs_buf.append(obs)
+        act_buf.append(actions)
+        rew_buf.append(rewards)
+        done_buf.append(dones)
+        obs = next_obs
+    expert_env.close()
+    collect_s = time.perf_counter() - start
+    raw_obs = np.concatenate(obs_buf)
+    actions = np.concatenate(act_buf).astype(np.float32)
+    rewards, dones = np.asarray(rew_buf), np.asarray(done_buf)
+    returns = np.zeros_like(rewards, dtype=np.float64)
+    running = np.zeros(rewards.shape[1])
+    for t in range(len(rewards) - 1, -1, -1):
+        running = rewards[t] + gamma * running * (1.0 - dones[t])
+        returns[t] = running
+    returns = returns.reshape(-1).astype(np.float32)
+    if vecnorm is not None and vecnorm.norm_obs:
+        vecnorm.obs_rms.update(raw_obs)
+        obs_in = vecnorm.normalize_obs(raw_obs).astype(np.float32)
+    else:
+        obs_in = raw_obs.astype(np.float32)
+
+    policy = model.policy
+    policy.set_training_mode(True)
+    params = [p for name, p in policy.named_parameters() if name != "log_std"]
+    optimiser = th.optim.Adam(params, lr=float(bc["learning_rate"]))
+    rng = np.random.default_rng(seed)
+    obs_t, act_t, ret_t = th.as_tensor(obs_in), th.as_tensor(actions), th.as_tensor(returns)
+    batch = int(bc["batch_size"])
+    value_weight = float(bc["value_weight"])
+    losses = []
+    for _ in range(steps):
+        idx = th.as_tensor(rng.integers(0, len(obs_in), size=batch))
+        mean = policy.get_distribution(obs_t[idx]).distribution.mean
+        action_loss = th.nn.functional.mse_loss(mean, act_t[idx])
+        value_loss = th.nn.functional.mse_loss(policy.predict_values(obs_t[idx]).flatten(), ret_t[idx])
+        loss = action_loss + value_weight * value_loss
+        optimiser.zero_grad()
+        loss.backward()
+        optimiser.step()
+        losses.append((action_loss.item(), value_loss.item()))
+    with th.no_grad():
+        policy.log_std.fill_(float(bc["log_std_init"]))
+        mean = policy.get_distribution(obs_t[:4096]).distribution.mean
+        final_action_mse = float(th.nn.functional.mse_loss(mean, act_t[:4096]))
+    policy.set_training_mode(False)
+    first = losses[0] if losses else (float("nan"), float("nan"))
+    last = losses[-1] if losses else (float("nan"), float("nan"))
+    return {
+        "reference": reference,
+        "samples": int(len(obs_in)),
+        "steps": int(steps),
+        "action_mse_first": first[0],
+        "action_mse_last": last[0],
+        "action_mse_final_4096": final_action_mse,
+        "value_mse_first": first[1],
+        "value_mse_last": last[1],
+        "expert_mean_return": float(np.mean(returns)),
+        "collect_s": round(collect_s, 3),
+        "bc_time_s": round(time.perf_counter() - start, 3),
+    }
+
+
+# ------------------------------------------------------------------------------------------------
+# The run
+# ------------------------------------------------------------------------------------------------
+
+
+def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
+    t_start = time.perf_counter()
+    import torch as th
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from .policies import POLICY_FILE, layout_record
+    from .sb3_adapter import SwarmVecEnv
+
+    th.set_num_threads(max(1, args.torch_threads))
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
+    n_copies = int(args.n_envs if args.n_envs is not None else hp["n_copies"])
+    reference = hp.get("reference") or "potential-field"
+    residual_scale = None
+    if args.residual:
+        residual_scale = float(args.residual_scale if args.residual_scale is not None else hp["residual"]["scale"])
+    if args.residual and args.bc_steps:
+        raise SystemExit(f"{PROG}: --bc-steps with --residual is pointless: the residual starts at zero already")
+    if args.residual or args.bc_steps:
+        from baselines import REGISTRY
+
+        if reference not in REGISTRY:
+            raise SystemExit(
+                f"{PROG}: reference controller {reference!r} is not in baselines.REGISTRY "
+                f"(have: {', '.join(sorted(REGISTRY))}); --residual and --bc-steps need it"
+            )
+
+    # -- records written before training, so a crashed run still says what it was --------------
+    resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides)}
+    if Path(args.hyperparams).resolve() == HYPERPARAMS_FILE.resolve():
+        resolved["hyperparams"] = "training/hyperparams/ppo.yml"  # the packaged file, not a machine path
+    resolved.update(n_envs=n_copies, reference=reference, residual_scale=residual_scale, n_robots=config.n_robots)
+    (out / "config.yml").write_text(config.to_yaml(), encoding="utf-8")
+    _write_yaml(out / "args.yml", resolved)
+    (out / "command.txt").write_text(shlex.join([PROG, *argv]) + "\n", encoding="utf-8")
+    _write_yaml(out / "hyperparams.yml", hp)
+
+    venv = SwarmVecEnv(config, n_copies, seed=args.seed, reference=reference if args.residual else None,
+                       residual_scale=residual_scale, workers=args.workers)
+    _write_yaml(out / POLICY_FILE, {
+        "algo": args.algo,
+        "observation": layout_record(venv.obs_layout),
+        "action": "per robot (forward speed, turn rate) fractions in [-1, 1]"
+        + (f"; residual on {reference} scaled by {residual_scale}" if args.residual else ""),
+        "residual": bool(args.residual),
+        "reference": reference if args.residual else None,
+        "residual_scale": residual_scale,
+        "trained_scenario": config.scenario,
+        "trained_n_robots": config.n_robots,
+    })
+    norm = hp.get("normalize")
+    env = venv
+    vecnorm = None
+    if norm:
+        vecnorm = VecNormalize(venv, gamma=float(hp["ppo"]["gamma"]), **norm)
+        env = vecnorm
+
+    policy_hp = dict(hp["policy"])
+    policy_hp["activation_fn"] = _activations()[policy_hp.get("activation_fn", "tanh")]
+    if args.residual:
+        policy_hp["log_std_init"] = float(hp["residual"]["log_std_init"])
+    model = PPO(
+        "MlpPolicy", env, seed=args.seed, device="cpu", verbose=args.verbose, policy_kwargs=policy_hp,
+        tensorboard_log=None if args.no_tb else str(out / "tb"), **hp["ppo"],
+    )
+    if args.residual and hp["residual"].get("zero_init", True):
+        with th.no_grad():
+            model.policy.action_net.weight.zero_()
+            model.policy.action_net.bias.zero_()
+
+    bc_info = None
+    if args.bc_steps:
+        bc_info = behaviour_clone(model, vecnorm, config, n_copies, reference, args.bc_steps, hp, args.seed, args.workers)
+        _write_yaml(out / "bc.yml", bc_info)
+        print(f"{PROG}: behaviour cloning on {bc_info['samples']} expert samples, {args.bc_steps} steps: "
+              f"action MSE {bc_info['action_mse_first']:.4f} -> {bc_info['action_mse_last']:.4f} "
+              f"({bc_info['bc_time_s']:.1f} s)", flush=True)
+
+    TqdmProgress, TeamMetrics, TeamEval = _callbacks()
+    evaluator = TeamEval(config, out, hp, reference, residual_scale, vecnorm)
+    callbacks = [TeamMetrics(), evaluator]
+    if not args.no_progress:
+        callbacks.insert(0, TqdmProgress())
+    env_time_0, env_steps_0 = venv.env_time_s, venv.env_steps
+    t_learn = time.perf_counter()
+    model.learn(total_timesteps=args.timesteps, callback=callbacks, tb_log_name="ppo", progress_bar=False)
+    learn_wall = time.perf_counter() - t_learn
+    env_time = venv.env_time_s - env_time_0
+    env_steps = venv.env_steps - env_steps_0
+
+    model.save(out / "model.zip")
+    if vecnorm is not None:
+        vecnorm.save(out / "vecnormalize.pkl")
+    env.close()
+
+    loop_s = max(learn_wall - evaluator.eval_time_s, 1e-9)
+    timing = {
+        "wall_time_s": round(time.perf_counter() - t_start, 3),
+        "learn_wall_s": round(learn_wall, 3),
+        "eval_time_s": round(evaluator.eval_time_s, 3),
+        "bc_time_s": bc_info["bc_time_s"] if bc_info else 0.0,
+        "env_time_s": round(env_time, 3),
+        "env_fraction": round(env_time / loop_s, 4),
+        "env_fraction_of_learn_wall": round(env_time / learn_wall, 4),
+        "agent_steps": int(model.num_timesteps),
+        "env_steps": int(env_steps),
+        "agent_steps_per_s": round(model.num_timesteps / learn_wall, 1),
+        "env_steps_per_s": round(env_steps / learn_wall, 1),
+        "env_steps_per_s_inside_env": round(env_steps / max(env_time, 1e-9), 1),
+        "n_copies": n_copies,
+        "n_robots": config.n_robots,
+        "workers": args.workers,
+        "torch_threads": max(1, args.torch_threads),
+        "cpu_count": os.cpu_count(),
+        "definitions": "env_fraction = env_time_s / (learn_wall_s - eval_time_s); env_steps = steps of one env copy",
+    }
+    _write_yaml(out / "timing.yml", timing)
+    best = next((r for r in reversed(evaluator.history) if r["best"]), None)
+    print(
+        f"{PROG}: {timing['agent_steps']} robot-steps in {timing['learn_wall_s']:.1f} s "
+        f"({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} robot-steps/s); "
+        f"env share {100 * timing['env_fraction']:.1f} % of the training loop "
+        f"({100 * timing['env_fraction_of_learn_wall']:.1f} % of learn wall), evaluations {timing['eval_time_s']:.1f} s; "
+        f"wall {timing['wall_time_s']:.1f} s",
+        flush=True,
+    )
+    if best:
+        print(f"{PROG}: best checkpoint at {best['timesteps']} steps: deviation {best['deviation_m']:.3f} m, "
+              f"near-misses {best['near_miss_events']:.1f}, collisions {best['collisions']:.1f} per episode "
+              f"(budget from {evaluator.budget['source']}); files in {out}", flush=True)
+    return timing
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.timesteps < 1:
+        parser.error("--timesteps must be >= 1")
+    if args.n_envs is not None and args.n_envs < 1:
+        parser.error("--n-envs must be >= 1")
+    if args.workers < 0:
+        parser.error("--workers must be >= 0")
+    try:
+        swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+        load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
+    except (ValueError, OSError) as exc:
+        parser.error(str(exc))
+    train(args, argv)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -177,11 +177,13 @@ def _as_table(value: object, width: int, name: str) -> np.ndarray:
 
 
 def occlusion_geometry(arena: ArenaConfig) -> OcclusionGeometry:
-    """The static IR occluders of ``arena``: its 4 border walls, box edges and circles."""
-    w, h = arena.width_m, arena.height_m
-    corners = np.array([[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]])
-    segments = [np.hstack([corners, np.roll(corners, -1, axis=0)])]
-    radius = [np.full(4, arena.wall_thickness_m)]
+    """The static IR occluders of ``arena``: box edges and circles.
+
+    The border walls are left out: the world puts their collision shapes outside the arena
+    rectangle, and a straight line between two points inside a convex arena never reaches them.
+    """
+    segments: list[np.ndarray] = []
+    radius: list[np.ndarray] = []
     circles = []
     for obstacle in arena.obstacles:
         cx, cy = obstacle.center_xy_m
@@ -195,8 +197,8 @@ def occlusion_geometry(arena: ArenaConfig) -> OcclusionGeometry:
         segments.append(np.hstack([box, np.roll(box, -1, axis=0)]))
         radius.append(np.zeros(4))
     return OcclusionGeometry(
-        segments=np.vstack(segments),
-        segment_radius_m=np.concatenate(radius),
+        segments=np.vstack(segments) if segments else np.zeros((0, 4)),
+        segment_radius_m=np.concatenate(radius) if radius else np.zeros(0),
         circles=np.array(circles, dtype=np.float64).reshape(-1, 3),
     )
 

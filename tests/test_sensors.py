@@ -81,7 +81,7 @@ def grid(nx: int, ny: int, spacing: float, origin=(0.5, 0.5)) -> np.ndarray:
 # ----------------------------------------------------------------------------------------------
 
 
-def test_occlusion_geometry_from_arena_has_walls_boxes_and_circles():
+def test_occlusion_geometry_from_arena_has_boxes_and_circles_but_no_walls():
     arena = ArenaConfig(
         width_m=3.0,
         height_m=2.0,
@@ -92,12 +92,12 @@ def test_occlusion_geometry_from_arena_has_walls_boxes_and_circles():
         ),
     )
     geometry = s.occlusion_geometry(arena)
-    assert geometry.segments.shape == (8, 4)
-    np.testing.assert_array_equal(geometry.segment_radius_m, [0.04] * 4 + [0.0] * 4)
+    # Walls sit outside the convex arena: no line of sight between two inside points meets them.
+    assert geometry.segments.shape == (4, 4)
+    np.testing.assert_array_equal(geometry.segment_radius_m, [0.0] * 4)
     np.testing.assert_array_equal(geometry.circles, [[2.0, 0.5, 0.15]])
-    walls = geometry.segments[:4]
-    assert {tuple(p) for p in walls[:, :2]} == {(0.0, 0.0), (3.0, 0.0), (3.0, 2.0), (0.0, 2.0)}
-    box = geometry.segments[4:]
+    assert s.occlusion_geometry(ArenaConfig()).segments.shape == (0, 4)
+    box = geometry.segments
     lengths = np.hypot(box[:, 2] - box[:, 0], box[:, 3] - box[:, 1])
     np.testing.assert_allclose(lengths, [0.4, 0.2, 0.4, 0.2])
     np.testing.assert_allclose(np.hypot(box[:, 0] - 1.0, box[:, 1] - 1.0), math.hypot(0.2, 0.1))

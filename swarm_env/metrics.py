@@ -78,6 +78,8 @@ from scipy.stats import norm as _normal
 from scipy.stats import t as _student_t
 
 __all__ = [
+    "formation_tracking_error_series",
+    "rms_after",
     "EpisodeSummary",
     "NearMissTracker",
     "censored_convergence",
@@ -593,3 +595,32 @@ def censored_convergence(times, converged, *, episode_length_s: float) -> dict[s
         "restricted_mean_ci95_high_s": rm_high,
         "horizon_s": float(episode_length_s),
     }
+
+
+# ----------------------------------------------------------------------------------------------
+# Moving formations
+# ----------------------------------------------------------------------------------------------
+
+
+def formation_tracking_error_series(positions_t: np.ndarray, slots_t: np.ndarray) -> np.ndarray:
+    """(T,) formation tracking error: mean distance of the robots to their own *moving* slots, m.
+
+    The fixed-assignment deviation at every sample, with (T, N, 2) slots that follow the
+    beacons' trajectories; lag along the trajectory counts as error.
+    """
+    return deviation_series(positions_t, slots_t)
+
+
+def rms_after(series: np.ndarray, dt_s: float, settle_s: float) -> float:
+    """RMS of a (T,) series over the samples at times ``k dt >= settle_s``.
+
+    Raises ``ValueError`` if no sample is left (the settling window is the whole episode).
+    """
+    values = np.asarray(series, dtype=float).reshape(-1)
+    start = int(math.ceil(settle_s / dt_s - 1e-9))
+    if start >= values.size:
+        raise ValueError(
+            f"settling window {settle_s} s leaves no sample of {values.size} (dt = {dt_s} s): "
+            "make the episode longer than the settling window"
+        )
+    return float(np.sqrt(np.mean(values[start:] ** 2)))

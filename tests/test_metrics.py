@@ -423,3 +423,18 @@ def test_censored_convergence_no_successes_and_bad_input():
         m.censored_convergence([40.0], [True], episode_length_s=30.0)
     with pytest.raises(ValueError, match="finite"):
         m.censored_convergence([math.nan], [True], episode_length_s=30.0)
+
+
+def test_formation_error_and_settling_window():
+    rng = np.random.default_rng(0)
+    positions = rng.normal(size=(50, 4, 2))
+    slots = rng.normal(size=(50, 4, 2))
+    series = m.formation_tracking_error_series(positions, slots)
+    assert np.allclose(series, np.linalg.norm(positions - slots, axis=2).mean(axis=1))
+    assert np.array_equal(series, m.deviation_series(positions, slots))
+    # samples before the window do not count, those from it on do
+    values = np.concatenate([np.full(10, 100.0), np.full(40, 3.0)])
+    assert m.rms_after(values, 0.1, 1.0) == pytest.approx(3.0)
+    assert m.rms_after(values, 0.1, 0.9) > 3.0
+    with pytest.raises(ValueError, match="settling window"):
+        m.rms_after(values, 0.1, 5.0)

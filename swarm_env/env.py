@@ -198,8 +198,6 @@ class SwarmEnv(ParallelEnv):
         )
         self._sensor_state = init_sensor_state(cfg.sensors, n, self._sensor_rng)
         self._near_miss = metrics.NearMissTracker(n, cfg.metrics.near_miss_m, cfg.metrics.near_miss_rearm_m)
-        node = self._formation.node_of_robot
-        self._same_node = node[:, None] == node[None, :]
         self._step_count = 0
         self._time_s = 0.0
         self._commands = commands_from_actions(
@@ -424,8 +422,8 @@ class SwarmEnv(ParallelEnv):
             step=self._step_count,
         )
         active = self._schedule.active_nodes(self._time_s)[self._formation.node_of_robot]
-        nbr = self._proximity.neighbour_idx
-        same_node = np.take_along_axis(self._same_node, np.maximum(nbr, 0), axis=1)
+        node = self._formation.node_of_robot
+        same_node = node[self._proximity.neighbour_idx] == node[:, None]  # padding masked later
         self._obs = build_observations(
             self.obs_layout,
             self._readings,

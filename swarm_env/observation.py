@@ -155,5 +155,10 @@ def build_observations(
     obs[:, s["nbr_bearing_cos"]] = np.where(valid, np.cos(readings.nbr_bearing_rad), 0.0)
     obs[:, s["nbr_valid"]] = valid
     obs[:, s["nbr_same_node"]] = same_node & valid
-    low, high = layout.bounds
-    return np.clip(obs, low, high, out=obs)
+    # Only ranges and the slot vector can leave their bounds (noisy RSSI over-reads); the sines,
+    # cosines, flags, phase and clipped commands are in range by construction.
+    for name in ("beacon_range_m", "nbr_range_m"):
+        np.minimum(obs[:, s[name]], layout.range_bound_m, out=obs[:, s[name]])
+    slot = slice(s["slot_body_x_m"].start, s["slot_body_y_m"].stop)
+    np.clip(obs[:, slot], -layout.vector_bound_m, layout.vector_bound_m, out=obs[:, slot])
+    return obs

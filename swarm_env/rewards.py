@@ -44,5 +44,7 @@ def reward_terms(
 
 def total_reward(config: RewardConfig, terms: dict[str, np.ndarray]) -> np.ndarray:
     """(N,) reward: the sum of the terms, mixed with the team mean by ``team_mix``."""
-    own = sum(terms.values())
-    return (1.0 - config.team_mix) * own + config.team_mix * np.mean(own)
+    own = np.sum(list(terms.values()), axis=0)
+    if config.team_mix == 0.0:
+        return own
+    return (1.0 - config.team_mix) * own + config.team_mix * own.mean()

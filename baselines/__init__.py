@@ -9,11 +9,17 @@ from __future__ import annotations
 from swarm_env import ObsLayout, SwarmConfig
 
 from .base import Controller, ControllerFactory, act_on_dicts
+from .behavior_based import BehaviorBasedController
+from .leader_follower import LeaderFollowerController
+from .potential_field import PotentialFieldController
 from .trivial import RandomController, ZeroController
 
 REGISTRY: dict[str, ControllerFactory] = {
     "zero": ZeroController,
     "random": RandomController,
+    "potential-field": PotentialFieldController,
+    "behavior-based": BehaviorBasedController,
+    "leader-follower": LeaderFollowerController,
 }
 """Controller factories by name."""
 

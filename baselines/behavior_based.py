@@ -1,0 +1,203 @@
+"""Behaviour-based formation control with motor schemas, after Balch & Arkin (1998).
+
+T. Balch and R. C. Arkin, "Behavior-based formation control for multirobot teams", IEEE Trans.
+Robotics and Automation 14(6), 1998.  Each robot sums the vectors of independent motor schemas,
+weighted by their gains, saturates the sum and steers along it.  Every robot uses only its own
+observation row (through :class:`swarm_env.ObsLayout`); body frame: x forward, y left.
+
+==================  ==============================================================================
+schema              vector
+==================  ==============================================================================
+move-to-goal        unit vector to the own slot (the robot's goal), magnitude ``goal_gain``; zero
+                    inside the parking band
+avoid-robot         for every sensed neighbour closer than the sphere of influence ``S``: away
+                    from it with magnitude ``(S - d) / (S - M)`` (1 at the safety margin ``M``,
+                    ``avoid_max`` inside it), times ``avoid_gain``
+maintain-formation  neighbour-referenced (B&A section III): for each same-node neighbour within
+                    reach of the desired distance ``th``, along the bearing with the sign of the
+                    range error ``e = d - th`` and a magnitude by zone: *dead* ``|e| < dead`` -> 0,
+                    *controlled* ``dead..ballistic`` -> linear 0..1, *ballistic* beyond -> 1;
+                    summed over those neighbours, times ``formation_gain``
+noise               a random unit direction from the controller's own generator (seeded by
+                    ``reset``), held for ``noise_persistence_steps`` steps, times ``noise_gain``:
+                    B&A's remedy for local minima
+==================  ==============================================================================
+
+The weighted sum is saturated to unit length, and the robot steers along it with the mapping
+shared with the potential-field controller: eq. (9) proportional heading control, a constant
+cruise speed, turning in place for large heading errors, parking inside a hysteresis band around
+the slot, and the same collision guard (no advance along a heading that passes a neighbour too
+closely; see :func:`baselines.perception.avoid_heading`).  Perception (slot tracking, fold-back
+aware close-range memory) is the same front end as the potential-field controller's.
+
+Gains: the schema weights were chosen by a grid over ``avoid_gain`` {0.5, 1} x ``formation_gain``
+{0.1, 0.3} x ``noise_gain`` {0.05, 0.15} on ``four_nodes_10`` tuning seeds 1000-1009 under both
+activations (the same budget as the potential-field and leader-follower grids); the guard,
+tracker and memory values are the potential-field controller's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from swarm_env import ObsLayout, SwarmConfig
+
+from .perception import Hysteresis, MotionMapping, avoid_heading, build_front_end, desired_distance_m, nbr_vectors, unpack
+
+
+@dataclass(frozen=True)
+class BehaviorBasedGains:
+    """Schema gains and zones of the behaviour-based controller (SI units)."""
+
+    goal_gain: float = 1.0
+    """Weight of move-to-goal (unit vector to the own slot), 1."""
+    avoid_gain: float = 1.0
+    """Weight of avoid-robot, 1."""
+    avoid_influence_frac: float = 0.8
+    """Sphere of influence S of avoid-robot as a fraction of the desired distance th, 1."""
+    avoid_margin_m: float = 0.13
+    """Safety margin M of avoid-robot: full repulsion closer than this, m."""
+    avoid_max: float = 2.0
+    """Magnitude of avoid-robot inside the safety margin (B&A: 'infinite'), 1."""
+    formation_gain: float = 0.3
+    """Weight of maintain-formation, 1."""
+    formation_reach_frac: float = 0.2
+    """maintain-formation acts on same-node neighbours closer than th (1 + this), 1."""
+    formation_dead_m: float = 0.02
+    """maintain-formation dead zone: range errors below this give no vector, m."""
+    formation_ballistic_m: float = 0.08
+    """maintain-formation ballistic zone starts at this range error (controlled zone below), m."""
+    noise_gain: float = 0.15
+    """Weight of the noise schema, 1."""
+    noise_persistence_steps: int = 10
+    """Control periods the noise direction is held, steps."""
+    k_theta: float = 0.5
+    """Heading gain of eq. (9): fraction of the heading error corrected per control period, 1."""
+    turn_in_place_rad: float = 0.8
+    """Heading error above which the robot turns on the spot, rad."""
+    cruise_speed_mps: float = 0.10
+    """Constant forward speed while moving, m/s."""
+    park_in_m: float = 0.02
+    """Stop when the slot estimate is closer than this, m."""
+    park_out_m: float = 0.04
+    """Resume when it is farther than this, m."""
+    clearance_m: float = 0.12
+    """Collision guard: headings that come closer than this to a neighbour are blocked, m."""
+    lookahead_m: float = 0.05
+    """Collision guard: length of the straight path checked along each heading, m."""
+    tracker_weight: float = 0.3
+    """Slot tracker: share of an accepted innovation applied per step, 1."""
+    tracker_gate_m: float = 0.06
+    """Slot tracker: innovations larger than this are rejected, m."""
+    tracker_reacquire_steps: int = 30
+    """Slot tracker: consecutive rejections after which the track restarts from the measurement."""
+    memory_hold_steps: int = 20
+    """Close-range memory: control periods a close neighbour is remembered at most (0 = off)."""
+    memory_merge_m: float = 0.04
+    """Close-range memory: a new close reading this near a remembered point replaces it, m."""
+    fold_band_m: float = 0.04
+    """Close-range memory: readings up to this far above the IR fold point are read at their nearer preimage, m."""
+    front_band_m: float = 0.1
+    """Collision guard: width of the fold-back band read at its nearer preimage straight ahead, m."""
+    front_cone_rad: float = 0.7
+    """Collision guard: half-angle of 'straight ahead' for ``front_band_m``, rad."""
+
+
+class BehaviorBasedController:
+    """Motor-schema formation controller (Balch & Arkin 1998); decentralised and vectorised."""
+
+    name = "behavior-based"
+
+    def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: BehaviorBasedGains | None = None) -> None:
+        self.layout = layout
+        self.config = config
+        self.gains = gains if gains is not None else BehaviorBasedGains()
+        g = self.gains
+        robot = config.robot
+        self.desired_m = desired_distance_m(config)
+        self.mapping = MotionMapping(
+            k_theta=g.k_theta,
+            turn_in_place_rad=g.turn_in_place_rad,
+            cruise_frac=min(1.0, g.cruise_speed_mps / robot.max_speed_mps),
+            turn_limit_frac=1.0,
+            dt_s=config.physics.dt_s,
+            max_turn_radps=robot.max_turn_rate_radps,
+        )
+        self.odometry, self.tracker, self.neighbours = build_front_end(layout, config, g)
+        self.parked = Hysteresis()
+        self.reset(0)
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        self._n = n_robots
+        self._rng = np.random.default_rng(seed)
+        self._step = 0
+        self._noise = np.zeros((n_robots, 2))
+        self.odometry.reset(n_robots)
+        self.tracker.reset(n_robots)
+        self.neighbours.reset(n_robots)
+        self.parked.reset(n_robots)
+        self.side = np.zeros(n_robots, dtype=np.int64)
+
+    def _noise_world(self, n: int) -> np.ndarray:
+        """(N, 2) arena-frame unit noise directions, redrawn every ``noise_persistence_steps``."""
+        if self._step % max(self.gains.noise_persistence_steps, 1) == 0 or self._noise.shape[0] != n:
+            angle = self._rng.uniform(-np.pi, np.pi, size=n)
+            self._noise = np.stack([np.cos(angle), np.sin(angle)], axis=1)
+        self._step += 1
+        return self._noise
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        obs = np.atleast_2d(obs)
+        if obs.shape[0] != self._n:
+            self.reset(obs.shape[0])
+        g = self.gains
+        s = unpack(self.layout, obs)
+        moved = self.odometry.update(s)
+        slot, _, known = self.tracker.update(s, moved)
+        obstacles = self.neighbours.update(s, moved)
+        dist = np.hypot(slot[:, 0], slot[:, 1])
+        parked = self.parked.update(np.where(known, dist, np.inf), g.park_in_m, g.park_out_m)
+
+        # move-to-goal: unit vector to the own slot (none inside the parking band).
+        to_goal = np.where((dist > g.park_in_m)[:, None], slot / np.maximum(dist, 1e-9)[:, None], 0.0)
+        total = g.goal_gain * to_goal
+
+        # avoid-robot: linear inside the sphere of influence, saturated inside the margin.
+        ranges = self.neighbours.interpret(s)
+        influence = g.avoid_influence_frac * self.desired_m
+        margin = min(g.avoid_margin_m, 0.999 * influence)
+        inside = s.nbr_valid & (ranges < influence)
+        mag = np.where(ranges <= margin, g.avoid_max, (influence - ranges) / (influence - margin))
+        mag = np.where(inside, mag, 0.0)
+        total = total - g.avoid_gain * np.stack([np.sum(mag * s.nbr_cos, axis=1), np.sum(mag * s.nbr_sin, axis=1)], axis=1)
+
+        # maintain-formation (neighbour-referenced) with dead, controlled and ballistic zones.
+        th = self.desired_m
+        relevant = s.nbr_same_node & (s.nbr_range_m < th * (1.0 + g.formation_reach_frac))
+        err = np.where(relevant, s.nbr_range_m - th, 0.0)
+        span = max(g.formation_ballistic_m - g.formation_dead_m, 1e-9)
+        zone = np.clip((np.abs(err) - g.formation_dead_m) / span, 0.0, 1.0)
+        fmag = np.where(relevant, np.sign(err) * zone, 0.0)
+        total = total + g.formation_gain * np.stack([np.sum(fmag * s.nbr_cos, axis=1), np.sum(fmag * s.nbr_sin, axis=1)], axis=1)
+
+        # noise: arena-frame direction held for a few steps, rotated into the body frame.
+        nw = self._noise_world(s.heading_cos.shape[0])
+        hc, hs = s.heading_cos, s.heading_sin
+        noise_body = np.stack([hc * nw[:, 0] + hs * nw[:, 1], -hs * nw[:, 0] + hc * nw[:, 1]], axis=1)
+        total = total + g.noise_gain * noise_body
+
+        # No slot estimate yet (beacon never sensed): head for the neighbours' centroid.
+        total = np.where(known[:, None], total, np.sum(nbr_vectors(s), axis=1))
+        # Saturate to unit length (B&A normalise a sum longer than the maximum).
+        norm = np.hypot(total[:, 0], total[:, 1])
+        total = total / np.maximum(norm, 1.0)[:, None]
+
+        desired = np.arctan2(total[:, 1], total[:, 0])
+        heading, forward_free, self.side = avoid_heading(obstacles, desired, self.side, g.clearance_m, g.lookahead_m)
+        drive = ~parked & (known | np.any(s.nbr_valid, axis=1))
+        actions = self.mapping.actions(heading, drive)
+        actions[:, 0] = np.where(forward_free, actions[:, 0], 0.0)
+        self.last = {"vector": total, "heading": heading, "forward_free": forward_free, "parked": parked, "slot": slot}
+        return actions

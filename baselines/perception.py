@@ -1,0 +1,469 @@
+"""Perception and motion helpers shared by the scripted baselines (pure numpy, vectorised).
+
+Each controller reads only its own observation row through :class:`swarm_env.ObsLayout`; the
+helpers here turn rows into body-frame arrays, filter them with per-robot state (reset per
+episode), and map a desired heading to an action.  Body frame: x forward, y left.
+
+Why filters at all.  The env's sensors are realistic enough to defeat a controller that reads
+the observation at face value (numbers measured on ``four_nodes_10`` with default noise):
+
+* **Slot estimate** (``slot_body_*``): about 1 cm of heading/bearing noise at a slot, plus
+  outliers: an IR dropout or outlier falls back to RSSI, whose static shadowing biases the
+  beacon range by up to +-40 % (several cm at a slot), and inside ``ir_min_range_m + r`` of the
+  beacon the IR reading folds back and reads *far*, which traps a robot next to its beacon.
+  :class:`SlotTracker` predicts the slot with odometry and rejects measurements that jump.
+  What it cannot see: a beacon link whose static shadowing makes RSSI read under about half
+  the distance gets its (correct) IR reading rejected by the env's fusion gate for good, and
+  the slot estimate is then consistently wrong (by up to 0.25 m seen on ``one_node_4``).
+* **Neighbour ranges**: below ``2 r + ir_min_range_m`` (0.21 m centre distance) the IR reading
+  folds back: a neighbour at 0.17 m reads 0.28 m, one at 0.15 m reads 0.36 m, and closer ones
+  fall back to an RSSI estimate that lags by seconds (Kalman Q = 0.01 dB^2/step).  Face-value
+  collision avoidance therefore steers into close robots.  :class:`CloseRangeMemory` reads
+  the ambiguous band near the fold point conservatively and remembers close neighbours for a
+  few steps.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from swarm_env import ObsLayout, SwarmConfig
+from swarm_env.formations import slot_offsets
+
+
+def rotate(vectors: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray) -> np.ndarray:
+    """Rotate (N, 2) ``vectors`` counter-clockwise by the angles given as (N,) cos and sin."""
+    x, y = vectors[:, 0], vectors[:, 1]
+    return np.stack([cos_a * x - sin_a * y, sin_a * x + cos_a * y], axis=1)
+
+
+def desired_distance_m(config: SwarmConfig) -> float:
+    """``th``: the smallest distance between two slots of one node, m (formation spacing).
+
+    Robots do not know their node index, so one value serves all nodes; every preset uses one
+    spacing for all its nodes.  Falls back to the first node's ``spacing_m`` if no node has two
+    robots.
+    """
+    best = math.inf
+    for node in config.formation.nodes:
+        offsets = slot_offsets(node)
+        if len(offsets) < 2:
+            continue
+        d = np.linalg.norm(offsets[:, None] - offsets[None, :], axis=2)
+        best = min(best, float(np.min(d[np.triu_indices(len(offsets), 1)])))
+    return best if math.isfinite(best) else float(config.formation.nodes[0].spacing_m)
+
+
+@dataclass(frozen=True)
+class Sensed:
+    """One step's observation rows, unpacked into body-frame arrays (float64)."""
+
+    heading_cos: np.ndarray
+    """(N,) cosine of the magnetometer heading."""
+    heading_sin: np.ndarray
+    """(N,) sine of the magnetometer heading."""
+    speed_applied: np.ndarray
+    """(N,) forward-speed command applied in the last step, fraction of the limit."""
+    beacon_body_m: np.ndarray
+    """(N, 2) measured vector to the own beacon, body frame, m (0 where invalid)."""
+    beacon_valid: np.ndarray
+    """(N,) bool: the beacon is sensed."""
+    slot_body_m: np.ndarray
+    """(N, 2) measured vector to the own slot, body frame, m (0 where invalid)."""
+    nbr_range_m: np.ndarray
+    """(N, K) fused neighbour ranges, m (inf where invalid)."""
+    nbr_cos: np.ndarray
+    """(N, K) cosine of the neighbour bearings."""
+    nbr_sin: np.ndarray
+    """(N, K) sine of the neighbour bearings."""
+    nbr_valid: np.ndarray
+    """(N, K) bool: the neighbour entry holds a sensed robot."""
+    nbr_same_node: np.ndarray
+    """(N, K) bool: the neighbour is in the own node."""
+
+
+def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
+    """Read the fields every baseline needs, sanitised (NaN-free, unit vectors normalised)."""
+    o = np.nan_to_num(np.asarray(obs, dtype=np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    get = layout.get
+    hc, hs = get(o, "heading_cos"), get(o, "heading_sin")
+    norm = np.hypot(hc, hs)
+    ok = norm > 1e-9
+    hc = np.where(ok, hc / np.where(ok, norm, 1.0), 1.0)
+    hs = np.where(ok, hs / np.where(ok, norm, 1.0), 0.0)
+    valid = get(o, "beacon_valid") > 0.5
+    rng = np.maximum(get(o, "beacon_range_m"), 0.0)
+    bc, bs = get(o, "beacon_bearing_cos"), get(o, "beacon_bearing_sin")
+    bn = np.hypot(bc, bs)
+    bok = bn > 1e-9
+    bc = np.where(bok, bc / np.where(bok, bn, 1.0), 0.0)
+    bs = np.where(bok, bs / np.where(bok, bn, 1.0), 0.0)
+    beacon = np.where(valid[:, None], np.stack([rng * bc, rng * bs], axis=1), 0.0)
+    slot = np.where(valid[:, None], np.stack([get(o, "slot_body_x_m"), get(o, "slot_body_y_m")], axis=1), 0.0)
+    nvalid = get(o, "nbr_valid") > 0.5
+    nc, ns = get(o, "nbr_bearing_cos"), get(o, "nbr_bearing_sin")
+    nn = np.hypot(nc, ns)
+    nok = nn > 1e-9
+    nvalid = nvalid & nok
+    nc = np.where(nok, nc / np.where(nok, nn, 1.0), 0.0)
+    ns = np.where(nok, ns / np.where(nok, nn, 1.0), 0.0)
+    return Sensed(
+        heading_cos=hc,
+        heading_sin=hs,
+        speed_applied=np.clip(get(o, "command_speed"), -1.0, 1.0),
+        beacon_body_m=beacon,
+        beacon_valid=valid,
+        slot_body_m=slot,
+        nbr_range_m=np.where(nvalid, np.maximum(get(o, "nbr_range_m"), 0.0), np.inf),
+        nbr_cos=nc,
+        nbr_sin=ns,
+        nbr_valid=nvalid,
+        nbr_same_node=nvalid & (get(o, "nbr_same_node") > 0.5),
+    )
+
+
+class Odometry:
+    """Dead reckoning from the applied speed command and the magnetometer heading.
+
+    The observation's ``command_speed`` is the command applied during the last step, so the
+    robot moved ``speed x max_speed x dt`` along (about) the mean of the previous and the
+    current heading since the previous observation.
+    """
+
+    def __init__(self, step_m_per_unit: float) -> None:
+        self.step_m_per_unit = step_m_per_unit
+        self.reset(0)
+
+    def reset(self, n_robots: int) -> None:
+        self._prev_cos = np.ones(n_robots)
+        self._prev_sin = np.zeros(n_robots)
+        self._started = np.zeros(n_robots, dtype=bool)
+
+    def update(self, s: Sensed) -> np.ndarray:
+        """(N, 2) arena-frame displacement since the previous observation, m."""
+        hc, hs = s.heading_cos, s.heading_sin
+        pc = np.where(self._started, self._prev_cos, hc)
+        ps = np.where(self._started, self._prev_sin, hs)
+        mc, ms = hc + pc, hs + ps
+        mn = np.hypot(mc, ms)
+        ok = mn > 1e-9
+        mc = np.where(ok, mc / np.where(ok, mn, 1.0), hc)
+        ms = np.where(ok, ms / np.where(ok, mn, 1.0), hs)
+        self._prev_cos, self._prev_sin = hc, hs
+        speed = np.where(self._started, s.speed_applied, 0.0) * self.step_m_per_unit
+        self._started = np.ones_like(self._started)
+        return speed[:, None] * np.stack([mc, ms], axis=1)
+
+
+class SlotTracker:
+    """Per-robot estimate of the own slot (and so of the beacon), in the arena frame.
+
+    Predict with odometry, update with the measured slot vector where its innovation is within
+    ``gate_m`` (weight ``weight``), re-acquire from the measurement after ``reacquire_steps``
+    consecutive rejections.  The slot's offset from the beacon (arena frame) is recovered exactly
+    from each valid observation (``slot - beacon`` rotated by the sensed heading) and kept.
+    """
+
+    def __init__(self, weight: float, gate_m: float, reacquire_steps: int) -> None:
+        self.weight = weight
+        self.gate_m = gate_m
+        self.reacquire_steps = reacquire_steps
+        self.reset(0)
+
+    def reset(self, n_robots: int) -> None:
+        self.slot_world_m = np.zeros((n_robots, 2))
+        self.offset_world_m = np.zeros((n_robots, 2))
+        self.known = np.zeros(n_robots, dtype=bool)
+        self.rejections = np.zeros(n_robots, dtype=np.int64)
+
+    def update(self, s: Sensed, displacement_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(slot body (N, 2), beacon body (N, 2), known (N,)) after this step's observation."""
+        hc, hs = s.heading_cos, s.heading_sin
+        self.slot_world_m = np.where(self.known[:, None], self.slot_world_m - displacement_m, self.slot_world_m)
+        valid = s.beacon_valid
+        z = rotate(s.slot_body_m, hc, hs)
+        offset = rotate(s.slot_body_m - s.beacon_body_m, hc, hs)
+        self.offset_world_m = np.where(valid[:, None], offset, self.offset_world_m)
+        innovation = z - self.slot_world_m
+        inside = np.hypot(innovation[:, 0], innovation[:, 1]) <= self.gate_m
+        accept = valid & self.known & inside
+        reject = valid & self.known & ~inside
+        self.rejections = np.where(reject, self.rejections + 1, np.where(accept, 0, self.rejections))
+        take = (valid & ~self.known) | (self.rejections >= self.reacquire_steps)
+        self.slot_world_m = np.where(
+            take[:, None], z, np.where(accept[:, None], self.slot_world_m + self.weight * innovation, self.slot_world_m)
+        )
+        self.rejections = np.where(take, 0, self.rejections)
+        self.known = self.known | valid
+        slot_body = rotate(self.slot_world_m, hc, -hs)
+        beacon_body = rotate(self.slot_world_m - self.offset_world_m, hc, -hs)
+        return slot_body, beacon_body, self.known.copy()
+
+
+class Hysteresis:
+    """A per-robot boolean flag that sets below ``low`` and clears above ``high``."""
+
+    def __init__(self) -> None:
+        self.state = np.zeros(0, dtype=bool)
+
+    def reset(self, n_robots: int) -> None:
+        self.state = np.zeros(n_robots, dtype=bool)
+
+    def update(self, value: np.ndarray, low: float, high: float) -> np.ndarray:
+        self.state = np.where(self.state, value <= high, value < low)
+        return self.state.copy()
+
+
+def nbr_vectors(s: Sensed) -> np.ndarray:
+    """(N, K, 2) body-frame vectors to the neighbours (0 where invalid), m."""
+    r = np.where(s.nbr_valid, s.nbr_range_m, 0.0)
+    return np.stack([r * s.nbr_cos, r * s.nbr_sin], axis=2)
+
+
+def repulsion(s: Sensed, gain: float, influence_m: float, ranges_m: np.ndarray | None = None) -> np.ndarray:
+    """(N, 2) eq. (6) with a linear ramp: ``gain (1 - r / d_inf)`` away from neighbours within ``d_inf``.
+
+    ``ranges_m`` (N, K) replaces the sensed ranges (e.g. fold-back-aware ones).
+    """
+    r = s.nbr_range_m if ranges_m is None else ranges_m
+    close = s.nbr_valid & (r < influence_m)
+    mag = np.where(close, gain * (1.0 - np.where(close, r, influence_m) / influence_m), 0.0)
+    return -np.stack([np.sum(mag * s.nbr_cos, axis=1), np.sum(mag * s.nbr_sin, axis=1)], axis=1)
+
+
+@dataclass(frozen=True)
+class Obstacles:
+    """Points to keep clear of, in the body frame."""
+
+    range_m: np.ndarray
+    """(N, M) distance to each point, m (inf where invalid)."""
+    cos: np.ndarray
+    """(N, M) cosine of each point's bearing."""
+    sin: np.ndarray
+    """(N, M) sine of each point's bearing."""
+    valid: np.ndarray
+    """(N, M) bool: the entry holds a point."""
+
+
+class CloseRangeMemory:
+    """Fold-back-aware neighbour points for collision avoidance (arena frame, odometry).
+
+    Below the fold point ``d_f = 2 r + ir_min`` (0.21 m) the IR ranger reads *far*: true
+    0.18 m reads 0.25 m, 0.16 m reads 0.31 m, and closer ones fall back to an RSSI estimate that
+    lags by seconds.  Two rules make the readings usable for avoidance:
+
+    * a reading in ``[d_f, d_f + band_m]`` is taken at the nearer of its two possible true
+      distances (the fold-back preimage ``2 r + ir_min^2 / (z - 2 r)``), so a neighbour up to
+      ``band_m`` inside the fold point is never seen farther than it is (and a formation
+      neighbour beyond ``d_f + band_m`` is read as it is);
+    * such close points are remembered, moved with the robot's own odometry (neighbours are
+      assumed to hold still, which parked and inactive ones nearly do), for as long as they stay
+      within ``keep_m`` of the robot and at most ``hold_steps`` control periods; a new close
+      reading within ``merge_m`` of a remembered point replaces it.  So a neighbour that slips
+      deeper into the fold-back zone, where its reading jumps far, keeps blocking.
+
+    Neighbours that come closer than the band without passing through it (both robots moving
+    fast) remain a blind spot of this sensor model.
+    """
+
+    def __init__(
+        self,
+        size: int,
+        hold_steps: int,
+        band_m: float,
+        keep_m: float,
+        merge_m: float,
+        fold_m: float,
+        ir_min_m: float,
+        front_band_m: float = 0.0,
+        front_cone_rad: float = 0.0,
+    ) -> None:
+        self.size = max(int(size), 0)
+        self.hold_steps = hold_steps
+        self.band_m = band_m
+        self.keep_m = keep_m
+        self.merge_m = merge_m
+        self.fold_m = fold_m
+        self.ir_min_m = ir_min_m
+        self.fold_point_m = fold_m + ir_min_m
+        self.front_band_m = front_band_m
+        self.front_cone_rad = front_cone_rad
+        self.reset(0)
+
+    def reset(self, n_robots: int) -> None:
+        self.points_m = np.zeros((n_robots, self.size, 2))
+        self.age = np.zeros((n_robots, self.size), dtype=np.int64)
+        self.ok = np.zeros((n_robots, self.size), dtype=bool)
+
+    def interpret(self, s: Sensed, front: bool = False) -> np.ndarray:
+        """(N, K) neighbour ranges with the fold-back band read at its nearer preimage, m.
+
+        With ``front``, neighbours within ``front_cone_rad`` of straight ahead use the wider
+        ``front_band_m`` (the robot never drives at a neighbour that might be close).
+        """
+        z = s.nbr_range_m
+        width = self.band_m
+        if front and self.front_band_m > self.band_m:
+            width = np.where(s.nbr_cos > math.cos(self.front_cone_rad), self.front_band_m, self.band_m)
+        band = s.nbr_valid & (z >= self.fold_point_m) & (z <= self.fold_point_m + width)
+        pre = self.fold_m + self.ir_min_m**2 / np.maximum(z - self.fold_m, 1e-6)
+        return np.where(band, np.minimum(z, pre), z)
+
+    def update(self, s: Sensed, displacement_m: np.ndarray) -> Obstacles:
+        """This step's neighbours (fold-aware ranges) plus the remembered close points."""
+        n, k = s.nbr_range_m.shape
+        if self.points_m.shape[0] != n:
+            self.reset(n)
+        r = np.where(s.nbr_valid, self.interpret(s, front=True), np.inf)
+        if self.size == 0:
+            return Obstacles(range_m=r, cos=s.nbr_cos, sin=s.nbr_sin, valid=s.nbr_valid)
+        hc, hs = s.heading_cos, s.heading_sin
+        rows = np.arange(n)[:, None]
+        rr = np.where(s.nbr_valid, r, 0.0)
+        bx, by = rr * s.nbr_cos, rr * s.nbr_sin
+        world = np.stack([hc[:, None] * bx - hs[:, None] * by, hs[:, None] * bx + hc[:, None] * by], axis=2)
+        close = s.nbr_valid & (r <= self.fold_point_m + self.band_m)
+
+        pts = self.points_m - displacement_m[:, None, :]
+        age = self.age + 1
+        dist = np.hypot(pts[..., 0], pts[..., 1])
+        ok = self.ok & (dist <= self.keep_m) & (age <= self.hold_steps)
+        # Remembered points that a new close reading lands on are replaced by it.
+        gap = np.hypot(pts[:, :, None, 0] - world[:, None, :, 0], pts[:, :, None, 1] - world[:, None, :, 1])
+        ok = ok & ~np.any(close[:, None, :] & (gap < self.merge_m), axis=2)
+        key = np.where(ok, -age, np.iinfo(np.int64).min)
+        slots = np.argsort(key, axis=1, kind="stable")[:, : min(k, self.size)]
+        write = close[:, : slots.shape[1]]
+        pts[rows, slots] = np.where(write[..., None], world[:, : slots.shape[1]], pts[rows, slots])
+        age[rows, slots] = np.where(write, 0, age[rows, slots])
+        ok[rows, slots] = write | ok[rows, slots]
+        self.points_m, self.age, self.ok = pts, age, ok
+
+        # Remembered points other than this step's, in the body frame.
+        fresh = np.zeros_like(ok)
+        fresh[rows, slots] = write
+        use = ok & ~fresh
+        mx = hc[:, None] * pts[..., 0] + hs[:, None] * pts[..., 1]
+        my = -hs[:, None] * pts[..., 0] + hc[:, None] * pts[..., 1]
+        mr = np.hypot(mx, my)
+        use = use & (mr > 1e-9)
+        ms = np.where(use, mr, 1.0)
+        return Obstacles(
+            range_m=np.concatenate([r, np.where(use, mr, np.inf)], axis=1),
+            cos=np.concatenate([s.nbr_cos, np.where(use, mx / ms, 0.0)], axis=1),
+            sin=np.concatenate([s.nbr_sin, np.where(use, my / ms, 0.0)], axis=1),
+            valid=np.concatenate([s.nbr_valid, use], axis=1),
+        )
+
+
+# Heading offsets from the desired heading swept by the collision avoidance, rad: 0, then
+# 5, 10, ... degrees to the left (positive) and to the right (negative).
+_SWEEP = np.radians(np.arange(0.0, 180.0 + 1e-9, 5.0))
+_SWEEP_COS, _SWEEP_SIN = np.cos(_SWEEP), np.sin(_SWEEP)
+
+
+def _blocked(obstacles: Obstacles, cos_h: np.ndarray, sin_h: np.ndarray, clearance_m: float, lookahead_m: float) -> np.ndarray:
+    """(N, C) bool: which headings (N, C) given as cos/sin come closer than ``clearance_m`` to an obstacle.
+
+    Driving straight along heading ``h`` for ``lookahead_m`` passes a point at range ``r`` and
+    relative angle ``a`` at the distance ``sqrt(r^2 - 2 t r cos a + t^2)``, with
+    ``t = clip(r cos a, 0, lookahead)`` the closest point of the segment.  Points already
+    inside the clearance block only the headings that approach them (``cos a > 0``).
+    """
+    o = obstacles
+    r = np.where(o.valid, o.range_m, np.inf)[:, None, :]
+    r0 = np.where(o.valid, o.range_m, 0.0)[:, None, :]
+    cos_a = cos_h[:, :, None] * o.cos[:, None, :] + sin_h[:, :, None] * o.sin[:, None, :]
+    along = np.clip(r0 * cos_a, 0.0, lookahead_m)
+    closest2 = r0 * r0 - 2.0 * along * r0 * cos_a + along * along
+    hit = o.valid[:, None, :] & np.isfinite(r) & (closest2 < clearance_m * clearance_m) & (cos_a > 0.0)
+    return np.any(hit, axis=2)
+
+
+def avoid_heading(
+    obstacles: Obstacles, desired_rad: np.ndarray, side: np.ndarray, clearance_m: float, lookahead_m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Collision avoidance with a committed detour side (boundary following).
+
+    ``side`` (N,) is -1 (detour to the right), 0 (none) or +1 (left).  If the desired heading
+    is free it is kept and the side is cleared.  Otherwise the robot keeps (or picks, by the
+    nearer free heading) a side and steers to the first free heading swept from the desired
+    one towards that side, so that it follows the obstacles' boundary instead of dithering.
+    Returns (heading error to steer by (N,), rad; forward free (N,) bool: the current heading
+    (body x) is free, so the robot may advance; the updated side (N,)).
+    """
+    n = desired_rad.shape[0]
+    dc, ds = np.cos(desired_rad)[:, None], np.sin(desired_rad)[:, None]
+    # Candidates: left sweep (desired + delta), right sweep (desired - delta), straight ahead.
+    left_c, left_s = dc * _SWEEP_COS - ds * _SWEEP_SIN, ds * _SWEEP_COS + dc * _SWEEP_SIN
+    right_c, right_s = dc * _SWEEP_COS + ds * _SWEEP_SIN, ds * _SWEEP_COS - dc * _SWEEP_SIN
+    cand_c = np.concatenate([left_c, right_c, np.ones((n, 1))], axis=1)
+    cand_s = np.concatenate([left_s, right_s, np.zeros((n, 1))], axis=1)
+    blocked = _blocked(obstacles, cand_c, cand_s, clearance_m, lookahead_m)
+    m = _SWEEP.size
+    left_free, right_free = ~blocked[:, :m], ~blocked[:, m : 2 * m]
+    desired_free = left_free[:, 0]
+    any_left, any_right = left_free.any(axis=1), right_free.any(axis=1)
+    first_left = np.where(any_left, np.argmax(left_free, axis=1), m)
+    first_right = np.where(any_right, np.argmax(right_free, axis=1), m)
+    pick = np.where(first_left <= first_right, 1, -1)
+    new_side = np.where(desired_free, 0, np.where(side != 0, side, pick))
+    # A committed side with no free heading left on it falls back to the other side.
+    new_side = np.where((new_side == 1) & ~any_left & any_right, -1, np.where((new_side == -1) & ~any_right & any_left, 1, new_side))
+    offset = np.where(new_side == 1, _SWEEP[np.minimum(first_left, m - 1)], -_SWEEP[np.minimum(first_right, m - 1)])
+    free = np.where(new_side == 1, any_left, any_right)
+    chosen = np.where(desired_free | ~free, desired_rad, desired_rad + offset)
+    return chosen, ~blocked[:, -1], new_side
+
+
+@dataclass(frozen=True)
+class MotionMapping:
+    """The heading/speed mapping shared by the baselines (eqs. 8-11)."""
+
+    k_theta: float
+    """Heading gain of eq. (9): fraction of the heading error corrected per control period, 1."""
+    turn_in_place_rad: float
+    """Heading error above which the robot turns on the spot instead of driving, rad."""
+    cruise_frac: float
+    """Cruise speed as a fraction of the speed limit, 1."""
+    turn_limit_frac: float
+    """Largest turn-rate command, fraction of the limit, 1."""
+    dt_s: float
+    """Control period, s."""
+    max_turn_radps: float
+    """Turn-rate limit, rad/s."""
+
+    def actions(self, heading_error_rad: np.ndarray, drive: np.ndarray) -> np.ndarray:
+        """(N, 2) float32 actions: eq. (9) turn rate; cruise speed where ``drive`` and aligned."""
+        err = np.angle(np.exp(1j * heading_error_rad))  # wrap to (-pi, pi]
+        turn = np.clip(self.k_theta * err / (self.dt_s * self.max_turn_radps), -self.turn_limit_frac, self.turn_limit_frac)
+        speed = np.where(drive & (np.abs(err) < self.turn_in_place_rad), self.cruise_frac, 0.0)
+        turn = np.where(drive, turn, 0.0)
+        return np.clip(np.stack([speed, turn], axis=1), -1.0, 1.0).astype(np.float32)
+
+
+def build_front_end(layout: ObsLayout, config: SwarmConfig, g: Any) -> tuple[Odometry, SlotTracker, CloseRangeMemory]:
+    """The shared front end from a gains object with the ``tracker_*``, ``fold_band_m``,
+    ``front_*`` and ``memory_*`` fields (see :class:`baselines.potential_field.PotentialFieldGains`)."""
+    robot, sensors, dt = config.robot, config.sensors, config.physics.dt_s
+    odometry = Odometry(robot.max_speed_mps * dt)
+    slots = SlotTracker(g.tracker_weight, g.tracker_gate_m, g.tracker_reacquire_steps)
+    fold_m = 2.0 * robot.radius_m
+    # The fold-back rules are part of knowing one's IR ranger: off for a sensor without it.
+    folds = sensors.noise and sensors.ir_foldback
+    memory = CloseRangeMemory(
+        size=2 * layout.n_neighbours if (g.memory_hold_steps > 0 and folds) else 0,
+        hold_steps=g.memory_hold_steps,
+        band_m=g.fold_band_m if folds else 0.0,
+        keep_m=fold_m + sensors.ir_min_range_m + g.fold_band_m,
+        merge_m=g.memory_merge_m,
+        fold_m=fold_m,
+        ir_min_m=sensors.ir_min_range_m,
+        front_band_m=g.front_band_m if folds else 0.0,
+        front_cone_rad=g.front_cone_rad,
+    )
+    return odometry, slots, memory

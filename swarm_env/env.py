@@ -26,7 +26,7 @@ Action space
 | 1     | turn rate (fraction)        | `a1 * max_turn_rate_radps` (3.6 rad/s), counter-clockwise positive |
 
 Robots of an inactive node have their commands multiplied by ``inactive_command_scale``
-(default 0: they hold position).
+(default 0.25, after the paper's Fig. 4: small adjustments while inactive; 0 = hold position).
 
 Observation space
 -----------------

@@ -1,0 +1,300 @@
+"""Evaluation machinery: rollout runner, swarm-eval CLI, plots, animation, paper runner."""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import swarm_env
+from training import evaluate as ev
+from training import paper, rollout
+from training.rollout import run_episode
+
+REPO = Path(__file__).resolve().parents[1]
+METRIC_KEYS = [
+    "deviation_m",
+    "deviation_opt_m",
+    "shape_error_m",
+    "convergence_time_s",
+    "success_rate",
+    "distance_travelled_m",
+    "near_miss_events",
+    "collisions",
+    "min_separation_m",
+    "inter_node_stability_m",
+]
+
+
+def _strict_json(text: str):
+    def reject(name):
+        raise AssertionError(f"non-standard JSON constant {name}")
+
+    return json.loads(text, parse_constant=reject)
+
+
+# ----------------------------------------------------------------------------------------------
+# rollout
+# ----------------------------------------------------------------------------------------------
+
+
+def test_rollout_is_deterministic_and_seed_dependent():
+    config = swarm_env.make_config("four_nodes_10", max_cycles=80)
+    a = run_episode(config, "random", 7)
+    b = run_episode(config, "random", 7)
+    c = run_episode(config, "random", 8)
+    assert a.equals(b)
+    assert not a.equals(c)
+    assert not np.array_equal(a.positions_m, c.positions_m)
+    n, nodes = config.n_robots, config.n_nodes
+    assert a.positions_m.shape == (81, n, 2) and a.slots_m.shape == (81, n, 2)
+    assert a.headings_rad.shape == (81, n) and a.ghost_m.shape == (81, nodes, 2)
+    assert a.commands.shape == (80, n, 2) and a.active_nodes.shape == (80, nodes)
+    assert a.near_miss_t.shape == (80,) and a.min_separation_t.shape == (81,)
+    assert a.links_start.ndim == 2 and a.links_start.shape[1] == 2
+    assert np.all(a.links_start[:, 0] < a.links_start[:, 1])
+    # alternating activation: exactly one node active per step, and commands stay in [-1, 1]
+    assert np.all(a.active_nodes.sum(axis=1) == 1)
+    assert np.all(np.abs(a.commands) <= 1.0)
+    # the summary is computed from the recorded arrays
+    assert a.summary.distance_travelled_m == pytest.approx(
+        np.linalg.norm(np.diff(a.positions_m, axis=0), axis=2).sum()
+    )
+    assert a.summary.near_miss_events == a.near_miss_t.sum()
+    assert a.summary.min_separation_m == a.min_separation_t.min()
+
+
+def test_rollout_max_steps_and_frames():
+    config = swarm_env.make_config("one_node_4")
+    r = run_episode(config, "zero", 0, max_steps=5, record_frames=True)
+    assert r.n_steps == 5 and r.duration_s == pytest.approx(0.5)
+    assert len(r.frames) == 6 and r.frames[0].dtype == np.uint8 and r.frames[0].ndim == 3
+    # zero commands: nobody moves
+    assert r.summary.distance_travelled_m == 0.0
+
+
+def test_unknown_policy_lists_valid_forms():
+    config = swarm_env.make_config("one_node_4", max_cycles=5)
+    with pytest.raises(ValueError, match=r"valid policies: .*random.*zero.*ppo:PATH"):
+        run_episode(config, "no-such-controller", 0)
+    with pytest.raises(ValueError, match="unknown policy prefix 'sac'"):
+        run_episode(config, "sac:/tmp", 0)
+
+
+def test_ppo_hook_errors_clearly(tmp_path, monkeypatch):
+    config = swarm_env.make_config("one_node_4", max_cycles=5)
+    missing = tmp_path / "nope.zip"
+    with pytest.raises(FileNotFoundError, match="nope.zip.*does not exist"):
+        run_episode(config, f"ppo:{missing}", 0)
+    model = tmp_path / "model.zip"
+    model.write_bytes(b"not really a model")
+    monkeypatch.delitem(rollout.POLICY_LOADERS, "ppo", raising=False)
+    monkeypatch.setitem(rollout.LOADER_MODULES, "ppo", "training._no_such_loader_module")
+    with pytest.raises(ValueError, match="no loader registered"):
+        run_episode(config, f"ppo:{model}", 0)
+
+
+def test_ppo_hook_uses_registered_loader(tmp_path, monkeypatch):
+    from baselines.trivial import ZeroController
+
+    model = tmp_path / "model.zip"
+    model.write_bytes(b"x")
+    seen = []
+
+    def loader(path, env):
+        seen.append((path, env.num_agents_total))
+        return ZeroController(env.obs_layout, env.config)
+
+    monkeypatch.setitem(rollout.POLICY_LOADERS, "ppo", loader)
+    r = run_episode(swarm_env.make_config("one_node_4", max_cycles=5), f"ppo:{model}", 3)
+    assert seen == [(str(model), 4)]
+    assert r.policy == f"ppo:{model}" and r.summary.distance_travelled_m == 0.0
+
+
+# ----------------------------------------------------------------------------------------------
+# parsing
+# ----------------------------------------------------------------------------------------------
+
+
+def test_parse_policy_overrides():
+    e = ev.parse_policy("potential-field@activation=simultaneous,switch_interval_s=2.5,activation_order=[0, 2, 1, 3]")
+    assert e.policy == "potential-field"
+    assert e.label == "potential-field@activation=simultaneous,switch_interval_s=2.5,activation_order=[0, 2, 1, 3]"
+    assert dict(e.overrides) == {"activation": "simultaneous", "switch_interval_s": 2.5, "activation_order": (0, 2, 1, 3)}
+    assert ev.parse_policy("ppo:runs/a@b/model.zip") == ev.PolicyEntry("ppo:runs/a@b/model.zip", "ppo:runs/a@b/model.zip")
+    config = ev.build_config("four_nodes_10", [("activation", "alternating"), *e.overrides])
+    assert config.activation.activation.value == "simultaneous"  # the later override wins
+    assert config.activation.switch_interval_s == 2.5 and config.activation.activation_order == (0, 2, 1, 3)
+    assert ev.build_config("four_nodes_10", [("n_robots", 20)]).n_robots == 20
+    with pytest.raises(ValueError, match="unknown config field 'bogus'"):
+        ev.build_config("one_node_4", [("bogus", 1)])
+
+
+# ----------------------------------------------------------------------------------------------
+# the CLI
+# ----------------------------------------------------------------------------------------------
+
+
+def test_cli_end_to_end(tmp_path):
+    out_json, out_csv = tmp_path / "out.json", tmp_path / "sub" / "out.csv"
+    cmd = [
+        sys.executable, "-m", "training.evaluate",
+        "--policy", "zero", "--policy", "random", "--policy", "zero@max_cycles=30",
+        "--scenario", "one_node_4", "--episodes", "2", "--seed", "5",
+        "--json", str(out_json), "--csv", str(out_csv), "--no-progress",
+    ]
+    proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "deviation, own slot (m)" in proc.stdout and "converged fraction" in proc.stdout
+
+    data = _strict_json(out_json.read_text())
+    assert list(data)[:5] == ["scenario", "episodes", "seed", "command", "overrides"]
+    assert "baselines/trivial.py" in data["provenance"]["source_sha256_16"]
+    assert (data["scenario"], data["episodes"], data["seed"]) == ("one_node_4", 2, 5)
+    assert data["command"].startswith("swarm-eval --policy zero")
+    assert list(data["policies"]) == ["zero", "random", "zero@max_cycles=30"]
+    for label, block in data["policies"].items():
+        assert [k for k in block if k != "spec"] == METRIC_KEYS, label
+        for key in METRIC_KEYS:
+            assert set(block[key]) >= {"mean", "ci95"} and len(block[key]["ci95"]) == 2
+    zero = data["policies"]["zero"]
+    assert zero["distance_travelled_m"]["mean"] == 0.0
+    # nobody moves, nobody converges: censored, never dropped
+    assert zero["success_rate"]["mean"] == 0.0 and zero["convergence_time_s"]["mean"] is None
+    assert zero["convergence_time_s"]["restricted_mean"] == pytest.approx(60.0)
+    assert data["policies"]["zero@max_cycles=30"]["convergence_time_s"]["horizon_s"] == pytest.approx(3.0)
+    assert data["policies"]["random"]["distance_travelled_m"]["mean"] > 0
+
+    with open(out_csv) as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 3 * 2
+    assert [r["seed"] for r in rows[:2]] == ["5", "6"]  # paired seeds: seed + k
+    assert {r["steps"] for r in rows if r["policy"] == "zero@max_cycles=30"} == {"30"}
+    assert {r["policy"] for r in rows} == {"zero", "random", "zero@max_cycles=30"}
+
+
+def test_workers_give_identical_results():
+    entries = [ev.parse_policy("random"), ev.parse_policy("random@activation=simultaneous")]
+    kwargs = dict(episodes=2, seed=11, overrides=[("max_cycles", 60)], progress=False)
+    serial = ev.evaluate(entries, "four_nodes_10", workers=1, **kwargs)
+    parallel = ev.evaluate(entries, "four_nodes_10", workers=2, **kwargs)
+    assert list(serial) == list(parallel)
+    for label in serial:
+        assert [r.seed for r in serial[label]] == [11, 12]
+        for a, b in zip(serial[label], parallel[label]):
+            assert a.equals(b)
+    # the two entries really differ (the override reached the env)
+    assert not serial["random"][0].equals(serial["random@activation=simultaneous"][0])
+
+
+@pytest.mark.parametrize(
+    "args, names",
+    [
+        (["--policy", "nonexistent"], ["zero", "random"]),
+        (["--policy", "zero", "--scenario", "nowhere"], ["one_node_4", "four_nodes_10", "dense_20"]),
+        (["--policy", "zero", "--set", "bogus_field=1"], ["switch_interval_s"]),
+        (["--policy", "zero", "--policy", "zero"], ["more than once"]),
+    ],
+)
+def test_bad_input_exits_2_listing_valid_names(args, names, capsys, monkeypatch):
+    monkeypatch.setattr(ev, "evaluate", lambda *a, **k: pytest.fail("episodes ran despite bad input"))
+    with pytest.raises(SystemExit) as info:
+        ev.main([*args, "--episodes", "1"])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    for name in names:
+        assert name in err
+
+
+def test_cli_bad_policy_in_subprocess_exits_nonzero():
+    proc = subprocess.run(
+        [sys.executable, "-m", "training.evaluate", "--policy", "nonexistent", "--episodes", "1"],
+        cwd=REPO, capture_output=True, text=True, timeout=60,
+    )
+    assert proc.returncode == 2
+    assert "zero" in proc.stderr and "random" in proc.stderr and "usage:" in proc.stderr
+
+
+def test_unwritable_output_fails_before_running(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(ev, "evaluate", lambda *a, **k: pytest.fail("episodes ran despite a bad output path"))
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    for flag, target in (("--json", blocker / "out.json"), ("--csv", blocker / "x.csv"), ("--plots", blocker / "d"),
+                         ("--gif", tmp_path / "anim.png")):
+        start = time.perf_counter()
+        with pytest.raises(SystemExit) as info:
+            ev.main(["--policy", "zero", "--scenario", "one_node_4", "--episodes", "50", flag, str(target)])
+        assert info.value.code == 2
+        assert time.perf_counter() - start < 5.0
+        assert str(target.name) in capsys.readouterr().err
+
+
+def test_plots_and_gif(tmp_path):
+    import imageio.v3 as iio
+
+    plots, gif = tmp_path / "plots", tmp_path / "anim.gif"
+    code = ev.main([
+        "--policy", "random", "--policy", "zero@activation=simultaneous", "--scenario", "four_nodes_10",
+        "--episodes", "2", "--set", "max_cycles=25", "--plots", str(plots), "--gif", str(gif), "--no-progress",
+    ])
+    assert code == 0
+    expected = ["deviation.png", "inter_node_distance.png"] + [
+        f"{kind}_{name}.png" for kind in ("positions", "trajectories", "commands")
+        for name in ("random", "zero_activation_simultaneous")
+    ]
+    for name in expected:
+        data = (plots / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n", name
+        assert len(data) > 5000, name
+    frames = iio.imread(gif, index=None)
+    assert frames.ndim == 4 and frames.shape[0] > 1 and frames.shape[-1] in (3, 4)
+    # the first frame is the rendered reset state of episode 0 (seed 0) of the first policy
+    first = run_episode(swarm_env.make_config("four_nodes_10", max_cycles=1), "random", 0, record_frames=True)
+    assert frames.shape[1:3] == first.frames[0].shape[:2]
+
+
+def test_plots_one_node(tmp_path):
+    from training.plots import make_all
+
+    r = ev.evaluate([ev.parse_policy("random")], "one_node_4", episodes=1, overrides=[("max_cycles", 10)], progress=False)
+    written = make_all(r, tmp_path)
+    assert len(written) == 5 and all(p.stat().st_size > 0 for p in written)
+
+
+# ----------------------------------------------------------------------------------------------
+# paper runner
+# ----------------------------------------------------------------------------------------------
+
+
+def test_paper_reduced_smoke(tmp_path):
+    out, md = tmp_path / "paper.json", tmp_path / "paper.md"
+    code = ev.main([
+        "paper", "--json", str(out), "--markdown", str(md), "--episodes", "2", "--reduced", "--no-progress",
+        "--proposed", "random", "--behavior-based", "zero", "--leader-follower", "zero",
+    ])
+    assert code == 0
+    data = _strict_json(out.read_text())
+    assert data["reduced"] is True
+    assert list(data["claims"]) == list(paper.CLAIM_KEYS) == [
+        "static_deviation", "square_convergence", "distance_5min", "dense_near_miss", "scaling", "method_comparison",
+    ]
+    for key, claim in data["claims"].items():
+        assert {"ours", "paper"} <= set(claim), key
+        assert claim["paper"], key
+    c = data["claims"]
+    assert c["static_deviation"]["paper"] == {"alternating_cm": 2.3, "simultaneous_cm": 5.7}
+    assert set(c["static_deviation"]["ours"]) >= {"alternating", "simultaneous", "paired_difference"}
+    assert c["static_deviation"]["ours"]["alternating"]["deviation_cm"]["n"] == 2
+    assert c["scaling"]["ours"]["sizes"] == [4, 10]
+    assert set(c["scaling"]["ours"]["alternating"]) == {"4", "10"}
+    assert c["distance_5min"]["setup"]["cells"]["alternating"]["overrides"]["max_cycles"] == 30
+    mc = c["method_comparison"]["ours"]
+    assert {"proposed_alternating", "behavior_based_simultaneous", "leader_follower_alternating"} <= set(mc)
+    table = md.read_text()
+    assert table.startswith("| claim | paper | ours") and "static_deviation" in table

@@ -1,0 +1,364 @@
+"""One evaluation episode, recorded as arrays: the runner shared by evaluation and training.
+
+:func:`run_episode` builds a fresh environment from a :class:`~swarm_env.SwarmConfig`, resolves
+a *policy spec* to a controller, seeds both (``env.reset(seed=seed)`` and
+``controller.reset(n_robots, seed)``), steps until the episode ends (or ``max_steps``) and
+returns an :class:`EpisodeResult`: the whole trajectory as numpy arrays plus the team metrics of
+:func:`swarm_env.metrics.summarize_episode`.  Same config, spec and seed give the same result,
+bit for bit, in any process.
+
+Policy specs
+------------
+``NAME``
+    a scripted controller from ``baselines.REGISTRY`` (``zero``, ``random``, ``potential-field``,
+    ...).
+``PREFIX:PATH``
+    a trained policy loaded by ``POLICY_LOADERS[PREFIX](PATH, env)``, which returns an object
+    with the :class:`baselines.base.Controller` interface.  ``ppo:runs/x/model.zip`` is the
+    hook for the training package: ``POLICY_LOADERS["ppo"]`` is filled in by the module named in
+    ``LOADER_MODULES["ppo"]``, imported on first use (so it also works in spawned worker
+    processes, where a loader registered by hand in the parent would be missing).
+
+Recorded arrays (T = steps run, N = robots, ``n_nodes`` nodes; sample 0 is the state after
+``reset``, sample k the state after step k):
+
+=====================  ==================  ===================================================
+field                  shape               meaning
+=====================  ==================  ===================================================
+``positions_m``        (T+1, N, 2)         true robot centres, m
+``slots_m``            (T+1, N, 2)         each robot's target slot, m
+``headings_rad``       (T+1, N)            true headings, rad, wrapped to (-pi, pi]
+``ghost_m``            (T+1, n_nodes, 2)   ghost node / beacon positions, m
+``commands``           (T, N, 2)           applied (speed, turn) commands as fractions of the
+                                           limits, after activation scaling
+``active_nodes``       (T, n_nodes)        which nodes were active during step k
+``rewards``            (T, N)              per-robot rewards
+``near_miss_t``        (T,)                team near-miss events in step k
+``collisions_t``       (T,)                team robot-robot contacts begun in step k
+``min_separation_t``   (T+1,)              smallest centre distance between two robots, m
+``links_start``        (L, 2)              sensed robot pairs i < j after reset
+``links_end``          (L, 2)              sensed robot pairs i < j at the end
+=====================  ==================  ===================================================
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+import os
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from scipy.spatial.distance import pdist
+
+from swarm_env import SwarmConfig, metrics
+from swarm_env.env import SwarmEnv
+
+__all__ = [
+    "LOADER_MODULES",
+    "POLICY_LOADERS",
+    "EpisodeResult",
+    "PolicyLoader",
+    "make_policy",
+    "policy_forms",
+    "run_episode",
+    "validate_policy_spec",
+]
+
+PolicyLoader = Callable[[str, SwarmEnv], Any]
+"""``(path, env) -> Controller``: builds a controller from a saved model for this env."""
+
+POLICY_LOADERS: dict[str, PolicyLoader] = {}
+"""Loaders for ``PREFIX:PATH`` policy specs, by prefix (``"ppo"`` is the training package's)."""
+
+LOADER_MODULES: dict[str, str] = {"ppo": "training.policies"}
+"""Module imported on first use of a prefix; importing it must register ``POLICY_LOADERS[prefix]``."""
+
+
+# ----------------------------------------------------------------------------------------------
+# Policy specs
+# ----------------------------------------------------------------------------------------------
+
+
+def _registry() -> dict[str, Any]:
+    from baselines import REGISTRY
+
+    return REGISTRY
+
+
+def policy_forms() -> str:
+    """Human-readable list of the valid policy specs (for error messages and --help)."""
+    names = ", ".join(sorted(_registry()))
+    prefixes = sorted({*POLICY_LOADERS, *LOADER_MODULES})
+    hooks = ", ".join(f"{p}:PATH" for p in prefixes)
+    return f"a controller name ({names}) or a trained policy ({hooks})"
+
+
+def _loader(prefix: str) -> PolicyLoader:
+    if prefix not in POLICY_LOADERS and prefix in LOADER_MODULES:
+        module = LOADER_MODULES[prefix]
+        try:
+            importlib.import_module(module)
+        except ImportError as exc:
+            raise ValueError(
+                f"policy prefix {prefix!r}: no loader registered, and importing {module!r} "
+                f"(which should register POLICY_LOADERS[{prefix!r}]) failed: {exc}"
+            ) from exc
+    if prefix not in POLICY_LOADERS:
+        hint = (
+            f" (importing {LOADER_MODULES[prefix]!r} did not register one)" if prefix in LOADER_MODULES else ""
+        )
+        raise ValueError(
+            f"policy prefix {prefix!r}: no loader registered in training.rollout.POLICY_LOADERS{hint}; "
+            f"valid policies: {policy_forms()}"
+        )
+    return POLICY_LOADERS[prefix]
+
+
+def validate_policy_spec(spec: str) -> None:
+    """Raise ``ValueError`` (or ``FileNotFoundError``) if ``spec`` cannot be resolved.
+
+    Cheap: checks the name, the prefix's loader and the path's existence, loads nothing.
+    """
+    if not isinstance(spec, str) or not spec:
+        raise ValueError(f"policy spec {spec!r} is invalid; valid policies: {policy_forms()}")
+    if spec in _registry():
+        return
+    prefix, sep, path = spec.partition(":")
+    if not sep or not prefix:
+        raise ValueError(f"unknown policy {spec!r}; valid policies: {policy_forms()}")
+    if prefix not in POLICY_LOADERS and prefix not in LOADER_MODULES:
+        raise ValueError(f"unknown policy prefix {prefix!r} in {spec!r}; valid policies: {policy_forms()}")
+    if not path:
+        raise ValueError(f"policy {spec!r} names no path: use {prefix}:PATH")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"policy {spec!r}: path {path!r} does not exist")
+    _loader(prefix)
+
+
+def make_policy(spec: str, env: SwarmEnv) -> Any:
+    """The controller a policy spec names, built for ``env`` (see the module docstring)."""
+    validate_policy_spec(spec)
+    registry = _registry()
+    if spec in registry:
+        return registry[spec](env.obs_layout, env.config)
+    prefix, _, path = spec.partition(":")
+    return _loader(prefix)(path, env)
+
+
+# ----------------------------------------------------------------------------------------------
+# The episode
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(eq=False)
+class EpisodeResult:
+    """One recorded episode (see the module docstring for the arrays)."""
+
+    policy: str
+    """The policy spec that was run."""
+    scenario: str
+    """``config.scenario``."""
+    seed: int
+    """Seed given to ``env.reset`` and ``controller.reset``."""
+    dt_s: float
+    """Control period, s."""
+    node_of_robot: np.ndarray
+    positions_m: np.ndarray
+    slots_m: np.ndarray
+    headings_rad: np.ndarray
+    ghost_m: np.ndarray
+    commands: np.ndarray
+    active_nodes: np.ndarray
+    rewards: np.ndarray
+    near_miss_t: np.ndarray
+    collisions_t: np.ndarray
+    min_separation_t: np.ndarray
+    links_start: np.ndarray
+    links_end: np.ndarray
+    summary: metrics.EpisodeSummary
+    """Team metrics (:func:`swarm_env.metrics.summarize_episode`)."""
+    max_speed_mps: float
+    """Robot speed limit, m/s (commands times this are m/s)."""
+    max_turn_rate_radps: float
+    """Robot turn-rate limit, rad/s."""
+    convergence_tol_m: float
+    """Deviation tolerance used for the convergence time, m."""
+    robot_diameter_m: float
+    """Robot body diameter, m."""
+    frames: list[np.ndarray] | None = field(default=None, repr=False)
+    """RGB frames (after reset and after every step) when ``record_frames=True``."""
+
+    @property
+    def n_steps(self) -> int:
+        """Steps run, T."""
+        return int(self.commands.shape[0])
+
+    @property
+    def n_robots(self) -> int:
+        return int(self.positions_m.shape[1])
+
+    @property
+    def n_nodes(self) -> int:
+        return int(self.ghost_m.shape[1])
+
+    @property
+    def duration_s(self) -> float:
+        """Episode length T * dt, s (the horizon at which a run is censored)."""
+        return self.n_steps * self.dt_s
+
+    @property
+    def time_s(self) -> np.ndarray:
+        """(T+1,) sample times, s."""
+        return np.arange(self.n_steps + 1) * self.dt_s
+
+    @property
+    def deviation_t(self) -> np.ndarray:
+        """(T+1,) fixed-assignment deviation at every sample, m."""
+        return metrics.deviation_series(self.positions_m, self.slots_m)
+
+    def equals(self, other: EpisodeResult) -> bool:
+        """Bitwise equality of every recorded array and the summary (frames ignored)."""
+        arrays = (
+            "node_of_robot", "positions_m", "slots_m", "headings_rad", "ghost_m", "commands",
+            "active_nodes", "rewards", "near_miss_t", "collisions_t", "min_separation_t",
+            "links_start", "links_end",
+        )
+        same_arrays = all(np.array_equal(getattr(self, a), getattr(other, a), equal_nan=True) for a in arrays)
+        same_summary = _summary_tuple(self.summary) == _summary_tuple(other.summary)
+        return same_arrays and same_summary and (self.policy, self.seed) == (other.policy, other.seed)
+
+
+def _summary_tuple(summary: metrics.EpisodeSummary) -> tuple:
+    # nan != nan: compare the text of floats so two censored episodes compare equal
+    return tuple(repr(v) for v in summary.__dict__.values())
+
+
+def _sensed_links(env: SwarmEnv) -> np.ndarray:
+    """Unique sensed robot pairs (i < j) of the latest readings, as in the renderer."""
+    valid = env.readings.nbr_valid
+    rows, cols = np.nonzero(valid)
+    other = env.sensed_neighbours[rows, cols]
+    pairs = np.sort(np.stack([rows, other], axis=1), axis=1)
+    if pairs.size == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    return np.unique(pairs, axis=0).astype(np.int64)
+
+
+def _min_separation(positions_m: np.ndarray) -> float:
+    return float(pdist(positions_m).min()) if positions_m.shape[0] > 1 else math.inf
+
+
+def run_episode(
+    config: SwarmConfig,
+    policy_spec: str,
+    seed: int,
+    *,
+    record_frames: bool = False,
+    max_steps: int | None = None,
+) -> EpisodeResult:
+    """Run one episode of ``policy_spec`` on ``config`` from ``seed`` and record it.
+
+    ``max_steps`` stops earlier than the config's ``max_cycles`` (the summary's horizon is then
+    the steps actually run).  ``record_frames`` renders every sample with
+    ``render_mode="rgb_array"`` (slow; for animations).
+    """
+    if max_steps is not None and (isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1):
+        raise ValueError(f"max_steps = {max_steps!r} is invalid: must be an integer >= 1 or None")
+    env = SwarmEnv(config, render_mode="rgb_array" if record_frames else None)
+    try:
+        controller = make_policy(policy_spec, env)
+        return _run(env, controller, policy_spec, seed, record_frames, max_steps)
+    finally:
+        env.close()
+
+
+def _run(
+    env: SwarmEnv,
+    controller: Any,
+    policy_spec: str,
+    seed: int,
+    record_frames: bool,
+    max_steps: int | None,
+) -> EpisodeResult:
+    cfg = env.config
+    n = cfg.n_robots
+    horizon = cfg.episode.max_cycles if max_steps is None else min(max_steps, cfg.episode.max_cycles)
+    obs, _ = env.reset(seed=seed)
+    controller.reset(n, seed)
+    agents = env.possible_agents
+
+    positions = [env.positions_m]
+    slots = [env.slots_m]
+    headings = [env.headings_rad]
+    ghosts = [env.ghost_m]
+    min_sep = [_min_separation(positions[0])]
+    commands, active, rewards, near_miss, collisions = [], [], [], [], []
+    links_start = _sensed_links(env)
+    frames = [env.render()] if record_frames else None
+
+    for _ in range(horizon):
+        batch = np.stack([obs[a] for a in agents])
+        actions = np.asarray(controller.act(batch))
+        active.append(env.active_nodes)
+        obs, reward, terminations, truncations, infos = env.step(dict(zip(agents, actions)))
+        commands.append(env.commands.normalised.copy())
+        rewards.append([reward[a] for a in agents])
+        team = infos[agents[0]]
+        near_miss.append(team["team_near_miss_events"])
+        collisions.append(team["team_collisions"])
+        min_sep.append(team["team_min_separation_m"])
+        positions.append(env.positions_m)
+        slots.append(env.slots_m)
+        headings.append(env.headings_rad)
+        ghosts.append(env.ghost_m)
+        if frames is not None:
+            frames.append(env.render())
+        if not env.agents:  # truncated at max_cycles or terminated on success
+            break
+    links_end = _sensed_links(env)
+
+    positions_t = np.asarray(positions)
+    slots_t = np.asarray(slots)
+    node_of_robot = env.node_of_robot
+    near_miss_t = np.asarray(near_miss, dtype=np.int64)
+    collisions_t = np.asarray(collisions, dtype=np.int64)
+    min_separation_t = np.asarray(min_sep, dtype=float)
+    summary = metrics.summarize_episode(
+        positions_t,
+        slots_t,
+        node_of_robot,
+        cfg.n_nodes,
+        cfg.physics.dt_s,
+        near_miss_events=int(near_miss_t.sum()),
+        collisions=int(collisions_t.sum()),
+        min_separation_m=float(min_separation_t.min()),
+        tol_m=cfg.metrics.convergence_tol_m,
+    )
+    return EpisodeResult(
+        policy=policy_spec,
+        scenario=cfg.scenario,
+        seed=int(seed),
+        dt_s=float(cfg.physics.dt_s),
+        node_of_robot=node_of_robot,
+        positions_m=positions_t,
+        slots_m=slots_t,
+        headings_rad=np.asarray(headings),
+        ghost_m=np.asarray(ghosts),
+        commands=np.asarray(commands, dtype=float).reshape(-1, n, 2),
+        active_nodes=np.asarray(active, dtype=bool).reshape(-1, cfg.n_nodes),
+        rewards=np.asarray(rewards, dtype=float).reshape(-1, n),
+        near_miss_t=near_miss_t,
+        collisions_t=collisions_t,
+        min_separation_t=min_separation_t,
+        links_start=links_start,
+        links_end=links_end,
+        summary=summary,
+        max_speed_mps=float(cfg.robot.max_speed_mps),
+        max_turn_rate_radps=float(cfg.robot.max_turn_rate_radps),
+        convergence_tol_m=float(cfg.metrics.convergence_tol_m),
+        robot_diameter_m=float(cfg.robot.diameter_m),
+        frames=frames,
+    )

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, Rectangle
+from matplotlib.patches import Circle
 from scipy.stats import t as student_t
 
 from swarm_env import metrics

@@ -44,11 +44,11 @@ import numpy as np
 
 from swarm_env import ObsLayout, SwarmConfig
 
-from .perception import Hysteresis, MotionMapping, avoid_heading, build_front_end, desired_distance_m, nbr_vectors, unpack
+from .perception import FrontEndGains, Hysteresis, MotionMapping, avoid_heading, build_front_end, desired_distance_m, nbr_vectors, unpack
 
 
 @dataclass(frozen=True)
-class BehaviorBasedGains:
+class BehaviorBasedGains(FrontEndGains):
     """Schema gains and zones of the behaviour-based controller (SI units)."""
 
     goal_gain: float = 1.0
@@ -77,32 +77,6 @@ class BehaviorBasedGains:
     """Heading gain of eq. (9): fraction of the heading error corrected per control period, 1."""
     turn_in_place_rad: float = 0.8
     """Heading error above which the robot turns on the spot, rad."""
-    cruise_speed_mps: float = 0.10
-    """Constant forward speed while moving, m/s."""
-    park_in_m: float = 0.02
-    """Stop when the slot estimate is closer than this, m."""
-    park_out_m: float = 0.04
-    """Resume when it is farther than this, m."""
-    clearance_m: float = 0.12
-    """Collision guard: headings that come closer than this to a neighbour are blocked, m."""
-    lookahead_m: float = 0.05
-    """Collision guard: length of the straight path checked along each heading, m."""
-    tracker_weight: float = 0.3
-    """Slot tracker: share of an accepted innovation applied per step, 1."""
-    tracker_gate_m: float = 0.06
-    """Slot tracker: innovations larger than this are rejected, m."""
-    tracker_reacquire_steps: int = 30
-    """Slot tracker: consecutive rejections after which the track restarts from the measurement."""
-    memory_hold_steps: int = 20
-    """Close-range memory: control periods a close neighbour is remembered at most (0 = off)."""
-    memory_merge_m: float = 0.04
-    """Close-range memory: a new close reading this near a remembered point replaces it, m."""
-    fold_band_m: float = 0.04
-    """Close-range memory: readings up to this far above the IR fold point are read at their nearer preimage, m."""
-    front_band_m: float = 0.1
-    """Collision guard: width of the fold-back band read at its nearer preimage straight ahead, m."""
-    front_cone_rad: float = 0.7
-    """Collision guard: half-angle of 'straight ahead' for ``front_band_m``, rad."""
 
 
 class BehaviorBasedController:

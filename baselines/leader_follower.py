@@ -43,11 +43,11 @@ import numpy as np
 
 from swarm_env import ObsLayout, SwarmConfig
 
-from .perception import Hysteresis, avoid_heading, build_front_end, nbr_vectors, rotate, unpack
+from .perception import FrontEndGains, Hysteresis, avoid_heading, build_front_end, nbr_vectors, rotate, unpack
 
 
 @dataclass(frozen=True)
-class LeaderFollowerGains:
+class LeaderFollowerGains(FrontEndGains):
     """Gains of the l-psi leader-follower controller (SI units)."""
 
     separation_gain_per_s: float = 2.0
@@ -60,34 +60,8 @@ class LeaderFollowerGains:
     """Slots closer than this to their beacon are reached by Cartesian control of the point (no bearing), m."""
     off_axis_m: float = 0.03
     """d_off: distance of the controlled point ahead of the axle, m."""
-    cruise_speed_mps: float = 0.10
-    """Largest speed of the controlled point, m/s."""
     turn_limit_frac: float = 1.0
     """Largest turn-rate command, fraction of the limit, 1."""
-    park_in_m: float = 0.02
-    """Stop when the slot estimate is closer than this, m."""
-    park_out_m: float = 0.04
-    """Resume when it is farther than this, m."""
-    clearance_m: float = 0.12
-    """Collision guard: headings that come closer than this to a neighbour are blocked, m."""
-    lookahead_m: float = 0.05
-    """Collision guard: length of the straight path checked along each heading, m."""
-    tracker_weight: float = 0.3
-    """Slot tracker: share of an accepted innovation applied per step, 1."""
-    tracker_gate_m: float = 0.06
-    """Slot tracker: innovations larger than this are rejected, m."""
-    tracker_reacquire_steps: int = 30
-    """Slot tracker: consecutive rejections after which the track restarts from the measurement."""
-    memory_hold_steps: int = 20
-    """Close-range memory: control periods a close neighbour is remembered at most (0 = off)."""
-    memory_merge_m: float = 0.04
-    """Close-range memory: a new close reading this near a remembered point replaces it, m."""
-    fold_band_m: float = 0.04
-    """Close-range memory: readings up to this far above the IR fold point are read at their nearer preimage, m."""
-    front_band_m: float = 0.1
-    """Collision guard: width of the fold-back band read at its nearer preimage straight ahead, m."""
-    front_cone_rad: float = 0.7
-    """Collision guard: half-angle of 'straight ahead' for ``front_band_m``, rad."""
 
 
 class LeaderFollowerController:

@@ -66,6 +66,7 @@ import numpy as np
 from swarm_env import ObsLayout, SwarmConfig
 
 from .perception import (
+    FrontEndGains,
     Hysteresis,
     MotionMapping,
     avoid_heading,
@@ -78,7 +79,7 @@ from .perception import (
 
 
 @dataclass(frozen=True)
-class PotentialFieldGains:
+class PotentialFieldGains(FrontEndGains):
     """Gains of the paper's potential-field controller (SI units)."""
 
     beacon_gain: float = 0.3
@@ -105,32 +106,6 @@ class PotentialFieldGains:
     """Heading gain of eq. (9): fraction of the heading error corrected per control period, 1."""
     turn_in_place_rad: float = 0.8
     """Heading error above which the robot turns on the spot, rad."""
-    cruise_speed_mps: float = 0.10
-    """Constant forward speed while moving (eq. 11), m/s."""
-    park_in_m: float = 0.02
-    """Stop when the slot estimate is closer than this (eqs. 10-11 stop band), m."""
-    park_out_m: float = 0.04
-    """Resume when it is farther than this, m."""
-    clearance_m: float = 0.12
-    """Collision avoidance: headings that come closer than this to a tracked neighbour are blocked, m."""
-    lookahead_m: float = 0.05
-    """Collision avoidance: length of the straight path checked along each heading, m."""
-    tracker_weight: float = 0.3
-    """Slot tracker: share of an accepted innovation applied per step, 1."""
-    tracker_gate_m: float = 0.06
-    """Slot tracker: innovations larger than this are rejected, m."""
-    tracker_reacquire_steps: int = 30
-    """Slot tracker: consecutive rejections after which the track restarts from the measurement."""
-    fold_band_m: float = 0.04
-    """Close-range memory: readings up to this far above the IR fold point are read at their nearer preimage, m."""
-    front_band_m: float = 0.1
-    """Collision avoidance: the same band's width for neighbours straight ahead, m."""
-    front_cone_rad: float = 0.7
-    """Collision avoidance: half-angle of 'straight ahead' for ``front_band_m``, rad."""
-    memory_hold_steps: int = 20
-    """Close-range memory: control periods a close neighbour is remembered at most (0 = off)."""
-    memory_merge_m: float = 0.04
-    """Close-range memory: a new close reading this near a remembered point replaces it, m."""
 
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import subprocess
 import sys
 import time
@@ -168,6 +169,7 @@ def test_cli_end_to_end(tmp_path):
     # nobody moves, nobody converges: censored, never dropped
     assert zero["success_rate"]["mean"] == 0.0 and zero["convergence_time_s"]["mean"] is None
     assert zero["convergence_time_s"]["restricted_mean"] == pytest.approx(60.0)
+    assert zero["convergence_time_s"]["median"] is None  # nobody converged: the median is beyond the horizon
     assert data["policies"]["zero@max_cycles=30"]["convergence_time_s"]["horizon_s"] == pytest.approx(3.0)
     assert data["policies"]["random"]["distance_travelled_m"]["mean"] > 0
 
@@ -298,3 +300,17 @@ def test_paper_reduced_smoke(tmp_path):
     assert {"proposed_alternating", "behavior_based_simultaneous", "leader_follower_alternating"} <= set(mc)
     table = md.read_text()
     assert table.startswith("| claim | paper | ours") and "static_deviation" in table
+
+
+def test_restricted_median_counts_censored_episodes_at_the_horizon():
+    from swarm_env.metrics import EpisodeSummary
+
+    def summary(t):
+        return EpisodeSummary(0.0, 0.0, 0.0, t, not math.isnan(t), 0.0, 0, 0, 1.0, 0.0)
+
+    nan = float("nan")
+    # 3 of 5 converged: the median is the 3rd smallest time, censored runs count as +inf
+    assert ev.restricted_median([summary(x) for x in (9.0, nan, 2.0, nan, 4.0)], 60.0) == 9.0
+    # half or fewer converged: the median lies beyond the horizon
+    assert ev.restricted_median([summary(x) for x in (1.0, nan)], 60.0) is None
+    assert ev.restricted_median([summary(x) for x in (1.0, 2.0, 3.0, 50.0)], 60.0) == 2.5

@@ -28,8 +28,9 @@ Metrics (definitions: ``swarm_env.metrics`` and the design notes, section 3): ev
 mean over episodes with a two-sided 95 % Student-t interval; the success fraction has a Wilson
 interval.  Deviation, optimal deviation and shape error are averaged over the last second of
 each episode.  Convergence times are censored data: the table and the JSON show the success
-fraction, the mean over converged episodes only, and the restricted mean that counts every
-censored episode at the horizon (the episode length).  ``null`` in the JSON stands for a figure
+fraction, the mean over converged episodes only, the median (censored episodes counted at the
+horizon; shown only when more than half converged, so it is the true median) and the restricted
+mean that counts every censored episode at the horizon (the episode length).  ``null`` in the JSON stands for a figure
 that does not exist (e.g. a mean time when no episode converged).
 
 Outputs are checked before any episode runs: an unknown policy or scenario, a bad override or an
@@ -55,6 +56,7 @@ from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from swarm_env import SCENARIOS, SwarmConfig, make_config
@@ -228,6 +230,19 @@ def _stat(values: Sequence[float]) -> dict[str, Any]:
     return {"mean": _finite(mean), "ci95": [_finite(low), _finite(high)], "n": len(values)}
 
 
+def restricted_median(summaries: Sequence[EpisodeSummary], horizon_s: float) -> float | None:
+    """Median convergence time with censored episodes counted at the horizon, s.
+
+    With every episode censored at the same horizon this is the true median time whenever more
+    than half of the episodes converged (robust to the few very late settlings that pull the
+    means); ``None`` otherwise (the median lies beyond the horizon).
+    """
+    times = np.array([x.convergence_time_s if x.converged else math.inf for x in summaries])
+    if not times.size or np.sum(np.isfinite(times)) * 2 <= times.size:
+        return None
+    return float(np.median(np.minimum(times, horizon_s)))
+
+
 def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
     """Mean and 95 % CI of every team metric over the episodes of one policy (JSON-ready)."""
     if not results:
@@ -249,6 +264,7 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
             "over": "converged episodes only; read with success_rate",
             "n_converged": k,
             "n_episodes": n,
+            "median": restricted_median(s, horizon),
             "restricted_mean": _finite(conv["restricted_mean_time_s"]),
             "restricted_ci95": [_finite(conv["restricted_mean_ci95_low_s"]), _finite(conv["restricted_mean_ci95_high_s"])],
             "horizon_s": horizon,
@@ -273,12 +289,13 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
 # ----------------------------------------------------------------------------------------------
 
 # (key in the aggregate, sub-key for the mean, sub-key for the interval, row label)
-_ROWS: tuple[tuple[str, str, str, str], ...] = (
+_ROWS: tuple[tuple[str, str, str | None, str], ...] = (
     ("deviation_m", "mean", "ci95", "deviation, own slot (m)"),
     ("deviation_opt_m", "mean", "ci95", "deviation, optimal assignment (m)"),
     ("shape_error_m", "mean", "ci95", "shape error, Kabsch (m)"),
     ("success_rate", "mean", "ci95", "converged fraction (Wilson CI)"),
     ("convergence_time_s", "mean", "ci95", "conv. time, converged only (s)"),
+    ("convergence_time_s", "median", None, "conv. time, median (s)"),
     ("convergence_time_s", "restricted_mean", "restricted_ci95", "conv. time, restricted mean (s)"),
     ("distance_travelled_m", "mean", "ci95", "distance travelled, team (m)"),
     ("near_miss_events", "mean", "ci95", "near-miss events"),
@@ -312,7 +329,7 @@ def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
         row = [title]
         for label in labels:
             block = aggregates[label][key]
-            text = _cell(block[mean_key], block[ci_key])
+            text = _cell(block[mean_key], block[ci_key]) if ci_key else _num(block[mean_key])
             if key == "success_rate":
                 text = f"{block['n_converged']}/{block['n_episodes']} = {text}"
             row.append(text)

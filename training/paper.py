@@ -62,6 +62,7 @@ from .evaluate import (
     check_writable_dir,
     check_writable_file,
     provenance,
+    restricted_median,
     run_jobs,
     to_json_text,
 )
@@ -198,6 +199,7 @@ def _convergence(digests: Sequence[Digest]) -> dict[str, Any]:
         "time_converged_s": {"mean": _f(c["time_converged_mean_s"]),
                              "ci95": [_f(c["time_converged_ci95_low_s"]), _f(c["time_converged_ci95_high_s"])],
                              "n": c["n_converged"]},
+        "median_s": restricted_median([d.summary for d in digests], horizon),
         "restricted_mean_s": {"mean": _f(c["restricted_mean_time_s"]),
                               "ci95": [_f(c["restricted_mean_ci95_low_s"]), _f(c["restricted_mean_ci95_high_s"])],
                               "n": c["n_episodes"]},
@@ -391,6 +393,7 @@ def _summarise_scaling(data: dict[str, list[Digest]]) -> dict[str, Any]:
         }
         ours[f"{mode}_loglog_slope_restricted"] = _loglog_slope(sizes, [rows[str(n)]["restricted_mean_s"]["mean"] for n in sizes])
         ours[f"{mode}_loglog_slope_converged"] = _loglog_slope(sizes, [rows[str(n)]["time_converged_s"]["mean"] for n in sizes])
+        ours[f"{mode}_loglog_slope_median"] = _loglog_slope(sizes, [rows[str(n)]["median_s"] for n in sizes])
     ours["sizes"] = sizes
     ours["paper_loglog_slope_4_to_10"] = _loglog_slope([4, 10], [5.2, 12.3])
     ours["note"] = (
@@ -488,11 +491,15 @@ def _ci(block: dict[str, Any] | None, digits: int = 1, unit: str = "") -> str:
     return f"{block['mean']:.{digits}f}{unit} [{lo:.{digits}f}, {hi:.{digits}f}]"
 
 
+def _med(value: float | None) -> str:
+    return f"{value:.1f} s" if value is not None else "beyond horizon"
+
+
 def _conv_text(block: dict[str, Any]) -> str:
     s = block["success_rate"]
     return (
-        f"{s['n_converged']}/{s['n_episodes']} conv.; converged-only {_ci(block['time_converged_s'])} s; "
-        f"restricted {_ci(block['restricted_mean_s'])} s"
+        f"{s['n_converged']}/{s['n_episodes']} conv.; median {_med(block['median_s'])}; "
+        f"converged-only {_ci(block['time_converged_s'])} s; restricted {_ci(block['restricted_mean_s'])} s"
     )
 
 
@@ -542,12 +549,13 @@ def summary_rows(claims: dict[str, Any]) -> list[tuple[str, str, str]]:
                 paper_scaling.get(n, "-") if mode == "alternating" else "-",
                 _conv_text(c[mode][str(n)]),
             ))
-    slope = c["alternating_loglog_slope_converged"]
-    rows.append((
-        "scaling: log-log slope of converged-only time vs n, alternating",
-        f"{c['paper_loglog_slope_4_to_10']:.2f} (4 -> 10), 'sub-linear'",
-        f"{slope:.2f}" if slope is not None else "-",
-    ))
+    for what in ("median", "converged"):
+        slope = c[f"alternating_loglog_slope_{what}"]
+        rows.append((
+            f"scaling: log-log slope of the {what} time vs n, alternating (sizes with a value)",
+            f"{c['paper_loglog_slope_4_to_10']:.2f} (4 -> 10), 'sub-linear'",
+            f"{slope:.2f}" if slope is not None else "-",
+        ))
     c = claims["method_comparison"]["ours"]
     for role in ("proposed", "behavior_based", "leader_follower"):
         for mode in ("alternating", "simultaneous"):

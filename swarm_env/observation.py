@@ -75,6 +75,16 @@ class ObsLayout:
         """Length of the observation vector."""
         return len(_SCALAR_FIELDS) + len(_NEIGHBOUR_FIELDS) * self.n_neighbours
 
+    @functools.cached_property
+    def scalar_names(self) -> tuple[str, ...]:
+        """The per-robot fields, in vector order (they come first)."""
+        return tuple(name for name, _, _ in _SCALAR_FIELDS)
+
+    @functools.cached_property
+    def neighbour_names(self) -> tuple[str, ...]:
+        """The per-neighbour blocks of K entries each, in vector order (after the scalars)."""
+        return tuple(name for name, _, _ in _NEIGHBOUR_FIELDS)
+
     @property
     def names(self) -> tuple[str, ...]:
         """All field names, in vector order."""
@@ -128,37 +138,44 @@ def build_observations(
     *sensed* heading, so magnetometer error shows up in the slot estimate as it would on a robot.
     """
     n = readings.heading_rad.shape[0]
-    s = layout.slices
-    obs = np.empty((n, layout.size), dtype=np.float32)
     sin_h, cos_h = np.sin(readings.heading_rad), np.cos(readings.heading_rad)
-    sin_b, cos_b = np.sin(readings.beacon_bearing_rad), np.cos(readings.beacon_bearing_rad)
+    # Invalid links carry 0 in every reading (see `Readings`), so their sines are already 0;
+    # cosines and the slot vector need the mask.  Masks multiply: cheaper than np.where.
     beacon_valid = readings.beacon_valid
-    obs[:, s["heading_sin"].start] = sin_h
-    obs[:, s["heading_cos"].start] = cos_h
-    obs[:, s["command_speed"].start] = commands_normalised[:, 0]
-    obs[:, s["command_turn"].start] = commands_normalised[:, 1]
-    obs[:, s["node_active"].start] = active_robot
-    obs[:, s["activation_phase"].start] = phase
-    obs[:, s["beacon_range_m"].start] = readings.beacon_range_m
-    obs[:, s["beacon_bearing_sin"].start] = np.where(beacon_valid, sin_b, 0.0)
-    obs[:, s["beacon_bearing_cos"].start] = np.where(beacon_valid, cos_b, 0.0)
-    obs[:, s["beacon_valid"].start] = beacon_valid
-    # Slot = beacon vector (body frame) + offset rotated from the arena into the body frame.
+    beacon_mask = beacon_valid.astype(np.float64)
+    cos_b = np.cos(readings.beacon_bearing_rad) * beacon_mask
+    beacon_range = readings.beacon_range_m
     off_x, off_y = slot_offsets_m[:, 0], slot_offsets_m[:, 1]
-    slot_x = readings.beacon_range_m * cos_b + cos_h * off_x + sin_h * off_y
-    slot_y = readings.beacon_range_m * sin_b - sin_h * off_x + cos_h * off_y
-    obs[:, s["slot_body_x_m"].start] = np.where(beacon_valid, slot_x, 0.0)
-    obs[:, s["slot_body_y_m"].start] = np.where(beacon_valid, slot_y, 0.0)
-    valid = readings.nbr_valid
-    obs[:, s["nbr_range_m"]] = readings.nbr_range_m
-    obs[:, s["nbr_bearing_sin"]] = np.where(valid, np.sin(readings.nbr_bearing_rad), 0.0)
-    obs[:, s["nbr_bearing_cos"]] = np.where(valid, np.cos(readings.nbr_bearing_rad), 0.0)
-    obs[:, s["nbr_valid"]] = valid
-    obs[:, s["nbr_same_node"]] = same_node & valid
     # Only ranges and the slot vector can leave their bounds (noisy RSSI over-reads); the sines,
-    # cosines, flags, phase and clipped commands are in range by construction.
-    for name in ("beacon_range_m", "nbr_range_m"):
-        np.minimum(obs[:, s[name]], layout.range_bound_m, out=obs[:, s[name]])
-    slot = slice(s["slot_body_x_m"].start, s["slot_body_y_m"].stop)
-    np.clip(obs[:, slot], -layout.vector_bound_m, layout.vector_bound_m, out=obs[:, slot])
+    # cosines, flags, phase and clipped commands are in range by construction.  Clipping before
+    # the cast to float32 gives the same values as after it (rounding is monotone).
+    bound = layout.vector_bound_m
+    sin_b = np.sin(readings.beacon_bearing_rad)
+    slot_x = np.maximum(np.minimum((beacon_range * cos_b + cos_h * off_x + sin_h * off_y) * beacon_mask, bound), -bound)
+    slot_y = np.maximum(np.minimum((beacon_range * sin_b - sin_h * off_x + cos_h * off_y) * beacon_mask, bound), -bound)
+    scalars = {
+        "heading_sin": sin_h,
+        "heading_cos": cos_h,
+        "command_speed": commands_normalised[:, 0],
+        "command_turn": commands_normalised[:, 1],
+        "node_active": active_robot,
+        "activation_phase": np.full(n, phase),
+        "beacon_range_m": np.minimum(beacon_range, layout.range_bound_m),
+        "beacon_bearing_sin": sin_b,
+        "beacon_bearing_cos": cos_b,
+        "beacon_valid": beacon_valid,
+        "slot_body_x_m": slot_x,
+        "slot_body_y_m": slot_y,
+    }
+    valid = readings.nbr_valid
+    neighbours = {
+        "nbr_range_m": np.minimum(readings.nbr_range_m, layout.range_bound_m),
+        "nbr_bearing_sin": np.sin(readings.nbr_bearing_rad),
+        "nbr_bearing_cos": np.cos(readings.nbr_bearing_rad) * valid,
+        "nbr_valid": valid,
+        "nbr_same_node": same_node & valid,
+    }
+    obs = np.empty((n, layout.size), dtype=np.float32)
+    obs[:, : len(scalars)] = np.array([scalars[name] for name in layout.scalar_names]).T
+    obs[:, len(scalars) :] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
     return obs

@@ -61,6 +61,7 @@ that absorbs the writes of unobserved links, so the sparse update needs no boole
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -440,12 +441,10 @@ def _blocked_by_robots(
     """
     product = np.conj(link)[:, :, None] * rel_centre[:, None, :]
     along, across = product.real, product.imag
-    len2 = link_len2[:, :, None]
-    return (
-        (along > 0.0)
-        & (along < (1.0 - _END_MARGIN) * len2)
-        & (across * across < (radius_m * radius_m) * len2)
-    )
+    # The thresholds are per link: scale them before broadcasting over the centres.
+    along_limit = ((1.0 - _END_MARGIN) * link_len2)[:, :, None]
+    across_limit = ((radius_m * radius_m) * link_len2)[:, :, None]
+    return (along > 0.0) & (along < along_limit) & (across * across < across_limit)
 
 
 def _blocked_by_discs(
@@ -499,12 +498,13 @@ def _line_of_sight_blocked(
     occluder_idx: np.ndarray,
     robot_radius_m: float,
     geometry: OcclusionGeometry,
-    endpoints_m: np.ndarray,
+    positions_m: np.ndarray,
+    beacons_m: np.ndarray,
 ) -> np.ndarray:
     """(N, L) True where another robot, a static circle or a static segment blocks the link.
 
-    ``endpoints_m`` (M, 2) holds every sight-line end (robot positions and beacons); static
-    items outside their bounding box are skipped.
+    Every sight line ends at a robot (``positions_m``, (N, 2)) or a beacon (``beacons_m``); static
+    items outside the bounding box of those ends are skipped.
     """
     if occluder_idx.shape[1]:
         # Padding (-1) indexes the last robot: checking a real robot that was not listed is
@@ -515,6 +515,7 @@ def _line_of_sight_blocked(
         blocked = np.zeros(link.shape, dtype=bool)
     if geometry._bounds.shape[1] == 0:
         return blocked
+    endpoints_m = np.concatenate([positions_m, beacons_m])
     seg_near, disc_near = geometry._near(endpoints_m.min(axis=0), endpoints_m.max(axis=0))
     if disc_near.any():
         rel_centre = geometry._disc_centre[disc_near] - origin[:, None]
@@ -537,6 +538,15 @@ def _line_of_sight_blocked(
 # ----------------------------------------------------------------------------------------------
 # The stage
 # ----------------------------------------------------------------------------------------------
+
+
+@functools.lru_cache(maxsize=16)
+def _surface_offsets_m(n_neighbours: int, robot_radius_m: float) -> np.ndarray:
+    """(K + 1,) centre distance minus IR gap per link: 2 r to a robot, r to the beacon (read-only)."""
+    offsets = np.full(n_neighbours + 1, 2.0 * robot_radius_m)
+    offsets[n_neighbours] = robot_radius_m
+    offsets.flags.writeable = False
+    return offsets
 
 
 def _as_complex(points_m: np.ndarray) -> np.ndarray:
@@ -623,8 +633,7 @@ def sense(
     rssi_var = (rssi_range * rssi_range) * (log_scale2 * (cfg.rssi_shadowing_db**2 + variance))
 
     # IR on the surface gap: fold-back -> noise -> outlier, then band, dropout, line of sight.
-    surface_offset = np.full(n_links, 2.0 * robot_radius_m)
-    surface_offset[k] = robot_radius_m
+    surface_offset = _surface_offsets_m(k, robot_radius_m)
     gap = ir_gap_reading_m(dist - surface_offset, cfg)
     gap = gap + (cfg.ir_noise_frac * gap) * ir_noise
     band_low, band_high = cfg.ir_min_range_m, cfg.ir_max_range_m
@@ -641,7 +650,8 @@ def sense(
             np.asarray(occluder_idx, dtype=np.intp).reshape(n, -1),
             robot_radius_m,
             geometry,
-            np.concatenate([positions, beacons]),
+            positions,
+            beacons,
         )
     ir_range = gap + surface_offset
     ir_var = (cfg.ir_noise_frac * gap) ** 2

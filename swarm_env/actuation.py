@@ -72,9 +72,7 @@ class DynamicDrive:
     def wrench(self, commands: Commands, body: BodyState, time_s: float) -> tuple[np.ndarray, np.ndarray]:
         """(N,) force along the heading (N) and (N,) torque (N m) acting on each robot body."""
         assert self._disturbance is not None, "reset() first"
-        forward_speed = body.velocities_mps[:, 0] * np.cos(body.headings_rad) + body.velocities_mps[
-            :, 1
-        ] * np.sin(body.headings_rad)
+        forward_speed = body.forward_speed_mps
         turn_rate = body.turn_rates_radps
         force, torque = self.tracker(commands.speed_mps, commands.turn_rate_radps, forward_speed, turn_rate)
         disturbance = self._disturbance(time_s)

@@ -233,8 +233,9 @@ class SwarmEnv(ParallelEnv):
         else:
             for k in range(cfg.physics.substeps):
                 substep_time = self._time_s + k * cfg.physics.substep_s
-                force, torque = self._drive.wrench(self._commands, world.read_state(), substep_time)
-                world.substep_dynamic(force, torque)
+                body = world.read_state()
+                force, torque = self._drive.wrench(self._commands, body, substep_time)
+                world.substep_dynamic(force, torque, body)
         self._step_count += 1
         self._time_s = self._step_count * cfg.physics.dt_s
         self._observe()

@@ -188,12 +188,13 @@ def saturate_wrench(
     max_drive_force_n - 2 |tau| / L``, so each wheel force ``F/2 +- tau/L`` stays within
     ``max_drive_force_n / 2``.
     """
-    limits = input_limits(robot)
-    torque = np.clip(torque_nm, -limits[ANGULAR], limits[ANGULAR])
+    # Scalar limit and min/max rather than input_limits and np.clip: this runs every substep.
+    torque_limit = min(robot.max_drive_torque_nm, robot.max_drive_force_n * robot.axle_length_m / 2.0)
+    torque = np.minimum(np.maximum(torque_nm, -torque_limit), torque_limit)
     force_room = np.maximum(
         robot.max_drive_force_n - 2.0 * np.abs(torque) / robot.axle_length_m, 0.0
     )
-    force = np.clip(force_n, -force_room, force_room)
+    force = np.minimum(np.maximum(force_n, -force_room), force_room)
     return force, torque
 
 
@@ -478,13 +479,16 @@ class RecursiveLeastSquares:
         denom = self.forgetting + (phi * cov_phi).sum(axis=-1)
         gain = cov_phi / denom[..., None]  # = P(k) phi(k)
         residual = y - (phi * self.theta).sum(axis=-1)
-        theta = np.clip(self.theta + gain * residual[..., None], self.theta_min, self.theta_max)
+        theta = np.minimum(np.maximum(self.theta + gain * residual[..., None], self.theta_min), self.theta_max)
         cov = (self.cov - gain[..., :, None] * cov_phi[..., None, :]) / self.forgetting
         cov = 0.5 * (cov + np.swapaxes(cov, -1, -2))
-        trace = np.trace(cov, axis1=-2, axis2=-1)
+        trace = np.diagonal(cov, axis1=-2, axis2=-1).sum(axis=-1)
         cov = cov * np.minimum(1.0, self.max_cov_trace / trace)[..., None, None]
-        self.theta = np.where(excited[..., None], theta, self.theta)
-        self.cov = np.where(excited[..., None, None], cov, self.cov)
+        if excited.all():  # the usual case while the robots move: no masking needed
+            self.theta, self.cov = theta, cov
+        else:
+            self.theta = np.where(excited[..., None], theta, self.theta)
+            self.cov = np.where(excited[..., None, None], cov, self.cov)
         self.n_updates += excited
         return excited
 
@@ -556,6 +560,11 @@ class TrackingController:
             else np.zeros(2)
         )
         self._check_discrete_stability()
+        # Negations and the mode test, precomputed for the per-substep call.
+        self._adaptive = self.mode in (LowLevel.NOMINAL_ADAPTIVE, LowLevel.ADAPTIVE)
+        self._neg_gain_rate = -self._gain_rate
+        self._neg_eta = -self.eta
+        self._neg_integral_max = -self._integral_max
 
         self.rls = RecursiveLeastSquares(
             (self.n_robots, 2),
@@ -574,6 +583,8 @@ class TrackingController:
         self.error_integral = np.zeros(shape)
         self.sliding_surface = np.zeros(shape)
         self.terms: dict[str, np.ndarray] = {}
+        self._zeros = np.zeros(shape)
+        self._zeros.flags.writeable = False  # shared by the terms that a mode leaves out
         self._x_prev: np.ndarray | None = None
         self._r_prev: np.ndarray | None = None
         self._u_prev = np.zeros(shape)
@@ -613,7 +624,7 @@ class TrackingController:
         self._r_prev = None
         self._u_prev[...] = 0.0
         self._u_unsat_prev[...] = 0.0
-        zeros = np.zeros((self.n_robots, 2))
+        zeros = self._zeros
         self.terms = {"nominal": zeros, "adaptive": zeros, "robust": zeros, "unsaturated": zeros}
 
     # -- diagnostics -----------------------------------------------------------------------
@@ -621,7 +632,7 @@ class TrackingController:
     @property
     def adaptive(self) -> bool:
         """Whether the RLS estimates and the adaptive gain are in use."""
-        return self.mode in (LowLevel.NOMINAL_ADAPTIVE, LowLevel.ADAPTIVE)
+        return self._adaptive
 
     @property
     def theta_hat(self) -> np.ndarray:
@@ -645,44 +656,47 @@ class TrackingController:
         omega_meas: np.ndarray | float,
     ) -> tuple[np.ndarray, np.ndarray]:
         """One control step: (N,) force (N) and torque (N m), saturated by the drive limits."""
-        n = self.n_robots
-        r = np.stack([np.broadcast_to(v_ref, (n,)), np.broadcast_to(omega_ref, (n,))], axis=-1)
-        x = np.stack([np.broadcast_to(v_meas, (n,)), np.broadcast_to(omega_meas, (n,))], axis=-1)
-        r = r.astype(float)
-        x = x.astype(float)
+        # This runs every physics substep: preallocate and fill rather than np.stack/np.clip.
+        shape = (self.n_robots, 2)
+        r = np.empty(shape)
+        r[:, LINEAR], r[:, ANGULAR] = v_ref, omega_ref
+        x = np.empty(shape)
+        x[:, LINEAR], x[:, ANGULAR] = v_meas, omega_meas
         r_prev = r if self._r_prev is None else self._r_prev
         dt = self.dt_s
 
-        if self.adaptive and self._x_prev is not None:
-            accel = (x - self._x_prev) / dt
-            v_mid = 0.5 * (x + self._x_prev)
-            phi = np.stack([self.inertia_nom * accel, self.drag_nom * v_mid], axis=-1)
-            phi = phi / self.input_char[:, None]
+        if self._adaptive and self._x_prev is not None:
+            # regressors [inertia_nom * accel, drag_nom * v_mid] per unit of the input scale
+            accel_and_speed = np.empty((*shape, 2))
+            accel, v_mid = accel_and_speed[..., 0], accel_and_speed[..., 1]
+            np.divide(np.subtract(x, self._x_prev, out=accel), dt, out=accel)
+            np.multiply(np.add(x, self._x_prev, out=v_mid), 0.5, out=v_mid)
+            phi = np.multiply(accel_and_speed, self._theta_nominal, out=accel_and_speed)
+            phi /= self.input_char[:, None]
             self.rls.update(phi, self._u_prev / self.input_char)
 
-        theta = self.theta_hat
+        theta = self.rls.theta * self._theta_nominal if self._adaptive else self._theta_nominal
         e = x - r_prev
         u_nominal = theta[..., 0] * (r - r_prev) / dt + theta[..., 1] * r
-        u_adaptive = np.zeros_like(e)
-        u_robust = np.zeros_like(e)
+        u_adaptive = u_robust = self._zeros
         if self.mode is not LowLevel.NONE:
             u_nominal = u_nominal - self.kp * e
-        if self.adaptive:
+        if self._adaptive:
             eps = e / self.speed_max
-            dgain = -self._gain_rate * eps * eps - self.control.ll_adapt_sigma_per_s * self.gain
-            self.gain = np.clip(self.gain + dt * dgain, -self.control.ll_adapt_gain_max, 0.0)
+            dgain = self._neg_gain_rate * eps * eps - self.control.ll_adapt_sigma_per_s * self.gain
+            self.gain = np.minimum(np.maximum(self.gain + dt * dgain, -self.control.ll_adapt_gain_max), 0.0)
             u_adaptive = self.input_max * self.gain * eps
         if self.mode is LowLevel.ADAPTIVE:
             # conditional integration: freeze where the last output saturated in the direction
             # the integral pushes (its push on u has the sign of -e)
-            pushing_into_limit = (self._u_unsat_prev - self._u_prev) * (-e) > 0
+            pushing_into_limit = (self._u_unsat_prev - self._u_prev) * e < 0
             integral = np.where(
                 pushing_into_limit, self.error_integral, self.error_integral + e * dt
             )
-            self.error_integral = np.clip(integral, -self._integral_max, self._integral_max)
+            self.error_integral = np.minimum(np.maximum(integral, self._neg_integral_max), self._integral_max)
             s = e + self.control.ll_sliding_lambda_per_s * self.error_integral
             if self.control.ll_boundary_layer_frac > 0:
-                u_robust = -self.eta * np.clip(s / self.boundary_layer, -1.0, 1.0)
+                u_robust = self._neg_eta * np.minimum(np.maximum(s / self.boundary_layer, -1.0), 1.0)
             else:
                 u_robust = -self.eta * np.sign(s)
             self.sliding_surface = s
@@ -691,7 +705,8 @@ class TrackingController:
 
         u = u_nominal + u_adaptive + u_robust
         force, torque = saturate_wrench(u[:, LINEAR], u[:, ANGULAR], self.robot)
-        applied = np.stack([force, torque], axis=-1)
+        applied = np.empty(shape)
+        applied[:, LINEAR], applied[:, ANGULAR] = force, torque
 
         self.error = e
         self.terms = {
@@ -704,7 +719,7 @@ class TrackingController:
         self._r_prev = r
         self._u_prev = applied
         self._u_unsat_prev = u
-        return force.copy(), torque.copy()
+        return force, torque
 
 
 # ----------------------------------------------------------------------------------------------

@@ -53,6 +53,21 @@ class BodyState:
     turn_rates_radps: np.ndarray
     """(N,) angular velocities, rad/s."""
 
+    heading_cos: np.ndarray
+    """(N,) cosine of the headings."""
+    heading_sin: np.ndarray
+    """(N,) sine of the headings."""
+
+    @property
+    def forward_speed_mps(self) -> np.ndarray:
+        """(N,) speed along the heading, m/s."""
+        return self.velocities_mps[:, 0] * self.heading_cos + self.velocities_mps[:, 1] * self.heading_sin
+
+    @property
+    def lateral_speed_mps(self) -> np.ndarray:
+        """(N,) speed to the left of the heading (wheel slip), m/s."""
+        return -self.heading_sin * self.velocities_mps[:, 0] + self.heading_cos * self.velocities_mps[:, 1]
+
 
 class World:
     """A pymunk space holding the arena, obstacles and N robots."""
@@ -87,6 +102,7 @@ class World:
         self._add_arena(arena)
         n = self.n_robots
         self._masses_kg = np.full(n, robot.mass_kg) if masses_kg is None else np.asarray(masses_kg, float)
+        self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
         moments = np.full(n, robot.moment_kgm2) if moments_kgm2 is None else np.asarray(moments_kgm2, float)
         self._add_robots(positions_m, headings_rad, moments)
         space.on_collision(ROBOT_COLLISION_TYPE, ROBOT_COLLISION_TYPE, begin=self._on_robot_contact)
@@ -207,11 +223,14 @@ class World:
     def read_state(self) -> BodyState:
         """Positions, headings and velocities of all robots."""
         rows = self._read_all()[self._robot_rows]
+        headings = rows[:, 0].copy()
         return BodyState(
             positions_m=rows[:, 1:3].copy(),
-            headings_rad=rows[:, 0].copy(),
+            headings_rad=headings,
             velocities_mps=rows[:, 3:5].copy(),
             turn_rates_radps=rows[:, 5].copy(),
+            heading_cos=np.cos(headings),
+            heading_sin=np.sin(headings),
         )
 
     def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
@@ -227,15 +246,17 @@ class World:
         pmb.set_space_bodies(self.space, _VELOCITY_FIELDS, self._write_buffer)
         self.space.step(self._physics.substep_s)
 
-    def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray) -> None:
-        """Apply forward force and torque per robot, plus lateral wheel grip, for one substep."""
-        rows = self._read_all()[self._robot_rows]
-        cos_h, sin_h = np.cos(rows[:, 0]), np.sin(rows[:, 0])
-        lateral_speed = -sin_h * rows[:, 3] + cos_h * rows[:, 4]
+    def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
+        """Apply forward force and torque per robot, plus lateral wheel grip, for one substep.
+
+        ``body`` is the state read (:meth:`read_state`) since the last substep; its headings and
+        velocities are reused rather than read from pymunk again.
+        """
+        cos_h, sin_h = body.heading_cos, body.heading_sin
         mass = self._masses_kg
         # Force that cancels the sideways slip within one substep, bounded by the tyres' grip.
-        grip_limit = mass * _LATERAL_GRIP_MPS2
-        grip = np.clip(-mass * lateral_speed / self._physics.substep_s, -grip_limit, grip_limit)
+        grip_limit = self._grip_limit_n
+        grip = np.minimum(np.maximum(-mass * body.lateral_speed_mps / self._physics.substep_s, -grip_limit), grip_limit)
         forces = self._write_values
         robots = self._robot_rows
         forces[robots, 0] = cos_h * force_n - sin_h * grip

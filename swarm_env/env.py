@@ -242,7 +242,8 @@ class SwarmEnv(ParallelEnv):
 
         # -- metrics ---------------------------------------------------------------------
         slot_distance = metrics.slot_distances(self._positions, self._slots)
-        path_increment = np.linalg.norm(self._positions - previous_positions, axis=1)
+        step_m = self._positions - previous_positions
+        path_increment = np.sqrt((step_m * step_m).sum(axis=1))  # np.linalg.norm's arithmetic, without its overhead
         prox = self._proximity
         near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m)
         contacts, _ = world.pop_contacts()

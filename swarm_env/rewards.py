@@ -14,6 +14,8 @@ The total is ``(1 - team_mix) * own + team_mix * mean over robots``.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from .config import RewardConfig
@@ -44,7 +46,7 @@ def reward_terms(
 
 def total_reward(config: RewardConfig, terms: dict[str, np.ndarray]) -> np.ndarray:
     """(N,) reward: the sum of the terms, mixed with the team mean by ``team_mix``."""
-    own = np.sum(list(terms.values()), axis=0)
+    own = functools.reduce(np.add, terms.values())  # in term order, as np.sum over axis 0 adds
     if config.team_mix == 0.0:
         return own
     return (1.0 - config.team_mix) * own + config.team_mix * own.mean()

@@ -7,11 +7,13 @@ state between steps (e.g. hysteresis flags); ``reset`` clears it at the start of
 
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
 from swarm_env import ObsLayout, SwarmConfig
+
+from .perception import FrontEndGains, Hysteresis, MotionMapping, Sensed, build_front_end, desired_distance_m, unpack
 
 
 class Controller(Protocol):
@@ -39,3 +41,76 @@ def act_on_dicts(controller: Controller, observations: dict[str, np.ndarray], ag
     batch = np.stack([observations[a] for a in agents])
     actions = controller.act(batch)
     return dict(zip(agents, actions))
+
+
+class FrontEndController:
+    """Scaffolding of the scripted baselines: gains, the shared perception front end, parking.
+
+    Every step :meth:`act` unpacks the observations, advances odometry, the slot tracker and the
+    close-range memory (:mod:`baselines.perception`), and hands the results to the subclass's
+    :meth:`_control`, which returns the actions.  Per-robot state is reset per episode, and
+    whenever the number of observation rows changes.  Subclasses set ``name`` and
+    ``gains_class``, and may add parts in :meth:`_build` and per-episode state in
+    :meth:`_reset_state`.
+    """
+
+    name: ClassVar[str]
+    gains_class: ClassVar[type[FrontEndGains]]
+
+    def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: FrontEndGains | None = None) -> None:
+        self.layout = layout
+        self.config = config
+        self.gains = gains if gains is not None else self.gains_class()
+        self.desired_m = desired_distance_m(config)
+        """``th``: the formation spacing, m (see :func:`~baselines.perception.desired_distance_m`)."""
+        self.odometry, self.tracker, self.neighbours = build_front_end(layout, config, self.gains)
+        self.parked = Hysteresis()
+        self.last: dict[str, np.ndarray] = {}
+        """The previous step's internals (diagnostics)."""
+        self._build()
+        self.reset(0)
+
+    def _build(self) -> None:
+        """Controller-specific parts made from the gains (before the first reset)."""
+
+    def _reset_state(self, n_robots: int, seed: int | None) -> None:
+        """Controller-specific per-episode state."""
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        self._n = n_robots
+        for part in (self.odometry, self.tracker, self.neighbours, self.parked):
+            part.reset(n_robots)
+        self.side = np.zeros(n_robots, dtype=np.int64)
+        """Committed detour side per robot (collision guard)."""
+        self._reset_state(n_robots, seed)
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        obs = np.atleast_2d(obs)
+        if obs.shape[0] != self._n:
+            self.reset(obs.shape[0])
+        sensed = unpack(self.layout, obs)
+        moved = self.odometry.update(sensed)
+        slot, beacon, known = self.tracker.update(sensed, moved)
+        obstacles = self.neighbours.update(sensed, moved)
+        return self._control(sensed, slot, beacon, known, obstacles)
+
+    def _control(
+        self, s: Sensed, slot: np.ndarray, beacon: np.ndarray, known: np.ndarray, obstacles: np.ndarray
+    ) -> np.ndarray:
+        """(N, 2) float32 actions from the front end's estimates (body frame): ``slot`` and
+        ``beacon`` (N, 2) vectors, ``known`` (N,) whether a slot estimate exists, ``obstacles``
+        the tracked neighbour points for the collision guard."""
+        raise NotImplementedError
+
+
+def steering(k_theta: float, turn_in_place_rad: float, gains: FrontEndGains, config: SwarmConfig) -> MotionMapping:
+    """The eqs. (8)-(11) heading/speed mapping at the gains' cruise speed and the robot's limits."""
+    robot = config.robot
+    return MotionMapping(
+        k_theta=k_theta,
+        turn_in_place_rad=turn_in_place_rad,
+        cruise_frac=min(1.0, gains.cruise_speed_mps / robot.max_speed_mps),
+        turn_limit_frac=1.0,
+        dt_s=config.physics.dt_s,
+        max_turn_radps=robot.max_turn_rate_radps,
+    )

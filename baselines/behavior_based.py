@@ -42,9 +42,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swarm_env import ObsLayout, SwarmConfig
-
-from .perception import FrontEndGains, Hysteresis, MotionMapping, avoid_heading, build_front_end, desired_distance_m, nbr_vectors, unpack
+from .base import FrontEndController, steering
+from .perception import FrontEndGains, Sensed, avoid_heading, nbr_vectors
 
 
 @dataclass(frozen=True)
@@ -79,40 +78,20 @@ class BehaviorBasedGains(FrontEndGains):
     """Heading error above which the robot turns on the spot, rad."""
 
 
-class BehaviorBasedController:
+class BehaviorBasedController(FrontEndController):
     """Motor-schema formation controller (Balch & Arkin 1998); decentralised and vectorised."""
 
     name = "behavior-based"
+    gains_class = BehaviorBasedGains
+    gains: BehaviorBasedGains
 
-    def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: BehaviorBasedGains | None = None) -> None:
-        self.layout = layout
-        self.config = config
-        self.gains = gains if gains is not None else BehaviorBasedGains()
-        g = self.gains
-        robot = config.robot
-        self.desired_m = desired_distance_m(config)
-        self.mapping = MotionMapping(
-            k_theta=g.k_theta,
-            turn_in_place_rad=g.turn_in_place_rad,
-            cruise_frac=min(1.0, g.cruise_speed_mps / robot.max_speed_mps),
-            turn_limit_frac=1.0,
-            dt_s=config.physics.dt_s,
-            max_turn_radps=robot.max_turn_rate_radps,
-        )
-        self.odometry, self.tracker, self.neighbours = build_front_end(layout, config, g)
-        self.parked = Hysteresis()
-        self.reset(0)
+    def _build(self) -> None:
+        self.mapping = steering(self.gains.k_theta, self.gains.turn_in_place_rad, self.gains, self.config)
 
-    def reset(self, n_robots: int, seed: int | None = None) -> None:
-        self._n = n_robots
+    def _reset_state(self, n_robots: int, seed: int | None) -> None:
         self._rng = np.random.default_rng(seed)
         self._step = 0
         self._noise = np.zeros((n_robots, 2))
-        self.odometry.reset(n_robots)
-        self.tracker.reset(n_robots)
-        self.neighbours.reset(n_robots)
-        self.parked.reset(n_robots)
-        self.side = np.zeros(n_robots, dtype=np.int64)
 
     def _noise_world(self, n: int) -> np.ndarray:
         """(N, 2) arena-frame unit noise directions, redrawn every ``noise_persistence_steps``."""
@@ -122,15 +101,10 @@ class BehaviorBasedController:
         self._step += 1
         return self._noise
 
-    def act(self, obs: np.ndarray) -> np.ndarray:
-        obs = np.atleast_2d(obs)
-        if obs.shape[0] != self._n:
-            self.reset(obs.shape[0])
+    def _control(
+        self, s: Sensed, slot: np.ndarray, beacon: np.ndarray, known: np.ndarray, obstacles: np.ndarray
+    ) -> np.ndarray:
         g = self.gains
-        s = unpack(self.layout, obs)
-        moved = self.odometry.update(s)
-        slot, _, known = self.tracker.update(s, moved)
-        obstacles = self.neighbours.update(s, moved)
         dist = np.hypot(slot[:, 0], slot[:, 1])
         parked = self.parked.update(np.where(known, dist, np.inf), g.park_in_m, g.park_out_m)
 

@@ -41,9 +41,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swarm_env import ObsLayout, SwarmConfig
-
-from .perception import FrontEndGains, Hysteresis, avoid_heading, build_front_end, nbr_vectors, rotate, unpack
+from .base import FrontEndController
+from .perception import FrontEndGains, Sensed, avoid_heading, nbr_vectors, rotate
 
 
 @dataclass(frozen=True)
@@ -64,39 +63,22 @@ class LeaderFollowerGains(FrontEndGains):
     """Largest turn-rate command, fraction of the limit, 1."""
 
 
-class LeaderFollowerController:
+class LeaderFollowerController(FrontEndController):
     """l-psi leader-follower control with the beacon as virtual leader; decentralised, vectorised."""
 
     name = "leader-follower"
+    gains_class = LeaderFollowerGains
+    gains: LeaderFollowerGains
 
-    def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: LeaderFollowerGains | None = None) -> None:
-        self.layout = layout
-        self.config = config
-        self.gains = gains if gains is not None else LeaderFollowerGains()
-        robot = config.robot
+    def _build(self) -> None:
+        robot = self.config.robot
         self.max_speed_mps = robot.max_speed_mps
         self.max_turn_radps = robot.max_turn_rate_radps
-        self.odometry, self.tracker, self.neighbours = build_front_end(layout, config, self.gains)
-        self.parked = Hysteresis()
-        self.reset(0)
 
-    def reset(self, n_robots: int, seed: int | None = None) -> None:
-        self._n = n_robots
-        self.odometry.reset(n_robots)
-        self.tracker.reset(n_robots)
-        self.neighbours.reset(n_robots)
-        self.parked.reset(n_robots)
-        self.side = np.zeros(n_robots, dtype=np.int64)
-
-    def act(self, obs: np.ndarray) -> np.ndarray:
-        obs = np.atleast_2d(obs)
-        if obs.shape[0] != self._n:
-            self.reset(obs.shape[0])
+    def _control(
+        self, s: Sensed, slot: np.ndarray, beacon: np.ndarray, known: np.ndarray, obstacles: np.ndarray
+    ) -> np.ndarray:
         g = self.gains
-        s = unpack(self.layout, obs)
-        moved = self.odometry.update(s)
-        slot, beacon, known = self.tracker.update(s, moved)
-        obstacles = self.neighbours.update(s, moved)
         hc, hs = s.heading_cos, s.heading_sin
 
         # Off-axis point relative to the virtual leader, arena frame: q = -beacon + d_off e_h.

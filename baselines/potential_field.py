@@ -63,19 +63,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swarm_env import ObsLayout, SwarmConfig
-
-from .perception import (
-    FrontEndGains,
-    Hysteresis,
-    MotionMapping,
-    avoid_heading,
-    build_front_end,
-    desired_distance_m,
-    nbr_vectors,
-    repulsion,
-    unpack,
-)
+from .base import FrontEndController, steering
+from .perception import FrontEndGains, Hysteresis, Sensed, avoid_heading, nbr_vectors, repulsion
 
 
 @dataclass(frozen=True)
@@ -109,7 +98,7 @@ class PotentialFieldGains(FrontEndGains):
 
 
 
-class PotentialFieldController:
+class PotentialFieldController(FrontEndController):
     """The paper's potential-field formation controller; decentralised and vectorised.
 
     Per-robot state (reset per episode): the slot tracker, the close-range memory, the parking
@@ -118,45 +107,20 @@ class PotentialFieldController:
     """
 
     name = "potential-field"
+    gains_class = PotentialFieldGains
+    gains: PotentialFieldGains
 
-    def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: PotentialFieldGains | None = None) -> None:
-        self.layout = layout
-        self.config = config
-        self.gains = gains if gains is not None else PotentialFieldGains()
-        g = self.gains
-        robot = config.robot
-        self.desired_m = desired_distance_m(config)
-        self.mapping = MotionMapping(
-            k_theta=g.k_theta,
-            turn_in_place_rad=g.turn_in_place_rad,
-            cruise_frac=min(1.0, g.cruise_speed_mps / robot.max_speed_mps),
-            turn_limit_frac=1.0,
-            dt_s=config.physics.dt_s,
-            max_turn_radps=robot.max_turn_rate_radps,
-        )
-        self.odometry, self.tracker, self.neighbours = build_front_end(layout, config, g)
-        self.parked = Hysteresis()
+    def _build(self) -> None:
+        self.mapping = steering(self.gains.k_theta, self.gains.turn_in_place_rad, self.gains, self.config)
         self.formed = Hysteresis()
-        self.reset(0)
 
-    def reset(self, n_robots: int, seed: int | None = None) -> None:
-        self._n = n_robots
-        self.odometry.reset(n_robots)
-        self.tracker.reset(n_robots)
-        self.neighbours.reset(n_robots)
-        self.parked.reset(n_robots)
+    def _reset_state(self, n_robots: int, seed: int | None) -> None:
         self.formed.reset(n_robots)
-        self.side = np.zeros(n_robots, dtype=np.int64)
 
-    def act(self, obs: np.ndarray) -> np.ndarray:
-        obs = np.atleast_2d(obs)
-        if obs.shape[0] != self._n:
-            self.reset(obs.shape[0])
+    def _control(
+        self, s: Sensed, slot: np.ndarray, beacon: np.ndarray, known: np.ndarray, obstacles: np.ndarray
+    ) -> np.ndarray:
         g = self.gains
-        s = unpack(self.layout, obs)
-        moved = self.odometry.update(s)
-        slot, beacon, known = self.tracker.update(s, moved)
-        obstacles = self.neighbours.update(s, moved)
         offset_m = np.hypot(self.tracker.offset_world_m[:, 0], self.tracker.offset_world_m[:, 1])
 
         # eq. (5): unit attraction to the beacon, faded in away from the node.

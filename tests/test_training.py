@@ -268,3 +268,19 @@ def test_residual_run_folder_loads_as_controller_plus_scaled_policy(run_dir, tmp
     residual = load_policy(str(residual_dir / "model.zip"), env)
     residual.reset(4, seed=0)
     np.testing.assert_allclose(residual.act(batch), 0.5 * plain.act(batch), atol=1e-6)
+
+
+def test_checkpoint_rule_puts_safety_then_distance_budget_before_deviation():
+    budget = {"collisions": 3.0, "near_miss_events": 6.0, "distance_travelled_m": 12.0}
+
+    def key(collisions, near_misses, distance, deviation):
+        row = {"collisions": collisions, "near_miss_events": near_misses,
+               "distance_travelled_m": distance, "deviation_m": deviation}
+        return train_cli.checkpoint_key(row, budget)
+
+    safe_short_poor = key(3.0, 6.0, 11.0, 0.08)
+    safe_long_good = key(2.0, 5.0, 13.5, 0.03)
+    unsafe_short_best = key(4.0, 6.0, 10.0, 0.01)
+    safe_short_good = key(1.0, 2.0, 12.0, 0.04)
+    assert safe_short_good < safe_short_poor < safe_long_good < unsafe_short_best
+    assert safe_long_good[:2] == (0.0, 1.5) and unsafe_short_best[:2] == (1.0, 0.0)

@@ -43,11 +43,13 @@ normalisation statistics) runs ``eval.episodes`` full episodes on a separate env
 ``eval.seed + k`` (kept apart from ``swarm-eval``'s seeds 0..19) and the team metrics of
 ``swarm_env.metrics`` (end deviation, near-miss events, collisions, distance) go to TensorBoard
 under ``eval/``.  The reference controller is evaluated once on the same seeds at the start; its
-mean near-miss and collision counts are the safety budget.  A checkpoint becomes the best when
-its key ``(excess, deviation, near_misses)`` is lexicographically smaller than the best one's,
-where ``excess = max(0, collisions - ref_collisions) + max(0, near_misses - ref_near_misses)``
-(means per episode): first stay within the controller's safety events, then lowest mean end
-deviation, ties broken by fewer near-misses.
+mean near-miss and collision counts are the safety budget, and 1.2 x its mean distance travelled
+the distance budget (the goals of the comparison).  A checkpoint becomes the best when its key
+``(excess, distance_excess, deviation, near_misses)`` is lexicographically smaller than the best
+one's, where ``excess = max(0, collisions - ref_collisions) + max(0, near_misses -
+ref_near_misses)`` and ``distance_excess = max(0, distance - 1.2 x ref_distance)`` in metres
+(means per episode): first stay within the controller's safety events, then within the distance
+budget, then lowest mean end deviation, ties broken by fewer near-misses.
 
 Timing (``timing.yml``, printed at the end)
 -------------------------------------------
@@ -63,6 +65,7 @@ from __future__ import annotations
 
 import argparse
 import copy
+import math
 import os
 import shlex
 import sys
@@ -236,7 +239,8 @@ def _callbacks():
             self.best_key: tuple | None = None
             self.history: list[dict[str, Any]] = []
             self.eval_time_s = 0.0
-            self.budget = {"collisions": 0.0, "near_miss_events": 0.0, "source": "none (no reference controller)"}
+            self.budget = {"collisions": 0.0, "near_miss_events": 0.0, "distance_travelled_m": math.inf,
+                           "source": "none (no reference controller)"}
 
         def _reference(self):
             from baselines import REGISTRY, make_controller
@@ -256,6 +260,8 @@ def _callbacks():
                     "collisions": float(np.mean([s.collisions for s in summaries])),
                     "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
                     "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
+                    "distance_travelled_m": DISTANCE_BUDGET_FACTOR
+                    * float(np.mean([s.distance_travelled_m for s in summaries])),
                     "source": name,
                 }
             self.eval_time_s += time.perf_counter() - start
@@ -290,18 +296,16 @@ def _callbacks():
                 "distance_travelled_m": float(np.mean([s.distance_travelled_m for s in summaries])),
                 "min_separation_m": float(np.min([s.min_separation_m for s in summaries])),
             }
-            excess = max(0.0, row["collisions"] - self.budget["collisions"]) + max(
-                0.0, row["near_miss_events"] - self.budget["near_miss_events"]
-            )
-            key = (round(excess, 9), row["deviation_m"], row["near_miss_events"])
-            row["excess_safety_events"] = excess
+            key = checkpoint_key(row, self.budget)
+            row["excess_safety_events"], row["excess_distance_m"] = key[0], key[1]
             row["best"] = self.best_key is None or key < self.best_key
             if row["best"]:
                 self.best_key = key
                 self.model.save(self.out / "best_model.zip")
                 if self.vecnorm is not None:
                     self.vecnorm.save(self.out / "best_vecnormalize.pkl")
-            for name in ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m", "excess_safety_events"):
+            for name in ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m", "excess_safety_events",
+                         "excess_distance_m"):
                 self.logger.record(f"eval/{name}", row[name])
             self.history.append(row)
             _write_yaml(self.out / "evaluations.yml", {"rule": BEST_RULE, "budget": self.budget, "evaluations": self.history})
@@ -310,10 +314,29 @@ def _callbacks():
     return TqdmProgress, TeamMetrics, TeamEval
 
 
+def checkpoint_key(row: dict[str, float], budget: dict[str, float]) -> tuple[float, float, float, float]:
+    """Sort key of an evaluation for the best checkpoint (smaller is better; see BEST_RULE).
+
+    ``row`` and ``budget`` hold mean ``collisions``, ``near_miss_events`` and
+    ``distance_travelled_m`` per episode; ``row`` also ``deviation_m``.  Excesses are rounded so
+    that float noise in the means does not decide between equal ones.
+    """
+    excess = max(0.0, row["collisions"] - budget["collisions"]) + max(
+        0.0, row["near_miss_events"] - budget["near_miss_events"]
+    )
+    distance_excess = max(0.0, row["distance_travelled_m"] - budget["distance_travelled_m"])
+    return (round(excess, 9), round(distance_excess, 9), row["deviation_m"], row["near_miss_events"])
+
+
+DISTANCE_BUDGET_FACTOR = 1.2
+"""Distance budget of a checkpoint: this many times the reference controller's distance travelled."""
+
 BEST_RULE = (
-    "best = lexicographically smallest (excess, deviation_m, near_miss_events), "
+    "best = lexicographically smallest (excess, distance_excess, deviation_m, near_miss_events), "
     "excess = max(0, collisions - budget.collisions) + max(0, near_miss_events - budget.near_miss_events), "
-    "all means per episode over the eval seeds; budget = the reference controller on the same seeds"
+    "distance_excess = max(0, distance_travelled_m - budget.distance_travelled_m), "
+    "all means per episode over the eval seeds; budget = the reference controller on the same seeds "
+    f"(distance: {DISTANCE_BUDGET_FACTOR} x its distance travelled)"
 )
 
 

@@ -33,7 +33,7 @@ def commands_from_actions(
     actions: np.ndarray, robot: RobotConfig, active_robot: np.ndarray, inactive_scale: float
 ) -> Commands:
     """Clip the (N, 2) actions, scale inactive robots, map to SI limits."""
-    normalised = np.clip(actions, -1.0, 1.0)
+    normalised = np.minimum(np.maximum(actions, -1.0), 1.0)  # np.clip, without its call overhead
     normalised = normalised * np.where(active_robot, 1.0, inactive_scale)[:, None]
     return Commands(
         normalised=normalised,

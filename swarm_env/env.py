@@ -245,7 +245,7 @@ class SwarmEnv(ParallelEnv):
         step_m = self._positions - previous_positions
         path_increment = np.sqrt((step_m * step_m).sum(axis=1))  # np.linalg.norm's arithmetic, without its overhead
         prox = self._proximity
-        near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m)
+        near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
         contacts, _ = world.pop_contacts()
         deviation = float(slot_distance.sum()) / len(slot_distance)
         success = deviation < cfg.metrics.convergence_tol_m
@@ -273,7 +273,7 @@ class SwarmEnv(ParallelEnv):
         truncations = dict.fromkeys(agents, truncated)
         team = {
             "team_deviation_m": deviation,
-            "team_min_separation_m": float(np.min(prox.nearest_dist_m)),
+            "team_min_separation_m": float(prox.nearest_dist_m.min()),
             "team_near_miss_events": int(near_miss.sum() // 2),
             "team_collisions": int(contacts.sum() // 2),
         }

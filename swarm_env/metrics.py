@@ -302,22 +302,27 @@ class NearMissTracker:
         """Number of pairs currently disarmed (inside the hysteresis band or closer)."""
         return int(self._disarmed.size)
 
-    def update(self, pairs: np.ndarray, pair_dist_m: np.ndarray) -> np.ndarray:
+    def update(self, pairs: np.ndarray, pair_dist_m: np.ndarray, *, canonical: bool = False) -> np.ndarray:
         """Advance one step; return the (N,) int events per robot that happened in it.
 
         A pair event counts for both of its robots, so the team count of the step is
-        ``result.sum() // 2`` (also accumulated in :attr:`total_events`).
+        ``result.sum() // 2`` (also accumulated in :attr:`total_events`).  ``canonical`` promises
+        that ``pairs`` is an int array of unique rows ``i < j`` sorted by ``(i, j)``, as
+        :func:`swarm_env.proximity.query` lists them: the checks and the sort are then skipped.
         """
         if len(pairs) == 0 and self._disarmed.size == 0:  # the common case: nobody close
             return np.zeros(self.n_robots, dtype=np.int64)
-        pair_idx, dist = _pair_array(pairs, pair_dist_m, self.n_robots)
-        lo = np.minimum(pair_idx[:, 0], pair_idx[:, 1])
-        hi = np.maximum(pair_idx[:, 0], pair_idx[:, 1])
-        codes = lo * self.n_robots + hi
-        # np.unique sorts the codes (needed for the next step's searchsorted) and drops a pair
-        # listed twice, which would otherwise count two events
-        codes, first = np.unique(codes, return_index=True)
-        dist = dist[first]
+        if canonical:
+            codes = pairs[:, 0] * self.n_robots + pairs[:, 1]
+            dist = pair_dist_m
+        else:
+            pair_idx, dist = _pair_array(pairs, pair_dist_m, self.n_robots)
+            lo = np.minimum(pair_idx[:, 0], pair_idx[:, 1])
+            hi = np.maximum(pair_idx[:, 0], pair_idx[:, 1])
+            # np.unique sorts the codes (needed for the next step's searchsorted) and drops a
+            # pair listed twice, which would otherwise count two events
+            codes, first = np.unique(lo * self.n_robots + hi, return_index=True)
+            dist = dist[first]
         was_disarmed = _sorted_contains(self._disarmed, codes)
         new_event = (dist < self.near_miss_m) & ~was_disarmed
         # a pair stays disarmed until its distance exceeds rearm_m (nan: not known to be

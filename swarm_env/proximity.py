@@ -29,7 +29,8 @@ class Proximity:
     occluder_idx: np.ndarray
     """(N, C) nearest robots that may block an IR line of sight of robot i; -1 = none."""
     close_pairs: np.ndarray
-    """(P, 2) robot pairs i < j closer than the pair radius (near-miss re-arm distance)."""
+    """(P, 2) robot pairs i < j closer than the pair radius (near-miss re-arm distance), unique and
+    sorted by (i, j)."""
     close_dist_m: np.ndarray
     """(P,) centre distances of ``close_pairs``, m."""
     nearest_dist_m: np.ndarray

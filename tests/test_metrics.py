@@ -438,3 +438,22 @@ def test_formation_error_and_settling_window():
     assert m.rms_after(values, 0.1, 0.9) > 3.0
     with pytest.raises(ValueError, match="settling window"):
         m.rms_after(values, 0.1, 5.0)
+
+
+def test_near_miss_canonical_pairs_from_proximity_count_like_the_checked_path():
+    from swarm_env import proximity
+
+    rng = np.random.default_rng(5)
+    checked, trusted = m.NearMissTracker(30, NEAR, REARM), m.NearMissTracker(30, NEAR, REARM)
+    positions = rng.uniform(0.0, 1.2, (30, 2))
+    for _ in range(60):
+        positions = positions + rng.normal(0.0, 0.02, positions.shape)
+        prox = proximity.query(positions, 6, 2.0, REARM)
+        # shuffled and flipped rows are what the checked path exists for
+        order = rng.permutation(len(prox.close_pairs))
+        flipped = prox.close_pairs[order][:, ::-1]
+        np.testing.assert_array_equal(
+            checked.update(flipped, prox.close_dist_m[order]),
+            trusted.update(prox.close_pairs, prox.close_dist_m, canonical=True),
+        )
+    assert checked.total_events == trusted.total_events > 0

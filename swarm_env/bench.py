@@ -1,12 +1,14 @@
 """Throughput benchmark: env-steps/s and agent-steps/s with random actions and full sensing.
 
-    python -m swarm_env.bench [--json FILE] [--robots 4 10 20 100 500] [--seconds 2]
+    python -m swarm_env.bench [--json FILE] [--robots 4 10 20 100 500] [--seconds 2] [--with-dynamic]
 
 Each row times the parallel env on ``four_nodes_10`` scaled to N robots (default noise, every
 sensor on), with actions drawn beforehand from a seeded generator so that sampling is not
 timed.  When ``mpe2`` is installed, MPE2's ``simple_formation_v2`` with the same N runs in the
 same process right after, the same way, so the two can be compared as a ratio: absolute figures
-drift with the machine's load.
+drift with the machine's load.  ``--with-dynamic`` adds the dynamic motion model with the adaptive
+low level under 20 % parameter uncertainty and 30 % disturbance (:data:`DYNAMIC_OVERRIDES`),
+timed right after the kinematic model, and its cost per step as a multiple of the kinematic one.
 """
 
 from __future__ import annotations
@@ -23,6 +25,13 @@ import numpy as np
 from . import parallel_env
 
 DEFAULT_ROBOTS = (4, 10, 20, 100, 500)
+DYNAMIC_OVERRIDES: dict[str, Any] = {
+    "dynamics": "dynamic",
+    "low_level": "adaptive",
+    "param_uncertainty": 0.2,
+    "disturbance_frac": 0.3,
+}
+"""The dynamic-model row: wheel forces, eq. (14) low level, the paper's worst uncertainty case."""
 _ACTION_POOL = 64
 
 
@@ -61,16 +70,22 @@ def _mpe2_factory(n_robots: int) -> Callable[[], Any] | None:
     return lambda: simple_formation_v2.parallel_env(N=n_robots, continuous_actions=True, max_cycles=100)
 
 
-def run(robots: tuple[int, ...] = DEFAULT_ROBOTS, seconds: float = 2.0, **overrides: Any) -> list[dict[str, Any]]:
-    """One row per robot count: our throughput and, when available, MPE2's."""
+def run(
+    robots: tuple[int, ...] = DEFAULT_ROBOTS, seconds: float = 2.0, *, with_dynamic: bool = False
+) -> list[dict[str, Any]]:
+    """One row per robot count: our throughput, the dynamic model's if asked, and MPE2's if installed."""
     rows = []
     for n in robots:
-        ours = _time_env(lambda: parallel_env("four_nodes_10", n_robots=n, **overrides), seconds)
+        ours = _time_env(lambda: parallel_env("four_nodes_10", n_robots=n), seconds)
         row: dict[str, Any] = {
             "n_robots": n,
             "env_steps_per_s": round(ours, 1),
             "agent_steps_per_s": round(ours * n, 1),
         }
+        if with_dynamic:
+            dynamic = _time_env(lambda: parallel_env("four_nodes_10", n_robots=n, **DYNAMIC_OVERRIDES), seconds)
+            row["dynamic_env_steps_per_s"] = round(dynamic, 1)
+            row["dynamic_cost_ratio"] = round(ours / dynamic, 2)
         mpe2 = _mpe2_factory(n)
         if mpe2 is not None:
             theirs = _time_env(mpe2, seconds)
@@ -83,6 +98,8 @@ def run(robots: tuple[int, ...] = DEFAULT_ROBOTS, seconds: float = 2.0, **overri
 
 def _format_row(row: dict[str, Any]) -> str:
     text = f"N={row['n_robots']:>4}  {row['env_steps_per_s']:>10.1f} env-steps/s  {row['agent_steps_per_s']:>11.1f} agent-steps/s"
+    if "dynamic_env_steps_per_s" in row:
+        text += f"  | dynamic {row['dynamic_env_steps_per_s']:>8.1f} env-steps/s, cost {row['dynamic_cost_ratio']:.2f}x"
     if "mpe2_env_steps_per_s" in row:
         text += f"  | MPE2 simple_formation_v2 {row['mpe2_env_steps_per_s']:>8.1f} env-steps/s  ratio {row['ratio_vs_mpe2']:.1f}x"
     return text
@@ -93,14 +110,15 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--json", type=Path, help="write the rows to this JSON file")
     parser.add_argument("--robots", type=int, nargs="+", default=list(DEFAULT_ROBOTS), help="robot counts")
     parser.add_argument("--seconds", type=float, default=2.0, help="timing budget per row, s")
-    parser.add_argument("--dynamics", choices=["kinematic", "dynamic"], default="kinematic")
+    parser.add_argument("--with-dynamic", action="store_true", help="add the dynamic model + adaptive low level")
     args = parser.parse_args(argv)
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.touch()  # fail on an unwritable path before spending minutes measuring
-    rows = run(tuple(args.robots), args.seconds, dynamics=args.dynamics)
+    rows = run(tuple(args.robots), args.seconds, with_dynamic=args.with_dynamic)
     if args.json is not None:
-        args.json.write_text(json.dumps({"dynamics": args.dynamics, "rows": rows}, indent=2) + "\n")
+        payload = {"dynamic_overrides": DYNAMIC_OVERRIDES if args.with_dynamic else None, "rows": rows}
+        args.json.write_text(json.dumps(payload, indent=2) + "\n")
 
 
 if __name__ == "__main__":

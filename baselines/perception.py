@@ -69,10 +69,24 @@ class FrontEndGains:
     """Close-range memory: a new close reading this near a remembered point replaces it, m."""
 
 
+def columns(*arrays: np.ndarray) -> np.ndarray:
+    """Same-shape arrays stacked along a new last axis: ``np.stack(arrays, axis=-1)`` without
+    its per-call overhead (these helpers run every control period)."""
+    out = np.empty((*np.shape(arrays[0]), len(arrays)), dtype=np.result_type(*arrays))
+    for k, array in enumerate(arrays):
+        out[..., k] = array
+    return out
+
+
+def clamp(values: np.ndarray, low: float | np.ndarray, high: float | np.ndarray) -> np.ndarray:
+    """``np.clip(values, low, high)`` without its per-call overhead."""
+    return np.minimum(np.maximum(values, low), high)
+
+
 def rotate(vectors: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray) -> np.ndarray:
     """Rotate (N, 2) ``vectors`` counter-clockwise by the angles given as (N,) cos and sin."""
     x, y = vectors[:, 0], vectors[:, 1]
-    return np.stack([cos_a * x - sin_a * y, sin_a * x + cos_a * y], axis=1)
+    return columns(cos_a * x - sin_a * y, sin_a * x + cos_a * y)
 
 
 def desired_distance_m(config: SwarmConfig) -> float:
@@ -136,8 +150,8 @@ def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
     bok = bn > 1e-9
     bc = np.where(bok, bc / np.where(bok, bn, 1.0), 0.0)
     bs = np.where(bok, bs / np.where(bok, bn, 1.0), 0.0)
-    beacon = np.where(valid[:, None], np.stack([rng * bc, rng * bs], axis=1), 0.0)
-    slot = np.where(valid[:, None], np.stack([get(o, "slot_body_x_m"), get(o, "slot_body_y_m")], axis=1), 0.0)
+    beacon = np.where(valid[:, None], columns(rng * bc, rng * bs), 0.0)
+    slot = np.where(valid[:, None], columns(get(o, "slot_body_x_m"), get(o, "slot_body_y_m")), 0.0)
     nvalid = get(o, "nbr_valid") > 0.5
     nc, ns = get(o, "nbr_bearing_cos"), get(o, "nbr_bearing_sin")
     nn = np.hypot(nc, ns)
@@ -148,7 +162,7 @@ def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
     return Sensed(
         heading_cos=hc,
         heading_sin=hs,
-        speed_applied=np.clip(get(o, "command_speed"), -1.0, 1.0),
+        speed_applied=clamp(get(o, "command_speed"), -1.0, 1.0),
         beacon_body_m=beacon,
         beacon_valid=valid,
         slot_body_m=slot,
@@ -190,7 +204,7 @@ class Odometry:
         self._prev_cos, self._prev_sin = hc, hs
         speed = np.where(self._started, s.speed_applied, 0.0) * self.step_m_per_unit
         self._started = np.ones_like(self._started)
-        return speed[:, None] * np.stack([mc, ms], axis=1)
+        return speed[:, None] * columns(mc, ms)
 
 
 class SlotTracker:
@@ -255,7 +269,7 @@ class Hysteresis:
 def nbr_vectors(s: Sensed) -> np.ndarray:
     """(N, K, 2) body-frame vectors to the neighbours (0 where invalid), m."""
     r = np.where(s.nbr_valid, s.nbr_range_m, 0.0)
-    return np.stack([r * s.nbr_cos, r * s.nbr_sin], axis=2)
+    return columns(r * s.nbr_cos, r * s.nbr_sin)
 
 
 def repulsion(s: Sensed, gain: float, influence_m: float, ranges_m: np.ndarray | None = None) -> np.ndarray:
@@ -266,7 +280,7 @@ def repulsion(s: Sensed, gain: float, influence_m: float, ranges_m: np.ndarray |
     r = s.nbr_range_m if ranges_m is None else ranges_m
     close = s.nbr_valid & (r < influence_m)
     mag = np.where(close, gain * (1.0 - np.where(close, r, influence_m) / influence_m), 0.0)
-    return -np.stack([np.sum(mag * s.nbr_cos, axis=1), np.sum(mag * s.nbr_sin, axis=1)], axis=1)
+    return -columns(np.sum(mag * s.nbr_cos, axis=1), np.sum(mag * s.nbr_sin, axis=1))
 
 
 @dataclass(frozen=True)
@@ -359,7 +373,7 @@ class CloseRangeMemory:
         rows = np.arange(n)[:, None]
         rr = np.where(s.nbr_valid, r, 0.0)
         bx, by = rr * s.nbr_cos, rr * s.nbr_sin
-        world = np.stack([hc[:, None] * bx - hs[:, None] * by, hs[:, None] * bx + hc[:, None] * by], axis=2)
+        world = columns(hc[:, None] * bx - hs[:, None] * by, hs[:, None] * bx + hc[:, None] * by)
         close = s.nbr_valid & (r <= self.fold_point_m + self.band_m)
 
         pts = self.points_m - displacement_m[:, None, :]
@@ -412,7 +426,7 @@ def _blocked(obstacles: Obstacles, cos_h: np.ndarray, sin_h: np.ndarray, clearan
     r = np.where(o.valid, o.range_m, np.inf)[:, None, :]
     r0 = np.where(o.valid, o.range_m, 0.0)[:, None, :]
     cos_a = cos_h[:, :, None] * o.cos[:, None, :] + sin_h[:, :, None] * o.sin[:, None, :]
-    along = np.clip(r0 * cos_a, 0.0, lookahead_m)
+    along = clamp(r0 * cos_a, 0.0, lookahead_m)
     closest2 = r0 * r0 - 2.0 * along * r0 * cos_a + along * along
     hit = o.valid[:, None, :] & np.isfinite(r) & (closest2 < clearance_m * clearance_m) & (cos_a > 0.0)
     return np.any(hit, axis=2)
@@ -474,10 +488,10 @@ class MotionMapping:
     def actions(self, heading_error_rad: np.ndarray, drive: np.ndarray) -> np.ndarray:
         """(N, 2) float32 actions: eq. (9) turn rate; cruise speed where ``drive`` and aligned."""
         err = np.angle(np.exp(1j * heading_error_rad))  # wrap to (-pi, pi]
-        turn = np.clip(self.k_theta * err / (self.dt_s * self.max_turn_radps), -self.turn_limit_frac, self.turn_limit_frac)
+        turn = clamp(self.k_theta * err / (self.dt_s * self.max_turn_radps), -self.turn_limit_frac, self.turn_limit_frac)
         speed = np.where(drive & (np.abs(err) < self.turn_in_place_rad), self.cruise_frac, 0.0)
         turn = np.where(drive, turn, 0.0)
-        return np.clip(np.stack([speed, turn], axis=1), -1.0, 1.0).astype(np.float32)
+        return clamp(columns(speed, turn), -1.0, 1.0).astype(np.float32)
 
 
 def build_front_end(layout: ObsLayout, config: SwarmConfig, g: Any) -> tuple[Odometry, SlotTracker, CloseRangeMemory]:

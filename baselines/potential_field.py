@@ -64,7 +64,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .base import FrontEndController, steering
-from .perception import FrontEndGains, Hysteresis, Sensed, avoid_heading, nbr_vectors, repulsion
+from .perception import FrontEndGains, Hysteresis, Sensed, avoid_heading, clamp, columns, nbr_vectors, repulsion
 
 
 @dataclass(frozen=True)
@@ -125,7 +125,7 @@ class PotentialFieldController(FrontEndController):
 
         # eq. (5): unit attraction to the beacon, faded in away from the node.
         rb = np.hypot(beacon[:, 0], beacon[:, 1])
-        fade = np.clip((rb - offset_m - g.beacon_fade_start_m) / g.beacon_fade_len_m, 0.0, 1.0)
+        fade = clamp((rb - offset_m - g.beacon_fade_start_m) / g.beacon_fade_len_m, 0.0, 1.0)
         force = (g.beacon_gain * fade / np.maximum(rb, 1e-9))[:, None] * beacon
         # section 4: proportional attraction to the ghost slot.
         force = force + g.ghost_gain_per_m * slot
@@ -138,7 +138,7 @@ class PotentialFieldController(FrontEndController):
         worst = np.max(np.abs(err), axis=1, initial=0.0)
         formed = self.formed.update(worst, g.formation_band_in_m, g.formation_band_out_m)
         term = np.where(relevant & ~formed[:, None] & (np.abs(err) >= g.formation_band_in_m), g.formation_gain_per_m * err, 0.0)
-        force = force + np.stack([np.sum(term * s.nbr_cos, axis=1), np.sum(term * s.nbr_sin, axis=1)], axis=1)
+        force = force + columns(np.sum(term * s.nbr_cos, axis=1), np.sum(term * s.nbr_sin, axis=1))
         # No slot estimate yet (beacon never sensed): head for the neighbours' centroid.
         centroid = np.sum(nbr_vectors(s), axis=1)
         force = np.where(known[:, None], force, centroid)

@@ -13,7 +13,15 @@ import numpy as np
 
 from swarm_env import ObsLayout, SwarmConfig
 
-from .perception import FrontEndGains, Hysteresis, MotionMapping, Sensed, build_front_end, desired_distance_m, unpack
+from .perception import (
+    FrontEndGains,
+    Hysteresis,
+    MotionMapping,
+    Sensed,
+    build_front_end,
+    desired_distance_m,
+    unpack,
+)
 
 
 class Controller(Protocol):

@@ -43,7 +43,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .base import FrontEndController, steering
-from .perception import FrontEndGains, Sensed, avoid_heading, clamp, columns, nbr_vectors
+from .perception import (
+    FrontEndGains,
+    Sensed,
+    avoid_heading,
+    clamp,
+    nbr_vectors,
+    stack_last,
+)
 
 
 @dataclass(frozen=True)
@@ -97,7 +104,7 @@ class BehaviorBasedController(FrontEndController):
         """(N, 2) arena-frame unit noise directions, redrawn every ``noise_persistence_steps``."""
         if self._step % max(self.gains.noise_persistence_steps, 1) == 0 or self._noise.shape[0] != n:
             angle = self._rng.uniform(-np.pi, np.pi, size=n)
-            self._noise = columns(np.cos(angle), np.sin(angle))
+            self._noise = stack_last(np.cos(angle), np.sin(angle))
         self._step += 1
         return self._noise
 
@@ -119,7 +126,7 @@ class BehaviorBasedController(FrontEndController):
         inside = s.nbr_valid & (ranges < influence)
         mag = np.where(ranges <= margin, g.avoid_max, (influence - ranges) / (influence - margin))
         mag = np.where(inside, mag, 0.0)
-        total = total - g.avoid_gain * columns(np.sum(mag * s.nbr_cos, axis=1), np.sum(mag * s.nbr_sin, axis=1))
+        total = total - g.avoid_gain * stack_last(np.sum(mag * s.nbr_cos, axis=1), np.sum(mag * s.nbr_sin, axis=1))
 
         # maintain-formation (neighbour-referenced) with dead, controlled and ballistic zones.
         th = self.desired_m
@@ -128,12 +135,12 @@ class BehaviorBasedController(FrontEndController):
         span = max(g.formation_ballistic_m - g.formation_dead_m, 1e-9)
         zone = clamp((np.abs(err) - g.formation_dead_m) / span, 0.0, 1.0)
         fmag = np.where(relevant, np.sign(err) * zone, 0.0)
-        total = total + g.formation_gain * columns(np.sum(fmag * s.nbr_cos, axis=1), np.sum(fmag * s.nbr_sin, axis=1))
+        total = total + g.formation_gain * stack_last(np.sum(fmag * s.nbr_cos, axis=1), np.sum(fmag * s.nbr_sin, axis=1))
 
         # noise: arena-frame direction held for a few steps, rotated into the body frame.
         nw = self._noise_world(s.heading_cos.shape[0])
         hc, hs = s.heading_cos, s.heading_sin
-        noise_body = columns(hc * nw[:, 0] + hs * nw[:, 1], -hs * nw[:, 0] + hc * nw[:, 1])
+        noise_body = stack_last(hc * nw[:, 0] + hs * nw[:, 1], -hs * nw[:, 0] + hc * nw[:, 1])
         total = total + g.noise_gain * noise_body
 
         # No slot estimate yet (beacon never sensed): head for the neighbours' centroid.

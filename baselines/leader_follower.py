@@ -42,7 +42,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from .base import FrontEndController
-from .perception import FrontEndGains, Sensed, avoid_heading, clamp, columns, nbr_vectors, rotate
+from .perception import (
+    FrontEndGains,
+    Sensed,
+    avoid_heading,
+    clamp,
+    nbr_vectors,
+    rotate,
+    stack_last,
+)
 
 
 @dataclass(frozen=True)
@@ -83,7 +91,7 @@ class LeaderFollowerController(FrontEndController):
 
         # Off-axis point relative to the virtual leader, arena frame: q = -beacon + d_off e_h.
         beacon_w = rotate(beacon, hc, hs)
-        heading_w = columns(hc, hs)
+        heading_w = stack_last(hc, hs)
         q = -beacon_w + g.off_axis_m * heading_w
         # Desired q: the slot's offset from the beacon, shifted by d_off along the heading so that
         # the robot's centre (not the off-axis point) ends on the slot.
@@ -93,7 +101,7 @@ class LeaderFollowerController(FrontEndController):
         psi = np.arctan2(q[:, 1], q[:, 0])
         psi_d = np.where(l_d > 1e-6, np.arctan2(offset[:, 1], offset[:, 0]), psi)
         e_l = np.where(l > 1e-9, 1.0, 0.0)[:, None] * q / np.maximum(l, 1e-9)[:, None]
-        e_psi = columns(-e_l[:, 1], e_l[:, 0])
+        e_psi = stack_last(-e_l[:, 1], e_l[:, 0])
         psi_err = np.angle(np.exp(1j * (psi_d - psi)))
         # l-psi error dynamics -> velocity of the off-axis point (leader feed-forward = 0).
         q_dot = (g.separation_gain_per_s * (l_d - l))[:, None] * e_l + (
@@ -130,6 +138,6 @@ class LeaderFollowerController(FrontEndController):
         parked = self.parked.update(np.where(known, dist, np.inf), g.park_in_m, g.park_out_m)
         drive = ~parked & (known | np.any(s.nbr_valid, axis=1))
         turn = clamp(omega / self.max_turn_radps, -g.turn_limit_frac, g.turn_limit_frac)
-        actions = columns(np.where(drive, v / self.max_speed_mps, 0.0), np.where(drive, turn, 0.0))
+        actions = stack_last(np.where(drive, v / self.max_speed_mps, 0.0), np.where(drive, turn, 0.0))
         self.last = {"q_dot": q_dot, "heading": heading, "forward_free": forward_free, "parked": parked, "slot": slot}
         return clamp(actions, -1.0, 1.0).astype(np.float32)

@@ -34,6 +34,7 @@ import numpy as np
 from swarm_env import ObsLayout, SwarmConfig
 from swarm_env.formations import slot_offsets
 
+
 @dataclass(frozen=True)
 class FrontEndGains:
     """Gains shared by every baseline: cruise and parking, collision guard, slot tracker, memory.
@@ -69,7 +70,7 @@ class FrontEndGains:
     """Close-range memory: a new close reading this near a remembered point replaces it, m."""
 
 
-def columns(*arrays: np.ndarray) -> np.ndarray:
+def stack_last(*arrays: np.ndarray) -> np.ndarray:
     """Same-shape arrays stacked along a new last axis: ``np.stack(arrays, axis=-1)`` without
     its per-call overhead (these helpers run every control period)."""
     out = np.empty((*np.shape(arrays[0]), len(arrays)), dtype=np.result_type(*arrays))
@@ -86,7 +87,7 @@ def clamp(values: np.ndarray, low: float | np.ndarray, high: float | np.ndarray)
 def rotate(vectors: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray) -> np.ndarray:
     """Rotate (N, 2) ``vectors`` counter-clockwise by the angles given as (N,) cos and sin."""
     x, y = vectors[:, 0], vectors[:, 1]
-    return columns(cos_a * x - sin_a * y, sin_a * x + cos_a * y)
+    return stack_last(cos_a * x - sin_a * y, sin_a * x + cos_a * y)
 
 
 def desired_distance_m(config: SwarmConfig) -> float:
@@ -150,8 +151,8 @@ def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
     bok = bn > 1e-9
     bc = np.where(bok, bc / np.where(bok, bn, 1.0), 0.0)
     bs = np.where(bok, bs / np.where(bok, bn, 1.0), 0.0)
-    beacon = np.where(valid[:, None], columns(rng * bc, rng * bs), 0.0)
-    slot = np.where(valid[:, None], columns(get(o, "slot_body_x_m"), get(o, "slot_body_y_m")), 0.0)
+    beacon = np.where(valid[:, None], stack_last(rng * bc, rng * bs), 0.0)
+    slot = np.where(valid[:, None], stack_last(get(o, "slot_body_x_m"), get(o, "slot_body_y_m")), 0.0)
     nvalid = get(o, "nbr_valid") > 0.5
     nc, ns = get(o, "nbr_bearing_cos"), get(o, "nbr_bearing_sin")
     nn = np.hypot(nc, ns)
@@ -204,7 +205,7 @@ class Odometry:
         self._prev_cos, self._prev_sin = hc, hs
         speed = np.where(self._started, s.speed_applied, 0.0) * self.step_m_per_unit
         self._started = np.ones_like(self._started)
-        return speed[:, None] * columns(mc, ms)
+        return speed[:, None] * stack_last(mc, ms)
 
 
 class SlotTracker:
@@ -269,7 +270,7 @@ class Hysteresis:
 def nbr_vectors(s: Sensed) -> np.ndarray:
     """(N, K, 2) body-frame vectors to the neighbours (0 where invalid), m."""
     r = np.where(s.nbr_valid, s.nbr_range_m, 0.0)
-    return columns(r * s.nbr_cos, r * s.nbr_sin)
+    return stack_last(r * s.nbr_cos, r * s.nbr_sin)
 
 
 def repulsion(s: Sensed, gain: float, influence_m: float, ranges_m: np.ndarray | None = None) -> np.ndarray:
@@ -280,7 +281,7 @@ def repulsion(s: Sensed, gain: float, influence_m: float, ranges_m: np.ndarray |
     r = s.nbr_range_m if ranges_m is None else ranges_m
     close = s.nbr_valid & (r < influence_m)
     mag = np.where(close, gain * (1.0 - np.where(close, r, influence_m) / influence_m), 0.0)
-    return -columns(np.sum(mag * s.nbr_cos, axis=1), np.sum(mag * s.nbr_sin, axis=1))
+    return -stack_last(np.sum(mag * s.nbr_cos, axis=1), np.sum(mag * s.nbr_sin, axis=1))
 
 
 @dataclass(frozen=True)
@@ -373,7 +374,7 @@ class CloseRangeMemory:
         rows = np.arange(n)[:, None]
         rr = np.where(s.nbr_valid, r, 0.0)
         bx, by = rr * s.nbr_cos, rr * s.nbr_sin
-        world = columns(hc[:, None] * bx - hs[:, None] * by, hs[:, None] * bx + hc[:, None] * by)
+        world = stack_last(hc[:, None] * bx - hs[:, None] * by, hs[:, None] * bx + hc[:, None] * by)
         close = s.nbr_valid & (r <= self.fold_point_m + self.band_m)
 
         pts = self.points_m - displacement_m[:, None, :]
@@ -491,7 +492,7 @@ class MotionMapping:
         turn = clamp(self.k_theta * err / (self.dt_s * self.max_turn_radps), -self.turn_limit_frac, self.turn_limit_frac)
         speed = np.where(drive & (np.abs(err) < self.turn_in_place_rad), self.cruise_frac, 0.0)
         turn = np.where(drive, turn, 0.0)
-        return clamp(columns(speed, turn), -1.0, 1.0).astype(np.float32)
+        return clamp(stack_last(speed, turn), -1.0, 1.0).astype(np.float32)
 
 
 def build_front_end(layout: ObsLayout, config: SwarmConfig, g: Any) -> tuple[Odometry, SlotTracker, CloseRangeMemory]:

@@ -64,7 +64,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from .base import FrontEndController, steering
-from .perception import FrontEndGains, Hysteresis, Sensed, avoid_heading, clamp, columns, nbr_vectors, repulsion
+from .perception import (
+    FrontEndGains,
+    Hysteresis,
+    Sensed,
+    avoid_heading,
+    clamp,
+    nbr_vectors,
+    repulsion,
+    stack_last,
+)
 
 
 @dataclass(frozen=True)
@@ -138,7 +147,7 @@ class PotentialFieldController(FrontEndController):
         worst = np.max(np.abs(err), axis=1, initial=0.0)
         formed = self.formed.update(worst, g.formation_band_in_m, g.formation_band_out_m)
         term = np.where(relevant & ~formed[:, None] & (np.abs(err) >= g.formation_band_in_m), g.formation_gain_per_m * err, 0.0)
-        force = force + columns(np.sum(term * s.nbr_cos, axis=1), np.sum(term * s.nbr_sin, axis=1))
+        force = force + stack_last(np.sum(term * s.nbr_cos, axis=1), np.sum(term * s.nbr_sin, axis=1))
         # No slot estimate yet (beacon never sensed): head for the neighbours' centroid.
         centroid = np.sum(nbr_vectors(s), axis=1)
         force = np.where(known[:, None], force, centroid)

@@ -364,6 +364,8 @@ def _clean(value: Any) -> Any:
         return {str(k): _clean(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [_clean(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _clean(value.tolist())
     if isinstance(value, float):
         return value if math.isfinite(value) else None
     if hasattr(value, "item") and callable(value.item):  # numpy scalars
@@ -399,6 +401,16 @@ def provenance() -> dict[str, Any]:
 # ----------------------------------------------------------------------------------------------
 # Checking outputs before anything runs
 # ----------------------------------------------------------------------------------------------
+
+
+def check_run_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """The checks ``swarm-eval`` and ``swarm-eval paper`` share: ``--episodes``, ``--workers``, ``--seed``."""
+    if args.episodes < 1:
+        parser.error(f"--episodes {args.episodes}: must be >= 1")
+    if args.workers < 1:
+        parser.error(f"--workers {args.workers}: must be >= 1")
+    if args.seed < 0:
+        parser.error(f"--seed {args.seed}: must be >= 0")
 
 
 def check_writable_file(path: str | Path, suffixes: Sequence[str] = ()) -> Path:
@@ -479,14 +491,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     # -- validate everything before the first episode ----------------------------------------
-    if args.episodes < 1:
-        parser.error(f"--episodes {args.episodes}: must be >= 1")
-    if args.workers < 1:
-        parser.error(f"--workers {args.workers}: must be >= 1")
+    check_run_args(parser, args)
     if args.gif_stride < 1:
         parser.error(f"--gif-stride {args.gif_stride}: must be >= 1")
-    if args.seed < 0:
-        parser.error(f"--seed {args.seed}: must be >= 0")
     if args.scenario not in SCENARIOS:
         parser.error(f"unknown scenario {args.scenario!r}; valid names: {', '.join(sorted(SCENARIOS))}")
     try:

@@ -59,6 +59,7 @@ from swarm_env.metrics import EpisodeSummary, censored_convergence, mean_ci95
 from .evaluate import (
     Job,
     build_config,
+    check_run_args,
     check_writable_dir,
     check_writable_file,
     provenance,
@@ -665,12 +666,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = _parser()
     args = parser.parse_args(argv)
-    if args.episodes < 1:
-        parser.error(f"--episodes {args.episodes}: must be >= 1")
-    if args.workers < 1:
-        parser.error(f"--workers {args.workers}: must be >= 1")
-    if args.seed < 0:
-        parser.error(f"--seed {args.seed}: must be >= 0")
+    check_run_args(parser, args)
     for spec in (args.proposed, args.behavior, args.leader):
         try:
             validate_policy_spec(spec)

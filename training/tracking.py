@@ -85,7 +85,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import functools
-import json
 import math
 import shlex
 import sys
@@ -110,6 +109,8 @@ from swarm_env.config import (
 )
 from swarm_env.env import SwarmEnv
 from swarm_env.scenarios import scenario_config
+
+from .evaluate import provenance, to_json_text
 
 __all__ = [
     "DEFAULT_GAINS",
@@ -915,41 +916,9 @@ def run_experiment(
             g: float(sum(r["cpu_s"] for j, r in zip(jobs, results) if j.group == g)) for g in groups
         },
         "provenance": source,
-        "sources_changed_during_run": provenance() != source,
+        "sources_changed_during_run": provenance()["source_sha256_16"] != source["source_sha256_16"],
     }
     return document
-
-
-def provenance() -> dict[str, Any]:
-    """Where the numbers come from: git commit, uncommitted core / baseline files, source hashes.
-
-    The formation rows depend on the version of the formation controller (developed alongside),
-    so its source files are hashed (first 16 hex digits of the SHA-256).
-    """
-    import hashlib
-    import subprocess
-
-    root = Path(__file__).resolve().parent.parent
-    info: dict[str, Any] = {}
-    try:
-        info["git_commit"] = subprocess.run(
-            ["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, check=True, timeout=10
-        ).stdout.strip()
-        status = subprocess.run(
-            # --no-optional-locks: a read-only look, git does not refresh its index file
-            ["git", "--no-optional-locks", "status", "--porcelain", "--", "swarm_env", "baselines"],
-            cwd=root, capture_output=True, text=True, check=True, timeout=10,
-        ).stdout
-        info["uncommitted_core_or_baselines"] = sorted(line[3:] for line in status.splitlines())
-    except (OSError, subprocess.SubprocessError):
-        info["git_commit"] = None
-    hashes = {}
-    for name in ("baselines/potential_field.py", "baselines/perception.py"):
-        path = root / name
-        if path.is_file():
-            hashes[name] = hashlib.sha256(path.read_bytes()).hexdigest()[:16]
-    info["sha256_16"] = hashes
-    return info
 
 
 # ----------------------------------------------------------------------------------------------
@@ -982,25 +951,6 @@ def format_table(rows: Sequence[dict[str, Any]], columns: Sequence[str] = LOW_LE
     out = ["  ".join(text.ljust(w) for text, w in zip(line, widths)).rstrip() for line in lines]
     out.insert(1, "  ".join("-" * w for w in widths))
     return "\n".join(out)
-
-
-def to_json_text(data: Any) -> str:
-    """Strict JSON (nan / inf as null)."""
-    return json.dumps(_clean(data), indent=2, allow_nan=False) + "\n"
-
-
-def _clean(value: Any) -> Any:
-    if isinstance(value, dict):
-        return {str(k): _clean(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_clean(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _clean(value.tolist())
-    if hasattr(value, "item") and callable(value.item):  # numpy scalars
-        return _clean(value.item())
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    return value
 
 
 # ----------------------------------------------------------------------------------------------

@@ -166,12 +166,15 @@ def run_jobs(
     *,
     progress: bool = True,
     desc: str = "episodes",
-    worker: Callable[[Job], Any] = _run_job,
+    worker: Callable[[Any], Any] = _run_job,
+    submit_first: Callable[[Any], bool] | None = None,
 ) -> list[Any]:
     """Run ``jobs`` and return ``worker(job)`` for each, in job order.
 
     ``worker`` (default: the full :class:`EpisodeResult`) must be a module-level function so it
-    pickles; it runs in the worker process, so it can shrink what is sent back.
+    pickles; it runs in the worker process, so it can shrink what is sent back.  With worker
+    processes, jobs for which ``submit_first`` is true are submitted first (long jobs first pack
+    the processes better; the results do not change).
     ``workers > 1`` uses a ``ProcessPoolExecutor`` with the ``spawn`` start method (no state
     inherited from the parent; identical results to a serial run, since every episode is a pure
     function of its config, policy and seed).
@@ -189,7 +192,10 @@ def run_jobs(
                 bar.update(1)
         else:
             with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=get_context("spawn")) as pool:
-                futures = {pool.submit(worker, job): i for i, job in enumerate(jobs)}
+                order = range(len(jobs))
+                if submit_first is not None:
+                    order = sorted(order, key=lambda i: not submit_first(jobs[i]))
+                futures = {pool.submit(worker, jobs[i]): i for i in order}
                 for future in as_completed(futures):
                     results[futures[future]] = future.result()
                     bar.update(1)

@@ -90,9 +90,7 @@ import shlex
 import sys
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
@@ -111,6 +109,7 @@ from swarm_env.env import SwarmEnv
 from swarm_env.scenarios import scenario_config
 
 from .evaluate import provenance, to_json_text
+from .evaluate import run_jobs as evaluate_run_jobs  # tracking's run_jobs wraps it
 
 __all__ = [
     "DEFAULT_GAINS",
@@ -725,33 +724,19 @@ def run_job(job: Job) -> dict[str, Any]:
     return result
 
 
+def _is_formation(job: Job) -> bool:
+    return job.trajectory == "formation"
+
+
 def run_jobs(jobs: Sequence[Job], workers: int = 1, *, progress: bool = False) -> list[dict[str, Any]]:
     """Results of :func:`run_job` in job order; ``workers > 1`` uses spawned processes.
 
     Every episode is a pure function of its job, so the results do not depend on ``workers``.
+    Formation episodes (about 4x a single-robot one) are submitted first.
     """
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ValueError(f"workers = {workers!r} is invalid: must be an integer >= 1")
-    from tqdm import tqdm
-
-    results: list[dict[str, Any]] = [{}] * len(jobs)
-    bar = tqdm(total=len(jobs), desc=PROG, unit="ep", disable=not progress, file=sys.stderr, dynamic_ncols=True)
-    try:
-        if workers == 1 or len(jobs) <= 1:
-            for i, job in enumerate(jobs):
-                results[i] = run_job(job)
-                bar.update(1)
-        else:
-            # longest first (formation episodes are ~4x a single-robot one): better packing
-            order = sorted(range(len(jobs)), key=lambda i: jobs[i].trajectory != "formation")
-            with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=get_context("spawn")) as pool:
-                futures = {pool.submit(run_job, jobs[i]): i for i in order}
-                for future in as_completed(futures):
-                    results[futures[future]] = future.result()
-                    bar.update(1)
-    finally:
-        bar.close()
-    return results
+    return evaluate_run_jobs(
+        jobs, workers, progress=progress, desc=PROG, worker=run_job, submit_first=_is_formation
+    )
 
 
 def build_jobs(

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import ControlConfig, RobotConfig
+from .config import ControlConfig, PhysicsConfig, RlsRate, RobotConfig
 from .lowlevel import Disturbance, PlantParameters, TrackingController, draw_true_parameters
 from .world import BodyState
 
@@ -51,12 +51,18 @@ class DynamicDrive:
     1 + u]) and external disturbances up to ``disturbance_frac`` of the control input.
     """
 
-    def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, substep_s: float) -> None:
+    def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig) -> None:
         self._control = control
         self._robot = robot
         self._n = n_robots
         # Built here so that a substep too long for the low-level gains fails at construction.
-        self.tracker = TrackingController(control, robot, n_robots, substep_s)
+        self.tracker = TrackingController(
+            control,
+            robot,
+            n_robots,
+            physics.substep_s,
+            rls_decimation=physics.substeps if control.rls_rate is RlsRate.CONTROL else 1,
+        )
         self.plant = PlantParameters.nominal(robot, control, n_robots)
         self._disturbance: Disturbance | None = None
 

@@ -81,6 +81,13 @@ class LowLevel(str, enum.Enum):
     ADAPTIVE = "adaptive"  #: plus the sliding-mode robust term (eq. 14)
 
 
+class RlsRate(str, enum.Enum):
+    """How often the low level's RLS estimator (eq. 12) updates in the dynamic model."""
+
+    CONTROL = "control"  #: once per env step, on the step's mean input and motion
+    SUBSTEP = "substep"  #: at every physics substep, on that substep's input and motion
+
+
 # ----------------------------------------------------------------------------------------------
 # Validation helpers: each raises ValueError naming the field, the value and what is allowed
 # ----------------------------------------------------------------------------------------------
@@ -592,8 +599,10 @@ class ControlConfig:
     """Boundary-layer half-width of the sliding term, fraction of the speed limits, 1 (0 = sign)."""
     ll_sliding_lambda_per_s: float = 5.0
     """Weight lambda_s of the error integral in the sliding surface s = e + lambda_s int(e), 1/s."""
+    rls_rate: RlsRate = RlsRate.CONTROL
+    """When the RLS estimates update: once per env step (``"control"``) or every substep."""
     rls_memory_s: float = 5.0
-    """Forgetting time constant of the RLS estimator (lambda = exp(-dt / memory)), s."""
+    """Forgetting time constant of the RLS estimator (lambda = exp(-update period / memory)), s."""
     rls_initial_cov: float = 1.0
     """Initial RLS covariance of the per-unit parameters (diagonal), 1."""
     rls_max_cov_trace: float = 10.0
@@ -608,6 +617,7 @@ class ControlConfig:
     def __post_init__(self) -> None:
         _coerce_enum(self, "dynamics", Dynamics)
         _coerce_enum(self, "low_level", LowLevel)
+        _coerce_enum(self, "rls_rate", RlsRate)
         _probability(self, "param_uncertainty", "disturbance_frac")
         _positive(
             self,

@@ -153,7 +153,7 @@ class SwarmEnv(ParallelEnv):
         self._renderer: Any = None
         self._world: World | None = None
         self._drive = (
-            DynamicDrive(config.control, config.robot, n, config.physics.substep_s)
+            DynamicDrive(config.control, config.robot, n, config.physics)
             if config.control.dynamics is Dynamics.DYNAMIC
             else None
         )

@@ -49,10 +49,12 @@ Control law (eq. 14): ``u = u_nominal + u_adaptive + u_robust`` per channel
   difference of the command) plus proportional feedback ``k_p = J_nom x ll_bandwidth_radps``.
   ``J_hat, b_hat`` are the nominal values, or the RLS estimates when adaptation is on.
 - RLS (eq. 12): ``theta(k) = theta(k-1) + P(k) phi(k) [y(k) - phi(k)^T theta(k-1)]`` with
-  forgetting ``lambda = exp(-dt / rls_memory_s)``.  Regressor ``phi = [a, v]`` from the last
-  interval: ``a = (x_k - x_{k-1}) / dt`` (finite difference) and ``v = (x_k + x_{k-1}) / 2``
-  (interval mean: the trapezoid makes ``m a + b v = u`` hold to O(dt^2) over a ZOH step);
-  ``y = u_{k-1}``, the *saturated* input actually applied.  Per-unit scaling (``phi`` and ``y``
+  forgetting ``lambda = exp(-T / rls_memory_s)``, once per estimation window of D controller
+  calls (``T = D dt``; D = ``rls_decimation``: the env's substeps per step for
+  ``rls_rate="control"``, the default, and 1 for ``"substep"``).  Regressor ``phi = [a, v]``
+  from the window: ``a = (x_end - x_start) / T`` (finite difference) and ``v`` the trapezoid
+  mean of the motion sampled at the window's calls (it makes ``m a + b v = mean(u)`` hold to
+  O(dt^2) for ZOH inputs); ``y = mean(u)``, the mean *saturated* input actually applied.  Per-unit scaling (``phi`` and ``y``
   divided by ``U_c``, the parameters by their nominal values, so ``theta ~ [1, 1]``) makes one
   set of RLS settings serve both channels.  Anti-wind-up: no update unless the per-unit ``|phi| >=
   rls_min_excitation`` (a parked robot teaches nothing), the covariance trace is clamped to
@@ -87,9 +89,14 @@ eq. 14.
 
 Known limits.  The regression is the inverse one (input on measured motion), so white
 *process* noise, which also moves the finite-difference acceleration, biases the inertia
-estimate low (errors in variables): about 2 % at the white level of a 30 % :class:`Disturbance`,
-27 % (angular) at five times that.  Contacts with walls and robots are unmodelled forces and
-corrupt the estimates the same way; the projection bounds the damage and forgetting repairs it.
+estimate low (errors in variables).  The bias grows with the noise's share of the measured
+acceleration, so it is worst on smooth paths, where the true acceleration is small: there, with
+a 30 % :class:`Disturbance` and one sample per 25 ms substep (``rls_rate="substep"``), the
+mass and inertia estimates fall to about half the truth.  A window of one 0.1 s control period
+averages four noise samples into each regression sample; on the same paths the estimates stay
+within about 15 % of the truth (docs/results.md).  Contacts with walls and robots are
+unmodelled forces and corrupt the estimates the same way; the projection bounds the damage and
+forgetting repairs it.
 
 Call the controller once per physics substep with ``dt_s = PhysicsConfig.substep_s``: at the
 defaults a full drive force reaches full speed in about 25 ms, so a 10 Hz loop cannot close the
@@ -343,6 +350,7 @@ class Disturbance:
         """(N, 2) frequency of the sinusoid, Hz."""
         self.phase_rad = rng.uniform(0.0, 2.0 * math.pi, size=shape)
         """(N, 2) phase of the sinusoid, rad."""
+        self._angular_frequency_radps = 2.0 * math.pi * self.frequency_hz
         self.noise_amplitude = self.amplitude * noise_share
         """(N, 2) half-width of the uniform noise, N and N m."""
 
@@ -361,7 +369,7 @@ class Disturbance:
 
     def __call__(self, t_s: float) -> np.ndarray:
         """(N, 2) disturbance force (N) and torque (N m) at time ``t_s``; draws fresh noise."""
-        angle = 2.0 * math.pi * self.frequency_hz * t_s + self.phase_rad
+        angle = self._angular_frequency_radps * t_s + self.phase_rad
         sine = self.sine_amplitude * np.sin(angle)
         noise = self.noise_amplitude * self._rng.uniform(-1.0, 1.0, size=self.amplitude.shape)
         return self.bias + sine + noise
@@ -515,12 +523,17 @@ class TrackingController:
     """
 
     def __init__(
-        self, control: ControlConfig, robot: RobotConfig, n_robots: int, dt_s: float
+        self,
+        control: ControlConfig,
+        robot: RobotConfig,
+        n_robots: int,
+        dt_s: float,
+        *,
+        rls_decimation: int = 1,
     ) -> None:
-        if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)):
-            raise ValueError(f"n_robots = {n_robots!r} must be an integer >= 1")
-        if n_robots < 1:
-            raise ValueError(f"n_robots = {n_robots!r} must be an integer >= 1")
+        for name, value in (("n_robots", n_robots), ("rls_decimation", rls_decimation)):
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+                raise ValueError(f"{name} = {value!r} must be an integer >= 1")
         if not (isinstance(dt_s, (int, float)) and math.isfinite(dt_s) and dt_s > 0):
             raise ValueError(f"dt_s = {dt_s!r} must be a finite number > 0")
         self.control = control
@@ -528,6 +541,9 @@ class TrackingController:
         self.mode = LowLevel(control.low_level)
         self.n_robots = int(n_robots)
         self.dt_s = float(dt_s)
+        self.rls_decimation = int(rls_decimation)
+        """Controller calls per RLS update: the estimator sees the mean input and motion of that
+        many calls (the env passes its substeps per step for ``rls_rate="control"``)."""
 
         self.inertia_nom = nominal_inertia(robot)
         self.drag_nom = nominal_drag(control)
@@ -569,7 +585,7 @@ class TrackingController:
         self.rls = RecursiveLeastSquares(
             (self.n_robots, 2),
             2,
-            forgetting=math.exp(-self.dt_s / control.rls_memory_s),
+            forgetting=math.exp(-self.rls_decimation * self.dt_s / control.rls_memory_s),
             initial_cov=control.rls_initial_cov,
             max_cov_trace=control.rls_max_cov_trace,
             min_excitation=control.rls_min_excitation,
@@ -589,6 +605,14 @@ class TrackingController:
         self._r_prev: np.ndarray | None = None
         self._u_prev = np.zeros(shape)
         self._u_unsat_prev = np.zeros(shape)
+        # The estimation window: motion at its start, sums of the inputs applied and of the
+        # motion at its inner calls, and how many calls it spans so far.
+        self._window_x0: np.ndarray | None = None
+        self._window_u_sum = np.zeros(shape)
+        self._window_x_sum = np.zeros(shape)
+        self._window_calls = 0
+        self._feedforward_source: np.ndarray | None = None
+        self._feedforward_theta = self._theta_nominal
         self.reset()
 
     # -- set-up ----------------------------------------------------------------------------
@@ -624,6 +648,11 @@ class TrackingController:
         self._r_prev = None
         self._u_prev[...] = 0.0
         self._u_unsat_prev[...] = 0.0
+        self._window_x0 = None
+        self._window_u_sum[...] = 0.0
+        self._window_x_sum[...] = 0.0
+        self._window_calls = 0
+        self._feedforward_source = None  # rls.reset() rewrote its estimates in place
         zeros = self._zeros
         self.terms = {"nominal": zeros, "adaptive": zeros, "robust": zeros, "unsaturated": zeros}
 
@@ -648,6 +677,50 @@ class TrackingController:
 
     # -- the control law -------------------------------------------------------------------
 
+    def _feedforward_parameters(self) -> np.ndarray:
+        """(N, 2, 2) SI parameters of the feedforward: the RLS estimates (kept until they change)
+        or the nominal ones."""
+        if not self._adaptive:
+            return self._theta_nominal
+        if self._feedforward_source is not self.rls.theta:  # RLS replaces its array on update
+            self._feedforward_source = self.rls.theta
+            self._feedforward_theta = self.rls.theta * self._theta_nominal
+        return self._feedforward_theta
+
+    def _estimate(self, x: np.ndarray) -> None:
+        """Advance the estimation window by this call's motion ``x``; update RLS when it is full.
+
+        Over a window of D calls of ``dt`` the plant gives ``J (x_end - x_start) / (D dt) + b
+        mean(x) = mean(u)`` (ZOH inputs; the trapezoid mean of the motion is exact to O(dt^2)),
+        so the regressor is ``[J_nom a, b_nom v] / U_c`` with that finite-difference ``a`` and
+        trapezoid ``v``, and ``y = mean(u) / U_c``.  D = 1 is one sample per call.
+        """
+        if self._window_x0 is None:  # the first call opens the first window
+            self._window_x0 = x
+            return
+        self._window_calls += 1
+        self._window_u_sum += self._u_prev  # the input applied over the interval just ended
+        calls = self._window_calls
+        if calls < self.rls_decimation:
+            self._window_x_sum += x
+            return
+        x0 = self._window_x0
+        accel_and_speed = np.empty((*x.shape, 2))
+        accel, v_mean = accel_and_speed[..., 0], accel_and_speed[..., 1]
+        np.divide(np.subtract(x, x0, out=accel), calls * self.dt_s, out=accel)
+        np.multiply(np.add(x, x0, out=v_mean), 0.5, out=v_mean)
+        if calls > 1:
+            v_mean += self._window_x_sum
+            v_mean /= calls
+        phi = np.multiply(accel_and_speed, self._theta_nominal, out=accel_and_speed)
+        phi /= self.input_char[:, None]
+        u_mean = self._window_u_sum / calls if calls > 1 else self._window_u_sum
+        self.rls.update(phi, u_mean / self.input_char)
+        self._window_x0 = x
+        self._window_u_sum[...] = 0.0
+        self._window_x_sum[...] = 0.0
+        self._window_calls = 0
+
     def __call__(
         self,
         v_ref: np.ndarray | float,
@@ -665,17 +738,10 @@ class TrackingController:
         r_prev = r if self._r_prev is None else self._r_prev
         dt = self.dt_s
 
-        if self._adaptive and self._x_prev is not None:
-            # regressors [inertia_nom * accel, drag_nom * v_mid] per unit of the input scale
-            accel_and_speed = np.empty((*shape, 2))
-            accel, v_mid = accel_and_speed[..., 0], accel_and_speed[..., 1]
-            np.divide(np.subtract(x, self._x_prev, out=accel), dt, out=accel)
-            np.multiply(np.add(x, self._x_prev, out=v_mid), 0.5, out=v_mid)
-            phi = np.multiply(accel_and_speed, self._theta_nominal, out=accel_and_speed)
-            phi /= self.input_char[:, None]
-            self.rls.update(phi, self._u_prev / self.input_char)
+        if self._adaptive:
+            self._estimate(x)
 
-        theta = self.rls.theta * self._theta_nominal if self._adaptive else self._theta_nominal
+        theta = self._feedforward_parameters()
         e = x - r_prev
         u_nominal = theta[..., 0] * (r - r_prev) / dt + theta[..., 1] * r
         u_adaptive = u_robust = self._zeros

@@ -61,3 +61,19 @@ def test_uncertainty_draws_per_robot_masses():
 def test_substep_too_long_for_the_low_level_fails_at_construction():
     with pytest.raises(ValueError, match="substep"):
         swarm_env.parallel_env("one_node_4", dynamics="dynamic", substeps=1)
+
+
+@pytest.mark.parametrize(("rls_rate", "substeps", "decimation"), [("control", 4, 4), ("control", 5, 5), ("substep", 4, 1)])
+def test_rls_rate_sets_the_estimation_window(rls_rate, substeps, decimation):
+    env = swarm_env.parallel_env("one_node_4", rls_rate=rls_rate, substeps=substeps, **DYNAMIC)
+    assert env._drive.tracker.rls_decimation == decimation
+    env.reset(seed=0)
+    for _ in range(10):
+        env.step({a: np.array([0.8, 0.5], np.float32) for a in env.agents})
+    # 10 steps = 10 x substeps calls: one update per full window after the first call
+    assert env._drive.tracker.rls.n_updates.max() == (10 * substeps - 1) // decimation
+
+
+def test_unknown_rls_rate_is_rejected_naming_the_field():
+    with pytest.raises(ValueError, match="rls_rate"):
+        swarm_env.parallel_env("one_node_4", rls_rate="sometimes")

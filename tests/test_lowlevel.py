@@ -194,6 +194,47 @@ def test_controller_rls_identifies_plant_in_closed_loop() -> None:
     )
 
 
+@pytest.mark.parametrize("decimation", [1, 4])
+def test_controller_rls_identifies_plant_in_closed_loop_per_window(decimation: int) -> None:
+    # One update per window of 4 calls (the env's rls_rate="control") on the same data: the
+    # window's trapezoid regression is exact to O(dt^2) too (measured <= 0.3 %).
+    params, d, v, w = _scenario(seed=5, n=6, uncertainty=0.2, frac=0.0, seconds=30.0)
+    control = ControlConfig(low_level=LowLevel.ADAPTIVE)
+    controller = TrackingController(control, ROBOT, params.n_robots, DT, rls_decimation=decimation)
+    simulate_tracking(controller, ReferencePlant(params, DT), v, w, d)
+    assert controller.rls.n_updates.min() > 0.5 * len(v) / decimation  # it did update per window
+    true = np.stack([params.inertia, params.drag], axis=-1)
+    np.testing.assert_allclose(controller.theta_hat, true, rtol=1e-2)
+
+
+def _inertia_ratio_on_smooth_motion(seed: int, decimation: int) -> float:
+    """Mean estimated / true inertia after 40 s at constant (v, omega) under a 30 % Disturbance."""
+    control = ControlConfig(low_level=LowLevel.ADAPTIVE, param_uncertainty=0.2, disturbance_frac=0.3)
+    rng = np.random.default_rng(seed)
+    params = draw_true_parameters(ROBOT, 6, 0.2, rng, control=control)
+    disturbance = Disturbance.from_config(control, ROBOT, 6, rng)  # fresh noise every call
+    steps = int(round(40.0 / DT))
+    controller = TrackingController(control, ROBOT, 6, DT, rls_decimation=decimation)
+    simulate_tracking(controller, ReferencePlant(params, DT), np.full(steps, 0.1), np.full(steps, 0.2), disturbance)
+    return float(np.mean(controller.theta_hat[..., 0] / params.inertia))
+
+
+def test_windowed_rls_is_not_pulled_down_by_white_process_noise() -> None:
+    # On smooth motion the true acceleration is tiny, so the disturbance's white part dominates
+    # the finite-difference acceleration and biases one-sample-per-call RLS low (errors in
+    # variables; measured 0.51-0.56 of the truth over seeds 3-12).  A window of 4 calls averages
+    # 4 noise samples per regression sample: measured 1.01-1.10 on the same seeds.
+    for seed in (3, 4, 5, 6):
+        assert _inertia_ratio_on_smooth_motion(seed, decimation=1) < 0.7
+        assert 0.9 < _inertia_ratio_on_smooth_motion(seed, decimation=4) < 1.2
+
+
+def test_rls_decimation_must_be_a_positive_integer() -> None:
+    for bad in (0, -4, 2.0, True):
+        with pytest.raises(ValueError, match="rls_decimation"):
+            TrackingController(ControlConfig(), ROBOT, 2, DT, rls_decimation=bad)
+
+
 def test_rls_learns_from_the_saturated_input_actually_applied() -> None:
     # Full-range square waves: every reversal saturates the drive (wheels at their limit).
     steps = int(round(30.0 / DT))

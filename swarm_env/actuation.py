@@ -13,7 +13,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .config import ControlConfig, PhysicsConfig, RlsRate, RobotConfig
-from .lowlevel import Disturbance, PlantParameters, TrackingController, draw_true_parameters
+from .lowlevel import (
+    Disturbance,
+    PlantParameters,
+    TrackingController,
+    draw_true_parameters,
+)
 from .world import BodyState
 
 

@@ -424,13 +424,28 @@ def _blocked(obstacles: Obstacles, cos_h: np.ndarray, sin_h: np.ndarray, clearan
     inside the clearance block only the headings that approach them (``cos a > 0``).
     """
     o = obstacles
-    r = np.where(o.valid, o.range_m, np.inf)[:, None, :]
-    r0 = np.where(o.valid, o.range_m, 0.0)[:, None, :]
-    cos_a = cos_h[:, :, None] * o.cos[:, None, :] + sin_h[:, :, None] * o.sin[:, None, :]
+    valid = o.valid
+    columns = valid.any(axis=0)
+    if not columns.all():  # slots empty in every row block nothing: skip them
+        valid, ranges, cos_o, sin_o = valid[:, columns], o.range_m[:, columns], o.cos[:, columns], o.sin[:, columns]
+    else:
+        ranges, cos_o, sin_o = o.range_m, o.cos, o.sin
+    r = np.where(valid, ranges, np.inf)[:, None, :]
+    r0 = np.where(valid, ranges, 0.0)[:, None, :]
+    cos_a = cos_h[:, :, None] * cos_o[:, None, :] + sin_h[:, :, None] * sin_o[:, None, :]
     along = clamp(r0 * cos_a, 0.0, lookahead_m)
     closest2 = r0 * r0 - 2.0 * along * r0 * cos_a + along * along
-    hit = o.valid[:, None, :] & np.isfinite(r) & (closest2 < clearance_m * clearance_m) & (cos_a > 0.0)
+    hit = valid[:, None, :] & np.isfinite(r) & (closest2 < clearance_m * clearance_m) & (cos_a > 0.0)
     return np.any(hit, axis=2)
+
+
+def _obstacle_rows(obstacles: Obstacles, rows: np.ndarray) -> Obstacles:
+    return Obstacles(
+        range_m=obstacles.range_m[rows],
+        cos=obstacles.cos[rows],
+        sin=obstacles.sin[rows],
+        valid=obstacles.valid[rows],
+    )
 
 
 def avoid_heading(
@@ -447,26 +462,41 @@ def avoid_heading(
     """
     n = desired_rad.shape[0]
     dc, ds = np.cos(desired_rad)[:, None], np.sin(desired_rad)[:, None]
-    # Candidates: left sweep (desired + delta), right sweep (desired - delta), straight ahead.
+    # First the desired heading (the sweep's offset 0) and straight ahead, for every robot; the
+    # sweep is needed only where the desired heading is blocked (about a quarter of the robots
+    # while a formation assembles), so it runs on those rows alone.
+    first_c = np.concatenate([dc * _SWEEP_COS[:1] - ds * _SWEEP_SIN[:1], np.ones((n, 1))], axis=1)
+    first_s = np.concatenate([ds * _SWEEP_COS[:1] + dc * _SWEEP_SIN[:1], np.zeros((n, 1))], axis=1)
+    first = _blocked(obstacles, first_c, first_s, clearance_m, lookahead_m)
+    forward_free = ~first[:, 1]
+    chosen = desired_rad.copy()
+    new_side = np.zeros_like(side)
+    rows = np.flatnonzero(first[:, 0])
+    if rows.size == 0:
+        return chosen, forward_free, new_side
+    dc, ds = dc[rows], ds[rows]
+    # Candidates: left sweep (desired + delta), right sweep (desired - delta).
     left_c, left_s = dc * _SWEEP_COS - ds * _SWEEP_SIN, ds * _SWEEP_COS + dc * _SWEEP_SIN
     right_c, right_s = dc * _SWEEP_COS + ds * _SWEEP_SIN, ds * _SWEEP_COS - dc * _SWEEP_SIN
-    cand_c = np.concatenate([left_c, right_c, np.ones((n, 1))], axis=1)
-    cand_s = np.concatenate([left_s, right_s, np.zeros((n, 1))], axis=1)
-    blocked = _blocked(obstacles, cand_c, cand_s, clearance_m, lookahead_m)
+    cand_c = np.concatenate([left_c, right_c], axis=1)
+    cand_s = np.concatenate([left_s, right_s], axis=1)
+    blocked = _blocked(_obstacle_rows(obstacles, rows), cand_c, cand_s, clearance_m, lookahead_m)
     m = _SWEEP.size
-    left_free, right_free = ~blocked[:, :m], ~blocked[:, m : 2 * m]
-    desired_free = left_free[:, 0]
+    left_free, right_free = ~blocked[:, :m], ~blocked[:, m:]
     any_left, any_right = left_free.any(axis=1), right_free.any(axis=1)
     first_left = np.where(any_left, np.argmax(left_free, axis=1), m)
     first_right = np.where(any_right, np.argmax(right_free, axis=1), m)
     pick = np.where(first_left <= first_right, 1, -1)
-    new_side = np.where(desired_free, 0, np.where(side != 0, side, pick))
+    side_rows = side[rows]
+    row_side = np.where(side_rows != 0, side_rows, pick)
     # A committed side with no free heading left on it falls back to the other side.
-    new_side = np.where((new_side == 1) & ~any_left & any_right, -1, np.where((new_side == -1) & ~any_right & any_left, 1, new_side))
-    offset = np.where(new_side == 1, _SWEEP[np.minimum(first_left, m - 1)], -_SWEEP[np.minimum(first_right, m - 1)])
-    free = np.where(new_side == 1, any_left, any_right)
-    chosen = np.where(desired_free | ~free, desired_rad, desired_rad + offset)
-    return chosen, ~blocked[:, -1], new_side
+    row_side = np.where((row_side == 1) & ~any_left & any_right, -1, np.where((row_side == -1) & ~any_right & any_left, 1, row_side))
+    offset = np.where(row_side == 1, _SWEEP[np.minimum(first_left, m - 1)], -_SWEEP[np.minimum(first_right, m - 1)])
+    free = np.where(row_side == 1, any_left, any_right)
+    desired_rows = desired_rad[rows]
+    chosen[rows] = np.where(free, desired_rows + offset, desired_rows)
+    new_side[rows] = row_side
+    return chosen, forward_free, new_side
 
 
 @dataclass(frozen=True)

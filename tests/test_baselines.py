@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 import swarm_env
-from baselines import REGISTRY, make_controller
+from baselines import REGISTRY, make_controller, perception
 from baselines.behavior_based import BehaviorBasedController, BehaviorBasedGains
 from baselines.perception import Odometry, SlotTracker, unpack
 from baselines.potential_field import PotentialFieldController, PotentialFieldGains
@@ -286,3 +286,51 @@ def test_slot_tracker_rejects_an_outlier():
     for _ in range(5):  # ... until it persists: re-acquired
         slot, _, _ = tracker.update(s, odometry.update(s))
     np.testing.assert_allclose(slot[0], [0.6, 0.1], atol=1e-6)
+
+
+def _full_sweep_avoid_heading(obstacles, desired, side, clearance_m, lookahead_m):
+    """Reference for avoid_heading: every candidate heading of every robot, chosen by the rules."""
+    sweep = np.radians(np.arange(0.0, 180.0 + 1e-9, 5.0))
+    headings = np.concatenate([desired[:, None] + sweep, desired[:, None] - sweep, np.zeros((len(desired), 1))], axis=1)
+    blocked = perception._blocked(obstacles, np.cos(headings), np.sin(headings), clearance_m, lookahead_m)
+    m = sweep.size
+    left_free, right_free = ~blocked[:, :m], ~blocked[:, m : 2 * m]
+    chosen, new_side = desired.copy(), np.zeros_like(side)
+    for i in range(len(desired)):
+        if left_free[i, 0]:
+            continue
+        any_left, any_right = left_free[i].any(), right_free[i].any()
+        first_left = np.argmax(left_free[i]) if any_left else m
+        first_right = np.argmax(right_free[i]) if any_right else m
+        s = side[i] if side[i] != 0 else (1 if first_left <= first_right else -1)
+        if s == 1 and not any_left and any_right:
+            s = -1
+        elif s == -1 and not any_right and any_left:
+            s = 1
+        new_side[i] = s
+        if s == 1 and any_left:
+            chosen[i] = desired[i] + sweep[first_left]
+        elif s == -1 and any_right:
+            chosen[i] = desired[i] - sweep[first_right]
+    return chosen, ~blocked[:, -1], new_side
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_avoid_heading_matches_a_full_sweep(seed):
+    rng = np.random.default_rng(seed)
+    n, k = 12, 8
+    valid = rng.random((n, k)) < 0.6
+    bearing = rng.uniform(-np.pi, np.pi, (n, k))
+    obstacles = perception.Obstacles(
+        range_m=np.where(valid, rng.uniform(0.05, 0.6, (n, k)), np.inf),
+        cos=np.where(valid, np.cos(bearing), 0.0),
+        sin=np.where(valid, np.sin(bearing), 0.0),
+        valid=valid,
+    )
+    desired = rng.uniform(-np.pi, np.pi, n)
+    side = rng.integers(-1, 2, n)
+    got = perception.avoid_heading(obstacles, desired, side, 0.15, 0.3)
+    want = _full_sweep_avoid_heading(obstacles, desired, side, 0.15, 0.3)
+    for g, w in zip(got, want):
+        np.testing.assert_allclose(g, w, rtol=0, atol=1e-12)

@@ -195,12 +195,19 @@ def saturate_wrench(
     max_drive_force_n - 2 |tau| / L``, so each wheel force ``F/2 +- tau/L`` stays within
     ``max_drive_force_n / 2``.
     """
-    # Scalar limit and min/max rather than input_limits and np.clip: this runs every substep.
-    torque_limit = min(robot.max_drive_torque_nm, robot.max_drive_force_n * robot.axle_length_m / 2.0)
-    torque = np.minimum(np.maximum(torque_nm, -torque_limit), torque_limit)
-    force_room = np.maximum(
-        robot.max_drive_force_n - 2.0 * np.abs(torque) / robot.axle_length_m, 0.0
-    )
+    return _saturate(force_n, torque_nm, _torque_limit_nm(robot), robot.max_drive_force_n, robot.axle_length_m)
+
+
+def _torque_limit_nm(robot: RobotConfig) -> float:
+    return min(robot.max_drive_torque_nm, robot.max_drive_force_n * robot.axle_length_m / 2.0)
+
+
+def _saturate(
+    force_n: np.ndarray, torque_nm: np.ndarray, torque_limit_nm: float, max_force_n: float, axle_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    # Scalar limits and min/max rather than input_limits and np.clip: this runs every substep.
+    torque = np.minimum(np.maximum(torque_nm, -torque_limit_nm), torque_limit_nm)
+    force_room = np.maximum(max_force_n - 2.0 * np.abs(torque) / axle_m, 0.0)
     force = np.minimum(np.maximum(force_n, -force_room), force_room)
     return force, torque
 
@@ -576,6 +583,7 @@ class TrackingController:
             else np.zeros(2)
         )
         self._check_discrete_stability()
+        self._drive_limits = (_torque_limit_nm(robot), robot.max_drive_force_n, robot.axle_length_m)
         # Negations and the mode test, precomputed for the per-substep call.
         self._adaptive = self.mode in (LowLevel.NOMINAL_ADAPTIVE, LowLevel.ADAPTIVE)
         self._neg_gain_rate = -self._gain_rate
@@ -770,7 +778,7 @@ class TrackingController:
             self.sliding_surface = e.copy()
 
         u = u_nominal + u_adaptive + u_robust
-        force, torque = saturate_wrench(u[:, LINEAR], u[:, ANGULAR], self.robot)
+        force, torque = _saturate(u[:, LINEAR], u[:, ANGULAR], *self._drive_limits)
         applied = np.empty(shape)
         applied[:, LINEAR], applied[:, ANGULAR] = force, torque
 

@@ -395,6 +395,13 @@ class SwarmEnv(ParallelEnv):
         """The commands applied in the last step."""
         return self._commands
 
+    @property
+    def drive(self) -> DynamicDrive | None:
+        """The dynamic model's drive: its low-level controller (``drive.tracker``, with the RLS
+        estimates), the episode's true plant parameters (``drive.plant``) and disturbances;
+        None in the kinematic model.  For diagnostics: do not change it during an episode."""
+        return self._drive
+
     # -- internals -------------------------------------------------------------------------
 
     def _observe(self) -> None:

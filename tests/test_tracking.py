@@ -42,6 +42,12 @@ def test_reduced_run_writes_all_three_trajectories(tmp_path, capsys):
         assert row["n_episodes"] == 1
     formation = [r for r in rows if r["trajectory"] == "formation"]
     assert all(r["controller"] in ("potential-field", "pursuit") for r in formation)
+    for row in rows:  # the final RLS estimates of single-robot runs, where the RLS is in use
+        adaptive = row["trajectory"] != "formation" and row["low_level"] != "nominal"
+        assert ("estimate_ratio" in row) == adaptive
+        if adaptive:
+            assert set(row["estimate_ratio"]) == set(tr.ESTIMATES)
+            assert all(0 < stat["mean"] < 5 for stat in row["estimate_ratio"].values())
     assert doc["meta"]["characteristic_length_m"] == {"circle": 0.5, "figure_eight": 0.5, "formation": 0.35}
     assert doc["meta"]["command"].startswith("swarm-tracking --json")
     printed = capsys.readouterr().out
@@ -61,6 +67,16 @@ def test_adaptive_low_level_beats_nominal_under_mismatch_and_disturbance():
     adaptive = [tr.run_single("circle", 0.2, 0.3, "adaptive", s, settings=SHORT)["error_m"] for s in seeds]
     assert np.mean(adaptive) / np.mean(nominal) < 0.8
     assert all(a < n for a, n in zip(adaptive, nominal))
+
+
+def test_recorded_estimates_are_final_rls_estimate_over_truth():
+    # 20 % mismatch, no disturbance, 25 s of the circle.  Cruising excites the drags, which the
+    # RLS pins down (measured within 1.3 % over seeds 0-3); the inertias are excited only by the
+    # start, so they stay where the turn-around left them (measured 0.87-1.12).
+    ratios = dict(zip(tr.ESTIMATES, tr.run_single("circle", 0.2, 0.0, "adaptive", 1, settings=SHORT)["estimate_ratio"]))
+    assert len(ratios) == 4
+    np.testing.assert_allclose([ratios["linear_drag"], ratios["angular_drag"]], 1.0, atol=0.02)
+    assert all(0.75 < ratios[name] < 1.3 for name in ("mass", "moment"))
 
 
 def test_low_levels_agree_without_mismatch_or_disturbance():

@@ -102,10 +102,12 @@ from swarm_env.config import (
     FormationConfig,
     NodeSpec,
     RobotConfig,
+    RlsRate,
     Shape,
     SwarmConfig,
 )
 from swarm_env.env import SwarmEnv
+from swarm_env.lowlevel import PlantParameters
 from swarm_env.scenarios import scenario_config
 
 from .evaluate import provenance, to_json_text
@@ -389,6 +391,8 @@ class Settings:
     """Formation settling window (convergence from the random spawn), s."""
     formation_controller: str = "potential-field"
     """``potential-field`` (the paper's, if registered) or ``pursuit`` (:class:`SlotPursuit`)."""
+    rls_rate: RlsRate = RlsRate.CONTROL
+    """When the dynamic model's RLS estimates update (``ControlConfig.rls_rate``)."""
 
 
 def single_robot_config(
@@ -399,6 +403,7 @@ def single_robot_config(
     uncertainty: float = 0.0,
     disturbance: float = 0.0,
     duration_s: float = 40.0,
+    rls_rate: RlsRate = RlsRate.CONTROL,
 ) -> SwarmConfig:
     """One robot in the 3.2 x 2.0 m arena, spawned within 2 cm of the reference's start point.
 
@@ -426,6 +431,7 @@ def single_robot_config(
         noise=False,
         activation="simultaneous",
         max_cycles=_steps(duration_s, base.physics.dt_s),
+        rls_rate=rls_rate,
     )
 
 
@@ -437,6 +443,7 @@ def formation_config(
     disturbance: float = 0.0,
     duration_s: float = 60.0,
     activation: str | None = None,
+    rls_rate: RlsRate = RlsRate.CONTROL,
 ) -> SwarmConfig:
     """The ``moving_four_nodes_10`` preset in the given motion model (sensors as in the preset).
 
@@ -450,6 +457,7 @@ def formation_config(
         param_uncertainty=uncertainty,
         disturbance_frac=disturbance,
         max_cycles=_steps(duration_s, base.physics.dt_s),
+        rls_rate=rls_rate,
         **extra,
     )
 
@@ -504,6 +512,7 @@ def run_single(
         uncertainty=uncertainty,
         disturbance=disturbance,
         duration_s=settings.duration_s,
+        rls_rate=settings.rls_rate,
     )
     env = SwarmEnv(config)
     dt = config.physics.dt_s
@@ -531,9 +540,24 @@ def run_single(
     result = _score(error_t, length, dt, settings.settle_s)
     contour = metrics.rms_after(reference.path_distance(positions_t), dt, settings.settle_s)
     result["contour_pct"] = 100.0 * contour / length
+    drive = env.drive
+    if drive is not None and drive.tracker.adaptive:
+        result["estimate_ratio"] = _estimate_ratio(drive.tracker.theta_hat[0], drive.plant)
     if record:
         result.update(time_s=time_t, positions_m=positions_t, reference_m=reference_t, error_m_t=error_t)
     return result
+
+
+ESTIMATES = ("mass", "linear_drag", "moment", "angular_drag")
+"""The RLS estimates, in the order of :func:`_estimate_ratio`."""
+
+
+def _estimate_ratio(theta_hat: np.ndarray, plant: PlantParameters) -> list[float]:
+    """Final RLS estimate / truth of one robot's m, b_v, I, b_w (``theta_hat`` (2, 2), SI)."""
+    truth = np.array(
+        [[plant.mass_kg[0], plant.linear_drag_nspm[0]], [plant.moment_kgm2[0], plant.angular_drag_nmsprad[0]]]
+    )
+    return (theta_hat / truth).reshape(-1).tolist()
 
 
 class SlotPursuit:
@@ -627,6 +651,7 @@ def run_formation(
         disturbance=disturbance,
         duration_s=settings.formation_duration_s,
         activation=activation,
+        rls_rate=settings.rls_rate,
     )
     env = SwarmEnv(config)
     name = resolve_formation_controller(controller or settings.formation_controller)
@@ -818,6 +843,9 @@ def aggregate(jobs: Sequence[Job], results: Sequence[dict[str, Any]]) -> dict[st
         else:
             row["contour_pct"] = _stat([r["contour_pct"] for _, r in members])
             row["outer_gains"] = job0.gains.label
+        if "estimate_ratio" in members[0][1]:
+            final = np.array([r["estimate_ratio"] for _, r in members])
+            row["estimate_ratio"] = {name: _stat(final[:, i]) for i, name in enumerate(ESTIMATES)}
         nominal_key = job0.with_low_level("nominal").cell
         ratios = [
             r["error_m"] / nominal_by_seed[(nominal_key, j.seed)]
@@ -1001,6 +1029,8 @@ def _parser() -> argparse.ArgumentParser:
                    help=f"formation settling window (default {d.formation_settle_s:g} s)")
     p.add_argument("--formation-controller", choices=["potential-field", "pursuit"], default=d.formation_controller,
                    help="potential-field (the paper's, falls back to pursuit if not registered) or pursuit")
+    p.add_argument("--rls-rate", choices=[r.value for r in RlsRate], default=d.rls_rate.value,
+                   help=f"when the RLS estimates update (default {d.rls_rate.value}: once per env step)")
     p.add_argument("--no-extras", action="store_true", help="skip the kinematic and soft-gain rows")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     return p
@@ -1027,6 +1057,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         formation_duration_s=args.formation_duration_s,
         formation_settle_s=args.formation_settle_s,
         formation_controller=args.formation_controller,
+        rls_rate=RlsRate(args.rls_rate),
     )
     document = run_experiment(
         episodes=args.episodes,

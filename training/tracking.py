@@ -101,8 +101,8 @@ from swarm_env.config import (
     ArenaConfig,
     FormationConfig,
     NodeSpec,
-    RobotConfig,
     RlsRate,
+    RobotConfig,
     Shape,
     SwarmConfig,
 )

@@ -6,18 +6,18 @@ n_envs: 4
 n_robots: 10
 out: runs/shipped
 residual: true
-residual_scale: 0.3
+residual_scale: 0.2
 bc_steps: 0
 overrides:
-  distance_weight: 3
-  collision_weight: 15
-  near_miss_weight: 2
+  distance_weight: 4
+  collision_weight: 20
+  near_miss_weight: 3
 hp_overrides:
-  eval.episodes: 5
-hyperparams: /work/main/training/hyperparams/ppo.yml
+  eval.episodes: 10
+hyperparams: training/hyperparams/ppo.yml
 workers: 0
 torch_threads: 1
-no_progress: false
+no_progress: true
 no_tb: false
 verbose: 0
 reference: potential-field

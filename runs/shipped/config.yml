@@ -122,9 +122,9 @@ formation:
 reward:
   formation_weight: 10.0
   deviation_weight: 1.0
-  distance_weight: 3
-  near_miss_weight: 2
-  collision_weight: 15
+  distance_weight: 4
+  near_miss_weight: 3
+  collision_weight: 20
   team_mix: 0.0
   shaping_gamma: 0.99
   success_bonus: 0.0
@@ -149,6 +149,7 @@ control:
   ll_robust_gain_frac: 0.15
   ll_boundary_layer_frac: 0.3
   ll_sliding_lambda_per_s: 5.0
+  rls_rate: control
   rls_memory_s: 5.0
   rls_initial_cov: 1.0
   rls_max_cov_trace: 10.0

@@ -1,138 +1,156 @@
-rule: best = lexicographically smallest (excess, deviation_m, near_miss_events), excess
-  = max(0, collisions - budget.collisions) + max(0, near_miss_events - budget.near_miss_events),
-  all means per episode over the eval seeds; budget = the reference controller on
-  the same seeds
+rule: 'best = lexicographically smallest (excess, distance_excess, deviation_m, near_miss_events),
+  excess = max(0, collisions - budget.collisions) + max(0, near_miss_events - budget.near_miss_events),
+  distance_excess = max(0, distance_travelled_m - budget.distance_travelled_m), all
+  means per episode over the eval seeds; budget = the reference controller on the
+  same seeds (distance: 1.2 x its distance travelled)'
 budget:
-  collisions: 3.0
-  near_miss_events: 6.6
-  deviation_m: 0.1075074993300859
+  collisions: 4.2
+  near_miss_events: 8.9
+  deviation_m: 0.04619267067422918
+  distance_travelled_m: 13.11152536134807
   source: potential-field
 evaluations:
 - timesteps: 200000
-  deviation_m: 0.11900478874743632
-  near_miss_events: 6.6
-  collisions: 3.4
-  distance_travelled_m: 13.471034204230756
-  min_separation_m: 0.10794256687569989
-  excess_safety_events: 0.3999999999999999
+  deviation_m: 0.051463349352098106
+  near_miss_events: 8.7
+  collisions: 3.6
+  distance_travelled_m: 11.97244583289183
+  min_separation_m: 0.10848638751301408
+  excess_safety_events: 0.0
+  excess_distance_m: 0.0
   best: true
 - timesteps: 400000
-  deviation_m: 0.1392623331102632
-  near_miss_events: 6.0
-  collisions: 3.0
-  distance_travelled_m: 13.751551646057639
-  min_separation_m: 0.10786411611172911
-  excess_safety_events: 0.0
-  best: true
+  deviation_m: 0.04653480292258011
+  near_miss_events: 8.4
+  collisions: 4.3
+  distance_travelled_m: 12.526720061468023
+  min_separation_m: 0.10788865861602072
+  excess_safety_events: 0.1
+  excess_distance_m: 0.0
+  best: false
 - timesteps: 600000
-  deviation_m: 0.13975855359323625
-  near_miss_events: 5.2
-  collisions: 1.6
-  distance_travelled_m: 13.86646671336473
-  min_separation_m: 0.1087244074951173
+  deviation_m: 0.05424294079818961
+  near_miss_events: 8.0
+  collisions: 3.5
+  distance_travelled_m: 12.855128613519815
+  min_separation_m: 0.10751523182146605
   excess_safety_events: 0.0
+  excess_distance_m: 0.0
   best: false
 - timesteps: 800000
-  deviation_m: 0.1713525852275725
-  near_miss_events: 5.6
-  collisions: 2.4
-  distance_travelled_m: 13.521884567828057
-  min_separation_m: 0.10842042146063798
+  deviation_m: 0.06853554975855987
+  near_miss_events: 7.8
+  collisions: 3.8
+  distance_travelled_m: 12.587753305181659
+  min_separation_m: 0.10781858207881607
   excess_safety_events: 0.0
+  excess_distance_m: 0.0
   best: false
 - timesteps: 1000000
-  deviation_m: 0.13883759445374408
-  near_miss_events: 3.4
-  collisions: 0.8
-  distance_travelled_m: 13.51807619537982
-  min_separation_m: 0.10865608102308975
+  deviation_m: 0.05733255560077712
+  near_miss_events: 7.2
+  collisions: 4.2
+  distance_travelled_m: 12.90236550699233
+  min_separation_m: 0.10827340932049943
   excess_safety_events: 0.0
-  best: true
+  excess_distance_m: 0.0
+  best: false
 - timesteps: 1200000
-  deviation_m: 0.12149669183184197
-  near_miss_events: 5.0
-  collisions: 3.0
-  distance_travelled_m: 13.372957237900073
-  min_separation_m: 0.10824071679185639
+  deviation_m: 0.06063906336026655
+  near_miss_events: 7.9
+  collisions: 2.7
+  distance_travelled_m: 12.758886902638288
+  min_separation_m: 0.10777623975369792
   excess_safety_events: 0.0
-  best: true
+  excess_distance_m: 0.0
+  best: false
 - timesteps: 1400000
-  deviation_m: 0.16873260444914817
-  near_miss_events: 4.6
-  collisions: 1.4
-  distance_travelled_m: 13.125106044179862
-  min_separation_m: 0.10838524245085272
+  deviation_m: 0.06335329484603683
+  near_miss_events: 8.3
+  collisions: 3.2
+  distance_travelled_m: 12.867420176352661
+  min_separation_m: 0.10825859915638147
   excess_safety_events: 0.0
+  excess_distance_m: 0.0
   best: false
 - timesteps: 1600000
-  deviation_m: 0.18221341877986288
-  near_miss_events: 3.8
-  collisions: 1.0
-  distance_travelled_m: 12.550494533995806
-  min_separation_m: 0.10861772743625535
-  excess_safety_events: 0.0
+  deviation_m: 0.06072355932311694
+  near_miss_events: 8.7
+  collisions: 5.2
+  distance_travelled_m: 13.024616335528535
+  min_separation_m: 0.10801171292224322
+  excess_safety_events: 1.0
+  excess_distance_m: 0.0
   best: false
 - timesteps: 1800000
-  deviation_m: 0.13761264233932446
-  near_miss_events: 5.6
-  collisions: 0.8
-  distance_travelled_m: 13.903999656319689
-  min_separation_m: 0.10886713916727757
+  deviation_m: 0.06477933727899526
+  near_miss_events: 8.3
+  collisions: 4.0
+  distance_travelled_m: 12.966837811902428
+  min_separation_m: 0.1080780191928377
   excess_safety_events: 0.0
+  excess_distance_m: 0.0
   best: false
 - timesteps: 2000000
-  deviation_m: 0.16665061195358413
-  near_miss_events: 5.0
-  collisions: 1.4
-  distance_travelled_m: 13.875748149145684
-  min_separation_m: 0.10893384716802464
+  deviation_m: 0.057687388503904334
+  near_miss_events: 8.2
+  collisions: 3.6
+  distance_travelled_m: 13.06554255808111
+  min_separation_m: 0.10771964844200496
   excess_safety_events: 0.0
+  excess_distance_m: 0.0
   best: false
 - timesteps: 2200000
-  deviation_m: 0.16212192289967015
-  near_miss_events: 4.4
-  collisions: 2.0
-  distance_travelled_m: 13.746974830040335
-  min_separation_m: 0.1080668977516498
+  deviation_m: 0.0572576820947584
+  near_miss_events: 7.5
+  collisions: 2.5
+  distance_travelled_m: 13.50778184523438
+  min_separation_m: 0.10743885800180862
   excess_safety_events: 0.0
+  excess_distance_m: 0.396256484
   best: false
 - timesteps: 2400000
-  deviation_m: 0.115458782579547
-  near_miss_events: 5.4
-  collisions: 0.4
-  distance_travelled_m: 14.727362187372595
-  min_separation_m: 0.10852337479208367
+  deviation_m: 0.05697271085685925
+  near_miss_events: 7.3
+  collisions: 2.7
+  distance_travelled_m: 13.409649343244118
+  min_separation_m: 0.1075641358853199
   excess_safety_events: 0.0
-  best: true
+  excess_distance_m: 0.298123982
+  best: false
 - timesteps: 2600000
-  deviation_m: 0.10475032786895
-  near_miss_events: 6.0
-  collisions: 3.0
-  distance_travelled_m: 14.735712858717005
-  min_separation_m: 0.10878737101987074
+  deviation_m: 0.045399797514593554
+  near_miss_events: 7.2
+  collisions: 2.4
+  distance_travelled_m: 13.570674781020756
+  min_separation_m: 0.10824663956157547
   excess_safety_events: 0.0
-  best: true
+  excess_distance_m: 0.45914942
+  best: false
 - timesteps: 2800000
-  deviation_m: 0.14854148248861593
-  near_miss_events: 4.8
-  collisions: 1.6
-  distance_travelled_m: 14.392895594115569
-  min_separation_m: 0.10836312805045135
+  deviation_m: 0.0668103379360453
+  near_miss_events: 7.5
+  collisions: 3.2
+  distance_travelled_m: 13.409883218485671
+  min_separation_m: 0.10757191351936969
   excess_safety_events: 0.0
+  excess_distance_m: 0.298357857
   best: false
 - timesteps: 3000000
-  deviation_m: 0.13059989622870694
-  near_miss_events: 5.0
-  collisions: 3.0
-  distance_travelled_m: 14.210292121744597
-  min_separation_m: 0.10810133952078466
+  deviation_m: 0.06238229992620235
+  near_miss_events: 7.2
+  collisions: 2.5
+  distance_travelled_m: 13.692130488324334
+  min_separation_m: 0.10830968777812805
   excess_safety_events: 0.0
+  excess_distance_m: 0.580605127
   best: false
 - timesteps: 3000320
-  deviation_m: 0.1255651494950098
-  near_miss_events: 5.8
-  collisions: 1.8
-  distance_travelled_m: 14.324149612362408
-  min_separation_m: 0.10873281184412675
+  deviation_m: 0.05986630711814648
+  near_miss_events: 7.2
+  collisions: 3.7
+  distance_travelled_m: 13.956216939926964
+  min_separation_m: 0.10717447753936717
   excess_safety_events: 0.0
+  excess_distance_m: 0.844691579
   best: false

@@ -38,5 +38,5 @@ bc:
   log_std_init: -1.5
 eval:
   freq_timesteps: 200000
-  episodes: 5
+  episodes: 10
   seed: 100000

@@ -93,8 +93,8 @@ estimate low (errors in variables).  The bias grows with the noise's share of th
 acceleration, so it is worst on smooth paths, where the true acceleration is small: there, with
 a 30 % :class:`Disturbance` and one sample per 25 ms substep (``rls_rate="substep"``), the
 mass and inertia estimates fall to about half the truth.  A window of one 0.1 s control period
-averages four noise samples into each regression sample; on the same paths the estimates stay
-within about 15 % of the truth (docs/results.md).  Contacts with walls and robots are
+averages four noise samples into each regression sample; on the same paths the estimates end
+within 10 % of the truth on average (docs/results.md).  Contacts with walls and robots are
 unmodelled forces and corrupt the estimates the same way; the projection bounds the damage and
 forgetting repairs it.
 

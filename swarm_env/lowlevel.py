@@ -54,9 +54,9 @@ Control law (eq. 14): ``u = u_nominal + u_adaptive + u_robust`` per channel
   ``rls_rate="control"``, the default, and 1 for ``"substep"``).  Regressor ``phi = [a, v]``
   from the window: ``a = (x_end - x_start) / T`` (finite difference) and ``v`` the trapezoid
   mean of the motion sampled at the window's calls (it makes ``m a + b v = mean(u)`` hold to
-  O(dt^2) for ZOH inputs); ``y = mean(u)``, the mean *saturated* input actually applied.  Per-unit scaling (``phi`` and ``y``
-  divided by ``U_c``, the parameters by their nominal values, so ``theta ~ [1, 1]``) makes one
-  set of RLS settings serve both channels.  Anti-wind-up: no update unless the per-unit ``|phi| >=
+  O(dt^2) for ZOH inputs); ``y = mean(u)``, the mean *saturated* input actually applied.
+  Per-unit scaling (``phi`` and ``y`` divided by ``U_c``, the parameters by their nominal
+  values, so ``theta ~ [1, 1]``) makes one set of RLS settings serve both channels.  Anti-wind-up: no update unless the per-unit ``|phi| >=
   rls_min_excitation`` (a parked robot teaches nothing), the covariance trace is clamped to
   ``rls_max_cov_trace`` (cruising at constant speed excites only ``b``; without the clamp ``P``
   would grow as lambda^-k in the ``m`` direction), and ``theta`` is projected onto
@@ -609,7 +609,6 @@ class TrackingController:
         self.terms: dict[str, np.ndarray] = {}
         self._zeros = np.zeros(shape)
         self._zeros.flags.writeable = False  # shared by the terms that a mode leaves out
-        self._x_prev: np.ndarray | None = None
         self._r_prev: np.ndarray | None = None
         self._u_prev = np.zeros(shape)
         self._u_unsat_prev = np.zeros(shape)
@@ -652,7 +651,6 @@ class TrackingController:
         self.error[...] = 0.0
         self.error_integral[...] = 0.0
         self.sliding_surface[...] = 0.0
-        self._x_prev = None
         self._r_prev = None
         self._u_prev[...] = 0.0
         self._u_unsat_prev[...] = 0.0
@@ -789,7 +787,6 @@ class TrackingController:
             "robust": u_robust,
             "unsaturated": u,
         }
-        self._x_prev = x
         self._r_prev = r
         self._u_prev = applied
         self._u_unsat_prev = u

@@ -64,6 +64,10 @@ class FrontEndController:
 
     name: ClassVar[str]
     gains_class: ClassVar[type[FrontEndGains]]
+    rows_independent: ClassVar[bool] = True
+    """Each robot's actions depend only on its own observations and state (no random stream
+    shared by the batch), so one instance can serve the robots of several env copies, each
+    copy's rows reset on their own with :meth:`reset_rows`."""
 
     def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: FrontEndGains | None = None) -> None:
         self.layout = layout
@@ -91,6 +95,19 @@ class FrontEndController:
         self.side = np.zeros(n_robots, dtype=np.int64)
         """Committed detour side per robot (collision guard)."""
         self._reset_state(n_robots, seed)
+
+    def reset_rows(self, rows: slice) -> None:
+        """Reset the per-robot state of robots ``rows`` only, as :meth:`reset` would."""
+        if not self.rows_independent:
+            raise TypeError(f"{self.name}: rows share a random stream; reset() the whole batch instead")
+        for part in (self.odometry, self.tracker, self.neighbours, self.parked):
+            part.reset_rows(rows)
+        self.side = self.side.copy()
+        self.side[rows] = 0
+        self._reset_rows_state(rows)
+
+    def _reset_rows_state(self, rows: slice) -> None:
+        """Controller-specific per-episode state of robots ``rows`` (see :meth:`_reset_state`)."""
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         obs = np.atleast_2d(obs)

@@ -90,6 +90,7 @@ class BehaviorBasedController(FrontEndController):
 
     name = "behavior-based"
     gains_class = BehaviorBasedGains
+    rows_independent = False  # one noise stream for the whole batch
     gains: BehaviorBasedGains
 
     def _build(self) -> None:

@@ -25,9 +25,10 @@ the observation at face value (numbers measured on ``four_nodes_10`` with defaul
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -175,13 +176,35 @@ def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
     )
 
 
-class Odometry:
+class PerRobotState:
+    """Mixin of the front-end parts: per-robot state arrays (robot on the first axis) named in
+    ``state_names``, allocated by ``reset(n_robots)``; :meth:`reset_rows` resets some rows only."""
+
+    state_names: ClassVar[tuple[str, ...]]
+
+    def reset(self, n_robots: int) -> None:
+        raise NotImplementedError
+
+    def reset_rows(self, rows: slice) -> None:
+        """Put robots ``rows`` back in their state after :meth:`reset`; the others keep theirs."""
+        n_rows = len(range(*rows.indices(getattr(self, self.state_names[0]).shape[0])))
+        fresh = copy.copy(self)  # reset() rebinds the arrays, so the original keeps its own
+        fresh.reset(n_rows)
+        for name in self.state_names:
+            values = getattr(self, name).copy()  # the old array may be shared with a caller
+            values[rows] = getattr(fresh, name)
+            setattr(self, name, values)
+
+
+class Odometry(PerRobotState):
     """Dead reckoning from the applied speed command and the magnetometer heading.
 
     The observation's ``command_speed`` is the command applied during the last step, so the
     robot moved ``speed x max_speed x dt`` along (about) the mean of the previous and the
     current heading since the previous observation.
     """
+
+    state_names = ("_prev_cos", "_prev_sin", "_started")
 
     def __init__(self, step_m_per_unit: float) -> None:
         self.step_m_per_unit = step_m_per_unit
@@ -208,7 +231,7 @@ class Odometry:
         return speed[:, None] * stack_last(mc, ms)
 
 
-class SlotTracker:
+class SlotTracker(PerRobotState):
     """Per-robot estimate of the own slot (and so of the beacon), in the arena frame.
 
     Predict with odometry, update with the measured slot vector where its innovation is within
@@ -216,6 +239,8 @@ class SlotTracker:
     consecutive rejections.  The slot's offset from the beacon (arena frame) is recovered exactly
     from each valid observation (``slot - beacon`` rotated by the sensed heading) and kept.
     """
+
+    state_names = ("slot_world_m", "offset_world_m", "known", "rejections")
 
     def __init__(self, weight: float, gate_m: float, reacquire_steps: int) -> None:
         self.weight = weight
@@ -253,8 +278,10 @@ class SlotTracker:
         return slot_body, beacon_body, self.known.copy()
 
 
-class Hysteresis:
+class Hysteresis(PerRobotState):
     """A per-robot boolean flag that sets below ``low`` and clears above ``high``."""
+
+    state_names = ("state",)
 
     def __init__(self) -> None:
         self.state = np.zeros(0, dtype=bool)
@@ -298,7 +325,7 @@ class Obstacles:
     """(N, M) bool: the entry holds a point."""
 
 
-class CloseRangeMemory:
+class CloseRangeMemory(PerRobotState):
     """Fold-back-aware neighbour points for collision avoidance (arena frame, odometry).
 
     Below the fold point ``d_f = 2 r + ir_min`` (0.21 m) the IR ranger reads *far*: true
@@ -318,6 +345,8 @@ class CloseRangeMemory:
     Neighbours that come closer than the band without passing through it (both robots moving
     fast) remain a blind spot of this sensor model.
     """
+
+    state_names = ("points_m", "age", "ok")
 
     def __init__(
         self,

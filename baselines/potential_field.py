@@ -126,6 +126,9 @@ class PotentialFieldController(FrontEndController):
     def _reset_state(self, n_robots: int, seed: int | None) -> None:
         self.formed.reset(n_robots)
 
+    def _reset_rows_state(self, rows: slice) -> None:
+        self.formed.reset_rows(rows)
+
     def _control(
         self, s: Sensed, slot: np.ndarray, beacon: np.ndarray, known: np.ndarray, obstacles: np.ndarray
     ) -> np.ndarray:

@@ -241,6 +241,35 @@ def test_batch_equals_row_by_row(name):
         np.testing.assert_allclose(together, rows, atol=1e-6)
 
 
+@pytest.mark.parametrize("name", [n for n in SCRIPTED if REGISTRY[n].rows_independent])
+def test_one_instance_over_two_copies_with_row_resets_equals_two_instances(name):
+    """How the SB3 adapter shares one controller between env copies: copy A's rows are reset
+    mid-run (its episode ended) while copy B's keep their state."""
+    env, episode_a = _env_batches(steps=30, seed=5)
+    _, episode_b = _env_batches(steps=30, seed=6)
+    n = episode_a[0].shape[0]
+    factory = REGISTRY[name]
+    shared = factory(env.obs_layout, env.config)
+    shared.reset(2 * n)
+    alone_a, alone_b = factory(env.obs_layout, env.config), factory(env.obs_layout, env.config)
+    alone_a.reset(n)
+    alone_b.reset(n)
+    for step, (a, b) in enumerate(zip(episode_a, episode_b)):
+        if step == 12:
+            shared.reset_rows(slice(0, n))
+            alone_a.reset(n)
+        together = shared.act(np.concatenate([a, b]))
+        assert np.array_equal(together, np.concatenate([alone_a.act(a), alone_b.act(b)]))
+
+
+def test_row_resets_are_refused_where_rows_share_a_noise_stream():
+    env, _ = _env_batches(steps=1)
+    controller = BehaviorBasedController(env.obs_layout, env.config)
+    controller.reset(8)
+    with pytest.raises(TypeError, match="random stream"):
+        controller.reset_rows(slice(0, 4))
+
+
 def test_behavior_based_noise_is_seeded():
     env, batches = _env_batches(steps=5)
     n = batches[0].shape[0]

@@ -210,6 +210,29 @@ def test_residual_mode_adds_the_scaled_policy_to_the_controller():
     np.testing.assert_allclose(commands.normalised, expected, atol=1e-6)
 
 
+def test_shared_reference_controller_gives_the_data_of_one_per_copy(monkeypatch):
+    # In residual mode one potential-field instance serves all copies of a group (its rows are
+    # independent); forcing one instance per copy must not change a bit of the data, across
+    # episode ends (max_cycles=7: copies reset twice in 16 steps).
+    from baselines.potential_field import PotentialFieldController
+
+    def run():
+        venv = SwarmVecEnv(_cfg(max_cycles=7), 3, seed=2, reference="potential-field", residual_scale=0.3)
+        data = [venv.reset()]
+        rng = np.random.default_rng(1)
+        for _ in range(16):
+            data += venv.step(rng.uniform(-1, 1, (venv.num_envs, 2)).astype(np.float32))[:3]
+        return venv._groups[0].shared_controller, data
+
+    shared, shared_data = run()
+    monkeypatch.setattr(PotentialFieldController, "rows_independent", False)
+    per_copy, per_copy_data = run()
+    assert shared is not None and per_copy is None
+    assert len(shared_data) == len(per_copy_data)
+    for x, y in zip(shared_data, per_copy_data):
+        assert np.array_equal(x, y)
+
+
 def test_supersuit_conversion_trains_a_few_ppo_steps():
     cfg = _cfg(max_cycles=10)
     venv = make_supersuit_vec_env(cfg, n_copies=2)

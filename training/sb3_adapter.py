@@ -40,9 +40,13 @@ have empty info dicts unless ``full_infos=True`` (then each slot carries its rob
 
 Reference controller and residual mode
 --------------------------------------
-``reference="potential-field"`` keeps one instance of that controller from
-:data:`baselines.REGISTRY` per copy (reset with the copy at every episode start, so its per-robot
-state belongs to the copy).  With ``residual_scale=c`` the env receives
+``reference="potential-field"`` runs that controller from :data:`baselines.REGISTRY` on every
+copy, its per-robot state reset with the copy at every episode start.  A controller whose rows
+are independent (``rows_independent``, true for the potential-field and leader-follower
+controllers) is one instance over the robots of all the copies of a group, called once per step
+on all their rows: the same actions, bit for bit, as one instance per copy, at about a quarter
+of the cost for 4 copies.  Others (behavior-based, whose noise stream is shared by its batch)
+get one instance per copy.  With ``residual_scale=c`` the env receives
 ``clip(controller(obs) + c * clip(policy_action, -1, 1), -1, 1)``, where ``obs`` is the
 observation the policy saw.  :meth:`SwarmVecEnv.expert_step` steps every copy with the
 controller's own actions and returns them (behaviour-cloning data).
@@ -98,18 +102,19 @@ def _controller_seed(copy_seed: int | None, episode: int) -> int | None:
 
 
 class _Copy:
-    """One env copy with its episode bookkeeping and optional reference controller."""
+    """One env copy with its episode bookkeeping and optional reference controller.
 
-    def __init__(self, config: SwarmConfig, reference: str | None, full_infos: bool) -> None:
+    ``controller`` (set by the group) serves this copy alone, or, with ``controller_rows``, all
+    the copies of the group, this copy's robots being those rows.
+    """
+
+    def __init__(self, config: SwarmConfig, full_infos: bool) -> None:
         self.env = SwarmEnv(config)
         self.agents = list(self.env.possible_agents)
         self.n = len(self.agents)
         self.full_infos = full_infos
-        self.controller = None
-        if reference is not None:
-            from baselines import make_controller
-
-            self.controller = make_controller(reference, self.env.obs_layout, config)
+        self.controller: Any = None
+        self.controller_rows: slice | None = None
         self.seed: int | None = None
         self.episode = 0
         self.window = max(1, int(round(FINAL_WINDOW_S / config.physics.dt_s)))
@@ -119,7 +124,9 @@ class _Copy:
             self.seed = seed
             self.episode = 0
         obs, _ = self.env.reset(seed=seed)
-        if self.controller is not None:
+        if self.controller_rows is not None:
+            self.controller.reset_rows(self.controller_rows)
+        elif self.controller is not None:
             self.controller.reset(self.n, seed=_controller_seed(self.seed, self.episode))
         self.episode += 1
         self.obs = np.stack([obs[a] for a in self.agents])
@@ -133,10 +140,6 @@ class _Copy:
         self.distance = 0.0
         self.positions = self.env.positions_m
         return self.obs
-
-    def reference_actions(self) -> np.ndarray:
-        assert self.controller is not None, "no reference controller configured"
-        return np.asarray(self.controller.act(self.obs), dtype=np.float64)
 
     def step(self, env_actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, list[dict[str, Any]]]:
         env_actions = np.clip(env_actions, -1.0, 1.0)
@@ -192,28 +195,50 @@ class _CopyGroup:
         full_infos: bool,
     ) -> None:
         cfg = SwarmConfig.from_dict(config)
-        self.copies = [_Copy(cfg, reference, full_infos) for _ in range(n_copies)]
+        self.copies = [_Copy(cfg, full_infos) for _ in range(n_copies)]
         self.n = self.copies[0].n
         self.residual_scale = residual_scale
+        self.shared_controller: Any = None
+        if reference is not None:
+            self._attach_reference(reference, cfg)
+
+    def _attach_reference(self, reference: str, config: SwarmConfig) -> None:
+        from baselines import make_controller
+
+        layout = self.copies[0].env.obs_layout
+        first = make_controller(reference, layout, config)
+        if getattr(first, "rows_independent", False):
+            first.reset(len(self.copies) * self.n)
+            self.shared_controller = first
+            for k, copy in enumerate(self.copies):
+                copy.controller, copy.controller_rows = first, slice(k * self.n, (k + 1) * self.n)
+        else:
+            for k, copy in enumerate(self.copies):
+                copy.controller = first if k == 0 else make_controller(reference, layout, config)
 
     def reset(self, seeds: Sequence[int | None]) -> np.ndarray:
         return np.concatenate([c.reset(s) for c, s in zip(self.copies, seeds)]).astype(np.float32)
 
+    def reference_actions(self) -> np.ndarray:
+        """(copies, N, 2) float64 actions of the reference controller on the current observations."""
+        if self.shared_controller is not None:
+            batch = np.concatenate([c.obs for c in self.copies])
+            actions = self.shared_controller.act(batch)
+        else:
+            actions = np.stack([c.controller.act(c.obs) for c in self.copies])
+        return np.asarray(actions, dtype=np.float64).reshape(len(self.copies), self.n, 2)
+
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
         actions = np.asarray(actions, dtype=np.float64).reshape(len(self.copies), self.n, 2)
-        scale = self.residual_scale
-        results = []
-        for copy, act in zip(self.copies, actions):
-            if scale is not None:
-                act = copy.reference_actions() + scale * np.clip(act, -1.0, 1.0)
-            results.append(copy.step(act))
-        return self._collect(results)
+        if self.residual_scale is not None:
+            actions = self.reference_actions() + self.residual_scale * np.clip(actions, -1.0, 1.0)
+        return self._collect([copy.step(act) for copy, act in zip(self.copies, actions)])
 
     def expert_step(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]], np.ndarray]:
-        """Step every copy with its reference controller's actions; also return those actions."""
-        expert = [np.clip(c.reference_actions(), -1.0, 1.0) for c in self.copies]
+        """Step every copy with the reference controller's actions; also return those actions."""
+        expert = np.clip(self.reference_actions(), -1.0, 1.0)
         results = [c.step(a) for c, a in zip(self.copies, expert)]
-        return (*self._collect(results), np.concatenate(expert).astype(np.float32))
+        return (*self._collect(results), expert.reshape(-1, 2).astype(np.float32))
 
     def _collect(self, results):
         obs = np.concatenate([r[0] for r in results]).astype(np.float32)

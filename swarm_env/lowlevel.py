@@ -56,11 +56,12 @@ Control law (eq. 14): ``u = u_nominal + u_adaptive + u_robust`` per channel
   mean of the motion sampled at the window's calls (it makes ``m a + b v = mean(u)`` hold to
   O(dt^2) for ZOH inputs); ``y = mean(u)``, the mean *saturated* input actually applied.
   Per-unit scaling (``phi`` and ``y`` divided by ``U_c``, the parameters by their nominal
-  values, so ``theta ~ [1, 1]``) makes one set of RLS settings serve both channels.  Anti-wind-up: no update unless the per-unit ``|phi| >=
-  rls_min_excitation`` (a parked robot teaches nothing), the covariance trace is clamped to
-  ``rls_max_cov_trace`` (cruising at constant speed excites only ``b``; without the clamp ``P``
-  would grow as lambda^-k in the ``m`` direction), and ``theta`` is projected onto
-  ``[rls_param_min_frac, rls_param_max_frac] x nominal`` (box projection).  The bias of ``d`` is
+  values, so ``theta ~ [1, 1]``) makes one set of RLS settings serve both channels.
+  Anti-wind-up: no update unless the per-unit ``|phi| >= rls_min_excitation`` (a parked robot
+  teaches nothing), the covariance trace is clamped to ``rls_max_cov_trace`` (cruising at
+  constant speed excites only ``b``; without the clamp ``P`` would grow as lambda^-k in the
+  ``m`` direction), and ``theta`` is projected onto ``[rls_param_min_frac, rls_param_max_frac]
+  x nominal`` (box projection).  The bias of ``d`` is
   not in the regressor: a constant disturbance is partly absorbed into ``b_hat`` (the integral of
   the sliding surface removes the rest).
 - Lyapunov adaptive gain (eq. 13).  Per channel, per unit (``eps = e / x_max``, ``mu = u /
@@ -715,13 +716,11 @@ class TrackingController:
         accel, v_mean = accel_and_speed[..., 0], accel_and_speed[..., 1]
         np.divide(np.subtract(x, x0, out=accel), calls * self.dt_s, out=accel)
         np.multiply(np.add(x, x0, out=v_mean), 0.5, out=v_mean)
-        if calls > 1:
-            v_mean += self._window_x_sum
-            v_mean /= calls
+        v_mean += self._window_x_sum
+        v_mean /= calls
         phi = np.multiply(accel_and_speed, self._theta_nominal, out=accel_and_speed)
         phi /= self.input_char[:, None]
-        u_mean = self._window_u_sum / calls if calls > 1 else self._window_u_sum
-        self.rls.update(phi, u_mean / self.input_char)
+        self.rls.update(phi, self._window_u_sum / calls / self.input_char)
         self._window_x0 = x
         self._window_u_sum[...] = 0.0
         self._window_x_sum[...] = 0.0

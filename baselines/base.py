@@ -17,6 +17,7 @@ from .perception import (
     FrontEndGains,
     Hysteresis,
     MotionMapping,
+    PerRobotState,
     Sensed,
     build_front_end,
     desired_distance_m,
@@ -58,8 +59,8 @@ class FrontEndController:
     close-range memory (:mod:`baselines.perception`), and hands the results to the subclass's
     :meth:`_control`, which returns the actions.  Per-robot state is reset per episode, and
     whenever the number of observation rows changes.  Subclasses set ``name`` and
-    ``gains_class``, and may add parts in :meth:`_build` and per-episode state in
-    :meth:`_reset_state`.
+    ``gains_class``, and may add parts in :meth:`_build` (per-robot state parts also in
+    :meth:`_state_parts`) and other per-episode state in :meth:`_reset_state`.
     """
 
     name: ClassVar[str]
@@ -85,12 +86,16 @@ class FrontEndController:
     def _build(self) -> None:
         """Controller-specific parts made from the gains (before the first reset)."""
 
+    def _state_parts(self) -> tuple[PerRobotState, ...]:
+        """The parts holding per-robot state; a subclass adds its own to the tuple."""
+        return (self.odometry, self.tracker, self.neighbours, self.parked)
+
     def _reset_state(self, n_robots: int, seed: int | None) -> None:
-        """Controller-specific per-episode state."""
+        """Controller-specific per-episode state outside the parts (e.g. a random stream)."""
 
     def reset(self, n_robots: int, seed: int | None = None) -> None:
         self._n = n_robots
-        for part in (self.odometry, self.tracker, self.neighbours, self.parked):
+        for part in self._state_parts():
             part.reset(n_robots)
         self.side = np.zeros(n_robots, dtype=np.int64)
         """Committed detour side per robot (collision guard)."""
@@ -100,14 +105,10 @@ class FrontEndController:
         """Reset the per-robot state of robots ``rows`` only, as :meth:`reset` would."""
         if not self.rows_independent:
             raise TypeError(f"{self.name}: rows share a random stream; reset() the whole batch instead")
-        for part in (self.odometry, self.tracker, self.neighbours, self.parked):
+        for part in self._state_parts():
             part.reset_rows(rows)
         self.side = self.side.copy()
         self.side[rows] = 0
-        self._reset_rows_state(rows)
-
-    def _reset_rows_state(self, rows: slice) -> None:
-        """Controller-specific per-episode state of robots ``rows`` (see :meth:`_reset_state`)."""
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         obs = np.atleast_2d(obs)

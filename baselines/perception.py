@@ -324,6 +324,10 @@ class Obstacles:
     valid: np.ndarray
     """(N, M) bool: the entry holds a point."""
 
+    def rows(self, index: np.ndarray) -> Obstacles:
+        """The obstacles of some robots only."""
+        return Obstacles(self.range_m[index], self.cos[index], self.sin[index], self.valid[index])
+
 
 class CloseRangeMemory(PerRobotState):
     """Fold-back-aware neighbour points for collision avoidance (arena frame, odometry).
@@ -468,15 +472,6 @@ def _blocked(obstacles: Obstacles, cos_h: np.ndarray, sin_h: np.ndarray, clearan
     return np.any(hit, axis=2)
 
 
-def _obstacle_rows(obstacles: Obstacles, rows: np.ndarray) -> Obstacles:
-    return Obstacles(
-        range_m=obstacles.range_m[rows],
-        cos=obstacles.cos[rows],
-        sin=obstacles.sin[rows],
-        valid=obstacles.valid[rows],
-    )
-
-
 def avoid_heading(
     obstacles: Obstacles, desired_rad: np.ndarray, side: np.ndarray, clearance_m: float, lookahead_m: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -509,7 +504,7 @@ def avoid_heading(
     right_c, right_s = dc * _SWEEP_COS + ds * _SWEEP_SIN, ds * _SWEEP_COS - dc * _SWEEP_SIN
     cand_c = np.concatenate([left_c, right_c], axis=1)
     cand_s = np.concatenate([left_s, right_s], axis=1)
-    blocked = _blocked(_obstacle_rows(obstacles, rows), cand_c, cand_s, clearance_m, lookahead_m)
+    blocked = _blocked(obstacles.rows(rows), cand_c, cand_s, clearance_m, lookahead_m)
     m = _SWEEP.size
     left_free, right_free = ~blocked[:, :m], ~blocked[:, m:]
     any_left, any_right = left_free.any(axis=1), right_free.any(axis=1)

@@ -67,6 +67,7 @@ from .base import FrontEndController, steering
 from .perception import (
     FrontEndGains,
     Hysteresis,
+    PerRobotState,
     Sensed,
     avoid_heading,
     clamp,
@@ -123,11 +124,8 @@ class PotentialFieldController(FrontEndController):
         self.mapping = steering(self.gains.k_theta, self.gains.turn_in_place_rad, self.gains, self.config)
         self.formed = Hysteresis()
 
-    def _reset_state(self, n_robots: int, seed: int | None) -> None:
-        self.formed.reset(n_robots)
-
-    def _reset_rows_state(self, rows: slice) -> None:
-        self.formed.reset_rows(rows)
+    def _state_parts(self) -> tuple[PerRobotState, ...]:
+        return (*super()._state_parts(), self.formed)
 
     def _control(
         self, s: Sensed, slot: np.ndarray, beacon: np.ndarray, known: np.ndarray, obstacles: np.ndarray

@@ -88,22 +88,21 @@ import gymnasium
 import numpy as np
 from pettingzoo import ParallelEnv
 
-from . import metrics, proximity
-from .activation import make_schedule
-from .actuation import Commands, DynamicDrive, commands_from_actions
-from .config import Dynamics, SwarmConfig
-from .formations import Formation, build_formation, slot_offsets, spawn_positions
-from .observation import ObsLayout, build_observations
-from .rewards import reward_terms, total_reward
+from .actuation import Commands, DynamicDrive
+from .config import SwarmConfig
 from .scenarios import scenario_config
-from .sensors import Readings, init_sensor_state, occlusion_geometry, sense
-from .world import World
+from .sensors import Readings
+from .vector import SwarmVectorEnv
 
 ENV_NAME = "swarm_formation_v0"
 
 
 class SwarmEnv(ParallelEnv):
-    """PettingZoo parallel environment of a robot swarm keeping a formation."""
+    """PettingZoo parallel environment of a robot swarm keeping a formation.
+
+    The stages run in :class:`~swarm_env.vector.SwarmVectorEnv` (here with one copy); this
+    class translates between PettingZoo's per-agent dicts and its arrays.
+    """
 
     metadata = {
         "name": ENV_NAME,
@@ -125,38 +124,17 @@ class SwarmEnv(ParallelEnv):
         self.config = config
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": config.render.render_fps}
+        self._engine = SwarmVectorEnv(config, n_envs=1)
         n = config.n_robots
         self.possible_agents = [f"robot_{i}" for i in range(n)]
         self.agents: list[str] = []
         self._agent_set = frozenset(self.possible_agents)
-
-        sensors = config.sensors
-        range_bound = 2.0 * sensors.comm_range_m
-        largest_offset = max(float(np.max(np.linalg.norm(slot_offsets(node), axis=1))) for node in config.formation.nodes)
-        self.obs_layout = ObsLayout(
-            n_neighbours=sensors.n_neighbours,
-            range_bound_m=range_bound,
-            vector_bound_m=range_bound + largest_offset,
-        )
-        low, high = self.obs_layout.bounds
-        observation_space = gymnasium.spaces.Box(low=low, high=high, dtype=np.float32)
-        action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        self.obs_layout = self._engine.obs_layout
         # One space object per agent, built once: PettingZoo expects the same object every call.
-        self.observation_spaces = {a: observation_space for a in self.possible_agents}
-        self.action_spaces = {a: action_space for a in self.possible_agents}
+        self.observation_spaces = {a: self._engine.observation_space for a in self.possible_agents}
+        self.action_spaces = {a: self._engine.action_space for a in self.possible_agents}
         self.state_space = self._build_state_space()
-
-        self._geometry = occlusion_geometry(config.arena)
-        self._keep_out = self._obstacle_circles()
-        self._schedule = make_schedule(config.activation, config.n_nodes)
-        self._seed_sequence: np.random.SeedSequence | None = None
         self._renderer: Any = None
-        self._world: World | None = None
-        self._drive = (
-            DynamicDrive(config.control, config.robot, n, config.physics)
-            if config.control.dynamics is Dynamics.DYNAMIC
-            else None
-        )
 
     # -- PettingZoo API --------------------------------------------------------------------
 
@@ -170,45 +148,11 @@ class SwarmEnv(ParallelEnv):
         self, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[dict[str, np.ndarray], dict[str, dict[str, Any]]]:
         """Start an episode.  Unknown ``options`` keys are ignored (PettingZoo's tests pass some)."""
-        if seed is not None:
-            if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-                raise ValueError(f"seed = {seed!r} is invalid: must be a non-negative integer or None")
-            self._seed_sequence = np.random.SeedSequence(int(seed))
-        elif self._seed_sequence is None:
-            self._seed_sequence = np.random.SeedSequence()
-        layout_seq, sensor_seq, control_seq = self._seed_sequence.spawn(3)
-        self._layout_rng = np.random.Generator(np.random.PCG64(layout_seq))
-        self._sensor_rng = np.random.Generator(np.random.PCG64(sensor_seq))
-        self._control_rng = np.random.Generator(np.random.PCG64(control_seq))
-
-        cfg = self.config
-        n = cfg.n_robots
-        region = cfg.formation.spawn_region_m or (0.0, 0.0, cfg.arena.width_m, cfg.arena.height_m)
-        positions = spawn_positions(
-            n, region, cfg.robot.diameter_m, cfg.formation.spawn_clearance_m, self._layout_rng, self._keep_out
-        )
-        headings = self._layout_rng.uniform(-np.pi, np.pi, size=n)
-        self._formation: Formation = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
-        masses = moments = None
-        if self._drive is not None:
-            plant = self._drive.reset(self._control_rng)
-            masses, moments = plant.mass_kg, plant.moment_kgm2
-        self._world = World(
-            cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
-        )
-        self._sensor_state = init_sensor_state(cfg.sensors, n, self._sensor_rng)
-        self._near_miss = metrics.NearMissTracker(n, cfg.metrics.near_miss_m, cfg.metrics.near_miss_rearm_m)
-        self._step_count = 0
-        self._time_s = 0.0
-        self._commands = commands_from_actions(
-            np.zeros((n, 2)), cfg.robot, np.ones(n, dtype=bool), cfg.activation.inactive_command_scale
-        )
-        self._observe()
-        self._slot_distance = metrics.slot_distances(self._positions, self._slots)
-        self._trail: collections.deque[np.ndarray] = collections.deque(maxlen=cfg.render.trail_steps)
+        self._engine.reset(seed=[seed])
+        self._trail: collections.deque[np.ndarray] = collections.deque(maxlen=self.config.render.trail_steps)
         self.agents = self.possible_agents[:]
         obs = self._observation_dict()
-        infos = {a: {"slot_distance_m": float(d)} for a, d in zip(self.agents, self._slot_distance)}
+        infos = {a: {"slot_distance_m": float(d)} for a, d in zip(self.agents, self._engine._slot_distance)}
         if self.render_mode == "human":
             self.render()
         return obs, infos
@@ -218,117 +162,64 @@ class SwarmEnv(ParallelEnv):
         if not self.agents:
             raise RuntimeError("the episode has ended (or reset() was never called): call reset() first")
         action_array = self._validate_actions(actions)
-        cfg = self.config
-        world = self._world
-        assert world is not None
-
-        active = self._schedule.active_nodes(self._time_s)[self._formation.node_of_robot]
-        self._commands = commands_from_actions(
-            action_array, cfg.robot, active, cfg.activation.inactive_command_scale
-        )
-        previous_positions = self._positions
-        if self._drive is None:
-            for _ in range(cfg.physics.substeps):
-                world.substep_kinematic(self._commands.speed_mps, self._commands.turn_rate_radps)
-        else:
-            for k in range(cfg.physics.substeps):
-                substep_time = self._time_s + k * cfg.physics.substep_s
-                body = world.read_state()
-                force, torque = self._drive.wrench(self._commands, body, substep_time)
-                world.substep_dynamic(force, torque, body)
-        self._step_count += 1
-        self._time_s = self._step_count * cfg.physics.dt_s
-        self._observe()
-
-        # -- metrics ---------------------------------------------------------------------
-        slot_distance = metrics.slot_distances(self._positions, self._slots)
-        step_m = self._positions - previous_positions
-        path_increment = np.sqrt((step_m * step_m).sum(axis=1))  # np.linalg.norm's arithmetic, without its overhead
-        prox = self._proximity
-        near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
-        contacts, _ = world.pop_contacts()
-        deviation = float(slot_distance.sum()) / len(slot_distance)
-        success = deviation < cfg.metrics.convergence_tol_m
-        terminated = cfg.episode.terminate_on_success and success
-        truncated = self._step_count >= cfg.episode.max_cycles
-
-        # -- reward ----------------------------------------------------------------------
-        terms = reward_terms(
-            cfg.reward,
-            slot_distance_before_m=self._slot_distance,
-            slot_distance_m=slot_distance,
-            path_increment_m=path_increment,
-            near_miss_events=near_miss,
-            contacts=contacts,
-            success=terminated,
-            dt_s=cfg.physics.dt_s,
-        )
-        reward = total_reward(cfg.reward, terms)
-        self._slot_distance = slot_distance
-
+        out = self._engine._advance(action_array)
+        terminated, truncated = bool(out.terminated[0]), bool(out.truncated[0])
         agents = self.agents
         obs = self._observation_dict()
-        rewards = dict(zip(agents, reward.tolist()))
+        rewards = dict(zip(agents, out.reward.tolist()))
         terminations = dict.fromkeys(agents, terminated)
         truncations = dict.fromkeys(agents, truncated)
         team = {
-            "team_deviation_m": deviation,
-            "team_min_separation_m": float(prox.nearest_dist_m.min()),
-            "team_near_miss_events": int(near_miss.sum() // 2),
-            "team_collisions": int(contacts.sum() // 2),
+            "team_deviation_m": float(out.deviation_m[0]),
+            "team_min_separation_m": float(self._engine._snap.proximity.nearest_dist_m.min()),
+            "team_near_miss_events": int(out.near_miss_events.sum() // 2),
+            "team_collisions": int(out.contacts.sum() // 2),
         }
-        columns = {f"reward_{name}": value.tolist() for name, value in terms.items()}
-        columns["slot_distance_m"] = slot_distance.tolist()
-        columns["near_miss_events"] = near_miss.tolist()
-        columns["contacts"] = contacts.tolist()
-        names = list(columns)
-        infos = {
-            agent: {**dict(zip(names, row)), **team}
-            for agent, row in zip(agents, zip(*columns.values()))
-        }
+        columns = {f"reward_{name}": value.tolist() for name, value in out.terms.items()}
+        columns["slot_distance_m"] = out.slot_distance_m.tolist()
+        columns["near_miss_events"] = out.near_miss_events.tolist()
+        columns["contacts"] = out.contacts.tolist()
+        names = (*columns, *team)
+        team_values = tuple(team.values())
+        infos = {agent: dict(zip(names, row + team_values)) for agent, row in zip(agents, zip(*columns.values()))}
         if terminated or truncated:
             self.agents = []
         if self.render_mode is not None:
-            self._trail.append(self._positions)
+            self._trail.append(self._engine._snap.positions_m)
             if self.render_mode == "human":
                 self.render()
         return obs, rewards, terminations, truncations, infos
 
     def state(self) -> np.ndarray:
         """Centralised view: true positions, heading cos/sin and ghost positions, flattened."""
-        return np.concatenate(
-            [
-                self._positions.ravel(),
-                np.stack([np.cos(self._headings), np.sin(self._headings)], axis=1).ravel(),
-                self._beacons.ravel(),
-            ]
-        ).astype(np.float32)
+        return self._engine.state()[0]
 
     def render(self) -> np.ndarray | None:
         if self.render_mode is None:
             gymnasium.logger.warn("render() called without render_mode; pass render_mode='rgb_array' or 'human'")
             return None
-        if self._world is None:
+        if self._engine._snap is None:
             raise RuntimeError("call reset() before render()")
         from .render import Frame, Renderer
 
         if self._renderer is None:
             self._renderer = Renderer(self.config.render, self.config.arena, self.render_mode)
-        readings = self._readings
+        snap = self._engine._snap
+        readings = snap.readings
         rows, cols = np.nonzero(readings.nbr_valid)
-        links = np.stack([rows, self._proximity.neighbour_idx[rows, cols]], axis=1)
+        links = np.stack([rows, snap.proximity.neighbour_idx[rows, cols]], axis=1)
         frame = Frame(
-            positions_m=self._positions,
-            headings_rad=self._headings,
+            positions_m=snap.positions_m,
+            headings_rad=snap.headings_rad,
             robot_radius_m=self.config.robot.radius_m,
-            node_of_robot=self._formation.node_of_robot,
-            active_nodes=self._schedule.active_nodes(self._time_s),
-            ghost_m=self._beacons,
-            slots_m=self._slots,
+            node_of_robot=self._engine._node_of_row,
+            active_nodes=self.active_nodes,
+            ghost_m=snap.beacons_m[0],
+            slots_m=snap.slots_m,
             links=links,
             trails_m=np.array(self._trail) if self._trail else np.zeros((0, self.num_agents_total, 2)),
-            time_s=self._time_s,
-            step=self._step_count,
+            time_s=self.time_s,
+            step=int(self._engine._step_count[0]),
             title=f"{self.config.scenario} | {self.config.activation.activation.value}",
         )
         return self._renderer.draw(frame)
@@ -348,103 +239,68 @@ class SwarmEnv(ParallelEnv):
     @property
     def positions_m(self) -> np.ndarray:
         """(N, 2) true robot positions, m."""
-        return self._positions.copy()
+        return self._snapshot().positions_m.copy()
 
     @property
     def headings_rad(self) -> np.ndarray:
         """(N,) true headings wrapped to (-pi, pi], rad."""
-        return np.angle(np.exp(1j * self._headings))
+        return np.angle(np.exp(1j * self._snapshot().headings_rad))
 
     @property
     def slots_m(self) -> np.ndarray:
         """(N, 2) each robot's current target slot, m."""
-        return self._slots.copy()
+        return self._snapshot().slots_m.copy()
 
     @property
     def ghost_m(self) -> np.ndarray:
         """(n_nodes, 2) current ghost node / beacon positions, m."""
-        return self._beacons.copy()
+        return np.array(self._snapshot().beacons_m[0])
 
     @property
     def node_of_robot(self) -> np.ndarray:
         """(N,) node index of each robot."""
-        return self._formation.node_of_robot.copy()
+        self._snapshot()
+        return self._engine._node_of_row.copy()
 
     @property
     def active_nodes(self) -> np.ndarray:
         """(n_nodes,) bool: nodes active at the current time."""
-        return self._schedule.active_nodes(self._time_s)
+        return self._engine._schedule.active_nodes(self.time_s)
 
     @property
     def time_s(self) -> float:
         """Simulated time since reset, s."""
-        return self._time_s
+        return float(self._engine.time_s[0])
 
     @property
     def readings(self) -> Readings:
         """The latest sensor readings (diagnostics; policies should use observations)."""
-        return self._readings
+        return self._snapshot().readings
 
     @property
     def sensed_neighbours(self) -> np.ndarray:
         """(N, K) indices of the robots listed in each observation (-1 = empty)."""
-        return self._proximity.neighbour_idx.copy()
+        return self._snapshot().proximity.neighbour_idx.copy()
 
     @property
     def commands(self) -> Commands:
         """The commands applied in the last step."""
-        return self._commands
+        return self._engine.commands
 
     @property
     def drive(self) -> DynamicDrive | None:
         """The dynamic model's drive: its low-level controller (``drive.tracker``, with the RLS
         estimates), the episode's true plant parameters (``drive.plant``) and disturbances;
         None in the kinematic model.  For diagnostics: do not change it during an episode."""
-        return self._drive
+        return self._engine._drives[0]
 
     # -- internals -------------------------------------------------------------------------
 
-    def _observe(self) -> None:
-        """Read the world and sense it: the stages from physics state to observation."""
-        cfg = self.config
-        assert self._world is not None
-        body = self._world.read_state()
-        self._positions = body.positions_m
-        self._headings = body.headings_rad
-        self._velocities = body.velocities_mps
-        self._beacons = self._formation.beacons(self._time_s)
-        self._slots = self._formation.slots(self._beacons)
-        self._proximity = proximity.query(
-            self._positions, cfg.sensors.n_neighbours, cfg.sensors.comm_range_m, cfg.metrics.near_miss_rearm_m
-        )
-        self._readings = sense(
-            cfg.sensors,
-            self._sensor_state,
-            self._sensor_rng,
-            positions_m=self._positions,
-            headings_rad=self._headings,
-            beacon_m=self._beacons[self._formation.node_of_robot],
-            neighbour_idx=self._proximity.neighbour_idx,
-            occluder_idx=self._proximity.occluder_idx,
-            robot_radius_m=cfg.robot.radius_m,
-            geometry=self._geometry,
-            step=self._step_count,
-        )
-        active = self._schedule.active_nodes(self._time_s)[self._formation.node_of_robot]
-        node = self._formation.node_of_robot
-        same_node = node[self._proximity.neighbour_idx] == node[:, None]  # padding masked later
-        self._obs = build_observations(
-            self.obs_layout,
-            self._readings,
-            commands_normalised=self._commands.normalised,
-            active_robot=active,
-            phase=self._schedule.phase(self._time_s),
-            slot_offsets_m=self._formation.offsets_m,
-            same_node=same_node,
-        )
+    def _snapshot(self):
+        return self._engine._require_snapshot()
 
     def _observation_dict(self) -> dict[str, np.ndarray]:
-        return dict(zip(self.possible_agents, self._obs))
+        return dict(zip(self.possible_agents, self._engine._snap.obs))
 
     def _validate_actions(self, actions: dict[str, Any]) -> np.ndarray:
         """(N, 2) float64 actions in agent order, or ValueError naming the offending agents."""
@@ -482,14 +338,6 @@ class SwarmEnv(ParallelEnv):
         low = np.concatenate([position_low, -np.ones(2 * n), np.full(2 * n_nodes, -ghost_bound)])
         high = np.concatenate([position_high, np.ones(2 * n), np.full(2 * n_nodes, cfg.arena.diagonal_m + ghost_bound)])
         return gymnasium.spaces.Box(low=low.astype(np.float32), high=high.astype(np.float32), dtype=np.float32)
-
-    def _obstacle_circles(self) -> np.ndarray:
-        """(C, 3) bounding circles of the obstacles, for spawning robots clear of them."""
-        circles = [
-            (*o.center_xy_m, o.radius_m if o.kind.value == "circle" else 0.5 * float(np.hypot(*o.size_xy_m)))
-            for o in self.config.arena.obstacles
-        ]
-        return np.asarray(circles, dtype=np.float64).reshape(-1, 3)
 
     def __getstate__(self) -> dict[str, Any]:
         state = self.__dict__.copy()

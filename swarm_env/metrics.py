@@ -292,6 +292,17 @@ class NearMissTracker:
         self._disarmed = np.empty(0, dtype=np.int64)
         self._total_events = 0
 
+    def rearm(self, robots: np.ndarray) -> None:
+        """Re-arm every pair with a robot in the (N,) bool mask ``robots`` (a partial reset).
+
+        With every robot listed this is :meth:`reset`; otherwise :attr:`total_events` is kept.
+        """
+        if np.all(robots):
+            self.reset()
+            return
+        codes = self._disarmed
+        self._disarmed = codes[~(robots[codes // self.n_robots] | robots[codes % self.n_robots])]
+
     @property
     def total_events(self) -> int:
         """Team near-miss events since the last :meth:`reset` (each pair event once)."""

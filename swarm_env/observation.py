@@ -127,11 +127,13 @@ def build_observations(
     *,
     commands_normalised: np.ndarray,
     active_robot: np.ndarray,
-    phase: float,
+    phase: float | np.ndarray,
     slot_offsets_m: np.ndarray,
     same_node: np.ndarray,
 ) -> np.ndarray:
     """(N, size) float32 observations, clipped into the layout's bounds.
+
+    ``phase`` is the activation timer's phase, one value for all robots or (N,) per robot.
 
     ``slot_offsets_m`` are the slots' offsets from the beacon in the arena frame (part of the
     formation definition every robot knows); they are rotated into the body frame with the

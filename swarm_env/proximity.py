@@ -40,26 +40,38 @@ class Proximity:
 def query(
     positions_m: np.ndarray, n_neighbours: int, comm_range_m: float, pair_radius_m: float
 ) -> Proximity:
-    """Nearest neighbours, occluder candidates and close pairs of the robots at ``positions_m``."""
-    n = positions_m.shape[0]
+    """Nearest neighbours, occluder candidates and close pairs of the robots at ``positions_m``.
+
+    ``positions_m`` is (N, 2) for one swarm or (M, N, 2) for M independent copies of it (see
+    :class:`swarm_env.vector.SwarmVectorEnv`); robots never see robots of another copy.  The
+    result lists the M N robots copy by copy: robot i of copy m is row ``m * N + i``, and every
+    index in it is such a row.
+    """
+    batch = np.ascontiguousarray(positions_m, dtype=np.float64).reshape(-1, *positions_m.shape[-2:])
+    n_copies, n = batch.shape[:2]
+    n_rows = n_copies * n
     k_candidates = min(n - 1, n_neighbours + _EXTRA_OCCLUDERS)
     if n <= _DENSE_MAX_ROBOTS:
-        points = positions_m[:, 0] + 1j * positions_m[:, 1]
-        dist = np.abs(points[:, None] - points[None, :])
-        dist.flat[:: n + 1] = np.inf
-        order = np.argsort(dist, axis=1, kind="stable")[:, :k_candidates]
-        cand_dist = dist[_row_index(n), order]
+        points = batch.view(np.complex128)[:, :, 0]  # x + 1j y, exactly
+        dist = np.abs(points[:, :, None] - points[:, None, :])
+        dist.reshape(n_copies, -1)[:, :: n + 1] = np.inf
+        order = np.argsort(dist, axis=2, kind="stable")[:, :, :k_candidates].reshape(n_rows, k_candidates)
+        cand_dist = dist.reshape(n_rows, n)[_row_index(n_rows), order]
         upper_pairs = _upper_pairs(n)
-        upper_dist = dist[upper_pairs[:, 0], upper_pairs[:, 1]]
+        upper_dist = dist[:, upper_pairs[:, 0], upper_pairs[:, 1]]
         close = upper_dist <= pair_radius_m
-        pairs, pair_dist = upper_pairs[close], upper_dist[close]
+        if n_copies == 1:
+            pairs, pair_dist = upper_pairs[close[0]], upper_dist[close]
+        else:
+            copy_first = _copy_first_rows(n_copies, n)  # (M, N): m N
+            pairs, pair_dist = (upper_pairs + copy_first[:, :1, None])[close], upper_dist[close]
+            order = order + copy_first.reshape(n_rows, 1)
     else:
-        tree = cKDTree(positions_m)
-        cand_dist, order = tree.query(positions_m, k=k_candidates + 1)
-        cand_dist, order = cand_dist[:, 1:], order[:, 1:].astype(np.intp)
-        pairs = tree.query_pairs(pair_radius_m, output_type="ndarray").astype(np.intp).reshape(-1, 2)
-        pairs = pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
-        pair_dist = np.linalg.norm(positions_m[pairs[:, 0]] - positions_m[pairs[:, 1]], axis=1)
+        per_copy = [_tree_query(copy_m, k_candidates, pair_radius_m) for copy_m in batch]
+        cand_dist = np.concatenate([c[0] for c in per_copy])
+        order = np.concatenate([c[1] + m * n for m, c in enumerate(per_copy)])
+        pairs = np.concatenate([c[2] + m * n for m, c in enumerate(per_copy)])
+        pair_dist = np.concatenate([c[3] for c in per_copy])
     k = min(n_neighbours, k_candidates)
     in_range = cand_dist[:, :k] <= comm_range_m
     neighbour_idx = np.where(in_range, order[:, :k], -1)
@@ -68,15 +80,27 @@ def query(
         pad = n_neighbours - k
         neighbour_idx = np.pad(neighbour_idx, ((0, 0), (0, pad)), constant_values=-1)
         neighbour_dist = np.pad(neighbour_dist, ((0, 0), (0, pad)), constant_values=np.inf)
-    nearest = cand_dist[:, 0] if k_candidates > 0 else np.full(n, np.inf)
+    nearest = cand_dist[:, 0] if k_candidates > 0 else np.full(n_rows, np.inf)
     return Proximity(
         neighbour_idx=neighbour_idx,
         neighbour_dist_m=neighbour_dist,
-        occluder_idx=order if k_candidates > 0 else np.full((n, 0), -1, dtype=np.intp),
+        occluder_idx=order if k_candidates > 0 else np.full((n_rows, 0), -1, dtype=np.intp),
         close_pairs=pairs,
         close_dist_m=pair_dist,
         nearest_dist_m=nearest,
     )
+
+
+def _tree_query(
+    positions_m: np.ndarray, k_candidates: int, pair_radius_m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """k-d tree version for one copy: candidate distances and indices, close pairs and distances."""
+    tree = cKDTree(positions_m)
+    cand_dist, order = tree.query(positions_m, k=k_candidates + 1)
+    pairs = tree.query_pairs(pair_radius_m, output_type="ndarray").astype(np.intp).reshape(-1, 2)
+    pairs = pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
+    pair_dist = np.linalg.norm(positions_m[pairs[:, 0]] - positions_m[pairs[:, 1]], axis=1)
+    return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist
 
 
 @functools.lru_cache(maxsize=16)
@@ -88,7 +112,15 @@ def _upper_pairs(n: int) -> np.ndarray:
 
 
 @functools.lru_cache(maxsize=16)
-def _row_index(n: int) -> np.ndarray:
-    rows = np.arange(n, dtype=np.intp)[:, None]
+def _row_index(n_rows: int) -> np.ndarray:
+    rows = np.arange(n_rows, dtype=np.intp)[:, None]
     rows.flags.writeable = False
     return rows
+
+
+@functools.lru_cache(maxsize=16)
+def _copy_first_rows(n_copies: int, n: int) -> np.ndarray:
+    """(M, N) first row of each row's copy, m * N (cached per batch shape)."""
+    offsets = np.repeat(np.arange(n_copies, dtype=np.intp) * n, n).reshape(n_copies, n)
+    offsets.flags.writeable = False
+    return offsets

@@ -29,10 +29,11 @@ def reward_terms(
     path_increment_m: np.ndarray,
     near_miss_events: np.ndarray,
     contacts: np.ndarray,
-    success: bool,
+    success: np.ndarray,
     dt_s: float,
 ) -> dict[str, np.ndarray]:
-    """Each reward term as an (N,) array, by name."""
+    """Each reward term as an (N,) array, by name; ``success`` (N,) bool marks the robots whose
+    episode terminated on success this step."""
     shaping = config.shaping_gamma * -slot_distance_m + slot_distance_before_m
     return {
         "formation": config.formation_weight * shaping,
@@ -40,13 +41,17 @@ def reward_terms(
         "distance": -config.distance_weight * path_increment_m,
         "near_miss": -config.near_miss_weight * near_miss_events,
         "collision": -config.collision_weight * contacts,
-        "success": np.full(slot_distance_m.shape, config.success_bonus if success else 0.0),
+        "success": np.where(success, config.success_bonus, 0.0),
     }
 
 
-def total_reward(config: RewardConfig, terms: dict[str, np.ndarray]) -> np.ndarray:
-    """(N,) reward: the sum of the terms, mixed with the team mean by ``team_mix``."""
+def total_reward(config: RewardConfig, terms: dict[str, np.ndarray], team_size: int) -> np.ndarray:
+    """(N,) reward: the sum of the terms, mixed by ``team_mix`` with the mean over each team.
+
+    Teams are consecutive runs of ``team_size`` robots (the copies of a batch of swarms).
+    """
     own = functools.reduce(np.add, terms.values())  # in term order, as np.sum over axis 0 adds
     if config.team_mix == 0.0:
         return own
-    return (1.0 - config.team_mix) * own + config.team_mix * own.mean()
+    team_mean = own.reshape(-1, team_size).mean(axis=1, keepdims=True)
+    return ((1.0 - config.team_mix) * own.reshape(-1, team_size) + config.team_mix * team_mean).reshape(-1)

@@ -63,6 +63,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -213,71 +214,122 @@ def occlusion_geometry(arena: ArenaConfig) -> OcclusionGeometry:
 class SensorState:
     """Per-episode sensor state, created by :func:`init_sensor_state` and mutated by :func:`sense`.
 
-    The link arrays are (N, N + 2), indexed (receiving robot, sender): columns 0..N-1 are the
-    other robots, column N is the robot's own beacon, column N + 1 is scratch (see the module
+    It holds M >= 1 independent copies of an N-robot swarm (M = 1 for one env; see
+    :func:`stack_sensor_states`).  The link arrays are (M N, N + 2), indexed (receiving robot,
+    sender): row ``m * N + i`` is robot i of copy m; columns 0..N-1 are the other robots of the
+    same copy, column N is the robot's own beacon, column N + 1 is scratch (see the module
     notes).  Use the ``pair_*`` and ``beacon_*`` views rather than the raw columns.
     """
 
     n_robots: int
-    """Number of robots N."""
+    """Number of robots N of one copy."""
     shadowing_db: np.ndarray
-    """(N, N + 2) static shadowing per link, dB; the robot-robot block is symmetric."""
+    """(M N, N + 2) static shadowing per link, dB; each copy's robot-robot block is symmetric."""
     rssi_estimate_dbm: np.ndarray
-    """(N, N + 2) Kalman estimate x of each link's RSSI, dBm."""
+    """(M N, N + 2) Kalman estimate x of each link's RSSI, dBm."""
     rssi_variance_db2: np.ndarray
-    """(N, N + 2) Kalman variance P of each estimate, dB^2 (inf: never observed)."""
+    """(M N, N + 2) Kalman variance P of each estimate, dB^2 (inf: never observed)."""
     last_update_step: np.ndarray
-    """(N, N + 2) env step at which each link was last observed (int64)."""
+    """(M N, N + 2) env step at which each link was last observed (int64)."""
     bias_wavevectors_radpm: np.ndarray
-    """(M, 2) wave vectors of the magnetometer bias field, rad/m."""
+    """(M, W, 2) wave vectors of each copy's magnetometer bias field, rad/m."""
     bias_phases_rad: np.ndarray
-    """(M,) phases of the bias waves, rad."""
+    """(M, W) phases of the bias waves, rad."""
     bias_amplitudes_rad: np.ndarray
-    """(M,) amplitudes of the bias waves, rad (all 0 = no bias)."""
+    """(M, W) amplitudes of the bias waves, rad (all 0 = no bias)."""
 
-    _row_offset: np.ndarray = field(init=False, repr=False)  # (N, 1) flat index of each row
-    _beacon_col: np.ndarray = field(init=False, repr=False)  # (N, 1) filled with N
+    _row_offset: np.ndarray = field(init=False, repr=False)  # (M N, 1) flat index of each row
+    _beacon_col: np.ndarray = field(init=False, repr=False)  # (M N, 1) filled with N
+    _copy_start: np.ndarray = field(init=False, repr=False)  # (M N, 1) first row of the row's copy
     _has_bias: bool = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         n = self.n_robots
-        self._row_offset = (np.arange(n, dtype=np.intp) * (n + 2))[:, None]
-        self._beacon_col = np.full((n, 1), n, dtype=np.intp)
+        rows = np.arange(self.shadowing_db.shape[0], dtype=np.intp)[:, None]
+        self._row_offset = rows * (n + 2)
+        self._beacon_col = np.full(rows.shape, n, dtype=np.intp)
+        self._copy_start = rows // n * n
         self._has_bias = bool(np.any(self.bias_amplitudes_rad != 0))
 
     @property
+    def n_copies(self) -> int:
+        """Number of copies M."""
+        return self.shadowing_db.shape[0] // self.n_robots
+
+    @property
     def pair_shadowing_db(self) -> np.ndarray:
-        """(N, N) symmetric static shadowing of the robot-robot links, dB (view)."""
+        """(M N, N) static shadowing of the robot-robot links, dB (view)."""
         return self.shadowing_db[:, : self.n_robots]
 
     @property
     def beacon_shadowing_db(self) -> np.ndarray:
-        """(N,) static shadowing of each robot's link to its own beacon, dB (view)."""
+        """(M N,) static shadowing of each robot's link to its own beacon, dB (view)."""
         return self.shadowing_db[:, self.n_robots]
 
     @property
     def pair_estimate_dbm(self) -> np.ndarray:
-        """(N, N) Kalman RSSI estimate of robot j's signal at robot i, dBm (view)."""
+        """(M N, N) Kalman RSSI estimate of robot j's signal at robot i, dBm (view)."""
         return self.rssi_estimate_dbm[:, : self.n_robots]
 
     @property
     def beacon_estimate_dbm(self) -> np.ndarray:
-        """(N,) Kalman RSSI estimate of each robot's own beacon, dBm (view)."""
+        """(M N,) Kalman RSSI estimate of each robot's own beacon, dBm (view)."""
         return self.rssi_estimate_dbm[:, self.n_robots]
 
     @property
     def pair_variance_db2(self) -> np.ndarray:
-        """(N, N) Kalman variance of the robot-robot estimates, dB^2 (view)."""
+        """(M N, N) Kalman variance of the robot-robot estimates, dB^2 (view)."""
         return self.rssi_variance_db2[:, : self.n_robots]
 
     @property
     def beacon_variance_db2(self) -> np.ndarray:
-        """(N,) Kalman variance of the beacon estimates, dB^2 (view)."""
+        """(M N,) Kalman variance of the beacon estimates, dB^2 (view)."""
         return self.rssi_variance_db2[:, self.n_robots]
+
+    def copies(self, first: int, stop: int) -> SensorState:
+        """The state of copies ``first .. stop - 1``, sharing memory with this one (writes go through)."""
+        rows = slice(first * self.n_robots, stop * self.n_robots)
+        return SensorState(
+            n_robots=self.n_robots,
+            shadowing_db=self.shadowing_db[rows],
+            rssi_estimate_dbm=self.rssi_estimate_dbm[rows],
+            rssi_variance_db2=self.rssi_variance_db2[rows],
+            last_update_step=self.last_update_step[rows],
+            bias_wavevectors_radpm=self.bias_wavevectors_radpm[first:stop],
+            bias_phases_rad=self.bias_phases_rad[first:stop],
+            bias_amplitudes_rad=self.bias_amplitudes_rad[first:stop],
+        )
+
+    def assign_copy(self, copy: int, fresh: SensorState) -> None:
+        """Overwrite copy ``copy`` with the one-copy state ``fresh``, in place."""
+        target = self.copies(copy, copy + 1)
+        for name in _STATE_ARRAYS:
+            getattr(target, name)[...] = getattr(fresh, name)
+        self._has_bias = bool(np.any(self.bias_amplitudes_rad != 0))
+
+
+_STATE_ARRAYS = (
+    "shadowing_db",
+    "rssi_estimate_dbm",
+    "rssi_variance_db2",
+    "last_update_step",
+    "bias_wavevectors_radpm",
+    "bias_phases_rad",
+    "bias_amplitudes_rad",
+)
+
+
+def stack_sensor_states(states: list[SensorState]) -> SensorState:
+    """One state holding the copies of ``states`` one after the other (new arrays)."""
+    sizes = {state.n_robots for state in states}
+    if len(sizes) != 1:
+        raise ValueError(f"stack_sensor_states: the states hold different swarm sizes {sorted(sizes)}")
+    stacked = {name: np.concatenate([getattr(state, name) for state in states]) for name in _STATE_ARRAYS}
+    return SensorState(n_robots=sizes.pop(), **stacked)
 
 
 def init_sensor_state(cfg: SensorConfig, n_robots: int, rng: np.random.Generator) -> SensorState:
-    """Fresh sensor state for an episode of ``n_robots``: shadowing, empty filters, bias field.
+    """Fresh sensor state (one copy) for an episode of ``n_robots``: shadowing, empty filters, bias field.
 
     With ``cfg.noise`` every draw happens whatever the sigmas are, so changing one noise level
     does not shift the random numbers of the others; without it nothing is drawn.
@@ -308,9 +360,9 @@ def init_sensor_state(cfg: SensorConfig, n_robots: int, rng: np.random.Generator
         rssi_estimate_dbm=np.zeros((n, n + 2)),
         rssi_variance_db2=np.full((n, n + 2), np.inf),
         last_update_step=np.zeros((n, n + 2), dtype=np.int64),
-        bias_wavevectors_radpm=wavevectors,
-        bias_phases_rad=phases,
-        bias_amplitudes_rad=amplitudes,
+        bias_wavevectors_radpm=wavevectors[None],
+        bias_phases_rad=phases[None],
+        bias_amplitudes_rad=amplitudes[None],
     )
 
 
@@ -409,10 +461,10 @@ def kalman_update(
     return new_estimate, gain * meas_var, gain
 
 
-def heading_bias_rad(state: SensorState, positions_m: np.ndarray) -> np.ndarray:
-    """The magnetometer bias field at ``positions_m`` (..., 2), rad."""
-    phase = np.asarray(positions_m, dtype=np.float64) @ state.bias_wavevectors_radpm.T
-    return np.cos(phase + state.bias_phases_rad) @ state.bias_amplitudes_rad
+def heading_bias_rad(state: SensorState, positions_m: np.ndarray, copy: int = 0) -> np.ndarray:
+    """The magnetometer bias field of copy ``copy`` at ``positions_m`` (..., 2), rad."""
+    phase = np.asarray(positions_m, dtype=np.float64) @ state.bias_wavevectors_radpm[copy].T
+    return np.cos(phase + state.bias_phases_rad[copy]) @ state.bias_amplitudes_rad[copy]
 
 
 def ir_gap_reading_m(true_gap_m: np.ndarray, cfg: SensorConfig) -> np.ndarray:
@@ -557,7 +609,7 @@ def _as_complex(points_m: np.ndarray) -> np.ndarray:
 def sense(
     cfg: SensorConfig,
     state: SensorState,
-    rng: np.random.Generator,
+    rng: np.random.Generator | Sequence[np.random.Generator],
     *,
     positions_m: np.ndarray,
     headings_rad: np.ndarray,
@@ -566,26 +618,31 @@ def sense(
     occluder_idx: np.ndarray,
     robot_radius_m: float,
     geometry: OcclusionGeometry,
-    step: int,
+    step: int | np.ndarray,
 ) -> Readings:
     """Sense one step: beacon and neighbour ranges and bearings, and the heading of every robot.
 
-    ``neighbour_idx`` (N, K) lists the robots to sense (-1 = padding; the caller has applied the
-    radio range); ``occluder_idx`` (N, C) lists robots that may block robot i's lines of sight
-    (-1 = padding; i itself and each link's target are ignored).  ``state`` is updated in place:
-    the Kalman filters of the observed links advance to ``step``, which must not decrease
-    within an episode.
+    Rows are robots; with a ``state`` of M copies, row ``m * N + i`` is robot i of copy m,
+    ``rng`` is a sequence of M generators (copy m draws from ``rng[m]`` exactly what one env
+    would) and ``step`` may be an (M,) array of each copy's step count.
+    ``neighbour_idx`` (rows, K) lists the robots to sense, as rows of the same copy (-1 =
+    padding; the caller has applied the radio range); ``occluder_idx`` (rows, C) lists robots
+    that may block robot i's lines of sight (-1 = padding; i itself and each link's target are
+    ignored).  ``state`` is updated in place: the Kalman filters of the observed links advance
+    to ``step``, which must not decrease within an episode.
     """
     positions = np.ascontiguousarray(positions_m, dtype=np.float64)
     beacons = np.ascontiguousarray(beacon_m, dtype=np.float64)
     origin = _as_complex(positions)
     heading = np.asarray(headings_rad, dtype=np.float64)
     nbr = np.asarray(neighbour_idx, dtype=np.intp)
-    n, k = nbr.shape
-    if origin.shape[0] != n or state.n_robots != n:
+    rows, k = nbr.shape
+    n, n_copies = state.n_robots, state.n_copies
+    rngs = (rng,) if isinstance(rng, np.random.Generator) else tuple(rng)
+    if origin.shape[0] != rows or n * n_copies != rows or len(rngs) != n_copies:
         raise ValueError(
-            f"sense: {origin.shape[0]} positions, {n} neighbour rows and a state for "
-            f"{state.n_robots} robots must agree"
+            f"sense: {origin.shape[0]} positions, {rows} neighbour rows, {len(rngs)} generators and "
+            f"a state of {n_copies} copies of {n} robots must agree"
         )
     # Links: columns 0..K-1 are the listed neighbours, column K is the own beacon.
     target = np.concatenate([origin[nbr], _as_complex(beacons)[:, None]], axis=1)
@@ -598,15 +655,25 @@ def sense(
         return _ideal_readings(cfg, heading, link, dist, link_valid)
 
     n_links = k + 1
-    # Fixed-size draws, whatever the validity, so the stream depends only on N and K.
-    normal = rng.standard_normal(3 * n * n_links + n)
-    planes = normal[: 3 * n * n_links].reshape(3, n, n_links)
+    # Fixed-size draws per copy, whatever the validity, so the stream depends only on N and K.
+    n_normal = 3 * n * n_links
+    if n_copies == 1:
+        normal = rngs[0].standard_normal(n_normal + n)
+        planes, heading_noise = normal[:n_normal].reshape(3, n, n_links), normal[n_normal:]
+        uniform = rngs[0].random((3, n, n_links))
+    else:
+        normals = [copy_rng.standard_normal(n_normal + n) for copy_rng in rngs]
+        uniforms = [copy_rng.random((3, n, n_links)) for copy_rng in rngs]
+        planes = np.concatenate([normal[:n_normal].reshape(3, n, n_links) for normal in normals], axis=1)
+        heading_noise = np.concatenate([normal[n_normal:] for normal in normals])
+        uniform = np.concatenate(uniforms, axis=1)
     fading, ir_noise, bearing_noise = planes[0], planes[1], planes[2]
-    uniform = rng.random((3, n, n_links))
     uniform_drop, uniform_outlier, uniform_value = uniform[0], uniform[1], uniform[2]
+    if not isinstance(step, (int, np.integer)):  # one count per copy
+        step = np.repeat(np.asarray(step, dtype=np.int64), n)[:, None]
 
     # RSSI through the per-link Kalman filters; unobserved links write to the scratch column.
-    target_col = np.concatenate([nbr, state._beacon_col], axis=1)
+    target_col = np.concatenate([nbr - state._copy_start if n_copies > 1 else nbr, state._beacon_col], axis=1)
     flat = state._row_offset + np.where(link_valid, target_col, n + 1)
     rssi = (
         path_loss_rssi_dbm(dist, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
@@ -647,7 +714,7 @@ def sense(
             target,
             link,
             np.maximum(dist * dist, _MIN_LINK_LEN2_M2),
-            np.asarray(occluder_idx, dtype=np.intp).reshape(n, -1),
+            np.asarray(occluder_idx, dtype=np.intp).reshape(rows, -1),
             robot_radius_m,
             geometry,
             positions,
@@ -671,9 +738,11 @@ def sense(
     rssi_range *= valid
     alpha *= valid
 
-    sensed_heading = heading + cfg.heading_noise_rad * normal[3 * n * n_links :]
+    sensed_heading = heading + cfg.heading_noise_rad * heading_noise
     if state._has_bias:
-        sensed_heading += heading_bias_rad(state, positions)
+        sensed_heading += np.concatenate(
+            [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
+        )
     return Readings(
         heading_rad=wrap_angle(sensed_heading),
         beacon_range_m=fused[:, k],

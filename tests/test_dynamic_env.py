@@ -54,7 +54,7 @@ def test_commands_are_tracked_under_uncertainty(low_level):
 def test_uncertainty_draws_per_robot_masses():
     env = swarm_env.parallel_env("four_nodes_10", **DYNAMIC)
     env.reset(seed=0)
-    masses = np.array([b.mass for b in env._world._robot_bodies])
+    masses = np.array([b.mass for b in env._engine._worlds[0]._robot_bodies])
     assert masses.std() > 0 and np.all(np.abs(masses / 0.25 - 1) <= 0.2 + 1e-12)
 
 
@@ -66,12 +66,12 @@ def test_substep_too_long_for_the_low_level_fails_at_construction():
 @pytest.mark.parametrize(("rls_rate", "substeps", "decimation"), [("control", 4, 4), ("control", 5, 5), ("substep", 4, 1)])
 def test_rls_rate_sets_the_estimation_window(rls_rate, substeps, decimation):
     env = swarm_env.parallel_env("one_node_4", rls_rate=rls_rate, substeps=substeps, **DYNAMIC)
-    assert env._drive.tracker.rls_decimation == decimation
+    assert env.drive.tracker.rls_decimation == decimation
     env.reset(seed=0)
     for _ in range(10):
         env.step({a: np.array([0.8, 0.5], np.float32) for a in env.agents})
     # 10 steps = 10 x substeps calls: one update per full window after the first call
-    assert env._drive.tracker.rls.n_updates.max() == (10 * substeps - 1) // decimation
+    assert env.drive.tracker.rls.n_updates.max() == (10 * substeps - 1) // decimation
 
 
 def test_unknown_rls_rate_is_rejected_naming_the_field():

@@ -1,0 +1,553 @@
+"""M independent copies of the swarm, stepped together on arrays: the engine of every env.
+
+:class:`SwarmVectorEnv` runs the stages of :mod:`swarm_env.env` (world -> sensors ->
+observation -> actuation -> physics -> metrics -> reward) once per step for all M copies, on
+arrays whose rows are the M N robots copy by copy (row ``m * N + i`` is robot i of copy m).
+Only pymunk is stepped copy by copy (one space per copy).  For small swarms a step costs mostly
+numpy's per-call overhead, so M copies cost far less than M envs; :class:`~swarm_env.SwarmEnv`
+is this engine with M = 1 behind the PettingZoo API.  Use it where many copies run in one
+process (training, evaluation sweeps)::
+
+    venv = swarm_env.vector_env(n_envs=8, scenario="four_nodes_10")
+    obs = venv.reset(seed=0)                                # (M, N, obs_size) float32
+    obs, rewards, terminated, truncated, info = venv.step(actions)   # actions (M, N, 2)
+    venv.reset(copies=np.flatnonzero(terminated | truncated))        # start those copies again
+
+Contract
+--------
+Copy m is the env ``SwarmEnv(config)`` reset with seed ``seeds[m]``: the same observations,
+rewards and metrics, bit for bit (tested), whatever the other copies do.  ``reset(seed=s)``
+seeds copy m with :func:`copy_seeds` ``(s, M)[m]``; ``reset(seed=[s0, s1, ...])`` gives the
+seeds directly; ``reset()`` continues each copy's seed sequence, as ``SwarmEnv.reset()`` does.
+``step`` returns observations (M, N, obs_size) float32, rewards (M, N), ``terminated`` and
+``truncated`` (M,) bool, and ``info``: a dict of arrays holding what ``SwarmEnv`` puts in
+``infos[agent]``: the reward terms ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``
+and ``contacts`` as (M, N) and the ``team_*`` metrics as (M,).  A copy whose episode ended must
+be reset (``reset(copies=...)``, which leaves the other copies untouched) before the next step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from typing import Any, NamedTuple
+
+import gymnasium
+import numpy as np
+
+from . import metrics, proximity
+from .activation import make_schedule
+from .actuation import Commands, DynamicDrive, commands_from_actions
+from .config import Dynamics, SwarmConfig
+from .formations import Formation, build_formation, slot_offsets, spawn_positions
+from .observation import ObsLayout, build_observations
+from .proximity import Proximity
+from .rewards import reward_terms, total_reward
+from .scenarios import scenario_config
+from .sensors import (
+    Readings,
+    SensorState,
+    init_sensor_state,
+    occlusion_geometry,
+    sense,
+    stack_sensor_states,
+)
+from .world import World
+
+__all__ = ["SwarmVectorEnv", "copy_seeds"]
+
+
+def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
+    """Seed of each copy: word 0 of child k of ``SeedSequence(seed).spawn(n)`` (None: entropy).
+
+    Children of one ``SeedSequence`` are independent streams, so copies never share noise, and
+    neighbouring seeds (``s`` and ``s + 1``) do not share copy seeds either (unlike ``s + k``).
+    """
+    if seed is None:
+        return [None] * n_copies
+    children = np.random.SeedSequence(int(seed)).spawn(n_copies)
+    return [int(c.generate_state(1, np.uint64)[0]) for c in children]
+
+
+@dataclass(frozen=True, eq=False)
+class _Snapshot:
+    """What the robots of some copies are and sense at one instant (rows copy by copy)."""
+
+    positions_m: np.ndarray
+    headings_rad: np.ndarray
+    velocities_mps: np.ndarray
+    beacons_m: np.ndarray  # (copies, n_nodes, 2)
+    slots_m: np.ndarray
+    active: np.ndarray  # (rows,) bool: the robot's node is active
+    proximity: Proximity
+    readings: Readings
+    obs: np.ndarray  # (rows, obs_size) float32
+
+
+class _Outcome(NamedTuple):
+    """What one step produced: per robot (rows copy by copy) and per copy."""
+
+    reward: np.ndarray  # (rows,)
+    terms: dict[str, np.ndarray]  # (rows,) per reward term
+    slot_distance_m: np.ndarray  # (rows,)
+    near_miss_events: np.ndarray  # (rows,) int
+    contacts: np.ndarray  # (rows,) int
+    deviation_m: np.ndarray  # (M,)
+    terminated: np.ndarray  # (M,) bool
+    truncated: np.ndarray  # (M,) bool
+
+
+class SwarmVectorEnv:
+    """M independent copies of the swarm env, stepped as one batch (see the module docstring)."""
+
+    def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1) -> None:
+        if config is None:
+            config = scenario_config()
+        if not isinstance(config, SwarmConfig):
+            raise ValueError(f"config must be a SwarmConfig, got {type(config).__name__}")
+        if isinstance(n_envs, bool) or not isinstance(n_envs, (int, np.integer)) or n_envs < 1:
+            raise ValueError(f"n_envs = {n_envs!r} is invalid: must be an integer >= 1")
+        self.config = config
+        self.n_envs = int(n_envs)
+        self.n_robots = config.n_robots
+        sensors = config.sensors
+        range_bound = 2.0 * sensors.comm_range_m
+        largest_offset = max(float(np.max(np.linalg.norm(slot_offsets(node), axis=1))) for node in config.formation.nodes)
+        self.obs_layout = ObsLayout(
+            n_neighbours=sensors.n_neighbours,
+            range_bound_m=range_bound,
+            vector_bound_m=range_bound + largest_offset,
+        )
+        low, high = self.obs_layout.bounds
+        self.observation_space = gymnasium.spaces.Box(low=low, high=high, dtype=np.float32)
+        """One robot's observation space."""
+        self.action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        """One robot's action space."""
+
+        self._geometry = occlusion_geometry(config.arena)
+        self._keep_out = self._obstacle_circles()
+        self._schedule = make_schedule(config.activation, config.n_nodes)
+        m = self.n_envs
+        self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
+        self._worlds: list[World | None] = [None] * m
+        self._formations: list[Formation | None] = [None] * m
+        self._sensor_rngs: list[np.random.Generator | None] = [None] * m
+        self._drives = [
+            DynamicDrive(config.control, config.robot, self.n_robots, config.physics)
+            if config.control.dynamics is Dynamics.DYNAMIC
+            else None
+            for _ in range(m)
+        ]
+        self._near_miss = metrics.NearMissTracker(
+            m * self.n_robots, config.metrics.near_miss_m, config.metrics.near_miss_rearm_m
+        )
+        self._snap: _Snapshot | None = None
+        self._ended = np.ones(m, dtype=bool)
+        self._step_count = np.zeros(m, dtype=np.int64)
+        self._copy_of_row = np.repeat(np.arange(m, dtype=np.intp), self.n_robots)
+        self._rows = [slice(k * self.n_robots, (k + 1) * self.n_robots) for k in range(m)]
+
+    # -- API -------------------------------------------------------------------------------
+
+    def reset(
+        self,
+        seed: int | Sequence[int | None] | None = None,
+        copies: Sequence[int] | np.ndarray | None = None,
+    ) -> np.ndarray:
+        """Start new episodes for ``copies`` (default: all); returns every copy's observations.
+
+        ``seed``: an int seeds the copies reset by :func:`copy_seeds` ``(seed, M)``, one entry
+        per reset copy seeds each directly, None continues each copy's seed sequence.
+        """
+        m = self.n_envs
+        targets = list(range(m)) if copies is None else self._copy_list(copies)
+        if self._snap is None and len(targets) != m:
+            raise ValueError(f"copies = {targets}: the first reset must start all {m} copies")
+        if seed is None:
+            seeds: list[int | None] = [None] * len(targets)
+        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
+            _check_seed(seed)
+            all_seeds = copy_seeds(int(seed), m)
+            seeds = [all_seeds[k] for k in targets]
+        else:
+            seeds = list(seed)  # type: ignore[arg-type]
+            if len(seeds) != len(targets):
+                raise ValueError(f"seed lists {len(seeds)} seeds for {len(targets)} copies to reset")
+            for value in seeds:
+                _check_seed(value)
+        fresh = [self._reset_copy(copy, copy_seed) for copy, copy_seed in zip(targets, seeds)]
+        if len(targets) == m:
+            self._sensor_state = stack_sensor_states([fresh[targets.index(k)] for k in range(m)])
+            self._commands = self._zero_commands(m)
+            self._snap = self._sense(0, m)
+            self._slot_distance = metrics.slot_distances(self._snap.positions_m, self._snap.slots_m)
+        else:
+            for copy, state in zip(targets, fresh):
+                rows = self._rows[copy]
+                self._sensor_state.assign_copy(copy, state)
+                self._commands = _assign_rows(self._commands, rows, self._zero_commands(1))
+                self._snap = _merge(self._snap, self._sense(copy, copy + 1), copy, self.n_robots)
+                slot_distance = self._slot_distance.copy()
+                slot_distance[rows] = metrics.slot_distances(self._snap.positions_m[rows], self._snap.slots_m[rows])
+                self._slot_distance = slot_distance
+        self._near_miss.rearm(np.isin(self._copy_of_row, targets))
+        self._ended[targets] = False
+        return self.observations
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2)."""
+        out = self._advance(self._validate_actions(actions))
+        shape = (self.n_envs, self.n_robots)
+        info = {f"reward_{name}": value.reshape(shape) for name, value in out.terms.items()}
+        info["slot_distance_m"] = out.slot_distance_m.reshape(shape)
+        info["near_miss_events"] = out.near_miss_events.reshape(shape)
+        info["contacts"] = out.contacts.reshape(shape)
+        info["team_deviation_m"] = out.deviation_m
+        info["team_min_separation_m"] = self._snap.proximity.nearest_dist_m.reshape(shape).min(axis=1)
+        info["team_near_miss_events"] = info["near_miss_events"].sum(axis=1) // 2
+        info["team_collisions"] = info["contacts"].sum(axis=1) // 2
+        return self.observations, out.reward.reshape(shape), out.terminated, out.truncated, info
+
+    def _advance(self, action_array: np.ndarray) -> _Outcome:
+        """The step on validated (M N, 2) float64 actions; the new snapshot is ``self._snap``."""
+        cfg = self.config
+        m, n = self.n_envs, self.n_robots
+        # The clock has not moved since the last observation: its activation flags still hold.
+        active = self._snap.active
+        self._commands = commands_from_actions(action_array, cfg.robot, active, cfg.activation.inactive_command_scale)
+        previous_positions = self._snap.positions_m
+        speed, turn = self._commands.speed_mps, self._commands.turn_rate_radps
+        worlds = self._worlds
+        if self._drives[0] is None and m == 1:
+            for _ in range(cfg.physics.substeps):
+                worlds[0].substep_kinematic(speed, turn)
+        elif self._drives[0] is None:
+            for _ in range(cfg.physics.substeps):
+                for copy, rows in enumerate(self._rows):
+                    worlds[copy].substep_kinematic(speed[rows], turn[rows])
+        else:
+            for k in range(cfg.physics.substeps):
+                for copy, rows in enumerate(self._rows):
+                    body = worlds[copy].read_state()
+                    commands = _select_rows(self._commands, rows)
+                    substep_time_s = self._step_count[copy] * cfg.physics.dt_s + k * cfg.physics.substep_s
+                    force, torque = self._drives[copy].wrench(commands, body, substep_time_s)
+                    worlds[copy].substep_dynamic(force, torque, body)
+        self._step_count += 1
+        self._snap = snap = self._sense(0, m)
+
+        # -- metrics ---------------------------------------------------------------------
+        slot_distance = metrics.slot_distances(snap.positions_m, snap.slots_m)
+        step_m = snap.positions_m - previous_positions
+        path_increment = np.sqrt((step_m * step_m).sum(axis=1))  # np.linalg.norm's arithmetic, without its overhead
+        prox = snap.proximity
+        near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
+        contacts = np.concatenate([world.pop_contacts()[0] for world in worlds]) if m > 1 else worlds[0].pop_contacts()[0]
+        deviation = slot_distance.reshape(m, n).sum(axis=1) / n
+        terminated = (
+            deviation < cfg.metrics.convergence_tol_m if cfg.episode.terminate_on_success else np.zeros(m, dtype=bool)
+        )
+        truncated = self._step_count >= cfg.episode.max_cycles
+
+        # -- reward ----------------------------------------------------------------------
+        terms = reward_terms(
+            cfg.reward,
+            slot_distance_before_m=self._slot_distance,
+            slot_distance_m=slot_distance,
+            path_increment_m=path_increment,
+            near_miss_events=near_miss,
+            contacts=contacts,
+            success=terminated[self._copy_of_row],
+            dt_s=cfg.physics.dt_s,
+        )
+        reward = total_reward(cfg.reward, terms, n)
+        self._slot_distance = slot_distance
+        self._ended |= terminated | truncated
+        return _Outcome(reward, terms, slot_distance, near_miss, contacts, deviation, terminated, truncated)
+
+    def state(self) -> np.ndarray:
+        """(M, state_size) float32: true positions, heading cos/sin and ghost positions per copy."""
+        snap = self._require_snapshot()
+        m = self.n_envs
+        heading = snap.headings_rad.reshape(m, -1)
+        return np.concatenate(
+            [
+                snap.positions_m.reshape(m, -1),
+                np.stack([np.cos(heading), np.sin(heading)], axis=2).reshape(m, -1),
+                snap.beacons_m.reshape(m, -1),
+            ],
+            axis=1,
+        ).astype(np.float32)
+
+    # -- read-only views -------------------------------------------------------------------
+
+    @property
+    def observations(self) -> np.ndarray:
+        """(M, N, obs_size) float32 latest observations."""
+        return self._require_snapshot().obs.reshape(self.n_envs, self.n_robots, -1)
+
+    @property
+    def ended(self) -> np.ndarray:
+        """(M,) bool: copies whose episode has ended (reset them before the next step)."""
+        return self._ended.copy()
+
+    @property
+    def time_s(self) -> np.ndarray:
+        """(M,) simulated time since each copy's reset, s."""
+        return self._step_count * self.config.physics.dt_s
+
+    @property
+    def step_count(self) -> np.ndarray:
+        """(M,) env steps since each copy's reset."""
+        return self._step_count.copy()
+
+    @property
+    def positions_m(self) -> np.ndarray:
+        """(M, N, 2) true robot positions, m."""
+        return self._require_snapshot().positions_m.reshape(self.n_envs, self.n_robots, 2).copy()
+
+    @property
+    def node_of_robot(self) -> np.ndarray:
+        """(M, N) node index of each robot."""
+        return self._node_of_row.reshape(self.n_envs, self.n_robots).copy()
+
+    @property
+    def commands(self) -> Commands:
+        """The commands applied in the last step, rows copy by copy."""
+        return self._commands
+
+    # -- internals -------------------------------------------------------------------------
+
+    def _reset_copy(self, copy: int, seed: int | None) -> SensorState:
+        """Rebuild copy ``copy``'s world, formation, drive and generators, as one env's reset
+        does; returns its fresh sensor state."""
+        if seed is not None:
+            self._seed_sequences[copy] = np.random.SeedSequence(int(seed))
+        elif self._seed_sequences[copy] is None:
+            self._seed_sequences[copy] = np.random.SeedSequence()
+        layout_seq, sensor_seq, control_seq = self._seed_sequences[copy].spawn(3)
+        layout_rng = np.random.Generator(np.random.PCG64(layout_seq))
+        self._sensor_rngs[copy] = sensor_rng = np.random.Generator(np.random.PCG64(sensor_seq))
+        control_rng = np.random.Generator(np.random.PCG64(control_seq))
+
+        cfg = self.config
+        n = self.n_robots
+        region = cfg.formation.spawn_region_m or (0.0, 0.0, cfg.arena.width_m, cfg.arena.height_m)
+        positions = spawn_positions(
+            n, region, cfg.robot.diameter_m, cfg.formation.spawn_clearance_m, layout_rng, self._keep_out
+        )
+        headings = layout_rng.uniform(-np.pi, np.pi, size=n)
+        self._formations[copy] = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
+        masses = moments = None
+        drive = self._drives[copy]
+        if drive is not None:
+            plant = drive.reset(control_rng)
+            masses, moments = plant.mass_kg, plant.moment_kgm2
+        self._worlds[copy] = World(
+            cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
+        )
+        formations = self._formations
+        if all(f is not None for f in formations):
+            self._node_of_row = np.concatenate([f.node_of_robot for f in formations])
+            self._offsets_m = np.concatenate([f.offsets_m for f in formations])
+        self._step_count[copy] = 0
+        return init_sensor_state(cfg.sensors, n, sensor_rng)
+
+    def _sense(self, first: int, stop: int) -> _Snapshot:
+        """Read copies ``first .. stop - 1`` and sense them: the stages from physics to observation.
+
+        Indices in the result count rows from copy ``first``'s first robot.
+        """
+        cfg = self.config
+        n = self.n_robots
+        rows = slice(first * n, stop * n)
+        if stop - first == 1:
+            body = self._worlds[first].read_state()
+            positions, headings, velocities = body.positions_m, body.headings_rad, body.velocities_mps
+        else:
+            bodies = [self._worlds[copy].read_state() for copy in range(first, stop)]
+            positions = np.concatenate([b.positions_m for b in bodies])
+            headings = np.concatenate([b.headings_rad for b in bodies])
+            velocities = np.concatenate([b.velocities_mps for b in bodies])
+        steps = self._step_count[first:stop]
+        lockstep = steps.size == 1 or bool((steps == steps[0]).all())
+        beacons, own_beacon, active, phase = self._timed(steps * cfg.physics.dt_s, first, stop, lockstep)
+        slots = own_beacon + self._offsets_m[rows]
+        prox = proximity.query(
+            positions.reshape(stop - first, n, 2),
+            cfg.sensors.n_neighbours,
+            cfg.sensors.comm_range_m,
+            cfg.metrics.near_miss_rearm_m,
+        )
+        readings = sense(
+            cfg.sensors,
+            self._sensor_state if stop - first == self.n_envs else self._sensor_state.copies(first, stop),
+            self._sensor_rngs[first:stop],
+            positions_m=positions,
+            headings_rad=headings,
+            beacon_m=own_beacon,
+            neighbour_idx=prox.neighbour_idx,
+            occluder_idx=prox.occluder_idx,
+            robot_radius_m=cfg.robot.radius_m,
+            geometry=self._geometry,
+            step=steps[0] if lockstep else steps,
+        )
+        node = self._node_of_row[rows]
+        same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
+        obs = build_observations(
+            self.obs_layout,
+            readings,
+            commands_normalised=self._commands.normalised[rows],
+            active_robot=active,
+            phase=phase,
+            slot_offsets_m=self._offsets_m[rows],
+            same_node=same_node,
+        )
+        return _Snapshot(positions, headings, velocities, beacons, slots, active, prox, readings, obs)
+
+    def _timed(
+        self, time_s: np.ndarray, first: int, stop: int, lockstep: bool
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, Any]:
+        """What the clock decides for copies ``first .. stop - 1`` at their times ``time_s``.
+
+        Returns the beacons (copies, n_nodes, 2), each robot's own beacon (rows, 2), whether its
+        node is active (rows,) and the timer phase (a float shared by all, or (rows,)).  Copies
+        in ``lockstep`` (all at the same step: the usual case) share one evaluation.
+        """
+        rows = slice(first * self.n_robots, stop * self.n_robots)
+        node = self._node_of_row[rows]
+        paths, schedule = self._formations[first].paths, self._schedule
+        if lockstep:
+            now_s = float(time_s[0])
+            nodes_m = paths.positions(now_s)
+            beacons = nodes_m[None] if time_s.size == 1 else np.repeat(nodes_m[None], time_s.size, axis=0)
+            return beacons, nodes_m[node], schedule.active_nodes(now_s)[node], schedule.phase(now_s)
+        copy = self._copy_of_row[rows] - first
+        times = time_s.tolist()
+        beacons = np.stack([paths.positions(t) for t in times])
+        active = np.stack([schedule.active_nodes(t) for t in times])[copy, node]
+        phase = np.repeat([schedule.phase(t) for t in times], self.n_robots)
+        return beacons, beacons[copy, node], active, phase
+
+    def _zero_commands(self, n_copies: int) -> Commands:
+        rows = n_copies * self.n_robots
+        cfg = self.config
+        return commands_from_actions(
+            np.zeros((rows, 2)), cfg.robot, np.ones(rows, dtype=bool), cfg.activation.inactive_command_scale
+        )
+
+    def _require_snapshot(self) -> _Snapshot:
+        if self._snap is None:
+            raise RuntimeError("call reset() first")
+        return self._snap
+
+    def _copy_list(self, copies: Sequence[int] | np.ndarray) -> list[int]:
+        values = np.asarray(copies).reshape(-1)
+        if values.dtype == bool:
+            raise ValueError("copies must list copy indices, not a boolean mask (use np.flatnonzero(mask))")
+        if not np.issubdtype(values.dtype, np.integer) or np.any(values < 0) or np.any(values >= self.n_envs):
+            raise ValueError(f"copies = {copies!r} is invalid: indices must be integers in [0, {self.n_envs})")
+        if len(set(values.tolist())) != len(values):
+            raise ValueError(f"copies = {copies!r} lists a copy twice")
+        return [int(v) for v in values]
+
+    def _validate_actions(self, actions: Any) -> np.ndarray:
+        """(M N, 2) float64 actions, or ValueError naming the offending copies and robots."""
+        if self._snap is None:
+            raise RuntimeError("call reset() first")
+        if self._ended.any():
+            raise RuntimeError(
+                f"copies {np.flatnonzero(self._ended).tolist()} have ended: reset them "
+                "(reset(copies=...)) before the next step"
+            )
+        shape = (self.n_envs, self.n_robots, 2)
+        try:
+            stacked = np.asarray(actions, dtype=np.float64)
+        except (ValueError, TypeError) as error:
+            raise ValueError(f"actions must be a numeric array of shape {shape}: {error}") from None
+        if stacked.shape != shape:
+            raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, 2) = {shape}")
+        finite = np.isfinite(stacked).all(axis=2)
+        if not finite.all():
+            bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
+            raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
+        return stacked.reshape(-1, 2)
+
+    def _obstacle_circles(self) -> np.ndarray:
+        """(C, 3) bounding circles of the obstacles, for spawning robots clear of them."""
+        circles = [
+            (*o.center_xy_m, o.radius_m if o.kind.value == "circle" else 0.5 * float(np.hypot(*o.size_xy_m)))
+            for o in self.config.arena.obstacles
+        ]
+        return np.asarray(circles, dtype=np.float64).reshape(-1, 3)
+
+
+def _check_seed(seed: object) -> None:
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
+        raise ValueError(f"seed = {seed!r} is invalid: must be a non-negative integer or None")
+
+
+def _select_rows(commands: Commands, rows: slice) -> Commands:
+    return Commands(
+        normalised=commands.normalised[rows],
+        speed_mps=commands.speed_mps[rows],
+        turn_rate_radps=commands.turn_rate_radps[rows],
+    )
+
+
+def _assign_rows(commands: Commands, rows: slice, part: Commands) -> Commands:
+    """A copy of ``commands`` with ``rows`` replaced by ``part``."""
+    merged = {}
+    for name in ("normalised", "speed_mps", "turn_rate_radps"):
+        values = getattr(commands, name).copy()
+        values[rows] = getattr(part, name)
+        merged[name] = values
+    return Commands(**merged)
+
+
+def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snapshot:
+    """``full`` with copy ``copy``'s rows replaced by the one-copy snapshot ``part`` (new arrays)."""
+    rows = slice(copy * n_robots, (copy + 1) * n_robots)
+    offset = copy * n_robots
+
+    def rows_replaced(values: np.ndarray, new: np.ndarray) -> np.ndarray:
+        merged = values.copy()
+        merged[rows] = new
+        return merged
+
+    def shifted(index: np.ndarray) -> np.ndarray:
+        return np.where(index >= 0, index + offset, index)
+
+    old, new = full.proximity, part.proximity
+    keep = (old.close_pairs[:, 0] < rows.start) | (old.close_pairs[:, 0] >= rows.stop)
+    pairs = np.concatenate([old.close_pairs[keep], new.close_pairs + offset])
+    pair_dist = np.concatenate([old.close_dist_m[keep], new.close_dist_m])
+    order = np.lexsort((pairs[:, 1], pairs[:, 0]))
+    prox = Proximity(
+        neighbour_idx=rows_replaced(old.neighbour_idx, shifted(new.neighbour_idx)),
+        neighbour_dist_m=rows_replaced(old.neighbour_dist_m, new.neighbour_dist_m),
+        occluder_idx=rows_replaced(old.occluder_idx, shifted(new.occluder_idx)),
+        close_pairs=pairs[order],
+        close_dist_m=pair_dist[order],
+        nearest_dist_m=rows_replaced(old.nearest_dist_m, new.nearest_dist_m),
+    )
+    readings = Readings(
+        **{
+            name: rows_replaced(getattr(full.readings, name), getattr(part.readings, name))
+            for name in Readings.__dataclass_fields__
+        }
+    )
+    beacons = np.array(full.beacons_m)
+    beacons[copy] = part.beacons_m[0]
+    return replace(
+        full,
+        positions_m=rows_replaced(full.positions_m, part.positions_m),
+        headings_rad=rows_replaced(full.headings_rad, part.headings_rad),
+        velocities_mps=rows_replaced(full.velocities_mps, part.velocities_mps),
+        beacons_m=beacons,
+        slots_m=rows_replaced(full.slots_m, part.slots_m),
+        active=rows_replaced(full.active, part.active),
+        proximity=prox,
+        readings=readings,
+        obs=rows_replaced(full.obs, part.obs),
+    )

@@ -12,7 +12,8 @@ Quick start::
 ``parallel_env(scenario=..., n_robots=..., **overrides)`` builds any named scenario (see
 ``swarm_env.SCENARIOS``) with any config field overridden by its flat name
 (``activation="simultaneous"``, ``noise=False``, ``max_cycles=300``).  ``env(...)`` gives the
-AEC form.  The environment is registered as ``swarm_env/SwarmFormation-v0`` for
+AEC form.  ``vector_env(n_envs=M, ...)`` runs M copies as one batch of arrays (training, sweeps).
+The environment is registered as ``swarm_env/SwarmFormation-v0`` for
 ``pettingzoo.make("parallel", ...)`` where the installed PettingZoo has a registry.
 """
 
@@ -27,6 +28,7 @@ from .config import SwarmConfig
 from .env import ENV_NAME, SwarmEnv
 from .observation import ObsLayout
 from .scenarios import DEFAULT_SCENARIO, SCENARIOS, scenario_config
+from .vector import SwarmVectorEnv
 
 __all__ = [
     "ENV_NAME",
@@ -35,9 +37,11 @@ __all__ = [
     "ObsLayout",
     "SwarmConfig",
     "SwarmEnv",
+    "SwarmVectorEnv",
     "env",
     "make_config",
     "parallel_env",
+    "vector_env",
 ]
 __version__ = "0.1.0"
 
@@ -70,6 +74,22 @@ def parallel_env(
 ) -> SwarmEnv:
     """A new parallel environment of the named scenario (or ``config``) with overrides."""
     return SwarmEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), render_mode=render_mode)
+
+
+def vector_env(
+    scenario: str = DEFAULT_SCENARIO,
+    *,
+    n_envs: int,
+    n_robots: int | None = None,
+    config: SwarmConfig | None = None,
+    **overrides: Any,
+) -> SwarmVectorEnv:
+    """``n_envs`` independent copies of :func:`parallel_env`'s swarm, stepped together on arrays.
+
+    Copy m behaves exactly like ``parallel_env(...)`` reset with its own seed (see
+    :mod:`swarm_env.vector`); for many copies in one process this is several times faster.
+    """
+    return SwarmVectorEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs)
 
 
 def env(

@@ -1,6 +1,7 @@
 """Throughput benchmark: env-steps/s and agent-steps/s with random actions and full sensing.
 
     python -m swarm_env.bench [--json FILE] [--robots 4 10 20 100 500] [--seconds 2] [--with-dynamic]
+                              [--vector-envs 16]
 
 Each row times the parallel env on ``four_nodes_10`` scaled to N robots (default noise, every
 sensor on), with actions drawn beforehand from a seeded generator so that sampling is not
@@ -9,6 +10,8 @@ same process right after, the same way, so the two can be compared as a ratio: a
 drift with the machine's load.  ``--with-dynamic`` adds the dynamic motion model with the adaptive
 low level under 20 % parameter uncertainty and 30 % disturbance (:data:`DYNAMIC_OVERRIDES`),
 timed right after the kinematic model, and its cost per step as a multiple of the kinematic one.
+``--vector-envs M`` (default 16, 0 = off) also times :func:`swarm_env.vector_env` with M copies
+in one process, as env-steps/s summed over the copies, and its speed-up over the single env.
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from . import parallel_env
+from . import parallel_env, vector_env
 
 DEFAULT_ROBOTS = (4, 10, 20, 100, 500)
 DYNAMIC_OVERRIDES: dict[str, Any] = {
@@ -32,6 +35,8 @@ DYNAMIC_OVERRIDES: dict[str, Any] = {
     "disturbance_frac": 0.3,
 }
 """The dynamic-model row: wheel forces, eq. (14) low level, the paper's worst uncertainty case."""
+DEFAULT_VECTOR_ENVS = 16
+"""Copies in the vector-env column (a typical number of parallel envs for PPO)."""
 _ACTION_POOL = 64
 
 
@@ -62,6 +67,27 @@ def _time_env(make: Callable[[], Any], seconds: float, seed: int = 0) -> float:
     return steps / elapsed
 
 
+def _time_vector_env(n_envs: int, n_robots: int, seconds: float, seed: int = 0) -> float:
+    """Env-steps per second, summed over the copies, of ``vector_env(n_envs)`` under random actions."""
+    venv = vector_env("four_nodes_10", n_envs=n_envs, n_robots=n_robots)
+    venv.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    pool = rng.uniform(-1.0, 1.0, size=(_ACTION_POOL, n_envs, n_robots, 2)).astype(np.float32)
+    for k in range(3):
+        venv.step(pool[k])
+    steps, start = 0, time.perf_counter()
+    deadline = start + seconds
+    while True:
+        ended = venv.ended
+        if ended.any():
+            venv.reset(copies=np.flatnonzero(ended))
+        venv.step(pool[steps % _ACTION_POOL])
+        steps += 1
+        if time.perf_counter() >= deadline:
+            break
+    return steps * n_envs / (time.perf_counter() - start)
+
+
 def _mpe2_factory(n_robots: int) -> Callable[[], Any] | None:
     try:
         from mpe2 import simple_formation_v2
@@ -71,9 +97,14 @@ def _mpe2_factory(n_robots: int) -> Callable[[], Any] | None:
 
 
 def run(
-    robots: tuple[int, ...] = DEFAULT_ROBOTS, seconds: float = 2.0, *, with_dynamic: bool = False
+    robots: tuple[int, ...] = DEFAULT_ROBOTS,
+    seconds: float = 2.0,
+    *,
+    with_dynamic: bool = False,
+    vector_envs: int = DEFAULT_VECTOR_ENVS,
 ) -> list[dict[str, Any]]:
-    """One row per robot count: our throughput, the dynamic model's if asked, and MPE2's if installed."""
+    """One row per robot count: our throughput, the dynamic model's and the vector env's if asked,
+    and MPE2's if installed."""
     rows = []
     for n in robots:
         ours = _time_env(lambda: parallel_env("four_nodes_10", n_robots=n), seconds)
@@ -86,6 +117,11 @@ def run(
             dynamic = _time_env(lambda: parallel_env("four_nodes_10", n_robots=n, **DYNAMIC_OVERRIDES), seconds)
             row["dynamic_env_steps_per_s"] = round(dynamic, 1)
             row["dynamic_cost_ratio"] = round(ours / dynamic, 2)
+        if vector_envs > 0:
+            vector = _time_vector_env(vector_envs, n, seconds)
+            row["vector_n_envs"] = vector_envs
+            row["vector_env_steps_per_s"] = round(vector, 1)
+            row["vector_speedup"] = round(vector / ours, 2)
         mpe2 = _mpe2_factory(n)
         if mpe2 is not None:
             theirs = _time_env(mpe2, seconds)
@@ -100,6 +136,8 @@ def _format_row(row: dict[str, Any]) -> str:
     text = f"N={row['n_robots']:>4}  {row['env_steps_per_s']:>10.1f} env-steps/s  {row['agent_steps_per_s']:>11.1f} agent-steps/s"
     if "dynamic_env_steps_per_s" in row:
         text += f"  | dynamic {row['dynamic_env_steps_per_s']:>8.1f} env-steps/s, cost {row['dynamic_cost_ratio']:.2f}x"
+    if "vector_env_steps_per_s" in row:
+        text += f"  | vector x{row['vector_n_envs']} {row['vector_env_steps_per_s']:>9.1f} env-steps/s, {row['vector_speedup']:.1f}x"
     if "mpe2_env_steps_per_s" in row:
         text += f"  | MPE2 simple_formation_v2 {row['mpe2_env_steps_per_s']:>8.1f} env-steps/s  ratio {row['ratio_vs_mpe2']:.1f}x"
     return text
@@ -111,11 +149,16 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--robots", type=int, nargs="+", default=list(DEFAULT_ROBOTS), help="robot counts")
     parser.add_argument("--seconds", type=float, default=2.0, help="timing budget per row, s")
     parser.add_argument("--with-dynamic", action="store_true", help="add the dynamic model + adaptive low level")
+    parser.add_argument(
+        "--vector-envs", type=int, default=DEFAULT_VECTOR_ENVS, help="copies for the vector-env column (0 = off)"
+    )
     args = parser.parse_args(argv)
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.touch()  # fail on an unwritable path before spending minutes measuring
-    rows = run(tuple(args.robots), args.seconds, with_dynamic=args.with_dynamic)
+    if args.vector_envs < 0:
+        parser.error(f"--vector-envs {args.vector_envs}: must be >= 0")
+    rows = run(tuple(args.robots), args.seconds, with_dynamic=args.with_dynamic, vector_envs=args.vector_envs)
     if args.json is not None:
         payload = {"dynamic_overrides": DYNAMIC_OVERRIDES if args.with_dynamic else None, "rows": rows}
         args.json.write_text(json.dumps(payload, indent=2) + "\n")

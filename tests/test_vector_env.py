@@ -1,0 +1,196 @@
+"""The vector env: M copies stepped as one batch, each exactly the single env with its seed."""
+
+from __future__ import annotations
+
+import pickle
+
+import numpy as np
+import pytest
+
+import swarm_env
+from swarm_env.vector import SwarmVectorEnv, copy_seeds
+
+TEAM_KEYS = ("team_deviation_m", "team_min_separation_m", "team_near_miss_events", "team_collisions")
+
+
+def _run_side_by_side(config, seeds, steps, partial_resets=None):
+    """Step a vector env and one SwarmEnv per copy with the same actions; count disagreements.
+
+    ``partial_resets`` maps a step index to the copies reset just before it (both sides).
+    """
+    partial_resets = partial_resets or {}
+    venv = SwarmVectorEnv(config, n_envs=len(seeds))
+    envs = [swarm_env.SwarmEnv(config) for _ in seeds]
+    vobs = venv.reset(seed=list(seeds))
+    single_obs = [env.reset(seed=s)[0] for env, s in zip(envs, seeds)]
+    for k, env in enumerate(envs):
+        assert np.array_equal(vobs[k], np.stack([single_obs[k][a] for a in env.possible_agents]))
+    rng = np.random.default_rng(0)
+    compared = 0
+    for t in range(steps):
+        restart = set(partial_resets.get(t, [])) | set(np.flatnonzero(venv.ended).tolist())
+        if restart:
+            venv.reset(copies=sorted(restart))
+            for k in restart:
+                envs[k].reset()
+        actions = rng.uniform(-1.2, 1.2, (len(seeds), config.n_robots, 2))
+        vobs, vrew, vterm, vtrunc, vinfo = venv.step(actions)
+        state = venv.state()
+        for k, env in enumerate(envs):
+            obs, rew, term, trunc, info = env.step(dict(zip(env.agents, actions[k])))
+            agents = env.possible_agents
+            assert np.array_equal(vobs[k], np.stack([obs[a] for a in agents])), (t, k)
+            assert np.array_equal(vrew[k], [rew[a] for a in agents]), (t, k)
+            assert (vterm[k], vtrunc[k]) == (term[agents[0]], trunc[agents[0]])
+            for name in info[agents[0]]:
+                if name.startswith("team_"):
+                    assert vinfo[name][k] == info[agents[0]][name], (t, k, name)
+                else:
+                    assert vinfo[name][k].tolist() == [info[a][name] for a in agents], (t, k, name)
+            assert np.array_equal(state[k], env.state())
+            compared += 1
+    return compared
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        {"max_cycles": 25},
+        {"scenario": "moving_four_nodes_10", "max_cycles": 30, "team_mix": 0.5, "heading_bias_rms_rad": 0.26},
+        {"scenario": "one_node_4", "dynamics": "dynamic", "low_level": "adaptive", "max_cycles": 20},
+        {"scenario": "dense_20", "noise": False, "max_cycles": 20},
+    ],
+    ids=["kinematic", "moving-bias-teammix", "dynamic", "dense-noiseless"],
+)
+def test_each_copy_is_the_single_env_bit_for_bit(overrides):
+    config = swarm_env.make_config(**overrides)
+    # Episodes roll over at max_cycles, and copies are restarted mid-episode, so the copies run
+    # out of step with each other (different times, activation phases and filter ages).
+    assert _run_side_by_side(config, seeds=(3, 14, 15), steps=60, partial_resets={7: [1], 16: [0, 2]}) == 180
+
+
+def test_an_int_seed_seeds_the_copies_with_copy_seeds():
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=10)
+    obs = venv.reset(seed=7)
+    for k, copy_seed in enumerate(copy_seeds(7, 3)):
+        single, _ = swarm_env.parallel_env(max_cycles=10).reset(seed=copy_seed)
+        assert np.array_equal(obs[k], np.stack(list(single.values())))
+    assert not np.array_equal(obs[0], obs[1])
+
+
+def test_resetting_some_copies_leaves_the_others_untouched():
+    twins = [swarm_env.vector_env(n_envs=3), swarm_env.vector_env(n_envs=3)]
+    for venv in twins:
+        venv.reset(seed=1)
+    actions = np.random.default_rng(2).uniform(-1, 1, (20, 3, 10, 2))
+    for t in range(20):
+        if t == 5:
+            twins[1].reset(copies=[1], seed=[99])
+        results = [venv.step(actions[t]) for venv in twins]
+    (obs_a, rew_a, *_), (obs_b, rew_b, *_) = results
+    assert np.array_equal(obs_a[[0, 2]], obs_b[[0, 2]]) and np.array_equal(rew_a[[0, 2]], rew_b[[0, 2]])
+    assert not np.array_equal(obs_a[1], obs_b[1])
+    assert twins[1].step_count.tolist() == [20, 15, 20]
+
+
+def test_observations_lie_in_the_space_and_shapes_follow_the_batch():
+    venv = swarm_env.vector_env("one_node_4", n_envs=5, max_cycles=8)
+    obs = venv.reset(seed=0)
+    assert obs.shape == (5, 4, venv.obs_layout.size) and obs.dtype == np.float32
+    for _ in range(8):
+        obs, rewards, terminated, truncated, info = venv.step(np.ones((5, 4, 2)))
+        assert all(venv.observation_space.contains(row) for row in obs.reshape(-1, obs.shape[-1]))
+    assert rewards.shape == (5, 4) and terminated.shape == truncated.shape == (5,)
+    assert truncated.all() and venv.ended.all()
+    assert info["slot_distance_m"].shape == (5, 4) and info["team_deviation_m"].shape == (5,)
+    assert venv.state().shape == (5, 2 * 4 + 2 * 4 + 2)
+
+
+def test_pickle_round_trip_continues_identically():
+    venv = swarm_env.vector_env(n_envs=2, max_cycles=40)
+    venv.reset(seed=4)
+    actions = np.random.default_rng(0).uniform(-1, 1, (10, 2, 10, 2))
+    for t in range(5):
+        venv.step(actions[t])
+    clone = pickle.loads(pickle.dumps(venv))
+    for t in range(5, 10):
+        a, b = venv.step(actions[t]), clone.step(actions[t])
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+
+
+# -- bad input -----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("n_envs", [0, -1, 2.0, True])
+def test_bad_n_envs_names_the_argument(n_envs):
+    with pytest.raises(ValueError, match="n_envs"):
+        swarm_env.vector_env(n_envs=n_envs)
+
+
+def test_step_before_reset_asks_for_reset():
+    with pytest.raises(RuntimeError, match="reset"):
+        swarm_env.vector_env(n_envs=2).step(np.zeros((2, 10, 2)))
+
+
+@pytest.mark.parametrize(
+    ("actions", "pattern"),
+    [
+        (np.zeros((2, 10)), r"shape \(2, 10\); expected \(n_envs, n_robots, 2\) = \(2, 10, 2\)"),
+        (np.zeros((3, 10, 2)), "expected"),
+        ("left", "numeric array"),
+    ],
+)
+def test_bad_action_shapes_raise(actions, pattern):
+    venv = swarm_env.vector_env(n_envs=2)
+    venv.reset(seed=0)
+    with pytest.raises(ValueError, match=pattern):
+        venv.step(actions)
+
+
+def test_non_finite_actions_name_copy_and_robot_and_leave_the_state_unchanged():
+    venv, twin = swarm_env.vector_env(n_envs=2), swarm_env.vector_env(n_envs=2)
+    venv.reset(seed=0)
+    twin.reset(seed=0)
+    bad = np.zeros((2, 10, 2))
+    bad[1, 3, 0] = np.nan
+    bad[0, 7, 1] = np.inf
+    with pytest.raises(ValueError, match=r"\(copy, robot\) \[\(0, 7\), \(1, 3\)\]"):
+        venv.step(bad)
+    assert venv.step_count.tolist() == [0, 0]
+    good = np.full((2, 10, 2), 0.5)
+    assert np.array_equal(venv.step(good)[0], twin.step(good)[0])
+
+
+def test_stepping_an_ended_copy_asks_to_reset_it():
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=2)
+    venv.reset(seed=0)
+    venv.step(np.zeros((3, 10, 2)))
+    venv.step(np.zeros((3, 10, 2)))
+    venv.reset(copies=[0, 2])
+    with pytest.raises(RuntimeError, match=r"copies \[1\] have ended"):
+        venv.step(np.zeros((3, 10, 2)))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "pattern"),
+    [
+        ({"copies": [3]}, r"integers in \[0, 3\)"),
+        ({"copies": [-1]}, r"integers in \[0, 3\)"),
+        ({"copies": [1, 1]}, "twice"),
+        ({"copies": np.array([True, False, True])}, "boolean mask"),
+        ({"copies": [0, 1], "seed": [5]}, "1 seeds for 2 copies"),
+        ({"seed": -3}, "seed = -3"),
+        ({"copies": [0], "seed": [True]}, "seed = True"),
+    ],
+)
+def test_bad_reset_arguments_raise_and_leave_the_state_unchanged(kwargs, pattern):
+    venv = swarm_env.vector_env(n_envs=3)
+    before = venv.reset(seed=0).copy()
+    with pytest.raises(ValueError, match=pattern):
+        venv.reset(**kwargs)
+    assert np.array_equal(venv.observations, before)
+
+
+def test_the_first_reset_must_start_every_copy():
+    with pytest.raises(ValueError, match="first reset must start all 3 copies"):
+        swarm_env.vector_env(n_envs=3).reset(copies=[0])

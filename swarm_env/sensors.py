@@ -644,8 +644,11 @@ def sense(
             f"sense: {origin.shape[0]} positions, {rows} neighbour rows, {len(rngs)} generators and "
             f"a state of {n_copies} copies of {n} robots must agree"
         )
-    # Links: columns 0..K-1 are the listed neighbours, column K is the own beacon.
-    target = np.concatenate([origin[nbr], _as_complex(beacons)[:, None]], axis=1)
+    # Links: columns 0..K-1 are the listed neighbours, column K is the own beacon.  Padding (-1)
+    # points at the last robot of the row's copy, as it does in a one-copy state: invalid links
+    # read 0, but with the sign of their (masked) bearing, which must not depend on the batch.
+    nbr_rows = nbr if n_copies == 1 else np.where(nbr >= 0, nbr, state._copy_start + (n - 1))
+    target = np.concatenate([origin[nbr_rows], _as_complex(beacons)[:, None]], axis=1)
     link = target - origin[:, None]
     dist = np.abs(link)
     beacon_valid = dist[:, k] <= cfg.comm_range_m

@@ -148,6 +148,24 @@ def test_copies_get_distinct_reproducible_seeds():
     assert np.array_equal(again.reset(), venv.reset())
 
 
+def test_slots_carry_the_data_and_infos_of_the_single_env_copies():
+    cfg = _cfg(max_cycles=6)
+    venv = SwarmVecEnv(cfg, n_copies=2, seed=3, full_infos=True)
+    envs = [swarm_env.SwarmEnv(cfg) for _ in range(2)]
+    obs = venv.reset()
+    single = [env.reset(seed=s)[0] for env, s in zip(envs, venv.copy_seed_list)]
+    assert obs.tobytes() == np.concatenate([np.stack(list(o.values())) for o in single]).tobytes()
+    rng = np.random.default_rng(0)
+    for _ in range(5):  # the sixth step would end the episodes
+        actions = rng.uniform(-1, 1, (8, 2)).astype(np.float32)
+        obs, rewards, _, infos = venv.step(actions)
+        for k, env in enumerate(envs):
+            o, r, _, _, info = env.step(dict(zip(env.agents, actions[4 * k : 4 * k + 4].astype(np.float64))))
+            assert obs[4 * k : 4 * k + 4].tobytes() == np.stack(list(o.values())).tobytes()
+            assert rewards[4 * k : 4 * k + 4].tolist() == np.float32(list(r.values())).tolist()
+            assert infos[4 * k : 4 * k + 4] == [info[a] for a in env.possible_agents]
+
+
 def test_worker_processes_give_the_same_data():
     cfg = _cfg(max_cycles=12)
     local, remote = SwarmVecEnv(cfg, 3, seed=5), SwarmVecEnv(cfg, 3, seed=5, workers=2)

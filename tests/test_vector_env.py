@@ -24,7 +24,7 @@ def _run_side_by_side(config, seeds, steps, partial_resets=None):
     vobs = venv.reset(seed=list(seeds))
     single_obs = [env.reset(seed=s)[0] for env, s in zip(envs, seeds)]
     for k, env in enumerate(envs):
-        assert np.array_equal(vobs[k], np.stack([single_obs[k][a] for a in env.possible_agents]))
+        assert vobs[k].tobytes() == np.stack([single_obs[k][a] for a in env.possible_agents]).tobytes()
     rng = np.random.default_rng(0)
     compared = 0
     for t in range(steps):
@@ -39,15 +39,16 @@ def _run_side_by_side(config, seeds, steps, partial_resets=None):
         for k, env in enumerate(envs):
             obs, rew, term, trunc, info = env.step(dict(zip(env.agents, actions[k])))
             agents = env.possible_agents
-            assert np.array_equal(vobs[k], np.stack([obs[a] for a in agents])), (t, k)
-            assert np.array_equal(vrew[k], [rew[a] for a in agents]), (t, k)
+            # bytes, not values: -0.0 and 0.0 must agree too
+            assert vobs[k].tobytes() == np.stack([obs[a] for a in agents]).tobytes(), (t, k)
+            assert vrew[k].tobytes() == np.array([rew[a] for a in agents]).tobytes(), (t, k)
             assert (vterm[k], vtrunc[k]) == (term[agents[0]], trunc[agents[0]])
             for name in info[agents[0]]:
                 if name.startswith("team_"):
                     assert vinfo[name][k] == info[agents[0]][name], (t, k, name)
                 else:
                     assert vinfo[name][k].tolist() == [info[a][name] for a in agents], (t, k, name)
-            assert np.array_equal(state[k], env.state())
+            assert state[k].tobytes() == env.state().tobytes()
             compared += 1
     return compared
 

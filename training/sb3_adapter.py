@@ -4,12 +4,15 @@ This docstring is the adapter's contract.
 
 Layout
 ------
-``SwarmVecEnv(config, n_copies=M)`` builds M independent copies of
-:class:`swarm_env.SwarmEnv`, each by a fresh construction from the (plain-data) ``SwarmConfig``
-(never a pickled or deep-copied env).  Every robot of every copy is one SB3 "environment"
+``SwarmVecEnv(config, n_copies=M)`` runs M independent copies of the swarm in one
+:class:`swarm_env.SwarmVectorEnv` per process, built by a fresh construction from the
+(plain-data) ``SwarmConfig`` (never a pickled or deep-copied env).  Copy ``k`` is exactly
+:class:`swarm_env.SwarmEnv` reset with its seed (bit for bit; tested in the env's tests), at a
+fraction of the cost of M separate envs.  Every robot of every copy is one SB3 "environment"
 slot, so ``num_envs = M * N`` and one shared policy acts for all robots (parameter sharing).
 Slot ``k * N + i`` is robot ``i`` of copy ``k``; observations are ``(M * N, obs_size)``
-float32, actions ``(M * N, 2)``.
+float32, actions ``(M * N, 2)``.  ``get_attr`` reads the vector env's attribute for each copy
+(the commands and arrays with a leading copy axis are split by copy).
 
 Seeding
 -------
@@ -78,20 +81,14 @@ import numpy as np
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvStepReturn
 
-from swarm_env import SwarmConfig, SwarmEnv
+from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
+from swarm_env.actuation import Commands
+from swarm_env.vector import copy_seeds
 
 __all__ = ["SwarmVecEnv", "SuperSuitFixes", "copy_seeds", "make_supersuit_vec_env"]
 
 FINAL_WINDOW_S = 1.0
 """Window at the episode end over which the team deviation is averaged, s (as in metrics)."""
-
-
-def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
-    """First-reset seed of each copy: word 0 of child k of ``SeedSequence(seed).spawn(n)``."""
-    if seed is None:
-        return [None] * n_copies
-    children = np.random.SeedSequence(int(seed)).spawn(n_copies)
-    return [int(c.generate_state(1, np.uint64)[0]) for c in children]
 
 
 def _controller_seed(copy_seed: int | None, episode: int) -> int | None:
@@ -101,90 +98,9 @@ def _controller_seed(copy_seed: int | None, episode: int) -> int | None:
     return int(np.random.SeedSequence(copy_seed, spawn_key=(episode,)).generate_state(1)[0])
 
 
-class _Copy:
-    """One env copy with its episode bookkeeping and optional reference controller.
-
-    ``controller`` (set by the group) serves this copy alone, or, with ``controller_rows``, all
-    the copies of the group, this copy's robots being those rows.
-    """
-
-    def __init__(self, config: SwarmConfig, full_infos: bool) -> None:
-        self.env = SwarmEnv(config)
-        self.agents = list(self.env.possible_agents)
-        self.n = len(self.agents)
-        self.full_infos = full_infos
-        self.controller: Any = None
-        self.controller_rows: slice | None = None
-        self.seed: int | None = None
-        self.episode = 0
-        self.window = max(1, int(round(FINAL_WINDOW_S / config.physics.dt_s)))
-
-    def reset(self, seed: int | None) -> np.ndarray:
-        if seed is not None:
-            self.seed = seed
-            self.episode = 0
-        obs, _ = self.env.reset(seed=seed)
-        if self.controller_rows is not None:
-            self.controller.reset_rows(self.controller_rows)
-        elif self.controller is not None:
-            self.controller.reset(self.n, seed=_controller_seed(self.seed, self.episode))
-        self.episode += 1
-        self.obs = np.stack([obs[a] for a in self.agents])
-        self.ep_return = np.zeros(self.n)
-        self.ep_len = 0
-        self.ep_start = time.perf_counter()
-        self.deviations: deque[float] = deque(maxlen=self.window)
-        self.near_miss = 0
-        self.collisions = 0
-        self.min_sep = float("inf")
-        self.distance = 0.0
-        self.positions = self.env.positions_m
-        return self.obs
-
-    def step(self, env_actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, list[dict[str, Any]]]:
-        env_actions = np.clip(env_actions, -1.0, 1.0)
-        obs_d, rew_d, term_d, trunc_d, info_d = self.env.step(dict(zip(self.agents, env_actions)))
-        a0 = self.agents[0]
-        obs = np.stack([obs_d[a] for a in self.agents])
-        rewards = np.array([rew_d[a] for a in self.agents], dtype=np.float64)
-        team = info_d[a0]
-        self.ep_return += rewards
-        self.ep_len += 1
-        self.deviations.append(team["team_deviation_m"])
-        self.near_miss += team["team_near_miss_events"]
-        self.collisions += team["team_collisions"]
-        self.min_sep = min(self.min_sep, team["team_min_separation_m"])
-        positions = self.env.positions_m
-        self.distance += float(np.linalg.norm(positions - self.positions, axis=1).sum())
-        self.positions = positions
-        infos: list[dict[str, Any]] = (
-            [dict(info_d[a]) for a in self.agents] if self.full_infos else [{} for _ in self.agents]
-        )
-        terminated, truncated = bool(term_d[a0]), bool(trunc_d[a0])
-        done = terminated or truncated
-        if done:
-            elapsed = time.perf_counter() - self.ep_start
-            for i, info in enumerate(infos):
-                info["terminal_observation"] = obs[i]
-                info["TimeLimit.truncated"] = truncated and not terminated
-                info["episode"] = {"r": float(self.ep_return[i]), "l": self.ep_len, "t": round(elapsed, 6)}
-            infos[0]["team"] = {
-                "deviation_m": float(np.mean(self.deviations)),
-                "near_miss_events": int(self.near_miss),
-                "collisions": int(self.collisions),
-                "min_separation_m": float(self.min_sep),
-                "distance_travelled_m": self.distance,
-                "return_mean": float(self.ep_return.mean()),
-                "length": self.ep_len,
-            }
-            obs = self.reset(None)
-        else:
-            self.obs = obs
-        return obs, rewards, done, infos
-
-
 class _CopyGroup:
-    """Copies stepped in lockstep, in this process or inside one worker process."""
+    """Copies stepped as one :class:`~swarm_env.SwarmVectorEnv`, in this process or in a worker,
+    with their episode bookkeeping and optional reference controller."""
 
     def __init__(
         self,
@@ -195,71 +111,155 @@ class _CopyGroup:
         full_infos: bool,
     ) -> None:
         cfg = SwarmConfig.from_dict(config)
-        self.copies = [_Copy(cfg, full_infos) for _ in range(n_copies)]
-        self.n = self.copies[0].n
+        self.venv = SwarmVectorEnv(cfg, n_copies)
+        self.n_copies, self.n = n_copies, cfg.n_robots
         self.residual_scale = residual_scale
+        self.full_infos = full_infos
+        self.window = max(1, int(round(FINAL_WINDOW_S / cfg.physics.dt_s)))
+        self.seeds: list[int | None] = [None] * n_copies
+        self.episodes = [0] * n_copies
+        # Episode bookkeeping per copy, for the end-of-episode infos.
+        m = n_copies
+        self.ep_return, self.ep_len, self.ep_start = np.zeros((m, self.n)), np.zeros(m, dtype=int), np.zeros(m)
+        self.near_miss, self.collisions = np.zeros(m, dtype=int), np.zeros(m, dtype=int)
+        self.min_sep, self.distance = np.full(m, np.inf), np.zeros(m)
+        self.deviations: list[deque[float]] = [deque(maxlen=self.window) for _ in range(m)]
+        self.positions = np.zeros((m, self.n, 2))
         self.shared_controller: Any = None
+        self.controllers: list[Any] = []
         if reference is not None:
             self._attach_reference(reference, cfg)
 
     def _attach_reference(self, reference: str, config: SwarmConfig) -> None:
         from baselines import make_controller
 
-        layout = self.copies[0].env.obs_layout
+        layout = self.venv.obs_layout
         first = make_controller(reference, layout, config)
         if getattr(first, "rows_independent", False):
-            first.reset(len(self.copies) * self.n)
+            first.reset(self.n_copies * self.n)
             self.shared_controller = first
-            for k, copy in enumerate(self.copies):
-                copy.controller, copy.controller_rows = first, slice(k * self.n, (k + 1) * self.n)
         else:
-            for k, copy in enumerate(self.copies):
-                copy.controller = first if k == 0 else make_controller(reference, layout, config)
+            self.controllers = [first] + [make_controller(reference, layout, config) for _ in range(self.n_copies - 1)]
 
     def reset(self, seeds: Sequence[int | None]) -> np.ndarray:
-        return np.concatenate([c.reset(s) for c, s in zip(self.copies, seeds)]).astype(np.float32)
+        return self._start(list(range(self.n_copies)), list(seeds)).reshape(-1, self.obs.shape[-1])
+
+    def _start(self, copies: list[int], seeds: list[int | None]) -> np.ndarray:
+        """Start new episodes of ``copies`` (a seed of None continues the copy's sequence)."""
+        self.obs = self.venv.reset(seed=seeds, copies=copies).astype(np.float32)
+        positions = self.venv.positions_m
+        for copy, seed in zip(copies, seeds):
+            if seed is not None:
+                self.seeds[copy], self.episodes[copy] = seed, 0
+            if self.shared_controller is not None:
+                self.shared_controller.reset_rows(slice(copy * self.n, (copy + 1) * self.n))
+            elif self.controllers:
+                self.controllers[copy].reset(self.n, seed=_controller_seed(self.seeds[copy], self.episodes[copy]))
+            self.episodes[copy] += 1
+            self.ep_return[copy] = 0.0
+            self.ep_len[copy] = 0
+            self.ep_start[copy] = time.perf_counter()
+            self.deviations[copy].clear()
+            self.near_miss[copy] = self.collisions[copy] = 0
+            self.min_sep[copy], self.distance[copy] = np.inf, 0.0
+            self.positions[copy] = positions[copy]
+        return self.obs
 
     def reference_actions(self) -> np.ndarray:
         """(copies, N, 2) float64 actions of the reference controller on the current observations."""
         if self.shared_controller is not None:
-            batch = np.concatenate([c.obs for c in self.copies])
-            actions = self.shared_controller.act(batch)
+            actions = self.shared_controller.act(self.obs.reshape(-1, self.obs.shape[-1]))
         else:
-            actions = np.stack([c.controller.act(c.obs) for c in self.copies])
-        return np.asarray(actions, dtype=np.float64).reshape(len(self.copies), self.n, 2)
+            actions = np.stack([controller.act(obs) for controller, obs in zip(self.controllers, self.obs)])
+        return np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, 2)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
-        actions = np.asarray(actions, dtype=np.float64).reshape(len(self.copies), self.n, 2)
+        actions = np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, 2)
         if self.residual_scale is not None:
             actions = self.reference_actions() + self.residual_scale * np.clip(actions, -1.0, 1.0)
-        return self._collect([copy.step(act) for copy, act in zip(self.copies, actions)])
+        return self._advance(actions)
 
     def expert_step(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]], np.ndarray]:
         """Step every copy with the reference controller's actions; also return those actions."""
         expert = np.clip(self.reference_actions(), -1.0, 1.0)
-        results = [c.step(a) for c, a in zip(self.copies, expert)]
-        return (*self._collect(results), expert.reshape(-1, 2).astype(np.float32))
+        return (*self._advance(expert), expert.reshape(-1, 2).astype(np.float32))
 
-    def _collect(self, results):
-        obs = np.concatenate([r[0] for r in results]).astype(np.float32)
-        rewards = np.concatenate([r[1] for r in results]).astype(np.float32)
-        dones = np.repeat([r[2] for r in results], self.n)
-        infos = [info for r in results for info in r[3]]
-        return obs, rewards, dones, infos
+    def _advance(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
+        obs, rewards, terminated, truncated, info = self.venv.step(np.clip(actions, -1.0, 1.0))
+        obs = obs.astype(np.float32)
+        self.ep_return += rewards
+        self.ep_len += 1
+        for copy, deviation in enumerate(info["team_deviation_m"].tolist()):
+            self.deviations[copy].append(deviation)
+        self.near_miss += info["team_near_miss_events"]
+        self.collisions += info["team_collisions"]
+        self.min_sep = np.minimum(self.min_sep, info["team_min_separation_m"])
+        positions = self.venv.positions_m
+        self.distance += np.linalg.norm(positions - self.positions, axis=2).sum(axis=1)
+        self.positions = positions
+        infos = self._robot_infos(info) if self.full_infos else [{} for _ in range(self.n_copies * self.n)]
+        done = terminated | truncated
+        ended = np.flatnonzero(done).tolist()
+        for copy in ended:
+            elapsed = time.perf_counter() - self.ep_start[copy]
+            slots = infos[copy * self.n : (copy + 1) * self.n]
+            for i, slot in enumerate(slots):
+                slot["terminal_observation"] = obs[copy, i]
+                slot["TimeLimit.truncated"] = bool(truncated[copy] and not terminated[copy])
+                slot["episode"] = {"r": float(self.ep_return[copy, i]), "l": int(self.ep_len[copy]), "t": round(elapsed, 6)}
+            slots[0]["team"] = {
+                "deviation_m": float(np.mean(self.deviations[copy])),
+                "near_miss_events": int(self.near_miss[copy]),
+                "collisions": int(self.collisions[copy]),
+                "min_separation_m": float(self.min_sep[copy]),
+                "distance_travelled_m": float(self.distance[copy]),
+                "return_mean": float(self.ep_return[copy].mean()),
+                "length": int(self.ep_len[copy]),
+            }
+        if ended:
+            obs = self._start(ended, [None] * len(ended))
+        else:
+            self.obs = obs
+        return (
+            obs.reshape(-1, obs.shape[-1]),
+            rewards.reshape(-1).astype(np.float32),
+            np.repeat(done, self.n),
+            infos,
+        )
+
+    def _robot_infos(self, info: dict[str, np.ndarray]) -> list[dict[str, Any]]:
+        """Each slot's env info, as ``SwarmEnv`` would give it to that robot."""
+        team = {name: value.tolist() for name, value in info.items() if name.startswith("team_")}
+        columns = {name: value.reshape(-1).tolist() for name, value in info.items() if not name.startswith("team_")}
+        names = list(columns)
+        return [
+            {**dict(zip(names, row)), **{name: values[slot // self.n] for name, values in team.items()}}
+            for slot, row in enumerate(zip(*columns.values()))
+        ]
 
     def get_attr(self, name: str) -> list[Any]:
-        return [getattr(c.env, name) for c in self.copies]
+        return _split_by_copy(getattr(self.venv, name), self.n_copies, self.n)
 
     def set_attr(self, name: str, value: Any) -> None:
-        for c in self.copies:
-            setattr(c.env, name, value)
+        setattr(self.venv, name, value)
 
     def env_method(self, name: str, args: tuple, kwargs: dict) -> list[Any]:
-        return [getattr(c.env, name)(*args, **kwargs) for c in self.copies]
+        return _split_by_copy(getattr(self.venv, name)(*args, **kwargs), self.n_copies, self.n)
 
     def close(self) -> None:
-        for c in self.copies:
-            c.env.close()
+        pass
+
+
+def _split_by_copy(value: Any, n_copies: int, n_robots: int) -> list[Any]:
+    """A vector-env attribute as one value per copy: commands and (M, ...) arrays are split."""
+    if isinstance(value, Commands):
+        return [
+            Commands(*(getattr(value, f)[k * n_robots : (k + 1) * n_robots] for f in ("normalised", "speed_mps", "turn_rate_radps")))
+            for k in range(n_copies)
+        ]
+    if isinstance(value, np.ndarray) and value.ndim >= 1 and value.shape[0] == n_copies:
+        return list(value)
+    return [value] * n_copies
 
 
 def _worker(remote, parent_remote, group_args: tuple) -> None:  # pragma: no cover - subprocess

@@ -138,7 +138,9 @@ class Sensed:
 
 def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
     """Read the fields every baseline needs, sanitised (NaN-free, unit vectors normalised)."""
-    o = np.nan_to_num(np.asarray(obs, dtype=np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    o = np.array(obs, dtype=np.float64)
+    if not np.isfinite(o).all():  # np.nan_to_num costs more than the check: only when needed
+        o = np.nan_to_num(o, nan=0.0, posinf=0.0, neginf=0.0)
     get = layout.get
     hc, hs = get(o, "heading_cos"), get(o, "heading_sin")
     norm = np.hypot(hc, hs)

@@ -77,6 +77,12 @@ Seeding
 ``reset(seed=s)`` seeds one ``SeedSequence`` from which independent generators for the layout,
 the sensor noise and the disturbances are spawned; ``reset()`` without a seed continues the
 sequence.  No global random state is used.  Same seed, same trajectory, bit for bit.
+
+Vector form
+-----------
+The stages run in :class:`swarm_env.vector.SwarmVectorEnv`, here with one copy.
+``swarm_env.vector_env(n_envs=M, ...)`` steps M copies as one batch of arrays; copy m is this
+env reset with its own seed, bit for bit.
 """
 
 from __future__ import annotations
@@ -152,7 +158,7 @@ class SwarmEnv(ParallelEnv):
         self._trail: collections.deque[np.ndarray] = collections.deque(maxlen=self.config.render.trail_steps)
         self.agents = self.possible_agents[:]
         obs = self._observation_dict()
-        infos = {a: {"slot_distance_m": float(d)} for a, d in zip(self.agents, self._engine._slot_distance)}
+        infos = {a: {"slot_distance_m": d} for a, d in zip(self.agents, self._engine.slot_distance_m[0].tolist())}
         if self.render_mode == "human":
             self.render()
         return obs, infos
@@ -171,7 +177,7 @@ class SwarmEnv(ParallelEnv):
         truncations = dict.fromkeys(agents, truncated)
         team = {
             "team_deviation_m": float(out.deviation_m[0]),
-            "team_min_separation_m": float(self._engine._snap.proximity.nearest_dist_m.min()),
+            "team_min_separation_m": float(out.nearest_m.min()),
             "team_near_miss_events": int(out.near_miss_events.sum() // 2),
             "team_collisions": int(out.contacts.sum() // 2),
         }
@@ -185,7 +191,7 @@ class SwarmEnv(ParallelEnv):
         if terminated or truncated:
             self.agents = []
         if self.render_mode is not None:
-            self._trail.append(self._engine._snap.positions_m)
+            self._trail.append(self.positions_m)
             if self.render_mode == "human":
                 self.render()
         return obs, rewards, terminations, truncations, infos
@@ -198,28 +204,26 @@ class SwarmEnv(ParallelEnv):
         if self.render_mode is None:
             gymnasium.logger.warn("render() called without render_mode; pass render_mode='rgb_array' or 'human'")
             return None
-        if self._engine._snap is None:
-            raise RuntimeError("call reset() before render()")
+        engine = self._engine
+        readings = engine.readings  # raises before the first reset
         from .render import Frame, Renderer
 
         if self._renderer is None:
             self._renderer = Renderer(self.config.render, self.config.arena, self.render_mode)
-        snap = self._engine._snap
-        readings = snap.readings
         rows, cols = np.nonzero(readings.nbr_valid)
-        links = np.stack([rows, snap.proximity.neighbour_idx[rows, cols]], axis=1)
+        links = np.stack([rows, self.sensed_neighbours[rows, cols]], axis=1)
         frame = Frame(
-            positions_m=snap.positions_m,
-            headings_rad=snap.headings_rad,
+            positions_m=self.positions_m,
+            headings_rad=self.headings_rad,
             robot_radius_m=self.config.robot.radius_m,
-            node_of_robot=self._engine._node_of_row,
+            node_of_robot=self.node_of_robot,
             active_nodes=self.active_nodes,
-            ghost_m=snap.beacons_m[0],
-            slots_m=snap.slots_m,
+            ghost_m=self.ghost_m,
+            slots_m=self.slots_m,
             links=links,
             trails_m=np.array(self._trail) if self._trail else np.zeros((0, self.num_agents_total, 2)),
             time_s=self.time_s,
-            step=int(self._engine._step_count[0]),
+            step=int(engine.step_count[0]),
             title=f"{self.config.scenario} | {self.config.activation.activation.value}",
         )
         return self._renderer.draw(frame)
@@ -239,33 +243,32 @@ class SwarmEnv(ParallelEnv):
     @property
     def positions_m(self) -> np.ndarray:
         """(N, 2) true robot positions, m."""
-        return self._snapshot().positions_m.copy()
+        return self._engine.positions_m[0]
 
     @property
     def headings_rad(self) -> np.ndarray:
         """(N,) true headings wrapped to (-pi, pi], rad."""
-        return np.angle(np.exp(1j * self._snapshot().headings_rad))
+        return self._engine.headings_rad[0]
 
     @property
     def slots_m(self) -> np.ndarray:
         """(N, 2) each robot's current target slot, m."""
-        return self._snapshot().slots_m.copy()
+        return self._engine.slots_m[0]
 
     @property
     def ghost_m(self) -> np.ndarray:
         """(n_nodes, 2) current ghost node / beacon positions, m."""
-        return np.array(self._snapshot().beacons_m[0])
+        return self._engine.ghost_m[0]
 
     @property
     def node_of_robot(self) -> np.ndarray:
         """(N,) node index of each robot."""
-        self._snapshot()
-        return self._engine._node_of_row.copy()
+        return self._engine.node_of_robot[0]
 
     @property
     def active_nodes(self) -> np.ndarray:
         """(n_nodes,) bool: nodes active at the current time."""
-        return self._engine._schedule.active_nodes(self.time_s)
+        return self._engine.active_nodes[0]
 
     @property
     def time_s(self) -> float:
@@ -275,12 +278,12 @@ class SwarmEnv(ParallelEnv):
     @property
     def readings(self) -> Readings:
         """The latest sensor readings (diagnostics; policies should use observations)."""
-        return self._snapshot().readings
+        return self._engine.readings
 
     @property
     def sensed_neighbours(self) -> np.ndarray:
         """(N, K) indices of the robots listed in each observation (-1 = empty)."""
-        return self._snapshot().proximity.neighbour_idx.copy()
+        return self._engine.sensed_neighbours[0]
 
     @property
     def commands(self) -> Commands:
@@ -292,15 +295,12 @@ class SwarmEnv(ParallelEnv):
         """The dynamic model's drive: its low-level controller (``drive.tracker``, with the RLS
         estimates), the episode's true plant parameters (``drive.plant``) and disturbances;
         None in the kinematic model.  For diagnostics: do not change it during an episode."""
-        return self._engine._drives[0]
+        return self._engine.drives[0]
 
     # -- internals -------------------------------------------------------------------------
 
-    def _snapshot(self):
-        return self._engine._require_snapshot()
-
     def _observation_dict(self) -> dict[str, np.ndarray]:
-        return dict(zip(self.possible_agents, self._engine._snap.obs))
+        return dict(zip(self.possible_agents, self._engine.observations[0]))
 
     def _validate_actions(self, actions: dict[str, Any]) -> np.ndarray:
         """(N, 2) float64 actions in agent order, or ValueError naming the offending agents."""

@@ -93,6 +93,7 @@ class _Outcome(NamedTuple):
     near_miss_events: np.ndarray  # (rows,) int
     contacts: np.ndarray  # (rows,) int
     deviation_m: np.ndarray  # (M,)
+    nearest_m: np.ndarray  # (rows,) distance to the nearest other robot of the copy
     terminated: np.ndarray  # (M,) bool
     truncated: np.ndarray  # (M,) bool
 
@@ -203,7 +204,7 @@ class SwarmVectorEnv:
         info["near_miss_events"] = out.near_miss_events.reshape(shape)
         info["contacts"] = out.contacts.reshape(shape)
         info["team_deviation_m"] = out.deviation_m
-        info["team_min_separation_m"] = self._snap.proximity.nearest_dist_m.reshape(shape).min(axis=1)
+        info["team_min_separation_m"] = out.nearest_m.reshape(shape).min(axis=1)
         info["team_near_miss_events"] = info["near_miss_events"].sum(axis=1) // 2
         info["team_collisions"] = info["contacts"].sum(axis=1) // 2
         return self.observations, out.reward.reshape(shape), out.terminated, out.truncated, info
@@ -263,7 +264,9 @@ class SwarmVectorEnv:
         reward = total_reward(cfg.reward, terms, n)
         self._slot_distance = slot_distance
         self._ended |= terminated | truncated
-        return _Outcome(reward, terms, slot_distance, near_miss, contacts, deviation, terminated, truncated)
+        return _Outcome(
+            reward, terms, slot_distance, near_miss, contacts, deviation, prox.nearest_dist_m, terminated, truncated
+        )
 
     def state(self) -> np.ndarray:
         """(M, state_size) float32: true positions, heading cos/sin and ghost positions per copy."""
@@ -307,9 +310,53 @@ class SwarmVectorEnv:
         return self._require_snapshot().positions_m.reshape(self.n_envs, self.n_robots, 2).copy()
 
     @property
+    def headings_rad(self) -> np.ndarray:
+        """(M, N) true headings wrapped to (-pi, pi], rad."""
+        return np.angle(np.exp(1j * self._require_snapshot().headings_rad)).reshape(self.n_envs, self.n_robots)
+
+    @property
+    def slots_m(self) -> np.ndarray:
+        """(M, N, 2) each robot's current target slot, m."""
+        return self._require_snapshot().slots_m.reshape(self.n_envs, self.n_robots, 2).copy()
+
+    @property
+    def slot_distance_m(self) -> np.ndarray:
+        """(M, N) each robot's distance to its slot, m."""
+        self._require_snapshot()
+        return self._slot_distance.reshape(self.n_envs, self.n_robots).copy()
+
+    @property
+    def ghost_m(self) -> np.ndarray:
+        """(M, n_nodes, 2) current ghost node / beacon positions, m."""
+        return np.array(self._require_snapshot().beacons_m)
+
+    @property
     def node_of_robot(self) -> np.ndarray:
         """(M, N) node index of each robot."""
+        self._require_snapshot()
         return self._node_of_row.reshape(self.n_envs, self.n_robots).copy()
+
+    @property
+    def active_nodes(self) -> np.ndarray:
+        """(M, n_nodes) bool: nodes active at each copy's current time."""
+        return np.stack([self._schedule.active_nodes(t) for t in self.time_s.tolist()])
+
+    @property
+    def readings(self) -> Readings:
+        """The latest sensor readings, rows copy by copy (diagnostics; policies use observations)."""
+        return self._require_snapshot().readings
+
+    @property
+    def sensed_neighbours(self) -> np.ndarray:
+        """(M, N, K) robots listed in each observation, as indices within the copy (-1 = empty)."""
+        index = self._require_snapshot().proximity.neighbour_idx
+        local = np.where(index >= 0, index - self._copy_of_row[:, None] * self.n_robots, -1)
+        return local.reshape(self.n_envs, self.n_robots, -1)
+
+    @property
+    def drives(self) -> tuple[DynamicDrive | None, ...]:
+        """Each copy's dynamic-model drive (see ``SwarmEnv.drive``); None in the kinematic model."""
+        return tuple(self._drives)
 
     @property
     def commands(self) -> Commands:

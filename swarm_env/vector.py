@@ -29,7 +29,6 @@ be reset (``reset(copies=...)``, which leaves the other copies untouched) before
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
 from typing import Any, NamedTuple
 
 import gymnasium
@@ -69,8 +68,7 @@ def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
     return [int(c.generate_state(1, np.uint64)[0]) for c in children]
 
 
-@dataclass(frozen=True, eq=False)
-class _Snapshot:
+class _Snapshot(NamedTuple):
     """What the robots of some copies are and sense at one instant (rows copy by copy)."""
 
     positions_m: np.ndarray
@@ -407,7 +405,10 @@ class SwarmVectorEnv:
         """
         cfg = self.config
         n = self.n_robots
+        # Row-wise tables of these copies (the whole batch needs no slicing: the hot path).
+        whole = first == 0 and stop == self.n_envs
         rows = slice(first * n, stop * n)
+        node, offsets = (self._node_of_row, self._offsets_m) if whole else (self._node_of_row[rows], self._offsets_m[rows])
         if stop - first == 1:
             body = self._worlds[first].read_state()
             positions, headings, velocities = body.positions_m, body.headings_rad, body.velocities_mps
@@ -418,8 +419,8 @@ class SwarmVectorEnv:
             velocities = np.concatenate([b.velocities_mps for b in bodies])
         steps = self._step_count[first:stop]
         lockstep = steps.size == 1 or bool((steps == steps[0]).all())
-        beacons, own_beacon, active, phase = self._timed(steps * cfg.physics.dt_s, first, stop, lockstep)
-        slots = own_beacon + self._offsets_m[rows]
+        beacons, own_beacon, active, phase = self._timed(steps * cfg.physics.dt_s, first, stop, lockstep, node)
+        slots = own_beacon + offsets
         prox = proximity.query(
             positions.reshape(stop - first, n, 2),
             cfg.sensors.n_neighbours,
@@ -428,7 +429,7 @@ class SwarmVectorEnv:
         )
         readings = sense(
             cfg.sensors,
-            self._sensor_state if stop - first == self.n_envs else self._sensor_state.copies(first, stop),
+            self._sensor_state if whole else self._sensor_state.copies(first, stop),
             self._sensor_rngs[first:stop],
             positions_m=positions,
             headings_rad=headings,
@@ -439,37 +440,35 @@ class SwarmVectorEnv:
             geometry=self._geometry,
             step=steps[0] if lockstep else steps,
         )
-        node = self._node_of_row[rows]
         same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
         obs = build_observations(
             self.obs_layout,
             readings,
-            commands_normalised=self._commands.normalised[rows],
+            commands_normalised=self._commands.normalised if whole else self._commands.normalised[rows],
             active_robot=active,
             phase=phase,
-            slot_offsets_m=self._offsets_m[rows],
+            slot_offsets_m=offsets,
             same_node=same_node,
         )
         return _Snapshot(positions, headings, velocities, beacons, slots, active, prox, readings, obs)
 
     def _timed(
-        self, time_s: np.ndarray, first: int, stop: int, lockstep: bool
+        self, time_s: np.ndarray, first: int, stop: int, lockstep: bool, node: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, Any]:
-        """What the clock decides for copies ``first .. stop - 1`` at their times ``time_s``.
+        """What the clock decides for copies ``first .. stop - 1`` (whose robots' nodes are
+        ``node``) at their times ``time_s``.
 
         Returns the beacons (copies, n_nodes, 2), each robot's own beacon (rows, 2), whether its
         node is active (rows,) and the timer phase (a float shared by all, or (rows,)).  Copies
         in ``lockstep`` (all at the same step: the usual case) share one evaluation.
         """
-        rows = slice(first * self.n_robots, stop * self.n_robots)
-        node = self._node_of_row[rows]
         paths, schedule = self._formations[first].paths, self._schedule
         if lockstep:
             now_s = float(time_s[0])
             nodes_m = paths.positions(now_s)
             beacons = nodes_m[None] if time_s.size == 1 else np.repeat(nodes_m[None], time_s.size, axis=0)
             return beacons, nodes_m[node], schedule.active_nodes(now_s)[node], schedule.phase(now_s)
-        copy = self._copy_of_row[rows] - first
+        copy = self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
         times = time_s.tolist()
         beacons = np.stack([paths.positions(t) for t in times])
         active = np.stack([schedule.active_nodes(t) for t in times])[copy, node]
@@ -586,8 +585,7 @@ def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snaps
     )
     beacons = np.array(full.beacons_m)
     beacons[copy] = part.beacons_m[0]
-    return replace(
-        full,
+    return full._replace(
         positions_m=rows_replaced(full.positions_m, part.positions_m),
         headings_rad=rows_replaced(full.headings_rad, part.headings_rad),
         velocities_mps=rows_replaced(full.velocities_mps, part.velocities_mps),

@@ -57,6 +57,8 @@ vectors; this keeps the number of numpy calls per step small, which is what a st
 small swarms.  The Kalman filters live in dense (N, N + 2) arrays indexed by (receiver, sender):
 columns 0..N-1 are robots, column N is the robot's own beacon and column N + 1 is a scratch slot
 that absorbs the writes of unobserved links, so the sparse update needs no boolean compaction.
+M independent copies of a swarm (the vector env) stack their rows, (M N, N + 2), and are sensed
+in one call, each from its own generator: copy m reads exactly what it would alone.
 """
 
 from __future__ import annotations
@@ -559,8 +561,9 @@ def _line_of_sight_blocked(
     items outside the bounding box of those ends are skipped.
     """
     if occluder_idx.shape[1]:
-        # Padding (-1) indexes the last robot: checking a real robot that was not listed is
-        # harmless, and the observer and the target exclude themselves (see _blocked_by_robots).
+        # Padding indexes the last robot of the copy (see `sense`): checking a real robot that
+        # was not listed is harmless, and the observer and the target exclude themselves (see
+        # _blocked_by_robots).
         robot_rel = origin[occluder_idx] - origin[:, None]
         blocked = _blocked_by_robots(link, link_len2, robot_rel, robot_radius_m).any(axis=2)
     else:
@@ -712,12 +715,15 @@ def sense(
     ir_ok = (uniform_drop >= cfg.ir_dropout_prob) & (gap >= band_low) & (gap <= band_high)
     ir_ok &= link_valid
     if cfg.ir_occlusion:
+        occluders = np.asarray(occluder_idx, dtype=np.intp).reshape(rows, -1)
+        if n_copies > 1:  # padding (-1) must stay within the copy
+            occluders = np.where(occluders >= 0, occluders, state._copy_start + (n - 1))
         ir_ok &= ~_line_of_sight_blocked(
             origin,
             target,
             link,
             np.maximum(dist * dist, _MIN_LINK_LEN2_M2),
-            np.asarray(occluder_idx, dtype=np.intp).reshape(rows, -1),
+            occluders,
             robot_radius_m,
             geometry,
             positions,

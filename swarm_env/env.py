@@ -171,7 +171,7 @@ class SwarmEnv(ParallelEnv):
         out = self._engine._advance(action_array)
         terminated, truncated = bool(out.terminated[0]), bool(out.truncated[0])
         agents = self.agents
-        obs = self._observation_dict()
+        obs = dict(zip(self.possible_agents, out.obs))
         rewards = dict(zip(agents, out.reward.tolist()))
         terminations = dict.fromkeys(agents, terminated)
         truncations = dict.fromkeys(agents, truncated)

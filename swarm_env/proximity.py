@@ -55,8 +55,9 @@ def query(
         points = batch.view(np.complex128)[:, :, 0]  # x + 1j y, exactly
         dist = np.abs(points[:, :, None] - points[:, None, :])
         dist.reshape(n_copies, -1)[:, :: n + 1] = np.inf
-        order = np.argsort(dist, axis=2, kind="stable")[:, :, :k_candidates].reshape(n_rows, k_candidates)
-        cand_dist = dist.reshape(n_rows, n)[_row_index(n_rows), order]
+        dist_rows = dist.reshape(n_rows, n)
+        order = np.argsort(dist_rows, axis=1, kind="stable")[:, :k_candidates]
+        cand_dist = dist_rows[_row_index(n_rows), order]
         upper_pairs = _upper_pairs(n)
         upper_dist = dist[:, upper_pairs[:, 0], upper_pairs[:, 1]]
         close = upper_dist <= pair_radius_m

@@ -640,7 +640,8 @@ def sense(
     heading = np.asarray(headings_rad, dtype=np.float64)
     nbr = np.asarray(neighbour_idx, dtype=np.intp)
     rows, k = nbr.shape
-    n, n_copies = state.n_robots, state.n_copies
+    n = state.n_robots
+    n_copies = state.shadowing_db.shape[0] // n
     rngs = (rng,) if isinstance(rng, np.random.Generator) else tuple(rng)
     if origin.shape[0] != rows or n * n_copies != rows or len(rngs) != n_copies:
         raise ValueError(

@@ -85,6 +85,7 @@ class _Snapshot(NamedTuple):
 class _Outcome(NamedTuple):
     """What one step produced: per robot (rows copy by copy) and per copy."""
 
+    obs: np.ndarray  # (rows, obs_size) float32
     reward: np.ndarray  # (rows,)
     terms: dict[str, np.ndarray]  # (rows,) per reward term
     slot_distance_m: np.ndarray  # (rows,)
@@ -263,7 +264,7 @@ class SwarmVectorEnv:
         self._slot_distance = slot_distance
         self._ended |= terminated | truncated
         return _Outcome(
-            reward, terms, slot_distance, near_miss, contacts, deviation, prox.nearest_dist_m, terminated, truncated
+            snap.obs, reward, terms, slot_distance, near_miss, contacts, deviation, prox.nearest_dist_m, terminated, truncated
         )
 
     def state(self) -> np.ndarray:

@@ -35,7 +35,6 @@ def wrapped(angle):
 
 def nearest(positions: np.ndarray, k: int, comm_range_m: float = 2.0) -> np.ndarray:
     """(N, k) indices of the k nearest other robots within range, nearest first, -1 padded."""
-    n = len(positions)
     dist = np.linalg.norm(positions[:, None] - positions[None], axis=2)
     np.fill_diagonal(dist, np.inf)
     order = np.argsort(dist, axis=1, kind="stable")[:, :k]

@@ -474,6 +474,59 @@ def _blocked(obstacles: Obstacles, cos_h: np.ndarray, sin_h: np.ndarray, clearan
     return np.any(hit, axis=2)
 
 
+# With many robots to sweep, the nearest offsets are tested first and the rest only for robots
+# those leave undecided (most find a free heading within 25 degrees while a formation
+# assembles); with few, one pass costs less than the extra calls.  Both give the same headings.
+_SWEEP_CHUNKS = (0, 6, _SWEEP.size)
+_CHUNKED_SWEEP_MIN_ROWS = 20
+
+
+def _first_free_offsets(
+    obstacles: Obstacles,
+    dc: np.ndarray,
+    ds: np.ndarray,
+    side: np.ndarray,
+    clearance_m: float,
+    lookahead_m: float,
+    chunks: tuple[int, ...],
+) -> tuple[np.ndarray, np.ndarray]:
+    """(R,) index into ``_SWEEP`` of the first free heading to the left and to the right of the
+    desired heading (cos ``dc``, sin ``ds``, (R, 1)); ``_SWEEP.size`` where a side has none.
+
+    Only what :func:`avoid_heading` uses is resolved: a robot without a committed ``side``
+    needs the nearer side's first free offset, a committed one its side's (or, if that side is
+    blocked throughout, the other side's).  ``chunks`` are the offset indices at which the sweep
+    may stop.  Each candidate is tested exactly as in a full sweep.
+    """
+    m = _SWEEP.size
+    pending = np.arange(dc.shape[0])
+    for start, stop in zip(chunks[:-1], chunks[1:]):
+        sweep_c, sweep_s = _SWEEP_COS[start:stop], _SWEEP_SIN[start:stop]
+        c, s = (dc, ds) if start == 0 else (dc[pending], ds[pending])
+        cand_c = np.concatenate([c * sweep_c - s * sweep_s, c * sweep_c + s * sweep_s], axis=1)
+        cand_s = np.concatenate([s * sweep_c + c * sweep_s, s * sweep_c - c * sweep_s], axis=1)
+        sweep_obstacles = obstacles if start == 0 else obstacles.rows(pending)
+        free = ~_blocked(sweep_obstacles, cand_c, cand_s, clearance_m, lookahead_m).reshape(len(c), 2, stop - start)
+        found = free.any(axis=2).T  # (2, rows): left, right
+        offset = start + np.argmax(free, axis=2).T
+        if start == 0:
+            first = np.where(found, offset, m)
+        else:
+            earlier = first[:, pending]
+            first[:, pending] = np.where(found & (earlier == m), offset, earlier)
+        if stop == m:
+            break
+        left_known, right_known = first[0, pending] < m, first[1, pending] < m
+        side_p = side[pending]
+        # A committed side blocked throughout falls back to the other side, which then needs
+        # its own first free offset: such robots stay in the sweep until both are known.
+        decided = np.where(side_p == 1, left_known, np.where(side_p == -1, right_known, left_known | right_known))
+        pending = pending[~decided]
+        if pending.size == 0:
+            break
+    return first[0], first[1]
+
+
 def avoid_heading(
     obstacles: Obstacles, desired_rad: np.ndarray, side: np.ndarray, clearance_m: float, lookahead_m: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -500,18 +553,12 @@ def avoid_heading(
     rows = np.flatnonzero(first[:, 0])
     if rows.size == 0:
         return chosen, forward_free, new_side
-    dc, ds = dc[rows], ds[rows]
-    # Candidates: left sweep (desired + delta), right sweep (desired - delta).
-    left_c, left_s = dc * _SWEEP_COS - ds * _SWEEP_SIN, ds * _SWEEP_COS + dc * _SWEEP_SIN
-    right_c, right_s = dc * _SWEEP_COS + ds * _SWEEP_SIN, ds * _SWEEP_COS - dc * _SWEEP_SIN
-    cand_c = np.concatenate([left_c, right_c], axis=1)
-    cand_s = np.concatenate([left_s, right_s], axis=1)
-    blocked = _blocked(obstacles.rows(rows), cand_c, cand_s, clearance_m, lookahead_m)
+    chunks = _SWEEP_CHUNKS if rows.size >= _CHUNKED_SWEEP_MIN_ROWS else (0, _SWEEP.size)
+    first_left, first_right = _first_free_offsets(
+        obstacles.rows(rows), dc[rows], ds[rows], side[rows], clearance_m, lookahead_m, chunks
+    )
     m = _SWEEP.size
-    left_free, right_free = ~blocked[:, :m], ~blocked[:, m:]
-    any_left, any_right = left_free.any(axis=1), right_free.any(axis=1)
-    first_left = np.where(any_left, np.argmax(left_free, axis=1), m)
-    first_right = np.where(any_right, np.argmax(right_free, axis=1), m)
+    any_left, any_right = first_left < m, first_right < m
     pick = np.where(first_left <= first_right, 1, -1)
     side_rows = side[rows]
     row_side = np.where(side_rows != 0, side_rows, pick)

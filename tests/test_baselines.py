@@ -344,6 +344,36 @@ def _full_sweep_avoid_heading(obstacles, desired, side, clearance_m, lookahead_m
     return chosen, ~blocked[:, -1], new_side
 
 
+def _random_obstacles(rng, n=12, k=8):
+    valid = rng.random((n, k)) < 0.6
+    bearing = rng.uniform(-np.pi, np.pi, (n, k))
+    return perception.Obstacles(
+        range_m=np.where(valid, rng.uniform(0.05, 0.6, (n, k)), np.inf),
+        cos=np.where(valid, np.cos(bearing), 0.0),
+        sin=np.where(valid, np.sin(bearing), 0.0),
+        valid=valid,
+    )
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_avoid_heading_sweeps_in_chunks_exactly_as_in_one_pass(seed):
+    rng = np.random.default_rng(seed)
+    obstacles = _random_obstacles(rng, n=40)
+    desired = rng.uniform(-np.pi, np.pi, 40)
+    side = rng.integers(-1, 2, 40)
+    results = []
+    saved = perception._CHUNKED_SWEEP_MIN_ROWS
+    try:
+        for min_rows in (0, 10**9):  # always in chunks, never
+            perception._CHUNKED_SWEEP_MIN_ROWS = min_rows
+            results.append(perception.avoid_heading(obstacles, desired, side, 0.15, 0.3))
+    finally:
+        perception._CHUNKED_SWEEP_MIN_ROWS = saved
+    for chunked, one_pass in zip(*results):
+        assert chunked.tobytes() == one_pass.tobytes()
+
+
 @settings(max_examples=40, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1))
 def test_avoid_heading_matches_a_full_sweep(seed):

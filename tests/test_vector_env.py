@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import swarm_env
+from swarm_env.config import Obstacle
 from swarm_env.vector import SwarmVectorEnv, copy_seeds
 
 TEAM_KEYS = ("team_deviation_m", "team_min_separation_m", "team_near_miss_events", "team_collisions")
@@ -60,8 +61,10 @@ def _run_side_by_side(config, seeds, steps, partial_resets=None):
         {"scenario": "moving_four_nodes_10", "max_cycles": 30, "team_mix": 0.5, "heading_bias_rms_rad": 0.26},
         {"scenario": "one_node_4", "dynamics": "dynamic", "low_level": "adaptive", "max_cycles": 20},
         {"scenario": "dense_20", "noise": False, "max_cycles": 20},
+        {"max_cycles": 20, "arena": {"obstacles": (Obstacle(kind="circle", center_xy_m=(1.5, 1.5), radius_m=0.2),)}},
+        {"n_robots": 60, "max_cycles": 10},
     ],
-    ids=["kinematic", "moving-bias-teammix", "dynamic", "dense-noiseless"],
+    ids=["kinematic", "moving-bias-teammix", "dynamic", "dense-noiseless", "obstacle", "k-d-tree"],
 )
 def test_each_copy_is_the_single_env_bit_for_bit(overrides):
     config = swarm_env.make_config(**overrides)

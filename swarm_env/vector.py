@@ -73,7 +73,6 @@ class _Snapshot(NamedTuple):
 
     positions_m: np.ndarray
     headings_rad: np.ndarray
-    velocities_mps: np.ndarray
     beacons_m: np.ndarray  # (copies, n_nodes, 2)
     slots_m: np.ndarray
     active: np.ndarray  # (rows,) bool: the robot's node is active
@@ -145,6 +144,10 @@ class SwarmVectorEnv:
         self._ended = np.ones(m, dtype=bool)
         self._step_count = np.zeros(m, dtype=np.int64)
         self._copy_of_row = np.repeat(np.arange(m, dtype=np.intp), self.n_robots)
+        self._node_of_row = np.zeros(m * self.n_robots, dtype=np.intp)
+        """Node of each robot's slot, rows copy by copy (set at each copy's reset)."""
+        self._offsets_m = np.zeros((m * self.n_robots, 2))
+        """Slot offset of each robot from its node's ghost, m."""
         self._rows = [slice(k * self.n_robots, (k + 1) * self.n_robots) for k in range(m)]
 
     # -- API -------------------------------------------------------------------------------
@@ -392,10 +395,9 @@ class SwarmVectorEnv:
         self._worlds[copy] = World(
             cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
         )
-        formations = self._formations
-        if all(f is not None for f in formations):
-            self._node_of_row = np.concatenate([f.node_of_robot for f in formations])
-            self._offsets_m = np.concatenate([f.offsets_m for f in formations])
+        rows = self._rows[copy]
+        self._node_of_row[rows] = self._formations[copy].node_of_robot
+        self._offsets_m[rows] = self._formations[copy].offsets_m
         self._step_count[copy] = 0
         return init_sensor_state(cfg.sensors, n, sensor_rng)
 
@@ -412,12 +414,11 @@ class SwarmVectorEnv:
         node, offsets = (self._node_of_row, self._offsets_m) if whole else (self._node_of_row[rows], self._offsets_m[rows])
         if stop - first == 1:
             body = self._worlds[first].read_state()
-            positions, headings, velocities = body.positions_m, body.headings_rad, body.velocities_mps
+            positions, headings = body.positions_m, body.headings_rad
         else:
             bodies = [self._worlds[copy].read_state() for copy in range(first, stop)]
             positions = np.concatenate([b.positions_m for b in bodies])
             headings = np.concatenate([b.headings_rad for b in bodies])
-            velocities = np.concatenate([b.velocities_mps for b in bodies])
         steps = self._step_count[first:stop]
         lockstep = steps.size == 1 or bool((steps == steps[0]).all())
         beacons, own_beacon, active, phase = self._timed(steps * cfg.physics.dt_s, first, stop, lockstep, node)
@@ -451,7 +452,7 @@ class SwarmVectorEnv:
             slot_offsets_m=offsets,
             same_node=same_node,
         )
-        return _Snapshot(positions, headings, velocities, beacons, slots, active, prox, readings, obs)
+        return _Snapshot(positions, headings, beacons, slots, active, prox, readings, obs)
 
     def _timed(
         self, time_s: np.ndarray, first: int, stop: int, lockstep: bool, node: np.ndarray
@@ -589,7 +590,6 @@ def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snaps
     return full._replace(
         positions_m=rows_replaced(full.positions_m, part.positions_m),
         headings_rad=rows_replaced(full.headings_rad, part.headings_rad),
-        velocities_mps=rows_replaced(full.velocities_mps, part.velocities_mps),
         beacons_m=beacons,
         slots_m=rows_replaced(full.slots_m, part.slots_m),
         active=rows_replaced(full.active, part.active),

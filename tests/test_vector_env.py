@@ -63,8 +63,10 @@ def _run_side_by_side(config, seeds, steps, partial_resets=None):
         {"scenario": "dense_20", "noise": False, "max_cycles": 20},
         {"max_cycles": 20, "arena": {"obstacles": (Obstacle(kind="circle", center_xy_m=(1.5, 1.5), radius_m=0.2),)}},
         {"n_robots": 60, "max_cycles": 10},
+        # loose enough that copies terminate on success at different steps, with a bonus
+        {"terminate_on_success": True, "convergence_tol_m": 0.9, "success_bonus": 5.0, "max_cycles": 40},
     ],
-    ids=["kinematic", "moving-bias-teammix", "dynamic", "dense-noiseless", "obstacle", "k-d-tree"],
+    ids=["kinematic", "moving-bias-teammix", "dynamic", "dense-noiseless", "obstacle", "k-d-tree", "success-ends"],
 )
 def test_each_copy_is_the_single_env_bit_for_bit(overrides):
     config = swarm_env.make_config(**overrides)

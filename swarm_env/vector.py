@@ -491,6 +491,8 @@ class SwarmVectorEnv:
 
     def _copy_list(self, copies: Sequence[int] | np.ndarray) -> list[int]:
         values = np.asarray(copies).reshape(-1)
+        if values.size == 0:
+            return []
         if values.dtype == bool:
             raise ValueError("copies must list copy indices, not a boolean mask (use np.flatnonzero(mask))")
         if not np.issubdtype(values.dtype, np.integer) or np.any(values < 0) or np.any(values >= self.n_envs):

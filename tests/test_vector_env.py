@@ -197,6 +197,16 @@ def test_bad_reset_arguments_raise_and_leave_the_state_unchanged(kwargs, pattern
     assert np.array_equal(venv.observations, before)
 
 
+def test_resetting_no_copy_changes_nothing():
+    venv = swarm_env.vector_env(n_envs=2)
+    before = venv.reset(seed=0).copy()
+    venv.step(np.zeros((2, 10, 2)))
+    after_step = venv.observations.copy()
+    assert np.array_equal(venv.reset(copies=[]), after_step) and not np.array_equal(before, after_step)
+    assert np.array_equal(venv.reset(copies=np.flatnonzero([False, False])), after_step)
+    assert venv.step_count.tolist() == [1, 1]
+
+
 def test_the_first_reset_must_start_every_copy():
     with pytest.raises(ValueError, match="first reset must start all 3 copies"):
         swarm_env.vector_env(n_envs=3).reset(copies=[0])

@@ -33,6 +33,22 @@ class Commands:
     turn_rate_radps: np.ndarray
     """(N,) commanded turn rate, rad/s."""
 
+    def rows(self, rows: slice) -> Commands:
+        """The commands of robots ``rows`` (views)."""
+        return Commands(self.normalised[rows], self.speed_mps[rows], self.turn_rate_radps[rows])
+
+    def with_rows(self, rows: slice, part: Commands) -> Commands:
+        """A copy with robots ``rows`` replaced by ``part``."""
+        replaced = []
+        for mine, theirs in zip(
+            (self.normalised, self.speed_mps, self.turn_rate_radps),
+            (part.normalised, part.speed_mps, part.turn_rate_radps),
+        ):
+            values = mine.copy()
+            values[rows] = theirs
+            replaced.append(values)
+        return Commands(*replaced)
+
 
 def commands_from_actions(
     actions: np.ndarray, robot: RobotConfig, active_robot: np.ndarray, inactive_scale: float

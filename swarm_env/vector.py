@@ -188,7 +188,7 @@ class SwarmVectorEnv:
             for copy, state in zip(targets, fresh):
                 rows = self._rows[copy]
                 self._sensor_state.assign_copy(copy, state)
-                self._commands = _assign_rows(self._commands, rows, self._zero_commands(1))
+                self._commands = self._commands.with_rows(rows, self._zero_commands(1))
                 self._snap = _merge(self._snap, self._sense(copy, copy + 1), copy, self.n_robots)
                 slot_distance = self._slot_distance.copy()
                 slot_distance[rows] = metrics.slot_distances(self._snap.positions_m[rows], self._snap.slots_m[rows])
@@ -232,7 +232,7 @@ class SwarmVectorEnv:
             for k in range(cfg.physics.substeps):
                 for copy, rows in enumerate(self._rows):
                     body = worlds[copy].read_state()
-                    commands = _select_rows(self._commands, rows)
+                    commands = self._commands.rows(rows)
                     substep_time_s = self._step_count[copy] * cfg.physics.dt_s + k * cfg.physics.substep_s
                     force, torque = self._drives[copy].wrench(commands, body, substep_time_s)
                     worlds[copy].substep_dynamic(force, torque, body)
@@ -535,24 +535,6 @@ class SwarmVectorEnv:
 def _check_seed(seed: object) -> None:
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
         raise ValueError(f"seed = {seed!r} is invalid: must be a non-negative integer or None")
-
-
-def _select_rows(commands: Commands, rows: slice) -> Commands:
-    return Commands(
-        normalised=commands.normalised[rows],
-        speed_mps=commands.speed_mps[rows],
-        turn_rate_radps=commands.turn_rate_radps[rows],
-    )
-
-
-def _assign_rows(commands: Commands, rows: slice, part: Commands) -> Commands:
-    """A copy of ``commands`` with ``rows`` replaced by ``part``."""
-    merged = {}
-    for name in ("normalised", "speed_mps", "turn_rate_radps"):
-        values = getattr(commands, name).copy()
-        values[rows] = getattr(part, name)
-        merged[name] = values
-    return Commands(**merged)
 
 
 def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snapshot:

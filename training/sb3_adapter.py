@@ -253,10 +253,7 @@ class _CopyGroup:
 def _split_by_copy(value: Any, n_copies: int, n_robots: int) -> list[Any]:
     """A vector-env attribute as one value per copy: commands and (M, ...) arrays are split."""
     if isinstance(value, Commands):
-        return [
-            Commands(*(getattr(value, f)[k * n_robots : (k + 1) * n_robots] for f in ("normalised", "speed_mps", "turn_rate_radps")))
-            for k in range(n_copies)
-        ]
+        return [value.rows(slice(k * n_robots, (k + 1) * n_robots)) for k in range(n_copies)]
     if isinstance(value, np.ndarray) and value.ndim >= 1 and value.shape[0] == n_copies:
         return list(value)
     return [value] * n_copies

@@ -96,7 +96,6 @@ from pettingzoo import ParallelEnv
 
 from .actuation import Commands, DynamicDrive
 from .config import SwarmConfig
-from .scenarios import scenario_config
 from .sensors import Readings
 from .vector import SwarmVectorEnv
 
@@ -118,19 +117,15 @@ class SwarmEnv(ParallelEnv):
     }
 
     def __init__(self, config: SwarmConfig | None = None, render_mode: str | None = None) -> None:
-        if config is None:
-            config = scenario_config()
-        if not isinstance(config, SwarmConfig):
-            raise ValueError(f"config must be a SwarmConfig, got {type(config).__name__}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(
                 f"render_mode = {render_mode!r} is invalid; allowed: None, "
                 + ", ".join(repr(m) for m in self.metadata["render_modes"])
             )
-        self.config = config
+        self._engine = SwarmVectorEnv(config, n_envs=1)  # checks the config (None: the default)
+        self.config = config = self._engine.config
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": config.render.render_fps}
-        self._engine = SwarmVectorEnv(config, n_envs=1)
         n = config.n_robots
         self.possible_agents = [f"robot_{i}" for i in range(n)]
         self.agents: list[str] = []

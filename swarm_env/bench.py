@@ -40,6 +40,21 @@ DEFAULT_VECTOR_ENVS = 16
 _ACTION_POOL = 64
 
 
+def _steps_per_s(step: Callable[[int], None], seconds: float) -> float:
+    """Calls per second of ``step(k)`` over about ``seconds``, after 3 warm-up calls (imports,
+    caches, first allocations); the clock is read every 8 calls."""
+    for k in range(3):
+        step(k)
+    steps, start = 0, time.perf_counter()
+    deadline = start + seconds
+    while True:
+        step(steps)
+        steps += 1
+        if steps % 8 == 0 and time.perf_counter() >= deadline:
+            break
+    return steps / (time.perf_counter() - start)
+
+
 def _time_env(make: Callable[[], Any], seconds: float, seed: int = 0) -> float:
     """Env-steps per second of ``make()`` under random actions, over about ``seconds``."""
     env = make()
@@ -51,20 +66,15 @@ def _time_env(make: Callable[[], Any], seconds: float, seed: int = 0) -> float:
         {a: rng.uniform(s.low, s.high).astype(s.dtype) for a, s in zip(agents, spaces)}
         for _ in range(_ACTION_POOL)
     ]
-    for k in range(3):  # warm-up: imports, caches, first allocations
-        env.step(pool[k])
-    steps, start = 0, time.perf_counter()
-    deadline = start + seconds
-    while True:
+
+    def step(k: int) -> None:
         if not env.agents:
             env.reset()
-        env.step(pool[steps % _ACTION_POOL])
-        steps += 1
-        if steps % 8 == 0 and time.perf_counter() >= deadline:
-            break
-    elapsed = time.perf_counter() - start
+        env.step(pool[k % _ACTION_POOL])
+
+    rate = _steps_per_s(step, seconds)
     env.close()
-    return steps / elapsed
+    return rate
 
 
 def _time_vector_env(n_envs: int, n_robots: int, seconds: float, seed: int = 0) -> float:
@@ -73,19 +83,14 @@ def _time_vector_env(n_envs: int, n_robots: int, seconds: float, seed: int = 0) 
     venv.reset(seed=seed)
     rng = np.random.default_rng(seed)
     pool = rng.uniform(-1.0, 1.0, size=(_ACTION_POOL, n_envs, n_robots, 2)).astype(np.float32)
-    for k in range(3):
-        venv.step(pool[k])
-    steps, start = 0, time.perf_counter()
-    deadline = start + seconds
-    while True:
+
+    def step(k: int) -> None:
         ended = venv.ended
         if ended.any():
             venv.reset(copies=np.flatnonzero(ended))
-        venv.step(pool[steps % _ACTION_POOL])
-        steps += 1
-        if time.perf_counter() >= deadline:
-            break
-    return steps * n_envs / (time.perf_counter() - start)
+        venv.step(pool[k % _ACTION_POOL])
+
+    return n_envs * _steps_per_s(step, seconds)
 
 
 def _mpe2_factory(n_robots: int) -> Callable[[], Any] | None:

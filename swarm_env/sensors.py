@@ -640,8 +640,7 @@ def sense(
     heading = np.asarray(headings_rad, dtype=np.float64)
     nbr = np.asarray(neighbour_idx, dtype=np.intp)
     rows, k = nbr.shape
-    n = state.n_robots
-    n_copies = state.shadowing_db.shape[0] // n
+    n, n_copies = state.n_robots, state.n_copies
     rngs = (rng,) if isinstance(rng, np.random.Generator) else tuple(rng)
     if origin.shape[0] != rows or n * n_copies != rows or len(rngs) != n_copies:
         raise ValueError(

@@ -180,7 +180,8 @@ class SwarmVectorEnv:
                 _check_seed(value)
         fresh = [self._reset_copy(copy, copy_seed) for copy, copy_seed in zip(targets, seeds)]
         if len(targets) == m:
-            self._sensor_state = stack_sensor_states([fresh[targets.index(k)] for k in range(m)])
+            fresh_of_copy = dict(zip(targets, fresh))
+            self._sensor_state = stack_sensor_states([fresh_of_copy[k] for k in range(m)])
             self._commands = self._zero_commands(m)
             self._snap = self._sense(0, m)
             self._slot_distance = metrics.slot_distances(self._snap.positions_m, self._snap.slots_m)

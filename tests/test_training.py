@@ -73,6 +73,7 @@ def test_swarm_train_writes_the_run_folder(run_dir):
     timing = yaml.safe_load((run_dir / "timing.yml").read_text())
     assert timing["agent_steps"] >= 512 and timing["env_steps"] * 4 == timing["agent_steps"]
     assert 0.0 < timing["env_fraction"] < 1.0 and timing["env_steps_per_s"] > 0
+    assert timing["reference_time_s"] == 0.0 and timing["env_and_reference_fraction"] == timing["env_fraction"]
     evaluations = yaml.safe_load((run_dir / "evaluations.yml").read_text())
     assert evaluations["evaluations"][-1]["best"] is True
     policy = yaml.safe_load((run_dir / "policy.yml").read_text())
@@ -226,6 +227,27 @@ def test_residual_mode_adds_the_scaled_policy_to_the_controller():
     venv.step(np.full((4, 2), 0.4, dtype=np.float32))
     (commands,) = venv.get_attr("commands", indices=[0])
     np.testing.assert_allclose(commands.normalised, expected, atol=1e-6)
+
+
+@pytest.mark.parametrize("workers", [0, 1])
+def test_timing_splits_the_reference_controller_from_the_env(workers):
+    plain = SwarmVecEnv(_cfg(), n_copies=2, seed=0, workers=workers)
+    residual = SwarmVecEnv(_cfg(), n_copies=2, seed=0, workers=workers, reference="potential-field", residual_scale=0.2)
+    try:
+        for venv in (plain, residual):
+            venv.reset()
+            for _ in range(5):
+                venv.step(np.zeros((8, 2), dtype=np.float32))
+        for venv in (plain, residual):
+            timing = venv.timing()
+            assert timing["env_steps"] == 10
+            assert timing["env_time_s"] + timing["reference_time_s"] == pytest.approx(timing["call_time_s"])
+            assert timing["env_time_s"] > 0.0
+        assert plain.timing()["reference_time_s"] == 0.0
+        assert 0.0 < residual.timing()["reference_time_s"] < residual.timing()["call_time_s"]
+    finally:
+        plain.close()
+        residual.close()
 
 
 def test_shared_reference_controller_gives_the_data_of_one_per_copy(monkeypatch):

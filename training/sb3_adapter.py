@@ -62,9 +62,11 @@ this process.  With 2 cores one process usually wins: the envs are cheap next to
 
 Timing
 ------
-``env_time_s`` accumulates the wall time spent in ``reset`` and ``step_async`` + ``step_wait``
-(including waiting for workers), ``env_steps`` the number of copy steps; :meth:`timing` reports
-them.
+``call_time_s`` accumulates the wall time spent in ``reset`` and ``step_async`` + ``step_wait``
+(including waiting for workers), ``env_steps`` the number of copy steps.  :meth:`timing` splits
+the call time into the reference controller's share (``reference_time_s``: its calls in residual
+mode, which belong to the policy, not to the simulation; with workers, the slowest worker's) and
+the rest, ``env_time_s``: the env copies and the adapter's bookkeeping.
 """
 
 from __future__ import annotations
@@ -127,6 +129,8 @@ class _CopyGroup:
         self.positions = np.zeros((m, self.n, 2))
         self.shared_controller: Any = None
         self.controllers: list[Any] = []
+        self.reference_time_s = 0.0
+        """Wall time spent in the reference controller's calls, s."""
         if reference is not None:
             self._attach_reference(reference, cfg)
 
@@ -167,11 +171,17 @@ class _CopyGroup:
 
     def reference_actions(self) -> np.ndarray:
         """(copies, N, 2) float64 actions of the reference controller on the current observations."""
+        start = time.perf_counter()
         if self.shared_controller is not None:
             actions = self.shared_controller.act(self.obs.reshape(-1, self.obs.shape[-1]))
         else:
             actions = np.stack([controller.act(obs) for controller, obs in zip(self.controllers, self.obs)])
+        self.reference_time_s += time.perf_counter() - start
         return np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, 2)
+
+    def reference_time(self) -> float:
+        """:attr:`reference_time_s` (a method, so that worker processes can be asked for it)."""
+        return self.reference_time_s
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
         actions = np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, 2)
@@ -386,7 +396,8 @@ class SwarmVecEnv(VecEnv):
             self._remote = True
         self._group_sizes = group_sizes if workers else [n_copies]
         self._pending_actions: np.ndarray | None = None
-        self.env_time_s = 0.0
+        self.call_time_s = 0.0
+        """Wall time inside ``reset``/``step_async``/``step_wait``, s (see :meth:`timing`)."""
         self.env_steps = 0
         self.closed = False
         self._copy_seeds: list[int | None] = copy_seeds(seed, n_copies)
@@ -425,7 +436,7 @@ class SwarmVecEnv(VecEnv):
         self.reset_infos = [{} for _ in range(self.num_envs)]
         self._reset_seeds()
         self._reset_options()
-        self.env_time_s += time.perf_counter() - start
+        self.call_time_s += time.perf_counter() - start
         return np.concatenate(parts)
 
     def step_async(self, actions: np.ndarray) -> None:
@@ -441,7 +452,7 @@ class SwarmVecEnv(VecEnv):
                 offset += rows
         else:
             self._pending_actions = actions
-        self.env_time_s += time.perf_counter() - start
+        self.call_time_s += time.perf_counter() - start
 
     def step_wait(self) -> VecEnvStepReturn:
         start = time.perf_counter()
@@ -453,7 +464,7 @@ class SwarmVecEnv(VecEnv):
             self._pending_actions = None
         out = self._merge(results)
         self.env_steps += self.n_copies
-        self.env_time_s += time.perf_counter() - start
+        self.call_time_s += time.perf_counter() - start
         return out
 
     def expert_step(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]], np.ndarray]:
@@ -470,7 +481,7 @@ class SwarmVecEnv(VecEnv):
         obs, rewards, dones, infos = self._merge([r[:4] for r in results])
         actions = np.concatenate([r[4] for r in results])
         self.env_steps += self.n_copies
-        self.env_time_s += time.perf_counter() - start
+        self.call_time_s += time.perf_counter() - start
         return obs, rewards, dones, infos, actions
 
     @staticmethod
@@ -489,8 +500,19 @@ class SwarmVecEnv(VecEnv):
         self.closed = True
 
     def timing(self) -> dict[str, float]:
-        """Wall time spent inside the envs and the number of copy steps so far."""
-        return {"env_time_s": self.env_time_s, "env_steps": self.env_steps}
+        """Wall times so far, s: ``call_time_s`` inside the VecEnv calls, of which
+        ``reference_time_s`` in the reference controller and ``env_time_s`` in the rest (the
+        env copies and the bookkeeping); and ``env_steps``, the copy steps so far."""
+        if self._remote:
+            reference = max((group.call("reference_time") for group in self._groups), default=0.0)
+        else:
+            reference = self._groups[0].reference_time_s
+        return {
+            "call_time_s": self.call_time_s,
+            "reference_time_s": reference,
+            "env_time_s": self.call_time_s - reference,
+            "env_steps": self.env_steps,
+        }
 
     # -- attribute access: indices are slots, mapped to their copies ---------------------------
 

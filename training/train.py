@@ -53,10 +53,13 @@ budget, then lowest mean end deviation, ties broken by fewer near-misses.
 
 Timing (``timing.yml``, printed at the end)
 -------------------------------------------
-``learn_wall_s`` is the wall time of ``PPO.learn`` (rollouts, updates, callbacks, evaluations);
-``env_time_s`` the time inside the adapter's ``reset``/``step_async``/``step_wait`` during it;
-``env_fraction`` = ``env_time_s / (learn_wall_s - eval_time_s)``: the share of the training loop
-spent in the environment (the evaluations step their own env and are reported apart).
+``learn_wall_s`` is the wall time of ``PPO.learn`` (rollouts, updates, callbacks, evaluations).
+The time inside the adapter's ``reset``/``step_async``/``step_wait`` during it splits into
+``reference_time_s``, the reference controller's calls (residual mode: part of the policy), and
+``env_time_s``, the rest (the env copies and the adapter's bookkeeping).  ``env_fraction`` =
+``env_time_s / (learn_wall_s - eval_time_s)`` is the share of the training loop spent in the
+environment, ``reference_fraction`` the controller's, ``env_and_reference_fraction`` their sum
+(the evaluations step their own env and are reported apart).
 ``env_steps_per_s`` counts steps of one env copy (all N robots), ``agent_steps_per_s`` robot-steps
 (= SB3 timesteps).
 """
@@ -516,12 +519,12 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     callbacks = [TeamMetrics(), evaluator]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())
-    env_time_0, env_steps_0 = venv.env_time_s, venv.env_steps
+    before = venv.timing()
     t_learn = time.perf_counter()
     model.learn(total_timesteps=args.timesteps, callback=callbacks, tb_log_name="ppo", progress_bar=False)
     learn_wall = time.perf_counter() - t_learn
-    env_time = venv.env_time_s - env_time_0
-    env_steps = venv.env_steps - env_steps_0
+    after = venv.timing()
+    env_time, reference_time, env_steps = (after[key] - before[key] for key in ("env_time_s", "reference_time_s", "env_steps"))
 
     model.save(out / "model.zip")
     if vecnorm is not None:
@@ -535,19 +538,24 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         "eval_time_s": round(evaluator.eval_time_s, 3),
         "bc_time_s": bc_info["bc_time_s"] if bc_info else 0.0,
         "env_time_s": round(env_time, 3),
+        "reference_time_s": round(reference_time, 3),
         "env_fraction": round(env_time / loop_s, 4),
+        "reference_fraction": round(reference_time / loop_s, 4),
+        "env_and_reference_fraction": round((env_time + reference_time) / loop_s, 4),
         "env_fraction_of_learn_wall": round(env_time / learn_wall, 4),
         "agent_steps": int(model.num_timesteps),
         "env_steps": int(env_steps),
         "agent_steps_per_s": round(model.num_timesteps / learn_wall, 1),
         "env_steps_per_s": round(env_steps / learn_wall, 1),
         "env_steps_per_s_inside_env": round(env_steps / max(env_time, 1e-9), 1),
+        "env_steps_per_s_inside_env_and_reference": round(env_steps / max(env_time + reference_time, 1e-9), 1),
         "n_copies": n_copies,
         "n_robots": config.n_robots,
         "workers": args.workers,
         "torch_threads": max(1, args.torch_threads),
         "cpu_count": os.cpu_count(),
-        "definitions": "env_fraction = env_time_s / (learn_wall_s - eval_time_s); env_steps = steps of one env copy",
+        "definitions": "env_fraction = env_time_s / (learn_wall_s - eval_time_s); env_time_s excludes "
+        "reference_time_s, the reference controller's calls (residual mode); env_steps = steps of one env copy",
     }
     _write_yaml(out / "timing.yml", timing)
     best = next((r for r in reversed(evaluator.history) if r["best"]), None)
@@ -555,7 +563,8 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         f"{PROG}: {timing['agent_steps']} robot-steps in {timing['learn_wall_s']:.1f} s "
         f"({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} robot-steps/s); "
         f"env share {100 * timing['env_fraction']:.1f} % of the training loop "
-        f"({100 * timing['env_fraction_of_learn_wall']:.1f} % of learn wall), evaluations {timing['eval_time_s']:.1f} s; "
+        f"({100 * timing['env_fraction_of_learn_wall']:.1f} % of learn wall), reference controller "
+        f"{100 * timing['reference_fraction']:.1f} %, evaluations {timing['eval_time_s']:.1f} s; "
         f"wall {timing['wall_time_s']:.1f} s",
         flush=True,
     )

@@ -11,12 +11,16 @@ class ZeroController:
     """Commands nothing: every robot holds still."""
 
     name = "zero"
+    rows_independent = True
 
     def __init__(self, layout: ObsLayout, config: SwarmConfig) -> None:
         self._n = 0
 
     def reset(self, n_robots: int, seed: int | None = None) -> None:
         self._n = n_robots
+
+    def reset_rows(self, rows: slice) -> None:
+        """Nothing to reset: the controller keeps no per-robot state."""
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         return np.zeros((obs.shape[0], 2), dtype=np.float32)

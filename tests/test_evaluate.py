@@ -71,6 +71,34 @@ def test_rollout_is_deterministic_and_seed_dependent():
     assert a.summary.min_separation_m == a.min_separation_t.min()
 
 
+@pytest.mark.parametrize(
+    "scenario, policy, overrides",
+    [
+        ("four_nodes_10", "potential-field", {}),
+        ("dense_20", "leader-follower", {}),
+        ("four_nodes_10", "random", {}),  # rows share a stream: run one by one
+        ("four_nodes_10", "potential-field", {"terminate_on_success": True, "convergence_tol_m": 0.08}),
+        ("moving_four_nodes_10", "potential-field", {"dynamics": "dynamic"}),
+    ],
+)
+def test_batched_episodes_are_the_single_episodes(scenario, policy, overrides):
+    config = swarm_env.make_config(scenario, **overrides)
+    seeds = [0, 1, 5]
+    batched = rollout.run_episodes(config, policy, seeds, max_steps=300)
+    assert [r.seed for r in batched] == seeds
+    for seed, result in zip(seeds, batched):
+        assert result.equals(run_episode(config, policy, seed, max_steps=300))
+    if "terminate_on_success" in overrides:  # copies that end early stop recording there
+        assert len({r.n_steps for r in batched}) > 1, [r.n_steps for r in batched]
+
+
+def test_split_jobs_covers_the_seeds_once_in_order():
+    config = swarm_env.make_config("one_node_4")
+    jobs = ev.split_jobs(config, "zero", 5, 7, workers=3)
+    assert [list(job.seeds) for job in jobs] == [[5, 6], [7, 8], [9, 10, 11]]
+    assert [list(job.seeds) for job in ev.split_jobs(config, "zero", 0, 2, workers=4)] == [[0], [1]]
+
+
 def test_rollout_max_steps_and_frames():
     config = swarm_env.make_config("one_node_4")
     r = run_episode(config, "zero", 0, max_steps=5, record_frames=True)

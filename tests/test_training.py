@@ -108,6 +108,25 @@ def test_loader_is_registered_and_acts(run_dir):
     assert np.array_equal(first, second) and np.all(np.abs(first) <= 1.0)
 
 
+def test_ppo_episodes_batched_in_a_vector_env_are_the_single_episodes(run_dir, tmp_path):
+    from training import rollout
+
+    residual_dir = tmp_path / "residual"
+    shutil.copytree(run_dir, residual_dir, ignore=shutil.ignore_patterns("tb"))
+    args = yaml.safe_load((residual_dir / "args.yml").read_text())
+    args.update(residual=True, reference="potential-field", residual_scale=0.3)
+    (residual_dir / "args.yml").write_text(yaml.safe_dump(args))
+    config = swarm_env.make_config("four_nodes_10", max_cycles=60)
+    env = swarm_env.SwarmEnv(config)
+    for folder in (run_dir, residual_dir):
+        controller = load_policy(str(folder / "model.zip"), env)
+        assert rollout.rows_independent(controller)
+        batched = rollout.record_episodes(config, controller, [0, 1, 2], label="ppo")
+        for seed, result in zip([0, 1, 2], batched):
+            (alone,) = rollout.record_episodes(config, controller, [seed], label="ppo")
+            assert result.equals(alone)
+
+
 def test_layout_mismatch_fails_clearly(run_dir):
     env = swarm_env.parallel_env("one_node_4", n_neighbours=4)
     with pytest.raises(PolicyLayoutError, match=r"n_neighbours 6 \(model\) != 4 \(env\)"):

@@ -62,7 +62,7 @@ import yaml
 from swarm_env import SCENARIOS, SwarmConfig, make_config
 from swarm_env.metrics import EpisodeSummary, censored_convergence, mean_ci95
 
-from .rollout import EpisodeResult, policy_forms, run_episode, validate_policy_spec
+from .rollout import EpisodeResult, policy_forms, run_episode, run_episodes, validate_policy_spec
 
 __all__ = [
     "Job",
@@ -75,6 +75,7 @@ __all__ = [
     "parse_assignment",
     "parse_policy",
     "run_jobs",
+    "split_jobs",
 ]
 
 PROG = "swarm-eval"
@@ -148,16 +149,31 @@ def build_config(scenario: str, overrides: Sequence[tuple[str, Any]] = ()) -> Sw
 
 @dataclass(frozen=True)
 class Job:
-    """One episode to run (picklable: it crosses into worker processes)."""
+    """Episodes to run, from seeds ``seed``, ``seed + 1``, ... (picklable: it crosses into worker
+    processes).  A policy whose rows are independent runs them together in one vector env."""
 
     config: SwarmConfig
     policy: str
     seed: int
     max_steps: int | None = None
+    episodes: int = 1
+    """How many episodes, with consecutive seeds."""
+
+    @property
+    def seeds(self) -> range:
+        return range(self.seed, self.seed + self.episodes)
 
 
-def _run_job(job: Job) -> EpisodeResult:
-    return run_episode(job.config, job.policy, job.seed, max_steps=job.max_steps)
+def split_jobs(config: SwarmConfig, policy: str, seed: int, episodes: int, workers: int, max_steps: int | None = None) -> list[Job]:
+    """Episodes ``seed .. seed + episodes - 1`` of one policy as one job per worker process (or
+    fewer), consecutive seeds each: few large batches keep the vector env's saving."""
+    n_jobs = max(1, min(workers, episodes))
+    bounds = [seed + (episodes * k) // n_jobs for k in range(n_jobs + 1)]
+    return [Job(config, policy, first, max_steps, stop - first) for first, stop in zip(bounds[:-1], bounds[1:])]
+
+
+def _run_job(job: Job) -> list[EpisodeResult]:
+    return run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps)
 
 
 def run_jobs(
@@ -169,7 +185,8 @@ def run_jobs(
     worker: Callable[[Any], Any] = _run_job,
     submit_first: Callable[[Any], bool] | None = None,
 ) -> list[Any]:
-    """Run ``jobs`` and return ``worker(job)`` for each, in job order.
+    """Run ``jobs`` and return ``worker(job)`` for each, in job order (the progress bar counts a
+    job's ``episodes``, 1 if it has none).
 
     ``worker`` (default: the full :class:`EpisodeResult`) must be a module-level function so it
     pickles; it runs in the worker process, so it can shrink what is sent back.  With worker
@@ -184,12 +201,13 @@ def run_jobs(
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers = {workers!r} is invalid: must be an integer >= 1")
     results: list[Any] = [None] * len(jobs)
-    bar = tqdm(total=len(jobs), desc=desc, unit="ep", disable=not progress, file=sys.stderr, dynamic_ncols=True)
+    sizes = [getattr(job, "episodes", 1) for job in jobs]
+    bar = tqdm(total=sum(sizes), desc=desc, unit="ep", disable=not progress, file=sys.stderr, dynamic_ncols=True)
     try:
         if workers == 1 or len(jobs) <= 1:
             for i, job in enumerate(jobs):
                 results[i] = worker(job)
-                bar.update(1)
+                bar.update(sizes[i])
         else:
             with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=get_context("spawn")) as pool:
                 order = range(len(jobs))
@@ -198,7 +216,7 @@ def run_jobs(
                 futures = {pool.submit(worker, jobs[i]): i for i in order}
                 for future in as_completed(futures):
                     results[futures[future]] = future.result()
-                    bar.update(1)
+                    bar.update(sizes[futures[future]])
     finally:
         bar.close()
     return results
@@ -216,8 +234,8 @@ def evaluate(
 ) -> dict[str, list[EpisodeResult]]:
     """Run every entry for ``episodes`` paired seeds ``seed + k``; results by label, in order."""
     configs = {e.label: build_config(scenario, [*overrides, *e.overrides]) for e in entries}
-    jobs = [Job(configs[e.label], e.policy, seed + k) for e in entries for k in range(episodes)]
-    flat = run_jobs(jobs, workers, progress=progress, desc=scenario)
+    jobs = [job for e in entries for job in split_jobs(configs[e.label], e.policy, seed, episodes, workers)]
+    flat = [result for results in run_jobs(jobs, workers, progress=progress, desc=scenario) for result in results]
     return {e.label: flat[i * episodes : (i + 1) * episodes] for i, e in enumerate(entries)}
 
 

@@ -65,9 +65,10 @@ from .evaluate import (
     provenance,
     restricted_median,
     run_jobs,
+    split_jobs,
     to_json_text,
 )
-from .rollout import EpisodeResult, policy_forms, run_episode, validate_policy_spec
+from .rollout import EpisodeResult, policy_forms, run_episodes, validate_policy_spec
 
 __all__ = ["CLAIM_KEYS", "PAPER", "main", "run_paper"]
 
@@ -168,8 +169,8 @@ def _digest(result: EpisodeResult) -> Digest:
     )
 
 
-def _run_digest(job: Job) -> Digest:
-    return _digest(run_episode(job.config, job.policy, job.seed, max_steps=job.max_steps))
+def _run_digests(job: Job) -> list[Digest]:
+    return [_digest(result) for result in run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps)]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -460,8 +461,8 @@ def run_paper(
             keys[(claim, name)] = key
             unique.setdefault(key, len(unique))
     order = sorted(unique, key=lambda k: -k[0].n_robots * k[0].episode.max_cycles)  # long jobs first
-    jobs = [Job(cfg, policy, seed + k) for cfg, policy in order for k in range(episodes)]
-    digests = run_jobs(jobs, workers, progress=progress, desc="paper", worker=_run_digest)
+    jobs = [job for cfg, policy in order for job in split_jobs(cfg, policy, seed, episodes, workers)]
+    digests = [d for chunk in run_jobs(jobs, workers, progress=progress, desc="paper", worker=_run_digests) for d in chunk]
     by_key = {key: digests[i * episodes : (i + 1) * episodes] for i, key in enumerate(order)}
 
     claims: dict[str, Any] = {}

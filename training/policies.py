@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from swarm_env import ObsLayout, SwarmConfig, SwarmEnv, metrics
+from swarm_env import ObsLayout, SwarmConfig, SwarmEnv
 
 __all__ = [
     "POLICY_FILE",
@@ -36,7 +36,6 @@ __all__ = [
     "PolicyLayoutError",
     "layout_record",
     "load_policy",
-    "rollout_summary",
     "stats_path_for",
 ]
 
@@ -108,6 +107,12 @@ class PPOController:
         self.reference = reference
         self.residual_scale = residual_scale
         self.name = name
+
+    @property
+    def rows_independent(self) -> bool:
+        """The MLP acts row by row (with one torch thread, as :func:`load_policy` sets, a batch
+        gives each row's action bit for bit as alone; tested), so this is the reference's."""
+        return self.reference is None or bool(getattr(self.reference, "rows_independent", False))
 
     def reset(self, n_robots: int, seed: int | None = None) -> None:
         if self.reference is not None:
@@ -204,43 +209,6 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
         residual_scale=residual_scale,
         name=f"ppo:{model_path}",
     )
-
-
-def rollout_summary(config: SwarmConfig, controller: Any, seed: int) -> metrics.EpisodeSummary:
-    """One episode of ``controller`` from ``seed``, summarised by the team metrics.
-
-    The same recording and :func:`swarm_env.metrics.summarize_episode` call as the evaluation's
-    ``run_episode``, without keeping the trajectory beyond what the summary needs.
-    """
-    env = SwarmEnv(config)
-    obs, _ = env.reset(seed=seed)
-    agents = env.possible_agents
-    controller.reset(len(agents), seed)
-    positions, slots = [env.positions_m], [env.slots_m]
-    near_miss = collisions = 0
-    min_sep = metrics.min_separation(positions[0])
-    while env.agents:
-        actions = controller.act(np.stack([obs[a] for a in agents]))
-        obs, _, _, _, infos = env.step(dict(zip(agents, actions)))
-        team = infos[agents[0]]
-        near_miss += team["team_near_miss_events"]
-        collisions += team["team_collisions"]
-        min_sep = min(min_sep, team["team_min_separation_m"])
-        positions.append(env.positions_m)
-        slots.append(env.slots_m)
-    summary = metrics.summarize_episode(
-        np.asarray(positions),
-        np.asarray(slots),
-        env.node_of_robot,
-        config.n_nodes,
-        config.physics.dt_s,
-        near_miss_events=near_miss,
-        collisions=collisions,
-        min_separation_m=min_sep,
-        tol_m=config.metrics.convergence_tol_m,
-    )
-    env.close()
-    return summary
 
 
 def _register() -> None:

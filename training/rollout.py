@@ -46,7 +46,7 @@ from __future__ import annotations
 import importlib
 import math
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -55,6 +55,7 @@ from scipy.spatial.distance import pdist
 
 from swarm_env import SwarmConfig, metrics
 from swarm_env.env import SwarmEnv
+from swarm_env.vector import SwarmVectorEnv
 
 __all__ = [
     "LOADER_MODULES",
@@ -63,7 +64,10 @@ __all__ = [
     "PolicyLoader",
     "make_policy",
     "policy_forms",
+    "record_episodes",
+    "rows_independent",
     "run_episode",
+    "run_episodes",
     "validate_policy_spec",
 ]
 
@@ -238,9 +242,18 @@ def _summary_tuple(summary: metrics.EpisodeSummary) -> tuple:
 
 def _sensed_links(env: SwarmEnv) -> np.ndarray:
     """Unique sensed robot pairs (i < j) of the latest readings, as in the renderer."""
-    valid = env.readings.nbr_valid
+    return _unique_links(env.readings.nbr_valid, env.sensed_neighbours)
+
+
+def _sensed_links_of_copy(venv: SwarmVectorEnv, copy: int) -> np.ndarray:
+    """:func:`_sensed_links` of one copy of a vector env (robot indices within the copy)."""
+    n = venv.n_robots
+    return _unique_links(venv.readings.nbr_valid[copy * n : (copy + 1) * n], venv.sensed_neighbours[copy])
+
+
+def _unique_links(valid: np.ndarray, neighbours: np.ndarray) -> np.ndarray:
     rows, cols = np.nonzero(valid)
-    other = env.sensed_neighbours[rows, cols]
+    other = neighbours[rows, cols]
     pairs = np.sort(np.stack([rows, other], axis=1), axis=1)
     if pairs.size == 0:
         return np.zeros((0, 2), dtype=np.int64)
@@ -249,6 +262,56 @@ def _sensed_links(env: SwarmEnv) -> np.ndarray:
 
 def _min_separation(positions_m: np.ndarray) -> float:
     return float(pdist(positions_m).min()) if positions_m.shape[0] > 1 else math.inf
+
+
+def rows_independent(controller: Any) -> bool:
+    """Whether ``controller`` acts on each robot's row alone (no stream shared by the batch), so
+    that one instance can run the robots of several episodes in one call."""
+    return bool(getattr(controller, "rows_independent", False))
+
+
+def run_episodes(
+    config: SwarmConfig, policy_spec: str, seeds: Sequence[int], *, max_steps: int | None = None
+) -> list[EpisodeResult]:
+    """:func:`run_episode` for each of ``seeds``, the same results bit for bit (tested), but for a
+    policy whose rows are independent all episodes are stepped together in one
+    :class:`~swarm_env.SwarmVectorEnv`, one controller call per step for all of them."""
+    _check_max_steps(max_steps)
+    env = SwarmEnv(config)
+    try:
+        controller = make_policy(policy_spec, env)
+        return record_episodes(config, controller, seeds, label=policy_spec, max_steps=max_steps, env=env)
+    finally:
+        env.close()
+
+
+def record_episodes(
+    config: SwarmConfig,
+    controller: Any,
+    seeds: Sequence[int],
+    *,
+    label: str,
+    max_steps: int | None = None,
+    env: SwarmEnv | None = None,
+) -> list[EpisodeResult]:
+    """Episodes of an already built ``controller`` from ``seeds``, recorded as by
+    :func:`run_episode` under the policy name ``label``: batched in one vector env when the
+    controller's rows are independent, else one after the other (in ``env`` if given)."""
+    seeds = [int(seed) for seed in seeds]
+    if len(seeds) > 1 and rows_independent(controller):
+        return _run_batch(SwarmVectorEnv(config, len(seeds)), controller, label, seeds, max_steps)
+    own_env = env is None
+    env = SwarmEnv(config) if env is None else env
+    try:
+        return [_run(env, controller, label, seed, False, max_steps) for seed in seeds]
+    finally:
+        if own_env:
+            env.close()
+
+
+def _check_max_steps(max_steps: int | None) -> None:
+    if max_steps is not None and (isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1):
+        raise ValueError(f"max_steps = {max_steps!r} is invalid: must be an integer >= 1 or None")
 
 
 def run_episode(
@@ -265,8 +328,7 @@ def run_episode(
     the steps actually run).  ``record_frames`` renders every sample with
     ``render_mode="rgb_array"`` (slow; for animations).
     """
-    if max_steps is not None and (isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1):
-        raise ValueError(f"max_steps = {max_steps!r} is invalid: must be an integer >= 1 or None")
+    _check_max_steps(max_steps)
     env = SwarmEnv(config, render_mode="rgb_array" if record_frames else None)
     try:
         controller = make_policy(policy_spec, env)
@@ -318,23 +380,129 @@ def _run(
             frames.append(env.render())
         if not env.agents:  # truncated at max_cycles or terminated on success
             break
-    links_end = _sensed_links(env)
+    return _result(
+        cfg,
+        policy_spec,
+        seed,
+        env.node_of_robot,
+        positions=np.asarray(positions),
+        slots=np.asarray(slots),
+        headings=np.asarray(headings),
+        ghosts=np.asarray(ghosts),
+        commands=np.asarray(commands, dtype=float).reshape(-1, n, 2),
+        active=np.asarray(active, dtype=bool).reshape(-1, cfg.n_nodes),
+        rewards=np.asarray(rewards, dtype=float).reshape(-1, n),
+        near_miss=np.asarray(near_miss, dtype=np.int64),
+        collisions=np.asarray(collisions, dtype=np.int64),
+        min_sep=np.asarray(min_sep, dtype=float),
+        links=(links_start, _sensed_links(env)),
+        frames=frames,
+    )
 
-    positions_t = np.asarray(positions)
-    slots_t = np.asarray(slots)
-    node_of_robot = env.node_of_robot
-    near_miss_t = np.asarray(near_miss, dtype=np.int64)
-    collisions_t = np.asarray(collisions, dtype=np.int64)
-    min_separation_t = np.asarray(min_sep, dtype=float)
+
+def _run_batch(
+    venv: SwarmVectorEnv, controller: Any, label: str, seeds: list[int], max_steps: int | None
+) -> list[EpisodeResult]:
+    """Episode m from ``seeds[m]`` in copy m of ``venv``, all stepped together.
+
+    A copy whose episode ends before the others is restarted (the vector env steps all copies)
+    and its later steps are not recorded; the controller's rows are independent, so this does
+    not touch the other copies' actions.
+    """
+    cfg = venv.config
+    m, n = venv.n_envs, cfg.n_robots
+    horizon = cfg.episode.max_cycles if max_steps is None else min(max_steps, cfg.episode.max_cycles)
+    obs = venv.reset(seed=seeds)
+    controller.reset(m * n)
+    node_of_robot = venv.node_of_robot
+    positions, slots, headings, ghosts = [venv.positions_m], [venv.slots_m], [venv.headings_rad], [venv.ghost_m]
+    min_sep = [np.array([_min_separation(p) for p in positions[0]])]
+    commands, active, rewards, near_miss, collisions = [], [], [], [], []
+    links_start = [_sensed_links_of_copy(venv, k) for k in range(m)]
+    links_end: list[np.ndarray | None] = [None] * m
+    steps = np.full(m, horizon)
+    running = np.ones(m, dtype=bool)
+    for t in range(horizon):
+        actions = np.asarray(controller.act(obs.reshape(m * n, -1)))
+        active.append(venv.active_nodes)
+        obs, reward, terminated, truncated, info = venv.step(actions.reshape(m, n, 2))
+        commands.append(venv.commands.normalised.reshape(m, n, 2).copy())
+        rewards.append(reward)
+        near_miss.append(info["team_near_miss_events"])
+        collisions.append(info["team_collisions"])
+        min_sep.append(info["team_min_separation_m"])
+        positions.append(venv.positions_m)
+        slots.append(venv.slots_m)
+        headings.append(venv.headings_rad)
+        ghosts.append(venv.ghost_m)
+        ended = np.flatnonzero(running & (terminated | truncated))
+        for k in ended.tolist():
+            steps[k] = t + 1
+            links_end[k] = _sensed_links_of_copy(venv, k)
+        running[ended] = False
+        if not running.any() or t + 1 == horizon:
+            break
+        if venv.ended.any():
+            obs = venv.reset(copies=np.flatnonzero(venv.ended))
+    for k in np.flatnonzero(running).tolist():
+        links_end[k] = _sensed_links_of_copy(venv, k)
+
+    def of_copy(samples: list[np.ndarray], k: int, length: int, dtype: Any = None) -> np.ndarray:
+        return np.array([sample[k] for sample in samples[:length]], dtype=dtype)
+
+    results = []
+    for k, seed in enumerate(seeds):
+        t_k = int(steps[k])
+        results.append(_result(
+            cfg,
+            label,
+            seed,
+            node_of_robot[k],
+            positions=of_copy(positions, k, t_k + 1),
+            slots=of_copy(slots, k, t_k + 1),
+            headings=of_copy(headings, k, t_k + 1),
+            ghosts=of_copy(ghosts, k, t_k + 1),
+            commands=of_copy(commands, k, t_k, float).reshape(-1, n, 2),
+            active=of_copy(active, k, t_k, bool).reshape(-1, cfg.n_nodes),
+            rewards=of_copy(rewards, k, t_k, float).reshape(-1, n),
+            near_miss=of_copy(near_miss, k, t_k, np.int64),
+            collisions=of_copy(collisions, k, t_k, np.int64),
+            min_sep=of_copy(min_sep, k, t_k + 1, float),
+            links=(links_start[k], links_end[k]),
+            frames=None,
+        ))
+    return results
+
+
+def _result(
+    cfg: SwarmConfig,
+    policy_spec: str,
+    seed: int,
+    node_of_robot: np.ndarray,
+    *,
+    positions: np.ndarray,
+    slots: np.ndarray,
+    headings: np.ndarray,
+    ghosts: np.ndarray,
+    commands: np.ndarray,
+    active: np.ndarray,
+    rewards: np.ndarray,
+    near_miss: np.ndarray,
+    collisions: np.ndarray,
+    min_sep: np.ndarray,
+    links: tuple[np.ndarray, np.ndarray],
+    frames: list[np.ndarray] | None,
+) -> EpisodeResult:
+    """The recorded arrays of one episode, with its team metrics."""
     summary = metrics.summarize_episode(
-        positions_t,
-        slots_t,
+        positions,
+        slots,
         node_of_robot,
         cfg.n_nodes,
         cfg.physics.dt_s,
-        near_miss_events=int(near_miss_t.sum()),
-        collisions=int(collisions_t.sum()),
-        min_separation_m=float(min_separation_t.min()),
+        near_miss_events=int(near_miss.sum()),
+        collisions=int(collisions.sum()),
+        min_separation_m=float(min_sep.min()),
         tol_m=cfg.metrics.convergence_tol_m,
     )
     return EpisodeResult(
@@ -343,18 +511,18 @@ def _run(
         seed=int(seed),
         dt_s=float(cfg.physics.dt_s),
         node_of_robot=node_of_robot,
-        positions_m=positions_t,
-        slots_m=slots_t,
-        headings_rad=np.asarray(headings),
-        ghost_m=np.asarray(ghosts),
-        commands=np.asarray(commands, dtype=float).reshape(-1, n, 2),
-        active_nodes=np.asarray(active, dtype=bool).reshape(-1, cfg.n_nodes),
-        rewards=np.asarray(rewards, dtype=float).reshape(-1, n),
-        near_miss_t=near_miss_t,
-        collisions_t=collisions_t,
-        min_separation_t=min_separation_t,
-        links_start=links_start,
-        links_end=links_end,
+        positions_m=positions,
+        slots_m=slots,
+        headings_rad=headings,
+        ghost_m=ghosts,
+        commands=commands,
+        active_nodes=active,
+        rewards=rewards,
+        near_miss_t=near_miss,
+        collisions_t=collisions,
+        min_separation_t=min_sep,
+        links_start=links[0],
+        links_end=links[1],
         summary=summary,
         max_speed_mps=float(cfg.robot.max_speed_mps),
         max_turn_rate_radps=float(cfg.robot.max_turn_rate_radps),

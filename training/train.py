@@ -190,7 +190,8 @@ def _callbacks():
     """Callback classes (built here so that importing this module does not import torch)."""
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from .policies import PPOController, rollout_summary
+    from .policies import PPOController
+    from .rollout import record_episodes
     from .sb3_adapter import iter_team_infos
 
     class TqdmProgress(BaseCallback):
@@ -254,11 +255,15 @@ def _callbacks():
             layout = swarm_env.SwarmEnv(self.config).obs_layout
             return make_controller(name, layout, self.config), name
 
+        def _summaries(self, controller: Any, label: str) -> list[Any]:
+            """The team metrics of ``controller`` on the evaluation seeds (stepped together)."""
+            return [r.summary for r in record_episodes(self.config, controller, self.seeds, label=label)]
+
         def _on_training_start(self) -> None:
             start = time.perf_counter()
             controller, name = self._reference()
             if controller is not None:
-                summaries = [rollout_summary(self.config, controller, s) for s in self.seeds]
+                summaries = self._summaries(controller, name)
                 self.budget = {
                     "collisions": float(np.mean([s.collisions for s in summaries])),
                     "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
@@ -290,7 +295,7 @@ def _callbacks():
             if self.residual_scale is not None:
                 reference, _ = self._reference()
             controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale)
-            summaries = [rollout_summary(self.config, controller, s) for s in self.seeds]
+            summaries = self._summaries(controller, "ppo")
             row = {
                 "timesteps": int(self.num_timesteps),
                 "deviation_m": float(np.mean([s.deviation_m for s in summaries])),

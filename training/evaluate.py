@@ -188,7 +188,7 @@ def run_jobs(
     """Run ``jobs`` and return ``worker(job)`` for each, in job order (the progress bar counts a
     job's ``episodes``, 1 if it has none).
 
-    ``worker`` (default: the full :class:`EpisodeResult`) must be a module-level function so it
+    ``worker`` (default: the job's :class:`EpisodeResult` list) must be a module-level function so it
     pickles; it runs in the worker process, so it can shrink what is sent back.  With worker
     processes, jobs for which ``submit_first`` is true are submitted first (long jobs first pack
     the processes better; the results do not change).

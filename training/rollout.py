@@ -5,7 +5,10 @@ a *policy spec* to a controller, seeds both (``env.reset(seed=seed)`` and
 ``controller.reset(n_robots, seed)``), steps until the episode ends (or ``max_steps``) and
 returns an :class:`EpisodeResult`: the whole trajectory as numpy arrays plus the team metrics of
 :func:`swarm_env.metrics.summarize_episode`.  Same config, spec and seed give the same result,
-bit for bit, in any process.
+bit for bit, in any process.  :func:`run_episodes` runs several seeds: for a policy whose robots
+act on their own rows alone (``rows_independent``) it steps them together in one
+:class:`~swarm_env.SwarmVectorEnv`, with one controller call per step for all of them, and gives
+each seed's :func:`run_episode` result, bit for bit (tested).
 
 Policy specs
 ------------

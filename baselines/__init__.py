@@ -11,13 +11,14 @@ from swarm_env import ObsLayout, SwarmConfig
 from .base import Controller, ControllerFactory, act_on_dicts
 from .behavior_based import BehaviorBasedController
 from .leader_follower import LeaderFollowerController
-from .potential_field import PotentialFieldController
+from .potential_field import CautiousPotentialFieldController, PotentialFieldController
 from .trivial import RandomController, ZeroController
 
 REGISTRY: dict[str, ControllerFactory] = {
     "zero": ZeroController,
     "random": RandomController,
     "potential-field": PotentialFieldController,
+    "potential-field-cautious": CautiousPotentialFieldController,
     "behavior-based": BehaviorBasedController,
     "leader-follower": LeaderFollowerController,
 }

@@ -63,6 +63,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from swarm_env import ObsLayout, SwarmConfig
+
 from .base import FrontEndController, steering
 from .perception import (
     FrontEndGains,
@@ -105,6 +107,22 @@ class PotentialFieldGains(FrontEndGains):
     """Heading gain of eq. (9): fraction of the heading error corrected per control period, 1."""
     turn_in_place_rad: float = 0.8
     """Heading error above which the robot turns on the spot, rad."""
+    caution_start_m: float = 0.0
+    """Caution (not in the paper; 0 = off): the cruise speed is scaled down linearly when the
+    nearest tracked neighbour is closer than this, m."""
+    caution_stop_m: float = 0.15
+    """... reaching the floor ``caution_floor`` at this range, m."""
+    caution_floor: float = 0.3
+    """Smallest speed scale of the caution rule, 1."""
+
+    def __post_init__(self) -> None:
+        if self.caution_start_m < 0.0 or (self.caution_start_m > 0.0 and not 0.0 <= self.caution_stop_m < self.caution_start_m):
+            raise ValueError(
+                f"PotentialFieldGains.caution_start_m = {self.caution_start_m!r}, caution_stop_m = "
+                f"{self.caution_stop_m!r}: need caution_start_m = 0 (off) or 0 <= caution_stop_m < caution_start_m"
+            )
+        if not 0.0 <= self.caution_floor <= 1.0:
+            raise ValueError(f"PotentialFieldGains.caution_floor = {self.caution_floor!r}: must be in [0, 1]")
 
 
 
@@ -163,5 +181,22 @@ class PotentialFieldController(FrontEndController):
         actions = self.mapping.actions(heading, drive)
         # Never advance along a blocked heading: turn (on the spot) instead.
         actions[:, 0] = np.where(forward_free, actions[:, 0], 0.0)
+        if g.caution_start_m > 0.0:
+            nearest = np.min(np.where(obstacles.valid, obstacles.range_m, np.inf), axis=1, initial=np.inf)
+            span = g.caution_start_m - g.caution_stop_m
+            scale = clamp((nearest - g.caution_stop_m) / span, g.caution_floor, 1.0)
+            actions[:, 0] = (actions[:, 0] * scale).astype(np.float32)
         self.last = {"force": force, "desired": desired, "heading": heading, "forward_free": forward_free, "parked": parked, "slot": slot}
         return actions
+
+
+class CautiousPotentialFieldController(PotentialFieldController):
+    """``potential-field-cautious``: the paper's controller slowed near neighbours (not in the
+    paper): from 0.35 m down to 0.15 m of the nearest tracked neighbour the cruise speed falls
+    linearly to 30 %.  It trades deviation for fewer contacts, a safer reference for residual
+    learning; the three values were set before any evaluation of it."""
+
+    name = "potential-field-cautious"
+
+    def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: PotentialFieldGains | None = None) -> None:
+        super().__init__(layout, config, gains if gains is not None else PotentialFieldGains(caution_start_m=0.35))

@@ -65,6 +65,35 @@ def _env_batches(scenario: str = "four_nodes_10", steps: int = 25, seed: int = 5
 # ----------------------------------------------------------------------------------------------
 
 
+def test_cautious_variant_only_slows_the_paper_controller_near_neighbours():
+    env, batches = _env_batches("dense_20", steps=60)
+    plain = make_controller("potential-field", env.obs_layout, env.config)
+    cautious = make_controller("potential-field-cautious", env.obs_layout, env.config)
+    assert cautious.name == "potential-field-cautious" and cautious.gains.caution_start_m == 0.35
+    plain.reset(env.num_agents_total)
+    cautious.reset(env.num_agents_total)
+    slowed = 0
+    for batch in batches:
+        a, b = plain.act(batch), cautious.act(batch)
+        assert np.array_equal(a[:, 1], b[:, 1])  # same state, same turn commands
+        assert np.all(b[:, 0] <= a[:, 0]) and np.all(b[:, 0] >= 0.3 * a[:, 0] - 1e-7)
+        slowed += int(np.sum(b[:, 0] < a[:, 0]))
+    assert slowed > 0
+
+
+@pytest.mark.parametrize(
+    "fields, match",
+    [
+        ({"caution_start_m": -0.1}, "caution_start_m"),
+        ({"caution_start_m": 0.2, "caution_stop_m": 0.3}, "caution_stop_m < caution_start_m"),
+        ({"caution_floor": 1.5}, "caution_floor"),
+    ],
+)
+def test_caution_gains_are_validated(fields, match):
+    with pytest.raises(ValueError, match=match):
+        PotentialFieldGains(**fields)
+
+
 def test_registry_lists_the_scripted_controllers():
     assert set(SCRIPTED) | {"zero", "random"} <= set(REGISTRY)
     env = swarm_env.parallel_env("one_node_4")

@@ -321,6 +321,13 @@ def test_hyperparams_merge_and_reject_unknown_keys(tmp_path):
         train_cli.load_hyperparams(bad, "one_node_4")
 
 
+def test_unknown_budget_controller_fails_before_training(tmp_path):
+    with pytest.raises(SystemExit, match="eval.budget_from = 'nowhere' is not in baselines.REGISTRY"):
+        train_cli.main(["--scenario", "one_node_4", "--algo", "ppo", "--timesteps", "64", "--out", str(tmp_path / "run"),
+                        "--hp", "eval.budget_from=nowhere", "--no-progress"])
+    assert not (tmp_path / "run" / "model.zip").exists()
+
+
 def test_behaviour_cloning_fits_the_reference():
     from stable_baselines3.common.vec_env import VecNormalize
 

@@ -42,8 +42,9 @@ Every ``eval.freq_timesteps`` and once at the end, the policy (deterministic act
 normalisation statistics) runs ``eval.episodes`` full episodes on a separate env from seeds
 ``eval.seed + k`` (kept apart from ``swarm-eval``'s seeds 0..19) and the team metrics of
 ``swarm_env.metrics`` (end deviation, near-miss events, collisions, distance) go to TensorBoard
-under ``eval/``.  The reference controller is evaluated once on the same seeds at the start; its
-mean near-miss and collision counts are the safety budget, and 1.2 x its mean distance travelled
+under ``eval/``.  The budget controller (``eval.budget_from``; by default the reference
+controller) is evaluated once on the same seeds at the start; its mean near-miss and collision
+counts are the safety budget, and 1.2 x its mean distance travelled
 the distance budget (the goals of the comparison).  A checkpoint becomes the best when its key
 ``(excess, distance_excess, deviation, near_misses)`` is lexicographically smaller than the best
 one's, where ``excess = max(0, collisions - ref_collisions) + max(0, near_misses -
@@ -237,6 +238,7 @@ def _callbacks():
             self.freq = int(hp["eval"]["freq_timesteps"])
             self.seeds = [int(hp["eval"]["seed"]) + k for k in range(int(hp["eval"]["episodes"]))]
             self.reference = reference
+            self.budget_from = hp["eval"].get("budget_from") or reference
             self.residual_scale = residual_scale
             self.vecnorm = vecnorm
             self.last_eval = 0
@@ -246,10 +248,10 @@ def _callbacks():
             self.budget = {"collisions": 0.0, "near_miss_events": 0.0, "distance_travelled_m": math.inf,
                            "source": "none (no reference controller)"}
 
-        def _reference(self):
+        def _controller(self, name: str | None):
             from baselines import REGISTRY, make_controller
 
-            name = self.reference or "potential-field"
+            name = name or "potential-field"
             if name not in REGISTRY:
                 return None, name
             layout = swarm_env.SwarmEnv(self.config).obs_layout
@@ -261,7 +263,7 @@ def _callbacks():
 
         def _on_training_start(self) -> None:
             start = time.perf_counter()
-            controller, name = self._reference()
+            controller, name = self._controller(self.budget_from)
             if controller is not None:
                 summaries = self._summaries(controller, name)
                 self.budget = {
@@ -293,7 +295,7 @@ def _callbacks():
                          float(self.vecnorm.clip_obs), float(self.vecnorm.epsilon))
             reference = None
             if self.residual_scale is not None:
-                reference, _ = self._reference()
+                reference, _ = self._controller(self.reference)
             controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale)
             summaries = self._summaries(controller, "ppo")
             row = {
@@ -466,6 +468,15 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             raise SystemExit(
                 f"{PROG}: reference controller {reference!r} is not in baselines.REGISTRY "
                 f"(have: {', '.join(sorted(REGISTRY))}); --residual and --bc-steps need it"
+            )
+    budget_from = hp["eval"].get("budget_from")
+    if budget_from is not None:
+        from baselines import REGISTRY
+
+        if budget_from not in REGISTRY:
+            raise SystemExit(
+                f"{PROG}: eval.budget_from = {budget_from!r} is not in baselines.REGISTRY "
+                f"(have: {', '.join(sorted(REGISTRY))}, or null for the reference controller)"
             )
 
     # -- records written before training, so a crashed run still says what it was --------------

@@ -45,6 +45,7 @@ default:
     freq_timesteps: 200000   # team evaluation every this many timesteps (and at the end)
     episodes: 3
     seed: 100000             # eval seeds seed, seed+1, ...: apart from swarm-eval's 0..19
+    budget_from: null        # controller whose safety counts and distance set the checkpoint budget (null: the reference)
 
 one_node_4:
   ppo:

@@ -58,6 +58,16 @@ def run_dir(tmp_path_factory) -> Path:
     return out
 
 
+def _as_residual_run(run_dir: Path, tmp_path: Path, reference: str, scale: float) -> Path:
+    """A copy of the tiny run folder whose args.yml says it learned a residual on ``reference``."""
+    residual_dir = tmp_path / "residual"
+    shutil.copytree(run_dir, residual_dir, ignore=shutil.ignore_patterns("tb"))
+    args = yaml.safe_load((residual_dir / "args.yml").read_text())
+    args.update(residual=True, reference=reference, residual_scale=scale)
+    (residual_dir / "args.yml").write_text(yaml.safe_dump(args))
+    return residual_dir
+
+
 def test_swarm_train_writes_the_run_folder(run_dir):
     for name in ("config.yml", "args.yml", "command.txt", "hyperparams.yml", "policy.yml", "model.zip",
                  "best_model.zip", "vecnormalize.pkl", "best_vecnormalize.pkl", "timing.yml", "evaluations.yml"):
@@ -111,11 +121,7 @@ def test_loader_is_registered_and_acts(run_dir):
 def test_ppo_episodes_batched_in_a_vector_env_are_the_single_episodes(run_dir, tmp_path):
     from training import rollout
 
-    residual_dir = tmp_path / "residual"
-    shutil.copytree(run_dir, residual_dir, ignore=shutil.ignore_patterns("tb"))
-    args = yaml.safe_load((residual_dir / "args.yml").read_text())
-    args.update(residual=True, reference="potential-field", residual_scale=0.3)
-    (residual_dir / "args.yml").write_text(yaml.safe_dump(args))
+    residual_dir = _as_residual_run(run_dir, tmp_path, "potential-field", 0.3)
     config = swarm_env.make_config("four_nodes_10", max_cycles=60)
     env = swarm_env.SwarmEnv(config)
     for folder in (run_dir, residual_dir):
@@ -345,11 +351,7 @@ def test_behaviour_cloning_fits_the_reference():
 
 
 def test_residual_run_folder_loads_as_controller_plus_scaled_policy(run_dir, tmp_path):
-    residual_dir = tmp_path / "residual"
-    shutil.copytree(run_dir, residual_dir, ignore=shutil.ignore_patterns("tb"))
-    args = yaml.safe_load((residual_dir / "args.yml").read_text())
-    args.update(residual=True, reference="zero", residual_scale=0.5)
-    (residual_dir / "args.yml").write_text(yaml.safe_dump(args))
+    residual_dir = _as_residual_run(run_dir, tmp_path, "zero", 0.5)
     env = swarm_env.parallel_env("one_node_4")
     obs, _ = env.reset(seed=0)
     batch = np.stack([obs[a] for a in env.agents])

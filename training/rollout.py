@@ -355,12 +355,9 @@ def _run(
     controller.reset(n, seed)
     agents = env.possible_agents
 
-    positions = [env.positions_m]
-    slots = [env.slots_m]
-    headings = [env.headings_rad]
-    ghosts = [env.ghost_m]
-    min_sep = [_min_separation(positions[0])]
-    commands, active, rewards, near_miss, collisions = [], [], [], [], []
+    states = [_state(env)]
+    separation_0 = _min_separation(env.positions_m)
+    commands, active, rewards, teams = [], [], [], []
     links_start = _sensed_links(env)
     frames = [env.render()] if record_frames else None
 
@@ -371,36 +368,43 @@ def _run(
         obs, reward, terminations, truncations, infos = env.step(dict(zip(agents, actions)))
         commands.append(env.commands.normalised.copy())
         rewards.append([reward[a] for a in agents])
-        team = infos[agents[0]]
-        near_miss.append(team["team_near_miss_events"])
-        collisions.append(team["team_collisions"])
-        min_sep.append(team["team_min_separation_m"])
-        positions.append(env.positions_m)
-        slots.append(env.slots_m)
-        headings.append(env.headings_rad)
-        ghosts.append(env.ghost_m)
+        teams.append(_team(infos[agents[0]]))
+        states.append(_state(env))
         if frames is not None:
             frames.append(env.render())
         if not env.agents:  # truncated at max_cycles or terminated on success
             break
+    positions, slots, headings, ghosts = (np.asarray(samples) for samples in zip(*states))
+    near_miss, collisions, min_sep = zip(*teams)
     return _result(
         cfg,
         policy_spec,
         seed,
         env.node_of_robot,
-        positions=np.asarray(positions),
-        slots=np.asarray(slots),
-        headings=np.asarray(headings),
-        ghosts=np.asarray(ghosts),
+        positions=positions,
+        slots=slots,
+        headings=headings,
+        ghosts=ghosts,
         commands=np.asarray(commands, dtype=float).reshape(-1, n, 2),
         active=np.asarray(active, dtype=bool).reshape(-1, cfg.n_nodes),
         rewards=np.asarray(rewards, dtype=float).reshape(-1, n),
         near_miss=np.asarray(near_miss, dtype=np.int64),
         collisions=np.asarray(collisions, dtype=np.int64),
-        min_sep=np.asarray(min_sep, dtype=float),
+        min_sep=np.asarray([separation_0, *min_sep], dtype=float),
         links=(links_start, _sensed_links(env)),
         frames=frames,
     )
+
+
+def _state(env: SwarmEnv | SwarmVectorEnv) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The recorded state of a sample: positions, slots, headings, ghost nodes (with a leading
+    copy axis for a vector env)."""
+    return env.positions_m, env.slots_m, env.headings_rad, env.ghost_m
+
+
+def _team(info: dict[str, Any]) -> tuple[Any, Any, Any]:
+    """A step's team events from an env info: near-misses, collisions begun, min separation."""
+    return info["team_near_miss_events"], info["team_collisions"], info["team_min_separation_m"]
 
 
 def _run_batch(
@@ -418,9 +422,9 @@ def _run_batch(
     obs = venv.reset(seed=seeds)
     controller.reset(m * n)
     node_of_robot = venv.node_of_robot
-    positions, slots, headings, ghosts = [venv.positions_m], [venv.slots_m], [venv.headings_rad], [venv.ghost_m]
-    min_sep = [np.array([_min_separation(p) for p in positions[0]])]
-    commands, active, rewards, near_miss, collisions = [], [], [], [], []
+    states = [_state(venv)]
+    separation_0 = np.array([_min_separation(p) for p in venv.positions_m])
+    commands, active, rewards, teams = [], [], [], []
     links_start = [_sensed_links_of_copy(venv, k) for k in range(m)]
     links_end: list[np.ndarray | None] = [None] * m
     steps = np.full(m, horizon)
@@ -431,13 +435,8 @@ def _run_batch(
         obs, reward, terminated, truncated, info = venv.step(actions.reshape(m, n, 2))
         commands.append(venv.commands.normalised.reshape(m, n, 2).copy())
         rewards.append(reward)
-        near_miss.append(info["team_near_miss_events"])
-        collisions.append(info["team_collisions"])
-        min_sep.append(info["team_min_separation_m"])
-        positions.append(venv.positions_m)
-        slots.append(venv.slots_m)
-        headings.append(venv.headings_rad)
-        ghosts.append(venv.ghost_m)
+        teams.append(_team(info))
+        states.append(_state(venv))
         ended = np.flatnonzero(running & (terminated | truncated))
         for k in ended.tolist():
             steps[k] = t + 1
@@ -449,6 +448,9 @@ def _run_batch(
             obs = venv.reset(copies=np.flatnonzero(venv.ended))
     for k in np.flatnonzero(running).tolist():
         links_end[k] = _sensed_links_of_copy(venv, k)
+    positions, slots, headings, ghosts = zip(*states)
+    near_miss, collisions, min_sep = zip(*teams)
+    min_sep = (separation_0, *min_sep)
 
     def of_copy(samples: list[np.ndarray], k: int, length: int, dtype: Any = None) -> np.ndarray:
         return np.array([sample[k] for sample in samples[:length]], dtype=dtype)

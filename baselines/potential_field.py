@@ -37,6 +37,10 @@ collision avoidance         a heading is blocked if driving ``lookahead_m`` alon
                             current heading is blocked (it turns on the spot)
 ==========================  =====================================================================
 
+Not in the paper: with ``caution_start_m > 0`` (the ``potential-field-cautious`` variant) the
+forward speed is also scaled down, to ``caution_floor`` at ``caution_stop_m``, while the nearest
+tracked neighbour is closer than ``caution_start_m``.  It is off in ``potential-field``.
+
 With the env's ``activation="alternating"`` this is the paper's method; with
 ``activation="simultaneous"`` and the same gains it is the paper's "without alternating
 activation" baseline.  The controller never reads the schedule (the env scales inactive robots'

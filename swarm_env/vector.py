@@ -310,7 +310,7 @@ class SwarmVectorEnv:
     @property
     def positions_m(self) -> np.ndarray:
         """(M, N, 2) true robot positions, m."""
-        return self._require_snapshot().positions_m.reshape(self.n_envs, self.n_robots, 2).copy()
+        return self._by_copy(self._require_snapshot().positions_m)
 
     @property
     def headings_rad(self) -> np.ndarray:
@@ -320,13 +320,13 @@ class SwarmVectorEnv:
     @property
     def slots_m(self) -> np.ndarray:
         """(M, N, 2) each robot's current target slot, m."""
-        return self._require_snapshot().slots_m.reshape(self.n_envs, self.n_robots, 2).copy()
+        return self._by_copy(self._require_snapshot().slots_m)
 
     @property
     def slot_distance_m(self) -> np.ndarray:
         """(M, N) each robot's distance to its slot, m."""
         self._require_snapshot()
-        return self._slot_distance.reshape(self.n_envs, self.n_robots).copy()
+        return self._by_copy(self._slot_distance)
 
     @property
     def ghost_m(self) -> np.ndarray:
@@ -337,7 +337,7 @@ class SwarmVectorEnv:
     def node_of_robot(self) -> np.ndarray:
         """(M, N) node index of each robot."""
         self._require_snapshot()
-        return self._node_of_row.reshape(self.n_envs, self.n_robots).copy()
+        return self._by_copy(self._node_of_row)
 
     @property
     def active_nodes(self) -> np.ndarray:
@@ -367,6 +367,10 @@ class SwarmVectorEnv:
         return self._commands
 
     # -- internals -------------------------------------------------------------------------
+
+    def _by_copy(self, rows: np.ndarray) -> np.ndarray:
+        """Values with one row per robot (rows copy by copy) as a fresh (M, N, ...) array."""
+        return rows.reshape(self.n_envs, self.n_robots, *rows.shape[1:]).copy()
 
     def _reset_copy(self, copy: int, seed: int | None) -> SensorState:
         """Rebuild copy ``copy``'s world, formation, drive and generators, as one env's reset

@@ -87,6 +87,8 @@ from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
 from swarm_env.actuation import Commands
 from swarm_env.vector import copy_seeds
 
+from .rollout import rows_independent
+
 __all__ = ["SwarmVecEnv", "SuperSuitFixes", "copy_seeds", "make_supersuit_vec_env"]
 
 FINAL_WINDOW_S = 1.0
@@ -139,7 +141,7 @@ class _CopyGroup:
 
         layout = self.venv.obs_layout
         first = make_controller(reference, layout, config)
-        if getattr(first, "rows_independent", False):
+        if rows_independent(first):
             first.reset(self.n_copies * self.n)
             self.shared_controller = first
         else:

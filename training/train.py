@@ -439,6 +439,14 @@ def behaviour_clone(model: Any, vecnorm: Any, config: SwarmConfig, n_copies: int
 # ------------------------------------------------------------------------------------------------
 
 
+def _require_registered(name: str, what: str, hint: str) -> None:
+    """Stop with a message listing the valid controllers unless ``name`` is in the registry."""
+    from baselines import REGISTRY
+
+    if name not in REGISTRY:
+        raise SystemExit(f"{PROG}: {what} is not in baselines.REGISTRY (have: {', '.join(sorted(REGISTRY))}); {hint}")
+
+
 def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     t_start = time.perf_counter()
     import torch as th
@@ -462,22 +470,10 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if args.residual and args.bc_steps:
         raise SystemExit(f"{PROG}: --bc-steps with --residual is pointless: the residual starts at zero already")
     if args.residual or args.bc_steps:
-        from baselines import REGISTRY
-
-        if reference not in REGISTRY:
-            raise SystemExit(
-                f"{PROG}: reference controller {reference!r} is not in baselines.REGISTRY "
-                f"(have: {', '.join(sorted(REGISTRY))}); --residual and --bc-steps need it"
-            )
+        _require_registered(reference, f"reference controller {reference!r}", "--residual and --bc-steps need it")
     budget_from = hp["eval"].get("budget_from")
     if budget_from is not None:
-        from baselines import REGISTRY
-
-        if budget_from not in REGISTRY:
-            raise SystemExit(
-                f"{PROG}: eval.budget_from = {budget_from!r} is not in baselines.REGISTRY "
-                f"(have: {', '.join(sorted(REGISTRY))}, or null for the reference controller)"
-            )
+        _require_registered(budget_from, f"eval.budget_from = {budget_from!r}", "or null for the reference controller")
 
     # -- records written before training, so a crashed run still says what it was --------------
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides)}

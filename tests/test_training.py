@@ -207,6 +207,67 @@ def test_worker_processes_give_the_same_data():
         remote.close()
 
 
+def _mixed_configs():
+    return [_cfg("one_node_4", max_cycles=9), _cfg("four_nodes_10", max_cycles=7), _cfg("four_nodes_10", n_robots=6, max_cycles=7)]
+
+
+def _steps(venv, actions_per_step):
+    data = [venv.reset()]
+    for actions in actions_per_step:
+        data += venv.step(actions)[:3]
+    return data
+
+
+def test_mixed_configs_slot_their_copies_in_order_bit_for_bit():
+    # Copies are dealt out over the configs in order (5 copies over 3 configs: 2, 2, 1), and every
+    # copy gives the data of a one-config adapter over the same copy seed, across episode ends.
+    configs = _mixed_configs()
+    venv = SwarmVecEnv(configs, n_copies=5, seed=11)
+    assert venv.copy_config == (0, 0, 1, 1, 2)
+    assert venv.copy_n_robots == (4, 4, 10, 10, 6)
+    assert venv.num_envs == 34
+    seeds = copy_seeds(11, 5)
+    assert venv.seed(11)[:8] == [seeds[0]] * 4 + [seeds[1]] * 4
+    rng = np.random.default_rng(3)
+    actions = [rng.uniform(-1, 1, (34, 2)).astype(np.float32) for _ in range(12)]
+    mixed = _steps(venv, actions)
+    offset = 0
+    for config_index, copies in ((0, [0, 1]), (1, [2, 3]), (2, [4])):
+        rows = sum(venv.copy_n_robots[k] for k in copies)
+        alone = SwarmVecEnv(configs[config_index], n_copies=len(copies))
+        alone._pending_seeds = [seeds[k] for k in copies]
+        single = _steps(alone, [a[offset : offset + rows] for a in actions])
+        for x, y in zip(mixed, single):
+            assert np.array_equal(np.asarray(x)[offset : offset + rows], y)
+        offset += rows
+    assert offset == venv.num_envs
+    # attribute access maps slots to their copies across the configs
+    assert venv.get_attr("n_robots", indices=[0, 8, 33]) == [4, 10, 6]
+
+
+def test_mixed_configs_in_worker_processes_give_the_same_data():
+    configs = _mixed_configs()
+    rng = np.random.default_rng(4)
+    actions = [rng.uniform(-1, 1, (34, 2)).astype(np.float32) for _ in range(10)]
+    local = _steps(SwarmVecEnv(configs, 5, seed=2, reference="potential-field", residual_scale=0.2), actions)
+    remote_env = SwarmVecEnv(configs, 5, seed=2, reference="potential-field", residual_scale=0.2, workers=2)
+    try:
+        remote = _steps(remote_env, actions)  # worker 0 holds copies 0-2 (two configs), worker 1 copies 3-4
+        for x, y in zip(local, remote):
+            assert np.array_equal(x, y)
+    finally:
+        remote_env.close()
+
+
+def test_mixed_configs_need_one_layout_and_a_copy_each():
+    with pytest.raises(ValueError, match="one policy needs one layout"):
+        SwarmVecEnv([_cfg(), _cfg(n_neighbours=4)], n_copies=2)
+    with pytest.raises(ValueError, match="number of configs"):
+        SwarmVecEnv(_mixed_configs(), n_copies=2)
+    with pytest.raises(ValueError, match="sequence of them"):
+        SwarmVecEnv([], n_copies=2)
+
+
 def test_time_limit_sets_truncation_and_terminal_observation():
     venv = SwarmVecEnv(_cfg(max_cycles=5), n_copies=2, seed=0)
     venv.reset()
@@ -287,7 +348,7 @@ def test_shared_reference_controller_gives_the_data_of_one_per_copy(monkeypatch)
         rng = np.random.default_rng(1)
         for _ in range(16):
             data += venv.step(rng.uniform(-1, 1, (venv.num_envs, 2)).astype(np.float32))[:3]
-        return venv._groups[0].shared_controller, data
+        return venv._groups[0].groups[0].shared_controller, data
 
     shared, shared_data = run()
     monkeypatch.setattr(PotentialFieldController, "rows_independent", False)
@@ -334,6 +395,45 @@ def test_unknown_budget_controller_fails_before_training(tmp_path):
     assert not (tmp_path / "run" / "model.zip").exists()
 
 
+def test_mix_trains_on_every_config_and_scores_each_against_its_budget(tmp_path):
+    out = tmp_path / "mixed"
+    train_cli.main(["--scenario", "one_node_4", "--mix", "four_nodes_10:6", "--algo", "ppo", "--timesteps", "256",
+                    "--n-envs", "3", "--out", str(out), "--set", "max_cycles=20", "--hp", "ppo.n_steps=16",
+                    "--hp", "ppo.batch_size=56", "--hp", "eval.episodes=1", "--residual", "--no-progress", "--no-tb"])
+    mix = yaml.safe_load((out / "mix.yml").read_text())
+    assert [(m["label"], m["copies"]) for m in mix] == [("one_node_4:4", 2), ("four_nodes_10:6", 1)]
+    assert swarm_env.SwarmConfig.from_dict(mix[1]["config"]).n_robots == 6
+    assert yaml.safe_load((out / "timing.yml").read_text())["robots_per_copy"] == [4, 4, 6]
+    assert yaml.safe_load((out / "policy.yml").read_text())["also_trained_on"] == ["four_nodes_10:6"]
+    log = yaml.safe_load((out / "evaluations.yml").read_text())
+    assert set(log["budget"]) == {"one_node_4:4", "four_nodes_10:6"}
+    for row in log["evaluations"]:
+        per_config = row["per_config"]
+        assert row["deviation_m"] == pytest.approx(np.mean([r["deviation_m"] for r in per_config.values()]))
+        assert row["excess_safety_events"] == pytest.approx(sum(r["excess_safety_events"] for r in per_config.values()))
+    # the model runs on either config
+    for scenario, n in (("one_node_4", None), ("four_nodes_10", 6)):
+        env = swarm_env.parallel_env(scenario, n_robots=n)
+        obs, _ = env.reset(seed=0)
+        assert load_policy(str(out / "best_model.zip"), env).act(np.stack(list(obs.values()))).shape == (env.num_agents, 2)
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--mix", "nowhere"], "unknown scenario 'nowhere'"),
+        (["--mix", "square_10:0"], "N_ROBOTS must be an integer >= 1"),
+        (["--mix", "one_node_4"], "one_node_4:4 listed twice"),
+        (["--mix", "square_10", "--mix", "dense_20", "--n-envs", "2"], "fewer than the 3 configs"),
+    ],
+)
+def test_mix_rejects_bad_entries_before_training(tmp_path, capsys, extra, message):
+    with pytest.raises(SystemExit):
+        train_cli.main(["--scenario", "one_node_4", "--timesteps", "64", "--out", str(tmp_path / "run"), *extra])
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "run").exists()
+
+
 def test_behaviour_cloning_fits_the_reference():
     from stable_baselines3.common.vec_env import VecNormalize
 
@@ -344,7 +444,7 @@ def test_behaviour_cloning_fits_the_reference():
     hp = train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4")
     venv = VecNormalize(SwarmVecEnv(cfg, n_copies=2), norm_reward=False)
     model = PPO("MlpPolicy", venv, seed=0, **TINY_PPO)
-    info = train_cli.behaviour_clone(model, venv, cfg, 2, reference, 60, hp, seed=0)
+    info = train_cli.behaviour_clone(model, venv, [cfg], 2, reference, 60, hp, seed=0)
     assert info["samples"] == 2 * 25 * 4
     assert info["action_mse_last"] < info["action_mse_first"]
     assert np.allclose(model.policy.log_std.detach().numpy(), hp["bc"]["log_std_init"])

@@ -14,6 +14,16 @@ Slot ``k * N + i`` is robot ``i`` of copy ``k``; observations are ``(M * N, obs_
 float32, actions ``(M * N, 2)``.  ``get_attr`` reads the vector env's attribute for each copy
 (the commands and arrays with a leading copy axis are split by copy).
 
+Mixed configs
+-------------
+``SwarmVecEnv([config_a, config_b, ...], n_copies=M)`` trains one policy on several scenarios or
+robot counts at once: the copies are dealt out over the configs in order, as evenly as
+``np.array_split`` deals them (``copy_config[k]`` is copy ``k``'s config, ``copy_n_robots[k]``
+its robot count), and the slots of copy ``k`` follow those of copies ``0 .. k-1``, so
+``num_envs = sum(copy_n_robots)``.  Each config's copies step in their own vector env, exactly
+as in a one-config adapter with the same copy seeds (tested).  The configs must give the same
+observation layout (the same ``n_neighbours``); the observation space is the first config's.
+
 Seeding
 -------
 ``seed(s)`` (called by ``PPO(..., seed=s)``) or the constructor's ``seed`` gives copy ``k`` the
@@ -262,6 +272,68 @@ class _CopyGroup:
         pass
 
 
+class _GroupChain:
+    """The copy groups of one process, one per config of a mixed run, stepped one after the
+    other and answering as one group (slots and copies in order)."""
+
+    def __init__(
+        self,
+        parts: Sequence[tuple[dict[str, Any], int]],
+        reference: str | None,
+        residual_scale: float | None,
+        full_infos: bool,
+    ) -> None:
+        self.groups = [_CopyGroup(config, size, reference, residual_scale, full_infos) for config, size in parts]
+        self.sizes = [group.n_copies for group in self.groups]
+        self.rows = np.cumsum([0] + [group.n_copies * group.n for group in self.groups])
+
+    def _each(self, method: str, per_group: Sequence[Any] | None = None) -> list[Any]:
+        if per_group is None:
+            return [getattr(group, method)() for group in self.groups]
+        return [getattr(group, method)(data) for group, data in zip(self.groups, per_group)]
+
+    def reset(self, seeds: Sequence[int | None]) -> np.ndarray:
+        bounds = np.cumsum([0, *self.sizes])
+        parts = self._each("reset", [list(seeds)[a:b] for a, b in zip(bounds[:-1], bounds[1:])])
+        return parts[0] if len(parts) == 1 else np.concatenate(parts)
+
+    def step(self, actions: np.ndarray) -> tuple:
+        actions = np.asarray(actions)
+        return _merge(self._each("step", [actions[a:b] for a, b in zip(self.rows[:-1], self.rows[1:])]))
+
+    def expert_step(self) -> tuple:
+        results = self._each("expert_step")
+        return (*_merge([r[:4] for r in results]), np.concatenate([r[4] for r in results]))
+
+    def reference_time(self) -> float:
+        return sum(self._each("reference_time"))
+
+    def get_attr(self, name: str) -> list[Any]:
+        return [value for group in self.groups for value in group.get_attr(name)]
+
+    def set_attr(self, name: str, value: Any) -> None:
+        for group in self.groups:
+            group.set_attr(name, value)
+
+    def env_method(self, name: str, args: tuple, kwargs: dict) -> list[Any]:
+        return [value for group in self.groups for value in group.env_method(name, args, kwargs)]
+
+    def close(self) -> None:
+        for group in self.groups:
+            group.close()
+
+
+def _merge(results: Sequence[tuple]) -> VecEnvStepReturn:
+    """One (obs, rewards, dones, infos) from the groups' results, slots in order."""
+    if len(results) == 1:
+        return results[0]
+    obs = np.concatenate([r[0] for r in results])
+    rewards = np.concatenate([r[1] for r in results])
+    dones = np.concatenate([r[2] for r in results])
+    infos = [info for r in results for info in r[3]]
+    return obs, rewards, dones, infos
+
+
 def _split_by_copy(value: Any, n_copies: int, n_robots: int) -> list[Any]:
     """A vector-env attribute as one value per copy: commands and (M, ...) arrays are split."""
     if isinstance(value, Commands):
@@ -274,7 +346,7 @@ def _split_by_copy(value: Any, n_copies: int, n_robots: int) -> list[Any]:
 def _worker(remote, parent_remote, group_args: tuple) -> None:  # pragma: no cover - subprocess
     parent_remote.close()
     try:
-        group = _CopyGroup(*group_args)
+        group = _GroupChain(*group_args)
     except Exception:
         remote.send(("error", traceback.format_exc()))
         remote.close()
@@ -304,7 +376,7 @@ def _worker(remote, parent_remote, group_args: tuple) -> None:  # pragma: no cov
 
 
 class _RemoteGroup:
-    """A ``_CopyGroup`` in a worker process, driven through a pipe."""
+    """A ``_GroupChain`` in a worker process, driven through a pipe."""
 
     def __init__(self, group_args: tuple, context: Any) -> None:
         self.remote, work_remote = context.Pipe()
@@ -349,7 +421,7 @@ class SwarmVecEnv(VecEnv):
 
     def __init__(
         self,
-        config: SwarmConfig,
+        config: SwarmConfig | Sequence[SwarmConfig],
         n_copies: int = 4,
         seed: int | None = None,
         *,
@@ -359,10 +431,13 @@ class SwarmVecEnv(VecEnv):
         full_infos: bool = False,
         start_method: str = "forkserver",
     ) -> None:
-        if not isinstance(config, SwarmConfig):
-            raise ValueError(f"config must be a SwarmConfig, got {type(config).__name__}")
-        if isinstance(n_copies, bool) or not isinstance(n_copies, int) or n_copies < 1:
-            raise ValueError(f"n_copies = {n_copies!r} is invalid: must be an integer >= 1")
+        configs = [config] if isinstance(config, SwarmConfig) else list(config)
+        if not configs or not all(isinstance(c, SwarmConfig) for c in configs):
+            raise ValueError(f"config must be a SwarmConfig or a non-empty sequence of them, got {config!r:.200}")
+        if isinstance(n_copies, bool) or not isinstance(n_copies, int) or n_copies < len(configs):
+            raise ValueError(
+                f"n_copies = {n_copies!r} is invalid: must be an integer >= 1 and >= the number of configs ({len(configs)})"
+            )
         if isinstance(workers, bool) or not isinstance(workers, int) or not 0 <= workers <= n_copies:
             raise ValueError(f"workers = {workers!r} is invalid: must be an integer in [0, n_copies = {n_copies}]")
         if residual_scale is not None:
@@ -370,33 +445,53 @@ class SwarmVecEnv(VecEnv):
                 raise ValueError("residual_scale needs a reference controller (reference='potential-field')")
             if not residual_scale > 0:
                 raise ValueError(f"residual_scale = {residual_scale!r} is invalid: must be > 0")
-        self.config = config
+        self.configs = tuple(configs)
+        """The env configs; copies are dealt out over them in order, as evenly as possible."""
+        self.config = configs[0]
         self.n_copies = n_copies
         self.reference = reference
         self.residual_scale = residual_scale
-        probe = SwarmEnv(config)
-        self.n_robots = probe.num_agents_total
-        self.obs_layout = probe.obs_layout
-        agent = probe.possible_agents[0]
-        observation_space = probe.observation_space(agent)
-        action_space = probe.action_space(agent)
-        probe.close()
+        probes = [SwarmEnv(c) for c in configs]
+        self.obs_layout = probes[0].obs_layout
+        agent = probes[0].possible_agents[0]
+        observation_space = probes[0].observation_space(agent)
+        action_space = probes[0].action_space(agent)
+        robots = [probe.num_agents_total for probe in probes]
+        for probe, cfg in zip(probes[1:], configs[1:]):
+            if (probe.obs_layout.size, probe.obs_layout.names) != (self.obs_layout.size, self.obs_layout.names):
+                raise ValueError(
+                    f"config of scenario {cfg.scenario!r} gives observations {probe.obs_layout.names} of size "
+                    f"{probe.obs_layout.size}, but {configs[0].scenario!r} gives {self.obs_layout.names} of size "
+                    f"{self.obs_layout.size}: one policy needs one layout (same n_neighbours)"
+                )
+        for probe in probes:
+            probe.close()
 
-        group_sizes = [len(part) for part in np.array_split(np.arange(n_copies), max(workers, 1))]
-        data = config.to_dict()
+        copy_config = np.repeat(np.arange(len(configs)), [len(p) for p in np.array_split(np.arange(n_copies), len(configs))])
+        self.copy_config = tuple(int(c) for c in copy_config)
+        """Index into :attr:`configs` of each copy."""
+        self.copy_n_robots = tuple(int(robots[c]) for c in copy_config)
+        """Robots of each copy (slots ``sum(copy_n_robots[:k]) ...`` belong to copy ``k``)."""
+        self._slot_copy = np.repeat(np.arange(n_copies), self.copy_n_robots)
+        data = [c.to_dict() for c in configs]
+        worker_copies = np.array_split(np.arange(n_copies), max(workers, 1))
+        # Each process steps its contiguous copies, cut where the config changes.
+        parts = [
+            [(data[c], int(np.sum(copy_config[copies] == c))) for c in dict.fromkeys(copy_config[copies].tolist())]
+            for copies in worker_copies
+        ]
+        self._group_copies = [len(copies) for copies in worker_copies]
+        self._group_rows = [int(sum(self.copy_n_robots[k] for k in copies)) for copies in worker_copies]
         self._groups: list[Any]
         if workers == 0:
-            self._groups = [_CopyGroup(data, n_copies, reference, residual_scale, full_infos)]
+            self._groups = [_GroupChain(parts[0], reference, residual_scale, full_infos)]
             self._remote = False
         else:
             context = mp.get_context(start_method)
-            self._groups = [
-                _RemoteGroup((data, size, reference, residual_scale, full_infos), context) for size in group_sizes
-            ]
+            self._groups = [_RemoteGroup((part, reference, residual_scale, full_infos), context) for part in parts]
             for group in self._groups:
                 group.wait_ready()
             self._remote = True
-        self._group_sizes = group_sizes if workers else [n_copies]
         self._pending_actions: np.ndarray | None = None
         self.call_time_s = 0.0
         """Wall time inside ``reset``/``step_async``/``step_wait``, s (see :meth:`timing`)."""
@@ -404,7 +499,7 @@ class SwarmVecEnv(VecEnv):
         self.closed = False
         self._copy_seeds: list[int | None] = copy_seeds(seed, n_copies)
         self._pending_seeds: list[int | None] | None = self._copy_seeds if seed is not None else None
-        super().__init__(n_copies * self.n_robots, observation_space, action_space)
+        super().__init__(int(self._slot_copy.size), observation_space, action_space)
 
     # -- seeding -----------------------------------------------------------------------------
 
@@ -413,7 +508,7 @@ class SwarmVecEnv(VecEnv):
         seeds = copy_seeds(seed, self.n_copies)
         self._copy_seeds = seeds
         self._pending_seeds = seeds if seed is not None else None
-        return [s for s in seeds for _ in range(self.n_robots)]
+        return [seeds[copy] for copy in self._slot_copy.tolist()]
 
     @property
     def copy_seed_list(self) -> list[int | None]:
@@ -429,7 +524,7 @@ class SwarmVecEnv(VecEnv):
         parts = []
         offset = 0
         if self._remote:
-            for group, size in zip(self._groups, self._group_sizes):
+            for group, size in zip(self._groups, self._group_copies):
                 group.send("reset", seeds[offset : offset + size])
                 offset += size
             parts = [group.receive() for group in self._groups]
@@ -448,8 +543,7 @@ class SwarmVecEnv(VecEnv):
             raise ValueError(f"actions must have shape ({self.num_envs}, 2), got {actions.shape}")
         if self._remote:
             offset = 0
-            for group, size in zip(self._groups, self._group_sizes):
-                rows = size * self.n_robots
+            for group, rows in zip(self._groups, self._group_rows):
                 group.send("step", actions[offset : offset + rows])
                 offset += rows
         else:
@@ -464,7 +558,7 @@ class SwarmVecEnv(VecEnv):
             assert self._pending_actions is not None, "step_async must be called before step_wait"
             results = [self._groups[0].step(self._pending_actions)]
             self._pending_actions = None
-        out = self._merge(results)
+        out = _merge(results)
         self.env_steps += self.n_copies
         self.call_time_s += time.perf_counter() - start
         return out
@@ -480,19 +574,11 @@ class SwarmVecEnv(VecEnv):
             results = [group.receive() for group in self._groups]
         else:
             results = [self._groups[0].expert_step()]
-        obs, rewards, dones, infos = self._merge([r[:4] for r in results])
+        obs, rewards, dones, infos = _merge([r[:4] for r in results])
         actions = np.concatenate([r[4] for r in results])
         self.env_steps += self.n_copies
         self.call_time_s += time.perf_counter() - start
         return obs, rewards, dones, infos, actions
-
-    @staticmethod
-    def _merge(results: list[tuple]) -> VecEnvStepReturn:
-        obs = np.concatenate([r[0] for r in results])
-        rewards = np.concatenate([r[1] for r in results])
-        dones = np.concatenate([r[2] for r in results])
-        infos = [info for r in results for info in r[3]]
-        return obs, rewards, dones, infos
 
     def close(self) -> None:
         if self.closed:
@@ -508,7 +594,7 @@ class SwarmVecEnv(VecEnv):
         if self._remote:
             reference = max((group.call("reference_time") for group in self._groups), default=0.0)
         else:
-            reference = self._groups[0].reference_time_s
+            reference = self._groups[0].reference_time()
         return {
             "call_time_s": self.call_time_s,
             "reference_time_s": reference,
@@ -519,7 +605,7 @@ class SwarmVecEnv(VecEnv):
     # -- attribute access: indices are slots, mapped to their copies ---------------------------
 
     def _copies_of(self, indices: VecEnvIndices) -> list[int]:
-        return [i // self.n_robots for i in self._get_indices(indices)]
+        return [int(self._slot_copy[i]) for i in self._get_indices(indices)]
 
     def _per_copy(self, command: str, data: Any = None) -> list[Any]:
         if self._remote:

@@ -4,7 +4,7 @@ Usage::
 
     swarm-train --scenario four_nodes_10 --algo ppo --timesteps 500000 --seed 0 --n-envs 4 \\
                 --out runs/NAME [--residual] [--bc-steps N] [--set FIELD=VALUE ...] \\
-                [--hp KEY=VALUE ...] [--workers K]
+                [--hp KEY=VALUE ...] [--workers K] [--mix SCENARIO[:N_ROBOTS] ...]
 
 Read top to bottom: parse arguments -> environment config (scenario + ``--set`` overrides) ->
 hyperparameters (``training/hyperparams/ppo.yml``: ``default`` merged with the scenario's key,
@@ -28,9 +28,16 @@ plain
     critic), then ``log_std`` = ``bc.log_std_init``.  Observation statistics of ``VecNormalize``
     are initialised from the expert data.
 
+``--mix SCENARIO[:N_ROBOTS]`` (repeatable)
+    train on ``--scenario`` and these configs at once (scenario randomisation): the env copies
+    are dealt out over them in order (:class:`SwarmVecEnv` with several configs), every config
+    gets the ``--set`` overrides, and ``--n-robots`` scales the entries without their own count.
+    The hyperparameters are ``--scenario``'s.
+
 Run folder (``--out``)
 ----------------------
-``config.yml`` (the env's ``SwarmConfig.to_yaml``), ``args.yml`` (arguments, resolved),
+``config.yml`` (the env's ``SwarmConfig.to_yaml``; ``--scenario``'s with ``--mix``, whose
+configs and copy counts go to ``mix.yml``), ``args.yml`` (arguments, resolved),
 ``command.txt``, ``hyperparams.yml`` (the merged hyperparameters), ``policy.yml`` (observation
 layout the model needs; checked when loading), ``model.zip`` + ``vecnormalize.pkl`` (final),
 ``best_model.zip`` + ``best_vecnormalize.pkl`` (best evaluation), ``evaluations.yml``,
@@ -50,7 +57,10 @@ the distance budget (the goals of the comparison).  A checkpoint becomes the bes
 one's, where ``excess = max(0, collisions - ref_collisions) + max(0, near_misses -
 ref_near_misses)`` and ``distance_excess = max(0, distance - 1.2 x ref_distance)`` in metres
 (means per episode): first stay within the controller's safety events, then within the distance
-budget, then lowest mean end deviation, ties broken by fewer near-misses.
+budget, then lowest mean end deviation, ties broken by fewer near-misses.  With ``--mix`` every
+config is evaluated on the same seeds against its own budget; the excesses are summed over the
+configs and the deviation and near-misses averaged (``evaluations.yml`` also holds each config's
+row under ``per_config`` and its budget under ``budget``).
 
 Timing (``timing.yml``, printed at the end)
 -------------------------------------------
@@ -113,6 +123,36 @@ def parse_assignment(text: str, flag: str) -> tuple[str, Any]:
         raise argparse.ArgumentTypeError(f"{flag} {text!r}: value is not valid YAML: {exc}") from exc
 
 
+def parse_mix_entry(text: str) -> str:
+    """``SCENARIO`` or ``SCENARIO:N_ROBOTS`` for ``--mix``, checked (returned as given)."""
+    name, sep, count = text.partition(":")
+    if name not in SCENARIOS:
+        raise argparse.ArgumentTypeError(f"--mix {text!r}: unknown scenario {name!r}; valid names: {', '.join(sorted(SCENARIOS))}")
+    if sep and not (count.isdigit() and int(count) >= 1):
+        raise argparse.ArgumentTypeError(f"--mix {text!r}: N_ROBOTS must be an integer >= 1, got {count!r}")
+    return text
+
+
+def training_configs(args: argparse.Namespace) -> list[SwarmConfig]:
+    """The env configs of a run: ``--scenario`` first, then each ``--mix`` entry, all with the
+    ``--set`` overrides (``--n-robots`` scales the entries without their own count)."""
+    entries = [(args.scenario, args.n_robots)]
+    for text in args.mix:
+        name, _, count = text.partition(":")
+        entries.append((name, int(count) if count else args.n_robots))
+    configs = [swarm_env.make_config(name, n_robots=n, **dict(args.overrides)) for name, n in entries]
+    labels = [config_label(c) for c in configs]
+    repeated = sorted({label for label in labels if labels.count(label) > 1})
+    if repeated:
+        raise ValueError(f"--mix: {', '.join(repeated)} listed twice (with --scenario counted); each config once")
+    return configs
+
+
+def config_label(config: SwarmConfig) -> str:
+    """``SCENARIO:N_ROBOTS``, the name of one config of a mixed run."""
+    return f"{config.scenario}:{config.n_robots}"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="four_nodes_10", choices=sorted(SCENARIOS))
@@ -121,6 +161,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--n-envs", type=int, default=None, help="env copies (default: hyperparams n_copies)")
     parser.add_argument("--n-robots", type=int, default=None, help="scale the scenario to this many robots")
+    parser.add_argument(
+        "--mix", action="append", default=[], metavar="SCENARIO[:N_ROBOTS]", type=parse_mix_entry,
+        help="also train on this scenario (repeatable): the env copies are dealt out evenly over --scenario "
+        "and the --mix entries, in order; hyperparameters come from --scenario",
+    )
     parser.add_argument("--out", required=True, help="run folder (created; files in it are overwritten)")
     parser.add_argument("--residual", action="store_true", help="learn a residual on the reference controller")
     parser.add_argument("--residual-scale", type=float, default=None, help="bound of the residual (default: hyperparams)")
@@ -230,10 +275,11 @@ def _callbacks():
     class TeamEval(BaseCallback):
         """Periodic team evaluation; keeps the best checkpoint (rule: module docstring)."""
 
-        def __init__(self, config: SwarmConfig, out: Path, hp: dict[str, Any], reference: str | None,
+        def __init__(self, configs: list[SwarmConfig], out: Path, hp: dict[str, Any], reference: str | None,
                      residual_scale: float | None, vecnorm: Any) -> None:
             super().__init__()
-            self.config = config
+            self.configs = configs
+            self.labels = [config_label(c) for c in configs]
             self.out = out
             self.freq = int(hp["eval"]["freq_timesteps"])
             self.seeds = [int(hp["eval"]["seed"]) + k for k in range(int(hp["eval"]["episodes"]))]
@@ -245,35 +291,41 @@ def _callbacks():
             self.best_key: tuple | None = None
             self.history: list[dict[str, Any]] = []
             self.eval_time_s = 0.0
-            self.budget = {"collisions": 0.0, "near_miss_events": 0.0, "distance_travelled_m": math.inf,
-                           "source": "none (no reference controller)"}
+            self.budgets = [{"collisions": 0.0, "near_miss_events": 0.0, "distance_travelled_m": math.inf,
+                             "source": "none (no reference controller)"} for _ in configs]
 
-        def _controller(self, name: str | None):
+        @property
+        def budget(self) -> dict[str, Any]:
+            """The budget as written to ``evaluations.yml``: one, or one per config of a mix."""
+            return self.budgets[0] if len(self.configs) == 1 else dict(zip(self.labels, self.budgets))
+
+        def _controller(self, name: str | None, config: SwarmConfig):
             from baselines import REGISTRY, make_controller
 
             name = name or "potential-field"
             if name not in REGISTRY:
                 return None, name
-            layout = swarm_env.SwarmEnv(self.config).obs_layout
-            return make_controller(name, layout, self.config), name
+            layout = swarm_env.SwarmEnv(config).obs_layout
+            return make_controller(name, layout, config), name
 
-        def _summaries(self, controller: Any, label: str) -> list[Any]:
+        def _summaries(self, config: SwarmConfig, controller: Any, label: str) -> list[Any]:
             """The team metrics of ``controller`` on the evaluation seeds (stepped together)."""
-            return [r.summary for r in record_episodes(self.config, controller, self.seeds, label=label)]
+            return [r.summary for r in record_episodes(config, controller, self.seeds, label=label)]
 
         def _on_training_start(self) -> None:
             start = time.perf_counter()
-            controller, name = self._controller(self.budget_from)
-            if controller is not None:
-                summaries = self._summaries(controller, name)
-                self.budget = {
-                    "collisions": float(np.mean([s.collisions for s in summaries])),
-                    "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
-                    "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
-                    "distance_travelled_m": DISTANCE_BUDGET_FACTOR
-                    * float(np.mean([s.distance_travelled_m for s in summaries])),
-                    "source": name,
-                }
+            for k, config in enumerate(self.configs):
+                controller, name = self._controller(self.budget_from, config)
+                if controller is not None:
+                    summaries = self._summaries(config, controller, name)
+                    self.budgets[k] = {
+                        "collisions": float(np.mean([s.collisions for s in summaries])),
+                        "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
+                        "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
+                        "distance_travelled_m": DISTANCE_BUDGET_FACTOR
+                        * float(np.mean([s.distance_travelled_m for s in summaries])),
+                        "source": name,
+                    }
             self.eval_time_s += time.perf_counter() - start
 
         def _on_step(self) -> bool:
@@ -285,6 +337,21 @@ def _callbacks():
             if self.last_eval != self.num_timesteps or self.best_key is None:
                 self.evaluate()
 
+        def _scores(self, config: SwarmConfig, stats: Any) -> dict[str, float]:
+            """Mean team metrics of the current policy on ``config``'s evaluation seeds."""
+            reference = None
+            if self.residual_scale is not None:
+                reference, _ = self._controller(self.reference, config)
+            controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale)
+            summaries = self._summaries(config, controller, "ppo")
+            return {
+                "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
+                "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
+                "collisions": float(np.mean([s.collisions for s in summaries])),
+                "distance_travelled_m": float(np.mean([s.distance_travelled_m for s in summaries])),
+                "min_separation_m": float(np.min([s.min_separation_m for s in summaries])),
+            }
+
         def evaluate(self) -> None:
             start = time.perf_counter()
             self.last_eval = self.num_timesteps
@@ -293,21 +360,21 @@ def _callbacks():
                 rms = self.vecnorm.obs_rms
                 stats = (rms.mean.astype(np.float32).copy(), rms.var.astype(np.float32).copy(),
                          float(self.vecnorm.clip_obs), float(self.vecnorm.epsilon))
-            reference = None
-            if self.residual_scale is not None:
-                reference, _ = self._controller(self.reference)
-            controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale)
-            summaries = self._summaries(controller, "ppo")
-            row = {
-                "timesteps": int(self.num_timesteps),
-                "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
-                "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
-                "collisions": float(np.mean([s.collisions for s in summaries])),
-                "distance_travelled_m": float(np.mean([s.distance_travelled_m for s in summaries])),
-                "min_separation_m": float(np.min([s.min_separation_m for s in summaries])),
-            }
-            key = checkpoint_key(row, self.budget)
+            scores = [self._scores(config, stats) for config in self.configs]
+            keys = [checkpoint_key(score, budget) for score, budget in zip(scores, self.budgets)]
+            row: dict[str, Any] = {"timesteps": int(self.num_timesteps)}
+            for name in ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m"):
+                row[name] = sum(score[name] for score in scores) / len(scores)
+            row["min_separation_m"] = min(score["min_separation_m"] for score in scores)
+            # A mix is scored by its summed excesses over the configs' own budgets and mean deviation.
+            key = (round(sum(k[0] for k in keys), 9), round(sum(k[1] for k in keys), 9), row["deviation_m"],
+                   row["near_miss_events"])
             row["excess_safety_events"], row["excess_distance_m"] = key[0], key[1]
+            if len(self.configs) > 1:
+                row["per_config"] = {
+                    label: {**score, "excess_safety_events": k[0], "excess_distance_m": k[1]}
+                    for label, score, k in zip(self.labels, scores, keys)
+                }
             row["best"] = self.best_key is None or key < self.best_key
             if row["best"]:
                 self.best_key = key
@@ -355,7 +422,7 @@ BEST_RULE = (
 # ------------------------------------------------------------------------------------------------
 
 
-def behaviour_clone(model: Any, vecnorm: Any, config: SwarmConfig, n_copies: int, reference: str,
+def behaviour_clone(model: Any, vecnorm: Any, configs: list[SwarmConfig], n_copies: int, reference: str,
                     steps: int, hp: dict[str, Any], seed: int, workers: int = 0) -> dict[str, Any]:
     """Warm-start ``model``'s policy on the reference controller (see the module docstring)."""
     import torch as th
@@ -365,9 +432,9 @@ def behaviour_clone(model: Any, vecnorm: Any, config: SwarmConfig, n_copies: int
     start = time.perf_counter()
     bc = hp["bc"]
     gamma = float(hp["ppo"]["gamma"])
-    expert_env = SwarmVecEnv(config, n_copies, seed=seed + 1, reference=reference, workers=workers)
+    expert_env = SwarmVecEnv(configs, n_copies, seed=seed + 1, reference=reference, workers=workers)
     obs = expert_env.reset()
-    horizon = int(bc["episodes_per_copy"]) * config.episode.max_cycles
+    horizon = int(bc["episodes_per_copy"]) * max(c.episode.max_cycles for c in configs)
     obs_buf, act_buf, rew_buf, done_buf = [], [], [], []
     for _ in range(horizon):
         next_obs, rewards, dones, infos, actions = expert_env.expert_step()
@@ -460,7 +527,8 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
 
-    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    configs = training_configs(args)
+    config = configs[0]
     hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
     n_copies = int(args.n_envs if args.n_envs is not None else hp["n_copies"])
     reference = hp.get("reference") or "potential-field"
@@ -485,7 +553,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     (out / "command.txt").write_text(shlex.join([PROG, *argv]) + "\n", encoding="utf-8")
     _write_yaml(out / "hyperparams.yml", hp)
 
-    venv = SwarmVecEnv(config, n_copies, seed=args.seed, reference=reference if args.residual else None,
+    venv = SwarmVecEnv(configs, n_copies, seed=args.seed, reference=reference if args.residual else None,
                        residual_scale=residual_scale, workers=args.workers)
     _write_yaml(out / POLICY_FILE, {
         "algo": args.algo,
@@ -497,7 +565,13 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         "residual_scale": residual_scale,
         "trained_scenario": config.scenario,
         "trained_n_robots": config.n_robots,
+        "also_trained_on": [config_label(c) for c in configs[1:]],
     })
+    if len(configs) > 1:
+        _write_yaml(out / "mix.yml", [
+            {"label": config_label(c), "copies": venv.copy_config.count(k), "config": c.to_dict()}
+            for k, c in enumerate(configs)
+        ])
     norm = hp.get("normalize")
     env = venv
     vecnorm = None
@@ -520,14 +594,14 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
 
     bc_info = None
     if args.bc_steps:
-        bc_info = behaviour_clone(model, vecnorm, config, n_copies, reference, args.bc_steps, hp, args.seed, args.workers)
+        bc_info = behaviour_clone(model, vecnorm, configs, n_copies, reference, args.bc_steps, hp, args.seed, args.workers)
         _write_yaml(out / "bc.yml", bc_info)
         print(f"{PROG}: behaviour cloning on {bc_info['samples']} expert samples, {args.bc_steps} steps: "
               f"action MSE {bc_info['action_mse_first']:.4f} -> {bc_info['action_mse_last']:.4f} "
               f"({bc_info['bc_time_s']:.1f} s)", flush=True)
 
     TqdmProgress, TeamMetrics, TeamEval = _callbacks()
-    evaluator = TeamEval(config, out, hp, reference, residual_scale, vecnorm)
+    evaluator = TeamEval(configs, out, hp, reference, residual_scale, vecnorm)
     callbacks = [TeamMetrics(), evaluator]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())
@@ -562,7 +636,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         "env_steps_per_s_inside_env": round(env_steps / max(env_time, 1e-9), 1),
         "env_steps_per_s_inside_env_and_reference": round(env_steps / max(env_time + reference_time, 1e-9), 1),
         "n_copies": n_copies,
-        "n_robots": config.n_robots,
+        "robots_per_copy": list(venv.copy_n_robots),
         "workers": args.workers,
         "torch_threads": max(1, args.torch_threads),
         "cpu_count": os.cpu_count(),
@@ -583,7 +657,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if best:
         print(f"{PROG}: best checkpoint at {best['timesteps']} steps: deviation {best['deviation_m']:.3f} m, "
               f"near-misses {best['near_miss_events']:.1f}, collisions {best['collisions']:.1f} per episode "
-              f"(budget from {evaluator.budget['source']}); files in {out}", flush=True)
+              f"(budget from {evaluator.budgets[0]['source']}); files in {out}", flush=True)
     return timing
 
 
@@ -598,10 +672,14 @@ def main(argv: list[str] | None = None) -> int:
     if args.workers < 0:
         parser.error("--workers must be >= 0")
     try:
-        swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
-        load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
+        configs = training_configs(args)
+        hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
     except (ValueError, OSError) as exc:
         parser.error(str(exc))
+    n_copies = args.n_envs if args.n_envs is not None else hp["n_copies"]
+    if n_copies < len(configs):
+        parser.error(f"{n_copies} env copies (--n-envs) are fewer than the {len(configs)} configs of --scenario and --mix: "
+                     "each needs one copy at least")
     train(args, argv)
     return 0
 

@@ -83,6 +83,11 @@ class FrontEndController:
         self._build()
         self.reset(0)
 
+    @property
+    def parked_now(self) -> np.ndarray:
+        """(N,) bool: the robots that the latest :meth:`act` parked at their slots (a copy)."""
+        return self.parked.state.copy()
+
     def _build(self) -> None:
         """Controller-specific parts made from the gains (before the first reset)."""
 

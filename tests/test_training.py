@@ -315,6 +315,54 @@ def test_residual_mode_adds_the_scaled_policy_to_the_controller():
     np.testing.assert_allclose(commands.normalised, expected, atol=1e-6)
 
 
+def test_residual_actions_leave_parked_rows_to_the_reference():
+    from training.policies import residual_actions
+
+    reference = np.array([[0.2, -0.1], [0.9, 0.0], [0.0, 0.0]])
+    policy = np.array([[2.0, 1.0], [1.0, -1.0], [0.5, 0.5]])
+    parked = np.array([False, False, True])
+    np.testing.assert_array_equal(
+        residual_actions(reference, policy, 0.5, parked), [[0.7, 0.4], [1.0, -0.5], [0.0, 0.0]]
+    )
+    np.testing.assert_array_equal(residual_actions(reference, policy, 0.5)[2], [0.25, 0.25])
+
+
+def test_gated_residual_keeps_parked_robots_on_the_reference_action():
+    # Lockstep with a second potential-field instance: once robots park, a correction of 1 reaches
+    # only the robots that the controller has not parked.
+    from baselines import make_controller
+
+    cfg = _cfg(activation="simultaneous", max_cycles=600)
+    venv = SwarmVecEnv(cfg, n_copies=1, seed=0, reference="potential-field", residual_scale=0.3,
+                       residual_gate_parked=True)
+    obs = venv.reset()
+    twin = make_controller("potential-field", venv.obs_layout, cfg)
+    twin.reset(4)
+    for _ in range(599):
+        expected = twin.act(obs)
+        parked = twin.parked_now
+        if parked.any() and not parked.all():
+            break
+        obs = venv.step(np.zeros((4, 2), dtype=np.float32))[0]
+    else:
+        pytest.fail("no robot parked alone within the episode")
+    venv.step(np.ones((4, 2), dtype=np.float32))
+    (commands,) = venv.get_attr("commands", indices=[0])
+    np.testing.assert_allclose(commands.normalised[parked], expected[parked], atol=1e-6)
+    np.testing.assert_allclose(commands.normalised[~parked], np.clip(expected[~parked] + 0.3, -1, 1), atol=1e-6)
+
+
+def test_gate_needs_a_reference_that_parks(run_dir, tmp_path):
+    with pytest.raises(ValueError, match="needs residual mode"):
+        SwarmVecEnv(_cfg(), n_copies=1, residual_gate_parked=True)
+    with pytest.raises(ValueError, match="'zero' does not"):
+        SwarmVecEnv(_cfg(), n_copies=1, reference="zero", residual_scale=0.2, residual_gate_parked=True)
+    residual_dir = _as_residual_run(run_dir, tmp_path, "potential-field", 0.5)
+    args = yaml.safe_load((residual_dir / "args.yml").read_text())
+    (residual_dir / "args.yml").write_text(yaml.safe_dump({**args, "residual_gate_parked": True}))
+    assert load_policy(str(residual_dir / "model.zip"), swarm_env.parallel_env("one_node_4")).gate_parked
+
+
 @pytest.mark.parametrize("workers", [0, 1])
 def test_timing_splits_the_reference_controller_from_the_env(workers):
     plain = SwarmVecEnv(_cfg(), n_copies=2, seed=0, workers=workers)
@@ -382,6 +430,8 @@ def test_hyperparams_merge_and_reject_unknown_keys(tmp_path):
     assert hp["ppo"]["n_epochs"] == 3 and hp["ppo"]["batch_size"] == 512  # scenario key over default
     with pytest.raises(ValueError, match="unknown key 'n_epoch'"):
         train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("ppo.n_epoch", 3)])
+    with pytest.raises(ValueError, match="residual.gate_parked = 1: must be true or false"):
+        train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("residual.gate_parked", 1)])
     bad = tmp_path / "bad.yml"
     bad.write_text("default:\n  ppo: {learning_rate: 'lambda f: f', clip_range: 0.2}\n  policy: {activation_fn: tanh}\n")
     with pytest.raises(ValueError, match="plain number"):

@@ -13,7 +13,9 @@
    deterministic=True)`` gives it);
 4. if the run was residual (``args.yml``: ``residual: true``), adds it, scaled by the run's
    ``residual_scale``, to the reference controller's action on the same observation and clips:
-   ``clip(reference(obs) + scale * policy(obs), -1, 1)``, exactly as in training.
+   ``clip(reference(obs) + scale * policy(obs), -1, 1)``, exactly as in training (see
+   :func:`residual_actions`; with ``residual_gate_parked: true`` the robots that the reference
+   has parked at their slots get no correction).
 
 Importing this module registers :func:`load_policy` as ``training.rollout.POLICY_LOADERS["ppo"]``
 (so ``swarm-eval --policy ppo:runs/NAME/model.zip`` works).
@@ -84,11 +86,32 @@ def check_layout(expected: dict[str, Any], layout: ObsLayout, model_path: Path |
         )
 
 
+def residual_actions(
+    reference_actions: np.ndarray, policy_actions: np.ndarray, scale: float, parked: np.ndarray | None = None
+) -> np.ndarray:
+    """``clip(reference + scale * clip(policy, -1, 1), -1, 1)`` on (rows, 2) arrays; rows where
+    ``parked`` (rows,) is true keep the reference's action (no correction)."""
+    correction = scale * np.clip(policy_actions, -1.0, 1.0)
+    if parked is not None:
+        correction = np.where(np.asarray(parked, dtype=bool)[..., None], 0.0, correction)
+    return np.clip(reference_actions + correction, -1.0, 1.0)
+
+
+def check_gate_reference(controller: Any, name: str) -> None:
+    """Raise unless ``controller`` can say which robots it parked (``parked_now``)."""
+    if not hasattr(controller, "parked_now"):
+        raise ValueError(
+            f"residual_gate_parked needs a reference controller that parks robots (has parked_now); "
+            f"{name!r} does not: use a scripted baseline such as 'potential-field', or gate_parked: false"
+        )
+
+
 class PPOController:
     """A PPO policy (shared by all robots) behind the Controller interface.
 
     ``obs_stats`` is ``(mean, var, clip_obs, epsilon)`` from ``VecNormalize`` or None.  With
-    ``reference`` and ``residual_scale`` set, actions are residuals on that controller.
+    ``reference`` and ``residual_scale`` set, actions are residuals on that controller
+    (:func:`residual_actions`); ``gate_parked`` leaves the robots it parked uncorrected.
     """
 
     def __init__(
@@ -98,14 +121,20 @@ class PPOController:
         obs_stats: tuple[np.ndarray, np.ndarray, float, float] | None = None,
         reference: Any = None,
         residual_scale: float | None = None,
+        gate_parked: bool = False,
         name: str = "ppo",
     ) -> None:
         if (reference is None) != (residual_scale is None):
             raise ValueError("reference and residual_scale go together (both set for a residual policy)")
+        if gate_parked:
+            if reference is None:
+                raise ValueError("gate_parked needs a residual policy (reference and residual_scale)")
+            check_gate_reference(reference, getattr(reference, "name", type(reference).__name__))
         self.model = model
         self.obs_stats = obs_stats
         self.reference = reference
         self.residual_scale = residual_scale
+        self.gate_parked = gate_parked
         self.name = name
 
     @property
@@ -130,10 +159,12 @@ class PPOController:
         obs = np.asarray(obs, dtype=np.float32)
         with th.no_grad():  # the Gaussian mean: what model.predict(deterministic=True) returns, less overhead
             action = self.model.policy.get_distribution(th.as_tensor(self.normalise(obs))).get_actions(deterministic=True)
-        action = np.clip(action.numpy().astype(np.float64), -1.0, 1.0)
+        action = action.numpy().astype(np.float64)
         if self.reference is not None:
-            action = np.clip(np.asarray(self.reference.act(obs), dtype=np.float64) + self.residual_scale * action, -1.0, 1.0)
-        return action.astype(np.float32)
+            reference = np.asarray(self.reference.act(obs), dtype=np.float64)
+            parked = self.reference.parked_now if self.gate_parked else None
+            return residual_actions(reference, action, self.residual_scale, parked).astype(np.float32)
+        return np.clip(action, -1.0, 1.0).astype(np.float32)
 
 
 def _read_yaml(path: Path) -> dict[str, Any]:
@@ -207,6 +238,7 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
         obs_stats=load_obs_stats(stats_path_for(model_path)),
         reference=reference,
         residual_scale=residual_scale,
+        gate_parked=bool(args.get("residual_gate_parked", False)),
         name=f"ppo:{model_path}",
     )
 

@@ -61,7 +61,10 @@ on all their rows: the same actions, bit for bit, as one instance per copy, at a
 of the cost for 4 copies.  Others (behavior-based, whose noise stream is shared by its batch)
 get one instance per copy.  With ``residual_scale=c`` the env receives
 ``clip(controller(obs) + c * clip(policy_action, -1, 1), -1, 1)``, where ``obs`` is the
-observation the policy saw.  :meth:`SwarmVecEnv.expert_step` steps every copy with the
+observation the policy saw (:func:`training.policies.residual_actions`).  With
+``residual_gate_parked=True`` the robots that the controller has parked at their slots get its
+action alone: a parked robot stays put instead of being kept moving by small corrections (needs a
+controller with ``parked_now``, as every scripted baseline has).  :meth:`SwarmVecEnv.expert_step` steps every copy with the
 controller's own actions and returns them (behaviour-cloning data).
 
 Workers
@@ -97,6 +100,7 @@ from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
 from swarm_env.actuation import Commands
 from swarm_env.vector import copy_seeds
 
+from .policies import check_gate_reference, residual_actions
 from .rollout import rows_independent
 
 __all__ = ["SwarmVecEnv", "SuperSuitFixes", "copy_seeds", "make_supersuit_vec_env"]
@@ -122,12 +126,14 @@ class _CopyGroup:
         n_copies: int,
         reference: str | None,
         residual_scale: float | None,
+        gate_parked: bool,
         full_infos: bool,
     ) -> None:
         cfg = SwarmConfig.from_dict(config)
         self.venv = SwarmVectorEnv(cfg, n_copies)
         self.n_copies, self.n = n_copies, cfg.n_robots
         self.residual_scale = residual_scale
+        self.gate_parked = gate_parked
         self.full_infos = full_infos
         self.window = max(1, int(round(FINAL_WINDOW_S / cfg.physics.dt_s)))
         self.seeds: list[int | None] = [None] * n_copies
@@ -151,6 +157,8 @@ class _CopyGroup:
 
         layout = self.venv.obs_layout
         first = make_controller(reference, layout, config)
+        if self.gate_parked:
+            check_gate_reference(first, reference)
         if rows_independent(first):
             first.reset(self.n_copies * self.n)
             self.shared_controller = first
@@ -195,11 +203,19 @@ class _CopyGroup:
         """:attr:`reference_time_s` (a method, so that worker processes can be asked for it)."""
         return self.reference_time_s
 
+    def _reference_parked(self) -> np.ndarray:
+        """(copies * N,) bool: the robots the reference's latest call parked."""
+        if self.shared_controller is not None:
+            return self.shared_controller.parked_now
+        return np.concatenate([controller.parked_now for controller in self.controllers])
+
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
         actions = np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, 2)
         if self.residual_scale is not None:
-            actions = self.reference_actions() + self.residual_scale * np.clip(actions, -1.0, 1.0)
-        return self._advance(actions)
+            reference = self.reference_actions().reshape(-1, 2)
+            parked = self._reference_parked() if self.gate_parked else None
+            actions = residual_actions(reference, actions.reshape(-1, 2), self.residual_scale, parked)
+        return self._advance(actions.reshape(self.n_copies, self.n, 2))
 
     def expert_step(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]], np.ndarray]:
         """Step every copy with the reference controller's actions; also return those actions."""
@@ -281,9 +297,12 @@ class _GroupChain:
         parts: Sequence[tuple[dict[str, Any], int]],
         reference: str | None,
         residual_scale: float | None,
+        gate_parked: bool,
         full_infos: bool,
     ) -> None:
-        self.groups = [_CopyGroup(config, size, reference, residual_scale, full_infos) for config, size in parts]
+        self.groups = [
+            _CopyGroup(config, size, reference, residual_scale, gate_parked, full_infos) for config, size in parts
+        ]
         self.sizes = [group.n_copies for group in self.groups]
         self.rows = np.cumsum([0] + [group.n_copies * group.n for group in self.groups])
 
@@ -427,6 +446,7 @@ class SwarmVecEnv(VecEnv):
         *,
         reference: str | None = None,
         residual_scale: float | None = None,
+        residual_gate_parked: bool = False,
         workers: int = 0,
         full_infos: bool = False,
         start_method: str = "forkserver",
@@ -445,12 +465,15 @@ class SwarmVecEnv(VecEnv):
                 raise ValueError("residual_scale needs a reference controller (reference='potential-field')")
             if not residual_scale > 0:
                 raise ValueError(f"residual_scale = {residual_scale!r} is invalid: must be > 0")
+        if residual_gate_parked and residual_scale is None:
+            raise ValueError("residual_gate_parked needs residual mode (reference and residual_scale)")
         self.configs = tuple(configs)
         """The env configs; copies are dealt out over them in order, as evenly as possible."""
         self.config = configs[0]
         self.n_copies = n_copies
         self.reference = reference
         self.residual_scale = residual_scale
+        self.residual_gate_parked = residual_gate_parked
         probes = [SwarmEnv(c) for c in configs]
         self.obs_layout = probes[0].obs_layout
         agent = probes[0].possible_agents[0]
@@ -484,11 +507,13 @@ class SwarmVecEnv(VecEnv):
         self._group_rows = [int(sum(self.copy_n_robots[k] for k in copies)) for copies in worker_copies]
         self._groups: list[Any]
         if workers == 0:
-            self._groups = [_GroupChain(parts[0], reference, residual_scale, full_infos)]
+            self._groups = [_GroupChain(parts[0], reference, residual_scale, residual_gate_parked, full_infos)]
             self._remote = False
         else:
             context = mp.get_context(start_method)
-            self._groups = [_RemoteGroup((part, reference, residual_scale, full_infos), context) for part in parts]
+            self._groups = [
+                _RemoteGroup((part, reference, residual_scale, residual_gate_parked, full_infos), context) for part in parts
+            ]
             for group in self._groups:
                 group.wait_ready()
             self._remote = True

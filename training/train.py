@@ -20,6 +20,8 @@ plain
     the env receives ``clip(reference(obs) + scale * policy(obs), -1, 1)``; the reference is the
     potential-field controller, ``scale`` = ``residual.scale`` (``--residual-scale``).  The
     policy's output layer starts at zero, so training starts from the reference's behaviour.
+    ``residual.gate_parked: true`` (``--hp``) gives the robots that the reference has parked at
+    their slots no correction, so a parked robot stays put.
 ``--bc-steps N``
     behaviour-cloning warm start: roll out the reference controller on ``bc.episodes_per_copy``
     episodes per copy (separate env copies, seed ``--seed + 1``), then N Adam steps on the MSE
@@ -217,6 +219,8 @@ def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str,
     activation = hp["policy"].get("activation_fn", "tanh")
     if activation not in ACTIVATION_NAMES:
         raise ValueError(f"policy.activation_fn = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
+    if not isinstance(hp.get("residual", {}).get("gate_parked", False), bool):
+        raise ValueError(f"residual.gate_parked = {hp['residual']['gate_parked']!r}: must be true or false")
     for key in ("learning_rate", "clip_range"):
         if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
             raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
@@ -276,7 +280,7 @@ def _callbacks():
         """Periodic team evaluation; keeps the best checkpoint (rule: module docstring)."""
 
         def __init__(self, configs: list[SwarmConfig], out: Path, hp: dict[str, Any], reference: str | None,
-                     residual_scale: float | None, vecnorm: Any) -> None:
+                     residual_scale: float | None, gate_parked: bool, vecnorm: Any) -> None:
             super().__init__()
             self.configs = configs
             self.labels = [config_label(c) for c in configs]
@@ -286,6 +290,7 @@ def _callbacks():
             self.reference = reference
             self.budget_from = hp["eval"].get("budget_from") or reference
             self.residual_scale = residual_scale
+            self.gate_parked = gate_parked
             self.vecnorm = vecnorm
             self.last_eval = 0
             self.best_key: tuple | None = None
@@ -342,7 +347,8 @@ def _callbacks():
             reference = None
             if self.residual_scale is not None:
                 reference, _ = self._controller(self.reference, config)
-            controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale)
+            controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale,
+                                       gate_parked=self.gate_parked)
             summaries = self._summaries(config, controller, "ppo")
             return {
                 "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
@@ -533,6 +539,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     n_copies = int(args.n_envs if args.n_envs is not None else hp["n_copies"])
     reference = hp.get("reference") or "potential-field"
     residual_scale = None
+    gate_parked = bool(hp["residual"].get("gate_parked", False)) and args.residual
     if args.residual:
         residual_scale = float(args.residual_scale if args.residual_scale is not None else hp["residual"]["scale"])
     if args.residual and args.bc_steps:
@@ -547,19 +554,21 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides)}
     if Path(args.hyperparams).resolve() == HYPERPARAMS_FILE.resolve():
         resolved["hyperparams"] = "training/hyperparams/ppo.yml"  # the packaged file, not a machine path
-    resolved.update(n_envs=n_copies, reference=reference, residual_scale=residual_scale, n_robots=config.n_robots)
+    resolved.update(n_envs=n_copies, reference=reference, residual_scale=residual_scale,
+                    residual_gate_parked=gate_parked, n_robots=config.n_robots)
     (out / "config.yml").write_text(config.to_yaml(), encoding="utf-8")
     _write_yaml(out / "args.yml", resolved)
     (out / "command.txt").write_text(shlex.join([PROG, *argv]) + "\n", encoding="utf-8")
     _write_yaml(out / "hyperparams.yml", hp)
 
     venv = SwarmVecEnv(configs, n_copies, seed=args.seed, reference=reference if args.residual else None,
-                       residual_scale=residual_scale, workers=args.workers)
+                       residual_scale=residual_scale, residual_gate_parked=gate_parked, workers=args.workers)
     _write_yaml(out / POLICY_FILE, {
         "algo": args.algo,
         "observation": layout_record(venv.obs_layout),
         "action": "per robot (forward speed, turn rate) fractions in [-1, 1]"
-        + (f"; residual on {reference} scaled by {residual_scale}" if args.residual else ""),
+        + (f"; residual on {reference} scaled by {residual_scale}" if args.residual else "")
+        + ("; none where the reference parked the robot" if gate_parked else ""),
         "residual": bool(args.residual),
         "reference": reference if args.residual else None,
         "residual_scale": residual_scale,
@@ -601,7 +610,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
               f"({bc_info['bc_time_s']:.1f} s)", flush=True)
 
     TqdmProgress, TeamMetrics, TeamEval = _callbacks()
-    evaluator = TeamEval(configs, out, hp, reference, residual_scale, vecnorm)
+    evaluator = TeamEval(configs, out, hp, reference, residual_scale, gate_parked, vecnorm)
     callbacks = [TeamMetrics(), evaluator]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())

@@ -35,6 +35,7 @@ default:
     scale: 0.3               # |correction| <= scale in action units
     log_std_init: -1.0
     zero_init: true          # output layer starts at 0: the run starts as the reference controller
+    gate_parked: false       # true: no correction for robots the reference has parked at their slots
   bc:
     episodes_per_copy: 1     # expert data: episodes x n_copies x max_cycles x n_robots samples
     batch_size: 512

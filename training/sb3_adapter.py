@@ -10,8 +10,8 @@ Layout
 :class:`swarm_env.SwarmEnv` reset with its seed (bit for bit; tested in the env's tests), at a
 fraction of the cost of M separate envs.  Every robot of every copy is one SB3 "environment"
 slot, so ``num_envs = M * N`` and one shared policy acts for all robots (parameter sharing).
-Slot ``k * N + i`` is robot ``i`` of copy ``k``; observations are ``(M * N, obs_size)``
-float32, actions ``(M * N, 2)``.  ``get_attr`` reads the vector env's attribute for each copy
+With one config, slot ``k * N + i`` is robot ``i`` of copy ``k``; observations are
+``(M * N, obs_size)`` float32, actions ``(M * N, 2)``.  ``get_attr`` reads the vector env's attribute for each copy
 (the commands and arrays with a leading copy axis are split by copy).
 
 Mixed configs
@@ -63,9 +63,10 @@ get one instance per copy.  With ``residual_scale=c`` the env receives
 ``clip(controller(obs) + c * clip(policy_action, -1, 1), -1, 1)``, where ``obs`` is the
 observation the policy saw (:func:`training.policies.residual_actions`).  With
 ``residual_gate_parked=True`` the robots that the controller has parked at their slots get its
-action alone: a parked robot stays put instead of being kept moving by small corrections (needs a
-controller with ``parked_now``, as every scripted baseline has).  :meth:`SwarmVecEnv.expert_step` steps every copy with the
-controller's own actions and returns them (behaviour-cloning data).
+action alone: a parked robot stays put instead of being kept moving by small corrections (needs
+a controller with ``parked_now``, as every scripted baseline has).
+:meth:`SwarmVecEnv.expert_step` steps every copy with the controller's own actions and returns
+them (behaviour-cloning data).
 
 Workers
 -------
@@ -343,9 +344,8 @@ class _GroupChain:
 
 
 def _merge(results: Sequence[tuple]) -> VecEnvStepReturn:
-    """One (obs, rewards, dones, infos) from the groups' results, slots in order."""
-    if len(results) == 1:
-        return results[0]
+    """One (obs, rewards, dones, infos) from the groups' results, slots in order (new arrays, so
+    a caller that changes them in place cannot touch the observations the reference acts on)."""
     obs = np.concatenate([r[0] for r in results])
     rewards = np.concatenate([r[1] for r in results])
     dones = np.concatenate([r[2] for r in results])

@@ -323,14 +323,9 @@ def _callbacks():
                 controller, name = self._controller(self.budget_from, config)
                 if controller is not None:
                     summaries = self._summaries(config, controller, name)
-                    self.budgets[k] = {
-                        "collisions": float(np.mean([s.collisions for s in summaries])),
-                        "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
-                        "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
-                        "distance_travelled_m": DISTANCE_BUDGET_FACTOR
-                        * float(np.mean([s.distance_travelled_m for s in summaries])),
-                        "source": name,
-                    }
+                    budget = _means(summaries, ("collisions", "near_miss_events", "deviation_m", "distance_travelled_m"))
+                    budget["distance_travelled_m"] *= DISTANCE_BUDGET_FACTOR
+                    self.budgets[k] = {**budget, "source": name}
             self.eval_time_s += time.perf_counter() - start
 
         def _on_step(self) -> bool:
@@ -351,10 +346,7 @@ def _callbacks():
                                        gate_parked=self.gate_parked)
             summaries = self._summaries(config, controller, "ppo")
             return {
-                "deviation_m": float(np.mean([s.deviation_m for s in summaries])),
-                "near_miss_events": float(np.mean([s.near_miss_events for s in summaries])),
-                "collisions": float(np.mean([s.collisions for s in summaries])),
-                "distance_travelled_m": float(np.mean([s.distance_travelled_m for s in summaries])),
+                **_means(summaries, ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")),
                 "min_separation_m": float(np.min([s.min_separation_m for s in summaries])),
             }
 
@@ -395,6 +387,11 @@ def _callbacks():
             self.eval_time_s += time.perf_counter() - start
 
     return TqdmProgress, TeamMetrics, TeamEval
+
+
+def _means(summaries: list[Any], names: tuple[str, ...]) -> dict[str, float]:
+    """The mean of each named team metric over episode summaries, in the order named."""
+    return {name: float(np.mean([getattr(summary, name) for summary in summaries])) for name in names}
 
 
 def checkpoint_key(row: dict[str, float], budget: dict[str, float]) -> tuple[float, float, float, float]:

@@ -319,10 +319,14 @@ class _GroupChain:
 
     def step(self, actions: np.ndarray) -> tuple:
         actions = np.asarray(actions)
-        return _merge(self._each("step", [actions[a:b] for a, b in zip(self.rows[:-1], self.rows[1:])]))
+        results = self._each("step", [actions[a:b] for a, b in zip(self.rows[:-1], self.rows[1:])])
+        # SwarmVecEnv merges once more (into new arrays), so one group's results pass as they are.
+        return results[0] if len(results) == 1 else _merge(results)
 
     def expert_step(self) -> tuple:
         results = self._each("expert_step")
+        if len(results) == 1:
+            return results[0]
         return (*_merge([r[:4] for r in results]), np.concatenate([r[4] for r in results]))
 
     def reference_time(self) -> float:

@@ -17,7 +17,7 @@ pytest.importorskip("torch")
 import swarm_env  # noqa: E402
 from stable_baselines3 import PPO  # noqa: E402
 from training import train as train_cli  # noqa: E402
-from training.policies import PolicyLayoutError, load_policy  # noqa: E402
+from training.policies import ParkedGate, PolicyLayoutError, load_policy  # noqa: E402
 from training.sb3_adapter import SwarmVecEnv, copy_seeds, make_supersuit_vec_env  # noqa: E402
 
 BIN = Path(sys.executable).parent
@@ -327,40 +327,68 @@ def test_residual_actions_leave_parked_rows_to_the_reference():
     np.testing.assert_array_equal(residual_actions(reference, policy, 0.5)[2], [0.25, 0.25])
 
 
-def test_gated_residual_keeps_parked_robots_on_the_reference_action():
+def test_parked_gate_exempts_parked_robots_with_a_close_neighbour():
+    layout = swarm_env.SwarmEnv(_cfg(n_neighbours=3)).obs_layout
+    obs = np.zeros((3, layout.size), dtype=np.float32)
+    obs[:, layout.slices["nbr_valid"]] = [[1, 1, 0], [1, 0, 0], [0, 0, 0]]
+    obs[:, layout.slices["nbr_range_m"]] = [[0.5, 0.25, 0.1], [0.15, 0.0, 0.0], [0.0, 0.0, 0.0]]
+    parked = np.array([True, True, True])
+    np.testing.assert_array_equal(ParkedGate().rows(parked, obs, layout), [True, True, True])
+    # Row 0's 0.1 m entry is an empty slot (nbr_valid 0); row 2 senses no one.
+    np.testing.assert_array_equal(ParkedGate(0.2).rows(parked, obs, layout), [True, False, True])
+    np.testing.assert_array_equal(ParkedGate(0.3).rows(parked, obs, layout), [False, False, True])
+    np.testing.assert_array_equal(ParkedGate(0.3).rows(~parked, obs, layout), [False, False, False])
+    for bad in (-0.1, float("nan"), True, "0.2"):
+        with pytest.raises(ValueError, match="clearance_m"):
+            ParkedGate(bad)
+
+
+@pytest.mark.parametrize("clearance_m", [0.0, 0.2])
+def test_gated_residual_keeps_parked_robots_on_the_reference_action(clearance_m):
     # Lockstep with a second potential-field instance: once robots park, a correction of 1 reaches
-    # only the robots that the controller has not parked.
+    # only the robots that the controller has not parked, or that have a neighbour within the
+    # clearance (worked out here from the fields, not by the gate).
     from baselines import make_controller
 
     cfg = _cfg(activation="simultaneous", max_cycles=600)
     venv = SwarmVecEnv(cfg, n_copies=1, seed=0, reference="potential-field", residual_scale=0.3,
-                       residual_gate_parked=True)
+                       residual_gate=ParkedGate(clearance_m))
     obs = venv.reset()
-    twin = make_controller("potential-field", venv.obs_layout, cfg)
+    layout = venv.obs_layout
+    twin = make_controller("potential-field", layout, cfg)
     twin.reset(4)
     for _ in range(599):
         expected = twin.act(obs)
         parked = twin.parked_now
-        if parked.any() and not parked.all():
+        crowded = np.any((layout.get(obs, "nbr_valid") > 0.5) & (layout.get(obs, "nbr_range_m") < clearance_m), axis=1)
+        gated = parked & ~crowded
+        if gated.any() and not gated.all() and (clearance_m == 0.0 or (parked & crowded).any()):
             break
         obs = venv.step(np.zeros((4, 2), dtype=np.float32))[0]
     else:
-        pytest.fail("no robot parked alone within the episode")
+        pytest.fail("no step with gated and corrected robots (and, with a clearance, a crowded parked one)")
     venv.step(np.ones((4, 2), dtype=np.float32))
     (commands,) = venv.get_attr("commands", indices=[0])
-    np.testing.assert_allclose(commands.normalised[parked], expected[parked], atol=1e-6)
-    np.testing.assert_allclose(commands.normalised[~parked], np.clip(expected[~parked] + 0.3, -1, 1), atol=1e-6)
+    np.testing.assert_allclose(commands.normalised[gated], expected[gated], atol=1e-6)
+    np.testing.assert_allclose(commands.normalised[~gated], np.clip(expected[~gated] + 0.3, -1, 1), atol=1e-6)
 
 
 def test_gate_needs_a_reference_that_parks(run_dir, tmp_path):
     with pytest.raises(ValueError, match="needs residual mode"):
-        SwarmVecEnv(_cfg(), n_copies=1, residual_gate_parked=True)
+        SwarmVecEnv(_cfg(), n_copies=1, residual_gate=ParkedGate())
+    with pytest.raises(ValueError, match="must be a ParkedGate"):
+        SwarmVecEnv(_cfg(), n_copies=1, reference="potential-field", residual_scale=0.2, residual_gate=True)
     with pytest.raises(ValueError, match="'zero' does not"):
-        SwarmVecEnv(_cfg(), n_copies=1, reference="zero", residual_scale=0.2, residual_gate_parked=True)
+        SwarmVecEnv(_cfg(), n_copies=1, reference="zero", residual_scale=0.2, residual_gate=ParkedGate())
     residual_dir = _as_residual_run(run_dir, tmp_path, "potential-field", 0.5)
     args = yaml.safe_load((residual_dir / "args.yml").read_text())
+    env = swarm_env.parallel_env("one_node_4")
     (residual_dir / "args.yml").write_text(yaml.safe_dump({**args, "residual_gate_parked": True}))
-    assert load_policy(str(residual_dir / "model.zip"), swarm_env.parallel_env("one_node_4")).gate_parked
+    assert load_policy(str(residual_dir / "model.zip"), env).gate == ParkedGate(0.0)  # run folders from before the clearance
+    (residual_dir / "args.yml").write_text(
+        yaml.safe_dump({**args, "residual_gate_parked": True, "residual_gate_clearance_m": 0.25})
+    )
+    assert load_policy(str(residual_dir / "model.zip"), env).gate == ParkedGate(0.25)
 
 
 @pytest.mark.parametrize("workers", [0, 1])
@@ -432,6 +460,11 @@ def test_hyperparams_merge_and_reject_unknown_keys(tmp_path):
         train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("ppo.n_epoch", 3)])
     with pytest.raises(ValueError, match="residual.gate_parked = 1: must be true or false"):
         train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("residual.gate_parked", 1)])
+    with pytest.raises(ValueError, match=r"residual.gate_clearance_m = -0.2: must be a finite number of metres >= 0"):
+        train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4",
+                                   [("residual.gate_parked", True), ("residual.gate_clearance_m", -0.2)])
+    with pytest.raises(ValueError, match="residual.gate_clearance_m = 0.2 needs residual.gate_parked: true"):
+        train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("residual.gate_clearance_m", 0.2)])
     bad = tmp_path / "bad.yml"
     bad.write_text("default:\n  ppo: {learning_rate: 'lambda f: f', clip_range: 0.2}\n  policy: {activation_fn: tanh}\n")
     with pytest.raises(ValueError, match="plain number"):

@@ -15,7 +15,8 @@
    ``residual_scale``, to the reference controller's action on the same observation and clips:
    ``clip(reference(obs) + scale * policy(obs), -1, 1)``, exactly as in training (see
    :func:`residual_actions`; with ``residual_gate_parked: true`` the robots that the reference
-   has parked at their slots get no correction).
+   has parked at their slots get no correction, unless a sensed neighbour is nearer than
+   ``residual_gate_clearance_m``: see :class:`ParkedGate`).
 
 Importing this module registers :func:`load_policy` as ``training.rollout.POLICY_LOADERS["ppo"]``
 (so ``swarm-eval --policy ppo:runs/NAME/model.zip`` works).
@@ -23,7 +24,9 @@ Importing this module registers :func:`load_policy` as ``training.rollout.POLICY
 
 from __future__ import annotations
 
+import math
 import pickle
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +38,7 @@ from swarm_env import ObsLayout, SwarmConfig, SwarmEnv
 __all__ = [
     "POLICY_FILE",
     "PPOController",
+    "ParkedGate",
     "PolicyLayoutError",
     "layout_record",
     "load_policy",
@@ -106,12 +110,38 @@ def check_gate_reference(controller: Any, name: str) -> None:
         )
 
 
+@dataclass(frozen=True)
+class ParkedGate:
+    """Which robots a residual policy leaves uncorrected: those the reference controller has
+    parked at their slots (its ``parked_now``), so that a parked robot stays put, except those
+    with a sensed neighbour nearer than ``clearance_m``, which keep the correction so that the
+    policy can still make room for a robot passing by."""
+
+    clearance_m: float = 0.0
+    """Fused neighbour range below which a parked robot keeps its correction, m (0: every parked robot is gated)."""
+
+    def __post_init__(self) -> None:
+        value = self.clearance_m
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
+            raise ValueError(f"gate clearance_m = {value!r} is invalid: must be a finite number of metres >= 0")
+
+    def rows(self, parked: np.ndarray, obs: np.ndarray, layout: ObsLayout) -> np.ndarray:
+        """(rows,) bool: the robots to leave uncorrected, from the reference's (rows,) ``parked``
+        and the (rows, size) observations it acted on."""
+        parked = np.asarray(parked, dtype=bool)
+        if self.clearance_m == 0.0:
+            return parked
+        sensed = layout.get(obs, "nbr_valid") > 0.5
+        crowded = np.any(sensed & (layout.get(obs, "nbr_range_m") < self.clearance_m), axis=1)
+        return parked & ~crowded
+
+
 class PPOController:
     """A PPO policy (shared by all robots) behind the Controller interface.
 
     ``obs_stats`` is ``(mean, var, clip_obs, epsilon)`` from ``VecNormalize`` or None.  With
     ``reference`` and ``residual_scale`` set, actions are residuals on that controller
-    (:func:`residual_actions`); ``gate_parked`` leaves the robots it parked uncorrected.
+    (:func:`residual_actions`); a ``gate`` leaves the robots it parked uncorrected (:class:`ParkedGate`).
     """
 
     def __init__(
@@ -121,20 +151,20 @@ class PPOController:
         obs_stats: tuple[np.ndarray, np.ndarray, float, float] | None = None,
         reference: Any = None,
         residual_scale: float | None = None,
-        gate_parked: bool = False,
+        gate: ParkedGate | None = None,
         name: str = "ppo",
     ) -> None:
         if (reference is None) != (residual_scale is None):
             raise ValueError("reference and residual_scale go together (both set for a residual policy)")
-        if gate_parked:
+        if gate is not None:
             if reference is None:
-                raise ValueError("gate_parked needs a residual policy (reference and residual_scale)")
+                raise ValueError("a parked gate needs a residual policy (reference and residual_scale)")
             check_gate_reference(reference, getattr(reference, "name", type(reference).__name__))
         self.model = model
         self.obs_stats = obs_stats
         self.reference = reference
         self.residual_scale = residual_scale
-        self.gate_parked = gate_parked
+        self.gate = gate
         self.name = name
 
     @property
@@ -162,7 +192,7 @@ class PPOController:
         action = action.numpy().astype(np.float64)
         if self.reference is not None:
             reference = np.asarray(self.reference.act(obs), dtype=np.float64)
-            parked = self.reference.parked_now if self.gate_parked else None
+            parked = None if self.gate is None else self.gate.rows(self.reference.parked_now, obs, self.reference.layout)
             return residual_actions(reference, action, self.residual_scale, parked).astype(np.float32)
         return np.clip(action, -1.0, 1.0).astype(np.float32)
 
@@ -238,7 +268,7 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
         obs_stats=load_obs_stats(stats_path_for(model_path)),
         reference=reference,
         residual_scale=residual_scale,
-        gate_parked=bool(args.get("residual_gate_parked", False)),
+        gate=ParkedGate(float(args.get("residual_gate_clearance_m") or 0.0)) if args.get("residual_gate_parked") else None,
         name=f"ppo:{model_path}",
     )
 

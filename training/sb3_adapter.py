@@ -62,9 +62,10 @@ of the cost for 4 copies.  Others (behavior-based, whose noise stream is shared 
 get one instance per copy.  With ``residual_scale=c`` the env receives
 ``clip(controller(obs) + c * clip(policy_action, -1, 1), -1, 1)``, where ``obs`` is the
 observation the policy saw (:func:`training.policies.residual_actions`).  With
-``residual_gate_parked=True`` the robots that the controller has parked at their slots get its
+``residual_gate=ParkedGate()`` the robots that the controller has parked at their slots get its
 action alone: a parked robot stays put instead of being kept moving by small corrections (needs
-a controller with ``parked_now``, as every scripted baseline has).
+a controller with ``parked_now``, as every scripted baseline has).  ``ParkedGate(clearance_m=d)``
+lets a parked robot with a sensed neighbour nearer than ``d`` keep its correction.
 :meth:`SwarmVecEnv.expert_step` steps every copy with the controller's own actions and returns
 them (behaviour-cloning data).
 
@@ -101,7 +102,7 @@ from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
 from swarm_env.actuation import Commands
 from swarm_env.vector import copy_seeds
 
-from .policies import check_gate_reference, residual_actions
+from .policies import ParkedGate, check_gate_reference, residual_actions
 from .rollout import rows_independent
 
 __all__ = ["SwarmVecEnv", "SuperSuitFixes", "copy_seeds", "make_supersuit_vec_env"]
@@ -127,14 +128,14 @@ class _CopyGroup:
         n_copies: int,
         reference: str | None,
         residual_scale: float | None,
-        gate_parked: bool,
+        gate: ParkedGate | None,
         full_infos: bool,
     ) -> None:
         cfg = SwarmConfig.from_dict(config)
         self.venv = SwarmVectorEnv(cfg, n_copies)
         self.n_copies, self.n = n_copies, cfg.n_robots
         self.residual_scale = residual_scale
-        self.gate_parked = gate_parked
+        self.gate = gate
         self.full_infos = full_infos
         self.window = max(1, int(round(FINAL_WINDOW_S / cfg.physics.dt_s)))
         self.seeds: list[int | None] = [None] * n_copies
@@ -158,7 +159,7 @@ class _CopyGroup:
 
         layout = self.venv.obs_layout
         first = make_controller(reference, layout, config)
-        if self.gate_parked:
+        if self.gate is not None:
             check_gate_reference(first, reference)
         if rows_independent(first):
             first.reset(self.n_copies * self.n)
@@ -204,17 +205,20 @@ class _CopyGroup:
         """:attr:`reference_time_s` (a method, so that worker processes can be asked for it)."""
         return self.reference_time_s
 
-    def _reference_parked(self) -> np.ndarray:
-        """(copies * N,) bool: the robots the reference's latest call parked."""
+    def _gated_rows(self) -> np.ndarray:
+        """(copies * N,) bool: the robots the gate leaves uncorrected, from what the reference's
+        latest call parked and the observations it acted on."""
         if self.shared_controller is not None:
-            return self.shared_controller.parked_now
-        return np.concatenate([controller.parked_now for controller in self.controllers])
+            parked = self.shared_controller.parked_now
+        else:
+            parked = np.concatenate([controller.parked_now for controller in self.controllers])
+        return self.gate.rows(parked, self.obs.reshape(-1, self.obs.shape[-1]), self.venv.obs_layout)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
         actions = np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, 2)
         if self.residual_scale is not None:
             reference = self.reference_actions().reshape(-1, 2)
-            parked = self._reference_parked() if self.gate_parked else None
+            parked = None if self.gate is None else self._gated_rows()
             actions = residual_actions(reference, actions.reshape(-1, 2), self.residual_scale, parked)
         return self._advance(actions.reshape(self.n_copies, self.n, 2))
 
@@ -298,11 +302,11 @@ class _GroupChain:
         parts: Sequence[tuple[dict[str, Any], int]],
         reference: str | None,
         residual_scale: float | None,
-        gate_parked: bool,
+        gate: ParkedGate | None,
         full_infos: bool,
     ) -> None:
         self.groups = [
-            _CopyGroup(config, size, reference, residual_scale, gate_parked, full_infos) for config, size in parts
+            _CopyGroup(config, size, reference, residual_scale, gate, full_infos) for config, size in parts
         ]
         self.sizes = [group.n_copies for group in self.groups]
         self.rows = np.cumsum([0] + [group.n_copies * group.n for group in self.groups])
@@ -450,7 +454,7 @@ class SwarmVecEnv(VecEnv):
         *,
         reference: str | None = None,
         residual_scale: float | None = None,
-        residual_gate_parked: bool = False,
+        residual_gate: ParkedGate | None = None,
         workers: int = 0,
         full_infos: bool = False,
         start_method: str = "forkserver",
@@ -469,15 +473,18 @@ class SwarmVecEnv(VecEnv):
                 raise ValueError("residual_scale needs a reference controller (reference='potential-field')")
             if not residual_scale > 0:
                 raise ValueError(f"residual_scale = {residual_scale!r} is invalid: must be > 0")
-        if residual_gate_parked and residual_scale is None:
-            raise ValueError("residual_gate_parked needs residual mode (reference and residual_scale)")
+        if residual_gate is not None:
+            if not isinstance(residual_gate, ParkedGate):
+                raise ValueError(f"residual_gate = {residual_gate!r:.100} is invalid: must be a ParkedGate or None")
+            if residual_scale is None:
+                raise ValueError("residual_gate needs residual mode (reference and residual_scale)")
         self.configs = tuple(configs)
         """The env configs; copies are dealt out over them in order, as evenly as possible."""
         self.config = configs[0]
         self.n_copies = n_copies
         self.reference = reference
         self.residual_scale = residual_scale
-        self.residual_gate_parked = residual_gate_parked
+        self.residual_gate = residual_gate
         probes = [SwarmEnv(c) for c in configs]
         self.obs_layout = probes[0].obs_layout
         agent = probes[0].possible_agents[0]
@@ -511,12 +518,12 @@ class SwarmVecEnv(VecEnv):
         self._group_rows = [int(sum(self.copy_n_robots[k] for k in copies)) for copies in worker_copies]
         self._groups: list[Any]
         if workers == 0:
-            self._groups = [_GroupChain(parts[0], reference, residual_scale, residual_gate_parked, full_infos)]
+            self._groups = [_GroupChain(parts[0], reference, residual_scale, residual_gate, full_infos)]
             self._remote = False
         else:
             context = mp.get_context(start_method)
             self._groups = [
-                _RemoteGroup((part, reference, residual_scale, residual_gate_parked, full_infos), context) for part in parts
+                _RemoteGroup((part, reference, residual_scale, residual_gate, full_infos), context) for part in parts
             ]
             for group in self._groups:
                 group.wait_ready()

@@ -21,7 +21,9 @@ plain
     potential-field controller, ``scale`` = ``residual.scale`` (``--residual-scale``).  The
     policy's output layer starts at zero, so training starts from the reference's behaviour.
     ``residual.gate_parked: true`` (``--hp``) gives the robots that the reference has parked at
-    their slots no correction, so a parked robot stays put.
+    their slots no correction, so a parked robot stays put; ``residual.gate_clearance_m: d``
+    exempts parked robots with a sensed neighbour nearer than ``d`` m
+    (:class:`training.policies.ParkedGate`).
 ``--bc-steps N``
     behaviour-cloning warm start: roll out the reference controller on ``bc.episodes_per_copy``
     episodes per copy (separate env copies, seed ``--seed + 1``), then N Adam steps on the MSE
@@ -94,6 +96,8 @@ import yaml
 
 import swarm_env
 from swarm_env import SCENARIOS, SwarmConfig
+
+from .policies import ParkedGate
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "ppo.yml"
 PROG = "swarm-train"
@@ -219,8 +223,16 @@ def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str,
     activation = hp["policy"].get("activation_fn", "tanh")
     if activation not in ACTIVATION_NAMES:
         raise ValueError(f"policy.activation_fn = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
-    if not isinstance(hp.get("residual", {}).get("gate_parked", False), bool):
-        raise ValueError(f"residual.gate_parked = {hp['residual']['gate_parked']!r}: must be true or false")
+    residual = hp.get("residual") or {}
+    if not isinstance(residual.get("gate_parked", False), bool):
+        raise ValueError(f"residual.gate_parked = {residual['gate_parked']!r}: must be true or false")
+    clearance = residual.get("gate_clearance_m", 0.0)
+    try:
+        ParkedGate(clearance)
+    except ValueError:
+        raise ValueError(f"residual.gate_clearance_m = {clearance!r}: must be a finite number of metres >= 0") from None
+    if clearance and not residual.get("gate_parked", False):
+        raise ValueError(f"residual.gate_clearance_m = {clearance!r} needs residual.gate_parked: true")
     for key in ("learning_rate", "clip_range"):
         if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
             raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
@@ -280,7 +292,7 @@ def _callbacks():
         """Periodic team evaluation; keeps the best checkpoint (rule: module docstring)."""
 
         def __init__(self, configs: list[SwarmConfig], out: Path, hp: dict[str, Any], reference: str | None,
-                     residual_scale: float | None, gate_parked: bool, vecnorm: Any) -> None:
+                     residual_scale: float | None, gate: ParkedGate | None, vecnorm: Any) -> None:
             super().__init__()
             self.configs = configs
             self.labels = [config_label(c) for c in configs]
@@ -290,7 +302,7 @@ def _callbacks():
             self.reference = reference
             self.budget_from = hp["eval"].get("budget_from") or reference
             self.residual_scale = residual_scale
-            self.gate_parked = gate_parked
+            self.gate = gate
             self.vecnorm = vecnorm
             self.last_eval = 0
             self.best_key: tuple | None = None
@@ -343,7 +355,7 @@ def _callbacks():
             if self.residual_scale is not None:
                 reference, _ = self._controller(self.reference, config)
             controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale,
-                                       gate_parked=self.gate_parked)
+                                       gate=self.gate)
             summaries = self._summaries(config, controller, "ppo")
             return {
                 **_means(summaries, ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")),
@@ -536,7 +548,9 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     n_copies = int(args.n_envs if args.n_envs is not None else hp["n_copies"])
     reference = hp.get("reference") or "potential-field"
     residual_scale = None
-    gate_parked = bool(hp["residual"].get("gate_parked", False)) and args.residual
+    gate = None
+    if args.residual and hp["residual"].get("gate_parked", False):
+        gate = ParkedGate(float(hp["residual"].get("gate_clearance_m", 0.0)))
     if args.residual:
         residual_scale = float(args.residual_scale if args.residual_scale is not None else hp["residual"]["scale"])
     if args.residual and args.bc_steps:
@@ -552,20 +566,22 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if Path(args.hyperparams).resolve() == HYPERPARAMS_FILE.resolve():
         resolved["hyperparams"] = "training/hyperparams/ppo.yml"  # the packaged file, not a machine path
     resolved.update(n_envs=n_copies, reference=reference, residual_scale=residual_scale,
-                    residual_gate_parked=gate_parked, n_robots=config.n_robots)
+                    residual_gate_parked=gate is not None,
+                    residual_gate_clearance_m=None if gate is None else gate.clearance_m, n_robots=config.n_robots)
     (out / "config.yml").write_text(config.to_yaml(), encoding="utf-8")
     _write_yaml(out / "args.yml", resolved)
     (out / "command.txt").write_text(shlex.join([PROG, *argv]) + "\n", encoding="utf-8")
     _write_yaml(out / "hyperparams.yml", hp)
 
     venv = SwarmVecEnv(configs, n_copies, seed=args.seed, reference=reference if args.residual else None,
-                       residual_scale=residual_scale, residual_gate_parked=gate_parked, workers=args.workers)
+                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers)
     _write_yaml(out / POLICY_FILE, {
         "algo": args.algo,
         "observation": layout_record(venv.obs_layout),
         "action": "per robot (forward speed, turn rate) fractions in [-1, 1]"
         + (f"; residual on {reference} scaled by {residual_scale}" if args.residual else "")
-        + ("; none where the reference parked the robot" if gate_parked else ""),
+        + ("" if gate is None else "; none where the reference parked the robot"
+           + (f" unless a neighbour is within {gate.clearance_m} m" if gate.clearance_m else "")),
         "residual": bool(args.residual),
         "reference": reference if args.residual else None,
         "residual_scale": residual_scale,
@@ -607,7 +623,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
               f"({bc_info['bc_time_s']:.1f} s)", flush=True)
 
     TqdmProgress, TeamMetrics, TeamEval = _callbacks()
-    evaluator = TeamEval(configs, out, hp, reference, residual_scale, gate_parked, vecnorm)
+    evaluator = TeamEval(configs, out, hp, reference, residual_scale, gate, vecnorm)
     callbacks = [TeamMetrics(), evaluator]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())

@@ -36,6 +36,7 @@ default:
     log_std_init: -1.0
     zero_init: true          # output layer starts at 0: the run starts as the reference controller
     gate_parked: false       # true: no correction for robots the reference has parked at their slots
+    gate_clearance_m: 0.0    # m; with gate_parked, a parked robot with a sensed neighbour nearer than this keeps its correction
   bc:
     episodes_per_copy: 1     # expert data: episodes x n_copies x max_cycles x n_robots samples
     batch_size: 512

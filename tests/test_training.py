@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 import subprocess
 import sys
@@ -476,6 +477,68 @@ def test_unknown_budget_controller_fails_before_training(tmp_path):
         train_cli.main(["--scenario", "one_node_4", "--algo", "ppo", "--timesteps", "64", "--out", str(tmp_path / "run"),
                         "--hp", "eval.budget_from=nowhere", "--no-progress"])
     assert not (tmp_path / "run" / "model.zip").exists()
+
+
+def test_init_from_loads_the_saved_parameters_and_statistics(run_dir):
+    import pickle
+
+    import torch as th
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    args = train_cli.build_parser().parse_args(["--scenario", "one_node_4", "--out", "unused", "--init-from", str(run_dir)])
+    layout = swarm_env.SwarmEnv(_cfg()).obs_layout
+    warm = train_cli.check_warm_start(args.init_from, args, layout, None, "potential-field", normalise=True)
+    assert warm.model_path == run_dir / "model.zip" and warm.stats_path == run_dir / "vecnormalize.pkl"
+    saved = PPO.load(run_dir / "model.zip", device="cpu")
+    venv = VecNormalize(SwarmVecEnv(_cfg(), n_copies=2), norm_reward=False)
+    model = PPO("MlpPolicy", venv, seed=1, policy_kwargs=saved.policy_kwargs, device="cpu")
+    train_cli.warm_start(model, venv, warm)
+    for name, value in saved.policy.state_dict().items():
+        th.testing.assert_close(model.policy.state_dict()[name], value, rtol=0, atol=0, msg=name)
+    assert model.policy.optimizer.state_dict()["state"]  # Adam's moments came along
+    with open(run_dir / "vecnormalize.pkl", "rb") as handle:
+        stats = pickle.load(handle)
+    np.testing.assert_array_equal(venv.obs_rms.mean, stats.obs_rms.mean)
+    np.testing.assert_array_equal(venv.obs_rms.var, stats.obs_rms.var)
+
+
+def test_init_from_fine_tunes_into_a_new_run_folder(run_dir, tmp_path):
+    out = tmp_path / "tuned"
+    # seed 1: a fresh network (the source's seed is 0) would differ from the source entirely
+    train_cli.main(["--scenario", "one_node_4", "--timesteps", "256", "--n-envs", "2", "--seed", "1", "--out", str(out),
+                    "--set", "max_cycles=40", "--set", "collision_weight=50", "--hp", "ppo.n_steps=32",
+                    "--hp", "ppo.batch_size=64", "--hp", "eval.episodes=1", "--init-from", str(run_dir / "model.zip"),
+                    "--no-progress", "--no-tb"])
+    assert yaml.safe_load((out / "args.yml").read_text())["init_from"] == str(run_dir / "model.zip")
+    tuned = PPO.load(out / "model.zip", device="cpu")
+    assert tuned.num_timesteps == 256  # counted afresh, not continued from the source's 512
+    saved = PPO.load(run_dir / "model.zip", device="cpu")
+    tuned_state, saved_state = tuned.policy.state_dict(), saved.policy.state_dict()
+    difference = sum(float((tuned_state[k] - v).abs().sum()) for k, v in saved_state.items())
+    assert 0 < difference < 0.1 * sum(float(v.abs().sum()) for v in saved_state.values())
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--residual"], "the model's actions mean something else: it was trained with residual=False"),
+        (["--set", "n_neighbours=3"], "n_neighbours 6 (model) != 3 (env)"),
+        (["--hp", "normalize=null"], "does not normalise observations but"),
+        (["--hp", "policy.net_arch=[8]"], "its network differs from this run's policy hyperparameters"),
+        (["--bc-steps", "5"], "the warm start would overwrite the cloned policy"),
+    ],
+)
+def test_init_from_rejects_a_source_that_does_not_fit(run_dir, tmp_path, extra, message):
+    with pytest.raises(SystemExit, match=re.escape(message)):
+        train_cli.main(["--scenario", "one_node_4", "--timesteps", "64", "--out", str(tmp_path / "run"),
+                        "--set", "max_cycles=40", "--init-from", str(run_dir), "--no-progress", "--no-tb", *extra])
+    assert not (tmp_path / "run" / "model.zip").exists()
+
+
+def test_init_from_a_missing_model_names_the_path(tmp_path):
+    with pytest.raises(SystemExit, match=re.escape(f"no model file at '{tmp_path / 'nowhere'}'")):
+        train_cli.main(["--scenario", "one_node_4", "--timesteps", "64", "--out", str(tmp_path / "run"),
+                        "--init-from", str(tmp_path / "nowhere"), "--no-progress", "--no-tb"])
 
 
 def test_mix_trains_on_every_config_and_scores_each_against_its_budget(tmp_path):

@@ -40,8 +40,12 @@ __all__ = [
     "PPOController",
     "ParkedGate",
     "PolicyLayoutError",
+    "check_layout",
+    "expected_layout",
     "layout_record",
     "load_policy",
+    "model_file",
+    "run_args",
     "stats_path_for",
 ]
 
@@ -202,7 +206,23 @@ def _read_yaml(path: Path) -> dict[str, Any]:
         return yaml.safe_load(handle) or {}
 
 
-def _expected_layout(folder: Path) -> dict[str, Any]:
+def model_file(path: str | Path) -> Path:
+    """The model file ``path`` names (a run folder means its ``model.zip``); FileNotFoundError if absent."""
+    model_path = Path(path)
+    if model_path.is_dir():
+        model_path = model_path / "model.zip"
+    if not model_path.is_file():
+        raise FileNotFoundError(f"no model file at {str(model_path)!r}")
+    return model_path
+
+
+def run_args(folder: Path) -> dict[str, Any]:
+    """The run folder's ``args.yml`` ({} for folders without one)."""
+    return _read_yaml(folder / "args.yml") if (folder / "args.yml").exists() else {}
+
+
+def expected_layout(folder: Path) -> dict[str, Any]:
+    """The :func:`layout_record` a run folder's model was trained on (``policy.yml``, or from ``config.yml``)."""
     record = folder / POLICY_FILE
     if record.exists():
         return _read_yaml(record)["observation"]
@@ -243,20 +263,16 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
     from stable_baselines3 import PPO
 
     th.set_num_threads(1)
-    model_path = Path(path)
-    if model_path.is_dir():
-        model_path = model_path / "model.zip"
-    if not model_path.exists():
-        raise FileNotFoundError(f"no model file at {str(model_path)!r}")
+    model_path = model_file(path)
     folder = model_path.parent
-    check_layout(_expected_layout(folder), env.obs_layout, model_path)
+    check_layout(expected_layout(folder), env.obs_layout, model_path)
     model = PPO.load(model_path, device="cpu")
     if model.observation_space.shape != (env.obs_layout.size,):
         raise PolicyLayoutError(
             f"model {str(model_path)!r} takes observations of shape {model.observation_space.shape}, "
             f"the env gives ({env.obs_layout.size},)"
         )
-    args = _read_yaml(folder / "args.yml") if (folder / "args.yml").exists() else {}
+    args = run_args(folder)
     reference = residual_scale = None
     if args.get("residual"):
         from baselines import make_controller

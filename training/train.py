@@ -38,6 +38,13 @@ plain
     gets the ``--set`` overrides, and ``--n-robots`` scales the entries without their own count.
     The hyperparameters are ``--scenario``'s.
 
+``--init-from PATH``
+    warm start (fine-tuning): PPO starts from the saved model at ``PATH`` (a ``model.zip`` /
+    ``best_model.zip`` or a run folder, meaning its ``model.zip``): policy, critic, ``log_std``
+    and Adam state, and the ``VecNormalize`` statistics saved with it.  The source must have the
+    env's observation layout and the same residual set-up (``--residual``, reference, bound) and
+    network; the rest (reward weights, gate, scenarios, seed) may differ.
+
 Run folder (``--out``)
 ----------------------
 ``config.yml`` (the env's ``SwarmConfig.to_yaml``; ``--scenario``'s with ``--mix``, whose
@@ -85,9 +92,11 @@ import argparse
 import copy
 import math
 import os
+import pickle
 import shlex
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -176,6 +185,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--residual", action="store_true", help="learn a residual on the reference controller")
     parser.add_argument("--residual-scale", type=float, default=None, help="bound of the residual (default: hyperparams)")
     parser.add_argument("--bc-steps", type=int, default=0, help="behaviour-cloning gradient steps before PPO")
+    parser.add_argument(
+        "--init-from", default=None, metavar="PATH",
+        help="warm start from a saved model (model.zip, best_model.zip or a run folder) and its normalisation statistics",
+    )
     parser.add_argument(
         "--set", dest="overrides", action="append", default=[], metavar="FIELD=VALUE",
         type=lambda t: parse_assignment(t, "--set"), help="env config override by flat field name (repeatable)",
@@ -529,6 +542,64 @@ def _require_registered(name: str, what: str, hint: str) -> None:
         raise SystemExit(f"{PROG}: {what} is not in baselines.REGISTRY (have: {', '.join(sorted(REGISTRY))}); {hint}")
 
 
+@dataclass(frozen=True)
+class WarmStart:
+    """A checked ``--init-from`` source."""
+
+    model_path: Path
+    """The saved model whose parameters PPO starts from."""
+    stats_path: Path | None
+    """Its ``VecNormalize`` statistics (None when the run does not normalise)."""
+
+
+def check_warm_start(path: str, args: argparse.Namespace, layout: Any, residual_scale: float | None,
+                     reference: str, normalise: bool) -> WarmStart:
+    """The ``--init-from`` source at ``path``, or SystemExit naming what does not match this run
+    (``normalise``: this run wraps the env in ``VecNormalize``)."""
+    from .policies import PolicyLayoutError, check_layout, expected_layout, model_file, run_args, stats_path_for
+
+    try:
+        model_path = model_file(path)
+        check_layout(expected_layout(model_path.parent), layout, model_path)
+    except (PolicyLayoutError, FileNotFoundError) as exc:
+        raise SystemExit(f"{PROG}: --init-from {path}: {exc}") from None
+    source = run_args(model_path.parent)
+    source_residual = bool(source.get("residual", False))
+    mine = (bool(args.residual), reference if args.residual else None, residual_scale)
+    theirs = (source_residual, source.get("reference") if source_residual else None,
+              float(source["residual_scale"]) if source_residual else None)
+    if mine != theirs:
+        raise SystemExit(
+            f"{PROG}: --init-from {path}: the model's actions mean something else: it was trained with "
+            f"residual={theirs[0]}, reference={theirs[1]}, residual_scale={theirs[2]}; this run has "
+            f"residual={mine[0]}, reference={mine[1]}, residual_scale={mine[2]}"
+        )
+    stats_path = stats_path_for(model_path)
+    if normalise != stats_path.exists():
+        raise SystemExit(
+            f"{PROG}: --init-from {path}: this run {'normalises' if normalise else 'does not normalise'} "
+            f"observations but {str(stats_path)!r} {'is missing' if normalise else 'exists'}; "
+            "the policy would see differently scaled inputs (match the normalize hyperparameters)"
+        )
+    return WarmStart(model_path, stats_path if normalise else None)
+
+
+def warm_start(model: Any, vecnorm: Any, source: WarmStart) -> None:
+    """Load ``source``'s parameters (policy, critic, ``log_std``, optimizer) into ``model`` and
+    its observation and return statistics into ``vecnorm``."""
+    try:
+        model.set_parameters(str(source.model_path), exact_match=True, device="cpu")
+    except (RuntimeError, ValueError) as exc:
+        raise SystemExit(
+            f"{PROG}: --init-from {source.model_path}: its network differs from this run's policy "
+            f"hyperparameters (net_arch, activation): {str(exc).splitlines()[0]}"
+        ) from None
+    if source.stats_path is not None:
+        with open(source.stats_path, "rb") as handle:
+            saved = pickle.load(handle)
+        vecnorm.obs_rms, vecnorm.ret_rms = saved.obs_rms, saved.ret_rms
+
+
 def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     t_start = time.perf_counter()
     import torch as th
@@ -555,11 +626,18 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         residual_scale = float(args.residual_scale if args.residual_scale is not None else hp["residual"]["scale"])
     if args.residual and args.bc_steps:
         raise SystemExit(f"{PROG}: --bc-steps with --residual is pointless: the residual starts at zero already")
+    if args.init_from and args.bc_steps:
+        raise SystemExit(f"{PROG}: --bc-steps with --init-from: the warm start would overwrite the cloned policy")
     if args.residual or args.bc_steps:
         _require_registered(reference, f"reference controller {reference!r}", "--residual and --bc-steps need it")
     budget_from = hp["eval"].get("budget_from")
     if budget_from is not None:
         _require_registered(budget_from, f"eval.budget_from = {budget_from!r}", "or null for the reference controller")
+    warm = None
+    if args.init_from:
+        norm = hp.get("normalize")
+        warm = check_warm_start(args.init_from, args, swarm_env.SwarmEnv(config).obs_layout, residual_scale,
+                                  reference, bool(norm))
 
     # -- records written before training, so a crashed run still says what it was --------------
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides)}
@@ -609,7 +687,9 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         "MlpPolicy", env, seed=args.seed, device="cpu", verbose=args.verbose, policy_kwargs=policy_hp,
         tensorboard_log=None if args.no_tb else str(out / "tb"), **hp["ppo"],
     )
-    if args.residual and hp["residual"].get("zero_init", True):
+    if warm is not None:
+        warm_start(model, vecnorm, warm)
+    elif args.residual and hp["residual"].get("zero_init", True):
         with th.no_grad():
             model.policy.action_net.weight.zero_()
             model.policy.action_net.bias.zero_()

@@ -30,6 +30,8 @@ residual:
   scale: 0.3
   log_std_init: -1.0
   zero_init: true
+  gate_parked: true
+  gate_clearance_m: 0.0
 bc:
   episodes_per_copy: 1
   batch_size: 512
@@ -38,5 +40,6 @@ bc:
   log_std_init: -1.5
 eval:
   freq_timesteps: 200000
-  episodes: 10
+  episodes: 30
   seed: 100000
+  budget_from: null

@@ -1,0 +1,23 @@
+scenario: four_nodes_10
+algo: ppo
+timesteps: 3000000
+seed: 0
+n_envs: 4
+n_robots: 10
+out: runs/shipped
+residual: true
+residual_scale: 0.2
+bc_steps: 0
+overrides:
+  distance_weight: 4
+  collision_weight: 20
+  near_miss_weight: 3
+hp_overrides:
+  eval.episodes: 10
+hyperparams: training/hyperparams/ppo.yml
+workers: 0
+torch_threads: 1
+no_progress: true
+no_tb: false
+verbose: 0
+reference: potential-field

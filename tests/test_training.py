@@ -479,6 +479,22 @@ def test_unknown_budget_controller_fails_before_training(tmp_path):
     assert not (tmp_path / "run" / "model.zip").exists()
 
 
+@pytest.mark.parametrize("folder", ["shipped", "shipped_base", "shipped_v2"])
+def test_the_committed_models_load_with_their_residual_settings(folder):
+    # The run folders in git must keep loading as the code changes (layout, gate, residual).
+    path = Path(__file__).resolve().parents[1] / "runs" / folder / "best_model.zip"
+    args = yaml.safe_load((path.parent / "args.yml").read_text())
+    for scenario in ("four_nodes_10", "dense_20"):
+        env = swarm_env.parallel_env(scenario)
+        controller = load_policy(path, env)
+        assert controller.residual_scale == args["residual_scale"]
+        assert controller.gate == (ParkedGate() if args.get("residual_gate_parked") else None)
+        obs, _ = env.reset(seed=0)
+        actions = controller.act(np.stack(list(obs.values())))
+        assert actions.shape == (env.num_agents, 2) and np.all(np.abs(actions) <= 1.0)
+    assert (folder == "shipped") == (controller.gate is not None)
+
+
 def test_init_from_loads_the_saved_parameters_and_statistics(run_dir):
     import pickle
 

@@ -106,10 +106,11 @@ def residual_actions(
 
 
 def check_gate_reference(controller: Any, name: str) -> None:
-    """Raise unless ``controller`` can say which robots it parked (``parked_now``)."""
-    if not hasattr(controller, "parked_now"):
+    """Raise unless ``controller`` can say which robots it parked (``parked_now``) and reads the
+    observations through a ``layout`` (the gate's clearance reads the neighbour fields with it)."""
+    if not (hasattr(controller, "parked_now") and hasattr(controller, "layout")):
         raise ValueError(
-            f"residual_gate_parked needs a reference controller that parks robots (has parked_now); "
+            f"residual_gate_parked needs a reference controller that parks robots (has parked_now and layout); "
             f"{name!r} does not: use a scripted baseline such as 'potential-field', or gate_parked: false"
         )
 

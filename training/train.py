@@ -236,20 +236,29 @@ def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str,
     activation = hp["policy"].get("activation_fn", "tanh")
     if activation not in ACTIVATION_NAMES:
         raise ValueError(f"policy.activation_fn = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
-    residual = hp.get("residual") or {}
-    if not isinstance(residual.get("gate_parked", False), bool):
-        raise ValueError(f"residual.gate_parked = {residual['gate_parked']!r}: must be true or false")
+    residual_gate(hp.get("residual") or {})  # validated here, before any training
+    for key in ("learning_rate", "clip_range"):
+        if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
+            raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
+    return hp
+
+
+def residual_gate(residual: dict[str, Any]) -> ParkedGate | None:
+    """The parked gate that the ``residual`` hyperparameters ask for (None without
+    ``gate_parked``); ValueError naming the key for a bad value."""
+    parked = residual.get("gate_parked", False)
+    if not isinstance(parked, bool):
+        raise ValueError(f"residual.gate_parked = {parked!r}: must be true or false")
     clearance = residual.get("gate_clearance_m", 0.0)
     try:
         ParkedGate(clearance)
     except ValueError:
         raise ValueError(f"residual.gate_clearance_m = {clearance!r}: must be a finite number of metres >= 0") from None
-    if clearance and not residual.get("gate_parked", False):
-        raise ValueError(f"residual.gate_clearance_m = {clearance!r} needs residual.gate_parked: true")
-    for key in ("learning_rate", "clip_range"):
-        if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
-            raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
-    return hp
+    if not parked:
+        if clearance:
+            raise ValueError(f"residual.gate_clearance_m = {clearance!r} needs residual.gate_parked: true")
+        return None
+    return ParkedGate(float(clearance))
 
 
 def _write_yaml(path: Path, data: Any) -> None:
@@ -619,9 +628,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     n_copies = int(args.n_envs if args.n_envs is not None else hp["n_copies"])
     reference = hp.get("reference") or "potential-field"
     residual_scale = None
-    gate = None
-    if args.residual and hp["residual"].get("gate_parked", False):
-        gate = ParkedGate(float(hp["residual"].get("gate_clearance_m", 0.0)))
+    gate = residual_gate(hp["residual"]) if args.residual else None
     if args.residual:
         residual_scale = float(args.residual_scale if args.residual_scale is not None else hp["residual"]["scale"])
     if args.residual and args.bc_steps:
@@ -633,11 +640,11 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     budget_from = hp["eval"].get("budget_from")
     if budget_from is not None:
         _require_registered(budget_from, f"eval.budget_from = {budget_from!r}", "or null for the reference controller")
+    norm = hp.get("normalize")
     warm = None
     if args.init_from:
-        norm = hp.get("normalize")
         warm = check_warm_start(args.init_from, args, swarm_env.SwarmEnv(config).obs_layout, residual_scale,
-                                  reference, bool(norm))
+                                reference, bool(norm))
 
     # -- records written before training, so a crashed run still says what it was --------------
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides)}
@@ -672,7 +679,6 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             {"label": config_label(c), "copies": venv.copy_config.count(k), "config": c.to_dict()}
             for k, c in enumerate(configs)
         ])
-    norm = hp.get("normalize")
     env = venv
     vecnorm = None
     if norm:

@@ -1,0 +1,324 @@
+"""Fingerprints of what the code computes, for refactors that must not change a single bit.
+
+Usage::
+
+    python tools/fingerprint.py --out /tmp/before.json            # on the old code
+    python tools/fingerprint.py --out /tmp/after.json --compare /tmp/before.json
+
+Each entry hashes (sha256) the numbers one public path produces: env trajectories through the
+PettingZoo API (observations, rewards, infos, ``state()``), the vector env with partial resets,
+the SB3 adapter's data stream (residual, gate, mixed configs, auto-resets), the JSON of the
+evaluation CLIs (provenance and timings removed) and a short ``swarm-train`` run's weights and
+evaluation log.  Only public entry points are used (console scripts, ``swarm_env.*``,
+``baselines.make_controller``), so the same file runs before and after a move of modules.
+``--skip`` drops parts (``env,vector,adapter,cli,train``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+class Hasher:
+    def __init__(self) -> None:
+        self._h = hashlib.sha256()
+
+    def add(self, value) -> None:
+        if isinstance(value, dict):
+            for key in sorted(value, key=str):
+                self._h.update(str(key).encode())
+                self.add(value[key])
+        elif isinstance(value, (list, tuple)):
+            self._h.update(f"[{len(value)}".encode())
+            for item in value:
+                self.add(item)
+        elif isinstance(value, np.ndarray):
+            self._h.update(str(value.dtype).encode() + str(value.shape).encode())
+            self._h.update(np.ascontiguousarray(value).tobytes())
+        elif isinstance(value, (bool, np.bool_)):
+            self._h.update(b"T" if value else b"F")
+        elif isinstance(value, (int, np.integer)):
+            self._h.update(f"i{int(value)}".encode())
+        elif isinstance(value, (float, np.floating)):
+            self._h.update(np.float64(value).tobytes())
+        elif value is None:
+            self._h.update(b"None")
+        else:
+            self._h.update(repr(value).encode())
+
+    def hexdigest(self) -> str:
+        return self._h.hexdigest()[:24]
+
+
+ENV_CASES = {
+    "pf_four_nodes_10": ("four_nodes_10", {}, "potential-field", 120),
+    "pf_simultaneous": ("four_nodes_10", {"activation": "simultaneous"}, "potential-field", 80),
+    "random_square_10": ("square_10", {}, "random", 60),
+    "bb_dense_20": ("dense_20", {}, "behavior-based", 60),
+    "lf_one_node_4": ("one_node_4", {}, "leader-follower", 60),
+    "cautious_four_nodes": ("four_nodes_10", {}, "potential-field-cautious", 60),
+    "dynamic_moving": (
+        "moving_four_nodes_10",
+        {"dynamics": "dynamic", "param_uncertainty": 0.2, "disturbance_frac": 0.3},
+        "potential-field",
+        60,
+    ),
+    "dynamic_substep_rls": (
+        "four_nodes_10",
+        {"dynamics": "dynamic", "rls_rate": "substep", "low_level": "nominal+adaptive", "param_uncertainty": 0.1},
+        "random",
+        40,
+    ),
+    "obstacles": (
+        "four_nodes_10",
+        {
+            "obstacles": (
+                {"kind": "circle", "center_xy_m": (1.6, 1.0), "radius_m": 0.15},
+                {"kind": "box", "center_xy_m": (0.8, 0.5), "size_xy_m": (0.3, 0.1), "angle_rad": 0.4},
+            ),
+            "heading_bias_rms_rad": 0.26,
+        },
+        "potential-field",
+        60,
+    ),
+    "noise_off": ("four_nodes_10", {"noise": False}, "potential-field", 60),
+    "kdtree_60": ("four_nodes_10", {"n_robots": 60}, "random", 25),
+    "success_end": (
+        "one_node_4",
+        {"terminate_on_success": True, "success_bonus": 2.0, "convergence_tol_m": 0.5, "team_mix": 0.5},
+        "potential-field",
+        300,
+    ),
+}
+
+
+def env_part() -> dict[str, str]:
+    import swarm_env
+    from baselines import make_controller
+
+    out = {}
+    for name, (scenario, overrides, policy, steps) in ENV_CASES.items():
+        overrides = dict(overrides)
+        n_robots = overrides.pop("n_robots", None)
+        env = swarm_env.parallel_env(scenario, n_robots=n_robots, **overrides)
+        ctrl = make_controller(policy, env.obs_layout, env.config)
+        h, hr = Hasher(), Hasher()
+        for seed in (3, 11):
+            obs, infos = env.reset(seed=seed)
+            ctrl.reset(len(env.agents), seed=seed)
+            h.add([obs[a] for a in env.possible_agents])
+            hr.add({a: {k: v for k, v in infos[a].items()} for a in infos})
+            h.add(env.state())
+            for _ in range(steps):
+                agents = list(env.agents)
+                actions = ctrl.act(np.stack([obs[a] for a in agents]))
+                obs, rew, term, trunc, infos = env.step(dict(zip(agents, actions)))
+                h.add([obs[a] for a in agents])
+                h.add([rew[a] for a in agents])
+                h.add([(term[a], trunc[a]) for a in agents])
+                h.add([infos[a] for a in agents])
+                h.add(env.state())
+                if not env.agents:
+                    break
+        env.close()
+        out[f"env/{name}"] = h.hexdigest()
+        out[f"env_reset_infos/{name}"] = hr.hexdigest()
+    return out
+
+
+def vector_part() -> dict[str, str]:
+    import swarm_env
+
+    out = {}
+    for name, scenario, overrides in (
+        ("four_nodes_10", "four_nodes_10", {"max_cycles": 30}),
+        ("dynamic", "four_nodes_10", {"max_cycles": 20, "dynamics": "dynamic", "disturbance_frac": 0.3}),
+        ("success", "one_node_4", {"max_cycles": 60, "terminate_on_success": True, "convergence_tol_m": 0.6}),
+    ):
+        venv = swarm_env.vector_env(scenario, n_envs=5, **overrides)
+        rng = np.random.default_rng(7)
+        h = Hasher()
+        obs = venv.reset(seed=5)
+        obs = obs[0] if isinstance(obs, tuple) else obs
+        h.add(obs)
+        for t in range(75):
+            actions = rng.uniform(-1, 1, size=(5, venv.n_robots, 2))
+            obs, rew, term, trunc, info = venv.step(actions)
+            h.add([obs, rew, term, trunc, {k: np.asarray(v) for k, v in info.items() if not k.startswith("_")}])
+            h.add(venv.state())
+            ended = np.flatnonzero(term | trunc)
+            if ended.size:
+                again = venv.reset(copies=ended)
+                again = again[0] if isinstance(again, tuple) else again
+                h.add(again)
+        out[f"vector/{name}"] = h.hexdigest()
+    return out
+
+
+def adapter_part() -> dict[str, str]:
+    import swarm_env
+
+    try:
+        from training.sb3_adapter import SwarmVecEnv
+    except ImportError:  # pragma: no cover
+        from training.sb3 import SwarmVecEnv  # type: ignore
+    try:
+        from training.policies import ParkedGate
+    except ImportError:  # pragma: no cover
+        from training.residual import ParkedGate  # type: ignore
+
+    out = {}
+    cases = {
+        "plain": (["four_nodes_10"], {}, {}),
+        "residual_gate": (["four_nodes_10"], {"reference": "potential-field", "residual_scale": 0.3,
+                                              "residual_gate": ParkedGate(0.2)}, {}),
+        "mix_residual": (["four_nodes_10", "square_10", "dense_20"], {"reference": "potential-field",
+                                                                       "residual_scale": 0.3}, {}),
+        "behavior_ref": (["four_nodes_10"], {"reference": "behavior-based", "residual_scale": 0.5}, {}),
+    }
+    for name, (scenarios, kwargs, _) in cases.items():
+        configs = [swarm_env.make_config(s, max_cycles=25) for s in scenarios]
+        for workers in (0,):
+            venv = SwarmVecEnv(configs if len(configs) > 1 else configs[0], n_copies=3, seed=9, workers=workers, **kwargs)
+            rng = np.random.default_rng(1)
+            h = Hasher()
+            h.add(venv.reset())
+            for _ in range(60):
+                actions = rng.uniform(-1, 1, size=(venv.num_envs, 2)).astype(np.float32)
+                obs, rew, dones, infos = venv.step(actions)
+                h.add([obs, rew, dones])
+                for info in infos:
+                    clean = {k: v for k, v in info.items() if k != "episode"}
+                    if "episode" in info:
+                        clean["episode"] = {k: v for k, v in info["episode"].items() if k != "t"}
+                    h.add(clean)
+            venv.close()
+            out[f"adapter/{name}/w{workers}"] = h.hexdigest()
+    return out
+
+
+def _run(cmd: list[str], cwd: Path) -> None:
+    env = {**os.environ, "PYTHONHASHSEED": "0"}
+    result = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env)
+    if result.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{result.stdout}\n{result.stderr}")
+
+
+def _strip(data, drop=("provenance", "wall_s", "cpu_s", "cpu_s_by_group", "command", "sources_changed_during_run",
+                       "workers")):
+    if isinstance(data, dict):
+        return {k: _strip(v, drop) for k, v in data.items() if k not in drop}
+    if isinstance(data, list):
+        return [_strip(v, drop) for v in data]
+    return data
+
+
+def cli_part(tmp: Path) -> dict[str, str]:
+    out = {}
+    bin_dir = Path(sys.executable).parent
+    eval_json, eval_csv = tmp / "eval.json", tmp / "eval.csv"
+    _run([str(bin_dir / "swarm-eval"), "--policy", "potential-field", "--policy", "potential-field@activation=simultaneous",
+          "--policy", "behavior-based", "--policy", "ppo:runs/shipped/best_model.zip", "--scenario", "four_nodes_10",
+          "--episodes", "3", "--seed", "0", "--workers", "2", "--json", str(eval_json), "--csv", str(eval_csv),
+          "--no-progress"], ROOT)
+    h = Hasher()
+    h.add(_strip(json.loads(eval_json.read_text())))
+    out["cli/swarm-eval.json"] = h.hexdigest()
+    out["cli/swarm-eval.csv"] = hashlib.sha256(eval_csv.read_bytes()).hexdigest()[:24]
+
+    dense = tmp / "dense.json"
+    _run([str(bin_dir / "swarm-eval"), "--policy", "ppo:runs/shipped_v2/best_model.zip", "--policy", "leader-follower",
+          "--scenario", "dense_20", "--episodes", "2", "--seed", "4", "--set", "max_cycles=150", "--json", str(dense),
+          "--no-progress"], ROOT)
+    h = Hasher()
+    h.add(_strip(json.loads(dense.read_text())))
+    out["cli/swarm-eval-dense.json"] = h.hexdigest()
+
+    paper_json = tmp / "paper.json"
+    _run([str(bin_dir / "swarm-eval"), "paper", "--reduced", "--episodes", "2", "--json", str(paper_json),
+          "--workers", "2", "--no-progress"], ROOT)
+    h = Hasher()
+    h.add(_strip(json.loads(paper_json.read_text())))
+    out["cli/paper-reduced.json"] = h.hexdigest()
+
+    tracking_json = tmp / "tracking.json"
+    _run([str(bin_dir / "swarm-tracking"), "--json", str(tracking_json), "--episodes", "2", "--formation-episodes", "1",
+          "--uncertainties", "0,0.2", "--disturbances", "0.3", "--duration-s", "6", "--settle-s", "2",
+          "--formation-duration-s", "6", "--formation-settle-s", "2", "--workers", "2", "--no-progress"], ROOT)
+    h = Hasher()
+    h.add(_strip(json.loads(tracking_json.read_text())))
+    out["cli/tracking.json"] = h.hexdigest()
+    return out
+
+
+def train_part(tmp: Path) -> dict[str, str]:
+    import torch
+    import yaml
+
+    out = {}
+    bin_dir = Path(sys.executable).parent
+    for name, extra in (
+        ("residual_gate", ["--residual", "--hp", "residual.gate_parked=true", "--hp", "residual.gate_clearance_m=0.2"]),
+        ("plain_mix", ["--mix", "square_10", "--n-envs", "2"]),
+    ):
+        run = tmp / f"run_{name}"
+        _run([str(bin_dir / "swarm-train"), "--scenario", "four_nodes_10", "--timesteps", "12000", "--seed", "0",
+              "--out", str(run), "--no-progress", "--no-tb", "--set", "max_cycles=100",
+              "--hp", "eval.freq_timesteps=6000", "--hp", "eval.episodes=2", "--hp", "ppo.n_steps=64",
+              "--hp", "ppo.n_epochs=2", *extra], ROOT)
+        import zipfile
+
+        h = Hasher()
+        with zipfile.ZipFile(run / "model.zip") as archive, archive.open("policy.pth") as handle:
+            state = torch.load(handle, map_location="cpu", weights_only=True)
+        h.add({k: v.numpy() for k, v in state.items()})
+        out[f"train/{name}/weights"] = h.hexdigest()
+        h = Hasher()
+        h.add(yaml.safe_load((run / "evaluations.yml").read_text()))
+        out[f"train/{name}/evaluations"] = h.hexdigest()
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--compare", type=Path)
+    parser.add_argument("--skip", default="")
+    args = parser.parse_args()
+    skip = {s for s in args.skip.split(",") if s}
+    result: dict[str, str] = {}
+    with tempfile.TemporaryDirectory() as tmp_name:
+        tmp = Path(tmp_name)
+        parts = {"env": env_part, "vector": vector_part, "adapter": adapter_part,
+                 "cli": lambda: cli_part(tmp), "train": lambda: train_part(tmp)}
+        for name, part in parts.items():
+            if name not in skip:
+                result.update(part())
+                print(f"{name}: done", file=sys.stderr, flush=True)
+    args.out.write_text(json.dumps(result, indent=1, sort_keys=True) + "\n")
+    if args.compare:
+        old = json.loads(args.compare.read_text())
+        differ = sorted(k for k in result if k in old and old[k] != result[k])
+        missing = sorted(set(old) - set(result))
+        for key in differ:
+            print(f"DIFFERS {key}: {old[key]} -> {result[key]}")
+        if missing:
+            print(f"not computed: {', '.join(missing)}")
+        print(f"{len(result) - len(differ)} of {len(result)} identical")
+        return 1 if differ else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

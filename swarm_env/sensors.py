@@ -67,6 +67,7 @@ import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -609,6 +610,203 @@ def _as_complex(points_m: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(points_m, dtype=np.float64).view(np.complex128)[:, 0]
 
 
+class SightLinks(NamedTuple):
+    """The links every robot senses this step: its K listed neighbours, then its own beacon.
+
+    Rows are robots (copies stacked, as in :class:`SensorState`), columns 0..K-1 the listed
+    neighbours and column K the own beacon.
+    """
+
+    origin: np.ndarray
+    """(rows,) complex position of each observing robot, m."""
+    target: np.ndarray
+    """(rows, K + 1) complex position of each link's far end, m."""
+    link: np.ndarray
+    """(rows, K + 1) complex vector from the robot to the far end, m."""
+    dist_m: np.ndarray
+    """(rows, K + 1) true centre distance, m."""
+    valid: np.ndarray
+    """(rows, K + 1) bool: a neighbour is listed, or the beacon is within radio range."""
+    neighbour_idx: np.ndarray
+    """(rows, K) the listed neighbours as rows (-1 = padding)."""
+
+
+class SensorNoise(NamedTuple):
+    """One step's random numbers: fixed-size draws per copy, whatever the validity, so the
+    stream depends only on N and K (each (rows, K + 1) unless noted)."""
+
+    fading: np.ndarray
+    """Standard normal draws of the RSSI fast fading."""
+    ir: np.ndarray
+    """Standard normal draws of the IR noise."""
+    bearing: np.ndarray
+    """Standard normal draws of the bearing noise."""
+    dropout: np.ndarray
+    """Uniform draws deciding IR dropouts."""
+    outlier: np.ndarray
+    """Uniform draws deciding IR outliers."""
+    outlier_value: np.ndarray
+    """Uniform draws placing an outlier in the valid band."""
+    heading: np.ndarray
+    """(rows,) standard normal draws of the magnetometer noise."""
+
+
+def sight_links(
+    state: SensorState, positions_m: np.ndarray, beacon_m: np.ndarray, neighbour_idx: np.ndarray, comm_range_m: float
+) -> SightLinks:
+    """The links of this step: neighbours as listed (the caller has applied the radio range),
+    the own beacon if within ``comm_range_m``."""
+    origin = _as_complex(positions_m)
+    nbr = np.asarray(neighbour_idx, dtype=np.intp)
+    k = nbr.shape[1]
+    n, n_copies = state.n_robots, state.n_copies
+    # Padding (-1) points at the last robot of the row's copy, as it does in a one-copy state:
+    # invalid links read 0, but with the sign of their (masked) bearing, which must not depend
+    # on the batch.
+    nbr_rows = nbr if n_copies == 1 else np.where(nbr >= 0, nbr, state._copy_start + (n - 1))
+    target = np.concatenate([origin[nbr_rows], _as_complex(beacon_m)[:, None]], axis=1)
+    link = target - origin[:, None]
+    dist = np.abs(link)
+    beacon_valid = dist[:, k] <= comm_range_m
+    valid = np.concatenate([nbr >= 0, beacon_valid[:, None]], axis=1)
+    return SightLinks(origin, target, link, dist, valid, nbr)
+
+
+def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_links: int) -> SensorNoise:
+    """One step's draws, copy m from ``rngs[m]`` exactly as one env draws them."""
+    n = n_robots
+    n_normal = 3 * n * n_links
+    if len(rngs) == 1:
+        normal = rngs[0].standard_normal(n_normal + n)
+        planes, heading_noise = normal[:n_normal].reshape(3, n, n_links), normal[n_normal:]
+        uniform = rngs[0].random((3, n, n_links))
+    else:
+        normals = [copy_rng.standard_normal(n_normal + n) for copy_rng in rngs]
+        uniforms = [copy_rng.random((3, n, n_links)) for copy_rng in rngs]
+        planes = np.concatenate([normal[:n_normal].reshape(3, n, n_links) for normal in normals], axis=1)
+        heading_noise = np.concatenate([normal[n_normal:] for normal in normals])
+        uniform = np.concatenate(uniforms, axis=1)
+    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], heading_noise)
+
+
+def filtered_rssi(
+    cfg: SensorConfig,
+    state: SensorState,
+    links: SightLinks,
+    observed: np.ndarray,
+    fading: np.ndarray,
+    step: int | np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """RSSI range and its variance per link, through the per-link Kalman filters (eqs. 2-3).
+
+    The links where ``observed`` (rows, K + 1) is true take this step's sample (log-distance
+    model + static shadowing + fading) and update their filter in ``state``; the others write
+    to the scratch column, so the update needs no boolean compaction.  Returns the distance
+    ``D_RSSI`` by eq. (2) and its variance for the fusion, ``D^2 (ln 10 / (10 n))^2
+    (shadowing^2 + P)``.
+    """
+    n, n_copies = state.n_robots, state.n_copies
+    nbr = links.neighbour_idx
+    target_col = np.concatenate([nbr - state._copy_start if n_copies > 1 else nbr, state._beacon_col], axis=1)
+    flat = state._row_offset + np.where(observed, target_col, n + 1)
+    rssi = (
+        path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
+        + state.shadowing_db.reshape(-1)[flat]
+        + cfg.rssi_fading_db * fading
+    )
+    estimates = state.rssi_estimate_dbm.reshape(-1)
+    variances = state.rssi_variance_db2.reshape(-1)
+    last_step = state.last_update_step.reshape(-1)
+    estimate, variance, _ = kalman_update(
+        estimates[flat],
+        variances[flat],
+        rssi,
+        # A step counter that went backwards (a caller bug) must not make a variance negative.
+        np.maximum(step - last_step[flat], 0),
+        cfg.kalman_process_var_db2,
+        cfg.kalman_meas_var_db2,
+    )
+    estimates[flat] = estimate
+    variances[flat] = variance
+    last_step[flat] = step
+    rssi_range = rssi_distance_m(estimate, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
+    log_scale2 = (_LN10 / (10.0 * cfg.rssi_path_loss_exp)) ** 2
+    rssi_var = (rssi_range * rssi_range) * (log_scale2 * (cfg.rssi_shadowing_db**2 + variance))
+    return rssi_range, rssi_var
+
+
+def ir_ranges(
+    cfg: SensorConfig,
+    state: SensorState,
+    links: SightLinks,
+    noise: SensorNoise,
+    *,
+    positions_m: np.ndarray,
+    beacon_m: np.ndarray,
+    occluder_idx: np.ndarray,
+    robot_radius_m: float,
+    geometry: OcclusionGeometry,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """IR range (centre to centre), its variance and validity per link.
+
+    The Sharp sensor reads the surface gap: fold-back -> noise -> outlier, then the valid band,
+    dropout and the line of sight (robots listed in ``occluder_idx``, static circles and
+    segments of ``geometry``).
+    """
+    rows, k = links.neighbour_idx.shape
+    n, n_copies = state.n_robots, state.n_copies
+    surface_offset = _surface_offsets_m(k, robot_radius_m)
+    gap = ir_gap_reading_m(links.dist_m - surface_offset, cfg)
+    gap = gap + (cfg.ir_noise_frac * gap) * noise.ir
+    band_low, band_high = cfg.ir_min_range_m, cfg.ir_max_range_m
+    outlier = band_low + (band_high - band_low) * noise.outlier_value
+    gap = np.where(noise.outlier < cfg.ir_outlier_prob, outlier, gap)
+    ir_ok = (noise.dropout >= cfg.ir_dropout_prob) & (gap >= band_low) & (gap <= band_high)
+    ir_ok &= links.valid
+    if cfg.ir_occlusion:
+        occluders = np.asarray(occluder_idx, dtype=np.intp).reshape(rows, -1)
+        if n_copies > 1:  # padding (-1) must stay within the copy
+            occluders = np.where(occluders >= 0, occluders, state._copy_start + (n - 1))
+        ir_ok &= ~_line_of_sight_blocked(
+            links.origin,
+            links.target,
+            links.link,
+            np.maximum(links.dist_m * links.dist_m, _MIN_LINK_LEN2_M2),
+            occluders,
+            robot_radius_m,
+            geometry,
+            positions_m,
+            beacon_m,
+        )
+    ir_range = gap + surface_offset
+    ir_var = (cfg.ir_noise_frac * gap) ** 2
+    return ir_range, ir_var, ir_ok
+
+
+def fuse(
+    cfg: SensorConfig,
+    rssi_range: np.ndarray,
+    rssi_var: np.ndarray,
+    ir_range: np.ndarray,
+    ir_var: np.ndarray,
+    ir_ok: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eq. (1): the fused range, the RSSI weight alpha and which IR readings entered.
+
+    An IR reading that disagrees with RSSI by more than ``fusion_gate_sigma`` combined sigmas
+    is rejected (alpha = 1 there, as wherever IR is invalid).
+    """
+    # rssi_var > 0 always (P > 0 after any update), so the sum never vanishes.
+    total_var = ir_var + rssi_var
+    if cfg.fusion_gate_sigma > 0:
+        ir_ok = ir_ok & (np.abs(ir_range - rssi_range) <= cfg.fusion_gate_sigma * np.sqrt(total_var))
+    alpha = ir_var / total_var if cfg.fusion is Fusion.INVERSE_VARIANCE else cfg.fusion_alpha
+    alpha = np.where(ir_ok, alpha, 1.0)
+    # This form gives D_RSSI exactly where alpha = 1 (D_IR is always finite).
+    fused = alpha * rssi_range + (1.0 - alpha) * ir_range
+    return fused, alpha, ir_ok
+
+
 def sense(
     cfg: SensorConfig,
     state: SensorState,
@@ -633,121 +831,44 @@ def sense(
     that may block robot i's lines of sight (-1 = padding; i itself and each link's target are
     ignored).  ``state`` is updated in place: the Kalman filters of the observed links advance
     to ``step``, which must not decrease within an episode.
+
+    The stages: :func:`sight_links` -> :func:`draw_sensor_noise` -> :func:`filtered_rssi`
+    (RSSI and Kalman) and :func:`ir_ranges` (IR and occlusion) -> :func:`fuse` -> bearings and
+    the magnetometer.
     """
     positions = np.ascontiguousarray(positions_m, dtype=np.float64)
     beacons = np.ascontiguousarray(beacon_m, dtype=np.float64)
-    origin = _as_complex(positions)
     heading = np.asarray(headings_rad, dtype=np.float64)
-    nbr = np.asarray(neighbour_idx, dtype=np.intp)
-    rows, k = nbr.shape
+    rows, k = np.shape(neighbour_idx)
     n, n_copies = state.n_robots, state.n_copies
     rngs = (rng,) if isinstance(rng, np.random.Generator) else tuple(rng)
-    if origin.shape[0] != rows or n * n_copies != rows or len(rngs) != n_copies:
+    if positions.shape[0] != rows or n * n_copies != rows or len(rngs) != n_copies:
         raise ValueError(
-            f"sense: {origin.shape[0]} positions, {rows} neighbour rows, {len(rngs)} generators and "
+            f"sense: {positions.shape[0]} positions, {rows} neighbour rows, {len(rngs)} generators and "
             f"a state of {n_copies} copies of {n} robots must agree"
         )
-    # Links: columns 0..K-1 are the listed neighbours, column K is the own beacon.  Padding (-1)
-    # points at the last robot of the row's copy, as it does in a one-copy state: invalid links
-    # read 0, but with the sign of their (masked) bearing, which must not depend on the batch.
-    nbr_rows = nbr if n_copies == 1 else np.where(nbr >= 0, nbr, state._copy_start + (n - 1))
-    target = np.concatenate([origin[nbr_rows], _as_complex(beacons)[:, None]], axis=1)
-    link = target - origin[:, None]
-    dist = np.abs(link)
-    beacon_valid = dist[:, k] <= cfg.comm_range_m
-    link_valid = np.concatenate([nbr >= 0, beacon_valid[:, None]], axis=1)
-
+    links = sight_links(state, positions, beacons, neighbour_idx, cfg.comm_range_m)
     if not cfg.noise:
-        return _ideal_readings(cfg, heading, link, dist, link_valid)
+        return _ideal_readings(cfg, heading, links.link, links.dist_m, links.valid)
 
-    n_links = k + 1
-    # Fixed-size draws per copy, whatever the validity, so the stream depends only on N and K.
-    n_normal = 3 * n * n_links
-    if n_copies == 1:
-        normal = rngs[0].standard_normal(n_normal + n)
-        planes, heading_noise = normal[:n_normal].reshape(3, n, n_links), normal[n_normal:]
-        uniform = rngs[0].random((3, n, n_links))
-    else:
-        normals = [copy_rng.standard_normal(n_normal + n) for copy_rng in rngs]
-        uniforms = [copy_rng.random((3, n, n_links)) for copy_rng in rngs]
-        planes = np.concatenate([normal[:n_normal].reshape(3, n, n_links) for normal in normals], axis=1)
-        heading_noise = np.concatenate([normal[n_normal:] for normal in normals])
-        uniform = np.concatenate(uniforms, axis=1)
-    fading, ir_noise, bearing_noise = planes[0], planes[1], planes[2]
-    uniform_drop, uniform_outlier, uniform_value = uniform[0], uniform[1], uniform[2]
+    noise = draw_sensor_noise(rngs, n, k + 1)
     if not isinstance(step, (int, np.integer)):  # one count per copy
         step = np.repeat(np.asarray(step, dtype=np.int64), n)[:, None]
-
-    # RSSI through the per-link Kalman filters; unobserved links write to the scratch column.
-    target_col = np.concatenate([nbr - state._copy_start if n_copies > 1 else nbr, state._beacon_col], axis=1)
-    flat = state._row_offset + np.where(link_valid, target_col, n + 1)
-    rssi = (
-        path_loss_rssi_dbm(dist, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
-        + state.shadowing_db.reshape(-1)[flat]
-        + cfg.rssi_fading_db * fading
+    rssi_range, rssi_var = filtered_rssi(cfg, state, links, links.valid, noise.fading, step)
+    ir_range, ir_var, ir_ok = ir_ranges(
+        cfg, state, links, noise, positions_m=positions, beacon_m=beacons, occluder_idx=occluder_idx,
+        robot_radius_m=robot_radius_m, geometry=geometry,
     )
-    estimates = state.rssi_estimate_dbm.reshape(-1)
-    variances = state.rssi_variance_db2.reshape(-1)
-    last_step = state.last_update_step.reshape(-1)
-    estimate, variance, _ = kalman_update(
-        estimates[flat],
-        variances[flat],
-        rssi,
-        # A step counter that went backwards (a caller bug) must not make a variance negative.
-        np.maximum(step - last_step[flat], 0),
-        cfg.kalman_process_var_db2,
-        cfg.kalman_meas_var_db2,
-    )
-    estimates[flat] = estimate
-    variances[flat] = variance
-    last_step[flat] = step
-    rssi_range = rssi_distance_m(estimate, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
-    log_scale2 = (_LN10 / (10.0 * cfg.rssi_path_loss_exp)) ** 2
-    rssi_var = (rssi_range * rssi_range) * (log_scale2 * (cfg.rssi_shadowing_db**2 + variance))
-
-    # IR on the surface gap: fold-back -> noise -> outlier, then band, dropout, line of sight.
-    surface_offset = _surface_offsets_m(k, robot_radius_m)
-    gap = ir_gap_reading_m(dist - surface_offset, cfg)
-    gap = gap + (cfg.ir_noise_frac * gap) * ir_noise
-    band_low, band_high = cfg.ir_min_range_m, cfg.ir_max_range_m
-    outlier = band_low + (band_high - band_low) * uniform_value
-    gap = np.where(uniform_outlier < cfg.ir_outlier_prob, outlier, gap)
-    ir_ok = (uniform_drop >= cfg.ir_dropout_prob) & (gap >= band_low) & (gap <= band_high)
-    ir_ok &= link_valid
-    if cfg.ir_occlusion:
-        occluders = np.asarray(occluder_idx, dtype=np.intp).reshape(rows, -1)
-        if n_copies > 1:  # padding (-1) must stay within the copy
-            occluders = np.where(occluders >= 0, occluders, state._copy_start + (n - 1))
-        ir_ok &= ~_line_of_sight_blocked(
-            origin,
-            target,
-            link,
-            np.maximum(dist * dist, _MIN_LINK_LEN2_M2),
-            occluders,
-            robot_radius_m,
-            geometry,
-            positions,
-            beacons,
-        )
-    ir_range = gap + surface_offset
-    ir_var = (cfg.ir_noise_frac * gap) ** 2
-    # rssi_var > 0 always (P > 0 after any update), so the sum never vanishes.
-    total_var = ir_var + rssi_var
-    if cfg.fusion_gate_sigma > 0:
-        ir_ok &= np.abs(ir_range - rssi_range) <= cfg.fusion_gate_sigma * np.sqrt(total_var)
-    alpha = ir_var / total_var if cfg.fusion is Fusion.INVERSE_VARIANCE else cfg.fusion_alpha
-    alpha = np.where(ir_ok, alpha, 1.0)
-    # This form gives D_RSSI exactly where alpha = 1 (D_IR is always finite).
-    fused = alpha * rssi_range + (1.0 - alpha) * ir_range
-    bearing = wrap_angle(np.angle(link) - heading[:, None] + cfg.bearing_noise_rad * bearing_noise)
+    fused, alpha, ir_ok = fuse(cfg, rssi_range, rssi_var, ir_range, ir_var, ir_ok)
+    bearing = wrap_angle(np.angle(links.link) - heading[:, None] + cfg.bearing_noise_rad * noise.bearing)
     # Invalid links read 0 everywhere (a multiply by a float mask is the cheapest way).
-    valid = link_valid.astype(np.float64)
+    valid = links.valid.astype(np.float64)
     fused *= valid
     bearing *= valid
     rssi_range *= valid
     alpha *= valid
 
-    sensed_heading = heading + cfg.heading_noise_rad * heading_noise
+    sensed_heading = heading + cfg.heading_noise_rad * noise.heading
     if state._has_bias:
         sensed_heading += np.concatenate(
             [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
@@ -756,10 +877,10 @@ def sense(
         heading_rad=wrap_angle(sensed_heading),
         beacon_range_m=fused[:, k],
         beacon_bearing_rad=bearing[:, k],
-        beacon_valid=beacon_valid,
+        beacon_valid=links.valid[:, k],
         nbr_range_m=fused[:, :k],
         nbr_bearing_rad=bearing[:, :k],
-        nbr_valid=link_valid[:, :k],
+        nbr_valid=links.valid[:, :k],
         nbr_ir_valid=ir_ok[:, :k],
         nbr_rssi_range_m=rssi_range[:, :k],
         nbr_alpha=alpha[:, :k],

@@ -1,115 +1,41 @@
 """Low-level velocity tracking for the dynamic motion model (paper, section 2.4, eqs. 12-15).
 
-The policy commands per robot a forward speed ``v_ref`` (m/s) and a turn rate ``omega_ref``
-(rad/s).  In ``dynamics="dynamic"`` the world applies per robot a forward force ``F`` (N, along
-the heading) and a torque ``tau`` (N m) every physics substep and removes lateral slip.  This
-module turns the commands into ``(F, tau)``; it is pure numpy, vectorised over the N robots
-(no per-robot Python loop), and scipy is used once, at construction, for the Lyapunov solve.
+Contract: in ``dynamics="dynamic"`` the policy's per-robot command (forward speed ``v_ref``, m/s;
+turn rate ``omega_ref``, rad/s) goes to :class:`TrackingController`, called once per physics
+substep (``dt_s = PhysicsConfig.substep_s``), which returns the forward force ``F`` (N) and
+torque ``tau`` (N m) the world applies.  Pure numpy, vectorised over robots, no randomness in
+the controller; the plant draws (:func:`draw_true_parameters`) and disturbances
+(:class:`Disturbance`) take an explicit ``np.random.Generator``.  The derivations, sign
+conventions, anti-wind-up details and known limits are in ``docs/lowlevel.md``.
 
-Plant model (per robot, two decoupled first-order channels)
-------------------------------------------------------------
-::
+Plant (per robot, two decoupled first-order channels; true parameters drawn per episode as
+nominal x U[1 - u, 1 + u], ``u = param_uncertainty``)::
 
     m v'     = F   - b_v v     + d_F        (linear channel,  index 0)
     I omega' = tau - b_w omega + d_tau      (angular channel, index 1)
 
-with the *true* ``m, I, b_v, b_w`` drawn per episode as nominal x U[1 - u, 1 + u]
-(:func:`draw_true_parameters`; ``u = param_uncertainty``; factors are floored at 0.1 so u = 1
-cannot make a massless robot).  Nominal ``m = RobotConfig.mass_kg``, ``I =
-RobotConfig.moment_kgm2``, ``b_v = ControlConfig.ll_drag_linear_nspm``, ``b_w =
-ControlConfig.ll_drag_angular_nmsprad``.  ``d`` are external disturbances (:class:`Disturbance`:
-constant bias + slow sinusoid + bounded noise), ``|d| <= disturbance_frac x U_c`` where the
-*characteristic input* ``U_c = b_nom x speed limit`` is the input that holds full speed under the
-nominal model (0.1 N and 0.0072 N m at the defaults) -- our reading of the paper's "30 % of the
-control input".  :class:`ReferencePlant` integrates this plant exactly for inputs held over a
-step (zero-order hold); :func:`simulate_tracking` closes the loop with a controller.
+with ``|d| <= disturbance_frac x U_c`` and the characteristic input ``U_c = b_nom x speed limit``.
 
-Wheels and saturation
----------------------
-``F = F_l + F_r`` and ``tau = (F_r - F_l) L / 2`` with ``L = axle_length_m``, i.e. ``F_l = F/2 -
-tau/L``, ``F_r = F/2 + tau/L`` (:func:`wheel_forces`; wheel torque = ``wheel_radius_m x`` wheel
-force; motor command = wheel force / ``motor_gain_n_per_unit``).  :func:`saturate_wrench` bounds
-``|tau| <= min(max_drive_torque_nm, max_drive_force_n L / 2)`` first, then gives the force what
-is left of each wheel's ``max_drive_force_n / 2``: ``|F| <= max_drive_force_n - 2 |tau| / L``.
-Turning has priority over speed (a robot that cannot turn cannot avoid anything); every output
-of the controller satisfies both body limits and both wheel limits.
+Wheels: ``F = F_l + F_r``, ``tau = (F_r - F_l) L / 2`` (:func:`wheel_forces`); :func:`saturate_wrench`
+bounds the torque first, then the force with what is left of each wheel's limit.
 
-Sign conventions
-----------------
-Per channel ``x`` is the measured velocity, ``r`` the command.  The tracking error is
-``e = x - r_prev`` (measured minus desired), where the *desired* velocity at a call is the command
-of the previous call: the feedforward issued with command ``r_k`` is designed to reach ``r_k``
-one step later (zero-order hold = one step of actuation delay), so comparing ``x_k`` with ``r_k``
-would double-count the step and make feedforward and feedback overshoot together.  Every
-feedback term pushes ``e`` towards zero: ``e > 0`` (too fast) gives a negative contribution.
+Control law (eq. 14), per channel, tracking error ``e = x - r_prev``:
 
-Control law (eq. 14): ``u = u_nominal + u_adaptive + u_robust`` per channel
---------------------------------------------------------------------------
-- ``u_nominal = J_hat (r_k - r_prev) / dt + b_hat r_k - k_p e`` -- model feedforward (finite
-  difference of the command) plus proportional feedback ``k_p = J_nom x ll_bandwidth_radps``.
-  ``J_hat, b_hat`` are the nominal values, or the RLS estimates when adaptation is on.
-- RLS (eq. 12): ``theta(k) = theta(k-1) + P(k) phi(k) [y(k) - phi(k)^T theta(k-1)]`` with
-  forgetting ``lambda = exp(-T / rls_memory_s)``, once per estimation window of D controller
-  calls (``T = D dt``; D = ``rls_decimation``: the env's substeps per step for
-  ``rls_rate="control"``, the default, and 1 for ``"substep"``).  Regressor ``phi = [a, v]``
-  from the window: ``a = (x_end - x_start) / T`` (finite difference) and ``v`` the trapezoid
-  mean of the motion sampled at the window's calls (it makes ``m a + b v = mean(u)`` hold to
-  O(dt^2) for ZOH inputs); ``y = mean(u)``, the mean *saturated* input actually applied.
-  Per-unit scaling (``phi`` and ``y`` divided by ``U_c``, the parameters by their nominal
-  values, so ``theta ~ [1, 1]``) makes one set of RLS settings serve both channels.
-  Anti-wind-up: no update unless the per-unit ``|phi| >= rls_min_excitation`` (a parked robot
-  teaches nothing), the covariance trace is clamped to ``rls_max_cov_trace`` (cruising at
-  constant speed excites only ``b``; without the clamp ``P`` would grow as lambda^-k in the
-  ``m`` direction), and ``theta`` is projected onto ``[rls_param_min_frac, rls_param_max_frac]
-  x nominal`` (box projection).  The bias of ``d`` is
-  not in the regressor: a constant disturbance is partly absorbed into ``b_hat`` (the integral of
-  the sliding surface removes the rest).
-- Lyapunov adaptive gain (eq. 13).  Per channel, per unit (``eps = e / x_max``, ``mu = u /
-  U_max``) the nominal error dynamics under the P feedback are ``eps' = A eps + B mu`` with ``A =
-  -(b_nom + k_p) / J_nom`` and ``B = U_max / (J_nom x_max)``; ``P`` solves ``A^T P + P A = -Q``,
-  ``Q = 1`` (``scipy.linalg.solve_continuous_lyapunov``).  The paper prints ``dK/dt = -Gamma e
-  P^T B`` without the regressor of the gain; with ``u_adaptive = K e`` the regressor is ``e``
-  itself, so we use the standard MRAC form ``dK/dt = -Gamma eps (eps P B) - sigma K``
-  (sigma-modification), integrated by explicit Euler with ``dt`` and projected onto
-  ``[-ll_adapt_gain_max, 0]``.  ``K <= 0`` always, so ``u_adaptive = U_max K eps`` only ever
-  adds damping: the gain grows while the error is large and leaks back to 0 when it is small.
-  ``K`` is per unit (fraction of the input limit per speed-limit error);
-  :attr:`TrackingController.gain_physical` gives N s/m and N m s/rad.
-- Sliding mode (eq. 15) with a boundary layer: ``s = e + lambda_s int(e)``, ``u_robust = -eta
-  sat(s / phi_b)`` with ``eta = ll_robust_gain_frac x U_max`` and ``phi_b =
-  ll_boundary_layer_frac x x_max`` (``phi_b = 0`` gives the paper's pure ``sign(s)``, which
-  chatters).  The integral is frozen while the previous output was saturated in the direction it
-  pushes and clamped to ``|lambda_s int(e)| <= max(phi_b, 0.05 x_max)`` (anti-wind-up: a robot held
-  against a wall does not store a surge).  Inside the layer the term is a PI controller; outside,
-  a bounded push of ``eta``.
+- ``u_nominal = J_hat (r_k - r_prev) / dt + b_hat r_k - k_p e``, ``k_p = J_nom x ll_bandwidth_radps``;
+- RLS (eq. 12): ``theta(k) = theta(k-1) + P(k) phi(k) [y(k) - phi(k)^T theta(k-1)]``, regressor
+  ``phi = [a, v]``, forgetting ``lambda = exp(-T / rls_memory_s)`` (:class:`RecursiveLeastSquares`);
+- Lyapunov adaptive gain (eq. 13): ``dK/dt = -Gamma eps (eps P B) - sigma K`` with
+  ``A^T P + P A = -Q``, ``u_adaptive = U_max K eps``, ``K`` in ``[-ll_adapt_gain_max, 0]``;
+- sliding mode (eq. 15): ``s = e + lambda_s int(e)``, ``u_robust = -eta sat(s / phi_b)``.
 
-Modes (``ControlConfig.low_level``): ``none`` = nominal feedforward only (no feedback);
-``nominal`` = feedforward + P feedback with nominal parameters; ``nominal+adaptive`` = RLS
-parameters in the feedforward + P feedback + adaptive gain; ``adaptive`` = all three terms of
-eq. 14.
-
-Known limits.  The regression is the inverse one (input on measured motion), so white
-*process* noise, which also moves the finite-difference acceleration, biases the inertia
-estimate low (errors in variables).  The bias grows with the noise's share of the measured
-acceleration, so it is worst on smooth paths, where the true acceleration is small: there, with
-a 30 % :class:`Disturbance` and one sample per 25 ms substep (``rls_rate="substep"``), the
-mass and inertia estimates fall to about half the truth.  A window of one 0.1 s control period
-averages four noise samples into each regression sample; on the same paths the estimates end
-within 10 % of the truth on average (docs/results.md).  Contacts with walls and robots are
-unmodelled forces and corrupt the estimates the same way; the projection bounds the damage and
-forgetting repairs it.
-
-Call the controller once per physics substep with ``dt_s = PhysicsConfig.substep_s``: at the
-defaults a full drive force reaches full speed in about 25 ms, so a 10 Hz loop cannot close the
-feedback stably; the constructor raises ``ValueError`` when the worst-case discrete loop gain
-would be unstable.  The controller holds no randomness; the plant draws and disturbances take an
-explicit ``np.random.Generator``.
+Modes (``ControlConfig.low_level``): ``none`` = nominal feedforward only; ``nominal`` = plus P
+feedback; ``nominal+adaptive`` = RLS parameters + P feedback + adaptive gain; ``adaptive`` = all
+three terms of eq. 14.  The constructor raises ``ValueError`` when the worst-case discrete loop
+gain would be unstable (the substep is too long for the gains).
 """
-
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -123,9 +49,7 @@ __all__ = [
     "Disturbance",
     "PlantParameters",
     "RecursiveLeastSquares",
-    "ReferencePlant",
     "TrackingController",
-    "TrackingResult",
     "characteristic_input",
     "draw_true_parameters",
     "input_limits",
@@ -133,7 +57,6 @@ __all__ = [
     "nominal_drag",
     "nominal_inertia",
     "saturate_wrench",
-    "simulate_tracking",
     "speed_limits",
     "wheel_forces",
     "wrench_from_wheels",
@@ -381,57 +304,6 @@ class Disturbance:
         sine = self.sine_amplitude * np.sin(angle)
         noise = self.noise_amplitude * self._rng.uniform(-1.0, 1.0, size=self.amplitude.shape)
         return self.bias + sine + noise
-
-
-class ReferencePlant:
-    """Vectorised first-order plant per robot and channel, integrated exactly under ZOH.
-
-    ``x+ = x e^{-b dt / J} + (1 - e^{-b dt / J}) (u + d) / b``: exact when the input and the
-    disturbance are constant over the step.  State ``velocity`` (N, 2): forward speed (m/s),
-    turn rate (rad/s).
-    """
-
-    def __init__(
-        self,
-        params: PlantParameters,
-        dt_s: float,
-        v0_mps: np.ndarray | float = 0.0,
-        omega0_radps: np.ndarray | float = 0.0,
-    ) -> None:
-        if not dt_s > 0:
-            raise ValueError(f"dt_s = {dt_s!r} must be > 0")
-        self.params = params
-        self.dt_s = float(dt_s)
-        rate = params.drag * self.dt_s / params.inertia
-        self._decay = np.exp(-rate)
-        self._input_gain = -np.expm1(-rate) / params.drag
-        n = params.n_robots
-        self.velocity = np.stack(
-            [np.broadcast_to(v0_mps, (n,)), np.broadcast_to(omega0_radps, (n,))], axis=-1
-        ).astype(float)
-
-    @property
-    def v(self) -> np.ndarray:
-        """(N,) forward speeds, m/s."""
-        return self.velocity[:, LINEAR].copy()
-
-    @property
-    def omega(self) -> np.ndarray:
-        """(N,) turn rates, rad/s."""
-        return self.velocity[:, ANGULAR].copy()
-
-    def step(
-        self,
-        force_n: np.ndarray,
-        torque_nm: np.ndarray,
-        disturbance: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """Advance one step with (N,) force and torque and an optional (N, 2) disturbance."""
-        u = np.stack(np.broadcast_arrays(force_n, torque_nm), axis=-1).astype(float)
-        if disturbance is not None:
-            u = u + disturbance
-        self.velocity = self._decay * self.velocity + self._input_gain * u
-        return self.velocity.copy()
 
 
 # ----------------------------------------------------------------------------------------------
@@ -790,86 +662,3 @@ class TrackingController:
         self._u_prev = applied
         self._u_unsat_prev = u
         return force, torque
-
-
-# ----------------------------------------------------------------------------------------------
-# Closed-loop simulation on the reference plant (tests, tracking experiments)
-# ----------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class TrackingResult:
-    """A closed-loop run of :func:`simulate_tracking`; T steps, N robots, channel axis last."""
-
-    dt_s: float
-    """Step, s."""
-    reference: np.ndarray
-    """(T, N, 2) commands (m/s, rad/s)."""
-    velocity: np.ndarray
-    """(T + 1, N, 2) plant velocities, starting with the initial state."""
-    wrench: np.ndarray
-    """(T, N, 2) applied force (N) and torque (N m)."""
-    disturbance: np.ndarray
-    """(T, N, 2) disturbance force and torque."""
-    gain: np.ndarray
-    """(T, N, 2) per-unit adaptive gain after each step."""
-    theta_hat: np.ndarray
-    """(T, N, 2, 2) feedforward parameters after each step (SI units)."""
-
-    @property
-    def error(self) -> np.ndarray:
-        """(T, N, 2) tracking error x_{k+1} - r_k: where the robot got versus what it was told."""
-        return self.velocity[1:] - self.reference
-
-    def rms_error(self, start_s: float = 0.0) -> np.ndarray:
-        """(N, 2) RMS tracking error from ``start_s`` on, m/s and rad/s."""
-        k0 = int(round(start_s / self.dt_s))
-        return np.sqrt(np.mean(self.error[k0:] ** 2, axis=0))
-
-
-def simulate_tracking(
-    controller: TrackingController,
-    plant: ReferencePlant,
-    v_ref: np.ndarray,
-    omega_ref: np.ndarray,
-    disturbance: Disturbance | Callable[[float], np.ndarray] | np.ndarray | None = None,
-) -> TrackingResult:
-    """Run controller and plant in closed loop over T steps of ``plant.dt_s``.
-
-    ``v_ref`` and ``omega_ref`` are (T,) or (T, N).  ``disturbance`` is a callable of the time
-    (a :class:`Disturbance`), a precomputed (T, N, 2) array, or None.  The controller is not reset.
-    """
-    n = plant.params.n_robots
-    if controller.n_robots != n:
-        raise ValueError(f"controller has {controller.n_robots} robots, plant {n}")
-    v_ref = np.asarray(v_ref, dtype=float)
-    n_steps = v_ref.shape[0]
-    ref = np.stack(
-        [
-            np.broadcast_to(v_ref.reshape(n_steps, -1), (n_steps, n)),
-            np.broadcast_to(np.asarray(omega_ref, dtype=float).reshape(n_steps, -1), (n_steps, n)),
-        ],
-        axis=-1,
-    )
-    velocity = np.empty((n_steps + 1, n, 2))
-    wrench = np.empty((n_steps, n, 2))
-    dist = np.zeros((n_steps, n, 2))
-    gain = np.empty((n_steps, n, 2))
-    theta = np.empty((n_steps, n, 2, 2))
-    velocity[0] = plant.velocity
-    for k in range(n_steps):
-        force, torque = controller(
-            ref[k, :, 0], ref[k, :, 1], plant.velocity[:, 0], plant.velocity[:, 1]
-        )
-        if disturbance is None:
-            d = None
-        elif callable(disturbance):
-            d = dist[k] = disturbance(k * plant.dt_s)
-        else:
-            d = dist[k] = disturbance[k]
-        velocity[k + 1] = plant.step(force, torque, d)
-        wrench[k, :, 0] = force
-        wrench[k, :, 1] = torque
-        gain[k] = controller.gain
-        theta[k] = controller.theta_hat
-    return TrackingResult(plant.dt_s, ref, velocity, wrench, dist, gain, theta)

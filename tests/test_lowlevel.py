@@ -10,13 +10,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from swarm_env.config import ControlConfig, LowLevel, RobotConfig, SwarmConfig
+from lowlevel_harness import ReferencePlant, simulate_tracking
 from swarm_env.lowlevel import (
     ANGULAR,
     LINEAR,
     Disturbance,
     PlantParameters,
     RecursiveLeastSquares,
-    ReferencePlant,
     TrackingController,
     characteristic_input,
     draw_true_parameters,
@@ -24,7 +24,6 @@ from swarm_env.lowlevel import (
     nominal_drag,
     nominal_inertia,
     saturate_wrench,
-    simulate_tracking,
     speed_limits,
     wheel_forces,
     wrench_from_wheels,

@@ -1,25 +1,33 @@
-"""Actuation: normalised actions to robot commands.
+"""Actuation: normalised actions to robot commands, and the motion models that carry them out.
 
 An action is ``Box(-1, 1, (2,))`` per robot: (forward speed, turn rate) as fractions of the
 robot's limits.  Out-of-box actions are clipped (PettingZoo / Gymnasium convention).  Robots of
-inactive nodes have their commands scaled by ``inactive_command_scale``.  In the dynamic motion
-model the low-level tracking controller (``lowlevel.py``) turns these commands into wheel forces.
+inactive nodes have their commands scaled by ``inactive_command_scale``.
+
+A *motion model* (one class per :class:`~swarm_env.config.Dynamics` member, behind
+:class:`MotionModel`, as VMAS's ``dynamics/`` classes) turns the commands into what the world
+applies at every physics substep: :class:`KinematicMotion` drives the control bodies at the
+commanded velocities; :class:`DynamicMotion` runs each copy's low-level tracking controller
+(``lowlevel.py``) and applies its force and torque together with the true plant's drag and the
+disturbances (:class:`DynamicDrive`).  The engine has one substep loop for both.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
-from .config import ControlConfig, PhysicsConfig, RlsRate, RobotConfig
+from .config import ControlConfig, Dynamics, PhysicsConfig, RlsRate, RobotConfig
 from .lowlevel import (
     Disturbance,
     PlantParameters,
     TrackingController,
     draw_true_parameters,
 )
-from .world import BodyState
+from .world import BodyState, World
 
 
 @dataclass(frozen=True)
@@ -106,3 +114,80 @@ class DynamicDrive:
         force = force + disturbance[:, 0] - self.plant.linear_drag_nspm * forward_speed
         torque = torque + disturbance[:, 1] - self.plant.angular_drag_nmsprad * turn_rate
         return force, torque
+
+
+# ----------------------------------------------------------------------------------------------
+# Motion models: what a world applies at each substep
+# ----------------------------------------------------------------------------------------------
+
+
+class MotionModel(Protocol):
+    """How the commands move the robots of M copies (one world per copy) through the substeps."""
+
+    drives: tuple[DynamicDrive | None, ...]
+    """Each copy's dynamic-model drive; None in the kinematic model."""
+
+    def reset_copy(self, copy: int, rng: np.random.Generator) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """Start copy ``copy``'s episode; returns the robots' true (N,) masses and moments
+        (None: the nominal ones)."""
+        ...
+
+    def substep(
+        self, worlds: Sequence[World], commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
+    ) -> None:
+        """Advance every world by one substep, number ``index`` of the current control period;
+        ``rows`` are each copy's rows of ``commands``, ``step_count`` (M,) the steps done."""
+        ...
+
+
+class KinematicMotion:
+    """The control bodies follow the commanded unicycle velocities; contacts push back through
+    the joints' bounded force (see :mod:`swarm_env.world`)."""
+
+    def __init__(self, n_copies: int) -> None:
+        self.drives: tuple[DynamicDrive | None, ...] = (None,) * n_copies
+
+    def reset_copy(self, copy: int, rng: np.random.Generator) -> tuple[None, None]:
+        return None, None
+
+    def substep(
+        self, worlds: Sequence[World], commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
+    ) -> None:
+        speed, turn = commands.speed_mps, commands.turn_rate_radps
+        if len(worlds) == 1:  # no row slicing on the single env's hot path
+            worlds[0].substep_kinematic(speed, turn)
+            return
+        for world, copy_rows in zip(worlds, rows):
+            world.substep_kinematic(speed[copy_rows], turn[copy_rows])
+
+
+class DynamicMotion:
+    """Wheel forces from each copy's low-level tracking controller, the true plant's drag and
+    the disturbances (:class:`DynamicDrive`), applied at every substep."""
+
+    def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,
+                 n_copies: int) -> None:
+        self.drives = tuple(DynamicDrive(control, robot, n_robots, physics) for _ in range(n_copies))
+        self._dt_s = physics.dt_s
+        self._substep_s = physics.substep_s
+
+    def reset_copy(self, copy: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        plant = self.drives[copy].reset(rng)
+        return plant.mass_kg, plant.moment_kgm2
+
+    def substep(
+        self, worlds: Sequence[World], commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
+    ) -> None:
+        for copy, (world, copy_rows) in enumerate(zip(worlds, rows)):
+            body = world.read_state()
+            time_s = step_count[copy] * self._dt_s + index * self._substep_s
+            force, torque = self.drives[copy].wrench(commands.rows(copy_rows), body, time_s)
+            world.substep_dynamic(force, torque, body)
+
+
+def make_motion(control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,
+                n_copies: int) -> MotionModel:
+    """The motion model ``control.dynamics`` names, for ``n_copies`` copies of ``n_robots``."""
+    if control.dynamics is Dynamics.DYNAMIC:
+        return DynamicMotion(control, robot, n_robots, physics, n_copies)
+    return KinematicMotion(n_copies)

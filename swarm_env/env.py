@@ -162,27 +162,14 @@ class SwarmEnv(ParallelEnv):
         """Advance the swarm by one control period ``dt_s``."""
         if not self.agents:
             raise RuntimeError("the episode has ended (or reset() was never called): call reset() first")
-        action_array = self._validate_actions(actions)
-        out = self._engine._advance(action_array)
+        out = self._engine.step(self._validate_actions(actions)[None])
         terminated, truncated = bool(out.terminated[0]), bool(out.truncated[0])
         agents = self.agents
-        obs = dict(zip(self.possible_agents, out.obs))
-        rewards = dict(zip(agents, out.reward.tolist()))
+        obs = dict(zip(self.possible_agents, out.observations[0]))
+        rewards = dict(zip(agents, out.rewards[0].tolist()))
         terminations = dict.fromkeys(agents, terminated)
         truncations = dict.fromkeys(agents, truncated)
-        team = {
-            "team_deviation_m": float(out.deviation_m[0]),
-            "team_min_separation_m": float(out.nearest_m.min()),
-            "team_near_miss_events": int(out.near_miss_events.sum() // 2),
-            "team_collisions": int(out.contacts.sum() // 2),
-        }
-        columns = {f"reward_{name}": value.tolist() for name, value in out.terms.items()}
-        columns["slot_distance_m"] = out.slot_distance_m.tolist()
-        columns["near_miss_events"] = out.near_miss_events.tolist()
-        columns["contacts"] = out.contacts.tolist()
-        names = (*columns, *team)
-        team_values = tuple(team.values())
-        infos = {agent: dict(zip(names, row + team_values)) for agent, row in zip(agents, zip(*columns.values()))}
+        infos = _agent_infos(agents, out.info)
         if terminated or truncated:
             self.agents = []
         if self.render_mode is not None:
@@ -338,3 +325,13 @@ class SwarmEnv(ParallelEnv):
         state = self.__dict__.copy()
         state["_renderer"] = None  # windows and fonts do not pickle
         return state
+
+
+def _agent_infos(agents: list[str], info: dict[str, np.ndarray]) -> dict[str, dict[str, Any]]:
+    """Per-agent info dicts of copy 0 of a vector-env step's ``info``: each robot's own values
+    and the ``team_*`` values of its copy, as Python numbers."""
+    columns = {name: value[0].tolist() for name, value in info.items() if not name.startswith("team_")}
+    team = {name: value[0].item() for name, value in info.items() if name.startswith("team_")}
+    names = (*columns, *team)
+    team_values = tuple(team.values())
+    return {agent: dict(zip(names, row + team_values)) for agent, row in zip(agents, zip(*columns.values()))}

@@ -36,8 +36,8 @@ import numpy as np
 
 from . import metrics, proximity
 from .activation import make_schedule
-from .actuation import Commands, DynamicDrive, commands_from_actions
-from .config import Dynamics, SwarmConfig
+from .actuation import Commands, DynamicDrive, commands_from_actions, make_motion
+from .config import SwarmConfig
 from .formations import Formation, build_formation, slot_offsets, spawn_positions
 from .observation import ObsLayout, build_observations
 from .proximity import Proximity
@@ -81,19 +81,32 @@ class _Snapshot(NamedTuple):
     obs: np.ndarray  # (rows, obs_size) float32
 
 
-class _Outcome(NamedTuple):
-    """What one step produced: per robot (rows copy by copy) and per copy."""
+class _Measured(NamedTuple):
+    """The metrics of one step, per robot (rows copy by copy) and per copy."""
 
-    obs: np.ndarray  # (rows, obs_size) float32
-    reward: np.ndarray  # (rows,)
-    terms: dict[str, np.ndarray]  # (rows,) per reward term
     slot_distance_m: np.ndarray  # (rows,)
+    path_increment_m: np.ndarray  # (rows,) path length this step
     near_miss_events: np.ndarray  # (rows,) int
-    contacts: np.ndarray  # (rows,) int
-    deviation_m: np.ndarray  # (M,)
-    nearest_m: np.ndarray  # (rows,) distance to the nearest other robot of the copy
-    terminated: np.ndarray  # (M,) bool
-    truncated: np.ndarray  # (M,) bool
+    contacts: np.ndarray  # (rows,) int: robot-robot contacts begun
+    team_near_miss_events: np.ndarray  # (M,) int: pair events
+    team_collisions: np.ndarray  # (M,) int: pair contacts begun
+    deviation_m: np.ndarray  # (M,) fixed-assignment deviation
+    min_separation_m: np.ndarray  # (M,) smallest centre distance between two robots
+
+
+class VectorStep(NamedTuple):
+    """What :meth:`SwarmVectorEnv.step` returns; unpacks as Gymnasium's five-tuple."""
+
+    observations: np.ndarray
+    """(M, N, obs_size) float32 observations after the step."""
+    rewards: np.ndarray
+    """(M, N) per-robot rewards."""
+    terminated: np.ndarray
+    """(M,) bool: the copy's episode ended on success."""
+    truncated: np.ndarray
+    """(M,) bool: the copy's episode hit the time limit."""
+    info: dict[str, np.ndarray]
+    """Per-robot (M, N) and per-copy (M,) arrays, keys as in ``SwarmEnv``'s infos."""
 
 
 class SwarmVectorEnv:
@@ -131,12 +144,7 @@ class SwarmVectorEnv:
         self._worlds: list[World | None] = [None] * m
         self._formations: list[Formation | None] = [None] * m
         self._sensor_rngs: list[np.random.Generator | None] = [None] * m
-        self._drives = [
-            DynamicDrive(config.control, config.robot, self.n_robots, config.physics)
-            if config.control.dynamics is Dynamics.DYNAMIC
-            else None
-            for _ in range(m)
-        ]
+        self._motion = make_motion(config.control, config.robot, self.n_robots, config.physics, m)
         self._near_miss = metrics.NearMissTracker(
             m * self.n_robots, config.metrics.near_miss_m, config.metrics.near_miss_rearm_m
         )
@@ -198,78 +206,94 @@ class SwarmVectorEnv:
         self._ended[targets] = False
         return self.observations
 
-    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, np.ndarray]]:
-        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2)."""
-        out = self._advance(self._validate_actions(actions))
-        shape = (self.n_envs, self.n_robots)
-        info = {f"reward_{name}": value.reshape(shape) for name, value in out.terms.items()}
-        info["slot_distance_m"] = out.slot_distance_m.reshape(shape)
-        info["near_miss_events"] = out.near_miss_events.reshape(shape)
-        info["contacts"] = out.contacts.reshape(shape)
-        info["team_deviation_m"] = out.deviation_m
-        info["team_min_separation_m"] = out.nearest_m.reshape(shape).min(axis=1)
-        info["team_near_miss_events"] = info["near_miss_events"].sum(axis=1) // 2
-        info["team_collisions"] = info["contacts"].sum(axis=1) // 2
-        return self.observations, out.reward.reshape(shape), out.terminated, out.truncated, info
+    def step(self, actions: np.ndarray) -> VectorStep:
+        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2).
 
-    def _advance(self, action_array: np.ndarray) -> _Outcome:
-        """The step on validated (M N, 2) float64 actions; the new snapshot is ``self._snap``."""
-        cfg = self.config
-        m, n = self.n_envs, self.n_robots
-        # The clock has not moved since the last observation: its activation flags still hold.
-        active = self._snap.active
-        self._commands = commands_from_actions(action_array, cfg.robot, active, cfg.activation.inactive_command_scale)
-        previous_positions = self._snap.positions_m
-        speed, turn = self._commands.speed_mps, self._commands.turn_rate_radps
-        worlds = self._worlds
-        if self._drives[0] is None and m == 1:
-            for _ in range(cfg.physics.substeps):
-                worlds[0].substep_kinematic(speed, turn)
-        elif self._drives[0] is None:
-            for _ in range(cfg.physics.substeps):
-                for copy, rows in enumerate(self._rows):
-                    worlds[copy].substep_kinematic(speed[rows], turn[rows])
-        else:
-            for k in range(cfg.physics.substeps):
-                for copy, rows in enumerate(self._rows):
-                    body = worlds[copy].read_state()
-                    commands = self._commands.rows(rows)
-                    substep_time_s = self._step_count[copy] * cfg.physics.dt_s + k * cfg.physics.substep_s
-                    force, torque = self._drives[copy].wrench(commands, body, substep_time_s)
-                    worlds[copy].substep_dynamic(force, torque, body)
+        The stages run in the order of the data flow: actuation (actions -> commands, scaled
+        for inactive nodes), physics (``substeps`` substeps of the motion model), observation
+        (world -> proximity -> sensors -> observation), metrics, episode end and reward.
+        """
+        commands = self._actuate(self._validate_actions(actions))
+        self._simulate(commands)
         self._step_count += 1
-        self._snap = snap = self._sense(0, m)
+        before, self._snap = self._snap, self._sense(0, self.n_envs)
+        measured = self._measure(before, self._snap)
+        terminated, truncated = self._episode_end(measured.deviation_m)
+        terms, reward = self._reward(measured, terminated)
+        self._slot_distance = measured.slot_distance_m
+        self._ended |= terminated | truncated
+        return VectorStep(self.observations, reward.reshape(self.n_envs, self.n_robots), terminated, truncated,
+                          self._info(terms, measured))
 
-        # -- metrics ---------------------------------------------------------------------
+    # -- the stages of a step ----------------------------------------------------------------
+
+    def _actuate(self, action_array: np.ndarray) -> Commands:
+        """Commands from validated (M N, 2) actions; the clock has not moved since the last
+        observation, so its activation flags still hold."""
+        cfg = self.config
+        self._commands = commands_from_actions(
+            action_array, cfg.robot, self._snap.active, cfg.activation.inactive_command_scale
+        )
+        return self._commands
+
+    def _simulate(self, commands: Commands) -> None:
+        """The physics substeps of one control period, driven by the motion model."""
+        for substep in range(self.config.physics.substeps):
+            self._motion.substep(self._worlds, commands, self._rows, self._step_count, substep)
+
+    def _measure(self, before: _Snapshot, snap: _Snapshot) -> _Measured:
+        """The step's metrics from the snapshot ``before`` the step and the new one ``snap``."""
+        m, n = self.n_envs, self.n_robots
         slot_distance = metrics.slot_distances(snap.positions_m, snap.slots_m)
-        step_m = snap.positions_m - previous_positions
+        step_m = snap.positions_m - before.positions_m
         path_increment = np.sqrt((step_m * step_m).sum(axis=1))  # np.linalg.norm's arithmetic, without its overhead
         prox = snap.proximity
         near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
+        worlds = self._worlds
         contacts = np.concatenate([world.pop_contacts()[0] for world in worlds]) if m > 1 else worlds[0].pop_contacts()[0]
+        team_near_miss = near_miss.reshape(m, n).sum(axis=1) // 2  # a pair event counts for both robots
+        team_collisions = contacts.reshape(m, n).sum(axis=1) // 2
         deviation = slot_distance.reshape(m, n).sum(axis=1) / n
-        terminated = (
-            deviation < cfg.metrics.convergence_tol_m if cfg.episode.terminate_on_success else np.zeros(m, dtype=bool)
-        )
-        truncated = self._step_count >= cfg.episode.max_cycles
+        min_separation = prox.nearest_dist_m.reshape(m, n).min(axis=1)
+        return _Measured(slot_distance, path_increment, near_miss, contacts, team_near_miss, team_collisions,
+                         deviation, min_separation)
 
-        # -- reward ----------------------------------------------------------------------
+    def _episode_end(self, deviation_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(M,) terminated (success, when enabled) and truncated (time limit) flags."""
+        cfg = self.config
+        if cfg.episode.terminate_on_success:
+            terminated = deviation_m < cfg.metrics.convergence_tol_m
+        else:
+            terminated = np.zeros(self.n_envs, dtype=bool)
+        return terminated, self._step_count >= cfg.episode.max_cycles
+
+    def _reward(self, measured: _Measured, terminated: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """The reward terms by name and the (M N,) total."""
+        cfg = self.config
         terms = reward_terms(
             cfg.reward,
             slot_distance_before_m=self._slot_distance,
-            slot_distance_m=slot_distance,
-            path_increment_m=path_increment,
-            near_miss_events=near_miss,
-            contacts=contacts,
+            slot_distance_m=measured.slot_distance_m,
+            path_increment_m=measured.path_increment_m,
+            near_miss_events=measured.near_miss_events,
+            contacts=measured.contacts,
             success=terminated[self._copy_of_row],
             dt_s=cfg.physics.dt_s,
         )
-        reward = total_reward(cfg.reward, terms, n)
-        self._slot_distance = slot_distance
-        self._ended |= terminated | truncated
-        return _Outcome(
-            snap.obs, reward, terms, slot_distance, near_miss, contacts, deviation, prox.nearest_dist_m, terminated, truncated
-        )
+        return terms, total_reward(cfg.reward, terms, self.n_robots)
+
+    def _info(self, terms: dict[str, np.ndarray], measured: _Measured) -> dict[str, np.ndarray]:
+        """The step's info arrays: per robot (M, N), per copy (M,) for the ``team_*`` keys."""
+        shape = (self.n_envs, self.n_robots)
+        info = {f"reward_{name}": value.reshape(shape) for name, value in terms.items()}
+        info["slot_distance_m"] = measured.slot_distance_m.reshape(shape)
+        info["near_miss_events"] = measured.near_miss_events.reshape(shape)
+        info["contacts"] = measured.contacts.reshape(shape)
+        info["team_deviation_m"] = measured.deviation_m
+        info["team_min_separation_m"] = measured.min_separation_m
+        info["team_near_miss_events"] = measured.team_near_miss_events
+        info["team_collisions"] = measured.team_collisions
+        return info
 
     def state(self) -> np.ndarray:
         """(M, state_size) float32: true positions, heading cos/sin and ghost positions per copy."""
@@ -359,7 +383,7 @@ class SwarmVectorEnv:
     @property
     def drives(self) -> tuple[DynamicDrive | None, ...]:
         """Each copy's dynamic-model drive (see ``SwarmEnv.drive``); None in the kinematic model."""
-        return tuple(self._drives)
+        return self._motion.drives
 
     @property
     def commands(self) -> Commands:
@@ -392,11 +416,7 @@ class SwarmVectorEnv:
         )
         headings = layout_rng.uniform(-np.pi, np.pi, size=n)
         self._formations[copy] = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
-        masses = moments = None
-        drive = self._drives[copy]
-        if drive is not None:
-            plant = drive.reset(control_rng)
-            masses, moments = plant.mass_kg, plant.moment_kgm2
+        masses, moments = self._motion.reset_copy(copy, control_rng)
         self._worlds[copy] = World(
             cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
         )

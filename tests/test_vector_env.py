@@ -35,7 +35,9 @@ def _run_side_by_side(config, seeds, steps, partial_resets=None):
             for k in restart:
                 envs[k].reset()
         actions = rng.uniform(-1.2, 1.2, (len(seeds), config.n_robots, 2))
-        vobs, vrew, vterm, vtrunc, vinfo = venv.step(actions)
+        outcome = venv.step(actions)
+        vobs, vrew, vterm, vtrunc, vinfo = outcome  # a VectorStep unpacks as Gymnasium's five-tuple
+        assert outcome.observations is vobs and outcome.info is vinfo
         state = venv.state()
         for k, env in enumerate(envs):
             obs, rew, term, trunc, info = env.step(dict(zip(env.agents, actions[k])))

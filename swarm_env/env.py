@@ -96,6 +96,7 @@ from pettingzoo import ParallelEnv
 
 from .actuation import Commands, DynamicDrive
 from .config import SwarmConfig
+from .metrics import EpisodeSummary
 from .sensors import Readings
 from .vector import SwarmVectorEnv
 
@@ -271,6 +272,11 @@ class SwarmEnv(ParallelEnv):
     def commands(self) -> Commands:
         """The commands applied in the last step."""
         return self._engine.commands
+
+    def episode_summary(self) -> EpisodeSummary:
+        """The team metrics of the current (or just ended) episode so far, from the engine's
+        episode ledger (:class:`swarm_env.metrics.EpisodeLedger`)."""
+        return self._engine.episode_summaries([0])[0]
 
     @property
     def drive(self) -> DynamicDrive | None:

@@ -50,7 +50,7 @@ inter-node stability           population standard deviation over time (``ddof=0
                                out the transient before sample ``k``
 =============================  =================================================================
 
-Episode summary (:func:`summarize_episode`): the end-of-episode deviation, optimal deviation and
+Episode summary (:class:`EpisodeLedger`, streaming; fed by the engine): the end-of-episode deviation, optimal deviation and
 shape error are means over the samples of the last ``final_window_s`` seconds (default 1 s, i.e.
 ``round(final_window_s / dt_s)`` samples, at least one): a single last sample is dominated by
 sensor noise and by whichever node happens to be moving, while a 1 s window is short enough to
@@ -68,6 +68,7 @@ of equal length.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -99,7 +100,7 @@ __all__ = [
     "shape_error",
     "shape_error_series",
     "slot_distances",
-    "summarize_episode",
+    "EpisodeLedger",
 ]
 
 # ----------------------------------------------------------------------------------------------
@@ -480,6 +481,159 @@ class EpisodeSummary:
     """Smallest centre distance between two robots during the episode, m."""
     inter_node_stability_m: float
     """Mean over node pairs of the std over time of the centroid distance, m."""
+
+
+class EpisodeLedger:
+    """Streaming per-copy accumulator of the team metrics of M running episodes.
+
+    The one definition of every episode metric of :class:`EpisodeSummary` (module docstring):
+    the engine feeds it (:meth:`start` with the state after a copy's reset, sample 0;
+    :meth:`record` after every step), and the env's infos, the episode recorder and the
+    training adapter all read it.  Cost per step: a few vectorised operations over the copies;
+    the Hungarian assignment and the Kabsch fit run only in :meth:`summary`, on the last
+    ``final_window_s`` of samples, which the ledger keeps in ring buffers.  Inter-node
+    stability needs the whole episode's centroid distances and is only tracked with
+    ``inter_node=True`` (the evaluation recorder's setting; otherwise it is nan).
+    """
+
+    def __init__(
+        self,
+        n_copies: int,
+        n_robots: int,
+        n_nodes: int,
+        dt_s: float,
+        tol_m: float,
+        final_window_s: float = 1.0,
+        *,
+        inter_node: bool = False,
+    ) -> None:
+        if not dt_s > 0 or not tol_m > 0 or not final_window_s >= 0:
+            raise ValueError(f"need dt_s > 0, tol_m > 0 and final_window_s >= 0, got {dt_s}, {tol_m}, {final_window_s}")
+        m, n = int(n_copies), int(n_robots)
+        self.n_copies, self.n_robots, self.n_nodes = m, n, int(n_nodes)
+        self.dt_s, self.tol_m = float(dt_s), float(tol_m)
+        self.window = max(1, int(round(final_window_s / dt_s)))
+        """Samples in the final window (at least one)."""
+        w = self.window
+        self._positions = np.zeros((m, w, n, 2))
+        self._slots = np.zeros((m, w, n, 2))
+        self._deviation = np.zeros((m, w))
+        self._samples = np.zeros(m, dtype=np.int64)
+        self._last_unsettled = np.full(m, -1, dtype=np.int64)
+        self._path_m = np.zeros((m, n))
+        self._near_miss = np.zeros(m, dtype=np.int64)
+        self._collisions = np.zeros(m, dtype=np.int64)
+        self._min_separation_m = np.full(m, math.inf)
+        self._copy_index = np.arange(m)
+        self.inter_node = bool(inter_node)
+        self._membership = np.zeros((m, self.n_nodes, n))
+        self._pairs = np.triu_indices(self.n_nodes, k=1)
+        self._inter_node_m: list[list[np.ndarray]] = [[] for _ in range(m)]
+
+    def start(
+        self,
+        copies: Sequence[int] | np.ndarray,
+        positions_m: np.ndarray,
+        slots_m: np.ndarray,
+        slot_distance_m: np.ndarray,
+        nearest_m: np.ndarray,
+        node_of_robot: np.ndarray,
+    ) -> None:
+        """Begin new episodes of ``copies`` from sample 0: their (c, N, 2) positions and slots,
+        (c, N) slot distances and nearest-robot distances, (c, N) node of each robot."""
+        index = np.asarray(copies, dtype=np.intp).reshape(-1)
+        self._samples[index] = 0
+        self._last_unsettled[index] = -1
+        self._path_m[index] = 0.0
+        self._near_miss[index] = 0
+        self._collisions[index] = 0
+        self._min_separation_m[index] = math.inf
+        if self.inter_node:
+            nodes = np.asarray(node_of_robot).reshape(index.size, self.n_robots)
+            for copy, copy_nodes in zip(index.tolist(), nodes):
+                membership = (copy_nodes[np.newaxis, :] == np.arange(self.n_nodes)[:, np.newaxis]).astype(float)
+                membership /= membership.sum(axis=1, keepdims=True)
+                self._membership[copy] = membership
+                self._inter_node_m[copy] = []
+        self._append(index, positions_m, slots_m, slot_distance_m, nearest_m)
+
+    def record(
+        self,
+        positions_m: np.ndarray,
+        slots_m: np.ndarray,
+        slot_distance_m: np.ndarray,
+        path_increment_m: np.ndarray,
+        near_miss_events: np.ndarray,
+        collisions: np.ndarray,
+        nearest_m: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Add one step of every copy: (M, N, 2) positions and slots; (M, N) slot distances,
+        path increments and nearest-robot distances; (M,) team near-miss events and collisions
+        begun in the step (rows of M N robots copy by copy are fine as well).  Returns the step's
+        (M,) deviation and minimum separation."""
+        self._path_m += np.asarray(path_increment_m).reshape(self.n_copies, self.n_robots)
+        self._near_miss += near_miss_events
+        self._collisions += collisions
+        return self._append(self._copy_index, positions_m, slots_m, slot_distance_m, nearest_m)
+
+    def _append(
+        self, index: np.ndarray, positions_m: np.ndarray, slots_m: np.ndarray, slot_distance_m: np.ndarray,
+        nearest_m: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Write one sample of copies ``index``; returns their deviation and minimum separation."""
+        n = self.n_robots
+        slot_distance = np.asarray(slot_distance_m).reshape(index.size, n)
+        deviation = slot_distance.sum(axis=1) / n  # the fixed-assignment deviation D
+        separation = np.asarray(nearest_m).reshape(index.size, n).min(axis=1)
+        samples = self._samples[index]
+        slot = samples % self.window
+        self._positions[index, slot] = np.asarray(positions_m).reshape(index.size, n, 2)
+        self._slots[index, slot] = np.asarray(slots_m).reshape(index.size, n, 2)
+        self._deviation[index, slot] = deviation
+        self._last_unsettled[index] = np.where(deviation < self.tol_m, self._last_unsettled[index], samples)
+        self._min_separation_m[index] = np.minimum(self._min_separation_m[index], separation)
+        self._samples[index] = samples + 1
+        if self.inter_node:
+            centroids = self._membership[index] @ np.asarray(positions_m).reshape(index.size, n, 2)
+            a, b = self._pairs
+            distances = np.linalg.norm(centroids[:, a] - centroids[:, b], axis=2)
+            for copy, row in zip(index.tolist(), distances):
+                self._inter_node_m[copy].append(row)
+        return deviation, separation
+
+    def samples(self, copy: int) -> int:
+        """Samples recorded in copy ``copy``'s episode (steps + 1)."""
+        return int(self._samples[copy])
+
+    def summary(self, copy: int) -> EpisodeSummary:
+        """The team metrics of copy ``copy``'s episode so far (see the module docstring)."""
+        samples = int(self._samples[copy])
+        if samples == 0:
+            raise ValueError(f"copy {copy} has no episode: start() it first")
+        n_final = min(samples, self.window)
+        order = (samples - n_final + np.arange(n_final)) % self.window
+        positions, slots = self._positions[copy, order], self._slots[copy, order]
+        last_unsettled = int(self._last_unsettled[copy])
+        converged = last_unsettled != samples - 1
+        time_s = (last_unsettled + 1) * self.dt_s if converged else math.nan
+        stability = math.nan
+        if self.inter_node:
+            # Column-major, so that the std over time adds each pair's samples in the same order
+            # (pairwise along contiguous memory) as inter_node_stability on a whole trajectory.
+            distances = np.asfortranarray(np.stack(self._inter_node_m[copy]))
+            stability = float(distances.std(axis=0).mean()) if distances.shape[1] else 0.0
+        return EpisodeSummary(
+            deviation_m=float(self._deviation[copy, order].mean()),
+            deviation_opt_m=float(deviation_optimal_series(positions, slots).mean()),
+            shape_error_m=float(shape_error_series(positions, slots).mean()),
+            convergence_time_s=time_s,
+            converged=converged,
+            distance_travelled_m=float(self._path_m[copy].sum()),
+            near_miss_events=int(self._near_miss[copy]),
+            collisions=int(self._collisions[copy]),
+            min_separation_m=float(self._min_separation_m[copy]),
+            inter_node_stability_m=stability,
+        )
 
 
 def summarize_episode(

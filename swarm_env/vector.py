@@ -112,7 +112,9 @@ class VectorStep(NamedTuple):
 class SwarmVectorEnv:
     """M independent copies of the swarm env, stepped as one batch (see the module docstring)."""
 
-    def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1) -> None:
+    def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1, *, inter_node_metrics: bool = False) -> None:
+        """``inter_node_metrics`` also tracks the inter-node stability of each episode in the
+        ledger (:meth:`episode_summaries`; the evaluation recorder's setting, a little slower)."""
         if config is None:
             config = scenario_config()
         if not isinstance(config, SwarmConfig):
@@ -147,6 +149,10 @@ class SwarmVectorEnv:
         self._motion = make_motion(config.control, config.robot, self.n_robots, config.physics, m)
         self._near_miss = metrics.NearMissTracker(
             m * self.n_robots, config.metrics.near_miss_m, config.metrics.near_miss_rearm_m
+        )
+        self._ledger = metrics.EpisodeLedger(
+            m, self.n_robots, config.n_nodes, config.physics.dt_s, config.metrics.convergence_tol_m,
+            inter_node=inter_node_metrics,
         )
         self._snap: _Snapshot | None = None
         self._ended = np.ones(m, dtype=bool)
@@ -203,6 +209,7 @@ class SwarmVectorEnv:
                 slot_distance[rows] = metrics.slot_distances(self._snap.positions_m[rows], self._snap.slots_m[rows])
                 self._slot_distance = slot_distance
         self._near_miss.rearm(np.isin(self._copy_of_row, targets))
+        self._start_ledger(targets)
         self._ended[targets] = False
         return self.observations
 
@@ -242,7 +249,8 @@ class SwarmVectorEnv:
             self._motion.substep(self._worlds, commands, self._rows, self._step_count, substep)
 
     def _measure(self, before: _Snapshot, snap: _Snapshot) -> _Measured:
-        """The step's metrics from the snapshot ``before`` the step and the new one ``snap``."""
+        """The step's metrics from the snapshot ``before`` the step and the new one ``snap``,
+        recorded in the episode ledger."""
         m, n = self.n_envs, self.n_robots
         slot_distance = metrics.slot_distances(snap.positions_m, snap.slots_m)
         step_m = snap.positions_m - before.positions_m
@@ -253,8 +261,10 @@ class SwarmVectorEnv:
         contacts = np.concatenate([world.pop_contacts()[0] for world in worlds]) if m > 1 else worlds[0].pop_contacts()[0]
         team_near_miss = near_miss.reshape(m, n).sum(axis=1) // 2  # a pair event counts for both robots
         team_collisions = contacts.reshape(m, n).sum(axis=1) // 2
-        deviation = slot_distance.reshape(m, n).sum(axis=1) / n
-        min_separation = prox.nearest_dist_m.reshape(m, n).min(axis=1)
+        deviation, min_separation = self._ledger.record(
+            snap.positions_m, snap.slots_m, slot_distance, path_increment, team_near_miss, team_collisions,
+            prox.nearest_dist_m,
+        )
         return _Measured(slot_distance, path_increment, near_miss, contacts, team_near_miss, team_collisions,
                          deviation, min_separation)
 
@@ -294,6 +304,26 @@ class SwarmVectorEnv:
         info["team_near_miss_events"] = measured.team_near_miss_events
         info["team_collisions"] = measured.team_collisions
         return info
+
+    def _start_ledger(self, copies: list[int]) -> None:
+        """Sample 0 of the reset copies' episodes, into the ledger."""
+        n = self.n_robots
+        snap = self._snap
+        if len(copies) == self.n_envs:
+            rows: slice | np.ndarray = slice(None)
+        else:
+            rows = (np.asarray(copies, dtype=np.intp)[:, None] * n + np.arange(n)).reshape(-1)
+        self._ledger.start(
+            copies, snap.positions_m[rows], snap.slots_m[rows], self._slot_distance[rows],
+            snap.proximity.nearest_dist_m[rows], self._node_of_row[rows],
+        )
+
+    def episode_summaries(self, copies: Sequence[int] | None = None) -> list[metrics.EpisodeSummary]:
+        """The team metrics of each copy's episode so far, from the episode ledger (default:
+        every copy); read them after the step that ended an episode, before its reset."""
+        self._require_snapshot()
+        targets = range(self.n_envs) if copies is None else self._copy_list(copies)
+        return [self._ledger.summary(copy) for copy in targets]
 
     def state(self) -> np.ndarray:
         """(M, state_size) float32: true positions, heading cos/sin and ghost positions per copy."""

@@ -374,6 +374,117 @@ def test_summarize_episode():
     assert not late.converged and math.isnan(late.convergence_time_s)
 
 
+def _feed(ledger, copy_rows, positions_t, slots_t, near_miss_t=None, collisions_t=None, nearest_t=None):
+    """Feed a (T, N, 2) trajectory into copy 0 of a one-copy ledger, as the engine would."""
+    t_len, n = positions_t.shape[:2]
+    near_miss_t = np.zeros(t_len, dtype=int) if near_miss_t is None else near_miss_t
+    collisions_t = np.zeros(t_len, dtype=int) if collisions_t is None else collisions_t
+    nearest_t = np.full((t_len, n), np.inf) if nearest_t is None else nearest_t
+    distance = np.linalg.norm(positions_t - slots_t, axis=2)
+    ledger.start([0], positions_t[:1], slots_t[:1], distance[:1], nearest_t[:1], copy_rows[None])
+    for k in range(1, t_len):
+        step = positions_t[k] - positions_t[k - 1]
+        ledger.record(positions_t[k][None], slots_t[k][None], distance[k][None], np.sqrt((step * step).sum(axis=1))[None],
+                      near_miss_t[k:k + 1], collisions_t[k:k + 1], nearest_t[k][None])
+
+
+def test_ledger_closed_form():
+    dt = 0.1
+    slots = np.array([[0.0, 0.0], [1.0, 0.0]])
+    # the robots approach their slots along x from 1 m outside, 0.1 m per step, 20 samples
+    offsets = np.clip(1.0 - 0.1 * np.arange(20), 0.0, None)
+    positions_t = np.stack([slots + [[-o, 0.0], [o, 0.0]] for o in offsets])
+    slots_t = np.broadcast_to(slots, positions_t.shape)
+    events = np.zeros(20, dtype=int)
+    events[[3, 4, 9]] = 1
+    nearest = np.full((20, 2), 0.5)
+    nearest[7] = 0.2
+    ledger = m.EpisodeLedger(1, 2, 2, dt, 0.05, inter_node=True)
+    _feed(ledger, np.array([0, 1]), positions_t, slots_t, near_miss_t=events, collisions_t=events[::-1], nearest_t=nearest)
+    summary = ledger.summary(0)
+    assert summary.deviation_m == pytest.approx(0.0)
+    assert summary.converged and summary.convergence_time_s == pytest.approx(1.0)  # sample 10
+    assert summary.distance_travelled_m == pytest.approx(2.0)
+    assert summary.near_miss_events == 3 and summary.collisions == 3
+    assert summary.min_separation_m == 0.2
+    # centroid distance goes 3, 2.8, ..., 1, then stays at 1 for 10 samples
+    assert summary.inter_node_stability_m == pytest.approx(np.std(1 + 2 * offsets))
+    # a 0.5 s window with a late disturbance: the mean of the last 5 samples
+    disturbed = positions_t.copy()
+    disturbed[-1, 0] += [0.5, 0.0]
+    late = m.EpisodeLedger(1, 2, 2, dt, 0.05, final_window_s=0.5)
+    _feed(late, np.array([0, 1]), disturbed, slots_t)
+    summary = late.summary(0)
+    assert summary.deviation_m == pytest.approx(0.25 / 5)
+    assert not summary.converged and math.isnan(summary.convergence_time_s)
+    assert math.isnan(summary.inter_node_stability_m)  # not tracked
+    with pytest.raises(ValueError, match="start"):
+        m.EpisodeLedger(2, 2, 2, dt, 0.05).summary(1)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 10_000), st.integers(1, 40), st.integers(2, 6))
+def test_ledger_matches_the_trajectory_definitions(seed, t_len, n):
+    """Streaming gives exactly what the trajectory functions give on the whole episode."""
+    rng = np.random.default_rng(seed)
+    positions_t = rng.uniform(0, 1, (1, n, 2)) + np.cumsum(rng.normal(0, 0.02, (t_len, n, 2)), axis=0)
+    slots_t = np.broadcast_to(rng.uniform(0, 1, (n, 2)), positions_t.shape)
+    nodes = rng.integers(0, 2, n)
+    nodes[:2] = [0, 1]
+    ledger = m.EpisodeLedger(1, n, 2, 0.1, 0.3, final_window_s=0.4, inter_node=True)
+    _feed(ledger, nodes, positions_t, slots_t)
+    summary = ledger.summary(0)
+    deviation_t = m.deviation_series(positions_t, slots_t)
+    window = slice(max(0, t_len - 4), None)
+    assert summary.deviation_m == float(deviation_t[window].mean())
+    assert summary.deviation_opt_m == float(m.deviation_optimal_series(positions_t[window], slots_t[window]).mean())
+    assert summary.shape_error_m == float(m.shape_error_series(positions_t[window], slots_t[window]).mean())
+    time_s, converged = m.convergence_time(deviation_t, 0.1, 0.3)
+    assert summary.converged == converged and repr(summary.convergence_time_s) == repr(time_s)
+    assert summary.distance_travelled_m == float(m.path_length(positions_t).sum())
+    assert summary.inter_node_stability_m == m.inter_node_stability(positions_t, nodes, 2)
+
+
+def test_ledger_copies_are_independent_across_partial_starts():
+    """Copies restarted at different steps (as partial resets do) keep apart: each copy's summary
+    is that of a one-copy ledger fed only its own episode."""
+    rng = np.random.default_rng(3)
+    n, t_len, last = 3, 30, 40
+    trajectories = [rng.uniform(0, 1, (1, n, 2)) + np.cumsum(rng.normal(0, 0.03, (t_len, n, 2)), axis=0) for _ in range(3)]
+    slots = rng.uniform(0, 1, (3, n, 2))
+    nodes = np.array([0, 0, 1])
+    starts = [0, 7, 12]  # copy k (re)starts at step starts[k], then follows trajectory k
+
+    def positions_at(step):
+        # before its restart a copy runs another episode (it moves, so a ledger that kept its
+        # path, events or samples after the restart would show it)
+        return np.stack([
+            trajectories[k][min(step - s, t_len - 1)] if step >= s else trajectories[(k + 1) % 3][step] + 0.5
+            for k, s in enumerate(starts)
+        ])
+
+    def distance(positions):
+        return np.linalg.norm(positions - slots, axis=2)
+
+    batch = m.EpisodeLedger(3, n, 2, 0.1, 0.2, inter_node=True)
+    positions = positions_at(0)
+    batch.start([0, 1, 2], positions, slots, distance(positions), np.ones((3, n)), np.tile(nodes, (3, 1)))
+    for step in range(1, last + 1):
+        previous, positions = positions, positions_at(step)
+        before_start = (step < np.array(starts))[:, None]
+        batch.record(positions, slots, distance(positions), np.linalg.norm(positions - previous, axis=2),
+                     np.ones(3, int), np.zeros(3, int), np.where(before_start, 0.3, 1.0) * np.ones((3, n)))
+        for k in np.flatnonzero(np.array(starts) == step):  # reset after the step, as the engine does
+            batch.start([k], positions[[k]], slots[[k]], distance(positions)[[k]], np.ones((1, n)), nodes[None])
+    for k, s in enumerate(starts):
+        alone = m.EpisodeLedger(1, n, 2, 0.1, 0.2, inter_node=True)
+        own = np.stack([trajectories[k][min(j, t_len - 1)] for j in range(last - s + 1)])
+        _feed(alone, nodes, own, np.broadcast_to(slots[k], own.shape), near_miss_t=np.ones(len(own), int),
+              nearest_t=np.ones((len(own), n)))
+        # repr: nan == nan for a censored convergence time
+        assert repr(batch.summary(k)) == repr(alone.summary(0)), k
+
+
 # ----------------------------------------------------------------------------------------------
 # Across episodes
 # ----------------------------------------------------------------------------------------------

@@ -52,6 +52,7 @@ def _run_side_by_side(config, seeds, steps, partial_resets=None):
                 else:
                     assert vinfo[name][k].tolist() == [info[a][name] for a in agents], (t, k, name)
             assert state[k].tobytes() == env.state().tobytes()
+            assert repr(venv.episode_summaries([k])[0]) == repr(env.episode_summary()), (t, k)
             compared += 1
     return compared
 

@@ -17,9 +17,17 @@ pytest.importorskip("torch")
 
 import swarm_env  # noqa: E402
 from stable_baselines3 import PPO  # noqa: E402
+from training import callbacks  # noqa: E402
+from training import hyperparameters  # noqa: E402
 from training import train as train_cli  # noqa: E402
-from training.policies import ParkedGate, PolicyLayoutError, load_policy  # noqa: E402
-from training.sb3_adapter import SwarmVecEnv, copy_seeds, make_supersuit_vec_env  # noqa: E402
+from training import warm_start as warm  # noqa: E402
+from training.policies import load_policy  # noqa: E402
+from training.residual import ParkedGate  # noqa: E402
+from training.run_folder import PolicyLayoutError  # noqa: E402
+from training.sb3_adapter import SwarmVecEnv  # noqa: E402
+from training.supersuit_fixes import make_supersuit_vec_env  # noqa: E402
+
+from swarm_env.vector import copy_seeds  # noqa: E402
 
 BIN = Path(sys.executable).parent
 TINY_PPO = dict(n_steps=16, batch_size=32, n_epochs=1, device="cpu")
@@ -105,10 +113,9 @@ def test_swarm_eval_runs_the_saved_model(run_dir):
 
 
 def test_loader_is_registered_and_acts(run_dir):
-    import training.sb3_adapter  # noqa: F401  (rollout.LOADER_MODULES["ppo"] imports this)
     from training import rollout
 
-    assert rollout.POLICY_LOADERS["ppo"] is load_policy
+    assert rollout._loader("ppo") is load_policy
     env = swarm_env.parallel_env("four_nodes_10")  # 10 robots, same layout: a per-robot policy runs
     obs, _ = env.reset(seed=3)
     controller = load_policy(str(run_dir / "model.zip"), env)
@@ -281,7 +288,6 @@ def test_time_limit_sets_truncation_and_terminal_observation():
     assert all(info["TimeLimit.truncated"] is True for info in infos)
     terminal = np.stack([info["terminal_observation"] for info in infos])
     assert terminal.shape == obs.shape and not np.array_equal(terminal, obs)  # obs is the next episode's
-    assert all(info["episode"]["l"] == 5 for info in infos)
     teams = [info["team"] for info in infos if "team" in info]
     assert len(teams) == 2 and all(t["length"] == 5 and t["deviation_m"] > 0 for t in teams)
 
@@ -317,7 +323,7 @@ def test_residual_mode_adds_the_scaled_policy_to_the_controller():
 
 
 def test_residual_actions_leave_parked_rows_to_the_reference():
-    from training.policies import residual_actions
+    from training.residual import residual_actions
 
     reference = np.array([[0.2, -0.1], [0.9, 0.0], [0.0, 0.0]])
     policy = np.array([[2.0, 1.0], [1.0, -1.0], [0.5, 0.5]])
@@ -455,21 +461,21 @@ def test_supersuit_conversion_trains_a_few_ppo_steps():
 
 
 def test_hyperparams_merge_and_reject_unknown_keys(tmp_path):
-    hp = train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("ppo.n_epochs", 3)])
+    hp = hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "one_node_4", [("ppo.n_epochs", 3)])
     assert hp["ppo"]["n_epochs"] == 3 and hp["ppo"]["batch_size"] == 512  # scenario key over default
     with pytest.raises(ValueError, match="unknown key 'n_epoch'"):
-        train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("ppo.n_epoch", 3)])
+        hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "one_node_4", [("ppo.n_epoch", 3)])
     with pytest.raises(ValueError, match="residual.gate_parked = 1: must be true or false"):
-        train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("residual.gate_parked", 1)])
+        hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "one_node_4", [("residual.gate_parked", 1)])
     with pytest.raises(ValueError, match=r"residual.gate_clearance_m = -0.2: must be a finite number of metres >= 0"):
-        train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4",
+        hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "one_node_4",
                                    [("residual.gate_parked", True), ("residual.gate_clearance_m", -0.2)])
     with pytest.raises(ValueError, match="residual.gate_clearance_m = 0.2 needs residual.gate_parked: true"):
-        train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4", [("residual.gate_clearance_m", 0.2)])
+        hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "one_node_4", [("residual.gate_clearance_m", 0.2)])
     bad = tmp_path / "bad.yml"
     bad.write_text("default:\n  ppo: {learning_rate: 'lambda f: f', clip_range: 0.2}\n  policy: {activation_fn: tanh}\n")
     with pytest.raises(ValueError, match="plain number"):
-        train_cli.load_hyperparams(bad, "one_node_4")
+        hyperparameters.load_hyperparams(bad, "one_node_4")
 
 
 def test_unknown_budget_controller_fails_before_training(tmp_path):
@@ -503,12 +509,12 @@ def test_init_from_loads_the_saved_parameters_and_statistics(run_dir):
 
     args = train_cli.build_parser().parse_args(["--scenario", "one_node_4", "--out", "unused", "--init-from", str(run_dir)])
     layout = swarm_env.SwarmEnv(_cfg()).obs_layout
-    warm = train_cli.check_warm_start(args.init_from, args, layout, None, "potential-field", normalise=True)
-    assert warm.model_path == run_dir / "model.zip" and warm.stats_path == run_dir / "vecnormalize.pkl"
+    source = warm.check_warm_start(args.init_from, layout, args.residual, None, "potential-field", normalise=True)
+    assert source.model_path == run_dir / "model.zip" and source.stats_path == run_dir / "vecnormalize.pkl"
     saved = PPO.load(run_dir / "model.zip", device="cpu")
     venv = VecNormalize(SwarmVecEnv(_cfg(), n_copies=2), norm_reward=False)
     model = PPO("MlpPolicy", venv, seed=1, policy_kwargs=saved.policy_kwargs, device="cpu")
-    train_cli.warm_start(model, venv, warm)
+    warm.warm_start(model, venv, source)
     for name, value in saved.policy.state_dict().items():
         th.testing.assert_close(model.policy.state_dict()[name], value, rtol=0, atol=0, msg=name)
     assert model.policy.optimizer.state_dict()["state"]  # Adam's moments came along
@@ -603,10 +609,10 @@ def test_behaviour_cloning_fits_the_reference():
 
     reference = "potential-field" if "potential-field" in REGISTRY else "random"
     cfg = _cfg(max_cycles=25)
-    hp = train_cli.load_hyperparams(train_cli.HYPERPARAMS_FILE, "one_node_4")
+    hp = hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "one_node_4")
     venv = VecNormalize(SwarmVecEnv(cfg, n_copies=2), norm_reward=False)
     model = PPO("MlpPolicy", venv, seed=0, **TINY_PPO)
-    info = train_cli.behaviour_clone(model, venv, [cfg], 2, reference, 60, hp, seed=0)
+    info = warm.behaviour_clone(model, venv, [cfg], 2, reference, 60, hp, seed=0)
     assert info["samples"] == 2 * 25 * 4
     assert info["action_mse_last"] < info["action_mse_first"]
     assert np.allclose(model.policy.log_std.detach().numpy(), hp["bc"]["log_std_init"])
@@ -629,7 +635,7 @@ def test_checkpoint_rule_puts_safety_then_distance_budget_before_deviation():
     def key(collisions, near_misses, distance, deviation):
         row = {"collisions": collisions, "near_miss_events": near_misses,
                "distance_travelled_m": distance, "deviation_m": deviation}
-        return train_cli.checkpoint_key(row, budget)
+        return callbacks.checkpoint_key(row, budget)
 
     safe_short_poor = key(3.0, 6.0, 11.0, 0.08)
     safe_long_good = key(2.0, 5.0, 13.5, 0.03)

@@ -192,19 +192,29 @@ def adapter_part() -> dict[str, str]:
         for workers in (0,):
             venv = SwarmVecEnv(configs if len(configs) > 1 else configs[0], n_copies=3, seed=9, workers=workers, **kwargs)
             rng = np.random.default_rng(1)
-            h = Hasher()
-            h.add(venv.reset())
+            h, core, team = Hasher(), Hasher(), Hasher()
+            first = venv.reset()
+            h.add(first)
+            core.add(first)
             for _ in range(60):
                 actions = rng.uniform(-1, 1, size=(venv.num_envs, 2)).astype(np.float32)
                 obs, rew, dones, infos = venv.step(actions)
                 h.add([obs, rew, dones])
+                core.add([obs, rew, dones])
                 for info in infos:
                     clean = {k: v for k, v in info.items() if k != "episode"}
                     if "episode" in info:
                         clean["episode"] = {k: v for k, v in info["episode"].items() if k != "t"}
                     h.add(clean)
+                    # what PPO reads: the terminal observation and the truncation flag
+                    core.add({k: info[k] for k in ("terminal_observation", "TimeLimit.truncated") if k in info})
+                    if "team" in info:  # the team metrics that need no floating-point re-summation
+                        team.add({k: info["team"][k] for k in ("deviation_m", "near_miss_events", "collisions",
+                                                               "min_separation_m")})
             venv.close()
             out[f"adapter/{name}/w{workers}"] = h.hexdigest()
+            out[f"adapter_core/{name}/w{workers}"] = core.hexdigest()
+            out[f"adapter_team/{name}/w{workers}"] = team.hexdigest()
     return out
 
 

@@ -107,7 +107,9 @@ def _loader(prefix: str) -> PolicyLoader:
     if prefix not in POLICY_LOADERS and prefix in LOADER_MODULES:
         module = LOADER_MODULES[prefix]
         try:
-            importlib.import_module(module)
+            loaded = importlib.import_module(module)
+            if hasattr(loaded, "load_policy"):
+                POLICY_LOADERS.setdefault(prefix, loaded.load_policy)
         except ImportError as exc:
             raise ValueError(
                 f"policy prefix {prefix!r}: no loader registered, and importing {module!r} "

@@ -42,14 +42,14 @@ Copies end together for all their robots (the env truncates after ``max_cycles``
 terminates on success).  At the end of a copy's episode all its N slots get ``done = True``,
 ``infos[slot]["terminal_observation"]`` (the last observation of the finished episode),
 ``infos[slot]["TimeLimit.truncated"] = truncated and not terminated`` (so PPO bootstraps the
-value at the time limit) and ``infos[slot]["episode"] = {"r": robot's return, "l": length,
-"t": wall time}`` (what SB3's ``Monitor`` would add, for ``rollout/ep_rew_mean``); the copy is
-reset at once and the returned observation is the first of the next episode.  The first slot of
-the copy also gets ``infos[slot]["team"]``: the episode's team metrics, computed from the
-env's infos by the definitions of :mod:`swarm_env.metrics` (``deviation_m`` = mean over the
-last ``final_window_s`` of the fixed-assignment deviation, ``near_miss_events``,
-``collisions``, ``min_separation_m``, ``distance_travelled_m``, ``return_mean``).  Other steps
-have empty info dicts unless ``full_infos=True`` (then each slot carries its robot's env info).
+value at the time limit); the copy is reset at once and the returned observation is the first
+of the next episode.  The first slot of the copy also gets ``infos[slot]["team"]``: the
+episode's team metrics from the engine's episode ledger (:class:`swarm_env.metrics.EpisodeLedger`:
+``deviation_m`` = mean over the last second of the fixed-assignment deviation,
+``near_miss_events``, ``collisions``, ``min_separation_m``, ``distance_travelled_m``, and
+``length`` in steps).  Wrap the adapter in SB3's ``VecMonitor`` for the per-slot ``episode``
+returns and lengths (``rollout/ep_rew_mean``), as ``swarm-train`` does.  Other steps have empty
+info dicts unless ``full_infos=True`` (then each slot carries its robot's env info).
 
 Reference controller and residual mode
 --------------------------------------
@@ -61,7 +61,7 @@ on all their rows: the same actions, bit for bit, as one instance per copy, at a
 of the cost for 4 copies.  Others (behavior-based, whose noise stream is shared by its batch)
 get one instance per copy.  With ``residual_scale=c`` the env receives
 ``clip(controller(obs) + c * clip(policy_action, -1, 1), -1, 1)``, where ``obs`` is the
-observation the policy saw (:func:`training.policies.residual_actions`).  With
+observation the policy saw (:func:`training.residual.residual_actions`).  With
 ``residual_gate=ParkedGate()`` the robots that the controller has parked at their slots get its
 action alone: a parked robot stays put instead of being kept moving by small corrections (needs
 a controller with ``parked_now``, as every scripted baseline has).  ``ParkedGate(clearance_m=d)``
@@ -88,28 +88,23 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import time
-import traceback
-from collections import deque
 from collections.abc import Iterable, Sequence
 from typing import Any
 
 import gymnasium
 import numpy as np
-from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env import VecEnv
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvStepReturn
 
 from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
 from swarm_env.actuation import Commands
 from swarm_env.vector import copy_seeds
 
-from .policies import ParkedGate, check_gate_reference, residual_actions
+from .residual import ParkedGate, check_gate_reference, residual_actions
 from .rollout import rows_independent
+from .workers import RemoteGroup
 
-__all__ = ["SwarmVecEnv", "SuperSuitFixes", "copy_seeds", "make_supersuit_vec_env"]
-
-FINAL_WINDOW_S = 1.0
-"""Window at the episode end over which the team deviation is averaged, s (as in metrics)."""
-
+__all__ = ["SwarmVecEnv", "iter_team_infos"]
 
 def _controller_seed(copy_seed: int | None, episode: int) -> int | None:
     """Seed for the reference controller in episode ``episode`` of a copy (None if unseeded)."""
@@ -137,16 +132,9 @@ class _CopyGroup:
         self.residual_scale = residual_scale
         self.gate = gate
         self.full_infos = full_infos
-        self.window = max(1, int(round(FINAL_WINDOW_S / cfg.physics.dt_s)))
         self.seeds: list[int | None] = [None] * n_copies
         self.episodes = [0] * n_copies
-        # Episode bookkeeping per copy, for the end-of-episode infos.
-        m = n_copies
-        self.ep_return, self.ep_len, self.ep_start = np.zeros((m, self.n)), np.zeros(m, dtype=int), np.zeros(m)
-        self.near_miss, self.collisions = np.zeros(m, dtype=int), np.zeros(m, dtype=int)
-        self.min_sep, self.distance = np.full(m, np.inf), np.zeros(m)
-        self.deviations: list[deque[float]] = [deque(maxlen=self.window) for _ in range(m)]
-        self.positions = np.zeros((m, self.n, 2))
+        """Episodes started per copy since its last seed (the reference controller's seed index)."""
         self.shared_controller: Any = None
         self.controllers: list[Any] = []
         self.reference_time_s = 0.0
@@ -173,7 +161,6 @@ class _CopyGroup:
     def _start(self, copies: list[int], seeds: list[int | None]) -> np.ndarray:
         """Start new episodes of ``copies`` (a seed of None continues the copy's sequence)."""
         self.obs = self.venv.reset(seed=seeds, copies=copies).astype(np.float32)
-        positions = self.venv.positions_m
         for copy, seed in zip(copies, seeds):
             if seed is not None:
                 self.seeds[copy], self.episodes[copy] = seed, 0
@@ -182,13 +169,6 @@ class _CopyGroup:
             elif self.controllers:
                 self.controllers[copy].reset(self.n, seed=_controller_seed(self.seeds[copy], self.episodes[copy]))
             self.episodes[copy] += 1
-            self.ep_return[copy] = 0.0
-            self.ep_len[copy] = 0
-            self.ep_start[copy] = time.perf_counter()
-            self.deviations[copy].clear()
-            self.near_miss[copy] = self.collisions[copy] = 0
-            self.min_sep[copy], self.distance[copy] = np.inf, 0.0
-            self.positions[copy] = positions[copy]
         return self.obs
 
     def reference_actions(self) -> np.ndarray:
@@ -230,34 +210,21 @@ class _CopyGroup:
     def _advance(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
         obs, rewards, terminated, truncated, info = self.venv.step(np.clip(actions, -1.0, 1.0))
         obs = obs.astype(np.float32)
-        self.ep_return += rewards
-        self.ep_len += 1
-        for copy, deviation in enumerate(info["team_deviation_m"].tolist()):
-            self.deviations[copy].append(deviation)
-        self.near_miss += info["team_near_miss_events"]
-        self.collisions += info["team_collisions"]
-        self.min_sep = np.minimum(self.min_sep, info["team_min_separation_m"])
-        positions = self.venv.positions_m
-        self.distance += np.linalg.norm(positions - self.positions, axis=2).sum(axis=1)
-        self.positions = positions
         infos = self._robot_infos(info) if self.full_infos else [{} for _ in range(self.n_copies * self.n)]
         done = terminated | truncated
         ended = np.flatnonzero(done).tolist()
-        for copy in ended:
-            elapsed = time.perf_counter() - self.ep_start[copy]
+        for copy, summary in zip(ended, self.venv.episode_summaries(ended)):
             slots = infos[copy * self.n : (copy + 1) * self.n]
             for i, slot in enumerate(slots):
                 slot["terminal_observation"] = obs[copy, i]
                 slot["TimeLimit.truncated"] = bool(truncated[copy] and not terminated[copy])
-                slot["episode"] = {"r": float(self.ep_return[copy, i]), "l": int(self.ep_len[copy]), "t": round(elapsed, 6)}
             slots[0]["team"] = {
-                "deviation_m": float(np.mean(self.deviations[copy])),
-                "near_miss_events": int(self.near_miss[copy]),
-                "collisions": int(self.collisions[copy]),
-                "min_separation_m": float(self.min_sep[copy]),
-                "distance_travelled_m": float(self.distance[copy]),
-                "return_mean": float(self.ep_return[copy].mean()),
-                "length": int(self.ep_len[copy]),
+                "deviation_m": summary.deviation_m,
+                "near_miss_events": summary.near_miss_events,
+                "collisions": summary.collisions,
+                "min_separation_m": summary.min_separation_m,
+                "distance_travelled_m": summary.distance_travelled_m,
+                "length": self.venv.step_count[copy].item(),
             }
         if ended:
             obs = self._start(ended, [None] * len(ended))
@@ -370,79 +337,6 @@ def _split_by_copy(value: Any, n_copies: int, n_robots: int) -> list[Any]:
     return [value] * n_copies
 
 
-def _worker(remote, parent_remote, group_args: tuple) -> None:  # pragma: no cover - subprocess
-    parent_remote.close()
-    try:
-        group = _GroupChain(*group_args)
-    except Exception:
-        remote.send(("error", traceback.format_exc()))
-        remote.close()
-        return
-    remote.send(("ok", None))
-    while True:
-        try:
-            command, data = remote.recv()
-        except EOFError:
-            break
-        try:
-            if command == "close":
-                group.close()
-                remote.send(("ok", None))
-                break
-            if command == "env_method":
-                result = group.env_method(*data)
-            elif command == "set_attr":
-                result = group.set_attr(*data)
-            else:
-                method = getattr(group, command)
-                result = method() if data is None else method(data)
-            remote.send(("ok", result))
-        except Exception:
-            remote.send(("error", traceback.format_exc()))
-    remote.close()
-
-
-class _RemoteGroup:
-    """A ``_GroupChain`` in a worker process, driven through a pipe."""
-
-    def __init__(self, group_args: tuple, context: Any) -> None:
-        self.remote, work_remote = context.Pipe()
-        self.process = context.Process(target=_worker, args=(work_remote, self.remote, group_args), daemon=True)
-        self.process.start()
-        work_remote.close()
-        self.closed = False
-
-    def wait_ready(self) -> None:
-        self._receive()
-
-    def send(self, command: str, data: Any = None) -> None:
-        self.remote.send((command, data))
-
-    def _receive(self) -> Any:
-        status, result = self.remote.recv()
-        if status == "error":
-            raise RuntimeError(f"swarm env worker failed:\n{result}")
-        return result
-
-    def call(self, command: str, data: Any = None) -> Any:
-        self.send(command, data)
-        return self._receive()
-
-    receive = _receive
-
-    def close(self) -> None:
-        if self.closed:
-            return
-        try:
-            self.call("close")
-        except (BrokenPipeError, EOFError, RuntimeError):
-            pass
-        self.process.join(timeout=5)
-        if self.process.is_alive():  # pragma: no cover
-            self.process.terminate()
-        self.closed = True
-
-
 class SwarmVecEnv(VecEnv):
     """SB3 vector env: M copies of the swarm env, one slot per robot (see module docstring)."""
 
@@ -523,7 +417,8 @@ class SwarmVecEnv(VecEnv):
         else:
             context = mp.get_context(start_method)
             self._groups = [
-                _RemoteGroup((part, reference, residual_scale, residual_gate, full_infos), context) for part in parts
+                RemoteGroup(_GroupChain, (part, reference, residual_scale, residual_gate, full_infos), context)
+                for part in parts
             ]
             for group in self._groups:
                 group.wait_ready()
@@ -685,69 +580,6 @@ class SwarmVecEnv(VecEnv):
             pass
 
 
-# ------------------------------------------------------------------------------------------------
-# SuperSuit's standard conversion, with the three traps of design notes section 4 worked around
-# ------------------------------------------------------------------------------------------------
-
-
-class SuperSuitFixes(VecEnvWrapper):
-    """Wraps SuperSuit's ``concat_vec_envs_v1(..., base_class="stable_baselines3")`` output.
-
-    * ``seed(s)`` works (SuperSuit's ``ConcatVecEnv`` has no ``seed``, so ``PPO(seed=...)``
-      crashes): the seed is kept and passed to the next ``reset`` as ``reset(seed=s)``, which
-      SuperSuit hands to copy ``k`` as ``s + k`` (distinct within a run; use ``num_cpus=0``: with
-      ``num_cpus >= 2`` SuperSuit's process copies get overlapping seeds).
-    * ``TimeLimit.truncated`` is set: SuperSuit merges terminations and truncations into
-      ``dones``; a done at step ``max_cycles`` that is not a success termination is a truncation.
-    """
-
-    def __init__(self, venv: VecEnv, config: SwarmConfig) -> None:
-        super().__init__(venv)
-        self._max_cycles = config.episode.max_cycles
-        self._success_ends = config.episode.terminate_on_success
-        self._tol = config.metrics.convergence_tol_m
-        self._steps = np.zeros(venv.num_envs, dtype=np.int64)
-        self._pending_seed: int | None = None
-
-    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
-        if attr_name == "render_mode":  # SuperSuit's ConcatVecEnv does not answer it
-            return [None] * len(list(self._get_indices(indices)))
-        return self.venv.get_attr(attr_name, indices)
-
-    def seed(self, seed: int | None = None) -> list[int | None]:
-        self._pending_seed = seed
-        return [None if seed is None else seed + k for k in range(self.num_envs)]
-
-    def reset(self) -> np.ndarray:
-        self._steps[:] = 0
-        inner = self.venv
-        if self._pending_seed is not None:
-            concat = inner.venv  # SB3VecEnvWrapper -> ConcatVecEnv
-            obs, inner.reset_infos = concat.reset(seed=self._pending_seed)
-            self._pending_seed = None
-            return obs
-        return inner.reset()
-
-    def step_wait(self) -> VecEnvStepReturn:
-        obs, rewards, dones, infos = self.venv.step_wait()
-        self._steps += 1
-        for i in np.nonzero(dones)[0]:
-            info = infos[i]
-            success = self._success_ends and info.get("team_deviation_m", np.inf) < self._tol
-            info["TimeLimit.truncated"] = bool(self._steps[i] >= self._max_cycles and not success)
-            self._steps[i] = 0
-        return obs, rewards, dones, infos
-
-
-def make_supersuit_vec_env(config: SwarmConfig, n_copies: int = 2) -> VecEnv:
-    """SuperSuit's standard conversion of the ParallelEnv, wrapped in :class:`SuperSuitFixes`."""
-    import supersuit
-
-    vec = supersuit.pettingzoo_env_to_vec_env_v1(SwarmEnv(config))
-    vec = supersuit.concat_vec_envs_v1(vec, n_copies, num_cpus=0, base_class="stable_baselines3")
-    return SuperSuitFixes(vec, config)
-
-
 def iter_team_infos(infos: Iterable[dict[str, Any]]) -> Iterable[dict[str, Any]]:
     """The ``team`` episode summaries contained in one step's infos."""
     for info in infos:
@@ -755,4 +587,3 @@ def iter_team_infos(infos: Iterable[dict[str, Any]]) -> Iterable[dict[str, Any]]
         if team is not None:
             yield team
 
-from . import policies as _policies  # noqa: E402,F401  registers training.rollout.POLICY_LOADERS["ppo"]

@@ -6,11 +6,13 @@ Usage::
                 --out runs/NAME [--residual] [--bc-steps N] [--set FIELD=VALUE ...] \\
                 [--hp KEY=VALUE ...] [--workers K] [--mix SCENARIO[:N_ROBOTS] ...]
 
-Read top to bottom: parse arguments -> environment config (scenario + ``--set`` overrides) ->
-hyperparameters (``training/hyperparams/ppo.yml``: ``default`` merged with the scenario's key,
-then ``--hp``) -> the run folder's records -> vector env (:class:`SwarmVecEnv`, one slot per
-robot, ``n_copies`` env copies) wrapped in ``VecNormalize`` -> PPO -> optional behaviour-cloning
-warm start -> ``learn`` with the callbacks -> models, statistics and timing.
+Read :func:`train` top to bottom: parse arguments -> environment config (scenario + ``--set``
+overrides) -> hyperparameters (:mod:`training.hyperparameters`: ``training/hyperparams/ppo.yml``,
+``default`` merged with the scenario's key, then ``--hp``) -> the run folder's records
+(:mod:`training.run_folder`) -> vector env (:class:`~training.sb3_adapter.SwarmVecEnv`, one slot
+per robot, ``n_copies`` env copies) wrapped in SB3's ``VecMonitor`` and ``VecNormalize`` -> PPO
+-> optional warm start (:mod:`training.warm_start`) -> ``learn`` with the callbacks
+(:mod:`training.callbacks`) -> models, statistics and timing.
 
 Variants
 --------
@@ -23,7 +25,7 @@ plain
     ``residual.gate_parked: true`` (``--hp``) gives the robots that the reference has parked at
     their slots no correction, so a parked robot stays put; ``residual.gate_clearance_m: d``
     exempts parked robots with a sensed neighbour nearer than ``d`` m
-    (:class:`training.policies.ParkedGate`).
+    (:class:`training.residual.ParkedGate`).
 ``--bc-steps N``
     behaviour-cloning warm start: roll out the reference controller on ``bc.episodes_per_copy``
     episodes per copy (separate env copies, seed ``--seed + 1``), then N Adam steps on the MSE
@@ -89,37 +91,23 @@ environment, ``reference_fraction`` the controller's, ``env_and_reference_fracti
 from __future__ import annotations
 
 import argparse
-import copy
-import math
-import os
-import pickle
 import shlex
 import sys
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import yaml
 
 import swarm_env
 from swarm_env import SCENARIOS, SwarmConfig
 
-from .policies import ParkedGate
+from . import run_folder
+from .hyperparameters import HYPERPARAMS_FILE, activations, load_hyperparams, residual_gate
+from .run_folder import config_label
+from .warm_start import WarmStartError, behaviour_clone, check_warm_start, warm_start
 
-HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "ppo.yml"
 PROG = "swarm-train"
-
-
-def _activations() -> dict[str, Any]:
-    from torch import nn
-
-    return {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU, "silu": nn.SiLU}
-
-
-ACTIVATION_NAMES = ("tanh", "relu", "elu", "leaky_relu", "silu")
-"""Names accepted for ``policy.activation_fn`` (mapped to ``torch.nn`` classes)."""
 
 
 # ------------------------------------------------------------------------------------------------
@@ -163,11 +151,6 @@ def training_configs(args: argparse.Namespace) -> list[SwarmConfig]:
     return configs
 
 
-def config_label(config: SwarmConfig) -> str:
-    """``SCENARIO:N_ROBOTS``, the name of one config of a mixed run."""
-    return f"{config.scenario}:{config.n_robots}"
-
-
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="four_nodes_10", choices=sorted(SCENARIOS))
@@ -206,338 +189,6 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
-    out = copy.deepcopy(base)
-    for key, value in (update or {}).items():
-        if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = deep_merge(out[key], value)
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
-
-
-def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
-    """``default`` merged with ``scenario``'s entry, then dotted ``overrides`` applied."""
-    with open(path, encoding="utf-8") as handle:
-        table = yaml.safe_load(handle) or {}
-    if "default" not in table:
-        raise ValueError(f"{path}: hyperparameter file needs a 'default' key")
-    hp = deep_merge(table["default"], table.get(scenario) or {})
-    for dotted, value in overrides:
-        node = hp
-        *parents, leaf = dotted.split(".")
-        for key in parents:
-            if not isinstance(node.get(key), dict):
-                raise ValueError(f"--hp {dotted}: {key!r} is not a section; sections: {sorted(k for k, v in hp.items() if isinstance(v, dict))}")
-            node = node[key]
-        if leaf not in node:
-            raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
-        node[leaf] = value
-    activation = hp["policy"].get("activation_fn", "tanh")
-    if activation not in ACTIVATION_NAMES:
-        raise ValueError(f"policy.activation_fn = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
-    residual_gate(hp.get("residual") or {})  # validated here, before any training
-    for key in ("learning_rate", "clip_range"):
-        if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
-            raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
-    return hp
-
-
-def residual_gate(residual: dict[str, Any]) -> ParkedGate | None:
-    """The parked gate that the ``residual`` hyperparameters ask for (None without
-    ``gate_parked``); ValueError naming the key for a bad value."""
-    parked = residual.get("gate_parked", False)
-    if not isinstance(parked, bool):
-        raise ValueError(f"residual.gate_parked = {parked!r}: must be true or false")
-    clearance = residual.get("gate_clearance_m", 0.0)
-    try:
-        ParkedGate(clearance)
-    except ValueError:
-        raise ValueError(f"residual.gate_clearance_m = {clearance!r}: must be a finite number of metres >= 0") from None
-    if not parked:
-        if clearance:
-            raise ValueError(f"residual.gate_clearance_m = {clearance!r} needs residual.gate_parked: true")
-        return None
-    return ParkedGate(float(clearance))
-
-
-def _write_yaml(path: Path, data: Any) -> None:
-    path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
-
-
-# ------------------------------------------------------------------------------------------------
-# Callbacks
-# ------------------------------------------------------------------------------------------------
-
-
-def _callbacks():
-    """Callback classes (built here so that importing this module does not import torch)."""
-    from stable_baselines3.common.callbacks import BaseCallback
-
-    from .policies import PPOController
-    from .rollout import record_episodes
-    from .sb3_adapter import iter_team_infos
-
-    class TqdmProgress(BaseCallback):
-        """A tqdm progress bar (SB3's own ``progress_bar=True`` needs ``rich``)."""
-
-        def _on_training_start(self) -> None:
-            from tqdm import tqdm
-
-            total = self.locals["total_timesteps"] - self.model.num_timesteps
-            self.bar = tqdm(total=total, unit="step", unit_scale=True, desc=PROG, dynamic_ncols=True, mininterval=1.0)
-
-        def _on_step(self) -> bool:
-            # SB3 overshoots total_timesteps to the end of the rollout: keep the bar at 100 %
-            self.bar.update(min(self.training_env.num_envs, self.bar.total - self.bar.n))
-            return True
-
-        def _on_training_end(self) -> None:
-            self.bar.close()
-
-    class TeamMetrics(BaseCallback):
-        """Logs the team metrics of training episodes (``infos[...]["team"]``) under ``team/``."""
-
-        def _on_rollout_start(self) -> None:
-            self.teams: list[dict[str, Any]] = []
-
-        def _on_step(self) -> bool:
-            self.teams.extend(iter_team_infos(self.locals["infos"]))
-            return True
-
-        def _on_rollout_end(self) -> None:
-            if self.teams:
-                for key in self.teams[0]:
-                    self.logger.record(f"team/{key}", float(np.mean([t[key] for t in self.teams])))
-
-    class TeamEval(BaseCallback):
-        """Periodic team evaluation; keeps the best checkpoint (rule: module docstring)."""
-
-        def __init__(self, configs: list[SwarmConfig], out: Path, hp: dict[str, Any], reference: str | None,
-                     residual_scale: float | None, gate: ParkedGate | None, vecnorm: Any) -> None:
-            super().__init__()
-            self.configs = configs
-            self.labels = [config_label(c) for c in configs]
-            self.out = out
-            self.freq = int(hp["eval"]["freq_timesteps"])
-            self.seeds = [int(hp["eval"]["seed"]) + k for k in range(int(hp["eval"]["episodes"]))]
-            self.reference = reference
-            self.budget_from = hp["eval"].get("budget_from") or reference
-            self.residual_scale = residual_scale
-            self.gate = gate
-            self.vecnorm = vecnorm
-            self.last_eval = 0
-            self.best_key: tuple | None = None
-            self.history: list[dict[str, Any]] = []
-            self.eval_time_s = 0.0
-            self.budgets = [{"collisions": 0.0, "near_miss_events": 0.0, "distance_travelled_m": math.inf,
-                             "source": "none (no reference controller)"} for _ in configs]
-
-        @property
-        def budget(self) -> dict[str, Any]:
-            """The budget as written to ``evaluations.yml``: one, or one per config of a mix."""
-            return self.budgets[0] if len(self.configs) == 1 else dict(zip(self.labels, self.budgets))
-
-        def _controller(self, name: str | None, config: SwarmConfig):
-            from baselines import REGISTRY, make_controller
-
-            name = name or "potential-field"
-            if name not in REGISTRY:
-                return None, name
-            layout = swarm_env.SwarmEnv(config).obs_layout
-            return make_controller(name, layout, config), name
-
-        def _summaries(self, config: SwarmConfig, controller: Any, label: str) -> list[Any]:
-            """The team metrics of ``controller`` on the evaluation seeds (stepped together)."""
-            return [r.summary for r in record_episodes(config, controller, self.seeds, label=label)]
-
-        def _on_training_start(self) -> None:
-            start = time.perf_counter()
-            for k, config in enumerate(self.configs):
-                controller, name = self._controller(self.budget_from, config)
-                if controller is not None:
-                    summaries = self._summaries(config, controller, name)
-                    budget = _means(summaries, ("collisions", "near_miss_events", "deviation_m", "distance_travelled_m"))
-                    budget["distance_travelled_m"] *= DISTANCE_BUDGET_FACTOR
-                    self.budgets[k] = {**budget, "source": name}
-            self.eval_time_s += time.perf_counter() - start
-
-        def _on_step(self) -> bool:
-            if self.num_timesteps - self.last_eval >= self.freq:
-                self.evaluate()
-            return True
-
-        def _on_training_end(self) -> None:
-            if self.last_eval != self.num_timesteps or self.best_key is None:
-                self.evaluate()
-
-        def _scores(self, config: SwarmConfig, stats: Any) -> dict[str, float]:
-            """Mean team metrics of the current policy on ``config``'s evaluation seeds."""
-            reference = None
-            if self.residual_scale is not None:
-                reference, _ = self._controller(self.reference, config)
-            controller = PPOController(self.model, obs_stats=stats, reference=reference, residual_scale=self.residual_scale,
-                                       gate=self.gate)
-            summaries = self._summaries(config, controller, "ppo")
-            return {
-                **_means(summaries, ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")),
-                "min_separation_m": float(np.min([s.min_separation_m for s in summaries])),
-            }
-
-        def evaluate(self) -> None:
-            start = time.perf_counter()
-            self.last_eval = self.num_timesteps
-            stats = None
-            if self.vecnorm is not None and self.vecnorm.norm_obs:
-                rms = self.vecnorm.obs_rms
-                stats = (rms.mean.astype(np.float32).copy(), rms.var.astype(np.float32).copy(),
-                         float(self.vecnorm.clip_obs), float(self.vecnorm.epsilon))
-            scores = [self._scores(config, stats) for config in self.configs]
-            keys = [checkpoint_key(score, budget) for score, budget in zip(scores, self.budgets)]
-            row: dict[str, Any] = {"timesteps": int(self.num_timesteps)}
-            for name in ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m"):
-                row[name] = sum(score[name] for score in scores) / len(scores)
-            row["min_separation_m"] = min(score["min_separation_m"] for score in scores)
-            # A mix is scored by its summed excesses over the configs' own budgets and mean deviation.
-            key = (round(sum(k[0] for k in keys), 9), round(sum(k[1] for k in keys), 9), row["deviation_m"],
-                   row["near_miss_events"])
-            row["excess_safety_events"], row["excess_distance_m"] = key[0], key[1]
-            if len(self.configs) > 1:
-                row["per_config"] = {
-                    label: {**score, "excess_safety_events": k[0], "excess_distance_m": k[1]}
-                    for label, score, k in zip(self.labels, scores, keys)
-                }
-            row["best"] = self.best_key is None or key < self.best_key
-            if row["best"]:
-                self.best_key = key
-                self.model.save(self.out / "best_model.zip")
-                if self.vecnorm is not None:
-                    self.vecnorm.save(self.out / "best_vecnormalize.pkl")
-            for name in ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m", "excess_safety_events",
-                         "excess_distance_m"):
-                self.logger.record(f"eval/{name}", row[name])
-            self.history.append(row)
-            _write_yaml(self.out / "evaluations.yml", {"rule": BEST_RULE, "budget": self.budget, "evaluations": self.history})
-            self.eval_time_s += time.perf_counter() - start
-
-    return TqdmProgress, TeamMetrics, TeamEval
-
-
-def _means(summaries: list[Any], names: tuple[str, ...]) -> dict[str, float]:
-    """The mean of each named team metric over episode summaries, in the order named."""
-    return {name: float(np.mean([getattr(summary, name) for summary in summaries])) for name in names}
-
-
-def checkpoint_key(row: dict[str, float], budget: dict[str, float]) -> tuple[float, float, float, float]:
-    """Sort key of an evaluation for the best checkpoint (smaller is better; see BEST_RULE).
-
-    ``row`` and ``budget`` hold mean ``collisions``, ``near_miss_events`` and
-    ``distance_travelled_m`` per episode; ``row`` also ``deviation_m``.  Excesses are rounded so
-    that float noise in the means does not decide between equal ones.
-    """
-    excess = max(0.0, row["collisions"] - budget["collisions"]) + max(
-        0.0, row["near_miss_events"] - budget["near_miss_events"]
-    )
-    distance_excess = max(0.0, row["distance_travelled_m"] - budget["distance_travelled_m"])
-    return (round(excess, 9), round(distance_excess, 9), row["deviation_m"], row["near_miss_events"])
-
-
-DISTANCE_BUDGET_FACTOR = 1.2
-"""Distance budget of a checkpoint: this many times the reference controller's distance travelled."""
-
-BEST_RULE = (
-    "best = lexicographically smallest (excess, distance_excess, deviation_m, near_miss_events), "
-    "excess = max(0, collisions - budget.collisions) + max(0, near_miss_events - budget.near_miss_events), "
-    "distance_excess = max(0, distance_travelled_m - budget.distance_travelled_m), "
-    "all means per episode over the eval seeds; budget = the reference controller on the same seeds "
-    f"(distance: {DISTANCE_BUDGET_FACTOR} x its distance travelled)"
-)
-
-
-# ------------------------------------------------------------------------------------------------
-# Behaviour cloning
-# ------------------------------------------------------------------------------------------------
-
-
-def behaviour_clone(model: Any, vecnorm: Any, configs: list[SwarmConfig], n_copies: int, reference: str,
-                    steps: int, hp: dict[str, Any], seed: int, workers: int = 0) -> dict[str, Any]:
-    """Warm-start ``model``'s policy on the reference controller (see the module docstring)."""
-    import torch as th
-
-    from .sb3_adapter import SwarmVecEnv
-
-    start = time.perf_counter()
-    bc = hp["bc"]
-    gamma = float(hp["ppo"]["gamma"])
-    expert_env = SwarmVecEnv(configs, n_copies, seed=seed + 1, reference=reference, workers=workers)
-    obs = expert_env.reset()
-    horizon = int(bc["episodes_per_copy"]) * max(c.episode.max_cycles for c in configs)
-    obs_buf, act_buf, rew_buf, done_buf = [], [], [], []
-    for _ in range(horizon):
-        next_obs, rewards, dones, infos, actions = expert_env.expert_step()
-        obs_buf.append(obs)
-        act_buf.append(actions)
-        rew_buf.append(rewards)
-        done_buf.append(dones)
-        obs = next_obs
-    expert_env.close()
-    collect_s = time.perf_counter() - start
-    raw_obs = np.concatenate(obs_buf)
-    actions = np.concatenate(act_buf).astype(np.float32)
-    rewards, dones = np.asarray(rew_buf), np.asarray(done_buf)
-    returns = np.zeros_like(rewards, dtype=np.float64)
-    running = np.zeros(rewards.shape[1])
-    for t in range(len(rewards) - 1, -1, -1):
-        running = rewards[t] + gamma * running * (1.0 - dones[t])
-        returns[t] = running
-    returns = returns.reshape(-1).astype(np.float32)
-    if vecnorm is not None and vecnorm.norm_obs:
-        vecnorm.obs_rms.update(raw_obs)
-        obs_in = vecnorm.normalize_obs(raw_obs).astype(np.float32)
-    else:
-        obs_in = raw_obs.astype(np.float32)
-
-    policy = model.policy
-    policy.set_training_mode(True)
-    params = [p for name, p in policy.named_parameters() if name != "log_std"]
-    optimiser = th.optim.Adam(params, lr=float(bc["learning_rate"]))
-    rng = np.random.default_rng(seed)
-    obs_t, act_t, ret_t = th.as_tensor(obs_in), th.as_tensor(actions), th.as_tensor(returns)
-    batch = int(bc["batch_size"])
-    value_weight = float(bc["value_weight"])
-    losses = []
-    for _ in range(steps):
-        idx = th.as_tensor(rng.integers(0, len(obs_in), size=batch))
-        mean = policy.get_distribution(obs_t[idx]).distribution.mean
-        action_loss = th.nn.functional.mse_loss(mean, act_t[idx])
-        value_loss = th.nn.functional.mse_loss(policy.predict_values(obs_t[idx]).flatten(), ret_t[idx])
-        loss = action_loss + value_weight * value_loss
-        optimiser.zero_grad()
-        loss.backward()
-        optimiser.step()
-        losses.append((action_loss.item(), value_loss.item()))
-    with th.no_grad():
-        policy.log_std.fill_(float(bc["log_std_init"]))
-        mean = policy.get_distribution(obs_t[:4096]).distribution.mean
-        final_action_mse = float(th.nn.functional.mse_loss(mean, act_t[:4096]))
-    policy.set_training_mode(False)
-    first = losses[0] if losses else (float("nan"), float("nan"))
-    last = losses[-1] if losses else (float("nan"), float("nan"))
-    return {
-        "reference": reference,
-        "samples": int(len(obs_in)),
-        "steps": int(steps),
-        "action_mse_first": first[0],
-        "action_mse_last": last[0],
-        "action_mse_final_4096": final_action_mse,
-        "value_mse_first": first[1],
-        "value_mse_last": last[1],
-        "expert_mean_return": float(np.mean(returns)),
-        "collect_s": round(collect_s, 3),
-        "bc_time_s": round(time.perf_counter() - start, 3),
-    }
-
-
 # ------------------------------------------------------------------------------------------------
 # The run
 # ------------------------------------------------------------------------------------------------
@@ -551,77 +202,21 @@ def _require_registered(name: str, what: str, hint: str) -> None:
         raise SystemExit(f"{PROG}: {what} is not in baselines.REGISTRY (have: {', '.join(sorted(REGISTRY))}); {hint}")
 
 
-@dataclass(frozen=True)
-class WarmStart:
-    """A checked ``--init-from`` source."""
-
-    model_path: Path
-    """The saved model whose parameters PPO starts from."""
-    stats_path: Path | None
-    """Its ``VecNormalize`` statistics (None when the run does not normalise)."""
-
-
-def check_warm_start(path: str, args: argparse.Namespace, layout: Any, residual_scale: float | None,
-                     reference: str, normalise: bool) -> WarmStart:
-    """The ``--init-from`` source at ``path``, or SystemExit naming what does not match this run
-    (``normalise``: this run wraps the env in ``VecNormalize``)."""
-    from .policies import PolicyLayoutError, check_layout, expected_layout, model_file, run_args, stats_path_for
-
-    try:
-        model_path = model_file(path)
-        check_layout(expected_layout(model_path.parent), layout, model_path)
-    except (PolicyLayoutError, FileNotFoundError) as exc:
-        raise SystemExit(f"{PROG}: --init-from {path}: {exc}") from None
-    source = run_args(model_path.parent)
-    source_residual = bool(source.get("residual", False))
-    mine = (bool(args.residual), reference if args.residual else None, residual_scale)
-    theirs = (source_residual, source.get("reference") if source_residual else None,
-              float(source["residual_scale"]) if source_residual else None)
-    if mine != theirs:
-        raise SystemExit(
-            f"{PROG}: --init-from {path}: the model's actions mean something else: it was trained with "
-            f"residual={theirs[0]}, reference={theirs[1]}, residual_scale={theirs[2]}; this run has "
-            f"residual={mine[0]}, reference={mine[1]}, residual_scale={mine[2]}"
-        )
-    stats_path = stats_path_for(model_path)
-    if normalise != stats_path.exists():
-        raise SystemExit(
-            f"{PROG}: --init-from {path}: this run {'normalises' if normalise else 'does not normalise'} "
-            f"observations but {str(stats_path)!r} {'is missing' if normalise else 'exists'}; "
-            "the policy would see differently scaled inputs (match the normalize hyperparameters)"
-        )
-    return WarmStart(model_path, stats_path if normalise else None)
-
-
-def warm_start(model: Any, vecnorm: Any, source: WarmStart) -> None:
-    """Load ``source``'s parameters (policy, critic, ``log_std``, optimizer) into ``model`` and
-    its observation and return statistics into ``vecnorm``."""
-    try:
-        model.set_parameters(str(source.model_path), exact_match=True, device="cpu")
-    except (RuntimeError, ValueError) as exc:
-        raise SystemExit(
-            f"{PROG}: --init-from {source.model_path}: its network differs from this run's policy "
-            f"hyperparameters (net_arch, activation): {str(exc).splitlines()[0]}"
-        ) from None
-    if source.stats_path is not None:
-        with open(source.stats_path, "rb") as handle:
-            saved = pickle.load(handle)
-        vecnorm.obs_rms, vecnorm.ret_rms = saved.obs_rms, saved.ret_rms
-
-
 def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
+    """One training run, top to bottom (see the module docstring); returns ``timing.yml``."""
     t_start = time.perf_counter()
     import torch as th
     from stable_baselines3 import PPO
-    from stable_baselines3.common.vec_env import VecNormalize
+    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-    from .policies import POLICY_FILE, layout_record
+    from .callbacks import TeamEval, TeamMetrics, TqdmProgress
     from .sb3_adapter import SwarmVecEnv
 
     th.set_num_threads(max(1, args.torch_threads))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
 
+    # -- what the run is: env configs, hyperparameters, residual set-up -------------------------
     configs = training_configs(args)
     config = configs[0]
     hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
@@ -643,8 +238,11 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     norm = hp.get("normalize")
     warm = None
     if args.init_from:
-        warm = check_warm_start(args.init_from, args, swarm_env.SwarmEnv(config).obs_layout, residual_scale,
-                                reference, bool(norm))
+        try:
+            warm = check_warm_start(args.init_from, swarm_env.SwarmEnv(config).obs_layout, args.residual,
+                                    residual_scale, reference, bool(norm))
+        except WarmStartError as exc:
+            raise SystemExit(f"{PROG}: {exc}") from None
 
     # -- records written before training, so a crashed run still says what it was --------------
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides)}
@@ -653,40 +251,24 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     resolved.update(n_envs=n_copies, reference=reference, residual_scale=residual_scale,
                     residual_gate_parked=gate is not None,
                     residual_gate_clearance_m=None if gate is None else gate.clearance_m, n_robots=config.n_robots)
-    (out / "config.yml").write_text(config.to_yaml(), encoding="utf-8")
-    _write_yaml(out / "args.yml", resolved)
-    (out / "command.txt").write_text(shlex.join([PROG, *argv]) + "\n", encoding="utf-8")
-    _write_yaml(out / "hyperparams.yml", hp)
+    run_folder.write_start_records(out, config, resolved, shlex.join([PROG, *argv]), hp)
 
+    # -- the env: one slot per robot, episode statistics, normalisation -------------------------
     venv = SwarmVecEnv(configs, n_copies, seed=args.seed, reference=reference if args.residual else None,
                        residual_scale=residual_scale, residual_gate=gate, workers=args.workers)
-    _write_yaml(out / POLICY_FILE, {
-        "algo": args.algo,
-        "observation": layout_record(venv.obs_layout),
-        "action": "per robot (forward speed, turn rate) fractions in [-1, 1]"
-        + (f"; residual on {reference} scaled by {residual_scale}" if args.residual else "")
-        + ("" if gate is None else "; none where the reference parked the robot"
-           + (f" unless a neighbour is within {gate.clearance_m} m" if gate.clearance_m else "")),
-        "residual": bool(args.residual),
-        "reference": reference if args.residual else None,
-        "residual_scale": residual_scale,
-        "trained_scenario": config.scenario,
-        "trained_n_robots": config.n_robots,
-        "also_trained_on": [config_label(c) for c in configs[1:]],
-    })
+    run_folder.write_yaml(out / run_folder.POLICY_FILE, run_folder.policy_record(
+        args.algo, venv.obs_layout, configs, reference if args.residual else None, residual_scale, gate))
     if len(configs) > 1:
-        _write_yaml(out / "mix.yml", [
-            {"label": config_label(c), "copies": venv.copy_config.count(k), "config": c.to_dict()}
-            for k, c in enumerate(configs)
-        ])
-    env = venv
+        run_folder.write_yaml(out / "mix.yml", run_folder.mix_record(configs, venv.copy_config))
+    env = VecMonitor(venv)
     vecnorm = None
     if norm:
-        vecnorm = VecNormalize(venv, gamma=float(hp["ppo"]["gamma"]), **norm)
+        vecnorm = VecNormalize(env, gamma=float(hp["ppo"]["gamma"]), **norm)
         env = vecnorm
 
+    # -- the learner ------------------------------------------------------------------------------
     policy_hp = dict(hp["policy"])
-    policy_hp["activation_fn"] = _activations()[policy_hp.get("activation_fn", "tanh")]
+    policy_hp["activation_fn"] = activations()[policy_hp.get("activation_fn", "tanh")]
     if args.residual:
         policy_hp["log_std_init"] = float(hp["residual"]["log_std_init"])
     model = PPO(
@@ -694,7 +276,10 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         tensorboard_log=None if args.no_tb else str(out / "tb"), **hp["ppo"],
     )
     if warm is not None:
-        warm_start(model, vecnorm, warm)
+        try:
+            warm_start(model, vecnorm, warm)
+        except WarmStartError as exc:
+            raise SystemExit(f"{PROG}: {exc}") from None
     elif args.residual and hp["residual"].get("zero_init", True):
         with th.no_grad():
             model.policy.action_net.weight.zero_()
@@ -703,12 +288,12 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     bc_info = None
     if args.bc_steps:
         bc_info = behaviour_clone(model, vecnorm, configs, n_copies, reference, args.bc_steps, hp, args.seed, args.workers)
-        _write_yaml(out / "bc.yml", bc_info)
+        run_folder.write_yaml(out / "bc.yml", bc_info)
         print(f"{PROG}: behaviour cloning on {bc_info['samples']} expert samples, {args.bc_steps} steps: "
               f"action MSE {bc_info['action_mse_first']:.4f} -> {bc_info['action_mse_last']:.4f} "
               f"({bc_info['bc_time_s']:.1f} s)", flush=True)
 
-    TqdmProgress, TeamMetrics, TeamEval = _callbacks()
+    # -- learn, then save -----------------------------------------------------------------------
     evaluator = TeamEval(configs, out, hp, reference, residual_scale, gate, vecnorm)
     callbacks = [TeamMetrics(), evaluator]
     if not args.no_progress:
@@ -718,41 +303,27 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     model.learn(total_timesteps=args.timesteps, callback=callbacks, tb_log_name="ppo", progress_bar=False)
     learn_wall = time.perf_counter() - t_learn
     after = venv.timing()
-    env_time, reference_time, env_steps = (after[key] - before[key] for key in ("env_time_s", "reference_time_s", "env_steps"))
 
     model.save(out / "model.zip")
     if vecnorm is not None:
         vecnorm.save(out / "vecnormalize.pkl")
     env.close()
 
-    loop_s = max(learn_wall - evaluator.eval_time_s, 1e-9)
-    timing = {
-        "wall_time_s": round(time.perf_counter() - t_start, 3),
-        "learn_wall_s": round(learn_wall, 3),
-        "eval_time_s": round(evaluator.eval_time_s, 3),
-        "bc_time_s": bc_info["bc_time_s"] if bc_info else 0.0,
-        "env_time_s": round(env_time, 3),
-        "reference_time_s": round(reference_time, 3),
-        "env_fraction": round(env_time / loop_s, 4),
-        "reference_fraction": round(reference_time / loop_s, 4),
-        "env_and_reference_fraction": round((env_time + reference_time) / loop_s, 4),
-        "env_fraction_of_learn_wall": round(env_time / learn_wall, 4),
-        "agent_steps": int(model.num_timesteps),
-        "env_steps": int(env_steps),
-        "agent_steps_per_s": round(model.num_timesteps / learn_wall, 1),
-        "env_steps_per_s": round(env_steps / learn_wall, 1),
-        "env_steps_per_s_inside_env": round(env_steps / max(env_time, 1e-9), 1),
-        "env_steps_per_s_inside_env_and_reference": round(env_steps / max(env_time + reference_time, 1e-9), 1),
-        "n_copies": n_copies,
-        "robots_per_copy": list(venv.copy_n_robots),
-        "workers": args.workers,
-        "torch_threads": max(1, args.torch_threads),
-        "cpu_count": os.cpu_count(),
-        "definitions": "env_fraction = env_time_s / (learn_wall_s - eval_time_s); env_time_s excludes "
-        "reference_time_s, the reference controller's calls (residual mode); env_steps = steps of one env copy",
-    }
-    _write_yaml(out / "timing.yml", timing)
-    best = next((r for r in reversed(evaluator.history) if r["best"]), None)
+    timing = run_folder.timing_record(
+        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=evaluator.eval_time_s,
+        bc_time_s=bc_info["bc_time_s"] if bc_info else 0.0,
+        env_time_s=after["env_time_s"] - before["env_time_s"],
+        reference_time_s=after["reference_time_s"] - before["reference_time_s"],
+        env_steps=after["env_steps"] - before["env_steps"], agent_steps=model.num_timesteps,
+        n_copies=n_copies, robots_per_copy=list(venv.copy_n_robots), workers=args.workers,
+        torch_threads=max(1, args.torch_threads),
+    )
+    run_folder.write_yaml(out / "timing.yml", timing)
+    _print_summary(timing, evaluator)
+    return timing
+
+
+def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:
     print(
         f"{PROG}: {timing['agent_steps']} robot-steps in {timing['learn_wall_s']:.1f} s "
         f"({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} robot-steps/s); "
@@ -762,11 +333,11 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         f"wall {timing['wall_time_s']:.1f} s",
         flush=True,
     )
+    best = next((r for r in reversed(evaluator.history) if r["best"]), None)
     if best:
         print(f"{PROG}: best checkpoint at {best['timesteps']} steps: deviation {best['deviation_m']:.3f} m, "
               f"near-misses {best['near_miss_events']:.1f}, collisions {best['collisions']:.1f} per episode "
-              f"(budget from {evaluator.budgets[0]['source']}); files in {out}", flush=True)
-    return timing
+              f"(budget from {evaluator.budgets[0]['source']}); files in {evaluator.out}", flush=True)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -2,7 +2,11 @@
 
 One pipeline stage, pure numpy, vectorised over robots and links; every random number comes from
 the ``np.random.Generator`` passed in.  The env calls :func:`occlusion_geometry` once per arena,
-:func:`init_sensor_state` at every reset and :func:`sense` at every step.
+:func:`init_sensor_state` at every reset and :func:`sense` at every step.  :func:`sense` runs the
+stage functions in order: :func:`sight_links` (which links, their geometry) ->
+:func:`draw_sensor_noise` -> :func:`filtered_rssi` (RSSI and the Kalman filters of the links
+observed this step) and :func:`ir_ranges` (IR with occlusion) -> :func:`fuse` (eq. 1) ->
+bearings and the magnetometer.
 
 Sensor model (paper, section 2.1; defaults from the design notes, section 2)
 ----------------------------------------------------------------------------

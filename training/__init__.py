@@ -1,0 +1,11 @@
+"""Learning: ``swarm-train`` and what it needs; nothing here evaluates or runs experiments.
+
+``train.py`` is the trainer CLI, read top to bottom.  ``sb3_adapter.py`` is the SB3 ``VecEnv``
+over the engine (one slot per robot), with its worker processes in ``workers.py``;
+``residual.py`` the residual action transform; ``callbacks.py`` the progress bar, team metrics
+and checkpoint evaluation; ``run_folder.py`` the records of a run; ``hyperparameters.py`` and
+``hyperparams/ppo.yml`` the hyperparameters; ``warm_start.py`` fine-tuning and behaviour
+cloning; ``policies.py`` loads a saved model as a controller; ``supersuit_fixes.py`` is
+SuperSuit's standard route with its traps worked around.  Imports point down only (training ->
+baselines -> swarm_env); the evaluation CLIs and experiments live in ``experiments/``.
+"""

@@ -1,22 +1,24 @@
-"""Evaluation machinery: rollout runner, swarm-eval CLI, plots, animation, paper runner."""
+"""Evaluation machinery: policy specs and episodes of them, jobs, swarm-eval CLI, plots, animation, paper runner."""
 
 from __future__ import annotations
 
 import csv
 import json
-import math
 import subprocess
 import sys
 import time
+from importlib.metadata import EntryPoint
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import swarm_env
-from training import evaluate as ev
-from training import paper, rollout
-from training.rollout import run_episode
+from experiments import evaluate as ev
+from experiments import paper, policies
+from experiments.configs import build_config
+from experiments.jobs import split_jobs
+from experiments.policies import run_episode
 
 REPO = Path(__file__).resolve().parents[1]
 METRIC_KEYS = [
@@ -41,11 +43,11 @@ def _strict_json(text: str):
 
 
 # ----------------------------------------------------------------------------------------------
-# rollout
+# episodes of policy specs
 # ----------------------------------------------------------------------------------------------
 
 
-def test_rollout_is_deterministic_and_seed_dependent():
+def test_episode_is_deterministic_and_seed_dependent():
     config = swarm_env.make_config("four_nodes_10", max_cycles=80)
     a = run_episode(config, "random", 7)
     b = run_episode(config, "random", 7)
@@ -84,7 +86,7 @@ def test_rollout_is_deterministic_and_seed_dependent():
 def test_batched_episodes_are_the_single_episodes(scenario, policy, overrides):
     config = swarm_env.make_config(scenario, **overrides)
     seeds = [0, 1, 5]
-    batched = rollout.run_episodes(config, policy, seeds, max_steps=300)
+    batched = policies.run_episodes(config, policy, seeds, max_steps=300)
     assert [r.seed for r in batched] == seeds
     for seed, result in zip(seeds, batched):
         assert result.equals(run_episode(config, policy, seed, max_steps=300))
@@ -94,12 +96,12 @@ def test_batched_episodes_are_the_single_episodes(scenario, policy, overrides):
 
 def test_split_jobs_covers_the_seeds_once_in_order():
     config = swarm_env.make_config("one_node_4")
-    jobs = ev.split_jobs(config, "zero", 5, 7, workers=3)
+    jobs = split_jobs(config, "zero", 5, 7, workers=3)
     assert [list(job.seeds) for job in jobs] == [[5, 6], [7, 8], [9, 10, 11]]
-    assert [list(job.seeds) for job in ev.split_jobs(config, "zero", 0, 2, workers=4)] == [[0], [1]]
+    assert [list(job.seeds) for job in split_jobs(config, "zero", 0, 2, workers=4)] == [[0], [1]]
 
 
-def test_rollout_max_steps_and_frames():
+def test_episode_max_steps_and_frames():
     config = swarm_env.make_config("one_node_4")
     r = run_episode(config, "zero", 0, max_steps=5, record_frames=True)
     assert r.n_steps == 5 and r.duration_s == pytest.approx(0.5)
@@ -123,10 +125,34 @@ def test_ppo_hook_errors_clearly(tmp_path, monkeypatch):
         run_episode(config, f"ppo:{missing}", 0)
     model = tmp_path / "model.zip"
     model.write_bytes(b"not really a model")
-    monkeypatch.delitem(rollout.POLICY_LOADERS, "ppo", raising=False)
-    monkeypatch.setitem(rollout.LOADER_MODULES, "ppo", "training._no_such_loader_module")
-    with pytest.raises(ValueError, match="no loader registered"):
+    # an entry point whose module is missing (e.g. a loader package uninstalled)
+    broken = EntryPoint(name="ppo", value="training._no_such_loader_module:load_policy", group=policies.LOADER_GROUP)
+    monkeypatch.setattr(policies, "_registered", {})
+    monkeypatch.setattr(policies, "_entry_points", lambda: {"ppo": broken})
+    with pytest.raises(ValueError, match=r"prefix 'ppo'.*training._no_such_loader_module:load_policy.*failed to load"):
         run_episode(config, f"ppo:{model}", 0)
+    # no loader at all for the prefix: the spec is refused before anything runs
+    monkeypatch.setattr(policies, "_entry_points", dict)
+    with pytest.raises(ValueError, match=r"unknown policy prefix 'ppo'.*valid policies: a controller name \(.*zero\)"):
+        run_episode(config, f"ppo:{model}", 0)
+
+
+def test_ppo_prefix_comes_from_the_entry_point_group():
+    from importlib.metadata import entry_points
+
+    (point,) = [p for p in entry_points(group=policies.LOADER_GROUP) if p.name == "ppo"]
+    assert point.value == "training.policies:load_policy"
+    assert "ppo" in policies.loader_prefixes() and "ppo:PATH" in policies.policy_forms()
+
+
+def test_register_loader_checks_its_arguments(monkeypatch):
+    monkeypatch.setattr(policies, "_registered", {})
+    with pytest.raises(ValueError, match="without ':'"):
+        policies.register_loader("a:b", lambda path, env: None)
+    with pytest.raises(ValueError, match="not callable"):
+        policies.register_loader("sac", "not a function")
+    policies.register_loader("sac", lambda path, env: None)
+    assert "sac" in policies.loader_prefixes()
 
 
 def test_ppo_hook_uses_registered_loader(tmp_path, monkeypatch):
@@ -140,7 +166,8 @@ def test_ppo_hook_uses_registered_loader(tmp_path, monkeypatch):
         seen.append((path, env.num_agents_total))
         return ZeroController(env.obs_layout, env.config)
 
-    monkeypatch.setitem(rollout.POLICY_LOADERS, "ppo", loader)
+    monkeypatch.setattr(policies, "_registered", {})
+    policies.register_loader("ppo", loader)
     r = run_episode(swarm_env.make_config("one_node_4", max_cycles=5), f"ppo:{model}", 3)
     assert seen == [(str(model), 4)]
     assert r.policy == f"ppo:{model}" and r.summary.distance_travelled_m == 0.0
@@ -157,12 +184,12 @@ def test_parse_policy_overrides():
     assert e.label == "potential-field@activation=simultaneous,switch_interval_s=2.5,activation_order=[0, 2, 1, 3]"
     assert dict(e.overrides) == {"activation": "simultaneous", "switch_interval_s": 2.5, "activation_order": (0, 2, 1, 3)}
     assert ev.parse_policy("ppo:runs/a@b/model.zip") == ev.PolicyEntry("ppo:runs/a@b/model.zip", "ppo:runs/a@b/model.zip")
-    config = ev.build_config("four_nodes_10", [("activation", "alternating"), *e.overrides])
+    config = build_config("four_nodes_10", [("activation", "alternating"), *e.overrides])
     assert config.activation.activation.value == "simultaneous"  # the later override wins
     assert config.activation.switch_interval_s == 2.5 and config.activation.activation_order == (0, 2, 1, 3)
-    assert ev.build_config("four_nodes_10", [("n_robots", 20)]).n_robots == 20
+    assert build_config("four_nodes_10", [("n_robots", 20)]).n_robots == 20
     with pytest.raises(ValueError, match="unknown config field 'bogus'"):
-        ev.build_config("one_node_4", [("bogus", 1)])
+        build_config("one_node_4", [("bogus", 1)])
 
 
 # ----------------------------------------------------------------------------------------------
@@ -173,7 +200,7 @@ def test_parse_policy_overrides():
 def test_cli_end_to_end(tmp_path):
     out_json, out_csv = tmp_path / "out.json", tmp_path / "sub" / "out.csv"
     cmd = [
-        sys.executable, "-m", "training.evaluate",
+        sys.executable, "-m", "experiments.evaluate",
         "--policy", "zero", "--policy", "random", "--policy", "zero@max_cycles=30",
         "--scenario", "one_node_4", "--episodes", "2", "--seed", "5",
         "--json", str(out_json), "--csv", str(out_csv), "--no-progress",
@@ -244,7 +271,7 @@ def test_bad_input_exits_2_listing_valid_names(args, names, capsys, monkeypatch)
 
 def test_cli_bad_policy_in_subprocess_exits_nonzero():
     proc = subprocess.run(
-        [sys.executable, "-m", "training.evaluate", "--policy", "nonexistent", "--episodes", "1"],
+        [sys.executable, "-m", "experiments.evaluate", "--policy", "nonexistent", "--episodes", "1"],
         cwd=REPO, capture_output=True, text=True, timeout=60,
     )
     assert proc.returncode == 2
@@ -290,7 +317,7 @@ def test_plots_and_gif(tmp_path):
 
 
 def test_plots_one_node(tmp_path):
-    from training.plots import make_all
+    from experiments.plots import make_all
 
     r = ev.evaluate([ev.parse_policy("random")], "one_node_4", episodes=1, overrides=[("max_cycles", 10)], progress=False)
     written = make_all(r, tmp_path)
@@ -328,17 +355,3 @@ def test_paper_reduced_smoke(tmp_path):
     assert {"proposed_alternating", "behavior_based_simultaneous", "leader_follower_alternating"} <= set(mc)
     table = md.read_text()
     assert table.startswith("| claim | paper | ours") and "static_deviation" in table
-
-
-def test_restricted_median_counts_censored_episodes_at_the_horizon():
-    from swarm_env.metrics import EpisodeSummary
-
-    def summary(t):
-        return EpisodeSummary(0.0, 0.0, 0.0, t, not math.isnan(t), 0.0, 0, 0, 1.0, 0.0)
-
-    nan = float("nan")
-    # 3 of 5 converged: the median is the 3rd smallest time, censored runs count as +inf
-    assert ev.restricted_median([summary(x) for x in (9.0, nan, 2.0, nan, 4.0)], 60.0) == 9.0
-    # half or fewer converged: the median lies beyond the horizon
-    assert ev.restricted_median([summary(x) for x in (1.0, nan)], 60.0) is None
-    assert ev.restricted_median([summary(x) for x in (1.0, 2.0, 3.0, 50.0)], 60.0) == 2.5

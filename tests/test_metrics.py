@@ -9,7 +9,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-from scipy import stats
 from scipy.spatial.distance import pdist
 
 from swarm_env import metrics as m
@@ -372,57 +371,6 @@ def test_summarize_episode():
     )
     assert late.deviation_m == pytest.approx(0.25 / 5)
     assert not late.converged and math.isnan(late.convergence_time_s)
-
-
-# ----------------------------------------------------------------------------------------------
-# Across episodes
-# ----------------------------------------------------------------------------------------------
-
-
-def test_mean_ci95_against_scipy():
-    values = np.array([2.1, 2.5, 1.9, 3.0, 2.2, 2.8])
-    mean, low, high = m.mean_ci95(values)
-    ref_low, ref_high = stats.t.interval(
-        0.95, len(values) - 1, loc=values.mean(), scale=stats.sem(values)
-    )
-    assert mean == pytest.approx(values.mean())
-    assert (low, high) == (pytest.approx(ref_low), pytest.approx(ref_high))
-
-
-def test_mean_ci95_edges_and_nan():
-    assert m.mean_ci95([4.0]) == (4.0, 4.0, 4.0)
-    assert all(math.isnan(v) for v in m.mean_ci95([]))
-    assert all(math.isnan(v) for v in m.mean_ci95([1.0, math.nan, 3.0]))
-    mean, low, high = m.mean_ci95([1.0, math.nan, 3.0], omit_nan=True)
-    assert mean == 2.0
-    reference = stats.t.interval(0.95, 1, loc=2.0, scale=stats.sem([1.0, 3.0]))
-    assert (low, high) == pytest.approx(reference)
-
-
-def test_censored_convergence_never_averages_only_successes():
-    times = [5.0, math.nan, math.nan, math.nan]
-    converged = [True, False, False, False]
-    summary = m.censored_convergence(times, converged, episode_length_s=60.0)
-    assert summary["success_fraction"] == 0.25
-    assert summary["n_episodes"] == 4 and summary["n_converged"] == 1
-    assert summary["time_converged_mean_s"] == 5.0
-    assert summary["restricted_mean_time_s"] == pytest.approx((5.0 + 3 * 60.0) / 4)
-    assert summary["restricted_mean_time_s"] > summary["time_converged_mean_s"]
-    low, high = summary["success_ci95_low"], summary["success_ci95_high"]
-    assert 0.0 < low < 0.25 < high < 1.0
-    ref = stats.binomtest(1, 4).proportion_ci(0.95, method="wilson")
-    assert (low, high) == (pytest.approx(ref.low), pytest.approx(ref.high))
-
-
-def test_censored_convergence_no_successes_and_bad_input():
-    summary = m.censored_convergence([math.nan] * 3, [False] * 3, episode_length_s=30.0)
-    assert summary["success_fraction"] == 0.0
-    assert math.isnan(summary["time_converged_mean_s"])
-    assert summary["restricted_mean_time_s"] == 30.0
-    with pytest.raises(ValueError, match="exceeds"):
-        m.censored_convergence([40.0], [True], episode_length_s=30.0)
-    with pytest.raises(ValueError, match="finite"):
-        m.censored_convergence([math.nan], [True], episode_length_s=30.0)
 
 
 def test_formation_error_and_settling_window():

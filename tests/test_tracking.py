@@ -1,4 +1,4 @@
-"""The trajectory-tracking experiment (``training/tracking.py``, ``swarm-tracking``)."""
+"""The trajectory-tracking experiment (``experiments/tracking/``, ``swarm-tracking``)."""
 
 from __future__ import annotations
 
@@ -8,11 +8,13 @@ import math
 import numpy as np
 import pytest
 
-from training import tracking as tr
+from experiments.jobs import run_jobs
+from experiments.tracking import episodes, grid, references
+from experiments.tracking.cli import main
 
 # Short single-robot episodes: 25 s with the first 10 s (turn-around, RLS and gain transient)
 # left out, so 15 s = half a lap of the circle is scored.
-SHORT = tr.Settings(duration_s=25.0, settle_s=10.0, formation_duration_s=4.0, formation_settle_s=2.0)
+SHORT = episodes.Settings(duration_s=25.0, settle_s=10.0, formation_duration_s=4.0, formation_settle_s=2.0)
 
 
 def _scores(result: dict) -> dict:
@@ -27,13 +29,13 @@ def test_reduced_run_writes_all_three_trajectories(tmp_path, capsys):
         "--duration-s", "6", "--settle-s", "2", "--formation-duration-s", "3", "--formation-settle-s", "1",
         "--no-extras", "--no-progress",
     ]
-    assert tr.main(argv) == 0
+    assert main(argv) == 0
     doc = json.loads(out.read_text())
     rows = doc["rows"]
-    assert {r["trajectory"] for r in rows} == set(tr.TRAJECTORIES)
-    assert len(rows) == len(tr.TRAJECTORIES) * len(tr.LOW_LEVELS)
+    assert {r["trajectory"] for r in rows} == set(grid.TRAJECTORIES)
+    assert len(rows) == len(grid.TRAJECTORIES) * len(grid.LOW_LEVELS)
     for row in rows:
-        assert {r["low_level"] for r in rows if r["trajectory"] == row["trajectory"]} == set(tr.LOW_LEVELS)
+        assert {r["low_level"] for r in rows if r["trajectory"] == row["trajectory"]} == set(grid.LOW_LEVELS)
         assert (row["uncertainty"], row["disturbance"]) == (0.2, 0.3)
         stat = row["error_pct"]
         assert math.isfinite(stat["mean"]) and stat["mean"] > 0
@@ -46,7 +48,7 @@ def test_reduced_run_writes_all_three_trajectories(tmp_path, capsys):
         adaptive = row["trajectory"] != "formation" and row["low_level"] != "nominal"
         assert ("estimate_ratio" in row) == adaptive
         if adaptive:
-            assert set(row["estimate_ratio"]) == set(tr.ESTIMATES)
+            assert set(row["estimate_ratio"]) == set(episodes.ESTIMATES)
             assert all(0 < stat["mean"] < 5 for stat in row["estimate_ratio"].values())
     assert doc["meta"]["characteristic_length_m"] == {"circle": 0.5, "figure_eight": 0.5, "formation": 0.35}
     assert doc["meta"]["command"].startswith("swarm-tracking --json")
@@ -63,8 +65,8 @@ def test_adaptive_low_level_beats_nominal_under_mismatch_and_disturbance():
     # of 3 seeds leaves room for the shorter episodes here, and a broken integral (ratio ~1)
     # still fails.
     seeds = range(3)
-    nominal = [tr.run_single("circle", 0.2, 0.3, "nominal", s, settings=SHORT)["error_m"] for s in seeds]
-    adaptive = [tr.run_single("circle", 0.2, 0.3, "adaptive", s, settings=SHORT)["error_m"] for s in seeds]
+    nominal = [episodes.run_single("circle", 0.2, 0.3, "nominal", s, settings=SHORT)["error_m"] for s in seeds]
+    adaptive = [episodes.run_single("circle", 0.2, 0.3, "adaptive", s, settings=SHORT)["error_m"] for s in seeds]
     assert np.mean(adaptive) / np.mean(nominal) < 0.8
     assert all(a < n for a, n in zip(adaptive, nominal))
 
@@ -73,7 +75,8 @@ def test_recorded_estimates_are_final_rls_estimate_over_truth():
     # 20 % mismatch, no disturbance, 25 s of the circle.  Cruising excites the drags, which the
     # RLS pins down (measured within 1.3 % over seeds 0-3); the inertias are excited only by the
     # start, so they stay where the turn-around left them (measured 0.87-1.12).
-    ratios = dict(zip(tr.ESTIMATES, tr.run_single("circle", 0.2, 0.0, "adaptive", 1, settings=SHORT)["estimate_ratio"]))
+    result = episodes.run_single("circle", 0.2, 0.0, "adaptive", 1, settings=SHORT)
+    ratios = dict(zip(episodes.ESTIMATES, result["estimate_ratio"]))
     assert len(ratios) == 4
     np.testing.assert_allclose([ratios["linear_drag"], ratios["angular_drag"]], 1.0, atol=0.02)
     assert all(0.75 < ratios[name] < 1.3 for name in ("mass", "moment"))
@@ -82,7 +85,7 @@ def test_recorded_estimates_are_final_rls_estimate_over_truth():
 def test_low_levels_agree_without_mismatch_or_disturbance():
     # The gap above must come from the mismatch: on the nominal plant every low level reduces
     # to feedforward + the same P feedback, so the tracking errors agree closely.
-    errors = [tr.run_single("circle", 0.0, 0.0, ll, 0, settings=SHORT)["error_m"] for ll in tr.LOW_LEVELS]
+    errors = [episodes.run_single("circle", 0.0, 0.0, ll, 0, settings=SHORT)["error_m"] for ll in grid.LOW_LEVELS]
     assert max(errors) / min(errors) < 1.1
 
 
@@ -90,14 +93,14 @@ def test_low_levels_agree_without_mismatch_or_disturbance():
 def test_outer_law_alone_tracks_with_kinematic_dynamics(trajectory, bound_pct):
     # Sanity of the outer law: the ideal kinematic model leaves only the discretisation floor
     # (0.29 % on the circle, 0.44 % on the figure-eight over 20 seeds).
-    result = tr.run_single(trajectory, 0.0, 0.0, "kinematic", 3, dynamics="kinematic", settings=SHORT)
+    result = episodes.run_single(trajectory, 0.0, 0.0, "kinematic", 3, dynamics="kinematic", settings=SHORT)
     assert result["error_pct"] < bound_pct
     assert result["contour_pct"] <= result["error_pct"] + 1e-9
 
 
 @pytest.mark.parametrize("name", ["circle", "figure_eight"])
 def test_reference_feedforward_matches_its_path(name):
-    reference = tr.REFERENCES[name]
+    reference = references.REFERENCES[name]
     t = np.linspace(0.0, 40.0, 40_001)
     s = reference.state(t)
     dt = t[1] - t[0]
@@ -112,23 +115,24 @@ def test_reference_feedforward_matches_its_path(name):
 
 
 def test_a_run_is_deterministic_and_independent_of_workers():
-    job = tr.Job("figure_eight", 0.2, 0.3, "adaptive", 5, settings=tr.Settings(duration_s=6.0, settle_s=2.0))
-    other = tr.Job("figure_eight", 0.2, 0.3, "adaptive", 6, settings=job.settings)
-    first, again = _scores(tr.run_job(job)), _scores(tr.run_job(job))
+    settings = episodes.Settings(duration_s=6.0, settle_s=2.0)
+    job = grid.TrackingJob("figure_eight", 0.2, 0.3, "adaptive", 5, settings=settings)
+    other = grid.TrackingJob("figure_eight", 0.2, 0.3, "adaptive", 6, settings=job.settings)
+    first, again = _scores(grid.run_job(job)), _scores(grid.run_job(job))
     assert first == again
-    assert _scores(tr.run_job(other)) != first
-    parallel = [_scores(r) for r in tr.run_jobs([job, other], workers=2)]
-    assert parallel[0] == first and parallel[1] == _scores(tr.run_job(other))
+    assert _scores(grid.run_job(other)) != first
+    parallel = [_scores(r) for r in run_jobs([job, other], 2, progress=False, worker=grid.run_job)]
+    assert parallel[0] == first and parallel[1] == _scores(grid.run_job(other))
 
 
 def test_ratio_to_nominal_pairs_seeds():
-    jobs = [tr.Job("circle", 0.2, 0.3, ll, s) for ll in ("nominal", "adaptive") for s in (0, 1)]
+    jobs = [grid.TrackingJob("circle", 0.2, 0.3, ll, s) for ll in ("nominal", "adaptive") for s in (0, 1)]
     errors = {("nominal", 0): 2.0, ("nominal", 1): 4.0, ("adaptive", 0): 1.0, ("adaptive", 1): 3.0}
     results = []
     for job in jobs:
         e = errors[(job.low_level, job.seed)]
         results.append({"error_m": e, "error_pct": 200 * e, "max_error_pct": 300 * e, "contour_pct": 100 * e})
-    rows = {r["low_level"]: r for r in tr.aggregate(jobs, results)["rows"]}
+    rows = {r["low_level"]: r for r in grid.aggregate(jobs, results)["rows"]}
     # per seed 1/2 and 3/4, not mean(adaptive) / mean(nominal) = 2/3
     assert rows["adaptive"]["ratio_to_nominal"]["mean"] == pytest.approx(0.625)
     assert "ratio_to_nominal" not in rows["nominal"]

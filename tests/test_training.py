@@ -105,10 +105,9 @@ def test_swarm_eval_runs_the_saved_model(run_dir):
 
 
 def test_loader_is_registered_and_acts(run_dir):
-    import training.sb3_adapter  # noqa: F401  (rollout.LOADER_MODULES["ppo"] imports this)
-    from training import rollout
+    from experiments.policies import policy_loader
 
-    assert rollout.POLICY_LOADERS["ppo"] is load_policy
+    assert policy_loader("ppo") is load_policy  # the entry point declared in pyproject.toml
     env = swarm_env.parallel_env("four_nodes_10")  # 10 robots, same layout: a per-robot policy runs
     obs, _ = env.reset(seed=3)
     controller = load_policy(str(run_dir / "model.zip"), env)

@@ -18,8 +18,9 @@
    has parked at their slots get no correction, unless a sensed neighbour is nearer than
    ``residual_gate_clearance_m``: see :class:`ParkedGate`).
 
-Importing this module registers :func:`load_policy` as ``training.rollout.POLICY_LOADERS["ppo"]``
-(so ``swarm-eval --policy ppo:runs/NAME/model.zip`` works).
+:func:`load_policy` is declared as the ``ppo`` entry point of the group ``swarm_env.policy_loaders``
+in ``pyproject.toml`` (so ``swarm-eval --policy ppo:runs/NAME/model.zip`` works; see
+:mod:`experiments.policies`); importing this module registers nothing.
 """
 
 from __future__ import annotations
@@ -289,13 +290,3 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
         name=f"ppo:{model_path}",
     )
 
-
-def _register() -> None:
-    try:
-        from training import rollout
-    except ImportError:  # the evaluation package is optional for training
-        return
-    rollout.POLICY_LOADERS["ppo"] = load_policy
-
-
-_register()

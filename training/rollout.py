@@ -1,26 +1,18 @@
-"""One evaluation episode, recorded as arrays: the runner shared by evaluation and training.
+"""Episodes recorded as arrays: the recorder shared by evaluation and training.
 
-:func:`run_episode` builds a fresh environment from a :class:`~swarm_env.SwarmConfig`, resolves
-a *policy spec* to a controller, seeds both (``env.reset(seed=seed)`` and
-``controller.reset(n_robots, seed)``), steps until the episode ends (or ``max_steps``) and
+:func:`record_episode` runs one episode of an already built *controller* (any object with
+``reset(n_robots, seed)`` and ``act(obs) -> actions``, e.g. a :class:`baselines.base.Controller`
+or a loaded PPO policy) in a :class:`~swarm_env.SwarmEnv` from ``seed`` (``env.reset(seed=seed)``
+and ``controller.reset(n_robots, seed)``), steps until the episode ends (or ``max_steps``) and
 returns an :class:`EpisodeResult`: the whole trajectory as numpy arrays plus the team metrics of
-:func:`swarm_env.metrics.summarize_episode`.  Same config, spec and seed give the same result,
-bit for bit, in any process.  :func:`run_episodes` runs several seeds: for a policy whose robots
-act on their own rows alone (``rows_independent``) it steps them together in one
-:class:`~swarm_env.SwarmVectorEnv`, with one controller call per step for all of them, and gives
-each seed's :func:`run_episode` result, bit for bit (tested).
+:func:`swarm_env.metrics.summarize_episode`.  Same config, controller and seed give the same
+result, bit for bit, in any process.  :func:`record_episodes` records several seeds: for a
+controller whose robots act on their own rows alone (:func:`rows_independent`) it steps them
+together in one :class:`~swarm_env.SwarmVectorEnv`, with one controller call per step for all of
+them, and gives each seed's :func:`record_episode` result, bit for bit (tested).
 
-Policy specs
-------------
-``NAME``
-    a scripted controller from ``baselines.REGISTRY`` (``zero``, ``random``, ``potential-field``,
-    ...).
-``PREFIX:PATH``
-    a trained policy loaded by ``POLICY_LOADERS[PREFIX](PATH, env)``, which returns an object
-    with the :class:`baselines.base.Controller` interface.  ``ppo:runs/x/model.zip`` is the
-    hook for the training package: ``POLICY_LOADERS["ppo"]`` is filled in by the module named in
-    ``LOADER_MODULES["ppo"]``, imported on first use (so it also works in spawned worker
-    processes, where a loader registered by hand in the parent would be missing).
+Not here: which controller a policy name or ``PREFIX:PATH`` spec names
+(:mod:`experiments.policies`, whose ``run_episode`` / ``run_episodes`` take specs).
 
 Recorded arrays (T = steps run, N = robots, ``n_nodes`` nodes; sample 0 is the state after
 ``reset``, sample k the state after step k):
@@ -46,10 +38,8 @@ field                  shape               meaning
 
 from __future__ import annotations
 
-import importlib
 import math
-import os
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -60,99 +50,7 @@ from swarm_env import SwarmConfig, metrics
 from swarm_env.env import SwarmEnv
 from swarm_env.vector import SwarmVectorEnv
 
-__all__ = [
-    "LOADER_MODULES",
-    "POLICY_LOADERS",
-    "EpisodeResult",
-    "PolicyLoader",
-    "make_policy",
-    "policy_forms",
-    "record_episodes",
-    "rows_independent",
-    "run_episode",
-    "run_episodes",
-    "validate_policy_spec",
-]
-
-PolicyLoader = Callable[[str, SwarmEnv], Any]
-"""``(path, env) -> Controller``: builds a controller from a saved model for this env."""
-
-POLICY_LOADERS: dict[str, PolicyLoader] = {}
-"""Loaders for ``PREFIX:PATH`` policy specs, by prefix (``"ppo"`` is the training package's)."""
-
-LOADER_MODULES: dict[str, str] = {"ppo": "training.policies"}
-"""Module imported on first use of a prefix; importing it must register ``POLICY_LOADERS[prefix]``."""
-
-
-# ----------------------------------------------------------------------------------------------
-# Policy specs
-# ----------------------------------------------------------------------------------------------
-
-
-def _registry() -> dict[str, Any]:
-    from baselines import REGISTRY
-
-    return REGISTRY
-
-
-def policy_forms() -> str:
-    """Human-readable list of the valid policy specs (for error messages and --help)."""
-    names = ", ".join(sorted(_registry()))
-    prefixes = sorted({*POLICY_LOADERS, *LOADER_MODULES})
-    hooks = ", ".join(f"{p}:PATH" for p in prefixes)
-    return f"a controller name ({names}) or a trained policy ({hooks})"
-
-
-def _loader(prefix: str) -> PolicyLoader:
-    if prefix not in POLICY_LOADERS and prefix in LOADER_MODULES:
-        module = LOADER_MODULES[prefix]
-        try:
-            importlib.import_module(module)
-        except ImportError as exc:
-            raise ValueError(
-                f"policy prefix {prefix!r}: no loader registered, and importing {module!r} "
-                f"(which should register POLICY_LOADERS[{prefix!r}]) failed: {exc}"
-            ) from exc
-    if prefix not in POLICY_LOADERS:
-        hint = (
-            f" (importing {LOADER_MODULES[prefix]!r} did not register one)" if prefix in LOADER_MODULES else ""
-        )
-        raise ValueError(
-            f"policy prefix {prefix!r}: no loader registered in training.rollout.POLICY_LOADERS{hint}; "
-            f"valid policies: {policy_forms()}"
-        )
-    return POLICY_LOADERS[prefix]
-
-
-def validate_policy_spec(spec: str) -> None:
-    """Raise ``ValueError`` (or ``FileNotFoundError``) if ``spec`` cannot be resolved.
-
-    Cheap: checks the name, the prefix's loader and the path's existence, loads nothing.
-    """
-    if not isinstance(spec, str) or not spec:
-        raise ValueError(f"policy spec {spec!r} is invalid; valid policies: {policy_forms()}")
-    if spec in _registry():
-        return
-    prefix, sep, path = spec.partition(":")
-    if not sep or not prefix:
-        raise ValueError(f"unknown policy {spec!r}; valid policies: {policy_forms()}")
-    if prefix not in POLICY_LOADERS and prefix not in LOADER_MODULES:
-        raise ValueError(f"unknown policy prefix {prefix!r} in {spec!r}; valid policies: {policy_forms()}")
-    if not path:
-        raise ValueError(f"policy {spec!r} names no path: use {prefix}:PATH")
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"policy {spec!r}: path {path!r} does not exist")
-    _loader(prefix)
-
-
-def make_policy(spec: str, env: SwarmEnv) -> Any:
-    """The controller a policy spec names, built for ``env`` (see the module docstring)."""
-    validate_policy_spec(spec)
-    registry = _registry()
-    if spec in registry:
-        return registry[spec](env.obs_layout, env.config)
-    prefix, _, path = spec.partition(":")
-    return _loader(prefix)(path, env)
+__all__ = ["EpisodeResult", "record_episode", "record_episodes", "rows_independent"]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -165,7 +63,7 @@ class EpisodeResult:
     """One recorded episode (see the module docstring for the arrays)."""
 
     policy: str
-    """The policy spec that was run."""
+    """The label of the controller that was run (for a policy spec, the spec as typed)."""
     scenario: str
     """``config.scenario``."""
     seed: int
@@ -273,21 +171,6 @@ def rows_independent(controller: Any) -> bool:
     return bool(getattr(controller, "rows_independent", False))
 
 
-def run_episodes(
-    config: SwarmConfig, policy_spec: str, seeds: Sequence[int], *, max_steps: int | None = None
-) -> list[EpisodeResult]:
-    """:func:`run_episode` for each of ``seeds``, the same results bit for bit (tested), but for a
-    policy whose rows are independent all episodes are stepped together in one
-    :class:`~swarm_env.SwarmVectorEnv`, one controller call per step for all of them."""
-    _check_max_steps(max_steps)
-    env = SwarmEnv(config)
-    try:
-        controller = make_policy(policy_spec, env)
-        return record_episodes(config, controller, seeds, label=policy_spec, max_steps=max_steps, env=env)
-    finally:
-        env.close()
-
-
 def record_episodes(
     config: SwarmConfig,
     controller: Any,
@@ -297,9 +180,10 @@ def record_episodes(
     max_steps: int | None = None,
     env: SwarmEnv | None = None,
 ) -> list[EpisodeResult]:
-    """Episodes of an already built ``controller`` from ``seeds``, recorded as by
-    :func:`run_episode` under the policy name ``label``: batched in one vector env when the
+    """Episodes of an already built ``controller`` from ``seeds``, each recorded as by
+    :func:`record_episode` under the name ``label``: batched in one vector env when the
     controller's rows are independent, else one after the other (in ``env`` if given)."""
+    _check_max_steps(max_steps)
     seeds = [int(seed) for seed in seeds]
     if len(seeds) > 1 and rows_independent(controller):
         return _run_batch(SwarmVectorEnv(config, len(seeds)), controller, label, seeds, max_steps)
@@ -312,38 +196,45 @@ def record_episodes(
             env.close()
 
 
+def record_episode(
+    config: SwarmConfig,
+    controller: Any,
+    seed: int,
+    *,
+    label: str,
+    record_frames: bool = False,
+    max_steps: int | None = None,
+    env: SwarmEnv | None = None,
+) -> EpisodeResult:
+    """Run one episode of ``controller`` on ``config`` from ``seed`` and record it as ``label``.
+
+    ``max_steps`` stops earlier than the config's ``max_cycles`` (the summary's horizon is then
+    the steps actually run).  ``record_frames`` renders every sample with
+    ``render_mode="rgb_array"`` (slow; for animations).  ``env`` (built from ``config``, with that
+    render mode for frames) is used instead of a new env when given, and left open.
+    """
+    _check_max_steps(max_steps)
+    render_mode = "rgb_array" if record_frames else None
+    if env is not None and record_frames and env.render_mode != render_mode:
+        raise ValueError(f"record_frames needs an env with render_mode='rgb_array', got {env.render_mode!r}")
+    own_env = env is None
+    env = SwarmEnv(config, render_mode=render_mode) if env is None else env
+    try:
+        return _run(env, controller, label, seed, record_frames, max_steps)
+    finally:
+        if own_env:
+            env.close()
+
+
 def _check_max_steps(max_steps: int | None) -> None:
     if max_steps is not None and (isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1):
         raise ValueError(f"max_steps = {max_steps!r} is invalid: must be an integer >= 1 or None")
 
 
-def run_episode(
-    config: SwarmConfig,
-    policy_spec: str,
-    seed: int,
-    *,
-    record_frames: bool = False,
-    max_steps: int | None = None,
-) -> EpisodeResult:
-    """Run one episode of ``policy_spec`` on ``config`` from ``seed`` and record it.
-
-    ``max_steps`` stops earlier than the config's ``max_cycles`` (the summary's horizon is then
-    the steps actually run).  ``record_frames`` renders every sample with
-    ``render_mode="rgb_array"`` (slow; for animations).
-    """
-    _check_max_steps(max_steps)
-    env = SwarmEnv(config, render_mode="rgb_array" if record_frames else None)
-    try:
-        controller = make_policy(policy_spec, env)
-        return _run(env, controller, policy_spec, seed, record_frames, max_steps)
-    finally:
-        env.close()
-
-
 def _run(
     env: SwarmEnv,
     controller: Any,
-    policy_spec: str,
+    label: str,
     seed: int,
     record_frames: bool,
     max_steps: int | None,
@@ -378,7 +269,7 @@ def _run(
     near_miss, collisions, min_sep = zip(*teams)
     return _result(
         cfg,
-        policy_spec,
+        label,
         seed,
         env.node_of_robot,
         positions=positions,
@@ -481,7 +372,7 @@ def _run_batch(
 
 def _result(
     cfg: SwarmConfig,
-    policy_spec: str,
+    label: str,
     seed: int,
     node_of_robot: np.ndarray,
     *,
@@ -511,7 +402,7 @@ def _result(
         tol_m=cfg.metrics.convergence_tol_m,
     )
     return EpisodeResult(
-        policy=policy_spec,
+        policy=label,
         scenario=cfg.scenario,
         seed=int(seed),
         dt_s=float(cfg.physics.dt_s),

@@ -754,5 +754,3 @@ def iter_team_infos(infos: Iterable[dict[str, Any]]) -> Iterable[dict[str, Any]]
         team = info.get("team")
         if team is not None:
             yield team
-
-from . import policies as _policies  # noqa: E402,F401  registers training.rollout.POLICY_LOADERS["ppo"]

@@ -13,7 +13,8 @@ Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is 
 ``NAME``
     a controller from ``baselines.REGISTRY`` (``zero``, ``random``, ``potential-field``, ...)
 ``PREFIX:PATH``
-    a trained policy, loaded through ``training.rollout.POLICY_LOADERS[PREFIX]`` (``ppo:PATH``)
+    a trained policy, loaded by the loader registered for ``PREFIX`` (``ppo:PATH``; see
+    :mod:`experiments.policies`)
 ``SPEC@FIELD=VALUE[,FIELD=VALUE...]``
     the same policy with config overrides for this entry only, applied on top of
     ``--activation`` and ``--set``: ``potential-field@activation=simultaneous`` is the paper's
@@ -26,7 +27,7 @@ sensor noise stream for every policy), so differences between policies can be re
 
 Metrics (definitions: ``swarm_env.metrics`` and the design notes, section 3): every figure is the
 mean over episodes with a two-sided 95 % Student-t interval; the success fraction has a Wilson
-interval.  Deviation, optimal deviation and shape error are averaged over the last second of
+interval (:mod:`experiments.stats`).  Deviation, optimal deviation and shape error are averaged over the last second of
 each episode.  Convergence times are censored data: the table and the JSON show the success
 fraction, the mean over converged episodes only, the median (censored episodes counted at the
 horizon; shown only when more than half converged, so it is the true median) and the restricted
@@ -35,6 +36,10 @@ that does not exist (e.g. a mean time when no episode converged).
 
 Outputs are checked before any episode runs: an unknown policy or scenario, a bad override or an
 unwritable output path exits with status 2 and a message listing what is valid.
+
+This module is the CLI and its table, JSON and CSV; the machinery it shares with the other
+experiments lives beside it (:mod:`experiments.jobs`, :mod:`experiments.stats`,
+:mod:`experiments.outputs`, :mod:`experiments.policies`).
 """
 
 from __future__ import annotations
@@ -42,40 +47,35 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
-import json
-import math
-import os
 import re
 import shlex
 import sys
-import tempfile
-from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from collections.abc import Sequence
 from dataclasses import dataclass
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import yaml
 
-from swarm_env import SCENARIOS, SwarmConfig, make_config
-from swarm_env.metrics import EpisodeSummary, censored_convergence, mean_ci95
+from swarm_env import SCENARIOS
+from swarm_env.metrics import EpisodeSummary
+from training.rollout import EpisodeResult
 
-from .rollout import EpisodeResult, policy_forms, run_episode, run_episodes, validate_policy_spec
+from .configs import build_config
+from .jobs import run_jobs, split_jobs
+from .outputs import check_run_args, check_writable_dir, check_writable_file, provenance, to_json_text
+from .policies import policy_spec_error, run_episode
+from .stats import censored_convergence, estimate, finite_or_none, restricted_median, stat
 
 __all__ = [
-    "Job",
     "PolicyEntry",
     "aggregate",
-    "build_config",
     "evaluate",
     "format_table",
     "main",
     "parse_assignment",
     "parse_policy",
-    "run_jobs",
-    "split_jobs",
+    "write_csv",
 ]
 
 PROG = "swarm-eval"
@@ -128,98 +128,9 @@ def parse_policy(text: str) -> PolicyEntry:
     return PolicyEntry(label=text, policy=policy, overrides=overrides)
 
 
-def build_config(scenario: str, overrides: Sequence[tuple[str, Any]] = ()) -> SwarmConfig:
-    """The scenario preset with overrides; ``n_robots`` scales the preset first.
-
-    Later overrides win.  Raises ``ValueError`` for an unknown scenario or field.
-    """
-    if scenario not in SCENARIOS:
-        raise ValueError(f"unknown scenario {scenario!r}; valid names: {', '.join(sorted(SCENARIOS))}")
-    merged = dict(overrides)
-    n_robots = merged.pop("n_robots", None)
-    if n_robots is not None and (isinstance(n_robots, bool) or not isinstance(n_robots, int) or n_robots < 1):
-        raise ValueError(f"n_robots = {n_robots!r} is invalid: must be an integer >= 1")
-    return make_config(scenario, n_robots=n_robots, **merged)
-
-
 # ----------------------------------------------------------------------------------------------
-# Running episodes (serially or in worker processes)
+# Running episodes
 # ----------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Job:
-    """Episodes to run, from seeds ``seed``, ``seed + 1``, ... (picklable: it crosses into worker
-    processes).  A policy whose rows are independent runs them together in one vector env."""
-
-    config: SwarmConfig
-    policy: str
-    seed: int
-    max_steps: int | None = None
-    episodes: int = 1
-    """How many episodes, with consecutive seeds."""
-
-    @property
-    def seeds(self) -> range:
-        return range(self.seed, self.seed + self.episodes)
-
-
-def split_jobs(config: SwarmConfig, policy: str, seed: int, episodes: int, workers: int, max_steps: int | None = None) -> list[Job]:
-    """Episodes ``seed .. seed + episodes - 1`` of one policy as one job per worker process (or
-    fewer), consecutive seeds each: few large batches keep the vector env's saving."""
-    n_jobs = max(1, min(workers, episodes))
-    bounds = [seed + (episodes * k) // n_jobs for k in range(n_jobs + 1)]
-    return [Job(config, policy, first, max_steps, stop - first) for first, stop in zip(bounds[:-1], bounds[1:])]
-
-
-def _run_job(job: Job) -> list[EpisodeResult]:
-    return run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps)
-
-
-def run_jobs(
-    jobs: Sequence[Job],
-    workers: int = 1,
-    *,
-    progress: bool = True,
-    desc: str = "episodes",
-    worker: Callable[[Any], Any] = _run_job,
-    submit_first: Callable[[Any], bool] | None = None,
-) -> list[Any]:
-    """Run ``jobs`` and return ``worker(job)`` for each, in job order (the progress bar counts a
-    job's ``episodes``, 1 if it has none).
-
-    ``worker`` (default: the job's :class:`EpisodeResult` list) must be a module-level function so it
-    pickles; it runs in the worker process, so it can shrink what is sent back.  With worker
-    processes, jobs for which ``submit_first`` is true are submitted first (long jobs first pack
-    the processes better; the results do not change).
-    ``workers > 1`` uses a ``ProcessPoolExecutor`` with the ``spawn`` start method (no state
-    inherited from the parent; identical results to a serial run, since every episode is a pure
-    function of its config, policy and seed).
-    """
-    from tqdm import tqdm
-
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ValueError(f"workers = {workers!r} is invalid: must be an integer >= 1")
-    results: list[Any] = [None] * len(jobs)
-    sizes = [getattr(job, "episodes", 1) for job in jobs]
-    bar = tqdm(total=sum(sizes), desc=desc, unit="ep", disable=not progress, file=sys.stderr, dynamic_ncols=True)
-    try:
-        if workers == 1 or len(jobs) <= 1:
-            for i, job in enumerate(jobs):
-                results[i] = worker(job)
-                bar.update(sizes[i])
-        else:
-            with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=get_context("spawn")) as pool:
-                order = range(len(jobs))
-                if submit_first is not None:
-                    order = sorted(order, key=lambda i: not submit_first(jobs[i]))
-                futures = {pool.submit(worker, jobs[i]): i for i in order}
-                for future in as_completed(futures):
-                    results[futures[future]] = future.result()
-                    bar.update(sizes[futures[future]])
-    finally:
-        bar.close()
-    return results
 
 
 def evaluate(
@@ -244,29 +155,6 @@ def evaluate(
 # ----------------------------------------------------------------------------------------------
 
 
-def _finite(x: float) -> float | None:
-    """JSON has no nan / inf: they become null."""
-    return float(x) if x is not None and math.isfinite(x) else None
-
-
-def _stat(values: Sequence[float]) -> dict[str, Any]:
-    mean, low, high = mean_ci95(values)
-    return {"mean": _finite(mean), "ci95": [_finite(low), _finite(high)], "n": len(values)}
-
-
-def restricted_median(summaries: Sequence[EpisodeSummary], horizon_s: float) -> float | None:
-    """Median convergence time with censored episodes counted at the horizon, s.
-
-    With every episode censored at the same horizon this is the true median time whenever more
-    than half of the episodes converged (robust to the few very late settlings that pull the
-    means); ``None`` otherwise (the median lies beyond the horizon).
-    """
-    times = np.array([x.convergence_time_s if x.converged else math.inf for x in summaries])
-    if not times.size or np.sum(np.isfinite(times)) * 2 <= times.size:
-        return None
-    return float(np.median(np.minimum(times, horizon_s)))
-
-
 def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
     """Mean and 95 % CI of every team metric over the episodes of one policy (JSON-ready)."""
     if not results:
@@ -279,32 +167,32 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
     n, k = conv["n_episodes"], conv["n_converged"]
     separations = [x.min_separation_m for x in s]
     return {
-        "deviation_m": _stat([x.deviation_m for x in s]),
-        "deviation_opt_m": _stat([x.deviation_opt_m for x in s]),
-        "shape_error_m": _stat([x.shape_error_m for x in s]),
+        "deviation_m": stat([x.deviation_m for x in s]),
+        "deviation_opt_m": stat([x.deviation_opt_m for x in s]),
+        "shape_error_m": stat([x.shape_error_m for x in s]),
         "convergence_time_s": {
-            "mean": _finite(conv["time_converged_mean_s"]),
-            "ci95": [_finite(conv["time_converged_ci95_low_s"]), _finite(conv["time_converged_ci95_high_s"])],
+            **estimate(conv["time_converged_mean_s"], conv["time_converged_ci95_low_s"], conv["time_converged_ci95_high_s"]),
             "over": "converged episodes only; read with success_rate",
             "n_converged": k,
             "n_episodes": n,
             "median": restricted_median(s, horizon),
-            "restricted_mean": _finite(conv["restricted_mean_time_s"]),
-            "restricted_ci95": [_finite(conv["restricted_mean_ci95_low_s"]), _finite(conv["restricted_mean_ci95_high_s"])],
+            "restricted_mean": finite_or_none(conv["restricted_mean_time_s"]),
+            "restricted_ci95": [
+                finite_or_none(conv["restricted_mean_ci95_low_s"]), finite_or_none(conv["restricted_mean_ci95_high_s"])
+            ],
             "horizon_s": horizon,
         },
         "success_rate": {
-            "mean": _finite(conv["success_fraction"]),
-            "ci95": [_finite(conv["success_ci95_low"]), _finite(conv["success_ci95_high"])],
+            **estimate(conv["success_fraction"], conv["success_ci95_low"], conv["success_ci95_high"]),
             "interval": "wilson",
             "n_converged": k,
             "n_episodes": n,
         },
-        "distance_travelled_m": _stat([x.distance_travelled_m for x in s]),
-        "near_miss_events": _stat([x.near_miss_events for x in s]),
-        "collisions": _stat([x.collisions for x in s]),
-        "min_separation_m": {**_stat(separations), "min": _finite(min(separations))},
-        "inter_node_stability_m": _stat([x.inter_node_stability_m for x in s]),
+        "distance_travelled_m": stat([x.distance_travelled_m for x in s]),
+        "near_miss_events": stat([x.near_miss_events for x in s]),
+        "collisions": stat([x.collisions for x in s]),
+        "min_separation_m": {**stat(separations), "min": finite_or_none(min(separations))},
+        "inter_node_stability_m": stat([x.inter_node_stability_m for x in s]),
     }
 
 
@@ -378,97 +266,6 @@ def write_csv(path: str | Path, results: dict[str, list[EpisodeResult]]) -> None
                 writer.writerow([label, k, r.seed, r.n_steps, r.duration_s, *values])
 
 
-def to_json_text(data: Any) -> str:
-    """Strict JSON (nan / inf turned into null)."""
-    return json.dumps(_clean(data), indent=2, allow_nan=False) + "\n"
-
-
-def _clean(value: Any) -> Any:
-    if isinstance(value, dict):
-        return {str(k): _clean(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_clean(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _clean(value.tolist())
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if hasattr(value, "item") and callable(value.item):  # numpy scalars
-        return _clean(value.item())
-    return value
-
-
-def provenance() -> dict[str, Any]:
-    """Which code produced a result: git commit (if any) and sha256 prefixes of every source file.
-
-    The file hashes identify the code even when it is not committed yet; compare them to see
-    whether a controller changed after a run.
-    """
-    import hashlib
-    import importlib
-    import subprocess
-
-    files: dict[str, str] = {}
-    for package in ("swarm_env", "baselines", "training"):
-        root = Path(importlib.import_module(package).__file__).parent
-        for path in sorted(root.glob("*.py")):
-            files[f"{package}/{path.name}"] = hashlib.sha256(path.read_bytes()).hexdigest()[:16]
-    commit = None
-    try:
-        repo = Path(__file__).resolve().parents[1]
-        out = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10)
-        commit = out.stdout.strip() or None
-    except (OSError, subprocess.SubprocessError):
-        pass
-    return {"git_commit": commit, "python": sys.version.split()[0], "source_sha256_16": files}
-
-
-# ----------------------------------------------------------------------------------------------
-# Checking outputs before anything runs
-# ----------------------------------------------------------------------------------------------
-
-
-def check_run_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
-    """The checks ``swarm-eval`` and ``swarm-eval paper`` share: ``--episodes``, ``--workers``, ``--seed``."""
-    if args.episodes < 1:
-        parser.error(f"--episodes {args.episodes}: must be >= 1")
-    if args.workers < 1:
-        parser.error(f"--workers {args.workers}: must be >= 1")
-    if args.seed < 0:
-        parser.error(f"--seed {args.seed}: must be >= 0")
-
-
-def check_writable_file(path: str | Path, suffixes: Sequence[str] = ()) -> Path:
-    """Raise ``ValueError`` unless ``path`` can be written (parents are created)."""
-    p = Path(path)
-    if suffixes and p.suffix.lower() not in suffixes:
-        raise ValueError(f"{str(p)!r}: the file name must end in {' or '.join(suffixes)}")
-    if p.is_dir():
-        raise ValueError(f"{str(p)!r} is a directory, not a file")
-    try:
-        p.parent.mkdir(parents=True, exist_ok=True)
-        if p.exists():
-            if not os.access(p, os.W_OK):
-                raise PermissionError(f"no write permission for {str(p)!r}")
-        else:
-            with tempfile.NamedTemporaryFile(dir=p.parent, prefix=".swarm-eval-", delete=True):
-                pass
-    except OSError as exc:
-        raise ValueError(f"cannot write {str(p)!r}: {exc}") from exc
-    return p
-
-
-def check_writable_dir(path: str | Path) -> Path:
-    """Raise ``ValueError`` unless ``path`` is (or can be made) a writable directory."""
-    p = Path(path)
-    try:
-        p.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile(dir=p, prefix=".swarm-eval-", delete=True):
-            pass
-    except OSError as exc:
-        raise ValueError(f"cannot write into directory {str(p)!r}: {exc}") from exc
-    return p
-
-
 # ----------------------------------------------------------------------------------------------
 # CLI
 # ----------------------------------------------------------------------------------------------
@@ -532,10 +329,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if duplicates:
         parser.error(f"policy given more than once: {', '.join(duplicates)} (labels must be distinct)")
     for entry in entries:
-        try:
-            validate_policy_spec(entry.policy)
-        except (ValueError, FileNotFoundError) as exc:
-            parser.error(str(exc) if "valid" in str(exc) else f"{exc}; valid policies: {policy_forms()}")
+        problem = policy_spec_error(entry.policy)
+        if problem:
+            parser.error(problem)
         try:
             build_config(args.scenario, [*overrides, *entry.overrides])
         except ValueError as exc:

@@ -36,7 +36,7 @@ from scipy.stats import t as student_t
 from swarm_env import metrics
 from swarm_env.render import node_colour
 
-from .rollout import EpisodeResult
+from training.rollout import EpisodeResult
 
 __all__ = [
     "band_panels",

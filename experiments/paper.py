@@ -43,7 +43,6 @@ version (few steps, n <= 10) for tests: its numbers mean nothing.
 from __future__ import annotations
 
 import argparse
-import math
 import shlex
 import sys
 from collections.abc import Sequence
@@ -54,21 +53,21 @@ from typing import Any
 import numpy as np
 
 from swarm_env import SwarmConfig
-from swarm_env.metrics import EpisodeSummary, censored_convergence, mean_ci95
+from swarm_env.metrics import EpisodeSummary
+from training.rollout import EpisodeResult
 
-from .evaluate import (
-    Job,
-    build_config,
+from .configs import build_config
+from .jobs import Job, run_jobs, split_jobs
+from .outputs import (
     check_run_args,
     check_writable_dir,
     check_writable_file,
     provenance,
-    restricted_median,
-    run_jobs,
-    split_jobs,
+    sources_changed_since,
     to_json_text,
 )
-from .rollout import EpisodeResult, policy_forms, run_episodes, validate_policy_spec
+from .policies import policy_spec_error, run_episodes
+from .stats import censored_convergence, estimate, finite_or_none, paired_difference, restricted_median, stat
 
 __all__ = ["CLAIM_KEYS", "PAPER", "main", "run_paper"]
 
@@ -174,18 +173,8 @@ def _run_digests(job: Job) -> list[Digest]:
 
 
 # ----------------------------------------------------------------------------------------------
-# Statistics helpers
+# Convergence of a cell
 # ----------------------------------------------------------------------------------------------
-
-
-def _f(x: float) -> float | None:
-    return float(x) if x is not None and math.isfinite(x) else None
-
-
-def _stat(values: Sequence[float], scale: float = 1.0) -> dict[str, Any]:
-    data = np.asarray(values, dtype=float) * scale
-    mean, low, high = mean_ci95(data)
-    return {"mean": _f(mean), "ci95": [_f(low), _f(high)], "n": int(data.size)}
 
 
 def _convergence(digests: Sequence[Digest]) -> dict[str, Any]:
@@ -196,30 +185,26 @@ def _convergence(digests: Sequence[Digest]) -> dict[str, Any]:
         episode_length_s=horizon,
     )
     return {
-        "success_rate": {"mean": _f(c["success_fraction"]), "ci95": [_f(c["success_ci95_low"]), _f(c["success_ci95_high"])],
-                         "n_converged": c["n_converged"], "n_episodes": c["n_episodes"]},
-        "time_converged_s": {"mean": _f(c["time_converged_mean_s"]),
-                             "ci95": [_f(c["time_converged_ci95_low_s"]), _f(c["time_converged_ci95_high_s"])],
-                             "n": c["n_converged"]},
+        "success_rate": {
+            **estimate(c["success_fraction"], c["success_ci95_low"], c["success_ci95_high"]),
+            "n_converged": c["n_converged"],
+            "n_episodes": c["n_episodes"],
+        },
+        "time_converged_s": {
+            **estimate(c["time_converged_mean_s"], c["time_converged_ci95_low_s"], c["time_converged_ci95_high_s"]),
+            "n": c["n_converged"],
+        },
         "median_s": restricted_median([d.summary for d in digests], horizon),
-        "restricted_mean_s": {"mean": _f(c["restricted_mean_time_s"]),
-                              "ci95": [_f(c["restricted_mean_ci95_low_s"]), _f(c["restricted_mean_ci95_high_s"])],
-                              "n": c["n_episodes"]},
+        "restricted_mean_s": {
+            **estimate(c["restricted_mean_time_s"], c["restricted_mean_ci95_low_s"], c["restricted_mean_ci95_high_s"]),
+            "n": c["n_episodes"],
+        },
         "horizon_s": horizon,
     }
 
 
 def _restricted_times(digests: Sequence[Digest]) -> np.ndarray:
     return np.array([d.summary.convergence_time_s if d.summary.converged else d.duration_s for d in digests])
-
-
-def _paired(a: Sequence[float], b: Sequence[float], scale: float = 1.0) -> dict[str, Any]:
-    """Per-seed difference a - b with a 95 % t-interval, and whether it excludes 0."""
-    diff = (np.asarray(a, dtype=float) - np.asarray(b, dtype=float)) * scale
-    block = _stat(diff)
-    low, high = block["ci95"]
-    block["significant"] = bool(low is not None and high is not None and (low > 0 or high < 0))
-    return block
 
 
 def _summary_values(digests: Sequence[Digest], field: str) -> list[float]:
@@ -229,15 +214,15 @@ def _summary_values(digests: Sequence[Digest], field: str) -> list[float]:
 def _basic(digests: Sequence[Digest]) -> dict[str, Any]:
     """The general metrics of a cell (cm for deviations)."""
     return {
-        "deviation_cm": _stat(_summary_values(digests, "deviation_m"), 100.0),
-        "deviation_opt_cm": _stat(_summary_values(digests, "deviation_opt_m"), 100.0),
-        "shape_error_cm": _stat(_summary_values(digests, "shape_error_m"), 100.0),
-        "mean_deviation_over_time_cm": _stat([d.mean_deviation_m for d in digests], 100.0),
+        "deviation_cm": stat(_summary_values(digests, "deviation_m"), 100.0),
+        "deviation_opt_cm": stat(_summary_values(digests, "deviation_opt_m"), 100.0),
+        "shape_error_cm": stat(_summary_values(digests, "shape_error_m"), 100.0),
+        "mean_deviation_over_time_cm": stat([d.mean_deviation_m for d in digests], 100.0),
         **_convergence(digests),
-        "distance_travelled_m": _stat(_summary_values(digests, "distance_travelled_m")),
-        "near_miss_events": _stat(_summary_values(digests, "near_miss_events")),
-        "collisions": _stat(_summary_values(digests, "collisions")),
-        "min_separation_m": _stat(_summary_values(digests, "min_separation_m")),
+        "distance_travelled_m": stat(_summary_values(digests, "distance_travelled_m")),
+        "near_miss_events": stat(_summary_values(digests, "near_miss_events")),
+        "collisions": stat(_summary_values(digests, "collisions")),
+        "min_separation_m": stat(_summary_values(digests, "min_separation_m")),
     }
 
 
@@ -321,14 +306,14 @@ def _two_way(data: dict[str, list[Digest]], field: str, scale: float, paper: tup
     ours = {
         "alternating": _basic(alt),
         "simultaneous": _basic(sim),
-        "paired_difference": _paired(a, s, scale),
+        "paired_difference": paired_difference(a, s, scale),
     }
     mean_a, mean_s = np.mean(a) * scale, np.mean(s) * scale
     ours["comparison"] = {
         "paper_direction": "alternating < simultaneous" if paper[0] < paper[1] else "alternating > simultaneous",
         "same_direction": bool((mean_a < mean_s) == (paper[0] < paper[1])) if mean_a != mean_s else False,
         "paper_ratio": paper[0] / paper[1],
-        "our_ratio": _f(mean_a / mean_s) if mean_s else None,
+        "our_ratio": finite_or_none(mean_a / mean_s) if mean_s else None,
     }
     return ours
 
@@ -339,14 +324,14 @@ def _summarise(key: str, data: dict[str, list[Digest]]) -> dict[str, Any]:
     if key == "square_convergence":
         alt, sim = data["alternating"], data["simultaneous"]
         ours = {"alternating": _basic(alt), "simultaneous": _basic(sim)}
-        ours["paired_difference_restricted_s"] = _paired(_restricted_times(alt), _restricted_times(sim))
+        ours["paired_difference_restricted_s"] = paired_difference(_restricted_times(alt), _restricted_times(sim))
         ta = ours["alternating"]["restricted_mean_s"]["mean"]
         ts = ours["simultaneous"]["restricted_mean_s"]["mean"]
         ours["comparison"] = {
             "paper_direction": "alternating faster",
             "same_direction_restricted_mean": bool(ta < ts) if ta is not None and ts is not None else None,
             "paper_ratio": 12.3 / 18.7,
-            "our_ratio_restricted_mean": _f(ta / ts) if ta and ts else None,
+            "our_ratio_restricted_mean": finite_or_none(ta / ts) if ta and ts else None,
         }
         return ours
     if key == "distance_5min":
@@ -355,13 +340,13 @@ def _summarise(key: str, data: dict[str, list[Digest]]) -> dict[str, Any]:
         s = np.array(_summary_values(data["simultaneous"], "distance_travelled_m"))
         with np.errstate(divide="ignore", invalid="ignore"):
             per_seed = np.where(s > 0, 100.0 * (1.0 - a / s), np.nan)
-        ours["reduction_pct_of_means"] = _f(100.0 * (1.0 - a.mean() / s.mean())) if s.mean() > 0 else None
-        ours["reduction_pct_per_seed"] = _stat(per_seed)
+        ours["reduction_pct_of_means"] = finite_or_none(100.0 * (1.0 - a.mean() / s.mean())) if s.mean() > 0 else None
+        ours["reduction_pct_per_seed"] = stat(per_seed)
         return ours
     if key == "dense_near_miss":
         ours = _two_way(data, "near_miss_events", 1.0, (3.0, 12.0))
         for mode in ("alternating", "simultaneous"):
-            ours[mode]["near_miss_events_in_step_1"] = _stat([d.near_miss_first_step for d in data[mode]])
+            ours[mode]["near_miss_events_in_step_1"] = stat([d.near_miss_first_step for d in data[mode]])
         return ours
     if key == "scaling":
         return _summarise_scaling(data)
@@ -376,7 +361,7 @@ def _loglog_slope(sizes: Sequence[int], times: Sequence[float | None]) -> float 
         return None
     x = np.log([p[0] for p in pts])
     y = np.log([p[1] for p in pts])
-    return _f(float(np.polyfit(x, y, 1)[0]))
+    return finite_or_none(float(np.polyfit(x, y, 1)[0]))
 
 
 def _summarise_scaling(data: dict[str, list[Digest]]) -> dict[str, Any]:
@@ -386,12 +371,12 @@ def _summarise_scaling(data: dict[str, list[Digest]]) -> dict[str, Any]:
         rows = {}
         for n in sizes:
             conv = _convergence(data[f"n{n}_{mode}"])
-            conv["deviation_cm"] = _stat(_summary_values(data[f"n{n}_{mode}"], "deviation_m"), 100.0)
+            conv["deviation_cm"] = stat(_summary_values(data[f"n{n}_{mode}"], "deviation_m"), 100.0)
             rows[str(n)] = conv
         ours[mode] = rows
         ours[f"{mode}_one_node_4"] = {
             **_convergence(data[f"one_node_4_{mode}"]),
-            "deviation_cm": _stat(_summary_values(data[f"one_node_4_{mode}"], "deviation_m"), 100.0),
+            "deviation_cm": stat(_summary_values(data[f"one_node_4_{mode}"], "deviation_m"), 100.0),
         }
         ours[f"{mode}_loglog_slope_restricted"] = _loglog_slope(sizes, [rows[str(n)]["restricted_mean_s"]["mean"] for n in sizes])
         ours[f"{mode}_loglog_slope_converged"] = _loglog_slope(sizes, [rows[str(n)]["time_converged_s"]["mean"] for n in sizes])
@@ -418,7 +403,7 @@ def _summarise_methods(data: dict[str, list[Digest]]) -> dict[str, Any]:
     proposed = [d.summary.deviation_m for d in data["proposed_alternating"]]
     for role in ("behavior_based", "leader_follower"):
         other = [d.summary.deviation_m for d in data[f"{role}_simultaneous"]]
-        ours[f"proposed_alternating_minus_{role}_simultaneous_cm"] = _paired(proposed, other, 100.0)
+        ours[f"proposed_alternating_minus_{role}_simultaneous_cm"] = paired_difference(proposed, other, 100.0)
     ours["proposed_best_everywhere"] = all(r and r[0] == "proposed" for r in ranking.values())
     return ours
 
@@ -669,10 +654,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     check_run_args(parser, args)
     for spec in (args.proposed, args.behavior, args.leader):
-        try:
-            validate_policy_spec(spec)
-        except (ValueError, FileNotFoundError) as exc:
-            parser.error(str(exc) if "valid" in str(exc) else f"{exc}; valid policies: {policy_forms()}")
+        problem = policy_spec_error(spec)
+        if problem:
+            parser.error(problem)
     try:
         check_writable_file(args.json)
         if args.markdown:
@@ -697,8 +681,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         "provenance": started,
         "claims": claims,
     }
-    ended = provenance()["source_sha256_16"]
-    changed = sorted(f for f in {*ended, *started["source_sha256_16"]} if ended.get(f) != started["source_sha256_16"].get(f))
+    changed = sources_changed_since(started)
     if changed:
         payload["sources_changed_during_run"] = changed
         print(f"warning: source files changed during the run: {', '.join(changed)}", file=sys.stderr)

@@ -1,0 +1,106 @@
+"""The job runner: episodes split into jobs, run serially or in worker processes.
+
+:class:`Job` names episodes of one policy on one config from consecutive seeds;
+:func:`split_jobs` cuts a seed range into one job per worker; :func:`run_jobs` runs any
+picklable jobs through a module-level ``worker`` function and returns the results in job order.
+The executor is chosen in one place, :func:`_executor` (a ``spawn`` process pool today; a Ray
+backend would go beside it).  Every episode is a pure function of its config, policy and seed, so
+the results never depend on the number of workers.
+
+Not here: what an episode is (:mod:`swarm_env.episodes`) or how a policy spec becomes a controller
+(:mod:`experiments.policies`).
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from multiprocessing import get_context
+from typing import Any
+
+from swarm_env import SwarmConfig
+
+from .policies import run_episodes
+
+__all__ = ["Job", "run_job", "run_jobs", "split_jobs"]
+
+
+@dataclass(frozen=True)
+class Job:
+    """Episodes to run, from seeds ``seed``, ``seed + 1``, ... (picklable: it crosses into worker
+    processes).  A policy whose rows are independent runs them together in one vector env."""
+
+    config: SwarmConfig
+    policy: str
+    seed: int
+    max_steps: int | None = None
+    episodes: int = 1
+    """How many episodes, with consecutive seeds."""
+
+    @property
+    def seeds(self) -> range:
+        return range(self.seed, self.seed + self.episodes)
+
+
+def split_jobs(config: SwarmConfig, policy: str, seed: int, episodes: int, workers: int, max_steps: int | None = None) -> list[Job]:
+    """Episodes ``seed .. seed + episodes - 1`` of one policy as one job per worker process (or
+    fewer), consecutive seeds each: few large batches keep the vector env's saving."""
+    n_jobs = max(1, min(workers, episodes))
+    bounds = [seed + (episodes * k) // n_jobs for k in range(n_jobs + 1)]
+    return [Job(config, policy, first, max_steps, stop - first) for first, stop in zip(bounds[:-1], bounds[1:])]
+
+
+def run_job(job: Job) -> list[Any]:
+    """The :class:`~swarm_env.episodes.EpisodeResult` list of a :class:`Job` (the default worker)."""
+    return run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps)
+
+
+def _executor(workers: int) -> Executor:
+    """The pool that runs jobs in parallel: processes started with ``spawn``, so that no state is
+    inherited from the parent and a worker computes what a serial run would."""
+    return ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"))
+
+
+def run_jobs(
+    jobs: Sequence[Any],
+    workers: int = 1,
+    *,
+    progress: bool = True,
+    desc: str = "episodes",
+    worker: Callable[[Any], Any] = run_job,
+    submit_first: Callable[[Any], bool] | None = None,
+) -> list[Any]:
+    """Run ``jobs`` and return ``worker(job)`` for each, in job order (the progress bar counts a
+    job's ``episodes``, 1 if it has none).
+
+    ``worker`` (default :func:`run_job`) must be a module-level function so it pickles; it runs
+    in the worker process, so it can shrink what is sent back.  With worker processes, jobs for
+    which ``submit_first`` is true are submitted first (long jobs first pack the processes better;
+    the results do not change).  ``workers > 1`` runs the jobs in :func:`_executor`'s pool.
+    """
+    from tqdm import tqdm
+
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"workers = {workers!r} is invalid: must be an integer >= 1")
+    results: list[Any] = [None] * len(jobs)
+    sizes = [getattr(job, "episodes", 1) for job in jobs]
+    bar = tqdm(total=sum(sizes), desc=desc, unit="ep", disable=not progress, file=sys.stderr, dynamic_ncols=True)
+    try:
+        if workers == 1 or len(jobs) <= 1:
+            for i, job in enumerate(jobs):
+                results[i] = worker(job)
+                bar.update(sizes[i])
+        else:
+            with _executor(min(workers, len(jobs))) as pool:
+                order = range(len(jobs))
+                if submit_first is not None:
+                    order = sorted(order, key=lambda i: not submit_first(jobs[i]))
+                futures = {pool.submit(worker, jobs[i]): i for i in order}
+                for future in as_completed(futures):
+                    results[futures[future]] = future.result()
+                    bar.update(sizes[futures[future]])
+    finally:
+        bar.close()
+    return results

@@ -1,0 +1,144 @@
+"""What the experiment CLIs share around their outputs: checks before running, JSON, provenance.
+
+An experiment checks every output path and run argument before its first episode
+(:func:`check_writable_file`, :func:`check_writable_dir`, :func:`check_run_args`), so that a
+typo costs seconds, not the run; writes strict JSON (:func:`to_json_text`: nan and inf become
+null); and records which code produced the numbers (:func:`provenance`,
+:func:`sources_changed_since`).
+
+Not here: the numbers themselves (:mod:`experiments.stats`) or any CLI's own layout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import importlib
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "check_run_args",
+    "check_writable_dir",
+    "check_writable_file",
+    "provenance",
+    "sources_changed_since",
+    "to_json_text",
+]
+
+SOURCE_PACKAGES = ("swarm_env", "baselines", "training", "experiments")
+"""The packages whose source files :func:`provenance` hashes."""
+
+
+# ----------------------------------------------------------------------------------------------
+# Checks before anything runs
+# ----------------------------------------------------------------------------------------------
+
+
+def check_run_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """The checks the experiment CLIs share: ``--episodes``, ``--workers``, ``--seed``."""
+    if args.episodes < 1:
+        parser.error(f"--episodes {args.episodes}: must be >= 1")
+    if args.workers < 1:
+        parser.error(f"--workers {args.workers}: must be >= 1")
+    if args.seed < 0:
+        parser.error(f"--seed {args.seed}: must be >= 0")
+
+
+def check_writable_file(path: str | Path, suffixes: Sequence[str] = ()) -> Path:
+    """Raise ``ValueError`` unless ``path`` can be written (parents are created)."""
+    p = Path(path)
+    if suffixes and p.suffix.lower() not in suffixes:
+        raise ValueError(f"{str(p)!r}: the file name must end in {' or '.join(suffixes)}")
+    if p.is_dir():
+        raise ValueError(f"{str(p)!r} is a directory, not a file")
+    try:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        if p.exists():
+            if not os.access(p, os.W_OK):
+                raise PermissionError(f"no write permission for {str(p)!r}")
+        else:
+            with tempfile.NamedTemporaryFile(dir=p.parent, prefix=".swarm-eval-", delete=True):
+                pass
+    except OSError as exc:
+        raise ValueError(f"cannot write {str(p)!r}: {exc}") from exc
+    return p
+
+
+def check_writable_dir(path: str | Path) -> Path:
+    """Raise ``ValueError`` unless ``path`` is (or can be made) a writable directory."""
+    p = Path(path)
+    try:
+        p.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=p, prefix=".swarm-eval-", delete=True):
+            pass
+    except OSError as exc:
+        raise ValueError(f"cannot write into directory {str(p)!r}: {exc}") from exc
+    return p
+
+
+# ----------------------------------------------------------------------------------------------
+# JSON
+# ----------------------------------------------------------------------------------------------
+
+
+def to_json_text(data: Any) -> str:
+    """Strict JSON (nan / inf turned into null)."""
+    return json.dumps(_clean(data), indent=2, allow_nan=False) + "\n"
+
+
+def _clean(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {str(k): _clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_clean(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _clean(value.tolist())
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if hasattr(value, "item") and callable(value.item):  # numpy scalars
+        return _clean(value.item())
+    return value
+
+
+# ----------------------------------------------------------------------------------------------
+# Provenance
+# ----------------------------------------------------------------------------------------------
+
+
+def provenance() -> dict[str, Any]:
+    """Which code produced a result: git commit (if any) and sha256 prefixes of every source file
+    of :data:`SOURCE_PACKAGES` (subpackages included, keyed by their path from the package).
+
+    The file hashes identify the code even when it is not committed yet; compare them to see
+    whether a controller changed after a run.
+    """
+    files: dict[str, str] = {}
+    for package in SOURCE_PACKAGES:
+        root = Path(importlib.import_module(package).__file__).parent
+        for path in sorted(root.rglob("*.py")):
+            files[f"{package}/{path.relative_to(root).as_posix()}"] = hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+    commit = None
+    try:
+        repo = Path(__file__).resolve().parents[1]
+        out = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10)
+        commit = out.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return {"git_commit": commit, "python": sys.version.split()[0], "source_sha256_16": files}
+
+
+def sources_changed_since(started: dict[str, Any]) -> list[str]:
+    """Source files whose hash differs now from the :func:`provenance` taken at ``started``
+    (edited during a long run: the results may mix two versions of the code)."""
+    before, now = started["source_sha256_16"], provenance()["source_sha256_16"]
+    return sorted(f for f in {*before, *now} if before.get(f) != now.get(f))

@@ -31,12 +31,13 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
-from scipy.stats import t as student_t
 
 from swarm_env import metrics
 from swarm_env.render import node_colour
 
 from training.rollout import EpisodeResult
+
+from .stats import mean_ci95_band
 
 __all__ = [
     "band_panels",
@@ -63,16 +64,6 @@ def _rgb(node: int) -> tuple[float, float, float]:
     return (r / 255, g / 255, b / 255)
 
 
-def _band(series: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Mean and two-sided 95 % t-interval over axis 0 (episodes) of (E, T) data."""
-    mean = series.mean(axis=0)
-    n = series.shape[0]
-    if n < 2:
-        return mean, mean, mean
-    half = student_t.ppf(0.975, n - 1) * series.std(axis=0, ddof=1) / np.sqrt(n)
-    return mean, mean - half, mean + half
-
-
 def _stack(results: Sequence[EpisodeResult], series: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     """Series of unequal length cut to the shortest; returns (times, (E, T) array)."""
     length = min(len(s) for s in series)
@@ -96,7 +87,7 @@ def band_panels(axes_full, axes_zoom, series_by_label: dict[str, tuple[np.ndarra
     t-band of a quantity near 0 dips below 0 and a log axis would hide that.
     """
     for c, (label, (t, data)) in enumerate(series_by_label.items()):
-        mean, low, high = _band(data)
+        mean, low, high = mean_ci95_band(data)
         for ax in (axes_full, axes_zoom):
             ax.plot(t, mean, color=f"C{c}", label=f"{label} (n={data.shape[0]})")
             ax.fill_between(t, low, high, color=f"C{c}", alpha=0.2, linewidth=0)
@@ -150,7 +141,7 @@ def inter_node_plot(results: dict[str, list[EpisodeResult]], path: str | Path) -
             target = metrics.inter_node_distance_series(r.slots_m, r.node_of_robot, r.n_nodes)
             errors.append(np.abs(d - target).mean(axis=1))
         t, data = _stack(episodes, errors)
-        mean, low, high = _band(data)
+        mean, low, high = mean_ci95_band(data)
         ax_err.plot(t, mean, color=f"C{c}", label=label)
         ax_err.fill_between(t, low, high, color=f"C{c}", alpha=0.2, linewidth=0)
     ax_err.set_xlabel("time (s)")

@@ -8,7 +8,8 @@ them, and so does the *restricted mean*, which counts every censored episode at 
 (episode length), and the median with censored episodes at the horizon
 (:func:`restricted_median`).  The restricted mean is a lower bound of the true mean time and
 depends on the horizon: compare it only between runs of equal length.  Two policies run on the
-same seeds are compared per seed (:func:`paired_difference`).
+same seeds are compared per seed (:func:`paired_difference`).  The intervals are scipy's
+(``scipy.stats.t.interval``, ``scipy.stats.binomtest(...).proportion_ci(method="wilson")``).
 
 Not here: what is measured within one episode (:mod:`swarm_env.metrics`).
 """
@@ -20,7 +21,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from scipy.stats import norm as _normal
+from scipy.stats import binomtest
 from scipy.stats import t as _student_t
 
 from swarm_env.metrics import EpisodeSummary
@@ -30,9 +31,11 @@ __all__ = [
     "estimate",
     "finite_or_none",
     "mean_ci95",
+    "mean_ci95_band",
     "paired_difference",
     "restricted_median",
     "stat",
+    "wilson_ci95",
 ]
 
 
@@ -40,8 +43,9 @@ def mean_ci95(values, omit_nan: bool = False) -> tuple[float, float, float]:
     """Mean and two-sided 95 % Student-t confidence interval: ``(mean, low, high)``.
 
     ``low, high = mean -+ t_{0.975, n-1} * s / sqrt(n)`` with the sample standard deviation
-    ``s`` (ddof=1).  One value gives ``(v, v, v)``; no values give three nans.  A nan among the
-    values makes all three nan unless ``omit_nan=True``, which drops nans first.
+    ``s`` (ddof=1), from ``scipy.stats.t.interval``.  One value, or values that are all equal,
+    give ``(v, v, v)``; no values give three nans.  A nan among the values makes all three nan
+    unless ``omit_nan=True``, which drops nans first.
     """
     data = np.asarray(values, dtype=float).reshape(-1)
     if omit_nan:
@@ -54,19 +58,35 @@ def mean_ci95(values, omit_nan: bool = False) -> tuple[float, float, float]:
     mean = float(data.mean())
     if n == 1:
         return mean, mean, mean
-    half = float(_student_t.ppf(0.975, n - 1) * data.std(ddof=1) / math.sqrt(n))
-    return mean, mean - half, mean + half
+    sem = float(data.std(ddof=1)) / math.sqrt(n)
+    if sem == 0.0:  # scipy refuses scale 0; the interval has no width
+        return mean, mean, mean
+    low, high = _student_t.interval(0.95, n - 1, loc=mean, scale=sem)
+    return mean, float(low), float(high)
 
 
-def _wilson_ci95(successes: int, n: int) -> tuple[float, float]:
-    """Wilson score 95 % interval of a proportion (sane at 0 % and 100 %, unlike t / Wald)."""
+def mean_ci95_band(series: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`mean_ci95` at every column of (E, T) data, E episodes: ``(mean, low, high)``, (T,)
+    each (for bands over time; E < 2 or a column without spread gives no width)."""
+    data = np.asarray(series, dtype=float)
+    mean = data.mean(axis=0)
+    n = data.shape[0]
+    if n < 2:
+        return mean, mean, mean
+    sem = data.std(axis=0, ddof=1) / math.sqrt(n)
+    spread = sem > 0
+    low, high = _student_t.interval(0.95, n - 1, loc=mean, scale=np.where(spread, sem, 1.0))
+    return mean, np.where(spread, low, mean), np.where(spread, high, mean)
+
+
+def wilson_ci95(successes: int, n: int) -> tuple[float, float]:
+    """Wilson score 95 % interval of a proportion ``successes / n`` (sane at 0 % and 100 %,
+    unlike t / Wald: exactly 0 below 0 / n and 1 above n / n), from ``scipy.stats.binomtest``;
+    two nans for ``n = 0``."""
     if n == 0:
         return math.nan, math.nan
-    z = float(_normal.ppf(0.975))
-    p = successes / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
+    interval = binomtest(successes, n).proportion_ci(confidence_level=0.95, method="wilson")
+    return float(interval.low), float(interval.high)
 
 
 def censored_convergence(times, converged, *, episode_length_s: float) -> dict[str, float]:
@@ -102,7 +122,7 @@ def censored_convergence(times, converged, *, episode_length_s: float) -> dict[s
             f"a converged time exceeds episode_length_s = {episode_length_s}: wrong horizon?"
         )
     n, n_ok = int(flags.size), int(flags.sum())
-    success_low, success_high = _wilson_ci95(n_ok, n)
+    success_low, success_high = wilson_ci95(n_ok, n)
     ok_mean, ok_low, ok_high = mean_ci95(converged_times)
     restricted = np.where(flags, durations, float(episode_length_s))
     rm_mean, rm_low, rm_high = mean_ci95(restricted)

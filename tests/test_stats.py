@@ -89,3 +89,54 @@ def test_paired_difference_is_per_seed():
     noisy = st.paired_difference([1.0, 2.0, 3.0], [2.0, 1.0, 3.5])
     assert noisy["significant"] is False and noisy["ci95"][0] < 0 < noisy["ci95"][1]
     assert st.paired_difference([1.0], [1.0])["significant"] is False  # one seed: no interval
+
+
+@pytest.mark.parametrize("n", [1, 3, 20])
+def test_wilson_bounds_are_exact_at_none_and_all(n):
+    low, high = st.wilson_ci95(0, n)
+    assert low == 0.0 and 0.0 < high < 1.0  # the hand-written formula gave 5.55e-17 for 0/3
+    low, high = st.wilson_ci95(n, n)
+    assert high == 1.0 and 0.0 < low < 1.0
+    # the two are mirror images, and the closed form z^2 / (n + z^2) at 0 / n
+    z = stats.norm.ppf(0.975)
+    assert st.wilson_ci95(0, n)[1] == pytest.approx(1.0 - st.wilson_ci95(n, n)[0], rel=1e-12)
+    assert st.wilson_ci95(0, n)[1] == pytest.approx(z * z / (n + z * z), rel=1e-12)
+    assert all(math.isnan(v) for v in st.wilson_ci95(0, 0))
+
+
+def test_censored_convergence_gives_a_zero_lower_bound_when_nothing_converged():
+    summary = st.censored_convergence([math.nan] * 3, [False] * 3, episode_length_s=30.0)
+    assert summary["success_ci95_low"] == 0.0
+    assert summary["success_ci95_high"] == pytest.approx(0.5614970317550454, rel=1e-12)
+
+
+def test_mean_ci95_against_the_closed_form_t_quantiles():
+    # t_{0.975} in closed form: df = 1 (Cauchy) tan(pi (q - 1/2)), df = 2 (2q - 1) / sqrt(2 q (1 - q))
+    q = 0.975
+    mean, low, high = st.mean_ci95([1.0, 3.0])  # mean 2, s = sqrt(2), s / sqrt(n) = 1
+    t1 = math.tan(math.pi * (q - 0.5))
+    assert mean == 2.0
+    assert low == pytest.approx(2.0 - t1, rel=1e-12) and high == pytest.approx(2.0 + t1, rel=1e-12)
+    mean, low, high = st.mean_ci95([0.0, 1.0, 2.0])  # mean 1, s = 1, s / sqrt(n) = 1 / sqrt(3)
+    t2 = (2 * q - 1) / math.sqrt(2 * q * (1 - q))
+    half = t2 / math.sqrt(3.0)
+    assert mean == 1.0
+    assert low == pytest.approx(1.0 - half, rel=1e-12) and high == pytest.approx(1.0 + half, rel=1e-12)
+
+
+def test_mean_ci95_of_equal_values_has_no_width():
+    assert st.mean_ci95([0.0, 0.0, 0.0]) == (0.0, 0.0, 0.0)
+    assert st.mean_ci95([2.5, 2.5]) == (2.5, 2.5, 2.5)
+
+
+def test_band_is_mean_ci95_per_column():
+    rng = np.random.default_rng(3)
+    data = rng.normal(size=(6, 4))
+    data[:, 2] = 1.5  # no spread: no width
+    mean, low, high = st.mean_ci95_band(data)
+    for k in range(data.shape[1]):
+        ref = st.mean_ci95(data[:, k])
+        assert (mean[k], low[k], high[k]) == pytest.approx(ref, rel=1e-12)
+    assert low[2] == high[2] == 1.5
+    single = st.mean_ci95_band(data[:1])
+    assert all(np.array_equal(part, data[0]) for part in single)

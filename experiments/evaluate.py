@@ -58,8 +58,8 @@ from typing import Any
 import yaml
 
 from swarm_env import SCENARIOS
+from swarm_env.episodes import EpisodeResult
 from swarm_env.metrics import EpisodeSummary
-from training.rollout import EpisodeResult
 
 from .configs import build_config
 from .jobs import run_jobs, split_jobs

@@ -53,8 +53,8 @@ from typing import Any
 import numpy as np
 
 from swarm_env import SwarmConfig
+from swarm_env.episodes import EpisodeResult
 from swarm_env.metrics import EpisodeSummary
-from training.rollout import EpisodeResult
 
 from .configs import build_config
 from .jobs import Job, run_jobs, split_jobs

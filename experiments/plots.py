@@ -1,6 +1,6 @@
 """Figures of evaluation runs (matplotlib, Agg, no pyplot state): the paper's Fig. 4-9 kinds.
 
-Every function takes recorded :class:`~training.rollout.EpisodeResult` objects and writes one
+Every function takes recorded :class:`~swarm_env.episodes.EpisodeResult` objects and writes one
 PNG; :func:`make_all` writes the whole set for a ``{label: [episodes]}`` mapping:
 
 ======================================  ===========================================================
@@ -33,9 +33,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from swarm_env import metrics
+from swarm_env.episodes import EpisodeResult
 from swarm_env.render import node_colour
-
-from training.rollout import EpisodeResult
 
 from .stats import mean_ci95_band
 

@@ -32,7 +32,7 @@ from typing import Any
 
 from swarm_env import SwarmConfig
 from swarm_env.env import SwarmEnv
-from training.rollout import EpisodeResult, record_episode, record_episodes
+from swarm_env.episodes import EpisodeResult, record_episode, record_episodes
 
 __all__ = [
     "LOADER_GROUP",

@@ -119,17 +119,17 @@ def test_loader_is_registered_and_acts(run_dir):
 
 
 def test_ppo_episodes_batched_in_a_vector_env_are_the_single_episodes(run_dir, tmp_path):
-    from training import rollout
+    from swarm_env import episodes
 
     residual_dir = _as_residual_run(run_dir, tmp_path, "potential-field", 0.3)
     config = swarm_env.make_config("four_nodes_10", max_cycles=60)
     env = swarm_env.SwarmEnv(config)
     for folder in (run_dir, residual_dir):
         controller = load_policy(str(folder / "model.zip"), env)
-        assert rollout.rows_independent(controller)
-        batched = rollout.record_episodes(config, controller, [0, 1, 2], label="ppo")
+        assert episodes.rows_independent(controller)
+        batched = episodes.record_episodes(config, controller, [0, 1, 2], label="ppo")
         for seed, result in zip([0, 1, 2], batched):
-            (alone,) = rollout.record_episodes(config, controller, [seed], label="ppo")
+            (alone,) = episodes.record_episodes(config, controller, [seed], label="ppo")
             assert result.equals(alone)
 
 

@@ -100,10 +100,10 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvS
 
 from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
 from swarm_env.actuation import Commands
+from swarm_env.episodes import rows_independent
 from swarm_env.vector import copy_seeds
 
 from .policies import ParkedGate, check_gate_reference, residual_actions
-from .rollout import rows_independent
 
 __all__ = ["SwarmVecEnv", "SuperSuitFixes", "copy_seeds", "make_supersuit_vec_env"]
 

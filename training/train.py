@@ -274,8 +274,9 @@ def _callbacks():
     """Callback classes (built here so that importing this module does not import torch)."""
     from stable_baselines3.common.callbacks import BaseCallback
 
+    from swarm_env.episodes import record_episodes
+
     from .policies import PPOController
-    from .rollout import record_episodes
     from .sb3_adapter import iter_team_infos
 
     class TqdmProgress(BaseCallback):

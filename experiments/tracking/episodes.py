@@ -265,7 +265,8 @@ def run_formation(
 
     ``controller`` (default ``settings.formation_controller``) and ``activation`` (default: the
     preset's) select the variant.  The scripted controller is reset with ``(n_robots, seed)``,
-    as the episode recorder resets it (:mod:`training.rollout`).  With ``record``: ``time_s`` (T+1,) and ``error_m_t`` (T+1,).
+    as the episode recorder resets it (:mod:`swarm_env.episodes`).  With ``record``: ``time_s``
+    (T+1,) and ``error_m_t`` (T+1,).
     """
     config = formation_config(
         dynamics=dynamics,

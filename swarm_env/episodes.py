@@ -11,8 +11,16 @@ controller whose robots act on their own rows alone (:func:`rows_independent`) i
 together in one :class:`~swarm_env.SwarmVectorEnv`, with one controller call per step for all of
 them, and gives each seed's :func:`record_episode` result, bit for bit (tested).
 
+A controller is duck-typed: ``reset(n_robots, seed=None)`` before an episode, ``act(obs)`` with
+the (N, obs_size) observations returning (N, 2) actions, and optionally ``rows_independent``
+(true when each robot's action depends on its own row alone: then one instance can act for the
+robots of several episodes at once).  A batched copy whose episode ends early is reset by the
+vector env and its later steps are not recorded, so the recorder never needs ``reset_rows``.
+The team metrics of an episode are computed in one place, :func:`_result`.
+
 Not here: which controller a policy name or ``PREFIX:PATH`` spec names
-(:mod:`experiments.policies`, whose ``run_episode`` / ``run_episodes`` take specs).
+(:mod:`experiments.policies`, whose ``run_episode`` / ``run_episodes`` take specs).  Like all of
+``swarm_env``, this module imports nothing from ``baselines``, ``training`` or ``experiments``.
 
 Recorded arrays (T = steps run, N = robots, ``n_nodes`` nodes; sample 0 is the state after
 ``reset``, sample k the state after step k):

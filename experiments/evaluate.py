@@ -20,7 +20,8 @@ Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is 
     ``--activation`` and ``--set``: ``potential-field@activation=simultaneous`` is the paper's
     baseline beside its method ``potential-field`` in one table.  Fields are the flat
     ``SwarmConfig`` field names (``switch_interval_s``, ``noise``, ``max_cycles``, ...) plus
-    ``n_robots``; values are read as YAML scalars (``false``, ``3.0``, ``[0, 2, 1, 3]``).
+    ``n_robots``; values are read as YAML (``false``, ``3.0``, ``[0, 2, 1, 3]``; the rules of
+    :func:`swarm_env.config.parse_assignment`, shared by every CLI).
 
 Seeds are paired: episode ``k`` of every policy uses seed ``--seed + k`` (same initial layout and
 sensor noise stream for every policy), so differences between policies can be read per seed.
@@ -55,9 +56,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from swarm_env import SCENARIOS
+from swarm_env.config import ASSIGNMENT_KEY, parse_assignment
 from swarm_env.episodes import EpisodeResult
 from swarm_env.metrics import EpisodeSummary
 
@@ -73,7 +73,6 @@ __all__ = [
     "evaluate",
     "format_table",
     "main",
-    "parse_assignment",
     "parse_policy",
     "write_csv",
 ]
@@ -81,25 +80,11 @@ __all__ = [
 PROG = "swarm-eval"
 
 # ----------------------------------------------------------------------------------------------
-# Parsing specs and overrides
+# Parsing policy specs
 # ----------------------------------------------------------------------------------------------
 
-_FIELD_SPLIT = re.compile(r",(?=\s*[A-Za-z_][A-Za-z0-9_]*\s*=)")
-
-
-def parse_assignment(text: str) -> tuple[str, Any]:
-    """``"FIELD=VALUE"`` -> ``(field, value)`` with the value read as a YAML scalar or list."""
-    key, sep, raw = text.partition("=")
-    key = key.strip()
-    if not sep or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", key):
-        raise ValueError(f"override {text!r} is invalid: use FIELD=VALUE, e.g. activation=simultaneous")
-    try:
-        value = yaml.safe_load(raw) if raw.strip() else ""
-    except yaml.YAMLError as exc:
-        raise ValueError(f"override {text!r}: cannot read the value: {exc}") from exc
-    if isinstance(value, list):  # config tuples
-        value = tuple(tuple(v) if isinstance(v, list) else v for v in value)
-    return key, value
+# a comma starts the next override only where KEY= follows (values such as [0, 2, 1, 3] hold commas)
+_OVERRIDE_SPLIT = re.compile(rf",(?=\s*{ASSIGNMENT_KEY}\s*=)")
 
 
 @dataclass(frozen=True)
@@ -121,7 +106,7 @@ def parse_policy(text: str) -> PolicyEntry:
     at = text.rfind("@")
     if at >= 0 and "=" in text[at + 1 :]:
         policy = text[:at]
-        parts = [p for p in _FIELD_SPLIT.split(text[at + 1 :]) if p.strip()]
+        parts = [p for p in _OVERRIDE_SPLIT.split(text[at + 1 :]) if p.strip()]
         overrides = tuple(parse_assignment(p) for p in parts)
     if not policy:
         raise ValueError(f"policy {text!r} names no controller before '@'")

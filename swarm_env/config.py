@@ -9,7 +9,11 @@ enum there, so the rest of the code only ever sees enums.
 (:meth:`SwarmConfig.to_dict`, :meth:`SwarmConfig.from_dict`, :meth:`SwarmConfig.to_yaml`,
 :meth:`SwarmConfig.from_yaml`).  :meth:`SwarmConfig.with_overrides` applies flat keyword
 overrides (``noise=False``, ``switch_interval_s=2.0``): every field name is unique across the
-sub-configs, so a flat name always identifies one field.
+sub-configs, so a flat name always identifies one field.  A list given for a tuple field (as YAML
+and JSON give them) becomes the tuple the field holds, there and only there.
+
+:func:`parse_assignment` reads the ``KEY=VALUE`` text of every command line (``swarm-eval --set``
+and ``SPEC@FIELD=VALUE``, ``swarm-train --set`` and ``--hp``): one set of rules for all of them.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ import dataclasses
 import enum
 import json
 import math
+import re
 import typing
 from dataclasses import dataclass, field
 from typing import Any
@@ -777,7 +782,8 @@ class SwarmConfig:
                     f"unknown field(s) {sorted(unknown)} in section {section!r}; "
                     f"allowed: {sorted(known)}"
                 )
-            sections[section] = dataclasses.replace(base, **changes)
+            values = {name: _field_value(type(base), name, value) for name, value in changes.items()}
+            sections[section] = dataclasses.replace(base, **values)
         return dataclasses.replace(self, **sections)
 
     # -- serialisation ---------------------------------------------------------------------
@@ -823,6 +829,43 @@ def _field_owners() -> dict[str, str]:
                 raise RuntimeError(f"field name {f.name!r} is not unique across sections")
             owners[f.name] = section
     return owners
+
+
+def _field_value(cls: type, name: str, value: Any) -> Any:
+    """``value`` for field ``name`` of ``cls``: a list given for a tuple field becomes the tuple
+    (nested ones and dicts of sub-configs too, by the field's type); anything else is kept."""
+    if not isinstance(value, list):
+        return value
+    hint = typing.get_type_hints(cls)[name]
+    return _convert(hint, value, f"{cls.__name__}.{name}") if typing.get_origin(hint) is tuple else value
+
+
+ASSIGNMENT_KEY = r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*)*"
+"""The ``KEY`` of ``KEY=VALUE``: an identifier, or dotted identifiers (``ppo.n_steps``)."""
+
+
+def parse_assignment(text: str) -> tuple[str, Any]:
+    """``"KEY=VALUE"`` -> ``(key, value)``, the one reading of assignments on every command line.
+
+    ``KEY`` is an identifier or dotted identifiers (:data:`ASSIGNMENT_KEY`: ``max_cycles``,
+    ``ppo.n_steps``), white space around it ignored; ``VALUE`` is everything after the first
+    ``=``, read as YAML: ``false``, ``3.0``, ``simultaneous``, ``[0, 2, 1, 3]`` (an empty value is
+    null).  Lists stay lists here: :meth:`SwarmConfig.with_overrides` makes the tuples its fields
+    need, and hyperparameters keep lists.  Raises ``ValueError`` naming ``text`` and the form.
+    """
+    import yaml
+
+    key, sep, raw = text.partition("=")
+    key = key.strip()
+    if not sep or not re.fullmatch(ASSIGNMENT_KEY, key):
+        raise ValueError(
+            f"{text!r} is not KEY=VALUE with KEY an identifier or dotted identifiers "
+            "(e.g. max_cycles=300, activation=simultaneous, ppo.n_steps=64)"
+        )
+    try:
+        return key, yaml.safe_load(raw)
+    except yaml.YAMLError as exc:
+        raise ValueError(f"{text!r}: the value after '=' is not valid YAML: {exc}") from exc
 
 
 def _to_plain(value: Any) -> Any:

@@ -44,6 +44,46 @@ def test_flat_overrides_reach_the_right_section():
     assert env.config.sensors.noise is False
 
 
+def test_lists_become_the_tuples_of_tuple_fields():
+    listed = C.SwarmConfig().with_overrides(
+        activation_order=[0], spawn_region_m=[0.1, 0.1, 1.5, 1.5], arena={"obstacles": [{"kind": "circle"}]}
+    )
+    tupled = C.SwarmConfig().with_overrides(
+        activation_order=(0,), spawn_region_m=(0.1, 0.1, 1.5, 1.5), arena={"obstacles": (C.Obstacle(),)}
+    )
+    assert listed == tupled and hash(listed) == hash(tupled)
+    assert listed.activation.activation_order == (0,) and listed.arena.obstacles == (C.Obstacle(),)
+    assert isinstance(listed.formation.spawn_region_m, tuple)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("max_cycles=300", ("max_cycles", 300)),
+        (" noise = false", ("noise", False)),
+        ("activation=simultaneous", ("activation", "simultaneous")),
+        ("activation_order=[0, 2, 1, 3]", ("activation_order", [0, 2, 1, 3])),
+        ("ppo.n_steps=64", ("ppo.n_steps", 64)),
+        ("residual.gate_clearance_m=0.2", ("residual.gate_clearance_m", 0.2)),
+        ("eval.budget_from=", ("eval.budget_from", None)),
+        ("note=a=b", ("note", "a=b")),
+    ],
+)
+def test_parse_assignment_reads_yaml_values(text, expected):
+    assert C.parse_assignment(text) == expected
+
+
+@pytest.mark.parametrize("text", ["max_cycles", "=3", "1a=2", "a.=1", "a..b=1", "a b=1", "-x=1"])
+def test_parse_assignment_rejects_bad_keys_naming_the_form(text):
+    with pytest.raises(ValueError, match=r"is not KEY=VALUE with KEY an identifier or dotted identifiers"):
+        C.parse_assignment(text)
+
+
+def test_parse_assignment_rejects_bad_yaml():
+    with pytest.raises(ValueError, match=r"'k=\[1,': the value after '=' is not valid YAML"):
+        C.parse_assignment("k=[1,")
+
+
 @pytest.mark.parametrize(
     ("overrides", "fragment"),
     [

@@ -182,11 +182,13 @@ def test_parse_policy_overrides():
     e = ev.parse_policy("potential-field@activation=simultaneous,switch_interval_s=2.5,activation_order=[0, 2, 1, 3]")
     assert e.policy == "potential-field"
     assert e.label == "potential-field@activation=simultaneous,switch_interval_s=2.5,activation_order=[0, 2, 1, 3]"
-    assert dict(e.overrides) == {"activation": "simultaneous", "switch_interval_s": 2.5, "activation_order": (0, 2, 1, 3)}
+    assert dict(e.overrides) == {"activation": "simultaneous", "switch_interval_s": 2.5, "activation_order": [0, 2, 1, 3]}
     assert ev.parse_policy("ppo:runs/a@b/model.zip") == ev.PolicyEntry("ppo:runs/a@b/model.zip", "ppo:runs/a@b/model.zip")
     config = build_config("four_nodes_10", [("activation", "alternating"), *e.overrides])
     assert config.activation.activation.value == "simultaneous"  # the later override wins
+    # the config holds the tuple (SwarmConfig.with_overrides converts the list) and stays hashable
     assert config.activation.switch_interval_s == 2.5 and config.activation.activation_order == (0, 2, 1, 3)
+    assert hash(config) == hash(build_config("four_nodes_10", [("activation_order", (0, 2, 1, 3)), *e.overrides]))
     assert build_config("four_nodes_10", [("n_robots", 20)]).n_robots == 20
     with pytest.raises(ValueError, match="unknown config field 'bogus'"):
         build_config("one_node_4", [("bogus", 1)])

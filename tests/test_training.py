@@ -636,3 +636,15 @@ def test_checkpoint_rule_puts_safety_then_distance_budget_before_deviation():
     safe_short_good = key(1.0, 2.0, 12.0, 0.04)
     assert safe_short_good < safe_short_poor < safe_long_good < unsafe_short_best
     assert safe_long_good[:2] == (0.0, 1.5) and unsafe_short_best[:2] == (1.0, 0.0)
+
+
+def test_train_assignments_use_the_shared_parser(capsys):
+    parser = train_cli.build_parser()
+    args = parser.parse_args(["--out", "unused", "--set", "activation_order=[0, 2, 1, 3]", "--hp", "ppo.n_steps=64"])
+    assert args.overrides == [("activation_order", [0, 2, 1, 3])]
+    assert args.hp_overrides == [("ppo.n_steps", 64)]
+    assert train_cli.training_configs(args)[0].activation.activation_order == (0, 2, 1, 3)
+    with pytest.raises(SystemExit) as info:
+        parser.parse_args(["--out", "unused", "--hp", "ppo n_steps=64"])
+    assert info.value.code == 2
+    assert "--hp: 'ppo n_steps=64' is not KEY=VALUE" in capsys.readouterr().err

@@ -96,6 +96,7 @@ import pickle
 import shlex
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -105,6 +106,7 @@ import yaml
 
 import swarm_env
 from swarm_env import SCENARIOS, SwarmConfig
+from swarm_env.config import parse_assignment
 
 from .policies import ParkedGate
 
@@ -127,15 +129,18 @@ ACTIVATION_NAMES = ("tanh", "relu", "elu", "leaky_relu", "silu")
 # ------------------------------------------------------------------------------------------------
 
 
-def parse_assignment(text: str, flag: str) -> tuple[str, Any]:
-    """``KEY=VALUE`` with the value read as a YAML scalar (``false``, ``3.0``, ``[1, 2]``)."""
-    key, sep, value = text.partition("=")
-    if not sep or not key:
-        raise argparse.ArgumentTypeError(f"{flag} expects KEY=VALUE, got {text!r}")
-    try:
-        return key.strip(), yaml.safe_load(value)
-    except yaml.YAMLError as exc:
-        raise argparse.ArgumentTypeError(f"{flag} {text!r}: value is not valid YAML: {exc}") from exc
+def assignment_type(flag: str) -> Callable[[str], tuple[str, Any]]:
+    """The argparse ``type=`` of a ``KEY=VALUE`` option: :func:`swarm_env.config.parse_assignment`
+    (the rules of every CLI), its ``ValueError`` turned into the ``ArgumentTypeError`` argparse
+    reports for ``flag``."""
+
+    def parse(text: str) -> tuple[str, Any]:
+        try:
+            return parse_assignment(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(f"{flag}: {exc}") from exc
+
+    return parse
 
 
 def parse_mix_entry(text: str) -> str:
@@ -191,11 +196,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument(
         "--set", dest="overrides", action="append", default=[], metavar="FIELD=VALUE",
-        type=lambda t: parse_assignment(t, "--set"), help="env config override by flat field name (repeatable)",
+        type=assignment_type("--set"), help="env config override by flat field name (repeatable)",
     )
     parser.add_argument(
         "--hp", dest="hp_overrides", action="append", default=[], metavar="KEY=VALUE",
-        type=lambda t: parse_assignment(t, "--hp"), help="hyperparameter override, dotted key: ppo.n_steps=64",
+        type=assignment_type("--hp"), help="hyperparameter override, dotted key: ppo.n_steps=64",
     )
     parser.add_argument("--hyperparams", default=str(HYPERPARAMS_FILE), help="hyperparameter YAML file")
     parser.add_argument("--workers", type=int, default=0, help="env worker processes (0 = in this process)")

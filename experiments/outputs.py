@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
-import importlib
+import importlib.util
 import json
 import math
 import os
@@ -124,7 +124,7 @@ def provenance() -> dict[str, Any]:
     """
     files: dict[str, str] = {}
     for package in SOURCE_PACKAGES:
-        root = Path(importlib.import_module(package).__file__).parent
+        root = Path(importlib.util.find_spec(package).origin).parent  # located, not imported
         for path in sorted(root.rglob("*.py")):
             files[f"{package}/{path.relative_to(root).as_posix()}"] = hashlib.sha256(path.read_bytes()).hexdigest()[:16]
     commit = None

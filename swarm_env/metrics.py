@@ -56,13 +56,8 @@ shape error are means over the samples of the last ``final_window_s`` seconds (d
 sensor noise and by whichever node happens to be moving, while a 1 s window is short enough to
 still describe the final formation.
 
-Across episodes (:func:`mean_ci95`, :func:`censored_convergence`): every figure is reported as a
-mean with a two-sided 95 % Student-t confidence interval over seeds.  Convergence times are
-censored data, so they are never summarised by the mean over successful episodes alone: the
-success fraction (with a Wilson interval) always goes with them, and so does the *restricted
-mean*, which counts every censored episode at the horizon (episode length).  The restricted mean
-is a lower bound of the true mean time and depends on the horizon: compare it only between runs
-of equal length.
+Across episodes (means with 95 % confidence intervals over seeds, censored convergence times,
+paired differences) is the experiments' business: :mod:`experiments.stats`.
 """
 
 from __future__ import annotations
@@ -75,15 +70,12 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 from scipy.spatial import cKDTree
 from scipy.spatial.distance import cdist
-from scipy.stats import norm as _normal
-from scipy.stats import t as _student_t
 
 __all__ = [
     "formation_tracking_error_series",
     "rms_after",
     "EpisodeSummary",
     "NearMissTracker",
-    "censored_convergence",
     "convergence_time",
     "deviation_fixed",
     "deviation_optimal",
@@ -92,7 +84,6 @@ __all__ = [
     "inter_node_distance_series",
     "inter_node_distances",
     "inter_node_stability",
-    "mean_ci95",
     "min_separation",
     "node_centroids",
     "pair_events",
@@ -491,9 +482,9 @@ class EpisodeLedger:
     :meth:`record` after every step), and the env's infos, the episode recorder and the
     training adapter all read it.  Cost per step: a few vectorised operations over the copies;
     the Hungarian assignment and the Kabsch fit run only in :meth:`summary`, on the last
-    ``final_window_s`` of samples, which the ledger keeps in ring buffers.  Inter-node
-    stability needs the whole episode's centroid distances and is only tracked with
-    ``inter_node=True`` (the evaluation recorder's setting; otherwise it is nan).
+    ``final_window_s`` of samples, which the ledger keeps in ring buffers.  The inter-node
+    stability needs the whole trajectory, which the ledger does not keep: its summary holds nan
+    there (the episode recorder fills it in with :func:`inter_node_stability`).
     """
 
     def __init__(
@@ -504,8 +495,6 @@ class EpisodeLedger:
         dt_s: float,
         tol_m: float,
         final_window_s: float = 1.0,
-        *,
-        inter_node: bool = False,
     ) -> None:
         if not dt_s > 0 or not tol_m > 0 or not final_window_s >= 0:
             raise ValueError(f"need dt_s > 0, tol_m > 0 and final_window_s >= 0, got {dt_s}, {tol_m}, {final_window_s}")
@@ -525,10 +514,6 @@ class EpisodeLedger:
         self._collisions = np.zeros(m, dtype=np.int64)
         self._min_separation_m = np.full(m, math.inf)
         self._copy_index = np.arange(m)
-        self.inter_node = bool(inter_node)
-        self._membership = np.zeros((m, self.n_nodes, n))
-        self._pairs = np.triu_indices(self.n_nodes, k=1)
-        self._inter_node_m: list[list[np.ndarray]] = [[] for _ in range(m)]
 
     def start(
         self,
@@ -537,10 +522,9 @@ class EpisodeLedger:
         slots_m: np.ndarray,
         slot_distance_m: np.ndarray,
         nearest_m: np.ndarray,
-        node_of_robot: np.ndarray,
     ) -> None:
         """Begin new episodes of ``copies`` from sample 0: their (c, N, 2) positions and slots,
-        (c, N) slot distances and nearest-robot distances, (c, N) node of each robot."""
+        (c, N) slot distances and nearest-robot distances."""
         index = np.asarray(copies, dtype=np.intp).reshape(-1)
         self._samples[index] = 0
         self._last_unsettled[index] = -1
@@ -548,13 +532,6 @@ class EpisodeLedger:
         self._near_miss[index] = 0
         self._collisions[index] = 0
         self._min_separation_m[index] = math.inf
-        if self.inter_node:
-            nodes = np.asarray(node_of_robot).reshape(index.size, self.n_robots)
-            for copy, copy_nodes in zip(index.tolist(), nodes):
-                membership = (copy_nodes[np.newaxis, :] == np.arange(self.n_nodes)[:, np.newaxis]).astype(float)
-                membership /= membership.sum(axis=1, keepdims=True)
-                self._membership[copy] = membership
-                self._inter_node_m[copy] = []
         self._append(index, positions_m, slots_m, slot_distance_m, nearest_m)
 
     def record(
@@ -593,12 +570,6 @@ class EpisodeLedger:
         self._last_unsettled[index] = np.where(deviation < self.tol_m, self._last_unsettled[index], samples)
         self._min_separation_m[index] = np.minimum(self._min_separation_m[index], separation)
         self._samples[index] = samples + 1
-        if self.inter_node:
-            centroids = self._membership[index] @ np.asarray(positions_m).reshape(index.size, n, 2)
-            a, b = self._pairs
-            distances = np.linalg.norm(centroids[:, a] - centroids[:, b], axis=2)
-            for copy, row in zip(index.tolist(), distances):
-                self._inter_node_m[copy].append(row)
         return deviation, separation
 
     def samples(self, copy: int) -> int:
@@ -616,12 +587,6 @@ class EpisodeLedger:
         last_unsettled = int(self._last_unsettled[copy])
         converged = last_unsettled != samples - 1
         time_s = (last_unsettled + 1) * self.dt_s if converged else math.nan
-        stability = math.nan
-        if self.inter_node:
-            # Column-major, so that the std over time adds each pair's samples in the same order
-            # (pairwise along contiguous memory) as inter_node_stability on a whole trajectory.
-            distances = np.asfortranarray(np.stack(self._inter_node_m[copy]))
-            stability = float(distances.std(axis=0).mean()) if distances.shape[1] else 0.0
         return EpisodeSummary(
             deviation_m=float(self._deviation[copy, order].mean()),
             deviation_opt_m=float(deviation_optimal_series(positions, slots).mean()),
@@ -632,139 +597,8 @@ class EpisodeLedger:
             near_miss_events=int(self._near_miss[copy]),
             collisions=int(self._collisions[copy]),
             min_separation_m=float(self._min_separation_m[copy]),
-            inter_node_stability_m=stability,
+            inter_node_stability_m=math.nan,
         )
-
-
-def summarize_episode(
-    positions_t: np.ndarray,
-    slots_t: np.ndarray,
-    node_of_robot: np.ndarray,
-    n_nodes: int,
-    dt_s: float,
-    *,
-    near_miss_events: int,
-    collisions: int,
-    min_separation_m: float,
-    tol_m: float,
-    final_window_s: float = 1.0,
-) -> EpisodeSummary:
-    """Summarise one episode recorded as (T, N, 2) positions and slots sampled every ``dt_s``.
-
-    The event counts and the minimum separation are accumulated by the environment at every
-    step (they need every step, not a subsample) and passed through.  The final-window metrics
-    average the last ``max(1, round(final_window_s / dt_s))`` samples (all if fewer).
-    """
-    positions, slots = _matched_trajectories(positions_t, slots_t)
-    if not dt_s > 0 or not final_window_s >= 0:
-        raise ValueError(f"need dt_s > 0 and final_window_s >= 0, got {dt_s}, {final_window_s}")
-    n_final = min(positions.shape[0], max(1, int(round(final_window_s / dt_s))))
-    deviation_t = deviation_series(positions, slots)
-    final = slice(positions.shape[0] - n_final, None)
-    time_s, converged = convergence_time(deviation_t, dt_s, tol_m)
-    return EpisodeSummary(
-        deviation_m=float(deviation_t[final].mean()),
-        deviation_opt_m=float(deviation_optimal_series(positions[final], slots[final]).mean()),
-        shape_error_m=float(shape_error_series(positions[final], slots[final]).mean()),
-        convergence_time_s=time_s,
-        converged=converged,
-        distance_travelled_m=float(path_length(positions).sum()),
-        near_miss_events=int(near_miss_events),
-        collisions=int(collisions),
-        min_separation_m=float(min_separation_m),
-        inter_node_stability_m=inter_node_stability(positions, node_of_robot, n_nodes),
-    )
-
-
-# ----------------------------------------------------------------------------------------------
-# Across episodes (seeds)
-# ----------------------------------------------------------------------------------------------
-
-
-def mean_ci95(values, omit_nan: bool = False) -> tuple[float, float, float]:
-    """Mean and two-sided 95 % Student-t confidence interval: ``(mean, low, high)``.
-
-    ``low, high = mean -+ t_{0.975, n-1} * s / sqrt(n)`` with the sample standard deviation
-    ``s`` (ddof=1).  One value gives ``(v, v, v)``; no values give three nans.  A nan among the
-    values makes all three nan unless ``omit_nan=True``, which drops nans first.
-    """
-    data = np.asarray(values, dtype=float).reshape(-1)
-    if omit_nan:
-        data = data[~np.isnan(data)]
-    elif np.isnan(data).any():
-        return math.nan, math.nan, math.nan
-    n = data.size
-    if n == 0:
-        return math.nan, math.nan, math.nan
-    mean = float(data.mean())
-    if n == 1:
-        return mean, mean, mean
-    half = float(_student_t.ppf(0.975, n - 1) * data.std(ddof=1) / math.sqrt(n))
-    return mean, mean - half, mean + half
-
-
-def _wilson_ci95(successes: int, n: int) -> tuple[float, float]:
-    """Wilson score 95 % interval of a proportion (sane at 0 % and 100 %, unlike t / Wald)."""
-    if n == 0:
-        return math.nan, math.nan
-    z = float(_normal.ppf(0.975))
-    p = successes / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
-
-
-def censored_convergence(times, converged, *, episode_length_s: float) -> dict[str, float]:
-    """Summarise convergence times over episodes, some of which never converged (censored).
-
-    ``times`` are the convergence times in s (ignored where not converged, e.g. nan),
-    ``converged`` the matching flags, ``episode_length_s`` the horizon at which an episode is
-    censored (the episode duration).  Returns a flat dict (counts as int, the rest float):
-
-    ``n_episodes``, ``n_converged``
-    ``success_fraction``, ``success_ci95_low``, ``success_ci95_high``
-        share of converged episodes, Wilson 95 % interval
-    ``time_converged_mean_s``, ``time_converged_ci95_low_s``, ``time_converged_ci95_high_s``
-        mean time over converged episodes only (nan if none): read it only beside the success
-        fraction, it says nothing about the episodes that failed
-    ``restricted_mean_time_s``, ``restricted_mean_ci95_low_s``, ``restricted_mean_ci95_high_s``
-        mean of ``min(time, horizon)`` with censored episodes counted at the horizon: a lower
-        bound of the true mean that penalises failures; comparable only at equal horizons
-    ``horizon_s``
-        the ``episode_length_s`` used
-    """
-    flags = np.asarray(converged, dtype=bool).reshape(-1)
-    durations = np.asarray(times, dtype=float).reshape(-1)
-    if durations.shape != flags.shape:
-        raise ValueError(f"times {durations.shape} and converged {flags.shape} differ in length")
-    if not episode_length_s > 0:
-        raise ValueError(f"episode_length_s = {episode_length_s} must be > 0")
-    converged_times = durations[flags]
-    if np.any(~np.isfinite(converged_times)) or np.any(converged_times < 0):
-        raise ValueError("every converged episode needs a finite time >= 0")
-    if np.any(converged_times > episode_length_s):
-        raise ValueError(
-            f"a converged time exceeds episode_length_s = {episode_length_s}: wrong horizon?"
-        )
-    n, n_ok = int(flags.size), int(flags.sum())
-    success_low, success_high = _wilson_ci95(n_ok, n)
-    ok_mean, ok_low, ok_high = mean_ci95(converged_times)
-    restricted = np.where(flags, durations, float(episode_length_s))
-    rm_mean, rm_low, rm_high = mean_ci95(restricted)
-    return {
-        "n_episodes": n,
-        "n_converged": n_ok,
-        "success_fraction": n_ok / n if n else math.nan,
-        "success_ci95_low": success_low,
-        "success_ci95_high": success_high,
-        "time_converged_mean_s": ok_mean,
-        "time_converged_ci95_low_s": ok_low,
-        "time_converged_ci95_high_s": ok_high,
-        "restricted_mean_time_s": rm_mean,
-        "restricted_mean_ci95_low_s": rm_low,
-        "restricted_mean_ci95_high_s": rm_high,
-        "horizon_s": float(episode_length_s),
-    }
 
 
 # ----------------------------------------------------------------------------------------------

@@ -112,9 +112,7 @@ class VectorStep(NamedTuple):
 class SwarmVectorEnv:
     """M independent copies of the swarm env, stepped as one batch (see the module docstring)."""
 
-    def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1, *, inter_node_metrics: bool = False) -> None:
-        """``inter_node_metrics`` also tracks the inter-node stability of each episode in the
-        ledger (:meth:`episode_summaries`; the evaluation recorder's setting, a little slower)."""
+    def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1) -> None:
         if config is None:
             config = scenario_config()
         if not isinstance(config, SwarmConfig):
@@ -151,8 +149,7 @@ class SwarmVectorEnv:
             m * self.n_robots, config.metrics.near_miss_m, config.metrics.near_miss_rearm_m
         )
         self._ledger = metrics.EpisodeLedger(
-            m, self.n_robots, config.n_nodes, config.physics.dt_s, config.metrics.convergence_tol_m,
-            inter_node=inter_node_metrics,
+            m, self.n_robots, config.n_nodes, config.physics.dt_s, config.metrics.convergence_tol_m
         )
         self._snap: _Snapshot | None = None
         self._ended = np.ones(m, dtype=bool)
@@ -315,7 +312,7 @@ class SwarmVectorEnv:
             rows = (np.asarray(copies, dtype=np.intp)[:, None] * n + np.arange(n)).reshape(-1)
         self._ledger.start(
             copies, snap.positions_m[rows], snap.slots_m[rows], self._slot_distance[rows],
-            snap.proximity.nearest_dist_m[rows], self._node_of_row[rows],
+            snap.proximity.nearest_dist_m[rows],
         )
 
     def episode_summaries(self, copies: Sequence[int] | None = None) -> list[metrics.EpisodeSummary]:

@@ -9,7 +9,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-from scipy import stats
 from scipy.spatial.distance import pdist
 
 from swarm_env import metrics as m
@@ -346,42 +345,14 @@ def test_path_length_of_a_known_polyline():
     np.testing.assert_array_equal(m.path_length(positions_t[:1]), [0.0, 0.0])
 
 
-def test_summarize_episode():
-    dt = 0.1
-    slots = np.array([[0.0, 0.0], [1.0, 0.0]])
-    # the robots approach their slots along x from 1 m outside, 0.1 m per step, 20 samples
-    offsets = np.clip(1.0 - 0.1 * np.arange(20), 0.0, None)
-    positions_t = np.stack([slots + [[-o, 0.0], [o, 0.0]] for o in offsets])
-    summary = m.summarize_episode(
-        positions_t, slots, np.array([0, 1]), 2, dt,
-        near_miss_events=3, collisions=1, min_separation_m=0.2, tol_m=0.05,
-    )
-    assert summary.deviation_m == pytest.approx(0.0)
-    assert summary.converged and summary.convergence_time_s == pytest.approx(1.0)  # sample 10
-    assert summary.distance_travelled_m == pytest.approx(2.0)
-    assert summary.near_miss_events == 3 and summary.collisions == 1
-    assert summary.min_separation_m == 0.2
-    # centroid distance goes 3, 2.8, ..., 1, then stays at 1 for 10 samples
-    assert summary.inter_node_stability_m == pytest.approx(np.std(1 + 2 * offsets))
-    # a 0.5 s window with a late disturbance: the mean of the last 5 samples
-    disturbed = positions_t.copy()
-    disturbed[-1, 0] += [0.5, 0.0]
-    late = m.summarize_episode(
-        disturbed, slots, np.array([0, 1]), 2, dt,
-        near_miss_events=0, collisions=0, min_separation_m=0.2, tol_m=0.05, final_window_s=0.5,
-    )
-    assert late.deviation_m == pytest.approx(0.25 / 5)
-    assert not late.converged and math.isnan(late.convergence_time_s)
-
-
-def _feed(ledger, copy_rows, positions_t, slots_t, near_miss_t=None, collisions_t=None, nearest_t=None):
+def _feed(ledger, positions_t, slots_t, near_miss_t=None, collisions_t=None, nearest_t=None):
     """Feed a (T, N, 2) trajectory into copy 0 of a one-copy ledger, as the engine would."""
     t_len, n = positions_t.shape[:2]
     near_miss_t = np.zeros(t_len, dtype=int) if near_miss_t is None else near_miss_t
     collisions_t = np.zeros(t_len, dtype=int) if collisions_t is None else collisions_t
     nearest_t = np.full((t_len, n), np.inf) if nearest_t is None else nearest_t
     distance = np.linalg.norm(positions_t - slots_t, axis=2)
-    ledger.start([0], positions_t[:1], slots_t[:1], distance[:1], nearest_t[:1], copy_rows[None])
+    ledger.start([0], positions_t[:1], slots_t[:1], distance[:1], nearest_t[:1])
     for k in range(1, t_len):
         step = positions_t[k] - positions_t[k - 1]
         ledger.record(positions_t[k][None], slots_t[k][None], distance[k][None], np.sqrt((step * step).sum(axis=1))[None],
@@ -399,25 +370,23 @@ def test_ledger_closed_form():
     events[[3, 4, 9]] = 1
     nearest = np.full((20, 2), 0.5)
     nearest[7] = 0.2
-    ledger = m.EpisodeLedger(1, 2, 2, dt, 0.05, inter_node=True)
-    _feed(ledger, np.array([0, 1]), positions_t, slots_t, near_miss_t=events, collisions_t=events[::-1], nearest_t=nearest)
+    ledger = m.EpisodeLedger(1, 2, 2, dt, 0.05)
+    _feed(ledger, positions_t, slots_t, near_miss_t=events, collisions_t=events[::-1], nearest_t=nearest)
     summary = ledger.summary(0)
     assert summary.deviation_m == pytest.approx(0.0)
     assert summary.converged and summary.convergence_time_s == pytest.approx(1.0)  # sample 10
     assert summary.distance_travelled_m == pytest.approx(2.0)
     assert summary.near_miss_events == 3 and summary.collisions == 3
     assert summary.min_separation_m == 0.2
-    # centroid distance goes 3, 2.8, ..., 1, then stays at 1 for 10 samples
-    assert summary.inter_node_stability_m == pytest.approx(np.std(1 + 2 * offsets))
+    assert math.isnan(summary.inter_node_stability_m)  # a whole-trajectory metric: not streamed
     # a 0.5 s window with a late disturbance: the mean of the last 5 samples
     disturbed = positions_t.copy()
     disturbed[-1, 0] += [0.5, 0.0]
     late = m.EpisodeLedger(1, 2, 2, dt, 0.05, final_window_s=0.5)
-    _feed(late, np.array([0, 1]), disturbed, slots_t)
+    _feed(late, disturbed, slots_t)
     summary = late.summary(0)
     assert summary.deviation_m == pytest.approx(0.25 / 5)
     assert not summary.converged and math.isnan(summary.convergence_time_s)
-    assert math.isnan(summary.inter_node_stability_m)  # not tracked
     with pytest.raises(ValueError, match="start"):
         m.EpisodeLedger(2, 2, 2, dt, 0.05).summary(1)
 
@@ -429,10 +398,8 @@ def test_ledger_matches_the_trajectory_definitions(seed, t_len, n):
     rng = np.random.default_rng(seed)
     positions_t = rng.uniform(0, 1, (1, n, 2)) + np.cumsum(rng.normal(0, 0.02, (t_len, n, 2)), axis=0)
     slots_t = np.broadcast_to(rng.uniform(0, 1, (n, 2)), positions_t.shape)
-    nodes = rng.integers(0, 2, n)
-    nodes[:2] = [0, 1]
-    ledger = m.EpisodeLedger(1, n, 2, 0.1, 0.3, final_window_s=0.4, inter_node=True)
-    _feed(ledger, nodes, positions_t, slots_t)
+    ledger = m.EpisodeLedger(1, n, 2, 0.1, 0.3, final_window_s=0.4)
+    _feed(ledger, positions_t, slots_t)
     summary = ledger.summary(0)
     deviation_t = m.deviation_series(positions_t, slots_t)
     window = slice(max(0, t_len - 4), None)
@@ -442,7 +409,6 @@ def test_ledger_matches_the_trajectory_definitions(seed, t_len, n):
     time_s, converged = m.convergence_time(deviation_t, 0.1, 0.3)
     assert summary.converged == converged and repr(summary.convergence_time_s) == repr(time_s)
     assert summary.distance_travelled_m == float(m.path_length(positions_t).sum())
-    assert summary.inter_node_stability_m == m.inter_node_stability(positions_t, nodes, 2)
 
 
 def test_ledger_copies_are_independent_across_partial_starts():
@@ -452,7 +418,6 @@ def test_ledger_copies_are_independent_across_partial_starts():
     n, t_len, last = 3, 30, 40
     trajectories = [rng.uniform(0, 1, (1, n, 2)) + np.cumsum(rng.normal(0, 0.03, (t_len, n, 2)), axis=0) for _ in range(3)]
     slots = rng.uniform(0, 1, (3, n, 2))
-    nodes = np.array([0, 0, 1])
     starts = [0, 7, 12]  # copy k (re)starts at step starts[k], then follows trajectory k
 
     def positions_at(step):
@@ -466,74 +431,23 @@ def test_ledger_copies_are_independent_across_partial_starts():
     def distance(positions):
         return np.linalg.norm(positions - slots, axis=2)
 
-    batch = m.EpisodeLedger(3, n, 2, 0.1, 0.2, inter_node=True)
+    batch = m.EpisodeLedger(3, n, 2, 0.1, 0.2)
     positions = positions_at(0)
-    batch.start([0, 1, 2], positions, slots, distance(positions), np.ones((3, n)), np.tile(nodes, (3, 1)))
+    batch.start([0, 1, 2], positions, slots, distance(positions), np.ones((3, n)))
     for step in range(1, last + 1):
         previous, positions = positions, positions_at(step)
         before_start = (step < np.array(starts))[:, None]
         batch.record(positions, slots, distance(positions), np.linalg.norm(positions - previous, axis=2),
                      np.ones(3, int), np.zeros(3, int), np.where(before_start, 0.3, 1.0) * np.ones((3, n)))
         for k in np.flatnonzero(np.array(starts) == step):  # reset after the step, as the engine does
-            batch.start([k], positions[[k]], slots[[k]], distance(positions)[[k]], np.ones((1, n)), nodes[None])
+            batch.start([k], positions[[k]], slots[[k]], distance(positions)[[k]], np.ones((1, n)))
     for k, s in enumerate(starts):
-        alone = m.EpisodeLedger(1, n, 2, 0.1, 0.2, inter_node=True)
+        alone = m.EpisodeLedger(1, n, 2, 0.1, 0.2)
         own = np.stack([trajectories[k][min(j, t_len - 1)] for j in range(last - s + 1)])
-        _feed(alone, nodes, own, np.broadcast_to(slots[k], own.shape), near_miss_t=np.ones(len(own), int),
+        _feed(alone, own, np.broadcast_to(slots[k], own.shape), near_miss_t=np.ones(len(own), int),
               nearest_t=np.ones((len(own), n)))
         # repr: nan == nan for a censored convergence time
         assert repr(batch.summary(k)) == repr(alone.summary(0)), k
-
-
-# ----------------------------------------------------------------------------------------------
-# Across episodes
-# ----------------------------------------------------------------------------------------------
-
-
-def test_mean_ci95_against_scipy():
-    values = np.array([2.1, 2.5, 1.9, 3.0, 2.2, 2.8])
-    mean, low, high = m.mean_ci95(values)
-    ref_low, ref_high = stats.t.interval(
-        0.95, len(values) - 1, loc=values.mean(), scale=stats.sem(values)
-    )
-    assert mean == pytest.approx(values.mean())
-    assert (low, high) == (pytest.approx(ref_low), pytest.approx(ref_high))
-
-
-def test_mean_ci95_edges_and_nan():
-    assert m.mean_ci95([4.0]) == (4.0, 4.0, 4.0)
-    assert all(math.isnan(v) for v in m.mean_ci95([]))
-    assert all(math.isnan(v) for v in m.mean_ci95([1.0, math.nan, 3.0]))
-    mean, low, high = m.mean_ci95([1.0, math.nan, 3.0], omit_nan=True)
-    assert mean == 2.0
-    reference = stats.t.interval(0.95, 1, loc=2.0, scale=stats.sem([1.0, 3.0]))
-    assert (low, high) == pytest.approx(reference)
-
-
-def test_censored_convergence_never_averages_only_successes():
-    times = [5.0, math.nan, math.nan, math.nan]
-    converged = [True, False, False, False]
-    summary = m.censored_convergence(times, converged, episode_length_s=60.0)
-    assert summary["success_fraction"] == 0.25
-    assert summary["n_episodes"] == 4 and summary["n_converged"] == 1
-    assert summary["time_converged_mean_s"] == 5.0
-    assert summary["restricted_mean_time_s"] == pytest.approx((5.0 + 3 * 60.0) / 4)
-    assert summary["restricted_mean_time_s"] > summary["time_converged_mean_s"]
-    low, high = summary["success_ci95_low"], summary["success_ci95_high"]
-    assert 0.0 < low < 0.25 < high < 1.0
-    ref = stats.binomtest(1, 4).proportion_ci(0.95, method="wilson")
-    assert (low, high) == (pytest.approx(ref.low), pytest.approx(ref.high))
-
-
-def test_censored_convergence_no_successes_and_bad_input():
-    summary = m.censored_convergence([math.nan] * 3, [False] * 3, episode_length_s=30.0)
-    assert summary["success_fraction"] == 0.0
-    assert math.isnan(summary["time_converged_mean_s"])
-    assert summary["restricted_mean_time_s"] == 30.0
-    with pytest.raises(ValueError, match="exceeds"):
-        m.censored_convergence([40.0], [True], episode_length_s=30.0)
-    with pytest.raises(ValueError, match="finite"):
-        m.censored_convergence([math.nan], [True], episode_length_s=30.0)
 
 
 def test_formation_error_and_settling_window():

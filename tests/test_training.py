@@ -113,9 +113,9 @@ def test_swarm_eval_runs_the_saved_model(run_dir):
 
 
 def test_loader_is_registered_and_acts(run_dir):
-    from training import rollout
+    from experiments.policies import policy_loader
 
-    assert rollout._loader("ppo") is load_policy
+    assert policy_loader("ppo") is load_policy  # the entry point declared in pyproject.toml
     env = swarm_env.parallel_env("four_nodes_10")  # 10 robots, same layout: a per-robot policy runs
     obs, _ = env.reset(seed=3)
     controller = load_policy(str(run_dir / "model.zip"), env)
@@ -127,17 +127,17 @@ def test_loader_is_registered_and_acts(run_dir):
 
 
 def test_ppo_episodes_batched_in_a_vector_env_are_the_single_episodes(run_dir, tmp_path):
-    from training import rollout
+    from swarm_env import episodes
 
     residual_dir = _as_residual_run(run_dir, tmp_path, "potential-field", 0.3)
     config = swarm_env.make_config("four_nodes_10", max_cycles=60)
     env = swarm_env.SwarmEnv(config)
     for folder in (run_dir, residual_dir):
         controller = load_policy(str(folder / "model.zip"), env)
-        assert rollout.rows_independent(controller)
-        batched = rollout.record_episodes(config, controller, [0, 1, 2], label="ppo")
+        assert episodes.rows_independent(controller)
+        batched = episodes.record_episodes(config, controller, [0, 1, 2], label="ppo")
         for seed, result in zip([0, 1, 2], batched):
-            (alone,) = rollout.record_episodes(config, controller, [seed], label="ppo")
+            (alone,) = episodes.record_episodes(config, controller, [seed], label="ppo")
             assert result.equals(alone)
 
 
@@ -643,3 +643,15 @@ def test_checkpoint_rule_puts_safety_then_distance_budget_before_deviation():
     safe_short_good = key(1.0, 2.0, 12.0, 0.04)
     assert safe_short_good < safe_short_poor < safe_long_good < unsafe_short_best
     assert safe_long_good[:2] == (0.0, 1.5) and unsafe_short_best[:2] == (1.0, 0.0)
+
+
+def test_train_assignments_use_the_shared_parser(capsys):
+    parser = train_cli.build_parser()
+    args = parser.parse_args(["--out", "unused", "--set", "activation_order=[0, 2, 1, 3]", "--hp", "ppo.n_steps=64"])
+    assert args.overrides == [("activation_order", [0, 2, 1, 3])]
+    assert args.hp_overrides == [("ppo.n_steps", 64)]
+    assert train_cli.training_configs(args)[0].activation.activation_order == (0, 2, 1, 3)
+    with pytest.raises(SystemExit) as info:
+        parser.parse_args(["--out", "unused", "--hp", "ppo n_steps=64"])
+    assert info.value.code == 2
+    assert "--hp: 'ppo n_steps=64' is not KEY=VALUE" in capsys.readouterr().err

@@ -18,10 +18,10 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 import swarm_env
 from swarm_env import SwarmConfig
+from swarm_env.episodes import record_episodes
 
 from .policies import PPOController, frozen_normalizer
 from .residual import ParkedGate
-from .rollout import record_episodes
 from .run_folder import config_label, write_yaml
 from .sb3_adapter import iter_team_infos
 

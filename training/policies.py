@@ -19,8 +19,9 @@
    no correction, unless a sensed neighbour is nearer than ``residual_gate_clearance_m``: see
    :class:`~training.residual.ParkedGate`).
 
-``swarm-eval --policy ppo:runs/NAME/model.zip`` finds :func:`load_policy` through the
-``swarm_env.policy_loaders`` entry point (``pyproject.toml``).
+:func:`load_policy` is declared as the ``ppo`` entry point of the group ``swarm_env.policy_loaders``
+in ``pyproject.toml`` (so ``swarm-eval --policy ppo:runs/NAME/model.zip`` works; see
+:mod:`experiments.policies`); importing this module registers nothing.
 """
 
 from __future__ import annotations

@@ -23,7 +23,7 @@ from swarm_env.config import RlsRate
 
 from ..outputs import check_run_args, check_writable_file, to_json_text
 from .episodes import DEFAULT_GAINS, SOFT_GAINS, Settings
-from .grid import DISTURBANCES, LOW_LEVELS, PROG, TRAJECTORIES, UNCERTAINTIES, format_table, run_experiment
+from .grid import DISTURBANCES, LOW_LEVELS, PROG, TRAJECTORIES, UNCERTAINTIES, TrackingGrid, format_table, run_experiment
 
 __all__ = ["main"]
 
@@ -115,20 +115,19 @@ def main(argv: Sequence[str] | None = None) -> int:
         formation_controller=args.formation_controller,
         rls_rate=RlsRate(args.rls_rate),
     )
-    document = run_experiment(
+    grid = TrackingGrid(
         episodes=args.episodes,
         formation_episodes=args.formation_episodes,
         seed=args.seed,
-        workers=args.workers,
-        trajectories=args.trajectories,
-        uncertainties=args.uncertainties,
-        disturbances=args.disturbances,
-        low_levels=args.low_levels,
+        trajectories=tuple(args.trajectories),
+        uncertainties=tuple(args.uncertainties),
+        disturbances=tuple(args.disturbances),
+        low_levels=tuple(args.low_levels),
         gains=args.outer_gains,
         settings=settings,
         extras=not args.no_extras,
-        progress=not args.no_progress,
     )
+    document = run_experiment(grid, workers=args.workers, progress=not args.no_progress)
     argv_list = sys.argv[1:] if argv is None else list(argv)
     document["meta"]["command"] = shlex.join([PROG, *argv_list])
     print(format_table(document["rows"]))

@@ -49,6 +49,7 @@ __all__ = [
     "UNCERTAINTIES",
     "TrackingJob",
     "aggregate",
+    "TrackingGrid",
     "build_jobs",
     "format_table",
     "is_formation",
@@ -135,32 +136,55 @@ def is_formation(job: TrackingJob) -> bool:
     return job.trajectory == "formation"
 
 
-def build_jobs(
-    *,
-    episodes: int = 20,
-    formation_episodes: int = 10,
-    seed: int = 0,
-    trajectories: Sequence[str] = TRAJECTORIES,
-    uncertainties: Sequence[float] = UNCERTAINTIES,
-    disturbances: Sequence[float] = DISTURBANCES,
-    low_levels: Sequence[str] = LOW_LEVELS,
-    gains: OuterGains = DEFAULT_GAINS,
-    settings: Settings = Settings(),
-    extras: bool = True,
-) -> list[TrackingJob]:
+@dataclass(frozen=True)
+class TrackingGrid:
+    """The cells of the experiment and their seeds (the CLI's options; defaults: the paper's grid)."""
+
+    episodes: int = 20
+    """Seeds per single-robot cell."""
+    formation_episodes: int = 10
+    """Seeds per formation cell."""
+    seed: int = 0
+    """Episode k of every cell uses seed ``seed + k``."""
+    trajectories: tuple[str, ...] = TRAJECTORIES
+    """Trajectories to run."""
+    uncertainties: tuple[float, ...] = UNCERTAINTIES
+    """Parameter uncertainties u, 1."""
+    disturbances: tuple[float, ...] = DISTURBANCES
+    """Disturbance fractions d, 1."""
+    low_levels: tuple[str, ...] = LOW_LEVELS
+    """Low-level controllers compared."""
+    gains: OuterGains = DEFAULT_GAINS
+    """Outer tracking law of the main grid."""
+    settings: Settings = field(default_factory=Settings)
+    """Episode lengths and settling windows."""
+    extras: bool = True
+    """Also the kinematic, soft-gain and formation-variant rows."""
+
+    def __post_init__(self) -> None:
+        for name in self.low_levels:
+            if name not in LOW_LEVELS:
+                raise ValueError(f"unknown low level {name!r}; valid: {', '.join(LOW_LEVELS)}")
+        for name in self.trajectories:
+            if name not in TRAJECTORIES:
+                raise ValueError(f"unknown trajectory {name!r}; valid: {', '.join(TRAJECTORIES)}")
+        if self.episodes < 1 or self.formation_episodes < 1:
+            raise ValueError("episodes and formation_episodes must be >= 1")
+
+
+def build_jobs(grid: TrackingGrid) -> list[TrackingJob]:
     """The grid (and the extras), seeds ``seed .. seed + episodes - 1`` in every cell."""
     jobs: list[TrackingJob] = []
-    for trajectory in trajectories:
-        if trajectory not in TRAJECTORIES:
-            raise ValueError(f"unknown trajectory {trajectory!r}; valid: {', '.join(TRAJECTORIES)}")
-        n = formation_episodes if trajectory == "formation" else episodes
-        seeds = range(seed, seed + n)
-        common = {"gains": gains, "settings": settings}
-        for u in uncertainties:
-            for d in disturbances:
+    settings, low_levels = grid.settings, grid.low_levels
+    for trajectory in grid.trajectories:
+        n = grid.formation_episodes if trajectory == "formation" else grid.episodes
+        seeds = range(grid.seed, grid.seed + n)
+        common = {"gains": grid.gains, "settings": settings}
+        for u in grid.uncertainties:
+            for d in grid.disturbances:
                 for ll in low_levels:
                     jobs += [TrackingJob(trajectory, float(u), float(d), ll, s, **common) for s in seeds]
-        if not extras:
+        if not grid.extras:
             continue
         jobs += [TrackingJob(trajectory, 0.0, 0.0, "kinematic", s, "kinematic_rows", "kinematic", **common) for s in seeds]
         if trajectory != "formation":
@@ -224,39 +248,10 @@ def aggregate(jobs: Sequence[TrackingJob], results: Sequence[dict[str, Any]]) ->
     return groups
 
 
-def run_experiment(
-    *,
-    episodes: int = 20,
-    formation_episodes: int = 10,
-    seed: int = 0,
-    workers: int = 1,
-    trajectories: Sequence[str] = TRAJECTORIES,
-    uncertainties: Sequence[float] = UNCERTAINTIES,
-    disturbances: Sequence[float] = DISTURBANCES,
-    low_levels: Sequence[str] = LOW_LEVELS,
-    gains: OuterGains = DEFAULT_GAINS,
-    settings: Settings = Settings(),
-    extras: bool = True,
-    progress: bool = False,
-) -> dict[str, Any]:
+def run_experiment(grid: TrackingGrid, *, workers: int = 1, progress: bool = False) -> dict[str, Any]:
     """Run the grid and return the JSON document (``rows``, extras, ``meta``)."""
-    for name in low_levels:
-        if name not in LOW_LEVELS:
-            raise ValueError(f"unknown low level {name!r}; valid: {', '.join(LOW_LEVELS)}")
-    if episodes < 1 or formation_episodes < 1:
-        raise ValueError("episodes and formation_episodes must be >= 1")
-    jobs = build_jobs(
-        episodes=episodes,
-        formation_episodes=formation_episodes,
-        seed=seed,
-        trajectories=trajectories,
-        uncertainties=uncertainties,
-        disturbances=disturbances,
-        low_levels=low_levels,
-        gains=gains,
-        settings=settings,
-        extras=extras,
-    )
+    jobs = build_jobs(grid)
+    settings, gains, trajectories = grid.settings, grid.gains, grid.trajectories
     source = provenance()
     start = time.perf_counter()
     results = run_jobs(jobs, workers, progress=progress, desc=PROG, worker=run_job, submit_first=is_formation)
@@ -284,9 +279,9 @@ def run_experiment(
             "circle": dataclasses.asdict(REFERENCES["circle"]),
             "figure_eight": dataclasses.asdict(REFERENCES["figure_eight"]),
         },
-        "episodes": episodes,
-        "formation_episodes": formation_episodes,
-        "seed": seed,
+        "episodes": grid.episodes,
+        "formation_episodes": grid.formation_episodes,
+        "seed": grid.seed,
         "workers": workers,
         "n_jobs": len(jobs),
         "wall_s": wall,

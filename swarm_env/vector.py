@@ -444,9 +444,13 @@ class SwarmVectorEnv:
         headings = layout_rng.uniform(-np.pi, np.pi, size=n)
         self._formations[copy] = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
         masses, moments = self._motion.reset_copy(copy, control_rng)
-        self._worlds[copy] = World(
-            cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
-        )
+        world = self._worlds[copy]
+        if world is None:
+            self._worlds[copy] = World(
+                cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
+            )
+        else:
+            world.reset(positions, headings, masses, moments)
         rows = self._rows[copy]
         self._node_of_row[rows] = self._formations[copy].node_of_robot
         self._offsets_m[rows] = self._formations[copy].offsets_m

@@ -18,6 +18,7 @@ solver gives different results.  Same inputs give bitwise-identical trajectories
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pymunk
@@ -70,7 +71,15 @@ class BodyState:
 
 
 class World:
-    """A pymunk space holding the arena, obstacles and N robots."""
+    """A pymunk space holding the arena, obstacles and N robots.
+
+    One ``World`` serves every episode of a copy: :meth:`reset` replaces the robots (new bodies,
+    shapes and drive joints, so no contact cache, joint impulse or cached arbiter survives from
+    the previous episode) while the space, its static arena, its collision handlers and the
+    ``pymunk.batch`` buffers stay.  A discarded space that used collision handlers, and a
+    discarded ``pymunk.batch.Buffer``, are never freed by pymunk: building a world per episode
+    leaked about 3-5 KB per reset.
+    """
 
     def __init__(
         self,
@@ -83,7 +92,7 @@ class World:
         masses_kg: np.ndarray | None = None,
         moments_kgm2: np.ndarray | None = None,
     ) -> None:
-        """``masses_kg`` / ``moments_kgm2`` (N,) give each robot its own true parameters."""
+        """The world with its first episode's robots (see :meth:`reset` for the arguments)."""
         self._robot = robot
         self._physics = physics
         self._dynamics = Dynamics(dynamics)
@@ -100,13 +109,38 @@ class World:
         space.gravity = (0.0, 0.0)
         self.space = space
         self._add_arena(arena)
-        n = self.n_robots
+        self._episode_items: list[Any] = []
+        self._robot_bodies: list[pymunk.Body] = []
+        self._make_buffers()
+        self.reset(positions_m, headings_rad, masses_kg, moments_kgm2)
+        space.on_collision(ROBOT_COLLISION_TYPE, ROBOT_COLLISION_TYPE, begin=self._on_robot_contact)
+        space.on_collision(ROBOT_COLLISION_TYPE, STATIC_COLLISION_TYPE, begin=self._on_static_contact)
+
+    def reset(
+        self,
+        positions_m: np.ndarray,
+        headings_rad: np.ndarray,
+        masses_kg: np.ndarray | None = None,
+        moments_kgm2: np.ndarray | None = None,
+    ) -> None:
+        """Start an episode: N robots at ``positions_m`` (N, 2) with ``headings_rad`` (N,), at
+        rest; ``masses_kg`` / ``moments_kgm2`` (N,) give each robot its own true parameters
+        (default: the nominal ones)."""
+        if positions_m.shape[0] != self.n_robots:
+            raise ValueError(f"World.reset: {positions_m.shape[0]} positions for a world of {self.n_robots} robots")
+        if self._episode_items:
+            self.space.remove(*self._episode_items)
+            # pymunk keeps removed shapes alive until the next space step, for collision callbacks
+            # that might still name them; their "separate" events fired during the removal, so
+            # nothing refers to them any more (reset after reset would otherwise pile them up).
+            self.space._removed_shapes.clear()
+        robot, n = self._robot, self.n_robots
         self._masses_kg = np.full(n, robot.mass_kg) if masses_kg is None else np.asarray(masses_kg, float)
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
         moments = np.full(n, robot.moment_kgm2) if moments_kgm2 is None else np.asarray(moments_kgm2, float)
         self._add_robots(positions_m, headings_rad, moments)
-        space.on_collision(ROBOT_COLLISION_TYPE, ROBOT_COLLISION_TYPE, begin=self._on_robot_contact)
-        space.on_collision(ROBOT_COLLISION_TYPE, STATIC_COLLISION_TYPE, begin=self._on_static_contact)
+        self.robot_contacts[:] = 0
+        self.static_contacts[:] = 0
         self._init_batch()
 
     # -- construction ----------------------------------------------------------------------
@@ -138,8 +172,11 @@ class World:
         self.space.add(*shapes)
 
     def _add_robots(self, positions_m: np.ndarray, headings_rad: np.ndarray, moments_kgm2: np.ndarray) -> None:
+        """Add the episode's robot bodies and shapes (and the kinematic model's control bodies
+        and joints), remembered in ``_episode_items`` for the next reset to remove."""
         robot = self._robot
-        self._robot_bodies: list[pymunk.Body] = []
+        self._robot_bodies = []
+        items: list[Any] = []
         for index in range(self.n_robots):
             body = pymunk.Body(float(self._masses_kg[index]), float(moments_kgm2[index]))
             body.position = (float(positions_m[index, 0]), float(positions_m[index, 1]))
@@ -151,6 +188,7 @@ class World:
             shape.robot_index = index
             self.space.add(body, shape)
             self._robot_bodies.append(body)
+            items += [body, shape]
         if self._dynamics is Dynamics.KINEMATIC:
             for body in self._robot_bodies:
                 control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
@@ -163,10 +201,13 @@ class World:
                 gear.max_bias = 0.0
                 gear.max_force = robot.max_drive_torque_nm
                 self.space.add(control, pivot, gear)
+                items += [control, pivot, gear]
+        self._episode_items = items
 
     def _init_batch(self) -> None:
         """Locate robot and control rows in pymunk's native body order (checked, not assumed)."""
-        ids = pmb.Buffer()
+        ids = self._ids_buffer
+        ids.clear()
         pmb.get_space_bodies(self.space, pmb.BodyFields.BODY_ID, ids)
         native_ids = np.frombuffer(ids.int_buf(), dtype=np.int64)
         row_of_id = {int(body_id): row for row, body_id in enumerate(native_ids)}
@@ -174,18 +215,23 @@ class World:
         controls = [b for b in self.space.bodies if b.body_type == pymunk.Body.KINEMATIC]
         self._robot_rows = _as_slice([row_of_id[b.id] for b in self._robot_bodies])
         self._control_rows = _as_slice([row_of_id[b.id] for b in controls])
-        self._make_buffers()
+        if self._write_values.shape[0] != self._n_bodies:  # the first episode: bind the write buffer once
+            self._write_values = np.zeros((self._n_bodies, 3))
+            self._write_buffer.set_float_buf(self._write_values.reshape(-1))
 
     def _make_buffers(self) -> None:
-        # Persistent arrays bound to pymunk buffers once: each substep fills them in place.
+        # Made once per world (pymunk never frees a discarded Buffer); the write buffer is bound to
+        # a persistent array that each substep fills in place.
         self._buffer = pmb.Buffer()
-        self._write_values = np.zeros((self._n_bodies, 3))
+        self._ids_buffer = pmb.Buffer()
         self._write_buffer = pmb.Buffer()
-        self._write_buffer.set_float_buf(self._write_values.reshape(-1))
+        self._write_values = np.zeros((getattr(self, "_n_bodies", 0), 3))
+        if self._write_values.size:
+            self._write_buffer.set_float_buf(self._write_values.reshape(-1))
 
     def __getstate__(self) -> dict:
         state = self.__dict__.copy()
-        for name in ("_buffer", "_write_buffer"):  # cffi buffers do not pickle; rebuilt on load
+        for name in ("_buffer", "_ids_buffer", "_write_buffer"):  # cffi buffers do not pickle; rebuilt on load
             del state[name]
         return state
 

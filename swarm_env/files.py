@@ -1,0 +1,57 @@
+"""Atomic file writes: a temporary file in the target's folder, then one rename.
+
+A reader (or a later run) sees either the old file or the complete new one, never a half-written
+file, and an interrupt (Ctrl-C, a crash) leaves no temporary file behind.  Every record, model,
+figure, animation and report the package writes goes through here: ``swarm_env`` (soak,
+animations), ``training`` (run folders) and ``experiments`` (JSON, CSV, figures).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+
+__all__ = ["atomic_path", "atomic_write_bytes", "atomic_write_text"]
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """A temporary path beside ``path`` (same suffix, so that writers that go by the suffix,
+    such as imageio, still work) that replaces ``path`` when the block ends without an error.
+
+    On any exception, ``KeyboardInterrupt`` included, the temporary file is removed and
+    ``path`` is left as it was.
+    """
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    handle, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=f".tmp{target.suffix}")
+    os.close(handle)
+    temporary = Path(name)
+    os.chmod(temporary, 0o666 & ~_umask())  # mkstemp makes it private; a written file is not
+    try:
+        yield temporary
+        os.replace(temporary, target)
+    except BaseException:
+        temporary.unlink(missing_ok=True)
+        raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically."""
+    with atomic_path(path) as temporary:
+        temporary.write_bytes(data)
+
+
+def atomic_write_text(path: str | os.PathLike, text: str, encoding: str = "utf-8") -> None:
+    """Write ``text`` to ``path`` atomically."""
+    with atomic_path(path) as temporary:
+        temporary.write_text(text, encoding=encoding)

@@ -1,0 +1,78 @@
+"""Memory across resets, and the soak tool: no leak, no NaN, everything inside its space."""
+
+from __future__ import annotations
+
+import gc
+import math
+
+import numpy as np
+import pytest
+
+import swarm_env
+from swarm_env import soak
+from swarm_env.files import atomic_path, atomic_write_text
+
+pytestmark = pytest.mark.skipif(math.isnan(soak.rss_mb()), reason="needs /proc/self/statm")
+
+
+def _growth_mb(reset_and_step, warm_up: int, measured: int) -> float:
+    for k in range(warm_up):  # allocator pools fill first, then RSS must stay flat
+        reset_and_step(k)
+    gc.collect()
+    before = soak.rss_mb()
+    for k in range(measured):
+        reset_and_step(warm_up + k)
+    gc.collect()
+    return soak.rss_mb() - before
+
+
+def test_resets_of_the_single_env_do_not_leak():
+    env = swarm_env.parallel_env(max_cycles=5)
+    env.reset(seed=0)
+    zero = {a: np.zeros(2) for a in env.possible_agents}
+
+    def reset_and_step(k):
+        env.reset(seed=k)
+        env.step(zero)
+
+    # A world built per reset leaked 3-5 KB per reset (4.5-7.5 MB here); what remains is the
+    # allocator growing its pools in 1 MiB steps, which levels off after about 2,000 resets.
+    assert _growth_mb(reset_and_step, 400, 1500) < 2.5
+
+
+def test_resets_of_the_vector_env_do_not_leak():
+    venv = swarm_env.vector_env(n_envs=4, max_cycles=5)
+    venv.reset(seed=0)
+    zero = np.zeros((4, venv.n_robots, 2))
+
+    def reset_and_step(k):
+        venv.reset(seed=k)
+        venv.step(zero)
+
+    assert _growth_mb(reset_and_step, 150, 400) < 2.5  # 1,600 copy resets (the old worlds: 5-8 MB)
+
+
+def test_soak_reports_valid_values_and_a_flat_memory_curve():
+    report = soak.soak(3_000, n_envs=4, max_cycles=20, report_every=500, quiet=True)
+    assert report["env_steps"] == 3_000 and report["resets"] == 4 * (750 // 20)  # 750 steps per copy
+    assert report["non_finite"] == 0 and report["out_of_space"] == 0
+    assert len(report["samples"]) == 6 and report["samples"][-1]["env_steps"] == 3_000
+
+
+def test_soak_cli_exit_status_and_json(tmp_path):
+    out = tmp_path / "soak.json"
+    assert soak.main(["--steps", "200", "--n-envs", "0", "--max-cycles", "30", "--report-every", "100", "--json", str(out)]) == 0
+    assert '"resets": 6' in out.read_text()
+
+
+def test_atomic_writes_leave_the_old_file_or_the_new_one(tmp_path):
+    target = tmp_path / "out.json"
+    atomic_write_text(target, "old")
+    with pytest.raises(KeyboardInterrupt):
+        with atomic_path(target) as temporary:
+            temporary.write_text("half")
+            raise KeyboardInterrupt
+    assert target.read_text() == "old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out.json"]  # no temporary left
+    atomic_write_text(target, "new")
+    assert target.read_text() == "new" and oct(target.stat().st_mode & 0o777) != "0o600"

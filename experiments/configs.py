@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from swarm_env import SCENARIOS, SwarmConfig, make_config
+from swarm_env.config import robot_count
 
 __all__ = ["build_config"]
 
@@ -26,6 +27,4 @@ def build_config(scenario: str, overrides: Sequence[tuple[str, Any]] = ()) -> Sw
         raise ValueError(f"unknown scenario {scenario!r}; valid names: {', '.join(sorted(SCENARIOS))}")
     merged = dict(overrides)
     n_robots = merged.pop("n_robots", None)
-    if n_robots is not None and (isinstance(n_robots, bool) or not isinstance(n_robots, int) or n_robots < 1):
-        raise ValueError(f"n_robots = {n_robots!r} is invalid: must be an integer >= 1")
-    return make_config(scenario, n_robots=n_robots, **merged)
+    return make_config(scenario, n_robots=None if n_robots is None else robot_count(n_robots), **merged)

@@ -20,12 +20,15 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+import functools
 import json
 import math
 import re
 import typing
 from dataclasses import dataclass, field
 from typing import Any
+
+import numpy as np
 
 # ----------------------------------------------------------------------------------------------
 # Enumerations (never stringly-typed switches)
@@ -98,8 +101,78 @@ class RlsRate(str, enum.Enum):
 # ----------------------------------------------------------------------------------------------
 
 
+MAX_MAGNITUDE = 1.0e6
+"""Largest magnitude of any numeric config field (SI units): larger values are typos, and would
+overflow the physics (a value of 1e300 used to pass into pymunk)."""
+MAX_ROBOTS = 4096
+"""Most robots in one swarm: the sensors keep dense (N, N + 2) link tables, four of them, about
+32 N^2 bytes per copy (0.5 GB at this bound)."""
+_INT_BOUNDS = {
+    "n_robots": MAX_ROBOTS,
+    "n_neighbours": 64,
+    "substeps": 1000,
+    "solver_iterations": 1000,
+    "max_cycles": 10_000_000,
+    "width_px": 8192,
+    "trail_steps": 100_000,
+    "render_fps": 1000,
+}
+"""Upper bounds of the integer fields (others: ``MAX_MAGNITUDE``)."""
+SUBSTEP_TRAVEL_FRACTION = 0.25
+"""Largest move of a robot in one physics substep, as a fraction of the thinnest collider (the
+robot radius, the wall half-thickness, the smallest obstacle half-size).  pymunk has no
+continuous collision detection: a body that moves further than its own size in a substep can
+pass through a wall."""
+
+
+def robot_count(value: Any) -> int:
+    """``value`` as a robot count (an int or numpy integer in 1..``MAX_ROBOTS``), checked before
+    anything is built for it; ValueError naming ``n_robots`` otherwise."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) or not 1 <= value <= MAX_ROBOTS:
+        raise ValueError(
+            f"n_robots = {value!r} is invalid: must be an integer in 1..{MAX_ROBOTS:,} (the sensors' dense link "
+            "tables take about 32 N^2 bytes)"
+        )
+    return int(value)
+
+
 def _fail(owner: str, name: str, value: Any, allowed: str) -> None:
     raise ValueError(f"{owner}.{name} = {value!r} is invalid: {allowed}")
+
+
+@functools.lru_cache(maxsize=None)
+def _scalar_kinds(cls: type) -> tuple[tuple[str, type], ...]:
+    """The fields of ``cls`` annotated plain ``float``, ``int`` or ``bool``, with that type."""
+    hints = typing.get_type_hints(cls)
+    return tuple((f.name, hints[f.name]) for f in dataclasses.fields(cls) if hints[f.name] in (float, int, bool))
+
+
+def _normalise_scalars(obj: Any) -> None:
+    """Check and normalise every plain numeric and boolean field of ``obj`` (run first in each
+    section's ``__post_init__``): booleans must be ``bool`` (numpy's too); integers may be numpy
+    integers and are stored as ``int``, within ``_INT_BOUNDS``; floats may be any real number
+    type and are stored as ``float``, finite and within ``MAX_MAGNITUDE``."""
+    owner = type(obj).__name__
+    for name, kind in _scalar_kinds(type(obj)):
+        value = getattr(obj, name)
+        if kind is bool:
+            if not isinstance(value, (bool, np.bool_)):
+                _fail(owner, name, value, "must be true or false (a bool)")
+            object.__setattr__(obj, name, bool(value))
+        elif kind is int:
+            if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+                _fail(owner, name, value, "must be an integer")
+            bound = _INT_BOUNDS.get(name, int(MAX_MAGNITUDE))
+            if abs(int(value)) > bound:
+                _fail(owner, name, value, f"must be at most {bound:,} in magnitude")
+            object.__setattr__(obj, name, int(value))
+        else:
+            if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+                _fail(owner, name, value, "must be a number")
+            number = float(value)
+            if not math.isfinite(number) or abs(number) > MAX_MAGNITUDE:
+                _fail(owner, name, value, f"must be a finite number with magnitude at most {MAX_MAGNITUDE:g}")
+            object.__setattr__(obj, name, number)
 
 
 def _positive(obj: Any, *names: str) -> None:
@@ -134,6 +207,27 @@ def _is_real(value: Any) -> bool:
     return (
         isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
     )
+
+
+def _sequence(obj: Any, name: str, what: str) -> tuple[Any, ...]:
+    """Field ``name`` of ``obj`` as a tuple; ValueError naming it unless it is a list or tuple."""
+    value = getattr(obj, name)
+    if not isinstance(value, (list, tuple)):
+        _fail(type(obj).__name__, name, value, f"must be a sequence of {what}")
+    return tuple(value)
+
+
+def _section(cls: type, value: Any, owner: str, name: str, index: int) -> Any:
+    """Entry ``index`` of a sequence field: a ``cls`` instance or a dict of its fields."""
+    if isinstance(value, cls):
+        return value
+    if not isinstance(value, dict):
+        _fail(owner, f"{name}[{index}]", value, f"must be a {cls.__name__} or a dict of its fields")
+    known = {f.name for f in dataclasses.fields(cls)}
+    unknown = sorted(set(value) - known)
+    if unknown:
+        _fail(owner, f"{name}[{index}]", value, f"unknown field(s) {unknown}; allowed: {sorted(known)}")
+    return cls(**value)
 
 
 def _coerce_enum(obj: Any, name: str, enum_type: type[enum.Enum]) -> None:
@@ -198,6 +292,7 @@ class RobotConfig:
     """Wheel force per unit of motor command, N (dynamic model)."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _positive(
             self,
             "diameter_m",
@@ -238,6 +333,7 @@ class Obstacle:
     """Rotation of a box, rad (ignored for circles)."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _coerce_enum(self, "kind", ObstacleKind)
         _coerce_point(self, "center_xy_m")
         _coerce_point(self, "size_xy_m")
@@ -262,9 +358,11 @@ class ArenaConfig:
     """Static obstacles inside the arena."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _positive(self, "width_m", "height_m", "wall_thickness_m")
         obstacles = tuple(
-            o if isinstance(o, Obstacle) else Obstacle(**o) for o in self.obstacles
+            _section(Obstacle, o, "ArenaConfig", "obstacles", k)
+            for k, o in enumerate(_sequence(self, "obstacles", "obstacles (Obstacle or dicts of its fields)"))
         )
         object.__setattr__(self, "obstacles", obstacles)
 
@@ -288,6 +386,7 @@ class PhysicsConfig:
     """Iterations of the pymunk constraint solver per substep."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _positive(self, "dt_s", "collision_slop_m")
         _positive_int(self, "substeps", "solver_iterations")
 
@@ -349,6 +448,7 @@ class SensorConfig:
     """Typical wavelength of the spatial bias field, m."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _positive(
             self,
             "comm_range_m",
@@ -399,10 +499,13 @@ class ActivationConfig:
     """Factor on the commands of inactive robots, 1 (0 = hold; paper Fig. 4: small adjustments)."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _coerce_enum(self, "activation", Activation)
         _positive(self, "switch_interval_s")
         _probability(self, "inactive_command_scale")
-        order = tuple(self.activation_order)
+        order = tuple(
+            int(i) if isinstance(i, np.integer) else i for i in _sequence(self, "activation_order", "node indices")
+        )
         if any(isinstance(i, bool) or not isinstance(i, int) or i < 0 for i in order):
             _fail(
                 "ActivationConfig",
@@ -437,6 +540,7 @@ class NodeSpec:
     """Return to the start after the last waypoint and repeat."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _coerce_point(self, "beacon_xy_m")
         _coerce_enum(self, "shape", Shape)
         _positive_int(self, "n_robots")
@@ -471,13 +575,20 @@ class FormationConfig:
     """Smallest gap between robot bodies at the start, m."""
 
     def __post_init__(self) -> None:
-        nodes = tuple(n if isinstance(n, NodeSpec) else NodeSpec(**n) for n in self.nodes)
+        _normalise_scalars(self)
+        nodes = tuple(
+            _section(NodeSpec, n, "FormationConfig", "nodes", k)
+            for k, n in enumerate(_sequence(self, "nodes", "nodes (NodeSpec or dicts of its fields)"))
+        )
         if not nodes:
             _fail("FormationConfig", "nodes", self.nodes, "at least one node is required")
         object.__setattr__(self, "nodes", nodes)
         _coerce_enum(self, "assignment", Assignment)
         _non_negative(self, "spawn_clearance_m")
-        region = tuple(float(v) for v in self.spawn_region_m)
+        try:
+            region = tuple(float(v) for v in _sequence(self, "spawn_region_m", "four numbers"))
+        except (TypeError, ValueError):
+            region = (math.nan,)
         if region and (
             len(region) != 4
             or not all(math.isfinite(v) for v in region)
@@ -525,6 +636,7 @@ class RewardConfig:
     """Reward given to every robot when the episode terminates on success, 1."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _non_negative(
             self,
             "formation_weight",
@@ -549,6 +661,7 @@ class MetricsConfig:
     """Deviation below which the formation counts as settled, m."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _positive(self, "near_miss_m", "near_miss_rearm_m", "convergence_tol_m")
         if self.near_miss_rearm_m < self.near_miss_m:
             _fail(
@@ -569,6 +682,7 @@ class EpisodeConfig:
     """End the episode (termination) once the formation deviation is below the tolerance."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _positive_int(self, "max_cycles")
         if not isinstance(self.terminate_on_success, bool):
             _fail("EpisodeConfig", "terminate_on_success", self.terminate_on_success, "must be a bool")
@@ -620,6 +734,7 @@ class ControlConfig:
     """Upper projection bound of the RLS estimates, fraction of nominal, 1."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _coerce_enum(self, "dynamics", Dynamics)
         _coerce_enum(self, "low_level", LowLevel)
         _coerce_enum(self, "rls_rate", RlsRate)
@@ -670,6 +785,7 @@ class RenderConfig:
     """Frame rate of ``render_mode="human"`` and of written animations, 1/s."""
 
     def __post_init__(self) -> None:
+        _normalise_scalars(self)
         _positive_int(self, "width_px", "trail_steps", "render_fps")
 
 
@@ -736,6 +852,11 @@ class SwarmConfig:
                 order,
                 f"must visit every node index 0..{self.n_nodes - 1} at least once",
             )
+        if self.n_robots > MAX_ROBOTS:
+            _fail("FormationConfig", "nodes", f"<{self.n_nodes} nodes>", f"hold {self.n_robots:,} robots; at most "
+                  f"{MAX_ROBOTS:,} are allowed (the sensors' dense link tables take about 32 N^2 bytes)")
+        _check_inside_arena(self.arena, self.formation)
+        _check_substep_travel(self.robot, self.arena, self.physics)
 
     # -- derived values --------------------------------------------------------------------
 
@@ -820,6 +941,58 @@ class SwarmConfig:
         return cls.from_dict(yaml.safe_load(text))
 
 
+def _check_inside_arena(arena: ArenaConfig, formation: FormationConfig) -> None:
+    """The spawn region, every beacon and every beacon waypoint lie inside the arena."""
+
+    def inside(x: float, y: float) -> bool:
+        return 0.0 <= x <= arena.width_m and 0.0 <= y <= arena.height_m
+
+    size = f"the arena [0, {arena.width_m:g}] x [0, {arena.height_m:g}] m"
+    region = formation.spawn_region_m
+    if region and not (inside(region[0], region[1]) and inside(region[2], region[3])):
+        _fail("FormationConfig", "spawn_region_m", region, f"must lie inside {size}")
+    for k, node in enumerate(formation.nodes):
+        if not inside(*node.beacon_xy_m):
+            _fail(f"FormationConfig.nodes[{k}]", "beacon_xy_m", node.beacon_xy_m, f"must lie inside {size}")
+        for point in node.waypoints_m:
+            if not inside(*point):
+                _fail(f"FormationConfig.nodes[{k}]", "waypoints_m", node.waypoints_m,
+                      f"every waypoint must lie inside {size}; {point} does not")
+
+
+def substep_travel_m(robot: RobotConfig, physics: PhysicsConfig) -> float:
+    """Bound on a robot's move in one physics substep, m: ``v h + a h^2 / 2`` with the speed
+    limit ``v``, the drive's acceleration ``a = max_drive_force_n / mass_kg`` and ``h`` the substep."""
+    h = physics.substep_s
+    acceleration = robot.max_drive_force_n / robot.mass_kg
+    return robot.max_speed_mps * h + 0.5 * acceleration * h * h
+
+
+def _check_substep_travel(robot: RobotConfig, arena: ArenaConfig, physics: PhysicsConfig) -> None:
+    """Reject a time step, speed and force that let a robot move further in one substep than
+    ``SUBSTEP_TRAVEL_FRACTION`` of the thinnest collider (it could tunnel through it)."""
+    sizes = {"robot radius (diameter_m / 2)": robot.radius_m, "wall_thickness_m": arena.wall_thickness_m}
+    for k, obstacle in enumerate(arena.obstacles):
+        half = obstacle.radius_m if obstacle.kind is ObstacleKind.CIRCLE else 0.5 * min(obstacle.size_xy_m)
+        sizes[f"obstacles[{k}] half-size"] = half
+    thinnest, size = min(sizes.items(), key=lambda item: item[1])
+    limit = SUBSTEP_TRAVEL_FRACTION * size
+    travel = substep_travel_m(robot, physics)
+    if travel <= limit:
+        return
+    # the longest substep h with v h + a h^2 / 2 <= limit, and the substeps that give it
+    v, a = robot.max_speed_mps, robot.max_drive_force_n / robot.mass_kg
+    h_max = (math.sqrt(v * v + 2.0 * a * limit) - v) / a
+    needed = math.ceil(physics.dt_s / h_max - 1e-9)
+    raise ValueError(
+        f"PhysicsConfig.substeps = {physics.substeps} is invalid with dt_s = {physics.dt_s:g} s, "
+        f"max_speed_mps = {v:g} and max_drive_force_n / mass_kg = {a:g} m/s^2: a robot may move "
+        f"{1e3 * travel:.1f} mm per substep, more than {SUBSTEP_TRAVEL_FRACTION:g} x the {thinnest} "
+        f"({1e3 * limit:.1f} mm), and could pass through it; use substeps >= {needed}, "
+        "a shorter dt_s, or a lower speed or force"
+    )
+
+
 def _field_owners() -> dict[str, str]:
     """Map every leaf field name to the section that owns it (names are unique)."""
     owners: dict[str, str] = {}
@@ -897,9 +1070,11 @@ def _convert(hint: Any, value: Any, where: str) -> Any:
     if dataclasses.is_dataclass(hint):
         return value if isinstance(value, hint) else _from_dict(hint, value, where)
     if origin is tuple:
+        if not isinstance(value, (list, tuple)):
+            raise ValueError(f"{where} = {value!r} is invalid: expected a list")
         args = typing.get_args(hint)
         item_hint = args[0] if args else Any
-        return tuple(_convert(item_hint, v, where) for v in value)
+        return tuple(_convert(item_hint, v, f"{where}[{k}]") for k, v in enumerate(value))
     return value
 
 

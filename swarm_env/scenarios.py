@@ -20,6 +20,7 @@ import math
 from collections.abc import Callable
 
 from .config import (
+    robot_count,
     ArenaConfig,
     Assignment,
     FormationConfig,
@@ -123,16 +124,16 @@ def scenario_config(name: str = DEFAULT_SCENARIO, n_robots: int | None = None) -
     """The preset ``name``, scaled to ``n_robots`` if given."""
     if name not in SCENARIOS:
         raise ValueError(f"unknown scenario {name!r}; valid names: {', '.join(sorted(SCENARIOS))}")
+    count = None if n_robots is None else robot_count(n_robots)
     config = SCENARIOS[name]()
-    if n_robots is None or n_robots == config.n_robots:
+    if count is None or count == config.n_robots:
         return config
-    if isinstance(n_robots, bool) or not isinstance(n_robots, int) or n_robots < 1:
-        raise ValueError(f"n_robots = {n_robots!r} is invalid: must be an integer >= 1")
-    return scale(config, n_robots)
+    return scale(config, count)
 
 
 def scale(config: SwarmConfig, n_robots: int) -> SwarmConfig:
     """Scale a configuration's formation to ``n_robots`` robots (see module docstring)."""
+    n_robots = robot_count(n_robots)
     nodes = config.formation.nodes
     if n_robots <= config.n_robots:
         counts = _deal(n_robots, [n.n_robots for n in nodes])

@@ -160,7 +160,7 @@ def test_rls_stays_put_and_covariance_bounded_without_excitation() -> None:
     speed = np.full((4, 2), 0.5)  # half the speed limit, per unit
     phi = np.stack([np.zeros((4, 2)), speed], axis=-1)
     y = true[..., 1] * speed  # consistent data: y = b v
-    unclamped = dataclasses.replace(control, rls_max_cov_trace=1e300)
+    unclamped = dataclasses.replace(control, rls_max_cov_trace=1e6)  # the largest a config allows
     free = _rls_for(unclamped, 4)
     free.theta, free.cov = theta0.copy(), cov0.copy()
     for _ in range(8000):  # 200 s
@@ -168,7 +168,7 @@ def test_rls_stays_put_and_covariance_bounded_without_excitation() -> None:
         free.update(phi, y)
     trace = np.trace(rls.cov, axis1=-2, axis2=-1)
     assert trace.max() <= control.rls_max_cov_trace * (1 + 1e-12)
-    assert np.trace(free.cov, axis1=-2, axis2=-1).min() > 1e6  # what the clamp prevents
+    assert np.trace(free.cov, axis1=-2, axis2=-1).min() > 1e5  # what the clamp (10) prevents
     np.testing.assert_allclose(rls.theta, true, rtol=5e-3)  # estimates did not drift
     assert np.all(np.linalg.eigvalsh(rls.cov) > 0)  # still positive definite
 

@@ -474,7 +474,7 @@ def test_hyperparams_merge_and_reject_unknown_keys(tmp_path):
         hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "one_node_4", [("residual.gate_clearance_m", 0.2)])
     bad = tmp_path / "bad.yml"
     bad.write_text("default:\n  ppo: {learning_rate: 'lambda f: f', clip_range: 0.2}\n  policy: {activation_fn: tanh}\n")
-    with pytest.raises(ValueError, match="plain number"):
+    with pytest.raises(ValueError, match=r"ppo.learning_rate = .* is invalid: must be a number in \(0, 1\]"):
         hyperparameters.load_hyperparams(bad, "one_node_4")
 
 

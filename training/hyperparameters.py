@@ -8,6 +8,8 @@ activation function) are resolved with :func:`activations` by the trainer.
 from __future__ import annotations
 
 import copy
+import math
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -15,7 +17,15 @@ import yaml
 
 from .residual import ParkedGate
 
-__all__ = ["ACTIVATION_NAMES", "HYPERPARAMS_FILE", "activations", "deep_merge", "load_hyperparams", "residual_gate"]
+__all__ = [
+    "ACTIVATION_NAMES",
+    "HYPERPARAMS_FILE",
+    "activations",
+    "check_hyperparams",
+    "deep_merge",
+    "load_hyperparams",
+    "residual_gate",
+]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "ppo.yml"
 """The packaged hyperparameter table."""
@@ -59,14 +69,93 @@ def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str,
         if leaf not in node:
             raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
         node[leaf] = value
-    activation = hp["policy"].get("activation_fn", "tanh")
-    if activation not in ACTIVATION_NAMES:
-        raise ValueError(f"policy.activation_fn = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
-    residual_gate(hp.get("residual") or {})  # validated here, before any training
-    for key in ("learning_rate", "clip_range"):
-        if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
-            raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
+    check_hyperparams(hp)
     return hp
+
+
+def _number(low: float, high: float, *, low_open: bool = False, integer: bool = False) -> Callable[[Any], bool]:
+    def ok(value: Any) -> bool:
+        if isinstance(value, bool) or not isinstance(value, int if integer else (int, float)):
+            return False
+        return math.isfinite(value) and (low < value if low_open else low <= value) and value <= high
+
+    return ok
+
+
+def _flag(value: Any) -> bool:
+    return isinstance(value, bool)
+
+
+_LAYER_SIZES = "a list of layer widths (integers 1..4096)"
+
+
+def _layers(value: Any) -> bool:
+    return isinstance(value, list) and all(_number(1, 4096, integer=True)(v) for v in value)
+
+
+def _net_arch(value: Any) -> bool:
+    return _layers(value) or (isinstance(value, dict) and set(value) <= {"pi", "vf"} and all(map(_layers, value.values())))
+
+
+_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "n_copies": (_number(1, 4096, integer=True), "an integer in 1..4096"),
+    "reference": (lambda v: isinstance(v, str) and bool(v), "a controller name (baselines.REGISTRY)"),
+    "ppo.n_steps": (_number(1, 1_000_000, integer=True), "an integer >= 1"),
+    "ppo.batch_size": (_number(1, 10_000_000, integer=True), "an integer >= 1"),
+    "ppo.n_epochs": (_number(1, 1000, integer=True), "an integer in 1..1000"),
+    "ppo.learning_rate": (_number(0.0, 1.0, low_open=True), "a number in (0, 1]"),
+    "ppo.gamma": (_number(0.0, 1.0, low_open=True), "a discount in (0, 1]"),
+    "ppo.gae_lambda": (_number(0.0, 1.0), "a number in [0, 1]"),
+    "ppo.clip_range": (_number(0.0, 10.0, low_open=True), "a number > 0"),
+    "ppo.ent_coef": (_number(0.0, 1e3), "a number >= 0"),
+    "ppo.vf_coef": (_number(0.0, 1e3), "a number >= 0"),
+    "ppo.max_grad_norm": (_number(0.0, 1e6, low_open=True), "a number > 0"),
+    "policy.net_arch": (_net_arch, f"{_LAYER_SIZES}, or a dict with pi and vf as such lists"),
+    "policy.activation_fn": (lambda v: v in ACTIVATION_NAMES, f"one of {', '.join(ACTIVATION_NAMES)}"),
+    "policy.log_std_init": (_number(-20.0, 5.0), "a number in [-20, 5]"),
+    "policy.ortho_init": (_flag, "true or false"),
+    "normalize.norm_obs": (_flag, "true or false"),
+    "normalize.norm_reward": (_flag, "true or false"),
+    "normalize.clip_obs": (_number(0.0, 1e6, low_open=True), "a number > 0"),
+    "residual.scale": (_number(0.0, 2.0, low_open=True), "a number in (0, 2] (action units)"),
+    "residual.log_std_init": (_number(-20.0, 5.0), "a number in [-20, 5]"),
+    "residual.zero_init": (_flag, "true or false"),
+    "bc.episodes_per_copy": (_number(1, 10_000, integer=True), "an integer >= 1"),
+    "bc.batch_size": (_number(1, 10_000_000, integer=True), "an integer >= 1"),
+    "bc.learning_rate": (_number(0.0, 1.0, low_open=True), "a number in (0, 1]"),
+    "bc.value_weight": (_number(0.0, 1e3), "a number >= 0"),
+    "bc.log_std_init": (_number(-20.0, 5.0), "a number in [-20, 5]"),
+    "eval.freq_timesteps": (_number(1, 10**12, integer=True), "an integer >= 1"),
+    "eval.episodes": (_number(1, 100_000, integer=True), "an integer >= 1"),
+    "eval.seed": (_number(0, 2**63 - 1, integer=True), "an integer >= 0"),
+    "eval.budget_from": (lambda v: v is None or (isinstance(v, str) and bool(v)), "null or a controller name"),
+}
+"""What each hyperparameter may be (checked where present; the residual gate has its own check)."""
+
+
+def _text_number_hint(value: Any) -> str:
+    """A hint for numbers that YAML read as text (``3e-4``: YAML 1.1 needs ``3.0e-4``)."""
+    if isinstance(value, str):
+        try:
+            float(value)
+        except ValueError:
+            return ""
+        return f" (YAML read {value!r} as text: write it with a decimal point, e.g. {float(value)!r})"
+    return ""
+
+
+def check_hyperparams(hp: dict[str, Any]) -> None:
+    """ValueError naming the first hyperparameter whose value is not allowed (see ``_RULES``)."""
+    for dotted, (ok, allowed) in _RULES.items():
+        section, _, leaf = dotted.rpartition(".")
+        node = hp.get(section) if section else hp
+        if section == "normalize" and node is None:  # normalize: null switches VecNormalize off
+            continue
+        if not isinstance(node, dict):
+            raise ValueError(f"{section}: must be a mapping of its hyperparameters, got {node!r}")
+        if leaf in node and not ok(node[leaf]):
+            raise ValueError(f"{dotted} = {node[leaf]!r} is invalid: must be {allowed}{_text_number_hint(node[leaf])}")
+    residual_gate(hp.get("residual") or {})
 
 
 def residual_gate(residual: dict[str, Any]) -> ParkedGate | None:

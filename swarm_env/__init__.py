@@ -22,7 +22,8 @@ from __future__ import annotations
 from typing import Any
 
 import pettingzoo
-from pettingzoo.utils.conversions import parallel_to_aec
+from pettingzoo.utils.conversions import parallel_to_aec_wrapper
+from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
 from .config import SwarmConfig
 from .env import ENV_NAME, SwarmEnv
@@ -92,6 +93,18 @@ def vector_env(
     return SwarmVectorEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs)
 
 
+class _CheckedAEC(parallel_to_aec_wrapper):
+    """PettingZoo's ``parallel_to_aec`` that checks each action when it is given: a bad one is
+    refused at once (ValueError naming the agent), nothing is stored, and the env stays usable
+    (the plain conversion took it and failed only when the cycle's last agent stepped)."""
+
+    def step(self, action: Any) -> None:
+        agent = self.agent_selection
+        if not (self.terminations.get(agent) or self.truncations.get(agent)):
+            self.env.check_action(agent, action)  # None, the dead agents' action, included
+        super().step(action)
+
+
 def env(
     scenario: str = DEFAULT_SCENARIO,
     *,
@@ -100,10 +113,10 @@ def env(
     config: SwarmConfig | None = None,
     **overrides: Any,
 ) -> pettingzoo.AECEnv:
-    """The AEC form of :func:`parallel_env` (via ``parallel_to_aec``)."""
-    return parallel_to_aec(
-        parallel_env(scenario, n_robots=n_robots, render_mode=render_mode, config=config, **overrides)
-    )
+    """The AEC form of :func:`parallel_env` (PettingZoo's ``parallel_to_aec``, with each action
+    checked when it is given)."""
+    par = parallel_env(scenario, n_robots=n_robots, render_mode=render_mode, config=config, **overrides)
+    return OrderEnforcingWrapper(_CheckedAEC(par))  # as parallel_to_aec wraps its conversion
 
 
 if hasattr(pettingzoo, "register"):  # the registry arrived in PettingZoo 1.28

@@ -290,6 +290,17 @@ class SwarmEnv(ParallelEnv):
     def _observation_dict(self) -> dict[str, np.ndarray]:
         return dict(zip(self.possible_agents, self._engine.observations[0]))
 
+    def check_action(self, agent: str, action: Any) -> None:
+        """ValueError naming ``agent`` unless ``action`` is a finite (2,) action (state unchanged)."""
+        try:
+            array = np.asarray(action, dtype=np.float64)
+        except (ValueError, TypeError):
+            raise ValueError(f"the action of {agent} must be a numeric array of shape (2,), got {action!r:.80}") from None
+        if array.shape != (2,):
+            raise ValueError(f"the action of {agent} must have shape (2,), got shape {array.shape}")
+        if not np.all(np.isfinite(array)):
+            raise ValueError(f"the action of {agent} must be finite, got {array.tolist()}")
+
     def _validate_actions(self, actions: dict[str, Any]) -> np.ndarray:
         """(N, 2) float64 actions in agent order, or ValueError naming the offending agents."""
         if not isinstance(actions, dict):

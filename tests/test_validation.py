@@ -142,3 +142,20 @@ def test_the_packaged_hyperparameters_pass_their_own_checks():
 
     for scenario in SCENARIOS:
         load_hyperparams(HYPERPARAMS_FILE, scenario)
+
+
+# None is the dead agents' action: a live agent may not give it either
+@pytest.mark.parametrize("bad", [np.array([np.nan, 0.0]), np.array([0.0, np.inf]), np.zeros(3), "fast", None])
+def test_the_aec_form_refuses_a_bad_action_when_given_and_stays_usable(bad):
+    env = swarm_env.env(max_cycles=3)
+    env.reset(seed=0)
+    env.step(np.zeros(2))  # robot_0 acts; robot_1 is next
+    with pytest.raises(ValueError, match="the action of robot_1"):
+        env.step(bad)
+    assert env.agent_selection == "robot_1"  # nothing stored, nobody skipped
+    steps = 0
+    for agent in env.agent_iter():
+        _, _, terminated, truncated, _ = env.last()
+        env.step(None if terminated or truncated else np.zeros(2))
+        steps += 1
+    assert steps == 3 * 10 - 1 + 10  # the rest of the 3 cycles, then each agent's final step

@@ -59,12 +59,22 @@ from typing import Any
 from swarm_env import SCENARIOS
 from swarm_env.config import ASSIGNMENT_KEY, parse_assignment
 from swarm_env.episodes import EpisodeResult
+from swarm_env.files import atomic_path
 from swarm_env.metrics import EpisodeSummary
 
 from .configs import build_config
 from .jobs import run_jobs, split_jobs
-from .outputs import check_run_args, check_writable_dir, check_writable_file, provenance, to_json_text
-from .policies import policy_spec_error, run_episode
+from .outputs import (
+    check_run_args,
+    check_writable_dir,
+    check_writable_file,
+    clear_outputs,
+    interruptible,
+    provenance,
+    to_json_text,
+    write_output,
+)
+from .policies import policy_load_error, policy_spec_error, run_episode
 from .stats import censored_convergence, estimate, finite_or_none, restricted_median, stat
 
 __all__ = [
@@ -241,8 +251,8 @@ _CSV_FIELDS = ["policy", "episode", "seed", "steps", "duration_s", *[f.name for 
 
 
 def write_csv(path: str | Path, results: dict[str, list[EpisodeResult]]) -> None:
-    """One row per policy x episode: the episode's :class:`EpisodeSummary` fields."""
-    with open(path, "w", newline="") as handle:
+    """One row per policy x episode: the episode's :class:`EpisodeSummary` fields (atomically)."""
+    with atomic_path(path) as temporary, open(temporary, "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(_CSV_FIELDS)
         for label, episodes in results.items():
@@ -286,6 +296,7 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+@interruptible(PROG)
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``swarm-eval``; returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -318,9 +329,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         if problem:
             parser.error(problem)
         try:
-            build_config(args.scenario, [*overrides, *entry.overrides])
+            config = build_config(args.scenario, [*overrides, *entry.overrides])
         except ValueError as exc:
             parser.error(f"policy {entry.label!r}: {exc}")
+        problem = policy_load_error(entry.policy, config)  # model files, statistics, run folder, layout
+        if problem:
+            parser.error(problem)
     try:
         if args.json:
             check_writable_file(args.json)
@@ -332,6 +346,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             check_writable_dir(args.plots)
     except ValueError as exc:
         parser.error(str(exc))
+    clear_outputs(args.json, args.csv, args.gif)
 
     # -- run -----------------------------------------------------------------------------------
     started = provenance()
@@ -361,7 +376,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 for e in entries
             },
         }
-        args.json.write_text(to_json_text(payload))
+        write_output(args.json, to_json_text(payload))
         print(f"wrote {args.json}")
     if args.csv:
         write_csv(args.csv, results)

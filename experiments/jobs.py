@@ -13,6 +13,7 @@ Not here: what an episode is (:mod:`swarm_env.episodes`) or how a policy spec be
 
 from __future__ import annotations
 
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
@@ -59,8 +60,23 @@ def run_job(job: Job) -> list[Any]:
 
 def _executor(workers: int) -> Executor:
     """The pool that runs jobs in parallel: processes started with ``spawn``, so that no state is
-    inherited from the parent and a worker computes what a serial run would."""
-    return ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"))
+    inherited from the parent and a worker computes what a serial run would.  The workers ignore
+    Ctrl-C (it reaches the whole process group): the parent stops them (:func:`_stop_workers`)
+    instead of each printing a traceback."""
+    return ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"), initializer=_ignore_interrupts)
+
+
+def _ignore_interrupts() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _stop_workers(pool: ProcessPoolExecutor) -> None:
+    """Cancel what has not started and end the running workers now (Python before 3.14 has no
+    public call for the second; ``shutdown`` alone would wait for the running jobs)."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())  # shutdown() forgets them
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        process.terminate()
 
 
 def run_jobs(
@@ -93,7 +109,8 @@ def run_jobs(
                 results[i] = worker(job)
                 bar.update(sizes[i])
         else:
-            with _executor(min(workers, len(jobs))) as pool:
+            pool = _executor(min(workers, len(jobs)))
+            try:
                 order = range(len(jobs))
                 if submit_first is not None:
                     order = sorted(order, key=lambda i: not submit_first(jobs[i]))
@@ -101,6 +118,10 @@ def run_jobs(
                 for future in as_completed(futures):
                     results[futures[future]] = future.result()
                     bar.update(sizes[futures[future]])
+            except BaseException:  # Ctrl-C or a failed job: no worker outlives the call
+                _stop_workers(pool)
+                raise
+            pool.shutdown(wait=True)
     finally:
         bar.close()
     return results

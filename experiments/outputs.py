@@ -2,9 +2,12 @@
 
 An experiment checks every output path and run argument before its first episode
 (:func:`check_writable_file`, :func:`check_writable_dir`, :func:`check_run_args`), so that a
-typo costs seconds, not the run; writes strict JSON (:func:`to_json_text`: nan and inf become
-null); and records which code produced the numbers (:func:`provenance`,
-:func:`sources_changed_since`).
+typo costs seconds, not the run; clears the outputs it will write (:func:`clear_outputs`), so
+that an interrupted run leaves no older result that looks current; writes each output atomically
+(:func:`write_output`; figures as one set, :class:`swarm_env.files.AtomicGroup`); writes strict
+JSON (:func:`to_json_text`: nan and inf become null); records which code produced the numbers
+(:func:`provenance`, :func:`sources_changed_since`); and ends on Ctrl-C with one line and exit
+status 130 (:func:`interruptible`).
 
 Not here: the numbers themselves (:mod:`experiments.stats`) or any CLI's own layout.
 """
@@ -12,6 +15,7 @@ Not here: the numbers themselves (:mod:`experiments.stats`) or any CLI's own lay
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import importlib.util
 import json
@@ -20,14 +24,19 @@ import os
 import subprocess
 import sys
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from swarm_env.files import atomic_write_text
+
 __all__ = [
     "check_run_args",
+    "clear_outputs",
+    "interruptible",
+    "write_output",
     "check_writable_dir",
     "check_writable_file",
     "provenance",
@@ -37,6 +46,42 @@ __all__ = [
 
 SOURCE_PACKAGES = ("swarm_env", "baselines", "training", "experiments")
 """The packages whose source files :func:`provenance` hashes."""
+
+
+# ----------------------------------------------------------------------------------------------
+# Running a CLI: Ctrl-C, outputs
+# ----------------------------------------------------------------------------------------------
+
+
+def interruptible(prog: str) -> Callable[[Callable[..., int]], Callable[..., int]]:
+    """Decorate a CLI's ``main``: Ctrl-C prints one line and returns 130 (no traceback; the
+    outputs were cleared at the start and are written atomically, so none is left half-done)."""
+
+    def decorate(main: Callable[..., int]) -> Callable[..., int]:
+        @functools.wraps(main)
+        def wrapped(*args: Any, **kwargs: Any) -> int:
+            try:
+                return main(*args, **kwargs)
+            except KeyboardInterrupt:
+                print(f"{prog}: interrupted; outputs not written", file=sys.stderr, flush=True)
+                return 130
+
+        return wrapped
+
+    return decorate
+
+
+def clear_outputs(*paths: str | Path | None) -> None:
+    """Remove the files a run is about to write (None entries are skipped): after an interrupted
+    or failed run no older output remains that could be taken for this run's."""
+    for path in paths:
+        if path is not None and Path(path).is_file():
+            Path(path).unlink()
+
+
+def write_output(path: str | Path, text: str) -> None:
+    """Write an output file atomically."""
+    atomic_write_text(path, text)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -116,8 +161,9 @@ def _clean(value: Any) -> Any:
 
 
 def provenance() -> dict[str, Any]:
-    """Which code produced a result: git commit (if any) and sha256 prefixes of every source file
-    of :data:`SOURCE_PACKAGES` (subpackages included, keyed by their path from the package).
+    """Which code produced a result: git commit (if any), the versions of the libraries the
+    numbers depend on, and sha256 prefixes of every source file of :data:`SOURCE_PACKAGES`
+    (subpackages included, keyed by their path from the package).
 
     The file hashes identify the code even when it is not committed yet; compare them to see
     whether a controller changed after a run.
@@ -134,7 +180,10 @@ def provenance() -> dict[str, Any]:
         commit = out.stdout.strip() or None
     except (OSError, subprocess.SubprocessError):
         pass
-    return {"git_commit": commit, "python": sys.version.split()[0], "source_sha256_16": files}
+    from training.run_folder import software_versions
+
+    return {"git_commit": commit, "python": sys.version.split()[0], "software": software_versions(),
+            "source_sha256_16": files}
 
 
 def sources_changed_since(started: dict[str, Any]) -> list[str]:

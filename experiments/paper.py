@@ -54,6 +54,7 @@ import numpy as np
 
 from swarm_env import SwarmConfig
 from swarm_env.episodes import EpisodeResult
+from swarm_env.files import AtomicGroup
 from swarm_env.metrics import EpisodeSummary
 
 from .configs import build_config
@@ -62,11 +63,14 @@ from .outputs import (
     check_run_args,
     check_writable_dir,
     check_writable_file,
+    clear_outputs,
+    interruptible,
     provenance,
     sources_changed_since,
     to_json_text,
+    write_output,
 )
-from .policies import policy_spec_error, run_episodes
+from .policies import policy_load_error, run_episodes
 from .stats import censored_convergence, estimate, finite_or_none, paired_difference, restricted_median, stat
 
 __all__ = ["CLAIM_KEYS", "PAPER", "main", "run_paper"]
@@ -579,48 +583,49 @@ def write_plots(data: dict[str, dict[str, list[Digest]]], directory: Path) -> li
 
     directory.mkdir(parents=True, exist_ok=True)
     written = []
-    fig = Figure(figsize=(11, 7), layout="constrained")
-    axes = fig.subplots(2, 2, sharex=True)
-    for col, mode in enumerate(("alternating", "simultaneous")):
-        series = {}
-        for role in ("proposed", "behavior_based", "leader_follower"):
-            digests = data["method_comparison"][f"{role}_{mode}"]
-            length = min(len(d.deviation_t) for d in digests)
-            dt = digests[0].duration_s / (len(digests[0].deviation_t) - 1)
-            series[role] = (np.arange(length) * dt, np.stack([d.deviation_t[:length] for d in digests]))
-        band_panels(axes[0, col], axes[1, col], series, 0.2)
-        axes[0, col].set_title(f"four_nodes_10, {mode} activation", fontsize=10)
-        axes[1, col].axhline(0.05, color="0.3", linestyle=":", linewidth=1, label="tolerance 0.05 m")
-        axes[1, col].set_xlabel("time (s)")
-    axes[0, 0].set_ylabel("deviation, own slot (m)")
-    axes[1, 0].set_ylabel("zoom (m)")
-    axes[0, 0].legend(fontsize=8)
-    fig.suptitle("formation accuracy over time (paper Fig. 9): mean and 95 % CI over seeds", fontsize=10)
-    path = directory / "method_comparison.png"
-    fig.savefig(path, dpi=120)
-    written.append(path)
+    with AtomicGroup() as group:  # both figures or neither
+        fig = Figure(figsize=(11, 7), layout="constrained")
+        axes = fig.subplots(2, 2, sharex=True)
+        for col, mode in enumerate(("alternating", "simultaneous")):
+            series = {}
+            for role in ("proposed", "behavior_based", "leader_follower"):
+                digests = data["method_comparison"][f"{role}_{mode}"]
+                length = min(len(d.deviation_t) for d in digests)
+                dt = digests[0].duration_s / (len(digests[0].deviation_t) - 1)
+                series[role] = (np.arange(length) * dt, np.stack([d.deviation_t[:length] for d in digests]))
+            band_panels(axes[0, col], axes[1, col], series, 0.2)
+            axes[0, col].set_title(f"four_nodes_10, {mode} activation", fontsize=10)
+            axes[1, col].axhline(0.05, color="0.3", linestyle=":", linewidth=1, label="tolerance 0.05 m")
+            axes[1, col].set_xlabel("time (s)")
+        axes[0, 0].set_ylabel("deviation, own slot (m)")
+        axes[1, 0].set_ylabel("zoom (m)")
+        axes[0, 0].legend(fontsize=8)
+        fig.suptitle("formation accuracy over time (paper Fig. 9): mean and 95 % CI over seeds", fontsize=10)
+        path = directory / "method_comparison.png"
+        fig.savefig(group.stage(path), dpi=120)
+        written.append(path)
 
-    fig = Figure(figsize=(6, 4.2), layout="constrained")
-    ax = fig.subplots()
-    scaling = data["scaling"]
-    sizes = sorted({d[0].n_robots for name, d in scaling.items() if name.startswith("n")})
-    for c, mode in enumerate(("alternating", "simultaneous")):
-        restricted = [np.mean(_restricted_times(scaling[f"n{n}_{mode}"])) for n in sizes]
-        success = [np.mean([d.summary.converged for d in scaling[f"n{n}_{mode}"]]) for n in sizes]
-        ax.plot(sizes, restricted, marker="o", color=f"C{c}", label=f"{mode}, restricted mean")
-        for n, r, s in zip(sizes, restricted, success):
-            ax.annotate(f"{100 * s:.0f} %", (n, r), textcoords="offset points", xytext=(4, 4), fontsize=7, color=f"C{c}")
-    ax.plot([4, 10], [5.2, 12.3], marker="s", color="k", linestyle="--", label="paper (alternating)")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("robots")
-    ax.set_ylabel("convergence time (s)")
-    ax.set_title("convergence time vs swarm size (labels: converged share)", fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    path = directory / "scaling.png"
-    fig.savefig(path, dpi=120)
-    written.append(path)
+        fig = Figure(figsize=(6, 4.2), layout="constrained")
+        ax = fig.subplots()
+        scaling = data["scaling"]
+        sizes = sorted({d[0].n_robots for name, d in scaling.items() if name.startswith("n")})
+        for c, mode in enumerate(("alternating", "simultaneous")):
+            restricted = [np.mean(_restricted_times(scaling[f"n{n}_{mode}"])) for n in sizes]
+            success = [np.mean([d.summary.converged for d in scaling[f"n{n}_{mode}"]]) for n in sizes]
+            ax.plot(sizes, restricted, marker="o", color=f"C{c}", label=f"{mode}, restricted mean")
+            for n, r, s in zip(sizes, restricted, success):
+                ax.annotate(f"{100 * s:.0f} %", (n, r), textcoords="offset points", xytext=(4, 4), fontsize=7, color=f"C{c}")
+        ax.plot([4, 10], [5.2, 12.3], marker="s", color="k", linestyle="--", label="paper (alternating)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("robots")
+        ax.set_ylabel("convergence time (s)")
+        ax.set_title("convergence time vs swarm size (labels: converged share)", fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        path = directory / "scaling.png"
+        fig.savefig(group.stage(path), dpi=120)
+        written.append(path)
     return written
 
 
@@ -648,13 +653,14 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+@interruptible("swarm-eval paper")
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = _parser()
     args = parser.parse_args(argv)
     check_run_args(parser, args)
     for spec in (args.proposed, args.behavior, args.leader):
-        problem = policy_spec_error(spec)
+        problem = policy_load_error(spec, build_config("four_nodes_10"))
         if problem:
             parser.error(problem)
     try:
@@ -665,6 +671,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             check_writable_dir(args.plots)
     except ValueError as exc:
         parser.error(str(exc))
+    clear_outputs(args.json, args.markdown)
 
     started = provenance()
     claims, data = run_paper(
@@ -685,10 +692,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     if changed:
         payload["sources_changed_during_run"] = changed
         print(f"warning: source files changed during the run: {', '.join(changed)}", file=sys.stderr)
-    args.json.write_text(to_json_text(payload))
+    write_output(args.json, to_json_text(payload))
     print(f"wrote {args.json}")
     if args.markdown:
-        args.markdown.write_text(format_markdown(rows))
+        write_output(args.markdown, format_markdown(rows))
         print(f"wrote {args.markdown}")
     if args.plots:
         for path in write_plots(data, args.plots):

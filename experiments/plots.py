@@ -34,6 +34,7 @@ from matplotlib.patches import Circle
 
 from swarm_env import metrics
 from swarm_env.episodes import EpisodeResult
+from swarm_env.files import AtomicGroup
 from swarm_env.render import node_colour
 
 from .stats import mean_ci95_band
@@ -272,18 +273,26 @@ def commands_plot(r: EpisodeResult, path: str | Path, label: str = "", n_robots:
 
 
 def make_all(results: dict[str, list[EpisodeResult]], directory: str | Path) -> list[Path]:
-    """Write the full set of figures (see the module docstring); returns the paths written."""
+    """Write the full set of figures (see the module docstring) as one set: all of them or, if
+    drawing fails or is interrupted, none (:class:`swarm_env.files.AtomicGroup`); returns the
+    paths written."""
     out = Path(directory)
-    out.mkdir(parents=True, exist_ok=True)
-    written = [deviation_plot(results, out / "deviation.png"), inter_node_plot(results, out / "inter_node_distance.png")]
+    targets = [out / "deviation.png", out / "inter_node_distance.png"]
     used: set[str] = set()
+    per_policy = []
     for label, episodes in results.items():
         name = slug(label)
         while name in used:
             name += "_"
         used.add(name)
-        r = episodes[0]
-        written.append(positions_plot(r, out / f"positions_{name}.png", label))
-        written.append(trajectories_plot(r, out / f"trajectories_{name}.png", label))
-        written.append(commands_plot(r, out / f"commands_{name}.png", label))
-    return written
+        per_policy.append((label, episodes[0], name))
+    with AtomicGroup() as group:
+        deviation_plot(results, group.stage(targets[0]))
+        inter_node_plot(results, group.stage(targets[1]))
+        for label, episode, name in per_policy:
+            for kind, draw in (("positions", positions_plot), ("trajectories", trajectories_plot),
+                               ("commands", commands_plot)):
+                target = out / f"{kind}_{name}.png"
+                draw(episode, group.stage(target), label)
+                targets.append(target)
+    return targets

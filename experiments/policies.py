@@ -40,6 +40,7 @@ __all__ = [
     "loader_prefixes",
     "make_policy",
     "policy_forms",
+    "policy_load_error",
     "policy_loader",
     "policy_spec_error",
     "register_loader",
@@ -139,6 +140,23 @@ def policy_spec_error(spec: str) -> str | None:
         validate_policy_spec(spec)
     except (ValueError, FileNotFoundError) as exc:
         return str(exc) if "valid" in str(exc) else f"{exc}; valid policies: {policy_forms()}"
+    return None
+
+
+def policy_load_error(spec: str, config: SwarmConfig) -> str | None:
+    """Why the policy ``spec`` cannot be built for ``config`` (a missing, empty, truncated or
+    foreign model file, broken statistics, a run folder whose files disagree, a layout the model
+    was not trained on), in one line; None if it can.  The CLIs call it before any episode runs."""
+    problem = policy_spec_error(spec)
+    if problem or spec in _registry():
+        return problem
+    env = SwarmEnv(config)
+    try:
+        make_policy(spec, env)
+    except (ValueError, OSError) as exc:
+        return f"policy {spec!r}: {str(exc).splitlines()[0]}"
+    finally:
+        env.close()
     return None
 
 

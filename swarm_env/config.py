@@ -175,11 +175,16 @@ def _normalise_scalars(obj: Any) -> None:
             object.__setattr__(obj, name, number)
 
 
+MIN_POSITIVE = 1.0e-9
+"""Smallest value of a field that must be positive: below it, products such as a robot's moment
+of inertia (0.5 m r^2) underflow to zero."""
+
+
 def _positive(obj: Any, *names: str) -> None:
     for name in names:
         value = getattr(obj, name)
-        if not _is_real(value) or not value > 0:
-            _fail(type(obj).__name__, name, value, "must be a finite number > 0")
+        if not _is_real(value) or not value >= MIN_POSITIVE:
+            _fail(type(obj).__name__, name, value, f"must be a finite number >= {MIN_POSITIVE:g} (positive)")
 
 
 def _non_negative(obj: Any, *names: str) -> None:

@@ -10,11 +10,14 @@ from __future__ import annotations
 
 import contextlib
 import os
+import signal
 import tempfile
+import threading
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
-__all__ = ["atomic_path", "atomic_write_bytes", "atomic_write_text"]
+__all__ = ["AtomicGroup", "atomic_path", "atomic_write_bytes", "atomic_write_text"]
 
 
 @contextlib.contextmanager
@@ -55,3 +58,49 @@ def atomic_write_text(path: str | os.PathLike, text: str, encoding: str = "utf-8
     """Write ``text`` to ``path`` atomically."""
     with atomic_path(path) as temporary:
         temporary.write_text(text, encoding=encoding)
+
+
+class AtomicGroup:
+    """Several files written as one set: :meth:`stage` gives a temporary path per target; when
+    the ``with`` block ends without an error, every target is replaced (Ctrl-C held back during
+    the renames), otherwise every temporary is removed and no target changes.  For a set of
+    figures that must not be left half-written."""
+
+    def __init__(self) -> None:
+        self._staged: list[tuple[Path, Path]] = []
+
+    def stage(self, path: str | os.PathLike) -> Path:
+        """A temporary path that will replace ``path`` when the group commits."""
+        target = Path(path)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        handle, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=f".tmp{target.suffix}")
+        os.close(handle)
+        temporary = Path(name)
+        os.chmod(temporary, 0o666 & ~_umask())
+        self._staged.append((temporary, target))
+        return temporary
+
+    def __enter__(self) -> AtomicGroup:
+        return self
+
+    def __exit__(self, kind: Any, value: Any, traceback: Any) -> None:
+        if kind is not None:
+            for temporary, _ in self._staged:
+                temporary.unlink(missing_ok=True)
+            return
+        with _interrupts_held():
+            for temporary, target in self._staged:
+                os.replace(temporary, target)
+
+
+@contextlib.contextmanager
+def _interrupts_held() -> Iterator[None]:
+    """Hold Ctrl-C back (main thread only) for a few renames."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)

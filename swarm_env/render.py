@@ -45,6 +45,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from swarm_env.config import ArenaConfig, ObstacleKind, RenderConfig
+from swarm_env.files import atomic_path
 
 if TYPE_CHECKING:  # pragma: no cover
     import pygame
@@ -594,17 +595,16 @@ def save_animation(frames: Sequence[np.ndarray], path: str | Path, fps: int) -> 
             'save_animation needs imageio; install it with: pip install "swarm-env[render]"'
         ) from exc
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    if suffix == ".gif":
-        iio.imwrite(path, stack, plugin="pillow", extension=".gif", duration=1000.0 / fps, loop=0)
-    else:
+    if suffix == ".mp4":
         try:
             import imageio_ffmpeg  # noqa: F401  (the FFMPEG plugin's backend)
         except ImportError as exc:
             raise ImportError(_MP4_HINT) from exc
-        iio.imwrite(
-            path, stack, plugin="FFMPEG", fps=fps, codec="libx264", macro_block_size=16
-        )
+    with atomic_path(path) as temporary:  # an interrupt leaves no empty or half-written file
+        if suffix == ".gif":
+            iio.imwrite(temporary, stack, plugin="pillow", extension=".gif", duration=1000.0 / fps, loop=0)
+        else:
+            iio.imwrite(temporary, stack, plugin="FFMPEG", fps=fps, codec="libx264", macro_block_size=16)
     return path
 
 

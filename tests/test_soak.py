@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-import gc
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -15,41 +16,51 @@ from swarm_env.files import atomic_path, atomic_write_text
 pytestmark = pytest.mark.skipif(math.isnan(soak.rss_mb()), reason="needs /proc/self/statm")
 
 
-def _growth_mb(reset_and_step, warm_up: int, measured: int) -> float:
-    for k in range(warm_up):  # allocator pools fill first, then RSS must stay flat
-        reset_and_step(k)
-    gc.collect()
-    before = soak.rss_mb()
-    for k in range(measured):
-        reset_and_step(warm_up + k)
-    gc.collect()
-    return soak.rss_mb() - before
-
-
-def test_resets_of_the_single_env_do_not_leak():
+_MEASURE = """
+import gc, sys
+import numpy as np
+import swarm_env
+from swarm_env.soak import rss_mb
+kind, warm_up, measured = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+if kind == "single":
     env = swarm_env.parallel_env(max_cycles=5)
-    env.reset(seed=0)
     zero = {a: np.zeros(2) for a in env.possible_agents}
-
     def reset_and_step(k):
         env.reset(seed=k)
         env.step(zero)
+else:
+    env = swarm_env.vector_env(n_envs=4, max_cycles=5)
+    zero = np.zeros((4, env.n_robots, 2))
+    def reset_and_step(k):
+        env.reset(seed=k)
+        env.step(zero)
+for k in range(warm_up):  # the allocator's pools fill first, then RSS must stay flat
+    reset_and_step(k)
+gc.collect()
+before = rss_mb()
+for k in range(measured):
+    reset_and_step(warm_up + k)
+gc.collect()
+print(rss_mb() - before)
+"""
 
+
+def _growth_mb(kind: str, warm_up: int, measured: int) -> float:
+    """RSS growth over ``measured`` resets (each with one step) after ``warm_up`` ones, in a fresh
+    process: in the test process, other tests' garbage and fragmentation would blur it."""
+    result = subprocess.run([sys.executable, "-c", _MEASURE, kind, str(warm_up), str(measured)],
+                            capture_output=True, text=True, timeout=600, check=True)
+    return float(result.stdout.strip())
+
+
+def test_resets_of_the_single_env_do_not_leak():
     # A world built per reset leaked 3-5 KB per reset (4.5-7.5 MB here); what remains is the
     # allocator growing its pools in 1 MiB steps, which levels off after about 2,000 resets.
-    assert _growth_mb(reset_and_step, 400, 1500) < 2.5
+    assert _growth_mb("single", 400, 1500) < 2.5
 
 
 def test_resets_of_the_vector_env_do_not_leak():
-    venv = swarm_env.vector_env(n_envs=4, max_cycles=5)
-    venv.reset(seed=0)
-    zero = np.zeros((4, venv.n_robots, 2))
-
-    def reset_and_step(k):
-        venv.reset(seed=k)
-        venv.step(zero)
-
-    assert _growth_mb(reset_and_step, 150, 400) < 2.5  # 1,600 copy resets (the old worlds: 5-8 MB)
+    assert _growth_mb("vector", 150, 400) < 2.5  # 1,600 copy resets (the old worlds: 5-8 MB)
 
 
 def test_soak_reports_valid_values_and_a_flat_memory_curve():

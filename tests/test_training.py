@@ -478,10 +478,18 @@ def test_hyperparams_merge_and_reject_unknown_keys(tmp_path):
         hyperparameters.load_hyperparams(bad, "one_node_4")
 
 
-def test_unknown_budget_controller_fails_before_training(tmp_path):
-    with pytest.raises(SystemExit, match="eval.budget_from = 'nowhere' is not in baselines.REGISTRY"):
-        train_cli.main(["--scenario", "one_node_4", "--algo", "ppo", "--timesteps", "64", "--out", str(tmp_path / "run"),
-                        "--hp", "eval.budget_from=nowhere", "--no-progress"])
+def _fails_with(capsys, message: str, argv: list[str]) -> None:
+    """swarm-train stops with exit status 2 and one line holding ``message``."""
+    with pytest.raises(SystemExit) as info:
+        train_cli.main(argv)
+    err = capsys.readouterr().err.strip()
+    assert info.value.code == 2 and message in err and len(err.splitlines()) == 1, err
+
+
+def test_unknown_budget_controller_fails_before_training(tmp_path, capsys):
+    _fails_with(capsys, "eval.budget_from = 'nowhere' is not in baselines.REGISTRY",
+                ["--scenario", "one_node_4", "--algo", "ppo", "--timesteps", "64", "--out", str(tmp_path / "run"),
+                 "--hp", "eval.budget_from=nowhere", "--no-progress"])
     assert not (tmp_path / "run" / "model.zip").exists()
 
 
@@ -550,17 +558,17 @@ def test_init_from_fine_tunes_into_a_new_run_folder(run_dir, tmp_path):
         (["--bc-steps", "5"], "the warm start would overwrite the cloned policy"),
     ],
 )
-def test_init_from_rejects_a_source_that_does_not_fit(run_dir, tmp_path, extra, message):
-    with pytest.raises(SystemExit, match=re.escape(message)):
-        train_cli.main(["--scenario", "one_node_4", "--timesteps", "64", "--out", str(tmp_path / "run"),
-                        "--set", "max_cycles=40", "--init-from", str(run_dir), "--no-progress", "--no-tb", *extra])
+def test_init_from_rejects_a_source_that_does_not_fit(run_dir, tmp_path, capsys, extra, message):
+    _fails_with(capsys, message, ["--scenario", "one_node_4", "--timesteps", "64", "--out", str(tmp_path / "run"),
+                                  "--set", "max_cycles=40", "--init-from", str(run_dir), "--no-progress", "--no-tb",
+                                  *extra])
     assert not (tmp_path / "run" / "model.zip").exists()
 
 
-def test_init_from_a_missing_model_names_the_path(tmp_path):
-    with pytest.raises(SystemExit, match=re.escape(f"no model file at '{tmp_path / 'nowhere'}'")):
-        train_cli.main(["--scenario", "one_node_4", "--timesteps", "64", "--out", str(tmp_path / "run"),
-                        "--init-from", str(tmp_path / "nowhere"), "--no-progress", "--no-tb"])
+def test_init_from_a_missing_model_names_the_path(tmp_path, capsys):
+    _fails_with(capsys, f"no model file at '{tmp_path / 'nowhere'}'",
+                ["--scenario", "one_node_4", "--timesteps", "64", "--out", str(tmp_path / "run"),
+                 "--init-from", str(tmp_path / "nowhere"), "--no-progress", "--no-tb"])
 
 
 def test_mix_trains_on_every_config_and_scores_each_against_its_budget(tmp_path):

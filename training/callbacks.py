@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 import time
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -22,7 +21,7 @@ from swarm_env.episodes import record_episodes
 
 from .policies import PPOController, frozen_normalizer
 from .residual import ParkedGate
-from .run_folder import config_label, write_yaml
+from .run_folder import RunFolder, config_label, read_yaml
 from .sb3_adapter import iter_team_infos
 
 __all__ = ["BEST_RULE", "DISTANCE_BUDGET_FACTOR", "TeamEval", "TeamMetrics", "TqdmProgress", "checkpoint_key"]
@@ -45,6 +44,7 @@ class TqdmProgress(BaseCallback):
     def _on_training_end(self) -> None:
         self.bar.close()
 
+
 class TeamMetrics(BaseCallback):
     """Logs the team metrics of training episodes (``infos[...]["team"]``) under ``team/``."""
 
@@ -63,12 +63,12 @@ class TeamMetrics(BaseCallback):
 class TeamEval(BaseCallback):
     """Periodic team evaluation; keeps the best checkpoint (rule: module docstring)."""
 
-    def __init__(self, configs: list[SwarmConfig], out: Path, hp: dict[str, Any], reference: str | None,
+    def __init__(self, configs: list[SwarmConfig], folder: RunFolder, hp: dict[str, Any], reference: str | None,
                  residual_scale: float | None, gate: ParkedGate | None, vecnorm: Any) -> None:
         super().__init__()
         self.configs = configs
         self.labels = [config_label(c) for c in configs]
-        self.out = out
+        self.folder = folder
         self.freq = int(hp["eval"]["freq_timesteps"])
         self.seeds = [int(hp["eval"]["seed"]) + k for k in range(int(hp["eval"]["episodes"]))]
         self.reference = reference
@@ -82,7 +82,25 @@ class TeamEval(BaseCallback):
         self.eval_time_s = 0.0
         self.budgets = [{"collisions": 0.0, "near_miss_events": 0.0, "distance_travelled_m": math.inf,
                          "source": "none (no reference controller)"} for _ in configs]
+        self._restored = False
 
+    def restore(self) -> None:
+        """Take the history, the best checkpoint's key and the budget from the run folder's
+        ``evaluations.yml`` (a resumed run goes on judging against the same budget)."""
+        path = self.folder.path / "evaluations.yml"
+        if not path.is_file():
+            return
+        record = read_yaml(path)
+        self.history = list(record.get("evaluations") or [])
+        budget = record["budget"]
+        self.budgets = [budget] if len(self.configs) == 1 else [budget[label] for label in self.labels]
+        best = [row for row in self.history if row.get("best")]
+        if best:
+            row = best[-1]
+            self.best_key = (row["excess_safety_events"], row["excess_distance_m"], row["deviation_m"],
+                             row["near_miss_events"])
+        self.last_eval = int(self.history[-1]["timesteps"]) if self.history else 0
+        self._restored = True
     @property
     def budget(self) -> dict[str, Any]:
         """The budget as written to ``evaluations.yml``: one, or one per config of a mix."""
@@ -102,6 +120,8 @@ class TeamEval(BaseCallback):
         return [r.summary for r in record_episodes(config, controller, self.seeds, label=label)]
 
     def _on_training_start(self) -> None:
+        if self._restored:  # the budget came with the run's evaluations
+            return
         start = time.perf_counter()
         for k, config in enumerate(self.configs):
             controller, name = self._controller(self.budget_from, config)
@@ -156,14 +176,12 @@ class TeamEval(BaseCallback):
         row["best"] = self.best_key is None or key < self.best_key
         if row["best"]:
             self.best_key = key
-            self.model.save(self.out / "best_model.zip")
-            if self.vecnorm is not None:
-                self.vecnorm.save(self.out / "best_vecnormalize.pkl")
+            self.folder.save_model(self.model, self.vecnorm, prefix="best_")
         for name in ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m", "excess_safety_events",
                      "excess_distance_m"):
             self.logger.record(f"eval/{name}", row[name])
         self.history.append(row)
-        write_yaml(self.out / "evaluations.yml", {"rule": BEST_RULE, "budget": self.budget, "evaluations": self.history})
+        self.folder.write_yaml("evaluations.yml", {"rule": BEST_RULE, "budget": self.budget, "evaluations": self.history})
         self.eval_time_s += time.perf_counter() - start
 
 

@@ -27,6 +27,7 @@ in ``pyproject.toml`` (so ``swarm-eval --policy ppo:runs/NAME/model.zip`` works;
 from __future__ import annotations
 
 import pickle
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -35,9 +36,17 @@ import numpy as np
 from swarm_env import SwarmEnv
 
 from .residual import ParkedGate, check_gate_reference, residual_actions
-from .run_folder import PolicyLayoutError, check_layout, expected_layout, model_file, run_args, stats_path_for
+from .run_folder import (
+    PolicyLayoutError,
+    check_layout,
+    check_model_belongs,
+    expected_layout,
+    model_file,
+    run_args,
+    stats_path_for,
+)
 
-__all__ = ["PPOController", "frozen_normalizer", "load_normalizer", "load_policy"]
+__all__ = ["PPOController", "PolicyLoadError", "frozen_normalizer", "load_normalizer", "load_policy"]
 
 
 def frozen_normalizer(vecnorm: Any) -> Any | None:
@@ -69,12 +78,21 @@ def frozen_normalizer(vecnorm: Any) -> Any | None:
     return frozen
 
 
+class PolicyLoadError(ValueError):
+    """A saved model or its statistics cannot be read (the message names the file)."""
+
+
 def load_normalizer(path: Path) -> Any | None:
     """The frozen normalisation of the ``VecNormalize`` saved at ``path`` (None if absent or off)."""
     if not path.exists():
         return None
-    with open(path, "rb") as handle:
-        return frozen_normalizer(pickle.load(handle))
+    try:
+        with open(path, "rb") as handle:
+            saved = pickle.load(handle)
+        return frozen_normalizer(saved)
+    except (EOFError, pickle.UnpicklingError, AttributeError, ImportError, TypeError, ValueError) as exc:
+        raise PolicyLoadError(f"{path}: not readable VecNormalize statistics (empty, truncated or another format): "
+                              f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}") from None
 
 
 class PPOController:
@@ -150,8 +168,16 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
     th.set_num_threads(1)
     model_path = model_file(path)
     folder = model_path.parent
+    stats_path = stats_path_for(model_path)
+    check_model_belongs(model_path)
+    if stats_path.exists():
+        check_model_belongs(stats_path)
     check_layout(expected_layout(folder), env.obs_layout, model_path)
-    model = PPO.load(model_path, device="cpu")
+    try:
+        model = PPO.load(model_path, device="cpu")
+    except (zipfile.BadZipFile, EOFError, KeyError, ValueError, RuntimeError, pickle.UnpicklingError) as exc:
+        raise PolicyLoadError(f"{model_path}: not a readable SB3 model archive (empty, truncated or another "
+                              f"format): {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}") from None
     if model.observation_space.shape != (env.obs_layout.size,):
         raise PolicyLayoutError(
             f"model {str(model_path)!r} takes observations of shape {model.observation_space.shape}, "
@@ -166,7 +192,7 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
         residual_scale = float(args["residual_scale"])
     return PPOController(
         model,
-        normalizer=load_normalizer(stats_path_for(model_path)),
+        normalizer=load_normalizer(stats_path),
         reference=reference,
         residual_scale=residual_scale,
         gate=ParkedGate(float(args.get("residual_gate_clearance_m") or 0.0)) if args.get("residual_gate_parked") else None,

@@ -4,23 +4,41 @@ A run folder (``--out``) holds ``config.yml`` (the env's ``SwarmConfig``), ``arg
 resolved arguments), ``command.txt``, ``hyperparams.yml``, ``policy.yml`` (the observation layout
 and action semantics the model depends on), ``mix.yml`` (mixed runs), ``evaluations.yml``,
 ``timing.yml``, ``bc.yml`` (behaviour cloning), the models with their ``VecNormalize``
-statistics and ``tb/``.  This module writes and reads the records; it imports neither torch nor
-SB3.  Loading a model as a controller is :mod:`training.policies`.
+statistics, ``tb/``, and ``status.yml``: the run's state (``training``, ``interrupted``,
+``complete``) and the sha256 of every model and statistics file it saved.  This module writes
+and reads the records; it imports neither torch nor SB3.  Loading a model as a controller is
+:mod:`training.policies`.
+
+Every record and model is written atomically (a temporary file, then a rename), so a folder
+never holds half a file.  :class:`RunFolder` is a run's folder while it trains: it refuses a
+non-empty folder unless the run resumes it or overwrites it, and it hashes each model it saves
+into ``status.yml``.  :func:`check_model_belongs` is what a reader checks before trusting a model
+file: that the folder's status names it with the same hash, so a model left by an earlier run
+(in a folder whose records a later run rewrote) is refused.
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
+import shutil
+import uuid
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from swarm_env import ObsLayout, SwarmConfig, SwarmEnv
+from swarm_env.files import atomic_path, atomic_write_text
 
 __all__ = [
     "POLICY_FILE",
+    "RUN_FILES",
+    "STATUS_FILE",
     "PolicyLayoutError",
+    "RunFolder",
+    "RunFolderError",
+    "check_model_belongs",
     "check_layout",
     "config_label",
     "expected_layout",
@@ -30,6 +48,7 @@ __all__ = [
     "policy_record",
     "read_yaml",
     "run_args",
+    "software_versions",
     "stats_path_for",
     "timing_record",
     "write_start_records",
@@ -38,6 +57,19 @@ __all__ = [
 
 POLICY_FILE = "policy.yml"
 """Run-folder file with the observation layout (and action semantics) the model expects."""
+STATUS_FILE = "status.yml"
+"""Run-folder file with the run's state and the sha256 of each model and statistics file."""
+RUN_FILES = (
+    "config.yml", "args.yml", "command.txt", "hyperparams.yml", POLICY_FILE, "mix.yml", "evaluations.yml",
+    "timing.yml", "bc.yml", STATUS_FILE, "model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl",
+    "tb",
+)
+"""Everything a run writes into its folder (``--overwrite`` removes these and nothing else)."""
+MODEL_FILES = ("model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl")
+
+
+class RunFolderError(ValueError):
+    """A run folder that cannot be used as asked (not empty, inconsistent, no checkpoint)."""
 
 
 class PolicyLayoutError(ValueError):
@@ -93,8 +125,148 @@ def read_yaml(path: Path) -> dict[str, Any]:
 
 
 def write_yaml(path: Path, data: Any) -> None:
-    """Write a YAML record (keys in the order given)."""
-    path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    """Write a YAML record (keys in the order given), atomically."""
+    atomic_write_text(path, yaml.safe_dump(data, sort_keys=False))
+
+
+def sha256_of(path: Path) -> str:
+    """The sha256 of a file's bytes, hex."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+SOFTWARE = ("swarm-env", "numpy", "scipy", "pymunk", "gymnasium", "pettingzoo", "torch", "stable-baselines3")
+"""The distributions whose versions a run records: the numbers of a run depend on them (a
+numpy or torch of another version can change a long training run's last bits, and then its
+trajectory)."""
+
+
+def software_versions() -> dict[str, str]:
+    """The Python version and the installed version of each of :data:`SOFTWARE` (``missing``
+    if not installed)."""
+    import platform
+    from importlib.metadata import PackageNotFoundError, version
+
+    versions = {"python": platform.python_version(), "machine": platform.machine()}
+    for name in SOFTWARE:
+        try:
+            versions[name] = version(name)
+        except PackageNotFoundError:
+            versions[name] = "missing"
+    return versions
+
+
+class RunFolder:
+    """The folder of a run while it trains: its records, its saved models and ``status.yml``.
+
+    ``RunFolder(out)`` checks the folder first: a new run needs it empty (or absent), unless
+    ``overwrite`` (the run's own files are removed; anything else in the folder stops it) or
+    ``resume`` (the folder must hold a run that stopped with a checkpoint).
+    """
+
+    def __init__(self, path: str | Path, *, resume: bool = False, overwrite: bool = False) -> None:
+        if resume and overwrite:
+            raise RunFolderError("--resume and --overwrite exclude each other")
+        self.path = Path(path)
+        entries = sorted(p.name for p in self.path.iterdir()) if self.path.is_dir() else []
+        if self.path.exists() and not self.path.is_dir():
+            raise RunFolderError(f"--out {self.path}: is a file, not a folder")
+        if resume:
+            self.status = self._resumable_status()
+            return
+        if entries and not overwrite:
+            raise RunFolderError(
+                f"--out {self.path} is not empty (it holds {', '.join(entries[:6])}{', ...' if len(entries) > 6 else ''}): "
+                "pass --resume to continue the run in it, or --overwrite to replace it"
+            )
+        foreign = [name for name in entries if name not in RUN_FILES]
+        if foreign:
+            raise RunFolderError(
+                f"--out {self.path} holds files no run writes ({', '.join(foreign[:6])}): --overwrite only replaces a "
+                "run folder; choose another --out"
+            )
+        for name in entries:
+            target = self.path / name
+            shutil.rmtree(target) if target.is_dir() else target.unlink()
+        self.path.mkdir(parents=True, exist_ok=True)
+        self.status: dict[str, Any] = {"state": "training", "run_id": uuid.uuid4().hex, "timesteps": 0,
+                                       "files": {}, "resumes": [], "software": software_versions()}
+        self.write_status()
+
+    def _resumable_status(self) -> dict[str, Any]:
+        status_path = self.path / STATUS_FILE
+        if not status_path.is_file():
+            raise RunFolderError(f"--resume {self.path}: no {STATUS_FILE} there, so no run to resume")
+        status = read_yaml(status_path)
+        if status.get("state") not in ("interrupted", "complete"):
+            raise RunFolderError(
+                f"--resume {self.path}: the run is in state {status.get('state')!r} (it is running, or it was killed "
+                "before it could save a checkpoint): nothing to resume from; use --overwrite to start again"
+            )
+        for name in ("model.zip", "vecnormalize.pkl"):
+            if (self.path / name).exists() or name in status.get("files", {}):
+                check_model_belongs(self.path / name, status)
+        if "model.zip" not in status.get("files", {}):
+            raise RunFolderError(f"--resume {self.path}: {STATUS_FILE} names no model.zip checkpoint")
+        status.setdefault("resumes", [])
+        return status
+
+    def write_yaml(self, name: str, data: Any) -> None:
+        """Write the record ``name`` atomically."""
+        write_yaml(self.path / name, data)
+
+    def write_text(self, name: str, text: str) -> None:
+        """Write the text file ``name`` atomically."""
+        atomic_write_text(self.path / name, text)
+
+    def write_status(self) -> None:
+        self.write_yaml(STATUS_FILE, self.status)
+
+    def save_model(self, model: Any, vecnorm: Any, prefix: str = "") -> None:
+        """Save ``<prefix>model.zip`` (and ``<prefix>vecnormalize.pkl``) atomically and record
+        their hashes in ``status.yml``."""
+        saved = {f"{prefix}model.zip": model}
+        if vecnorm is not None:
+            saved[f"{prefix}vecnormalize.pkl"] = vecnorm
+        for name, item in saved.items():
+            with atomic_path(self.path / name) as temporary:
+                item.save(temporary)
+            self.status["files"][name] = sha256_of(self.path / name)
+        self.write_status()
+
+    def set_state(self, state: str, timesteps: int) -> None:
+        """Record the run's state (``training``, ``interrupted``, ``complete``) and step count."""
+        self.status.update(state=state, timesteps=int(timesteps))
+        self.write_status()
+
+
+def check_model_belongs(model_path: Path, status: dict[str, Any] | None = None) -> None:
+    """Raise :class:`RunFolderError` unless the run folder's ``status.yml`` names ``model_path``
+    (a model or statistics file) with its current sha256.
+
+    A folder without ``status.yml`` (written by releases before it existed) is accepted as it is.
+    """
+    folder = model_path.parent
+    if status is None:
+        if not (folder / STATUS_FILE).is_file():
+            return
+        status = read_yaml(folder / STATUS_FILE)
+    recorded = (status.get("files") or {}).get(model_path.name)
+    if recorded is None:
+        raise RunFolderError(
+            f"{model_path}: the run recorded in {folder / STATUS_FILE} (state {status.get('state')!r}) did not save "
+            "this file: it is left over from an earlier run in the same folder, or the run is still going"
+        )
+    if not model_path.is_file():
+        raise RunFolderError(f"{model_path}: missing, though {folder / STATUS_FILE} records it")
+    if sha256_of(model_path) != recorded:
+        raise RunFolderError(
+            f"{model_path}: its contents differ from what the run recorded in {folder / STATUS_FILE} (changed or "
+            "truncated after the run saved it)"
+        )
 
 
 def model_file(path: str | Path) -> Path:
@@ -127,12 +299,13 @@ def expected_layout(folder: Path) -> dict[str, Any]:
     return layout_record(SwarmEnv(config).obs_layout)
 
 
-def write_start_records(out: Path, config: SwarmConfig, args: dict[str, Any], command: str, hp: dict[str, Any]) -> None:
+def write_start_records(folder: RunFolder, config: SwarmConfig, args: dict[str, Any], command: str,
+                        hp: dict[str, Any]) -> None:
     """The records a run writes before it trains: config, arguments, command, hyperparameters."""
-    (out / "config.yml").write_text(config.to_yaml(), encoding="utf-8")
-    write_yaml(out / "args.yml", args)
-    (out / "command.txt").write_text(command + "\n", encoding="utf-8")
-    write_yaml(out / "hyperparams.yml", hp)
+    folder.write_text("config.yml", config.to_yaml())
+    folder.write_yaml("args.yml", args)
+    folder.write_text("command.txt", command + "\n")
+    folder.write_yaml("hyperparams.yml", hp)
 
 
 def policy_record(algo: str, layout: ObsLayout, configs: list[SwarmConfig], reference: str | None,

@@ -91,12 +91,17 @@ environment, ``reference_fraction`` the controller's, ``env_and_reference_fracti
 from __future__ import annotations
 
 import argparse
+import contextlib
 import shlex
+import signal
 import sys
+import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
+
+import numpy as np
 
 import swarm_env
 from swarm_env import SCENARIOS, SwarmConfig
@@ -167,7 +172,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="also train on this scenario (repeatable): the env copies are dealt out evenly over --scenario "
         "and the --mix entries, in order; hyperparameters come from --scenario",
     )
-    parser.add_argument("--out", required=True, help="run folder (created; files in it are overwritten)")
+    parser.add_argument("--out", required=True, help="run folder (created; it must be empty, see --resume and --overwrite)")
+    parser.add_argument(
+        "--resume", action="store_true",
+        help="continue the interrupted (or finished) run in --out from its checkpoint: its arguments, step count, "
+        "optimizer state and normalisation statistics; --timesteps may raise the total",
+    )
+    parser.add_argument("--overwrite", action="store_true", help="replace the run in a non-empty --out")
     parser.add_argument("--residual", action="store_true", help="learn a residual on the reference controller")
     parser.add_argument("--residual-scale", type=float, default=None, help="bound of the residual (default: hyperparams)")
     parser.add_argument("--bc-steps", type=int, default=0, help="behaviour-cloning gradient steps before PPO")
@@ -202,11 +213,15 @@ def _require_registered(name: str, what: str, hint: str) -> None:
     from baselines import REGISTRY
 
     if name not in REGISTRY:
-        raise SystemExit(f"{PROG}: {what} is not in baselines.REGISTRY (have: {', '.join(sorted(REGISTRY))}); {hint}")
+        _stop(f"{what} is not in baselines.REGISTRY (have: {', '.join(sorted(REGISTRY))}); {hint}")
 
 
 def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
-    """One training run, top to bottom (see the module docstring); returns ``timing.yml``."""
+    """One training run, top to bottom (see the module docstring); returns ``timing.yml``.
+
+    Ctrl-C during learning saves a checkpoint (``model.zip``, its statistics, ``status.yml``
+    ``interrupted``) and exits 130 with one line; ``--resume`` continues from it.
+    """
     t_start = time.perf_counter()
     import torch as th
     from stable_baselines3 import PPO
@@ -216,8 +231,10 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     from .sb3_adapter import SwarmVecEnv
 
     th.set_num_threads(max(1, args.torch_threads))
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        folder = run_folder.RunFolder(args.out, resume=args.resume, overwrite=args.overwrite)
+    except run_folder.RunFolderError as exc:
+        _stop(str(exc))
 
     # -- what the run is: env configs, hyperparameters, residual set-up -------------------------
     configs = training_configs(args)
@@ -230,9 +247,9 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if args.residual:
         residual_scale = float(args.residual_scale if args.residual_scale is not None else hp["residual"]["scale"])
     if args.residual and args.bc_steps:
-        raise SystemExit(f"{PROG}: --bc-steps with --residual is pointless: the residual starts at zero already")
+        _stop("--bc-steps with --residual is pointless: the residual starts at zero already")
     if args.init_from and args.bc_steps:
-        raise SystemExit(f"{PROG}: --bc-steps with --init-from: the warm start would overwrite the cloned policy")
+        _stop("--bc-steps with --init-from: the warm start would overwrite the cloned policy")
     if args.residual or args.bc_steps:
         _require_registered(reference, f"reference controller {reference!r}", "--residual and --bc-steps need it")
     budget_from = hp["eval"].get("budget_from")
@@ -240,90 +257,149 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
         _require_registered(budget_from, f"eval.budget_from = {budget_from!r}", "or null for the reference controller")
     norm = hp.get("normalize")
     warm = None
-    if args.init_from:
+    if args.init_from and not args.resume:
         try:
             warm = check_warm_start(args.init_from, swarm_env.SwarmEnv(config).obs_layout, args.residual,
                                     residual_scale, reference, bool(norm))
         except WarmStartError as exc:
-            raise SystemExit(f"{PROG}: {exc}") from None
+            _stop(str(exc))
 
     # -- records written before training, so a crashed run still says what it was --------------
+    resolved = resolved_args(args, n_copies, reference, residual_scale, gate, config)
+    if not args.resume:
+        run_folder.write_start_records(folder, config, resolved, shlex.join([PROG, *argv]), hp)
+    seed = args.seed
+    if args.resume:  # a resumed segment starts fresh episodes from seeds of its own
+        seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1)
+        folder.status["resumes"].append({"at_timesteps": folder.status["timesteps"], "seed": seed,
+                                         "command": shlex.join([PROG, *argv])})
+        folder.set_state("training", folder.status["timesteps"])
+
+    # -- the env: one slot per robot, episode statistics, normalisation -------------------------
+    venv = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference if args.residual else None,
+                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers)
+    if not args.resume:
+        folder.write_yaml(run_folder.POLICY_FILE, run_folder.policy_record(
+            args.algo, venv.obs_layout, configs, reference if args.residual else None, residual_scale, gate))
+        if len(configs) > 1:
+            folder.write_yaml("mix.yml", run_folder.mix_record(configs, venv.copy_config))
+    env = VecMonitor(venv)
+    vecnorm = None
+    if norm:
+        vecnorm = (VecNormalize.load(str(folder.path / "vecnormalize.pkl"), env) if args.resume
+                   else VecNormalize(env, gamma=float(hp["ppo"]["gamma"]), **norm))
+        env = vecnorm
+
+    # -- the learner ------------------------------------------------------------------------------
+    tensorboard_log = None if args.no_tb else str(folder.path / "tb")
+    if args.resume:  # policy, critic, log_std, Adam state and the step count, from the checkpoint
+        model = PPO.load(folder.path / "model.zip", env=env, device="cpu", tensorboard_log=tensorboard_log,
+                         verbose=args.verbose, print_system_info=False)
+    else:
+        policy_hp = dict(hp["policy"])
+        policy_hp["activation_fn"] = activations()[policy_hp.get("activation_fn", "tanh")]
+        if args.residual:
+            policy_hp["log_std_init"] = float(hp["residual"]["log_std_init"])
+        model = PPO(
+            "MlpPolicy", env, seed=args.seed, device="cpu", verbose=args.verbose, policy_kwargs=policy_hp,
+            tensorboard_log=tensorboard_log, **hp["ppo"],
+        )
+    if warm is not None:
+        try:
+            warm_start(model, vecnorm, warm)
+        except WarmStartError as exc:
+            _stop(str(exc))
+    elif args.residual and hp["residual"].get("zero_init", True) and not args.resume:
+        with th.no_grad():
+            model.policy.action_net.weight.zero_()
+            model.policy.action_net.bias.zero_()
+
+    bc_info = None
+    if args.bc_steps and not args.resume:
+        bc_info = behaviour_clone(model, vecnorm, configs, n_copies, reference, args.bc_steps, hp, args.seed, args.workers)
+        folder.write_yaml("bc.yml", bc_info)
+        print(f"{PROG}: behaviour cloning on {bc_info['samples']} expert samples, {args.bc_steps} steps: "
+              f"action MSE {bc_info['action_mse_first']:.4f} -> {bc_info['action_mse_last']:.4f} "
+              f"({bc_info['bc_time_s']:.1f} s)", flush=True)
+
+    # -- learn, then save -----------------------------------------------------------------------
+    evaluator = TeamEval(configs, folder, hp, reference, residual_scale, gate, vecnorm)
+    if args.resume:
+        evaluator.restore()
+    callbacks = [TeamMetrics(), evaluator]
+    if not args.no_progress:
+        callbacks.insert(0, TqdmProgress())
+    remaining = args.timesteps - model.num_timesteps
+    if remaining <= 0:
+        env.close()
+        _stop(f"--resume {folder.path}: the run is at {model.num_timesteps} robot-steps already; "
+              f"give --timesteps above that to continue it", status=0)
+    before = venv.timing()
+    t_learn = time.perf_counter()
+    interrupted = False
+    try:
+        model.learn(total_timesteps=remaining, callback=callbacks, tb_log_name="ppo", progress_bar=False,
+                    reset_num_timesteps=not args.resume)
+    except KeyboardInterrupt:
+        interrupted = True
+    learn_wall = time.perf_counter() - t_learn
+    with _no_interrupts():  # a second Ctrl-C must not leave half a checkpoint
+        after = venv.timing()
+        folder.save_model(model, vecnorm)
+        env.close()
+        timing = run_folder.timing_record(
+            wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=evaluator.eval_time_s,
+            bc_time_s=bc_info["bc_time_s"] if bc_info else 0.0,
+            env_time_s=after["env_time_s"] - before["env_time_s"],
+            reference_time_s=after["reference_time_s"] - before["reference_time_s"],
+            env_steps=after["env_steps"] - before["env_steps"], agent_steps=model.num_timesteps,
+            n_copies=n_copies, robots_per_copy=list(venv.copy_n_robots), workers=args.workers,
+            torch_threads=max(1, args.torch_threads),
+        )
+        folder.write_yaml("timing.yml", timing)
+        folder.set_state("interrupted" if interrupted else "complete", model.num_timesteps)
+    if interrupted:
+        _stop(f"interrupted at {model.num_timesteps} robot-steps; checkpoint saved in {folder.path} "
+              f"(continue with: {PROG} --resume --out {folder.path})", status=130)
+    _print_summary(timing, evaluator)
+    return timing
+
+
+def resolved_args(args: argparse.Namespace, n_copies: int, reference: str, residual_scale: float | None,
+                  gate: Any, config: SwarmConfig) -> dict[str, Any]:
+    """``args.yml``: the arguments with every default resolved."""
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides)}
     if Path(args.hyperparams).resolve() == HYPERPARAMS_FILE.resolve():
         resolved["hyperparams"] = "training/hyperparams/ppo.yml"  # the packaged file, not a machine path
     resolved.update(n_envs=n_copies, reference=reference, residual_scale=residual_scale,
                     residual_gate_parked=gate is not None,
                     residual_gate_clearance_m=None if gate is None else gate.clearance_m, n_robots=config.n_robots)
-    run_folder.write_start_records(out, config, resolved, shlex.join([PROG, *argv]), hp)
+    return resolved
 
-    # -- the env: one slot per robot, episode statistics, normalisation -------------------------
-    venv = SwarmVecEnv(configs, n_copies, seed=args.seed, reference=reference if args.residual else None,
-                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers)
-    run_folder.write_yaml(out / run_folder.POLICY_FILE, run_folder.policy_record(
-        args.algo, venv.obs_layout, configs, reference if args.residual else None, residual_scale, gate))
-    if len(configs) > 1:
-        run_folder.write_yaml(out / "mix.yml", run_folder.mix_record(configs, venv.copy_config))
-    env = VecMonitor(venv)
-    vecnorm = None
-    if norm:
-        vecnorm = VecNormalize(env, gamma=float(hp["ppo"]["gamma"]), **norm)
-        env = vecnorm
 
-    # -- the learner ------------------------------------------------------------------------------
-    policy_hp = dict(hp["policy"])
-    policy_hp["activation_fn"] = activations()[policy_hp.get("activation_fn", "tanh")]
-    if args.residual:
-        policy_hp["log_std_init"] = float(hp["residual"]["log_std_init"])
-    model = PPO(
-        "MlpPolicy", env, seed=args.seed, device="cpu", verbose=args.verbose, policy_kwargs=policy_hp,
-        tensorboard_log=None if args.no_tb else str(out / "tb"), **hp["ppo"],
-    )
-    if warm is not None:
-        try:
-            warm_start(model, vecnorm, warm)
-        except WarmStartError as exc:
-            raise SystemExit(f"{PROG}: {exc}") from None
-    elif args.residual and hp["residual"].get("zero_init", True):
-        with th.no_grad():
-            model.policy.action_net.weight.zero_()
-            model.policy.action_net.bias.zero_()
+def resume_seed(seed: int, segment: int) -> int:
+    """Seed of a run's ``segment``-th resumed part: its own stream of the run's seed, so a resumed
+    run does not replay the episodes it started with."""
+    return int(np.random.SeedSequence(int(seed), spawn_key=(0x5E5, segment)).generate_state(1)[0] % (2**31))
 
-    bc_info = None
-    if args.bc_steps:
-        bc_info = behaviour_clone(model, vecnorm, configs, n_copies, reference, args.bc_steps, hp, args.seed, args.workers)
-        run_folder.write_yaml(out / "bc.yml", bc_info)
-        print(f"{PROG}: behaviour cloning on {bc_info['samples']} expert samples, {args.bc_steps} steps: "
-              f"action MSE {bc_info['action_mse_first']:.4f} -> {bc_info['action_mse_last']:.4f} "
-              f"({bc_info['bc_time_s']:.1f} s)", flush=True)
 
-    # -- learn, then save -----------------------------------------------------------------------
-    evaluator = TeamEval(configs, out, hp, reference, residual_scale, gate, vecnorm)
-    callbacks = [TeamMetrics(), evaluator]
-    if not args.no_progress:
-        callbacks.insert(0, TqdmProgress())
-    before = venv.timing()
-    t_learn = time.perf_counter()
-    model.learn(total_timesteps=args.timesteps, callback=callbacks, tb_log_name="ppo", progress_bar=False)
-    learn_wall = time.perf_counter() - t_learn
-    after = venv.timing()
+def _stop(message: str, status: int = 2) -> NoReturn:
+    """End the command with one line (no traceback)."""
+    print(f"{PROG}: {message}", file=sys.stderr if status else sys.stdout, flush=True)
+    raise SystemExit(status)
 
-    model.save(out / "model.zip")
-    if vecnorm is not None:
-        vecnorm.save(out / "vecnormalize.pkl")
-    env.close()
 
-    timing = run_folder.timing_record(
-        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=evaluator.eval_time_s,
-        bc_time_s=bc_info["bc_time_s"] if bc_info else 0.0,
-        env_time_s=after["env_time_s"] - before["env_time_s"],
-        reference_time_s=after["reference_time_s"] - before["reference_time_s"],
-        env_steps=after["env_steps"] - before["env_steps"], agent_steps=model.num_timesteps,
-        n_copies=n_copies, robots_per_copy=list(venv.copy_n_robots), workers=args.workers,
-        torch_threads=max(1, args.torch_threads),
-    )
-    run_folder.write_yaml(out / "timing.yml", timing)
-    _print_summary(timing, evaluator)
-    return timing
+@contextlib.contextmanager
+def _no_interrupts() -> Iterator[None]:
+    """Hold Ctrl-C back (in the main thread) while a checkpoint is written."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:
@@ -340,29 +416,66 @@ def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:
     if best:
         print(f"{PROG}: best checkpoint at {best['timesteps']} steps: deviation {best['deviation_m']:.3f} m, "
               f"near-misses {best['near_miss_events']:.1f}, collisions {best['collisions']:.1f} per episode "
-              f"(budget from {evaluator.budgets[0]['source']}); files in {evaluator.out}", flush=True)
+              f"(budget from {evaluator.budgets[0]['source']}); files in {evaluator.folder.path}", flush=True)
+
+
+RESUME_KEEPS = (
+    "scenario", "algo", "seed", "n_envs", "n_robots", "mix", "residual", "residual_scale", "bc_steps", "init_from",
+    "overrides", "hp_overrides", "hyperparams",
+)
+"""Arguments a resumed run takes from its ``args.yml`` (giving a different one is an error)."""
+
+
+def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> argparse.Namespace:
+    """``args`` completed from the run folder's ``args.yml``: what the run was keeps, what the
+    command gave explicitly must agree with it; ``--timesteps`` (the new total) and the
+    process options (workers, threads, progress, logging) come from the command."""
+    saved_path = Path(args.out) / "args.yml"
+    if not saved_path.is_file():
+        _stop(f"--resume {args.out}: no args.yml there, so no run to resume")
+    saved = run_folder.read_yaml(saved_path)
+    defaults = vars(parser.parse_args(["--out", args.out]))
+    for key in RESUME_KEEPS:
+        given, before = getattr(args, key), saved.get(key)
+        if key in ("overrides", "hp_overrides"):
+            given, before = dict(given), dict(before or {})
+            if given and given != before:
+                _stop(f"--resume: --{'set' if key == 'overrides' else 'hp'} {given} differs from the run's {before}")
+        elif given != defaults[key] and given != before:
+            _stop(f"--resume: --{key.replace('_', '-')} {given!r} differs from the run's {before!r}")
+        setattr(args, key, before if key not in ("overrides", "hp_overrides") else list(before.items()))
+    if args.timesteps == defaults["timesteps"]:
+        args.timesteps = saved["timesteps"]
+    return args
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     args = parser.parse_args(argv)
-    if args.timesteps < 1:
-        parser.error("--timesteps must be >= 1")
-    if args.n_envs is not None and args.n_envs < 1:
-        parser.error("--n-envs must be >= 1")
-    if args.workers < 0:
-        parser.error("--workers must be >= 0")
     try:
-        configs = training_configs(args)
-        hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
-    except (ValueError, OSError) as exc:
-        parser.error(str(exc))
-    n_copies = args.n_envs if args.n_envs is not None else hp["n_copies"]
-    if n_copies < len(configs):
-        parser.error(f"{n_copies} env copies (--n-envs) are fewer than the {len(configs)} configs of --scenario and --mix: "
-                     "each needs one copy at least")
-    train(args, argv)
+        if args.resume and args.overwrite:
+            parser.error("--resume and --overwrite exclude each other")
+        if args.resume:
+            args = resumed_args(parser, args)
+        if args.timesteps < 1:
+            parser.error("--timesteps must be >= 1")
+        if args.n_envs is not None and args.n_envs < 1:
+            parser.error("--n-envs must be >= 1")
+        if args.workers < 0:
+            parser.error("--workers must be >= 0")
+        try:
+            configs = training_configs(args)
+            hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
+        except (ValueError, OSError) as exc:
+            parser.error(str(exc))
+        n_copies = args.n_envs if args.n_envs is not None else hp["n_copies"]
+        if n_copies < len(configs):
+            parser.error(f"{n_copies} env copies (--n-envs) are fewer than the {len(configs)} configs of --scenario and "
+                         "--mix: each needs one copy at least")
+        train(args, argv)
+    except KeyboardInterrupt:  # before learning started: nothing to save
+        _stop("interrupted before training started; nothing saved", status=130)
     return 0
 
 

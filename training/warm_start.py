@@ -17,7 +17,16 @@ import numpy as np
 
 from swarm_env import SwarmConfig
 
-from .run_folder import PolicyLayoutError, check_layout, expected_layout, model_file, run_args, stats_path_for
+from .run_folder import (
+    PolicyLayoutError,
+    RunFolderError,
+    check_layout,
+    check_model_belongs,
+    expected_layout,
+    model_file,
+    run_args,
+    stats_path_for,
+)
 
 __all__ = ["WarmStart", "WarmStartError", "behaviour_clone", "check_warm_start", "warm_start"]
 
@@ -43,8 +52,11 @@ def check_warm_start(path: str, layout: Any, residual: bool, residual_scale: flo
     naming what does not match."""
     try:
         model_path = model_file(path)
+        check_model_belongs(model_path)
+        if stats_path_for(model_path).exists():
+            check_model_belongs(stats_path_for(model_path))
         check_layout(expected_layout(model_path.parent), layout, model_path)
-    except (PolicyLayoutError, FileNotFoundError) as exc:
+    except (PolicyLayoutError, RunFolderError, FileNotFoundError) as exc:
         raise WarmStartError(f"--init-from {path}: {exc}") from None
     source = run_args(model_path.parent)
     source_residual = bool(source.get("residual", False))

@@ -9,6 +9,7 @@ here steps a whole vector env of copies, not one Gym env.
 
 from __future__ import annotations
 
+import signal
 import traceback
 from collections.abc import Callable
 from typing import Any
@@ -18,6 +19,9 @@ __all__ = ["RemoteGroup"]
 
 def _worker(remote, parent_remote, make_group: Callable[..., Any], group_args: tuple) -> None:  # pragma: no cover - subprocess
     parent_remote.close()
+    # Ctrl-C reaches the whole process group: only the parent handles it (it saves a checkpoint,
+    # then closes the workers); a worker that died of it would print a traceback and drop its pipe.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         group = make_group(*group_args)
     except Exception:
@@ -58,24 +62,37 @@ class RemoteGroup:
         self.process.start()
         work_remote.close()
         self.closed = False
+        self._unanswered = 0
+        """Commands sent and not yet answered (more than one only when a caller was interrupted
+        between a send and its receive: Ctrl-C during a step)."""
 
     def wait_ready(self) -> None:
-        self._receive()
+        self._unanswered = 1  # the worker answers once it has built its group
+        self.receive()
 
     def send(self, command: str, data: Any = None) -> None:
+        """Send a command; every command is answered once (see :meth:`receive`)."""
+        if self._unanswered:  # an interrupted caller left answers in the pipe: they are stale
+            self._drain()
         self.remote.send((command, data))
+        self._unanswered += 1
 
-    def _receive(self) -> Any:
+    def receive(self) -> Any:
+        """The answer to the oldest unanswered command."""
         status, result = self.remote.recv()
+        self._unanswered -= 1
         if status == "error":
             raise RuntimeError(f"swarm env worker failed:\n{result}")
         return result
 
+    def _drain(self) -> None:
+        while self._unanswered:
+            self.remote.recv()
+            self._unanswered -= 1
+
     def call(self, command: str, data: Any = None) -> Any:
         self.send(command, data)
-        return self._receive()
-
-    receive = _receive
+        return self.receive()
 
     def close(self) -> None:
         if self.closed:

@@ -21,7 +21,7 @@ from pathlib import Path
 from baselines.tracking import OuterGains
 from swarm_env.config import RlsRate
 
-from ..outputs import check_run_args, check_writable_file, to_json_text
+from ..outputs import check_run_args, check_writable_file, clear_outputs, interruptible, to_json_text, write_output
 from .episodes import DEFAULT_GAINS, SOFT_GAINS, Settings
 from .grid import DISTURBANCES, LOW_LEVELS, PROG, TRAJECTORIES, UNCERTAINTIES, TrackingGrid, format_table, run_experiment
 
@@ -93,6 +93,7 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+@interruptible(PROG)
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``swarm-tracking``; returns the exit status."""
     parser = _parser()
@@ -107,6 +108,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             check_writable_file(args.json)
         except ValueError as exc:
             parser.error(str(exc))
+        clear_outputs(args.json)
     settings = Settings(
         duration_s=args.duration_s,
         settle_s=args.settle_s,
@@ -140,7 +142,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     meta = document["meta"]
     print(f"\n{meta['n_jobs']} episodes, wall {meta['wall_s']:.0f} s, CPU {meta['cpu_s']:.0f} s, workers {meta['workers']}")
     if args.json is not None:
-        args.json.write_text(to_json_text(document))
+        write_output(args.json, to_json_text(document))
         print(f"wrote {args.json}")
     return 0
 

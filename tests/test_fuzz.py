@@ -1,0 +1,137 @@
+"""Fuzzing configs and actions (hypothesis, bounded in time).
+
+Every example either gets a clear error (a ``ValueError`` that names the field, or the agent)
+or runs validly: observations inside their space, ``state()`` inside ``state_space``, nothing
+non-finite; and a refused step leaves the env as it was.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import swarm_env
+from swarm_env.config import _SECTIONS, _field_owners
+
+FIELDS = sorted(_field_owners())
+_DEFAULTS = {f.name: f.default for cls in _SECTIONS.values() for f in dataclasses.fields(cls)
+             if f.default is not dataclasses.MISSING}
+_JUNK = [None, "x", "", [], [1, 2], {"a": 1}, True, False, -1, 0, 0.5, 1, 3, 1e300, -1e300, math.nan, math.inf,
+         -math.inf, np.int64(2), np.float32(0.7), np.bool_(True), np.array([1.0, 2.0])]
+
+
+@st.composite
+def field_values(draw, name: str):
+    """A value for config field ``name``: near its default, or junk of any kind."""
+    default = _DEFAULTS.get(name)
+    kind = draw(st.integers(0, 3))
+    if kind == 0 and isinstance(default, bool):
+        return draw(st.sampled_from([True, False, np.bool_(False)]))
+    if kind == 0 and isinstance(default, int):
+        return draw(st.integers(0, max(1, 4 * default)))
+    if kind == 0 and isinstance(default, float):
+        return default * draw(st.floats(0.0, 4.0))
+    if kind == 1 and isinstance(default, (int, float)) and not isinstance(default, bool):
+        return draw(st.one_of(st.floats(-1e3, 1e3), st.sampled_from([math.nan, math.inf, -math.inf])))
+    return draw(st.sampled_from(_JUNK))
+
+
+@st.composite
+def overrides(draw):
+    names = draw(st.lists(st.sampled_from(FIELDS), min_size=1, max_size=3, unique=True))
+    return {name: draw(field_values(name)) for name in names}
+
+
+def _run_briefly(env, rng, steps: int = 12) -> None:
+    obs, _ = env.reset(seed=int(rng.integers(1000)))
+    space = env.observation_space(env.possible_agents[0])
+    for _ in range(steps):
+        assert all(space.contains(o) for o in obs.values()), "observation outside its space"
+        state = env.state()
+        assert np.all(np.isfinite(state)) and env.state_space.contains(state), "state outside state_space"
+        if not env.agents:
+            break
+        obs, rewards, *_ = env.step({a: rng.uniform(-1, 1, 2) for a in env.agents})
+        assert all(math.isfinite(r) for r in rewards.values()), "non-finite reward"
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(overrides(), st.sampled_from(["four_nodes_10", "one_node_4", "dense_20"]))
+def test_any_config_gets_a_clear_error_or_runs_validly(changes, scenario):
+    try:
+        env = swarm_env.parallel_env(scenario, **changes)
+        env.reset(seed=0)  # some limits show only when the robots are placed (the spawn region's room)
+    except ValueError as exc:
+        message = str(exc)
+        # the message names the field changed, or the one it collides with (a spawn region too
+        # small for bigger robots; the substeps a faster robot needs)
+        assert any(name in message for name in FIELDS), f"{changes}: unclear error {message!r}"
+        return
+    _run_briefly(env, np.random.default_rng(0))
+
+
+_ACTIONS = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True).map(lambda v: np.array([v, 0.0])),
+    st.sampled_from([np.zeros(3), np.zeros((2, 1)), np.array(["a", "b"]), None, "fast", [0.1], 5.0,
+                     np.array([1e300, -1e300]), np.array([2.0, -7.0]), np.array([0.5, 0.5], np.float16)]),
+)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, 9), _ACTIONS), min_size=1, max_size=4), st.booleans(), st.booleans())
+def test_any_action_gets_a_clear_error_or_a_valid_step(bad, drop_one, extra_key):
+    env = swarm_env.parallel_env(max_cycles=30)
+    env.reset(seed=3)
+    actions = {a: np.zeros(2) for a in env.agents}
+    for robot, value in bad:
+        actions[f"robot_{robot}"] = value
+    if drop_one:
+        actions.pop("robot_0")
+    if extra_key:
+        actions["robot_99"] = np.zeros(2)
+    before = (env.positions_m.copy(), env.state().copy(), env.time_s)
+    try:
+        obs, *_ = env.step(actions)
+    except ValueError as exc:
+        assert "robot_" in str(exc) or "action" in str(exc), f"unclear error {exc!r}"
+        after = (env.positions_m, env.state(), env.time_s)
+        assert all(np.array_equal(x, y) for x, y in zip(before[:2], after[:2])) and before[2] == after[2]
+        _run_briefly(env, np.random.default_rng(1), steps=3)  # still usable
+        return
+    space = env.observation_space("robot_0")
+    assert all(space.contains(o) for o in obs.values()) and env.state_space.contains(env.state())
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(allow_nan=True, allow_infinity=True), min_size=0, max_size=60), st.integers(1, 4))
+def test_vector_env_actions_of_any_shape_and_value(values, copies):
+    venv = swarm_env.vector_env(n_envs=copies, max_cycles=30)
+    venv.reset(seed=0)
+    n = venv.n_robots
+    array = np.resize(np.asarray(values or [0.0], dtype=float), (copies, n, 2)) if len(values) % 2 == 0 else np.asarray(values)
+    before = venv.state().copy()
+    try:
+        obs, rewards, *_ = venv.step(array)
+    except ValueError as exc:
+        assert "actions" in str(exc)
+        assert np.array_equal(before, venv.state())
+        return
+    assert np.all(np.isfinite(obs)) and np.all(np.isfinite(rewards))
+    low, high = venv.observation_space.low, venv.observation_space.high
+    assert np.all((obs >= low) & (obs <= high))
+
+
+@pytest.mark.parametrize("name", FIELDS)
+def test_every_field_refuses_a_string_or_names_what_is_wrong(name):
+    """A deterministic sweep beside the random one: each field given text it cannot take."""
+    try:
+        swarm_env.make_config(**{name: "not-a-value"})
+    except ValueError as exc:
+        assert name in str(exc), str(exc)
+    else:  # only the informational scenario name takes any text
+        assert name == "scenario"

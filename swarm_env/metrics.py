@@ -62,6 +62,7 @@ paired differences) is the experiments' business: :mod:`experiments.stats`.
 
 from __future__ import annotations
 
+import collections
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -480,11 +481,15 @@ class EpisodeLedger:
     The one definition of every episode metric of :class:`EpisodeSummary` (module docstring):
     the engine feeds it (:meth:`start` with the state after a copy's reset, sample 0;
     :meth:`record` after every step), and the env's infos, the episode recorder and the
-    training adapter all read it.  Cost per step: a few vectorised operations over the copies;
-    the Hungarian assignment and the Kabsch fit run only in :meth:`summary`, on the last
-    ``final_window_s`` of samples, which the ledger keeps in ring buffers.  The inter-node
-    stability needs the whole trajectory, which the ledger does not keep: its summary holds nan
-    there (the episode recorder fills it in with :func:`inter_node_stability`).
+    training adapter all read it.  Cost per step: a few vectorised operations over the copies
+    (the counts, the path length, the convergence bookkeeping) and references to the step's
+    arrays for the final window; the Hungarian assignment and the Kabsch fit run only in
+    :meth:`summary`, on the last ``final_window_s`` of samples.  The inter-node stability needs
+    the whole trajectory, which the ledger does not keep: its summary holds nan there (the
+    episode recorder fills it in with :func:`inter_node_stability`).
+
+    :meth:`record` keeps references to the arrays it is given (no copies): the caller must not
+    change them in place afterwards (the engine builds new arrays every step).
     """
 
     def __init__(
@@ -503,17 +508,16 @@ class EpisodeLedger:
         self.dt_s, self.tol_m = float(dt_s), float(tol_m)
         self.window = max(1, int(round(final_window_s / dt_s)))
         """Samples in the final window (at least one)."""
-        w = self.window
-        self._positions = np.zeros((m, w, n, 2))
-        self._slots = np.zeros((m, w, n, 2))
-        self._deviation = np.zeros((m, w))
+        self._recent: collections.deque[tuple[np.ndarray, np.ndarray, np.ndarray]] = collections.deque(maxlen=self.window)
+        """The last ``window`` steps of every copy: (M, N, 2) positions and slots, (M,) deviation."""
+        self._first: list[tuple[np.ndarray, np.ndarray, float] | None] = [None] * m
+        """Sample 0 of each copy's episode: its positions, slots and deviation."""
         self._samples = np.zeros(m, dtype=np.int64)
         self._last_unsettled = np.full(m, -1, dtype=np.int64)
         self._path_m = np.zeros((m, n))
         self._near_miss = np.zeros(m, dtype=np.int64)
         self._collisions = np.zeros(m, dtype=np.int64)
         self._min_separation_m = np.full(m, math.inf)
-        self._copy_index = np.arange(m)
 
     def start(
         self,
@@ -526,13 +530,18 @@ class EpisodeLedger:
         """Begin new episodes of ``copies`` from sample 0: their (c, N, 2) positions and slots,
         (c, N) slot distances and nearest-robot distances."""
         index = np.asarray(copies, dtype=np.intp).reshape(-1)
-        self._samples[index] = 0
-        self._last_unsettled[index] = -1
+        n = self.n_robots
+        deviation, separation = self._deviation_and_separation(slot_distance_m, nearest_m, index.size)
+        positions = np.asarray(positions_m).reshape(index.size, n, 2)
+        slots = np.asarray(slots_m).reshape(index.size, n, 2)
+        for row, copy in enumerate(index.tolist()):
+            self._first[copy] = (positions[row].copy(), slots[row].copy(), float(deviation[row]))
+        self._samples[index] = 1
+        self._last_unsettled[index] = np.where(deviation < self.tol_m, -1, 0)
         self._path_m[index] = 0.0
         self._near_miss[index] = 0
         self._collisions[index] = 0
-        self._min_separation_m[index] = math.inf
-        self._append(index, positions_m, slots_m, slot_distance_m, nearest_m)
+        self._min_separation_m[index] = separation
 
     def record(
         self,
@@ -548,47 +557,57 @@ class EpisodeLedger:
         path increments and nearest-robot distances; (M,) team near-miss events and collisions
         begun in the step (rows of M N robots copy by copy are fine as well).  Returns the step's
         (M,) deviation and minimum separation."""
-        self._path_m += np.asarray(path_increment_m).reshape(self.n_copies, self.n_robots)
+        m, n = self.n_copies, self.n_robots
+        self._path_m += np.asarray(path_increment_m).reshape(m, n)
         self._near_miss += near_miss_events
         self._collisions += collisions
-        return self._append(self._copy_index, positions_m, slots_m, slot_distance_m, nearest_m)
-
-    def _append(
-        self, index: np.ndarray, positions_m: np.ndarray, slots_m: np.ndarray, slot_distance_m: np.ndarray,
-        nearest_m: np.ndarray,
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Write one sample of copies ``index``; returns their deviation and minimum separation."""
-        n = self.n_robots
-        slot_distance = np.asarray(slot_distance_m).reshape(index.size, n)
-        deviation = slot_distance.sum(axis=1) / n  # the fixed-assignment deviation D
-        separation = np.asarray(nearest_m).reshape(index.size, n).min(axis=1)
-        samples = self._samples[index]
-        slot = samples % self.window
-        self._positions[index, slot] = np.asarray(positions_m).reshape(index.size, n, 2)
-        self._slots[index, slot] = np.asarray(slots_m).reshape(index.size, n, 2)
-        self._deviation[index, slot] = deviation
-        self._last_unsettled[index] = np.where(deviation < self.tol_m, self._last_unsettled[index], samples)
-        self._min_separation_m[index] = np.minimum(self._min_separation_m[index], separation)
-        self._samples[index] = samples + 1
+        deviation, separation = self._deviation_and_separation(slot_distance_m, nearest_m, m)
+        # a sample at or above the tolerance (or nan) unsettles the episode up to it
+        self._last_unsettled = np.where(deviation < self.tol_m, self._last_unsettled, self._samples)
+        self._samples += 1
+        np.minimum(self._min_separation_m, separation, out=self._min_separation_m)
+        self._recent.append((np.asarray(positions_m).reshape(m, n, 2), np.asarray(slots_m).reshape(m, n, 2), deviation))
         return deviation, separation
+
+    def _deviation_and_separation(
+        self, slot_distance_m: np.ndarray, nearest_m: np.ndarray, copies: int
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(copies,) fixed-assignment deviation D and smallest centre distance of one sample."""
+        n = self.n_robots
+        deviation = np.asarray(slot_distance_m).reshape(copies, n).sum(axis=1) / n
+        return deviation, np.asarray(nearest_m).reshape(copies, n).min(axis=1)
 
     def samples(self, copy: int) -> int:
         """Samples recorded in copy ``copy``'s episode (steps + 1)."""
         return int(self._samples[copy])
+
+    def _final_window(self, copy: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(W, N, 2) positions and slots and (W,) deviation of copy ``copy``'s last samples, in
+        time order (W = the window, or fewer samples in a short episode)."""
+        samples = int(self._samples[copy])
+        steps = min(samples - 1, self.window)  # recorded steps of this episode still in the window
+        recent = list(self._recent)[len(self._recent) - steps :] if steps else []
+        positions = [entry[0][copy] for entry in recent]
+        slots = [entry[1][copy] for entry in recent]
+        deviation = [float(entry[2][copy]) for entry in recent]
+        if len(recent) < self.window:  # the episode is short: sample 0 is in the window too
+            first = self._first[copy]
+            positions.insert(0, first[0])
+            slots.insert(0, first[1])
+            deviation.insert(0, first[2])
+        return np.stack(positions), np.stack(slots), np.asarray(deviation)
 
     def summary(self, copy: int) -> EpisodeSummary:
         """The team metrics of copy ``copy``'s episode so far (see the module docstring)."""
         samples = int(self._samples[copy])
         if samples == 0:
             raise ValueError(f"copy {copy} has no episode: start() it first")
-        n_final = min(samples, self.window)
-        order = (samples - n_final + np.arange(n_final)) % self.window
-        positions, slots = self._positions[copy, order], self._slots[copy, order]
+        positions, slots, deviation = self._final_window(copy)
         last_unsettled = int(self._last_unsettled[copy])
         converged = last_unsettled != samples - 1
         time_s = (last_unsettled + 1) * self.dt_s if converged else math.nan
         return EpisodeSummary(
-            deviation_m=float(self._deviation[copy, order].mean()),
+            deviation_m=float(deviation.mean()),
             deviation_opt_m=float(deviation_optimal_series(positions, slots).mean()),
             shape_error_m=float(shape_error_series(positions, slots).mean()),
             convergence_time_s=time_s,

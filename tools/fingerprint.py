@@ -103,6 +103,15 @@ ENV_CASES = {
 }
 
 
+DROPPED_INFO_KEYS: frozenset[str] = frozenset()
+"""Info keys left out of the hashes (``--drop-info-keys``): to check that a change which only
+adds info keys keeps everything else bit for bit."""
+
+
+def _kept(info: dict) -> dict:
+    return {k: v for k, v in info.items() if k not in DROPPED_INFO_KEYS}
+
+
 def env_part() -> dict[str, str]:
     import swarm_env
     from baselines import make_controller
@@ -118,7 +127,7 @@ def env_part() -> dict[str, str]:
             obs, infos = env.reset(seed=seed)
             ctrl.reset(len(env.agents), seed=seed)
             h.add([obs[a] for a in env.possible_agents])
-            hr.add({a: {k: v for k, v in infos[a].items()} for a in infos})
+            hr.add({a: _kept(infos[a]) for a in infos})
             h.add(env.state())
             for _ in range(steps):
                 agents = list(env.agents)
@@ -127,7 +136,7 @@ def env_part() -> dict[str, str]:
                 h.add([obs[a] for a in agents])
                 h.add([rew[a] for a in agents])
                 h.add([(term[a], trunc[a]) for a in agents])
-                h.add([infos[a] for a in agents])
+                h.add([_kept(infos[a]) for a in agents])
                 h.add(env.state())
                 if not env.agents:
                     break
@@ -155,7 +164,7 @@ def vector_part() -> dict[str, str]:
         for t in range(75):
             actions = rng.uniform(-1, 1, size=(5, venv.n_robots, 2))
             obs, rew, term, trunc, info = venv.step(actions)
-            h.add([obs, rew, term, trunc, {k: np.asarray(v) for k, v in info.items() if not k.startswith("_")}])
+            h.add([obs, rew, term, trunc, {k: np.asarray(v) for k, v in _kept(info).items() if not k.startswith("_")}])
             h.add(venv.state())
             ended = np.flatnonzero(term | trunc)
             if ended.size:
@@ -305,7 +314,10 @@ def main() -> int:
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--compare", type=Path)
     parser.add_argument("--skip", default="")
+    parser.add_argument("--drop-info-keys", default="", help="comma-separated info keys to leave out of the hashes")
     args = parser.parse_args()
+    global DROPPED_INFO_KEYS
+    DROPPED_INFO_KEYS = frozenset(k for k in args.drop_info_keys.split(",") if k)
     skip = {s for s in args.skip.split(",") if s}
     result: dict[str, str] = {}
     with tempfile.TemporaryDirectory() as tmp_name:

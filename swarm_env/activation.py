@@ -2,8 +2,10 @@
 
 The paper's mechanism is an activation timer that walks through the nodes in a predefined
 sequence, each node active for a fixed switching interval.  ``simultaneous`` keeps every node
-active (the paper's baseline).  Robots of inactive nodes have their commands scaled by
-``ActivationConfig.inactive_command_scale`` in the actuation stage (0 = hold position).
+active (the paper's baseline).  ``adaptive`` (the paper's future work, :class:`AdaptiveSchedule`)
+gives the turn to the node whose robots sense the largest slot error.  What inactive robots do
+is the actuation stage's ``inactive_mode``.  Research code can also choose the active nodes from
+outside at every step (``SwarmVectorEnv.step(actions, active_nodes=...)``).
 
 Schedules are an extension point: anything implementing :class:`ActivationSchedule` can be
 registered in ``SCHEDULES`` under a new :class:`~swarm_env.config.Activation` member.
@@ -67,6 +69,71 @@ class SimultaneousSchedule:
         return max(0.0, float(ticks - np.floor(ticks + 1e-9)))
 
 
+class AdaptiveSchedule:
+    """The turn goes to the node whose robots sense the largest slot error (one state per copy).
+
+    Rule, evaluated at every step for each copy: the active node keeps its turn for at least
+    ``adaptive_min_dwell_s``; after that it gives the turn up as soon as its robots' mean sensed
+    slot error drops below ``adaptive_settled_m``, and after ``adaptive_max_dwell_s`` in any
+    case.  The next turn goes to the other node with the largest mean sensed slot error (the
+    lowest index on a tie).  An episode starts with the first node of ``activation_order``.
+    The sensed error of a robot is the length of its observed slot vector (``slot_body_x_m``,
+    ``slot_body_y_m``); robots that do not sense their beacon are left out of the mean (a node
+    none of whose robots senses it has error 0).  The phase is the turn's elapsed time over
+    ``adaptive_max_dwell_s``.
+    """
+
+    def __init__(self, config: ActivationConfig, n_nodes: int, n_copies: int) -> None:
+        self.n_nodes = n_nodes
+        self.min_dwell_s = config.adaptive_min_dwell_s
+        self.max_dwell_s = config.adaptive_max_dwell_s
+        self.settled_m = config.adaptive_settled_m
+        self.first_node = config.activation_order[0] if config.activation_order else 0
+        self.current = np.full(n_copies, self.first_node, dtype=np.intp)
+        """(M,) the active node of each copy."""
+        self.turn_start_s = np.zeros(n_copies)
+        """(M,) when each copy's current turn began, s."""
+
+    def reset(self, copies: list[int]) -> None:
+        """Start the episodes of ``copies``: the first node's turn, at time 0."""
+        self.current[copies] = self.first_node
+        self.turn_start_s[copies] = 0.0
+
+    def update(self, time_s: np.ndarray, node_error_m: np.ndarray) -> None:
+        """Advance every copy to ``time_s`` (M,) given each node's (M, n_nodes) mean sensed slot error."""
+        copies = np.arange(self.current.size)
+        dwell = time_s - self.turn_start_s
+        own_error = node_error_m[copies, self.current]
+        switch = (dwell >= self.max_dwell_s - 1e-9) | ((dwell >= self.min_dwell_s - 1e-9) & (own_error < self.settled_m))
+        if self.n_nodes < 2 or not switch.any():
+            return
+        others = node_error_m.copy()
+        others[copies, self.current] = -np.inf
+        chosen = np.argmax(others, axis=1)
+        self.current = np.where(switch, chosen, self.current)
+        self.turn_start_s = np.where(switch, time_s, self.turn_start_s)
+
+    def active(self, first: int, stop: int) -> np.ndarray:
+        """(stop - first, n_nodes) bool: the active node of copies ``first .. stop - 1``."""
+        return self.current[first:stop, None] == np.arange(self.n_nodes)
+
+    def phase(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
+        """(stop - first,) elapsed fraction of each copy's current turn's longest dwell."""
+        return np.clip((time_s - self.turn_start_s[first:stop]) / self.max_dwell_s, 0.0, 1.0)
+
+
+def node_slot_error_m(slot_vector_m: np.ndarray, beacon_valid: np.ndarray, node_of_robot: np.ndarray, n_nodes: int) -> np.ndarray:
+    """(M, n_nodes) mean sensed slot error of each node's robots, from (M, N, 2) observed slot
+    vectors, (M, N) beacon validity and the (M, N) node of each robot (0 for a node none of
+    whose robots senses its beacon)."""
+    m = slot_vector_m.shape[0]
+    error = np.sqrt((slot_vector_m * slot_vector_m).sum(axis=2)) * beacon_valid
+    index = (np.arange(m)[:, None] * n_nodes + node_of_robot).reshape(-1)
+    total = np.bincount(index, error.reshape(-1), minlength=m * n_nodes)
+    count = np.bincount(index, beacon_valid.reshape(-1).astype(np.float64), minlength=m * n_nodes)
+    return (total / np.maximum(count, 1.0)).reshape(m, n_nodes)
+
+
 SCHEDULES: dict[Activation, Callable[[int, float, tuple[int, ...]], ActivationSchedule]] = {
     Activation.ALTERNATING: AlternatingSchedule,
     Activation.SIMULTANEOUS: SimultaneousSchedule,
@@ -75,5 +142,8 @@ SCHEDULES: dict[Activation, Callable[[int, float, tuple[int, ...]], ActivationSc
 
 
 def make_schedule(config: ActivationConfig, n_nodes: int) -> ActivationSchedule:
-    """Build the schedule that ``config`` names."""
+    """Build the timer schedule that ``config`` names (``adaptive`` has no timer: it is
+    :class:`AdaptiveSchedule`, which the engine keeps per copy)."""
+    if config.activation is Activation.ADAPTIVE:
+        raise ValueError("activation='adaptive' has no timer schedule: build an AdaptiveSchedule")
     return SCHEDULES[config.activation](n_nodes, config.switch_interval_s, config.activation_order)

@@ -2,7 +2,10 @@
 
 An action is ``Box(-1, 1, (2,))`` per robot: (forward speed, turn rate) as fractions of the
 robot's limits.  Out-of-box actions are clipped (PettingZoo / Gymnasium convention).  Robots of
-inactive nodes have their commands scaled by ``inactive_command_scale``.
+inactive nodes follow ``inactive_mode`` (:func:`inactive_commands`): ``scale`` multiplies both
+commands by ``inactive_command_scale``, ``hold`` stands still (backing away from a robot sensed
+too close in front), ``turn_only`` only turns, at the scaled turn rate.  A robot whose battery is
+empty (with ``battery_depletion``) gets zero commands.
 
 A *motion model* (one class per :class:`~swarm_env.config.Dynamics` member, behind
 :class:`MotionModel`, as VMAS's ``dynamics/`` classes) turns the commands into what the world
@@ -20,7 +23,7 @@ from typing import Protocol
 
 import numpy as np
 
-from .config import ControlConfig, Dynamics, PhysicsConfig, RlsRate, RobotConfig
+from .config import ActivationConfig, ControlConfig, Dynamics, InactiveMode, PhysicsConfig, RlsRate, RobotConfig
 from .lowlevel import (
     Disturbance,
     PlantParameters,
@@ -59,16 +62,63 @@ class Commands:
 
 
 def commands_from_actions(
-    actions: np.ndarray, robot: RobotConfig, active_robot: np.ndarray, inactive_scale: float
+    actions: np.ndarray,
+    robot: RobotConfig,
+    active_robot: np.ndarray,
+    activation: ActivationConfig,
+    backing_off: np.ndarray | None = None,
+    stopped: np.ndarray | None = None,
 ) -> Commands:
-    """Clip the (N, 2) actions, scale inactive robots, map to SI limits."""
+    """Clip the (N, 2) actions, apply the inactive mode, stop the ``stopped`` robots (N,) bool,
+    map to SI limits.  ``backing_off`` (N,) bool marks the robots that the ``hold`` mode backs
+    away (:func:`hold_backing_off`)."""
     normalised = np.minimum(np.maximum(actions, -1.0), 1.0)  # np.clip, without its call overhead
-    normalised = normalised * np.where(active_robot, 1.0, inactive_scale)[:, None]
+    normalised = inactive_commands(normalised, active_robot, activation, backing_off)
+    if stopped is not None:
+        normalised = normalised * ~stopped[:, None]
     return Commands(
         normalised=normalised,
         speed_mps=normalised[:, 0] * robot.max_speed_mps,
         turn_rate_radps=normalised[:, 1] * robot.max_turn_rate_radps,
     )
+
+
+def inactive_commands(
+    normalised: np.ndarray, active_robot: np.ndarray, activation: ActivationConfig, backing_off: np.ndarray | None
+) -> np.ndarray:
+    """The (N, 2) clipped commands after the inactive mode (active robots keep theirs).
+
+    - ``scale``: both commands times ``inactive_command_scale`` (the paper's Fig. 4 "smaller
+      adjustments", with a factor of our choosing);
+    - ``hold``: speed and turn 0 (the paper's Fig. 3, "retaining their positions"), except a
+      robot marked ``backing_off``, which reverses at ``inactive_command_scale`` of full speed;
+    - ``turn_only``: no forward speed, the turn times ``inactive_command_scale``.
+    """
+    scale = activation.inactive_command_scale
+    mode = activation.inactive_mode
+    if mode is InactiveMode.SCALE:
+        return normalised * np.where(active_robot, 1.0, scale)[:, None]
+    inactive = ~active_robot
+    result = normalised.copy()
+    if mode is InactiveMode.TURN_ONLY:
+        result[inactive, 0] = 0.0
+        result[inactive, 1] *= scale
+        return result
+    result[inactive] = 0.0
+    if backing_off is not None:
+        result[inactive & backing_off, 0] = -scale
+    return result
+
+
+def hold_backing_off(
+    nbr_range_m: np.ndarray, nbr_bearing_rad: np.ndarray, nbr_valid: np.ndarray, clearance_m: float
+) -> np.ndarray:
+    """(N,) bool: the nearest sensed neighbour is closer than ``clearance_m`` and in front
+    (|bearing| < 90 degrees), from the (N, K) readings; the ``hold`` mode backs such robots away."""
+    ranges = np.where(nbr_valid, nbr_range_m, np.inf)  # K >= 1 (n_neighbours is positive)
+    nearest = np.argmin(ranges, axis=1)[:, None]
+    close = np.take_along_axis(ranges, nearest, axis=1)[:, 0] < clearance_m
+    return close & (np.cos(np.take_along_axis(nbr_bearing_rad, nearest, axis=1)[:, 0]) > 0.0)
 
 
 class DynamicDrive:

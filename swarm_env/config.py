@@ -40,6 +40,23 @@ class Activation(str, enum.Enum):
 
     ALTERNATING = "alternating"  #: one node at a time, in sequence (the paper's mechanism)
     SIMULTANEOUS = "simultaneous"  #: every node always active (the paper's baseline)
+    ADAPTIVE = "adaptive"  #: the turn goes to the node with the largest sensed slot error (the paper's future work)
+
+
+class InactiveMode(str, enum.Enum):
+    """What the robots of an inactive node do with their commands."""
+
+    SCALE = "scale"  #: both commands scaled by ``inactive_command_scale``
+    HOLD = "hold"  #: stand still, backing away only from a robot sensed too close in front
+    TURN_ONLY = "turn_only"  #: no forward motion; the turn command scaled by ``inactive_command_scale``
+
+
+class RadioMac(str, enum.Enum):
+    """Medium access of the shared radio channel that carries RSSI and identities."""
+
+    IDEAL = "ideal"  #: every listed link is heard every step (no channel model)
+    ALOHA = "aloha"  #: slotted ALOHA: each packet takes a random slot of the step
+    TDMA = "tdma"  #: the active nodes own collision-free slots; the inactive ones share the rest by ALOHA
 
 
 class Fusion(str, enum.Enum):
@@ -491,23 +508,107 @@ class SensorConfig:
 
 
 @dataclass(frozen=True)
+class RadioConfig:
+    """The shared radio channel between proximity and sensing (``radio.py``)."""
+
+    radio_mac: RadioMac = RadioMac.IDEAL
+    """Medium access: ``"ideal"`` (every link heard every step), ``"aloha"`` or ``"tdma"``."""
+    radio_slots_per_step: int = 10
+    """Transmission slots in one control step (ALOHA, and the TDMA frame), 1."""
+    radio_interference_range_m: float = 2.0
+    """A transmitter this close to a receiver destroys packets sent in its slot there, m."""
+    radio_sensitivity_dbm: float = -75.0
+    """Receiver sensitivity: the RSSI at which a packet gets through half the time, dBm."""
+    radio_sensitivity_width_db: float = 2.0
+    """Width of the soft threshold (logistic scale) around the sensitivity, dB."""
+    radio_active_tx_hz: float = 10.0
+    """Packet rate of a robot of an active node, Hz (at most one packet per step)."""
+    radio_inactive_tx_hz: float = 10.0
+    """Packet rate of a robot of an inactive node, Hz (at most one packet per step)."""
+    radio_beacon_tx_hz: float = 10.0
+    """Packet rate of each beacon, Hz (at most one packet per step)."""
+    radio_beacons_share_channel: bool = True
+    """Beacons transmit on the robots' channel (and collide with them); False: a channel of their own."""
+    radio_expire_s: float = 1.0
+    """A neighbour or beacon not heard for longer than this leaves the table, s."""
+
+    def __post_init__(self) -> None:
+        _normalise_scalars(self)
+        _coerce_enum(self, "radio_mac", RadioMac)
+        _positive_int(self, "radio_slots_per_step")
+        _positive(self, "radio_interference_range_m", "radio_sensitivity_width_db", "radio_expire_s")
+        _non_negative(self, "radio_active_tx_hz", "radio_inactive_tx_hz", "radio_beacon_tx_hz")
+        if not _is_real(self.radio_sensitivity_dbm):
+            _fail("RadioConfig", "radio_sensitivity_dbm", self.radio_sensitivity_dbm, "must be a finite number")
+
+
+@dataclass(frozen=True)
+class EnergyConfig:
+    """Energy bookkeeping per robot; plausible magnitudes for a 0.11 m robot, not from the paper."""
+
+    energy_per_metre_j: float = 2.0
+    """Locomotion energy per metre driven, J/m."""
+    energy_drive_power_w: float = 0.5
+    """Extra power drawn while a robot is commanded to move (motor drivers), W."""
+    energy_idle_power_w: float = 0.2
+    """Power drawn all the time (controller, sensors, radio listening), W."""
+    energy_per_packet_sent_j: float = 2.0e-4
+    """Energy of one packet transmitted, J."""
+    energy_per_packet_received_j: float = 1.0e-4
+    """Energy of one packet received, J."""
+    battery_capacity_j: float = 13000.0
+    """Battery capacity of each robot at the start of an episode, J (3.7 V, 1 Ah)."""
+    battery_depletion: bool = False
+    """A robot whose battery is empty stops and falls silent (False: only count the energy)."""
+
+    def __post_init__(self) -> None:
+        _normalise_scalars(self)
+        _non_negative(
+            self,
+            "energy_per_metre_j",
+            "energy_drive_power_w",
+            "energy_idle_power_w",
+            "energy_per_packet_sent_j",
+            "energy_per_packet_received_j",
+        )
+        _positive(self, "battery_capacity_j")
+        if not isinstance(self.battery_depletion, bool):
+            _fail("EnergyConfig", "battery_depletion", self.battery_depletion, "must be a bool")
+
+
+@dataclass(frozen=True)
 class ActivationConfig:
     """The node-activation timer (paper, section 4)."""
 
     activation: Activation = Activation.ALTERNATING
-    """Schedule: ``"alternating"`` (one node at a time) or ``"simultaneous"`` (all)."""
+    """Schedule: ``"alternating"`` (one node at a time), ``"simultaneous"`` (all) or ``"adaptive"``."""
     switch_interval_s: float = 3.0
     """How long each node stays active before the timer moves on, s."""
     activation_order: tuple[int, ...] = ()
     """Sequence of node indices the timer walks through; empty = 0, 1, ..., n_nodes - 1."""
+    inactive_mode: InactiveMode = InactiveMode.SCALE
+    """What inactive robots do: ``"scale"``, ``"hold"`` or ``"turn_only"`` (docs/mechanisms.md)."""
     inactive_command_scale: float = 0.25
-    """Factor on the commands of inactive robots, 1 (0 = hold; paper Fig. 4: small adjustments)."""
+    """Factor on the commands of inactive robots (``scale``; the turn in ``turn_only``), 1; a modelling choice, not the paper's."""
+    hold_clearance_m: float = 0.15
+    """``hold``: an inactive robot backs away from a robot sensed closer than this in front, m."""
+    adaptive_min_dwell_s: float = 1.0
+    """``adaptive``: a node keeps its turn at least this long, s."""
+    adaptive_max_dwell_s: float = 6.0
+    """``adaptive``: a node keeps its turn at most this long, s."""
+    adaptive_settled_m: float = 0.05
+    """``adaptive``: a node whose robots sense a mean slot error below this gives up its turn, m."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_enum(self, "activation", Activation)
-        _positive(self, "switch_interval_s")
+        _coerce_enum(self, "inactive_mode", InactiveMode)
+        _positive(self, "switch_interval_s", "adaptive_min_dwell_s", "adaptive_max_dwell_s", "adaptive_settled_m")
+        _non_negative(self, "hold_clearance_m")
         _probability(self, "inactive_command_scale")
+        if self.adaptive_max_dwell_s < self.adaptive_min_dwell_s:
+            _fail("ActivationConfig", "adaptive_max_dwell_s", self.adaptive_max_dwell_s,
+                  f"must be >= adaptive_min_dwell_s = {self.adaptive_min_dwell_s}")
         order = tuple(
             int(i) if isinstance(i, np.integer) else i for i in _sequence(self, "activation_order", "node indices")
         )
@@ -629,6 +730,8 @@ class RewardConfig:
     """Penalty per metre of own slot distance per second, 1/(m s)."""
     distance_weight: float = 0.5
     """Penalty per metre travelled, 1/m."""
+    energy_weight: float = 0.0
+    """Penalty per joule the robot used in the step, 1/J."""
     near_miss_weight: float = 1.0
     """Penalty per near-miss event the robot takes part in, 1."""
     collision_weight: float = 5.0
@@ -647,6 +750,7 @@ class RewardConfig:
             "formation_weight",
             "deviation_weight",
             "distance_weight",
+            "energy_weight",
             "near_miss_weight",
             "collision_weight",
             "success_bonus",
@@ -803,6 +907,8 @@ _SECTIONS: dict[str, type] = {
     "arena": ArenaConfig,
     "physics": PhysicsConfig,
     "sensors": SensorConfig,
+    "radio": RadioConfig,
+    "energy": EnergyConfig,
     "activation": ActivationConfig,
     "formation": FormationConfig,
     "reward": RewardConfig,
@@ -827,6 +933,10 @@ class SwarmConfig:
     """Time step and physics engine settings."""
     sensors: SensorConfig = field(default_factory=SensorConfig)
     """Sensing and its noise."""
+    radio: RadioConfig = field(default_factory=RadioConfig)
+    """The shared radio channel."""
+    energy: EnergyConfig = field(default_factory=EnergyConfig)
+    """Energy costs and batteries."""
     activation: ActivationConfig = field(default_factory=ActivationConfig)
     """Node-activation schedule."""
     formation: FormationConfig = field(default_factory=FormationConfig)

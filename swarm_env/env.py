@@ -159,11 +159,18 @@ class SwarmEnv(ParallelEnv):
             self.render()
         return obs, infos
 
-    def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
-        """Advance the swarm by one control period ``dt_s``."""
+    def step(
+        self, actions: dict[str, Any], active_nodes: Any = None
+    ) -> tuple[dict, dict, dict, dict, dict]:
+        """Advance the swarm by one control period ``dt_s``.
+
+        ``active_nodes`` ((n_nodes,) bool), if given, replaces the activation schedule for this
+        step, for research on learned schedules (see ``SwarmVectorEnv.step``).
+        """
         if not self.agents:
             raise RuntimeError("the episode has ended (or reset() was never called): call reset() first")
-        out = self._engine.step(self._validate_actions(actions)[None])
+        external = None if active_nodes is None else np.asarray(active_nodes)[None]
+        out = self._engine.step(self._validate_actions(actions)[None], active_nodes=external)
         terminated, truncated = bool(out.terminated[0]), bool(out.truncated[0])
         agents = self.agents
         obs = dict(zip(self.possible_agents, out.observations[0]))

@@ -473,6 +473,12 @@ class EpisodeSummary:
     """Smallest centre distance between two robots during the episode, m."""
     inter_node_stability_m: float
     """Mean over node pairs of the std over time of the centroid distance, m."""
+    energy_j: float = 0.0
+    """Energy the team used over the episode, J."""
+    packet_delivery_ratio: float = 1.0
+    """Packets heard over packets sent on the robots' listed links, whole episode (1 on the ideal channel)."""
+    age_of_information_s: float = 0.0
+    """Mean over steps of the team's mean packet age in the neighbour tables, s (0 on the ideal channel)."""
 
 
 class EpisodeLedger:
@@ -518,6 +524,10 @@ class EpisodeLedger:
         self._near_miss = np.zeros(m, dtype=np.int64)
         self._collisions = np.zeros(m, dtype=np.int64)
         self._min_separation_m = np.full(m, math.inf)
+        self._energy_j = np.zeros(m)
+        self._packets_received = np.zeros(m, dtype=np.int64)
+        self._packets_offered = np.zeros(m, dtype=np.int64)
+        self._age_sum_s = np.zeros(m)
 
     def start(
         self,
@@ -542,6 +552,10 @@ class EpisodeLedger:
         self._near_miss[index] = 0
         self._collisions[index] = 0
         self._min_separation_m[index] = separation
+        self._energy_j[index] = 0.0
+        self._packets_received[index] = 0
+        self._packets_offered[index] = 0
+        self._age_sum_s[index] = 0.0
 
     def record(
         self,
@@ -552,15 +566,25 @@ class EpisodeLedger:
         near_miss_events: np.ndarray,
         collisions: np.ndarray,
         nearest_m: np.ndarray,
+        *,
+        energy_j: np.ndarray | float = 0.0,
+        packets_received: np.ndarray | int = 0,
+        packets_offered: np.ndarray | int = 0,
+        age_of_information_s: np.ndarray | float = 0.0,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Add one step of every copy: (M, N, 2) positions and slots; (M, N) slot distances,
         path increments and nearest-robot distances; (M,) team near-miss events and collisions
-        begun in the step (rows of M N robots copy by copy are fine as well).  Returns the step's
-        (M,) deviation and minimum separation."""
+        begun in the step (rows of M N robots copy by copy are fine as well); (M,) the team's
+        energy used, packets heard and sent on listed links, and mean packet age in the step.
+        Returns the step's (M,) deviation and minimum separation."""
         m, n = self.n_copies, self.n_robots
         self._path_m += np.asarray(path_increment_m).reshape(m, n)
         self._near_miss += near_miss_events
         self._collisions += collisions
+        self._energy_j += energy_j
+        self._packets_received += packets_received
+        self._packets_offered += packets_offered
+        self._age_sum_s += age_of_information_s
         deviation, separation = self._deviation_and_separation(slot_distance_m, nearest_m, m)
         # a sample at or above the tolerance (or nan) unsettles the episode up to it
         self._last_unsettled = np.where(deviation < self.tol_m, self._last_unsettled, self._samples)
@@ -617,6 +641,11 @@ class EpisodeLedger:
             collisions=int(self._collisions[copy]),
             min_separation_m=float(self._min_separation_m[copy]),
             inter_node_stability_m=math.nan,
+            energy_j=float(self._energy_j[copy]),
+            packet_delivery_ratio=(
+                float(self._packets_received[copy] / self._packets_offered[copy]) if self._packets_offered[copy] else 1.0
+            ),
+            age_of_information_s=float(self._age_sum_s[copy] / (samples - 1)) if samples > 1 else 0.0,
         )
 
 

@@ -37,12 +37,18 @@ _SCALAR_FIELDS: tuple[tuple[str, str, str], ...] = (
     ("slot_body_x_m", "vector", "estimated vector to the own slot, body frame forward, m"),
     ("slot_body_y_m", "vector", "estimated vector to the own slot, body frame left, m"),
 )
+_RADIO_SCALAR_FIELDS: tuple[tuple[str, str, str], ...] = (
+    ("beacon_age_s", "age", "time since the own beacon's last packet, s (radio channels only)"),
+)
 _NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
     ("nbr_range_m", "range", "fused distance to each neighbour, m"),
     ("nbr_bearing_sin", "unit", "sine of the relative bearing to each neighbour"),
     ("nbr_bearing_cos", "unit", "cosine of the relative bearing to each neighbour"),
     ("nbr_valid", "flag", "1 if the neighbour slot holds a sensed robot"),
     ("nbr_same_node", "flag", "1 if the neighbour belongs to the robot's own node"),
+)
+_RADIO_NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
+    ("nbr_age_s", "age", "time since each neighbour's last packet, s (radio channels only)"),
 )
 
 
@@ -56,34 +62,44 @@ class ObsLayout:
     """Upper bound of every range field, m (fused readings are clipped to it)."""
     vector_bound_m: float
     """Bound of the slot-vector components, m."""
+    age_bound_s: float | None = None
+    """Bound of the packet-age fields, s (the radio's expiry); None: the ideal channel, no age fields."""
     slices: dict[str, slice] = field(init=False, repr=False)
     """Field name -> slice of the observation vector."""
 
     def __post_init__(self) -> None:
         slices: dict[str, slice] = {}
         start = 0
-        for name, _, _ in _SCALAR_FIELDS:
+        for name, _, _ in self._scalar_fields:
             slices[name] = slice(start, start + 1)
             start += 1
-        for name, _, _ in _NEIGHBOUR_FIELDS:
+        for name, _, _ in self._neighbour_fields:
             slices[name] = slice(start, start + self.n_neighbours)
             start += self.n_neighbours
         object.__setattr__(self, "slices", slices)
 
     @property
+    def _scalar_fields(self) -> tuple[tuple[str, str, str], ...]:
+        return _SCALAR_FIELDS if self.age_bound_s is None else _SCALAR_FIELDS + _RADIO_SCALAR_FIELDS
+
+    @property
+    def _neighbour_fields(self) -> tuple[tuple[str, str, str], ...]:
+        return _NEIGHBOUR_FIELDS if self.age_bound_s is None else _NEIGHBOUR_FIELDS + _RADIO_NEIGHBOUR_FIELDS
+
+    @property
     def size(self) -> int:
         """Length of the observation vector."""
-        return len(_SCALAR_FIELDS) + len(_NEIGHBOUR_FIELDS) * self.n_neighbours
+        return len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours
 
     @functools.cached_property
     def scalar_names(self) -> tuple[str, ...]:
         """The per-robot fields, in vector order (they come first)."""
-        return tuple(name for name, _, _ in _SCALAR_FIELDS)
+        return tuple(name for name, _, _ in self._scalar_fields)
 
     @functools.cached_property
     def neighbour_names(self) -> tuple[str, ...]:
         """The per-neighbour blocks of K entries each, in vector order (after the scalars)."""
-        return tuple(name for name, _, _ in _NEIGHBOUR_FIELDS)
+        return tuple(name for name, _, _ in self._neighbour_fields)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -93,7 +109,8 @@ class ObsLayout:
     @staticmethod
     def describe() -> dict[str, str]:
         """Field name -> one-line description (for docs and the README table)."""
-        return {name: text for name, _, text in (*_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS)}
+        fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS)
+        return {name: text for name, _, text in fields}
 
     def get(self, obs: np.ndarray, name: str) -> np.ndarray:
         """The field ``name`` of a (..., size) observation array: (...,) or (..., K)."""
@@ -111,10 +128,11 @@ class ObsLayout:
             "flag": (0.0, 1.0),
             "range": (0.0, self.range_bound_m),
             "vector": (-self.vector_bound_m, self.vector_bound_m),
+            "age": (0.0, self.age_bound_s or 0.0),
         }
         low = np.empty(self.size, dtype=np.float32)
         high = np.empty(self.size, dtype=np.float32)
-        for name, kind, _ in (*_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS):
+        for name, kind, _ in (*self._scalar_fields, *self._neighbour_fields):
             low[self.slices[name]], high[self.slices[name]] = limits[kind]
         low.flags.writeable = False
         high.flags.writeable = False
@@ -168,6 +186,7 @@ def build_observations(
         "beacon_valid": beacon_valid,
         "slot_body_x_m": slot_x,
         "slot_body_y_m": slot_y,
+        "beacon_age_s": readings.beacon_age_s,
     }
     valid = readings.nbr_valid
     neighbours = {
@@ -176,8 +195,10 @@ def build_observations(
         "nbr_bearing_cos": np.cos(readings.nbr_bearing_rad) * valid,
         "nbr_valid": valid,
         "nbr_same_node": same_node & valid,
+        "nbr_age_s": readings.nbr_age_s,
     }
+    n_scalars = len(layout.scalar_names)
     obs = np.empty((n, layout.size), dtype=np.float32)
-    obs[:, : len(scalars)] = np.array([scalars[name] for name in layout.scalar_names]).T
-    obs[:, len(scalars) :] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
+    obs[:, :n_scalars] = np.array([scalars[name] for name in layout.scalar_names]).T
+    obs[:, n_scalars:] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
     return obs

@@ -7,7 +7,7 @@ Small swarms use a dense distance matrix (cheaper than building a tree); larger 
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -16,6 +16,8 @@ from scipy.spatial import cKDTree
 _DENSE_MAX_ROBOTS = 48
 # Extra candidates beyond the listed neighbours that may block an IR line of sight.
 _EXTRA_OCCLUDERS = 4
+_NO_PAIRS = np.zeros((0, 2), dtype=np.intp)
+_NO_PAIRS.flags.writeable = False
 
 
 @dataclass(frozen=True)
@@ -35,17 +37,25 @@ class Proximity:
     """(P,) centre distances of ``close_pairs``, m."""
     nearest_dist_m: np.ndarray
     """(N,) distance from each robot to its nearest other robot, m (inf if alone)."""
+    radio_pairs: np.ndarray = field(default_factory=lambda: _NO_PAIRS)
+    """(Q, 2) robot pairs i < j within the radio's interference range, in no particular order
+    (empty unless the query was given ``interference_radius_m``)."""
 
 
 def query(
-    positions_m: np.ndarray, n_neighbours: int, comm_range_m: float, pair_radius_m: float
+    positions_m: np.ndarray,
+    n_neighbours: int,
+    comm_range_m: float,
+    pair_radius_m: float,
+    interference_radius_m: float | None = None,
 ) -> Proximity:
     """Nearest neighbours, occluder candidates and close pairs of the robots at ``positions_m``.
 
     ``positions_m`` is (N, 2) for one swarm or (M, N, 2) for M independent copies of it (see
     :class:`swarm_env.vector.SwarmVectorEnv`); robots never see robots of another copy.  The
     result lists the M N robots copy by copy: robot i of copy m is row ``m * N + i``, and every
-    index in it is such a row.
+    index in it is such a row.  With ``interference_radius_m`` it also lists the pairs within
+    that radius (for the radio stage).
     """
     batch = np.ascontiguousarray(positions_m, dtype=np.float64).reshape(-1, *positions_m.shape[-2:])
     n_copies, n = batch.shape[:2]
@@ -61,18 +71,25 @@ def query(
         upper_pairs = _upper_pairs(n)
         upper_dist = dist[:, upper_pairs[:, 0], upper_pairs[:, 1]]
         close = upper_dist <= pair_radius_m
+        radio = None if interference_radius_m is None else upper_dist <= interference_radius_m
         if n_copies == 1:
             pairs, pair_dist = upper_pairs[close[0]], upper_dist[close]
+            radio_pairs = _NO_PAIRS if radio is None else upper_pairs[radio[0]]
         else:
             copy_first = _copy_first_rows(n_copies, n)  # (M, N): m N
-            pairs, pair_dist = (upper_pairs + copy_first[:, :1, None])[close], upper_dist[close]
+            shifted_pairs = upper_pairs + copy_first[:, :1, None]
+            pairs, pair_dist = shifted_pairs[close], upper_dist[close]
+            radio_pairs = _NO_PAIRS if radio is None else shifted_pairs[radio]
             order = order + copy_first.reshape(n_rows, 1)
     else:
-        per_copy = [_tree_query(copy_m, k_candidates, pair_radius_m) for copy_m in batch]
+        per_copy = [_tree_query(copy_m, k_candidates, pair_radius_m, interference_radius_m) for copy_m in batch]
         cand_dist = np.concatenate([c[0] for c in per_copy])
         order = np.concatenate([c[1] + m * n for m, c in enumerate(per_copy)])
         pairs = np.concatenate([c[2] + m * n for m, c in enumerate(per_copy)])
         pair_dist = np.concatenate([c[3] for c in per_copy])
+        radio_pairs = (
+            _NO_PAIRS if interference_radius_m is None else np.concatenate([c[4] + m * n for m, c in enumerate(per_copy)])
+        )
     k = min(n_neighbours, k_candidates)
     in_range = cand_dist[:, :k] <= comm_range_m
     neighbour_idx = np.where(in_range, order[:, :k], -1)
@@ -89,19 +106,29 @@ def query(
         close_pairs=pairs,
         close_dist_m=pair_dist,
         nearest_dist_m=nearest,
+        radio_pairs=radio_pairs,
     )
 
 
 def _tree_query(
-    positions_m: np.ndarray, k_candidates: int, pair_radius_m: float
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """k-d tree version for one copy: candidate distances and indices, close pairs and distances."""
+    positions_m: np.ndarray, k_candidates: int, pair_radius_m: float, interference_radius_m: float | None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """k-d tree version for one copy: candidate distances and indices, close pairs and their
+    distances, and the pairs within the interference radius."""
     tree = cKDTree(positions_m)
     cand_dist, order = tree.query(positions_m, k=k_candidates + 1)
-    pairs = tree.query_pairs(pair_radius_m, output_type="ndarray").astype(np.intp).reshape(-1, 2)
-    pairs = pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
+    pairs = _sorted_pairs(tree, pair_radius_m)
     pair_dist = np.linalg.norm(positions_m[pairs[:, 0]] - positions_m[pairs[:, 1]], axis=1)
-    return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist
+    radio_pairs = (
+        _NO_PAIRS if interference_radius_m is None else tree.query_pairs(interference_radius_m, output_type="ndarray").reshape(-1, 2)
+    )
+    return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist, radio_pairs
+
+
+def _sorted_pairs(tree: cKDTree, radius_m: float) -> np.ndarray:
+    """(P, 2) pairs i < j of the tree's points within ``radius_m``, sorted by (i, j)."""
+    pairs = tree.query_pairs(radius_m, output_type="ndarray").astype(np.intp).reshape(-1, 2)
+    return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
 
 
 @functools.lru_cache(maxsize=16)

@@ -5,6 +5,7 @@
 | `formation`   | `formation_weight * (gamma * Phi(s') - Phi(s))`, `Phi = -(own slot distance)`: potential-based shaping, so it does not change the optimal policy (Ng et al., 1999) |
 | `deviation`   | `-deviation_weight * (own slot distance) * dt`                               |
 | `distance`    | `-distance_weight * (path length this step)`                                  |
+| `energy`      | `-energy_weight * (energy the robot used this step, J)` (weight 0 by default) |
 | `near_miss`   | `-near_miss_weight * (near-miss events the robot took part in)`               |
 | `collision`   | `-collision_weight * (physical robot-robot contacts begun)`                   |
 | `success`     | `success_bonus` on the step the episode terminates on success                 |
@@ -31,6 +32,7 @@ def reward_terms(
     contacts: np.ndarray,
     success: np.ndarray,
     dt_s: float,
+    energy_j: np.ndarray | float = 0.0,
 ) -> dict[str, np.ndarray]:
     """Each reward term as an (N,) array, by name; ``success`` (N,) bool marks the robots whose
     episode terminated on success this step."""
@@ -39,6 +41,8 @@ def reward_terms(
         "formation": config.formation_weight * shaping,
         "deviation": -config.deviation_weight * slot_distance_m * dt_s,
         "distance": -config.distance_weight * path_increment_m,
+        # -0.0 * e = -0.0 for weight 0 and e >= 0, and x + -0.0 = x: a zero weight changes no sum
+        "energy": -config.energy_weight * np.asarray(energy_j),
         "near_miss": -config.near_miss_weight * near_miss_events,
         "collision": -config.collision_weight * contacts,
         "success": np.where(success, config.success_bonus, 0.0),

@@ -67,6 +67,7 @@ in one call, each from its own generator: copy m reads exactly what it would alo
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from collections.abc import Sequence
@@ -76,7 +77,10 @@ from typing import NamedTuple
 import numpy as np
 
 from .config import ArenaConfig, Fusion, ObstacleKind, SensorConfig
+from .radio import RadioInputs, hear
 
+NEVER_HEARD_STEP = -(2**40)
+"""``last_update_step`` of a link never observed (far before any step of an episode)."""
 MIN_RSSI_DISTANCE_M = 0.01
 """Distances are clamped to this before the log of the path-loss model, m (log10(0) = -inf)."""
 MIN_IR_GAP_M = 1e-3
@@ -237,7 +241,8 @@ class SensorState:
     rssi_variance_db2: np.ndarray
     """(M N, N + 2) Kalman variance P of each estimate, dB^2 (inf: never observed)."""
     last_update_step: np.ndarray
-    """(M N, N + 2) env step at which each link was last observed (int64)."""
+    """(M N, N + 2) env step at which each link was last observed, i.e. heard (int64;
+    ``NEVER_HEARD_STEP`` if never)."""
     bias_wavevectors_radpm: np.ndarray
     """(M, W, 2) wave vectors of each copy's magnetometer bias field, rad/m."""
     bias_phases_rad: np.ndarray
@@ -366,7 +371,7 @@ def init_sensor_state(cfg: SensorConfig, n_robots: int, rng: np.random.Generator
         shadowing_db=shadowing,
         rssi_estimate_dbm=np.zeros((n, n + 2)),
         rssi_variance_db2=np.full((n, n + 2), np.inf),
-        last_update_step=np.zeros((n, n + 2), dtype=np.int64),
+        last_update_step=np.full((n, n + 2), NEVER_HEARD_STEP, dtype=np.int64),
         bias_wavevectors_radpm=wavevectors[None],
         bias_phases_rad=phases[None],
         bias_amplitudes_rad=amplitudes[None],
@@ -402,6 +407,16 @@ class Readings:
     """(N, K) Kalman-filtered RSSI distance, m (diagnostic; 0 where invalid)."""
     nbr_alpha: np.ndarray
     """(N, K) weight on the RSSI distance actually used in eq. (1) (diagnostic; 0 where invalid)."""
+    nbr_age_s: np.ndarray
+    """(N, K) time since the neighbour's last packet was heard, s (0 on the ideal channel and where invalid)."""
+    beacon_age_s: np.ndarray
+    """(N,) time since the own beacon's last packet was heard, s (0 on the ideal channel and where invalid)."""
+    packets_sent: np.ndarray
+    """(N,) int packets each robot transmitted this step (1 on the ideal channel)."""
+    packets_received: np.ndarray
+    """(N,) int packets each robot heard on its listed links this step."""
+    packets_offered: np.ndarray
+    """(N,) int packets sent to each robot on its listed links this step, heard or not."""
 
 
 # ----------------------------------------------------------------------------------------------
@@ -700,39 +715,44 @@ def filtered_rssi(
     observed: np.ndarray,
     fading: np.ndarray,
     step: int | np.ndarray,
+    tracked: np.ndarray | None = None,
+    mean_rssi_dbm: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """RSSI range and its variance per link, through the per-link Kalman filters (eqs. 2-3).
 
     The links where ``observed`` (rows, K + 1) is true take this step's sample (log-distance
     model + static shadowing + fading) and update their filter in ``state``; the others write
-    to the scratch column, so the update needs no boolean compaction.  Returns the distance
-    ``D_RSSI`` by eq. (2) and its variance for the fusion, ``D^2 (ln 10 / (10 n))^2
-    (shadowing^2 + P)``.
+    to the scratch column, so the update needs no boolean compaction.  Links ``tracked`` but
+    not observed (the radio did not deliver their packet) report their filter's prediction,
+    ``x`` with ``P + m Q`` after m steps unheard; by default ``tracked`` is ``observed``.
+    ``mean_rssi_dbm`` is the links' log-distance RSSI with shadowing if the caller has it.
+    Returns the distance ``D_RSSI`` by eq. (2) and its variance for the fusion, ``D^2 (ln 10 /
+    (10 n))^2 (shadowing^2 + P)``.
     """
     n, n_copies = state.n_robots, state.n_copies
     nbr = links.neighbour_idx
     target_col = np.concatenate([nbr - state._copy_start if n_copies > 1 else nbr, state._beacon_col], axis=1)
     flat = state._row_offset + np.where(observed, target_col, n + 1)
-    rssi = (
-        path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
-        + state.shadowing_db.reshape(-1)[flat]
-        + cfg.rssi_fading_db * fading
-    )
+    read = flat if tracked is None else state._row_offset + np.where(tracked, target_col, n + 1)
+    if mean_rssi_dbm is None:
+        mean_rssi_dbm = path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
+        mean_rssi_dbm = mean_rssi_dbm + state.shadowing_db.reshape(-1)[read]
+    rssi = mean_rssi_dbm + cfg.rssi_fading_db * fading
     estimates = state.rssi_estimate_dbm.reshape(-1)
     variances = state.rssi_variance_db2.reshape(-1)
     last_step = state.last_update_step.reshape(-1)
+    # A step counter that went backwards (a caller bug) must not make a variance negative.
+    unseen_steps = np.maximum(step - last_step[read], 0)
+    prior_estimate, prior_variance = estimates[read], variances[read]
     estimate, variance, _ = kalman_update(
-        estimates[flat],
-        variances[flat],
-        rssi,
-        # A step counter that went backwards (a caller bug) must not make a variance negative.
-        np.maximum(step - last_step[flat], 0),
-        cfg.kalman_process_var_db2,
-        cfg.kalman_meas_var_db2,
+        prior_estimate, prior_variance, rssi, unseen_steps, cfg.kalman_process_var_db2, cfg.kalman_meas_var_db2
     )
     estimates[flat] = estimate
     variances[flat] = variance
     last_step[flat] = step
+    if tracked is not None:  # unheard links predict only
+        estimate = np.where(observed, estimate, prior_estimate)
+        variance = np.where(observed, variance, prior_variance + cfg.kalman_process_var_db2 * unseen_steps)
     rssi_range = rssi_distance_m(estimate, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
     log_scale2 = (_LN10 / (10.0 * cfg.rssi_path_loss_exp)) ** 2
     rssi_var = (rssi_range * rssi_range) * (log_scale2 * (cfg.rssi_shadowing_db**2 + variance))
@@ -824,6 +844,7 @@ def sense(
     robot_radius_m: float,
     geometry: OcclusionGeometry,
     step: int | np.ndarray,
+    radio: RadioInputs | None = None,
 ) -> Readings:
     """Sense one step: beacon and neighbour ranges and bearings, and the heading of every robot.
 
@@ -834,11 +855,12 @@ def sense(
     padding; the caller has applied the radio range); ``occluder_idx`` (rows, C) lists robots
     that may block robot i's lines of sight (-1 = padding; i itself and each link's target are
     ignored).  ``state`` is updated in place: the Kalman filters of the observed links advance
-    to ``step``, which must not decrease within an episode.
+    to ``step``, which must not decrease within an episode.  ``radio`` runs the shared channel
+    (:mod:`swarm_env.radio`); None is the ideal channel (every listed link heard).
 
-    The stages: :func:`sight_links` -> :func:`draw_sensor_noise` -> :func:`filtered_rssi`
-    (RSSI and Kalman) and :func:`ir_ranges` (IR and occlusion) -> :func:`fuse` -> bearings and
-    the magnetometer.
+    The stages: :func:`sight_links` -> the radio (which links are heard, and which are still in
+    the table) -> :func:`draw_sensor_noise` -> :func:`filtered_rssi` (RSSI and Kalman) and
+    :func:`ir_ranges` (IR and occlusion) -> :func:`fuse` -> bearings and the magnetometer.
     """
     positions = np.ascontiguousarray(positions_m, dtype=np.float64)
     beacons = np.ascontiguousarray(beacon_m, dtype=np.float64)
@@ -852,13 +874,22 @@ def sense(
             f"a state of {n_copies} copies of {n} robots must agree"
         )
     links = sight_links(state, positions, beacons, neighbour_idx, cfg.comm_range_m)
-    if not cfg.noise:
-        return _ideal_readings(cfg, heading, links.link, links.dist_m, links.valid)
-
-    noise = draw_sensor_noise(rngs, n, k + 1)
     if not isinstance(step, (int, np.integer)):  # one count per copy
         step = np.repeat(np.asarray(step, dtype=np.int64), n)[:, None]
-    rssi_range, rssi_var = filtered_rssi(cfg, state, links, links.valid, noise.fading, step)
+    channel = None if radio is None else _radio_table(cfg, state, links, radio, step)
+    if channel is not None:
+        links = links._replace(valid=channel.tracked)
+    if not cfg.noise:
+        readings = _ideal_readings(cfg, heading, links.link, links.dist_m, links.valid)
+        return readings if channel is None else channel.fill(readings)
+
+    noise = draw_sensor_noise(rngs, n, k + 1)
+    if channel is None:
+        rssi_range, rssi_var = filtered_rssi(cfg, state, links, links.valid, noise.fading, step)
+    else:
+        rssi_range, rssi_var = filtered_rssi(
+            cfg, state, links, channel.heard, noise.fading, step, links.valid, channel.mean_rssi_dbm
+        )
     ir_range, ir_var, ir_ok = ir_ranges(
         cfg, state, links, noise, positions_m=positions, beacon_m=beacons, occluder_idx=occluder_idx,
         robot_radius_m=robot_radius_m, geometry=geometry,
@@ -877,17 +908,83 @@ def sense(
         sensed_heading += np.concatenate(
             [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
         )
+    readings = _readings(
+        wrap_angle(sensed_heading), fused, bearing, links.valid, ir_ok, rssi_range, alpha
+    )
+    return readings if channel is None else channel.fill(readings)
+
+
+class _RadioTable(NamedTuple):
+    """The radio's verdict on one step's links."""
+
+    heard: np.ndarray
+    """(rows, K + 1) bool: a packet arrived on the link this step."""
+    tracked: np.ndarray
+    """(rows, K + 1) bool: the link is in the table (listed and heard within the expiry)."""
+    age_s: np.ndarray
+    """(rows, K + 1) time since the link was last heard, s (0 where not tracked)."""
+    packets: tuple[np.ndarray, np.ndarray, np.ndarray]
+    """(rows,) packets sent, received and offered."""
+    mean_rssi_dbm: np.ndarray
+    """(rows, K + 1) log-distance RSSI with the static shadowing of the listed links, dBm."""
+
+    def fill(self, readings: Readings) -> Readings:
+        """``readings`` with the packet ages and counts of this step."""
+        k = self.age_s.shape[1] - 1
+        sent, received, offered = self.packets
+        return dataclasses.replace(
+            readings, nbr_age_s=self.age_s[:, :k], beacon_age_s=self.age_s[:, k], packets_sent=sent,
+            packets_received=received, packets_offered=offered,
+        )
+
+
+def _radio_table(
+    cfg: SensorConfig, state: SensorState, links: SightLinks, radio: RadioInputs, step: int | np.ndarray
+) -> _RadioTable:
+    """Run the channel on this step's links; record when each link was last heard in ``state``."""
+    n, n_copies = state.n_robots, state.n_copies
+    nbr = links.neighbour_idx
+    target_col = np.concatenate([nbr - state._copy_start if n_copies > 1 else nbr, state._beacon_col], axis=1)
+    flat = state._row_offset + np.where(links.valid, target_col, n + 1)
+    mean_rssi = path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
+    mean_rssi = mean_rssi + state.shadowing_db.reshape(-1)[flat]
+    channel = hear(radio, link_valid=links.valid, link_dist_m=links.dist_m, link_rssi_dbm=mean_rssi, neighbour_idx=nbr)
+    last_heard = state.last_update_step.reshape(-1)[flat]
+    unheard_steps = np.where(channel.heard, 0, step - last_heard)
+    tracked = links.valid & (unheard_steps <= radio.expire_steps + 1e-9)
+    if not cfg.noise:  # no Kalman filter records the packets: note them here
+        state.last_update_step.reshape(-1)[state._row_offset + np.where(channel.heard, target_col, n + 1)] = step
+    age_s = np.where(tracked, unheard_steps * radio.dt_s, 0.0)
+    return _RadioTable(
+        channel.heard, tracked, age_s, (channel.packets_sent, channel.packets_received, channel.packets_offered),
+        mean_rssi,
+    )
+
+
+def _readings(
+    heading: np.ndarray, fused: np.ndarray, bearing: np.ndarray, valid: np.ndarray, ir_ok: np.ndarray,
+    rssi_range: np.ndarray, alpha: np.ndarray,
+) -> Readings:
+    """Readings from the (rows, K + 1) link arrays (neighbours, then the beacon), on the ideal
+    channel: every robot sent one packet and heard every listed link, all of age 0."""
+    k = fused.shape[1] - 1
+    received = valid.sum(axis=1)
     return Readings(
-        heading_rad=wrap_angle(sensed_heading),
+        heading_rad=heading,
         beacon_range_m=fused[:, k],
         beacon_bearing_rad=bearing[:, k],
-        beacon_valid=links.valid[:, k],
+        beacon_valid=valid[:, k],
         nbr_range_m=fused[:, :k],
         nbr_bearing_rad=bearing[:, :k],
-        nbr_valid=links.valid[:, :k],
+        nbr_valid=valid[:, :k],
         nbr_ir_valid=ir_ok[:, :k],
         nbr_rssi_range_m=rssi_range[:, :k],
         nbr_alpha=alpha[:, :k],
+        nbr_age_s=np.zeros(fused[:, :k].shape),
+        beacon_age_s=np.zeros(heading.shape),
+        packets_sent=np.ones(heading.shape, dtype=np.int64),
+        packets_received=received,
+        packets_offered=received,
     )
 
 
@@ -899,21 +996,9 @@ def _ideal_readings(
     link_valid: np.ndarray,
 ) -> Readings:
     """Readings of ideal sensors (``noise=False``): exact, and no random number drawn."""
-    k = link.shape[1] - 1
     valid = link_valid.astype(np.float64)
     bearing = wrap_angle(np.angle(link) - heading[:, None]) * valid
     exact = dist * valid
     # Both sources are exact, so any weight gives the same fused range; report a neutral one.
     alpha = (cfg.fusion_alpha if cfg.fusion is Fusion.FIXED else 0.5) * valid
-    return Readings(
-        heading_rad=wrap_angle(heading),
-        beacon_range_m=exact[:, k],
-        beacon_bearing_rad=bearing[:, k],
-        beacon_valid=link_valid[:, k],
-        nbr_range_m=exact[:, :k],
-        nbr_bearing_rad=bearing[:, :k],
-        nbr_valid=link_valid[:, :k],
-        nbr_ir_valid=link_valid[:, :k],
-        nbr_rssi_range_m=exact[:, :k],
-        nbr_alpha=alpha[:, :k],
-    )
+    return _readings(wrap_angle(heading), exact, bearing, link_valid, link_valid, exact, alpha)

@@ -28,19 +28,21 @@ be reset (``reset(copies=...)``, which leaves the other copies untouched) before
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
 import gymnasium
 import numpy as np
 
-from . import metrics, proximity
-from .activation import make_schedule
-from .actuation import Commands, DynamicDrive, commands_from_actions, make_motion
-from .config import SwarmConfig
+from . import energy, metrics, proximity
+from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
+from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
+from .config import Activation, InactiveMode, RadioMac, SwarmConfig
 from .formations import Formation, build_formation, slot_offsets, spawn_positions
 from .observation import ObsLayout, build_observations
 from .proximity import Proximity
+from .radio import RadioInputs
 from .rewards import reward_terms, total_reward
 from .scenarios import scenario_config
 from .sensors import (
@@ -76,6 +78,7 @@ class _Snapshot(NamedTuple):
     beacons_m: np.ndarray  # (copies, n_nodes, 2)
     slots_m: np.ndarray
     active: np.ndarray  # (rows,) bool: the robot's node is active
+    active_nodes: np.ndarray  # (copies, n_nodes) bool
     proximity: Proximity
     readings: Readings
     obs: np.ndarray  # (rows, obs_size) float32
@@ -92,6 +95,9 @@ class _Measured(NamedTuple):
     team_collisions: np.ndarray  # (M,) int: pair contacts begun
     deviation_m: np.ndarray  # (M,) fixed-assignment deviation
     min_separation_m: np.ndarray  # (M,) smallest centre distance between two robots
+    energy_j: np.ndarray  # (rows,) energy used in the step, J
+    team_delivery_ratio: np.ndarray  # (M,) packets heard / packets sent on listed links
+    team_age_s: np.ndarray  # (M,) mean packet age over the links in the tables, s
 
 
 class VectorStep(NamedTuple):
@@ -125,10 +131,12 @@ class SwarmVectorEnv:
         sensors = config.sensors
         range_bound = 2.0 * sensors.comm_range_m
         largest_offset = max(float(np.max(np.linalg.norm(slot_offsets(node), axis=1))) for node in config.formation.nodes)
+        self._radio_on = config.radio.radio_mac is not RadioMac.IDEAL
         self.obs_layout = ObsLayout(
             n_neighbours=sensors.n_neighbours,
             range_bound_m=range_bound,
             vector_bound_m=range_bound + largest_offset,
+            age_bound_s=config.radio.radio_expire_s if self._radio_on else None,
         )
         low, high = self.obs_layout.bounds
         self.observation_space = gymnasium.spaces.Box(low=low, high=high, dtype=np.float32)
@@ -138,8 +146,15 @@ class SwarmVectorEnv:
 
         self._geometry = occlusion_geometry(config.arena)
         self._keep_out = self._obstacle_circles()
-        self._schedule = make_schedule(config.activation, config.n_nodes)
         m = self.n_envs
+        adaptive = config.activation.activation is Activation.ADAPTIVE
+        self._adaptive = AdaptiveSchedule(config.activation, config.n_nodes, m) if adaptive else None
+        self._schedule = None if adaptive else make_schedule(config.activation, config.n_nodes)
+        self._external_active: np.ndarray | None = None
+        """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
+        self._radio_rngs: list[np.random.Generator | None] = [None] * m
+        self._energy_used_j = np.zeros(m * self.n_robots)
+        """Energy each robot has used since its copy's reset, J."""
         self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
         self._worlds: list[World | None] = [None] * m
         self._formations: list[Formation | None] = [None] * m
@@ -190,6 +205,9 @@ class SwarmVectorEnv:
             for value in seeds:
                 _check_seed(value)
         fresh = [self._reset_copy(copy, copy_seed) for copy, copy_seed in zip(targets, seeds)]
+        if self._adaptive is not None:
+            self._adaptive.reset(targets)
+        self._external_active = None  # a new episode starts on the schedule
         if len(targets) == m:
             fresh_of_copy = dict(zip(targets, fresh))
             self._sensor_state = stack_sensor_states([fresh_of_copy[k] for k in range(m)])
@@ -210,16 +228,26 @@ class SwarmVectorEnv:
         self._ended[targets] = False
         return self.observations
 
-    def step(self, actions: np.ndarray) -> VectorStep:
+    def step(self, actions: np.ndarray, active_nodes: np.ndarray | None = None) -> VectorStep:
         """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2).
 
-        The stages run in the order of the data flow: actuation (actions -> commands, scaled
-        for inactive nodes), physics (``substeps`` substeps of the motion model), observation
-        (world -> proximity -> sensors -> observation), metrics, episode end and reward.
+        ``active_nodes`` (M, n_nodes) bool, if given, replaces the schedule: those nodes are
+        active for this step's commands, and the observation after the step reports them (and
+        the radio's TDMA slots and transmit rates follow them) until the next step decides
+        again; None lets the schedule decide.
+
+        The stages run in the order of the data flow: actuation (actions -> commands, after the
+        inactive mode), physics (``substeps`` substeps of the motion model), observation
+        (world -> proximity -> radio -> sensors -> observation), metrics, episode end and reward.
         """
-        commands = self._actuate(self._validate_actions(actions))
+        action_array = self._validate_actions(actions)
+        external = None if active_nodes is None else self._validate_active_nodes(active_nodes)
+        self._external_active = external
+        commands = self._actuate(action_array, external)
         self._simulate(commands)
         self._step_count += 1
+        if self._adaptive is not None:  # the turn is decided on what the robots reported last
+            self._adaptive.update(self._step_count * self.config.physics.dt_s, self._sensed_node_error())
         before, self._snap = self._snap, self._sense(0, self.n_envs)
         measured = self._measure(before, self._snap)
         terminated, truncated = self._episode_end(measured.deviation_m)
@@ -231,13 +259,21 @@ class SwarmVectorEnv:
 
     # -- the stages of a step ----------------------------------------------------------------
 
-    def _actuate(self, action_array: np.ndarray) -> Commands:
+    def _actuate(self, action_array: np.ndarray, external: np.ndarray | None = None) -> Commands:
         """Commands from validated (M N, 2) actions; the clock has not moved since the last
-        observation, so its activation flags still hold."""
+        observation, so its activation flags still hold (unless ``external`` (M, n_nodes)
+        active nodes replace them)."""
         cfg = self.config
-        self._commands = commands_from_actions(
-            action_array, cfg.robot, self._snap.active, cfg.activation.inactive_command_scale
-        )
+        snap = self._snap
+        active = snap.active if external is None else external[self._copy_of_row, self._node_of_row]
+        backing_off = None
+        if cfg.activation.inactive_mode is InactiveMode.HOLD:
+            readings = snap.readings
+            backing_off = hold_backing_off(
+                readings.nbr_range_m, readings.nbr_bearing_rad, readings.nbr_valid, cfg.activation.hold_clearance_m
+            )
+        stopped = energy.depleted(cfg.energy, self._energy_used_j)
+        self._commands = commands_from_actions(action_array, cfg.robot, active, cfg.activation, backing_off, stopped)
         return self._commands
 
     def _simulate(self, commands: Commands) -> None:
@@ -258,12 +294,33 @@ class SwarmVectorEnv:
         contacts = np.concatenate([world.pop_contacts()[0] for world in worlds]) if m > 1 else worlds[0].pop_contacts()[0]
         team_near_miss = near_miss.reshape(m, n).sum(axis=1) // 2  # a pair event counts for both robots
         team_collisions = contacts.reshape(m, n).sum(axis=1) // 2
+        readings = snap.readings
+        step_energy = energy.step_energy_j(
+            self.config.energy, path_increment_m=path_increment, commanded=self._commands.normalised,
+            packets_sent=readings.packets_sent, packets_received=readings.packets_received,
+            dt_s=self.config.physics.dt_s,
+        )
+        self._energy_used_j = self._energy_used_j + step_energy
+        received = readings.packets_received.reshape(m, n).sum(axis=1)
+        offered = readings.packets_offered.reshape(m, n).sum(axis=1)
+        delivery = np.where(offered > 0, received / np.maximum(offered, 1), 1.0)
+        age = self._team_age_s(readings)
         deviation, min_separation = self._ledger.record(
             snap.positions_m, snap.slots_m, slot_distance, path_increment, team_near_miss, team_collisions,
-            prox.nearest_dist_m,
+            prox.nearest_dist_m, energy_j=step_energy.reshape(m, n).sum(axis=1), packets_received=received,
+            packets_offered=offered, age_of_information_s=age,
         )
         return _Measured(slot_distance, path_increment, near_miss, contacts, team_near_miss, team_collisions,
-                         deviation, min_separation)
+                         deviation, min_separation, step_energy, delivery, age)
+
+    def _team_age_s(self, readings: Readings) -> np.ndarray:
+        """(M,) mean packet age over the links in the robots' tables (0 on the ideal channel)."""
+        m = self.n_envs
+        if not self._radio_on:
+            return np.zeros(m)
+        total = readings.nbr_age_s.reshape(m, -1).sum(axis=1) + readings.beacon_age_s.reshape(m, -1).sum(axis=1)
+        count = readings.nbr_valid.reshape(m, -1).sum(axis=1) + readings.beacon_valid.reshape(m, -1).sum(axis=1)
+        return total / np.maximum(count, 1)
 
     def _episode_end(self, deviation_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(M,) terminated (success, when enabled) and truncated (time limit) flags."""
@@ -284,6 +341,7 @@ class SwarmVectorEnv:
             path_increment_m=measured.path_increment_m,
             near_miss_events=measured.near_miss_events,
             contacts=measured.contacts,
+            energy_j=measured.energy_j,
             success=terminated[self._copy_of_row],
             dt_s=cfg.physics.dt_s,
         )
@@ -296,10 +354,18 @@ class SwarmVectorEnv:
         info["slot_distance_m"] = measured.slot_distance_m.reshape(shape)
         info["near_miss_events"] = measured.near_miss_events.reshape(shape)
         info["contacts"] = measured.contacts.reshape(shape)
+        readings = self._snap.readings
+        info["packets_sent"] = readings.packets_sent.reshape(shape)
+        info["packets_received"] = readings.packets_received.reshape(shape)
+        info["energy_j"] = self._energy_used_j.reshape(shape)
+        info["battery_frac"] = energy.battery_fraction(self.config.energy, self._energy_used_j).reshape(shape)
         info["team_deviation_m"] = measured.deviation_m
         info["team_min_separation_m"] = measured.min_separation_m
         info["team_near_miss_events"] = measured.team_near_miss_events
         info["team_collisions"] = measured.team_collisions
+        info["team_packet_delivery_ratio"] = measured.team_delivery_ratio
+        info["team_age_of_information_s"] = measured.team_age_s
+        info["team_energy_j"] = info["energy_j"].sum(axis=1)
         return info
 
     def _start_ledger(self, copies: list[int]) -> None:
@@ -392,8 +458,8 @@ class SwarmVectorEnv:
 
     @property
     def active_nodes(self) -> np.ndarray:
-        """(M, n_nodes) bool: nodes active at each copy's current time."""
-        return np.stack([self._schedule.active_nodes(t) for t in self.time_s.tolist()])
+        """(M, n_nodes) bool: the nodes active at each copy's current time (what the robots observe)."""
+        return np.array(self._require_snapshot().active_nodes, dtype=bool)
 
     @property
     def readings(self) -> Readings:
@@ -433,6 +499,8 @@ class SwarmVectorEnv:
         layout_seq, sensor_seq, control_seq = self._seed_sequences[copy].spawn(3)
         layout_rng = np.random.Generator(np.random.PCG64(layout_seq))
         self._sensor_rngs[copy] = sensor_rng = np.random.Generator(np.random.PCG64(sensor_seq))
+        if self._radio_on:  # a grandchild: the three streams above are those of the ideal channel
+            self._radio_rngs[copy] = np.random.Generator(np.random.PCG64(sensor_seq.spawn(1)[0]))
         control_rng = np.random.Generator(np.random.PCG64(control_seq))
 
         cfg = self.config
@@ -455,6 +523,7 @@ class SwarmVectorEnv:
         self._node_of_row[rows] = self._formations[copy].node_of_robot
         self._offsets_m[rows] = self._formations[copy].offsets_m
         self._step_count[copy] = 0
+        self._energy_used_j[rows] = 0.0
         return init_sensor_state(cfg.sensors, n, sensor_rng)
 
     def _sense(self, first: int, stop: int) -> _Snapshot:
@@ -477,14 +546,24 @@ class SwarmVectorEnv:
             headings = np.concatenate([b.headings_rad for b in bodies])
         steps = self._step_count[first:stop]
         lockstep = steps.size == 1 or bool((steps == steps[0]).all())
-        beacons, own_beacon, active, phase = self._timed(steps * cfg.physics.dt_s, first, stop, lockstep, node)
+        beacons, own_beacon, active, active_nodes, phase = self._timed(
+            steps * cfg.physics.dt_s, first, stop, lockstep, node
+        )
         slots = own_beacon + offsets
         prox = proximity.query(
             positions.reshape(stop - first, n, 2),
             cfg.sensors.n_neighbours,
             cfg.sensors.comm_range_m,
             cfg.metrics.near_miss_rearm_m,
+            cfg.radio.radio_interference_range_m if self._radio_on else None,
         )
+        silent = energy.depleted(cfg.energy, self._energy_used_j[rows])
+        neighbour_idx = prox.neighbour_idx
+        radio = None
+        if self._radio_on:
+            radio = self._radio_inputs(first, stop, positions, beacons, active, active_nodes, node, silent, prox)
+        elif silent is not None and silent.any():  # the ideal channel: a silent robot is not heard
+            neighbour_idx = np.where((neighbour_idx >= 0) & silent[neighbour_idx], -1, neighbour_idx)
         readings = sense(
             cfg.sensors,
             self._sensor_state if whole else self._sensor_state.copies(first, stop),
@@ -492,12 +571,15 @@ class SwarmVectorEnv:
             positions_m=positions,
             headings_rad=headings,
             beacon_m=own_beacon,
-            neighbour_idx=prox.neighbour_idx,
+            neighbour_idx=neighbour_idx,
             occluder_idx=prox.occluder_idx,
             robot_radius_m=cfg.robot.radius_m,
             geometry=self._geometry,
             step=steps[0] if lockstep else steps,
+            radio=radio,
         )
+        if radio is None and silent is not None and silent.any():
+            readings = dataclasses.replace(readings, packets_sent=(~silent).astype(np.int64))
         same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
         obs = build_observations(
             self.obs_layout,
@@ -508,37 +590,80 @@ class SwarmVectorEnv:
             slot_offsets_m=offsets,
             same_node=same_node,
         )
-        return _Snapshot(positions, headings, beacons, slots, active, prox, readings, obs)
+        return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
 
     def _timed(
         self, time_s: np.ndarray, first: int, stop: int, lockstep: bool, node: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, Any]:
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Any]:
         """What the clock decides for copies ``first .. stop - 1`` (whose robots' nodes are
         ``node``) at their times ``time_s``.
 
         Returns the beacons (copies, n_nodes, 2), each robot's own beacon (rows, 2), whether its
-        node is active (rows,) and the timer phase (a float shared by all, or (rows,)).  Copies
-        in ``lockstep`` (all at the same step: the usual case) share one evaluation.
+        node is active (rows,), the active nodes (copies, n_nodes) and the timer phase (a float
+        shared by all, or (rows,)).  Copies in ``lockstep`` (all at the same step: the usual
+        case) share one evaluation.  Active nodes given to ``step`` override the schedule.
         """
         paths, schedule = self._formations[first].paths, self._schedule
+        copy = self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
         if lockstep:
             now_s = float(time_s[0])
             nodes_m = paths.positions(now_s)
             beacons = nodes_m[None] if time_s.size == 1 else np.repeat(nodes_m[None], time_s.size, axis=0)
-            return beacons, nodes_m[node], schedule.active_nodes(now_s)[node], schedule.phase(now_s)
-        copy = self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
-        times = time_s.tolist()
-        beacons = np.stack([paths.positions(t) for t in times])
-        active = np.stack([schedule.active_nodes(t) for t in times])[copy, node]
-        phase = np.repeat([schedule.phase(t) for t in times], self.n_robots)
-        return beacons, beacons[copy, node], active, phase
+            own_beacon = nodes_m[node]
+        else:
+            beacons = np.stack([paths.positions(t) for t in time_s.tolist()])
+            own_beacon = beacons[copy, node]
+        if self._adaptive is not None:
+            active_nodes = self._adaptive.active(first, stop)
+            phase: Any = np.repeat(self._adaptive.phase(time_s, first, stop), self.n_robots)
+        elif lockstep:
+            now_nodes = schedule.active_nodes(now_s)
+            active_nodes = now_nodes[None] if time_s.size == 1 else np.repeat(now_nodes[None], time_s.size, axis=0)
+            phase = schedule.phase(now_s)
+        else:
+            active_nodes = np.stack([schedule.active_nodes(t) for t in time_s.tolist()])
+            phase = np.repeat([schedule.phase(t) for t in time_s.tolist()], self.n_robots)
+        if self._external_active is not None:
+            active_nodes = self._external_active[first:stop]
+        active = active_nodes[0][node] if stop - first == 1 else active_nodes[copy, node]
+        return beacons, own_beacon, active, active_nodes, phase
+
+    def _radio_inputs(
+        self, first: int, stop: int, positions: np.ndarray, beacons: np.ndarray, active: np.ndarray,
+        active_nodes: np.ndarray, node: np.ndarray, silent: np.ndarray | None, prox: Proximity,
+    ) -> RadioInputs:
+        """The radio stage's view of copies ``first .. stop - 1`` (indices local to them)."""
+        copies, n, n_nodes = stop - first, self.n_robots, self.config.n_nodes
+        copy = self._copy_of_row[first * n : stop * n] - first
+        robot_xy = positions.reshape(copies, n, 1, 2)
+        beacon_xy = beacons.reshape(copies, 1, n_nodes, 2)
+        gap = robot_xy - beacon_xy
+        return RadioInputs(
+            config=self.config.radio,
+            rngs=self._radio_rngs[first:stop],
+            dt_s=self.config.physics.dt_s,
+            robot_active=active,
+            beacon_active=active_nodes.reshape(-1),
+            own_beacon=copy * n_nodes + node,
+            silent=silent,
+            robot_pairs=prox.radio_pairs,
+            robot_beacon_dist_m=np.sqrt((gap * gap).sum(axis=3)).reshape(copies * n, n_nodes),
+        )
+
+    def _sensed_node_error(self) -> np.ndarray:
+        """(M, n_nodes) mean slot error the robots of each node observed (adaptive schedule)."""
+        layout, m, n = self.obs_layout, self.n_envs, self.n_robots
+        obs = self._snap.obs
+        vector = np.stack([layout.get(obs, "slot_body_x_m"), layout.get(obs, "slot_body_y_m")], axis=1)
+        return node_slot_error_m(
+            vector.reshape(m, n, 2).astype(np.float64), layout.get(obs, "beacon_valid").reshape(m, n) > 0,
+            self._node_of_row.reshape(m, n), self.config.n_nodes,
+        )
 
     def _zero_commands(self, n_copies: int) -> Commands:
         rows = n_copies * self.n_robots
         cfg = self.config
-        return commands_from_actions(
-            np.zeros((rows, 2)), cfg.robot, np.ones(rows, dtype=bool), cfg.activation.inactive_command_scale
-        )
+        return commands_from_actions(np.zeros((rows, 2)), cfg.robot, np.ones(rows, dtype=bool), cfg.activation)
 
     def _require_snapshot(self) -> _Snapshot:
         if self._snap is None:
@@ -579,6 +704,18 @@ class SwarmVectorEnv:
             raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
         return stacked.reshape(-1, 2)
 
+    def _validate_active_nodes(self, active_nodes: Any) -> np.ndarray:
+        """(M, n_nodes) bool active nodes, or ValueError naming the shape or values allowed."""
+        shape = (self.n_envs, self.config.n_nodes)
+        values = np.asarray(active_nodes)
+        if values.shape != shape:
+            raise ValueError(f"active_nodes has shape {values.shape}; expected (n_envs, n_nodes) = {shape}")
+        if values.dtype != bool:
+            if not np.issubdtype(values.dtype, np.number) or not np.isin(values, (0, 1)).all():
+                raise ValueError("active_nodes must be booleans (or 0/1): one flag per copy and node")
+            values = values.astype(bool)
+        return values.copy()
+
     def _obstacle_circles(self) -> np.ndarray:
         """(C, 3) bounding circles of the obstacles, for spawning robots clear of them."""
         circles = [
@@ -611,6 +748,8 @@ def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snaps
     pairs = np.concatenate([old.close_pairs[keep], new.close_pairs + offset])
     pair_dist = np.concatenate([old.close_dist_m[keep], new.close_dist_m])
     order = np.lexsort((pairs[:, 1], pairs[:, 0]))
+    radio_keep = (old.radio_pairs[:, 0] < rows.start) | (old.radio_pairs[:, 0] >= rows.stop)
+    radio_pairs = np.concatenate([old.radio_pairs[radio_keep], new.radio_pairs + offset])
     prox = Proximity(
         neighbour_idx=rows_replaced(old.neighbour_idx, shifted(new.neighbour_idx)),
         neighbour_dist_m=rows_replaced(old.neighbour_dist_m, new.neighbour_dist_m),
@@ -618,6 +757,7 @@ def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snaps
         close_pairs=pairs[order],
         close_dist_m=pair_dist[order],
         nearest_dist_m=rows_replaced(old.nearest_dist_m, new.nearest_dist_m),
+        radio_pairs=radio_pairs,
     )
     readings = Readings(
         **{
@@ -627,10 +767,13 @@ def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snaps
     )
     beacons = np.array(full.beacons_m)
     beacons[copy] = part.beacons_m[0]
+    active_nodes = np.array(full.active_nodes)
+    active_nodes[copy] = part.active_nodes[0]
     return full._replace(
         positions_m=rows_replaced(full.positions_m, part.positions_m),
         headings_rad=rows_replaced(full.headings_rad, part.headings_rad),
         beacons_m=beacons,
+        active_nodes=active_nodes,
         slots_m=rows_replaced(full.slots_m, part.slots_m),
         active=rows_replaced(full.active, part.active),
         proximity=prox,

@@ -175,7 +175,7 @@ def test_info_logs_every_reward_term_and_they_sum_to_the_reward():
     _, rewards, _, _, infos = env.step({a: np.ones(2, np.float32) for a in env.agents})
     for agent in env.possible_agents:
         terms = {k: v for k, v in infos[agent].items() if k.startswith("reward_")}
-        assert set(terms) == {f"reward_{t}" for t in ("formation", "deviation", "distance", "near_miss", "collision", "success")}
+        assert set(terms) == {f"reward_{t}" for t in ("formation", "deviation", "distance", "energy", "near_miss", "collision", "success")}
         assert sum(terms.values()) == pytest.approx(rewards[agent])
         assert {"slot_distance_m", "team_deviation_m", "team_min_separation_m"} <= set(infos[agent])
 

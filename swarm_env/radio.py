@@ -1,0 +1,269 @@
+"""The shared radio channel: which packets get through this step (between proximity and sensing).
+
+RSSI and a sender's identity (node, ID) reach a robot only in packets.  With ``radio_mac =
+"ideal"`` (the default) every listed link is heard at every step and this stage does nothing
+(no random number is drawn: ideal runs keep their numbers bit for bit).  Otherwise, every step:
+
+1. **Transmit.**  Each robot sends at most one packet: with probability ``radio_active_tx_hz *
+   dt`` if its node is active, ``radio_inactive_tx_hz * dt`` if not (capped at 1); each beacon
+   with ``radio_beacon_tx_hz * dt``.  A robot whose battery is empty (energy depletion) is silent.
+2. **Slots.**  The step holds ``S = radio_slots_per_step`` slots.
+   - ``aloha``: each packet takes a uniformly random slot.
+   - ``tdma``: the activation schedule owns the frame.  The transmitters of the active nodes
+     (their beacons first, then their robots in index order) take slots ``0, 1, ...`` of the
+     frame in turn, so they never collide while there are at most S of them; the inactive
+     nodes' packets take random slots among the ``F = S - A`` slots left (A active packets), or
+     among all S when none is left.
+3. **Loss.**  A packet from sender j is lost at receiver i when
+   - another transmitter within ``radio_interference_range_m`` of i used the same slot
+     (a collision; beacons count when ``radio_beacons_share_channel``), or
+   - i itself transmitted in that slot (half duplex), or
+   - the link budget fails: the link's mean RSSI ``A - 10 n log10(d) + shadowing`` (the sensors'
+     log-distance model with its static shadowing) passes the soft threshold
+     ``P(ok) = 1 / (1 + exp(-(RSSI - radio_sensitivity_dbm) / radio_sensitivity_width_db))``,
+     so links near the edge are lossy.  (Fast fading is the sensors' business; the logistic
+     width stands in for it here.)
+
+Only links the sensors list (each robot's K nearest robots within ``comm_range_m``, and its own
+beacon) are evaluated, so the cost and the memory are O(N K) per copy, plus the transmitter
+pairs within the interference range (from :mod:`swarm_env.proximity`).  The draws come from a
+generator of the radio's own, fixed-size per copy (so the sensor stream never moves).
+
+What the sensors do with it (``sensors.sense``): a heard link takes an RSSI sample and updates
+its Kalman filter; an unheard one predicts only (its variance grows); a link not heard for
+``radio_expire_s`` leaves the neighbour table (invalid in the observation).  IR ranging is an
+independent sensor and is not lost with packets.  The observation reports each link's packet
+age (``nbr_age_s``, ``beacon_age_s``).
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+from typing import NamedTuple
+
+import numpy as np
+
+from .config import RadioConfig, RadioMac
+
+__all__ = ["RadioInputs", "RadioNoise", "RadioStep", "Transmissions", "aloha_delivery_ratio", "deliver", "draw_radio_noise", "hear", "transmit"]
+
+
+class RadioNoise(NamedTuple):
+    """One step's uniform draws of the radio, fixed-size per copy (rows copy by copy)."""
+
+    robot_tx: np.ndarray
+    """(M N,) decides whether each robot transmits."""
+    robot_slot: np.ndarray
+    """(M N,) places each robot's packet in a slot."""
+    beacon_tx: np.ndarray
+    """(M B,) decides whether each beacon transmits (B beacons per copy)."""
+    beacon_slot: np.ndarray
+    """(M B,) places each beacon's packet in a slot."""
+    link: np.ndarray
+    """(M N, K + 1) decides each link's budget (neighbours, then the own beacon)."""
+
+
+class Transmissions(NamedTuple):
+    """Who transmits in which slot this step."""
+
+    robot_tx: np.ndarray
+    """(M N,) bool: the robot sent a packet."""
+    robot_slot: np.ndarray
+    """(M N,) its slot (int; meaningless where it did not send)."""
+    beacon_tx: np.ndarray
+    """(M B,) bool: the beacon sent a packet."""
+    beacon_slot: np.ndarray
+    """(M B,) its slot."""
+
+
+class RadioStep(NamedTuple):
+    """What the channel delivered this step."""
+
+    heard: np.ndarray
+    """(M N, K + 1) bool: a packet of the link's sender reached the robot (columns as the links)."""
+    packets_sent: np.ndarray
+    """(M N,) int: packets each robot transmitted (0 or 1)."""
+    packets_received: np.ndarray
+    """(M N,) int: packets each robot received on its listed links."""
+    packets_offered: np.ndarray
+    """(M N,) int: packets sent on each robot's listed links (received or not)."""
+
+
+def draw_radio_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_beacons: int, n_links: int) -> RadioNoise:
+    """One step's draws, copy m from ``rngs[m]`` (one call per copy, whatever is valid)."""
+    n, b = n_robots, n_beacons
+    size = 2 * n + 2 * b + n * n_links
+    draws = [rng.random(size) for rng in rngs]
+    flat = draws[0][None] if len(draws) == 1 else np.stack(draws)
+    return RadioNoise(
+        robot_tx=flat[:, :n].reshape(-1),
+        robot_slot=flat[:, n : 2 * n].reshape(-1),
+        beacon_tx=flat[:, 2 * n : 2 * n + b].reshape(-1),
+        beacon_slot=flat[:, 2 * n + b : 2 * n + 2 * b].reshape(-1),
+        link=flat[:, 2 * n + 2 * b :].reshape(-1, n_links),
+    )
+
+
+def transmit(
+    cfg: RadioConfig,
+    noise: RadioNoise,
+    *,
+    dt_s: float,
+    robot_active: np.ndarray,
+    beacon_active: np.ndarray,
+    silent: np.ndarray | None,
+    n_copies: int,
+) -> Transmissions:
+    """Step 1-2 of the module docstring: the transmitters and their slots.
+
+    ``robot_active`` (M N,) and ``beacon_active`` (M B,) are the activity flags of each robot's
+    and beacon's node; ``silent`` (M N,) marks robots that cannot transmit (or None).
+    """
+    slots = cfg.radio_slots_per_step
+    robot_p = np.where(robot_active, min(1.0, cfg.radio_active_tx_hz * dt_s), min(1.0, cfg.radio_inactive_tx_hz * dt_s))
+    robot_tx = noise.robot_tx < robot_p
+    if silent is not None:
+        robot_tx &= ~silent
+    beacon_tx = noise.beacon_tx < min(1.0, cfg.radio_beacon_tx_hz * dt_s)
+    if cfg.radio_mac is RadioMac.ALOHA:
+        robot_slot = (noise.robot_slot * slots).astype(np.intp)
+        beacon_slot = (noise.beacon_slot * slots).astype(np.intp)
+        return Transmissions(robot_tx, robot_slot, beacon_tx, beacon_slot)
+    # TDMA: per copy, the active transmitters (beacons first, then robots) in frame order.
+    n_beacons = beacon_tx.size // n_copies
+    shares = cfg.radio_beacons_share_channel
+    beacon_owned = (beacon_tx & beacon_active).reshape(n_copies, n_beacons) if shares else np.zeros((n_copies, n_beacons), bool)
+    robot_owned = (robot_tx & robot_active).reshape(n_copies, -1)
+    owned = np.concatenate([beacon_owned, robot_owned], axis=1)
+    rank = np.cumsum(owned, axis=1) - 1  # frame position of each owned packet
+    n_owned = owned.sum(axis=1, keepdims=True)
+    free = slots - n_owned  # slots left to the inactive nodes, per copy
+    contention = np.where(free > 0, n_owned + 0.0, 0.0), np.where(free > 0, free + 0.0, float(slots))
+    uniform = np.concatenate([noise.beacon_slot.reshape(n_copies, -1), noise.robot_slot.reshape(n_copies, -1)], axis=1)
+    shared = (contention[0] + uniform * contention[1]).astype(np.intp)
+    slot = np.where(owned, rank % slots, shared)
+    return Transmissions(robot_tx, slot[:, n_beacons:].reshape(-1), beacon_tx, slot[:, :n_beacons].reshape(-1))
+
+
+def deliver(
+    cfg: RadioConfig,
+    tx: Transmissions,
+    noise: RadioNoise,
+    *,
+    link_valid: np.ndarray,
+    link_dist_m: np.ndarray,
+    link_rssi_dbm: np.ndarray,
+    neighbour_idx: np.ndarray,
+    own_beacon: np.ndarray,
+    robot_pairs: np.ndarray,
+    robot_beacon_dist_m: np.ndarray,
+) -> RadioStep:
+    """Step 3 of the module docstring: which listed links hear their sender this step.
+
+    ``link_valid``, ``link_dist_m`` and ``link_rssi_dbm`` (M N, K + 1) are the sensors' links
+    (K listed neighbours, then the own beacon; the RSSI without fast fading);
+    ``neighbour_idx`` (M N, K) lists the neighbours as rows (-1 = none); ``own_beacon`` (M N,)
+    is each robot's beacon as an index into the (M B,) beacons; ``robot_pairs`` (P, 2) the
+    robot pairs (rows) within the interference range; ``robot_beacon_dist_m`` (M N, B) each
+    robot's distance to every beacon of its copy.
+    """
+    rows, k = neighbour_idx.shape
+    slots = cfg.radio_slots_per_step
+    reach = cfg.radio_interference_range_m
+    # Transmitters heard in each (receiver, slot): robots by pair, in both directions.
+    a, b = robot_pairs[:, 0], robot_pairs[:, 1]
+    index = [a * slots + tx.robot_slot[b], b * slots + tx.robot_slot[a]]
+    weight = [tx.robot_tx[b], tx.robot_tx[a]]
+    if cfg.radio_beacons_share_channel:
+        beacon_of, receiver_base = _beacon_tables(rows, tx.beacon_tx.size, robot_beacon_dist_m.shape[1], slots)
+        near = robot_beacon_dist_m <= reach
+        index.append((receiver_base + tx.beacon_slot[beacon_of])[near])
+        weight.append(tx.beacon_tx[beacon_of][near])
+    counts = np.bincount(np.concatenate(index), np.concatenate(weight).astype(np.float64), minlength=rows * slots)
+    counts = counts.reshape(rows, slots)
+
+    nbr_rows = np.where(neighbour_idx >= 0, neighbour_idx, 0)
+    sender_tx = np.concatenate([tx.robot_tx[nbr_rows], tx.beacon_tx[own_beacon][:, None]], axis=1)
+    sender_slot = np.concatenate([tx.robot_slot[nbr_rows], tx.beacon_slot[own_beacon][:, None]], axis=1)
+    offered = link_valid & sender_tx
+    # The sender itself is among the counted transmitters when it is within the interference range.
+    heard_in_slot = np.take_along_axis(counts, sender_slot, axis=1) - (link_dist_m <= reach)
+    if not cfg.radio_beacons_share_channel:  # the beacon's channel is its own: no collision
+        heard_in_slot[:, k] = 0.0
+    half_duplex = tx.robot_tx[:, None] & (tx.robot_slot[:, None] == sender_slot)
+    if not cfg.radio_beacons_share_channel:
+        half_duplex[:, k] = False
+    budget = 1.0 / (1.0 + np.exp((cfg.radio_sensitivity_dbm - link_rssi_dbm) / cfg.radio_sensitivity_width_db))
+    heard = offered & (heard_in_slot <= 0.0) & ~half_duplex & (noise.link < budget)
+    return RadioStep(
+        heard=heard,
+        packets_sent=tx.robot_tx.astype(np.int64),
+        packets_received=heard.sum(axis=1),
+        packets_offered=offered.sum(axis=1),
+    )
+
+
+@functools.lru_cache(maxsize=32)
+def _beacon_tables(rows: int, all_beacons: int, n_beacons: int, slots: int) -> tuple[np.ndarray, np.ndarray]:
+    """(rows, B) index of every beacon of each robot's copy among the M B beacons, and (rows, 1)
+    each robot's first entry in the flat (rows, slots) count table (read-only, cached per shape)."""
+    n_robots = rows * n_beacons // all_beacons  # rows = M N, all_beacons = M B
+    beacon_of = (np.arange(rows) // n_robots * n_beacons)[:, None] + np.arange(n_beacons)
+    receiver_base = np.arange(rows)[:, None] * slots
+    beacon_of.flags.writeable = False
+    receiver_base.flags.writeable = False
+    return beacon_of, receiver_base
+
+
+def aloha_delivery_ratio(slots: int, contenders: int) -> float:
+    """Probability that one packet of ``contenders`` transmitters in mutual range survives
+    slotted ALOHA with ``slots`` slots (no half duplex): ``(1 - 1/S) ** (k - 1)``."""
+    return (1.0 - 1.0 / slots) ** (contenders - 1)
+
+
+class RadioInputs(NamedTuple):
+    """What the sensing stage needs to run the channel for M copies (built by the engine)."""
+
+    config: RadioConfig
+    rngs: Sequence[np.random.Generator]
+    """The radio's generator of each copy."""
+    dt_s: float
+    """Control period, s."""
+    robot_active: np.ndarray
+    """(M N,) bool: each robot's node is active."""
+    beacon_active: np.ndarray
+    """(M B,) bool: each beacon's node is active."""
+    own_beacon: np.ndarray
+    """(M N,) each robot's own beacon as an index into the M B beacons."""
+    silent: np.ndarray | None
+    """(M N,) bool: robots that cannot transmit (empty battery), or None."""
+    robot_pairs: np.ndarray
+    """(P, 2) robot pairs (rows) within the interference range."""
+    robot_beacon_dist_m: np.ndarray
+    """(M N, B) distance of each robot to every beacon of its copy, m."""
+
+    @property
+    def expire_steps(self) -> float:
+        """``radio_expire_s`` in steps."""
+        return self.config.radio_expire_s / self.dt_s
+
+
+def hear(
+    inputs: RadioInputs, *, link_valid: np.ndarray, link_dist_m: np.ndarray, link_rssi_dbm: np.ndarray,
+    neighbour_idx: np.ndarray,
+) -> RadioStep:
+    """Run the channel for one step: draws, transmissions, delivery (see the module docstring)."""
+    rows, k = neighbour_idx.shape
+    n_copies = len(inputs.rngs)
+    n_beacons = inputs.beacon_active.size // n_copies
+    noise = draw_radio_noise(inputs.rngs, rows // n_copies, n_beacons, k + 1)
+    tx = transmit(
+        inputs.config, noise, dt_s=inputs.dt_s, robot_active=inputs.robot_active,
+        beacon_active=inputs.beacon_active, silent=inputs.silent, n_copies=n_copies,
+    )
+    return deliver(
+        inputs.config, tx, noise, link_valid=link_valid, link_dist_m=link_dist_m, link_rssi_dbm=link_rssi_dbm,
+        neighbour_idx=neighbour_idx, own_beacon=inputs.own_beacon, robot_pairs=inputs.robot_pairs,
+        robot_beacon_dist_m=inputs.robot_beacon_dist_m,
+    )

@@ -1,0 +1,266 @@
+"""The radio stage: the ideal channel is today's engine, ALOHA and TDMA deliver what their
+formulas say, lost packets make the filters predict and old neighbours expire."""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import math
+
+import numpy as np
+import pytest
+from pettingzoo.test import parallel_api_test
+
+import swarm_env
+from baselines import make_controller
+from swarm_env import radio, sensors
+from swarm_env.config import RadioConfig, SensorConfig
+
+
+def _stream_hash(scenario: str, steps: int, seed: int, **overrides) -> str:
+    env = swarm_env.parallel_env(scenario, **overrides)
+    ctrl = make_controller("potential-field", env.obs_layout, env.config)
+    obs, _ = env.reset(seed=seed)
+    ctrl.reset(len(env.agents), seed=seed)
+    digest = hashlib.sha256()
+    for _ in range(steps):
+        batch = np.stack([obs[a] for a in env.agents])
+        digest.update(batch.tobytes())
+        obs, rewards, *_ = env.step(dict(zip(env.agents, ctrl.act(batch))))
+        digest.update(np.array([rewards[a] for a in env.possible_agents]).tobytes())
+    return digest.hexdigest()[:16]
+
+
+def test_the_ideal_channel_is_the_engine_before_the_radio_stage():
+    # Hashes of observation and reward streams recorded with the commit before the radio stage
+    # (0bbad60): the default channel, with and without noise, and a dense simultaneous swarm.
+    assert _stream_hash("four_nodes_10", 120, 10007) == "4c22f9a32bc0da35"
+    assert _stream_hash("four_nodes_10", 60, 10008, noise=False) == "621a4a47db489686"
+    assert _stream_hash("dense_20", 40, 10009, activation="simultaneous") == "6c5adac18538369b"
+
+
+# -- the channel on synthetic layouts ------------------------------------------------------
+
+
+def _clique(copies: int, n: int, n_beacons: int = 1, spacing_m: float = 0.15):
+    """``copies`` copies of n <= 13 robots on a line (all within 2 m of each other), each listing all
+    the others, one beacon per copy at the line's start."""
+    rows = copies * n
+    local = np.arange(n)
+    others = np.stack([np.delete(local, i) for i in range(n)])  # (n, n - 1)
+    neighbour_idx = (np.arange(copies)[:, None, None] * n + others[None]).reshape(rows, n - 1)
+    x = np.tile(local * spacing_m, copies)
+    nbr_x = x[neighbour_idx]
+    dist = np.concatenate([np.abs(nbr_x - x[:, None]), (x + 0.1)[:, None]], axis=1)
+    pairs = np.array([(c * n + i, c * n + j) for c in range(copies) for i in range(n) for j in range(i + 1, n)])
+    beacon_dist = np.repeat((x + 0.1)[:, None], n_beacons, axis=1)
+    return neighbour_idx, dist, pairs, beacon_dist
+
+
+def _run_channel(cfg: RadioConfig, copies: int, n: int, robot_active: np.ndarray, beacon_active: np.ndarray, seed=0):
+    neighbour_idx, dist, pairs, beacon_dist = _clique(copies, n, beacon_active.size // copies)
+    rngs = [np.random.default_rng([seed, c]) for c in range(copies)]
+    noise = radio.draw_radio_noise(rngs, n, beacon_active.size // copies, n)
+    tx = radio.transmit(cfg, noise, dt_s=0.1, robot_active=robot_active, beacon_active=beacon_active, silent=None,
+                        n_copies=copies)
+    step = radio.deliver(
+        cfg, tx, noise, link_valid=np.ones_like(dist, dtype=bool), link_dist_m=dist,
+        link_rssi_dbm=np.full(dist.shape, -40.0), neighbour_idx=neighbour_idx,
+        own_beacon=np.repeat(np.arange(copies) * (beacon_active.size // copies), n), robot_pairs=pairs,
+        robot_beacon_dist_m=beacon_dist,
+    )
+    return tx, step
+
+
+@pytest.mark.parametrize("slots, contenders", [(10, 4), (5, 6), (3, 3), (20, 10)])
+def test_aloha_delivery_ratio_is_one_minus_one_over_s_to_the_k_minus_one(slots, contenders):
+    # Every robot sends every step, all within interference range, beacons on their own
+    # channel, a strong link budget: a packet survives iff none of the k - 1 other robots
+    # (the receiver included, half duplex) picked its slot.
+    cfg = RadioConfig(radio_mac="aloha", radio_slots_per_step=slots, radio_beacons_share_channel=False,
+                      radio_sensitivity_dbm=-90.0, radio_sensitivity_width_db=0.5)
+    copies = 3000
+    active = np.ones(copies * contenders, dtype=bool)
+    _, step = _run_channel(cfg, copies, contenders, active, np.ones(copies, dtype=bool))
+    robot_links = step.heard[:, :-1]
+    measured = robot_links.mean()
+    expected = radio.aloha_delivery_ratio(slots, contenders)
+    # the links of one copy are dependent; 3000 independent copies bound the error well below this
+    assert measured == pytest.approx(expected, abs=0.015)
+    assert step.heard[:, -1].all()  # the beacon's own channel never collides
+
+
+def test_tdma_gives_the_active_node_zero_collisions():
+    # 10 robots in mutual range; node 0 (robots 0-2) and its beacon active; S = 5 slots: the
+    # four active packets own slots 0-3, the seven inactive ones fight for slot 4.
+    cfg = RadioConfig(radio_mac="tdma", radio_slots_per_step=5, radio_sensitivity_dbm=-90.0,
+                      radio_sensitivity_width_db=0.5)
+    copies, n = 500, 10
+    robot_active = np.tile(np.arange(n) < 3, copies)
+    beacon_active = np.ones(copies, dtype=bool)  # one beacon per copy here, node 0's
+    tx, step = _run_channel(cfg, copies, n, robot_active, beacon_active)
+    neighbour_idx, *_ = _clique(copies, n)
+    from_active = robot_active[neighbour_idx]
+    assert step.heard[:, :-1][from_active].all()
+    assert step.heard[:, -1].all()  # the active node's beacon too
+    slots = tx.robot_slot.reshape(copies, n)
+    assert sorted(set(slots[:, :3].ravel().tolist())) == [1, 2, 3]  # the beacon took slot 0
+    assert (slots[:, 3:] == 4).all()
+    # seven inactive robots in one slot: every inactive packet collides
+    assert not step.heard[:, :-1][~from_active].any()
+
+
+def test_weak_links_fail_through_the_soft_threshold():
+    cfg = RadioConfig(radio_mac="aloha", radio_slots_per_step=1, radio_beacons_share_channel=False,
+                      radio_sensitivity_dbm=-70.0, radio_sensitivity_width_db=2.0)
+    rows = 20000
+    rngs = [np.random.default_rng(5)]
+    noise = radio.draw_radio_noise(rngs, rows, 1, 2)
+    tx = radio.transmit(cfg, noise, dt_s=0.1, robot_active=np.ones(rows, bool), beacon_active=np.ones(1, bool),
+                        silent=None, n_copies=1)
+    rssi = np.full((rows, 2), -72.0)  # 1 dB... 2 dB below the sensitivity
+    step = radio.deliver(
+        cfg, tx, noise, link_valid=np.ones((rows, 2), bool), link_dist_m=np.ones((rows, 2)), link_rssi_dbm=rssi,
+        neighbour_idx=np.full((rows, 1), -1), own_beacon=np.zeros(rows, dtype=np.intp),
+        robot_pairs=np.zeros((0, 2), dtype=np.intp), robot_beacon_dist_m=np.ones((rows, 1)),
+    )
+    # the beacon link (own channel, no contention): P(ok) = 1 / (1 + e^(2 / 2))
+    assert step.heard[:, 1].mean() == pytest.approx(1.0 / (1.0 + math.e), abs=0.01)
+
+
+def test_transmit_rates_follow_activity_and_silence():
+    cfg = RadioConfig(radio_mac="aloha", radio_active_tx_hz=10.0, radio_inactive_tx_hz=2.5, radio_beacon_tx_hz=5.0)
+    rows = 40000
+    noise = radio.draw_radio_noise([np.random.default_rng(1)], rows, 4, 1)
+    active = np.arange(rows) % 2 == 0
+    silent = np.arange(rows) % 4 == 0
+    tx = radio.transmit(cfg, noise, dt_s=0.1, robot_active=active, beacon_active=np.ones(4, bool), silent=silent,
+                        n_copies=1)
+    assert not tx.robot_tx[silent].any()
+    assert tx.robot_tx[active & ~silent].all()  # 10 Hz x 0.1 s: every step
+    assert tx.robot_tx[~active].mean() == pytest.approx(0.25, abs=0.01)
+
+
+# -- what the sensors make of it ----------------------------------------------------------
+
+
+def test_unheard_links_predict_only_their_variance_grows_by_q_per_step():
+    cfg = SensorConfig()
+    state = sensors.init_sensor_state(cfg, 2, np.random.default_rng(0))
+    positions = np.array([[0.0, 0.0], [0.5, 0.0]])
+    links = sensors.sight_links(state, positions, positions + [0.3, 0.0], np.array([[1], [0]]), cfg.comm_range_m)
+    fading = np.zeros((2, 2))
+    all_links = np.ones((2, 2), dtype=bool)
+    sensors.filtered_rssi(cfg, state, links, all_links, fading, 0)  # heard once: P = R
+    estimate_after_packet = state.rssi_estimate_dbm.copy()
+    scale = (math.log(10) / (10 * cfg.rssi_path_loss_exp)) ** 2
+    for step in (1, 2, 5):
+        rssi_range, rssi_var = sensors.filtered_rssi(cfg, state, links, ~all_links, fading, step, all_links)
+        expected_p = cfg.kalman_meas_var_db2 + cfg.kalman_process_var_db2 * step
+        np.testing.assert_allclose(rssi_var, rssi_range**2 * scale * (cfg.rssi_shadowing_db**2 + expected_p))
+        np.testing.assert_array_equal(state.rssi_estimate_dbm[:, :3], estimate_after_packet[:, :3])  # no update
+
+
+def _sense_with_radio(state, cfg, radio_cfg, step, positions, beacons):
+    n = positions.shape[0]
+    neighbour_idx = np.stack([np.delete(np.arange(n), i) for i in range(n)])
+    pairs = np.array([(i, j) for i in range(n) for j in range(i + 1, n)])
+    inputs = radio.RadioInputs(
+        config=radio_cfg, rngs=[np.random.default_rng(step)], dt_s=0.1, robot_active=np.ones(n, bool),
+        beacon_active=np.ones(1, bool), own_beacon=np.zeros(n, dtype=np.intp), silent=None, robot_pairs=pairs,
+        robot_beacon_dist_m=np.linalg.norm(positions - beacons[0], axis=1)[:, None],
+    )
+    return sensors.sense(
+        cfg, state, np.random.default_rng(100 + step), positions_m=positions, headings_rad=np.zeros(n),
+        beacon_m=np.repeat(beacons, n, axis=0), neighbour_idx=neighbour_idx, occluder_idx=np.full((n, 0), -1),
+        robot_radius_m=0.055, geometry=sensors.occlusion_geometry(swarm_env.make_config("one_node_4").arena),
+        step=step, radio=inputs,
+    )
+
+
+@pytest.mark.parametrize("noise", [True, False])
+def test_neighbours_unheard_for_the_expiry_leave_the_table_and_ages_count_up(noise):
+    # One step with every packet delivered (50 slots for 3 robots and a beacon... all heard with
+    # this seed), then silence (0 Hz): the ages grow by dt per step while the links stay in the
+    # table, and the links leave it once unheard for longer than radio_expire_s.
+    cfg = SensorConfig(noise=noise, ir_occlusion=False)
+    positions = np.array([[1.0, 1.0], [1.4, 1.0], [1.0, 1.5]])
+    beacons = np.array([[1.2, 1.2]])
+    state = sensors.init_sensor_state(cfg, 3, np.random.default_rng(0))
+    loud = RadioConfig(radio_mac="aloha", radio_slots_per_step=1000, radio_sensitivity_dbm=-90.0,
+                       radio_sensitivity_width_db=0.5, radio_expire_s=0.35)
+    silent = dataclasses.replace(loud, radio_active_tx_hz=0.0, radio_beacon_tx_hz=0.0)
+    first = _sense_with_radio(state, cfg, loud, 0, positions, beacons)
+    assert first.nbr_valid.all() and first.beacon_valid.all()
+    assert (first.nbr_age_s == 0).all() and (first.packets_received == 3).all()
+    for step, age in ((1, 0.1), (2, 0.2), (3, 0.3)):
+        later = _sense_with_radio(state, cfg, silent, step, positions, beacons)
+        assert later.nbr_valid.all() and later.beacon_valid.all()
+        np.testing.assert_allclose(later.nbr_age_s, age)
+        np.testing.assert_allclose(later.beacon_age_s, age)
+        assert (later.packets_received == 0).all() and (later.packets_offered == 0).all()
+        assert (later.nbr_range_m > 0).all()  # still ranged: stale RSSI fused with fresh IR
+    gone = _sense_with_radio(state, cfg, silent, 4, positions, beacons)
+    assert not gone.nbr_valid.any() and not gone.beacon_valid.any()
+    assert (gone.nbr_range_m == 0).all() and (gone.nbr_age_s == 0).all()
+
+
+def test_packet_infos_and_team_ratios_are_consistent():
+    venv = swarm_env.vector_env("four_nodes_10", n_envs=2, radio_mac="aloha", radio_slots_per_step=5)
+    venv.reset(seed=4)
+    for _ in range(5):
+        info = venv.step(np.zeros((2, 10, 2))).info
+    received, sent = info["packets_received"], info["packets_sent"]
+    assert set(np.unique(sent).tolist()) <= {0, 1}
+    assert (received >= 0).all() and (received <= venv.config.sensors.n_neighbours + 1).all()
+    ratio = info["team_packet_delivery_ratio"]
+    assert ((ratio > 0) & (ratio < 1)).all()  # 14 transmitters in 5 slots: some lost, some heard
+    assert (info["team_age_of_information_s"] > 0).all()
+    summary = venv.episode_summaries()[0]
+    assert 0 < summary.packet_delivery_ratio < 1 and summary.age_of_information_s > 0
+
+
+@pytest.mark.parametrize("mac", ["aloha", "tdma"])
+def test_vector_copies_are_single_envs_on_radio_channels(mac):
+    overrides = {"radio_mac": mac, "radio_slots_per_step": 6, "max_cycles": 40}
+    venv = swarm_env.vector_env("four_nodes_10", n_envs=3, **overrides)
+    seeds = [21, 22, 23]
+    venv.reset(seed=seeds)
+    singles = [swarm_env.parallel_env("four_nodes_10", **overrides) for _ in seeds]
+    for env, seed in zip(singles, seeds):
+        env.reset(seed=seed)
+    rng = np.random.default_rng(0)
+    for _ in range(40):
+        actions = rng.uniform(-1, 1, (3, 10, 2))
+        out = venv.step(actions)
+        for copy, env in enumerate(singles):
+            obs, rewards, *_ = env.step({a: actions[copy, i] for i, a in enumerate(env.agents)})
+            np.testing.assert_array_equal(np.stack([obs[a] for a in env.possible_agents]), out.observations[copy])
+
+
+@pytest.mark.parametrize("overrides", [
+    {"radio_mac": "aloha", "radio_slots_per_step": 5},
+    {"radio_mac": "tdma", "inactive_mode": "hold", "activation": "adaptive"},
+])
+def test_pettingzoo_api_on_radio_channels(overrides):
+    env = swarm_env.parallel_env("four_nodes_10", max_cycles=30, **overrides)
+    parallel_api_test(env, num_cycles=30)
+    obs, _ = env.reset(seed=1)
+    layout = env.obs_layout
+    assert "nbr_age_s" in layout.names and "beacon_age_s" in layout.names
+    assert env.observation_space("robot_0").contains(obs["robot_0"])
+
+
+@pytest.mark.parametrize("field, value, words", [
+    ("radio_mac", "csma", "allowed values"),
+    ("radio_slots_per_step", 0, "integer >= 1"),
+    ("radio_interference_range_m", -1.0, "positive"),
+    ("radio_active_tx_hz", -2.0, ">= 0"),
+    ("radio_expire_s", 0.0, "positive"),
+    ("radio_beacons_share_channel", "yes", "bool"),
+    ("radio_sensitivity_dbm", float("nan"), "finite"),
+])
+def test_bad_radio_values_name_the_field(field, value, words):
+    with pytest.raises(ValueError, match=field) as error:
+        swarm_env.make_config("four_nodes_10", **{field: value})
+    assert words in str(error.value)

@@ -7,6 +7,7 @@ Usage::
                [--activation alternating|simultaneous] [--set FIELD=VALUE ...] [--workers 2] \\
                [--plots DIR] [--gif out.gif]
     swarm-eval paper --json paper.json [--episodes 20] [--workers 2]   # the paper's claims
+    swarm-eval mechanisms --json mechanisms.json [--workers 2]           # when taking turns pays
 
 Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is the spec as typed)
 -------------------------------------------------------------------------------------------------
@@ -270,7 +271,7 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog=PROG,
         description="Evaluate swarm controllers over paired seeds (mean and 95 % CI per policy). "
-        "Run 'swarm-eval paper -h' for the paper's experiments.",
+        "Run 'swarm-eval paper -h' for the paper's experiments, 'swarm-eval mechanisms -h' for when taking turns pays.",
         epilog="Policy specs: NAME, PREFIX:PATH, or either followed by @FIELD=VALUE[,FIELD=VALUE...] "
         "for per-policy config overrides, e.g. potential-field@activation=simultaneous.",
     )
@@ -304,6 +305,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .paper import main as paper_main
 
         return paper_main(argv[1:])
+    if argv and argv[0] == "mechanisms":
+        from .mechanisms import main as mechanisms_main
+
+        return mechanisms_main(argv[1:])
     parser = _parser()
     args = parser.parse_args(argv)
 

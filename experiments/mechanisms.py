@@ -1,0 +1,438 @@
+"""``swarm-eval mechanisms``: when does taking turns pay?  A declared grid of channels, inactive
+modes, transmit duties and schedules, with paired differences against simultaneous activation.
+
+    swarm-eval mechanisms --json docs/results/mechanisms.json --markdown docs/results/mechanisms.md \\
+                          --figures docs/results/mechanisms [--grid experiments/grids/mechanisms.yml] [--workers 2]
+
+The grid (axes, scenarios, seeds) lives in a YAML file committed before its results
+(:data:`DEFAULT_GRID`).  Every cell runs the grid's policy on the same seeds, so two cells of a
+scenario are paired seed by seed.  For each scenario, channel, inactive transmit duty and
+inactive mode, the report gives alternating - simultaneous and adaptive - simultaneous on:
+
+- ``deviation_m``: final deviation (mean over the last second), m;
+- ``time_s``: convergence time restricted to the horizon (an episode that never settles counts
+  as the horizon), s; with ``success``, the fraction of episodes that settled;
+- ``distance_m``: team distance travelled, m;
+- ``energy_j``: team energy, J;
+- ``near_misses``: team near-miss events.
+
+Each difference is the mean over seeds with its 95 % Student-t interval
+(:func:`experiments.stats.paired_difference`); ``significant`` when the interval excludes 0.
+Cells that would repeat another run once (the grid file says which).  Output: JSON
+``{"grid": ..., "cells": [...], "comparisons": [...]}``, a markdown table per scenario, and one
+heat-map figure per scenario and comparison (rows channel x duty, columns inactive mode, colour
+the mean difference, ``*`` where the interval excludes 0).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import hashlib
+import json
+import math
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from swarm_env.config import SwarmConfig
+from swarm_env.files import AtomicGroup, atomic_write_text
+
+from .configs import build_config
+from .jobs import Job, run_jobs
+from .outputs import (
+    check_writable_dir,
+    check_writable_file,
+    clear_outputs,
+    interruptible,
+    provenance,
+    to_json_text,
+    write_output,
+)
+from .policies import policy_spec_error, run_episodes
+from .seeds import seed_range_use
+from .stats import paired_difference, stat
+
+PROG = "swarm-eval mechanisms"
+DEFAULT_GRID = Path(__file__).parent / "grids" / "mechanisms.yml"
+METRICS: dict[str, str] = {
+    "deviation_m": "final deviation, m",
+    "time_s": "convergence time restricted to the horizon, s",
+    "success": "fraction of episodes that settled",
+    "distance_m": "team distance travelled, m",
+    "energy_j": "team energy, J",
+    "near_misses": "team near-miss events",
+}
+"""The per-episode numbers of a cell, by name."""
+BASELINE = "simultaneous"
+COMPARED = ("alternating", "adaptive")
+ACTIVE_TX_HZ = 10.0
+"""Packet rate of active robots in every cell (one per 0.1 s step); inactive ones send ``duty`` times it."""
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One configuration of the grid."""
+
+    scenario: str
+    horizon_s: float
+    channel: str
+    inactive_mode: str
+    duty: float
+    schedule: str
+
+    @property
+    def key(self) -> tuple[Any, ...]:
+        return dataclasses.astuple(self)
+
+
+@dataclass(frozen=True)
+class MechanismsGrid:
+    """The experiment as declared in its YAML file."""
+
+    policy: str
+    seeds: range
+    scenarios: tuple[tuple[str, float], ...]
+    channels: dict[str, dict[str, Any]]
+    inactive_modes: dict[str, dict[str, Any]]
+    duties: tuple[float, ...]
+    schedules: tuple[str, ...]
+
+    def cells(self) -> list[Cell]:
+        """Every distinct cell: the ideal channel runs duty 1 only (it ignores transmit rates), a
+        simultaneous schedule one cell per channel (it has no inactive robots)."""
+        first_mode, first_duty = next(iter(self.inactive_modes)), self.duties[0]
+        cells = []
+        for scenario, horizon in self.scenarios:
+            for channel in self.channels:
+                duties = self.duties[:1] if _is_ideal(self.channels[channel]) else self.duties
+                for schedule in self.schedules:
+                    if schedule == BASELINE:
+                        cells.append(Cell(scenario, horizon, channel, first_mode, first_duty, schedule))
+                        continue
+                    for duty in duties:
+                        for mode in self.inactive_modes:
+                            cells.append(Cell(scenario, horizon, channel, mode, duty, schedule))
+        return cells
+
+    def config(self, cell: Cell) -> SwarmConfig:
+        """The env config of ``cell``."""
+        dt_s = build_config(cell.scenario).physics.dt_s
+        overrides: list[tuple[str, Any]] = [
+            ("max_cycles", int(round(cell.horizon_s / dt_s))),
+            ("activation", cell.schedule),
+            ("radio_active_tx_hz", ACTIVE_TX_HZ),
+            ("radio_inactive_tx_hz", ACTIVE_TX_HZ * cell.duty),
+            *self.channels[cell.channel].items(),
+            *self.inactive_modes[cell.inactive_mode].items(),
+        ]
+        return build_config(cell.scenario, overrides)
+
+    def baseline_of(self, cell: Cell) -> Cell:
+        """The simultaneous cell that ``cell`` is compared with."""
+        return Cell(cell.scenario, cell.horizon_s, cell.channel, next(iter(self.inactive_modes)), self.duties[0], BASELINE)
+
+
+def _is_ideal(overrides: dict[str, Any]) -> bool:
+    return overrides.get("radio_mac", "ideal") == "ideal"
+
+
+def load_grid(path: str | Path) -> MechanismsGrid:
+    """Read and check a grid file; ``ValueError`` naming the key and what is allowed."""
+    where = str(path)
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise ValueError(f"{where}: cannot read the grid: {exc}") from exc
+    if not isinstance(data, dict):
+        raise ValueError(f"{where}: expected a mapping with keys policy, seeds, scenarios, channels, ...")
+    required = ("policy", "seeds", "scenarios", "channels", "inactive_modes", "inactive_tx_duty", "schedules")
+    missing = [key for key in required if key not in data]
+    if missing:
+        raise ValueError(f"{where}: missing key(s) {missing}")
+    seeds = data["seeds"]
+    if not (isinstance(seeds, dict) and isinstance(seeds.get("first"), int) and isinstance(seeds.get("count"), int)
+            and seeds["first"] >= 0 and seeds["count"] >= 2):
+        raise ValueError(f"{where}: seeds must be {{first: INT >= 0, count: INT >= 2}}, got {seeds!r}")
+    scenarios = []
+    for entry in data["scenarios"] or []:
+        if not (isinstance(entry, dict) and set(entry) == {"scenario", "horizon_s"}):
+            raise ValueError(f"{where}: each scenario must be {{scenario: NAME, horizon_s: SECONDS}}, got {entry!r}")
+        scenarios.append((str(entry["scenario"]), float(entry["horizon_s"])))
+    for key in ("channels", "inactive_modes"):
+        if not isinstance(data[key], dict) or not data[key] or not all(isinstance(v, dict) for v in data[key].values()):
+            raise ValueError(f"{where}: {key} must map names to config overrides")
+    schedules = tuple(data["schedules"])
+    if BASELINE not in schedules or not set(schedules) <= {BASELINE, *COMPARED}:
+        raise ValueError(f"{where}: schedules must include {BASELINE!r} and be among {[BASELINE, *COMPARED]}")
+    duties = tuple(float(d) for d in data["inactive_tx_duty"])
+    if not duties or not all(0.0 <= d <= 1.0 for d in duties):
+        raise ValueError(f"{where}: inactive_tx_duty must list fractions in [0, 1]")
+    problem = policy_spec_error(str(data["policy"]))
+    if problem:
+        raise ValueError(f"{where}: policy: {problem}")
+    grid = MechanismsGrid(
+        policy=str(data["policy"]),
+        seeds=range(seeds["first"], seeds["first"] + seeds["count"]),
+        scenarios=tuple(scenarios),
+        channels=dict(data["channels"]),
+        inactive_modes=dict(data["inactive_modes"]),
+        duties=duties,
+        schedules=schedules,
+    )
+    for cell in grid.cells():  # every config is valid before anything runs
+        try:
+            grid.config(cell)
+        except ValueError as exc:
+            raise ValueError(f"{where}: cell {cell}: {exc}") from exc
+    return grid
+
+
+# -- running ------------------------------------------------------------------------------
+
+
+def episode_numbers(summaries: Sequence[Any], horizon_s: float) -> dict[str, list[float]]:
+    """Per-episode values of :data:`METRICS` from episode summaries."""
+    return {
+        "deviation_m": [s.deviation_m for s in summaries],
+        "time_s": [s.convergence_time_s if s.converged else horizon_s for s in summaries],
+        "success": [1.0 if s.converged else 0.0 for s in summaries],
+        "distance_m": [s.distance_travelled_m for s in summaries],
+        "energy_j": [s.energy_j for s in summaries],
+        "near_misses": [float(s.near_miss_events) for s in summaries],
+    }
+
+
+@dataclass(frozen=True)
+class CellJob:
+    """A cell's episodes, and where its numbers are cached (picklable: it crosses into workers)."""
+
+    job: Job
+    horizon_s: float
+    cache: str | None = None
+    """A JSON file holding this cell's numbers from an earlier run, or to hold them."""
+
+    @property
+    def episodes(self) -> int:
+        return self.job.episodes
+
+
+def cell_numbers(cell_job: CellJob) -> dict[str, list[float]]:
+    """Worker: per-episode numbers of a cell (:data:`METRICS`, the packet delivery ratio and the
+    age of information), read from its cache file when one exists, else run and cached."""
+    if cell_job.cache is not None and Path(cell_job.cache).is_file():
+        return json.loads(Path(cell_job.cache).read_text())
+    job = cell_job.job
+    summaries = [result.summary for result in run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps)]
+    numbers = episode_numbers(summaries, cell_job.horizon_s)
+    numbers["packet_delivery_ratio"] = [s.packet_delivery_ratio for s in summaries]
+    numbers["age_of_information_s"] = [s.age_of_information_s for s in summaries]
+    if cell_job.cache is not None:
+        atomic_write_text(cell_job.cache, json.dumps(numbers))
+    return numbers
+
+
+def cache_name(job: Job) -> str:
+    """File name of a job's cached numbers: a hash of everything the numbers depend on (the full
+    config, the policy and the seeds), so a changed grid never reads a stale cell."""
+    text = json.dumps([job.config.to_dict(), job.policy, job.seed, job.episodes], sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:20] + ".json"
+
+
+def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cache_dir: Path | None = None) -> dict[str, Any]:
+    """Run every cell and return the report (see the module docstring).  With ``cache_dir`` each
+    cell's numbers are kept there as they finish, and a rerun takes them from there (resume)."""
+    cells = grid.cells()
+    jobs = []
+    for cell in cells:
+        job = Job(grid.config(cell), grid.policy, grid.seeds.start, None, len(grid.seeds))
+        cache = None if cache_dir is None else str(cache_dir / cache_name(job))
+        jobs.append(CellJob(job, cell.horizon_s, cache))
+    started = time.perf_counter()
+    results = run_jobs(jobs, workers, progress=progress, desc="mechanism episodes", worker=cell_numbers,
+                       submit_first=lambda cell_job: cell_job.job.config.episode.max_cycles > 1000)
+    wall_s = time.perf_counter() - started
+    numbers = {cell.key: {m: result[m] for m in METRICS} for cell, result in zip(cells, results)}
+    cell_blocks = []
+    for cell, result in zip(cells, results):
+        block = dataclasses.asdict(cell)
+        block["metrics"] = {name: stat(values) for name, values in numbers[cell.key].items()}
+        block["packet_delivery_ratio"] = stat(result["packet_delivery_ratio"])
+        block["age_of_information_s"] = stat(result["age_of_information_s"])
+        cell_blocks.append(block)
+    comparisons = []
+    for cell in cells:
+        if cell.schedule == BASELINE:
+            continue
+        base = numbers[grid.baseline_of(cell).key]
+        mine = numbers[cell.key]
+        comparisons.append({
+            **dataclasses.asdict(cell),
+            "versus": BASELINE,
+            "difference": {name: paired_difference(mine[name], base[name]) for name in METRICS},
+        })
+    return {
+        "grid": {
+            "policy": grid.policy,
+            "seeds": [grid.seeds.start, grid.seeds.stop - 1],
+            "scenarios": [{"scenario": s, "horizon_s": h} for s, h in grid.scenarios],
+            "channels": grid.channels,
+            "inactive_modes": grid.inactive_modes,
+            "inactive_tx_duty": list(grid.duties),
+            "schedules": list(grid.schedules),
+            "active_tx_hz": ACTIVE_TX_HZ,
+        },
+        "metrics": METRICS,
+        "cells": cell_blocks,
+        "comparisons": comparisons,
+        "episodes": len(cells) * len(grid.seeds),
+        "wall_s": round(wall_s, 1),
+        "workers": workers,
+    }
+
+
+# -- reporting ----------------------------------------------------------------------------
+
+
+def _scenario_label(scenario: str, horizon_s: float) -> str:
+    return f"{scenario} {horizon_s:g} s"
+
+
+def _difference_text(block: dict[str, Any], digits: int) -> str:
+    mean = block["mean"]
+    if mean is None:
+        return "n/a"
+    return f"{mean:+.{digits}f}{'*' if block['significant'] else ''}"
+
+
+_DIGITS = {"deviation_m": 3, "time_s": 1, "success": 2, "distance_m": 2, "energy_j": 1, "near_misses": 1}
+
+
+def format_markdown(report: dict[str, Any]) -> str:
+    """Markdown tables of the paired differences, one per scenario and comparison."""
+    grid = report["grid"]
+    lines = [
+        "# Mechanisms: paired differences against simultaneous activation",
+        "",
+        f"Generated by `{PROG}`; policy `{grid['policy']}`, seeds {grid['seeds'][0]}-{grid['seeds'][1]} "
+        f"({seed_range_use(*grid['seeds'])}), "
+        f"{report['episodes']} episodes in {report['wall_s']:.0f} s with {report['workers']} workers.  Each entry is the "
+        "mean over seeds of (schedule - simultaneous); `*` marks a 95 % t-interval that excludes 0.  "
+        "time_s counts an episode that never settles as the horizon; success is the settled fraction.",
+    ]
+    header = "| channel | duty | inactive mode | " + " | ".join(report["metrics"]) + " |"
+    rule = "|---|---|---|" + "---|" * len(report["metrics"])
+    for scenario in grid["scenarios"]:
+        for schedule in COMPARED:
+            rows = [c for c in report["comparisons"]
+                    if c["scenario"] == scenario["scenario"] and c["horizon_s"] == scenario["horizon_s"]
+                    and c["schedule"] == schedule]
+            if not rows:
+                continue
+            lines += ["", f"## {_scenario_label(scenario['scenario'], scenario['horizon_s'])}: {schedule} - simultaneous",
+                      "", header, rule]
+            for row in rows:
+                values = " | ".join(_difference_text(row["difference"][m], _DIGITS[m]) for m in report["metrics"])
+                lines.append(f"| {row['channel']} | {row['duty']:g} | {row['inactive_mode']} | {values} |")
+    return "\n".join(lines) + "\n"
+
+
+def heat_maps(report: dict[str, Any], directory: str | Path) -> list[Path]:
+    """One figure per scenario and compared schedule: a panel per metric, rows channel x duty,
+    columns inactive mode; colour the mean difference (diverging, 0 white), ``*`` significant."""
+    from matplotlib.figure import Figure
+
+    out_dir = Path(directory)
+    grid = report["grid"]
+    metrics = list(report["metrics"])
+    modes = list(grid["inactive_modes"])
+    written = []
+    with AtomicGroup() as group:
+        for scenario in grid["scenarios"]:
+            for schedule in COMPARED:
+                rows = [c for c in report["comparisons"]
+                        if c["scenario"] == scenario["scenario"] and c["horizon_s"] == scenario["horizon_s"]
+                        and c["schedule"] == schedule]
+                if not rows:
+                    continue
+                row_keys = list(dict.fromkeys((c["channel"], c["duty"]) for c in rows))
+                fig = Figure(figsize=(3.0 * len(metrics), 0.42 * len(row_keys) + 1.6), layout="constrained")
+                axes = fig.subplots(1, len(metrics), sharey=True)
+                for ax, metric in zip(np.atleast_1d(axes), metrics):
+                    values = np.full((len(row_keys), len(modes)), np.nan)
+                    marks = np.zeros(values.shape, dtype=bool)
+                    for c in rows:
+                        i, j = row_keys.index((c["channel"], c["duty"])), modes.index(c["inactive_mode"])
+                        block = c["difference"][metric]
+                        values[i, j] = math.nan if block["mean"] is None else block["mean"]
+                        marks[i, j] = block["significant"]
+                    limit = float(np.nanmax(np.abs(values))) if np.isfinite(values).any() else 1.0
+                    image = ax.imshow(values, cmap="RdBu_r", vmin=-limit or -1, vmax=limit or 1, aspect="auto")
+                    for i, j in zip(*np.nonzero(marks)):
+                        ax.text(j, i, "*", ha="center", va="center", fontsize=12)
+                    ax.set_xticks(range(len(modes)), modes, rotation=30)
+                    ax.set_yticks(range(len(row_keys)), [f"{ch} duty {d:g}" for ch, d in row_keys])
+                    ax.set_title(metric, fontsize=9)
+                    fig.colorbar(image, ax=ax, shrink=0.8)
+                fig.suptitle(f"{_scenario_label(scenario['scenario'], scenario['horizon_s'])}: {schedule} - simultaneous"
+                             " (* = 95 % CI excludes 0)", fontsize=10)
+                path = out_dir / f"{scenario['scenario']}_{scenario['horizon_s']:g}s_{schedule}.png"
+                fig.savefig(group.stage(path), format="png", dpi=90)
+                written.append(path)
+    return written
+
+
+# -- CLI ----------------------------------------------------------------------------------
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
+    parser.add_argument("--grid", type=Path, default=DEFAULT_GRID, help="the grid YAML (default: the declared one)")
+    parser.add_argument("--json", type=Path, help="write the report as JSON")
+    parser.add_argument("--markdown", type=Path, help="write the tables as markdown")
+    parser.add_argument("--figures", type=Path, help="write the heat maps into this directory")
+    parser.add_argument("--workers", type=int, default=1, help="worker processes")
+    parser.add_argument("--cache", type=Path, help="keep each cell's numbers here as it finishes; a rerun resumes from them")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return parser
+
+
+@interruptible(PROG)
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``swarm-eval mechanisms``; returns the exit status."""
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.workers < 1:
+        parser.error(f"--workers {args.workers}: must be >= 1")
+    try:
+        grid = load_grid(args.grid)
+        if args.json:
+            check_writable_file(args.json, (".json",))
+        if args.markdown:
+            check_writable_file(args.markdown, (".md",))
+        if args.figures:
+            check_writable_dir(args.figures)
+        if args.cache:
+            check_writable_dir(args.cache)
+    except ValueError as exc:
+        parser.error(str(exc))
+    clear_outputs(args.json, args.markdown)
+    print(f"{PROG}: {len(grid.cells())} cells x {len(grid.seeds)} seeds", file=sys.stderr, flush=True)
+    report = run_grid(grid, args.workers, progress=not args.no_progress, cache_dir=args.cache)
+    report["provenance"] = provenance()
+    if args.json:
+        write_output(args.json, to_json_text(report))
+    markdown = format_markdown(report)
+    if args.markdown:
+        write_output(args.markdown, markdown)
+    if args.figures:
+        heat_maps(report, args.figures)
+    if not (args.json or args.markdown):
+        print(markdown)
+    return 0

@@ -194,6 +194,24 @@ def load_grid(path: str | Path) -> MechanismsGrid:
     return grid
 
 
+def restricted(grid: MechanismsGrid, only: Sequence[str]) -> MechanismsGrid:
+    """``grid`` with only the scenarios named ``SCENARIO:HORIZON_S`` in ``only`` (all if empty)."""
+    if not only:
+        return grid
+    chosen = []
+    for text in only:
+        name, _, horizon = text.partition(":")
+        try:
+            wanted = (name, float(horizon))
+        except ValueError:
+            raise ValueError(f"--only {text!r}: expected SCENARIO:HORIZON_S, e.g. four_nodes_10:60") from None
+        if wanted not in grid.scenarios:
+            listed = ", ".join(f"{s}:{h:g}" for s, h in grid.scenarios)
+            raise ValueError(f"--only {text!r} is not a scenario of the grid; it has {listed}")
+        chosen.append(wanted)
+    return dataclasses.replace(grid, scenarios=tuple(s for s in grid.scenarios if s in chosen))
+
+
 # -- running ------------------------------------------------------------------------------
 
 
@@ -398,6 +416,8 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--markdown", type=Path, help="write the tables as markdown")
     parser.add_argument("--figures", type=Path, help="write the heat maps into this directory")
     parser.add_argument("--workers", type=int, default=1, help="worker processes")
+    parser.add_argument("--only", action="append", default=[], metavar="SCENARIO:HORIZON_S",
+                        help="run only these scenarios of the grid (repeatable; e.g. four_nodes_10:60)")
     parser.add_argument("--cache", type=Path, help="keep each cell's numbers here as it finishes; a rerun resumes from them")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
@@ -411,7 +431,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.workers < 1:
         parser.error(f"--workers {args.workers}: must be >= 1")
     try:
-        grid = load_grid(args.grid)
+        grid = restricted(load_grid(args.grid), args.only)
         if args.json:
             check_writable_file(args.json, (".json",))
         if args.markdown:

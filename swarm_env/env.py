@@ -7,9 +7,10 @@ Description
 N small differential-drive robots (diameter 0.11 m, top speed 0.2 m/s) move in a walled arena
 simulated with pymunk, in SI units.  They are grouped into nodes; each node has a ghost node
 (a beacon) and one slot per robot around it.  An activation timer lets the nodes move in
-alternation (or all at once).  Each robot senses only its own beacon and its K nearest
-neighbours, through RSSI (log-distance model, Kalman-filtered) fused with infrared ranging,
-bearings and a magnetometer, all noisy.  Implements the setting of "Swarm Control of Mobile
+alternation (or all at once, or by an adaptive rule).  Each robot senses only its own beacon
+and its K nearest neighbours, through RSSI (log-distance model, Kalman-filtered) fused with
+infrared ranging, bearings and a magnetometer, all noisy; RSSI and identities travel in radio
+packets over a channel that is ideal by default or shared (slotted ALOHA, TDMA).  Implements the setting of "Swarm Control of Mobile
 Robots Using an Alternating Signal-Based Activation Algorithm".
 
 Agents
@@ -25,12 +26,18 @@ Action space
 | 0     | forward speed (fraction)    | `a0 * max_speed_mps` (0.2 m/s), reverse allowed |
 | 1     | turn rate (fraction)        | `a1 * max_turn_rate_radps` (3.6 rad/s), counter-clockwise positive |
 
-Robots of an inactive node have their commands multiplied by ``inactive_command_scale``
-(default 0.25, after the paper's Fig. 4: small adjustments while inactive; 0 = hold position).
+Robots of an inactive node follow ``inactive_mode``: ``"scale"`` (default) multiplies both
+commands by ``inactive_command_scale`` (0.25: our choice for the paper's "smaller adjustments",
+Fig. 4, not a value from the paper), ``"hold"`` stands still and only backs away from a robot
+sensed closer than ``hold_clearance_m`` in front (Fig. 3, "retaining their positions"),
+``"turn_only"`` turns at the scaled rate without driving.  A robot with an empty battery
+(``battery_depletion``) gets zero commands.  ``step(actions, active_nodes=...)`` ((n_nodes,)
+bool) replaces the schedule for one step.
 
 Observation space
 -----------------
-``Box(low, high, (12 + 5 K,), float32)``, identical for every robot; read fields by name with
+``Box(low, high, (12 + 5 K,), float32)`` on the ideal channel, ``(13 + 6 K,)`` on a shared one
+(two packet-age fields added), identical for every robot; read fields by name with
 ``env.obs_layout`` (:class:`~swarm_env.observation.ObsLayout`).  K = ``n_neighbours`` (6).
 
 | field                                  | width | range          | meaning                                     |
@@ -47,19 +54,31 @@ Observation space
 | `nbr_bearing_sin`, `nbr_bearing_cos`   | K + K | [-1, 1]        | relative bearing per neighbour              |
 | `nbr_valid`                            | K     | {0, 1}         | neighbour slot filled                       |
 | `nbr_same_node`                        | K     | {0, 1}         | neighbour in the own node                   |
+| `beacon_age_s` (shared channel only)   | 1     | [0, E]         | time since the beacon's last packet         |
+| `nbr_age_s` (shared channel only)      | K     | [0, E]         | time since each neighbour's last packet     |
 
-R = 2 x ``comm_range_m`` (noisy RSSI can over-read), V = R + the largest slot offset.  ``state()``
+R = 2 x ``comm_range_m`` (noisy RSSI can over-read), V = R + the largest slot offset, E =
+``radio_expire_s``.  ``state()``
 (``state_space``) is the centralised-critic view: true positions (N x 2), heading cos/sin
 (N x 2) and ghost-node positions (n_nodes x 2), flattened.
 
 Rewards
 -------
 Per robot, the sum of the terms in :mod:`swarm_env.rewards` (potential-based formation shaping,
-own slot distance, distance travelled, near-miss events, physical collisions, success bonus),
-optionally mixed with the team mean.  Every term is logged in ``infos[agent]`` as
-``reward_<term>``, together with the step's metrics (``slot_distance_m``, ``near_miss_events``,
-``contacts``, ``team_deviation_m``, ``team_min_separation_m``, ``team_near_miss_events``,
-``team_collisions``).
+own slot distance, distance travelled, energy (weight 0 by default), near-miss events, physical
+collisions, success bonus), optionally mixed with the team mean.  Every term is logged in
+``infos[agent]`` as ``reward_<term>``, together with the step's metrics (``slot_distance_m``,
+``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j`` (used
+since reset), ``battery_frac``, ``team_deviation_m``, ``team_min_separation_m``,
+``team_near_miss_events``, ``team_collisions``, ``team_packet_delivery_ratio``,
+``team_age_of_information_s``, ``team_energy_j``).
+
+Radio and energy
+----------------
+``radio_mac="ideal"`` (default): every listed link is heard every step.  ``"aloha"`` / ``"tdma"``:
+packets collide, weak links fail, and a neighbour unheard for ``radio_expire_s`` leaves the
+table (:mod:`swarm_env.radio`).  Energy per robot and step: locomotion, driving, idle and
+per-packet costs (:mod:`swarm_env.energy`).
 
 Starting state
 --------------
@@ -75,7 +94,8 @@ the last step ``agents`` is empty; ``step`` then raises until ``reset`` is calle
 Seeding
 -------
 ``reset(seed=s)`` seeds one ``SeedSequence`` from which independent generators for the layout,
-the sensor noise and the disturbances are spawned; ``reset()`` without a seed continues the
+the sensor noise and the disturbances are spawned (and, on a shared channel, the radio's from
+the sensor one); ``reset()`` without a seed continues the
 sequence.  No global random state is used.  Same seed, same trajectory, bit for bit.
 
 Vector form

@@ -183,9 +183,9 @@ def deliver(
     counts = np.bincount(np.concatenate(index), np.concatenate(weight).astype(np.float64), minlength=rows * slots)
     counts = counts.reshape(rows, slots)
 
-    nbr_rows = np.where(neighbour_idx >= 0, neighbour_idx, 0)
-    sender_tx = np.concatenate([tx.robot_tx[nbr_rows], tx.beacon_tx[own_beacon][:, None]], axis=1)
-    sender_slot = np.concatenate([tx.robot_slot[nbr_rows], tx.beacon_slot[own_beacon][:, None]], axis=1)
+    # Padding (-1) indexes the last robot: a valid index, and link_valid masks it out.
+    sender_tx = np.concatenate([tx.robot_tx[neighbour_idx], tx.beacon_tx[own_beacon][:, None]], axis=1)
+    sender_slot = np.concatenate([tx.robot_slot[neighbour_idx], tx.beacon_slot[own_beacon][:, None]], axis=1)
     offered = link_valid & sender_tx
     # The sender itself is among the counted transmitters when it is within the interference range.
     heard_in_slot = np.take_along_axis(counts, sender_slot, axis=1) - (link_dist_m <= reach)

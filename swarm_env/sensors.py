@@ -67,7 +67,6 @@ in one call, each from its own generator: copy m reads exactly what it would alo
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import math
 from collections.abc import Sequence
@@ -880,8 +879,7 @@ def sense(
     if channel is not None:
         links = links._replace(valid=channel.tracked)
     if not cfg.noise:
-        readings = _ideal_readings(cfg, heading, links.link, links.dist_m, links.valid)
-        return readings if channel is None else channel.fill(readings)
+        return _ideal_readings(cfg, heading, links.link, links.dist_m, links.valid, channel)
 
     noise = draw_sensor_noise(rngs, n, k + 1)
     if channel is None:
@@ -908,10 +906,7 @@ def sense(
         sensed_heading += np.concatenate(
             [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
         )
-    readings = _readings(
-        wrap_angle(sensed_heading), fused, bearing, links.valid, ir_ok, rssi_range, alpha
-    )
-    return readings if channel is None else channel.fill(readings)
+    return _readings(wrap_angle(sensed_heading), fused, bearing, links.valid, ir_ok, rssi_range, alpha, channel)
 
 
 class _RadioTable(NamedTuple):
@@ -927,15 +922,6 @@ class _RadioTable(NamedTuple):
     """(rows,) packets sent, received and offered."""
     mean_rssi_dbm: np.ndarray
     """(rows, K + 1) log-distance RSSI with the static shadowing of the listed links, dBm."""
-
-    def fill(self, readings: Readings) -> Readings:
-        """``readings`` with the packet ages and counts of this step."""
-        k = self.age_s.shape[1] - 1
-        sent, received, offered = self.packets
-        return dataclasses.replace(
-            readings, nbr_age_s=self.age_s[:, :k], beacon_age_s=self.age_s[:, k], packets_sent=sent,
-            packets_received=received, packets_offered=offered,
-        )
 
 
 def _radio_table(
@@ -963,12 +949,18 @@ def _radio_table(
 
 def _readings(
     heading: np.ndarray, fused: np.ndarray, bearing: np.ndarray, valid: np.ndarray, ir_ok: np.ndarray,
-    rssi_range: np.ndarray, alpha: np.ndarray,
+    rssi_range: np.ndarray, alpha: np.ndarray, channel: _RadioTable | None,
 ) -> Readings:
-    """Readings from the (rows, K + 1) link arrays (neighbours, then the beacon), on the ideal
-    channel: every robot sent one packet and heard every listed link, all of age 0."""
+    """Readings from the (rows, K + 1) link arrays (neighbours, then the beacon), with the packet
+    ages and counts of ``channel``; on the ideal channel (None) every robot sent one packet and
+    heard every listed link, all of age 0."""
     k = fused.shape[1] - 1
-    received = valid.sum(axis=1)
+    if channel is None:
+        received = valid.sum(axis=1)
+        ages = np.zeros(fused.shape)
+        packets = (np.ones(heading.shape, dtype=np.int64), received, received)
+    else:
+        ages, packets = channel.age_s, channel.packets
     return Readings(
         heading_rad=heading,
         beacon_range_m=fused[:, k],
@@ -980,11 +972,11 @@ def _readings(
         nbr_ir_valid=ir_ok[:, :k],
         nbr_rssi_range_m=rssi_range[:, :k],
         nbr_alpha=alpha[:, :k],
-        nbr_age_s=np.zeros(fused[:, :k].shape),
-        beacon_age_s=np.zeros(heading.shape),
-        packets_sent=np.ones(heading.shape, dtype=np.int64),
-        packets_received=received,
-        packets_offered=received,
+        nbr_age_s=ages[:, :k],
+        beacon_age_s=ages[:, k],
+        packets_sent=packets[0],
+        packets_received=packets[1],
+        packets_offered=packets[2],
     )
 
 
@@ -994,6 +986,7 @@ def _ideal_readings(
     link: np.ndarray,
     dist: np.ndarray,
     link_valid: np.ndarray,
+    channel: _RadioTable | None = None,
 ) -> Readings:
     """Readings of ideal sensors (``noise=False``): exact, and no random number drawn."""
     valid = link_valid.astype(np.float64)
@@ -1001,4 +994,4 @@ def _ideal_readings(
     exact = dist * valid
     # Both sources are exact, so any weight gives the same fused range; report a neutral one.
     alpha = (cfg.fusion_alpha if cfg.fusion is Fusion.FIXED else 0.5) * valid
-    return _readings(wrap_angle(heading), exact, bearing, link_valid, link_valid, exact, alpha)
+    return _readings(wrap_angle(heading), exact, bearing, link_valid, link_valid, exact, alpha, channel)

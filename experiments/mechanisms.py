@@ -346,19 +346,26 @@ def format_markdown(report: dict[str, Any]) -> str:
     ]
     header = "| channel | duty | inactive mode | " + " | ".join(report["metrics"]) + " |"
     rule = "|---|---|---|" + "---|" * len(report["metrics"])
-    for scenario in grid["scenarios"]:
+    for scenario, schedule, rows in _comparison_groups(report):
+        lines += ["", f"## {_scenario_label(scenario['scenario'], scenario['horizon_s'])}: {schedule} - simultaneous",
+                  "", header, rule]
+        for row in rows:
+            values = " | ".join(_difference_text(row["difference"][m], _DIGITS[m]) for m in report["metrics"])
+            lines.append(f"| {row['channel']} | {row['duty']:g} | {row['inactive_mode']} | {values} |")
+    return "\n".join(lines) + "\n"
+
+
+def _comparison_groups(report: dict[str, Any]) -> list[tuple[dict[str, Any], str, list[dict[str, Any]]]]:
+    """(scenario, compared schedule, its comparison rows) for every pair that has rows."""
+    groups = []
+    for scenario in report["grid"]["scenarios"]:
         for schedule in COMPARED:
             rows = [c for c in report["comparisons"]
                     if c["scenario"] == scenario["scenario"] and c["horizon_s"] == scenario["horizon_s"]
                     and c["schedule"] == schedule]
-            if not rows:
-                continue
-            lines += ["", f"## {_scenario_label(scenario['scenario'], scenario['horizon_s'])}: {schedule} - simultaneous",
-                      "", header, rule]
-            for row in rows:
-                values = " | ".join(_difference_text(row["difference"][m], _DIGITS[m]) for m in report["metrics"])
-                lines.append(f"| {row['channel']} | {row['duty']:g} | {row['inactive_mode']} | {values} |")
-    return "\n".join(lines) + "\n"
+            if rows:
+                groups.append((scenario, schedule, rows))
+    return groups
 
 
 def heat_maps(report: dict[str, Any], directory: str | Path) -> list[Path]:
@@ -367,42 +374,35 @@ def heat_maps(report: dict[str, Any], directory: str | Path) -> list[Path]:
     from matplotlib.figure import Figure
 
     out_dir = Path(directory)
-    grid = report["grid"]
     metrics = list(report["metrics"])
-    modes = list(grid["inactive_modes"])
+    modes = list(report["grid"]["inactive_modes"])
     written = []
     with AtomicGroup() as group:
-        for scenario in grid["scenarios"]:
-            for schedule in COMPARED:
-                rows = [c for c in report["comparisons"]
-                        if c["scenario"] == scenario["scenario"] and c["horizon_s"] == scenario["horizon_s"]
-                        and c["schedule"] == schedule]
-                if not rows:
-                    continue
-                row_keys = list(dict.fromkeys((c["channel"], c["duty"]) for c in rows))
-                fig = Figure(figsize=(3.0 * len(metrics), 0.42 * len(row_keys) + 1.6), layout="constrained")
-                axes = fig.subplots(1, len(metrics), sharey=True)
-                for ax, metric in zip(np.atleast_1d(axes), metrics):
-                    values = np.full((len(row_keys), len(modes)), np.nan)
-                    marks = np.zeros(values.shape, dtype=bool)
-                    for c in rows:
-                        i, j = row_keys.index((c["channel"], c["duty"])), modes.index(c["inactive_mode"])
-                        block = c["difference"][metric]
-                        values[i, j] = math.nan if block["mean"] is None else block["mean"]
-                        marks[i, j] = block["significant"]
-                    limit = float(np.nanmax(np.abs(values))) if np.isfinite(values).any() else 1.0
-                    image = ax.imshow(values, cmap="RdBu_r", vmin=-limit or -1, vmax=limit or 1, aspect="auto")
-                    for i, j in zip(*np.nonzero(marks)):
-                        ax.text(j, i, "*", ha="center", va="center", fontsize=12)
-                    ax.set_xticks(range(len(modes)), modes, rotation=30)
-                    ax.set_yticks(range(len(row_keys)), [f"{ch} duty {d:g}" for ch, d in row_keys])
-                    ax.set_title(metric, fontsize=9)
-                    fig.colorbar(image, ax=ax, shrink=0.8)
-                fig.suptitle(f"{_scenario_label(scenario['scenario'], scenario['horizon_s'])}: {schedule} - simultaneous"
-                             " (* = 95 % CI excludes 0)", fontsize=10)
-                path = out_dir / f"{scenario['scenario']}_{scenario['horizon_s']:g}s_{schedule}.png"
-                fig.savefig(group.stage(path), format="png", dpi=90)
-                written.append(path)
+        for scenario, schedule, rows in _comparison_groups(report):
+            row_keys = list(dict.fromkeys((c["channel"], c["duty"]) for c in rows))
+            fig = Figure(figsize=(3.0 * len(metrics), 0.42 * len(row_keys) + 1.6), layout="constrained")
+            axes = fig.subplots(1, len(metrics), sharey=True)
+            for ax, metric in zip(np.atleast_1d(axes), metrics):
+                values = np.full((len(row_keys), len(modes)), np.nan)
+                marks = np.zeros(values.shape, dtype=bool)
+                for c in rows:
+                    i, j = row_keys.index((c["channel"], c["duty"])), modes.index(c["inactive_mode"])
+                    block = c["difference"][metric]
+                    values[i, j] = math.nan if block["mean"] is None else block["mean"]
+                    marks[i, j] = block["significant"]
+                limit = float(np.nanmax(np.abs(values))) if np.isfinite(values).any() else 1.0
+                image = ax.imshow(values, cmap="RdBu_r", vmin=-limit or -1, vmax=limit or 1, aspect="auto")
+                for i, j in zip(*np.nonzero(marks)):
+                    ax.text(j, i, "*", ha="center", va="center", fontsize=12)
+                ax.set_xticks(range(len(modes)), modes, rotation=30)
+                ax.set_yticks(range(len(row_keys)), [f"{ch} duty {d:g}" for ch, d in row_keys])
+                ax.set_title(metric, fontsize=9)
+                fig.colorbar(image, ax=ax, shrink=0.8)
+            fig.suptitle(f"{_scenario_label(scenario['scenario'], scenario['horizon_s'])}: {schedule} - simultaneous"
+                         " (* = 95 % CI excludes 0)", fontsize=10)
+            path = out_dir / f"{scenario['scenario']}_{scenario['horizon_s']:g}s_{schedule}.png"
+            fig.savefig(group.stage(path), format="png", dpi=90)
+            written.append(path)
     return written
 
 

@@ -707,6 +707,13 @@ def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_link
     return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], heading_noise)
 
 
+def _link_columns(state: SensorState, neighbour_idx: np.ndarray) -> np.ndarray:
+    """(rows, K + 1) column of each link in the state's link tables: the listed neighbours (rows
+    of the batch, as columns of their copy), then the own beacon (column N)."""
+    local = neighbour_idx - state._copy_start if state.n_copies > 1 else neighbour_idx
+    return np.concatenate([local, state._beacon_col], axis=1)
+
+
 def filtered_rssi(
     cfg: SensorConfig,
     state: SensorState,
@@ -728,9 +735,8 @@ def filtered_rssi(
     Returns the distance ``D_RSSI`` by eq. (2) and its variance for the fusion, ``D^2 (ln 10 /
     (10 n))^2 (shadowing^2 + P)``.
     """
-    n, n_copies = state.n_robots, state.n_copies
-    nbr = links.neighbour_idx
-    target_col = np.concatenate([nbr - state._copy_start if n_copies > 1 else nbr, state._beacon_col], axis=1)
+    n = state.n_robots
+    target_col = _link_columns(state, links.neighbour_idx)
     flat = state._row_offset + np.where(observed, target_col, n + 1)
     read = flat if tracked is None else state._row_offset + np.where(tracked, target_col, n + 1)
     if mean_rssi_dbm is None:
@@ -928,9 +934,9 @@ def _radio_table(
     cfg: SensorConfig, state: SensorState, links: SightLinks, radio: RadioInputs, step: int | np.ndarray
 ) -> _RadioTable:
     """Run the channel on this step's links; record when each link was last heard in ``state``."""
-    n, n_copies = state.n_robots, state.n_copies
+    n = state.n_robots
     nbr = links.neighbour_idx
-    target_col = np.concatenate([nbr - state._copy_start if n_copies > 1 else nbr, state._beacon_col], axis=1)
+    target_col = _link_columns(state, nbr)
     flat = state._row_offset + np.where(links.valid, target_col, n + 1)
     mean_rssi = path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
     mean_rssi = mean_rssi + state.shadowing_db.reshape(-1)[flat]

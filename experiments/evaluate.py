@@ -189,6 +189,9 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
         "collisions": stat([x.collisions for x in s]),
         "min_separation_m": {**stat(separations), "min": finite_or_none(min(separations))},
         "inter_node_stability_m": stat([x.inter_node_stability_m for x in s]),
+        "energy_j": stat([x.energy_j for x in s]),
+        "packet_delivery_ratio": stat([x.packet_delivery_ratio for x in s]),
+        "age_of_information_s": stat([x.age_of_information_s for x in s]),
     }
 
 
@@ -210,6 +213,9 @@ _ROWS: tuple[tuple[str, str, str | None, str], ...] = (
     ("collisions", "mean", "ci95", "collisions (contacts)"),
     ("min_separation_m", "mean", "ci95", "min separation (m)"),
     ("inter_node_stability_m", "mean", "ci95", "inter-node stability (m)"),
+    ("energy_j", "mean", "ci95", "energy, team (J)"),
+    ("packet_delivery_ratio", "mean", "ci95", "packet delivery ratio"),
+    ("age_of_information_s", "mean", "ci95", "age of information (s)"),
 )
 
 

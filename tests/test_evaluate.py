@@ -32,6 +32,9 @@ METRIC_KEYS = [
     "collisions",
     "min_separation_m",
     "inter_node_stability_m",
+    "energy_j",
+    "packet_delivery_ratio",
+    "age_of_information_s",
 ]
 
 

@@ -137,11 +137,12 @@ def transmit(
     robot_owned = (robot_tx & robot_active).reshape(n_copies, -1)
     owned = np.concatenate([beacon_owned, robot_owned], axis=1)
     rank = np.cumsum(owned, axis=1) - 1  # frame position of each owned packet
-    n_owned = owned.sum(axis=1, keepdims=True)
+    n_owned = rank[:, -1:] + 1
     free = slots - n_owned  # slots left to the inactive nodes, per copy
-    contention = np.where(free > 0, n_owned + 0.0, 0.0), np.where(free > 0, free + 0.0, float(slots))
+    has_free = free > 0
     uniform = np.concatenate([noise.beacon_slot.reshape(n_copies, -1), noise.robot_slot.reshape(n_copies, -1)], axis=1)
-    shared = (contention[0] + uniform * contention[1]).astype(np.intp)
+    # the inactive packets take slots n_owned .. S - 1, or any slot when the frame is full
+    shared = (n_owned * has_free + uniform * np.where(has_free, free, slots)).astype(np.intp)
     slot = np.where(owned, rank % slots, shared)
     return Transmissions(robot_tx, slot[:, n_beacons:].reshape(-1), beacon_tx, slot[:, :n_beacons].reshape(-1))
 

@@ -100,6 +100,20 @@ ENV_CASES = {
         "potential-field",
         300,
     ),
+    "aloha_four_nodes": ("four_nodes_10", {"radio_mac": "aloha", "radio_slots_per_step": 5}, "potential-field", 80),
+    "tdma_hold_adaptive": (
+        "four_nodes_10",
+        {"radio_mac": "tdma", "inactive_mode": "hold", "activation": "adaptive", "radio_inactive_tx_hz": 2.5},
+        "potential-field",
+        80,
+    ),
+    "aloha_turn_only_depletion_kdtree": (
+        "four_nodes_10",
+        {"radio_mac": "aloha", "n_robots": 60, "inactive_mode": "turn_only", "battery_depletion": True,
+         "battery_capacity_j": 1.5, "noise": False},
+        "random",
+        30,
+    ),
 }
 
 

@@ -9,11 +9,13 @@ RSSI and a sender's identity (node, ID) reach a robot only in packets.  With ``r
    with ``radio_beacon_tx_hz * dt``.  A robot whose battery is empty (energy depletion) is silent.
 2. **Slots.**  The step holds ``S = radio_slots_per_step`` slots.
    - ``aloha``: each packet takes a uniformly random slot.
-   - ``tdma``: the activation schedule owns the frame.  The transmitters of the active nodes
-     (their beacons first, then their robots in index order) take slots ``0, 1, ...`` of the
-     frame in turn, so they never collide while there are at most S of them; the inactive
-     nodes' packets take random slots among the ``F = S - A`` slots left (A active packets), or
-     among all S when none is left.
+   - ``tdma``: the activation schedule owns the frame.  The A packets of the active nodes
+     (their beacons first, then their robots in index order, the order rotated by one place
+     per step) take slots ``0, 1, ...`` of the frame, modulo S: they never collide while
+     A <= S, and when the frame is over-full (A > S, e.g. every node active) the packets that
+     share a slot change from step to step instead of the same ones colliding every time.  The
+     inactive nodes' packets take random slots among the ``F = S - A`` slots left, or among
+     all S when none is left.
 3. **Loss.**  A packet from sender j is lost at receiver i when
    - another transmitter within ``radio_interference_range_m`` of i used the same slot
      (a collision; beacons count when ``radio_beacons_share_channel``), or
@@ -114,11 +116,13 @@ def transmit(
     beacon_active: np.ndarray,
     silent: np.ndarray | None,
     n_copies: int,
+    step: np.ndarray | int = 0,
 ) -> Transmissions:
     """Step 1-2 of the module docstring: the transmitters and their slots.
 
     ``robot_active`` (M N,) and ``beacon_active`` (M B,) are the activity flags of each robot's
-    and beacon's node; ``silent`` (M N,) marks robots that cannot transmit (or None).
+    and beacon's node; ``silent`` (M N,) marks robots that cannot transmit (or None); ``step``
+    (M,) each copy's step count (it rotates the TDMA order).
     """
     slots = cfg.radio_slots_per_step
     robot_p = np.where(robot_active, min(1.0, cfg.radio_active_tx_hz * dt_s), min(1.0, cfg.radio_inactive_tx_hz * dt_s))
@@ -136,8 +140,10 @@ def transmit(
     beacon_owned = (beacon_tx & beacon_active).reshape(n_copies, n_beacons) if shares else np.zeros((n_copies, n_beacons), bool)
     robot_owned = (robot_tx & robot_active).reshape(n_copies, -1)
     owned = np.concatenate([beacon_owned, robot_owned], axis=1)
-    rank = np.cumsum(owned, axis=1) - 1  # frame position of each owned packet
+    rank = np.cumsum(owned, axis=1) - 1  # order of each owned packet
     n_owned = rank[:, -1:] + 1
+    # rotate the order by one place per step: an over-full frame spreads its collisions
+    rank = (rank + np.reshape(step, (-1, 1))) % np.maximum(n_owned, 1)
     free = slots - n_owned  # slots left to the inactive nodes, per copy
     has_free = free > 0
     uniform = np.concatenate([noise.beacon_slot.reshape(n_copies, -1), noise.robot_slot.reshape(n_copies, -1)], axis=1)
@@ -239,6 +245,8 @@ class RadioInputs(NamedTuple):
     """(M N,) each robot's own beacon as an index into the M B beacons."""
     silent: np.ndarray | None
     """(M N,) bool: robots that cannot transmit (empty battery), or None."""
+    step: np.ndarray
+    """(M,) each copy's step count."""
     robot_pairs: np.ndarray
     """(P, 2) robot pairs (rows) within the interference range."""
     robot_beacon_dist_m: np.ndarray
@@ -261,7 +269,7 @@ def hear(
     noise = draw_radio_noise(inputs.rngs, rows // n_copies, n_beacons, k + 1)
     tx = transmit(
         inputs.config, noise, dt_s=inputs.dt_s, robot_active=inputs.robot_active,
-        beacon_active=inputs.beacon_active, silent=inputs.silent, n_copies=n_copies,
+        beacon_active=inputs.beacon_active, silent=inputs.silent, n_copies=n_copies, step=inputs.step,
     )
     return deliver(
         inputs.config, tx, noise, link_valid=link_valid, link_dist_m=link_dist_m, link_rssi_dbm=link_rssi_dbm,

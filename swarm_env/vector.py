@@ -646,6 +646,7 @@ class SwarmVectorEnv:
             beacon_active=active_nodes.reshape(-1),
             own_beacon=copy * n_nodes + node,
             silent=silent,
+            step=self._step_count[first:stop],
             robot_pairs=prox.radio_pairs,
             robot_beacon_dist_m=np.sqrt((gap * gap).sum(axis=3)).reshape(copies * n, n_nodes),
         )

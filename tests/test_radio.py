@@ -110,6 +110,25 @@ def test_tdma_gives_the_active_node_zero_collisions():
     assert not step.heard[:, :-1][~from_active].any()
 
 
+def test_an_over_full_tdma_frame_rotates_who_shares_a_slot():
+    # every node active: 10 robots and 1 beacon in 6 slots; step k rotates the order by k, so
+    # the packets that share a slot change from step to step (a fixed order would make the
+    # same five collide at every step).
+    cfg = RadioConfig(radio_mac="tdma", radio_slots_per_step=6)
+    n = 10
+    noise = radio.draw_radio_noise([np.random.default_rng(0)], n, 1, 1)
+    shared_slot = []
+    for step in range(6):
+        tx = radio.transmit(cfg, noise, dt_s=0.1, robot_active=np.ones(n, bool), beacon_active=np.ones(1, bool),
+                            silent=None, n_copies=1, step=np.array([step]))
+        slots = np.concatenate([tx.beacon_slot, tx.robot_slot])
+        counts = np.bincount(slots, minlength=6)
+        assert counts.max() == 2 and counts.sum() == 11  # 11 packets in 6 slots: 5 slots hold two
+        shared_slot.append(frozenset(np.flatnonzero(counts[slots] == 2).tolist()))
+        np.testing.assert_array_equal(slots, (np.arange(11) + step) % 11 % 6)
+    assert len(set(shared_slot)) == 6
+
+
 def test_weak_links_fail_through_the_soft_threshold():
     cfg = RadioConfig(radio_mac="aloha", radio_slots_per_step=1, radio_beacons_share_channel=False,
                       radio_sensitivity_dbm=-70.0, radio_sensitivity_width_db=2.0)
@@ -167,7 +186,8 @@ def _sense_with_radio(state, cfg, radio_cfg, step, positions, beacons):
     pairs = np.array([(i, j) for i in range(n) for j in range(i + 1, n)])
     inputs = radio.RadioInputs(
         config=radio_cfg, rngs=[np.random.default_rng(step)], dt_s=0.1, robot_active=np.ones(n, bool),
-        beacon_active=np.ones(1, bool), own_beacon=np.zeros(n, dtype=np.intp), silent=None, robot_pairs=pairs,
+        beacon_active=np.ones(1, bool), own_beacon=np.zeros(n, dtype=np.intp), silent=None, step=np.array([step]),
+        robot_pairs=pairs,
         robot_beacon_dist_m=np.linalg.norm(positions - beacons[0], axis=1)[:, None],
     )
     return sensors.sense(

@@ -68,7 +68,9 @@ def test_the_report_pairs_each_cell_with_its_simultaneous_cell(grid_file, tmp_pa
     # a rerun reads every cell from the cache: the same report
     again = tmp_path / "again.json"
     assert swarm_eval([*args[:3], "--json", str(again), "--cache", str(cache), "--no-progress"]) == 0
-    assert json.loads(again.read_text())["comparisons"] == report["comparisons"]
+    rerun = json.loads(again.read_text())
+    assert rerun["comparisons"] == report["comparisons"]
+    assert (report["cells_from_cache"], rerun["cells_from_cache"]) == (0, 8)
 
 
 @pytest.mark.parametrize("edit, words", [

@@ -523,7 +523,9 @@ class SwarmVectorEnv:
         self._node_of_row[rows] = self._formations[copy].node_of_robot
         self._offsets_m[rows] = self._formations[copy].offsets_m
         self._step_count[copy] = 0
-        self._energy_used_j[rows] = 0.0
+        used = self._energy_used_j.copy()  # never in place: the last step's infos hold the old array
+        used[rows] = 0.0
+        self._energy_used_j = used
         return init_sensor_state(cfg.sensors, n, sensor_rng)
 
     def _sense(self, first: int, stop: int) -> _Snapshot:

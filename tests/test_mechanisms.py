@@ -108,6 +108,20 @@ def test_energy_infos_accumulate_the_step_energies_and_the_summary_agrees():
     np.testing.assert_allclose([s.energy_j for s in summaries], total.sum(axis=1), rtol=1e-12)
 
 
+def test_a_reset_leaves_the_last_steps_energy_infos_alone():
+    venv = swarm_env.vector_env("one_node_4", n_envs=2, max_cycles=3)
+    venv.reset(seed=1)
+    for _ in range(3):
+        out = venv.step(np.full((2, 4, 2), 0.5))
+    final = out.info["energy_j"].copy()
+    assert (final > 0).all()
+    venv.reset(copies=[0])
+    np.testing.assert_array_equal(out.info["energy_j"], final)  # the ended episode's record stands
+    venv.reset(copies=[1])
+    after = venv.step(np.full((2, 4, 2), 0.5)).info["energy_j"]
+    assert (after < final).all()  # one step's energy: the count started again at the reset
+
+
 def test_a_flat_battery_stops_the_robot_and_silences_it():
     # 0.2 W idle + 0.5 W driving for 0.1 s steps: 0.07 J per step; 0.2 J lasts three steps
     venv = swarm_env.vector_env("one_node_4", n_envs=1, battery_depletion=True, battery_capacity_j=0.2,

@@ -59,7 +59,9 @@ own slot distance, distance travelled, near-miss events, physical collisions, su
 optionally mixed with the team mean.  Every term is logged in ``infos[agent]`` as
 ``reward_<term>``, together with the step's metrics (``slot_distance_m``, ``near_miss_events``,
 ``contacts``, ``team_deviation_m``, ``team_min_separation_m``, ``team_near_miss_events``,
-``team_collisions``).
+``team_collisions``).  ``reset`` returns infos with the same keys and types: reward terms and
+event counts 0, the distances and team metrics of the starting state (TorchRL's
+``PettingZooWrapper`` builds its info spec from them).
 
 Starting state
 --------------
@@ -133,8 +135,8 @@ class SwarmEnv(ParallelEnv):
         self._agent_set = frozenset(self.possible_agents)
         self.obs_layout = self._engine.obs_layout
         # One space object per agent, built once: PettingZoo expects the same object every call.
-        self.observation_spaces = {a: self._engine.observation_space for a in self.possible_agents}
-        self.action_spaces = {a: self._engine.action_space for a in self.possible_agents}
+        self.observation_spaces = {a: self._engine.robot_observation_space for a in self.possible_agents}
+        self.action_spaces = {a: self._engine.robot_action_space for a in self.possible_agents}
         self.state_space = self._build_state_space()
         self._renderer: Any = None
 
@@ -150,11 +152,11 @@ class SwarmEnv(ParallelEnv):
         self, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[dict[str, np.ndarray], dict[str, dict[str, Any]]]:
         """Start an episode.  Unknown ``options`` keys are ignored (PettingZoo's tests pass some)."""
-        self._engine.reset(seed=[seed])
+        _, info = self._engine.reset(seed=[seed])
         self._trail: collections.deque[np.ndarray] = collections.deque(maxlen=self.config.render.trail_steps)
         self.agents = self.possible_agents[:]
         obs = self._observation_dict()
-        infos = {a: {"slot_distance_m": d} for a, d in zip(self.agents, self._engine.slot_distance_m[0].tolist())}
+        infos = _agent_infos(self.agents, info)  # the keys and types of step's infos (reward terms 0)
         if self.render_mode == "human":
             self.render()
         return obs, infos

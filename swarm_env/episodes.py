@@ -316,7 +316,7 @@ def _run_batch(
     cfg = venv.config
     m, n = venv.n_envs, cfg.n_robots
     horizon = cfg.episode.max_cycles if max_steps is None else min(max_steps, cfg.episode.max_cycles)
-    obs = venv.reset(seed=seeds)
+    obs, _ = venv.reset(seed=seeds)
     controller.reset(m * n)
     node_of_robot = venv.node_of_robot
     states = [_state(venv)]
@@ -344,7 +344,7 @@ def _run_batch(
         if not running.any() or t + 1 == horizon:
             break
         if venv.ended.any():
-            obs = venv.reset(copies=np.flatnonzero(venv.ended))
+            obs, _ = venv.reset(copies=np.flatnonzero(venv.ended))
     still_running = np.flatnonzero(running)
     for k, summary in zip(still_running.tolist(), venv.episode_summaries(still_running)):
         links_end[k] = _sensed_links_of_copy(venv, k)

@@ -522,9 +522,10 @@ class EpisodeLedger:
         slots_m: np.ndarray,
         slot_distance_m: np.ndarray,
         nearest_m: np.ndarray,
-    ) -> None:
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Begin new episodes of ``copies`` from sample 0: their (c, N, 2) positions and slots,
-        (c, N) slot distances and nearest-robot distances."""
+        (c, N) slot distances and nearest-robot distances.  Returns the (c,) deviation and
+        minimum separation of sample 0."""
         index = np.asarray(copies, dtype=np.intp).reshape(-1)
         self._samples[index] = 0
         self._last_unsettled[index] = -1
@@ -532,7 +533,7 @@ class EpisodeLedger:
         self._near_miss[index] = 0
         self._collisions[index] = 0
         self._min_separation_m[index] = math.inf
-        self._append(index, positions_m, slots_m, slot_distance_m, nearest_m)
+        return self._append(index, positions_m, slots_m, slot_distance_m, nearest_m)
 
     def record(
         self,

@@ -9,9 +9,9 @@ is this engine with M = 1 behind the PettingZoo API.  Use it where many copies r
 process (training, evaluation sweeps)::
 
     venv = swarm_env.vector_env(n_envs=8, scenario="four_nodes_10")
-    obs = venv.reset(seed=0)                                # (M, N, obs_size) float32
+    obs, info = venv.reset(seed=0)                          # (M, N, obs_size) float32
     obs, rewards, terminated, truncated, info = venv.step(actions)   # actions (M, N, 2)
-    venv.reset(copies=np.flatnonzero(terminated | truncated))        # start those copies again
+    venv.reset(options={"reset_mask": terminated | truncated})       # start those copies again
 
 Contract
 --------
@@ -22,8 +22,43 @@ seeds directly; ``reset()`` continues each copy's seed sequence, as ``SwarmEnv.r
 ``step`` returns observations (M, N, obs_size) float32, rewards (M, N), ``terminated`` and
 ``truncated`` (M,) bool, and ``info``: a dict of arrays holding what ``SwarmEnv`` puts in
 ``infos[agent]``: the reward terms ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``
-and ``contacts`` as (M, N) and the ``team_*`` metrics as (M,).  A copy whose episode ended must
-be reset (``reset(copies=...)``, which leaves the other copies untouched) before the next step.
+and ``contacts`` as (M, N) and the ``team_*`` metrics as (M,).  ``reset`` returns
+``(observations, info)`` with the same info keys and dtypes (reward terms and event counts 0,
+the distances and team metrics of the state after the reset; rows of copies not reset keep
+their last values).  A copy whose episode ended must be reset (``reset(copies=...)`` or
+``options={"reset_mask": ...}``, which leave the other copies untouched) before the next step,
+unless the env autoresets (below).
+
+Gymnasium's vector conventions
+------------------------------
+:class:`SwarmVectorEnv` is a ``gymnasium.vector.VectorEnv`` whose sub-environments are the M
+copies: ``num_envs`` = M; ``single_observation_space`` is one copy's ``Box`` of shape
+(N, obs_size), ``single_action_space`` ``Box(-1, 1, (N, 2))``, ``observation_space`` and
+``action_space`` their batched forms (M, N, ...); one robot's spaces are
+``robot_observation_space`` and ``robot_action_space``.  It departs from Gymnasium where the
+swarm is multi-agent: rewards are per robot, (M, N), not (M,), and info holds per-robot
+columns.  So Gymnasium's vector wrappers that transform observations or actions apply
+(``ClipAction``, ``RescaleAction``, ``TransformObservation``, ``DtypeObservation``, ...); those
+that sum rewards per sub-environment (``RecordEpisodeStatistics``) or require the
+``"next_step"`` autoreset (``NormalizeObservation``) do not.  ``close()`` ends the env.
+
+``autoreset_mode`` (``metadata["autoreset_mode"]``): ``"disabled"`` (default: ``step`` raises
+until ended copies are reset) or ``"same_step"``: a copy that ends is reset within the same
+``step``, which returns the new episode's first observation; ``info["final_obs"]`` (M, N,
+obs_size) holds the ended copies' last observations and ``info["final_info"]`` the step's
+info, both masked by ``info["_final_obs"]`` / ``info["_final_info"]`` (M,) bool, and
+``info`` itself carries the reset values in the rows of the reset copies.  ``"next_step"``
+(Gymnasium's default) is refused: the copies step in lockstep, so one copy cannot skip a step
+to return its reset observation.
+
+Deprecated (the 0.1 API)
+------------------------
+``reset()`` used to return the observations alone and ``observation_space`` /
+``action_space`` were one robot's.  ``reset`` now returns a :class:`ResetResult`, which
+unpacks as ``(observations, info)``; using it as the old array (``.shape``, ``.reshape``,
+``np.asarray``, ...) still works and warns (``DeprecationWarning``); only indexing follows the
+tuple (``result[0]`` is every copy's observations).  Write ``obs, info = venv.reset(...)``.
+For one robot's spaces use ``robot_observation_space`` / ``robot_action_space``.
 """
 
 from __future__ import annotations
@@ -31,8 +66,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
+import warnings
+
 import gymnasium
 import numpy as np
+from gymnasium.vector import VectorEnv
 
 from . import metrics, proximity
 from .activation import make_schedule
@@ -53,7 +91,15 @@ from .sensors import (
 )
 from .world import World
 
-__all__ = ["SwarmVectorEnv", "copy_seeds"]
+__all__ = ["AUTORESET_MODES", "ResetResult", "SwarmVectorEnv", "VectorStep", "copy_seeds"]
+
+try:  # Gymnasium >= 1.1
+    from gymnasium.vector import AutoresetMode as _AutoresetMode
+except ImportError:  # pragma: no cover - Gymnasium 1.0 names the modes by strings only
+    _AutoresetMode = None
+
+AUTORESET_MODES = ("disabled", "same_step")
+"""The ``autoreset_mode`` values :class:`SwarmVectorEnv` supports (Gymnasium's names)."""
 
 
 def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
@@ -109,10 +155,46 @@ class VectorStep(NamedTuple):
     """Per-robot (M, N) and per-copy (M,) arrays, keys as in ``SwarmEnv``'s infos."""
 
 
-class SwarmVectorEnv:
+class ResetResult(NamedTuple):
+    """What :meth:`SwarmVectorEnv.reset` returns: unpacks as Gymnasium's ``(obs, info)``.
+
+    Deprecated: the old API returned the observations alone.  Array use of the result
+    (attributes such as ``.shape`` or ``.reshape``, ``np.asarray``) is forwarded to
+    :attr:`observations` with a ``DeprecationWarning``; indexing is the tuple's.
+    """
+
+    observations: np.ndarray
+    """(M, N, obs_size) float32 observations of every copy."""
+    info: dict[str, np.ndarray]
+    """The step info's keys, with the reset copies' values (see the module docstring)."""
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("__") or not hasattr(np.ndarray, name):
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        _warn_reset_as_array(f".{name}")
+        return getattr(self.observations, name)
+
+    def __array__(self, dtype: Any = None, copy: Any = None) -> np.ndarray:
+        _warn_reset_as_array("np.asarray(...)")
+        return np.asarray(self.observations, dtype=dtype)
+
+
+def _warn_reset_as_array(use: str) -> None:
+    warnings.warn(
+        f"SwarmVectorEnv.reset() returns (observations, info) as Gymnasium's vector envs do; {use} on "
+        "the result reads the observations for now, but this will stop working: write "
+        "`obs, info = venv.reset(...)`",
+        DeprecationWarning,
+        stacklevel=3,
+    )
+
+
+class SwarmVectorEnv(VectorEnv):
     """M independent copies of the swarm env, stepped as one batch (see the module docstring)."""
 
-    def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1) -> None:
+    def __init__(
+        self, config: SwarmConfig | None = None, n_envs: int = 1, *, autoreset_mode: Any = "disabled"
+    ) -> None:
         if config is None:
             config = scenario_config()
         if not isinstance(config, SwarmConfig):
@@ -130,11 +212,27 @@ class SwarmVectorEnv:
             range_bound_m=range_bound,
             vector_bound_m=range_bound + largest_offset,
         )
+        self.autoreset_mode = _autoreset_mode(autoreset_mode)
+        """``"disabled"`` or ``"same_step"`` (see the module docstring)."""
+        self.metadata = {"autoreset_mode": _AutoresetMode[self.autoreset_mode.upper()] if _AutoresetMode else self.autoreset_mode}
+        self.num_envs = self.n_envs
+        """M, the number of copies (Gymnasium's name)."""
         low, high = self.obs_layout.bounds
-        self.observation_space = gymnasium.spaces.Box(low=low, high=high, dtype=np.float32)
-        """One robot's observation space."""
-        self.action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        self.robot_observation_space = gymnasium.spaces.Box(low=low, high=high, dtype=np.float32)
+        """One robot's observation space (``SwarmEnv.observation_space(agent)``)."""
+        self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
         """One robot's action space."""
+        n = self.n_robots
+        self.single_observation_space = gymnasium.spaces.Box(
+            low=np.tile(low, (n, 1)), high=np.tile(high, (n, 1)), dtype=np.float32
+        )
+        """One copy's observations: (N, obs_size)."""
+        self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, 2), dtype=np.float32)
+        """One copy's actions: (N, 2)."""
+        self.observation_space = gymnasium.vector.utils.batch_space(self.single_observation_space, self.n_envs)
+        """Every copy's observations: (M, N, obs_size)."""
+        self.action_space = gymnasium.vector.utils.batch_space(self.single_action_space, self.n_envs)
+        """Every copy's actions: (M, N, 2)."""
 
         self._geometry = occlusion_geometry(config.arena)
         self._keep_out = self._obstacle_circles()
@@ -160,20 +258,37 @@ class SwarmVectorEnv:
         self._offsets_m = np.zeros((m * self.n_robots, 2))
         """Slot offset of each robot from its node's ghost, m."""
         self._rows = [slice(k * self.n_robots, (k + 1) * self.n_robots) for k in range(m)]
+        zeros = np.zeros(1)
+        self._reward_names = tuple(
+            reward_terms(config.reward, slot_distance_before_m=zeros, slot_distance_m=zeros, path_increment_m=zeros,
+                         near_miss_events=zeros, contacts=zeros, success=zeros.astype(bool), dt_s=1.0)
+        )
+        self._info_arrays: dict[str, np.ndarray] | None = None
+        """The latest info (step or reset), which reset infos start from."""
 
     # -- API -------------------------------------------------------------------------------
 
     def reset(
         self,
         seed: int | Sequence[int | None] | None = None,
+        options: dict[str, Any] | None = None,
+        *,
         copies: Sequence[int] | np.ndarray | None = None,
-    ) -> np.ndarray:
-        """Start new episodes for ``copies`` (default: all); returns every copy's observations.
+    ) -> ResetResult:
+        """Start new episodes for ``copies`` (default: all); returns every copy's observations
+        and the reset info, ``(obs, info)``.
 
         ``seed``: an int seeds the copies reset by :func:`copy_seeds` ``(seed, M)``, one entry
         per reset copy seeds each directly, None continues each copy's seed sequence.
+        ``options={"reset_mask": mask}`` (Gymnasium's form, (M,) bool) resets the copies where
+        ``mask`` is true, as ``copies=np.flatnonzero(mask)`` does; other option keys are ignored.
         """
+        self._require_open()
         m = self.n_envs
+        if options and "reset_mask" in options:
+            if copies is not None:
+                raise ValueError("reset: give copies= or options['reset_mask'], not both")
+            copies = self._mask_copies(options["reset_mask"])
         targets = list(range(m)) if copies is None else self._copy_list(copies)
         if self._snap is None and len(targets) != m:
             raise ValueError(f"copies = {targets}: the first reset must start all {m} copies")
@@ -206,9 +321,9 @@ class SwarmVectorEnv:
                 slot_distance[rows] = metrics.slot_distances(self._snap.positions_m[rows], self._snap.slots_m[rows])
                 self._slot_distance = slot_distance
         self._near_miss.rearm(np.isin(self._copy_of_row, targets))
-        self._start_ledger(targets)
+        deviation, min_separation = self._start_ledger(targets)
         self._ended[targets] = False
-        return self.observations
+        return ResetResult(self.observations, self._reset_info(targets, deviation, min_separation))
 
     def step(self, actions: np.ndarray) -> VectorStep:
         """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2).
@@ -226,8 +341,26 @@ class SwarmVectorEnv:
         terms, reward = self._reward(measured, terminated)
         self._slot_distance = measured.slot_distance_m
         self._ended |= terminated | truncated
-        return VectorStep(self.observations, reward.reshape(self.n_envs, self.n_robots), terminated, truncated,
-                          self._info(terms, measured))
+        info = self._info_arrays = self._info(terms, measured)
+        obs = self.observations
+        if self.autoreset_mode == "same_step" and self._ended.any():
+            obs, info = self._autoreset(obs, info)
+        return VectorStep(obs, reward.reshape(self.n_envs, self.n_robots), terminated, truncated, info)
+
+    def close(self, **kwargs: Any) -> None:
+        """End the env (Gymnasium's ``close``): later ``reset`` and ``step`` calls raise."""
+        super().close(**kwargs)
+
+    def _autoreset(self, obs: np.ndarray, info: dict[str, np.ndarray]) -> tuple[np.ndarray, dict[str, Any]]:
+        """Reset the copies that ended in this step (``autoreset_mode="same_step"``): their next
+        episode's first observation and reset info replace theirs, the final ones move to
+        ``final_obs`` / ``final_info`` (masked by ``_final_obs`` / ``_final_info``)."""
+        ended = self._ended.copy()
+        final_obs = np.where(ended[:, None, None], obs, np.zeros_like(obs))
+        new_obs, reset_info = self.reset(copies=np.flatnonzero(ended))
+        reset_info = dict(reset_info)
+        reset_info.update(final_obs=final_obs, _final_obs=ended, final_info=info, _final_info=ended.copy())
+        return new_obs, reset_info
 
     # -- the stages of a step ----------------------------------------------------------------
 
@@ -302,18 +435,47 @@ class SwarmVectorEnv:
         info["team_collisions"] = measured.team_collisions
         return info
 
-    def _start_ledger(self, copies: list[int]) -> None:
-        """Sample 0 of the reset copies' episodes, into the ledger."""
+    def _start_ledger(self, copies: list[int]) -> tuple[np.ndarray, np.ndarray]:
+        """Sample 0 of the reset copies' episodes, into the ledger; returns their deviation and
+        minimum separation."""
         n = self.n_robots
         snap = self._snap
         if len(copies) == self.n_envs:
             rows: slice | np.ndarray = slice(None)
         else:
             rows = (np.asarray(copies, dtype=np.intp)[:, None] * n + np.arange(n)).reshape(-1)
-        self._ledger.start(
+        return self._ledger.start(
             copies, snap.positions_m[rows], snap.slots_m[rows], self._slot_distance[rows],
             snap.proximity.nearest_dist_m[rows],
         )
+
+    def _reset_info(self, copies: list[int], deviation_m: np.ndarray, min_separation_m: np.ndarray) -> dict[str, np.ndarray]:
+        """The reset info: the step info's keys and dtypes; the reset copies' rows hold zero
+        reward terms and event counts, their slot distances and the team metrics of sample 0,
+        the other rows their latest values."""
+        m, n = self.n_envs, self.n_robots
+        shape = (m, n)
+        slot_distance = self._slot_distance.reshape(shape)
+        if self._info_arrays is None or len(copies) == m:
+            info = {f"reward_{name}": np.zeros(shape) for name in self._reward_names}
+            info["slot_distance_m"] = slot_distance.copy()
+            info["near_miss_events"] = np.zeros(shape, dtype=np.int64)
+            info["contacts"] = np.zeros(shape, dtype=np.int64)
+            info["team_deviation_m"] = np.asarray(deviation_m, dtype=np.float64).copy()
+            info["team_min_separation_m"] = np.asarray(min_separation_m, dtype=np.float64).copy()
+            info["team_near_miss_events"] = np.zeros(m, dtype=np.int64)
+            info["team_collisions"] = np.zeros(m, dtype=np.int64)
+        else:
+            info = {name: value.copy() for name, value in self._info_arrays.items()}
+            for name, value in info.items():
+                if name.startswith("reward_") or name in ("near_miss_events", "contacts", "team_near_miss_events",
+                                                          "team_collisions"):
+                    value[copies] = 0
+            info["slot_distance_m"][copies] = slot_distance[copies]
+            info["team_deviation_m"][copies] = deviation_m
+            info["team_min_separation_m"][copies] = min_separation_m
+        self._info_arrays = info
+        return info
 
     def episode_summaries(self, copies: Sequence[int] | None = None) -> list[metrics.EpisodeSummary]:
         """The team metrics of each copy's episode so far, from the episode ledger (default:
@@ -337,6 +499,17 @@ class SwarmVectorEnv:
         ).astype(np.float32)
 
     # -- read-only views -------------------------------------------------------------------
+
+    @property
+    def info_keys(self) -> tuple[str, ...]:
+        """The keys of every step's and reset's ``info``, in order: per robot, then ``team_*``."""
+        return (*(f"reward_{name}" for name in self._reward_names), "slot_distance_m", "near_miss_events", "contacts",
+                "team_deviation_m", "team_min_separation_m", "team_near_miss_events", "team_collisions")
+
+    @property
+    def state_size(self) -> int:
+        """Width of :meth:`state`: positions (2 N), heading cos/sin (2 N), ghost positions (2 nodes)."""
+        return 4 * self.n_robots + 2 * self.config.n_nodes
 
     @property
     def observations(self) -> np.ndarray:
@@ -536,10 +709,23 @@ class SwarmVectorEnv:
             np.zeros((rows, 2)), cfg.robot, np.ones(rows, dtype=bool), cfg.activation.inactive_command_scale
         )
 
+    def _require_open(self) -> None:
+        if self.closed:
+            raise RuntimeError("this SwarmVectorEnv is closed: build a new one")
+
     def _require_snapshot(self) -> _Snapshot:
         if self._snap is None:
             raise RuntimeError("call reset() first")
         return self._snap
+
+    def _mask_copies(self, mask: Any) -> np.ndarray:
+        values = np.asarray(mask)
+        if values.dtype != bool or values.shape != (self.n_envs,):
+            raise ValueError(
+                f"options['reset_mask'] must be a boolean array of shape (num_envs,) = ({self.n_envs},), "
+                f"got dtype {values.dtype} and shape {values.shape}"
+            )
+        return np.flatnonzero(values)
 
     def _copy_list(self, copies: Sequence[int] | np.ndarray) -> list[int]:
         values = np.asarray(copies).reshape(-1)
@@ -555,6 +741,7 @@ class SwarmVectorEnv:
 
     def _validate_actions(self, actions: Any) -> np.ndarray:
         """(M N, 2) float64 actions, or ValueError naming the offending copies and robots."""
+        self._require_open()
         if self._snap is None:
             raise RuntimeError("call reset() first")
         if self._ended.any():
@@ -582,6 +769,21 @@ class SwarmVectorEnv:
             for o in self.config.arena.obstacles
         ]
         return np.asarray(circles, dtype=np.float64).reshape(-1, 3)
+
+
+def _autoreset_mode(mode: Any) -> str:
+    """``autoreset_mode`` as one of :data:`AUTORESET_MODES` (a string or Gymnasium's enum)."""
+    name = getattr(mode, "name", mode)  # AutoresetMode.SAME_STEP -> "SAME_STEP"
+    name = name.lower() if isinstance(name, str) else name
+    if name == "next_step":
+        raise ValueError(
+            "autoreset_mode = 'next_step' is not supported: the copies step in lockstep, so an ended copy "
+            "cannot skip a step to return its reset observation; use 'same_step' (final observations in "
+            "info['final_obs']) or 'disabled' (reset ended copies yourself)"
+        )
+    if name not in AUTORESET_MODES:
+        raise ValueError(f"autoreset_mode = {mode!r} is invalid; allowed: {', '.join(AUTORESET_MODES)}")
+    return name
 
 
 def _check_seed(seed: object) -> None:

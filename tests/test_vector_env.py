@@ -22,7 +22,7 @@ def _run_side_by_side(config, seeds, steps, partial_resets=None):
     partial_resets = partial_resets or {}
     venv = SwarmVectorEnv(config, n_envs=len(seeds))
     envs = [swarm_env.SwarmEnv(config) for _ in seeds]
-    vobs = venv.reset(seed=list(seeds))
+    vobs, _ = venv.reset(seed=list(seeds))
     single_obs = [env.reset(seed=s)[0] for env, s in zip(envs, seeds)]
     for k, env in enumerate(envs):
         assert vobs[k].tobytes() == np.stack([single_obs[k][a] for a in env.possible_agents]).tobytes()
@@ -80,7 +80,7 @@ def test_each_copy_is_the_single_env_bit_for_bit(overrides):
 
 def test_an_int_seed_seeds_the_copies_with_copy_seeds():
     venv = swarm_env.vector_env(n_envs=3, max_cycles=10)
-    obs = venv.reset(seed=7)
+    obs, _ = venv.reset(seed=7)
     for k, copy_seed in enumerate(copy_seeds(7, 3)):
         single, _ = swarm_env.parallel_env(max_cycles=10).reset(seed=copy_seed)
         assert np.array_equal(obs[k], np.stack(list(single.values())))
@@ -104,11 +104,12 @@ def test_resetting_some_copies_leaves_the_others_untouched():
 
 def test_observations_lie_in_the_space_and_shapes_follow_the_batch():
     venv = swarm_env.vector_env("one_node_4", n_envs=5, max_cycles=8)
-    obs = venv.reset(seed=0)
+    obs, _ = venv.reset(seed=0)
     assert obs.shape == (5, 4, venv.obs_layout.size) and obs.dtype == np.float32
     for _ in range(8):
         obs, rewards, terminated, truncated, info = venv.step(np.ones((5, 4, 2)))
-        assert all(venv.observation_space.contains(row) for row in obs.reshape(-1, obs.shape[-1]))
+        assert all(venv.robot_observation_space.contains(row) for row in obs.reshape(-1, obs.shape[-1]))
+        assert venv.observation_space.contains(obs)
     assert rewards.shape == (5, 4) and terminated.shape == truncated.shape == (5,)
     assert truncated.all() and venv.ended.all()
     assert info["slot_distance_m"].shape == (5, 4) and info["team_deviation_m"].shape == (5,)
@@ -194,7 +195,7 @@ def test_stepping_an_ended_copy_asks_to_reset_it():
 )
 def test_bad_reset_arguments_raise_and_leave_the_state_unchanged(kwargs, pattern):
     venv = swarm_env.vector_env(n_envs=3)
-    before = venv.reset(seed=0).copy()
+    before = venv.reset(seed=0).observations.copy()
     with pytest.raises(ValueError, match=pattern):
         venv.reset(**kwargs)
     assert np.array_equal(venv.observations, before)
@@ -202,11 +203,11 @@ def test_bad_reset_arguments_raise_and_leave_the_state_unchanged(kwargs, pattern
 
 def test_resetting_no_copy_changes_nothing():
     venv = swarm_env.vector_env(n_envs=2)
-    before = venv.reset(seed=0).copy()
+    before = venv.reset(seed=0).observations.copy()
     venv.step(np.zeros((2, 10, 2)))
     after_step = venv.observations.copy()
-    assert np.array_equal(venv.reset(copies=[]), after_step) and not np.array_equal(before, after_step)
-    assert np.array_equal(venv.reset(copies=np.flatnonzero([False, False])), after_step)
+    assert np.array_equal(venv.reset(copies=[]).observations, after_step) and not np.array_equal(before, after_step)
+    assert np.array_equal(venv.reset(copies=np.flatnonzero([False, False])).observations, after_step)
     assert venv.step_count.tolist() == [1, 1]
 
 

@@ -160,7 +160,7 @@ class _CopyGroup:
 
     def _start(self, copies: list[int], seeds: list[int | None]) -> np.ndarray:
         """Start new episodes of ``copies`` (a seed of None continues the copy's sequence)."""
-        self.obs = self.venv.reset(seed=seeds, copies=copies).astype(np.float32)
+        self.obs = self.venv.reset(seed=seeds, copies=copies).observations.astype(np.float32)
         for copy, seed in zip(copies, seeds):
             if seed is not None:
                 self.seeds[copy], self.episodes[copy] = seed, 0

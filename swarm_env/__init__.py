@@ -12,7 +12,9 @@ Quick start::
 ``parallel_env(scenario=..., n_robots=..., **overrides)`` builds any named scenario (see
 ``swarm_env.SCENARIOS``) with any config field overridden by its flat name
 (``activation="simultaneous"``, ``noise=False``, ``max_cycles=300``).  ``env(...)`` gives the
-AEC form.  ``vector_env(n_envs=M, ...)`` runs M copies as one batch of arrays (training, sweeps).
+AEC form.  ``vector_env(n_envs=M, ...)`` runs M copies as one batch of arrays (training, sweeps;
+a Gymnasium vector env); ``torchrl_env(n_envs=M, ...)`` is that batch as a TorchRL ``EnvBase``
+(optional extra ``torchrl``).
 The environment is registered as ``swarm_env/SwarmFormation-v0`` for
 ``pettingzoo.make("parallel", ...)`` where the installed PettingZoo has a registry.
 """
@@ -41,6 +43,7 @@ __all__ = [
     "env",
     "make_config",
     "parallel_env",
+    "torchrl_env",
     "vector_env",
 ]
 __version__ = "0.1.0"
@@ -82,14 +85,38 @@ def vector_env(
     n_envs: int,
     n_robots: int | None = None,
     config: SwarmConfig | None = None,
+    autoreset_mode: str = "disabled",
     **overrides: Any,
 ) -> SwarmVectorEnv:
     """``n_envs`` independent copies of :func:`parallel_env`'s swarm, stepped together on arrays.
 
     Copy m behaves exactly like ``parallel_env(...)`` reset with its own seed (see
     :mod:`swarm_env.vector`); for many copies in one process this is several times faster.
+    A ``gymnasium.vector.VectorEnv``; ``autoreset_mode="same_step"`` restarts ended copies
+    within ``step``.
     """
-    return SwarmVectorEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs)
+    return SwarmVectorEnv(
+        make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
+        autoreset_mode=autoreset_mode,
+    )
+
+
+def torchrl_env(
+    scenario: str = DEFAULT_SCENARIO,
+    *,
+    n_envs: int,
+    n_robots: int | None = None,
+    config: SwarmConfig | None = None,
+    device: Any = "cpu",
+    **overrides: Any,
+) -> Any:
+    """A TorchRL ``EnvBase`` over ``n_envs`` copies of the swarm (batch size ``[n_envs]``, one
+    group ``"robots"`` of N agents, the global ``state``); see :mod:`swarm_env.torchrl`.
+    Needs the optional extra: ``pip install -c constraints.txt -e ".[torchrl]"``."""
+    from .torchrl import SwarmTorchRLEnv
+
+    return SwarmTorchRLEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
+                           device=device)
 
 
 def env(

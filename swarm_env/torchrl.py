@@ -1,0 +1,208 @@
+"""The swarm as a batched TorchRL environment: M copies of :class:`~swarm_env.SwarmVectorEnv`
+behind one ``torchrl.envs.EnvBase``, with no per-agent dicts.
+
+(The module is ``swarm_env.torchrl``, not ``torchrl_env``: a submodule of that name would
+replace the function ``swarm_env.torchrl_env`` on the package once imported.)
+
+Build it with ``swarm_env.torchrl_env(n_envs=M, scenario=..., **overrides)`` (needs the optional
+extra: ``pip install -c constraints.txt -e ".[torchrl]"``)::
+
+    from torchrl.envs.utils import check_env_specs
+    env = swarm_env.torchrl_env(n_envs=16, scenario="four_nodes_10")
+    check_env_specs(env)
+    rollout = env.rollout(600, break_when_any_done=False)    # batch [16, 600]
+
+This docstring is the contract of the TorchRL face; the numbers are the engine's
+(:mod:`swarm_env.vector`): copy m is ``SwarmEnv(config)`` reset with its copy seed, bit for bit.
+
+Specs (batch size ``[M]``, one agent group ``"robots"`` of N robots, after TorchRL's VMAS
+wrapper)
+--------------------------------------------------------------------------------------------------
+| key                                  | shape          | dtype   | meaning                                   |
+|--------------------------------------|----------------|---------|-------------------------------------------|
+| ``("robots", "observation")``        | (M, N, obs)    | float32 | each robot's observation (``obs_layout``)  |
+| ``("robots", "action")``             | (M, N, 2)      | float32 | forward speed, turn rate in [-1, 1]        |
+| ``("robots", "reward")``             | (M, N, 1)      | float32 | each robot's reward                        |
+| ``("robots", "info", KEY)``          | (M, N)         | float32 | ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``, ``contacts`` |
+| ``("info", KEY)``                    | (M,)           | float32 | the ``team_*`` metrics of each copy         |
+| ``"state"``                          | (M, state)     | float32 | true positions, heading cos/sin, ghost positions (centralised critics) |
+| ``"done"``, ``"terminated"``, ``"truncated"`` | (M, 1) | bool    | the copy's episode ended (success / time limit) |
+
+All robots of a copy end together, so the done flags are per copy (TorchRL's VMAS wrapper does
+the same; BenchMARL expands them to the group).  Reset infos carry the same keys as step infos
+(reward terms and event counts 0).
+
+Resets and seeding
+------------------
+TorchRL's own partial resets (``"_reset"`` masks, as in ``rollout(..., break_when_any_done=False)``
+and the collectors' ``step_and_maybe_reset``) restart only the ended copies, each continuing its
+own seed sequence (``SwarmVectorEnv.reset(copies=...)``): the env autoresets through TorchRL's
+standard mechanism.  ``set_seed(s)`` seeds the next reset: copy m gets
+``swarm_env.vector.copy_seeds(s, M)[m]``.
+
+Device: the engine is numpy, so tensors are built on the CPU (zero-copy where the dtype allows)
+and moved to ``device`` if another one is asked for.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .config import SwarmConfig
+from .vector import SwarmVectorEnv
+
+__all__ = ["GROUP", "SwarmTorchRLEnv", "require_torchrl"]
+
+GROUP = "robots"
+"""The agent group's name: every robot is one agent of this group."""
+
+INSTALL_HINT = 'the TorchRL face needs the optional extra: pip install -c constraints.txt -e ".[torchrl]"'
+
+
+def require_torchrl() -> None:
+    """ImportError with the install hint unless torch, tensordict and torchrl import."""
+    try:
+        import tensordict  # noqa: F401
+        import torch  # noqa: F401
+        import torchrl  # noqa: F401
+    except ImportError as exc:
+        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
+
+
+require_torchrl()
+
+import torch  # noqa: E402
+from tensordict import TensorDict, TensorDictBase  # noqa: E402
+from torchrl.data import Bounded, Categorical, Composite, Unbounded  # noqa: E402
+from torchrl.envs import EnvBase  # noqa: E402
+
+
+class SwarmTorchRLEnv(EnvBase):
+    """M copies of the swarm as one batched TorchRL env (see the module docstring)."""
+
+    batch_locked = True
+
+    def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1, *, device: Any = "cpu",
+                 infos: bool = True) -> None:
+        self.engine = SwarmVectorEnv(config, n_envs)  # checks config and n_envs
+        m, n = self.engine.n_envs, self.engine.n_robots
+        super().__init__(device=device, batch_size=torch.Size([m]))
+        self.config = self.engine.config
+        self.n_robots = n
+        self.obs_layout = self.engine.obs_layout
+        self.infos = bool(infos)
+        """Whether step and reset carry the info keys (logging; off saves a few tensor copies)."""
+        self._pending_seed: int | None = None
+        self._cpu = torch.device("cpu")
+        self._make_specs()
+
+    # -- specs --------------------------------------------------------------------------------
+
+    def _make_specs(self) -> None:
+        m, n = self.engine.n_envs, self.n_robots
+        dev = self.device
+        obs_space = self.engine.single_observation_space
+        low = torch.as_tensor(np.broadcast_to(obs_space.low, (m, *obs_space.shape)).copy())
+        high = torch.as_tensor(np.broadcast_to(obs_space.high, (m, *obs_space.shape)).copy())
+        group_obs = Composite(
+            observation=Bounded(low=low, high=high, shape=(m, n, obs_space.shape[-1]), dtype=torch.float32, device=dev),
+            shape=(m, n), device=dev,
+        )
+        keys = self.engine.info_keys
+        self._robot_keys = [k for k in keys if not k.startswith("team_")]
+        self._team_keys = [k for k in keys if k.startswith("team_")]
+        if self.infos:
+            group_obs["info"] = Composite(
+                {k: Unbounded(shape=(m, n), dtype=torch.float32, device=dev) for k in self._robot_keys},
+                shape=(m, n), device=dev,
+            )
+        state_size = self.engine.state_size
+        observation = Composite({GROUP: group_obs}, shape=(m,), device=dev)
+        observation["state"] = Unbounded(shape=(m, state_size), dtype=torch.float32, device=dev)
+        if self.infos:
+            observation["info"] = Composite(
+                {k: Unbounded(shape=(m,), dtype=torch.float32, device=dev) for k in self._team_keys},
+                shape=(m,), device=dev,
+            )
+        self.observation_spec = observation
+        self.action_spec = Composite(
+            {GROUP: Composite(action=Bounded(low=-1.0, high=1.0, shape=(m, n, 2), dtype=torch.float32, device=dev),
+                              shape=(m, n), device=dev)},
+            shape=(m,), device=dev,
+        )
+        self.reward_spec = Composite(
+            {GROUP: Composite(reward=Unbounded(shape=(m, n, 1), dtype=torch.float32, device=dev), shape=(m, n),
+                              device=dev)},
+            shape=(m,), device=dev,
+        )
+        flag = dict(n=2, shape=(m, 1), dtype=torch.bool, device=dev)
+        self.done_spec = Composite(done=Categorical(**flag), terminated=Categorical(**flag),
+                                   truncated=Categorical(**flag), shape=(m,), device=dev)
+
+    # -- EnvBase ------------------------------------------------------------------------------
+
+    def _set_seed(self, seed: int | None) -> None:
+        if seed is not None and (isinstance(seed, bool) or int(seed) < 0):
+            raise ValueError(f"seed = {seed!r} is invalid: must be a non-negative integer or None")
+        self._pending_seed = None if seed is None else int(seed)
+
+    def _reset(self, tensordict: TensorDictBase | None = None, **kwargs: Any) -> TensorDictBase:
+        seed, self._pending_seed = self._pending_seed, None
+        mask = None if tensordict is None else tensordict.get("_reset", None)
+        if mask is not None and not bool(mask.all()):
+            copies = torch.nonzero(mask.reshape(-1)).reshape(-1).numpy()
+            obs, info = self.engine.reset(seed=seed, copies=copies)
+        else:
+            obs, info = self.engine.reset(seed=seed)
+        m = self.engine.n_envs
+        flags = torch.zeros((m, 1), dtype=torch.bool)
+        return self._output(obs, None, flags, flags.clone(), info)
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        action = tensordict.get((GROUP, "action"))
+        if action.device != self._cpu:
+            action = action.cpu()
+        obs, rewards, terminated, truncated, info = self.engine.step(action.detach().numpy())
+        m = self.engine.n_envs
+        return self._output(obs, rewards, torch.from_numpy(terminated).reshape(m, 1),
+                            torch.from_numpy(truncated).reshape(m, 1), info)
+
+    def _output(self, obs: np.ndarray, rewards: np.ndarray | None, terminated: torch.Tensor, truncated: torch.Tensor,
+                info: dict[str, np.ndarray]) -> TensorDictBase:
+        m, n = self.engine.n_envs, self.n_robots
+        group: dict[str, Any] = {"observation": torch.from_numpy(obs)}
+        if rewards is not None:
+            group["reward"] = torch.from_numpy(rewards.astype(np.float32)).reshape(m, n, 1)
+        if self.infos:
+            group["info"] = TensorDict(
+                {k: torch.from_numpy(info[k].astype(np.float32)) for k in self._robot_keys}, batch_size=(m, n),
+            )
+        source: dict[str, Any] = {
+            GROUP: TensorDict(group, batch_size=(m, n)),
+            "state": torch.from_numpy(self.engine.state()),
+            "done": terminated | truncated,
+            "terminated": terminated,
+            "truncated": truncated,
+        }
+        if self.infos:
+            source["info"] = TensorDict(
+                {k: torch.from_numpy(info[k].astype(np.float32)) for k in self._team_keys}, batch_size=(m,),
+            )
+        out = TensorDict(source, batch_size=(m,))
+        return out if self.device == self._cpu else out.to(self.device)
+
+    def close(self, *, raise_if_closed: bool = True) -> None:
+        self.engine.close()
+        try:
+            super().close(raise_if_closed=raise_if_closed)
+        except TypeError:  # torchrl < 0.10 has no raise_if_closed
+            super().close()
+
+    # -- views ----------------------------------------------------------------------------------
+
+    @property
+    def group_map(self) -> dict[str, list[str]]:
+        """The one agent group and its agents' names (``robot_0`` ...), as BenchMARL reads it."""
+        return {GROUP: [f"robot_{i}" for i in range(self.n_robots)]}

@@ -67,6 +67,27 @@ def run_dir(tmp_path_factory) -> Path:
     return out
 
 
+def tb_scalars(folder: Path) -> dict[str, list[tuple[int, float]]]:
+    """Every scalar in the TensorBoard event files under ``folder``: tag -> [(step, value)]."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    scalars: dict[str, list[tuple[int, float]]] = {}
+    for events in sorted(folder.rglob("events.out.tfevents.*")):
+        accumulator = EventAccumulator(str(events.parent))
+        accumulator.Reload()
+        for tag in accumulator.Tags()["scalars"]:
+            scalars.setdefault(tag, []).extend((e.step, e.value) for e in accumulator.Scalars(tag))
+    return scalars
+
+
+def test_the_final_evaluation_reaches_tensorboard(run_dir):
+    """The run (512 steps) is shorter than eval.freq_timesteps: its one evaluation is the final one."""
+    scalars = tb_scalars(run_dir / "tb")
+    evaluations = yaml.safe_load((run_dir / "evaluations.yml").read_text())["evaluations"]
+    assert [step for step, _ in scalars["eval/deviation_m"]] == [row["timesteps"] for row in evaluations]
+    assert scalars["eval/deviation_m"][-1][1] == pytest.approx(evaluations[-1]["deviation_m"], rel=1e-6)
+
+
 def _as_residual_run(run_dir: Path, tmp_path: Path, reference: str, scale: float) -> Path:
     """A copy of the tiny run folder whose args.yml says it learned a residual on ``reference``."""
     residual_dir = tmp_path / "residual"

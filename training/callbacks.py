@@ -120,6 +120,9 @@ class TeamEval(BaseCallback):
     def _on_training_end(self) -> None:
         if self.last_eval != self.num_timesteps or self.best_key is None:
             self.evaluate()
+        # SB3 dumps the logger only between rollouts: without this the final evaluation (the only
+        # one of a run shorter than eval.freq_timesteps) never reaches TensorBoard.
+        self.logger.dump(step=self.num_timesteps)
 
     def _scores(self, config: SwarmConfig, stats: Any) -> dict[str, float]:
         """Mean team metrics of the current policy on ``config``'s evaluation seeds."""

@@ -46,6 +46,7 @@ and moved to ``device`` if another one is asked for.
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import numpy as np
@@ -96,6 +97,8 @@ class SwarmTorchRLEnv(EnvBase):
         """Whether step and reset carry the info keys (logging; off saves a few tensor copies)."""
         self._pending_seed: int | None = None
         self._cpu = torch.device("cpu")
+        self.env_time_s = 0.0
+        """Wall time spent in the engine's ``reset`` and ``step`` (and building the outputs), s."""
         self._make_specs()
 
     # -- specs --------------------------------------------------------------------------------
@@ -149,6 +152,7 @@ class SwarmTorchRLEnv(EnvBase):
         self._pending_seed = None if seed is None else int(seed)
 
     def _reset(self, tensordict: TensorDictBase | None = None, **kwargs: Any) -> TensorDictBase:
+        start = time.perf_counter()
         seed, self._pending_seed = self._pending_seed, None
         mask = None if tensordict is None else tensordict.get("_reset", None)
         if mask is not None and not bool(mask.all()):
@@ -158,16 +162,21 @@ class SwarmTorchRLEnv(EnvBase):
             obs, info = self.engine.reset(seed=seed)
         m = self.engine.n_envs
         flags = torch.zeros((m, 1), dtype=torch.bool)
-        return self._output(obs, None, flags, flags.clone(), info)
+        out = self._output(obs, None, flags, flags.clone(), info)
+        self.env_time_s += time.perf_counter() - start
+        return out
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        start = time.perf_counter()
         action = tensordict.get((GROUP, "action"))
         if action.device != self._cpu:
             action = action.cpu()
         obs, rewards, terminated, truncated, info = self.engine.step(action.detach().numpy())
         m = self.engine.n_envs
-        return self._output(obs, rewards, torch.from_numpy(terminated).reshape(m, 1),
-                            torch.from_numpy(truncated).reshape(m, 1), info)
+        out = self._output(obs, rewards, torch.from_numpy(terminated).reshape(m, 1),
+                           torch.from_numpy(truncated).reshape(m, 1), info)
+        self.env_time_s += time.perf_counter() - start
+        return out
 
     def _output(self, obs: np.ndarray, rewards: np.ndarray | None, terminated: torch.Tensor, truncated: torch.Tensor,
                 info: dict[str, np.ndarray]) -> TensorDictBase:

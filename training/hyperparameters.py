@@ -15,7 +15,8 @@ import yaml
 
 from .residual import ParkedGate
 
-__all__ = ["ACTIVATION_NAMES", "HYPERPARAMS_FILE", "activations", "deep_merge", "load_hyperparams", "residual_gate"]
+__all__ = ["ACTIVATION_NAMES", "HYPERPARAMS_FILE", "activations", "apply_overrides", "deep_merge", "load_hyperparams", "read_table",
+           "residual_gate"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "ppo.yml"
 """The packaged hyperparameter table."""
@@ -48,17 +49,7 @@ def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str,
         table = yaml.safe_load(handle) or {}
     if "default" not in table:
         raise ValueError(f"{path}: hyperparameter file needs a 'default' key")
-    hp = deep_merge(table["default"], table.get(scenario) or {})
-    for dotted, value in overrides:
-        node = hp
-        *parents, leaf = dotted.split(".")
-        for key in parents:
-            if not isinstance(node.get(key), dict):
-                raise ValueError(f"--hp {dotted}: {key!r} is not a section; sections: {sorted(k for k, v in hp.items() if isinstance(v, dict))}")
-            node = node[key]
-        if leaf not in node:
-            raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
-        node[leaf] = value
+    hp = apply_overrides(deep_merge(table["default"], table.get(scenario) or {}), overrides)
     activation = hp["policy"].get("activation_fn", "tanh")
     if activation not in ACTIVATION_NAMES:
         raise ValueError(f"policy.activation_fn = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
@@ -66,6 +57,31 @@ def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str,
     for key in ("learning_rate", "clip_range"):
         if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
             raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
+    return hp
+
+
+def read_table(path: str | Path, scenario: str) -> dict[str, Any]:
+    """A hyperparameter table's ``default`` merged with ``scenario``'s entry (any backend's file)."""
+    with open(path, encoding="utf-8") as handle:
+        table = yaml.safe_load(handle) or {}
+    if "default" not in table:
+        raise ValueError(f"{path}: hyperparameter file needs a 'default' key")
+    return deep_merge(table["default"], table.get(scenario) or {})
+
+
+def apply_overrides(hp: dict[str, Any], overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
+    """``hp`` with dotted ``--hp`` overrides applied (in place; returned): ``section.key=value``
+    must name an existing key; ValueError naming the known keys otherwise."""
+    for dotted, value in overrides:
+        node = hp
+        *parents, leaf = dotted.split(".")
+        for key in parents:
+            if not isinstance(node.get(key), dict):
+                raise ValueError(f"--hp {dotted}: {key!r} is not a section; sections: {sorted(k for k, v in node.items() if isinstance(v, dict))}")
+            node = node[key]
+        if leaf not in node:
+            raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
+        node[leaf] = value
     return hp
 
 

@@ -103,6 +103,7 @@ from swarm_env import SCENARIOS, SwarmConfig
 from swarm_env.config import parse_assignment
 
 from . import run_folder
+from .backends import ALGOS, BACKENDS, run_backend
 from .hyperparameters import HYPERPARAMS_FILE, activations, load_hyperparams, residual_gate
 from .run_folder import config_label
 from .warm_start import WarmStartError, behaviour_clone, check_warm_start, warm_start
@@ -157,7 +158,13 @@ def training_configs(args: argparse.Namespace) -> list[SwarmConfig]:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="four_nodes_10", choices=sorted(SCENARIOS))
-    parser.add_argument("--algo", default="ppo", choices=["ppo"], help="learning algorithm (PPO only)")
+    parser.add_argument(
+        "--backend", default="sb3", choices=list(BACKENDS),
+        help="learning library: sb3 (Stable-Baselines3 PPO, default), rllib (Ray RLlib PPO), benchmarl (BenchMARL's "
+        "algorithms); every backend writes the same run-folder records (training/backends.py)",
+    )
+    parser.add_argument("--algo", default="ppo", choices=ALGOS,
+                        help="learning algorithm: ppo (sb3, rllib); mappo, ippo, masac, isac, maddpg, iddpg (benchmarl)")
     parser.add_argument("--timesteps", type=int, default=500_000, help="robot-steps to train (SB3 timesteps)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--n-envs", type=int, default=None, help="env copies (default: hyperparams n_copies)")
@@ -189,6 +196,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--no-tb", action="store_true", help="no TensorBoard logs")
     parser.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (1 prints the logger table)")
+    parser.add_argument("--env-runners", type=int, default=None,
+                        help="rllib: env runners (Ray actors) sampling in parallel (default: hyperparams env_runners)")
+    parser.add_argument("--ray-address", default=None, metavar="ADDRESS",
+                        help="rllib: join this Ray cluster (e.g. 127.0.0.1:6379 or 'auto'); default: a local Ray instance")
     return parser
 
 
@@ -347,6 +358,10 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.backend != "sb3":
+        return run_backend(parser, args, argv)
+    if args.algo != "ppo":
+        parser.error(f"--algo {args.algo} needs --backend benchmarl; the sb3 backend trains ppo")
     if args.timesteps < 1:
         parser.error("--timesteps must be >= 1")
     if args.n_envs is not None and args.n_envs < 1:

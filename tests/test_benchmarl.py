@@ -1,0 +1,106 @@
+"""BenchMARL: the task family, a short MAPPO run through swarm-train, the loader, IPPO."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import swarm_env
+
+pytest.importorskip("benchmarl")
+
+from training import train as train_cli  # noqa: E402
+from training.benchmarl_tasks import EVAL_SEED_OFFSET, SwarmTask, task_for  # noqa: E402
+
+TINY = ["--hp", "experiment.on_policy_collected_frames_per_batch=80", "--hp", "experiment.on_policy_minibatch_size=40",
+        "--hp", "experiment.on_policy_n_minibatch_iters=2", "--hp", "experiment.evaluation_episodes=2",
+        "--hp", "experiment.evaluation_interval=80", "--n-envs", "4", "--set", "max_cycles=20", "--no-progress"]
+
+
+@pytest.fixture(scope="module")
+def mappo_run(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("bm") / "mappo"
+    assert train_cli.main(["--backend", "benchmarl", "--algo", "mappo", "--scenario", "one_node_4", "--timesteps", "640",
+                           "--seed", "0", "--out", str(out), *TINY]) == 0
+    return out
+
+
+def test_one_task_per_scenario_and_specs_from_the_batched_env():
+    assert {t.name.lower() for t in SwarmTask} == set(swarm_env.SCENARIOS)
+    task = SwarmTask.ONE_NODE_4.get_task(config={"max_cycles": 30})
+    env = task.get_env_fun(num_envs=3, continuous_actions=True, seed=1, device="cpu")()
+    assert env.batch_size == (3,) and task.max_steps(env) == 30
+    assert task.group_map(env) == {"robots": [f"robot_{i}" for i in range(4)]}
+    assert set(task.observation_spec(env)["robots"].keys()) == {"observation"}
+    assert "reward_formation" in task.info_spec(env)["robots", "info"].keys()
+    assert task.state_spec(env)["state"].shape == (env.engine.state_size,)
+    assert task.action_spec(env)["robots", "action"].shape == (4, 2)
+    assert not task.supports_discrete_actions()
+    with pytest.raises(ValueError, match="continuous actions only"):
+        task.get_env_fun(num_envs=1, continuous_actions=False, seed=0, device="cpu")
+    with pytest.raises(ValueError, match="scenario = 'nowhere'"):
+        task_for("nowhere")
+    assert EVAL_SEED_OFFSET > 0
+
+
+def test_mappo_run_writes_the_common_records(mappo_run):
+    for name in ("config.yml", "args.yml", "command.txt", "hyperparams.yml", "policy.yml", "timing.yml", "policy.pt"):
+        assert (mappo_run / name).is_file(), name
+    assert any((mappo_run / "tb").rglob("events.out.tfevents.*"))
+    assert (mappo_run / "command.txt").read_text().startswith("swarm-train --backend benchmarl --algo mappo")
+    timing = yaml.safe_load((mappo_run / "timing.yml").read_text())
+    assert timing["backend"] == "benchmarl" and timing["env_steps"] == 160  # 640 robot-steps / 4 robots
+    assert timing["agent_steps"] == 640 and 0 < timing["env_fraction"] < 1 and timing["eval_time_s"] > 0
+    hp = yaml.safe_load((mappo_run / "hyperparams.yml").read_text())
+    assert hp["n_copies"] == 4 and hp["experiment"]["on_policy_minibatch_size"] == 40
+    policy = yaml.safe_load((mappo_run / "policy.yml").read_text())
+    assert policy["backend"] == "benchmarl" and policy["algo"] == "mappo"
+
+
+def test_the_loader_is_deterministic_and_checks_the_layout(mappo_run):
+    from experiments.policies import make_policy, run_episodes
+    from training.run_folder import PolicyLayoutError
+
+    env = swarm_env.SwarmEnv(swarm_env.make_config("one_node_4", max_cycles=20))
+    controller = make_policy(f"benchmarl:{mappo_run}", env)
+    obs, _ = env.reset(seed=0)
+    rows = np.stack([obs[a] for a in env.possible_agents])
+    first = controller.act(rows)
+    assert first.shape == (4, 2) and np.all(np.abs(first) <= 1) and np.array_equal(first, controller.act(rows))
+    # shared parameters: rows are independent, so any grouping (here 6 rows, padded) acts alike
+    assert np.array_equal(controller.act(np.concatenate([rows, rows[:2]]))[:4], first)
+    episodes = run_episodes(env.config, f"benchmarl:{mappo_run}", [0, 1])
+    assert len(episodes) == 2 and np.isfinite(episodes[0].summary.deviation_m)
+    with pytest.raises(PolicyLayoutError, match="n_neighbours"):
+        make_policy(f"benchmarl:{mappo_run}", swarm_env.SwarmEnv(swarm_env.make_config("one_node_4", n_neighbours=3)))
+
+
+def test_swarm_eval_loads_the_benchmarl_run(mappo_run, tmp_path, capsys):
+    from experiments import evaluate
+
+    out = tmp_path / "eval.json"
+    assert evaluate.main(["--policy", "potential-field", "--policy", f"benchmarl:{mappo_run}", "--scenario", "one_node_4",
+                          "--episodes", "2", "--workers", "1", "--set", "max_cycles=20", "--json", str(out)]) == 0
+    assert f"benchmarl:{mappo_run}" in capsys.readouterr().out
+
+
+def test_ippo_trains_a_few_frames(tmp_path):
+    out = tmp_path / "ippo"
+    assert train_cli.main(["--backend", "benchmarl", "--algo", "ippo", "--scenario", "one_node_4", "--timesteps", "320",
+                           "--out", str(out), "--no-tb", *TINY]) == 0
+    assert yaml.safe_load((out / "timing.yml").read_text())["algo"] == "ippo"
+
+
+@pytest.mark.parametrize(("extra", "message"), [
+    (["--algo", "ppo"], "benchmarl backend offers mappo"),
+    (["--algo", "mappo", "--residual"], "--residual: only the sb3 backend"),
+    (["--algo", "mappo", "--hp", "experiment.nope=1"], "unknown key 'nope'"),
+    (["--algo", "mappo", "--set", "max_cycles=-3"], "max_cycles"),
+])
+def test_bad_options_fail_before_training(tmp_path, capsys, extra, message):
+    with pytest.raises(SystemExit):
+        train_cli.main(["--backend", "benchmarl", "--out", str(tmp_path / "run"), *extra])
+    assert message in capsys.readouterr().err

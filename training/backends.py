@@ -1,0 +1,76 @@
+"""The learning backends of ``swarm-train --backend {sb3,rllib,benchmarl}``: which algorithms
+each offers, the checks that are the same for all, and the dispatch to the non-SB3 backends.
+
+Every backend writes the same run-folder records (:mod:`training.run_folder`): ``config.yml``,
+``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml`` (observation layout and the
+``backend``), ``timing.yml`` (whole-loop throughput, env share, evaluation time) and ``tb/``
+(TensorBoard), beside the backend's model files; ``swarm-eval`` loads each kind through the
+``swarm_env.policy_loaders`` entry points ``ppo:``, ``rllib:`` and ``benchmarl:``.
+
+- ``sb3`` (:mod:`training.train`): Stable-Baselines3 PPO on :class:`training.sb3_adapter.SwarmVecEnv`.
+- ``rllib`` (:mod:`training.rllib_backend`): RLlib PPO, one policy shared by every robot, several
+  env runners, locally or on a Ray cluster (``--ray-address``).
+- ``benchmarl`` (:mod:`training.benchmarl_backend`): BenchMARL's MAPPO, IPPO, MASAC, ... on the
+  batched TorchRL env (:mod:`training.benchmarl_tasks`).
+
+The heavy libraries are imported only by the backend that runs; a missing extra gives a
+one-line install hint.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+__all__ = ["ALGOS", "BACKENDS", "run_backend"]
+
+BACKENDS = {
+    "sb3": ("ppo",),
+    "rllib": ("ppo",),
+    "benchmarl": ("mappo", "ippo", "masac", "isac", "maddpg", "iddpg"),
+}
+"""Each backend's ``--algo`` choices."""
+
+ALGOS = sorted({algo for algos in BACKENDS.values() for algo in algos})
+
+SB3_ONLY = ("residual", "residual_scale", "bc_steps", "init_from", "mix", "workers")
+"""Options only the SB3 backend implements (argparse ``dest`` names)."""
+
+
+def run_backend(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: list[str]) -> int:
+    """Check the options shared by the non-SB3 backends, then run ``args.backend``."""
+    algo = args.algo if args.algo != "ppo" or args.backend != "benchmarl" else None
+    if algo is None or algo not in BACKENDS[args.backend]:
+        parser.error(f"--algo {args.algo}: the {args.backend} backend offers {', '.join(BACKENDS[args.backend])}"
+                     + (" (choose one with --algo)" if args.backend == "benchmarl" else ""))
+    used = [f"--{name.replace('_', '-')}" for name in SB3_ONLY if getattr(args, name) not in (None, False, 0, [])]
+    if used:
+        parser.error(f"{', '.join(used)}: only the sb3 backend has {'it' if len(used) == 1 else 'them'}")
+    if args.timesteps < 1:
+        parser.error("--timesteps must be >= 1")
+    if args.n_envs is not None and args.n_envs < 1:
+        parser.error("--n-envs must be >= 1")
+    if args.env_runners is not None and (args.backend != "rllib" or args.env_runners < 0):
+        parser.error("--env-runners: an integer >= 0, for --backend rllib only")
+    if args.ray_address is not None and args.backend != "rllib":
+        parser.error("--ray-address is for --backend rllib (sweeps take it in swarm-eval and the experiment CLIs)")
+    from .train import PROG, HYPERPARAMS_FILE
+
+    if args.hyperparams == str(HYPERPARAMS_FILE):
+        args.hyperparams = None  # the backend's own packaged table
+    try:
+        if args.backend == "benchmarl":
+            from .benchmarl_backend import train
+        else:
+            from .rllib_backend import train
+        _check_config(args)
+        train(args, argv, prog=PROG)
+    except ValueError as exc:
+        parser.error(str(exc))
+    return 0
+
+
+def _check_config(args: Any) -> None:
+    import swarm_env
+
+    swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))

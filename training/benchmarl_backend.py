@@ -1,0 +1,324 @@
+"""``swarm-train --backend benchmarl``: BenchMARL's algorithms (MAPPO, IPPO, MASAC, ...) on the
+swarm's task family (:mod:`training.benchmarl_tasks`), and loading the trained policy back as a
+controller (``swarm-eval --policy benchmarl:RUN_FOLDER``).
+
+Read :func:`train` top to bottom: env config (scenario + ``--set``) -> hyperparameters
+(``training/hyperparams/benchmarl.yml``: ``default`` merged with the scenario's key, then
+``--hp``; sections ``experiment``, ``model``, ``critic_model``, ``algorithms.<algo>``) -> the run
+folder's start records (:mod:`training.run_folder`, as every backend) -> BenchMARL's
+``Experiment`` on :func:`swarm_env.torchrl_env` with ``n_copies`` copies in one batch -> ``run``
+-> the policy (``policy.pt``), TensorBoard logs moved to ``tb/``, ``timing.yml``.
+
+``--timesteps`` counts robot-steps, as in every backend: BenchMARL's ``max_n_frames`` (steps of
+one copy) is ``timesteps / N``, rounded up to whole batches.
+
+Run folder: ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
+(observation layout; ``backend: benchmarl``), ``policy.pt`` (the trained BenchMARL policy
+module, pickled whole with ``torch.save``), ``benchmarl/`` (BenchMARL's experiment folder: its
+checkpoint and ``config.pkl``), ``tb/`` (BenchMARL's TensorBoard scalars: collection, training,
+evaluation, timers), ``timing.yml``.
+
+Loaded policies (:func:`load_policy`) act deterministically (TorchRL's
+``ExplorationType.DETERMINISTIC``: the distribution's mode, as BenchMARL's own evaluation does)
+and check the observation layout.  With shared policy parameters (the default) the robots'
+rows are independent, so any robot count with the same layout runs (rows are grouped N at a
+time, padded); without sharing, the env must have the trained robot count.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import math
+import shutil
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import swarm_env
+from swarm_env import SwarmEnv
+
+from . import run_folder
+from .hyperparameters import apply_overrides, read_table
+from .run_folder import PolicyLayoutError, check_layout, expected_layout
+
+__all__ = ["ALGORITHMS", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
+
+HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "benchmarl.yml"
+INSTALL_HINT = 'the BenchMARL backend needs the optional extra: pip install -c constraints.txt -e ".[benchmarl]"'
+
+ALGORITHMS = {
+    "mappo": "MappoConfig",
+    "ippo": "IppoConfig",
+    "masac": "MasacConfig",
+    "isac": "IsacConfig",
+    "maddpg": "MaddpgConfig",
+    "iddpg": "IddpgConfig",
+}
+"""``--algo`` names of the backend -> BenchMARL's algorithm config classes (continuous actions)."""
+
+POLICY_MODULE = "policy.pt"
+
+
+def _require() -> None:
+    try:
+        import benchmarl  # noqa: F401
+        import torchrl  # noqa: F401
+    except ImportError as exc:
+        raise SystemExit(f"swarm-train: {INSTALL_HINT} ({exc})") from None
+
+
+def load_hyperparams(path: str | Path, scenario: str, algo: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
+    """The merged hyperparameters of one run: ``n_copies``, ``experiment``, ``model``,
+    ``critic_model`` and ``algorithm`` (the ``algorithms.<algo>`` section)."""
+    table = read_table(path, scenario)
+    algorithms = table.pop("algorithms", {}) or {}
+    if algo not in ALGORITHMS:
+        raise ValueError(f"--algo {algo!r} is not a BenchMARL algorithm of this backend; allowed: {', '.join(ALGORITHMS)}")
+    hp = {**table, "algorithm": dict(algorithms.get(algo) or {})}
+    # --hp algorithm.KEY may set a field the table leaves at BenchMARL's default
+    known = _dataclass_fields(algo)
+    for dotted, _ in overrides:
+        section, _, key = dotted.partition(".")
+        if section == "algorithm" and key in known and key not in hp["algorithm"]:
+            hp["algorithm"][key] = None
+    hp = apply_overrides(hp, overrides)
+    for section in ("experiment", "model", "critic_model", "algorithm"):
+        if not isinstance(hp.get(section), dict):
+            raise ValueError(f"{path}: section {section!r} is missing or not a mapping")
+    return hp
+
+
+def _dataclass_fields(algo: str) -> set[str]:
+    try:
+        import benchmarl.algorithms as algorithms
+    except ImportError:
+        return set()
+    return {f.name for f in dataclasses.fields(getattr(algorithms, ALGORITHMS[algo]))}
+
+
+def _set_fields(config: Any, values: dict[str, Any], section: str) -> Any:
+    """Set dataclass fields from a plain mapping; ValueError naming an unknown field."""
+    names = {f.name for f in dataclasses.fields(config)}
+    for key, value in values.items():
+        if key not in names:
+            raise ValueError(f"hyperparameter {section}.{key}: unknown field of {type(config).__name__}; "
+                             f"fields: {', '.join(sorted(names))}")
+        setattr(config, key, value)
+    return config
+
+
+def _model_config(values: dict[str, Any], section: str) -> Any:
+    from benchmarl.models.mlp import MlpConfig
+
+    from .hyperparameters import ACTIVATION_NAMES, activations
+
+    values = dict(values)
+    activation = values.pop("activation", "tanh")
+    if activation not in ACTIVATION_NAMES:
+        raise ValueError(f"{section}.activation = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
+    config = MlpConfig.get_from_yaml()
+    config.activation_class = activations()[activation]
+    return _set_fields(config, values, section)
+
+
+def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any], seed: int, frames: int,
+                     save_folder: Path, tensorboard: bool) -> Any:
+    """BenchMARL's ``Experiment`` of one run (nothing run yet)."""
+    import benchmarl.algorithms as algorithms
+    from benchmarl.experiment import Experiment, ExperimentConfig
+
+    from .benchmarl_tasks import task_for
+
+    task = task_for(config.scenario, {"swarm_config": config.to_dict()})
+    experiment_config = _set_fields(ExperimentConfig.get_from_yaml(), hp["experiment"], "experiment")
+    experiment_config.on_policy_n_envs_per_worker = int(hp["n_copies"])
+    experiment_config.off_policy_n_envs_per_worker = int(hp["n_copies"])
+    experiment_config.max_n_frames = int(frames)
+    experiment_config.loggers = ["tensorboard"] if tensorboard else []
+    experiment_config.save_folder = str(save_folder)
+    algorithm_config = _set_fields(getattr(algorithms, ALGORITHMS[algo]).get_from_yaml(), hp["algorithm"], "algorithm")
+    return Experiment(
+        task=task, algorithm_config=algorithm_config, model_config=_model_config(hp["model"], "model"),
+        critic_model_config=_model_config(hp["critic_model"], "critic_model"), seed=int(seed), config=experiment_config,
+    )
+
+
+def frames_for(timesteps: int, n_robots: int, frames_per_batch: int) -> int:
+    """BenchMARL frames for ``timesteps`` robot-steps, rounded up to whole batches."""
+    batches = max(1, math.ceil(math.ceil(timesteps / n_robots) / frames_per_batch))
+    return batches * frames_per_batch
+
+
+def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") -> dict[str, Any]:
+    """One BenchMARL run, top to bottom (see the module docstring); returns ``timing.yml``."""
+    _require()
+    import shlex
+
+    import torch
+
+    t_start = time.perf_counter()
+    torch.set_num_threads(max(1, args.torch_threads))
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
+    hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
+    if args.n_envs is not None:
+        hp["n_copies"] = int(args.n_envs)
+    on_policy = args.algo in ("mappo", "ippo")
+    batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy else "off_policy_collected_frames_per_batch"])
+    if batch % int(hp["n_copies"]):
+        raise SystemExit(f"{prog}: frames per batch ({batch}) must be a multiple of the env copies ({hp['n_copies']})")
+    frames = frames_for(args.timesteps, config.n_robots, batch)
+
+    resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
+                "hyperparams": "training/hyperparams/benchmarl.yml" if Path(path).resolve() == HYPERPARAMS_FILE.resolve()
+                else str(path), "n_envs": int(hp["n_copies"]), "n_robots": config.n_robots, "frames": frames}
+    run_folder.write_start_records(out, config, resolved, shlex.join([prog, *argv]), hp)
+    layout = SwarmEnv(config).obs_layout
+    run_folder.write_yaml(out / run_folder.POLICY_FILE, {
+        **run_folder.policy_record(args.algo, layout, [config], None, None, None),
+        "backend": "benchmarl", "share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),
+    })
+
+    bm_folder = out / "benchmarl"
+    if bm_folder.exists():
+        shutil.rmtree(bm_folder)
+    bm_folder.mkdir()
+    experiment = build_experiment(config, args.algo, hp, args.seed, frames, bm_folder, tensorboard=not args.no_tb)
+    env_timer = _EnvTimer(experiment)
+    eval_time = [0.0]
+    evaluate = experiment._evaluation_loop
+
+    def timed_evaluation() -> None:
+        start = time.perf_counter()
+        evaluate()
+        eval_time[0] += time.perf_counter() - start
+
+    experiment._evaluation_loop = timed_evaluation
+    t_learn = time.perf_counter()
+    experiment.run()
+    learn_wall = time.perf_counter() - t_learn
+
+    torch.save(experiment.policy, out / POLICY_MODULE)
+    _move_tensorboard(experiment, out)
+    env_steps = int(experiment.total_frames)
+    timing = run_folder.timing_record(
+        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=eval_time[0], bc_time_s=0.0,
+        env_time_s=env_timer.collector_env_time_s(), reference_time_s=0.0, env_steps=env_steps,
+        agent_steps=env_steps * config.n_robots, n_copies=int(hp["n_copies"]), robots_per_copy=[config.n_robots],
+        workers=0, torch_threads=max(1, args.torch_threads),
+    )
+    timing.update(backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),
+                  mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None)
+    run_folder.write_yaml(out / "timing.yml", timing)
+    print(f"{prog}: BenchMARL {args.algo} {timing['agent_steps']} robot-steps ({env_steps} env-steps) in "
+          f"{learn_wall:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} "
+          f"robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, evaluations {eval_time[0]:.1f} s; "
+          f"files in {out}", flush=True)
+    return timing
+
+
+class _EnvTimer:
+    """Wall time inside the training collector's env (``SwarmTorchRLEnv._step`` / ``_reset``)."""
+
+    def __init__(self, experiment: Any) -> None:
+        self.envs: list[Any] = []
+        collector = experiment.collector
+        env = getattr(collector, "env", None)
+        base = getattr(env, "base_env", env)
+        if base is not None and hasattr(base, "env_time_s"):
+            self.envs.append(base)
+
+    def collector_env_time_s(self) -> float:
+        return float(sum(env.env_time_s for env in self.envs))
+
+
+def _move_tensorboard(experiment: Any, out: Path) -> None:
+    """BenchMARL's TensorBoard folder (``<experiment folder>/<name>``) -> ``out/tb/benchmarl``."""
+    source = Path(experiment.folder_name) / experiment.name
+    if not source.is_dir():
+        return
+    target = out / "tb" / "benchmarl"
+    if target.exists():
+        shutil.rmtree(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    shutil.move(str(source), str(target))
+
+
+# ------------------------------------------------------------------------------------------------
+# Loading a trained policy as a controller
+# ------------------------------------------------------------------------------------------------
+
+
+class BenchmarlController:
+    """A BenchMARL policy module behind the Controller interface (deterministic actions)."""
+
+    def __init__(self, policy: Any, n_robots: int, obs_size: int, shared: bool, name: str) -> None:
+        self.policy = policy
+        self.n_robots = int(n_robots)
+        self.obs_size = int(obs_size)
+        self.shared = bool(shared)
+        self.name = name
+
+    @property
+    def rows_independent(self) -> bool:
+        """Shared parameters act row by row (the grouping of rows changes no action)."""
+        return self.shared
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        if not self.shared and n_robots % self.n_robots:
+            raise PolicyLayoutError(
+                f"{self.name}: the policy has one network per robot of {self.n_robots} robots (share_policy_params: "
+                f"false); it cannot act for {n_robots} robots"
+            )
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        import torch
+        from tensordict import TensorDict
+        from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+        from swarm_env.torchrl import GROUP
+
+        obs = np.asarray(obs, dtype=np.float32)
+        rows, n = obs.shape[0], self.n_robots
+        padded = -(-rows // n) * n
+        if padded != rows:
+            obs = np.concatenate([obs, np.zeros((padded - rows, obs.shape[1]), dtype=np.float32)])
+        batch = padded // n
+        td = TensorDict({GROUP: TensorDict({"observation": torch.from_numpy(obs.reshape(batch, n, -1))},
+                                           batch_size=(batch, n))}, batch_size=(batch,))
+        with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
+            action = self.policy(td).get((GROUP, "action"))
+        return np.clip(action.reshape(padded, -1)[:rows].numpy().astype(np.float32), -1.0, 1.0)
+
+
+def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
+    """The BenchMARL policy of run folder ``path`` (or its ``policy.pt``) as a controller for ``env``
+    (declared as the ``benchmarl`` entry point of ``swarm_env.policy_loaders``)."""
+    try:
+        import torch
+    except ImportError as exc:
+        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
+    folder = Path(path)
+    if folder.is_file():
+        folder = folder.parent
+    module_path = folder / POLICY_MODULE
+    if not module_path.is_file():
+        raise FileNotFoundError(f"no BenchMARL policy at {str(module_path)!r} (a swarm-train --backend benchmarl run folder)")
+    record = run_folder.read_yaml(folder / run_folder.POLICY_FILE) if (folder / run_folder.POLICY_FILE).exists() else {}
+    if record.get("backend", "benchmarl") != "benchmarl":
+        raise PolicyLayoutError(f"{str(folder)!r} holds a {record.get('backend')!r} run, not a BenchMARL one")
+    check_layout(expected_layout(folder), env.obs_layout, module_path)
+    torch.set_num_threads(1)
+    try:
+        import benchmarl  # noqa: F401 - the pickled module's classes
+    except ImportError as exc:
+        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
+    policy = torch.load(module_path, weights_only=False, map_location="cpu")
+    policy.eval()
+    return BenchmarlController(policy, int(record.get("trained_n_robots", env.num_agents_total)), env.obs_layout.size,
+                               bool(record.get("share_policy_params", True)), name=f"benchmarl:{folder}")

@@ -1,0 +1,73 @@
+# BenchMARL hyperparameters for swarm-train --backend benchmarl, keyed by scenario.
+#
+# "default" applies to every scenario; a scenario's own key overrides it field by field.
+# Sections are BenchMARL's config dataclasses, field by field: experiment (ExperimentConfig),
+# model and critic_model (MlpConfig), algorithms.<algo> (MappoConfig, IppoConfig, ...: only the
+# section of --algo is used); unset fields keep BenchMARL's defaults.
+# `swarm-train --backend benchmarl --hp experiment.lr=1e-4` overrides one value for one run.
+#
+# Units: BenchMARL counts frames = steps of one env copy (all N robots); --timesteps counts
+# robot-steps as in every backend, so max_n_frames = timesteps / N.  A batch of
+# on_policy_collected_frames_per_batch frames comes from n_copies copies stepped as one batch
+# (n_copies x frames_per_batch / n_copies steps); on_policy_minibatch_size counts frames too (each
+# holds N robots' samples), on_policy_n_minibatch_iters is the number of epochs.
+
+default:
+  n_copies: 32                   # env copies in one batched env (on_policy/off_policy_n_envs_per_worker)
+  experiment:
+    sampling_device: cpu
+    train_device: cpu
+    buffer_device: cpu
+    share_policy_params: true    # one policy for all robots (parameter sharing), as SB3 and RLlib
+    prefer_continuous_actions: true
+    gamma: 0.99                  # = reward.shaping_gamma
+    lr: 3.0e-4
+    clip_grad_norm: true
+    clip_grad_val: 0.5
+    on_policy_collected_frames_per_batch: 6400   # 200 steps of the 32 copies
+    on_policy_minibatch_size: 1600               # 16,000 robot-samples
+    on_policy_n_minibatch_iters: 10              # epochs, as SB3's n_epochs
+    off_policy_collected_frames_per_batch: 6400
+    off_policy_n_optimizer_steps: 100
+    off_policy_train_batch_size: 256
+    off_policy_memory_size: 1000000
+    evaluation: true
+    evaluation_interval: 64000   # frames (a multiple of the batch); and at the first iteration
+    evaluation_episodes: 4       # copies of the batched evaluation env, one episode each
+    evaluation_static: true      # the same evaluation seeds every time
+    evaluation_deterministic_actions: true
+    render: false                # torchvision does not import beside the CPU torch: no videos
+    create_json: false
+    checkpoint_at_end: true
+    keep_checkpoints_num: 1
+  model:
+    num_cells: [64, 64]
+    activation: tanh
+  critic_model:
+    num_cells: [64, 64]
+    activation: tanh
+  algorithms:
+    mappo:
+      share_param_critic: true
+      clip_epsilon: 0.2
+      entropy_coef: 0.0
+      critic_coef: 0.5
+      loss_critic_type: l2
+      lmbda: 0.95
+      scale_mapping: biased_softplus_1.0
+      use_tanh_normal: true
+      minibatch_advantage: false
+    ippo:
+      share_param_critic: true
+      clip_epsilon: 0.2
+      entropy_coef: 0.0
+      critic_coef: 0.5
+      loss_critic_type: l2
+      lmbda: 0.95
+      scale_mapping: biased_softplus_1.0
+      use_tanh_normal: true
+      minibatch_advantage: false
+    masac: {}
+    isac: {}
+    maddpg: {}
+    iddpg: {}

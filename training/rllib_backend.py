@@ -1,0 +1,326 @@
+"""``swarm-train --backend rllib``: RLlib PPO with one policy shared by every robot, sampled by
+several env runners, locally or on a Ray cluster; and loading the trained module back as a
+controller (``swarm-eval --policy rllib:RUN_FOLDER``).
+
+Read :func:`train` top to bottom: env config (scenario + ``--set``) -> hyperparameters
+(``training/hyperparams/rllib.yml``, ``default`` merged with the scenario's key, then ``--hp``)
+-> the run folder's start records (as every backend) -> Ray (``--ray-address``: join that
+cluster; otherwise a local instance on loopback) -> ``PPOConfig`` on
+:class:`training.rllib_env.SwarmRobotsVectorEnv` (every robot a sub-environment of one vector
+env per runner, ``copies_per_runner`` copies stepped as one batch; the fast way to feed RLlib,
+see that module) -> ``train()`` until ``--timesteps`` robot-steps -> checkpoint, TensorBoard
+scalars, the team evaluation, ``timing.yml``.
+
+The code runs unchanged on a cluster: every node needs this package installed (the env
+runners import :mod:`training.rllib_env`); the env runners are Ray actors that Ray places
+on the cluster's nodes (one CPU each), the learner runs in the driver.  ``timing.yml`` lists
+each env runner's node, its sampled env-steps and its sampling rate (``env_runners``) and the
+sum per node (``env_steps_by_node``).
+
+Run folder: ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
+(observation layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the
+module the loader reads is ``checkpoint/learner_group/learner/rl_module/default_policy``),
+``evaluations.yml`` (the team metrics of the final policy on ``eval.episodes`` seeds from
+``eval.seed``), ``tb/`` (per-iteration returns, losses, throughput; the final evaluation under
+``eval/``), ``timing.yml``.
+
+Loaded policies act deterministically (the Gaussian's mean, clipped to [-1, 1]) on each robot's
+row alone, so any robot count with the same observation layout runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shlex
+import time
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import swarm_env
+from swarm_env import SwarmEnv
+
+from . import run_folder
+from .hyperparameters import apply_overrides, read_table
+from .run_folder import PolicyLayoutError, check_layout, expected_layout
+
+__all__ = ["HYPERPARAMS_FILE", "RLlibController", "build_config", "load_policy", "train"]
+
+HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "rllib.yml"
+INSTALL_HINT = 'the RLlib backend needs the optional extra: pip install -c constraints.txt -e ".[rllib]"'
+ENV_NAME = "swarm_env_robots"
+"""The name :func:`train` registers :func:`training.rllib_env.env_creator` under."""
+MODULE_PATH = ("checkpoint", "learner_group", "learner", "rl_module", "default_policy")
+
+
+def _require() -> None:
+    # read by Ray when it is imported: set before the first import
+    for key, value in local_ray_env().items():
+        os.environ.setdefault(key, value)
+    try:
+        import ray  # noqa: F401
+        import ray.rllib  # noqa: F401
+        import torch  # noqa: F401
+    except ImportError as exc:
+        raise SystemExit(f"swarm-train: {INSTALL_HINT} ({exc})") from None
+
+
+def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
+    hp = apply_overrides(read_table(path, scenario), overrides)
+    for section in ("ppo", "model", "runner", "eval"):
+        if not isinstance(hp.get(section), dict):
+            raise ValueError(f"{path}: section {section!r} is missing or not a mapping")
+    for key in ("env_runners", "copies_per_runner"):
+        value = hp.get(key)
+        if isinstance(value, bool) or not isinstance(value, int) or value < (0 if key == "env_runners" else 1):
+            raise ValueError(f"{key} = {value!r}: must be an integer >= {0 if key == 'env_runners' else 1}")
+    return hp
+
+
+def local_ray_env() -> dict[str, str]:
+    """The environment a local Ray instance needs on these machines: no usage stats, no token
+    authentication (Ray 2.61 turns it on by default; a loopback-only instance does not need it)."""
+    return {"RAY_USAGE_STATS_ENABLED": "0", "RAY_AUTH_MODE": "disabled", "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}
+
+
+def init_ray(address: str | None, num_cpus: int | None = None) -> bool:
+    """Join the cluster at ``address`` or start a local instance on loopback; returns whether
+    this call started Ray (then the caller shuts it down)."""
+    import ray
+
+    for key, value in local_ray_env().items():
+        os.environ.setdefault(key, value)
+    if ray.is_initialized():
+        return False
+    if address:
+        ray.init(address=address, log_to_driver=False, configure_logging=False)
+    else:
+        ray.init(num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1", log_to_driver=False,
+                 configure_logging=False)
+    return True
+
+
+def build_config(config: swarm_env.SwarmConfig, hp: dict[str, Any], seed: int) -> Any:
+    """The ``PPOConfig`` of a run: one shared policy over every robot's sub-environment."""
+    from ray.rllib.algorithms.ppo import PPOConfig
+    from ray.rllib.core.rl_module.default_model_config import DefaultModelConfig
+    from ray.tune.registry import register_env
+
+    from .rllib_env import env_creator
+    from .rllib_runner import SwarmEnvRunner
+
+    register_env(ENV_NAME, env_creator)
+    runner = hp["runner"]
+    return (
+        PPOConfig()
+        .environment(ENV_NAME, env_config={"swarm_config": config.to_dict()},
+                     normalize_actions=False, clip_actions=False)  # Box(-1, 1): the env clips
+        .env_runners(
+            num_env_runners=int(hp["env_runners"]),
+            num_envs_per_env_runner=int(hp["copies_per_runner"]) * config.n_robots,
+            gym_env_vectorize_mode="vector_entry_point",
+            env_runner_cls=SwarmEnvRunner,
+            rollout_fragment_length=runner.get("rollout_fragment_length", "auto"),
+            num_cpus_per_env_runner=runner.get("num_cpus_per_env_runner", 1),
+        )
+        .learners(num_learners=0)
+        .training(**hp["ppo"])
+        .rl_module(model_config=DefaultModelConfig(**hp["model"]))
+        .debugging(seed=int(seed))
+        .reporting(metrics_num_episodes_for_smoothing=10)
+    )
+
+
+def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") -> dict[str, Any]:
+    """One RLlib run, top to bottom (see the module docstring); returns ``timing.yml``."""
+    _require()
+    import ray
+    import torch
+
+    t_start = time.perf_counter()
+    torch.set_num_threads(max(1, args.torch_threads))
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    path = args.hyperparams or HYPERPARAMS_FILE
+    hp = load_hyperparams(path, args.scenario, args.hp_overrides)
+    if args.env_runners is not None:
+        hp["env_runners"] = int(args.env_runners)
+    if args.n_envs is not None:
+        hp["copies_per_runner"] = int(args.n_envs)
+    resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
+                "hyperparams": "training/hyperparams/rllib.yml" if Path(path).resolve() == HYPERPARAMS_FILE.resolve()
+                else str(path), "n_envs": hp["copies_per_runner"], "env_runners": hp["env_runners"],
+                "n_robots": config.n_robots}
+    run_folder.write_start_records(out, config, resolved, shlex.join([prog, *argv]), hp)
+    layout = SwarmEnv(config).obs_layout
+    run_folder.write_yaml(out / run_folder.POLICY_FILE, {
+        **run_folder.policy_record("ppo", layout, [config], None, None, None), "backend": "rllib"})
+
+    started = init_ray(args.ray_address, num_cpus=None if args.ray_address else max(2, hp["env_runners"]))
+    writer = None
+    try:
+        algo = build_config(config, hp, args.seed).build_algo()
+        if not args.no_tb:
+            from torch.utils.tensorboard import SummaryWriter
+
+            writer = SummaryWriter(str(out / "tb" / "rllib"))
+        history = []
+        t_learn = time.perf_counter()
+        sampled = 0
+        while sampled < args.timesteps:
+            result = algo.train()
+            sampled = int(result.get("num_env_steps_sampled_lifetime", result.get("env_runners", {}).get(
+                "num_env_steps_sampled_lifetime", 0)))
+            row = _row(result, sampled, time.perf_counter() - t_learn)
+            history.append(row)
+            if writer is not None:
+                for key, value in row.items():
+                    if key != "timesteps" and value is not None:
+                        writer.add_scalar(key, value, sampled)
+            if not args.no_progress:
+                print(f"{prog}: {sampled}/{args.timesteps} robot-steps, return {row.get('rollout/ep_rew_mean')}",
+                      flush=True)
+        learn_wall = time.perf_counter() - t_learn
+        algo.save_to_path(str((out / "checkpoint").resolve()))
+        runners = _runner_stats(algo)
+        module = algo.get_module()
+        t_eval = time.perf_counter()
+        evaluation = _evaluate(config, RLlibController(module, name="rllib"), hp["eval"])
+        eval_s = time.perf_counter() - t_eval
+        run_folder.write_yaml(out / "evaluations.yml", {"evaluations": [{"timesteps": sampled, **evaluation}]})
+        if writer is not None:
+            for key, value in evaluation.items():
+                writer.add_scalar(f"eval/{key}", value, sampled)
+        algo.stop()
+    finally:
+        if writer is not None:
+            writer.close()
+        if started:
+            ray.shutdown()
+
+    env_steps = sampled // config.n_robots
+    sample_s = max((r["sample_s"] for r in runners), default=0.0)
+    timing = run_folder.timing_record(
+        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=0.0, bc_time_s=0.0,
+        env_time_s=sum(r["env_s"] for r in runners) / max(1, len(runners)), reference_time_s=0.0,
+        env_steps=env_steps, agent_steps=sampled, n_copies=hp["copies_per_runner"] * max(1, hp["env_runners"]),
+        robots_per_copy=[config.n_robots], workers=hp["env_runners"], torch_threads=max(1, args.torch_threads),
+    )
+    by_node: dict[str, int] = defaultdict(int)
+    for runner in runners:
+        by_node[runner["node_id"]] += runner["env_steps"]
+    timing.update(
+        backend="rllib", final_eval_time_s=round(eval_s, 3), iterations=len(history),
+        ray_address=args.ray_address or "local", env_runners=runners, env_steps_by_node=dict(by_node),
+        sampling_env_steps_per_s_per_runner=[r["env_steps_per_s"] for r in runners],
+        slowest_runner_sample_s=round(sample_s, 3),
+        definitions=run_folder.TIMING_DEFINITIONS + "; rllib: env_time_s = mean over the env runners of the time "
+        "inside the env's step/reset (they sample in parallel, beside the learner in the driver); env_runners[k]: "
+        "env-steps a runner sampled, its sample() time and rate",
+    )
+    run_folder.write_yaml(out / "timing.yml", timing)
+    print(f"{prog}: RLlib PPO {sampled} robot-steps ({env_steps} env-steps) in {learn_wall:.1f} s "
+          f"({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} robot-steps/s) with "
+          f"{hp['env_runners']} env runner(s) on {len(by_node)} node(s); sampling per runner "
+          f"{', '.join(f'{r:.0f}' for r in timing['sampling_env_steps_per_s_per_runner'])} env-steps/s; final "
+          f"deviation {evaluation['deviation_m']:.3f} m; files in {out}", flush=True)
+    return timing
+
+
+def _row(result: dict[str, Any], sampled: int, elapsed_s: float) -> dict[str, Any]:
+    """TensorBoard scalars of one ``train()`` result."""
+    runners = result.get("env_runners", {})
+    learner = result.get("learners", {}).get("default_policy", {})
+
+    def number(value: Any) -> float | None:
+        try:
+            value = float(value)
+        except (TypeError, ValueError):
+            return None
+        return value if np.isfinite(value) else None
+
+    return {
+        "timesteps": sampled,
+        "rollout/ep_rew_mean": number(runners.get("episode_return_mean")),
+        "rollout/ep_len_mean": number(runners.get("episode_len_mean")),
+        "train/policy_loss": number(learner.get("policy_loss")),
+        "train/value_loss": number(learner.get("vf_loss")),
+        "train/entropy": number(learner.get("entropy")),
+        "train/mean_kl": number(learner.get("mean_kl_loss")),
+        "time/robot_steps_per_s": number(sampled / max(elapsed_s, 1e-9)),
+    }
+
+
+def _runner_stats(algo: Any) -> list[dict[str, Any]]:
+    """Each remote env runner's node and sampling totals (the local runner when there is none)."""
+    group = algo.env_runner_group
+    stats = group.foreach_env_runner(lambda runner: runner.swarm_stats(), local_env_runner=group.num_remote_env_runners() == 0)
+    return [s for s in stats if s is not None]
+
+
+def _evaluate(config: swarm_env.SwarmConfig, controller: Any, hp_eval: dict[str, Any]) -> dict[str, float]:
+    """Mean team metrics of ``controller`` on the evaluation seeds (stepped together)."""
+    from swarm_env.episodes import record_episodes
+
+    seeds = [int(hp_eval["seed"]) + k for k in range(int(hp_eval["episodes"]))]
+    summaries = [r.summary for r in record_episodes(config, controller, seeds, label="rllib")]
+    names = ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")
+    row = {name: float(np.mean([getattr(s, name) for s in summaries])) for name in names}
+    row["min_separation_m"] = float(min(s.min_separation_m for s in summaries))
+    return row
+
+
+# ------------------------------------------------------------------------------------------------
+# Loading a trained module as a controller
+# ------------------------------------------------------------------------------------------------
+
+
+class RLlibController:
+    """An RLlib RLModule (one policy for every robot) behind the Controller interface: the mean
+    of its Gaussian, clipped to [-1, 1] (deterministic)."""
+
+    rows_independent = True
+    """The MLP acts on each robot's row alone."""
+
+    def __init__(self, module: Any, name: str = "rllib") -> None:
+        self.module = module
+        self.name = name
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        pass
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        import torch
+
+        batch = {"obs": torch.from_numpy(np.asarray(obs, dtype=np.float32))}
+        with torch.no_grad():
+            out = self.module.forward_inference(batch)
+            dist = self.module.get_inference_action_dist_cls().from_logits(out["action_dist_inputs"])
+            action = dist.to_deterministic().sample()
+        return np.clip(action.numpy().astype(np.float32), -1.0, 1.0)
+
+
+def load_policy(path: str | Path, env: SwarmEnv) -> RLlibController:
+    """The RLlib run folder ``path`` as a controller for ``env`` (declared as the ``rllib`` entry
+    point of ``swarm_env.policy_loaders``); checks the observation layout."""
+    try:
+        import torch
+        from ray.rllib.core.rl_module.rl_module import RLModule
+    except ImportError as exc:
+        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
+    folder = Path(path)
+    module_dir = folder.joinpath(*MODULE_PATH)
+    if not module_dir.is_dir():
+        raise FileNotFoundError(f"no RLlib module at {str(module_dir)!r} (a swarm-train --backend rllib run folder)")
+    record = run_folder.read_yaml(folder / run_folder.POLICY_FILE)
+    if record.get("backend") != "rllib":
+        raise PolicyLayoutError(f"{str(folder)!r} holds a {record.get('backend', 'sb3')!r} run, not an RLlib one")
+    check_layout(expected_layout(folder), env.obs_layout, module_dir)
+    torch.set_num_threads(1)
+    module = RLModule.from_checkpoint(str(module_dir.resolve()))
+    module.eval()
+    return RLlibController(module, name=f"rllib:{folder}")

@@ -62,7 +62,7 @@ from swarm_env.episodes import EpisodeResult
 from swarm_env.metrics import EpisodeSummary
 
 from .configs import build_config
-from .jobs import run_jobs, split_jobs
+from .jobs import run_jobs, split_jobs, use_ray
 from .outputs import check_run_args, check_writable_dir, check_writable_file, provenance, to_json_text
 from .policies import policy_spec_error, run_episode
 from .stats import censored_convergence, estimate, finite_or_none, restricted_median, stat
@@ -277,6 +277,9 @@ def _parser() -> argparse.ArgumentParser:
         help="config override for every policy (repeatable), e.g. --set max_cycles=300 --set noise=false",
     )
     parser.add_argument("--workers", type=int, default=1, help="parallel worker processes (default 1)")
+    parser.add_argument("--ray-address", default=None, metavar="ADDRESS",
+                        help="run the episode jobs as Ray tasks: 'local' (a Ray instance on loopback), 'auto' or HOST:PORT "
+                        "(a cluster); --workers jobs per policy")
     parser.add_argument("--json", type=Path, help="write the aggregate results as JSON")
     parser.add_argument("--csv", type=Path, help="write one row per policy x episode as CSV")
     parser.add_argument("--plots", type=Path, metavar="DIR", help="write PNG figures into DIR")
@@ -334,6 +337,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error(str(exc))
 
     # -- run -----------------------------------------------------------------------------------
+    use_ray(args.ray_address)
     started = provenance()
     results = evaluate(
         entries, args.scenario, episodes=args.episodes, seed=args.seed, overrides=overrides,

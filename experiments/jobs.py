@@ -3,9 +3,11 @@
 :class:`Job` names episodes of one policy on one config from consecutive seeds;
 :func:`split_jobs` cuts a seed range into one job per worker; :func:`run_jobs` runs any
 picklable jobs through a module-level ``worker`` function and returns the results in job order.
-The executor is chosen in one place, :func:`_executor` (a ``spawn`` process pool today; a Ray
-backend would go beside it).  Every episode is a pure function of its config, policy and seed, so
-the results never depend on the number of workers.
+The executor is chosen in one place: a ``spawn`` process pool (:func:`_executor`), or Ray tasks
+(:func:`use_ray`, the CLIs' ``--ray-address``: ``local`` starts a Ray instance on loopback,
+``auto`` or ``HOST:PORT`` joins a cluster, whose nodes need this package installed).  Every
+episode is a pure function of its config, policy and seed, so the results never depend on the
+number of workers or on where they run: Ray gives the process pool's numbers (tested).
 
 Not here: what an episode is (:mod:`swarm_env.episodes`) or how a policy spec becomes a controller
 (:mod:`experiments.policies`).
@@ -24,7 +26,20 @@ from swarm_env import SwarmConfig
 
 from .policies import run_episodes
 
-__all__ = ["Job", "run_job", "run_jobs", "split_jobs"]
+__all__ = ["Job", "run_job", "run_jobs", "split_jobs", "use_ray"]
+
+_ray_address: str | None = None
+"""Where :func:`run_jobs` sends its jobs by default (:func:`use_ray`); None: the process pool."""
+
+
+def use_ray(address: str | None) -> None:
+    """Run the jobs of later :func:`run_jobs` calls in this process as Ray tasks (one CPU each):
+    ``"local"`` starts a Ray instance on loopback at the first call (it ends with the process),
+    ``"auto"`` / ``"HOST:PORT"`` join a cluster; ``None`` goes back to the process pool."""
+    global _ray_address
+    if address is not None and (not isinstance(address, str) or not address.strip()):
+        raise ValueError(f"--ray-address {address!r}: use 'local', 'auto' or HOST:PORT")
+    _ray_address = address
 
 
 @dataclass(frozen=True)
@@ -71,6 +86,7 @@ def run_jobs(
     desc: str = "episodes",
     worker: Callable[[Any], Any] = run_job,
     submit_first: Callable[[Any], bool] | None = None,
+    ray_address: str | None = None,
 ) -> list[Any]:
     """Run ``jobs`` and return ``worker(job)`` for each, in job order (the progress bar counts a
     job's ``episodes``, 1 if it has none).
@@ -78,7 +94,8 @@ def run_jobs(
     ``worker`` (default :func:`run_job`) must be a module-level function so it pickles; it runs
     in the worker process, so it can shrink what is sent back.  With worker processes, jobs for
     which ``submit_first`` is true are submitted first (long jobs first pack the processes better;
-    the results do not change).  ``workers > 1`` runs the jobs in :func:`_executor`'s pool.
+    the results do not change).  ``workers > 1`` runs the jobs in :func:`_executor`'s pool;
+    ``ray_address`` (or :func:`use_ray`) runs every job as a Ray task instead.
     """
     from tqdm import tqdm
 
@@ -87,8 +104,11 @@ def run_jobs(
     results: list[Any] = [None] * len(jobs)
     sizes = [getattr(job, "episodes", 1) for job in jobs]
     bar = tqdm(total=sum(sizes), desc=desc, unit="ep", disable=not progress, file=sys.stderr, dynamic_ncols=True)
+    address = ray_address if ray_address is not None else _ray_address
     try:
-        if workers == 1 or len(jobs) <= 1:
+        if address is not None:
+            _run_on_ray(jobs, worker, address, results, sizes, bar, submit_first)
+        elif workers == 1 or len(jobs) <= 1:
             for i, job in enumerate(jobs):
                 results[i] = worker(job)
                 bar.update(sizes[i])
@@ -104,3 +124,29 @@ def run_jobs(
     finally:
         bar.close()
     return results
+
+
+def _call(worker: Callable[[Any], Any], job: Any) -> Any:
+    """What a Ray task runs: the worker on one job (module-level, so it pickles by reference)."""
+    return worker(job)
+
+
+def _run_on_ray(jobs: Sequence[Any], worker: Callable[[Any], Any], address: str, results: list[Any], sizes: list[int],
+                bar: Any, submit_first: Callable[[Any], bool] | None) -> None:
+    """Every job as a Ray task; results into ``results`` in job order."""
+    from training.ray_cluster import init_ray
+
+    init_ray(address)
+    import ray
+
+    task = ray.remote(num_cpus=1)(_call)
+    order = range(len(jobs))
+    if submit_first is not None:
+        order = sorted(order, key=lambda i: not submit_first(jobs[i]))
+    pending = {task.remote(worker, jobs[i]): i for i in order}
+    while pending:
+        done, _ = ray.wait(list(pending), num_returns=1)
+        for ref in done:
+            i = pending.pop(ref)
+            results[i] = ray.get(ref)
+            bar.update(sizes[i])

@@ -57,7 +57,7 @@ from swarm_env.episodes import EpisodeResult
 from swarm_env.metrics import EpisodeSummary
 
 from .configs import build_config
-from .jobs import Job, run_jobs, split_jobs
+from .jobs import Job, run_jobs, split_jobs, use_ray
 from .outputs import (
     check_run_args,
     check_writable_dir,
@@ -640,6 +640,8 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--episodes", type=int, default=20, help="paired seeds per cell (default 20)")
     parser.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
     parser.add_argument("--workers", type=int, default=1, help="parallel worker processes (default 1)")
+    parser.add_argument("--ray-address", default=None, metavar="ADDRESS",
+                        help="run the cells' jobs as Ray tasks: 'local', 'auto' or HOST:PORT")
     parser.add_argument("--proposed", default="potential-field", metavar="SPEC", help="the paper's method (default potential-field)")
     parser.add_argument("--behavior-based", default="behavior-based", metavar="SPEC", dest="behavior")
     parser.add_argument("--leader-follower", default="leader-follower", metavar="SPEC", dest="leader")
@@ -666,6 +668,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         parser.error(str(exc))
 
+    use_ray(args.ray_address)
     started = provenance()
     claims, data = run_paper(
         episodes=args.episodes, seed=args.seed, workers=args.workers, reduced=args.reduced,

@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 import swarm_env
+import training.ray_cluster  # noqa: F401 - before ray: Ray's environment variables
 from training.rllib_env import SwarmRobotsVectorEnv, env_creator
 
 BIN = Path(sys.executable).parent

@@ -31,7 +31,6 @@ row alone, so any robot count with the same observation layout runs.
 from __future__ import annotations
 
 import argparse
-import os
 import shlex
 import time
 from collections import defaultdict
@@ -45,6 +44,7 @@ from swarm_env import SwarmEnv
 
 from . import run_folder
 from .hyperparameters import apply_overrides, read_table
+from .ray_cluster import init_ray, prepare_environment
 from .run_folder import PolicyLayoutError, check_layout, expected_layout
 
 __all__ = ["HYPERPARAMS_FILE", "RLlibController", "build_config", "load_policy", "train"]
@@ -57,9 +57,7 @@ MODULE_PATH = ("checkpoint", "learner_group", "learner", "rl_module", "default_p
 
 
 def _require() -> None:
-    # read by Ray when it is imported: set before the first import
-    for key, value in local_ray_env().items():
-        os.environ.setdefault(key, value)
+    prepare_environment()  # read by Ray when it is imported: set before the first import
     try:
         import ray  # noqa: F401
         import ray.rllib  # noqa: F401
@@ -78,29 +76,6 @@ def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str,
         if isinstance(value, bool) or not isinstance(value, int) or value < (0 if key == "env_runners" else 1):
             raise ValueError(f"{key} = {value!r}: must be an integer >= {0 if key == 'env_runners' else 1}")
     return hp
-
-
-def local_ray_env() -> dict[str, str]:
-    """The environment a local Ray instance needs on these machines: no usage stats, no token
-    authentication (Ray 2.61 turns it on by default; a loopback-only instance does not need it)."""
-    return {"RAY_USAGE_STATS_ENABLED": "0", "RAY_AUTH_MODE": "disabled", "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}
-
-
-def init_ray(address: str | None, num_cpus: int | None = None) -> bool:
-    """Join the cluster at ``address`` or start a local instance on loopback; returns whether
-    this call started Ray (then the caller shuts it down)."""
-    import ray
-
-    for key, value in local_ray_env().items():
-        os.environ.setdefault(key, value)
-    if ray.is_initialized():
-        return False
-    if address:
-        ray.init(address=address, log_to_driver=False, configure_logging=False)
-    else:
-        ray.init(num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1", log_to_driver=False,
-                 configure_logging=False)
-    return True
 
 
 def build_config(config: swarm_env.SwarmConfig, hp: dict[str, Any], seed: int) -> Any:

@@ -21,6 +21,7 @@ from pathlib import Path
 from baselines.tracking import OuterGains
 from swarm_env.config import RlsRate
 
+from ..jobs import use_ray
 from ..outputs import check_run_args, check_writable_file, to_json_text
 from .episodes import DEFAULT_GAINS, SOFT_GAINS, Settings
 from .grid import DISTURBANCES, LOW_LEVELS, PROG, TRAJECTORIES, UNCERTAINTIES, TrackingGrid, format_table, run_experiment
@@ -72,6 +73,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--formation-episodes", type=int, default=10, help="seeds per formation cell (default 10)")
     p.add_argument("--seed", type=int, default=0, help="episode k uses seed SEED + k in every cell (default 0)")
     p.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
+    p.add_argument("--ray-address", default=None, metavar="ADDRESS",
+                   help="run the cells' episodes as Ray tasks: 'local', 'auto' or HOST:PORT")
     p.add_argument("--trajectories", type=_names(TRAJECTORIES), default=list(TRAJECTORIES), help="comma-separated subset")
     p.add_argument("--uncertainties", type=_floats, default=list(UNCERTAINTIES), help="default 0,0.1,0.2")
     p.add_argument("--disturbances", type=_floats, default=list(DISTURBANCES), help="default 0,0.15,0.3")
@@ -127,6 +130,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         settings=settings,
         extras=not args.no_extras,
     )
+    use_ray(args.ray_address)
     document = run_experiment(grid, workers=args.workers, progress=not args.no_progress)
     argv_list = sys.argv[1:] if argv is None else list(argv)
     document["meta"]["command"] = shlex.join([PROG, *argv_list])

@@ -10,7 +10,10 @@
 
     - the entry-point group ``swarm_env.policy_loaders`` (:data:`LOADER_GROUP`) of the installed
       distributions, read on first use; this package's ``pyproject.toml`` declares
-      ``ppo = "training.policies:load_policy"``.  Being package metadata, it is found in spawned
+      ``ppo = "training.policies:load_policy"`` (SB3 run folders and models),
+      ``rllib = "training.rllib_backend:load_policy"`` and
+      ``benchmarl = "training.benchmarl_backend:load_policy"`` (run folders of those backends;
+      their extras must be installed).  Being package metadata, it is found in spawned
       worker processes too;
     - :func:`register_loader` for programmatic use (tests, notebooks).  Such a loader lives in
       the calling process only: jobs run in worker processes do not see it.

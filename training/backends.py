@@ -13,6 +13,12 @@ Every backend writes the same run-folder records (:mod:`training.run_folder`): `
 - ``benchmarl`` (:mod:`training.benchmarl_backend`): BenchMARL's MAPPO, IPPO, MASAC, ... on the
   batched TorchRL env (:mod:`training.benchmarl_tasks`).
 
+The run folder follows the SB3 backend's rules (:class:`training.run_folder.RunFolder`): a
+non-empty ``--out`` is refused unless ``--overwrite``; every record and model is written
+atomically and ``status.yml`` holds the run's state and the sha256 of the saved model.
+``--resume`` is SB3-only: the rllib and benchmarl backends always start a run afresh (Ctrl-C
+stops them with exit status 130, the state ``interrupted`` and no checkpoint).
+
 The heavy libraries are imported only by the backend that runs; a missing extra gives a
 one-line install hint.
 """
@@ -20,6 +26,7 @@ one-line install hint.
 from __future__ import annotations
 
 import argparse
+import sys
 from typing import Any
 
 __all__ = ["ALGOS", "BACKENDS", "run_backend"]
@@ -46,6 +53,9 @@ def run_backend(parser: argparse.ArgumentParser, args: argparse.Namespace, argv:
     used = [f"--{name.replace('_', '-')}" for name in SB3_ONLY if getattr(args, name) not in (None, False, 0, [])]
     if used:
         parser.error(f"{', '.join(used)}: only the sb3 backend has {'it' if len(used) == 1 else 'them'}")
+    if args.resume:
+        parser.error(f"--resume is for --backend sb3 only: the {args.backend} backend starts a run afresh "
+                     "(--overwrite replaces the run in a non-empty --out)")
     if args.timesteps < 1:
         parser.error("--timesteps must be >= 1")
     if args.n_envs is not None and args.n_envs < 1:
@@ -65,8 +75,12 @@ def run_backend(parser: argparse.ArgumentParser, args: argparse.Namespace, argv:
             from .rllib_backend import train
         _check_config(args)
         train(args, argv, prog=PROG)
-    except ValueError as exc:
+    except ValueError as exc:  # RunFolderError and PolicyLayoutError are ValueErrors too
         parser.error(str(exc))
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted; the {args.backend} backend saves no checkpoint on Ctrl-C (--resume is "
+              f"sb3-only)", file=sys.stderr, flush=True)
+        return 130
     return 0
 
 

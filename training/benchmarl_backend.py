@@ -12,7 +12,8 @@ folder's start records (:mod:`training.run_folder`, as every backend) -> BenchMA
 ``--timesteps`` counts robot-steps, as in every backend: BenchMARL's ``max_n_frames`` (steps of
 one copy) is ``timesteps / N``, rounded up to whole batches.
 
-Run folder: ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
+Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
+``status.yml`` (state; the sha256 of ``policy.pt``, checked by the loader), ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
 (observation layout; ``backend: benchmarl``), ``policy.pt`` (the trained BenchMARL policy
 module, pickled whole with ``torch.save``), ``benchmarl/`` (BenchMARL's experiment folder: its
 checkpoint and ``config.pkl``), ``tb/`` (BenchMARL's TensorBoard scalars: collection, training,
@@ -30,6 +31,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
+import shlex
 import shutil
 import time
 from pathlib import Path
@@ -39,10 +41,11 @@ import numpy as np
 
 import swarm_env
 from swarm_env import SwarmEnv
+from swarm_env.files import atomic_path
 
 from . import run_folder
-from .hyperparameters import apply_overrides, read_table
-from .run_folder import PolicyLayoutError, check_layout, expected_layout
+from .hyperparameters import BENCHMARL_RULES, apply_overrides, check_hyperparams, read_table
+from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
 
 __all__ = ["ALGORITHMS", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
 
@@ -85,9 +88,7 @@ def load_hyperparams(path: str | Path, scenario: str, algo: str, overrides: list
         if section == "algorithm" and key in known and key not in hp["algorithm"]:
             hp["algorithm"][key] = None
     hp = apply_overrides(hp, overrides)
-    for section in ("experiment", "model", "critic_model", "algorithm"):
-        if not isinstance(hp.get(section), dict):
-            raise ValueError(f"{path}: section {section!r} is missing or not a mapping")
+    check_hyperparams(hp, BENCHMARL_RULES)
     return hp
 
 
@@ -113,12 +114,10 @@ def _set_fields(config: Any, values: dict[str, Any], section: str) -> Any:
 def _model_config(values: dict[str, Any], section: str) -> Any:
     from benchmarl.models.mlp import MlpConfig
 
-    from .hyperparameters import ACTIVATION_NAMES, activations
+    from .hyperparameters import activations
 
     values = dict(values)
-    activation = values.pop("activation", "tanh")
-    if activation not in ACTIVATION_NAMES:
-        raise ValueError(f"{section}.activation = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
+    activation = values.pop("activation", "tanh")  # checked by BENCHMARL_RULES
     config = MlpConfig.get_from_yaml()
     config.activation_class = activations()[activation]
     return _set_fields(config, values, section)
@@ -155,14 +154,10 @@ def frames_for(timesteps: int, n_robots: int, frames_per_batch: int) -> int:
 def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") -> dict[str, Any]:
     """One BenchMARL run, top to bottom (see the module docstring); returns ``timing.yml``."""
     _require()
-    import shlex
-
     import torch
 
     t_start = time.perf_counter()
     torch.set_num_threads(max(1, args.torch_threads))
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
     path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
     hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
@@ -171,22 +166,23 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
     on_policy = args.algo in ("mappo", "ippo")
     batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy else "off_policy_collected_frames_per_batch"])
     if batch % int(hp["n_copies"]):
-        raise SystemExit(f"{prog}: frames per batch ({batch}) must be a multiple of the env copies ({hp['n_copies']})")
+        raise ValueError(f"frames per batch ({batch}) must be a multiple of the env copies ({hp['n_copies']}, n_copies "
+                         "or --n-envs)")
     frames = frames_for(args.timesteps, config.n_robots, batch)
+    folder = run_folder.RunFolder(args.out, overwrite=args.overwrite)  # checked before anything is written
+    out = folder.path
 
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
                 "hyperparams": "training/hyperparams/benchmarl.yml" if Path(path).resolve() == HYPERPARAMS_FILE.resolve()
                 else str(path), "n_envs": int(hp["n_copies"]), "n_robots": config.n_robots, "frames": frames}
-    run_folder.write_start_records(out, config, resolved, shlex.join([prog, *argv]), hp)
+    run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
     layout = SwarmEnv(config).obs_layout
-    run_folder.write_yaml(out / run_folder.POLICY_FILE, {
+    folder.write_yaml(run_folder.POLICY_FILE, {
         **run_folder.policy_record(args.algo, layout, [config], None, None, None),
         "backend": "benchmarl", "share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),
     })
 
     bm_folder = out / "benchmarl"
-    if bm_folder.exists():
-        shutil.rmtree(bm_folder)
     bm_folder.mkdir()
     experiment = build_experiment(config, args.algo, hp, args.seed, frames, bm_folder, tensorboard=not args.no_tb)
     env_timer = _EnvTimer(experiment)
@@ -200,10 +196,16 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
 
     experiment._evaluation_loop = timed_evaluation
     t_learn = time.perf_counter()
-    experiment.run()
+    try:
+        experiment.run()
+    except KeyboardInterrupt:
+        folder.set_state("interrupted", int(experiment.total_frames) * config.n_robots)
+        raise
     learn_wall = time.perf_counter() - t_learn
 
-    torch.save(experiment.policy, out / POLICY_MODULE)
+    with atomic_path(out / POLICY_MODULE) as temporary:
+        torch.save(experiment.policy, temporary)
+    folder.record_saved(POLICY_MODULE)
     _move_tensorboard(experiment, out)
     env_steps = int(experiment.total_frames)
     timing = run_folder.timing_record(
@@ -214,7 +216,8 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
     )
     timing.update(backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),
                   mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None)
-    run_folder.write_yaml(out / "timing.yml", timing)
+    folder.write_yaml("timing.yml", timing)
+    folder.set_state("complete", timing["agent_steps"])
     print(f"{prog}: BenchMARL {args.algo} {timing['agent_steps']} robot-steps ({env_steps} env-steps) in "
           f"{learn_wall:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} "
           f"robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, evaluations {eval_time[0]:.1f} s; "
@@ -312,6 +315,7 @@ def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
     record = run_folder.read_yaml(folder / run_folder.POLICY_FILE) if (folder / run_folder.POLICY_FILE).exists() else {}
     if record.get("backend", "benchmarl") != "benchmarl":
         raise PolicyLayoutError(f"{str(folder)!r} holds a {record.get('backend')!r} run, not a BenchMARL one")
+    check_model_belongs(module_path)  # saved by the run its status.yml records, unchanged since
     check_layout(expected_layout(folder), env.obs_layout, module_path)
     torch.set_num_threads(1)
     try:

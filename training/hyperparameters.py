@@ -1,5 +1,7 @@
 """Hyperparameters of ``swarm-train``: the YAML table (``training/hyperparams/ppo.yml``), its
-merge per scenario, dotted overrides (``--hp ppo.n_steps=64``) and their validation.
+merge per scenario, dotted overrides (``--hp ppo.n_steps=64``) and their validation.  The other
+backends' tables (``rllib.yml``, ``benchmarl.yml``) go through the same :func:`read_table`,
+:func:`apply_overrides` and :func:`check_hyperparams`, with their own rules.
 
 ``load_hyperparams`` returns plain data; the few names in it that stand for objects (the
 activation function) are resolved with :func:`activations` by the trainer.
@@ -8,6 +10,8 @@ activation function) are resolved with :func:`activations` by the trainer.
 from __future__ import annotations
 
 import copy
+import math
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -15,8 +19,19 @@ import yaml
 
 from .residual import ParkedGate
 
-__all__ = ["ACTIVATION_NAMES", "HYPERPARAMS_FILE", "activations", "apply_overrides", "deep_merge", "load_hyperparams", "read_table",
-           "residual_gate"]
+__all__ = [
+    "ACTIVATION_NAMES",
+    "BENCHMARL_RULES",
+    "HYPERPARAMS_FILE",
+    "RLLIB_RULES",
+    "activations",
+    "apply_overrides",
+    "check_hyperparams",
+    "deep_merge",
+    "load_hyperparams",
+    "read_table",
+    "residual_gate",
+]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "ppo.yml"
 """The packaged hyperparameter table."""
@@ -44,19 +59,10 @@ def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
 
 
 def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
-    """``default`` merged with ``scenario``'s entry, then dotted ``overrides`` applied."""
-    with open(path, encoding="utf-8") as handle:
-        table = yaml.safe_load(handle) or {}
-    if "default" not in table:
-        raise ValueError(f"{path}: hyperparameter file needs a 'default' key")
-    hp = apply_overrides(deep_merge(table["default"], table.get(scenario) or {}), overrides)
-    activation = hp["policy"].get("activation_fn", "tanh")
-    if activation not in ACTIVATION_NAMES:
-        raise ValueError(f"policy.activation_fn = {activation!r}; allowed: {', '.join(ACTIVATION_NAMES)}")
-    residual_gate(hp.get("residual") or {})  # validated here, before any training
-    for key in ("learning_rate", "clip_range"):
-        if not isinstance(hp["ppo"][key], (int, float)) or isinstance(hp["ppo"][key], bool):
-            raise ValueError(f"ppo.{key} = {hp['ppo'][key]!r}: must be a plain number")
+    """SB3's hyperparameters: ``default`` merged with ``scenario``'s entry, then dotted
+    ``overrides`` applied, then checked (:func:`check_hyperparams`)."""
+    hp = apply_overrides(read_table(path, scenario), overrides)
+    check_hyperparams(hp)
     return hp
 
 
@@ -64,7 +70,7 @@ def read_table(path: str | Path, scenario: str) -> dict[str, Any]:
     """A hyperparameter table's ``default`` merged with ``scenario``'s entry (any backend's file)."""
     with open(path, encoding="utf-8") as handle:
         table = yaml.safe_load(handle) or {}
-    if "default" not in table:
+    if not isinstance(table, dict) or "default" not in table:
         raise ValueError(f"{path}: hyperparameter file needs a 'default' key")
     return deep_merge(table["default"], table.get(scenario) or {})
 
@@ -83,6 +89,156 @@ def apply_overrides(hp: dict[str, Any], overrides: list[tuple[str, Any]] = ()) -
             raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
         node[leaf] = value
     return hp
+
+
+def _number(low: float, high: float, *, low_open: bool = False, integer: bool = False) -> Callable[[Any], bool]:
+    def ok(value: Any) -> bool:
+        if isinstance(value, bool) or not isinstance(value, int if integer else (int, float)):
+            return False
+        return math.isfinite(value) and (low < value if low_open else low <= value) and value <= high
+
+    return ok
+
+
+def _flag(value: Any) -> bool:
+    return isinstance(value, bool)
+
+
+_LAYER_SIZES = "a list of layer widths (integers 1..4096)"
+
+
+def _layers(value: Any) -> bool:
+    return isinstance(value, list) and all(_number(1, 4096, integer=True)(v) for v in value)
+
+
+def _net_arch(value: Any) -> bool:
+    return _layers(value) or (isinstance(value, dict) and set(value) <= {"pi", "vf"} and all(map(_layers, value.values())))
+
+
+_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "n_copies": (_number(1, 4096, integer=True), "an integer in 1..4096"),
+    "reference": (lambda v: isinstance(v, str) and bool(v), "a controller name (baselines.REGISTRY)"),
+    "ppo.n_steps": (_number(1, 1_000_000, integer=True), "an integer >= 1"),
+    "ppo.batch_size": (_number(1, 10_000_000, integer=True), "an integer >= 1"),
+    "ppo.n_epochs": (_number(1, 1000, integer=True), "an integer in 1..1000"),
+    "ppo.learning_rate": (_number(0.0, 1.0, low_open=True), "a number in (0, 1]"),
+    "ppo.gamma": (_number(0.0, 1.0, low_open=True), "a discount in (0, 1]"),
+    "ppo.gae_lambda": (_number(0.0, 1.0), "a number in [0, 1]"),
+    "ppo.clip_range": (_number(0.0, 10.0, low_open=True), "a number > 0"),
+    "ppo.ent_coef": (_number(0.0, 1e3), "a number >= 0"),
+    "ppo.vf_coef": (_number(0.0, 1e3), "a number >= 0"),
+    "ppo.max_grad_norm": (_number(0.0, 1e6, low_open=True), "a number > 0"),
+    "policy.net_arch": (_net_arch, f"{_LAYER_SIZES}, or a dict with pi and vf as such lists"),
+    "policy.activation_fn": (lambda v: v in ACTIVATION_NAMES, f"one of {', '.join(ACTIVATION_NAMES)}"),
+    "policy.log_std_init": (_number(-20.0, 5.0), "a number in [-20, 5]"),
+    "policy.ortho_init": (_flag, "true or false"),
+    "normalize.norm_obs": (_flag, "true or false"),
+    "normalize.norm_reward": (_flag, "true or false"),
+    "normalize.clip_obs": (_number(0.0, 1e6, low_open=True), "a number > 0"),
+    "residual.scale": (_number(0.0, 2.0, low_open=True), "a number in (0, 2] (action units)"),
+    "residual.log_std_init": (_number(-20.0, 5.0), "a number in [-20, 5]"),
+    "residual.zero_init": (_flag, "true or false"),
+    "bc.episodes_per_copy": (_number(1, 10_000, integer=True), "an integer >= 1"),
+    "bc.batch_size": (_number(1, 10_000_000, integer=True), "an integer >= 1"),
+    "bc.learning_rate": (_number(0.0, 1.0, low_open=True), "a number in (0, 1]"),
+    "bc.value_weight": (_number(0.0, 1e3), "a number >= 0"),
+    "bc.log_std_init": (_number(-20.0, 5.0), "a number in [-20, 5]"),
+    "eval.freq_timesteps": (_number(1, 10**12, integer=True), "an integer >= 1"),
+    "eval.episodes": (_number(1, 100_000, integer=True), "an integer >= 1"),
+    "eval.seed": (_number(0, 2**63 - 1, integer=True), "an integer >= 0"),
+    "eval.budget_from": (lambda v: v is None or (isinstance(v, str) and bool(v)), "null or a controller name"),
+}
+"""What each hyperparameter may be (checked where present; the residual gate has its own check)."""
+
+_COUNT = (_number(1, 10_000_000, integer=True), "an integer >= 1")
+_EPOCHS = (_number(1, 1000, integer=True), "an integer in 1..1000")
+_COPIES = (_number(1, 4096, integer=True), "an integer in 1..4096")
+_RATE = (_number(0.0, 1.0, low_open=True), "a number in (0, 1]")
+_POSITIVE = (_number(0.0, 1e6, low_open=True), "a number > 0")
+_WEIGHT = (_number(0.0, 1e3), "a number >= 0")
+_FLAG = (_flag, "true or false")
+_LAYERS = (_layers, _LAYER_SIZES)
+_DEVICE = (lambda v: isinstance(v, str) and bool(v), "a torch device name (cpu)")
+
+RLLIB_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "env_runners": (_number(0, 1024, integer=True), "an integer in 0..1024"),
+    "copies_per_runner": _COPIES,
+    "ppo.train_batch_size_per_learner": _COUNT,
+    "ppo.minibatch_size": _COUNT,
+    "ppo.num_epochs": _EPOCHS,
+    "ppo.lr": _RATE,
+    "ppo.gamma": _RULES["ppo.gamma"],
+    "ppo.lambda_": _RULES["ppo.gae_lambda"],
+    "ppo.clip_param": _RULES["ppo.clip_range"],
+    "ppo.vf_loss_coeff": _WEIGHT,
+    "ppo.vf_clip_param": _POSITIVE,
+    "ppo.entropy_coeff": _WEIGHT,
+    "ppo.grad_clip": (lambda v: v is None or _number(0.0, 1e6, low_open=True)(v), "null or a number > 0"),
+    "ppo.use_kl_loss": _FLAG,
+    "model.fcnet_hiddens": _LAYERS,
+    # RLlib's own activation names (ray.rllib.models.utils.get_activation_fn, torch)
+    "model.fcnet_activation": (lambda v: v in ("tanh", "relu", "elu", "swish", "silu", "linear"),
+                               "one of tanh, relu, elu, swish, silu, linear"),
+    "model.vf_share_layers": _FLAG,
+    "runner.rollout_fragment_length": (lambda v: v == "auto" or _number(1, 10_000_000, integer=True)(v),
+                                       "auto or an integer >= 1"),
+    "runner.num_cpus_per_env_runner": (_number(0.0, 1024.0), "a number of CPUs >= 0"),
+    "eval.episodes": _RULES["eval.episodes"],
+    "eval.seed": _RULES["eval.seed"],
+}
+"""What each hyperparameter of ``hyperparams/rllib.yml`` may be (``--backend rllib``)."""
+
+BENCHMARL_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "n_copies": _COPIES,
+    **{f"experiment.{key}": _DEVICE for key in ("sampling_device", "train_device", "buffer_device")},
+    **{f"experiment.{key}": _FLAG for key in (
+        "share_policy_params", "prefer_continuous_actions", "clip_grad_norm", "evaluation", "evaluation_static",
+        "evaluation_deterministic_actions", "render", "create_json", "checkpoint_at_end")},
+    "experiment.gamma": _RULES["ppo.gamma"],
+    "experiment.lr": _RATE,
+    "experiment.clip_grad_val": (lambda v: v is None or _number(0.0, 1e6, low_open=True)(v), "null or a number > 0"),
+    **{f"experiment.{key}": _COUNT for key in (
+        "on_policy_collected_frames_per_batch", "on_policy_minibatch_size", "off_policy_collected_frames_per_batch",
+        "off_policy_n_optimizer_steps", "off_policy_train_batch_size", "off_policy_memory_size",
+        "evaluation_interval", "evaluation_episodes", "keep_checkpoints_num")},
+    "experiment.on_policy_n_minibatch_iters": _EPOCHS,
+    **{f"{model}.{key}": rule for model in ("model", "critic_model") for key, rule in (
+        ("num_cells", _LAYERS), ("activation", _RULES["policy.activation_fn"]))},
+    "algorithm.clip_epsilon": _RULES["ppo.clip_range"],
+    "algorithm.entropy_coef": _WEIGHT,
+    "algorithm.critic_coef": _WEIGHT,
+    "algorithm.lmbda": _RULES["ppo.gae_lambda"],
+    **{f"algorithm.{key}": _FLAG for key in ("share_param_critic", "use_tanh_normal", "minibatch_advantage")},
+}
+"""What each hyperparameter of ``hyperparams/benchmarl.yml`` may be (``--backend benchmarl``;
+``algorithm`` is the ``algorithms.<algo>`` section of the run's ``--algo``)."""
+
+
+def _text_number_hint(value: Any) -> str:
+    """A hint for numbers that YAML read as text (``3e-4``: YAML 1.1 needs ``3.0e-4``)."""
+    if isinstance(value, str):
+        try:
+            float(value)
+        except ValueError:
+            return ""
+        return f" (YAML read {value!r} as text: write it with a decimal point, e.g. {float(value)!r})"
+    return ""
+
+
+def check_hyperparams(hp: dict[str, Any], rules: dict[str, tuple[Callable[[Any], bool], str]] | None = None) -> None:
+    """ValueError naming the first hyperparameter whose value is not allowed: ``rules`` (SB3's
+    ``_RULES`` by default; :data:`RLLIB_RULES`, :data:`BENCHMARL_RULES`) name each key's allowed
+    values, checked where present; every section they name must be a mapping."""
+    for dotted, (ok, allowed) in (_RULES if rules is None else rules).items():
+        section, _, leaf = dotted.rpartition(".")
+        node = hp.get(section) if section else hp
+        if section == "normalize" and node is None:  # normalize: null switches VecNormalize off
+            continue
+        if not isinstance(node, dict):
+            raise ValueError(f"{section}: must be a mapping of its hyperparameters, got {node!r}")
+        if leaf in node and not ok(node[leaf]):
+            raise ValueError(f"{dotted} = {node[leaf]!r} is invalid: must be {allowed}{_text_number_hint(node[leaf])}")
+    residual_gate(hp.get("residual") or {})
 
 
 def residual_gate(residual: dict[str, Any]) -> ParkedGate | None:

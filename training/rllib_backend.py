@@ -17,7 +17,8 @@ on the cluster's nodes (one CPU each), the learner runs in the driver.  ``timing
 each env runner's node, its sampled env-steps and its sampling rate (``env_runners``) and the
 sum per node (``env_steps_by_node``).
 
-Run folder: ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
+Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
+``status.yml`` (state; the sha256 of the checkpoint folder, checked by the loader), ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
 (observation layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the
 module the loader reads is ``checkpoint/learner_group/learner/rl_module/default_policy``),
 ``evaluations.yml`` (the team metrics of the final policy on ``eval.episodes`` seeds from
@@ -41,11 +42,12 @@ import numpy as np
 
 import swarm_env
 from swarm_env import SwarmEnv
+from swarm_env.files import atomic_directory
 
 from . import run_folder
-from .hyperparameters import apply_overrides, read_table
+from .hyperparameters import RLLIB_RULES, apply_overrides, check_hyperparams, read_table
 from .ray_cluster import init_ray, prepare_environment
-from .run_folder import PolicyLayoutError, check_layout, expected_layout
+from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
 
 __all__ = ["HYPERPARAMS_FILE", "RLlibController", "build_config", "load_policy", "train"]
 
@@ -67,14 +69,10 @@ def _require() -> None:
 
 
 def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
+    """``rllib.yml``'s ``default`` merged with the scenario's key, ``--hp`` applied, checked
+    (:data:`training.hyperparameters.RLLIB_RULES`)."""
     hp = apply_overrides(read_table(path, scenario), overrides)
-    for section in ("ppo", "model", "runner", "eval"):
-        if not isinstance(hp.get(section), dict):
-            raise ValueError(f"{path}: section {section!r} is missing or not a mapping")
-    for key in ("env_runners", "copies_per_runner"):
-        value = hp.get(key)
-        if isinstance(value, bool) or not isinstance(value, int) or value < (0 if key == "env_runners" else 1):
-            raise ValueError(f"{key} = {value!r}: must be an integer >= {0 if key == 'env_runners' else 1}")
+    check_hyperparams(hp, RLLIB_RULES)
     return hp
 
 
@@ -117,8 +115,6 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
 
     t_start = time.perf_counter()
     torch.set_num_threads(max(1, args.torch_threads))
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
     path = args.hyperparams or HYPERPARAMS_FILE
     hp = load_hyperparams(path, args.scenario, args.hp_overrides)
@@ -126,13 +122,15 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
         hp["env_runners"] = int(args.env_runners)
     if args.n_envs is not None:
         hp["copies_per_runner"] = int(args.n_envs)
+    folder = run_folder.RunFolder(args.out, overwrite=args.overwrite)  # checked before anything is written
+    out = folder.path
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
                 "hyperparams": "training/hyperparams/rllib.yml" if Path(path).resolve() == HYPERPARAMS_FILE.resolve()
                 else str(path), "n_envs": hp["copies_per_runner"], "env_runners": hp["env_runners"],
                 "n_robots": config.n_robots}
-    run_folder.write_start_records(out, config, resolved, shlex.join([prog, *argv]), hp)
+    run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
     layout = SwarmEnv(config).obs_layout
-    run_folder.write_yaml(out / run_folder.POLICY_FILE, {
+    folder.write_yaml(run_folder.POLICY_FILE, {
         **run_folder.policy_record("ppo", layout, [config], None, None, None), "backend": "rllib"})
 
     started = init_ray(args.ray_address, num_cpus=None if args.ray_address else max(2, hp["env_runners"]))
@@ -147,7 +145,11 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
         t_learn = time.perf_counter()
         sampled = 0
         while sampled < args.timesteps:
-            result = algo.train()
+            try:
+                result = algo.train()
+            except KeyboardInterrupt:
+                folder.set_state("interrupted", sampled)
+                raise
             sampled = int(result.get("num_env_steps_sampled_lifetime", result.get("env_runners", {}).get(
                 "num_env_steps_sampled_lifetime", 0)))
             row = _row(result, sampled, time.perf_counter() - t_learn)
@@ -160,13 +162,15 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
                 print(f"{prog}: {sampled}/{args.timesteps} robot-steps, return {row.get('rollout/ep_rew_mean')}",
                       flush=True)
         learn_wall = time.perf_counter() - t_learn
-        algo.save_to_path(str((out / "checkpoint").resolve()))
+        with atomic_directory(out / "checkpoint") as temporary:
+            algo.save_to_path(str(temporary.resolve()))
+        folder.record_saved("checkpoint")
         runners = _runner_stats(algo)
         module = algo.get_module()
         t_eval = time.perf_counter()
         evaluation = _evaluate(config, RLlibController(module, name="rllib"), hp["eval"])
         eval_s = time.perf_counter() - t_eval
-        run_folder.write_yaml(out / "evaluations.yml", {"evaluations": [{"timesteps": sampled, **evaluation}]})
+        folder.write_yaml("evaluations.yml", {"evaluations": [{"timesteps": sampled, **evaluation}]})
         if writer is not None:
             for key, value in evaluation.items():
                 writer.add_scalar(f"eval/{key}", value, sampled)
@@ -197,7 +201,8 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
         "inside the env's step/reset (they sample in parallel, beside the learner in the driver); env_runners[k]: "
         "env-steps a runner sampled, its sample() time and rate",
     )
-    run_folder.write_yaml(out / "timing.yml", timing)
+    folder.write_yaml("timing.yml", timing)
+    folder.set_state("complete", sampled)
     print(f"{prog}: RLlib PPO {sampled} robot-steps ({env_steps} env-steps) in {learn_wall:.1f} s "
           f"({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} robot-steps/s) with "
           f"{hp['env_runners']} env runner(s) on {len(by_node)} node(s); sampling per runner "
@@ -294,6 +299,7 @@ def load_policy(path: str | Path, env: SwarmEnv) -> RLlibController:
     record = run_folder.read_yaml(folder / run_folder.POLICY_FILE)
     if record.get("backend") != "rllib":
         raise PolicyLayoutError(f"{str(folder)!r} holds a {record.get('backend', 'sb3')!r} run, not an RLlib one")
+    check_model_belongs(folder / MODULE_PATH[0])  # saved by the run its status.yml records, unchanged since
     check_layout(expected_layout(folder), env.obs_layout, module_dir)
     torch.set_num_threads(1)
     module = RLModule.from_checkpoint(str(module_dir.resolve()))

@@ -1,0 +1,132 @@
+"""Atomic file writes: a temporary file in the target's folder, then one rename.
+
+A reader (or a later run) sees either the old file or the complete new one, never a half-written
+file, and an interrupt (Ctrl-C, a crash) leaves no temporary file behind.  Every record, model,
+figure, animation and report the package writes goes through here: ``swarm_env`` (soak,
+animations), ``training`` (run folders) and ``experiments`` (JSON, CSV, figures).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import signal
+import tempfile
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+__all__ = ["AtomicGroup", "atomic_directory", "atomic_path", "atomic_write_bytes", "atomic_write_text"]
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """A temporary path beside ``path`` (same suffix, so that writers that go by the suffix,
+    such as imageio, still work) that replaces ``path`` when the block ends without an error.
+
+    On any exception, ``KeyboardInterrupt`` included, the temporary file is removed and
+    ``path`` is left as it was.
+    """
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    handle, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=f".tmp{target.suffix}")
+    os.close(handle)
+    temporary = Path(name)
+    os.chmod(temporary, 0o666 & ~_umask())  # mkstemp makes it private; a written file is not
+    try:
+        yield temporary
+        os.replace(temporary, target)
+    except BaseException:
+        temporary.unlink(missing_ok=True)
+        raise
+
+
+@contextlib.contextmanager
+def atomic_directory(path: str | os.PathLike) -> Iterator[Path]:
+    """A temporary folder beside ``path`` that replaces ``path`` (a folder, or absent) when the
+    block ends without an error: for libraries that save a checkpoint as a folder of files
+    (RLlib).  On any exception the temporary folder is removed and ``path`` is left as it was.
+    Replacing an existing folder takes two renames (the old one is moved aside first)."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    temporary = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"))
+    os.chmod(temporary, 0o777 & ~_umask())  # mkdtemp makes it private; a saved folder is not
+    try:
+        yield temporary
+        with _interrupts_held():
+            old = None
+            if target.exists():
+                old = target.with_name(f"{temporary.name}.old")
+                os.replace(target, old)
+            os.replace(temporary, target)
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True)
+    except BaseException:
+        shutil.rmtree(temporary, ignore_errors=True)
+        raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically."""
+    with atomic_path(path) as temporary:
+        temporary.write_bytes(data)
+
+
+def atomic_write_text(path: str | os.PathLike, text: str, encoding: str = "utf-8") -> None:
+    """Write ``text`` to ``path`` atomically."""
+    with atomic_path(path) as temporary:
+        temporary.write_text(text, encoding=encoding)
+
+
+class AtomicGroup:
+    """Several files written as one set: :meth:`stage` gives a temporary path per target; when
+    the ``with`` block ends without an error, every target is replaced (Ctrl-C held back during
+    the renames), otherwise every temporary is removed and no target changes.  For a set of
+    figures that must not be left half-written."""
+
+    def __init__(self) -> None:
+        self._staged: list[tuple[Path, Path]] = []
+
+    def stage(self, path: str | os.PathLike) -> Path:
+        """A temporary path that will replace ``path`` when the group commits."""
+        target = Path(path)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        handle, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=f".tmp{target.suffix}")
+        os.close(handle)
+        temporary = Path(name)
+        os.chmod(temporary, 0o666 & ~_umask())
+        self._staged.append((temporary, target))
+        return temporary
+
+    def __enter__(self) -> AtomicGroup:
+        return self
+
+    def __exit__(self, kind: Any, value: Any, traceback: Any) -> None:
+        if kind is not None:
+            for temporary, _ in self._staged:
+                temporary.unlink(missing_ok=True)
+            return
+        with _interrupts_held():
+            for temporary, target in self._staged:
+                os.replace(temporary, target)
+
+
+@contextlib.contextmanager
+def _interrupts_held() -> Iterator[None]:
+    """Hold Ctrl-C back (main thread only) for a few renames."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)

@@ -13,11 +13,12 @@ folder's start records (:mod:`training.run_folder`, as every backend) -> BenchMA
 one copy) is ``timesteps / N``, rounded up to whole batches.
 
 Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
-``status.yml`` (state; the sha256 of ``policy.pt``, checked by the loader), ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
-(observation layout; ``backend: benchmarl``), ``policy.pt`` (the trained BenchMARL policy
-module, pickled whole with ``torch.save``), ``benchmarl/`` (BenchMARL's experiment folder: its
-checkpoint and ``config.pkl``), ``tb/`` (BenchMARL's TensorBoard scalars: collection, training,
-evaluation, timers), ``timing.yml``.
+``status.yml`` (state; the sha256 of ``policy.pt``, checked by the loader), ``config.yml``,
+``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml`` (observation layout;
+``backend: benchmarl``), ``policy.pt`` (the trained BenchMARL policy module, pickled whole with
+``torch.save``), ``benchmarl/`` (BenchMARL's experiment folder: its checkpoint and
+``config.pkl``), ``tb/`` (BenchMARL's TensorBoard scalars: collection, training, evaluation,
+timers), ``timing.yml``.
 
 Loaded policies (:func:`load_policy`) act deterministically (TorchRL's
 ``ExplorationType.DETERMINISTIC``: the distribution's mode, as BenchMARL's own evaluation does)
@@ -195,6 +196,21 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
         eval_time[0] += time.perf_counter() - start
 
     experiment._evaluation_loop = timed_evaluation
+    # the learner's share of the loop: GAE and value targets (process_batch), gradient steps
+    learner_time = [0.0]
+
+    def timed(function: Any) -> Any:
+        def call(*args: Any, **kwargs: Any) -> Any:
+            start = time.perf_counter()
+            try:
+                return function(*args, **kwargs)
+            finally:
+                learner_time[0] += time.perf_counter() - start
+
+        return call
+
+    experiment._optimizer_loop = timed(experiment._optimizer_loop)
+    experiment.algorithm.process_batch = timed(experiment.algorithm.process_batch)
     t_learn = time.perf_counter()
     try:
         experiment.run()
@@ -214,13 +230,22 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
         agent_steps=env_steps * config.n_robots, n_copies=int(hp["n_copies"]), robots_per_copy=[config.n_robots],
         workers=0, torch_threads=max(1, args.torch_threads),
     )
-    timing.update(backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),
-                  mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None)
+    loop_s = max(learn_wall - eval_time[0], 1e-9)
+    timing.update(
+        backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),
+        mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None,
+        learner_time_s=round(learner_time[0], 3), learner_fraction=round(learner_time[0] / loop_s, 4),
+        env_steps_per_s_without_evaluations=round(env_steps / loop_s, 1),
+        definitions=run_folder.TIMING_DEFINITIONS + "; benchmarl: learner_time_s = time in the algorithm's "
+        "process_batch (GAE, value targets) and the gradient steps; the rest of the loop beside env_time_s and "
+        "learner_time_s is the collector's policy calls and TensorDict bookkeeping",
+    )
     folder.write_yaml("timing.yml", timing)
     folder.set_state("complete", timing["agent_steps"])
     print(f"{prog}: BenchMARL {args.algo} {timing['agent_steps']} robot-steps ({env_steps} env-steps) in "
           f"{learn_wall:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} "
-          f"robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, evaluations {eval_time[0]:.1f} s; "
+          f"robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, learner {100 * timing['learner_fraction']:.1f} "
+          f"%, evaluations {eval_time[0]:.1f} s; "
           f"files in {out}", flush=True)
     return timing
 

@@ -193,7 +193,8 @@ BENCHMARL_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     **{f"experiment.{key}": _DEVICE for key in ("sampling_device", "train_device", "buffer_device")},
     **{f"experiment.{key}": _FLAG for key in (
         "share_policy_params", "prefer_continuous_actions", "clip_grad_norm", "evaluation", "evaluation_static",
-        "evaluation_deterministic_actions", "render", "create_json", "checkpoint_at_end")},
+        "evaluation_deterministic_actions", "render", "create_json", "checkpoint_at_end",
+        "exclude_buffer_from_checkpoint")},
     "experiment.gamma": _RULES["ppo.gamma"],
     "experiment.lr": _RATE,
     "experiment.clip_grad_val": (lambda v: v is None or _number(0.0, 1e6, low_open=True)(v), "null or a number > 0"),

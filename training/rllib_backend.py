@@ -18,12 +18,13 @@ each env runner's node, its sampled env-steps and its sampling rate (``env_runne
 sum per node (``env_steps_by_node``).
 
 Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
-``status.yml`` (state; the sha256 of the checkpoint folder, checked by the loader), ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
-(observation layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the
-module the loader reads is ``checkpoint/learner_group/learner/rl_module/default_policy``),
-``evaluations.yml`` (the team metrics of the final policy on ``eval.episodes`` seeds from
-``eval.seed``), ``tb/`` (per-iteration returns, losses, throughput; the final evaluation under
-``eval/``), ``timing.yml``.
+``status.yml`` (state; the sha256 of the checkpoint folder, checked by the loader),
+``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml`` (observation
+layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the module the loader
+reads is ``checkpoint/learner_group/learner/rl_module/default_policy``), ``evaluations.yml``
+(the team metrics of the final policy on ``eval.episodes`` seeds from ``eval.seed``), ``tb/``
+(per-iteration returns, losses, throughput; the final evaluation under ``eval/``),
+``timing.yml``.
 
 Loaded policies act deterministically (the Gaussian's mean, clipped to [-1, 1]) on each robot's
 row alone, so any robot count with the same observation layout runs.

@@ -40,6 +40,7 @@ default:
     create_json: false
     checkpoint_at_end: true
     keep_checkpoints_num: 1
+    exclude_buffer_from_checkpoint: true   # the on-policy batch made the checkpoint 28 MB
   model:
     num_cells: [64, 64]
     activation: tanh

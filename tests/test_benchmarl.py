@@ -87,11 +87,31 @@ def test_swarm_eval_loads_the_benchmarl_run(mappo_run, tmp_path, capsys):
     assert f"benchmarl:{mappo_run}" in capsys.readouterr().out
 
 
-def test_ippo_trains_a_few_frames(tmp_path):
+def test_ippo_run_follows_the_run_folder_rules(tmp_path, capsys):
+    from experiments.policies import make_policy
+    from training.run_folder import RunFolderError, check_model_belongs
+
     out = tmp_path / "ippo"
-    assert train_cli.main(["--backend", "benchmarl", "--algo", "ippo", "--scenario", "one_node_4", "--timesteps", "320",
-                           "--out", str(out), "--no-tb", *TINY]) == 0
+    args = ["--backend", "benchmarl", "--algo", "ippo", "--scenario", "one_node_4", "--timesteps", "320", "--out", str(out),
+            "--no-tb", *TINY]
+    assert train_cli.main(args) == 0
     assert yaml.safe_load((out / "timing.yml").read_text())["algo"] == "ippo"
+    status = yaml.safe_load((out / "status.yml").read_text())
+    assert status["state"] == "complete" and status["timesteps"] == 320 and list(status["files"]) == ["policy.pt"]
+    check_model_belongs(out / "policy.pt")
+    capsys.readouterr()
+    for extra, message in (([], "is not empty"), (["--resume"], "--resume is for --backend sb3 only")):
+        with pytest.raises(SystemExit):
+            train_cli.main([*args, *extra])
+        assert message in capsys.readouterr().err
+    assert yaml.safe_load((out / "status.yml").read_text()) == status  # nothing written by the refused runs
+    assert train_cli.main([*args, "--overwrite"]) == 0
+    replaced = yaml.safe_load((out / "status.yml").read_text())
+    assert replaced["state"] == "complete" and replaced["run_id"] != status["run_id"]
+    (out / "policy.pt").write_bytes((out / "policy.pt").read_bytes()[:-10])  # truncated after the run saved it
+    env = swarm_env.SwarmEnv(swarm_env.make_config("one_node_4", max_cycles=20))
+    with pytest.raises(RunFolderError, match="contents differ"):
+        make_policy(f"benchmarl:{out}", env)
 
 
 @pytest.mark.parametrize(("extra", "message"), [
@@ -99,6 +119,10 @@ def test_ippo_trains_a_few_frames(tmp_path):
     (["--algo", "mappo", "--residual"], "--residual: only the sb3 backend"),
     (["--algo", "mappo", "--hp", "experiment.nope=1"], "unknown key 'nope'"),
     (["--algo", "mappo", "--set", "max_cycles=-3"], "max_cycles"),
+    (["--algo", "mappo", "--hp", "experiment.lr=2.0"], "experiment.lr = 2.0 is invalid: must be a number in (0, 1]"),
+    (["--algo", "ippo", "--hp", "algorithm.lmbda=1.5"], "algorithm.lmbda = 1.5 is invalid"),
+    (["--algo", "mappo", "--hp", "model.num_cells=[64, 0]"], "model.num_cells = [64, 0] is invalid"),
+    (["--algo", "mappo", "--n-envs", "3"], "must be a multiple of the env copies"),
 ])
 def test_bad_options_fail_before_training(tmp_path, capsys, extra, message):
     with pytest.raises(SystemExit):

@@ -80,6 +80,7 @@ TINY = ["--hp", "ppo.train_batch_size_per_learner=160", "--hp", "ppo.minibatch_s
 
 @pytest.fixture(scope="module")
 def rllib_run(tmp_path_factory) -> Path:
+    pytest.importorskip("ray.rllib")
     out = tmp_path_factory.mktemp("rllib") / "ppo"
     before = _ray_processes()
     env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0", "RAY_AUTH_MODE": "disabled"}
@@ -103,6 +104,34 @@ def test_rllib_run_writes_the_common_records(rllib_run):
     assert len(timing["env_runners"]) == 1 and timing["env_runners"][0]["env_steps"] == timing["env_steps"]
     assert sum(timing["env_steps_by_node"].values()) == timing["env_steps"]
     assert yaml.safe_load((rllib_run / "policy.yml").read_text())["backend"] == "rllib"
+    from training.run_folder import check_model_belongs
+
+    status = yaml.safe_load((rllib_run / "status.yml").read_text())
+    assert status["state"] == "complete" and status["timesteps"] == timing["agent_steps"]
+    assert list(status["files"]) == ["checkpoint"]
+    check_model_belongs(rllib_run / "checkpoint")  # the folder's hash, as saved
+    assert not [p.name for p in rllib_run.iterdir() if p.name.startswith(".")]  # no temporary left
+
+
+def test_rllib_hyperparameters_are_checked_key_by_key():
+    from training.rllib_backend import HYPERPARAMS_FILE, load_hyperparams
+
+    hp = load_hyperparams(HYPERPARAMS_FILE, "four_nodes_10", [("ppo.lr", 1.0e-4)])
+    assert hp["ppo"]["lr"] == 1.0e-4 and hp["env_runners"] == 2
+    for override, message in ((("ppo.gamma", 2), "ppo.gamma = 2 is invalid"),
+                              (("env_runners", -1), "env_runners = -1 is invalid"),
+                              (("model.fcnet_activation", "sigmoid"), "model.fcnet_activation = 'sigmoid' is invalid"),
+                              (("ppo.lrr", 1), "unknown key 'lrr'")):
+        with pytest.raises(ValueError, match=message):
+            load_hyperparams(HYPERPARAMS_FILE, "four_nodes_10", [override])
+
+
+def test_resume_is_refused_for_the_rllib_backend(tmp_path, capsys):
+    from training import train as train_cli
+
+    with pytest.raises(SystemExit):
+        train_cli.main(["--backend", "rllib", "--resume", "--out", str(tmp_path / "run")])
+    assert "--resume is for --backend sb3 only" in capsys.readouterr().err
 
 
 def test_swarm_eval_loads_the_rllib_run_deterministically(rllib_run, tmp_path, capsys):

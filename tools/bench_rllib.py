@@ -26,6 +26,8 @@ import warnings
 
 os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
 
+from swarm_env.files import atomic_write_text  # noqa: E402
+
 
 def _time(runner, fragment: int, seconds: float, count) -> float:
     runner.sample(num_timesteps=fragment)  # warm-up
@@ -101,9 +103,7 @@ def main() -> int:
             runner.stop()
     result = {"scenario": args.scenario, "seconds": args.seconds, "rows": rows, "load_average": os.getloadavg()}
     if args.json:
-        os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
-        with open(args.json, "w", encoding="utf-8") as handle:
-            json.dump(result, handle, indent=2)
+        atomic_write_text(args.json, json.dumps(result, indent=2))
     return 0
 
 

@@ -20,6 +20,8 @@ import time
 
 import torch
 
+from swarm_env.files import atomic_write_text
+
 
 def _rate(env, steps: int) -> float:
     env.set_seed(0)
@@ -65,9 +67,7 @@ def main() -> int:
     result = {"scenario": args.scenario, "n_envs": args.n_envs, "steps": args.steps, "serial_steps": serial_steps,
               "repeats": rows, "load_average": os.getloadavg()}
     if args.json:
-        os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
-        with open(args.json, "w", encoding="utf-8") as handle:
-            json.dump(result, handle, indent=2)
+        atomic_write_text(args.json, json.dumps(result, indent=2))
     return 0
 
 

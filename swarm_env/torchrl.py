@@ -23,8 +23,8 @@ wrapper)
 | ``("robots", "observation")``        | (M, N, obs)    | float32 | each robot's observation (``obs_layout``)  |
 | ``("robots", "action")``             | (M, N, 2)      | float32 | forward speed, turn rate in [-1, 1]        |
 | ``("robots", "reward")``             | (M, N, 1)      | float32 | each robot's reward                        |
-| ``("robots", "info", KEY)``          | (M, N)         | float32 | ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``, ``contacts`` |
-| ``("info", KEY)``                    | (M,)           | float32 | the ``team_*`` metrics of each copy         |
+| ``("robots", "info", KEY)``          | (M, N)         | float32 | ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j``, ``battery_frac`` |
+| ``("info", KEY)``                    | (M,)           | float32 | the ``team_*`` metrics of each copy (``SwarmVectorEnv.info_keys``) |
 | ``"state"``                          | (M, state)     | float32 | true positions, heading cos/sin, ghost positions (centralised critics) |
 | ``"done"``, ``"terminated"``, ``"truncated"`` | (M, 1) | bool    | the copy's episode ended (success / time limit) |
 

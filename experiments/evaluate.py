@@ -64,7 +64,7 @@ from swarm_env.files import atomic_path
 from swarm_env.metrics import EpisodeSummary
 
 from .configs import build_config
-from .jobs import run_jobs, split_jobs
+from .jobs import run_jobs, split_jobs, use_ray
 from .outputs import (
     check_run_args,
     check_writable_dir,
@@ -294,6 +294,9 @@ def _parser() -> argparse.ArgumentParser:
         help="config override for every policy (repeatable), e.g. --set max_cycles=300 --set noise=false",
     )
     parser.add_argument("--workers", type=int, default=1, help="parallel worker processes (default 1)")
+    parser.add_argument("--ray-address", default=None, metavar="ADDRESS",
+                        help="run the episode jobs as Ray tasks: 'local' (a Ray instance on loopback), 'auto' or HOST:PORT "
+                        "(a cluster); --workers jobs per policy")
     parser.add_argument("--json", type=Path, help="write the aggregate results as JSON")
     parser.add_argument("--csv", type=Path, help="write one row per policy x episode as CSV")
     parser.add_argument("--plots", type=Path, metavar="DIR", help="write PNG figures into DIR")
@@ -360,6 +363,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     clear_outputs(args.json, args.csv, args.gif)
 
     # -- run -----------------------------------------------------------------------------------
+    use_ray(args.ray_address)
     started = provenance()
     results = evaluate(
         entries, args.scenario, episodes=args.episodes, seed=args.seed, overrides=overrides,

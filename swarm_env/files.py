@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import shutil
 import signal
 import tempfile
 import threading
@@ -17,7 +18,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-__all__ = ["AtomicGroup", "atomic_path", "atomic_write_bytes", "atomic_write_text"]
+__all__ = ["AtomicGroup", "atomic_directory", "atomic_path", "atomic_write_bytes", "atomic_write_text"]
 
 
 @contextlib.contextmanager
@@ -39,6 +40,31 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
         os.replace(temporary, target)
     except BaseException:
         temporary.unlink(missing_ok=True)
+        raise
+
+
+@contextlib.contextmanager
+def atomic_directory(path: str | os.PathLike) -> Iterator[Path]:
+    """A temporary folder beside ``path`` that replaces ``path`` (a folder, or absent) when the
+    block ends without an error: for libraries that save a checkpoint as a folder of files
+    (RLlib).  On any exception the temporary folder is removed and ``path`` is left as it was.
+    Replacing an existing folder takes two renames (the old one is moved aside first)."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    temporary = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"))
+    os.chmod(temporary, 0o777 & ~_umask())  # mkdtemp makes it private; a saved folder is not
+    try:
+        yield temporary
+        with _interrupts_held():
+            old = None
+            if target.exists():
+                old = target.with_name(f"{temporary.name}.old")
+                os.replace(target, old)
+            os.replace(temporary, target)
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True)
+    except BaseException:
+        shutil.rmtree(temporary, ignore_errors=True)
         raise
 
 

@@ -536,9 +536,10 @@ class EpisodeLedger:
         slots_m: np.ndarray,
         slot_distance_m: np.ndarray,
         nearest_m: np.ndarray,
-    ) -> None:
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Begin new episodes of ``copies`` from sample 0: their (c, N, 2) positions and slots,
-        (c, N) slot distances and nearest-robot distances."""
+        (c, N) slot distances and nearest-robot distances.  Returns the (c,) deviation and
+        minimum separation of sample 0."""
         index = np.asarray(copies, dtype=np.intp).reshape(-1)
         n = self.n_robots
         deviation, separation = self._deviation_and_separation(slot_distance_m, nearest_m, index.size)
@@ -556,6 +557,7 @@ class EpisodeLedger:
         self._packets_received[index] = 0
         self._packets_offered[index] = 0
         self._age_sum_s[index] = 0.0
+        return deviation, separation
 
     def record(
         self,

@@ -1,5 +1,7 @@
 """Hyperparameters of ``swarm-train``: the YAML table (``training/hyperparams/ppo.yml``), its
-merge per scenario, dotted overrides (``--hp ppo.n_steps=64``) and their validation.
+merge per scenario, dotted overrides (``--hp ppo.n_steps=64``) and their validation.  The other
+backends' tables (``rllib.yml``, ``benchmarl.yml``) go through the same :func:`read_table`,
+:func:`apply_overrides` and :func:`check_hyperparams`, with their own rules.
 
 ``load_hyperparams`` returns plain data; the few names in it that stand for objects (the
 activation function) are resolved with :func:`activations` by the trainer.
@@ -19,11 +21,15 @@ from .residual import ParkedGate
 
 __all__ = [
     "ACTIVATION_NAMES",
+    "BENCHMARL_RULES",
     "HYPERPARAMS_FILE",
+    "RLLIB_RULES",
     "activations",
+    "apply_overrides",
     "check_hyperparams",
     "deep_merge",
     "load_hyperparams",
+    "read_table",
     "residual_gate",
 ]
 
@@ -53,23 +59,35 @@ def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
 
 
 def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
-    """``default`` merged with ``scenario``'s entry, then dotted ``overrides`` applied."""
+    """SB3's hyperparameters: ``default`` merged with ``scenario``'s entry, then dotted
+    ``overrides`` applied, then checked (:func:`check_hyperparams`)."""
+    hp = apply_overrides(read_table(path, scenario), overrides)
+    check_hyperparams(hp)
+    return hp
+
+
+def read_table(path: str | Path, scenario: str) -> dict[str, Any]:
+    """A hyperparameter table's ``default`` merged with ``scenario``'s entry (any backend's file)."""
     with open(path, encoding="utf-8") as handle:
         table = yaml.safe_load(handle) or {}
-    if "default" not in table:
+    if not isinstance(table, dict) or "default" not in table:
         raise ValueError(f"{path}: hyperparameter file needs a 'default' key")
-    hp = deep_merge(table["default"], table.get(scenario) or {})
+    return deep_merge(table["default"], table.get(scenario) or {})
+
+
+def apply_overrides(hp: dict[str, Any], overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
+    """``hp`` with dotted ``--hp`` overrides applied (in place; returned): ``section.key=value``
+    must name an existing key; ValueError naming the known keys otherwise."""
     for dotted, value in overrides:
         node = hp
         *parents, leaf = dotted.split(".")
         for key in parents:
             if not isinstance(node.get(key), dict):
-                raise ValueError(f"--hp {dotted}: {key!r} is not a section; sections: {sorted(k for k, v in hp.items() if isinstance(v, dict))}")
+                raise ValueError(f"--hp {dotted}: {key!r} is not a section; sections: {sorted(k for k, v in node.items() if isinstance(v, dict))}")
             node = node[key]
         if leaf not in node:
             raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
         node[leaf] = value
-    check_hyperparams(hp)
     return hp
 
 
@@ -132,6 +150,70 @@ _RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
 }
 """What each hyperparameter may be (checked where present; the residual gate has its own check)."""
 
+_COUNT = (_number(1, 10_000_000, integer=True), "an integer >= 1")
+_EPOCHS = (_number(1, 1000, integer=True), "an integer in 1..1000")
+_COPIES = (_number(1, 4096, integer=True), "an integer in 1..4096")
+_RATE = (_number(0.0, 1.0, low_open=True), "a number in (0, 1]")
+_POSITIVE = (_number(0.0, 1e6, low_open=True), "a number > 0")
+_WEIGHT = (_number(0.0, 1e3), "a number >= 0")
+_FLAG = (_flag, "true or false")
+_LAYERS = (_layers, _LAYER_SIZES)
+_DEVICE = (lambda v: isinstance(v, str) and bool(v), "a torch device name (cpu)")
+
+RLLIB_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "env_runners": (_number(0, 1024, integer=True), "an integer in 0..1024"),
+    "copies_per_runner": _COPIES,
+    "ppo.train_batch_size_per_learner": _COUNT,
+    "ppo.minibatch_size": _COUNT,
+    "ppo.num_epochs": _EPOCHS,
+    "ppo.lr": _RATE,
+    "ppo.gamma": _RULES["ppo.gamma"],
+    "ppo.lambda_": _RULES["ppo.gae_lambda"],
+    "ppo.clip_param": _RULES["ppo.clip_range"],
+    "ppo.vf_loss_coeff": _WEIGHT,
+    "ppo.vf_clip_param": _POSITIVE,
+    "ppo.entropy_coeff": _WEIGHT,
+    "ppo.grad_clip": (lambda v: v is None or _number(0.0, 1e6, low_open=True)(v), "null or a number > 0"),
+    "ppo.use_kl_loss": _FLAG,
+    "model.fcnet_hiddens": _LAYERS,
+    # RLlib's own activation names (ray.rllib.models.utils.get_activation_fn, torch)
+    "model.fcnet_activation": (lambda v: v in ("tanh", "relu", "elu", "swish", "silu", "linear"),
+                               "one of tanh, relu, elu, swish, silu, linear"),
+    "model.vf_share_layers": _FLAG,
+    "runner.rollout_fragment_length": (lambda v: v == "auto" or _number(1, 10_000_000, integer=True)(v),
+                                       "auto or an integer >= 1"),
+    "runner.num_cpus_per_env_runner": (_number(0.0, 1024.0), "a number of CPUs >= 0"),
+    "eval.episodes": _RULES["eval.episodes"],
+    "eval.seed": _RULES["eval.seed"],
+}
+"""What each hyperparameter of ``hyperparams/rllib.yml`` may be (``--backend rllib``)."""
+
+BENCHMARL_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "n_copies": _COPIES,
+    **{f"experiment.{key}": _DEVICE for key in ("sampling_device", "train_device", "buffer_device")},
+    **{f"experiment.{key}": _FLAG for key in (
+        "share_policy_params", "prefer_continuous_actions", "clip_grad_norm", "evaluation", "evaluation_static",
+        "evaluation_deterministic_actions", "render", "create_json", "checkpoint_at_end",
+        "exclude_buffer_from_checkpoint")},
+    "experiment.gamma": _RULES["ppo.gamma"],
+    "experiment.lr": _RATE,
+    "experiment.clip_grad_val": (lambda v: v is None or _number(0.0, 1e6, low_open=True)(v), "null or a number > 0"),
+    **{f"experiment.{key}": _COUNT for key in (
+        "on_policy_collected_frames_per_batch", "on_policy_minibatch_size", "off_policy_collected_frames_per_batch",
+        "off_policy_n_optimizer_steps", "off_policy_train_batch_size", "off_policy_memory_size",
+        "evaluation_interval", "evaluation_episodes", "keep_checkpoints_num")},
+    "experiment.on_policy_n_minibatch_iters": _EPOCHS,
+    **{f"{model}.{key}": rule for model in ("model", "critic_model") for key, rule in (
+        ("num_cells", _LAYERS), ("activation", _RULES["policy.activation_fn"]))},
+    "algorithm.clip_epsilon": _RULES["ppo.clip_range"],
+    "algorithm.entropy_coef": _WEIGHT,
+    "algorithm.critic_coef": _WEIGHT,
+    "algorithm.lmbda": _RULES["ppo.gae_lambda"],
+    **{f"algorithm.{key}": _FLAG for key in ("share_param_critic", "use_tanh_normal", "minibatch_advantage")},
+}
+"""What each hyperparameter of ``hyperparams/benchmarl.yml`` may be (``--backend benchmarl``;
+``algorithm`` is the ``algorithms.<algo>`` section of the run's ``--algo``)."""
+
 
 def _text_number_hint(value: Any) -> str:
     """A hint for numbers that YAML read as text (``3e-4``: YAML 1.1 needs ``3.0e-4``)."""
@@ -144,9 +226,11 @@ def _text_number_hint(value: Any) -> str:
     return ""
 
 
-def check_hyperparams(hp: dict[str, Any]) -> None:
-    """ValueError naming the first hyperparameter whose value is not allowed (see ``_RULES``)."""
-    for dotted, (ok, allowed) in _RULES.items():
+def check_hyperparams(hp: dict[str, Any], rules: dict[str, tuple[Callable[[Any], bool], str]] | None = None) -> None:
+    """ValueError naming the first hyperparameter whose value is not allowed: ``rules`` (SB3's
+    ``_RULES`` by default; :data:`RLLIB_RULES`, :data:`BENCHMARL_RULES`) name each key's allowed
+    values, checked where present; every section they name must be a mapping."""
+    for dotted, (ok, allowed) in (_RULES if rules is None else rules).items():
         section, _, leaf = dotted.rpartition(".")
         node = hp.get(section) if section else hp
         if section == "normalize" and node is None:  # normalize: null switches VecNormalize off

@@ -21,9 +21,11 @@ import importlib.util
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -53,18 +55,36 @@ SOURCE_PACKAGES = ("swarm_env", "baselines", "training", "experiments")
 # ----------------------------------------------------------------------------------------------
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``kill``, a batch scheduler), raised as an exception so that the worker processes
+    are stopped on the way out as on Ctrl-C: the default action would leave them orphaned."""
+
+
+def _raise_terminated(signum: int, frame: Any) -> None:
+    raise Terminated()
+
+
 def interruptible(prog: str) -> Callable[[Callable[..., int]], Callable[..., int]]:
-    """Decorate a CLI's ``main``: Ctrl-C prints one line and returns 130 (no traceback; the
-    outputs were cleared at the start and are written atomically, so none is left half-done)."""
+    """Decorate a CLI's ``main``: Ctrl-C prints one line and returns 130, SIGTERM one line and
+    143 (no traceback; worker processes are stopped; the outputs were cleared at the start and
+    are written atomically, so none is left half-done)."""
 
     def decorate(main: Callable[..., int]) -> Callable[..., int]:
         @functools.wraps(main)
         def wrapped(*args: Any, **kwargs: Any) -> int:
+            in_main_thread = threading.current_thread() is threading.main_thread()
+            previous = signal.signal(signal.SIGTERM, _raise_terminated) if in_main_thread else None
             try:
                 return main(*args, **kwargs)
+            except Terminated:
+                print(f"{prog}: terminated; outputs not written", file=sys.stderr, flush=True)
+                return 143
             except KeyboardInterrupt:
                 print(f"{prog}: interrupted; outputs not written", file=sys.stderr, flush=True)
                 return 130
+            finally:
+                if in_main_thread:
+                    signal.signal(signal.SIGTERM, previous)
 
         return wrapped
 

@@ -188,6 +188,49 @@ def test_ctrl_c_during_evaluation_exits_130_without_stale_outputs(tmp_path):
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
 
 
+def _children(pid: int) -> list[int]:
+    """The child processes of ``pid`` (from /proc)."""
+    children = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        text = (task / "children").read_text().split()
+        children += [int(c) for c in text]
+    return children
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    status = Path(f"/proc/{pid}/status")
+    return status.exists() and "zombie" not in status.read_text()
+
+
+def test_sigterm_stops_the_workers_and_exits_143(tmp_path):
+    # SIGTERM to the parent alone (kill, a batch scheduler): its worker processes used to be
+    # left running, orphaned, until their jobs ended
+    out = tmp_path / "eval.json"
+    out.write_text('{"old": true}')
+    command = [str(BIN / "swarm-eval"), "--policy", "potential-field", "--scenario", "dense_20", "--episodes", "40",
+               "--workers", "2", "--json", str(out)]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    deadline = time.time() + 60
+    workers: list[int] = []
+    while time.time() < deadline and process.poll() is None and len(workers) < 2:
+        time.sleep(0.2)
+        workers = [pid for pid in _children(process.pid)
+                   if "spawn_main" in Path(f"/proc/{pid}/cmdline").read_text(errors="replace")]
+    assert len(workers) == 2, "the workers did not start"
+    time.sleep(1.0)
+    process.send_signal(signal.SIGTERM)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 143
+    assert err.strip().splitlines()[-1] == "swarm-eval: terminated; outputs not written"
+    assert "Traceback" not in err and not out.exists()
+    time.sleep(0.5)
+    assert not [pid for pid in workers if _alive(pid)]
+
+
 def test_a_failing_figure_leaves_no_partial_set(tmp_path, monkeypatch):
     import swarm_env
     from experiments import plots

@@ -11,11 +11,11 @@ RSSI and a sender's identity (node, ID) reach a robot only in packets.  With ``r
    - ``aloha``: each packet takes a uniformly random slot.
    - ``tdma``: the activation schedule owns the frame.  The A packets of the active nodes
      (their beacons first, then their robots in index order, the order rotated by one place
-     per step) take slots ``0, 1, ...`` of the frame, modulo S: they never collide while
-     A <= S, and when the frame is over-full (A > S, e.g. every node active) the packets that
-     share a slot change from step to step instead of the same ones colliding every time.  The
-     inactive nodes' packets take random slots among the ``F = S - A`` slots left, or among
-     all S when none is left.
+     per step) take slots ``0, 1, ...`` of the frame and never collide.  When there are more
+     than S of them (e.g. every node active), those past the end of the frame wait: the frame
+     spans several steps, and the rotation gives each its slot in turn.  The inactive nodes'
+     packets take random slots among the ``F = S - A`` slots left (ALOHA among themselves), and
+     wait when none is left.
 3. **Loss.**  A packet from sender j is lost at receiver i when
    - another transmitter within ``radio_interference_range_m`` of i used the same slot
      (a collision; beacons count when ``radio_beacons_share_channel``), or
@@ -142,15 +142,19 @@ def transmit(
     owned = np.concatenate([beacon_owned, robot_owned], axis=1)
     rank = np.cumsum(owned, axis=1) - 1  # order of each owned packet
     n_owned = rank[:, -1:] + 1
-    # rotate the order by one place per step: an over-full frame spreads its collisions
+    # rotate the order by one place per step: in an over-full frame each packet gets its turn
     rank = (rank + np.reshape(step, (-1, 1))) % np.maximum(n_owned, 1)
-    free = slots - n_owned  # slots left to the inactive nodes, per copy
-    has_free = free > 0
+    in_frame = np.minimum(n_owned, slots)  # owned packets sent this step
+    free = slots - in_frame  # slots left to the inactive nodes, per copy
     uniform = np.concatenate([noise.beacon_slot.reshape(n_copies, -1), noise.robot_slot.reshape(n_copies, -1)], axis=1)
-    # the inactive packets take slots n_owned .. S - 1, or any slot when the frame is full
-    shared = (n_owned * has_free + uniform * np.where(has_free, free, slots)).astype(np.intp)
-    slot = np.where(owned, rank % slots, shared)
-    return Transmissions(robot_tx, slot[:, n_beacons:].reshape(-1), beacon_tx, slot[:, :n_beacons].reshape(-1))
+    shared = (in_frame + uniform * free).astype(np.intp)  # the inactive packets' slots: in_frame .. S - 1
+    slot = np.where(owned, rank, shared)
+    # waiting: owned packets past the frame's end, and inactive ones when no slot is left
+    on_channel = np.concatenate([np.full((n_copies, n_beacons), shares), np.ones(robot_owned.shape, bool)], axis=1)
+    waits = np.where(owned, rank >= slots, on_channel & (free == 0))
+    sends = ~waits[:, n_beacons:].reshape(-1)
+    return Transmissions(robot_tx & sends, slot[:, n_beacons:].reshape(-1), beacon_tx & ~waits[:, :n_beacons].reshape(-1),
+                         slot[:, :n_beacons].reshape(-1))
 
 
 def deliver(

@@ -110,23 +110,33 @@ def test_tdma_gives_the_active_node_zero_collisions():
     assert not step.heard[:, :-1][~from_active].any()
 
 
-def test_an_over_full_tdma_frame_rotates_who_shares_a_slot():
-    # every node active: 10 robots and 1 beacon in 6 slots; step k rotates the order by k, so
-    # the packets that share a slot change from step to step (a fixed order would make the
-    # same five collide at every step).
+def test_an_over_full_tdma_frame_spans_several_steps_without_collisions():
+    # every node active: 10 robots and 1 beacon, 6 slots; step k rotates the order by k: six
+    # packets go out, in distinct slots, the other five wait, and over 11 steps every packet
+    # goes out exactly 6 times (a fixed order would starve the same five at every step)
     cfg = RadioConfig(radio_mac="tdma", radio_slots_per_step=6)
     n = 10
     noise = radio.draw_radio_noise([np.random.default_rng(0)], n, 1, 1)
-    shared_slot = []
-    for step in range(6):
+    sent = np.zeros(11, dtype=int)
+    for step in range(11):
         tx = radio.transmit(cfg, noise, dt_s=0.1, robot_active=np.ones(n, bool), beacon_active=np.ones(1, bool),
                             silent=None, n_copies=1, step=np.array([step]))
-        slots = np.concatenate([tx.beacon_slot, tx.robot_slot])
-        counts = np.bincount(slots, minlength=6)
-        assert counts.max() == 2 and counts.sum() == 11  # 11 packets in 6 slots: 5 slots hold two
-        shared_slot.append(frozenset(np.flatnonzero(counts[slots] == 2).tolist()))
-        np.testing.assert_array_equal(slots, (np.arange(11) + step) % 11 % 6)
-    assert len(set(shared_slot)) == 6
+        going = np.concatenate([tx.beacon_tx, tx.robot_tx])
+        slots = np.concatenate([tx.beacon_slot, tx.robot_slot])[going]
+        assert going.sum() == 6 and sorted(slots.tolist()) == list(range(6))
+        np.testing.assert_array_equal(going, (np.arange(11) + step) % 11 < 6)
+        sent += going
+    np.testing.assert_array_equal(sent, 6)
+
+
+def test_tdma_inactive_packets_wait_when_the_active_ones_fill_the_frame():
+    cfg = RadioConfig(radio_mac="tdma", radio_slots_per_step=4)
+    active = np.arange(8) < 4  # four active robots and the active beacon: 5 packets, 4 slots
+    noise = radio.draw_radio_noise([np.random.default_rng(1)], 8, 1, 1)
+    tx = radio.transmit(cfg, noise, dt_s=0.1, robot_active=active, beacon_active=np.ones(1, bool), silent=None,
+                        n_copies=1)
+    assert not tx.robot_tx[~active].any()
+    assert tx.robot_tx[active].sum() + tx.beacon_tx.sum() == 4
 
 
 def test_weak_links_fail_through_the_soft_threshold():

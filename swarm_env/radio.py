@@ -148,7 +148,7 @@ def transmit(
     free = slots - in_frame  # slots left to the inactive nodes, per copy
     uniform = np.concatenate([noise.beacon_slot.reshape(n_copies, -1), noise.robot_slot.reshape(n_copies, -1)], axis=1)
     shared = (in_frame + uniform * free).astype(np.intp)  # the inactive packets' slots: in_frame .. S - 1
-    slot = np.where(owned, rank, shared)
+    slot = np.where(owned, rank, shared) % slots  # (the slot of a packet that waits is never used)
     # waiting: owned packets past the frame's end, and inactive ones when no slot is left
     on_channel = np.concatenate([np.full((n_copies, n_beacons), shares), np.ones(robot_owned.shape, bool)], axis=1)
     waits = np.where(owned, rank >= slots, on_channel & (free == 0))

@@ -124,6 +124,7 @@ def test_an_over_full_tdma_frame_spans_several_steps_without_collisions():
         going = np.concatenate([tx.beacon_tx, tx.robot_tx])
         slots = np.concatenate([tx.beacon_slot, tx.robot_slot])[going]
         assert going.sum() == 6 and sorted(slots.tolist()) == list(range(6))
+        assert tx.robot_slot.max() < 6 and tx.beacon_slot.max() < 6  # waiting packets too: valid indices
         np.testing.assert_array_equal(going, (np.arange(11) + step) % 11 < 6)
         sent += going
     np.testing.assert_array_equal(sent, 6)

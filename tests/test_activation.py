@@ -1,0 +1,101 @@
+"""The activation schedule at every step boundary (``swarm_env/activation.py``, env contract).
+
+Which node is active, and the timer phase, at each step ``k`` (time ``k dt``) for several
+switching intervals (whole and fractional numbers of steps), orders (default, permuted, with a
+node visited twice) and node counts, against exact rational arithmetic; the env's
+``node_active`` and ``activation_phase`` observations and the inactive-command scaling of the
+step that follows each observation; copies of the vector engine out of step with each other.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from helpers import line_config
+
+import swarm_env
+from swarm_env.activation import AlternatingSchedule, SimultaneousSchedule
+
+DT = Fraction(1, 10)
+
+
+def _expected(k: int, interval: Fraction, order: tuple[int, ...]) -> tuple[int, Fraction]:
+    """(active node, phase) at step k, exactly: slot floor(k dt / interval) of the order."""
+    ticks = k * DT / interval
+    slot = math.floor(ticks)
+    return order[slot % len(order)], ticks - slot
+
+
+CASES = [
+    (2, "0.1", ()),  # a switch at every step
+    (3, "0.3", ()),
+    (3, "0.3", (2, 0, 1)),
+    (4, "0.7", (1, 3, 0, 2)),
+    (3, "0.25", (0, 1, 0, 2)),  # 2.5 steps per slot; node 0 twice per cycle
+    (1, "3.0", ()),
+]
+
+
+@pytest.mark.parametrize(("n_nodes", "interval", "order"), CASES)
+def test_alternating_schedule_activates_one_node_of_the_order_per_interval(n_nodes, interval, order):
+    interval_f = Fraction(interval)
+    schedule = AlternatingSchedule(n_nodes, float(interval_f), order)
+    walk = order or tuple(range(n_nodes))
+    for k in range(int(3 * len(walk) * interval_f / DT) + 3):
+        t = k * 0.1  # the engine's clock: step count times dt
+        node, phase = _expected(k, interval_f, walk)
+        active = schedule.active_nodes(t)
+        assert active.dtype == bool and active.tolist() == [i == node for i in range(n_nodes)], (k, t)
+        assert schedule.phase(t) == pytest.approx(float(phase), abs=1e-9), (k, t)
+        assert 0.0 <= schedule.phase(t) < 1.0
+
+
+def test_simultaneous_schedule_keeps_every_node_active_and_the_phase_on_the_timer():
+    schedule = SimultaneousSchedule(3, 0.3, (2, 1, 0))
+    for k in range(12):
+        assert schedule.active_nodes(k * 0.1).tolist() == [True, True, True]
+        assert schedule.phase(k * 0.1) == pytest.approx(float(_expected(k, Fraction(3, 10), (0,))[1]), abs=1e-9)
+
+
+@pytest.mark.parametrize(("interval", "order"), [("0.3", (2, 0, 1)), ("0.2", ()), ("0.25", (1, 2, 1, 0))])
+def test_the_env_observes_and_applies_the_schedule_at_every_step_boundary(interval, order):
+    cfg = line_config(3, 2, switch_interval_s=float(interval), activation_order=order, max_cycles=16,
+                      inactive_command_scale=0.25)
+    env = swarm_env.SwarmEnv(cfg)
+    layout = env.obs_layout
+    obs, _ = env.reset(seed=0)
+    nodes = env.node_of_robot
+    walk = order or (0, 1, 2)
+    for k in range(16):
+        node, phase = _expected(k, Fraction(interval), walk)
+        rows = np.stack([obs[a] for a in env.possible_agents])
+        assert env.active_nodes.tolist() == [n == node for n in range(3)], k
+        assert layout.get(rows, "node_active").tolist() == (nodes == node).astype(float).tolist(), k
+        np.testing.assert_allclose(layout.get(rows, "activation_phase"), float(phase), atol=1e-6, err_msg=str(k))
+        obs, *_ = env.step({a: np.array([1.0, -1.0]) for a in env.agents})
+        # the step's commands follow the activity observed before it
+        scale = np.where(nodes == node, 1.0, 0.25)
+        np.testing.assert_array_equal(env.commands.normalised, np.stack([scale, -scale], axis=1), err_msg=str(k))
+
+
+def test_vector_copies_out_of_step_follow_their_own_clocks():
+    cfg = line_config(3, 2, switch_interval_s=0.2, activation_order=(1, 0, 2), max_cycles=50)
+    venv = swarm_env.SwarmVectorEnv(cfg, n_envs=3)
+    venv.reset(seed=1)
+    layout = venv.obs_layout
+    nodes = venv.node_of_robot
+    for t in range(14):
+        if t in (3, 8):
+            venv.reset(copies=[t // 4])  # copy 0 restarts at step 3, copy 2 at step 8
+        steps = venv.step_count
+        assert len(set(steps.tolist())) > 1 or t < 3
+        for k in range(3):
+            node, phase = _expected(int(steps[k]), Fraction(1, 5), (1, 0, 2))
+            assert venv.active_nodes[k].tolist() == [n == node for n in range(3)], (t, k)
+            obs = venv.observations[k]
+            assert layout.get(obs, "node_active").tolist() == (nodes[k] == node).astype(float).tolist(), (t, k)
+            np.testing.assert_allclose(layout.get(obs, "activation_phase"), float(phase), atol=1e-6)
+        venv.step(np.ones((3, cfg.n_robots, 2)))

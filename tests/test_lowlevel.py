@@ -339,6 +339,33 @@ def test_integral_anti_windup_when_blocked() -> None:
     assert np.all(settled < 1e-2)  # and it settles
 
 
+def test_anti_windup_freezes_the_integral_only_while_the_input_saturates_in_its_push_direction() -> None:
+    # Linear channel of four robots, 10 calls (the integral clamp, 0.012 m, is never reached):
+    #   0: held still, told full speed ahead: force saturates upwards, e < 0: frozen after call 1
+    #   1: held still, told full reverse: saturates downwards, e > 0: frozen after call 1
+    #   2: unsaturated, e = -0.01 m/s every call: integrates e dt every call
+    #   3: saturated upwards by a reference step (call 2) while faster than the reference (e > 0
+    #      from call 3): the integral pushes the input down, out of saturation, so it integrates
+    weak = dataclasses.replace(ROBOT, max_drive_force_n=1.0)  # full speed from rest needs 1.6 N
+    controller = TrackingController(ControlConfig(low_level="adaptive"), weak, 4, DT)
+    v_max = weak.max_speed_mps
+    integrals = []
+    for k in range(10):
+        v_ref = np.array([v_max, -v_max, 0.05, 0.0 if k == 0 else v_max])
+        v_meas = np.array([0.0, 0.0, 0.04, 0.0 if k < 2 else 0.3])
+        force, _ = controller(v_ref, 0.0, v_meas, 0.0)
+        saturated = controller.terms["unsaturated"][:, LINEAR] - force
+        if k == 1:
+            assert saturated[0] > 0.1 and saturated[1] < -0.1 and saturated[3] > 0.1 and abs(saturated[2]) < 1e-12
+        integrals.append(controller.error_integral[:, LINEAR].copy())
+    integrals = np.array(integrals)
+    np.testing.assert_allclose(integrals[:, 0], -v_max * DT, rtol=1e-12)  # one call's worth, then frozen
+    np.testing.assert_allclose(integrals[:, 1], v_max * DT, rtol=1e-12)
+    np.testing.assert_allclose(integrals[:, 2], -0.01 * DT * np.arange(1, 11), rtol=1e-9)
+    np.testing.assert_allclose(integrals[:3, 3], [0.0, 0.0, 0.1 * DT], atol=1e-15)
+    assert np.all(np.abs(integrals[:, :3]) < controller._integral_max[LINEAR])  # the clamp played no part
+
+
 # ----------------------------------------------------------------------------------------------
 # Tracking: adaptive versus nominal under mismatch and disturbance
 # ----------------------------------------------------------------------------------------------

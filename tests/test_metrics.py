@@ -226,6 +226,37 @@ def test_near_miss_other_pairs_do_not_rearm_a_pair_and_reset_clears():
     np.testing.assert_array_equal(tracker.update(*one_pair(0.1)), [1, 1, 0])
 
 
+def test_near_miss_partial_rearm_rearms_exactly_the_pairs_of_the_listed_robots():
+    tracker = m.NearMissTracker(6, NEAR, REARM)
+    pairs = np.array([[0, 1], [1, 2], [3, 4]])
+    close = np.array([0.1, 0.1, 0.1])
+    assert tracker.update(pairs, close).tolist() == [1, 2, 1, 1, 1, 0]
+    tracker.rearm(np.array([True, False, False, False, False, False]))  # robot 0 only
+    assert tracker.n_disarmed == 2 and tracker.total_events == 3  # (0, 1) re-armed; the total is kept
+    assert tracker.update(pairs, close).tolist() == [1, 1, 0, 0, 0, 0]
+    tracker.rearm(np.array([False, False, True, False, True, False]))  # one robot of (1, 2) and of (3, 4)
+    assert tracker.update(pairs, close).tolist() == [0, 1, 1, 1, 1, 0]
+    assert tracker.total_events == 6
+    tracker.rearm(np.zeros(6, dtype=bool))  # nobody: nothing changes
+    assert tracker.update(pairs, close).tolist() == [0] * 6 and tracker.n_disarmed == 3
+    tracker.rearm(np.ones(6, dtype=bool))  # everybody: a full reset, total included
+    assert tracker.total_events == 0 and tracker.n_disarmed == 0
+
+
+def test_a_vector_copy_reset_rearms_its_own_pairs_only():
+    import swarm_env
+
+    venv = swarm_env.vector_env("dense_20", n_envs=2, noise=False)
+    venv.reset(seed=[3, 3])  # two identical packed copies: robots start 0.13 m apart
+    still = np.zeros((2, 20, 2))
+    first = venv.step(still).info["near_miss_events"]
+    assert first[0].sum() > 0 and np.array_equal(first[0], first[1])
+    assert venv.step(still).info["team_near_miss_events"].tolist() == [0, 0]  # no re-entry while still
+    venv.reset(copies=[1], seed=[3])
+    again = venv.step(still).info["near_miss_events"]
+    assert again[0].sum() == 0 and np.array_equal(again[1], first[1])
+
+
 def test_near_miss_rejects_bad_pairs():
     tracker = m.NearMissTracker(3, NEAR, REARM)
     with pytest.raises(ValueError):

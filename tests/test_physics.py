@@ -1,8 +1,10 @@
-"""Physics sanity: walls hold, robots do not tunnel or overlap, contacts are counted."""
+"""Physics sanity: walls hold, robots do not tunnel or overlap, contacts are counted and stop robots."""
 
 from __future__ import annotations
 
 import numpy as np
+import pytest
+from helpers import line_config
 
 import swarm_env
 
@@ -34,7 +36,7 @@ def test_no_robot_leaves_the_arena_at_full_speed_over_10k_steps():
     assert worst_overlap < 0.2 * radius, worst_overlap
 
 
-def test_head_on_robots_register_a_contact_and_stop():
+def test_robots_driving_through_a_crowd_register_contacts():
     env = swarm_env.parallel_env("dense_20", noise=False, activation="simultaneous")
     env.reset(seed=0)
     total = 0
@@ -42,6 +44,31 @@ def test_head_on_robots_register_a_contact_and_stop():
         _, _, _, _, infos = env.step({a: np.array([1.0, 0.0], np.float32) for a in env.agents})
         total += infos["robot_0"]["team_collisions"]
     assert total > 0
+
+
+@pytest.mark.parametrize("dynamics", ["kinematic", "dynamic"])
+def test_head_on_robots_register_a_contact_and_stop(dynamics):
+    # Two robots steer at each other at full speed (a pursuit law) and keep pushing after they meet.
+    env = swarm_env.SwarmEnv(line_config(activation="simultaneous", max_cycles=80, dynamics=dynamics))
+    env.reset(seed=1)
+    diameter = env.config.robot.diameter_m
+    contacts, gaps, moves = [], [], []
+    while env.agents:
+        before, heading = env.positions_m, env.headings_rad
+        to_other = before[::-1] - before
+        bearing = np.arctan2(to_other[:, 1], to_other[:, 0]) - heading
+        turn = np.clip(2 * np.angle(np.exp(1j * bearing)), -1, 1)
+        _, _, _, _, infos = env.step({a: np.array([1.0, t]) for a, t in zip(env.agents, turn)})
+        contacts.append(infos["robot_0"]["team_collisions"])
+        gaps.append(float(np.linalg.norm(env.positions_m[0] - env.positions_m[1])))
+        moves.append(float(np.linalg.norm(env.positions_m - before, axis=1).max()))
+    hit = contacts.index(1)
+    assert 5 < hit < 60 and sum(contacts) == 1  # one contact begun: they stay in touch afterwards
+    assert min(gaps) > 0.9 * diameter  # they do not pass through each other
+    # and stop: from a few steps after the contact neither moves more than 1 mm per step, while
+    # full speed would be 20 mm per step
+    assert max(moves[hit + 3 :]) < 1e-3, max(moves[hit + 3 :])
+    assert max(gaps[hit + 3 :]) < diameter + 2e-3
 
 
 def test_commanded_speed_is_tracked_in_the_open():

@@ -321,9 +321,17 @@ def test_plots_and_gif(tmp_path):
 def test_plots_one_node(tmp_path):
     from experiments.plots import make_all
 
+    import imageio.v3 as iio
+
     r = ev.evaluate([ev.parse_policy("random")], "one_node_4", episodes=1, overrides=[("max_cycles", 10)], progress=False)
     written = make_all(r, tmp_path)
-    assert len(written) == 5 and all(p.stat().st_size > 0 for p in written)
+    # the files the plots module's contract names, each a decodable, non-blank picture
+    assert [p.name for p in written] == ["deviation.png", "inter_node_distance.png", "positions_random.png",
+                                         "trajectories_random.png", "commands_random.png"]
+    for path in written:
+        image = iio.imread(path)
+        assert image.ndim == 3 and min(image.shape[:2]) > 200, path.name
+        assert len(np.unique(image.reshape(-1, image.shape[-1]), axis=0)) > 10, path.name  # more than axes on white
 
 
 # ----------------------------------------------------------------------------------------------

@@ -99,17 +99,31 @@ def test_swarm_train_writes_the_run_folder(run_dir):
     assert policy["observation"]["obs_size"] == swarm_env.parallel_env("one_node_4").obs_layout.size
 
 
-def test_swarm_eval_runs_the_saved_model(run_dir):
+def test_swarm_eval_scores_the_saved_model_as_its_episodes_in_process(run_dir, tmp_path):
+    import json
+
+    from swarm_env.episodes import record_episodes
+
     command = _script("swarm-eval")
     if not command:
         pytest.skip("swarm-eval console script not installed yet (evaluation engineer's entry point)")
+    spec = f"ppo:{run_dir / 'model.zip'}"
+    out = tmp_path / "eval.json"
     result = subprocess.run(
-        [*command, "--policy", f"ppo:{run_dir / 'model.zip'}", "--policy", "zero", "--scenario", "one_node_4",
-         "--episodes", "2", "--set", "max_cycles=40"],
+        [*command, "--policy", spec, "--policy", "zero", "--scenario", "one_node_4",
+         "--episodes", "2", "--seed", "3", "--set", "max_cycles=40", "--json", str(out), "--no-progress"],
         capture_output=True, text=True, timeout=240,
     )
     assert result.returncode == 0, result.stderr[-3000:]
     assert "ppo:" in result.stdout
+    scores = json.loads(out.read_text())["policies"][spec]
+    # the CLI's numbers are those of the loaded policy's episodes on seeds 3 and 4, run here
+    config = swarm_env.make_config("one_node_4", max_cycles=40)
+    controller = load_policy(str(run_dir / "model.zip"), swarm_env.SwarmEnv(config))
+    summaries = [r.summary for r in record_episodes(config, controller, [3, 4], label="ppo")]
+    for key in ("deviation_m", "distance_travelled_m", "near_miss_events", "collisions"):
+        assert scores[key]["mean"] == pytest.approx(np.mean([getattr(s, key) for s in summaries]), rel=1e-9), key
+    assert scores["distance_travelled_m"]["mean"] > 0.0  # the policy moved the robots
 
 
 def test_loader_is_registered_and_acts(run_dir):
@@ -278,16 +292,21 @@ def test_mixed_configs_need_one_layout_and_a_copy_each():
 
 def test_time_limit_sets_truncation_and_terminal_observation():
     venv = SwarmVecEnv(_cfg(max_cycles=5), n_copies=2, seed=0)
+    engine = swarm_env.SwarmVectorEnv(_cfg(max_cycles=5), n_envs=2)
     venv.reset()
+    engine.reset(seed=copy_seeds(0, 2))
     zeros = np.zeros((8, 2), dtype=np.float32)
     for _ in range(4):
         _, _, dones, infos = venv.step(zeros)
+        engine.step(np.zeros((2, 4, 2)))
         assert not dones.any() and all(not info for info in infos)
     obs, _, dones, infos = venv.step(zeros)
+    last = engine.step(np.zeros((2, 4, 2))).observations.reshape(8, -1).astype(np.float32)
     assert dones.all()
     assert all(info["TimeLimit.truncated"] is True for info in infos)
     terminal = np.stack([info["terminal_observation"] for info in infos])
-    assert terminal.shape == obs.shape and not np.array_equal(terminal, obs)  # obs is the next episode's
+    assert terminal.tobytes() == last.tobytes()  # the observation of the fifth step itself
+    assert obs.tobytes() == engine.reset(copies=[0, 1]).reshape(8, -1).astype(np.float32).tobytes()  # the next episode's first
     teams = [info["team"] for info in infos if "team" in info]
     assert len(teams) == 2 and all(t["length"] == 5 and t["deviation_m"] > 0 for t in teams)
 

@@ -213,3 +213,47 @@ def test_resetting_no_copy_changes_nothing():
 def test_the_first_reset_must_start_every_copy():
     with pytest.raises(ValueError, match="first reset must start all 3 copies"):
         swarm_env.vector_env(n_envs=3).reset(copies=[0])
+
+
+# -- the shared formulas against closed forms (the side-by-side test above runs them on both sides)
+
+
+def test_step_metrics_match_a_hand_computation_from_the_true_positions():
+    # Slot distances, deviation, minimum separation, path increments and near-miss events (below
+    # 0.15 m once per entry, re-armed above 0.17 m), per copy, from positions alone.
+    cfg = swarm_env.make_config("dense_20", noise=False, max_cycles=40)
+    venv = SwarmVectorEnv(cfg, n_envs=2)
+    venv.reset(seed=[1, 2])
+    n = cfg.n_robots
+    pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+    armed = [dict.fromkeys(pairs, True) for _ in range(2)]
+    positions = venv.positions_m
+    rng = np.random.default_rng(5)
+    events_seen = 0
+    for t in range(30):
+        if t == 12:
+            venv.reset(copies=[1])
+            armed[1] = dict.fromkeys(pairs, True)
+            positions = venv.positions_m
+        out = venv.step(rng.uniform(-1, 1, (2, n, 2)))
+        now, slots = venv.positions_m, venv.slots_m
+        for k in range(2):
+            d = [float(np.hypot(*(now[k, i] - slots[k, i]))) for i in range(n)]
+            assert out.info["slot_distance_m"][k].tolist() == pytest.approx(d, abs=1e-12)
+            assert out.info["team_deviation_m"][k] == pytest.approx(sum(d) / n, abs=1e-12)
+            step_m = [float(np.hypot(*(now[k, i] - positions[k, i]))) for i in range(n)]
+            assert out.info["reward_distance"][k].tolist() == pytest.approx([-0.5 * s for s in step_m], abs=1e-12)
+            gap = {p: float(np.hypot(*(now[k, p[0]] - now[k, p[1]]))) for p in pairs}
+            assert out.info["team_min_separation_m"][k] == pytest.approx(min(gap.values()), abs=1e-12)
+            events = np.zeros(n, dtype=int)
+            for p, g in gap.items():
+                if armed[k][p] and g < 0.15:
+                    armed[k][p] = False
+                    events[list(p)] += 1
+                elif g > 0.17:
+                    armed[k][p] = True
+            assert out.info["near_miss_events"][k].tolist() == events.tolist(), (t, k)
+            assert out.info["team_near_miss_events"][k] == events.sum() // 2
+            events_seen += int(events.sum())
+        positions = now
+    assert events_seen > 0

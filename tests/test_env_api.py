@@ -169,15 +169,28 @@ def test_terminate_on_success_ends_for_everyone():
     assert all(r > 1.0 for r in rewards.values())
 
 
-def test_info_logs_every_reward_term_and_they_sum_to_the_reward():
+def test_info_logs_every_reward_term_by_its_formula_and_they_sum_to_the_reward():
     env = _short()
-    env.reset(seed=0)
+    _, reset_infos = env.reset(seed=0)
+    before = env.positions_m
     _, rewards, _, _, infos = env.step({a: np.ones(2, np.float32) for a in env.agents})
-    for agent in env.possible_agents:
-        terms = {k: v for k, v in infos[agent].items() if k.startswith("reward_")}
+    w = env.config.reward
+    for i, agent in enumerate(env.possible_agents):
+        info = infos[agent]
+        terms = {k: v for k, v in info.items() if k.startswith("reward_")}
         assert set(terms) == {f"reward_{t}" for t in ("formation", "deviation", "distance", "near_miss", "collision", "success")}
+        # each term from the step's metrics, as the rewards module's table defines it
+        d0, d1 = reset_infos[agent]["slot_distance_m"], info["slot_distance_m"]
+        assert d1 == pytest.approx(float(np.hypot(*(env.positions_m[i] - env.slots_m[i]))), abs=1e-12)
+        assert terms["reward_formation"] == pytest.approx(w.formation_weight * (d0 - w.shaping_gamma * d1), abs=1e-12)
+        assert terms["reward_deviation"] == pytest.approx(-w.deviation_weight * d1 * env.config.physics.dt_s, abs=1e-12)
+        step_m = float(np.hypot(*(env.positions_m[i] - before[i])))
+        assert terms["reward_distance"] == pytest.approx(-w.distance_weight * step_m, abs=1e-12) and step_m > 0
+        assert terms["reward_near_miss"] == -w.near_miss_weight * info["near_miss_events"]
+        assert terms["reward_collision"] == -w.collision_weight * info["contacts"]
+        assert terms["reward_success"] == 0.0
         assert sum(terms.values()) == pytest.approx(rewards[agent])
-        assert {"slot_distance_m", "team_deviation_m", "team_min_separation_m"} <= set(infos[agent])
+        assert {"slot_distance_m", "team_deviation_m", "team_min_separation_m"} <= set(info)
 
 
 def test_inactive_nodes_hold_position_under_alternation():

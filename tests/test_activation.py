@@ -56,7 +56,8 @@ def test_alternating_schedule_activates_one_node_of_the_order_per_interval(n_nod
 def test_simultaneous_schedule_keeps_every_node_active_and_the_phase_on_the_timer():
     schedule = SimultaneousSchedule(3, 0.3, (2, 1, 0))
     for k in range(12):
-        assert schedule.active_nodes(k * 0.1).tolist() == [True, True, True]
+        active = schedule.active_nodes(k * 0.1)
+        assert active.dtype == bool and active.tolist() == [True, True, True]
         assert schedule.phase(k * 0.1) == pytest.approx(float(_expected(k, Fraction(3, 10), (0,))[1]), abs=1e-9)
 
 

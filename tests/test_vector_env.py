@@ -257,3 +257,20 @@ def test_step_metrics_match_a_hand_computation_from_the_true_positions():
             events_seen += int(events.sum())
         positions = now
     assert events_seen > 0
+
+
+def test_actions_are_clipped_scaled_for_inactive_nodes_and_mapped_to_the_si_limits():
+    # env contract: a0 * 0.2 m/s forward, a1 * 3.6 rad/s counter-clockwise, values outside [-1, 1]
+    # clipped, inactive robots' commands times inactive_command_scale (0.25)
+    venv = swarm_env.vector_env("four_nodes_10", n_envs=2, noise=False)
+    venv.reset(seed=0)
+    actions = np.tile([[1.5, -2.0], [-0.4, 0.3], [-3.0, 0.9]], (2, 4, 1))[:, :10]
+    active = venv.active_nodes[np.arange(2)[:, None], venv.node_of_robot].reshape(-1)
+    venv.step(actions)
+    scale = np.where(active, 1.0, 0.25)[:, None]
+    expected = np.clip(actions.reshape(-1, 2), -1.0, 1.0) * scale
+    commands = venv.commands
+    np.testing.assert_array_equal(commands.normalised, expected)
+    np.testing.assert_allclose(commands.speed_mps, expected[:, 0] * 0.2, rtol=1e-12)
+    np.testing.assert_allclose(commands.turn_rate_radps, expected[:, 1] * 3.6, rtol=1e-12)
+    assert active.any() and not active.all()

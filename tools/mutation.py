@@ -11,8 +11,9 @@ mutmut (configured in ``pyproject.toml``, ``[tool.mutmut]``) copies the sources 
 mutant, only those tests (``-x``), two mutants at a time (``--max-children``).  Results are
 kept in ``mutants/`` between runs, so a group that was run stays in the report and is re-run
 only where its code or tests changed.  With ``--time-limit`` no new batch of mutants
-(``--batch``, default 80, of those not checked yet) starts after that many seconds; the
-mutants not reached stay "not checked" for the next run.
+(``--batch``, default 80, of those not checked yet, in a fixed pseudo-random order so that a
+bounded run samples every function alike) starts after that many seconds; the mutants not
+reached stay "not checked" for the next run.
 
 The kill rate of a group is ``killed / (mutants - equivalent)``; equivalent survivors are
 listed in ``tools/mutation_equivalent.txt`` (``mutant name  reason``), one line each.  Mutant
@@ -23,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import fnmatch
+import hashlib
 import subprocess
 import time
 import sys
@@ -68,7 +70,8 @@ def run_group(name: str, max_children: int, time_limit_s: float | None, batch: i
         known = {k: v for k, v in statuses().items() if any(fnmatch.fnmatch(k, p) for p in GROUPS[name])}
         # mutmut keeps the results of checked mutants whose code and tests did not change; a
         # pattern without any results yet (never run, or its module changed) is run as a whole
-        todo = sorted(k for k, v in known.items() if v == "not checked")[:batch]
+        # a fixed pseudo-random order, so that a time-bounded run samples every function alike
+        todo = sorted((k for k, v in known.items() if v == "not checked"), key=_shuffled)[:batch]
         unseen = [p for p in GROUPS[name] if p not in tried and not any(fnmatch.fnmatch(k, p) for k in known)]
         tried.update(unseen)
         names = todo + unseen
@@ -81,6 +84,10 @@ def run_group(name: str, max_children: int, time_limit_s: float | None, batch: i
         subprocess.run(command, cwd=ROOT, stdout=subprocess.DEVNULL, check=False)
     else:
         print(f"   time limit reached after {runs} runs", flush=True)
+
+
+def _shuffled(name: str) -> str:
+    return hashlib.sha1(name.encode()).hexdigest()
 
 
 def statuses() -> dict[str, str]:
@@ -112,7 +119,7 @@ def report(groups: list[str]) -> int:
     for name in groups:
         members = {k: v for k, v in found.items() if any(fnmatch.fnmatch(k, p) for p in GROUPS[name])}
         counts = Counter("killed" if v in KILLED else v for v in members.values())
-        same = [k for k, v in members.items() if k in equivalent and v not in KILLED]
+        same = [k for k, v in members.items() if k in equivalent and v not in KILLED and v != "not checked"]
         alive = [k for k, v in members.items() if v not in KILLED and k not in equivalent and v != "not checked"]
         unchecked = counts.get("not checked", 0)
         checked = len(members) - len(same) - unchecked

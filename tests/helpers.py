@@ -46,8 +46,9 @@ def observation_rows(
     neighbours: Sequence[Sequence[tuple[float, float, bool]]] = (),
     *,
     beacon_body_m: Sequence[tuple[float, float] | None] | None = None,
+    headings_rad: Sequence[float] | None = None,
 ) -> np.ndarray:
-    """(N, size) float32 observations of N robots heading east (heading 0).
+    """(N, size) float32 observations of N robots heading east (heading 0), or ``headings_rad``.
 
     ``slots_body_m[i]`` is robot i's slot vector in its body frame (None: beacon not sensed);
     ``beacon_body_m[i]`` its beacon vector (default: the slot vector, a slot on the beacon);
@@ -58,7 +59,8 @@ def observation_rows(
     s = layout.slices
     beacons = beacon_body_m if beacon_body_m is not None else slots_body_m
     for i in range(n):
-        obs[i, s["heading_cos"]] = 1.0
+        heading = 0.0 if headings_rad is None else headings_rad[i]
+        obs[i, s["heading_cos"]], obs[i, s["heading_sin"]] = math.cos(heading), math.sin(heading)
         if slots_body_m[i] is not None:
             bx, by = beacons[i]
             rng = math.hypot(bx, by)
@@ -75,3 +77,12 @@ def observation_rows(
             obs[i, s["nbr_valid"].start + k] = 1.0
             obs[i, s["nbr_same_node"].start + k] = float(same)
     return obs
+
+
+def pursuit_actions(positions_m: np.ndarray, headings_rad: np.ndarray) -> np.ndarray:
+    """Actions (..., 2, 2) of two robots (positions (..., 2, 2), headings (..., 2)) driving at full
+    speed, each steering at the other (a proportional pursuit law): a head-on collision."""
+    to_other = positions_m[..., ::-1, :] - positions_m
+    bearing = np.arctan2(to_other[..., 1], to_other[..., 0]) - headings_rad
+    turn = np.clip(2 * np.angle(np.exp(1j * bearing)), -1, 1)
+    return np.stack([np.ones_like(turn), turn], axis=-1)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from helpers import line_config
+from helpers import line_config, pursuit_actions
 
 import swarm_env
 
@@ -54,11 +54,8 @@ def test_head_on_robots_register_a_contact_and_stop(dynamics):
     diameter = env.config.robot.diameter_m
     contacts, gaps, moves = [], [], []
     while env.agents:
-        before, heading = env.positions_m, env.headings_rad
-        to_other = before[::-1] - before
-        bearing = np.arctan2(to_other[:, 1], to_other[:, 0]) - heading
-        turn = np.clip(2 * np.angle(np.exp(1j * bearing)), -1, 1)
-        _, _, _, _, infos = env.step({a: np.array([1.0, t]) for a, t in zip(env.agents, turn)})
+        before = env.positions_m
+        _, _, _, _, infos = env.step(dict(zip(env.agents, pursuit_actions(before, env.headings_rad))))
         contacts.append(infos["robot_0"]["team_collisions"])
         gaps.append(float(np.linalg.norm(env.positions_m[0] - env.positions_m[1])))
         moves.append(float(np.linalg.norm(env.positions_m - before, axis=1).max()))

@@ -6,6 +6,7 @@ import pickle
 
 import numpy as np
 import pytest
+from helpers import line_config, pursuit_actions
 
 import swarm_env
 from swarm_env.config import Obstacle
@@ -257,6 +258,43 @@ def test_step_metrics_match_a_hand_computation_from_the_true_positions():
             events_seen += int(events.sum())
         positions = now
     assert events_seen > 0
+
+
+def test_a_head_on_contact_counts_once_for_each_robot_and_once_for_its_copy_only():
+    # copy 0's two robots drive at each other; copy 1's hold still: one contact begun in copy 0
+    # (each robot's contacts 1 on that step, the team's collisions 1), none in copy 1
+    venv = SwarmVectorEnv(line_config(activation="simultaneous", max_cycles=60), n_envs=2)
+    venv.reset(seed=[1, 1])
+    contacts, team = [], []
+    for _ in range(60):
+        actions = np.zeros((2, 2, 2))
+        actions[0] = pursuit_actions(venv.positions_m[0], venv.headings_rad[0])
+        info = venv.step(actions).info
+        contacts.append(info["contacts"].tolist())
+        team.append(info["team_collisions"].tolist())
+    hits = [t for t, c in enumerate(contacts) if c != [[0, 0], [0, 0]]]
+    assert len(hits) == 1 and 5 < hits[0] < 50, hits
+    assert contacts[hits[0]] == [[1, 1], [0, 0]] and team[hits[0]] == [1, 0]
+    assert np.sum(team) == 1
+
+
+def test_success_terminates_once_the_deviation_is_strictly_below_the_tolerance():
+    # env contract: terminates once the mean slot distance is *below* convergence_tol_m; held
+    # still for a step, the deviation is the one after reset, so a tolerance equal to it must not
+    # end the episode and the next float above it must (with the success bonus, for every robot)
+    def first_step(tol_m: float):
+        venv = SwarmVectorEnv(line_config(1, 3, terminate_on_success=True, convergence_tol_m=tol_m,
+                                          success_bonus=4.0), n_envs=1)
+        venv.reset(seed=3)
+        return venv.step(np.zeros((1, 3, 2)))
+
+    deviation = float(first_step(1.0).info["team_deviation_m"][0])
+    assert 0.05 < deviation < 1.0
+    at = first_step(deviation)
+    assert at.info["team_deviation_m"][0] == deviation and not at.terminated[0]
+    assert at.info["reward_success"].tolist() == [[0.0, 0.0, 0.0]]
+    above = first_step(float(np.nextafter(deviation, np.inf)))
+    assert above.terminated.tolist() == [True] and above.info["reward_success"].tolist() == [[4.0, 4.0, 4.0]]
 
 
 def test_actions_are_clipped_scaled_for_inactive_nodes_and_mapped_to_the_si_limits():

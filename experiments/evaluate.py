@@ -7,6 +7,7 @@ Usage::
                [--activation alternating|simultaneous] [--set FIELD=VALUE ...] [--workers 2] \\
                [--plots DIR] [--gif out.gif]
     swarm-eval paper --json paper.json [--episodes 20] [--workers 2]   # the paper's claims
+    swarm-eval mechanisms --json mechanisms.json [--workers 2]           # when taking turns pays
 
 Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is the spec as typed)
 -------------------------------------------------------------------------------------------------
@@ -188,6 +189,9 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
         "collisions": stat([x.collisions for x in s]),
         "min_separation_m": {**stat(separations), "min": finite_or_none(min(separations))},
         "inter_node_stability_m": stat([x.inter_node_stability_m for x in s]),
+        "energy_j": stat([x.energy_j for x in s]),
+        "packet_delivery_ratio": stat([x.packet_delivery_ratio for x in s]),
+        "age_of_information_s": stat([x.age_of_information_s for x in s]),
     }
 
 
@@ -209,6 +213,9 @@ _ROWS: tuple[tuple[str, str, str | None, str], ...] = (
     ("collisions", "mean", "ci95", "collisions (contacts)"),
     ("min_separation_m", "mean", "ci95", "min separation (m)"),
     ("inter_node_stability_m", "mean", "ci95", "inter-node stability (m)"),
+    ("energy_j", "mean", "ci95", "energy, team (J)"),
+    ("packet_delivery_ratio", "mean", "ci95", "packet delivery ratio"),
+    ("age_of_information_s", "mean", "ci95", "age of information (s)"),
 )
 
 
@@ -270,7 +277,7 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog=PROG,
         description="Evaluate swarm controllers over paired seeds (mean and 95 % CI per policy). "
-        "Run 'swarm-eval paper -h' for the paper's experiments.",
+        "Run 'swarm-eval paper -h' for the paper's experiments, 'swarm-eval mechanisms -h' for when taking turns pays.",
         epilog="Policy specs: NAME, PREFIX:PATH, or either followed by @FIELD=VALUE[,FIELD=VALUE...] "
         "for per-policy config overrides, e.g. potential-field@activation=simultaneous.",
     )
@@ -304,6 +311,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .paper import main as paper_main
 
         return paper_main(argv[1:])
+    if argv and argv[0] == "mechanisms":
+        from .mechanisms import main as mechanisms_main
+
+        return mechanisms_main(argv[1:])
     parser = _parser()
     args = parser.parse_args(argv)
 

@@ -21,7 +21,7 @@ from swarm_env.rewards import reward_terms, total_reward
 
 WEIGHTS = RewardConfig(
     formation_weight=10.0, deviation_weight=2.0, distance_weight=0.5, near_miss_weight=3.0,
-    collision_weight=7.0, team_mix=0.0, shaping_gamma=0.9, success_bonus=4.0,
+    collision_weight=7.0, team_mix=0.0, shaping_gamma=0.9, success_bonus=4.0, energy_weight=0.25,
 )
 
 
@@ -35,12 +35,13 @@ def _terms(dt_s: float = 0.1, config: RewardConfig = WEIGHTS) -> dict[str, np.nd
         contacts=np.array([0, 1, 3]),
         success=np.array([False, True, True]),
         dt_s=dt_s,
+        energy_j=np.array([0.4, 0.0, 1.2]),
     )
 
 
 def test_each_term_has_the_documented_sign_unit_and_dt_scaling():
     terms = _terms()
-    assert list(terms) == ["formation", "deviation", "distance", "near_miss", "collision", "success"]
+    assert list(terms) == ["formation", "deviation", "distance", "energy", "near_miss", "collision", "success"]
     # formation: w (gamma Phi(s') - Phi(s)), Phi = -d: approaching pays, receding costs
     np.testing.assert_allclose(terms["formation"], 10.0 * (np.array([0.5, 0.2, 0.3]) - 0.9 * np.array([0.4, 0.25, 0.3])),
                                rtol=0, atol=1e-12)
@@ -50,6 +51,7 @@ def test_each_term_has_the_documented_sign_unit_and_dt_scaling():
     np.testing.assert_allclose(_terms(dt_s=0.25)["deviation"], 2.5 * terms["deviation"], rtol=1e-12)
     np.testing.assert_array_equal(_terms(dt_s=0.25)["formation"], terms["formation"])  # shaping has no dt
     np.testing.assert_allclose(terms["distance"], [-0.01, 0.0, -0.005], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(terms["energy"], [-0.1, 0.0, -0.3], rtol=0, atol=1e-12)  # per joule, no dt
     np.testing.assert_array_equal(terms["near_miss"], [-3.0, 0.0, -6.0])
     np.testing.assert_array_equal(terms["collision"], [0.0, -7.0, -21.0])
     np.testing.assert_array_equal(terms["success"], [0.0, 4.0, 4.0])

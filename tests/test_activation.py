@@ -17,7 +17,7 @@ import pytest
 from helpers import line_config
 
 import swarm_env
-from swarm_env.activation import AlternatingSchedule, SimultaneousSchedule
+from swarm_env.activation import AdaptiveSchedule, AlternatingSchedule, SimultaneousSchedule, make_schedule
 
 DT = Fraction(1, 10)
 
@@ -100,3 +100,52 @@ def test_vector_copies_out_of_step_follow_their_own_clocks():
             assert layout.get(obs, "node_active").tolist() == (nodes[k] == node).astype(float).tolist(), (t, k)
             np.testing.assert_allclose(layout.get(obs, "activation_phase"), float(phase), atol=1e-6)
         venv.step(np.ones((3, cfg.n_robots, 2)))
+
+
+@pytest.mark.parametrize("order", [(), (2, 0, 1)])
+def test_adaptive_turns_start_with_the_first_node_of_the_activation_order(order):
+    # AdaptiveSchedule contract: "An episode starts with the first node of activation_order"
+    # (node 0 without one), in the schedule and in the engine's first observation
+    first = order[0] if order else 0
+    cfg = line_config(3, 2, activation="adaptive", activation_order=order, max_cycles=5)
+    schedule = AdaptiveSchedule(cfg.activation, n_nodes=3, n_copies=2)
+    assert schedule.current.tolist() == [first, first]
+    venv = swarm_env.SwarmVectorEnv(cfg, n_envs=2)
+    venv.reset(seed=0)
+    assert venv.active_nodes.tolist() == [[n == first for n in range(3)]] * 2
+    rows = venv.observations.reshape(-1, venv.obs_layout.size)
+    assert venv.obs_layout.get(rows, "node_active").tolist() == (venv.node_of_robot.reshape(-1) == first).astype(float).tolist()
+
+
+def test_make_schedule_refuses_the_adaptive_mode_and_names_the_class_to_build():
+    with pytest.raises(ValueError, match="AdaptiveSchedule"):
+        make_schedule(line_config(3, 2, activation="adaptive").activation, 3)
+
+
+def test_adaptive_copies_reset_on_their_own_restart_their_turn_and_phase():
+    # turns of at most 0.5 s (far from their slots, no early hand-over): node 1
+    # (activation_order[0]) first, phase = elapsed / adaptive_max_dwell_s; at 0.5 s the turn
+    # passes on.  A partial reset starts that copy's first turn again at its time 0.
+    cfg = line_config(3, 2, activation="adaptive", activation_order=(1, 0, 2), adaptive_min_dwell_s=0.3,
+                      adaptive_max_dwell_s=0.5, max_cycles=50)
+    venv = swarm_env.SwarmVectorEnv(cfg, n_envs=3)
+    venv.reset(seed=0)
+    layout = venv.obs_layout
+
+    def phase(k: int) -> float:
+        values = layout.get(venv.observations[k], "activation_phase")
+        assert np.all(values == values[0])
+        return float(values[0])
+
+    for _ in range(3):
+        venv.step(np.zeros((3, cfg.n_robots, 2)))
+    assert venv.active_nodes.tolist() == [[False, True, False]] * 3
+    assert [phase(k) for k in range(3)] == pytest.approx([0.6] * 3, abs=1e-6)
+    for _ in range(3):
+        venv.step(np.zeros((3, cfg.n_robots, 2)))  # t = 0.6 s: every copy handed over at 0.5 s
+    assert not venv.active_nodes[:, 1].any()
+    venv.reset(copies=[2])
+    assert venv.active_nodes[2].tolist() == [False, True, False] and phase(2) == 0.0
+    venv.step(np.zeros((3, cfg.n_robots, 2)))
+    # copy 2 is 0.1 s into its new first turn, copies 0 and 1 0.2 s into their second
+    assert [phase(k) for k in range(3)] == pytest.approx([0.4, 0.4, 0.2], abs=1e-6)

@@ -66,6 +66,16 @@ def test_shaping_is_zero_for_a_robot_that_holds_its_slot_only_without_discount()
     assert reward_terms(WEIGHTS, **held)["formation"][0] == pytest.approx(10.0 * 0.1 * 0.3, abs=1e-12)
 
 
+def test_without_an_energy_input_the_energy_term_is_zero():
+    # a caller that models no energy (energy_j omitted) is charged nothing, whatever the weight
+    held = dict(slot_distance_before_m=np.array([0.3, 0.1]), slot_distance_m=np.array([0.3, 0.1]),
+                path_increment_m=np.zeros(2), near_miss_events=np.zeros(2), contacts=np.zeros(2),
+                success=np.zeros(2, bool), dt_s=0.1)
+    terms = reward_terms(WEIGHTS, **held)
+    assert np.all(terms["energy"] == 0.0)
+    np.testing.assert_array_equal(total_reward(WEIGHTS, terms, team_size=2), terms["formation"] + terms["deviation"])
+
+
 @pytest.mark.parametrize("mix", [0.0, 0.25, 1.0])
 def test_team_mix_interpolates_exactly_between_own_and_team_mean(mix):
     terms = {"a": np.array([1.0, 3.0, -2.0, 6.0]), "b": np.array([0.5, 0.5, 0.0, 0.0])}

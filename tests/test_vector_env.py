@@ -9,6 +9,7 @@ import pytest
 from helpers import line_config, pursuit_actions
 
 import swarm_env
+from swarm_env.actuation import hold_backing_off
 from swarm_env.config import Obstacle
 from swarm_env.vector import SwarmVectorEnv, copy_seeds
 
@@ -295,6 +296,31 @@ def test_success_terminates_once_the_deviation_is_strictly_below_the_tolerance()
     assert at.info["reward_success"].tolist() == [[0.0, 0.0, 0.0]]
     above = first_step(float(np.nextafter(deviation, np.inf)))
     assert above.terminated.tolist() == [True] and above.info["reward_success"].tolist() == [[4.0, 4.0, 4.0]]
+
+
+def test_hold_mode_backs_an_inactive_robot_away_from_a_close_robot_in_front():
+    # two one-robot nodes, node 0 active throughout (long interval), node 1 held (hold mode);
+    # robot 0 drives at robot 1: once robot 1 senses it within hold_clearance_m in front, the
+    # engine's next command for robot 1 is reverse at inactive_command_scale, otherwise 0
+    cfg = line_config(2, 1, inactive_mode="hold", inactive_command_scale=0.3, switch_interval_s=100.0,
+                      max_cycles=60)
+    venv = SwarmVectorEnv(cfg, n_envs=4)
+    venv.reset(seed=[1, 2, 3, 4])
+    clearance = cfg.activation.hold_clearance_m
+    backed = 0
+    for _ in range(60):
+        readings = venv.readings
+        flag = hold_backing_off(readings.nbr_range_m, readings.nbr_bearing_rad, readings.nbr_valid, clearance)
+        flag = flag.reshape(4, 2)[:, 1]
+        actions = pursuit_actions(venv.positions_m, venv.headings_rad)
+        actions[:, 1] = 1.0  # robot 1's own action (ignored while held)
+        venv.step(actions)
+        commands = venv.commands.normalised.reshape(4, 2, 2)[:, 1]
+        np.testing.assert_array_equal(commands, np.where(flag[:, None], [[-0.3, 0.0]], [[0.0, 0.0]]))
+        backed += int(flag.sum())
+        if venv.ended.any():
+            break
+    assert backed > 0
 
 
 def test_actions_are_clipped_scaled_for_inactive_nodes_and_mapped_to_the_si_limits():

@@ -62,9 +62,11 @@ STATUS_FILE = "status.yml"
 RUN_FILES = (
     "config.yml", "args.yml", "command.txt", "hyperparams.yml", POLICY_FILE, "mix.yml", "evaluations.yml",
     "timing.yml", "bc.yml", STATUS_FILE, "model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl",
-    "tb",
+    "tb", "policy.pt", "benchmarl", "checkpoint",
 )
-"""Everything a run writes into its folder (``--overwrite`` removes these and nothing else)."""
+"""Everything a run of any backend writes into its folder (``--overwrite`` removes these and
+nothing else): SB3's models and statistics; BenchMARL's ``policy.pt`` and ``benchmarl/``;
+RLlib's ``checkpoint/``."""
 MODEL_FILES = ("model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl")
 
 
@@ -130,11 +132,16 @@ def write_yaml(path: Path, data: Any) -> None:
 
 
 def sha256_of(path: Path) -> str:
-    """The sha256 of a file's bytes, hex."""
+    """The sha256 of a file's bytes, hex; of a folder (an RLlib checkpoint), of every file's
+    relative path and bytes in sorted order."""
     digest = hashlib.sha256()
-    with open(path, "rb") as handle:
-        for block in iter(lambda: handle.read(1 << 20), b""):
-            digest.update(block)
+    files = sorted(p for p in Path(path).rglob("*") if p.is_file()) if Path(path).is_dir() else [Path(path)]
+    for file in files:
+        if file != Path(path):
+            digest.update(file.relative_to(path).as_posix().encode() + b"\0")
+        with open(file, "rb") as handle:
+            for block in iter(lambda: handle.read(1 << 20), b""):
+                digest.update(block)
     return digest.hexdigest()
 
 
@@ -237,6 +244,12 @@ class RunFolder:
             self.status["files"][name] = sha256_of(self.path / name)
         self.write_status()
 
+    def record_saved(self, name: str) -> None:
+        """Record the sha256 of ``name`` (a model file or folder the backend saved atomically
+        itself: BenchMARL's ``policy.pt``, RLlib's ``checkpoint/``) in ``status.yml``."""
+        self.status["files"][name] = sha256_of(self.path / name)
+        self.write_status()
+
     def set_state(self, state: str, timesteps: int) -> None:
         """Record the run's state (``training``, ``interrupted``, ``complete``) and step count."""
         self.status.update(state=state, timesteps=int(timesteps))
@@ -260,7 +273,7 @@ def check_model_belongs(model_path: Path, status: dict[str, Any] | None = None) 
             f"{model_path}: the run recorded in {folder / STATUS_FILE} (state {status.get('state')!r}) did not save "
             "this file: it is left over from an earlier run in the same folder, or the run is still going"
         )
-    if not model_path.is_file():
+    if not model_path.exists():
         raise RunFolderError(f"{model_path}: missing, though {folder / STATUS_FILE} records it")
     if sha256_of(model_path) != recorded:
         raise RunFolderError(

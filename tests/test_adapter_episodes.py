@@ -45,7 +45,7 @@ def _run_alongside_the_engine(workers: int, check_terminal: bool, check_returns:
     engine = swarm_env.SwarmVectorEnv(cfg, n_envs=N_COPIES)
     try:
         obs = monitor.reset()
-        first = engine.reset(seed=copy_seeds(3, N_COPIES)).astype(np.float32).reshape(obs.shape)
+        first = engine.reset(seed=copy_seeds(3, N_COPIES))[0].astype(np.float32).reshape(obs.shape)
         assert obs.tobytes() == first.tobytes()
         positions = engine.positions_m
         returns = np.zeros(monitor.num_envs)
@@ -78,7 +78,7 @@ def _run_alongside_the_engine(workers: int, check_terminal: bool, check_returns:
                 np.testing.assert_allclose([team["distance_travelled_m"] for team in teams], travelled, rtol=1e-9)
             returns[:] = 0.0
             travelled[:] = 0.0
-            first = engine.reset(copies=list(range(N_COPIES))).astype(np.float32).reshape(obs.shape)
+            first = engine.reset(copies=list(range(N_COPIES)))[0].astype(np.float32).reshape(obs.shape)
             assert obs.tobytes() == first.tobytes()  # the returned observation is the next episode's first
             positions = engine.positions_m
         return ends

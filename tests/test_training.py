@@ -327,7 +327,7 @@ def test_time_limit_sets_truncation_and_terminal_observation():
     assert all(info["TimeLimit.truncated"] is True for info in infos)
     terminal = np.stack([info["terminal_observation"] for info in infos])
     assert terminal.tobytes() == last.tobytes()  # the observation of the fifth step itself
-    assert obs.tobytes() == engine.reset(copies=[0, 1]).reshape(8, -1).astype(np.float32).tobytes()  # the next episode's first
+    assert obs.tobytes() == engine.reset(copies=[0, 1])[0].reshape(8, -1).astype(np.float32).tobytes()  # the next episode's first
     teams = [info["team"] for info in infos if "team" in info]
     assert len(teams) == 2 and all(t["length"] == 5 and t["deviation_m"] > 0 for t in teams)
 

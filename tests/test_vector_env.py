@@ -6,8 +6,10 @@ import pickle
 
 import numpy as np
 import pytest
+from helpers import line_config, pursuit_actions
 
 import swarm_env
+from swarm_env.actuation import hold_backing_off
 from swarm_env.config import Obstacle
 from swarm_env.vector import SwarmVectorEnv, copy_seeds
 
@@ -214,3 +216,126 @@ def test_resetting_no_copy_changes_nothing():
 def test_the_first_reset_must_start_every_copy():
     with pytest.raises(ValueError, match="first reset must start all 3 copies"):
         swarm_env.vector_env(n_envs=3).reset(copies=[0])
+
+
+# -- the shared formulas against closed forms (the side-by-side test above runs them on both sides)
+
+
+def test_step_metrics_match_a_hand_computation_from_the_true_positions():
+    # Slot distances, deviation, minimum separation, path increments and near-miss events (below
+    # 0.15 m once per entry, re-armed above 0.17 m), per copy, from positions alone.
+    cfg = swarm_env.make_config("dense_20", noise=False, max_cycles=40)
+    venv = SwarmVectorEnv(cfg, n_envs=2)
+    venv.reset(seed=[1, 2])
+    n = cfg.n_robots
+    pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+    armed = [dict.fromkeys(pairs, True) for _ in range(2)]
+    positions = venv.positions_m
+    rng = np.random.default_rng(5)
+    events_seen = 0
+    for t in range(30):
+        if t == 12:
+            venv.reset(copies=[1])
+            armed[1] = dict.fromkeys(pairs, True)
+            positions = venv.positions_m
+        out = venv.step(rng.uniform(-1, 1, (2, n, 2)))
+        now, slots = venv.positions_m, venv.slots_m
+        for k in range(2):
+            d = [float(np.hypot(*(now[k, i] - slots[k, i]))) for i in range(n)]
+            assert out.info["slot_distance_m"][k].tolist() == pytest.approx(d, abs=1e-12)
+            assert out.info["team_deviation_m"][k] == pytest.approx(sum(d) / n, abs=1e-12)
+            step_m = [float(np.hypot(*(now[k, i] - positions[k, i]))) for i in range(n)]
+            assert out.info["reward_distance"][k].tolist() == pytest.approx([-0.5 * s for s in step_m], abs=1e-12)
+            gap = {p: float(np.hypot(*(now[k, p[0]] - now[k, p[1]]))) for p in pairs}
+            assert out.info["team_min_separation_m"][k] == pytest.approx(min(gap.values()), abs=1e-12)
+            events = np.zeros(n, dtype=int)
+            for p, g in gap.items():
+                if armed[k][p] and g < 0.15:
+                    armed[k][p] = False
+                    events[list(p)] += 1
+                elif g > 0.17:
+                    armed[k][p] = True
+            assert out.info["near_miss_events"][k].tolist() == events.tolist(), (t, k)
+            assert out.info["team_near_miss_events"][k] == events.sum() // 2
+            events_seen += int(events.sum())
+        positions = now
+    assert events_seen > 0
+
+
+def test_a_head_on_contact_counts_once_for_each_robot_and_once_for_its_copy_only():
+    # copy 0's two robots drive at each other; copy 1's hold still: one contact begun in copy 0
+    # (each robot's contacts 1 on that step, the team's collisions 1), none in copy 1
+    venv = SwarmVectorEnv(line_config(activation="simultaneous", max_cycles=60), n_envs=2)
+    venv.reset(seed=[1, 1])
+    contacts, team = [], []
+    for _ in range(60):
+        actions = np.zeros((2, 2, 2))
+        actions[0] = pursuit_actions(venv.positions_m[0], venv.headings_rad[0])
+        info = venv.step(actions).info
+        contacts.append(info["contacts"].tolist())
+        team.append(info["team_collisions"].tolist())
+    hits = [t for t, c in enumerate(contacts) if c != [[0, 0], [0, 0]]]
+    assert len(hits) == 1 and 5 < hits[0] < 50, hits
+    assert contacts[hits[0]] == [[1, 1], [0, 0]] and team[hits[0]] == [1, 0]
+    assert np.sum(team) == 1
+
+
+def test_success_terminates_once_the_deviation_is_strictly_below_the_tolerance():
+    # env contract: terminates once the mean slot distance is *below* convergence_tol_m; held
+    # still for a step, the deviation is the one after reset, so a tolerance equal to it must not
+    # end the episode and the next float above it must (with the success bonus, for every robot)
+    def first_step(tol_m: float):
+        venv = SwarmVectorEnv(line_config(1, 3, terminate_on_success=True, convergence_tol_m=tol_m,
+                                          success_bonus=4.0), n_envs=1)
+        venv.reset(seed=3)
+        return venv.step(np.zeros((1, 3, 2)))
+
+    deviation = float(first_step(1.0).info["team_deviation_m"][0])
+    assert 0.05 < deviation < 1.0
+    at = first_step(deviation)
+    assert at.info["team_deviation_m"][0] == deviation and not at.terminated[0]
+    assert at.info["reward_success"].tolist() == [[0.0, 0.0, 0.0]]
+    above = first_step(float(np.nextafter(deviation, np.inf)))
+    assert above.terminated.tolist() == [True] and above.info["reward_success"].tolist() == [[4.0, 4.0, 4.0]]
+
+
+def test_hold_mode_backs_an_inactive_robot_away_from_a_close_robot_in_front():
+    # two one-robot nodes, node 0 active throughout (long interval), node 1 held (hold mode);
+    # robot 0 drives at robot 1: once robot 1 senses it within hold_clearance_m in front, the
+    # engine's next command for robot 1 is reverse at inactive_command_scale, otherwise 0
+    cfg = line_config(2, 1, inactive_mode="hold", inactive_command_scale=0.3, switch_interval_s=100.0,
+                      max_cycles=60)
+    venv = SwarmVectorEnv(cfg, n_envs=4)
+    venv.reset(seed=[1, 2, 3, 4])
+    clearance = cfg.activation.hold_clearance_m
+    backed = 0
+    for _ in range(60):
+        readings = venv.readings
+        flag = hold_backing_off(readings.nbr_range_m, readings.nbr_bearing_rad, readings.nbr_valid, clearance)
+        flag = flag.reshape(4, 2)[:, 1]
+        actions = pursuit_actions(venv.positions_m, venv.headings_rad)
+        actions[:, 1] = 1.0  # robot 1's own action (ignored while held)
+        venv.step(actions)
+        commands = venv.commands.normalised.reshape(4, 2, 2)[:, 1]
+        np.testing.assert_array_equal(commands, np.where(flag[:, None], [[-0.3, 0.0]], [[0.0, 0.0]]))
+        backed += int(flag.sum())
+        if venv.ended.any():
+            break
+    assert backed > 0
+
+
+def test_actions_are_clipped_scaled_for_inactive_nodes_and_mapped_to_the_si_limits():
+    # env contract: a0 * 0.2 m/s forward, a1 * 3.6 rad/s counter-clockwise, values outside [-1, 1]
+    # clipped, inactive robots' commands times inactive_command_scale (0.25)
+    venv = swarm_env.vector_env("four_nodes_10", n_envs=2, noise=False)
+    venv.reset(seed=0)
+    actions = np.tile([[1.5, -2.0], [-0.4, 0.3], [-3.0, 0.9]], (2, 4, 1))[:, :10]
+    active = venv.active_nodes[np.arange(2)[:, None], venv.node_of_robot].reshape(-1)
+    venv.step(actions)
+    scale = np.where(active, 1.0, 0.25)[:, None]
+    expected = np.clip(actions.reshape(-1, 2), -1.0, 1.0) * scale
+    commands = venv.commands
+    np.testing.assert_array_equal(commands.normalised, expected)
+    np.testing.assert_allclose(commands.speed_mps, expected[:, 0] * 0.2, rtol=1e-12)
+    np.testing.assert_allclose(commands.turn_rate_radps, expected[:, 1] * 3.6, rtol=1e-12)
+    assert active.any() and not active.all()

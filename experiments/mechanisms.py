@@ -421,7 +421,8 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--workers", type=int, default=1, help="worker processes")
     parser.add_argument("--only", action="append", default=[], metavar="SCENARIO:HORIZON_S",
                         help="run only these scenarios of the grid (repeatable; e.g. four_nodes_10:60)")
-    parser.add_argument("--cache", type=Path, help="keep each cell's numbers here as it finishes; a rerun resumes from them")
+    parser.add_argument("--cache", type=Path, help="keep each cell's numbers here as it finishes; a rerun resumes from them (keyed by config, policy "
+                             "and seeds, not by the code: clear it after changing the engine)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 

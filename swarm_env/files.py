@@ -18,7 +18,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-__all__ = ["AtomicGroup", "atomic_directory", "atomic_path", "atomic_write_bytes", "atomic_write_text"]
+__all__ = ["AtomicGroup", "atomic_directory", "atomic_path", "atomic_write_bytes", "atomic_write_text", "interrupts_held"]
 
 
 @contextlib.contextmanager
@@ -55,7 +55,7 @@ def atomic_directory(path: str | os.PathLike) -> Iterator[Path]:
     os.chmod(temporary, 0o777 & ~_umask())  # mkdtemp makes it private; a saved folder is not
     try:
         yield temporary
-        with _interrupts_held():
+        with interrupts_held():
             old = None
             if target.exists():
                 old = target.with_name(f"{temporary.name}.old")
@@ -114,14 +114,14 @@ class AtomicGroup:
             for temporary, _ in self._staged:
                 temporary.unlink(missing_ok=True)
             return
-        with _interrupts_held():
+        with interrupts_held():
             for temporary, target in self._staged:
                 os.replace(temporary, target)
 
 
 @contextlib.contextmanager
-def _interrupts_held() -> Iterator[None]:
-    """Hold Ctrl-C back (main thread only) for a few renames."""
+def interrupts_held() -> Iterator[None]:
+    """Hold Ctrl-C back (main thread only) while a few files are written or renamed."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return

@@ -91,13 +91,10 @@ environment, ``reference_fraction`` the controller's, ``env_and_reference_fracti
 from __future__ import annotations
 
 import argparse
-import contextlib
 import shlex
-import signal
 import sys
-import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -106,6 +103,7 @@ import numpy as np
 import swarm_env
 from swarm_env import SCENARIOS, SwarmConfig
 from swarm_env.config import parse_assignment
+from swarm_env.files import interrupts_held
 
 from . import run_folder
 from .backends import ALGOS, BACKENDS, run_backend
@@ -354,7 +352,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     except KeyboardInterrupt:
         interrupted = True
     learn_wall = time.perf_counter() - t_learn
-    with _no_interrupts():  # a second Ctrl-C must not leave half a checkpoint
+    with interrupts_held():  # a second Ctrl-C must not leave half a checkpoint
         after = venv.timing()
         folder.save_model(model, vecnorm)
         env.close()
@@ -400,17 +398,6 @@ def _stop(message: str, status: int = 2) -> NoReturn:
     raise SystemExit(status)
 
 
-@contextlib.contextmanager
-def _no_interrupts() -> Iterator[None]:
-    """Hold Ctrl-C back (in the main thread) while a checkpoint is written."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
 
 
 def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:

@@ -445,8 +445,12 @@ class SwarmVectorEnv(VectorEnv):
                          deviation, min_separation, step_energy, delivery, age)
 
     def _team_delivery(self, readings: Readings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(M,) packets heard and sent on the listed links, and their ratio (1 with none sent)."""
+        """(M,) packets heard and sent on the listed links, and their ratio (1 with none sent).
+        The ideal channel loses nothing: its ratio is 1 without counting (the ledger then reports 1)."""
         m, n = self.n_envs, self.n_robots
+        if not self._radio_on:
+            none = np.zeros(m, dtype=np.int64)
+            return none, none, np.ones(m)
         received = readings.packets_received.reshape(m, n).sum(axis=1)
         offered = readings.packets_offered.reshape(m, n).sum(axis=1)
         return received, offered, np.where(offered > 0, received / np.maximum(offered, 1), 1.0)

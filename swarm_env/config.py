@@ -66,6 +66,13 @@ class Fusion(str, enum.Enum):
     FIXED = "fixed"  #: alpha = ``fusion_alpha`` (the paper)
 
 
+class FusionGate(str, enum.Enum):
+    """Which IR readings enter the fusion (eq. 1)."""
+
+    RSSI = "rssi"  #: only those within ``fusion_gate_sigma`` of the RSSI distance (static shadowing can lock a link out)
+    HISTORY = "history"  #: also those that agree with the same link's previous IR reading
+
+
 class Shape(str, enum.Enum):
     """Slot pattern of the robots of one node around its ghost node."""
 
@@ -223,6 +230,13 @@ def _positive_int(obj: Any, *names: str) -> None:
         value = getattr(obj, name)
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:
             _fail(type(obj).__name__, name, value, "must be an integer >= 1")
+
+
+def _non_negative_int(obj: Any, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            _fail(type(obj).__name__, name, value, "must be an integer >= 0")
 
 
 def _is_real(value: Any) -> bool:
@@ -427,7 +441,9 @@ class SensorConfig:
     comm_range_m: float = 2.0
     """Radio range: beacons and robots farther than this are not sensed, m."""
     n_neighbours: int = 6
-    """Number of nearest neighbours in each observation (padded, with a validity mask)."""
+    """Number of neighbours in each observation, those with the shortest fused range (padded, with a validity mask)."""
+    n_sensed_extra: int = 3
+    """Robots sensed per step beyond ``n_neighbours`` (the nearest within radio range), whose fused ranges compete for the table, 1."""
     ir_min_range_m: float = 0.10
     """Shortest valid IR reading (surface to surface), m; closer targets fold back."""
     ir_max_range_m: float = 0.80
@@ -458,8 +474,14 @@ class SensorConfig:
     """How IR and RSSI distances combine (eq. 1): ``"inverse_variance"`` or ``"fixed"``."""
     fusion_alpha: float = 0.5
     """Weight of the RSSI distance when ``fusion="fixed"`` (alpha in eq. 1), 1."""
+    fusion_gate: FusionGate = FusionGate.HISTORY
+    """Which IR readings enter the fusion: ``"history"`` (agree with RSSI or with the link's previous IR reading) or ``"rssi"``."""
     fusion_gate_sigma: float = 3.0
-    """Reject an IR reading that disagrees with RSSI by more than this many sigmas, 1 (0 = off)."""
+    """An IR reading enters if it is within this many combined sigmas of the reference, 1 (0 = gate off)."""
+    fusion_history_s: float = 0.5
+    """Oldest previous IR reading of the same link the history gate compares with, s."""
+    fusion_history_closing_mps: float = 0.4
+    """Fastest change of a link's range between two IR readings the history gate allows beyond noise (two robots head-on at top speed), m/s."""
     bearing_noise_rad: float = math.radians(3.0)
     """Standard deviation of the relative bearing (eq. 4), rad."""
     heading_noise_rad: float = math.radians(3.0)
@@ -490,10 +512,14 @@ class SensorConfig:
             "heading_noise_rad",
             "heading_bias_rms_rad",
             "fusion_gate_sigma",
+            "fusion_history_s",
+            "fusion_history_closing_mps",
         )
         _probability(self, "ir_dropout_prob", "ir_outlier_prob", "fusion_alpha")
         _positive_int(self, "n_neighbours")
+        _non_negative_int(self, "n_sensed_extra")
         _coerce_enum(self, "fusion", Fusion)
+        _coerce_enum(self, "fusion_gate", FusionGate)
         if not isinstance(self.noise, bool):
             _fail("SensorConfig", "noise", self.noise, "must be True or False")
         if self.ir_max_range_m <= self.ir_min_range_m:

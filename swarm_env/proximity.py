@@ -25,9 +25,8 @@ class Proximity:
     """Result of the per-step spatial query on true positions."""
 
     neighbour_idx: np.ndarray
-    """(N, K) indices of the K nearest robots within radio range, nearest first; -1 = none."""
-    neighbour_dist_m: np.ndarray
-    """(N, K) true centre distances to those neighbours, m (inf where none)."""
+    """(N, K) indices of the K nearest robots within radio range, nearest first; -1 = none (the
+    candidates the sensors read; the env's snapshot replaces them by the table in sensed order)."""
     occluder_idx: np.ndarray
     """(N, C) nearest robots that may block an IR line of sight of robot i; -1 = none."""
     close_pairs: np.ndarray
@@ -93,15 +92,12 @@ def query(
     k = min(n_neighbours, k_candidates)
     in_range = cand_dist[:, :k] <= comm_range_m
     neighbour_idx = np.where(in_range, order[:, :k], -1)
-    neighbour_dist = np.where(in_range, cand_dist[:, :k], np.inf)
     if k < n_neighbours:  # fewer robots than neighbour slots: pad
         pad = n_neighbours - k
         neighbour_idx = np.pad(neighbour_idx, ((0, 0), (0, pad)), constant_values=-1)
-        neighbour_dist = np.pad(neighbour_dist, ((0, 0), (0, pad)), constant_values=np.inf)
     nearest = cand_dist[:, 0] if k_candidates > 0 else np.full(n_rows, np.inf)
     return Proximity(
         neighbour_idx=neighbour_idx,
-        neighbour_dist_m=neighbour_dist,
         occluder_idx=order if k_candidates > 0 else np.full((n_rows, 0), -1, dtype=np.intp),
         close_pairs=pairs,
         close_dist_m=pair_dist,

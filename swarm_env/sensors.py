@@ -10,8 +10,10 @@ bearings and the magnetometer.
 
 Sensor model (paper, section 2.1; defaults from the design notes, section 2)
 ----------------------------------------------------------------------------
-Every robot senses one *link* to its own beacon (ghost node) and one to each of the K robots the
-caller listed for it.  Per link:
+Every robot senses one *link* to its own beacon (ghost node) and one to each of the robots the
+caller listed for it (the env lists the ``n_neighbours + n_sensed_extra`` nearest within radio
+range, who is physically there; :func:`sensed_order` then keeps the ``n_neighbours`` with the
+shortest *fused* range, so the table's order carries no ground truth).  Per link:
 
 ===========  ======================================================================================
 RSSI         log-distance model ``RSSI = A - 10 n log10(d) + shadowing + fading``.  Shadowing is
@@ -37,8 +39,12 @@ IR           Sharp GP2Y0A21: measures the surface-to-surface gap (``d - 2r`` to 
              centre again (reading + 2r, or + r).
 Fusion       eq. (1): ``D = alpha D_RSSI + (1 - alpha) D_IR`` with inverse-variance
              ``alpha = var_IR / (var_IR + var_RSSI)``, ``var_IR = (frac gap_reading)^2``, or the
-             paper's fixed alpha.  ``alpha = 1`` wherever the IR reading is invalid, including one
-             that disagrees with RSSI by more than ``fusion_gate_sigma`` combined sigmas.
+             paper's fixed alpha.  ``alpha = 1`` wherever no IR reading entered: an invalid one,
+             or one rejected by the gate (:func:`gate_ir`).  A reading enters if it lies within
+             ``fusion_gate_sigma`` combined sigmas of the RSSI distance or (``fusion_gate =
+             "history"``, the default) of the link's previous IR reading: the static shadowing
+             biases RSSI for a whole episode, so gating against RSSI alone locks a few links'
+             correct IR out for good (measured in docs/results.md).
 Bearing      eq. (4): ``atan2(dy, dx) - true heading + N(0, bearing_noise_rad)``, in the body
              frame (the bearing sensor is mounted on the body, so it does not see magnetometer
              error).
@@ -67,6 +73,7 @@ in one call, each from its own generator: copy m reads exactly what it would alo
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from collections.abc import Sequence
@@ -75,7 +82,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .config import ArenaConfig, Fusion, ObstacleKind, SensorConfig
+from .config import ArenaConfig, Fusion, FusionGate, ObstacleKind, SensorConfig
 from .radio import RadioInputs, hear
 
 NEVER_HEARD_STEP = -(2**40)
@@ -242,6 +249,11 @@ class SensorState:
     last_update_step: np.ndarray
     """(M N, N + 2) env step at which each link was last observed, i.e. heard (int64;
     ``NEVER_HEARD_STEP`` if never)."""
+    ir_last_m: np.ndarray
+    """(M N, N + 2) each link's latest IR reading (centre distance, in band and in sight, gated
+    or not), m: the history gate's reference."""
+    ir_last_step: np.ndarray
+    """(M N, N + 2) env step of ``ir_last_m`` (int64; ``NEVER_HEARD_STEP`` if never read)."""
     bias_wavevectors_radpm: np.ndarray
     """(M, W, 2) wave vectors of each copy's magnetometer bias field, rad/m."""
     bias_phases_rad: np.ndarray
@@ -306,6 +318,8 @@ class SensorState:
             rssi_estimate_dbm=self.rssi_estimate_dbm[rows],
             rssi_variance_db2=self.rssi_variance_db2[rows],
             last_update_step=self.last_update_step[rows],
+            ir_last_m=self.ir_last_m[rows],
+            ir_last_step=self.ir_last_step[rows],
             bias_wavevectors_radpm=self.bias_wavevectors_radpm[first:stop],
             bias_phases_rad=self.bias_phases_rad[first:stop],
             bias_amplitudes_rad=self.bias_amplitudes_rad[first:stop],
@@ -324,6 +338,8 @@ _STATE_ARRAYS = (
     "rssi_estimate_dbm",
     "rssi_variance_db2",
     "last_update_step",
+    "ir_last_m",
+    "ir_last_step",
     "bias_wavevectors_radpm",
     "bias_phases_rad",
     "bias_amplitudes_rad",
@@ -371,6 +387,8 @@ def init_sensor_state(cfg: SensorConfig, n_robots: int, rng: np.random.Generator
         rssi_estimate_dbm=np.zeros((n, n + 2)),
         rssi_variance_db2=np.full((n, n + 2), np.inf),
         last_update_step=np.full((n, n + 2), NEVER_HEARD_STEP, dtype=np.int64),
+        ir_last_m=np.zeros((n, n + 2)),
+        ir_last_step=np.full((n, n + 2), NEVER_HEARD_STEP, dtype=np.int64),
         bias_wavevectors_radpm=wavevectors[None],
         bias_phases_rad=phases[None],
         bias_amplitudes_rad=amplitudes[None],
@@ -394,6 +412,12 @@ class Readings:
     """(N,) bearing of the own beacon in the body frame, rad, wrapped (0 where invalid)."""
     beacon_valid: np.ndarray
     """(N,) bool: the own beacon is within radio range."""
+    beacon_ir_valid: np.ndarray
+    """(N,) bool: the IR reading of the own beacon entered the fusion (diagnostic)."""
+    beacon_ir_read: np.ndarray
+    """(N,) bool: an IR reading of the own beacon in band and in sight, before the gate (diagnostic)."""
+    beacon_ir_range_m: np.ndarray
+    """(N,) the IR centre distance to the own beacon where ``beacon_ir_read``, m (diagnostic; 0 elsewhere)."""
     nbr_range_m: np.ndarray
     """(N, K) fused centre distance to each listed neighbour, m (0 where invalid)."""
     nbr_bearing_rad: np.ndarray
@@ -402,6 +426,10 @@ class Readings:
     """(N, K) bool: a neighbour is listed in this slot."""
     nbr_ir_valid: np.ndarray
     """(N, K) bool: the IR reading entered the fusion (diagnostic)."""
+    nbr_ir_read: np.ndarray
+    """(N, K) bool: an IR reading in band and in sight, before the fusion gate (diagnostic)."""
+    nbr_ir_range_m: np.ndarray
+    """(N, K) the IR centre distance where ``nbr_ir_read``, m (diagnostic; 0 elsewhere)."""
     nbr_rssi_range_m: np.ndarray
     """(N, K) Kalman-filtered RSSI distance, m (diagnostic; 0 where invalid)."""
     nbr_alpha: np.ndarray
@@ -812,28 +840,65 @@ def ir_ranges(
     return ir_range, ir_var, ir_ok
 
 
+def gate_ir(
+    cfg: SensorConfig,
+    state: SensorState,
+    links: SightLinks,
+    ir: tuple[np.ndarray, np.ndarray, np.ndarray],
+    rssi: tuple[np.ndarray, np.ndarray],
+    step: int | np.ndarray,
+    dt_s: float,
+) -> np.ndarray:
+    """Which IR readings enter the fusion: the gate, and the history it keeps in ``state``.
+
+    ``ir`` is (range, variance, read) and ``rssi`` (range, variance) per link, as from
+    :func:`ir_ranges` and :func:`filtered_rssi`.  A read IR reading enters if it lies within
+    ``fusion_gate_sigma`` combined sigmas of the RSSI distance or, with ``fusion_gate="history"``,
+    of the same link's previous IR reading taken at most ``fusion_history_s`` before, widened by
+    ``fusion_history_closing_mps`` times the time between them.  RSSI carries the link's static
+    shadowing, so the RSSI test alone rejects a correct reading for a whole episode wherever the
+    shadowing is large; IR outliers are independent draws over the band, so two consecutive ones
+    rarely agree, while correct readings of a link agree with each other whatever RSSI says.
+    Every read reading becomes its link's history, entered or not.
+    """
+    ir_range, ir_var, ir_read = ir
+    rssi_range, rssi_var = rssi
+    if not cfg.fusion_gate_sigma > 0:
+        return ir_read
+    sigma = cfg.fusion_gate_sigma
+    # rssi_var > 0 always (P > 0 after any update), so the bound never collapses to 0.
+    entered = ir_read & (np.abs(ir_range - rssi_range) <= sigma * np.sqrt(ir_var + rssi_var))
+    if cfg.fusion_gate is FusionGate.HISTORY:
+        n = state.n_robots
+        cols = _link_columns(state, links.neighbour_idx)
+        flat = state._row_offset + np.where(ir_read, cols, n + 1)  # unread links write to scratch
+        previous_m = state.ir_last_m.reshape(-1)[flat]
+        elapsed_s = (step - state.ir_last_step.reshape(-1)[flat]) * dt_s
+        # Both readings have about this one's noise; the closing term covers how far they may differ.
+        bound = sigma * np.sqrt(2.0 * ir_var) + cfg.fusion_history_closing_mps * elapsed_s
+        agrees = (elapsed_s <= cfg.fusion_history_s) & (np.abs(ir_range - previous_m) <= bound)
+        entered |= ir_read & agrees
+        state.ir_last_m.reshape(-1)[flat] = ir_range
+        state.ir_last_step.reshape(-1)[flat] = step
+    return entered
+
+
 def fuse(
     cfg: SensorConfig,
     rssi_range: np.ndarray,
     rssi_var: np.ndarray,
     ir_range: np.ndarray,
     ir_var: np.ndarray,
-    ir_ok: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Eq. (1): the fused range, the RSSI weight alpha and which IR readings entered.
-
-    An IR reading that disagrees with RSSI by more than ``fusion_gate_sigma`` combined sigmas
-    is rejected (alpha = 1 there, as wherever IR is invalid).
-    """
+    ir_entered: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Eq. (1): the fused range and the RSSI weight alpha (1 where no IR reading entered, see
+    :func:`gate_ir`)."""
     # rssi_var > 0 always (P > 0 after any update), so the sum never vanishes.
-    total_var = ir_var + rssi_var
-    if cfg.fusion_gate_sigma > 0:
-        ir_ok = ir_ok & (np.abs(ir_range - rssi_range) <= cfg.fusion_gate_sigma * np.sqrt(total_var))
-    alpha = ir_var / total_var if cfg.fusion is Fusion.INVERSE_VARIANCE else cfg.fusion_alpha
-    alpha = np.where(ir_ok, alpha, 1.0)
+    alpha = ir_var / (ir_var + rssi_var) if cfg.fusion is Fusion.INVERSE_VARIANCE else cfg.fusion_alpha
+    alpha = np.where(ir_entered, alpha, 1.0)
     # This form gives D_RSSI exactly where alpha = 1 (D_IR is always finite).
     fused = alpha * rssi_range + (1.0 - alpha) * ir_range
-    return fused, alpha, ir_ok
+    return fused, alpha
 
 
 def sense(
@@ -849,6 +914,7 @@ def sense(
     robot_radius_m: float,
     geometry: OcclusionGeometry,
     step: int | np.ndarray,
+    dt_s: float,
     radio: RadioInputs | None = None,
 ) -> Readings:
     """Sense one step: beacon and neighbour ranges and bearings, and the heading of every robot.
@@ -859,13 +925,15 @@ def sense(
     ``neighbour_idx`` (rows, K) lists the robots to sense, as rows of the same copy (-1 =
     padding; the caller has applied the radio range); ``occluder_idx`` (rows, C) lists robots
     that may block robot i's lines of sight (-1 = padding; i itself and each link's target are
-    ignored).  ``state`` is updated in place: the Kalman filters of the observed links advance
-    to ``step``, which must not decrease within an episode.  ``radio`` runs the shared channel
+    ignored).  ``state`` is updated in place: the Kalman filters of the observed links and the IR
+    history advance to ``step``, which must not decrease within an episode; ``dt_s`` is the
+    duration of one step, s.  ``radio`` runs the shared channel
     (:mod:`swarm_env.radio`); None is the ideal channel (every listed link heard).
 
     The stages: :func:`sight_links` -> the radio (which links are heard, and which are still in
     the table) -> :func:`draw_sensor_noise` -> :func:`filtered_rssi` (RSSI and Kalman) and
-    :func:`ir_ranges` (IR and occlusion) -> :func:`fuse` -> bearings and the magnetometer.
+    :func:`ir_ranges` (IR and occlusion) -> :func:`gate_ir` -> :func:`fuse` -> bearings and the
+    magnetometer.  The links come out in the order listed; :func:`sensed_order` sorts them.
     """
     positions = np.ascontiguousarray(positions_m, dtype=np.float64)
     beacons = np.ascontiguousarray(beacon_m, dtype=np.float64)
@@ -894,11 +962,12 @@ def sense(
         rssi_range, rssi_var = filtered_rssi(
             cfg, state, links, channel.heard, noise.fading, step, links.valid, channel.mean_rssi_dbm
         )
-    ir_range, ir_var, ir_ok = ir_ranges(
+    ir_range, ir_var, ir_read = ir_ranges(
         cfg, state, links, noise, positions_m=positions, beacon_m=beacons, occluder_idx=occluder_idx,
         robot_radius_m=robot_radius_m, geometry=geometry,
     )
-    fused, alpha, ir_ok = fuse(cfg, rssi_range, rssi_var, ir_range, ir_var, ir_ok)
+    ir_ok = gate_ir(cfg, state, links, (ir_range, ir_var, ir_read), (rssi_range, rssi_var), step, dt_s)
+    fused, alpha = fuse(cfg, rssi_range, rssi_var, ir_range, ir_var, ir_ok)
     bearing = wrap_angle(np.angle(links.link) - heading[:, None] + cfg.bearing_noise_rad * noise.bearing)
     # Invalid links read 0 everywhere (a multiply by a float mask is the cheapest way).
     valid = links.valid.astype(np.float64)
@@ -906,13 +975,16 @@ def sense(
     bearing *= valid
     rssi_range *= valid
     alpha *= valid
+    ir_range = ir_range * ir_read
 
     sensed_heading = heading + cfg.heading_noise_rad * noise.heading
     if state._has_bias:
         sensed_heading += np.concatenate(
             [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
         )
-    return _readings(wrap_angle(sensed_heading), fused, bearing, links.valid, ir_ok, rssi_range, alpha, channel)
+    return _readings(
+        wrap_angle(sensed_heading), fused, bearing, links.valid, (ir_ok, ir_read, ir_range), rssi_range, alpha, channel
+    )
 
 
 class _RadioTable(NamedTuple):
@@ -954,12 +1026,14 @@ def _radio_table(
 
 
 def _readings(
-    heading: np.ndarray, fused: np.ndarray, bearing: np.ndarray, valid: np.ndarray, ir_ok: np.ndarray,
-    rssi_range: np.ndarray, alpha: np.ndarray, channel: _RadioTable | None,
+    heading: np.ndarray, fused: np.ndarray, bearing: np.ndarray, valid: np.ndarray,
+    ir: tuple[np.ndarray, np.ndarray, np.ndarray], rssi_range: np.ndarray, alpha: np.ndarray,
+    channel: _RadioTable | None,
 ) -> Readings:
-    """Readings from the (rows, K + 1) link arrays (neighbours, then the beacon), with the packet
-    ages and counts of ``channel``; on the ideal channel (None) every robot sent one packet and
-    heard every listed link, all of age 0."""
+    """Readings from the (rows, K + 1) link arrays (neighbours, then the beacon; ``ir`` is
+    (entered, read, range)), with the packet ages and counts of ``channel``; on the ideal channel
+    (None) every robot sent one packet and heard every listed link, all of age 0."""
+    ir_ok, ir_read, ir_range = ir
     k = fused.shape[1] - 1
     if channel is None:
         received = valid.sum(axis=1)
@@ -972,10 +1046,15 @@ def _readings(
         beacon_range_m=fused[:, k],
         beacon_bearing_rad=bearing[:, k],
         beacon_valid=valid[:, k],
+        beacon_ir_valid=ir_ok[:, k],
+        beacon_ir_read=ir_read[:, k],
+        beacon_ir_range_m=ir_range[:, k],
         nbr_range_m=fused[:, :k],
         nbr_bearing_rad=bearing[:, :k],
         nbr_valid=valid[:, :k],
         nbr_ir_valid=ir_ok[:, :k],
+        nbr_ir_read=ir_read[:, :k],
+        nbr_ir_range_m=ir_range[:, :k],
         nbr_rssi_range_m=rssi_range[:, :k],
         nbr_alpha=alpha[:, :k],
         nbr_age_s=ages[:, :k],
@@ -1000,4 +1079,30 @@ def _ideal_readings(
     exact = dist * valid
     # Both sources are exact, so any weight gives the same fused range; report a neutral one.
     alpha = (cfg.fusion_alpha if cfg.fusion is Fusion.FIXED else 0.5) * valid
-    return _readings(wrap_angle(heading), exact, bearing, link_valid, link_valid, exact, alpha, channel)
+    return _readings(
+        wrap_angle(heading), exact, bearing, link_valid, (link_valid, link_valid, exact), exact, alpha, channel
+    )
+
+
+def sensed_order(readings: Readings, candidate_idx: np.ndarray, n_neighbours: int) -> tuple[Readings, np.ndarray]:
+    """The neighbour table as the robots know it: of the sensed candidates (``candidate_idx``,
+    (rows, C) with C >= ``n_neighbours``, -1 = none), the ``n_neighbours`` valid ones with the
+    shortest fused range, nearest first; returns the readings of those links and their indices.
+
+    Sorting by the fused range, not the true distance, keeps privileged information out of the
+    observation's order; links not sensed (padding, not in the radio table) go last as padding.
+    The sort is stable, so exact ranges keep the true-distance order of the candidates.
+    """
+    key = np.where(readings.nbr_valid, readings.nbr_range_m, np.inf)
+    order = np.argsort(key, axis=1, kind="stable")[:, :n_neighbours]
+
+    def take(values: np.ndarray) -> np.ndarray:
+        return np.take_along_axis(values, order, axis=1)
+
+    per_link = {
+        name: take(getattr(readings, name))
+        for name in Readings.__dataclass_fields__
+        if name.startswith("nbr_")
+    }
+    index = np.where(per_link["nbr_valid"], take(np.asarray(candidate_idx)), -1)
+    return dataclasses.replace(readings, **per_link), index

@@ -89,6 +89,7 @@ from .sensors import (
     init_sensor_state,
     occlusion_geometry,
     sense,
+    sensed_order,
     stack_sensor_states,
 )
 from .world import World
@@ -753,9 +754,10 @@ class SwarmVectorEnv(VectorEnv):
             steps * cfg.physics.dt_s, first, stop, lockstep, node
         )
         slots = own_beacon + offsets
+        # Sense the nearest few more than the table holds; their fused ranges pick the table.
         prox = proximity.query(
             positions.reshape(stop - first, n, 2),
-            cfg.sensors.n_neighbours,
+            cfg.sensors.n_neighbours + cfg.sensors.n_sensed_extra,
             cfg.sensors.comm_range_m,
             cfg.metrics.near_miss_rearm_m,
             cfg.radio.radio_interference_range_m if self._radio_on else None,
@@ -779,8 +781,11 @@ class SwarmVectorEnv(VectorEnv):
             robot_radius_m=cfg.robot.radius_m,
             geometry=self._geometry,
             step=steps[0] if lockstep else steps,
+            dt_s=cfg.physics.dt_s,
             radio=radio,
         )
+        readings, table = sensed_order(readings, neighbour_idx, cfg.sensors.n_neighbours)
+        prox = dataclasses.replace(prox, neighbour_idx=table)
         if radio is None and silent is not None and silent.any():
             readings = dataclasses.replace(readings, packets_sent=(~silent).astype(np.int64))
         same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
@@ -985,7 +990,6 @@ def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snaps
     radio_pairs = np.concatenate([old.radio_pairs[radio_keep], new.radio_pairs + offset])
     prox = Proximity(
         neighbour_idx=rows_replaced(old.neighbour_idx, shifted(new.neighbour_idx)),
-        neighbour_dist_m=rows_replaced(old.neighbour_dist_m, new.neighbour_dist_m),
         occluder_idx=rows_replaced(old.occluder_idx, shifted(new.occluder_idx)),
         close_pairs=pairs[order],
         close_dist_m=pair_dist[order],

@@ -205,7 +205,7 @@ def _sense_with_radio(state, cfg, radio_cfg, step, positions, beacons):
         cfg, state, np.random.default_rng(100 + step), positions_m=positions, headings_rad=np.zeros(n),
         beacon_m=np.repeat(beacons, n, axis=0), neighbour_idx=neighbour_idx, occluder_idx=np.full((n, 0), -1),
         robot_radius_m=0.055, geometry=sensors.occlusion_geometry(swarm_env.make_config("one_node_4").arena),
-        step=step, radio=inputs,
+        step=step, dt_s=0.1, radio=inputs,
     )
 
 

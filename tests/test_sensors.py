@@ -62,6 +62,7 @@ def sense_once(cfg, state, rng, positions, *, step=0, headings=None, beacons=Non
         robot_radius_m=RADIUS,
         geometry=geometry,
         step=step,
+        dt_s=0.1,
     )
 
 
@@ -450,7 +451,7 @@ def test_inverse_variance_alpha_is_small_at_short_range_and_matches_its_formula(
 def test_gate_rejects_ir_readings_that_disagree_with_rssi():
     base = SensorConfig(
         ir_outlier_prob=1.0, ir_dropout_prob=0.0, rssi_shadowing_db=0.0,
-        rssi_fading_db=1.0, kalman_meas_var_db2=1.0,
+        rssi_fading_db=1.0, kalman_meas_var_db2=1.0, fusion_gate="rssi",
     )
     gated = ir_statistics(base, steps=20)[0]
     ungated = ir_statistics(dataclasses.replace(base, fusion_gate_sigma=0.0), steps=20)[0]

@@ -406,6 +406,8 @@ class PhysicsConfig:
     """Allowed overlap before the solver corrects it, m (pymunk's default 0.1 suits pixels)."""
     solver_iterations: int = 10
     """Iterations of the pymunk constraint solver per substep."""
+    substep_lag: bool = False
+    """Report pymunk's raw state, whose motion lags the command by one substep (the behaviour before the fix)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)

@@ -13,6 +13,18 @@ Everything crosses the boundary as numpy arrays, through ``pymunk.batch`` (one c
 substep, not one per robot).  Metre units: ``collision_slop`` is set to a millimetre, not
 pymunk's pixel-sized default, and the baseline (non-SIMD) solver is selected because the SIMD
 solver gives different results.  Same inputs give bitwise-identical trajectories.
+
+Command-to-motion latency.  ``Space.step(h)`` first moves every body with the velocity it had
+*before* the step (``x += v h``, ``angle += omega h``), then finds contacts and solves the new
+velocities from the commands.  Its raw state after a substep is therefore one substep behind the
+command: the velocity the substep produced has not moved anything yet.  The world reports (and
+steers with) the state *after* that pending move, which is exactly where the next step's first
+act puts the body: from rest a constant command moves a robot ``v n h`` in n substeps, as
+semi-implicit Euler does, instead of ``v (n - 1) h``.  The pymunk dynamics are unchanged; what
+the prediction leaves out is the contact solver's position correction (``v_bias``, which pymunk
+does not expose), so a robot in penetrating contact is reported up to that correction (a
+fraction of the overlap) off.  ``PhysicsConfig.substep_lag = True`` reports the raw state (the
+old behaviour).  See docs/lowlevel.md, "Command-to-motion latency".
 """
 
 from __future__ import annotations
@@ -95,6 +107,8 @@ class World:
         """The world with its first episode's robots (see :meth:`reset` for the arguments)."""
         self._robot = robot
         self._physics = physics
+        self._lead_s = 0.0 if physics.substep_lag else physics.substep_s
+        """How far ahead of pymunk's raw state the reported state is: the pending move, s."""
         self._dynamics = Dynamics(dynamics)
         self.n_robots = int(positions_m.shape[0])
         self.robot_contacts = np.zeros(self.n_robots, dtype=np.int64)
@@ -267,11 +281,13 @@ class World:
         return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
 
     def read_state(self) -> BodyState:
-        """Positions, headings and velocities of all robots."""
+        """Positions, headings and velocities of all robots, after the move pymunk has pending
+        (see the module docstring; the raw state with ``PhysicsConfig.substep_lag``)."""
         rows = self._read_all()[self._robot_rows]
-        headings = rows[:, 0].copy()
+        lead = self._lead_s
+        headings = rows[:, 0] + lead * rows[:, 5]
         return BodyState(
-            positions_m=rows[:, 1:3].copy(),
+            positions_m=rows[:, 1:3] + lead * rows[:, 3:5],
             headings_rad=headings,
             velocities_mps=rows[:, 3:5].copy(),
             turn_rates_radps=rows[:, 5].copy(),
@@ -282,7 +298,8 @@ class World:
     def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
         """Drive the control bodies at the commanded unicycle velocities for one substep."""
         rows = self._read_all()
-        headings = rows[self._robot_rows, 0]
+        robots = rows[self._robot_rows]
+        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
         velocities = self._write_values
         velocities[:] = rows[:, 3:6]  # dynamic rows keep their own velocities
         control = self._control_rows

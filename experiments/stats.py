@@ -1,15 +1,30 @@
 """Cross-seed statistics: every figure an experiment reports, over the seeds (episodes) it ran.
 
-Every figure is a mean with a two-sided 95 % Student-t confidence interval over seeds
-(:func:`mean_ci95`; :func:`stat` gives it JSON-ready).  Convergence times are censored data, so
-they are never summarised by the mean over successful episodes alone
-(:func:`censored_convergence`): the success fraction (with a Wilson interval) always goes with
-them, and so does the *restricted mean*, which counts every censored episode at the horizon
-(episode length), and the median with censored episodes at the horizon
-(:func:`restricted_median`).  The restricted mean is a lower bound of the true mean time and
-depends on the horizon: compare it only between runs of equal length.  Two policies run on the
-same seeds are compared per seed (:func:`paired_difference`).  The intervals are scipy's
-(``scipy.stats.t.interval``, ``scipy.stats.binomtest(...).proportion_ci(method="wilson")``).
+Means of per-episode figures (deviation, distance, counts, ...) come with a two-sided 95 %
+Student-t confidence interval over seeds (:func:`mean_ci95`; :func:`stat` gives it JSON-ready).
+
+Convergence times are censored and skewed data (an episode that never settles is censored at the
+horizon, the episode length), so they never get a t-interval (it ignores the censoring and can
+reach below 0 s).  :func:`censored_convergence` gives
+
+- the success fraction with a Wilson interval (``scipy.stats.binomtest``), always beside the times;
+- the Kaplan-Meier median time and its 95 % interval (:func:`kaplan_meier`, from
+  ``scipy.stats.ecdf`` on ``scipy.stats.CensoredData`` right-censored at the horizon): the
+  interval's ends are where the 95 % pointwise log-log band of the survival function
+  (``res.sf.confidence_interval(method="log-log")``) first reaches 0.5, an end that the band does
+  not reach before the horizon is ``inf`` (``None`` in JSON: "beyond the horizon");
+- the restricted mean (censored episodes counted at the horizon: a lower bound of the true mean
+  that penalises failures, comparable only between runs of equal length) and the mean over
+  converged episodes only, each with a 95 % percentile bootstrap interval
+  (:func:`bootstrap_mean_ci95`, ``scipy.stats.bootstrap``, 9999 resamples from a generator seeded
+  with :data:`BOOTSTRAP_SEED`: reproducible, no global random state, and never outside the range
+  of the data, so never below 0 s).
+
+Two policies run on the same seeds are compared per seed: :func:`paired_difference` (t-interval
+of the per-seed differences) for ordinary figures, :func:`paired_bootstrap_difference` (percentile
+bootstrap of the mean per-seed difference, seeds resampled in pairs, seeded as above) for
+convergence times restricted to the horizon, whose differences are bounded and skewed.  A
+difference is ``significant`` when its 95 % interval excludes 0.
 
 Not here: what is measured within one episode (:mod:`swarm_env.metrics`).
 """
@@ -17,26 +32,45 @@ Not here: what is measured within one episode (:mod:`swarm_env.metrics`).
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 from typing import Any
 
+from dataclasses import dataclass
+
 import numpy as np
-from scipy.stats import binomtest
+from scipy.stats import CensoredData, binomtest, bootstrap, ecdf
 from scipy.stats import t as _student_t
 
 from swarm_env.metrics import EpisodeSummary
 
 __all__ = [
+    "BOOTSTRAP_RESAMPLES",
+    "BOOTSTRAP_SEED",
+    "KaplanMeier",
+    "bootstrap_mean_ci95",
     "censored_convergence",
     "estimate",
     "finite_or_none",
+    "kaplan_meier",
+    "km_median_block",
     "mean_ci95",
     "mean_ci95_band",
+    "paired_bootstrap_difference",
     "paired_difference",
     "restricted_median",
     "stat",
     "wilson_ci95",
 ]
+
+
+BOOTSTRAP_SEED = 20240516
+"""Seed of the generator of every bootstrap here: the same data give the same interval on every
+run and in every order of calls (each call makes its own ``np.random.default_rng``)."""
+BOOTSTRAP_RESAMPLES = 9999
+"""Bootstrap resamples per interval (scipy's default)."""
+_HALF_TOLERANCE = 1e-12
+"""A survival value this close to 0.5 is 0.5 (products such as 3/4 * 2/3 are not exact)."""
 
 
 def mean_ci95(values, omit_nan: bool = False) -> tuple[float, float, float]:
@@ -89,22 +123,137 @@ def wilson_ci95(successes: int, n: int) -> tuple[float, float]:
     return float(interval.low), float(interval.high)
 
 
+def bootstrap_mean_ci95(values) -> tuple[float, float, float]:
+    """Mean and 95 % percentile-bootstrap interval of the mean: ``(mean, low, high)``.
+
+    ``scipy.stats.bootstrap`` with :data:`BOOTSTRAP_RESAMPLES` resamples from
+    ``np.random.default_rng(BOOTSTRAP_SEED)``.  The percentile interval lies within the range of
+    the values (a time interval never goes below 0), and follows their skew.  No values give three
+    nans; one value, or values that are all equal, give ``(v, v, v)`` (no spread to resample).
+    """
+    data = np.asarray(values, dtype=float).reshape(-1)
+    if data.size and not np.isfinite(data).all():
+        raise ValueError("bootstrap_mean_ci95: every value must be finite")
+    if data.size == 0:
+        return math.nan, math.nan, math.nan
+    mean = float(data.mean())
+    if data.size == 1 or np.ptp(data) == 0.0:  # scipy calls this degenerate and returns nan
+        return mean, mean, mean
+    result = bootstrap(
+        (data,), np.mean, n_resamples=BOOTSTRAP_RESAMPLES, confidence_level=0.95, method="percentile",
+        vectorized=True, rng=np.random.default_rng(BOOTSTRAP_SEED),
+    )
+    low, high = float(result.confidence_interval.low), float(result.confidence_interval.high)
+    # the percentile interval of a mean never leaves [min, max]; clip the last ulp of rounding
+    return mean, max(low, float(data.min())), min(high, float(data.max()))
+
+
+@dataclass(frozen=True)
+class KaplanMeier:
+    """A Kaplan-Meier survival curve of times to an event, some right-censored, and its median.
+
+    ``survival[k]`` is S(t) on ``[times_s[k], times_s[k + 1])`` (1 before ``times_s[0]``);
+    ``band_low`` / ``band_high`` the pointwise 95 % log-log band of S at the same times.
+    """
+
+    times_s: np.ndarray
+    """Distinct observed times (events and censorings), ascending, s."""
+    survival: np.ndarray
+    """Kaplan-Meier estimate of P(T > t) at ``times_s``."""
+    band_low: np.ndarray
+    """Lower end of the pointwise 95 % interval of the survival (log-log; 0 where S = 0)."""
+    band_high: np.ndarray
+    """Upper end of the same interval (where S = 0 it keeps its value at the previous time)."""
+    median_s: float
+    """First time S(t) <= 0.5; where S stays exactly 0.5 over an interval, its midpoint (so
+    without censoring this is the sample median); ``inf`` if S stays above 0.5 (or at 0.5 to the
+    end), nan without any observation."""
+    median_ci95_low_s: float
+    """First time the band's lower end reaches 0.5 (``inf`` if it never does)."""
+    median_ci95_high_s: float
+    """First time the band's upper end reaches 0.5 (``inf`` if it never does: the interval is
+    open beyond the last observation, typically the horizon)."""
+
+
+def _first_at_or_below_half(times: np.ndarray, values: np.ndarray) -> float:
+    below = np.nonzero(values <= 0.5 + _HALF_TOLERANCE)[0]
+    return float(times[below[0]]) if below.size else math.inf
+
+
+def kaplan_meier(event_times_s, censored_times_s=()) -> KaplanMeier:
+    """Kaplan-Meier curve, median and median 95 % interval of event times (``event_times_s``) with
+    right-censored observations (``censored_times_s``: the event had not happened by then).
+
+    ``scipy.stats.ecdf(scipy.stats.CensoredData(uncensored=..., right=...))``; the median interval
+    inverts the pointwise log-log band of the survival function (the ends are the first times the
+    band reaches 0.5, as in Brookmeyer and Crowley's construction).  At a time with both events
+    and censorings, the events come first (the usual convention, and scipy's).
+    """
+    events = np.asarray(event_times_s, dtype=float).reshape(-1)
+    censored = np.asarray(censored_times_s, dtype=float).reshape(-1)
+    for name, data in (("event_times_s", events), ("censored_times_s", censored)):
+        if not np.isfinite(data).all() or np.any(data < 0):
+            raise ValueError(f"kaplan_meier: every {name} must be finite and >= 0")
+    if events.size + censored.size == 0:
+        empty = np.zeros(0)
+        return KaplanMeier(empty, empty, empty, empty, math.nan, math.nan, math.nan)
+    if events.size == 0:  # no event: S = 1 throughout, scipy has no band to give
+        times = np.unique(censored)
+        ones = np.ones(times.size)
+        return KaplanMeier(times, ones, ones, ones, math.inf, math.inf, math.inf)
+    result = ecdf(CensoredData(uncensored=events, right=censored))
+    times = np.asarray(result.sf.quantiles, dtype=float)
+    survival = np.asarray(result.sf.probabilities, dtype=float)
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        # log-log is undefined where S is 0 or 1 (scipy warns and gives nan)
+        warnings.simplefilter("ignore", RuntimeWarning)
+        band = result.sf.confidence_interval(confidence_level=0.95, method="log-log")
+    low = np.asarray(band.low.probabilities, dtype=float)
+    high = np.asarray(band.high.probabilities, dtype=float)
+    # undefined where S = 1 (censorings before any event): the band is 1.  Where S = 0 (every
+    # remaining episode had the event) the lower end is 0 and the upper end keeps its last value:
+    # forcing it to 0 would bound the median by the largest time, overconfident for few episodes
+    low = np.where(np.isnan(low), np.where(survival <= 0.0, 0.0, 1.0), low)
+    for k in np.nonzero(np.isnan(high))[0]:
+        high[k] = 1.0 if survival[k] > 0.0 or k == 0 else high[k - 1]
+
+    median = _first_at_or_below_half(times, survival)
+    if math.isfinite(median):
+        k = int(np.searchsorted(times, median))
+        if abs(survival[k] - 0.5) <= _HALF_TOLERANCE:
+            # S is exactly 0.5 from here to the next event: the median is the midpoint (it then
+            # equals the sample median without censoring); no later event: not identified
+            later = np.nonzero(survival[k:] < 0.5 - _HALF_TOLERANCE)[0]
+            median = 0.5 * (median + float(times[k + later[0]])) if later.size else math.inf
+    return KaplanMeier(
+        times_s=times, survival=survival, band_low=low, band_high=high, median_s=median,
+        median_ci95_low_s=_first_at_or_below_half(times, low),
+        median_ci95_high_s=_first_at_or_below_half(times, high),
+    )
+
+
 def censored_convergence(times, converged, *, episode_length_s: float) -> dict[str, float]:
     """Summarise convergence times over episodes, some of which never converged (censored).
 
     ``times`` are the convergence times in s (ignored where not converged, e.g. nan),
     ``converged`` the matching flags, ``episode_length_s`` the horizon at which an episode is
-    censored (the episode duration).  Returns a flat dict (counts as int, the rest float):
+    censored (the episode duration).  Returns a flat dict (counts as int, the rest float; ``inf``
+    stands for "beyond the horizon", nan for a figure that does not exist):
 
     ``n_episodes``, ``n_converged``
     ``success_fraction``, ``success_ci95_low``, ``success_ci95_high``
         share of converged episodes, Wilson 95 % interval
+    ``km_median_time_s``, ``km_median_ci95_low_s``, ``km_median_ci95_high_s``
+        Kaplan-Meier median time, right-censored at the horizon, and its 95 % interval
+        (:func:`kaplan_meier`): ``inf`` where the survival (or its band's end) stays above 0.5
+        up to the horizon, i.e. fewer than half converged (with confidence)
     ``time_converged_mean_s``, ``time_converged_ci95_low_s``, ``time_converged_ci95_high_s``
-        mean time over converged episodes only (nan if none): read it only beside the success
-        fraction, it says nothing about the episodes that failed
+        mean time over converged episodes only (nan if none), percentile bootstrap interval: read
+        it only beside the success fraction, it says nothing about the episodes that failed
     ``restricted_mean_time_s``, ``restricted_mean_ci95_low_s``, ``restricted_mean_ci95_high_s``
-        mean of ``min(time, horizon)`` with censored episodes counted at the horizon: a lower
-        bound of the true mean that penalises failures; comparable only at equal horizons
+        mean of ``min(time, horizon)`` with censored episodes counted at the horizon, percentile
+        bootstrap interval: a lower bound of the true mean that penalises failures; comparable
+        only at equal horizons
     ``horizon_s``
         the ``episode_length_s`` used
     """
@@ -123,15 +272,19 @@ def censored_convergence(times, converged, *, episode_length_s: float) -> dict[s
         )
     n, n_ok = int(flags.size), int(flags.sum())
     success_low, success_high = wilson_ci95(n_ok, n)
-    ok_mean, ok_low, ok_high = mean_ci95(converged_times)
+    curve = kaplan_meier(converged_times, np.full(n - n_ok, float(episode_length_s)))
+    ok_mean, ok_low, ok_high = bootstrap_mean_ci95(converged_times)
     restricted = np.where(flags, durations, float(episode_length_s))
-    rm_mean, rm_low, rm_high = mean_ci95(restricted)
+    rm_mean, rm_low, rm_high = bootstrap_mean_ci95(restricted)
     return {
         "n_episodes": n,
         "n_converged": n_ok,
         "success_fraction": n_ok / n if n else math.nan,
         "success_ci95_low": success_low,
         "success_ci95_high": success_high,
+        "km_median_time_s": curve.median_s,
+        "km_median_ci95_low_s": curve.median_ci95_low_s,
+        "km_median_ci95_high_s": curve.median_ci95_high_s,
         "time_converged_mean_s": ok_mean,
         "time_converged_ci95_low_s": ok_low,
         "time_converged_ci95_high_s": ok_high,
@@ -185,3 +338,33 @@ def paired_difference(a: Sequence[float], b: Sequence[float], scale: float = 1.0
     low, high = block["ci95"]
     block["significant"] = bool(low is not None and high is not None and (low > 0 or high < 0))
     return block
+
+
+def paired_bootstrap_difference(a: Sequence[float], b: Sequence[float], scale: float = 1.0) -> dict[str, Any]:
+    """Per-seed difference ``(a - b) * scale`` with a paired percentile-bootstrap 95 % interval
+    of its mean (seeds resampled in pairs; :func:`bootstrap_mean_ci95`), in the shape of
+    :func:`paired_difference`, plus ``"method": "paired bootstrap"``.
+
+    For convergence times restricted to the horizon: their differences are bounded by the horizon
+    and skewed (many ties at 0 where both failed), which a t-interval ignores.
+    """
+    first, second = np.asarray(a, dtype=float).reshape(-1), np.asarray(b, dtype=float).reshape(-1)
+    if first.shape != second.shape:
+        raise ValueError(f"paired_bootstrap_difference: a {first.shape} and b {second.shape} differ in length (one value per seed)")
+    diff = (first - second) * scale
+    block = {**estimate(*bootstrap_mean_ci95(diff)), "n": int(diff.size)}
+    low, high = block["ci95"]
+    block["significant"] = bool(low is not None and high is not None and (low > 0 or high < 0))
+    block["method"] = "paired bootstrap"
+    return block
+
+
+def km_median_block(summary: dict[str, float]) -> dict[str, Any]:
+    """The Kaplan-Meier median of a :func:`censored_convergence` summary as JSON:
+    ``{"median", "ci95": [low, high], "horizon_s"}``, ``None`` for "beyond the horizon"."""
+    return {
+        "median": finite_or_none(summary["km_median_time_s"]),
+        "ci95": [finite_or_none(summary["km_median_ci95_low_s"]), finite_or_none(summary["km_median_ci95_high_s"])],
+        "horizon_s": summary["horizon_s"],
+        "method": "Kaplan-Meier, right-censored at the horizon; log-log band",
+    }

@@ -3,7 +3,7 @@
 Usage::
 
     swarm-eval --policy potential-field --policy potential-field@activation=simultaneous \\
-               --scenario four_nodes_10 --episodes 20 --seed 0 --json out.json --csv out.csv \\
+               --scenario four_nodes_10 --episodes 20 --seed 10000 --json out.json --csv out.csv \\
                [--activation alternating|simultaneous] [--set FIELD=VALUE ...] [--workers 2] \\
                [--plots DIR] [--gif out.gif]
     swarm-eval paper --json paper.json [--episodes 20] [--workers 2]   # the paper's claims
@@ -25,16 +25,28 @@ Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is 
     :func:`swarm_env.config.parse_assignment`, shared by every CLI).
 
 Seeds are paired: episode ``k`` of every policy uses seed ``--seed + k`` (same initial layout and
-sensor noise stream for every policy), so differences between policies can be read per seed.
+sensor noise stream for every policy), so differences between policies can be read per seed:
+with two or more policies, every policy after the first gets its paired difference against the
+first (per seed, mean and 95 % interval, ``*`` / ``significant`` where it excludes 0) on every
+metric, printed as a second table and written under ``paired_differences`` in the JSON.
+
+``--seed`` defaults to 10000, the first seed of the reported test set: seed ranges are fixed in
+advance (:data:`experiments.seeds.SEED_RANGES`: 1000-1999 tuning, 2000-2999 model selection,
+10000 and up the reported test set), so a seed used to make a choice never reports its result.
+The JSON's ``seed_range`` says which range the run's seeds lie in.
 
 Metrics (definitions: ``swarm_env.metrics`` and the design notes, section 3): every figure is the
 mean over episodes with a two-sided 95 % Student-t interval; the success fraction has a Wilson
 interval (:mod:`experiments.stats`).  Deviation, optimal deviation and shape error are averaged over the last second of
 each episode.  Convergence times are censored data: the table and the JSON show the success
-fraction, the mean over converged episodes only, the median (censored episodes counted at the
-horizon; shown only when more than half converged, so it is the true median) and the restricted
-mean that counts every censored episode at the horizon (the episode length).  ``null`` in the JSON stands for a figure
-that does not exist (e.g. a mean time when no episode converged).
+fraction; beside it the Kaplan-Meier median time right-censored at the horizon with its 95 %
+interval (``km_median``, ``km_median_ci95``; ``>H`` in the table, ``null`` in the JSON where it
+lies beyond the horizon H), the mean over converged episodes only and the restricted mean that
+counts every censored episode at the horizon (the episode length), both with percentile
+bootstrap intervals (never below 0 s), and ``median`` (censored episodes counted at the horizon;
+only when more than half converged; equal to the Kaplan-Meier median then).  Paired
+differences of convergence times are of the restricted times, by paired bootstrap.  ``null`` in
+the JSON stands for a figure that does not exist (e.g. a mean time when no episode converged).
 
 Outputs are checked before any episode runs: an unknown policy or scenario, a bad override or an
 unwritable output path exits with status 2 and a message listing what is valid.
@@ -76,19 +88,32 @@ from .outputs import (
     write_output,
 )
 from .policies import policy_load_error, policy_spec_error, run_episode
-from .stats import censored_convergence, estimate, finite_or_none, restricted_median, stat
+from .seeds import first_seed, seed_range_use, seed_ranges_help
+from .stats import (
+    censored_convergence,
+    estimate,
+    finite_or_none,
+    paired_bootstrap_difference,
+    paired_difference,
+    restricted_median,
+    stat,
+)
 
 __all__ = [
     "PolicyEntry",
     "aggregate",
     "evaluate",
+    "format_differences",
     "format_table",
     "main",
+    "paired_differences",
     "parse_policy",
     "write_csv",
 ]
 
 PROG = "swarm-eval"
+DEFAULT_SEED = first_seed("reported test set")  # 10000
+"""First seed of a reported evaluation: the start of the reported test set (experiments.seeds)."""
 
 # ----------------------------------------------------------------------------------------------
 # Parsing policy specs
@@ -169,8 +194,13 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
         "convergence_time_s": {
             **estimate(conv["time_converged_mean_s"], conv["time_converged_ci95_low_s"], conv["time_converged_ci95_high_s"]),
             "over": "converged episodes only; read with success_rate",
+            "interval": "percentile bootstrap",
             "n_converged": k,
             "n_episodes": n,
+            "km_median": finite_or_none(conv["km_median_time_s"]),
+            "km_median_ci95": [
+                finite_or_none(conv["km_median_ci95_low_s"]), finite_or_none(conv["km_median_ci95_high_s"])
+            ],
             "median": restricted_median(s, horizon),
             "restricted_mean": finite_or_none(conv["restricted_mean_time_s"]),
             "restricted_ci95": [
@@ -205,8 +235,8 @@ _ROWS: tuple[tuple[str, str, str | None, str], ...] = (
     ("deviation_opt_m", "mean", "ci95", "deviation, optimal assignment (m)"),
     ("shape_error_m", "mean", "ci95", "shape error, Kabsch (m)"),
     ("success_rate", "mean", "ci95", "converged fraction (Wilson CI)"),
+    ("convergence_time_s", "km_median", "km_median_ci95", "conv. time, Kaplan-Meier median (s)"),
     ("convergence_time_s", "mean", "ci95", "conv. time, converged only (s)"),
-    ("convergence_time_s", "median", None, "conv. time, median (s)"),
     ("convergence_time_s", "restricted_mean", "restricted_ci95", "conv. time, restricted mean (s)"),
     ("distance_travelled_m", "mean", "ci95", "distance travelled, team (m)"),
     ("near_miss_events", "mean", "ci95", "near-miss events"),
@@ -235,6 +265,15 @@ def _cell(mean: float | None, ci: Sequence[float | None]) -> str:
     return f"{_num(mean)} [{_num(ci[0])}, {_num(ci[1])}]"
 
 
+def _km_cell(block: dict[str, Any]) -> str:
+    """``median [low, high]`` with ``>H`` for an end beyond the horizon H (a null in the JSON)."""
+    beyond = f">{_num(block['horizon_s'])}"
+    low, high = block["km_median_ci95"]
+    median = block["km_median"]
+    return (f"{beyond if median is None else _num(median)} "
+            f"[{beyond if low is None else _num(low)}, {beyond if high is None else _num(high)}]")
+
+
 def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
     """Plain-text table: one row per metric, one column per policy, ``mean [95 % CI]``."""
     labels = list(aggregates)
@@ -244,9 +283,86 @@ def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
         for label in labels:
             block = aggregates[label][key]
             text = _cell(block[mean_key], block[ci_key]) if ci_key else _num(block[mean_key])
+            if mean_key == "km_median":
+                text = _km_cell(block)
             if key == "success_rate":
                 text = f"{block['n_converged']}/{block['n_episodes']} = {text}"
             row.append(text)
+        rows.append(row)
+    widths = [max(len(r[c]) for r in rows) for c in range(len(rows[0]))]
+    lines = ["  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+# (name in paired_differences, per-episode value, row label); "convergence_time_s" is special
+_DIFFERENCES: tuple[tuple[str, str, str], ...] = (
+    ("deviation_m", "deviation_m", "deviation, own slot (m)"),
+    ("deviation_opt_m", "deviation_opt_m", "deviation, optimal assignment (m)"),
+    ("shape_error_m", "shape_error_m", "shape error, Kabsch (m)"),
+    ("success_rate", "converged", "converged fraction"),
+    ("convergence_time_s", "convergence_time_s", "conv. time, restricted (s; paired bootstrap)"),
+    ("distance_travelled_m", "distance_travelled_m", "distance travelled, team (m)"),
+    ("near_miss_events", "near_miss_events", "near-miss events"),
+    ("collisions", "collisions", "collisions (contacts)"),
+    ("min_separation_m", "min_separation_m", "min separation (m)"),
+    ("inter_node_stability_m", "inter_node_stability_m", "inter-node stability (m)"),
+    ("energy_j", "energy_j", "energy, team (J)"),
+    ("packet_delivery_ratio", "packet_delivery_ratio", "packet delivery ratio"),
+    ("age_of_information_s", "age_of_information_s", "age of information (s)"),
+)
+
+
+def _restricted_times(results: Sequence[EpisodeResult]) -> list[float]:
+    """Convergence time of each episode, the episode's duration where it never converged."""
+    return [r.summary.convergence_time_s if r.summary.converged else r.duration_s for r in results]
+
+
+def paired_differences(results: dict[str, list[EpisodeResult]]) -> dict[str, Any]:
+    """Every policy after the first minus the first, per seed, on every metric (JSON-ready).
+
+    ``{"reference": FIRST, "policies": {LABEL: {METRIC: block}}}``: a block of
+    :func:`experiments.stats.paired_difference` (t-interval), or for ``convergence_time_s`` of
+    :func:`experiments.stats.paired_bootstrap_difference` on the times restricted to the horizon;
+    that block is empty (``mean`` null, ``note``) when the two horizons differ, since restricted
+    times are comparable only at equal horizons.  Raises ``ValueError`` when the seeds are not
+    paired (episode k of every policy must use the same seed).
+    """
+    labels = list(results)
+    reference = results[labels[0]]
+    out: dict[str, Any] = {"reference": labels[0], "policies": {}}
+    for label in labels[1:]:
+        other = results[label]
+        if [r.seed for r in other] != [r.seed for r in reference]:
+            raise ValueError(f"paired_differences: policy {label!r} ran other seeds than {labels[0]!r}")
+        blocks: dict[str, Any] = {}
+        for name, field, _ in _DIFFERENCES:
+            if name == "convergence_time_s":
+                horizons = {r.duration_s for r in other} | {r.duration_s for r in reference}
+                if len(horizons) > 1:
+                    blocks[name] = {"mean": None, "ci95": [None, None], "n": len(other), "significant": False,
+                                    "method": "paired bootstrap", "note": "horizons differ: restricted times not comparable"}
+                else:
+                    blocks[name] = paired_bootstrap_difference(_restricted_times(other), _restricted_times(reference))
+                continue
+            mine = [float(getattr(r.summary, field)) for r in other]
+            base = [float(getattr(r.summary, field)) for r in reference]
+            blocks[name] = paired_difference(mine, base)
+        out["policies"][label] = blocks
+    return out
+
+
+def format_differences(differences: dict[str, Any]) -> str:
+    """Plain-text table of :func:`paired_differences`: one row per metric, one column per policy,
+    ``mean [95 % CI]`` of (policy - reference) per seed, ``*`` where the interval excludes 0."""
+    labels = list(differences["policies"])
+    rows = [[f"minus {differences['reference']} (per seed)", *labels]]
+    for name, _, title in _DIFFERENCES:
+        row = [title]
+        for label in labels:
+            block = differences["policies"][label][name]
+            text = _cell(block["mean"], block["ci95"])
+            row.append(f"{text}{'*' if block['significant'] else ''}")
         rows.append(row)
     widths = [max(len(r[c]) for r in rows) for c in range(len(rows[0]))]
     lines = ["  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows]
@@ -287,7 +403,11 @@ def _parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--scenario", default="four_nodes_10", help=f"scenario preset ({', '.join(sorted(SCENARIOS))})")
     parser.add_argument("--episodes", type=int, default=20, help="episodes per policy (default 20)")
-    parser.add_argument("--seed", type=int, default=0, help="episode k uses seed SEED + k for every policy (default 0)")
+    parser.add_argument(
+        "--seed", type=int, default=DEFAULT_SEED,
+        help=f"episode k uses seed SEED + k for every policy (default {DEFAULT_SEED}, the reported test set; "
+        f"reserved ranges: {seed_ranges_help()}; experiments/seeds.py)",
+    )
     parser.add_argument("--activation", choices=["alternating", "simultaneous"], help="activation schedule for every policy")
     parser.add_argument(
         "--set", action="append", default=[], metavar="FIELD=VALUE", dest="overrides",
@@ -370,12 +490,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         workers=args.workers, progress=not args.no_progress,
     )
     aggregates = {label: aggregate(eps) for label, eps in results.items()}
+    differences = paired_differences(results) if len(results) > 1 else None
     first = results[labels[0]][0]
+    seed_range = seed_range_use(args.seed, args.seed + args.episodes - 1)
     print(
-        f"scenario {args.scenario}: {args.episodes} episode(s) per policy, seeds {args.seed}..{args.seed + args.episodes - 1}, "
-        f"{first.n_steps} steps of {first.dt_s:g} s"
+        f"scenario {args.scenario}: {args.episodes} episode(s) per policy, seeds {args.seed}..{args.seed + args.episodes - 1} "
+        f"({seed_range}), {first.n_steps} steps of {first.dt_s:g} s"
     )
     print(format_table(aggregates))
+    if differences:
+        print()
+        print(format_differences(differences))
 
     command = shlex.join([PROG, *argv])
     if args.json:
@@ -385,12 +510,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             "seed": args.seed,
             "command": command,
             "overrides": {k: v for k, v in overrides},
+            "seed_range": seed_range,
             "provenance": started,
             "policies": {
                 e.label: {**aggregates[e.label], "spec": {"policy": e.policy, "overrides": dict(e.overrides)}}
                 for e in entries
             },
         }
+        if differences:
+            payload["paired_differences"] = differences
         write_output(args.json, to_json_text(payload))
         print(f"wrote {args.json}")
     if args.csv:

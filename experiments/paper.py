@@ -2,7 +2,7 @@
 
 Usage::
 
-    swarm-eval paper --json paper.json [--episodes 20] [--seed 0] [--workers 2] \\
+    swarm-eval paper --json paper.json [--episodes 20] [--seed 10000] [--workers 2] \\
                      [--markdown table.md] [--plots DIR] \\
                      [--proposed potential-field] [--behavior-based behavior-based] \\
                      [--leader-follower leader-follower]
@@ -35,9 +35,25 @@ method_comparison     four_nodes_10 (60 s): proposed vs behavior-based vs       
 controller: the paper's "potential field method without alternating activation".  Nothing is
 tuned to the paper: every cell uses the scenario presets and the controllers' defaults.
 
-Paired differences (alternating minus simultaneous, per seed) come with a 95 % t-interval; a
-difference is called significant when that interval excludes 0.  ``--reduced`` runs a tiny smoke
-version (few steps, n <= 10) for tests: its numbers mean nothing.
+Every comparison comes with its paired difference (per seed; cells of a claim run the same
+seeds) and a 95 % interval: a t-interval (:func:`experiments.stats.paired_difference`) for
+deviations, distances and event counts, a paired bootstrap of the times restricted to the horizon
+(:func:`experiments.stats.paired_bootstrap_difference`) for convergence times.  A difference is
+called significant when its interval excludes 0.  Alternating minus simultaneous for the
+two-way claims and for every size of ``scaling``; the proposed method minus each other method,
+under each activation, on every ranked metric of ``method_comparison``
+(``paired_differences_vs_proposed``).
+
+Convergence times are censored at the horizon: every cell gives the success fraction (Wilson
+interval) beside the Kaplan-Meier median and its 95 % interval (``km_median_s``; ``null`` /
+"beyond" where it lies past the horizon), the mean over converged episodes only and the
+restricted mean (percentile bootstrap intervals, never below 0 s); see :mod:`experiments.stats`.
+
+``--seed`` defaults to 10000, the start of the reported test set (the ranges of
+:data:`experiments.seeds.SEED_RANGES` are fixed in advance); the JSON's ``seed_range`` and every
+claim's ``setup.seed_range`` say which range the seeds lie in, and so does the first row of the
+console and markdown tables.  ``--reduced`` runs a tiny smoke version (few steps, n <= 10) for tests: its
+numbers mean nothing.
 """
 
 from __future__ import annotations
@@ -71,7 +87,17 @@ from .outputs import (
     write_output,
 )
 from .policies import policy_load_error, run_episodes
-from .stats import censored_convergence, estimate, finite_or_none, paired_difference, restricted_median, stat
+from .seeds import first_seed, seed_range_use, seed_ranges_help
+from .stats import (
+    censored_convergence,
+    estimate,
+    finite_or_none,
+    km_median_block,
+    paired_bootstrap_difference,
+    paired_difference,
+    restricted_median,
+    stat,
+)
 
 __all__ = ["CLAIM_KEYS", "PAPER", "main", "run_paper"]
 
@@ -118,6 +144,9 @@ PAPER: dict[str, dict[str, Any]] = {
     },
 }
 """The paper's figures (section 5), by claim key."""
+
+DEFAULT_SEED = first_seed("reported test set")  # 10000
+"""First seed of the paper's cells: the start of the reported test set (experiments.seeds)."""
 
 ALT: tuple[tuple[str, Any], ...] = (("activation", "alternating"),)
 SIM: tuple[tuple[str, Any], ...] = (("activation", "simultaneous"),)
@@ -194,14 +223,17 @@ def _convergence(digests: Sequence[Digest]) -> dict[str, Any]:
             "n_converged": c["n_converged"],
             "n_episodes": c["n_episodes"],
         },
+        "km_median_s": km_median_block(c),
         "time_converged_s": {
             **estimate(c["time_converged_mean_s"], c["time_converged_ci95_low_s"], c["time_converged_ci95_high_s"]),
             "n": c["n_converged"],
+            "interval": "percentile bootstrap",
         },
         "median_s": restricted_median([d.summary for d in digests], horizon),
         "restricted_mean_s": {
             **estimate(c["restricted_mean_time_s"], c["restricted_mean_ci95_low_s"], c["restricted_mean_ci95_high_s"]),
             "n": c["n_episodes"],
+            "interval": "percentile bootstrap",
         },
         "horizon_s": horizon,
     }
@@ -209,6 +241,10 @@ def _convergence(digests: Sequence[Digest]) -> dict[str, Any]:
 
 def _restricted_times(digests: Sequence[Digest]) -> np.ndarray:
     return np.array([d.summary.convergence_time_s if d.summary.converged else d.duration_s for d in digests])
+
+
+def _converged(digests: Sequence[Digest]) -> list[float]:
+    return [1.0 if d.summary.converged else 0.0 for d in digests]
 
 
 def _summary_values(digests: Sequence[Digest], field: str) -> list[float]:
@@ -296,6 +332,7 @@ def _setup(cells: dict[str, Cell], episodes: int, seed: int) -> dict[str, Any]:
         "cells": {name: cell.describe() for name, cell in cells.items()},
         "episodes": episodes,
         "seeds": [seed, seed + episodes - 1],
+        "seed_range": seed_range_use(seed, seed + episodes - 1),
     }
 
 
@@ -328,7 +365,8 @@ def _summarise(key: str, data: dict[str, list[Digest]]) -> dict[str, Any]:
     if key == "square_convergence":
         alt, sim = data["alternating"], data["simultaneous"]
         ours = {"alternating": _basic(alt), "simultaneous": _basic(sim)}
-        ours["paired_difference_restricted_s"] = paired_difference(_restricted_times(alt), _restricted_times(sim))
+        ours["paired_difference_restricted_s"] = paired_bootstrap_difference(_restricted_times(alt), _restricted_times(sim))
+        ours["paired_difference_success"] = paired_difference(_converged(alt), _converged(sim))
         ta = ours["alternating"]["restricted_mean_s"]["mean"]
         ts = ours["simultaneous"]["restricted_mean_s"]["mean"]
         ours["comparison"] = {
@@ -351,6 +389,8 @@ def _summarise(key: str, data: dict[str, list[Digest]]) -> dict[str, Any]:
         ours = _two_way(data, "near_miss_events", 1.0, (3.0, 12.0))
         for mode in ("alternating", "simultaneous"):
             ours[mode]["near_miss_events_in_step_1"] = stat([d.near_miss_first_step for d in data[mode]])
+        ours["paired_difference_collisions"] = paired_difference(
+            _summary_values(data["alternating"], "collisions"), _summary_values(data["simultaneous"], "collisions"))
         return ours
     if key == "scaling":
         return _summarise_scaling(data)
@@ -385,6 +425,13 @@ def _summarise_scaling(data: dict[str, list[Digest]]) -> dict[str, Any]:
         ours[f"{mode}_loglog_slope_restricted"] = _loglog_slope(sizes, [rows[str(n)]["restricted_mean_s"]["mean"] for n in sizes])
         ours[f"{mode}_loglog_slope_converged"] = _loglog_slope(sizes, [rows[str(n)]["time_converged_s"]["mean"] for n in sizes])
         ours[f"{mode}_loglog_slope_median"] = _loglog_slope(sizes, [rows[str(n)]["median_s"] for n in sizes])
+    # alternating - simultaneous per seed at every size (both run the same horizon and seeds)
+    ours["alternating_minus_simultaneous_restricted_s"] = {
+        **{str(n): paired_bootstrap_difference(_restricted_times(data[f"n{n}_alternating"]),
+                                               _restricted_times(data[f"n{n}_simultaneous"])) for n in sizes},
+        "one_node_4": paired_bootstrap_difference(_restricted_times(data["one_node_4_alternating"]),
+                                                  _restricted_times(data["one_node_4_simultaneous"])),
+    }
     ours["sizes"] = sizes
     ours["paper_loglog_slope_4_to_10"] = _loglog_slope([4, 10], [5.2, 12.3])
     ours["note"] = (
@@ -403,6 +450,17 @@ def _summarise_methods(data: dict[str, list[Digest]]) -> dict[str, Any]:
             valid = {k: v for k, v in means.items() if v is not None}
             ranking[f"{mode}:{metric}"] = sorted(valid, key=valid.get)
     ours["ranking_lowest_first"] = ranking
+    # every ranking is a comparison: the proposed method minus each other one, per seed, same activation
+    fields = {"deviation_cm": lambda d: d.summary.deviation_m, "mean_deviation_over_time_cm": lambda d: d.mean_deviation_m,
+              "shape_error_cm": lambda d: d.summary.shape_error_m}
+    ours["paired_differences_vs_proposed"] = {
+        f"{mode}:{metric}": {
+            f"proposed_minus_{role}": paired_difference(
+                [value(d) for d in data[f"proposed_{mode}"]], [value(d) for d in data[f"{role}_{mode}"]], 100.0)
+            for role in ("behavior_based", "leader_follower")
+        }
+        for mode in ("alternating", "simultaneous") for metric, value in fields.items()
+    }
     # the paper's framing: its method (alternating) against the baselines as they usually run
     proposed = [d.summary.deviation_m for d in data["proposed_alternating"]]
     for role in ("behavior_based", "leader_follower"):
@@ -482,27 +540,43 @@ def _ci(block: dict[str, Any] | None, digits: int = 1, unit: str = "") -> str:
     return f"{block['mean']:.{digits}f}{unit} [{lo:.{digits}f}, {hi:.{digits}f}]"
 
 
-def _med(value: float | None) -> str:
-    return f"{value:.1f} s" if value is not None else "beyond horizon"
+def _km_text(block: dict[str, Any]) -> str:
+    """Kaplan-Meier median ``m [low, high] s``, ``>H`` for an end beyond the horizon H."""
+    beyond = f">{block['horizon_s']:.0f}"
+    low, high = block["ci95"]
+
+    def one(x: float | None) -> str:
+        return beyond if x is None else f"{x:.1f}"
+
+    return f"{one(block['median'])} [{one(low)}, {one(high)}] s"
 
 
 def _conv_text(block: dict[str, Any]) -> str:
     s = block["success_rate"]
     return (
-        f"{s['n_converged']}/{s['n_episodes']} conv.; median {_med(block['median_s'])}; "
+        f"{s['n_converged']}/{s['n_episodes']} conv. {_ci(s, 2)}; KM median {_km_text(block['km_median_s'])}; "
         f"converged-only {_ci(block['time_converged_s'])} s; restricted {_ci(block['restricted_mean_s'])} s"
     )
 
 
+def _diff(block: dict[str, Any], digits: int = 1, unit: str = "") -> str:
+    """A paired difference: ``mean [low, high]``, ``*`` where the interval excludes 0."""
+    return f"{_ci(block, digits, unit)}{'*' if block.get('significant') else ''}"
+
+
 def summary_rows(claims: dict[str, Any]) -> list[tuple[str, str, str]]:
     """(claim, paper, ours) text rows for the console and for docs/results.md."""
-    rows: list[tuple[str, str, str]] = []
+    setup = claims["static_deviation"]["setup"]  # every claim runs the same seeds
+    first, last = setup["seeds"]
+    rows: list[tuple[str, str, str]] = [
+        ("seeds of every cell (paired)", "-", f"{first}-{last} ({setup['seed_range']}), {setup['episodes']} per cell"),
+    ]
     c = claims["static_deviation"]["ours"]
     rows.append((
         "static_deviation: final deviation, four_nodes_10, alternating vs simultaneous",
         "2.3 cm vs 5.7 cm",
         f"{_ci(c['alternating']['deviation_cm'])} cm vs {_ci(c['simultaneous']['deviation_cm'])} cm; "
-        f"paired diff {_ci(c['paired_difference'])} cm",
+        f"paired diff {_diff(c['paired_difference'])} cm",
     ))
     c = claims["square_convergence"]["ours"]
     rows.append((
@@ -515,20 +589,29 @@ def summary_rows(claims: dict[str, Any]) -> list[tuple[str, str, str]]:
         "18.7 s",
         _conv_text(c["simultaneous"]),
     ))
+    rows.append((
+        "square_convergence: alternating - simultaneous, per seed",
+        "-6.4 s",
+        f"restricted time {_diff(c['paired_difference_restricted_s'])} s (paired bootstrap); "
+        f"success {_diff(c['paired_difference_success'], 2)}",
+    ))
     c = claims["distance_5min"]["ours"]
     rows.append((
         "distance_5min: team distance in 300 s, four_nodes_10, alternating vs simultaneous",
         "22 % less",
         f"{_ci(c['alternating']['distance_travelled_m'])} m vs {_ci(c['simultaneous']['distance_travelled_m'])} m; "
-        f"reduction {c['reduction_pct_of_means']:.1f} % of means, per seed {_ci(c['reduction_pct_per_seed'])} %"
+        f"reduction {c['reduction_pct_of_means']:.1f} % of means, per seed {_ci(c['reduction_pct_per_seed'])} %; "
+        f"paired diff {_diff(c['paired_difference'])} m"
         if c["reduction_pct_of_means"] is not None else "-",
     ))
     c = claims["dense_near_miss"]["ours"]
     rows.append((
         "dense_near_miss: near-miss events, dense_20, alternating vs simultaneous",
         "3 vs 12",
-        f"{_ci(c['alternating']['near_miss_events'])} vs {_ci(c['simultaneous']['near_miss_events'])}; "
-        f"collisions {_ci(c['alternating']['collisions'])} vs {_ci(c['simultaneous']['collisions'])}",
+        f"{_ci(c['alternating']['near_miss_events'])} vs {_ci(c['simultaneous']['near_miss_events'])}, "
+        f"paired diff {_diff(c['paired_difference'])}; "
+        f"collisions {_ci(c['alternating']['collisions'])} vs {_ci(c['simultaneous']['collisions'])}, "
+        f"paired diff {_diff(c['paired_difference_collisions'])}",
     ))
     c = claims["scaling"]["ours"]
     paper_scaling = {4: "5.2 s", 10: "12.3 s"}
@@ -540,6 +623,11 @@ def summary_rows(claims: dict[str, Any]) -> list[tuple[str, str, str]]:
                 paper_scaling.get(n, "-") if mode == "alternating" else "-",
                 _conv_text(c[mode][str(n)]),
             ))
+        rows.append((
+            f"scaling: n={n}, alternating - simultaneous, per seed",
+            "-",
+            f"restricted time {_diff(c['alternating_minus_simultaneous_restricted_s'][str(n)])} s (paired bootstrap)",
+        ))
     for what in ("median", "converged"):
         slope = c[f"alternating_loglog_slope_{what}"]
         rows.append((
@@ -551,11 +639,15 @@ def summary_rows(claims: dict[str, Any]) -> list[tuple[str, str, str]]:
     for role in ("proposed", "behavior_based", "leader_follower"):
         for mode in ("alternating", "simultaneous"):
             b = c[f"{role}_{mode}"]
+            versus = "" if role == "proposed" else (
+                f"; proposed - this, final dev "
+                f"{_diff(c['paired_differences_vs_proposed'][f'{mode}:deviation_cm'][f'proposed_minus_{role}'])} cm"
+            )
             rows.append((
                 f"method_comparison: {role}, {mode}",
                 "best" if (role, mode) == ("proposed", "alternating") else "-",
                 f"final dev {_ci(b['deviation_cm'])} cm; mean over time {_ci(b['mean_deviation_over_time_cm'])} cm; "
-                f"{b['success_rate']['n_converged']}/{b['success_rate']['n_episodes']} conv.",
+                f"{b['success_rate']['n_converged']}/{b['success_rate']['n_episodes']} conv.{versus}",
             ))
     rows.append(("method_comparison: proposed best on every ranking", "yes", "yes" if c["proposed_best_everywhere"] else "no"))
     return rows
@@ -643,7 +735,11 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--markdown", type=Path, help="also write the comparison table as Markdown")
     parser.add_argument("--plots", type=Path, metavar="DIR", help="write method_comparison.png and scaling.png into DIR")
     parser.add_argument("--episodes", type=int, default=20, help="paired seeds per cell (default 20)")
-    parser.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
+    parser.add_argument(
+        "--seed", type=int, default=DEFAULT_SEED,
+        help=f"first seed; every cell runs seeds SEED .. SEED + EPISODES - 1 (default {DEFAULT_SEED}, the reported "
+        f"test set; reserved ranges: {seed_ranges_help()}; experiments/seeds.py)",
+    )
     parser.add_argument("--workers", type=int, default=1, help="parallel worker processes (default 1)")
     parser.add_argument("--ray-address", default=None, metavar="ADDRESS",
                         help="run the cells' jobs as Ray tasks: 'local', 'auto' or HOST:PORT")
@@ -682,11 +778,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         proposed=args.proposed, behavior=args.behavior, leader=args.leader, progress=not args.no_progress,
     )
     rows = summary_rows(claims)
+    seed_range = seed_range_use(args.seed, args.seed + args.episodes - 1)
     print(format_console(rows))
     payload = {
         "command": shlex.join(["swarm-eval", "paper", *argv]),
         "episodes": args.episodes,
         "seed": args.seed,
+        "seed_range": seed_range,
         "reduced": args.reduced,
         "provenance": started,
         "claims": claims,

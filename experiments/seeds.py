@@ -1,5 +1,11 @@
 """What each seed range is for (written at the top of docs/results.md): a seed used to make a
-choice is never used to report the result of that choice."""
+choice is never used to report the result of that choice.
+
+The ranges are the CLIs' defaults: swarm-train evaluates its checkpoints (and keeps the best) on
+the model-selection range (``eval.seed: 2000`` in ``training/hyperparams/*.yml``); the reporting
+CLIs (``swarm-eval``, ``swarm-eval paper``, ``swarm-eval mechanisms``) start at the reported
+test set (10000) and record the range of their seeds (``seed_range`` in their JSON).
+"""
 
 from __future__ import annotations
 
@@ -18,3 +24,17 @@ def seed_range_use(first: int, last: int) -> str:
         if first >= low and (high is None or last <= high):
             return use
     return "unreserved seeds"
+
+
+def first_seed(use: str) -> int:
+    """First seed of the reserved range for ``use`` (``"model selection"``, ...); ``KeyError``
+    naming the uses there are."""
+    for low, _, name in SEED_RANGES:
+        if name == use:
+            return low
+    raise KeyError(f"no seed range for {use!r}; the ranges are for {[name for _, _, name in SEED_RANGES]}")
+
+
+def seed_ranges_help() -> str:
+    """The reserved ranges and their uses in one line, for the CLIs' --help."""
+    return "; ".join(f"{low} and up {use}" if high is None else f"{low}-{high} {use}" for low, high, use in SEED_RANGES)

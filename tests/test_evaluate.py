@@ -316,7 +316,7 @@ def test_plots_and_gif(tmp_path):
         assert len(data) > 5000, name
     frames = iio.imread(gif, index=None)
     assert frames.ndim == 4 and frames.shape[0] > 1 and frames.shape[-1] in (3, 4)
-    # the first frame is the rendered reset state of episode 0 (seed 0) of the first policy
+    # the first frame is the rendered reset state of episode 0 of the first policy (its size does not depend on the seed)
     first = run_episode(swarm_env.make_config("four_nodes_10", max_cycles=1), "random", 0, record_frames=True)
     assert frames.shape[1:3] == first.frames[0].shape[:2]
 

@@ -16,10 +16,22 @@ inactive mode, the report gives alternating - simultaneous and adaptive - simult
 - ``energy_j``: team energy, J;
 - ``near_misses``: team near-miss events.
 
-Each difference is the mean over seeds with its 95 % Student-t interval
-(:func:`experiments.stats.paired_difference`); ``significant`` when the interval excludes 0.
+Each difference is the mean over seeds with its 95 % interval: Student-t
+(:func:`experiments.stats.paired_difference`) for every metric but ``time_s``, whose restricted
+times are bounded and skewed and get a paired bootstrap
+(:func:`experiments.stats.paired_bootstrap_difference`); ``significant`` when the interval
+excludes 0.  Every cell also gives its success fraction (Wilson interval) beside the
+Kaplan-Meier median convergence time right-censored at the horizon, with its 95 % interval
+(``convergence`` in the JSON; a table per scenario in the markdown), and ``time_s`` with a
+percentile bootstrap interval (never below 0 s).
+
+Seeds come from the grid file (``seeds: {first, count}``; the declared grid starts at 10000, the
+reported test set); ``--seed FIRST`` runs the same grid from another first seed.  The JSON's
+``seed_range`` (and ``grid.seed_range``) names the reserved range the seeds lie in
+(:data:`experiments.seeds.SEED_RANGES`), as does the markdown's first paragraph.
+
 Cells that would repeat another run once (the grid file says which).  Output: JSON
-``{"grid": ..., "cells": [...], "comparisons": [...]}``, a markdown table per scenario, and one
+``{"grid": ..., "cells": [...], "comparisons": [...]}``, markdown tables per scenario, and one
 heat-map figure per scenario and comparison (rows channel x duty, columns inactive mode, colour
 the mean difference, ``*`` where the interval excludes 0).
 """
@@ -56,8 +68,16 @@ from .outputs import (
     write_output,
 )
 from .policies import policy_spec_error, run_episodes
-from .seeds import seed_range_use
-from .stats import paired_difference, stat
+from .seeds import seed_range_use, seed_ranges_help
+from .stats import (
+    bootstrap_mean_ci95,
+    censored_convergence,
+    estimate,
+    km_median_block,
+    paired_bootstrap_difference,
+    paired_difference,
+    stat,
+)
 
 PROG = "swarm-eval mechanisms"
 DEFAULT_GRID = Path(__file__).parent / "grids" / "mechanisms.yml"
@@ -282,6 +302,10 @@ def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cach
     for cell, result in zip(cells, results):
         block = dataclasses.asdict(cell)
         block["metrics"] = {name: stat(values) for name, values in numbers[cell.key].items()}
+        # restricted times are bounded and skewed: a bootstrap interval, never below 0 s
+        block["metrics"]["time_s"] = {**estimate(*bootstrap_mean_ci95(numbers[cell.key]["time_s"])),
+                                      "n": len(numbers[cell.key]["time_s"]), "interval": "percentile bootstrap"}
+        block["convergence"] = _convergence(numbers[cell.key], cell.horizon_s)
         block["packet_delivery_ratio"] = stat(result["packet_delivery_ratio"])
         block["age_of_information_s"] = stat(result["age_of_information_s"])
         cell_blocks.append(block)
@@ -294,12 +318,14 @@ def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cach
         comparisons.append({
             **dataclasses.asdict(cell),
             "versus": BASELINE,
-            "difference": {name: paired_difference(mine[name], base[name]) for name in METRICS},
+            "difference": {name: (paired_bootstrap_difference if name == "time_s" else paired_difference)(mine[name], base[name])
+                           for name in METRICS},
         })
     return {
         "grid": {
             "policy": grid.policy,
             "seeds": [grid.seeds.start, grid.seeds.stop - 1],
+            "seed_range": seed_range_use(grid.seeds.start, grid.seeds.stop - 1),
             "scenarios": [{"scenario": s, "horizon_s": h} for s, h in grid.scenarios],
             "channels": grid.channels,
             "inactive_modes": grid.inactive_modes,
@@ -307,6 +333,7 @@ def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cach
             "schedules": list(grid.schedules),
             "active_tx_hz": ACTIVE_TX_HZ,
         },
+        "seed_range": seed_range_use(grid.seeds.start, grid.seeds.stop - 1),
         "metrics": METRICS,
         "cells": cell_blocks,
         "comparisons": comparisons,
@@ -314,6 +341,20 @@ def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cach
         "wall_s": round(wall_s, 1),
         "cells_from_cache": from_cache,
         "workers": workers,
+    }
+
+
+def _convergence(numbers: dict[str, list[float]], horizon_s: float) -> dict[str, Any]:
+    """Success fraction and Kaplan-Meier median of a cell from its per-episode numbers (a time
+    at the horizon with success 0 is a censored episode)."""
+    flags = [value > 0.5 for value in numbers["success"]]
+    # the episode lasts max_cycles * dt_s, which can exceed the declared horizon by rounding
+    horizon = max([horizon_s, *numbers["time_s"]])
+    summary = censored_convergence(numbers["time_s"], flags, episode_length_s=horizon)
+    return {
+        "success_rate": {**estimate(summary["success_fraction"], summary["success_ci95_low"], summary["success_ci95_high"]),
+                         "interval": "wilson", "n_converged": summary["n_converged"], "n_episodes": summary["n_episodes"]},
+        "km_median_s": km_median_block(summary),
     }
 
 
@@ -341,10 +382,11 @@ def format_markdown(report: dict[str, Any]) -> str:
         "# Mechanisms: paired differences against simultaneous activation",
         "",
         f"Generated by `{PROG}`; policy `{grid['policy']}`, seeds {grid['seeds'][0]}-{grid['seeds'][1]} "
-        f"({seed_range_use(*grid['seeds'])}), "
+        f"({grid.get('seed_range') or seed_range_use(*grid['seeds'])}), "
         f"{report['episodes']} episodes in {report['wall_s']:.0f} s with {report['workers']} workers "
         f"({report['cells_from_cache']} of {len(report['cells'])} cells read from the cache).  Each entry is the "
-        "mean over seeds of (schedule - simultaneous); `*` marks a 95 % t-interval that excludes 0.  "
+        "mean over seeds of (schedule - simultaneous); `*` marks a 95 % interval that excludes 0 (t-interval; "
+        "paired bootstrap for time_s).  "
         "time_s counts an episode that never settles as the horizon; success is the settled fraction.",
     ]
     header = "| channel | duty | inactive mode | " + " | ".join(report["metrics"]) + " |"
@@ -355,7 +397,34 @@ def format_markdown(report: dict[str, Any]) -> str:
         for row in rows:
             values = " | ".join(_difference_text(row["difference"][m], _DIGITS[m]) for m in report["metrics"])
             lines.append(f"| {row['channel']} | {row['duty']:g} | {row['inactive_mode']} | {values} |")
+    for scenario in grid["scenarios"]:
+        cells = [c for c in report["cells"] if "convergence" in c
+                 and c["scenario"] == scenario["scenario"] and c["horizon_s"] == scenario["horizon_s"]]
+        if not cells:
+            continue
+        lines += ["", f"## {_scenario_label(scenario['scenario'], scenario['horizon_s'])}: convergence of each cell", "",
+                  "Settled fraction (Wilson 95 % interval) and the Kaplan-Meier median time, right-censored at the "
+                  "horizon, with its 95 % interval (`>H`: beyond the horizon H).", "",
+                  "| channel | duty | inactive mode | schedule | settled | KM median (s) |", "|---|---|---|---|---|---|"]
+        for c in cells:
+            lines.append(f"| {c['channel']} | {c['duty']:g} | {c['inactive_mode']} | {c['schedule']} | "
+                         f"{_success_text(c['convergence']['success_rate'])} | {_km_text(c['convergence']['km_median_s'])} |")
     return "\n".join(lines) + "\n"
+
+
+def _success_text(block: dict[str, Any]) -> str:
+    low, high = block["ci95"]
+    return f"{block['n_converged']}/{block['n_episodes']} [{low:.2f}, {high:.2f}]"
+
+
+def _km_text(block: dict[str, Any]) -> str:
+    beyond = f">{block['horizon_s']:g}"
+
+    def one(x: float | None) -> str:
+        return beyond if x is None else f"{x:.1f}"
+
+    low, high = block["ci95"]
+    return f"{one(block['median'])} [{one(low)}, {one(high)}]"
 
 
 def _comparison_groups(report: dict[str, Any]) -> list[tuple[dict[str, Any], str, list[dict[str, Any]]]]:
@@ -418,6 +487,11 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--json", type=Path, help="write the report as JSON")
     parser.add_argument("--markdown", type=Path, help="write the tables as markdown")
     parser.add_argument("--figures", type=Path, help="write the heat maps into this directory")
+    parser.add_argument(
+        "--seed", type=int, default=None, metavar="FIRST",
+        help="first seed, instead of the grid file's seeds.first (default: the grid's; the declared grid starts at "
+        f"10000, the reported test set; reserved ranges: {seed_ranges_help()}; experiments/seeds.py)",
+    )
     parser.add_argument("--workers", type=int, default=1, help="worker processes")
     parser.add_argument("--only", action="append", default=[], metavar="SCENARIO:HORIZON_S",
                         help="run only these scenarios of the grid (repeatable; e.g. four_nodes_10:60)")
@@ -436,6 +510,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error(f"--workers {args.workers}: must be >= 1")
     try:
         grid = restricted(load_grid(args.grid), args.only)
+        if args.seed is not None:
+            if args.seed < 0:
+                raise ValueError(f"--seed {args.seed}: must be >= 0")
+            grid = dataclasses.replace(grid, seeds=range(args.seed, args.seed + len(grid.seeds)))
         if args.json:
             check_writable_file(args.json, (".json",))
         if args.markdown:
@@ -447,7 +525,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.markdown)
-    print(f"{PROG}: {len(grid.cells())} cells x {len(grid.seeds)} seeds", file=sys.stderr, flush=True)
+    print(f"{PROG}: {len(grid.cells())} cells x {len(grid.seeds)} seeds {grid.seeds.start}-{grid.seeds.stop - 1} "
+          f"({seed_range_use(grid.seeds.start, grid.seeds.stop - 1)})", file=sys.stderr, flush=True)
     report = run_grid(grid, args.workers, progress=not args.no_progress, cache_dir=args.cache)
     report["provenance"] = provenance()
     if args.json:

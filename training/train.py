@@ -60,7 +60,9 @@ Evaluation and the best checkpoint
 ----------------------------------
 Every ``eval.freq_timesteps`` and once at the end, the policy (deterministic actions, current
 normalisation statistics) runs ``eval.episodes`` full episodes on a separate env from seeds
-``eval.seed + k`` (kept apart from ``swarm-eval``'s seeds 0..19) and the team metrics of
+``eval.seed + k`` (``eval.seed: 2000`` by default: the model-selection range 2000-2999 of
+:data:`experiments.seeds.SEED_RANGES`, apart from the reported test set 10000+ that ``swarm-eval``
+starts at) and the team metrics of
 ``swarm_env.metrics`` (end deviation, near-miss events, collisions, distance) go to TensorBoard
 under ``eval/``.  The budget controller (``eval.budget_from``; by default the reference
 controller) is evaluated once on the same seeds at the start; its mean near-miss and collision

@@ -46,7 +46,7 @@ default:
   eval:
     freq_timesteps: 200000   # team evaluation every this many timesteps (and at the end)
     episodes: 3
-    seed: 100000             # eval seeds seed, seed+1, ...: apart from swarm-eval's 0..19
+    seed: 2000               # eval seeds seed, seed+1, ...: the model-selection range 2000-2999 (experiments/seeds.py), apart from the reported test set (10000+)
     budget_from: null        # controller whose safety counts and distance set the checkpoint budget (null: the reference)
 
 one_node_4:

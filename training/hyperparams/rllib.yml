@@ -33,4 +33,4 @@ default:
     num_cpus_per_env_runner: 1
   eval:                      # the team evaluation at the end (deterministic actions)
     episodes: 3
-    seed: 100000             # apart from swarm-eval's seeds 0..19
+    seed: 2000               # the model-selection range 2000-2999 (experiments/seeds.py), apart from the reported test set (10000+)

@@ -34,9 +34,8 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Sequence
-from typing import Any
-
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.stats import CensoredData, binomtest, bootstrap, ecdf

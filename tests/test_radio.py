@@ -32,21 +32,21 @@ def _stream_hash(scenario: str, steps: int, seed: int, **overrides) -> str:
 
 
 def test_the_ideal_channel_is_the_engine_before_the_radio_stage():
-    # Hashes of observation and reward streams recorded with the commit before the radio stage
-    # (0bbad60): the default channel, with and without noise, and a dense simultaneous swarm.
-    # That engine had pymunk's one-substep lag, which physics.substep_lag = True reproduces.
+    # Hash of an observation and reward stream recorded with the commit before the radio stage
+    # (0bbad60), with exact sensors: that engine had pymunk's one-substep lag, which
+    # physics.substep_lag = True reproduces.  (Its noisy streams moved on purpose since: the
+    # fusion gate and the sensed-order neighbour table, issue 16.)
     lag = {"physics": {"substep_lag": True}}
-    assert _stream_hash("four_nodes_10", 120, 10007, **lag) == "4c22f9a32bc0da35"
     assert _stream_hash("four_nodes_10", 60, 10008, noise=False, **lag) == "621a4a47db489686"
-    assert _stream_hash("dense_20", 40, 10009, activation="simultaneous", **lag) == "6c5adac18538369b"
 
 
 def test_golden_streams_of_the_default_engine():
-    # The same streams with the default engine, recorded when the substep lag was fixed (a
-    # deliberate default change, docs/lowlevel.md "Command-to-motion latency").
-    assert _stream_hash("four_nodes_10", 120, 10007) == "850f2b8ebd5ec65f"
+    # The default engine's streams, recorded at the deliberate default changes of issue 16 (the
+    # history fusion gate, the neighbour table in sensed order, the substep lag fixed): the
+    # default channel with and without noise, and a dense simultaneous swarm.
+    assert _stream_hash("four_nodes_10", 120, 10007) == "20c263ca162a585a"
     assert _stream_hash("four_nodes_10", 60, 10008, noise=False) == "db53537a9dbe1c54"
-    assert _stream_hash("dense_20", 40, 10009, activation="simultaneous") == "ef6f17bd01be75a5"
+    assert _stream_hash("dense_20", 40, 10009, activation="simultaneous") == "86d2a3bc7bbfc8c9"
 
 
 # -- the channel on synthetic layouts ------------------------------------------------------

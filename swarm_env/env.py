@@ -8,10 +8,13 @@ N small differential-drive robots (diameter 0.11 m, top speed 0.2 m/s) move in a
 simulated with pymunk, in SI units.  They are grouped into nodes; each node has a ghost node
 (a beacon) and one slot per robot around it.  An activation timer lets the nodes move in
 alternation (or all at once, or by an adaptive rule).  Each robot senses only its own beacon
-and its K nearest neighbours, through RSSI (log-distance model, Kalman-filtered) fused with
+and the robots near it, through RSSI (log-distance model, Kalman-filtered) fused with
 infrared ranging, bearings and a magnetometer, all noisy; RSSI and identities travel in radio
-packets over a channel that is ideal by default or shared (slotted ALOHA, TDMA).  Implements the setting of "Swarm Control of Mobile
-Robots Using an Alternating Signal-Based Activation Algorithm".
+packets over a channel that is ideal by default or shared (slotted ALOHA, TDMA).  Its neighbour
+table holds the K robots with the shortest *sensed* (fused) range, nearest first, chosen from the
+``K + n_sensed_extra`` nearest within radio range; on a shared channel only robots in the radio
+table, so the table's order and membership carry no ground truth.  Implements the setting of
+"Swarm Control of Mobile Robots Using an Alternating Signal-Based Activation Algorithm".
 
 Agents
 ------
@@ -50,7 +53,7 @@ Observation space
 | `beacon_bearing_sin`, `beacon_bearing_cos` | 1 + 1 | [-1, 1]    | relative bearing to own beacon              |
 | `beacon_valid`                         | 1     | {0, 1}         | beacon within radio range                   |
 | `slot_body_x_m`, `slot_body_y_m`       | 1 + 1 | [-V, V]        | estimated vector to own slot, body frame    |
-| `nbr_range_m`                          | K     | [0, R]         | fused distance per neighbour, nearest first |
+| `nbr_range_m`                          | K     | [0, R]         | fused distance per neighbour, shortest first |
 | `nbr_bearing_sin`, `nbr_bearing_cos`   | K + K | [-1, 1]        | relative bearing per neighbour              |
 | `nbr_valid`                            | K     | {0, 1}         | neighbour slot filled                       |
 | `nbr_same_node`                        | K     | {0, 1}         | neighbour in the own node                   |

@@ -8,8 +8,8 @@ by magic indices::
     nbr = layout.get(obs_batch, "nbr_range_m")             # (B, K)
 
 Scalar fields come back with shape ``(B,)``, neighbour fields with shape ``(B, K)``.  Neighbour
-fields hold the K nearest robots within radio range, nearest first; empty slots are zero with
-``nbr_valid = 0``.  Ranges are fused RSSI/IR estimates (eq. 1) of centre distances; bearings are
+fields hold the K robots with the shortest sensed range (of the nearest few within radio range),
+shortest first; empty slots come last, zero with ``nbr_valid = 0``.  Ranges are fused RSSI/IR estimates (eq. 1) of centre distances; bearings are
 relative to the robot's heading (eq. 4), given as sine and cosine so they are continuous.
 """
 

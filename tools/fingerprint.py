@@ -279,7 +279,7 @@ def cli_part(tmp: Path) -> dict[str, str]:
     out["cli/swarm-eval-dense.json"] = h.hexdigest()
 
     paper_json = tmp / "paper.json"
-    _run([str(bin_dir / "swarm-eval"), "paper", "--reduced", "--episodes", "2", "--json", str(paper_json),
+    _run([str(bin_dir / "swarm-eval"), "paper", "--reduced", "--episodes", "2", "--seed", "0", "--json", str(paper_json),
           "--workers", "2", "--no-progress"], ROOT)
     h = Hasher()
     h.add(_strip(json.loads(paper_json.read_text())))

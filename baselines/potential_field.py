@@ -43,8 +43,40 @@ tracked neighbour is closer than ``caution_start_m``.  It is off in ``potential-
 
 With the env's ``activation="alternating"`` this is the paper's method; with
 ``activation="simultaneous"`` and the same gains it is the paper's "without alternating
-activation" baseline.  The controller never reads the schedule (the env scales inactive robots'
-commands itself).
+activation" baseline.  The paper's terms never read the schedule (the env scales inactive
+robots' commands itself); only the feed-forward reads the own node's ``node_active`` flag (below).
+
+Not in the paper: **feed-forward of the slot's velocity** (``feedforward_gain``, 1 by default; 0
+gives the controller as it was before it).  The paper's fields are static: against a moving
+beacon the robot only closes in by cruising, parks, falls behind, and inactive robots (commands
+scaled by ``inactive_command_scale`` = 0.25: 0.025 m/s at the 0.10 m/s cruise) are slower than
+the 0.03 m/s beacons of ``moving_four_nodes_10``.  Each robot estimates its beacon's world-frame
+velocity from its own row (:class:`BeaconVelocityEstimator`): the sensed beacon vector rotated to
+the world frame with the magnetometer heading, ``z = R(theta) b``, satisfies
+``dz/dt = v_beacon - v_robot``, so ``v_beacon = dz/dt + v_robot`` with ``v_robot`` from odometry
+(the applied command).  An alpha-beta filter on ``z`` does the differentiation and filtering::
+
+    predict   z^ <- z^ + (v^ dt - odometry displacement)
+    update    r = z - z^ (gated like the slot tracker),  z^ <- z^ + alpha r,  v^ <- v^ + (beta / dt) r
+
+Offsets are constant, so the slot moves with the beacon: ``v_slot = v^``.  The feed-forward
+``v_ff = k_ff v^`` (0 while ``|k_ff v^|`` is below ``feedforward_deadband_mps``, so that static
+beacons give exactly the old controller) enters in two places:
+
+* the commanded velocity, ``V = s_fb u(h) + v_ff / a`` with ``s_fb`` the eqs. (10)-(11) cruise
+  speed (0 when parked or turning in place), ``u(h)`` the unit vector along the collision-free
+  heading and ``a`` the robot's actuation factor (``inactive_command_scale`` while its node is
+  inactive in ``inactive_mode="scale"``, read from the ``node_active`` field; 1 otherwise, and
+  with ``feedforward_compensate_inactive`` off).  The robot steers to ``atan2(V)`` and drives at
+  ``|V|`` while aligned within ``turn_in_place_rad``, so a robot parked on a moving slot keeps
+  moving with it, and an inactive robot still makes only ``a`` of its feedback adjustments
+  (the paper's "smaller adjustments") while carried along at the slot's speed;
+* the slot tracker's prediction (the slot moves ``v_ff dt`` per period, not 0), which removes
+  its lag of ``v dt (1 - w) / w`` (7 mm at 0.03 m/s) behind a moving slot.
+
+In ``inactive_mode`` ``hold`` and ``turn_only`` inactive robots cannot advance at all: there the
+formation falls behind by construction (see docs/results.md, "Trajectory tracking under
+uncertainty").
 
 Sensing front end (shared with the other baselines, see :mod:`baselines.perception`): the slot
 vector is taken from a :class:`~baselines.perception.SlotTracker` (odometry-predicted, gated
@@ -79,7 +111,9 @@ from .perception import (
     clamp,
     nbr_vectors,
     repulsion,
+    rotate,
     stack_last,
+    unpack,
 )
 
 
@@ -118,6 +152,18 @@ class PotentialFieldGains(FrontEndGains):
     """... reaching the floor ``caution_floor`` at this range, m."""
     caution_floor: float = 0.3
     """Smallest speed scale of the caution rule, 1."""
+    feedforward_gain: float = 1.0
+    """Feed-forward (not in the paper): share of the estimated slot velocity added to the command, 1 (0 = off)."""
+    feedforward_alpha: float = 0.1
+    """Beacon-velocity alpha-beta filter: share of the position innovation applied per period, 1."""
+    feedforward_beta: float = 0.005
+    """... share of the innovation per period turned into velocity (beta / dt per second), 1."""
+    feedforward_deadband_mps: float = 0.02
+    """Feed-forward below this speed is taken as 0 (static beacons: the old controller exactly), m/s."""
+    feedforward_max_mps: float = 0.1
+    """Cap on the estimated beacon speed (outliers that pass the gate), m/s."""
+    feedforward_compensate_inactive: bool = True
+    """Divide the feed-forward by ``inactive_command_scale`` while the own node is inactive in ``inactive_mode="scale"``."""
 
     def __post_init__(self) -> None:
         if self.caution_start_m < 0.0 or (self.caution_start_m > 0.0 and not 0.0 <= self.caution_stop_m < self.caution_start_m):
@@ -127,7 +173,73 @@ class PotentialFieldGains(FrontEndGains):
             )
         if not 0.0 <= self.caution_floor <= 1.0:
             raise ValueError(f"PotentialFieldGains.caution_floor = {self.caution_floor!r}: must be in [0, 1]")
+        if self.feedforward_gain < 0.0 or self.feedforward_deadband_mps < 0.0 or self.feedforward_max_mps <= 0.0:
+            raise ValueError(
+                f"PotentialFieldGains: feedforward_gain = {self.feedforward_gain!r}, feedforward_deadband_mps = "
+                f"{self.feedforward_deadband_mps!r} must be >= 0 and feedforward_max_mps = {self.feedforward_max_mps!r} > 0"
+            )
+        if not (0.0 < self.feedforward_alpha <= 1.0 and 0.0 <= self.feedforward_beta < 2.0):
+            raise ValueError(
+                f"PotentialFieldGains: feedforward_alpha = {self.feedforward_alpha!r} must be in (0, 1] and "
+                f"feedforward_beta = {self.feedforward_beta!r} in [0, 2)"
+            )
 
+
+
+class BeaconVelocityEstimator(PerRobotState):
+    """Per-robot alpha-beta filter of the own beacon: its vector from the robot in the world
+    frame (``relative_world_m``) and its world-frame velocity (``velocity_world_mps``).
+
+    The measured vector ``z = R(theta) b`` (body-frame beacon vector rotated by the sensed
+    heading) changes by ``(v_beacon - v_robot) dt`` per period; the robot's part is the
+    odometry displacement, so the filter's velocity state is the beacon's own.  Measurements
+    whose innovation exceeds ``gate_m`` are rejected (RSSI fall-backs, IR fold-back), and after
+    ``reacquire_steps`` consecutive rejections the track restarts from the measurement, keeping
+    its velocity.  With a noise-free stream of a beacon at constant velocity the estimate
+    converges to that velocity exactly (the filter has a double integrator).
+    """
+
+    state_names = ("relative_world_m", "velocity_world_mps", "known", "rejections")
+
+    def __init__(self, alpha: float, beta: float, gate_m: float, reacquire_steps: int, dt_s: float, max_mps: float) -> None:
+        self.alpha = alpha
+        self.beta = beta
+        self.gate_m = gate_m
+        self.reacquire_steps = reacquire_steps
+        self.dt_s = dt_s
+        self.max_mps = max_mps
+        self.reset(0)
+
+    def reset(self, n_robots: int) -> None:
+        self.relative_world_m = np.zeros((n_robots, 2))
+        self.velocity_world_mps = np.zeros((n_robots, 2))
+        self.known = np.zeros(n_robots, dtype=bool)
+        self.rejections = np.zeros(n_robots, dtype=np.int64)
+
+    def update(self, s: Sensed, displacement_m: np.ndarray) -> np.ndarray:
+        """(N, 2) estimated beacon velocity, world frame, m/s, after this step's observation
+        (``displacement_m``: the robot's odometry displacement since the previous one)."""
+        dt = self.dt_s
+        predicted = self.relative_world_m + self.velocity_world_mps * dt - displacement_m
+        z = rotate(s.beacon_body_m, s.heading_cos, s.heading_sin)
+        valid = s.beacon_valid
+        innovation = z - predicted
+        inside = np.hypot(innovation[:, 0], innovation[:, 1]) <= self.gate_m
+        accept = valid & self.known & inside
+        reject = valid & self.known & ~inside
+        self.rejections = np.where(reject, self.rejections + 1, np.where(accept, 0, self.rejections))
+        take = (valid & ~self.known) | (self.rejections >= self.reacquire_steps)
+        velocity = np.where(accept[:, None], self.velocity_world_mps + (self.beta / dt) * innovation, self.velocity_world_mps)
+        # A first sighting knows no motion yet; a re-acquired track keeps its velocity.
+        velocity = np.where((valid & ~self.known)[:, None], 0.0, velocity)
+        speed = np.hypot(velocity[:, 0], velocity[:, 1])
+        velocity = velocity * np.minimum(1.0, self.max_mps / np.maximum(speed, 1e-12))[:, None]
+        relative = np.where(take[:, None], z, np.where(accept[:, None], predicted + self.alpha * innovation, predicted))
+        self.known = self.known | valid
+        self.relative_world_m = np.where(self.known[:, None], relative, 0.0)
+        self.velocity_world_mps = np.where(self.known[:, None], velocity, 0.0)
+        self.rejections = np.where(take, 0, self.rejections)
+        return self.velocity_world_mps.copy()
 
 
 class PotentialFieldController(FrontEndController):
@@ -143,11 +255,42 @@ class PotentialFieldController(FrontEndController):
     gains: PotentialFieldGains
 
     def _build(self) -> None:
-        self.mapping = steering(self.gains.k_theta, self.gains.turn_in_place_rad, self.gains, self.config)
+        g, config = self.gains, self.config
+        self.mapping = steering(g.k_theta, g.turn_in_place_rad, g, config)
         self.formed = Hysteresis()
+        self.beacon_velocity = BeaconVelocityEstimator(
+            g.feedforward_alpha, g.feedforward_beta, g.tracker_gate_m, g.tracker_reacquire_steps,
+            config.physics.dt_s, g.feedforward_max_mps,
+        )
+        activation = config.activation
+        # The env multiplies an inactive robot's commands by this factor ("scale" mode); the
+        # feed-forward divides by it so that the robot is still carried at the slot's speed.
+        scaled = activation.inactive_mode.value == "scale" and g.feedforward_compensate_inactive
+        self._inactive_factor = float(activation.inactive_command_scale) if scaled else 1.0
+        self.feedforward_world_mps = np.zeros((0, 2))
+        """(N, 2) the latest step's feed-forward velocity, world frame, m/s (0 inside the dead band)."""
 
     def _state_parts(self) -> tuple[PerRobotState, ...]:
-        return (*super()._state_parts(), self.formed)
+        return (*super()._state_parts(), self.formed, self.beacon_velocity)
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        obs = np.atleast_2d(obs)
+        if obs.shape[0] != self._n:
+            self.reset(obs.shape[0])
+        g = self.gains
+        sensed = unpack(self.layout, obs)
+        moved = self.odometry.update(sensed)
+        velocity = self.beacon_velocity.update(sensed, moved)
+        ff = g.feedforward_gain * velocity
+        ff = np.where((np.hypot(ff[:, 0], ff[:, 1]) >= max(g.feedforward_deadband_mps, 1e-12))[:, None], ff, 0.0)
+        self.feedforward_world_mps = ff
+        active = np.nan_to_num(np.asarray(self.layout.get(obs, "node_active"), dtype=np.float64)) > 0.5
+        self._actuation = np.where(active, 1.0, self._inactive_factor) if self._inactive_factor > 0.0 else np.ones(len(ff))
+        # The slot moves with the beacon: relative to the robot it moves by the robot's
+        # displacement minus its own (the tracker otherwise lags a moving slot).
+        slot, beacon, known = self.tracker.update(sensed, moved - ff * self.config.physics.dt_s)
+        obstacles = self.neighbours.update(sensed, moved)
+        return self._control(sensed, slot, beacon, known, obstacles)
 
     def _control(
         self, s: Sensed, slot: np.ndarray, beacon: np.ndarray, known: np.ndarray, obstacles: np.ndarray
@@ -183,6 +326,8 @@ class PotentialFieldController(FrontEndController):
         heading, forward_free, self.side = avoid_heading(obstacles, desired, self.side, g.clearance_m, g.lookahead_m)
         drive = ~parked & (known | np.any(s.nbr_valid, axis=1))
         actions = self.mapping.actions(heading, drive)
+        if g.feedforward_gain > 0.0:
+            actions = self._feed_forward(actions, s, heading, drive)
         # Never advance along a blocked heading: turn (on the spot) instead.
         actions[:, 0] = np.where(forward_free, actions[:, 0], 0.0)
         if g.caution_start_m > 0.0:
@@ -192,6 +337,25 @@ class PotentialFieldController(FrontEndController):
             actions[:, 0] = (actions[:, 0] * scale).astype(np.float32)
         self.last = {"force": force, "desired": desired, "heading": heading, "forward_free": forward_free, "parked": parked, "slot": slot}
         return actions
+
+    def _feed_forward(self, actions: np.ndarray, s: Sensed, heading: np.ndarray, drive: np.ndarray) -> np.ndarray:
+        """Actions for the commanded velocity ``V = s_fb u(heading) + v_ff / a`` (module docstring)
+        where the feed-forward is non-zero; the others keep ``actions`` unchanged."""
+        m = self.mapping
+        robot = self.config.robot
+        ff = rotate(self.feedforward_world_mps, s.heading_cos, -s.heading_sin) / robot.max_speed_mps
+        ff = ff / self._actuation[:, None]
+        # The feedback's intended speed, also while it turns in place (that must not become a
+        # feed-forward-only heading): the mapping's cruise speed where it drives.
+        fb = np.where(drive, m.cruise_frac, 0.0)
+        vx = fb * np.cos(heading) + ff[:, 0]
+        vy = fb * np.sin(heading) + ff[:, 1]
+        err = np.arctan2(vy, vx)
+        speed = np.where(np.abs(err) < m.turn_in_place_rad, np.hypot(vx, vy), 0.0)
+        turn = clamp(m.k_theta * err / (m.dt_s * m.max_turn_radps), -m.turn_limit_frac, m.turn_limit_frac)
+        moving = (ff[:, 0] != 0.0) | (ff[:, 1] != 0.0)
+        out = clamp(stack_last(speed, turn), -1.0, 1.0).astype(np.float32)
+        return np.where(moving[:, None], out, actions)
 
 
 class CautiousPotentialFieldController(PotentialFieldController):

@@ -73,8 +73,17 @@ alternating activation needs about 30 s to gather).  Extras (``--no-extras`` dro
   (:data:`.episodes.SOFT_GAINS`), kinematic and the three low levels at the worst cell u = 0.2,
   d = 0.3: how much of the result is owed to the outer loop;
 - ``formation_variant_rows``: the same for the formation driven by the paper's controller with
-  ``activation="simultaneous"``, and by :class:`~baselines.tracking.SlotPursuit` (true positions,
-  simultaneous): which part of the formation error is the low level's.
+  ``activation="alternating"`` in each ``inactive_mode`` (``scale``, ``hold``, ``turn_only``:
+  :data:`.grid.INACTIVE_MODES`) and with ``activation="simultaneous"``, and by
+  :class:`~baselines.tracking.SlotPursuit` (true positions, simultaneous): which part of the
+  formation error is the low level's;
+- ``feedforward_rows``: for each potential-field variant at u = 0.2, d = 0.3, the controller
+  without its slot-velocity feed-forward (``feedforward_gain`` 0: the controller before it was
+  added) and with the beacons held at their start points (the error floor of the same
+  controller in the same window: gathering from the spawn and sensor noise, nothing to track).
+
+Seeds: the default ``--seed 0`` is the historical one; the feed-forward rows reported in
+docs/results.md use ``--seed 10000`` (the test range; the feed-forward was tuned on seeds 1000+).
 
 Every figure: mean and 95 % Student-t interval over seeds (:func:`experiments.stats.stat`);
 rows also hold the median and the per-seed values.  ``meta.provenance`` records the git commit

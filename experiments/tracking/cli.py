@@ -139,7 +139,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(format_table(document["rows"]))
     for name, title in (("kinematic_rows", "kinematic motion model (outer law alone)"),
                         ("sensitivity_rows", f"soft outer law {SOFT_GAINS.label}"),
-                        ("formation_variant_rows", "formation variants")):
+                        ("formation_variant_rows", "formation variants"),
+                        ("feedforward_rows", "formation without feed-forward (ff 0) and with static beacons")):
         if document.get(name):
             print(f"\n{title}:")
             print(format_table(document[name], columns=("kinematic", *LOW_LEVELS)))

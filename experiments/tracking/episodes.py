@@ -13,6 +13,7 @@ Not here: the grid of cells and its aggregation (:mod:`experiments.tracking.grid
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -125,14 +126,24 @@ def formation_config(
     disturbance: float = 0.0,
     duration_s: float = 60.0,
     activation: str | None = None,
+    inactive_mode: str | None = None,
+    static_beacons: bool = False,
     rls_rate: RlsRate = RlsRate.CONTROL,
 ) -> SwarmConfig:
     """The ``moving_four_nodes_10`` preset in the given motion model (sensors as in the preset).
 
-    ``activation`` overrides the preset's schedule (``alternating``) when given.
+    ``activation`` overrides the preset's schedule (``alternating``) and ``inactive_mode`` its
+    ``inactive_mode`` (``scale``) when given.  ``static_beacons`` keeps every beacon at its
+    start point (the same formation and spawn, nothing to track): the error floor of the
+    controller in the same window.
     """
     base = scenario_config(FORMATION_SCENARIO)
-    extra = {} if activation is None else {"activation": activation}
+    if static_beacons:
+        nodes = tuple(dataclasses.replace(n, waypoints_m=(), beacon_speed_mps=0.0) for n in base.formation.nodes)
+        base = dataclasses.replace(base, formation=dataclasses.replace(base.formation, nodes=nodes))
+    extra: dict[str, Any] = {} if activation is None else {"activation": activation}
+    if inactive_mode is not None:
+        extra["inactive_mode"] = inactive_mode
     return base.with_overrides(
         dynamics=dynamics,
         low_level=_low_level_field(dynamics, low_level),
@@ -259,12 +270,18 @@ def run_formation(
     settings: Settings = Settings(),
     controller: str | None = None,
     activation: str | None = None,
+    inactive_mode: str | None = None,
+    feedforward_gain: float | None = None,
+    static_beacons: bool = False,
     record: bool = False,
 ) -> dict[str, Any]:
     """One episode of the moving formation; scores of :func:`swarm_env.metrics.formation_tracking_error_series`.
 
-    ``controller`` (default ``settings.formation_controller``) and ``activation`` (default: the
-    preset's) select the variant.  The scripted controller is reset with ``(n_robots, seed)``,
+    ``controller`` (default ``settings.formation_controller``), ``activation`` and
+    ``inactive_mode`` (default: the preset's) select the variant; ``feedforward_gain`` (default:
+    the controller's) replaces the scripted controller's ``feedforward_gain`` (0: without the
+    slot-velocity feed-forward, the controller as it was before it); ``static_beacons`` see
+    :func:`formation_config`.  The scripted controller is reset with ``(n_robots, seed)``,
     as the episode recorder resets it (:mod:`swarm_env.episodes`).  With ``record``: ``time_s``
     (T+1,) and ``error_m_t`` (T+1,).
     """
@@ -275,6 +292,8 @@ def run_formation(
         disturbance=disturbance,
         duration_s=settings.formation_duration_s,
         activation=activation,
+        inactive_mode=inactive_mode,
+        static_beacons=static_beacons,
         rls_rate=settings.rls_rate,
     )
     env = SwarmEnv(config)
@@ -287,6 +306,13 @@ def run_formation(
         policy: Callable[[dict[str, np.ndarray]], np.ndarray] = lambda _obs: pursuit.act(env)  # noqa: E731
     else:
         controller = make_controller(name, env.obs_layout, config)
+        gains = getattr(controller, "gains", None)
+        if feedforward_gain is not None:
+            if not hasattr(gains, "feedforward_gain"):
+                raise ValueError(f"controller {name!r} has no feedforward_gain")
+            controller = type(controller)(env.obs_layout, config, dataclasses.replace(gains, feedforward_gain=feedforward_gain))
+            gains = controller.gains
+        used_gain = getattr(gains, "feedforward_gain", None)
         controller.reset(config.n_robots, seed)
         policy = lambda o: controller.act(np.stack([o[a] for a in agents]))  # noqa: E731
     positions, slots = [env.positions_m], [env.slots_m]
@@ -300,6 +326,9 @@ def run_formation(
     result = _score(error_t, FORMATION_PATH_RADIUS_M, config.physics.dt_s, settings.formation_settle_s)
     result["controller"] = name
     result["activation"] = config.activation.activation.value
+    result["inactive_mode"] = config.activation.inactive_mode.value
+    result["feedforward_gain"] = None if name == "pursuit" else used_gain
+    result["beacons"] = "static" if static_beacons else "moving"
     if record:
         result.update(time_s=np.arange(error_t.size) * config.physics.dt_s, error_m_t=error_t)
     return result

@@ -42,7 +42,9 @@ __all__ = [
     "DISTURBANCES",
     "EXTRA_D",
     "EXTRA_U",
+    "FEEDFORWARD_VARIANTS",
     "FORMATION_VARIANTS",
+    "INACTIVE_MODES",
     "LOW_LEVELS",
     "PROG",
     "TRAJECTORIES",
@@ -64,8 +66,23 @@ UNCERTAINTIES = (0.0, 0.1, 0.2)
 DISTURBANCES = (0.0, 0.15, 0.3)
 EXTRA_U, EXTRA_D = 0.2, 0.3
 """The one grid cell the extra rows (sensitivity, formation variants) repeat: the paper's worst case."""
-FORMATION_VARIANTS = (("potential-field", "simultaneous"), ("pursuit", "simultaneous"))
-"""Extra formation rows: the paper's controller without alternation, and pursuit on true positions."""
+INACTIVE_MODES = ("scale", "hold", "turn_only")
+"""The env's ``inactive_mode`` values (docs/mechanisms.md): what the robots of inactive nodes do."""
+FORMATION_VARIANTS = (
+    *(("potential-field", "alternating", mode) for mode in INACTIVE_MODES),
+    ("potential-field", "simultaneous", "scale"),
+    ("pursuit", "simultaneous", "scale"),
+)
+"""Extra formation rows (controller, activation, inactive mode): the paper's controller with
+alternation in each inactive mode and without alternation (no robot is inactive, so one mode),
+and pursuit on true positions."""
+FEEDFORWARD_VARIANTS = (
+    {"feedforward_gain": 0.0},
+    {"static_beacons": True},
+)
+"""For each potential-field variant, the ``feedforward_rows`` at u = EXTRA_U, d = EXTRA_D: the
+controller without its slot-velocity feed-forward (before it was added), and the error floor
+of the same controller with the beacons held still (same spawn, same window)."""
 CLAIM_PCT = 5.0
 """The paper's bound on the tracking error, % of the trajectory."""
 
@@ -88,13 +105,19 @@ class TrackingJob:
     """Formation only: ``potential-field`` or ``pursuit``; None = ``settings.formation_controller``."""
     activation: str | None = None
     """Formation only: activation schedule; None = the preset's (alternating)."""
+    inactive_mode: str | None = None
+    """Formation only: the env's ``inactive_mode``; None = the preset's (scale)."""
+    feedforward_gain: float | None = None
+    """Formation only: the scripted controller's ``feedforward_gain``; None = its default."""
+    static_beacons: bool = False
+    """Formation only: beacons held at their start points (the error floor)."""
 
     @property
     def cell(self) -> tuple:
         """The aggregation key: everything but the seed."""
         return (
             self.group, self.trajectory, self.uncertainty, self.disturbance, self.low_level, self.gains,
-            self.controller, self.activation,
+            self.controller, self.activation, self.inactive_mode, self.feedforward_gain, self.static_beacons,
         )
 
     def with_low_level(self, low_level: str) -> TrackingJob:
@@ -115,6 +138,9 @@ def run_job(job: TrackingJob) -> dict[str, Any]:
             settings=job.settings,
             controller=job.controller,
             activation=job.activation,
+            inactive_mode=job.inactive_mode,
+            feedforward_gain=job.feedforward_gain,
+            static_beacons=job.static_beacons,
         )
     else:
         result = run_single(
@@ -191,11 +217,21 @@ def build_jobs(grid: TrackingGrid) -> list[TrackingJob]:
             group, variants = "sensitivity_rows", [{"gains": SOFT_GAINS, "settings": settings}]
         else:
             group = "formation_variant_rows"
-            variants = [{**common, "controller": c, "activation": a} for c, a in FORMATION_VARIANTS]
+            variants = [{**common, "controller": c, "activation": a, "inactive_mode": m} for c, a, m in FORMATION_VARIANTS]
         for variant in variants:
             jobs += [TrackingJob(trajectory, 0.0, 0.0, "kinematic", s, group, "kinematic", **variant) for s in seeds]
             for ll in low_levels:
                 jobs += [TrackingJob(trajectory, EXTRA_U, EXTRA_D, ll, s, group, **variant) for s in seeds]
+        if trajectory == "formation":
+            for variant in variants:
+                if variant["controller"] != "potential-field":
+                    continue
+                for change in FEEDFORWARD_VARIANTS:
+                    for ll in low_levels:
+                        jobs += [
+                            TrackingJob(trajectory, EXTRA_U, EXTRA_D, ll, s, "feedforward_rows", **variant, **change)
+                            for s in seeds
+                        ]
     return jobs
 
 
@@ -228,8 +264,8 @@ def aggregate(jobs: Sequence[TrackingJob], results: Sequence[dict[str, Any]]) ->
             "dynamics": job0.dynamics,
         }
         if job0.trajectory == "formation":
-            row["controller"] = members[0][1].get("controller")
-            row["activation"] = members[0][1].get("activation")
+            for name in ("controller", "activation", "inactive_mode", "feedforward_gain", "beacons"):
+                row[name] = members[0][1].get(name)
         else:
             row["contour_pct"] = stat([r["contour_pct"] for _, r in members])
             row["outer_gains"] = job0.gains.label
@@ -258,7 +294,7 @@ def run_experiment(grid: TrackingGrid, *, workers: int = 1, progress: bool = Fal
     wall = time.perf_counter() - start
     groups = aggregate(jobs, results)
     document: dict[str, Any] = {"rows": groups.get("rows", [])}
-    for name in ("kinematic_rows", "sensitivity_rows", "formation_variant_rows"):
+    for name in ("kinematic_rows", "sensitivity_rows", "formation_variant_rows", "feedforward_rows"):
         if name in groups:
             document[name] = groups[name]
     document["meta"] = {
@@ -313,7 +349,14 @@ def format_table(rows: Sequence[dict[str, Any]], columns: Sequence[str] = LOW_LE
     for row in rows:
         label = row["trajectory"]
         if row.get("controller"):
-            label += f" ({row['controller']}, {row['activation']})"
+            parts = [row["controller"], row["activation"]]
+            if row.get("activation") != "simultaneous" and row.get("inactive_mode"):
+                parts.append(row["inactive_mode"])
+            if row.get("feedforward_gain") is not None:
+                parts.append(f"ff {row['feedforward_gain']:g}")
+            if row.get("beacons") == "static":
+                parts.append("static beacons")
+            label += f" ({', '.join(parts)})"
         key = (label, row["uncertainty"], row["disturbance"])
         by_key.setdefault(key, {})[row["low_level"]] = row["error_pct"]
     present = [c for c in columns if any(c in v for v in by_key.values())]

@@ -63,8 +63,8 @@ Offsets are constant, so the slot moves with the beacon: ``v_slot = v^``.  The f
 ``v_ff = k_ff v^`` (0 while ``|k_ff v^|`` is below ``feedforward_deadband_mps``, so that static
 beacons give exactly the old controller) enters in two places:
 
-* the commanded velocity, ``V = s_fb u(h) + v_ff / a`` with ``s_fb`` the eqs. (10)-(11) cruise
-  speed (0 when parked or turning in place), ``u(h)`` the unit vector along the collision-free
+* the commanded velocity, ``V = s_fb u(h) + v_ff / a (+ k_park p_slot while parked)`` with
+  ``s_fb`` the eqs. (10)-(11) cruise speed (0 when parked), ``u(h)`` the unit vector along the collision-free
   heading and ``a`` the robot's actuation factor (``inactive_command_scale`` while its node is
   inactive in ``inactive_mode="scale"``, read from the ``node_active`` field; 1 otherwise, and
   with ``feedforward_compensate_inactive`` off).  The robot steers to ``atan2(V)`` and drives at
@@ -162,6 +162,8 @@ class PotentialFieldGains(FrontEndGains):
     """Feed-forward below this speed is taken as 0 (static beacons: the old controller exactly), m/s."""
     feedforward_max_mps: float = 0.1
     """Cap on the estimated beacon speed (outliers that pass the gate), m/s."""
+    feedforward_park_gain_per_s: float = 0.5
+    """While parked on a moving slot (feed-forward on) the robot also closes its slot estimate at this rate, 1/s."""
     feedforward_compensate_inactive: bool = True
     """Divide the feed-forward by ``inactive_command_scale`` while the own node is inactive in ``inactive_mode="scale"``."""
 
@@ -327,7 +329,7 @@ class PotentialFieldController(FrontEndController):
         drive = ~parked & (known | np.any(s.nbr_valid, axis=1))
         actions = self.mapping.actions(heading, drive)
         if g.feedforward_gain > 0.0:
-            actions = self._feed_forward(actions, s, heading, drive)
+            actions = self._feed_forward(actions, s, heading, drive, slot)
         # Never advance along a blocked heading: turn (on the spot) instead.
         actions[:, 0] = np.where(forward_free, actions[:, 0], 0.0)
         if g.caution_start_m > 0.0:
@@ -338,9 +340,12 @@ class PotentialFieldController(FrontEndController):
         self.last = {"force": force, "desired": desired, "heading": heading, "forward_free": forward_free, "parked": parked, "slot": slot}
         return actions
 
-    def _feed_forward(self, actions: np.ndarray, s: Sensed, heading: np.ndarray, drive: np.ndarray) -> np.ndarray:
-        """Actions for the commanded velocity ``V = s_fb u(heading) + v_ff / a`` (module docstring)
-        where the feed-forward is non-zero; the others keep ``actions`` unchanged."""
+    def _feed_forward(
+        self, actions: np.ndarray, s: Sensed, heading: np.ndarray, drive: np.ndarray, slot: np.ndarray
+    ) -> np.ndarray:
+        """Actions for the commanded velocity ``V = s_fb u(heading) + v_ff / a`` (module docstring),
+        plus ``k_park slot`` for parked robots, where the feed-forward is non-zero; the others
+        keep ``actions`` unchanged."""
         m = self.mapping
         robot = self.config.robot
         ff = rotate(self.feedforward_world_mps, s.heading_cos, -s.heading_sin) / robot.max_speed_mps
@@ -348,8 +353,10 @@ class PotentialFieldController(FrontEndController):
         # The feedback's intended speed, also while it turns in place (that must not become a
         # feed-forward-only heading): the mapping's cruise speed where it drives.
         fb = np.where(drive, m.cruise_frac, 0.0)
-        vx = fb * np.cos(heading) + ff[:, 0]
-        vy = fb * np.sin(heading) + ff[:, 1]
+        # A parked robot would otherwise keep whatever lag it parked with (up to park_out_m).
+        park = np.where(drive, 0.0, self.gains.feedforward_park_gain_per_s / robot.max_speed_mps)[:, None] * slot
+        vx = fb * np.cos(heading) + ff[:, 0] + park[:, 0]
+        vy = fb * np.sin(heading) + ff[:, 1] + park[:, 1]
         err = np.arctan2(vy, vx)
         speed = np.where(np.abs(err) < m.turn_in_place_rad, np.hypot(vx, vy), 0.0)
         turn = clamp(m.k_theta * err / (m.dt_s * m.max_turn_radps), -m.turn_limit_frac, m.turn_limit_frac)

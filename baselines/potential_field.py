@@ -60,12 +60,15 @@ the world frame with the magnetometer heading, ``z = R(theta) b``, satisfies
     update    r = z - z^ (gated like the slot tracker),  z^ <- z^ + alpha r,  v^ <- v^ + (beta / dt) r
 
 Offsets are constant, so the slot moves with the beacon: ``v_slot = v^``.  The feed-forward
-``v_ff = k_ff v^`` (0 while ``|k_ff v^|`` is below ``feedforward_deadband_mps``, so that static
-beacons give exactly the old controller) enters in two places:
+``v_ff = k_ff v^`` (0 while ``|k_ff v^|`` is below ``feedforward_deadband_mps``: with ideal
+sensors static beacons give exactly the old controller; with the default noise the estimate on
+static beacons has a median of 2 mm/s but exceeds the 0.02 m/s dead band in about 4 % of
+robot-steps, during RSSI fall-back drifts and contacts) enters in two places:
 
 * the commanded velocity, ``V = s_fb u(h) + v_ff / a (+ k_park p_slot while parked)`` with
-  ``s_fb`` the eqs. (10)-(11) cruise speed (0 when parked), ``u(h)`` the unit vector along the collision-free
-  heading and ``a`` the robot's actuation factor (``inactive_command_scale`` while its node is
+  ``s_fb`` the eqs. (10)-(11) cruise speed (0 when parked), ``u(h)`` the unit vector along the
+  collision-free heading, ``p_slot`` the slot estimate (the parked robot's small pull removes
+  the lag it parked with, up to ``park_out_m``) and ``a`` the robot's actuation factor (``inactive_command_scale`` while its node is
   inactive in ``inactive_mode="scale"``, read from the ``node_active`` field; 1 otherwise, and
   with ``feedforward_compensate_inactive`` off).  The robot steers to ``atan2(V)`` and drives at
   ``|V|`` while aligned within ``turn_in_place_rad``, so a robot parked on a moving slot keeps
@@ -76,7 +79,9 @@ beacons give exactly the old controller) enters in two places:
 
 In ``inactive_mode`` ``hold`` and ``turn_only`` inactive robots cannot advance at all: there the
 formation falls behind by construction (see docs/results.md, "Trajectory tracking under
-uncertainty").
+uncertainty").  The feed-forward's values (alpha 0.1, beta 0.005, dead band 0.02 m/s, park
+pull 0.5 1/s, compensation on) were chosen on tuning seeds 1000-1019 of
+``moving_four_nodes_10`` (alternating and simultaneous, u = 0.2, d = 0.3) and ``four_nodes_10``.
 
 Sensing front end (shared with the other baselines, see :mod:`baselines.perception`): the slot
 vector is taken from a :class:`~baselines.perception.SlotTracker` (odometry-predicted, gated

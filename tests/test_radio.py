@@ -42,9 +42,10 @@ def test_the_ideal_channel_is_the_engine_before_the_radio_stage():
 
 def test_golden_streams_of_the_default_engine():
     # The default engine's streams, recorded at the deliberate default changes of issue 16 (the
-    # history fusion gate, the neighbour table in sensed order, the substep lag fixed): the
+    # history fusion gate, the neighbour table in sensed order, the substep lag fixed, and the
+    # potential-field controller's slot-velocity feed-forward): the
     # default channel with and without noise, and a dense simultaneous swarm.
-    assert _stream_hash("four_nodes_10", 120, 10007) == "20c263ca162a585a"
+    assert _stream_hash("four_nodes_10", 120, 10007) == "838add6b9cbbc166"
     assert _stream_hash("four_nodes_10", 60, 10008, noise=False) == "db53537a9dbe1c54"
     assert _stream_hash("dense_20", 40, 10009, activation="simultaneous") == "86d2a3bc7bbfc8c9"
 

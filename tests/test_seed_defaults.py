@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from experiments import evaluate, mechanisms, paper
+from experiments.tracking import cli as tracking_cli
 from experiments.seeds import SEED_RANGES, first_seed, seed_range_use, seed_ranges_help
 from swarm_env import SCENARIOS
 from training.hyperparameters import read_table
@@ -43,6 +44,7 @@ def test_the_documented_ranges():
 @pytest.mark.parametrize("name, parser, argv", [
     ("swarm-eval", evaluate._parser(), ["--policy", "zero"]),
     ("swarm-eval paper", paper._parser(), ["--json", "out.json"]),
+    ("swarm-tracking", tracking_cli._parser(), ["--json", "out.json"]),
 ])
 def test_reporting_clis_default_to_the_reported_test_set(name, parser, argv):
     args = parser.parse_args(argv)

@@ -22,6 +22,7 @@ from baselines.tracking import OuterGains
 from swarm_env.config import RlsRate
 
 from ..jobs import use_ray
+from ..seeds import first_seed, seed_ranges_help
 from ..outputs import check_run_args, check_writable_file, clear_outputs, interruptible, to_json_text, write_output
 from .episodes import DEFAULT_GAINS, SOFT_GAINS, Settings
 from .grid import DISTURBANCES, LOW_LEVELS, PROG, TRAJECTORIES, UNCERTAINTIES, TrackingGrid, format_table, run_experiment
@@ -71,7 +72,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", type=Path, help="write the results as JSON")
     p.add_argument("--episodes", type=int, default=20, help="seeds per single-robot cell (default 20)")
     p.add_argument("--formation-episodes", type=int, default=10, help="seeds per formation cell (default 10)")
-    p.add_argument("--seed", type=int, default=0, help="episode k uses seed SEED + k in every cell (default 0)")
+    p.add_argument("--seed", type=int, default=first_seed("reported test set"),
+                   help=f"episode k uses seed SEED + k in every cell (default %(default)s; reserved ranges: {seed_ranges_help()})")
     p.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
     p.add_argument("--ray-address", default=None, metavar="ADDRESS",
                    help="run the cells' episodes as Ray tasks: 'local', 'auto' or HOST:PORT")

@@ -19,10 +19,12 @@ physics:
   substeps: 4
   collision_slop_m: 0.001
   solver_iterations: 10
+  substep_lag: false
 sensors:
   noise: true
   comm_range_m: 2.0
   n_neighbours: 6
+  n_sensed_extra: 3
   ir_min_range_m: 0.1
   ir_max_range_m: 0.8
   ir_noise_frac: 0.03
@@ -38,16 +40,43 @@ sensors:
   kalman_meas_var_db2: 9.0
   fusion: inverse_variance
   fusion_alpha: 0.5
+  fusion_gate: history
   fusion_gate_sigma: 3.0
+  fusion_history_s: 0.5
+  fusion_history_closing_mps: 0.4
   bearing_noise_rad: 0.05235987755982989
   heading_noise_rad: 0.05235987755982989
   heading_bias_rms_rad: 0.0
   heading_bias_wavelength_m: 1.5
+radio:
+  radio_mac: ideal
+  radio_slots_per_step: 10
+  radio_interference_range_m: 2.0
+  radio_sensitivity_dbm: -75.0
+  radio_sensitivity_width_db: 2.0
+  radio_active_tx_hz: 10.0
+  radio_inactive_tx_hz: 10.0
+  radio_beacon_tx_hz: 10.0
+  radio_beacons_share_channel: true
+  radio_expire_s: 1.0
+energy:
+  energy_per_metre_j: 2.0
+  energy_drive_power_w: 0.5
+  energy_idle_power_w: 0.2
+  energy_per_packet_sent_j: 0.0002
+  energy_per_packet_received_j: 0.0001
+  battery_capacity_j: 13000.0
+  battery_depletion: false
 activation:
   activation: alternating
   switch_interval_s: 3.0
   activation_order: []
+  inactive_mode: scale
   inactive_command_scale: 0.25
+  hold_clearance_m: 0.15
+  adaptive_min_dwell_s: 1.0
+  adaptive_max_dwell_s: 6.0
+  adaptive_settled_m: 0.05
 formation:
   nodes:
   - beacon_xy_m:
@@ -122,9 +151,10 @@ formation:
 reward:
   formation_weight: 10.0
   deviation_weight: 1.0
-  distance_weight: 4
-  near_miss_weight: 3
-  collision_weight: 20
+  distance_weight: 4.0
+  energy_weight: 0.0
+  near_miss_weight: 3.0
+  collision_weight: 20.0
   team_mix: 0.0
   shaping_gamma: 0.99
   success_bonus: 0.0

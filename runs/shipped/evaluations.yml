@@ -5,225 +5,225 @@ rule: 'best = lexicographically smallest (excess, distance_excess, deviation_m, 
   same seeds (distance: 1.2 x its distance travelled)'
 budget:
   four_nodes_10:10:
-    collisions: 3.7333333333333334
-    near_miss_events: 8.066666666666666
-    deviation_m: 0.03959021559477479
-    distance_travelled_m: 12.663883395634857
+    collisions: 4.366666666666666
+    near_miss_events: 8.566666666666666
+    deviation_m: 0.03326572565826997
+    distance_travelled_m: 11.846219224346171
     source: potential-field
   square_10:10:
-    collisions: 2.6666666666666665
-    near_miss_events: 4.433333333333334
-    deviation_m: 0.03741527935015523
-    distance_travelled_m: 14.898955276168927
+    collisions: 3.2666666666666666
+    near_miss_events: 5.366666666666666
+    deviation_m: 0.028265330056238176
+    distance_travelled_m: 14.598700423207458
     source: potential-field
   four_nodes_10:20:
-    collisions: 0.6666666666666666
-    near_miss_events: 3.3
-    deviation_m: 0.06954146121002298
-    distance_travelled_m: 18.03653308353737
+    collisions: 1.0
+    near_miss_events: 3.566666666666667
+    deviation_m: 0.07645186506081668
+    distance_travelled_m: 18.822436075927154
     source: potential-field
 evaluations:
 - timesteps: 200000
-  deviation_m: 0.04693830990560018
-  near_miss_events: 5.1
-  collisions: 2.255555555555556
-  distance_travelled_m: 13.305884962946187
-  min_separation_m: 0.10660494840368577
-  excess_safety_events: 0.3
+  deviation_m: 0.050340906642075856
+  near_miss_events: 5.633333333333333
+  collisions: 3.6
+  distance_travelled_m: 13.302381609641628
+  min_separation_m: 0.10717091839502539
+  excess_safety_events: 2.166666666
   excess_distance_m: 0.0
   per_config:
     four_nodes_10:10:
-      deviation_m: 0.03741756640043053
-      near_miss_events: 7.6
-      collisions: 3.6333333333333333
-      distance_travelled_m: 11.199000043472914
-      min_separation_m: 0.1070793587386072
-      excess_safety_events: 0.0
+      deviation_m: 0.04567416372650121
+      near_miss_events: 8.433333333333334
+      collisions: 6.1
+      distance_travelled_m: 10.844551647295216
+      min_separation_m: 0.10717091839502539
+      excess_safety_events: 1.733333333
       excess_distance_m: 0.0
     square_10:10:
-      deviation_m: 0.0356248106190492
-      near_miss_events: 4.3
-      collisions: 2.2666666666666666
-      distance_travelled_m: 13.07286014300197
-      min_separation_m: 0.10660494840368577
+      deviation_m: 0.0316338597387773
+      near_miss_events: 5.066666666666666
+      collisions: 3.2666666666666666
+      distance_travelled_m: 12.507970930649822
+      min_separation_m: 0.10789083978145915
       excess_safety_events: 0.0
       excess_distance_m: 0.0
     four_nodes_10:20:
-      deviation_m: 0.0677725526973208
+      deviation_m: 0.07371469646094907
       near_miss_events: 3.4
-      collisions: 0.8666666666666667
-      distance_travelled_m: 15.645794702363682
-      min_separation_m: 0.10824359085274637
-      excess_safety_events: 0.3
+      collisions: 1.4333333333333333
+      distance_travelled_m: 16.554622250979847
+      min_separation_m: 0.10837848723462519
+      excess_safety_events: 0.433333333
       excess_distance_m: 0.0
   best: true
 - timesteps: 400000
-  deviation_m: 0.04586980618438937
-  near_miss_events: 4.655555555555556
-  collisions: 2.577777777777778
-  distance_travelled_m: 13.317695396426316
-  min_separation_m: 0.1073982769924535
-  excess_safety_events: 0.666666667
+  deviation_m: 0.04891680873423504
+  near_miss_events: 5.6000000000000005
+  collisions: 3.022222222222222
+  distance_travelled_m: 13.335578896135004
+  min_separation_m: 0.1072008015589545
+  excess_safety_events: 1.0
   excess_distance_m: 0.0
   per_config:
     four_nodes_10:10:
-      deviation_m: 0.03862290005560087
-      near_miss_events: 6.666666666666667
-      collisions: 3.9
-      distance_travelled_m: 11.375170744257186
-      min_separation_m: 0.1073982769924535
+      deviation_m: 0.04048376370126021
+      near_miss_events: 7.966666666666667
+      collisions: 4.533333333333333
+      distance_travelled_m: 10.795343903971975
+      min_separation_m: 0.1072008015589545
       excess_safety_events: 0.166666667
       excess_distance_m: 0.0
     square_10:10:
-      deviation_m: 0.03140638108150082
-      near_miss_events: 4.333333333333333
-      collisions: 2.6666666666666665
-      distance_travelled_m: 12.877584112797662
-      min_separation_m: 0.10745341001761562
-      excess_safety_events: 0.0
+      deviation_m: 0.028965101609818363
+      near_miss_events: 5.9
+      collisions: 3.566666666666667
+      distance_travelled_m: 12.632882382853039
+      min_separation_m: 0.10744679109177768
+      excess_safety_events: 0.833333333
       excess_distance_m: 0.0
     four_nodes_10:20:
-      deviation_m: 0.06758013741606642
-      near_miss_events: 2.966666666666667
-      collisions: 1.1666666666666667
-      distance_travelled_m: 15.700331332224101
-      min_separation_m: 0.10769968831017439
-      excess_safety_events: 0.5
+      deviation_m: 0.07730156089162656
+      near_miss_events: 2.933333333333333
+      collisions: 0.9666666666666667
+      distance_travelled_m: 16.578510401579994
+      min_separation_m: 0.10853471111812549
+      excess_safety_events: 0.0
       excess_distance_m: 0.0
-  best: false
+  best: true
 - timesteps: 600000
-  deviation_m: 0.04681774097954396
-  near_miss_events: 4.733333333333333
-  collisions: 2.466666666666667
-  distance_travelled_m: 13.250037199576882
-  min_separation_m: 0.10743619041981661
-  excess_safety_events: 0.5
+  deviation_m: 0.05190812827402108
+  near_miss_events: 5.288888888888889
+  collisions: 2.744444444444444
+  distance_travelled_m: 13.50148145409203
+  min_separation_m: 0.10787221717257144
+  excess_safety_events: 0.133333333
   excess_distance_m: 0.0
   per_config:
     four_nodes_10:10:
-      deviation_m: 0.03304882936135972
-      near_miss_events: 6.533333333333333
-      collisions: 3.7333333333333334
-      distance_travelled_m: 11.168420187059493
-      min_separation_m: 0.10763235146849401
+      deviation_m: 0.05089339192625349
+      near_miss_events: 8.033333333333333
+      collisions: 4.233333333333333
+      distance_travelled_m: 11.0069963858951
+      min_separation_m: 0.10814385766706705
       excess_safety_events: 0.0
       excess_distance_m: 0.0
     square_10:10:
-      deviation_m: 0.032853565478219764
-      near_miss_events: 4.3
-      collisions: 2.566666666666667
-      distance_travelled_m: 13.027353595632691
-      min_separation_m: 0.10743619041981661
-      excess_safety_events: 0.0
+      deviation_m: 0.028445271046299587
+      near_miss_events: 5.333333333333333
+      collisions: 3.4
+      distance_travelled_m: 12.689268153798146
+      min_separation_m: 0.10787221717257144
+      excess_safety_events: 0.133333333
       excess_distance_m: 0.0
     four_nodes_10:20:
-      deviation_m: 0.07455082809905238
-      near_miss_events: 3.3666666666666667
-      collisions: 1.1
-      distance_travelled_m: 15.55433781603846
-      min_separation_m: 0.1074599933924503
-      excess_safety_events: 0.5
+      deviation_m: 0.07638572184951019
+      near_miss_events: 2.5
+      collisions: 0.6
+      distance_travelled_m: 16.80817982258284
+      min_separation_m: 0.10817340914141244
+      excess_safety_events: 0.0
       excess_distance_m: 0.0
-  best: false
+  best: true
 - timesteps: 800000
-  deviation_m: 0.0504551740655095
-  near_miss_events: 4.666666666666667
-  collisions: 2.055555555555556
-  distance_travelled_m: 13.135614668164566
-  min_separation_m: 0.10749008177929084
-  excess_safety_events: 0.166666667
+  deviation_m: 0.04873027452796904
+  near_miss_events: 5.033333333333333
+  collisions: 2.711111111111111
+  distance_travelled_m: 13.462172718155278
+  min_separation_m: 0.10702442755796825
+  excess_safety_events: 0.133333333
   excess_distance_m: 0.0
   per_config:
     four_nodes_10:10:
-      deviation_m: 0.044095119156144266
-      near_miss_events: 6.7
-      collisions: 2.8333333333333335
-      distance_travelled_m: 11.022128149618613
-      min_separation_m: 0.10811707967889891
-      excess_safety_events: 0.0
+      deviation_m: 0.046626335713502706
+      near_miss_events: 7.8
+      collisions: 4.5
+      distance_travelled_m: 10.97195316532833
+      min_separation_m: 0.10783698265321347
+      excess_safety_events: 0.133333333
       excess_distance_m: 0.0
     square_10:10:
-      deviation_m: 0.035577418867653456
-      near_miss_events: 4.3
-      collisions: 2.5
-      distance_travelled_m: 12.888651382212078
-      min_separation_m: 0.10749008177929084
+      deviation_m: 0.025463495651695794
+      near_miss_events: 4.666666666666667
+      collisions: 3.1
+      distance_travelled_m: 12.712942050989318
+      min_separation_m: 0.10702442755796825
       excess_safety_events: 0.0
       excess_distance_m: 0.0
     four_nodes_10:20:
-      deviation_m: 0.07169298417273076
-      near_miss_events: 3.0
-      collisions: 0.8333333333333334
-      distance_travelled_m: 15.49606447266301
-      min_separation_m: 0.10863300873866286
-      excess_safety_events: 0.166666667
+      deviation_m: 0.07410099221870863
+      near_miss_events: 2.6333333333333333
+      collisions: 0.5333333333333333
+      distance_travelled_m: 16.70162293814818
+      min_separation_m: 0.1084136347368506
+      excess_safety_events: 0.0
       excess_distance_m: 0.0
   best: true
 - timesteps: 1000000
-  deviation_m: 0.05374194045301537
-  near_miss_events: 4.533333333333333
-  collisions: 2.2666666666666666
-  distance_travelled_m: 13.16906985653849
-  min_separation_m: 0.10768727738082022
-  excess_safety_events: 0.633333333
+  deviation_m: 0.050221157815453464
+  near_miss_events: 5.377777777777777
+  collisions: 3.377777777777778
+  distance_travelled_m: 13.493045907629154
+  min_separation_m: 0.10648228564625645
+  excess_safety_events: 1.733333334
   excess_distance_m: 0.0
   per_config:
     four_nodes_10:10:
-      deviation_m: 0.049136629280670106
-      near_miss_events: 6.6
-      collisions: 3.2666666666666666
-      distance_travelled_m: 11.16368065061648
-      min_separation_m: 0.10780000962819435
-      excess_safety_events: 0.0
+      deviation_m: 0.046885128148027456
+      near_miss_events: 8.266666666666667
+      collisions: 6.033333333333333
+      distance_travelled_m: 10.991265268031617
+      min_separation_m: 0.10648228564625645
+      excess_safety_events: 1.666666667
       excess_distance_m: 0.0
     square_10:10:
-      deviation_m: 0.03688753028964162
-      near_miss_events: 3.9
-      collisions: 2.2333333333333334
-      distance_travelled_m: 12.74075518148792
-      min_separation_m: 0.10768727738082022
-      excess_safety_events: 0.0
+      deviation_m: 0.02803186267724195
+      near_miss_events: 5.3
+      collisions: 3.3333333333333335
+      distance_travelled_m: 12.656202109383985
+      min_separation_m: 0.1074657184809195
+      excess_safety_events: 0.066666667
       excess_distance_m: 0.0
     four_nodes_10:20:
-      deviation_m: 0.07520166178873439
-      near_miss_events: 3.1
-      collisions: 1.3
-      distance_travelled_m: 15.602773737511075
-      min_separation_m: 0.1084262804680696
-      excess_safety_events: 0.633333333
+      deviation_m: 0.07574648262109097
+      near_miss_events: 2.566666666666667
+      collisions: 0.7666666666666667
+      distance_travelled_m: 16.831670345471863
+      min_separation_m: 0.10853775559373276
+      excess_safety_events: 0.0
       excess_distance_m: 0.0
   best: false
 - timesteps: 1004800
-  deviation_m: 0.05197577672995209
-  near_miss_events: 4.677777777777778
-  collisions: 2.077777777777778
-  distance_travelled_m: 13.171376612429592
-  min_separation_m: 0.1074622853495673
-  excess_safety_events: 0.566666667
+  deviation_m: 0.05123330639794927
+  near_miss_events: 5.300000000000001
+  collisions: 3.5333333333333337
+  distance_travelled_m: 13.46705663426841
+  min_separation_m: 0.107095705039933
+  excess_safety_events: 2.166666667
   excess_distance_m: 0.0
   per_config:
     four_nodes_10:10:
-      deviation_m: 0.04506066206766094
-      near_miss_events: 6.9
-      collisions: 2.566666666666667
-      distance_travelled_m: 11.10653521459917
-      min_separation_m: 0.1074622853495673
-      excess_safety_events: 0.0
+      deviation_m: 0.05264848422143353
+      near_miss_events: 7.666666666666667
+      collisions: 6.033333333333333
+      distance_travelled_m: 11.058781226688728
+      min_separation_m: 0.107095705039933
+      excess_safety_events: 1.666666667
       excess_distance_m: 0.0
     square_10:10:
-      deviation_m: 0.03612984010934978
-      near_miss_events: 3.966666666666667
-      collisions: 2.433333333333333
-      distance_travelled_m: 12.771690603828606
-      min_separation_m: 0.10792119812627307
-      excess_safety_events: 0.0
+      deviation_m: 0.026581302058254225
+      near_miss_events: 5.433333333333334
+      collisions: 3.7
+      distance_travelled_m: 12.695663143649364
+      min_separation_m: 0.10740638771691174
+      excess_safety_events: 0.5
       excess_distance_m: 0.0
     four_nodes_10:20:
-      deviation_m: 0.07473682801284555
-      near_miss_events: 3.1666666666666665
-      collisions: 1.2333333333333334
-      distance_travelled_m: 15.635904018861005
-      min_separation_m: 0.10815037140518446
-      excess_safety_events: 0.566666667
+      deviation_m: 0.07447013291416006
+      near_miss_events: 2.8
+      collisions: 0.8666666666666667
+      distance_travelled_m: 16.646725532467137
+      min_separation_m: 0.1080041847024224
+      excess_safety_events: 0.0
       excess_distance_m: 0.0
   best: false

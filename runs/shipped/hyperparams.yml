@@ -41,5 +41,5 @@ bc:
 eval:
   freq_timesteps: 200000
   episodes: 30
-  seed: 100000
+  seed: 2000
   budget_from: null

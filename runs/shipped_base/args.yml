@@ -1,4 +1,5 @@
 scenario: four_nodes_10
+backend: sb3
 algo: ppo
 timesteps: 3000000
 seed: 0
@@ -7,7 +8,9 @@ n_robots: 10
 mix:
 - square_10
 - four_nodes_10:20
-out: runs/shipped_base
+out: /work/retrain/shipped_base
+resume: false
+overwrite: false
 residual: true
 residual_scale: 0.3
 bc_steps: 0
@@ -24,6 +27,8 @@ torch_threads: 1
 no_progress: true
 no_tb: false
 verbose: 0
+env_runners: null
+ray_address: null
 reference: potential-field
 residual_gate_parked: false
 residual_gate_clearance_m: null

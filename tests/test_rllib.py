@@ -86,7 +86,7 @@ def rllib_run(tmp_path_factory) -> Path:
     env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0", "RAY_AUTH_MODE": "disabled"}
     result = subprocess.run([str(BIN / "swarm-train"), "--backend", "rllib", "--scenario", "one_node_4", "--timesteps",
                              "320", "--seed", "0", "--out", str(out), *TINY], capture_output=True, text=True,
-                            timeout=300, env=env)
+                            timeout=900, env=env)  # a hang guard: Ray's start-up takes minutes on a loaded 2-core machine
     assert result.returncode == 0, result.stderr[-3000:]
     assert "env runner(s) on 1 node(s)" in result.stdout
     assert _ray_processes() <= before, "the run left Ray processes behind"

@@ -675,6 +675,8 @@ class SightLinks(NamedTuple):
     """(rows, K + 1) bool: a neighbour is listed, or the beacon is within radio range."""
     neighbour_idx: np.ndarray
     """(rows, K) the listed neighbours as rows (-1 = padding)."""
+    columns: np.ndarray
+    """(rows, K + 1) each link's column in the state's link tables (:func:`_link_columns`)."""
 
 
 class SensorNoise(NamedTuple):
@@ -715,7 +717,7 @@ def sight_links(
     dist = np.abs(link)
     beacon_valid = dist[:, k] <= comm_range_m
     valid = np.concatenate([nbr >= 0, beacon_valid[:, None]], axis=1)
-    return SightLinks(origin, target, link, dist, valid, nbr)
+    return SightLinks(origin, target, link, dist, valid, nbr, _link_columns(state, nbr))
 
 
 def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_links: int) -> SensorNoise:
@@ -764,7 +766,7 @@ def filtered_rssi(
     (10 n))^2 (shadowing^2 + P)``.
     """
     n = state.n_robots
-    target_col = _link_columns(state, links.neighbour_idx)
+    target_col = links.columns
     flat = state._row_offset + np.where(observed, target_col, n + 1)
     read = flat if tracked is None else state._row_offset + np.where(tracked, target_col, n + 1)
     if mean_rssi_dbm is None:
@@ -870,7 +872,7 @@ def gate_ir(
     entered = ir_read & (np.abs(ir_range - rssi_range) <= sigma * np.sqrt(ir_var + rssi_var))
     if cfg.fusion_gate is FusionGate.HISTORY:
         n = state.n_robots
-        cols = _link_columns(state, links.neighbour_idx)
+        cols = links.columns
         flat = state._row_offset + np.where(ir_read, cols, n + 1)  # unread links write to scratch
         previous_m = state.ir_last_m.reshape(-1)[flat]
         elapsed_s = (step - state.ir_last_step.reshape(-1)[flat]) * dt_s
@@ -1008,7 +1010,7 @@ def _radio_table(
     """Run the channel on this step's links; record when each link was last heard in ``state``."""
     n = state.n_robots
     nbr = links.neighbour_idx
-    target_col = _link_columns(state, nbr)
+    target_col = links.columns
     flat = state._row_offset + np.where(links.valid, target_col, n + 1)
     mean_rssi = path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
     mean_rssi = mean_rssi + state.shadowing_db.reshape(-1)[flat]

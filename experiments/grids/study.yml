@@ -1,0 +1,46 @@
+# The learned-versus-analytic study (swarm-eval study, swarm-eval frontier): issue 19.
+# Declared before any of its results were computed; nothing below is changed after a result is
+# seen (a changed study is a new file with a new name, and the docs say why).
+#
+# Seed ranges (experiments/seeds.py): training runs seed their env copies from 64-bit children of
+# the run seed (training/sb3_adapter.py copy_seeds), outside every reserved range; checkpoints are
+# selected on 2000-2999; the reported numbers are computed once, on 10000 and up.
+
+reference: potential-field       # the paper's controller, default gains: every ratio is against it
+
+training:
+  scenario: four_nodes_10        # every method trains here, and only here
+  robot_steps: 2000000           # the same budget for every run (robot-steps = env steps x 10 robots)
+  seeds: [0, 1, 2, 3, 4]         # five training seeds per method
+  eval_every_robot_steps: 200000 # a checkpoint is scored every this many robot-steps, and at the end
+
+methods:                         # swarm-train arguments of each method (beyond scenario, budget, seed)
+  ippo:     {backend: benchmarl, algo: ippo}                     # BenchMARL IPPO: critic on the robot's own observation
+  mappo:    {backend: benchmarl, algo: mappo}                    # BenchMARL MAPPO: centralised critic on state()
+  ppo:      {backend: sb3, algo: ppo}                            # SB3 PPO, shared per-robot policy, from scratch
+  residual: {backend: sb3, algo: ppo, residual: true}            # SB3 PPO residual on the reference controller (bound 0.3)
+
+selection:                       # the checkpoint each run keeps: swarm-train's rule (training/callbacks.py)
+  seeds: {first: 2000, count: 10}  # on the selection range; the rule's budget is the reference's on the same seeds
+
+test:                            # run once, after every run is trained and selected
+  seeds: {first: 10000, count: 100}  # 100 paired episodes per scenario, the reference on the same seeds
+  scenarios:                     # name: scenario and config overrides (all but the first are zero-shot)
+    four_nodes_10: {scenario: four_nodes_10}
+    square_10: {scenario: square_10}
+    dense_20: {scenario: dense_20}
+    four_nodes_10_aloha5: {scenario: four_nodes_10, set: {radio_mac: aloha, radio_slots_per_step: 5, radio_inactive_tx_hz: 2.5}}
+  metrics: [deviation_m, near_misses, collisions, distance_m]
+  aggregate: iqm                 # over training seeds: interquartile mean of the per-run ratio to the reference,
+  bootstrap_reps: 50000          # stratified-bootstrap 95 % interval (rliable), RandomState(19)
+  goal:                          # best method, IQM over seeds, four_nodes_10, ratio to the reference: at most
+    deviation_m: 0.9
+    near_misses: 0.7
+    collisions: 0.7
+    distance_m: 1.05
+
+frontier:                        # the reference's own trade-off: swarm-eval frontier, test seeds as above
+  scenario: four_nodes_10
+  controllers: [potential-field, potential-field-cautious]
+  cruise_speed_mps: [0.06, 0.08, 0.10, 0.13, 0.16]
+  clearance_m: [0.09, 0.12, 0.15]

@@ -23,6 +23,14 @@ methods:                         # swarm-train arguments of each method (beyond 
 selection:                       # the checkpoint each run keeps: swarm-train's rule (training/callbacks.py)
   seeds: {first: 2000, count: 10}  # on the selection range; the rule's budget is the reference's on the same seeds
 
+choice:                          # decided on the selection seeds only, before the test set is run
+  # best method: the one whose kept checkpoints (one per training seed; their rows in evaluations.yml,
+  # seeds as in selection) meet the most goals (below) at the IQM over seeds of the ratio to the
+  # reference's mean on the same seeds; ties: the lower IQM deviation ratio
+  # shipped: that method's run whose kept checkpoint has the smallest checkpoint_key
+  best_method: most_goals_on_selection
+  shipped: smallest_checkpoint_key
+
 test:                            # run once, after every run is trained and selected
   seeds: {first: 10000, count: 100}  # 100 paired episodes per scenario, the reference on the same seeds
   scenarios:                     # name: scenario and config overrides (all but the first are zero-shot)

@@ -438,6 +438,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .mechanisms import main as mechanisms_main
 
         return mechanisms_main(argv[1:])
+    if argv and argv[0] == "study":
+        from .study import main as study_main
+
+        return study_main(argv[1:])
     parser = _parser()
     args = parser.parse_args(argv)
 

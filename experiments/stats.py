@@ -26,6 +26,11 @@ bootstrap of the mean per-seed difference, seeds resampled in pairs, seeded as a
 convergence times restricted to the horizon, whose differences are bounded and skewed.  A
 difference is ``significant`` when its 95 % interval excludes 0.
 
+Across training seeds (one score per training run, a handful of runs) the aggregate is the
+interquartile mean with a stratified-bootstrap 95 % interval, the method of Agarwal et al.
+(2021), "Deep RL at the edge of the statistical precipice", through their ``rliable`` package
+(:func:`iqm_ci95`; the ``study`` extra).
+
 Not here: what is measured within one episode (:mod:`swarm_env.metrics`).
 """
 
@@ -46,11 +51,13 @@ from swarm_env.metrics import EpisodeSummary
 __all__ = [
     "BOOTSTRAP_RESAMPLES",
     "BOOTSTRAP_SEED",
+    "IQM_BOOTSTRAP_SEED",
     "KaplanMeier",
     "bootstrap_mean_ci95",
     "censored_convergence",
     "estimate",
     "finite_or_none",
+    "iqm_ci95",
     "kaplan_meier",
     "km_median_block",
     "mean_ci95",
@@ -110,6 +117,36 @@ def mean_ci95_band(series: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarr
     spread = sem > 0
     low, high = _student_t.interval(0.95, n - 1, loc=mean, scale=np.where(spread, sem, 1.0))
     return mean, np.where(spread, low, mean), np.where(spread, high, mean)
+
+
+IQM_BOOTSTRAP_SEED = 19
+"""Seed of the ``numpy.random.RandomState`` that :func:`iqm_ci95` hands to rliable (which takes no
+``Generator``): a local state, never the global one."""
+
+
+def iqm_ci95(scores: Sequence[float], reps: int = 50_000, seed: int = IQM_BOOTSTRAP_SEED) -> dict[str, Any]:
+    """Interquartile mean of per-run ``scores`` (one per training seed) with rliable's stratified
+    bootstrap 95 % percentile interval (runs resampled with replacement, ``reps`` times), as
+    ``{"mean", "ci95", "n"}`` (``mean`` is the IQM; the key matches :func:`stat`).  rliable's IQM is
+    ``scipy.stats.trim_mean(x, 0.25)``: with 5 runs the mean of the middle 3."""
+    try:
+        from rliable import library as rly
+        from rliable import metrics as rly_metrics
+    except ImportError as exc:  # pragma: no cover - the extra is part of .[all]
+        raise ImportError('iqm_ci95 needs rliable: pip install -c constraints.txt -e ".[study]"') from exc
+    values = np.asarray(scores, dtype=float).reshape(-1, 1)  # (runs, tasks = 1)
+    if values.shape[0] == 0 or not np.all(np.isfinite(values)):
+        raise ValueError(f"iqm_ci95: need finite scores, got {list(values.ravel())}")
+    with warnings.catch_warnings():
+        # rliable 1.2 hands its RandomState to arch as ``random_state``, which arch 7 deprecates
+        # (in favour of ``generator``) but still honours: the draws are the same
+        warnings.filterwarnings("ignore", message="random_state is deprecated", category=FutureWarning)
+        point, interval = rly.get_interval_estimates(
+            {"scores": values}, lambda x: np.array([rly_metrics.aggregate_iqm(x)]), reps=reps,
+            random_state=np.random.RandomState(seed),
+        )
+    low, high = (float(v) for v in interval["scores"][:, 0])
+    return {"mean": float(point["scores"][0]), "ci95": [low, high], "n": int(values.shape[0])}
 
 
 def wilson_ci95(successes: int, n: int) -> tuple[float, float]:

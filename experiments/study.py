@@ -1,0 +1,656 @@
+"""``swarm-eval study``: learned control against the paper's controller, as a declared study.
+
+    swarm-eval study train  [--study experiments/grids/study.yml] --runs DIR [--only METHOD] [--dry-run]
+    swarm-eval study report [--study ...] --runs DIR --cache DIR [--frontier FRONTIER.json] \\
+                            --json study.json --markdown study.md --figures DIR [--workers 2]
+
+The study (methods, training seeds, budget, selection and test seeds, test scenarios, goals, how
+the best method is chosen) lives in a YAML file committed before any of its results
+(:data:`DEFAULT_STUDY`).
+
+``train`` runs ``swarm-train`` once per method and training seed, into ``RUNS/METHOD/seed_S``,
+each in a process of its own (``--python`` picks the interpreter; the BenchMARL methods need the
+``benchmarl`` extra).  Every run has the same budget of robot-steps and keeps the checkpoint that
+``swarm-train``'s rule picks on the selection seeds (``eval.*`` hyperparameters set from the
+study).  A run whose ``status.yml`` says ``complete`` is skipped, so ``train`` resumes a study
+after an interruption; a run in any other state is started again (``--overwrite``).
+
+``report`` works in two steps:
+
+1. **Choice, on the selection seeds only.** Each run's kept checkpoint has its evaluation row in
+   ``evaluations.yml`` (the selection seeds).  The reference runs on the same seeds; per run and
+   metric the ratio (run mean / reference mean) is taken; per method the interquartile mean of
+   the ratios over training seeds (:func:`experiments.stats.iqm_ci95`).  The best method meets
+   the most goals there (ties: the lower deviation ratio); the shipped run is that method's run
+   with the smallest :func:`training.callbacks.checkpoint_key`.
+2. **Test, once.** Every run's kept model and the reference play the test seeds of every test
+   scenario (paired: the same seeds).  Per run: the means, the ratio of means and the paired
+   difference (run - reference) with its 95 % interval.  Per method: the IQM over training seeds
+   of the ratio, with rliable's stratified-bootstrap 95 % interval, against the goals; and, with
+   ``--frontier`` (the JSON of ``swarm-eval frontier``), whether the method's IQM point lies
+   beyond the controller's frontier in the deviation-distance and near-miss-distance planes.
+
+Episodes are cached under ``--cache`` (keyed by config, policy, the model's hashes from
+``status.yml`` and seeds), so a report resumes and a retrained run never reads a stale cell.
+Output: JSON, markdown (tables per scenario, the seed range named) and figures (learning curves
+from ``evaluations.yml`` with a band across training seeds; the test ratios per method).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import hashlib
+import json
+import math
+import shlex
+import subprocess
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from swarm_env.config import SwarmConfig
+from swarm_env.files import AtomicGroup, atomic_write_text
+
+from .configs import build_config
+from .jobs import Job, run_jobs
+from .outputs import check_writable_dir, check_writable_file, clear_outputs, interruptible, provenance, to_json_text, write_output
+from .policies import run_episodes
+from .seeds import seed_range_use
+from .stats import iqm_ci95, mean_ci95_band, paired_difference, stat
+
+__all__ = [
+    "DEFAULT_STUDY",
+    "METRICS",
+    "Method",
+    "Study",
+    "choose",
+    "episode_metrics",
+    "kept_row",
+    "load_study",
+    "main",
+    "policy_spec",
+    "ratio",
+    "run_folder",
+    "train_command",
+]
+
+PROG = "swarm-eval study"
+DEFAULT_STUDY = Path(__file__).with_name("grids") / "study.yml"
+"""The declared study of issue 19."""
+
+METRICS = ("deviation_m", "near_misses", "collisions", "distance_m")
+"""Per-episode figures of the study: final deviation (m), near-miss events, collisions, team
+distance travelled (m); smaller is better for each."""
+
+EVAL_ROW_NAMES = {"deviation_m": "deviation_m", "near_misses": "near_miss_events", "collisions": "collisions",
+                  "distance_m": "distance_travelled_m"}
+"""Study metric -> its name in ``evaluations.yml`` rows and episode summaries."""
+
+SB3_MODEL = "best_model.zip"
+
+
+@dataclass(frozen=True)
+class Method:
+    """One learning method: the ``swarm-train`` backend, algorithm and residual switch."""
+
+    name: str
+    backend: str
+    algo: str
+    residual: bool = False
+
+
+@dataclass(frozen=True)
+class TestScenario:
+    """A scenario of the test set: a named scenario with config overrides."""
+
+    name: str
+    scenario: str
+    overrides: tuple[tuple[str, Any], ...] = ()
+
+    def config(self) -> SwarmConfig:
+        return build_config(self.scenario, self.overrides)
+
+
+@dataclass(frozen=True)
+class Study:
+    """The study as declared in its YAML file (see the file for each field's meaning)."""
+
+    reference: str
+    train_scenario: str
+    robot_steps: int
+    train_seeds: tuple[int, ...]
+    eval_every_robot_steps: int
+    methods: tuple[Method, ...]
+    selection_seeds: range
+    test_seeds: range
+    test_scenarios: tuple[TestScenario, ...]
+    goal: dict[str, float]
+    bootstrap_reps: int
+    frontier: dict[str, Any]
+
+    def method(self, name: str) -> Method:
+        for method in self.methods:
+            if method.name == name:
+                return method
+        raise ValueError(f"unknown method {name!r}; the study has {', '.join(m.name for m in self.methods)}")
+
+
+def _seeds(block: Any, where: str) -> range:
+    if not isinstance(block, dict) or set(block) != {"first", "count"}:
+        raise ValueError(f"{where}: expected {{first: INT, count: INT}}, got {block!r}")
+    first, count = block["first"], block["count"]
+    if not (isinstance(first, int) and isinstance(count, int) and first >= 0 and count >= 1):
+        raise ValueError(f"{where}: first must be an int >= 0 and count an int >= 1, got {block!r}")
+    return range(first, first + count)
+
+
+def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
+    """Read and check a study file; a ValueError names the field that is wrong."""
+    text = Path(path).read_text()
+    data = yaml.safe_load(text)
+    try:
+        training, selection, test = data["training"], data["selection"], data["test"]
+        methods = tuple(
+            Method(name, str(m["backend"]), str(m["algo"]), bool(m.get("residual", False)))
+            for name, m in data["methods"].items()
+        )
+        scenarios = tuple(
+            TestScenario(name, str(s["scenario"]), tuple((s.get("set") or {}).items()))
+            for name, s in test["scenarios"].items()
+        )
+        study = Study(
+            reference=str(data["reference"]),
+            train_scenario=str(training["scenario"]),
+            robot_steps=int(training["robot_steps"]),
+            train_seeds=tuple(int(s) for s in training["seeds"]),
+            eval_every_robot_steps=int(training["eval_every_robot_steps"]),
+            methods=methods,
+            selection_seeds=_seeds(selection["seeds"], "selection.seeds"),
+            test_seeds=_seeds(test["seeds"], "test.seeds"),
+            test_scenarios=scenarios,
+            goal={str(k): float(v) for k, v in test["goal"].items()},
+            bootstrap_reps=int(test["bootstrap_reps"]),
+            frontier=dict(data.get("frontier") or {}),
+        )
+    except (KeyError, TypeError, AttributeError) as exc:
+        raise ValueError(f"{path}: missing or malformed field {exc}") from None
+    for method in study.methods:
+        if method.backend not in ("sb3", "benchmarl", "rllib"):
+            raise ValueError(f"{path}: methods.{method.name}.backend {method.backend!r}; allowed: sb3, benchmarl, rllib")
+        if method.residual and method.backend != "sb3":
+            raise ValueError(f"{path}: methods.{method.name}.residual is only supported by the sb3 backend")
+    unknown = sorted(set(study.goal) - set(METRICS))
+    if unknown:
+        raise ValueError(f"{path}: test.goal has unknown metrics {unknown}; allowed: {', '.join(METRICS)}")
+    if len(set(study.train_seeds)) != len(study.train_seeds) or not study.train_seeds:
+        raise ValueError(f"{path}: training.seeds must be distinct and not empty, got {list(study.train_seeds)}")
+    for scenario in study.test_scenarios:
+        scenario.config()  # raises ValueError naming a bad override
+    return study
+
+
+# -- training ------------------------------------------------------------------------------------
+
+
+def run_folder(runs: str | Path, method: Method, seed: int) -> Path:
+    """The run folder of ``method`` with training seed ``seed``."""
+    return Path(runs) / method.name / f"seed_{seed}"
+
+
+def train_command(study: Study, method: Method, seed: int, runs: str | Path) -> list[str]:
+    """The ``swarm-train`` arguments of one run (without the program): the study's budget,
+    scenario and seed, and its selection seeds as the evaluation hyperparameters."""
+    args = [
+        "--backend", method.backend, "--algo", method.algo, "--scenario", study.train_scenario,
+        "--timesteps", str(study.robot_steps), "--seed", str(seed), "--out", str(run_folder(runs, method, seed)),
+        "--hp", f"eval.freq_timesteps={study.eval_every_robot_steps}",
+        "--hp", f"eval.episodes={len(study.selection_seeds)}",
+        "--hp", f"eval.seed={study.selection_seeds.start}",
+        "--no-progress",
+    ]
+    if method.residual:
+        args.append("--residual")
+    return args
+
+
+def run_state(folder: Path) -> str | None:
+    """The state in a run folder's ``status.yml`` (``complete``, ``training``, ...), None if absent."""
+    status = folder / "status.yml"
+    if not status.is_file():
+        return None
+    return (yaml.safe_load(status.read_text()) or {}).get("state")
+
+
+def train(study: Study, runs: Path, only: Sequence[str], python: str, dry_run: bool) -> int:
+    """Run every missing or unfinished run of the study, one after the other."""
+    methods = [study.method(name) for name in only] if only else list(study.methods)
+    for method in methods:
+        for seed in study.train_seeds:
+            folder = run_folder(runs, method, seed)
+            state = run_state(folder)
+            if state == "complete":
+                print(f"{folder}: complete, skipped")
+                continue
+            command = [python, "-m", "training.train", *train_command(study, method, seed, runs)]
+            if folder.exists() and any(folder.iterdir()):
+                command.append("--overwrite")  # an unfinished run starts again
+            print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
+            if dry_run:
+                continue
+            folder.parent.mkdir(parents=True, exist_ok=True)
+            status = subprocess.call(command)
+            if status != 0:
+                print(f"{PROG} train: {folder} ended with exit status {status}; stopping", file=sys.stderr)
+                return status
+    return 0
+
+
+# -- choice on the selection seeds ---------------------------------------------------------------
+
+
+def read_evaluations(folder: Path) -> dict[str, Any]:
+    path = folder / "evaluations.yml"
+    if not path.is_file():
+        raise ValueError(f"{folder}: no evaluations.yml (the run has not evaluated a checkpoint)")
+    return yaml.safe_load(path.read_text())
+
+
+def kept_row(evaluations: dict[str, Any]) -> dict[str, Any]:
+    """The evaluation row of the checkpoint a run kept: the last row marked ``best``."""
+    rows = [row for row in evaluations["evaluations"] if row.get("best")]
+    if not rows:
+        raise ValueError("evaluations.yml has no row marked best")
+    return rows[-1]
+
+
+def ratio(mine: float, reference: float) -> float | None:
+    """``mine / reference``; None when the reference is 0 (a ratio to nothing is undefined)."""
+    return None if reference == 0 else mine / reference
+
+
+def _iqm_block(values: Sequence[float | None], reps: int) -> dict[str, Any] | None:
+    finite = [v for v in values if v is not None and math.isfinite(v)]
+    if len(finite) != len(values) or not finite:
+        return None
+    return iqm_ci95(finite, reps=reps)
+
+
+def goals_met(iqm: dict[str, dict[str, Any] | None], goal: dict[str, float]) -> list[str]:
+    """The metrics whose IQM ratio is within its goal."""
+    return [m for m, limit in goal.items() if iqm.get(m) is not None and iqm[m]["mean"] <= limit]
+
+
+def choose(per_method: dict[str, dict[str, Any]], goal: dict[str, float]) -> str:
+    """The best method: most goals met at the IQM ratio, ties broken by the lower deviation ratio
+    (a method without a deviation ratio loses ties)."""
+    def key(name: str) -> tuple[int, float]:
+        iqm = per_method[name]["iqm_ratio"]
+        deviation = iqm.get("deviation_m")
+        return (-len(goals_met(iqm, goal)), deviation["mean"] if deviation else math.inf)
+    return min(per_method, key=key)
+
+
+# -- episodes ------------------------------------------------------------------------------------
+
+
+def episode_metrics(summaries: Sequence[Any]) -> dict[str, list[float]]:
+    """Per-episode values of :data:`METRICS` from episode summaries."""
+    return {m: [float(getattr(s, EVAL_ROW_NAMES[m])) for s in summaries] for m in METRICS}
+
+
+def policy_spec(method: Method, folder: Path) -> str:
+    """The ``swarm-eval --policy`` spec of a run's kept model."""
+    if method.backend == "sb3":
+        return f"ppo:{folder / SB3_MODEL}"
+    return f"{method.backend}:{folder}"
+
+
+@dataclass(frozen=True)
+class EpisodesJob:
+    """Episodes of one policy on one config, and the file that caches their numbers (picklable)."""
+
+    job: Job
+    cache: str | None
+
+    @property
+    def episodes(self) -> int:
+        return self.job.episodes
+
+
+def job_numbers(episodes_job: EpisodesJob) -> dict[str, list[float]]:
+    """Worker: the per-episode :data:`METRICS` of a job, from its cache file when it exists."""
+    if episodes_job.cache is not None and Path(episodes_job.cache).is_file():
+        return json.loads(Path(episodes_job.cache).read_text())
+    job = episodes_job.job
+    numbers = episode_metrics([r.summary for r in run_episodes(job.config, job.policy, job.seeds)])
+    if episodes_job.cache is not None:
+        atomic_write_text(episodes_job.cache, json.dumps(numbers))
+    return numbers
+
+
+def _model_hashes(spec: str) -> Any:
+    """What identifies the model behind a spec: the ``files`` hashes of its run's status.yml."""
+    if ":" not in spec:
+        return None
+    path = Path(spec.partition(":")[2])
+    folder = path if path.is_dir() else path.parent
+    status = folder / "status.yml"
+    return (yaml.safe_load(status.read_text()) or {}).get("files") if status.is_file() else None
+
+
+def episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None) -> EpisodesJob:
+    job = Job(config, spec, seeds.start, None, len(seeds))
+    if cache_dir is None:
+        return EpisodesJob(job, None)
+    text = json.dumps([config.to_dict(), spec, _model_hashes(spec), seeds.start, len(seeds)], sort_keys=True)
+    return EpisodesJob(job, str(cache_dir / (hashlib.sha256(text.encode()).hexdigest()[:20] + ".json")))
+
+
+# -- the report ----------------------------------------------------------------------------------
+
+
+def complete_runs(study: Study, runs: Path) -> dict[str, dict[int, Path]]:
+    """The finished run folders of each method; a ValueError lists the runs that are not."""
+    missing, folders = [], {}
+    for method in study.methods:
+        folders[method.name] = {}
+        for seed in study.train_seeds:
+            folder = run_folder(runs, method, seed)
+            if run_state(folder) != "complete":
+                missing.append(str(folder))
+            folders[method.name][seed] = folder
+    if missing:
+        raise ValueError(f"runs not complete (run `{PROG} train` first): {', '.join(missing)}")
+    return folders
+
+
+def _selection_block(study: Study, folders: dict[str, dict[int, Path]], reference: dict[str, list[float]]) -> dict[str, Any]:
+    from training.callbacks import checkpoint_key
+
+    ref_means = {m: float(np.mean(reference[m])) for m in METRICS}
+    per_method = {}
+    for name, by_seed in folders.items():
+        runs = {}
+        for seed, folder in by_seed.items():
+            evaluations = read_evaluations(folder)
+            row = kept_row(evaluations)
+            budget = next(iter(evaluations["budget"].values()))
+            runs[seed] = {
+                "timesteps": int(row["timesteps"]),
+                "means": {m: float(row[EVAL_ROW_NAMES[m]]) for m in METRICS},
+                "ratio": {m: ratio(float(row[EVAL_ROW_NAMES[m]]), ref_means[m]) for m in METRICS},
+                "checkpoint_key": list(checkpoint_key(row, budget)),
+            }
+        iqm = {m: _iqm_block([r["ratio"][m] for r in runs.values()], study.bootstrap_reps) for m in METRICS}
+        per_method[name] = {"runs": runs, "iqm_ratio": iqm, "goals_met": goals_met(iqm, study.goal)}
+    best = choose(per_method, study.goal)
+    shipped_seed = min(per_method[best]["runs"], key=lambda s: tuple(per_method[best]["runs"][s]["checkpoint_key"]))
+    return {"reference_means": ref_means, "methods": per_method, "best_method": best, "shipped_seed": shipped_seed}
+
+
+def _scenario_block(study: Study, numbers: dict[str, dict[int, dict[str, list[float]]]],
+                    reference: dict[str, list[float]], frontier: dict[str, Any] | None) -> dict[str, Any]:
+    block: dict[str, Any] = {"reference": {m: stat(reference[m]) for m in METRICS}, "methods": {}}
+    ref_means = {m: float(np.mean(reference[m])) for m in METRICS}
+    for name, by_seed in numbers.items():
+        runs = {
+            seed: {
+                "means": {m: stat(values[m]) for m in METRICS},
+                "ratio": {m: ratio(float(np.mean(values[m])), ref_means[m]) for m in METRICS},
+                "difference": {m: paired_difference(values[m], reference[m]) for m in METRICS},
+            }
+            for seed, values in by_seed.items()
+        }
+        iqm = {m: _iqm_block([r["ratio"][m] for r in runs.values()], study.bootstrap_reps) for m in METRICS}
+        iqm_means = {m: _iqm_block([r["means"][m]["mean"] for r in runs.values()], study.bootstrap_reps) for m in METRICS}
+        method_block = {"runs": runs, "iqm_ratio": iqm, "iqm_means": iqm_means, "goals_met": goals_met(iqm, study.goal)}
+        if frontier is not None:
+            method_block["beyond_frontier"] = _beyond(frontier, iqm_means)
+        block["methods"][name] = method_block
+    return block
+
+
+def _beyond(frontier: dict[str, Any], iqm_means: dict[str, Any]) -> dict[str, bool]:
+    """For each plane of the frontier JSON, whether the method's IQM point lies beyond the front."""
+    from .frontier import PLANES, beyond_frontier, plane_points
+
+    out = {}
+    for plane in PLANES:
+        x_name, y_name = plane
+        if iqm_means.get(x_name) is None or iqm_means.get(y_name) is None:
+            continue
+        point = (iqm_means[x_name]["mean"], iqm_means[y_name]["mean"])
+        out[f"{x_name}~{y_name}"] = bool(beyond_frontier(point, plane_points(frontier, plane)))
+    return out
+
+
+def report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progress: bool,
+           frontier: dict[str, Any] | None) -> dict[str, Any]:
+    """Choice on the selection seeds, then every run and the reference on the test set."""
+    folders = complete_runs(study, runs)
+    train_config = build_config(study.train_scenario)
+    jobs = [episodes_job(train_config, study.reference, study.selection_seeds, cache_dir)]
+    keys: list[tuple[str, str, int | None]] = [("selection", "reference", None)]
+    for scenario in study.test_scenarios:
+        config = scenario.config()
+        jobs.append(episodes_job(config, study.reference, study.test_seeds, cache_dir))
+        keys.append((scenario.name, "reference", None))
+        for method in study.methods:
+            for seed, folder in folders[method.name].items():
+                jobs.append(episodes_job(config, policy_spec(method, folder), study.test_seeds, cache_dir))
+                keys.append((scenario.name, method.name, seed))
+    results = run_jobs(jobs, workers, progress=progress, desc="study episodes", worker=job_numbers)
+    by_key = dict(zip(keys, results))
+    selection = _selection_block(study, folders, by_key[("selection", "reference", None)])
+    scenarios = {}
+    for scenario in study.test_scenarios:
+        numbers = {m.name: {seed: by_key[(scenario.name, m.name, seed)] for seed in study.train_seeds} for m in study.methods}
+        scenarios[scenario.name] = _scenario_block(study, numbers, by_key[(scenario.name, "reference", None)], frontier)
+    best = selection["best_method"]
+    first = study.test_scenarios[0].name
+    return {
+        "study": {
+            "reference": study.reference,
+            "training": {"scenario": study.train_scenario, "robot_steps": study.robot_steps, "seeds": list(study.train_seeds)},
+            "methods": {m.name: dataclasses.asdict(m) for m in study.methods},
+            "selection_seeds": [study.selection_seeds.start, study.selection_seeds.stop - 1],
+            "test_seeds": [study.test_seeds.start, study.test_seeds.stop - 1],
+            "test_scenarios": {s.name: {"scenario": s.scenario, "set": dict(s.overrides)} for s in study.test_scenarios},
+            "goal": study.goal,
+        },
+        "seed_range": {
+            "selection": seed_range_use(study.selection_seeds.start, study.selection_seeds.stop - 1),
+            "test": seed_range_use(study.test_seeds.start, study.test_seeds.stop - 1),
+        },
+        "selection": selection,
+        "test": scenarios,
+        "best_method": best,
+        "best_method_goals_met_on_test": scenarios[first]["methods"][best]["goals_met"],
+        "shipped_run": str(run_folder(runs, study.method(best), selection["shipped_seed"])),
+        "curves": learning_curves(folders),
+        "timing": timing(folders),
+    }
+
+
+def learning_curves(folders: dict[str, dict[int, Path]]) -> dict[str, Any]:
+    """Per method: the selection-seed evaluation rows of its runs against robot-steps, as the mean
+    and 95 % band across training seeds at the robot-step counts every run evaluated."""
+    curves = {}
+    for name, by_seed in folders.items():
+        rows = [read_evaluations(folder)["evaluations"] for folder in by_seed.values()]
+        steps = sorted(set.intersection(*[{int(r["timesteps"]) for r in rs} for rs in rows]))
+        curve: dict[str, Any] = {"robot_steps": steps}
+        for m in METRICS:
+            table = np.array([[next(float(r[EVAL_ROW_NAMES[m]]) for r in rs if int(r["timesteps"]) == t) for t in steps] for rs in rows])
+            mean, low, high = mean_ci95_band(table) if steps else (np.array([]),) * 3
+            curve[m] = {"mean": mean.tolist(), "low": low.tolist(), "high": high.tolist()}
+        curves[name] = curve
+    return curves
+
+
+def timing(folders: dict[str, dict[int, Path]]) -> dict[str, Any]:
+    """Per method: the mean over its runs of the wall time and the whole-loop env-steps/s, from the
+    ``timing.yml`` every backend writes (``training.run_folder.timing_record``)."""
+    out = {}
+    for name, by_seed in folders.items():
+        records = [yaml.safe_load((f / "timing.yml").read_text()) or {} for f in by_seed.values() if (f / "timing.yml").is_file()]
+        out[name] = {"runs": len(records)}
+        for key, label in (("wall_time_s", "wall_s"), ("env_steps_per_s", "env_steps_per_s")):
+            values = [float(r[key]) for r in records if r.get(key) is not None]
+            out[name][label] = float(np.mean(values)) if values else None
+    return out
+
+
+# -- text and figures ----------------------------------------------------------------------------
+
+
+def _ratio_text(block: dict[str, Any] | None) -> str:
+    if block is None:
+        return "n/a"
+    low, high = block["ci95"]
+    return f"{block['mean']:.2f} [{low:.2f}, {high:.2f}]"
+
+
+def format_markdown(rep: dict[str, Any]) -> str:
+    """Tables of the report: the choice on the selection seeds, then the test set per scenario."""
+    study, goal = rep["study"], rep["study"]["goal"]
+    lines = [
+        f"# Study: learned policies against `{study['reference']}`",
+        "",
+        f"Training: `{study['training']['scenario']}`, {study['training']['robot_steps']:,} robot-steps per run, "
+        f"training seeds {study['training']['seeds']}. Selection seeds {study['selection_seeds'][0]}-{study['selection_seeds'][1]} "
+        f"({rep['seed_range']['selection']}); test seeds {study['test_seeds'][0]}-{study['test_seeds'][1]} ({rep['seed_range']['test']}).",
+        "Ratios are run mean / reference mean on the same seeds; per method the IQM over training seeds with its "
+        "stratified-bootstrap 95 % interval (rliable). Goals (at most): "
+        + ", ".join(f"{m} {v:g}x" for m, v in goal.items()) + ".",
+        "",
+        "## Choice, on the selection seeds",
+        "",
+        "| method | " + " | ".join(METRICS) + " | goals met |",
+        "|---|" + "---|" * (len(METRICS) + 1),
+    ]
+    for name, block in rep["selection"]["methods"].items():
+        lines.append(f"| {name} | " + " | ".join(_ratio_text(block["iqm_ratio"][m]) for m in METRICS)
+                     + f" | {len(block['goals_met'])} of {len(goal)} |")
+    lines += ["", f"Best method: **{rep['best_method']}**; shipped run: `{rep['shipped_run']}`.", ""]
+    for scenario, block in rep["test"].items():
+        lines += [f"## Test: {scenario}", "", "| method | " + " | ".join(METRICS) + " | goals met | beyond frontier |",
+                  "|---|" + "---|" * (len(METRICS) + 2)]
+        for name, mb in block["methods"].items():
+            beyond = ", ".join(f"{k}: {'yes' if v else 'no'}" for k, v in mb.get("beyond_frontier", {}).items()) or "n/a"
+            lines.append(f"| {name} | " + " | ".join(_ratio_text(mb["iqm_ratio"][m]) for m in METRICS)
+                         + f" | {len(mb['goals_met'])} of {len(goal)} | {beyond} |")
+        lines += ["", "Per run, paired difference (run - reference) with its 95 % interval:", "",
+                  "| method | seed | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
+        for name, mb in block["methods"].items():
+            for seed, run in mb["runs"].items():
+                cells = []
+                for m in METRICS:
+                    d = run["difference"][m]
+                    low, high = d["ci95"]
+                    cells.append(f"{d['mean']:+.3g} [{low:+.3g}, {high:+.3g}]" + ("*" if d.get("significant") else ""))
+                lines.append(f"| {name} | {seed} | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines += ["## Training cost", "", "| method | runs | wall time per run (s) | env-steps/s |", "|---|---|---|---|"]
+    for name, t in rep["timing"].items():
+        wall = "n/a" if t["wall_s"] is None else f"{t['wall_s']:.0f}"
+        rate = "n/a" if t["env_steps_per_s"] is None else f"{t['env_steps_per_s']:.0f}"
+        lines.append(f"| {name} | {t['runs']} | {wall} | {rate} |")
+    return "\n".join(lines) + "\n"
+
+
+def figures(rep: dict[str, Any], directory: str | Path) -> list[Path]:
+    """Learning curves: one panel per metric, per method the mean and 95 % band across training
+    seeds of the selection-seed evaluations, the reference's mean on the same seeds dashed."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(3.6 * len(METRICS), 3.2), layout="constrained")
+    axes = fig.subplots(1, len(METRICS))
+    for name, curve in rep["curves"].items():
+        steps = np.asarray(curve["robot_steps"], dtype=float)
+        for ax, m in zip(axes, METRICS):
+            line = ax.plot(steps, curve[m]["mean"], label=name)[0]
+            ax.fill_between(steps, curve[m]["low"], curve[m]["high"], color=line.get_color(), alpha=0.2)
+    reference = rep["selection"]["reference_means"]
+    for ax, m in zip(axes, METRICS):
+        ax.axhline(reference[m], color="k", linestyle="--", linewidth=1, label=rep["study"]["reference"])
+        ax.set_xlabel("robot-steps")
+        ax.set_title(m, fontsize=9)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("selection seeds: mean and 95 % band across training seeds", fontsize=10)
+    path = Path(directory) / "learning_curves.png"
+    with AtomicGroup() as group:
+        fig.savefig(group.stage(path), format="png", dpi=100)
+    return [path]
+
+
+# -- command line --------------------------------------------------------------------------------
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--study", type=Path, default=DEFAULT_STUDY, help="the study YAML (default: the declared one)")
+    sub = parser.add_subparsers(dest="command", required=True)
+    tr = sub.add_parser("train", help="train every missing run of the study")
+    tr.add_argument("--runs", type=Path, required=True, help="folder of the run folders (METHOD/seed_S)")
+    tr.add_argument("--only", action="append", default=[], metavar="METHOD", help="only this method (repeatable)")
+    tr.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
+    tr.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
+    rp = sub.add_parser("report", help="choose on the selection seeds, then test every run once")
+    rp.add_argument("--runs", type=Path, required=True)
+    rp.add_argument("--cache", type=Path, help="keep each job's episode numbers here; a rerun resumes from them")
+    rp.add_argument("--frontier", type=Path, help="the JSON of swarm-eval frontier (places the methods against it)")
+    rp.add_argument("--json", type=Path)
+    rp.add_argument("--markdown", type=Path)
+    rp.add_argument("--figures", type=Path)
+    rp.add_argument("--workers", type=int, default=1)
+    rp.add_argument("--no-progress", action="store_true")
+    return parser
+
+
+@interruptible(PROG)
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``swarm-eval study``; returns the exit status."""
+    argv = list(sys.argv[2:] if argv is None else argv)
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        study = load_study(args.study)
+        if args.command == "train":
+            for name in args.only:
+                study.method(name)
+            return train(study, args.runs, args.only, args.python, args.dry_run)
+        if args.workers < 1:
+            raise ValueError(f"--workers {args.workers}: must be >= 1")
+        if args.json:
+            check_writable_file(args.json, (".json",))
+        if args.markdown:
+            check_writable_file(args.markdown, (".md",))
+        for directory in (args.figures, args.cache):
+            if directory:
+                check_writable_dir(directory)
+        frontier = json.loads(args.frontier.read_text()) if args.frontier is not None else None
+        complete_runs(study, args.runs)
+    except (ValueError, OSError) as exc:
+        parser.error(str(exc))
+    clear_outputs(args.json, args.markdown)
+    rep = report(study, args.runs, args.cache, args.workers, not args.no_progress, frontier)
+    rep["provenance"] = provenance()
+    rep["command"] = shlex.join(["swarm-eval", "study", *argv])
+    markdown = format_markdown(rep)
+    if args.json:
+        write_output(args.json, to_json_text(rep))
+    if args.markdown:
+        write_output(args.markdown, markdown)
+    if args.figures:
+        figures(rep, args.figures)
+    if not (args.json or args.markdown):
+        print(markdown)
+    return 0

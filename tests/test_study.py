@@ -1,0 +1,223 @@
+"""The declared study (issue 19): its file, the training commands, the choice on the selection
+seeds, the IQM aggregate and a whole report on fake runs (tiny episodes, in this process)."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from experiments import study as study_mod
+from experiments.seeds import seed_range_use
+from experiments.stats import iqm_ci95
+from experiments.study import (
+    DEFAULT_STUDY,
+    METRICS,
+    Method,
+    choose,
+    kept_row,
+    load_study,
+    ratio,
+    run_folder,
+    train_command,
+)
+
+
+def test_declared_study_ranges_and_equal_budgets():
+    study = load_study(DEFAULT_STUDY)
+    assert [m.name for m in study.methods] == ["ippo", "mappo", "ppo", "residual"]
+    assert len(study.train_seeds) >= 5
+    assert seed_range_use(study.selection_seeds.start, study.selection_seeds.stop - 1) == "model selection"
+    assert seed_range_use(study.test_seeds.start, study.test_seeds.stop - 1) == "reported test set"
+    assert len(study.test_seeds) >= 100
+    assert [s.name for s in study.test_scenarios][:3] == ["four_nodes_10", "square_10", "dense_20"]
+    radio = study.test_scenarios[3].config().radio
+    assert (radio.radio_mac.value, radio.radio_slots_per_step, radio.radio_inactive_tx_hz) == ("aloha", 5, 2.5)
+    budgets = {tuple(train_command(study, m, 0, "R")[7:8]) for m in study.methods}
+    assert budgets == {(str(study.robot_steps),)}
+
+
+def test_train_command_carries_budget_seed_and_selection_seeds():
+    study = load_study(DEFAULT_STUDY)
+    args = train_command(study, study.method("residual"), 3, "runs/study")
+    joined = " ".join(args)
+    assert "--backend sb3 --algo ppo --scenario four_nodes_10" in joined
+    assert f"--timesteps {study.robot_steps} --seed 3 --out runs/study/residual/seed_3" in joined
+    assert f"eval.seed={study.selection_seeds.start}" in joined
+    assert f"eval.episodes={len(study.selection_seeds)}" in joined
+    assert args[-1] == "--residual"
+    mappo = train_command(study, study.method("mappo"), 0, "R")
+    assert mappo[:4] == ["--backend", "benchmarl", "--algo", "mappo"] and "--residual" not in mappo
+
+
+@pytest.mark.parametrize(
+    ("edit", "field"),
+    [
+        (lambda d: d["methods"]["ppo"].update(backend="keras"), "methods.ppo.backend"),
+        (lambda d: d["methods"]["mappo"].update(residual=True), "methods.mappo.residual"),
+        (lambda d: d["test"]["goal"].update(speed=1.0), "test.goal"),
+        (lambda d: d["selection"].update(seeds={"first": 2000}), "selection.seeds"),
+        (lambda d: d["training"].update(seeds=[1, 1]), "training.seeds"),
+        (lambda d: d["test"]["scenarios"]["dense_20"].update(set={"no_such_field": 1}), "no_such_field"),
+    ],
+)
+def test_bad_study_fields_are_named(tmp_path, edit, field):
+    data = yaml.safe_load(DEFAULT_STUDY.read_text())
+    edit(data)
+    path = tmp_path / "study.yml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ValueError, match=field.replace(".", r"\.")):
+        load_study(path)
+
+
+def test_unknown_method_is_named():
+    with pytest.raises(ValueError, match="unknown method 'sac'.*ippo, mappo, ppo, residual"):
+        load_study(DEFAULT_STUDY).method("sac")
+
+
+def test_kept_row_is_the_last_row_marked_best():
+    rows = [{"timesteps": 1, "best": True}, {"timesteps": 2, "best": True}, {"timesteps": 3, "best": False}]
+    assert kept_row({"evaluations": rows})["timesteps"] == 2
+    with pytest.raises(ValueError, match="no row marked best"):
+        kept_row({"evaluations": [{"timesteps": 1, "best": False}]})
+
+
+def test_ratio_of_zero_reference_is_undefined():
+    assert ratio(2.0, 4.0) == 0.5
+    assert ratio(1.0, 0.0) is None
+
+
+def test_iqm_is_the_mean_of_the_middle_runs_and_reproducible():
+    block = iqm_ci95([1.0, 2.0, 3.0, 4.0, 100.0], reps=2000)
+    assert block["mean"] == pytest.approx(3.0)  # trim one run at each end of five
+    low, high = block["ci95"]
+    assert 1.0 <= low <= 3.0 <= high <= 100.0
+    assert iqm_ci95([1.0, 2.0, 3.0, 4.0, 100.0], reps=2000) == block
+    assert iqm_ci95([2.0] * 5, reps=500)["ci95"] == [2.0, 2.0]
+    with pytest.raises(ValueError, match="finite"):
+        iqm_ci95([1.0, math.nan])
+
+
+def _iqm(value):
+    return {"mean": value, "ci95": [value, value], "n": 5}
+
+
+def test_choose_prefers_more_goals_then_lower_deviation():
+    goal = {"deviation_m": 0.9, "collisions": 0.7}
+    per_method = {
+        "a": {"iqm_ratio": {"deviation_m": _iqm(0.5), "collisions": _iqm(0.9)}},  # 1 goal
+        "b": {"iqm_ratio": {"deviation_m": _iqm(0.8), "collisions": _iqm(0.6)}},  # 2 goals
+        "c": {"iqm_ratio": {"deviation_m": _iqm(0.7), "collisions": _iqm(0.5)}},  # 2 goals, lower deviation
+    }
+    assert choose(per_method, goal) == "c"
+    del per_method["c"]
+    assert choose(per_method, goal) == "b"
+    per_method["b"]["iqm_ratio"]["collisions"] = None  # undefined ratio: not met
+    assert choose(per_method, goal) == "a"
+
+
+def _tiny_study(tmp_path: Path) -> Path:
+    data = yaml.safe_load(DEFAULT_STUDY.read_text())
+    data["methods"] = {"still": {"backend": "sb3", "algo": "ppo"}, "same": {"backend": "sb3", "algo": "ppo", "residual": True}}
+    data["training"]["seeds"] = [0, 1, 2]
+    data["selection"]["seeds"] = {"first": 2000, "count": 2}
+    data["test"]["seeds"] = {"first": 10000, "count": 3}
+    data["test"]["scenarios"] = {"short": {"scenario": "four_nodes_10", "set": {"max_cycles": 40}}}
+    data["test"]["bootstrap_reps"] = 500
+    path = tmp_path / "study.yml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def _fake_run(folder: Path, deviation: float, collisions: float) -> None:
+    folder.mkdir(parents=True)
+    (folder / "status.yml").write_text(yaml.safe_dump({"state": "complete", "files": {"best_model.zip": folder.name}}))
+    budget = {"collisions": 2.0, "near_miss_events": 3.0, "distance_travelled_m": 12.0, "deviation_m": 0.04}
+    rows = [
+        {"timesteps": 100, "deviation_m": 0.5, "near_miss_events": 9.0, "collisions": 9.0, "distance_travelled_m": 20.0, "best": True},
+        {"timesteps": 200, "deviation_m": deviation, "near_miss_events": 1.0, "collisions": collisions,
+         "distance_travelled_m": 8.0, "best": True},
+    ]
+    (folder / "evaluations.yml").write_text(yaml.safe_dump({"budget": {"four_nodes_10:10": budget}, "evaluations": rows}))
+    (folder / "timing.yml").write_text(yaml.safe_dump({"wall_time_s": 10.0, "env_steps_per_s": 50.0}))
+
+
+def test_report_on_fake_runs(tmp_path, monkeypatch):
+    """'still' plays the zero controller (it never moves), 'same' the reference itself: the
+    report must give distance ratio 0 and zero paired differences for them, exactly."""
+    study = load_study(_tiny_study(tmp_path))
+    runs = tmp_path / "runs"
+    for k, seed in enumerate(study.train_seeds):
+        _fake_run(run_folder(runs, study.method("still"), seed), deviation=0.02 + 0.01 * k, collisions=1.0)
+        _fake_run(run_folder(runs, study.method("same"), seed), deviation=0.2, collisions=9.0)
+    monkeypatch.setattr(study_mod, "policy_spec",
+                        lambda method, folder: "zero" if method.name == "still" else "potential-field")
+    cache = tmp_path / "cache"
+    cache.mkdir()
+    rep = study_mod.report(study, runs, cache, workers=1, progress=False, frontier=None)
+
+    test = rep["test"]["short"]["methods"]
+    for run in test["same"]["runs"].values():
+        assert all(run["ratio"][m] == pytest.approx(1.0) for m in METRICS if run["ratio"][m] is not None)
+        assert all(run["difference"][m]["mean"] == 0.0 for m in METRICS)
+    assert all(run["ratio"]["distance_m"] == 0.0 for run in test["still"]["runs"].values())
+    assert test["still"]["iqm_ratio"]["distance_m"]["mean"] == 0.0
+    # the choice reads only evaluations.yml and the reference on the selection seeds
+    selection = rep["selection"]
+    reference = selection["reference_means"]
+    run0 = selection["methods"]["still"]["runs"][0]
+    assert run0["timesteps"] == 200
+    assert run0["ratio"]["deviation_m"] == pytest.approx(0.02 / reference["deviation_m"])
+    assert selection["methods"]["still"]["iqm_ratio"]["deviation_m"]["mean"] == pytest.approx(0.03 / reference["deviation_m"])
+    assert rep["best_method"] == choose(selection["methods"], study.goal)
+    assert rep["shipped_run"] == str(run_folder(runs, study.method(rep["best_method"]), selection["shipped_seed"]))
+    if rep["best_method"] == "still":
+        assert selection["shipped_seed"] == 0  # the lowest deviation of equal excesses
+    curves = rep["curves"]["still"]
+    assert curves["robot_steps"] == [100, 200]
+    assert curves["deviation_m"]["mean"] == pytest.approx([0.5, 0.03])
+    assert rep["timing"]["still"] == {"runs": 3, "wall_s": 10.0, "env_steps_per_s": 50.0}
+    # a second report reads every episode from the cache: identical numbers
+    files = sorted(p.name for p in cache.iterdir())
+    # selection reference, test reference (which 'same' shares: the same spec, config and seeds),
+    # and 'still' (its three runs have one spec here: no model files to tell them apart)
+    assert len(files) == 3
+    again = study_mod.report(study, runs, cache, workers=1, progress=False, frontier=None)
+    assert json.dumps(again["test"], sort_keys=True, default=str) == json.dumps(rep["test"], sort_keys=True, default=str)
+    markdown = study_mod.format_markdown(rep)
+    assert "model selection" in markdown and "reported test set" in markdown
+
+
+def test_report_refuses_unfinished_runs(tmp_path):
+    study = load_study(_tiny_study(tmp_path))
+    runs = tmp_path / "runs"
+    _fake_run(run_folder(runs, study.method("still"), 0), 0.02, 1.0)
+    with pytest.raises(ValueError, match=r"runs not complete.*still/seed_1"):
+        study_mod.complete_runs(study, runs)
+
+
+def test_train_dry_run_lists_only_missing_runs(tmp_path, capsys):
+    path = _tiny_study(tmp_path)
+    study = load_study(path)
+    runs = tmp_path / "runs"
+    _fake_run(run_folder(runs, study.method("still"), 1), 0.02, 1.0)
+    assert study_mod.main(["--study", str(path), "train", "--runs", str(runs), "--only", "still", "--dry-run"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("would run:") == 2 and "still/seed_1: complete, skipped" in out
+    assert "seed_0" in out and "seed_2" in out
+
+
+def test_cli_names_a_bad_method(tmp_path, capsys):
+    with pytest.raises(SystemExit) as stop:
+        study_mod.main(["train", "--runs", str(tmp_path), "--only", "sac", "--dry-run"])
+    assert stop.value.code == 2
+    assert "unknown method 'sac'" in capsys.readouterr().err
+
+
+def test_iqm_of_test_means_orders_like_the_runs():
+    values = np.array([0.1, 0.3, 0.2, 0.5, 0.4])
+    assert iqm_ci95(values, reps=500)["mean"] == pytest.approx(np.mean(np.sort(values)[1:4]))

@@ -73,7 +73,7 @@ class FrontEndController:
     def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: FrontEndGains | None = None) -> None:
         self.layout = layout
         self.config = config
-        self.gains = gains if gains is not None else self.gains_class()
+        self.gains = gains if gains is not None else self.default_gains()
         self.desired_m = desired_distance_m(config)
         """``th``: the formation spacing, m (see :func:`~baselines.perception.desired_distance_m`)."""
         self.odometry, self.tracker, self.neighbours = build_front_end(layout, config, self.gains)
@@ -82,6 +82,12 @@ class FrontEndController:
         """The previous step's internals (diagnostics)."""
         self._build()
         self.reset(0)
+
+    @classmethod
+    def default_gains(cls) -> FrontEndGains:
+        """The gains this controller uses when none are given: ``gains_class()``, unless a variant
+        sets its own (a policy spec's ``NAME[FIELD=VALUE,...]`` overrides apply on top of these)."""
+        return cls.gains_class()
 
     @property
     def parked_now(self) -> np.ndarray:

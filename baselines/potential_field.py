@@ -104,8 +104,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swarm_env import ObsLayout, SwarmConfig
-
 from .base import FrontEndController, steering
 from .perception import (
     FrontEndGains,
@@ -378,5 +376,7 @@ class CautiousPotentialFieldController(PotentialFieldController):
 
     name = "potential-field-cautious"
 
-    def __init__(self, layout: ObsLayout, config: SwarmConfig, gains: PotentialFieldGains | None = None) -> None:
-        super().__init__(layout, config, gains if gains is not None else PotentialFieldGains(caution_start_m=0.35))
+    @classmethod
+    def default_gains(cls) -> PotentialFieldGains:
+        """The paper's gains with the caution rule on from 0.35 m."""
+        return PotentialFieldGains(caution_start_m=0.35)

@@ -13,6 +13,12 @@ Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is 
 -------------------------------------------------------------------------------------------------
 ``NAME``
     a controller from ``baselines.REGISTRY`` (``zero``, ``random``, ``potential-field``, ...)
+``NAME[FIELD=VALUE,FIELD=VALUE...]``
+    the same controller with some of its gains changed, on top of its own defaults:
+    ``potential-field[cruise_speed_mps=0.08,clearance_m=0.15]``,
+    ``potential-field-cautious[clearance_m=0.09]`` (which keeps its ``caution_start_m = 0.35``).
+    Fields are those of the controller's gains dataclass (``PotentialFieldGains``, ...), values
+    are converted to the field's type (see :mod:`experiments.policies`)
 ``PREFIX:PATH``
     a trained policy, loaded by the loader registered for ``PREFIX`` (``ppo:PATH``; see
     :mod:`experiments.policies`)
@@ -61,7 +67,6 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
-import re
 import shlex
 import sys
 from collections.abc import Sequence
@@ -70,12 +75,12 @@ from pathlib import Path
 from typing import Any
 
 from swarm_env import SCENARIOS
-from swarm_env.config import ASSIGNMENT_KEY, parse_assignment
+from swarm_env.config import parse_assignment
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import atomic_path
 from swarm_env.metrics import EpisodeSummary
 
-from .configs import build_config
+from .configs import build_config, parse_assignments
 from .jobs import run_jobs, split_jobs, use_ray
 from .outputs import (
     check_run_args,
@@ -119,10 +124,6 @@ DEFAULT_SEED = first_seed("reported test set")  # 10000
 # Parsing policy specs
 # ----------------------------------------------------------------------------------------------
 
-# a comma starts the next override only where KEY= follows (values such as [0, 2, 1, 3] hold commas)
-_OVERRIDE_SPLIT = re.compile(rf",(?=\s*{ASSIGNMENT_KEY}\s*=)")
-
-
 @dataclass(frozen=True)
 class PolicyEntry:
     """One ``--policy`` argument: a policy spec, its own config overrides, and its label."""
@@ -142,8 +143,7 @@ def parse_policy(text: str) -> PolicyEntry:
     at = text.rfind("@")
     if at >= 0 and "=" in text[at + 1 :]:
         policy = text[:at]
-        parts = [p for p in _OVERRIDE_SPLIT.split(text[at + 1 :]) if p.strip()]
-        overrides = tuple(parse_assignment(p) for p in parts)
+        overrides = parse_assignments(text[at + 1 :])
     if not policy:
         raise ValueError(f"policy {text!r} names no controller before '@'")
     return PolicyEntry(label=text, policy=policy, overrides=overrides)
@@ -394,12 +394,16 @@ def _parser() -> argparse.ArgumentParser:
         prog=PROG,
         description="Evaluate swarm controllers over paired seeds (mean and 95 % CI per policy). "
         "Run 'swarm-eval paper -h' for the paper's experiments, 'swarm-eval mechanisms -h' for when taking turns pays.",
-        epilog="Policy specs: NAME, PREFIX:PATH, or either followed by @FIELD=VALUE[,FIELD=VALUE...] "
-        "for per-policy config overrides, e.g. potential-field@activation=simultaneous.",
+        epilog="Policy specs: NAME, NAME[GAIN=VALUE,...] (a scripted controller with gains changed, e.g. "
+        "potential-field[cruise_speed_mps=0.08,clearance_m=0.15]; fields of its gains dataclass), PREFIX:PATH, "
+        "or any of them followed by @FIELD=VALUE[,FIELD=VALUE...] for per-policy config overrides, "
+        "e.g. potential-field@activation=simultaneous.",
     )
     parser.add_argument(
         "--policy", action="append", required=True, metavar="SPEC",
-        help="policy to evaluate (repeatable): NAME | PREFIX:PATH, optionally @FIELD=VALUE[,...]",
+        help="policy to evaluate (repeatable): NAME | NAME[GAIN=VALUE,...] (gains of a scripted controller, on top of "
+        "its defaults, e.g. potential-field[cruise_speed_mps=0.08,clearance_m=0.15]) | PREFIX:PATH, "
+        "optionally followed by @FIELD=VALUE[,...] (config overrides)",
     )
     parser.add_argument("--scenario", default="four_nodes_10", help=f"scenario preset ({', '.join(sorted(SCENARIOS))})")
     parser.add_argument("--episodes", type=int, default=20, help="episodes per policy (default 20)")

@@ -3,6 +3,20 @@
 ``NAME``
     a scripted controller from ``baselines.REGISTRY`` (``zero``, ``random``, ``potential-field``,
     ...).
+``NAME[FIELD=VALUE,FIELD=VALUE...]``
+    the same controller with some of its gains changed, e.g.
+    ``potential-field[cruise_speed_mps=0.08,clearance_m=0.15]`` or
+    ``potential-field-cautious[clearance_m=0.09]``.  The fields are those of the controller's
+    gains dataclass (``PotentialFieldGains`` for both of those, which extends
+    ``baselines.perception.FrontEndGains``); each item is read by
+    :func:`swarm_env.config.parse_assignment` (the rules of every ``--set``) and converted to the
+    field's type (``float``: any number; ``int``: a whole number; ``bool``: ``true`` / ``false``).
+    The overrides apply on top of the controller's own defaults (``default_gains()``), so
+    ``potential-field-cautious[...]`` keeps its ``caution_start_m = 0.35`` unless that field is
+    given, and ``potential-field[cruise_speed_mps=0.1]`` (every value at its default) runs the
+    episodes of ``potential-field`` bit for bit.  Only controllers with gains take the form
+    (``zero`` and ``random`` have none); :func:`gains_spec` writes it, :func:`policy_gains`
+    reads it.
 ``PREFIX:PATH``
     a trained policy: the loader registered for ``PREFIX`` builds it, ``loader(PATH, env)``,
     returning an object with the :class:`baselines.base.Controller` interface.  Loaders come
@@ -27,8 +41,11 @@ recording of an episode (:mod:`swarm_env.episodes`).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
+import math
 import os
+import typing
 from collections.abc import Callable, Sequence
 from importlib.metadata import EntryPoint, entry_points
 from typing import Any
@@ -37,12 +54,16 @@ from swarm_env import SwarmConfig
 from swarm_env.env import SwarmEnv
 from swarm_env.episodes import EpisodeResult, record_episode, record_episodes
 
+from .configs import parse_assignments
+
 __all__ = [
     "LOADER_GROUP",
     "PolicyLoader",
+    "gains_spec",
     "loader_prefixes",
     "make_policy",
     "policy_forms",
+    "policy_gains",
     "policy_load_error",
     "policy_loader",
     "policy_spec_error",
@@ -113,7 +134,123 @@ def policy_forms() -> str:
     """Human-readable list of the valid policy specs (for error messages and --help)."""
     names = ", ".join(sorted(_registry()))
     hooks = ", ".join(f"{p}:PATH" for p in loader_prefixes())
-    return f"a controller name ({names}) or a trained policy ({hooks})"
+    return (f"a controller name ({names}), one with gains changed (NAME[FIELD=VALUE,...]) "
+            f"or a trained policy ({hooks})")
+
+
+# ----------------------------------------------------------------------------------------------
+# NAME[FIELD=VALUE,...]: a scripted controller with some gains changed
+# ----------------------------------------------------------------------------------------------
+
+
+def _gained_names() -> list[str]:
+    """The registered controllers that have gains (a ``default_gains()``), sorted."""
+    return sorted(name for name, factory in _registry().items() if callable(getattr(factory, "default_gains", None)))
+
+
+def _split_gains_spec(spec: str) -> tuple[str, str] | None:
+    """``(NAME, "FIELD=VALUE,...")`` of a ``NAME[...]`` spec; None for the other forms (a ``[``
+    after a ``PREFIX:`` belongs to a path).  ``ValueError`` for a bracket form that is malformed."""
+    if not _bracket_form(spec):
+        return None
+    start = spec.find("[")
+    if start == 0:
+        raise ValueError(f"policy spec {spec!r} names no controller before '[': use NAME[FIELD=VALUE,...]")
+    if not spec.endswith("]"):
+        raise ValueError(f"policy spec {spec!r} is not NAME[FIELD=VALUE,...]: it must end with ']'")
+    return spec[:start].strip(), spec[start + 1 : -1]
+
+
+def _bracket_form(spec: str) -> bool:
+    """Whether ``spec`` is meant as ``NAME[...]``: a ``[`` with no ``PREFIX:`` before it."""
+    start = spec.find("[")
+    return start >= 0 and ":" not in spec[:start]
+
+
+def _gain_value(where: str, field: str, hint: Any, value: Any) -> Any:
+    """``value`` converted to the gains field's type ``hint``; ``ValueError`` naming the field."""
+    if hint is bool:
+        if isinstance(value, bool):
+            return value
+        expected = "true or false"
+    elif hint is int:
+        if isinstance(value, int) and not isinstance(value, bool):
+            return value
+        if isinstance(value, float) and value.is_integer():
+            return int(value)
+        expected = "a whole number"
+    elif hint is float:
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and not math.isnan(value):
+            return float(value)
+        expected = "a number other than nan" if isinstance(value, float) else "a number"
+    else:  # pragma: no cover - every gains field is a bool, an int or a float
+        raise ValueError(f"{where}: field {field!r} has type {hint!r}, which a policy spec cannot set")
+    raise ValueError(f"{where}: {field} = {value!r} is invalid: expected {expected} ({hint.__name__})")
+
+
+def policy_gains(spec: str) -> tuple[str, Any] | None:
+    """For a ``NAME[FIELD=VALUE,...]`` spec, the controller name and the gains it runs with: the
+    controller's ``default_gains()`` with the given fields replaced (``dataclasses.replace``, so
+    the gains dataclass checks the result); None for every other form of spec.
+
+    Raises a one-line ``ValueError`` naming the spec and, where it is at fault, the field, with
+    what is allowed: an unknown controller or one without gains (the controllers with gains are
+    listed), a field that is not one of its gains (its fields are listed), a field given twice, a
+    value of the wrong type, or gains that their dataclass rejects.
+    """
+    if not isinstance(spec, str):
+        return None
+    split = _split_gains_spec(spec)
+    if split is None:
+        return None
+    name, body = split
+    where = f"policy spec {spec!r}"
+    registry = _registry()
+    gained = ", ".join(_gained_names())
+    if name not in registry:
+        raise ValueError(f"{where}: unknown controller {name!r}; controllers with gains: {gained}")
+    make_defaults = getattr(registry[name], "default_gains", None)
+    if not callable(make_defaults):
+        raise ValueError(f"{where}: controller {name!r} has no gains to change; controllers with gains: {gained}")
+    defaults = make_defaults()
+    gains_class = type(defaults)
+    hints = typing.get_type_hints(gains_class)
+    fields = [f.name for f in dataclasses.fields(gains_class)]
+    try:
+        assignments = parse_assignments(body)
+    except ValueError as exc:
+        raise ValueError(f"{where}: {exc}") from exc
+    changes: dict[str, Any] = {}
+    for field, value in assignments:
+        if field not in fields:
+            raise ValueError(f"{where}: {field!r} is not a gain of {name} ({gains_class.__name__}); allowed: {', '.join(fields)}")
+        if field in changes:
+            raise ValueError(f"{where}: {field} is given twice")
+        changes[field] = _gain_value(where, field, hints[field], value)
+    try:
+        return name, dataclasses.replace(defaults, **changes)
+    except ValueError as exc:
+        raise ValueError(f"{where}: {exc}") from exc
+
+
+def _gain_text(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float) and math.isinf(value):
+        return ".inf" if value > 0 else "-.inf"
+    return repr(value)
+
+
+def gains_spec(name: str, **fields: Any) -> str:
+    """The spec ``NAME[FIELD=VALUE,...]`` of controller ``name`` with ``fields`` set, in the order
+    given (``NAME`` alone without fields); values are written so that they read back exactly
+    (``repr`` of a float).  Checked: ``ValueError`` as in :func:`policy_gains`."""
+    if not fields:
+        validate_policy_spec(name)
+        return name
+    spec = f"{name}[{','.join(f'{key}={_gain_text(value)}' for key, value in fields.items())}]"
+    policy_gains(spec)
+    return spec
 
 
 def validate_policy_spec(spec: str) -> None:
@@ -123,7 +260,7 @@ def validate_policy_spec(spec: str) -> None:
     """
     if not isinstance(spec, str) or not spec:
         raise ValueError(f"policy spec {spec!r} is invalid; valid policies: {policy_forms()}")
-    if spec in _registry():
+    if spec in _registry() or policy_gains(spec) is not None:
         return
     prefix, sep, path = spec.partition(":")
     if not sep or not prefix:
@@ -142,7 +279,8 @@ def policy_spec_error(spec: str) -> str | None:
     try:
         validate_policy_spec(spec)
     except (ValueError, FileNotFoundError) as exc:
-        return str(exc) if "valid" in str(exc) else f"{exc}; valid policies: {policy_forms()}"
+        # a NAME[...] error already lists what its controller or field allows
+        return str(exc) if "valid" in str(exc) or _bracket_form(spec) else f"{exc}; valid policies: {policy_forms()}"
     return None
 
 
@@ -151,7 +289,7 @@ def policy_load_error(spec: str, config: SwarmConfig) -> str | None:
     foreign model file, broken statistics, a run folder whose files disagree, a layout the model
     was not trained on), in one line; None if it can.  The CLIs call it before any episode runs."""
     problem = policy_spec_error(spec)
-    if problem or spec in _registry():
+    if problem or spec in _registry() or policy_gains(spec) is not None:  # scripted: nothing to load
         return problem
     env = SwarmEnv(config)
     try:
@@ -169,6 +307,10 @@ def make_policy(spec: str, env: SwarmEnv) -> Any:
     registry = _registry()
     if spec in registry:
         return registry[spec](env.obs_layout, env.config)
+    gained = policy_gains(spec)
+    if gained is not None:
+        name, gains = gained
+        return registry[name](env.obs_layout, env.config, gains=gains)
     prefix, _, path = spec.partition(":")
     return policy_loader(prefix)(path, env)
 

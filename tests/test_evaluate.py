@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import subprocess
 import sys
@@ -174,6 +175,115 @@ def test_ppo_hook_uses_registered_loader(tmp_path, monkeypatch):
     r = run_episode(swarm_env.make_config("one_node_4", max_cycles=5), f"ppo:{model}", 3)
     assert seen == [(str(model), 4)]
     assert r.policy == f"ppo:{model}" and r.summary.distance_travelled_m == 0.0
+
+
+# ----------------------------------------------------------------------------------------------
+# NAME[FIELD=VALUE,...]: gains of a scripted controller
+# ----------------------------------------------------------------------------------------------
+
+
+def _same_episode(a, b) -> bool:
+    """Bitwise equality of two episodes whose labels (the specs as typed) differ."""
+    return a.equals(dataclasses.replace(b, policy=a.policy))
+
+
+def test_gains_spec_parses_onto_the_controllers_defaults():
+    from baselines.potential_field import PotentialFieldGains
+
+    name, gains = policies.policy_gains("potential-field[cruise_speed_mps=0.08, clearance_m=0.15]")
+    assert name == "potential-field"
+    assert gains == PotentialFieldGains(cruise_speed_mps=0.08, clearance_m=0.15)
+    # values take the field's type: 1 -> 1.0 (float field), 20.0 -> 20 (int), YAML booleans
+    _, gains = policies.policy_gains("potential-field[cruise_speed_mps=1,memory_hold_steps=20.0,feedforward_compensate_inactive=false]")
+    assert type(gains.cruise_speed_mps) is float and gains.cruise_speed_mps == 1.0
+    assert type(gains.memory_hold_steps) is int and gains.memory_hold_steps == 20
+    assert gains.feedforward_compensate_inactive is False
+    # the cautious variant keeps its own caution_start_m unless it is given
+    _, cautious = policies.policy_gains("potential-field-cautious[clearance_m=0.09]")
+    assert cautious == PotentialFieldGains(caution_start_m=0.35, clearance_m=0.09)
+    assert policies.policy_gains("potential-field-cautious[caution_start_m=0.5]")[1].caution_start_m == 0.5
+    # other forms are not gains specs
+    for spec in ("potential-field", "ppo:runs/x[1]/model.zip"):
+        assert policies.policy_gains(spec) is None
+    for spec in ("potential-field[clearance_m=0.15]", "leader-follower[memory_hold_steps=0]", "potential-field[]"):
+        policies.validate_policy_spec(spec)
+        assert policies.policy_spec_error(spec) is None
+    # gains_spec writes what policy_gains reads back exactly
+    spec = policies.gains_spec("potential-field", cruise_speed_mps=0.1 + 0.2, clearance_m=0.12, tracker_gate_m=float("inf"))
+    assert spec == "potential-field[cruise_speed_mps=0.30000000000000004,clearance_m=0.12,tracker_gate_m=.inf]"
+    _, gains = policies.policy_gains(spec)
+    assert (gains.cruise_speed_mps, gains.clearance_m, gains.tracker_gate_m) == (0.1 + 0.2, 0.12, float("inf"))
+    # with config overrides after it: the gains stay in the policy, the overrides in the entry
+    entry = ev.parse_policy("potential-field[clearance_m=0.15,cruise_speed_mps=0.08]@activation=simultaneous,max_cycles=30")
+    assert entry.policy == "potential-field[clearance_m=0.15,cruise_speed_mps=0.08]"
+    assert dict(entry.overrides) == {"activation": "simultaneous", "max_cycles": 30}
+
+
+@pytest.mark.parametrize(
+    "spec, named",
+    [
+        ("potential-feld[clearance_m=0.1]", ["unknown controller 'potential-feld'", "potential-field-cautious"]),
+        ("zero[clearance_m=0.1]", ["'zero' has no gains", "controllers with gains: behavior-based"]),
+        ("potential-field[clearence_m=0.1]", ["'clearence_m' is not a gain of potential-field", "allowed: cruise_speed_mps",
+                                              "clearance_m", "caution_start_m"]),
+        ("potential-field[clearance_m=abc]", ["clearance_m = 'abc' is invalid", "expected a number"]),
+        ("potential-field[clearance_m=true]", ["clearance_m = True is invalid"]),
+        ("potential-field[clearance_m=.nan]", ["clearance_m = nan is invalid"]),
+        ("potential-field[memory_hold_steps=1.5]", ["memory_hold_steps = 1.5 is invalid", "whole number"]),
+        ("potential-field[feedforward_compensate_inactive=1]", ["feedforward_compensate_inactive = 1", "true or false"]),
+        ("potential-field[clearance_m=0.1,clearance_m=0.2]", ["clearance_m is given twice"]),
+        ("potential-field[clearance_m]", ["'clearance_m' is not KEY=VALUE"]),
+        ("potential-field[caution_start_m=0.1]", ["caution_start_m = 0.1", "caution_stop_m"]),
+        ("potential-field[clearance_m=0.1", ["must end with ']'"]),
+        ("[clearance_m=0.1]", ["names no controller"]),
+    ],
+)
+def test_bad_gains_spec_is_one_line_naming_the_field(spec, named):
+    with pytest.raises(ValueError) as info:
+        policies.validate_policy_spec(spec)
+    message = str(info.value)
+    assert "\n" not in message and spec in message
+    for text in named:
+        assert text in message
+    assert policies.policy_spec_error(spec) == message
+
+
+def test_bad_gains_spec_stops_the_cli_before_any_episode(capsys, monkeypatch):
+    monkeypatch.setattr(ev, "evaluate", lambda *a, **k: pytest.fail("episodes ran despite a bad gains spec"))
+    with pytest.raises(SystemExit) as info:
+        ev.main(["--policy", "potential-field", "--policy", "potential-field[cruise_speed=0.1]", "--episodes", "1"])
+    assert info.value.code == 2
+    assert "'cruise_speed' is not a gain of potential-field" in capsys.readouterr().err
+
+
+def test_gains_spec_at_the_defaults_is_the_plain_controller_bit_for_bit():
+    config = swarm_env.make_config("four_nodes_10", max_cycles=60)
+    for plain, spelled in (
+        ("potential-field", "potential-field[cruise_speed_mps=0.1,clearance_m=0.12]"),
+        ("potential-field-cautious", "potential-field-cautious[clearance_m=0.12,caution_start_m=0.35]"),
+    ):
+        assert _same_episode(run_episode(config, plain, 10000), run_episode(config, spelled, 10000)), spelled
+    # and batched (the path swarm-eval frontier's jobs take)
+    plain = policies.run_episodes(config, "potential-field", [10000, 10001])
+    spelled = policies.run_episodes(config, "potential-field[cruise_speed_mps=0.1]", [10000, 10001])
+    assert all(_same_episode(a, b) for a, b in zip(plain, spelled))
+
+
+def test_gains_spec_reaches_the_controller_and_changes_the_episode():
+    from baselines.potential_field import CautiousPotentialFieldController
+
+    config = swarm_env.make_config("four_nodes_10", max_cycles=40)
+    env = swarm_env.SwarmEnv(config)
+    try:
+        controller = policies.make_policy("potential-field-cautious[clearance_m=0.09,cruise_speed_mps=0.13]", env)
+    finally:
+        env.close()
+    assert isinstance(controller, CautiousPotentialFieldController)
+    assert (controller.gains.clearance_m, controller.gains.cruise_speed_mps, controller.gains.caution_start_m) == (0.09, 0.13, 0.35)
+    slow = run_episode(config, "potential-field[cruise_speed_mps=0.06]", 10000)
+    fast = run_episode(config, "potential-field[cruise_speed_mps=0.16]", 10000)
+    assert fast.summary.distance_travelled_m > 1.5 * slow.summary.distance_travelled_m
+    assert slow.policy == "potential-field[cruise_speed_mps=0.06]"  # the label is the spec as typed
 
 
 # ----------------------------------------------------------------------------------------------

@@ -8,6 +8,7 @@ Usage::
                [--plots DIR] [--gif out.gif]
     swarm-eval paper --json paper.json [--episodes 20] [--workers 2]   # the paper's claims
     swarm-eval mechanisms --json mechanisms.json [--workers 2]           # when taking turns pays
+    swarm-eval frontier --json frontier.json [--workers 2]               # the controller's trade-off frontier
 
 Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is the spec as typed)
 -------------------------------------------------------------------------------------------------
@@ -393,7 +394,8 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog=PROG,
         description="Evaluate swarm controllers over paired seeds (mean and 95 % CI per policy). "
-        "Run 'swarm-eval paper -h' for the paper's experiments, 'swarm-eval mechanisms -h' for when taking turns pays.",
+        "Run 'swarm-eval paper -h' for the paper's experiments, 'swarm-eval mechanisms -h' for when taking turns pays, "
+        "'swarm-eval frontier -h' for the potential-field controller's trade-off frontier.",
         epilog="Policy specs: NAME, NAME[GAIN=VALUE,...] (a scripted controller with gains changed, e.g. "
         "potential-field[cruise_speed_mps=0.08,clearance_m=0.15]; fields of its gains dataclass), PREFIX:PATH, "
         "or any of them followed by @FIELD=VALUE[,FIELD=VALUE...] for per-policy config overrides, "
@@ -442,6 +444,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .mechanisms import main as mechanisms_main
 
         return mechanisms_main(argv[1:])
+    if argv and argv[0] == "frontier":
+        from .frontier import main as frontier_main
+
+        return frontier_main(argv[1:])
     parser = _parser()
     args = parser.parse_args(argv)
 

@@ -417,17 +417,26 @@ def _scenario_block(study: Study, numbers: dict[str, dict[int, dict[str, list[fl
 
 
 def _beyond(frontier: dict[str, Any], iqm_means: dict[str, Any]) -> dict[str, bool]:
-    """For each plane of the frontier JSON, whether the method's IQM point lies beyond the front."""
-    from .frontier import PLANES, beyond_frontier, plane_points
+    """For each plane of the frontier report, whether the method's IQM point (of the runs' test
+    means) lies beyond the controller's front (:func:`experiments.frontier.beyond_frontier`)."""
+    from .frontier import PLANES, beyond_frontier, frontier_points
 
     out = {}
-    for plane in PLANES:
-        x_name, y_name = plane
+    for plane, (x_name, y_name) in PLANES.items():
         if iqm_means.get(x_name) is None or iqm_means.get(y_name) is None:
             continue
         point = (iqm_means[x_name]["mean"], iqm_means[y_name]["mean"])
-        out[f"{x_name}~{y_name}"] = bool(beyond_frontier(point, plane_points(frontier, plane)))
+        out[plane] = bool(beyond_frontier(point, frontier_points(frontier, plane)))
     return out
+
+
+def _frontier_matches(frontier: dict[str, Any] | None, scenario: TestScenario, study: Study) -> bool:
+    """Whether a frontier report was run on this test scenario (same scenario, no overrides) and on
+    all of the study's test seeds, so its points are comparable with the runs' means."""
+    if frontier is None:
+        return False
+    return (frontier["scenario"] == scenario.scenario and not scenario.overrides and not frontier["study"]["set"]
+            and frontier["complete"] and frontier["seeds"] == [study.test_seeds.start, study.test_seeds.stop - 1])
 
 
 def report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progress: bool,
@@ -451,7 +460,8 @@ def report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progr
     scenarios = {}
     for scenario in study.test_scenarios:
         numbers = {m.name: {seed: by_key[(scenario.name, m.name, seed)] for seed in study.train_seeds} for m in study.methods}
-        scenarios[scenario.name] = _scenario_block(study, numbers, by_key[(scenario.name, "reference", None)], frontier)
+        scenarios[scenario.name] = _scenario_block(study, numbers, by_key[(scenario.name, "reference", None)],
+                                                   frontier if _frontier_matches(frontier, scenario, study) else None)
     best = selection["best_method"]
     first = study.test_scenarios[0].name
     return {

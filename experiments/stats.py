@@ -28,8 +28,7 @@ difference is ``significant`` when its 95 % interval excludes 0.
 
 Across training seeds (one score per training run, a handful of runs) the aggregate is the
 interquartile mean with a stratified-bootstrap 95 % interval, the method of Agarwal et al.
-(2021), "Deep RL at the edge of the statistical precipice", through their ``rliable`` package
-(:func:`iqm_ci95`; the ``study`` extra).
+(2021), "Deep RL at the edge of the statistical precipice" (rliable's method, :func:`iqm_ci95`).
 
 Not here: what is measured within one episode (:mod:`swarm_env.metrics`).
 """
@@ -43,7 +42,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.stats import CensoredData, binomtest, bootstrap, ecdf
+from scipy.stats import CensoredData, binomtest, bootstrap, ecdf, trim_mean
 from scipy.stats import t as _student_t
 
 from swarm_env.metrics import EpisodeSummary
@@ -120,33 +119,30 @@ def mean_ci95_band(series: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarr
 
 
 IQM_BOOTSTRAP_SEED = 19
-"""Seed of the ``numpy.random.RandomState`` that :func:`iqm_ci95` hands to rliable (which takes no
-``Generator``): a local state, never the global one."""
+"""Seed of the generator behind :func:`iqm_ci95`'s bootstrap."""
 
 
 def iqm_ci95(scores: Sequence[float], reps: int = 50_000, seed: int = IQM_BOOTSTRAP_SEED) -> dict[str, Any]:
-    """Interquartile mean of per-run ``scores`` (one per training seed) with rliable's stratified
-    bootstrap 95 % percentile interval (runs resampled with replacement, ``reps`` times), as
-    ``{"mean", "ci95", "n"}`` (``mean`` is the IQM; the key matches :func:`stat`).  rliable's IQM is
-    ``scipy.stats.trim_mean(x, 0.25)``: with 5 runs the mean of the middle 3."""
-    try:
-        from rliable import library as rly
-        from rliable import metrics as rly_metrics
-    except ImportError as exc:  # pragma: no cover - the extra is part of .[all]
-        raise ImportError('iqm_ci95 needs rliable: pip install -c constraints.txt -e ".[study]"') from exc
-    values = np.asarray(scores, dtype=float).reshape(-1, 1)  # (runs, tasks = 1)
-    if values.shape[0] == 0 or not np.all(np.isfinite(values)):
-        raise ValueError(f"iqm_ci95: need finite scores, got {list(values.ravel())}")
-    with warnings.catch_warnings():
-        # rliable 1.2 hands its RandomState to arch as ``random_state``, which arch 7 deprecates
-        # (in favour of ``generator``) but still honours: the draws are the same
-        warnings.filterwarnings("ignore", message="random_state is deprecated", category=FutureWarning)
-        point, interval = rly.get_interval_estimates(
-            {"scores": values}, lambda x: np.array([rly_metrics.aggregate_iqm(x)]), reps=reps,
-            random_state=np.random.RandomState(seed),
-        )
-    low, high = (float(v) for v in interval["scores"][:, 0])
-    return {"mean": float(point["scores"][0]), "ci95": [low, high], "n": int(values.shape[0])}
+    """Interquartile mean of per-run ``scores`` (one per training seed) with a 95 % percentile
+    bootstrap interval over runs (resampled with replacement, ``reps`` times), as
+    ``{"mean", "ci95", "n"}`` (``mean`` is the IQM; the keys match :func:`stat`).
+
+    This is rliable's aggregate (Agarwal et al. 2021): its IQM is ``scipy.stats.trim_mean(x,
+    0.25)`` (with 5 runs the mean of the middle 3), and its stratified bootstrap on one task
+    resamples runs, which ``scipy.stats.bootstrap`` does here from a seeded generator.  rliable
+    1.2.0 itself is not used: its ``StratifiedBootstrap`` draws from numpy's global random state
+    (``np.random.choice``), ignoring the ``random_state`` it is given, so its intervals change
+    from call to call."""
+    values = np.asarray(scores, dtype=float).ravel()
+    if values.size == 0 or not np.all(np.isfinite(values)):
+        raise ValueError(f"iqm_ci95: need finite scores, got {list(values)}")
+    iqm = float(trim_mean(values, 0.25))
+    if values.size < 2 or np.ptp(values) == 0:
+        return {"mean": iqm, "ci95": [iqm, iqm], "n": int(values.size)}
+    result = bootstrap((values,), lambda x, axis=-1: trim_mean(x, 0.25, axis=axis), n_resamples=reps,
+                       confidence_level=0.95, method="percentile", rng=np.random.default_rng(seed))
+    low, high = result.confidence_interval
+    return {"mean": iqm, "ci95": [float(low), float(high)], "n": int(values.size)}
 
 
 def wilson_ci95(successes: int, n: int) -> tuple[float, float]:

@@ -26,7 +26,7 @@ after an interruption; a run in any other state is started again (``--overwrite`
 2. **Test, once.** Every run's kept model and the reference play the test seeds of every test
    scenario (paired: the same seeds).  Per run: the means, the ratio of means and the paired
    difference (run - reference) with its 95 % interval.  Per method: the IQM over training seeds
-   of the ratio, with rliable's stratified-bootstrap 95 % interval, against the goals; and, with
+   of the ratio, with a 95 % bootstrap interval over runs (rliable's method), against the goals; and, with
    ``--frontier`` (the JSON of ``swarm-eval frontier``), whether the method's IQM point lies
    beyond the controller's frontier in the deviation-distance and near-miss-distance planes.
 
@@ -537,7 +537,7 @@ def format_markdown(rep: dict[str, Any]) -> str:
         f"training seeds {study['training']['seeds']}. Selection seeds {study['selection_seeds'][0]}-{study['selection_seeds'][1]} "
         f"({rep['seed_range']['selection']}); test seeds {study['test_seeds'][0]}-{study['test_seeds'][1]} ({rep['seed_range']['test']}).",
         "Ratios are run mean / reference mean on the same seeds; per method the IQM over training seeds with its "
-        "stratified-bootstrap 95 % interval (rliable). Goals (at most): "
+        "bootstrap 95 % interval over runs (rliable's method). Goals (at most): "
         + ", ".join(f"{m} {v:g}x" for m, v in goal.items()) + ".",
         "",
         "## Choice, on the selection seeds",

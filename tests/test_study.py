@@ -98,6 +98,7 @@ def test_iqm_is_the_mean_of_the_middle_runs_and_reproducible():
     assert 1.0 <= low <= 3.0 <= high <= 100.0
     assert iqm_ci95([1.0, 2.0, 3.0, 4.0, 100.0], reps=2000) == block
     assert iqm_ci95([2.0] * 5, reps=500)["ci95"] == [2.0, 2.0]
+    assert iqm_ci95([1.0, 2.0, 3.0, 4.0, 100.0], reps=2000, seed=20) != block  # the seed is used
     with pytest.raises(ValueError, match="finite"):
         iqm_ci95([1.0, math.nan])
 

@@ -40,7 +40,7 @@ test:                            # run once, after every run is trained and sele
     four_nodes_10_aloha5: {scenario: four_nodes_10, set: {radio_mac: aloha, radio_slots_per_step: 5, radio_inactive_tx_hz: 2.5}}
   metrics: [deviation_m, near_misses, collisions, distance_m]
   aggregate: iqm                 # over training seeds: interquartile mean of the per-run ratio to the reference,
-  bootstrap_reps: 50000          # stratified-bootstrap 95 % interval (rliable), RandomState(19)
+  bootstrap_reps: 50000          # 95 % percentile bootstrap over runs (rliable's method; experiments.stats.iqm_ci95)
   goal:                          # best method, IQM over seeds, four_nodes_10, ratio to the reference: at most
     deviation_m: 0.9
     near_misses: 0.7

@@ -412,11 +412,9 @@ def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:
         f"wall {timing['wall_time_s']:.1f} s",
         flush=True,
     )
-    best = next((r for r in reversed(evaluator.history) if r["best"]), None)
+    best = evaluator.selection.best_summary(PROG)
     if best:
-        print(f"{PROG}: best checkpoint at {best['timesteps']} steps: deviation {best['deviation_m']:.3f} m, "
-              f"near-misses {best['near_miss_events']:.1f}, collisions {best['collisions']:.1f} per episode "
-              f"(budget from {evaluator.budgets[0]['source']}); files in {evaluator.folder.path}", flush=True)
+        print(best, flush=True)
 
 
 RESUME_KEEPS = (

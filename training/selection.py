@@ -1,0 +1,225 @@
+"""Checkpoint selection of ``swarm-train``, one definition for every backend: the evaluation
+episodes of a policy on the selection seeds, the reference controller's budget on the same
+seeds, the best-checkpoint rule and the ``evaluations.yml`` record.  It imports neither SB3 nor
+torch: the SB3 callback (:class:`training.callbacks.TeamEval`) and the BenchMARL one
+(:class:`training.benchmarl_backend.SelectionCallback`) hand it a controller of their policy.
+
+The best-checkpoint rule (:data:`BEST_RULE`, :func:`checkpoint_key`): first stay within the
+budget controller's safety events (near-misses + collisions per episode), then within its
+distance budget, then lowest end deviation, ties broken by fewer near-misses.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+import swarm_env
+from swarm_env import SwarmConfig
+from swarm_env.episodes import record_episodes
+
+from .run_folder import RunFolder, config_label, read_yaml
+
+__all__ = [
+    "BEST_RULE",
+    "DISTANCE_BUDGET_FACTOR",
+    "EVALUATIONS_FILE",
+    "Selection",
+    "budget_controller",
+    "checkpoint_key",
+    "evaluation_row",
+    "no_budget",
+    "policy_scores",
+    "reference_budget",
+    "row_key",
+]
+
+EVALUATIONS_FILE = "evaluations.yml"
+"""Run-folder record of the evaluations: ``rule``, ``budget`` and one row per evaluation."""
+
+DISTANCE_BUDGET_FACTOR = 1.2
+"""Distance budget of a checkpoint: this many times the reference controller's distance travelled."""
+
+BEST_RULE = (
+    "best = lexicographically smallest (excess, distance_excess, deviation_m, near_miss_events), "
+    "excess = max(0, collisions - budget.collisions) + max(0, near_miss_events - budget.near_miss_events), "
+    "distance_excess = max(0, distance_travelled_m - budget.distance_travelled_m), "
+    "all means per episode over the eval seeds; budget = the reference controller on the same seeds "
+    f"(distance: {DISTANCE_BUDGET_FACTOR} x its distance travelled)"
+)
+
+_ROW_METRICS = ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")
+_BUDGET_METRICS = ("collisions", "near_miss_events", "deviation_m", "distance_travelled_m")
+
+
+def checkpoint_key(row: dict[str, float], budget: dict[str, float]) -> tuple[float, float, float, float]:
+    """Sort key of an evaluation for the best checkpoint (smaller is better; see BEST_RULE).
+
+    ``row`` and ``budget`` hold mean ``collisions``, ``near_miss_events`` and
+    ``distance_travelled_m`` per episode; ``row`` also ``deviation_m``.  Excesses are rounded so
+    that float noise in the means does not decide between equal ones.
+    """
+    excess = max(0.0, row["collisions"] - budget["collisions"]) + max(
+        0.0, row["near_miss_events"] - budget["near_miss_events"]
+    )
+    distance_excess = max(0.0, row["distance_travelled_m"] - budget["distance_travelled_m"])
+    return (round(excess, 9), round(distance_excess, 9), row["deviation_m"], row["near_miss_events"])
+
+
+def _means(summaries: list[Any], names: tuple[str, ...]) -> dict[str, float]:
+    """The mean of each named team metric over episode summaries, in the order named."""
+    return {name: float(np.mean([getattr(summary, name) for summary in summaries])) for name in names}
+
+
+def _summaries(config: SwarmConfig, controller: Any, seeds: list[int], label: str) -> list[Any]:
+    """The team metrics of ``controller`` on ``seeds`` (stepped together when its rows are independent)."""
+    return [r.summary for r in record_episodes(config, controller, seeds, label=label)]
+
+
+def no_budget() -> dict[str, Any]:
+    """The budget of a run without a reference controller: no safety events, any distance."""
+    return {"collisions": 0.0, "near_miss_events": 0.0, "distance_travelled_m": math.inf,
+            "source": "none (no reference controller)"}
+
+
+def budget_controller(name: str | None, config: SwarmConfig) -> tuple[Any, str]:
+    """The controller ``name`` (default ``potential-field``) built for ``config``, and its name;
+    None for a name not in ``baselines.REGISTRY``."""
+    from baselines import REGISTRY, make_controller
+
+    name = name or "potential-field"
+    if name not in REGISTRY:
+        return None, name
+    layout = swarm_env.SwarmEnv(config).obs_layout
+    return make_controller(name, layout, config), name
+
+
+def reference_budget(config: SwarmConfig, name: str | None, seeds: list[int]) -> dict[str, Any]:
+    """The budget of a checkpoint on ``config``: controller ``name``'s mean collisions,
+    near-misses and deviation on ``seeds`` and :data:`DISTANCE_BUDGET_FACTOR` x its distance
+    (``source``: its name); :func:`no_budget` for a controller that is not registered."""
+    controller, name = budget_controller(name, config)
+    if controller is None:
+        return no_budget()
+    budget = _means(_summaries(config, controller, seeds, name), _BUDGET_METRICS)
+    budget["distance_travelled_m"] *= DISTANCE_BUDGET_FACTOR
+    return {**budget, "source": name}
+
+
+def policy_scores(config: SwarmConfig, controller: Any, seeds: list[int], label: str) -> dict[str, float]:
+    """Mean team metrics of a policy's (deterministic) ``controller`` on ``config``'s ``seeds``."""
+    summaries = _summaries(config, controller, seeds, label)
+    return {
+        **_means(summaries, _ROW_METRICS),
+        "min_separation_m": float(np.min([s.min_separation_m for s in summaries])),
+    }
+
+
+def evaluation_row(timesteps: int, scores: list[dict[str, float]], budgets: list[dict[str, Any]],
+                   labels: list[str]) -> tuple[dict[str, Any], tuple]:
+    """The ``evaluations.yml`` row of one evaluation (without ``best``) and its key: a mix is
+    scored by its summed excesses over the configs' own budgets and mean deviation."""
+    keys = [checkpoint_key(score, budget) for score, budget in zip(scores, budgets)]
+    row: dict[str, Any] = {"timesteps": int(timesteps)}
+    for name in _ROW_METRICS:
+        row[name] = sum(score[name] for score in scores) / len(scores)
+    row["min_separation_m"] = min(score["min_separation_m"] for score in scores)
+    key = (round(sum(k[0] for k in keys), 9), round(sum(k[1] for k in keys), 9), row["deviation_m"],
+           row["near_miss_events"])
+    row["excess_safety_events"], row["excess_distance_m"] = key[0], key[1]
+    if len(scores) > 1:
+        row["per_config"] = {
+            label: {**score, "excess_safety_events": k[0], "excess_distance_m": k[1]}
+            for label, score, k in zip(labels, scores, keys)
+        }
+    return row, key
+
+
+def row_key(row: dict[str, Any]) -> tuple:
+    """The key of a written ``evaluations.yml`` row (as :func:`evaluation_row` computed it)."""
+    return (row["excess_safety_events"], row["excess_distance_m"], row["deviation_m"], row["near_miss_events"])
+
+
+class Selection:
+    """The periodic evaluations of one run and its best checkpoint, kept in ``evaluations.yml``.
+
+    ``eval_hp`` is the run's ``eval`` hyperparameters (``episodes``, ``seed``, ``budget_from``;
+    ``freq_timesteps`` is the caller's to schedule); the budget controller is
+    ``eval.budget_from``, else ``reference``, else ``potential-field``.  :meth:`evaluate` scores a
+    policy, marks the row ``best`` when its key is the smallest so far (then calls the backend's
+    ``save_best``) and rewrites ``evaluations.yml``.  ``eval_time_s`` is the time spent in the
+    budget and the evaluations (saving the best checkpoint included).
+    """
+
+    def __init__(self, configs: list[SwarmConfig], folder: RunFolder, eval_hp: dict[str, Any],
+                 reference: str | None) -> None:
+        self.configs = list(configs)
+        self.labels = [config_label(c) for c in configs]
+        self.folder = folder
+        self.seeds = [int(eval_hp["seed"]) + k for k in range(int(eval_hp["episodes"]))]
+        self.budget_from = eval_hp.get("budget_from") or reference
+        self.history: list[dict[str, Any]] = []
+        self.best_key: tuple | None = None
+        self.eval_time_s = 0.0
+        self.budgets = [no_budget() for _ in configs]
+        self.has_budget = False
+
+    @property
+    def budget(self) -> dict[str, Any]:
+        """The budget as written to ``evaluations.yml``: one, or one per config of a mix."""
+        return self.budgets[0] if len(self.configs) == 1 else dict(zip(self.labels, self.budgets))
+
+    def restore(self) -> None:
+        """Take the history, the best checkpoint's key and the budget from the run folder's
+        ``evaluations.yml`` (a resumed run goes on judging against the same budget)."""
+        path = self.folder.path / EVALUATIONS_FILE
+        if not path.is_file():
+            return
+        record = read_yaml(path)
+        self.history = list(record.get("evaluations") or [])
+        budget = record["budget"]
+        self.budgets = [budget] if len(self.configs) == 1 else [budget[label] for label in self.labels]
+        best = [row for row in self.history if row.get("best")]
+        if best:
+            self.best_key = row_key(best[-1])
+        self.has_budget = True
+
+    def compute_budget(self) -> None:
+        """The budget of every config: the budget controller on the evaluation seeds."""
+        start = time.perf_counter()
+        self.budgets = [reference_budget(config, self.budget_from, self.seeds) for config in self.configs]
+        self.has_budget = True
+        self.eval_time_s += time.perf_counter() - start
+
+    def evaluate(self, timesteps: int, controller_for: Callable[[SwarmConfig], Any], label: str,
+                 save_best: Callable[[], None]) -> dict[str, Any]:
+        """Score the policy (``controller_for(config)``: its deterministic controller on that
+        config) at ``timesteps`` robot-steps; returns the row appended to ``evaluations.yml``."""
+        start = time.perf_counter()
+        scores = [policy_scores(config, controller_for(config), self.seeds, label) for config in self.configs]
+        row, key = evaluation_row(timesteps, scores, self.budgets, self.labels)
+        row["best"] = self.best_key is None or key < self.best_key
+        if row["best"]:
+            self.best_key = key
+            save_best()
+        self.history.append(row)
+        self.folder.write_yaml(EVALUATIONS_FILE, {"rule": BEST_RULE, "budget": self.budget, "evaluations": self.history})
+        self.eval_time_s += time.perf_counter() - start
+        return row
+
+    def best_row(self) -> dict[str, Any] | None:
+        """The row of the best checkpoint (None before the first evaluation)."""
+        return next((row for row in reversed(self.history) if row["best"]), None)
+
+    def best_summary(self, prog: str) -> str | None:
+        """The line the trainers print about the best checkpoint (None without one)."""
+        best = self.best_row()
+        if best is None:
+            return None
+        return (f"{prog}: best checkpoint at {best['timesteps']} steps: deviation {best['deviation_m']:.3f} m, "
+                f"near-misses {best['near_miss_events']:.1f}, collisions {best['collisions']:.1f} per episode "
+                f"(budget from {self.budgets[0]['source']}); files in {self.folder.path}")

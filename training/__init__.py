@@ -12,4 +12,6 @@ the robots as one vector env, and ``rllib_runner.py``; ``ray_cluster.py`` starts
 and ``benchmarl_backend.py`` (BenchMARL's algorithms on the task family of
 ``benchmarl_tasks.py``), beside SB3; each needs its optional extra.  Imports point down only
 (training -> baselines -> swarm_env); the evaluation CLIs and experiments live in ``experiments/``.
+``selection.py`` is the checkpoint selection of both SB3 (``callbacks.py``) and BenchMARL
+(``benchmarl_callbacks.py``): the evaluation row, the reference budget, the rule.
 """

@@ -4,23 +4,38 @@ controller (``swarm-eval --policy benchmarl:RUN_FOLDER``).
 
 Read :func:`train` top to bottom: env config (scenario + ``--set``) -> hyperparameters
 (``training/hyperparams/benchmarl.yml``: ``default`` merged with the scenario's key, then
-``--hp``; sections ``experiment``, ``model``, ``critic_model``, ``algorithms.<algo>``) -> the run
-folder's start records (:mod:`training.run_folder`, as every backend) -> BenchMARL's
-``Experiment`` on :func:`swarm_env.torchrl_env` with ``n_copies`` copies in one batch -> ``run``
--> the policy (``policy.pt``), TensorBoard logs moved to ``tb/``, ``timing.yml``.
+``--hp``; sections ``experiment``, ``model``, ``critic_model``, ``algorithms.<algo>``, ``eval``)
+-> the run folder's start records (:mod:`training.run_folder`, as every backend) -> BenchMARL's
+``Experiment`` on :func:`swarm_env.torchrl_env` with ``n_copies`` copies in one batch and the
+checkpoint-selection callback -> ``run`` -> the final policy (``policy.pt``), TensorBoard logs
+moved to ``tb/``, ``timing.yml``.
 
 ``--timesteps`` counts robot-steps, as in every backend: BenchMARL's ``max_n_frames`` (steps of
 one copy) is ``timesteps / N``, rounded up to whole batches.
 
-Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
-``status.yml`` (state; the sha256 of ``policy.pt``, checked by the loader), ``config.yml``,
-``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml`` (observation layout;
-``backend: benchmarl``), ``policy.pt`` (the trained BenchMARL policy module, pickled whole with
-``torch.save``), ``benchmarl/`` (BenchMARL's experiment folder: its checkpoint and
-``config.pkl``), ``tb/`` (BenchMARL's TensorBoard scalars: collection, training, evaluation,
-timers), ``timing.yml``.
+Checkpoint selection is the SB3 backend's (:mod:`training.selection`, one definition for both;
+:class:`training.benchmarl_callbacks.SelectionCallback`): every ``eval.freq_timesteps``
+robot-steps, rounded up to whole batches (the evaluation falls after the optimiser steps of the
+first batch at or past each multiple), and after the last batch, the current policy acts
+deterministically (as :func:`load_policy` makes it act) for ``eval.episodes`` episodes of the
+training config from seeds ``eval.seed + k`` (2000 on: the selection range); the row, the
+reference controller's budget on the same seeds and the key are SB3's, and the best policy so
+far is ``best_policy.pt``.  BenchMARL's own evaluation (``experiment.evaluation*``, its own
+seeds) runs beside it unchanged, for its TensorBoard curves only.
 
-Loaded policies (:func:`load_policy`) act deterministically (TorchRL's
+Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
+``status.yml`` (state; the sha256 of ``policy.pt`` and ``best_policy.pt``, checked by the
+loader), ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
+(observation layout; ``backend: benchmarl``), ``policy.pt`` (the final BenchMARL policy module,
+pickled whole with ``torch.save``), ``best_policy.pt`` (the module at the best evaluation),
+``evaluations.yml`` (SB3's format: rule, budget, one row per evaluation), ``benchmarl/``
+(BenchMARL's experiment folder: its checkpoint and ``config.pkl``), ``tb/`` (BenchMARL's
+TensorBoard scalars: collection, training, evaluation, timers, and the selection's
+``selection_<metric>``), ``timing.yml`` (``eval_time_s`` = BenchMARL's evaluations,
+``benchmarl_eval_time_s``, + the selection's, ``selection_eval_time_s``).
+
+Loaded policies (:func:`load_policy`: a run folder means its ``best_policy.pt`` if it has one,
+else its ``policy.pt``; either file may be named) act deterministically (TorchRL's
 ``ExplorationType.DETERMINISTIC``: the distribution's mode, as BenchMARL's own evaluation does)
 and check the observation layout.  With shared policy parameters (the default) the robots'
 rows are independent, so any robot count with the same layout runs (rows are grouped N at a
@@ -45,7 +60,7 @@ from swarm_env import SwarmEnv
 from swarm_env.files import atomic_path
 
 from . import run_folder
-from .hyperparameters import BENCHMARL_RULES, apply_overrides, check_hyperparams, read_table
+from .hyperparameters import BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, read_table
 from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
 
 __all__ = ["ALGORITHMS", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
@@ -64,6 +79,9 @@ ALGORITHMS = {
 """``--algo`` names of the backend -> BenchMARL's algorithm config classes (continuous actions)."""
 
 POLICY_MODULE = "policy.pt"
+"""The final policy module of a run folder."""
+BEST_POLICY_MODULE = "best_policy.pt"
+"""The best checkpoint's policy module (:mod:`training.benchmarl_callbacks` writes it)."""
 
 
 def _require() -> None:
@@ -90,7 +108,25 @@ def load_hyperparams(path: str | Path, scenario: str, algo: str, overrides: list
             hp["algorithm"][key] = None
     hp = apply_overrides(hp, overrides)
     check_hyperparams(hp, BENCHMARL_RULES)
+    _check_eval_section(hp["eval"])
     return hp
+
+
+def _check_eval_section(section: dict[str, Any]) -> None:
+    """ValueError naming an unknown or missing key of the ``eval`` section (its values are
+    checked by ``BENCHMARL_RULES``), or a budget controller that is not registered."""
+    from baselines import REGISTRY
+
+    known = [key.partition(".")[2] for key in EVAL_KEYS]
+    unknown = sorted(set(section) - set(known))
+    missing = [key for key in known if key not in section]
+    if unknown or missing:
+        raise ValueError(f"hyperparameter eval.{(unknown or missing)[0]}: {'unknown' if unknown else 'missing'} key of "
+                         f"the eval section; keys: {', '.join(known)}")
+    budget_from = section["budget_from"]
+    if budget_from is not None and budget_from not in REGISTRY:
+        raise ValueError(f"eval.budget_from = {budget_from!r} is not in baselines.REGISTRY (have: "
+                         f"{', '.join(sorted(REGISTRY))}); or null for potential-field")
 
 
 def _dataclass_fields(algo: str) -> set[str]:
@@ -125,8 +161,8 @@ def _model_config(values: dict[str, Any], section: str) -> Any:
 
 
 def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any], seed: int, frames: int,
-                     save_folder: Path, tensorboard: bool) -> Any:
-    """BenchMARL's ``Experiment`` of one run (nothing run yet)."""
+                     save_folder: Path, tensorboard: bool, callbacks: list[Any] = ()) -> Any:
+    """BenchMARL's ``Experiment`` of one run (nothing run yet), with ``callbacks``."""
     import benchmarl.algorithms as algorithms
     from benchmarl.experiment import Experiment, ExperimentConfig
 
@@ -143,6 +179,7 @@ def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any
     return Experiment(
         task=task, algorithm_config=algorithm_config, model_config=_model_config(hp["model"], "model"),
         critic_model_config=_model_config(hp["critic_model"], "critic_model"), seed=int(seed), config=experiment_config,
+        callbacks=list(callbacks),
     )
 
 
@@ -185,9 +222,14 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
 
     bm_folder = out / "benchmarl"
     bm_folder.mkdir()
-    experiment = build_experiment(config, args.algo, hp, args.seed, frames, bm_folder, tensorboard=not args.no_tb)
+    from .benchmarl_callbacks import SelectionCallback
+
+    selection = SelectionCallback(config, folder, hp["eval"], layout.size,
+                                  bool(hp["experiment"].get("share_policy_params", True)))
+    experiment = build_experiment(config, args.algo, hp, args.seed, frames, bm_folder, tensorboard=not args.no_tb,
+                                  callbacks=[selection])
     env_timer = _EnvTimer(experiment)
-    eval_time = [0.0]
+    eval_time = [0.0]  # BenchMARL's own evaluations
     evaluate = experiment._evaluation_loop
 
     def timed_evaluation() -> None:
@@ -224,29 +266,37 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
     folder.record_saved(POLICY_MODULE)
     _move_tensorboard(experiment, out)
     env_steps = int(experiment.total_frames)
+    eval_time_s = eval_time[0] + selection.eval_time_s
     timing = run_folder.timing_record(
-        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=eval_time[0], bc_time_s=0.0,
+        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=eval_time_s, bc_time_s=0.0,
         env_time_s=env_timer.collector_env_time_s(), reference_time_s=0.0, env_steps=env_steps,
         agent_steps=env_steps * config.n_robots, n_copies=int(hp["n_copies"]), robots_per_copy=[config.n_robots],
         workers=0, torch_threads=max(1, args.torch_threads),
     )
-    loop_s = max(learn_wall - eval_time[0], 1e-9)
+    loop_s = max(learn_wall - eval_time_s, 1e-9)
     timing.update(
         backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),
+        benchmarl_eval_time_s=round(eval_time[0], 3), selection_eval_time_s=round(selection.eval_time_s, 3),
+        selection_evaluations=len(selection.selection.history),
         mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None,
         learner_time_s=round(learner_time[0], 3), learner_fraction=round(learner_time[0] / loop_s, 4),
         env_steps_per_s_without_evaluations=round(env_steps / loop_s, 1),
         definitions=run_folder.TIMING_DEFINITIONS + "; benchmarl: learner_time_s = time in the algorithm's "
         "process_batch (GAE, value targets) and the gradient steps; the rest of the loop beside env_time_s and "
-        "learner_time_s is the collector's policy calls and TensorDict bookkeeping",
+        "learner_time_s is the collector's policy calls and TensorDict bookkeeping; eval_time_s = "
+        "benchmarl_eval_time_s (BenchMARL's own evaluations) + selection_eval_time_s (the checkpoint selection: "
+        "budget, evaluations, saving best_policy.pt)",
     )
     folder.write_yaml("timing.yml", timing)
     folder.set_state("complete", timing["agent_steps"])
     print(f"{prog}: BenchMARL {args.algo} {timing['agent_steps']} robot-steps ({env_steps} env-steps) in "
           f"{learn_wall:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} "
           f"robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, learner {100 * timing['learner_fraction']:.1f} "
-          f"%, evaluations {eval_time[0]:.1f} s; "
-          f"files in {out}", flush=True)
+          f"%, evaluations {eval_time_s:.1f} s (BenchMARL's {eval_time[0]:.1f} s, selection {selection.eval_time_s:.1f} "
+          f"s); files in {out}", flush=True)
+    best = selection.selection.best_summary(prog)
+    if best:
+        print(best, flush=True)
     return timing
 
 
@@ -324,17 +374,31 @@ class BenchmarlController:
         return np.clip(action.reshape(padded, -1)[:rows].numpy().astype(np.float32), -1.0, 1.0)
 
 
+def policy_module_file(path: str | Path) -> Path:
+    """The policy module ``path`` names: a run folder means its selected checkpoint,
+    ``best_policy.pt`` (the best evaluation), or ``policy.pt`` (the final policy) if the run
+    has no best one; a file must be one of the two.  FileNotFoundError if absent."""
+    path = Path(path)
+    if path.is_dir():
+        best = path / BEST_POLICY_MODULE
+        return best if best.is_file() else path / POLICY_MODULE
+    if path.name not in (POLICY_MODULE, BEST_POLICY_MODULE) and path.is_file():
+        raise FileNotFoundError(f"{str(path)!r} is not a BenchMARL policy module: give a run folder, or its "
+                                f"{BEST_POLICY_MODULE} or {POLICY_MODULE}")
+    return path
+
+
 def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
-    """The BenchMARL policy of run folder ``path`` (or its ``policy.pt``) as a controller for ``env``
-    (declared as the ``benchmarl`` entry point of ``swarm_env.policy_loaders``)."""
+    """The BenchMARL policy of run folder ``path`` as a controller for ``env``: its
+    ``best_policy.pt`` (the checkpoint selected on the selection seeds) if it has one, else its
+    ``policy.pt`` (the final policy); ``path`` may also name either file.  Declared as the
+    ``benchmarl`` entry point of ``swarm_env.policy_loaders``."""
     try:
         import torch
     except ImportError as exc:
         raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
-    folder = Path(path)
-    if folder.is_file():
-        folder = folder.parent
-    module_path = folder / POLICY_MODULE
+    module_path = policy_module_file(path)
+    folder = module_path.parent
     if not module_path.is_file():
         raise FileNotFoundError(f"no BenchMARL policy at {str(module_path)!r} (a swarm-train --backend benchmarl run folder)")
     record = run_folder.read_yaml(folder / run_folder.POLICY_FILE) if (folder / run_folder.POLICY_FILE).exists() else {}
@@ -350,4 +414,4 @@ def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
     policy = torch.load(module_path, weights_only=False, map_location="cpu")
     policy.eval()
     return BenchmarlController(policy, int(record.get("trained_n_robots", env.num_agents_total)), env.obs_layout.size,
-                               bool(record.get("share_policy_params", True)), name=f"benchmarl:{folder}")
+                               bool(record.get("share_policy_params", True)), name=f"benchmarl:{module_path}")

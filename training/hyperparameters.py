@@ -22,6 +22,7 @@ from .residual import ParkedGate
 __all__ = [
     "ACTIVATION_NAMES",
     "BENCHMARL_RULES",
+    "EVAL_KEYS",
     "HYPERPARAMS_FILE",
     "RLLIB_RULES",
     "activations",
@@ -150,6 +151,9 @@ _RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
 }
 """What each hyperparameter may be (checked where present; the residual gate has its own check)."""
 
+EVAL_KEYS = ("eval.freq_timesteps", "eval.episodes", "eval.seed", "eval.budget_from")
+"""The checkpoint-selection hyperparameters (``eval`` section) of the sb3 and benchmarl backends."""
+
 _COUNT = (_number(1, 10_000_000, integer=True), "an integer >= 1")
 _EPOCHS = (_number(1, 1000, integer=True), "an integer in 1..1000")
 _COPIES = (_number(1, 4096, integer=True), "an integer in 1..4096")
@@ -210,9 +214,11 @@ BENCHMARL_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "algorithm.critic_coef": _WEIGHT,
     "algorithm.lmbda": _RULES["ppo.gae_lambda"],
     **{f"algorithm.{key}": _FLAG for key in ("share_param_critic", "use_tanh_normal", "minibatch_advantage")},
+    **{key: _RULES[key] for key in EVAL_KEYS},
 }
 """What each hyperparameter of ``hyperparams/benchmarl.yml`` may be (``--backend benchmarl``;
-``algorithm`` is the ``algorithms.<algo>`` section of the run's ``--algo``)."""
+``algorithm`` is the ``algorithms.<algo>`` section of the run's ``--algo``; ``eval`` has SB3's
+rules)."""
 
 
 def _text_number_hint(value: Any) -> str:

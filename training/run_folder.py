@@ -62,10 +62,10 @@ STATUS_FILE = "status.yml"
 RUN_FILES = (
     "config.yml", "args.yml", "command.txt", "hyperparams.yml", POLICY_FILE, "mix.yml", "evaluations.yml",
     "timing.yml", "bc.yml", STATUS_FILE, "model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl",
-    "tb", "policy.pt", "benchmarl", "checkpoint",
+    "tb", "policy.pt", "best_policy.pt", "benchmarl", "checkpoint",
 )
 """Everything a run of any backend writes into its folder (``--overwrite`` removes these and
-nothing else): SB3's models and statistics; BenchMARL's ``policy.pt`` and ``benchmarl/``;
+nothing else): SB3's models and statistics; BenchMARL's ``policy.pt``, ``best_policy.pt`` and ``benchmarl/``;
 RLlib's ``checkpoint/``."""
 MODEL_FILES = ("model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl")
 

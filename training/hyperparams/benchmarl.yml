@@ -3,7 +3,8 @@
 # "default" applies to every scenario; a scenario's own key overrides it field by field.
 # Sections are BenchMARL's config dataclasses, field by field: experiment (ExperimentConfig),
 # model and critic_model (MlpConfig), algorithms.<algo> (MappoConfig, IppoConfig, ...: only the
-# section of --algo is used); unset fields keep BenchMARL's defaults.
+# section of --algo is used); unset fields keep BenchMARL's defaults.  eval is swarm-train's own
+# checkpoint selection (best_policy.pt, evaluations.yml), with the keys of hyperparams/ppo.yml.
 # `swarm-train --backend benchmarl --hp experiment.lr=1e-4` overrides one value for one run.
 #
 # Units: BenchMARL counts frames = steps of one env copy (all N robots); --timesteps counts
@@ -41,6 +42,11 @@ default:
     checkpoint_at_end: true
     keep_checkpoints_num: 1
     exclude_buffer_from_checkpoint: true   # the on-policy batch made the checkpoint 28 MB
+  eval:                          # checkpoint selection, as the sb3 backend's (training/selection.py)
+    freq_timesteps: 200000       # robot-steps between evaluations, rounded up to whole batches (and at the end)
+    episodes: 3
+    seed: 2000                   # eval seeds seed, seed+1, ...: the model-selection range 2000-2999 (experiments/seeds.py), apart from the reported test set (10000+)
+    budget_from: null            # controller whose safety counts and distance set the checkpoint budget (null: potential-field)
   model:
     num_cells: [64, 64]
     activation: tanh

@@ -1,0 +1,94 @@
+"""The BenchMARL callback of ``swarm-train --backend benchmarl``: checkpoint selection on the
+selection seeds, by the rule and records of the SB3 backend (:mod:`training.selection`).
+
+:class:`SelectionCallback` evaluates the current policy after the optimiser steps of a batch
+(``on_train_end``) once the robot-step count has reached the next multiple of
+``eval.freq_timesteps`` (so evaluations fall on whole batches: the first batch end at or past
+each multiple), and after the last batch.  The policy acts as :func:`training.benchmarl_backend.
+load_policy` makes it act (:class:`~training.benchmarl_backend.BenchmarlController`:
+``ExplorationType.DETERMINISTIC``, eval mode, no gradients) on ``eval.episodes`` episodes of the
+training config from seeds ``eval.seed + k``, stepped together; the budget (the reference
+controller on the same seeds) is computed before the first evaluation.  The best checkpoint so
+far is ``best_policy.pt`` (the policy module, written atomically, its sha256 in ``status.yml``);
+every evaluation is a row of ``evaluations.yml`` and goes to TensorBoard as
+``selection/<metric>`` at BenchMARL's iteration.  Imports BenchMARL.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from benchmarl.experiment.callback import Callback
+
+from swarm_env import SwarmConfig
+from swarm_env.files import atomic_path
+
+from .benchmarl_backend import BEST_POLICY_MODULE, BenchmarlController
+from .run_folder import RunFolder
+from .selection import Selection
+
+__all__ = ["SelectionCallback"]
+
+LOGGED = ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m", "excess_safety_events",
+          "excess_distance_m")
+"""The metrics of each evaluation row that go to TensorBoard (SB3 logs the same under ``eval/``)."""
+
+
+class SelectionCallback(Callback):
+    """Periodic evaluation of a BenchMARL experiment's policy; keeps ``best_policy.pt``."""
+
+    def __init__(self, config: SwarmConfig, folder: RunFolder, eval_hp: dict[str, Any], obs_size: int,
+                 shared: bool) -> None:
+        super().__init__()
+        self.config = config
+        self.folder = folder
+        self.freq = int(eval_hp["freq_timesteps"])
+        self.obs_size = int(obs_size)
+        self.shared = bool(shared)
+        self.selection = Selection([config], folder, eval_hp, None)
+        self.last_eval = 0
+
+    def __getstate__(self) -> dict[str, Any]:
+        # BenchMARL pickles its callbacks into benchmarl/.../config.pkl at set-up: not the experiment
+        return {**self.__dict__, "experiment": None}
+
+    @property
+    def eval_time_s(self) -> float:
+        return self.selection.eval_time_s
+
+    def on_train_end(self, training_td: Any, group: str) -> None:
+        experiment = self.experiment
+        if group != list(experiment.train_group_map)[-1]:  # after the last group's optimiser steps
+            return
+        timesteps = int(experiment.total_frames) * self.config.n_robots
+        last_batch = experiment.n_iters_performed + 1 >= experiment.config.get_max_n_iters(experiment.on_policy)
+        if timesteps // self.freq > self.last_eval // self.freq or (last_batch and timesteps != self.last_eval):
+            self.evaluate(timesteps)
+
+    def evaluate(self, timesteps: int) -> dict[str, Any]:
+        """Score the experiment's current policy at ``timesteps`` robot-steps (a row of ``evaluations.yml``)."""
+        experiment = self.experiment
+        if not self.selection.has_budget:
+            self.selection.compute_budget()
+        self.last_eval = timesteps
+        policy = experiment.policy
+        training = policy.training
+        policy.eval()
+        try:
+            row = self.selection.evaluate(
+                timesteps,
+                lambda config: BenchmarlController(policy, self.config.n_robots, self.obs_size, self.shared,
+                                                   name="benchmarl"),
+                "benchmarl", self._save_best)
+        finally:
+            policy.train(training)
+        experiment.logger.log({f"selection/{name}": row[name] for name in LOGGED}, step=experiment.n_iters_performed)
+        return row
+
+    def _save_best(self) -> None:
+        import torch
+
+        with atomic_path(self.folder.path / BEST_POLICY_MODULE) as temporary:
+            torch.save(self.experiment.policy, temporary)
+        self.folder.record_saved(BEST_POLICY_MODULE)
+

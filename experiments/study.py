@@ -22,7 +22,7 @@ after an interruption; a run in any other state is started again (``--overwrite`
    metric the ratio (run mean / reference mean) is taken; per method the interquartile mean of
    the ratios over training seeds (:func:`experiments.stats.iqm_ci95`).  The best method meets
    the most goals there (ties: the lower deviation ratio); the shipped run is that method's run
-   with the smallest :func:`training.callbacks.checkpoint_key`.
+   with the smallest :func:`training.selection.checkpoint_key`.
 2. **Test, once.** Every run's kept model and the reference play the test seeds of every test
    scenario (paired: the same seeds).  Per run: the means, the ratio of means and the paired
    difference (run - reference) with its 95 % interval.  Per method: the IQM over training seeds
@@ -56,6 +56,7 @@ import yaml
 
 from swarm_env.config import SwarmConfig
 from swarm_env.files import AtomicGroup, atomic_write_text
+from training.selection import checkpoint_key
 
 from .configs import build_config
 from .jobs import Job, run_jobs
@@ -371,8 +372,6 @@ def complete_runs(study: Study, runs: Path) -> dict[str, dict[int, Path]]:
 
 
 def _selection_block(study: Study, folders: dict[str, dict[int, Path]], reference: dict[str, list[float]]) -> dict[str, Any]:
-    from training.callbacks import checkpoint_key
-
     ref_means = {m: float(np.mean(reference[m])) for m in METRICS}
     per_method = {}
     for name, by_seed in folders.items():

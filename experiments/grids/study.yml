@@ -20,7 +20,7 @@ methods:                         # swarm-train arguments of each method (beyond 
   ppo:      {backend: sb3, algo: ppo}                            # SB3 PPO, shared per-robot policy, from scratch
   residual: {backend: sb3, algo: ppo, residual: true}            # SB3 PPO residual on the reference controller (bound 0.3)
 
-selection:                       # the checkpoint each run keeps: swarm-train's rule (training/callbacks.py)
+selection:                       # the checkpoint each run keeps: swarm-train's rule (training/selection.py)
   seeds: {first: 2000, count: 10}  # on the selection range; the rule's budget is the reference's on the same seeds
 
 choice:                          # decided on the selection seeds only, before the test set is run

@@ -8,8 +8,8 @@ The study (methods, training seeds, budget, selection and test seeds, test scena
 the best method is chosen) lives in a YAML file committed before any of its results
 (:data:`DEFAULT_STUDY`).
 
-``train`` runs ``swarm-train`` once per method and training seed, into ``RUNS/METHOD/seed_S``,
-each in a process of its own (``--python`` picks the interpreter; the BenchMARL methods need the
+``train`` runs ``swarm-train`` once per method and training seed (seed by seed, every method at
+each), into ``RUNS/METHOD/seed_S``, each in a process of its own (``--python`` picks the interpreter; the BenchMARL methods need the
 ``benchmarl`` extra).  Every run has the same budget of robot-steps and keeps the checkpoint that
 ``swarm-train``'s rule picks on the selection seeds (``eval.*`` hyperparameters set from the
 study).  A run whose ``status.yml`` says ``complete`` is skipped, so ``train`` resumes a study
@@ -231,8 +231,9 @@ def run_state(folder: Path) -> str | None:
 def train(study: Study, runs: Path, only: Sequence[str], python: str, dry_run: bool) -> int:
     """Run every missing or unfinished run of the study, one after the other."""
     methods = [study.method(name) for name in only] if only else list(study.methods)
-    for method in methods:
-        for seed in study.train_seeds:
+    # seed by seed, every method at each: an interrupted study has the methods equally far along
+    for seed in study.train_seeds:
+        for method in methods:
             folder = run_folder(runs, method, seed)
             state = run_state(folder)
             if state == "complete":

@@ -52,6 +52,7 @@ def test_reduced_run_writes_all_three_trajectories(tmp_path, capsys):
             assert all(0 < stat["mean"] < 5 for stat in row["estimate_ratio"].values())
     assert doc["meta"]["characteristic_length_m"] == {"circle": 0.5, "figure_eight": 0.5, "formation": 0.35}
     assert doc["meta"]["command"].startswith("swarm-tracking --json")
+    assert (doc["meta"]["seed"], doc["meta"]["seed_range"]) == (10000, "reported test set")
     printed = capsys.readouterr().out
     assert "circle" in printed and "figure_eight" in printed and "formation" in printed
 

@@ -25,6 +25,7 @@ from baselines.tracking import OuterGains
 
 from ..jobs import run_jobs
 from ..outputs import provenance, sources_changed_since
+from ..seeds import seed_range_use
 from ..stats import stat
 from .episodes import (
     DEFAULT_GAINS,
@@ -318,6 +319,7 @@ def run_experiment(grid: TrackingGrid, *, workers: int = 1, progress: bool = Fal
         "episodes": grid.episodes,
         "formation_episodes": grid.formation_episodes,
         "seed": grid.seed,
+        "seed_range": seed_range_use(grid.seed, grid.seed + max(grid.episodes, grid.formation_episodes) - 1),
         "workers": workers,
         "n_jobs": len(jobs),
         "wall_s": wall,

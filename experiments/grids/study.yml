@@ -8,11 +8,19 @@
 
 reference: potential-field       # the paper's controller, default gains: every ratio is against it
 
-training:
-  scenario: four_nodes_10        # every method trains here, and only here
-  robot_steps: 2000000           # the same budget for every run (robot-steps = env steps x 10 robots)
-  seeds: [0, 1, 2, 3, 4]         # five training seeds per method
-  eval_every_robot_steps: 200000 # a checkpoint is scored every this many robot-steps, and at the end
+training:                        # every run, in every track
+  robot_steps: 1920000           # the same budget for every run: a whole number of rollouts in both backends
+                                 # (SB3: 375 x 4 copies x 128 steps x 10 robots; BenchMARL: 30 batches of 6,400 env-steps)
+  seeds: [0, 1, 2, 3, 4]         # five training seeds per method and track
+  eval_every_robot_steps: 192000 # a checkpoint is scored every this many robot-steps, and at the end
+
+tracks:                          # a training config and the test scenarios its models play (names from test.scenarios)
+  ideal:                         # the ideal channel: trained on four_nodes_10, zero-shot on square_10 and dense_20
+    train: {scenario: four_nodes_10}
+    test: [four_nodes_10, square_10, dense_20]
+  radio:                         # radio-constrained: its observation adds packet ages, so it has runs of its own
+    train: {scenario: four_nodes_10, set: {radio_mac: aloha, radio_slots_per_step: 5, radio_inactive_tx_hz: 2.5}}
+    test: [four_nodes_10_aloha5]
 
 methods:                         # swarm-train arguments of each method (beyond scenario, budget, seed)
   ippo:     {backend: benchmarl, algo: ippo}                     # BenchMARL IPPO: critic on the robot's own observation
@@ -24,16 +32,16 @@ selection:                       # the checkpoint each run keeps: swarm-train's 
   seeds: {first: 2000, count: 10}  # on the selection range; the rule's budget is the reference's on the same seeds
 
 choice:                          # decided on the selection seeds only, before the test set is run
-  # best method: the one whose kept checkpoints (one per training seed; their rows in evaluations.yml,
+  # per track. best method: the one whose kept checkpoints (one per training seed; their rows in evaluations.yml,
   # seeds as in selection) meet the most goals (below) at the IQM over seeds of the ratio to the
   # reference's mean on the same seeds; ties: the lower IQM deviation ratio
-  # shipped: that method's run whose kept checkpoint has the smallest checkpoint_key
+  # shipped (ideal track): that method's run whose kept checkpoint has the smallest checkpoint_key
   best_method: most_goals_on_selection
   shipped: smallest_checkpoint_key
 
 test:                            # run once, after every run is trained and selected
   seeds: {first: 10000, count: 100}  # 100 paired episodes per scenario, the reference on the same seeds
-  scenarios:                     # name: scenario and config overrides (all but the first are zero-shot)
+  scenarios:                     # name: scenario and config overrides
     four_nodes_10: {scenario: four_nodes_10}
     square_10: {scenario: square_10}
     dense_20: {scenario: dense_20}
@@ -41,7 +49,7 @@ test:                            # run once, after every run is trained and sele
   metrics: [deviation_m, near_misses, collisions, distance_m]
   aggregate: iqm                 # over training seeds: interquartile mean of the per-run ratio to the reference,
   bootstrap_reps: 50000          # 95 % percentile bootstrap over runs (rliable's method; experiments.stats.iqm_ci95)
-  goal:                          # best method, IQM over seeds, four_nodes_10, ratio to the reference: at most
+  goal:                          # best method (ideal track), IQM over seeds, four_nodes_10, ratio to the reference: at most
     deviation_m: 0.9
     near_misses: 0.7
     collisions: 0.7

@@ -8,21 +8,24 @@ The study (methods, training seeds, budget, selection and test seeds, test scena
 the best method is chosen) lives in a YAML file committed before any of its results
 (:data:`DEFAULT_STUDY`).
 
-``train`` runs ``swarm-train`` once per method and training seed (seed by seed, every method at
-each), into ``RUNS/METHOD/seed_S``, each in a process of its own (``--python`` picks the interpreter; the BenchMARL methods need the
+A study has *tracks*: a training config and the test scenarios its models play (the ideal
+channel, with zero-shot scenarios; a radio-constrained channel, whose observation adds packet
+ages, so its models are trained on it).  ``train`` runs ``swarm-train`` once per track, method
+and training seed (track by track, seed by seed, every method at each), into
+``RUNS/TRACK/METHOD/seed_S``, each in a process of its own (``--python`` picks the interpreter; the BenchMARL methods need the
 ``benchmarl`` extra).  Every run has the same budget of robot-steps and keeps the checkpoint that
 ``swarm-train``'s rule picks on the selection seeds (``eval.*`` hyperparameters set from the
 study).  A run whose ``status.yml`` says ``complete`` is skipped, so ``train`` resumes a study
 after an interruption; a run in any other state is started again (``--overwrite``).
 
-``report`` works in two steps:
+``report`` works in two steps, per track:
 
 1. **Choice, on the selection seeds only.** Each run's kept checkpoint has its evaluation row in
    ``evaluations.yml`` (the selection seeds).  The reference runs on the same seeds; per run and
    metric the ratio (run mean / reference mean) is taken; per method the interquartile mean of
    the ratios over training seeds (:func:`experiments.stats.iqm_ci95`).  The best method meets
-   the most goals there (ties: the lower deviation ratio); the shipped run is that method's run
-   with the smallest :func:`training.selection.checkpoint_key`.
+   the most goals there (ties: the lower deviation ratio); the shipped run is the first track's
+   best method's run with the smallest :func:`training.selection.checkpoint_key`.
 2. **Test, once.** Every run's kept model and the reference play the test seeds of every test
    scenario (paired: the same seeds).  Per run: the means, the ratio of means and the paired
    difference (run - reference) with its 95 % interval.  Per method: the IQM over training seeds
@@ -70,6 +73,7 @@ __all__ = [
     "METRICS",
     "Method",
     "Study",
+    "Track",
     "choose",
     "episode_metrics",
     "kept_row",
@@ -119,18 +123,31 @@ class TestScenario:
 
 
 @dataclass(frozen=True)
+class Track:
+    """A training config (scenario and overrides) and the names of the test scenarios its models play."""
+
+    name: str
+    scenario: str
+    overrides: tuple[tuple[str, Any], ...]
+    test: tuple[str, ...]
+
+    def config(self) -> SwarmConfig:
+        return build_config(self.scenario, self.overrides)
+
+
+@dataclass(frozen=True)
 class Study:
     """The study as declared in its YAML file (see the file for each field's meaning)."""
 
     reference: str
-    train_scenario: str
+    tracks: tuple[Track, ...]
     robot_steps: int
     train_seeds: tuple[int, ...]
     eval_every_robot_steps: int
     methods: tuple[Method, ...]
     selection_seeds: range
     test_seeds: range
-    test_scenarios: tuple[TestScenario, ...]
+    test_scenarios: dict[str, TestScenario]
     goal: dict[str, float]
     bootstrap_reps: int
     frontier: dict[str, Any]
@@ -140,6 +157,12 @@ class Study:
             if method.name == name:
                 return method
         raise ValueError(f"unknown method {name!r}; the study has {', '.join(m.name for m in self.methods)}")
+
+    def track(self, name: str) -> Track:
+        for track in self.tracks:
+            if track.name == name:
+                return track
+        raise ValueError(f"unknown track {name!r}; the study has {', '.join(t.name for t in self.tracks)}")
 
 
 def _seeds(block: Any, where: str) -> range:
@@ -161,13 +184,18 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
             Method(name, str(m["backend"]), str(m["algo"]), bool(m.get("residual", False)))
             for name, m in data["methods"].items()
         )
-        scenarios = tuple(
-            TestScenario(name, str(s["scenario"]), tuple((s.get("set") or {}).items()))
+        scenarios = {
+            name: TestScenario(name, str(s["scenario"]), tuple((s.get("set") or {}).items()))
             for name, s in test["scenarios"].items()
+        }
+        tracks = tuple(
+            Track(name, str(t["train"]["scenario"]), tuple((t["train"].get("set") or {}).items()),
+                  tuple(str(x) for x in t["test"]))
+            for name, t in data["tracks"].items()
         )
         study = Study(
             reference=str(data["reference"]),
-            train_scenario=str(training["scenario"]),
+            tracks=tracks,
             robot_steps=int(training["robot_steps"]),
             train_seeds=tuple(int(s) for s in training["seeds"]),
             eval_every_robot_steps=int(training["eval_every_robot_steps"]),
@@ -191,25 +219,35 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
         raise ValueError(f"{path}: test.goal has unknown metrics {unknown}; allowed: {', '.join(METRICS)}")
     if len(set(study.train_seeds)) != len(study.train_seeds) or not study.train_seeds:
         raise ValueError(f"{path}: training.seeds must be distinct and not empty, got {list(study.train_seeds)}")
-    for scenario in study.test_scenarios:
-        scenario.config()  # raises ValueError naming a bad override
+    if not study.tracks:
+        raise ValueError(f"{path}: tracks must name at least one track")
+    for track in study.tracks:
+        unknown = [name for name in track.test if name not in study.test_scenarios]
+        if unknown or not track.test:
+            raise ValueError(f"{path}: tracks.{track.name}.test names {unknown or 'nothing'}; test.scenarios has "
+                             f"{', '.join(study.test_scenarios)}")
+        track.config()  # raises ValueError naming a bad override
+    for scenario in study.test_scenarios.values():
+        scenario.config()
     return study
 
 
 # -- training ------------------------------------------------------------------------------------
 
 
-def run_folder(runs: str | Path, method: Method, seed: int) -> Path:
-    """The run folder of ``method`` with training seed ``seed``."""
-    return Path(runs) / method.name / f"seed_{seed}"
+def run_folder(runs: str | Path, track: Track, method: Method, seed: int) -> Path:
+    """The run folder of ``method`` in ``track`` with training seed ``seed``."""
+    return Path(runs) / track.name / method.name / f"seed_{seed}"
 
 
-def train_command(study: Study, method: Method, seed: int, runs: str | Path) -> list[str]:
-    """The ``swarm-train`` arguments of one run (without the program): the study's budget,
-    scenario and seed, and its selection seeds as the evaluation hyperparameters."""
+def train_command(study: Study, track: Track, method: Method, seed: int, runs: str | Path) -> list[str]:
+    """The ``swarm-train`` arguments of one run (without the program): the study's budget, the
+    track's config and the seed, and the selection seeds as the evaluation hyperparameters."""
     args = [
-        "--backend", method.backend, "--algo", method.algo, "--scenario", study.train_scenario,
-        "--timesteps", str(study.robot_steps), "--seed", str(seed), "--out", str(run_folder(runs, method, seed)),
+        "--backend", method.backend, "--algo", method.algo, "--scenario", track.scenario,
+        *[part for field, value in track.overrides for part in ("--set", f"{field}={value}")],
+        "--timesteps", str(study.robot_steps), "--seed", str(seed),
+        "--out", str(run_folder(runs, track, method, seed)),
         "--hp", f"eval.freq_timesteps={study.eval_every_robot_steps}",
         "--hp", f"eval.episodes={len(study.selection_seeds)}",
         "--hp", f"eval.seed={study.selection_seeds.start}",
@@ -228,28 +266,27 @@ def run_state(folder: Path) -> str | None:
     return (yaml.safe_load(status.read_text()) or {}).get("state")
 
 
-def train(study: Study, runs: Path, only: Sequence[str], python: str, dry_run: bool) -> int:
+def train(study: Study, runs: Path, only: Sequence[str], tracks: Sequence[str], python: str, dry_run: bool) -> int:
     """Run every missing or unfinished run of the study, one after the other."""
     methods = [study.method(name) for name in only] if only else list(study.methods)
+    chosen = [study.track(name) for name in tracks] if tracks else list(study.tracks)
     # seed by seed, every method at each: an interrupted study has the methods equally far along
-    for seed in study.train_seeds:
-        for method in methods:
-            folder = run_folder(runs, method, seed)
-            state = run_state(folder)
-            if state == "complete":
-                print(f"{folder}: complete, skipped")
-                continue
-            command = [python, "-m", "training.train", *train_command(study, method, seed, runs)]
-            if folder.exists() and any(folder.iterdir()):
-                command.append("--overwrite")  # an unfinished run starts again
-            print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
-            if dry_run:
-                continue
-            folder.parent.mkdir(parents=True, exist_ok=True)
-            status = subprocess.call(command)
-            if status != 0:
-                print(f"{PROG} train: {folder} ended with exit status {status}; stopping", file=sys.stderr)
-                return status
+    for track, seed, method in ((t, s, m) for t in chosen for s in study.train_seeds for m in methods):
+        folder = run_folder(runs, track, method, seed)
+        if run_state(folder) == "complete":
+            print(f"{folder}: complete, skipped")
+            continue
+        command = [python, "-m", "training.train", *train_command(study, track, method, seed, runs)]
+        if folder.exists() and any(folder.iterdir()):
+            command.append("--overwrite")  # an unfinished run starts again
+        print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
+        if dry_run:
+            continue
+        folder.parent.mkdir(parents=True, exist_ok=True)
+        status = subprocess.call(command)
+        if status != 0:
+            print(f"{PROG} train: {folder} ended with exit status {status}; stopping", file=sys.stderr)
+            return status
     return 0
 
 
@@ -357,16 +394,18 @@ def episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path |
 # -- the report ----------------------------------------------------------------------------------
 
 
-def complete_runs(study: Study, runs: Path) -> dict[str, dict[int, Path]]:
-    """The finished run folders of each method; a ValueError lists the runs that are not."""
+def complete_runs(study: Study, runs: Path) -> dict[str, dict[str, dict[int, Path]]]:
+    """The finished run folders, by track, method and seed; a ValueError lists those that are not."""
     missing, folders = [], {}
-    for method in study.methods:
-        folders[method.name] = {}
-        for seed in study.train_seeds:
-            folder = run_folder(runs, method, seed)
-            if run_state(folder) != "complete":
-                missing.append(str(folder))
-            folders[method.name][seed] = folder
+    for track in study.tracks:
+        folders[track.name] = {}
+        for method in study.methods:
+            folders[track.name][method.name] = {}
+            for seed in study.train_seeds:
+                folder = run_folder(runs, track, method, seed)
+                if run_state(folder) != "complete":
+                    missing.append(str(folder))
+                folders[track.name][method.name][seed] = folder
     if missing:
         raise ValueError(f"runs not complete (run `{PROG} train` first): {', '.join(missing)}")
     return folders
@@ -441,50 +480,62 @@ def _frontier_matches(frontier: dict[str, Any] | None, scenario: TestScenario, s
 
 def report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progress: bool,
            frontier: dict[str, Any] | None) -> dict[str, Any]:
-    """Choice on the selection seeds, then every run and the reference on the test set."""
+    """Per track: the choice on the selection seeds, then every run and the reference on the
+    track's test scenarios."""
     folders = complete_runs(study, runs)
-    train_config = build_config(study.train_scenario)
-    jobs = [episodes_job(train_config, study.reference, study.selection_seeds, cache_dir)]
-    keys: list[tuple[str, str, int | None]] = [("selection", "reference", None)]
-    for scenario in study.test_scenarios:
-        config = scenario.config()
-        jobs.append(episodes_job(config, study.reference, study.test_seeds, cache_dir))
-        keys.append((scenario.name, "reference", None))
-        for method in study.methods:
-            for seed, folder in folders[method.name].items():
-                jobs.append(episodes_job(config, policy_spec(method, folder), study.test_seeds, cache_dir))
-                keys.append((scenario.name, method.name, seed))
+    jobs, keys = [], []
+    for track in study.tracks:
+        jobs.append(episodes_job(track.config(), study.reference, study.selection_seeds, cache_dir))
+        keys.append((track.name, "selection", "reference", None))
+        for name in track.test:
+            config = study.test_scenarios[name].config()
+            jobs.append(episodes_job(config, study.reference, study.test_seeds, cache_dir))
+            keys.append((track.name, name, "reference", None))
+            for method in study.methods:
+                for seed, folder in folders[track.name][method.name].items():
+                    jobs.append(episodes_job(config, policy_spec(method, folder), study.test_seeds, cache_dir))
+                    keys.append((track.name, name, method.name, seed))
     results = run_jobs(jobs, workers, progress=progress, desc="study episodes", worker=job_numbers)
     by_key = dict(zip(keys, results))
-    selection = _selection_block(study, folders, by_key[("selection", "reference", None)])
-    scenarios = {}
-    for scenario in study.test_scenarios:
-        numbers = {m.name: {seed: by_key[(scenario.name, m.name, seed)] for seed in study.train_seeds} for m in study.methods}
-        scenarios[scenario.name] = _scenario_block(study, numbers, by_key[(scenario.name, "reference", None)],
-                                                   frontier if _frontier_matches(frontier, scenario, study) else None)
-    best = selection["best_method"]
-    first = study.test_scenarios[0].name
+    tracks = {}
+    for track in study.tracks:
+        track_folders = folders[track.name]
+        selection = _selection_block(study, track_folders, by_key[(track.name, "selection", "reference", None)])
+        test = {}
+        for name in track.test:
+            numbers = {m.name: {seed: by_key[(track.name, name, m.name, seed)] for seed in study.train_seeds}
+                       for m in study.methods}
+            matches = _frontier_matches(frontier, study.test_scenarios[name], study)
+            test[name] = _scenario_block(study, numbers, by_key[(track.name, name, "reference", None)],
+                                         frontier if matches else None)
+        best = selection["best_method"]
+        tracks[track.name] = {
+            "train": {"scenario": track.scenario, "set": dict(track.overrides)},
+            "selection": selection,
+            "test": test,
+            "best_method": best,
+            "best_method_goals_met_on_test": test[track.test[0]]["methods"][best]["goals_met"],
+            "best_run": str(run_folder(runs, track, study.method(best), selection["shipped_seed"])),
+            "curves": learning_curves(track_folders),
+            "timing": timing(track_folders),
+        }
     return {
         "study": {
             "reference": study.reference,
-            "training": {"scenario": study.train_scenario, "robot_steps": study.robot_steps, "seeds": list(study.train_seeds)},
+            "training": {"robot_steps": study.robot_steps, "seeds": list(study.train_seeds)},
             "methods": {m.name: dataclasses.asdict(m) for m in study.methods},
             "selection_seeds": [study.selection_seeds.start, study.selection_seeds.stop - 1],
             "test_seeds": [study.test_seeds.start, study.test_seeds.stop - 1],
-            "test_scenarios": {s.name: {"scenario": s.scenario, "set": dict(s.overrides)} for s in study.test_scenarios},
+            "test_scenarios": {s.name: {"scenario": s.scenario, "set": dict(s.overrides)}
+                               for s in study.test_scenarios.values()},
             "goal": study.goal,
         },
         "seed_range": {
             "selection": seed_range_use(study.selection_seeds.start, study.selection_seeds.stop - 1),
             "test": seed_range_use(study.test_seeds.start, study.test_seeds.stop - 1),
         },
-        "selection": selection,
-        "test": scenarios,
-        "best_method": best,
-        "best_method_goals_met_on_test": scenarios[first]["methods"][best]["goals_met"],
-        "shipped_run": str(run_folder(runs, study.method(best), selection["shipped_seed"])),
-        "curves": learning_curves(folders),
-        "timing": timing(folders),
+        "tracks": tracks,
+        "shipped_run": tracks[study.tracks[0].name]["best_run"],
     }
 
 
@@ -528,76 +579,83 @@ def _ratio_text(block: dict[str, Any] | None) -> str:
 
 
 def format_markdown(rep: dict[str, Any]) -> str:
-    """Tables of the report: the choice on the selection seeds, then the test set per scenario."""
+    """Tables of the report, per track: the choice on the selection seeds, the test set per
+    scenario, the training cost."""
     study, goal = rep["study"], rep["study"]["goal"]
     lines = [
         f"# Study: learned policies against `{study['reference']}`",
         "",
-        f"Training: `{study['training']['scenario']}`, {study['training']['robot_steps']:,} robot-steps per run, "
-        f"training seeds {study['training']['seeds']}. Selection seeds {study['selection_seeds'][0]}-{study['selection_seeds'][1]} "
-        f"({rep['seed_range']['selection']}); test seeds {study['test_seeds'][0]}-{study['test_seeds'][1]} ({rep['seed_range']['test']}).",
+        f"{study['training']['robot_steps']:,} robot-steps per run, training seeds {study['training']['seeds']}. "
+        f"Selection seeds {study['selection_seeds'][0]}-{study['selection_seeds'][1]} ({rep['seed_range']['selection']}); "
+        f"test seeds {study['test_seeds'][0]}-{study['test_seeds'][1]} ({rep['seed_range']['test']}).",
         "Ratios are run mean / reference mean on the same seeds; per method the IQM over training seeds with its "
         "bootstrap 95 % interval over runs (rliable's method). Goals (at most): "
         + ", ".join(f"{m} {v:g}x" for m, v in goal.items()) + ".",
         "",
-        "## Choice, on the selection seeds",
-        "",
-        "| method | " + " | ".join(METRICS) + " | goals met |",
-        "|---|" + "---|" * (len(METRICS) + 1),
     ]
-    for name, block in rep["selection"]["methods"].items():
-        lines.append(f"| {name} | " + " | ".join(_ratio_text(block["iqm_ratio"][m]) for m in METRICS)
-                     + f" | {len(block['goals_met'])} of {len(goal)} |")
-    lines += ["", f"Best method: **{rep['best_method']}**; shipped run: `{rep['shipped_run']}`.", ""]
-    for scenario, block in rep["test"].items():
-        lines += [f"## Test: {scenario}", "", "| method | " + " | ".join(METRICS) + " | goals met | beyond frontier |",
-                  "|---|" + "---|" * (len(METRICS) + 2)]
-        for name, mb in block["methods"].items():
-            beyond = ", ".join(f"{k}: {'yes' if v else 'no'}" for k, v in mb.get("beyond_frontier", {}).items()) or "n/a"
-            lines.append(f"| {name} | " + " | ".join(_ratio_text(mb["iqm_ratio"][m]) for m in METRICS)
-                         + f" | {len(mb['goals_met'])} of {len(goal)} | {beyond} |")
-        lines += ["", "Per run, paired difference (run - reference) with its 95 % interval:", "",
-                  "| method | seed | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
-        for name, mb in block["methods"].items():
-            for seed, run in mb["runs"].items():
-                cells = []
-                for m in METRICS:
-                    d = run["difference"][m]
-                    low, high = d["ci95"]
-                    cells.append(f"{d['mean']:+.3g} [{low:+.3g}, {high:+.3g}]" + ("*" if d.get("significant") else ""))
-                lines.append(f"| {name} | {seed} | " + " | ".join(cells) + " |")
+    for track_name, track in rep["tracks"].items():
+        overrides = ", ".join(f"{k}={v}" for k, v in track["train"]["set"].items())
+        lines += [f"## Track `{track_name}`: trained on {track['train']['scenario']}" + (f" ({overrides})" if overrides else ""),
+                  "", "### Choice, on the selection seeds", "",
+                  "| method | " + " | ".join(METRICS) + " | goals met |", "|---|" + "---|" * (len(METRICS) + 1)]
+        for name, block in track["selection"]["methods"].items():
+            lines.append(f"| {name} | " + " | ".join(_ratio_text(block["iqm_ratio"][m]) for m in METRICS)
+                         + f" | {len(block['goals_met'])} of {len(goal)} |")
+        lines += ["", f"Best method: **{track['best_method']}**; its best run: `{track['best_run']}`.", ""]
+        for scenario, block in track["test"].items():
+            lines += [f"### Test: {scenario}", "", "| method | " + " | ".join(METRICS) + " | goals met | beyond frontier |",
+                      "|---|" + "---|" * (len(METRICS) + 2)]
+            for name, mb in block["methods"].items():
+                beyond = ", ".join(f"{k}: {'yes' if v else 'no'}" for k, v in mb.get("beyond_frontier", {}).items()) or "n/a"
+                lines.append(f"| {name} | " + " | ".join(_ratio_text(mb["iqm_ratio"][m]) for m in METRICS)
+                             + f" | {len(mb['goals_met'])} of {len(goal)} | {beyond} |")
+            lines += ["", "Per run, paired difference (run - reference) with its 95 % interval (* excludes 0):", "",
+                      "| method | seed | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
+            for name, mb in block["methods"].items():
+                for seed, run in mb["runs"].items():
+                    cells = []
+                    for m in METRICS:
+                        d = run["difference"][m]
+                        low, high = d["ci95"]
+                        cells.append(f"{d['mean']:+.3g} [{low:+.3g}, {high:+.3g}]" + ("*" if d.get("significant") else ""))
+                    lines.append(f"| {name} | {seed} | " + " | ".join(cells) + " |")
+            lines.append("")
+        lines += ["### Training cost", "", "| method | runs | wall time per run (s) | env-steps/s |", "|---|---|---|---|"]
+        for name, t in track["timing"].items():
+            wall = "n/a" if t["wall_s"] is None else f"{t['wall_s']:.0f}"
+            rate = "n/a" if t["env_steps_per_s"] is None else f"{t['env_steps_per_s']:.0f}"
+            lines.append(f"| {name} | {t['runs']} | {wall} | {rate} |")
         lines.append("")
-    lines += ["## Training cost", "", "| method | runs | wall time per run (s) | env-steps/s |", "|---|---|---|---|"]
-    for name, t in rep["timing"].items():
-        wall = "n/a" if t["wall_s"] is None else f"{t['wall_s']:.0f}"
-        rate = "n/a" if t["env_steps_per_s"] is None else f"{t['env_steps_per_s']:.0f}"
-        lines.append(f"| {name} | {t['runs']} | {wall} | {rate} |")
+    lines.append(f"Shipped run (the first track's best): `{rep['shipped_run']}`.")
     return "\n".join(lines) + "\n"
 
 
 def figures(rep: dict[str, Any], directory: str | Path) -> list[Path]:
-    """Learning curves: one panel per metric, per method the mean and 95 % band across training
-    seeds of the selection-seed evaluations, the reference's mean on the same seeds dashed."""
+    """Learning curves per track: one panel per metric, per method the mean and 95 % band across
+    training seeds of the selection-seed evaluations, the reference's mean on the same seeds dashed."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(3.6 * len(METRICS), 3.2), layout="constrained")
-    axes = fig.subplots(1, len(METRICS))
-    for name, curve in rep["curves"].items():
-        steps = np.asarray(curve["robot_steps"], dtype=float)
-        for ax, m in zip(axes, METRICS):
-            line = ax.plot(steps, curve[m]["mean"], label=name)[0]
-            ax.fill_between(steps, curve[m]["low"], curve[m]["high"], color=line.get_color(), alpha=0.2)
-    reference = rep["selection"]["reference_means"]
-    for ax, m in zip(axes, METRICS):
-        ax.axhline(reference[m], color="k", linestyle="--", linewidth=1, label=rep["study"]["reference"])
-        ax.set_xlabel("robot-steps")
-        ax.set_title(m, fontsize=9)
-    axes[0].legend(fontsize=7)
-    fig.suptitle("selection seeds: mean and 95 % band across training seeds", fontsize=10)
-    path = Path(directory) / "learning_curves.png"
+    written = []
     with AtomicGroup() as group:
-        fig.savefig(group.stage(path), format="png", dpi=100)
-    return [path]
+        for track_name, track in rep["tracks"].items():
+            fig = Figure(figsize=(3.6 * len(METRICS), 3.2), layout="constrained")
+            axes = fig.subplots(1, len(METRICS))
+            for name, curve in track["curves"].items():
+                steps = np.asarray(curve["robot_steps"], dtype=float)
+                for ax, m in zip(axes, METRICS):
+                    line = ax.plot(steps, curve[m]["mean"], label=name)[0]
+                    ax.fill_between(steps, curve[m]["low"], curve[m]["high"], color=line.get_color(), alpha=0.2)
+            reference = track["selection"]["reference_means"]
+            for ax, m in zip(axes, METRICS):
+                ax.axhline(reference[m], color="k", linestyle="--", linewidth=1, label=rep["study"]["reference"])
+                ax.set_xlabel("robot-steps")
+                ax.set_title(m, fontsize=9)
+            axes[0].legend(fontsize=7)
+            fig.suptitle(f"track {track_name}, selection seeds: mean and 95 % band across training seeds", fontsize=10)
+            path = Path(directory) / f"learning_curves_{track_name}.png"
+            fig.savefig(group.stage(path), format="png", dpi=100)
+            written.append(path)
+    return written
 
 
 # -- command line --------------------------------------------------------------------------------
@@ -609,8 +667,9 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--study", type=Path, default=DEFAULT_STUDY, help="the study YAML (default: the declared one)")
     sub = parser.add_subparsers(dest="command", required=True)
     tr = sub.add_parser("train", help="train every missing run of the study")
-    tr.add_argument("--runs", type=Path, required=True, help="folder of the run folders (METHOD/seed_S)")
+    tr.add_argument("--runs", type=Path, required=True, help="folder of the run folders (TRACK/METHOD/seed_S)")
     tr.add_argument("--only", action="append", default=[], metavar="METHOD", help="only this method (repeatable)")
+    tr.add_argument("--track", action="append", default=[], metavar="TRACK", help="only this track (repeatable)")
     tr.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
     tr.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     rp = sub.add_parser("report", help="choose on the selection seeds, then test every run once")
@@ -636,7 +695,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "train":
             for name in args.only:
                 study.method(name)
-            return train(study, args.runs, args.only, args.python, args.dry_run)
+            for name in args.track:
+                study.track(name)
+            return train(study, args.runs, args.only, args.track, args.python, args.dry_run)
         if args.workers < 1:
             raise ValueError(f"--workers {args.workers}: must be >= 1")
         if args.json:

@@ -34,24 +34,33 @@ def test_declared_study_ranges_and_equal_budgets():
     assert seed_range_use(study.selection_seeds.start, study.selection_seeds.stop - 1) == "model selection"
     assert seed_range_use(study.test_seeds.start, study.test_seeds.stop - 1) == "reported test set"
     assert len(study.test_seeds) >= 100
-    assert [s.name for s in study.test_scenarios][:3] == ["four_nodes_10", "square_10", "dense_20"]
-    radio = study.test_scenarios[3].config().radio
-    assert (radio.radio_mac.value, radio.radio_slots_per_step, radio.radio_inactive_tx_hz) == ("aloha", 5, 2.5)
-    budgets = {tuple(train_command(study, m, 0, "R")[7:8]) for m in study.methods}
-    assert budgets == {(str(study.robot_steps),)}
+    ideal, radio = study.track("ideal"), study.track("radio")
+    assert ideal.test == ("four_nodes_10", "square_10", "dense_20")
+    for config in (radio.config(), study.test_scenarios[radio.test[0]].config()):
+        channel = config.radio  # the radio track trains and is tested on the same constrained channel
+        assert (channel.radio_mac.value, channel.radio_slots_per_step, channel.radio_inactive_tx_hz) == ("aloha", 5, 2.5)
+    for track in study.tracks:
+        budgets = set()
+        for method in study.methods:
+            args = train_command(study, track, method, 0, "R")
+            budgets.add(args[args.index("--timesteps") + 1])
+        assert budgets == {str(study.robot_steps)}
+    # both backends run exactly this budget: whole SB3 rollouts and whole BenchMARL batches
+    assert study.robot_steps % (128 * 4 * 10) == 0 and study.robot_steps % (6400 * 10) == 0
 
 
 def test_train_command_carries_budget_seed_and_selection_seeds():
     study = load_study(DEFAULT_STUDY)
-    args = train_command(study, study.method("residual"), 3, "runs/study")
+    args = train_command(study, study.track("ideal"), study.method("residual"), 3, "runs/study")
     joined = " ".join(args)
-    assert "--backend sb3 --algo ppo --scenario four_nodes_10" in joined
-    assert f"--timesteps {study.robot_steps} --seed 3 --out runs/study/residual/seed_3" in joined
+    assert "--backend sb3 --algo ppo --scenario four_nodes_10 --timesteps" in joined
+    assert f"--timesteps {study.robot_steps} --seed 3 --out runs/study/ideal/residual/seed_3" in joined
     assert f"eval.seed={study.selection_seeds.start}" in joined
     assert f"eval.episodes={len(study.selection_seeds)}" in joined
     assert args[-1] == "--residual"
-    mappo = train_command(study, study.method("mappo"), 0, "R")
+    mappo = train_command(study, study.track("radio"), study.method("mappo"), 0, "R")
     assert mappo[:4] == ["--backend", "benchmarl", "--algo", "mappo"] and "--residual" not in mappo
+    assert "--set radio_mac=aloha --set radio_slots_per_step=5 --set radio_inactive_tx_hz=2.5" in " ".join(mappo)
 
 
 @pytest.mark.parametrize(
@@ -63,6 +72,8 @@ def test_train_command_carries_budget_seed_and_selection_seeds():
         (lambda d: d["selection"].update(seeds={"first": 2000}), "selection.seeds"),
         (lambda d: d["training"].update(seeds=[1, 1]), "training.seeds"),
         (lambda d: d["test"]["scenarios"]["dense_20"].update(set={"no_such_field": 1}), "no_such_field"),
+        (lambda d: d["tracks"]["radio"]["train"].update(set={"radio_mac": "carrier-pigeon"}), "radio_mac"),
+        (lambda d: d["tracks"]["ideal"].update(test=["moon"]), "tracks.ideal.test"),
     ],
 )
 def test_bad_study_fields_are_named(tmp_path, edit, field):
@@ -128,6 +139,7 @@ def _tiny_study(tmp_path: Path) -> Path:
     data["selection"]["seeds"] = {"first": 2000, "count": 2}
     data["test"]["seeds"] = {"first": 10000, "count": 3}
     data["test"]["scenarios"] = {"short": {"scenario": "four_nodes_10", "set": {"max_cycles": 40}}}
+    data["tracks"] = {"only": {"train": {"scenario": "four_nodes_10", "set": {"max_cycles": 40}}, "test": ["short"]}}
     data["test"]["bootstrap_reps"] = 500
     path = tmp_path / "study.yml"
     path.write_text(yaml.safe_dump(data))
@@ -153,42 +165,44 @@ def test_report_on_fake_runs(tmp_path, monkeypatch):
     study = load_study(_tiny_study(tmp_path))
     runs = tmp_path / "runs"
     for k, seed in enumerate(study.train_seeds):
-        _fake_run(run_folder(runs, study.method("still"), seed), deviation=0.02 + 0.01 * k, collisions=1.0)
-        _fake_run(run_folder(runs, study.method("same"), seed), deviation=0.2, collisions=9.0)
+        _fake_run(run_folder(runs, study.track("only"), study.method("still"), seed), deviation=0.02 + 0.01 * k, collisions=1.0)
+        _fake_run(run_folder(runs, study.track("only"), study.method("same"), seed), deviation=0.2, collisions=9.0)
     monkeypatch.setattr(study_mod, "policy_spec",
                         lambda method, folder: "zero" if method.name == "still" else "potential-field")
     cache = tmp_path / "cache"
     cache.mkdir()
     rep = study_mod.report(study, runs, cache, workers=1, progress=False, frontier=None)
 
-    test = rep["test"]["short"]["methods"]
+    track = rep["tracks"]["only"]
+    test = track["test"]["short"]["methods"]
     for run in test["same"]["runs"].values():
         assert all(run["ratio"][m] == pytest.approx(1.0) for m in METRICS if run["ratio"][m] is not None)
         assert all(run["difference"][m]["mean"] == 0.0 for m in METRICS)
     assert all(run["ratio"]["distance_m"] == 0.0 for run in test["still"]["runs"].values())
     assert test["still"]["iqm_ratio"]["distance_m"]["mean"] == 0.0
     # the choice reads only evaluations.yml and the reference on the selection seeds
-    selection = rep["selection"]
+    selection = track["selection"]
     reference = selection["reference_means"]
     run0 = selection["methods"]["still"]["runs"][0]
     assert run0["timesteps"] == 200
     assert run0["ratio"]["deviation_m"] == pytest.approx(0.02 / reference["deviation_m"])
     assert selection["methods"]["still"]["iqm_ratio"]["deviation_m"]["mean"] == pytest.approx(0.03 / reference["deviation_m"])
-    assert rep["best_method"] == choose(selection["methods"], study.goal)
-    assert rep["shipped_run"] == str(run_folder(runs, study.method(rep["best_method"]), selection["shipped_seed"]))
-    if rep["best_method"] == "still":
+    assert track["best_method"] == choose(selection["methods"], study.goal)
+    assert rep["shipped_run"] == track["best_run"] == str(
+        run_folder(runs, study.track("only"), study.method(track["best_method"]), selection["shipped_seed"]))
+    if track["best_method"] == "still":
         assert selection["shipped_seed"] == 0  # the lowest deviation of equal excesses
-    curves = rep["curves"]["still"]
+    curves = track["curves"]["still"]
     assert curves["robot_steps"] == [100, 200]
     assert curves["deviation_m"]["mean"] == pytest.approx([0.5, 0.03])
-    assert rep["timing"]["still"] == {"runs": 3, "wall_s": 10.0, "env_steps_per_s": 50.0}
+    assert track["timing"]["still"] == {"runs": 3, "wall_s": 10.0, "env_steps_per_s": 50.0}
     # a second report reads every episode from the cache: identical numbers
     files = sorted(p.name for p in cache.iterdir())
     # selection reference, test reference (which 'same' shares: the same spec, config and seeds),
     # and 'still' (its three runs have one spec here: no model files to tell them apart)
     assert len(files) == 3
     again = study_mod.report(study, runs, cache, workers=1, progress=False, frontier=None)
-    assert json.dumps(again["test"], sort_keys=True, default=str) == json.dumps(rep["test"], sort_keys=True, default=str)
+    assert json.dumps(again["tracks"], sort_keys=True, default=str) == json.dumps(rep["tracks"], sort_keys=True, default=str)
     markdown = study_mod.format_markdown(rep)
     assert "model selection" in markdown and "reported test set" in markdown
 
@@ -196,8 +210,8 @@ def test_report_on_fake_runs(tmp_path, monkeypatch):
 def test_report_refuses_unfinished_runs(tmp_path):
     study = load_study(_tiny_study(tmp_path))
     runs = tmp_path / "runs"
-    _fake_run(run_folder(runs, study.method("still"), 0), 0.02, 1.0)
-    with pytest.raises(ValueError, match=r"runs not complete.*still/seed_1"):
+    _fake_run(run_folder(runs, study.track("only"), study.method("still"), 0), 0.02, 1.0)
+    with pytest.raises(ValueError, match=r"runs not complete.*only/still/seed_1"):
         study_mod.complete_runs(study, runs)
 
 
@@ -205,10 +219,10 @@ def test_train_dry_run_lists_only_missing_runs(tmp_path, capsys):
     path = _tiny_study(tmp_path)
     study = load_study(path)
     runs = tmp_path / "runs"
-    _fake_run(run_folder(runs, study.method("still"), 1), 0.02, 1.0)
+    _fake_run(run_folder(runs, study.track("only"), study.method("still"), 1), 0.02, 1.0)
     assert study_mod.main(["--study", str(path), "train", "--runs", str(runs), "--only", "still", "--dry-run"]) == 0
     out = capsys.readouterr().out
-    assert out.count("would run:") == 2 and "still/seed_1: complete, skipped" in out
+    assert out.count("would run:") == 2 and "only/still/seed_1: complete, skipped" in out
     assert "seed_0" in out and "seed_2" in out
 
 

@@ -44,7 +44,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import math
 import shlex
 import sys
@@ -57,11 +56,10 @@ from typing import Any
 import yaml
 
 from swarm_env.config import SwarmConfig
-from swarm_env.files import AtomicGroup, atomic_write_text
+from swarm_env.files import AtomicGroup
 
 from .configs import build_config
-from .jobs import Job, run_jobs
-from .mechanisms import cache_name
+from .jobs import EPISODE_METRICS, CachedJob, Job, cache_name, cached_numbers, run_jobs
 from .outputs import (
     check_writable_dir,
     check_writable_file,
@@ -71,8 +69,8 @@ from .outputs import (
     to_json_text,
     write_output,
 )
-from .policies import gains_spec, policy_gains, run_episodes
-from .seeds import seed_range_use
+from .policies import gains_spec, policy_gains
+from .seeds import seed_range_use, seeds_block
 from .stats import estimate, stat, wilson_ci95
 
 __all__ = [
@@ -93,12 +91,7 @@ __all__ = [
 
 PROG = "swarm-eval frontier"
 DEFAULT_STUDY = Path(__file__).parent / "grids" / "study.yml"
-METRICS: dict[str, str] = {
-    "deviation_m": "final deviation (fixed assignment, mean over the last second), m",
-    "near_misses": "team near-miss events",
-    "collisions": "team robot-robot contacts",
-    "distance_m": "team distance travelled, m",
-}
+METRICS = EPISODE_METRICS
 """The per-episode numbers of a setting with a mean and interval, by name (the study's ``test.metrics``)."""
 PLANES: dict[str, tuple[str, str]] = {
     "deviation_vs_distance": ("distance_m", "deviation_m"),
@@ -254,10 +247,8 @@ def load_study(path: str | Path) -> FrontierStudy:
     missing = [key for key in ("scenario", "controllers", "cruise_speed_mps", "clearance_m") if key not in section]
     if missing:
         raise ValueError(f"{where}: frontier is missing key(s) {missing}")
-    seeds = (data.get("test") or {}).get("seeds") if isinstance(data.get("test"), dict) else None
-    if not (isinstance(seeds, dict) and isinstance(seeds.get("first"), int) and isinstance(seeds.get("count"), int)
-            and seeds["first"] >= 0 and seeds["count"] >= 1):
-        raise ValueError(f"{where}: test.seeds must be {{first: INT >= 0, count: INT >= 1}}, got {seeds!r}")
+    seeds = seeds_block((data.get("test") or {}).get("seeds") if isinstance(data.get("test"), dict) else None,
+                        f"{where}: test.seeds")
     controllers = section["controllers"]
     if not isinstance(controllers, list) or not controllers or not all(isinstance(c, str) for c in controllers):
         raise ValueError(f"{where}: frontier.controllers must be a non-empty list of controller names, got {controllers!r}")
@@ -274,7 +265,7 @@ def load_study(path: str | Path) -> FrontierStudy:
         controllers=tuple(controllers),
         cruise_speed_mps=_numbers(where, "cruise_speed_mps", section["cruise_speed_mps"]),
         clearance_m=_numbers(where, "clearance_m", section["clearance_m"]),
-        seeds=range(seeds["first"], seeds["first"] + seeds["count"]),
+        seeds=seeds,
         reference=str(reference) if reference is not None else None,
     )
     try:
@@ -291,45 +282,11 @@ def load_study(path: str | Path) -> FrontierStudy:
 # -- running ------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class ChunkJob:
-    """Some episodes of one setting, and where their numbers are cached (picklable: the spec is
-    a string, so it crosses into a worker process)."""
-
-    job: Job
-    cache: str | None = None
-
-    @property
-    def episodes(self) -> int:
-        return self.job.episodes
-
-
-def chunk_numbers(chunk: ChunkJob) -> dict[str, list[float]]:
-    """Worker: per-episode numbers of a chunk (:data:`METRICS`, ``converged`` as 0 / 1 and the
-    ``seed``), read from its cache file when one exists, else run and cached."""
-    if chunk.cache is not None and Path(chunk.cache).is_file():
-        return json.loads(Path(chunk.cache).read_text())
-    job = chunk.job
-    results = run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps)
-    s = [r.summary for r in results]
-    numbers = {
-        "seed": [r.seed for r in results],
-        "deviation_m": [x.deviation_m for x in s],
-        "near_misses": [float(x.near_miss_events) for x in s],
-        "collisions": [float(x.collisions) for x in s],
-        "distance_m": [x.distance_travelled_m for x in s],
-        "converged": [1.0 if x.converged else 0.0 for x in s],
-    }
-    if chunk.cache is not None:
-        atomic_write_text(chunk.cache, json.dumps(numbers))
-    return numbers
-
-
-def _chunks(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None) -> list[ChunkJob]:
+def _chunks(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None) -> list[CachedJob]:
     chunks = []
     for first in range(seeds.start, seeds.stop, CHUNK_EPISODES):
         job = Job(config, spec, first, None, min(CHUNK_EPISODES, seeds.stop - first))
-        chunks.append(ChunkJob(job, None if cache_dir is None else str(cache_dir / cache_name(job))))
+        chunks.append(CachedJob(job, None if cache_dir is None else str(cache_dir / cache_name(job))))
     return chunks
 
 
@@ -370,14 +327,12 @@ def run_frontier(study: FrontierStudy, episodes: int | None = None, workers: int
     flat = [chunk for group in chunks for chunk in group]
     from_cache = sum(1 for chunk in flat if chunk.cache is not None and Path(chunk.cache).is_file())
     started = time.perf_counter()
-    results = iter(run_jobs(flat, workers, progress=progress, desc="frontier episodes", worker=chunk_numbers))
+    results = iter(run_jobs(flat, workers, progress=progress, desc="frontier episodes", worker=cached_numbers))
     wall_s = time.perf_counter() - started
     blocks = []
     for setting, group in zip(settings, chunks):
         parts = [next(results) for _ in group]
         numbers = {key: [v for part in parts for v in part[key]] for key in parts[0]}
-        if numbers["seed"] != list(seeds):  # a cache file that is not what its name says
-            raise RuntimeError(f"setting {setting.spec}: episodes ran seeds {numbers['seed'][:3]}..., expected {seeds}")
         blocks.append(setting_block(setting, numbers))
     return {
         "study": {

@@ -16,6 +16,8 @@ Not here: what an episode is (:mod:`swarm_env.episodes`) or how a policy spec be
 from __future__ import annotations
 
 import contextlib
+import hashlib
+import json
 import signal
 import sys
 import threading
@@ -23,13 +25,16 @@ from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from multiprocessing import get_context
+from pathlib import Path
 from typing import Any
 
 from swarm_env import SwarmConfig
+from swarm_env.files import atomic_write_text
 
 from .policies import run_episodes
 
-__all__ = ["Job", "run_job", "run_jobs", "split_jobs", "use_ray"]
+__all__ = ["EPISODE_METRICS", "CachedJob", "Job", "cache_name", "cached_numbers", "episode_numbers", "run_job",
+           "run_jobs", "split_jobs", "use_ray"]
 
 _ray_address: str | None = None
 """Where :func:`run_jobs` sends its jobs by default (:func:`use_ray`); None: the process pool."""
@@ -60,6 +65,68 @@ class Job:
     @property
     def seeds(self) -> range:
         return range(self.seed, self.seed + self.episodes)
+
+
+def cache_name(job: Job, extra: Any = None) -> str:
+    """File name of a job's cached numbers: a hash of everything the numbers depend on (the full
+    config, the policy, the seeds, and ``extra``, e.g. the hashes of a trained model's files), so a
+    changed grid or a retrained model never reads a stale file.  Keyed by inputs, not by code:
+    clear a cache after changing a controller or the env."""
+    parts: list[Any] = [job.config.to_dict(), job.policy, job.seed, job.episodes]
+    if extra is not None:
+        parts.append(extra)
+    text = json.dumps(parts, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:20] + ".json"
+
+
+EPISODE_METRICS: dict[str, str] = {
+    "deviation_m": "final deviation (fixed assignment, mean over the last second), m",
+    "near_misses": "team near-miss events",
+    "collisions": "team robot-robot contacts",
+    "distance_m": "team distance travelled, m",
+}
+"""The per-episode figures that :func:`episode_numbers` keeps (smaller is better for each), with
+``seed`` and ``converged`` (0 / 1) beside them."""
+
+
+def episode_numbers(results: Sequence[Any]) -> dict[str, list[float]]:
+    """Per-episode ``seed``, :data:`EPISODE_METRICS` and ``converged`` of episode results, as JSON-ready lists."""
+    summaries = [r.summary for r in results]
+    return {
+        "seed": [r.seed for r in results],
+        "deviation_m": [s.deviation_m for s in summaries],
+        "near_misses": [float(s.near_miss_events) for s in summaries],
+        "collisions": [float(s.collisions) for s in summaries],
+        "distance_m": [s.distance_travelled_m for s in summaries],
+        "converged": [1.0 if s.converged else 0.0 for s in summaries],
+    }
+
+
+@dataclass(frozen=True)
+class CachedJob:
+    """A :class:`Job` and the file that caches its :func:`episode_numbers` (picklable)."""
+
+    job: Job
+    cache: str | None = None
+
+    @property
+    def episodes(self) -> int:
+        return self.job.episodes
+
+
+def cached_numbers(cached: CachedJob) -> dict[str, list[float]]:
+    """Worker: the :func:`episode_numbers` of a job, read from its cache file when one exists,
+    else run (and cached, atomically); a cache file whose seeds are not the job's is an error."""
+    job = cached.job
+    if cached.cache is not None and Path(cached.cache).is_file():
+        numbers = json.loads(Path(cached.cache).read_text())
+        if numbers.get("seed") != list(job.seeds):
+            raise RuntimeError(f"{cached.cache}: holds seeds {numbers.get('seed', [])[:3]}..., expected {job.seeds}")
+        return numbers
+    numbers = episode_numbers(run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps))
+    if cached.cache is not None:
+        atomic_write_text(cached.cache, json.dumps(numbers))
+    return numbers
 
 
 def split_jobs(config: SwarmConfig, policy: str, seed: int, episodes: int, workers: int, max_steps: int | None = None) -> list[Job]:

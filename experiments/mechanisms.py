@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import hashlib
 import json
 import math
 import sys
@@ -57,7 +56,7 @@ from swarm_env.config import SwarmConfig
 from swarm_env.files import AtomicGroup, atomic_write_text
 
 from .configs import build_config
-from .jobs import Job, run_jobs
+from .jobs import Job, cache_name, run_jobs
 from .outputs import (
     check_writable_dir,
     check_writable_file,
@@ -68,7 +67,7 @@ from .outputs import (
     write_output,
 )
 from .policies import policy_spec_error, run_episodes
-from .seeds import seed_range_use, seed_ranges_help
+from .seeds import seed_range_use, seed_ranges_help, seeds_block
 from .stats import (
     bootstrap_mean_ci95,
     censored_convergence,
@@ -176,10 +175,7 @@ def load_grid(path: str | Path) -> MechanismsGrid:
     missing = [key for key in required if key not in data]
     if missing:
         raise ValueError(f"{where}: missing key(s) {missing}")
-    seeds = data["seeds"]
-    if not (isinstance(seeds, dict) and isinstance(seeds.get("first"), int) and isinstance(seeds.get("count"), int)
-            and seeds["first"] >= 0 and seeds["count"] >= 2):
-        raise ValueError(f"{where}: seeds must be {{first: INT >= 0, count: INT >= 2}}, got {seeds!r}")
+    seeds = seeds_block(data["seeds"], f"{where}: seeds", min_count=2)
     scenarios = []
     for entry in data["scenarios"] or []:
         if not (isinstance(entry, dict) and set(entry) == {"scenario", "horizon_s"}):
@@ -199,7 +195,7 @@ def load_grid(path: str | Path) -> MechanismsGrid:
         raise ValueError(f"{where}: policy: {problem}")
     grid = MechanismsGrid(
         policy=str(data["policy"]),
-        seeds=range(seeds["first"], seeds["first"] + seeds["count"]),
+        seeds=seeds,
         scenarios=tuple(scenarios),
         channels=dict(data["channels"]),
         inactive_modes=dict(data["inactive_modes"]),
@@ -274,13 +270,6 @@ def cell_numbers(cell_job: CellJob) -> dict[str, list[float]]:
     if cell_job.cache is not None:
         atomic_write_text(cell_job.cache, json.dumps(numbers))
     return numbers
-
-
-def cache_name(job: Job) -> str:
-    """File name of a job's cached numbers: a hash of everything the numbers depend on (the full
-    config, the policy and the seeds), so a changed grid never reads a stale cell."""
-    text = json.dumps([job.config.to_dict(), job.policy, job.seed, job.episodes], sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()[:20] + ".json"
 
 
 def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cache_dir: Path | None = None) -> dict[str, Any]:

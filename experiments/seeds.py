@@ -9,6 +9,8 @@ test set (10000) and record the range of their seeds (``seed_range`` in their JS
 
 from __future__ import annotations
 
+from typing import Any
+
 SEED_RANGES: tuple[tuple[int, int | None, str], ...] = (
     (1000, 1999, "tuning"),
     (2000, 2999, "model selection"),
@@ -24,6 +26,16 @@ def seed_range_use(first: int, last: int) -> str:
         if first >= low and (high is None or last <= high):
             return use
     return "unreserved seeds"
+
+
+def seeds_block(block: Any, where: str, min_count: int = 1) -> range:
+    """The seeds of a grid or study file's ``{first: INT, count: INT}`` entry; ``ValueError``
+    naming ``where`` (the file and key) and what is allowed."""
+    if not (isinstance(block, dict) and set(block) == {"first", "count"}
+            and all(isinstance(block[k], int) and not isinstance(block[k], bool) for k in block)
+            and block["first"] >= 0 and block["count"] >= min_count):
+        raise ValueError(f"{where} must be {{first: INT >= 0, count: INT >= {min_count}}}, got {block!r}")
+    return range(block["first"], block["first"] + block["count"])
 
 
 def first_seed(use: str) -> int:

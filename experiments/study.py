@@ -43,7 +43,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import hashlib
 import json
 import math
 import shlex
@@ -58,14 +57,15 @@ import numpy as np
 import yaml
 
 from swarm_env.config import SwarmConfig
-from swarm_env.files import AtomicGroup, atomic_write_text
+from swarm_env.files import AtomicGroup
 from training.selection import checkpoint_key
 
 from .configs import build_config
-from .jobs import Job, run_jobs
+from .frontier import DEFAULT_STUDY, PLANES, FrontierStudy, beyond_frontier, frontier_points
+from .frontier import load_study as load_frontier_study
+from .jobs import EPISODE_METRICS, CachedJob, Job, cache_name, cached_numbers, run_jobs
 from .outputs import check_writable_dir, check_writable_file, clear_outputs, interruptible, provenance, to_json_text, write_output
-from .policies import run_episodes
-from .seeds import seed_range_use
+from .seeds import seed_range_use, seeds_block
 from .stats import iqm_ci95, mean_ci95_band, paired_difference, stat
 
 __all__ = [
@@ -75,7 +75,6 @@ __all__ = [
     "Study",
     "Track",
     "choose",
-    "episode_metrics",
     "kept_row",
     "load_study",
     "main",
@@ -86,12 +85,9 @@ __all__ = [
 ]
 
 PROG = "swarm-eval study"
-DEFAULT_STUDY = Path(__file__).with_name("grids") / "study.yml"
-"""The declared study of issue 19."""
-
-METRICS = ("deviation_m", "near_misses", "collisions", "distance_m")
-"""Per-episode figures of the study: final deviation (m), near-miss events, collisions, team
-distance travelled (m); smaller is better for each."""
+METRICS = tuple(EPISODE_METRICS)
+"""Per-episode figures of the study (:data:`experiments.jobs.EPISODE_METRICS`): final deviation
+(m), near-miss events, collisions, team distance travelled (m); smaller is better for each."""
 
 EVAL_ROW_NAMES = {"deviation_m": "deviation_m", "near_misses": "near_miss_events", "collisions": "collisions",
                   "distance_m": "distance_travelled_m"}
@@ -150,7 +146,8 @@ class Study:
     test_scenarios: dict[str, TestScenario]
     goal: dict[str, float]
     bootstrap_reps: int
-    frontier: dict[str, Any]
+    frontier: FrontierStudy
+    """The ``frontier`` section (:func:`experiments.frontier.load_study`: the same file, its checks)."""
 
     def method(self, name: str) -> Method:
         for method in self.methods:
@@ -165,19 +162,11 @@ class Study:
         raise ValueError(f"unknown track {name!r}; the study has {', '.join(t.name for t in self.tracks)}")
 
 
-def _seeds(block: Any, where: str) -> range:
-    if not isinstance(block, dict) or set(block) != {"first", "count"}:
-        raise ValueError(f"{where}: expected {{first: INT, count: INT}}, got {block!r}")
-    first, count = block["first"], block["count"]
-    if not (isinstance(first, int) and isinstance(count, int) and first >= 0 and count >= 1):
-        raise ValueError(f"{where}: first must be an int >= 0 and count an int >= 1, got {block!r}")
-    return range(first, first + count)
-
-
 def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
-    """Read and check a study file; a ValueError names the field that is wrong."""
-    text = Path(path).read_text()
-    data = yaml.safe_load(text)
+    """Read and check a study file; a ValueError names the field that is wrong.  The ``frontier``
+    section and ``test.seeds`` are read by :func:`experiments.frontier.load_study`."""
+    frontier = load_frontier_study(path)
+    data = yaml.safe_load(Path(path).read_text())
     try:
         training, selection, test = data["training"], data["selection"], data["test"]
         methods = tuple(
@@ -200,12 +189,12 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
             train_seeds=tuple(int(s) for s in training["seeds"]),
             eval_every_robot_steps=int(training["eval_every_robot_steps"]),
             methods=methods,
-            selection_seeds=_seeds(selection["seeds"], "selection.seeds"),
-            test_seeds=_seeds(test["seeds"], "test.seeds"),
+            selection_seeds=seeds_block(selection["seeds"], f"{path}: selection.seeds"),
+            test_seeds=frontier.seeds,
             test_scenarios=scenarios,
             goal={str(k): float(v) for k, v in test["goal"].items()},
             bootstrap_reps=int(test["bootstrap_reps"]),
-            frontier=dict(data.get("frontier") or {}),
+            frontier=frontier,
         )
     except (KeyError, TypeError, AttributeError) as exc:
         raise ValueError(f"{path}: missing or malformed field {exc}") from None
@@ -338,39 +327,11 @@ def choose(per_method: dict[str, dict[str, Any]], goal: dict[str, float]) -> str
 # -- episodes ------------------------------------------------------------------------------------
 
 
-def episode_metrics(summaries: Sequence[Any]) -> dict[str, list[float]]:
-    """Per-episode values of :data:`METRICS` from episode summaries."""
-    return {m: [float(getattr(s, EVAL_ROW_NAMES[m])) for s in summaries] for m in METRICS}
-
-
 def policy_spec(method: Method, folder: Path) -> str:
     """The ``swarm-eval --policy`` spec of a run's kept model."""
     if method.backend == "sb3":
         return f"ppo:{folder / SB3_MODEL}"
     return f"{method.backend}:{folder}"
-
-
-@dataclass(frozen=True)
-class EpisodesJob:
-    """Episodes of one policy on one config, and the file that caches their numbers (picklable)."""
-
-    job: Job
-    cache: str | None
-
-    @property
-    def episodes(self) -> int:
-        return self.job.episodes
-
-
-def job_numbers(episodes_job: EpisodesJob) -> dict[str, list[float]]:
-    """Worker: the per-episode :data:`METRICS` of a job, from its cache file when it exists."""
-    if episodes_job.cache is not None and Path(episodes_job.cache).is_file():
-        return json.loads(Path(episodes_job.cache).read_text())
-    job = episodes_job.job
-    numbers = episode_metrics([r.summary for r in run_episodes(job.config, job.policy, job.seeds)])
-    if episodes_job.cache is not None:
-        atomic_write_text(episodes_job.cache, json.dumps(numbers))
-    return numbers
 
 
 def _model_hashes(spec: str) -> Any:
@@ -383,12 +344,12 @@ def _model_hashes(spec: str) -> Any:
     return (yaml.safe_load(status.read_text()) or {}).get("files") if status.is_file() else None
 
 
-def episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None) -> EpisodesJob:
+def episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None) -> CachedJob:
+    """All of ``seeds`` for one policy in one job, cached by config, policy, seeds and the model's
+    file hashes (a retrained run never reads a stale file)."""
     job = Job(config, spec, seeds.start, None, len(seeds))
-    if cache_dir is None:
-        return EpisodesJob(job, None)
-    text = json.dumps([config.to_dict(), spec, _model_hashes(spec), seeds.start, len(seeds)], sort_keys=True)
-    return EpisodesJob(job, str(cache_dir / (hashlib.sha256(text.encode()).hexdigest()[:20] + ".json")))
+    cache = None if cache_dir is None else str(cache_dir / cache_name(job, extra=_model_hashes(spec)))
+    return CachedJob(job, cache)
 
 
 # -- the report ----------------------------------------------------------------------------------
@@ -458,8 +419,6 @@ def _scenario_block(study: Study, numbers: dict[str, dict[int, dict[str, list[fl
 def _beyond(frontier: dict[str, Any], iqm_means: dict[str, Any]) -> dict[str, bool]:
     """For each plane of the frontier report, whether the method's IQM point (of the runs' test
     means) lies beyond the controller's front (:func:`experiments.frontier.beyond_frontier`)."""
-    from .frontier import PLANES, beyond_frontier, frontier_points
-
     out = {}
     for plane, (x_name, y_name) in PLANES.items():
         if iqm_means.get(x_name) is None or iqm_means.get(y_name) is None:
@@ -495,7 +454,7 @@ def report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progr
                 for seed, folder in folders[track.name][method.name].items():
                     jobs.append(episodes_job(config, policy_spec(method, folder), study.test_seeds, cache_dir))
                     keys.append((track.name, name, method.name, seed))
-    results = run_jobs(jobs, workers, progress=progress, desc="study episodes", worker=job_numbers)
+    results = run_jobs(jobs, workers, progress=progress, desc="study episodes", worker=cached_numbers)
     by_key = dict(zip(keys, results))
     tracks = {}
     for track in study.tracks:

@@ -63,6 +63,7 @@ from .outputs import (
     clear_outputs,
     interruptible,
     provenance,
+    sources_changed_since,
     to_json_text,
     write_output,
 )
@@ -516,8 +517,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     clear_outputs(args.json, args.markdown)
     print(f"{PROG}: {len(grid.cells())} cells x {len(grid.seeds)} seeds {grid.seeds.start}-{grid.seeds.stop - 1} "
           f"({seed_range_use(grid.seeds.start, grid.seeds.stop - 1)})", file=sys.stderr, flush=True)
+    started = provenance()  # the code that runs the cells, not whatever is checked out at the end
     report = run_grid(grid, args.workers, progress=not args.no_progress, cache_dir=args.cache)
-    report["provenance"] = provenance()
+    report["provenance"] = started
+    report["sources_changed_during_run"] = sources_changed_since(started)
     if args.json:
         write_output(args.json, to_json_text(report))
     markdown = format_markdown(report)

@@ -64,7 +64,16 @@ from .configs import build_config
 from .frontier import DEFAULT_STUDY, PLANES, FrontierStudy, beyond_frontier, frontier_points
 from .frontier import load_study as load_frontier_study
 from .jobs import EPISODE_METRICS, CachedJob, Job, cache_name, cached_numbers, run_jobs
-from .outputs import check_writable_dir, check_writable_file, clear_outputs, interruptible, provenance, to_json_text, write_output
+from .outputs import (
+    check_writable_dir,
+    check_writable_file,
+    clear_outputs,
+    interruptible,
+    provenance,
+    sources_changed_since,
+    to_json_text,
+    write_output,
+)
 from .seeds import seed_range_use, seeds_block
 from .stats import iqm_ci95, mean_ci95_band, paired_difference, stat
 
@@ -671,8 +680,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, OSError) as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.markdown)
+    started = provenance()  # the code that runs the episodes, not whatever is checked out at the end
     rep = report(study, args.runs, args.cache, args.workers, not args.no_progress, frontier)
-    rep["provenance"] = provenance()
+    rep["provenance"] = started
+    rep["sources_changed_during_run"] = sources_changed_since(started)
     rep["command"] = shlex.join(["swarm-eval", "study", *argv])
     markdown = format_markdown(rep)
     if args.json:

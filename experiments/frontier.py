@@ -65,10 +65,8 @@ from .outputs import (
     check_writable_file,
     clear_outputs,
     interruptible,
-    provenance,
-    sources_changed_since,
-    to_json_text,
-    write_output,
+    publish,
+    with_provenance,
 )
 from .policies import gains_spec, policy_gains
 from .seeds import seed_range_use, seeds_block
@@ -524,20 +522,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     first = study.seeds.start
     print(f"{PROG}: {len(study.settings())} settings x {count} seeds {first}-{first + count - 1} "
           f"({seed_range_use(first, first + count - 1)}) on {study.scenario}", file=sys.stderr, flush=True)
-    started = provenance()  # the code that runs the episodes, not whatever is checked out at the end
-    report = run_frontier(study, args.episodes, args.workers, progress=not args.no_progress, cache_dir=args.cache)
+    report = with_provenance(lambda: run_frontier(study, args.episodes, args.workers, progress=not args.no_progress,
+                                                  cache_dir=args.cache))
     report["command"] = " ".join([PROG, shlex.join(argv)]).strip()
-    report["provenance"] = started
-    report["sources_changed_during_run"] = sources_changed_since(started)
-    if args.json:
-        write_output(args.json, to_json_text(report))
-    markdown = format_markdown(report)
-    if args.markdown:
-        write_output(args.markdown, markdown)
-    if args.figures:
-        frontier_figures(report, args.figures)
-    if not (args.json or args.markdown):
-        print(markdown)
+    publish(format_markdown(report), report, args.json, args.markdown,
+            (lambda: frontier_figures(report, args.figures)) if args.figures else None)
     return 0
 
 

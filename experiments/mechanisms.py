@@ -62,10 +62,8 @@ from .outputs import (
     check_writable_file,
     clear_outputs,
     interruptible,
-    provenance,
-    sources_changed_since,
-    to_json_text,
-    write_output,
+    publish,
+    with_provenance,
 )
 from .policies import policy_spec_error, run_episodes
 from .seeds import seed_range_use, seed_ranges_help, seeds_block
@@ -517,17 +515,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     clear_outputs(args.json, args.markdown)
     print(f"{PROG}: {len(grid.cells())} cells x {len(grid.seeds)} seeds {grid.seeds.start}-{grid.seeds.stop - 1} "
           f"({seed_range_use(grid.seeds.start, grid.seeds.stop - 1)})", file=sys.stderr, flush=True)
-    started = provenance()  # the code that runs the cells, not whatever is checked out at the end
-    report = run_grid(grid, args.workers, progress=not args.no_progress, cache_dir=args.cache)
-    report["provenance"] = started
-    report["sources_changed_during_run"] = sources_changed_since(started)
-    if args.json:
-        write_output(args.json, to_json_text(report))
-    markdown = format_markdown(report)
-    if args.markdown:
-        write_output(args.markdown, markdown)
-    if args.figures:
-        heat_maps(report, args.figures)
-    if not (args.json or args.markdown):
-        print(markdown)
+    report = with_provenance(lambda: run_grid(grid, args.workers, progress=not args.no_progress, cache_dir=args.cache))
+    publish(format_markdown(report), report, args.json, args.markdown,
+            (lambda: heat_maps(report, args.figures)) if args.figures else None)
     return 0

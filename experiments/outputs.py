@@ -4,9 +4,9 @@ An experiment checks every output path and run argument before its first episode
 (:func:`check_writable_file`, :func:`check_writable_dir`, :func:`check_run_args`), so that a
 typo costs seconds, not the run; clears the outputs it will write (:func:`clear_outputs`), so
 that an interrupted run leaves no older result that looks current; writes each output atomically
-(:func:`write_output`; figures as one set, :class:`swarm_env.files.AtomicGroup`); writes strict
+(:func:`write_output`, :func:`publish`; figures as one set, :class:`swarm_env.files.AtomicGroup`); writes strict
 JSON (:func:`to_json_text`: nan and inf become null); records which code produced the numbers
-(:func:`provenance`, :func:`sources_changed_since`); and ends on Ctrl-C with one line and exit
+(:func:`provenance`, :func:`sources_changed_since`, :func:`with_provenance`); and ends on Ctrl-C with one line and exit
 status 130 (:func:`interruptible`).
 
 Not here: the numbers themselves (:mod:`experiments.stats`) or any CLI's own layout.
@@ -42,8 +42,10 @@ __all__ = [
     "check_writable_dir",
     "check_writable_file",
     "provenance",
+    "publish",
     "sources_changed_since",
     "to_json_text",
+    "with_provenance",
 ]
 
 SOURCE_PACKAGES = ("swarm_env", "baselines", "training", "experiments")
@@ -204,6 +206,30 @@ def provenance() -> dict[str, Any]:
 
     return {"git_commit": commit, "python": sys.version.split()[0], "software": software_versions(),
             "source_sha256_16": files}
+
+
+def with_provenance(run: Callable[[], dict[str, Any]]) -> dict[str, Any]:
+    """``run()``'s report with ``provenance`` taken when it starts (the code that computes the
+    numbers, not whatever is checked out at the end) and ``sources_changed_during_run``."""
+    started = provenance()
+    report = run()
+    report["provenance"] = started
+    report["sources_changed_during_run"] = sources_changed_since(started)
+    return report
+
+
+def publish(markdown: str, report: dict[str, Any], json_path: str | Path | None, markdown_path: str | Path | None,
+            figures: Callable[[], Any] | None = None) -> None:
+    """Write a report's JSON and markdown (each atomically, when asked for) and its figures
+    (``figures()``, when given); print the markdown when neither file is asked for."""
+    if json_path:
+        write_output(json_path, to_json_text(report))
+    if markdown_path:
+        write_output(markdown_path, markdown)
+    if figures is not None:
+        figures()
+    if not (json_path or markdown_path):
+        print(markdown)
 
 
 def sources_changed_since(started: dict[str, Any]) -> list[str]:

@@ -69,10 +69,8 @@ from .outputs import (
     check_writable_file,
     clear_outputs,
     interruptible,
-    provenance,
-    sources_changed_since,
-    to_json_text,
-    write_output,
+    publish,
+    with_provenance,
 )
 from .seeds import seed_range_use, seeds_block
 from .stats import iqm_ci95, mean_ci95_band, paired_difference, stat
@@ -680,18 +678,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, OSError) as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.markdown)
-    started = provenance()  # the code that runs the episodes, not whatever is checked out at the end
-    rep = report(study, args.runs, args.cache, args.workers, not args.no_progress, frontier)
-    rep["provenance"] = started
-    rep["sources_changed_during_run"] = sources_changed_since(started)
+    rep = with_provenance(lambda: report(study, args.runs, args.cache, args.workers, not args.no_progress, frontier))
     rep["command"] = shlex.join(["swarm-eval", "study", *argv])
-    markdown = format_markdown(rep)
-    if args.json:
-        write_output(args.json, to_json_text(rep))
-    if args.markdown:
-        write_output(args.markdown, markdown)
-    if args.figures:
-        figures(rep, args.figures)
-    if not (args.json or args.markdown):
-        print(markdown)
+    publish(format_markdown(rep), rep, args.json, args.markdown,
+            (lambda: figures(rep, args.figures)) if args.figures else None)
     return 0

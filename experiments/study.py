@@ -25,7 +25,8 @@ after an interruption; a run in any other state is started again (``--overwrite`
    metric the ratio (run mean / reference mean) is taken; per method the interquartile mean of
    the ratios over training seeds (:func:`experiments.stats.iqm_ci95`).  The best method meets
    the most goals there (ties: the lower deviation ratio); the shipped run is the first track's
-   best method's run with the smallest :func:`training.selection.checkpoint_key`.
+   best method's run with the smallest checkpoint key (:func:`training.selection.row_key` of
+   its kept row).
 2. **Test, once.** Every run's kept model and the reference play the test seeds of every test
    scenario (paired: the same seeds).  Per run: the means, the ratio of means and the paired
    difference (run - reference) with its 95 % interval.  Per method: the IQM over training seeds
@@ -58,7 +59,7 @@ import yaml
 
 from swarm_env.config import SwarmConfig
 from swarm_env.files import AtomicGroup
-from training.selection import checkpoint_key
+from training.selection import row_key
 
 from .configs import build_config
 from .frontier import DEFAULT_STUDY, PLANES, FrontierStudy, beyond_frontier, frontier_points
@@ -387,12 +388,11 @@ def _selection_block(study: Study, folders: dict[str, dict[int, Path]], referenc
         for seed, folder in by_seed.items():
             evaluations = read_evaluations(folder)
             row = kept_row(evaluations)
-            budget = next(iter(evaluations["budget"].values()))
             runs[seed] = {
                 "timesteps": int(row["timesteps"]),
                 "means": {m: float(row[EVAL_ROW_NAMES[m]]) for m in METRICS},
                 "ratio": {m: ratio(float(row[EVAL_ROW_NAMES[m]]), ref_means[m]) for m in METRICS},
-                "checkpoint_key": list(checkpoint_key(row, budget)),
+                "checkpoint_key": list(row_key(row)),
             }
         iqm = {m: _iqm_block([r["ratio"][m] for r in runs.values()], study.bootstrap_reps) for m in METRICS}
         per_method[name] = {"runs": runs, "iqm_ratio": iqm, "goals_met": goals_met(iqm, study.goal)}

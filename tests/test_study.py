@@ -149,13 +149,16 @@ def _tiny_study(tmp_path: Path) -> Path:
 def _fake_run(folder: Path, deviation: float, collisions: float) -> None:
     folder.mkdir(parents=True)
     (folder / "status.yml").write_text(yaml.safe_dump({"state": "complete", "files": {"best_model.zip": folder.name}}))
+    # as training.selection writes them (one config: the budget is not keyed by config)
     budget = {"collisions": 2.0, "near_miss_events": 3.0, "distance_travelled_m": 12.0, "deviation_m": 0.04}
     rows = [
-        {"timesteps": 100, "deviation_m": 0.5, "near_miss_events": 9.0, "collisions": 9.0, "distance_travelled_m": 20.0, "best": True},
+        {"timesteps": 100, "deviation_m": 0.5, "near_miss_events": 9.0, "collisions": 9.0, "distance_travelled_m": 20.0,
+         "excess_safety_events": 13.0, "excess_distance_m": 8.0, "best": True},
         {"timesteps": 200, "deviation_m": deviation, "near_miss_events": 1.0, "collisions": collisions,
-         "distance_travelled_m": 8.0, "best": True},
+         "distance_travelled_m": 8.0, "excess_safety_events": max(0.0, collisions - 2.0), "excess_distance_m": 0.0,
+         "best": True},
     ]
-    (folder / "evaluations.yml").write_text(yaml.safe_dump({"budget": {"four_nodes_10:10": budget}, "evaluations": rows}))
+    (folder / "evaluations.yml").write_text(yaml.safe_dump({"budget": budget, "evaluations": rows}))
     (folder / "timing.yml").write_text(yaml.safe_dump({"wall_time_s": 10.0, "env_steps_per_s": 50.0}))
 
 
@@ -236,3 +239,32 @@ def test_cli_names_a_bad_method(tmp_path, capsys):
 def test_iqm_of_test_means_orders_like_the_runs():
     values = np.array([0.1, 0.3, 0.2, 0.5, 0.4])
     assert iqm_ci95(values, reps=500)["mean"] == pytest.approx(np.mean(np.sort(values)[1:4]))
+
+
+def _frontier_report(points, seeds=(10000, 10099), complete=True, scenario="four_nodes_10"):
+    """A frontier JSON of settings at the given (distance, deviation, near-misses) means."""
+    from experiments.frontier import planes
+
+    settings = [{"index": k, "metrics": {"distance_m": {"mean": d}, "deviation_m": {"mean": v}, "near_misses": {"mean": n}}}
+                for k, (d, v, n) in enumerate(points)]
+    return {"scenario": scenario, "study": {"set": {}}, "complete": complete, "seeds": list(seeds),
+            "settings": settings, "planes": planes(settings)}
+
+
+def test_a_method_is_placed_against_the_frontier_of_its_own_scenario_and_seeds():
+    study = load_study(DEFAULT_STUDY)
+    frontier = _frontier_report([(10.0, 0.04, 9.0), (8.0, 0.10, 5.0), (5.0, 0.40, 1.0)])
+    means = lambda d, v, n: {"distance_m": {"mean": d}, "deviation_m": {"mean": v}, "near_misses": {"mean": n}}  # noqa: E731
+    # beyond on deviation-distance (nothing is as short and as accurate), not on near-misses-distance
+    assert study_mod._beyond(frontier, means(9.0, 0.05, 6.0)) == {"deviation_vs_distance": True, "near_misses_vs_distance": False}
+    # a frontier point itself is not beyond; a dominated point is not either
+    assert study_mod._beyond(frontier, means(8.0, 0.10, 5.0)) == {"deviation_vs_distance": False, "near_misses_vs_distance": False}
+    assert study_mod._beyond(frontier, means(4.0, 0.5, 0.5)) == {"deviation_vs_distance": True, "near_misses_vs_distance": True}
+    four, dense = study.test_scenarios["four_nodes_10"], study.test_scenarios["dense_20"]
+    radio = study.test_scenarios["four_nodes_10_aloha5"]
+    assert study_mod._frontier_matches(frontier, four, study)
+    assert not study_mod._frontier_matches(frontier, dense, study)  # another scenario
+    assert not study_mod._frontier_matches(frontier, radio, study)  # same scenario, other channel
+    assert not study_mod._frontier_matches(_frontier_report([(1, 1, 1)], complete=False), four, study)
+    assert not study_mod._frontier_matches(_frontier_report([(1, 1, 1)], seeds=(10000, 10019)), four, study)
+    assert not study_mod._frontier_matches(None, four, study)

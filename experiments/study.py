@@ -23,8 +23,9 @@ after an interruption; a run in any other state is started again (``--overwrite`
 1. **Choice, on the selection seeds only.** Each run's kept checkpoint has its evaluation row in
    ``evaluations.yml`` (the selection seeds).  The reference runs on the same seeds; per run and
    metric the ratio (run mean / reference mean) is taken; per method the interquartile mean of
-   the ratios over training seeds (:func:`experiments.stats.iqm_ci95`).  The best method meets
-   the most goals there (ties: the lower deviation ratio); the shipped run is the first track's
+   the ratios over training seeds (:func:`experiments.stats.iqm_ci95`).  Among the methods whose
+   deviation ratio is at most ``choice.eligible_deviation_ratio``, the best meets the most goals
+   there (ties: the lower deviation ratio); the shipped run is the first track's
    best method's run with the smallest checkpoint key (:func:`training.selection.row_key` of
    its kept row).
 2. **Test, once.** Every run's kept model and the reference play the test seeds of every test
@@ -153,6 +154,7 @@ class Study:
     test_seeds: range
     test_scenarios: dict[str, TestScenario]
     goal: dict[str, float]
+    eligible_deviation_ratio: float
     bootstrap_reps: int
     frontier: FrontierStudy
     """The ``frontier`` section (:func:`experiments.frontier.load_study`: the same file, its checks)."""
@@ -201,6 +203,7 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
             test_seeds=frontier.seeds,
             test_scenarios=scenarios,
             goal={str(k): float(v) for k, v in test["goal"].items()},
+            eligible_deviation_ratio=float(data["choice"]["eligible_deviation_ratio"]),
             bootstrap_reps=int(test["bootstrap_reps"]),
             frontier=frontier,
         )
@@ -322,14 +325,20 @@ def goals_met(iqm: dict[str, dict[str, Any] | None], goal: dict[str, float]) -> 
     return [m for m, limit in goal.items() if iqm.get(m) is not None and iqm[m]["mean"] <= limit]
 
 
-def choose(per_method: dict[str, dict[str, Any]], goal: dict[str, float]) -> str:
-    """The best method: most goals met at the IQM ratio, ties broken by the lower deviation ratio
-    (a method without a deviation ratio loses ties)."""
-    def key(name: str) -> tuple[int, float]:
-        iqm = per_method[name]["iqm_ratio"]
-        deviation = iqm.get("deviation_m")
-        return (-len(goals_met(iqm, goal)), deviation["mean"] if deviation else math.inf)
-    return min(per_method, key=key)
+def choose(per_method: dict[str, dict[str, Any]], goal: dict[str, float], eligible_deviation_ratio: float) -> str:
+    """The best method: among those whose IQM deviation ratio is at most
+    ``eligible_deviation_ratio`` (a policy that barely moves meets the safety and distance goals
+    without doing the task), the most goals met at the IQM ratio, ties broken by the lower
+    deviation ratio; with none eligible, the lowest deviation ratio.  A method without a deviation
+    ratio is never eligible and loses ties."""
+    def deviation(name: str) -> float:
+        block = per_method[name]["iqm_ratio"].get("deviation_m")
+        return block["mean"] if block else math.inf
+
+    eligible = [name for name in per_method if deviation(name) <= eligible_deviation_ratio]
+    if not eligible:
+        return min(per_method, key=deviation)
+    return min(eligible, key=lambda name: (-len(goals_met(per_method[name]["iqm_ratio"], goal)), deviation(name)))
 
 
 # -- episodes ------------------------------------------------------------------------------------
@@ -396,7 +405,7 @@ def _selection_block(study: Study, folders: dict[str, dict[int, Path]], referenc
             }
         iqm = {m: _iqm_block([r["ratio"][m] for r in runs.values()], study.bootstrap_reps) for m in METRICS}
         per_method[name] = {"runs": runs, "iqm_ratio": iqm, "goals_met": goals_met(iqm, study.goal)}
-    best = choose(per_method, study.goal)
+    best = choose(per_method, study.goal, study.eligible_deviation_ratio)
     shipped_seed = min(per_method[best]["runs"], key=lambda s: tuple(per_method[best]["runs"][s]["checkpoint_key"]))
     return {"reference_means": ref_means, "methods": per_method, "best_method": best, "shipped_seed": shipped_seed}
 

@@ -125,11 +125,20 @@ def test_choose_prefers_more_goals_then_lower_deviation():
         "b": {"iqm_ratio": {"deviation_m": _iqm(0.8), "collisions": _iqm(0.6)}},  # 2 goals
         "c": {"iqm_ratio": {"deviation_m": _iqm(0.7), "collisions": _iqm(0.5)}},  # 2 goals, lower deviation
     }
-    assert choose(per_method, goal) == "c"
+    assert choose(per_method, goal, 1.5) == "c"
     del per_method["c"]
-    assert choose(per_method, goal) == "b"
+    assert choose(per_method, goal, 1.5) == "b"
     per_method["b"]["iqm_ratio"]["collisions"] = None  # undefined ratio: not met
-    assert choose(per_method, goal) == "a"
+    assert choose(per_method, goal, 1.5) == "a"
+
+
+def test_a_method_that_does_not_do_the_task_is_not_chosen():
+    goal = {"deviation_m": 0.9, "near_misses": 0.7, "collisions": 0.7, "distance_m": 1.05}
+    still = {"iqm_ratio": {"deviation_m": _iqm(12.0), "near_misses": _iqm(0.1), "collisions": _iqm(0.0), "distance_m": _iqm(0.3)}}
+    close = {"iqm_ratio": {"deviation_m": _iqm(1.1), "near_misses": _iqm(0.9), "collisions": _iqm(1.0), "distance_m": _iqm(1.1)}}
+    assert choose({"still": still, "close": close}, goal, 1.5) == "close"  # 3 goals against 0, but not eligible
+    far = {"iqm_ratio": {**close["iqm_ratio"], "deviation_m": _iqm(3.0)}}
+    assert choose({"still": still, "far": far}, goal, 1.5) == "far"  # none eligible: the lowest deviation ratio
 
 
 def _tiny_study(tmp_path: Path) -> Path:
@@ -190,7 +199,7 @@ def test_report_on_fake_runs(tmp_path, monkeypatch):
     assert run0["timesteps"] == 200
     assert run0["ratio"]["deviation_m"] == pytest.approx(0.02 / reference["deviation_m"])
     assert selection["methods"]["still"]["iqm_ratio"]["deviation_m"]["mean"] == pytest.approx(0.03 / reference["deviation_m"])
-    assert track["best_method"] == choose(selection["methods"], study.goal)
+    assert track["best_method"] == choose(selection["methods"], study.goal, study.eligible_deviation_ratio)
     assert rep["shipped_run"] == track["best_run"] == str(
         run_folder(runs, study.track("only"), study.method(track["best_method"]), selection["shipped_seed"]))
     if track["best_method"] == "still":

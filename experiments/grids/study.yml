@@ -32,11 +32,17 @@ selection:                       # the checkpoint each run keeps: swarm-train's 
   seeds: {first: 2000, count: 10}  # on the selection range; the rule's budget is the reference's on the same seeds
 
 choice:                          # decided on the selection seeds only, before the test set is run
-  # per track. best method: the one whose kept checkpoints (one per training seed; their rows in evaluations.yml,
-  # seeds as in selection) meet the most goals (below) at the IQM over seeds of the ratio to the
-  # reference's mean on the same seeds; ties: the lower IQM deviation ratio
-  # shipped (ideal track): that method's run whose kept checkpoint has the smallest checkpoint_key
+  # per track. best method: among the methods whose kept checkpoints (one per training seed; their rows in
+  # evaluations.yml, seeds as in selection) have an IQM deviation ratio to the reference of at most
+  # eligible_deviation_ratio, the one that meets the most goals (below) at the IQM ratio; ties: the lower
+  # IQM deviation ratio; no method eligible: the lowest IQM deviation ratio
+  # shipped (ideal track): that method's run whose kept checkpoint has the smallest checkpoint key
+  # Amended (the eligibility bound) after the smoke run of the pipeline (70k robot-steps, 2 seeds) and after
+  # the first three runs' selection rows existed, before any test-set episode of a learned policy: the smoke
+  # run showed that a policy that barely moves meets the near-miss, collision and distance goals and would
+  # be "best" under the rule without it. 1.5 is the deviation goal of the earlier shipped models (training.md).
   best_method: most_goals_on_selection
+  eligible_deviation_ratio: 1.5
   shipped: smallest_checkpoint_key
 
 test:                            # run once, after every run is trained and selected

@@ -3,8 +3,10 @@ choice is never used to report the result of that choice.
 
 The ranges are the CLIs' defaults: swarm-train evaluates its checkpoints (and keeps the best) on
 the model-selection range (``eval.seed: 2000`` in ``training/hyperparams/*.yml``); the reporting
-CLIs (``swarm-eval``, ``swarm-eval paper``, ``swarm-eval mechanisms``) start at the reported
-test set (10000) and record the range of their seeds (``seed_range`` in their JSON).
+CLIs (``swarm-eval``, ``swarm-eval paper``, ``swarm-eval mechanisms``, ``swarm-tracking``) start
+at the reported test set (10000), ``swarm-eval frontier`` and ``swarm-eval study`` take their
+seeds from the study file (selection 2000-2009, test 10000-10099), and all record the range of
+their seeds (``seed_range`` in their JSON).
 """
 
 from __future__ import annotations

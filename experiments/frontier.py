@@ -417,10 +417,19 @@ _LABELS = {"distance_m": "team distance travelled (m)", "deviation_m": "final de
            "near_misses": "near-miss events", "collisions": "collisions"}
 
 
-def frontier_figures(report: dict[str, Any], directory: str | Path) -> list[Path]:
-    """One PNG per plane (``PLANE.png``): every setting at its means with its 95 % interval bars
-    on both axes, a marker per controller, a colour per clearance, its index beside it; the
-    frontier as a step line; the default gains ringed.  Written as one set (atomically)."""
+def _error_bars(block: dict[str, Any]) -> list[list[float]]:
+    """``[[below], [above]]`` of a ``{"mean", "ci95"}`` block for matplotlib (no bar for a missing end)."""
+    mean, (low, high) = block["mean"], block["ci95"]
+    return [[mean - (low if low is not None else mean)], [(high if high is not None else mean) - mean]]
+
+
+def frontier_figures(report: dict[str, Any], directory: str | Path,
+                     others: dict[str, dict[str, dict[str, Any]]] | None = None, prefix: str = "") -> list[Path]:
+    """One PNG per plane (``PREFIX + PLANE.png``): every setting at its means with its 95 %
+    interval bars on both axes, a marker per controller, a colour per clearance, its index beside
+    it; the frontier as a step line; the default gains ringed.  ``others`` (label -> metric ->
+    ``{"mean", "ci95"}``, e.g. learned policies' IQM over training seeds) are drawn on top as
+    stars with their bars.  Written as one set (atomically)."""
     from matplotlib.figure import Figure
 
     out_dir = Path(directory)
@@ -438,12 +447,8 @@ def frontier_figures(report: dict[str, Any], directory: str | Path) -> list[Path
                 if mx["mean"] is None or my["mean"] is None:
                     continue
                 colour = f"C{clearances.index(s['clearance_m']) % 10}"
-                xerr = [[mx["mean"] - (mx["ci95"][0] if mx["ci95"][0] is not None else mx["mean"])],
-                        [(mx["ci95"][1] if mx["ci95"][1] is not None else mx["mean"]) - mx["mean"]]]
-                yerr = [[my["mean"] - (my["ci95"][0] if my["ci95"][0] is not None else my["mean"])],
-                        [(my["ci95"][1] if my["ci95"][1] is not None else my["mean"]) - my["mean"]]]
                 marker = _MARKERS[controllers.index(s["controller"]) % len(_MARKERS)]
-                ax.errorbar([mx["mean"]], [my["mean"]], xerr=xerr, yerr=yerr, fmt=marker, color=colour,
+                ax.errorbar([mx["mean"]], [my["mean"]], xerr=_error_bars(mx), yerr=_error_bars(my), fmt=marker, color=colour,
                             ecolor=colour, elinewidth=0.8, capsize=2, markersize=6, alpha=0.9)
                 ax.annotate(str(s["index"]), (mx["mean"], my["mean"]), textcoords="offset points", xytext=(4, 4),
                             fontsize=7)
@@ -460,6 +465,13 @@ def frontier_figures(report: dict[str, Any], directory: str | Path) -> list[Path
             handles.append(ax.plot([], [], "-", color="black", label="frontier (means)")[0])
             handles.append(ax.scatter([], [], s=160, facecolors="none", edgecolors="red", linewidths=1.8,
                                       label="default gains"))
+            for k, (label, metrics) in enumerate((others or {}).items()):
+                if metrics.get(x) is None or metrics.get(y) is None:
+                    continue
+                colour = f"C{(len(clearances) + k) % 10}"
+                handles.append(ax.errorbar([metrics[x]["mean"]], [metrics[y]["mean"]], xerr=_error_bars(metrics[x]),
+                                           yerr=_error_bars(metrics[y]), fmt="*", markersize=14, color=colour,
+                                           ecolor=colour, capsize=3, zorder=6, label=label))
             ax.legend(handles=handles, fontsize=8, loc="best")
             ax.set_xlabel(_LABELS.get(x, x))
             ax.set_ylabel(_LABELS.get(y, y))
@@ -467,7 +479,7 @@ def frontier_figures(report: dict[str, Any], directory: str | Path) -> list[Path
             seeds = report["seeds"]
             ax.set_title(f"{report['scenario']}: {y} vs {x}, seeds {seeds[0]}-{seeds[1]} "
                          f"({report['episodes']} episodes per setting; bars: 95 % CI)", fontsize=9)
-            path = out_dir / f"{name}.png"
+            path = out_dir / f"{prefix}{name}.png"
             fig.savefig(group.stage(path), format="png", dpi=100)
             written.append(path)
     return written

@@ -63,7 +63,7 @@ from swarm_env.files import AtomicGroup
 from training.selection import row_key
 
 from .configs import build_config
-from .frontier import DEFAULT_STUDY, PLANES, FrontierStudy, beyond_frontier, frontier_points
+from .frontier import DEFAULT_STUDY, PLANES, FrontierStudy, beyond_frontier, frontier_figures, frontier_points
 from .frontier import load_study as load_frontier_study
 from .jobs import EPISODE_METRICS, CachedJob, Job, cache_name, cached_numbers, run_jobs
 from .outputs import (
@@ -605,9 +605,11 @@ def format_markdown(rep: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def figures(rep: dict[str, Any], directory: str | Path) -> list[Path]:
+def figures(rep: dict[str, Any], directory: str | Path, frontier: dict[str, Any] | None = None) -> list[Path]:
     """Learning curves per track: one panel per metric, per method the mean and 95 % band across
-    training seeds of the selection-seed evaluations, the reference's mean on the same seeds dashed."""
+    training seeds of the selection-seed evaluations, the reference's mean on the same seeds dashed;
+    with a frontier report, every test scenario placed against it gets the frontier's planes with
+    each method's IQM point (``frontier_TRACK_SCENARIO_PLANE.png``)."""
     from matplotlib.figure import Figure
 
     written = []
@@ -630,6 +632,12 @@ def figures(rep: dict[str, Any], directory: str | Path) -> list[Path]:
             path = Path(directory) / f"learning_curves_{track_name}.png"
             fig.savefig(group.stage(path), format="png", dpi=100)
             written.append(path)
+    for track_name, track in rep["tracks"].items():
+        for scenario, block in track["test"].items():
+            placed = {name: mb["iqm_means"] for name, mb in block["methods"].items() if "beyond_frontier" in mb}
+            if frontier is not None and placed:
+                written += frontier_figures(frontier, directory, {f"{n} (IQM)": m for n, m in placed.items()},
+                                            prefix=f"frontier_{track_name}_{scenario}_")
     return written
 
 
@@ -690,5 +698,5 @@ def main(argv: Sequence[str] | None = None) -> int:
     rep = with_provenance(lambda: report(study, args.runs, args.cache, args.workers, not args.no_progress, frontier))
     rep["command"] = shlex.join(["swarm-eval", "study", *argv])
     publish(format_markdown(rep), rep, args.json, args.markdown,
-            (lambda: figures(rep, args.figures)) if args.figures else None)
+            (lambda: figures(rep, args.figures, frontier)) if args.figures else None)
     return 0

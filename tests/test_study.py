@@ -277,3 +277,18 @@ def test_a_method_is_placed_against_the_frontier_of_its_own_scenario_and_seeds()
     assert not study_mod._frontier_matches(_frontier_report([(1, 1, 1)], complete=False), four, study)
     assert not study_mod._frontier_matches(_frontier_report([(1, 1, 1)], seeds=(10000, 10019)), four, study)
     assert not study_mod._frontier_matches(None, four, study)
+
+
+def test_figures_place_the_methods_on_the_committed_frontier(tmp_path):
+    frontier = json.loads((Path(__file__).parents[1] / "docs/results/frontier.json").read_text())
+    point = {m: {"mean": v, "ci95": [v * 0.9, v * 1.1]} for m, v in
+             {"deviation_m": 0.05, "near_misses": 6.0, "collisions": 3.0, "distance_m": 9.0}.items()}
+    rep = {"study": {"reference": "potential-field"},
+           "tracks": {"ideal": {"curves": {}, "selection": {"reference_means": {m: 1.0 for m in METRICS}},
+                                "test": {"four_nodes_10": {"methods": {"mappo": {"iqm_means": point, "beyond_frontier": {}}}},
+                                         "dense_20": {"methods": {"mappo": {"iqm_means": point}}}}}}}
+    written = study_mod.figures(rep, tmp_path, frontier)
+    names = sorted(p.name for p in written)
+    assert names == ["frontier_ideal_four_nodes_10_deviation_vs_distance.png",
+                     "frontier_ideal_four_nodes_10_near_misses_vs_distance.png", "learning_curves_ideal.png"]
+    assert all((tmp_path / n).stat().st_size > 10_000 for n in names)

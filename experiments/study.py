@@ -1,44 +1,49 @@
 """``swarm-eval study``: learned control against the paper's controller, as a declared study.
 
-    swarm-eval study train  [--study experiments/grids/study.yml] --runs DIR [--only METHOD] [--dry-run]
+    swarm-eval study train  [--study experiments/grids/study.yml] --runs DIR [--only METHOD]
+                            [--track TRACK] [--python PYTHON] [--dry-run]
     swarm-eval study report [--study ...] --runs DIR --cache DIR [--frontier FRONTIER.json] \\
                             --json study.json --markdown study.md --figures DIR [--workers 2]
 
-The study (methods, training seeds, budget, selection and test seeds, test scenarios, goals, how
-the best method is chosen) lives in a YAML file committed before any of its results
+The study (methods, training seeds, budget, tracks, selection and test seeds, test scenarios,
+goals, how the best method is chosen) lives in a YAML file committed before any of its results
 (:data:`DEFAULT_STUDY`).
 
 A study has *tracks*: a training config and the test scenarios its models play (the ideal
 channel, with zero-shot scenarios; a radio-constrained channel, whose observation adds packet
 ages, so its models are trained on it).  ``train`` runs ``swarm-train`` once per track, method
 and training seed (track by track, seed by seed, every method at each), into
-``RUNS/TRACK/METHOD/seed_S``, each in a process of its own (``--python`` picks the interpreter; the BenchMARL methods need the
-``benchmarl`` extra).  Every run has the same budget of robot-steps and keeps the checkpoint that
-``swarm-train``'s rule picks on the selection seeds (``eval.*`` hyperparameters set from the
-study).  A run whose ``status.yml`` says ``complete`` is skipped, so ``train`` resumes a study
-after an interruption; a run in any other state is started again (``--overwrite``).
+``RUNS/TRACK/METHOD/seed_S``, each in a process of its own (``--python`` picks the interpreter;
+the BenchMARL methods need the ``benchmarl`` extra).  Every run has the same budget of
+robot-steps and keeps the checkpoint that ``swarm-train``'s rule picks on the selection seeds
+(``eval.*`` hyperparameters set from the study).  A run whose ``status.yml`` says ``complete``
+is skipped, so ``train`` resumes a study after an interruption; a run in any other state is
+started again (``--overwrite``).
 
-``report`` works in two steps, per track:
+``report`` refuses to run before every declared run is complete, then works in two steps, per
+track:
 
 1. **Choice, on the selection seeds only.** Each run's kept checkpoint has its evaluation row in
    ``evaluations.yml`` (the selection seeds).  The reference runs on the same seeds; per run and
    metric the ratio (run mean / reference mean) is taken; per method the interquartile mean of
    the ratios over training seeds (:func:`experiments.stats.iqm_ci95`).  Among the methods whose
    deviation ratio is at most ``choice.eligible_deviation_ratio``, the best meets the most goals
-   there (ties: the lower deviation ratio); the shipped run is the first track's
-   best method's run with the smallest checkpoint key (:func:`training.selection.row_key` of
-   its kept row).
+   there (ties: the lower deviation ratio); the shipped run is the first track's best method's
+   run with the smallest checkpoint key (:func:`training.selection.row_key` of its kept row).
 2. **Test, once.** Every run's kept model and the reference play the test seeds of every test
    scenario (paired: the same seeds).  Per run: the means, the ratio of means and the paired
-   difference (run - reference) with its 95 % interval.  Per method: the IQM over training seeds
-   of the ratio, with a 95 % bootstrap interval over runs (rliable's method), against the goals; and, with
-   ``--frontier`` (the JSON of ``swarm-eval frontier``), whether the method's IQM point lies
-   beyond the controller's frontier in the deviation-distance and near-miss-distance planes.
+   difference (run - reference) with its 95 % interval.  Per method: the IQM over training
+   seeds of the ratio, with a 95 % bootstrap interval over runs (rliable's method), against the
+   goals; and, with ``--frontier`` (the JSON of ``swarm-eval frontier``) on the frontier's own
+   scenario and seeds, whether the method's IQM point lies beyond the controller's frontier in
+   the deviation-distance and near-miss-distance planes.
 
 Episodes are cached under ``--cache`` (keyed by config, policy, the model's hashes from
-``status.yml`` and seeds), so a report resumes and a retrained run never reads a stale cell.
-Output: JSON, markdown (tables per scenario, the seed range named) and figures (learning curves
-from ``evaluations.yml`` with a band across training seeds; the test ratios per method).
+``status.yml`` and seeds), so a report resumes and a retrained run never reads a stale file.
+Output: JSON, markdown (per track: the choice, the test tables per scenario with the seed
+ranges named, the training cost) and figures (per track the learning curves from
+``evaluations.yml`` with a band across training seeds; with ``--frontier``, the methods' IQM
+points on the controller's frontier).
 """
 
 from __future__ import annotations
@@ -82,6 +87,7 @@ __all__ = [
     "METRICS",
     "Method",
     "Study",
+    "NamedConfig",
     "Track",
     "choose",
     "kept_row",
@@ -116,8 +122,8 @@ class Method:
 
 
 @dataclass(frozen=True)
-class TestScenario:
-    """A scenario of the test set: a named scenario with config overrides."""
+class NamedConfig:
+    """A named env config: a scenario with config overrides (a test scenario, a track's training config)."""
 
     name: str
     scenario: str
@@ -129,15 +135,11 @@ class TestScenario:
 
 @dataclass(frozen=True)
 class Track:
-    """A training config (scenario and overrides) and the names of the test scenarios its models play."""
+    """A training config and the names of the test scenarios its models play."""
 
     name: str
-    scenario: str
-    overrides: tuple[tuple[str, Any], ...]
+    train: NamedConfig
     test: tuple[str, ...]
-
-    def config(self) -> SwarmConfig:
-        return build_config(self.scenario, self.overrides)
 
 
 @dataclass(frozen=True)
@@ -152,7 +154,7 @@ class Study:
     methods: tuple[Method, ...]
     selection_seeds: range
     test_seeds: range
-    test_scenarios: dict[str, TestScenario]
+    test_scenarios: dict[str, NamedConfig]
     goal: dict[str, float]
     eligible_deviation_ratio: float
     bootstrap_reps: int
@@ -183,15 +185,12 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
             Method(name, str(m["backend"]), str(m["algo"]), bool(m.get("residual", False)))
             for name, m in data["methods"].items()
         )
-        scenarios = {
-            name: TestScenario(name, str(s["scenario"]), tuple((s.get("set") or {}).items()))
-            for name, s in test["scenarios"].items()
-        }
-        tracks = tuple(
-            Track(name, str(t["train"]["scenario"]), tuple((t["train"].get("set") or {}).items()),
-                  tuple(str(x) for x in t["test"]))
-            for name, t in data["tracks"].items()
-        )
+        def named(name: str, block: dict[str, Any]) -> NamedConfig:  # {scenario: NAME, set: {FIELD: VALUE}}
+            return NamedConfig(name, str(block["scenario"]), tuple((block.get("set") or {}).items()))
+
+        scenarios = {name: named(name, block) for name, block in test["scenarios"].items()}
+        tracks = tuple(Track(name, named(name, t["train"]), tuple(str(x) for x in t["test"]))
+                       for name, t in data["tracks"].items())
         study = Study(
             reference=str(data["reference"]),
             tracks=tracks,
@@ -226,7 +225,7 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
         if unknown or not track.test:
             raise ValueError(f"{path}: tracks.{track.name}.test names {unknown or 'nothing'}; test.scenarios has "
                              f"{', '.join(study.test_scenarios)}")
-        track.config()  # raises ValueError naming a bad override
+        track.train.config()  # raises ValueError naming a bad override
     for scenario in study.test_scenarios.values():
         scenario.config()
     return study
@@ -244,8 +243,8 @@ def train_command(study: Study, track: Track, method: Method, seed: int, runs: s
     """The ``swarm-train`` arguments of one run (without the program): the study's budget, the
     track's config and the seed, and the selection seeds as the evaluation hyperparameters."""
     args = [
-        "--backend", method.backend, "--algo", method.algo, "--scenario", track.scenario,
-        *[part for field, value in track.overrides for part in ("--set", f"{field}={value}")],
+        "--backend", method.backend, "--algo", method.algo, "--scenario", track.train.scenario,
+        *[part for field, value in track.train.overrides for part in ("--set", f"{field}={value}")],
         "--timesteps", str(study.robot_steps), "--seed", str(seed),
         "--out", str(run_folder(runs, track, method, seed)),
         "--hp", f"eval.freq_timesteps={study.eval_every_robot_steps}",
@@ -444,7 +443,7 @@ def _beyond(frontier: dict[str, Any], iqm_means: dict[str, Any]) -> dict[str, bo
     return out
 
 
-def _frontier_matches(frontier: dict[str, Any] | None, scenario: TestScenario, study: Study) -> bool:
+def _frontier_matches(frontier: dict[str, Any] | None, scenario: NamedConfig, study: Study) -> bool:
     """Whether a frontier report was run on this test scenario (same scenario, no overrides) and on
     all of the study's test seeds, so its points are comparable with the runs' means."""
     if frontier is None:
@@ -460,7 +459,7 @@ def report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progr
     folders = complete_runs(study, runs)
     jobs, keys = [], []
     for track in study.tracks:
-        jobs.append(episodes_job(track.config(), study.reference, study.selection_seeds, cache_dir))
+        jobs.append(episodes_job(track.train.config(), study.reference, study.selection_seeds, cache_dir))
         keys.append((track.name, "selection", "reference", None))
         for name in track.test:
             config = study.test_scenarios[name].config()
@@ -485,7 +484,7 @@ def report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progr
                                          frontier if matches else None)
         best = selection["best_method"]
         tracks[track.name] = {
-            "train": {"scenario": track.scenario, "set": dict(track.overrides)},
+            "train": {"scenario": track.train.scenario, "set": dict(track.train.overrides)},
             "selection": selection,
             "test": test,
             "best_method": best,

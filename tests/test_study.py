@@ -36,7 +36,7 @@ def test_declared_study_ranges_and_equal_budgets():
     assert len(study.test_seeds) >= 100
     ideal, radio = study.track("ideal"), study.track("radio")
     assert ideal.test == ("four_nodes_10", "square_10", "dense_20")
-    for config in (radio.config(), study.test_scenarios[radio.test[0]].config()):
+    for config in (radio.train.config(), study.test_scenarios[radio.test[0]].config()):
         channel = config.radio  # the radio track trains and is tested on the same constrained channel
         assert (channel.radio_mac.value, channel.radio_slots_per_step, channel.radio_inactive_tx_hz) == ("aloha", 5, 2.5)
     for track in study.tracks:

@@ -324,6 +324,12 @@ def goals_met(iqm: dict[str, dict[str, Any] | None], goal: dict[str, float]) -> 
     return [m for m, limit in goal.items() if iqm.get(m) is not None and iqm[m]["mean"] <= limit]
 
 
+def worse(iqm: dict[str, dict[str, Any] | None]) -> list[str]:
+    """The metrics on which a method is worse than the reference beyond doubt: the 95 % interval
+    of its IQM ratio lies above 1 ("no worse on dense_20" means this list is empty)."""
+    return [m for m, block in iqm.items() if block is not None and block["ci95"][0] > 1]
+
+
 def choose(per_method: dict[str, dict[str, Any]], goal: dict[str, float], eligible_deviation_ratio: float) -> str:
     """The best method: among those whose IQM deviation ratio is at most
     ``eligible_deviation_ratio`` (a policy that barely moves meets the safety and distance goals
@@ -424,7 +430,8 @@ def _scenario_block(study: Study, numbers: dict[str, dict[int, dict[str, list[fl
         }
         iqm = {m: _iqm_block([r["ratio"][m] for r in runs.values()], study.bootstrap_reps) for m in METRICS}
         iqm_means = {m: _iqm_block([r["means"][m]["mean"] for r in runs.values()], study.bootstrap_reps) for m in METRICS}
-        method_block = {"runs": runs, "iqm_ratio": iqm, "iqm_means": iqm_means, "goals_met": goals_met(iqm, study.goal)}
+        method_block = {"runs": runs, "iqm_ratio": iqm, "iqm_means": iqm_means, "goals_met": goals_met(iqm, study.goal),
+                        "worse": worse(iqm)}
         if frontier is not None:
             method_block["beyond_frontier"] = _beyond(frontier, iqm_means)
         block["methods"][name] = method_block
@@ -577,12 +584,13 @@ def format_markdown(rep: dict[str, Any]) -> str:
                          + f" | {len(block['goals_met'])} of {len(goal)} |")
         lines += ["", f"Best method: **{track['best_method']}**; its best run: `{track['best_run']}`.", ""]
         for scenario, block in track["test"].items():
-            lines += [f"### Test: {scenario}", "", "| method | " + " | ".join(METRICS) + " | goals met | beyond frontier |",
-                      "|---|" + "---|" * (len(METRICS) + 2)]
+            lines += [f"### Test: {scenario}", "",
+                      "| method | " + " | ".join(METRICS) + " | goals met | worse than the reference | beyond frontier |",
+                      "|---|" + "---|" * (len(METRICS) + 3)]
             for name, mb in block["methods"].items():
                 beyond = ", ".join(f"{k}: {'yes' if v else 'no'}" for k, v in mb.get("beyond_frontier", {}).items()) or "n/a"
                 lines.append(f"| {name} | " + " | ".join(_ratio_text(mb["iqm_ratio"][m]) for m in METRICS)
-                             + f" | {len(mb['goals_met'])} of {len(goal)} | {beyond} |")
+                             + f" | {len(mb['goals_met'])} of {len(goal)} | {', '.join(mb['worse']) or 'none'} | {beyond} |")
             lines += ["", "Per run, paired difference (run - reference) with its 95 % interval (* excludes 0):", "",
                       "| method | seed | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
             for name, mb in block["methods"].items():

@@ -97,6 +97,11 @@ def test_kept_row_is_the_last_row_marked_best():
         kept_row({"evaluations": [{"timesteps": 1, "best": False}]})
 
 
+def test_worse_means_the_whole_interval_above_one():
+    assert study_mod.worse({"deviation_m": {"mean": 1.3, "ci95": [1.01, 1.6]}, "collisions": {"mean": 1.3, "ci95": [0.9, 1.6]},
+                            "near_misses": None}) == ["deviation_m"]
+
+
 def test_ratio_of_zero_reference_is_undefined():
     assert ratio(2.0, 4.0) == 0.5
     assert ratio(1.0, 0.0) is None
@@ -191,6 +196,7 @@ def test_report_on_fake_runs(tmp_path, monkeypatch):
         assert all(run["ratio"][m] == pytest.approx(1.0) for m in METRICS if run["ratio"][m] is not None)
         assert all(run["difference"][m]["mean"] == 0.0 for m in METRICS)
     assert all(run["ratio"]["distance_m"] == 0.0 for run in test["still"]["runs"].values())
+    assert test["same"]["worse"] == [] and "deviation_m" in test["still"]["worse"]  # the zero controller never arrives
     assert test["still"]["iqm_ratio"]["distance_m"]["mean"] == 0.0
     # the choice reads only evaluations.yml and the reference on the selection seeds
     selection = track["selection"]

@@ -137,8 +137,9 @@ def transmit(
     # TDMA: per copy, the active transmitters (beacons first, then robots) in frame order.
     n_beacons = beacon_tx.size // n_copies
     shares = cfg.radio_beacons_share_channel
-    beacon_owned = (beacon_tx & beacon_active).reshape(n_copies, n_beacons) if shares else np.zeros((n_copies, n_beacons), bool)
     robot_owned = (robot_tx & robot_active).reshape(n_copies, -1)
+    no_beacons, on_channel = _tdma_tables(n_copies, n_beacons, robot_owned.shape[1], shares)
+    beacon_owned = (beacon_tx & beacon_active).reshape(n_copies, n_beacons) if shares else no_beacons
     owned = np.concatenate([beacon_owned, robot_owned], axis=1)
     rank = np.cumsum(owned, axis=1) - 1  # order of each owned packet
     n_owned = rank[:, -1:] + 1
@@ -150,7 +151,6 @@ def transmit(
     shared = (in_frame + uniform * free).astype(np.intp)  # the inactive packets' slots: in_frame .. S - 1
     slot = np.where(owned, rank, shared) % slots  # (the slot of a packet that waits is never used)
     # waiting: owned packets past the frame's end, and inactive ones when no slot is left
-    on_channel = np.concatenate([np.full((n_copies, n_beacons), shares), np.ones(robot_owned.shape, bool)], axis=1)
     waits = np.where(owned, rank >= slots, on_channel & (free == 0))
     sends = ~waits[:, n_beacons:].reshape(-1)
     return Transmissions(robot_tx & sends, slot[:, n_beacons:].reshape(-1), beacon_tx & ~waits[:, :n_beacons].reshape(-1),
@@ -199,7 +199,7 @@ def deliver(
     sender_slot = np.concatenate([tx.robot_slot[neighbour_idx], tx.beacon_slot[own_beacon][:, None]], axis=1)
     offered = link_valid & sender_tx
     # The sender itself is among the counted transmitters when it is within the interference range.
-    heard_in_slot = np.take_along_axis(counts, sender_slot, axis=1) - (link_dist_m <= reach)
+    heard_in_slot = counts[np.arange(rows)[:, None], sender_slot] - (link_dist_m <= reach)
     if not cfg.radio_beacons_share_channel:  # the beacon's channel is its own: no collision
         heard_in_slot[:, k] = 0.0
     half_duplex = tx.robot_tx[:, None] & (tx.robot_slot[:, None] == sender_slot)
@@ -213,6 +213,17 @@ def deliver(
         packets_received=heard.sum(axis=1),
         packets_offered=offered.sum(axis=1),
     )
+
+
+@functools.lru_cache(maxsize=32)
+def _tdma_tables(n_copies: int, n_beacons: int, n_robots: int, shares: bool) -> tuple[np.ndarray, np.ndarray]:
+    """(M, B) no beacon owning a slot (beacons off the channel), and (M, B + N) which packets use
+    the shared channel at all (read-only, cached per shape)."""
+    no_beacons = np.zeros((n_copies, n_beacons), bool)
+    on_channel = np.concatenate([np.full((n_copies, n_beacons), shares), np.ones((n_copies, n_robots), bool)], axis=1)
+    no_beacons.flags.writeable = False
+    on_channel.flags.writeable = False
+    return no_beacons, on_channel
 
 
 @functools.lru_cache(maxsize=32)

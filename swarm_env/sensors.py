@@ -1097,9 +1097,10 @@ def sensed_order(readings: Readings, candidate_idx: np.ndarray, n_neighbours: in
     """
     key = np.where(readings.nbr_valid, readings.nbr_range_m, np.inf)
     order = np.argsort(key, axis=1, kind="stable")[:, :n_neighbours]
+    rows = np.arange(order.shape[0])[:, None]
 
-    def take(values: np.ndarray) -> np.ndarray:
-        return np.take_along_axis(values, order, axis=1)
+    def take(values: np.ndarray) -> np.ndarray:  # take_along_axis(values, order, axis=1), without its per-call setup
+        return values[rows, order]
 
     per_link = {
         name: take(getattr(readings, name))

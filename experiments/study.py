@@ -4,6 +4,7 @@
                             [--track TRACK] [--python PYTHON] [--dry-run]
     swarm-eval study report [--study ...] --runs DIR --cache DIR [--frontier FRONTIER.json] \\
                             --json study.json --markdown study.md --figures DIR [--workers 2]
+    swarm-eval study ship   --report study.json --to runs/shipped [--overwrite]
 
 The study (methods, training seeds, budget, tracks, selection and test seeds, test scenarios,
 goals, how the best method is chosen) lives in a YAML file committed before any of its results
@@ -37,6 +38,10 @@ track:
    goals; and, with ``--frontier`` (the JSON of ``swarm-eval frontier``) on the frontier's own
    scenario and seeds, whether the method's IQM point lies beyond the controller's frontier in
    the deviation-distance and near-miss-distance planes.
+
+``ship`` copies the report's shipped run folder (``shipped_run``) to ``--to``, atomically,
+without BenchMARL's own experiment folder (``benchmarl/``: its checkpoint, not needed to load the
+policy) and only if the run's model files still have the hashes the report was made with.
 
 Episodes are cached under ``--cache`` (keyed by config, policy, the model's hashes from
 ``status.yml`` and seeds), so a report resumes and a retrained run never reads a stale file.
@@ -96,6 +101,7 @@ __all__ = [
     "policy_spec",
     "ratio",
     "run_folder",
+    "ship",
     "train_command",
 ]
 
@@ -356,14 +362,18 @@ def policy_spec(method: Method, folder: Path) -> str:
     return f"{method.backend}:{folder}"
 
 
+def run_hashes(folder: Path) -> Any:
+    """The ``files`` hashes of a run folder's ``status.yml`` (None without one): what identifies its models."""
+    status = folder / "status.yml"
+    return (yaml.safe_load(status.read_text()) or {}).get("files") if status.is_file() else None
+
+
 def _model_hashes(spec: str) -> Any:
-    """What identifies the model behind a spec: the ``files`` hashes of its run's status.yml."""
+    """What identifies the model behind a ``PREFIX:PATH`` spec (None for a scripted controller)."""
     if ":" not in spec:
         return None
     path = Path(spec.partition(":")[2])
-    folder = path if path.is_dir() else path.parent
-    status = folder / "status.yml"
-    return (yaml.safe_load(status.read_text()) or {}).get("files") if status.is_file() else None
+    return run_hashes(path if path.is_dir() else path.parent)
 
 
 def episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None) -> CachedJob:
@@ -517,6 +527,7 @@ def report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progr
         },
         "tracks": tracks,
         "shipped_run": tracks[study.tracks[0].name]["best_run"],
+        "shipped_model_files": run_hashes(Path(tracks[study.tracks[0].name]["best_run"])),
     }
 
 
@@ -547,6 +558,32 @@ def timing(folders: dict[str, dict[int, Path]]) -> dict[str, Any]:
             values = [float(r[key]) for r in records if r.get(key) is not None]
             out[name][label] = float(np.mean(values)) if values else None
     return out
+
+
+# -- shipping ------------------------------------------------------------------------------------
+
+SHIP_LEFT_OUT = ("benchmarl",)
+"""What ``ship`` leaves out of a run folder: BenchMARL's experiment folder (its own checkpoint;
+the policy loads from ``best_policy.pt``/``policy.pt``)."""
+
+
+def ship(rep: dict[str, Any], to: Path, overwrite: bool) -> Path:
+    """Copy the report's shipped run to ``to`` (see the module docstring); a ValueError says why not."""
+    import shutil
+
+    from swarm_env.files import atomic_directory
+
+    source = Path(rep["shipped_run"])
+    hashes = rep.get("shipped_model_files")
+    if run_state(source) != "complete":
+        raise ValueError(f"{source}: not a complete run folder")
+    if hashes is not None and run_hashes(source) != hashes:
+        raise ValueError(f"{source}: its model files changed since the report (status.yml hashes differ)")
+    if to.exists() and any(to.iterdir()) and not overwrite:
+        raise ValueError(f"{to} is not empty; give --overwrite to replace it")
+    with atomic_directory(to) as temporary:
+        shutil.copytree(source, temporary, ignore=shutil.ignore_patterns(*SHIP_LEFT_OUT), dirs_exist_ok=True)
+    return to
 
 
 # -- text and figures ----------------------------------------------------------------------------
@@ -671,6 +708,10 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--figures", type=Path)
     rp.add_argument("--workers", type=int, default=1)
     rp.add_argument("--no-progress", action="store_true")
+    sh = sub.add_parser("ship", help="copy the report's shipped run folder (without BenchMARL's checkpoint folder)")
+    sh.add_argument("--report", type=Path, required=True, help="the JSON of swarm-eval study report")
+    sh.add_argument("--to", type=Path, required=True, help="where the run folder goes (e.g. runs/shipped)")
+    sh.add_argument("--overwrite", action="store_true", help="replace a non-empty --to")
     return parser
 
 
@@ -681,6 +722,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     try:
+        if args.command == "ship":
+            rep = json.loads(args.report.read_text())
+            print(f"{PROG}: shipped {rep['shipped_run']} to {ship(rep, args.to, args.overwrite)}")
+            return 0
         study = load_study(args.study)
         if args.command == "train":
             for name in args.only:

@@ -298,3 +298,25 @@ def test_figures_place_the_methods_on_the_committed_frontier(tmp_path):
     assert names == ["frontier_ideal_four_nodes_10_deviation_vs_distance.png",
                      "frontier_ideal_four_nodes_10_near_misses_vs_distance.png", "learning_curves_ideal.png"]
     assert all((tmp_path / n).stat().st_size > 10_000 for n in names)
+
+
+def test_ship_copies_the_chosen_run_without_benchmarls_checkpoint(tmp_path, capsys):
+    run = tmp_path / "runs" / "ideal" / "mappo" / "seed_3"
+    _fake_run(run, 0.02, 1.0)
+    (run / "best_policy.pt").write_bytes(b"weights")
+    (run / "benchmarl").mkdir()
+    (run / "benchmarl" / "checkpoint.pt").write_bytes(b"x" * 1000)
+    report = tmp_path / "study.json"
+    report.write_text(json.dumps({"shipped_run": str(run), "shipped_model_files": study_mod.run_hashes(run)}))
+    to = tmp_path / "shipped"
+    assert study_mod.main(["ship", "--report", str(report), "--to", str(to)]) == 0
+    assert sorted(p.name for p in to.iterdir()) == sorted(p.name for p in run.iterdir() if p.name != "benchmarl")
+    assert (to / "best_policy.pt").read_bytes() == b"weights"
+    with pytest.raises(SystemExit):  # not empty: refused without --overwrite, and left as it was
+        study_mod.main(["ship", "--report", str(report), "--to", str(to)])
+    assert "not empty; give --overwrite" in capsys.readouterr().err
+    assert study_mod.main(["ship", "--report", str(report), "--to", str(to), "--overwrite"]) == 0
+    (run / "status.yml").write_text(yaml.safe_dump({"state": "complete", "files": {"best_policy.pt": "other"}}))
+    with pytest.raises(SystemExit):  # retrained since the report: refused
+        study_mod.main(["ship", "--report", str(report), "--to", str(tmp_path / "elsewhere")])
+    assert "changed since the report" in capsys.readouterr().err

@@ -396,7 +396,8 @@ def _parser() -> argparse.ArgumentParser:
         prog=PROG,
         description="Evaluate swarm controllers over paired seeds (mean and 95 % CI per policy). "
         "Run 'swarm-eval paper -h' for the paper's experiments, 'swarm-eval mechanisms -h' for when taking turns pays, "
-        "'swarm-eval frontier -h' for the potential-field controller's trade-off frontier.",
+        "'swarm-eval frontier -h' for the potential-field controller's trade-off frontier, "
+        "'swarm-eval study -h' for the declared study of learned policies against it.",
         epilog="Policy specs: NAME, NAME[GAIN=VALUE,...] (a scripted controller with gains changed, e.g. "
         "potential-field[cruise_speed_mps=0.08,clearance_m=0.15]; fields of its gains dataclass), PREFIX:PATH, "
         "or any of them followed by @FIELD=VALUE[,FIELD=VALUE...] for per-policy config overrides, "

@@ -689,8 +689,9 @@ def figures(rep: dict[str, Any], directory: str | Path, frontier: dict[str, Any]
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(prog=PROG, description="Learned control against the paper's controller, as a "
+                                     "declared study (experiments/grids/study.yml): train its runs, report once on the "
+                                     "test seeds, ship the chosen run.")
     parser.add_argument("--study", type=Path, default=DEFAULT_STUDY, help="the study YAML (default: the declared one)")
     sub = parser.add_subparsers(dest="command", required=True)
     tr = sub.add_parser("train", help="train every missing run of the study")

@@ -61,8 +61,8 @@ from swarm_env.files import AtomicGroup
 from .configs import build_config
 from .jobs import EPISODE_METRICS, CachedJob, Job, cache_name, cached_numbers, run_jobs
 from .outputs import (
-    check_writable_dir,
-    check_writable_file,
+    add_report_arguments,
+    check_report_arguments,
     clear_outputs,
     interruptible,
     publish,
@@ -496,14 +496,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--episodes", type=int, default=None, metavar="K",
                         help="run only the first K of the study's test seeds per setting (smoke runs; default: all of "
                         "them, 100 in the declared study; the JSON's episodes and complete say how many ran)")
-    parser.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
-    parser.add_argument("--cache", type=Path, metavar="DIR",
-                        help="keep each chunk's numbers here as it finishes; a rerun resumes from them (keyed by config, "
-                        "policy and seeds, not by the code: clear it after changing the engine or the controller)")
-    parser.add_argument("--json", type=Path, help="write the report as JSON")
-    parser.add_argument("--markdown", type=Path, help="write the table as markdown")
-    parser.add_argument("--figures", type=Path, metavar="DIR", help="write the two figures into this directory")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_report_arguments(parser, figures="the two figures", cache="each chunk's numbers")
     return parser
 
 
@@ -513,20 +506,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = _parser()
     args = parser.parse_args(argv)
-    if args.workers < 1:
-        parser.error(f"--workers {args.workers}: must be >= 1")
     try:
+        check_report_arguments(args)
         study = load_study(args.study)
         if args.episodes is not None and not 1 <= args.episodes <= len(study.seeds):
             raise ValueError(f"--episodes {args.episodes}: must be in 1..{len(study.seeds)} (the study's test seeds)")
-        if args.json:
-            check_writable_file(args.json, (".json",))
-        if args.markdown:
-            check_writable_file(args.markdown, (".md",))
-        if args.figures:
-            check_writable_dir(args.figures)
-        if args.cache:
-            check_writable_dir(args.cache)
     except ValueError as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.markdown)

@@ -58,8 +58,8 @@ from swarm_env.files import AtomicGroup, atomic_write_text
 from .configs import build_config
 from .jobs import Job, cache_name, run_jobs
 from .outputs import (
-    check_writable_dir,
-    check_writable_file,
+    add_report_arguments,
+    check_report_arguments,
     clear_outputs,
     interruptible,
     publish,
@@ -472,20 +472,14 @@ def heat_maps(report: dict[str, Any], directory: str | Path) -> list[Path]:
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     parser.add_argument("--grid", type=Path, default=DEFAULT_GRID, help="the grid YAML (default: the declared one)")
-    parser.add_argument("--json", type=Path, help="write the report as JSON")
-    parser.add_argument("--markdown", type=Path, help="write the tables as markdown")
-    parser.add_argument("--figures", type=Path, help="write the heat maps into this directory")
     parser.add_argument(
         "--seed", type=int, default=None, metavar="FIRST",
         help="first seed, instead of the grid file's seeds.first (default: the grid's; the declared grid starts at "
         f"10000, the reported test set; reserved ranges: {seed_ranges_help()}; experiments/seeds.py)",
     )
-    parser.add_argument("--workers", type=int, default=1, help="worker processes")
     parser.add_argument("--only", action="append", default=[], metavar="SCENARIO:HORIZON_S",
                         help="run only these scenarios of the grid (repeatable; e.g. four_nodes_10:60)")
-    parser.add_argument("--cache", type=Path, help="keep each cell's numbers here as it finishes; a rerun resumes from them (keyed by config, policy "
-                             "and seeds, not by the code: clear it after changing the engine)")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_report_arguments(parser, figures="the heat maps", cache="each cell's numbers")
     return parser
 
 
@@ -494,22 +488,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``swarm-eval mechanisms``; returns the exit status."""
     parser = _parser()
     args = parser.parse_args(argv)
-    if args.workers < 1:
-        parser.error(f"--workers {args.workers}: must be >= 1")
     try:
+        check_report_arguments(args)
         grid = restricted(load_grid(args.grid), args.only)
         if args.seed is not None:
             if args.seed < 0:
                 raise ValueError(f"--seed {args.seed}: must be >= 0")
             grid = dataclasses.replace(grid, seeds=range(args.seed, args.seed + len(grid.seeds)))
-        if args.json:
-            check_writable_file(args.json, (".json",))
-        if args.markdown:
-            check_writable_file(args.markdown, (".md",))
-        if args.figures:
-            check_writable_dir(args.figures)
-        if args.cache:
-            check_writable_dir(args.cache)
     except ValueError as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.markdown)

@@ -35,6 +35,8 @@ import numpy as np
 from swarm_env.files import atomic_write_text
 
 __all__ = [
+    "add_report_arguments",
+    "check_report_arguments",
     "check_run_args",
     "clear_outputs",
     "interruptible",
@@ -119,6 +121,36 @@ def check_run_args(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
         parser.error(f"--workers {args.workers}: must be >= 1")
     if args.seed < 0:
         parser.error(f"--seed {args.seed}: must be >= 0")
+
+
+def add_report_arguments(parser: argparse.ArgumentParser, *, figures: str, cache: str) -> None:
+    """The options of the grid CLIs that write a report (``swarm-eval mechanisms``, ``frontier``,
+    ``study report``): ``--json``, ``--markdown``, ``--figures DIR`` (``figures``: what goes
+    there), ``--workers``, ``--cache DIR`` (``cache``: what one cache file holds) and
+    ``--no-progress``; :func:`check_report_arguments` checks them."""
+    parser.add_argument("--json", type=Path, help="write the report as JSON")
+    parser.add_argument("--markdown", type=Path, help="write the tables as markdown")
+    parser.add_argument("--figures", type=Path, metavar="DIR", help=f"write {figures} into this directory")
+    parser.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
+    parser.add_argument("--cache", type=Path, metavar="DIR",
+                        help=f"keep {cache} here as it finishes; a rerun resumes from them (keyed by config, policy and "
+                        "seeds, not by the code: clear it after changing the engine or the controller)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def check_report_arguments(args: argparse.Namespace) -> None:
+    """``ValueError`` naming the option, before anything runs, for the options of
+    :func:`add_report_arguments`: ``--workers`` below 1, a JSON or markdown file or a figure or
+    cache folder that cannot be written."""
+    if args.workers < 1:
+        raise ValueError(f"--workers {args.workers}: must be >= 1")
+    if args.json:
+        check_writable_file(args.json, (".json",))
+    if args.markdown:
+        check_writable_file(args.markdown, (".md",))
+    for directory in (args.figures, args.cache):
+        if directory:
+            check_writable_dir(directory)
 
 
 def check_writable_file(path: str | Path, suffixes: Sequence[str] = ()) -> Path:

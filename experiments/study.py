@@ -77,8 +77,8 @@ from .frontier import DEFAULT_STUDY, PLANES, FrontierStudy, beyond_frontier, fro
 from .frontier import load_study as load_frontier_study
 from .jobs import EPISODE_METRICS, CachedJob, Job, cache_name, cached_numbers, run_jobs
 from .outputs import (
-    check_writable_dir,
-    check_writable_file,
+    add_report_arguments,
+    check_report_arguments,
     clear_outputs,
     interruptible,
     publish,
@@ -701,14 +701,9 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
     tr.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     rp = sub.add_parser("report", help="choose on the selection seeds, then test every run once")
-    rp.add_argument("--runs", type=Path, required=True)
-    rp.add_argument("--cache", type=Path, help="keep each job's episode numbers here; a rerun resumes from them")
+    rp.add_argument("--runs", type=Path, required=True, help="folder of the run folders (TRACK/METHOD/seed_S)")
     rp.add_argument("--frontier", type=Path, help="the JSON of swarm-eval frontier (places the methods against it)")
-    rp.add_argument("--json", type=Path)
-    rp.add_argument("--markdown", type=Path)
-    rp.add_argument("--figures", type=Path)
-    rp.add_argument("--workers", type=int, default=1)
-    rp.add_argument("--no-progress", action="store_true")
+    add_report_arguments(rp, figures="the learning curves and frontier figures", cache="each job's episode numbers")
     sh = sub.add_parser("ship", help="copy the report's shipped run folder (without BenchMARL's checkpoint folder)")
     sh.add_argument("--report", type=Path, required=True, help="the JSON of swarm-eval study report")
     sh.add_argument("--to", type=Path, required=True, help="where the run folder goes (e.g. runs/shipped)")
@@ -734,15 +729,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             for name in args.track:
                 study.track(name)
             return train(study, args.runs, args.only, args.track, args.python, args.dry_run)
-        if args.workers < 1:
-            raise ValueError(f"--workers {args.workers}: must be >= 1")
-        if args.json:
-            check_writable_file(args.json, (".json",))
-        if args.markdown:
-            check_writable_file(args.markdown, (".md",))
-        for directory in (args.figures, args.cache):
-            if directory:
-                check_writable_dir(directory)
+        check_report_arguments(args)
         frontier = json.loads(args.frontier.read_text()) if args.frontier is not None else None
         complete_runs(study, args.runs)
     except (ValueError, OSError) as exc:

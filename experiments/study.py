@@ -159,13 +159,17 @@ class Study:
     eval_every_robot_steps: int
     methods: tuple[Method, ...]
     selection_seeds: range
-    test_seeds: range
     test_scenarios: dict[str, NamedConfig]
     goal: dict[str, float]
     eligible_deviation_ratio: float
     bootstrap_reps: int
     frontier: FrontierStudy
     """The ``frontier`` section (:func:`experiments.frontier.load_study`: the same file, its checks)."""
+
+    @property
+    def test_seeds(self) -> range:
+        """The test seeds (``test.seeds``, read with the frontier section)."""
+        return self.frontier.seeds
 
     def method(self, name: str) -> Method:
         for method in self.methods:
@@ -205,7 +209,6 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
             eval_every_robot_steps=int(training["eval_every_robot_steps"]),
             methods=methods,
             selection_seeds=seeds_block(selection["seeds"], f"{path}: selection.seeds"),
-            test_seeds=frontier.seeds,
             test_scenarios=scenarios,
             goal={str(k): float(v) for k, v in test["goal"].items()},
             eligible_deviation_ratio=float(data["choice"]["eligible_deviation_ratio"]),
@@ -219,6 +222,15 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
             raise ValueError(f"{path}: methods.{method.name}.backend {method.backend!r}; allowed: sb3, benchmarl, rllib")
         if method.residual and method.backend != "sb3":
             raise ValueError(f"{path}: methods.{method.name}.residual is only supported by the sb3 backend")
+    declared = {  # switches the file states and this module implements: a file may not claim another
+        "test.metrics": (test.get("metrics"), list(METRICS)),
+        "test.aggregate": (test.get("aggregate"), "iqm"),
+        "choice.best_method": (data["choice"].get("best_method"), "most_goals_on_selection"),
+        "choice.shipped": (data["choice"].get("shipped"), "smallest_checkpoint_key"),
+    }
+    for field, (value, implemented) in declared.items():
+        if value != implemented:
+            raise ValueError(f"{path}: {field} = {value!r}; this version implements {implemented!r} only")
     unknown = sorted(set(study.goal) - set(METRICS))
     if unknown:
         raise ValueError(f"{path}: test.goal has unknown metrics {unknown}; allowed: {', '.join(METRICS)}")

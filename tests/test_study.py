@@ -74,6 +74,8 @@ def test_train_command_carries_budget_seed_and_selection_seeds():
         (lambda d: d["test"]["scenarios"]["dense_20"].update(set={"no_such_field": 1}), "no_such_field"),
         (lambda d: d["tracks"]["radio"]["train"].update(set={"radio_mac": "carrier-pigeon"}), "radio_mac"),
         (lambda d: d["tracks"]["ideal"].update(test=["moon"]), "tracks.ideal.test"),
+        (lambda d: d["test"].update(aggregate="mean"), "test.aggregate"),
+        (lambda d: d["choice"].update(shipped="newest"), "choice.shipped"),
     ],
 )
 def test_bad_study_fields_are_named(tmp_path, edit, field):

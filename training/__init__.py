@@ -15,3 +15,7 @@ and ``benchmarl_backend.py`` (BenchMARL's algorithms on the task family of
 ``selection.py`` is the checkpoint selection of both SB3 (``callbacks.py``) and BenchMARL
 (``benchmarl_callbacks.py``): the evaluation row, the reference budget, the rule.
 """
+
+# Ray reads its environment when it is imported, and BenchMARL imports Ray: set it (token
+# authentication off on loopback, no usage stats; the caller's values win) before either can.
+from . import ray_cluster  # noqa: E402, F401

@@ -141,20 +141,22 @@ def transmit(
     no_beacons, on_channel = _tdma_tables(n_copies, n_beacons, robot_owned.shape[1], shares)
     beacon_owned = (beacon_tx & beacon_active).reshape(n_copies, n_beacons) if shares else no_beacons
     owned = np.concatenate([beacon_owned, robot_owned], axis=1)
-    rank = np.cumsum(owned, axis=1) - 1  # order of each owned packet
-    n_owned = rank[:, -1:] + 1
+    count = np.add.accumulate(owned, axis=1, dtype=np.intp)  # 1, 2, ... along each copy's owned packets
+    n_owned = count[:, -1:]
     # rotate the order by one place per step: in an over-full frame each packet gets its turn
-    rank = (rank + np.reshape(step, (-1, 1))) % np.maximum(n_owned, 1)
+    rank = (count + (np.reshape(step, (-1, 1)) - 1)) % np.maximum(n_owned, 1)
     in_frame = np.minimum(n_owned, slots)  # owned packets sent this step
     free = slots - in_frame  # slots left to the inactive nodes, per copy
     uniform = np.concatenate([noise.beacon_slot.reshape(n_copies, -1), noise.robot_slot.reshape(n_copies, -1)], axis=1)
     shared = (in_frame + uniform * free).astype(np.intp)  # the inactive packets' slots: in_frame .. S - 1
     slot = np.where(owned, rank, shared) % slots  # (the slot of a packet that waits is never used)
+    robot_slot, beacon_slot = slot[:, n_beacons:].reshape(-1), slot[:, :n_beacons].reshape(-1)
+    if (n_owned < slots).all():  # the usual frame: nobody waits
+        return Transmissions(robot_tx, robot_slot, beacon_tx, beacon_slot)
     # waiting: owned packets past the frame's end, and inactive ones when no slot is left
     waits = np.where(owned, rank >= slots, on_channel & (free == 0))
-    sends = ~waits[:, n_beacons:].reshape(-1)
-    return Transmissions(robot_tx & sends, slot[:, n_beacons:].reshape(-1), beacon_tx & ~waits[:, :n_beacons].reshape(-1),
-                         slot[:, :n_beacons].reshape(-1))
+    return Transmissions(robot_tx & ~waits[:, n_beacons:].reshape(-1), robot_slot,
+                         beacon_tx & ~waits[:, :n_beacons].reshape(-1), beacon_slot)
 
 
 def deliver(
@@ -186,20 +188,21 @@ def deliver(
     a, b = robot_pairs[:, 0], robot_pairs[:, 1]
     index = [a * slots + tx.robot_slot[b], b * slots + tx.robot_slot[a]]
     weight = [tx.robot_tx[b], tx.robot_tx[a]]
+    beacon_of, receiver_base = _beacon_tables(rows, tx.beacon_tx.size, robot_beacon_dist_m.shape[1], slots)
     if cfg.radio_beacons_share_channel:
-        beacon_of, receiver_base = _beacon_tables(rows, tx.beacon_tx.size, robot_beacon_dist_m.shape[1], slots)
         near = robot_beacon_dist_m <= reach
         index.append((receiver_base + tx.beacon_slot[beacon_of])[near])
         weight.append(tx.beacon_tx[beacon_of][near])
     counts = np.bincount(np.concatenate(index), np.concatenate(weight).astype(np.float64), minlength=rows * slots)
-    counts = counts.reshape(rows, slots)
 
-    # Padding (-1) indexes the last robot: a valid index, and link_valid masks it out.
-    sender_tx = np.concatenate([tx.robot_tx[neighbour_idx], tx.beacon_tx[own_beacon][:, None]], axis=1)
-    sender_slot = np.concatenate([tx.robot_slot[neighbour_idx], tx.beacon_slot[own_beacon][:, None]], axis=1)
+    # Each link's sender among the robots, then the beacons.  Padding (-1) indexes the last
+    # beacon: a valid index, and link_valid masks it out.
+    sender = np.concatenate([neighbour_idx, own_beacon[:, None] + rows], axis=1)
+    sender_tx = np.concatenate([tx.robot_tx, tx.beacon_tx])[sender]
+    sender_slot = np.concatenate([tx.robot_slot, tx.beacon_slot])[sender]
     offered = link_valid & sender_tx
     # The sender itself is among the counted transmitters when it is within the interference range.
-    heard_in_slot = counts[np.arange(rows)[:, None], sender_slot] - (link_dist_m <= reach)
+    heard_in_slot = counts[receiver_base + sender_slot] - (link_dist_m <= reach)
     if not cfg.radio_beacons_share_channel:  # the beacon's channel is its own: no collision
         heard_in_slot[:, k] = 0.0
     half_duplex = tx.robot_tx[:, None] & (tx.robot_slot[:, None] == sender_slot)

@@ -151,6 +151,22 @@ def test_tdma_inactive_packets_wait_when_the_active_ones_fill_the_frame():
     assert tx.robot_tx[active].sum() + tx.beacon_tx.sum() == 4
 
 
+@pytest.mark.parametrize("n_active, inactive_wait", [(3, True), (2, False)])
+def test_a_tdma_frame_exactly_full_leaves_no_slot_to_the_inactive_nodes(n_active, inactive_wait):
+    # 4 slots: three active robots and the beacon fill the frame exactly (nobody active waits,
+    # every inactive packet does); with two active robots one slot is left to the inactive ones
+    cfg = RadioConfig(radio_mac="tdma", radio_slots_per_step=4)
+    active = np.arange(8) < n_active
+    noise = radio.draw_radio_noise([np.random.default_rng(2)], 8, 1, 1)
+    tx = radio.transmit(cfg, noise, dt_s=0.1, robot_active=active, beacon_active=np.ones(1, bool), silent=None,
+                        n_copies=1, step=np.array([3]))
+    assert tx.robot_tx[active].all() and tx.beacon_tx.all()
+    assert sorted(np.concatenate([tx.beacon_slot, tx.robot_slot[active]]).tolist()) == list(range(n_active + 1))
+    assert tx.robot_tx[~active].any() != inactive_wait
+    if not inactive_wait:
+        assert (tx.robot_slot[~active] == 3).all()  # the one slot left
+
+
 def test_weak_links_fail_through_the_soft_threshold():
     cfg = RadioConfig(radio_mac="aloha", radio_slots_per_step=1, radio_beacons_share_channel=False,
                       radio_sensitivity_dbm=-70.0, radio_sensitivity_width_db=2.0)

@@ -843,9 +843,9 @@ class SwarmVectorEnv(VectorEnv):
         """The radio stage's view of copies ``first .. stop - 1`` (indices local to them)."""
         copies, n, n_nodes = stop - first, self.n_robots, self.config.n_nodes
         copy = self._copy_of_row[first * n : stop * n] - first
-        robot_xy = positions.reshape(copies, n, 1, 2)
-        beacon_xy = beacons.reshape(copies, 1, n_nodes, 2)
-        gap = robot_xy - beacon_xy
+        # x and y apart: a broadcast over a trailing axis of 2 costs several times more
+        gap_x = positions[:, 0].reshape(copies, n, 1) - beacons[..., 0].reshape(copies, 1, n_nodes)
+        gap_y = positions[:, 1].reshape(copies, n, 1) - beacons[..., 1].reshape(copies, 1, n_nodes)
         return RadioInputs(
             config=self.config.radio,
             rngs=self._radio_rngs[first:stop],
@@ -856,7 +856,7 @@ class SwarmVectorEnv(VectorEnv):
             silent=silent,
             step=self._step_count[first:stop],
             robot_pairs=prox.radio_pairs,
-            robot_beacon_dist_m=np.sqrt((gap * gap).sum(axis=3)).reshape(copies * n, n_nodes),
+            robot_beacon_dist_m=np.sqrt(gap_x * gap_x + gap_y * gap_y).reshape(copies * n, n_nodes),
         )
 
     def _sensed_node_error(self) -> np.ndarray:

@@ -2,8 +2,13 @@
 
 What a default change costs: each variant (``--variant NAME=FIELD=VALUE[,FIELD=VALUE]``, or the
 defaults as ``default``) steps one env with random actions; the variants take turns, ``--rounds``
-times, and the best CPU time per step of each is reported with its ratio to the first variant
-(alternating in one process cancels most of a shared machine's drift).  ``--envs M`` times the
+times.  Reported per variant: the best CPU time per step, and the median (with the quartiles)
+over the rounds of its ratio to the first variant's turn in the same round (alternating short
+turns in one process cancels most of a shared machine's drift; the median of paired ratios is
+the figure to read).  The variants share the
+reset seed and the sequence of random actions, so where a variant leaves the motion alone (a
+radio channel, say) every env walks the same trajectory and the ratio is the variant's own cost,
+not a difference between swarms that happened to crowd differently.  ``--envs M`` times the
 vector env of M copies instead of the single env (a step is then one step of all M).  Usage::
 
     python tools/step_cost.py --robots 10 --variant default --variant "old=n_sensed_extra=0,fusion_gate=rssi"
@@ -75,16 +80,15 @@ def main(argv: list[str] | None = None) -> int:
     else:
         envs = {name: swarm_env.parallel_env(args.scenario, n_robots=args.robots, **o) for name, o in variants}
         timer = _time_steps
-    for seed, env in enumerate(envs.values()):
-        env.reset(seed=seed)
-    rng = np.random.default_rng(0)
-    best = {name: np.inf for name in envs}
-    for _ in range(args.rounds):
-        for name, env in envs.items():
-            best[name] = min(best[name], timer(env, args.steps, rng))
-    first = next(iter(best.values()))
-    for name, cost in best.items():
-        print(f"{name:>12}: {1e6 * cost:8.1f} us/step  {cost / first:.2f}x")
+    for env in envs.values():
+        env.reset(seed=0)
+    rngs = {name: np.random.default_rng(0) for name in envs}  # the same actions for every variant
+    costs = np.array([[timer(env, args.steps, rngs[name]) for name, env in envs.items()] for _ in range(args.rounds)])
+    ratios = costs / costs[:, :1]
+    for column, name in enumerate(envs):
+        low, median, high = np.percentile(ratios[:, column], [25, 50, 75])
+        print(f"{name:>12}: best {1e6 * costs[:, column].min():8.1f} us/step  "
+              f"ratio median {median:.3f}x [quartiles {low:.3f}, {high:.3f}]")
     return 0
 
 

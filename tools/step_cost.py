@@ -2,14 +2,14 @@
 
 What a default change costs: each variant (``--variant NAME=FIELD=VALUE[,FIELD=VALUE]``, or the
 defaults as ``default``) steps one env with random actions; the variants take turns, ``--rounds``
-times.  Reported per variant: the best CPU time per step, and the median (with the quartiles)
-over the rounds of its ratio to the first variant's turn in the same round (alternating short
-turns in one process cancels most of a shared machine's drift; the median of paired ratios is
-the figure to read).  The variants share the
-reset seed and the sequence of random actions, so where a variant leaves the motion alone (a
-radio channel, say) every env walks the same trajectory and the ratio is the variant's own cost,
-not a difference between swarms that happened to crowd differently.  ``--envs M`` times the
-vector env of M copies instead of the single env (a step is then one step of all M).  Usage::
+times.  The variants share the reset seed and the sequence of random actions, so where a variant
+leaves the motion alone (a radio channel, say) every env walks the same trajectory and the ratio
+is the variant's own cost, not a difference between swarms that happened to crowd differently.
+Reported per variant: the best CPU time per step, and the median (with the quartiles) over the
+rounds of its ratio to the first variant's turn in the same round; short alternating turns in
+one process cancel most of a shared machine's drift, so the median of paired ratios is the
+figure to read.  ``--envs M`` times the vector env of M copies instead of the single env (a step
+is then one step of all M).  Usage::
 
     python tools/step_cost.py --robots 10 --variant default --variant "old=n_sensed_extra=0,fusion_gate=rssi"
     python tools/step_cost.py --robots 100 --envs 16 --variant default --variant "tdma=radio_mac=tdma"

@@ -456,6 +456,8 @@ class SensorConfig:
     """Probability that an IR reading is missing, 1."""
     ir_outlier_prob: float = 0.014
     """Probability that an IR reading is a uniform outlier over the valid band, 1."""
+    ir_crosstalk_per_emitter: float = 0.0
+    """IR cross-talk: dropout and outlier probability added to a reading per other active robot within the receiver's IR range, 1 (0 = none)."""
     ir_foldback: bool = True
     """Model the Sharp sensor's fold-back: a gap below the minimum reads as min^2 / gap."""
     ir_occlusion: bool = True
@@ -517,7 +519,7 @@ class SensorConfig:
             "fusion_history_s",
             "fusion_history_closing_mps",
         )
-        _probability(self, "ir_dropout_prob", "ir_outlier_prob", "fusion_alpha")
+        _probability(self, "ir_dropout_prob", "ir_outlier_prob", "ir_crosstalk_per_emitter", "fusion_alpha")
         _positive_int(self, "n_neighbours")
         _non_negative_int(self, "n_sensed_extra")
         _coerce_enum(self, "fusion", Fusion)

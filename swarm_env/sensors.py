@@ -805,22 +805,29 @@ def ir_ranges(
     occluder_idx: np.ndarray,
     robot_radius_m: float,
     geometry: OcclusionGeometry,
+    ir_emitting: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """IR range (centre to centre), its variance and validity per link.
 
     The Sharp sensor reads the surface gap: fold-back -> noise -> outlier, then the valid band,
     dropout and the line of sight (robots listed in ``occluder_idx``, static circles and
-    segments of ``geometry``).
+    segments of ``geometry``).  With ``ir_crosstalk_per_emitter`` c > 0, ``ir_emitting`` (rows,)
+    marks the robots whose emitters are on (their node is active); see :func:`crosstalk_emitters`.
     """
     rows, k = links.neighbour_idx.shape
     n, n_copies = state.n_robots, state.n_copies
     surface_offset = _surface_offsets_m(k, robot_radius_m)
-    gap = ir_gap_reading_m(links.dist_m - surface_offset, cfg)
+    true_gap = links.dist_m - surface_offset
+    gap = ir_gap_reading_m(true_gap, cfg)
     gap = gap + (cfg.ir_noise_frac * gap) * noise.ir
     band_low, band_high = cfg.ir_min_range_m, cfg.ir_max_range_m
     outlier = band_low + (band_high - band_low) * noise.outlier_value
-    gap = np.where(noise.outlier < cfg.ir_outlier_prob, outlier, gap)
-    ir_ok = (noise.dropout >= cfg.ir_dropout_prob) & (gap >= band_low) & (gap <= band_high)
+    outlier_prob, dropout_prob = cfg.ir_outlier_prob, cfg.ir_dropout_prob
+    if cfg.ir_crosstalk_per_emitter > 0.0 and ir_emitting is not None:
+        added = cfg.ir_crosstalk_per_emitter * crosstalk_emitters(links, true_gap, ir_emitting, band_high)
+        outlier_prob, dropout_prob = np.minimum(outlier_prob + added, 1.0), np.minimum(dropout_prob + added, 1.0)
+    gap = np.where(noise.outlier < outlier_prob, outlier, gap)
+    ir_ok = (noise.dropout >= dropout_prob) & (gap >= band_low) & (gap <= band_high)
     ir_ok &= links.valid
     if cfg.ir_occlusion:
         occluders = np.asarray(occluder_idx, dtype=np.intp).reshape(rows, -1)
@@ -840,6 +847,17 @@ def ir_ranges(
     ir_range = gap + surface_offset
     ir_var = (cfg.ir_noise_frac * gap) ** 2
     return ir_range, ir_var, ir_ok
+
+
+def crosstalk_emitters(links: SightLinks, true_gap_m: np.ndarray, ir_emitting: np.ndarray, ir_max_range_m: float) -> np.ndarray:
+    """(rows, K + 1) the other emitters in view of each reading: the active robots among the
+    receiver's sensed neighbours whose surface is within ``ir_max_range_m`` of it, less the
+    link's own target (a beacon link counts them all).  Robots beyond the sensed list are not
+    counted, and the line of sight is not checked."""
+    k = links.neighbour_idx.shape[1]
+    in_view = links.valid[:, :k] & (true_gap_m[:, :k] <= ir_max_range_m) & ir_emitting[links.neighbour_idx]
+    total = in_view.sum(axis=1, keepdims=True)
+    return total - np.concatenate([in_view, np.zeros((in_view.shape[0], 1), bool)], axis=1)
 
 
 def gate_ir(
@@ -918,6 +936,7 @@ def sense(
     step: int | np.ndarray,
     dt_s: float,
     radio: RadioInputs | None = None,
+    ir_emitting: np.ndarray | None = None,
 ) -> Readings:
     """Sense one step: beacon and neighbour ranges and bearings, and the heading of every robot.
 
@@ -931,6 +950,8 @@ def sense(
     history advance to ``step``, which must not decrease within an episode; ``dt_s`` is the
     duration of one step, s.  ``radio`` runs the shared channel
     (:mod:`swarm_env.radio`); None is the ideal channel (every listed link heard).
+    ``ir_emitting`` (rows,) marks the robots whose IR emitters are on (read only with IR
+    cross-talk, ``ir_crosstalk_per_emitter`` > 0).
 
     The stages: :func:`sight_links` -> the radio (which links are heard, and which are still in
     the table) -> :func:`draw_sensor_noise` -> :func:`filtered_rssi` (RSSI and Kalman) and
@@ -966,7 +987,7 @@ def sense(
         )
     ir_range, ir_var, ir_read = ir_ranges(
         cfg, state, links, noise, positions_m=positions, beacon_m=beacons, occluder_idx=occluder_idx,
-        robot_radius_m=robot_radius_m, geometry=geometry,
+        robot_radius_m=robot_radius_m, geometry=geometry, ir_emitting=ir_emitting,
     )
     ir_ok = gate_ir(cfg, state, links, (ir_range, ir_var, ir_read), (rssi_range, rssi_var), step, dt_s)
     fused, alpha = fuse(cfg, rssi_range, rssi_var, ir_range, ir_var, ir_ok)

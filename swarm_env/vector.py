@@ -783,6 +783,7 @@ class SwarmVectorEnv(VectorEnv):
             step=steps[0] if lockstep else steps,
             dt_s=cfg.physics.dt_s,
             radio=radio,
+            ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
         )
         readings, table = sensed_order(readings, neighbour_idx, cfg.sensors.n_neighbours)
         prox = dataclasses.replace(prox, neighbour_idx=table)

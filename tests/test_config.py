@@ -93,6 +93,7 @@ def test_parse_assignment_rejects_bad_yaml():
         ({"dt_s": -0.1}, "dt_s"),
         ({"ir_dropout_prob": 1.5}, "ir_dropout_prob"),
         ({"ir_outlier_prob": -0.1}, "ir_outlier_prob"),
+        ({"ir_crosstalk_per_emitter": 1.5}, "ir_crosstalk_per_emitter"),
         ({"activation": "sometimes"}, "'alternating'"),
         ({"no_such_field": 1}, "no_such_field"),
         ({"fusion_alpha": 2.0}, "fusion_alpha"),

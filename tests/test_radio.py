@@ -322,3 +322,37 @@ def test_bad_radio_values_name_the_field(field, value, words):
     with pytest.raises(ValueError, match=field) as error:
         swarm_env.make_config("four_nodes_10", **{field: value})
     assert words in str(error.value)
+
+
+def test_ir_crosstalk_hears_the_emitters_of_the_active_nodes(monkeypatch):
+    # the env tells the sensors whose IR emitters are on: the robots of the active node
+    seen = []
+    count = sensors.crosstalk_emitters
+
+    def spy(links, true_gap_m, ir_emitting, ir_max_range_m):
+        seen.append(ir_emitting.copy())
+        return count(links, true_gap_m, ir_emitting, ir_max_range_m)
+
+    monkeypatch.setattr(sensors, "crosstalk_emitters", spy)
+    env = swarm_env.vector_env("four_nodes_10", n_envs=2, ir_crosstalk_per_emitter=0.05)
+    env.reset(seed=10020)
+    turns = set()
+    for _ in range(200):  # 20 s: every node gets its turn
+        env.step(np.zeros((2, env.n_robots, 2), np.float32))
+        active = np.take_along_axis(env.active_nodes, env.node_of_robot, axis=1).reshape(-1)  # after the step
+        np.testing.assert_array_equal(seen[-1], active)
+        turns.add(int(np.flatnonzero(env.active_nodes[0])[0]))
+    assert turns == {0, 1, 2, 3}
+
+
+def test_a_simultaneous_swarm_meets_more_ir_crosstalk():
+    read_fraction = {}
+    for schedule in ("alternating", "simultaneous"):
+        env = swarm_env.vector_env("four_nodes_10", n_envs=2, ir_crosstalk_per_emitter=0.2, activation=schedule)
+        env.reset(seed=10020)
+        fractions = []
+        for _ in range(50):
+            env.step(np.zeros((2, env.n_robots, 2), np.float32))
+            fractions.append(env.readings.nbr_ir_read[env.readings.nbr_valid > 0].mean())
+        read_fraction[schedule] = np.mean(fractions)
+    assert read_fraction["simultaneous"] < read_fraction["alternating"] - 0.1, read_fraction

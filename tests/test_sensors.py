@@ -43,7 +43,7 @@ def nearest(positions: np.ndarray, k: int, comm_range_m: float = 2.0) -> np.ndar
 
 
 def sense_once(cfg, state, rng, positions, *, step=0, headings=None, beacons=None,
-               neighbours=None, occluders=None, geometry=NO_GEOMETRY, k=None):
+               neighbours=None, occluders=None, geometry=NO_GEOMETRY, k=None, ir_emitting=None):
     positions = np.asarray(positions, dtype=float)
     n = len(positions)
     if neighbours is None:
@@ -63,6 +63,7 @@ def sense_once(cfg, state, rng, positions, *, step=0, headings=None, beacons=Non
         geometry=geometry,
         step=step,
         dt_s=0.1,
+        ir_emitting=ir_emitting,
     )
 
 
@@ -300,6 +301,48 @@ def test_ir_dropout_and_outlier_rates_match_their_probabilities(dropout, outlier
     assert abs((1 - valid_rate) - dropout) < 5 * math.sqrt(dropout * (1 - dropout) / n)
     n_valid = valid_rate * n
     assert abs(outlier_rate - outlier) < 5 * math.sqrt(outlier * (1 - outlier) / n_valid)
+
+
+def test_crosstalk_counts_the_other_active_emitters_in_ir_range():
+    # robot 0 senses robots 1, 2, 3 (gaps 0.2, 0.5 and 1.0 m; 3 is beyond the 0.8 m IR range);
+    # 1 and 3 emit: the reading of 1 sees no other emitter in range, that of 2 sees robot 1,
+    # that of 3 sees robot 1, the beacon's sees robot 1
+    positions = np.array([[0.0, 0.0], [0.2 + 2 * RADIUS, 0.0], [0.0, 0.5 + 2 * RADIUS], [-1.0 - 2 * RADIUS, 0.0]])
+    state, _ = fresh(CLEAN_IR, 4)
+    neighbours = np.array([[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]])
+    links = s.sight_links(state, positions, np.tile([0.0, 0.3], (4, 1)), neighbours, CLEAN_IR.comm_range_m)
+    true_gap = links.dist_m - s._surface_offsets_m(3, RADIUS)
+    emitting = np.array([False, True, False, True])
+    counts = s.crosstalk_emitters(links, true_gap, emitting, CLEAN_IR.ir_max_range_m)
+    np.testing.assert_array_equal(counts[0], [0, 1, 1, 1])
+
+
+@pytest.mark.parametrize("every_other", [False, True])
+def test_crosstalk_adds_dropout_and_outliers_per_emitter(every_other):
+    # 3 x 3 robots 0.3 m apart: every robot has the 8 others within IR range (largest gap
+    # 0.85 - 0.11 m); each other emitter adds c to both probabilities of a reading
+    c = 0.04
+    cfg = dataclasses.replace(CLEAN_IR, ir_occlusion=False, n_neighbours=8, n_sensed_extra=0,
+                              ir_crosstalk_per_emitter=c)
+    positions = grid(3, 3, 0.3)
+    emitting = np.arange(9) % 2 == 0 if every_other else np.ones(9, bool)
+    neighbours = nearest(positions, 8)
+    others = emitting[neighbours].sum(axis=1, keepdims=True) - emitting[neighbours]
+    expected = (c * others).mean()  # the mean added probability over the readings
+    state, rng = fresh(cfg, 9, 3)
+    true = np.take_along_axis(np.linalg.norm(positions[:, None] - positions[None], axis=2), neighbours, axis=1)
+    read, wrong = [], []
+    for step in range(400):
+        readings = sense_once(cfg, state, rng, positions, step=step, neighbours=neighbours, ir_emitting=emitting)
+        read.append(readings.nbr_ir_read)
+        wrong.append(readings.nbr_ir_read & ~np.isclose(readings.nbr_ir_range_m, true, rtol=1e-9))
+    read, wrong = np.array(read), np.array(wrong)
+    n = read.size
+    assert abs((1 - read.mean()) - expected) < 5 * math.sqrt(expected * (1 - expected) / n)
+    assert abs(wrong.sum() / read.sum() - expected) < 5 * math.sqrt(expected * (1 - expected) / read.sum())
+    # without emitters (or with c = 0) the clean sensor reads every link
+    quiet = sense_once(cfg, state, rng, positions, step=400, neighbours=neighbours, ir_emitting=np.zeros(9, bool))
+    assert quiet.nbr_ir_read.all()
 
 
 def test_ir_noise_is_proportional_to_the_gap():

@@ -82,8 +82,9 @@ Radio and energy
 ----------------
 ``radio_mac="ideal"`` (default): every listed link is heard every step.  ``"aloha"`` / ``"tdma"``:
 packets collide, weak links fail, and a neighbour unheard for ``radio_expire_s`` leaves the
-table (:mod:`swarm_env.radio`).  Energy per robot and step: locomotion, driving, idle and
-per-packet costs (:mod:`swarm_env.energy`).
+table (:mod:`swarm_env.radio`).  ``ir_crosstalk_per_emitter`` > 0 (default 0): each other active
+robot within IR range adds dropout and outlier probability to a reading.  Energy per robot and
+step: locomotion, driving, idle and per-packet costs (:mod:`swarm_env.energy`).
 
 Starting state
 --------------

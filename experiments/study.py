@@ -19,7 +19,11 @@ the BenchMARL methods need the ``benchmarl`` extra).  Every run has the same bud
 robot-steps and keeps the checkpoint that ``swarm-train``'s rule picks on the selection seeds
 (``eval.*`` hyperparameters set from the study).  A run whose ``status.yml`` says ``complete``
 is skipped, so ``train`` resumes a study after an interruption; a run in any other state is
-started again (``--overwrite``).
+started again (``--overwrite``).  Each run is claimed with an exclusive lock on
+``RUNS/TRACK/METHOD/.seed_S.lock`` (``flock``, released by the operating system when the process
+ends, however it ends), so several ``train`` processes can share a study, on one machine or on
+several with a shared filesystem that supports ``flock``: a run another process holds is
+skipped, not started twice.
 
 ``report`` refuses to run before every declared run is complete, then works in two steps, per
 track:
@@ -54,13 +58,15 @@ points on the controller's frontier).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
+import fcntl
 import json
 import math
 import shlex
 import subprocess
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -283,24 +289,46 @@ def run_state(folder: Path) -> str | None:
     return (yaml.safe_load(status.read_text()) or {}).get("state")
 
 
+@contextlib.contextmanager
+def claimed(folder: Path) -> Iterator[bool]:
+    """Hold the run in ``folder`` for this process while the block runs: yields False (and holds
+    nothing) when another process holds it.  The lock is ``flock`` on a file beside the folder,
+    so it ends with its process and never goes stale."""
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    with open(folder.parent / f".{folder.name}.lock", "a") as lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            yield False
+            return
+        try:
+            yield True
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
 def train(study: Study, runs: Path, only: Sequence[str], tracks: Sequence[str], python: str, dry_run: bool) -> int:
-    """Run every missing or unfinished run of the study, one after the other."""
+    """Run every missing or unfinished run of the study, one after the other, skipping those
+    another ``train`` process holds (:func:`claimed`)."""
     methods = [study.method(name) for name in only] if only else list(study.methods)
     chosen = [study.track(name) for name in tracks] if tracks else list(study.tracks)
     # seed by seed, every method at each: an interrupted study has the methods equally far along
     for track, seed, method in ((t, s, m) for t in chosen for s in study.train_seeds for m in methods):
         folder = run_folder(runs, track, method, seed)
-        if run_state(folder) == "complete":
-            print(f"{folder}: complete, skipped")
-            continue
-        command = [python, "-m", "training.train", *train_command(study, track, method, seed, runs)]
-        if folder.exists() and any(folder.iterdir()):
-            command.append("--overwrite")  # an unfinished run starts again
-        print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
-        if dry_run:
-            continue
-        folder.parent.mkdir(parents=True, exist_ok=True)
-        status = subprocess.call(command)
+        with claimed(folder) if not dry_run else contextlib.nullcontext(True) as mine:
+            if not mine:
+                print(f"{folder}: in progress in another process, skipped", flush=True)
+                continue
+            if run_state(folder) == "complete":  # read under the lock: another process may just have finished it
+                print(f"{folder}: complete, skipped")
+                continue
+            command = [python, "-m", "training.train", *train_command(study, track, method, seed, runs)]
+            if folder.exists() and any(folder.iterdir()):
+                command.append("--overwrite")  # an unfinished run starts again
+            print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
+            if dry_run:
+                continue
+            status = subprocess.call(command)
         if status != 0:
             print(f"{PROG} train: {folder} ended with exit status {status}; stopping", file=sys.stderr)
             return status

@@ -246,6 +246,54 @@ def test_train_dry_run_lists_only_missing_runs(tmp_path, capsys):
     assert "seed_0" in out and "seed_2" in out
 
 
+def _recording_python(tmp_path: Path) -> tuple[Path, Path]:
+    """An 'interpreter' that logs its arguments (the run it was asked for) and exits 0."""
+    log = tmp_path / "ran.txt"
+    script = tmp_path / "fake_python"
+    script.write_text(f'#!/bin/sh\necho "$@" >> {log}\n')
+    script.chmod(0o755)
+    return script, log
+
+
+def test_train_skips_a_run_another_process_holds(tmp_path, capsys):
+    path = _tiny_study(tmp_path)
+    study = load_study(path)
+    runs = tmp_path / "runs"
+    python, log = _recording_python(tmp_path)
+    held = run_folder(runs, study.track("only"), study.method("still"), 1)
+    with study_mod.claimed(held) as mine:  # flock: a second open file conflicts, even in one process
+        assert mine
+        assert study_mod.main(["--study", str(path), "train", "--runs", str(runs), "--only", "still",
+                               "--python", str(python)]) == 0
+    ran = log.read_text().splitlines()
+    assert len(ran) == 2 and all("--seed 1 " not in line for line in ran)
+    assert "only/still/seed_1: in progress in another process, skipped" in capsys.readouterr().out
+    with study_mod.claimed(held) as mine:  # released when the holder's block ended
+        assert mine
+
+
+def test_a_run_lock_ends_with_its_process(tmp_path):
+    import subprocess
+    import sys
+
+    folder = tmp_path / "runs" / "only" / "still" / "seed_0"
+    holder = subprocess.Popen(
+        [sys.executable, "-c", "import sys, time; from experiments import study; from pathlib import Path\n"
+         "with study.claimed(Path(sys.argv[1])) as mine:\n    print(mine, flush=True); time.sleep(60)", str(folder)],
+        stdout=subprocess.PIPE, text=True,
+    )
+    try:
+        assert holder.stdout.readline().strip() == "True"
+        with study_mod.claimed(folder) as mine:
+            assert not mine
+    finally:
+        holder.kill()
+        holder.wait()
+        holder.stdout.close()
+    with study_mod.claimed(folder) as mine:  # killed, not released: the operating system let go
+        assert mine
+
+
 def test_cli_names_a_bad_method(tmp_path, capsys):
     with pytest.raises(SystemExit) as stop:
         study_mod.main(["train", "--runs", str(tmp_path), "--only", "sac", "--dry-run"])

@@ -533,7 +533,7 @@ def test_unknown_budget_controller_fails_before_training(tmp_path, capsys):
     assert not (tmp_path / "run" / "model.zip").exists()
 
 
-@pytest.mark.parametrize("folder", ["shipped", "shipped_base", "shipped_v2"])
+@pytest.mark.parametrize("folder", ["shipped", "shipped_v3", "shipped_base", "shipped_v2"])
 def test_the_committed_models_load_with_their_residual_settings(folder):
     # The run folders in git must keep loading as the code changes (layout, gate, residual).
     path = Path(__file__).resolve().parents[1] / "runs" / folder / "best_model.zip"
@@ -546,7 +546,7 @@ def test_the_committed_models_load_with_their_residual_settings(folder):
         obs, _ = env.reset(seed=0)
         actions = controller.act(np.stack(list(obs.values())))
         assert actions.shape == (env.num_agents, 2) and np.all(np.abs(actions) <= 1.0)
-    assert (folder == "shipped") == (controller.gate is not None)
+    assert (folder == "shipped_v3") == (controller.gate is not None)
 
 
 def test_init_from_loads_the_saved_parameters_and_statistics(run_dir):

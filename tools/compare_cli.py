@@ -25,7 +25,7 @@ DROP = ("provenance", "wall_s", "cpu_s", "cpu_s_by_group", "command", "sources_c
 def commands(out: Path) -> dict[str, tuple[str, list[str]]]:
     return {
         "eval": ("eval", ["--policy", "potential-field", "--policy", "potential-field@activation=simultaneous",
-                          "--policy", "behavior-based", "--policy", "ppo:runs/shipped/best_model.zip", "--scenario",
+                          "--policy", "behavior-based", "--policy", "ppo:runs/shipped_v3/best_model.zip", "--scenario",
                           "four_nodes_10", "--episodes", "3", "--seed", "0", "--workers", "2", "--json",
                           str(out / "eval.json"), "--csv", str(out / "eval.csv"), "--no-progress"]),
         "dense": ("eval", ["--policy", "ppo:runs/shipped_v2/best_model.zip", "--policy", "leader-follower",

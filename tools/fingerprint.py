@@ -258,11 +258,14 @@ def _strip(data, drop=("provenance", "wall_s", "cpu_s", "cpu_s_by_group", "comma
 
 
 def cli_part(tmp: Path) -> dict[str, str]:
+    # The CLI hashes use committed models that never change (runs/shipped_v3, runs/shipped_v2), not
+    # runs/shipped, which a study may replace. Before commit "runs: the study's chosen run shipped"
+    # shipped_v3 was runs/shipped, so across that commit cli/swarm-eval.* differ by the policy's label.
     out = {}
     bin_dir = Path(sys.executable).parent
     eval_json, eval_csv = tmp / "eval.json", tmp / "eval.csv"
     _run([str(bin_dir / "swarm-eval"), "--policy", "potential-field", "--policy", "potential-field@activation=simultaneous",
-          "--policy", "behavior-based", "--policy", "ppo:runs/shipped/best_model.zip", "--scenario", "four_nodes_10",
+          "--policy", "behavior-based", "--policy", "ppo:runs/shipped_v3/best_model.zip", "--scenario", "four_nodes_10",
           "--episodes", "3", "--seed", "0", "--workers", "2", "--json", str(eval_json), "--csv", str(eval_csv),
           "--no-progress"], ROOT)
     h = Hasher()

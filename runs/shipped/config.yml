@@ -151,10 +151,10 @@ formation:
 reward:
   formation_weight: 10.0
   deviation_weight: 1.0
-  distance_weight: 4.0
+  distance_weight: 0.5
   energy_weight: 0.0
-  near_miss_weight: 3.0
-  collision_weight: 20.0
+  near_miss_weight: 1.0
+  collision_weight: 5.0
   team_mix: 0.0
   shaping_gamma: 0.99
   success_bonus: 0.0

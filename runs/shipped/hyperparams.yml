@@ -30,7 +30,7 @@ residual:
   scale: 0.3
   log_std_init: -1.0
   zero_init: true
-  gate_parked: true
+  gate_parked: false
   gate_clearance_m: 0.0
 bc:
   episodes_per_copy: 1
@@ -39,7 +39,7 @@ bc:
   value_weight: 0.5
   log_std_init: -1.5
 eval:
-  freq_timesteps: 200000
-  episodes: 30
+  freq_timesteps: 192000
+  episodes: 10
   seed: 2000
   budget_from: null

@@ -23,12 +23,10 @@ observation:
   range_bound_m: 4.0
   vector_bound_m: 4.173205080756888
 action: per robot (forward speed, turn rate) fractions in [-1, 1]; residual on potential-field
-  scaled by 0.3; none where the reference parked the robot
+  scaled by 0.3
 residual: true
 reference: potential-field
 residual_scale: 0.3
 trained_scenario: four_nodes_10
 trained_n_robots: 10
-also_trained_on:
-- square_10:10
-- four_nodes_10:20
+also_trained_on: []

@@ -1,11 +1,11 @@
 state: complete
-run_id: e11b656028a64b6ba7d52814af0b3466
-timesteps: 1004800
+run_id: f74298037d684362a444a6fae079df82
+timesteps: 1920000
 files:
-  best_model.zip: 285eb7499fdad5e28cc5563bc2c1f25047c01b6a69c860716f5939adcd2248a4
-  best_vecnormalize.pkl: abe6816c72f71eab5193ad0c3a00ad193c30363b3a273df575933a73e2bb0a36
-  model.zip: 34df7fff09bc50abaa56c2ede6965fd1d0a8817f348b82785fe68a6ff440f42c
-  vecnormalize.pkl: b547dcd9eeb0496f3e86cbf67d45f37db397d10618e9a3a23e39f86e29898465
+  best_model.zip: 9d199d7f4784b03873d6714b6cb2a55ed039ff0067ad801d6d9e9c2722e8eefb
+  best_vecnormalize.pkl: cd272681d7cca45e7cce76140d10ff03b8224f286df561b9c8bdc0f2607641b5
+  model.zip: 7e7bdf393bca6ae30a51df863c4a7a82231ab932186cf58dff23cdae1987a9b4
+  vecnormalize.pkl: 7ca147a13a87d9e7da22ba1798438aff30d372a28cdf75b2577f4c80ae9cfb67
 resumes: []
 software:
   python: 3.11.7

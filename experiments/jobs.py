@@ -15,13 +15,11 @@ Not here: what an episode is (:mod:`swarm_env.episodes`) or how a policy spec be
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import json
 import signal
 import sys
-import threading
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from multiprocessing import get_context
@@ -29,7 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from swarm_env import SwarmConfig
-from swarm_env.files import atomic_write_text
+from swarm_env.files import atomic_write_text, interrupts_deferred
 
 from .policies import run_episodes
 
@@ -154,23 +152,6 @@ def _ignore_interrupts() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-@contextlib.contextmanager
-def _interrupts_blocked() -> Iterator[None]:
-    """Block SIGINT in this (main) thread while worker processes are started: a child inherits
-    the blocked mask, so a Ctrl-C to the process group while the child is still starting (before
-    :func:`_ignore_interrupts` runs) stays pending there until it is ignored, instead of killing
-    the child with a "Fatal Python error" traceback.  The parent's own Ctrl-C is delivered when
-    the block ends."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
-
-
 def _stop_workers(pool: ProcessPoolExecutor) -> None:
     """Cancel what has not started and end the running workers now (Python before 3.14 has no
     public call for the second; ``shutdown`` alone would wait for the running jobs)."""
@@ -220,7 +201,7 @@ def run_jobs(
                 order = range(len(jobs))
                 if submit_first is not None:
                     order = sorted(order, key=lambda i: not submit_first(jobs[i]))
-                with _interrupts_blocked():  # the workers start here, with Ctrl-C blocked
+                with interrupts_deferred():  # the workers start here; Ctrl-C waits until they have
                     futures = {pool.submit(worker, jobs[i]): i for i in order}
                 for future in as_completed(futures):
                     results[futures[future]] = future.result()

@@ -3,7 +3,9 @@
 A reader (or a later run) sees either the old file or the complete new one, never a half-written
 file, and an interrupt (Ctrl-C, a crash) leaves no temporary file behind.  Every record, model,
 figure, animation and report the package writes goes through here: ``swarm_env`` (soak,
-animations), ``training`` (run folders) and ``experiments`` (JSON, CSV, figures).
+animations), ``training`` (run folders) and ``experiments`` (JSON, CSV, figures).  Beside them,
+the two ways Ctrl-C is held back: dropped while files are renamed (:func:`interrupts_held`), and
+delivered late while worker processes start (:func:`interrupts_deferred`).
 """
 
 from __future__ import annotations
@@ -18,7 +20,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-__all__ = ["AtomicGroup", "atomic_directory", "atomic_path", "atomic_write_bytes", "atomic_write_text", "interrupts_held"]
+__all__ = ["AtomicGroup", "atomic_directory", "atomic_path", "atomic_write_bytes", "atomic_write_text", "interrupts_deferred",
+           "interrupts_held"]
 
 
 @contextlib.contextmanager
@@ -130,3 +133,34 @@ def interrupts_held() -> Iterator[None]:
         yield
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+@contextlib.contextmanager
+def interrupts_deferred() -> Iterator[None]:
+    """Hold Ctrl-C back (main thread only) while worker processes start, and deliver it after.
+
+    - SIGINT is blocked in this thread: a child started here inherits the blocked mask, so a
+      Ctrl-C to the process group while the child is still starting (before it ignores SIGINT)
+      stays pending there until it is ignored, instead of killing the child with a traceback.
+    - This process's own Ctrl-C is recorded, not raised, until the block ends. The mask alone does
+      not stop it: the kernel hands a process's SIGINT to any thread that does not block it (a
+      progress bar's monitor, torch's and BLAS's threads), and Python then raises
+      KeyboardInterrupt in the main thread anyway. Raised inside ``Process.start`` between the
+      spawn and the write of the child's start-up data, it left the child to die on an empty pipe
+      (``EOFError: Ran out of input``) after the CLI's last line.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    interrupted = []
+    previous_handler = signal.signal(signal.SIGINT, lambda signum, frame: interrupted.append(signum))
+    previous_mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous_mask)  # a pending Ctrl-C is recorded here
+        signal.signal(signal.SIGINT, previous_handler)
+    if interrupted and callable(previous_handler):
+        previous_handler(signal.SIGINT, None)  # Python's default handler raises KeyboardInterrupt
+    elif interrupted and previous_handler == signal.SIG_DFL:
+        raise KeyboardInterrupt

@@ -14,6 +14,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 import zipfile
 from pathlib import Path
@@ -148,9 +149,14 @@ def test_swarm_eval_checks_model_files_before_any_episode(finished, tmp_path, da
 
 
 def _interrupt_after(command: list[str], ready: callable, timeout_s: float = 120.0) -> subprocess.CompletedProcess:
-    """Run ``command`` in its own process group; once ``ready()`` holds, send Ctrl-C to the group."""
+    """Run ``command`` in its own process group; once ``ready()`` holds, send Ctrl-C to the group.
+
+    The command gets Ctrl-C's default action even where this suite runs with SIGINT ignored (a
+    background job of a non-interactive shell inherits it ignored, and Python keeps it so): there
+    the commands would otherwise run to the end and exit with 0."""
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                               start_new_session=True)
+                               start_new_session=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + timeout_s
     while not ready() and time.time() < deadline and process.poll() is None:
         time.sleep(0.2)
@@ -186,6 +192,38 @@ def test_ctrl_c_during_evaluation_exits_130_without_stale_outputs(tmp_path):
     assert "Traceback" not in result.stderr
     assert not out.exists()  # the older result is gone, and no partial one was written
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+
+
+def test_a_ctrl_c_while_workers_start_is_raised_once_they_have_started():
+    # The kernel may hand a process's SIGINT to any thread that does not block it; Python then
+    # raises KeyboardInterrupt in the main thread even though the main thread blocks SIGINT.
+    # Inside the block that starts the workers it must be held back (raised mid-spawn, it left a
+    # child on an empty pipe), and raised when the block ends.
+    from swarm_env.files import interrupts_deferred
+
+    sent, handled = threading.Event(), threading.Event()
+
+    def other_thread():  # started before the block, so SIGINT is not blocked in it
+        sent.wait(10)
+        signal.raise_signal(signal.SIGINT)  # delivered to this thread
+        handled.set()
+
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)  # also where the suite ignores it
+    try:
+        thread = threading.Thread(target=other_thread)
+        thread.start()
+        finished_block = False
+        with pytest.raises(KeyboardInterrupt):
+            with interrupts_deferred():
+                sent.set()
+                assert handled.wait(10)
+                sum(range(100_000))  # bytecode boundaries, where a pending interrupt is raised
+                finished_block = True
+        thread.join()
+        assert finished_block
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def _children(pid: int) -> list[int]:

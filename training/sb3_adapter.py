@@ -99,6 +99,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvS
 from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
 from swarm_env.actuation import Commands
 from swarm_env.episodes import rows_independent
+from swarm_env.files import interrupts_deferred
 from swarm_env.vector import copy_seeds
 
 from .residual import ParkedGate, check_gate_reference, residual_actions
@@ -416,10 +417,11 @@ class SwarmVecEnv(VecEnv):
             self._remote = False
         else:
             context = mp.get_context(start_method)
-            self._groups = [
-                RemoteGroup(_GroupChain, (part, reference, residual_scale, residual_gate, full_infos), context)
-                for part in parts
-            ]
+            with interrupts_deferred():  # a Ctrl-C while a worker starts waits until it has started
+                self._groups = [
+                    RemoteGroup(_GroupChain, (part, reference, residual_scale, residual_gate, full_infos), context)
+                    for part in parts
+                ]
             for group in self._groups:
                 group.wait_ready()
             self._remote = True

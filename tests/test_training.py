@@ -23,7 +23,7 @@ from training import train as train_cli  # noqa: E402
 from training import warm_start as warm  # noqa: E402
 from training.policies import load_policy  # noqa: E402
 from training.residual import ParkedGate  # noqa: E402
-from training.run_folder import PolicyLayoutError  # noqa: E402
+from training.run_folder import PolicyLayoutError, model_file  # noqa: E402
 from training.sb3_adapter import SwarmVecEnv  # noqa: E402
 from training.supersuit_fixes import make_supersuit_vec_env  # noqa: E402
 
@@ -547,6 +547,19 @@ def test_the_committed_models_load_with_their_residual_settings(folder):
         actions = controller.act(np.stack(list(obs.values())))
         assert actions.shape == (env.num_agents, 2) and np.all(np.abs(actions) <= 1.0)
     assert (folder == "shipped_v3") == (controller.gate is not None)
+
+
+def test_a_run_folder_means_its_kept_model_for_evaluation_and_its_final_one_for_a_warm_start():
+    import torch as th
+
+    folder = Path(__file__).resolve().parents[1] / "runs" / "shipped"  # its kept and final models differ
+    env = swarm_env.parallel_env("four_nodes_10")
+    loaded = load_policy(folder, env).model.policy.state_dict()
+    for name, kept_value in PPO.load(folder / "best_model.zip", device="cpu").policy.state_dict().items():
+        th.testing.assert_close(loaded[name], kept_value, rtol=0, atol=0, msg=name)
+    final = PPO.load(folder / "model.zip", device="cpu").policy.state_dict()
+    assert any(not th.equal(loaded[name], final[name]) for name in final)
+    assert model_file(folder) == folder / "model.zip"  # what --init-from folder continues
 
 
 def test_init_from_loads_the_saved_parameters_and_statistics(run_dir):

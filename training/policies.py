@@ -1,6 +1,8 @@
 """Learned policies as controllers: a saved PPO run folder -> :class:`baselines.base.Controller`.
 
-``load_policy("runs/NAME/model.zip", env)`` returns a controller that
+``load_policy("runs/NAME/model.zip", env)`` returns a controller (a run folder, ``runs/NAME``,
+means its ``best_model.zip``, the checkpoint the selection rule kept, else its final
+``model.zip``, as ``benchmarl:RUN_FOLDER`` means ``best_policy.pt``) that
 
 1. checks that ``env``'s observation layout is the one the model was trained on (size, field
    names and ``n_neighbours``, stored in the run folder's ``policy.yml``; for run folders without
@@ -166,7 +168,7 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
     from stable_baselines3 import PPO
 
     th.set_num_threads(1)
-    model_path = model_file(path)
+    model_path = model_file(path, selected=True)
     folder = model_path.parent
     stats_path = stats_path_for(model_path)
     check_model_belongs(model_path)

@@ -282,11 +282,14 @@ def check_model_belongs(model_path: Path, status: dict[str, Any] | None = None) 
         )
 
 
-def model_file(path: str | Path) -> Path:
-    """The model file ``path`` names (a run folder means its ``model.zip``); FileNotFoundError if absent."""
+def model_file(path: str | Path, *, selected: bool = False) -> Path:
+    """The model file ``path`` names; FileNotFoundError if absent.  A run folder means its final
+    ``model.zip``, or with ``selected`` its ``best_model.zip`` (the checkpoint the selection rule
+    kept) where there is one: evaluation wants the kept model, a warm start the last one."""
     model_path = Path(path)
     if model_path.is_dir():
-        model_path = model_path / "model.zip"
+        best = model_path / "best_model.zip"
+        model_path = best if selected and best.is_file() else model_path / "model.zip"
     if not model_path.is_file():
         raise FileNotFoundError(f"no model file at {str(model_path)!r}")
     return model_path

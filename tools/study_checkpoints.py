@@ -20,27 +20,24 @@ import argparse
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from experiments.study import DEFAULT_STUDY, load_study, run_folder
-from training.selection import DISTANCE_BUDGET_FACTOR, EVALUATIONS_FILE
-
-RATIOS = {  # ratio name -> (row field, budget field, budget factor)
-    "deviation": ("deviation_m", "deviation_m", 1.0),
-    "near-misses": ("near_miss_events", "near_miss_events", 1.0),
-    "collisions": ("collisions", "collisions", 1.0),
-    "distance": ("distance_travelled_m", "distance_travelled_m", DISTANCE_BUDGET_FACTOR),
-}
-"""Each ratio: the checkpoint's mean over the controller's; the distance budget holds
-DISTANCE_BUDGET_FACTOR x the controller's distance, so it is divided back out."""
+from experiments.study import DEFAULT_STUDY, EVAL_ROW_NAMES, METRICS, complete_runs, load_study, ratio, read_evaluations
+from training.selection import DISTANCE_BUDGET_FACTOR
 
 
-def lowest_deviation_ratios(evaluations: dict) -> tuple[int, dict[str, float]]:
+def controller_means(budget: dict) -> dict[str, float]:
+    """The reference controller's means on the run's selection seeds, from the run's budget (which
+    holds DISTANCE_BUDGET_FACTOR x its distance)."""
+    means = {metric: float(budget[EVAL_ROW_NAMES[metric]]) for metric in METRICS}
+    means["distance_m"] /= DISTANCE_BUDGET_FACTOR
+    return means
+
+
+def lowest_deviation_ratios(evaluations: dict) -> tuple[int, dict[str, float | None]]:
     """The robot-steps and the ratios to the controller of the checkpoint with the lowest deviation."""
-    budget = evaluations["budget"]
-    row = min(evaluations["evaluations"], key=lambda r: r["deviation_m"])
-    return row["timesteps"], {name: row[field] / (budget[ref] / factor)
-                              for name, (field, ref, factor) in RATIOS.items()}
+    reference = controller_means(evaluations["budget"])
+    row = min(evaluations["evaluations"], key=lambda r: r[EVAL_ROW_NAMES["deviation_m"]])
+    return row["timesteps"], {m: ratio(float(row[EVAL_ROW_NAMES[m]]), reference[m]) for m in METRICS}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -49,21 +46,21 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--study", type=Path, default=DEFAULT_STUDY, help="the study file (default: the declared one)")
     args = parser.parse_args(argv)
     study = load_study(args.study)
-    print("| track | method | checkpoint (robot-steps) | " + " | ".join(RATIOS) + " |")
-    print("|---|---|---|" + "---|" * len(RATIOS))
-    for track in study.tracks:
-        for method in study.methods:
-            steps, ratios = [], {name: [] for name in RATIOS}
-            for seed in study.train_seeds:
-                path = run_folder(args.runs, track, method, seed) / EVALUATIONS_FILE
-                if not path.is_file():
-                    parser.error(f"{path} is missing: train the study first (swarm-eval study train)")
-                at, row = lowest_deviation_ratios(yaml.safe_load(path.read_text()))
-                steps.append(at)
-                for name, value in row.items():
-                    ratios[name].append(value)
-            cells = [f"{np.min(v):.2f}-{np.max(v):.2f}" for v in ratios.values()]
-            print(f"| {track.name} | {method.name} | {min(steps):,}-{max(steps):,} | " + " | ".join(cells) + " |")
+    try:
+        folders = complete_runs(study, args.runs)
+    except ValueError as exc:
+        parser.error(str(exc))
+    print("| track | method | checkpoint (robot-steps) | " + " | ".join(METRICS) + " |")
+    print("|---|---|---|" + "---|" * len(METRICS))
+    for track, by_method in folders.items():
+        for method, by_seed in by_method.items():
+            picked = [lowest_deviation_ratios(read_evaluations(folder)) for folder in by_seed.values()]
+            steps = [at for at, _ in picked]
+            cells = []
+            for metric in METRICS:
+                values = [row[metric] for _, row in picked]
+                cells.append("n/a" if None in values else f"{np.min(values):.2f}-{np.max(values):.2f}")
+            print(f"| {track} | {method} | {min(steps):,}-{max(steps):,} | " + " | ".join(cells) + " |")
     return 0
 
 

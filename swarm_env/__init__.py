@@ -87,6 +87,7 @@ def vector_env(
     n_robots: int | None = None,
     config: SwarmConfig | None = None,
     autoreset_mode: str = "disabled",
+    physics: str = "exact",
     **overrides: Any,
 ) -> SwarmVectorEnv:
     """``n_envs`` independent copies of :func:`parallel_env`'s swarm, stepped together on arrays.
@@ -94,11 +95,12 @@ def vector_env(
     Copy m behaves exactly like ``parallel_env(...)`` reset with its own seed (see
     :mod:`swarm_env.vector`); for many copies in one process this is several times faster.
     A ``gymnasium.vector.VectorEnv``; ``autoreset_mode="same_step"`` restarts ended copies
-    within ``step``.
+    within ``step``.  ``physics="shared"`` steps all copies in one pymunk space (faster for many
+    copies, equal to the exact path up to the last bits; see :mod:`swarm_env.vector`).
     """
     return SwarmVectorEnv(
         make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
-        autoreset_mode=autoreset_mode,
+        autoreset_mode=autoreset_mode, physics=physics,
     )
 
 
@@ -109,6 +111,7 @@ def torchrl_env(
     n_robots: int | None = None,
     config: SwarmConfig | None = None,
     device: Any = "cpu",
+    physics: str = "exact",
     **overrides: Any,
 ) -> Any:
     """A TorchRL ``EnvBase`` over ``n_envs`` copies of the swarm (batch size ``[n_envs]``, one
@@ -117,7 +120,7 @@ def torchrl_env(
     from .torchrl import SwarmTorchRLEnv
 
     return SwarmTorchRLEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
-                           device=device)
+                           device=device, physics=physics)
 
 
 class _CheckedAEC(parallel_to_aec_wrapper):

@@ -30,7 +30,7 @@ from .lowlevel import (
     TrackingController,
     draw_true_parameters,
 )
-from .world import BodyState, World
+from .world import BodyState, SharedWorld, World
 
 
 @dataclass(frozen=True)
@@ -189,6 +189,12 @@ class MotionModel(Protocol):
         ``rows`` are each copy's rows of ``commands``, ``step_count`` (M,) the steps done."""
         ...
 
+    def substep_shared(
+        self, world: SharedWorld, commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
+    ) -> None:
+        """:meth:`substep` for the M copies held by one shared world (``physics="shared"``)."""
+        ...
+
 
 class KinematicMotion:
     """The control bodies follow the commanded unicycle velocities; contacts push back through
@@ -209,6 +215,11 @@ class KinematicMotion:
             return
         for world, copy_rows in zip(worlds, rows):
             world.substep_kinematic(speed[copy_rows], turn[copy_rows])
+
+    def substep_shared(
+        self, world: SharedWorld, commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
+    ) -> None:
+        world.substep_kinematic(commands.speed_mps, commands.turn_rate_radps)
 
 
 class DynamicMotion:
@@ -233,6 +244,20 @@ class DynamicMotion:
             time_s = step_count[copy] * self._dt_s + index * self._substep_s
             force, torque = self.drives[copy].wrench(commands.rows(copy_rows), body, time_s)
             world.substep_dynamic(force, torque, body)
+
+    def substep_shared(
+        self, world: SharedWorld, commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
+    ) -> None:
+        # One read and one write for all copies; each copy's tracking controller (its own RLS
+        # state, disturbances and clock) still runs on its rows in turn.
+        body = world.read_state()
+        force, torque = np.empty(body.turn_rates_radps.shape), np.empty(body.turn_rates_radps.shape)
+        for copy, copy_rows in enumerate(rows):
+            time_s = step_count[copy] * self._dt_s + index * self._substep_s
+            force[copy_rows], torque[copy_rows] = self.drives[copy].wrench(
+                commands.rows(copy_rows), body.rows(copy_rows), time_s
+            )
+        world.substep_dynamic(force, torque, body)
 
 
 def make_motion(control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,

@@ -86,8 +86,8 @@ class SwarmTorchRLEnv(EnvBase):
     batch_locked = True
 
     def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1, *, device: Any = "cpu",
-                 infos: bool = True) -> None:
-        self.engine = SwarmVectorEnv(config, n_envs)  # checks config and n_envs
+                 infos: bool = True, physics: str = "exact") -> None:
+        self.engine = SwarmVectorEnv(config, n_envs, physics=physics)  # checks config, n_envs and physics
         m, n = self.engine.n_envs, self.engine.n_robots
         super().__init__(device=device, batch_size=torch.Size([m]))
         self.config = self.engine.config

@@ -92,9 +92,9 @@ from .sensors import (
     sensed_order,
     stack_sensor_states,
 )
-from .world import World
+from .world import SharedWorld, World
 
-__all__ = ["AUTORESET_MODES", "ResetResult", "SwarmVectorEnv", "VectorStep", "copy_seeds"]
+__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "copy_seeds"]
 
 try:  # Gymnasium >= 1.1
     from gymnasium.vector import AutoresetMode as _AutoresetMode
@@ -103,6 +103,9 @@ except ImportError:  # pragma: no cover - Gymnasium 1.0 names the modes by strin
 
 AUTORESET_MODES = ("disabled", "same_step")
 """The ``autoreset_mode`` values :class:`SwarmVectorEnv` supports (Gymnasium's names)."""
+
+PHYSICS_PATHS = ("exact", "shared")
+"""The ``physics`` values of :class:`SwarmVectorEnv`: one pymunk space per copy, or one for all."""
 
 
 def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
@@ -200,7 +203,8 @@ class SwarmVectorEnv(VectorEnv):
     """M independent copies of the swarm env, stepped as one batch (see the module docstring)."""
 
     def __init__(
-        self, config: SwarmConfig | None = None, n_envs: int = 1, *, autoreset_mode: Any = "disabled"
+        self, config: SwarmConfig | None = None, n_envs: int = 1, *, autoreset_mode: Any = "disabled",
+        physics: str = "exact",
     ) -> None:
         if config is None:
             config = scenario_config()
@@ -208,8 +212,12 @@ class SwarmVectorEnv(VectorEnv):
             raise ValueError(f"config must be a SwarmConfig, got {type(config).__name__}")
         if isinstance(n_envs, bool) or not isinstance(n_envs, (int, np.integer)) or n_envs < 1:
             raise ValueError(f"n_envs = {n_envs!r} is invalid: must be an integer >= 1")
+        if not isinstance(physics, str) or physics not in PHYSICS_PATHS:
+            raise ValueError(f"physics = {physics!r} is invalid; allowed: {', '.join(map(repr, PHYSICS_PATHS))}")
         self.config = config
         self.n_envs = int(n_envs)
+        self.physics = physics
+        """``"exact"`` (one pymunk space per copy) or ``"shared"`` (one for all; see the module docstring)."""
         self.n_robots = config.n_robots
         sensors = config.sensors
         range_bound = 2.0 * sensors.comm_range_m
@@ -256,6 +264,12 @@ class SwarmVectorEnv(VectorEnv):
         """Energy each robot has used since its copy's reset, J."""
         self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
         self._worlds: list[World | None] = [None] * m
+        self._shared_world = None if physics == "exact" else SharedWorld(
+            config.robot, config.arena, config.physics, config.control.dynamics, m, self.n_robots
+        )
+        self._pending_starts: dict[int, tuple[np.ndarray, np.ndarray, Any, Any]] = {}
+        """Shared physics: each reset copy's robots, (positions, headings, masses, moments), until
+        one ``reset_copies`` call places them all."""
         self._formations: list[Formation | None] = [None] * m
         self._sensor_rngs: list[np.random.Generator | None] = [None] * m
         self._motion = make_motion(config.control, config.robot, self.n_robots, config.physics, m)
@@ -321,6 +335,12 @@ class SwarmVectorEnv(VectorEnv):
             for value in seeds:
                 _check_seed(value)
         fresh = [self._reset_copy(copy, copy_seed) for copy, copy_seed in zip(targets, seeds)]
+        if self._shared_world is not None:
+            starts = [self._pending_starts.pop(copy) for copy in targets]
+            self._shared_world.reset_copies(
+                targets, np.stack([s[0] for s in starts]), np.stack([s[1] for s in starts]),
+                [s[2] for s in starts], [s[3] for s in starts],
+            )
         if self._adaptive is not None:
             self._adaptive.reset(targets)
         self._external_active = None  # a new episode starts on the schedule
@@ -412,6 +432,10 @@ class SwarmVectorEnv(VectorEnv):
 
     def _simulate(self, commands: Commands) -> None:
         """The physics substeps of one control period, driven by the motion model."""
+        if self._shared_world is not None:
+            for substep in range(self.config.physics.substeps):
+                self._motion.substep_shared(self._shared_world, commands, self._rows, self._step_count, substep)
+            return
         for substep in range(self.config.physics.substeps):
             self._motion.substep(self._worlds, commands, self._rows, self._step_count, substep)
 
@@ -425,7 +449,10 @@ class SwarmVectorEnv(VectorEnv):
         prox = snap.proximity
         near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
         worlds = self._worlds
-        contacts = np.concatenate([world.pop_contacts()[0] for world in worlds]) if m > 1 else worlds[0].pop_contacts()[0]
+        if self._shared_world is not None:
+            contacts = self._shared_world.pop_contacts()[0]
+        else:
+            contacts = np.concatenate([world.pop_contacts()[0] for world in worlds]) if m > 1 else worlds[0].pop_contacts()[0]
         team_near_miss = near_miss.reshape(m, n).sum(axis=1) // 2  # a pair event counts for both robots
         team_collisions = contacts.reshape(m, n).sum(axis=1) // 2
         readings = snap.readings
@@ -715,7 +742,9 @@ class SwarmVectorEnv(VectorEnv):
         self._formations[copy] = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
         masses, moments = self._motion.reset_copy(copy, control_rng)
         world = self._worlds[copy]
-        if world is None:
+        if self._shared_world is not None:  # placed with the other reset copies by reset()
+            self._pending_starts[copy] = (positions, headings, masses, moments)
+        elif world is None:
             self._worlds[copy] = World(
                 cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
             )
@@ -741,13 +770,16 @@ class SwarmVectorEnv(VectorEnv):
         whole = first == 0 and stop == self.n_envs
         rows = slice(first * n, stop * n)
         node, offsets = (self._node_of_row, self._offsets_m) if whole else (self._node_of_row[rows], self._offsets_m[rows])
-        if stop - first == 1:
-            body = self._worlds[first].read_state()
-            positions, headings = body.positions_m, body.headings_rad
+        if self._shared_world is not None:
+            positions, headings = self._shared_world.read_pose()
+            if not whole:
+                positions, headings = positions[rows], headings[rows]
+        elif stop - first == 1:
+            positions, headings = self._worlds[first].read_pose()
         else:
-            bodies = [self._worlds[copy].read_state() for copy in range(first, stop)]
-            positions = np.concatenate([b.positions_m for b in bodies])
-            headings = np.concatenate([b.headings_rad for b in bodies])
+            poses = [self._worlds[copy].read_pose() for copy in range(first, stop)]
+            positions = np.concatenate([pose[0] for pose in poses])
+            headings = np.concatenate([pose[1] for pose in poses])
         steps = self._step_count[first:stop]
         lockstep = steps.size == 1 or bool((steps == steps[0]).all())
         beacons, own_beacon, active, active_nodes, phase = self._timed(

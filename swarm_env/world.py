@@ -71,6 +71,10 @@ class BodyState:
     heading_sin: np.ndarray
     """(N,) sine of the headings."""
 
+    def rows(self, rows: slice) -> BodyState:
+        """The state of robots ``rows`` (views)."""
+        return BodyState(*(getattr(self, name)[rows] for name in self.__dataclass_fields__))
+
     @property
     def forward_speed_mps(self) -> np.ndarray:
         """(N,) speed along the heading, m/s."""
@@ -160,63 +164,14 @@ class World:
     # -- construction ----------------------------------------------------------------------
 
     def _add_arena(self, arena: ArenaConfig) -> None:
-        static = self.space.static_body
-        t, w, h = arena.wall_thickness_m, arena.width_m, arena.height_m
-        # Segments lie one radius outside the border so that their inner faces are the border.
-        corners = [(-t, -t), (w + t, -t), (w + t, h + t), (-t, h + t)]
-        shapes: list[pymunk.Shape] = [
-            pymunk.Segment(static, corners[k], corners[(k + 1) % 4], t) for k in range(4)
-        ]
-        for obstacle in arena.obstacles:
-            if obstacle.kind is ObstacleKind.CIRCLE:
-                shapes.append(pymunk.Circle(static, obstacle.radius_m, obstacle.center_xy_m))
-            else:
-                half_w, half_h = obstacle.size_xy_m[0] / 2, obstacle.size_xy_m[1] / 2
-                c, s = np.cos(obstacle.angle_rad), np.sin(obstacle.angle_rad)
-                cx, cy = obstacle.center_xy_m
-                vertices = [
-                    (cx + c * x - s * y, cy + s * x + c * y)
-                    for x, y in ((-half_w, -half_h), (half_w, -half_h), (half_w, half_h), (-half_w, half_h))
-                ]
-                shapes.append(pymunk.Poly(static, vertices))
-        for shape in shapes:
-            shape.collision_type = STATIC_COLLISION_TYPE
-            shape.friction = 0.5
-            shape.elasticity = 0.0
-        self.space.add(*shapes)
+        _add_arena_shapes(self.space, arena, None)
 
     def _add_robots(self, positions_m: np.ndarray, headings_rad: np.ndarray, moments_kgm2: np.ndarray) -> None:
         """Add the episode's robot bodies and shapes (and the kinematic model's control bodies
         and joints), remembered in ``_episode_items`` for the next reset to remove."""
-        robot = self._robot
-        self._robot_bodies = []
-        items: list[Any] = []
-        for index in range(self.n_robots):
-            body = pymunk.Body(float(self._masses_kg[index]), float(moments_kgm2[index]))
-            body.position = (float(positions_m[index, 0]), float(positions_m[index, 1]))
-            body.angle = float(headings_rad[index])
-            shape = pymunk.Circle(body, robot.radius_m)
-            shape.collision_type = ROBOT_COLLISION_TYPE
-            shape.friction = 0.3
-            shape.elasticity = 0.0
-            shape.robot_index = index
-            self.space.add(body, shape)
-            self._robot_bodies.append(body)
-            items += [body, shape]
-        if self._dynamics is Dynamics.KINEMATIC:
-            for body in self._robot_bodies:
-                control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-                control.position = body.position
-                control.angle = body.angle
-                pivot = pymunk.PivotJoint(control, body, (0.0, 0.0), (0.0, 0.0))
-                pivot.max_bias = 0.0
-                pivot.max_force = robot.max_drive_force_n
-                gear = pymunk.GearJoint(control, body, 0.0, 1.0)
-                gear.max_bias = 0.0
-                gear.max_force = robot.max_drive_torque_nm
-                self.space.add(control, pivot, gear)
-                items += [control, pivot, gear]
-        self._episode_items = items
+        self._episode_items, self._robot_bodies, _ = _add_robot_bodies(
+            self.space, self._robot, self._dynamics, positions_m, headings_rad, self._masses_kg, moments_kgm2
+        )
 
     def _init_batch(self) -> None:
         """Locate robot and control rows in pymunk's native body order (checked, not assumed)."""
@@ -295,6 +250,12 @@ class World:
             heading_sin=np.sin(headings),
         )
 
+    def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """(N, 2) positions, m, and (N,) headings, rad: :meth:`read_state`'s, without the rest."""
+        rows = self._read_all()[self._robot_rows]
+        lead = self._lead_s
+        return rows[:, 1:3] + lead * rows[:, 3:5], rows[:, 0] + lead * rows[:, 5]
+
     def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
         """Drive the control bodies at the commanded unicycle velocities for one substep."""
         rows = self._read_all()
@@ -329,8 +290,340 @@ class World:
         self.space.step(self._physics.substep_s)
 
 
+def _add_arena_shapes(space: pymunk.Space, arena: ArenaConfig, origin: tuple[float, float] | None) -> None:
+    """Add the arena's walls and obstacles to ``space``, its origin moved to ``origin`` (m)."""
+    static = space.static_body
+    t, w, h = arena.wall_thickness_m, arena.width_m, arena.height_m
+    ox, oy = origin if origin is not None else (0.0, 0.0)
+    # Segments lie one radius outside the border so that their inner faces are the border.
+    corners = [(-t, -t), (w + t, -t), (w + t, h + t), (-t, h + t)]
+    if origin is not None:
+        corners = [(x + ox, y + oy) for x, y in corners]
+    shapes: list[pymunk.Shape] = [
+        pymunk.Segment(static, corners[k], corners[(k + 1) % 4], t) for k in range(4)
+    ]
+    for obstacle in arena.obstacles:
+        if obstacle.kind is ObstacleKind.CIRCLE:
+            cx, cy = obstacle.center_xy_m
+            center = (cx, cy) if origin is None else (cx + ox, cy + oy)
+            shapes.append(pymunk.Circle(static, obstacle.radius_m, center))
+        else:
+            half_w, half_h = obstacle.size_xy_m[0] / 2, obstacle.size_xy_m[1] / 2
+            c, s = np.cos(obstacle.angle_rad), np.sin(obstacle.angle_rad)
+            cx, cy = obstacle.center_xy_m
+            vertices = [
+                (cx + c * x - s * y, cy + s * x + c * y)
+                for x, y in ((-half_w, -half_h), (half_w, -half_h), (half_w, half_h), (-half_w, half_h))
+            ]
+            if origin is not None:
+                vertices = [(x + ox, y + oy) for x, y in vertices]
+            shapes.append(pymunk.Poly(static, vertices))
+    for shape in shapes:
+        shape.collision_type = STATIC_COLLISION_TYPE
+        shape.friction = 0.5
+        shape.elasticity = 0.0
+    space.add(*shapes)
+
+
+def _add_robot_bodies(
+    space: pymunk.Space,
+    robot: RobotConfig,
+    dynamics: Dynamics,
+    positions_m: np.ndarray,
+    headings_rad: np.ndarray,
+    masses_kg: np.ndarray,
+    moments_kgm2: np.ndarray,
+    first_index: int = 0,
+) -> tuple[list[Any], list[pymunk.Body], list[pymunk.Body]]:
+    """Add robots at ``positions_m`` (N, 2, space coordinates) with ``headings_rad`` (N,) and
+    their (N,) masses and moments, and in the kinematic model their control bodies and joints.
+    The shapes' ``robot_index`` (the contact counters' row) starts at ``first_index``.
+    Returns everything added (for the next reset to remove), the robot and the control bodies."""
+    bodies: list[pymunk.Body] = []
+    items: list[Any] = []
+    for index in range(positions_m.shape[0]):
+        body = pymunk.Body(float(masses_kg[index]), float(moments_kgm2[index]))
+        body.position = (float(positions_m[index, 0]), float(positions_m[index, 1]))
+        body.angle = float(headings_rad[index])
+        shape = pymunk.Circle(body, robot.radius_m)
+        shape.collision_type = ROBOT_COLLISION_TYPE
+        shape.friction = 0.3
+        shape.elasticity = 0.0
+        shape.robot_index = first_index + index
+        space.add(body, shape)
+        bodies.append(body)
+        items += [body, shape]
+    controls: list[pymunk.Body] = []
+    if dynamics is Dynamics.KINEMATIC:
+        for body in bodies:
+            control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+            control.position = body.position
+            control.angle = body.angle
+            pivot = pymunk.PivotJoint(control, body, (0.0, 0.0), (0.0, 0.0))
+            pivot.max_bias = 0.0
+            pivot.max_force = robot.max_drive_force_n
+            gear = pymunk.GearJoint(control, body, 0.0, 1.0)
+            gear.max_bias = 0.0
+            gear.max_force = robot.max_drive_torque_nm
+            space.add(control, pivot, gear)
+            items += [control, pivot, gear]
+            controls.append(control)
+    return items, bodies, controls
+
+
 def _as_slice(rows: list[int]) -> slice | np.ndarray:
     """Rows as a slice when they are contiguous (the usual case): cheaper than fancy indexing."""
     if rows and rows == list(range(rows[0], rows[0] + len(rows))):
         return slice(rows[0], rows[0] + len(rows))
     return np.asarray(rows, dtype=np.intp)
+
+
+class SharedWorld:
+    """M copies of the world in ONE pymunk space, stepped by one ``space.step`` per substep.
+
+    Copy m's arena (walls, obstacles) and robots sit in their own region of the plane, the
+    arena's origin moved to ``origins_m[m]`` on a grid whose pitch leaves ``_REGION_GAP_M``
+    between the outer faces of neighbouring walls, so no shape of one copy can touch another's.
+    Each substep makes one ``pymunk.batch`` read and one write for all copies.  Rows are global:
+    robot i of copy m is row ``m * N + i`` of every array, and positions are reported in each
+    copy's own (arena) frame, with :class:`World`'s conventions (the pending move, the
+    ``substep_lag`` option).  Contacts are counted per row by the same collision handlers.
+
+    A copy's reset removes its robots (bodies, shapes, control bodies and joints) and adds new
+    ones, as :meth:`World.reset` does, so no contact cache survives; the other copies keep
+    theirs.  Removing bodies reorders pymunk's body array, so the row maps are rebuilt from the
+    body ids after each reset (never assumed).
+
+    Versus one :class:`World` per copy the numbers may differ in the last bits: coordinates
+    carry the region's offset (rounded to the offset's ulp), and the solver visits contacts and
+    joints of all copies in one sequence whose order within a copy depends on the broadphase and
+    on earlier removals.  For the same operations (seeds, M) the results are bitwise identical.
+    """
+
+    def __init__(
+        self,
+        robot: RobotConfig,
+        arena: ArenaConfig,
+        physics: PhysicsConfig,
+        dynamics: Dynamics,
+        n_copies: int,
+        n_robots: int,
+        spatial_hash: bool = False,
+    ) -> None:
+        """An empty world for ``n_copies`` copies of ``n_robots``; :meth:`reset_copies` must
+        start every copy before the first substep.  ``spatial_hash`` selects pymunk's spatial
+        hash instead of its default bounding-box tree for the broadphase."""
+        self._robot = robot
+        self._physics = physics
+        self._lead_s = 0.0 if physics.substep_lag else physics.substep_s
+        """How far ahead of pymunk's raw state the reported state is: the pending move, s."""
+        self._dynamics = Dynamics(dynamics)
+        self.n_copies = int(n_copies)
+        self.n_robots = int(n_robots)
+        rows = self.n_copies * self.n_robots
+        self.robot_contacts = np.zeros(rows, dtype=np.int64)
+        """Physical robot-robot contacts begun since the last ``pop_contacts``, per row."""
+        self.static_contacts = np.zeros(rows, dtype=np.int64)
+        """Contacts with walls or obstacles begun since the last ``pop_contacts``, per row."""
+        self.origins_m = region_origins(arena, self.n_copies)
+        """(M, 2) where each copy's arena origin lies in the shared space, m."""
+        self._origin_of_row = np.repeat(self.origins_m, self.n_robots, axis=0)
+
+        space = pymunk.Space()
+        space.solver_mode = pymunk.SolverMode.BASELINE
+        space.iterations = physics.solver_iterations
+        space.collision_slop = physics.collision_slop_m
+        space.gravity = (0.0, 0.0)
+        if spatial_hash:
+            # Cells about a robot's size; pymunk advises a count ~10x the number of shapes.
+            space.use_spatial_hash(2.0 * robot.radius_m * 2.0, 10 * (rows + 8 * self.n_copies))
+        self.space = space
+        for origin in self.origins_m:
+            _add_arena_shapes(space, arena, (float(origin[0]), float(origin[1])))
+        self._copy_items: list[list[Any]] = [[] for _ in range(self.n_copies)]
+        self._copy_bodies: list[list[pymunk.Body]] = [[] for _ in range(self.n_copies)]
+        self._copy_controls: list[list[pymunk.Body]] = [[] for _ in range(self.n_copies)]
+        self._masses_kg = np.full(rows, robot.mass_kg)
+        self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
+        self._started = np.zeros(self.n_copies, dtype=bool)
+        self._n_bodies = 0
+        self._make_buffers()
+        space.on_collision(ROBOT_COLLISION_TYPE, ROBOT_COLLISION_TYPE, begin=self._on_robot_contact)
+        space.on_collision(ROBOT_COLLISION_TYPE, STATIC_COLLISION_TYPE, begin=self._on_static_contact)
+
+    # -- episodes --------------------------------------------------------------------------
+
+    def reset_copies(
+        self,
+        copies: list[int],
+        positions_m: np.ndarray,
+        headings_rad: np.ndarray,
+        masses_kg: list[np.ndarray | None] | None = None,
+        moments_kgm2: list[np.ndarray | None] | None = None,
+    ) -> None:
+        """Start episodes for ``copies``: their robots at ``positions_m`` (copies, N, 2), in the
+        copy's frame, with ``headings_rad`` (copies, N), at rest; ``masses_kg`` /
+        ``moments_kgm2`` list each copy's (N,) true parameters (None: the nominal ones)."""
+        n = self.n_robots
+        if positions_m.shape != (len(copies), n, 2) or headings_rad.shape != (len(copies), n):
+            raise ValueError(
+                f"SharedWorld.reset_copies: positions {positions_m.shape} / headings {headings_rad.shape} for "
+                f"{len(copies)} copies of {n} robots"
+            )
+        old = [item for copy in copies for item in self._copy_items[copy]]
+        if old:
+            self.space.remove(*old)
+            self.space._removed_shapes.clear()  # as in World.reset
+        robot = self._robot
+        for k, copy in enumerate(copies):
+            rows = slice(copy * n, (copy + 1) * n)
+            mass = None if masses_kg is None else masses_kg[k]
+            moment = None if moments_kgm2 is None else moments_kgm2[k]
+            self._masses_kg[rows] = robot.mass_kg if mass is None else np.asarray(mass, float)
+            moments = np.full(n, robot.moment_kgm2) if moment is None else np.asarray(moment, float)
+            origin = self.origins_m[copy]
+            items, bodies, controls = _add_robot_bodies(
+                self.space, robot, self._dynamics, positions_m[k] + origin, headings_rad[k],
+                self._masses_kg[rows], moments, first_index=copy * n,
+            )
+            self._copy_items[copy], self._copy_bodies[copy], self._copy_controls[copy] = items, bodies, controls
+            self.robot_contacts[rows] = 0
+            self.static_contacts[rows] = 0
+        self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
+        self._started[copies] = True
+        self._init_batch()
+
+    def _init_batch(self) -> None:
+        """Locate every row's robot and control body in pymunk's native body order."""
+        ids = self._ids_buffer
+        ids.clear()
+        pmb.get_space_bodies(self.space, pmb.BodyFields.BODY_ID, ids)
+        native_ids = np.frombuffer(ids.int_buf(), dtype=np.int64)
+        row_of_id = {int(body_id): row for row, body_id in enumerate(native_ids)}
+        self._n_bodies = len(native_ids)
+        self._robot_rows = _as_slice([row_of_id[b.id] for bodies in self._copy_bodies for b in bodies])
+        self._control_rows = _as_slice([row_of_id[b.id] for bodies in self._copy_controls for b in bodies])
+        if self._write_values.shape[0] != self._n_bodies:
+            # Rebound only when the body count changes (copies starting); pymunk never frees a
+            # Buffer, so the buffer object itself stays.
+            self._write_values = np.zeros((self._n_bodies, 3))
+            self._write_buffer.set_float_buf(self._write_values.reshape(-1))
+
+    def _make_buffers(self) -> None:
+        self._buffer = pmb.Buffer()
+        self._ids_buffer = pmb.Buffer()
+        self._write_buffer = pmb.Buffer()
+        self._write_values = np.zeros((self._n_bodies, 3))
+        if self._write_values.size:
+            self._write_buffer.set_float_buf(self._write_values.reshape(-1))
+
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        for name in ("_buffer", "_ids_buffer", "_write_buffer"):  # cffi buffers do not pickle; rebuilt on load
+            del state[name]
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._make_buffers()
+
+    # -- contact events --------------------------------------------------------------------
+
+    def _on_robot_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+        shape_a, shape_b = arbiter.shapes
+        self.robot_contacts[shape_a.robot_index] += 1
+        self.robot_contacts[shape_b.robot_index] += 1
+
+    def _on_static_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+        for shape in arbiter.shapes:
+            if shape.collision_type == ROBOT_COLLISION_TYPE:
+                self.static_contacts[shape.robot_index] += 1
+
+    def pop_contacts(self) -> tuple[np.ndarray, np.ndarray]:
+        """Return and clear the per-row (M N,) (robot-robot, robot-static) contact counts."""
+        robot, static = self.robot_contacts.copy(), self.static_contacts.copy()
+        self.robot_contacts[:] = 0
+        self.static_contacts[:] = 0
+        return robot, static
+
+    # -- reading and driving ---------------------------------------------------------------
+
+    def _read_all(self) -> np.ndarray:
+        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order."""
+        self._buffer.clear()
+        pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
+        return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
+
+    def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """(M N, 2) positions in each copy's frame, m, and (M N,) headings, rad, of every robot
+        after the pending move (as :meth:`World.read_pose`)."""
+        rows = self._read_all()[self._robot_rows]
+        lead = self._lead_s
+        # x - origin is exact (Sterbenz) for a robot inside its region: the frame change adds no error.
+        return (rows[:, 1:3] - self._origin_of_row) + lead * rows[:, 3:5], rows[:, 0] + lead * rows[:, 5]
+
+    def read_state(self) -> BodyState:
+        """Every robot's (M N rows) :class:`BodyState`, positions in its copy's frame."""
+        rows = self._read_all()[self._robot_rows]
+        lead = self._lead_s
+        headings = rows[:, 0] + lead * rows[:, 5]
+        return BodyState(
+            positions_m=(rows[:, 1:3] - self._origin_of_row) + lead * rows[:, 3:5],
+            headings_rad=headings,
+            velocities_mps=rows[:, 3:5].copy(),
+            turn_rates_radps=rows[:, 5].copy(),
+            heading_cos=np.cos(headings),
+            heading_sin=np.sin(headings),
+        )
+
+    def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
+        """Drive every copy's control bodies at the (M N,) commanded velocities for one substep."""
+        self._require_started()
+        rows = self._read_all()
+        robots = rows[self._robot_rows]
+        headings = robots[:, 0] + self._lead_s * robots[:, 5]
+        velocities = self._write_values
+        velocities[:] = rows[:, 3:6]
+        control = self._control_rows
+        velocities[control, 0] = speed_mps * np.cos(headings)
+        velocities[control, 1] = speed_mps * np.sin(headings)
+        velocities[control, 2] = turn_rate_radps
+        pmb.set_space_bodies(self.space, _VELOCITY_FIELDS, self._write_buffer)
+        self.space.step(self._physics.substep_s)
+
+    def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
+        """:meth:`World.substep_dynamic` for all (M N,) rows at once."""
+        self._require_started()
+        cos_h, sin_h = body.heading_cos, body.heading_sin
+        mass = self._masses_kg
+        grip_limit = self._grip_limit_n
+        grip = np.minimum(np.maximum(-mass * body.lateral_speed_mps / self._physics.substep_s, -grip_limit), grip_limit)
+        forces = self._write_values
+        robots = self._robot_rows
+        forces[robots, 0] = cos_h * force_n - sin_h * grip
+        forces[robots, 1] = sin_h * force_n + cos_h * grip
+        forces[robots, 2] = torque_nm
+        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
+        self.space.step(self._physics.substep_s)
+
+    def _require_started(self) -> None:
+        if not self._started.all():
+            raise RuntimeError(f"SharedWorld: copies {np.flatnonzero(~self._started).tolist()} were never reset")
+
+
+_REGION_GAP_M = 1.0
+"""Free space between the outer wall faces of neighbouring copies' regions, m."""
+
+
+def region_origins(arena: ArenaConfig, n_copies: int) -> np.ndarray:
+    """(M, 2) arena origins of M copies on a near-square grid, row by row, m.
+
+    The pitch is the arena plus both walls plus ``_REGION_GAP_M``: wall segments lie one
+    thickness outside the border and are as thick again, so a region spans ``size + 4 t``.
+    """
+    t = arena.wall_thickness_m
+    pitch_x = arena.width_m + 4.0 * t + _REGION_GAP_M
+    pitch_y = arena.height_m + 4.0 * t + _REGION_GAP_M
+    columns = int(np.ceil(np.sqrt(n_copies)))
+    index = np.arange(n_copies)
+    return np.stack([(index % columns) * pitch_x, (index // columns) * pitch_y], axis=1).astype(np.float64)

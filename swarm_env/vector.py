@@ -3,7 +3,8 @@
 :class:`SwarmVectorEnv` runs the stages of :mod:`swarm_env.env` (world -> sensors ->
 observation -> actuation -> physics -> metrics -> reward) once per step for all M copies, on
 arrays whose rows are the M N robots copy by copy (row ``m * N + i`` is robot i of copy m).
-Only pymunk is stepped copy by copy (one space per copy).  For small swarms a step costs mostly
+By default pymunk is stepped copy by copy (one space per copy, ``physics="exact"``);
+``physics="shared"`` puts all copies in one space (below).  For small swarms a step costs mostly
 numpy's per-call overhead, so M copies cost far less than M envs; :class:`~swarm_env.SwarmEnv`
 is this engine with M = 1 behind the PettingZoo API.  Use it where many copies run in one
 process (training, evaluation sweeps)::
@@ -28,6 +29,27 @@ the distances and team metrics of the state after the reset; rows of copies not 
 their last values).  A copy whose episode ended must be reset (``reset(copies=...)`` or
 ``options={"reset_mask": ...}``, which leave the other copies untouched) before the next step,
 unless the env autoresets (below).
+
+Physics paths
+-------------
+``SwarmVectorEnv(config, M, physics=...)`` (also ``vector_env(..., physics=...)`` and
+``torchrl_env(..., physics=...)``; any other value is a ValueError naming ``physics``):
+
+- ``"exact"`` (default): one pymunk space per copy.  The contract above holds bit for bit.
+- ``"shared"``: all M copies in ONE pymunk space (:class:`~swarm_env.world.SharedWorld`), each
+  copy's arena and robots moved to its own region of a grid with a gap between regions so that
+  nothing of one copy touches another; one ``space.step`` and one batch read and write per
+  substep for all copies, positions reported in each copy's own frame.  Deterministic: the same
+  seeds and the same M give the same numbers bit for bit, in any process.  Not bit-identical
+  to ``"exact"``: a body's coordinates carry its region's offset (rounded to that offset's
+  precision), and the solver visits the contacts and joints of all copies in one sequence whose
+  order within a copy depends on the broadphase and on earlier resets, so results differ in the
+  last bits, which contacts amplify over an episode.  Per episode the numbers may therefore move;
+  over many seeds their distributions agree (tested: the potential-field controller's final
+  deviation, settled fraction and collisions over 32 tuning seeds).  A copy's result may also
+  depend (in the last bits) on M and on the other copies' resets.  Use it where throughput
+  matters more than reproducing one copy's episode exactly (training, large sweeps); keep
+  ``"exact"`` for documented numbers and per-seed comparisons.
 
 Gymnasium's vector conventions
 ------------------------------

@@ -378,15 +378,25 @@ def _as_slice(rows: list[int]) -> slice | np.ndarray:
     return np.asarray(rows, dtype=np.intp)
 
 
-class SharedWorld:
-    """M copies of the world in ONE pymunk space, stepped by one ``space.step`` per substep.
+COPIES_PER_SPACE = 128
+"""Most copies one pymunk space of :class:`SharedWorld` holds.  A space's step costs more per
+copy as it grows (the bodies fall out of the CPU caches, the broadphase tree deepens): measured
+with four_nodes_10 at 1024 copies, the physics stage took 29-30 ms per env-step in spaces of 64
+or 128 copies, 32.5 ms in spaces of 256 and 44 ms in one space (pymunk's spatial hash instead of
+its bounding-box tree: 42 ms in spaces of 128, 50 ms in one).  Larger batches are therefore split
+into spaces of this many copies, each still stepped once per substep."""
 
-    Copy m's arena (walls, obstacles) and robots sit in their own region of the plane, the
-    arena's origin moved to ``origins_m[m]`` on a grid whose pitch leaves ``_REGION_GAP_M``
-    between the outer faces of neighbouring walls, so no shape of one copy can touch another's.
-    Each substep makes one ``pymunk.batch`` read and one write for all copies.  Rows are global:
-    robot i of copy m is row ``m * N + i`` of every array, and positions are reported in each
-    copy's own (arena) frame, with :class:`World`'s conventions (the pending move, the
+
+class SharedWorld:
+    """M copies of the world in few pymunk spaces (one per :data:`COPIES_PER_SPACE` copies),
+    each stepped once per substep: the ``physics="shared"`` path of the vector env.
+
+    Within a space, copy m's arena (walls, obstacles) and robots sit in their own region of the
+    plane, the arena's origin moved to ``origins_m[m]`` on a grid whose pitch leaves
+    ``_REGION_GAP_M`` between the outer faces of neighbouring walls, so no shape of one copy can
+    touch another's.  Each substep makes one ``pymunk.batch`` read and one write per space.  Rows
+    are global: robot i of copy m is row ``m * N + i`` of every array, and positions are reported
+    in each copy's own (arena) frame, with :class:`World`'s conventions (the pending move, the
     ``substep_lag`` option).  Contacts are counted per row by the same collision handlers.
 
     A copy's reset removes its robots (bodies, shapes, control bodies and joints) and adds new
@@ -396,8 +406,9 @@ class SharedWorld:
 
     Versus one :class:`World` per copy the numbers may differ in the last bits: coordinates
     carry the region's offset (rounded to the offset's ulp), and the solver visits contacts and
-    joints of all copies in one sequence whose order within a copy depends on the broadphase and
-    on earlier removals.  For the same operations (seeds, M) the results are bitwise identical.
+    joints of all copies of a space in one sequence whose order within a copy depends on the
+    broadphase and on earlier removals.  For the same operations (seeds, M) the results are
+    bitwise identical.
     """
 
     def __init__(
@@ -408,16 +419,17 @@ class SharedWorld:
         dynamics: Dynamics,
         n_copies: int,
         n_robots: int,
+        copies_per_space: int | None = None,
         spatial_hash: bool = False,
     ) -> None:
         """An empty world for ``n_copies`` copies of ``n_robots``; :meth:`reset_copies` must
-        start every copy before the first substep.  ``spatial_hash`` selects pymunk's spatial
-        hash instead of its default bounding-box tree for the broadphase."""
-        self._robot = robot
-        self._physics = physics
-        self._lead_s = 0.0 if physics.substep_lag else physics.substep_s
-        """How far ahead of pymunk's raw state the reported state is: the pending move, s."""
-        self._dynamics = Dynamics(dynamics)
+        start every copy before the first substep.  ``copies_per_space`` bounds a space's size
+        (default :data:`COPIES_PER_SPACE`);
+        ``spatial_hash`` selects pymunk's spatial hash instead of its default bounding-box tree."""
+        if copies_per_space is None:
+            copies_per_space = COPIES_PER_SPACE
+        if copies_per_space < 1:
+            raise ValueError(f"SharedWorld: copies_per_space = {copies_per_space!r} must be >= 1")
         self.n_copies = int(n_copies)
         self.n_robots = int(n_robots)
         rows = self.n_copies * self.n_robots
@@ -425,33 +437,20 @@ class SharedWorld:
         """Physical robot-robot contacts begun since the last ``pop_contacts``, per row."""
         self.static_contacts = np.zeros(rows, dtype=np.int64)
         """Contacts with walls or obstacles begun since the last ``pop_contacts``, per row."""
-        self.origins_m = region_origins(arena, self.n_copies)
-        """(M, 2) where each copy's arena origin lies in the shared space, m."""
-        self._origin_of_row = np.repeat(self.origins_m, self.n_robots, axis=0)
+        starts = range(0, self.n_copies, int(copies_per_space))
+        self._blocks = [
+            _SharedSpace(robot, arena, physics, dynamics, first, min(self.n_copies, first + copies_per_space),
+                         self.n_robots, self.robot_contacts, self.static_contacts, spatial_hash)
+            for first in starts
+        ]
+        self.origins_m = np.concatenate([block.origins_m for block in self._blocks])
+        """(M, 2) where each copy's arena origin lies in its space, m."""
+        self._block_rows = [slice(b.first * self.n_robots, b.stop * self.n_robots) for b in self._blocks]
 
-        space = pymunk.Space()
-        space.solver_mode = pymunk.SolverMode.BASELINE
-        space.iterations = physics.solver_iterations
-        space.collision_slop = physics.collision_slop_m
-        space.gravity = (0.0, 0.0)
-        if spatial_hash:
-            # Cells about a robot's size; pymunk advises a count ~10x the number of shapes.
-            space.use_spatial_hash(2.0 * robot.radius_m * 2.0, 10 * (rows + 8 * self.n_copies))
-        self.space = space
-        for origin in self.origins_m:
-            _add_arena_shapes(space, arena, (float(origin[0]), float(origin[1])))
-        self._copy_items: list[list[Any]] = [[] for _ in range(self.n_copies)]
-        self._copy_bodies: list[list[pymunk.Body]] = [[] for _ in range(self.n_copies)]
-        self._copy_controls: list[list[pymunk.Body]] = [[] for _ in range(self.n_copies)]
-        self._masses_kg = np.full(rows, robot.mass_kg)
-        self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
-        self._started = np.zeros(self.n_copies, dtype=bool)
-        self._n_bodies = 0
-        self._make_buffers()
-        space.on_collision(ROBOT_COLLISION_TYPE, ROBOT_COLLISION_TYPE, begin=self._on_robot_contact)
-        space.on_collision(ROBOT_COLLISION_TYPE, STATIC_COLLISION_TYPE, begin=self._on_static_contact)
-
-    # -- episodes --------------------------------------------------------------------------
+    @property
+    def spaces(self) -> tuple[pymunk.Space, ...]:
+        """The pymunk spaces, copies ``k * copies_per_space ..`` in space k (diagnostics)."""
+        return tuple(block.space for block in self._blocks)
 
     def reset_copies(
         self,
@@ -470,27 +469,145 @@ class SharedWorld:
                 f"SharedWorld.reset_copies: positions {positions_m.shape} / headings {headings_rad.shape} for "
                 f"{len(copies)} copies of {n} robots"
             )
-        old = [item for copy in copies for item in self._copy_items[copy]]
+        for block in self._blocks:
+            mine = [k for k, copy in enumerate(copies) if block.first <= copy < block.stop]
+            if mine:
+                block.reset_copies(
+                    [copies[k] for k in mine], positions_m[mine], headings_rad[mine],
+                    None if masses_kg is None else [masses_kg[k] for k in mine],
+                    None if moments_kgm2 is None else [moments_kgm2[k] for k in mine],
+                )
+
+    def pop_contacts(self) -> tuple[np.ndarray, np.ndarray]:
+        """Return and clear the per-row (M N,) (robot-robot, robot-static) contact counts."""
+        robot, static = self.robot_contacts.copy(), self.static_contacts.copy()
+        self.robot_contacts[:] = 0  # in place: the spaces' collision handlers count into these arrays
+        self.static_contacts[:] = 0
+        return robot, static
+
+    def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """(M N, 2) positions in each copy's frame, m, and (M N,) headings, rad, of every robot
+        after the pending move (as :meth:`World.read_pose`)."""
+        if len(self._blocks) == 1:
+            return self._blocks[0].read_pose()
+        poses = [block.read_pose() for block in self._blocks]
+        return np.concatenate([p[0] for p in poses]), np.concatenate([p[1] for p in poses])
+
+    def read_state(self) -> BodyState:
+        """Every robot's (M N rows) :class:`BodyState`, positions in its copy's frame."""
+        if len(self._blocks) == 1:
+            return self._blocks[0].read_state()
+        states = [block.read_state() for block in self._blocks]
+        return BodyState(*(np.concatenate([getattr(s, name) for s in states]) for name in BodyState.__dataclass_fields__))
+
+    def body_masses_kg(self) -> np.ndarray:
+        """(M N,) the masses of the robots' pymunk bodies, kg (diagnostics)."""
+        return np.array([body.mass for block in self._blocks for bodies in block.copy_bodies for body in bodies])
+
+    def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
+        """Drive every copy's control bodies at the (M N,) commanded velocities for one substep."""
+        if len(self._blocks) == 1:
+            self._blocks[0].substep_kinematic(speed_mps, turn_rate_radps)
+            return
+        for block, rows in zip(self._blocks, self._block_rows):
+            block.substep_kinematic(speed_mps[rows], turn_rate_radps[rows])
+
+    def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
+        """:meth:`World.substep_dynamic` for all (M N,) rows; ``body`` from :meth:`read_state`."""
+        if len(self._blocks) == 1:
+            self._blocks[0].substep_dynamic(force_n, torque_nm, body)
+            return
+        for block, rows in zip(self._blocks, self._block_rows):
+            block.substep_dynamic(force_n[rows], torque_nm[rows], body.rows(rows))
+
+
+class _SharedSpace:
+    """One pymunk space of a :class:`SharedWorld`: copies ``first .. stop - 1``, their rows
+    ``first N .. stop N - 1`` of the world's arrays, in one ``space.step`` per substep."""
+
+    def __init__(
+        self,
+        robot: RobotConfig,
+        arena: ArenaConfig,
+        physics: PhysicsConfig,
+        dynamics: Dynamics,
+        first: int,
+        stop: int,
+        n_robots: int,
+        robot_contacts: np.ndarray,
+        static_contacts: np.ndarray,
+        spatial_hash: bool,
+    ) -> None:
+        self._robot = robot
+        self._physics = physics
+        self._lead_s = 0.0 if physics.substep_lag else physics.substep_s
+        """How far ahead of pymunk's raw state the reported state is: the pending move, s."""
+        self._dynamics = Dynamics(dynamics)
+        self.first, self.stop = int(first), int(stop)
+        n_copies = self.stop - self.first
+        self.n_robots = int(n_robots)
+        rows = n_copies * self.n_robots
+        self._robot_contacts = robot_contacts
+        self._static_contacts = static_contacts
+        """The world's (M N,) contact counters (shared, counted in place by global row)."""
+        self.origins_m = region_origins(arena, n_copies)
+        """(copies, 2) where each copy's arena origin lies in the space, m."""
+        self._origin_of_row = np.repeat(self.origins_m, self.n_robots, axis=0)
+
+        space = pymunk.Space()
+        space.solver_mode = pymunk.SolverMode.BASELINE
+        space.iterations = physics.solver_iterations
+        space.collision_slop = physics.collision_slop_m
+        space.gravity = (0.0, 0.0)
+        if spatial_hash:
+            # Cells twice a robot's diameter; pymunk advises a count ~10x the number of shapes.
+            space.use_spatial_hash(4.0 * robot.radius_m, 10 * (rows + 8 * n_copies))
+        self.space = space
+        for origin in self.origins_m:
+            _add_arena_shapes(space, arena, (float(origin[0]), float(origin[1])))
+        self._copy_items: list[list[Any]] = [[] for _ in range(n_copies)]
+        self.copy_bodies: list[list[pymunk.Body]] = [[] for _ in range(n_copies)]
+        """Each copy's robot bodies, in robot order."""
+        self._copy_controls: list[list[pymunk.Body]] = [[] for _ in range(n_copies)]
+        self._masses_kg = np.full(rows, robot.mass_kg)
+        self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
+        self._started = np.zeros(n_copies, dtype=bool)
+        self._n_bodies = 0
+        self._make_buffers()
+        space.on_collision(ROBOT_COLLISION_TYPE, ROBOT_COLLISION_TYPE, begin=self._on_robot_contact)
+        space.on_collision(ROBOT_COLLISION_TYPE, STATIC_COLLISION_TYPE, begin=self._on_static_contact)
+
+    def reset_copies(
+        self,
+        copies: list[int],
+        positions_m: np.ndarray,
+        headings_rad: np.ndarray,
+        masses_kg: list[np.ndarray | None] | None,
+        moments_kgm2: list[np.ndarray | None] | None,
+    ) -> None:
+        """:meth:`SharedWorld.reset_copies` for copies of this space (global copy indices)."""
+        n = self.n_robots
+        local = [copy - self.first for copy in copies]
+        old = [item for k in local for item in self._copy_items[k]]
         if old:
             self.space.remove(*old)
             self.space._removed_shapes.clear()  # as in World.reset
         robot = self._robot
-        for k, copy in enumerate(copies):
-            rows = slice(copy * n, (copy + 1) * n)
-            mass = None if masses_kg is None else masses_kg[k]
-            moment = None if moments_kgm2 is None else moments_kgm2[k]
+        for j, (copy, k) in enumerate(zip(copies, local)):
+            rows = slice(k * n, (k + 1) * n)
+            mass = None if masses_kg is None else masses_kg[j]
+            moment = None if moments_kgm2 is None else moments_kgm2[j]
             self._masses_kg[rows] = robot.mass_kg if mass is None else np.asarray(mass, float)
             moments = np.full(n, robot.moment_kgm2) if moment is None else np.asarray(moment, float)
-            origin = self.origins_m[copy]
             items, bodies, controls = _add_robot_bodies(
-                self.space, robot, self._dynamics, positions_m[k] + origin, headings_rad[k],
+                self.space, robot, self._dynamics, positions_m[j] + self.origins_m[k], headings_rad[j],
                 self._masses_kg[rows], moments, first_index=copy * n,
             )
-            self._copy_items[copy], self._copy_bodies[copy], self._copy_controls[copy] = items, bodies, controls
-            self.robot_contacts[rows] = 0
-            self.static_contacts[rows] = 0
+            self._copy_items[k], self.copy_bodies[k], self._copy_controls[k] = items, bodies, controls
+            self._robot_contacts[copy * n : (copy + 1) * n] = 0
+            self._static_contacts[copy * n : (copy + 1) * n] = 0
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
-        self._started[copies] = True
+        self._started[local] = True
         self._init_batch()
 
     def _init_batch(self) -> None:
@@ -501,7 +618,7 @@ class SharedWorld:
         native_ids = np.frombuffer(ids.int_buf(), dtype=np.int64)
         row_of_id = {int(body_id): row for row, body_id in enumerate(native_ids)}
         self._n_bodies = len(native_ids)
-        self._robot_rows = _as_slice([row_of_id[b.id] for bodies in self._copy_bodies for b in bodies])
+        self._robot_rows = _as_slice([row_of_id[b.id] for bodies in self.copy_bodies for b in bodies])
         self._control_rows = _as_slice([row_of_id[b.id] for bodies in self._copy_controls for b in bodies])
         if self._write_values.shape[0] != self._n_bodies:
             # Rebound only when the body count changes (copies starting); pymunk never frees a
@@ -527,26 +644,15 @@ class SharedWorld:
         self.__dict__.update(state)
         self._make_buffers()
 
-    # -- contact events --------------------------------------------------------------------
-
     def _on_robot_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         shape_a, shape_b = arbiter.shapes
-        self.robot_contacts[shape_a.robot_index] += 1
-        self.robot_contacts[shape_b.robot_index] += 1
+        self._robot_contacts[shape_a.robot_index] += 1
+        self._robot_contacts[shape_b.robot_index] += 1
 
     def _on_static_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         for shape in arbiter.shapes:
             if shape.collision_type == ROBOT_COLLISION_TYPE:
-                self.static_contacts[shape.robot_index] += 1
-
-    def pop_contacts(self) -> tuple[np.ndarray, np.ndarray]:
-        """Return and clear the per-row (M N,) (robot-robot, robot-static) contact counts."""
-        robot, static = self.robot_contacts.copy(), self.static_contacts.copy()
-        self.robot_contacts[:] = 0
-        self.static_contacts[:] = 0
-        return robot, static
-
-    # -- reading and driving ---------------------------------------------------------------
+                self._static_contacts[shape.robot_index] += 1
 
     def _read_all(self) -> np.ndarray:
         """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order."""
@@ -555,15 +661,12 @@ class SharedWorld:
         return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
 
     def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        """(M N, 2) positions in each copy's frame, m, and (M N,) headings, rad, of every robot
-        after the pending move (as :meth:`World.read_pose`)."""
         rows = self._read_all()[self._robot_rows]
         lead = self._lead_s
         # x - origin is exact (Sterbenz) for a robot inside its region: the frame change adds no error.
         return (rows[:, 1:3] - self._origin_of_row) + lead * rows[:, 3:5], rows[:, 0] + lead * rows[:, 5]
 
     def read_state(self) -> BodyState:
-        """Every robot's (M N rows) :class:`BodyState`, positions in its copy's frame."""
         rows = self._read_all()[self._robot_rows]
         lead = self._lead_s
         headings = rows[:, 0] + lead * rows[:, 5]
@@ -577,13 +680,12 @@ class SharedWorld:
         )
 
     def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
-        """Drive every copy's control bodies at the (M N,) commanded velocities for one substep."""
         self._require_started()
         rows = self._read_all()
         robots = rows[self._robot_rows]
-        headings = robots[:, 0] + self._lead_s * robots[:, 5]
+        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
         velocities = self._write_values
-        velocities[:] = rows[:, 3:6]
+        velocities[:] = rows[:, 3:6]  # dynamic rows keep their own velocities
         control = self._control_rows
         velocities[control, 0] = speed_mps * np.cos(headings)
         velocities[control, 1] = speed_mps * np.sin(headings)
@@ -592,10 +694,10 @@ class SharedWorld:
         self.space.step(self._physics.substep_s)
 
     def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
-        """:meth:`World.substep_dynamic` for all (M N,) rows at once."""
         self._require_started()
         cos_h, sin_h = body.heading_cos, body.heading_sin
         mass = self._masses_kg
+        # Force that cancels the sideways slip within one substep, bounded by the tyres' grip.
         grip_limit = self._grip_limit_n
         grip = np.minimum(np.maximum(-mass * body.lateral_speed_mps / self._physics.substep_s, -grip_limit), grip_limit)
         forces = self._write_values
@@ -608,7 +710,8 @@ class SharedWorld:
 
     def _require_started(self) -> None:
         if not self._started.all():
-            raise RuntimeError(f"SharedWorld: copies {np.flatnonzero(~self._started).tolist()} were never reset")
+            never = (self.first + np.flatnonzero(~self._started)).tolist()
+            raise RuntimeError(f"SharedWorld: copies {never} were never reset")
 
 
 _REGION_GAP_M = 1.0

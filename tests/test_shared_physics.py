@@ -18,9 +18,19 @@ from scipy import stats
 import swarm_env
 from baselines import make_controller
 from swarm_env.vector import PHYSICS_PATHS, SwarmVectorEnv
+from swarm_env import world as world_module
 from swarm_env.world import region_origins
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(params=["one space", "spaces of 2 copies"])
+def space_size(request, monkeypatch):
+    """Run with every copy in one space, and split into spaces of two copies (as larger batches
+    are split by ``COPIES_PER_SPACE``): the split must not change what a copy sees."""
+    if request.param == "spaces of 2 copies":
+        monkeypatch.setattr(world_module, "COPIES_PER_SPACE", 2)
+    return request.param
 
 
 def _stream_digest(physics: str, n_envs: int, seed: int, steps: int, **overrides) -> str:
@@ -66,6 +76,7 @@ def test_the_paths_are_named_and_exact_is_the_default():
 # -- determinism ----------------------------------------------------------------------------
 
 
+@pytest.mark.usefixtures("space_size")
 def test_shared_physics_is_bitwise_deterministic_within_a_process():
     assert _stream_digest("shared", 5, 11, 30) == _stream_digest("shared", 5, 11, 30)
 
@@ -80,6 +91,7 @@ def test_shared_physics_is_bitwise_deterministic_across_processes():
     assert result.stdout.strip() == _stream_digest("shared", 5, 11, 30)
 
 
+@pytest.mark.usefixtures("space_size")
 def test_shared_physics_tracks_the_exact_path_to_rounding_over_a_short_run():
     # Only the region offsets and the solver's order differ: over a few steps the two paths agree
     # to far below a micrometre (a wrong frame or a missed command would be off by metres or mm).
@@ -123,6 +135,7 @@ def test_robots_at_full_speed_stay_in_their_own_arena_reported_in_its_frame():
     assert worst_wall < 0.2 * radius, worst_wall  # as the exact path's wall test
 
 
+@pytest.mark.usefixtures("space_size")
 def test_head_on_contacts_are_counted_per_copy_and_per_robot():
     # Three copies of the exact path's head-on test, one space: each copy's two robots meet once.
     config = line_config(activation="simultaneous", max_cycles=80)
@@ -141,6 +154,7 @@ def test_head_on_contacts_are_counted_per_copy_and_per_robot():
 # -- partial resets ---------------------------------------------------------------------------
 
 
+@pytest.mark.usefixtures("space_size")
 def test_a_partial_reset_starts_that_copy_as_a_fresh_env_and_leaves_the_others():
     config = swarm_env.make_config("four_nodes_10", noise=False)
     rng = np.random.default_rng(4)
@@ -160,23 +174,26 @@ def test_a_partial_reset_starts_that_copy_as_a_fresh_env_and_leaves_the_others()
         np.testing.assert_allclose(venv.positions_m[copy], alone[0], rtol=0, atol=1e-9)
 
 
+@pytest.mark.usefixtures("space_size")
 def test_repeated_partial_resets_keep_the_body_count_and_contacts_clean():
     config = line_config(activation="simultaneous", max_cycles=200)
     venv = SwarmVectorEnv(config, 3, physics="shared")
     venv.reset(seed=[1, 2, 3])
     world = venv._shared_world
-    bodies = len(world.space.bodies)
+    bodies = sum(len(space.bodies) for space in world.spaces)
     for round_ in range(4):
         for _ in range(30):  # long enough for the pursuit to end in contact
             venv.step(pursuit_actions(venv.positions_m, venv.headings_rad))
         venv.reset(seed=[10 + round_], copies=[round_ % 3])
-        assert len(world.space.bodies) == bodies and len(world.space.constraints) == 2 * 3 * 2
+        assert sum(len(space.bodies) for space in world.spaces) == bodies
+        assert sum(len(space.constraints) for space in world.spaces) == 2 * 3 * 2
         assert world.robot_contacts[2 * (round_ % 3) : 2 * (round_ % 3) + 2].sum() == 0
 
 
 # -- the dynamic model ------------------------------------------------------------------------
 
 
+@pytest.mark.usefixtures("space_size")
 def test_dynamic_model_gives_each_robot_its_true_mass_and_tracks_the_exact_path():
     config = swarm_env.make_config("four_nodes_10", noise=False, dynamics="dynamic", param_uncertainty=0.2,
                                     disturbance_frac=0.3)
@@ -185,9 +202,7 @@ def test_dynamic_model_gives_each_robot_its_true_mass_and_tracks_the_exact_path(
     world = venv._shared_world
     true_masses = np.concatenate([drive.plant.mass_kg for drive in venv.drives])
     assert np.ptp(true_masses) > 0  # drawn per robot
-    np.testing.assert_array_equal(world._masses_kg, true_masses)
-    bodies = [b for copy_bodies in world._copy_bodies for b in copy_bodies]
-    np.testing.assert_array_equal([b.mass for b in bodies], true_masses)
+    np.testing.assert_array_equal(world.body_masses_kg(), true_masses)
     actions = np.random.default_rng(8).uniform(-1, 1, (5, 3, config.n_robots, 2))
     for step_actions in actions:
         venv.step(step_actions)

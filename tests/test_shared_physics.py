@@ -6,6 +6,7 @@ path (one space per copy) under the paper's controller."""
 from __future__ import annotations
 
 import hashlib
+import pickle
 import subprocess
 import sys
 from pathlib import Path
@@ -34,12 +35,16 @@ def space_size(request, monkeypatch):
 
 
 def _stream_digest(physics: str, n_envs: int, seed: int, steps: int, **overrides) -> str:
-    """sha256 of the observations, rewards and infos of a random-action run (actions from ``seed``)."""
+    """sha256 of the observations, rewards and infos of a random-action run (actions from ``seed``),
+    copies 1 and M - 1 reset halfway."""
     venv = swarm_env.vector_env("four_nodes_10", n_envs=n_envs, physics=physics, **overrides)
     obs, _ = venv.reset(seed=seed)
     rng = np.random.default_rng(seed)
     digest = hashlib.sha256(obs.tobytes())
-    for _ in range(steps):
+    for step in range(steps):
+        if step == steps // 2:  # a partial reset mid-run: its removals reorder pymunk's bodies
+            obs, _ = venv.reset(seed=[seed + 1, seed + 2], copies=[1, n_envs - 1])
+            digest.update(obs.tobytes())
         obs, rewards, _, _, info = venv.step(rng.uniform(-1, 1, (n_envs, venv.n_robots, 2)))
         digest.update(obs.tobytes())
         digest.update(rewards.tobytes())
@@ -89,6 +94,20 @@ def test_shared_physics_is_bitwise_deterministic_across_processes():
     )
     result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
     assert result.stdout.strip() == _stream_digest("shared", 5, 11, 30)
+
+
+@pytest.mark.usefixtures("space_size")
+def test_pickle_round_trip_of_shared_physics_continues_identically():
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics="shared")
+    venv.reset(seed=4)
+    actions = np.random.default_rng(0).uniform(-1, 1, (10, 3, 10, 2))
+    for t in range(5):
+        venv.step(actions[t])
+    clone = pickle.loads(pickle.dumps(venv))
+    for t in range(5, 10):
+        a, b = venv.step(actions[t]), clone.step(actions[t])
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+        assert np.array_equal(a[4]["contacts"], b[4]["contacts"])
 
 
 @pytest.mark.usefixtures("space_size")
@@ -249,3 +268,10 @@ def test_the_paper_controller_has_the_same_episode_statistics_on_both_paths():
              [settled_shared.sum(), len(seeds) - settled_shared.sum()]]
     assert stats.fisher_exact(table).pvalue > 0.01, table
     assert 0.0 < settled_exact.mean()  # the controller settles some episodes: the comparison means something
+
+
+def test_torchrl_env_passes_physics_to_its_engine():
+    pytest.importorskip("torchrl")
+    assert swarm_env.torchrl_env(n_envs=2, physics="shared").engine.physics == "shared"
+    with pytest.raises(ValueError, match="physics"):
+        swarm_env.torchrl_env(n_envs=2, physics="bogus")

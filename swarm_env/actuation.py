@@ -12,7 +12,12 @@ A *motion model* (one class per :class:`~swarm_env.config.Dynamics` member, behi
 applies at every physics substep: :class:`KinematicMotion` drives the control bodies at the
 commanded velocities; :class:`DynamicMotion` runs each copy's low-level tracking controller
 (``lowlevel.py``) and applies its force and torque together with the true plant's drag and the
-disturbances (:class:`DynamicDrive`).  The engine has one substep loop for both.
+disturbances (:class:`DynamicDrive`).  The engine has one substep loop for both.  Each model
+drives either one :class:`~swarm_env.world.World` per copy (``substep``) or the one
+:class:`~swarm_env.world.SharedWorld` holding every copy (``substep_shared``, the vector env's
+``physics="shared"``), there with one read and one write of all rows per substep; the dynamic
+model's low-level controllers still run copy by copy (each copy's own tracker state,
+disturbances and clock), which dominates its cost.
 """
 
 from __future__ import annotations

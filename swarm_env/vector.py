@@ -793,9 +793,7 @@ class SwarmVectorEnv(VectorEnv):
         rows = slice(first * n, stop * n)
         node, offsets = (self._node_of_row, self._offsets_m) if whole else (self._node_of_row[rows], self._offsets_m[rows])
         if self._shared_world is not None:
-            positions, headings = self._shared_world.read_pose()
-            if not whole:
-                positions, headings = positions[rows], headings[rows]
+            positions, headings = self._shared_world.read_pose(first, stop)
         elif stop - first == 1:
             positions, headings = self._worlds[first].read_pose()
         else:

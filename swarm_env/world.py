@@ -485,13 +485,21 @@ class SharedWorld:
         self.static_contacts[:] = 0
         return robot, static
 
-    def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        """(M N, 2) positions in each copy's frame, m, and (M N,) headings, rad, of every robot
-        after the pending move (as :meth:`World.read_pose`)."""
-        if len(self._blocks) == 1:
-            return self._blocks[0].read_pose()
-        poses = [block.read_pose() for block in self._blocks]
-        return np.concatenate([p[0] for p in poses]), np.concatenate([p[1] for p in poses])
+    def read_pose(self, first: int = 0, stop: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Positions in each copy's frame (rows, 2), m, and headings (rows,), rad, after the
+        pending move (as :meth:`World.read_pose`), of copies ``first .. stop - 1`` (default: all),
+        reading only the spaces that hold them."""
+        stop = self.n_copies if stop is None else stop
+        blocks = [block for block in self._blocks if block.first < stop and block.stop > first]
+        if len(blocks) == 1:
+            positions, headings = blocks[0].read_pose()
+        else:
+            poses = [block.read_pose() for block in blocks]
+            positions, headings = np.concatenate([p[0] for p in poses]), np.concatenate([p[1] for p in poses])
+        if first == blocks[0].first and stop == blocks[-1].stop:
+            return positions, headings
+        rows = slice((first - blocks[0].first) * self.n_robots, (stop - blocks[0].first) * self.n_robots)
+        return positions[rows], headings[rows]
 
     def read_state(self) -> BodyState:
         """Every robot's (M N rows) :class:`BodyState`, positions in its copy's frame."""

@@ -275,3 +275,16 @@ def test_torchrl_env_passes_physics_to_its_engine():
     assert swarm_env.torchrl_env(n_envs=2, physics="shared").engine.physics == "shared"
     with pytest.raises(ValueError, match="physics"):
         swarm_env.torchrl_env(n_envs=2, physics="bogus")
+
+
+@pytest.mark.usefixtures("space_size")
+def test_reading_some_copies_gives_their_rows_of_reading_all():
+    venv = SwarmVectorEnv(swarm_env.make_config("four_nodes_10"), 5, physics="shared")
+    venv.reset(seed=2)
+    venv.step(np.random.default_rng(1).uniform(-1, 1, (5, 10, 2)))
+    world = venv._shared_world
+    positions, headings = world.read_pose()
+    for first, stop in ((0, 1), (1, 2), (1, 4), (3, 5), (4, 5), (0, 5)):
+        part_positions, part_headings = world.read_pose(first, stop)
+        np.testing.assert_array_equal(part_positions, positions[first * 10 : stop * 10])
+        np.testing.assert_array_equal(part_headings, headings[first * 10 : stop * 10])

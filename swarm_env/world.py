@@ -25,6 +25,12 @@ the prediction leaves out is the contact solver's position correction (``v_bias`
 does not expose), so a robot in penetrating contact is reported up to that correction (a
 fraction of the overlap) off.  ``PhysicsConfig.substep_lag = True`` reports the raw state (the
 old behaviour).  See docs/lowlevel.md, "Command-to-motion latency".
+
+:class:`World` is one copy in its own space (the vector env's ``physics="exact"``);
+:class:`SharedWorld` holds M copies side by side in few spaces (``physics="shared"``), with the
+same bodies, joints, solver settings and reporting conventions, one batch read and write and one
+``space.step`` per space and substep; its numbers equal :class:`World`'s up to the last bits
+(see its docstring).
 """
 
 from __future__ import annotations

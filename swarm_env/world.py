@@ -583,6 +583,8 @@ class _SharedSpace:
         self.copy_bodies: list[list[pymunk.Body]] = [[] for _ in range(n_copies)]
         """Each copy's robot bodies, in robot order."""
         self._copy_controls: list[list[pymunk.Body]] = [[] for _ in range(n_copies)]
+        self._copy_robot_ids = [np.zeros(0, dtype=np.int64)] * n_copies
+        self._copy_control_ids = [np.zeros(0, dtype=np.int64)] * n_copies
         self._masses_kg = np.full(rows, robot.mass_kg)
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
         self._started = np.zeros(n_copies, dtype=bool)
@@ -618,6 +620,9 @@ class _SharedSpace:
                 self._masses_kg[rows], moments, first_index=copy * n,
             )
             self._copy_items[k], self.copy_bodies[k], self._copy_controls[k] = items, bodies, controls
+            # pymunk's Body.id is a Python property: read once per body, not at every row-map rebuild
+            self._copy_robot_ids[k] = np.array([b.id for b in bodies], dtype=np.int64)
+            self._copy_control_ids[k] = np.array([b.id for b in controls], dtype=np.int64)
             self._robot_contacts[copy * n : (copy + 1) * n] = 0
             self._static_contacts[copy * n : (copy + 1) * n] = 0
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
@@ -630,10 +635,18 @@ class _SharedSpace:
         ids.clear()
         pmb.get_space_bodies(self.space, pmb.BodyFields.BODY_ID, ids)
         native_ids = np.frombuffer(ids.int_buf(), dtype=np.int64)
-        row_of_id = {int(body_id): row for row, body_id in enumerate(native_ids)}
         self._n_bodies = len(native_ids)
-        self._robot_rows = _as_slice([row_of_id[b.id] for bodies in self.copy_bodies for b in bodies])
-        self._control_rows = _as_slice([row_of_id[b.id] for bodies in self._copy_controls for b in bodies])
+        by_id = np.argsort(native_ids)
+        sorted_ids = native_ids[by_id]
+
+        def native_rows(wanted: np.ndarray) -> slice | np.ndarray:
+            rows = by_id[np.searchsorted(sorted_ids, wanted)]
+            if not np.array_equal(native_ids[rows], wanted):
+                raise RuntimeError("SharedWorld: a robot or control body is missing from its pymunk space")
+            return _as_slice(rows.tolist())
+
+        self._robot_rows = native_rows(np.concatenate(self._copy_robot_ids))
+        self._control_rows = native_rows(np.concatenate(self._copy_control_ids))
         if self._write_values.shape[0] != self._n_bodies:
             # Rebound only when the body count changes (copies starting); pymunk never frees a
             # Buffer, so the buffer object itself stays.

@@ -258,15 +258,17 @@ def test_the_paper_controller_has_the_same_episode_statistics_on_both_paths():
     for name in ("deviation_m", "collisions"):
         a, b = column(exact, name), column(shared, name)
         diff = b - a
+        # Where the paths agree, p is uniform: 0.001 keeps false alarms rare even on a CPU whose
+        # last bits differ; a wrong frame, a lost contact or another solver setting gives p ~ 0.
         if np.any(diff != 0):  # paired t-test of the per-seed differences
-            assert stats.ttest_rel(a, b).pvalue > 0.01, (name, a.mean(), b.mean())
+            assert stats.ttest_rel(a, b).pvalue > 0.001, (name, a.mean(), b.mean())
         # and the shared path's mean inside the exact path's 99 % confidence interval
         half = stats.t.ppf(0.995, len(a) - 1) * a.std(ddof=1) / np.sqrt(len(a))
         assert abs(b.mean() - a.mean()) <= half, (name, a.mean(), b.mean(), half)
     settled_exact, settled_shared = column(exact, "converged"), column(shared, "converged")
     table = [[settled_exact.sum(), len(seeds) - settled_exact.sum()],
              [settled_shared.sum(), len(seeds) - settled_shared.sum()]]
-    assert stats.fisher_exact(table).pvalue > 0.01, table
+    assert stats.fisher_exact(table).pvalue > 0.001, table
     assert 0.0 < settled_exact.mean()  # the controller settles some episodes: the comparison means something
 
 
@@ -288,3 +290,32 @@ def test_reading_some_copies_gives_their_rows_of_reading_all():
         part_positions, part_headings = world.read_pose(first, stop)
         np.testing.assert_array_equal(part_positions, positions[first * 10 : stop * 10])
         np.testing.assert_array_equal(part_headings, headings[first * 10 : stop * 10])
+
+
+def test_every_space_keeps_the_exact_paths_solver_settings():
+    config = swarm_env.make_config("four_nodes_10")
+    exact = swarm_env.vector_env(n_envs=1)
+    exact.reset(seed=0)
+    reference = exact._worlds[0].space
+    world = world_module.SharedWorld(config.robot, config.arena, config.physics, config.control.dynamics, 5, 10,
+                                     copies_per_space=2)
+    assert len(world.spaces) == 3
+    for space in world.spaces:
+        assert (space.solver_mode, space.iterations, space.collision_slop, tuple(space.gravity)) == (
+            reference.solver_mode, reference.iterations, reference.collision_slop, tuple(reference.gravity))
+        assert space.iterations == config.physics.solver_iterations
+
+
+@pytest.mark.usefixtures("space_size")
+def test_head_on_contacts_resolve_as_on_the_exact_path():
+    # Through a contact the solver's work shows: the same meeting point and resting gap as the
+    # exact path, to rounding (another iteration count or slop moves them by far more).
+    config = line_config(activation="simultaneous", max_cycles=80)
+    finals = {}
+    for physics in PHYSICS_PATHS:
+        venv = SwarmVectorEnv(config, 3, physics=physics)
+        venv.reset(seed=[1, 2, 3])
+        for _ in range(40):
+            venv.step(pursuit_actions(venv.positions_m, venv.headings_rad))
+        finals[physics] = venv.positions_m
+    np.testing.assert_allclose(finals["shared"], finals["exact"], rtol=0, atol=1e-9)

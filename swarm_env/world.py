@@ -339,11 +339,12 @@ def _add_robot_bodies(
     headings_rad: np.ndarray,
     masses_kg: np.ndarray,
     moments_kgm2: np.ndarray,
-    first_index: int = 0,
+    robot_indices: np.ndarray | None = None,
 ) -> tuple[list[Any], list[pymunk.Body], list[pymunk.Body]]:
     """Add robots at ``positions_m`` (N, 2, space coordinates) with ``headings_rad`` (N,) and
     their (N,) masses and moments, and in the kinematic model their control bodies and joints.
-    The shapes' ``robot_index`` (the contact counters' row) starts at ``first_index``.
+    The shapes' ``robot_index`` (the contact counters' row) is ``robot_indices`` (default 0 .. N-1).
+    Robot bodies are added first, then the control bodies (pymunk keeps that order until a removal).
     Returns everything added (for the next reset to remove), the robot and the control bodies."""
     bodies: list[pymunk.Body] = []
     items: list[Any] = []
@@ -355,7 +356,7 @@ def _add_robot_bodies(
         shape.collision_type = ROBOT_COLLISION_TYPE
         shape.friction = 0.3
         shape.elasticity = 0.0
-        shape.robot_index = first_index + index
+        shape.robot_index = index if robot_indices is None else int(robot_indices[index])
         space.add(body, shape)
         bodies.append(body)
         items += [body, shape]
@@ -609,22 +610,32 @@ class _SharedSpace:
             self.space.remove(*old)
             self.space._removed_shapes.clear()  # as in World.reset
         robot = self._robot
+        moments = np.empty((len(copies), n))
         for j, (copy, k) in enumerate(zip(copies, local)):
             rows = slice(k * n, (k + 1) * n)
             mass = None if masses_kg is None else masses_kg[j]
             moment = None if moments_kgm2 is None else moments_kgm2[j]
             self._masses_kg[rows] = robot.mass_kg if mass is None else np.asarray(mass, float)
-            moments = np.full(n, robot.moment_kgm2) if moment is None else np.asarray(moment, float)
-            items, bodies, controls = _add_robot_bodies(
-                self.space, robot, self._dynamics, positions_m[j] + self.origins_m[k], headings_rad[j],
-                self._masses_kg[rows], moments, first_index=copy * n,
-            )
-            self._copy_items[k], self.copy_bodies[k], self._copy_controls[k] = items, bodies, controls
-            # pymunk's Body.id is a Python property: read once per body, not at every row-map rebuild
-            self._copy_robot_ids[k] = np.array([b.id for b in bodies], dtype=np.int64)
-            self._copy_control_ids[k] = np.array([b.id for b in controls], dtype=np.int64)
+            moments[j] = robot.moment_kgm2 if moment is None else np.asarray(moment, float)
             self._robot_contacts[copy * n : (copy + 1) * n] = 0
             self._static_contacts[copy * n : (copy + 1) * n] = 0
+        # One call for all reset copies: every robot body, then every control body, so that after
+        # a reset of the whole space the rows are two contiguous runs (slices, not index arrays).
+        local_rows = (np.asarray(local)[:, None] * n + np.arange(n)).reshape(-1)
+        items, bodies, controls = _add_robot_bodies(
+            self.space, robot, self._dynamics, (positions_m + self.origins_m[local][:, None]).reshape(-1, 2),
+            headings_rad.reshape(-1), self._masses_kg[local_rows], moments.reshape(-1),
+            robot_indices=self.first * n + local_rows,
+        )
+        robot_ids = np.array([b.id for b in bodies], dtype=np.int64)  # Body.id is a Python property: read once
+        control_ids = np.array([b.id for b in controls], dtype=np.int64)
+        robot_items, control_items = items[: 2 * len(bodies)], items[2 * len(bodies) :]
+        for j, k in enumerate(local):
+            self._copy_items[k] = robot_items[2 * j * n : 2 * (j + 1) * n] + control_items[3 * j * n : 3 * (j + 1) * n]
+            self.copy_bodies[k] = bodies[j * n : (j + 1) * n]
+            self._copy_controls[k] = controls[j * n : (j + 1) * n]
+            self._copy_robot_ids[k] = robot_ids[j * n : (j + 1) * n]
+            self._copy_control_ids[k] = control_ids[j * n : (j + 1) * n]
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
         self._started[local] = True
         self._init_batch()

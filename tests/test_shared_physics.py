@@ -20,6 +20,7 @@ import swarm_env
 from baselines import make_controller
 from swarm_env.vector import PHYSICS_PATHS, SwarmVectorEnv
 from swarm_env import world as world_module
+from swarm_env.config import Obstacle
 from swarm_env.world import region_origins
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -318,4 +319,30 @@ def test_head_on_contacts_resolve_as_on_the_exact_path():
         for _ in range(40):
             venv.step(pursuit_actions(venv.positions_m, venv.headings_rad))
         finals[physics] = venv.positions_m
+    np.testing.assert_allclose(finals["shared"], finals["exact"], rtol=0, atol=1e-9)
+
+
+def test_obstacles_stand_in_every_copys_own_arena():
+    # A disc and a rotated box in the arena, every robot steering at the disc at full speed: in
+    # each copy robots reach the disc and stop at its rim, and they stay where the exact path's
+    # robots are (a missing or misplaced obstacle would move them by centimetres).
+    obstacles = (Obstacle(kind="circle", center_xy_m=(1.0, 1.0), radius_m=0.25),
+                 Obstacle(kind="box", center_xy_m=(2.2, 1.0), size_xy_m=(0.3, 0.6), angle_rad=0.4))
+    config = swarm_env.make_config("four_nodes_10", noise=False, activation="simultaneous",
+                                   arena={"obstacles": obstacles})
+    radius = config.robot.radius_m
+    finals = {}
+    for physics in PHYSICS_PATHS:
+        venv = SwarmVectorEnv(config, 4, physics=physics)
+        venv.reset(seed=[50, 51, 52, 53])
+        nearest = np.full(4, np.inf)
+        for _ in range(25):  # by then robots of every copy lean on the disc (later, crowding turns chaotic)
+            to_disc = np.array([1.0, 1.0]) - venv.positions_m
+            bearing = np.arctan2(to_disc[..., 1], to_disc[..., 0]) - venv.headings_rad
+            turn = np.clip(2 * np.angle(np.exp(1j * bearing)), -1, 1)
+            venv.step(np.stack([np.ones_like(turn), turn], axis=-1))
+            gap = np.linalg.norm(venv.positions_m - [1.0, 1.0], axis=-1).min(axis=1) - 0.25
+            nearest = np.minimum(nearest, gap)
+        finals[physics] = venv.positions_m
+        assert np.all(nearest < 1.05 * radius) and np.all(nearest > 0.8 * radius), (physics, nearest / radius)
     np.testing.assert_allclose(finals["shared"], finals["exact"], rtol=0, atol=1e-9)

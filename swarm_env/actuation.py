@@ -16,12 +16,13 @@ disturbances (:class:`DynamicDrive`).  The engine has one substep loop for both.
 drives either one :class:`~swarm_env.world.World` per copy (``substep``) or the one
 :class:`~swarm_env.world.SharedWorld` holding every copy (``substep_shared``, the vector env's
 ``physics="shared"``), there with one read and one write of all rows per substep; the dynamic
-model's low-level controllers still run copy by copy (each copy's own tracker state,
-disturbances and clock), which dominates its cost.
+model then runs one batched low-level controller per group of copies reset together, bit for
+bit each copy's own (:class:`DynamicMotion`).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol
@@ -140,15 +141,11 @@ class DynamicDrive:
         self._robot = robot
         self._n = n_robots
         # Built here so that a substep too long for the low-level gains fails at construction.
-        self.tracker = TrackingController(
-            control,
-            robot,
-            n_robots,
-            physics.substep_s,
-            rls_decimation=physics.substeps if control.rls_rate is RlsRate.CONTROL else 1,
-        )
+        self.tracker = make_tracker(control, robot, n_robots, physics)
         self.plant = PlantParameters.nominal(robot, control, n_robots)
         self._disturbance: Disturbance | None = None
+        self._noise_rng: np.random.Generator | None = None
+        """The generator the disturbance draws its per-call noise from (the episode's ``rng``)."""
 
     def reset(self, rng: np.random.Generator) -> PlantParameters:
         """Draw this episode's true parameters and disturbances; returns the parameters."""
@@ -157,6 +154,7 @@ class DynamicDrive:
             self._robot, self._n, self._control.param_uncertainty, rng, control=self._control
         )
         self._disturbance = Disturbance.from_config(self._control, self._robot, self._n, rng)
+        self._noise_rng = rng
         return self.plant
 
     def wrench(self, commands: Commands, body: BodyState, time_s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -169,6 +167,87 @@ class DynamicDrive:
         force = force + disturbance[:, 0] - self.plant.linear_drag_nspm * forward_speed
         torque = torque + disturbance[:, 1] - self.plant.angular_drag_nmsprad * turn_rate
         return force, torque
+
+
+def make_tracker(control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig) -> TrackingController:
+    """The low-level tracking controller of ``n_robots`` robots, called once per physics substep."""
+    return TrackingController(
+        control,
+        robot,
+        n_robots,
+        physics.substep_s,
+        rls_decimation=physics.substeps if control.rls_rate is RlsRate.CONTROL else 1,
+    )
+
+
+@dataclass
+class _TrackerGroup:
+    """Copies whose episodes began in one reset call, sharing one batched tracking controller.
+
+    Copies reset together get the same sequence of controller calls from then on, so one
+    controller over their rows computes, element by element, what each copy's own would (its
+    arithmetic is elementwise over robots).  A copy reset again leaves the group (``live``
+    False): its rows are still computed, with whatever they are fed, and ignored.
+    """
+
+    copies: np.ndarray
+    """(K,) the copies, in order."""
+    rows: np.ndarray
+    """(K N,) their global rows."""
+    live: np.ndarray
+    """(K,) bool: the copy is still in the episode it began with the group."""
+    tracker: TrackingController
+    linear_drag_nspm: np.ndarray
+    """(K N,) the copies' true linear drag, N s/m."""
+    angular_drag_nmsprad: np.ndarray
+    """(K N,) the copies' true angular drag, N m s/rad."""
+    disturbances: _StackedDisturbances
+    """The copies' disturbances, stacked."""
+
+
+@dataclass
+class _StackedDisturbances:
+    """The :class:`~swarm_env.lowlevel.Disturbance` of K copies as (K N, 2) arrays: the same
+    formula, ``bias + A_s sin(2 pi f t + phase) + noise``, with each copy's noise drawn from its
+    own generator in copy order, so every copy gets the numbers its own disturbance would give."""
+
+    bias: np.ndarray
+    sine_amplitude: np.ndarray
+    angular_frequency_radps: np.ndarray
+    phase_rad: np.ndarray
+    noise_amplitude: np.ndarray
+    noise_rngs: list[np.random.Generator]
+
+    @classmethod
+    def of(cls, drives: Sequence[DynamicDrive]) -> _StackedDisturbances:
+        parts = [drive._disturbance for drive in drives]
+        assert all(part is not None for part in parts), "reset() the drives first"
+
+        def stacked(name: str) -> np.ndarray:
+            return np.concatenate([getattr(part, name) for part in parts])
+
+        return cls(
+            bias=stacked("bias"),
+            sine_amplitude=stacked("sine_amplitude"),
+            angular_frequency_radps=2.0 * math.pi * stacked("frequency_hz"),  # as Disturbance computes it
+            phase_rad=stacked("phase_rad"),
+            noise_amplitude=stacked("noise_amplitude"),
+            noise_rngs=[drive._noise_rng for drive in drives],
+        )
+
+    def __call__(self, time_s: float, live_rows: np.ndarray | None, live_copies: np.ndarray | None,
+                 n_robots: int) -> np.ndarray:
+        """(rows, 2) disturbances at ``time_s`` of the live rows (None: all), drawing the live
+        copies' noise."""
+        rngs = self.noise_rngs if live_copies is None else [self.noise_rngs[k] for k in live_copies.tolist()]
+        noise = np.concatenate([rng.uniform(-1.0, 1.0, size=(n_robots, 2)) for rng in rngs])
+
+        def rows(values: np.ndarray) -> np.ndarray:
+            return values if live_rows is None else values[live_rows]
+
+        angle = rows(self.angular_frequency_radps) * time_s + rows(self.phase_rad)
+        sine = rows(self.sine_amplitude) * np.sin(angle)
+        return rows(self.bias) + sine + rows(self.noise_amplitude) * noise
 
 
 # ----------------------------------------------------------------------------------------------
@@ -194,6 +273,11 @@ class MotionModel(Protocol):
         ``rows`` are each copy's rows of ``commands``, ``step_count`` (M,) the steps done."""
         ...
 
+    def start_shared(self, copies: list[int]) -> None:
+        """Copies ``copies`` (each reset by :meth:`reset_copy`) start their episodes together in
+        a shared world (``physics="shared"``)."""
+        ...
+
     def substep_shared(
         self, world: SharedWorld, commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
     ) -> None:
@@ -210,6 +294,9 @@ class KinematicMotion:
 
     def reset_copy(self, copy: int, rng: np.random.Generator) -> tuple[None, None]:
         return None, None
+
+    def start_shared(self, copies: list[int]) -> None:
+        pass
 
     def substep(
         self, worlds: Sequence[World], commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
@@ -229,17 +316,47 @@ class KinematicMotion:
 
 class DynamicMotion:
     """Wheel forces from each copy's low-level tracking controller, the true plant's drag and
-    the disturbances (:class:`DynamicDrive`), applied at every substep."""
+    the disturbances (:class:`DynamicDrive`), applied at every substep.
+
+    With one world per copy each copy's drive runs on its own.  In a shared world
+    (``substep_shared``) the copies reset in one call share one batched tracking controller
+    (:class:`_TrackerGroup`), bit for bit what their own would compute; their plants and
+    disturbances stay each copy's (``drives[m].plant``, its noise stream), but ``drives[m].tracker``
+    is then not the one in use.  ``batch_trackers = False`` runs each copy's own tracker instead
+    (the reference the groups are tested against).
+    """
 
     def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,
                  n_copies: int) -> None:
         self.drives = tuple(DynamicDrive(control, robot, n_robots, physics) for _ in range(n_copies))
+        self._control, self._robot, self._physics = control, robot, physics
+        self._n_robots = n_robots
         self._dt_s = physics.dt_s
         self._substep_s = physics.substep_s
+        self.batch_trackers = True
+        """Shared world: one tracker per group of copies reset together (False: one per copy)."""
+        self._groups: list[_TrackerGroup] = []
 
     def reset_copy(self, copy: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         plant = self.drives[copy].reset(rng)
         return plant.mass_kg, plant.moment_kgm2
+
+    def start_shared(self, copies: list[int]) -> None:
+        started = np.asarray(copies, dtype=np.intp)
+        for group in self._groups:
+            group.live &= ~np.isin(group.copies, started)
+        self._groups = [group for group in self._groups if group.live.any()]
+        n = self._n_robots
+        plants = [self.drives[copy].plant for copy in copies]
+        self._groups.append(_TrackerGroup(
+            copies=started,
+            rows=(started[:, None] * n + np.arange(n)).reshape(-1),
+            live=np.ones(len(copies), dtype=bool),
+            tracker=make_tracker(self._control, self._robot, len(copies) * n, self._physics),
+            linear_drag_nspm=np.concatenate([p.linear_drag_nspm for p in plants]),
+            angular_drag_nmsprad=np.concatenate([p.angular_drag_nmsprad for p in plants]),
+            disturbances=_StackedDisturbances.of([self.drives[copy] for copy in copies]),
+        ))
 
     def substep(
         self, worlds: Sequence[World], commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
@@ -253,15 +370,39 @@ class DynamicMotion:
     def substep_shared(
         self, world: SharedWorld, commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int
     ) -> None:
-        # One read and one write for all copies; each copy's tracking controller (its own RLS
-        # state, disturbances and clock) still runs on its rows in turn.
+        # One read and one write for all copies.
         body = world.read_state()
         force, torque = np.empty(body.turn_rates_radps.shape), np.empty(body.turn_rates_radps.shape)
-        for copy, copy_rows in enumerate(rows):
-            time_s = step_count[copy] * self._dt_s + index * self._substep_s
-            force[copy_rows], torque[copy_rows] = self.drives[copy].wrench(
-                commands.rows(copy_rows), body.rows(copy_rows), time_s
+        if not self.batch_trackers:
+            for copy, copy_rows in enumerate(rows):
+                time_s = step_count[copy] * self._dt_s + index * self._substep_s
+                force[copy_rows], torque[copy_rows] = self.drives[copy].wrench(
+                    commands.rows(copy_rows), body.rows(copy_rows), time_s
+                )
+            world.substep_dynamic(force, torque, body)
+            return
+        forward_speed, turn_rate = body.forward_speed_mps, body.turn_rates_radps
+        n = self._n_robots
+        for group in self._groups:
+            group_rows = group.rows
+            group_force, group_torque = group.tracker(
+                commands.speed_mps[group_rows], commands.turn_rate_radps[group_rows],
+                forward_speed[group_rows], turn_rate[group_rows],
             )
+            all_live = bool(group.live.all())
+            live_copies = None if all_live else np.flatnonzero(group.live)
+            live = None if all_live else np.repeat(group.live, n)
+            linear_drag, angular_drag = group.linear_drag_nspm, group.angular_drag_nmsprad
+            if not all_live:
+                group_rows, group_force, group_torque = group_rows[live], group_force[live], group_torque[live]
+                linear_drag, angular_drag = linear_drag[live], angular_drag[live]
+            # The copies of a group started together: one clock.
+            first_live = group.copies[0] if all_live else group.copies[live_copies[0]]
+            time_s = step_count[first_live] * self._dt_s + index * self._substep_s
+            disturbance = group.disturbances(time_s, live, live_copies, n)
+            v, w = forward_speed[group_rows], turn_rate[group_rows]
+            force[group_rows] = group_force + disturbance[:, 0] - linear_drag * v
+            torque[group_rows] = group_torque + disturbance[:, 1] - angular_drag * w
         world.substep_dynamic(force, torque, body)
 
 

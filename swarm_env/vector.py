@@ -49,7 +49,9 @@ Physics paths
   deviation, settled fraction and collisions over 32 tuning seeds).  A copy's result may also
   depend (in the last bits) on M and on the other copies' resets.  Use it where throughput
   matters more than reproducing one copy's episode exactly (training, large sweeps); keep
-  ``"exact"`` for documented numbers and per-seed comparisons.
+  ``"exact"`` for documented numbers and per-seed comparisons.  In the dynamic model the
+  copies reset together share one batched low-level controller (bit for bit each copy's own),
+  so ``drives[m].tracker`` is not the one in use there; ``drives[m].plant`` is.
 
 Gymnasium's vector conventions
 ------------------------------
@@ -363,6 +365,7 @@ class SwarmVectorEnv(VectorEnv):
                 targets, np.stack([s[0] for s in starts]), np.stack([s[1] for s in starts]),
                 [s[2] for s in starts], [s[3] for s in starts],
             )
+            self._motion.start_shared(targets)
         if self._adaptive is not None:
             self._adaptive.reset(targets)
         self._external_active = None  # a new episode starts on the schedule

@@ -346,3 +346,32 @@ def test_obstacles_stand_in_every_copys_own_arena():
         finals[physics] = venv.positions_m
         assert np.all(nearest < 1.05 * radius) and np.all(nearest > 0.8 * radius), (physics, nearest / radius)
     np.testing.assert_allclose(finals["shared"], finals["exact"], rtol=0, atol=1e-9)
+
+
+def _dynamic_digest(batch_trackers: bool, **overrides) -> str:
+    config = swarm_env.make_config("four_nodes_10", dynamics="dynamic", param_uncertainty=0.2,
+                                   disturbance_frac=0.3, max_cycles=1000, **overrides)
+    venv = SwarmVectorEnv(config, 5, physics="shared")
+    venv._motion.batch_trackers = batch_trackers
+    venv.reset(seed=3)
+    rng = np.random.default_rng(0)
+    digest = hashlib.sha256()
+    partial_resets = {10: ([7, 8], [1, 3]), 17: ([9], [3]), 25: ([11, 12, 13], [0, 3, 4])}
+    for step in range(35):
+        if step in partial_resets:  # groups split and die: copy 3 leaves two groups
+            seeds, copies = partial_resets[step]
+            venv.reset(seed=seeds, copies=copies)
+        obs, rewards, *_ = venv.step(rng.uniform(-1, 1, (5, 10, 2)))
+        digest.update(obs.tobytes())
+        digest.update(rewards.tobytes())
+    # live: copy 2 of the first reset's group, 1 of the second's, all of the last; {3} died
+    assert [group.live.sum() for group in venv._motion._groups] == [1, 1, 3]
+    return digest.hexdigest()
+
+
+@pytest.mark.parametrize("overrides", [{}, {"low_level": "nominal"}, {"rls_rate": "substep"}],
+                         ids=["adaptive", "nominal", "rls-every-substep"])
+def test_batched_trackers_compute_what_each_copys_own_tracker_does(overrides):
+    # The shared path runs one tracking controller per group of copies reset together, and the
+    # copies' disturbances stacked; bit for bit the per-copy drives, through partial resets.
+    assert _dynamic_digest(True, **overrides) == _dynamic_digest(False, **overrides)

@@ -322,8 +322,11 @@ class DynamicMotion:
     (``substep_shared``) the copies reset in one call share one batched tracking controller
     (:class:`_TrackerGroup`), bit for bit what their own would compute; their plants and
     disturbances stay each copy's (``drives[m].plant``, its noise stream), but ``drives[m].tracker``
-    is then not the one in use.  ``batch_trackers = False`` runs each copy's own tracker instead
-    (the reference the groups are tested against).
+    is then not the one in use.  A group lives until its last copy is reset again, so copies
+    whose episodes end at different steps fragment the groups, at worst towards one per copy
+    (about the cost of the per-copy loop); copies that end together (a time limit) stay one.
+    ``batch_trackers = False`` runs each copy's own tracker instead (the reference the groups are
+    tested against).
     """
 
     def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,

@@ -415,7 +415,9 @@ class SharedWorld:
     carry the region's offset (rounded to the offset's ulp), and the solver visits contacts and
     joints of all copies of a space in one sequence whose order within a copy depends on the
     broadphase and on earlier removals.  For the same operations (seeds, M) the results are
-    bitwise identical.
+    bitwise identical.  A pickled copy continues bitwise until the first partial reset; after
+    one, pymunk re-adds the bodies and joints in another order than the removals left them, so
+    the clone continues correctly but may differ from the original in the last bits.
     """
 
     def __init__(
@@ -681,6 +683,12 @@ class _SharedSpace:
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
         self._make_buffers()
+        # An unpickled body has a new id, and pymunk re-adds the bodies in the order it lists them,
+        # not in the native order that partial resets had permuted: locate every row again.
+        self._copy_robot_ids = [np.array([b.id for b in bodies], dtype=np.int64) for bodies in self.copy_bodies]
+        self._copy_control_ids = [np.array([b.id for b in bodies], dtype=np.int64) for bodies in self._copy_controls]
+        if self._started.any():
+            self._init_batch()
 
     def _on_robot_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         shape_a, shape_b = arbiter.shapes

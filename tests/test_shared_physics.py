@@ -98,8 +98,9 @@ def test_shared_physics_is_bitwise_deterministic_across_processes():
 
 
 @pytest.mark.usefixtures("space_size")
-def test_pickle_round_trip_of_shared_physics_continues_identically():
-    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics="shared")
+@pytest.mark.parametrize("dynamics", ["kinematic", "dynamic"])
+def test_pickle_round_trip_of_shared_physics_continues_identically(dynamics):
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics="shared", dynamics=dynamics, disturbance_frac=0.3)
     venv.reset(seed=4)
     actions = np.random.default_rng(0).uniform(-1, 1, (10, 3, 10, 2))
     for t in range(5):
@@ -109,6 +110,27 @@ def test_pickle_round_trip_of_shared_physics_continues_identically():
         a, b = venv.step(actions[t]), clone.step(actions[t])
         assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
         assert np.array_equal(a[4]["contacts"], b[4]["contacts"])
+
+
+@pytest.mark.usefixtures("space_size")
+@pytest.mark.parametrize("dynamics", ["kinematic", "dynamic"])
+def test_a_pickled_shared_env_after_partial_resets_continues_with_the_right_bodies(dynamics):
+    # Partial resets permute pymunk's native body order, which unpickling does not restore: the
+    # clone must locate its rows again (else it steers other robots' bodies, metres off).
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics="shared", dynamics=dynamics, disturbance_frac=0.3)
+    venv.reset(seed=4)
+    actions = np.random.default_rng(0).uniform(-1, 1, (12, 3, 10, 2))
+    for t in range(4):
+        venv.step(actions[t])
+    venv.reset(seed=[9], copies=[0])
+    venv.step(actions[4])
+    venv.reset(seed=[10], copies=[1])  # two tracker groups in the dynamic model
+    clone = pickle.loads(pickle.dumps(venv))
+    np.testing.assert_array_equal(clone.positions_m, venv.positions_m)
+    for t in range(5, 12):
+        venv.step(actions[t])
+        clone.step(actions[t])
+    np.testing.assert_allclose(clone.positions_m, venv.positions_m, rtol=0, atol=1e-9)
 
 
 @pytest.mark.usefixtures("space_size")

@@ -95,8 +95,9 @@ def vector_env(
     Copy m behaves exactly like ``parallel_env(...)`` reset with its own seed (see
     :mod:`swarm_env.vector`); for many copies in one process this is several times faster.
     A ``gymnasium.vector.VectorEnv``; ``autoreset_mode="same_step"`` restarts ended copies
-    within ``step``.  ``physics="shared"`` steps all copies in one pymunk space (faster for many
-    copies, equal to the exact path up to the last bits; see :mod:`swarm_env.vector`).
+    within ``step``.  ``physics="shared"`` steps the copies side by side in shared pymunk spaces
+    (faster for many copies, equal to the exact path up to the last bits; see
+    :mod:`swarm_env.vector`).
     """
     return SwarmVectorEnv(
         make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,

@@ -4,7 +4,7 @@
 observation -> actuation -> physics -> metrics -> reward) once per step for all M copies, on
 arrays whose rows are the M N robots copy by copy (row ``m * N + i`` is robot i of copy m).
 By default pymunk is stepped copy by copy (one space per copy, ``physics="exact"``);
-``physics="shared"`` puts all copies in one space (below).  For small swarms a step costs mostly
+``physics="shared"`` puts the copies side by side in few spaces (below).  For small swarms a step costs mostly
 numpy's per-call overhead, so M copies cost far less than M envs; :class:`~swarm_env.SwarmEnv`
 is this engine with M = 1 behind the PettingZoo API.  Use it where many copies run in one
 process (training, evaluation sweeps)::
@@ -36,10 +36,11 @@ Physics paths
 ``torchrl_env(..., physics=...)``; any other value is a ValueError naming ``physics``):
 
 - ``"exact"`` (default): one pymunk space per copy.  The contract above holds bit for bit.
-- ``"shared"``: all M copies in ONE pymunk space (:class:`~swarm_env.world.SharedWorld`), each
-  copy's arena and robots moved to its own region of a grid with a gap between regions so that
-  nothing of one copy touches another; one ``space.step`` and one batch read and write per
-  substep for all copies, positions reported in each copy's own frame.  Deterministic: the same
+- ``"shared"``: the M copies side by side in one pymunk space per 128 copies
+  (:class:`~swarm_env.world.SharedWorld`, ``world.COPIES_PER_SPACE``), each copy's arena and
+  robots moved to its own region of a grid with a gap between regions so that nothing of one
+  copy touches another; one ``space.step`` and one batch read and write per space and substep,
+  positions reported in each copy's own frame.  Deterministic: the same
   seeds and the same M give the same numbers bit for bit, in any process.  Not bit-identical
   to ``"exact"``: a body's coordinates carry its region's offset (rounded to that offset's
   precision), and the solver visits the contacts and joints of all copies in one sequence whose
@@ -129,7 +130,7 @@ AUTORESET_MODES = ("disabled", "same_step")
 """The ``autoreset_mode`` values :class:`SwarmVectorEnv` supports (Gymnasium's names)."""
 
 PHYSICS_PATHS = ("exact", "shared")
-"""The ``physics`` values of :class:`SwarmVectorEnv`: one pymunk space per copy, or one for all."""
+"""The ``physics`` values of :class:`SwarmVectorEnv`: one pymunk space per copy, or shared spaces."""
 
 
 def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
@@ -241,7 +242,7 @@ class SwarmVectorEnv(VectorEnv):
         self.config = config
         self.n_envs = int(n_envs)
         self.physics = physics
-        """``"exact"`` (one pymunk space per copy) or ``"shared"`` (one for all; see the module docstring)."""
+        """``"exact"`` (one pymunk space per copy) or ``"shared"`` (copies side by side; see the module docstring)."""
         self.n_robots = config.n_robots
         sensors = config.sensors
         range_bound = 2.0 * sensors.comm_range_m

@@ -87,6 +87,7 @@ def vector_env(
     n_robots: int | None = None,
     config: SwarmConfig | None = None,
     autoreset_mode: str = "disabled",
+    n_workers: int = 1,
     **overrides: Any,
 ) -> SwarmVectorEnv:
     """``n_envs`` independent copies of :func:`parallel_env`'s swarm, stepped together on arrays.
@@ -94,12 +95,26 @@ def vector_env(
     Copy m behaves exactly like ``parallel_env(...)`` reset with its own seed (see
     :mod:`swarm_env.vector`); for many copies in one process this is several times faster.
     A ``gymnasium.vector.VectorEnv``; ``autoreset_mode="same_step"`` restarts ended copies
-    within ``step``.
+    within ``step``.  ``n_workers=W > 1`` steps the copies in W worker processes, W groups at
+    once, with the same API and numbers (a :class:`~swarm_env.processes.ProcessVectorEnv`).
     """
-    return SwarmVectorEnv(
+    if isinstance(n_workers, bool) or not isinstance(n_workers, int) or n_workers < 1:
+        raise ValueError(f"n_workers = {n_workers!r} is invalid: must be an integer >= 1 (1: no worker processes)")
+    engine = SwarmVectorEnv if n_workers == 1 else _process_vector_env(n_workers)
+    return engine(
         make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
         autoreset_mode=autoreset_mode,
     )
+
+
+def _process_vector_env(n_workers: int) -> Any:
+    """:class:`~swarm_env.processes.ProcessVectorEnv` with ``n_workers``, built as ``SwarmVectorEnv``
+    is (its module, which starts processes, is imported only when asked for)."""
+    from functools import partial
+
+    from .processes import ProcessVectorEnv
+
+    return partial(ProcessVectorEnv, n_workers=n_workers)
 
 
 def torchrl_env(

@@ -301,25 +301,7 @@ class SwarmVectorEnv(VectorEnv):
         """
         self._require_open()
         m = self.n_envs
-        if options and "reset_mask" in options:
-            if copies is not None:
-                raise ValueError("reset: give copies= or options['reset_mask'], not both")
-            copies = self._mask_copies(options["reset_mask"])
-        targets = list(range(m)) if copies is None else self._copy_list(copies)
-        if self._snap is None and len(targets) != m:
-            raise ValueError(f"copies = {targets}: the first reset must start all {m} copies")
-        if seed is None:
-            seeds: list[int | None] = [None] * len(targets)
-        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
-            _check_seed(seed)
-            all_seeds = copy_seeds(int(seed), m)
-            seeds = [all_seeds[k] for k in targets]
-        else:
-            seeds = list(seed)  # type: ignore[arg-type]
-            if len(seeds) != len(targets):
-                raise ValueError(f"seed lists {len(seeds)} seeds for {len(targets)} copies to reset")
-            for value in seeds:
-                _check_seed(value)
+        targets, seeds = reset_request(seed, options, copies, m, started=self._snap is not None)
         fresh = [self._reset_copy(copy, copy_seed) for copy, copy_seed in zip(targets, seeds)]
         if self._adaptive is not None:
             self._adaptive.reset(targets)
@@ -574,7 +556,7 @@ class SwarmVectorEnv(VectorEnv):
         """The team metrics of each copy's episode so far, from the episode ledger (default:
         every copy); read them after the step that ended an episode, before its reset."""
         self._require_snapshot()
-        targets = range(self.n_envs) if copies is None else self._copy_list(copies)
+        targets = range(self.n_envs) if copies is None else copy_indices(copies, self.n_envs)
         return [self._ledger.summary(copy) for copy in targets]
 
     def state(self) -> np.ndarray:
@@ -884,61 +866,17 @@ class SwarmVectorEnv(VectorEnv):
             raise RuntimeError("call reset() first")
         return self._snap
 
-    def _mask_copies(self, mask: Any) -> np.ndarray:
-        values = np.asarray(mask)
-        if values.dtype != bool or values.shape != (self.n_envs,):
-            raise ValueError(
-                f"options['reset_mask'] must be a boolean array of shape (num_envs,) = ({self.n_envs},), "
-                f"got dtype {values.dtype} and shape {values.shape}"
-            )
-        return np.flatnonzero(values)
-
-    def _copy_list(self, copies: Sequence[int] | np.ndarray) -> list[int]:
-        values = np.asarray(copies).reshape(-1)
-        if values.size == 0:
-            return []
-        if values.dtype == bool:
-            raise ValueError("copies must list copy indices, not a boolean mask (use np.flatnonzero(mask))")
-        if not np.issubdtype(values.dtype, np.integer) or np.any(values < 0) or np.any(values >= self.n_envs):
-            raise ValueError(f"copies = {copies!r} is invalid: indices must be integers in [0, {self.n_envs})")
-        if len(set(values.tolist())) != len(values):
-            raise ValueError(f"copies = {copies!r} lists a copy twice")
-        return [int(v) for v in values]
-
     def _validate_actions(self, actions: Any) -> np.ndarray:
         """(M N, 2) float64 actions, or ValueError naming the offending copies and robots."""
         self._require_open()
         if self._snap is None:
             raise RuntimeError("call reset() first")
-        if self._ended.any():
-            raise RuntimeError(
-                f"copies {np.flatnonzero(self._ended).tolist()} have ended: reset them "
-                "(reset(copies=...)) before the next step"
-            )
-        shape = (self.n_envs, self.n_robots, 2)
-        try:
-            stacked = np.asarray(actions, dtype=np.float64)
-        except (ValueError, TypeError) as error:
-            raise ValueError(f"actions must be a numeric array of shape {shape}: {error}") from None
-        if stacked.shape != shape:
-            raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, 2) = {shape}")
-        finite = np.isfinite(stacked).all(axis=2)
-        if not finite.all():
-            bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
-            raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
-        return stacked.reshape(-1, 2)
+        require_running(self._ended)
+        return checked_actions(actions, self.n_envs, self.n_robots)
 
     def _validate_active_nodes(self, active_nodes: Any) -> np.ndarray:
         """(M, n_nodes) bool active nodes, or ValueError naming the shape or values allowed."""
-        shape = (self.n_envs, self.config.n_nodes)
-        values = np.asarray(active_nodes)
-        if values.shape != shape:
-            raise ValueError(f"active_nodes has shape {values.shape}; expected (n_envs, n_nodes) = {shape}")
-        if values.dtype != bool:
-            if not np.issubdtype(values.dtype, np.number) or not np.isin(values, (0, 1)).all():
-                raise ValueError("active_nodes must be booleans (or 0/1): one flag per copy and node")
-            values = values.astype(bool)
-        return values.copy()
+        return checked_active_nodes(active_nodes, self.n_envs, self.config.n_nodes)
 
     def _obstacle_circles(self) -> np.ndarray:
         """(C, 3) bounding circles of the obstacles, for spawning robots clear of them."""
@@ -967,6 +905,108 @@ def _autoreset_mode(mode: Any) -> str:
 def _check_seed(seed: object) -> None:
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
         raise ValueError(f"seed = {seed!r} is invalid: must be a non-negative integer or None")
+
+
+# -- the checks of the API's arguments (pure: the process env runs them in its parent too) ----
+
+
+def reset_request(
+    seed: int | Sequence[int | None] | None,
+    options: dict[str, Any] | None,
+    copies: Sequence[int] | np.ndarray | None,
+    n_envs: int,
+    *,
+    started: bool,
+) -> tuple[list[int], list[int | None]]:
+    """The copies ``reset(seed, options, copies=...)`` starts and each one's seed (see
+    :meth:`SwarmVectorEnv.reset`), or ValueError naming the bad argument; ``started``: every
+    copy has been reset before (else the reset must start them all)."""
+    m = n_envs
+    if options and "reset_mask" in options:
+        if copies is not None:
+            raise ValueError("reset: give copies= or options['reset_mask'], not both")
+        copies = mask_indices(options["reset_mask"], m)
+    targets = list(range(m)) if copies is None else copy_indices(copies, m)
+    if not started and len(targets) != m:
+        raise ValueError(f"copies = {targets}: the first reset must start all {m} copies")
+    if seed is None:
+        seeds: list[int | None] = [None] * len(targets)
+    elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
+        _check_seed(seed)
+        all_seeds = copy_seeds(int(seed), m)
+        seeds = [all_seeds[k] for k in targets]
+    else:
+        seeds = list(seed)  # type: ignore[arg-type]
+        if len(seeds) != len(targets):
+            raise ValueError(f"seed lists {len(seeds)} seeds for {len(targets)} copies to reset")
+        for value in seeds:
+            _check_seed(value)
+    return targets, seeds
+
+
+def mask_indices(mask: Any, n_envs: int) -> np.ndarray:
+    """The copies where ``options['reset_mask']`` ((M,) bool) is true, or ValueError."""
+    values = np.asarray(mask)
+    if values.dtype != bool or values.shape != (n_envs,):
+        raise ValueError(
+            f"options['reset_mask'] must be a boolean array of shape (num_envs,) = ({n_envs},), "
+            f"got dtype {values.dtype} and shape {values.shape}"
+        )
+    return np.flatnonzero(values)
+
+
+def copy_indices(copies: Sequence[int] | np.ndarray, n_envs: int) -> list[int]:
+    """``copies`` as a list of distinct copy indices in [0, n_envs), or ValueError."""
+    values = np.asarray(copies).reshape(-1)
+    if values.size == 0:
+        return []
+    if values.dtype == bool:
+        raise ValueError("copies must list copy indices, not a boolean mask (use np.flatnonzero(mask))")
+    if not np.issubdtype(values.dtype, np.integer) or np.any(values < 0) or np.any(values >= n_envs):
+        raise ValueError(f"copies = {copies!r} is invalid: indices must be integers in [0, {n_envs})")
+    if len(set(values.tolist())) != len(values):
+        raise ValueError(f"copies = {copies!r} lists a copy twice")
+    return [int(v) for v in values]
+
+
+def require_running(ended: np.ndarray) -> None:
+    """RuntimeError naming the copies whose episode has ended ((M,) bool), if any."""
+    if ended.any():
+        raise RuntimeError(
+            f"copies {np.flatnonzero(ended).tolist()} have ended: reset them "
+            "(reset(copies=...)) before the next step"
+        )
+
+
+def checked_actions(actions: Any, n_envs: int, n_robots: int) -> np.ndarray:
+    """(M N, 2) float64 actions from (M, N, 2) ``actions``, or ValueError naming the offending
+    copies and robots."""
+    shape = (n_envs, n_robots, 2)
+    try:
+        stacked = np.asarray(actions, dtype=np.float64)
+    except (ValueError, TypeError) as error:
+        raise ValueError(f"actions must be a numeric array of shape {shape}: {error}") from None
+    if stacked.shape != shape:
+        raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, 2) = {shape}")
+    finite = np.isfinite(stacked).all(axis=2)
+    if not finite.all():
+        bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
+        raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
+    return stacked.reshape(-1, 2)
+
+
+def checked_active_nodes(active_nodes: Any, n_envs: int, n_nodes: int) -> np.ndarray:
+    """A new (M, n_nodes) bool array of the active nodes given to ``step``, or ValueError
+    naming the shape or values allowed."""
+    shape = (n_envs, n_nodes)
+    values = np.asarray(active_nodes)
+    if values.shape != shape:
+        raise ValueError(f"active_nodes has shape {values.shape}; expected (n_envs, n_nodes) = {shape}")
+    if values.dtype != bool:
+        if not np.issubdtype(values.dtype, np.number) or not np.isin(values, (0, 1)).all():
+            raise ValueError("active_nodes must be booleans (or 0/1): one flag per copy and node")
+        values = values.astype(bool)
+    return values.copy()
 
 
 def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snapshot:

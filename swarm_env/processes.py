@@ -455,18 +455,21 @@ class ProcessVectorEnv(VectorEnv):
     def observations(self) -> np.ndarray:
         """(M, N, obs_size) float32 latest observations."""
         self._require_started()
+        self._drain()
         return self._arrays["obs"].copy()
 
     @property
     def ended(self) -> np.ndarray:
         """(M,) bool: copies whose episode has ended (reset them before the next step)."""
         self._require_open()
+        self._drain()
         return self._arrays["ended"].copy()
 
     @property
     def step_count(self) -> np.ndarray:
         """(M,) env steps since each copy's reset."""
         self._require_open()
+        self._drain()
         return self._arrays["step_count"].copy()
 
     @property
@@ -553,6 +556,8 @@ class ProcessVectorEnv(VectorEnv):
         return answers
 
     def _drain(self) -> None:
+        """Wait until no worker is still running a command an interrupted caller sent (then its
+        rows of the shared arrays hold its env's state)."""
         for worker in self._workers:
             worker.drain()
 

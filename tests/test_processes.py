@@ -172,23 +172,41 @@ def test_close_and_garbage_collection_stop_the_workers_and_unlink_the_shared_mem
         assert not _segment_exists(name), ending
 
 
-def test_interpreter_exit_stops_the_workers_and_leaks_no_shared_memory():
+def test_a_ctrl_c_leaves_the_workers_running_and_interpreter_exit_stops_them_and_frees_the_memory():
+    # Ctrl-C goes to the whole process group, workers included (a session of its own here); the
+    # script steps until it is interrupted, steps on, then exits without closing the env.
     script = textwrap.dedent(
         """
+        import multiprocessing.forkserver, os, signal, threading
+        import numpy as np
         import swarm_env
 
         if __name__ == "__main__":
-            venv = swarm_env.vector_env(n_envs=2, n_workers=2)
+            # started outside the env's start-up guard, as another library may have done: the
+            # workers do not inherit a blocked Ctrl-C from it, so they must ignore it themselves
+            multiprocessing.forkserver.ensure_running()
+            venv = swarm_env.vector_env(n_envs=4, n_workers=2, autoreset_mode="same_step")
             venv.reset(seed=0)
-            print(venv._memory_name, *venv.worker_pids)
+            threading.Timer(0.5, lambda: os.killpg(os.getpgid(0), signal.SIGINT)).start()
+            try:
+                while True:
+                    venv.step(np.zeros((4, 10, 2)))
+            except KeyboardInterrupt:
+                interrupted = venv.step_count
+            venv.step(np.zeros((4, 10, 2)))
+            print(venv._memory_name, *venv.worker_pids, *interrupted, *(venv.step_count - interrupted))
         """
     )
     env = dict(os.environ, PYTHONPATH=str(REPO))
-    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=60, cwd=REPO)
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=60, cwd=REPO,
+                          start_new_session=True)
     assert done.returncode == 0, done.stderr
-    name, *pids = done.stdout.split()
+    name, *numbers = done.stdout.split()
+    pids, interrupted, stepped_on = numbers[:2], numbers[2:6], numbers[6:]
+    assert len(set(interrupted)) == 1 and int(interrupted[0]) > 0  # the interrupted step ran in both groups or in neither
+    assert stepped_on == ["1"] * 4
+    assert "Traceback" not in done.stderr and "leaked" not in done.stderr, done.stderr
     assert not _segment_exists(name)
-    assert "leaked" not in done.stderr and "Traceback" not in done.stderr, done.stderr
     for pid in map(int, pids):
         with pytest.raises(ProcessLookupError):
             os.kill(pid, 0)

@@ -21,6 +21,7 @@ The environment is registered as ``swarm_env/SwarmFormation-v0`` for
 
 from __future__ import annotations
 
+import numbers
 from typing import Any
 
 import pettingzoo
@@ -98,9 +99,9 @@ def vector_env(
     within ``step``.  ``n_workers=W > 1`` steps the copies in W worker processes, W groups at
     once, with the same API and numbers (a :class:`~swarm_env.processes.ProcessVectorEnv`).
     """
-    if isinstance(n_workers, bool) or not isinstance(n_workers, int) or n_workers < 1:
+    if isinstance(n_workers, bool) or not isinstance(n_workers, numbers.Integral) or n_workers < 1:
         raise ValueError(f"n_workers = {n_workers!r} is invalid: must be an integer >= 1 (1: no worker processes)")
-    engine = SwarmVectorEnv if n_workers == 1 else _process_vector_env(n_workers)
+    engine = SwarmVectorEnv if n_workers == 1 else _process_vector_env(int(n_workers))
     return engine(
         make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
         autoreset_mode=autoreset_mode,

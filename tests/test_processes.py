@@ -138,7 +138,7 @@ def test_bad_input_raises_the_in_process_env_errors_and_changes_no_copy():
 
 
 def test_an_error_in_a_worker_is_raised_here_with_its_message_and_a_dead_worker_is_named():
-    venv = ProcessVectorEnv(swarm_env.make_config(), n_envs=3, n_workers=2)
+    venv = ProcessVectorEnv(swarm_env.make_config(), n_envs=3, n_workers=2, start_method="spawn")  # the other method
     venv.reset(seed=0)
     second = venv._workers[1]
     with pytest.raises(ValueError, match="unknown worker command 'explode'") as caught:

@@ -94,7 +94,8 @@ from .sensors import (
 )
 from .world import World
 
-__all__ = ["AUTORESET_MODES", "ResetResult", "SwarmVectorEnv", "VectorStep", "copy_seeds"]
+__all__ = ["AUTORESET_MODES", "ResetResult", "SwarmVectorEnv", "VectorStep", "checked_actions", "checked_active_nodes",
+           "copy_indices", "copy_seeds", "mask_indices", "require_running", "reset_request"]
 
 try:  # Gymnasium >= 1.1
     from gymnasium.vector import AutoresetMode as _AutoresetMode

@@ -25,7 +25,7 @@ Every row also gives the fraction of the step's wall time spent inside pymunk's 
 env of M copies of N robots against VMAS's ``navigation`` scenario with N agents and M copies
 (``num_envs``) on the CPU, torch on one thread, random actions drawn beforehand, env-steps/s
 summed over the copies (when ``vmas`` is installed: the ``bench`` extra).  Where
-:func:`swarm_env.vector_env` accepts ``physics="shared"`` (one pymunk space for all copies), both
+:func:`swarm_env.vector_env` accepts ``physics="shared"`` (copies sharing pymunk spaces), both
 physics paths are timed, the default (``exact``) first.  Each scaling row names its targets
 (:data:`TARGETS`) and whether each physics path meets them.
 
@@ -73,7 +73,7 @@ DEFAULT_LARGE = (1000, 10000)
 """Robot counts of the one-env large-swarm rows."""
 PHYSICS_MODES = ("exact", "shared")
 """The vector env's physics paths: ``exact`` (the default: one pymunk space per copy) and
-``shared`` (``physics="shared"``: one space for all copies), timed where the keyword exists."""
+``shared`` (``physics="shared"``: copies sharing pymunk spaces), timed where the keyword exists."""
 VMAS_SCENARIO = "navigation"
 """VMAS's peer scenario: N agents driving to goals, with collisions and lidar (its defaults)."""
 TARGETS: dict[str, dict[Any, dict[str, float]]] = {
@@ -339,7 +339,7 @@ def run(
             "agent_steps_per_s": round(ours * n, 1),
         }
         if c_step:
-            row["pymunk_c_step_fraction"] = _rounded(_c_step_fraction(step, seconds / 2), 3)
+            row["pymunk_c_step_fraction"] = _rounded(_c_step_fraction(step, seconds / 2), 4)
         env.close()
         if with_dynamic:
             dynamic = _time_env(lambda: parallel_env("four_nodes_10", n_robots=n, **DYNAMIC_OVERRIDES), seconds)
@@ -401,7 +401,7 @@ def run_scaling(
             row[f"{prefix}env_steps_per_s"] = round(rate, 1)
             row[f"{prefix}agent_steps_per_s"] = round(rate * n_robots, 1)
             if c_step:
-                row[f"{prefix}pymunk_c_step_fraction"] = _rounded(_c_step_fraction(step, seconds / 2), 3)
+                row[f"{prefix}pymunk_c_step_fraction"] = _rounded(_c_step_fraction(step, seconds / 2), 4)
             venv.close()
             del venv, step
             gc.collect()  # free this path's copies before the next is built (1,024 copies are large)
@@ -445,7 +445,7 @@ def run_large(robots: tuple[int, ...] = DEFAULT_LARGE, seconds: float = 2.0, *, 
             row["env_steps_per_s"] = round(rate, 2)
             row["agent_steps_per_s"] = round(rate * n, 1)
             if c_step:
-                row["pymunk_c_step_fraction"] = _rounded(_c_step_fraction(step, seconds / 2), 3)
+                row["pymunk_c_step_fraction"] = _rounded(_c_step_fraction(step, seconds / 2), 4)
             rss = _rss_bytes()
             if rss is not None and rss_before is not None:
                 row["rss_mb"] = round(rss / _MB, 1)
@@ -465,7 +465,7 @@ def _rounded(value: float | None, digits: int) -> float | None:
 
 
 def _percent(fraction: float | None) -> str:
-    return "n/a" if fraction is None else f"{100 * fraction:.0f} %"
+    return "n/a" if fraction is None else f"{100 * fraction:.1f} %"
 
 
 def _format_row(row: dict[str, Any]) -> str:

@@ -17,6 +17,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from swarm_env import SCENARIOS, SwarmConfig, make_config
+from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import ASSIGNMENT_KEY, parse_assignment, robot_count
 
 __all__ = ["build_config", "parse_assignments"]
@@ -39,7 +40,7 @@ def build_config(scenario: str, overrides: Sequence[tuple[str, Any]] = ()) -> Sw
     Later overrides win.  Raises ``ValueError`` for an unknown scenario or field.
     """
     if scenario not in SCENARIOS:
-        raise ValueError(f"unknown scenario {scenario!r}; valid names: {', '.join(sorted(SCENARIOS))}")
+        raise ValueError(unknown_scenario_message(scenario))
     merged = dict(overrides)
     n_robots = merged.pop("n_robots", None)
     return make_config(scenario, n_robots=None if n_robots is None else robot_count(n_robots), **merged)

@@ -77,6 +77,7 @@ from pathlib import Path
 from typing import Any
 
 from swarm_env import SCENARIOS
+from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import atomic_path
@@ -462,7 +463,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.gif_stride < 1:
         parser.error(f"--gif-stride {args.gif_stride}: must be >= 1")
     if args.scenario not in SCENARIOS:
-        parser.error(f"unknown scenario {args.scenario!r}; valid names: {', '.join(sorted(SCENARIOS))}")
+        parser.error(unknown_scenario_message(args.scenario))
     try:
         overrides = [parse_assignment(text) for text in args.overrides]
         if args.activation:

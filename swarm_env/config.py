@@ -19,6 +19,7 @@ and ``SPEC@FIELD=VALUE``, ``swarm-train --set`` and ``--hp``): one set of rules 
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import enum
 import functools
 import json
@@ -164,6 +165,29 @@ def _fail(owner: str, name: str, value: Any, allowed: str) -> None:
     raise ValueError(f"{owner}.{name} = {value!r} is invalid: {allowed}")
 
 
+def close_names(name: Any, allowed: Any) -> list[str]:
+    """The allowed names closest to a mistyped ``name`` (:func:`difflib.get_close_matches`, at
+    most three, best first; empty when none is close)."""
+    return difflib.get_close_matches(str(name), sorted({str(a) for a in allowed}), n=3)
+
+
+def did_you_mean(name: Any, allowed: Any) -> str:
+    """``" (did you mean 'x'?)"`` for a mistyped ``name`` (:func:`close_names`), or ``""``."""
+    close = close_names(name, allowed)
+    return f" (did you mean {' or '.join(repr(c) for c in close)}?)" if close else ""
+
+
+def unknown_fields_message(unknown: Any, allowed: Any) -> str:
+    """``unknown field(s) [...] (...: did you mean ...?); allowed: [...]``: each allowed name once
+    (sorted), and a suggestion for every unknown name close to an allowed one."""
+    allowed = sorted(set(allowed))
+    unknown = sorted(unknown)
+    hints = [f"{name!r}: did you mean {' or '.join(repr(c) for c in close)}?"
+             for name in unknown if (close := close_names(name, allowed))]
+    hint = f" ({'; '.join(hints)})" if hints else ""
+    return f"unknown field(s) {unknown}{hint}; allowed: {allowed}"
+
+
 @functools.lru_cache(maxsize=None)
 def _scalar_kinds(cls: type) -> tuple[tuple[str, type], ...]:
     """The fields of ``cls`` annotated plain ``float``, ``int`` or ``bool``, with that type."""
@@ -262,7 +286,7 @@ def _section(cls: type, value: Any, owner: str, name: str, index: int) -> Any:
     known = {f.name for f in dataclasses.fields(cls)}
     unknown = sorted(set(value) - known)
     if unknown:
-        _fail(owner, f"{name}[{index}]", value, f"unknown field(s) {unknown}; allowed: {sorted(known)}")
+        _fail(owner, f"{name}[{index}]", value, unknown_fields_message(unknown, known))
     return cls(**value)
 
 
@@ -463,7 +487,7 @@ class SensorConfig:
     ir_occlusion: bool = True
     """Block IR by robots, walls and obstacles on the line of sight."""
     rssi_ref_dbm: float = -59.0
-    """RSSI at the 1 m reference distance (A in eq. 2), dBm."""
+    """RSSI at the 1 m reference distance (A in eq. 2), dBm; any finite value (0 dBm is a strong but real transmitter, about +40 dBm EIRP at 2.4 GHz, and robots invert RSSI with the same A, so A only moves links across ``radio_sensitivity_dbm``)."""
     rssi_path_loss_exp: float = 2.0
     """Path-loss exponent (n in eq. 2), 1."""
     rssi_shadowing_db: float = 3.0
@@ -1037,17 +1061,16 @@ class SwarmConfig:
             elif key == "scenario":
                 sections[key] = value
             else:
-                allowed = ", ".join(sorted([*field_owner, *_SECTIONS]))
-                raise ValueError(f"unknown config field {key!r}; allowed fields: {allowed}")
+                # "activation" is a section and a field: each allowed name once
+                allowed = sorted({*field_owner, *_SECTIONS, "scenario"})
+                raise ValueError(f"unknown config field {key!r}{did_you_mean(key, allowed)}; "
+                                 f"allowed fields: {', '.join(allowed)}")
         for section, changes in updates.items():
             base = sections.get(section, getattr(self, section))
             known = {f.name for f in dataclasses.fields(base)}
             unknown = set(changes) - known
             if unknown:
-                raise ValueError(
-                    f"unknown field(s) {sorted(unknown)} in section {section!r}; "
-                    f"allowed: {sorted(known)}"
-                )
+                raise ValueError(f"section {section!r}: {unknown_fields_message(unknown, known)}")
             values = {name: _field_value(type(base), name, value) for name, value in changes.items()}
             sections[section] = dataclasses.replace(base, **values)
         return dataclasses.replace(self, **sections)
@@ -1079,15 +1102,33 @@ class SwarmConfig:
         return yaml.safe_dump(self.to_dict(), sort_keys=False)
 
     @classmethod
-    def from_yaml(cls, text: str) -> SwarmConfig:
-        """Inverse of :meth:`to_yaml` (safe loader: plain data only)."""
+    def from_yaml(cls, text: str, source: str | None = None) -> SwarmConfig:
+        """Inverse of :meth:`to_yaml` (safe loader: plain data only).  Malformed YAML raises
+        ``ValueError`` naming ``source`` (the file the text came from; default "YAML text") and
+        the line and column of the problem."""
         import yaml
 
-        return cls.from_dict(yaml.safe_load(text))
+        try:
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            raise ValueError(yaml_error_message(exc, source or "YAML text")) from None
+        return cls.from_dict(data)
+
+
+def yaml_error_message(exc: Exception, source: str) -> str:
+    """One line for a ``yaml.YAMLError`` of ``source``: ``SOURCE: line L, column C: not valid YAML:
+    PROBLEM`` (1-based, from the error's ``problem_mark`` when it has one)."""
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+    where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark is not None else ""
+    problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+    context = getattr(exc, "context", None)
+    return f"{source}: {where}not valid YAML: {problem}" + (f" ({context})" if context else "")
 
 
 def _check_inside_arena(arena: ArenaConfig, formation: FormationConfig) -> None:
-    """The spawn region, every beacon and every beacon waypoint lie inside the arena."""
+    """The spawn region, every beacon, beacon waypoint and slot lie inside the arena, and every
+    obstacle overlaps it."""
+    from .formations import slot_offsets  # formations imports this module
 
     def inside(x: float, y: float) -> bool:
         return 0.0 <= x <= arena.width_m and 0.0 <= y <= arena.height_m
@@ -1103,6 +1144,49 @@ def _check_inside_arena(arena: ArenaConfig, formation: FormationConfig) -> None:
             if not inside(*point):
                 _fail(f"FormationConfig.nodes[{k}]", "waypoints_m", node.waypoints_m,
                       f"every waypoint must lie inside {size}; {point} does not")
+        _check_slots_inside(arena, node, k, slot_offsets(node), size)
+    for k, obstacle in enumerate(arena.obstacles):
+        if not obstacle_overlaps_arena(obstacle, arena):
+            _fail(f"ArenaConfig.obstacles[{k}]", "center_xy_m", obstacle.center_xy_m,
+                  f"the {obstacle.kind.value} lies entirely outside {size} (an obstacle must overlap the arena)")
+
+
+def _check_slots_inside(arena: ArenaConfig, node: NodeSpec, index: int, offsets: np.ndarray, size: str) -> None:
+    """Every slot of ``node`` inside the arena, wherever its beacon is: at the start and at each
+    waypoint (the slots move with the beacon on straight segments, and the arena is convex, so
+    these are the extreme positions)."""
+    beacons = np.asarray([node.beacon_xy_m, *node.waypoints_m], dtype=np.float64)
+    slots = beacons[:, None, :] + offsets[None, :, :]  # (positions, slots, 2)
+    tolerance_m = 1e-9  # a slot on the wall, computed with rounding, is on the wall
+    x, y = slots[..., 0], slots[..., 1]
+    outside = (x < -tolerance_m) | (x > arena.width_m + tolerance_m) | (y < -tolerance_m) | (y > arena.height_m + tolerance_m)
+    if outside.any():
+        position, slot = (int(i) for i in np.argwhere(outside)[0])
+        where = "the start" if position == 0 else f"waypoint {position - 1}"
+        x, y = slots[position, slot]
+        _fail(f"FormationConfig.nodes[{index}]", "spacing_m" if node.shape is not Shape.POINTS else "points_m",
+              node.spacing_m if node.shape is not Shape.POINTS else node.points_m,
+              f"slot {slot} of node {index} lies at ({x:.3g}, {y:.3g}) m with the beacon at {where}, "
+              f"outside {size}")
+
+
+def obstacle_overlaps_arena(obstacle: Obstacle, arena: ArenaConfig) -> bool:
+    """Whether ``obstacle`` has area in common with the arena rectangle (touching from outside
+    does not count): a circle nearer to the rectangle than its radius; a box not separated from
+    it along any axis of either (the separating-axis test of two convex polygons)."""
+    cx, cy = obstacle.center_xy_m
+    if obstacle.kind is ObstacleKind.CIRCLE:
+        gap = math.hypot(cx - min(max(cx, 0.0), arena.width_m), cy - min(max(cy, 0.0), arena.height_m))
+        return gap < obstacle.radius_m
+    c, s = math.cos(obstacle.angle_rad), math.sin(obstacle.angle_rad)
+    hx, hy = obstacle.size_xy_m[0] / 2, obstacle.size_xy_m[1] / 2
+    box = np.array([[cx + c * dx - s * dy, cy + s * dx + c * dy] for dx, dy in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))])
+    rect = np.array([[0.0, 0.0], [arena.width_m, 0.0], [arena.width_m, arena.height_m], [0.0, arena.height_m]])
+    for axis in np.array([[1.0, 0.0], [0.0, 1.0], [c, s], [-s, c]]):
+        a, b = box @ axis, rect @ axis
+        if a.max() <= b.min() or b.max() <= a.min():
+            return False
+    return True
 
 
 def substep_travel_m(robot: RobotConfig, physics: PhysicsConfig) -> float:
@@ -1203,7 +1287,7 @@ def _from_dict(cls: type, data: Any, where: str) -> Any:
     known = {f.name for f in dataclasses.fields(cls)}
     unknown = set(data) - known
     if unknown:
-        raise ValueError(f"{where}: unknown field(s) {sorted(unknown)}; allowed: {sorted(known)}")
+        raise ValueError(f"{where}: {unknown_fields_message(unknown, known)}")
     kwargs = {}
     for name, value in data.items():
         kwargs[name] = _convert(hints[name], value, f"{where}.{name}")

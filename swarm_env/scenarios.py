@@ -20,6 +20,7 @@ import math
 from collections.abc import Callable
 
 from .config import (
+    did_you_mean,
     robot_count,
     ArenaConfig,
     Assignment,
@@ -120,10 +121,16 @@ SCENARIOS: dict[str, Callable[[], SwarmConfig]] = {
 DEFAULT_SCENARIO = "four_nodes_10"
 
 
+def unknown_scenario_message(name: str) -> str:
+    """``unknown scenario 'NAME' (did you mean ...?); valid names: ...``: the one wording of every
+    place that checks a scenario name."""
+    return f"unknown scenario {name!r}{did_you_mean(name, SCENARIOS)}; valid names: {', '.join(sorted(SCENARIOS))}"
+
+
 def scenario_config(name: str = DEFAULT_SCENARIO, n_robots: int | None = None) -> SwarmConfig:
     """The preset ``name``, scaled to ``n_robots`` if given."""
     if name not in SCENARIOS:
-        raise ValueError(f"unknown scenario {name!r}; valid names: {', '.join(sorted(SCENARIOS))}")
+        raise ValueError(unknown_scenario_message(name))
     count = None if n_robots is None else robot_count(n_robots)
     config = SCENARIOS[name]()
     if count is None or count == config.n_robots:

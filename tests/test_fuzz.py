@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 
 import numpy as np
 import pytest
@@ -135,3 +136,54 @@ def test_every_field_refuses_a_string_or_names_what_is_wrong(name):
         assert name in str(exc), str(exc)
     else:  # only the informational scenario name takes any text
         assert name == "scenario"
+
+
+_ARENA_W, _ARENA_H = 3.2, 2.0  # one_node_4's arena
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.sampled_from(["circle", "box"]), st.floats(-1.5, 4.7), st.floats(-1.5, 3.5), st.floats(0.1, 1.2),
+       st.floats(0.1, 1.2), st.floats(-4.0, 4.0))  # thinner obstacles need more substeps
+def test_an_obstacle_with_a_point_inside_the_arena_is_accepted_and_one_without_is_refused(kind, x, y, a, b, angle):
+    obstacle = {"kind": kind, "center_xy_m": (x, y), "radius_m": a, "size_xy_m": (a, b), "angle_rad": angle}
+    try:
+        swarm_env.make_config("one_node_4", obstacles=(obstacle,))
+        accepted = True
+    except ValueError as exc:
+        assert "ArenaConfig.obstacles[0]" in str(exc) and "entirely outside the arena" in str(exc)
+        accepted = False
+    # points strictly inside the obstacle (a grid in its own frame), in the arena frame
+    u, v = (g.ravel() for g in np.meshgrid(np.linspace(-0.999, 0.999, 61), np.linspace(-0.999, 0.999, 61)))
+    if kind == "circle":
+        keep = u**2 + v**2 < 1
+        px, py = x + a * u[keep], y + a * v[keep]
+    else:
+        du, dv = a / 2 * u, b / 2 * v
+        px, py = x + math.cos(angle) * du - math.sin(angle) * dv, y + math.sin(angle) * du + math.cos(angle) * dv
+    some_point_inside = bool(np.any((px > 0) & (px < _ARENA_W) & (py > 0) & (py < _ARENA_H)))
+    if some_point_inside:
+        assert accepted, f"{obstacle} has points inside the arena but was refused"
+    margin = 0.02  # the grid misses slivers thinner than its step near the border
+    near = (px > -margin) & (px < _ARENA_W + margin) & (py > -margin) & (py < _ARENA_H + margin)
+    if not near.any():
+        assert not accepted, f"{obstacle} lies outside the arena but was accepted"
+
+
+@settings(max_examples=120, deadline=None)
+@given(st.sampled_from(["ring", "line", "triangle", "square"]), st.integers(1, 8), st.floats(0.05, 4.0),
+       st.floats(-4.0, 4.0), st.floats(0.0, _ARENA_W), st.floats(0.0, _ARENA_H))
+def test_a_node_is_accepted_exactly_when_its_slots_lie_in_the_arena(shape, n_robots, spacing, rotation, x, y):
+    from swarm_env.formations import build_formation, slot_offsets
+
+    node = swarm_env.config.NodeSpec(beacon_xy_m=(x, y), n_robots=n_robots, shape=shape, spacing_m=spacing,
+                                     rotation_rad=rotation)
+    slots = np.asarray(node.beacon_xy_m) + slot_offsets(node)
+    fits = bool(np.all((slots >= -1e-9) & (slots <= np.array([_ARENA_W, _ARENA_H]) + 1e-9)))
+    try:
+        config = swarm_env.make_config("one_node_4", nodes=(node,))
+    except ValueError as exc:
+        assert not fits and re.search(r"FormationConfig\.nodes\[0\]\.spacing_m .* slot \d+ of node 0 lies at", str(exc))
+        return
+    assert fits
+    formation = build_formation(config.formation.nodes, config.formation.assignment, np.zeros((n_robots, 2)))
+    assert np.all(formation.slots(formation.beacons(0.0)) <= np.array([_ARENA_W, _ARENA_H]) + 1e-9)

@@ -159,3 +159,121 @@ def test_the_aec_form_refuses_a_bad_action_when_given_and_stays_usable(bad):
         env.step(None if terminated or truncated else np.zeros(2))
         steps += 1
     assert steps == 3 * 10 - 1 + 10  # the rest of the 3 cycles, then each agent's final step
+
+
+# ------------------------------------------------------------------------------------------------
+# Geometry that cannot be: obstacles outside the arena, slots outside the arena
+# ------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "obstacle",
+    [
+        {"kind": "circle", "center_xy_m": (5.0, 1.0), "radius_m": 0.3},
+        {"kind": "circle", "center_xy_m": (-0.2, -0.2), "radius_m": 0.28},  # corner gap 0.283 m > radius
+        {"kind": "box", "center_xy_m": (1.6, -0.5), "size_xy_m": (0.4, 0.4)},
+        {"kind": "box", "center_xy_m": (3.2 + 0.15 * math.sqrt(2) + 0.05, 1.0), "size_xy_m": (0.3, 0.3),
+         "angle_rad": math.pi / 4},  # a diamond whose corner stops 5 cm short of the right wall
+        {"kind": "box", "center_xy_m": (3.2 + 0.16, 2.0 + 0.16), "size_xy_m": (0.3, 0.3), "angle_rad": math.pi / 4},
+        # ^ past the top-right corner: its bounding box overlaps the arena, its edge x + y = 5.3 misses (5.2, corner)
+    ],
+)
+def test_an_obstacle_entirely_outside_the_arena_is_refused_by_its_index(obstacle):
+    inside = {"kind": "circle", "center_xy_m": (0.5, 0.5), "radius_m": 0.1}
+    with pytest.raises(ValueError, match=rf"ArenaConfig\.obstacles\[1\]\.center_xy_m .* entirely outside the arena"):
+        swarm_env.make_config("one_node_4", obstacles=(inside, obstacle))
+
+
+@pytest.mark.parametrize(
+    "obstacle",
+    [
+        {"kind": "circle", "center_xy_m": (-0.2, 1.0), "radius_m": 0.21},  # 1 cm inside the left wall
+        {"kind": "circle", "center_xy_m": (-0.2, -0.2), "radius_m": 0.29},  # reaches past the corner
+        {"kind": "box", "center_xy_m": (3.2 + 0.15 * math.sqrt(2) - 0.05, 1.0), "size_xy_m": (0.3, 0.3),
+         "angle_rad": math.pi / 4},  # the diamond's corner 5 cm inside
+        {"kind": "box", "center_xy_m": (3.2 + 0.08, 2.0 + 0.08), "size_xy_m": (0.3, 0.3), "angle_rad": math.pi / 4},
+        {"kind": "box", "center_xy_m": (1.6, 1.0), "size_xy_m": (10.0, 10.0)},  # covers the arena
+    ],
+)
+def test_an_obstacle_overlapping_the_arena_is_accepted(obstacle):
+    config = swarm_env.make_config("one_node_4", obstacles=(obstacle,))
+    assert config.arena.obstacles[0].center_xy_m == obstacle["center_xy_m"]
+
+
+def test_a_slot_outside_the_arena_is_refused_naming_the_node_and_the_slot():
+    nodes = ({"beacon_xy_m": (1.6, 1.0), "n_robots": 4},
+             {"beacon_xy_m": (1.6, 1.0), "n_robots": 2, "shape": "line", "spacing_m": 50.0})
+    # a line of 2 at 50 m: slot 0 at x = 1.6 - 25 m
+    with pytest.raises(ValueError, match=r"FormationConfig\.nodes\[1\]\.spacing_m = 50\.0 is invalid: slot 0 of node 1 "
+                                         r"lies at \(-23\.4, 1\) m with the beacon at the start, outside the arena"):
+        swarm_env.make_config("one_node_4", nodes=nodes)
+    # a ring of 4 at 1.5 m has radius 1.06 m: fits across the 2 m height only if centred
+    swarm_env.make_config("one_node_4", nodes=({"beacon_xy_m": (1.6, 1.0), "n_robots": 4, "spacing_m": 1.4},))
+    with pytest.raises(ValueError, match=r"nodes\[0\]\.points_m .* slot 1 of node 0 lies at \(1\.6, 2\.1\) m"):
+        swarm_env.make_config("one_node_4", nodes=({"beacon_xy_m": (1.6, 1.0), "n_robots": 2, "shape": "points",
+                                                    "points_m": ((0.0, 0.0), (0.0, 1.1))},))
+
+
+def test_slots_are_checked_at_every_waypoint_of_a_moving_beacon():
+    node = {"beacon_xy_m": (1.6, 1.0), "n_robots": 4, "beacon_speed_mps": 0.1, "waypoints_m": ((2.0, 1.0), (3.1, 1.0))}
+    with pytest.raises(ValueError, match=r"slot \d of node 0 lies at .* with the beacon at waypoint 1, outside"):
+        swarm_env.make_config("one_node_4", nodes=(node,))
+    swarm_env.make_config("one_node_4", nodes=({**node, "waypoints_m": ((2.0, 1.0), (2.9, 1.0))},))
+
+
+def test_every_scenario_preset_and_its_scaled_forms_validate():
+    from swarm_env.scenarios import SCENARIOS, scenario_config
+
+    for name in SCENARIOS:
+        for n_robots in (None, 1, 7, 60):
+            assert scenario_config(name, n_robots).n_robots == (n_robots or scenario_config(name).n_robots)
+
+
+def test_rssi_reference_of_0_dbm_is_a_valid_strong_transmitter():
+    assert swarm_env.make_config(rssi_ref_dbm=0.0).sensors.rssi_ref_dbm == 0.0
+    with pytest.raises(ValueError, match="rssi_ref_dbm"):
+        swarm_env.make_config(rssi_ref_dbm=math.nan)
+
+
+# ------------------------------------------------------------------------------------------------
+# Names: each allowed name once, and a "did you mean"
+# ------------------------------------------------------------------------------------------------
+
+
+def test_an_unknown_field_lists_each_allowed_name_once_and_suggests_the_close_one():
+    with pytest.raises(ValueError, match="unknown config field 'nosie' \\(did you mean 'noise'") as info:
+        swarm_env.make_config(nosie=False)
+    allowed = info.value.args[0].split("allowed fields: ")[1].split(", ")
+    assert len(allowed) == len(set(allowed)) and allowed.count("activation") == 1 and allowed == sorted(allowed)
+    assert "did you mean" not in str(pytest.raises(ValueError, swarm_env.make_config, qqqqqq=1).value)
+
+
+@pytest.mark.parametrize(
+    ("build", "message"),
+    [
+        (lambda: SwarmConfig.from_yaml("sensors:\n  nosie: false\n"), r"'nosie': did you mean 'noise'"),
+        (lambda: swarm_env.make_config(sensors={"comm_rnage_m": 1.0}), r"'comm_rnage_m': did you mean 'comm_range_m'"),
+        (lambda: swarm_env.make_config(nodes=({"n_robot": 2},)), r"'n_robot': did you mean 'n_robots'"),
+        (lambda: swarm_env.make_config("four_node_10"), r"unknown scenario 'four_node_10' \(did you mean 'four_nodes_10'"),
+    ],
+)
+def test_unknown_names_get_a_did_you_mean(build, message):
+    with pytest.raises(ValueError, match=message):
+        build()
+
+
+# ------------------------------------------------------------------------------------------------
+# Malformed YAML
+# ------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "line"),
+    [("sensors:\n  noise: false\n  comm_range_m: [1.0\n", 4), ("arena:\n  width_m: 3.0\n height_m: 2.0\n", 3),
+     ("sensors: {noise: false\n", 2), ("\t- x\n", 1)],
+)
+def test_malformed_yaml_names_the_file_and_the_line(text, line):
+    with pytest.raises(ValueError, match=rf"^runs/x/config\.yml: line {line}, column \d+: not valid YAML: "):
+        SwarmConfig.from_yaml(text, source="runs/x/config.yml")
+    with pytest.raises(ValueError, match=rf"^YAML text: line {line}, "):
+        SwarmConfig.from_yaml(text)

@@ -104,6 +104,7 @@ import numpy as np
 
 import swarm_env
 from swarm_env import SCENARIOS, SwarmConfig
+from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
 from swarm_env.files import interrupts_held
 
@@ -139,7 +140,7 @@ def parse_mix_entry(text: str) -> str:
     """``SCENARIO`` or ``SCENARIO:N_ROBOTS`` for ``--mix``, checked (returned as given)."""
     name, sep, count = text.partition(":")
     if name not in SCENARIOS:
-        raise argparse.ArgumentTypeError(f"--mix {text!r}: unknown scenario {name!r}; valid names: {', '.join(sorted(SCENARIOS))}")
+        raise argparse.ArgumentTypeError(f"--mix {text!r}: {unknown_scenario_message(name)}")
     if sep and not (count.isdigit() and int(count) >= 1):
         raise argparse.ArgumentTypeError(f"--mix {text!r}: N_ROBOTS must be an integer >= 1, got {count!r}")
     return text

@@ -162,6 +162,11 @@ def test_loader_is_registered_and_acts(run_dir):
 
 
 def test_ppo_episodes_batched_in_a_vector_env_are_the_single_episodes(run_dir, tmp_path):
+    """Torch's CPU kernels round by matrix shape (30 rows need not round as 10 rows do on every
+    CPU), so the guarantee is that the network only ever sees one episode's 10 rows per call: the
+    same shapes batched as alone, hence the same numbers on any machine."""
+    import torch
+
     from swarm_env import episodes
 
     residual_dir = _as_residual_run(run_dir, tmp_path, "potential-field", 0.3)
@@ -169,11 +174,36 @@ def test_ppo_episodes_batched_in_a_vector_env_are_the_single_episodes(run_dir, t
     env = swarm_env.SwarmEnv(config)
     for folder in (run_dir, residual_dir):
         controller = load_policy(str(folder / "model.zip"), env)
-        assert episodes.rows_independent(controller)
+        assert episodes.rows_independent(controller) and controller.block_rows == 10
+        rows_seen = set()
+        hooks = [module.register_forward_pre_hook(lambda _, inputs: rows_seen.add(inputs[0].shape[0]))
+                 for module in controller.model.policy.modules() if isinstance(module, torch.nn.Linear)]
         batched = episodes.record_episodes(config, controller, [0, 1, 2], label="ppo")
+        for hook in hooks:
+            hook.remove()
+        assert rows_seen == {10}  # never the 30 rows of the three episodes in one product
         for seed, result in zip([0, 1, 2], batched):
             (alone,) = episodes.record_episodes(config, controller, [seed], label="ppo")
             assert result.equals(alone)
+
+
+def test_act_in_blocks_calls_the_network_on_fixed_blocks_and_drops_the_padding():
+    from training.policies import act_in_blocks
+
+    calls = []
+
+    def network(rows):  # an output that would reveal the call's row count or a row's position
+        calls.append(rows.copy())
+        return rows * len(rows) + np.arange(len(rows))[:, None]
+
+    rows = np.arange(14.0).reshape(7, 2)
+    out = act_in_blocks(network, rows, 3)
+    assert [len(c) for c in calls] == [3, 3, 3] and np.array_equal(calls[-1][1:], np.zeros((2, 2)))
+    assert np.array_equal(out, rows * 3 + (np.arange(7) % 3)[:, None])
+    calls.clear()
+    assert np.array_equal(act_in_blocks(network, rows, 7), rows * 7 + np.arange(7)[:, None]) and len(calls) == 1
+    with pytest.raises(ValueError, match="block_rows"):
+        act_in_blocks(network, rows, 0)
 
 
 def test_layout_mismatch_fails_clearly(run_dir):

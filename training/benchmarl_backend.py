@@ -39,7 +39,8 @@ else its ``policy.pt``; either file may be named) act deterministically (TorchRL
 ``ExplorationType.DETERMINISTIC``: the distribution's mode, as BenchMARL's own evaluation does)
 and check the observation layout.  With shared policy parameters (the default) the robots'
 rows are independent, so any robot count with the same layout runs (rows are grouped N at a
-time, padded); without sharing, the env must have the trained robot count.
+time, padded, one group per call of the network, so that its shapes never depend on how many
+episodes are batched); without sharing, the env must have the trained robot count.
 """
 
 from __future__ import annotations
@@ -333,18 +334,27 @@ def _move_tensorboard(experiment: Any, out: Path) -> None:
 
 
 class BenchmarlController:
-    """A BenchMARL policy module behind the Controller interface (deterministic actions)."""
+    """A BenchMARL policy module behind the Controller interface (deterministic actions).
 
-    def __init__(self, policy: Any, n_robots: int, obs_size: int, shared: bool, name: str) -> None:
+    ``n_robots`` is the trained robot count (the group the module acts on); ``block_rows``, the
+    robot count of one episode (default ``n_robots``): each episode's rows are grouped on their
+    own, so a batch of episodes puts every robot in the same position of a call of the same shape
+    as its episode alone.
+    """
+
+    def __init__(self, policy: Any, n_robots: int, obs_size: int, shared: bool, name: str,
+                 block_rows: int | None = None) -> None:
         self.policy = policy
         self.n_robots = int(n_robots)
+        self.block_rows = self.n_robots if block_rows is None else int(block_rows)
         self.obs_size = int(obs_size)
         self.shared = bool(shared)
         self.name = name
 
     @property
     def rows_independent(self) -> bool:
-        """Shared parameters act row by row (the grouping of rows changes no action)."""
+        """Shared parameters act row by row, and :meth:`act` runs one group of ``n_robots`` rows
+        per call (fixed shapes), so the grouping of rows changes no action on any CPU."""
         return self.shared
 
     def reset(self, n_robots: int, seed: int | None = None) -> None:
@@ -361,17 +371,25 @@ class BenchmarlController:
 
         from swarm_env.torchrl import GROUP
 
-        obs = np.asarray(obs, dtype=np.float32)
-        rows, n = obs.shape[0], self.n_robots
-        padded = -(-rows // n) * n
-        if padded != rows:
-            obs = np.concatenate([obs, np.zeros((padded - rows, obs.shape[1]), dtype=np.float32)])
-        batch = padded // n
-        td = TensorDict({GROUP: TensorDict({"observation": torch.from_numpy(obs.reshape(batch, n, -1))},
-                                           batch_size=(batch, n))}, batch_size=(batch,))
+        from .policies import act_in_blocks
+
+        n = self.n_robots
+
+        def actions(rows: np.ndarray) -> np.ndarray:
+            td = TensorDict({GROUP: TensorDict({"observation": torch.from_numpy(rows.reshape(1, n, -1))},
+                                               batch_size=(1, n))}, batch_size=(1,))
+            return self.policy(td).get((GROUP, "action")).reshape(n, -1).numpy()
+
+        def episode_actions(rows: np.ndarray) -> np.ndarray:
+            return act_in_blocks(actions, rows, n)
+
+        # One group of the trained robot count per call, each episode's rows grouped on their own
+        # (padded with zero rows): torch's kernels round by shape, so a call on several groups at
+        # once would not give each group's actions bit for bit as alone on every CPU.
+        obs = np.ascontiguousarray(obs, dtype=np.float32)
         with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
-            action = self.policy(td).get((GROUP, "action"))
-        return np.clip(action.reshape(padded, -1)[:rows].numpy().astype(np.float32), -1.0, 1.0)
+            action = act_in_blocks(episode_actions, obs, self.block_rows)
+        return np.clip(action.astype(np.float32), -1.0, 1.0)
 
 
 def policy_module_file(path: str | Path) -> Path:
@@ -414,4 +432,5 @@ def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
     policy = torch.load(module_path, weights_only=False, map_location="cpu")
     policy.eval()
     return BenchmarlController(policy, int(record.get("trained_n_robots", env.num_agents_total)), env.obs_layout.size,
-                               bool(record.get("share_policy_params", True)), name=f"benchmarl:{module_path}")
+                               bool(record.get("share_policy_params", True)), name=f"benchmarl:{module_path}",
+                               block_rows=env.config.n_robots)

@@ -78,7 +78,7 @@ class SelectionCallback(Callback):
             row = self.selection.evaluate(
                 timesteps,
                 lambda config: BenchmarlController(policy, self.config.n_robots, self.obs_size, self.shared,
-                                                   name="benchmarl"),
+                                                   name="benchmarl", block_rows=config.n_robots),
                 "benchmarl", self._save_best)
         finally:
             policy.train(training)

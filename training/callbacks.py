@@ -121,7 +121,7 @@ class TeamEval(BaseCallback):
         if self.residual_scale is not None:
             reference, _ = budget_controller(self.reference, config)
         return PPOController(self.model, normalizer=stats, reference=reference, residual_scale=self.residual_scale,
-                             gate=self.gate)
+                             gate=self.gate, block_rows=config.n_robots)
 
     def evaluate(self) -> None:
         self.last_eval = self.num_timesteps

@@ -13,7 +13,9 @@ means its ``best_model.zip``, the checkpoint the selection rule kept, else its f
    (``model.zip`` -> ``vecnormalize.pkl``, ``best_model.zip`` -> ``best_vecnormalize.pkl``),
    through SB3's own ``VecNormalize.normalize_obs`` (:func:`frozen_normalizer`);
 3. takes the deterministic PPO action (the Gaussian mean, clipped to [-1, 1], as ``model.predict(obs,
-   deterministic=True)`` gives it);
+   deterministic=True)`` gives it), computed on blocks of exactly ``env``'s robot count of rows
+   (:func:`act_in_blocks`), so that a batch of several episodes' robots gives each episode's
+   actions bit for bit as the episode alone, on any CPU;
 4. if the run was residual (``args.yml``: ``residual: true``), adds it, scaled by the run's
    ``residual_scale``, to the reference controller's action on the same observation and clips,
    exactly as in training (:func:`training.residual.residual_actions`; with
@@ -30,6 +32,7 @@ from __future__ import annotations
 
 import pickle
 import zipfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -48,7 +51,32 @@ from .run_folder import (
     stats_path_for,
 )
 
-__all__ = ["PPOController", "PolicyLoadError", "frozen_normalizer", "load_normalizer", "load_policy"]
+__all__ = ["PPOController", "PolicyLoadError", "act_in_blocks", "frozen_normalizer", "load_normalizer", "load_policy"]
+
+
+def act_in_blocks(network: Callable[[np.ndarray], np.ndarray], rows: np.ndarray, block_rows: int) -> np.ndarray:
+    """``network`` applied to ``rows`` ``block_rows`` rows at a time, the outputs stacked in order.
+
+    Every call of ``network`` gets exactly ``block_rows`` rows: the last block is padded with
+    zero rows, whose outputs are dropped.  Why: torch's CPU matrix kernels choose their blocking,
+    and with it the order of a dot product's additions, from the matrix shapes and the CPU
+    (e.g. on AVX-512 FP16 Xeons 30 rows do not round as 10 rows do), so one call on the robots
+    of M episodes is not bit for bit M calls on one episode's robots.  With ``block_rows`` = the
+    robot count of one episode, the robots of episode k of a batch are the rows of one call, in
+    the same positions and of the same shape as when that episode runs alone: the same kernel
+    on the same numbers, on every machine.
+    """
+    if block_rows < 1:
+        raise ValueError(f"block_rows = {block_rows!r} is invalid: must be an integer >= 1")
+    count = len(rows)
+    if count in (block_rows, 0):  # one episode alone: the call it always was
+        return network(rows)
+    padded = -(-count // block_rows) * block_rows
+    if padded != count:
+        rows = np.concatenate([rows, np.zeros((padded - count, *rows.shape[1:]), dtype=rows.dtype)])
+    # A Python loop over episodes, not robots: the price of shapes that do not depend on the batch.
+    blocks = [network(rows[start:start + block_rows]) for start in range(0, padded, block_rows)]
+    return np.concatenate(blocks)[:count]
 
 
 def frozen_normalizer(vecnorm: Any) -> Any | None:
@@ -103,6 +131,9 @@ class PPOController:
     ``normalizer`` is a frozen ``VecNormalize`` (:func:`frozen_normalizer`) or None.  With
     ``reference`` and ``residual_scale`` set, actions are residuals on that controller
     (:func:`residual_actions`); a ``gate`` leaves the robots it parked uncorrected (:class:`ParkedGate`).
+    ``block_rows`` (the robot count of one episode, as :func:`load_policy` sets it) makes the
+    network run on blocks of that many rows (:func:`act_in_blocks`); None runs every call as one
+    block, whose rounding may then depend on the batch size, so the rows are not independent.
     """
 
     def __init__(
@@ -113,6 +144,7 @@ class PPOController:
         reference: Any = None,
         residual_scale: float | None = None,
         gate: ParkedGate | None = None,
+        block_rows: int | None = None,
         name: str = "ppo",
     ) -> None:
         if (reference is None) != (residual_scale is None):
@@ -126,12 +158,18 @@ class PPOController:
         self.reference = reference
         self.residual_scale = residual_scale
         self.gate = gate
+        if block_rows is not None and (isinstance(block_rows, bool) or not isinstance(block_rows, int) or block_rows < 1):
+            raise ValueError(f"block_rows = {block_rows!r} is invalid: must be an integer >= 1 (robots of one episode) or None")
+        self.block_rows = block_rows
         self.name = name
 
     @property
     def rows_independent(self) -> bool:
-        """The MLP acts row by row (with one torch thread, as :func:`load_policy` sets, a batch
-        gives each row's action bit for bit as alone; tested), so this is the reference's."""
+        """With ``block_rows`` set, the MLP sees each episode's robots as one block of fixed shape
+        (:func:`act_in_blocks`), so a batch of episodes gives each episode's actions bit for bit as
+        alone, on any CPU (tested); then this is the reference's.  Without it, False."""
+        if self.block_rows is None:
+            return False
         return self.reference is None or bool(getattr(self.reference, "rows_independent", False))
 
     def reset(self, n_robots: int, seed: int | None = None) -> None:
@@ -144,13 +182,33 @@ class PPOController:
             return np.asarray(obs, dtype=np.float32)
         return self.normalizer.normalize_obs(obs).astype(np.float32)
 
+    def _means(self, rows: np.ndarray) -> np.ndarray:
+        """The deterministic actions (before clipping) of the network on the normalised ``rows``:
+        what ``model.predict(deterministic=True)`` computes.  For the Gaussian of a ``Box`` action
+        space that is the mean, ``action_net`` of the actor's latent, read without building the
+        distribution: the same numbers, about a third less time per call on one episode's rows
+        (48 against 67-77 us on 10 rows of the shipped model)."""
+        import torch as th
+        from stable_baselines3.common.distributions import DiagGaussianDistribution
+
+        policy = self.model.policy
+        features = th.as_tensor(rows)
+        if type(policy.action_dist) is DiagGaussianDistribution:
+            latent = policy.mlp_extractor.forward_actor(policy.extract_features(features, policy.pi_features_extractor))
+            return policy.action_net(latent).numpy()
+        return policy.get_distribution(features).get_actions(deterministic=True).numpy()
+
     def act(self, obs: np.ndarray) -> np.ndarray:
         import torch as th
 
         obs = np.asarray(obs, dtype=np.float32)
-        with th.no_grad():  # the Gaussian mean: what model.predict(deterministic=True) returns, less overhead
-            action = self.model.policy.get_distribution(th.as_tensor(self.normalise(obs))).get_actions(deterministic=True)
-        action = action.numpy().astype(np.float64)
+        normalised = self.normalise(obs)
+        with th.no_grad():
+            if self.block_rows is None:
+                action = self._means(normalised)
+            else:
+                action = act_in_blocks(self._means, normalised, self.block_rows)
+        action = action.astype(np.float64)
         if self.reference is not None:
             reference = np.asarray(self.reference.act(obs), dtype=np.float64)
             parked = None if self.gate is None else self.gate.rows(self.reference.parked_now, obs, self.reference.layout)
@@ -163,6 +221,7 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
 
     Sets torch to one intra-op thread for this process: the policy is a small MLP on N rows,
     for which extra threads only add synchronisation (10x slower on a loaded 2-core machine).
+    The network runs on blocks of ``env``'s robot count of rows (``block_rows``).
     """
     import torch as th
     from stable_baselines3 import PPO
@@ -198,5 +257,6 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
         reference=reference,
         residual_scale=residual_scale,
         gate=ParkedGate(float(args.get("residual_gate_clearance_m") or 0.0)) if args.get("residual_gate_parked") else None,
+        block_rows=env.config.n_robots,
         name=f"ppo:{model_path}",
     )

@@ -169,7 +169,7 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
         runners = _runner_stats(algo)
         module = algo.get_module()
         t_eval = time.perf_counter()
-        evaluation = _evaluate(config, RLlibController(module, name="rllib"), hp["eval"])
+        evaluation = _evaluate(config, RLlibController(module, name="rllib", block_rows=config.n_robots), hp["eval"])
         eval_s = time.perf_counter() - t_eval
         folder.write_yaml("evaluations.yml", {"evaluations": [{"timesteps": sampled, **evaluation}]})
         if writer is not None:
@@ -262,27 +262,46 @@ def _evaluate(config: swarm_env.SwarmConfig, controller: Any, hp_eval: dict[str,
 
 class RLlibController:
     """An RLlib RLModule (one policy for every robot) behind the Controller interface: the mean
-    of its Gaussian, clipped to [-1, 1] (deterministic)."""
+    of its Gaussian, clipped to [-1, 1] (deterministic).
 
-    rows_independent = True
-    """The MLP acts on each robot's row alone."""
+    ``block_rows`` (the robot count of one episode) runs the module on blocks of that many rows
+    (:func:`training.policies.act_in_blocks`), so that a batch of several episodes' robots gives
+    each episode's actions bit for bit as alone on any CPU; None runs each call as one block.
+    """
 
-    def __init__(self, module: Any, name: str = "rllib") -> None:
+    def __init__(self, module: Any, name: str = "rllib", *, block_rows: int | None = None) -> None:
+        if block_rows is not None and (isinstance(block_rows, bool) or not isinstance(block_rows, int) or block_rows < 1):
+            raise ValueError(f"block_rows = {block_rows!r} is invalid: must be an integer >= 1 (robots of one episode) or None")
         self.module = module
         self.name = name
+        self.block_rows = block_rows
+
+    @property
+    def rows_independent(self) -> bool:
+        """The MLP acts on each robot's row alone, and with ``block_rows`` the shapes of its
+        matrix products do not depend on how many episodes are batched (torch's kernels round
+        by shape); without it, False."""
+        return self.block_rows is not None
 
     def reset(self, n_robots: int, seed: int | None = None) -> None:
         pass
 
+    def _means(self, rows: np.ndarray) -> np.ndarray:
+        import torch
+
+        out = self.module.forward_inference({"obs": torch.from_numpy(rows)})
+        dist = self.module.get_inference_action_dist_cls().from_logits(out["action_dist_inputs"])
+        return dist.to_deterministic().sample().numpy()
+
     def act(self, obs: np.ndarray) -> np.ndarray:
         import torch
 
-        batch = {"obs": torch.from_numpy(np.asarray(obs, dtype=np.float32))}
+        from .policies import act_in_blocks
+
+        obs = np.ascontiguousarray(obs, dtype=np.float32)
         with torch.no_grad():
-            out = self.module.forward_inference(batch)
-            dist = self.module.get_inference_action_dist_cls().from_logits(out["action_dist_inputs"])
-            action = dist.to_deterministic().sample()
-        return np.clip(action.numpy().astype(np.float32), -1.0, 1.0)
+            action = self._means(obs) if self.block_rows is None else act_in_blocks(self._means, obs, self.block_rows)
+        return np.clip(action.astype(np.float32), -1.0, 1.0)
 
 
 def load_policy(path: str | Path, env: SwarmEnv) -> RLlibController:
@@ -305,4 +324,4 @@ def load_policy(path: str | Path, env: SwarmEnv) -> RLlibController:
     torch.set_num_threads(1)
     module = RLModule.from_checkpoint(str(module_dir.resolve()))
     module.eval()
-    return RLlibController(module, name=f"rllib:{folder}")
+    return RLlibController(module, name=f"rllib:{folder}", block_rows=env.config.n_robots)

@@ -102,6 +102,42 @@ def test_resume_continues_the_step_count_the_optimizer_and_the_statistics(tmp_pa
     assert [row["timesteps"] for row in history][:1] == [256] and history[-1]["timesteps"] == 512
 
 
+def test_resume_works_from_another_working_directory_for_new_and_old_records(tmp_path, monkeypatch):
+    from training.hyperparameters import HYPERPARAMS_FILE
+
+    monkeypatch.chdir(tmp_path)
+    _train(Path("run"), timesteps=256)  # --out relative to the directory of the first run
+    out = tmp_path / "run"
+    args = yaml.safe_load((out / "args.yml").read_text())
+    assert args["out"] == str(out.resolve()) and args["hyperparams"] == str(HYPERPARAMS_FILE.resolve())
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    train_cli.main(["--resume", "--out", str(out), "--timesteps", "512", "--no-progress", "--no-tb"])
+    # a run folder written before paths were recorded absolute: the packaged table relative to the
+    # repository root, which is not the working directory here
+    (out / "args.yml").write_text(yaml.safe_dump({**args, "hyperparams": "training/hyperparams/ppo.yml"}))
+    train_cli.main(["--resume", "--out", str(out), "--timesteps", "768", "--no-progress", "--no-tb"])
+    status = yaml.safe_load((out / "status.yml").read_text())
+    assert status["timesteps"] == 768 and [r["at_timesteps"] for r in status["resumes"]] == [256, 512]
+
+
+def test_recorded_paths_are_absolute_and_old_relative_ones_resolve_as_before(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "mine.yml").write_text("default: {}\n")
+    assert run_folder.recorded_path("mine.yml") == str(tmp_path.resolve() / "mine.yml")
+    assert run_folder.recorded_path(None) is None
+    package = tmp_path / "package"
+    (package / "sub").mkdir(parents=True)
+    (package / "sub" / "mine.yml").write_text("")
+    (package / "sub" / "other.yml").write_text("")
+    # relative: the current directory first (as records were always read), then the fallbacks
+    assert run_folder.stored_path("mine.yml", package / "sub") == "mine.yml"
+    assert run_folder.stored_path("sub/other.yml", tmp_path / "nowhere", package) == str(package / "sub" / "other.yml")
+    assert run_folder.stored_path("missing.yml", package) == "missing.yml"  # the error will name it as recorded
+    assert run_folder.stored_path("/abs/missing.yml", package) == "/abs/missing.yml"
+
+
 def test_resume_refuses_other_arguments_and_runs_that_left_no_checkpoint(tmp_path, capsys):
     out = tmp_path / "run"
     _train(out, timesteps=256)

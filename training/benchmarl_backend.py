@@ -211,9 +211,11 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
     folder = run_folder.RunFolder(args.out, overwrite=args.overwrite)  # checked before anything is written
     out = folder.path
 
+    # paths absolute (run_folder.recorded_path): the record names the same files from any directory
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
-                "hyperparams": "training/hyperparams/benchmarl.yml" if Path(path).resolve() == HYPERPARAMS_FILE.resolve()
-                else str(path), "n_envs": int(hp["n_copies"]), "n_robots": config.n_robots, "frames": frames}
+                "out": run_folder.recorded_path(args.out), "init_from": run_folder.recorded_path(args.init_from),
+                "hyperparams": run_folder.recorded_path(path), "n_envs": int(hp["n_copies"]), "n_robots": config.n_robots,
+                "frames": frames}
     run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
     layout = SwarmEnv(config).obs_layout
     folder.write_yaml(run_folder.POLICY_FILE, {

@@ -47,7 +47,9 @@ __all__ = [
     "model_file",
     "policy_record",
     "read_yaml",
+    "recorded_path",
     "run_args",
+    "stored_path",
     "software_versions",
     "stats_path_for",
     "timing_record",
@@ -295,6 +297,27 @@ def model_file(path: str | Path, *, selected: bool = False) -> Path:
     return model_path
 
 
+def recorded_path(path: str | os.PathLike[str] | None) -> str | None:
+    """``path`` as a run folder's records store it: absolute, resolved when the record is written,
+    so that it names the same file from any working directory (None stays None)."""
+    return None if path is None else str(Path(path).resolve())
+
+
+def stored_path(recorded: str | None, *fallback_dirs: Path) -> str | None:
+    """A path read back from a run folder's record.  Absolute (as :func:`recorded_path` writes
+    it): as it is.  Relative (records written before paths were resolved): from the current
+    directory, as it was read then, if it exists there; else from the first of ``fallback_dirs``
+    that holds it (the package's own files: an old ``training/hyperparams/ppo.yml`` from the
+    directory holding ``training``); else unchanged, so the error names the path as recorded."""
+    if recorded is None or Path(recorded).is_absolute() or Path(recorded).exists():
+        return recorded
+    for directory in fallback_dirs:
+        candidate = directory / recorded
+        if candidate.exists():
+            return str(candidate)
+    return recorded
+
+
 def run_args(folder: Path) -> dict[str, Any]:
     """The run folder's ``args.yml`` ({} for folders without one)."""
     return read_yaml(folder / "args.yml") if (folder / "args.yml").exists() else {}
@@ -311,7 +334,7 @@ def expected_layout(folder: Path) -> dict[str, Any]:
             f"run folder {str(folder)!r} has neither {POLICY_FILE} nor config.yml: cannot tell which "
             "observation layout the model expects"
         )
-    config = SwarmConfig.from_yaml(config_file.read_text(encoding="utf-8"))
+    config = SwarmConfig.from_yaml(config_file.read_text(encoding="utf-8"), source=str(config_file))
     return layout_record(SwarmEnv(config).obs_layout)
 
 

@@ -381,8 +381,8 @@ def resolved_args(args: argparse.Namespace, n_copies: int, reference: str, resid
                   gate: Any, config: SwarmConfig) -> dict[str, Any]:
     """``args.yml``: the arguments with every default resolved."""
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides)}
-    if Path(args.hyperparams).resolve() == HYPERPARAMS_FILE.resolve():
-        resolved["hyperparams"] = "training/hyperparams/ppo.yml"  # the packaged file, not a machine path
+    # paths absolute, so that the record (and --resume) means the same files from any directory
+    resolved.update({key: run_folder.recorded_path(getattr(args, key)) for key in PATH_ARGS})
     resolved.update(n_envs=n_copies, reference=reference, residual_scale=residual_scale,
                     residual_gate_parked=gate is not None,
                     residual_gate_clearance_m=None if gate is None else gate.clearance_m, n_robots=config.n_robots)
@@ -418,6 +418,13 @@ def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:
         print(best, flush=True)
 
 
+PATH_ARGS = ("out", "hyperparams", "init_from")
+"""Arguments that name files or folders: ``args.yml`` records them absolute (:func:`training.run_folder.recorded_path`)."""
+OLD_RECORD_DIRS = (HYPERPARAMS_FILE.parents[2], HYPERPARAMS_FILE.parent)
+"""Where a relative path of an ``args.yml`` written before paths were recorded absolute is looked
+for when the current directory does not have it: the directory holding the ``training`` package
+(their ``hyperparams: training/hyperparams/ppo.yml``), then the packaged hyperparameter folder."""
+
 RESUME_KEEPS = (
     "scenario", "algo", "seed", "n_envs", "n_robots", "mix", "residual", "residual_scale", "bc_steps", "init_from",
     "overrides", "hp_overrides", "hyperparams",
@@ -436,16 +443,25 @@ def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> a
     defaults = vars(parser.parse_args(["--out", args.out]))
     for key in RESUME_KEEPS:
         given, before = getattr(args, key), saved.get(key)
+        if key in PATH_ARGS:
+            before = run_folder.stored_path(before, *OLD_RECORD_DIRS)
         if key in ("overrides", "hp_overrides"):
             given, before = dict(given), dict(before or {})
             if given and given != before:
                 _stop(f"--resume: --{'set' if key == 'overrides' else 'hp'} {given} differs from the run's {before}")
-        elif given != defaults[key] and given != before:
+        elif given != defaults[key] and not _same_argument(key, given, before):
             _stop(f"--resume: --{key.replace('_', '-')} {given!r} differs from the run's {before!r}")
         setattr(args, key, before if key not in ("overrides", "hp_overrides") else list(before.items()))
     if args.timesteps == defaults["timesteps"]:
         args.timesteps = saved["timesteps"]
     return args
+
+
+def _same_argument(key: str, given: Any, before: Any) -> bool:
+    """Whether an argument given to ``--resume`` is the run's: paths compare as the files they name."""
+    if key in PATH_ARGS and given is not None and before is not None:
+        return Path(given).resolve() == Path(before).resolve()
+    return given == before
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1164,10 +1164,11 @@ def _check_slots_inside(arena: ArenaConfig, node: NodeSpec, index: int, offsets:
         position, slot = (int(i) for i in np.argwhere(outside)[0])
         where = "the start" if position == 0 else f"waypoint {position - 1}"
         x, y = slots[position, slot]
-        _fail(f"FormationConfig.nodes[{index}]", "spacing_m" if node.shape is not Shape.POINTS else "points_m",
-              node.spacing_m if node.shape is not Shape.POINTS else node.points_m,
-              f"slot {slot} of node {index} lies at ({x:.3g}, {y:.3g}) m with the beacon at {where}, "
-              f"outside {size}")
+        bx, by = beacons[position]
+        pattern = "points_m" if node.shape is Shape.POINTS else "spacing_m"
+        _fail(f"FormationConfig.nodes[{index}]", pattern, getattr(node, pattern),
+              f"slot {slot} of node {index} lies at ({x:.3g}, {y:.3g}) m with the beacon at {where} "
+              f"({bx:.3g}, {by:.3g}), outside {size}; shrink {pattern} or move the beacon")
 
 
 def obstacle_overlaps_arena(obstacle: Obstacle, arena: ArenaConfig) -> bool:

@@ -205,7 +205,7 @@ def test_a_slot_outside_the_arena_is_refused_naming_the_node_and_the_slot():
              {"beacon_xy_m": (1.6, 1.0), "n_robots": 2, "shape": "line", "spacing_m": 50.0})
     # a line of 2 at 50 m: slot 0 at x = 1.6 - 25 m
     with pytest.raises(ValueError, match=r"FormationConfig\.nodes\[1\]\.spacing_m = 50\.0 is invalid: slot 0 of node 1 "
-                                         r"lies at \(-23\.4, 1\) m with the beacon at the start, outside the arena"):
+                                         r"lies at \(-23\.4, 1\) m with the beacon at the start \(1\.6, 1\), outside the arena"):
         swarm_env.make_config("one_node_4", nodes=nodes)
     # a ring of 4 at 1.5 m has radius 1.06 m: fits across the 2 m height only if centred
     swarm_env.make_config("one_node_4", nodes=({"beacon_xy_m": (1.6, 1.0), "n_robots": 4, "spacing_m": 1.4},))
@@ -216,7 +216,7 @@ def test_a_slot_outside_the_arena_is_refused_naming_the_node_and_the_slot():
 
 def test_slots_are_checked_at_every_waypoint_of_a_moving_beacon():
     node = {"beacon_xy_m": (1.6, 1.0), "n_robots": 4, "beacon_speed_mps": 0.1, "waypoints_m": ((2.0, 1.0), (3.1, 1.0))}
-    with pytest.raises(ValueError, match=r"slot \d of node 0 lies at .* with the beacon at waypoint 1, outside"):
+    with pytest.raises(ValueError, match=r"slot \d of node 0 lies at .* with the beacon at waypoint 1 \(3\.1, 1\), outside"):
         swarm_env.make_config("one_node_4", nodes=(node,))
     swarm_env.make_config("one_node_4", nodes=({**node, "waypoints_m": ((2.0, 1.0), (2.9, 1.0))},))
 

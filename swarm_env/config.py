@@ -128,9 +128,11 @@ class RlsRate(str, enum.Enum):
 MAX_MAGNITUDE = 1.0e6
 """Largest magnitude of any numeric config field (SI units): larger values are typos, and would
 overflow the physics (a value of 1e300 used to pass into pymunk)."""
-MAX_ROBOTS = 4096
-"""Most robots in one swarm: the sensors keep dense (N, N + 2) link tables, four of them, about
-32 N^2 bytes per copy (0.5 GB at this bound)."""
+MAX_ROBOTS = 65_536
+"""Most robots in one swarm.  Up to 4,096 robots the sensors keep dense (N, N + 2) link tables
+(about 48 N^2 bytes per copy, 0.8 GB at 4,096); above, sparse ones of a few dozen links per
+robot (see ``swarm_env.sensors``), and the whole env takes about 35 kB per robot (0.35 GB at
+10,000 robots, measured): this bound keeps one swarm within a few GB."""
 _INT_BOUNDS = {
     "n_robots": MAX_ROBOTS,
     "n_neighbours": 64,
@@ -154,8 +156,8 @@ def robot_count(value: Any) -> int:
     anything is built for it; ValueError naming ``n_robots`` otherwise."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) or not 1 <= value <= MAX_ROBOTS:
         raise ValueError(
-            f"n_robots = {value!r} is invalid: must be an integer in 1..{MAX_ROBOTS:,} (the sensors' dense link "
-            "tables take about 32 N^2 bytes)"
+            f"n_robots = {value!r} is invalid: must be an integer in 1..{MAX_ROBOTS:,} (one swarm's memory "
+            "grows with N: about 35 kB per robot)"
         )
     return int(value)
 
@@ -999,7 +1001,7 @@ class SwarmConfig:
             )
         if self.n_robots > MAX_ROBOTS:
             _fail("FormationConfig", "nodes", f"<{self.n_nodes} nodes>", f"hold {self.n_robots:,} robots; at most "
-                  f"{MAX_ROBOTS:,} are allowed (the sensors' dense link tables take about 32 N^2 bytes)")
+                  f"{MAX_ROBOTS:,} are allowed (one swarm's memory grows with N: about 35 kB per robot)")
         _check_inside_arena(self.arena, self.formation)
         _check_substep_travel(self.robot, self.arena, self.physics)
 

@@ -6,7 +6,8 @@ in the arena frame.  The formation's slots at time t are ``beacon(t)[node_of_slo
 beacons either stay put or move along waypoints at constant speed.
 
 Robot-to-slot assignment is fixed at reset (``Assignment.INDEX`` or ``Assignment.HUNGARIAN`` on
-the initial positions); a robot belongs to the node of its slot.
+the initial positions; above 4,096 robots the Hungarian method runs in spatial blocks, see
+:mod:`swarm_env.assignment`); a robot belongs to the node of its slot.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment
 from .config import Assignment, NodeSpec, Shape
 
 
@@ -154,8 +156,11 @@ def build_formation(
     paths = beacon_paths(nodes)
     if assignment is Assignment.HUNGARIAN:
         slots0 = paths.positions(0.0)[node_of_slot] + offsets
-        cost = np.linalg.norm(initial_positions_m[:, None, :] - slots0[None, :, :], axis=2)
-        _, slot_of_robot = linear_sum_assignment(cost)
+        if len(offsets) > DENSE_ASSIGNMENT_MAX_POINTS:  # the N x N matrix would take minutes and GBs
+            slot_of_robot = blocked_assignment(initial_positions_m, slots0)
+        else:
+            cost = np.linalg.norm(initial_positions_m[:, None, :] - slots0[None, :, :], axis=2)
+            _, slot_of_robot = linear_sum_assignment(cost)
     else:
         slot_of_robot = np.arange(len(offsets))
     return Formation(

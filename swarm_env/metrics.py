@@ -18,7 +18,10 @@ deviation (fixed assignment)   ``D = (1/N) sum_i ||p_i - s_i||``, m: the paper's
 deviation (optimal)            ``D* = (1/N) min_pi sum_i ||p_i - s_pi(i)||`` over permutations
                                ``pi`` (Hungarian method on the ``N x N`` distance matrix; it
                                minimises the sum of distances, not of squares).  ``D* <= D``;
-                               ``D - D*`` is the part of the error due to robots in wrong slots
+                               ``D - D*`` is the part of the error due to robots in wrong slots.
+                               Above 4,096 robots the Hungarian method runs in spatial blocks
+                               (:mod:`swarm_env.assignment`): optimal within each block, so an
+                               upper bound on ``D*`` there, at O(N) memory
 shape error                    centre both point sets, rotate the robots' set onto the slots'
                                by the Kabsch rotation with ``det(R) = +1`` (no reflection, no
                                scaling), keep robot ``i`` matched to slot ``i``, then
@@ -71,6 +74,8 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 from scipy.spatial import cKDTree
 from scipy.spatial.distance import cdist
+
+from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment
 
 __all__ = [
     "formation_tracking_error_series",
@@ -203,6 +208,8 @@ def deviation_optimal(positions_m: np.ndarray, slots_m: np.ndarray) -> float:
 
 
 def _optimal_mean_distance(positions: np.ndarray, slots: np.ndarray) -> float:
+    if positions.shape[0] > DENSE_ASSIGNMENT_MAX_POINTS:  # no N x N matrix (see the module docstring)
+        return float(np.linalg.norm(positions - slots[blocked_assignment(positions, slots)], axis=1).mean())
     cost = cdist(positions, slots)
     rows, cols = linear_sum_assignment(cost)
     return float(cost[rows, cols].mean())

@@ -45,10 +45,14 @@ from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from .config import RadioConfig, RadioMac
 
-__all__ = ["RadioInputs", "RadioNoise", "RadioStep", "Transmissions", "aloha_delivery_ratio", "deliver", "draw_radio_noise", "hear", "transmit"]
+__all__ = [
+    "RadioInputs", "RadioNoise", "RadioStep", "Transmissions", "aloha_delivery_ratio", "deliver", "draw_radio_noise",
+    "hear", "robot_beacon_pairs", "transmit",
+]
 
 
 class RadioNoise(NamedTuple):
@@ -170,7 +174,7 @@ def deliver(
     neighbour_idx: np.ndarray,
     own_beacon: np.ndarray,
     robot_pairs: np.ndarray,
-    robot_beacon_dist_m: np.ndarray,
+    robot_beacon_pairs: np.ndarray,
 ) -> RadioStep:
     """Step 3 of the module docstring: which listed links hear their sender this step.
 
@@ -178,8 +182,9 @@ def deliver(
     (K listed neighbours, then the own beacon; the RSSI without fast fading);
     ``neighbour_idx`` (M N, K) lists the neighbours as rows (-1 = none); ``own_beacon`` (M N,)
     is each robot's beacon as an index into the (M B,) beacons; ``robot_pairs`` (P, 2) the
-    robot pairs (rows) within the interference range; ``robot_beacon_dist_m`` (M N, B) each
-    robot's distance to every beacon of its copy.
+    robot pairs (rows) within the interference range; ``robot_beacon_pairs`` (Q, 2) the
+    (robot row, beacon index among the M B beacons) pairs of a copy within the interference
+    range (see :func:`robot_beacon_pairs`).
     """
     rows, k = neighbour_idx.shape
     slots = cfg.radio_slots_per_step
@@ -188,11 +193,11 @@ def deliver(
     a, b = robot_pairs[:, 0], robot_pairs[:, 1]
     index = [a * slots + tx.robot_slot[b], b * slots + tx.robot_slot[a]]
     weight = [tx.robot_tx[b], tx.robot_tx[a]]
-    beacon_of, receiver_base = _beacon_tables(rows, tx.beacon_tx.size, robot_beacon_dist_m.shape[1], slots)
+    receiver_base = _receiver_base(rows, slots)
     if cfg.radio_beacons_share_channel:
-        near = robot_beacon_dist_m <= reach
-        index.append((receiver_base + tx.beacon_slot[beacon_of])[near])
-        weight.append(tx.beacon_tx[beacon_of][near])
+        near_robot, near_beacon = robot_beacon_pairs[:, 0], robot_beacon_pairs[:, 1]
+        index.append(near_robot * slots + tx.beacon_slot[near_beacon])
+        weight.append(tx.beacon_tx[near_beacon])
     counts = np.bincount(np.concatenate(index), np.concatenate(weight).astype(np.float64), minlength=rows * slots)
 
     # Each link's sender among the robots, then the beacons.  Padding (-1) indexes the last
@@ -230,15 +235,49 @@ def _tdma_tables(n_copies: int, n_beacons: int, n_robots: int, shares: bool) -> 
 
 
 @functools.lru_cache(maxsize=32)
-def _beacon_tables(rows: int, all_beacons: int, n_beacons: int, slots: int) -> tuple[np.ndarray, np.ndarray]:
-    """(rows, B) index of every beacon of each robot's copy among the M B beacons, and (rows, 1)
-    each robot's first entry in the flat (rows, slots) count table (read-only, cached per shape)."""
-    n_robots = rows * n_beacons // all_beacons  # rows = M N, all_beacons = M B
-    beacon_of = (np.arange(rows) // n_robots * n_beacons)[:, None] + np.arange(n_beacons)
+def _receiver_base(rows: int, slots: int) -> np.ndarray:
+    """(rows, 1) each robot's first entry in the flat (rows, slots) count table (read-only,
+    cached per shape)."""
     receiver_base = np.arange(rows)[:, None] * slots
-    beacon_of.flags.writeable = False
     receiver_base.flags.writeable = False
-    return beacon_of, receiver_base
+    return receiver_base
+
+
+_DENSE_BEACON_PAIRS = 1 << 16
+"""Up to this many robot-beacon distances per copy they are all computed; above, a k-d tree
+finds the beacons within range first (the robots' count grows with the beacons' in tiled
+formations, so the dense table grows as N^2)."""
+
+
+def robot_beacon_pairs(positions_m: np.ndarray, beacons_m: np.ndarray, reach_m: float) -> np.ndarray:
+    """(Q, 2) the (robot row, beacon index) pairs with centre distance <= ``reach_m``, for M
+    copies: ``positions_m`` (M, N, 2), ``beacons_m`` (M, B, 2); rows count M N, beacons M B.
+
+    The distance is ``sqrt(dx^2 + dy^2)`` in every case (the k-d tree only shortlists pairs), so
+    the pairs do not depend on which way they were found.  Order: unspecified.
+    """
+    copies, n = positions_m.shape[:2]
+    n_beacons = beacons_m.shape[1]
+    if n * n_beacons <= _DENSE_BEACON_PAIRS:
+        # x and y apart: a broadcast over a trailing axis of 2 costs several times more
+        gap_x = positions_m[..., 0].reshape(copies, n, 1) - beacons_m[..., 0].reshape(copies, 1, n_beacons)
+        gap_y = positions_m[..., 1].reshape(copies, n, 1) - beacons_m[..., 1].reshape(copies, 1, n_beacons)
+        near = (np.sqrt(gap_x * gap_x + gap_y * gap_y) <= reach_m).reshape(copies * n, n_beacons)
+        robot, beacon = np.nonzero(near)
+        return np.stack([robot, beacon + robot // n * n_beacons], axis=1)
+    found = []
+    # a margin far above rounding: the exact test below decides
+    shortlist_m = reach_m * (1.0 + 1e-9) + 1e-12
+    for copy in range(copies):
+        close = cKDTree(positions_m[copy]).sparse_distance_matrix(
+            cKDTree(beacons_m[copy]), shortlist_m, output_type="ndarray"
+        )
+        robot, beacon = close["i"].astype(np.intp), close["j"].astype(np.intp)
+        gap_x = positions_m[copy, robot, 0] - beacons_m[copy, beacon, 0]
+        gap_y = positions_m[copy, robot, 1] - beacons_m[copy, beacon, 1]
+        keep = np.sqrt(gap_x * gap_x + gap_y * gap_y) <= reach_m
+        found.append(np.stack([robot[keep] + copy * n, beacon[keep] + copy * n_beacons], axis=1))
+    return np.concatenate(found)
 
 
 def aloha_delivery_ratio(slots: int, contenders: int) -> float:
@@ -267,8 +306,9 @@ class RadioInputs(NamedTuple):
     """(M,) each copy's step count."""
     robot_pairs: np.ndarray
     """(P, 2) robot pairs (rows) within the interference range."""
-    robot_beacon_dist_m: np.ndarray
-    """(M N, B) distance of each robot to every beacon of its copy, m."""
+    robot_beacon_pairs: np.ndarray
+    """(Q, 2) (robot row, beacon index among the M B) pairs within the interference range
+    (:func:`robot_beacon_pairs`)."""
 
     @property
     def expire_steps(self) -> float:
@@ -292,5 +332,5 @@ def hear(
     return deliver(
         inputs.config, tx, noise, link_valid=link_valid, link_dist_m=link_dist_m, link_rssi_dbm=link_rssi_dbm,
         neighbour_idx=neighbour_idx, own_beacon=inputs.own_beacon, robot_pairs=inputs.robot_pairs,
-        robot_beacon_dist_m=inputs.robot_beacon_dist_m,
+        robot_beacon_pairs=inputs.robot_beacon_pairs,
     )

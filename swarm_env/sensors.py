@@ -64,11 +64,35 @@ and alpha = ``fusion_alpha`` (fixed) or 0.5 (inverse variance: both variances ar
 Implementation notes: planar points are handled as complex numbers (``x + 1j y``), so one product
 ``conj(a) * b`` yields both the dot (real part) and the cross product (imaginary part) of two
 vectors; this keeps the number of numpy calls per step small, which is what a step costs for
-small swarms.  The Kalman filters live in dense (N, N + 2) arrays indexed by (receiver, sender):
-columns 0..N-1 are robots, column N is the robot's own beacon and column N + 1 is a scratch slot
-that absorbs the writes of unobserved links, so the sparse update needs no boolean compaction.
-M independent copies of a swarm (the vector env) stack their rows, (M N, N + 2), and are sensed
+small swarms.  M independent copies of a swarm (the vector env) stack their rows and are sensed
 in one call, each from its own generator: copy m reads exactly what it would alone.
+
+Link tables
+-----------
+Each link's memory (static shadowing, Kalman x and P, last update step, last IR reading and its
+step) lives in (rows, W) arrays indexed by (receiver, column).  Column W - 2 is the robot's own
+beacon and column W - 1 is a scratch slot that absorbs the writes of unobserved links, so the
+update needs no boolean compaction.  The robot links come one of two ways:
+
+- **dense** (up to ``DENSE_LINK_MAX_ROBOTS`` = 4,096 robots, the default there): W = N + 2,
+  column j is robot j; the pair shadowing is one ``standard_normal((N, N))`` draw at reset
+  (upper triangle, mirrored).  About 48 N^2 bytes per copy.
+- **sparse** (above 4,096 robots): W = C + 2 with C = ``LINK_SLOTS_PER_LISTED (2) x
+  (n_neighbours + n_sensed_extra)`` slots per robot (18 by default), and ``link_partner`` names
+  the robot each slot holds.  A listed partner keeps its slot; a new one takes the least
+  recently listed slot of the row (free slots first), which restarts as a never-observed link.
+  The pair shadowing is counter-based (:func:`pair_shadowing_normal`: a hash of the episode's
+  key, drawn from the sensor generator, and the unordered pair), so it is symmetric and the
+  same each time a pair comes back, with no N x N array.  About 64 (C + 2) N bytes per copy.
+
+What differs in the sparse tables: the pair shadowing values and the sensor generator's stream
+(no N x N draw); and a link whose slot was evicted restarts its Kalman filter and forgets its
+IR history and packet time when listed again.  The dense tables do the same for a link unseen
+for longer than the filter's memory (about 30 steps), the fusion history (0.5 s) and the radio
+expiry (1 s), and a slot is evicted only after C (18) other robots were listed since it was
+(each holds one of the other slots, listed later): so in practice only links that left a robot's
+neighbourhood long ago lose anything.
+Links never evicted update exactly as in the dense tables (the tests compare the two).
 """
 
 from __future__ import annotations
@@ -95,6 +119,10 @@ BIAS_FIELD_WAVES = 8
 """Number of plane waves summed into the magnetometer bias field."""
 BIAS_WAVELENGTH_SPREAD = 2.0
 """Ratio of the longest to the shortest bias wavelength (log-uniform around the configured one)."""
+DENSE_LINK_MAX_ROBOTS = 4096
+"""Largest swarm whose link tables are dense, (N, N + 2); larger ones get sparse tables."""
+LINK_SLOTS_PER_LISTED = 2
+"""Slots per robot of the sparse link tables, per link listed each step (see :func:`default_link_capacity`)."""
 
 _LN10 = math.log(10.0)
 # Relative margin at the far end of a sight line inside which a robot centre is taken to be the
@@ -232,46 +260,73 @@ class SensorState:
     """Per-episode sensor state, created by :func:`init_sensor_state` and mutated by :func:`sense`.
 
     It holds M >= 1 independent copies of an N-robot swarm (M = 1 for one env; see
-    :func:`stack_sensor_states`).  The link arrays are (M N, N + 2), indexed (receiving robot,
-    sender): row ``m * N + i`` is robot i of copy m; columns 0..N-1 are the other robots of the
-    same copy, column N is the robot's own beacon, column N + 1 is scratch (see the module
-    notes).  Use the ``pair_*`` and ``beacon_*`` views rather than the raw columns.
+    :func:`stack_sensor_states`).  The link arrays are (M N, W), one row per receiving robot:
+    row ``m * N + i`` is robot i of copy m.  Column ``W - 2`` is the robot's own beacon and
+    column ``W - 1`` is scratch (see the module notes); the columns before are its links to
+    other robots, stored one of two ways (see "Link tables" in the module notes):
+
+    - dense (``link_partner`` None, up to ``DENSE_LINK_MAX_ROBOTS`` robots): W = N + 2, column j
+      is robot j of the same copy;
+    - sparse (above it): W = C + 2, column s is slot s, which holds the link to robot
+      ``link_partner[row, s]`` (-1: free), C = ``link_capacity`` slots per robot.
+
+    Use the ``pair_*`` and ``beacon_*`` views rather than the raw columns.
     """
 
     n_robots: int
     """Number of robots N of one copy."""
     shadowing_db: np.ndarray
-    """(M N, N + 2) static shadowing per link, dB; each copy's robot-robot block is symmetric."""
+    """(M N, W) static shadowing per link, dB; symmetric between the two ends of a robot pair."""
     rssi_estimate_dbm: np.ndarray
-    """(M N, N + 2) Kalman estimate x of each link's RSSI, dBm."""
+    """(M N, W) Kalman estimate x of each link's RSSI, dBm."""
     rssi_variance_db2: np.ndarray
-    """(M N, N + 2) Kalman variance P of each estimate, dB^2 (inf: never observed)."""
+    """(M N, W) Kalman variance P of each estimate, dB^2 (inf: never observed)."""
     last_update_step: np.ndarray
-    """(M N, N + 2) env step at which each link was last observed, i.e. heard (int64;
+    """(M N, W) env step at which each link was last observed, i.e. heard (int64;
     ``NEVER_HEARD_STEP`` if never)."""
     ir_last_m: np.ndarray
-    """(M N, N + 2) each link's latest IR reading (centre distance, in band and in sight, gated
+    """(M N, W) each link's latest IR reading (centre distance, in band and in sight, gated
     or not), m: the history gate's reference."""
     ir_last_step: np.ndarray
-    """(M N, N + 2) env step of ``ir_last_m`` (int64; ``NEVER_HEARD_STEP`` if never read)."""
+    """(M N, W) env step of ``ir_last_m`` (int64; ``NEVER_HEARD_STEP`` if never read)."""
     bias_wavevectors_radpm: np.ndarray
-    """(M, W, 2) wave vectors of each copy's magnetometer bias field, rad/m."""
+    """(M, BIAS_FIELD_WAVES, 2) wave vectors of each copy's magnetometer bias field, rad/m."""
     bias_phases_rad: np.ndarray
-    """(M, W) phases of the bias waves, rad."""
+    """(M, BIAS_FIELD_WAVES) phases of the bias waves, rad."""
     bias_amplitudes_rad: np.ndarray
-    """(M, W) amplitudes of the bias waves, rad (all 0 = no bias)."""
+    """(M, BIAS_FIELD_WAVES) amplitudes of the bias waves, rad (all 0 = no bias)."""
+    link_partner: np.ndarray | None = None
+    """Sparse tables only: (M N, C) the robot (index within the copy) whose link each slot
+    holds, -1 = free (int64); None for dense tables."""
+    link_listed: np.ndarray | None = None
+    """Sparse tables only: (M N, C) the row's listing count (``link_clock``) when each slot's
+    partner was last listed (int64; ``NEVER_HEARD_STEP`` for a free slot): the eviction order."""
+    link_clock: np.ndarray | None = None
+    """Sparse tables only: (M N,) how many times each row's links were listed (int64)."""
+    shadowing_key: np.ndarray | None = None
+    """Sparse tables only: (M, 2) uint64 key of each copy's counter-based pair shadowing
+    (:func:`pair_shadowing_normal`), drawn from the episode's sensor generator."""
+    drawn_pair_shadowing_db: np.ndarray | None = None
+    """Sparse tables with the dense draw (``init_sensor_state(..., link_capacity=C)`` at
+    N <= ``DENSE_LINK_MAX_ROBOTS``, for comparisons): (M N, N) the pair shadowing drawn as the
+    dense tables draw it, dB; None otherwise."""
+    shadowing_sigma_db: float = 0.0
+    """Sparse tables only: standard deviation of the pair shadowing a new slot takes, dB."""
 
     _row_offset: np.ndarray = field(init=False, repr=False)  # (M N, 1) flat index of each row
-    _beacon_col: np.ndarray = field(init=False, repr=False)  # (M N, 1) filled with N
+    _beacon_col: np.ndarray = field(init=False, repr=False)  # (M N, 1) filled with W - 2
+    _scratch_col: int = field(init=False, repr=False)  # W - 1
     _copy_start: np.ndarray = field(init=False, repr=False)  # (M N, 1) first row of the row's copy
     _has_bias: bool = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         n = self.n_robots
-        rows = np.arange(self.shadowing_db.shape[0], dtype=np.intp)[:, None]
-        self._row_offset = rows * (n + 2)
-        self._beacon_col = np.full(rows.shape, n, dtype=np.intp)
-        self._copy_start = rows // n * n
+        rows, width = self.shadowing_db.shape
+        row_index = np.arange(rows, dtype=np.intp)[:, None]
+        self._row_offset = row_index * width
+        self._beacon_col = np.full(row_index.shape, width - 2, dtype=np.intp)
+        self._scratch_col = width - 1
+        self._copy_start = row_index // n * n
         self._has_bias = bool(np.any(self.bias_amplitudes_rad != 0))
 
     @property
@@ -280,70 +335,106 @@ class SensorState:
         return self.shadowing_db.shape[0] // self.n_robots
 
     @property
+    def sparse(self) -> bool:
+        """True for sparse (slot) link tables, False for dense (N + 2 column) ones."""
+        return self.link_partner is not None
+
+    @property
+    def link_capacity(self) -> int:
+        """Robot links each row holds: C slots (sparse) or N columns (dense)."""
+        return self.shadowing_db.shape[1] - 2
+
+    def _pair_table(self, table: np.ndarray, fill: float) -> np.ndarray:
+        """(M N, N) robot-robot part of a link table: a view (dense), or a new array (sparse)
+        with ``fill`` where the row holds no slot for the pair."""
+        if self.link_partner is None:
+            return table[:, : self.n_robots]
+        out = np.full((table.shape[0], self.n_robots), fill, dtype=table.dtype)
+        held = self.link_partner >= 0
+        rows = np.nonzero(held)[0]
+        out[rows, self.link_partner[held]] = table[:, : self.link_capacity][held]
+        return out
+
+    @property
     def pair_shadowing_db(self) -> np.ndarray:
-        """(M N, N) static shadowing of the robot-robot links, dB (view)."""
-        return self.shadowing_db[:, : self.n_robots]
+        """(M N, N) static shadowing of the robot-robot links, dB (a view; a new (M N, N) array
+        of every pair's shadowing for sparse tables: for diagnostics on small swarms)."""
+        if self.link_partner is None:
+            return self.shadowing_db[:, : self.n_robots]
+        n = self.n_robots
+        if self.drawn_pair_shadowing_db is not None:
+            return self.drawn_pair_shadowing_db.copy()
+        receiver = np.arange(self.shadowing_db.shape[0]) % n
+        keys = self.shadowing_key[np.arange(self.shadowing_db.shape[0]) // n]
+        sender = np.arange(n)[None, :]
+        return self.shadowing_sigma_db * pair_shadowing_normal(keys[:, None, :], receiver[:, None], sender)
 
     @property
     def beacon_shadowing_db(self) -> np.ndarray:
         """(M N,) static shadowing of each robot's link to its own beacon, dB (view)."""
-        return self.shadowing_db[:, self.n_robots]
+        return self.shadowing_db[:, -2]
 
     @property
     def pair_estimate_dbm(self) -> np.ndarray:
-        """(M N, N) Kalman RSSI estimate of robot j's signal at robot i, dBm (view)."""
-        return self.rssi_estimate_dbm[:, : self.n_robots]
+        """(M N, N) Kalman RSSI estimate of robot j's signal at robot i, dBm (view; a new array,
+        0 where no slot is held, for sparse tables)."""
+        return self._pair_table(self.rssi_estimate_dbm, 0.0)
 
     @property
     def beacon_estimate_dbm(self) -> np.ndarray:
         """(M N,) Kalman RSSI estimate of each robot's own beacon, dBm (view)."""
-        return self.rssi_estimate_dbm[:, self.n_robots]
+        return self.rssi_estimate_dbm[:, -2]
 
     @property
     def pair_variance_db2(self) -> np.ndarray:
-        """(M N, N) Kalman variance of the robot-robot estimates, dB^2 (view)."""
-        return self.rssi_variance_db2[:, : self.n_robots]
+        """(M N, N) Kalman variance of the robot-robot estimates, dB^2 (view; a new array, inf
+        where no slot is held, for sparse tables)."""
+        return self._pair_table(self.rssi_variance_db2, np.inf)
 
     @property
     def beacon_variance_db2(self) -> np.ndarray:
         """(M N,) Kalman variance of the beacon estimates, dB^2 (view)."""
-        return self.rssi_variance_db2[:, self.n_robots]
+        return self.rssi_variance_db2[:, -2]
 
     def copies(self, first: int, stop: int) -> SensorState:
         """The state of copies ``first .. stop - 1``, sharing memory with this one (writes go through)."""
         rows = slice(first * self.n_robots, stop * self.n_robots)
-        return SensorState(
-            n_robots=self.n_robots,
-            shadowing_db=self.shadowing_db[rows],
-            rssi_estimate_dbm=self.rssi_estimate_dbm[rows],
-            rssi_variance_db2=self.rssi_variance_db2[rows],
-            last_update_step=self.last_update_step[rows],
-            ir_last_m=self.ir_last_m[rows],
-            ir_last_step=self.ir_last_step[rows],
-            bias_wavevectors_radpm=self.bias_wavevectors_radpm[first:stop],
-            bias_phases_rad=self.bias_phases_rad[first:stop],
-            bias_amplitudes_rad=self.bias_amplitudes_rad[first:stop],
-        )
+        per_row = {name: getattr(self, name)[rows] for name in _ROW_ARRAYS if getattr(self, name) is not None}
+        per_copy = {name: getattr(self, name)[first:stop] for name in _COPY_ARRAYS if getattr(self, name) is not None}
+        return SensorState(n_robots=self.n_robots, shadowing_sigma_db=self.shadowing_sigma_db, **per_row, **per_copy)
 
     def assign_copy(self, copy: int, fresh: SensorState) -> None:
         """Overwrite copy ``copy`` with the one-copy state ``fresh``, in place."""
+        if fresh.shadowing_db.shape[1] != self.shadowing_db.shape[1] or fresh.sparse != self.sparse:
+            raise ValueError("SensorState.assign_copy: the fresh state's link tables differ in layout")
         target = self.copies(copy, copy + 1)
-        for name in _STATE_ARRAYS:
-            getattr(target, name)[...] = getattr(fresh, name)
+        for name in _ROW_ARRAYS + _COPY_ARRAYS:
+            if getattr(target, name) is not None:
+                getattr(target, name)[...] = getattr(fresh, name)
         self._has_bias = bool(np.any(self.bias_amplitudes_rad != 0))
 
 
-_STATE_ARRAYS = (
+_ROW_ARRAYS = (
     "shadowing_db",
     "rssi_estimate_dbm",
     "rssi_variance_db2",
     "last_update_step",
     "ir_last_m",
     "ir_last_step",
+    "link_partner",
+    "link_listed",
+    "link_clock",
+    "drawn_pair_shadowing_db",
+)
+"""SensorState arrays with one row per robot (copies stacked)."""
+_COPY_ARRAYS = (
     "bias_wavevectors_radpm",
     "bias_phases_rad",
     "bias_amplitudes_rad",
+    "shadowing_key",
 )
+"""SensorState arrays with one entry per copy."""
+_STATE_ARRAYS = _ROW_ARRAYS + _COPY_ARRAYS
 
 
 def stack_sensor_states(states: list[SensorState]) -> SensorState:
@@ -351,28 +442,63 @@ def stack_sensor_states(states: list[SensorState]) -> SensorState:
     sizes = {state.n_robots for state in states}
     if len(sizes) != 1:
         raise ValueError(f"stack_sensor_states: the states hold different swarm sizes {sorted(sizes)}")
-    stacked = {name: np.concatenate([getattr(state, name) for state in states]) for name in _STATE_ARRAYS}
-    return SensorState(n_robots=sizes.pop(), **stacked)
+    layouts = {(state.shadowing_db.shape[1], state.sparse, state.drawn_pair_shadowing_db is None) for state in states}
+    if len(layouts) != 1:
+        raise ValueError("stack_sensor_states: the states' link tables differ in layout (dense / sparse, capacity)")
+    present = [name for name in _STATE_ARRAYS if getattr(states[0], name) is not None]
+    stacked = {name: np.concatenate([getattr(state, name) for state in states]) for name in present}
+    return SensorState(n_robots=sizes.pop(), shadowing_sigma_db=states[0].shadowing_sigma_db, **stacked)
 
 
-def init_sensor_state(cfg: SensorConfig, n_robots: int, rng: np.random.Generator) -> SensorState:
+def default_link_capacity(cfg: SensorConfig) -> int:
+    """Slots per robot of the sparse link tables: ``LINK_SLOTS_PER_LISTED`` times the links
+    listed per step (``n_neighbours + n_sensed_extra``)."""
+    return LINK_SLOTS_PER_LISTED * (cfg.n_neighbours + cfg.n_sensed_extra)
+
+
+def init_sensor_state(
+    cfg: SensorConfig, n_robots: int, rng: np.random.Generator, *, link_capacity: int | None = None
+) -> SensorState:
     """Fresh sensor state (one copy) for an episode of ``n_robots``: shadowing, empty filters, bias field.
 
     With ``cfg.noise`` every draw happens whatever the sigmas are, so changing one noise level
     does not shift the random numbers of the others; without it nothing is drawn.
+
+    The link tables are dense up to ``DENSE_LINK_MAX_ROBOTS`` robots and sparse above, with
+    :func:`default_link_capacity` slots per robot.  ``link_capacity`` forces sparse tables of
+    that many slots at any N; at N <= ``DENSE_LINK_MAX_ROBOTS`` they keep the dense draw of the
+    pair shadowing (same generator stream, same values), so they read exactly what the dense
+    tables read as long as no slot is evicted (the comparison the tests make).
     """
     n = int(n_robots)
     if n < 1:
         raise ValueError(f"init_sensor_state: n_robots = {n_robots!r} must be >= 1")
-    shadowing = np.zeros((n, n + 2))
+    sparse = link_capacity is not None or n > DENSE_LINK_MAX_ROBOTS
+    capacity = default_link_capacity(cfg) if link_capacity is None else int(link_capacity)
+    if sparse and capacity < cfg.n_neighbours + cfg.n_sensed_extra:
+        raise ValueError(
+            f"init_sensor_state: link_capacity = {link_capacity!r} must be >= n_neighbours + n_sensed_extra "
+            f"= {cfg.n_neighbours + cfg.n_sensed_extra} (the links listed per step)"
+        )
+    width = capacity + 2 if sparse else n + 2
+    shadowing = np.zeros((n, width))
     waves = BIAS_FIELD_WAVES
     wavevectors = np.zeros((waves, 2))
     phases = np.zeros(waves)
     amplitudes = np.zeros(waves)
+    key = np.zeros((1, 2), dtype=np.uint64)
+    drawn_pairs = None
     if cfg.noise:
-        pair = np.triu(rng.standard_normal((n, n)), 1)
-        shadowing[:, :n] = cfg.rssi_shadowing_db * (pair + pair.T)
-        shadowing[:, n] = cfg.rssi_shadowing_db * rng.standard_normal(n)
+        if not sparse or n <= DENSE_LINK_MAX_ROBOTS:
+            pair = np.triu(rng.standard_normal((n, n)), 1)
+            pair_db = cfg.rssi_shadowing_db * (pair + pair.T)
+            if sparse:
+                drawn_pairs = pair_db
+            else:
+                shadowing[:, :n] = pair_db
+        else:  # no N x N draw: each pair's value comes from its key (pair_shadowing_normal)
+            key = rng.integers(0, 2**64, size=(1, 2), dtype=np.uint64, endpoint=False)
+        shadowing[:, -2] = cfg.rssi_shadowing_db * rng.standard_normal(n)
         direction, log_spread, phase = rng.random((3, waves))
         wavelength = cfg.heading_bias_wavelength_m * BIAS_WAVELENGTH_SPREAD ** (log_spread - 0.5)
         angle = 2.0 * math.pi * direction
@@ -381,18 +507,125 @@ def init_sensor_state(cfg: SensorConfig, n_robots: int, rng: np.random.Generator
         phases = 2.0 * math.pi * phase
         # Distinct plane waves are orthogonal over the plane, each contributing amplitude^2 / 2.
         amplitudes = np.full(waves, cfg.heading_bias_rms_rad * math.sqrt(2.0 / waves))
+    links = {}
+    if sparse:
+        links = {
+            "link_partner": np.full((n, capacity), -1, dtype=np.int64),
+            "link_listed": np.full((n, capacity), NEVER_HEARD_STEP, dtype=np.int64),
+            "link_clock": np.zeros(n, dtype=np.int64),
+            "shadowing_key": key,
+            "drawn_pair_shadowing_db": drawn_pairs,
+            "shadowing_sigma_db": cfg.rssi_shadowing_db if cfg.noise else 0.0,
+        }
     return SensorState(
         n_robots=n,
         shadowing_db=shadowing,
-        rssi_estimate_dbm=np.zeros((n, n + 2)),
-        rssi_variance_db2=np.full((n, n + 2), np.inf),
-        last_update_step=np.full((n, n + 2), NEVER_HEARD_STEP, dtype=np.int64),
-        ir_last_m=np.zeros((n, n + 2)),
-        ir_last_step=np.full((n, n + 2), NEVER_HEARD_STEP, dtype=np.int64),
+        rssi_estimate_dbm=np.zeros((n, width)),
+        rssi_variance_db2=np.full((n, width), np.inf),
+        last_update_step=np.full((n, width), NEVER_HEARD_STEP, dtype=np.int64),
+        ir_last_m=np.zeros((n, width)),
+        ir_last_step=np.full((n, width), NEVER_HEARD_STEP, dtype=np.int64),
         bias_wavevectors_radpm=wavevectors[None],
         bias_phases_rad=phases[None],
         bias_amplitudes_rad=amplitudes[None],
+        **links,
     )
+
+
+# ----------------------------------------------------------------------------------------------
+# Sparse link tables: the slots, and the counter-based pair shadowing
+# ----------------------------------------------------------------------------------------------
+
+
+_GOLDEN_GAMMA = 0x9E3779B97F4A7C15
+_TWO_POW_MINUS_53 = 2.0**-53
+
+
+def _mix64(value: np.ndarray) -> np.ndarray:
+    """SplitMix64's finaliser on uint64 arrays: a bijection whose output bits all depend on
+    every input bit (wrapping arithmetic, as intended)."""
+    z = value + np.uint64(_GOLDEN_GAMMA)
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
+def pair_shadowing_normal(key: np.ndarray, robot_a: np.ndarray, robot_b: np.ndarray) -> np.ndarray:
+    """Standard normal draw of the unordered robot pair (a, b) under ``key`` (..., 2) uint64.
+
+    Counter-based: the pair's counter ``min(a, b) 2^32 + max(a, b)`` is hashed with the key
+    (SplitMix64's finaliser, twice, into two 53-bit uniforms) and turned into N(0, 1) by the
+    Box-Muller transform, so the value is symmetric, needs no N x N array and is the same
+    whenever it is asked for.  Arrays broadcast; a and b are robot indices < 2^32.
+    """
+    a = np.asarray(robot_a, dtype=np.int64)
+    b = np.asarray(robot_b, dtype=np.int64)
+    key = np.asarray(key, dtype=np.uint64)
+    counter = (np.minimum(a, b).astype(np.uint64) << np.uint64(32)) | np.maximum(a, b).astype(np.uint64)
+    with np.errstate(over="ignore"):
+        first = _mix64(_mix64(counter ^ key[..., 0]))
+        second = _mix64(first ^ key[..., 1])
+    radius_u = ((first >> np.uint64(11)).astype(np.float64) + 1.0) * _TWO_POW_MINUS_53  # (0, 1]
+    angle_u = (second >> np.uint64(11)).astype(np.float64) * _TWO_POW_MINUS_53  # [0, 1)
+    return np.sqrt(-2.0 * np.log(radius_u)) * np.cos(2.0 * math.pi * angle_u)
+
+
+def _slot_columns(state: SensorState, local_idx: np.ndarray, listed: np.ndarray) -> np.ndarray:
+    """(rows, K) the slot of each listed link in a sparse state (``local_idx`` the partners as
+    indices within the copy, ``listed`` which entries are links); unlisted entries get the
+    scratch column.
+
+    A partner that holds a slot keeps it; a new one takes the row's least recently listed slot
+    (free slots first, ties to the lowest slot), which is reset to a never-observed link with
+    the pair's static shadowing.  The links listed this step never evict each other (C >= K).
+    """
+    partner = state.link_partner
+    rows, k = local_idx.shape
+    if k > partner.shape[1]:
+        raise ValueError(f"sense: {k} links listed per robot exceed the sparse link tables' {partner.shape[1]} slots")
+    match = (local_idx[:, :, None] == partner[:, None, :]) & listed[:, :, None]
+    held = match.any(axis=2)
+    slot = match.argmax(axis=2)
+    state.link_clock += 1
+    now = state.link_clock[:, None]
+    held_row, held_col = np.nonzero(held)
+    state.link_listed[held_row, slot[held_row, held_col]] = now[held_row, 0]
+    new = listed & ~held
+    if new.any():
+        new_rows = np.flatnonzero(new.any(axis=1))
+        wanted = new[new_rows]
+        # The slots held by this step's links were just stamped `now`, the largest value: they sort last.
+        order = np.argsort(state.link_listed[new_rows], axis=1, kind="stable")
+        rank = np.cumsum(wanted, axis=1) - 1
+        taken = order[np.arange(new_rows.size)[:, None], np.maximum(rank, 0)]
+        row_of, col_of = np.nonzero(wanted)
+        target_row = new_rows[row_of]
+        target_slot = taken[row_of, col_of]
+        partner_local = local_idx[target_row, col_of]
+        slot[target_row, col_of] = target_slot
+        _reset_slots(state, target_row, target_slot, partner_local)
+        state.link_listed[target_row, target_slot] = now[target_row, 0]
+    return np.where(listed, slot, state._scratch_col)
+
+
+def _reset_slots(state: SensorState, row: np.ndarray, slot: np.ndarray, partner_local: np.ndarray) -> None:
+    """Give slots ``slot`` of rows ``row`` to the links from ``partner_local``: never observed,
+    with the pair's static shadowing."""
+    state.link_partner[row, slot] = partner_local
+    state.rssi_estimate_dbm[row, slot] = 0.0
+    state.rssi_variance_db2[row, slot] = np.inf
+    state.last_update_step[row, slot] = NEVER_HEARD_STEP
+    state.ir_last_m[row, slot] = 0.0
+    state.ir_last_step[row, slot] = NEVER_HEARD_STEP
+    if state.drawn_pair_shadowing_db is not None:
+        shadowing = state.drawn_pair_shadowing_db[row, partner_local]
+    elif state.shadowing_sigma_db == 0.0:
+        shadowing = 0.0
+    else:
+        n = state.n_robots
+        key = state.shadowing_key[row // n]
+        shadowing = state.shadowing_sigma_db * pair_shadowing_normal(key, row % n, partner_local)
+    state.shadowing_db[row, slot] = shadowing
 
 
 # ----------------------------------------------------------------------------------------------
@@ -739,8 +972,11 @@ def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_link
 
 def _link_columns(state: SensorState, neighbour_idx: np.ndarray) -> np.ndarray:
     """(rows, K + 1) column of each link in the state's link tables: the listed neighbours (rows
-    of the batch, as columns of their copy), then the own beacon (column N)."""
+    of the batch, as columns of their copy; in sparse tables their slots, which this assigns:
+    see :func:`_slot_columns`), then the own beacon (column W - 2)."""
     local = neighbour_idx - state._copy_start if state.n_copies > 1 else neighbour_idx
+    if state.link_partner is not None:
+        local = _slot_columns(state, local, neighbour_idx >= 0)
     return np.concatenate([local, state._beacon_col], axis=1)
 
 
@@ -765,10 +1001,9 @@ def filtered_rssi(
     Returns the distance ``D_RSSI`` by eq. (2) and its variance for the fusion, ``D^2 (ln 10 /
     (10 n))^2 (shadowing^2 + P)``.
     """
-    n = state.n_robots
     target_col = links.columns
-    flat = state._row_offset + np.where(observed, target_col, n + 1)
-    read = flat if tracked is None else state._row_offset + np.where(tracked, target_col, n + 1)
+    flat = state._row_offset + np.where(observed, target_col, state._scratch_col)
+    read = flat if tracked is None else state._row_offset + np.where(tracked, target_col, state._scratch_col)
     if mean_rssi_dbm is None:
         mean_rssi_dbm = path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
         mean_rssi_dbm = mean_rssi_dbm + state.shadowing_db.reshape(-1)[read]
@@ -889,9 +1124,8 @@ def gate_ir(
     # rssi_var > 0 always (P > 0 after any update), so the bound never collapses to 0.
     entered = ir_read & (np.abs(ir_range - rssi_range) <= sigma * np.sqrt(ir_var + rssi_var))
     if cfg.fusion_gate is FusionGate.HISTORY:
-        n = state.n_robots
         cols = links.columns
-        flat = state._row_offset + np.where(ir_read, cols, n + 1)  # unread links write to scratch
+        flat = state._row_offset + np.where(ir_read, cols, state._scratch_col)  # unread links write to scratch
         previous_m = state.ir_last_m.reshape(-1)[flat]
         elapsed_s = (step - state.ir_last_step.reshape(-1)[flat]) * dt_s
         # Both readings have about this one's noise; the closing term covers how far they may differ.
@@ -1029,10 +1263,9 @@ def _radio_table(
     cfg: SensorConfig, state: SensorState, links: SightLinks, radio: RadioInputs, step: int | np.ndarray
 ) -> _RadioTable:
     """Run the channel on this step's links; record when each link was last heard in ``state``."""
-    n = state.n_robots
     nbr = links.neighbour_idx
     target_col = links.columns
-    flat = state._row_offset + np.where(links.valid, target_col, n + 1)
+    flat = state._row_offset + np.where(links.valid, target_col, state._scratch_col)
     mean_rssi = path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
     mean_rssi = mean_rssi + state.shadowing_db.reshape(-1)[flat]
     channel = hear(radio, link_valid=links.valid, link_dist_m=links.dist_m, link_rssi_dbm=mean_rssi, neighbour_idx=nbr)
@@ -1040,7 +1273,7 @@ def _radio_table(
     unheard_steps = np.where(channel.heard, 0, step - last_heard)
     tracked = links.valid & (unheard_steps <= radio.expire_steps + 1e-9)
     if not cfg.noise:  # no Kalman filter records the packets: note them here
-        state.last_update_step.reshape(-1)[state._row_offset + np.where(channel.heard, target_col, n + 1)] = step
+        state.last_update_step.reshape(-1)[state._row_offset + np.where(channel.heard, target_col, state._scratch_col)] = step
     age_s = np.where(tracked, unheard_steps * radio.dt_s, 0.0)
     return _RadioTable(
         channel.heard, tracked, age_s, (channel.packets_sent, channel.packets_received, channel.packets_offered),

@@ -80,7 +80,7 @@ from .config import Activation, InactiveMode, RadioMac, SwarmConfig
 from .formations import Formation, build_formation, slot_offsets, spawn_positions
 from .observation import ObsLayout, build_observations
 from .proximity import Proximity
-from .radio import RadioInputs
+from .radio import RadioInputs, robot_beacon_pairs
 from .rewards import reward_terms, total_reward
 from .scenarios import scenario_config
 from .sensors import (
@@ -844,9 +844,6 @@ class SwarmVectorEnv(VectorEnv):
         """The radio stage's view of copies ``first .. stop - 1`` (indices local to them)."""
         copies, n, n_nodes = stop - first, self.n_robots, self.config.n_nodes
         copy = self._copy_of_row[first * n : stop * n] - first
-        # x and y apart: a broadcast over a trailing axis of 2 costs several times more
-        gap_x = positions[:, 0].reshape(copies, n, 1) - beacons[..., 0].reshape(copies, 1, n_nodes)
-        gap_y = positions[:, 1].reshape(copies, n, 1) - beacons[..., 1].reshape(copies, 1, n_nodes)
         return RadioInputs(
             config=self.config.radio,
             rngs=self._radio_rngs[first:stop],
@@ -857,7 +854,10 @@ class SwarmVectorEnv(VectorEnv):
             silent=silent,
             step=self._step_count[first:stop],
             robot_pairs=prox.radio_pairs,
-            robot_beacon_dist_m=np.sqrt(gap_x * gap_x + gap_y * gap_y).reshape(copies * n, n_nodes),
+            robot_beacon_pairs=robot_beacon_pairs(
+                positions.reshape(copies, n, 2), beacons.reshape(copies, n_nodes, 2),
+                self.config.radio.radio_interference_range_m,
+            ),
         )
 
     def _sensed_node_error(self) -> np.ndarray:

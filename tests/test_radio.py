@@ -68,6 +68,13 @@ def _clique(copies: int, n: int, n_beacons: int = 1, spacing_m: float = 0.15):
     return neighbour_idx, dist, pairs, beacon_dist
 
 
+def _pairs_within(robot_beacon_dist_m: np.ndarray, reach_m: float, n: int) -> np.ndarray:
+    """(Q, 2) (robot row, beacon index) pairs within ``reach_m`` of a (M N, B) distance table
+    (copies of n robots, B beacons each)."""
+    robot, beacon = np.nonzero(robot_beacon_dist_m <= reach_m)
+    return np.stack([robot, beacon + robot // n * robot_beacon_dist_m.shape[1]], axis=1)
+
+
 def _run_channel(cfg: RadioConfig, copies: int, n: int, robot_active: np.ndarray, beacon_active: np.ndarray, seed=0):
     neighbour_idx, dist, pairs, beacon_dist = _clique(copies, n, beacon_active.size // copies)
     rngs = [np.random.default_rng([seed, c]) for c in range(copies)]
@@ -78,7 +85,7 @@ def _run_channel(cfg: RadioConfig, copies: int, n: int, robot_active: np.ndarray
         cfg, tx, noise, link_valid=np.ones_like(dist, dtype=bool), link_dist_m=dist,
         link_rssi_dbm=np.full(dist.shape, -40.0), neighbour_idx=neighbour_idx,
         own_beacon=np.repeat(np.arange(copies) * (beacon_active.size // copies), n), robot_pairs=pairs,
-        robot_beacon_dist_m=beacon_dist,
+        robot_beacon_pairs=_pairs_within(beacon_dist, cfg.radio_interference_range_m, n),
     )
     return tx, step
 
@@ -179,7 +186,7 @@ def test_weak_links_fail_through_the_soft_threshold():
     step = radio.deliver(
         cfg, tx, noise, link_valid=np.ones((rows, 2), bool), link_dist_m=np.ones((rows, 2)), link_rssi_dbm=rssi,
         neighbour_idx=np.full((rows, 1), -1), own_beacon=np.zeros(rows, dtype=np.intp),
-        robot_pairs=np.zeros((0, 2), dtype=np.intp), robot_beacon_dist_m=np.ones((rows, 1)),
+        robot_pairs=np.zeros((0, 2), dtype=np.intp), robot_beacon_pairs=_pairs_within(np.ones((rows, 1)), 2.0, rows),
     )
     # the beacon link (own channel, no contention): P(ok) = 1 / (1 + e^(2 / 2))
     assert step.heard[:, 1].mean() == pytest.approx(1.0 / (1.0 + math.e), abs=0.01)
@@ -226,7 +233,9 @@ def _sense_with_radio(state, cfg, radio_cfg, step, positions, beacons):
         config=radio_cfg, rngs=[np.random.default_rng(step)], dt_s=0.1, robot_active=np.ones(n, bool),
         beacon_active=np.ones(1, bool), own_beacon=np.zeros(n, dtype=np.intp), silent=None, step=np.array([step]),
         robot_pairs=pairs,
-        robot_beacon_dist_m=np.linalg.norm(positions - beacons[0], axis=1)[:, None],
+        robot_beacon_pairs=_pairs_within(
+            np.linalg.norm(positions - beacons[0], axis=1)[:, None], radio_cfg.radio_interference_range_m, n
+        ),
     )
     return sensors.sense(
         cfg, state, np.random.default_rng(100 + step), positions_m=positions, headings_rad=np.zeros(n),

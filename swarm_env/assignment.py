@@ -22,11 +22,12 @@ ASSIGNMENT_BLOCK_POINTS = 512
 def blocked_assignment(points: np.ndarray, targets: np.ndarray, block: int = ASSIGNMENT_BLOCK_POINTS) -> np.ndarray:
     """(N,) the target assigned to each point, blockwise (see the module docstring).
 
-    ``points`` and ``targets`` are (N, 2).  Both sets are cut at the same count: along the axis
-    over which the two together spread the most, the ``h = N // 2`` points and the ``h``
-    targets with the smallest coordinate form one half, the rest the other, recursively, until
-    a block holds at most ``block`` of each.  Equal counts on both sides of every cut make the
-    result a permutation whatever the layout.
+    ``points`` and ``targets`` are (N, 2).  Both sets are cut at the same count h: along the
+    axis over which the two together spread the most, the h points and the h targets with the
+    smallest coordinate form one side, the rest the other, recursively, until a block holds at
+    most ``block`` of each.  h is where the sorted targets have their widest gap among the
+    middle half of the counts (a cut between rows or clusters of slots, not through one).
+    Equal counts on both sides of every cut make the result a permutation whatever the layout.
     """
     points = np.asarray(points, dtype=np.float64)
     targets = np.asarray(targets, dtype=np.float64)
@@ -47,9 +48,12 @@ def blocked_assignment(points: np.ndarray, targets: np.ndarray, block: int = ASS
             continue
         both = np.concatenate([points[point_idx], targets[target_idx]])
         axis = int(np.argmax(both.max(axis=0) - both.min(axis=0)))
-        half = point_idx.size // 2
         point_order = np.argsort(points[point_idx, axis], kind="stable")
         target_order = np.argsort(targets[target_idx, axis], kind="stable")
+        size = point_idx.size
+        coordinate = targets[target_idx[target_order], axis]
+        low, high = size // 4, size - size // 4  # both sides keep at least a quarter
+        half = low + int(np.argmax(coordinate[low:high] - coordinate[low - 1 : high - 1]))
         pending.append((point_idx[point_order[:half]], target_idx[target_order[:half]]))
         pending.append((point_idx[point_order[half:]], target_idx[target_order[half:]]))
     return target_of

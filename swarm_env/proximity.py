@@ -14,6 +14,9 @@ from scipy.spatial import cKDTree
 
 # Below this many robots an (N, N) matrix beats building a k-d tree (measured with bench.py).
 _DENSE_MAX_ROBOTS = 48
+# Above this many robots the k-d tree is built the quick way (about twice as fast to build, as
+# fast to query); up to it, as ever, so that exact ties keep their order (bit for bit).
+_FAST_BUILD_MIN_ROBOTS = 4096
 # Extra candidates beyond the listed neighbours that may block an IR line of sight.
 _EXTRA_OCCLUDERS = 4
 _NO_PAIRS = np.zeros((0, 2), dtype=np.intp)
@@ -82,13 +85,16 @@ def query(
             order = order + copy_first.reshape(n_rows, 1)
     else:
         per_copy = [_tree_query(copy_m, k_candidates, pair_radius_m, interference_radius_m) for copy_m in batch]
-        cand_dist = np.concatenate([c[0] for c in per_copy])
-        order = np.concatenate([c[1] + m * n for m, c in enumerate(per_copy)])
-        pairs = np.concatenate([c[2] + m * n for m, c in enumerate(per_copy)])
-        pair_dist = np.concatenate([c[3] for c in per_copy])
-        radio_pairs = (
-            _NO_PAIRS if interference_radius_m is None else np.concatenate([c[4] + m * n for m, c in enumerate(per_copy)])
-        )
+        if n_copies == 1:  # large swarms: no copies of (N, K) tables
+            cand_dist, order, pairs, pair_dist, radio_pairs = per_copy[0]
+        else:
+            cand_dist = np.concatenate([c[0] for c in per_copy])
+            order = np.concatenate([c[1] + m * n for m, c in enumerate(per_copy)])
+            pairs = np.concatenate([c[2] + m * n for m, c in enumerate(per_copy)])
+            pair_dist = np.concatenate([c[3] for c in per_copy])
+            radio_pairs = np.concatenate([c[4] + m * n for m, c in enumerate(per_copy)])
+        if interference_radius_m is None:
+            radio_pairs = _NO_PAIRS
     k = min(n_neighbours, k_candidates)
     in_range = cand_dist[:, :k] <= comm_range_m
     neighbour_idx = np.where(in_range, order[:, :k], -1)
@@ -111,7 +117,10 @@ def _tree_query(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """k-d tree version for one copy: candidate distances and indices, close pairs and their
     distances, and the pairs within the interference radius."""
-    tree = cKDTree(positions_m)
+    if positions_m.shape[0] > _FAST_BUILD_MIN_ROBOTS:  # same neighbours; ties may come in another order
+        tree = cKDTree(positions_m, balanced_tree=False, compact_nodes=False)
+    else:
+        tree = cKDTree(positions_m)
     cand_dist, order = tree.query(positions_m, k=k_candidates + 1)
     pairs = _sorted_pairs(tree, pair_radius_m)
     pair_dist = np.linalg.norm(positions_m[pairs[:, 0]] - positions_m[pairs[:, 1]], axis=1)

@@ -83,7 +83,8 @@ update needs no boolean compaction.  The robot links come one of two ways:
   recently listed slot of the row (free slots first), which restarts as a never-observed link.
   The pair shadowing is counter-based (:func:`pair_shadowing_normal`: a hash of the episode's
   key, drawn from the sensor generator, and the unordered pair), so it is symmetric and the
-  same each time a pair comes back, with no N x N array.  About 64 (C + 2) N bytes per copy.
+  same each time a pair comes back, with no N x N array.  About 60 (C + 2) N bytes per copy
+  (1.2 kB per robot with the defaults).
 
 What differs in the sparse tables: the pair shadowing values and the sensor generator's stream
 (no N x N draw); and a link whose slot was evicted restarts its Kalman filter and forgets its
@@ -297,7 +298,7 @@ class SensorState:
     """(M, BIAS_FIELD_WAVES) amplitudes of the bias waves, rad (all 0 = no bias)."""
     link_partner: np.ndarray | None = None
     """Sparse tables only: (M N, C) the robot (index within the copy) whose link each slot
-    holds, -1 = free (int64); None for dense tables."""
+    holds, -1 = free (int32); None for dense tables."""
     link_listed: np.ndarray | None = None
     """Sparse tables only: (M N, C) the row's listing count (``link_clock``) when each slot's
     partner was last listed (int64; ``NEVER_HEARD_STEP`` for a free slot): the eviction order."""
@@ -510,7 +511,7 @@ def init_sensor_state(
     links = {}
     if sparse:
         links = {
-            "link_partner": np.full((n, capacity), -1, dtype=np.int64),
+            "link_partner": np.full((n, capacity), -1, dtype=np.int32),
             "link_listed": np.full((n, capacity), NEVER_HEARD_STEP, dtype=np.int64),
             "link_clock": np.zeros(n, dtype=np.int64),
             "shadowing_key": key,
@@ -583,9 +584,11 @@ def _slot_columns(state: SensorState, local_idx: np.ndarray, listed: np.ndarray)
     rows, k = local_idx.shape
     if k > partner.shape[1]:
         raise ValueError(f"sense: {k} links listed per robot exceed the sparse link tables' {partner.shape[1]} slots")
-    match = (local_idx[:, :, None] == partner[:, None, :]) & listed[:, :, None]
-    held = match.any(axis=2)
+    # Unlisted entries probe for -2, which no slot holds (free slots hold -1).
+    probe = np.where(listed, local_idx, -2).astype(partner.dtype)
+    match = probe[:, :, None] == partner[:, None, :]
     slot = match.argmax(axis=2)
+    held = np.take_along_axis(match, slot[:, :, None], axis=2)[:, :, 0]
     state.link_clock += 1
     now = state.link_clock[:, None]
     held_row, held_col = np.nonzero(held)

@@ -135,8 +135,8 @@ def test_large_swarms_get_sparse_tables_whose_memory_grows_as_n_k():
         arrays = [getattr(state, name) for name in sensors._STATE_ARRAYS if getattr(state, name) is not None]
         per_robot.append((sum(a.nbytes for a in arrays) - state.shadowing_key.nbytes - 3 * 8 * 8 * 2) / n)
     slots = sensors.default_link_capacity(cfg) + 2
-    # six float/int tables of C + 2 columns, the partner and listing tables of C, the clock
-    expected = 8 * (6 * slots + 2 * (slots - 2) + 1)
+    # six 8-byte tables of C + 2 columns, the partner (4-byte) and listing tables of C, the clock
+    expected = 8 * (6 * slots + 1) + 12 * (slots - 2)
     assert per_robot == [pytest.approx(expected, abs=1.0)] * 2
 
 

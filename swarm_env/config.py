@@ -131,8 +131,8 @@ overflow the physics (a value of 1e300 used to pass into pymunk)."""
 MAX_ROBOTS = 65_536
 """Most robots in one swarm.  Up to 4,096 robots the sensors keep dense (N, N + 2) link tables
 (about 48 N^2 bytes per copy, 0.8 GB at 4,096); above, sparse ones of a few dozen links per
-robot (see ``swarm_env.sensors``), and the whole env takes about 35 kB per robot (0.35 GB at
-10,000 robots, measured): this bound keeps one swarm within a few GB."""
+robot (see ``swarm_env.sensors``), and the whole process takes about 90 MB plus 19 kB per
+robot (275 MB at 10,000 robots, measured): this bound keeps one swarm near 1.5 GB."""
 _INT_BOUNDS = {
     "n_robots": MAX_ROBOTS,
     "n_neighbours": 64,
@@ -157,7 +157,7 @@ def robot_count(value: Any) -> int:
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) or not 1 <= value <= MAX_ROBOTS:
         raise ValueError(
             f"n_robots = {value!r} is invalid: must be an integer in 1..{MAX_ROBOTS:,} (one swarm's memory "
-            "grows with N: about 35 kB per robot)"
+            "grows with N: about 19 kB per robot)"
         )
     return int(value)
 
@@ -1001,7 +1001,7 @@ class SwarmConfig:
             )
         if self.n_robots > MAX_ROBOTS:
             _fail("FormationConfig", "nodes", f"<{self.n_nodes} nodes>", f"hold {self.n_robots:,} robots; at most "
-                  f"{MAX_ROBOTS:,} are allowed (one swarm's memory grows with N: about 35 kB per robot)")
+                  f"{MAX_ROBOTS:,} are allowed (one swarm's memory grows with N: about 19 kB per robot)")
         _check_inside_arena(self.arena, self.formation)
         _check_substep_travel(self.robot, self.arena, self.physics)
 

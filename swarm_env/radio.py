@@ -269,9 +269,10 @@ def robot_beacon_pairs(positions_m: np.ndarray, beacons_m: np.ndarray, reach_m: 
     # a margin far above rounding: the exact test below decides
     shortlist_m = reach_m * (1.0 + 1e-9) + 1e-12
     for copy in range(copies):
-        close = cKDTree(positions_m[copy]).sparse_distance_matrix(
-            cKDTree(beacons_m[copy]), shortlist_m, output_type="ndarray"
-        )
+        # the quick build: the shortlist's order does not matter
+        robots = cKDTree(positions_m[copy], balanced_tree=False, compact_nodes=False)
+        beacons = cKDTree(beacons_m[copy], balanced_tree=False, compact_nodes=False)
+        close = robots.sparse_distance_matrix(beacons, shortlist_m, output_type="ndarray")
         robot, beacon = close["i"].astype(np.intp), close["j"].astype(np.intp)
         gap_x = positions_m[copy, robot, 0] - beacons_m[copy, beacon, 0]
         gap_y = positions_m[copy, robot, 1] - beacons_m[copy, beacon, 1]

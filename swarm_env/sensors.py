@@ -368,7 +368,8 @@ class SensorState:
         receiver = np.arange(self.shadowing_db.shape[0]) % n
         keys = self.shadowing_key[np.arange(self.shadowing_db.shape[0]) // n]
         sender = np.arange(n)[None, :]
-        return self.shadowing_sigma_db * pair_shadowing_normal(keys[:, None, :], receiver[:, None], sender)
+        pair = pair_shadowing_normal(keys[:, None, :], receiver[:, None], sender)
+        return self.shadowing_sigma_db * np.where(receiver[:, None] == sender, 0.0, pair)  # no self link
 
     @property
     def beacon_shadowing_db(self) -> np.ndarray:

@@ -202,3 +202,24 @@ def test_ten_thousand_robots_build_and_step_with_the_radio():
 def test_too_many_robots_is_a_clear_error():
     with pytest.raises(ValueError, match=rf"n_robots = {MAX_ROBOTS + 1} is invalid: must be an integer in 1\.\.{MAX_ROBOTS:,}"):
         swarm_env.parallel_env("four_nodes_10", n_robots=MAX_ROBOTS + 1)
+
+
+def test_hashed_shadowing_tables_are_symmetric_and_reproducible(monkeypatch):
+    # Above DENSE_LINK_MAX_ROBOTS the pair shadowing comes from the counter-based draw: lower the
+    # bound so that 50 robots take that path.
+    monkeypatch.setattr(sensors, "DENSE_LINK_MAX_ROBOTS", 0)
+    first = _observation_stream(50, 20, 11, **RADIO)
+    np.testing.assert_array_equal(_observation_stream(50, 20, 11, **RADIO), first)  # same seed, same episode
+    assert np.isfinite(first).all()
+    state = sensors.init_sensor_state(SensorConfig(), 50, np.random.default_rng(2))
+    assert state.sparse and state.drawn_pair_shadowing_db is None
+    pair = state.pair_shadowing_db
+    np.testing.assert_array_equal(pair, pair.T)
+    np.testing.assert_array_equal(np.diag(pair), 0.0)  # no link to oneself, as in the dense draw
+    assert np.std(pair[np.triu_indices(50, 1)]) == pytest.approx(SensorConfig().rssi_shadowing_db, rel=0.1)
+    # a slot takes its pair's value
+    positions = np.column_stack([np.arange(50) * 0.1, np.zeros(50)])
+    neighbours = np.stack([(np.arange(50) + 1) % 50, (np.arange(50) + 7) % 50], axis=1)
+    links = sensors.sight_links(state, positions, positions, neighbours, 10.0)
+    rows = np.arange(50)[:, None]
+    np.testing.assert_array_equal(state.shadowing_db[rows, links.columns[:, :2]], pair[rows, neighbours])

@@ -722,19 +722,18 @@ def sight_links(
 
 def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_links: int) -> SensorNoise:
     """One step's draws, copy m from ``rngs[m]`` exactly as one env draws them."""
-    n = n_robots
+    n, m = n_robots, len(rngs)
     n_normal = 3 * n * n_links
-    if len(rngs) == 1:
-        normal = rngs[0].standard_normal(n_normal + n)
-        planes, heading_noise = normal[:n_normal].reshape(3, n, n_links), normal[n_normal:]
-        uniform = rngs[0].random((3, n, n_links))
-    else:
-        normals = [copy_rng.standard_normal(n_normal + n) for copy_rng in rngs]
-        uniforms = [copy_rng.random((3, n, n_links)) for copy_rng in rngs]
-        planes = np.concatenate([normal[:n_normal].reshape(3, n, n_links) for normal in normals], axis=1)
-        heading_noise = np.concatenate([normal[n_normal:] for normal in normals])
-        uniform = np.concatenate(uniforms, axis=1)
-    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], heading_noise)
+    # Each copy draws straight into its row (``out=`` gives the stream a call with ``size=``
+    # gives); one transposing copy per table then puts the planes' rows copy by copy.
+    normal = np.empty((m, n_normal + n))
+    uniform = np.empty((m, n_normal))
+    for copy_rng, normal_row, uniform_row in zip(rngs, normal, uniform):
+        copy_rng.standard_normal(out=normal_row)
+        copy_rng.random(out=uniform_row)
+    planes = normal[:, :n_normal].reshape(m, 3, n, n_links).transpose(1, 0, 2, 3).reshape(3, m * n, n_links)
+    uniform = uniform.reshape(m, 3, n, n_links).transpose(1, 0, 2, 3).reshape(3, m * n, n_links)
+    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], normal[:, n_normal:].reshape(-1))
 
 
 def _link_columns(state: SensorState, neighbour_idx: np.ndarray) -> np.ndarray:

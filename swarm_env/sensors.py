@@ -102,6 +102,9 @@ _LN10 = math.log(10.0)
 _END_MARGIN = 1.0e-9
 # Guard for the squared length of a degenerate (zero-length) line of sight, m^2.
 _MIN_LINK_LEN2_M2 = 1.0e-18
+# From this many links on, the robot occlusion test runs on the links still readable only: the
+# compaction's few extra numpy calls cost more than they save on a small batch.
+_COMPACT_MIN_LINKS = 256
 
 
 # ----------------------------------------------------------------------------------------------
@@ -601,18 +604,29 @@ def _line_of_sight_blocked(
     geometry: OcclusionGeometry,
     positions_m: np.ndarray,
     beacons_m: np.ndarray,
+    considered: np.ndarray | None = None,
 ) -> np.ndarray:
     """(N, L) True where another robot, a static circle or a static segment blocks the link.
 
     Every sight line ends at a robot (``positions_m``, (N, 2)) or a beacon (``beacons_m``); static
-    items outside the bounding box of those ends are skipped.
+    items outside the bounding box of those ends are skipped.  ``considered`` (N, L) bool, if
+    given, marks the links whose answer is used: elsewhere robots may go unchecked (False).
     """
     if occluder_idx.shape[1]:
         # Padding indexes the last robot of the copy (see `sense`): checking a real robot that
         # was not listed is harmless, and the observer and the target exclude themselves (see
         # _blocked_by_robots).
         robot_rel = origin[occluder_idx] - origin[:, None]
-        blocked = _blocked_by_robots(link, link_len2, robot_rel, robot_radius_m).any(axis=2)
+        if considered is None or link.size < _COMPACT_MIN_LINKS:
+            blocked = _blocked_by_robots(link, link_len2, robot_rel, robot_radius_m).any(axis=2)
+        else:  # only the considered links (about half: the rest is out of band or dropped)
+            flat = np.flatnonzero(considered)
+            row = flat // link.shape[1]
+            hit = _blocked_by_robots(
+                link.reshape(-1, 1)[flat], link_len2.reshape(-1, 1)[flat], robot_rel[row], robot_radius_m
+            )
+            blocked = np.zeros(link.shape, dtype=bool)
+            blocked.reshape(-1)[flat] = hit.any(axis=2)[:, 0]
     else:
         blocked = np.zeros(link.shape, dtype=bool)
     if geometry._bounds.shape[1] == 0:
@@ -842,6 +856,7 @@ def ir_ranges(
             geometry,
             positions_m,
             beacon_m,
+            considered=ir_ok,
         )
     ir_range = gap + surface_offset
     ir_var = (cfg.ir_noise_frac * gap) ** 2

@@ -972,6 +972,65 @@ def sense(
     :func:`ir_ranges` (IR and occlusion) -> :func:`gate_ir` -> :func:`fuse` -> bearings and the
     magnetometer.  The links come out in the order listed; :func:`sensed_order` sorts them.
     """
+    return _readings(
+        _sense_links(
+            cfg, state, rng, positions_m=positions_m, headings_rad=headings_rad, beacon_m=beacon_m,
+            neighbour_idx=neighbour_idx, occluder_idx=occluder_idx, robot_radius_m=robot_radius_m,
+            geometry=geometry, step=step, dt_s=dt_s, radio=radio, ir_emitting=ir_emitting,
+        )
+    )
+
+
+def sense_table(
+    cfg: SensorConfig,
+    state: SensorState,
+    rng: np.random.Generator | Sequence[np.random.Generator],
+    n_neighbours: int,
+    **inputs: object,
+) -> tuple[Readings, np.ndarray]:
+    """``sensed_order(sense(cfg, state, rng, **inputs), inputs["neighbour_idx"], n_neighbours)``
+    (``inputs``: the keyword arguments of :func:`sense`), bit for bit, but gathering each link
+    array once: the readings of the neighbour table as the robots know it, and its indices."""
+    links = _sense_links(cfg, state, rng, **inputs)  # type: ignore[arg-type]
+    candidates = np.asarray(inputs["neighbour_idx"])
+    rows, width = links.fused.shape
+    k = width - 1
+    key = np.where(links.valid[:, :k], links.fused[:, :k], np.inf)
+    order = np.argsort(key, axis=1, kind="stable")[:, :n_neighbours]
+    # Flat positions in the (rows, K + 1) link arrays: the kept neighbours, then the beacon.
+    row_start = _row_starts(rows, width)
+    kept = np.concatenate([order + row_start, row_start + k], axis=1)
+    gathered = links._replace(**{name: np.take(getattr(links, name), kept) for name in _LINK_ARRAYS})
+    index = np.where(gathered.valid[:, :n_neighbours], np.take(candidates, order + _row_starts(rows, k)), -1)
+    return _readings(gathered), index
+
+
+@functools.lru_cache(maxsize=32)
+def _row_starts(rows: int, width: int) -> np.ndarray:
+    """(rows, 1) flat index of each row's first entry in a (rows, width) array (read-only, cached)."""
+    starts = np.arange(rows, dtype=np.intp)[:, None] * width
+    starts.flags.writeable = False
+    return starts
+
+
+def _sense_links(
+    cfg: SensorConfig,
+    state: SensorState,
+    rng: np.random.Generator | Sequence[np.random.Generator],
+    *,
+    positions_m: np.ndarray,
+    headings_rad: np.ndarray,
+    beacon_m: np.ndarray,
+    neighbour_idx: np.ndarray,
+    occluder_idx: np.ndarray,
+    robot_radius_m: float,
+    geometry: OcclusionGeometry,
+    step: int | np.ndarray,
+    dt_s: float,
+    radio: RadioInputs | None = None,
+    ir_emitting: np.ndarray | None = None,
+) -> _LinkReadings:
+    """What :func:`sense` reads, per link in the order listed (one (rows, K + 1) array per field)."""
     positions = np.ascontiguousarray(positions_m, dtype=np.float64)
     beacons = np.ascontiguousarray(beacon_m, dtype=np.float64)
     heading = np.asarray(headings_rad, dtype=np.float64)
@@ -1019,7 +1078,7 @@ def sense(
         sensed_heading += np.concatenate(
             [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
         )
-    return _readings(
+    return _link_readings(
         wrap_angle(sensed_heading), fused, bearing, links.valid, (ir_ok, ir_read, ir_range), rssi_range, alpha, channel
     )
 
@@ -1062,43 +1121,71 @@ def _radio_table(
     )
 
 
-def _readings(
+class _LinkReadings(NamedTuple):
+    """One step's readings per link, (rows, K + 1) (neighbours, then the own beacon), as
+    :class:`Readings` holds them split."""
+
+    heading: np.ndarray
+    """(rows,) magnetometer heading, rad."""
+    fused: np.ndarray
+    bearing: np.ndarray
+    valid: np.ndarray
+    ir_entered: np.ndarray
+    ir_read: np.ndarray
+    ir_range: np.ndarray
+    rssi_range: np.ndarray
+    alpha: np.ndarray
+    age_s: np.ndarray
+    packets: tuple[np.ndarray, np.ndarray, np.ndarray]
+    """(rows,) packets sent, received and offered."""
+
+
+_LINK_ARRAYS = ("fused", "bearing", "valid", "ir_entered", "ir_read", "ir_range", "rssi_range", "alpha", "age_s")
+"""The (rows, K + 1) fields of :class:`_LinkReadings`."""
+
+
+def _link_readings(
     heading: np.ndarray, fused: np.ndarray, bearing: np.ndarray, valid: np.ndarray,
     ir: tuple[np.ndarray, np.ndarray, np.ndarray], rssi_range: np.ndarray, alpha: np.ndarray,
     channel: _RadioTable | None,
-) -> Readings:
-    """Readings from the (rows, K + 1) link arrays (neighbours, then the beacon; ``ir`` is
-    (entered, read, range)), with the packet ages and counts of ``channel``; on the ideal channel
-    (None) every robot sent one packet and heard every listed link, all of age 0."""
+) -> _LinkReadings:
+    """The link arrays (``ir`` is (entered, read, range)) with the packet ages and counts of
+    ``channel``; on the ideal channel (None) every robot sent one packet and heard every listed
+    link, all of age 0."""
     ir_ok, ir_read, ir_range = ir
-    k = fused.shape[1] - 1
     if channel is None:
         received = valid.sum(axis=1)
         ages = np.zeros(fused.shape)
         packets = (np.ones(heading.shape, dtype=np.int64), received, received)
     else:
         ages, packets = channel.age_s, channel.packets
+    return _LinkReadings(heading, fused, bearing, valid, ir_ok, ir_read, ir_range, rssi_range, alpha, ages, packets)
+
+
+def _readings(links: _LinkReadings) -> Readings:
+    """Readings from the (rows, K + 1) link arrays: neighbours, then the beacon."""
+    k = links.fused.shape[1] - 1
     return Readings(
-        heading_rad=heading,
-        beacon_range_m=fused[:, k],
-        beacon_bearing_rad=bearing[:, k],
-        beacon_valid=valid[:, k],
-        beacon_ir_valid=ir_ok[:, k],
-        beacon_ir_read=ir_read[:, k],
-        beacon_ir_range_m=ir_range[:, k],
-        nbr_range_m=fused[:, :k],
-        nbr_bearing_rad=bearing[:, :k],
-        nbr_valid=valid[:, :k],
-        nbr_ir_valid=ir_ok[:, :k],
-        nbr_ir_read=ir_read[:, :k],
-        nbr_ir_range_m=ir_range[:, :k],
-        nbr_rssi_range_m=rssi_range[:, :k],
-        nbr_alpha=alpha[:, :k],
-        nbr_age_s=ages[:, :k],
-        beacon_age_s=ages[:, k],
-        packets_sent=packets[0],
-        packets_received=packets[1],
-        packets_offered=packets[2],
+        heading_rad=links.heading,
+        beacon_range_m=links.fused[:, k],
+        beacon_bearing_rad=links.bearing[:, k],
+        beacon_valid=links.valid[:, k],
+        beacon_ir_valid=links.ir_entered[:, k],
+        beacon_ir_read=links.ir_read[:, k],
+        beacon_ir_range_m=links.ir_range[:, k],
+        nbr_range_m=links.fused[:, :k],
+        nbr_bearing_rad=links.bearing[:, :k],
+        nbr_valid=links.valid[:, :k],
+        nbr_ir_valid=links.ir_entered[:, :k],
+        nbr_ir_read=links.ir_read[:, :k],
+        nbr_ir_range_m=links.ir_range[:, :k],
+        nbr_rssi_range_m=links.rssi_range[:, :k],
+        nbr_alpha=links.alpha[:, :k],
+        nbr_age_s=links.age_s[:, :k],
+        beacon_age_s=links.age_s[:, k],
+        packets_sent=links.packets[0],
+        packets_received=links.packets[1],
+        packets_offered=links.packets[2],
     )
 
 
@@ -1109,14 +1196,14 @@ def _ideal_readings(
     dist: np.ndarray,
     link_valid: np.ndarray,
     channel: _RadioTable | None = None,
-) -> Readings:
+) -> _LinkReadings:
     """Readings of ideal sensors (``noise=False``): exact, and no random number drawn."""
     valid = link_valid.astype(np.float64)
     bearing = wrap_angle(np.angle(link) - heading[:, None]) * valid
     exact = dist * valid
     # Both sources are exact, so any weight gives the same fused range; report a neutral one.
     alpha = (cfg.fusion_alpha if cfg.fusion is Fusion.FIXED else 0.5) * valid
-    return _readings(
+    return _link_readings(
         wrap_angle(heading), exact, bearing, link_valid, (link_valid, link_valid, exact), exact, alpha, channel
     )
 

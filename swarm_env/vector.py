@@ -88,8 +88,7 @@ from .sensors import (
     SensorState,
     init_sensor_state,
     occlusion_geometry,
-    sense,
-    sensed_order,
+    sense_table,
     stack_sensor_states,
 )
 from .world import World
@@ -769,10 +768,12 @@ class SwarmVectorEnv(VectorEnv):
             radio = self._radio_inputs(first, stop, positions, beacons, active, active_nodes, node, silent, prox)
         elif silent is not None and silent.any():  # the ideal channel: a silent robot is not heard
             neighbour_idx = np.where((neighbour_idx >= 0) & silent[neighbour_idx], -1, neighbour_idx)
-        readings = sense(
+        # The nearest sensed candidates by fused range make the table (sensors.sensed_order).
+        readings, table = sense_table(
             cfg.sensors,
             self._sensor_state if whole else self._sensor_state.copies(first, stop),
             self._sensor_rngs[first:stop],
+            cfg.sensors.n_neighbours,
             positions_m=positions,
             headings_rad=headings,
             beacon_m=own_beacon,
@@ -785,7 +786,6 @@ class SwarmVectorEnv(VectorEnv):
             radio=radio,
             ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
         )
-        readings, table = sensed_order(readings, neighbour_idx, cfg.sensors.n_neighbours)
         prox = dataclasses.replace(prox, neighbour_idx=table)
         if radio is None and silent is not None and silent.any():
             readings = dataclasses.replace(readings, packets_sent=(~silent).astype(np.int64))

@@ -722,3 +722,27 @@ def test_wrap_angle_lands_in_the_half_open_interval_and_keeps_the_direction(angl
     assert -math.pi < w <= math.pi
     assert math.cos(w) == pytest.approx(math.cos(angle), abs=1e-9)
     assert math.sin(w) == pytest.approx(math.sin(angle), abs=1e-9)
+
+
+@pytest.mark.parametrize("cfg", [SensorConfig(n_neighbours=4, n_sensed_extra=3), SensorConfig(noise=False, n_neighbours=3)])
+def test_sense_table_is_sensed_order_of_sense_bit_for_bit(cfg):
+    """The engine's one-pass table (sense_table) equals sorting sense's links afterwards, in
+    every field and in the indices, including padding (a robot with fewer candidates)."""
+    positions = np.vstack([grid(3, 3, 0.25), [[1.9, 1.9]]])  # the last robot is alone
+    beacons = np.tile([0.7, 0.6], (10, 1))
+    candidates = nearest(positions, cfg.n_neighbours + cfg.n_sensed_extra, 1.0)
+    inputs = dict(
+        positions_m=positions, headings_rad=np.linspace(-3.0, 3.0, 10), beacon_m=beacons, neighbour_idx=candidates,
+        occluder_idx=np.tile(np.arange(10), (10, 1)), robot_radius_m=RADIUS, geometry=NO_GEOMETRY, step=0, dt_s=0.1,
+    )
+    (state_a, rng_a), (state_b, rng_b) = fresh(cfg, 10, 3), fresh(cfg, 10, 3)
+    for step in range(3):
+        inputs["step"] = step
+        expected, expected_index = s.sensed_order(s.sense(cfg, state_a, rng_a, **inputs), candidates, cfg.n_neighbours)
+        table, index = s.sense_table(cfg, state_b, rng_b, cfg.n_neighbours, **inputs)
+        np.testing.assert_array_equal(index, expected_index)
+        assert (index[9] == -1).all() and (index[0] >= 0).all()
+        for name in (f.name for f in dataclasses.fields(s.Readings)):
+            a, b = getattr(expected, name), getattr(table, name)
+            assert a.dtype == b.dtype and a.shape == b.shape, name
+            assert a.tobytes() == b.tobytes(), name  # bit for bit, signed zeros included

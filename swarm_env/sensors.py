@@ -535,19 +535,21 @@ def ir_gap_reading_m(true_gap_m: np.ndarray, cfg: SensorConfig) -> np.ndarray:
 def _blocked_by_robots(
     link: np.ndarray, link_len2: np.ndarray, rel_centre: np.ndarray, radius_m: float
 ) -> np.ndarray:
-    """(N, L, C) True where the sight line 0 -> link passes within ``radius_m`` of a robot centre.
+    """True where the sight line 0 -> link passes within ``radius_m`` of a robot centre.
 
-    ``link`` (N, L) and ``rel_centre`` (N, C) are complex, relative to the observing robot.  Only
-    centres projecting strictly between the two ends count.  That alone excludes the observer
-    (its centre projects to exactly 0) and, with a relative margin of ``_END_MARGIN``, the
-    link's own target (it projects to the far end up to rounding); a genuine blocker that close
-    to an end would overlap that robot's body.
+    ``link`` and ``rel_centre`` are complex, relative to the observing robot; ``link``,
+    ``link_len2`` (its squared length) and ``rel_centre`` broadcast against each other, e.g.
+    (N, L, 1) links against (N, 1, C) centres give (N, L, C).  Only centres projecting strictly
+    between the two ends count.  That alone excludes the observer (its centre projects to
+    exactly 0) and, with a relative margin of ``_END_MARGIN``, the link's own target (it
+    projects to the far end up to rounding); a genuine blocker that close to an end would
+    overlap that robot's body.
     """
-    product = np.conj(link)[:, :, None] * rel_centre[:, None, :]
+    product = np.conj(link) * rel_centre
     along, across = product.real, product.imag
     # The thresholds are per link: scale them before broadcasting over the centres.
-    along_limit = ((1.0 - _END_MARGIN) * link_len2)[:, :, None]
-    across_limit = ((radius_m * radius_m) * link_len2)[:, :, None]
+    along_limit = (1.0 - _END_MARGIN) * link_len2
+    across_limit = (radius_m * radius_m) * link_len2
     return (along > 0.0) & (along < along_limit) & (across * across < across_limit)
 
 
@@ -616,23 +618,29 @@ def _line_of_sight_blocked(
         # Padding indexes the last robot of the copy (see `sense`): checking a real robot that
         # was not listed is harmless, and the observer and the target exclude themselves (see
         # _blocked_by_robots).
-        robot_rel = origin[occluder_idx] - origin[:, None]
         if considered is None or link.size < _COMPACT_MIN_LINKS:
-            blocked = _blocked_by_robots(link, link_len2, robot_rel, robot_radius_m).any(axis=2)
+            robot_rel = origin[occluder_idx] - origin[:, None]
+            blocked = _blocked_by_robots(
+                link[:, :, None], link_len2[:, :, None], robot_rel[:, None, :], robot_radius_m
+            ).any(axis=2)
         else:  # only the considered links (about half: the rest is out of band or dropped)
             flat = np.flatnonzero(considered)
             row = flat // link.shape[1]
-            hit = _blocked_by_robots(
-                link.reshape(-1, 1)[flat], link_len2.reshape(-1, 1)[flat], robot_rel[row], robot_radius_m
-            )
+            # Candidates along the first axis, links along the second: the "any" over the
+            # candidates then ORs whole rows (a reduction over a short last axis is slow).
+            rel_by_candidate = (origin[occluder_idx.T] - origin)[:, row]  # (C, links)
+            hit = _blocked_by_robots(link.reshape(-1)[flat], link_len2.reshape(-1)[flat], rel_by_candidate, robot_radius_m)
             blocked = np.zeros(link.shape, dtype=bool)
-            blocked.reshape(-1)[flat] = hit.any(axis=2)[:, 0]
+            blocked.reshape(-1)[flat] = hit.any(axis=0)
     else:
         blocked = np.zeros(link.shape, dtype=bool)
     if geometry._bounds.shape[1] == 0:
         return blocked
-    endpoints_m = np.concatenate([positions_m, beacons_m])
-    seg_near, disc_near = geometry._near(endpoints_m.min(axis=0), endpoints_m.max(axis=0))
+    # x and y apart: a min over axis 0 of an (N, 2) array runs one inner loop per row
+    xs, ys = (positions_m[:, 0], beacons_m[:, 0]), (positions_m[:, 1], beacons_m[:, 1])
+    lo = np.array([min(v.min() for v in xs), min(v.min() for v in ys)])
+    hi = np.array([max(v.max() for v in xs), max(v.max() for v in ys)])
+    seg_near, disc_near = geometry._near(lo, hi)
     if disc_near.any():
         rel_centre = geometry._disc_centre[disc_near] - origin[:, None]
         hit = _blocked_by_discs(link, link_len2, rel_centre, geometry._disc_radius[disc_near])

@@ -32,7 +32,7 @@ def step_energy_j(
 ) -> np.ndarray:
     """(N,) energy each robot used in one step, J (module docstring); ``commanded`` (N, 2) are
     the applied normalised commands (a robot drives when either is non-zero)."""
-    driving = (commanded != 0.0).any(axis=1)
+    driving = (commanded[:, 0] != 0.0) | (commanded[:, 1] != 0.0)  # by columns: any(axis=1) loops per row
     return (
         cfg.energy_per_metre_j * path_increment_m
         + (cfg.energy_drive_power_w * dt_s) * driving

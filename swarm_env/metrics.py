@@ -188,7 +188,9 @@ def _node_membership(node_of_robot: np.ndarray, n_robots: int, n_nodes: int) -> 
 def slot_distances(positions_m: np.ndarray, slots_m: np.ndarray) -> np.ndarray:
     """Distance of each robot to its own slot, ``||p_i - s_i||``, m, shape (N,)."""
     positions, slots = _matched_points(positions_m, slots_m)
-    return np.linalg.norm(positions - slots, axis=1)
+    gap = positions - slots
+    # np.linalg.norm's arithmetic (x x + y y), by columns: its sum over axis 1 loops per row
+    return np.sqrt(gap[:, 0] * gap[:, 0] + gap[:, 1] * gap[:, 1])
 
 
 def deviation_fixed(positions_m: np.ndarray, slots_m: np.ndarray) -> float:

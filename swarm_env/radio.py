@@ -46,6 +46,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .arrays import row_counts
 from .config import RadioConfig, RadioMac
 
 __all__ = ["RadioInputs", "RadioNoise", "RadioStep", "Transmissions", "aloha_delivery_ratio", "deliver", "draw_radio_noise", "hear", "transmit"]
@@ -213,8 +214,8 @@ def deliver(
     return RadioStep(
         heard=heard,
         packets_sent=tx.robot_tx.astype(np.int64),
-        packets_received=heard.sum(axis=1),
-        packets_offered=offered.sum(axis=1),
+        packets_received=row_counts(heard),
+        packets_offered=row_counts(offered),
     )
 
 

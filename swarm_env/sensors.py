@@ -82,6 +82,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .arrays import row_counts
 from .config import ArenaConfig, Fusion, FusionGate, ObstacleKind, SensorConfig
 from .radio import RadioInputs, hear
 
@@ -878,7 +879,7 @@ def crosstalk_emitters(links: SightLinks, true_gap_m: np.ndarray, ir_emitting: n
     counted, and the line of sight is not checked."""
     k = links.neighbour_idx.shape[1]
     in_view = links.valid[:, :k] & (true_gap_m[:, :k] <= ir_max_range_m) & ir_emitting[links.neighbour_idx]
-    total = in_view.sum(axis=1, keepdims=True)
+    total = row_counts(in_view)[:, None]
     return total - np.concatenate([in_view, np.zeros((in_view.shape[0], 1), bool)], axis=1)
 
 
@@ -1162,7 +1163,7 @@ def _link_readings(
     link, all of age 0."""
     ir_ok, ir_read, ir_range = ir
     if channel is None:
-        received = valid.sum(axis=1)
+        received = row_counts(valid)
         ages = np.zeros(fused.shape)
         packets = (np.ones(heading.shape, dtype=np.int64), received, received)
     else:

@@ -420,7 +420,8 @@ class SwarmVectorEnv(VectorEnv):
         m, n = self.n_envs, self.n_robots
         slot_distance = metrics.slot_distances(snap.positions_m, snap.slots_m)
         step_m = snap.positions_m - before.positions_m
-        path_increment = np.sqrt((step_m * step_m).sum(axis=1))  # np.linalg.norm's arithmetic, without its overhead
+        # np.linalg.norm's arithmetic (x x + y y), by columns: a sum over axis 1 loops per row
+        path_increment = np.sqrt(step_m[:, 0] * step_m[:, 0] + step_m[:, 1] * step_m[:, 1])
         prox = snap.proximity
         near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
         worlds = self._worlds

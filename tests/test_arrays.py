@@ -1,0 +1,21 @@
+"""Tests of swarm_env.arrays: the hot path's exact replacements for slow numpy reductions."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from swarm_env.arrays import row_counts
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (7, 10), (300, 3), (5, 0), (0, 4)])
+def test_row_counts_equals_sum_over_the_rows(shape):
+    mask = np.random.default_rng(shape[0] + shape[1]).random(shape) < 0.6
+    counts = row_counts(mask)
+    assert counts.dtype == np.int64 and counts.shape == (shape[0],)
+    np.testing.assert_array_equal(counts, mask.sum(axis=1))
+
+
+def test_row_counts_of_full_and_empty_rows():
+    mask = np.array([[True] * 9, [False] * 9, [True, False] * 4 + [True]])
+    np.testing.assert_array_equal(row_counts(mask), [9, 0, 5])

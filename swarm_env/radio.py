@@ -271,6 +271,24 @@ class RadioInputs(NamedTuple):
     robot_beacon_dist_m: np.ndarray
     """(M N, B) distance of each robot to every beacon of its copy, m."""
 
+    def copies(self, first: int, stop: int, n_robots: int) -> RadioInputs:
+        """The inputs of copies ``first .. stop - 1`` alone (rows, beacons and pairs local to them)."""
+        n_copies = len(self.rngs)
+        n_beacons = self.beacon_active.size // n_copies
+        start, end = first * n_robots, stop * n_robots
+        pairs = self.robot_pairs
+        inside = (pairs[:, 0] >= start) & (pairs[:, 0] < end)  # a pair never spans two copies
+        return self._replace(
+            rngs=self.rngs[first:stop],
+            robot_active=self.robot_active[start:end],
+            beacon_active=self.beacon_active[first * n_beacons : stop * n_beacons],
+            own_beacon=self.own_beacon[start:end] - first * n_beacons,
+            silent=None if self.silent is None else self.silent[start:end],
+            step=self.step[first:stop],
+            robot_pairs=pairs[inside] - start,
+            robot_beacon_dist_m=self.robot_beacon_dist_m[start:end],
+        )
+
     @property
     def expire_steps(self) -> float:
         """``radio_expire_s`` in steps."""

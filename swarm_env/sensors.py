@@ -999,9 +999,64 @@ def sense_table(
 ) -> tuple[Readings, np.ndarray]:
     """``sensed_order(sense(cfg, state, rng, **inputs), inputs["neighbour_idx"], n_neighbours)``
     (``inputs``: the keyword arguments of :func:`sense`), bit for bit, but gathering each link
-    array once: the readings of the neighbour table as the robots know it, and its indices."""
-    links = _sense_links(cfg, state, rng, **inputs)  # type: ignore[arg-type]
-    candidates = np.asarray(inputs["neighbour_idx"])
+    array once: the readings of the neighbour table as the robots know it, and its indices.
+
+    Many copies are sensed in blocks of about ``SENSE_BLOCK_ROWS`` robots: the copies are
+    independent, and a block's temporaries stay in the CPU cache.
+    """
+    rngs = (rng,) if isinstance(rng, np.random.Generator) else tuple(rng)
+    n, n_copies = state.n_robots, state.n_copies
+    per_block = max(1, SENSE_BLOCK_ROWS // n)
+    if n_copies <= per_block or len(rngs) != n_copies:  # (a mismatch raises in _sense_links)
+        links = _sense_links(cfg, state, rngs, **inputs)  # type: ignore[arg-type]
+        table, index = _table(links, np.asarray(inputs["neighbour_idx"]), n_neighbours)
+        return _readings(table), index
+    blocks = []
+    for first in range(0, n_copies, per_block):
+        stop = min(n_copies, first + per_block)
+        block_inputs = _block_inputs(inputs, first, stop, n)
+        links = _sense_links(cfg, state.copies(first, stop), rngs[first:stop], **block_inputs)  # type: ignore[arg-type]
+        table, index = _table(links, block_inputs["neighbour_idx"], n_neighbours)
+        blocks.append((table, np.where(index >= 0, index + first * n, -1)))
+    tables = [table for table, _ in blocks]
+    joined = _LinkReadings(
+        *(None if getattr(tables[0], name) is None else np.concatenate([getattr(t, name) for t in tables])
+          for name in _LinkReadings._fields if name != "packets"),
+        packets=tuple(np.concatenate([t.packets[i] for t in tables]) for i in range(3)),
+    )
+    return _readings(joined), np.concatenate([index for _, index in blocks])
+
+
+SENSE_BLOCK_ROWS = 1280
+"""Robots sensed per block by :func:`sense_table` (the vector env's copies, rows copy by copy)."""
+
+_ROW_INPUTS = ("positions_m", "headings_rad", "beacon_m", "ir_emitting")
+_INDEX_INPUTS = ("neighbour_idx", "occluder_idx")
+
+
+def _block_inputs(inputs: dict[str, object], first: int, stop: int, n_robots: int) -> dict[str, object]:
+    """The keyword inputs of :func:`sense` restricted to copies ``first .. stop - 1`` (indices local to them)."""
+    start, end = first * n_robots, stop * n_robots
+    block = dict(inputs)
+    for name in _ROW_INPUTS:
+        if block.get(name) is not None:
+            block[name] = np.asarray(block[name])[start:end]
+    for name in _INDEX_INPUTS:
+        index = np.asarray(block[name])[start:end]
+        block[name] = np.where(index >= 0, index - start, -1)
+    step = block["step"]
+    if not isinstance(step, (int, np.integer)):
+        block["step"] = np.asarray(step)[first:stop]
+    radio = block.get("radio")
+    if radio is not None:
+        block["radio"] = radio.copies(first, stop, n_robots)  # type: ignore[attr-defined]
+    return block
+
+
+def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> tuple[_LinkReadings, np.ndarray]:
+    """The links of the table (the ``n_neighbours`` valid candidates with the shortest fused
+    range, nearest first, then the beacon), and their indices (-1 = padding): see
+    :func:`sensed_order`, whose stable sort this is."""
     rows, width = links.fused.shape
     k = width - 1
     key = np.where(links.valid[:, :k], links.fused[:, :k], np.inf)
@@ -1009,9 +1064,11 @@ def sense_table(
     # Flat positions in the (rows, K + 1) link arrays: the kept neighbours, then the beacon.
     row_start = _row_starts(rows, width)
     kept = np.concatenate([order + row_start, row_start + k], axis=1)
-    gathered = links._replace(**{name: np.take(getattr(links, name), kept) for name in _LINK_ARRAYS})
+    gathered = links._replace(
+        **{name: np.take(getattr(links, name), kept) for name in _LINK_ARRAYS if getattr(links, name) is not None}
+    )
     index = np.where(gathered.valid[:, :n_neighbours], np.take(candidates, order + _row_starts(rows, k)), -1)
-    return _readings(gathered), index
+    return gathered, index
 
 
 @functools.lru_cache(maxsize=32)
@@ -1073,11 +1130,9 @@ def _sense_links(
     )
     ir_ok = gate_ir(cfg, state, links, (ir_range, ir_var, ir_read), (rssi_range, rssi_var), step, dt_s)
     fused, alpha = fuse(cfg, rssi_range, rssi_var, ir_range, ir_var, ir_ok)
-    bearing = wrap_angle(np.angle(links.link) - heading[:, None] + cfg.bearing_noise_rad * noise.bearing)
     # Invalid links read 0 everywhere (a multiply by a float mask is the cheapest way).
     valid = links.valid.astype(np.float64)
     fused *= valid
-    bearing *= valid
     rssi_range *= valid
     alpha *= valid
     ir_range = ir_range * ir_read
@@ -1088,7 +1143,8 @@ def _sense_links(
             [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
         )
     return _link_readings(
-        wrap_angle(sensed_heading), fused, bearing, links.valid, (ir_ok, ir_read, ir_range), rssi_range, alpha, channel
+        (wrap_angle(sensed_heading), heading), fused, (links.link, cfg.bearing_noise_rad * noise.bearing), links.valid,
+        (ir_ok, ir_read, ir_range), rssi_range, alpha, channel,
     )
 
 
@@ -1132,12 +1188,18 @@ def _radio_table(
 
 class _LinkReadings(NamedTuple):
     """One step's readings per link, (rows, K + 1) (neighbours, then the own beacon), as
-    :class:`Readings` holds them split."""
+    :class:`Readings` holds them split.  The bearings are left to :func:`_readings`, which
+    computes them on the links kept (their wrap is the costliest arithmetic of the stage)."""
 
     heading: np.ndarray
-    """(rows,) magnetometer heading, rad."""
+    """(rows,) magnetometer heading, rad, wrapped."""
+    true_heading: np.ndarray
+    """(rows,) true heading, rad (the bearing sensor's frame)."""
+    link: np.ndarray
+    """(rows, K + 1) complex vector to each link's far end, m."""
+    bearing_noise: np.ndarray | None
+    """(rows, K + 1) bearing noise, rad (None: ideal sensors)."""
     fused: np.ndarray
-    bearing: np.ndarray
     valid: np.ndarray
     ir_entered: np.ndarray
     ir_read: np.ndarray
@@ -1149,41 +1211,50 @@ class _LinkReadings(NamedTuple):
     """(rows,) packets sent, received and offered."""
 
 
-_LINK_ARRAYS = ("fused", "bearing", "valid", "ir_entered", "ir_read", "ir_range", "rssi_range", "alpha", "age_s")
+_LINK_ARRAYS = ("link", "bearing_noise", "fused", "valid", "ir_entered", "ir_read", "ir_range", "rssi_range", "alpha", "age_s")
 """The (rows, K + 1) fields of :class:`_LinkReadings`."""
 
 
 def _link_readings(
-    heading: np.ndarray, fused: np.ndarray, bearing: np.ndarray, valid: np.ndarray,
-    ir: tuple[np.ndarray, np.ndarray, np.ndarray], rssi_range: np.ndarray, alpha: np.ndarray,
+    heading: tuple[np.ndarray, np.ndarray], fused: np.ndarray, bearing: tuple[np.ndarray, np.ndarray | None],
+    valid: np.ndarray, ir: tuple[np.ndarray, np.ndarray, np.ndarray], rssi_range: np.ndarray, alpha: np.ndarray,
     channel: _RadioTable | None,
 ) -> _LinkReadings:
-    """The link arrays (``ir`` is (entered, read, range)) with the packet ages and counts of
-    ``channel``; on the ideal channel (None) every robot sent one packet and heard every listed
-    link, all of age 0."""
+    """The link arrays (``heading`` is (sensed, true), ``bearing`` (link vectors, noise), ``ir``
+    (entered, read, range)) with the packet ages and counts of ``channel``; on the ideal channel
+    (None) every robot sent one packet and heard every listed link, all of age 0."""
     ir_ok, ir_read, ir_range = ir
     if channel is None:
         received = row_counts(valid)
         ages = np.zeros(fused.shape)
-        packets = (np.ones(heading.shape, dtype=np.int64), received, received)
+        packets = (np.ones(heading[0].shape, dtype=np.int64), received, received)
     else:
         ages, packets = channel.age_s, channel.packets
-    return _LinkReadings(heading, fused, bearing, valid, ir_ok, ir_read, ir_range, rssi_range, alpha, ages, packets)
+    return _LinkReadings(*heading, *bearing, fused, valid, ir_ok, ir_read, ir_range, rssi_range, alpha, ages, packets)
+
+
+def _bearings(links: _LinkReadings) -> np.ndarray:
+    """Eq. (4) per link, wrapped, 0 (signed as the wrapped bearing) where invalid."""
+    relative = np.angle(links.link) - links.true_heading[:, None]
+    if links.bearing_noise is not None:
+        relative = relative + links.bearing_noise
+    return wrap_angle(relative) * links.valid.astype(np.float64)
 
 
 def _readings(links: _LinkReadings) -> Readings:
     """Readings from the (rows, K + 1) link arrays: neighbours, then the beacon."""
     k = links.fused.shape[1] - 1
+    bearing = _bearings(links)
     return Readings(
         heading_rad=links.heading,
         beacon_range_m=links.fused[:, k],
-        beacon_bearing_rad=links.bearing[:, k],
+        beacon_bearing_rad=bearing[:, k],
         beacon_valid=links.valid[:, k],
         beacon_ir_valid=links.ir_entered[:, k],
         beacon_ir_read=links.ir_read[:, k],
         beacon_ir_range_m=links.ir_range[:, k],
         nbr_range_m=links.fused[:, :k],
-        nbr_bearing_rad=links.bearing[:, :k],
+        nbr_bearing_rad=bearing[:, :k],
         nbr_valid=links.valid[:, :k],
         nbr_ir_valid=links.ir_entered[:, :k],
         nbr_ir_read=links.ir_read[:, :k],
@@ -1208,12 +1279,12 @@ def _ideal_readings(
 ) -> _LinkReadings:
     """Readings of ideal sensors (``noise=False``): exact, and no random number drawn."""
     valid = link_valid.astype(np.float64)
-    bearing = wrap_angle(np.angle(link) - heading[:, None]) * valid
     exact = dist * valid
     # Both sources are exact, so any weight gives the same fused range; report a neutral one.
     alpha = (cfg.fusion_alpha if cfg.fusion is Fusion.FIXED else 0.5) * valid
     return _link_readings(
-        wrap_angle(heading), exact, bearing, link_valid, (link_valid, link_valid, exact), exact, alpha, channel
+        (wrap_angle(heading), heading), exact, (link, None), link_valid, (link_valid, link_valid, exact), exact, alpha,
+        channel,
     )
 
 

@@ -80,6 +80,25 @@ def test_each_copy_is_the_single_env_bit_for_bit(overrides):
     assert _run_side_by_side(config, seeds=(3, 14, 15), steps=60, partial_resets={7: [1], 16: [0, 2]}) == 180
 
 
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        {"max_cycles": 25},
+        {"radio_mac": "aloha", "radio_slots_per_step": 5, "max_cycles": 25},
+        {"radio_mac": "tdma", "inactive_mode": "hold", "activation": "adaptive", "radio_inactive_tx_hz": 2.5,
+         "max_cycles": 25},
+        {"radio_mac": "aloha", "noise": False, "battery_depletion": True, "battery_capacity_j": 1.0, "max_cycles": 25},
+    ],
+    ids=["ideal", "aloha", "tdma-adaptive", "noiseless-depletion"],
+)
+def test_copies_sensed_in_blocks_are_each_the_single_env_bit_for_bit(overrides, monkeypatch):
+    """Many copies are sensed a block of copies at a time (sensors.SENSE_BLOCK_ROWS): blocks of
+    two copies here, the last one alone, and out of step after partial resets."""
+    config = swarm_env.make_config(**overrides)
+    monkeypatch.setattr(swarm_env.sensors, "SENSE_BLOCK_ROWS", 2 * config.n_robots)
+    assert _run_side_by_side(config, seeds=(3, 14, 15), steps=40, partial_resets={7: [1], 16: [0, 2]}) == 120
+
+
 def test_an_int_seed_seeds_the_copies_with_copy_seeds():
     venv = swarm_env.vector_env(n_envs=3, max_cycles=10)
     obs, _ = venv.reset(seed=7)

@@ -554,6 +554,31 @@ def _blocked_by_robots(
     return (along > 0.0) & (along < along_limit) & (across * across < across_limit)
 
 
+def _blocked_by_any_robot(
+    link: np.ndarray, link_len2: np.ndarray, rel_by_candidate: np.ndarray, row: np.ndarray, radius_m: float
+) -> np.ndarray:
+    """(L,) True where `_blocked_by_robots` finds any of the candidates on the sight line.
+
+    ``link`` and ``link_len2`` (L,) are links of the robots ``row`` (L,); ``rel_by_candidate``
+    (C, N) holds each robot's candidates relative to it.  One candidate rank at a time: a few
+    (L,) arrays that stay in the cache, instead of (C, L) temporaries (the same products and
+    comparisons, so the same answer bit for bit).
+    """
+    link_conj = np.conj(link)
+    along_limit = (1.0 - _END_MARGIN) * link_len2
+    across_limit = (radius_m * radius_m) * link_len2
+    blocked = np.zeros(link.shape, dtype=bool)
+    test, across_sq = np.empty(link.shape, dtype=bool), np.empty(link.shape)
+    for candidates in rel_by_candidate:
+        product = link_conj * candidates[row]
+        along, across = product.real, product.imag
+        hit = along > 0.0
+        hit &= np.less(along, along_limit, out=test)
+        hit &= np.less(np.multiply(across, across, out=across_sq), across_limit, out=test)
+        blocked |= hit
+    return blocked
+
+
 def _blocked_by_discs(
     link: np.ndarray, link_len2: np.ndarray, rel_centre: np.ndarray, radius_m: np.ndarray
 ) -> np.ndarray:
@@ -627,12 +652,10 @@ def _line_of_sight_blocked(
         else:  # only the considered links (about half: the rest is out of band or dropped)
             flat = np.flatnonzero(considered)
             row = flat // link.shape[1]
-            # Candidates along the first axis, links along the second: the "any" over the
-            # candidates then ORs whole rows (a reduction over a short last axis is slow).
-            rel_by_candidate = (origin[occluder_idx.T] - origin)[:, row]  # (C, links)
-            hit = _blocked_by_robots(link.reshape(-1)[flat], link_len2.reshape(-1)[flat], rel_by_candidate, robot_radius_m)
             blocked = np.zeros(link.shape, dtype=bool)
-            blocked.reshape(-1)[flat] = hit.any(axis=0)
+            blocked.reshape(-1)[flat] = _blocked_by_any_robot(
+                link.reshape(-1)[flat], link_len2.reshape(-1)[flat], origin[occluder_idx.T] - origin, row, robot_radius_m
+            )
     else:
         blocked = np.zeros(link.shape, dtype=bool)
     if geometry._bounds.shape[1] == 0:

@@ -520,6 +520,15 @@ def heading_bias_rad(state: SensorState, positions_m: np.ndarray, copy: int = 0)
     return np.cos(phase + state.bias_phases_rad[copy]) @ state.bias_amplitudes_rad[copy]
 
 
+def _copies_heading_bias_rad(state: SensorState, positions_m: np.ndarray) -> np.ndarray:
+    """(M N,) :func:`heading_bias_rad` of every copy at its robots' (M N, 2) positions, in one
+    batched product per step: each copy's block is the same matrix product as alone."""
+    copies = state.n_copies
+    phase = positions_m.reshape(copies, -1, 2) @ state.bias_wavevectors_radpm.transpose(0, 2, 1)
+    waves = np.cos(phase + state.bias_phases_rad[:, None, :])
+    return (waves @ state.bias_amplitudes_rad[:, :, None]).reshape(-1)
+
+
 def ir_gap_reading_m(true_gap_m: np.ndarray, cfg: SensorConfig) -> np.ndarray:
     """Noise-free IR reading of a surface gap: ``min^2 / gap`` below the minimum (fold-back)."""
     if not cfg.ir_foldback:
@@ -770,6 +779,10 @@ def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_link
     """One step's draws, copy m from ``rngs[m]`` exactly as one env draws them."""
     n, m = n_robots, len(rngs)
     n_normal = 3 * n * n_links
+    if m == 1:  # one env: views of the two draws, no copy at all
+        normal = rngs[0].standard_normal(n_normal + n)
+        planes, uniform = normal[:n_normal].reshape(3, n, n_links), rngs[0].random((3, n, n_links))
+        return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], normal[n_normal:])
     # Each copy draws straight into its row (``out=`` gives the stream a call with ``size=``
     # gives); one transposing copy per table then puts the planes' rows copy by copy.
     normal = np.empty((m, n_normal + n))
@@ -1162,9 +1175,7 @@ def _sense_links(
 
     sensed_heading = heading + cfg.heading_noise_rad * noise.heading
     if state._has_bias:
-        sensed_heading += np.concatenate(
-            [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
-        )
+        sensed_heading += _copies_heading_bias_rad(state, positions)
     return _link_readings(
         (wrap_angle(sensed_heading), heading), fused, (links.link, cfg.bearing_noise_rad * noise.bearing), links.valid,
         (ir_ok, ir_read, ir_range), rssi_range, alpha, channel,

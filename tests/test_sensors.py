@@ -746,3 +746,14 @@ def test_sense_table_is_sensed_order_of_sense_bit_for_bit(cfg):
             a, b = getattr(expected, name), getattr(table, name)
             assert a.dtype == b.dtype and a.shape == b.shape, name
             assert a.tobytes() == b.tobytes(), name  # bit for bit, signed zeros included
+
+
+@pytest.mark.parametrize("n_robots, n_copies", [(10, 40), (4, 3), (1, 5)])
+def test_heading_bias_of_stacked_copies_is_each_copy_alone_bit_for_bit(n_robots, n_copies):
+    cfg = SensorConfig(heading_bias_rms_rad=0.26)
+    states = [s.init_sensor_state(cfg, n_robots, np.random.default_rng(seed)) for seed in range(n_copies)]
+    stacked = s.stack_sensor_states(states)
+    positions = np.random.default_rng(1).uniform(-1.0, 5.0, (n_copies * n_robots, 2))
+    alone = [s.heading_bias_rad(states[m], positions[m * n_robots : (m + 1) * n_robots]) for m in range(n_copies)]
+    assert s._copies_heading_bias_rad(stacked, positions).tobytes() == np.concatenate(alone).tobytes()
+    assert np.ptp(np.concatenate(alone)) > 0.01  # the fields differ between copies and places

@@ -97,8 +97,9 @@ def draw_radio_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_beaco
     """One step's draws, copy m from ``rngs[m]`` (one call per copy, whatever is valid)."""
     n, b = n_robots, n_beacons
     size = 2 * n + 2 * b + n * n_links
-    draws = [rng.random(size) for rng in rngs]
-    flat = draws[0][None] if len(draws) == 1 else np.stack(draws)
+    flat = np.empty((len(rngs), size))
+    for rng, row in zip(rngs, flat):  # into its row: the stream of rng.random(size), without a stack
+        rng.random(out=row)
     return RadioNoise(
         robot_tx=flat[:, :n].reshape(-1),
         robot_slot=flat[:, n : 2 * n].reshape(-1),

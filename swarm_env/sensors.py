@@ -1053,11 +1053,13 @@ def sense_table(
         block_inputs = _block_inputs(inputs, first, stop, n)
         links = _sense_links(cfg, state.copies(first, stop), rngs[first:stop], **block_inputs)  # type: ignore[arg-type]
         table, index = _table(links, block_inputs["neighbour_idx"], n_neighbours)
+        # The bearings while the block is in the cache; the link vectors need not be joined.
+        table = table._replace(bearing=_bearings(table), link=None, bearing_noise=None)
         blocks.append((table, np.where(index >= 0, index + first * n, -1)))
     tables = [table for table, _ in blocks]
     joined = _LinkReadings(
-        *(None if getattr(tables[0], name) is None else np.concatenate([getattr(t, name) for t in tables])
-          for name in _LinkReadings._fields if name != "packets"),
+        **{name: None if getattr(tables[0], name) is None else np.concatenate([getattr(t, name) for t in tables])
+           for name in _LinkReadings._fields if name != "packets"},
         packets=tuple(np.concatenate([t.packets[i] for t in tables]) for i in range(3)),
     )
     return _readings(joined), np.concatenate([index for _, index in blocks])
@@ -1243,6 +1245,8 @@ class _LinkReadings(NamedTuple):
     age_s: np.ndarray
     packets: tuple[np.ndarray, np.ndarray, np.ndarray]
     """(rows,) packets sent, received and offered."""
+    bearing: np.ndarray | None = None
+    """(rows, K + 1) the bearings once computed (:func:`_bearings`; then ``link`` may be None)."""
 
 
 _LINK_ARRAYS = ("link", "bearing_noise", "fused", "valid", "ir_entered", "ir_read", "ir_range", "rssi_range", "alpha", "age_s")
@@ -1278,7 +1282,7 @@ def _bearings(links: _LinkReadings) -> np.ndarray:
 def _readings(links: _LinkReadings) -> Readings:
     """Readings from the (rows, K + 1) link arrays: neighbours, then the beacon."""
     k = links.fused.shape[1] - 1
-    bearing = _bearings(links)
+    bearing = _bearings(links) if links.bearing is None else links.bearing
     return Readings(
         heading_rad=links.heading,
         beacon_range_m=links.fused[:, k],

@@ -663,7 +663,8 @@ def _line_of_sight_blocked(
             row = flat // link.shape[1]
             blocked = np.zeros(link.shape, dtype=bool)
             blocked.reshape(-1)[flat] = _blocked_by_any_robot(
-                link.reshape(-1)[flat], link_len2.reshape(-1)[flat], origin[occluder_idx.T] - origin, row, robot_radius_m
+                link.reshape(-1)[flat], link_len2.reshape(-1)[flat], origin[occluder_idx.T] - origin, row,
+                robot_radius_m,
             )
     else:
         blocked = np.zeros(link.shape, dtype=bool)
@@ -792,7 +793,8 @@ def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_link
         copy_rng.random(out=uniform_row)
     planes = normal[:, :n_normal].reshape(m, 3, n, n_links).transpose(1, 0, 2, 3).reshape(3, m * n, n_links)
     uniform = uniform.reshape(m, 3, n, n_links).transpose(1, 0, 2, 3).reshape(3, m * n, n_links)
-    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], normal[:, n_normal:].reshape(-1))
+    heading = normal[:, n_normal:].reshape(-1)
+    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], heading)
 
 
 def _link_columns(state: SensorState, neighbour_idx: np.ndarray) -> np.ndarray:
@@ -1054,7 +1056,8 @@ def sense_table(
         links = _sense_links(cfg, state.copies(first, stop), rngs[first:stop], **block_inputs)  # type: ignore[arg-type]
         table, index = _table(links, block_inputs["neighbour_idx"], n_neighbours)
         # The bearings while the block is in the cache; the link vectors need not be joined.
-        table = table._replace(bearing=_bearings(table), link=None, bearing_noise=None)
+        if table.bearing is None:
+            table = table._replace(bearing=_bearings(table), link=None, bearing_noise=None)
         blocks.append((table, np.where(index >= 0, index + first * n, -1)))
     tables = [table for table, _ in blocks]
     joined = _LinkReadings(
@@ -1097,6 +1100,8 @@ def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> t
     :func:`sensed_order`, whose stable sort this is."""
     rows, width = links.fused.shape
     k = width - 1
+    if links.fused.size < _COMPACT_MIN_LINKS:  # a small batch: one gather costs more than wrapping 3 columns
+        links = links._replace(bearing=_bearings(links), link=None, bearing_noise=None)
     key = np.where(links.valid[:, :k], links.fused[:, :k], np.inf)
     order = np.argsort(key, axis=1, kind="stable")[:, :n_neighbours]
     # Flat positions in the (rows, K + 1) link arrays: the kept neighbours, then the beacon.
@@ -1249,7 +1254,10 @@ class _LinkReadings(NamedTuple):
     """(rows, K + 1) the bearings once computed (:func:`_bearings`; then ``link`` may be None)."""
 
 
-_LINK_ARRAYS = ("link", "bearing_noise", "fused", "valid", "ir_entered", "ir_read", "ir_range", "rssi_range", "alpha", "age_s")
+_LINK_ARRAYS = (
+    "link", "bearing_noise", "bearing", "fused", "valid", "ir_entered", "ir_read", "ir_range", "rssi_range", "alpha",
+    "age_s",
+)
 """The (rows, K + 1) fields of :class:`_LinkReadings`."""
 
 

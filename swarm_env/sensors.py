@@ -2,7 +2,8 @@
 
 One pipeline stage, pure numpy, vectorised over robots and links; every random number comes from
 the ``np.random.Generator`` passed in.  The env calls :func:`occlusion_geometry` once per arena,
-:func:`init_sensor_state` at every reset and :func:`sense` at every step.  :func:`sense` runs the
+:func:`init_sensor_state` at every reset and :func:`sense_table` at every step (:func:`sense`
+followed by :func:`sensed_order`, in one pass and in blocks of copies).  :func:`sense` runs the
 stage functions in order: :func:`sight_links` (which links, their geometry) ->
 :func:`draw_sensor_noise` -> :func:`filtered_rssi` (RSSI and the Kalman filters of the links
 observed this step) and :func:`ir_ranges` (IR with occlusion) -> :func:`fuse` (eq. 1) ->

@@ -179,7 +179,7 @@ def build_observations(
         "command_speed": commands_normalised[:, 0],
         "command_turn": commands_normalised[:, 1],
         "node_active": active_robot,
-        "activation_phase": phase,  # a float shared by all, or (N,)
+        "activation_phase": np.full(n, phase),
         "beacon_range_m": np.minimum(beacon_range, layout.range_bound_m),
         "beacon_bearing_sin": sin_b,
         "beacon_bearing_cos": cos_b,
@@ -197,11 +197,8 @@ def build_observations(
         "nbr_same_node": same_node & valid,
         "nbr_age_s": readings.nbr_age_s,
     }
-    # Each field is cast straight into its columns (as a float64 stack cast once would be):
-    # one pass per field, no stacked or concatenated temporaries.
+    n_scalars = len(layout.scalar_names)
     obs = np.empty((n, layout.size), dtype=np.float32)
-    for column, name in enumerate(layout.scalar_names):
-        obs[:, column] = scalars[name]
-    for name in layout.neighbour_names:
-        obs[:, layout.slices[name]] = neighbours[name]
+    obs[:, :n_scalars] = np.array([scalars[name] for name in layout.scalar_names]).T
+    obs[:, n_scalars:] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
     return obs

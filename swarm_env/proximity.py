@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
+from .arrays import row_starts
+
 # Below this many robots an (N, N) matrix beats building a k-d tree (measured with bench.py).
 _DENSE_MAX_ROBOTS = 48
 # Extra candidates beyond the listed neighbours that may block an IR line of sight.
@@ -66,7 +68,7 @@ def query(
         dist.reshape(n_copies, -1)[:, :: n + 1] = np.inf
         dist_rows = dist.reshape(n_rows, n)
         order = np.argsort(dist_rows, axis=1, kind="stable")[:, :k_candidates]
-        cand_dist = np.take(dist_rows, order + _row_index(n_rows) * n)  # flat: cheaper than 2-D fancy indexing
+        cand_dist = np.take(dist_rows, order + row_starts(n_rows, n))  # flat: cheaper than 2-D fancy indexing
         upper_pairs = _upper_pairs(n)
         upper_dist = dist[:, upper_pairs[:, 0], upper_pairs[:, 1]]
         close = upper_dist <= pair_radius_m
@@ -135,11 +137,6 @@ def _upper_pairs(n: int) -> np.ndarray:
     return pairs
 
 
-@functools.lru_cache(maxsize=16)
-def _row_index(n_rows: int) -> np.ndarray:
-    rows = np.arange(n_rows, dtype=np.intp)[:, None]
-    rows.flags.writeable = False
-    return rows
 
 
 @functools.lru_cache(maxsize=16)

@@ -83,7 +83,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .arrays import row_counts
+from .arrays import row_counts, row_starts
 from .config import ArenaConfig, Fusion, FusionGate, ObstacleKind, SensorConfig
 from .radio import RadioInputs, hear
 
@@ -1106,21 +1106,13 @@ def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> t
     key = np.where(links.valid[:, :k], links.fused[:, :k], np.inf)
     order = np.argsort(key, axis=1, kind="stable")[:, :n_neighbours]
     # Flat positions in the (rows, K + 1) link arrays: the kept neighbours, then the beacon.
-    row_start = _row_starts(rows, width)
+    row_start = row_starts(rows, width)
     kept = np.concatenate([order + row_start, row_start + k], axis=1)
     gathered = links._replace(
         **{name: np.take(getattr(links, name), kept) for name in _LINK_ARRAYS if getattr(links, name) is not None}
     )
-    index = np.where(gathered.valid[:, :n_neighbours], np.take(candidates, order + _row_starts(rows, k)), -1)
+    index = np.where(gathered.valid[:, :n_neighbours], np.take(candidates, order + row_starts(rows, k)), -1)
     return gathered, index
-
-
-@functools.lru_cache(maxsize=32)
-def _row_starts(rows: int, width: int) -> np.ndarray:
-    """(rows, 1) flat index of each row's first entry in a (rows, width) array (read-only, cached)."""
-    starts = np.arange(rows, dtype=np.intp)[:, None] * width
-    starts.flags.writeable = False
-    return starts
 
 
 def _sense_links(

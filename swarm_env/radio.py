@@ -47,6 +47,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.spatial import cKDTree
 
+from .arrays import row_counts
 from .config import RadioConfig, RadioMac
 
 __all__ = [
@@ -100,8 +101,9 @@ def draw_radio_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_beaco
     """One step's draws, copy m from ``rngs[m]`` (one call per copy, whatever is valid)."""
     n, b = n_robots, n_beacons
     size = 2 * n + 2 * b + n * n_links
-    draws = [rng.random(size) for rng in rngs]
-    flat = draws[0][None] if len(draws) == 1 else np.stack(draws)
+    flat = np.empty((len(rngs), size))
+    for rng, row in zip(rngs, flat):  # into its row: the stream of rng.random(size), without a stack
+        rng.random(out=row)
     return RadioNoise(
         robot_tx=flat[:, :n].reshape(-1),
         robot_slot=flat[:, n : 2 * n].reshape(-1),
@@ -218,8 +220,8 @@ def deliver(
     return RadioStep(
         heard=heard,
         packets_sent=tx.robot_tx.astype(np.int64),
-        packets_received=heard.sum(axis=1),
-        packets_offered=offered.sum(axis=1),
+        packets_received=row_counts(heard),
+        packets_offered=row_counts(offered),
     )
 
 
@@ -310,6 +312,24 @@ class RadioInputs(NamedTuple):
     robot_beacon_pairs: np.ndarray
     """(Q, 2) (robot row, beacon index among the M B) pairs within the interference range
     (:func:`robot_beacon_pairs`)."""
+
+    def copies(self, first: int, stop: int, n_robots: int) -> RadioInputs:
+        """The inputs of copies ``first .. stop - 1`` alone (rows, beacons and pairs local to them)."""
+        n_copies = len(self.rngs)
+        n_beacons = self.beacon_active.size // n_copies
+        start, end = first * n_robots, stop * n_robots
+        pairs = self.robot_pairs
+        inside = (pairs[:, 0] >= start) & (pairs[:, 0] < end)  # a pair never spans two copies
+        return self._replace(
+            rngs=self.rngs[first:stop],
+            robot_active=self.robot_active[start:end],
+            beacon_active=self.beacon_active[first * n_beacons : stop * n_beacons],
+            own_beacon=self.own_beacon[start:end] - first * n_beacons,
+            silent=None if self.silent is None else self.silent[start:end],
+            step=self.step[first:stop],
+            robot_pairs=pairs[inside] - start,
+            robot_beacon_dist_m=self.robot_beacon_dist_m[start:end],
+        )
 
     @property
     def expire_steps(self) -> float:

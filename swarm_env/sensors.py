@@ -2,7 +2,8 @@
 
 One pipeline stage, pure numpy, vectorised over robots and links; every random number comes from
 the ``np.random.Generator`` passed in.  The env calls :func:`occlusion_geometry` once per arena,
-:func:`init_sensor_state` at every reset and :func:`sense` at every step.  :func:`sense` runs the
+:func:`init_sensor_state` at every reset and :func:`sense_table` at every step (:func:`sense`
+followed by :func:`sensed_order`, in one pass and in blocks of copies).  :func:`sense` runs the
 stage functions in order: :func:`sight_links` (which links, their geometry) ->
 :func:`draw_sensor_noise` -> :func:`filtered_rssi` (RSSI and the Kalman filters of the links
 observed this step) and :func:`ir_ranges` (IR with occlusion) -> :func:`fuse` (eq. 1) ->
@@ -107,6 +108,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .arrays import row_counts, row_starts
 from .config import ArenaConfig, Fusion, FusionGate, ObstacleKind, SensorConfig
 from .radio import RadioInputs, hear
 
@@ -131,6 +133,9 @@ _LN10 = math.log(10.0)
 _END_MARGIN = 1.0e-9
 # Guard for the squared length of a degenerate (zero-length) line of sight, m^2.
 _MIN_LINK_LEN2_M2 = 1.0e-18
+# From this many links on, the robot occlusion test runs on the links still readable only: the
+# compaction's few extra numpy calls cost more than they save on a small batch.
+_COMPACT_MIN_LINKS = 256
 
 
 # ----------------------------------------------------------------------------------------------
@@ -753,6 +758,15 @@ def heading_bias_rad(state: SensorState, positions_m: np.ndarray, copy: int = 0)
     return np.cos(phase + state.bias_phases_rad[copy]) @ state.bias_amplitudes_rad[copy]
 
 
+def _copies_heading_bias_rad(state: SensorState, positions_m: np.ndarray) -> np.ndarray:
+    """(M N,) :func:`heading_bias_rad` of every copy at its robots' (M N, 2) positions, in one
+    batched product per step: each copy's block is the same matrix product as alone."""
+    copies = state.n_copies
+    phase = positions_m.reshape(copies, -1, 2) @ state.bias_wavevectors_radpm.transpose(0, 2, 1)
+    waves = np.cos(phase + state.bias_phases_rad[:, None, :])
+    return (waves @ state.bias_amplitudes_rad[:, :, None]).reshape(-1)
+
+
 def ir_gap_reading_m(true_gap_m: np.ndarray, cfg: SensorConfig) -> np.ndarray:
     """Noise-free IR reading of a surface gap: ``min^2 / gap`` below the minimum (fold-back)."""
     if not cfg.ir_foldback:
@@ -769,20 +783,47 @@ def ir_gap_reading_m(true_gap_m: np.ndarray, cfg: SensorConfig) -> np.ndarray:
 def _blocked_by_robots(
     link: np.ndarray, link_len2: np.ndarray, rel_centre: np.ndarray, radius_m: float
 ) -> np.ndarray:
-    """(N, L, C) True where the sight line 0 -> link passes within ``radius_m`` of a robot centre.
+    """True where the sight line 0 -> link passes within ``radius_m`` of a robot centre.
 
-    ``link`` (N, L) and ``rel_centre`` (N, C) are complex, relative to the observing robot.  Only
-    centres projecting strictly between the two ends count.  That alone excludes the observer
-    (its centre projects to exactly 0) and, with a relative margin of ``_END_MARGIN``, the
-    link's own target (it projects to the far end up to rounding); a genuine blocker that close
-    to an end would overlap that robot's body.
+    ``link`` and ``rel_centre`` are complex, relative to the observing robot; ``link``,
+    ``link_len2`` (its squared length) and ``rel_centre`` broadcast against each other, e.g.
+    (N, L, 1) links against (N, 1, C) centres give (N, L, C).  Only centres projecting strictly
+    between the two ends count.  That alone excludes the observer (its centre projects to
+    exactly 0) and, with a relative margin of ``_END_MARGIN``, the link's own target (it
+    projects to the far end up to rounding); a genuine blocker that close to an end would
+    overlap that robot's body.
     """
-    product = np.conj(link)[:, :, None] * rel_centre[:, None, :]
+    product = np.conj(link) * rel_centre
     along, across = product.real, product.imag
     # The thresholds are per link: scale them before broadcasting over the centres.
-    along_limit = ((1.0 - _END_MARGIN) * link_len2)[:, :, None]
-    across_limit = ((radius_m * radius_m) * link_len2)[:, :, None]
+    along_limit = (1.0 - _END_MARGIN) * link_len2
+    across_limit = (radius_m * radius_m) * link_len2
     return (along > 0.0) & (along < along_limit) & (across * across < across_limit)
+
+
+def _blocked_by_any_robot(
+    link: np.ndarray, link_len2: np.ndarray, rel_by_candidate: np.ndarray, row: np.ndarray, radius_m: float
+) -> np.ndarray:
+    """(L,) True where `_blocked_by_robots` finds any of the candidates on the sight line.
+
+    ``link`` and ``link_len2`` (L,) are links of the robots ``row`` (L,); ``rel_by_candidate``
+    (C, N) holds each robot's candidates relative to it.  One candidate rank at a time: a few
+    (L,) arrays that stay in the cache, instead of (C, L) temporaries (the same products and
+    comparisons, so the same answer bit for bit).
+    """
+    link_conj = np.conj(link)
+    along_limit = (1.0 - _END_MARGIN) * link_len2
+    across_limit = (radius_m * radius_m) * link_len2
+    blocked = np.zeros(link.shape, dtype=bool)
+    test, across_sq = np.empty(link.shape, dtype=bool), np.empty(link.shape)
+    for candidates in rel_by_candidate:
+        product = link_conj * candidates[row]
+        along, across = product.real, product.imag
+        hit = along > 0.0
+        hit &= np.less(along, along_limit, out=test)
+        hit &= np.less(np.multiply(across, across, out=across_sq), across_limit, out=test)
+        blocked |= hit
+    return blocked
 
 
 def _blocked_by_discs(
@@ -838,24 +879,40 @@ def _line_of_sight_blocked(
     geometry: OcclusionGeometry,
     positions_m: np.ndarray,
     beacons_m: np.ndarray,
+    considered: np.ndarray | None = None,
 ) -> np.ndarray:
     """(N, L) True where another robot, a static circle or a static segment blocks the link.
 
     Every sight line ends at a robot (``positions_m``, (N, 2)) or a beacon (``beacons_m``); static
-    items outside the bounding box of those ends are skipped.
+    items outside the bounding box of those ends are skipped.  ``considered`` (N, L) bool, if
+    given, marks the links whose answer is used: elsewhere robots may go unchecked (False).
     """
     if occluder_idx.shape[1]:
         # Padding indexes the last robot of the copy (see `sense`): checking a real robot that
         # was not listed is harmless, and the observer and the target exclude themselves (see
         # _blocked_by_robots).
-        robot_rel = origin[occluder_idx] - origin[:, None]
-        blocked = _blocked_by_robots(link, link_len2, robot_rel, robot_radius_m).any(axis=2)
+        if considered is None or link.size < _COMPACT_MIN_LINKS:
+            robot_rel = origin[occluder_idx] - origin[:, None]
+            blocked = _blocked_by_robots(
+                link[:, :, None], link_len2[:, :, None], robot_rel[:, None, :], robot_radius_m
+            ).any(axis=2)
+        else:  # only the considered links (about half: the rest is out of band or dropped)
+            flat = np.flatnonzero(considered)
+            row = flat // link.shape[1]
+            blocked = np.zeros(link.shape, dtype=bool)
+            blocked.reshape(-1)[flat] = _blocked_by_any_robot(
+                link.reshape(-1)[flat], link_len2.reshape(-1)[flat], origin[occluder_idx.T] - origin, row,
+                robot_radius_m,
+            )
     else:
         blocked = np.zeros(link.shape, dtype=bool)
     if geometry._bounds.shape[1] == 0:
         return blocked
-    endpoints_m = np.concatenate([positions_m, beacons_m])
-    seg_near, disc_near = geometry._near(endpoints_m.min(axis=0), endpoints_m.max(axis=0))
+    # x and y apart: a min over axis 0 of an (N, 2) array runs one inner loop per row
+    xs, ys = (positions_m[:, 0], beacons_m[:, 0]), (positions_m[:, 1], beacons_m[:, 1])
+    lo = np.array([min(v.min() for v in xs), min(v.min() for v in ys)])
+    hi = np.array([max(v.max() for v in xs), max(v.max() for v in ys)])
+    seg_near, disc_near = geometry._near(lo, hi)
     if disc_near.any():
         rel_centre = geometry._disc_centre[disc_near] - origin[:, None]
         hit = _blocked_by_discs(link, link_len2, rel_centre, geometry._disc_radius[disc_near])
@@ -959,19 +1016,23 @@ def sight_links(
 
 def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_links: int) -> SensorNoise:
     """One step's draws, copy m from ``rngs[m]`` exactly as one env draws them."""
-    n = n_robots
+    n, m = n_robots, len(rngs)
     n_normal = 3 * n * n_links
-    if len(rngs) == 1:
+    if m == 1:  # one env: views of the two draws, no copy at all
         normal = rngs[0].standard_normal(n_normal + n)
-        planes, heading_noise = normal[:n_normal].reshape(3, n, n_links), normal[n_normal:]
-        uniform = rngs[0].random((3, n, n_links))
-    else:
-        normals = [copy_rng.standard_normal(n_normal + n) for copy_rng in rngs]
-        uniforms = [copy_rng.random((3, n, n_links)) for copy_rng in rngs]
-        planes = np.concatenate([normal[:n_normal].reshape(3, n, n_links) for normal in normals], axis=1)
-        heading_noise = np.concatenate([normal[n_normal:] for normal in normals])
-        uniform = np.concatenate(uniforms, axis=1)
-    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], heading_noise)
+        planes, uniform = normal[:n_normal].reshape(3, n, n_links), rngs[0].random((3, n, n_links))
+        return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], normal[n_normal:])
+    # Each copy draws straight into its row (``out=`` gives the stream a call with ``size=``
+    # gives); one transposing copy per table then puts the planes' rows copy by copy.
+    normal = np.empty((m, n_normal + n))
+    uniform = np.empty((m, n_normal))
+    for copy_rng, normal_row, uniform_row in zip(rngs, normal, uniform):
+        copy_rng.standard_normal(out=normal_row)
+        copy_rng.random(out=uniform_row)
+    planes = normal[:, :n_normal].reshape(m, 3, n, n_links).transpose(1, 0, 2, 3).reshape(3, m * n, n_links)
+    uniform = uniform.reshape(m, 3, n, n_links).transpose(1, 0, 2, 3).reshape(3, m * n, n_links)
+    heading = normal[:, n_normal:].reshape(-1)
+    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], heading)
 
 
 def _link_columns(state: SensorState, neighbour_idx: np.ndarray) -> np.ndarray:
@@ -1082,6 +1143,7 @@ def ir_ranges(
             geometry,
             positions_m,
             beacon_m,
+            considered=ir_ok,
         )
     ir_range = gap + surface_offset
     ir_var = (cfg.ir_noise_frac * gap) ** 2
@@ -1095,7 +1157,7 @@ def crosstalk_emitters(links: SightLinks, true_gap_m: np.ndarray, ir_emitting: n
     counted, and the line of sight is not checked."""
     k = links.neighbour_idx.shape[1]
     in_view = links.valid[:, :k] & (true_gap_m[:, :k] <= ir_max_range_m) & ir_emitting[links.neighbour_idx]
-    total = in_view.sum(axis=1, keepdims=True)
+    total = row_counts(in_view)[:, None]
     return total - np.concatenate([in_view, np.zeros((in_view.shape[0], 1), bool)], axis=1)
 
 
@@ -1196,6 +1258,119 @@ def sense(
     :func:`ir_ranges` (IR and occlusion) -> :func:`gate_ir` -> :func:`fuse` -> bearings and the
     magnetometer.  The links come out in the order listed; :func:`sensed_order` sorts them.
     """
+    return _readings(
+        _sense_links(
+            cfg, state, rng, positions_m=positions_m, headings_rad=headings_rad, beacon_m=beacon_m,
+            neighbour_idx=neighbour_idx, occluder_idx=occluder_idx, robot_radius_m=robot_radius_m,
+            geometry=geometry, step=step, dt_s=dt_s, radio=radio, ir_emitting=ir_emitting,
+        )
+    )
+
+
+def sense_table(
+    cfg: SensorConfig,
+    state: SensorState,
+    rng: np.random.Generator | Sequence[np.random.Generator],
+    n_neighbours: int,
+    **inputs: object,
+) -> tuple[Readings, np.ndarray]:
+    """``sensed_order(sense(cfg, state, rng, **inputs), inputs["neighbour_idx"], n_neighbours)``
+    (``inputs``: the keyword arguments of :func:`sense`), bit for bit, but gathering each link
+    array once: the readings of the neighbour table as the robots know it, and its indices.
+
+    Many copies are sensed in blocks of about ``SENSE_BLOCK_ROWS`` robots: the copies are
+    independent, and a block's temporaries stay in the CPU cache.
+    """
+    rngs = (rng,) if isinstance(rng, np.random.Generator) else tuple(rng)
+    n, n_copies = state.n_robots, state.n_copies
+    per_block = max(1, SENSE_BLOCK_ROWS // n)
+    if n_copies <= per_block or len(rngs) != n_copies:  # (a mismatch raises in _sense_links)
+        links = _sense_links(cfg, state, rngs, **inputs)  # type: ignore[arg-type]
+        table, index = _table(links, np.asarray(inputs["neighbour_idx"]), n_neighbours)
+        return _readings(table), index
+    blocks = []
+    for first in range(0, n_copies, per_block):
+        stop = min(n_copies, first + per_block)
+        block_inputs = _block_inputs(inputs, first, stop, n)
+        links = _sense_links(cfg, state.copies(first, stop), rngs[first:stop], **block_inputs)  # type: ignore[arg-type]
+        table, index = _table(links, block_inputs["neighbour_idx"], n_neighbours)
+        # The bearings while the block is in the cache; the link vectors need not be joined.
+        if table.bearing is None:
+            table = table._replace(bearing=_bearings(table), link=None, bearing_noise=None)
+        blocks.append((table, np.where(index >= 0, index + first * n, -1)))
+    tables = [table for table, _ in blocks]
+    joined = _LinkReadings(
+        **{name: None if getattr(tables[0], name) is None else np.concatenate([getattr(t, name) for t in tables])
+           for name in _LinkReadings._fields if name != "packets"},
+        packets=tuple(np.concatenate([t.packets[i] for t in tables]) for i in range(3)),
+    )
+    return _readings(joined), np.concatenate([index for _, index in blocks])
+
+
+SENSE_BLOCK_ROWS = 1280
+"""Robots sensed per block by :func:`sense_table` (the vector env's copies, rows copy by copy)."""
+
+_ROW_INPUTS = ("positions_m", "headings_rad", "beacon_m", "ir_emitting")
+_INDEX_INPUTS = ("neighbour_idx", "occluder_idx")
+
+
+def _block_inputs(inputs: dict[str, object], first: int, stop: int, n_robots: int) -> dict[str, object]:
+    """The keyword inputs of :func:`sense` restricted to copies ``first .. stop - 1`` (indices local to them)."""
+    start, end = first * n_robots, stop * n_robots
+    block = dict(inputs)
+    for name in _ROW_INPUTS:
+        if block.get(name) is not None:
+            block[name] = np.asarray(block[name])[start:end]
+    for name in _INDEX_INPUTS:
+        index = np.asarray(block[name])[start:end]
+        block[name] = np.where(index >= 0, index - start, -1)
+    step = block["step"]
+    if not isinstance(step, (int, np.integer)):
+        block["step"] = np.asarray(step)[first:stop]
+    radio = block.get("radio")
+    if radio is not None:
+        block["radio"] = radio.copies(first, stop, n_robots)  # type: ignore[attr-defined]
+    return block
+
+
+def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> tuple[_LinkReadings, np.ndarray]:
+    """The links of the table (the ``n_neighbours`` valid candidates with the shortest fused
+    range, nearest first, then the beacon), and their indices (-1 = padding): see
+    :func:`sensed_order`, whose stable sort this is."""
+    rows, width = links.fused.shape
+    k = width - 1
+    if links.fused.size < _COMPACT_MIN_LINKS:  # a small batch: one gather costs more than wrapping 3 columns
+        links = links._replace(bearing=_bearings(links), link=None, bearing_noise=None)
+    key = np.where(links.valid[:, :k], links.fused[:, :k], np.inf)
+    order = np.argsort(key, axis=1, kind="stable")[:, :n_neighbours]
+    # Flat positions in the (rows, K + 1) link arrays: the kept neighbours, then the beacon.
+    row_start = row_starts(rows, width)
+    kept = np.concatenate([order + row_start, row_start + k], axis=1)
+    gathered = links._replace(
+        **{name: np.take(getattr(links, name), kept) for name in _LINK_ARRAYS if getattr(links, name) is not None}
+    )
+    index = np.where(gathered.valid[:, :n_neighbours], np.take(candidates, order + row_starts(rows, k)), -1)
+    return gathered, index
+
+
+def _sense_links(
+    cfg: SensorConfig,
+    state: SensorState,
+    rng: np.random.Generator | Sequence[np.random.Generator],
+    *,
+    positions_m: np.ndarray,
+    headings_rad: np.ndarray,
+    beacon_m: np.ndarray,
+    neighbour_idx: np.ndarray,
+    occluder_idx: np.ndarray,
+    robot_radius_m: float,
+    geometry: OcclusionGeometry,
+    step: int | np.ndarray,
+    dt_s: float,
+    radio: RadioInputs | None = None,
+    ir_emitting: np.ndarray | None = None,
+) -> _LinkReadings:
+    """What :func:`sense` reads, per link in the order listed (one (rows, K + 1) array per field)."""
     positions = np.ascontiguousarray(positions_m, dtype=np.float64)
     beacons = np.ascontiguousarray(beacon_m, dtype=np.float64)
     heading = np.asarray(headings_rad, dtype=np.float64)
@@ -1229,22 +1404,19 @@ def sense(
     )
     ir_ok = gate_ir(cfg, state, links, (ir_range, ir_var, ir_read), (rssi_range, rssi_var), step, dt_s)
     fused, alpha = fuse(cfg, rssi_range, rssi_var, ir_range, ir_var, ir_ok)
-    bearing = wrap_angle(np.angle(links.link) - heading[:, None] + cfg.bearing_noise_rad * noise.bearing)
     # Invalid links read 0 everywhere (a multiply by a float mask is the cheapest way).
     valid = links.valid.astype(np.float64)
     fused *= valid
-    bearing *= valid
     rssi_range *= valid
     alpha *= valid
     ir_range = ir_range * ir_read
 
     sensed_heading = heading + cfg.heading_noise_rad * noise.heading
     if state._has_bias:
-        sensed_heading += np.concatenate(
-            [heading_bias_rad(state, positions[m * n : (m + 1) * n], m) for m in range(n_copies)]
-        )
-    return _readings(
-        wrap_angle(sensed_heading), fused, bearing, links.valid, (ir_ok, ir_read, ir_range), rssi_range, alpha, channel
+        sensed_heading += _copies_heading_bias_rad(state, positions)
+    return _link_readings(
+        (wrap_angle(sensed_heading), heading), fused, (links.link, cfg.bearing_noise_rad * noise.bearing), links.valid,
+        (ir_ok, ir_read, ir_range), rssi_range, alpha, channel,
     )
 
 
@@ -1285,43 +1457,91 @@ def _radio_table(
     )
 
 
-def _readings(
-    heading: np.ndarray, fused: np.ndarray, bearing: np.ndarray, valid: np.ndarray,
-    ir: tuple[np.ndarray, np.ndarray, np.ndarray], rssi_range: np.ndarray, alpha: np.ndarray,
+class _LinkReadings(NamedTuple):
+    """One step's readings per link, (rows, K + 1) (neighbours, then the own beacon), as
+    :class:`Readings` holds them split.  The bearings are left to :func:`_readings`, which
+    computes them on the links kept (their wrap is the costliest arithmetic of the stage)."""
+
+    heading: np.ndarray
+    """(rows,) magnetometer heading, rad, wrapped."""
+    true_heading: np.ndarray
+    """(rows,) true heading, rad (the bearing sensor's frame)."""
+    link: np.ndarray
+    """(rows, K + 1) complex vector to each link's far end, m."""
+    bearing_noise: np.ndarray | None
+    """(rows, K + 1) bearing noise, rad (None: ideal sensors)."""
+    fused: np.ndarray
+    valid: np.ndarray
+    ir_entered: np.ndarray
+    ir_read: np.ndarray
+    ir_range: np.ndarray
+    rssi_range: np.ndarray
+    alpha: np.ndarray
+    age_s: np.ndarray
+    packets: tuple[np.ndarray, np.ndarray, np.ndarray]
+    """(rows,) packets sent, received and offered."""
+    bearing: np.ndarray | None = None
+    """(rows, K + 1) the bearings once computed (:func:`_bearings`; then ``link`` may be None)."""
+
+
+_LINK_ARRAYS = (
+    "link", "bearing_noise", "bearing", "fused", "valid", "ir_entered", "ir_read", "ir_range", "rssi_range", "alpha",
+    "age_s",
+)
+"""The (rows, K + 1) fields of :class:`_LinkReadings`."""
+
+
+def _link_readings(
+    heading: tuple[np.ndarray, np.ndarray], fused: np.ndarray, bearing: tuple[np.ndarray, np.ndarray | None],
+    valid: np.ndarray, ir: tuple[np.ndarray, np.ndarray, np.ndarray], rssi_range: np.ndarray, alpha: np.ndarray,
     channel: _RadioTable | None,
-) -> Readings:
-    """Readings from the (rows, K + 1) link arrays (neighbours, then the beacon; ``ir`` is
-    (entered, read, range)), with the packet ages and counts of ``channel``; on the ideal channel
+) -> _LinkReadings:
+    """The link arrays (``heading`` is (sensed, true), ``bearing`` (link vectors, noise), ``ir``
+    (entered, read, range)) with the packet ages and counts of ``channel``; on the ideal channel
     (None) every robot sent one packet and heard every listed link, all of age 0."""
     ir_ok, ir_read, ir_range = ir
-    k = fused.shape[1] - 1
     if channel is None:
-        received = valid.sum(axis=1)
+        received = row_counts(valid)
         ages = np.zeros(fused.shape)
-        packets = (np.ones(heading.shape, dtype=np.int64), received, received)
+        packets = (np.ones(heading[0].shape, dtype=np.int64), received, received)
     else:
         ages, packets = channel.age_s, channel.packets
+    return _LinkReadings(*heading, *bearing, fused, valid, ir_ok, ir_read, ir_range, rssi_range, alpha, ages, packets)
+
+
+def _bearings(links: _LinkReadings) -> np.ndarray:
+    """Eq. (4) per link, wrapped, 0 (signed as the wrapped bearing) where invalid."""
+    relative = np.angle(links.link) - links.true_heading[:, None]
+    if links.bearing_noise is not None:
+        relative = relative + links.bearing_noise
+    return wrap_angle(relative) * links.valid.astype(np.float64)
+
+
+def _readings(links: _LinkReadings) -> Readings:
+    """Readings from the (rows, K + 1) link arrays: neighbours, then the beacon."""
+    k = links.fused.shape[1] - 1
+    bearing = _bearings(links) if links.bearing is None else links.bearing
     return Readings(
-        heading_rad=heading,
-        beacon_range_m=fused[:, k],
+        heading_rad=links.heading,
+        beacon_range_m=links.fused[:, k],
         beacon_bearing_rad=bearing[:, k],
-        beacon_valid=valid[:, k],
-        beacon_ir_valid=ir_ok[:, k],
-        beacon_ir_read=ir_read[:, k],
-        beacon_ir_range_m=ir_range[:, k],
-        nbr_range_m=fused[:, :k],
+        beacon_valid=links.valid[:, k],
+        beacon_ir_valid=links.ir_entered[:, k],
+        beacon_ir_read=links.ir_read[:, k],
+        beacon_ir_range_m=links.ir_range[:, k],
+        nbr_range_m=links.fused[:, :k],
         nbr_bearing_rad=bearing[:, :k],
-        nbr_valid=valid[:, :k],
-        nbr_ir_valid=ir_ok[:, :k],
-        nbr_ir_read=ir_read[:, :k],
-        nbr_ir_range_m=ir_range[:, :k],
-        nbr_rssi_range_m=rssi_range[:, :k],
-        nbr_alpha=alpha[:, :k],
-        nbr_age_s=ages[:, :k],
-        beacon_age_s=ages[:, k],
-        packets_sent=packets[0],
-        packets_received=packets[1],
-        packets_offered=packets[2],
+        nbr_valid=links.valid[:, :k],
+        nbr_ir_valid=links.ir_entered[:, :k],
+        nbr_ir_read=links.ir_read[:, :k],
+        nbr_ir_range_m=links.ir_range[:, :k],
+        nbr_rssi_range_m=links.rssi_range[:, :k],
+        nbr_alpha=links.alpha[:, :k],
+        nbr_age_s=links.age_s[:, :k],
+        beacon_age_s=links.age_s[:, k],
+        packets_sent=links.packets[0],
+        packets_received=links.packets[1],
+        packets_offered=links.packets[2],
     )
 
 
@@ -1332,15 +1552,15 @@ def _ideal_readings(
     dist: np.ndarray,
     link_valid: np.ndarray,
     channel: _RadioTable | None = None,
-) -> Readings:
+) -> _LinkReadings:
     """Readings of ideal sensors (``noise=False``): exact, and no random number drawn."""
     valid = link_valid.astype(np.float64)
-    bearing = wrap_angle(np.angle(link) - heading[:, None]) * valid
     exact = dist * valid
     # Both sources are exact, so any weight gives the same fused range; report a neutral one.
     alpha = (cfg.fusion_alpha if cfg.fusion is Fusion.FIXED else 0.5) * valid
-    return _readings(
-        wrap_angle(heading), exact, bearing, link_valid, (link_valid, link_valid, exact), exact, alpha, channel
+    return _link_readings(
+        (wrap_angle(heading), heading), exact, (link, None), link_valid, (link_valid, link_valid, exact), exact, alpha,
+        channel,
     )
 
 

@@ -113,8 +113,7 @@ from .sensors import (
     SensorState,
     init_sensor_state,
     occlusion_geometry,
-    sense,
-    sensed_order,
+    sense_table,
     stack_sensor_states,
 )
 from .world import SharedWorld, World
@@ -454,7 +453,8 @@ class SwarmVectorEnv(VectorEnv):
         m, n = self.n_envs, self.n_robots
         slot_distance = metrics.slot_distances(snap.positions_m, snap.slots_m)
         step_m = snap.positions_m - before.positions_m
-        path_increment = np.sqrt((step_m * step_m).sum(axis=1))  # np.linalg.norm's arithmetic, without its overhead
+        # np.linalg.norm's arithmetic (x x + y y), by columns: a sum over axis 1 loops per row
+        path_increment = np.sqrt(step_m[:, 0] * step_m[:, 0] + step_m[:, 1] * step_m[:, 1])
         prox = snap.proximity
         near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
         worlds = self._worlds
@@ -808,10 +808,12 @@ class SwarmVectorEnv(VectorEnv):
             radio = self._radio_inputs(first, stop, positions, beacons, active, active_nodes, node, silent, prox)
         elif silent is not None and silent.any():  # the ideal channel: a silent robot is not heard
             neighbour_idx = np.where((neighbour_idx >= 0) & silent[neighbour_idx], -1, neighbour_idx)
-        readings = sense(
+        # The nearest sensed candidates by fused range make the table (sensors.sensed_order).
+        readings, table = sense_table(
             cfg.sensors,
             self._sensor_state if whole else self._sensor_state.copies(first, stop),
             self._sensor_rngs[first:stop],
+            cfg.sensors.n_neighbours,
             positions_m=positions,
             headings_rad=headings,
             beacon_m=own_beacon,
@@ -824,7 +826,6 @@ class SwarmVectorEnv(VectorEnv):
             radio=radio,
             ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
         )
-        readings, table = sensed_order(readings, neighbour_idx, cfg.sensors.n_neighbours)
         prox = dataclasses.replace(prox, neighbour_idx=table)
         if radio is None and silent is not None and silent.any():
             readings = dataclasses.replace(readings, packets_sent=(~silent).astype(np.int64))

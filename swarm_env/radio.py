@@ -320,6 +320,8 @@ class RadioInputs(NamedTuple):
         start, end = first * n_robots, stop * n_robots
         pairs = self.robot_pairs
         inside = (pairs[:, 0] >= start) & (pairs[:, 0] < end)  # a pair never spans two copies
+        beacon_pairs = self.robot_beacon_pairs
+        beacon_inside = (beacon_pairs[:, 0] >= start) & (beacon_pairs[:, 0] < end)  # a robot's beacons are its copy's
         return self._replace(
             rngs=self.rngs[first:stop],
             robot_active=self.robot_active[start:end],
@@ -328,7 +330,7 @@ class RadioInputs(NamedTuple):
             silent=None if self.silent is None else self.silent[start:end],
             step=self.step[first:stop],
             robot_pairs=pairs[inside] - start,
-            robot_beacon_dist_m=self.robot_beacon_dist_m[start:end],
+            robot_beacon_pairs=(beacon_pairs[beacon_inside] - (start, first * n_beacons)),
         )
 
     @property

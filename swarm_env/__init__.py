@@ -30,7 +30,7 @@ from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
 from .config import SwarmConfig
 from .env import ENV_NAME, SwarmEnv
-from .observation import ObsLayout
+from .observation import ObsLayout, obs_layout
 from .scenarios import DEFAULT_SCENARIO, SCENARIOS, scenario_config
 from .vector import SwarmVectorEnv
 
@@ -44,6 +44,7 @@ __all__ = [
     "SwarmVectorEnv",
     "env",
     "make_config",
+    "obs_layout",
     "parallel_env",
     "torchrl_env",
     "vector_env",

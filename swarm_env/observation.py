@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .config import RadioMac, SwarmConfig
+from .formations import slot_offsets
 from .sensors import Readings
 
 # (name, width kind, low, high, description); width "1" = scalar, "K" = one per neighbour.
@@ -137,6 +139,25 @@ class ObsLayout:
         low.flags.writeable = False
         high.flags.writeable = False
         return low, high
+
+
+def obs_layout(config: SwarmConfig) -> ObsLayout:
+    """The observation layout of ``config``'s env, without building one.
+
+    Range fields are bounded by twice the radio range (fused readings may overshoot it), the
+    slot vector by that plus the largest slot offset of any node, and the packet-age fields
+    (shared channel only) by the radio's expiry.
+    """
+    sensors = config.sensors
+    range_bound = 2.0 * sensors.comm_range_m
+    largest_offset = max(float(np.max(np.linalg.norm(slot_offsets(node), axis=1))) for node in config.formation.nodes)
+    radio_on = config.radio.radio_mac is not RadioMac.IDEAL
+    return ObsLayout(
+        n_neighbours=sensors.n_neighbours,
+        range_bound_m=range_bound,
+        vector_bound_m=range_bound + largest_offset,
+        age_bound_s=config.radio.radio_expire_s if radio_on else None,
+    )
 
 
 def build_observations(

@@ -102,8 +102,8 @@ from . import energy, metrics, proximity
 from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
 from .config import Activation, InactiveMode, RadioMac, SwarmConfig
-from .formations import Formation, build_formation, slot_offsets, spawn_positions
-from .observation import ObsLayout, build_observations
+from .formations import Formation, build_formation, spawn_positions
+from .observation import build_observations, obs_layout
 from .proximity import Proximity
 from .radio import RadioInputs, robot_beacon_pairs
 from .rewards import reward_terms, total_reward
@@ -244,16 +244,8 @@ class SwarmVectorEnv(VectorEnv):
         self.physics = physics
         """``"exact"`` (one pymunk space per copy) or ``"shared"`` (copies side by side; see the module docstring)."""
         self.n_robots = config.n_robots
-        sensors = config.sensors
-        range_bound = 2.0 * sensors.comm_range_m
-        largest_offset = max(float(np.max(np.linalg.norm(slot_offsets(node), axis=1))) for node in config.formation.nodes)
         self._radio_on = config.radio.radio_mac is not RadioMac.IDEAL
-        self.obs_layout = ObsLayout(
-            n_neighbours=sensors.n_neighbours,
-            range_bound_m=range_bound,
-            vector_bound_m=range_bound + largest_offset,
-            age_bound_s=config.radio.radio_expire_s if self._radio_on else None,
-        )
+        self.obs_layout = obs_layout(config)
         self.autoreset_mode = _autoreset_mode(autoreset_mode)
         """``"disabled"`` or ``"same_step"`` (see the module docstring)."""
         self.metadata = {"autoreset_mode": _AutoresetMode[self.autoreset_mode.upper()] if _AutoresetMode else self.autoreset_mode}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -85,3 +86,19 @@ def test_unknown_field_lists_the_fields():
         assert "beacon_range_m" in str(error)
     else:  # pragma: no cover
         raise AssertionError("no error")
+
+
+@pytest.mark.parametrize("overrides", [{}, {"radio_mac": "aloha"}, {"n_neighbours": 3}, {"comm_range_m": 0.8}])
+@pytest.mark.parametrize("scenario", ["four_nodes_10", "dense_20", "moving_four_nodes_10"])
+def test_obs_layout_of_a_config_is_the_envs_without_building_one(monkeypatch, scenario, overrides):
+    config = swarm_env.make_config(scenario, **overrides)
+    expected = swarm_env.SwarmEnv(config).obs_layout
+
+    def no_world(*args, **kwargs):
+        raise AssertionError("obs_layout(config) built a world")
+
+    monkeypatch.setattr("swarm_env.world.World.__init__", no_world)
+    layout = swarm_env.obs_layout(config)
+    assert layout == expected
+    assert layout.names == expected.names and layout.size == expected.size
+    assert (layout.age_bound_s is None) == ("radio_mac" not in overrides)

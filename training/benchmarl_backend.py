@@ -217,7 +217,7 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
                 "hyperparams": run_folder.recorded_path(path), "n_envs": int(hp["n_copies"]), "n_robots": config.n_robots,
                 "frames": frames}
     run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
-    layout = SwarmEnv(config).obs_layout
+    layout = swarm_env.obs_layout(config)
     folder.write_yaml(run_folder.POLICY_FILE, {
         **run_folder.policy_record(args.algo, layout, [config], None, None, None),
         "backend": "benchmarl", "share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),

@@ -131,7 +131,7 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
                 "hyperparams": run_folder.recorded_path(path), "n_envs": hp["copies_per_runner"],
                 "env_runners": hp["env_runners"], "n_robots": config.n_robots}
     run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
-    layout = SwarmEnv(config).obs_layout
+    layout = swarm_env.obs_layout(config)
     folder.write_yaml(run_folder.POLICY_FILE, {
         **run_folder.policy_record("ppo", layout, [config], None, None, None), "backend": "rllib"})
 

@@ -28,7 +28,7 @@ from typing import Any
 
 import yaml
 
-from swarm_env import ObsLayout, SwarmConfig, SwarmEnv
+from swarm_env import ObsLayout, SwarmConfig, obs_layout
 from swarm_env.files import atomic_path, atomic_write_text
 
 __all__ = [
@@ -335,7 +335,7 @@ def expected_layout(folder: Path) -> dict[str, Any]:
             "observation layout the model expects"
         )
     config = SwarmConfig.from_yaml(config_file.read_text(encoding="utf-8"), source=str(config_file))
-    return layout_record(SwarmEnv(config).obs_layout)
+    return layout_record(obs_layout(config))
 
 
 def write_start_records(folder: RunFolder, config: SwarmConfig, args: dict[str, Any], command: str,

@@ -94,7 +94,7 @@ def budget_controller(name: str | None, config: SwarmConfig) -> tuple[Any, str]:
     name = name or "potential-field"
     if name not in REGISTRY:
         return None, name
-    layout = swarm_env.SwarmEnv(config).obs_layout
+    layout = swarm_env.obs_layout(config)
     return make_controller(name, layout, config), name
 
 

@@ -271,7 +271,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     warm = None
     if args.init_from and not args.resume:
         try:
-            warm = check_warm_start(args.init_from, swarm_env.SwarmEnv(config).obs_layout, args.residual,
+            warm = check_warm_start(args.init_from, swarm_env.obs_layout(config), args.residual,
                                     residual_scale, reference, bool(norm))
         except WarmStartError as exc:
             _stop(str(exc))

@@ -62,12 +62,12 @@ def test_nested_stages_are_exclusive_and_the_physics_stage_keeps_what_it_calls(m
 
 
 def test_columns_add_up_and_the_engine_is_restored(tmp_path, capsys):
-    original = (vector.sense, vector.SwarmVectorEnv.step, vector.SwarmVectorEnv._measure, swarm_env.proximity.query)
+    original = (vector.sense_table, vector.SwarmVectorEnv.step, vector.SwarmVectorEnv._measure, swarm_env.proximity.query)
     out = tmp_path / "stages.json"
     stage_profile.main(["--robots", "3", "--copies", "1", "2", "--seconds", "0.05", "--json", str(out)])
-    assert (vector.sense, vector.SwarmVectorEnv.step, vector.SwarmVectorEnv._measure,
+    assert (vector.sense_table, vector.SwarmVectorEnv.step, vector.SwarmVectorEnv._measure,
             swarm_env.proximity.query) == original
-    assert vector.sense is sensors.sense
+    assert vector.sense_table is sensors.sense_table
     data = json.loads(out.read_text())
     assert [c["copies"] for c in data["columns"]] == [1, 2]
     for column in data["columns"]:
@@ -89,8 +89,8 @@ def test_a_radio_channel_shows_in_the_radio_stage():
 
 def test_a_function_renamed_by_a_refactor_is_skipped_and_named(monkeypatch, capsys):
     monkeypatch.setitem(stage_profile.STAGES, "sensors",
-                        ("swarm_env.sensors:no_such_function", "swarm_env.nowhere:f", "swarm_env.sensors:sense"))
+                        ("swarm_env.sensors:no_such_function", "swarm_env.nowhere:f", "swarm_env.sensors:sense_table"))
     stage_profile.main(["--robots", "2", "--copies", "1", "--seconds", "0.02"])
     printed = capsys.readouterr().out
     assert "swarm_env.sensors:no_such_function" in printed and "swarm_env.nowhere:f" in printed
-    assert vector.sense is sensors.sense
+    assert vector.sense_table is sensors.sense_table

@@ -68,7 +68,7 @@ STAGES: dict[str, tuple[str, ...]] = {
         "swarm_env.radio:deliver",
         "swarm_env.radio:draw_radio_noise",
     ),
-    "sensors": ("swarm_env.sensors:sense", "swarm_env.sensors:sensed_order"),
+    "sensors": ("swarm_env.sensors:sense_table", "swarm_env.sensors:sense", "swarm_env.sensors:sensed_order"),
     "observation": ("swarm_env.observation:build_observations",),
     "metrics": (
         "swarm_env.vector:SwarmVectorEnv._measure",

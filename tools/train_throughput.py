@@ -23,7 +23,9 @@ import subprocess
 import sys
 import tempfile
 import time
+import shlex
 from pathlib import Path
+from typing import Any
 
 import yaml
 
@@ -38,15 +40,28 @@ ENTRIES = {
 }
 """Name -> swarm-train arguments beyond scenario, budget, seed and output."""
 
+
+def entry_arguments(spec: str) -> list[str]:
+    """swarm-train arguments of an entry ``NAME`` or ``NAME+EXTRA`` (``EXTRA``: more swarm-train
+    arguments, shell-quoted: ``"mappo+--n-envs 64 --torch-threads 2"``); ValueError for an
+    unknown name."""
+    name, _, more = spec.partition("+")
+    if name not in ENTRIES:
+        raise ValueError(f"entry {spec!r}: unknown name {name!r}; names: {', '.join(ENTRIES)}")
+    return [*ENTRIES[name], *shlex.split(more)]
+
 COLUMNS = ("wall_time_s", "env_steps", "env_steps_per_s", "env_fraction", "env_steps_per_s_inside_env", "eval_time_s")
+
+
+def base_arguments(timesteps: int, seed: int) -> list[str]:
+    return ["--scenario", "four_nodes_10", "--timesteps", str(timesteps), "--seed", str(seed), "--no-progress"]
 
 
 def run_entry(name: str, timesteps: int, seed: int, scratch: Path) -> dict:
     """Train one entry into a folder under ``scratch``; its ``timing.yml`` fields and the load."""
-    out = scratch / f"{name}_{seed}"
-    command = [str(Path(sys.executable).parent / "swarm-train"), "--scenario", "four_nodes_10",
-               "--timesteps", str(timesteps), "--seed", str(seed), "--out", str(out), "--no-progress",
-               *ENTRIES[name]]
+    out = scratch / f"entry_{len(list(scratch.iterdir()))}"
+    command = [str(Path(sys.executable).parent / "swarm-train"), *base_arguments(timesteps, seed), "--out", str(out),
+               *entry_arguments(name)]
     load_before = os.getloadavg()[0]
     started = time.perf_counter()
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
@@ -55,6 +70,125 @@ def run_entry(name: str, timesteps: int, seed: int, scratch: Path) -> dict:
     return {"entry": name, "seed": seed, "outer_wall_s": round(time.perf_counter() - started, 1),
             "load_1min_before": round(load_before, 2), "load_1min_after": round(os.getloadavg()[0], 2),
             **{key: timing.get(key) for key in COLUMNS}}
+
+
+# ------------------------------------------------------------------------------------------------
+# --breakdown: where one loop's time goes (in-process, with timers around the loop's pieces)
+# ------------------------------------------------------------------------------------------------
+
+PARTS = ("env", "inference", "glue", "update")
+"""Breakdown columns: env stepping (inside the env copies), policy inference during collection,
+glue (everything else in the loop: conversions, TensorDict building, VecNormalize/VecMonitor,
+buffers, GAE, callbacks, logging), gradient steps (the update: n_epochs x minibatches)."""
+
+
+class _Stopwatch:
+    """Seconds accumulated per name by the wrapped callables (not re-entrant per name)."""
+
+    def __init__(self) -> None:
+        self.seconds: dict[str, float] = {}
+        self.calls: dict[str, int] = {}
+
+    def wrap(self, name: str, function: Any) -> Any:
+        def timed(*args: Any, **kwargs: Any) -> Any:
+            start = time.perf_counter()
+            try:
+                return function(*args, **kwargs)
+            finally:
+                self.seconds[name] = self.seconds.get(name, 0.0) + time.perf_counter() - start
+                self.calls[name] = self.calls.get(name, 0) + 1
+
+        return timed
+
+
+def _patch_sb3(watch: _Stopwatch) -> None:
+    """Class-level timers on SB3's collection, policy forward (only collection calls it), GAE and
+    update: the run itself is unchanged."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.buffers import RolloutBuffer
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    PPO.train = watch.wrap("update", PPO.train)
+    ActorCriticPolicy.forward = watch.wrap("inference", ActorCriticPolicy.forward)
+    RolloutBuffer.compute_returns_and_advantage = watch.wrap("gae", RolloutBuffer.compute_returns_and_advantage)
+
+
+def _patch_benchmarl(watch: _Stopwatch) -> None:
+    """Timers on the experiment's collector policy, GAE (``process_batch``) and optimiser steps."""
+    import training.benchmarl_backend as backend
+
+    build = backend.build_experiment
+
+    def build_timed(*args: Any, **kwargs: Any) -> Any:
+        experiment = build(*args, **kwargs)
+        collector = experiment.collector
+        collector._wrapped_policy_maybe_compiled = watch.wrap("inference", collector._wrapped_policy)
+        experiment.algorithm.process_batch = watch.wrap("gae", experiment.algorithm.process_batch)
+        experiment._optimizer_loop = watch.wrap("update", experiment._optimizer_loop)
+        return experiment
+
+    backend.build_experiment = build_timed
+
+
+def profile_entry(arguments: list[str], out: Path) -> dict:
+    """Run ``swarm-train arguments --out out`` in this process with timers; the breakdown."""
+    from training.train import main as swarm_train
+
+    watch = _Stopwatch()
+    backend = arguments[arguments.index("--backend") + 1]
+    (_patch_sb3 if backend == "sb3" else _patch_benchmarl)(watch)
+    swarm_train([*arguments, "--out", str(out)])
+    timing = yaml.safe_load((out / "timing.yml").read_text())
+    return breakdown(timing, watch.seconds)
+
+
+def breakdown(timing: dict, seconds: dict[str, float]) -> dict:
+    """Seconds and shares of the loop (``learn_wall_s - eval_time_s``) per :data:`PARTS`, and the
+    update's own rate: env-steps per second of gradient steps (the bound the declared learner
+    hyperparameters set on the whole loop here)."""
+    loop = timing["learn_wall_s"] - timing["eval_time_s"]
+    env = timing["env_time_s"] + timing.get("reference_time_s", 0.0)
+    inference, update = seconds.get("inference", 0.0), seconds.get("update", 0.0)
+    parts = {"env": env, "inference": inference, "glue": loop - env - inference - update, "update": update}
+    steps = timing["env_steps"]
+    return {
+        "loop_s": round(loop, 3), "env_steps": steps, "n_copies": timing["n_copies"],
+        "torch_threads": timing["torch_threads"],
+        "env_steps_per_s_loop": round(steps / loop, 1),
+        "env_steps_per_s_whole": timing["env_steps_per_s"],
+        **{f"{name}_s": round(value, 3) for name, value in parts.items()},
+        **{f"{name}_fraction": round(value / loop, 4) for name, value in parts.items()},
+        "gae_s": round(seconds.get("gae", 0.0), 3),
+        "update_bound_env_steps_per_s": round(steps / max(update, 1e-9), 1),
+        "eval_time_s": timing["eval_time_s"],
+    }
+
+
+def profile_in_subprocess(name: str, timesteps: int, seed: int, scratch: Path) -> dict:
+    """:func:`profile_entry` of one entry in a fresh interpreter (the timers patch classes)."""
+    out = scratch / f"entry_{len(list(scratch.iterdir()))}"
+    result = scratch / f"{out.name}.json"
+    command = [sys.executable, str(Path(__file__).resolve()), "--profile-child", str(result), "--",
+               *base_arguments(timesteps, seed), *entry_arguments(name)]
+    load_before = os.getloadavg()[0]
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, cwd=str(out.parent))
+    row = json.loads(result.read_text())
+    return {"entry": name, "seed": seed, "load_1min_before": round(load_before, 2),
+            "load_1min_after": round(os.getloadavg()[0], 2), **row}
+
+
+def breakdown_markdown(rows: list[dict]) -> str:
+    lines = ["| entry | seed | load before/after | copies | threads | env-steps/s, loop (whole) | env | inference | glue "
+             "(of which GAE) | update | update alone, env-steps/s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(
+            f"| {r['entry']} | {r['seed']} | {r['load_1min_before']:.1f}/{r['load_1min_after']:.1f} | {r['n_copies']} | "
+            f"{r['torch_threads']} | {r['env_steps_per_s_loop']:.0f} ({r['env_steps_per_s_whole']:.0f}) | "
+            f"{100 * r['env_fraction']:.0f} % | {100 * r['inference_fraction']:.0f} % | "
+            f"{100 * r['glue_fraction']:.0f} % ({100 * r['gae_s'] / r['loop_s']:.0f} %) | "
+            f"{100 * r['update_fraction']:.0f} % | {r['update_bound_env_steps_per_s']:.0f} |")
+    return "\n".join(lines)
 
 
 def markdown(rows: list[dict]) -> str:
@@ -68,24 +202,41 @@ def markdown(rows: list[dict]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["--profile-child"]:  # one entry of --breakdown, in its own interpreter
+        result, arguments = Path(argv[1]), argv[3:]
+        row = profile_entry(arguments, result.with_suffix(""))
+        result.write_text(json.dumps(row))
+        return 0
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--timesteps", type=int, default=256_000, help="robot-steps per run (default 256000)")
     parser.add_argument("--repeats", type=int, default=2, help="rounds over the entries (default 2)")
-    parser.add_argument("--backends", nargs="+", default=list(ENTRIES), choices=list(ENTRIES), metavar="ENTRY",
-                        help=f"entries to time, of {', '.join(ENTRIES)} (default all)")
+    parser.add_argument("--backends", nargs="+", default=list(ENTRIES), metavar="ENTRY",
+                        help=f"entries to time: NAME or NAME+EXTRA (EXTRA: more swarm-train arguments, quoted), "
+                        f"NAME of {', '.join(ENTRIES)} (default all)")
+    parser.add_argument("--breakdown", action="store_true",
+                        help="time the loop's parts (env, inference, glue, update) in-process instead of timing.yml alone")
     parser.add_argument("--json", type=Path, help="also write the rows here")
     args = parser.parse_args(argv)
     if args.timesteps <= 0 or args.repeats <= 0:
         parser.error("--timesteps and --repeats must be positive")
+    for spec in args.backends:
+        try:
+            entry_arguments(spec)
+        except ValueError as exc:
+            parser.error(f"--backends: {exc}")
+    run = profile_in_subprocess if args.breakdown else run_entry
+    table = breakdown_markdown if args.breakdown else markdown
     rows = []
     with tempfile.TemporaryDirectory(prefix="train_throughput_") as scratch:
         for repeat in range(args.repeats):
             for name in args.backends:
-                rows.append(run_entry(name, args.timesteps, repeat, Path(scratch)))
-                print(markdown(rows[-1:]).splitlines()[-1], flush=True)
-    print(markdown(rows))
+                rows.append(run(name, args.timesteps, repeat, Path(scratch)))
+                print(table(rows[-1:]).splitlines()[-1], flush=True)
+    print(table(rows))
     if args.json is not None:
-        atomic_write_text(args.json, json.dumps({"timesteps": args.timesteps, "rows": rows}, indent=2) + "\n")
+        atomic_write_text(args.json, json.dumps({"timesteps": args.timesteps, "breakdown": args.breakdown,
+                                                 "rows": rows}, indent=2) + "\n")
     return 0
 
 

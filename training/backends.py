@@ -62,6 +62,8 @@ def run_backend(parser: argparse.ArgumentParser, args: argparse.Namespace, argv:
         parser.error("--n-envs must be >= 1")
     if args.env_runners is not None and (args.backend != "rllib" or args.env_runners < 0):
         parser.error("--env-runners: an integer >= 0, for --backend rllib only")
+    if args.physics is not None and args.backend == "rllib":
+        parser.error("--physics is for --backend sb3 and benchmarl (the rllib env runners step the exact physics)")
     if args.ray_address is not None and args.backend != "rllib":
         parser.error("--ray-address is for --backend rllib (sweeps take it in swarm-eval and the experiment CLIs)")
     from .train import PROG, HYPERPARAMS_FILE

@@ -60,7 +60,8 @@ from swarm_env import SwarmEnv
 from swarm_env.files import atomic_path
 
 from . import run_folder
-from .hyperparameters import BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, read_table
+from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, check_physics_available,
+                              read_table)
 from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
 
 __all__ = ["ALGORITHMS", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
@@ -168,7 +169,7 @@ def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any
 
     from .benchmarl_tasks import task_for
 
-    task = task_for(config.scenario, {"swarm_config": config.to_dict()})
+    task = task_for(config.scenario, {"swarm_config": config.to_dict(), "physics": hp.get("physics", "exact")})
     experiment_config = _set_fields(ExperimentConfig.get_from_yaml(), hp["experiment"], "experiment")
     experiment_config.on_policy_n_envs_per_worker = int(hp["n_copies"])
     experiment_config.off_policy_n_envs_per_worker = int(hp["n_copies"])
@@ -201,6 +202,9 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
     hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
     if args.n_envs is not None:
         hp["n_copies"] = int(args.n_envs)
+    if getattr(args, "physics", None) is not None:
+        hp["physics"] = args.physics
+    check_physics_available(hp["physics"])
     on_policy = args.algo in ("mappo", "ippo")
     batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy else "off_policy_collected_frames_per_batch"])
     if batch % int(hp["n_copies"]):
@@ -212,7 +216,7 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
 
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
                 "hyperparams": "training/hyperparams/benchmarl.yml" if Path(path).resolve() == HYPERPARAMS_FILE.resolve()
-                else str(path), "n_envs": int(hp["n_copies"]), "n_robots": config.n_robots, "frames": frames}
+                else str(path), "n_envs": int(hp["n_copies"]), "physics": hp["physics"], "n_robots": config.n_robots, "frames": frames}
     run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
     layout = SwarmEnv(config).obs_layout
     folder.write_yaml(run_folder.POLICY_FILE, {

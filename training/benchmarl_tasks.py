@@ -16,7 +16,8 @@
 
 A task's ``config`` holds ``swarm_env`` config overrides by flat field name (``max_cycles``,
 ``noise``, ``n_robots``, ``collision_weight``, ...; :func:`swarm_env.make_config`), or a whole
-``SwarmConfig.to_dict()`` under ``"swarm_config"``; no YAML file is needed (``get_task()`` without a config means the scenario's defaults).  Each env BenchMARL
+``SwarmConfig.to_dict()`` under ``"swarm_config"``, and the training env's engine under
+``"physics"`` (``exact``, the default, or ``shared``; the evaluation env is always exact); no YAML file is needed (``get_task()`` without a config means the scenario's defaults).  Each env BenchMARL
 asks for is :func:`swarm_env.torchrl_env` with ``num_envs`` copies in one batch (the
 "vectorised" path of BenchMARL, like VMAS: no ``SerialEnv``), continuous actions only.  Specs:
 one group ``"robots"``; observation ``("robots", "observation")``; infos
@@ -66,6 +67,18 @@ class SwarmTaskClass(TaskClass):
     def scenario(self) -> str:
         return self.name.lower()
 
+    @property
+    def physics(self) -> str:
+        """The training env's engine, ``config["physics"]``: ``exact`` (default) or ``shared``
+        (:data:`training.hyperparameters.PHYSICS_CHOICES`); ValueError for another value."""
+        from .hyperparameters import PHYSICS_CHOICES
+
+        physics = self.config.get("physics", "exact")
+        if physics not in PHYSICS_CHOICES:
+            raise ValueError(f"task {ENV_NAME}/{self.scenario}: physics = {physics!r} is invalid; "
+                             f"must be one of {', '.join(PHYSICS_CHOICES)}")
+        return physics
+
     def swarm_config(self) -> swarm_env.SwarmConfig:
         """The env config of the task (checked: bad overrides raise ``ValueError`` naming the field).
 
@@ -73,6 +86,7 @@ class SwarmTaskClass(TaskClass):
         the other keys are overrides by flat field name.
         """
         overrides = copy.deepcopy(self.config)
+        overrides.pop("physics", None)
         whole = overrides.pop("swarm_config", None)
         base = swarm_env.SwarmConfig.from_dict(whole) if whole is not None else None
         return swarm_env.make_config(self.scenario, config=base, **overrides)
@@ -83,13 +97,16 @@ class SwarmTaskClass(TaskClass):
                              "(set experiment prefer_continuous_actions: true, use a continuous-action algorithm)")
         config = self.swarm_config()
         # BenchMARL builds the evaluation env first: seed it apart from the training copies.
-        env_seed = None if seed is None else int(seed) + (EVAL_SEED_OFFSET if self._built == 0 else 0)
+        evaluation = self._built == 0
+        env_seed = None if seed is None else int(seed) + (EVAL_SEED_OFFSET if evaluation else 0)
+        # the evaluation env steps the exact physics whatever the training env's engine
+        physics = "exact" if evaluation else self.physics
         self._built += 1
 
         def make() -> EnvBase:
             from swarm_env.torchrl import SwarmTorchRLEnv
 
-            env = SwarmTorchRLEnv(config, n_envs=num_envs, device=device)
+            env = SwarmTorchRLEnv(config, n_envs=num_envs, device=device, physics=physics)
             if env_seed is not None:
                 env.set_seed(env_seed)
             return env
@@ -173,4 +190,5 @@ def task_for(scenario: str, overrides: dict[str, Any] | None = None) -> SwarmTas
         raise ValueError(f"scenario = {scenario!r} is invalid; valid: {', '.join(sorted(SCENARIOS))}")
     task = SwarmTask[scenario.upper()].get_task(config=dict(overrides or {}))
     task.swarm_config()  # check the overrides now
+    task.physics  # noqa: B018 - and the engine choice
     return task

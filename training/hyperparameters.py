@@ -10,6 +10,7 @@ activation function) are resolved with :func:`activations` by the trainer.
 from __future__ import annotations
 
 import copy
+import inspect
 import math
 from collections.abc import Callable
 from pathlib import Path
@@ -22,12 +23,14 @@ from .residual import ParkedGate
 __all__ = [
     "ACTIVATION_NAMES",
     "BENCHMARL_RULES",
+    "PHYSICS_CHOICES",
     "EVAL_KEYS",
     "HYPERPARAMS_FILE",
     "RLLIB_RULES",
     "activations",
     "apply_overrides",
     "check_hyperparams",
+    "check_physics_available",
     "deep_merge",
     "load_hyperparams",
     "read_table",
@@ -47,6 +50,27 @@ def activations() -> dict[str, Any]:
 
 ACTIVATION_NAMES = ("tanh", "relu", "elu", "leaky_relu", "silu")
 """Names accepted for ``policy.activation_fn`` (mapped to ``torch.nn`` classes)."""
+
+
+PHYSICS_CHOICES = ("exact", "shared")
+"""Names accepted for ``physics`` (the training envs' engine): ``exact``, one pymunk space per env
+copy (the documented runs, bit for bit); ``shared``, one space for all copies
+(``SwarmVectorEnv(..., physics="shared")``: faster at many copies, deterministic for a fixed seed
+and copy count, not bit-identical to ``exact``).  Evaluations always step the exact physics."""
+
+_PHYSICS = (lambda v: v in PHYSICS_CHOICES, f"one of {', '.join(PHYSICS_CHOICES)}")
+
+
+def check_physics_available(physics: str) -> None:
+    """ValueError unless ``physics`` is a :data:`~training.hyperparameters.PHYSICS_CHOICES` name that
+    this :class:`swarm_env.SwarmVectorEnv` offers (``exact`` always; others need its ``physics=``)."""
+    if physics not in PHYSICS_CHOICES:
+        raise ValueError(f"physics = {physics!r} is invalid: must be one of {', '.join(PHYSICS_CHOICES)}")
+    from swarm_env import SwarmVectorEnv
+
+    if physics != "exact" and "physics" not in inspect.signature(SwarmVectorEnv).parameters:
+        raise ValueError(f"physics = {physics!r} is not available: this swarm_env.SwarmVectorEnv has only the exact "
+                         "physics (no physics= argument)")
 
 
 def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
@@ -118,6 +142,7 @@ def _net_arch(value: Any) -> bool:
 
 _RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "n_copies": (_number(1, 4096, integer=True), "an integer in 1..4096"),
+    "physics": _PHYSICS,
     "reference": (lambda v: isinstance(v, str) and bool(v), "a controller name (baselines.REGISTRY)"),
     "ppo.n_steps": (_number(1, 1_000_000, integer=True), "an integer >= 1"),
     "ppo.batch_size": (_number(1, 10_000_000, integer=True), "an integer >= 1"),
@@ -194,6 +219,7 @@ RLLIB_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
 
 BENCHMARL_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "n_copies": _COPIES,
+    "physics": _PHYSICS,
     **{f"experiment.{key}": _DEVICE for key in ("sampling_device", "train_device", "buffer_device")},
     **{f"experiment.{key}": _FLAG for key in (
         "share_policy_params", "prefer_continuous_actions", "clip_grad_norm", "evaluation", "evaluation_static",

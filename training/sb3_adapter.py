@@ -69,6 +69,13 @@ lets a parked robot with a sensed neighbour nearer than ``d`` keep its correctio
 :meth:`SwarmVecEnv.expert_step` steps every copy with the controller's own actions and returns
 them (behaviour-cloning data).
 
+Physics
+-------
+``physics="exact"`` (default) steps each copy in its own pymunk space: the documented runs, bit
+for bit.  ``physics="shared"`` asks :class:`swarm_env.SwarmVectorEnv` for one space shared by a
+process's copies (faster at many copies; deterministic for a fixed seed, copy count and
+number of workers (each worker's copies share one space); not bit-identical to ``exact``).
+
 Workers
 -------
 ``workers=K > 0`` runs the copies in K subprocesses (copies dealt out contiguously, one group per
@@ -102,10 +109,21 @@ from swarm_env.episodes import rows_independent
 from swarm_env.files import interrupts_deferred
 from swarm_env.vector import copy_seeds
 
+from .hyperparameters import check_physics_available
 from .residual import ParkedGate, check_gate_reference, residual_actions
 from .workers import RemoteGroup
 
-__all__ = ["SwarmVecEnv", "iter_team_infos"]
+__all__ = ["SwarmVecEnv", "iter_team_infos", "vector_engine"]
+
+def vector_engine(config: SwarmConfig, n_copies: int, physics: str = "exact") -> SwarmVectorEnv:
+    """The copies' engine: ``physics="exact"`` is the plain ``SwarmVectorEnv(config, n_copies)``
+    (the documented runs, bit for bit); ``"shared"`` is passed on as ``physics="shared"``
+    (:data:`training.hyperparameters.PHYSICS_CHOICES`); ValueError if this engine lacks it."""
+    if physics == "exact":
+        return SwarmVectorEnv(config, n_copies)
+    check_physics_available(physics)
+    return SwarmVectorEnv(config, n_copies, physics=physics)
+
 
 def _controller_seed(copy_seed: int | None, episode: int) -> int | None:
     """Seed for the reference controller in episode ``episode`` of a copy (None if unseeded)."""
@@ -126,9 +144,10 @@ class _CopyGroup:
         residual_scale: float | None,
         gate: ParkedGate | None,
         full_infos: bool,
+        physics: str = "exact",
     ) -> None:
         cfg = SwarmConfig.from_dict(config)
-        self.venv = SwarmVectorEnv(cfg, n_copies)
+        self.venv = vector_engine(cfg, n_copies, physics)
         self.n_copies, self.n = n_copies, cfg.n_robots
         self.residual_scale = residual_scale
         self.gate = gate
@@ -272,9 +291,10 @@ class _GroupChain:
         residual_scale: float | None,
         gate: ParkedGate | None,
         full_infos: bool,
+        physics: str = "exact",
     ) -> None:
         self.groups = [
-            _CopyGroup(config, size, reference, residual_scale, gate, full_infos) for config, size in parts
+            _CopyGroup(config, size, reference, residual_scale, gate, full_infos, physics) for config, size in parts
         ]
         self.sizes = [group.n_copies for group in self.groups]
         self.rows = np.cumsum([0] + [group.n_copies * group.n for group in self.groups])
@@ -353,6 +373,7 @@ class SwarmVecEnv(VecEnv):
         workers: int = 0,
         full_infos: bool = False,
         start_method: str = "forkserver",
+        physics: str = "exact",
     ) -> None:
         configs = [config] if isinstance(config, SwarmConfig) else list(config)
         if not configs or not all(isinstance(c, SwarmConfig) for c in configs):
@@ -368,6 +389,7 @@ class SwarmVecEnv(VecEnv):
                 raise ValueError("residual_scale needs a reference controller (reference='potential-field')")
             if not residual_scale > 0:
                 raise ValueError(f"residual_scale = {residual_scale!r} is invalid: must be > 0")
+        check_physics_available(physics)
         if residual_gate is not None:
             if not isinstance(residual_gate, ParkedGate):
                 raise ValueError(f"residual_gate = {residual_gate!r:.100} is invalid: must be a ParkedGate or None")
@@ -380,6 +402,8 @@ class SwarmVecEnv(VecEnv):
         self.reference = reference
         self.residual_scale = residual_scale
         self.residual_gate = residual_gate
+        self.physics = physics
+        """The copies' engine: ``exact`` (one pymunk space per copy) or ``shared`` (one for all)."""
         probes = [SwarmEnv(c) for c in configs]
         self.obs_layout = probes[0].obs_layout
         agent = probes[0].possible_agents[0]
@@ -413,13 +437,13 @@ class SwarmVecEnv(VecEnv):
         self._group_rows = [int(sum(self.copy_n_robots[k] for k in copies)) for copies in worker_copies]
         self._groups: list[Any]
         if workers == 0:
-            self._groups = [_GroupChain(parts[0], reference, residual_scale, residual_gate, full_infos)]
+            self._groups = [_GroupChain(parts[0], reference, residual_scale, residual_gate, full_infos, physics)]
             self._remote = False
         else:
             context = mp.get_context(start_method)
             with interrupts_deferred():  # a Ctrl-C while a worker starts waits until it has started
                 self._groups = [
-                    RemoteGroup(_GroupChain, (part, reference, residual_scale, residual_gate, full_infos), context)
+                    RemoteGroup(_GroupChain, (part, reference, residual_scale, residual_gate, full_infos, physics), context)
                     for part in parts
                 ]
             for group in self._groups:

@@ -109,7 +109,8 @@ from swarm_env.files import interrupts_held
 
 from . import run_folder
 from .backends import ALGOS, BACKENDS, run_backend
-from .hyperparameters import HYPERPARAMS_FILE, activations, load_hyperparams, residual_gate
+from .hyperparameters import (HYPERPARAMS_FILE, PHYSICS_CHOICES, activations, check_physics_available, load_hyperparams,
+                              residual_gate)
 from .run_folder import config_label
 from .warm_start import WarmStartError, behaviour_clone, check_warm_start, warm_start
 
@@ -174,6 +175,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--n-envs", type=int, default=None, help="env copies (default: hyperparams n_copies)")
     parser.add_argument("--n-robots", type=int, default=None, help="scale the scenario to this many robots")
+    parser.add_argument(
+        "--physics", default=None, choices=PHYSICS_CHOICES,
+        help="training envs' engine (sb3, benchmarl; default: hyperparams physics, exact): exact = one pymunk space "
+        "per env copy, the documented runs bit for bit; shared = one space for all copies, faster at many copies, "
+        "deterministic but not bit-identical to exact (evaluations always run exact)",
+    )
     parser.add_argument(
         "--mix", action="append", default=[], metavar="SCENARIO[:N_ROBOTS]", type=parse_mix_entry,
         help="also train on this scenario (repeatable): the env copies are dealt out evenly over --scenario "
@@ -252,6 +259,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     config = configs[0]
     hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
     n_copies = int(args.n_envs if args.n_envs is not None else hp["n_copies"])
+    physics = str(args.physics if args.physics is not None else hp.get("physics", "exact"))
     reference = hp.get("reference") or "potential-field"
     residual_scale = None
     gate = residual_gate(hp["residual"]) if args.residual else None
@@ -277,6 +285,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
 
     # -- records written before training, so a crashed run still says what it was --------------
     resolved = resolved_args(args, n_copies, reference, residual_scale, gate, config)
+    resolved["physics"] = physics
     if not args.resume:
         run_folder.write_start_records(folder, config, resolved, shlex.join([PROG, *argv]), hp)
     seed = args.seed
@@ -288,7 +297,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
 
     # -- the env: one slot per robot, episode statistics, normalisation -------------------------
     venv = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference if args.residual else None,
-                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers)
+                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers, physics=physics)
     if not args.resume:
         folder.write_yaml(run_folder.POLICY_FILE, run_folder.policy_record(
             args.algo, venv.obs_layout, configs, reference if args.residual else None, residual_scale, gate))
@@ -418,7 +427,7 @@ def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:
 
 
 RESUME_KEEPS = (
-    "scenario", "algo", "seed", "n_envs", "n_robots", "mix", "residual", "residual_scale", "bc_steps", "init_from",
+    "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "mix", "residual", "residual_scale", "bc_steps", "init_from",
     "overrides", "hp_overrides", "hyperparams",
 )
 """Arguments a resumed run takes from its ``args.yml`` (giving a different one is an error)."""
@@ -472,6 +481,10 @@ def main(argv: list[str] | None = None) -> int:
         except (ValueError, OSError) as exc:
             parser.error(str(exc))
         n_copies = args.n_envs if args.n_envs is not None else hp["n_copies"]
+        try:
+            check_physics_available(args.physics if args.physics is not None else hp.get("physics", "exact"))
+        except ValueError as exc:
+            parser.error(f"--physics / hyperparameter physics: {exc}")
         if n_copies < len(configs):
             parser.error(f"{n_copies} env copies (--n-envs) are fewer than the {len(configs)} configs of --scenario and "
                          "--mix: each needs one copy at least")

@@ -27,9 +27,10 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Callable
 from typing import Any
 
-__all__ = ["ALGOS", "BACKENDS", "run_backend"]
+__all__ = ["ALGOS", "BACKENDS", "run_backend", "with_torch_threads"]
 
 BACKENDS = {
     "sb3": ("ppo",),
@@ -42,6 +43,24 @@ ALGOS = sorted({algo for algos in BACKENDS.values() for algo in algos})
 
 SB3_ONLY = ("residual", "residual_scale", "bc_steps", "init_from", "mix", "workers")
 """Options only the SB3 backend implements (argparse ``dest`` names)."""
+
+
+def with_torch_threads(function: Callable[..., Any], threads: int) -> Callable[..., Any]:
+    """``function`` run with ``torch.set_num_threads(threads)``, the caller's count restored after:
+    the learner's gradient steps may use more intra-op threads than the collection's small
+    per-step batches (``--update-threads``).  The thread count can change the floating-point
+    sums, so a run's numbers hold for its thread counts."""
+    import torch
+
+    def call(*args: Any, **kwargs: Any) -> Any:
+        before = torch.get_num_threads()
+        torch.set_num_threads(threads)
+        try:
+            return function(*args, **kwargs)
+        finally:
+            torch.set_num_threads(before)
+
+    return call
 
 
 def run_backend(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: list[str]) -> int:
@@ -62,6 +81,8 @@ def run_backend(parser: argparse.ArgumentParser, args: argparse.Namespace, argv:
         parser.error("--n-envs must be >= 1")
     if args.env_runners is not None and (args.backend != "rllib" or args.env_runners < 0):
         parser.error("--env-runners: an integer >= 0, for --backend rllib only")
+    if args.update_threads is not None and (args.backend == "rllib" or args.update_threads < 1):
+        parser.error("--update-threads: an integer >= 1, for --backend sb3 and benchmarl")
     if args.physics is not None and args.backend == "rllib":
         parser.error("--physics is for --backend sb3 and benchmarl (the rllib env runners step the exact physics)")
     if args.ray_address is not None and args.backend != "rllib":

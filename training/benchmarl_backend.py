@@ -60,6 +60,7 @@ from swarm_env import SwarmEnv
 from swarm_env.files import atomic_path
 
 from . import run_folder
+from .backends import with_torch_threads
 from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, check_physics_available,
                               read_table)
 from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
@@ -216,7 +217,9 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
 
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
                 "hyperparams": "training/hyperparams/benchmarl.yml" if Path(path).resolve() == HYPERPARAMS_FILE.resolve()
-                else str(path), "n_envs": int(hp["n_copies"]), "physics": hp["physics"], "n_robots": config.n_robots, "frames": frames}
+                else str(path), "n_envs": int(hp["n_copies"]), "physics": hp["physics"],
+                "update_threads": max(1, args.update_threads if getattr(args, "update_threads", None) is not None
+                                      else args.torch_threads), "n_robots": config.n_robots, "frames": frames}
     run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
     layout = SwarmEnv(config).obs_layout
     folder.write_yaml(run_folder.POLICY_FILE, {
@@ -255,6 +258,10 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
 
         return call
 
+    update_threads = max(1, args.update_threads if getattr(args, "update_threads", None) is not None else args.torch_threads)
+    if update_threads != max(1, args.torch_threads):  # the learner's steps only; collection keeps --torch-threads
+        experiment._optimizer_loop = with_torch_threads(experiment._optimizer_loop, update_threads)
+        experiment.algorithm.process_batch = with_torch_threads(experiment.algorithm.process_batch, update_threads)
     experiment._optimizer_loop = timed(experiment._optimizer_loop)
     experiment.algorithm.process_batch = timed(experiment.algorithm.process_batch)
     t_learn = time.perf_counter()
@@ -277,6 +284,7 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
         agent_steps=env_steps * config.n_robots, n_copies=int(hp["n_copies"]), robots_per_copy=[config.n_robots],
         workers=0, torch_threads=max(1, args.torch_threads),
     )
+    timing["update_threads"] = update_threads
     loop_s = max(learn_wall - eval_time_s, 1e-9)
     timing.update(
         backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),

@@ -23,7 +23,36 @@ from .run_folder import RunFolder
 from .sb3_adapter import iter_team_infos
 from .selection import BEST_RULE, DISTANCE_BUDGET_FACTOR, Selection, budget_controller, checkpoint_key
 
-__all__ = ["BEST_RULE", "DISTANCE_BUDGET_FACTOR", "TeamEval", "TeamMetrics", "TqdmProgress", "checkpoint_key"]
+__all__ = ["BEST_RULE", "DISTANCE_BUDGET_FACTOR", "TeamEval", "TeamMetrics", "TqdmProgress", "UpdateThreads",
+           "checkpoint_key"]
+
+
+class UpdateThreads(BaseCallback):
+    """``torch.set_num_threads(update)`` for PPO's gradient steps, ``collect`` for everything else
+    (collection, evaluations, the end of training): SB3 calls ``on_rollout_end`` just before
+    ``train()`` and ``on_rollout_start`` at the next collection.  Put it first in the callback list,
+    so the other callbacks' end-of-training work runs at ``collect`` threads."""
+
+    def __init__(self, update: int, collect: int) -> None:
+        super().__init__()
+        self.update, self.collect = int(update), int(collect)
+
+    def _set(self, threads: int) -> None:
+        import torch
+
+        torch.set_num_threads(threads)
+
+    def _on_rollout_end(self) -> None:
+        self._set(self.update)
+
+    def _on_rollout_start(self) -> None:
+        self._set(self.collect)
+
+    def _on_training_end(self) -> None:
+        self._set(self.collect)
+
+    def _on_step(self) -> bool:
+        return True
 
 
 class TqdmProgress(BaseCallback):

@@ -211,6 +211,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--hyperparams", default=str(HYPERPARAMS_FILE), help="hyperparameter YAML file")
     parser.add_argument("--workers", type=int, default=0, help="env worker processes (0 = in this process)")
     parser.add_argument("--torch-threads", type=int, default=1, help="torch intra-op threads")
+    parser.add_argument(
+        "--update-threads", type=int, default=None, metavar="N",
+        help="torch intra-op threads during the gradient steps only (sb3, benchmarl; default: --torch-threads); "
+        "collection keeps --torch-threads. Thread counts can change the floating-point sums: a run reproduces "
+        "with the same counts",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--no-tb", action="store_true", help="no TensorBoard logs")
     parser.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (1 prints the logger table)")
@@ -245,7 +251,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-    from .callbacks import TeamEval, TeamMetrics, TqdmProgress
+    from .callbacks import TeamEval, TeamMetrics, TqdmProgress, UpdateThreads
     from .sb3_adapter import SwarmVecEnv
 
     th.set_num_threads(max(1, args.torch_threads))
@@ -275,6 +281,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if budget_from is not None:
         _require_registered(budget_from, f"eval.budget_from = {budget_from!r}", "or null for the reference controller")
     norm = hp.get("normalize")
+    update_threads = max(1, args.update_threads if args.update_threads is not None else args.torch_threads)
     warm = None
     if args.init_from and not args.resume:
         try:
@@ -286,6 +293,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     # -- records written before training, so a crashed run still says what it was --------------
     resolved = resolved_args(args, n_copies, reference, residual_scale, gate, config)
     resolved["physics"] = physics
+    resolved["update_threads"] = update_threads
     if not args.resume:
         run_folder.write_start_records(folder, config, resolved, shlex.join([PROG, *argv]), hp)
     seed = args.seed
@@ -349,6 +357,8 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     callbacks = [TeamMetrics(), evaluator]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())
+    if update_threads != max(1, args.torch_threads):  # first: the others' end-of-training work at collection threads
+        callbacks.insert(0, UpdateThreads(update_threads, max(1, args.torch_threads)))
     remaining = args.timesteps - model.num_timesteps
     if remaining <= 0:
         env.close()
@@ -376,6 +386,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             n_copies=n_copies, robots_per_copy=list(venv.copy_n_robots), workers=args.workers,
             torch_threads=max(1, args.torch_threads),
         )
+        timing["update_threads"] = update_threads
         folder.write_yaml("timing.yml", timing)
         folder.set_state("interrupted" if interrupted else "complete", model.num_timesteps)
     if interrupted:
@@ -475,6 +486,8 @@ def main(argv: list[str] | None = None) -> int:
             parser.error("--n-envs must be >= 1")
         if args.workers < 0:
             parser.error("--workers must be >= 0")
+        if args.update_threads is not None and args.update_threads < 1:
+            parser.error("--update-threads must be >= 1")
         try:
             configs = training_configs(args)
             hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)

@@ -40,17 +40,12 @@ own seed sequence (``SwarmVectorEnv.reset(copies=...)``): the env autoresets thr
 standard mechanism.  ``set_seed(s)`` seeds the next reset: copy m gets
 ``swarm_env.vector.copy_seeds(s, M)[m]``.
 
-Physics: ``physics="exact"`` (default) steps one pymunk space per copy, the documented path;
-``physics="shared"`` asks the engine for one space shared by all copies (faster at many copies,
-deterministic for a fixed seed and copy count, not bit-identical to the exact path).
-
 Device: the engine is numpy, so tensors are built on the CPU (zero-copy where the dtype allows)
 and moved to ``device`` if another one is asked for.
 """
 
 from __future__ import annotations
 
-import inspect
 import time
 from typing import Any
 
@@ -85,26 +80,14 @@ from torchrl.data import Bounded, Categorical, Composite, Unbounded  # noqa: E40
 from torchrl.envs import EnvBase  # noqa: E402
 
 
-def _engine(config: SwarmConfig | None, n_envs: int, physics: str) -> SwarmVectorEnv:
-    """The engine: ``physics="exact"`` (default) is the plain ``SwarmVectorEnv(config, n_envs)``
-    (bit for bit the documented path); another choice is passed on as ``physics=`` (``"shared"``:
-    one pymunk space for all copies, deterministic but not bit-identical to the exact path)."""
-    if physics == "exact":
-        return SwarmVectorEnv(config, n_envs)
-    if "physics" not in inspect.signature(SwarmVectorEnv).parameters:
-        raise ValueError(f"physics = {physics!r} is not available: this swarm_env.SwarmVectorEnv has only the exact "
-                         "physics (no physics= argument)")
-    return SwarmVectorEnv(config, n_envs, physics=physics)  # the engine checks the name
-
-
 class SwarmTorchRLEnv(EnvBase):
     """M copies of the swarm as one batched TorchRL env (see the module docstring)."""
 
     batch_locked = True
 
     def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1, *, device: Any = "cpu",
-                 infos: bool = True, physics: str = "exact") -> None:
-        self.engine = _engine(config, n_envs, physics)  # checks config and n_envs
+                 infos: bool = True) -> None:
+        self.engine = SwarmVectorEnv(config, n_envs)  # checks config and n_envs
         m, n = self.engine.n_envs, self.engine.n_robots
         super().__init__(device=device, batch_size=torch.Size([m]))
         self.config = self.engine.config

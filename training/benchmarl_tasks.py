@@ -38,6 +38,8 @@ from typing import Any
 import swarm_env
 from swarm_env import SCENARIOS
 
+from .hyperparameters import PHYSICS_CHOICES, check_physics_available
+
 INSTALL_HINT = 'BenchMARL is an optional extra: pip install -c constraints.txt -e ".[benchmarl]"'
 
 try:
@@ -71,8 +73,6 @@ class SwarmTaskClass(TaskClass):
     def physics(self) -> str:
         """The training env's engine, ``config["physics"]``: ``exact`` (default) or ``shared``
         (:data:`training.hyperparameters.PHYSICS_CHOICES`); ValueError for another value."""
-        from .hyperparameters import PHYSICS_CHOICES
-
         physics = self.config.get("physics", "exact")
         if physics not in PHYSICS_CHOICES:
             raise ValueError(f"task {ENV_NAME}/{self.scenario}: physics = {physics!r} is invalid; "
@@ -96,6 +96,7 @@ class SwarmTaskClass(TaskClass):
             raise ValueError(f"task {ENV_NAME}/{self.scenario}: the swarm has continuous actions only "
                              "(set experiment prefer_continuous_actions: true, use a continuous-action algorithm)")
         config = self.swarm_config()
+        check_physics_available(self.physics)
         # BenchMARL builds the evaluation env first: seed it apart from the training copies.
         evaluation = self._built == 0
         env_seed = None if seed is None else int(seed) + (EVAL_SEED_OFFSET if evaluation else 0)
@@ -106,7 +107,9 @@ class SwarmTaskClass(TaskClass):
         def make() -> EnvBase:
             from swarm_env.torchrl import SwarmTorchRLEnv
 
-            env = SwarmTorchRLEnv(config, n_envs=num_envs, device=device, physics=physics)
+            # exact: the call as before the physics choice existed (the documented runs)
+            extra = {} if physics == "exact" else {"physics": physics}
+            env = SwarmTorchRLEnv(config, n_envs=num_envs, device=device, **extra)
             if env_seed is not None:
                 env.set_seed(env_seed)
             return env

@@ -201,6 +201,89 @@ def markdown(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+# ------------------------------------------------------------------------------------------------
+# --bound: the update alone, best of several, at the declared learner hyperparameters
+# ------------------------------------------------------------------------------------------------
+
+
+def sb3_update_seconds(copies: int, threads: int, repeats: int) -> tuple[float, int]:
+    """Best wall time of PPO's ``train()`` (n_epochs over one rollout of ``ppo.yml``'s
+    four_nodes_10 hyperparameters, ``copies`` env copies) and the env-steps that rollout holds."""
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.utils import configure_logger
+    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+
+    import swarm_env
+    from training.hyperparameters import HYPERPARAMS_FILE, activations, load_hyperparams
+    from training.sb3_adapter import SwarmVecEnv
+
+    torch.set_num_threads(threads)
+    hp = load_hyperparams(HYPERPARAMS_FILE, "four_nodes_10")
+    env = VecNormalize(VecMonitor(SwarmVecEnv(swarm_env.make_config("four_nodes_10"), copies, seed=0)),
+                       gamma=float(hp["ppo"]["gamma"]), **hp["normalize"])
+    policy = dict(hp["policy"], activation_fn=activations()[hp["policy"]["activation_fn"]])
+    model = PPO("MlpPolicy", env, seed=0, device="cpu", policy_kwargs=policy, **hp["ppo"])
+    model._setup_learn(10**9, None)
+    model.set_logger(configure_logger(0, None, "", True))
+    model.collect_rollouts(model.env, model._init_callback(None), model.rollout_buffer, model.n_steps)
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        model.train()
+        times.append(time.perf_counter() - start)
+    env.close()
+    return min(times), model.n_steps * copies
+
+
+def benchmarl_update_seconds(algo: str, copies: int, threads: int, repeats: int) -> tuple[float, int]:
+    """Best wall time of one batch's gradient steps (``on_policy_n_minibatch_iters`` x the
+    minibatches of ``benchmarl.yml``'s batch) and the env-steps (frames) of that batch."""
+    import torch
+
+    import swarm_env
+    from training import benchmarl_backend as backend
+
+    torch.set_num_threads(threads)
+    hp = backend.load_hyperparams(backend.HYPERPARAMS_FILE, "four_nodes_10", algo)
+    hp["n_copies"] = copies
+    frames = int(hp["experiment"]["on_policy_collected_frames_per_batch"])
+    with tempfile.TemporaryDirectory(prefix="train_bound_") as folder:
+        experiment = backend.build_experiment(swarm_env.make_config("four_nodes_10"), algo, hp, 0, frames, Path(folder),
+                                              tensorboard=False)
+        group = next(iter(experiment.train_group_map))
+        batch = next(iter(experiment.collector)).detach()
+        batch = experiment.algorithm.process_batch(group, batch.exclude(*experiment._get_excluded_keys(group)))
+        experiment.replay_buffers[group].extend(batch.reshape(-1))
+        config = experiment.config
+        steps = config.n_optimizer_steps(True) * -(-config.train_batch_size(True) // config.train_minibatch_size(True))
+        times = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            for _ in range(steps):
+                experiment._optimizer_loop(group)
+            times.append(time.perf_counter() - start)
+        experiment.collector.shutdown()
+    return min(times), frames
+
+
+def bound_rows(algos: list[str], threads: list[int], repeats: int) -> list[dict]:
+    """The update-alone rate (env-steps per second of gradient steps) of each algorithm and
+    thread count, best of ``repeats``; thread counts alternate within each algorithm."""
+    rows = []
+    for algo in algos:
+        for count in threads:
+            load = os.getloadavg()[0]
+            if algo == "sb3":
+                seconds, steps = sb3_update_seconds(4, count, repeats)
+            else:
+                seconds, steps = benchmarl_update_seconds(algo, 32, count, repeats)
+            rows.append({"algo": algo, "torch_threads": count, "update_s": round(seconds, 3), "env_steps": steps,
+                         "update_bound_env_steps_per_s": round(steps / seconds, 1), "load_1min_before": round(load, 2)})
+            print(f"| {algo} | {count} | {load:.1f} | {steps:,} | {seconds:.2f} | {steps / seconds:,.0f} |", flush=True)
+    return rows
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv[:1] == ["--profile-child"]:  # one entry of --breakdown, in its own interpreter
@@ -216,8 +299,19 @@ def main(argv: list[str] | None = None) -> int:
                         f"NAME of {', '.join(ENTRIES)} (default all)")
     parser.add_argument("--breakdown", action="store_true",
                         help="time the loop's parts (env, inference, glue, update) in-process instead of timing.yml alone")
+    parser.add_argument("--bound", nargs="+", metavar="ALGO", choices=("sb3", "mappo", "ippo"),
+                        help="instead: time the update alone (best of --repeats) for these of sb3, mappo, ippo at the "
+                        "declared hyperparameters, the bound they set on the whole loop")
+    parser.add_argument("--threads", nargs="+", type=int, default=[1], help="torch threads for --bound (default 1)")
     parser.add_argument("--json", type=Path, help="also write the rows here")
     args = parser.parse_args(argv)
+    if args.bound:
+        print("| algo | torch threads | load before | env-steps per batch | update (s, best) | update alone, env-steps/s |\n"
+              "|---|---|---|---|---|---|", flush=True)
+        rows = bound_rows(args.bound, args.threads, max(1, args.repeats))
+        if args.json is not None:
+            atomic_write_text(args.json, json.dumps({"bound": rows}, indent=2) + "\n")
+        return 0
     if args.timesteps <= 0 or args.repeats <= 0:
         parser.error("--timesteps and --repeats must be positive")
     for spec in args.backends:

@@ -11,6 +11,21 @@ BenchMARL: 32 copies) into a temporary run folder, then reads the run's ``timing
 entries alternate within each repeat (sb3, rllib, ..., then again), so a change of machine load
 during the session reaches every backend alike; compare rows of one session, not across sessions.
 Needs the ``train``, ``rllib`` and ``benchmarl`` extras (the README's ``.[all,marl]`` venv).
+
+An entry ``NAME+EXTRA`` adds swarm-train arguments: ``"mappo+--n-envs 128 --physics shared"``.
+
+``--breakdown`` (sb3 and benchmarl entries) runs each entry in a fresh interpreter with timers
+around the loop's parts and splits the loop (``learn`` less the evaluations) into: env (inside
+the env copies, ``timing.yml``'s ``env_time_s``), inference (the policy's forward calls during
+collection), glue (the rest: VecMonitor/VecNormalize, buffers, conversions, the collector's
+TensorDict steps, GAE, callbacks, logging) and update (the gradient steps); it also gives the
+update's own rate, env-steps per second of gradient steps: the bound that the declared learner
+hyperparameters set on the whole loop at that moment.  ``--bound sb3 mappo ippo [--threads 1 2]``
+times the update alone (one collected batch, best of ``--repeats``) at the declared
+hyperparameters::
+
+    python tools/train_throughput.py --breakdown --repeats 2 --backends sb3 mappo "mappo+--n-envs 128 --physics shared"
+    python tools/train_throughput.py --bound sb3 mappo ippo --threads 1 2 --repeats 8
 """
 
 from __future__ import annotations
@@ -153,7 +168,7 @@ def breakdown(timing: dict, seconds: dict[str, float]) -> dict:
     steps = timing["env_steps"]
     return {
         "loop_s": round(loop, 3), "env_steps": steps, "n_copies": timing["n_copies"],
-        "torch_threads": timing["torch_threads"],
+        "torch_threads": timing["torch_threads"], "update_threads": timing.get("update_threads", timing["torch_threads"]),
         "env_steps_per_s_loop": round(steps / loop, 1),
         "env_steps_per_s_whole": timing["env_steps_per_s"],
         **{f"{name}_s": round(value, 3) for name, value in parts.items()},
@@ -178,13 +193,13 @@ def profile_in_subprocess(name: str, timesteps: int, seed: int, scratch: Path) -
 
 
 def breakdown_markdown(rows: list[dict]) -> str:
-    lines = ["| entry | seed | load before/after | copies | threads | env-steps/s, loop (whole) | env | inference | glue "
+    lines = ["| entry | seed | load before/after | copies | threads (collection/update) | env-steps/s, loop (whole) | env | inference | glue "
              "(of which GAE) | update | update alone, env-steps/s |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(
             f"| {r['entry']} | {r['seed']} | {r['load_1min_before']:.1f}/{r['load_1min_after']:.1f} | {r['n_copies']} | "
-            f"{r['torch_threads']} | {r['env_steps_per_s_loop']:.0f} ({r['env_steps_per_s_whole']:.0f}) | "
+            f"{r['torch_threads']}/{r.get('update_threads', r['torch_threads'])} | {r['env_steps_per_s_loop']:.0f} ({r['env_steps_per_s_whole']:.0f}) | "
             f"{100 * r['env_fraction']:.0f} % | {100 * r['inference_fraction']:.0f} % | "
             f"{100 * r['glue_fraction']:.0f} % ({100 * r['gae_s'] / r['loop_s']:.0f} %) | "
             f"{100 * r['update_fraction']:.0f} % | {r['update_bound_env_steps_per_s']:.0f} |")

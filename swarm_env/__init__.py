@@ -21,6 +21,7 @@ The environment is registered as ``swarm_env/SwarmFormation-v0`` for
 
 from __future__ import annotations
 
+import numbers
 from typing import Any
 
 import pettingzoo
@@ -29,7 +30,7 @@ from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
 from .config import SwarmConfig
 from .env import ENV_NAME, SwarmEnv
-from .observation import ObsLayout
+from .observation import ObsLayout, obs_layout
 from .scenarios import DEFAULT_SCENARIO, SCENARIOS, scenario_config
 from .vector import SwarmVectorEnv
 
@@ -43,6 +44,7 @@ __all__ = [
     "SwarmVectorEnv",
     "env",
     "make_config",
+    "obs_layout",
     "parallel_env",
     "torchrl_env",
     "vector_env",
@@ -88,6 +90,7 @@ def vector_env(
     config: SwarmConfig | None = None,
     autoreset_mode: str = "disabled",
     physics: str = "exact",
+    n_workers: int = 1,
     **overrides: Any,
 ) -> SwarmVectorEnv:
     """``n_envs`` independent copies of :func:`parallel_env`'s swarm, stepped together on arrays.
@@ -95,13 +98,28 @@ def vector_env(
     Copy m behaves exactly like ``parallel_env(...)`` reset with its own seed (see
     :mod:`swarm_env.vector`); for many copies in one process this is several times faster.
     A ``gymnasium.vector.VectorEnv``; ``autoreset_mode="same_step"`` restarts ended copies
-    within ``step``.  ``physics="shared"`` steps all copies in one pymunk space (faster for many
-    copies, equal to the exact path up to the last bits; see :mod:`swarm_env.vector`).
+    within ``step``.  ``physics="shared"`` steps the copies side by side in shared pymunk spaces
+    (faster for many copies, equal to the exact path up to the last bits; see
+    :mod:`swarm_env.vector`).  ``n_workers=W > 1`` steps the copies in W worker processes, W
+    groups at once, with the same API and numbers (a :class:`~swarm_env.processes.ProcessVectorEnv`).
     """
-    return SwarmVectorEnv(
+    if isinstance(n_workers, bool) or not isinstance(n_workers, numbers.Integral) or n_workers < 1:
+        raise ValueError(f"n_workers = {n_workers!r} is invalid: must be an integer >= 1 (1: no worker processes)")
+    engine = SwarmVectorEnv if n_workers == 1 else _process_vector_env(int(n_workers))
+    return engine(
         make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
         autoreset_mode=autoreset_mode, physics=physics,
     )
+
+
+def _process_vector_env(n_workers: int) -> Any:
+    """:class:`~swarm_env.processes.ProcessVectorEnv` with ``n_workers``, built as ``SwarmVectorEnv``
+    is (its module, which starts processes, is imported only when asked for)."""
+    from functools import partial
+
+    from .processes import ProcessVectorEnv
+
+    return partial(ProcessVectorEnv, n_workers=n_workers)
 
 
 def torchrl_env(

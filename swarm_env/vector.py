@@ -4,7 +4,7 @@
 observation -> actuation -> physics -> metrics -> reward) once per step for all M copies, on
 arrays whose rows are the M N robots copy by copy (row ``m * N + i`` is robot i of copy m).
 By default pymunk is stepped copy by copy (one space per copy, ``physics="exact"``);
-``physics="shared"`` puts all copies in one space (below).  For small swarms a step costs mostly
+``physics="shared"`` puts the copies side by side in few spaces (below).  For small swarms a step costs mostly
 numpy's per-call overhead, so M copies cost far less than M envs; :class:`~swarm_env.SwarmEnv`
 is this engine with M = 1 behind the PettingZoo API.  Use it where many copies run in one
 process (training, evaluation sweeps)::
@@ -36,10 +36,11 @@ Physics paths
 ``torchrl_env(..., physics=...)``; any other value is a ValueError naming ``physics``):
 
 - ``"exact"`` (default): one pymunk space per copy.  The contract above holds bit for bit.
-- ``"shared"``: all M copies in ONE pymunk space (:class:`~swarm_env.world.SharedWorld`), each
-  copy's arena and robots moved to its own region of a grid with a gap between regions so that
-  nothing of one copy touches another; one ``space.step`` and one batch read and write per
-  substep for all copies, positions reported in each copy's own frame.  Deterministic: the same
+- ``"shared"``: the M copies side by side in one pymunk space per 128 copies
+  (:class:`~swarm_env.world.SharedWorld`, ``world.COPIES_PER_SPACE``), each copy's arena and
+  robots moved to its own region of a grid with a gap between regions so that nothing of one
+  copy touches another; one ``space.step`` and one batch read and write per space and substep,
+  positions reported in each copy's own frame.  Deterministic: the same
   seeds and the same M give the same numbers bit for bit, in any process.  Not bit-identical
   to ``"exact"``: a body's coordinates carry its region's offset (rounded to that offset's
   precision), and the solver visits the contacts and joints of all copies in one sequence whose
@@ -49,7 +50,9 @@ Physics paths
   deviation, settled fraction and collisions over 32 tuning seeds).  A copy's result may also
   depend (in the last bits) on M and on the other copies' resets.  Use it where throughput
   matters more than reproducing one copy's episode exactly (training, large sweeps); keep
-  ``"exact"`` for documented numbers and per-seed comparisons.
+  ``"exact"`` for documented numbers and per-seed comparisons.  In the dynamic model the
+  copies reset together share one batched low-level controller (bit for bit each copy's own),
+  so ``drives[m].tracker`` is not the one in use there; ``drives[m].plant`` is.
 
 Gymnasium's vector conventions
 ------------------------------
@@ -99,10 +102,10 @@ from . import energy, metrics, proximity
 from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
 from .config import Activation, InactiveMode, RadioMac, SwarmConfig
-from .formations import Formation, build_formation, slot_offsets, spawn_positions
-from .observation import ObsLayout, build_observations
+from .formations import Formation, build_formation, spawn_positions
+from .observation import build_observations, obs_layout
 from .proximity import Proximity
-from .radio import RadioInputs
+from .radio import RadioInputs, robot_beacon_pairs
 from .rewards import reward_terms, total_reward
 from .scenarios import scenario_config
 from .sensors import (
@@ -110,13 +113,13 @@ from .sensors import (
     SensorState,
     init_sensor_state,
     occlusion_geometry,
-    sense,
-    sensed_order,
+    sense_table,
     stack_sensor_states,
 )
 from .world import SharedWorld, World
 
-__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "copy_seeds"]
+__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "checked_actions",
+           "checked_active_nodes", "copy_indices", "copy_seeds", "mask_indices", "require_running", "reset_request"]
 
 try:  # Gymnasium >= 1.1
     from gymnasium.vector import AutoresetMode as _AutoresetMode
@@ -127,7 +130,7 @@ AUTORESET_MODES = ("disabled", "same_step")
 """The ``autoreset_mode`` values :class:`SwarmVectorEnv` supports (Gymnasium's names)."""
 
 PHYSICS_PATHS = ("exact", "shared")
-"""The ``physics`` values of :class:`SwarmVectorEnv`: one pymunk space per copy, or one for all."""
+"""The ``physics`` values of :class:`SwarmVectorEnv`: one pymunk space per copy, or shared spaces."""
 
 
 def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
@@ -239,18 +242,10 @@ class SwarmVectorEnv(VectorEnv):
         self.config = config
         self.n_envs = int(n_envs)
         self.physics = physics
-        """``"exact"`` (one pymunk space per copy) or ``"shared"`` (one for all; see the module docstring)."""
+        """``"exact"`` (one pymunk space per copy) or ``"shared"`` (copies side by side; see the module docstring)."""
         self.n_robots = config.n_robots
-        sensors = config.sensors
-        range_bound = 2.0 * sensors.comm_range_m
-        largest_offset = max(float(np.max(np.linalg.norm(slot_offsets(node), axis=1))) for node in config.formation.nodes)
         self._radio_on = config.radio.radio_mac is not RadioMac.IDEAL
-        self.obs_layout = ObsLayout(
-            n_neighbours=sensors.n_neighbours,
-            range_bound_m=range_bound,
-            vector_bound_m=range_bound + largest_offset,
-            age_bound_s=config.radio.radio_expire_s if self._radio_on else None,
-        )
+        self.obs_layout = obs_layout(config)
         self.autoreset_mode = _autoreset_mode(autoreset_mode)
         """``"disabled"`` or ``"same_step"`` (see the module docstring)."""
         self.metadata = {"autoreset_mode": _AutoresetMode[self.autoreset_mode.upper()] if _AutoresetMode else self.autoreset_mode}
@@ -337,25 +332,7 @@ class SwarmVectorEnv(VectorEnv):
         """
         self._require_open()
         m = self.n_envs
-        if options and "reset_mask" in options:
-            if copies is not None:
-                raise ValueError("reset: give copies= or options['reset_mask'], not both")
-            copies = self._mask_copies(options["reset_mask"])
-        targets = list(range(m)) if copies is None else self._copy_list(copies)
-        if self._snap is None and len(targets) != m:
-            raise ValueError(f"copies = {targets}: the first reset must start all {m} copies")
-        if seed is None:
-            seeds: list[int | None] = [None] * len(targets)
-        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
-            _check_seed(seed)
-            all_seeds = copy_seeds(int(seed), m)
-            seeds = [all_seeds[k] for k in targets]
-        else:
-            seeds = list(seed)  # type: ignore[arg-type]
-            if len(seeds) != len(targets):
-                raise ValueError(f"seed lists {len(seeds)} seeds for {len(targets)} copies to reset")
-            for value in seeds:
-                _check_seed(value)
+        targets, seeds = reset_request(seed, options, copies, m, started=self._snap is not None)
         fresh = [self._reset_copy(copy, copy_seed) for copy, copy_seed in zip(targets, seeds)]
         if self._shared_world is not None:
             starts = [self._pending_starts.pop(copy) for copy in targets]
@@ -363,6 +340,7 @@ class SwarmVectorEnv(VectorEnv):
                 targets, np.stack([s[0] for s in starts]), np.stack([s[1] for s in starts]),
                 [s[2] for s in starts], [s[3] for s in starts],
             )
+            self._motion.start_shared(targets)
         if self._adaptive is not None:
             self._adaptive.reset(targets)
         self._external_active = None  # a new episode starts on the schedule
@@ -467,7 +445,8 @@ class SwarmVectorEnv(VectorEnv):
         m, n = self.n_envs, self.n_robots
         slot_distance = metrics.slot_distances(snap.positions_m, snap.slots_m)
         step_m = snap.positions_m - before.positions_m
-        path_increment = np.sqrt((step_m * step_m).sum(axis=1))  # np.linalg.norm's arithmetic, without its overhead
+        # np.linalg.norm's arithmetic (x x + y y), by columns: a sum over axis 1 loops per row
+        path_increment = np.sqrt(step_m[:, 0] * step_m[:, 0] + step_m[:, 1] * step_m[:, 1])
         prox = snap.proximity
         near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
         worlds = self._worlds
@@ -623,7 +602,7 @@ class SwarmVectorEnv(VectorEnv):
         """The team metrics of each copy's episode so far, from the episode ledger (default:
         every copy); read them after the step that ended an episode, before its reset."""
         self._require_snapshot()
-        targets = range(self.n_envs) if copies is None else self._copy_list(copies)
+        targets = range(self.n_envs) if copies is None else copy_indices(copies, self.n_envs)
         return [self._ledger.summary(copy) for copy in targets]
 
     def state(self) -> np.ndarray:
@@ -793,9 +772,7 @@ class SwarmVectorEnv(VectorEnv):
         rows = slice(first * n, stop * n)
         node, offsets = (self._node_of_row, self._offsets_m) if whole else (self._node_of_row[rows], self._offsets_m[rows])
         if self._shared_world is not None:
-            positions, headings = self._shared_world.read_pose()
-            if not whole:
-                positions, headings = positions[rows], headings[rows]
+            positions, headings = self._shared_world.read_pose(first, stop)
         elif stop - first == 1:
             positions, headings = self._worlds[first].read_pose()
         else:
@@ -823,10 +800,12 @@ class SwarmVectorEnv(VectorEnv):
             radio = self._radio_inputs(first, stop, positions, beacons, active, active_nodes, node, silent, prox)
         elif silent is not None and silent.any():  # the ideal channel: a silent robot is not heard
             neighbour_idx = np.where((neighbour_idx >= 0) & silent[neighbour_idx], -1, neighbour_idx)
-        readings = sense(
+        # The nearest sensed candidates by fused range make the table (sensors.sensed_order).
+        readings, table = sense_table(
             cfg.sensors,
             self._sensor_state if whole else self._sensor_state.copies(first, stop),
             self._sensor_rngs[first:stop],
+            cfg.sensors.n_neighbours,
             positions_m=positions,
             headings_rad=headings,
             beacon_m=own_beacon,
@@ -839,7 +818,6 @@ class SwarmVectorEnv(VectorEnv):
             radio=radio,
             ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
         )
-        readings, table = sensed_order(readings, neighbour_idx, cfg.sensors.n_neighbours)
         prox = dataclasses.replace(prox, neighbour_idx=table)
         if radio is None and silent is not None and silent.any():
             readings = dataclasses.replace(readings, packets_sent=(~silent).astype(np.int64))
@@ -898,9 +876,6 @@ class SwarmVectorEnv(VectorEnv):
         """The radio stage's view of copies ``first .. stop - 1`` (indices local to them)."""
         copies, n, n_nodes = stop - first, self.n_robots, self.config.n_nodes
         copy = self._copy_of_row[first * n : stop * n] - first
-        # x and y apart: a broadcast over a trailing axis of 2 costs several times more
-        gap_x = positions[:, 0].reshape(copies, n, 1) - beacons[..., 0].reshape(copies, 1, n_nodes)
-        gap_y = positions[:, 1].reshape(copies, n, 1) - beacons[..., 1].reshape(copies, 1, n_nodes)
         return RadioInputs(
             config=self.config.radio,
             rngs=self._radio_rngs[first:stop],
@@ -911,7 +886,10 @@ class SwarmVectorEnv(VectorEnv):
             silent=silent,
             step=self._step_count[first:stop],
             robot_pairs=prox.radio_pairs,
-            robot_beacon_dist_m=np.sqrt(gap_x * gap_x + gap_y * gap_y).reshape(copies * n, n_nodes),
+            robot_beacon_pairs=robot_beacon_pairs(
+                positions.reshape(copies, n, 2), beacons.reshape(copies, n_nodes, 2),
+                self.config.radio.radio_interference_range_m,
+            ),
         )
 
     def _sensed_node_error(self) -> np.ndarray:
@@ -938,61 +916,17 @@ class SwarmVectorEnv(VectorEnv):
             raise RuntimeError("call reset() first")
         return self._snap
 
-    def _mask_copies(self, mask: Any) -> np.ndarray:
-        values = np.asarray(mask)
-        if values.dtype != bool or values.shape != (self.n_envs,):
-            raise ValueError(
-                f"options['reset_mask'] must be a boolean array of shape (num_envs,) = ({self.n_envs},), "
-                f"got dtype {values.dtype} and shape {values.shape}"
-            )
-        return np.flatnonzero(values)
-
-    def _copy_list(self, copies: Sequence[int] | np.ndarray) -> list[int]:
-        values = np.asarray(copies).reshape(-1)
-        if values.size == 0:
-            return []
-        if values.dtype == bool:
-            raise ValueError("copies must list copy indices, not a boolean mask (use np.flatnonzero(mask))")
-        if not np.issubdtype(values.dtype, np.integer) or np.any(values < 0) or np.any(values >= self.n_envs):
-            raise ValueError(f"copies = {copies!r} is invalid: indices must be integers in [0, {self.n_envs})")
-        if len(set(values.tolist())) != len(values):
-            raise ValueError(f"copies = {copies!r} lists a copy twice")
-        return [int(v) for v in values]
-
     def _validate_actions(self, actions: Any) -> np.ndarray:
         """(M N, 2) float64 actions, or ValueError naming the offending copies and robots."""
         self._require_open()
         if self._snap is None:
             raise RuntimeError("call reset() first")
-        if self._ended.any():
-            raise RuntimeError(
-                f"copies {np.flatnonzero(self._ended).tolist()} have ended: reset them "
-                "(reset(copies=...)) before the next step"
-            )
-        shape = (self.n_envs, self.n_robots, 2)
-        try:
-            stacked = np.asarray(actions, dtype=np.float64)
-        except (ValueError, TypeError) as error:
-            raise ValueError(f"actions must be a numeric array of shape {shape}: {error}") from None
-        if stacked.shape != shape:
-            raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, 2) = {shape}")
-        finite = np.isfinite(stacked).all(axis=2)
-        if not finite.all():
-            bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
-            raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
-        return stacked.reshape(-1, 2)
+        require_running(self._ended)
+        return checked_actions(actions, self.n_envs, self.n_robots)
 
     def _validate_active_nodes(self, active_nodes: Any) -> np.ndarray:
         """(M, n_nodes) bool active nodes, or ValueError naming the shape or values allowed."""
-        shape = (self.n_envs, self.config.n_nodes)
-        values = np.asarray(active_nodes)
-        if values.shape != shape:
-            raise ValueError(f"active_nodes has shape {values.shape}; expected (n_envs, n_nodes) = {shape}")
-        if values.dtype != bool:
-            if not np.issubdtype(values.dtype, np.number) or not np.isin(values, (0, 1)).all():
-                raise ValueError("active_nodes must be booleans (or 0/1): one flag per copy and node")
-            values = values.astype(bool)
-        return values.copy()
+        return checked_active_nodes(active_nodes, self.n_envs, self.config.n_nodes)
 
     def _obstacle_circles(self) -> np.ndarray:
         """(C, 3) bounding circles of the obstacles, for spawning robots clear of them."""
@@ -1021,6 +955,108 @@ def _autoreset_mode(mode: Any) -> str:
 def _check_seed(seed: object) -> None:
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
         raise ValueError(f"seed = {seed!r} is invalid: must be a non-negative integer or None")
+
+
+# -- the checks of the API's arguments (pure: the process env runs them in its parent too) ----
+
+
+def reset_request(
+    seed: int | Sequence[int | None] | None,
+    options: dict[str, Any] | None,
+    copies: Sequence[int] | np.ndarray | None,
+    n_envs: int,
+    *,
+    started: bool,
+) -> tuple[list[int], list[int | None]]:
+    """The copies ``reset(seed, options, copies=...)`` starts and each one's seed (see
+    :meth:`SwarmVectorEnv.reset`), or ValueError naming the bad argument; ``started``: every
+    copy has been reset before (else the reset must start them all)."""
+    m = n_envs
+    if options and "reset_mask" in options:
+        if copies is not None:
+            raise ValueError("reset: give copies= or options['reset_mask'], not both")
+        copies = mask_indices(options["reset_mask"], m)
+    targets = list(range(m)) if copies is None else copy_indices(copies, m)
+    if not started and len(targets) != m:
+        raise ValueError(f"copies = {targets}: the first reset must start all {m} copies")
+    if seed is None:
+        seeds: list[int | None] = [None] * len(targets)
+    elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
+        _check_seed(seed)
+        all_seeds = copy_seeds(int(seed), m)
+        seeds = [all_seeds[k] for k in targets]
+    else:
+        seeds = list(seed)  # type: ignore[arg-type]
+        if len(seeds) != len(targets):
+            raise ValueError(f"seed lists {len(seeds)} seeds for {len(targets)} copies to reset")
+        for value in seeds:
+            _check_seed(value)
+    return targets, seeds
+
+
+def mask_indices(mask: Any, n_envs: int) -> np.ndarray:
+    """The copies where ``options['reset_mask']`` ((M,) bool) is true, or ValueError."""
+    values = np.asarray(mask)
+    if values.dtype != bool or values.shape != (n_envs,):
+        raise ValueError(
+            f"options['reset_mask'] must be a boolean array of shape (num_envs,) = ({n_envs},), "
+            f"got dtype {values.dtype} and shape {values.shape}"
+        )
+    return np.flatnonzero(values)
+
+
+def copy_indices(copies: Sequence[int] | np.ndarray, n_envs: int) -> list[int]:
+    """``copies`` as a list of distinct copy indices in [0, n_envs), or ValueError."""
+    values = np.asarray(copies).reshape(-1)
+    if values.size == 0:
+        return []
+    if values.dtype == bool:
+        raise ValueError("copies must list copy indices, not a boolean mask (use np.flatnonzero(mask))")
+    if not np.issubdtype(values.dtype, np.integer) or np.any(values < 0) or np.any(values >= n_envs):
+        raise ValueError(f"copies = {copies!r} is invalid: indices must be integers in [0, {n_envs})")
+    if len(set(values.tolist())) != len(values):
+        raise ValueError(f"copies = {copies!r} lists a copy twice")
+    return [int(v) for v in values]
+
+
+def require_running(ended: np.ndarray) -> None:
+    """RuntimeError naming the copies whose episode has ended ((M,) bool), if any."""
+    if ended.any():
+        raise RuntimeError(
+            f"copies {np.flatnonzero(ended).tolist()} have ended: reset them "
+            "(reset(copies=...)) before the next step"
+        )
+
+
+def checked_actions(actions: Any, n_envs: int, n_robots: int) -> np.ndarray:
+    """(M N, 2) float64 actions from (M, N, 2) ``actions``, or ValueError naming the offending
+    copies and robots."""
+    shape = (n_envs, n_robots, 2)
+    try:
+        stacked = np.asarray(actions, dtype=np.float64)
+    except (ValueError, TypeError) as error:
+        raise ValueError(f"actions must be a numeric array of shape {shape}: {error}") from None
+    if stacked.shape != shape:
+        raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, 2) = {shape}")
+    finite = np.isfinite(stacked).all(axis=2)
+    if not finite.all():
+        bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
+        raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
+    return stacked.reshape(-1, 2)
+
+
+def checked_active_nodes(active_nodes: Any, n_envs: int, n_nodes: int) -> np.ndarray:
+    """A new (M, n_nodes) bool array of the active nodes given to ``step``, or ValueError
+    naming the shape or values allowed."""
+    shape = (n_envs, n_nodes)
+    values = np.asarray(active_nodes)
+    if values.shape != shape:
+        raise ValueError(f"active_nodes has shape {values.shape}; expected (n_envs, n_nodes) = {shape}")
+    if values.dtype != bool:
+        if not np.issubdtype(values.dtype, np.number) or not np.isin(values, (0, 1)).all():
+            raise ValueError("active_nodes must be booleans (or 0/1): one flag per copy and node")
+        values = values.astype(bool)
+    return values.copy()
 
 
 def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snapshot:

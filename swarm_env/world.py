@@ -25,6 +25,12 @@ the prediction leaves out is the contact solver's position correction (``v_bias`
 does not expose), so a robot in penetrating contact is reported up to that correction (a
 fraction of the overlap) off.  ``PhysicsConfig.substep_lag = True`` reports the raw state (the
 old behaviour).  See docs/lowlevel.md, "Command-to-motion latency".
+
+:class:`World` is one copy in its own space (the vector env's ``physics="exact"``);
+:class:`SharedWorld` holds M copies side by side in few spaces (``physics="shared"``), with the
+same bodies, joints, solver settings and reporting conventions, one batch read and write and one
+``space.step`` per space and substep; its numbers equal :class:`World`'s up to the last bits
+(see its docstring).
 """
 
 from __future__ import annotations
@@ -333,11 +339,12 @@ def _add_robot_bodies(
     headings_rad: np.ndarray,
     masses_kg: np.ndarray,
     moments_kgm2: np.ndarray,
-    first_index: int = 0,
+    robot_indices: np.ndarray | None = None,
 ) -> tuple[list[Any], list[pymunk.Body], list[pymunk.Body]]:
     """Add robots at ``positions_m`` (N, 2, space coordinates) with ``headings_rad`` (N,) and
     their (N,) masses and moments, and in the kinematic model their control bodies and joints.
-    The shapes' ``robot_index`` (the contact counters' row) starts at ``first_index``.
+    The shapes' ``robot_index`` (the contact counters' row) is ``robot_indices`` (default 0 .. N-1).
+    Robot bodies are added first, then the control bodies (pymunk keeps that order until a removal).
     Returns everything added (for the next reset to remove), the robot and the control bodies."""
     bodies: list[pymunk.Body] = []
     items: list[Any] = []
@@ -349,7 +356,7 @@ def _add_robot_bodies(
         shape.collision_type = ROBOT_COLLISION_TYPE
         shape.friction = 0.3
         shape.elasticity = 0.0
-        shape.robot_index = first_index + index
+        shape.robot_index = index if robot_indices is None else int(robot_indices[index])
         space.add(body, shape)
         bodies.append(body)
         items += [body, shape]
@@ -408,7 +415,9 @@ class SharedWorld:
     carry the region's offset (rounded to the offset's ulp), and the solver visits contacts and
     joints of all copies of a space in one sequence whose order within a copy depends on the
     broadphase and on earlier removals.  For the same operations (seeds, M) the results are
-    bitwise identical.
+    bitwise identical.  A pickled copy continues bitwise until the first partial reset; after
+    one, pymunk re-adds the bodies and joints in another order than the removals left them, so
+    the clone continues correctly but may differ from the original in the last bits.
     """
 
     def __init__(
@@ -485,13 +494,21 @@ class SharedWorld:
         self.static_contacts[:] = 0
         return robot, static
 
-    def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        """(M N, 2) positions in each copy's frame, m, and (M N,) headings, rad, of every robot
-        after the pending move (as :meth:`World.read_pose`)."""
-        if len(self._blocks) == 1:
-            return self._blocks[0].read_pose()
-        poses = [block.read_pose() for block in self._blocks]
-        return np.concatenate([p[0] for p in poses]), np.concatenate([p[1] for p in poses])
+    def read_pose(self, first: int = 0, stop: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Positions in each copy's frame (rows, 2), m, and headings (rows,), rad, after the
+        pending move (as :meth:`World.read_pose`), of copies ``first .. stop - 1`` (default: all),
+        reading only the spaces that hold them."""
+        stop = self.n_copies if stop is None else stop
+        blocks = [block for block in self._blocks if block.first < stop and block.stop > first]
+        if len(blocks) == 1:
+            positions, headings = blocks[0].read_pose()
+        else:
+            poses = [block.read_pose() for block in blocks]
+            positions, headings = np.concatenate([p[0] for p in poses]), np.concatenate([p[1] for p in poses])
+        if first == blocks[0].first and stop == blocks[-1].stop:
+            return positions, headings
+        rows = slice((first - blocks[0].first) * self.n_robots, (stop - blocks[0].first) * self.n_robots)
+        return positions[rows], headings[rows]
 
     def read_state(self) -> BodyState:
         """Every robot's (M N rows) :class:`BodyState`, positions in its copy's frame."""
@@ -569,6 +586,8 @@ class _SharedSpace:
         self.copy_bodies: list[list[pymunk.Body]] = [[] for _ in range(n_copies)]
         """Each copy's robot bodies, in robot order."""
         self._copy_controls: list[list[pymunk.Body]] = [[] for _ in range(n_copies)]
+        self._copy_robot_ids = [np.zeros(0, dtype=np.int64)] * n_copies
+        self._copy_control_ids = [np.zeros(0, dtype=np.int64)] * n_copies
         self._masses_kg = np.full(rows, robot.mass_kg)
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
         self._started = np.zeros(n_copies, dtype=bool)
@@ -593,19 +612,32 @@ class _SharedSpace:
             self.space.remove(*old)
             self.space._removed_shapes.clear()  # as in World.reset
         robot = self._robot
+        moments = np.empty((len(copies), n))
         for j, (copy, k) in enumerate(zip(copies, local)):
             rows = slice(k * n, (k + 1) * n)
             mass = None if masses_kg is None else masses_kg[j]
             moment = None if moments_kgm2 is None else moments_kgm2[j]
             self._masses_kg[rows] = robot.mass_kg if mass is None else np.asarray(mass, float)
-            moments = np.full(n, robot.moment_kgm2) if moment is None else np.asarray(moment, float)
-            items, bodies, controls = _add_robot_bodies(
-                self.space, robot, self._dynamics, positions_m[j] + self.origins_m[k], headings_rad[j],
-                self._masses_kg[rows], moments, first_index=copy * n,
-            )
-            self._copy_items[k], self.copy_bodies[k], self._copy_controls[k] = items, bodies, controls
+            moments[j] = robot.moment_kgm2 if moment is None else np.asarray(moment, float)
             self._robot_contacts[copy * n : (copy + 1) * n] = 0
             self._static_contacts[copy * n : (copy + 1) * n] = 0
+        # One call for all reset copies: every robot body, then every control body, so that after
+        # a reset of the whole space the rows are two contiguous runs (slices, not index arrays).
+        local_rows = (np.asarray(local)[:, None] * n + np.arange(n)).reshape(-1)
+        items, bodies, controls = _add_robot_bodies(
+            self.space, robot, self._dynamics, (positions_m + self.origins_m[local][:, None]).reshape(-1, 2),
+            headings_rad.reshape(-1), self._masses_kg[local_rows], moments.reshape(-1),
+            robot_indices=self.first * n + local_rows,
+        )
+        robot_ids = np.array([b.id for b in bodies], dtype=np.int64)  # Body.id is a Python property: read once
+        control_ids = np.array([b.id for b in controls], dtype=np.int64)
+        robot_items, control_items = items[: 2 * len(bodies)], items[2 * len(bodies) :]
+        for j, k in enumerate(local):
+            self._copy_items[k] = robot_items[2 * j * n : 2 * (j + 1) * n] + control_items[3 * j * n : 3 * (j + 1) * n]
+            self.copy_bodies[k] = bodies[j * n : (j + 1) * n]
+            self._copy_controls[k] = controls[j * n : (j + 1) * n]
+            self._copy_robot_ids[k] = robot_ids[j * n : (j + 1) * n]
+            self._copy_control_ids[k] = control_ids[j * n : (j + 1) * n]
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
         self._started[local] = True
         self._init_batch()
@@ -616,10 +648,18 @@ class _SharedSpace:
         ids.clear()
         pmb.get_space_bodies(self.space, pmb.BodyFields.BODY_ID, ids)
         native_ids = np.frombuffer(ids.int_buf(), dtype=np.int64)
-        row_of_id = {int(body_id): row for row, body_id in enumerate(native_ids)}
         self._n_bodies = len(native_ids)
-        self._robot_rows = _as_slice([row_of_id[b.id] for bodies in self.copy_bodies for b in bodies])
-        self._control_rows = _as_slice([row_of_id[b.id] for bodies in self._copy_controls for b in bodies])
+        by_id = np.argsort(native_ids)
+        sorted_ids = native_ids[by_id]
+
+        def native_rows(wanted: np.ndarray) -> slice | np.ndarray:
+            rows = by_id[np.searchsorted(sorted_ids, wanted)]
+            if not np.array_equal(native_ids[rows], wanted):
+                raise RuntimeError("SharedWorld: a robot or control body is missing from its pymunk space")
+            return _as_slice(rows.tolist())
+
+        self._robot_rows = native_rows(np.concatenate(self._copy_robot_ids))
+        self._control_rows = native_rows(np.concatenate(self._copy_control_ids))
         if self._write_values.shape[0] != self._n_bodies:
             # Rebound only when the body count changes (copies starting); pymunk never frees a
             # Buffer, so the buffer object itself stays.
@@ -643,6 +683,12 @@ class _SharedSpace:
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
         self._make_buffers()
+        # An unpickled body has a new id, and pymunk re-adds the bodies in the order it lists them,
+        # not in the native order that partial resets had permuted: locate every row again.
+        self._copy_robot_ids = [np.array([b.id for b in bodies], dtype=np.int64) for bodies in self.copy_bodies]
+        self._copy_control_ids = [np.array([b.id for b in bodies], dtype=np.int64) for bodies in self._copy_controls]
+        if self._started.any():
+            self._init_batch()
 
     def _on_robot_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         shape_a, shape_b = arbiter.shapes

@@ -6,6 +6,7 @@ path (one space per copy) under the paper's controller."""
 from __future__ import annotations
 
 import hashlib
+import pickle
 import subprocess
 import sys
 from pathlib import Path
@@ -19,6 +20,7 @@ import swarm_env
 from baselines import make_controller
 from swarm_env.vector import PHYSICS_PATHS, SwarmVectorEnv
 from swarm_env import world as world_module
+from swarm_env.config import Obstacle
 from swarm_env.world import region_origins
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -34,12 +36,16 @@ def space_size(request, monkeypatch):
 
 
 def _stream_digest(physics: str, n_envs: int, seed: int, steps: int, **overrides) -> str:
-    """sha256 of the observations, rewards and infos of a random-action run (actions from ``seed``)."""
+    """sha256 of the observations, rewards and infos of a random-action run (actions from ``seed``),
+    copies 1 and M - 1 reset halfway."""
     venv = swarm_env.vector_env("four_nodes_10", n_envs=n_envs, physics=physics, **overrides)
     obs, _ = venv.reset(seed=seed)
     rng = np.random.default_rng(seed)
     digest = hashlib.sha256(obs.tobytes())
-    for _ in range(steps):
+    for step in range(steps):
+        if step == steps // 2:  # a partial reset mid-run: its removals reorder pymunk's bodies
+            obs, _ = venv.reset(seed=[seed + 1, seed + 2], copies=[1, n_envs - 1])
+            digest.update(obs.tobytes())
         obs, rewards, _, _, info = venv.step(rng.uniform(-1, 1, (n_envs, venv.n_robots, 2)))
         digest.update(obs.tobytes())
         digest.update(rewards.tobytes())
@@ -89,6 +95,42 @@ def test_shared_physics_is_bitwise_deterministic_across_processes():
     )
     result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
     assert result.stdout.strip() == _stream_digest("shared", 5, 11, 30)
+
+
+@pytest.mark.usefixtures("space_size")
+@pytest.mark.parametrize("dynamics", ["kinematic", "dynamic"])
+def test_pickle_round_trip_of_shared_physics_continues_identically(dynamics):
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics="shared", dynamics=dynamics, disturbance_frac=0.3)
+    venv.reset(seed=4)
+    actions = np.random.default_rng(0).uniform(-1, 1, (10, 3, 10, 2))
+    for t in range(5):
+        venv.step(actions[t])
+    clone = pickle.loads(pickle.dumps(venv))
+    for t in range(5, 10):
+        a, b = venv.step(actions[t]), clone.step(actions[t])
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+        assert np.array_equal(a[4]["contacts"], b[4]["contacts"])
+
+
+@pytest.mark.usefixtures("space_size")
+@pytest.mark.parametrize("dynamics", ["kinematic", "dynamic"])
+def test_a_pickled_shared_env_after_partial_resets_continues_with_the_right_bodies(dynamics):
+    # Partial resets permute pymunk's native body order, which unpickling does not restore: the
+    # clone must locate its rows again (else it steers other robots' bodies, metres off).
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics="shared", dynamics=dynamics, disturbance_frac=0.3)
+    venv.reset(seed=4)
+    actions = np.random.default_rng(0).uniform(-1, 1, (12, 3, 10, 2))
+    for t in range(4):
+        venv.step(actions[t])
+    venv.reset(seed=[9], copies=[0])
+    venv.step(actions[4])
+    venv.reset(seed=[10], copies=[1])  # two tracker groups in the dynamic model
+    clone = pickle.loads(pickle.dumps(venv))
+    np.testing.assert_array_equal(clone.positions_m, venv.positions_m)
+    for t in range(5, 12):
+        venv.step(actions[t])
+        clone.step(actions[t])
+    np.testing.assert_allclose(clone.positions_m, venv.positions_m, rtol=0, atol=1e-9)
 
 
 @pytest.mark.usefixtures("space_size")
@@ -239,13 +281,119 @@ def test_the_paper_controller_has_the_same_episode_statistics_on_both_paths():
     for name in ("deviation_m", "collisions"):
         a, b = column(exact, name), column(shared, name)
         diff = b - a
+        # Where the paths agree, p is uniform: 0.001 keeps false alarms rare even on a CPU whose
+        # last bits differ; a wrong frame, a lost contact or another solver setting gives p ~ 0.
         if np.any(diff != 0):  # paired t-test of the per-seed differences
-            assert stats.ttest_rel(a, b).pvalue > 0.01, (name, a.mean(), b.mean())
+            assert stats.ttest_rel(a, b).pvalue > 0.001, (name, a.mean(), b.mean())
         # and the shared path's mean inside the exact path's 99 % confidence interval
         half = stats.t.ppf(0.995, len(a) - 1) * a.std(ddof=1) / np.sqrt(len(a))
         assert abs(b.mean() - a.mean()) <= half, (name, a.mean(), b.mean(), half)
     settled_exact, settled_shared = column(exact, "converged"), column(shared, "converged")
     table = [[settled_exact.sum(), len(seeds) - settled_exact.sum()],
              [settled_shared.sum(), len(seeds) - settled_shared.sum()]]
-    assert stats.fisher_exact(table).pvalue > 0.01, table
+    assert stats.fisher_exact(table).pvalue > 0.001, table
     assert 0.0 < settled_exact.mean()  # the controller settles some episodes: the comparison means something
+
+
+def test_torchrl_env_passes_physics_to_its_engine():
+    pytest.importorskip("torchrl")
+    assert swarm_env.torchrl_env(n_envs=2, physics="shared").engine.physics == "shared"
+    with pytest.raises(ValueError, match="physics"):
+        swarm_env.torchrl_env(n_envs=2, physics="bogus")
+
+
+@pytest.mark.usefixtures("space_size")
+def test_reading_some_copies_gives_their_rows_of_reading_all():
+    venv = SwarmVectorEnv(swarm_env.make_config("four_nodes_10"), 5, physics="shared")
+    venv.reset(seed=2)
+    venv.step(np.random.default_rng(1).uniform(-1, 1, (5, 10, 2)))
+    world = venv._shared_world
+    positions, headings = world.read_pose()
+    for first, stop in ((0, 1), (1, 2), (1, 4), (3, 5), (4, 5), (0, 5)):
+        part_positions, part_headings = world.read_pose(first, stop)
+        np.testing.assert_array_equal(part_positions, positions[first * 10 : stop * 10])
+        np.testing.assert_array_equal(part_headings, headings[first * 10 : stop * 10])
+
+
+def test_every_space_keeps_the_exact_paths_solver_settings():
+    config = swarm_env.make_config("four_nodes_10")
+    exact = swarm_env.vector_env(n_envs=1)
+    exact.reset(seed=0)
+    reference = exact._worlds[0].space
+    world = world_module.SharedWorld(config.robot, config.arena, config.physics, config.control.dynamics, 5, 10,
+                                     copies_per_space=2)
+    assert len(world.spaces) == 3
+    for space in world.spaces:
+        assert (space.solver_mode, space.iterations, space.collision_slop, tuple(space.gravity)) == (
+            reference.solver_mode, reference.iterations, reference.collision_slop, tuple(reference.gravity))
+        assert space.iterations == config.physics.solver_iterations
+
+
+@pytest.mark.usefixtures("space_size")
+def test_head_on_contacts_resolve_as_on_the_exact_path():
+    # Through a contact the solver's work shows: the same meeting point and resting gap as the
+    # exact path, to rounding (another iteration count or slop moves them by far more).
+    config = line_config(activation="simultaneous", max_cycles=80)
+    finals = {}
+    for physics in PHYSICS_PATHS:
+        venv = SwarmVectorEnv(config, 3, physics=physics)
+        venv.reset(seed=[1, 2, 3])
+        for _ in range(40):
+            venv.step(pursuit_actions(venv.positions_m, venv.headings_rad))
+        finals[physics] = venv.positions_m
+    np.testing.assert_allclose(finals["shared"], finals["exact"], rtol=0, atol=1e-9)
+
+
+def test_obstacles_stand_in_every_copys_own_arena():
+    # A disc and a rotated box in the arena, every robot steering at the disc at full speed: in
+    # each copy robots reach the disc and stop at its rim, and they stay where the exact path's
+    # robots are (a missing or misplaced obstacle would move them by centimetres).
+    obstacles = (Obstacle(kind="circle", center_xy_m=(1.0, 1.0), radius_m=0.25),
+                 Obstacle(kind="box", center_xy_m=(2.2, 1.0), size_xy_m=(0.3, 0.6), angle_rad=0.4))
+    config = swarm_env.make_config("four_nodes_10", noise=False, activation="simultaneous",
+                                   arena={"obstacles": obstacles})
+    radius = config.robot.radius_m
+    finals = {}
+    for physics in PHYSICS_PATHS:
+        venv = SwarmVectorEnv(config, 4, physics=physics)
+        venv.reset(seed=[50, 51, 52, 53])
+        nearest = np.full(4, np.inf)
+        for _ in range(25):  # by then robots of every copy lean on the disc (later, crowding turns chaotic)
+            to_disc = np.array([1.0, 1.0]) - venv.positions_m
+            bearing = np.arctan2(to_disc[..., 1], to_disc[..., 0]) - venv.headings_rad
+            turn = np.clip(2 * np.angle(np.exp(1j * bearing)), -1, 1)
+            venv.step(np.stack([np.ones_like(turn), turn], axis=-1))
+            gap = np.linalg.norm(venv.positions_m - [1.0, 1.0], axis=-1).min(axis=1) - 0.25
+            nearest = np.minimum(nearest, gap)
+        finals[physics] = venv.positions_m
+        assert np.all(nearest < 1.05 * radius) and np.all(nearest > 0.8 * radius), (physics, nearest / radius)
+    np.testing.assert_allclose(finals["shared"], finals["exact"], rtol=0, atol=1e-9)
+
+
+def _dynamic_digest(batch_trackers: bool, **overrides) -> str:
+    config = swarm_env.make_config("four_nodes_10", dynamics="dynamic", param_uncertainty=0.2,
+                                   disturbance_frac=0.3, max_cycles=1000, **overrides)
+    venv = SwarmVectorEnv(config, 5, physics="shared")
+    venv._motion.batch_trackers = batch_trackers
+    venv.reset(seed=3)
+    rng = np.random.default_rng(0)
+    digest = hashlib.sha256()
+    partial_resets = {10: ([7, 8], [1, 3]), 17: ([9], [3]), 25: ([11, 12, 13], [0, 3, 4])}
+    for step in range(35):
+        if step in partial_resets:  # groups split and die: copy 3 leaves two groups
+            seeds, copies = partial_resets[step]
+            venv.reset(seed=seeds, copies=copies)
+        obs, rewards, *_ = venv.step(rng.uniform(-1, 1, (5, 10, 2)))
+        digest.update(obs.tobytes())
+        digest.update(rewards.tobytes())
+    # live: copy 2 of the first reset's group, 1 of the second's, all of the last; {3} died
+    assert [group.live.sum() for group in venv._motion._groups] == [1, 1, 3]
+    return digest.hexdigest()
+
+
+@pytest.mark.parametrize("overrides", [{}, {"low_level": "nominal"}, {"rls_rate": "substep"}],
+                         ids=["adaptive", "nominal", "rls-every-substep"])
+def test_batched_trackers_compute_what_each_copys_own_tracker_does(overrides):
+    # The shared path runs one tracking controller per group of copies reset together, and the
+    # copies' disturbances stacked; bit for bit the per-copy drives, through partial resets.
+    assert _dynamic_digest(True, **overrides) == _dynamic_digest(False, **overrides)

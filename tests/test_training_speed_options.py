@@ -62,7 +62,7 @@ def test_shared_physics_is_reproducible_and_tracks_the_exact_path():
     exact = _rollout(SwarmVecEnv(_cfg(), 3, seed=9), 12)
     shared = _rollout(SwarmVecEnv(_cfg(), 3, seed=9, physics="shared"), 12)
     assert shared.tobytes() == _rollout(SwarmVecEnv(_cfg(), 3, seed=9, physics="shared"), 12).tobytes()
-    # one space for all copies: the same motion up to rounding, not the same bits in general
+    # copies sharing a space: the same motion up to rounding, not the same bits in general
     np.testing.assert_allclose(shared, exact, atol=1e-5)
 
 

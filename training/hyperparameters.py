@@ -54,7 +54,7 @@ ACTIVATION_NAMES = ("tanh", "relu", "elu", "leaky_relu", "silu")
 
 PHYSICS_CHOICES = ("exact", "shared")
 """Names accepted for ``physics`` (the training envs' engine): ``exact``, one pymunk space per env
-copy (the documented runs, bit for bit); ``shared``, one space for all copies
+copy (the documented runs, bit for bit); ``shared``, the copies share pymunk spaces
 (``SwarmVectorEnv(..., physics="shared")``: faster at many copies, deterministic for a fixed seed
 and copy count, not bit-identical to ``exact``).  Evaluations always step the exact physics."""
 

@@ -72,9 +72,9 @@ them (behaviour-cloning data).
 Physics
 -------
 ``physics="exact"`` (default) steps each copy in its own pymunk space: the documented runs, bit
-for bit.  ``physics="shared"`` asks :class:`swarm_env.SwarmVectorEnv` for one space shared by a
-process's copies (faster at many copies; deterministic for a fixed seed, copy count and
-number of workers (each worker's copies share one space); not bit-identical to ``exact``).
+for bit.  ``physics="shared"`` asks :class:`swarm_env.SwarmVectorEnv` for its shared path, in
+which a process's copies share pymunk spaces (faster at many copies; deterministic for a fixed
+seed, copy count and number of workers; not bit-identical to ``exact``).
 
 Workers
 -------

@@ -179,7 +179,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--physics", default=None, choices=PHYSICS_CHOICES,
         help="training envs' engine (sb3, benchmarl; default: hyperparams physics, exact): exact = one pymunk space "
-        "per env copy, the documented runs bit for bit; shared = one space for all copies, faster at many copies, "
+        "per env copy, the documented runs bit for bit; shared = the copies share pymunk spaces, faster at many copies, "
         "deterministic but not bit-identical to exact (evaluations always run exact)",
     )
     parser.add_argument(

@@ -15,7 +15,7 @@
 
 default:
   n_copies: 32                   # env copies in one batched env (on_policy/off_policy_n_envs_per_worker)
-  physics: exact                 # training env's engine (--physics): exact = one pymunk space per copy (the documented runs); shared = one for all copies (faster at many copies, not bit-identical)
+  physics: exact                 # training env's engine (--physics): exact = one pymunk space per copy (the documented runs); shared = copies share pymunk spaces (faster at many copies, not bit-identical)
   experiment:
     sampling_device: cpu
     train_device: cpu

@@ -10,7 +10,7 @@
 
 default:
   n_copies: 4                # env copies (--n-envs)
-  physics: exact             # training envs' engine (--physics): exact = one pymunk space per copy (the documented runs); shared = one for all copies (faster at many copies, not bit-identical)
+  physics: exact             # training envs' engine (--physics): exact = one pymunk space per copy (the documented runs); shared = copies share pymunk spaces (faster at many copies, not bit-identical)
   reference: potential-field # controller for --residual and --bc-steps (baselines.REGISTRY name)
   ppo:
     n_steps: 128

@@ -334,6 +334,8 @@ def main(argv: list[str] | None = None) -> int:
             entry_arguments(spec)
         except ValueError as exc:
             parser.error(f"--backends: {exc}")
+        if args.breakdown and spec.partition("+")[0] == "rllib":
+            parser.error("--breakdown times the sb3 and benchmarl loops (rllib's runners sample in other processes)")
     run = profile_in_subprocess if args.breakdown else run_entry
     table = breakdown_markdown if args.breakdown else markdown
     rows = []

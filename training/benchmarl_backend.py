@@ -61,7 +61,9 @@ from swarm_env import SwarmEnv
 from swarm_env.files import atomic_path
 
 from . import run_folder
-from .hyperparameters import BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, read_table
+from .backends import with_torch_threads
+from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, check_physics_available,
+                              read_table)
 from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
 
 __all__ = ["ALGORITHMS", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
@@ -169,7 +171,7 @@ def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any
 
     from .benchmarl_tasks import task_for
 
-    task = task_for(config.scenario, {"swarm_config": config.to_dict()})
+    task = task_for(config.scenario, {"swarm_config": config.to_dict(), "physics": hp.get("physics", "exact")})
     experiment_config = _set_fields(ExperimentConfig.get_from_yaml(), hp["experiment"], "experiment")
     experiment_config.on_policy_n_envs_per_worker = int(hp["n_copies"])
     experiment_config.off_policy_n_envs_per_worker = int(hp["n_copies"])
@@ -202,6 +204,9 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
     hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
     if args.n_envs is not None:
         hp["n_copies"] = int(args.n_envs)
+    if getattr(args, "physics", None) is not None:
+        hp["physics"] = args.physics
+    check_physics_available(hp["physics"])
     on_policy = args.algo in ("mappo", "ippo")
     batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy else "off_policy_collected_frames_per_batch"])
     if batch % int(hp["n_copies"]):
@@ -214,8 +219,9 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
     # paths absolute (run_folder.recorded_path): the record names the same files from any directory
     resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
                 "out": run_folder.recorded_path(args.out), "init_from": run_folder.recorded_path(args.init_from),
-                "hyperparams": run_folder.recorded_path(path), "n_envs": int(hp["n_copies"]), "n_robots": config.n_robots,
-                "frames": frames}
+                "hyperparams": run_folder.recorded_path(path), "n_envs": int(hp["n_copies"]), "physics": hp["physics"],
+                "update_threads": max(1, args.update_threads if getattr(args, "update_threads", None) is not None
+                                      else args.torch_threads), "n_robots": config.n_robots, "frames": frames}
     run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
     layout = swarm_env.obs_layout(config)
     folder.write_yaml(run_folder.POLICY_FILE, {
@@ -254,6 +260,10 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
 
         return call
 
+    update_threads = max(1, args.update_threads if getattr(args, "update_threads", None) is not None else args.torch_threads)
+    if update_threads != max(1, args.torch_threads):  # the learner's steps only; collection keeps --torch-threads
+        experiment._optimizer_loop = with_torch_threads(experiment._optimizer_loop, update_threads)
+        experiment.algorithm.process_batch = with_torch_threads(experiment.algorithm.process_batch, update_threads)
     experiment._optimizer_loop = timed(experiment._optimizer_loop)
     experiment.algorithm.process_batch = timed(experiment.algorithm.process_batch)
     t_learn = time.perf_counter()
@@ -276,6 +286,7 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
         agent_steps=env_steps * config.n_robots, n_copies=int(hp["n_copies"]), robots_per_copy=[config.n_robots],
         workers=0, torch_threads=max(1, args.torch_threads),
     )
+    timing["update_threads"] = update_threads
     loop_s = max(learn_wall - eval_time_s, 1e-9)
     timing.update(
         backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),

@@ -110,7 +110,8 @@ from swarm_env.files import interrupts_held
 
 from . import run_folder
 from .backends import ALGOS, BACKENDS, run_backend
-from .hyperparameters import HYPERPARAMS_FILE, activations, load_hyperparams, residual_gate
+from .hyperparameters import (HYPERPARAMS_FILE, PHYSICS_CHOICES, activations, check_physics_available, load_hyperparams,
+                              residual_gate)
 from .run_folder import config_label
 from .warm_start import WarmStartError, behaviour_clone, check_warm_start, warm_start
 
@@ -176,6 +177,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--n-envs", type=int, default=None, help="env copies (default: hyperparams n_copies)")
     parser.add_argument("--n-robots", type=int, default=None, help="scale the scenario to this many robots")
     parser.add_argument(
+        "--physics", default=None, choices=PHYSICS_CHOICES,
+        help="training envs' engine (sb3, benchmarl; default: hyperparams physics, exact): exact = one pymunk space "
+        "per env copy, the documented runs bit for bit; shared = the copies share pymunk spaces, faster at many copies, "
+        "deterministic but not bit-identical to exact (evaluations always run exact)",
+    )
+    parser.add_argument(
         "--mix", action="append", default=[], metavar="SCENARIO[:N_ROBOTS]", type=parse_mix_entry,
         help="also train on this scenario (repeatable): the env copies are dealt out evenly over --scenario "
         "and the --mix entries, in order; hyperparameters come from --scenario",
@@ -205,6 +212,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--hyperparams", default=str(HYPERPARAMS_FILE), help="hyperparameter YAML file")
     parser.add_argument("--workers", type=int, default=0, help="env worker processes (0 = in this process)")
     parser.add_argument("--torch-threads", type=int, default=1, help="torch intra-op threads")
+    parser.add_argument(
+        "--update-threads", type=int, default=None, metavar="N",
+        help="torch intra-op threads during the gradient steps only (sb3, benchmarl; default: --torch-threads); "
+        "collection keeps --torch-threads. Thread counts can change the floating-point sums: a run reproduces "
+        "with the same counts",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--no-tb", action="store_true", help="no TensorBoard logs")
     parser.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (1 prints the logger table)")
@@ -239,7 +252,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-    from .callbacks import TeamEval, TeamMetrics, TqdmProgress
+    from .callbacks import TeamEval, TeamMetrics, TqdmProgress, UpdateThreads
     from .sb3_adapter import SwarmVecEnv
 
     th.set_num_threads(max(1, args.torch_threads))
@@ -253,6 +266,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     config = configs[0]
     hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
     n_copies = int(args.n_envs if args.n_envs is not None else hp["n_copies"])
+    physics = str(args.physics if args.physics is not None else hp.get("physics", "exact"))
     reference = hp.get("reference") or "potential-field"
     residual_scale = None
     gate = residual_gate(hp["residual"]) if args.residual else None
@@ -268,6 +282,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if budget_from is not None:
         _require_registered(budget_from, f"eval.budget_from = {budget_from!r}", "or null for the reference controller")
     norm = hp.get("normalize")
+    update_threads = max(1, args.update_threads if args.update_threads is not None else args.torch_threads)
     warm = None
     if args.init_from and not args.resume:
         try:
@@ -278,6 +293,8 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
 
     # -- records written before training, so a crashed run still says what it was --------------
     resolved = resolved_args(args, n_copies, reference, residual_scale, gate, config)
+    resolved["physics"] = physics
+    resolved["update_threads"] = update_threads
     if not args.resume:
         run_folder.write_start_records(folder, config, resolved, shlex.join([PROG, *argv]), hp)
     seed = args.seed
@@ -289,7 +306,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
 
     # -- the env: one slot per robot, episode statistics, normalisation -------------------------
     venv = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference if args.residual else None,
-                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers)
+                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers, physics=physics)
     if not args.resume:
         folder.write_yaml(run_folder.POLICY_FILE, run_folder.policy_record(
             args.algo, venv.obs_layout, configs, reference if args.residual else None, residual_scale, gate))
@@ -341,6 +358,8 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     callbacks = [TeamMetrics(), evaluator]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())
+    if update_threads != max(1, args.torch_threads):  # first: the others' end-of-training work at collection threads
+        callbacks.insert(0, UpdateThreads(update_threads, max(1, args.torch_threads)))
     remaining = args.timesteps - model.num_timesteps
     if remaining <= 0:
         env.close()
@@ -368,6 +387,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             n_copies=n_copies, robots_per_copy=list(venv.copy_n_robots), workers=args.workers,
             torch_threads=max(1, args.torch_threads),
         )
+        timing["update_threads"] = update_threads
         folder.write_yaml("timing.yml", timing)
         folder.set_state("interrupted" if interrupted else "complete", model.num_timesteps)
     if interrupted:
@@ -426,7 +446,7 @@ for when the current directory does not have it: the directory holding the ``tra
 (their ``hyperparams: training/hyperparams/ppo.yml``), then the packaged hyperparameter folder."""
 
 RESUME_KEEPS = (
-    "scenario", "algo", "seed", "n_envs", "n_robots", "mix", "residual", "residual_scale", "bc_steps", "init_from",
+    "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "mix", "residual", "residual_scale", "bc_steps", "init_from",
     "overrides", "hp_overrides", "hyperparams",
 )
 """Arguments a resumed run takes from its ``args.yml`` (giving a different one is an error)."""
@@ -483,12 +503,18 @@ def main(argv: list[str] | None = None) -> int:
             parser.error("--n-envs must be >= 1")
         if args.workers < 0:
             parser.error("--workers must be >= 0")
+        if args.update_threads is not None and args.update_threads < 1:
+            parser.error("--update-threads must be >= 1")
         try:
             configs = training_configs(args)
             hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
         except (ValueError, OSError) as exc:
             parser.error(str(exc))
         n_copies = args.n_envs if args.n_envs is not None else hp["n_copies"]
+        try:
+            check_physics_available(args.physics if args.physics is not None else hp.get("physics", "exact"))
+        except ValueError as exc:
+            parser.error(f"--physics / hyperparameter physics: {exc}")
         if n_copies < len(configs):
             parser.error(f"{n_copies} env copies (--n-envs) are fewer than the {len(configs)} configs of --scenario and "
                          "--mix: each needs one copy at least")

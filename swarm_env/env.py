@@ -122,6 +122,7 @@ from pettingzoo import ParallelEnv
 
 from .actuation import Commands, DynamicDrive
 from .config import SwarmConfig
+from .infos import InfoKey
 from .metrics import EpisodeSummary
 from .sensors import Readings
 from .vector import SwarmVectorEnv
@@ -180,7 +181,7 @@ class SwarmEnv(ParallelEnv):
         self._trail: collections.deque[np.ndarray] = collections.deque(maxlen=self.config.render.trail_steps)
         self.agents = self.possible_agents[:]
         obs = self._observation_dict()
-        infos = _agent_infos(self.agents, info)  # the keys and types of step's infos (reward terms 0)
+        infos = _agent_infos(self.agents, info, self._engine.info_schema)  # the keys and types of step's infos (reward terms 0)
         if self.render_mode == "human":
             self.render()
         return obs, infos
@@ -203,7 +204,7 @@ class SwarmEnv(ParallelEnv):
         rewards = dict(zip(agents, out.rewards[0].tolist()))
         terminations = dict.fromkeys(agents, terminated)
         truncations = dict.fromkeys(agents, truncated)
-        infos = _agent_infos(agents, out.info)
+        infos = _agent_infos(agents, out.info, self._engine.info_schema)
         if terminated or truncated:
             self.agents = []
         if self.render_mode is not None:
@@ -377,11 +378,19 @@ class SwarmEnv(ParallelEnv):
         return state
 
 
-def _agent_infos(agents: list[str], info: dict[str, np.ndarray]) -> dict[str, dict[str, Any]]:
-    """Per-agent info dicts of copy 0 of a vector-env step's ``info``: each robot's own values
-    and the ``team_*`` values of its copy, as Python numbers."""
-    columns = {name: value[0].tolist() for name, value in info.items() if not name.startswith("team_")}
-    team = {name: value[0].item() for name, value in info.items() if name.startswith("team_")}
-    names = (*columns, *team)
-    team_values = tuple(team.values())
-    return {agent: dict(zip(names, row + team_values)) for agent, row in zip(agents, zip(*columns.values()))}
+def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[InfoKey, ...]) -> dict[str, dict[str, Any]]:
+    """Per-agent info dicts of copy 0 of a vector-env step's ``info``, keys in ``schema``
+    order: each robot's own values of the per-robot keys and its copy's of the per-copy keys,
+    as Python numbers.
+
+    Cheap at 10,000 robots: one ``tolist`` per key, every dict a copy of one template holding
+    the per-copy values, then each per-robot key written column by column."""
+    robot_keys = [key.name for key in schema if key.per_robot]
+    template = {key.name: None if key.per_robot else info[key.name][0].item() for key in schema}
+    copy_template = template.copy
+    infos = {agent: copy_template() for agent in agents}
+    dicts = list(infos.values())
+    for name in robot_keys:
+        for agent_info, value in zip(dicts, info[name][0].tolist()):
+            agent_info[name] = value
+    return infos

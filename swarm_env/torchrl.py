@@ -23,8 +23,8 @@ wrapper)
 | ``("robots", "observation")``        | (M, N, obs)    | float32 | each robot's observation (``obs_layout``)  |
 | ``("robots", "action")``             | (M, N, 2)      | float32 | forward speed, turn rate in [-1, 1]        |
 | ``("robots", "reward")``             | (M, N, 1)      | float32 | each robot's reward                        |
-| ``("robots", "info", KEY)``          | (M, N)         | float32 | ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j``, ``battery_frac`` |
-| ``("info", KEY)``                    | (M,)           | float32 | the ``team_*`` metrics of each copy (``SwarmVectorEnv.info_keys``) |
+| ``("robots", "info", KEY)``          | (M, N)         | float32 | the per-robot keys of ``swarm_env.infos.info_schema``: ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j``, ``battery_frac`` |
+| ``("info", KEY)``                    | (M,)           | float32 | its per-copy keys: the ``team_*`` metrics of each copy |
 | ``"state"``                          | (M, state)     | float32 | true positions, heading cos/sin, ghost positions (centralised critics) |
 | ``"done"``, ``"terminated"``, ``"truncated"`` | (M, 1) | bool    | the copy's episode ended (success / time limit) |
 
@@ -113,9 +113,9 @@ class SwarmTorchRLEnv(EnvBase):
             observation=Bounded(low=low, high=high, shape=(m, n, obs_space.shape[-1]), dtype=torch.float32, device=dev),
             shape=(m, n), device=dev,
         )
-        keys = self.engine.info_keys
-        self._robot_keys = [k for k in keys if not k.startswith("team_")]
-        self._team_keys = [k for k in keys if k.startswith("team_")]
+        # The engine's info schema decides the keys and their group; every key is float32 here.
+        self._robot_keys = [key.name for key in self.engine.info_schema if key.per_robot]
+        self._team_keys = [key.name for key in self.engine.info_schema if not key.per_robot]
         if self.infos:
             group_obs["info"] = Composite(
                 {k: Unbounded(shape=(m, n), dtype=torch.float32, device=dev) for k in self._robot_keys},

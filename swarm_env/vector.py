@@ -22,8 +22,9 @@ seeds copy m with :func:`copy_seeds` ``(s, M)[m]``; ``reset(seed=[s0, s1, ...])`
 seeds directly; ``reset()`` continues each copy's seed sequence, as ``SwarmEnv.reset()`` does.
 ``step`` returns observations (M, N, obs_size) float32, rewards (M, N), ``terminated`` and
 ``truncated`` (M,) bool, and ``info``: a dict of arrays holding what ``SwarmEnv`` puts in
-``infos[agent]``: the reward terms ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``
-and ``contacts`` as (M, N) and the ``team_*`` metrics as (M,).  ``reset`` returns
+``infos[agent]``, the keys of :mod:`swarm_env.infos` (``info_schema``): the reward terms
+``reward_<term>``, ``slot_distance_m``, ``near_miss_events`` and ``contacts`` as (M, N) and the
+``team_*`` metrics as (M,).  ``reset`` returns
 ``(observations, info)`` with the same info keys and dtypes (reward terms and event counts 0,
 the distances and team metrics of the state after the reset; rows of copies not reset keep
 their last values).  A copy whose episode ended must be reset (``reset(copies=...)`` or
@@ -103,6 +104,7 @@ from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
 from .config import Activation, InactiveMode, RadioMac, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
+from .infos import info_schema
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
 from .radio import RadioInputs, robot_beacon_pairs
@@ -305,11 +307,8 @@ class SwarmVectorEnv(VectorEnv):
         self._offsets_m = np.zeros((m * self.n_robots, 2))
         """Slot offset of each robot from its node's ghost, m."""
         self._rows = [slice(k * self.n_robots, (k + 1) * self.n_robots) for k in range(m)]
-        zeros = np.zeros(1)
-        self._reward_names = tuple(
-            reward_terms(config.reward, slot_distance_before_m=zeros, slot_distance_m=zeros, path_increment_m=zeros,
-                         near_miss_events=zeros, contacts=zeros, success=zeros.astype(bool), dt_s=1.0)
-        )
+        self.info_schema = info_schema(config.reward)
+        """Every info key: name, dtype, per robot or per copy, what a reset writes (:mod:`swarm_env.infos`)."""
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
 
@@ -519,36 +518,34 @@ class SwarmVectorEnv(VectorEnv):
         return terms, total_reward(cfg.reward, terms, self.n_robots)
 
     def _info(self, terms: dict[str, np.ndarray], measured: _Measured) -> dict[str, np.ndarray]:
-        """The step's info arrays: per robot (M, N), per copy (M,) for the ``team_*`` keys."""
+        """The step's info arrays in schema order: per robot (M, N), per copy (M,)."""
         shape = (self.n_envs, self.n_robots)
-        info = {f"reward_{name}": value.reshape(shape) for name, value in terms.items()}
-        info["slot_distance_m"] = measured.slot_distance_m.reshape(shape)
-        info["near_miss_events"] = measured.near_miss_events.reshape(shape)
-        info["contacts"] = measured.contacts.reshape(shape)
-        robots, team = self._channel_info(measured.team_delivery_ratio, measured.team_age_s)
-        info.update(robots)
-        info["team_deviation_m"] = measured.deviation_m
-        info["team_min_separation_m"] = measured.min_separation_m
-        info["team_near_miss_events"] = measured.team_near_miss_events
-        info["team_collisions"] = measured.team_collisions
-        info.update(team)
-        return info
+        values = {f"reward_{name}": value for name, value in terms.items()}
+        values.update(
+            slot_distance_m=measured.slot_distance_m, near_miss_events=measured.near_miss_events,
+            contacts=measured.contacts, team_deviation_m=measured.deviation_m,
+            team_min_separation_m=measured.min_separation_m, team_near_miss_events=measured.team_near_miss_events,
+            team_collisions=measured.team_collisions,
+        )
+        values.update(self._channel_info(measured.team_delivery_ratio, measured.team_age_s))
+        if len(values) != len(self.info_schema):  # a key computed here but not declared in swarm_env.infos
+            raise RuntimeError(f"info keys {sorted(set(values) - set(self.info_keys))} are not in the info schema")
+        return {key.name: values[key.name].reshape(shape) if key.per_robot else values[key.name]
+                for key in self.info_schema}
 
-    def _channel_info(self, delivery: np.ndarray, age_s: np.ndarray) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
-        """The radio and energy keys of an info, per robot (M, N) and per copy (M,), from the
-        current sensing (packets) and the energy used since each copy's reset."""
-        shape = (self.n_envs, self.n_robots)
+    def _channel_info(self, delivery: np.ndarray, age_s: np.ndarray) -> dict[str, np.ndarray]:
+        """The radio and energy keys of an info, per robot (rows copy by copy) and per copy
+        (M,), from the current sensing (packets) and the energy used since each copy's reset."""
         readings = self._snap.readings
-        energy_j = self._energy_used_j.reshape(shape)
-        robots = {
-            "packets_sent": readings.packets_sent.reshape(shape),
-            "packets_received": readings.packets_received.reshape(shape),
-            "energy_j": energy_j,
-            "battery_frac": energy.battery_fraction(self.config.energy, self._energy_used_j).reshape(shape),
+        return {
+            "packets_sent": readings.packets_sent,
+            "packets_received": readings.packets_received,
+            "energy_j": self._energy_used_j,
+            "battery_frac": energy.battery_fraction(self.config.energy, self._energy_used_j),
+            "team_packet_delivery_ratio": delivery,
+            "team_age_of_information_s": age_s,
+            "team_energy_j": self._energy_used_j.reshape(self.n_envs, self.n_robots).sum(axis=1),
         }
-        team = {"team_packet_delivery_ratio": delivery, "team_age_of_information_s": age_s,
-                "team_energy_j": energy_j.sum(axis=1)}
-        return robots, team
 
     def _start_ledger(self, copies: list[int]) -> tuple[np.ndarray, np.ndarray]:
         """Sample 0 of the reset copies' episodes, into the ledger; returns their deviation and
@@ -565,36 +562,28 @@ class SwarmVectorEnv(VectorEnv):
         )
 
     def _reset_info(self, copies: list[int], deviation_m: np.ndarray, min_separation_m: np.ndarray) -> dict[str, np.ndarray]:
-        """The reset info: the step info's keys and dtypes; the reset copies' rows hold zero
-        reward terms and event counts, and their slot distances, packet counts, energy (0) and
-        team metrics of sample 0; the other rows their latest values."""
+        """The reset info: the step info's keys and dtypes (the schema's); the reset copies'
+        rows hold 0 for the schema's ``"zero"`` keys and the measured values of sample 0 for
+        its ``"measured"`` keys (slot distances, packet counts, energy 0, team metrics); the
+        other rows their latest values.  ``deviation_m`` and ``min_separation_m`` are the reset
+        copies', in ``copies`` order."""
         m, n = self.n_envs, self.n_robots
-        shape = (m, n)
-        slot_distance = self._slot_distance.reshape(shape)
         readings = self._snap.readings
-        robots, team = self._channel_info(self._team_delivery(readings)[2], self._team_age_s(readings))
-        if self._info_arrays is None or len(copies) == m:
-            info = {f"reward_{name}": np.zeros(shape) for name in self._reward_names}
-            info["slot_distance_m"] = slot_distance.copy()
-            info["near_miss_events"] = np.zeros(shape, dtype=np.int64)
-            info["contacts"] = np.zeros(shape, dtype=np.int64)
-            info.update({name: value.copy() for name, value in robots.items()})
-            info["team_deviation_m"] = np.asarray(deviation_m, dtype=np.float64).copy()
-            info["team_min_separation_m"] = np.asarray(min_separation_m, dtype=np.float64).copy()
-            info["team_near_miss_events"] = np.zeros(m, dtype=np.int64)
-            info["team_collisions"] = np.zeros(m, dtype=np.int64)
-            info.update({name: value.copy() for name, value in team.items()})
+        measured = self._channel_info(self._team_delivery(readings)[2], self._team_age_s(readings))
+        measured["slot_distance_m"] = self._slot_distance
+        started = {"team_deviation_m": deviation_m, "team_min_separation_m": min_separation_m}
+        if self._info_arrays is None:
+            info = {key.name: np.zeros((m, n) if key.per_robot else m, dtype=key.dtype) for key in self.info_schema}
         else:
             info = {name: value.copy() for name, value in self._info_arrays.items()}
-            for name, value in info.items():
-                if name.startswith("reward_") or name in ("near_miss_events", "contacts", "team_near_miss_events",
-                                                          "team_collisions"):
-                    value[copies] = 0
-            for name, value in (*robots.items(), *team.items()):
-                info[name][copies] = value[copies]
-            info["slot_distance_m"][copies] = slot_distance[copies]
-            info["team_deviation_m"][copies] = deviation_m
-            info["team_min_separation_m"][copies] = min_separation_m
+        for key in self.info_schema:
+            if key.on_reset == "zero":
+                info[key.name][copies] = 0
+            elif key.name in started:
+                info[key.name][copies] = started[key.name]
+            else:
+                value = measured[key.name]
+                info[key.name][copies] = value.reshape(m, n)[copies] if key.per_robot else value[copies]
         self._info_arrays = info
         return info
 
@@ -623,11 +612,8 @@ class SwarmVectorEnv(VectorEnv):
 
     @property
     def info_keys(self) -> tuple[str, ...]:
-        """The keys of every step's and reset's ``info``, in order: per robot, then ``team_*``."""
-        return (*(f"reward_{name}" for name in self._reward_names), "slot_distance_m", "near_miss_events", "contacts",
-                "packets_sent", "packets_received", "energy_j", "battery_frac", "team_deviation_m",
-                "team_min_separation_m", "team_near_miss_events", "team_collisions", "team_packet_delivery_ratio",
-                "team_age_of_information_s", "team_energy_j")
+        """The keys of every step's and reset's ``info``, in order (``info_schema``'s)."""
+        return tuple(key.name for key in self.info_schema)
 
     @property
     def state_size(self) -> int:

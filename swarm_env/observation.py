@@ -20,7 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .config import RadioMac, SwarmConfig
+from .channel import channel_age_bound_s
+from .config import SwarmConfig
 from .formations import slot_offsets
 from .sensors import Readings
 
@@ -151,12 +152,11 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
     sensors = config.sensors
     range_bound = 2.0 * sensors.comm_range_m
     largest_offset = max(float(np.max(np.linalg.norm(slot_offsets(node), axis=1))) for node in config.formation.nodes)
-    radio_on = config.radio.radio_mac is not RadioMac.IDEAL
     return ObsLayout(
         n_neighbours=sensors.n_neighbours,
         range_bound_m=range_bound,
         vector_bound_m=range_bound + largest_offset,
-        age_bound_s=config.radio.radio_expire_s if radio_on else None,
+        age_bound_s=channel_age_bound_s(config.radio),
     )
 
 

@@ -102,12 +102,12 @@ from gymnasium.vector import VectorEnv
 from . import energy, metrics, proximity
 from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
-from .config import Activation, InactiveMode, RadioMac, SwarmConfig
+from .config import Activation, InactiveMode, SwarmConfig
+from .channel import make_channel
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
-from .radio import RadioInputs, robot_beacon_pairs
 from .rewards import reward_terms, total_reward
 from .scenarios import scenario_config
 from .sensors import (
@@ -246,7 +246,8 @@ class SwarmVectorEnv(VectorEnv):
         self.physics = physics
         """``"exact"`` (one pymunk space per copy) or ``"shared"`` (copies side by side; see the module docstring)."""
         self.n_robots = config.n_robots
-        self._radio_on = config.radio.radio_mac is not RadioMac.IDEAL
+        self._channel = make_channel(config.radio, int(n_envs))
+        """The radio channel strategy (:mod:`swarm_env.channel`): ideal or shared."""
         self.obs_layout = obs_layout(config)
         self.autoreset_mode = _autoreset_mode(autoreset_mode)
         """``"disabled"`` or ``"same_step"`` (see the module docstring)."""
@@ -278,7 +279,6 @@ class SwarmVectorEnv(VectorEnv):
         self._schedule = None if adaptive else make_schedule(config.activation, config.n_nodes)
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
-        self._radio_rngs: list[np.random.Generator | None] = [None] * m
         self._energy_used_j = np.zeros(m * self.n_robots)
         """Energy each robot has used since its copy's reset, J."""
         self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
@@ -462,8 +462,8 @@ class SwarmVectorEnv(VectorEnv):
             dt_s=self.config.physics.dt_s,
         )
         self._energy_used_j = self._energy_used_j + step_energy
-        received, offered, delivery = self._team_delivery(readings)
-        age = self._team_age_s(readings)
+        received, offered, delivery = self._channel.team_delivery(readings, m, n)
+        age = self._channel.team_age_s(readings, m)
         deviation, min_separation = self._ledger.record(
             snap.positions_m, snap.slots_m, slot_distance, path_increment, team_near_miss, team_collisions,
             prox.nearest_dist_m, energy_j=step_energy.reshape(m, n).sum(axis=1), packets_received=received,
@@ -471,26 +471,6 @@ class SwarmVectorEnv(VectorEnv):
         )
         return _Measured(slot_distance, path_increment, near_miss, contacts, team_near_miss, team_collisions,
                          deviation, min_separation, step_energy, delivery, age)
-
-    def _team_delivery(self, readings: Readings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(M,) packets heard and sent on the listed links, and their ratio (1 with none sent).
-        The ideal channel loses nothing: its ratio is 1 without counting (the ledger then reports 1)."""
-        m, n = self.n_envs, self.n_robots
-        if not self._radio_on:
-            none = np.zeros(m, dtype=np.int64)
-            return none, none, np.ones(m)
-        received = readings.packets_received.reshape(m, n).sum(axis=1)
-        offered = readings.packets_offered.reshape(m, n).sum(axis=1)
-        return received, offered, np.where(offered > 0, received / np.maximum(offered, 1), 1.0)
-
-    def _team_age_s(self, readings: Readings) -> np.ndarray:
-        """(M,) mean packet age over the links in the robots' tables (0 on the ideal channel)."""
-        m = self.n_envs
-        if not self._radio_on:
-            return np.zeros(m)
-        total = readings.nbr_age_s.reshape(m, -1).sum(axis=1) + readings.beacon_age_s.reshape(m, -1).sum(axis=1)
-        count = readings.nbr_valid.reshape(m, -1).sum(axis=1) + readings.beacon_valid.reshape(m, -1).sum(axis=1)
-        return total / np.maximum(count, 1)
 
     def _episode_end(self, deviation_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(M,) terminated (success, when enabled) and truncated (time limit) flags."""
@@ -569,7 +549,8 @@ class SwarmVectorEnv(VectorEnv):
         copies', in ``copies`` order."""
         m, n = self.n_envs, self.n_robots
         readings = self._snap.readings
-        measured = self._channel_info(self._team_delivery(readings)[2], self._team_age_s(readings))
+        channel = self._channel
+        measured = self._channel_info(channel.team_delivery(readings, m, n)[2], channel.team_age_s(readings, m))
         measured["slot_distance_m"] = self._slot_distance
         started = {"team_deviation_m": deviation_m, "team_min_separation_m": min_separation_m}
         if self._info_arrays is None:
@@ -715,8 +696,7 @@ class SwarmVectorEnv(VectorEnv):
         layout_seq, sensor_seq, control_seq = self._seed_sequences[copy].spawn(3)
         layout_rng = np.random.Generator(np.random.PCG64(layout_seq))
         self._sensor_rngs[copy] = sensor_rng = np.random.Generator(np.random.PCG64(sensor_seq))
-        if self._radio_on:  # a grandchild: the three streams above are those of the ideal channel
-            self._radio_rngs[copy] = np.random.Generator(np.random.PCG64(sensor_seq.spawn(1)[0]))
+        self._channel.reset_copy(copy, sensor_seq)
         control_rng = np.random.Generator(np.random.PCG64(control_seq))
 
         cfg = self.config
@@ -777,15 +757,16 @@ class SwarmVectorEnv(VectorEnv):
             cfg.sensors.n_neighbours + cfg.sensors.n_sensed_extra,
             cfg.sensors.comm_range_m,
             cfg.metrics.near_miss_rearm_m,
-            cfg.radio.radio_interference_range_m if self._radio_on else None,
+            self._channel.interference_range_m,
         )
         silent = energy.depleted(cfg.energy, self._energy_used_j[rows])
-        neighbour_idx = prox.neighbour_idx
-        radio = None
-        if self._radio_on:
-            radio = self._radio_inputs(first, stop, positions, beacons, active, active_nodes, node, silent, prox)
-        elif silent is not None and silent.any():  # the ideal channel: a silent robot is not heard
-            neighbour_idx = np.where((neighbour_idx >= 0) & silent[neighbour_idx], -1, neighbour_idx)
+        channel = self._channel
+        neighbour_idx = channel.heard_candidates(prox.neighbour_idx, silent)
+        radio = channel.radio_inputs(
+            first, stop, dt_s=cfg.physics.dt_s, positions_m=positions, beacons_m=beacons, robot_active=active,
+            active_nodes=active_nodes, copy_of_row=self._copy_of_row[rows], node=node, silent=silent,
+            step=steps, proximity=prox,
+        )
         # The nearest sensed candidates by fused range make the table (sensors.sensed_order).
         readings, table = sense_table(
             cfg.sensors,
@@ -805,8 +786,7 @@ class SwarmVectorEnv(VectorEnv):
             ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
         )
         prox = dataclasses.replace(prox, neighbour_idx=table)
-        if radio is None and silent is not None and silent.any():
-            readings = dataclasses.replace(readings, packets_sent=(~silent).astype(np.int64))
+        readings = channel.sent_readings(readings, silent)
         same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
         obs = build_observations(
             self.obs_layout,
@@ -854,29 +834,6 @@ class SwarmVectorEnv(VectorEnv):
             active_nodes = self._external_active[first:stop]
         active = active_nodes[0][node] if stop - first == 1 else active_nodes[copy, node]
         return beacons, own_beacon, active, active_nodes, phase
-
-    def _radio_inputs(
-        self, first: int, stop: int, positions: np.ndarray, beacons: np.ndarray, active: np.ndarray,
-        active_nodes: np.ndarray, node: np.ndarray, silent: np.ndarray | None, prox: Proximity,
-    ) -> RadioInputs:
-        """The radio stage's view of copies ``first .. stop - 1`` (indices local to them)."""
-        copies, n, n_nodes = stop - first, self.n_robots, self.config.n_nodes
-        copy = self._copy_of_row[first * n : stop * n] - first
-        return RadioInputs(
-            config=self.config.radio,
-            rngs=self._radio_rngs[first:stop],
-            dt_s=self.config.physics.dt_s,
-            robot_active=active,
-            beacon_active=active_nodes.reshape(-1),
-            own_beacon=copy * n_nodes + node,
-            silent=silent,
-            step=self._step_count[first:stop],
-            robot_pairs=prox.radio_pairs,
-            robot_beacon_pairs=robot_beacon_pairs(
-                positions.reshape(copies, n, 2), beacons.reshape(copies, n_nodes, 2),
-                self.config.radio.radio_interference_range_m,
-            ),
-        )
 
     def _sensed_node_error(self) -> np.ndarray:
         """(M, n_nodes) mean slot error the robots of each node observed (adaptive schedule)."""

@@ -61,7 +61,7 @@ STAGES: dict[str, tuple[str, ...]] = {
     "schedule": ("swarm_env.vector:SwarmVectorEnv._timed",),
     "proximity": ("swarm_env.proximity:query",),
     "radio": (
-        "swarm_env.vector:SwarmVectorEnv._radio_inputs",
+        "swarm_env.channel:SharedChannel.radio_inputs",
         "swarm_env.sensors:_radio_table",
         "swarm_env.radio:hear",
         "swarm_env.radio:transmit",

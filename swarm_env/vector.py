@@ -349,15 +349,17 @@ class SwarmVectorEnv(VectorEnv):
             self._commands = self._zero_commands(m)
             self._snap = self._sense(0, m)
             self._slot_distance = metrics.slot_distances(self._snap.positions_m, self._snap.slots_m)
-        else:
+        elif targets:  # reset(copies=[]) changes nothing
+            rows = copy_rows(targets, self.n_robots)
+            self._commands = self._commands.with_rows(rows, self._zero_commands(len(targets)))
+            parts = []
             for copy, state in zip(targets, fresh):
-                rows = self._rows[copy]
                 self._sensor_state.assign_copy(copy, state)
-                self._commands = self._commands.with_rows(rows, self._zero_commands(1))
-                self._snap = _merge(self._snap, self._sense(copy, copy + 1), copy, self.n_robots)
-                slot_distance = self._slot_distance.copy()
-                slot_distance[rows] = metrics.slot_distances(self._snap.positions_m[rows], self._snap.slots_m[rows])
-                self._slot_distance = slot_distance
+                parts.append(self._sense(copy, copy + 1))
+            self._snap = _with_copies(self._snap, parts, targets, self.n_robots)
+            slot_distance = self._slot_distance.copy()  # never in place: the last step's infos hold the old array
+            slot_distance[rows] = metrics.slot_distances(self._snap.positions_m[rows], self._snap.slots_m[rows])
+            self._slot_distance = slot_distance
         self._near_miss.rearm(np.isin(self._copy_of_row, targets))
         deviation, min_separation = self._start_ledger(targets)
         self._ended[targets] = False
@@ -532,10 +534,7 @@ class SwarmVectorEnv(VectorEnv):
         minimum separation."""
         n = self.n_robots
         snap = self._snap
-        if len(copies) == self.n_envs:
-            rows: slice | np.ndarray = slice(None)
-        else:
-            rows = (np.asarray(copies, dtype=np.intp)[:, None] * n + np.arange(n)).reshape(-1)
+        rows = slice(None) if len(copies) == self.n_envs else copy_rows(copies, n)
         return self._ledger.start(
             copies, snap.positions_m[rows], snap.slots_m[rows], self._slot_distance[rows],
             snap.proximity.nearest_dist_m[rows],
@@ -1002,52 +1001,73 @@ def checked_active_nodes(active_nodes: Any, n_envs: int, n_nodes: int) -> np.nda
     return values.copy()
 
 
-def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snapshot:
-    """``full`` with copy ``copy``'s rows replaced by the one-copy snapshot ``part`` (new arrays)."""
-    rows = slice(copy * n_robots, (copy + 1) * n_robots)
-    offset = copy * n_robots
+def copy_rows(copies: Sequence[int], n_robots: int) -> np.ndarray:
+    """The robot rows of ``copies`` (rows copy by copy), copy after copy in ``copies`` order."""
+    return (np.asarray(copies, dtype=np.intp)[:, None] * n_robots + np.arange(n_robots)).reshape(-1)
 
-    def rows_replaced(values: np.ndarray, new: np.ndarray) -> np.ndarray:
-        merged = values.copy()
-        merged[rows] = new
+
+_ROW_FIELDS = ("positions_m", "headings_rad", "slots_m", "active", "obs")
+"""The snapshot's fields with one row per robot."""
+_COPY_FIELDS = ("beacons_m", "active_nodes")
+"""The snapshot's fields with one row per copy."""
+_ROW_INDEX_FIELDS = ("neighbour_idx", "occluder_idx")
+"""The proximity fields of one row per robot holding robot rows (-1 = none)."""
+
+
+def _with_copies(full: _Snapshot, parts: Sequence[_Snapshot], copies: list[int], n_robots: int) -> _Snapshot:
+    """``full`` with the rows of ``copies`` replaced by their one-copy snapshots ``parts`` (in
+    ``copies`` order): a row write into copies of the batch arrays (never in place: the last
+    step's observations and infos may be views of them); the pair lists are rebuilt."""
+    rows = copy_rows(copies, n_robots)
+    copy_index = np.asarray(copies, dtype=np.intp)
+
+    def written(values: np.ndarray, index: np.ndarray, new: list[np.ndarray]) -> np.ndarray:
+        merged = np.array(values)
+        merged[index] = np.concatenate(new)
         return merged
 
-    def shifted(index: np.ndarray) -> np.ndarray:
-        return np.where(index >= 0, index + offset, index)
-
-    old, new = full.proximity, part.proximity
-    keep = (old.close_pairs[:, 0] < rows.start) | (old.close_pairs[:, 0] >= rows.stop)
-    pairs = np.concatenate([old.close_pairs[keep], new.close_pairs + offset])
-    pair_dist = np.concatenate([old.close_dist_m[keep], new.close_dist_m])
+    fields = {name: written(getattr(full, name), rows, [getattr(p, name) for p in parts]) for name in _ROW_FIELDS}
+    fields.update({name: written(getattr(full, name), copy_index, [getattr(p, name) for p in parts])
+                   for name in _COPY_FIELDS})
+    old = full.proximity
+    new_prox = [p.proximity for p in parts]
+    row_offset = np.repeat(copy_index * n_robots, n_robots)[:, None]  # a part's row 0 is its copy's first
+    shifted = {}
+    for name in _ROW_INDEX_FIELDS:
+        local = np.concatenate([getattr(q, name) for q in new_prox])
+        shifted[name] = np.array(getattr(old, name))
+        shifted[name][rows] = np.where(local >= 0, local + row_offset, local)
+    pairs, pair_dist = _pairs_with_copies(
+        old.close_pairs, old.close_dist_m, [q.close_pairs for q in new_prox], [q.close_dist_m for q in new_prox],
+        copies, n_robots,
+    )
     order = np.lexsort((pairs[:, 1], pairs[:, 0]))
-    radio_keep = (old.radio_pairs[:, 0] < rows.start) | (old.radio_pairs[:, 0] >= rows.stop)
-    radio_pairs = np.concatenate([old.radio_pairs[radio_keep], new.radio_pairs + offset])
-    prox = Proximity(
-        neighbour_idx=rows_replaced(old.neighbour_idx, shifted(new.neighbour_idx)),
-        occluder_idx=rows_replaced(old.occluder_idx, shifted(new.occluder_idx)),
+    radio_pairs, _ = _pairs_with_copies(old.radio_pairs, None, [q.radio_pairs for q in new_prox], None, copies, n_robots)
+    fields["proximity"] = Proximity(
         close_pairs=pairs[order],
         close_dist_m=pair_dist[order],
-        nearest_dist_m=rows_replaced(old.nearest_dist_m, new.nearest_dist_m),
+        nearest_dist_m=written(old.nearest_dist_m, rows, [q.nearest_dist_m for q in new_prox]),
         radio_pairs=radio_pairs,
+        **shifted,
     )
-    readings = Readings(
-        **{
-            name: rows_replaced(getattr(full.readings, name), getattr(part.readings, name))
-            for name in Readings.__dataclass_fields__
-        }
+    fields["readings"] = Readings(
+        **{name: written(getattr(full.readings, name), rows, [getattr(p.readings, name) for p in parts])
+           for name in Readings.__dataclass_fields__}
     )
-    beacons = np.array(full.beacons_m)
-    beacons[copy] = part.beacons_m[0]
-    active_nodes = np.array(full.active_nodes)
-    active_nodes[copy] = part.active_nodes[0]
-    return full._replace(
-        positions_m=rows_replaced(full.positions_m, part.positions_m),
-        headings_rad=rows_replaced(full.headings_rad, part.headings_rad),
-        beacons_m=beacons,
-        active_nodes=active_nodes,
-        slots_m=rows_replaced(full.slots_m, part.slots_m),
-        active=rows_replaced(full.active, part.active),
-        proximity=prox,
-        readings=readings,
-        obs=rows_replaced(full.obs, part.obs),
-    )
+    return full._replace(**fields)
+
+
+def _pairs_with_copies(
+    pairs: np.ndarray, values: np.ndarray | None, new_pairs: list[np.ndarray], new_values: list[np.ndarray] | None,
+    copies: list[int], n_robots: int,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """A batch pair list (P, 2) of robot rows (and its (P,) values, or None) with the pairs of
+    ``copies`` replaced by their one-copy lists ``new_pairs`` (rows local to each copy): the
+    other copies' pairs in their order, then each reset copy's in ``copies`` order.  A pair never
+    spans two copies, so its first robot's copy is the pair's."""
+    keep = ~np.isin(pairs[:, 0] // n_robots, copies)
+    shifted = [q + copy * n_robots for q, copy in zip(new_pairs, copies)]
+    merged = np.concatenate([pairs[keep], *shifted])
+    if values is None or new_values is None:
+        return merged, None
+    return merged, np.concatenate([values[keep], *new_values])

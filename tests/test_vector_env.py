@@ -11,6 +11,7 @@ from helpers import line_config, pursuit_actions
 import swarm_env
 from swarm_env.actuation import hold_backing_off
 from swarm_env.config import Obstacle
+from swarm_env.sensors import Readings
 from swarm_env.vector import SwarmVectorEnv, copy_seeds
 
 TEAM_KEYS = ("team_deviation_m", "team_min_separation_m", "team_near_miss_events", "team_collisions")
@@ -358,3 +359,54 @@ def test_actions_are_clipped_scaled_for_inactive_nodes_and_mapped_to_the_si_limi
     np.testing.assert_allclose(commands.speed_mps, expected[:, 0] * 0.2, rtol=1e-12)
     np.testing.assert_allclose(commands.turn_rate_radps, expected[:, 1] * 3.6, rtol=1e-12)
     assert active.any() and not active.all()
+
+
+def test_a_partial_reset_of_several_copies_writes_each_copys_rows_and_pairs_as_alone():
+    """Copies 3 and 1 (out of order) reset mid-episode: every per-robot field, neighbour index and
+    pair list of the batch snapshot is, copy by copy, that of the copy run alone."""
+    kwargs = dict(scenario="four_nodes_10", radio_mac="aloha", radio_slots_per_step=4, spawn_clearance_m=0.0)
+    m = 4
+    venv = swarm_env.vector_env(n_envs=m, **kwargs)
+    seeds = copy_seeds(21, m)
+    venv.reset(seed=21)
+    alone = [swarm_env.vector_env(n_envs=1, **kwargs) for _ in range(m)]
+    for env, seed in zip(alone, seeds):
+        env.reset(seed=[seed])
+    rng = np.random.default_rng(0)
+    for _ in range(6):
+        actions = rng.uniform(-1, 1, (m, venv.n_robots, 2))
+        venv.step(actions)
+        for k, env in enumerate(alone):
+            env.step(actions[k : k + 1])
+    venv.reset(copies=[3, 1], seed=[70, 80])
+    alone[3].reset(seed=[70])
+    alone[1].reset(seed=[80])
+    n = venv.n_robots
+    snap = venv._snap
+    for k, env in enumerate(alone):
+        rows = slice(k * n, (k + 1) * n)
+        own = env._snap
+        for name in ("positions_m", "headings_rad", "slots_m", "active", "obs"):
+            assert np.array_equal(getattr(snap, name)[rows], getattr(own, name)), (k, name)
+        assert np.array_equal(snap.beacons_m[k], own.beacons_m[0]) and np.array_equal(snap.active_nodes[k], own.active_nodes[0])
+        for name in Readings.__dataclass_fields__:
+            assert np.array_equal(getattr(snap.readings, name)[rows], getattr(own.readings, name)), (k, name)
+        for name in ("neighbour_idx", "occluder_idx"):
+            index = getattr(snap.proximity, name)[rows]
+            assert np.array_equal(np.where(index >= 0, index - k * n, -1), getattr(own.proximity, name)), (k, name)
+        assert np.array_equal(snap.proximity.nearest_dist_m[rows], own.proximity.nearest_dist_m)
+        for name in ("close_pairs", "radio_pairs"):
+            pairs = getattr(snap.proximity, name)
+            mine = pairs[pairs[:, 0] // n == k] - k * n
+            assert np.array_equal(mine, getattr(own.proximity, name)), (k, name)
+        close = snap.proximity.close_pairs[:, 0] // n == k
+        assert np.array_equal(snap.proximity.close_dist_m[close], own.proximity.close_dist_m)
+    assert snap.proximity.close_pairs.shape[0] > 0 and snap.proximity.radio_pairs.shape[0] > 0
+    pairs = snap.proximity.close_pairs
+    assert np.array_equal(np.lexsort((pairs[:, 1], pairs[:, 0])), np.arange(len(pairs)))  # still sorted
+    actions = rng.uniform(-1, 1, (m, n, 2))
+    out = venv.step(actions)
+    for k, env in enumerate(alone):
+        single = env.step(actions[k : k + 1])
+        assert np.array_equal(out.observations[k], single.observations[0])
+        assert np.array_equal(out.rewards[k], single.rewards[0])

@@ -74,7 +74,8 @@ collisions, success bonus), optionally mixed with the team mean.  Every term is 
 ``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j`` (used
 since reset), ``battery_frac``, ``team_deviation_m``, ``team_min_separation_m``,
 ``team_near_miss_events``, ``team_collisions``, ``team_packet_delivery_ratio``,
-``team_age_of_information_s``, ``team_energy_j``).  ``reset`` returns infos with the same keys
+``team_age_of_information_s``, ``team_energy_j``; each key's dtype, unit and reset value are
+declared in :mod:`swarm_env.infos`).  ``reset`` returns infos with the same keys
 and types: reward terms and event counts 0, the distances, packet counts, energy (0) and team
 metrics of the starting state (TorchRL's ``PettingZooWrapper`` builds its info spec from them).
 

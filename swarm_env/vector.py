@@ -102,8 +102,8 @@ from gymnasium.vector import VectorEnv
 from . import energy, metrics, proximity
 from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
-from .config import Activation, InactiveMode, SwarmConfig
 from .channel import make_channel
+from .config import Activation, InactiveMode, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
 from .observation import build_observations, obs_layout
@@ -509,13 +509,13 @@ class SwarmVectorEnv(VectorEnv):
             team_min_separation_m=measured.min_separation_m, team_near_miss_events=measured.team_near_miss_events,
             team_collisions=measured.team_collisions,
         )
-        values.update(self._channel_info(measured.team_delivery_ratio, measured.team_age_s))
+        values.update(self._packet_energy_info(measured.team_delivery_ratio, measured.team_age_s))
         if len(values) != len(self.info_schema):  # a key computed here but not declared in swarm_env.infos
             raise RuntimeError(f"info keys {sorted(set(values) - set(self.info_keys))} are not in the info schema")
         return {key.name: values[key.name].reshape(shape) if key.per_robot else values[key.name]
                 for key in self.info_schema}
 
-    def _channel_info(self, delivery: np.ndarray, age_s: np.ndarray) -> dict[str, np.ndarray]:
+    def _packet_energy_info(self, delivery: np.ndarray, age_s: np.ndarray) -> dict[str, np.ndarray]:
         """The radio and energy keys of an info, per robot (rows copy by copy) and per copy
         (M,), from the current sensing (packets) and the energy used since each copy's reset."""
         readings = self._snap.readings
@@ -549,7 +549,7 @@ class SwarmVectorEnv(VectorEnv):
         m, n = self.n_envs, self.n_robots
         readings = self._snap.readings
         channel = self._channel
-        measured = self._channel_info(channel.team_delivery(readings, m, n)[2], channel.team_age_s(readings, m))
+        measured = self._packet_energy_info(channel.team_delivery(readings, m, n)[2], channel.team_age_s(readings, m))
         measured["slot_distance_m"] = self._slot_distance
         started = {"team_deviation_m": deviation_m, "team_min_separation_m": min_separation_m}
         if self._info_arrays is None:

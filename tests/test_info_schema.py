@@ -115,3 +115,13 @@ def test_the_torchrl_info_specs_are_the_schemas_keys_grouped_per_robot_and_per_c
     n = env.n_robots
     assert all(spec.dtype == torch.float32 and spec.shape == (2, n) for spec in robot_spec.values())
     assert all(spec.dtype == torch.float32 and spec.shape == (2,) for spec in team_spec.values())
+
+
+def test_a_reset_listing_every_copy_out_of_order_puts_each_copys_team_metrics_in_its_row():
+    venv = swarm_env.vector_env(n_envs=2, scenario="four_nodes_10")
+    venv.reset(seed=0)
+    _, info = venv.reset(copies=[1, 0], seed=[5, 6])
+    summaries = venv.episode_summaries()
+    assert info["team_deviation_m"].tolist() == [s.deviation_m for s in summaries]
+    assert info["team_min_separation_m"].tolist() == [s.min_separation_m for s in summaries]
+    assert summaries[0].deviation_m != summaries[1].deviation_m  # the rows are told apart

@@ -22,8 +22,9 @@ seeds copy m with :func:`copy_seeds` ``(s, M)[m]``; ``reset(seed=[s0, s1, ...])`
 seeds directly; ``reset()`` continues each copy's seed sequence, as ``SwarmEnv.reset()`` does.
 ``step`` returns observations (M, N, obs_size) float32, rewards (M, N), ``terminated`` and
 ``truncated`` (M,) bool, and ``info``: a dict of arrays holding what ``SwarmEnv`` puts in
-``infos[agent]``: the reward terms ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``
-and ``contacts`` as (M, N) and the ``team_*`` metrics as (M,).  ``reset`` returns
+``infos[agent]``, the keys of :mod:`swarm_env.infos` (``info_schema``): the reward terms
+``reward_<term>``, ``slot_distance_m``, ``near_miss_events`` and ``contacts`` as (M, N) and the
+``team_*`` metrics as (M,).  ``reset`` returns
 ``(observations, info)`` with the same info keys and dtypes (reward terms and event counts 0,
 the distances and team metrics of the state after the reset; rows of copies not reset keep
 their last values).  A copy whose episode ended must be reset (``reset(copies=...)`` or
@@ -101,11 +102,12 @@ from gymnasium.vector import VectorEnv
 from . import energy, metrics, proximity
 from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
-from .config import Activation, InactiveMode, RadioMac, SwarmConfig
+from .channel import make_channel
+from .config import Activation, InactiveMode, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
+from .infos import info_schema
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
-from .radio import RadioInputs, robot_beacon_pairs
 from .rewards import reward_terms, total_reward
 from .scenarios import scenario_config
 from .sensors import (
@@ -244,7 +246,8 @@ class SwarmVectorEnv(VectorEnv):
         self.physics = physics
         """``"exact"`` (one pymunk space per copy) or ``"shared"`` (copies side by side; see the module docstring)."""
         self.n_robots = config.n_robots
-        self._radio_on = config.radio.radio_mac is not RadioMac.IDEAL
+        self._channel = make_channel(config.radio, int(n_envs))
+        """The radio channel strategy (:mod:`swarm_env.channel`): ideal or shared."""
         self.obs_layout = obs_layout(config)
         self.autoreset_mode = _autoreset_mode(autoreset_mode)
         """``"disabled"`` or ``"same_step"`` (see the module docstring)."""
@@ -276,7 +279,6 @@ class SwarmVectorEnv(VectorEnv):
         self._schedule = None if adaptive else make_schedule(config.activation, config.n_nodes)
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
-        self._radio_rngs: list[np.random.Generator | None] = [None] * m
         self._energy_used_j = np.zeros(m * self.n_robots)
         """Energy each robot has used since its copy's reset, J."""
         self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
@@ -305,11 +307,8 @@ class SwarmVectorEnv(VectorEnv):
         self._offsets_m = np.zeros((m * self.n_robots, 2))
         """Slot offset of each robot from its node's ghost, m."""
         self._rows = [slice(k * self.n_robots, (k + 1) * self.n_robots) for k in range(m)]
-        zeros = np.zeros(1)
-        self._reward_names = tuple(
-            reward_terms(config.reward, slot_distance_before_m=zeros, slot_distance_m=zeros, path_increment_m=zeros,
-                         near_miss_events=zeros, contacts=zeros, success=zeros.astype(bool), dt_s=1.0)
-        )
+        self.info_schema = info_schema(config.reward)
+        """Every info key: name, dtype, per robot or per copy, what a reset writes (:mod:`swarm_env.infos`)."""
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
 
@@ -350,15 +349,17 @@ class SwarmVectorEnv(VectorEnv):
             self._commands = self._zero_commands(m)
             self._snap = self._sense(0, m)
             self._slot_distance = metrics.slot_distances(self._snap.positions_m, self._snap.slots_m)
-        else:
+        elif targets:  # reset(copies=[]) changes nothing
+            rows = copy_rows(targets, self.n_robots)
+            self._commands = self._commands.with_rows(rows, self._zero_commands(len(targets)))
+            parts = []
             for copy, state in zip(targets, fresh):
-                rows = self._rows[copy]
                 self._sensor_state.assign_copy(copy, state)
-                self._commands = self._commands.with_rows(rows, self._zero_commands(1))
-                self._snap = _merge(self._snap, self._sense(copy, copy + 1), copy, self.n_robots)
-                slot_distance = self._slot_distance.copy()
-                slot_distance[rows] = metrics.slot_distances(self._snap.positions_m[rows], self._snap.slots_m[rows])
-                self._slot_distance = slot_distance
+                parts.append(self._sense(copy, copy + 1))
+            self._snap = _with_copies(self._snap, parts, targets, self.n_robots)
+            slot_distance = self._slot_distance.copy()  # never in place: the last step's infos hold the old array
+            slot_distance[rows] = metrics.slot_distances(self._snap.positions_m[rows], self._snap.slots_m[rows])
+            self._slot_distance = slot_distance
         self._near_miss.rearm(np.isin(self._copy_of_row, targets))
         deviation, min_separation = self._start_ledger(targets)
         self._ended[targets] = False
@@ -463,8 +464,8 @@ class SwarmVectorEnv(VectorEnv):
             dt_s=self.config.physics.dt_s,
         )
         self._energy_used_j = self._energy_used_j + step_energy
-        received, offered, delivery = self._team_delivery(readings)
-        age = self._team_age_s(readings)
+        received, offered, delivery = self._channel.team_delivery(readings, m, n)
+        age = self._channel.team_age_s(readings, m)
         deviation, min_separation = self._ledger.record(
             snap.positions_m, snap.slots_m, slot_distance, path_increment, team_near_miss, team_collisions,
             prox.nearest_dist_m, energy_j=step_energy.reshape(m, n).sum(axis=1), packets_received=received,
@@ -472,26 +473,6 @@ class SwarmVectorEnv(VectorEnv):
         )
         return _Measured(slot_distance, path_increment, near_miss, contacts, team_near_miss, team_collisions,
                          deviation, min_separation, step_energy, delivery, age)
-
-    def _team_delivery(self, readings: Readings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(M,) packets heard and sent on the listed links, and their ratio (1 with none sent).
-        The ideal channel loses nothing: its ratio is 1 without counting (the ledger then reports 1)."""
-        m, n = self.n_envs, self.n_robots
-        if not self._radio_on:
-            none = np.zeros(m, dtype=np.int64)
-            return none, none, np.ones(m)
-        received = readings.packets_received.reshape(m, n).sum(axis=1)
-        offered = readings.packets_offered.reshape(m, n).sum(axis=1)
-        return received, offered, np.where(offered > 0, received / np.maximum(offered, 1), 1.0)
-
-    def _team_age_s(self, readings: Readings) -> np.ndarray:
-        """(M,) mean packet age over the links in the robots' tables (0 on the ideal channel)."""
-        m = self.n_envs
-        if not self._radio_on:
-            return np.zeros(m)
-        total = readings.nbr_age_s.reshape(m, -1).sum(axis=1) + readings.beacon_age_s.reshape(m, -1).sum(axis=1)
-        count = readings.nbr_valid.reshape(m, -1).sum(axis=1) + readings.beacon_valid.reshape(m, -1).sum(axis=1)
-        return total / np.maximum(count, 1)
 
     def _episode_end(self, deviation_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(M,) terminated (success, when enabled) and truncated (time limit) flags."""
@@ -519,82 +500,70 @@ class SwarmVectorEnv(VectorEnv):
         return terms, total_reward(cfg.reward, terms, self.n_robots)
 
     def _info(self, terms: dict[str, np.ndarray], measured: _Measured) -> dict[str, np.ndarray]:
-        """The step's info arrays: per robot (M, N), per copy (M,) for the ``team_*`` keys."""
+        """The step's info arrays in schema order: per robot (M, N), per copy (M,)."""
         shape = (self.n_envs, self.n_robots)
-        info = {f"reward_{name}": value.reshape(shape) for name, value in terms.items()}
-        info["slot_distance_m"] = measured.slot_distance_m.reshape(shape)
-        info["near_miss_events"] = measured.near_miss_events.reshape(shape)
-        info["contacts"] = measured.contacts.reshape(shape)
-        robots, team = self._channel_info(measured.team_delivery_ratio, measured.team_age_s)
-        info.update(robots)
-        info["team_deviation_m"] = measured.deviation_m
-        info["team_min_separation_m"] = measured.min_separation_m
-        info["team_near_miss_events"] = measured.team_near_miss_events
-        info["team_collisions"] = measured.team_collisions
-        info.update(team)
-        return info
+        values = {f"reward_{name}": value for name, value in terms.items()}
+        values.update(
+            slot_distance_m=measured.slot_distance_m, near_miss_events=measured.near_miss_events,
+            contacts=measured.contacts, team_deviation_m=measured.deviation_m,
+            team_min_separation_m=measured.min_separation_m, team_near_miss_events=measured.team_near_miss_events,
+            team_collisions=measured.team_collisions,
+        )
+        values.update(self._packet_energy_info(measured.team_delivery_ratio, measured.team_age_s))
+        if len(values) != len(self.info_schema):  # a key computed here but not declared in swarm_env.infos
+            raise RuntimeError(f"info keys {sorted(set(values) - set(self.info_keys))} are not in the info schema")
+        return {key.name: values[key.name].reshape(shape) if key.per_robot else values[key.name]
+                for key in self.info_schema}
 
-    def _channel_info(self, delivery: np.ndarray, age_s: np.ndarray) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
-        """The radio and energy keys of an info, per robot (M, N) and per copy (M,), from the
-        current sensing (packets) and the energy used since each copy's reset."""
-        shape = (self.n_envs, self.n_robots)
+    def _packet_energy_info(self, delivery: np.ndarray, age_s: np.ndarray) -> dict[str, np.ndarray]:
+        """The radio and energy keys of an info, per robot (rows copy by copy) and per copy
+        (M,), from the current sensing (packets) and the energy used since each copy's reset."""
         readings = self._snap.readings
-        energy_j = self._energy_used_j.reshape(shape)
-        robots = {
-            "packets_sent": readings.packets_sent.reshape(shape),
-            "packets_received": readings.packets_received.reshape(shape),
-            "energy_j": energy_j,
-            "battery_frac": energy.battery_fraction(self.config.energy, self._energy_used_j).reshape(shape),
+        return {
+            "packets_sent": readings.packets_sent,
+            "packets_received": readings.packets_received,
+            "energy_j": self._energy_used_j,
+            "battery_frac": energy.battery_fraction(self.config.energy, self._energy_used_j),
+            "team_packet_delivery_ratio": delivery,
+            "team_age_of_information_s": age_s,
+            "team_energy_j": self._energy_used_j.reshape(self.n_envs, self.n_robots).sum(axis=1),
         }
-        team = {"team_packet_delivery_ratio": delivery, "team_age_of_information_s": age_s,
-                "team_energy_j": energy_j.sum(axis=1)}
-        return robots, team
 
     def _start_ledger(self, copies: list[int]) -> tuple[np.ndarray, np.ndarray]:
         """Sample 0 of the reset copies' episodes, into the ledger; returns their deviation and
         minimum separation."""
         n = self.n_robots
         snap = self._snap
-        if len(copies) == self.n_envs:
-            rows: slice | np.ndarray = slice(None)
-        else:
-            rows = (np.asarray(copies, dtype=np.intp)[:, None] * n + np.arange(n)).reshape(-1)
+        rows = slice(None) if len(copies) == self.n_envs else copy_rows(copies, n)
         return self._ledger.start(
             copies, snap.positions_m[rows], snap.slots_m[rows], self._slot_distance[rows],
             snap.proximity.nearest_dist_m[rows],
         )
 
     def _reset_info(self, copies: list[int], deviation_m: np.ndarray, min_separation_m: np.ndarray) -> dict[str, np.ndarray]:
-        """The reset info: the step info's keys and dtypes; the reset copies' rows hold zero
-        reward terms and event counts, and their slot distances, packet counts, energy (0) and
-        team metrics of sample 0; the other rows their latest values."""
+        """The reset info: the step info's keys and dtypes (the schema's); the reset copies'
+        rows hold 0 for the schema's ``"zero"`` keys and the measured values of sample 0 for
+        its ``"measured"`` keys (slot distances, packet counts, energy 0, team metrics); the
+        other rows their latest values.  ``deviation_m`` and ``min_separation_m`` are the reset
+        copies', in ``copies`` order."""
         m, n = self.n_envs, self.n_robots
-        shape = (m, n)
-        slot_distance = self._slot_distance.reshape(shape)
         readings = self._snap.readings
-        robots, team = self._channel_info(self._team_delivery(readings)[2], self._team_age_s(readings))
-        if self._info_arrays is None or len(copies) == m:
-            info = {f"reward_{name}": np.zeros(shape) for name in self._reward_names}
-            info["slot_distance_m"] = slot_distance.copy()
-            info["near_miss_events"] = np.zeros(shape, dtype=np.int64)
-            info["contacts"] = np.zeros(shape, dtype=np.int64)
-            info.update({name: value.copy() for name, value in robots.items()})
-            info["team_deviation_m"] = np.asarray(deviation_m, dtype=np.float64).copy()
-            info["team_min_separation_m"] = np.asarray(min_separation_m, dtype=np.float64).copy()
-            info["team_near_miss_events"] = np.zeros(m, dtype=np.int64)
-            info["team_collisions"] = np.zeros(m, dtype=np.int64)
-            info.update({name: value.copy() for name, value in team.items()})
+        channel = self._channel
+        measured = self._packet_energy_info(channel.team_delivery(readings, m, n)[2], channel.team_age_s(readings, m))
+        measured["slot_distance_m"] = self._slot_distance
+        started = {"team_deviation_m": deviation_m, "team_min_separation_m": min_separation_m}
+        if self._info_arrays is None:
+            info = {key.name: np.zeros((m, n) if key.per_robot else m, dtype=key.dtype) for key in self.info_schema}
         else:
             info = {name: value.copy() for name, value in self._info_arrays.items()}
-            for name, value in info.items():
-                if name.startswith("reward_") or name in ("near_miss_events", "contacts", "team_near_miss_events",
-                                                          "team_collisions"):
-                    value[copies] = 0
-            for name, value in (*robots.items(), *team.items()):
-                info[name][copies] = value[copies]
-            info["slot_distance_m"][copies] = slot_distance[copies]
-            info["team_deviation_m"][copies] = deviation_m
-            info["team_min_separation_m"][copies] = min_separation_m
+        for key in self.info_schema:
+            if key.on_reset == "zero":
+                info[key.name][copies] = 0
+            elif key.name in started:
+                info[key.name][copies] = started[key.name]
+            else:
+                value = measured[key.name]
+                info[key.name][copies] = value.reshape(m, n)[copies] if key.per_robot else value[copies]
         self._info_arrays = info
         return info
 
@@ -623,11 +592,8 @@ class SwarmVectorEnv(VectorEnv):
 
     @property
     def info_keys(self) -> tuple[str, ...]:
-        """The keys of every step's and reset's ``info``, in order: per robot, then ``team_*``."""
-        return (*(f"reward_{name}" for name in self._reward_names), "slot_distance_m", "near_miss_events", "contacts",
-                "packets_sent", "packets_received", "energy_j", "battery_frac", "team_deviation_m",
-                "team_min_separation_m", "team_near_miss_events", "team_collisions", "team_packet_delivery_ratio",
-                "team_age_of_information_s", "team_energy_j")
+        """The keys of every step's and reset's ``info``, in order (``info_schema``'s)."""
+        return tuple(key.name for key in self.info_schema)
 
     @property
     def state_size(self) -> int:
@@ -729,8 +695,7 @@ class SwarmVectorEnv(VectorEnv):
         layout_seq, sensor_seq, control_seq = self._seed_sequences[copy].spawn(3)
         layout_rng = np.random.Generator(np.random.PCG64(layout_seq))
         self._sensor_rngs[copy] = sensor_rng = np.random.Generator(np.random.PCG64(sensor_seq))
-        if self._radio_on:  # a grandchild: the three streams above are those of the ideal channel
-            self._radio_rngs[copy] = np.random.Generator(np.random.PCG64(sensor_seq.spawn(1)[0]))
+        self._channel.reset_copy(copy, sensor_seq)
         control_rng = np.random.Generator(np.random.PCG64(control_seq))
 
         cfg = self.config
@@ -791,15 +756,16 @@ class SwarmVectorEnv(VectorEnv):
             cfg.sensors.n_neighbours + cfg.sensors.n_sensed_extra,
             cfg.sensors.comm_range_m,
             cfg.metrics.near_miss_rearm_m,
-            cfg.radio.radio_interference_range_m if self._radio_on else None,
+            self._channel.interference_range_m,
         )
         silent = energy.depleted(cfg.energy, self._energy_used_j[rows])
-        neighbour_idx = prox.neighbour_idx
-        radio = None
-        if self._radio_on:
-            radio = self._radio_inputs(first, stop, positions, beacons, active, active_nodes, node, silent, prox)
-        elif silent is not None and silent.any():  # the ideal channel: a silent robot is not heard
-            neighbour_idx = np.where((neighbour_idx >= 0) & silent[neighbour_idx], -1, neighbour_idx)
+        channel = self._channel
+        neighbour_idx = channel.heard_candidates(prox.neighbour_idx, silent)
+        radio = channel.radio_inputs(
+            first, stop, dt_s=cfg.physics.dt_s, positions_m=positions, beacons_m=beacons, robot_active=active,
+            active_nodes=active_nodes, copy_of_row=self._copy_of_row[rows], node=node, silent=silent,
+            step=steps, proximity=prox,
+        )
         # The nearest sensed candidates by fused range make the table (sensors.sensed_order).
         readings, table = sense_table(
             cfg.sensors,
@@ -819,8 +785,7 @@ class SwarmVectorEnv(VectorEnv):
             ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
         )
         prox = dataclasses.replace(prox, neighbour_idx=table)
-        if radio is None and silent is not None and silent.any():
-            readings = dataclasses.replace(readings, packets_sent=(~silent).astype(np.int64))
+        readings = channel.sent_readings(readings, silent)
         same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
         obs = build_observations(
             self.obs_layout,
@@ -868,29 +833,6 @@ class SwarmVectorEnv(VectorEnv):
             active_nodes = self._external_active[first:stop]
         active = active_nodes[0][node] if stop - first == 1 else active_nodes[copy, node]
         return beacons, own_beacon, active, active_nodes, phase
-
-    def _radio_inputs(
-        self, first: int, stop: int, positions: np.ndarray, beacons: np.ndarray, active: np.ndarray,
-        active_nodes: np.ndarray, node: np.ndarray, silent: np.ndarray | None, prox: Proximity,
-    ) -> RadioInputs:
-        """The radio stage's view of copies ``first .. stop - 1`` (indices local to them)."""
-        copies, n, n_nodes = stop - first, self.n_robots, self.config.n_nodes
-        copy = self._copy_of_row[first * n : stop * n] - first
-        return RadioInputs(
-            config=self.config.radio,
-            rngs=self._radio_rngs[first:stop],
-            dt_s=self.config.physics.dt_s,
-            robot_active=active,
-            beacon_active=active_nodes.reshape(-1),
-            own_beacon=copy * n_nodes + node,
-            silent=silent,
-            step=self._step_count[first:stop],
-            robot_pairs=prox.radio_pairs,
-            robot_beacon_pairs=robot_beacon_pairs(
-                positions.reshape(copies, n, 2), beacons.reshape(copies, n_nodes, 2),
-                self.config.radio.radio_interference_range_m,
-            ),
-        )
 
     def _sensed_node_error(self) -> np.ndarray:
         """(M, n_nodes) mean slot error the robots of each node observed (adaptive schedule)."""
@@ -1059,52 +1001,73 @@ def checked_active_nodes(active_nodes: Any, n_envs: int, n_nodes: int) -> np.nda
     return values.copy()
 
 
-def _merge(full: _Snapshot, part: _Snapshot, copy: int, n_robots: int) -> _Snapshot:
-    """``full`` with copy ``copy``'s rows replaced by the one-copy snapshot ``part`` (new arrays)."""
-    rows = slice(copy * n_robots, (copy + 1) * n_robots)
-    offset = copy * n_robots
+def copy_rows(copies: Sequence[int], n_robots: int) -> np.ndarray:
+    """The robot rows of ``copies`` (rows copy by copy), copy after copy in ``copies`` order."""
+    return (np.asarray(copies, dtype=np.intp)[:, None] * n_robots + np.arange(n_robots)).reshape(-1)
 
-    def rows_replaced(values: np.ndarray, new: np.ndarray) -> np.ndarray:
-        merged = values.copy()
-        merged[rows] = new
+
+_ROW_FIELDS = ("positions_m", "headings_rad", "slots_m", "active", "obs")
+"""The snapshot's fields with one row per robot."""
+_COPY_FIELDS = ("beacons_m", "active_nodes")
+"""The snapshot's fields with one row per copy."""
+_ROW_INDEX_FIELDS = ("neighbour_idx", "occluder_idx")
+"""The proximity fields of one row per robot holding robot rows (-1 = none)."""
+
+
+def _with_copies(full: _Snapshot, parts: Sequence[_Snapshot], copies: list[int], n_robots: int) -> _Snapshot:
+    """``full`` with the rows of ``copies`` replaced by their one-copy snapshots ``parts`` (in
+    ``copies`` order): a row write into copies of the batch arrays (never in place: the last
+    step's observations and infos may be views of them); the pair lists are rebuilt."""
+    rows = copy_rows(copies, n_robots)
+    copy_index = np.asarray(copies, dtype=np.intp)
+
+    def written(values: np.ndarray, index: np.ndarray, new: list[np.ndarray]) -> np.ndarray:
+        merged = np.array(values)
+        merged[index] = np.concatenate(new)
         return merged
 
-    def shifted(index: np.ndarray) -> np.ndarray:
-        return np.where(index >= 0, index + offset, index)
-
-    old, new = full.proximity, part.proximity
-    keep = (old.close_pairs[:, 0] < rows.start) | (old.close_pairs[:, 0] >= rows.stop)
-    pairs = np.concatenate([old.close_pairs[keep], new.close_pairs + offset])
-    pair_dist = np.concatenate([old.close_dist_m[keep], new.close_dist_m])
+    fields = {name: written(getattr(full, name), rows, [getattr(p, name) for p in parts]) for name in _ROW_FIELDS}
+    fields.update({name: written(getattr(full, name), copy_index, [getattr(p, name) for p in parts])
+                   for name in _COPY_FIELDS})
+    old = full.proximity
+    new_prox = [p.proximity for p in parts]
+    row_offset = np.repeat(copy_index * n_robots, n_robots)[:, None]  # a part's row 0 is its copy's first
+    shifted = {}
+    for name in _ROW_INDEX_FIELDS:
+        local = np.concatenate([getattr(q, name) for q in new_prox])
+        shifted[name] = np.array(getattr(old, name))
+        shifted[name][rows] = np.where(local >= 0, local + row_offset, local)
+    pairs, pair_dist = _pairs_with_copies(
+        old.close_pairs, old.close_dist_m, [q.close_pairs for q in new_prox], [q.close_dist_m for q in new_prox],
+        copies, n_robots,
+    )
     order = np.lexsort((pairs[:, 1], pairs[:, 0]))
-    radio_keep = (old.radio_pairs[:, 0] < rows.start) | (old.radio_pairs[:, 0] >= rows.stop)
-    radio_pairs = np.concatenate([old.radio_pairs[radio_keep], new.radio_pairs + offset])
-    prox = Proximity(
-        neighbour_idx=rows_replaced(old.neighbour_idx, shifted(new.neighbour_idx)),
-        occluder_idx=rows_replaced(old.occluder_idx, shifted(new.occluder_idx)),
+    radio_pairs, _ = _pairs_with_copies(old.radio_pairs, None, [q.radio_pairs for q in new_prox], None, copies, n_robots)
+    fields["proximity"] = Proximity(
         close_pairs=pairs[order],
         close_dist_m=pair_dist[order],
-        nearest_dist_m=rows_replaced(old.nearest_dist_m, new.nearest_dist_m),
+        nearest_dist_m=written(old.nearest_dist_m, rows, [q.nearest_dist_m for q in new_prox]),
         radio_pairs=radio_pairs,
+        **shifted,
     )
-    readings = Readings(
-        **{
-            name: rows_replaced(getattr(full.readings, name), getattr(part.readings, name))
-            for name in Readings.__dataclass_fields__
-        }
+    fields["readings"] = Readings(
+        **{name: written(getattr(full.readings, name), rows, [getattr(p.readings, name) for p in parts])
+           for name in Readings.__dataclass_fields__}
     )
-    beacons = np.array(full.beacons_m)
-    beacons[copy] = part.beacons_m[0]
-    active_nodes = np.array(full.active_nodes)
-    active_nodes[copy] = part.active_nodes[0]
-    return full._replace(
-        positions_m=rows_replaced(full.positions_m, part.positions_m),
-        headings_rad=rows_replaced(full.headings_rad, part.headings_rad),
-        beacons_m=beacons,
-        active_nodes=active_nodes,
-        slots_m=rows_replaced(full.slots_m, part.slots_m),
-        active=rows_replaced(full.active, part.active),
-        proximity=prox,
-        readings=readings,
-        obs=rows_replaced(full.obs, part.obs),
-    )
+    return full._replace(**fields)
+
+
+def _pairs_with_copies(
+    pairs: np.ndarray, values: np.ndarray | None, new_pairs: list[np.ndarray], new_values: list[np.ndarray] | None,
+    copies: list[int], n_robots: int,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """A batch pair list (P, 2) of robot rows (and its (P,) values, or None) with the pairs of
+    ``copies`` replaced by their one-copy lists ``new_pairs`` (rows local to each copy): the
+    other copies' pairs in their order, then each reset copy's in ``copies`` order.  A pair never
+    spans two copies, so its first robot's copy is the pair's."""
+    keep = ~np.isin(pairs[:, 0] // n_robots, copies)
+    shifted = [q + copy * n_robots for q, copy in zip(new_pairs, copies)]
+    merged = np.concatenate([pairs[keep], *shifted])
+    if values is None or new_values is None:
+        return merged, None
+    return merged, np.concatenate([values[keep], *new_values])

@@ -8,12 +8,15 @@ is the actuation stage's ``inactive_mode``.  Research code can also choose the a
 outside at every step (``SwarmVectorEnv.step(actions, active_nodes=...)``).
 
 Schedules are an extension point: anything implementing :class:`ActivationSchedule` can be
-registered in ``SCHEDULES`` under a new :class:`~swarm_env.config.Activation` member.
+registered in ``SCHEDULES`` under a new :class:`~swarm_env.config.Activation` member.  The
+vector env drives every kind through one batched protocol, :class:`CopySchedule`
+(:func:`copy_schedule` builds it): timers are wrapped in :class:`TimerSchedule`, the adaptive
+rule implements it itself, so copies out of lockstep need no loop over copies.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Protocol
 
 import numpy as np
@@ -30,6 +33,34 @@ class ActivationSchedule(Protocol):
 
     def phase(self, time_s: float) -> float:
         """Fraction of the current switching interval that has elapsed, in [0, 1)."""
+        ...
+
+
+class CopySchedule(Protocol):
+    """The active nodes and phase of every copy of a vector env, batched over copies.
+
+    Rows of ``time_s`` are the copies ``first .. stop - 1`` (their episode times, s).
+    """
+
+    n_nodes: int
+    """Number of nodes."""
+    reads_node_error: bool
+    """Whether :meth:`update` needs the nodes' sensed slot error (None is passed otherwise)."""
+
+    def reset(self, copies: Sequence[int]) -> None:
+        """Start the episodes of ``copies`` at time 0."""
+        ...
+
+    def update(self, time_s: np.ndarray, node_error_m: np.ndarray | None) -> None:
+        """Advance every copy to ``time_s`` (M,), given each node's (M, n_nodes) mean sensed slot error."""
+        ...
+
+    def active(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
+        """(stop - first, n_nodes) bool: the active nodes of copies ``first .. stop - 1``."""
+        ...
+
+    def phase(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
+        """(stop - first,) the phase of copies ``first .. stop - 1``, in [0, 1]."""
         ...
 
 
@@ -53,6 +84,17 @@ class AlternatingSchedule:
     def phase(self, time_s: float) -> float:
         return max(0.0, float(time_s / self.interval_s - self._slot(time_s)))
 
+    def active_nodes_at(self, time_s: np.ndarray) -> np.ndarray:
+        """(T, n_nodes) bool: :meth:`active_nodes` at each of the (T,) times."""
+        ticks = time_s / self.interval_s
+        slots = np.floor(ticks + 1e-9).astype(np.int64)
+        return self.order[slots % len(self.order)][:, None] == np.arange(self.n_nodes)
+
+    def phase_at(self, time_s: np.ndarray) -> np.ndarray:
+        """(T,) :meth:`phase` at each of the (T,) times (the same numbers)."""
+        ticks = time_s / self.interval_s
+        return np.maximum(0.0, ticks - np.floor(ticks + 1e-9))
+
 
 class SimultaneousSchedule:
     """Every node always active; the phase still follows the timer so observations match."""
@@ -68,6 +110,52 @@ class SimultaneousSchedule:
         ticks = time_s / self.interval_s
         return max(0.0, float(ticks - np.floor(ticks + 1e-9)))
 
+    def active_nodes_at(self, time_s: np.ndarray) -> np.ndarray:
+        """(T, n_nodes) bool: every node at each of the (T,) times."""
+        return np.ones((np.shape(time_s)[0], self.n_nodes), dtype=bool)
+
+    def phase_at(self, time_s: np.ndarray) -> np.ndarray:
+        """(T,) :meth:`phase` at each of the (T,) times (the same numbers)."""
+        ticks = time_s / self.interval_s
+        return np.maximum(0.0, ticks - np.floor(ticks + 1e-9))
+
+
+class BatchedTimer(ActivationSchedule, Protocol):
+    """A timer schedule that also evaluates many times at once."""
+
+    n_nodes: int
+
+    def active_nodes_at(self, time_s: np.ndarray) -> np.ndarray:
+        """(T, n_nodes) bool: the active nodes at each of the (T,) times."""
+        ...
+
+    def phase_at(self, time_s: np.ndarray) -> np.ndarray:
+        """(T,) the phase at each of the (T,) times."""
+        ...
+
+
+class TimerSchedule:
+    """A timer (:class:`BatchedTimer`) as a :class:`CopySchedule`: no state per copy, every
+    copy's nodes follow from its own time."""
+
+    reads_node_error = False
+
+    def __init__(self, timer: BatchedTimer) -> None:
+        self.timer = timer
+        self.n_nodes = timer.n_nodes
+
+    def reset(self, copies: Sequence[int]) -> None:
+        """Nothing to do: a timer starts every episode at its time 0."""
+
+    def update(self, time_s: np.ndarray, node_error_m: np.ndarray | None) -> None:
+        """Nothing to do: a timer reads only the time."""
+
+    def active(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
+        return self.timer.active_nodes_at(time_s)
+
+    def phase(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
+        return self.timer.phase_at(time_s)
+
 
 class AdaptiveSchedule:
     """The turn goes to the node whose robots sense the largest slot error (one state per copy).
@@ -80,8 +168,10 @@ class AdaptiveSchedule:
     The sensed error of a robot is the length of its observed slot vector (``slot_body_x_m``,
     ``slot_body_y_m``); robots that do not sense their beacon are left out of the mean (a node
     none of whose robots senses it has error 0).  The phase is the turn's elapsed time over
-    ``adaptive_max_dwell_s``.
+    ``adaptive_max_dwell_s``.  A :class:`CopySchedule`.
     """
+
+    reads_node_error = True
 
     def __init__(self, config: ActivationConfig, n_nodes: int, n_copies: int) -> None:
         self.n_nodes = n_nodes
@@ -113,8 +203,9 @@ class AdaptiveSchedule:
         self.current = np.where(switch, chosen, self.current)
         self.turn_start_s = np.where(switch, time_s, self.turn_start_s)
 
-    def active(self, first: int, stop: int) -> np.ndarray:
-        """(stop - first, n_nodes) bool: the active node of copies ``first .. stop - 1``."""
+    def active(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
+        """(stop - first, n_nodes) bool: the active node of copies ``first .. stop - 1`` (as of
+        the last :meth:`update`; ``time_s`` is not needed)."""
         return self.current[first:stop, None] == np.arange(self.n_nodes)
 
     def phase(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
@@ -134,16 +225,23 @@ def node_slot_error_m(slot_vector_m: np.ndarray, beacon_valid: np.ndarray, node_
     return (total / np.maximum(count, 1.0)).reshape(m, n_nodes)
 
 
-SCHEDULES: dict[Activation, Callable[[int, float, tuple[int, ...]], ActivationSchedule]] = {
+SCHEDULES: dict[Activation, Callable[[int, float, tuple[int, ...]], BatchedTimer]] = {
     Activation.ALTERNATING: AlternatingSchedule,
     Activation.SIMULTANEOUS: SimultaneousSchedule,
 }
 """Schedule constructors by activation mode: ``(n_nodes, interval_s, order) -> schedule``."""
 
 
-def make_schedule(config: ActivationConfig, n_nodes: int) -> ActivationSchedule:
+def make_schedule(config: ActivationConfig, n_nodes: int) -> BatchedTimer:
     """Build the timer schedule that ``config`` names (``adaptive`` has no timer: it is
     :class:`AdaptiveSchedule`, which the engine keeps per copy)."""
     if config.activation is Activation.ADAPTIVE:
         raise ValueError("activation='adaptive' has no timer schedule: build an AdaptiveSchedule")
     return SCHEDULES[config.activation](n_nodes, config.switch_interval_s, config.activation_order)
+
+
+def copy_schedule(config: ActivationConfig, n_nodes: int, n_copies: int) -> CopySchedule:
+    """The schedule of ``n_copies`` copies: :class:`AdaptiveSchedule` or the named timer."""
+    if config.activation is Activation.ADAPTIVE:
+        return AdaptiveSchedule(config, n_nodes, n_copies)
+    return TimerSchedule(make_schedule(config, n_nodes))

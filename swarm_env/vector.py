@@ -99,9 +99,9 @@ import numpy as np
 from gymnasium.vector import VectorEnv
 
 from . import energy, metrics, proximity
-from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
+from .activation import copy_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
-from .config import Activation, InactiveMode, RadioMac, SwarmConfig
+from .config import InactiveMode, RadioMac, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
@@ -271,9 +271,7 @@ class SwarmVectorEnv(VectorEnv):
         self._geometry = occlusion_geometry(config.arena)
         self._keep_out = self._obstacle_circles()
         m = self.n_envs
-        adaptive = config.activation.activation is Activation.ADAPTIVE
-        self._adaptive = AdaptiveSchedule(config.activation, config.n_nodes, m) if adaptive else None
-        self._schedule = None if adaptive else make_schedule(config.activation, config.n_nodes)
+        self._schedule = copy_schedule(config.activation, config.n_nodes, m)
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._radio_rngs: list[np.random.Generator | None] = [None] * m
@@ -341,8 +339,7 @@ class SwarmVectorEnv(VectorEnv):
                 [s[2] for s in starts], [s[3] for s in starts],
             )
             self._motion.start_shared(targets)
-        if self._adaptive is not None:
-            self._adaptive.reset(targets)
+        self._schedule.reset(targets)
         self._external_active = None  # a new episode starts on the schedule
         if len(targets) == m:
             fresh_of_copy = dict(zip(targets, fresh))
@@ -382,8 +379,9 @@ class SwarmVectorEnv(VectorEnv):
         commands = self._actuate(action_array, external)
         self._simulate(commands)
         self._step_count += 1
-        if self._adaptive is not None:  # the turn is decided on what the robots reported last
-            self._adaptive.update(self._step_count * self.config.physics.dt_s, self._sensed_node_error())
+        schedule = self._schedule  # an adaptive turn is decided on what the robots reported last
+        schedule.update(self._step_count * self.config.physics.dt_s,
+                        self._sensed_node_error() if schedule.reads_node_error else None)
         before, self._snap = self._snap, self._sense(0, self.n_envs)
         measured = self._measure(before, self._snap)
         terminated, truncated = self._episode_end(measured.deviation_m)
@@ -840,11 +838,11 @@ class SwarmVectorEnv(VectorEnv):
         ``node``) at their times ``time_s``.
 
         Returns the beacons (copies, n_nodes, 2), each robot's own beacon (rows, 2), whether its
-        node is active (rows,), the active nodes (copies, n_nodes) and the timer phase (a float
-        shared by all, or (rows,)).  Copies in ``lockstep`` (all at the same step: the usual
-        case) share one evaluation.  Active nodes given to ``step`` override the schedule.
+        node is active (rows,), the active nodes (copies, n_nodes) and the schedule's phase
+        (rows,).  Copies in ``lockstep`` (all at the same step: the usual case) share one
+        evaluation of the ghost paths.  Active nodes given to ``step`` override the schedule.
         """
-        paths, schedule = self._formations[first].paths, self._schedule
+        paths = self._formations[first].paths
         copy = self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
         if lockstep:
             now_s = float(time_s[0])
@@ -854,16 +852,8 @@ class SwarmVectorEnv(VectorEnv):
         else:
             beacons = np.stack([paths.positions(t) for t in time_s.tolist()])
             own_beacon = beacons[copy, node]
-        if self._adaptive is not None:
-            active_nodes = self._adaptive.active(first, stop)
-            phase: Any = np.repeat(self._adaptive.phase(time_s, first, stop), self.n_robots)
-        elif lockstep:
-            now_nodes = schedule.active_nodes(now_s)
-            active_nodes = now_nodes[None] if time_s.size == 1 else np.repeat(now_nodes[None], time_s.size, axis=0)
-            phase = schedule.phase(now_s)
-        else:
-            active_nodes = np.stack([schedule.active_nodes(t) for t in time_s.tolist()])
-            phase = np.repeat([schedule.phase(t) for t in time_s.tolist()], self.n_robots)
+        active_nodes = self._schedule.active(time_s, first, stop)
+        phase = np.repeat(self._schedule.phase(time_s, first, stop), self.n_robots)
         if self._external_active is not None:
             active_nodes = self._external_active[first:stop]
         active = active_nodes[0][node] if stop - first == 1 else active_nodes[copy, node]

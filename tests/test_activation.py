@@ -17,7 +17,14 @@ import pytest
 from helpers import line_config
 
 import swarm_env
-from swarm_env.activation import AdaptiveSchedule, AlternatingSchedule, SimultaneousSchedule, make_schedule
+from swarm_env.activation import (
+    AdaptiveSchedule,
+    AlternatingSchedule,
+    SimultaneousSchedule,
+    TimerSchedule,
+    copy_schedule,
+    make_schedule,
+)
 
 DT = Fraction(1, 10)
 
@@ -115,6 +122,28 @@ def test_adaptive_turns_start_with_the_first_node_of_the_activation_order(order)
     assert venv.active_nodes.tolist() == [[n == first for n in range(3)]] * 2
     rows = venv.observations.reshape(-1, venv.obs_layout.size)
     assert venv.obs_layout.get(rows, "node_active").tolist() == (venv.node_of_robot.reshape(-1) == first).astype(float).tolist()
+
+
+@pytest.mark.parametrize(("n_nodes", "interval", "order"), CASES)
+@pytest.mark.parametrize("kind", [AlternatingSchedule, SimultaneousSchedule])
+def test_batched_timer_gives_the_scalar_schedule_bit_for_bit_at_every_copys_own_time(kind, n_nodes, interval, order):
+    # copies out of lockstep: each copy at its own step k, times accumulated as k * dt
+    timer = TimerSchedule(kind(n_nodes, float(Fraction(interval)), order))
+    steps = np.array([0, 1, 2, 3, 5, 7, 10, 29, 30, 31, 299, 300])
+    time_s = steps * 0.1
+    active, phase = timer.active(time_s, 0, steps.size), timer.phase(time_s, 0, steps.size)
+    assert active.shape == (steps.size, n_nodes) and phase.shape == (steps.size,)
+    for row, t in enumerate(time_s.tolist()):
+        assert active[row].tolist() == timer.timer.active_nodes(t).tolist(), t
+        assert phase[row] == timer.timer.phase(t), t  # the same bits, not approximately
+
+
+def test_copy_schedule_builds_the_adaptive_rule_or_a_timer_and_only_the_rule_reads_node_errors():
+    adaptive = copy_schedule(line_config(3, 2, activation="adaptive").activation, 3, 4)
+    timer = copy_schedule(line_config(3, 2, activation="alternating").activation, 3, 4)
+    assert isinstance(adaptive, AdaptiveSchedule) and adaptive.reads_node_error
+    assert isinstance(timer, TimerSchedule) and not timer.reads_node_error
+    assert adaptive.active(np.zeros(4), 1, 3).shape == (2, 3)
 
 
 def test_make_schedule_refuses_the_adaptive_mode_and_names_the_class_to_build():

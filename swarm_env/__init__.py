@@ -31,6 +31,7 @@ from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 from .config import SwarmConfig
 from .env import ENV_NAME, SwarmEnv
 from .observation import ObsLayout, obs_layout
+from .robots import RobotParams, robot_params
 from .scenarios import DEFAULT_SCENARIO, SCENARIOS, scenario_config
 from .vector import SwarmVectorEnv
 
@@ -39,6 +40,7 @@ __all__ = [
     "ENV_ID",
     "SCENARIOS",
     "ObsLayout",
+    "RobotParams",
     "SwarmConfig",
     "SwarmEnv",
     "SwarmVectorEnv",
@@ -46,6 +48,7 @@ __all__ = [
     "make_config",
     "obs_layout",
     "parallel_env",
+    "robot_params",
     "torchrl_env",
     "vector_env",
 ]

@@ -36,6 +36,7 @@ from .lowlevel import (
     TrackingController,
     draw_true_parameters,
 )
+from .robots import RobotParams
 from .world import BodyState, SharedWorld, World
 
 
@@ -69,15 +70,16 @@ class Commands:
 
 def commands_from_actions(
     actions: np.ndarray,
-    robot: RobotConfig,
+    robot: RobotParams,
     active_robot: np.ndarray,
     activation: ActivationConfig,
     backing_off: np.ndarray | None = None,
     stopped: np.ndarray | None = None,
 ) -> Commands:
     """Clip the (N, 2) actions, apply the inactive mode, stop the ``stopped`` robots (N,) bool,
-    map to SI limits.  ``backing_off`` (N,) bool marks the robots that the ``hold`` mode backs
-    away (:func:`hold_backing_off`)."""
+    map to each robot's SI limits (``robot``: the N robots' parameters, one row per action).
+    ``backing_off`` (N,) bool marks the robots that the ``hold`` mode backs away
+    (:func:`hold_backing_off`)."""
     normalised = np.minimum(np.maximum(actions, -1.0), 1.0)  # np.clip, without its call overhead
     normalised = inactive_commands(normalised, active_robot, activation, backing_off)
     if stopped is not None:

@@ -106,6 +106,7 @@ from .formations import Formation, build_formation, spawn_positions
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
 from .radio import RadioInputs, robot_beacon_pairs
+from .robots import robot_params
 from .rewards import reward_terms, total_reward
 from .scenarios import scenario_config
 from .sensors import (
@@ -272,6 +273,10 @@ class SwarmVectorEnv(VectorEnv):
         self._keep_out = self._obstacle_circles()
         m = self.n_envs
         self._schedule = copy_schedule(config.activation, config.n_nodes, m)
+        self._robot_params = robot_params(config)
+        """Each robot's (N,) physical and sensing parameters (:func:`swarm_env.robot_params`)."""
+        self._row_params = self._robot_params.tile(m)
+        """The same tiled over the copies, once: row m N + i is robot i of copy m."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._radio_rngs: list[np.random.Generator | None] = [None] * m
@@ -425,7 +430,7 @@ class SwarmVectorEnv(VectorEnv):
                 readings.nbr_range_m, readings.nbr_bearing_rad, readings.nbr_valid, cfg.activation.hold_clearance_m
             )
         stopped = energy.depleted(cfg.energy, self._energy_used_j)
-        self._commands = commands_from_actions(action_array, cfg.robot, active, cfg.activation, backing_off, stopped)
+        self._commands = commands_from_actions(action_array, self._row_params, active, cfg.activation, backing_off, stopped)
         return self._commands
 
     def _simulate(self, commands: Commands) -> None:
@@ -895,7 +900,8 @@ class SwarmVectorEnv(VectorEnv):
     def _zero_commands(self, n_copies: int) -> Commands:
         rows = n_copies * self.n_robots
         cfg = self.config
-        return commands_from_actions(np.zeros((rows, 2)), cfg.robot, np.ones(rows, dtype=bool), cfg.activation)
+        limits = self._row_params.rows(slice(0, rows))  # every copy's robots are alike in rows
+        return commands_from_actions(np.zeros((rows, 2)), limits, np.ones(rows, dtype=bool), cfg.activation)
 
     def _require_open(self) -> None:
         if self.closed:

@@ -1,0 +1,139 @@
+"""Per-robot physical and sensing parameters, as arrays over robots (groundwork for
+heterogeneous swarms).
+
+:func:`robot_params` fills them from a config's one robot (``robot``, the IR and radio ranges
+of ``sensors``, the packet rates of ``radio`` and the battery of ``energy``), every robot the
+same; the engine reads these arrays instead of the scalar config fields, so that a swarm of
+different robots needs only different arrays.  An arithmetic operation with an array of equal
+values gives, element by element, the bits it gives with the scalar, so the default engine is
+unchanged.  Pure numpy; nothing here builds an env.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from .config import MIN_POSITIVE, EnergyConfig, RadioConfig, RobotConfig, SensorConfig, SwarmConfig
+
+__all__ = ["RobotParams", "robot_params", "uniform_robot_params"]
+
+
+@dataclass(frozen=True, eq=False)
+class RobotParams:
+    """Each robot's parameters: every field is a read-only (R,) float64 array, one entry per
+    robot (R = N for one swarm; the vector env tiles them to M N rows, copy by copy)."""
+
+    radius_m: np.ndarray
+    """Body radius, m (collision shape, surface-to-surface IR gaps, occlusion of sight lines)."""
+    mass_kg: np.ndarray
+    """Nominal mass, kg (the body's mass unless the dynamic model draws a true one)."""
+    moment_kgm2: np.ndarray
+    """Nominal moment of inertia about the centre, kg m^2."""
+    max_speed_mps: np.ndarray
+    """Speed that a normalised speed command of 1 maps to, m/s."""
+    max_turn_rate_radps: np.ndarray
+    """Turn rate that a normalised turn command of 1 maps to, rad/s."""
+    max_drive_force_n: np.ndarray
+    """Largest force the drive exerts to track the commanded velocity, N."""
+    max_drive_torque_nm: np.ndarray
+    """Largest torque the drive exerts to track the commanded turn rate, N m."""
+    ir_min_range_m: np.ndarray
+    """Shortest valid IR reading of the robot's sensor (surface to surface), m."""
+    ir_max_range_m: np.ndarray
+    """Longest valid IR reading of the robot's sensor, m."""
+    comm_range_m: np.ndarray
+    """Radio range of the robot as a receiver: robots and its beacon farther away are not sensed, m."""
+    active_tx_hz: np.ndarray
+    """Packet rate while the robot's node is active, Hz."""
+    inactive_tx_hz: np.ndarray
+    """Packet rate while the robot's node is inactive, Hz."""
+    battery_capacity_j: np.ndarray
+    """Battery capacity at the start of an episode, J."""
+
+    def __post_init__(self) -> None:
+        arrays = {}
+        for field in dataclasses.fields(self):
+            values = np.array(getattr(self, field.name), dtype=np.float64)  # a private copy
+            if values.ndim != 1:
+                raise ValueError(f"RobotParams.{field.name} must be a 1-D array over robots, got shape {values.shape}")
+            if not np.isfinite(values).all():
+                raise ValueError(f"RobotParams.{field.name} must hold finite numbers")
+            lowest = 0.0 if field.name.endswith("_tx_hz") else MIN_POSITIVE
+            if values.size and values.min() < lowest:
+                allowed = ">= 0" if lowest == 0.0 else f">= {MIN_POSITIVE:g}"
+                raise ValueError(f"RobotParams.{field.name} must be {allowed}, got a minimum of {values.min()!r}")
+            values.flags.writeable = False
+            arrays[field.name] = values
+        sizes = {values.size for values in arrays.values()}
+        if len(sizes) != 1:
+            raise ValueError(f"RobotParams fields must all have one entry per robot, got sizes {sorted(sizes)}")
+        for name, values in arrays.items():
+            object.__setattr__(self, name, values)
+
+    @property
+    def n_robots(self) -> int:
+        """Number of robots (rows)."""
+        return int(self.radius_m.size)
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """The arrays by parameter name."""
+        return {field.name: getattr(self, field.name) for field in dataclasses.fields(self)}
+
+    def replace(self, **arrays: np.ndarray) -> RobotParams:
+        """A copy with the given fields replaced (checked as at construction)."""
+        return dataclasses.replace(self, **arrays)
+
+    def tile(self, n_copies: int) -> RobotParams:
+        """The parameters of ``n_copies`` copies of this swarm, rows copy by copy (row m R + i)."""
+        return RobotParams(**{name: np.tile(values, n_copies) for name, values in self.as_dict().items()})
+
+    def rows(self, rows: slice) -> RobotParams:
+        """The parameters of rows ``rows``."""
+        return RobotParams(**{name: values[rows] for name, values in self.as_dict().items()})
+
+    def value(self, name: str) -> float | np.ndarray:
+        """Field ``name`` as one float when every robot has the same value, else the array: the
+        same numbers for elementwise arithmetic, without per-link gathers on the hot path."""
+        values = getattr(self, name)
+        if values.size and (values == values[0]).all():
+            return float(values[0])
+        return values
+
+
+def uniform_robot_params(
+    robot: RobotConfig,
+    n_robots: int,
+    sensors: SensorConfig | None = None,
+    radio: RadioConfig | None = None,
+    energy: EnergyConfig | None = None,
+) -> RobotParams:
+    """``n_robots`` robots all of the config's one robot (default sections where None)."""
+    sensors = SensorConfig() if sensors is None else sensors
+    radio = RadioConfig() if radio is None else radio
+    energy = EnergyConfig() if energy is None else energy
+    scalars = {
+        "radius_m": robot.radius_m,
+        "mass_kg": robot.mass_kg,
+        "moment_kgm2": robot.moment_kgm2,
+        "max_speed_mps": robot.max_speed_mps,
+        "max_turn_rate_radps": robot.max_turn_rate_radps,
+        "max_drive_force_n": robot.max_drive_force_n,
+        "max_drive_torque_nm": robot.max_drive_torque_nm,
+        "ir_min_range_m": sensors.ir_min_range_m,
+        "ir_max_range_m": sensors.ir_max_range_m,
+        "comm_range_m": sensors.comm_range_m,
+        "active_tx_hz": radio.radio_active_tx_hz,
+        "inactive_tx_hz": radio.radio_inactive_tx_hz,
+        "battery_capacity_j": energy.battery_capacity_j,
+    }
+    return RobotParams(**{name: np.full(int(n_robots), value, dtype=np.float64) for name, value in scalars.items()})
+
+
+def robot_params(config: SwarmConfig) -> RobotParams:
+    """The (N,) parameter arrays of ``config``'s robots: today every robot is the config's one
+    robot (``robot``, the IR and radio ranges of ``sensors``, ``radio``'s packet rates and
+    ``energy``'s battery).  Pure: builds no env."""
+    return uniform_robot_params(config.robot, config.n_robots, config.sensors, config.radio, config.energy)

@@ -1,0 +1,130 @@
+"""Per-robot parameter arrays (``swarm_env/robots.py``): what :func:`swarm_env.robot_params`
+returns without building an env, and that the engine reads them per robot: a different value
+planted in one robot's row changes that robot (where it is observable) and leaves every other
+robot's numbers bit for bit as they were.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from helpers import line_config
+
+import swarm_env
+from swarm_env import world as world_module
+from swarm_env.robots import RobotParams
+
+# field -> where its one value lives in the config
+SCALARS = {
+    "radius_m": lambda c: c.robot.diameter_m / 2.0,
+    "mass_kg": lambda c: c.robot.mass_kg,
+    "moment_kgm2": lambda c: 0.5 * c.robot.mass_kg * (c.robot.diameter_m / 2.0) ** 2,
+    "max_speed_mps": lambda c: c.robot.max_speed_mps,
+    "max_turn_rate_radps": lambda c: c.robot.max_turn_rate_radps,
+    "max_drive_force_n": lambda c: c.robot.max_drive_force_n,
+    "max_drive_torque_nm": lambda c: c.robot.max_drive_torque_nm,
+    "ir_min_range_m": lambda c: c.sensors.ir_min_range_m,
+    "ir_max_range_m": lambda c: c.sensors.ir_max_range_m,
+    "comm_range_m": lambda c: c.sensors.comm_range_m,
+    "active_tx_hz": lambda c: c.radio.radio_active_tx_hz,
+    "inactive_tx_hz": lambda c: c.radio.radio_inactive_tx_hz,
+    "battery_capacity_j": lambda c: c.energy.battery_capacity_j,
+}
+
+OVERRIDES = [
+    {},
+    {"diameter_m": 0.2, "mass_kg": 1.5, "max_speed_mps": 0.35},
+    {"comm_range_m": 1.25, "ir_max_range_m": 0.6, "ir_min_range_m": 0.05, "battery_capacity_j": 50.0},
+    {"radio_active_tx_hz": 3.0, "radio_inactive_tx_hz": 0.0, "max_drive_torque_nm": 0.2},
+]
+
+
+@pytest.mark.parametrize("scenario", ["one_node_4", "four_nodes_10"])
+@pytest.mark.parametrize("overrides", OVERRIDES)
+def test_robot_params_are_the_config_scalars_for_every_robot_without_building_an_env(monkeypatch, scenario, overrides):
+    def forbidden(*args, **kwargs):
+        raise AssertionError("robot_params built an env")
+
+    for target in (world_module.World, world_module.SharedWorld, swarm_env.SwarmVectorEnv, swarm_env.SwarmEnv):
+        monkeypatch.setattr(target, "__init__", forbidden)
+    config = swarm_env.make_config(scenario).with_overrides(**overrides)
+    params = swarm_env.robot_params(config)
+    assert isinstance(params, RobotParams)
+    assert set(params.as_dict()) == set(SCALARS)
+    for name, scalar in SCALARS.items():
+        values = getattr(params, name)
+        assert values.shape == (config.n_robots,) and values.dtype == np.float64, name
+        assert (values == scalar(config)).all(), name  # exactly the scalar
+        assert not values.flags.writeable, name
+
+
+def test_tile_repeats_the_robots_copy_by_copy_and_value_collapses_only_equal_arrays():
+    params = swarm_env.robot_params(line_config(1, 3))
+    varied = params.replace(max_speed_mps=np.array([0.1, 0.2, 0.3]))
+    tiled = varied.tile(2)
+    assert tiled.max_speed_mps.tolist() == [0.1, 0.2, 0.3, 0.1, 0.2, 0.3]  # row m N + i
+    assert tiled.rows(slice(3, 6)).max_speed_mps.tolist() == [0.1, 0.2, 0.3]
+    assert params.value("max_speed_mps") == 0.2 and isinstance(params.value("max_speed_mps"), float)
+    assert varied.value("max_speed_mps") is varied.max_speed_mps
+
+
+@pytest.mark.parametrize(
+    ("field", "values", "message"),
+    [
+        ("radius_m", [0.05, 0.0, 0.05], "radius_m must be >= 1e-09"),
+        ("mass_kg", [1.0, np.nan, 1.0], "mass_kg must hold finite numbers"),
+        ("active_tx_hz", [1.0, -1.0, 1.0], "active_tx_hz must be >= 0"),
+        ("comm_range_m", [[2.0, 2.0, 2.0]], "comm_range_m must be a 1-D array"),
+        ("max_speed_mps", [0.2, 0.2], "one entry per robot"),
+    ],
+)
+def test_bad_parameter_arrays_are_refused_naming_the_field(field, values, message):
+    params = swarm_env.robot_params(line_config(1, 3))
+    with pytest.raises(ValueError, match=message):
+        params.replace(**{field: np.array(values)})
+    params.replace(inactive_tx_hz=np.zeros(3))  # a silent robot is allowed
+
+
+def _plant(venv: swarm_env.SwarmVectorEnv, field: str, row: int, value: float) -> None:
+    """Give robot row ``row`` (copy by copy) its own ``field`` (a private override)."""
+    values = getattr(venv._row_params, field).copy()
+    values[row] = value
+    venv._row_params = venv._row_params.replace(**{field: values})
+
+
+def _pair(n_envs: int = 2, **overrides) -> tuple[swarm_env.SwarmVectorEnv, swarm_env.SwarmVectorEnv]:
+    config = swarm_env.make_config("four_nodes_10").with_overrides(max_cycles=40, **overrides)
+    pair = swarm_env.SwarmVectorEnv(config, n_envs=n_envs), swarm_env.SwarmVectorEnv(config, n_envs=n_envs)
+    for venv in pair:
+        venv.reset(seed=7)
+    return pair
+
+
+def test_a_planted_max_speed_scales_only_that_robots_commanded_speed():
+    plain, planted = _pair(activation="simultaneous")
+    n = plain.n_robots
+    row = n + 3  # robot 3 of copy 1
+    _plant(planted, "max_speed_mps", row, 0.05)
+    _plant(planted, "max_turn_rate_radps", row, 1.0)
+    actions = np.full((2, n, 2), 0.5)
+    plain.step(actions)
+    planted.step(actions)
+    speed, turn = planted.commands.speed_mps, planted.commands.turn_rate_radps
+    assert speed[row] == 0.5 * 0.05 and turn[row] == 0.5 * 1.0
+    others = np.arange(2 * n) != row
+    np.testing.assert_array_equal(speed[others], plain.commands.speed_mps[others])
+    np.testing.assert_array_equal(turn[others], plain.commands.turn_rate_radps[others])
+    assert (plain.commands.speed_mps == 0.5 * 0.2).all()  # the default: the config's limit
+
+
+def test_unplanted_params_leave_the_engine_bit_identical_to_a_fresh_env():
+    # replacing the arrays by equal ones changes nothing at all
+    plain, replaced = _pair()
+    for field in SCALARS:
+        _plant(replaced, field, 0, float(getattr(replaced._row_params, field)[0]))
+    rng = np.random.default_rng(3)
+    for _ in range(8):
+        actions = rng.uniform(-1.0, 1.0, size=(2, plain.n_robots, 2))
+        a, b = plain.step(actions), replaced.step(actions)
+        np.testing.assert_array_equal(a[0], b[0])
+        np.testing.assert_array_equal(a[1], b[1])

@@ -90,7 +90,7 @@ class RobotParams:
         """The parameters of ``n_copies`` copies of this swarm, rows copy by copy (row m R + i)."""
         return RobotParams(**{name: np.tile(values, n_copies) for name, values in self.as_dict().items()})
 
-    def rows(self, rows: slice) -> RobotParams:
+    def rows(self, rows: slice | np.ndarray) -> RobotParams:
         """The parameters of rows ``rows``."""
         return RobotParams(**{name: values[rows] for name, values in self.as_dict().items()})
 

@@ -285,7 +285,8 @@ class SwarmVectorEnv(VectorEnv):
         self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
         self._worlds: list[World | None] = [None] * m
         self._shared_world = None if physics == "exact" else SharedWorld(
-            config.robot, config.arena, config.physics, config.control.dynamics, m, self.n_robots
+            config.robot, config.arena, config.physics, config.control.dynamics, m, self.n_robots,
+            params=self._row_params,
         )
         self._pending_starts: dict[int, tuple[np.ndarray, np.ndarray, Any, Any]] = {}
         """Shared physics: each reset copy's robots, (positions, headings, masses, moments), until
@@ -750,7 +751,8 @@ class SwarmVectorEnv(VectorEnv):
             self._pending_starts[copy] = (positions, headings, masses, moments)
         elif world is None:
             self._worlds[copy] = World(
-                cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
+                cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments,
+                params=self._row_params.rows(self._rows[copy]),
             )
         else:
             world.reset(positions, headings, masses, moments)

@@ -43,6 +43,7 @@ import pymunk
 import pymunk.batch as pmb
 
 from .config import ArenaConfig, Dynamics, ObstacleKind, PhysicsConfig, RobotConfig
+from .robots import RobotParams, uniform_robot_params
 
 ROBOT_COLLISION_TYPE = 1
 STATIC_COLLISION_TYPE = 2
@@ -113,9 +114,15 @@ class World:
         headings_rad: np.ndarray,
         masses_kg: np.ndarray | None = None,
         moments_kgm2: np.ndarray | None = None,
+        params: RobotParams | None = None,
     ) -> None:
-        """The world with its first episode's robots (see :meth:`reset` for the arguments)."""
-        self._robot = robot
+        """The world with its first episode's robots (see :meth:`reset` for the arguments);
+        ``params`` are the N robots' own parameters (default: ``robot``'s for every robot):
+        shape radius, nominal mass and moment, drive joint limits."""
+        n = int(positions_m.shape[0])
+        self._params = uniform_robot_params(robot, n) if params is None else params
+        if self._params.n_robots != n:
+            raise ValueError(f"World: params of {self._params.n_robots} robots for {n} positions")
         self._physics = physics
         self._lead_s = 0.0 if physics.substep_lag else physics.substep_s
         """How far ahead of pymunk's raw state the reported state is: the pending move, s."""
@@ -158,10 +165,10 @@ class World:
             # that might still name them; their "separate" events fired during the removal, so
             # nothing refers to them any more (reset after reset would otherwise pile them up).
             self.space._removed_shapes.clear()
-        robot, n = self._robot, self.n_robots
-        self._masses_kg = np.full(n, robot.mass_kg) if masses_kg is None else np.asarray(masses_kg, float)
+        params = self._params
+        self._masses_kg = np.array(params.mass_kg) if masses_kg is None else np.asarray(masses_kg, float)
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
-        moments = np.full(n, robot.moment_kgm2) if moments_kgm2 is None else np.asarray(moments_kgm2, float)
+        moments = np.array(params.moment_kgm2) if moments_kgm2 is None else np.asarray(moments_kgm2, float)
         self._add_robots(positions_m, headings_rad, moments)
         self.robot_contacts[:] = 0
         self.static_contacts[:] = 0
@@ -176,7 +183,7 @@ class World:
         """Add the episode's robot bodies and shapes (and the kinematic model's control bodies
         and joints), remembered in ``_episode_items`` for the next reset to remove."""
         self._episode_items, self._robot_bodies, _ = _add_robot_bodies(
-            self.space, self._robot, self._dynamics, positions_m, headings_rad, self._masses_kg, moments_kgm2
+            self.space, self._params, self._dynamics, positions_m, headings_rad, self._masses_kg, moments_kgm2
         )
 
     def _init_batch(self) -> None:
@@ -333,7 +340,7 @@ def _add_arena_shapes(space: pymunk.Space, arena: ArenaConfig, origin: tuple[flo
 
 def _add_robot_bodies(
     space: pymunk.Space,
-    robot: RobotConfig,
+    params: RobotParams,
     dynamics: Dynamics,
     positions_m: np.ndarray,
     headings_rad: np.ndarray,
@@ -342,7 +349,8 @@ def _add_robot_bodies(
     robot_indices: np.ndarray | None = None,
 ) -> tuple[list[Any], list[pymunk.Body], list[pymunk.Body]]:
     """Add robots at ``positions_m`` (N, 2, space coordinates) with ``headings_rad`` (N,) and
-    their (N,) masses and moments, and in the kinematic model their control bodies and joints.
+    their (N,) masses and moments, and in the kinematic model their control bodies and joints;
+    ``params`` (N rows) give each robot's shape radius and drive joint limits.
     The shapes' ``robot_index`` (the contact counters' row) is ``robot_indices`` (default 0 .. N-1).
     Robot bodies are added first, then the control bodies (pymunk keeps that order until a removal).
     Returns everything added (for the next reset to remove), the robot and the control bodies."""
@@ -352,7 +360,7 @@ def _add_robot_bodies(
         body = pymunk.Body(float(masses_kg[index]), float(moments_kgm2[index]))
         body.position = (float(positions_m[index, 0]), float(positions_m[index, 1]))
         body.angle = float(headings_rad[index])
-        shape = pymunk.Circle(body, robot.radius_m)
+        shape = pymunk.Circle(body, float(params.radius_m[index]))
         shape.collision_type = ROBOT_COLLISION_TYPE
         shape.friction = 0.3
         shape.elasticity = 0.0
@@ -362,16 +370,17 @@ def _add_robot_bodies(
         items += [body, shape]
     controls: list[pymunk.Body] = []
     if dynamics is Dynamics.KINEMATIC:
-        for body in bodies:
+        max_forces, max_torques = params.max_drive_force_n.tolist(), params.max_drive_torque_nm.tolist()
+        for body, max_force, max_torque in zip(bodies, max_forces, max_torques):
             control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
             control.position = body.position
             control.angle = body.angle
             pivot = pymunk.PivotJoint(control, body, (0.0, 0.0), (0.0, 0.0))
             pivot.max_bias = 0.0
-            pivot.max_force = robot.max_drive_force_n
+            pivot.max_force = max_force
             gear = pymunk.GearJoint(control, body, 0.0, 1.0)
             gear.max_bias = 0.0
-            gear.max_force = robot.max_drive_torque_nm
+            gear.max_force = max_torque
             space.add(control, pivot, gear)
             items += [control, pivot, gear]
             controls.append(control)
@@ -430,11 +439,13 @@ class SharedWorld:
         n_robots: int,
         copies_per_space: int | None = None,
         spatial_hash: bool = False,
+        params: RobotParams | None = None,
     ) -> None:
         """An empty world for ``n_copies`` copies of ``n_robots``; :meth:`reset_copies` must
         start every copy before the first substep.  ``copies_per_space`` bounds a space's size
         (default :data:`COPIES_PER_SPACE`);
-        ``spatial_hash`` selects pymunk's spatial hash instead of its default bounding-box tree."""
+        ``spatial_hash`` selects pymunk's spatial hash instead of its default bounding-box tree;
+        ``params`` are every row's robot parameters, copy by copy (default: ``robot``'s)."""
         if copies_per_space is None:
             copies_per_space = COPIES_PER_SPACE
         if copies_per_space < 1:
@@ -442,13 +453,17 @@ class SharedWorld:
         self.n_copies = int(n_copies)
         self.n_robots = int(n_robots)
         rows = self.n_copies * self.n_robots
+        params = uniform_robot_params(robot, rows) if params is None else params
+        if params.n_robots != rows:
+            raise ValueError(f"SharedWorld: params of {params.n_robots} rows for {n_copies} copies of {n_robots} robots")
         self.robot_contacts = np.zeros(rows, dtype=np.int64)
         """Physical robot-robot contacts begun since the last ``pop_contacts``, per row."""
         self.static_contacts = np.zeros(rows, dtype=np.int64)
         """Contacts with walls or obstacles begun since the last ``pop_contacts``, per row."""
         starts = range(0, self.n_copies, int(copies_per_space))
         self._blocks = [
-            _SharedSpace(robot, arena, physics, dynamics, first, min(self.n_copies, first + copies_per_space),
+            _SharedSpace(params.rows(slice(first * self.n_robots, min(self.n_copies, first + copies_per_space) * self.n_robots)),
+                         arena, physics, dynamics, first, min(self.n_copies, first + copies_per_space),
                          self.n_robots, self.robot_contacts, self.static_contacts, spatial_hash)
             for first in starts
         ]
@@ -544,7 +559,7 @@ class _SharedSpace:
 
     def __init__(
         self,
-        robot: RobotConfig,
+        params: RobotParams,
         arena: ArenaConfig,
         physics: PhysicsConfig,
         dynamics: Dynamics,
@@ -555,7 +570,8 @@ class _SharedSpace:
         static_contacts: np.ndarray,
         spatial_hash: bool,
     ) -> None:
-        self._robot = robot
+        self._params = params
+        """The rows' robot parameters (local rows: copy ``first``'s robot 0 is row 0)."""
         self._physics = physics
         self._lead_s = 0.0 if physics.substep_lag else physics.substep_s
         """How far ahead of pymunk's raw state the reported state is: the pending move, s."""
@@ -578,7 +594,7 @@ class _SharedSpace:
         space.gravity = (0.0, 0.0)
         if spatial_hash:
             # Cells twice a robot's diameter; pymunk advises a count ~10x the number of shapes.
-            space.use_spatial_hash(4.0 * robot.radius_m, 10 * (rows + 8 * n_copies))
+            space.use_spatial_hash(4.0 * float(params.radius_m.max()), 10 * (rows + 8 * n_copies))
         self.space = space
         for origin in self.origins_m:
             _add_arena_shapes(space, arena, (float(origin[0]), float(origin[1])))
@@ -588,7 +604,7 @@ class _SharedSpace:
         self._copy_controls: list[list[pymunk.Body]] = [[] for _ in range(n_copies)]
         self._copy_robot_ids = [np.zeros(0, dtype=np.int64)] * n_copies
         self._copy_control_ids = [np.zeros(0, dtype=np.int64)] * n_copies
-        self._masses_kg = np.full(rows, robot.mass_kg)
+        self._masses_kg = np.array(params.mass_kg)
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
         self._started = np.zeros(n_copies, dtype=bool)
         self._n_bodies = 0
@@ -611,21 +627,21 @@ class _SharedSpace:
         if old:
             self.space.remove(*old)
             self.space._removed_shapes.clear()  # as in World.reset
-        robot = self._robot
+        params = self._params
         moments = np.empty((len(copies), n))
         for j, (copy, k) in enumerate(zip(copies, local)):
             rows = slice(k * n, (k + 1) * n)
             mass = None if masses_kg is None else masses_kg[j]
             moment = None if moments_kgm2 is None else moments_kgm2[j]
-            self._masses_kg[rows] = robot.mass_kg if mass is None else np.asarray(mass, float)
-            moments[j] = robot.moment_kgm2 if moment is None else np.asarray(moment, float)
+            self._masses_kg[rows] = params.mass_kg[rows] if mass is None else np.asarray(mass, float)
+            moments[j] = params.moment_kgm2[rows] if moment is None else np.asarray(moment, float)
             self._robot_contacts[copy * n : (copy + 1) * n] = 0
             self._static_contacts[copy * n : (copy + 1) * n] = 0
         # One call for all reset copies: every robot body, then every control body, so that after
         # a reset of the whole space the rows are two contiguous runs (slices, not index arrays).
         local_rows = (np.asarray(local)[:, None] * n + np.arange(n)).reshape(-1)
         items, bodies, controls = _add_robot_bodies(
-            self.space, robot, self._dynamics, (positions_m + self.origins_m[local][:, None]).reshape(-1, 2),
+            self.space, params.rows(local_rows), self._dynamics, (positions_m + self.origins_m[local][:, None]).reshape(-1, 2),
             headings_rad.reshape(-1), self._masses_kg[local_rows], moments.reshape(-1),
             robot_indices=self.first * n + local_rows,
         )

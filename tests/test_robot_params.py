@@ -128,3 +128,77 @@ def test_unplanted_params_leave_the_engine_bit_identical_to_a_fresh_env():
         a, b = plain.step(actions), replaced.step(actions)
         np.testing.assert_array_equal(a[0], b[0])
         np.testing.assert_array_equal(a[1], b[1])
+
+
+# -- physics: shapes, bodies and drive joints per robot -----------------------------------------
+
+PLANTED_BODY = {"radius_m": 0.12, "mass_kg": 0.8, "moment_kgm2": 0.004, "max_drive_force_n": 5.0,
+                "max_drive_torque_nm": 0.3}
+
+
+def _varied(params: RobotParams, row: int, planted: dict[str, float]) -> RobotParams:
+    arrays = {}
+    for name, value in planted.items():
+        values = getattr(params, name).copy()
+        values[row] = value
+        arrays[name] = values
+    return params.replace(**arrays)
+
+
+def _bodies_and_joints(space, bodies):
+    """Per body (in the given order): (mass, moment, shape radius, pivot max force, gear max force)."""
+    shape_of = {shape.body: shape for shape in space.shapes if hasattr(shape, "robot_index")}
+    joints = {}
+    for constraint in space.constraints:
+        joints.setdefault(constraint.b, {})[type(constraint).__name__] = constraint.max_force
+    return [(b.mass, b.moment, shape_of[b].radius, joints[b]["PivotJoint"], joints[b]["GearJoint"]) for b in bodies]
+
+
+def _expected(params: RobotParams) -> list[tuple[float, ...]]:
+    return list(zip(params.mass_kg.tolist(), params.moment_kgm2.tolist(), params.radius_m.tolist(),
+                    params.max_drive_force_n.tolist(), params.max_drive_torque_nm.tolist()))
+
+
+def test_a_world_builds_each_robot_from_its_own_parameters():
+    config = line_config(1, 3)
+    params = _varied(swarm_env.robot_params(config), 1, PLANTED_BODY)
+    positions, headings = np.array([[0.5, 0.5], [1.0, 0.5], [1.5, 0.5]]), np.zeros(3)
+    world = world_module.World(config.robot, config.arena, config.physics, config.control.dynamics,
+                               positions, headings, params=params)
+    assert _bodies_and_joints(world.space, world._robot_bodies) == _expected(params)
+    world.reset(positions, headings)  # the next episode keeps them
+    assert _bodies_and_joints(world.space, world._robot_bodies) == _expected(params)
+    default = world_module.World(config.robot, config.arena, config.physics, config.control.dynamics,
+                                 positions, headings)
+    assert _bodies_and_joints(default.space, default._robot_bodies) == _expected(swarm_env.robot_params(config))
+
+
+def test_a_shared_world_builds_each_row_from_its_own_parameters_across_spaces():
+    config = line_config(1, 3)
+    params = _varied(swarm_env.robot_params(config).tile(3), 7, PLANTED_BODY)  # robot 1 of copy 2
+    world = world_module.SharedWorld(config.robot, config.arena, config.physics, config.control.dynamics, 3, 3,
+                                     copies_per_space=2, params=params)
+    positions = np.tile([[0.5, 0.5], [1.0, 0.5], [1.5, 0.5]], (3, 1, 1))
+    world.reset_copies([0, 1, 2], positions, np.zeros((3, 3)))
+    found = []
+    for block in world._blocks:
+        for bodies in block.copy_bodies:
+            found += _bodies_and_joints(block.space, bodies)
+    assert found == _expected(params)
+
+
+def test_a_planted_radius_makes_contact_only_where_that_robot_reaches():
+    # centres 0.2 m apart: two default bodies (0.055 m) are clear; with robot 1 at 0.16 m the
+    # pair 0-1 overlaps, robot 2 (far away) stays clear
+    config = line_config(1, 3)
+    positions, headings = np.array([[1.0, 1.0], [1.2, 1.0], [2.5, 1.0]]), np.zeros(3)
+    counts = {}
+    for radius in (None, 0.16):
+        params = swarm_env.robot_params(config)
+        if radius is not None:
+            params = _varied(params, 1, {"radius_m": radius})
+        world = world_module.World(config.robot, config.arena, config.physics, config.control.dynamics,
+                                   positions, headings, params=params)
+        world.substep_kinematic(np.zeros(3), np.zeros(3))
+        counts[radius] = world.pop_contacts()[0].tolist()
+    assert counts == {None: [0, 0, 0], 0.16: [1, 1, 0]}

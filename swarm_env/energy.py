@@ -7,7 +7,8 @@ Per robot and step of ``dt`` seconds::
       + energy_idle_power_w * dt
       + energy_per_packet_sent_j * (packets sent) + energy_per_packet_received_j * (packets received)
 
-The battery holds ``battery_capacity_j`` at reset; ``battery_frac = max(0, 1 - used / capacity)``.
+Robot i's battery holds its own capacity at reset (``RobotParams.battery_capacity_j``, today
+``battery_capacity_j`` for every robot); ``battery_frac = max(0, 1 - used / capacity)``.
 With ``battery_depletion`` a robot whose battery is empty gets zero commands and does not
 transmit, from the next step on.  Pure numpy; the engine keeps the used energy per robot.
 """
@@ -42,13 +43,13 @@ def step_energy_j(
     )
 
 
-def battery_fraction(cfg: EnergyConfig, used_j: np.ndarray) -> np.ndarray:
-    """(N,) charge left, as a fraction of the capacity, in [0, 1]."""
-    return np.maximum(1.0 - used_j / cfg.battery_capacity_j, 0.0)
+def battery_fraction(used_j: np.ndarray, capacity_j: np.ndarray) -> np.ndarray:
+    """(N,) charge left, as a fraction of each robot's (N,) ``capacity_j``, in [0, 1]."""
+    return np.maximum(1.0 - used_j / capacity_j, 0.0)
 
 
-def depleted(cfg: EnergyConfig, used_j: np.ndarray) -> np.ndarray | None:
-    """(N,) bool: robots that have stopped for an empty battery, or None without depletion."""
+def depleted(cfg: EnergyConfig, used_j: np.ndarray, capacity_j: np.ndarray) -> np.ndarray | None:
+    """(N,) bool: robots that have used their (N,) ``capacity_j`` and stopped, or None without depletion."""
     if not cfg.battery_depletion:
         return None
-    return used_j >= cfg.battery_capacity_j
+    return used_j >= capacity_j

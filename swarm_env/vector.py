@@ -430,7 +430,7 @@ class SwarmVectorEnv(VectorEnv):
             backing_off = hold_backing_off(
                 readings.nbr_range_m, readings.nbr_bearing_rad, readings.nbr_valid, cfg.activation.hold_clearance_m
             )
-        stopped = energy.depleted(cfg.energy, self._energy_used_j)
+        stopped = energy.depleted(cfg.energy, self._energy_used_j, self._row_params.battery_capacity_j)
         self._commands = commands_from_actions(action_array, self._row_params, active, cfg.activation, backing_off, stopped)
         return self._commands
 
@@ -548,7 +548,7 @@ class SwarmVectorEnv(VectorEnv):
             "packets_sent": readings.packets_sent.reshape(shape),
             "packets_received": readings.packets_received.reshape(shape),
             "energy_j": energy_j,
-            "battery_frac": energy.battery_fraction(self.config.energy, self._energy_used_j).reshape(shape),
+            "battery_frac": energy.battery_fraction(self._energy_used_j, self._row_params.battery_capacity_j).reshape(shape),
         }
         team = {"team_packet_delivery_ratio": delivery, "team_age_of_information_s": age_s,
                 "team_energy_j": energy_j.sum(axis=1)}
@@ -798,7 +798,7 @@ class SwarmVectorEnv(VectorEnv):
             cfg.metrics.near_miss_rearm_m,
             cfg.radio.radio_interference_range_m if self._radio_on else None,
         )
-        silent = energy.depleted(cfg.energy, self._energy_used_j[rows])
+        silent = energy.depleted(cfg.energy, self._energy_used_j[rows], self._row_params.battery_capacity_j[rows])
         neighbour_idx = prox.neighbour_idx
         radio = None
         if self._radio_on:

@@ -460,12 +460,13 @@ class SharedWorld:
         """Physical robot-robot contacts begun since the last ``pop_contacts``, per row."""
         self.static_contacts = np.zeros(rows, dtype=np.int64)
         """Contacts with walls or obstacles begun since the last ``pop_contacts``, per row."""
-        starts = range(0, self.n_copies, int(copies_per_space))
+        n = self.n_robots
+        spans = [(first, min(self.n_copies, first + copies_per_space))
+                 for first in range(0, self.n_copies, int(copies_per_space))]
         self._blocks = [
-            _SharedSpace(params.rows(slice(first * self.n_robots, min(self.n_copies, first + copies_per_space) * self.n_robots)),
-                         arena, physics, dynamics, first, min(self.n_copies, first + copies_per_space),
-                         self.n_robots, self.robot_contacts, self.static_contacts, spatial_hash)
-            for first in starts
+            _SharedSpace(params.rows(slice(first * n, stop * n)), arena, physics, dynamics, first, stop,
+                         n, self.robot_contacts, self.static_contacts, spatial_hash)
+            for first, stop in spans
         ]
         self.origins_m = np.concatenate([block.origins_m for block in self._blocks])
         """(M, 2) where each copy's arena origin lies in its space, m."""

@@ -202,3 +202,20 @@ def test_a_planted_radius_makes_contact_only_where_that_robot_reaches():
         world.substep_kinematic(np.zeros(3), np.zeros(3))
         counts[radius] = world.pop_contacts()[0].tolist()
     assert counts == {None: [0, 0, 0], 0.16: [1, 1, 0]}
+
+
+def test_a_planted_battery_capacity_empties_and_stops_only_that_robot():
+    # idle draw alone is 0.2 W x 0.1 s = 0.02 J per step: a 0.05 J battery is flat after 3 steps
+    plain, planted = _pair(activation="simultaneous", battery_depletion=True)
+    n = plain.n_robots
+    _plant(planted, "battery_capacity_j", 2, 0.05)  # robot 2 of copy 0
+    actions = np.full((2, n, 2), 0.5)
+    for _ in range(5):
+        a, b = plain.step(actions), planted.step(actions)
+    frac = b.info["battery_frac"]
+    assert frac[0, 2] == 0.0 and (np.delete(frac[0], 2) > 0.99).all()
+    assert (planted.commands.normalised[2] == 0.0).all()  # stopped
+    assert (np.delete(planted.commands.normalised[:n], 2, axis=0) != 0.0).all()
+    assert b.info["packets_sent"][0, 2] == 0 and (np.delete(b.info["packets_sent"][0], 2) == 1).all()
+    np.testing.assert_array_equal(a[0][1], b[0][1])  # the other copy: bit for bit
+    np.testing.assert_array_equal(a.info["battery_frac"][1], frac[1])

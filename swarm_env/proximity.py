@@ -49,7 +49,7 @@ class Proximity:
 def query(
     positions_m: np.ndarray,
     n_neighbours: int,
-    comm_range_m: float,
+    comm_range_m: float | np.ndarray,
     pair_radius_m: float,
     interference_radius_m: float | None = None,
 ) -> Proximity:
@@ -59,7 +59,8 @@ def query(
     :class:`swarm_env.vector.SwarmVectorEnv`); robots never see robots of another copy.  The
     result lists the M N robots copy by copy: robot i of copy m is row ``m * N + i``, and every
     index in it is such a row.  With ``interference_radius_m`` it also lists the pairs within
-    that radius (for the radio stage).
+    that radius (for the radio stage).  ``comm_range_m`` is every robot's radio range, or
+    (M N,) each receiving robot's.
     """
     batch = np.ascontiguousarray(positions_m, dtype=np.float64).reshape(-1, *positions_m.shape[-2:])
     n_copies, n = batch.shape[:2]
@@ -98,7 +99,7 @@ def query(
         if interference_radius_m is None:
             radio_pairs = _NO_PAIRS
     k = min(n_neighbours, k_candidates)
-    in_range = cand_dist[:, :k] <= comm_range_m
+    in_range = cand_dist[:, :k] <= (comm_range_m if np.ndim(comm_range_m) == 0 else np.asarray(comm_range_m)[:, None])
     neighbour_idx = np.where(in_range, order[:, :k], -1)
     if k < n_neighbours:  # fewer robots than neighbour slots: pad
         pad = n_neighbours - k

@@ -13,12 +13,31 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from .config import MIN_POSITIVE, EnergyConfig, RadioConfig, RobotConfig, SensorConfig, SwarmConfig
 
-__all__ = ["RobotParams", "robot_params", "uniform_robot_params"]
+__all__ = ["RobotParams", "SensingParams", "robot_params", "uniform_robot_params"]
+
+
+class SensingParams(NamedTuple):
+    """The sensing stage's view of each robot (rows as the positions): a float where every robot
+    has the same value (the same numbers as the array, without per-link gathers), else (R,)."""
+
+    radius_m: float | np.ndarray
+    """Body radius, m."""
+    ir_min_range_m: float | np.ndarray
+    """Shortest valid IR reading, m."""
+    ir_max_range_m: float | np.ndarray
+    """Longest valid IR reading, m."""
+    comm_range_m: float | np.ndarray
+    """Radio range as a receiver, m."""
+
+    def rows(self, rows: slice) -> SensingParams:
+        """The view of rows ``rows`` (floats stay floats)."""
+        return SensingParams(*(value if isinstance(value, float) else value[rows] for value in self))
 
 
 @dataclass(frozen=True, eq=False)
@@ -72,6 +91,9 @@ class RobotParams:
             raise ValueError(f"RobotParams fields must all have one entry per robot, got sizes {sorted(sizes)}")
         for name, values in arrays.items():
             object.__setattr__(self, name, values)
+        # Which fields are one value for every robot, found once (read on every step).
+        uniform = {name: float(values[0]) for name, values in arrays.items() if values.size and (values == values[0]).all()}
+        object.__setattr__(self, "_uniform", uniform)
 
     @property
     def n_robots(self) -> int:
@@ -97,10 +119,11 @@ class RobotParams:
     def value(self, name: str) -> float | np.ndarray:
         """Field ``name`` as one float when every robot has the same value, else the array: the
         same numbers for elementwise arithmetic, without per-link gathers on the hot path."""
-        values = getattr(self, name)
-        if values.size and (values == values[0]).all():
-            return float(values[0])
-        return values
+        return self._uniform.get(name, getattr(self, name))
+
+    def sensing(self) -> SensingParams:
+        """What the sensing stage reads of each robot."""
+        return SensingParams(*(self.value(name) for name in SensingParams._fields))
 
 
 def uniform_robot_params(

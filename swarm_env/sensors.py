@@ -111,6 +111,7 @@ import numpy as np
 from .arrays import row_counts, row_starts
 from .config import ArenaConfig, Fusion, FusionGate, ObstacleKind, SensorConfig
 from .radio import RadioInputs, hear
+from .robots import SensingParams
 
 NEVER_HEARD_STEP = -(2**40)
 """``last_update_step`` of a link never observed (far before any step of an episode)."""
@@ -767,12 +768,16 @@ def _copies_heading_bias_rad(state: SensorState, positions_m: np.ndarray) -> np.
     return (waves @ state.bias_amplitudes_rad[:, :, None]).reshape(-1)
 
 
-def ir_gap_reading_m(true_gap_m: np.ndarray, cfg: SensorConfig) -> np.ndarray:
-    """Noise-free IR reading of a surface gap: ``min^2 / gap`` below the minimum (fold-back)."""
+def ir_gap_reading_m(
+    true_gap_m: np.ndarray, cfg: SensorConfig, ir_min_range_m: float | np.ndarray | None = None
+) -> np.ndarray:
+    """Noise-free IR reading of a surface gap: ``min^2 / gap`` below the minimum (fold-back);
+    ``ir_min_range_m`` (a float, or a column per receiving robot) replaces ``cfg``'s minimum."""
     if not cfg.ir_foldback:
         return true_gap_m
-    folded = cfg.ir_min_range_m**2 / np.maximum(true_gap_m, MIN_IR_GAP_M)
-    return np.where(true_gap_m < cfg.ir_min_range_m, folded, true_gap_m)
+    low = cfg.ir_min_range_m if ir_min_range_m is None else ir_min_range_m
+    folded = low**2 / np.maximum(true_gap_m, MIN_IR_GAP_M)
+    return np.where(true_gap_m < low, folded, true_gap_m)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -781,12 +786,13 @@ def ir_gap_reading_m(true_gap_m: np.ndarray, cfg: SensorConfig) -> np.ndarray:
 
 
 def _blocked_by_robots(
-    link: np.ndarray, link_len2: np.ndarray, rel_centre: np.ndarray, radius_m: float
+    link: np.ndarray, link_len2: np.ndarray, rel_centre: np.ndarray, radius_m: float | np.ndarray
 ) -> np.ndarray:
     """True where the sight line 0 -> link passes within ``radius_m`` of a robot centre.
 
     ``link`` and ``rel_centre`` are complex, relative to the observing robot; ``link``,
-    ``link_len2`` (its squared length) and ``rel_centre`` broadcast against each other, e.g.
+    ``link_len2`` (its squared length), ``rel_centre`` and ``radius_m`` (a float, or each
+    centre's radius) broadcast against each other, e.g.
     (N, L, 1) links against (N, 1, C) centres give (N, L, C).  Only centres projecting strictly
     between the two ends count.  That alone excludes the observer (its centre projects to
     exactly 0) and, with a relative margin of ``_END_MARGIN``, the link's own target (it
@@ -802,21 +808,30 @@ def _blocked_by_robots(
 
 
 def _blocked_by_any_robot(
-    link: np.ndarray, link_len2: np.ndarray, rel_by_candidate: np.ndarray, row: np.ndarray, radius_m: float
+    link: np.ndarray,
+    link_len2: np.ndarray,
+    rel_by_candidate: np.ndarray,
+    row: np.ndarray,
+    radius_m: float | np.ndarray,
 ) -> np.ndarray:
     """(L,) True where `_blocked_by_robots` finds any of the candidates on the sight line.
 
     ``link`` and ``link_len2`` (L,) are links of the robots ``row`` (L,); ``rel_by_candidate``
-    (C, N) holds each robot's candidates relative to it.  One candidate rank at a time: a few
-    (L,) arrays that stay in the cache, instead of (C, L) temporaries (the same products and
-    comparisons, so the same answer bit for bit).
+    (C, N) holds each robot's candidates relative to it, ``radius_m`` their radius (a float for
+    all, or (C, N)).  One candidate rank at a time: a few (L,) arrays that stay in the cache,
+    instead of (C, L) temporaries (the same products and comparisons, so the same answer bit
+    for bit).
     """
     link_conj = np.conj(link)
     along_limit = (1.0 - _END_MARGIN) * link_len2
-    across_limit = (radius_m * radius_m) * link_len2
+    per_candidate = np.ndim(radius_m) > 0
+    across_limit = None if per_candidate else (radius_m * radius_m) * link_len2
     blocked = np.zeros(link.shape, dtype=bool)
     test, across_sq = np.empty(link.shape, dtype=bool), np.empty(link.shape)
-    for candidates in rel_by_candidate:
+    for rank, candidates in enumerate(rel_by_candidate):
+        if per_candidate:
+            radius = radius_m[rank][row]
+            across_limit = (radius * radius) * link_len2
         product = link_conj * candidates[row]
         along, across = product.real, product.imag
         hit = along > 0.0
@@ -875,13 +890,15 @@ def _line_of_sight_blocked(
     link: np.ndarray,
     link_len2: np.ndarray,
     occluder_idx: np.ndarray,
-    robot_radius_m: float,
+    robot_radius_m: float | np.ndarray,
     geometry: OcclusionGeometry,
     positions_m: np.ndarray,
     beacons_m: np.ndarray,
     considered: np.ndarray | None = None,
 ) -> np.ndarray:
     """(N, L) True where another robot, a static circle or a static segment blocks the link.
+
+    ``robot_radius_m`` is every robot's radius, or (N,) each row's (an occluder blocks with its own).
 
     Every sight line ends at a robot (``positions_m``, (N, 2)) or a beacon (``beacons_m``); static
     items outside the bounding box of those ends are skipped.  ``considered`` (N, L) bool, if
@@ -891,10 +908,12 @@ def _line_of_sight_blocked(
         # Padding indexes the last robot of the copy (see `sense`): checking a real robot that
         # was not listed is harmless, and the observer and the target exclude themselves (see
         # _blocked_by_robots).
+        per_robot = np.ndim(robot_radius_m) > 0
         if considered is None or link.size < _COMPACT_MIN_LINKS:
             robot_rel = origin[occluder_idx] - origin[:, None]
+            radius = robot_radius_m[occluder_idx][:, None, :] if per_robot else robot_radius_m
             blocked = _blocked_by_robots(
-                link[:, :, None], link_len2[:, :, None], robot_rel[:, None, :], robot_radius_m
+                link[:, :, None], link_len2[:, :, None], robot_rel[:, None, :], radius
             ).any(axis=2)
         else:  # only the considered links (about half: the rest is out of band or dropped)
             flat = np.flatnonzero(considered)
@@ -902,7 +921,7 @@ def _line_of_sight_blocked(
             blocked = np.zeros(link.shape, dtype=bool)
             blocked.reshape(-1)[flat] = _blocked_by_any_robot(
                 link.reshape(-1)[flat], link_len2.reshape(-1)[flat], origin[occluder_idx.T] - origin, row,
-                robot_radius_m,
+                robot_radius_m[occluder_idx.T] if per_robot else robot_radius_m,
             )
     else:
         blocked = np.zeros(link.shape, dtype=bool)
@@ -943,6 +962,21 @@ def _surface_offsets_m(n_neighbours: int, robot_radius_m: float) -> np.ndarray:
     offsets[n_neighbours] = robot_radius_m
     offsets.flags.writeable = False
     return offsets
+
+
+def _link_surface_offsets_m(radius_m: float | np.ndarray, neighbour_idx: np.ndarray) -> np.ndarray:
+    """Centre distance minus IR gap per link, (K + 1,) for one radius or (rows, K + 1) for each
+    row's own (``radius_m`` (rows,)): r_i + r_j to neighbour j, r_i to the beacon."""
+    k = neighbour_idx.shape[1]
+    if np.ndim(radius_m) == 0:
+        return _surface_offsets_m(k, radius_m)
+    own = radius_m[:, None]
+    return np.concatenate([own + radius_m[neighbour_idx], own], axis=1)  # padding: masked later
+
+
+def _column(values: float | np.ndarray) -> float | np.ndarray:
+    """A per-row value as a column against (rows, links) arrays (a float stays a float)."""
+    return values if np.ndim(values) == 0 else values[:, None]
 
 
 def _as_complex(points_m: np.ndarray) -> np.ndarray:
@@ -994,10 +1028,14 @@ class SensorNoise(NamedTuple):
 
 
 def sight_links(
-    state: SensorState, positions_m: np.ndarray, beacon_m: np.ndarray, neighbour_idx: np.ndarray, comm_range_m: float
+    state: SensorState,
+    positions_m: np.ndarray,
+    beacon_m: np.ndarray,
+    neighbour_idx: np.ndarray,
+    comm_range_m: float | np.ndarray,
 ) -> SightLinks:
     """The links of this step: neighbours as listed (the caller has applied the radio range),
-    the own beacon if within ``comm_range_m``."""
+    the own beacon if within ``comm_range_m`` (a float, or (rows,) each robot's)."""
     origin = _as_complex(positions_m)
     nbr = np.asarray(neighbour_idx, dtype=np.intp)
     k = nbr.shape[1]
@@ -1103,11 +1141,15 @@ def ir_ranges(
     positions_m: np.ndarray,
     beacon_m: np.ndarray,
     occluder_idx: np.ndarray,
-    robot_radius_m: float,
+    robot_radius_m: float | np.ndarray,
     geometry: OcclusionGeometry,
     ir_emitting: np.ndarray | None = None,
+    ir_band_m: tuple[float | np.ndarray, float | np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """IR range (centre to centre), its variance and validity per link.
+
+    ``robot_radius_m`` is every robot's radius or (rows,) each one's; ``ir_band_m`` (min, max),
+    floats or (rows,) per receiver, replaces ``cfg``'s valid band.
 
     The Sharp sensor reads the surface gap: fold-back -> noise -> outlier, then the valid band,
     dropout and the line of sight (robots listed in ``occluder_idx``, static circles and
@@ -1116,11 +1158,14 @@ def ir_ranges(
     """
     rows, k = links.neighbour_idx.shape
     n, n_copies = state.n_robots, state.n_copies
-    surface_offset = _surface_offsets_m(k, robot_radius_m)
+    surface_offset = _link_surface_offsets_m(robot_radius_m, links.neighbour_idx)
     true_gap = links.dist_m - surface_offset
-    gap = ir_gap_reading_m(true_gap, cfg)
+    if ir_band_m is None:
+        band_low, band_high = cfg.ir_min_range_m, cfg.ir_max_range_m
+    else:
+        band_low, band_high = _column(ir_band_m[0]), _column(ir_band_m[1])
+    gap = ir_gap_reading_m(true_gap, cfg, band_low)
     gap = gap + (cfg.ir_noise_frac * gap) * noise.ir
-    band_low, band_high = cfg.ir_min_range_m, cfg.ir_max_range_m
     outlier = band_low + (band_high - band_low) * noise.outlier_value
     outlier_prob, dropout_prob = cfg.ir_outlier_prob, cfg.ir_dropout_prob
     if cfg.ir_crosstalk_per_emitter > 0.0 and ir_emitting is not None:
@@ -1150,9 +1195,12 @@ def ir_ranges(
     return ir_range, ir_var, ir_ok
 
 
-def crosstalk_emitters(links: SightLinks, true_gap_m: np.ndarray, ir_emitting: np.ndarray, ir_max_range_m: float) -> np.ndarray:
+def crosstalk_emitters(
+    links: SightLinks, true_gap_m: np.ndarray, ir_emitting: np.ndarray, ir_max_range_m: float | np.ndarray
+) -> np.ndarray:
     """(rows, K + 1) the other emitters in view of each reading: the active robots among the
-    receiver's sensed neighbours whose surface is within ``ir_max_range_m`` of it, less the
+    receiver's sensed neighbours whose surface is within ``ir_max_range_m`` (a float, or a
+    (rows, 1) column per receiver) of it, less the
     link's own target (a beacon link counts them all).  Robots beyond the sensed list are not
     counted, and the line of sight is not checked."""
     k = links.neighbour_idx.shape[1]
@@ -1231,12 +1279,13 @@ def sense(
     beacon_m: np.ndarray,
     neighbour_idx: np.ndarray,
     occluder_idx: np.ndarray,
-    robot_radius_m: float,
+    robot_radius_m: float | None = None,
     geometry: OcclusionGeometry,
     step: int | np.ndarray,
     dt_s: float,
     radio: RadioInputs | None = None,
     ir_emitting: np.ndarray | None = None,
+    robots: SensingParams | None = None,
 ) -> Readings:
     """Sense one step: beacon and neighbour ranges and bearings, and the heading of every robot.
 
@@ -1251,7 +1300,10 @@ def sense(
     duration of one step, s.  ``radio`` runs the shared channel
     (:mod:`swarm_env.radio`); None is the ideal channel (every listed link heard).
     ``ir_emitting`` (rows,) marks the robots whose IR emitters are on (read only with IR
-    cross-talk, ``ir_crosstalk_per_emitter`` > 0).
+    cross-talk, ``ir_crosstalk_per_emitter`` > 0).  Each robot's body radius, IR band and
+    radio range come from ``robots`` (rows as ``positions_m``, see
+    :meth:`swarm_env.robots.RobotParams.sensing`), or, with ``robot_radius_m`` instead, every
+    robot has that radius and ``cfg``'s ranges (give exactly one of the two).
 
     The stages: :func:`sight_links` -> the radio (which links are heard, and which are still in
     the table) -> :func:`draw_sensor_noise` -> :func:`filtered_rssi` (RSSI and Kalman) and
@@ -1262,7 +1314,7 @@ def sense(
         _sense_links(
             cfg, state, rng, positions_m=positions_m, headings_rad=headings_rad, beacon_m=beacon_m,
             neighbour_idx=neighbour_idx, occluder_idx=occluder_idx, robot_radius_m=robot_radius_m,
-            geometry=geometry, step=step, dt_s=dt_s, radio=radio, ir_emitting=ir_emitting,
+            geometry=geometry, step=step, dt_s=dt_s, radio=radio, ir_emitting=ir_emitting, robots=robots,
         )
     )
 
@@ -1330,6 +1382,9 @@ def _block_inputs(inputs: dict[str, object], first: int, stop: int, n_robots: in
     radio = block.get("radio")
     if radio is not None:
         block["radio"] = radio.copies(first, stop, n_robots)  # type: ignore[attr-defined]
+    robots = block.get("robots")
+    if robots is not None:
+        block["robots"] = robots.rows(slice(start, end))  # type: ignore[attr-defined]
     return block
 
 
@@ -1363,12 +1418,13 @@ def _sense_links(
     beacon_m: np.ndarray,
     neighbour_idx: np.ndarray,
     occluder_idx: np.ndarray,
-    robot_radius_m: float,
+    robot_radius_m: float | None = None,
     geometry: OcclusionGeometry,
     step: int | np.ndarray,
     dt_s: float,
     radio: RadioInputs | None = None,
     ir_emitting: np.ndarray | None = None,
+    robots: SensingParams | None = None,
 ) -> _LinkReadings:
     """What :func:`sense` reads, per link in the order listed (one (rows, K + 1) array per field)."""
     positions = np.ascontiguousarray(positions_m, dtype=np.float64)
@@ -1382,7 +1438,11 @@ def _sense_links(
             f"sense: {positions.shape[0]} positions, {rows} neighbour rows, {len(rngs)} generators and "
             f"a state of {n_copies} copies of {n} robots must agree"
         )
-    links = sight_links(state, positions, beacons, neighbour_idx, cfg.comm_range_m)
+    if (robot_radius_m is None) == (robots is None):
+        raise ValueError("sense: give either robots (each robot's SensingParams) or robot_radius_m, not both")
+    if robots is None:
+        robots = SensingParams(robot_radius_m, cfg.ir_min_range_m, cfg.ir_max_range_m, cfg.comm_range_m)
+    links = sight_links(state, positions, beacons, neighbour_idx, robots.comm_range_m)
     if not isinstance(step, (int, np.integer)):  # one count per copy
         step = np.repeat(np.asarray(step, dtype=np.int64), n)[:, None]
     channel = None if radio is None else _radio_table(cfg, state, links, radio, step)
@@ -1400,7 +1460,8 @@ def _sense_links(
         )
     ir_range, ir_var, ir_read = ir_ranges(
         cfg, state, links, noise, positions_m=positions, beacon_m=beacons, occluder_idx=occluder_idx,
-        robot_radius_m=robot_radius_m, geometry=geometry, ir_emitting=ir_emitting,
+        robot_radius_m=robots.radius_m, geometry=geometry, ir_emitting=ir_emitting,
+        ir_band_m=(robots.ir_min_range_m, robots.ir_max_range_m),
     )
     ir_ok = gate_ir(cfg, state, links, (ir_range, ir_var, ir_read), (rssi_range, rssi_var), step, dt_s)
     fused, alpha = fuse(cfg, rssi_range, rssi_var, ir_range, ir_var, ir_ok)

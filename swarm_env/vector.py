@@ -790,11 +790,12 @@ class SwarmVectorEnv(VectorEnv):
             steps * cfg.physics.dt_s, first, stop, lockstep, node
         )
         slots = own_beacon + offsets
+        sensing = self._row_params.sensing() if whole else self._row_params.sensing().rows(rows)
         # Sense the nearest few more than the table holds; their fused ranges pick the table.
         prox = proximity.query(
             positions.reshape(stop - first, n, 2),
             cfg.sensors.n_neighbours + cfg.sensors.n_sensed_extra,
-            cfg.sensors.comm_range_m,
+            sensing.comm_range_m,
             cfg.metrics.near_miss_rearm_m,
             cfg.radio.radio_interference_range_m if self._radio_on else None,
         )
@@ -816,7 +817,7 @@ class SwarmVectorEnv(VectorEnv):
             beacon_m=own_beacon,
             neighbour_idx=neighbour_idx,
             occluder_idx=prox.occluder_idx,
-            robot_radius_m=cfg.robot.radius_m,
+            robots=sensing,
             geometry=self._geometry,
             step=steps[0] if lockstep else steps,
             dt_s=cfg.physics.dt_s,

@@ -219,3 +219,117 @@ def test_a_planted_battery_capacity_empties_and_stops_only_that_robot():
     assert b.info["packets_sent"][0, 2] == 0 and (np.delete(b.info["packets_sent"][0], 2) == 1).all()
     np.testing.assert_array_equal(a[0][1], b[0][1])  # the other copy: bit for bit
     np.testing.assert_array_equal(a.info["battery_frac"][1], frac[1])
+
+
+# -- sensing: radius, IR band and radio range per robot -----------------------------------------
+
+from swarm_env import sensors  # noqa: E402
+from swarm_env.config import SensorConfig  # noqa: E402
+from swarm_env.robots import SensingParams  # noqa: E402
+
+CLEAN_IR = SensorConfig(ir_noise_frac=0.0, ir_dropout_prob=0.0, ir_outlier_prob=0.0, fusion_gate_sigma=0.0,
+                        ir_occlusion=False)
+NO_GEOMETRY = sensors.OcclusionGeometry(np.zeros((0, 4)), np.zeros(0), np.zeros((0, 3)))
+
+
+def _sense_three(robots: SensingParams | None):
+    # robots 0 and 1 are 0.95 m apart, robot 2 0.5 m below robot 0; neighbours: each other two
+    positions = np.array([[1.0, 1.0], [1.95, 1.0], [1.0, 0.5]])
+    state = sensors.init_sensor_state(CLEAN_IR, 3, np.random.default_rng(0))
+    neighbours = np.array([[1, 2], [0, 2], [0, 1]])
+    return sensors.sense(
+        CLEAN_IR, state, np.random.default_rng(1), positions_m=positions, headings_rad=np.zeros(3),
+        beacon_m=np.tile([50.0, 50.0], (3, 1)), neighbour_idx=neighbours, occluder_idx=np.tile(np.arange(3), (3, 1)),
+        robot_radius_m=None if robots is not None else 0.055, robots=robots, geometry=NO_GEOMETRY, step=0, dt_s=0.1,
+    )
+
+
+def test_ir_surface_gaps_use_both_robots_radii_and_the_band_is_the_receivers():
+    uniform = SensingParams(np.full(3, 0.055), np.full(3, 0.1), np.full(3, 0.8), np.full(3, 2.0))
+    plain, as_arrays = _sense_three(None), _sense_three(uniform)
+    for name in ("nbr_ir_read", "nbr_ir_range_m", "nbr_range_m", "nbr_rssi_range_m"):
+        np.testing.assert_array_equal(getattr(plain, name), getattr(as_arrays, name))  # bit for bit
+    # gap 0-1 = 0.95 - 0.11 = 0.84 > 0.8: out of band both ways; 0-2 and 1-2 in band / out
+    assert plain.nbr_ir_read.tolist() == [[False, True], [False, False], [True, False]]
+    # robot 1 with a 0.1 m body: gap 0.95 - 0.155 = 0.795, in band for robots 0 and 1 alike
+    bigger = _sense_three(uniform._replace(radius_m=np.array([0.055, 0.1, 0.055])))
+    assert bigger.nbr_ir_read.tolist() == [[True, True], [True, False], [True, False]]
+    assert bigger.nbr_ir_range_m[0, 0] == pytest.approx(0.95, abs=1e-12)  # gap + both radii
+    # robot 0's own sensor reaching 0.9 m: it reads robot 1, robot 1 still does not read it
+    longer = _sense_three(uniform._replace(ir_max_range_m=np.array([0.9, 0.8, 0.8])))
+    assert longer.nbr_ir_read.tolist() == [[True, True], [False, False], [True, False]]
+    # the other receivers' readings are untouched by robot 0's sensor
+    np.testing.assert_array_equal(longer.nbr_ir_range_m[1:], plain.nbr_ir_range_m[1:])
+
+
+def test_a_planted_radio_range_blinds_only_that_robot():
+    plain, planted = _pair()
+    n = plain.n_robots
+    row = 4  # robot 4 of copy 0
+    _plant(planted, "comm_range_m", row, 0.01)
+    actions = np.random.default_rng(5).uniform(-1, 1, size=(4, 2, n, 2))
+    for step_actions in actions:
+        a, b = plain.step(step_actions), planted.step(step_actions)
+    layout = plain.obs_layout
+    rows_a, rows_b = a[0].reshape(2 * n, -1), b[0].reshape(2 * n, -1)
+    assert (layout.get(rows_b[row], "beacon_valid") == 0).all()
+    assert layout.get(rows_a[row], "beacon_valid").all()
+    others = np.arange(2 * n) != row
+    np.testing.assert_array_equal(rows_a[others], rows_b[others])  # robot 4 still sends and is sensed
+    assert not (rows_a[row] == rows_b[row]).all()
+
+
+@pytest.mark.parametrize(
+    ("n_robots", "n_envs", "overrides"),
+    [
+        (None, 1, {}),  # dense occlusion test, one copy
+        (None, 3, {"ir_crosstalk_per_emitter": 0.02, "radio_mac": "aloha"}),  # compact occlusion
+        (60, 2, {}),  # tree proximity
+        (300, 5, {}),  # sensed in blocks of copies
+    ],
+)
+def test_equal_arrays_on_the_per_robot_paths_give_the_scalar_paths_bits(monkeypatch, n_robots, n_envs, overrides):
+    # RobotParams.value hands out the arrays: every stage runs its per-robot branch
+    config = swarm_env.make_config("four_nodes_10", n_robots=n_robots).with_overrides(max_cycles=20, **overrides)
+    scalar = swarm_env.SwarmVectorEnv(config, n_envs=n_envs)
+    scalar.reset(seed=11)
+    monkeypatch.setattr(RobotParams, "value", lambda self, name: getattr(self, name))
+    arrays = swarm_env.SwarmVectorEnv(config, n_envs=n_envs)
+    arrays.reset(seed=11)
+    rng = np.random.default_rng(2)
+    for _ in range(4):
+        actions = rng.uniform(-1, 1, size=(n_envs, scalar.n_robots, 2))
+        a, b = scalar.step(actions), arrays.step(actions)
+        np.testing.assert_array_equal(a[0], b[0])
+        np.testing.assert_array_equal(a[1], b[1])
+    arrays.reset(copies=[0])  # a one-copy sensing call slices the arrays
+    scalar.reset(copies=[0])
+    np.testing.assert_array_equal(scalar.observations, arrays.observations)
+
+
+@pytest.mark.parametrize("considered", [False, True])  # all links at once / only the considered ones
+def test_a_robot_blocks_sight_lines_with_its_own_radius(considered):
+    # robot 0 at the origin looks at robot 1 (1, 0); robot 2 sits 0.08 m off that line, the
+    # other 297 robots far away.  Blocked only when robot 2 itself is wider than 0.08 m.
+    n = 300
+    positions = np.column_stack([np.arange(n) * 10.0, np.full(n, 5.0)])
+    positions[:3] = [[0.0, 0.0], [1.0, 0.0], [0.5, 0.08]]
+    origin = positions.view(np.complex128)[:, 0]
+    target = origin[[1] + [0] * (n - 1)][:, None]
+    link = target - origin[:, None]
+    occluders = np.tile([2, 1, 0], (n, 1))
+    mask = np.zeros((n, 1), dtype=bool)
+    mask[0] = True
+
+    def blocked(radius):
+        return sensors._line_of_sight_blocked(
+            origin, target, link, np.abs(link) ** 2, occluders, radius, NO_GEOMETRY, positions, positions,
+            considered=mask if considered else None,
+        )[0, 0]
+
+    radii = np.full(n, 0.055)
+    assert not blocked(0.055) and not blocked(radii)
+    wide_occluder, wide_observer = radii.copy(), radii.copy()
+    wide_occluder[2], wide_observer[0] = 0.1, 0.1
+    assert blocked(wide_occluder) and blocked(0.1)
+    assert not blocked(wide_observer)

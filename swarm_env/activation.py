@@ -151,9 +151,13 @@ class TimerSchedule:
         """Nothing to do: a timer reads only the time."""
 
     def active(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
+        if time_s.size == 1:  # one copy: the scalar rule (the same answer), without array temporaries
+            return self.timer.active_nodes(float(time_s[0]))[None]
         return self.timer.active_nodes_at(time_s)
 
     def phase(self, time_s: np.ndarray, first: int, stop: int) -> np.ndarray:
+        if time_s.size == 1:
+            return np.array([self.timer.phase(float(time_s[0]))])
         return self.timer.phase_at(time_s)
 
 

@@ -99,7 +99,7 @@ def query(
         if interference_radius_m is None:
             radio_pairs = _NO_PAIRS
     k = min(n_neighbours, k_candidates)
-    in_range = cand_dist[:, :k] <= (comm_range_m if np.ndim(comm_range_m) == 0 else np.asarray(comm_range_m)[:, None])
+    in_range = cand_dist[:, :k] <= (comm_range_m[:, None] if isinstance(comm_range_m, np.ndarray) else comm_range_m)
     neighbour_idx = np.where(in_range, order[:, :k], -1)
     if k < n_neighbours:  # fewer robots than neighbour slots: pad
         pad = n_neighbours - k

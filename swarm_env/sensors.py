@@ -824,7 +824,7 @@ def _blocked_by_any_robot(
     """
     link_conj = np.conj(link)
     along_limit = (1.0 - _END_MARGIN) * link_len2
-    per_candidate = np.ndim(radius_m) > 0
+    per_candidate = isinstance(radius_m, np.ndarray)
     across_limit = None if per_candidate else (radius_m * radius_m) * link_len2
     blocked = np.zeros(link.shape, dtype=bool)
     test, across_sq = np.empty(link.shape, dtype=bool), np.empty(link.shape)
@@ -908,7 +908,7 @@ def _line_of_sight_blocked(
         # Padding indexes the last robot of the copy (see `sense`): checking a real robot that
         # was not listed is harmless, and the observer and the target exclude themselves (see
         # _blocked_by_robots).
-        per_robot = np.ndim(robot_radius_m) > 0
+        per_robot = isinstance(robot_radius_m, np.ndarray)
         if considered is None or link.size < _COMPACT_MIN_LINKS:
             robot_rel = origin[occluder_idx] - origin[:, None]
             radius = robot_radius_m[occluder_idx][:, None, :] if per_robot else robot_radius_m
@@ -968,7 +968,7 @@ def _link_surface_offsets_m(radius_m: float | np.ndarray, neighbour_idx: np.ndar
     """Centre distance minus IR gap per link, (K + 1,) for one radius or (rows, K + 1) for each
     row's own (``radius_m`` (rows,)): r_i + r_j to neighbour j, r_i to the beacon."""
     k = neighbour_idx.shape[1]
-    if np.ndim(radius_m) == 0:
+    if not isinstance(radius_m, np.ndarray):
         return _surface_offsets_m(k, radius_m)
     own = radius_m[:, None]
     return np.concatenate([own + radius_m[neighbour_idx], own], axis=1)  # padding: masked later
@@ -976,7 +976,7 @@ def _link_surface_offsets_m(radius_m: float | np.ndarray, neighbour_idx: np.ndar
 
 def _column(values: float | np.ndarray) -> float | np.ndarray:
     """A per-row value as a column against (rows, links) arrays (a float stays a float)."""
-    return values if np.ndim(values) == 0 else values[:, None]
+    return values[:, None] if isinstance(values, np.ndarray) else values
 
 
 def _as_complex(points_m: np.ndarray) -> np.ndarray:

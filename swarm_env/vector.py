@@ -847,8 +847,9 @@ class SwarmVectorEnv(VectorEnv):
 
         Returns the beacons (copies, n_nodes, 2), each robot's own beacon (rows, 2), whether its
         node is active (rows,), the active nodes (copies, n_nodes) and the schedule's phase
-        (rows,).  Copies in ``lockstep`` (all at the same step: the usual case) share one
-        evaluation of the ghost paths.  Active nodes given to ``step`` override the schedule.
+        (rows,; one value for one copy).  Copies in ``lockstep`` (all at the same step: the
+        usual case) share one evaluation of the ghost paths.  Active nodes given to ``step``
+        override the schedule.
         """
         paths = self._formations[first].paths
         copy = self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
@@ -861,7 +862,8 @@ class SwarmVectorEnv(VectorEnv):
             beacons = np.stack([paths.positions(t) for t in time_s.tolist()])
             own_beacon = beacons[copy, node]
         active_nodes = self._schedule.active(time_s, first, stop)
-        phase = np.repeat(self._schedule.phase(time_s, first, stop), self.n_robots)
+        phase_of_copy = self._schedule.phase(time_s, first, stop)
+        phase = phase_of_copy[0] if stop - first == 1 else np.repeat(phase_of_copy, self.n_robots)
         if self._external_active is not None:
             active_nodes = self._external_active[first:stop]
         active = active_nodes[0][node] if stop - first == 1 else active_nodes[copy, node]

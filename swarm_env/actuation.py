@@ -138,13 +138,16 @@ class DynamicDrive:
     1 + u]) and external disturbances up to ``disturbance_frac`` of the control input.
     """
 
-    def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig) -> None:
+    def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,
+                 robots: RobotParams | None = None) -> None:
+        """``robots``: each robot's nominal model (default ``robot``'s for all)."""
         self._control = control
         self._robot = robot
+        self._robots = robots
         self._n = n_robots
         # Built here so that a substep too long for the low-level gains fails at construction.
-        self.tracker = make_tracker(control, robot, n_robots, physics)
-        self.plant = PlantParameters.nominal(robot, control, n_robots)
+        self.tracker = make_tracker(control, robot, n_robots, physics, robots)
+        self.plant = PlantParameters.nominal(robot, control, n_robots, robots)
         self._disturbance: Disturbance | None = None
         self._noise_rng: np.random.Generator | None = None
         """The generator the disturbance draws its per-call noise from (the episode's ``rng``)."""
@@ -153,9 +156,9 @@ class DynamicDrive:
         """Draw this episode's true parameters and disturbances; returns the parameters."""
         self.tracker.reset()
         self.plant = draw_true_parameters(
-            self._robot, self._n, self._control.param_uncertainty, rng, control=self._control
+            self._robot, self._n, self._control.param_uncertainty, rng, control=self._control, robots=self._robots
         )
-        self._disturbance = Disturbance.from_config(self._control, self._robot, self._n, rng)
+        self._disturbance = Disturbance.from_config(self._control, self._robot, self._n, rng, self._robots)
         self._noise_rng = rng
         return self.plant
 
@@ -171,14 +174,17 @@ class DynamicDrive:
         return force, torque
 
 
-def make_tracker(control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig) -> TrackingController:
-    """The low-level tracking controller of ``n_robots`` robots, called once per physics substep."""
+def make_tracker(control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,
+                 robots: RobotParams | None = None) -> TrackingController:
+    """The low-level tracking controller of ``n_robots`` robots, called once per physics substep
+    (``robots``: each robot's nominal model, default ``robot``'s)."""
     return TrackingController(
         control,
         robot,
         n_robots,
         physics.substep_s,
         rls_decimation=physics.substeps if control.rls_rate is RlsRate.CONTROL else 1,
+        robots=robots,
     )
 
 
@@ -332,8 +338,14 @@ class DynamicMotion:
     """
 
     def __init__(self, control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,
-                 n_copies: int) -> None:
-        self.drives = tuple(DynamicDrive(control, robot, n_robots, physics) for _ in range(n_copies))
+                 n_copies: int, params: RobotParams | None = None) -> None:
+        """``params``: every row's robot parameters, copy by copy (default ``robot``'s)."""
+        self._params = params
+        self.drives = tuple(
+            DynamicDrive(control, robot, n_robots, physics,
+                         None if params is None else params.rows(slice(k * n_robots, (k + 1) * n_robots)))
+            for k in range(n_copies)
+        )
         self._control, self._robot, self._physics = control, robot, physics
         self._n_robots = n_robots
         self._dt_s = physics.dt_s
@@ -357,7 +369,9 @@ class DynamicMotion:
             copies=started,
             rows=(started[:, None] * n + np.arange(n)).reshape(-1),
             live=np.ones(len(copies), dtype=bool),
-            tracker=make_tracker(self._control, self._robot, len(copies) * n, self._physics),
+            tracker=make_tracker(self._control, self._robot, len(copies) * n, self._physics,
+                                 None if self._params is None else self._params.rows(
+                                     (started[:, None] * n + np.arange(n)).reshape(-1))),
             linear_drag_nspm=np.concatenate([p.linear_drag_nspm for p in plants]),
             angular_drag_nmsprad=np.concatenate([p.angular_drag_nmsprad for p in plants]),
             disturbances=_StackedDisturbances.of([self.drives[copy] for copy in copies]),
@@ -412,8 +426,9 @@ class DynamicMotion:
 
 
 def make_motion(control: ControlConfig, robot: RobotConfig, n_robots: int, physics: PhysicsConfig,
-                n_copies: int) -> MotionModel:
-    """The motion model ``control.dynamics`` names, for ``n_copies`` copies of ``n_robots``."""
+                n_copies: int, params: RobotParams | None = None) -> MotionModel:
+    """The motion model ``control.dynamics`` names, for ``n_copies`` copies of ``n_robots``
+    (``params``: every row's robot parameters, copy by copy; default ``robot``'s)."""
     if control.dynamics is Dynamics.DYNAMIC:
-        return DynamicMotion(control, robot, n_robots, physics, n_copies)
+        return DynamicMotion(control, robot, n_robots, physics, n_copies, params)
     return KinematicMotion(n_copies)

@@ -35,13 +35,16 @@ gain would be unstable (the substep is too long for the gains).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from scipy.linalg import solve_continuous_lyapunov
 
 from .config import ControlConfig, LowLevel, RobotConfig
+from .robots import RobotParams
 
 __all__ = [
     "ANGULAR",
@@ -95,6 +98,52 @@ def input_limits(robot: RobotConfig) -> np.ndarray:
     """(2,) largest force (N) and torque (N m) the drive can exert (body and wheel limits)."""
     wheel_torque_limit = robot.max_drive_force_n * robot.axle_length_m / 2.0
     return np.array([robot.max_drive_force_n, min(robot.max_drive_torque_nm, wheel_torque_limit)])
+
+
+class NominalRobots(NamedTuple):
+    """The nominal model of N robots per channel: (2,) arrays when every robot is alike (the
+    functions above), else (N, 2), one row per robot (the same numbers where they agree)."""
+
+    inertia: np.ndarray
+    """Mass (kg) and moment of inertia (kg m^2)."""
+    speed_max: np.ndarray
+    """Largest forward speed (m/s) and turn rate (rad/s)."""
+    input_max: np.ndarray
+    """Largest force (N) and torque (N m), body and wheel limits."""
+    drive_limits: tuple[float | np.ndarray, float | np.ndarray, float]
+    """:func:`_saturate`'s torque limit (N m), force limit (N) and axle length (m)."""
+
+
+def nominal_robots(robot: RobotConfig, robots: RobotParams | None = None) -> NominalRobots:
+    """The nominal model of ``robots`` (each robot's parameters; None: ``robot`` for all).
+    The axle length is ``robot``'s."""
+    axle = robot.axle_length_m
+    alike = robots is None or all(
+        isinstance(robots.value(name), float)
+        for name in ("mass_kg", "moment_kgm2", "max_speed_mps", "max_turn_rate_radps",
+                     "max_drive_force_n", "max_drive_torque_nm")
+    )
+    if alike:
+        if robots is not None:  # the one robot of the arrays
+            robot = dataclasses.replace(
+                robot, mass_kg=robots.value("mass_kg"), max_speed_mps=robots.value("max_speed_mps"),
+                max_turn_rate_radps=robots.value("max_turn_rate_radps"),
+                max_drive_force_n=robots.value("max_drive_force_n"),
+                max_drive_torque_nm=robots.value("max_drive_torque_nm"),
+            )
+            inertia = np.array([robot.mass_kg, robots.value("moment_kgm2")])
+        else:
+            inertia = nominal_inertia(robot)
+        return NominalRobots(inertia, speed_limits(robot), input_limits(robot),
+                             (_torque_limit_nm(robot), robot.max_drive_force_n, axle))
+    force = robots.max_drive_force_n
+    torque = np.minimum(robots.max_drive_torque_nm, force * axle / 2.0)
+    return NominalRobots(
+        np.stack([robots.mass_kg, robots.moment_kgm2], axis=-1),
+        np.stack([robots.max_speed_mps, robots.max_turn_rate_radps], axis=-1),
+        np.stack([force, torque], axis=-1),
+        (torque, force, axle),
+    )
 
 
 def characteristic_input(robot: RobotConfig, control: ControlConfig) -> np.ndarray:
@@ -207,11 +256,20 @@ class PlantParameters:
         )
 
     @classmethod
-    def nominal(cls, robot: RobotConfig, control: ControlConfig, n_robots: int) -> PlantParameters:
-        """Every robot at the nominal values."""
-        inertia, drag = nominal_inertia(robot), nominal_drag(control)
+    def nominal(
+        cls, robot: RobotConfig, control: ControlConfig, n_robots: int, robots: RobotParams | None = None
+    ) -> PlantParameters:
+        """Every robot at the nominal values (``robots``: each robot's mass and moment)."""
+        inertia, drag = _robot_inertia(robot, robots), nominal_drag(control)
         ones = np.ones(n_robots)
-        return cls(ones * inertia[0], ones * inertia[1], ones * drag[0], ones * drag[1])
+        return cls(ones * inertia[..., 0], ones * inertia[..., 1], ones * drag[0], ones * drag[1])
+
+
+def _robot_inertia(robot: RobotConfig, robots: RobotParams | None) -> np.ndarray:
+    """(2,) nominal mass and moment, or (N, 2) each robot's from ``robots``."""
+    if robots is None:
+        return nominal_inertia(robot)
+    return np.stack([robots.mass_kg, robots.moment_kgm2], axis=-1)
 
 
 def draw_true_parameters(
@@ -221,10 +279,12 @@ def draw_true_parameters(
     rng: np.random.Generator,
     *,
     control: ControlConfig | None = None,
+    robots: RobotParams | None = None,
 ) -> PlantParameters:
     """Draw per-robot m, I, b_v, b_w as nominal x U[1 - u, 1 + u] (factors floored at 0.1).
 
-    ``control`` supplies the nominal drag (default ``ControlConfig()``).  The four factors are
+    ``control`` supplies the nominal drag (default ``ControlConfig()``), ``robots`` each robot's
+    nominal mass and moment (default ``robot``'s for all).  The four factors are
     independent; the draw order is fixed (mass, moment, linear drag, angular drag).
     """
     if not 0.0 <= uncertainty <= 1.0:
@@ -232,10 +292,10 @@ def draw_true_parameters(
     control = ControlConfig() if control is None else control
     factors = rng.uniform(1.0 - uncertainty, 1.0 + uncertainty, size=(4, n))
     factors = np.maximum(factors, _MIN_PARAM_FACTOR)
-    inertia, drag = nominal_inertia(robot), nominal_drag(control)
+    inertia, drag = _robot_inertia(robot, robots), nominal_drag(control)
     return PlantParameters(
-        mass_kg=inertia[0] * factors[0],
-        moment_kgm2=inertia[1] * factors[1],
+        mass_kg=inertia[..., 0] * factors[0],
+        moment_kgm2=inertia[..., 1] * factors[1],
         linear_drag_nspm=drag[0] * factors[2],
         angular_drag_nmsprad=drag[1] * factors[3],
     )
@@ -292,10 +352,13 @@ class Disturbance:
         robot: RobotConfig,
         n_robots: int,
         rng: np.random.Generator,
+        robots: RobotParams | None = None,
         **kwargs: float,
     ) -> Disturbance:
-        """Amplitude ``disturbance_frac x characteristic_input`` (see the module docstring)."""
-        amplitude = control.disturbance_frac * characteristic_input(robot, control)
+        """Amplitude ``disturbance_frac x characteristic_input`` (see the module docstring), of
+        each robot's speed limits with ``robots``."""
+        characteristic = nominal_drag(control) * nominal_robots(robot, robots).speed_max
+        amplitude = control.disturbance_frac * characteristic
         return cls(n_robots, amplitude, rng, **kwargs)
 
     def __call__(self, t_s: float) -> np.ndarray:
@@ -410,7 +473,10 @@ class TrackingController:
         dt_s: float,
         *,
         rls_decimation: int = 1,
+        robots: RobotParams | None = None,
     ) -> None:
+        """``robots`` gives each robot its own nominal model (mass, moment, speed and drive
+        limits; default ``robot``'s for all): the per-channel arrays are then (N, 2)."""
         for name, value in (("n_robots", n_robots), ("rls_decimation", rls_decimation)):
             if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
                 raise ValueError(f"{name} = {value!r} must be an integer >= 1")
@@ -425,25 +491,26 @@ class TrackingController:
         """Controller calls per RLS update: the estimator sees the mean input and motion of that
         many calls (the env passes its substeps per step for ``rls_rate="control"``)."""
 
-        self.inertia_nom = nominal_inertia(robot)
+        if robots is not None and robots.n_robots != self.n_robots:
+            raise ValueError(f"TrackingController: robots holds {robots.n_robots} robots, n_robots = {n_robots}")
+        nominal = nominal_robots(robot, robots)
+        self.inertia_nom = nominal.inertia
         self.drag_nom = nominal_drag(control)
-        self.speed_max = speed_limits(robot)
-        self.input_max = input_limits(robot)
-        self.input_char = characteristic_input(robot, control)
+        self.speed_max = nominal.speed_max
+        self.input_max = nominal.input_max
+        self.input_char = self.drag_nom * self.speed_max  # characteristic_input, per robot if need be
         # (channel, param): nominal [[m, b_v], [I, b_w]]
-        self._theta_nominal = np.stack([self.inertia_nom, self.drag_nom], axis=-1)
+        self._theta_nominal = np.stack(np.broadcast_arrays(self.inertia_nom, self.drag_nom), axis=-1)
         self.kp = self.inertia_nom * control.ll_bandwidth_radps
         """(2,) proportional feedback gains, N s/m and N m s/rad."""
 
         # eq. 13 in per-unit form: eps' = A eps + B mu, P from A^T P + P A = -Q (Q = 1)
         self.lyapunov_a = -(self.drag_nom + self.kp) / self.inertia_nom
         self.lyapunov_b = self.input_max / (self.inertia_nom * self.speed_max)
-        self.lyapunov_p = np.array(
-            [
-                solve_continuous_lyapunov(np.array([[a]]), np.array([[-1.0]]))[0, 0]
-                for a in self.lyapunov_a
-            ]
-        )
+        # One solve per distinct value (two channels when every robot is alike).
+        distinct, where = np.unique(self.lyapunov_a, return_inverse=True)
+        solved = np.array([solve_continuous_lyapunov(np.array([[a]]), np.array([[-1.0]]))[0, 0] for a in distinct])
+        self.lyapunov_p = solved[where].reshape(self.lyapunov_a.shape)
         self._gain_rate = control.ll_adapt_rate_per_s * self.lyapunov_p * self.lyapunov_b
         self.eta = control.ll_robust_gain_frac * self.input_max
         """(2,) sliding-mode gain, N and N m."""
@@ -453,10 +520,10 @@ class TrackingController:
         self._integral_max = (
             np.maximum(self.boundary_layer, 0.05 * self.speed_max) / lam_s
             if lam_s > 0
-            else np.zeros(2)
+            else np.zeros(np.shape(self.speed_max))
         )
         self._check_discrete_stability()
-        self._drive_limits = (_torque_limit_nm(robot), robot.max_drive_force_n, robot.axle_length_m)
+        self._drive_limits = nominal.drive_limits
         # Negations and the mode test, precomputed for the per-substep call.
         self._adaptive = self.mode in (LowLevel.NOMINAL_ADAPTIVE, LowLevel.ADAPTIVE)
         self._neg_gain_rate = -self._gain_rate
@@ -591,7 +658,7 @@ class TrackingController:
         v_mean += self._window_x_sum
         v_mean /= calls
         phi = np.multiply(accel_and_speed, self._theta_nominal, out=accel_and_speed)
-        phi /= self.input_char[:, None]
+        phi /= self.input_char[..., None]
         self.rls.update(phi, self._window_u_sum / calls / self.input_char)
         self._window_x0 = x
         self._window_u_sum[...] = 0.0

@@ -293,7 +293,7 @@ class SwarmVectorEnv(VectorEnv):
         one ``reset_copies`` call places them all."""
         self._formations: list[Formation | None] = [None] * m
         self._sensor_rngs: list[np.random.Generator | None] = [None] * m
-        self._motion = make_motion(config.control, config.robot, self.n_robots, config.physics, m)
+        self._motion = make_motion(config.control, config.robot, self.n_robots, config.physics, m, self._row_params)
         self._near_miss = metrics.NearMissTracker(
             m * self.n_robots, config.metrics.near_miss_m, config.metrics.near_miss_rearm_m
         )

@@ -333,3 +333,63 @@ def test_a_robot_blocks_sight_lines_with_its_own_radius(considered):
     wide_occluder[2], wide_observer[0] = 0.1, 0.1
     assert blocked(wide_occluder) and blocked(0.1)
     assert not blocked(wide_observer)
+
+
+# -- the dynamic model's nominal model per robot -------------------------------------------------
+
+from swarm_env.config import ControlConfig, RobotConfig  # noqa: E402
+from swarm_env.lowlevel import TrackingController, draw_true_parameters  # noqa: E402
+from swarm_env.robots import uniform_robot_params  # noqa: E402
+
+
+@pytest.mark.parametrize("low_level", ["none", "nominal", "nominal+adaptive", "adaptive"])
+def test_a_mixed_swarms_controller_gives_each_robot_its_own_robots_controller_bits(low_level):
+    # robot 1 is heavier, faster and stronger: its row must be what a controller of a swarm
+    # of such robots computes, the others what the default controller computes
+    control = ControlConfig(low_level=low_level)
+    default, other = RobotConfig(), RobotConfig(mass_kg=0.4, max_speed_mps=0.3, max_drive_force_n=3.0,
+                                                max_drive_torque_nm=0.08)
+    mixed = uniform_robot_params(default, 3)
+    mixed = _varied(mixed, 1, {name: float(values[0]) for name, values in uniform_robot_params(other, 1).as_dict().items()})
+    controllers = {
+        "mixed": TrackingController(control, default, 3, 0.025, robots=mixed),
+        "default": TrackingController(control, default, 3, 0.025),
+        "other": TrackingController(control, other, 3, 0.025),
+    }
+    assert controllers["mixed"].input_max.shape == (3, 2) and controllers["default"].input_max.shape == (2,)
+    rng = np.random.default_rng(4)
+    for _ in range(30):
+        args = [rng.uniform(-0.3, 0.3, 3), rng.uniform(-3, 3, 3), rng.uniform(-0.3, 0.3, 3), rng.uniform(-3, 3, 3)]
+        out = {key: np.stack(c(*args)) for key, c in controllers.items()}
+        np.testing.assert_array_equal(out["mixed"][:, [0, 2]], out["default"][:, [0, 2]])
+        np.testing.assert_array_equal(out["mixed"][:, 1], out["other"][:, 1])
+    assert not np.array_equal(out["default"][:, 1], out["other"][:, 1])
+
+
+def test_true_parameters_are_drawn_around_each_robots_own_nominal_mass():
+    robot = RobotConfig()
+    params = _varied(uniform_robot_params(robot, 3), 2, {"mass_kg": 1.0, "moment_kgm2": 0.01})
+    plain = draw_true_parameters(robot, 3, 0.2, np.random.default_rng(0))
+    mixed = draw_true_parameters(robot, 3, 0.2, np.random.default_rng(0), robots=params)
+    np.testing.assert_array_equal(mixed.mass_kg[:2], plain.mass_kg[:2])
+    assert mixed.mass_kg[2] == pytest.approx(plain.mass_kg[2] / robot.mass_kg * 1.0, rel=1e-15)  # same factor
+    assert mixed.moment_kgm2[2] == pytest.approx(plain.moment_kgm2[2] / robot.moment_kgm2 * 0.01, rel=1e-15)
+
+
+def test_a_mixed_swarm_runs_the_same_on_the_exact_and_the_shared_physics(monkeypatch):
+    # robot 3 of every copy is a different robot from construction on (world, drives, trackers)
+    config = swarm_env.make_config("four_nodes_10").with_overrides(
+        max_cycles=40, dynamics="dynamic", param_uncertainty=0.2, disturbance_frac=0.2, activation="simultaneous")
+    base = swarm_env.robot_params(config)
+    mixed = _varied(base, 3, {"radius_m": 0.08, "mass_kg": 0.5, "moment_kgm2": 0.0016, "max_speed_mps": 0.1,
+                              "max_drive_force_n": 3.0})
+    monkeypatch.setattr("swarm_env.vector.robot_params", lambda cfg: mixed)
+    finals = {}
+    for physics in ("exact", "shared"):
+        venv = swarm_env.SwarmVectorEnv(config, n_envs=3, physics=physics)
+        venv.reset(seed=[1, 2, 3])
+        for _ in range(15):
+            venv.step(np.full((3, venv.n_robots, 2), 0.8))
+        assert (venv.commands.speed_mps.reshape(3, -1)[:, 3] == 0.8 * 0.1).all()
+        finals[physics] = venv.positions_m.copy()
+    np.testing.assert_allclose(finals["exact"], finals["shared"], atol=1e-9)

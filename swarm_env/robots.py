@@ -4,7 +4,9 @@ heterogeneous swarms).
 :func:`robot_params` fills them from a config's one robot (``robot``, the IR and radio ranges
 of ``sensors``, the packet rates of ``radio`` and the battery of ``energy``), every robot the
 same; the engine reads these arrays instead of the scalar config fields, so that a swarm of
-different robots needs only different arrays.  An arithmetic operation with an array of equal
+different robots needs only different arrays: the worlds (shapes, bodies, drive joints),
+actuation (speed and turn limits), the dynamic model's nominal model (``lowlevel.py``),
+proximity and sensing (radio range, IR band, body radius) and energy (battery capacity).  An arithmetic operation with an array of equal
 values gives, element by element, the bits it gives with the scalar, so the default engine is
 unchanged.  Pure numpy; nothing here builds an env.
 """
@@ -66,9 +68,9 @@ class RobotParams:
     comm_range_m: np.ndarray
     """Radio range of the robot as a receiver: robots and its beacon farther away are not sensed, m."""
     active_tx_hz: np.ndarray
-    """Packet rate while the robot's node is active, Hz."""
+    """Packet rate while the robot's node is active, Hz (not read yet: the radio stage uses ``radio_active_tx_hz``)."""
     inactive_tx_hz: np.ndarray
-    """Packet rate while the robot's node is inactive, Hz."""
+    """Packet rate while the robot's node is inactive, Hz (not read yet: the radio stage uses ``radio_inactive_tx_hz``)."""
     battery_capacity_j: np.ndarray
     """Battery capacity at the start of an episode, J."""
 

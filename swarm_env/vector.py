@@ -905,7 +905,7 @@ class SwarmVectorEnv(VectorEnv):
     def _zero_commands(self, n_copies: int) -> Commands:
         rows = n_copies * self.n_robots
         cfg = self.config
-        limits = self._row_params.rows(slice(0, rows))  # every copy's robots are alike in rows
+        limits = self._row_params.rows(slice(0, rows))  # zero actions give zero commands under any limits
         return commands_from_actions(np.zeros((rows, 2)), limits, np.ones(rows, dtype=bool), cfg.activation)
 
     def _require_open(self) -> None:

@@ -100,14 +100,15 @@ import numpy as np
 from gymnasium.vector import VectorEnv
 
 from . import energy, metrics, proximity
-from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
+from .activation import copy_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
 from .channel import make_channel
-from .config import Activation, InactiveMode, SwarmConfig
+from .config import InactiveMode, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
+from .robots import robot_params
 from .rewards import reward_terms, total_reward
 from .scenarios import scenario_config
 from .sensors import (
@@ -274,9 +275,11 @@ class SwarmVectorEnv(VectorEnv):
         self._geometry = occlusion_geometry(config.arena)
         self._keep_out = self._obstacle_circles()
         m = self.n_envs
-        adaptive = config.activation.activation is Activation.ADAPTIVE
-        self._adaptive = AdaptiveSchedule(config.activation, config.n_nodes, m) if adaptive else None
-        self._schedule = None if adaptive else make_schedule(config.activation, config.n_nodes)
+        self._schedule = copy_schedule(config.activation, config.n_nodes, m)
+        self._robot_params = robot_params(config)
+        """Each robot's (N,) physical and sensing parameters (:func:`swarm_env.robot_params`)."""
+        self._row_params = self._robot_params.tile(m)
+        """The same tiled over the copies, once: row m N + i is robot i of copy m."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._energy_used_j = np.zeros(m * self.n_robots)
@@ -284,14 +287,15 @@ class SwarmVectorEnv(VectorEnv):
         self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
         self._worlds: list[World | None] = [None] * m
         self._shared_world = None if physics == "exact" else SharedWorld(
-            config.robot, config.arena, config.physics, config.control.dynamics, m, self.n_robots
+            config.robot, config.arena, config.physics, config.control.dynamics, m, self.n_robots,
+            params=self._row_params,
         )
         self._pending_starts: dict[int, tuple[np.ndarray, np.ndarray, Any, Any]] = {}
         """Shared physics: each reset copy's robots, (positions, headings, masses, moments), until
         one ``reset_copies`` call places them all."""
         self._formations: list[Formation | None] = [None] * m
         self._sensor_rngs: list[np.random.Generator | None] = [None] * m
-        self._motion = make_motion(config.control, config.robot, self.n_robots, config.physics, m)
+        self._motion = make_motion(config.control, config.robot, self.n_robots, config.physics, m, self._row_params)
         self._near_miss = metrics.NearMissTracker(
             m * self.n_robots, config.metrics.near_miss_m, config.metrics.near_miss_rearm_m
         )
@@ -340,8 +344,7 @@ class SwarmVectorEnv(VectorEnv):
                 [s[2] for s in starts], [s[3] for s in starts],
             )
             self._motion.start_shared(targets)
-        if self._adaptive is not None:
-            self._adaptive.reset(targets)
+        self._schedule.reset(targets)
         self._external_active = None  # a new episode starts on the schedule
         if len(targets) == m:
             fresh_of_copy = dict(zip(targets, fresh))
@@ -383,8 +386,9 @@ class SwarmVectorEnv(VectorEnv):
         commands = self._actuate(action_array, external)
         self._simulate(commands)
         self._step_count += 1
-        if self._adaptive is not None:  # the turn is decided on what the robots reported last
-            self._adaptive.update(self._step_count * self.config.physics.dt_s, self._sensed_node_error())
+        schedule = self._schedule  # an adaptive turn is decided on what the robots reported last
+        schedule.update(self._step_count * self.config.physics.dt_s,
+                        self._sensed_node_error() if schedule.reads_node_error else None)
         before, self._snap = self._snap, self._sense(0, self.n_envs)
         measured = self._measure(before, self._snap)
         terminated, truncated = self._episode_end(measured.deviation_m)
@@ -427,8 +431,8 @@ class SwarmVectorEnv(VectorEnv):
             backing_off = hold_backing_off(
                 readings.nbr_range_m, readings.nbr_bearing_rad, readings.nbr_valid, cfg.activation.hold_clearance_m
             )
-        stopped = energy.depleted(cfg.energy, self._energy_used_j)
-        self._commands = commands_from_actions(action_array, cfg.robot, active, cfg.activation, backing_off, stopped)
+        stopped = energy.depleted(cfg.energy, self._energy_used_j, self._row_params.battery_capacity_j)
+        self._commands = commands_from_actions(action_array, self._row_params, active, cfg.activation, backing_off, stopped)
         return self._commands
 
     def _simulate(self, commands: Commands) -> None:
@@ -523,7 +527,7 @@ class SwarmVectorEnv(VectorEnv):
             "packets_sent": readings.packets_sent,
             "packets_received": readings.packets_received,
             "energy_j": self._energy_used_j,
-            "battery_frac": energy.battery_fraction(self.config.energy, self._energy_used_j),
+            "battery_frac": energy.battery_fraction(self._energy_used_j, self._row_params.battery_capacity_j),
             "team_packet_delivery_ratio": delivery,
             "team_age_of_information_s": age_s,
             "team_energy_j": self._energy_used_j.reshape(self.n_envs, self.n_robots).sum(axis=1),
@@ -712,7 +716,8 @@ class SwarmVectorEnv(VectorEnv):
             self._pending_starts[copy] = (positions, headings, masses, moments)
         elif world is None:
             self._worlds[copy] = World(
-                cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments
+                cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments,
+                params=self._row_params.rows(self._rows[copy]),
             )
         else:
             world.reset(positions, headings, masses, moments)
@@ -750,15 +755,16 @@ class SwarmVectorEnv(VectorEnv):
             steps * cfg.physics.dt_s, first, stop, lockstep, node
         )
         slots = own_beacon + offsets
+        sensing = self._row_params.sensing() if whole else self._row_params.sensing().rows(rows)
         # Sense the nearest few more than the table holds; their fused ranges pick the table.
         prox = proximity.query(
             positions.reshape(stop - first, n, 2),
             cfg.sensors.n_neighbours + cfg.sensors.n_sensed_extra,
-            cfg.sensors.comm_range_m,
+            sensing.comm_range_m,
             cfg.metrics.near_miss_rearm_m,
             self._channel.interference_range_m,
         )
-        silent = energy.depleted(cfg.energy, self._energy_used_j[rows])
+        silent = energy.depleted(cfg.energy, self._energy_used_j[rows], self._row_params.battery_capacity_j[rows])
         channel = self._channel
         neighbour_idx = channel.heard_candidates(prox.neighbour_idx, silent)
         radio = channel.radio_inputs(
@@ -777,7 +783,7 @@ class SwarmVectorEnv(VectorEnv):
             beacon_m=own_beacon,
             neighbour_idx=neighbour_idx,
             occluder_idx=prox.occluder_idx,
-            robot_radius_m=cfg.robot.radius_m,
+            robots=sensing,
             geometry=self._geometry,
             step=steps[0] if lockstep else steps,
             dt_s=cfg.physics.dt_s,
@@ -805,11 +811,12 @@ class SwarmVectorEnv(VectorEnv):
         ``node``) at their times ``time_s``.
 
         Returns the beacons (copies, n_nodes, 2), each robot's own beacon (rows, 2), whether its
-        node is active (rows,), the active nodes (copies, n_nodes) and the timer phase (a float
-        shared by all, or (rows,)).  Copies in ``lockstep`` (all at the same step: the usual
-        case) share one evaluation.  Active nodes given to ``step`` override the schedule.
+        node is active (rows,), the active nodes (copies, n_nodes) and the schedule's phase
+        (rows,; one value for one copy).  Copies in ``lockstep`` (all at the same step: the
+        usual case) share one evaluation of the ghost paths.  Active nodes given to ``step``
+        override the schedule.
         """
-        paths, schedule = self._formations[first].paths, self._schedule
+        paths = self._formations[first].paths
         copy = self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
         if lockstep:
             now_s = float(time_s[0])
@@ -819,16 +826,9 @@ class SwarmVectorEnv(VectorEnv):
         else:
             beacons = np.stack([paths.positions(t) for t in time_s.tolist()])
             own_beacon = beacons[copy, node]
-        if self._adaptive is not None:
-            active_nodes = self._adaptive.active(first, stop)
-            phase: Any = np.repeat(self._adaptive.phase(time_s, first, stop), self.n_robots)
-        elif lockstep:
-            now_nodes = schedule.active_nodes(now_s)
-            active_nodes = now_nodes[None] if time_s.size == 1 else np.repeat(now_nodes[None], time_s.size, axis=0)
-            phase = schedule.phase(now_s)
-        else:
-            active_nodes = np.stack([schedule.active_nodes(t) for t in time_s.tolist()])
-            phase = np.repeat([schedule.phase(t) for t in time_s.tolist()], self.n_robots)
+        active_nodes = self._schedule.active(time_s, first, stop)
+        phase_of_copy = self._schedule.phase(time_s, first, stop)
+        phase = phase_of_copy[0] if stop - first == 1 else np.repeat(phase_of_copy, self.n_robots)
         if self._external_active is not None:
             active_nodes = self._external_active[first:stop]
         active = active_nodes[0][node] if stop - first == 1 else active_nodes[copy, node]
@@ -847,7 +847,8 @@ class SwarmVectorEnv(VectorEnv):
     def _zero_commands(self, n_copies: int) -> Commands:
         rows = n_copies * self.n_robots
         cfg = self.config
-        return commands_from_actions(np.zeros((rows, 2)), cfg.robot, np.ones(rows, dtype=bool), cfg.activation)
+        limits = self._row_params.rows(slice(0, rows))  # zero actions give zero commands under any limits
+        return commands_from_actions(np.zeros((rows, 2)), limits, np.ones(rows, dtype=bool), cfg.activation)
 
     def _require_open(self) -> None:
         if self.closed:

@@ -35,6 +35,16 @@
 :func:`run_episode` and :func:`run_episodes` resolve a spec to a controller (:func:`make_policy`)
 and hand it to the recorder, :mod:`swarm_env.episodes`.
 
+``SPEC+SUFFIX+SUFFIX...``
+    any of the forms above with wrappers applied left to right (:data:`POLICY_SUFFIXES`):
+    ``+cbf`` puts the control-barrier-function safety filter (:func:`swarm_env.safety.safe`,
+    gains from the config's ``safety`` section) between the policy and the env, e.g.
+    ``potential-field+cbf`` or ``ppo:runs/shipped/best_model.zip+cbf``.  Every ``+`` outside a
+    ``NAME[...]`` bracket starts a suffix, and only known suffixes are accepted (an unknown one
+    is an error listing them).  A path that itself contains ``+`` writes it doubled: ``++`` is a
+    literal ``+`` (``ppo:runs/a++b/model.zip+cbf`` loads ``runs/a+b/model.zip``, filtered).
+    :func:`split_suffixes` reads the form, :func:`join_suffixes` writes it.
+
 Not here: the controllers (``baselines``), the PPO loader (``training.policies``) or the
 recording of an episode (:mod:`swarm_env.episodes`).
 """
@@ -59,7 +69,9 @@ from .configs import parse_assignments
 __all__ = [
     "LOADER_GROUP",
     "PolicyLoader",
+    "POLICY_SUFFIXES",
     "gains_spec",
+    "join_suffixes",
     "loader_prefixes",
     "make_policy",
     "policy_forms",
@@ -68,6 +80,7 @@ __all__ = [
     "policy_loader",
     "policy_spec_error",
     "register_loader",
+    "split_suffixes",
     "run_episode",
     "run_episodes",
     "validate_policy_spec",
@@ -81,6 +94,62 @@ PolicyLoader = Callable[[str, SwarmEnv], Any]
 
 _registered: dict[str, PolicyLoader] = {}
 """Loaders given to :func:`register_loader` in this process, by prefix."""
+
+
+POLICY_SUFFIXES: dict[str, str] = {
+    "cbf": "the control-barrier-function safety filter (swarm_env.safety.safe; gains: the config's safety section)",
+}
+"""The wrappers a ``SPEC+SUFFIX`` may apply, by suffix, with what each does."""
+
+_LITERAL_PLUS = "\x00"
+"""Stands for an escaped ``++`` while a spec is split (no spec contains a NUL)."""
+
+
+def split_suffixes(spec: str) -> tuple[str, tuple[str, ...]]:
+    """``(BASE, (SUFFIX, ...))`` of ``SPEC+SUFFIX...``: the base spec, with every ``++`` read as a
+    literal ``+``, and the suffixes in the order given.  A ``+`` inside the ``[...]`` of a
+    ``NAME[...]`` form is part of a value.  ``ValueError`` for an unknown or empty suffix (listing
+    the known ones) or an empty base."""
+    if not isinstance(spec, str):
+        return spec, ()
+    head, tail = "", spec
+    if _bracket_form(spec) and "]" in spec:
+        close = spec.rfind("]") + 1
+        head, tail = spec[:close], spec[close:]
+    parts = tail.replace("++", _LITERAL_PLUS).split("+")
+    base = (head + parts[0]).replace(_LITERAL_PLUS, "+")
+    suffixes = tuple(part.replace(_LITERAL_PLUS, "+") for part in parts[1:])
+    known = ", ".join(f"+{name} ({text})" for name, text in POLICY_SUFFIXES.items())
+    for suffix in suffixes:
+        if suffix not in POLICY_SUFFIXES:
+            raise ValueError(f"policy spec {spec!r}: unknown suffix '+{suffix}'; known suffixes: {known} "
+                             f"(write a literal '+' in a path as '++')")
+    if suffixes and not base:
+        raise ValueError(f"policy spec {spec!r} names no policy before '+{suffixes[0]}'")
+    return base, suffixes
+
+
+def join_suffixes(base: str, *suffixes: str) -> str:
+    """The spec of ``base`` (a plain spec, ``+`` in it taken literally) with ``suffixes`` applied
+    left to right: the inverse of :func:`split_suffixes`."""
+    if _bracket_form(base) and "]" in base:
+        close = base.rfind("]") + 1
+        base = base[:close] + base[close:].replace("+", "++")
+    else:
+        base = base.replace("+", "++")
+    spec = "".join([base, *(f"+{suffix}" for suffix in suffixes)])
+    split_suffixes(spec)
+    return spec
+
+
+def _apply_suffixes(controller: Any, suffixes: tuple[str, ...], env: SwarmEnv) -> Any:
+    """``controller`` wrapped by each suffix in turn (left to right)."""
+    for suffix in suffixes:
+        if suffix == "cbf":
+            from swarm_env.safety import safe
+
+            controller = safe(controller, env.obs_layout, env.config)
+    return controller
 
 
 def register_loader(prefix: str, loader: PolicyLoader) -> None:
@@ -260,6 +329,7 @@ def validate_policy_spec(spec: str) -> None:
     """
     if not isinstance(spec, str) or not spec:
         raise ValueError(f"policy spec {spec!r} is invalid; valid policies: {policy_forms()}")
+    spec, _ = split_suffixes(spec)
     if spec in _registry() or policy_gains(spec) is not None:
         return
     prefix, sep, path = spec.partition(":")
@@ -289,8 +359,11 @@ def policy_load_error(spec: str, config: SwarmConfig) -> str | None:
     foreign model file, broken statistics, a run folder whose files disagree, a layout the model
     was not trained on), in one line; None if it can.  The CLIs call it before any episode runs."""
     problem = policy_spec_error(spec)
-    if problem or spec in _registry() or policy_gains(spec) is not None:  # scripted: nothing to load
+    if problem:
         return problem
+    base, _ = split_suffixes(spec)
+    if base in _registry() or policy_gains(base) is not None:  # scripted: nothing to load
+        return None
     env = SwarmEnv(config)
     try:
         make_policy(spec, env)
@@ -304,6 +377,12 @@ def policy_load_error(spec: str, config: SwarmConfig) -> str | None:
 def make_policy(spec: str, env: SwarmEnv) -> Any:
     """The controller a policy spec names, built for ``env`` (see the module docstring)."""
     validate_policy_spec(spec)
+    base, suffixes = split_suffixes(spec)
+    return _apply_suffixes(_make_base_policy(base, env), suffixes, env)
+
+
+def _make_base_policy(spec: str, env: SwarmEnv) -> Any:
+    """The controller of a spec without suffixes."""
     registry = _registry()
     if spec in registry:
         return registry[spec](env.obs_layout, env.config)

@@ -114,6 +114,13 @@ class LowLevel(str, enum.Enum):
     ADAPTIVE = "adaptive"  #: plus the sliding-mode robust term (eq. 14)
 
 
+class SafetyFilter(str, enum.Enum):
+    """Which safety filter ``step`` applies to the actions before actuation."""
+
+    OFF = "off"
+    CBF = "cbf"
+
+
 class RlsRate(str, enum.Enum):
     """How often the low level's RLS estimator (eq. 12) updates in the dynamic model."""
 
@@ -939,6 +946,30 @@ class ControlConfig:
 
 
 @dataclass(frozen=True)
+class SafetyConfig:
+    """The control-barrier-function safety filter (swarm_env/safety.py, docs/safety.md); off by default."""
+
+    safety_filter: SafetyFilter = SafetyFilter.OFF
+    """Filter the actions inside ``step``: ``"off"`` or ``"cbf"`` (the wrappers ``safe()`` and ``+cbf`` filter regardless)."""
+    cbf_safe_distance_m: float = 0.16
+    """Centre-to-centre distance each robot keeps from every sensed neighbour, m."""
+    cbf_lookahead_m: float = 0.03
+    """Distance ahead of the wheel axle of the point the barriers constrain (unicycle mapping), m."""
+    cbf_gamma_per_s: float = 4.0
+    """Barrier gain gamma of h_dot >= -gamma h: how fast the robot may approach the boundary, 1/s."""
+    cbf_share: float = 0.5
+    """Fraction of each pair's barrier a robot takes on (0.5: both robots filter), 1."""
+
+    def __post_init__(self) -> None:
+        _normalise_scalars(self)
+        _coerce_enum(self, "safety_filter", SafetyFilter)
+        _positive(self, "cbf_safe_distance_m", "cbf_gamma_per_s", "cbf_share")
+        _non_negative(self, "cbf_lookahead_m")
+        if self.cbf_share > 1.0:
+            _fail("SafetyConfig", "cbf_share", self.cbf_share, "must be in (0, 1]")
+
+
+@dataclass(frozen=True)
 class RenderConfig:
     """Rendering (pygame-ce)."""
 
@@ -972,6 +1003,7 @@ _SECTIONS: dict[str, type] = {
     "episode": EpisodeConfig,
     "control": ControlConfig,
     "render": RenderConfig,
+    "safety": SafetyConfig,
 }
 
 
@@ -1007,6 +1039,8 @@ class SwarmConfig:
     """Motion model and low-level controller."""
     render: RenderConfig = field(default_factory=RenderConfig)
     """Rendering."""
+    safety: SafetyConfig = field(default_factory=SafetyConfig)
+    """The action safety filter (off by default)."""
 
     def __post_init__(self) -> None:
         for name, cls in _SECTIONS.items():

@@ -101,12 +101,13 @@ from gymnasium.vector import VectorEnv
 from . import energy, metrics, proximity
 from .activation import AdaptiveSchedule, make_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
-from .config import Activation, InactiveMode, RadioMac, SwarmConfig
+from .config import Activation, InactiveMode, RadioMac, SafetyFilter, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
 from .radio import RadioInputs, robot_beacon_pairs
 from .rewards import reward_terms, total_reward
+from .safety import SAFETY_INFO_KEYS, cbf_filter, safety_info
 from .scenarios import scenario_config
 from .sensors import (
     Readings,
@@ -379,6 +380,11 @@ class SwarmVectorEnv(VectorEnv):
         action_array = self._validate_actions(actions)
         external = None if active_nodes is None else self._validate_active_nodes(active_nodes)
         self._external_active = external
+        safety = None
+        if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
+            safety = cbf_filter(self.obs_layout, self.observations.reshape(action_array.shape[0], -1), action_array,
+                                self.config.safety, self.config.robot)
+            action_array = safety.actions
         commands = self._actuate(action_array, external)
         self._simulate(commands)
         self._step_count += 1
@@ -391,6 +397,8 @@ class SwarmVectorEnv(VectorEnv):
         self._slot_distance = measured.slot_distance_m
         self._ended |= terminated | truncated
         info = self._info_arrays = self._info(terms, measured)
+        if safety is not None:
+            info.update(safety_info(safety, (self.n_envs, self.n_robots)))
         obs = self.observations
         if self.autoreset_mode == "same_step" and self._ended.any():
             obs, info = self._autoreset(obs, info)
@@ -584,6 +592,8 @@ class SwarmVectorEnv(VectorEnv):
             info["team_near_miss_events"] = np.zeros(m, dtype=np.int64)
             info["team_collisions"] = np.zeros(m, dtype=np.int64)
             info.update({name: value.copy() for name, value in team.items()})
+            if self.config.safety.safety_filter is SafetyFilter.CBF:
+                info.update(safety_info(None, shape))
         else:
             info = {name: value.copy() for name, value in self._info_arrays.items()}
             for name, value in info.items():
@@ -627,7 +637,8 @@ class SwarmVectorEnv(VectorEnv):
         return (*(f"reward_{name}" for name in self._reward_names), "slot_distance_m", "near_miss_events", "contacts",
                 "packets_sent", "packets_received", "energy_j", "battery_frac", "team_deviation_m",
                 "team_min_separation_m", "team_near_miss_events", "team_collisions", "team_packet_delivery_ratio",
-                "team_age_of_information_s", "team_energy_j")
+                "team_age_of_information_s", "team_energy_j",
+                *(SAFETY_INFO_KEYS if self.config.safety.safety_filter is SafetyFilter.CBF else ()))
 
     @property
     def state_size(self) -> int:

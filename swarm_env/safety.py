@@ -1,0 +1,247 @@
+"""A decentralised control-barrier-function (CBF) safety filter between a policy and actuation.
+
+Each robot changes its commanded action as little as possible so that it keeps a safe distance
+from the neighbours it *senses*.  It reads only its observation (the fused neighbour ranges and
+bodyframe bearings, by name through :class:`~swarm_env.observation.ObsLayout`) and its own
+command; it never sees true positions.  Used two ways, both through :func:`cbf_filter`:
+
+- ``safe(controller, layout, config)`` wraps any controller (``baselines``, a loaded policy);
+- ``SwarmConfig.safety.safety_filter = "cbf"`` filters the actions inside the env's ``step``
+  (so a learner trains inside the safe set); the step's infos then carry
+  ``safety_correction`` (how far each action moved) and ``safety_relaxed``.
+
+Model (docs/safety.md has the derivation and the sources)
+---------------------------------------------------------
+Unicycle ``(v, omega)``, projected a distance ``l`` ahead of the axle (the Robotarium's
+single-integrator mapping): the point ``p = x + l (cos th, sin th)`` moves, in the body frame,
+with ``p_dot = (v, l omega)``.  Neighbour j is sensed at range ``d_j`` and bearing ``b_j``, so
+``q_j = d_j (cos b_j, sin b_j) - (l, 0)`` is its centre seen from ``p``.  Barrier
+``h_j = |q_j|^2 - (D + l)^2`` (``D`` = ``cbf_safe_distance_m``, centre to centre: ``|q_j| >= D + l``
+implies a centre distance ``>= D``).  Treating the neighbour as still and taking the share ``s``
+(``cbf_share``) of the pair's barrier, the condition ``h_dot >= -gamma h`` becomes the linear
+constraint ``2 q_j . p_dot <= s gamma h_j``.  In normalised actions ``a`` (``v = a_0 v_max``,
+``omega = a_1 omega_max``) each constraint is ``G_j a <= g_j``; the box ``|a_i| <= 1`` adds four.
+
+QP per robot: ``min |a - a_cmd|^2`` subject to those constraints.  Two variables: the optimum is
+the command itself, its projection onto one constraint line, or the intersection of two; all
+candidates are enumerated at once for every robot and the cheapest feasible one is kept
+(:func:`solve_qp_2d`).  If the barriers cannot all hold inside the box, the smallest common
+slack ``sigma`` that makes them feasible is found first (the least-violating solution,
+:func:`least_violation`) and the QP is solved with ``g_j + sigma``; the robot is reported
+relaxed.
+"""
+
+from __future__ import annotations
+
+import itertools
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from .config import RobotConfig, SafetyConfig
+from .observation import ObsLayout
+
+__all__ = ["SAFETY_INFO_KEYS", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "least_violation", "safe", "solve_qp_2d"]
+
+FEASIBLE_TOL = 1e-9
+"""Slack allowed on a constraint when testing a candidate for feasibility (floating point), 1."""
+
+_BOX_G = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+_BOX_G.setflags(write=False)
+
+
+class SafetyResult(NamedTuple):
+    """One filtering of a batch of B actions."""
+
+    actions: np.ndarray
+    """(B, 2) filtered actions in [-1, 1], float64."""
+    correction: np.ndarray
+    """(B,) Euclidean change of each action (normalised units; the commands are clipped to the box first), 1."""
+    relaxed: np.ndarray
+    """(B,) bool: the barriers could not all hold within the speed limits and were relaxed."""
+
+
+def _pairs(m: int) -> tuple[np.ndarray, np.ndarray]:
+    pairs = np.array(list(itertools.combinations(range(m), 2)), dtype=np.intp).reshape(-1, 2)
+    return pairs[:, 0], pairs[:, 1]
+
+
+def _solve_2x2(a1: np.ndarray, a2: np.ndarray, r1: np.ndarray, r2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Points ``u`` with ``a1 . u = r1`` and ``a2 . u = r2`` (..., 2), and a mask of the regular systems."""
+    det = a1[..., 0] * a2[..., 1] - a1[..., 1] * a2[..., 0]
+    scale = np.maximum(np.abs(a1).sum(-1) * np.abs(a2).sum(-1), 1e-300)
+    regular = np.abs(det) > 1e-12 * scale
+    safe_det = np.where(regular, det, 1.0)
+    x = (r1 * a2[..., 1] - r2 * a1[..., 1]) / safe_det
+    y = (a1[..., 0] * r2 - a2[..., 0] * r1) / safe_det
+    return np.stack([x, y], axis=-1), regular
+
+
+def _feasible(points: np.ndarray, g: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """(B, C) whether each candidate (B, C, 2) satisfies every constraint ``g u <= h`` (B, m, 2), (B, m)."""
+    lhs = np.einsum("bcj,bmj->bcm", points, g)
+    tol = FEASIBLE_TOL * (1.0 + np.abs(h))
+    return (lhs <= (h + tol)[:, None, :]).all(axis=2)
+
+
+def solve_qp_2d(u0: np.ndarray, g: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``argmin |u - u0|^2 s.t. g u <= h`` for a batch: u0 (B, 2), g (B, m, 2), h (B, m).
+
+    Exact by enumeration: the unconstrained point, the projection onto each constraint line and
+    each pairwise intersection; the cheapest feasible one is the optimum.  Returns the (B, 2)
+    solutions and a (B,) mask of the problems that had a feasible candidate (the others get u0).
+    Rows of ``g`` that are all zero are constraints ``0 <= h`` (padding when h >= 0).
+    """
+    b, m = h.shape
+    norm2 = (g**2).sum(-1)
+    usable = norm2 > 0
+    excess = np.einsum("bmj,bj->bm", g, u0) - h
+    step = np.where(usable, excess / np.where(usable, norm2, 1.0), 0.0)
+    projections = u0[:, None, :] - step[..., None] * g
+    first, second = _pairs(m)
+    vertices, regular = _solve_2x2(g[:, first], g[:, second], h[:, first], h[:, second])
+    candidates = np.concatenate([u0[:, None, :], projections, vertices], axis=1)
+    defined = np.concatenate([np.ones((b, 1), bool), usable, regular], axis=1)
+    ok = _feasible(candidates, g, h) & defined
+    cost = np.where(ok, ((candidates - u0[:, None, :]) ** 2).sum(-1), np.inf)
+    best = np.argmin(cost, axis=1)
+    solved = ok[np.arange(b), best]
+    u = np.where(solved[:, None], candidates[np.arange(b), best], u0)
+    return u, solved
+
+
+def least_violation(g: np.ndarray, h: np.ndarray, lo: float = -1.0, hi: float = 1.0) -> np.ndarray:
+    """(B,) ``min over the box [lo, hi]^2 of max_j (g_j u - h_j)``: the smallest common slack that
+    makes the constraints (B, m, 2), (B, m) feasible in the box (negative if they already are).
+
+    The maximum of affine functions is convex and piecewise linear, so its minimum over the box
+    lies at a vertex of its pieces: a box corner, a point of a box edge where two pieces are
+    equal, or a point where three are.  All are enumerated and evaluated.
+    """
+    b, m = h.shape
+    corners = np.array([[lo, lo], [lo, hi], [hi, lo], [hi, hi]], dtype=np.float64)
+    parts = [np.broadcast_to(corners, (b, 4, 2))]
+    if m >= 2:
+        first, second = _pairs(m)
+        diff_g = g[:, first] - g[:, second]  # (B, P, 2): pieces i and j equal on diff_g u = diff_h
+        diff_h = h[:, first] - h[:, second]
+        for axis, value in ((0, lo), (0, hi), (1, lo), (1, hi)):
+            edge = np.zeros(2)
+            edge[axis] = 1.0
+            points, regular = _solve_2x2(diff_g, np.broadcast_to(edge, diff_g.shape), diff_h, np.full(diff_h.shape, value))
+            parts.append(np.where(regular[..., None], points, corners[0]))
+    if m >= 3:
+        triples = np.array(list(itertools.combinations(range(m), 3)), dtype=np.intp)
+        i, j, k = triples.T
+        points, regular = _solve_2x2(g[:, i] - g[:, j], g[:, i] - g[:, k], h[:, i] - h[:, j], h[:, i] - h[:, k])
+        parts.append(np.where(regular[..., None], points, corners[0]))
+    candidates = np.concatenate(parts, axis=1)
+    margin = 1e-12 * (hi - lo)
+    inside = ((candidates >= lo - margin) & (candidates <= hi + margin)).all(-1)
+    value = (np.einsum("bcj,bmj->bcm", candidates, g) - h[:, None, :]).max(-1)
+    return np.where(inside, value, np.inf).min(axis=1)
+
+
+def barrier_constraints(
+    range_m: np.ndarray,
+    bearing_sin: np.ndarray,
+    bearing_cos: np.ndarray,
+    valid: np.ndarray,
+    params: SafetyConfig,
+    robot: RobotConfig,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(B, K, 2) rows ``G`` and (B, K) bounds ``g`` of the neighbour barriers ``G a <= g`` in
+    normalised actions, from the sensed ranges (B, K) m and bearings; invalid slots give ``0 <= 1``."""
+    look = params.cbf_lookahead_m
+    qx = range_m * bearing_cos - look
+    qy = range_m * bearing_sin
+    barrier = qx**2 + qy**2 - (params.cbf_safe_distance_m + look) ** 2
+    rows = np.stack([2.0 * qx * robot.max_speed_mps, 2.0 * qy * look * robot.max_turn_rate_radps], axis=-1)
+    bound = params.cbf_share * params.cbf_gamma_per_s * barrier
+    on = valid > 0
+    return np.where(on[..., None], rows, 0.0), np.where(on, bound, 1.0)
+
+
+def cbf_filter(layout: ObsLayout, obs: np.ndarray, actions: np.ndarray, params: SafetyConfig, robot: RobotConfig) -> SafetyResult:
+    """Filter (B, 2) ``actions`` of the robots whose (B, obs_size) observations are ``obs``.
+
+    The commands are clipped to [-1, 1] (what actuation does anyway), then each robot's QP keeps
+    the barrier of every sensed neighbour (see the module docstring).
+    """
+    obs = np.asarray(obs)
+    commanded = np.minimum(np.maximum(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0), 1.0)
+    g_nbr, h_nbr = barrier_constraints(
+        layout.get(obs, "nbr_range_m").astype(np.float64),
+        layout.get(obs, "nbr_bearing_sin").astype(np.float64),
+        layout.get(obs, "nbr_bearing_cos").astype(np.float64),
+        layout.get(obs, "nbr_valid"),
+        params,
+        robot,
+    )
+    n = commanded.shape[0]
+    # Only robots whose command breaks a barrier need the QP (most rows, most steps, do not).
+    violated = np.flatnonzero((np.einsum("bkj,bj->bk", g_nbr, commanded) > h_nbr).any(axis=1))
+    filtered = commanded.copy()
+    relaxed = np.zeros(n, dtype=bool)
+    if violated.size:
+        g_b, h_b, u0 = g_nbr[violated], h_nbr[violated], commanded[violated]
+        sigma = least_violation(g_b, h_b)
+        relax = sigma > 0
+        # the least-violating slack, plus a hair so the vertex it defines passes the feasibility test
+        h_b = h_b + np.where(relax, sigma + 1e-9 * (1.0 + np.abs(sigma)), 0.0)[:, None]
+        g_all = np.concatenate([g_b, np.broadcast_to(_BOX_G, (violated.size, 4, 2))], axis=1)
+        h_all = np.concatenate([h_b, np.ones((violated.size, 4))], axis=1)
+        u, _ = solve_qp_2d(u0, g_all, h_all)
+        filtered[violated] = np.minimum(np.maximum(u, -1.0), 1.0)
+        relaxed[violated] = relax
+    correction = np.sqrt(((filtered - commanded) ** 2).sum(-1))
+    return SafetyResult(filtered, correction, relaxed)
+
+
+class SafeController:
+    """``controller`` with :func:`cbf_filter` between its actions and the env (see :func:`safe`)."""
+
+    def __init__(self, controller: Any, layout: ObsLayout, robot: RobotConfig, params: SafetyConfig) -> None:
+        self.inner = controller
+        self.layout = layout
+        self.robot = robot
+        self.params = params
+        self.name = f"{getattr(controller, 'name', type(controller).__name__)}+cbf"
+        self.last: SafetyResult | None = None
+        """The latest filtering (correction and relaxed flags per robot), or None before the first."""
+
+    @property
+    def rows_independent(self) -> bool:
+        """As the wrapped controller's: the filter itself acts on each row alone."""
+        return bool(getattr(self.inner, "rows_independent", False))
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        self.inner.reset(n_robots, seed)
+        self.last = None
+
+    def reset_rows(self, rows: slice) -> None:
+        self.inner.reset_rows(rows)
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        obs = np.atleast_2d(obs)
+        self.last = cbf_filter(self.layout, obs, self.inner.act(obs), self.params, self.robot)
+        return self.last.actions.astype(np.float32)
+
+
+SAFETY_INFO_KEYS = ("safety_correction", "safety_relaxed")
+"""The info keys of an env with the filter on: (M, N) float64 correction (normalised units) and bool relaxed."""
+
+
+def safety_info(result: SafetyResult | None, shape: tuple[int, int]) -> dict[str, np.ndarray]:
+    """The step info's safety keys (M, N) from a filtering of the M N robots; zeros for ``None`` (reset)."""
+    if result is None:
+        return {"safety_correction": np.zeros(shape), "safety_relaxed": np.zeros(shape, dtype=bool)}
+    return {"safety_correction": result.correction.reshape(shape), "safety_relaxed": result.relaxed.reshape(shape)}
+
+
+def safe(controller: Any, layout: ObsLayout, config: Any, params: SafetyConfig | None = None) -> SafeController:
+    """Wrap ``controller`` (the :class:`baselines.base.Controller` interface) with the CBF filter
+    for ``layout`` and the robots of ``config`` (a :class:`~swarm_env.SwarmConfig`); the gains are
+    ``params``, else ``config.safety`` (its ``safety_filter`` switch is ignored here: the wrapper
+    always filters)."""
+    return SafeController(controller, layout, config.robot, params if params is not None else config.safety)

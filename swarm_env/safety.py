@@ -54,7 +54,7 @@ class SafetyResult(NamedTuple):
     """One filtering of a batch of B actions."""
 
     actions: np.ndarray
-    """(B, 2) filtered actions in [-1, 1], float64."""
+    """(B, 2) filtered actions in [-1, 1], float32 (as a controller's actions, so the env option and the wrapper agree bit for bit)."""
     correction: np.ndarray
     """(B,) Euclidean change of each action (normalised units; the commands are clipped to the box first), 1."""
     relaxed: np.ndarray
@@ -195,7 +195,7 @@ def cbf_filter(layout: ObsLayout, obs: np.ndarray, actions: np.ndarray, params: 
         filtered[violated] = np.minimum(np.maximum(u, -1.0), 1.0)
         relaxed[violated] = relax
     correction = np.sqrt(((filtered - commanded) ** 2).sum(-1))
-    return SafetyResult(filtered, correction, relaxed)
+    return SafetyResult(filtered.astype(np.float32), correction, relaxed)
 
 
 class SafeController:
@@ -225,7 +225,7 @@ class SafeController:
     def act(self, obs: np.ndarray) -> np.ndarray:
         obs = np.atleast_2d(obs)
         self.last = cbf_filter(self.layout, obs, self.inner.act(obs), self.params, self.robot)
-        return self.last.actions.astype(np.float32)
+        return self.last.actions
 
 
 SAFETY_INFO_KEYS = ("safety_correction", "safety_relaxed")

@@ -384,7 +384,7 @@ class SwarmVectorEnv(VectorEnv):
         if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
             safety = cbf_filter(self.obs_layout, self.observations.reshape(action_array.shape[0], -1), action_array,
                                 self.config.safety, self.config.robot)
-            action_array = safety.actions
+            action_array = safety.actions.astype(np.float64)
         commands = self._actuate(action_array, external)
         self._simulate(commands)
         self._step_count += 1

@@ -1,0 +1,63 @@
+"""The CBF safety filter's CPU cost per step as a ratio to the env step it guards (issue 31).
+
+Runs M copies of a scenario with random actions (the filter's worst case: many barriers break),
+and times, interleaved in the same loop, ``SwarmVectorEnv.step`` with the filter off and
+:func:`swarm_env.safety.cbf_filter` on the same observations and actions.  Prints the median
+times and the ratio filter / step (the ratio is what the issue's goal "<= 1.3x the env step"
+refers to: the filter adds that fraction to a step)::
+
+    PYTHONPATH=$PWD python tools/safety_cost.py --copies 1 16 --steps 300
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+import swarm_env
+from swarm_env.safety import cbf_filter
+
+
+def measure(scenario: str, copies: int, steps: int, seed: int = 1000) -> dict[str, float]:
+    config = swarm_env.make_config(scenario)
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=copies)
+    obs, _ = venv.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    layout, n = venv.obs_layout, venv.n_robots
+    step_s, filter_s, relaxed, changed = [], [], 0, 0
+    for _ in range(steps):
+        actions = rng.uniform(-1, 1, (copies, n, 2)).astype(np.float32)
+        flat_obs = obs.reshape(copies * n, -1)
+        start = time.perf_counter()
+        result = cbf_filter(layout, flat_obs, actions.reshape(-1, 2), config.safety, config.robot)
+        filter_s.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        step = venv.step(actions)
+        step_s.append(time.perf_counter() - start)
+        obs = step[0]
+        relaxed += int(result.relaxed.sum())
+        changed += int((result.correction > 0).sum())
+        if step[2].any() or step[3].any():
+            obs, _ = venv.reset(seed=seed + 1)
+    step_med, filter_med = float(np.median(step_s)), float(np.median(filter_s))
+    rows = steps * copies * n
+    return {"copies": copies, "step_ms": 1e3 * step_med, "filter_ms": 1e3 * filter_med,
+            "ratio": filter_med / step_med, "changed_frac": changed / rows, "relaxed_frac": relaxed / rows}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenario", default="four_nodes_10")
+    parser.add_argument("--copies", type=int, nargs="+", default=[1, 16])
+    parser.add_argument("--steps", type=int, default=300)
+    args = parser.parse_args()
+    for copies in args.copies:
+        r = measure(args.scenario, copies, args.steps)
+        print(f"{args.scenario} x{r['copies']:>3}: step {r['step_ms']:.3f} ms, filter {r['filter_ms']:.3f} ms, "
+              f"filter/step {r['ratio']:.2f}; actions changed {r['changed_frac']:.3f}, relaxed {r['relaxed_frac']:.4f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -959,12 +959,14 @@ class SafetyConfig:
     """Barrier gain gamma of h_dot >= -gamma h: how fast the robot may approach the boundary, 1/s."""
     cbf_share: float = 0.5
     """Fraction of each pair's barrier a robot takes on (0.5: both robots filter), 1."""
+    cbf_foldback_band_m: float = 0.0
+    """Neighbour ranges up to this far above the IR fold point (2 r + ir_min_range_m) are taken at their nearer fold-back preimage, m (0 = as sensed)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_enum(self, "safety_filter", SafetyFilter)
         _positive(self, "cbf_safe_distance_m", "cbf_gamma_per_s", "cbf_share")
-        _non_negative(self, "cbf_lookahead_m")
+        _non_negative(self, "cbf_lookahead_m", "cbf_foldback_band_m")
         if self.cbf_share > 1.0:
             _fail("SafetyConfig", "cbf_share", self.cbf_share, "must be in (0, 1]")
 

@@ -38,10 +38,10 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .config import RobotConfig, SafetyConfig
+from .config import RobotConfig, SafetyConfig, SensorConfig
 from .observation import ObsLayout
 
-__all__ = ["SAFETY_INFO_KEYS", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "least_violation", "safe", "solve_qp_2d"]
+__all__ = ["SAFETY_INFO_KEYS", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d"]
 
 FEASIBLE_TOL = 1e-9
 """Slack allowed on a constraint when testing a candidate for feasibility (floating point), 1."""
@@ -162,16 +162,36 @@ def barrier_constraints(
     return np.where(on[..., None], rows, 0.0), np.where(on, bound, 1.0)
 
 
-def cbf_filter(layout: ObsLayout, obs: np.ndarray, actions: np.ndarray, params: SafetyConfig, robot: RobotConfig) -> SafetyResult:
+def foldback_safe_range_m(range_m: np.ndarray, band_m: float, robot: RobotConfig, sensors: SensorConfig) -> np.ndarray:
+    """Sensed centre ranges (m) with the IR fold-back band read at its nearer preimage.
+
+    Below the fold point ``d_f = 2 r + ir_min`` the IR gap reading ``min^2 / gap`` reads *far*,
+    so a reading ``z`` in ``[d_f, d_f + band_m]`` may come from ``2 r + ir_min^2 / (z - 2 r)``
+    (nearer); the barrier takes the nearer one.  ``band_m = 0`` leaves the ranges as they are.
+    """
+    if band_m <= 0 or not sensors.ir_foldback:
+        return range_m
+    body = 2.0 * robot.radius_m
+    fold = body + sensors.ir_min_range_m
+    gap = np.maximum(range_m - body, 1e-9)
+    preimage = body + sensors.ir_min_range_m**2 / gap
+    return np.where((range_m >= fold) & (range_m <= fold + band_m), np.minimum(range_m, preimage), range_m)
+
+
+def cbf_filter(
+    layout: ObsLayout, obs: np.ndarray, actions: np.ndarray, params: SafetyConfig, robot: RobotConfig, sensors: SensorConfig
+) -> SafetyResult:
     """Filter (B, 2) ``actions`` of the robots whose (B, obs_size) observations are ``obs``.
 
     The commands are clipped to [-1, 1] (what actuation does anyway), then each robot's QP keeps
-    the barrier of every sensed neighbour (see the module docstring).
+    the barrier of every sensed neighbour (see the module docstring).  ``robot`` and ``sensors``
+    are what every robot knows of itself: its size and speed limits, its IR ranger's band.
     """
     obs = np.asarray(obs)
     commanded = np.minimum(np.maximum(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0), 1.0)
+    ranges = layout.get(obs, "nbr_range_m").astype(np.float64)
     g_nbr, h_nbr = barrier_constraints(
-        layout.get(obs, "nbr_range_m").astype(np.float64),
+        foldback_safe_range_m(ranges, params.cbf_foldback_band_m, robot, sensors),
         layout.get(obs, "nbr_bearing_sin").astype(np.float64),
         layout.get(obs, "nbr_bearing_cos").astype(np.float64),
         layout.get(obs, "nbr_valid"),
@@ -201,10 +221,11 @@ def cbf_filter(layout: ObsLayout, obs: np.ndarray, actions: np.ndarray, params: 
 class SafeController:
     """``controller`` with :func:`cbf_filter` between its actions and the env (see :func:`safe`)."""
 
-    def __init__(self, controller: Any, layout: ObsLayout, robot: RobotConfig, params: SafetyConfig) -> None:
+    def __init__(self, controller: Any, layout: ObsLayout, robot: RobotConfig, sensors: SensorConfig, params: SafetyConfig) -> None:
         self.inner = controller
         self.layout = layout
         self.robot = robot
+        self.sensors = sensors
         self.params = params
         self.name = f"{getattr(controller, 'name', type(controller).__name__)}+cbf"
         self.last: SafetyResult | None = None
@@ -224,7 +245,7 @@ class SafeController:
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         obs = np.atleast_2d(obs)
-        self.last = cbf_filter(self.layout, obs, self.inner.act(obs), self.params, self.robot)
+        self.last = cbf_filter(self.layout, obs, self.inner.act(obs), self.params, self.robot, self.sensors)
         return self.last.actions
 
 
@@ -244,4 +265,4 @@ def safe(controller: Any, layout: ObsLayout, config: Any, params: SafetyConfig |
     for ``layout`` and the robots of ``config`` (a :class:`~swarm_env.SwarmConfig`); the gains are
     ``params``, else ``config.safety`` (its ``safety_filter`` switch is ignored here: the wrapper
     always filters)."""
-    return SafeController(controller, layout, config.robot, params if params is not None else config.safety)
+    return SafeController(controller, layout, config.robot, config.sensors, params if params is not None else config.safety)

@@ -383,7 +383,7 @@ class SwarmVectorEnv(VectorEnv):
         safety = None
         if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
             safety = cbf_filter(self.obs_layout, self.observations.reshape(action_array.shape[0], -1), action_array,
-                                self.config.safety, self.config.robot)
+                                self.config.safety, self.config.robot, self.config.sensors)
             action_array = safety.actions.astype(np.float64)
         commands = self._actuate(action_array, external)
         self._simulate(commands)

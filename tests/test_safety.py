@@ -115,7 +115,7 @@ def test_safe_actions_are_left_unchanged() -> None:
     k = LAYOUT.n_neighbours
     obs = _observations(rng.uniform(1.0, 2.0, (300, k)), rng.uniform(-np.pi, np.pi, (300, k)), np.ones((300, k)))
     actions = rng.uniform(-1, 1, (300, 2)).astype(np.float32)
-    result = cbf_filter(LAYOUT, obs, actions, PARAMS, CONFIG.robot)
+    result = cbf_filter(LAYOUT, obs, actions, PARAMS, CONFIG.robot, CONFIG.sensors)
     np.testing.assert_array_equal(result.actions, actions)
     assert not result.correction.any() and not result.relaxed.any()
 
@@ -123,7 +123,7 @@ def test_safe_actions_are_left_unchanged() -> None:
 def test_invalid_neighbour_slots_are_ignored() -> None:
     k = LAYOUT.n_neighbours
     obs = _observations(np.full((1, k), 0.05), np.zeros((1, k)), np.zeros((1, k)))  # a "neighbour" touching, but invalid
-    result = cbf_filter(LAYOUT, obs, np.array([[1.0, 0.0]]), PARAMS, CONFIG.robot)
+    result = cbf_filter(LAYOUT, obs, np.array([[1.0, 0.0]]), PARAMS, CONFIG.robot, CONFIG.sensors)
     np.testing.assert_array_equal(result.actions, [[1.0, 0.0]])
 
 
@@ -136,7 +136,7 @@ def test_never_approaches_a_neighbour_inside_the_safe_distance() -> None:
     ranges = rng.uniform(0.10, 0.6, (b, k)).astype(np.float32)
     obs = _observations(ranges, rng.uniform(-np.pi, np.pi, (b, k)), valid)
     actions = rng.uniform(-1.2, 1.2, (b, 2))
-    result = cbf_filter(LAYOUT, obs, actions, PARAMS, CONFIG.robot)
+    result = cbf_filter(LAYOUT, obs, actions, PARAMS, CONFIG.robot, CONFIG.sensors)
     commanded = np.clip(actions, -1, 1)
     before, after = _approach_rate(obs, commanded), _approach_rate(obs, result.actions)
     look = PARAMS.cbf_lookahead_m
@@ -159,7 +159,7 @@ def test_barrier_of_a_head_on_neighbour_in_closed_form() -> None:
     assert h[0, 0] == pytest.approx(0.5 * 2.0 * (0.45**2 - 0.25**2))
     # full speed ahead breaks it; the filter keeps exactly the barrier's speed
     obs = _observations(np.array([[0.5] + [0.0] * 5]), np.zeros((1, 6)), np.array([[1.0] + [0.0] * 5]))
-    out = cbf_filter(LAYOUT, obs, np.array([[1.0, 0.0]]), params, CONFIG.robot)
+    out = cbf_filter(LAYOUT, obs, np.array([[1.0, 0.0]]), params, CONFIG.robot, CONFIG.sensors)
     assert out.actions[0, 0] == pytest.approx(h[0, 0] / g[0, 0, 0])
     assert out.actions[0, 1] == pytest.approx(0.0)
     assert out.correction[0] == pytest.approx(1.0 - h[0, 0] / g[0, 0, 0])
@@ -169,7 +169,7 @@ def test_hemmed_in_robot_relaxes_and_says_so() -> None:
     k = LAYOUT.n_neighbours
     bearings = np.linspace(-np.pi, np.pi, k, endpoint=False)[None]
     obs = _observations(np.full((1, k), 0.11), bearings, np.ones((1, k)))  # touching on every side
-    out = cbf_filter(LAYOUT, obs, np.array([[0.5, 0.5]]), PARAMS, CONFIG.robot)
+    out = cbf_filter(LAYOUT, obs, np.array([[0.5, 0.5]]), PARAMS, CONFIG.robot, CONFIG.sensors)
     assert out.relaxed[0] and out.correction[0] > 0
     assert np.all(np.abs(out.actions) <= 1.0)
 
@@ -189,7 +189,7 @@ def test_env_option_carries_the_correction_and_matches_the_wrapper() -> None:
     assert set(SAFETY_INFO_KEYS) <= set(info) and set(SAFETY_INFO_KEYS) <= set(venv.info_keys)
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (2, venv.n_robots, 2))
-    expected = cbf_filter(venv.obs_layout, obs.reshape(-1, venv.obs_layout.size), actions.reshape(-1, 2), cfg_on.safety, cfg_on.robot)
+    expected = cbf_filter(venv.obs_layout, obs.reshape(-1, venv.obs_layout.size), actions.reshape(-1, 2), cfg_on.safety, cfg_on.robot, cfg_on.sensors)
     step = venv.step(actions)
     np.testing.assert_array_equal(step[4]["safety_correction"], expected.correction.reshape(2, -1))
     np.testing.assert_array_equal(step[4]["safety_relaxed"], expected.relaxed.reshape(2, -1))

@@ -31,7 +31,7 @@ def measure(scenario: str, copies: int, steps: int, seed: int = 1000) -> dict[st
         actions = rng.uniform(-1, 1, (copies, n, 2)).astype(np.float32)
         flat_obs = obs.reshape(copies * n, -1)
         start = time.perf_counter()
-        result = cbf_filter(layout, flat_obs, actions.reshape(-1, 2), config.safety, config.robot)
+        result = cbf_filter(layout, flat_obs, actions.reshape(-1, 2), config.safety, config.robot, config.sensors)
         filter_s.append(time.perf_counter() - start)
         start = time.perf_counter()
         step = venv.step(actions)

@@ -955,7 +955,7 @@ class SafetyConfig:
     """Centre-to-centre distance each robot keeps from every sensed neighbour, m."""
     cbf_lookahead_m: float = 0.03
     """Distance ahead of the wheel axle of the point the barriers constrain (unicycle mapping), m."""
-    cbf_gamma_per_s: float = 4.0
+    cbf_gamma_per_s: float = 2.0
     """Barrier gain gamma of h_dot >= -gamma h: how fast the robot may approach the boundary, 1/s."""
     cbf_share: float = 0.5
     """Fraction of each pair's barrier a robot takes on (0.5: both robots filter), 1."""

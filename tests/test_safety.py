@@ -257,3 +257,15 @@ def test_cbf_suffix_wraps_the_controller() -> None:
     out = policy.act(obs[0])
     assert out.dtype == np.float32 and out.shape == (CONFIG.n_robots, 2)
     assert policy.last is not None and policy.last.correction.shape == (CONFIG.n_robots,)
+
+
+def test_foldback_band_reads_the_nearer_preimage() -> None:
+    from swarm_env.safety import foldback_safe_range_m
+
+    # r = 0.055, ir_min = 0.10: fold point 0.21 m; a reading of 0.31 m (gap 0.20) may be a gap of
+    # 0.01 / 0.20 = 0.05 m, i.e. a centre distance of 0.16 m
+    ranges = np.array([0.15, 0.21, 0.31, 0.40, 0.45])
+    out = foldback_safe_range_m(ranges, 0.20, CONFIG.robot, CONFIG.sensors)
+    body = CONFIG.robot.diameter_m
+    np.testing.assert_allclose(out, [0.15, 0.21, body + 0.01 / 0.20, body + 0.01 / (0.40 - body), 0.45])
+    np.testing.assert_array_equal(foldback_safe_range_m(ranges, 0.0, CONFIG.robot, CONFIG.sensors), ranges)

@@ -204,16 +204,19 @@ def cbf_filter(
     filtered = commanded.copy()
     relaxed = np.zeros(n, dtype=bool)
     if violated.size:
-        g_b, h_b, u0 = g_nbr[violated], h_nbr[violated], commanded[violated]
-        sigma = least_violation(g_b, h_b)
-        relax = sigma > 0
-        # the least-violating slack, plus a hair so the vertex it defines passes the feasibility test
-        h_b = h_b + np.where(relax, sigma + 1e-9 * (1.0 + np.abs(sigma)), 0.0)[:, None]
-        g_all = np.concatenate([g_b, np.broadcast_to(_BOX_G, (violated.size, 4, 2))], axis=1)
-        h_all = np.concatenate([h_b, np.ones((violated.size, 4))], axis=1)
-        u, _ = solve_qp_2d(u0, g_all, h_all)
+        u0 = commanded[violated]
+        g_all = np.concatenate([g_nbr[violated], np.broadcast_to(_BOX_G, (violated.size, 4, 2))], axis=1)
+        h_all = np.concatenate([h_nbr[violated], np.ones((violated.size, 4))], axis=1)
+        u, solved = solve_qp_2d(u0, g_all, h_all)
+        if not solved.all():  # rare: relax those robots' barriers by their least common slack and solve again
+            stuck = np.flatnonzero(~solved)
+            k = g_nbr.shape[1]
+            sigma = np.maximum(least_violation(g_all[stuck, :k], h_all[stuck, :k]), 0.0)
+            # plus a hair, so that the vertex the slack defines passes the feasibility test
+            h_all[stuck, :k] += (sigma + 1e-9 * (1.0 + sigma))[:, None]
+            u[stuck] = solve_qp_2d(u0[stuck], g_all[stuck], h_all[stuck])[0]
+            relaxed[violated[stuck]] = True
         filtered[violated] = np.minimum(np.maximum(u, -1.0), 1.0)
-        relaxed[violated] = relax
     correction = np.sqrt(((filtered - commanded) ** 2).sum(-1))
     return SafetyResult(filtered.astype(np.float32), correction, relaxed)
 

@@ -598,7 +598,7 @@ class SwarmVectorEnv(VectorEnv):
             info = {name: value.copy() for name, value in self._info_arrays.items()}
             for name, value in info.items():
                 if name.startswith("reward_") or name in ("near_miss_events", "contacts", "team_near_miss_events",
-                                                          "team_collisions"):
+                                                          "team_collisions", *SAFETY_INFO_KEYS):
                     value[copies] = 0
             for name, value in (*robots.items(), *team.items()):
                 info[name][copies] = value[copies]

@@ -194,6 +194,10 @@ def test_env_option_carries_the_correction_and_matches_the_wrapper() -> None:
     np.testing.assert_array_equal(step[4]["safety_correction"], expected.correction.reshape(2, -1))
     np.testing.assert_array_equal(step[4]["safety_relaxed"], expected.relaxed.reshape(2, -1))
     np.testing.assert_array_equal(venv.commands.normalised, expected.actions.astype(np.float64))
+    assert step[4]["safety_correction"].any()
+    _, reset_info = venv.reset(copies=[0])  # a reset copy's rows read zero, the other copy keeps its step's values
+    assert not reset_info["safety_correction"][0].any() and not reset_info["safety_relaxed"][0].any()
+    np.testing.assert_array_equal(reset_info["safety_correction"][1], expected.correction.reshape(2, -1)[1])
     off = swarm_env.SwarmVectorEnv(cfg_off, n_envs=1)
     off.reset(seed=4)
     assert not set(SAFETY_INFO_KEYS) & set(off.step(np.zeros((1, off.n_robots, 2)))[4])

@@ -2,7 +2,7 @@
 
 Each robot changes its commanded action as little as possible so that it keeps a safe distance
 from the neighbours it *senses*.  It reads only its observation (the fused neighbour ranges and
-bodyframe bearings, by name through :class:`~swarm_env.observation.ObsLayout`) and its own
+body-frame bearings, by name through :class:`~swarm_env.observation.ObsLayout`) and its own
 command; it never sees true positions.  Used two ways, both through :func:`cbf_filter`:
 
 - ``safe(controller, layout, config)`` wraps any controller (``baselines``, a loaded policy);

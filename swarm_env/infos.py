@@ -27,7 +27,7 @@ class InfoKey(NamedTuple):
     name: str
     """The key in ``info`` and in each agent's info dict."""
     dtype: type
-    """numpy dtype of the engine's arrays (``np.float64`` or ``np.int64``)."""
+    """numpy dtype of the engine's arrays (``np.float64``, ``np.int64``, or ``np.bool_`` for flags)."""
     per_robot: bool
     """True: one value per robot, (M, N); False: one per copy, (M,) (the ``team_*`` keys)."""
     on_reset: Literal["zero", "measured"]
@@ -66,11 +66,20 @@ def reward_term_names(config: RewardConfig) -> tuple[str, ...]:
     )
 
 
-def info_schema(config: RewardConfig) -> tuple[InfoKey, ...]:
+SAFETY_KEYS: tuple[InfoKey, ...] = (
+    InfoKey("safety_correction", np.float64, True, "zero",
+            "how far the safety filter moved the robot's action this step, normalised action units"),
+    InfoKey("safety_relaxed", np.bool_, True, "zero", "the robot's safety QP was infeasible and relaxed this step"),
+)
+"""The keys of an env with the safety filter on (``SafetyConfig.safety_filter = "cbf"``), last."""
+
+
+def info_schema(config: RewardConfig, *, safety_filter: bool = False) -> tuple[InfoKey, ...]:
     """Every info key of an env with reward config ``config``, in order: the reward terms
-    (per robot, float64, 0 at a reset), then :data:`METRIC_KEYS`."""
+    (per robot, float64, 0 at a reset), then :data:`METRIC_KEYS`, then :data:`SAFETY_KEYS` when
+    ``safety_filter`` (the env filters its actions)."""
     terms = tuple(
         InfoKey(f"reward_{name}", np.float64, True, "zero", f"the robot's reward term {name!r} this step")
         for name in reward_term_names(config)
     )
-    return terms + METRIC_KEYS
+    return terms + METRIC_KEYS + (SAFETY_KEYS if safety_filter else ())

@@ -103,13 +103,14 @@ from . import energy, metrics, proximity
 from .activation import copy_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
 from .channel import make_channel
-from .config import InactiveMode, SwarmConfig
+from .config import InactiveMode, SafetyFilter, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
 from .robots import robot_params
 from .rewards import reward_terms, total_reward
+from .safety import SafetyResult, cbf_filter, safety_info
 from .scenarios import scenario_config
 from .sensors import (
     Readings,
@@ -311,7 +312,7 @@ class SwarmVectorEnv(VectorEnv):
         self._offsets_m = np.zeros((m * self.n_robots, 2))
         """Slot offset of each robot from its node's ghost, m."""
         self._rows = [slice(k * self.n_robots, (k + 1) * self.n_robots) for k in range(m)]
-        self.info_schema = info_schema(config.reward)
+        self.info_schema = info_schema(config.reward, safety_filter=config.safety.safety_filter is SafetyFilter.CBF)
         """Every info key: name, dtype, per robot or per copy, what a reset writes (:mod:`swarm_env.infos`)."""
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
@@ -383,6 +384,11 @@ class SwarmVectorEnv(VectorEnv):
         action_array = self._validate_actions(actions)
         external = None if active_nodes is None else self._validate_active_nodes(active_nodes)
         self._external_active = external
+        safety = None
+        if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
+            safety = cbf_filter(self.obs_layout, self.observations.reshape(action_array.shape[0], -1), action_array,
+                                self.config.safety, self.config.robot, self.config.sensors)
+            action_array = safety.actions.astype(np.float64)
         commands = self._actuate(action_array, external)
         self._simulate(commands)
         self._step_count += 1
@@ -395,7 +401,7 @@ class SwarmVectorEnv(VectorEnv):
         terms, reward = self._reward(measured, terminated)
         self._slot_distance = measured.slot_distance_m
         self._ended |= terminated | truncated
-        info = self._info_arrays = self._info(terms, measured)
+        info = self._info_arrays = self._info(terms, measured, safety)
         obs = self.observations
         if self.autoreset_mode == "same_step" and self._ended.any():
             obs, info = self._autoreset(obs, info)
@@ -503,8 +509,10 @@ class SwarmVectorEnv(VectorEnv):
         )
         return terms, total_reward(cfg.reward, terms, self.n_robots)
 
-    def _info(self, terms: dict[str, np.ndarray], measured: _Measured) -> dict[str, np.ndarray]:
-        """The step's info arrays in schema order: per robot (M, N), per copy (M,)."""
+    def _info(self, terms: dict[str, np.ndarray], measured: _Measured, safety: SafetyResult | None = None
+              ) -> dict[str, np.ndarray]:
+        """The step's info arrays in schema order: per robot (M, N), per copy (M,); the safety
+        filter's keys when it ran (``safety``)."""
         shape = (self.n_envs, self.n_robots)
         values = {f"reward_{name}": value for name, value in terms.items()}
         values.update(
@@ -514,6 +522,8 @@ class SwarmVectorEnv(VectorEnv):
             team_collisions=measured.team_collisions,
         )
         values.update(self._packet_energy_info(measured.team_delivery_ratio, measured.team_age_s))
+        if safety is not None:
+            values.update(safety_info(safety, shape))
         if len(values) != len(self.info_schema):  # a key computed here but not declared in swarm_env.infos
             raise RuntimeError(f"info keys {sorted(set(values) - set(self.info_keys))} are not in the info schema")
         return {key.name: values[key.name].reshape(shape) if key.per_robot else values[key.name]

@@ -78,6 +78,10 @@ from scipy.spatial.distance import cdist
 from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment
 
 __all__ = [
+    "EPISODE_METRICS",
+    "SCORED_METRICS",
+    "EpisodeMetric",
+    "restricted_convergence_times",
     "formation_tracking_error_series",
     "rms_after",
     "EpisodeSummary",
@@ -488,6 +492,85 @@ class EpisodeSummary:
     """Packets heard over packets sent on the robots' listed links, whole episode (1 on the ideal channel)."""
     age_of_information_s: float = 0.0
     """Mean over steps of the team's mean packet age in the neighbour tables, s (0 on the ideal channel)."""
+
+
+@dataclass(frozen=True)
+class EpisodeMetric:
+    """One episode metric of the registry :data:`EPISODE_METRICS`: how outputs name and read it."""
+
+    name: str
+    """Its key in the ``swarm-eval`` JSON and tables, ``evaluations.yml`` rows and TensorBoard scalars."""
+    attribute: str
+    """The :class:`EpisodeSummary` attribute holding its per-episode value."""
+    unit: str
+    """Unit of the value: ``m``, ``s``, ``J``, ``events``, ``fraction``."""
+    label: str
+    """Row label in the ``swarm-eval`` tables (the means and the paired differences)."""
+    better: str
+    """Which way is better: ``lower`` or ``higher``."""
+    key: str
+    """Its name in the experiments' per-episode numbers (``experiments.jobs``, mechanisms, study, frontier)."""
+    description: str
+    """One line for the ``metrics`` block of the experiments' JSON (frontier, study)."""
+    brief: str | None = None
+    """A shorter line where an output uses one (the mechanisms JSON); None: :attr:`description`."""
+
+    def value(self, summary: EpisodeSummary) -> float | int | bool:
+        """The metric's value in one episode summary (as the summary holds it)."""
+        return getattr(summary, self.attribute)
+
+    @property
+    def short_description(self) -> str:
+        return self.description if self.brief is None else self.brief
+
+
+def _metric(name: str, unit: str, label: str, description: str, *, better: str = "lower",
+            attribute: str | None = None, key: str | None = None, brief: str | None = None) -> EpisodeMetric:
+    return EpisodeMetric(name, attribute or name, unit, label, better, key or name, description, brief)
+
+
+EPISODE_METRICS: dict[str, EpisodeMetric] = {metric.name: metric for metric in (
+    _metric("deviation_m", "m", "deviation, own slot (m)",
+            "final deviation (fixed assignment, mean over the last second), m", brief="final deviation, m"),
+    _metric("deviation_opt_m", "m", "deviation, optimal assignment (m)",
+            "final deviation under the optimal assignment (mean over the last second), m"),
+    _metric("shape_error_m", "m", "shape error, Kabsch (m)", "final Kabsch shape error (mean over the last second), m"),
+    _metric("convergence_time_s", "s", "conv. time, restricted (s; paired bootstrap)",
+            "convergence time restricted to the horizon, s", key="time_s"),
+    _metric("success_rate", "fraction", "converged fraction", "fraction of episodes that settled", better="higher",
+            attribute="converged", key="success"),
+    _metric("distance_travelled_m", "m", "distance travelled, team (m)", "team distance travelled, m",
+            key="distance_m"),
+    _metric("near_miss_events", "events", "near-miss events", "team near-miss events", key="near_misses"),
+    _metric("collisions", "events", "collisions (contacts)", "team robot-robot contacts"),
+    _metric("min_separation_m", "m", "min separation (m)", "smallest centre distance between two robots, m",
+            better="higher"),
+    _metric("inter_node_stability_m", "m", "inter-node stability (m)",
+            "mean over node pairs of the std over time of the centroid distance, m"),
+    _metric("energy_j", "J", "energy, team (J)", "team energy, J"),
+    _metric("packet_delivery_ratio", "fraction", "packet delivery ratio",
+            "packets heard over packets sent on the listed links", better="higher"),
+    _metric("age_of_information_s", "s", "age of information (s)", "mean packet age in the neighbour tables, s"),
+)}
+"""Every episode metric, by :attr:`EpisodeMetric.name`, in the order of the :class:`EpisodeSummary`
+fields: the one list that the ``swarm-eval`` JSON and tables, checkpoint selection, the TensorBoard
+scalars and the experiments (study, frontier, mechanisms) take their names and labels from."""
+
+SCORED_METRICS: tuple[str, ...] = ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")
+"""The four figures every learned policy is judged on (names of :data:`EPISODE_METRICS`, smaller is
+better for each): the ``evaluations.yml`` rows and best-checkpoint rule of ``swarm-train``, its
+TensorBoard ``eval/`` scalars, and the per-episode numbers of the study and the frontier."""
+
+
+def restricted_convergence_times(convergence_time_s, converged, horizon_s) -> np.ndarray:
+    """Convergence times restricted to the horizon, s: an episode's convergence time where it
+    converged, the horizon where it did not (censored), shape of the inputs broadcast.
+
+    ``convergence_time_s`` (ignored where not converged, e.g. nan) and ``converged`` are per
+    episode; ``horizon_s`` is one horizon or one per episode (its duration).
+    """
+    return np.where(np.asarray(converged, dtype=bool), np.asarray(convergence_time_s, dtype=float),
+                    np.asarray(horizon_s, dtype=float))
 
 
 class EpisodeLedger:

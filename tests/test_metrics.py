@@ -513,3 +513,35 @@ def test_near_miss_canonical_pairs_from_proximity_count_like_the_checked_path():
             trusted.update(prox.close_pairs, prox.close_dist_m, canonical=True),
         )
     assert checked.total_events == trusted.total_events > 0
+
+
+# ----------------------------------------------------------------------------------------------
+# The metric registry and the restricted convergence time
+# ----------------------------------------------------------------------------------------------
+
+
+def test_registry_names_every_summary_field_once_in_field_order():
+    from dataclasses import fields
+
+    from swarm_env.metrics import EPISODE_METRICS, SCORED_METRICS, EpisodeSummary
+
+    assert [m.attribute for m in EPISODE_METRICS.values()] == [f.name for f in fields(EpisodeSummary)]
+    assert all(name == m.name for name, m in EPISODE_METRICS.items())
+    assert len({m.key for m in EPISODE_METRICS.values()}) == len(EPISODE_METRICS)
+    assert {m.better for m in EPISODE_METRICS.values()} <= {"lower", "higher"}
+    assert set(SCORED_METRICS) <= set(EPISODE_METRICS)
+    assert all(EPISODE_METRICS[name].better == "lower" for name in SCORED_METRICS)
+    summary = EpisodeSummary(0.1, 0.05, 0.02, 3.0, True, 4.5, 2, 1, 0.2, 0.01)
+    assert EPISODE_METRICS["success_rate"].value(summary) is True
+    assert EPISODE_METRICS["near_miss_events"].value(summary) == 2
+
+
+def test_restricted_convergence_times_closed_form():
+    from swarm_env.metrics import restricted_convergence_times
+
+    # censored episodes count at their own horizon, whatever their (nan) time says
+    times = restricted_convergence_times([2.5, math.nan, 7.0, math.nan], [True, False, True, False], [60.0, 60.0, 30.0, 45.0])
+    assert times.tolist() == [2.5, 60.0, 7.0, 45.0]
+    one_horizon = restricted_convergence_times([1.0, 99.0], [True, False], 60.0)
+    assert one_horizon.tolist() == [1.0, 60.0]
+    assert one_horizon.dtype == np.float64

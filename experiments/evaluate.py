@@ -81,7 +81,7 @@ from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import atomic_path
-from swarm_env.metrics import EpisodeSummary
+from swarm_env.metrics import EpisodeSummary, restricted_convergence_times
 
 from .configs import build_config, parse_assignments
 from .jobs import run_jobs, split_jobs, use_ray
@@ -318,7 +318,8 @@ _DIFFERENCES: tuple[tuple[str, str, str], ...] = (
 
 def _restricted_times(results: Sequence[EpisodeResult]) -> list[float]:
     """Convergence time of each episode, the episode's duration where it never converged."""
-    return [r.summary.convergence_time_s if r.summary.converged else r.duration_s for r in results]
+    return restricted_convergence_times([r.summary.convergence_time_s for r in results],
+                                        [r.summary.converged for r in results], [r.duration_s for r in results]).tolist()
 
 
 def paired_differences(results: dict[str, list[EpisodeResult]]) -> dict[str, Any]:

@@ -54,6 +54,7 @@ import yaml
 
 from swarm_env.config import SwarmConfig
 from swarm_env.files import AtomicGroup, atomic_write_text
+from swarm_env.metrics import restricted_convergence_times
 
 from .configs import build_config
 from .jobs import Job, cache_name, run_jobs
@@ -234,7 +235,8 @@ def episode_numbers(summaries: Sequence[Any], horizon_s: float) -> dict[str, lis
     """Per-episode values of :data:`METRICS` from episode summaries."""
     return {
         "deviation_m": [s.deviation_m for s in summaries],
-        "time_s": [s.convergence_time_s if s.converged else horizon_s for s in summaries],
+        "time_s": restricted_convergence_times([s.convergence_time_s for s in summaries],
+                                               [s.converged for s in summaries], horizon_s).tolist(),
         "success": [1.0 if s.converged else 0.0 for s in summaries],
         "distance_m": [s.distance_travelled_m for s in summaries],
         "energy_j": [s.energy_j for s in summaries],

@@ -71,7 +71,7 @@ import numpy as np
 from swarm_env import SwarmConfig
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import AtomicGroup
-from swarm_env.metrics import EpisodeSummary
+from swarm_env.metrics import EpisodeSummary, restricted_convergence_times
 
 from .configs import build_config
 from .jobs import Job, run_jobs, split_jobs, use_ray
@@ -240,7 +240,8 @@ def _convergence(digests: Sequence[Digest]) -> dict[str, Any]:
 
 
 def _restricted_times(digests: Sequence[Digest]) -> np.ndarray:
-    return np.array([d.summary.convergence_time_s if d.summary.converged else d.duration_s for d in digests])
+    return restricted_convergence_times([d.summary.convergence_time_s for d in digests],
+                                        [d.summary.converged for d in digests], [d.duration_s for d in digests])
 
 
 def _converged(digests: Sequence[Digest]) -> list[float]:

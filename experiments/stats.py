@@ -45,7 +45,7 @@ import numpy as np
 from scipy.stats import CensoredData, binomtest, bootstrap, ecdf, trim_mean
 from scipy.stats import t as _student_t
 
-from swarm_env.metrics import EpisodeSummary
+from swarm_env.metrics import EpisodeSummary, restricted_convergence_times
 
 __all__ = [
     "BOOTSTRAP_RESAMPLES",
@@ -306,7 +306,7 @@ def censored_convergence(times, converged, *, episode_length_s: float) -> dict[s
     success_low, success_high = wilson_ci95(n_ok, n)
     curve = kaplan_meier(converged_times, np.full(n - n_ok, float(episode_length_s)))
     ok_mean, ok_low, ok_high = bootstrap_mean_ci95(converged_times)
-    restricted = np.where(flags, durations, float(episode_length_s))
+    restricted = restricted_convergence_times(durations, flags, float(episode_length_s))
     rm_mean, rm_low, rm_high = bootstrap_mean_ci95(restricted)
     return {
         "n_episodes": n,
@@ -334,9 +334,10 @@ def restricted_median(summaries: Sequence[EpisodeSummary], horizon_s: float) -> 
     than half of the episodes converged (robust to the few very late settlings that pull the
     means); ``None`` otherwise (the median lies beyond the horizon).
     """
-    times = np.array([x.convergence_time_s if x.converged else math.inf for x in summaries])
-    if not times.size or np.sum(np.isfinite(times)) * 2 <= times.size:
+    converged = np.array([x.converged for x in summaries], dtype=bool)
+    if not converged.size or np.sum(converged) * 2 <= converged.size:
         return None
+    times = restricted_convergence_times([x.convergence_time_s for x in summaries], converged, horizon_s)
     return float(np.median(np.minimum(times, horizon_s)))
 
 

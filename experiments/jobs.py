@@ -28,6 +28,8 @@ from typing import Any
 
 from swarm_env import SwarmConfig
 from swarm_env.files import atomic_write_text, interrupts_deferred
+from swarm_env.metrics import EPISODE_METRICS as REGISTRY
+from swarm_env.metrics import SCORED_METRICS
 
 from .policies import run_episodes
 
@@ -77,27 +79,20 @@ def cache_name(job: Job, extra: Any = None) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:20] + ".json"
 
 
-EPISODE_METRICS: dict[str, str] = {
-    "deviation_m": "final deviation (fixed assignment, mean over the last second), m",
-    "near_misses": "team near-miss events",
-    "collisions": "team robot-robot contacts",
-    "distance_m": "team distance travelled, m",
-}
+EPISODE_METRICS: dict[str, str] = {REGISTRY[name].key: REGISTRY[name].description for name in SCORED_METRICS}
 """The per-episode figures that :func:`episode_numbers` keeps (smaller is better for each), with
-``seed`` and ``converged`` (0 / 1) beside them."""
+``seed`` and ``converged`` (0 / 1) beside them: :data:`swarm_env.metrics.SCORED_METRICS` under
+their registry keys (``deviation_m``, ``near_misses``, ``collisions``, ``distance_m``)."""
 
 
 def episode_numbers(results: Sequence[Any]) -> dict[str, list[float]]:
     """Per-episode ``seed``, :data:`EPISODE_METRICS` and ``converged`` of episode results, as JSON-ready lists."""
     summaries = [r.summary for r in results]
-    return {
-        "seed": [r.seed for r in results],
-        "deviation_m": [s.deviation_m for s in summaries],
-        "near_misses": [float(s.near_miss_events) for s in summaries],
-        "collisions": [float(s.collisions) for s in summaries],
-        "distance_m": [s.distance_travelled_m for s in summaries],
-        "converged": [1.0 if s.converged else 0.0 for s in summaries],
-    }
+    numbers: dict[str, list[float]] = {"seed": [r.seed for r in results]}
+    for name in SCORED_METRICS:
+        numbers[REGISTRY[name].key] = [float(REGISTRY[name].value(s)) for s in summaries]
+    numbers["converged"] = [1.0 if s.converged else 0.0 for s in summaries]
+    return numbers
 
 
 @dataclass(frozen=True)

@@ -54,6 +54,7 @@ import yaml
 
 from swarm_env.config import SwarmConfig
 from swarm_env.files import AtomicGroup, atomic_write_text
+from swarm_env.metrics import EPISODE_METRICS as REGISTRY
 from swarm_env.metrics import restricted_convergence_times
 
 from .configs import build_config
@@ -80,15 +81,10 @@ from .stats import (
 
 PROG = "swarm-eval mechanisms"
 DEFAULT_GRID = Path(__file__).parent / "grids" / "mechanisms.yml"
-METRICS: dict[str, str] = {
-    "deviation_m": "final deviation, m",
-    "time_s": "convergence time restricted to the horizon, s",
-    "success": "fraction of episodes that settled",
-    "distance_m": "team distance travelled, m",
-    "energy_j": "team energy, J",
-    "near_misses": "team near-miss events",
-}
-"""The per-episode numbers of a cell, by name."""
+CELL_METRICS = ("deviation_m", "convergence_time_s", "success_rate", "distance_travelled_m", "energy_j", "near_miss_events")
+"""The registry metrics (:data:`swarm_env.metrics.EPISODE_METRICS`) of a cell's per-episode numbers."""
+METRICS: dict[str, str] = {REGISTRY[name].key: REGISTRY[name].short_description for name in CELL_METRICS}
+"""The per-episode numbers of a cell, by name (the registry's ``key``; ``time_s`` restricted to the horizon)."""
 BASELINE = "simultaneous"
 COMPARED = ("alternating", "adaptive")
 ACTIVE_TX_HZ = 10.0
@@ -232,16 +228,12 @@ def restricted(grid: MechanismsGrid, only: Sequence[str]) -> MechanismsGrid:
 
 
 def episode_numbers(summaries: Sequence[Any], horizon_s: float) -> dict[str, list[float]]:
-    """Per-episode values of :data:`METRICS` from episode summaries."""
-    return {
-        "deviation_m": [s.deviation_m for s in summaries],
-        "time_s": restricted_convergence_times([s.convergence_time_s for s in summaries],
-                                               [s.converged for s in summaries], horizon_s).tolist(),
-        "success": [1.0 if s.converged else 0.0 for s in summaries],
-        "distance_m": [s.distance_travelled_m for s in summaries],
-        "energy_j": [s.energy_j for s in summaries],
-        "near_misses": [float(s.near_miss_events) for s in summaries],
-    }
+    """Per-episode values of :data:`METRICS` from episode summaries (floats; the convergence time
+    restricted to the horizon)."""
+    numbers = {REGISTRY[name].key: [float(REGISTRY[name].value(s)) for s in summaries] for name in CELL_METRICS}
+    numbers["time_s"] = restricted_convergence_times([s.convergence_time_s for s in summaries],
+                                                     [s.converged for s in summaries], horizon_s).tolist()
+    return numbers
 
 
 @dataclass(frozen=True)

@@ -76,6 +76,8 @@ import yaml
 
 from swarm_env.config import SwarmConfig
 from swarm_env.files import AtomicGroup
+from swarm_env.metrics import EPISODE_METRICS as REGISTRY
+from swarm_env.metrics import SCORED_METRICS
 from training.selection import row_key
 
 from .configs import build_config
@@ -116,9 +118,9 @@ METRICS = tuple(EPISODE_METRICS)
 """Per-episode figures of the study (:data:`experiments.jobs.EPISODE_METRICS`): final deviation
 (m), near-miss events, collisions, team distance travelled (m); smaller is better for each."""
 
-EVAL_ROW_NAMES = {"deviation_m": "deviation_m", "near_misses": "near_miss_events", "collisions": "collisions",
-                  "distance_m": "distance_travelled_m"}
-"""Study metric -> its name in ``evaluations.yml`` rows and episode summaries."""
+EVAL_ROW_NAMES = {REGISTRY[name].key: name for name in SCORED_METRICS}
+"""Study metric -> its name in ``evaluations.yml`` rows (the registry's two names of each metric,
+:data:`swarm_env.metrics.EPISODE_METRICS`: ``key`` -> ``name``)."""
 
 SB3_MODEL = "best_model.zip"
 

@@ -25,12 +25,11 @@ from swarm_env.files import atomic_path
 
 from .benchmarl_backend import BEST_POLICY_MODULE, BenchmarlController
 from .run_folder import RunFolder
-from .selection import Selection
+from .selection import LOGGED_METRICS, Selection
 
 __all__ = ["SelectionCallback"]
 
-LOGGED = ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m", "excess_safety_events",
-          "excess_distance_m")
+LOGGED = LOGGED_METRICS
 """The metrics of each evaluation row that go to TensorBoard (SB3 logs the same under ``eval/``)."""
 
 

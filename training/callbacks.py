@@ -21,7 +21,7 @@ from .policies import PPOController, frozen_normalizer
 from .residual import ParkedGate
 from .run_folder import RunFolder
 from .sb3_adapter import iter_team_infos
-from .selection import BEST_RULE, DISTANCE_BUDGET_FACTOR, Selection, budget_controller, checkpoint_key
+from .selection import BEST_RULE, DISTANCE_BUDGET_FACTOR, LOGGED_METRICS, Selection, budget_controller, checkpoint_key
 
 __all__ = ["BEST_RULE", "DISTANCE_BUDGET_FACTOR", "TeamEval", "TeamMetrics", "TqdmProgress", "UpdateThreads",
            "checkpoint_key"]
@@ -157,6 +157,5 @@ class TeamEval(BaseCallback):
         stats = frozen_normalizer(self.vecnorm)
         row = self.selection.evaluate(self.num_timesteps, lambda config: self._controller(config, stats), "ppo",
                                       lambda: self.folder.save_model(self.model, self.vecnorm, prefix="best_"))
-        for name in ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m", "excess_safety_events",
-                     "excess_distance_m"):
+        for name in LOGGED_METRICS:
             self.logger.record(f"eval/{name}", row[name])

@@ -246,14 +246,10 @@ def _runner_stats(algo: Any) -> list[dict[str, Any]]:
 
 def _evaluate(config: swarm_env.SwarmConfig, controller: Any, hp_eval: dict[str, Any]) -> dict[str, float]:
     """Mean team metrics of ``controller`` on the evaluation seeds (stepped together)."""
-    from swarm_env.episodes import record_episodes
+    from .selection import policy_scores
 
     seeds = [int(hp_eval["seed"]) + k for k in range(int(hp_eval["episodes"]))]
-    summaries = [r.summary for r in record_episodes(config, controller, seeds, label="rllib")]
-    names = ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")
-    row = {name: float(np.mean([getattr(s, name) for s in summaries])) for name in names}
-    row["min_separation_m"] = float(min(s.min_separation_m for s in summaries))
-    return row
+    return policy_scores(config, controller, seeds, "rllib")
 
 
 # ------------------------------------------------------------------------------------------------

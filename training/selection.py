@@ -21,6 +21,7 @@ import numpy as np
 import swarm_env
 from swarm_env import SwarmConfig
 from swarm_env.episodes import record_episodes
+from swarm_env.metrics import SCORED_METRICS
 
 from .run_folder import RunFolder, config_label, read_yaml
 
@@ -28,6 +29,7 @@ __all__ = [
     "BEST_RULE",
     "DISTANCE_BUDGET_FACTOR",
     "EVALUATIONS_FILE",
+    "LOGGED_METRICS",
     "Selection",
     "budget_controller",
     "checkpoint_key",
@@ -52,8 +54,13 @@ BEST_RULE = (
     f"(distance: {DISTANCE_BUDGET_FACTOR} x its distance travelled)"
 )
 
-_ROW_METRICS = ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")
-_BUDGET_METRICS = ("collisions", "near_miss_events", "deviation_m", "distance_travelled_m")
+_ROW_METRICS = SCORED_METRICS
+"""The mean team metrics of an evaluation row (:data:`swarm_env.metrics.SCORED_METRICS`)."""
+_SAFETY_METRICS = ("collisions", "near_miss_events")
+_BUDGET_METRICS = (*_SAFETY_METRICS, *(name for name in SCORED_METRICS if name not in _SAFETY_METRICS))
+"""The budget's metrics in the order ``evaluations.yml`` writes them: the safety events first."""
+LOGGED_METRICS = (*_ROW_METRICS, "excess_safety_events", "excess_distance_m")
+"""The figures of each evaluation row that go to TensorBoard (SB3 under ``eval/``, BenchMARL ``selection/``)."""
 
 
 def checkpoint_key(row: dict[str, float], budget: dict[str, float]) -> tuple[float, float, float, float]:

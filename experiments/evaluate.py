@@ -68,7 +68,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import dataclasses
 import shlex
 import sys
 from collections.abc import Sequence
@@ -81,7 +80,7 @@ from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import atomic_path
-from swarm_env.metrics import EpisodeSummary, restricted_convergence_times
+from swarm_env.metrics import EPISODE_METRICS, EpisodeSummary, restricted_convergence_times
 
 from .configs import build_config, parse_assignments
 from .jobs import run_jobs, split_jobs, use_ray
@@ -190,10 +189,7 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
     )
     n, k = conv["n_episodes"], conv["n_converged"]
     separations = [x.min_separation_m for x in s]
-    return {
-        "deviation_m": stat([x.deviation_m for x in s]),
-        "deviation_opt_m": stat([x.deviation_opt_m for x in s]),
-        "shape_error_m": stat([x.shape_error_m for x in s]),
+    special = {
         "convergence_time_s": {
             **estimate(conv["time_converged_mean_s"], conv["time_converged_ci95_low_s"], conv["time_converged_ci95_high_s"]),
             "over": "converged episodes only; read with success_rate",
@@ -217,38 +213,43 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
             "n_converged": k,
             "n_episodes": n,
         },
-        "distance_travelled_m": stat([x.distance_travelled_m for x in s]),
-        "near_miss_events": stat([x.near_miss_events for x in s]),
-        "collisions": stat([x.collisions for x in s]),
         "min_separation_m": {**stat(separations), "min": finite_or_none(min(separations))},
-        "inter_node_stability_m": stat([x.inter_node_stability_m for x in s]),
-        "energy_j": stat([x.energy_j for x in s]),
-        "packet_delivery_ratio": stat([x.packet_delivery_ratio for x in s]),
-        "age_of_information_s": stat([x.age_of_information_s for x in s]),
     }
+    # every registry metric, in its order: mean and t-interval unless it has a block of its own
+    return {name: special[name] if name in special else stat([metric.value(x) for x in s])
+            for name, metric in EPISODE_METRICS.items()}
 
 
 # ----------------------------------------------------------------------------------------------
 # Output: table, JSON, CSV
 # ----------------------------------------------------------------------------------------------
 
-# (key in the aggregate, sub-key for the mean, sub-key for the interval, row label)
-_ROWS: tuple[tuple[str, str, str | None, str], ...] = (
-    ("deviation_m", "mean", "ci95", "deviation, own slot (m)"),
-    ("deviation_opt_m", "mean", "ci95", "deviation, optimal assignment (m)"),
-    ("shape_error_m", "mean", "ci95", "shape error, Kabsch (m)"),
-    ("success_rate", "mean", "ci95", "converged fraction (Wilson CI)"),
+def _table_order(names: Sequence[str]) -> list[str]:
+    """The registry's names in table order: the converged fraction just before the convergence
+    times, which are read beside it."""
+    order = [name for name in names if name != "success_rate"]
+    order.insert(order.index("convergence_time_s"), "success_rate")
+    return order
+
+
+_TABLE_METRICS = _table_order(list(EPISODE_METRICS))
+"""Every registry metric (:data:`swarm_env.metrics.EPISODE_METRICS`), in the order of the tables' rows."""
+
+# the convergence time has three rows: censored data (see the module docstring)
+_CONVERGENCE_ROWS: tuple[tuple[str, str, str | None, str], ...] = (
     ("convergence_time_s", "km_median", "km_median_ci95", "conv. time, Kaplan-Meier median (s)"),
     ("convergence_time_s", "mean", "ci95", "conv. time, converged only (s)"),
     ("convergence_time_s", "restricted_mean", "restricted_ci95", "conv. time, restricted mean (s)"),
-    ("distance_travelled_m", "mean", "ci95", "distance travelled, team (m)"),
-    ("near_miss_events", "mean", "ci95", "near-miss events"),
-    ("collisions", "mean", "ci95", "collisions (contacts)"),
-    ("min_separation_m", "mean", "ci95", "min separation (m)"),
-    ("inter_node_stability_m", "mean", "ci95", "inter-node stability (m)"),
-    ("energy_j", "mean", "ci95", "energy, team (J)"),
-    ("packet_delivery_ratio", "mean", "ci95", "packet delivery ratio"),
-    ("age_of_information_s", "mean", "ci95", "age of information (s)"),
+)
+
+# (key in the aggregate, sub-key for the mean, sub-key for the interval, row label)
+_ROWS: tuple[tuple[str, str, str | None, str], ...] = tuple(
+    row
+    for name in _TABLE_METRICS
+    for row in (
+        _CONVERGENCE_ROWS if name == "convergence_time_s"
+        else [(name, "mean", "ci95", EPISODE_METRICS[name].label + (" (Wilson CI)" if name == "success_rate" else ""))]
+    )
 )
 
 
@@ -299,20 +300,8 @@ def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
 
 
 # (name in paired_differences, per-episode value, row label); "convergence_time_s" is special
-_DIFFERENCES: tuple[tuple[str, str, str], ...] = (
-    ("deviation_m", "deviation_m", "deviation, own slot (m)"),
-    ("deviation_opt_m", "deviation_opt_m", "deviation, optimal assignment (m)"),
-    ("shape_error_m", "shape_error_m", "shape error, Kabsch (m)"),
-    ("success_rate", "converged", "converged fraction"),
-    ("convergence_time_s", "convergence_time_s", "conv. time, restricted (s; paired bootstrap)"),
-    ("distance_travelled_m", "distance_travelled_m", "distance travelled, team (m)"),
-    ("near_miss_events", "near_miss_events", "near-miss events"),
-    ("collisions", "collisions", "collisions (contacts)"),
-    ("min_separation_m", "min_separation_m", "min separation (m)"),
-    ("inter_node_stability_m", "inter_node_stability_m", "inter-node stability (m)"),
-    ("energy_j", "energy_j", "energy, team (J)"),
-    ("packet_delivery_ratio", "packet_delivery_ratio", "packet delivery ratio"),
-    ("age_of_information_s", "age_of_information_s", "age of information (s)"),
+_DIFFERENCES: tuple[tuple[str, str, str], ...] = tuple(
+    (name, EPISODE_METRICS[name].attribute, EPISODE_METRICS[name].label) for name in _TABLE_METRICS
 )
 
 
@@ -374,17 +363,17 @@ def format_differences(differences: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-_CSV_FIELDS = ["policy", "episode", "seed", "steps", "duration_s", *[f.name for f in dataclasses.fields(EpisodeSummary)]]
+_CSV_FIELDS = ["policy", "episode", "seed", "steps", "duration_s", *[m.attribute for m in EPISODE_METRICS.values()]]
 
 
 def write_csv(path: str | Path, results: dict[str, list[EpisodeResult]]) -> None:
-    """One row per policy x episode: the episode's :class:`EpisodeSummary` fields (atomically)."""
+    """One row per policy x episode: the episode's :class:`EpisodeSummary` fields, in the registry's order (atomically)."""
     with atomic_path(path) as temporary, open(temporary, "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(_CSV_FIELDS)
         for label, episodes in results.items():
             for k, r in enumerate(episodes):
-                values = [getattr(r.summary, f.name) for f in dataclasses.fields(EpisodeSummary)]
+                values = [m.value(r.summary) for m in EPISODE_METRICS.values()]
                 writer.writerow([label, k, r.seed, r.n_steps, r.duration_s, *values])
 
 

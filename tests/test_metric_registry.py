@@ -118,3 +118,10 @@ def test_a_metric_added_to_the_registry_shows_up_everywhere():
     assert seen["study"][-1] == "energy_again" and seen["rows"]["energy_again"] == "energy_again_j"
     assert seen["selection"][-1] == seen["budget"][-1] == "energy_again_j"
     assert seen["logged"][:5][-1] == "energy_again_j"
+
+
+def test_training_team_infos_carry_the_registry_metrics_of_an_evaluation_row():
+    from training.sb3_adapter import TEAM_METRICS
+
+    assert TEAM_METRICS == (*selection._ROW_METRICS, "min_separation_m")
+    assert set(TEAM_METRICS) <= set(REGISTRY)

@@ -44,10 +44,10 @@ terminates on success).  At the end of a copy's episode all its N slots get ``do
 ``infos[slot]["TimeLimit.truncated"] = truncated and not terminated`` (so PPO bootstraps the
 value at the time limit); the copy is reset at once and the returned observation is the first
 of the next episode.  The first slot of the copy also gets ``infos[slot]["team"]``: the
-episode's team metrics from the engine's episode ledger (:class:`swarm_env.metrics.EpisodeLedger`:
-``deviation_m`` = mean over the last second of the fixed-assignment deviation,
-``near_miss_events``, ``collisions``, ``min_separation_m``, ``distance_travelled_m``, and
-``length`` in steps).  Wrap the adapter in SB3's ``VecMonitor`` for the per-slot ``episode``
+episode's team metrics from the engine's episode ledger (:class:`swarm_env.metrics.EpisodeLedger`;
+:data:`TEAM_METRICS`: ``deviation_m`` = mean over the last second of the fixed-assignment
+deviation, ``near_miss_events``, ``collisions``, ``distance_travelled_m``, ``min_separation_m``,
+and ``length`` in steps).  Wrap the adapter in SB3's ``VecMonitor`` for the per-slot ``episode``
 returns and lengths (``rollout/ep_rew_mean``), as ``swarm-train`` does.  Other steps have empty
 info dicts unless ``full_infos=True`` (then each slot carries its robot's env info).
 
@@ -107,13 +107,20 @@ from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
 from swarm_env.actuation import Commands
 from swarm_env.episodes import rows_independent
 from swarm_env.files import interrupts_deferred
+from swarm_env.metrics import EPISODE_METRICS as METRIC_REGISTRY
+from swarm_env.metrics import SCORED_METRICS
 from swarm_env.vector import copy_seeds
 
 from .hyperparameters import check_physics_available
 from .residual import ParkedGate, check_gate_reference, residual_actions
 from .workers import RemoteGroup
 
-__all__ = ["SwarmVecEnv", "iter_team_infos", "vector_engine"]
+__all__ = ["TEAM_METRICS", "SwarmVecEnv", "iter_team_infos", "vector_engine"]
+
+TEAM_METRICS = (*SCORED_METRICS, "min_separation_m")
+"""The registry metrics (:data:`swarm_env.metrics.EPISODE_METRICS`) of ``infos[slot]["team"]``, the
+``team/`` TensorBoard scalars of ``swarm-train``: those of an ``evaluations.yml`` row."""
+
 
 def vector_engine(config: SwarmConfig, n_copies: int, physics: str = "exact") -> SwarmVectorEnv:
     """The copies' engine: ``physics="exact"`` is the plain ``SwarmVectorEnv(config, n_copies)``
@@ -239,11 +246,7 @@ class _CopyGroup:
                 slot["terminal_observation"] = obs[copy, i]
                 slot["TimeLimit.truncated"] = bool(truncated[copy] and not terminated[copy])
             slots[0]["team"] = {
-                "deviation_m": summary.deviation_m,
-                "near_miss_events": summary.near_miss_events,
-                "collisions": summary.collisions,
-                "min_separation_m": summary.min_separation_m,
-                "distance_travelled_m": summary.distance_travelled_m,
+                **{name: METRIC_REGISTRY[name].value(summary) for name in TEAM_METRICS},
                 "length": self.venv.step_count[copy].item(),
             }
         if ended:

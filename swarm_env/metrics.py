@@ -59,6 +59,13 @@ shape error are means over the samples of the last ``final_window_s`` seconds (d
 sensor noise and by whichever node happens to be moving, while a 1 s window is short enough to
 still describe the final formation.
 
+Registry (:data:`EPISODE_METRICS`, :class:`EpisodeMetric`): every metric of the summary with its
+output name, unit, table label, which way is better, its name in the experiments' per-episode
+numbers and the summary attribute it is read from.  The ``swarm-eval`` JSON, tables and CSV,
+checkpoint selection (:data:`SCORED_METRICS`), the TensorBoard scalars and the experiments take
+their names from it.  :func:`restricted_convergence_times` is the one definition of the
+convergence time restricted to the horizon (a censored episode counts as the horizon).
+
 Across episodes (means with 95 % confidence intervals over seeds, censored convergence times,
 paired differences) is the experiments' business: :mod:`experiments.stats`.
 """
@@ -509,7 +516,9 @@ class EpisodeMetric:
     better: str
     """Which way is better: ``lower`` or ``higher``."""
     key: str
-    """Its name in the experiments' per-episode numbers (``experiments.jobs``, mechanisms, study, frontier)."""
+    """Its name in the experiments' per-episode numbers (``experiments.jobs``, mechanisms, study,
+    frontier), where the convergence time (``time_s``) is restricted to the horizon
+    (:func:`restricted_convergence_times`) and the converged flag (``success``) is 0 / 1."""
     description: str
     """One line for the ``metrics`` block of the experiments' JSON (frontier, study)."""
     brief: str | None = None
@@ -521,6 +530,7 @@ class EpisodeMetric:
 
     @property
     def short_description(self) -> str:
+        """:attr:`brief` where there is one, else :attr:`description`."""
         return self.description if self.brief is None else self.brief
 
 
@@ -562,15 +572,26 @@ better for each): the ``evaluations.yml`` rows and best-checkpoint rule of ``swa
 TensorBoard ``eval/`` scalars, and the per-episode numbers of the study and the frontier."""
 
 
-def restricted_convergence_times(convergence_time_s, converged, horizon_s) -> np.ndarray:
-    """Convergence times restricted to the horizon, s: an episode's convergence time where it
-    converged, the horizon where it did not (censored), shape of the inputs broadcast.
+def restricted_convergence_times(
+    convergence_time_s: Sequence[float] | np.ndarray,
+    converged: Sequence[bool] | np.ndarray,
+    horizon_s: float | Sequence[float] | np.ndarray,
+) -> np.ndarray:
+    """Convergence times restricted to the horizon, s, float (E,): an episode's convergence time
+    where it converged, the horizon where it did not (censored).
 
-    ``convergence_time_s`` (ignored where not converged, e.g. nan) and ``converged`` are per
-    episode; ``horizon_s`` is one horizon or one per episode (its duration).
+    ``convergence_time_s`` (s; ignored where not converged, e.g. nan) and ``converged`` hold one
+    value per episode (E,); ``horizon_s`` is one horizon or one per episode (its duration), s.
     """
-    return np.where(np.asarray(converged, dtype=bool), np.asarray(convergence_time_s, dtype=float),
-                    np.asarray(horizon_s, dtype=float))
+    times = np.asarray(convergence_time_s, dtype=float)
+    flags = np.asarray(converged, dtype=bool)
+    horizons = np.asarray(horizon_s, dtype=float)
+    if times.shape != flags.shape or horizons.shape not in ((), flags.shape):
+        raise ValueError(
+            f"convergence_time_s {times.shape}, converged {flags.shape} and horizon_s {horizons.shape} must "
+            "have one value per episode (horizon_s may be one number)"
+        )
+    return np.where(flags, times, horizons)
 
 
 class EpisodeLedger:

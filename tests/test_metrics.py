@@ -545,3 +545,7 @@ def test_restricted_convergence_times_closed_form():
     one_horizon = restricted_convergence_times([1.0, 99.0], [True, False], 60.0)
     assert one_horizon.tolist() == [1.0, 60.0]
     assert one_horizon.dtype == np.float64
+    with pytest.raises(ValueError, match="horizon_s"):
+        restricted_convergence_times([1.0, 2.0], [True, True], [60.0, 60.0, 60.0])
+    with pytest.raises(ValueError, match="converged"):
+        restricted_convergence_times([1.0], [True, False], 60.0)

@@ -57,6 +57,7 @@ import yaml
 
 from swarm_env.config import SwarmConfig
 from swarm_env.files import AtomicGroup
+from swarm_env.metrics import EPISODE_METRICS as REGISTRY
 
 from .configs import build_config
 from .jobs import EPISODE_METRICS, CachedJob, Job, cache_name, cached_numbers, run_jobs
@@ -364,7 +365,7 @@ def run_frontier(study: FrontierStudy, episodes: int | None = None, workers: int
 # -- reporting ----------------------------------------------------------------------------
 
 
-_DIGITS = {"deviation_m": 3, "near_misses": 1, "collisions": 2, "distance_m": 2}
+_DIGITS = {metric.key: metric.digits for metric in REGISTRY.values()}
 _SHORT = {"deviation_vs_distance": "dev", "near_misses_vs_distance": "nm"}
 
 

@@ -354,7 +354,7 @@ def _difference_text(block: dict[str, Any], digits: int) -> str:
     return f"{mean:+.{digits}f}{'*' if block['significant'] else ''}"
 
 
-_DIGITS = {"deviation_m": 3, "time_s": 1, "success": 2, "distance_m": 2, "energy_j": 1, "near_misses": 1}
+_DIGITS = {metric.key: metric.digits for metric in REGISTRY.values()}
 
 
 def format_markdown(report: dict[str, Any]) -> str:

@@ -523,6 +523,8 @@ class EpisodeMetric:
     """One line for the ``metrics`` block of the experiments' JSON (frontier, study)."""
     brief: str | None = None
     """A shorter line where an output uses one (the mechanisms JSON); None: :attr:`description`."""
+    digits: int = 3
+    """Decimals of its means in the experiments' markdown tables (frontier, mechanisms)."""
 
     def value(self, summary: EpisodeSummary) -> float | int | bool:
         """The metric's value in one episode summary (as the summary holds it)."""
@@ -535,8 +537,9 @@ class EpisodeMetric:
 
 
 def _metric(name: str, unit: str, label: str, description: str, *, better: str = "lower",
-            attribute: str | None = None, key: str | None = None, brief: str | None = None) -> EpisodeMetric:
-    return EpisodeMetric(name, attribute or name, unit, label, better, key or name, description, brief)
+            attribute: str | None = None, key: str | None = None, brief: str | None = None,
+            digits: int = 3) -> EpisodeMetric:
+    return EpisodeMetric(name, attribute or name, unit, label, better, key or name, description, brief, digits)
 
 
 EPISODE_METRICS: dict[str, EpisodeMetric] = {metric.name: metric for metric in (
@@ -546,18 +549,18 @@ EPISODE_METRICS: dict[str, EpisodeMetric] = {metric.name: metric for metric in (
             "final deviation under the optimal assignment (mean over the last second), m"),
     _metric("shape_error_m", "m", "shape error, Kabsch (m)", "final Kabsch shape error (mean over the last second), m"),
     _metric("convergence_time_s", "s", "conv. time, restricted (s; paired bootstrap)",
-            "convergence time restricted to the horizon, s", key="time_s"),
+            "convergence time restricted to the horizon, s", key="time_s", digits=1),
     _metric("success_rate", "fraction", "converged fraction", "fraction of episodes that settled", better="higher",
-            attribute="converged", key="success"),
+            attribute="converged", key="success", digits=2),
     _metric("distance_travelled_m", "m", "distance travelled, team (m)", "team distance travelled, m",
-            key="distance_m"),
-    _metric("near_miss_events", "events", "near-miss events", "team near-miss events", key="near_misses"),
-    _metric("collisions", "events", "collisions (contacts)", "team robot-robot contacts"),
+            key="distance_m", digits=2),
+    _metric("near_miss_events", "events", "near-miss events", "team near-miss events", key="near_misses", digits=1),
+    _metric("collisions", "events", "collisions (contacts)", "team robot-robot contacts", digits=2),
     _metric("min_separation_m", "m", "min separation (m)", "smallest centre distance between two robots, m",
             better="higher"),
     _metric("inter_node_stability_m", "m", "inter-node stability (m)",
             "mean over node pairs of the std over time of the centroid distance, m"),
-    _metric("energy_j", "J", "energy, team (J)", "team energy, J"),
+    _metric("energy_j", "J", "energy, team (J)", "team energy, J", digits=1),
     _metric("packet_delivery_ratio", "fraction", "packet delivery ratio",
             "packets heard over packets sent on the listed links", better="higher"),
     _metric("age_of_information_s", "s", "age of information (s)", "mean packet age in the neighbour tables, s"),

@@ -125,3 +125,10 @@ def test_training_team_infos_carry_the_registry_metrics_of_an_evaluation_row():
 
     assert TEAM_METRICS == (*selection._ROW_METRICS, "min_separation_m")
     assert set(TEAM_METRICS) <= set(REGISTRY)
+
+
+def test_markdown_decimals_of_frontier_and_mechanisms_come_from_the_registry():
+    for module in (frontier, mechanisms):
+        assert {key: module._DIGITS[key] for key in module.METRICS} == {
+            m.key: m.digits for m in REGISTRY.values() if m.key in module.METRICS}
+    assert mechanisms._DIGITS["time_s"] == 1 and frontier._DIGITS["deviation_m"] == 3

@@ -10,6 +10,7 @@ near-misses.
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import numpy as np
@@ -23,7 +24,7 @@ from .run_folder import RunFolder
 from .sb3_adapter import iter_team_infos
 from .selection import BEST_RULE, DISTANCE_BUDGET_FACTOR, Selection, budget_controller, checkpoint_key
 
-__all__ = ["BEST_RULE", "DISTANCE_BUDGET_FACTOR", "TeamEval", "TeamMetrics", "TqdmProgress", "UpdateThreads",
+__all__ = ["BEST_RULE", "DISTANCE_BUDGET_FACTOR", "PeriodicCheckpoint", "TeamEval", "TeamMetrics", "TqdmProgress", "UpdateThreads",
            "checkpoint_key"]
 
 
@@ -50,6 +51,46 @@ class UpdateThreads(BaseCallback):
 
     def _on_training_end(self) -> None:
         self._set(self.collect)
+
+    def _on_step(self) -> bool:
+        return True
+
+
+class PeriodicCheckpoint(BaseCallback):
+    """A crash-safe checkpoint (:meth:`training.run_folder.RunFolder.save_checkpoint`) at rollout
+    boundaries: at the start of a rollout (after PPO's update, with the rollout buffer empty) once
+    ``every_s`` seconds of wall time or ``every_rollouts`` rollouts have passed since the last one
+    (0 turns a rule off), and once when training starts (so a run killed at any time after that has
+    a checkpoint to resume from).  Saving reads the model and the statistics only: it draws no
+    random numbers and changes no order of operations, so the weights do not depend on it.
+    ``time_s`` is the wall time spent saving, ``saved`` the number of checkpoints."""
+
+    def __init__(self, folder: RunFolder, vecnorm: Any, every_s: float, every_rollouts: int) -> None:
+        super().__init__()
+        self.folder, self.vecnorm = folder, vecnorm
+        self.every_s, self.every_rollouts = float(every_s), int(every_rollouts)
+        self.time_s, self.saved, self.rollouts_since = 0.0, 0, 0
+        self.last_saved = time.monotonic()
+
+    def save(self) -> None:
+        start = time.perf_counter()
+        self.folder.save_checkpoint(self.model, self.vecnorm, self.model.num_timesteps)
+        self.time_s += time.perf_counter() - start
+        self.saved += 1
+        self.rollouts_since = 0
+        self.last_saved = time.monotonic()
+
+    def _on_training_start(self) -> None:
+        self.save()
+
+    def _on_rollout_start(self) -> None:
+        if self.model.num_timesteps == (self.folder.status.get("checkpoint") or {}).get("timesteps"):
+            return  # the first rollout: just saved at the start
+        self.rollouts_since += 1
+        due_by_time = self.every_s > 0 and time.monotonic() - self.last_saved >= self.every_s
+        due_by_count = self.every_rollouts > 0 and self.rollouts_since >= self.every_rollouts
+        if due_by_time or due_by_count:
+            self.save()
 
     def _on_step(self) -> bool:
         return True

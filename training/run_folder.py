@@ -29,7 +29,7 @@ from typing import Any
 import yaml
 
 from swarm_env import ObsLayout, SwarmConfig, obs_layout
-from swarm_env.files import atomic_path, atomic_write_text
+from swarm_env.files import atomic_directory, atomic_path, atomic_write_text
 
 __all__ = [
     "POLICY_FILE",
@@ -64,11 +64,55 @@ STATUS_FILE = "status.yml"
 RUN_FILES = (
     "config.yml", "args.yml", "command.txt", "hyperparams.yml", POLICY_FILE, "mix.yml", "evaluations.yml",
     "timing.yml", "bc.yml", STATUS_FILE, "model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl",
-    "tb", "policy.pt", "best_policy.pt", "benchmarl", "checkpoint",
+    "tb", "policy.pt", "best_policy.pt", "benchmarl", "checkpoint", "checkpoints",
 )
 """Everything a run of any backend writes into its folder (``--overwrite`` removes these and
-nothing else): SB3's models and statistics; BenchMARL's ``policy.pt``, ``best_policy.pt`` and ``benchmarl/``;
-RLlib's ``checkpoint/``."""
+nothing else): SB3's models and statistics and its periodic ``checkpoints/``; BenchMARL's ``policy.pt``,
+``best_policy.pt`` and ``benchmarl/``; RLlib's ``checkpoint/``.  A temporary file of one of them that a
+SIGKILL left behind (``.model.zip.<random>.tmp.zip``, :func:`swarm_env.files.atomic_path`) counts as
+the run's too."""
+PERIODIC_DIR = "checkpoints"
+"""Run-folder subfolder of the SB3 backend's periodic checkpoints, one folder per checkpoint
+(``checkpoints/<timesteps>/``: ``model.zip``, ``vecnormalize.pkl``, ``evaluations.yml``); ``status.yml``
+names the one to resume from, older ones are removed once it is recorded."""
+
+
+def is_run_temporary(name: str) -> bool:
+    """Whether ``name`` is a temporary file or folder of :mod:`swarm_env.files` for one of
+    :data:`RUN_FILES` (``.<name>.<random>.tmp...``): what a SIGKILL during an atomic write leaves."""
+    return name.startswith(".") and ".tmp" in name and any(name.startswith(f".{run}.") for run in RUN_FILES)
+
+
+def remove_stale_temporaries(folder: Path) -> list[str]:
+    """Remove the temporaries a killed run left in ``folder`` and in its ``checkpoints/`` (names
+    relative to ``folder``, sorted): no process writes them any more (the run is not running)."""
+    removed = []
+    for directory in (folder, folder / PERIODIC_DIR):
+        if not directory.is_dir():
+            continue
+        for entry in sorted(directory.iterdir()):
+            if entry.name.startswith(".") and ".tmp" in entry.name and (directory != folder or is_run_temporary(entry.name)):
+                shutil.rmtree(entry, ignore_errors=True) if entry.is_dir() else entry.unlink(missing_ok=True)
+                removed.append(entry.relative_to(folder).as_posix())
+    return removed
+
+
+def process_alive(pid: int | None, host: str | None) -> bool:
+    """Whether the process ``pid`` recorded on ``host`` may still be running (a record from
+    another host counts as alive: it cannot be checked from here)."""
+    import socket
+
+    if pid is None:
+        return False
+    if host != socket.gethostname():
+        return True
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return int(pid) != os.getpid()  # this process's own record is stale (a run of an earlier call)
 MODEL_FILES = ("model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl")
 
 
@@ -191,7 +235,7 @@ class RunFolder:
                 f"--out {self.path} is not empty (it holds {', '.join(entries[:6])}{', ...' if len(entries) > 6 else ''}): "
                 "pass --resume to continue the run in it, or --overwrite to replace it"
             )
-        foreign = [name for name in entries if name not in RUN_FILES]
+        foreign = [name for name in entries if name not in RUN_FILES and not is_run_temporary(name)]
         if foreign:
             raise RunFolderError(
                 f"--out {self.path} holds files no run writes ({', '.join(foreign[:6])}): --overwrite only replaces a "
@@ -203,23 +247,46 @@ class RunFolder:
         self.path.mkdir(parents=True, exist_ok=True)
         self.status: dict[str, Any] = {"state": "training", "run_id": uuid.uuid4().hex, "timesteps": 0,
                                        "files": {}, "resumes": [], "software": software_versions()}
+        self.mark_process()
         self.write_status()
+
+    def mark_process(self) -> None:
+        """Record this process (pid, host) as the one writing the folder: ``--resume`` refuses a
+        ``training`` run whose process is alive."""
+        import socket
+
+        self.status.update(pid=os.getpid(), host=socket.gethostname())
 
     def _resumable_status(self) -> dict[str, Any]:
         status_path = self.path / STATUS_FILE
         if not status_path.is_file():
             raise RunFolderError(f"--resume {self.path}: no {STATUS_FILE} there, so no run to resume")
         status = read_yaml(status_path)
+        checkpoint = status.get("checkpoint")
         if status.get("state") not in ("interrupted", "complete"):
-            raise RunFolderError(
-                f"--resume {self.path}: the run is in state {status.get('state')!r} (it is running, or it was killed "
-                "before it could save a checkpoint): nothing to resume from; use --overwrite to start again"
-            )
-        for name in ("model.zip", "vecnormalize.pkl"):
-            if (self.path / name).exists() or name in status.get("files", {}):
-                check_model_belongs(self.path / name, status)
-        if "model.zip" not in status.get("files", {}):
-            raise RunFolderError(f"--resume {self.path}: {STATUS_FILE} names no model.zip checkpoint")
+            if not checkpoint:
+                raise RunFolderError(
+                    f"--resume {self.path}: the run is in state {status.get('state')!r} and recorded no checkpoint (it "
+                    "is running, or it was killed before its first periodic checkpoint): nothing to resume from; use "
+                    "--overwrite to start again"
+                )
+            if process_alive(status.get("pid"), status.get("host")):
+                raise RunFolderError(
+                    f"--resume {self.path}: the run is still training (process {status.get('pid')} on "
+                    f"{status.get('host')}); stop it first"
+                )
+            self.resume_from = self.path / checkpoint["path"]
+            if not self.resume_from.is_dir() or sha256_of(self.resume_from) != checkpoint["sha256"]:
+                raise RunFolderError(f"--resume {self.path}: the checkpoint {checkpoint['path']} that {STATUS_FILE} "
+                                     "names is missing or differs from what the run recorded")
+        else:
+            self.resume_from = self.path
+            for name in ("model.zip", "vecnormalize.pkl"):
+                if (self.path / name).exists() or name in status.get("files", {}):
+                    check_model_belongs(self.path / name, status)
+            if "model.zip" not in status.get("files", {}):
+                raise RunFolderError(f"--resume {self.path}: {STATUS_FILE} names no model.zip checkpoint")
+        self.removed_temporaries = remove_stale_temporaries(self.path)
         status.setdefault("resumes", [])
         return status
 
@@ -245,6 +312,36 @@ class RunFolder:
                 item.save(temporary)
             self.status["files"][name] = sha256_of(self.path / name)
         self.write_status()
+
+    def save_checkpoint(self, model: Any, vecnorm: Any, timesteps: int) -> Path:
+        """A periodic checkpoint, crash-safe: ``checkpoints/<timesteps>/`` (model, statistics and a
+        copy of ``evaluations.yml``) is written as one folder (:func:`swarm_env.files.atomic_directory`),
+        then ``status.yml`` names it with its hash and the step count, then older checkpoints are
+        removed.  A SIGKILL at any point leaves ``status.yml`` naming a complete checkpoint."""
+        name = f"{PERIODIC_DIR}/{int(timesteps):012d}"
+        with atomic_directory(self.path / name) as temporary:
+            model.save(temporary / "model.zip")
+            if vecnorm is not None:
+                vecnorm.save(str(temporary / "vecnormalize.pkl"))
+            if (self.path / "evaluations.yml").is_file():
+                shutil.copyfile(self.path / "evaluations.yml", temporary / "evaluations.yml")
+        self.status["checkpoint"] = {"path": name, "timesteps": int(timesteps), "sha256": sha256_of(self.path / name)}
+        self.status["timesteps"] = int(timesteps)
+        self.write_status()
+        self.remove_old_checkpoints()
+        return self.path / name
+
+    def remove_old_checkpoints(self) -> None:
+        """Remove every periodic checkpoint but the one ``status.yml`` names (all of them when it
+        names none: the run ended with its final ``model.zip``)."""
+        keep = (self.status.get("checkpoint") or {}).get("path")
+        directory = self.path / PERIODIC_DIR
+        if directory.is_dir():
+            for entry in directory.iterdir():
+                if f"{PERIODIC_DIR}/{entry.name}" != keep:
+                    shutil.rmtree(entry, ignore_errors=True) if entry.is_dir() else entry.unlink(missing_ok=True)
+            if keep is None:
+                directory.rmdir()
 
     def record_saved(self, name: str) -> None:
         """Record the sha256 of ``name`` (a model file or folder the backend saved atomically

@@ -194,6 +194,14 @@ def build_parser() -> argparse.ArgumentParser:
         "optimizer state and normalisation statistics; --timesteps may raise the total (sb3 backend only)",
     )
     parser.add_argument("--overwrite", action="store_true", help="replace the run in a non-empty --out")
+    parser.add_argument(
+        "--checkpoint-every", type=float, default=CHECKPOINT_EVERY_S, metavar="SECONDS",
+        help=f"sb3: save a crash-safe checkpoint (checkpoints/ in --out) at the first rollout boundary after this many "
+        f"seconds (default {CHECKPOINT_EVERY_S:g}; 0 = by --checkpoint-rollouts only), so a SIGKILL loses at most that much; "
+        "--resume continues from it",
+    )
+    parser.add_argument("--checkpoint-rollouts", type=int, default=0, metavar="K",
+                        help="sb3: also save a checkpoint every K rollouts (default 0 = by time only)")
     parser.add_argument("--residual", action="store_true", help="learn a residual on the reference controller")
     parser.add_argument("--residual-scale", type=float, default=None, help="bound of the residual (default: hyperparams)")
     parser.add_argument("--bc-steps", type=int, default=0, help="behaviour-cloning gradient steps before PPO")
@@ -252,7 +260,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-    from .callbacks import TeamEval, TeamMetrics, TqdmProgress, UpdateThreads
+    from .callbacks import PeriodicCheckpoint, TeamEval, TeamMetrics, TqdmProgress, UpdateThreads
     from .sb3_adapter import SwarmVecEnv
 
     th.set_num_threads(max(1, args.torch_threads))
@@ -298,10 +306,14 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if not args.resume:
         run_folder.write_start_records(folder, config, resolved, shlex.join([PROG, *argv]), hp)
     seed = args.seed
+    if args.resume and args.timesteps <= folder.status["timesteps"]:  # before the folder's state changes
+        _stop(f"--resume {folder.path}: the run is at {folder.status['timesteps']} robot-steps already; "
+              f"give --timesteps above that to continue it", status=0)
     if args.resume:  # a resumed segment starts fresh episodes from seeds of its own
         seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1)
         folder.status["resumes"].append({"at_timesteps": folder.status["timesteps"], "seed": seed,
                                          "command": shlex.join([PROG, *argv])})
+        folder.mark_process()
         folder.set_state("training", folder.status["timesteps"])
 
     # -- the env: one slot per robot, episode statistics, normalisation -------------------------
@@ -314,15 +326,16 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             folder.write_yaml("mix.yml", run_folder.mix_record(configs, venv.copy_config))
     env = VecMonitor(venv)
     vecnorm = None
+    source = folder.resume_from if args.resume else None  # the run folder, or its last periodic checkpoint
     if norm:
-        vecnorm = (VecNormalize.load(str(folder.path / "vecnormalize.pkl"), env) if args.resume
+        vecnorm = (VecNormalize.load(str(source / "vecnormalize.pkl"), env) if args.resume
                    else VecNormalize(env, gamma=float(hp["ppo"]["gamma"]), **norm))
         env = vecnorm
 
     # -- the learner ------------------------------------------------------------------------------
     tensorboard_log = None if args.no_tb else str(folder.path / "tb")
     if args.resume:  # policy, critic, log_std, Adam state and the step count, from the checkpoint
-        model = PPO.load(folder.path / "model.zip", env=env, device="cpu", tensorboard_log=tensorboard_log,
+        model = PPO.load(source / "model.zip", env=env, device="cpu", tensorboard_log=tensorboard_log,
                          verbose=args.verbose, print_system_info=False)
     else:
         policy_hp = dict(hp["policy"])
@@ -354,8 +367,15 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     # -- learn, then save -----------------------------------------------------------------------
     evaluator = TeamEval(configs, folder, hp, reference, residual_scale, gate, vecnorm)
     if args.resume:
+        if source != folder.path:  # the evaluations as they were at the checkpoint, not a later row
+            saved_evaluations = source / "evaluations.yml"
+            if saved_evaluations.is_file():
+                folder.write_text("evaluations.yml", saved_evaluations.read_text(encoding="utf-8"))
+            else:
+                (folder.path / "evaluations.yml").unlink(missing_ok=True)
         evaluator.restore()
-    callbacks = [TeamMetrics(), evaluator]
+    checkpointer = PeriodicCheckpoint(folder, vecnorm, args.checkpoint_every, args.checkpoint_rollouts)
+    callbacks = [TeamMetrics(), evaluator, checkpointer]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())
     if update_threads != max(1, args.torch_threads):  # first: the others' end-of-training work at collection threads
@@ -388,8 +408,13 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             torch_threads=max(1, args.torch_threads),
         )
         timing["update_threads"] = update_threads
+        timing["checkpoints"] = checkpointer.saved
+        timing["checkpoint_time_s"] = round(checkpointer.time_s, 4)
+        timing["checkpoint_fraction"] = round(checkpointer.time_s / max(learn_wall, 1e-9), 5)
         folder.write_yaml("timing.yml", timing)
+        folder.status.pop("checkpoint", None)  # model.zip is the checkpoint now
         folder.set_state("interrupted" if interrupted else "complete", model.num_timesteps)
+        folder.remove_old_checkpoints()
     if interrupted:
         _stop(f"interrupted at {model.num_timesteps} robot-steps; checkpoint saved in {folder.path} "
               f"(continue with: {PROG} --resume --out {folder.path})", status=130)
@@ -437,6 +462,10 @@ def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:
     if best:
         print(best, flush=True)
 
+
+CHECKPOINT_EVERY_S = 60.0
+"""Default wall time between periodic checkpoints: a checkpoint of the default network costs tens of
+milliseconds (docs/robustness.md), far below 2 % of a minute."""
 
 PATH_ARGS = ("out", "hyperparams", "init_from")
 """Arguments that name files or folders: ``args.yml`` records them absolute (:func:`training.run_folder.recorded_path`)."""
@@ -505,6 +534,10 @@ def main(argv: list[str] | None = None) -> int:
             parser.error("--workers must be >= 0")
         if args.update_threads is not None and args.update_threads < 1:
             parser.error("--update-threads must be >= 1")
+        if not (args.checkpoint_every >= 0 and np.isfinite(args.checkpoint_every)):
+            parser.error("--checkpoint-every must be a finite number of seconds >= 0")
+        if args.checkpoint_rollouts < 0:
+            parser.error("--checkpoint-rollouts must be >= 0")
         try:
             configs = training_configs(args)
             hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)

@@ -1,0 +1,102 @@
+"""Crash consistency: a ``swarm-train`` killed with SIGKILL resumes from its last periodic
+checkpoint, and what a kill leaves behind (temporaries, a half-recorded checkpoint) is never
+trusted or left over."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+pytest.importorskip("stable_baselines3")
+
+from training import run_folder  # noqa: E402
+from training.run_folder import RunFolder, RunFolderError  # noqa: E402
+
+BIN = Path(sys.executable).parent
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ["--scenario", "one_node_4", "--n-envs", "2", "--set", "max_cycles=40", "--hp", "ppo.n_steps=32",
+        "--hp", "ppo.batch_size=64", "--hp", "ppo.n_epochs=1", "--hp", "eval.freq_timesteps=100000",
+        "--hp", "eval.episodes=1", "--no-progress", "--no-tb"]
+
+
+def _train_process(out: Path, *extra: str) -> subprocess.Popen:
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    with open(out.parent / f"{out.name}.log", "a") as log:  # files, not pipes: a killed child leaves none open
+        return subprocess.Popen([sys.executable, "-m", "training.train", *TINY, "--out", str(out), *extra],
+                                env=env, stdout=log, stderr=subprocess.STDOUT)
+
+
+def _wait_for(predicate, process: subprocess.Popen, timeout_s: float = 120.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not predicate():
+        assert process.poll() is None, "the run ended early"
+        assert time.monotonic() < deadline, "timed out waiting for the run"
+        time.sleep(0.05)
+
+
+def test_a_sigkilled_run_resumes_from_its_last_periodic_checkpoint(tmp_path):
+    out = tmp_path / "run"
+    process = _train_process(out, "--timesteps", "200000", "--checkpoint-rollouts", "1")
+
+    def second_checkpoint() -> bool:  # the one at the start, then one after the first rollout
+        try:
+            checkpoint = yaml.safe_load((out / "status.yml").read_text()).get("checkpoint") or {}
+        except (OSError, yaml.YAMLError):
+            return False
+        return checkpoint.get("timesteps", 0) > 0
+
+    _wait_for(second_checkpoint, process)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    status = yaml.safe_load((out / "status.yml").read_text())
+    assert status["state"] == "training" and status["timesteps"] == status["checkpoint"]["timesteps"] > 0
+    # a temporary a kill could leave mid-write: removed on resume, and --overwrite counts it as the run's
+    (out / ".model.zip.abc123.tmp.zip").write_bytes(b"half")
+    folder = RunFolder(out, resume=True)
+    assert folder.resume_from == out / status["checkpoint"]["path"]
+    assert folder.removed_temporaries == [".model.zip.abc123.tmp.zip"]
+    reached = status["timesteps"]
+    resumed = _train_process(out, "--resume", "--timesteps", str(reached + 128))
+    assert resumed.wait(timeout=240) == 0, (tmp_path / "run.log").read_text()
+    final = yaml.safe_load((out / "status.yml").read_text())
+    assert final["state"] == "complete" and final["timesteps"] >= reached + 128 and "checkpoint" not in final
+    assert [r["at_timesteps"] for r in final["resumes"]] == [reached]
+    assert not (out / run_folder.PERIODIC_DIR).exists()  # the final model.zip replaced the checkpoints
+    assert not [p.name for p in out.iterdir() if ".tmp" in p.name]
+
+
+def test_resume_refuses_a_live_run_and_a_checkpoint_that_does_not_match(tmp_path):
+    out = tmp_path / "run"
+    process = _train_process(out, "--timesteps", "200000")
+    _wait_for(lambda: (out / run_folder.PERIODIC_DIR).is_dir() and any((out / run_folder.PERIODIC_DIR).iterdir())
+              and "checkpoint" in (yaml.safe_load((out / "status.yml").read_text()) or {}), process)
+    try:
+        with pytest.raises(RunFolderError, match="still training"):
+            RunFolder(out, resume=True)
+    finally:
+        process.send_signal(signal.SIGKILL)
+        process.wait()
+    status = yaml.safe_load((out / "status.yml").read_text())
+    model = out / status["checkpoint"]["path"] / "model.zip"
+    model.write_bytes(model.read_bytes()[:100])  # truncated after the run recorded it
+    with pytest.raises(RunFolderError, match="differs from what the run recorded"):
+        RunFolder(out, resume=True)
+
+
+def test_a_new_run_refuses_a_folder_with_foreign_dotfiles_but_not_run_temporaries(tmp_path):
+    assert run_folder.is_run_temporary(".model.zip.x1y2.tmp.zip")
+    assert run_folder.is_run_temporary(".000000000512.k3.tmp") is False  # only inside checkpoints/
+    assert not run_folder.is_run_temporary(".bashrc") and not run_folder.is_run_temporary(".notes.tmp")
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "status.yml").write_text("state: training\n")
+    (out / ".status.yml.q.tmp.yml").write_text("half")
+    RunFolder(out, overwrite=True)
+    assert sorted(p.name for p in out.iterdir()) == ["status.yml"]

@@ -61,20 +61,23 @@ class PeriodicCheckpoint(BaseCallback):
     boundaries: at the start of a rollout (after PPO's update, with the rollout buffer empty) once
     ``every_s`` seconds of wall time or ``every_rollouts`` rollouts have passed since the last one
     (0 turns a rule off), and once when training starts (so a run killed at any time after that has
-    a checkpoint to resume from).  Saving reads the model and the statistics only: it draws no
+    a checkpoint to resume from).  ``extra()`` gives more files of the checkpoint (the state that
+    makes a resumed run bit-identical, :func:`training.train.capture_resume_state`).  Saving reads the model and the statistics only: it draws no
     random numbers and changes no order of operations, so the weights do not depend on it.
     ``time_s`` is the wall time spent saving, ``saved`` the number of checkpoints."""
 
-    def __init__(self, folder: RunFolder, vecnorm: Any, every_s: float, every_rollouts: int) -> None:
+    def __init__(self, folder: RunFolder, vecnorm: Any, every_s: float, every_rollouts: int,
+                 extra: Any = None) -> None:
         super().__init__()
-        self.folder, self.vecnorm = folder, vecnorm
+        self.folder, self.vecnorm, self.extra = folder, vecnorm, extra
         self.every_s, self.every_rollouts = float(every_s), int(every_rollouts)
         self.time_s, self.saved, self.rollouts_since = 0.0, 0, 0
         self.last_saved = time.monotonic()
 
     def save(self) -> None:
         start = time.perf_counter()
-        self.folder.save_checkpoint(self.model, self.vecnorm, self.model.num_timesteps)
+        self.folder.save_checkpoint(self.model, self.vecnorm, self.model.num_timesteps,
+                                    None if self.extra is None else self.extra())
         self.time_s += time.perf_counter() - start
         self.saved += 1
         self.rollouts_since = 0

@@ -313,11 +313,12 @@ class RunFolder:
             self.status["files"][name] = sha256_of(self.path / name)
         self.write_status()
 
-    def save_checkpoint(self, model: Any, vecnorm: Any, timesteps: int) -> Path:
+    def save_checkpoint(self, model: Any, vecnorm: Any, timesteps: int, extra: dict[str, bytes] | None = None) -> Path:
         """A periodic checkpoint, crash-safe: ``checkpoints/<timesteps>/`` (model, statistics and a
         copy of ``evaluations.yml``) is written as one folder (:func:`swarm_env.files.atomic_directory`),
         then ``status.yml`` names it with its hash and the step count, then older checkpoints are
-        removed.  A SIGKILL at any point leaves ``status.yml`` naming a complete checkpoint."""
+        removed.  A SIGKILL at any point leaves ``status.yml`` naming a complete checkpoint.  ``extra``:
+        more files of the checkpoint by name (the SB3 backend's ``resume_state.pkl``)."""
         name = f"{PERIODIC_DIR}/{int(timesteps):012d}"
         with atomic_directory(self.path / name) as temporary:
             model.save(temporary / "model.zip")
@@ -325,6 +326,8 @@ class RunFolder:
                 vecnorm.save(str(temporary / "vecnormalize.pkl"))
             if (self.path / "evaluations.yml").is_file():
                 shutil.copyfile(self.path / "evaluations.yml", temporary / "evaluations.yml")
+            for extra_name, data in (extra or {}).items():
+                (temporary / extra_name).write_bytes(data)
         self.status["checkpoint"] = {"path": name, "timesteps": int(timesteps), "sha256": sha256_of(self.path / name)}
         self.status["timesteps"] = int(timesteps)
         self.write_status()

@@ -309,34 +309,45 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if args.resume and args.timesteps <= folder.status["timesteps"]:  # before the folder's state changes
         _stop(f"--resume {folder.path}: the run is at {folder.status['timesteps']} robot-steps already; "
               f"give --timesteps above that to continue it", status=0)
-    if args.resume:  # a resumed segment starts fresh episodes from seeds of its own
-        seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1)
+    exact = None  # a checkpoint's full state (env copies, RNGs): the resumed run is the uninterrupted one
+    if args.resume:
+        exact = load_resume_state(folder.resume_from, args.workers)
+    if args.resume:  # without it, a resumed segment starts fresh episodes from seeds of its own
+        seed = None if exact is not None else resume_seed(args.seed, len(folder.status["resumes"]) + 1)
         folder.status["resumes"].append({"at_timesteps": folder.status["timesteps"], "seed": seed,
-                                         "command": shlex.join([PROG, *argv])})
+                                         "exact": exact is not None, "command": shlex.join([PROG, *argv])})
         folder.mark_process()
         folder.set_state("training", folder.status["timesteps"])
 
     # -- the env: one slot per robot, episode statistics, normalisation -------------------------
-    venv = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference if args.residual else None,
-                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers, physics=physics)
+    if exact is not None:
+        venv = exact["venv"]
+    else:
+        venv = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference if args.residual else None,
+                           residual_scale=residual_scale, residual_gate=gate, workers=args.workers, physics=physics)
     if not args.resume:
         folder.write_yaml(run_folder.POLICY_FILE, run_folder.policy_record(
             args.algo, venv.obs_layout, configs, reference if args.residual else None, residual_scale, gate))
         if len(configs) > 1:
             folder.write_yaml("mix.yml", run_folder.mix_record(configs, venv.copy_config))
-    env = VecMonitor(venv)
+    env = monitor = VecMonitor(venv)
+    if exact is not None:
+        monitor.episode_returns, monitor.episode_lengths, monitor.episode_count = exact["monitor"]
     vecnorm = None
     source = folder.resume_from if args.resume else None  # the run folder, or its last periodic checkpoint
     if norm:
         vecnorm = (VecNormalize.load(str(source / "vecnormalize.pkl"), env) if args.resume
                    else VecNormalize(env, gamma=float(hp["ppo"]["gamma"]), **norm))
         env = vecnorm
+        if exact is not None:
+            vecnorm.returns = exact["vecnorm_returns"]
 
     # -- the learner ------------------------------------------------------------------------------
     tensorboard_log = None if args.no_tb else str(folder.path / "tb")
     if args.resume:  # policy, critic, log_std, Adam state and the step count, from the checkpoint
         model = PPO.load(source / "model.zip", env=env, device="cpu", tensorboard_log=tensorboard_log,
-                         verbose=args.verbose, print_system_info=False)
+                         verbose=args.verbose, print_system_info=False,
+                         force_reset=exact is None)  # exact: go on from the checkpoint's last observations
     else:
         policy_hp = dict(hp["policy"])
         policy_hp["activation_fn"] = activations()[policy_hp.get("activation_fn", "tanh")]
@@ -346,6 +357,9 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             "MlpPolicy", env, seed=args.seed, device="cpu", verbose=args.verbose, policy_kwargs=policy_hp,
             tensorboard_log=tensorboard_log, **hp["ppo"],
         )
+    if exact is not None:  # after PPO.load, whose set_random_seed re-seeded the RNGs and the env's next reset
+        restore_rng_states(exact["rng"])
+        venv._pending_seeds = exact["pending_seeds"]
     if warm is not None:
         try:
             warm_start(model, vecnorm, warm)
@@ -374,7 +388,8 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             else:
                 (folder.path / "evaluations.yml").unlink(missing_ok=True)
         evaluator.restore()
-    checkpointer = PeriodicCheckpoint(folder, vecnorm, args.checkpoint_every, args.checkpoint_rollouts)
+    capture = None if args.workers else (lambda: {RESUME_STATE_FILE: capture_resume_state(venv, monitor, vecnorm)})
+    checkpointer = PeriodicCheckpoint(folder, vecnorm, args.checkpoint_every, args.checkpoint_rollouts, capture)
     callbacks = [TeamMetrics(), evaluator, checkpointer]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())
@@ -432,6 +447,56 @@ def resolved_args(args: argparse.Namespace, n_copies: int, reference: str, resid
                     residual_gate_parked=gate is not None,
                     residual_gate_clearance_m=None if gate is None else gate.clearance_m, n_robots=config.n_robots)
     return resolved
+
+
+RESUME_STATE_FILE = "resume_state.pkl"
+"""File of a periodic checkpoint with the state that the model and statistics files leave out, so
+that ``--resume`` continues bit for bit (:func:`capture_resume_state`)."""
+
+
+def capture_resume_state(venv: Any, monitor: Any, vecnorm: Any) -> bytes:
+    """What a bit-identical resume needs beside ``model.zip`` (weights, Adam, step count, the last
+    observations) and ``vecnormalize.pkl`` (running statistics), pickled: the env copies as they
+    are (pymunk spaces, robots, every RNG; in-process env only, ``--workers 0``), their pending
+    first-reset seeds, ``VecNormalize``'s discounted returns (its pickle drops them), the
+    monitor's running episode sums, and the global RNG states SB3 draws from (torch: action
+    sampling; numpy: minibatch order; random).  Reads only: nothing is drawn or changed."""
+    import pickle
+    import random
+
+    import torch as th
+
+    return pickle.dumps({
+        "venv": venv,
+        "pending_seeds": venv._pending_seeds,
+        "vecnorm_returns": None if vecnorm is None else vecnorm.returns.copy(),
+        "monitor": (monitor.episode_returns.copy(), monitor.episode_lengths.copy(), int(monitor.episode_count)),
+        "rng": {"torch": th.get_rng_state(), "numpy": np.random.get_state(), "random": random.getstate()},
+    }, protocol=pickle.HIGHEST_PROTOCOL)
+
+
+def load_resume_state(source: Path, workers: int) -> dict[str, Any] | None:
+    """The :func:`capture_resume_state` of the checkpoint in ``source`` (None: a run folder's
+    final or Ctrl-C model, a checkpoint without it, or ``--workers`` > 0 now, whose copies live in
+    worker processes: then the resumed run is not bit-identical, see docs/robustness.md)."""
+    import pickle
+
+    path = source / RESUME_STATE_FILE
+    if workers or not path.is_file():
+        return None
+    with open(path, "rb") as handle:  # the checkpoint's hash was checked against status.yml
+        return pickle.load(handle)
+
+
+def restore_rng_states(states: dict[str, Any]) -> None:
+    """Set the global RNGs SB3 draws from to :func:`capture_resume_state`'s."""
+    import random
+
+    import torch as th
+
+    th.set_rng_state(states["torch"])
+    np.random.set_state(states["numpy"])
+    random.setstate(states["random"])
 
 
 def resume_seed(seed: int, segment: int) -> int:

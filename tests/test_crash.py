@@ -100,3 +100,37 @@ def test_a_new_run_refuses_a_folder_with_foreign_dotfiles_but_not_run_temporarie
     (out / ".status.yml.q.tmp.yml").write_text("half")
     RunFolder(out, overwrite=True)
     assert sorted(p.name for p in out.iterdir()) == ["status.yml"]
+
+
+def _weights(folder: Path) -> bytes:
+    import zipfile
+
+    with zipfile.ZipFile(folder / "model.zip") as archive:
+        return archive.read("policy.pth") + archive.read("policy.optimizer.pth")
+
+
+def test_a_killed_and_resumed_run_ends_with_the_uninterrupted_runs_weights_bit_for_bit(tmp_path):
+    from training import train as train_cli
+
+    steps = ["--timesteps", "1024", "--checkpoint-rollouts", "1", "--hp", "eval.freq_timesteps=256"]
+    killed = tmp_path / "killed"
+    process = _train_process(killed, *steps)
+
+    def past_first_rollouts() -> bool:
+        try:
+            return (yaml.safe_load((killed / "status.yml").read_text()).get("checkpoint") or {}).get("timesteps", 0) >= 256
+        except (OSError, yaml.YAMLError, AttributeError):
+            return False
+
+    _wait_for(past_first_rollouts, process)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    assert process.returncode == -signal.SIGKILL
+    at = yaml.safe_load((killed / "status.yml").read_text())["timesteps"]
+    assert _train_process(killed, *steps, "--resume").wait(timeout=240) == 0, (tmp_path / "killed.log").read_text()
+    whole = tmp_path / "whole"
+    train_cli.main([*TINY, *steps, "--out", str(whole)])
+    status = yaml.safe_load((killed / "status.yml").read_text())
+    assert status["resumes"][0]["exact"] and status["resumes"][0]["at_timesteps"] == at < 1024
+    assert _weights(killed) == _weights(whole)
+    assert (killed / "evaluations.yml").read_bytes() == (whole / "evaluations.yml").read_bytes()

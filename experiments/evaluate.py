@@ -437,7 +437,22 @@ def _parser() -> argparse.ArgumentParser:
 
 @interruptible(PROG)
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of ``swarm-eval``; returns the exit status."""
+    """Entry point of ``swarm-eval``; returns the exit status.  An output that cannot be written
+    (disk full, read-only file system) ends it with one line and status 2; the atomic writes leave
+    every earlier output as it was."""
+    from swarm_env.files import write_failure
+
+    try:
+        return _main(argv)
+    except OSError as exc:
+        message = write_failure(exc)
+        if message is None:
+            raise
+        print(f"{PROG}: {message}", file=sys.stderr, flush=True)
+        return 2
+
+
+def _main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] == "paper":
         from .paper import main as paper_main

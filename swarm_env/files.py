@@ -21,7 +21,22 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["AtomicGroup", "atomic_directory", "atomic_path", "atomic_write_bytes", "atomic_write_text", "interrupts_deferred",
-           "interrupts_held"]
+           "interrupts_held", "write_failure"]
+
+
+def write_failure(exc: OSError) -> str | None:
+    """One line for an error of writing an output (disk full, read-only file system, no
+    permission), naming the folder; None for any other error (a bug: let it show its traceback).
+    The atomic writes above leave every earlier output as it was, and no temporary file."""
+    import errno
+
+    reasons = {errno.ENOSPC: "no space left on the device", errno.EDQUOT: "the disk quota is exceeded",
+               errno.EROFS: "the file system is read-only", errno.EACCES: "permission denied",
+               errno.EPERM: "operation not permitted"}
+    if exc.errno not in reasons:
+        return None
+    where = Path(exc.filename).parent if exc.filename else Path.cwd()
+    return f"cannot write into {where}: {reasons[exc.errno]}; outputs written before are left as they were"
 
 
 @contextlib.contextmanager

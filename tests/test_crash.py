@@ -134,3 +134,54 @@ def test_a_killed_and_resumed_run_ends_with_the_uninterrupted_runs_weights_bit_f
     assert status["resumes"][0]["exact"] and status["resumes"][0]["at_timesteps"] == at < 1024
     assert _weights(killed) == _weights(whole)
     assert (killed / "evaluations.yml").read_bytes() == (whole / "evaluations.yml").read_bytes()
+
+
+@pytest.fixture
+def small_tmpfs(tmp_path):
+    """A 64 KiB tmpfs (root only: as root, chmod does not stop writes), unmounted after the test."""
+    mount = tmp_path / "small"
+    mount.mkdir()
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mount)],
+                                           capture_output=True).returncode != 0:
+        pytest.skip("cannot mount a small tmpfs here (needs root and mount permission)")
+    try:
+        yield mount
+    finally:
+        subprocess.run(["umount", str(mount)], check=False)
+
+
+def _temporaries(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.rglob("*") if ".tmp" in p.name)
+
+
+def test_a_full_disk_stops_swarm_train_with_one_line_and_no_half_written_files(small_tmpfs, capsys):
+    from training import train as train_cli
+
+    out = small_tmpfs / "run"
+    with pytest.raises(SystemExit) as info:  # the first checkpoint (model + env state) does not fit in 64 KiB
+        train_cli.main([*TINY, "--timesteps", "256", "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert info.value.code == 2 and len(err) == 1 and "no space left on the device" in err[0], err
+    assert yaml.safe_load((out / "status.yml").read_text())["state"] == "training"  # parses: written whole
+    assert _temporaries(small_tmpfs) == []
+
+
+def test_a_full_or_read_only_disk_stops_swarm_eval_with_one_line_and_keeps_earlier_outputs(small_tmpfs, capsys):
+    from experiments import evaluate
+
+    earlier = small_tmpfs / "earlier.csv"
+    earlier.write_text("kept\n")
+    (small_tmpfs / "filler").write_bytes(b"\0" * (60 * 1024))  # leaves less than a JSON report's size
+    command = ["--policy", "potential-field", "--scenario", "one_node_4", "--episodes", "1", "--set", "max_cycles=5",
+               "--no-progress", "--json", str(small_tmpfs / "report.json")]
+    assert evaluate.main(command) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no space left on the device" in err[0], err
+    assert earlier.read_text() == "kept\n" and not (small_tmpfs / "report.json").exists()
+    assert _temporaries(small_tmpfs) == []
+    (small_tmpfs / "filler").unlink()
+    subprocess.run(["mount", "-o", "remount,ro", str(small_tmpfs)], check=True)
+    with pytest.raises(SystemExit) as info:  # refused before any episode runs
+        evaluate.main(command)
+    assert info.value.code == 2 and "read-only file system" in capsys.readouterr().err.lower()
+    assert earlier.read_text() == "kept\n"

@@ -20,6 +20,7 @@ file: that the folder's status names it with the same hash, so a model left by a
 from __future__ import annotations
 
 import hashlib
+import io
 import os
 import shutil
 import uuid
@@ -321,7 +322,9 @@ class RunFolder:
         more files of the checkpoint by name (the SB3 backend's ``resume_state.pkl``)."""
         name = f"{PERIODIC_DIR}/{int(timesteps):012d}"
         with atomic_directory(self.path / name) as temporary:
-            model.save(temporary / "model.zip")
+            buffer = io.BytesIO()  # SB3 leaves its file open when a write fails (a full disk)
+            model.save(buffer)
+            (temporary / "model.zip").write_bytes(buffer.getvalue())
             if vecnorm is not None:
                 vecnorm.save(str(temporary / "vecnormalize.pkl"))
             if (self.path / "evaluations.yml").is_file():

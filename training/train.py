@@ -106,7 +106,7 @@ import swarm_env
 from swarm_env import SCENARIOS, SwarmConfig
 from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
-from swarm_env.files import interrupts_held
+from swarm_env.files import interrupts_held, write_failure
 
 from . import run_folder
 from .backends import ALGOS, BACKENDS, run_backend
@@ -616,7 +616,13 @@ def main(argv: list[str] | None = None) -> int:
         if n_copies < len(configs):
             parser.error(f"{n_copies} env copies (--n-envs) are fewer than the {len(configs)} configs of --scenario and "
                          "--mix: each needs one copy at least")
-        train(args, argv)
+        try:
+            train(args, argv)
+        except OSError as exc:  # disk full, read-only: one line; the last checkpoint stays valid
+            message = write_failure(exc)
+            if message is None:
+                raise
+            _stop(message)
     except KeyboardInterrupt:  # before learning started: nothing to save
         _stop("interrupted before training started; nothing saved", status=130)
     return 0

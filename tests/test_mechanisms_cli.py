@@ -71,6 +71,17 @@ def test_the_report_pairs_each_cell_with_its_simultaneous_cell(grid_file, tmp_pa
     rerun = json.loads(again.read_text())
     assert rerun["comparisons"] == report["comparisons"]
     assert (report["cells_from_cache"], rerun["cells_from_cache"]) == (0, 8)
+    # a damaged entry (half a file; numbers changed after they were stored) is computed again, not trusted
+    entries = sorted(cache.iterdir())
+    entries[0].write_text(entries[0].read_text()[:40])
+    tampered = json.loads(entries[1].read_text())
+    first_metric = next(iter(tampered["numbers"]))
+    tampered["numbers"][first_metric][0] += 1.0
+    entries[1].write_text(json.dumps(tampered))
+    third = tmp_path / "third.json"
+    assert swarm_eval([*args[:3], "--json", str(third), "--cache", str(cache), "--no-progress"]) == 0
+    repaired = json.loads(third.read_text())
+    assert repaired["cells_from_cache"] == 6 and repaired["comparisons"] == report["comparisons"]
 
 
 @pytest.mark.parametrize("edit, words", [

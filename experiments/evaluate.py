@@ -513,6 +513,14 @@ def _main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.csv, args.gif)
+    from swarm_env.files import remove_temporaries_of
+
+    for output in (args.json, args.csv, args.gif):  # what a SIGKILLed earlier run left mid-write
+        if output:
+            remove_temporaries_of(output)
+    if args.plots and Path(args.plots).is_dir():  # the figures' set (swarm_env.files.AtomicGroup) likewise
+        for stale in Path(args.plots).glob(".*.tmp.png"):
+            stale.unlink(missing_ok=True)
 
     # -- run -----------------------------------------------------------------------------------
     use_ray(args.ray_address)

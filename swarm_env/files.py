@@ -21,7 +21,27 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["AtomicGroup", "atomic_directory", "atomic_path", "atomic_write_bytes", "atomic_write_text", "interrupts_deferred",
-           "interrupts_held", "write_failure"]
+           "interrupts_held", "remove_temporaries_of", "write_failure"]
+
+
+def remove_temporaries_of(path: str | os.PathLike) -> list[Path]:
+    """Remove the temporaries of ``path`` (``.NAME.<random>.tmp...`` beside it, as :func:`atomic_path`
+    and :class:`AtomicGroup` make them) that a SIGKILL left behind: no handler runs on SIGKILL, so a
+    rerun that writes ``path`` again clears them.  Returns the removed paths."""
+    target = Path(path)
+    if not target.parent.is_dir():
+        return []
+    removed = [p for p in target.parent.glob(f".{glob_escape(target.name)}.*.tmp*") if p.is_file()]
+    for stale in removed:
+        stale.unlink(missing_ok=True)
+    return removed
+
+
+def glob_escape(name: str) -> str:
+    """``name`` with the glob wildcards quoted."""
+    import glob
+
+    return glob.escape(name)
 
 
 def write_failure(exc: OSError) -> str | None:

@@ -185,3 +185,19 @@ def test_a_full_or_read_only_disk_stops_swarm_eval_with_one_line_and_keeps_earli
         evaluate.main(command)
     assert info.value.code == 2 and "read-only file system" in capsys.readouterr().err.lower()
     assert earlier.read_text() == "kept\n"
+
+
+def test_swarm_eval_removes_what_a_sigkilled_earlier_run_left_mid_write(tmp_path):
+    from experiments import evaluate
+
+    report = tmp_path / "report.json"
+    stale = [tmp_path / ".report.json.k9x.tmp.json", tmp_path / "figs" / ".deviation.png.a1.tmp.png"]
+    stale[1].parent.mkdir()
+    for path in stale:
+        path.write_text("half")
+    foreign = tmp_path / ".notes.tmp.json"
+    foreign.write_text("mine")
+    assert evaluate.main(["--policy", "potential-field", "--scenario", "one_node_4", "--episodes", "1", "--set",
+                          "max_cycles=5", "--no-progress", "--json", str(report), "--plots", str(tmp_path / "figs")]) == 0
+    assert not any(path.exists() for path in stale) and foreign.read_text() == "mine"
+    assert "policies" in __import__("json").loads(report.read_text())

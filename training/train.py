@@ -54,7 +54,10 @@ configs and copy counts go to ``mix.yml``), ``args.yml`` (arguments, resolved),
 ``command.txt``, ``hyperparams.yml`` (the merged hyperparameters), ``policy.yml`` (observation
 layout the model needs; checked when loading), ``model.zip`` + ``vecnormalize.pkl`` (final),
 ``best_model.zip`` + ``best_vecnormalize.pkl`` (best evaluation), ``evaluations.yml``,
-``timing.yml``, ``tb/`` (TensorBoard; ``--no-tb`` skips it), ``bc.yml`` (with ``--bc-steps``).
+``timing.yml``, ``tb/`` (TensorBoard; ``--no-tb`` skips it), ``bc.yml`` (with ``--bc-steps``),
+``checkpoints/<timesteps>/`` (the last periodic checkpoint while training: ``--checkpoint-every``
+seconds, ``--checkpoint-rollouts``; a SIGKILLed run resumes from it with ``--resume``, bit for bit
+with ``--workers 0``; see docs/robustness.md) and ``status.yml`` (state, step count, hashes).
 
 Evaluation and the best checkpoint
 ----------------------------------

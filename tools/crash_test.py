@@ -135,7 +135,7 @@ def crash_train(kills: int, seed: int, timesteps: int, work: Path) -> dict[str, 
     wall = time.monotonic() - start
     expected = fingerprint(reference)
     rng = np.random.Generator(np.random.PCG64(seed))
-    row = {"kills": 0, "resumes": 0, "restarts": 0, "identical": 0, "differing": 0, "damaged after kill": 0,
+    row = {"trials": kills, "kills": 0, "resumes": 0, "restarts": 0, "identical": 0, "differing": 0, "damaged after kill": 0,
            "left after resume": 0, "wall_s": round(wall, 1)}
     for trial in range(kills):
         out = work / f"trial_{trial}"

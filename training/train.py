@@ -54,7 +54,10 @@ configs and copy counts go to ``mix.yml``), ``args.yml`` (arguments, resolved),
 ``command.txt``, ``hyperparams.yml`` (the merged hyperparameters), ``policy.yml`` (observation
 layout the model needs; checked when loading), ``model.zip`` + ``vecnormalize.pkl`` (final),
 ``best_model.zip`` + ``best_vecnormalize.pkl`` (best evaluation), ``evaluations.yml``,
-``timing.yml``, ``tb/`` (TensorBoard; ``--no-tb`` skips it), ``bc.yml`` (with ``--bc-steps``).
+``timing.yml``, ``tb/`` (TensorBoard; ``--no-tb`` skips it), ``bc.yml`` (with ``--bc-steps``),
+``checkpoints/<timesteps>/`` (the last periodic checkpoint while training: ``--checkpoint-every``
+seconds, ``--checkpoint-rollouts``; a SIGKILLed run resumes from it with ``--resume``, bit for bit
+with ``--workers 0``; see docs/robustness.md) and ``status.yml`` (state, step count, hashes).
 
 Evaluation and the best checkpoint
 ----------------------------------
@@ -106,7 +109,7 @@ import swarm_env
 from swarm_env import SCENARIOS, SwarmConfig
 from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
-from swarm_env.files import interrupts_held
+from swarm_env.files import interrupts_held, write_failure
 
 from . import run_folder
 from .backends import ALGOS, BACKENDS, run_backend
@@ -194,6 +197,14 @@ def build_parser() -> argparse.ArgumentParser:
         "optimizer state and normalisation statistics; --timesteps may raise the total (sb3 backend only)",
     )
     parser.add_argument("--overwrite", action="store_true", help="replace the run in a non-empty --out")
+    parser.add_argument(
+        "--checkpoint-every", type=float, default=CHECKPOINT_EVERY_S, metavar="SECONDS",
+        help=f"sb3: save a crash-safe checkpoint (checkpoints/ in --out) at the first rollout boundary after this many "
+        f"seconds (default {CHECKPOINT_EVERY_S:g}; 0 = by --checkpoint-rollouts only), so a SIGKILL loses at most that much; "
+        "--resume continues from it",
+    )
+    parser.add_argument("--checkpoint-rollouts", type=int, default=0, metavar="K",
+                        help="sb3: also save a checkpoint every K rollouts (default 0 = by time only)")
     parser.add_argument("--residual", action="store_true", help="learn a residual on the reference controller")
     parser.add_argument("--residual-scale", type=float, default=None, help="bound of the residual (default: hyperparams)")
     parser.add_argument("--bc-steps", type=int, default=0, help="behaviour-cloning gradient steps before PPO")
@@ -252,7 +263,7 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-    from .callbacks import TeamEval, TeamMetrics, TqdmProgress, UpdateThreads
+    from .callbacks import PeriodicCheckpoint, TeamEval, TeamMetrics, TqdmProgress, UpdateThreads
     from .sb3_adapter import SwarmVecEnv
 
     th.set_num_threads(max(1, args.torch_threads))
@@ -298,32 +309,48 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     if not args.resume:
         run_folder.write_start_records(folder, config, resolved, shlex.join([PROG, *argv]), hp)
     seed = args.seed
-    if args.resume:  # a resumed segment starts fresh episodes from seeds of its own
-        seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1)
+    if args.resume and args.timesteps <= folder.status["timesteps"]:  # before the folder's state changes
+        _stop(f"--resume {folder.path}: the run is at {folder.status['timesteps']} robot-steps already; "
+              f"give --timesteps above that to continue it", status=0)
+    exact = None  # a checkpoint's full state (env copies, RNGs): the resumed run is the uninterrupted one
+    if args.resume:
+        exact = load_resume_state(folder.resume_from, args.workers)
+    if args.resume:  # without it, a resumed segment starts fresh episodes from seeds of its own
+        seed = None if exact is not None else resume_seed(args.seed, len(folder.status["resumes"]) + 1)
         folder.status["resumes"].append({"at_timesteps": folder.status["timesteps"], "seed": seed,
-                                         "command": shlex.join([PROG, *argv])})
+                                         "exact": exact is not None, "command": shlex.join([PROG, *argv])})
+        folder.mark_process()
         folder.set_state("training", folder.status["timesteps"])
 
     # -- the env: one slot per robot, episode statistics, normalisation -------------------------
-    venv = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference if args.residual else None,
-                       residual_scale=residual_scale, residual_gate=gate, workers=args.workers, physics=physics)
+    if exact is not None:
+        venv = exact["venv"]
+    else:
+        venv = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference if args.residual else None,
+                           residual_scale=residual_scale, residual_gate=gate, workers=args.workers, physics=physics)
     if not args.resume:
         folder.write_yaml(run_folder.POLICY_FILE, run_folder.policy_record(
             args.algo, venv.obs_layout, configs, reference if args.residual else None, residual_scale, gate))
         if len(configs) > 1:
             folder.write_yaml("mix.yml", run_folder.mix_record(configs, venv.copy_config))
-    env = VecMonitor(venv)
+    env = monitor = VecMonitor(venv)
+    if exact is not None:
+        monitor.episode_returns, monitor.episode_lengths, monitor.episode_count = exact["monitor"]
     vecnorm = None
+    source = folder.resume_from if args.resume else None  # the run folder, or its last periodic checkpoint
     if norm:
-        vecnorm = (VecNormalize.load(str(folder.path / "vecnormalize.pkl"), env) if args.resume
+        vecnorm = (VecNormalize.load(str(source / "vecnormalize.pkl"), env) if args.resume
                    else VecNormalize(env, gamma=float(hp["ppo"]["gamma"]), **norm))
         env = vecnorm
+        if exact is not None:
+            vecnorm.returns = exact["vecnorm_returns"]
 
     # -- the learner ------------------------------------------------------------------------------
     tensorboard_log = None if args.no_tb else str(folder.path / "tb")
     if args.resume:  # policy, critic, log_std, Adam state and the step count, from the checkpoint
-        model = PPO.load(folder.path / "model.zip", env=env, device="cpu", tensorboard_log=tensorboard_log,
-                         verbose=args.verbose, print_system_info=False)
+        model = PPO.load(source / "model.zip", env=env, device="cpu", tensorboard_log=tensorboard_log,
+                         verbose=args.verbose, print_system_info=False,
+                         force_reset=exact is None)  # exact: go on from the checkpoint's last observations
     else:
         policy_hp = dict(hp["policy"])
         policy_hp["activation_fn"] = activations()[policy_hp.get("activation_fn", "tanh")]
@@ -333,6 +360,9 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             "MlpPolicy", env, seed=args.seed, device="cpu", verbose=args.verbose, policy_kwargs=policy_hp,
             tensorboard_log=tensorboard_log, **hp["ppo"],
         )
+    if exact is not None:  # after PPO.load, whose set_random_seed re-seeded the RNGs and the env's next reset
+        restore_rng_states(exact["rng"])
+        venv._pending_seeds = exact["pending_seeds"]
     if warm is not None:
         try:
             warm_start(model, vecnorm, warm)
@@ -354,8 +384,16 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
     # -- learn, then save -----------------------------------------------------------------------
     evaluator = TeamEval(configs, folder, hp, reference, residual_scale, gate, vecnorm)
     if args.resume:
+        if source != folder.path:  # the evaluations as they were at the checkpoint, not a later row
+            saved_evaluations = source / "evaluations.yml"
+            if saved_evaluations.is_file():
+                folder.write_text("evaluations.yml", saved_evaluations.read_text(encoding="utf-8"))
+            else:
+                (folder.path / "evaluations.yml").unlink(missing_ok=True)
         evaluator.restore()
-    callbacks = [TeamMetrics(), evaluator]
+    capture = None if args.workers else (lambda: {RESUME_STATE_FILE: capture_resume_state(venv, monitor, vecnorm)})
+    checkpointer = PeriodicCheckpoint(folder, vecnorm, args.checkpoint_every, args.checkpoint_rollouts, capture)
+    callbacks = [TeamMetrics(), evaluator, checkpointer]
     if not args.no_progress:
         callbacks.insert(0, TqdmProgress())
     if update_threads != max(1, args.torch_threads):  # first: the others' end-of-training work at collection threads
@@ -388,8 +426,13 @@ def train(args: argparse.Namespace, argv: list[str]) -> dict[str, Any]:
             torch_threads=max(1, args.torch_threads),
         )
         timing["update_threads"] = update_threads
+        timing["checkpoints"] = checkpointer.saved
+        timing["checkpoint_time_s"] = round(checkpointer.time_s, 4)
+        timing["checkpoint_fraction"] = round(checkpointer.time_s / max(learn_wall, 1e-9), 5)
         folder.write_yaml("timing.yml", timing)
+        folder.status.pop("checkpoint", None)  # model.zip is the checkpoint now
         folder.set_state("interrupted" if interrupted else "complete", model.num_timesteps)
+        folder.remove_old_checkpoints()
     if interrupted:
         _stop(f"interrupted at {model.num_timesteps} robot-steps; checkpoint saved in {folder.path} "
               f"(continue with: {PROG} --resume --out {folder.path})", status=130)
@@ -407,6 +450,56 @@ def resolved_args(args: argparse.Namespace, n_copies: int, reference: str, resid
                     residual_gate_parked=gate is not None,
                     residual_gate_clearance_m=None if gate is None else gate.clearance_m, n_robots=config.n_robots)
     return resolved
+
+
+RESUME_STATE_FILE = "resume_state.pkl"
+"""File of a periodic checkpoint with the state that the model and statistics files leave out, so
+that ``--resume`` continues bit for bit (:func:`capture_resume_state`)."""
+
+
+def capture_resume_state(venv: Any, monitor: Any, vecnorm: Any) -> bytes:
+    """What a bit-identical resume needs beside ``model.zip`` (weights, Adam, step count, the last
+    observations) and ``vecnormalize.pkl`` (running statistics), pickled: the env copies as they
+    are (pymunk spaces, robots, every RNG; in-process env only, ``--workers 0``), their pending
+    first-reset seeds, ``VecNormalize``'s discounted returns (its pickle drops them), the
+    monitor's running episode sums, and the global RNG states SB3 draws from (torch: action
+    sampling; numpy: minibatch order; random).  Reads only: nothing is drawn or changed."""
+    import pickle
+    import random
+
+    import torch as th
+
+    return pickle.dumps({
+        "venv": venv,
+        "pending_seeds": venv._pending_seeds,
+        "vecnorm_returns": None if vecnorm is None else vecnorm.returns.copy(),
+        "monitor": (monitor.episode_returns.copy(), monitor.episode_lengths.copy(), int(monitor.episode_count)),
+        "rng": {"torch": th.get_rng_state(), "numpy": np.random.get_state(), "random": random.getstate()},
+    }, protocol=pickle.HIGHEST_PROTOCOL)
+
+
+def load_resume_state(source: Path, workers: int) -> dict[str, Any] | None:
+    """The :func:`capture_resume_state` of the checkpoint in ``source`` (None: a run folder's
+    final or Ctrl-C model, a checkpoint without it, or ``--workers`` > 0 now, whose copies live in
+    worker processes: then the resumed run is not bit-identical, see docs/robustness.md)."""
+    import pickle
+
+    path = source / RESUME_STATE_FILE
+    if workers or not path.is_file():
+        return None
+    with open(path, "rb") as handle:  # the checkpoint's hash was checked against status.yml
+        return pickle.load(handle)
+
+
+def restore_rng_states(states: dict[str, Any]) -> None:
+    """Set the global RNGs SB3 draws from to :func:`capture_resume_state`'s."""
+    import random
+
+    import torch as th
+
+    th.set_rng_state(states["torch"])
+    np.random.set_state(states["numpy"])
+    random.setstate(states["random"])
 
 
 def resume_seed(seed: int, segment: int) -> int:
@@ -437,6 +530,10 @@ def _print_summary(timing: dict[str, Any], evaluator: Any) -> None:
     if best:
         print(best, flush=True)
 
+
+CHECKPOINT_EVERY_S = 60.0
+"""Default wall time between periodic checkpoints: a checkpoint of the default network costs tens of
+milliseconds (docs/robustness.md), far below 2 % of a minute."""
 
 PATH_ARGS = ("out", "hyperparams", "init_from")
 """Arguments that name files or folders: ``args.yml`` records them absolute (:func:`training.run_folder.recorded_path`)."""
@@ -505,6 +602,10 @@ def main(argv: list[str] | None = None) -> int:
             parser.error("--workers must be >= 0")
         if args.update_threads is not None and args.update_threads < 1:
             parser.error("--update-threads must be >= 1")
+        if not (args.checkpoint_every >= 0 and np.isfinite(args.checkpoint_every)):
+            parser.error("--checkpoint-every must be a finite number of seconds >= 0")
+        if args.checkpoint_rollouts < 0:
+            parser.error("--checkpoint-rollouts must be >= 0")
         try:
             configs = training_configs(args)
             hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
@@ -518,7 +619,13 @@ def main(argv: list[str] | None = None) -> int:
         if n_copies < len(configs):
             parser.error(f"{n_copies} env copies (--n-envs) are fewer than the {len(configs)} configs of --scenario and "
                          "--mix: each needs one copy at least")
-        train(args, argv)
+        try:
+            train(args, argv)
+        except OSError as exc:  # disk full, read-only: one line; the last checkpoint stays valid
+            message = write_failure(exc)
+            if message is None:
+                raise
+            _stop(message)
     except KeyboardInterrupt:  # before learning started: nothing to save
         _stop("interrupted before training started; nothing saved", status=130)
     return 0

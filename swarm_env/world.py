@@ -93,7 +93,62 @@ class BodyState:
         return -self.heading_sin * self.velocities_mps[:, 0] + self.heading_cos * self.velocities_mps[:, 1]
 
 
-class World:
+class _SpaceDriver:
+    """Reading and driving one pymunk space's bodies through ``pymunk.batch``: shared by
+    :class:`World` (one copy) and a :class:`SharedWorld`'s spaces (many copies).
+
+    Uses the subclass's ``space``, ``_buffer``, ``_write_buffer`` / ``_write_values`` (bound to
+    each other), ``_n_bodies``, ``_robot_rows``, ``_control_rows``, ``_lead_s``, ``_physics``,
+    ``_masses_kg`` and ``_grip_limit_n``.
+    """
+
+    def _check_ready(self) -> None:
+        """Raise if the space cannot be stepped yet (a subclass's check; none here)."""
+
+    def _read_all(self) -> np.ndarray:
+        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order."""
+        self._buffer.clear()
+        pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
+        return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
+
+    def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
+        """Drive the control bodies at the commanded unicycle velocities for one substep."""
+        self._check_ready()
+        rows = self._read_all()
+        robots = rows[self._robot_rows]
+        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
+        velocities = self._write_values
+        velocities[:] = rows[:, 3:6]  # dynamic rows keep their own velocities
+        control = self._control_rows
+        velocities[control, 0] = speed_mps * np.cos(headings)
+        velocities[control, 1] = speed_mps * np.sin(headings)
+        velocities[control, 2] = turn_rate_radps
+        pmb.set_space_bodies(self.space, _VELOCITY_FIELDS, self._write_buffer)
+        self.space.step(self._physics.substep_s)
+
+    def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
+        """Apply forward force and torque per robot, plus lateral wheel grip, for one substep.
+
+        ``body`` is the state read (:meth:`read_state`) since the last substep; its headings and
+        velocities are reused rather than read from pymunk again.
+        """
+        self._check_ready()
+        cos_h, sin_h = body.heading_cos, body.heading_sin
+        mass = self._masses_kg
+        # Force that cancels the sideways slip within one substep, bounded by the tyres' grip.
+        grip_limit = self._grip_limit_n
+        grip = np.minimum(np.maximum(-mass * body.lateral_speed_mps / self._physics.substep_s, -grip_limit), grip_limit)
+        forces = self._write_values
+        robots = self._robot_rows
+        forces[robots, 0] = cos_h * force_n - sin_h * grip
+        forces[robots, 1] = sin_h * force_n + cos_h * grip
+        forces[robots, 2] = torque_nm
+        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
+        self.space.step(self._physics.substep_s)
+
+
+
+class World(_SpaceDriver):
     """A pymunk space holding the arena, obstacles and N robots.
 
     One ``World`` serves every episode of a copy: :meth:`reset` replaces the robots (new bodies,
@@ -242,12 +297,6 @@ class World:
 
     # -- reading and driving ---------------------------------------------------------------
 
-    def _read_all(self) -> np.ndarray:
-        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order."""
-        self._buffer.clear()
-        pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
-        return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
-
     def read_state(self) -> BodyState:
         """Positions, headings and velocities of all robots, after the move pymunk has pending
         (see the module docstring; the raw state with ``PhysicsConfig.substep_lag``)."""
@@ -268,40 +317,6 @@ class World:
         rows = self._read_all()[self._robot_rows]
         lead = self._lead_s
         return rows[:, 1:3] + lead * rows[:, 3:5], rows[:, 0] + lead * rows[:, 5]
-
-    def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
-        """Drive the control bodies at the commanded unicycle velocities for one substep."""
-        rows = self._read_all()
-        robots = rows[self._robot_rows]
-        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
-        velocities = self._write_values
-        velocities[:] = rows[:, 3:6]  # dynamic rows keep their own velocities
-        control = self._control_rows
-        velocities[control, 0] = speed_mps * np.cos(headings)
-        velocities[control, 1] = speed_mps * np.sin(headings)
-        velocities[control, 2] = turn_rate_radps
-        pmb.set_space_bodies(self.space, _VELOCITY_FIELDS, self._write_buffer)
-        self.space.step(self._physics.substep_s)
-
-    def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
-        """Apply forward force and torque per robot, plus lateral wheel grip, for one substep.
-
-        ``body`` is the state read (:meth:`read_state`) since the last substep; its headings and
-        velocities are reused rather than read from pymunk again.
-        """
-        cos_h, sin_h = body.heading_cos, body.heading_sin
-        mass = self._masses_kg
-        # Force that cancels the sideways slip within one substep, bounded by the tyres' grip.
-        grip_limit = self._grip_limit_n
-        grip = np.minimum(np.maximum(-mass * body.lateral_speed_mps / self._physics.substep_s, -grip_limit), grip_limit)
-        forces = self._write_values
-        robots = self._robot_rows
-        forces[robots, 0] = cos_h * force_n - sin_h * grip
-        forces[robots, 1] = sin_h * force_n + cos_h * grip
-        forces[robots, 2] = torque_nm
-        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
-        self.space.step(self._physics.substep_s)
-
 
 def _add_arena_shapes(space: pymunk.Space, arena: ArenaConfig, origin: tuple[float, float] | None) -> None:
     """Add the arena's walls and obstacles to ``space``, its origin moved to ``origin`` (m)."""
@@ -554,7 +569,7 @@ class SharedWorld:
             block.substep_dynamic(force_n[rows], torque_nm[rows], body.rows(rows))
 
 
-class _SharedSpace:
+class _SharedSpace(_SpaceDriver):
     """One pymunk space of a :class:`SharedWorld`: copies ``first .. stop - 1``, their rows
     ``first N .. stop N - 1`` of the world's arrays, in one ``space.step`` per substep."""
 
@@ -717,12 +732,6 @@ class _SharedSpace:
             if shape.collision_type == ROBOT_COLLISION_TYPE:
                 self._static_contacts[shape.robot_index] += 1
 
-    def _read_all(self) -> np.ndarray:
-        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order."""
-        self._buffer.clear()
-        pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
-        return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
-
     def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
         rows = self._read_all()[self._robot_rows]
         lead = self._lead_s
@@ -742,36 +751,7 @@ class _SharedSpace:
             heading_sin=np.sin(headings),
         )
 
-    def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
-        self._require_started()
-        rows = self._read_all()
-        robots = rows[self._robot_rows]
-        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
-        velocities = self._write_values
-        velocities[:] = rows[:, 3:6]  # dynamic rows keep their own velocities
-        control = self._control_rows
-        velocities[control, 0] = speed_mps * np.cos(headings)
-        velocities[control, 1] = speed_mps * np.sin(headings)
-        velocities[control, 2] = turn_rate_radps
-        pmb.set_space_bodies(self.space, _VELOCITY_FIELDS, self._write_buffer)
-        self.space.step(self._physics.substep_s)
-
-    def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
-        self._require_started()
-        cos_h, sin_h = body.heading_cos, body.heading_sin
-        mass = self._masses_kg
-        # Force that cancels the sideways slip within one substep, bounded by the tyres' grip.
-        grip_limit = self._grip_limit_n
-        grip = np.minimum(np.maximum(-mass * body.lateral_speed_mps / self._physics.substep_s, -grip_limit), grip_limit)
-        forces = self._write_values
-        robots = self._robot_rows
-        forces[robots, 0] = cos_h * force_n - sin_h * grip
-        forces[robots, 1] = sin_h * force_n + cos_h * grip
-        forces[robots, 2] = torque_nm
-        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
-        self.space.step(self._physics.substep_s)
-
-    def _require_started(self) -> None:
+    def _check_ready(self) -> None:
         if not self._started.all():
             never = (self.first + np.flatnonzero(~self._started)).tolist()
             raise RuntimeError(f"SharedWorld: copies {never} were never reset")

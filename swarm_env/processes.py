@@ -251,18 +251,23 @@ class _Worker:
 
     def send(self, command: str, data: Any = None) -> None:
         self.drain()
-        try:
-            self.connection.send((command, data))
-        except OSError:
-            raise self.died() from None
-        self.unanswered += 1
+        # A message goes whole or not at all: a Ctrl-C raised inside a pipe write (or read, below)
+        # would leave half a message in the pipe, and the next read would find a bad length where
+        # a header should be.  It is delivered right after, with the count of answers owed exact.
+        with interrupts_deferred():
+            try:
+                self.connection.send((command, data))
+            except OSError:
+                raise self.died() from None
+            self.unanswered += 1
 
     def receive(self) -> tuple:
-        try:
-            answer = self.connection.recv()
-        except (EOFError, OSError):
-            raise self.died() from None
-        self.unanswered -= 1
+        with interrupts_deferred():
+            try:
+                answer = self.connection.recv()
+            except (EOFError, OSError):
+                raise self.died() from None
+            self.unanswered -= 1
         return answer
 
     def drain(self) -> None:

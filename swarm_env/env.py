@@ -35,7 +35,10 @@ Fig. 4, not a value from the paper), ``"hold"`` stands still and only backs away
 sensed closer than ``hold_clearance_m`` in front (Fig. 3, "retaining their positions"),
 ``"turn_only"`` turns at the scaled rate without driving.  A robot with an empty battery
 (``battery_depletion``) gets zero commands.  ``step(actions, active_nodes=...)`` ((n_nodes,)
-bool) replaces the schedule for one step.
+bool) replaces the schedule for one step.  With ``safety_filter="cbf"`` (off by default) the
+actions first pass the control-barrier-function filter of :mod:`swarm_env.safety`, on what the
+robots sensed, and ``infos[agent]`` gains ``safety_correction`` and ``safety_relaxed``
+(docs/safety.md).
 
 Observation space
 -----------------

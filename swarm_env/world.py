@@ -111,6 +111,32 @@ class _SpaceDriver:
         pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
         return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
 
+    def read_state(self) -> BodyState:
+        """Positions, headings and velocities of all robots, after the move pymunk has pending
+        (see the module docstring; the raw state with ``PhysicsConfig.substep_lag``), positions
+        in each copy's own frame."""
+        rows = self._read_all()[self._robot_rows]
+        lead = self._lead_s
+        headings = rows[:, 0] + lead * rows[:, 5]
+        return BodyState(
+            positions_m=self._local_xy(rows) + lead * rows[:, 3:5],
+            headings_rad=headings,
+            velocities_mps=rows[:, 3:5].copy(),
+            turn_rates_radps=rows[:, 5].copy(),
+            heading_cos=np.cos(headings),
+            heading_sin=np.sin(headings),
+        )
+
+    def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """(N, 2) positions, m, and (N,) headings, rad: :meth:`read_state`'s, without the rest."""
+        rows = self._read_all()[self._robot_rows]
+        lead = self._lead_s
+        return self._local_xy(rows) + lead * rows[:, 3:5], rows[:, 0] + lead * rows[:, 5]
+
+    def _local_xy(self, rows: np.ndarray) -> np.ndarray:
+        """The robots' raw (x, y) columns of ``rows`` in their copy's frame (here the space's own)."""
+        return rows[:, 1:3]
+
     def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
         """Drive the control bodies at the commanded unicycle velocities for one substep."""
         self._check_ready()
@@ -296,27 +322,6 @@ class World(_SpaceDriver):
         return robot, static
 
     # -- reading and driving ---------------------------------------------------------------
-
-    def read_state(self) -> BodyState:
-        """Positions, headings and velocities of all robots, after the move pymunk has pending
-        (see the module docstring; the raw state with ``PhysicsConfig.substep_lag``)."""
-        rows = self._read_all()[self._robot_rows]
-        lead = self._lead_s
-        headings = rows[:, 0] + lead * rows[:, 5]
-        return BodyState(
-            positions_m=rows[:, 1:3] + lead * rows[:, 3:5],
-            headings_rad=headings,
-            velocities_mps=rows[:, 3:5].copy(),
-            turn_rates_radps=rows[:, 5].copy(),
-            heading_cos=np.cos(headings),
-            heading_sin=np.sin(headings),
-        )
-
-    def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        """(N, 2) positions, m, and (N,) headings, rad: :meth:`read_state`'s, without the rest."""
-        rows = self._read_all()[self._robot_rows]
-        lead = self._lead_s
-        return rows[:, 1:3] + lead * rows[:, 3:5], rows[:, 0] + lead * rows[:, 5]
 
 def _add_arena_shapes(space: pymunk.Space, arena: ArenaConfig, origin: tuple[float, float] | None) -> None:
     """Add the arena's walls and obstacles to ``space``, its origin moved to ``origin`` (m)."""
@@ -732,24 +737,9 @@ class _SharedSpace(_SpaceDriver):
             if shape.collision_type == ROBOT_COLLISION_TYPE:
                 self._static_contacts[shape.robot_index] += 1
 
-    def read_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        rows = self._read_all()[self._robot_rows]
-        lead = self._lead_s
+    def _local_xy(self, rows: np.ndarray) -> np.ndarray:
         # x - origin is exact (Sterbenz) for a robot inside its region: the frame change adds no error.
-        return (rows[:, 1:3] - self._origin_of_row) + lead * rows[:, 3:5], rows[:, 0] + lead * rows[:, 5]
-
-    def read_state(self) -> BodyState:
-        rows = self._read_all()[self._robot_rows]
-        lead = self._lead_s
-        headings = rows[:, 0] + lead * rows[:, 5]
-        return BodyState(
-            positions_m=(rows[:, 1:3] - self._origin_of_row) + lead * rows[:, 3:5],
-            headings_rad=headings,
-            velocities_mps=rows[:, 3:5].copy(),
-            turn_rates_radps=rows[:, 5].copy(),
-            heading_cos=np.cos(headings),
-            heading_sin=np.sin(headings),
-        )
+        return rows[:, 1:3] - self._origin_of_row
 
     def _check_ready(self) -> None:
         if not self._started.all():

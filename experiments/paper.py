@@ -7,53 +7,12 @@ Usage::
                      [--proposed potential-field] [--behavior-based behavior-based] \\
                      [--leader-follower leader-follower]
 
-Claims, in the order of the JSON (``claims``):
-
-====================  ==========================================================  ==============
-key                   what is run (every cell: ``--episodes`` paired seeds)       paper
-====================  ==========================================================  ==============
-static_deviation      four_nodes_10 (static beacons, 60 s): final deviation of    2.3 vs 5.7 cm
-                      the proposed method, alternating vs simultaneous activation
-square_convergence    square_10 (60 s): convergence time, alternating vs          12.3 vs 18.7 s
-                      simultaneous (success fraction, mean over converged
-                      episodes, restricted mean)
-distance_5min         four_nodes_10, max_cycles = 3000 (300 s): team distance     22 % less
-                      travelled, alternating vs simultaneous
-dense_near_miss       dense_20 (60 s): near-miss events, alternating vs           3 vs 12
-                      simultaneous
-scaling               four_nodes_10 scaled to n = 4, 10, 20, 50, 100 robots,      5.2 s (4),
-                      max_cycles = 3000 (300 s), both activations; plus           12.3 s (10)
-                      one_node_4 (the paper's 4-robot, one-node case)
-method_comparison     four_nodes_10 (60 s): proposed vs behavior-based vs         proposed best
-                      leader-follower under both activations; final deviation,
-                      time-averaged deviation ("formation accuracy over time"),
-                      shape error, convergence, distance, near misses
-====================  ==========================================================  ==============
-
-"Alternating" is the env's ``activation="alternating"`` (one node active at a time, every
-``switch_interval_s``); "simultaneous" is ``activation="simultaneous"`` with the same
-controller: the paper's "potential field method without alternating activation".  Nothing is
-tuned to the paper: every cell uses the scenario presets and the controllers' defaults.
-
-Every comparison comes with its paired difference (per seed; cells of a claim run the same
-seeds) and a 95 % interval: a t-interval (:func:`experiments.stats.paired_difference`) for
-deviations, distances and event counts, a paired bootstrap of the times restricted to the horizon
-(:func:`experiments.stats.paired_bootstrap_difference`) for convergence times.  A difference is
-called significant when its interval excludes 0.  Alternating minus simultaneous for the
-two-way claims and for every size of ``scaling``; the proposed method minus each other method,
-under each activation, on every ranked metric of ``method_comparison``
-(``paired_differences_vs_proposed``).
-
-Convergence times are censored at the horizon: every cell gives the success fraction (Wilson
-interval) beside the Kaplan-Meier median and its 95 % interval (``km_median_s``; ``null`` /
-"beyond" where it lies past the horizon), the mean over converged episodes only and the
-restricted mean (percentile bootstrap intervals, never below 0 s); see :mod:`experiments.stats`.
-
-``--seed`` defaults to 10000, the start of the reported test set (the ranges of
-:data:`experiments.seeds.SEED_RANGES` are fixed in advance); the JSON's ``seed_range`` and every
-claim's ``setup.seed_range`` say which range the seeds lie in, and so does the first row of the
-console and markdown tables.  ``--reduced`` runs a tiny smoke version (few steps, n <= 10) for tests: its
-numbers mean nothing.
+A claim is one :class:`Claim` of :data:`CLAIMS`: its cells (which runs it needs), its summary
+(how their episodes become the claim's statistic, the JSON's ``ours``) and its rows (the console
+and markdown tables).  The paper's figures live in one table, :data:`PAPER`, which the JSON's
+``paper`` blocks, the summaries' comparisons, the tables and the plots all read.  What is run,
+the statistics and how to read them: docs/results.md, "The paper's experiments".  ``--reduced``
+runs a tiny smoke version (few steps, n <= 10) for tests: its numbers mean nothing.
 """
 
 from __future__ import annotations
@@ -61,7 +20,7 @@ from __future__ import annotations
 import argparse
 import shlex
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -71,7 +30,7 @@ import numpy as np
 from swarm_env import SwarmConfig
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import AtomicGroup
-from swarm_env.metrics import EpisodeSummary, restricted_convergence_times
+from swarm_env.metrics import EPISODE_METRICS, EpisodeSummary, restricted_convergence_times
 
 from .configs import build_config
 from .jobs import Job, run_jobs, split_jobs, use_ray
@@ -99,59 +58,83 @@ from .stats import (
     stat,
 )
 
-__all__ = ["CLAIM_KEYS", "PAPER", "main", "run_paper"]
+__all__ = ["CLAIMS", "CLAIM_KEYS", "PAPER", "Claim", "Published", "main", "run_paper"]
 
-CLAIM_KEYS = (
-    "static_deviation",
-    "square_convergence",
-    "distance_5min",
-    "dense_near_miss",
-    "scaling",
-    "method_comparison",
-)
-"""Claim keys in output order."""
 
-PAPER: dict[str, dict[str, Any]] = {
-    "static_deviation": {
-        "text": "static formation, 10 robots: average deviation from the ideal positions 2.3 cm, vs 5.7 cm "
+# ----------------------------------------------------------------------------------------------
+# The paper's figures: the one table of them
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Published:
+    """What the paper reports for one claim."""
+
+    text: str
+    """The paper's sentence, as the JSON's ``claim``."""
+    figures: dict[str, Any]
+    """Its numbers, by name with their unit, as the JSON's ``paper`` block."""
+
+
+PAPER: dict[str, Published] = {
+    "static_deviation": Published(
+        "static formation, 10 robots: average deviation from the ideal positions 2.3 cm, vs 5.7 cm "
         "for a baseline potential field method without alternating activation",
-        "alternating_cm": 2.3,
-        "simultaneous_cm": 5.7,
-    },
-    "square_convergence": {
-        "text": "10-robot swarm forming a square: convergence time 12.3 s vs 18.7 s for simultaneous activation",
-        "alternating_s": 12.3,
-        "simultaneous_s": 18.7,
-    },
-    "distance_5min": {
-        "text": "22 % reduction in total distance travelled by all robots in a 5-minute simulation, "
+        {"alternating_cm": 2.3, "simultaneous_cm": 5.7},
+    ),
+    "square_convergence": Published(
+        "10-robot swarm forming a square: convergence time 12.3 s vs 18.7 s for simultaneous activation",
+        {"alternating_s": 12.3, "simultaneous_s": 18.7},
+    ),
+    "distance_5min": Published(
+        "22 % reduction in total distance travelled by all robots in a 5-minute simulation, "
         "compared to a non-alternating approach",
-        "reduction_pct": 22.0,
-    },
-    "dense_near_miss": {
-        "text": "only 3 near-miss events in a dense 20-robot scenario vs 12 with a traditional potential field method",
-        "alternating": 3,
-        "simultaneous": 12,
-    },
-    "scaling": {
-        "text": "convergence times increasing sub-linearly with swarm size, from 5.2 s for 4 robots to 12.3 s for 10 robots",
-        "convergence_time_s": {"4": 5.2, "10": 12.3},
-    },
-    "method_comparison": {
-        "text": "Fig. 9, formation accuracy over time: the proposed method best in all three metrics; "
+        {"reduction_pct": 22.0},
+    ),
+    "dense_near_miss": Published(
+        "only 3 near-miss events in a dense 20-robot scenario vs 12 with a traditional potential field method",
+        {"alternating": 3, "simultaneous": 12},
+    ),
+    "scaling": Published(
+        "convergence times increasing sub-linearly with swarm size, from 5.2 s for 4 robots to 12.3 s for 10 robots",
+        {"convergence_time_s": {"4": 5.2, "10": 12.3}},
+    ),
+    "method_comparison": Published(
+        "Fig. 9, formation accuracy over time: the proposed method best in all three metrics; "
         "behavior-based lower accuracy, leader-follower good formation but weaker adaptation",
-        "best": "proposed",
-    },
+        {"best": "proposed"},
+    ),
 }
-"""The paper's figures (section 5), by claim key."""
+"""The paper's figures (section 5), by claim key: the only place their numbers are written."""
 
 DEFAULT_SEED = first_seed("reported test set")  # 10000
 """First seed of the paper's cells: the start of the reported test set (experiments.seeds)."""
 
-ALT: tuple[tuple[str, Any], ...] = (("activation", "alternating"),)
-SIM: tuple[tuple[str, Any], ...] = (("activation", "simultaneous"),)
+SCHEDULES: tuple[tuple[str, tuple[tuple[str, Any], ...]], ...] = (
+    ("alternating", (("activation", "alternating"),)),
+    ("simultaneous", (("activation", "simultaneous"),)),
+)
+"""The two activations every claim compares: (name, config overrides)."""
 LONG = 3000  # 300 s at dt = 0.1 s: the paper's "5-minute simulation"
 SCALING_SIZES = (4, 10, 20, 50, 100)
+ROLES = ("proposed", "behavior_based", "leader_follower")
+"""The controllers of ``method_comparison``: the paper's method, then its two baselines."""
+CM = 100.0
+"""Metres to centimetres: deviations and shape errors are reported in cm, as the paper does."""
+IN_CM = ("deviation_m", "deviation_opt_m", "shape_error_m")
+"""Registry metrics (:data:`swarm_env.metrics.EPISODE_METRICS`) a cell reports in cm."""
+AS_IS = ("distance_travelled_m", "near_miss_events", "collisions", "min_separation_m")
+"""Registry metrics a cell reports in their own unit."""
+OVER_TIME_CM = "mean_deviation_over_time_cm"
+"""The time-averaged deviation, cm (the paper's "formation accuracy over time"; not a registry metric)."""
+
+
+def cm_key(name: str) -> str:
+    """Output key of registry metric ``name`` reported in cm: its unit suffix swapped for ``_cm``."""
+    metric = EPISODE_METRICS[name]
+    if metric.unit != "m":
+        raise ValueError(f"metric {name!r} is in {metric.unit}, not m: it has no cm key")
+    return f"{name.removesuffix('_m')}_cm"
 
 
 # ----------------------------------------------------------------------------------------------
@@ -205,18 +188,64 @@ def _run_digests(job: Job) -> list[Digest]:
     return [_digest(result) for result in run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps)]
 
 
+@dataclass(frozen=True)
+class Plan:
+    """The run parameters every claim's cells are built from."""
+
+    proposed: str
+    behavior: str
+    leader: str
+    long_cycles: int
+    """Steps of the 300 s cells (``distance_5min``, ``scaling``)."""
+    sizes: tuple[int, ...]
+    """Swarm sizes of ``scaling``."""
+    short_cycles: int | None
+    """Steps of the other cells; None = the preset's 60 s."""
+
+    def short(self, overrides: tuple[tuple[str, Any], ...]) -> tuple[tuple[str, Any], ...]:
+        return overrides if self.short_cycles is None else (*overrides, ("max_cycles", self.short_cycles))
+
+    def long(self, overrides: tuple[tuple[str, Any], ...]) -> tuple[tuple[str, Any], ...]:
+        return (*overrides, ("max_cycles", self.long_cycles))
+
+    def policy(self, role: str) -> str:
+        """The policy spec playing ``role`` (one of :data:`ROLES`)."""
+        return {"proposed": self.proposed, "behavior_based": self.behavior, "leader_follower": self.leader}[role]
+
+
+def _config_of(cell: Cell) -> SwarmConfig:
+    return build_config(cell.scenario, cell.overrides)
+
+
+def _setup(cells: dict[str, Cell], episodes: int, seed: int) -> dict[str, Any]:
+    return {
+        "cells": {name: cell.describe() for name, cell in cells.items()},
+        "episodes": episodes,
+        "seeds": [seed, seed + episodes - 1],
+        "seed_range": seed_range_use(seed, seed + episodes - 1),
+    }
+
+
 # ----------------------------------------------------------------------------------------------
-# Convergence of a cell
+# A cell's numbers
 # ----------------------------------------------------------------------------------------------
+
+
+def _values(digests: Sequence[Digest], name: str) -> list[float]:
+    """Registry metric ``name`` of every episode, as floats (the converged flag as 0 / 1)."""
+    metric = EPISODE_METRICS[name]
+    return [float(metric.value(d.summary)) for d in digests]
+
+
+def _restricted_times(digests: Sequence[Digest]) -> np.ndarray:
+    return restricted_convergence_times(_values(digests, "convergence_time_s"), _values(digests, "success_rate"),
+                                        [d.duration_s for d in digests])
 
 
 def _convergence(digests: Sequence[Digest]) -> dict[str, Any]:
     horizon = max(d.duration_s for d in digests)
-    c = censored_convergence(
-        [d.summary.convergence_time_s for d in digests],
-        [d.summary.converged for d in digests],
-        episode_length_s=horizon,
-    )
+    c = censored_convergence(_values(digests, "convergence_time_s"), _values(digests, "success_rate"),
+                             episode_length_s=horizon)
     return {
         "success_rate": {
             **estimate(c["success_fraction"], c["success_ci95_low"], c["success_ci95_high"]),
@@ -239,112 +268,77 @@ def _convergence(digests: Sequence[Digest]) -> dict[str, Any]:
     }
 
 
-def _restricted_times(digests: Sequence[Digest]) -> np.ndarray:
-    return restricted_convergence_times([d.summary.convergence_time_s for d in digests],
-                                        [d.summary.converged for d in digests], [d.duration_s for d in digests])
-
-
-def _converged(digests: Sequence[Digest]) -> list[float]:
-    return [1.0 if d.summary.converged else 0.0 for d in digests]
-
-
-def _summary_values(digests: Sequence[Digest], field: str) -> list[float]:
-    return [float(getattr(d.summary, field)) for d in digests]
-
-
 def _basic(digests: Sequence[Digest]) -> dict[str, Any]:
     """The general metrics of a cell (cm for deviations)."""
     return {
-        "deviation_cm": stat(_summary_values(digests, "deviation_m"), 100.0),
-        "deviation_opt_cm": stat(_summary_values(digests, "deviation_opt_m"), 100.0),
-        "shape_error_cm": stat(_summary_values(digests, "shape_error_m"), 100.0),
-        "mean_deviation_over_time_cm": stat([d.mean_deviation_m for d in digests], 100.0),
+        **{cm_key(name): stat(_values(digests, name), CM) for name in IN_CM},
+        OVER_TIME_CM: stat([d.mean_deviation_m for d in digests], CM),
         **_convergence(digests),
-        "distance_travelled_m": stat(_summary_values(digests, "distance_travelled_m")),
-        "near_miss_events": stat(_summary_values(digests, "near_miss_events")),
-        "collisions": stat(_summary_values(digests, "collisions")),
-        "min_separation_m": stat(_summary_values(digests, "min_separation_m")),
+        **{name: stat(_values(digests, name)) for name in AS_IS},
     }
 
 
+def _loglog_slope(sizes: Sequence[int], times: Sequence[float | None]) -> float | None:
+    pts = [(n, t) for n, t in zip(sizes, times) if t is not None and t > 0]
+    if len(pts) < 2:
+        return None
+    x = np.log([p[0] for p in pts])
+    y = np.log([p[1] for p in pts])
+    return finite_or_none(float(np.polyfit(x, y, 1)[0]))
+
+
+def _published_sizes(figures: dict[str, Any]) -> tuple[list[int], list[float]]:
+    """The swarm sizes and convergence times, s, of the paper's scaling claim."""
+    times = figures["convergence_time_s"]
+    return [int(n) for n in times], list(times.values())
+
+
+def _fig(x: float) -> str:
+    """A paper figure as the table prints it (``2.3``, ``22``, ``-6.4``)."""
+    return f"{x:g}"
+
+
 # ----------------------------------------------------------------------------------------------
-# The experiment plan
+# The claims
 # ----------------------------------------------------------------------------------------------
+
+Data = dict[str, list[Digest]]
+"""A claim's episodes: the digests of each of its cells, by cell name (every cell the same seeds)."""
+Row = tuple[str, str, str]
+"""One table row: (claim, paper, ours)."""
 
 
 @dataclass(frozen=True)
-class Plan:
-    """Every cell of every claim, with the run parameters."""
+class Claim:
+    """One claim of the paper: what it runs, how its numbers become its statistic, what it shows."""
 
-    proposed: str
-    behavior: str
-    leader: str
-    long_cycles: int
-    sizes: tuple[int, ...]
-    short_cycles: int | None  # None = the preset's 60 s
-
-    def short(self, overrides: tuple[tuple[str, Any], ...]) -> tuple[tuple[str, Any], ...]:
-        return overrides if self.short_cycles is None else (*overrides, ("max_cycles", self.short_cycles))
-
-    def long(self, overrides: tuple[tuple[str, Any], ...]) -> tuple[tuple[str, Any], ...]:
-        return (*overrides, ("max_cycles", self.long_cycles))
-
-    def cells(self) -> dict[str, dict[str, Cell]]:
-        p = self.proposed
-        plan: dict[str, dict[str, Cell]] = {
-            "static_deviation": {
-                "alternating": Cell("four_nodes_10", p, self.short(ALT)),
-                "simultaneous": Cell("four_nodes_10", p, self.short(SIM)),
-            },
-            "square_convergence": {
-                "alternating": Cell("square_10", p, self.short(ALT)),
-                "simultaneous": Cell("square_10", p, self.short(SIM)),
-            },
-            "distance_5min": {
-                "alternating": Cell("four_nodes_10", p, self.long(ALT)),
-                "simultaneous": Cell("four_nodes_10", p, self.long(SIM)),
-            },
-            "dense_near_miss": {
-                "alternating": Cell("dense_20", p, self.short(ALT)),
-                "simultaneous": Cell("dense_20", p, self.short(SIM)),
-            },
-        }
-        scaling: dict[str, Cell] = {}
-        for n in self.sizes:
-            for mode, ov in (("alternating", ALT), ("simultaneous", SIM)):
-                scaling[f"n{n}_{mode}"] = Cell("four_nodes_10", p, self.long((*ov, ("n_robots", n))))
-        for mode, ov in (("alternating", ALT), ("simultaneous", SIM)):
-            scaling[f"one_node_4_{mode}"] = Cell("one_node_4", p, self.long(ov))
-        plan["scaling"] = scaling
-        method: dict[str, Cell] = {}
-        for role, name in (("proposed", p), ("behavior_based", self.behavior), ("leader_follower", self.leader)):
-            for mode, ov in (("alternating", ALT), ("simultaneous", SIM)):
-                method[f"{role}_{mode}"] = Cell("four_nodes_10", name, self.short(ov))
-        plan["method_comparison"] = method
-        return plan
+    key: str
+    """Its key in the JSON's ``claims`` and in :data:`PAPER`."""
+    cells: Callable[[Plan], dict[str, Cell]]
+    """The cells it needs, by name, for the run parameters."""
+    summary: Callable[[Data, dict[str, Any]], dict[str, Any]]
+    """(its episodes, the paper's figures) -> its ``ours`` block of the JSON."""
+    rows: Callable[[dict[str, Any], dict[str, Any]], list[Row]]
+    """(its ``ours`` block, the paper's figures) -> its rows of the console and markdown tables."""
 
 
-def _config_of(cell: Cell) -> SwarmConfig:
-    return build_config(cell.scenario, cell.overrides)
+def _by_schedule(scenario: str, horizon: str) -> Callable[[Plan], dict[str, Cell]]:
+    """Cells ``alternating`` and ``simultaneous``: the proposed method on ``scenario``, ``horizon``
+    ``short`` (60 s) or ``long`` (300 s)."""
+
+    def cells(plan: Plan) -> dict[str, Cell]:
+        extend = plan.short if horizon == "short" else plan.long
+        return {mode: Cell(scenario, plan.proposed, extend(overrides)) for mode, overrides in SCHEDULES}
+
+    return cells
 
 
-def _setup(cells: dict[str, Cell], episodes: int, seed: int) -> dict[str, Any]:
-    return {
-        "cells": {name: cell.describe() for name, cell in cells.items()},
-        "episodes": episodes,
-        "seeds": [seed, seed + episodes - 1],
-        "seed_range": seed_range_use(seed, seed + episodes - 1),
-    }
-
-
-# ----------------------------------------------------------------------------------------------
-# Summaries per claim
-# ----------------------------------------------------------------------------------------------
-
-
-def _two_way(data: dict[str, list[Digest]], field: str, scale: float, paper: tuple[float, float]) -> dict[str, Any]:
+def _two_way(data: Data, name: str, scale: float, paper: tuple[float, float]) -> dict[str, Any]:
+    """Both cells' metrics, the paired difference (alternating - simultaneous) of registry metric
+    ``name`` times ``scale``, and its direction and ratio beside the paper's ``paper``
+    (alternating, simultaneous)."""
     alt, sim = data["alternating"], data["simultaneous"]
-    a, s = _summary_values(alt, field), _summary_values(sim, field)
+    a, s = _values(alt, name), _values(sim, name)
     ours = {
         "alternating": _basic(alt),
         "simultaneous": _basic(sim),
@@ -360,68 +354,116 @@ def _two_way(data: dict[str, list[Digest]], field: str, scale: float, paper: tup
     return ours
 
 
-def _summarise(key: str, data: dict[str, list[Digest]]) -> dict[str, Any]:
-    if key == "static_deviation":
-        return _two_way(data, "deviation_m", 100.0, (2.3, 5.7))
-    if key == "square_convergence":
-        alt, sim = data["alternating"], data["simultaneous"]
-        ours = {"alternating": _basic(alt), "simultaneous": _basic(sim)}
-        ours["paired_difference_restricted_s"] = paired_bootstrap_difference(_restricted_times(alt), _restricted_times(sim))
-        ours["paired_difference_success"] = paired_difference(_converged(alt), _converged(sim))
-        ta = ours["alternating"]["restricted_mean_s"]["mean"]
-        ts = ours["simultaneous"]["restricted_mean_s"]["mean"]
-        ours["comparison"] = {
-            "paper_direction": "alternating faster",
-            "same_direction_restricted_mean": bool(ta < ts) if ta is not None and ts is not None else None,
-            "paper_ratio": 12.3 / 18.7,
-            "our_ratio_restricted_mean": finite_or_none(ta / ts) if ta and ts else None,
-        }
-        return ours
-    if key == "distance_5min":
-        ours = _two_way(data, "distance_travelled_m", 1.0, (0.78, 1.0))
-        a = np.array(_summary_values(data["alternating"], "distance_travelled_m"))
-        s = np.array(_summary_values(data["simultaneous"], "distance_travelled_m"))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            per_seed = np.where(s > 0, 100.0 * (1.0 - a / s), np.nan)
-        ours["reduction_pct_of_means"] = finite_or_none(100.0 * (1.0 - a.mean() / s.mean())) if s.mean() > 0 else None
-        ours["reduction_pct_per_seed"] = stat(per_seed)
-        return ours
-    if key == "dense_near_miss":
-        ours = _two_way(data, "near_miss_events", 1.0, (3.0, 12.0))
-        for mode in ("alternating", "simultaneous"):
-            ours[mode]["near_miss_events_in_step_1"] = stat([d.near_miss_first_step for d in data[mode]])
-        ours["paired_difference_collisions"] = paired_difference(
-            _summary_values(data["alternating"], "collisions"), _summary_values(data["simultaneous"], "collisions"))
-        return ours
-    if key == "scaling":
-        return _summarise_scaling(data)
-    if key == "method_comparison":
-        return _summarise_methods(data)
-    raise KeyError(key)
+def _static_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
+    return _two_way(data, "deviation_m", CM, (figures["alternating_cm"], figures["simultaneous_cm"]))
 
 
-def _loglog_slope(sizes: Sequence[int], times: Sequence[float | None]) -> float | None:
-    pts = [(n, t) for n, t in zip(sizes, times) if t is not None and t > 0]
-    if len(pts) < 2:
-        return None
-    x = np.log([p[0] for p in pts])
-    y = np.log([p[1] for p in pts])
-    return finite_or_none(float(np.polyfit(x, y, 1)[0]))
+def _static_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
+    return [(
+        "static_deviation: final deviation, four_nodes_10, alternating vs simultaneous",
+        f"{_fig(figures['alternating_cm'])} cm vs {_fig(figures['simultaneous_cm'])} cm",
+        f"{_ci(c['alternating']['deviation_cm'])} cm vs {_ci(c['simultaneous']['deviation_cm'])} cm; "
+        f"paired diff {_diff(c['paired_difference'])} cm",
+    )]
 
 
-def _summarise_scaling(data: dict[str, list[Digest]]) -> dict[str, Any]:
+def _square_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
+    alt, sim = data["alternating"], data["simultaneous"]
+    ours = {"alternating": _basic(alt), "simultaneous": _basic(sim)}
+    ours["paired_difference_restricted_s"] = paired_bootstrap_difference(_restricted_times(alt), _restricted_times(sim))
+    ours["paired_difference_success"] = paired_difference(_values(alt, "success_rate"), _values(sim, "success_rate"))
+    ta = ours["alternating"]["restricted_mean_s"]["mean"]
+    ts = ours["simultaneous"]["restricted_mean_s"]["mean"]
+    ours["comparison"] = {
+        "paper_direction": "alternating faster",
+        "same_direction_restricted_mean": bool(ta < ts) if ta is not None and ts is not None else None,
+        "paper_ratio": figures["alternating_s"] / figures["simultaneous_s"],
+        "our_ratio_restricted_mean": finite_or_none(ta / ts) if ta and ts else None,
+    }
+    return ours
+
+
+def _square_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
+    alt, sim = figures["alternating_s"], figures["simultaneous_s"]
+    return [
+        ("square_convergence: square_10 convergence time, alternating", f"{_fig(alt)} s", _conv_text(c["alternating"])),
+        ("square_convergence: square_10 convergence time, simultaneous", f"{_fig(sim)} s",
+         _conv_text(c["simultaneous"])),
+        (
+            "square_convergence: alternating - simultaneous, per seed",
+            f"{_fig(alt - sim)} s",
+            f"restricted time {_diff(c['paired_difference_restricted_s'])} s (paired bootstrap); "
+            f"success {_diff(c['paired_difference_success'], 2)}",
+        ),
+    ]
+
+
+def _distance_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
+    # the paper's reduction as (alternating, simultaneous) distances relative to simultaneous
+    ours = _two_way(data, "distance_travelled_m", 1.0, ((100.0 - figures["reduction_pct"]) / 100.0, 1.0))
+    a = np.array(_values(data["alternating"], "distance_travelled_m"))
+    s = np.array(_values(data["simultaneous"], "distance_travelled_m"))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        per_seed = np.where(s > 0, 100.0 * (1.0 - a / s), np.nan)
+    ours["reduction_pct_of_means"] = finite_or_none(100.0 * (1.0 - a.mean() / s.mean())) if s.mean() > 0 else None
+    ours["reduction_pct_per_seed"] = stat(per_seed)
+    return ours
+
+
+def _distance_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
+    return [(
+        "distance_5min: team distance in 300 s, four_nodes_10, alternating vs simultaneous",
+        f"{_fig(figures['reduction_pct'])} % less",
+        f"{_ci(c['alternating']['distance_travelled_m'])} m vs {_ci(c['simultaneous']['distance_travelled_m'])} m; "
+        f"reduction {c['reduction_pct_of_means']:.1f} % of means, per seed {_ci(c['reduction_pct_per_seed'])} %; "
+        f"paired diff {_diff(c['paired_difference'])} m"
+        if c["reduction_pct_of_means"] is not None else "-",
+    )]
+
+
+def _dense_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
+    ours = _two_way(data, "near_miss_events", 1.0, (figures["alternating"], figures["simultaneous"]))
+    for mode, _ in SCHEDULES:
+        ours[mode]["near_miss_events_in_step_1"] = stat([d.near_miss_first_step for d in data[mode]])
+    ours["paired_difference_collisions"] = paired_difference(
+        _values(data["alternating"], "collisions"), _values(data["simultaneous"], "collisions"))
+    return ours
+
+
+def _dense_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
+    return [(
+        "dense_near_miss: near-miss events, dense_20, alternating vs simultaneous",
+        f"{_fig(figures['alternating'])} vs {_fig(figures['simultaneous'])}",
+        f"{_ci(c['alternating']['near_miss_events'])} vs {_ci(c['simultaneous']['near_miss_events'])}, "
+        f"paired diff {_diff(c['paired_difference'])}; "
+        f"collisions {_ci(c['alternating']['collisions'])} vs {_ci(c['simultaneous']['collisions'])}, "
+        f"paired diff {_diff(c['paired_difference_collisions'])}",
+    )]
+
+
+def _scaling_cells(plan: Plan) -> dict[str, Cell]:
+    cells = {
+        f"n{n}_{mode}": Cell("four_nodes_10", plan.proposed, plan.long((*overrides, ("n_robots", n))))
+        for n in plan.sizes for mode, overrides in SCHEDULES
+    }
+    for mode, overrides in SCHEDULES:  # the paper's one-node, 4-robot case
+        cells[f"one_node_4_{mode}"] = Cell("one_node_4", plan.proposed, plan.long(overrides))
+    return cells
+
+
+def _scaling_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
     ours: dict[str, Any] = {}
     sizes = sorted({d[0].n_robots for name, d in data.items() if name.startswith("n")})
-    for mode in ("alternating", "simultaneous"):
+    for mode, _ in SCHEDULES:
         rows = {}
         for n in sizes:
             conv = _convergence(data[f"n{n}_{mode}"])
-            conv["deviation_cm"] = stat(_summary_values(data[f"n{n}_{mode}"], "deviation_m"), 100.0)
+            conv["deviation_cm"] = stat(_values(data[f"n{n}_{mode}"], "deviation_m"), CM)
             rows[str(n)] = conv
         ours[mode] = rows
         ours[f"{mode}_one_node_4"] = {
             **_convergence(data[f"one_node_4_{mode}"]),
-            "deviation_cm": stat(_summary_values(data[f"one_node_4_{mode}"], "deviation_m"), 100.0),
+            "deviation_cm": stat(_values(data[f"one_node_4_{mode}"], "deviation_m"), CM),
         }
         ours[f"{mode}_loglog_slope_restricted"] = _loglog_slope(sizes, [rows[str(n)]["restricted_mean_s"]["mean"] for n in sizes])
         ours[f"{mode}_loglog_slope_converged"] = _loglog_slope(sizes, [rows[str(n)]["time_converged_s"]["mean"] for n in sizes])
@@ -434,7 +476,7 @@ def _summarise_scaling(data: dict[str, list[Digest]]) -> dict[str, Any]:
                                                   _restricted_times(data["one_node_4_simultaneous"])),
     }
     ours["sizes"] = sizes
-    ours["paper_loglog_slope_4_to_10"] = _loglog_slope([4, 10], [5.2, 12.3])
+    ours["paper_loglog_slope_4_to_10"] = _loglog_slope(*_published_sizes(figures))
     ours["note"] = (
         "slope < 1 on log-log axes = sub-linear growth; the restricted mean counts censored runs at the "
         "horizon, so censoring flattens its slope"
@@ -442,33 +484,111 @@ def _summarise_scaling(data: dict[str, list[Digest]]) -> dict[str, Any]:
     return ours
 
 
-def _summarise_methods(data: dict[str, list[Digest]]) -> dict[str, Any]:
+def _scaling_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
+    times = figures["convergence_time_s"]
+    paper_sizes, _ = _published_sizes(figures)
+    rows: list[Row] = [
+        ("scaling: one_node_4 (paper's 4-robot case), alternating", f"{_fig(times['4'])} s",
+         _conv_text(c["alternating_one_node_4"])),
+    ]
+    for n in c["sizes"]:
+        for mode, _ in SCHEDULES:
+            rows.append((
+                f"scaling: four_nodes_10 scaled to n={n}, {mode}",
+                f"{_fig(times[str(n)])} s" if mode == "alternating" and str(n) in times else "-",
+                _conv_text(c[mode][str(n)]),
+            ))
+        rows.append((
+            f"scaling: n={n}, alternating - simultaneous, per seed",
+            "-",
+            f"restricted time {_diff(c['alternating_minus_simultaneous_restricted_s'][str(n)])} s (paired bootstrap)",
+        ))
+    for what in ("median", "converged"):
+        slope = c[f"alternating_loglog_slope_{what}"]
+        rows.append((
+            f"scaling: log-log slope of the {what} time vs n, alternating (sizes with a value)",
+            f"{c['paper_loglog_slope_4_to_10']:.2f} ({' -> '.join(map(str, paper_sizes))}), 'sub-linear'",
+            f"{slope:.2f}" if slope is not None else "-",
+        ))
+    return rows
+
+
+def _method_cells(plan: Plan) -> dict[str, Cell]:
+    return {
+        f"{role}_{mode}": Cell("four_nodes_10", plan.policy(role), plan.short(overrides))
+        for role in ROLES for mode, overrides in SCHEDULES
+    }
+
+
+RANKED: dict[str, Callable[[Digest], float]] = {
+    cm_key("deviation_m"): lambda d: EPISODE_METRICS["deviation_m"].value(d.summary),
+    OVER_TIME_CM: lambda d: d.mean_deviation_m,
+    cm_key("shape_error_m"): lambda d: EPISODE_METRICS["shape_error_m"].value(d.summary),
+}
+"""The paper's "three metrics" of ``method_comparison`` (lower is better), by output key: the
+per-episode value, m."""
+
+
+def _method_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
+    proposed, others = ROLES[0], ROLES[1:]
     ours: dict[str, Any] = {name: _basic(d) for name, d in data.items()}
     ranking = {}
-    for mode in ("alternating", "simultaneous"):
-        for metric in ("deviation_cm", "mean_deviation_over_time_cm", "shape_error_cm"):
-            means = {role: ours[f"{role}_{mode}"][metric]["mean"] for role in ("proposed", "behavior_based", "leader_follower")}
+    for mode, _ in SCHEDULES:
+        for metric in RANKED:
+            means = {role: ours[f"{role}_{mode}"][metric]["mean"] for role in ROLES}
             valid = {k: v for k, v in means.items() if v is not None}
             ranking[f"{mode}:{metric}"] = sorted(valid, key=valid.get)
     ours["ranking_lowest_first"] = ranking
     # every ranking is a comparison: the proposed method minus each other one, per seed, same activation
-    fields = {"deviation_cm": lambda d: d.summary.deviation_m, "mean_deviation_over_time_cm": lambda d: d.mean_deviation_m,
-              "shape_error_cm": lambda d: d.summary.shape_error_m}
     ours["paired_differences_vs_proposed"] = {
         f"{mode}:{metric}": {
-            f"proposed_minus_{role}": paired_difference(
-                [value(d) for d in data[f"proposed_{mode}"]], [value(d) for d in data[f"{role}_{mode}"]], 100.0)
-            for role in ("behavior_based", "leader_follower")
+            f"{proposed}_minus_{role}": paired_difference(
+                [value(d) for d in data[f"{proposed}_{mode}"]], [value(d) for d in data[f"{role}_{mode}"]], CM)
+            for role in others
         }
-        for mode in ("alternating", "simultaneous") for metric, value in fields.items()
+        for mode, _ in SCHEDULES for metric, value in RANKED.items()
     }
     # the paper's framing: its method (alternating) against the baselines as they usually run
-    proposed = [d.summary.deviation_m for d in data["proposed_alternating"]]
-    for role in ("behavior_based", "leader_follower"):
-        other = [d.summary.deviation_m for d in data[f"{role}_simultaneous"]]
-        ours[f"proposed_alternating_minus_{role}_simultaneous_cm"] = paired_difference(proposed, other, 100.0)
-    ours["proposed_best_everywhere"] = all(r and r[0] == "proposed" for r in ranking.values())
+    ours_alternating = _values(data[f"{proposed}_alternating"], "deviation_m")
+    for role in others:
+        other = _values(data[f"{role}_simultaneous"], "deviation_m")
+        ours[f"{proposed}_alternating_minus_{role}_simultaneous_cm"] = paired_difference(ours_alternating, other, CM)
+    ours["proposed_best_everywhere"] = all(r and r[0] == figures["best"] for r in ranking.values())
     return ours
+
+
+def _method_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
+    proposed = ROLES[0]
+    rows: list[Row] = []
+    for role in ROLES:
+        for mode, _ in SCHEDULES:
+            b = c[f"{role}_{mode}"]
+            versus = "" if role == proposed else (
+                f"; proposed - this, final dev "
+                f"{_diff(c['paired_differences_vs_proposed'][f'{mode}:deviation_cm'][f'{proposed}_minus_{role}'])} cm"
+            )
+            rows.append((
+                f"method_comparison: {role}, {mode}",
+                "best" if (role, mode) == (figures["best"], "alternating") else "-",
+                f"final dev {_ci(b['deviation_cm'])} cm; mean over time {_ci(b[OVER_TIME_CM])} cm; "
+                f"{b['success_rate']['n_converged']}/{b['success_rate']['n_episodes']} conv.{versus}",
+            ))
+    rows.append(("method_comparison: proposed best on every ranking", "yes", "yes" if c["proposed_best_everywhere"] else "no"))
+    return rows
+
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim("static_deviation", _by_schedule("four_nodes_10", "short"), _static_summary, _static_rows),
+    Claim("square_convergence", _by_schedule("square_10", "short"), _square_summary, _square_rows),
+    Claim("distance_5min", _by_schedule("four_nodes_10", "long"), _distance_summary, _distance_rows),
+    Claim("dense_near_miss", _by_schedule("dense_20", "short"), _dense_summary, _dense_rows),
+    Claim("scaling", _scaling_cells, _scaling_summary, _scaling_rows),
+    Claim("method_comparison", _method_cells, _method_summary, _method_rows),
+)
+"""Every claim, in the order of the JSON's ``claims`` and of the tables."""
+
+CLAIM_KEYS = tuple(claim.key for claim in CLAIMS)
+"""Claim keys in output order."""
 
 
 # ----------------------------------------------------------------------------------------------
@@ -486,7 +606,7 @@ def run_paper(
     behavior: str = "behavior-based",
     leader: str = "leader-follower",
     progress: bool = True,
-) -> tuple[dict[str, Any], dict[str, dict[str, list[Digest]]]]:
+) -> tuple[dict[str, Any], dict[str, Data]]:
     """Run every claim's cells; returns the JSON-ready ``claims`` dict and the digests.
 
     ``reduced=True`` is a smoke run for tests: 20-step episodes, sizes 4 and 10 only.
@@ -499,7 +619,7 @@ def run_paper(
         sizes=(4, 10) if reduced else SCALING_SIZES,
         short_cycles=20 if reduced else None,
     )
-    cells = plan.cells()
+    cells = {claim.key: claim.cells(plan) for claim in CLAIMS}
     # one job per distinct (config, policy, seed): cells shared between claims run once
     unique: dict[tuple[SwarmConfig, str], int] = {}
     keys: dict[tuple[str, str], tuple[SwarmConfig, str]] = {}
@@ -514,15 +634,16 @@ def run_paper(
     by_key = {key: digests[i * episodes : (i + 1) * episodes] for i, key in enumerate(order)}
 
     claims: dict[str, Any] = {}
-    data_out: dict[str, dict[str, list[Digest]]] = {}
-    for claim in CLAIM_KEYS:
-        data = {name: by_key[keys[(claim, name)]] for name in cells[claim]}
-        data_out[claim] = data
-        claims[claim] = {
-            "claim": PAPER[claim]["text"],
-            "setup": _setup(cells[claim], episodes, seed),
-            "ours": _summarise(claim, data),
-            "paper": {k: v for k, v in PAPER[claim].items() if k != "text"},
+    data_out: dict[str, Data] = {}
+    for claim in CLAIMS:
+        data = {name: by_key[keys[(claim.key, name)]] for name in cells[claim.key]}
+        data_out[claim.key] = data
+        published = PAPER[claim.key]
+        claims[claim.key] = {
+            "claim": published.text,
+            "setup": _setup(cells[claim.key], episodes, seed),
+            "ours": claim.summary(data, published.figures),
+            "paper": dict(published.figures),
         }
     return claims, data_out
 
@@ -565,96 +686,20 @@ def _diff(block: dict[str, Any], digits: int = 1, unit: str = "") -> str:
     return f"{_ci(block, digits, unit)}{'*' if block.get('significant') else ''}"
 
 
-def summary_rows(claims: dict[str, Any]) -> list[tuple[str, str, str]]:
-    """(claim, paper, ours) text rows for the console and for docs/results.md."""
-    setup = claims["static_deviation"]["setup"]  # every claim runs the same seeds
+def summary_rows(claims: dict[str, Any]) -> list[Row]:
+    """(claim, paper, ours) text rows for the console and for docs/results.md, from the JSON's
+    ``claims``: the seeds, then every claim's rows."""
+    setup = claims[CLAIM_KEYS[0]]["setup"]  # every claim runs the same seeds
     first, last = setup["seeds"]
-    rows: list[tuple[str, str, str]] = [
+    rows: list[Row] = [
         ("seeds of every cell (paired)", "-", f"{first}-{last} ({setup['seed_range']}), {setup['episodes']} per cell"),
     ]
-    c = claims["static_deviation"]["ours"]
-    rows.append((
-        "static_deviation: final deviation, four_nodes_10, alternating vs simultaneous",
-        "2.3 cm vs 5.7 cm",
-        f"{_ci(c['alternating']['deviation_cm'])} cm vs {_ci(c['simultaneous']['deviation_cm'])} cm; "
-        f"paired diff {_diff(c['paired_difference'])} cm",
-    ))
-    c = claims["square_convergence"]["ours"]
-    rows.append((
-        "square_convergence: square_10 convergence time, alternating",
-        "12.3 s",
-        _conv_text(c["alternating"]),
-    ))
-    rows.append((
-        "square_convergence: square_10 convergence time, simultaneous",
-        "18.7 s",
-        _conv_text(c["simultaneous"]),
-    ))
-    rows.append((
-        "square_convergence: alternating - simultaneous, per seed",
-        "-6.4 s",
-        f"restricted time {_diff(c['paired_difference_restricted_s'])} s (paired bootstrap); "
-        f"success {_diff(c['paired_difference_success'], 2)}",
-    ))
-    c = claims["distance_5min"]["ours"]
-    rows.append((
-        "distance_5min: team distance in 300 s, four_nodes_10, alternating vs simultaneous",
-        "22 % less",
-        f"{_ci(c['alternating']['distance_travelled_m'])} m vs {_ci(c['simultaneous']['distance_travelled_m'])} m; "
-        f"reduction {c['reduction_pct_of_means']:.1f} % of means, per seed {_ci(c['reduction_pct_per_seed'])} %; "
-        f"paired diff {_diff(c['paired_difference'])} m"
-        if c["reduction_pct_of_means"] is not None else "-",
-    ))
-    c = claims["dense_near_miss"]["ours"]
-    rows.append((
-        "dense_near_miss: near-miss events, dense_20, alternating vs simultaneous",
-        "3 vs 12",
-        f"{_ci(c['alternating']['near_miss_events'])} vs {_ci(c['simultaneous']['near_miss_events'])}, "
-        f"paired diff {_diff(c['paired_difference'])}; "
-        f"collisions {_ci(c['alternating']['collisions'])} vs {_ci(c['simultaneous']['collisions'])}, "
-        f"paired diff {_diff(c['paired_difference_collisions'])}",
-    ))
-    c = claims["scaling"]["ours"]
-    paper_scaling = {4: "5.2 s", 10: "12.3 s"}
-    rows.append(("scaling: one_node_4 (paper's 4-robot case), alternating", "5.2 s", _conv_text(c["alternating_one_node_4"])))
-    for n in c["sizes"]:
-        for mode in ("alternating", "simultaneous"):
-            rows.append((
-                f"scaling: four_nodes_10 scaled to n={n}, {mode}",
-                paper_scaling.get(n, "-") if mode == "alternating" else "-",
-                _conv_text(c[mode][str(n)]),
-            ))
-        rows.append((
-            f"scaling: n={n}, alternating - simultaneous, per seed",
-            "-",
-            f"restricted time {_diff(c['alternating_minus_simultaneous_restricted_s'][str(n)])} s (paired bootstrap)",
-        ))
-    for what in ("median", "converged"):
-        slope = c[f"alternating_loglog_slope_{what}"]
-        rows.append((
-            f"scaling: log-log slope of the {what} time vs n, alternating (sizes with a value)",
-            f"{c['paper_loglog_slope_4_to_10']:.2f} (4 -> 10), 'sub-linear'",
-            f"{slope:.2f}" if slope is not None else "-",
-        ))
-    c = claims["method_comparison"]["ours"]
-    for role in ("proposed", "behavior_based", "leader_follower"):
-        for mode in ("alternating", "simultaneous"):
-            b = c[f"{role}_{mode}"]
-            versus = "" if role == "proposed" else (
-                f"; proposed - this, final dev "
-                f"{_diff(c['paired_differences_vs_proposed'][f'{mode}:deviation_cm'][f'proposed_minus_{role}'])} cm"
-            )
-            rows.append((
-                f"method_comparison: {role}, {mode}",
-                "best" if (role, mode) == ("proposed", "alternating") else "-",
-                f"final dev {_ci(b['deviation_cm'])} cm; mean over time {_ci(b['mean_deviation_over_time_cm'])} cm; "
-                f"{b['success_rate']['n_converged']}/{b['success_rate']['n_episodes']} conv.{versus}",
-            ))
-    rows.append(("method_comparison: proposed best on every ranking", "yes", "yes" if c["proposed_best_everywhere"] else "no"))
+    for claim in CLAIMS:
+        rows += claim.rows(claims[claim.key]["ours"], PAPER[claim.key].figures)
     return rows
 
 
-def format_console(rows: list[tuple[str, str, str]]) -> str:
+def format_console(rows: list[Row]) -> str:
     w0 = max(len(r[0]) for r in rows)
     w1 = max(len(r[1]) for r in rows + [("", "paper", "")])
     lines = [f"{'claim'.ljust(w0)}  {'paper'.ljust(w1)}  ours (mean [95 % CI])", f"{'-' * w0}  {'-' * w1}  {'-' * 22}"]
@@ -662,13 +707,13 @@ def format_console(rows: list[tuple[str, str, str]]) -> str:
     return "\n".join(lines)
 
 
-def format_markdown(rows: list[tuple[str, str, str]]) -> str:
+def format_markdown(rows: list[Row]) -> str:
     out = ["| claim | paper | ours (mean [95 % CI]) |", "|---|---|---|"]
     out += [f"| {a} | {b} | {c} |" for a, b, c in rows]
     return "\n".join(out) + "\n"
 
 
-def write_plots(data: dict[str, dict[str, list[Digest]]], directory: Path) -> list[Path]:
+def write_plots(data: dict[str, Data], directory: Path) -> list[Path]:
     """Fig. 9-like deviation over time of the method comparison, and convergence vs swarm size."""
     from matplotlib.figure import Figure
 
@@ -679,9 +724,9 @@ def write_plots(data: dict[str, dict[str, list[Digest]]], directory: Path) -> li
     with AtomicGroup() as group:  # both figures or neither
         fig = Figure(figsize=(11, 7), layout="constrained")
         axes = fig.subplots(2, 2, sharex=True)
-        for col, mode in enumerate(("alternating", "simultaneous")):
+        for col, (mode, _) in enumerate(SCHEDULES):
             series = {}
-            for role in ("proposed", "behavior_based", "leader_follower"):
+            for role in ROLES:
                 digests = data["method_comparison"][f"{role}_{mode}"]
                 length = min(len(d.deviation_t) for d in digests)
                 dt = digests[0].duration_s / (len(digests[0].deviation_t) - 1)
@@ -702,13 +747,14 @@ def write_plots(data: dict[str, dict[str, list[Digest]]], directory: Path) -> li
         ax = fig.subplots()
         scaling = data["scaling"]
         sizes = sorted({d[0].n_robots for name, d in scaling.items() if name.startswith("n")})
-        for c, mode in enumerate(("alternating", "simultaneous")):
+        for c, (mode, _) in enumerate(SCHEDULES):
             restricted = [np.mean(_restricted_times(scaling[f"n{n}_{mode}"])) for n in sizes]
-            success = [np.mean([d.summary.converged for d in scaling[f"n{n}_{mode}"]]) for n in sizes]
+            success = [np.mean(_values(scaling[f"n{n}_{mode}"], "success_rate")) for n in sizes]
             ax.plot(sizes, restricted, marker="o", color=f"C{c}", label=f"{mode}, restricted mean")
             for n, r, s in zip(sizes, restricted, success):
                 ax.annotate(f"{100 * s:.0f} %", (n, r), textcoords="offset points", xytext=(4, 4), fontsize=7, color=f"C{c}")
-        ax.plot([4, 10], [5.2, 12.3], marker="s", color="k", linestyle="--", label="paper (alternating)")
+        ax.plot(*_published_sizes(PAPER["scaling"].figures), marker="s", color="k", linestyle="--",
+                label="paper (alternating)")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("robots")

@@ -293,9 +293,47 @@ def _published_sizes(figures: dict[str, Any]) -> tuple[list[int], list[float]]:
     return [int(n) for n in times], list(times.values())
 
 
+# ----------------------------------------------------------------------------------------------
+# Table text
+# ----------------------------------------------------------------------------------------------
+
+
 def _fig(x: float) -> str:
-    """A paper figure as the table prints it (``2.3``, ``22``, ``-6.4``)."""
+    """A paper figure as the tables print it: shortest form, no trailing zeros (22.0 -> ``22``)."""
     return f"{x:g}"
+
+
+def _ci(block: dict[str, Any] | None, digits: int = 1, unit: str = "") -> str:
+    if not block or block.get("mean") is None:
+        return "-"
+    lo, hi = block["ci95"]
+    if lo is None or hi is None:
+        return f"{block['mean']:.{digits}f}{unit}"
+    return f"{block['mean']:.{digits}f}{unit} [{lo:.{digits}f}, {hi:.{digits}f}]"
+
+
+def _km_text(block: dict[str, Any]) -> str:
+    """Kaplan-Meier median ``m [low, high] s``, ``>H`` for an end beyond the horizon H."""
+    beyond = f">{block['horizon_s']:.0f}"
+    low, high = block["ci95"]
+
+    def one(x: float | None) -> str:
+        return beyond if x is None else f"{x:.1f}"
+
+    return f"{one(block['median'])} [{one(low)}, {one(high)}] s"
+
+
+def _conv_text(block: dict[str, Any]) -> str:
+    s = block["success_rate"]
+    return (
+        f"{s['n_converged']}/{s['n_episodes']} conv. {_ci(s, 2)}; KM median {_km_text(block['km_median_s'])}; "
+        f"converged-only {_ci(block['time_converged_s'])} s; restricted {_ci(block['restricted_mean_s'])} s"
+    )
+
+
+def _diff(block: dict[str, Any], digits: int = 1, unit: str = "") -> str:
+    """A paired difference: ``mean [low, high]``, ``*`` where the interval excludes 0."""
+    return f"{_ci(block, digits, unit)}{'*' if block.get('significant') else ''}"
 
 
 # ----------------------------------------------------------------------------------------------
@@ -651,39 +689,6 @@ def run_paper(
 # ----------------------------------------------------------------------------------------------
 # Presentation
 # ----------------------------------------------------------------------------------------------
-
-
-def _ci(block: dict[str, Any] | None, digits: int = 1, unit: str = "") -> str:
-    if not block or block.get("mean") is None:
-        return "-"
-    lo, hi = block["ci95"]
-    if lo is None or hi is None:
-        return f"{block['mean']:.{digits}f}{unit}"
-    return f"{block['mean']:.{digits}f}{unit} [{lo:.{digits}f}, {hi:.{digits}f}]"
-
-
-def _km_text(block: dict[str, Any]) -> str:
-    """Kaplan-Meier median ``m [low, high] s``, ``>H`` for an end beyond the horizon H."""
-    beyond = f">{block['horizon_s']:.0f}"
-    low, high = block["ci95"]
-
-    def one(x: float | None) -> str:
-        return beyond if x is None else f"{x:.1f}"
-
-    return f"{one(block['median'])} [{one(low)}, {one(high)}] s"
-
-
-def _conv_text(block: dict[str, Any]) -> str:
-    s = block["success_rate"]
-    return (
-        f"{s['n_converged']}/{s['n_episodes']} conv. {_ci(s, 2)}; KM median {_km_text(block['km_median_s'])}; "
-        f"converged-only {_ci(block['time_converged_s'])} s; restricted {_ci(block['restricted_mean_s'])} s"
-    )
-
-
-def _diff(block: dict[str, Any], digits: int = 1, unit: str = "") -> str:
-    """A paired difference: ``mean [low, high]``, ``*`` where the interval excludes 0."""
-    return f"{_ci(block, digits, unit)}{'*' if block.get('significant') else ''}"
 
 
 def summary_rows(claims: dict[str, Any]) -> list[Row]:

@@ -468,7 +468,8 @@ def test_paper_reduced_smoke(tmp_path):
         assert {"ours", "paper"} <= set(claim), key
         assert claim["paper"], key
     c = data["claims"]
-    assert c["static_deviation"]["paper"] == {"alternating_cm": 2.3, "simultaneous_cm": 5.7}
+    for key, published in paper.PAPER.items():
+        assert (c[key]["claim"], c[key]["paper"]) == (published.text, published.figures), key
     assert set(c["static_deviation"]["ours"]) >= {"alternating", "simultaneous", "paired_difference"}
     assert c["static_deviation"]["ours"]["alternating"]["deviation_cm"]["n"] == 2
     assert c["scaling"]["ours"]["sizes"] == [4, 10]

@@ -244,29 +244,35 @@ def test_dense_near_miss_counts_events_collisions_and_the_first_step():
 
 
 def test_scaling_fits_the_log_log_slope_of_the_convergence_times():
-    # alternating times grow as sqrt(n) (slope 0.5), simultaneous ones are half of them
+    # converged alternating times grow as sqrt(n) (slope 0.5), simultaneous ones are half of them;
+    # one alternating episode of n = 16 never settles (counted at the 300 s horizon)
     data = {}
     for n in (4, 16):
         for mode, factor in (("alternating", 2.0), ("simultaneous", 1.0)):
-            data[f"n{n}_{mode}"] = [digest(k, n_robots=n, time_s=factor * math.sqrt(n), duration_s=300.0)
-                                    for k in range(3)]
+            data[f"n{n}_{mode}"] = [digest(k, n_robots=n, time_s=factor * math.sqrt(n), duration_s=300.0,
+                                           converged=not (n == 16 and mode == "alternating" and k == 3))
+                                    for k in range(4)]
     for mode, t in (("alternating", 6.0), ("simultaneous", 5.0)):
-        data[f"one_node_4_{mode}"] = [digest(k, n_robots=4, time_s=t, duration_s=300.0) for k in range(3)]
+        data[f"one_node_4_{mode}"] = [digest(k, n_robots=4, time_s=t, duration_s=300.0) for k in range(4)]
     ours = claim("scaling").summary(data, figures("scaling"))
     assert ours["sizes"] == [4, 16]
-    for what in ("restricted", "converged", "median"):
-        assert ours[f"alternating_loglog_slope_{what}"] == pytest.approx(0.5)
+    assert ours["alternating_loglog_slope_converged"] == pytest.approx(0.5)  # 4 s -> 8 s
+    assert ours["alternating_loglog_slope_median"] == pytest.approx(0.5)  # median of 8, 8, 8, 300
+    assert ours["alternating_loglog_slope_restricted"] == pytest.approx(math.log(81.0 / 4.0) / math.log(4.0))
+    assert ours["simultaneous_loglog_slope_restricted"] == pytest.approx(0.5)
     differences = ours["alternating_minus_simultaneous_restricted_s"]
-    assert differences["4"]["mean"] == pytest.approx(2.0) and differences["16"]["mean"] == pytest.approx(4.0)
+    assert differences["4"]["mean"] == pytest.approx(2.0)
+    assert differences["16"]["mean"] == pytest.approx((3 * 4.0 + 296.0) / 4)
     assert differences["one_node_4"]["mean"] == pytest.approx(1.0)
     published = figures("scaling")["convergence_time_s"]
     assert ours["paper_loglog_slope_4_to_10"] == pytest.approx(
         math.log(published["10"] / published["4"]) / math.log(10 / 4))
     assert ours["alternating"]["16"]["time_converged_s"]["mean"] == pytest.approx(8.0)
+    assert ours["alternating"]["16"]["success_rate"]["n_converged"] == 3
 
 
 def _methods(deviations: dict[str, float]) -> dict[str, list[paper.Digest]]:
-    return {f"{role}_{mode}": [digest(k, deviation_m=d + 0.01 * k, shape_error_m=d, mean_deviation_m=2 * d)
+    return {f"{role}_{mode}": [digest(k, deviation_m=d + 0.01 * k, shape_error_m=3 * d, mean_deviation_m=2 * d)
                                for k in range(3)]
             for role, d in deviations.items() for mode in ("alternating", "simultaneous")}
 
@@ -280,7 +286,7 @@ def test_method_comparison_ranks_the_controllers_and_differences_the_proposed_on
     vs = ours["paired_differences_vs_proposed"]
     assert vs["alternating:deviation_cm"]["proposed_minus_behavior_based"]["mean"] == pytest.approx(-2.0)
     assert vs["simultaneous:mean_deviation_over_time_cm"]["proposed_minus_leader_follower"]["mean"] == pytest.approx(-2.0)
-    assert vs["alternating:shape_error_cm"]["proposed_minus_leader_follower"]["mean"] == pytest.approx(-1.0)
+    assert vs["alternating:shape_error_cm"]["proposed_minus_leader_follower"]["mean"] == pytest.approx(-3.0)
     assert ours["proposed_alternating_minus_behavior_based_simultaneous_cm"]["mean"] == pytest.approx(-2.0)
     worse = claim("method_comparison").summary(_methods({"proposed": 0.04, "behavior_based": 0.03,
                                                          "leader_follower": 0.02}), figures("method_comparison"))

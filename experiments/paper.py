@@ -405,6 +405,9 @@ def _static_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
     )]
 
 
+STATIC_DEVIATION = Claim("static_deviation", _by_schedule("four_nodes_10", "short"), _static_summary, _static_rows)
+
+
 def _square_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
     alt, sim = data["alternating"], data["simultaneous"]
     ours = {"alternating": _basic(alt), "simultaneous": _basic(sim)}
@@ -436,6 +439,9 @@ def _square_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
     ]
 
 
+SQUARE_CONVERGENCE = Claim("square_convergence", _by_schedule("square_10", "short"), _square_summary, _square_rows)
+
+
 def _distance_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
     # the paper's reduction as (alternating, simultaneous) distances relative to simultaneous
     ours = _two_way(data, "distance_travelled_m", 1.0, ((100.0 - figures["reduction_pct"]) / 100.0, 1.0))
@@ -459,6 +465,9 @@ def _distance_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
     )]
 
 
+DISTANCE_5MIN = Claim("distance_5min", _by_schedule("four_nodes_10", "long"), _distance_summary, _distance_rows)
+
+
 def _dense_summary(data: Data, figures: dict[str, Any]) -> dict[str, Any]:
     ours = _two_way(data, "near_miss_events", 1.0, (figures["alternating"], figures["simultaneous"]))
     for mode, _ in SCHEDULES:
@@ -477,6 +486,9 @@ def _dense_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
         f"collisions {_ci(c['alternating']['collisions'])} vs {_ci(c['simultaneous']['collisions'])}, "
         f"paired diff {_diff(c['paired_difference_collisions'])}",
     )]
+
+
+DENSE_NEAR_MISS = Claim("dense_near_miss", _by_schedule("dense_20", "short"), _dense_summary, _dense_rows)
 
 
 def _scaling_cells(plan: Plan) -> dict[str, Cell]:
@@ -551,6 +563,9 @@ def _scaling_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
     return rows
 
 
+SCALING = Claim("scaling", _scaling_cells, _scaling_summary, _scaling_rows)
+
+
 def _method_cells(plan: Plan) -> dict[str, Cell]:
     return {
         f"{role}_{mode}": Cell("four_nodes_10", plan.policy(role), plan.short(overrides))
@@ -615,14 +630,10 @@ def _method_rows(c: dict[str, Any], figures: dict[str, Any]) -> list[Row]:
     return rows
 
 
-CLAIMS: tuple[Claim, ...] = (
-    Claim("static_deviation", _by_schedule("four_nodes_10", "short"), _static_summary, _static_rows),
-    Claim("square_convergence", _by_schedule("square_10", "short"), _square_summary, _square_rows),
-    Claim("distance_5min", _by_schedule("four_nodes_10", "long"), _distance_summary, _distance_rows),
-    Claim("dense_near_miss", _by_schedule("dense_20", "short"), _dense_summary, _dense_rows),
-    Claim("scaling", _scaling_cells, _scaling_summary, _scaling_rows),
-    Claim("method_comparison", _method_cells, _method_summary, _method_rows),
-)
+METHOD_COMPARISON = Claim("method_comparison", _method_cells, _method_summary, _method_rows)
+
+CLAIMS: tuple[Claim, ...] = (STATIC_DEVIATION, SQUARE_CONVERGENCE, DISTANCE_5MIN, DENSE_NEAR_MISS, SCALING,
+                              METHOD_COMPARISON)
 """Every claim, in the order of the JSON's ``claims`` and of the tables."""
 
 CLAIM_KEYS = tuple(claim.key for claim in CLAIMS)

@@ -116,7 +116,9 @@ SCHEDULES: tuple[tuple[str, tuple[tuple[str, Any], ...]], ...] = (
 )
 """The two activations every claim compares: (name, config overrides)."""
 LONG = 3000  # 300 s at dt = 0.1 s: the paper's "5-minute simulation"
+"""Steps of the 300 s cells (``distance_5min``, ``scaling``)."""
 SCALING_SIZES = (4, 10, 20, 50, 100)
+"""Swarm sizes of ``scaling``, robots (``four_nodes_10`` scaled)."""
 ROLES = ("proposed", "behavior_based", "leader_follower")
 """The controllers of ``method_comparison``: the paper's method, then its two baselines."""
 CM = 100.0

@@ -227,15 +227,26 @@ def _numbers(where: str, key: str, values: Any) -> tuple[float, ...]:
     return tuple(out)
 
 
+def read_study_file(path: str | Path) -> Any:
+    """The parsed YAML of a study file: the one reader of the file, for this section and the
+    study's (:func:`experiments.study.spec.load_study`); ``ValueError`` naming the file when it
+    cannot be read or parsed."""
+    try:
+        return yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise ValueError(f"{path}: cannot read the study: {exc}") from exc
+
+
 def load_study(path: str | Path) -> FrontierStudy:
     """Read and check the ``frontier`` and ``test.seeds`` sections of a study file; ``ValueError``
     naming the key and what is allowed.  Every setting's spec and the config are checked here,
     before anything runs."""
-    where = str(path)
-    try:
-        data = yaml.safe_load(Path(path).read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise ValueError(f"{where}: cannot read the study: {exc}") from exc
+    return frontier_section(read_study_file(path), str(path))
+
+
+def frontier_section(data: Any, where: str) -> FrontierStudy:
+    """The checked ``frontier`` and ``test.seeds`` sections of a study file's parsed YAML
+    ``data`` (:func:`load_study`); ``where`` names the file in the errors."""
     if not isinstance(data, dict) or not isinstance(data.get("frontier"), dict):
         raise ValueError(f"{where}: expected a mapping with a 'frontier' section (scenario, controllers, "
                          f"cruise_speed_mps, clearance_m) and 'test: {{seeds: {{first, count}}}}'")

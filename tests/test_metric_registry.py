@@ -70,7 +70,7 @@ def test_experiments_per_episode_numbers_use_the_registry_keys():
     scored = [REGISTRY[name] for name in SCORED_METRICS]
     assert jobs.EPISODE_METRICS == {m.key: m.description for m in scored}
     assert frontier.METRICS is jobs.EPISODE_METRICS and study.METRICS == tuple(jobs.EPISODE_METRICS)
-    assert study.EVAL_ROW_NAMES == {m.key: m.name for m in scored}
+    assert study.SCORED == tuple(scored)  # the study reads evaluations.yml rows by name, writes study.json by key
     numbers = jobs.episode_numbers(RESULTS)
     assert list(numbers) == ["seed", *(m.key for m in scored), "converged"]
     assert numbers["near_misses"] == [2.0, 1.0, 0.0] and numbers["distance_m"] == [3.0, 4.0, 5.0]
@@ -99,7 +99,7 @@ print(json.dumps({
     "differences": [name for name, _, _ in evaluate._DIFFERENCES],
     "csv": evaluate._CSV_FIELDS,
     "jobs": jobs.episode_numbers([result]),
-    "study": list(study.METRICS), "rows": study.EVAL_ROW_NAMES,
+    "study": list(study.METRICS), "rows": {m.key: m.name for m in study.SCORED},
     "selection": list(selection._ROW_METRICS), "budget": list(selection._BUDGET_METRICS),
     "logged": list(selection.LOGGED_METRICS),
 }))

@@ -12,6 +12,7 @@ import pytest
 import yaml
 
 from experiments import study as study_mod
+from experiments.study import report as study_report
 from experiments.seeds import seed_range_use
 from experiments.stats import iqm_ci95
 from experiments.study import (
@@ -186,11 +187,11 @@ def test_report_on_fake_runs(tmp_path, monkeypatch):
     for k, seed in enumerate(study.train_seeds):
         _fake_run(run_folder(runs, study.track("only"), study.method("still"), seed), deviation=0.02 + 0.01 * k, collisions=1.0)
         _fake_run(run_folder(runs, study.track("only"), study.method("same"), seed), deviation=0.2, collisions=9.0)
-    monkeypatch.setattr(study_mod, "policy_spec",
+    monkeypatch.setattr(study_report, "policy_spec",
                         lambda method, folder: "zero" if method.name == "still" else "potential-field")
     cache = tmp_path / "cache"
     cache.mkdir()
-    rep = study_mod.report(study, runs, cache, workers=1, progress=False, frontier=None)
+    rep = study_mod.make_report(study, runs, cache, workers=1, progress=False, frontier=None)
 
     track = rep["tracks"]["only"]
     test = track["test"]["short"]["methods"]
@@ -221,7 +222,7 @@ def test_report_on_fake_runs(tmp_path, monkeypatch):
     # selection reference, test reference (which 'same' shares: the same spec, config and seeds),
     # and 'still' (its three runs have one spec here: no model files to tell them apart)
     assert len(files) == 3
-    again = study_mod.report(study, runs, cache, workers=1, progress=False, frontier=None)
+    again = study_mod.make_report(study, runs, cache, workers=1, progress=False, frontier=None)
     assert json.dumps(again["tracks"], sort_keys=True, default=str) == json.dumps(rep["tracks"], sort_keys=True, default=str)
     markdown = study_mod.format_markdown(rep)
     assert "model selection" in markdown and "reported test set" in markdown
@@ -321,18 +322,18 @@ def test_a_method_is_placed_against_the_frontier_of_its_own_scenario_and_seeds()
     frontier = _frontier_report([(10.0, 0.04, 9.0), (8.0, 0.10, 5.0), (5.0, 0.40, 1.0)])
     means = lambda d, v, n: {"distance_m": {"mean": d}, "deviation_m": {"mean": v}, "near_misses": {"mean": n}}  # noqa: E731
     # beyond on deviation-distance (nothing is as short and as accurate), not on near-misses-distance
-    assert study_mod._beyond(frontier, means(9.0, 0.05, 6.0)) == {"deviation_vs_distance": True, "near_misses_vs_distance": False}
+    assert study_report._beyond(frontier, means(9.0, 0.05, 6.0)) == {"deviation_vs_distance": True, "near_misses_vs_distance": False}
     # a frontier point itself is not beyond; a dominated point is not either
-    assert study_mod._beyond(frontier, means(8.0, 0.10, 5.0)) == {"deviation_vs_distance": False, "near_misses_vs_distance": False}
-    assert study_mod._beyond(frontier, means(4.0, 0.5, 0.5)) == {"deviation_vs_distance": True, "near_misses_vs_distance": True}
+    assert study_report._beyond(frontier, means(8.0, 0.10, 5.0)) == {"deviation_vs_distance": False, "near_misses_vs_distance": False}
+    assert study_report._beyond(frontier, means(4.0, 0.5, 0.5)) == {"deviation_vs_distance": True, "near_misses_vs_distance": True}
     four, dense = study.test_scenarios["four_nodes_10"], study.test_scenarios["dense_20"]
     radio = study.test_scenarios["four_nodes_10_aloha5"]
-    assert study_mod._frontier_matches(frontier, four, study)
-    assert not study_mod._frontier_matches(frontier, dense, study)  # another scenario
-    assert not study_mod._frontier_matches(frontier, radio, study)  # same scenario, other channel
-    assert not study_mod._frontier_matches(_frontier_report([(1, 1, 1)], complete=False), four, study)
-    assert not study_mod._frontier_matches(_frontier_report([(1, 1, 1)], seeds=(10000, 10019)), four, study)
-    assert not study_mod._frontier_matches(None, four, study)
+    assert study_report._frontier_matches(frontier, four, study)
+    assert not study_report._frontier_matches(frontier, dense, study)  # another scenario
+    assert not study_report._frontier_matches(frontier, radio, study)  # same scenario, other channel
+    assert not study_report._frontier_matches(_frontier_report([(1, 1, 1)], complete=False), four, study)
+    assert not study_report._frontier_matches(_frontier_report([(1, 1, 1)], seeds=(10000, 10019)), four, study)
+    assert not study_report._frontier_matches(None, four, study)
 
 
 def test_figures_place_the_methods_on_the_committed_frontier(tmp_path):

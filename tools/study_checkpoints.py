@@ -21,14 +21,14 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.study import DEFAULT_STUDY, EVAL_ROW_NAMES, METRICS, complete_runs, load_study, ratio, read_evaluations
+from experiments.study import DEFAULT_STUDY, METRICS, SCORED, complete_runs, load_study, ratio, read_evaluations
 from training.selection import DISTANCE_BUDGET_FACTOR
 
 
 def controller_means(budget: dict) -> dict[str, float]:
     """The reference controller's means on the run's selection seeds, from the run's budget (which
     holds DISTANCE_BUDGET_FACTOR x its distance)."""
-    means = {metric: float(budget[EVAL_ROW_NAMES[metric]]) for metric in METRICS}
+    means = {m.key: float(budget[m.name]) for m in SCORED}  # rows name a metric by its registry name
     means["distance_m"] /= DISTANCE_BUDGET_FACTOR
     return means
 
@@ -36,8 +36,8 @@ def controller_means(budget: dict) -> dict[str, float]:
 def lowest_deviation_ratios(evaluations: dict) -> tuple[int, dict[str, float | None]]:
     """The robot-steps and the ratios to the controller of the checkpoint with the lowest deviation."""
     reference = controller_means(evaluations["budget"])
-    row = min(evaluations["evaluations"], key=lambda r: r[EVAL_ROW_NAMES["deviation_m"]])
-    return row["timesteps"], {m: ratio(float(row[EVAL_ROW_NAMES[m]]), reference[m]) for m in METRICS}
+    row = min(evaluations["evaluations"], key=lambda r: r["deviation_m"])
+    return row["timesteps"], {m.key: ratio(float(row[m.name]), reference[m.key]) for m in SCORED}
 
 
 def main(argv: list[str] | None = None) -> int:

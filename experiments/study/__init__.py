@@ -1,0 +1,75 @@
+"""``swarm-eval study``: learned control against the paper's controller, as a declared study.
+
+    swarm-eval study train  [--study experiments/grids/study.yml] --runs DIR [--only METHOD]
+                            [--track TRACK] [--python PYTHON] [--dry-run]
+    swarm-eval study report [--study ...] --runs DIR --cache DIR [--frontier FRONTIER.json] \\
+                            --json study.json --markdown study.md --figures DIR [--workers 2]
+    swarm-eval study ship   --report study.json --to runs/shipped [--overwrite]
+
+The study lives in a YAML file committed before any of its results (:data:`DEFAULT_STUDY`).
+Its pieces: :mod:`.spec` (the file, read and checked by :func:`load_study`), :mod:`.train` (the
+runs, one ``swarm-train`` process each), :mod:`.report` (the choice on the selection seeds, then
+the test set once), :mod:`.render` (markdown and figures from the report's JSON), :mod:`.ship`
+(the chosen run folder, copied) and :mod:`.cli`.  How the study runs, step by step:
+docs/training.md, "The study's pipeline".
+"""
+
+from __future__ import annotations
+
+from .cli import main, register
+from .render import figures, format_markdown
+from .report import (
+    SB3_MODEL,
+    choose,
+    complete_runs,
+    episodes_job,
+    goals_met,
+    kept_row,
+    learning_curves,
+    make_report,
+    policy_spec,
+    ratio,
+    read_evaluations,
+    run_hashes,
+    timing,
+    worse,
+)
+from .ship import SHIP_LEFT_OUT, ship_run
+from .spec import DEFAULT_STUDY, METRICS, SCORED, Method, NamedConfig, Study, Track, load_study
+from .train import claimed, run_folder, run_state, train_command, train_runs
+
+__all__ = [
+    "DEFAULT_STUDY",
+    "METRICS",
+    "SB3_MODEL",
+    "SCORED",
+    "SHIP_LEFT_OUT",
+    "Method",
+    "NamedConfig",
+    "Study",
+    "Track",
+    "choose",
+    "claimed",
+    "complete_runs",
+    "episodes_job",
+    "figures",
+    "format_markdown",
+    "goals_met",
+    "kept_row",
+    "learning_curves",
+    "load_study",
+    "main",
+    "make_report",
+    "policy_spec",
+    "ratio",
+    "read_evaluations",
+    "register",
+    "run_folder",
+    "run_hashes",
+    "run_state",
+    "ship_run",
+    "timing",
+    "train_command",
+    "train_runs",
+    "worse",
+]

@@ -1,0 +1,91 @@
+"""``swarm-eval study``'s command line: ``train``, ``report`` and ``ship`` (usage and the study's
+pipeline: docs/training.md, "The study's pipeline")."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from ..outputs import (
+    add_report_arguments,
+    check_report_arguments,
+    clear_outputs,
+    interruptible,
+    publish,
+    with_provenance,
+)
+from .render import figures, format_markdown
+from .report import complete_runs, make_report
+from .ship import ship_run
+from .spec import DEFAULT_STUDY, load_study
+from .train import PROG, train_runs
+
+__all__ = ["main", "register"]
+
+HELP = "learned policies against the paper's controller, as a declared study: train, report, ship"
+"""The one line ``swarm-eval -h`` shows for this command."""
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog=PROG, description="Learned control against the paper's controller, as a "
+                                     "declared study (experiments/grids/study.yml): train its runs, report once on the "
+                                     "test seeds, ship the chosen run.")
+    parser.add_argument("--study", type=Path, default=DEFAULT_STUDY, help="the study YAML (default: the declared one)")
+    sub = parser.add_subparsers(dest="command", required=True)
+    tr = sub.add_parser("train", help="train every missing run of the study")
+    tr.add_argument("--runs", type=Path, required=True, help="folder of the run folders (TRACK/METHOD/seed_S)")
+    tr.add_argument("--only", action="append", default=[], metavar="METHOD", help="only this method (repeatable)")
+    tr.add_argument("--track", action="append", default=[], metavar="TRACK", help="only this track (repeatable)")
+    tr.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
+    tr.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
+    rp = sub.add_parser("report", help="choose on the selection seeds, then test every run once")
+    rp.add_argument("--runs", type=Path, required=True, help="folder of the run folders (TRACK/METHOD/seed_S)")
+    rp.add_argument("--frontier", type=Path, help="the JSON of swarm-eval frontier (places the methods against it)")
+    add_report_arguments(rp, figures="the learning curves and frontier figures", cache="each job's episode numbers")
+    sh = sub.add_parser("ship", help="copy the report's shipped run folder (without BenchMARL's checkpoint folder)")
+    sh.add_argument("--report", type=Path, required=True, help="the JSON of swarm-eval study report")
+    sh.add_argument("--to", type=Path, required=True, help="where the run folder goes (e.g. runs/shipped)")
+    sh.add_argument("--overwrite", action="store_true", help="replace a non-empty --to")
+    return parser
+
+
+@interruptible(PROG)
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``swarm-eval study``; returns the exit status."""
+    argv = list(sys.argv[2:] if argv is None else argv)
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "ship":
+            rep = json.loads(args.report.read_text())
+            print(f"{PROG}: shipped {rep['shipped_run']} to {ship_run(rep, args.to, args.overwrite)}")
+            return 0
+        study = load_study(args.study)
+        if args.command == "train":
+            for name in args.only:
+                study.method(name)
+            for name in args.track:
+                study.track(name)
+            return train_runs(study, args.runs, args.only, args.track, args.python, args.dry_run)
+        check_report_arguments(args)
+        frontier = json.loads(args.frontier.read_text()) if args.frontier is not None else None
+        complete_runs(study, args.runs)
+    except (ValueError, OSError) as exc:
+        parser.error(str(exc))
+    clear_outputs(args.json, args.markdown)
+    rep = with_provenance(lambda: make_report(study, args.runs, args.cache, args.workers, not args.no_progress, frontier))
+    rep["command"] = shlex.join(["swarm-eval", "study", *argv])
+    publish(format_markdown(rep), rep, args.json, args.markdown,
+            (lambda: figures(rep, args.figures, frontier)) if args.figures else None)
+    return 0
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add ``study`` to ``swarm-eval``'s commands (:func:`experiments.commands.add_command`)."""
+    from ..commands import add_command
+
+    add_command(subparsers, "study", main, HELP)

@@ -1,0 +1,97 @@
+"""``swarm-eval study train``: every run of the study, one ``swarm-train`` process each, into
+``RUNS/TRACK/METHOD/seed_S``; resumable, and shareable between processes (:func:`claimed`)."""
+
+from __future__ import annotations
+
+import contextlib
+import fcntl
+import shlex
+import subprocess
+import sys
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+
+import yaml
+
+from .spec import Method, Study, Track
+
+__all__ = ["PROG", "claimed", "run_folder", "run_state", "train_command", "train_runs"]
+
+PROG = "swarm-eval study"
+
+
+def run_folder(runs: str | Path, track: Track, method: Method, seed: int) -> Path:
+    """The run folder of ``method`` in ``track`` with training seed ``seed``."""
+    return Path(runs) / track.name / method.name / f"seed_{seed}"
+
+
+def train_command(study: Study, track: Track, method: Method, seed: int, runs: str | Path) -> list[str]:
+    """The ``swarm-train`` arguments of one run (without the program): the study's budget, the
+    track's config and the seed, and the selection seeds as the evaluation hyperparameters."""
+    args = [
+        "--backend", method.backend, "--algo", method.algo, "--scenario", track.train.scenario,
+        *[part for field, value in track.train.overrides for part in ("--set", f"{field}={value}")],
+        "--timesteps", str(study.robot_steps), "--seed", str(seed),
+        "--out", str(run_folder(runs, track, method, seed)),
+        "--hp", f"eval.freq_timesteps={study.eval_every_robot_steps}",
+        "--hp", f"eval.episodes={len(study.selection_seeds)}",
+        "--hp", f"eval.seed={study.selection_seeds.start}",
+        "--no-progress",
+    ]
+    if method.residual:
+        args.append("--residual")
+    return args
+
+
+def run_state(folder: Path) -> str | None:
+    """The state in a run folder's ``status.yml`` (``complete``, ``training``, ...), None if absent."""
+    status = folder / "status.yml"
+    if not status.is_file():
+        return None
+    return (yaml.safe_load(status.read_text()) or {}).get("state")
+
+
+@contextlib.contextmanager
+def claimed(folder: Path) -> Iterator[bool]:
+    """Hold the run in ``folder`` for this process while the block runs: yields False (and holds
+    nothing) when another process holds it.  The lock is ``flock`` on a file beside the folder,
+    so it ends with its process and never goes stale."""
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    with open(folder.parent / f".{folder.name}.lock", "a") as lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            yield False
+            return
+        try:
+            yield True
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
+def train_runs(study: Study, runs: Path, only: Sequence[str], tracks: Sequence[str], python: str, dry_run: bool) -> int:
+    """Run every missing or unfinished run of the study, one after the other, skipping those
+    another ``train`` process holds (:func:`claimed`); returns the exit status."""
+    methods = [study.method(name) for name in only] if only else list(study.methods)
+    chosen = [study.track(name) for name in tracks] if tracks else list(study.tracks)
+    # seed by seed, every method at each: an interrupted study has the methods equally far along
+    for track, seed, method in ((t, s, m) for t in chosen for s in study.train_seeds for m in methods):
+        folder = run_folder(runs, track, method, seed)
+        with claimed(folder) if not dry_run else contextlib.nullcontext(True) as mine:
+            if not mine:
+                print(f"{folder}: in progress in another process, skipped", flush=True)
+                continue
+            if run_state(folder) == "complete":  # read under the lock: another process may just have finished it
+                print(f"{folder}: complete, skipped")
+                continue
+            command = [python, "-m", "training.train", *train_command(study, track, method, seed, runs)]
+            if folder.exists() and any(folder.iterdir()):
+                command.append("--overwrite")  # an unfinished run starts again
+            print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
+            if dry_run:
+                continue
+            status = subprocess.call(command)
+        if status != 0:
+            print(f"{PROG} train: {folder} ended with exit status {status}; stopping", file=sys.stderr)
+            return status
+    return 0

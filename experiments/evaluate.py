@@ -10,6 +10,12 @@ Usage::
     swarm-eval mechanisms --json mechanisms.json [--workers 2]           # when taking turns pays
     swarm-eval frontier --json frontier.json [--workers 2]               # the controller's trade-off frontier
     swarm-eval study train --runs DIR; swarm-eval study report --runs DIR --json study.json   # learned vs analytic
+    swarm-eval -h                                                        # the commands
+
+The first form is the command ``run`` (``swarm-eval run --policy ...`` is the same): arguments
+that start with an option go to ``run``.  Every other command is registered by its module
+(``register(subparsers)``, :data:`EXPERIMENTS`, :mod:`experiments.commands`) and parses its own
+arguments.
 
 Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is the spec as typed)
 -------------------------------------------------------------------------------------------------
@@ -82,6 +88,7 @@ from swarm_env.episodes import EpisodeResult
 from swarm_env.files import atomic_path
 from swarm_env.metrics import EPISODE_METRICS, EpisodeSummary, restricted_convergence_times
 
+from .commands import SuggestingParser, add_command, command_main, did_you_mean
 from .configs import build_config, parse_assignments
 from .jobs import run_jobs, split_jobs, use_ray
 from .outputs import (
@@ -109,6 +116,7 @@ from .stats import (
 __all__ = [
     "PolicyEntry",
     "aggregate",
+    "command_parser",
     "evaluate",
     "format_differences",
     "format_table",
@@ -382,13 +390,40 @@ def write_csv(path: str | Path, results: dict[str, list[EpisodeResult]]) -> None
 # ----------------------------------------------------------------------------------------------
 
 
+RUN = "run"
+"""The default command: ``swarm-eval ARGS`` with ARGS starting with an option is ``swarm-eval run ARGS``."""
+
+EXPERIMENTS = ("experiments.paper", "experiments.mechanisms", "experiments.frontier", "experiments.study")
+"""The modules whose ``register(subparsers)`` adds their command to ``swarm-eval`` (each keeps its
+own parser and ``main(argv)``: :mod:`experiments.commands`), in the order ``swarm-eval -h`` lists them."""
+
+
+def command_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]:
+    """``swarm-eval``'s parser and its commands: :data:`RUN` and every :data:`EXPERIMENTS` module's."""
+    import importlib
+
+    parser = SuggestingParser(
+        prog=PROG,
+        description="Evaluate swarm controllers over paired seeds, and run the experiments built on that.",
+        epilog=f"Without a command, the arguments are those of '{RUN}': 'swarm-eval --policy SPEC ...' is "
+        f"'swarm-eval {RUN} --policy SPEC ...'. 'swarm-eval COMMAND -h' shows a command's options.",
+    )
+    subparsers = parser.add_subparsers(title="commands", dest="command", metavar="COMMAND")
+    add_command(subparsers, RUN, lambda rest: _run([RUN, *rest]),
+                "evaluate controllers on a scenario over paired seeds: tables, JSON, CSV, plots, an animation "
+                "(the default command)")
+    for module in EXPERIMENTS:
+        importlib.import_module(module).register(subparsers)
+    return parser, subparsers
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    """The parser of ``swarm-eval run`` (prog ``swarm-eval``: the flat form is the usual one)."""
+    parser = SuggestingParser(
         prog=PROG,
         description="Evaluate swarm controllers over paired seeds (mean and 95 % CI per policy). "
-        "Run 'swarm-eval paper -h' for the paper's experiments, 'swarm-eval mechanisms -h' for when taking turns pays, "
-        "'swarm-eval frontier -h' for the potential-field controller's trade-off frontier, "
-        "'swarm-eval study -h' for the declared study of learned policies against it.",
+        "Run 'swarm-eval -h' for the other commands: the paper's experiments, when taking turns pays, "
+        "the potential-field controller's trade-off frontier, the declared study of learned policies against it.",
         epilog="Policy specs: NAME, NAME[GAIN=VALUE,...] (a scripted controller with gains changed, e.g. "
         "potential-field[cruise_speed_mps=0.08,clearance_m=0.15]; fields of its gains dataclass), PREFIX:PATH, "
         "or any of them followed by @FIELD=VALUE[,FIELD=VALUE...] for per-policy config overrides, "
@@ -443,25 +478,26 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _main(argv: Sequence[str] | None = None) -> int:
+    """Dispatch to the command named first (:func:`command_parser`), or to :data:`RUN` when the
+    arguments start with an option (the flat form)."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    if argv and argv[0] == "paper":
-        from .paper import main as paper_main
+    if argv and argv[0] in ("-h", "--help"):
+        command_parser()[0].parse_args(argv[:1])  # prints the commands and exits
+    if not argv or argv[0].startswith("-"):
+        return _run(argv)
+    parser, subparsers = command_parser()
+    name = argv[0]
+    if name not in subparsers.choices:
+        parser.error(f"argument COMMAND: invalid choice: {name!r} (choose from {', '.join(subparsers.choices)})"
+                     + did_you_mean(name, list(subparsers.choices)))
+    return command_main(subparsers, name)(argv[1:])
 
-        return paper_main(argv[1:])
-    if argv and argv[0] == "mechanisms":
-        from .mechanisms import main as mechanisms_main
 
-        return mechanisms_main(argv[1:])
-    if argv and argv[0] == "frontier":
-        from .frontier import main as frontier_main
-
-        return frontier_main(argv[1:])
-    if argv and argv[0] == "study":
-        from .study import main as study_main
-
-        return study_main(argv[1:])
+def _run(argv: list[str]) -> int:
+    """``swarm-eval run``: ``argv`` as typed after ``swarm-eval`` (with ``run`` first or not: the
+    JSON's ``command`` keeps it as typed)."""
     parser = _parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(argv[1:] if argv and argv[0] == RUN else argv)
 
     # -- validate everything before the first episode ----------------------------------------
     check_run_args(parser, args)

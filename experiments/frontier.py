@@ -538,5 +538,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add ``frontier`` to ``swarm-eval``'s commands (:func:`experiments.commands.add_command`)."""
+    from .commands import add_command
+
+    add_command(subparsers, "frontier", main, "the potential-field controller's trade-off frontier over its gains")
+
+
 if __name__ == "__main__":
     sys.exit(main())

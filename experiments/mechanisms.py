@@ -520,3 +520,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     publish(format_markdown(report), report, args.json, args.markdown,
             (lambda: heat_maps(report, args.figures)) if args.figures else None)
     return 0
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add ``mechanisms`` to ``swarm-eval``'s commands (:func:`experiments.commands.add_command`)."""
+    from .commands import add_command
+
+    add_command(subparsers, "mechanisms", main, "when taking turns pays: a declared grid of channels and schedules")

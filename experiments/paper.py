@@ -805,5 +805,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add ``paper`` to ``swarm-eval``'s commands (:func:`experiments.commands.add_command`)."""
+    from .commands import add_command
+
+    add_command(subparsers, "paper", main, "the paper's numeric claims (its section 5), each measured beside its figure")
+
+
 if __name__ == "__main__":
     sys.exit(main())

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -371,3 +372,47 @@ def test_ship_copies_the_chosen_run_without_benchmarls_checkpoint(tmp_path, caps
     with pytest.raises(SystemExit):  # retrained since the report: refused
         study_mod.main(["ship", "--report", str(report), "--to", str(tmp_path / "elsewhere")])
     assert "changed since the report" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("training: [unclosed\n", "cannot read the study"),  # not YAML
+    ("- a list\n- not a mapping\n", "expected a mapping with a 'frontier' section"),
+])
+def test_a_study_file_that_is_not_a_study_is_refused_naming_the_file(tmp_path, text, message):
+    path = tmp_path / "broken.yml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match="^" + re.escape(f"{path}: {message}")):
+        load_study(path)
+    with pytest.raises(ValueError, match="^" + re.escape(f"{tmp_path / 'absent.yml'}: cannot read the study")):
+        load_study(tmp_path / "absent.yml")
+
+
+def test_the_study_file_is_read_once_for_both_its_sections(monkeypatch):
+    reads = []
+    original = Path.read_text
+
+    def counting(self, *args, **kwargs):
+        if self == DEFAULT_STUDY:
+            reads.append(self)
+        return original(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "read_text", counting)
+    study = load_study(DEFAULT_STUDY)
+    assert len(reads) == 1
+    assert study.frontier.scenario == "four_nodes_10" and study.test_seeds == range(10000, 10100)
+
+
+def test_the_study_reads_rows_by_registry_name_and_writes_registry_keys():
+    from swarm_env.metrics import EPISODE_METRICS, SCORED_METRICS
+
+    assert [m.name for m in study_mod.SCORED] == list(SCORED_METRICS)
+    assert METRICS == tuple(EPISODE_METRICS[name].key for name in SCORED_METRICS)
+    # the two differ for two metrics: a row keyed by key, not name, would not be found
+    assert {m.name: m.key for m in study_mod.SCORED if m.name != m.key} == {
+        "near_miss_events": "near_misses", "distance_travelled_m": "distance_m"}
+
+
+def test_the_markdown_is_made_again_from_the_committed_json_byte_for_byte():
+    results = Path(__file__).parents[1] / "docs" / "results"
+    rep = json.loads((results / "study.json").read_text())
+    assert study_mod.format_markdown(rep) == (results / "study.md").read_text()

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -12,6 +13,7 @@ import pytest
 import yaml
 
 from experiments import study as study_mod
+from experiments.study import report as study_report
 from experiments.seeds import seed_range_use
 from experiments.stats import iqm_ci95
 from experiments.study import (
@@ -186,11 +188,11 @@ def test_report_on_fake_runs(tmp_path, monkeypatch):
     for k, seed in enumerate(study.train_seeds):
         _fake_run(run_folder(runs, study.track("only"), study.method("still"), seed), deviation=0.02 + 0.01 * k, collisions=1.0)
         _fake_run(run_folder(runs, study.track("only"), study.method("same"), seed), deviation=0.2, collisions=9.0)
-    monkeypatch.setattr(study_mod, "policy_spec",
+    monkeypatch.setattr(study_report, "policy_spec",
                         lambda method, folder: "zero" if method.name == "still" else "potential-field")
     cache = tmp_path / "cache"
     cache.mkdir()
-    rep = study_mod.report(study, runs, cache, workers=1, progress=False, frontier=None)
+    rep = study_mod.make_report(study, runs, cache, workers=1, progress=False, frontier=None)
 
     track = rep["tracks"]["only"]
     test = track["test"]["short"]["methods"]
@@ -221,7 +223,7 @@ def test_report_on_fake_runs(tmp_path, monkeypatch):
     # selection reference, test reference (which 'same' shares: the same spec, config and seeds),
     # and 'still' (its three runs have one spec here: no model files to tell them apart)
     assert len(files) == 3
-    again = study_mod.report(study, runs, cache, workers=1, progress=False, frontier=None)
+    again = study_mod.make_report(study, runs, cache, workers=1, progress=False, frontier=None)
     assert json.dumps(again["tracks"], sort_keys=True, default=str) == json.dumps(rep["tracks"], sort_keys=True, default=str)
     markdown = study_mod.format_markdown(rep)
     assert "model selection" in markdown and "reported test set" in markdown
@@ -321,18 +323,18 @@ def test_a_method_is_placed_against_the_frontier_of_its_own_scenario_and_seeds()
     frontier = _frontier_report([(10.0, 0.04, 9.0), (8.0, 0.10, 5.0), (5.0, 0.40, 1.0)])
     means = lambda d, v, n: {"distance_m": {"mean": d}, "deviation_m": {"mean": v}, "near_misses": {"mean": n}}  # noqa: E731
     # beyond on deviation-distance (nothing is as short and as accurate), not on near-misses-distance
-    assert study_mod._beyond(frontier, means(9.0, 0.05, 6.0)) == {"deviation_vs_distance": True, "near_misses_vs_distance": False}
+    assert study_report._beyond(frontier, means(9.0, 0.05, 6.0)) == {"deviation_vs_distance": True, "near_misses_vs_distance": False}
     # a frontier point itself is not beyond; a dominated point is not either
-    assert study_mod._beyond(frontier, means(8.0, 0.10, 5.0)) == {"deviation_vs_distance": False, "near_misses_vs_distance": False}
-    assert study_mod._beyond(frontier, means(4.0, 0.5, 0.5)) == {"deviation_vs_distance": True, "near_misses_vs_distance": True}
+    assert study_report._beyond(frontier, means(8.0, 0.10, 5.0)) == {"deviation_vs_distance": False, "near_misses_vs_distance": False}
+    assert study_report._beyond(frontier, means(4.0, 0.5, 0.5)) == {"deviation_vs_distance": True, "near_misses_vs_distance": True}
     four, dense = study.test_scenarios["four_nodes_10"], study.test_scenarios["dense_20"]
     radio = study.test_scenarios["four_nodes_10_aloha5"]
-    assert study_mod._frontier_matches(frontier, four, study)
-    assert not study_mod._frontier_matches(frontier, dense, study)  # another scenario
-    assert not study_mod._frontier_matches(frontier, radio, study)  # same scenario, other channel
-    assert not study_mod._frontier_matches(_frontier_report([(1, 1, 1)], complete=False), four, study)
-    assert not study_mod._frontier_matches(_frontier_report([(1, 1, 1)], seeds=(10000, 10019)), four, study)
-    assert not study_mod._frontier_matches(None, four, study)
+    assert study_report._frontier_matches(frontier, four, study)
+    assert not study_report._frontier_matches(frontier, dense, study)  # another scenario
+    assert not study_report._frontier_matches(frontier, radio, study)  # same scenario, other channel
+    assert not study_report._frontier_matches(_frontier_report([(1, 1, 1)], complete=False), four, study)
+    assert not study_report._frontier_matches(_frontier_report([(1, 1, 1)], seeds=(10000, 10019)), four, study)
+    assert not study_report._frontier_matches(None, four, study)
 
 
 def test_figures_place_the_methods_on_the_committed_frontier(tmp_path):
@@ -370,3 +372,47 @@ def test_ship_copies_the_chosen_run_without_benchmarls_checkpoint(tmp_path, caps
     with pytest.raises(SystemExit):  # retrained since the report: refused
         study_mod.main(["ship", "--report", str(report), "--to", str(tmp_path / "elsewhere")])
     assert "changed since the report" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("training: [unclosed\n", "cannot read the study"),  # not YAML
+    ("- a list\n- not a mapping\n", "expected a mapping with a 'frontier' section"),
+])
+def test_a_study_file_that_is_not_a_study_is_refused_naming_the_file(tmp_path, text, message):
+    path = tmp_path / "broken.yml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match="^" + re.escape(f"{path}: {message}")):
+        load_study(path)
+    with pytest.raises(ValueError, match="^" + re.escape(f"{tmp_path / 'absent.yml'}: cannot read the study")):
+        load_study(tmp_path / "absent.yml")
+
+
+def test_the_study_file_is_read_once_for_both_its_sections(monkeypatch):
+    reads = []
+    original = Path.read_text
+
+    def counting(self, *args, **kwargs):
+        if self == DEFAULT_STUDY:
+            reads.append(self)
+        return original(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "read_text", counting)
+    study = load_study(DEFAULT_STUDY)
+    assert len(reads) == 1
+    assert study.frontier.scenario == "four_nodes_10" and study.test_seeds == range(10000, 10100)
+
+
+def test_the_study_reads_rows_by_registry_name_and_writes_registry_keys():
+    from swarm_env.metrics import EPISODE_METRICS, SCORED_METRICS
+
+    assert [m.name for m in study_mod.SCORED] == list(SCORED_METRICS)
+    assert METRICS == tuple(EPISODE_METRICS[name].key for name in SCORED_METRICS)
+    # the two differ for two metrics: a row keyed by key, not name, would not be found
+    assert {m.name: m.key for m in study_mod.SCORED if m.name != m.key} == {
+        "near_miss_events": "near_misses", "distance_travelled_m": "distance_m"}
+
+
+def test_the_markdown_is_made_again_from_the_committed_json_byte_for_byte():
+    results = Path(__file__).parents[1] / "docs" / "results"
+    rep = json.loads((results / "study.json").read_text())
+    assert study_mod.format_markdown(rep) == (results / "study.md").read_text()

@@ -52,7 +52,7 @@ __all__ = [
     "torchrl_env",
     "vector_env",
 ]
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 ENV_ID = "swarm_env/SwarmFormation-v0"
 

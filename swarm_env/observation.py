@@ -25,7 +25,8 @@ from .config import SwarmConfig
 from .formations import slot_offsets
 from .sensors import Readings
 
-# (name, width kind, low, high, description); width "1" = scalar, "K" = one per neighbour.
+# (name, bound kind, description): the kind selects the bounds in ObsLayout.bounds ("unit" [-1, 1],
+# "flag" [0, 1], "range", "vector", "age"); a scalar field has width 1, a neighbour field width K.
 _SCALAR_FIELDS: tuple[tuple[str, str, str], ...] = (
     ("heading_sin", "unit", "sine of the magnetometer heading"),
     ("heading_cos", "unit", "cosine of the magnetometer heading"),

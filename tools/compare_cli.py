@@ -1,6 +1,6 @@
 """Run the fingerprint tool's four CLI commands on the old tree and the new one; compare the JSON.
 
-    python /tmp/compare_cli.py --old /tmp/old --new /work/wt-exp [--out /tmp/cmp]
+    python tools/compare_cli.py --old OLD_TREE --new NEW_TREE [--out OUT_DIR]
 
 Old code: ``PYTHONPATH=OLD python -c 'from experiments.evaluate import main ...'`` (cwd OLD; for
 trees older than the experiments package, ``training.evaluate``).  New code: the venv's console

@@ -1,101 +1,15 @@
-"""The paper's controller: potential fields around beacons and ghost nodes (sections 2.2-2.3, 3, 4).
+"""The paper's controller: potential fields around beacons and ghost nodes.
 
-Every robot computes, from its own observation row only (read through :class:`swarm_env.ObsLayout`):
+After "Swarm Control of Mobile Robots Using an Alternating Signal-Based Activation Algorithm"
+(sections 2.2-2.3, 3, 4).  Each robot acts on its own observation row alone (read through
+:class:`swarm_env.ObsLayout`): beacon attraction (eq. 5), ghost-node attraction (the second
+eq. 10), repulsion (eq. 6) and the formation rule (section 3) sum to the force (eq. 7), whose
+direction is the desired heading (eq. 8); heading control (eq. 9), cruise speed and parking
+(eqs. 10-11), and a collision-avoidance heading sweep.  With ``activation="alternating"`` it is
+the paper's method, with ``"simultaneous"`` its baseline.  Not in the paper: the slot-velocity
+feed-forward (``feedforward_gain``) and the cautious variant (``caution_start_m > 0``).
 
-==========================  =====================================================================
-term                        definition (body frame: x forward, y left)
-==========================  =====================================================================
-beacon attraction, eq. (5)  ``k_a r_b / |r_b|`` towards the own beacon, faded in with distance
-                            from the node (0 inside the node's ring, 1 beyond a ramp): the unit
-                            vector brings a far robot to its node; near the node it would pull
-                            the robot off its slot towards the beacon by ``k_a / k_attr`` metres
-ghost-node attraction      ``k_attr (p_ghost - p)`` (section 4, the second eq. (10)): the estimated vector to the own slot
-                            (section 4; the env's ``slot_body_*`` fields, filtered, see below)
-repulsion, eq. (6)          ``k_r (1 - r / d_inf) u`` away from every sensed neighbour closer than
-                            the influence distance ``d_inf`` (a linear ramp to 0 at ``d_inf`` so the
-                            field is continuous; the paper's constant ``k_r`` is its value at contact)
-formation rule (section 3)  for same-node neighbours within reach of the desired distance ``th``:
-                            ``k_f (r - th) u`` towards the neighbour (positive: attract, negative:
-                            repel).  The paper adds the term when the range differs from ``th``
-                            and subtracts it when the range *equals* ``th``; with noisy ranges the
-                            equality never happens, so "equal" is a tolerance band: the robot
-                            flags its same-node distances as satisfied once every error is inside
-                            ``band_in`` and keeps the flag until one leaves ``band_out``
-                            (hysteresis); while flagged the formation terms are zero
-total force, eq. (7)        the sum of the above
-desired heading, eq. (8)    ``atan2(F_y, F_x)``; in the body frame this *is* the heading error
-heading control, eq. (9)    ``theta_new = theta + k_theta (theta_d - theta)`` per control period:
-                            turn rate ``k_theta wrap(theta_d - theta) / dt``, saturated
-speed, eqs. (10)-(11)       constant cruise speed along the heading; turn in place while the
-                            heading error exceeds ``turn_in_place_rad``; stop (park) when the slot
-                            estimate is closer than ``park_in_m``, resume beyond ``park_out_m``
-collision avoidance         a heading is blocked if driving ``lookahead_m`` along it would come
-                            closer than ``clearance_m`` to a neighbour (fold-back-aware ranges
-                            plus remembered close neighbours, see below); the robot steers to the
-                            first free heading swept from the desired one towards a committed
-                            side (boundary following, no dithering) and never advances while its
-                            current heading is blocked (it turns on the spot)
-==========================  =====================================================================
-
-Not in the paper: with ``caution_start_m > 0`` (the ``potential-field-cautious`` variant) the
-forward speed is also scaled down, to ``caution_floor`` at ``caution_stop_m``, while the nearest
-tracked neighbour is closer than ``caution_start_m``.  It is off in ``potential-field``.
-
-With the env's ``activation="alternating"`` this is the paper's method; with
-``activation="simultaneous"`` and the same gains it is the paper's "without alternating
-activation" baseline.  The paper's terms never read the schedule (the env scales inactive
-robots' commands itself); only the feed-forward reads the own node's ``node_active`` flag (below).
-
-Not in the paper: **feed-forward of the slot's velocity** (``feedforward_gain``, 1 by default; 0
-gives the controller as it was before it).  The paper's fields are static: against a moving
-beacon the robot only closes in by cruising, parks, falls behind, and inactive robots (commands
-scaled by ``inactive_command_scale`` = 0.25: 0.025 m/s at the 0.10 m/s cruise) are slower than
-the 0.03 m/s beacons of ``moving_four_nodes_10``.  Each robot estimates its beacon's world-frame
-velocity from its own row (:class:`BeaconVelocityEstimator`): the sensed beacon vector rotated to
-the world frame with the magnetometer heading, ``z = R(theta) b``, satisfies
-``dz/dt = v_beacon - v_robot``, so ``v_beacon = dz/dt + v_robot`` with ``v_robot`` from odometry
-(the applied command).  An alpha-beta filter on ``z`` does the differentiation and filtering::
-
-    predict   z^ <- z^ + (v^ dt - odometry displacement)
-    update    r = z - z^ (gated like the slot tracker),  z^ <- z^ + alpha r,  v^ <- v^ + (beta / dt) r
-
-Offsets are constant, so the slot moves with the beacon: ``v_slot = v^``.  The feed-forward
-``v_ff = k_ff v^`` (0 while ``|k_ff v^|`` is below ``feedforward_deadband_mps``: with ideal
-sensors static beacons give exactly the old controller; with the default noise the estimate on
-static beacons has a median of 2 mm/s but exceeds the 0.02 m/s dead band in about 4 % of
-robot-steps, during RSSI fall-back drifts and contacts) enters in two places:
-
-* the commanded velocity, ``V = s_fb u(h) + v_ff / a (+ k_park p_slot while parked)`` with
-  ``s_fb`` the eqs. (10)-(11) cruise speed (0 when parked), ``u(h)`` the unit vector along the
-  collision-free heading, ``p_slot`` the slot estimate (the parked robot's small pull removes
-  the lag it parked with, up to ``park_out_m``) and ``a`` the robot's actuation factor (``inactive_command_scale`` while its node is
-  inactive in ``inactive_mode="scale"``, read from the ``node_active`` field; 1 otherwise, and
-  with ``feedforward_compensate_inactive`` off).  The robot steers to ``atan2(V)`` and drives at
-  ``|V|`` while aligned within ``turn_in_place_rad``, so a robot parked on a moving slot keeps
-  moving with it, and an inactive robot still makes only ``a`` of its feedback adjustments
-  (the paper's "smaller adjustments") while carried along at the slot's speed;
-* the slot tracker's prediction (the slot moves ``v_ff dt`` per period, not 0), which removes
-  its lag of ``v dt (1 - w) / w`` (7 mm at 0.03 m/s) behind a moving slot.
-
-In ``inactive_mode`` ``hold`` and ``turn_only`` inactive robots cannot advance at all: there the
-formation falls behind by construction (see docs/results.md, "Trajectory tracking under
-uncertainty").  The feed-forward's values (alpha 0.1, beta 0.005, dead band 0.02 m/s, park
-pull 0.5 1/s, compensation on) were chosen on tuning seeds 1000-1019 of
-``moving_four_nodes_10`` (alternating and simultaneous, u = 0.2, d = 0.3) and ``four_nodes_10``.
-
-Sensing front end (shared with the other baselines, see :mod:`baselines.perception`): the slot
-vector is taken from a :class:`~baselines.perception.SlotTracker` (odometry-predicted, gated
-against outliers and IR fold-back), and collision avoidance and repulsion use the
-:class:`~baselines.perception.CloseRangeMemory` (neighbour ranges below 0.21 m fold back and read
-far).  Setting ``tracker_weight = 1`` and ``tracker_gate_m = inf`` gives the raw slot
-observation; ``memory_hold_steps = 0``, ``fold_band_m = front_band_m = 0`` give face-value
-neighbour ranges.  The formation rule uses the ranges as sensed, as in the paper.
-
-Gains (defaults below) were chosen on tuning seeds 1000-1009/1000-1011 of ``four_nodes_10``
-(both activations), by small grids: ghost/repulsion gains {1, 2, 4} x {0.5, 1}; clearance
-{0.12, 0.13, 0.14} x lookahead {0.05, 0.1} x fold band {0, 0.04, 0.07} x memory {0, 20};
-the heading, speed and parking values follow the task (0.10 m/s cruise) and the noise level
-(the parking band is twice the filtered slot noise).
+Every term, the feed-forward's estimator and how the gains were chosen: docs/potential_field.md.
 """
 
 from __future__ import annotations

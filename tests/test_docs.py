@@ -43,3 +43,19 @@ def test_info_page_lists_every_key_the_env_returns():
     text = (ROOT / "docs/infos.md").read_text()
     documented = re.findall(r"^\| `([a-z_]+)` \|", text, flags=re.M)
     assert documented == list(infos[env.agents[0]])
+
+
+def python_blocks(page: Path) -> str:
+    """The ```python blocks of a markdown page, joined in order (one program)."""
+    return "\n".join(re.findall(r"^```python\n(.*?)^```", page.read_text(), flags=re.S | re.M))
+
+
+@pytest.mark.parametrize("page", ["docs/tutorials/controller.md", "docs/tutorials/first_policy.md"])
+def test_tutorial_runs_as_written(page, tmp_path, monkeypatch, capsys):
+    if page.endswith("first_policy.md"):
+        pytest.importorskip("stable_baselines3")
+    code = python_blocks(ROOT / page)
+    assert code.count("\n") > 20, f"{page}: no python blocks found"
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code, str(ROOT / page), "exec"), {"__name__": "tutorial"})
+    assert "potential-field" in capsys.readouterr().out

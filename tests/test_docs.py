@@ -59,3 +59,60 @@ def test_tutorial_runs_as_written(page, tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     exec(compile(code, str(ROOT / page), "exec"), {"__name__": "tutorial"})
     assert "potential-field" in capsys.readouterr().out
+
+
+def test_site_builds_strict_so_a_broken_link_fails(tmp_path):
+    """mkdocs --strict turns every warning (a link to a missing page or anchor, a page outside
+    the nav) into an error; the site goes to a temporary folder, never into the tree."""
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "--quiet", "--site-dir", str(tmp_path / "site")],
+        cwd=ROOT, capture_output=True, text=True, timeout=600,
+    )
+    assert done.returncode == 0, f"mkdocs build --strict failed (needs the dev extra):\n{done.stdout}\n{done.stderr}"
+    assert (tmp_path / "site" / "index.html").exists()
+    assert (tmp_path / "site" / "img" / "concepts.png").exists()
+
+
+def _bash_blocks(text: str) -> list[str]:
+    return re.findall(r"^```bash\n(.*?)^```", text, flags=re.S | re.M)
+
+
+def test_readme_is_short_and_its_links_resolve():
+    text = (ROOT / "README.md").read_text()
+    assert len(text.splitlines()) <= 200
+    targets = re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text)
+    assert targets, "no links found"
+    missing = [t for t in targets if "://" not in t and not (ROOT / t).exists()]
+    assert not missing, f"README links to missing files: {missing}"
+
+
+def test_ci_installs_and_tests_exactly_as_the_readme_says():
+    """The README's second command is the test command; .ci/run runs its install and its pytest."""
+    main_job, tests = _bash_blocks((ROOT / "README.md").read_text())[:2]
+    ci = (ROOT / ".ci/run").read_text()
+    install = re.search(r"pip install (-c constraints.txt -e \"[^\"]+\")", tests).group(1)
+    assert install == '-c constraints.txt -e ".[all,marl]"'
+    assert re.search(rf"pip install (--quiet )?{re.escape(install)}\n", ci)
+    assert tests.strip().endswith("python -m pytest -q") and "\npython -m pytest -q\n" in ci
+
+
+def test_the_main_job_installs_no_torch():
+    """The main job's extras (the README's first command) pull in no torch: torch 2.13.0 is the
+    local CPU build, any other requirement downloads a CUDA build of several GB."""
+    tomllib = pytest.importorskip("tomllib")  # Python >= 3.11
+    main_job = _bash_blocks((ROOT / "README.md").read_text())[0]
+    extras = re.search(r'-e "\.\[([a-z,]+)\]"', main_job).group(1).split(",")
+    optional = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["optional-dependencies"]
+
+    def requirements(extra: str) -> list[str]:
+        out = []
+        for requirement in optional[extra]:
+            inner = re.fullmatch(r"swarm-env\[([a-z,]+)\]", requirement)
+            out += [r for e in inner.group(1).split(",") for r in requirements(e)] if inner else [requirement]
+        return out
+
+    names = {re.match(r"[A-Za-z0-9_.-]+", r).group(0).lower() for e in extras for r in requirements(e)}
+    assert names and not names & {"torch", "stable-baselines3", "torchrl", "benchmarl", "ray"}

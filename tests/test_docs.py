@@ -116,3 +116,17 @@ def test_the_main_job_installs_no_torch():
 
     names = {re.match(r"[A-Za-z0-9_.-]+", r).group(0).lower() for e in extras for r in requirements(e)}
     assert names and not names & {"torch", "stable-baselines3", "torchrl", "benchmarl", "ray"}
+
+
+def test_readme_quick_start_runs_as_written(tmp_path, monkeypatch):
+    """The README's python blocks (the random-action loop, then the controller loop), in order."""
+    import textwrap
+
+    blocks = re.findall(r"^( *)```python\n(.*?)^\1```", (ROOT / "README.md").read_text(), flags=re.S | re.M)
+    assert len(blocks) == 2
+    code = "\n".join(textwrap.dedent(body) for _, body in blocks)
+    monkeypatch.chdir(tmp_path)
+    namespace = {"__name__": "readme"}
+    exec(compile(code, str(ROOT / "README.md"), "exec"), namespace)
+    env = namespace["env"]
+    assert env.agents == [] and env.episode_summary().deviation_m < 0.2  # the controller formed the swarm

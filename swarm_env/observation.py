@@ -112,7 +112,7 @@ class ObsLayout:
 
     @staticmethod
     def describe() -> dict[str, str]:
-        """Field name -> one-line description (for docs and the README table)."""
+        """Field name -> one-line description (docs/observation.md is generated from it: tools/docs_tables.py)."""
         fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS)
         return {name: text for name, _, text in fields}
 

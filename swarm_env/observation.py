@@ -25,7 +25,8 @@ from .config import SwarmConfig
 from .formations import slot_offsets
 from .sensors import Readings
 
-# (name, width kind, low, high, description); width "1" = scalar, "K" = one per neighbour.
+# (name, bound kind, description): the kind selects the bounds in ObsLayout.bounds ("unit" [-1, 1],
+# "flag" [0, 1], "range", "vector", "age"); a scalar field has width 1, a neighbour field width K.
 _SCALAR_FIELDS: tuple[tuple[str, str, str], ...] = (
     ("heading_sin", "unit", "sine of the magnetometer heading"),
     ("heading_cos", "unit", "cosine of the magnetometer heading"),
@@ -111,7 +112,7 @@ class ObsLayout:
 
     @staticmethod
     def describe() -> dict[str, str]:
-        """Field name -> one-line description (for docs and the README table)."""
+        """Field name -> one-line description (docs/observation.md is generated from it: tools/docs_tables.py)."""
         fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS)
         return {name: text for name, _, text in fields}
 

@@ -15,6 +15,8 @@ Quick start::
 AEC form.  ``vector_env(n_envs=M, ...)`` runs M copies as one batch of arrays (training, sweeps;
 a Gymnasium vector env); ``torchrl_env(n_envs=M, ...)`` is that batch as a TorchRL ``EnvBase``
 (optional extra ``torchrl``).
+``register_task(name, cls)`` adds a task (extra reward terms, observation fields, a termination
+rule: :mod:`swarm_env.tasks`, docs/tasks.md), selected with ``task=name``.
 The environment is registered as ``swarm_env/SwarmFormation-v0`` for
 ``pettingzoo.make("parallel", ...)`` where the installed PettingZoo has a registry.
 """
@@ -33,21 +35,28 @@ from .env import ENV_NAME, SwarmEnv
 from .observation import ObsLayout, obs_layout
 from .robots import RobotParams, robot_params
 from .scenarios import DEFAULT_SCENARIO, SCENARIOS, scenario_config
+from .tasks import ObsField, Task, TaskObservation, TaskStep, known_task_names, register_task
 from .vector import SwarmVectorEnv
 
 __all__ = [
     "ENV_NAME",
     "ENV_ID",
     "SCENARIOS",
+    "ObsField",
     "ObsLayout",
     "RobotParams",
     "SwarmConfig",
     "SwarmEnv",
     "SwarmVectorEnv",
+    "Task",
+    "TaskObservation",
+    "TaskStep",
     "env",
+    "known_task_names",
     "make_config",
     "obs_layout",
     "parallel_env",
+    "register_task",
     "robot_params",
     "torchrl_env",
     "vector_env",

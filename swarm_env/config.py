@@ -31,6 +31,8 @@ from typing import Any
 
 import numpy as np
 
+from . import tasks
+
 # ----------------------------------------------------------------------------------------------
 # Enumerations (never stringly-typed switches)
 # ----------------------------------------------------------------------------------------------
@@ -972,6 +974,26 @@ class SafetyConfig:
 
 
 @dataclass(frozen=True)
+class TaskConfig:
+    """The task on top of the engine: extra reward terms, observation fields, a termination rule (swarm_env/tasks.py, docs/tasks.md)."""
+
+    task: str = tasks.DEFAULT_TASK
+    """Task name: registered with ``swarm_env.register_task``, an entry point of ``swarm_env.tasks``, or ``"module:Class"``; ``"formation"`` = the engine alone."""
+
+    def __post_init__(self) -> None:
+        name = self.task
+        if not isinstance(name, str) or not name:
+            _fail("TaskConfig", "task", name, "must be a task name (a non-empty str)")
+        if tasks.find_task(name) is None:
+            known = tasks.known_task_names()
+            raise ValueError(
+                f"TaskConfig.task = {name!r} is invalid{did_you_mean(name, known)}: not a known task; known tasks: "
+                f"{', '.join(known)} (register one with swarm_env.register_task, an entry point of "
+                f"{tasks.ENTRY_POINT_GROUP!r}, or give 'module:Class')"
+            )
+
+
+@dataclass(frozen=True)
 class RenderConfig:
     """Rendering (pygame-ce)."""
 
@@ -1006,6 +1028,7 @@ _SECTIONS: dict[str, type] = {
     "control": ControlConfig,
     "render": RenderConfig,
     "safety": SafetyConfig,
+    "task": TaskConfig,
 }
 
 
@@ -1043,6 +1066,8 @@ class SwarmConfig:
     """Rendering."""
     safety: SafetyConfig = field(default_factory=SafetyConfig)
     """The action safety filter (off by default)."""
+    task: TaskConfig = field(default_factory=TaskConfig)
+    """The task: extra reward terms, observation fields and termination (default: none)."""
 
     def __post_init__(self) -> None:
         for name, cls in _SECTIONS.items():

@@ -4,7 +4,8 @@
 ``SwarmEnv`` splits them into per-agent dicts (per-robot keys as the robot's own value, per-copy
 keys as its copy's), and the TorchRL env builds its info specs from it.  The reward-term keys
 ``reward_<term>`` come first, one per term of :func:`swarm_env.rewards.reward_terms` (the terms
-the reward config yields); the fixed keys follow in :data:`METRIC_KEYS` order.
+the reward config yields), then one per term of the task (:mod:`swarm_env.tasks`); the fixed keys
+follow in :data:`METRIC_KEYS` order.
 
 A reset writes each key's rows of the reset copies as ``on_reset`` says: ``"zero"`` (the key
 counts or sums what a step did) or ``"measured"`` (the value the key has in the state the reset
@@ -74,12 +75,18 @@ SAFETY_KEYS: tuple[InfoKey, ...] = (
 """The keys of an env with the safety filter on (``SafetyConfig.safety_filter = "cbf"``), last."""
 
 
-def info_schema(config: RewardConfig, *, safety_filter: bool = False) -> tuple[InfoKey, ...]:
+def info_schema(config: RewardConfig, *, safety_filter: bool = False, task_terms: tuple[str, ...] = ()
+                ) -> tuple[InfoKey, ...]:
     """Every info key of an env with reward config ``config``, in order: the reward terms
-    (per robot, float64, 0 at a reset), then :data:`METRIC_KEYS`, then :data:`SAFETY_KEYS` when
-    ``safety_filter`` (the env filters its actions)."""
+    (per robot, float64, 0 at a reset), the task's after the engine's (``task_terms``: the
+    task's ``reward_terms``, :mod:`swarm_env.tasks`), then :data:`METRIC_KEYS`, then
+    :data:`SAFETY_KEYS` when ``safety_filter`` (the env filters its actions)."""
+    engine_terms = reward_term_names(config)
+    clash = sorted(set(engine_terms) & set(task_terms))
+    if clash:
+        raise ValueError(f"task reward terms {clash} have the names of engine terms {list(engine_terms)}")
     terms = tuple(
         InfoKey(f"reward_{name}", np.float64, True, "zero", f"the robot's reward term {name!r} this step")
-        for name in reward_term_names(config)
+        for name in (*engine_terms, *task_terms)
     )
     return terms + METRIC_KEYS + (SAFETY_KEYS if safety_filter else ())

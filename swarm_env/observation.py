@@ -7,7 +7,9 @@ by magic indices::
     rng = layout.get(obs_batch, "beacon_range_m")          # (B,)
     nbr = layout.get(obs_batch, "nbr_range_m")             # (B, K)
 
-Scalar fields come back with shape ``(B,)``, neighbour fields with shape ``(B, K)``.  Neighbour
+Scalar fields come back with shape ``(B,)``, neighbour fields with shape ``(B, K)``.  A task
+(:mod:`swarm_env.tasks`, ``config.task``) appends its own scalar fields after the engine's; they
+are named in the layout like the others (``layout.task_names``).  Neighbour
 fields hold the K robots with the shortest sensed range (of the nearest few within radio range),
 shortest first; empty slots come last, zero with ``nbr_valid = 0``.  Ranges are fused RSSI/IR estimates (eq. 1) of centre distances; bearings are
 relative to the robot's heading (eq. 4), given as sine and cosine so they are continuous.
@@ -24,6 +26,7 @@ from .channel import channel_age_bound_s
 from .config import SwarmConfig
 from .formations import slot_offsets
 from .sensors import Readings
+from .tasks import ObsField, task_class
 
 # (name, width kind, low, high, description); width "1" = scalar, "K" = one per neighbour.
 _SCALAR_FIELDS: tuple[tuple[str, str, str], ...] = (
@@ -53,6 +56,10 @@ _NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
 _RADIO_NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
     ("nbr_age_s", "age", "time since each neighbour's last packet, s (radio channels only)"),
 )
+_ALL_ENGINE_NAMES = frozenset(
+    name for name, _, _ in (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS)
+)
+"""Every engine field name on any channel: a task field may take none of them."""
 
 
 @dataclass(frozen=True)
@@ -67,6 +74,8 @@ class ObsLayout:
     """Bound of the slot-vector components, m."""
     age_bound_s: float | None = None
     """Bound of the packet-age fields, s (the radio's expiry); None: the ideal channel, no age fields."""
+    task_fields: tuple[ObsField, ...] = ()
+    """The task's scalar fields (:mod:`swarm_env.tasks`), after the engine's; () for the default task."""
     slices: dict[str, slice] = field(init=False, repr=False)
     """Field name -> slice of the observation vector."""
 
@@ -79,6 +88,11 @@ class ObsLayout:
         for name, _, _ in self._neighbour_fields:
             slices[name] = slice(start, start + self.n_neighbours)
             start += self.n_neighbours
+        for task_field in self.task_fields:
+            if task_field.name in slices or task_field.name in _ALL_ENGINE_NAMES:
+                raise ValueError(f"task observation field {task_field.name!r} has the name of an engine field")
+            slices[task_field.name] = slice(start, start + 1)
+            start += 1
         object.__setattr__(self, "slices", slices)
 
     @property
@@ -92,6 +106,11 @@ class ObsLayout:
     @property
     def size(self) -> int:
         """Length of the observation vector."""
+        return self.engine_size + len(self.task_fields)
+
+    @property
+    def engine_size(self) -> int:
+        """Length of the engine's part of the vector (the task's fields follow it)."""
         return len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours
 
     @functools.cached_property
@@ -103,6 +122,11 @@ class ObsLayout:
     def neighbour_names(self) -> tuple[str, ...]:
         """The per-neighbour blocks of K entries each, in vector order (after the scalars)."""
         return tuple(name for name, _, _ in self._neighbour_fields)
+
+    @functools.cached_property
+    def task_names(self) -> tuple[str, ...]:
+        """The task's fields, in vector order (last)."""
+        return tuple(f.name for f in self.task_fields)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -137,6 +161,8 @@ class ObsLayout:
         high = np.empty(self.size, dtype=np.float32)
         for name, kind, _ in (*self._scalar_fields, *self._neighbour_fields):
             low[self.slices[name]], high[self.slices[name]] = limits[kind]
+        for task_field in self.task_fields:
+            low[self.slices[task_field.name]], high[self.slices[task_field.name]] = task_field.low, task_field.high
         low.flags.writeable = False
         high.flags.writeable = False
         return low, high
@@ -147,7 +173,7 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
 
     Range fields are bounded by twice the radio range (fused readings may overshoot it), the
     slot vector by that plus the largest slot offset of any node, and the packet-age fields
-    (shared channel only) by the radio's expiry.
+    (shared channel only) by the radio's expiry.  The task's fields (``config.task``) come last.
     """
     sensors = config.sensors
     range_bound = 2.0 * sensors.comm_range_m
@@ -157,6 +183,7 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
         range_bound_m=range_bound,
         vector_bound_m=range_bound + largest_offset,
         age_bound_s=channel_age_bound_s(config.radio),
+        task_fields=task_class(config.task.task).observation_fields,
     )
 
 
@@ -221,5 +248,5 @@ def build_observations(
     n_scalars = len(layout.scalar_names)
     obs = np.empty((n, layout.size), dtype=np.float32)
     obs[:, :n_scalars] = np.array([scalars[name] for name in layout.scalar_names]).T
-    obs[:, n_scalars:] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
+    obs[:, n_scalars:layout.engine_size] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
     return obs

@@ -112,6 +112,7 @@ from .robots import robot_params
 from .rewards import reward_terms, total_reward
 from .safety import SafetyResult, cbf_filter, safety_info
 from .scenarios import scenario_config
+from .tasks import TaskObservation, TaskStep, checked_flags, checked_values, make_task
 from .sensors import (
     Readings,
     SensorState,
@@ -312,7 +313,10 @@ class SwarmVectorEnv(VectorEnv):
         self._offsets_m = np.zeros((m * self.n_robots, 2))
         """Slot offset of each robot from its node's ghost, m."""
         self._rows = [slice(k * self.n_robots, (k + 1) * self.n_robots) for k in range(m)]
-        self.info_schema = info_schema(config.reward, safety_filter=config.safety.safety_filter is SafetyFilter.CBF)
+        self._task = make_task(config)
+        """The task's hooks (:mod:`swarm_env.tasks`); None for the default task: no hook runs."""
+        self.info_schema = info_schema(config.reward, safety_filter=config.safety.safety_filter is SafetyFilter.CBF,
+                                       task_terms=() if self._task is None else self._task.reward_terms)
         """Every info key: name, dtype, per robot or per copy, what a reset writes (:mod:`swarm_env.infos`)."""
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
@@ -398,7 +402,12 @@ class SwarmVectorEnv(VectorEnv):
         before, self._snap = self._snap, self._sense(0, self.n_envs)
         measured = self._measure(before, self._snap)
         terminated, truncated = self._episode_end(measured.deviation_m)
-        terms, reward = self._reward(measured, terminated)
+        success, task_step = terminated, None
+        if self._task is not None:  # the task's rule ends copies too; its reward terms see every end
+            task_step = self._task_step(measured, success)
+            terminated = success | checked_flags(self._task.terminated(task_step), self.n_envs)
+            task_step = task_step._replace(terminated=terminated)
+        terms, reward = self._reward(measured, success, task_step)
         self._slot_distance = measured.slot_distance_m
         self._ended |= terminated | truncated
         info = self._info_arrays = self._info(terms, measured, safety)
@@ -493,8 +502,10 @@ class SwarmVectorEnv(VectorEnv):
             terminated = np.zeros(self.n_envs, dtype=bool)
         return terminated, self._step_count >= cfg.episode.max_cycles
 
-    def _reward(self, measured: _Measured, terminated: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
-        """The reward terms by name and the (M N,) total."""
+    def _reward(self, measured: _Measured, success: np.ndarray, task_step: TaskStep | None = None
+                ) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """The reward terms by name and the (M N,) total: the engine's (``success``: (M,) the
+        copies that terminated on success), then the task's (``task_step``; None: no task)."""
         cfg = self.config
         terms = reward_terms(
             cfg.reward,
@@ -504,10 +515,44 @@ class SwarmVectorEnv(VectorEnv):
             near_miss_events=measured.near_miss_events,
             contacts=measured.contacts,
             energy_j=measured.energy_j,
-            success=terminated[self._copy_of_row],
+            success=success[self._copy_of_row],
             dt_s=cfg.physics.dt_s,
         )
+        if task_step is not None:
+            names = self._task.reward_terms
+            values = checked_values(self._task.rewards(task_step), names, (self.n_envs, self.n_robots), "rewards")
+            terms.update((name, value.reshape(-1)) for name, value in zip(names, values))
         return terms, total_reward(cfg.reward, terms, self.n_robots)
+
+    def _task_step(self, measured: _Measured, success: np.ndarray) -> TaskStep:
+        """What the task's termination and reward hooks see after a step (read-only views)."""
+        m, n, snap = self.n_envs, self.n_robots, self._snap
+        return TaskStep(
+            obs=_frozen(snap.obs, (m, n, -1)), layout=self.obs_layout, positions_m=_frozen(snap.positions_m, (m, n, 2)),
+            headings_rad=_frozen(_wrapped(snap.headings_rad), (m, n)), slots_m=_frozen(snap.slots_m, (m, n, 2)),
+            time_s=self.time_s, slot_distance_before_m=_frozen(self._slot_distance, (m, n)),
+            slot_distance_m=_frozen(measured.slot_distance_m, (m, n)),
+            path_increment_m=_frozen(measured.path_increment_m, (m, n)),
+            near_miss_events=_frozen(measured.near_miss_events, (m, n)), contacts=_frozen(measured.contacts, (m, n)),
+            energy_j=_frozen(measured.energy_j, (m, n)), team_deviation_m=_frozen(measured.deviation_m, (m,)),
+            team_min_separation_m=_frozen(measured.min_separation_m, (m,)), terminated=_frozen(success, (m,)),
+            dt_s=self.config.physics.dt_s,
+        )
+
+    def _observe_task(self, obs: np.ndarray, first: int, stop: int, positions: np.ndarray, headings: np.ndarray,
+                      slots: np.ndarray) -> None:
+        """Write the task's observation fields of copies ``first .. stop - 1`` into ``obs``
+        (their rows), clipped to the fields' bounds."""
+        c, n, layout = stop - first, self.n_robots, self.obs_layout
+        view = TaskObservation(
+            obs=_frozen(obs[:, :layout.engine_size], (c, n, -1)), layout=layout, positions_m=_frozen(positions, (c, n, 2)),
+            headings_rad=_frozen(_wrapped(headings), (c, n)), slots_m=_frozen(slots, (c, n, 2)),
+            time_s=self._step_count[first:stop] * self.config.physics.dt_s,
+        )
+        fields = self._task.observation_fields
+        values = checked_values(self._task.observe(view), layout.task_names, (c, n), "observe")
+        for task_field, value in zip(fields, values):
+            obs[:, layout.slices[task_field.name].start] = np.clip(value.reshape(-1), task_field.low, task_field.high)
 
     def _info(self, terms: dict[str, np.ndarray], measured: _Measured, safety: SafetyResult | None = None
               ) -> dict[str, np.ndarray]:
@@ -812,6 +857,8 @@ class SwarmVectorEnv(VectorEnv):
             slot_offsets_m=offsets,
             same_node=same_node,
         )
+        if self._task is not None:  # the task's fields, after the engine's
+            self._observe_task(obs, first, stop, positions, headings, slots)
         return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
 
     def _timed(
@@ -888,6 +935,19 @@ class SwarmVectorEnv(VectorEnv):
             for o in self.config.arena.obstacles
         ]
         return np.asarray(circles, dtype=np.float64).reshape(-1, 3)
+
+
+def _wrapped(angles_rad: np.ndarray) -> np.ndarray:
+    """Angles wrapped to (-pi, pi], rad (as ``headings_rad`` reports them)."""
+    return np.angle(np.exp(1j * angles_rad))
+
+
+def _frozen(values: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+    """A read-only view of ``values`` in ``shape``: a task's hook cannot write the engine's arrays."""
+    view = values.reshape(shape)
+    view = view.view() if view is values else view
+    view.flags.writeable = False
+    return view
 
 
 def _autoreset_mode(mode: Any) -> str:

@@ -108,7 +108,7 @@ class ObsLayout:
         """Length of the observation vector."""
         return self.engine_size + len(self.task_fields)
 
-    @property
+    @functools.cached_property
     def engine_size(self) -> int:
         """Length of the engine's part of the vector (the task's fields follow it)."""
         return len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours

@@ -64,7 +64,8 @@ Observation space
 | `nbr_age_s` (shared channel only)      | K     | [0, E]         | time since each neighbour's last packet     |
 
 R = 2 x ``comm_range_m`` (noisy RSSI can over-read), V = R + the largest slot offset, E =
-``radio_expire_s``.  ``state()``
+``radio_expire_s``.  A task (``task=...``, :mod:`swarm_env.tasks`, docs/tasks.md) appends its own
+scalar fields after these, named in ``obs_layout``.  ``state()``
 (``state_space``) is the centralised-critic view: true positions (N x 2), heading cos/sin
 (N x 2) and ghost-node positions (n_nodes x 2), flattened.
 
@@ -72,7 +73,8 @@ Rewards
 -------
 Per robot, the sum of the terms in :mod:`swarm_env.rewards` (potential-based formation shaping,
 own slot distance, distance travelled, energy (weight 0 by default), near-miss events, physical
-collisions, success bonus), optionally mixed with the team mean.  Every term is logged in
+collisions, success bonus) and the task's terms (none by default), optionally mixed with the
+team mean.  Every term is logged in
 ``infos[agent]`` as ``reward_<term>``, together with the step's metrics (``slot_distance_m``,
 ``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j`` (used
 since reset), ``battery_frac``, ``team_deviation_m``, ``team_min_separation_m``,
@@ -98,7 +100,8 @@ random headings; slots are assigned by index or by the Hungarian method on those
 Episode end
 -----------
 Truncation after ``max_cycles`` steps (600 = 60 s).  With ``terminate_on_success`` the episode
-terminates for all robots once the mean slot distance is below ``convergence_tol_m``.  After
+terminates for all robots once the mean slot distance is below ``convergence_tol_m``; a task's
+termination rule ends it too.  After
 the last step ``agents`` is empty; ``step`` then raises until ``reset`` is called.
 
 Seeding

@@ -266,15 +266,16 @@ def make_task(config: SwarmConfig) -> Task | None:
 
 
 def checked_values(values: Any, names: tuple[str, ...], shape: tuple[int, ...], hook: str) -> list[np.ndarray]:
-    """The arrays of ``values`` (a dict by name) in ``names`` order, each as a float64 array of
-    ``shape``; ValueError naming the hook and the problem if keys or shapes do not match."""
+    """The arrays of ``values`` (a dict by name) in ``names`` order, each as a new float64 array
+    of ``shape``; ValueError naming the hook and the problem if keys or shapes do not match."""
     if not isinstance(values, dict) or set(values) != set(names):
         given = sorted(values) if isinstance(values, dict) else type(values).__name__
         raise ValueError(f"Task.{hook} must return a dict with exactly the keys {list(names)}, got {given}")
     arrays = []
     for name in names:
         try:
-            arrays.append(np.broadcast_to(np.asarray(values[name], dtype=np.float64), shape))
+            # a new array: the infos keep it, whatever the task later does with its own
+            arrays.append(np.array(np.broadcast_to(np.asarray(values[name], dtype=np.float64), shape)))
         except ValueError:
             raise ValueError(f"Task.{hook}: {name!r} has shape {np.shape(values[name])}, which does not broadcast "
                              f"to {shape}") from None

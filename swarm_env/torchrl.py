@@ -20,10 +20,10 @@ wrapper)
 --------------------------------------------------------------------------------------------------
 | key                                  | shape          | dtype   | meaning                                   |
 |--------------------------------------|----------------|---------|-------------------------------------------|
-| ``("robots", "observation")``        | (M, N, obs)    | float32 | each robot's observation (``obs_layout``)  |
+| ``("robots", "observation")``        | (M, N, obs)    | float32 | each robot's observation (``obs_layout``, a task's fields included) |
 | ``("robots", "action")``             | (M, N, 2)      | float32 | forward speed, turn rate in [-1, 1]        |
 | ``("robots", "reward")``             | (M, N, 1)      | float32 | each robot's reward                        |
-| ``("robots", "info", KEY)``          | (M, N)         | float32 | the per-robot keys of ``swarm_env.infos.info_schema``: ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j``, ``battery_frac`` |
+| ``("robots", "info", KEY)``          | (M, N)         | float32 | the per-robot keys of ``swarm_env.infos.info_schema``: ``reward_<term>`` (a task's terms included), ``slot_distance_m``, ``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j``, ``battery_frac`` |
 | ``("info", KEY)``                    | (M,)           | float32 | its per-copy keys: the ``team_*`` metrics of each copy |
 | ``"state"``                          | (M, state)     | float32 | true positions, heading cos/sin, ghost positions (centralised critics) |
 | ``"done"``, ``"terminated"``, ``"truncated"`` | (M, 1) | bool    | the copy's episode ended (success / time limit) |

@@ -3,6 +3,8 @@
 :class:`SwarmVectorEnv` runs the stages of :mod:`swarm_env.env` (world -> sensors ->
 observation -> actuation -> physics -> metrics -> reward) once per step for all M copies, on
 arrays whose rows are the M N robots copy by copy (row ``m * N + i`` is robot i of copy m).
+A task (``config.task``, :mod:`swarm_env.tasks`) hooks into the observation, episode-end and
+reward stages; the default task runs no hook.
 By default pymunk is stepped copy by copy (one space per copy, ``physics="exact"``);
 ``physics="shared"`` puts the copies side by side in few spaces (below).  For small swarms a step costs mostly
 numpy's per-call overhead, so M copies cost far less than M envs; :class:`~swarm_env.SwarmEnv`
@@ -188,7 +190,7 @@ class VectorStep(NamedTuple):
     rewards: np.ndarray
     """(M, N) per-robot rewards."""
     terminated: np.ndarray
-    """(M,) bool: the copy's episode ended on success."""
+    """(M,) bool: the copy's episode ended on success (or by the task's termination rule)."""
     truncated: np.ndarray
     """(M,) bool: the copy's episode hit the time limit."""
     info: dict[str, np.ndarray]
@@ -943,9 +945,9 @@ def _wrapped(angles_rad: np.ndarray) -> np.ndarray:
 
 
 def _frozen(values: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-    """A read-only view of ``values`` in ``shape``: a task's hook cannot write the engine's arrays."""
+    """A read-only view of ``values`` in ``shape`` (``reshape`` gives a new view object, so the
+    engine's own array stays writable): a task's hook cannot write the engine's arrays."""
     view = values.reshape(shape)
-    view = view.view() if view is values else view
     view.flags.writeable = False
     return view
 

@@ -331,3 +331,19 @@ def test_the_torchrl_specs_grow_by_the_task(registry):
     check_env_specs(env)
     rollout = env.rollout(5)
     assert rollout["next", "robots", "observation"].shape == (2, 5, 4, size)
+
+
+def test_worker_processes_run_an_import_path_task_as_one_process_does(tmp_path, monkeypatch):
+    _write_task_package(tmp_path, None)
+    monkeypatch.syspath_prepend(str(tmp_path))  # the workers get the parent's sys.path
+    one = swarm_env.vector_env(SCENARIO, n_envs=4, task="my_swarm_tasks:Bonus")
+    workers = swarm_env.vector_env(SCENARIO, n_envs=4, n_workers=2, task="my_swarm_tasks:Bonus")
+    try:
+        assert np.array_equal(one.reset(seed=2)[0], workers.reset(seed=2)[0])
+        for _ in range(3):
+            a, b = one.step(np.zeros((4, 4, 2))), workers.step(np.zeros((4, 4, 2)))
+            assert np.array_equal(a.rewards, b.rewards) and a.info.keys() == b.info.keys()
+            assert all(np.array_equal(a.info[key], b.info[key]) for key in a.info)
+        assert b.info["reward_bonus"].tolist() == [[1.0] * 4] * 4
+    finally:
+        workers.close()

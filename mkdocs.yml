@@ -28,6 +28,7 @@ nav:
       - "Tutorial 1: a controller": tutorials/controller.md
       - "Tutorial 2: a first policy": tutorials/first_policy.md
       - Using the environment: usage.md
+      - Your own task: tasks.md
   - Reference:
       - The environment's contract: environment.md
       - Observation: observation.md

@@ -13,7 +13,7 @@ import re
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import swarm_env
@@ -141,7 +141,34 @@ def test_every_field_refuses_a_string_or_names_what_is_wrong(name):
 _ARENA_W, _ARENA_H = 3.2, 2.0  # one_node_4's arena
 
 
+def _obstacle_gap_to_arena_m(kind, x, y, a, b, angle):
+    """Signed gap between an obstacle and the arena rectangle, m: > 0 apart, < 0 overlapping.
+
+    In closed form: for a circle the distance from its centre to the rectangle less its radius;
+    for a box the largest separation along the four edge normals of the two rectangles
+    (separating axis theorem), which is the gap when positive and a negative overlap otherwise.
+    """
+    if kind == "circle":
+        dx = max(0.0 - x, 0.0, x - _ARENA_W)
+        dy = max(0.0 - y, 0.0, y - _ARENA_H)
+        inside_depth = min(x, _ARENA_W - x, y, _ARENA_H - y)
+        return math.hypot(dx, dy) - a if (dx or dy) else -inside_depth - a
+    c, s_ = math.cos(angle), math.sin(angle)
+    box = np.array([(x + c * du - s_ * dv, y + s_ * du + c * dv)
+                    for du, dv in ((-a / 2, -b / 2), (a / 2, -b / 2), (a / 2, b / 2), (-a / 2, b / 2))])
+    arena = np.array([(0.0, 0.0), (_ARENA_W, 0.0), (_ARENA_W, _ARENA_H), (0.0, _ARENA_H)])
+    gaps = []
+    for axis in ((1.0, 0.0), (0.0, 1.0), (c, s_), (-s_, c)):
+        p, q = box @ np.array(axis), arena @ np.array(axis)
+        gaps.append(max(q.min() - p.max(), p.min() - q.max()))
+    return max(gaps)
+
+
 @settings(max_examples=150, deadline=None)
+@example("circle", 3.375, -1.09375, 1.109375, 0.1, 0.0)  # overlaps a corner by 1.7 mm: a grid missed it
+@example("box", -0.6, 1.0, 1.2, 0.5, 0.0)  # touches the wall x = 0: either answer is right
+@example("box", -0.61, 1.0, 1.2, 0.5, 0.0)  # 1 cm outside
+@example("box", -0.59, 1.0, 1.2, 0.5, 0.7)  # turned, its corner reaches in
 @given(st.sampled_from(["circle", "box"]), st.floats(-1.5, 4.7), st.floats(-1.5, 3.5), st.floats(0.1, 1.2),
        st.floats(0.1, 1.2), st.floats(-4.0, 4.0))  # thinner obstacles need more substeps
 def test_an_obstacle_with_a_point_inside_the_arena_is_accepted_and_one_without_is_refused(kind, x, y, a, b, angle):
@@ -152,21 +179,12 @@ def test_an_obstacle_with_a_point_inside_the_arena_is_accepted_and_one_without_i
     except ValueError as exc:
         assert "ArenaConfig.obstacles[0]" in str(exc) and "entirely outside the arena" in str(exc)
         accepted = False
-    # points strictly inside the obstacle (a grid in its own frame), in the arena frame
-    u, v = (g.ravel() for g in np.meshgrid(np.linspace(-0.999, 0.999, 61), np.linspace(-0.999, 0.999, 61)))
-    if kind == "circle":
-        keep = u**2 + v**2 < 1
-        px, py = x + a * u[keep], y + a * v[keep]
-    else:
-        du, dv = a / 2 * u, b / 2 * v
-        px, py = x + math.cos(angle) * du - math.sin(angle) * dv, y + math.sin(angle) * du + math.cos(angle) * dv
-    some_point_inside = bool(np.any((px > 0) & (px < _ARENA_W) & (py > 0) & (py < _ARENA_H)))
-    if some_point_inside:
-        assert accepted, f"{obstacle} has points inside the arena but was refused"
-    margin = 0.02  # the grid misses slivers thinner than its step near the border
-    near = (px > -margin) & (px < _ARENA_W + margin) & (py > -margin) & (py < _ARENA_H + margin)
-    if not near.any():
-        assert not accepted, f"{obstacle} lies outside the arena but was accepted"
+    # The exact geometry decides; within a nanometre of touching, either answer is right.
+    gap = _obstacle_gap_to_arena_m(kind, x, y, a, b, angle)
+    if gap < -1e-9:
+        assert accepted, f"{obstacle} overlaps the arena by {-gap:.3g} m but was refused"
+    if gap > 1e-9:
+        assert not accepted, f"{obstacle} lies {gap:.3g} m outside the arena but was accepted"
 
 
 @settings(max_examples=120, deadline=None)

@@ -54,6 +54,14 @@ Physics paths
   ``"exact"`` for documented numbers and per-seed comparisons.  In the dynamic model the
   copies reset together share one batched low-level controller (bit for bit each copy's own),
   so ``drives[m].tracker`` is not the one in use there; ``drives[m].plant`` is.
+- ``"shared_force"``: ``"shared"`` with the kinematic model driven by one bounded force and
+  torque per robot and substep instead of control bodies and joints (``SharedWorld(...,
+  drive="force")``; the dynamic model is ``"shared"``'s).  Deterministic as ``"shared"``, and
+  the same as ``"exact"`` to rounding while no robot touches anything; in contact it is a
+  different motor model (contacts slip more and last shorter: about 30 % more robot-robot
+  contacts begun under the paper's controller, deviation and settled fraction unchanged within
+  their intervals; docs/benchmarks.md, "Physics paths").  About half ``"shared"``'s physics
+  cost.  Use it where throughput matters more than matching the exact path's contact counts.
 
 Gymnasium's vector conventions
 ------------------------------
@@ -133,7 +141,7 @@ except ImportError:  # pragma: no cover - Gymnasium 1.0 names the modes by strin
 AUTORESET_MODES = ("disabled", "same_step")
 """The ``autoreset_mode`` values :class:`SwarmVectorEnv` supports (Gymnasium's names)."""
 
-PHYSICS_PATHS = ("exact", "shared")
+PHYSICS_PATHS = ("exact", "shared", "shared_force")
 """The ``physics`` values of :class:`SwarmVectorEnv`: one pymunk space per copy, or shared spaces."""
 
 
@@ -246,7 +254,8 @@ class SwarmVectorEnv(VectorEnv):
         self.config = config
         self.n_envs = int(n_envs)
         self.physics = physics
-        """``"exact"`` (one pymunk space per copy) or ``"shared"`` (copies side by side; see the module docstring)."""
+        """``"exact"`` (one pymunk space per copy), ``"shared"`` (copies side by side) or ``"shared_force"``
+        (side by side, driven by bounded forces); see the module docstring."""
         self.n_robots = config.n_robots
         self._channel = make_channel(config.radio, int(n_envs))
         """The radio channel strategy (:mod:`swarm_env.channel`): ideal or shared."""
@@ -289,7 +298,7 @@ class SwarmVectorEnv(VectorEnv):
         self._worlds: list[World | None] = [None] * m
         self._shared_world = None if physics == "exact" else SharedWorld(
             config.robot, config.arena, config.physics, config.control.dynamics, m, self.n_robots,
-            params=self._row_params,
+            params=self._row_params, drive="force" if physics == "shared_force" else "joints",
         )
         self._pending_starts: dict[int, tuple[np.ndarray, np.ndarray, Any, Any]] = {}
         """Shared physics: each reset copy's robots, (positions, headings, masses, moments), until

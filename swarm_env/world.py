@@ -30,7 +30,9 @@ old behaviour).  See docs/lowlevel.md, "Command-to-motion latency".
 :class:`SharedWorld` holds M copies side by side in few spaces (``physics="shared"``), with the
 same bodies, joints, solver settings and reporting conventions, one batch read and write and one
 ``space.step`` per space and substep; its numbers equal :class:`World`'s up to the last bits
-(see its docstring).
+(see its docstring).  Its ``drive="force"`` (``physics="shared_force"``) replaces the kinematic
+model's control bodies and joints by one bounded force and torque per robot and substep: the
+same in free motion, slipperier in contact (see :class:`SharedWorld`).
 """
 
 from __future__ import annotations
@@ -367,12 +369,14 @@ def _add_robot_bodies(
     masses_kg: np.ndarray,
     moments_kgm2: np.ndarray,
     robot_indices: np.ndarray | None = None,
+    control_bodies: bool = True,
 ) -> tuple[list[Any], list[pymunk.Body], list[pymunk.Body]]:
     """Add robots at ``positions_m`` (N, 2, space coordinates) with ``headings_rad`` (N,) and
     their (N,) masses and moments, and in the kinematic model their control bodies and joints;
     ``params`` (N rows) give each robot's shape radius and drive joint limits.
     The shapes' ``robot_index`` (the contact counters' row) is ``robot_indices`` (default 0 .. N-1).
-    Robot bodies are added first, then the control bodies (pymunk keeps that order until a removal).
+    ``control_bodies = False`` leaves out the kinematic model's control bodies and joints (the
+    shared path's force drive, :meth:`_SharedSpace.substep_kinematic`).  Robot bodies are added first, then the control bodies (pymunk keeps that order until a removal).
     Returns everything added (for the next reset to remove), the robot and the control bodies."""
     bodies: list[pymunk.Body] = []
     items: list[Any] = []
@@ -389,7 +393,7 @@ def _add_robot_bodies(
         bodies.append(body)
         items += [body, shape]
     controls: list[pymunk.Body] = []
-    if dynamics is Dynamics.KINEMATIC:
+    if dynamics is Dynamics.KINEMATIC and control_bodies:
         max_forces, max_torques = params.max_drive_force_n.tolist(), params.max_drive_torque_nm.tolist()
         for body, max_force, max_torque in zip(bodies, max_forces, max_torques):
             control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
@@ -413,6 +417,10 @@ def _as_slice(rows: list[int]) -> slice | np.ndarray:
         return slice(rows[0], rows[0] + len(rows))
     return np.asarray(rows, dtype=np.intp)
 
+
+SHARED_DRIVES = ("joints", "force")
+"""The kinematic model's drives on the shared path: the exact path's control bodies and joints,
+or one bounded force and torque per robot (:class:`SharedWorld`)."""
 
 COPIES_PER_SPACE = 128
 """Most copies one pymunk space of :class:`SharedWorld` holds.  A space's step costs more per
@@ -447,6 +455,26 @@ class SharedWorld:
     bitwise identical.  A pickled copy continues bitwise until the first partial reset; after
     one, pymunk re-adds the bodies and joints in another order than the removals left them, so
     the clone continues correctly but may differ from the original in the last bits.
+
+    The kinematic model's drive (``drive``; the dynamic model has none, its forces come from the
+    motion model):
+
+    - ``"joints"`` (``physics="shared"``): :class:`World`'s control bodies, pivot and gear joints.
+    - ``"force"`` (``physics="shared_force"``): no control bodies or joints.  Before each substep
+      a robot gets the force ``m (v_cmd - v) / h`` and torque ``I (w_cmd - w) / h`` that bring its
+      velocity and turn rate to the commanded ones within the substep ``h``, the force's length
+      bounded by ``max_drive_force_n`` and the torque by ``max_drive_torque_nm`` (the joints'
+      bounds on their accumulated impulse per substep, ``cpvclamp`` and a clamp).  pymunk adds
+      it to the velocity before its contact solver, so in free motion the robot moves as on the
+      joints to rounding.  In contact it differs: the joints keep tracking inside the solver's
+      iterations (a robot pressed on a wall or robot pushes with the full bounded force, and the
+      friction that goes with it), the force acts once before the contacts, which then resolve
+      between free 0.25 kg discs.  Contacts therefore slip more and last shorter: under the
+      paper's controller (four_nodes_10, 400 steps, 96 seeds) 4.6 robot-robot contacts begun per
+      episode against 3.5 on the joints (paired t-test p < 0.001), with deviation and settled
+      fraction unchanged within their intervals; see docs/benchmarks.md, "Physics paths".  About
+      half the joints' physics cost (no constraints for the solver's 10 iterations, half the
+      bodies to read and write).
     """
 
     def __init__(
@@ -460,12 +488,18 @@ class SharedWorld:
         copies_per_space: int | None = None,
         spatial_hash: bool = False,
         params: RobotParams | None = None,
+        drive: str = "joints",
     ) -> None:
         """An empty world for ``n_copies`` copies of ``n_robots``; :meth:`reset_copies` must
         start every copy before the first substep.  ``copies_per_space`` bounds a space's size
         (default :data:`COPIES_PER_SPACE`);
         ``spatial_hash`` selects pymunk's spatial hash instead of its default bounding-box tree;
-        ``params`` are every row's robot parameters, copy by copy (default: ``robot``'s)."""
+        ``params`` are every row's robot parameters, copy by copy (default: ``robot``'s);
+        ``drive`` is the kinematic model's drive, one of :data:`SHARED_DRIVES` (see above)."""
+        if not isinstance(drive, str) or drive not in SHARED_DRIVES:
+            raise ValueError(f"SharedWorld: drive = {drive!r} is invalid; allowed: {', '.join(map(repr, SHARED_DRIVES))}")
+        self.drive = drive
+        """The kinematic model's drive: ``"joints"`` or ``"force"``."""
         if copies_per_space is None:
             copies_per_space = COPIES_PER_SPACE
         if copies_per_space < 1:
@@ -485,7 +519,7 @@ class SharedWorld:
                  for first in range(0, self.n_copies, int(copies_per_space))]
         self._blocks = [
             _SharedSpace(params.rows(slice(first * n, stop * n)), arena, physics, dynamics, first, stop,
-                         n, self.robot_contacts, self.static_contacts, spatial_hash)
+                         n, self.robot_contacts, self.static_contacts, spatial_hash, drive)
             for first, stop in spans
         ]
         self.origins_m = np.concatenate([block.origins_m for block in self._blocks])
@@ -590,6 +624,7 @@ class _SharedSpace(_SpaceDriver):
         robot_contacts: np.ndarray,
         static_contacts: np.ndarray,
         spatial_hash: bool,
+        drive: str = "joints",
     ) -> None:
         self._params = params
         """The rows' robot parameters (local rows: copy ``first``'s robot 0 is row 0)."""
@@ -627,6 +662,15 @@ class _SharedSpace(_SpaceDriver):
         self._copy_control_ids = [np.zeros(0, dtype=np.int64)] * n_copies
         self._masses_kg = np.array(params.mass_kg)
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
+        self._joint_drive = drive == "joints"
+        """The kinematic model drives through control bodies and joints (else by bounded forces)."""
+        self._moments_kgm2 = np.array(params.moment_kgm2)
+        """(rows,) the robots' true moments of inertia, kg m^2."""
+        self._force_limit_n = np.array(params.max_drive_force_n)
+        """(rows,) the force drive's bound on the force's magnitude, N."""
+        self._torque_limit_nm = np.array(params.max_drive_torque_nm)
+        """(rows,) the force drive's bound on the torque's magnitude, N m."""
+        self._set_drive_scales()
         self._started = np.zeros(n_copies, dtype=bool)
         self._n_bodies = 0
         self._make_buffers()
@@ -656,6 +700,7 @@ class _SharedSpace(_SpaceDriver):
             moment = None if moments_kgm2 is None else moments_kgm2[j]
             self._masses_kg[rows] = params.mass_kg[rows] if mass is None else np.asarray(mass, float)
             moments[j] = params.moment_kgm2[rows] if moment is None else np.asarray(moment, float)
+            self._moments_kgm2[rows] = moments[j]
             self._robot_contacts[copy * n : (copy + 1) * n] = 0
             self._static_contacts[copy * n : (copy + 1) * n] = 0
         # One call for all reset copies: every robot body, then every control body, so that after
@@ -664,7 +709,7 @@ class _SharedSpace(_SpaceDriver):
         items, bodies, controls = _add_robot_bodies(
             self.space, params.rows(local_rows), self._dynamics, (positions_m + self.origins_m[local][:, None]).reshape(-1, 2),
             headings_rad.reshape(-1), self._masses_kg[local_rows], moments.reshape(-1),
-            robot_indices=self.first * n + local_rows,
+            robot_indices=self.first * n + local_rows, control_bodies=self._joint_drive,
         )
         robot_ids = np.array([b.id for b in bodies], dtype=np.int64)  # Body.id is a Python property: read once
         control_ids = np.array([b.id for b in controls], dtype=np.int64)
@@ -676,8 +721,17 @@ class _SharedSpace(_SpaceDriver):
             self._copy_robot_ids[k] = robot_ids[j * n : (j + 1) * n]
             self._copy_control_ids[k] = control_ids[j * n : (j + 1) * n]
         self._grip_limit_n = self._masses_kg * _LATERAL_GRIP_MPS2
+        self._set_drive_scales()
         self._started[local] = True
         self._init_batch()
+
+    def _set_drive_scales(self) -> None:
+        # Force per m/s (torque per rad/s) that changes a robot's velocity by that much in one substep.
+        substep_s = self._physics.substep_s
+        self._mass_per_substep = self._masses_kg / substep_s
+        """(rows,) mass / substep, kg/s."""
+        self._moment_per_substep = self._moments_kgm2 / substep_s
+        """(rows,) moment of inertia / substep, kg m^2/s."""
 
     def _init_batch(self) -> None:
         """Locate every row's robot and control body in pymunk's native body order."""
@@ -737,6 +791,33 @@ class _SharedSpace(_SpaceDriver):
             if shape.collision_type == ROBOT_COLLISION_TYPE:
                 self._static_contacts[shape.robot_index] += 1
 
+    def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
+        """One substep of the kinematic model: the joints' (:class:`World`'s), or with the force
+        drive the bounded force and torque that bring each robot's velocity and turn rate to
+        the commanded ones within the substep (see :class:`SharedWorld`)."""
+        if self._joint_drive:
+            super().substep_kinematic(speed_mps, turn_rate_radps)
+            return
+        self._check_ready()
+        robots = self._read_all()[self._robot_rows]
+        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
+        per_substep = self._mass_per_substep
+        force_x = (speed_mps * np.cos(headings) - robots[:, 3]) * per_substep
+        force_y = (speed_mps * np.sin(headings) - robots[:, 4]) * per_substep
+        torque = (turn_rate_radps - robots[:, 5]) * self._moment_per_substep
+        # The pivot joint clamps its impulse vector's length (cpvclamp), not each component.
+        length = np.sqrt(force_x * force_x + force_y * force_y)
+        scale = np.minimum(1.0, self._force_limit_n / np.maximum(length, _TINY_FORCE_N))
+        torque_limit = self._torque_limit_nm
+        torque = np.minimum(np.maximum(torque, -torque_limit), torque_limit)
+        forces = self._write_values
+        rows = self._robot_rows
+        forces[rows, 0] = force_x * scale
+        forces[rows, 1] = force_y * scale
+        forces[rows, 2] = torque
+        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
+        self.space.step(self._physics.substep_s)
+
     def _local_xy(self, rows: np.ndarray) -> np.ndarray:
         # x - origin is exact (Sterbenz) for a robot inside its region: the frame change adds no error.
         return rows[:, 1:3] - self._origin_of_row
@@ -746,6 +827,9 @@ class _SharedSpace(_SpaceDriver):
             never = (self.first + np.flatnonzero(~self._started)).tolist()
             raise RuntimeError(f"SharedWorld: copies {never} were never reset")
 
+
+_TINY_FORCE_N = 1e-300
+"""Floor of the force's length in the force drive's clamp (a zero force divides nothing), N."""
 
 _REGION_GAP_M = 1.0
 """Free space between the outer wall faces of neighbouring copies' regions, m."""

@@ -5,6 +5,7 @@ path (one space per copy) under the paper's controller."""
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import pickle
 import subprocess
@@ -24,6 +25,10 @@ from swarm_env.config import Obstacle
 from swarm_env.world import region_origins
 
 ROOT = Path(__file__).resolve().parents[1]
+SHARED_PATHS = ("shared", "shared_force")
+"""The paths with copies in shared spaces: the exact path's joints, and the force drive."""
+JOINT_PATHS = ("exact", "shared")
+"""The paths whose robots are driven by control bodies and joints: equal to rounding in contact too."""
 
 
 @pytest.fixture(params=["one space", "spaces of 2 copies"])
@@ -67,14 +72,14 @@ def _positions_after(physics: str, config, seeds, actions) -> np.ndarray:
 
 @pytest.mark.parametrize("physics", ["fast", "", "Shared", None, 1])
 def test_unknown_physics_is_refused_naming_the_field_and_the_values(physics):
-    with pytest.raises(ValueError, match=r"physics = .* allowed: 'exact', 'shared'"):
+    with pytest.raises(ValueError, match=r"physics = .* allowed: 'exact', 'shared', 'shared_force'"):
         SwarmVectorEnv(swarm_env.make_config(), 2, physics=physics)
     with pytest.raises(ValueError, match="physics"):
         swarm_env.vector_env(n_envs=2, physics=physics)
 
 
 def test_the_paths_are_named_and_exact_is_the_default():
-    assert PHYSICS_PATHS == ("exact", "shared")
+    assert PHYSICS_PATHS == ("exact", "shared", "shared_force")
     assert swarm_env.vector_env(n_envs=2).physics == "exact"
     assert _stream_digest("exact", 3, 5, 8) == _stream_digest("exact", 3, 5, 8)
 
@@ -83,24 +88,27 @@ def test_the_paths_are_named_and_exact_is_the_default():
 
 
 @pytest.mark.usefixtures("space_size")
-def test_shared_physics_is_bitwise_deterministic_within_a_process():
-    assert _stream_digest("shared", 5, 11, 30) == _stream_digest("shared", 5, 11, 30)
+@pytest.mark.parametrize("physics", SHARED_PATHS)
+def test_shared_physics_is_bitwise_deterministic_within_a_process(physics):
+    assert _stream_digest(physics, 5, 11, 30) == _stream_digest(physics, 5, 11, 30)
 
 
-def test_shared_physics_is_bitwise_deterministic_across_processes():
+@pytest.mark.parametrize("physics", SHARED_PATHS)
+def test_shared_physics_is_bitwise_deterministic_across_processes(physics):
     code = (
         "import sys; sys.path.insert(0, 'tests'); "
         "from test_shared_physics import _stream_digest; "
-        "print(_stream_digest('shared', 5, 11, 30))"
+        f"print(_stream_digest({physics!r}, 5, 11, 30))"
     )
     result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
-    assert result.stdout.strip() == _stream_digest("shared", 5, 11, 30)
+    assert result.stdout.strip() == _stream_digest(physics, 5, 11, 30)
 
 
 @pytest.mark.usefixtures("space_size")
-@pytest.mark.parametrize("dynamics", ["kinematic", "dynamic"])
-def test_pickle_round_trip_of_shared_physics_continues_identically(dynamics):
-    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics="shared", dynamics=dynamics, disturbance_frac=0.3)
+@pytest.mark.parametrize("physics, dynamics", [("shared", "kinematic"), ("shared", "dynamic"),
+                                               ("shared_force", "kinematic")])
+def test_pickle_round_trip_of_shared_physics_continues_identically(physics, dynamics):
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics=physics, dynamics=dynamics, disturbance_frac=0.3)
     venv.reset(seed=4)
     actions = np.random.default_rng(0).uniform(-1, 1, (10, 3, 10, 2))
     for t in range(5):
@@ -113,11 +121,12 @@ def test_pickle_round_trip_of_shared_physics_continues_identically(dynamics):
 
 
 @pytest.mark.usefixtures("space_size")
-@pytest.mark.parametrize("dynamics", ["kinematic", "dynamic"])
-def test_a_pickled_shared_env_after_partial_resets_continues_with_the_right_bodies(dynamics):
+@pytest.mark.parametrize("physics, dynamics", [("shared", "kinematic"), ("shared", "dynamic"),
+                                               ("shared_force", "kinematic")])
+def test_a_pickled_shared_env_after_partial_resets_continues_with_the_right_bodies(physics, dynamics):
     # Partial resets permute pymunk's native body order, which unpickling does not restore: the
     # clone must locate its rows again (else it steers other robots' bodies, metres off).
-    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics="shared", dynamics=dynamics, disturbance_frac=0.3)
+    venv = swarm_env.vector_env(n_envs=3, max_cycles=40, physics=physics, dynamics=dynamics, disturbance_frac=0.3)
     venv.reset(seed=4)
     actions = np.random.default_rng(0).uniform(-1, 1, (12, 3, 10, 2))
     for t in range(4):
@@ -134,13 +143,15 @@ def test_a_pickled_shared_env_after_partial_resets_continues_with_the_right_bodi
 
 
 @pytest.mark.usefixtures("space_size")
-def test_shared_physics_tracks_the_exact_path_to_rounding_over_a_short_run():
-    # Only the region offsets and the solver's order differ: over a few steps the two paths agree
-    # to far below a micrometre (a wrong frame or a missed command would be off by metres or mm).
+@pytest.mark.parametrize("physics", SHARED_PATHS)
+def test_shared_physics_tracks_the_exact_path_to_rounding_over_a_short_run(physics):
+    # Only the region offsets and the solver's order differ (and, before any contact, nothing
+    # else for the force drive): over a few steps the paths agree to far below a micrometre (a
+    # wrong frame, a missed command or a wrong drive bound would be off by metres or mm).
     config = swarm_env.make_config("four_nodes_10", noise=False)
     actions = np.random.default_rng(3).uniform(-1, 1, (5, 4, config.n_robots, 2))
     exact = _positions_after("exact", config, [21, 22, 23, 24], actions)
-    shared = _positions_after("shared", config, [21, 22, 23, 24], actions)
+    shared = _positions_after(physics, config, [21, 22, 23, 24], actions)
     np.testing.assert_allclose(shared, exact, rtol=0, atol=1e-9)
 
 
@@ -160,9 +171,10 @@ def test_regions_leave_a_gap_between_the_outer_faces_of_neighbouring_walls():
     assert len({tuple(o) for o in origins.tolist()}) == 10
 
 
-def test_robots_at_full_speed_stay_in_their_own_arena_reported_in_its_frame():
+@pytest.mark.parametrize("physics", SHARED_PATHS)
+def test_robots_at_full_speed_stay_in_their_own_arena_reported_in_its_frame(physics):
     config = swarm_env.make_config("four_nodes_10", noise=False, activation="simultaneous", max_cycles=400)
-    venv = SwarmVectorEnv(config, 4, physics="shared")
+    venv = SwarmVectorEnv(config, 4, physics=physics)
     venv.reset(seed=7)
     radius, width, height = config.robot.radius_m, config.arena.width_m, config.arena.height_m
     rng = np.random.default_rng(0)
@@ -178,10 +190,11 @@ def test_robots_at_full_speed_stay_in_their_own_arena_reported_in_its_frame():
 
 
 @pytest.mark.usefixtures("space_size")
-def test_head_on_contacts_are_counted_per_copy_and_per_robot():
+@pytest.mark.parametrize("physics", SHARED_PATHS)
+def test_head_on_contacts_are_counted_per_copy_and_per_robot(physics):
     # Three copies of the exact path's head-on test, one space: each copy's two robots meet once.
     config = line_config(activation="simultaneous", max_cycles=80)
-    venv = SwarmVectorEnv(config, 3, physics="shared")
+    venv = SwarmVectorEnv(config, 3, physics=physics)
     venv.reset(seed=[1, 2, 3])
     contacts = np.zeros((3, 2), dtype=np.int64)
     team = np.zeros(3, dtype=np.int64)
@@ -217,9 +230,10 @@ def test_a_partial_reset_starts_that_copy_as_a_fresh_env_and_leaves_the_others()
 
 
 @pytest.mark.usefixtures("space_size")
-def test_repeated_partial_resets_keep_the_body_count_and_contacts_clean():
+@pytest.mark.parametrize("physics, joints_per_robot", [("shared", 2), ("shared_force", 0)])
+def test_repeated_partial_resets_keep_the_body_count_and_contacts_clean(physics, joints_per_robot):
     config = line_config(activation="simultaneous", max_cycles=200)
-    venv = SwarmVectorEnv(config, 3, physics="shared")
+    venv = SwarmVectorEnv(config, 3, physics=physics)
     venv.reset(seed=[1, 2, 3])
     world = venv._shared_world
     bodies = sum(len(space.bodies) for space in world.spaces)
@@ -228,7 +242,8 @@ def test_repeated_partial_resets_keep_the_body_count_and_contacts_clean():
             venv.step(pursuit_actions(venv.positions_m, venv.headings_rad))
         venv.reset(seed=[10 + round_], copies=[round_ % 3])
         assert sum(len(space.bodies) for space in world.spaces) == bodies
-        assert sum(len(space.constraints) for space in world.spaces) == 2 * 3 * 2
+        assert sum(len(space.bodies) for space in world.spaces) == 3 * 2 * (1 + joints_per_robot // 2)
+        assert sum(len(space.constraints) for space in world.spaces) == 3 * 2 * joints_per_robot
         assert world.robot_contacts[2 * (round_ % 3) : 2 * (round_ % 3) + 2].sum() == 0
 
 
@@ -255,6 +270,7 @@ def test_dynamic_model_gives_each_robot_its_true_mass_and_tracks_the_exact_path(
 # -- statistics of whole episodes -------------------------------------------------------------
 
 
+@functools.lru_cache(maxsize=None)
 def _controller_episodes(physics: str, seeds: range, max_cycles: int) -> list:
     venv = swarm_env.vector_env("four_nodes_10", n_envs=len(seeds), physics=physics, max_cycles=max_cycles)
     controller = make_controller("potential-field", venv.obs_layout, venv.config)
@@ -267,18 +283,22 @@ def _controller_episodes(physics: str, seeds: range, max_cycles: int) -> list:
             return venv.episode_summaries()
 
 
-def test_the_paper_controller_has_the_same_episode_statistics_on_both_paths():
+@pytest.mark.parametrize("physics", SHARED_PATHS)
+def test_the_paper_controller_has_the_same_episode_statistics_on_both_paths(physics):
     # Copies in one space differ from the exact path in the last bits, which contacts and the
     # controller's switching amplify over an episode: per episode the numbers may move, but over
-    # many seeds (tuning seeds 1000-1999) their distributions must agree.
+    # many seeds (tuning seeds 1000-1999) their distributions must agree.  The force drive is
+    # another motor model in contact: its contacts slip and end sooner, and begin more often
+    # (4.6 against 3.5 per episode over 96 seeds, docs/benchmarks.md), so its collision count is
+    # not held to the exact path's; its deviation and settled fraction are.
     seeds = range(1000, 1032)
     exact = _controller_episodes("exact", seeds, 400)
-    shared = _controller_episodes("shared", seeds, 400)
+    shared = _controller_episodes(physics, seeds, 400)
 
     def column(summaries, name):
         return np.array([getattr(s, name) for s in summaries], dtype=float)
 
-    for name in ("deviation_m", "collisions"):
+    for name in ("deviation_m", "collisions") if physics == "shared" else ("deviation_m",):
         a, b = column(exact, name), column(shared, name)
         diff = b - a
         # Where the paths agree, p is uniform: 0.001 keeps false alarms rare even on a CPU whose
@@ -335,13 +355,64 @@ def test_head_on_contacts_resolve_as_on_the_exact_path():
     # exact path, to rounding (another iteration count or slop moves them by far more).
     config = line_config(activation="simultaneous", max_cycles=80)
     finals = {}
-    for physics in PHYSICS_PATHS:
+    for physics in JOINT_PATHS:
         venv = SwarmVectorEnv(config, 3, physics=physics)
         venv.reset(seed=[1, 2, 3])
         for _ in range(40):
             venv.step(pursuit_actions(venv.positions_m, venv.headings_rad))
         finals[physics] = venv.positions_m
     np.testing.assert_allclose(finals["shared"], finals["exact"], rtol=0, atol=1e-9)
+
+
+def test_head_on_contacts_on_the_force_drive_meet_where_the_joints_meet():
+    # Head on, neither robot slides: the force drive ends where the joints do, far below a
+    # millimetre (measured 8e-8 m); a wrong force bound or frame moves the meeting by centimetres.
+    config = line_config(activation="simultaneous", max_cycles=80)
+    finals = {}
+    for physics in ("exact", "shared_force"):
+        venv = SwarmVectorEnv(config, 3, physics=physics)
+        venv.reset(seed=[1, 2, 3])
+        for _ in range(40):
+            venv.step(pursuit_actions(venv.positions_m, venv.headings_rad))
+        finals[physics] = venv.positions_m
+    np.testing.assert_allclose(finals["shared_force"], finals["exact"], rtol=0, atol=1e-6)
+
+
+def _lone_robot(drive: str, heading_rad: float):
+    config = swarm_env.make_config("four_nodes_10", noise=False)
+    world = world_module.SharedWorld(config.robot, config.arena, config.physics, config.control.dynamics, 1, 1,
+                                     drive=drive)
+    world.reset_copies([0], np.array([[[1.6, 1.0]]]), np.array([[heading_rad]]))
+    return world, config
+
+
+@pytest.mark.parametrize("drive", world_module.SHARED_DRIVES)
+def test_both_drives_reach_a_command_at_their_bounded_force_and_torque(drive):
+    # Closed form, in free motion: v changes by at most F h / m per substep (0.2 m/s: full speed
+    # from rest in one substep, a reversal in two), w by at most T h / I.  The force's bound is on
+    # its length: clamped per component, the reversal at 45 degrees would overshoot by 0.06 m/s.
+    world, config = _lone_robot(drive, np.pi / 4)
+    robot, h = config.robot, config.physics.substep_s
+    direction = np.array([np.cos(np.pi / 4), np.sin(np.pi / 4)])
+    step = robot.max_drive_force_n * h / robot.mass_kg
+    assert step == pytest.approx(robot.max_speed_mps)
+    for speed, expected in ((robot.max_speed_mps, robot.max_speed_mps), (-robot.max_speed_mps, 0.0),
+                            (-robot.max_speed_mps, -robot.max_speed_mps)):
+        world.substep_kinematic(np.array([speed]), np.zeros(1))
+        np.testing.assert_allclose(world.read_state().velocities_mps[0], expected * direction, rtol=0, atol=1e-12)
+    world, _ = _lone_robot(drive, 0.0)
+    turn_step = robot.max_drive_torque_nm * h / robot.moment_kgm2
+    assert turn_step < robot.max_turn_rate_radps < 2 * turn_step
+    for expected in (turn_step, robot.max_turn_rate_radps):
+        world.substep_kinematic(np.zeros(1), np.array([robot.max_turn_rate_radps]))
+        assert world.read_state().turn_rates_radps[0] == pytest.approx(expected, rel=1e-12)
+
+
+def test_an_unknown_drive_is_refused_naming_the_field_and_the_values():
+    config = swarm_env.make_config("four_nodes_10")
+    with pytest.raises(ValueError, match=r"drive = 'spring' is invalid; allowed: 'joints', 'force'"):
+        world_module.SharedWorld(config.robot, config.arena, config.physics, config.control.dynamics, 2, 10,
+                                 drive="spring")
 
 
 def test_obstacles_stand_in_every_copys_own_arena():
@@ -354,7 +425,7 @@ def test_obstacles_stand_in_every_copys_own_arena():
                                    arena={"obstacles": obstacles})
     radius = config.robot.radius_m
     finals = {}
-    for physics in PHYSICS_PATHS:
+    for physics in PHYSICS_PATHS:  # the force drive too reaches the rim; its contacts slip more (below)
         venv = SwarmVectorEnv(config, 4, physics=physics)
         venv.reset(seed=[50, 51, 52, 53])
         nearest = np.full(4, np.inf)

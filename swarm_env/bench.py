@@ -26,7 +26,7 @@ env of M copies of N robots against VMAS's ``navigation`` scenario with N agents
 (``num_envs``) on the CPU, torch on one thread, random actions drawn beforehand, env-steps/s
 summed over the copies (when ``vmas`` is installed: the ``bench`` extra).  Where
 :func:`swarm_env.vector_env` accepts ``physics="shared"`` (copies sharing pymunk spaces), both
-physics paths are timed, the default (``exact``) first.  Each scaling row names its targets
+physics paths are timed (and ``shared_force`` where accepted), the default (``exact``) first.  Each scaling row names its targets
 (:data:`TARGETS`) and whether each physics path meets them.
 
 ``--large N ...`` (default :data:`DEFAULT_LARGE`; nothing after it = off) times one env of N
@@ -71,9 +71,11 @@ DEFAULT_SCALING: tuple[tuple[int, int], ...] = ((10, 16), (10, 64), (10, 256), (
 """(robots, copies) points of the vector-env scaling rows, each against VMAS at the same point."""
 DEFAULT_LARGE = (1000, 10000)
 """Robot counts of the one-env large-swarm rows."""
-PHYSICS_MODES = ("exact", "shared")
-"""The vector env's physics paths: ``exact`` (the default: one pymunk space per copy) and
-``shared`` (``physics="shared"``: copies sharing pymunk spaces), timed where the keyword exists."""
+PHYSICS_MODES = ("exact", "shared", "shared_force")
+"""The vector env's physics paths: ``exact`` (the default: one pymunk space per copy),
+``shared`` (``physics="shared"``: copies sharing pymunk spaces) and ``shared_force`` (shared
+spaces, robots driven by bounded forces instead of joints), timed where the keyword exists (a
+value the engine refuses gives ``<mode>_refused``)."""
 VMAS_SCENARIO = "navigation"
 """VMAS's peer scenario: N agents driving to goals, with collisions and lidar (its defaults)."""
 TARGETS: dict[str, dict[Any, dict[str, float]]] = {

@@ -1,4 +1,4 @@
-"""Env-steps/s of the vector env on its two physics paths, ``physics="exact"`` vs ``"shared"``.
+"""Env-steps/s of the vector env on its physics paths, ``physics="exact"`` vs ``"shared"`` (and ``"shared_force"``).
 
 For each batch size M, one env per path (random actions, ``autoreset_mode="same_step"``) takes
 alternating turns of ``--steps-per-turn`` / M steps, ``--rounds`` times, timed in CPU seconds
@@ -9,6 +9,9 @@ path: env-steps/s (M x steps / median CPU time of a turn), the physics stage's s
 
     python tools/physics_paths.py --envs 16 64 256 1024
     python tools/physics_paths.py --envs 256 --dynamics dynamic
+    python tools/physics_paths.py --envs 64 256 1024 --paths exact shared shared_force
+
+Ratios are printed against the first path (``--paths``, default exact and shared).
 """
 
 from __future__ import annotations
@@ -25,8 +28,10 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 import swarm_env  # noqa: E402
+from swarm_env.vector import PHYSICS_PATHS  # noqa: E402
 
 PATHS = ("exact", "shared")
+"""The default ``--paths``."""
 _SPACE_STEP = "<built-in method pymunk._chipmunk.cpSpaceStep>"
 
 
@@ -67,16 +72,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--dynamics", default="kinematic")
     parser.add_argument("--steps-per-turn", type=int, default=1500, help="env-steps (over all copies) per turn")
     parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--robots", type=int, default=None, help="n_robots (default: the scenario's)")
+    parser.add_argument("--paths", nargs="+", default=list(PATHS), choices=list(PHYSICS_PATHS))
     args = parser.parse_args(argv)
     for m in args.envs:
+        sizes = {} if args.robots is None else {"n_robots": args.robots}
         envs = {path: swarm_env.vector_env(args.scenario, n_envs=m, physics=path, dynamics=args.dynamics,
-                                           autoreset_mode="same_step") for path in PATHS}
-        actions = np.random.default_rng(0).uniform(-1, 1, (8, m, envs["exact"].n_robots, 2))
+                                           autoreset_mode="same_step", **sizes) for path in args.paths}
+        first = args.paths[0]
+        actions = np.random.default_rng(0).uniform(-1, 1, (8, m, envs[first].n_robots, 2))
         steps = max(2, args.steps_per_turn // m)
         for venv in envs.values():
             venv.reset(seed=0)
             venv.step(actions[0])
-        turns: dict[str, list[tuple[float, float]]] = {path: [] for path in PATHS}
+        turns: dict[str, list[tuple[float, float]]] = {path: [] for path in args.paths}
         for _ in range(args.rounds):
             for path, venv in envs.items():
                 turns[path].append(_turn(venv, steps, actions))
@@ -89,7 +98,7 @@ def main(argv: list[str] | None = None) -> int:
             share = _space_step_share(venv, steps, actions)
             line.append(f"{path} {rates[path]:8.0f} env-steps/s (physics {np.median(physics / total):.0%}, "
                         f"cpSpaceStep {share:.0%})")
-        line.append(f"shared/exact {rates['shared'] / rates['exact']:.2f}x")
+        line += [f"{path}/{first} {rates[path] / rates[first]:.2f}x" for path in args.paths[1:]]
         print("  ".join(line), flush=True)
     return 0
 

@@ -13,6 +13,7 @@ core per worker a step takes about their sum, which bounds the speed-up a quiet 
 show (``bound`` = one process's CPU / (caller's + busiest worker's CPU)).  Usage::
 
     python tools/process_speed.py --copies 16 64 256 --workers 2
+    python tools/process_speed.py --copies 256 1024 --workers 2 --physics shared_force
 """
 
 from __future__ import annotations
@@ -62,14 +63,16 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--robots", type=int, default=10, help="N robots per copy")
     parser.add_argument("--rounds", type=int, default=5, help="alternating turns of each side")
     parser.add_argument("--seconds", type=float, default=1.0, help="wall time of one turn, s")
+    parser.add_argument("--physics", default="exact", help="the vector env's physics path, on both sides")
     args = parser.parse_args(argv)
     print(f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f} at the start; scenario {args.scenario}, "
-          f"N = {args.robots}, W = {args.workers}, {args.rounds} rounds of {args.seconds:g} s turns")
+          f"N = {args.robots}, physics {args.physics}, W = {args.workers}, {args.rounds} rounds of {args.seconds:g} s turns")
     print("| copies M | one process, env-steps/s (best) | W processes, env-steps/s (best) | ratio W / one: median (min-max) "
           "| CPU per step, ms: one process / caller + busiest worker | bound |")
     print("|---|---|---|---|---|---|")
     for m in args.copies:
-        common = dict(scenario=args.scenario, n_robots=args.robots, n_envs=m, autoreset_mode="same_step")
+        common = dict(scenario=args.scenario, n_robots=args.robots, n_envs=m, autoreset_mode="same_step",
+                      **({} if args.physics == "exact" else {"physics": args.physics}))
         sides = {"one": swarm_env.vector_env(**common), "workers": swarm_env.vector_env(**common, n_workers=args.workers)}
         for env in sides.values():
             env.reset(seed=0)

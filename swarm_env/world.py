@@ -428,7 +428,9 @@ copy as it grows (the bodies fall out of the CPU caches, the broadphase tree dee
 with four_nodes_10 at 1024 copies, the physics stage took 29-30 ms per env-step in spaces of 64
 or 128 copies, 32.5 ms in spaces of 256 and 44 ms in one space (pymunk's spatial hash instead of
 its bounding-box tree: 42 ms in spaces of 128, 50 ms in one).  Larger batches are therefore split
-into spaces of this many copies, each still stepped once per substep."""
+into spaces of this many copies, each still stepped once per substep.  With the force drive (no
+joints) the size matters less: 14.5-15.8 us per copy-step at 1024 copies in spaces of 64 to
+1024 copies, 18.5 in spaces of 32 (docs/benchmarks.md, "Physics paths")."""
 
 
 class SharedWorld:

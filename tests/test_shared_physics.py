@@ -408,6 +408,12 @@ def test_both_drives_reach_a_command_at_their_bounded_force_and_torque(drive):
         assert world.read_state().turn_rates_radps[0] == pytest.approx(expected, rel=1e-12)
 
 
+def test_the_force_drive_leaves_the_dynamic_model_as_it_is_on_the_shared_path():
+    # The dynamic model has no drive joints: its wheel forces are the motion model's on both.
+    overrides = {"dynamics": "dynamic", "disturbance_frac": 0.3}
+    assert _stream_digest("shared_force", 3, 5, 12, **overrides) == _stream_digest("shared", 3, 5, 12, **overrides)
+
+
 def test_an_unknown_drive_is_refused_naming_the_field_and_the_values():
     config = swarm_env.make_config("four_nodes_10")
     with pytest.raises(ValueError, match=r"drive = 'spring' is invalid; allowed: 'joints', 'force'"):

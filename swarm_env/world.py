@@ -473,7 +473,7 @@ class SharedWorld:
       friction that goes with it), the force acts once before the contacts, which then resolve
       between free 0.25 kg discs.  Contacts therefore slip more and last shorter: under the
       paper's controller (four_nodes_10, 400 steps, 96 seeds) 4.6 robot-robot contacts begun per
-      episode against 3.5 on the joints (paired t-test p < 0.001), with deviation and settled
+      episode against 3.5 on the exact path (paired t-test p < 0.001), with deviation and settled
       fraction unchanged within their intervals; see docs/benchmarks.md, "Physics paths".  About
       half the joints' physics cost (no constraints for the solver's 10 iterations, half the
       bodies to read and write).

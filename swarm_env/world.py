@@ -376,7 +376,8 @@ def _add_robot_bodies(
     ``params`` (N rows) give each robot's shape radius and drive joint limits.
     The shapes' ``robot_index`` (the contact counters' row) is ``robot_indices`` (default 0 .. N-1).
     ``control_bodies = False`` leaves out the kinematic model's control bodies and joints (the
-    shared path's force drive, :meth:`_SharedSpace.substep_kinematic`).  Robot bodies are added first, then the control bodies (pymunk keeps that order until a removal).
+    shared path's force drive, :meth:`_SharedSpace.substep_kinematic`).
+    Robot bodies are added first, then the control bodies (pymunk keeps that order until a removal).
     Returns everything added (for the next reset to remove), the robot and the control bodies."""
     bodies: list[pymunk.Body] = []
     items: list[Any] = []

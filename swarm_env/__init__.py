@@ -30,7 +30,7 @@ import pettingzoo
 from pettingzoo.utils.conversions import parallel_to_aec_wrapper
 from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
-from .config import SwarmConfig
+from .config import RobotType, SwarmConfig
 from .env import ENV_NAME, SwarmEnv
 from .observation import ObsLayout, obs_layout
 from .robots import RobotParams, robot_params
@@ -45,6 +45,7 @@ __all__ = [
     "ObsField",
     "ObsLayout",
     "RobotParams",
+    "RobotType",
     "SwarmConfig",
     "SwarmEnv",
     "SwarmVectorEnv",

@@ -334,9 +334,109 @@ def _coerce_points(obj: Any, name: str) -> None:
     object.__setattr__(obj, name, points)
 
 
+def _coerce_type_counts(node: Any) -> None:
+    """``node.robot_types`` as a tuple of (name, count) pairs summing to ``node.n_robots``."""
+    value = node.robot_types
+    allowed = "must be a sequence of (type name, count) pairs, e.g. [[big, 2], [small, 2]]"
+    pairs = []
+    for pair in _sequence(node, "robot_types", "(type name, count) pairs"):
+        if not isinstance(pair, (list, tuple)) or len(pair) != 2:
+            _fail("NodeSpec", "robot_types", value, allowed)
+        name, count = pair
+        if not isinstance(name, str) or not name:
+            _fail("NodeSpec", "robot_types", value, f"{allowed}; {name!r} is not a type name")
+        if isinstance(count, (bool, np.bool_)) or not isinstance(count, (int, np.integer)) or count < 1:
+            _fail("NodeSpec", "robot_types", value, f"{allowed}; the count of {name!r} must be an integer >= 1")
+        pairs.append((name, int(count)))
+    if pairs and isinstance(node.n_robots, int) and sum(count for _, count in pairs) != node.n_robots:
+        _fail("NodeSpec", "robot_types", value,
+              f"the counts sum to {sum(count for _, count in pairs)}; they must sum to n_robots = {node.n_robots}")
+    object.__setattr__(node, "robot_types", tuple(pairs))
+
+
 # ----------------------------------------------------------------------------------------------
 # The concerns
 # ----------------------------------------------------------------------------------------------
+
+
+DEFAULT_ROBOT_TYPE = "default"
+"""Name of the robot type that the sections ``robot``, ``sensors``, ``radio`` and ``energy``
+describe: the robots of every node without ``robot_types``."""
+
+OMIT_AT_DEFAULT = "omit_at_default"
+"""Field metadata key: :meth:`SwarmConfig.to_dict` leaves the field out while it holds its
+default, so that configs written before the field existed keep their dicts (and cache keys)."""
+
+
+def _inherited() -> Any:
+    """A :class:`RobotType` parameter: None (the base robot's value), left out of dicts while None."""
+    return field(default=None, metadata={OMIT_AT_DEFAULT: True})
+
+
+@dataclass(frozen=True)
+class RobotType:
+    """A named robot type: the base robot (``robot``, the IR and radio ranges and IR noise of
+    ``sensors``, the packet rates of ``radio``, the battery of ``energy``) with the parameters
+    given here changed; a field left None keeps the base value."""
+
+    name: str = ""
+    """Type name, as ``NodeSpec.robot_types`` refers to it (not ``"default"``: that is the base robot)."""
+    diameter_m: float | None = _inherited()
+    """Body diameter, m (None: ``robot.diameter_m``)."""
+    mass_kg: float | None = _inherited()
+    """Mass, kg (None: ``robot.mass_kg``)."""
+    max_speed_mps: float | None = _inherited()
+    """Largest forward (and reverse) speed, m/s (None: ``robot.max_speed_mps``)."""
+    max_turn_rate_radps: float | None = _inherited()
+    """Largest turn rate, rad/s (None: ``robot.max_turn_rate_radps``)."""
+    max_drive_force_n: float | None = _inherited()
+    """Largest drive force, N (None: ``robot.max_drive_force_n``)."""
+    max_drive_torque_nm: float | None = _inherited()
+    """Largest drive torque, N m (None: ``robot.max_drive_torque_nm``)."""
+    ir_min_range_m: float | None = _inherited()
+    """Shortest valid IR reading of the type's sensor (surface to surface), m (None: ``sensors.ir_min_range_m``)."""
+    ir_max_range_m: float | None = _inherited()
+    """Longest valid IR reading of the type's sensor, m (None: ``sensors.ir_max_range_m``)."""
+    ir_noise_frac: float | None = _inherited()
+    """Standard deviation of the type's IR noise as a fraction of the range, 1 (None: ``sensors.ir_noise_frac``)."""
+    comm_range_m: float | None = _inherited()
+    """Radio range of the type as a receiver (RSSI sensing), m (None: ``sensors.comm_range_m``)."""
+    radio_active_tx_hz: float | None = _inherited()
+    """Packet rate while the robot's node is active, Hz (None: ``radio.radio_active_tx_hz``)."""
+    radio_inactive_tx_hz: float | None = _inherited()
+    """Packet rate while the robot's node is inactive, Hz (None: ``radio.radio_inactive_tx_hz``)."""
+    battery_capacity_j: float | None = _inherited()
+    """Battery capacity at the start of an episode, J (None: ``energy.battery_capacity_j``)."""
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name:
+            _fail("RobotType", "name", self.name, "must be a non-empty str")
+        if self.name == DEFAULT_ROBOT_TYPE:
+            _fail("RobotType", "name", self.name,
+                  f"{DEFAULT_ROBOT_TYPE!r} is the base robot (sections robot, sensors, radio, energy); choose another name")
+        for name in ROBOT_TYPE_SECTIONS:
+            value = getattr(self, name)
+            if value is None:
+                continue
+            if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)) \
+                    or not math.isfinite(float(value)):
+                _fail(f"RobotType {self.name!r}", name, value, "must be a finite number or None (the base robot's value)")
+            object.__setattr__(self, name, float(value))
+
+    def changes(self, section: str) -> dict[str, float]:
+        """The fields this type sets in section ``section`` (``"robot"``, ``"sensors"``,
+        ``"radio"`` or ``"energy"``), by field name."""
+        return {name: getattr(self, name) for name, owner in ROBOT_TYPE_SECTIONS.items()
+                if owner == section and getattr(self, name) is not None}
+
+
+ROBOT_TYPE_SECTIONS: dict[str, str] = {
+    "diameter_m": "robot", "mass_kg": "robot", "max_speed_mps": "robot", "max_turn_rate_radps": "robot",
+    "max_drive_force_n": "robot", "max_drive_torque_nm": "robot",
+    "ir_min_range_m": "sensors", "ir_max_range_m": "sensors", "ir_noise_frac": "sensors", "comm_range_m": "sensors",
+    "radio_active_tx_hz": "radio", "radio_inactive_tx_hz": "radio", "battery_capacity_j": "energy",
+}
+"""The section each :class:`RobotType` parameter changes (the field of the same name there)."""
 
 
 @dataclass(frozen=True)
@@ -361,9 +461,20 @@ class RobotConfig:
     """Wheel radius, m (dynamic model)."""
     motor_gain_n_per_unit: float = 1.0
     """Wheel force per unit of motor command, N (dynamic model)."""
+    types: tuple[RobotType, ...] = field(default=(), metadata={OMIT_AT_DEFAULT: True})
+    """Named robot types beside the base robot (``"default"``), each this robot with some parameters changed; nodes choose them with ``NodeSpec.robot_types``."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
+        types = tuple(
+            _section(RobotType, t, "RobotConfig", "types", k)
+            for k, t in enumerate(_sequence(self, "types", "robot types (RobotType or dicts of its fields)"))
+        )
+        names = [t.name for t in types]
+        repeated = sorted({name for name in names if names.count(name) > 1})
+        if repeated:
+            _fail("RobotConfig", "types", names, f"type names must be unique; repeated: {repeated}")
+        object.__setattr__(self, "types", types)
         _positive(
             self,
             "diameter_m",
@@ -709,9 +820,12 @@ class NodeSpec:
     """Beacon speed along its waypoints, m/s."""
     loop_waypoints: bool = True
     """Return to the start after the last waypoint and repeat."""
+    robot_types: tuple[tuple[str, int], ...] = field(default=(), metadata={OMIT_AT_DEFAULT: True})
+    """The node's robots by type: (type name, count) pairs in slot order, counts summing to ``n_robots`` (empty = all of type ``"default"``)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
+        _coerce_type_counts(self)
         _coerce_point(self, "beacon_xy_m")
         _coerce_enum(self, "shape", Shape)
         _positive_int(self, "n_robots")
@@ -1089,6 +1203,7 @@ class SwarmConfig:
                   f"{MAX_ROBOTS:,} are allowed (one swarm's memory grows with N: about 19 kB per robot)")
         _check_inside_arena(self.arena, self.formation)
         _check_substep_travel(self.robot, self.arena, self.physics)
+        _check_robot_types(self)
 
     # -- derived values --------------------------------------------------------------------
 
@@ -1286,6 +1401,44 @@ def _check_substep_travel(robot: RobotConfig, arena: ArenaConfig, physics: Physi
     )
 
 
+def robot_type_sections(config: Any, robot_type: RobotType | None) -> tuple[RobotConfig, SensorConfig, RadioConfig, EnergyConfig]:
+    """The sections ``robot``, ``sensors``, ``radio`` and ``energy`` of ``config`` as they hold
+    for robots of ``robot_type`` (None: the base robot); each is validated as a section is.
+    ValueError naming the type when its values break a section's rules."""
+    robot = dataclasses.replace(config.robot, types=())
+    if robot_type is None:
+        return robot, config.sensors, config.radio, config.energy
+    sections = {"robot": robot, "sensors": config.sensors, "radio": config.radio, "energy": config.energy}
+    try:
+        resolved = tuple(dataclasses.replace(base, **robot_type.changes(name)) for name, base in sections.items())
+    except ValueError as exc:
+        raise ValueError(f"robot type {robot_type.name!r} (RobotConfig.types): {exc}") from None
+    return resolved  # type: ignore[return-value]
+
+
+def robot_type_names(config: Any) -> tuple[str, ...]:
+    """Every robot type ``config`` knows: ``"default"`` (the base robot) and ``robot.types``."""
+    return (DEFAULT_ROBOT_TYPE, *(t.name for t in config.robot.types))
+
+
+def _check_robot_types(config: Any) -> None:
+    """Every declared type valid (its sections' rules and the substep-travel bound), and every
+    type a node names declared."""
+    for robot_type in config.robot.types:
+        robot, *_ = robot_type_sections(config, robot_type)
+        try:
+            _check_substep_travel(robot, config.arena, config.physics)
+        except ValueError as exc:
+            raise ValueError(f"robot type {robot_type.name!r} (RobotConfig.types): {exc}") from None
+    known = robot_type_names(config)
+    for k, node in enumerate(config.formation.nodes):
+        for name, _ in node.robot_types:
+            if name not in known:
+                _fail(f"FormationConfig.nodes[{k}]", "robot_types", node.robot_types,
+                      f"unknown robot type {name!r}{did_you_mean(name, known)}; known types: {', '.join(known)} "
+                      "(declare types in robot.types)")
+
+
 def _field_owners() -> dict[str, str]:
     """Map every leaf field name to the section that owns it (names are unique)."""
     owners: dict[str, str] = {}
@@ -1336,7 +1489,8 @@ def parse_assignment(text: str) -> tuple[str, Any]:
 
 def _to_plain(value: Any) -> Any:
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return {f.name: _to_plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+        return {f.name: _to_plain(getattr(value, f.name)) for f in dataclasses.fields(value)
+                if not (f.metadata.get(OMIT_AT_DEFAULT) and getattr(value, f.name) == f.default)}
     if isinstance(value, enum.Enum):
         return value.value
     if isinstance(value, (tuple, list)):
@@ -1403,6 +1557,10 @@ def reference_markdown() -> str:
     lines += ["", "Node specs (`formation.nodes`) are `NodeSpec` entries:", "", "| field | default | meaning |", "|---|---|---|"]
     for f in dataclasses.fields(NodeSpec):
         text = docs.get(("NodeSpec", f.name), "").replace("|", "\\|")
+        lines.append(f"| `{f.name}` | `{_to_plain(f.default)}` | {text} |")
+    lines += ["", "Robot types (`robot.types`) are `RobotType` entries:", "", "| field | default | meaning |", "|---|---|---|"]
+    for f in dataclasses.fields(RobotType):
+        text = docs.get(("RobotType", f.name), "").replace("|", "\\|")
         lines.append(f"| `{f.name}` | `{_to_plain(f.default)}` | {text} |")
     return "\n".join(lines) + "\n"
 

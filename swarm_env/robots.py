@@ -19,9 +19,19 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .config import MIN_POSITIVE, EnergyConfig, RadioConfig, RobotConfig, SensorConfig, SwarmConfig
+from .config import (
+    DEFAULT_ROBOT_TYPE,
+    MIN_POSITIVE,
+    EnergyConfig,
+    RadioConfig,
+    RobotConfig,
+    SensorConfig,
+    SwarmConfig,
+    robot_type_names,
+    robot_type_sections,
+)
 
-__all__ = ["RobotParams", "SensingParams", "robot_params", "uniform_robot_params"]
+__all__ = ["RobotParams", "SensingParams", "robot_params", "robot_type_of", "uniform_robot_params"]
 
 
 class SensingParams(NamedTuple):
@@ -157,8 +167,27 @@ def uniform_robot_params(
     return RobotParams(**{name: np.full(int(n_robots), value, dtype=np.float64) for name, value in scalars.items()})
 
 
+def robot_type_of(config: SwarmConfig) -> np.ndarray:
+    """(N,) index of each robot's type in :func:`swarm_env.config.robot_type_names` (0: the base
+    robot): robot i has the type of slot i, slots node by node in the order of each node's
+    ``robot_types`` (a node without them holds base robots).  Pure: builds no env."""
+    index = {name: k for k, name in enumerate(robot_type_names(config))}
+    counts = [(index[name], count) for node in config.formation.nodes
+              for name, count in (node.robot_types or ((DEFAULT_ROBOT_TYPE, node.n_robots),))]
+    return np.repeat(np.array([k for k, _ in counts], dtype=np.intp), [count for _, count in counts])
+
+
 def robot_params(config: SwarmConfig) -> RobotParams:
-    """The (N,) parameter arrays of ``config``'s robots: today every robot is the config's one
-    robot (``robot``, the IR and radio ranges of ``sensors``, ``radio``'s packet rates and
-    ``energy``'s battery).  Pure: builds no env."""
-    return uniform_robot_params(config.robot, config.n_robots, config.sensors, config.radio, config.energy)
+    """The (N,) parameter arrays of ``config``'s robots, each robot its type's (:func:`robot_type_of`;
+    a type is the base robot of ``robot``, ``sensors``' IR and radio ranges, ``radio``'s packet
+    rates and ``energy``'s battery, with the changes its ``RobotType`` lists).  Pure: builds no env."""
+    if not config.robot.types:
+        return uniform_robot_params(config.robot, config.n_robots, config.sensors, config.radio, config.energy)
+    types = (None, *config.robot.types)
+    per_type = []
+    for robot_type in types:  # over the few types, not the robots
+        robot, sensors, radio, energy = robot_type_sections(config, robot_type)
+        per_type.append(uniform_robot_params(robot, 1, sensors, radio, energy))
+    of_robot = robot_type_of(config)
+    return RobotParams(**{name: np.concatenate([params.as_dict()[name] for params in per_type])[of_robot]
+                          for name in per_type[0].as_dict()})

@@ -100,10 +100,12 @@ class SharedChannel(Channel):
         self, first: int, stop: int, *, dt_s: float, positions_m: np.ndarray, beacons_m: np.ndarray,
         robot_active: np.ndarray, active_nodes: np.ndarray, copy_of_row: np.ndarray, node: np.ndarray,
         silent: np.ndarray | None, step: np.ndarray, proximity: Proximity,
+        robot_tx_hz: tuple[float | np.ndarray, float | np.ndarray] | None = None,
     ) -> RadioInputs | None:
         """The radio stage's view of copies ``first .. stop - 1`` (indices local to them):
         ``positions_m`` (rows, 2) and ``beacons_m`` (copies, n_nodes, 2), m; ``copy_of_row`` and
-        ``node`` (rows,) each robot's copy (in the whole batch) and node."""
+        ``node`` (rows,) each robot's copy (in the whole batch) and node; ``robot_tx_hz`` the
+        (active, inactive) packet rates, Hz, floats or (rows,) each robot's (None: the config's)."""
         copies = stop - first
         n_nodes = active_nodes.shape[1]
         return RadioInputs(
@@ -120,6 +122,7 @@ class SharedChannel(Channel):
                 positions_m.reshape(copies, -1, 2), beacons_m.reshape(copies, n_nodes, 2),
                 self.config.radio_interference_range_m,
             ),
+            robot_tx_hz=robot_tx_hz,
         )
 
     def sent_readings(self, readings: Readings, silent: np.ndarray | None) -> Readings:

@@ -131,6 +131,7 @@ from .actuation import Commands, DynamicDrive
 from .config import SwarmConfig
 from .infos import InfoKey
 from .metrics import EpisodeSummary
+from .robots import robot_params
 from .sensors import Readings
 from .vector import SwarmVectorEnv
 
@@ -370,7 +371,7 @@ class SwarmEnv(ParallelEnv):
     def _build_state_space(self) -> gymnasium.spaces.Box:
         cfg = self.config
         n, n_nodes = cfg.n_robots, cfg.n_nodes
-        margin = cfg.arena.wall_thickness_m + cfg.robot.diameter_m
+        margin = cfg.arena.wall_thickness_m + 2.0 * float(robot_params(cfg).radius_m.max())  # the largest body
         position_low = np.tile([-margin, -margin], n)
         position_high = np.tile([cfg.arena.width_m + margin, cfg.arena.height_m + margin], n)
         # Moving beacons stay within the arena plus their slot offsets; bound them generously.

@@ -113,6 +113,11 @@ def draw_radio_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_beaco
     )
 
 
+def _send_probability(rate_hz: float | np.ndarray, dt_s: float) -> float | np.ndarray:
+    """Chance of one packet in a step at ``rate_hz`` (at most one packet per step)."""
+    return min(1.0, rate_hz * dt_s) if isinstance(rate_hz, float) else np.minimum(1.0, rate_hz * dt_s)
+
+
 def transmit(
     cfg: RadioConfig,
     noise: RadioNoise,
@@ -123,15 +128,18 @@ def transmit(
     silent: np.ndarray | None,
     n_copies: int,
     step: np.ndarray | int = 0,
+    robot_tx_hz: tuple[float | np.ndarray, float | np.ndarray] | None = None,
 ) -> Transmissions:
     """Step 1-2 of the module docstring: the transmitters and their slots.
 
     ``robot_active`` (M N,) and ``beacon_active`` (M B,) are the activity flags of each robot's
     and beacon's node; ``silent`` (M N,) marks robots that cannot transmit (or None); ``step``
-    (M,) each copy's step count (it rotates the TDMA order).
+    (M,) each copy's step count (it rotates the TDMA order); ``robot_tx_hz`` the (active,
+    inactive) packet rates, Hz, floats or (M N,) each robot's (None: ``cfg``'s).
     """
     slots = cfg.radio_slots_per_step
-    robot_p = np.where(robot_active, min(1.0, cfg.radio_active_tx_hz * dt_s), min(1.0, cfg.radio_inactive_tx_hz * dt_s))
+    active_hz, inactive_hz = (cfg.radio_active_tx_hz, cfg.radio_inactive_tx_hz) if robot_tx_hz is None else robot_tx_hz
+    robot_p = np.where(robot_active, _send_probability(active_hz, dt_s), _send_probability(inactive_hz, dt_s))
     robot_tx = noise.robot_tx < robot_p
     if silent is not None:
         robot_tx &= ~silent
@@ -312,6 +320,8 @@ class RadioInputs(NamedTuple):
     robot_beacon_pairs: np.ndarray
     """(Q, 2) (robot row, beacon index among the M B) pairs within the interference range
     (:func:`robot_beacon_pairs`)."""
+    robot_tx_hz: tuple[float | np.ndarray, float | np.ndarray] | None = None
+    """Packet rates of active and inactive robots, Hz: floats, or (M N,) each robot's (None: ``config``'s)."""
 
     def copies(self, first: int, stop: int, n_robots: int) -> RadioInputs:
         """The inputs of copies ``first .. stop - 1`` alone (rows, beacons and pairs local to them)."""
@@ -331,6 +341,9 @@ class RadioInputs(NamedTuple):
             step=self.step[first:stop],
             robot_pairs=pairs[inside] - start,
             robot_beacon_pairs=(beacon_pairs[beacon_inside] - (start, first * n_beacons)),
+            robot_tx_hz=None if self.robot_tx_hz is None else tuple(
+                hz if isinstance(hz, float) else hz[start:end] for hz in self.robot_tx_hz
+            ),
         )
 
     @property
@@ -351,6 +364,7 @@ def hear(
     tx = transmit(
         inputs.config, noise, dt_s=inputs.dt_s, robot_active=inputs.robot_active,
         beacon_active=inputs.beacon_active, silent=inputs.silent, n_copies=n_copies, step=inputs.step,
+        robot_tx_hz=inputs.robot_tx_hz,
     )
     return deliver(
         inputs.config, tx, noise, link_valid=link_valid, link_dist_m=link_dist_m, link_rssi_dbm=link_rssi_dbm,

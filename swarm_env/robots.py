@@ -46,10 +46,12 @@ class SensingParams(NamedTuple):
     """Longest valid IR reading, m."""
     comm_range_m: float | np.ndarray
     """Radio range as a receiver, m."""
+    ir_noise_frac: float | np.ndarray | None = None
+    """Standard deviation of the IR noise as a fraction of the range, 1 (None: the sensor config's)."""
 
     def rows(self, rows: slice) -> SensingParams:
         """The view of rows ``rows`` (floats stay floats)."""
-        return SensingParams(*(value if isinstance(value, float) else value[rows] for value in self))
+        return SensingParams(*(value if value is None or isinstance(value, float) else value[rows] for value in self))
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,10 +79,12 @@ class RobotParams:
     """Longest valid IR reading of the robot's sensor, m."""
     comm_range_m: np.ndarray
     """Radio range of the robot as a receiver: robots and its beacon farther away are not sensed, m."""
+    ir_noise_frac: np.ndarray
+    """Standard deviation of the robot's IR noise as a fraction of the range, 1."""
     active_tx_hz: np.ndarray
-    """Packet rate while the robot's node is active, Hz (not read yet: the radio stage uses ``radio_active_tx_hz``)."""
+    """Packet rate while the robot's node is active, Hz."""
     inactive_tx_hz: np.ndarray
-    """Packet rate while the robot's node is inactive, Hz (not read yet: the radio stage uses ``radio_inactive_tx_hz``)."""
+    """Packet rate while the robot's node is inactive, Hz."""
     battery_capacity_j: np.ndarray
     """Battery capacity at the start of an episode, J."""
 
@@ -92,7 +96,7 @@ class RobotParams:
                 raise ValueError(f"RobotParams.{field.name} must be a 1-D array over robots, got shape {values.shape}")
             if not np.isfinite(values).all():
                 raise ValueError(f"RobotParams.{field.name} must hold finite numbers")
-            lowest = 0.0 if field.name.endswith("_tx_hz") else MIN_POSITIVE
+            lowest = 0.0 if field.name.endswith("_tx_hz") or field.name == "ir_noise_frac" else MIN_POSITIVE
             if values.size and values.min() < lowest:
                 allowed = ">= 0" if lowest == 0.0 else f">= {MIN_POSITIVE:g}"
                 raise ValueError(f"RobotParams.{field.name} must be {allowed}, got a minimum of {values.min()!r}")
@@ -160,6 +164,7 @@ def uniform_robot_params(
         "ir_min_range_m": sensors.ir_min_range_m,
         "ir_max_range_m": sensors.ir_max_range_m,
         "comm_range_m": sensors.comm_range_m,
+        "ir_noise_frac": sensors.ir_noise_frac,
         "active_tx_hz": radio.radio_active_tx_hz,
         "inactive_tx_hz": radio.radio_inactive_tx_hz,
         "battery_capacity_j": energy.battery_capacity_j,

@@ -1145,11 +1145,13 @@ def ir_ranges(
     geometry: OcclusionGeometry,
     ir_emitting: np.ndarray | None = None,
     ir_band_m: tuple[float | np.ndarray, float | np.ndarray] | None = None,
+    ir_noise_frac: float | np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """IR range (centre to centre), its variance and validity per link.
 
     ``robot_radius_m`` is every robot's radius or (rows,) each one's; ``ir_band_m`` (min, max),
-    floats or (rows,) per receiver, replaces ``cfg``'s valid band.
+    floats or (rows,) per receiver, replaces ``cfg``'s valid band, and ``ir_noise_frac`` (a
+    float or (rows,) per receiver) ``cfg``'s noise fraction.
 
     The Sharp sensor reads the surface gap: fold-back -> noise -> outlier, then the valid band,
     dropout and the line of sight (robots listed in ``occluder_idx``, static circles and
@@ -1165,7 +1167,8 @@ def ir_ranges(
     else:
         band_low, band_high = _column(ir_band_m[0]), _column(ir_band_m[1])
     gap = ir_gap_reading_m(true_gap, cfg, band_low)
-    gap = gap + (cfg.ir_noise_frac * gap) * noise.ir
+    noise_frac = cfg.ir_noise_frac if ir_noise_frac is None else _column(ir_noise_frac)
+    gap = gap + (noise_frac * gap) * noise.ir
     outlier = band_low + (band_high - band_low) * noise.outlier_value
     outlier_prob, dropout_prob = cfg.ir_outlier_prob, cfg.ir_dropout_prob
     if cfg.ir_crosstalk_per_emitter > 0.0 and ir_emitting is not None:
@@ -1191,7 +1194,7 @@ def ir_ranges(
             considered=ir_ok,
         )
     ir_range = gap + surface_offset
-    ir_var = (cfg.ir_noise_frac * gap) ** 2
+    ir_var = (noise_frac * gap) ** 2
     return ir_range, ir_var, ir_ok
 
 
@@ -1461,7 +1464,7 @@ def _sense_links(
     ir_range, ir_var, ir_read = ir_ranges(
         cfg, state, links, noise, positions_m=positions, beacon_m=beacons, occluder_idx=occluder_idx,
         robot_radius_m=robots.radius_m, geometry=geometry, ir_emitting=ir_emitting,
-        ir_band_m=(robots.ir_min_range_m, robots.ir_max_range_m),
+        ir_band_m=(robots.ir_min_range_m, robots.ir_max_range_m), ir_noise_frac=robots.ir_noise_frac,
     )
     ir_ok = gate_ir(cfg, state, links, (ir_range, ir_var, ir_read), (rssi_range, rssi_var), step, dt_s)
     fused, alpha = fuse(cfg, rssi_range, rssi_var, ir_range, ir_var, ir_ok)

@@ -293,6 +293,8 @@ class SwarmVectorEnv(VectorEnv):
         """Each robot's (N,) physical and sensing parameters (:func:`swarm_env.robot_params`)."""
         self._row_params = self._robot_params.tile(m)
         """The same tiled over the copies, once: row m N + i is robot i of copy m."""
+        self._spawn_pitch_diameter_m = 2.0 * float(self._robot_params.radius_m.max())
+        """Start cells fit the largest body (of several types), m (exactly ``diameter_m`` with one)."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._energy_used_j = np.zeros(m * self.n_robots)
@@ -772,7 +774,7 @@ class SwarmVectorEnv(VectorEnv):
         n = self.n_robots
         region = cfg.formation.spawn_region_m or (0.0, 0.0, cfg.arena.width_m, cfg.arena.height_m)
         positions = spawn_positions(
-            n, region, cfg.robot.diameter_m, cfg.formation.spawn_clearance_m, layout_rng, self._keep_out
+            n, region, self._spawn_pitch_diameter_m, cfg.formation.spawn_clearance_m, layout_rng, self._keep_out
         )
         headings = layout_rng.uniform(-np.pi, np.pi, size=n)
         self._formations[copy] = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
@@ -836,7 +838,7 @@ class SwarmVectorEnv(VectorEnv):
         radio = channel.radio_inputs(
             first, stop, dt_s=cfg.physics.dt_s, positions_m=positions, beacons_m=beacons, robot_active=active,
             active_nodes=active_nodes, copy_of_row=self._copy_of_row[rows], node=node, silent=silent,
-            step=steps, proximity=prox,
+            step=steps, proximity=prox, robot_tx_hz=self._tx_rates_hz(rows, whole),
         )
         # The nearest sensed candidates by fused range make the table (sensors.sensed_order).
         readings, table = sense_table(
@@ -871,6 +873,11 @@ class SwarmVectorEnv(VectorEnv):
         if self._task is not None:  # the task's fields, after the engine's
             self._observe_task(obs, first, stop, positions, headings, slots)
         return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
+
+    def _tx_rates_hz(self, rows: slice, whole: bool) -> tuple[float | np.ndarray, float | np.ndarray]:
+        """Each robot's (active, inactive) packet rate of rows ``rows``, Hz (a float where all agree)."""
+        rates = (self._row_params.value("active_tx_hz"), self._row_params.value("inactive_tx_hz"))
+        return rates if whole else tuple(hz if isinstance(hz, float) else hz[rows] for hz in rates)
 
     def _timed(
         self, time_s: np.ndarray, first: int, stop: int, lockstep: bool, node: np.ndarray

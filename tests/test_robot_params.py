@@ -26,6 +26,7 @@ SCALARS = {
     "ir_min_range_m": lambda c: c.sensors.ir_min_range_m,
     "ir_max_range_m": lambda c: c.sensors.ir_max_range_m,
     "comm_range_m": lambda c: c.sensors.comm_range_m,
+    "ir_noise_frac": lambda c: c.sensors.ir_noise_frac,
     "active_tx_hz": lambda c: c.radio.radio_active_tx_hz,
     "inactive_tx_hz": lambda c: c.radio.radio_inactive_tx_hz,
     "battery_capacity_j": lambda c: c.energy.battery_capacity_j,

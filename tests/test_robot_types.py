@@ -150,3 +150,98 @@ def test_unused_types_are_validated_too():
 def test_node_type_counts_are_checked(robot_types, message):
     with pytest.raises(ValueError, match=message):
         NodeSpec(n_robots=4, robot_types=robot_types)
+
+
+# -- the engine builds and drives each robot as its type ----------------------------------------
+
+
+def _bodies(space, bodies):
+    """(mass, moment, shape radius) of each body, in the given order (read back from pymunk)."""
+    shape_of = {shape.body: shape for shape in space.shapes if hasattr(shape, "robot_index")}
+    return [(b.mass, b.moment, shape_of[b].radius) for b in bodies]
+
+
+def _expected_bodies(config: SwarmConfig, n_copies: int) -> list[tuple[float, float, float]]:
+    params = swarm_env.robot_params(config)
+    return list(zip(params.mass_kg.tolist(), params.moment_kgm2.tolist(), params.radius_m.tolist())) * n_copies
+
+
+@pytest.mark.parametrize("physics", ["exact", "shared"])
+def test_two_type_bodies_have_their_types_radii_and_masses(physics):
+    config = two_type_config()
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=2, physics=physics)
+    venv.reset(seed=3)
+    if physics == "exact":
+        found = [row for world in venv._worlds for row in _bodies(world.space, world._robot_bodies)]
+    else:
+        found = [row for block in venv._shared_world._blocks for bodies in block.copy_bodies
+                 for row in _bodies(block.space, bodies)]
+    assert found == _expected_bodies(config, 2)
+    assert [r for _, _, r in found[:6]] == [0.1, 0.1, 0.055, 0.04, 0.04, 0.04]
+    assert [m for m, _, _ in found[:6]] == [0.8, 0.8, 0.25, 0.25, 0.25, 0.25]
+    # start positions leave room for the largest body
+    positions = venv.positions_m.reshape(-1, 6, 2)
+    radii = swarm_env.robot_params(config).radius_m
+    for copy in positions:
+        gap = np.linalg.norm(copy[:, None] - copy[None], axis=2) - (radii[:, None] + radii[None])
+        assert gap[~np.eye(6, dtype=bool)].min() > 0.0
+
+
+def test_speed_limits_per_type_are_honoured():
+    config = two_type_config(activation="simultaneous", spawn_clearance_m=0.3)
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=1)
+    venv.reset(seed=4)
+    limits = np.array([0.1, 0.1, 0.2, 0.3, 0.3, 0.3])
+    turn_limits = np.array([1.5, 1.5, 3.6, 3.6, 3.6, 3.6])
+    actions = np.tile([[0.5, -0.25]], (1, 6, 1))
+    for _ in range(3):
+        venv.step(actions)
+    np.testing.assert_array_equal(venv.commands.speed_mps, 0.5 * limits)  # closed form: action x own limit
+    np.testing.assert_array_equal(venv.commands.turn_rate_radps, -0.25 * turn_limits)
+    full = np.tile([[1.0, 0.0]], (1, 6, 1))
+    for _ in range(3):
+        venv.step(full)
+    speed = venv._worlds[0].read_state().forward_speed_mps
+    assert (np.abs(speed) <= limits * (1 + 1e-6)).all()
+    np.testing.assert_allclose(speed, limits, rtol=0.02)  # each reaches its own limit, no more
+
+
+def test_sensing_ranges_per_type():
+    # the small type hears nothing beyond 0.3 m, the big type senses out to 3 m; IR noise off
+    # for the big type only: its IR ranges are the true centre distances
+    config = two_type_config(activation="simultaneous", ir_outlier_prob=0.0, ir_dropout_prob=0.0, ir_foldback=False,
+                             ir_occlusion=False)
+    short = [dict(t) for t in config.to_dict()["robot"]["types"]]
+    short[1]["comm_range_m"] = 0.3
+    short[0]["ir_noise_frac"] = 0.0
+    config = config.with_overrides(types=short)
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=1)
+    venv.reset(seed=5)
+    venv.step(np.zeros((1, 6, 2)))
+    readings, neighbours, positions = venv.readings, venv.sensed_neighbours[0], venv.positions_m[0]
+    dist = np.linalg.norm(positions[neighbours] - positions[:, None], axis=2)
+    small, big = slice(3, 6), slice(0, 2)
+    assert (dist[small][readings.nbr_valid[small]] <= 0.3).all()
+    assert readings.nbr_valid[big].any() and (dist[big][readings.nbr_valid[big]] > 0.3).any()
+    read = readings.nbr_ir_read[big]
+    assert read.any()
+    np.testing.assert_allclose(readings.nbr_ir_range_m[big][read], dist[big][read], rtol=0, atol=1e-12)
+    read_base = readings.nbr_ir_read[2]
+    assert read_base.any() and not np.allclose(readings.nbr_ir_range_m[2][read_base], dist[2][read_base], atol=1e-6)
+    # the IR band is the receiver's: the big type reads out to 1.5 m surface to surface
+    gaps = dist - (swarm_env.robot_params(config).radius_m[:, None] + swarm_env.robot_params(config).radius_m[neighbours])
+    assert (gaps[big][read] <= 1.5).all() and (gaps[2][read_base] <= config.sensors.ir_max_range_m).all()
+
+
+def test_packet_rates_per_type():
+    # ALOHA: the big type sends at 5 Hz when active (p = 0.5 per step), the small type never
+    rates = [dict(BIG), dict(SMALL, radio_active_tx_hz=0.0, radio_inactive_tx_hz=0.0)]
+    config = two_type_config(activation="simultaneous", radio_mac="aloha").with_overrides(types=rates)
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=1)
+    venv.reset(seed=6)
+    sent = np.zeros(6)
+    for _ in range(200):
+        sent += venv.step(np.zeros((1, 6, 2))).info["packets_sent"][0]
+    assert sent[2] == 200  # the base robot: 10 Hz x 0.1 s = every step
+    assert (sent[3:] == 0).all()
+    assert (np.abs(sent[:2] - 100) < 4 * np.sqrt(200 * 0.25)).all()  # binomial(200, 0.5), 4 sigma

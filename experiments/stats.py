@@ -23,8 +23,15 @@ reach below 0 s).  :func:`censored_convergence` gives
 Two policies run on the same seeds are compared per seed: :func:`paired_difference` (t-interval
 of the per-seed differences) for ordinary figures, :func:`paired_bootstrap_difference` (percentile
 bootstrap of the mean per-seed difference, seeds resampled in pairs, seeded as above) for
-convergence times restricted to the horizon, whose differences are bounded and skewed.  A
-difference is ``significant`` when its 95 % interval excludes 0.
+convergence times restricted to the horizon, whose differences are bounded and skewed,
+:func:`paired_success_difference` for success fractions (0/1 per seed): Newcombe's (1998)
+square-and-add interval for paired proportions from Wilson score intervals, which stays within
+[-1, 1] where a t-interval of 0/1 data does not (:func:`newcombe_paired_ci95`).  A difference is
+``significant`` when its 95 % interval excludes 0.
+
+Many tests at once: :func:`benjamini_hochberg` (``scipy.stats.false_discovery_control``) decides
+which survive a false-discovery rate q; :func:`p_value_from_interval` recovers a two-sided p-value
+from a reported symmetric interval, for tests whose raw data are no longer at hand.
 
 Across training seeds (one score per training run, a handful of runs) the aggregate is the
 interquartile mean with a stratified-bootstrap 95 % interval, the method of Agarwal et al.
@@ -42,7 +49,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.stats import CensoredData, binomtest, bootstrap, ecdf, trim_mean
+from scipy.stats import CensoredData, binomtest, bootstrap, ecdf, false_discovery_control, trim_mean
+from scipy.stats import norm as _normal
 from scipy.stats import t as _student_t
 
 from swarm_env.metrics import EpisodeSummary, restricted_convergence_times
@@ -52,6 +60,7 @@ __all__ = [
     "BOOTSTRAP_SEED",
     "IQM_BOOTSTRAP_SEED",
     "KaplanMeier",
+    "benjamini_hochberg",
     "bootstrap_mean_ci95",
     "censored_convergence",
     "estimate",
@@ -61,8 +70,11 @@ __all__ = [
     "km_median_block",
     "mean_ci95",
     "mean_ci95_band",
+    "newcombe_paired_ci95",
+    "p_value_from_interval",
     "paired_bootstrap_difference",
     "paired_difference",
+    "paired_success_difference",
     "restricted_median",
     "stat",
     "wilson_ci95",
@@ -401,3 +413,108 @@ def km_median_block(summary: dict[str, float]) -> dict[str, Any]:
         "horizon_s": summary["horizon_s"],
         "method": "Kaplan-Meier, right-censored at the horizon; log-log band",
     }
+
+
+# ----------------------------------------------------------------------------------------------
+# Paired proportions and many tests at once
+# ----------------------------------------------------------------------------------------------
+
+NEWCOMBE_METHOD = "Newcombe (1998) paired square-and-add, Wilson score (method 10)"
+"""What :func:`paired_success_difference` writes as its block's ``method``."""
+
+
+def newcombe_paired_ci95(both: int, first_only: int, second_only: int, neither: int) -> tuple[float, float, float]:
+    """Difference of two paired proportions and its 95 % interval: ``(difference, low, high)``.
+
+    The counts of a paired 2 x 2 table over n pairs (seeds): ``both`` succeed, ``first_only``,
+    ``second_only``, ``neither``; the difference is ``(first_only - second_only) / n``, first
+    minus second.  Newcombe, R. G. (1998), "Improved confidence intervals for the difference
+    between binomial proportions based on paired data", Statistics in Medicine 17, 2635-2650,
+    method 10: the Wilson score intervals ``(l1, u1)``, ``(l2, u2)`` of the two proportions
+    (:func:`wilson_ci95`, scipy) are combined by square-and-add with the correlation of the table,
+    ``phi = C / sqrt((a+b)(c+d)(a+c)(b+d))`` where ``C = ad - bc - n/2`` if ``ad - bc > n/2``,
+    0 if ``0 <= ad - bc <= n/2``, ``ad - bc`` if negative, and 0 when a margin is empty:
+
+        low  = d - sqrt((p1 - l1)^2 + (u2 - p2)^2 - 2 phi (p1 - l1)(u2 - p2))
+        high = d + sqrt((p2 - l2)^2 + (u1 - p1)^2 - 2 phi (p2 - l2)(u1 - p1))
+
+    (as in Fagerland, Lydersen and Laake, "Statistical Analysis of Contingency Tables", 2017,
+    ch. 8), clipped to [-1, 1].  No pairs give three nans.
+    """
+    counts = (both, first_only, second_only, neither)
+    if any(int(k) != k or k < 0 for k in counts):
+        raise ValueError(f"newcombe_paired_ci95: counts must be integers >= 0, got {counts}")
+    a, b, c, d = (int(k) for k in counts)
+    n = a + b + c + d
+    if n == 0:
+        return math.nan, math.nan, math.nan
+    p1, p2 = (a + b) / n, (a + c) / n
+    l1, u1 = wilson_ci95(a + b, n)
+    l2, u2 = wilson_ci95(a + c, n)
+    margins = (a + b) * (c + d) * (a + c) * (b + d)
+    excess = a * d - b * c
+    if margins == 0 or 0 <= excess <= n / 2:
+        phi = 0.0
+    else:
+        phi = (excess - n / 2 if excess > 0 else excess) / math.sqrt(margins)
+    difference = p1 - p2
+    # the radicands are sums of squares less 2 phi x y with |phi| <= 1: >= 0 up to rounding
+    below = math.sqrt(max((p1 - l1) ** 2 + (u2 - p2) ** 2 - 2 * phi * (p1 - l1) * (u2 - p2), 0.0))
+    above = math.sqrt(max((p2 - l2) ** 2 + (u1 - p1) ** 2 - 2 * phi * (p2 - l2) * (u1 - p1), 0.0))
+    return difference, max(difference - below, -1.0), min(difference + above, 1.0)
+
+
+def paired_success_difference(a: Sequence[float], b: Sequence[float]) -> dict[str, Any]:
+    """Per-seed difference of success flags ``a - b`` (1 settled, 0 not; ``a[k]`` and ``b[k]``
+    from the same seed) in the shape of :func:`paired_difference`, with Newcombe's paired interval
+    (:func:`newcombe_paired_ci95`, within [-1, 1]) and ``"method"``: :data:`NEWCOMBE_METHOD`."""
+    first = np.asarray(a, dtype=float).reshape(-1)
+    second = np.asarray(b, dtype=float).reshape(-1)
+    if first.shape != second.shape:
+        raise ValueError(f"paired_success_difference: a {first.shape} and b {second.shape} differ in length (one flag per seed)")
+    if not np.all(np.isin(first, (0.0, 1.0))) or not np.all(np.isin(second, (0.0, 1.0))):
+        raise ValueError("paired_success_difference: every flag must be 0 or 1")
+    ok_a, ok_b = first == 1.0, second == 1.0
+    counts = (int(np.sum(ok_a & ok_b)), int(np.sum(ok_a & ~ok_b)), int(np.sum(~ok_a & ok_b)), int(np.sum(~ok_a & ~ok_b)))
+    block = {**estimate(*newcombe_paired_ci95(*counts)), "n": int(first.size)}
+    low, high = block["ci95"]
+    block["significant"] = bool(low is not None and high is not None and (low > 0 or high < 0))
+    block["method"] = NEWCOMBE_METHOD
+    block["table"] = {"both": counts[0], "first_only": counts[1], "second_only": counts[2], "neither": counts[3]}
+    return block
+
+
+def benjamini_hochberg(p_values: Sequence[float], q: float = 0.05) -> np.ndarray:
+    """Which of the tests with ``p_values`` survive the Benjamini-Hochberg procedure at false
+    discovery rate ``q``: a bool array in their order.  A test survives when its BH-adjusted
+    p-value (``scipy.stats.false_discovery_control(p, method="bh")``) is <= q, i.e. when
+    ``p_(i) <= q i / m`` holds for its rank i or a larger one (Benjamini and Hochberg 1995)."""
+    p = np.asarray(p_values, dtype=float).reshape(-1)
+    if not 0.0 < q < 1.0:
+        raise ValueError(f"benjamini_hochberg: q = {q} must be in (0, 1)")
+    if p.size == 0:
+        return np.zeros(0, dtype=bool)
+    if not np.all((p >= 0.0) & (p <= 1.0)):
+        raise ValueError("benjamini_hochberg: every p-value must be in [0, 1]")
+    return false_discovery_control(p, method="bh") <= q
+
+
+def p_value_from_interval(mean: float, low: float, high: float, n: int, distribution: str = "t") -> float:
+    """Two-sided p-value of "the mean is 0" recovered from a reported 95 % interval.
+
+    The standard error is the half-width over the 97.5 % quantile: of Student's t with n - 1
+    degrees of freedom (``distribution="t"``: exact for a :func:`paired_difference` block) or of
+    the normal (``"normal"``: an approximation, for bootstrap intervals).  An interval without
+    width gives 1 for a mean of 0, else 0.
+    """
+    if distribution not in ("t", "normal"):
+        raise ValueError(f"p_value_from_interval: distribution {distribution!r} must be 't' or 'normal'")
+    if not all(math.isfinite(x) for x in (mean, low, high)) or high < low:
+        raise ValueError(f"p_value_from_interval: need finite low <= high, got mean {mean}, [{low}, {high}]")
+    if distribution == "t" and n < 2:
+        raise ValueError(f"p_value_from_interval: n = {n}: a t-interval needs n >= 2")
+    dist = _student_t(n - 1) if distribution == "t" else _normal()
+    standard_error = (high - low) / (2.0 * float(dist.ppf(0.975)))
+    if standard_error == 0.0:
+        return 1.0 if mean == 0.0 else 0.0
+    return float(2.0 * dist.sf(abs(mean) / standard_error))

@@ -73,6 +73,7 @@ __all__ = [
     "newcombe_paired_ci95",
     "p_value_from_interval",
     "paired_bootstrap_difference",
+    "paired_bootstrap_p_value",
     "paired_difference",
     "paired_success_difference",
     "restricted_median",
@@ -402,6 +403,27 @@ def paired_bootstrap_difference(a: Sequence[float], b: Sequence[float], scale: f
     block["significant"] = bool(low is not None and high is not None and (low > 0 or high < 0))
     block["method"] = "paired bootstrap"
     return block
+
+
+def paired_bootstrap_p_value(a: Sequence[float], b: Sequence[float]) -> float:
+    """Two-sided p-value of "the mean per-seed difference ``a - b`` is 0" from the paired
+    bootstrap of :func:`paired_bootstrap_difference` (same resamples, same seed): twice the
+    smaller share of resampled means on either side of 0 (at least one side includes 0), capped
+    at 1.  All differences equal give 1 for 0, else 0 (nothing to resample)."""
+    first, second = np.asarray(a, dtype=float).reshape(-1), np.asarray(b, dtype=float).reshape(-1)
+    if first.shape != second.shape or first.size == 0:
+        raise ValueError(f"paired_bootstrap_p_value: a {first.shape} and b {second.shape} must be equal, non-empty (one value per seed)")
+    diff = first - second
+    if not np.isfinite(diff).all():
+        raise ValueError("paired_bootstrap_p_value: every value must be finite")
+    if np.ptp(diff) == 0.0:
+        return 1.0 if diff[0] == 0.0 else 0.0
+    result = bootstrap(
+        (diff,), np.mean, n_resamples=BOOTSTRAP_RESAMPLES, confidence_level=0.95, method="percentile",
+        vectorized=True, rng=np.random.default_rng(BOOTSTRAP_SEED),
+    )
+    means = np.asarray(result.bootstrap_distribution)
+    return float(min(1.0, 2.0 * min(np.mean(means <= 0.0), np.mean(means >= 0.0))))
 
 
 def km_median_block(summary: dict[str, float]) -> dict[str, Any]:

@@ -116,3 +116,19 @@ def test_p_value_from_a_t_interval_is_the_t_test():
     assert st.p_value_from_interval(0.0, 0.0, 0.0, 20) == 1.0 and st.p_value_from_interval(2.0, 2.0, 2.0, 20) == 0.0
     with pytest.raises(ValueError, match="distribution"):
         st.p_value_from_interval(0.0, -1.0, 1.0, 20, distribution="z")
+
+
+def test_paired_bootstrap_p_value_agrees_with_its_interval():
+    rng = np.random.default_rng(5)
+    base = rng.uniform(20.0, 60.0, size=20)
+    shifted = base + rng.normal(8.0, 4.0, size=20)  # clearly later: p tiny, interval above 0
+    assert st.paired_bootstrap_p_value(shifted, base) < 0.01
+    assert st.paired_bootstrap_difference(shifted, base)["ci95"][0] > 0
+    noise = base + rng.normal(0.0, 4.0, size=20)
+    p = st.paired_bootstrap_p_value(noise, base)
+    low, high = st.paired_bootstrap_difference(noise, base)["ci95"]
+    assert (p < 0.05) == (low > 0 or high < 0) or abs(p - 0.05) < 0.01  # same resamples: they agree
+    # mirror: swapping a and b gives the same p
+    assert st.paired_bootstrap_p_value(base, noise) == pytest.approx(p, abs=2e-4)
+    assert st.paired_bootstrap_p_value([1.0, 1.0], [1.0, 1.0]) == 1.0
+    assert st.paired_bootstrap_p_value([2.0, 2.0], [1.0, 1.0]) == 0.0

@@ -3,6 +3,11 @@ modes, transmit duties and schedules, with paired differences against simultaneo
 
     swarm-eval mechanisms --json docs/results/mechanisms.json --markdown docs/results/mechanisms.md \\
                           --figures docs/results/mechanisms [--grid experiments/grids/mechanisms.yml] [--workers 2]
+    swarm-eval mechanisms --grid experiments/grids/mechanisms_v2.yml --dry-run
+
+``--dry-run`` loads and checks a grid, lists its cells with their channel load, a v2 grid's
+declared tests (:mod:`experiments.mechanisms_v2`), and the machine hours it is estimated to take,
+and runs nothing.  A v2 grid (``version: 2``) is declared and checked; this release does not run it.
 
 The grid (axes, scenarios, seeds) lives in a YAML file committed before its results
 (:data:`DEFAULT_GRID`).  Every cell runs the grid's policy on the same seeds, so two cells of a
@@ -59,6 +64,7 @@ from swarm_env.metrics import restricted_convergence_times
 
 from .configs import build_config
 from .jobs import Job, cache_name, run_jobs
+from .mechanisms_v2 import dry_run_text, dry_run_text_v1, grid_version, load_grid_v2
 from .outputs import (
     add_report_arguments,
     check_report_arguments,
@@ -495,6 +501,9 @@ def _parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--only", action="append", default=[], metavar="SCENARIO:HORIZON_S",
                         help="run only these scenarios of the grid (repeatable; e.g. four_nodes_10:60)")
+    parser.add_argument("--dry-run", action="store_true",
+                        help="load and check the grid, list its cells with their channel load (and a v2 grid's declared "
+                        "tests), estimate its machine hours with --workers workers, and run nothing")
     add_report_arguments(parser, figures="the heat maps", cache="each cell's numbers")
     return parser
 
@@ -506,6 +515,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         check_report_arguments(args)
+        if grid_version(args.grid) == 2:
+            grid_v2 = load_grid_v2(args.grid)
+            if not args.dry_run:
+                raise ValueError(f"--grid {args.grid}: a v2 grid is declared, not yet run by this release; use --dry-run")
+            if args.only or args.seed is not None:
+                raise ValueError("--only and --seed apply to v1 grids; a v2 grid runs as declared")
+            sys.stdout.write(dry_run_text(grid_v2, args.workers))
+            return 0
         grid = restricted(load_grid(args.grid), args.only)
         if args.seed is not None:
             if args.seed < 0:
@@ -513,6 +530,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             grid = dataclasses.replace(grid, seeds=range(args.seed, args.seed + len(grid.seeds)))
     except ValueError as exc:
         parser.error(str(exc))
+    if args.dry_run:
+        sys.stdout.write(dry_run_text_v1(grid, args.workers))
+        return 0
     clear_outputs(args.json, args.markdown)
     print(f"{PROG}: {len(grid.cells())} cells x {len(grid.seeds)} seeds {grid.seeds.start}-{grid.seeds.stop - 1} "
           f"({seed_range_use(grid.seeds.start, grid.seeds.stop - 1)})", file=sys.stderr, flush=True)

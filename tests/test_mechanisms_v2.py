@@ -127,3 +127,23 @@ def test_every_v1_success_difference_gets_a_newcombe_interval_within_one():
         assert -1.0 <= low <= row["difference"] <= high <= 1.0
     # issue 32's example of a t-interval leaving [-1, 1]: +0.85 [0.62, 1.08]
     assert any(abs(r["difference"] - 0.85) < 1e-9 and r["t_ci95"][1] > 1.0 for r in rows)
+
+
+def test_the_v1_success_page_is_its_generator_output():
+    page = ROOT / "docs" / "results" / "mechanisms_v1_success.md"
+    assert page.read_text() == v2.v1_success_markdown(json.loads(V1_JSON.read_text())), \
+        "regenerate: PYTHONPATH=. python tools/mechanisms_claims.py --success-markdown docs/results/mechanisms_v1_success.md"
+
+
+def test_the_claims_tool_reproduces_the_issues_counts(capsys):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("mechanisms_claims", ROOT / "tools" / "mechanisms_claims.py")
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    assert tool.main([]) == 0
+    out = capsys.readouterr().out
+    # issue 32's counts, recomputed from docs/results/mechanisms.json (BH post hoc)
+    assert "1980 tests (330 comparisons x 6 metrics); 1345 with a 95 % interval excluding 0; 1302 survive " \
+           "Benjamini-Hochberg (q = 0.05); 932 survive Bonferroni" in out
+    assert "all four claims significantly better: 8 of 15 cells (7 of 15 surviving BH)" in out

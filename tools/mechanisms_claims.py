@@ -1,0 +1,201 @@
+"""Every figure the claim map of docs/results.md, docs/mechanisms.md and the README quotes from
+grid v1 of the mechanisms experiment, printed from docs/results/mechanisms.json (issue 32 item 3).
+
+    PYTHONPATH=. python tools/mechanisms_claims.py [--json docs/results/mechanisms.json]
+    PYTHONPATH=. python tools/mechanisms_claims.py --success-markdown docs/results/mechanisms_v1_success.md
+
+Each line names its cells (scenario, horizon, channel, inactive transmit duty, inactive mode,
+schedule - simultaneous), n seeds, the mean difference and its 95 % interval, ``*`` when the
+interval excludes 0 (as v1 reported it) and ``BH`` when the test survives Benjamini-Hochberg at
+q = 0.05 over all of v1's tests (6 metrics x 330 comparisons).  That correction is POST HOC: v1
+declared no endpoints and no multiplicity rule.  Its p-values are recovered from the JSON's
+intervals (:func:`experiments.stats.p_value_from_interval`): exactly for the t-intervals, by the
+normal approximation for the bootstrap intervals of ``time_s``.  Success differences are
+re-reported with Newcombe's paired interval (:func:`experiments.mechanisms_v2.v1_success_rows`).
+A channel's regime is its simultaneous swarm's channel load
+(:func:`experiments.mechanisms_v2.config_channel_load`): saturated >= 4, near-saturated >= 2
+transmitters per slot, grid v2's declared thresholds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+from experiments import stats as st
+from experiments.configs import build_config
+from experiments.mechanisms_v2 import config_channel_load, regime, v1_success_markdown, v1_success_rows
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_JSON = ROOT / "docs" / "results" / "mechanisms.json"
+Q = 0.05
+ENDPOINTS = ("time_s", "deviation_m", "distance_m", "near_misses", "energy_j")
+CLAIMED = ("time_s", "deviation_m", "distance_m", "near_misses")
+"""The paper's four claims for alternation: faster, more accurate, less distance, fewer near-misses."""
+SCALE = {"deviation_m": 100.0}
+"""Deviation is printed in cm."""
+UNIT = {"time_s": "s", "deviation_m": "cm", "distance_m": "m", "near_misses": "", "energy_j": "J", "success": ""}
+
+
+def all_tests(report: dict) -> list[dict]:
+    """Every (comparison, metric) of v1 with its recovered p-value and its post-hoc BH verdict."""
+    tests = []
+    for comp in report["comparisons"]:
+        for metric, block in comp["difference"].items():
+            p = 1.0 if block["mean"] is None else st.p_value_from_interval(
+                block["mean"], *block["ci95"], block["n"], "normal" if metric == "time_s" else "t")
+            tests.append({"comparison": comp, "metric": metric, "block": block, "p": p})
+    survives = st.benjamini_hochberg([t["p"] for t in tests], q=Q)
+    for test, kept in zip(tests, survives):
+        test["bh"] = bool(kept)
+    return tests
+
+
+def channel_regimes(report: dict) -> dict[tuple[str, str], tuple[float | None, str]]:
+    """(scenario, channel) -> (simultaneous swarm's load, regime)."""
+    out = {}
+    for scenario in {s["scenario"] for s in report["grid"]["scenarios"]}:
+        for name, overrides in report["grid"]["channels"].items():
+            config = build_config(scenario, [("activation", "simultaneous"), *overrides.items()])
+            load = config_channel_load(config)
+            out[(scenario, name)] = (load, regime(load, 4.0, 2.0))
+    return out
+
+
+def cell_name(comp: dict) -> str:
+    return (f"{comp['scenario']} {comp['horizon_s']:g} s, {comp['channel']}, duty {comp['duty']:g}, "
+            f"{comp['inactive_mode']}, {comp['schedule']}")
+
+
+def value_text(test: dict) -> str:
+    block, metric = test["block"], test["metric"]
+    scale = SCALE.get(metric, 1.0)
+    low, high = block["ci95"]
+    marks = ("*" if block["significant"] else "") + (" BH" if test["bh"] else "")
+    return (f"{metric} {block['mean'] * scale:+.2f} [{low * scale:.2f}, {high * scale:.2f}] {UNIT[metric]}"
+            f" n={block['n']}{(' ' + marks.strip()) if marks else ''}").replace("  ", " ")
+
+
+def lookup(tests: list[dict], **where) -> list[dict]:
+    return [t for t in tests if all(t["comparison"].get(k) == v for k, v in where.items() if k != "metric")
+            and t["metric"] == where.get("metric", t["metric"])]
+
+
+def print_cell(tests: list[dict], metrics=ENDPOINTS, **where) -> None:
+    for t in [t for t in lookup(tests, **where) if t["metric"] in metrics]:
+        print(f"    {cell_name(t['comparison'])}: {value_text(t)}")
+
+
+def ranges(tests: list[dict], label: str, metrics=ENDPOINTS, **where) -> None:
+    """Range of the means over the matching cells, with how many are significant and survive BH."""
+    for metric in metrics:
+        chosen = [t for t in lookup(tests, metric=metric, **where)]
+        if not chosen:
+            continue
+        scale = SCALE.get(metric, 1.0)
+        means = [t["block"]["mean"] * scale for t in chosen if t["block"]["mean"] is not None]
+        print(f"    {label}: {metric} {min(means):+.2f} to {max(means):+.2f} {UNIT[metric]} over {len(chosen)} cells, "
+              f"{sum(t['block']['significant'] for t in chosen)} significant, {sum(t['bh'] for t in chosen)} survive BH")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--json", type=Path, default=DEFAULT_JSON)
+    parser.add_argument("--success-markdown", type=Path, help="write v1's success differences with Newcombe intervals here")
+    args = parser.parse_args(argv)
+    report = json.loads(args.json.read_text())
+    if args.success_markdown:
+        args.success_markdown.write_text(v1_success_markdown(report))
+        print(f"wrote {args.success_markdown}")
+        return 0
+    tests = all_tests(report)
+    p = np.array([t["p"] for t in tests])
+    print("C0 multiplicity (post hoc: v1 declared no rule)")
+    print(f"    {len(tests)} tests ({len(report['comparisons'])} comparisons x {len(tests) // len(report['comparisons'])} metrics); "
+          f"{sum(t['block']['significant'] for t in tests)} with a 95 % interval excluding 0; "
+          f"{sum(t['bh'] for t in tests)} survive Benjamini-Hochberg (q = {Q}); "
+          f"{int(np.sum(p <= Q / len(tests)))} survive Bonferroni")
+    regimes = channel_regimes(report)
+    print("C1 channel regimes by the simultaneous swarm's load (transmitters per slot)")
+    for (scenario, channel), (load, name) in sorted(regimes.items()):
+        print(f"    {scenario} {channel}: {'-' if load is None else f'{load:.2f}'} {name}")
+
+    print("C2 headline cells: four_nodes_10 300 s, aloha3 (saturated), inactive duty 0.25, alternating - simultaneous, per inactive mode")
+    for mode in report["grid"]["inactive_modes"]:
+        print_cell(tests, scenario="four_nodes_10", horizon_s=300.0, channel="aloha3", duty=0.25, inactive_mode=mode,
+                   schedule="alternating")
+    print("C3 'pays on every claim': aloha3, duty 0.25, alternating, 15 cells (5 scenario-horizons x 3 modes)")
+    cells = [c for c in report["comparisons"] if c["channel"] == "aloha3" and c["duty"] == 0.25 and c["schedule"] == "alternating"]
+    better = {"nominal": 0, "BH": 0}
+    energy_better = {"nominal": 0, "BH": 0}
+    for comp in cells:
+        mine = {t["metric"]: t for t in tests if t["comparison"] is comp}
+        ok = [mine[m]["block"]["mean"] < 0 and mine[m]["block"]["significant"] for m in CLAIMED]
+        ok_bh = [mine[m]["block"]["mean"] < 0 and mine[m]["bh"] for m in CLAIMED]
+        energy = mine["energy_j"]["block"]["mean"] < 0 and mine["energy_j"]["block"]["significant"]
+        better["nominal"] += all(ok)
+        better["BH"] += all(ok_bh)
+        energy_better["nominal"] += energy
+        energy_better["BH"] += energy and mine["energy_j"]["bh"]
+        print(f"    {cell_name(comp)}: faster, more accurate, less distance, fewer near-misses (nominal) {ok}; BH {ok_bh}; "
+              f"less energy {energy}")
+    print(f"    all four claims significantly better: {better['nominal']} of {len(cells)} cells "
+          f"({better['BH']} of {len(cells)} surviving BH); less energy: {energy_better['nominal']} of {len(cells)} "
+          f"({energy_better['BH']} surviving BH)")
+    print("C4 dense_20 60 s reversal: aloha3 (saturated), duty 0.25, alternating - simultaneous")
+    for mode in report["grid"]["inactive_modes"]:
+        print_cell(tests, metrics=("near_misses", "distance_m", "deviation_m", "energy_j"), scenario="dense_20",
+                   horizon_s=60.0, channel="aloha3", duty=0.25, inactive_mode=mode, schedule="alternating")
+    print("C5 dense_20 60 s aloha5 (saturated by load), duty 0.25")
+    for schedule in ("alternating", "adaptive"):
+        print_cell(tests, scenario="dense_20", horizon_s=60.0, channel="aloha5", duty=0.25, inactive_mode="scale0.25",
+                   schedule=schedule)
+    print("C6 'equal accuracy': four_nodes_10 300 s, ideal, scale, alternating - simultaneous")
+    print_cell(tests, metrics=("deviation_m", "time_s"), scenario="four_nodes_10", horizon_s=300.0, channel="ideal",
+               inactive_mode="scale0.25", schedule="alternating")
+    print("C7 turn-taking or fewer packets: saturated channels, alternating at duty 1 against duty 0.25 (scale mode)")
+    for scenario, horizon in [(s["scenario"], s["horizon_s"]) for s in report["grid"]["scenarios"]]:
+        for channel in [ch for (sc, ch), (_, name) in regimes.items() if sc == scenario and name == "saturated"]:
+            for duty in (1.0, 0.25):
+                print_cell(tests, metrics=("time_s", "deviation_m"), scenario=scenario, horizon_s=horizon, channel=channel,
+                           duty=duty, inactive_mode="scale0.25", schedule="alternating")
+    print("C8 the 'first sign of the saturated regime': square_10 300 s, aloha5 (near-saturated), duty 0.25, scale")
+    for t in lookup(tests, scenario="square_10", horizon_s=300.0, channel="aloha5", duty=0.25, inactive_mode="scale0.25",
+                    schedule="alternating", metric="time_s"):
+        print(f"    {cell_name(t['comparison'])}: {value_text(t)}, p = {t['p']:.3f} (normal approximation)")
+    print("C9 unsaturated and near-saturated channels by regime, scale mode, alternating - simultaneous")
+    for scenario, horizon in [(s["scenario"], s["horizon_s"]) for s in report["grid"]["scenarios"]]:
+        for name in ("unsaturated", "near-saturated", "ideal"):
+            channels = [ch for (sc, ch), (_, reg) in regimes.items() if sc == scenario and reg == name]
+            for channel in channels:
+                pass
+            chosen = [t for t in tests if t["comparison"]["scenario"] == scenario and t["comparison"]["horizon_s"] == horizon
+                      and t["comparison"]["channel"] in channels and t["comparison"]["inactive_mode"] == "scale0.25"
+                      and t["comparison"]["schedule"] == "alternating"]
+            if chosen:
+                label = f"{scenario} {horizon:g} s {name} ({', '.join(sorted(channels))})"
+                for metric in ENDPOINTS:
+                    picked = [t for t in chosen if t["metric"] == metric]
+                    scale = SCALE.get(metric, 1.0)
+                    means = [t["block"]["mean"] * scale for t in picked]
+                    print(f"    {label}: {metric} {min(means):+.2f} to {max(means):+.2f} {UNIT[metric]} over {len(picked)} cells, "
+                          f"{sum(t['block']['significant'] for t in picked)} significant, {sum(t['bh'] for t in picked)} survive BH")
+    print("C10 success differences: v1's t-intervals against Newcombe's paired interval")
+    rows = v1_success_rows(report)
+    print(f"    {len(rows)} differences; {sum(r['t_ci95'][0] < -1 or r['t_ci95'][1] > 1 for r in rows)} t-intervals leave [-1, 1]; "
+          f"{sum(r['significant_t'] != r['significant_newcombe'] for r in rows)} change significance")
+    for r in rows:
+        if r["significant_t"] != r["significant_newcombe"] or (r["channel"] == "aloha3" and r["duty"] == 0.25
+                                                               and r["inactive_mode"] == "scale0.25"):
+            print(f"    {r['scenario']} {r['horizon_s']:g} s, {r['channel']}, duty {r['duty']:g}, {r['inactive_mode']}, "
+                  f"{r['schedule']}: settled {r['settled'][0]}/{r['n']} vs {r['settled'][1]}/{r['n']}, {r['difference']:+.2f} "
+                  f"t [{r['t_ci95'][0]:.2f}, {r['t_ci95'][1]:.2f}]{'*' if r['significant_t'] else ''}, Newcombe "
+                  f"[{r['newcombe_ci95'][0]:.2f}, {r['newcombe_ci95'][1]:.2f}]{'*' if r['significant_newcombe'] else ''}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

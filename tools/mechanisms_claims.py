@@ -194,6 +194,21 @@ def main(argv=None) -> int:
                   f"{r['schedule']}: settled {r['settled'][0]}/{r['n']} vs {r['settled'][1]}/{r['n']}, {r['difference']:+.2f} "
                   f"t [{r['t_ci95'][0]:.2f}, {r['t_ci95'][1]:.2f}]{'*' if r['significant_t'] else ''}, Newcombe "
                   f"[{r['newcombe_ci95'][0]:.2f}, {r['newcombe_ci95'][1]:.2f}]{'*' if r['significant_newcombe'] else ''}")
+    print("C11 convergence of the cells quoted: settled (Wilson 95 %) and Kaplan-Meier median (s, 95 %)")
+    quoted = [("four_nodes_10", 300.0, "ideal"), ("four_nodes_10", 300.0, "aloha3"), ("four_nodes_10", 60.0, "aloha3"),
+              ("square_10", 300.0, "aloha3"), ("square_10", 60.0, "aloha3"), ("dense_20", 60.0, "aloha3"),
+              ("dense_20", 60.0, "aloha5"), ("dense_20", 60.0, "ideal")]
+    for cell in report["cells"]:
+        if (cell["scenario"], cell["horizon_s"], cell["channel"]) in quoted and (cell["duty"] == 0.25 or cell["channel"] == "ideal"
+                                                                                 or cell["schedule"] == "simultaneous"):
+            rate, km = cell["convergence"]["success_rate"], cell["convergence"]["km_median_s"]
+            median = "beyond the horizon" if km["median"] is None else f"{km['median']:.1f}"
+            ends = ["beyond" if x is None else f"{x:.1f}" for x in km["ci95"]]
+            print(f"    {cell['scenario']} {cell['horizon_s']:g} s, {cell['channel']}, duty {cell['duty']:g}, {cell['inactive_mode']}, "
+                  f"{cell['schedule']}: settled {rate['n_converged']}/{rate['n_episodes']} [{rate['ci95'][0]:.2f}, {rate['ci95'][1]:.2f}], "
+                  f"KM median {median} [{ends[0]}, {ends[1]}], deviation {cell['metrics']['deviation_m']['mean'] * 100:.1f} cm, "
+                  f"distance {cell['metrics']['distance_m']['mean']:.1f} m, near-misses {cell['metrics']['near_misses']['mean']:.1f}, "
+                  f"delivery {cell['packet_delivery_ratio']['mean']:.3f}")
     return 0
 
 

@@ -166,23 +166,23 @@ def main(argv=None) -> int:
     for t in lookup(tests, scenario="square_10", horizon_s=300.0, channel="aloha5", duty=0.25, inactive_mode="scale0.25",
                     schedule="alternating", metric="time_s"):
         print(f"    {cell_name(t['comparison'])}: {value_text(t)}, p = {t['p']:.3f} (normal approximation)")
-    print("C9 unsaturated and near-saturated channels by regime, scale mode, alternating - simultaneous")
+    print("C9 ranges over the cells of each regime, per inactive mode, alternating - simultaneous (both duties)")
     for scenario, horizon in [(s["scenario"], s["horizon_s"]) for s in report["grid"]["scenarios"]]:
-        for name in ("unsaturated", "near-saturated", "ideal"):
-            channels = [ch for (sc, ch), (_, reg) in regimes.items() if sc == scenario and reg == name]
-            for channel in channels:
-                pass
-            chosen = [t for t in tests if t["comparison"]["scenario"] == scenario and t["comparison"]["horizon_s"] == horizon
-                      and t["comparison"]["channel"] in channels and t["comparison"]["inactive_mode"] == "scale0.25"
-                      and t["comparison"]["schedule"] == "alternating"]
-            if chosen:
-                label = f"{scenario} {horizon:g} s {name} ({', '.join(sorted(channels))})"
+        for mode in report["grid"]["inactive_modes"]:
+            for name in ("ideal", "unsaturated", "near-saturated"):
+                channels = sorted(ch for (sc, ch), (_, reg) in regimes.items() if sc == scenario and reg == name)
+                label = f"{scenario} {horizon:g} s {name} ({', '.join(channels)}), {mode}"
                 for metric in ENDPOINTS:
-                    picked = [t for t in chosen if t["metric"] == metric]
-                    scale = SCALE.get(metric, 1.0)
-                    means = [t["block"]["mean"] * scale for t in picked]
-                    print(f"    {label}: {metric} {min(means):+.2f} to {max(means):+.2f} {UNIT[metric]} over {len(picked)} cells, "
-                          f"{sum(t['block']['significant'] for t in picked)} significant, {sum(t['bh'] for t in picked)} survive BH")
+                    picked = [t for t in tests if t["metric"] == metric and t["comparison"]["scenario"] == scenario
+                              and t["comparison"]["horizon_s"] == horizon and t["comparison"]["channel"] in channels
+                              and t["comparison"]["inactive_mode"] == mode and t["comparison"]["schedule"] == "alternating"]
+                    if len(picked) == 1:
+                        print(f"    {label}: {value_text(picked[0])}")
+                    elif picked:
+                        scale = SCALE.get(metric, 1.0)
+                        means = [t["block"]["mean"] * scale for t in picked]
+                        print(f"    {label}: {metric} {min(means):+.2f} to {max(means):+.2f} {UNIT[metric]} over {len(picked)} cells, "
+                              f"{sum(t['block']['significant'] for t in picked)} significant, {sum(t['bh'] for t in picked)} survive BH")
     print("C10 success differences: v1's t-intervals against Newcombe's paired interval")
     rows = v1_success_rows(report)
     print(f"    {len(rows)} differences; {sum(r['t_ci95'][0] < -1 or r['t_ci95'][1] > 1 for r in rows)} t-intervals leave [-1, 1]; "

@@ -28,9 +28,13 @@ exp(-load), so 2 transmitters per slot deliver about 14 %, 4 about 2 % (v1 measu
 thresholds; the groups of v2 are exactly v1's (scenario, horizon, channel) whose simultaneous
 swarm's load reaches ``near_saturated_at`` (:func:`load_grid_v2` checks it).
 
-Nothing here runs the grid: ``swarm-eval mechanisms --grid experiments/grids/mechanisms_v2.yml
---dry-run`` lists its cells with their loads, its declared tests and the machine hours they are
-estimated to take (:func:`dry_run_text`).
+``swarm-eval mechanisms --grid experiments/grids/mechanisms_v2.yml --dry-run`` lists its cells
+with their loads, its declared tests and the machine hours they are estimated to take
+(:func:`dry_run_text`); the CLI does not run a v2 grid in this release.  The report's format is
+fixed before any result: :func:`run_grid_v2` (the declared tests with their p-values and
+Benjamini-Hochberg over them, success with Newcombe's paired interval) and
+:func:`format_markdown_v2` (with v1's success fractions re-reported, :func:`v1_success_markdown`),
+tested on a tiny grid only.
 """
 
 from __future__ import annotations
@@ -464,6 +468,140 @@ def v1_success_markdown(report: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def as_dict(test: DeclaredTest) -> dict[str, Any]:
-    """A declared test as JSON."""
-    return dataclasses.asdict(test)
+# -- the report (its format fixed before any result; the declared grid is not run here) ------
+
+
+def cell_key(cell: CellV2) -> tuple[Any, ...]:
+    return dataclasses.astuple(cell)
+
+
+def comparison_blocks(mine: dict[str, list[float]], base: dict[str, list[float]], primary: tuple[str, ...]) -> dict[str, Any]:
+    """The paired differences of one declared test (compared ``mine`` - baseline ``base``, per-seed
+    numbers): each primary endpoint with its interval and two-sided ``p`` (paired t-test from the
+    t-interval, :func:`experiments.stats.p_value_from_interval`; ``time_s``: the paired bootstrap's,
+    :func:`experiments.stats.paired_bootstrap_p_value`), and ``success`` with Newcombe's interval."""
+    from .stats import (
+        p_value_from_interval,
+        paired_bootstrap_difference,
+        paired_bootstrap_p_value,
+        paired_difference,
+        paired_success_difference,
+    )
+
+    blocks: dict[str, Any] = {}
+    for name in primary:
+        if name == "time_s":
+            block = paired_bootstrap_difference(mine[name], base[name])
+            block["p"] = paired_bootstrap_p_value(mine[name], base[name])
+        else:
+            block = paired_difference(mine[name], base[name])
+            block["p"] = (1.0 if block["mean"] is None or None in block["ci95"]
+                          else p_value_from_interval(block["mean"], *block["ci95"], block["n"]))
+        blocks[name] = block
+    blocks["success"] = paired_success_difference(mine["success"], base["success"])
+    return blocks
+
+
+def run_grid_v2(grid: MechanismsGridV2, workers: int = 1, progress: bool = True, cache_dir: Path | None = None) -> dict[str, Any]:
+    """Run every cell of ``grid`` and report the declared tests with Benjamini-Hochberg over them.
+
+    Cells run as v1's do (:func:`experiments.mechanisms.cell_numbers`, one job per cell over the
+    grid's seeds, cached by config in ``cache_dir``).  Each comparison's primary endpoints carry
+    ``p`` and ``bh`` (survives BH at the grid's q over every primary test of the grid); ``success``
+    (secondary) carries Newcombe's paired interval and no BH verdict."""
+    from .jobs import Job, cache_name, run_jobs
+    from .mechanisms import CellJob, _convergence, cell_numbers
+    from .stats import benjamini_hochberg, bootstrap_mean_ci95, estimate, stat
+
+    cells = grid.cells()
+    jobs = []
+    for cell in cells:
+        job = Job(grid.config(cell), grid.policy, grid.seeds.start, None, len(grid.seeds))
+        jobs.append(CellJob(job, cell.horizon_s, None if cache_dir is None else str(cache_dir / cache_name(job))))
+    results = run_jobs(jobs, workers, progress=progress, desc="mechanisms v2 episodes", worker=cell_numbers,
+                       submit_first=lambda cell_job: cell_job.job.config.episode.max_cycles > 1000)
+    numbers = {cell_key(cell): result for cell, result in zip(cells, results)}
+    cell_blocks = []
+    for cell, result in zip(cells, results):
+        load = config_channel_load(grid.config(cell))
+        block = {**dataclasses.asdict(cell), "load": load, "regime": regime(load, grid.saturated_at, grid.near_saturated_at)}
+        block["metrics"] = {name: stat(result[name]) for name in (*grid.primary, "success")}
+        block["metrics"]["time_s"] = {**estimate(*bootstrap_mean_ci95(result["time_s"])), "n": len(result["time_s"]),
+                                      "interval": "percentile bootstrap"}
+        block["convergence"] = _convergence(result, cell.horizon_s)
+        block["packet_delivery_ratio"] = stat(result["packet_delivery_ratio"])
+        cell_blocks.append(block)
+    comparisons = []
+    for test in grid.declared_tests():
+        compared = CellV2(test.scenario, test.horizon_s, test.channel, test.compared, test.inactive_mode)
+        base_mode = test.inactive_mode if test.baseline in WITH_INACTIVE_ROBOTS else None
+        baseline = CellV2(test.scenario, test.horizon_s, test.channel, test.baseline, base_mode)
+        comparisons.append({**dataclasses.asdict(test),
+                            "difference": comparison_blocks(numbers[cell_key(compared)], numbers[cell_key(baseline)], grid.primary)})
+    family = [(c, name) for c in comparisons for name in grid.primary]
+    survives = benjamini_hochberg([c["difference"][name]["p"] for c, name in family], q=grid.q)
+    for (c, name), kept in zip(family, survives):
+        c["difference"][name]["bh"] = bool(kept)
+    return {
+        "grid": {"version": 2, "path": grid.path, "policy": grid.policy, "seeds": [grid.seeds.start, grid.seeds.stop - 1],
+                 "seed_range": seed_range_use(grid.seeds.start, grid.seeds.stop - 1),
+                 "groups": [{"scenario": s, "horizon_s": h, "channel": ch} for s, h, ch in grid.groups],
+                 "duty": grid.duty, "primary": list(grid.primary), "secondary": list(grid.secondary),
+                 "saturated_at": grid.saturated_at, "near_saturated_at": grid.near_saturated_at},
+        "multiplicity": {"method": "benjamini-hochberg", "q": grid.q, "tests": len(family), "survive": int(survives.sum())},
+        "cells": cell_blocks,
+        "comparisons": comparisons,
+        "episodes": len(cells) * len(grid.seeds),
+        "workers": workers,
+    }
+
+
+def _difference_cell(block: dict[str, Any], scale: float = 1.0) -> str:
+    if block["mean"] is None:
+        return "n/a"
+    low, high = block["ci95"]
+    marks = ("*" if block["significant"] else "") + (" BH" if block.get("bh") else "")
+    ends = "n/a" if low is None or high is None else f"{low * scale:.2f}, {high * scale:.2f}"
+    return f"{block['mean'] * scale:+.2f} [{ends}]{marks}"
+
+
+def format_markdown_v2(report: dict[str, Any], v1_report: dict[str, Any] | None = None) -> str:
+    """The v2 report: per group a table of the declared tests (every primary endpoint with its
+    95 % interval, ``*`` excluding 0, ``BH`` surviving the correction; success with Newcombe's
+    paired interval), the cells with their load and convergence, and (given ``v1_report``) v1's
+    success fractions re-reported with Newcombe's interval."""
+    grid = report["grid"]
+    primary = grid["primary"]
+    lines = [
+        "# Mechanisms grid v2: taking turns, or transmitting less?",
+        "",
+        f"Generated by `swarm-eval mechanisms --grid {Path(grid['path']).name}`; policy `{grid['policy']}`, seeds "
+        f"{grid['seeds'][0]}-{grid['seeds'][1]} ({grid['seed_range']}), n = {grid['seeds'][1] - grid['seeds'][0] + 1} paired "
+        f"seeds per cell, inactive robots at duty {grid['duty']:g}.  Each entry is the mean over seeds of (compared - baseline) "
+        "with its 95 % interval (paired t; time_s: paired bootstrap; success: Newcombe's paired interval); `*` the interval "
+        f"excludes 0, `BH` the test survives Benjamini-Hochberg at q = {report['multiplicity']['q']:g} over the "
+        f"{report['multiplicity']['tests']} declared tests ({report['multiplicity']['survive']} survive).  "
+        "Deviation in cm.",
+    ]
+    header = "| compared - baseline | inactive mode | " + " | ".join(primary) + " | success |"
+    rule = "|---|---|" + "---|" * (len(primary) + 1)
+    for group in grid["groups"]:
+        rows = [c for c in report["comparisons"] if (c["scenario"], c["horizon_s"], c["channel"]) ==
+                (group["scenario"], group["horizon_s"], group["channel"])]
+        lines += ["", f"## {group['scenario']} {group['horizon_s']:g} s, {group['channel']}", "", header, rule]
+        for row in rows:
+            values = " | ".join(_difference_cell(row["difference"][m], 100.0 if m == "deviation_m" else 1.0) for m in primary)
+            lines.append(f"| {row['compared']} - {row['baseline']} | {row['inactive_mode'] or '-'} | {values} | "
+                         f"{_difference_cell(row['difference']['success'])} |")
+    lines += ["", "## Cells", "", "| scenario | channel | schedule | inactive mode | load | regime | settled | delivery |",
+              "|---|---|---|---|---|---|---|---|"]
+    for c in report["cells"]:
+        rate = c["convergence"]["success_rate"]
+        load = "-" if c["load"] is None else f"{c['load']:.2f}"
+        lines.append(f"| {c['scenario']} {c['horizon_s']:g} s | {c['channel']} | {c['schedule']} | {c['inactive_mode'] or '-'} | "
+                     f"{load} | {c['regime']} | {rate['n_converged']}/{rate['n_episodes']} | {c['packet_delivery_ratio']['mean']:.3f} |")
+    text = "\n".join(lines) + "\n"
+    if v1_report is not None:
+        section = v1_success_markdown(v1_report).replace("# Grid v1's success fractions", "## Grid v1's success fractions", 1)
+        text += "\n" + section
+    return text

@@ -147,3 +147,56 @@ def test_the_claims_tool_reproduces_the_issues_counts(capsys):
     assert "1980 tests (330 comparisons x 6 metrics); 1345 with a 95 % interval excluding 0; 1302 survive " \
            "Benjamini-Hochberg (q = 0.05); 932 survive Bonferroni" in out
     assert "all four claims significantly better: 8 of 15 cells (7 of 15 surviving BH)" in out
+
+
+TINY_V2 = """\
+version: 2
+policy: potential-field
+seeds: {first: 1000, count: 3}
+saturation: {saturated_at: 4.0, near_saturated_at: 2.0}
+candidates:
+  scenarios: [{scenario: four_nodes_10, horizon_s: 0.5}]
+  channels: [aloha10, aloha3]
+groups: [{scenario: four_nodes_10, horizon_s: 0.5, channel: aloha3}]
+channels:
+  aloha10: {radio_mac: aloha, radio_slots_per_step: 10}
+  aloha3: {radio_mac: aloha, radio_slots_per_step: 3}
+  tdma3: {radio_mac: tdma, radio_slots_per_step: 3}
+controls: {simultaneous_tdma: {aloha3: tdma3}}
+inactive_modes: {hold: {inactive_mode: hold}}
+inactive_tx_duty: 0.25
+tests:
+  - {compared: alternating, baseline: simultaneous}
+  - {compared: alternating, baseline: simultaneous_equal_load}
+  - {compared: simultaneous_equal_load, baseline: simultaneous}
+endpoints: {primary: [time_s, deviation_m, distance_m, near_misses, energy_j], secondary: [success]}
+multiplicity: {method: benjamini-hochberg, q: 0.05}
+"""
+
+
+def test_the_v2_report_pairs_the_declared_cells_and_corrects_over_its_tests(tmp_path):
+    path = tmp_path / "tiny_v2.yml"
+    path.write_text(TINY_V2)
+    grid = v2.load_grid_v2(path)
+    assert len(grid.cells()) == 5 and len(grid.declared_tests()) == 3
+    report = v2.run_grid_v2(grid, progress=False)
+    cells = {(c["schedule"], c["inactive_mode"]): c for c in report["cells"]}
+    assert cells[("simultaneous", None)]["load"] == pytest.approx(14 / 3)
+    assert cells[("simultaneous_equal_load", None)]["load"] == pytest.approx(cells[("alternating", "hold")]["load"])
+    assert cells[("simultaneous_tdma", None)]["channel"] == "aloha3"  # the group's; its config is tdma3
+    # each difference is the difference of the two cells' means (same seeds, paired)
+    for comp in report["comparisons"]:
+        mine = cells[(comp["compared"], comp["inactive_mode"] if comp["compared"] == "alternating" else None)]
+        base = cells[(comp["baseline"], None)]
+        for name in ("deviation_m", "distance_m", "energy_j"):
+            expected = mine["metrics"][name]["mean"] - base["metrics"][name]["mean"]
+            assert comp["difference"][name]["mean"] == pytest.approx(expected, abs=1e-9)
+            assert 0.0 <= comp["difference"][name]["p"] <= 1.0
+        assert comp["difference"]["success"]["method"] == st.NEWCOMBE_METHOD
+        assert "bh" not in comp["difference"]["success"]  # secondary: outside the family
+    assert report["multiplicity"]["tests"] == 3 * 5
+    p = [c["difference"][m]["p"] for c in report["comparisons"] for m in grid.primary]
+    assert report["multiplicity"]["survive"] == int(st.benjamini_hochberg(p).sum())
+    text = v2.format_markdown_v2(report, json.loads(V1_JSON.read_text()))
+    assert "## four_nodes_10 0.5 s, aloha3" in text and "| alternating - simultaneous_equal_load | hold |" in text
+    assert "## Grid v1's success fractions with an interval for paired proportions" in text

@@ -200,15 +200,18 @@ class SwarmEnv(ParallelEnv):
         """
         if not self.agents:
             raise RuntimeError("the episode has ended (or reset() was never called): call reset() first")
-        external = None if active_nodes is None else np.asarray(active_nodes)[None]
-        out = self._engine.step(self._validate_actions(actions)[None], active_nodes=external)
+        engine = self._engine
+        # The actions are checked here, per agent (the engine's own check would repeat it).
+        action_array = self._validate_actions(actions)
+        external = None if active_nodes is None else engine._validate_active_nodes(np.asarray(active_nodes)[None])
+        out = engine._step_checked(action_array, external)
         terminated, truncated = bool(out.terminated[0]), bool(out.truncated[0])
         agents = self.agents
         obs = dict(zip(self.possible_agents, out.observations[0]))
         rewards = dict(zip(agents, out.rewards[0].tolist()))
         terminations = dict.fromkeys(agents, terminated)
         truncations = dict.fromkeys(agents, truncated)
-        infos = _agent_infos(agents, out.info, self._engine.info_schema)
+        infos = _agent_infos(agents, out.info, engine.info_schema)
         if terminated or truncated:
             self.agents = []
         if self.render_mode is not None:
@@ -357,7 +360,7 @@ class SwarmEnv(ParallelEnv):
         if stacked is None or stacked.shape != (len(self.possible_agents), 2):
             bad = [a for a in self.possible_agents if np.shape(actions[a]) != (2,)]
             raise ValueError(f"each action must have shape (2,); wrong shape for agents {bad}")
-        if not np.all(np.isfinite(stacked)):
+        if not np.isfinite(stacked).all():
             bad_rows = np.nonzero(~np.all(np.isfinite(stacked), axis=1))[0]
             raise ValueError(
                 f"actions must be finite; NaN or inf for agents {[self.possible_agents[i] for i in bad_rows]}"

@@ -72,7 +72,7 @@ def query(
         dist.reshape(n_copies, -1)[:, :: n + 1] = np.inf
         dist_rows = dist.reshape(n_rows, n)
         order = np.argsort(dist_rows, axis=1, kind="stable")[:, :k_candidates]
-        cand_dist = np.take(dist_rows, order + row_starts(n_rows, n))  # flat: cheaper than 2-D fancy indexing
+        cand_dist = dist_rows.take(order + row_starts(n_rows, n))  # flat: cheaper than 2-D fancy indexing
         upper_pairs = _upper_pairs(n)
         upper_dist = dist[:, upper_pairs[:, 0], upper_pairs[:, 1]]
         close = upper_dist <= pair_radius_m

@@ -1401,10 +1401,12 @@ def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> t
     # Flat positions in the (rows, K + 1) link arrays: the kept neighbours, then the beacon.
     row_start = row_starts(rows, width)
     kept = np.concatenate([order + row_start, row_start + k], axis=1)
+    # ndarray.take, not np.take: the same gather without numpy's Python-level dispatch per field
+    values = [getattr(links, name) for name in _LINK_ARRAYS]
     gathered = links._replace(
-        **{name: np.take(getattr(links, name), kept) for name in _LINK_ARRAYS if getattr(links, name) is not None}
+        **{name: value.take(kept) for name, value in zip(_LINK_ARRAYS, values) if value is not None}
     )
-    index = np.where(gathered.valid[:, :n_neighbours], np.take(candidates, order + row_starts(rows, k)), -1)
+    index = np.where(gathered.valid[:, :n_neighbours], candidates.take(order + row_starts(rows, k)), -1)
     return gathered, index
 
 

@@ -281,6 +281,8 @@ class SwarmVectorEnv(VectorEnv):
         """Each robot's (N,) physical and sensing parameters (:func:`swarm_env.robot_params`)."""
         self._row_params = self._robot_params.tile(m)
         """The same tiled over the copies, once: row m N + i is robot i of copy m."""
+        self._row_sensing = self._row_params.sensing()
+        """What the sensing stage reads of every row (read-only arrays or floats), built once."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._energy_used_j = np.zeros(m * self.n_robots)
@@ -383,6 +385,12 @@ class SwarmVectorEnv(VectorEnv):
         """
         action_array = self._validate_actions(actions)
         external = None if active_nodes is None else self._validate_active_nodes(active_nodes)
+        return self._step_checked(action_array, external)
+
+    def _step_checked(self, action_array: np.ndarray, external: np.ndarray | None) -> VectorStep:
+        """:meth:`step` on arguments already checked: (M N, 2) finite float64 actions and (M,
+        n_nodes) bool active nodes or None, the env reset and no copy ended (``SwarmEnv`` checks
+        its per-agent dicts itself and comes in here, so one step checks its actions once)."""
         self._external_active = external
         safety = None
         if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
@@ -765,7 +773,7 @@ class SwarmVectorEnv(VectorEnv):
             steps * cfg.physics.dt_s, first, stop, lockstep, node
         )
         slots = own_beacon + offsets
-        sensing = self._row_params.sensing() if whole else self._row_params.sensing().rows(rows)
+        sensing = self._row_sensing if whole else self._row_sensing.rows(rows)
         # Sense the nearest few more than the table holds; their fused ranges pick the table.
         prox = proximity.query(
             positions.reshape(stop - first, n, 2),

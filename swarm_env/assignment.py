@@ -42,7 +42,11 @@ def blocked_assignment(points: np.ndarray, targets: np.ndarray, block: int = ASS
         point_idx, target_idx = pending.pop()
         if point_idx.size <= block:
             p, t = points[point_idx], targets[target_idx]
-            cost = np.sqrt(((p[:, None, :] - t[None, :, :]) ** 2).sum(axis=2))
+            # x x + y y by coordinates: the same sums as squaring (B, B, 2) and summing its short
+            # last axis, without one inner loop per pair
+            dx = p[:, None, 0] - t[None, :, 0]
+            dy = p[:, None, 1] - t[None, :, 1]
+            cost = np.sqrt(dx * dx + dy * dy)
             rows, cols = linear_sum_assignment(cost)
             target_of[point_idx[rows]] = target_idx[cols]
             continue

@@ -247,12 +247,14 @@ def _run(
     cfg = env.config
     n = cfg.n_robots
     horizon = cfg.episode.max_cycles if max_steps is None else min(max_steps, cfg.episode.max_cycles)
-    obs, _ = env.reset(seed=seed)
+    obs, reset_infos = env.reset(seed=seed)
     controller.reset(n, seed)
     agents = env.possible_agents
 
     states = [_state(env)]
-    separation_0 = env.episode_summary().min_separation_m  # sample 0 (the state after reset)
+    # sample 0 (the state after reset), as the reset info reports it: the summary's value,
+    # without the summary's assignment and shape fit (seconds at 10,000 robots)
+    separation_0 = reset_infos[agents[0]]["team_min_separation_m"]
     commands, active, rewards, teams = [], [], [], []
     links_start = _sensed_links(env)
     frames = [env.render()] if record_frames else None
@@ -316,11 +318,11 @@ def _run_batch(
     cfg = venv.config
     m, n = venv.n_envs, cfg.n_robots
     horizon = cfg.episode.max_cycles if max_steps is None else min(max_steps, cfg.episode.max_cycles)
-    obs, _ = venv.reset(seed=seeds)
+    obs, reset_info = venv.reset(seed=seeds)
     controller.reset(m * n)
     node_of_robot = venv.node_of_robot
     states = [_state(venv)]
-    separation_0 = np.array([summary.min_separation_m for summary in venv.episode_summaries()])  # sample 0
+    separation_0 = np.array(reset_info["team_min_separation_m"], dtype=float)  # sample 0 (as in _run)
     commands, active, rewards, teams = [], [], [], []
     links_start = [_sensed_links_of_copy(venv, k) for k in range(m)]
     links_end: list[np.ndarray | None] = [None] * m

@@ -726,6 +726,10 @@ def kalman_memory_steps(process_var: float, meas_var: float) -> float:
     return math.inf if gain == 0.0 else 1.0 / gain
 
 
+_kalman_memory_steps = functools.lru_cache(maxsize=16)(kalman_memory_steps)
+""":func:`kalman_memory_steps` of the config's floats, computed once per pair (read every step)."""
+
+
 def kalman_update(
     estimate: np.ndarray,
     variance: np.ndarray,
@@ -743,7 +747,7 @@ def kalman_update(
     readings of a link that comes back into view.)
     """
     predicted = variance + process_var * steps_since_update
-    continuing = steps_since_update <= kalman_memory_steps(process_var, meas_var)
+    continuing = steps_since_update <= _kalman_memory_steps(process_var, meas_var)
     # R where the filter continues, 0 where it restarts: 1 - that / (P + that) is P / (P + R)
     # or exactly 1, and a never-seen link gives R / inf = 0, with no inf / inf evaluated.
     continuing_r = meas_var * continuing
@@ -1397,7 +1401,7 @@ def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> t
     if links.fused.size < _COMPACT_MIN_LINKS:  # a small batch: one gather costs more than wrapping 3 columns
         links = links._replace(bearing=_bearings(links), link=None, bearing_noise=None)
     key = np.where(links.valid[:, :k], links.fused[:, :k], np.inf)
-    order = np.argsort(key, axis=1, kind="stable")[:, :n_neighbours]
+    order = key.argsort(axis=1, kind="stable")[:, :n_neighbours]
     # Flat positions in the (rows, K + 1) link arrays: the kept neighbours, then the beacon.
     row_start = row_starts(rows, width)
     kept = np.concatenate([order + row_start, row_start + k], axis=1)
@@ -1574,7 +1578,8 @@ def _link_readings(
 
 def _bearings(links: _LinkReadings) -> np.ndarray:
     """Eq. (4) per link, wrapped, 0 (signed as the wrapped bearing) where invalid."""
-    relative = np.angle(links.link) - links.true_heading[:, None]
+    link = links.link
+    relative = np.arctan2(link.imag, link.real) - links.true_heading[:, None]  # np.angle's arithmetic, without its wrapper
     if links.bearing_noise is not None:
         relative = relative + links.bearing_noise
     return wrap_angle(relative) * links.valid.astype(np.float64)

@@ -118,6 +118,7 @@ env reset with its own seed, bit for bit.
 from __future__ import annotations
 
 import collections
+import functools
 from typing import Any
 
 import gymnasium
@@ -392,8 +393,10 @@ def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[I
 
     Cheap at 10,000 robots: one ``tolist`` per key, every dict a copy of one template holding
     the per-copy values, then each per-robot key written column by column."""
-    robot_keys = [key.name for key in schema if key.per_robot]
-    template = {key.name: None if key.per_robot else info[key.name][0].item() for key in schema}
+    names, copy_keys, robot_keys = _schema_names(schema)
+    template = dict.fromkeys(names)  # schema order; the per-robot values are written below
+    for name in copy_keys:
+        template[name] = info[name][0].item()
     copy_template = template.copy
     infos = {agent: copy_template() for agent in agents}
     dicts = list(infos.values())
@@ -401,3 +404,11 @@ def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[I
         for agent_info, value in zip(dicts, info[name][0].tolist()):
             agent_info[name] = value
     return infos
+
+
+@functools.lru_cache(maxsize=8)
+def _schema_names(schema: tuple[InfoKey, ...]) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
+    """The schema's key names, its per-copy names and its per-robot names, each in schema
+    order (found once per schema: read on every step)."""
+    names = tuple(key.name for key in schema)
+    return names, tuple(key.name for key in schema if not key.per_robot), tuple(key.name for key in schema if key.per_robot)

@@ -74,7 +74,7 @@ def query(
         order = np.argsort(dist_rows, axis=1, kind="stable")[:, :k_candidates]
         cand_dist = dist_rows.take(order + row_starts(n_rows, n))  # flat: cheaper than 2-D fancy indexing
         upper_pairs = _upper_pairs(n)
-        upper_dist = dist[:, upper_pairs[:, 0], upper_pairs[:, 1]]
+        upper_dist = dist.reshape(n_copies, -1)[:, _upper_flat(n)]  # one flat index: cheaper than (i, j) pairs
         close = upper_dist <= pair_radius_m
         radio = None if interference_radius_m is None else upper_dist <= interference_radius_m
         if n_copies == 1:
@@ -147,6 +147,15 @@ def _upper_pairs(n: int) -> np.ndarray:
     return pairs
 
 
+
+
+@functools.lru_cache(maxsize=16)
+def _upper_flat(n: int) -> np.ndarray:
+    """(n (n - 1) / 2,) flat index ``i n + j`` of each pair of :func:`_upper_pairs` in an (n, n) array (cached)."""
+    pairs = _upper_pairs(n)
+    flat = pairs[:, 0] * n + pairs[:, 1]
+    flat.flags.writeable = False
+    return flat
 
 
 @functools.lru_cache(maxsize=16)

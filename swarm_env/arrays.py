@@ -17,7 +17,15 @@ __all__ = ["row_counts", "row_starts"]
 def row_counts(mask: np.ndarray) -> np.ndarray:
     """(rows,) int64 number of True entries in each row of a (rows, width) bool array:
     ``mask.sum(axis=1)``, as one matrix-vector product (exact: the sums are small integers)."""
-    return (mask @ np.ones(mask.shape[1])).astype(np.int64)
+    return (mask @ _ones(mask.shape[1])).astype(np.int64)
+
+
+@functools.lru_cache(maxsize=32)
+def _ones(width: int) -> np.ndarray:
+    """(width,) float64 ones, read-only (cached: row_counts runs several times a step)."""
+    ones = np.ones(width)
+    ones.flags.writeable = False
+    return ones
 
 
 @functools.lru_cache(maxsize=32)

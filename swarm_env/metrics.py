@@ -716,8 +716,9 @@ class EpisodeLedger:
     ) -> tuple[np.ndarray, np.ndarray]:
         """(copies,) fixed-assignment deviation D and smallest centre distance of one sample."""
         n = self.n_robots
-        deviation = np.asarray(slot_distance_m).reshape(copies, n).sum(axis=1) / n
-        return deviation, np.asarray(nearest_m).reshape(copies, n).min(axis=1)
+        # the ufuncs' reduce is what ndarray.sum and .min run, without their Python-level wrappers
+        deviation = np.add.reduce(np.asarray(slot_distance_m).reshape(copies, n), axis=1) / n
+        return deviation, np.minimum.reduce(np.asarray(nearest_m).reshape(copies, n), axis=1)
 
     def samples(self, copy: int) -> int:
         """Samples recorded in copy ``copy``'s episode (steps + 1)."""

@@ -473,8 +473,9 @@ class SwarmVectorEnv(VectorEnv):
             contacts = self._shared_world.pop_contacts()[0]
         else:
             contacts = np.concatenate([world.pop_contacts()[0] for world in worlds]) if m > 1 else worlds[0].pop_contacts()[0]
-        team_near_miss = near_miss.reshape(m, n).sum(axis=1) // 2  # a pair event counts for both robots
-        team_collisions = contacts.reshape(m, n).sum(axis=1) // 2
+        # np.add.reduce is what ndarray.sum runs, without its Python-level wrapper
+        team_near_miss = np.add.reduce(near_miss.reshape(m, n), axis=1) // 2  # a pair event counts for both robots
+        team_collisions = np.add.reduce(contacts.reshape(m, n), axis=1) // 2
         readings = snap.readings
         step_energy = energy.step_energy_j(
             self.config.energy, path_increment_m=path_increment, commanded=self._commands.normalised,
@@ -486,7 +487,7 @@ class SwarmVectorEnv(VectorEnv):
         age = self._channel.team_age_s(readings, m)
         deviation, min_separation = self._ledger.record(
             snap.positions_m, snap.slots_m, slot_distance, path_increment, team_near_miss, team_collisions,
-            prox.nearest_dist_m, energy_j=step_energy.reshape(m, n).sum(axis=1), packets_received=received,
+            prox.nearest_dist_m, energy_j=np.add.reduce(step_energy.reshape(m, n), axis=1), packets_received=received,
             packets_offered=offered, age_of_information_s=age,
         )
         return _Measured(slot_distance, path_increment, near_miss, contacts, team_near_miss, team_collisions,
@@ -548,7 +549,7 @@ class SwarmVectorEnv(VectorEnv):
             "battery_frac": energy.battery_fraction(self._energy_used_j, self._row_params.battery_capacity_j),
             "team_packet_delivery_ratio": delivery,
             "team_age_of_information_s": age_s,
-            "team_energy_j": self._energy_used_j.reshape(self.n_envs, self.n_robots).sum(axis=1),
+            "team_energy_j": np.add.reduce(self._energy_used_j.reshape(self.n_envs, self.n_robots), axis=1),
         }
 
     def _start_ledger(self, copies: list[int]) -> tuple[np.ndarray, np.ndarray]:

@@ -16,6 +16,8 @@ rule implements it itself, so copies out of lockstep need no loop over copies.
 
 from __future__ import annotations
 
+import math
+
 from collections.abc import Callable, Sequence
 from typing import Protocol
 
@@ -74,7 +76,7 @@ class AlternatingSchedule:
 
     def _slot(self, time_s: float) -> int:
         # The epsilon keeps t = k * interval (accumulated as k * dt) on the new slot's side.
-        return int(np.floor(time_s / self.interval_s + 1e-9))
+        return math.floor(time_s / self.interval_s + 1e-9)  # np.floor's value, without a numpy scalar
 
     def active_nodes(self, time_s: float) -> np.ndarray:
         active = np.zeros(self.n_nodes, dtype=bool)
@@ -108,7 +110,7 @@ class SimultaneousSchedule:
 
     def phase(self, time_s: float) -> float:
         ticks = time_s / self.interval_s
-        return max(0.0, float(ticks - np.floor(ticks + 1e-9)))
+        return max(0.0, float(ticks - math.floor(ticks + 1e-9)))
 
     def active_nodes_at(self, time_s: np.ndarray) -> np.ndarray:
         """(T, n_nodes) bool: every node at each of the (T,) times."""

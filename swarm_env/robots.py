@@ -124,8 +124,13 @@ class RobotParams:
         return self._uniform.get(name, getattr(self, name))
 
     def sensing(self) -> SensingParams:
-        """What the sensing stage reads of each robot."""
-        return SensingParams(*(self.value(name) for name in SensingParams._fields))
+        """What the sensing stage reads of each robot (built once per instance: read every step;
+        the arrays are read-only, so the tuple is shared)."""
+        cached = self.__dict__.get("_sensing")
+        if cached is None:
+            cached = SensingParams(*(self.value(name) for name in SensingParams._fields))
+            object.__setattr__(self, "_sensing", cached)
+        return cached
 
 
 def uniform_robot_params(

@@ -281,8 +281,6 @@ class SwarmVectorEnv(VectorEnv):
         """Each robot's (N,) physical and sensing parameters (:func:`swarm_env.robot_params`)."""
         self._row_params = self._robot_params.tile(m)
         """The same tiled over the copies, once: row m N + i is robot i of copy m."""
-        self._row_sensing = self._row_params.sensing()
-        """What the sensing stage reads of every row (read-only arrays or floats), built once."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._energy_used_j = np.zeros(m * self.n_robots)
@@ -774,7 +772,7 @@ class SwarmVectorEnv(VectorEnv):
             steps * cfg.physics.dt_s, first, stop, lockstep, node
         )
         slots = own_beacon + offsets
-        sensing = self._row_sensing if whole else self._row_sensing.rows(rows)
+        sensing = self._row_params.sensing() if whole else self._row_params.sensing().rows(rows)
         # Sense the nearest few more than the table holds; their fused ranges pick the table.
         prox = proximity.query(
             positions.reshape(stop - first, n, 2),

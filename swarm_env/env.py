@@ -121,6 +121,7 @@ env reset with its own seed, bit for bit.
 from __future__ import annotations
 
 import collections
+import functools
 from typing import Any
 
 import gymnasium
@@ -203,15 +204,18 @@ class SwarmEnv(ParallelEnv):
         """
         if not self.agents:
             raise RuntimeError("the episode has ended (or reset() was never called): call reset() first")
-        external = None if active_nodes is None else np.asarray(active_nodes)[None]
-        out = self._engine.step(self._validate_actions(actions)[None], active_nodes=external)
+        engine = self._engine
+        # The actions are checked here, per agent (the engine's own check would repeat it).
+        action_array = self._validate_actions(actions)
+        external = None if active_nodes is None else engine._validate_active_nodes(np.asarray(active_nodes)[None])
+        out = engine._step_checked(action_array, external)
         terminated, truncated = bool(out.terminated[0]), bool(out.truncated[0])
         agents = self.agents
         obs = dict(zip(self.possible_agents, out.observations[0]))
         rewards = dict(zip(agents, out.rewards[0].tolist()))
         terminations = dict.fromkeys(agents, terminated)
         truncations = dict.fromkeys(agents, truncated)
-        infos = _agent_infos(agents, out.info, self._engine.info_schema)
+        infos = _agent_infos(agents, out.info, engine.info_schema)
         if terminated or truncated:
             self.agents = []
         if self.render_mode is not None:
@@ -360,7 +364,7 @@ class SwarmEnv(ParallelEnv):
         if stacked is None or stacked.shape != (len(self.possible_agents), 2):
             bad = [a for a in self.possible_agents if np.shape(actions[a]) != (2,)]
             raise ValueError(f"each action must have shape (2,); wrong shape for agents {bad}")
-        if not np.all(np.isfinite(stacked)):
+        if not np.isfinite(stacked).all():
             bad_rows = np.nonzero(~np.all(np.isfinite(stacked), axis=1))[0]
             raise ValueError(
                 f"actions must be finite; NaN or inf for agents {[self.possible_agents[i] for i in bad_rows]}"
@@ -392,8 +396,10 @@ def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[I
 
     Cheap at 10,000 robots: one ``tolist`` per key, every dict a copy of one template holding
     the per-copy values, then each per-robot key written column by column."""
-    robot_keys = [key.name for key in schema if key.per_robot]
-    template = {key.name: None if key.per_robot else info[key.name][0].item() for key in schema}
+    names, copy_keys, robot_keys = _schema_names(schema)
+    template = dict.fromkeys(names)  # schema order; the per-robot values are written below
+    for name in copy_keys:
+        template[name] = info[name][0].item()
     copy_template = template.copy
     infos = {agent: copy_template() for agent in agents}
     dicts = list(infos.values())
@@ -401,3 +407,11 @@ def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[I
         for agent_info, value in zip(dicts, info[name][0].tolist()):
             agent_info[name] = value
     return infos
+
+
+@functools.lru_cache(maxsize=8)
+def _schema_names(schema: tuple[InfoKey, ...]) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
+    """The schema's key names, its per-copy names and its per-robot names, each in schema
+    order (found once per schema: read on every step)."""
+    names = tuple(key.name for key in schema)
+    return names, tuple(key.name for key in schema if not key.per_robot), tuple(key.name for key in schema if key.per_robot)

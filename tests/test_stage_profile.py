@@ -94,3 +94,11 @@ def test_a_function_renamed_by_a_refactor_is_skipped_and_named(monkeypatch, caps
     printed = capsys.readouterr().out
     assert "swarm_env.sensors:no_such_function" in printed and "swarm_env.nowhere:f" in printed
     assert vector.sense_table is sensors.sense_table
+
+
+def test_every_listed_stage_function_exists_in_the_engine():
+    """A refactor that moves a stage's function (as _SpaceDriver took World's reads) must update
+    the table, or its time silently falls into the caller's stage or 'other'."""
+    with stage_profile.Instrumented(stage_profile.StageClock()) as instrumented:
+        missing = list(instrumented.missing)
+    assert missing == []

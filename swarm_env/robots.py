@@ -146,6 +146,15 @@ class RobotParams:
             object.__setattr__(self, "_sensing", cached)
         return cached
 
+    def tx_rates_hz(self) -> tuple[float | np.ndarray, float | np.ndarray]:
+        """The (active, inactive) packet rates the radio stage reads, Hz: floats where every
+        robot agrees (built once per instance, as :meth:`sensing`)."""
+        cached = self.__dict__.get("_tx_rates_hz")
+        if cached is None:
+            cached = (self.value("active_tx_hz"), self.value("inactive_tx_hz"))
+            object.__setattr__(self, "_tx_rates_hz", cached)
+        return cached
+
 
 def uniform_robot_params(
     robot: RobotConfig,

@@ -883,7 +883,7 @@ class SwarmVectorEnv(VectorEnv):
 
     def _tx_rates_hz(self, rows: slice, whole: bool) -> tuple[float | np.ndarray, float | np.ndarray]:
         """Each robot's (active, inactive) packet rate of rows ``rows``, Hz (a float where all agree)."""
-        rates = (self._row_params.value("active_tx_hz"), self._row_params.value("inactive_tx_hz"))
+        rates = self._row_params.tx_rates_hz()
         return rates if whole else tuple(hz if isinstance(hz, float) else hz[rows] for hz in rates)
 
     def _timed(

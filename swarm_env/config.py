@@ -409,8 +409,8 @@ class RobotType:
     """Battery capacity at the start of an episode, J (None: ``energy.battery_capacity_j``)."""
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not self.name:
-            _fail("RobotType", "name", self.name, "must be a non-empty str")
+        if not isinstance(self.name, str) or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", self.name):
+            _fail("RobotType", "name", self.name, "must be an identifier (letters, digits, _; it names observation fields)")
         if self.name == DEFAULT_ROBOT_TYPE:
             _fail("RobotType", "name", self.name,
                   f"{DEFAULT_ROBOT_TYPE!r} is the base robot (sections robot, sensors, radio, energy); choose another name")

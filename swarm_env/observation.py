@@ -23,8 +23,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .channel import channel_age_bound_s
-from .config import SwarmConfig
+from .config import SwarmConfig, robot_type_names
 from .formations import slot_offsets
+from .robots import robot_type_of
 from .sensors import Readings
 from .tasks import ObsField, task_class
 
@@ -77,6 +78,9 @@ class ObsLayout:
     """Bound of the packet-age fields, s (the radio's expiry); None: the ideal channel, no age fields."""
     task_fields: tuple[ObsField, ...] = ()
     """The task's scalar fields (:mod:`swarm_env.tasks`), after the engine's; () for the default task."""
+    robot_types: tuple[str, ...] = ()
+    """Names of the robot types of a swarm of several types: each adds a flag ``type_NAME`` (the
+    robot's own type) and a neighbour flag ``nbr_type_NAME``; () with one type (no type fields)."""
     slices: dict[str, slice] = field(init=False, repr=False)
     """Field name -> slice of the observation vector."""
 
@@ -96,13 +100,16 @@ class ObsLayout:
             start += 1
         object.__setattr__(self, "slices", slices)
 
-    @property
+    @functools.cached_property
     def _scalar_fields(self) -> tuple[tuple[str, str, str], ...]:
-        return _SCALAR_FIELDS if self.age_bound_s is None else _SCALAR_FIELDS + _RADIO_SCALAR_FIELDS
+        fields = _SCALAR_FIELDS if self.age_bound_s is None else _SCALAR_FIELDS + _RADIO_SCALAR_FIELDS
+        return fields + tuple((f"type_{name}", "flag", f"1 if the robot is of type {name!r}") for name in self.robot_types)
 
-    @property
+    @functools.cached_property
     def _neighbour_fields(self) -> tuple[tuple[str, str, str], ...]:
-        return _NEIGHBOUR_FIELDS if self.age_bound_s is None else _NEIGHBOUR_FIELDS + _RADIO_NEIGHBOUR_FIELDS
+        fields = _NEIGHBOUR_FIELDS if self.age_bound_s is None else _NEIGHBOUR_FIELDS + _RADIO_NEIGHBOUR_FIELDS
+        return fields + tuple((f"nbr_type_{name}", "flag", f"1 if the neighbour is of type {name!r} (its packets tell)")
+                              for name in self.robot_types)
 
     @property
     def size(self) -> int:
@@ -185,7 +192,16 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
         vector_bound_m=range_bound + largest_offset,
         age_bound_s=channel_age_bound_s(config.radio),
         task_fields=task_class(config.task.task).observation_fields,
+        robot_types=observed_robot_types(config),
     )
+
+
+def observed_robot_types(config: SwarmConfig) -> tuple[str, ...]:
+    """The robot types the observation names (declaration order): those the swarm's robots
+    have, when there are several; () for a swarm of one type (its layout has no type fields)."""
+    in_use = set(robot_type_of(config).tolist())
+    names = robot_type_names(config)
+    return tuple(names[k] for k in sorted(in_use)) if len(in_use) > 1 else ()
 
 
 def build_observations(
@@ -197,10 +213,14 @@ def build_observations(
     phase: float | np.ndarray,
     slot_offsets_m: np.ndarray,
     same_node: np.ndarray,
+    robot_type: np.ndarray | None = None,
+    nbr_type: np.ndarray | None = None,
 ) -> np.ndarray:
     """(N, size) float32 observations, clipped into the layout's bounds.
 
     ``phase`` is the activation timer's phase, one value for all robots or (N,) per robot.
+    With ``layout.robot_types``, ``robot_type`` (N,) and ``nbr_type`` (N, K) are the robot's and
+    each listed neighbour's type as an index into them (-1: an empty slot).
 
     ``slot_offsets_m`` are the slots' offsets from the beacon in the arena frame (part of the
     formation definition every robot knows); they are rotated into the body frame with the
@@ -246,6 +266,9 @@ def build_observations(
         "nbr_same_node": same_node & valid,
         "nbr_age_s": readings.nbr_age_s,
     }
+    for k, name in enumerate(layout.robot_types):  # a few types: one flag pass each
+        scalars[f"type_{name}"] = robot_type == k
+        neighbours[f"nbr_type_{name}"] = nbr_type == k
     n_scalars = len(layout.scalar_names)
     obs = np.empty((n, layout.size), dtype=np.float32)
     obs[:, :n_scalars] = np.array([scalars[name] for name in layout.scalar_names]).T

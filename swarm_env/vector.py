@@ -113,12 +113,12 @@ from . import energy, metrics, proximity
 from .activation import copy_schedule, node_slot_error_m
 from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
 from .channel import make_channel
-from .config import InactiveMode, SafetyFilter, SwarmConfig
+from .config import InactiveMode, SafetyFilter, SwarmConfig, robot_type_names
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
-from .robots import robot_params
+from .robots import robot_params, robot_type_of
 from .rewards import reward_terms, total_reward
 from .safety import SafetyResult, cbf_filter, safety_info
 from .scenarios import scenario_config
@@ -294,6 +294,11 @@ class SwarmVectorEnv(VectorEnv):
         self._row_params = self._robot_params.tile(m)
         """The same tiled over the copies, once: row m N + i is robot i of copy m."""
         self._spawn_pitch_diameter_m = 2.0 * float(self._robot_params.radius_m.max())
+        observed = np.full(len(robot_type_names(config)), -1, dtype=np.intp)  # config type -> observed index
+        for k, name in enumerate(self.obs_layout.robot_types):
+            observed[robot_type_names(config).index(name)] = k
+        self._row_observed_type = np.tile(observed[robot_type_of(config)], m)
+        """Each row's type as an index into ``obs_layout.robot_types`` (-1 with a single type)."""
         """Start cells fit the largest body (of several types), m (exactly ``diameter_m`` with one)."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
@@ -876,10 +881,18 @@ class SwarmVectorEnv(VectorEnv):
             phase=phase,
             slot_offsets_m=offsets,
             same_node=same_node,
+            **(self._observed_types(rows, prox.neighbour_idx, readings.nbr_valid) if self.obs_layout.robot_types else {}),
         )
         if self._task is not None:  # the task's fields, after the engine's
             self._observe_task(obs, first, stop, positions, headings, slots)
         return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
+
+    def _observed_types(self, rows: slice, neighbour_idx: np.ndarray, listed: np.ndarray) -> dict[str, np.ndarray]:
+        """Rows ``rows``' own types and their listed neighbours' (-1 in empty slots), as indices
+        into ``obs_layout.robot_types``: every listed neighbour has been heard by radio (the table
+        is built from its packets), so its type is known."""
+        own = self._row_observed_type[rows]
+        return {"robot_type": own, "nbr_type": np.where(listed, own[neighbour_idx], -1)}
 
     def _tx_rates_hz(self, rows: slice, whole: bool) -> tuple[float | np.ndarray, float | np.ndarray]:
         """Each robot's (active, inactive) packet rate of rows ``rows``, Hz (a float where all agree)."""

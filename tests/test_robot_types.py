@@ -245,3 +245,43 @@ def test_packet_rates_per_type():
     assert sent[2] == 200  # the base robot: 10 Hz x 0.1 s = every step
     assert (sent[3:] == 0).all()
     assert (np.abs(sent[:2] - 100) < 4 * np.sqrt(200 * 0.25)).all()  # binomial(200, 0.5), 4 sigma
+
+
+# -- what robots observe of types ------------------------------------------------------------
+
+
+def test_one_type_leaves_the_layout_as_it_is():
+    base = swarm_env.make_config("four_nodes_10")
+    declared_unused = base.with_overrides(types=[BIG])
+    assert swarm_env.obs_layout(declared_unused) == swarm_env.obs_layout(base)
+    assert not any("type" in name for name in swarm_env.obs_layout(base).names)
+
+
+@pytest.mark.parametrize("mac", ["ideal", "aloha"])
+def test_each_robot_observes_its_own_type_and_its_neighbours_types(mac):
+    config = two_type_config(radio_mac=mac)
+    layout = swarm_env.obs_layout(config)
+    assert layout.robot_types == ("default", "big", "small")
+    names = ["type_default", "type_big", "type_small"]
+    assert layout.scalar_names[-3:] == tuple(names)
+    assert layout.neighbour_names[-3:] == tuple(f"nbr_{name}" for name in names)
+    low, high = layout.bounds
+    assert all((low[layout.slices[f]] == 0).all() and (high[layout.slices[f]] == 1).all() for f in layout.names if "type_" in f)
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=2)
+    venv.reset(seed=8)
+    true_type = np.array([1, 1, 0, 2, 2, 2])  # index into layout.robot_types
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        obs = venv.step(rng.uniform(-1, 1, size=(2, 6, 2)))[0]
+        own = np.stack([layout.get(obs, name) for name in names], axis=-1)  # (M, N, types)
+        np.testing.assert_array_equal(own, np.broadcast_to(np.eye(3)[true_type], own.shape))
+        nbr = np.stack([layout.get(obs, f"nbr_{name}") for name in names], axis=-1)  # (M, N, K, types)
+        listed = layout.get(obs, "nbr_valid") > 0
+        expected = np.where(listed[..., None], np.eye(3)[true_type[venv.sensed_neighbours]], 0.0)
+        np.testing.assert_array_equal(nbr, expected)
+        assert listed.any() and (nbr.sum(axis=-1) == listed).all()  # one type per listed neighbour, none in empty slots
+
+
+def test_type_names_must_be_identifiers():
+    with pytest.raises(ValueError, match="RobotType.name = 'big one' is invalid: must be an identifier"):
+        RobotType(name="big one")

@@ -244,7 +244,7 @@ class SwarmEnv(ParallelEnv):
         frame = Frame(
             positions_m=self.positions_m,
             headings_rad=self.headings_rad,
-            robot_radius_m=self.config.robot.radius_m,
+            robot_radius_m=self._engine._robot_params.value("radius_m"),  # a float, or each robot's
             node_of_robot=self.node_of_robot,
             active_nodes=self.active_nodes,
             ghost_m=self.ghost_m,

@@ -128,8 +128,8 @@ class Frame:
     """Robot centres, (N, 2), m."""
     headings_rad: np.ndarray
     """Robot headings, (N,), rad (0 = +x, counter-clockwise)."""
-    robot_radius_m: float
-    """Robot body radius, m."""
+    robot_radius_m: float | np.ndarray
+    """Robot body radius, m: one for every robot, or (N,) each robot's (robots of several types)."""
     node_of_robot: np.ndarray
     """Node index of each robot, (N,) int."""
     active_nodes: np.ndarray
@@ -196,9 +196,15 @@ class Frame:
             raise ValueError(f"Frame.trails_m must have shape (T, {n}, 2), got {trails.shape}")
         put("trails_m", trails)
 
-        radius = float(self.robot_radius_m)
-        if not (math.isfinite(radius) and radius > 0):
-            raise ValueError(f"Frame.robot_radius_m must be a finite number > 0, got {radius!r}")
+        if np.ndim(self.robot_radius_m) == 0:
+            radius = float(self.robot_radius_m)
+            if not (math.isfinite(radius) and radius > 0):
+                raise ValueError(f"Frame.robot_radius_m must be a finite number > 0, got {radius!r}")
+        else:
+            radius = np.array(self.robot_radius_m, dtype=float)
+            if radius.shape != (n,) or not (np.isfinite(radius).all() and (radius > 0).all()):
+                raise ValueError(f"Frame.robot_radius_m must be a number or ({n},) finite numbers > 0, "
+                                 f"got shape {radius.shape}")
         put("robot_radius_m", radius)
         put("time_s", float(self.time_s))
         put("step", int(self.step))
@@ -428,8 +434,15 @@ class Renderer:
         ghost_px = self.world_to_px(frame.ghost_m)
         trail_px = self.world_to_px(frame.trails_m)
         heading = np.stack([np.cos(frame.headings_rad), np.sin(frame.headings_rad)], axis=-1)
-        tip_px = self.world_to_px(frame.positions_m + frame.robot_radius_m * heading)
-        r_px = max(3.0, frame.robot_radius_m * self._scale)
+        radius = frame.robot_radius_m
+        each = isinstance(radius, np.ndarray)  # robots of several sizes, each drawn to scale
+        tip_px = self.world_to_px(frame.positions_m + (radius[:, None] if each else radius) * heading)
+        if each:
+            robot_r_px = np.maximum(3.0, radius * self._scale).tolist()
+            r_px = min(robot_r_px, default=3.0)  # slots and ghosts at the smallest body's scale
+        else:
+            r_px = max(3.0, radius * self._scale)
+            robot_r_px = [r_px] * n
 
         full = [node_colour(k) for k in range(n_nodes)]
         robot_active = frame.active_nodes[frame.node_of_robot] if n else np.zeros(0, bool)
@@ -469,10 +482,11 @@ class Renderer:
             pg.draw.line(surf, colour, (cx, cy - 0.55 * g), (cx, cy + 0.55 * g), 2)
 
         # robots: inactive first (pale), then active on top (saturated, halo, outline)
-        tick_w = max(1, int(round(r_px / 5)))
         for i in np.argsort(robot_active, kind="stable"):
             base = full[frame.node_of_robot[i]]
             centre = robot_px[i]
+            r_px = robot_r_px[i]
+            tick_w = max(1, int(round(r_px / 5)))
             if robot_active[i]:
                 halo_px = r_px + max(3.0, 0.45 * r_px)
                 self._disc(surf, _mix(base, _FLOOR, _HALO_FADE), centre, halo_px)

@@ -285,3 +285,34 @@ def test_each_robot_observes_its_own_type_and_its_neighbours_types(mac):
 def test_type_names_must_be_identifiers():
     with pytest.raises(ValueError, match="RobotType.name = 'big one' is invalid: must be an identifier"):
         RobotType(name="big one")
+
+
+def test_the_render_draws_each_body_to_scale():
+    from swarm_env.config import ArenaConfig, RenderConfig
+    from swarm_env.render import Frame, Renderer
+
+    renderer = Renderer(RenderConfig(), ArenaConfig(), "rgb_array")
+
+    def draw(positions, radii):
+        frame = Frame(positions_m=positions, headings_rad=np.zeros(2), robot_radius_m=radii,
+                      node_of_robot=np.zeros(2, int), active_nodes=np.zeros(1, bool), ghost_m=np.full((1, 2), -100.0),
+                      slots_m=positions.copy(), links=np.zeros((0, 2), int), trails_m=np.zeros((0, 2, 2)),
+                      time_s=0.0, step=0, title="")  # slot under the robot: no slot line
+        return renderer.draw(frame).astype(int)
+
+    empty = draw(np.full((2, 2), -100.0), 0.055)
+
+    def drawn_pixels(radii):
+        changed = (draw(np.array([[0.8, 1.0], [2.4, 1.0]]), radii) != empty).any(axis=2)
+        half = changed.shape[1] // 2
+        return changed[:, :half].sum(), changed[:, half:].sum()
+
+    same = drawn_pixels(0.055)
+    assert drawn_pixels(np.array([0.055, 0.055])) == same  # an array of equal radii draws the same
+    left, right = drawn_pixels(np.array([0.055, 0.11]))
+    assert left == same[0] and 3.0 < right / left < 5.0  # twice the radius: about four times the area
+    renderer.close()
+    with pytest.raises(ValueError, match=r"robot_radius_m must be a number or \(2,\)"):
+        Frame(positions_m=np.zeros((2, 2)), headings_rad=np.zeros(2), robot_radius_m=np.array([0.05, -1.0]),
+              node_of_robot=np.zeros(2, int), active_nodes=np.zeros(1, bool), ghost_m=np.zeros((1, 2)),
+              slots_m=np.zeros((2, 2)), links=np.zeros((0, 2), int), trails_m=np.zeros((0, 2, 2)), time_s=0.0, step=0)

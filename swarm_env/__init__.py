@@ -12,8 +12,9 @@ Quick start::
 ``parallel_env(scenario=..., n_robots=..., **overrides)`` builds any named scenario (see
 ``swarm_env.SCENARIOS``) with any config field overridden by its flat name
 (``activation="simultaneous"``, ``noise=False``, ``max_cycles=300``).  ``env(...)`` gives the
-AEC form.  ``vector_env(n_envs=M, ...)`` runs M copies as one batch of arrays (training, sweeps;
-a Gymnasium vector env); ``torchrl_env(n_envs=M, ...)`` is that batch as a TorchRL ``EnvBase``
+AEC form.  ``action_type="discrete"`` makes every action an index into ``action_table(config)``
+(docs/actions.md).  ``vector_env(n_envs=M, ...)`` runs M copies as one batch of arrays
+(training, sweeps; a Gymnasium vector env); ``torchrl_env(n_envs=M, ...)`` is that batch as a TorchRL ``EnvBase``
 (optional extra ``torchrl``).
 The environment is registered as ``swarm_env/SwarmFormation-v0`` for
 ``pettingzoo.make("parallel", ...)`` where the installed PettingZoo has a registry.
@@ -28,6 +29,7 @@ import pettingzoo
 from pettingzoo.utils.conversions import parallel_to_aec_wrapper
 from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
+from .actuation import action_table
 from .config import SwarmConfig
 from .env import ENV_NAME, SwarmEnv
 from .observation import ObsLayout, obs_layout
@@ -44,6 +46,7 @@ __all__ = [
     "SwarmConfig",
     "SwarmEnv",
     "SwarmVectorEnv",
+    "action_table",
     "env",
     "make_config",
     "obs_layout",
@@ -133,15 +136,18 @@ def torchrl_env(
     config: SwarmConfig | None = None,
     device: Any = "cpu",
     physics: str = "exact",
+    categorical_actions: bool = True,
     **overrides: Any,
 ) -> Any:
     """A TorchRL ``EnvBase`` over ``n_envs`` copies of the swarm (batch size ``[n_envs]``, one
     group ``"robots"`` of N agents, the global ``state``); see :mod:`swarm_env.torchrl`.
+    With ``action_type="discrete"`` the actions are ``Categorical`` indices, or ``OneHot`` vectors
+    with ``categorical_actions=False`` (TorchRL's VMAS convention).
     Needs the optional extra: ``pip install -c constraints.txt -e ".[torchrl]"``."""
     from .torchrl import SwarmTorchRLEnv
 
     return SwarmTorchRLEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
-                           device=device, physics=physics)
+                           device=device, physics=physics, categorical_actions=categorical_actions)
 
 
 class _CheckedAEC(parallel_to_aec_wrapper):

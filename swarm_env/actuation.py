@@ -7,6 +7,12 @@ commands by ``inactive_command_scale``, ``hold`` stands still (backing away from
 too close in front), ``turn_only`` only turns, at the scaled turn rate.  A robot whose battery is
 empty (with ``battery_depletion``) gets zero commands.
 
+With ``action_type="discrete"`` an action is instead one index per robot into the action table
+(:func:`action_table`: K rows of (forward speed m/s, turn rate rad/s)); :func:`discrete_actions`
+turns the indices into the normalised actions above by one lookup, and everything after it is the
+continuous path unchanged.  :func:`nearest_entries` maps continuous actions to the nearest rows
+(the ``+discrete`` policy suffix).  See docs/actions.md.
+
 A *motion model* (one class per :class:`~swarm_env.config.Dynamics` member, behind
 :class:`MotionModel`, as VMAS's ``dynamics/`` classes) turns the commands into what the world
 applies at every physics substep: :class:`KinematicMotion` drives the control bodies at the
@@ -29,7 +35,16 @@ from typing import Protocol
 
 import numpy as np
 
-from .config import ActivationConfig, ControlConfig, Dynamics, InactiveMode, PhysicsConfig, RlsRate, RobotConfig
+from .config import (
+    ActivationConfig,
+    ControlConfig,
+    Dynamics,
+    InactiveMode,
+    PhysicsConfig,
+    RlsRate,
+    RobotConfig,
+    SwarmConfig,
+)
 from .lowlevel import (
     Disturbance,
     PlantParameters,
@@ -89,6 +104,49 @@ def commands_from_actions(
         speed_mps=normalised[:, 0] * robot.max_speed_mps,
         turn_rate_radps=normalised[:, 1] * robot.max_turn_rate_radps,
     )
+
+
+DEFAULT_SPEED_FRACTIONS = (0.0, 0.5, 1.0)
+"""Forward speeds of the default action table, fractions of ``max_speed_mps`` (0.5: the paper
+controller's 0.10 m/s cruise)."""
+DEFAULT_TURN_FRACTIONS = (-1.0, -0.3, 0.0, 0.3, 1.0)
+"""Turn rates of the default action table, fractions of ``max_turn_rate_radps``."""
+
+
+def default_action_fractions() -> np.ndarray:
+    """(15, 2) the default table as fractions of the limits: every speed of
+    :data:`DEFAULT_SPEED_FRACTIONS` with every turn of :data:`DEFAULT_TURN_FRACTIONS`, speed
+    major; row 2 is stop (0, 0)."""
+    speed, turn = np.meshgrid(DEFAULT_SPEED_FRACTIONS, DEFAULT_TURN_FRACTIONS, indexing="ij")
+    return np.stack([speed.reshape(-1), turn.reshape(-1)], axis=1)
+
+
+def action_table(config: SwarmConfig) -> np.ndarray:
+    """(K, 2) float64 the discrete actions' commands: row k is (forward speed m/s, turn rate
+    rad/s) of index k, ``config.control.action_table`` or, when that is empty, the default table
+    (:func:`default_action_fractions` times ``config.robot``'s limits).  Read without an env."""
+    rows = config.control.action_table
+    if rows:
+        return np.array(rows, dtype=np.float64).reshape(-1, 2)
+    limits = np.array([config.robot.max_speed_mps, config.robot.max_turn_rate_radps])
+    return default_action_fractions() * limits
+
+
+def discrete_actions(indices: np.ndarray, table: np.ndarray, limits: np.ndarray) -> np.ndarray:
+    """(R, 2) normalised actions of (R,) validated indices into the (K, 2) SI ``table``, over each
+    robot's (R, 2) or shared (2,) limits (max speed m/s, max turn rate rad/s): one lookup; a row
+    beyond a slower robot's limits is clipped by :func:`commands_from_actions` as any action is."""
+    return table[indices] / limits
+
+
+def nearest_entries(actions: np.ndarray, table: np.ndarray, limits: np.ndarray) -> np.ndarray:
+    """(R,) intp index of the row of the (K, 2) SI ``table`` nearest to each of the (R, 2)
+    normalised ``actions`` (clipped to [-1, 1] first, as the env does), distance measured in
+    fractions of the (2,) ``limits`` (m/s and rad/s would weigh the turn 18 times the speed);
+    ties go to the lower index."""
+    clipped = np.minimum(np.maximum(np.asarray(actions, dtype=np.float64), -1.0), 1.0)
+    gap = clipped[:, None, :] - (table / limits)[None, :, :]
+    return np.argmin(np.einsum("rkj,rkj->rk", gap, gap), axis=1)
 
 
 def inactive_commands(

@@ -121,6 +121,13 @@ class SafetyFilter(str, enum.Enum):
     CBF = "cbf"
 
 
+class ActionType(str, enum.Enum):
+    """What a robot's action is."""
+
+    CONTINUOUS = "continuous"  #: Box(-1, 1, (2,)): speed and turn rate as fractions of the limits
+    DISCRETE = "discrete"  #: Discrete(K): an index into the action table (``swarm_env.action_table``)
+
+
 class RlsRate(str, enum.Enum):
     """How often the low level's RLS estimator (eq. 12) updates in the dynamic model."""
 
@@ -330,6 +337,41 @@ def _coerce_points(obj: Any, name: str) -> None:
     if not all(len(p) == 2 and all(math.isfinite(v) for v in p) for p in points):
         _fail(type(obj).__name__, name, value, "must be a sequence of finite (x, y) pairs in metres")
     object.__setattr__(obj, name, points)
+
+
+MAX_ACTION_TABLE_ROWS = 4096
+"""Most rows of ``action_table`` (a Q-network has one output per row)."""
+
+
+def _coerce_action_table(obj: Any) -> None:
+    """``action_table`` as a tuple of finite (speed, turn rate) float pairs, at most
+    ``MAX_ACTION_TABLE_ROWS`` of them, no row twice (the robot limits are checked by
+    :class:`SwarmConfig`, which knows the robot)."""
+    value = getattr(obj, "action_table")
+    try:
+        rows = tuple(tuple(float(v) for v in row) for row in value)
+    except (TypeError, ValueError):
+        rows = ((math.nan,),)
+    if not all(len(row) == 2 and all(math.isfinite(v) and abs(v) <= MAX_MAGNITUDE for v in row) for row in rows):
+        _fail(type(obj).__name__, "action_table", value,
+              "must be a sequence of finite (forward speed m/s, turn rate rad/s) pairs")
+    if len(rows) > MAX_ACTION_TABLE_ROWS:
+        _fail(type(obj).__name__, "action_table", f"<{len(rows)} rows>", f"must have at most {MAX_ACTION_TABLE_ROWS} rows")
+    if len(set(rows)) != len(rows):
+        twice = next(row for row in rows if rows.count(row) > 1)
+        _fail(type(obj).__name__, "action_table", value, f"lists the command {twice} twice (each index must mean its own command)")
+    object.__setattr__(obj, "action_table", rows)
+
+
+def _check_action_table(robot: RobotConfig, control: ControlConfig) -> None:
+    """Every row of ``action_table`` within the robot's limits: |speed| <= ``max_speed_mps``,
+    |turn rate| <= ``max_turn_rate_radps``."""
+    for k, (speed, turn) in enumerate(control.action_table):
+        if abs(speed) > robot.max_speed_mps or abs(turn) > robot.max_turn_rate_radps:
+            _fail("ControlConfig", "action_table", control.action_table,
+                  f"row {k} = ({speed:g} m/s, {turn:g} rad/s) exceeds the robot's limits: |speed| <= "
+                  f"max_speed_mps = {robot.max_speed_mps:g} m/s and |turn rate| <= max_turn_rate_radps = "
+                  f"{robot.max_turn_rate_radps:g} rad/s")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -904,10 +946,16 @@ class ControlConfig:
     """Lower projection bound of the RLS estimates, fraction of nominal, 1."""
     rls_param_max_frac: float = 2.0
     """Upper projection bound of the RLS estimates, fraction of nominal, 1."""
+    action_type: ActionType = ActionType.CONTINUOUS
+    """A robot's action: ``"continuous"`` (Box(2) fractions of the limits) or ``"discrete"`` (Discrete(K) index into ``action_table``)."""
+    action_table: tuple[tuple[float, float], ...] = ()
+    """Discrete mode's K commands as (forward speed m/s, turn rate rad/s) rows; empty: the default table (docs/actions.md)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_enum(self, "dynamics", Dynamics)
+        _coerce_enum(self, "action_type", ActionType)
+        _coerce_action_table(self)
         _coerce_enum(self, "low_level", LowLevel)
         _coerce_enum(self, "rls_rate", RlsRate)
         _probability(self, "param_uncertainty", "disturbance_frac")
@@ -1063,6 +1111,7 @@ class SwarmConfig:
             _fail("FormationConfig", "nodes", f"<{self.n_nodes} nodes>", f"hold {self.n_robots:,} robots; at most "
                   f"{MAX_ROBOTS:,} are allowed (one swarm's memory grows with N: about 19 kB per robot)")
         _check_inside_arena(self.arena, self.formation)
+        _check_action_table(self.robot, self.control)
         _check_substep_travel(self.robot, self.arena, self.physics)
 
     # -- derived values --------------------------------------------------------------------

@@ -22,7 +22,10 @@ Agents
 
 Action space
 ------------
-``Box(-1, 1, (2,), float32)`` per robot; values outside are clipped.
+``Box(-1, 1, (2,), float32)`` per robot; values outside are clipped.  With
+``action_type="discrete"``, ``Discrete(K)`` per robot instead: an integer index into the K rows
+of ``swarm_env.action_table(config)`` ((forward speed m/s, turn rate rad/s); docs/actions.md),
+which then act as the continuous commands below.
 
 | index | meaning                     | maps to                                  |
 |-------|-----------------------------|------------------------------------------|
@@ -174,7 +177,7 @@ class SwarmEnv(ParallelEnv):
     def observation_space(self, agent: str) -> gymnasium.spaces.Box:
         return self.observation_spaces[agent]
 
-    def action_space(self, agent: str) -> gymnasium.spaces.Box:
+    def action_space(self, agent: str) -> gymnasium.spaces.Space:
         return self.action_spaces[agent]
 
     def reset(
@@ -329,7 +332,11 @@ class SwarmEnv(ParallelEnv):
         return dict(zip(self.possible_agents, self._engine.observations[0]))
 
     def check_action(self, agent: str, action: Any) -> None:
-        """ValueError naming ``agent`` unless ``action`` is a finite (2,) action (state unchanged)."""
+        """ValueError naming ``agent`` unless ``action`` is a finite (2,) action, or in discrete
+        mode an integer index into the action table (state unchanged)."""
+        if self._engine.discrete:
+            _check_index(agent, action, len(self._engine.action_table))
+            return
         try:
             array = np.asarray(action, dtype=np.float64)
         except (ValueError, TypeError):
@@ -350,6 +357,8 @@ class SwarmEnv(ParallelEnv):
                 "actions must have exactly one entry per live agent; "
                 f"missing: {missing or 'none'}; unknown: {unknown or 'none'}"
             )
+        if self._engine.discrete:
+            return self._validate_indices([actions[a] for a in self.possible_agents])
         try:
             stacked = np.asarray([actions[a] for a in self.possible_agents], dtype=np.float64)
         except (ValueError, TypeError):
@@ -363,6 +372,22 @@ class SwarmEnv(ParallelEnv):
                 f"actions must be finite; NaN or inf for agents {[self.possible_agents[i] for i in bad_rows]}"
             )
         return stacked
+
+    def _validate_indices(self, values: list[Any]) -> np.ndarray:
+        """(N,) intp discrete actions from the agents' values in agent order, checked as one
+        array; on a bad one, ValueError from :func:`_check_index` naming the first bad agent."""
+        n_entries = len(self._engine.action_table)
+        try:
+            stacked = np.asarray(values)
+        except (ValueError, TypeError):
+            stacked = None
+        if (stacked is not None and stacked.dtype.kind in "iu" and stacked.shape == (len(values),)
+                and bool not in map(type, values)):  # np.asarray([1, True]) is an int array
+            if ((stacked >= 0) & (stacked < n_entries)).all():
+                return stacked.astype(np.intp, copy=False)
+        for agent, value in zip(self.possible_agents, values):  # the error path: find whom to name
+            _check_index(agent, value, n_entries)
+        raise AssertionError("unreachable: some action failed the array check")  # pragma: no cover
 
     def _build_state_space(self) -> gymnasium.spaces.Box:
         cfg = self.config
@@ -380,6 +405,17 @@ class SwarmEnv(ParallelEnv):
         state = self.__dict__.copy()
         state["_renderer"] = None  # windows and fonts do not pickle
         return state
+
+
+def _check_index(agent: str, action: Any, n_entries: int) -> None:
+    """ValueError naming ``agent`` and the allowed range unless ``action`` is one integer (a
+    Python or numpy integer, or a 0-d integer array) in [0, ``n_entries``)."""
+    allowed = f"an integer index into the action table, 0..{n_entries - 1}"
+    array = np.asarray(action) if isinstance(action, (int, np.integer, np.ndarray)) and not isinstance(action, bool) else None
+    if array is None or array.dtype.kind not in "iu" or array.ndim != 0:
+        raise ValueError(f"the action of {agent} must be {allowed}, got {action!r:.80}")
+    if not 0 <= int(array) < n_entries:
+        raise ValueError(f"the action of {agent} must be {allowed}, got {int(array)}")
 
 
 def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[InfoKey, ...]) -> dict[str, dict[str, Any]]:

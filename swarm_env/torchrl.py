@@ -22,11 +22,16 @@ wrapper)
 |--------------------------------------|----------------|---------|-------------------------------------------|
 | ``("robots", "observation")``        | (M, N, obs)    | float32 | each robot's observation (``obs_layout``)  |
 | ``("robots", "action")``             | (M, N, 2)      | float32 | forward speed, turn rate in [-1, 1]        |
+| ... with ``action_type="discrete"``  | (M, N)         | int64   | ``Categorical(K)``: index into ``action_table`` |
+| ... and ``categorical_actions=False`` | (M, N, K)     | int64   | ``OneHot(K)``: the index one-hot encoded   |
 | ``("robots", "reward")``             | (M, N, 1)      | float32 | each robot's reward                        |
 | ``("robots", "info", KEY)``          | (M, N)         | float32 | the per-robot keys of ``swarm_env.infos.info_schema``: ``reward_<term>``, ``slot_distance_m``, ``near_miss_events``, ``contacts``, ``packets_sent``, ``packets_received``, ``energy_j``, ``battery_frac`` |
 | ``("info", KEY)``                    | (M,)           | float32 | its per-copy keys: the ``team_*`` metrics of each copy |
 | ``"state"``                          | (M, state)     | float32 | true positions, heading cos/sin, ghost positions (centralised critics) |
 | ``"done"``, ``"terminated"``, ``"truncated"`` | (M, 1) | bool    | the copy's episode ended (success / time limit) |
+
+Discrete actions follow TorchRL's VMAS wrapper: ``categorical_actions=True`` (its default, and
+BenchMARL's) gives a ``Categorical`` spec of integer indices, ``False`` a ``OneHot`` spec.
 
 All robots of a copy end together, so the done flags are per copy (TorchRL's VMAS wrapper does
 the same; BenchMARL expands them to the group).  Reset infos carry the same keys as step infos
@@ -76,7 +81,7 @@ require_torchrl()
 
 import torch  # noqa: E402
 from tensordict import TensorDict, TensorDictBase  # noqa: E402
-from torchrl.data import Bounded, Categorical, Composite, Unbounded  # noqa: E402
+from torchrl.data import Bounded, Categorical, Composite, OneHot, Unbounded  # noqa: E402
 from torchrl.envs import EnvBase  # noqa: E402
 
 
@@ -86,7 +91,7 @@ class SwarmTorchRLEnv(EnvBase):
     batch_locked = True
 
     def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1, *, device: Any = "cpu",
-                 infos: bool = True, physics: str = "exact") -> None:
+                 infos: bool = True, physics: str = "exact", categorical_actions: bool = True) -> None:
         self.engine = SwarmVectorEnv(config, n_envs, physics=physics)  # checks config, n_envs and physics
         m, n = self.engine.n_envs, self.engine.n_robots
         super().__init__(device=device, batch_size=torch.Size([m]))
@@ -95,6 +100,8 @@ class SwarmTorchRLEnv(EnvBase):
         self.obs_layout = self.engine.obs_layout
         self.infos = bool(infos)
         """Whether step and reset carry the info keys (logging; off saves a few tensor copies)."""
+        self.categorical_actions = bool(categorical_actions)
+        """Discrete mode: actions are ``Categorical`` indices (True) or ``OneHot`` vectors (False)."""
         self._pending_seed: int | None = None
         self._cpu = torch.device("cpu")
         self.env_time_s = 0.0
@@ -130,9 +137,15 @@ class SwarmTorchRLEnv(EnvBase):
                 shape=(m,), device=dev,
             )
         self.observation_spec = observation
+        if not self.engine.discrete:
+            action = Bounded(low=-1.0, high=1.0, shape=(m, n, 2), dtype=torch.float32, device=dev)
+        elif self.categorical_actions:
+            action = Categorical(n=len(self.engine.action_table), shape=(m, n), dtype=torch.int64, device=dev)
+        else:
+            k = len(self.engine.action_table)
+            action = OneHot(n=k, shape=(m, n, k), dtype=torch.int64, device=dev)
         self.action_spec = Composite(
-            {GROUP: Composite(action=Bounded(low=-1.0, high=1.0, shape=(m, n, 2), dtype=torch.float32, device=dev),
-                              shape=(m, n), device=dev)},
+            {GROUP: Composite(action=action, shape=(m, n), device=dev)},
             shape=(m,), device=dev,
         )
         self.reward_spec = Composite(
@@ -171,6 +184,8 @@ class SwarmTorchRLEnv(EnvBase):
         action = tensordict.get((GROUP, "action"))
         if action.device != self._cpu:
             action = action.cpu()
+        if self.engine.discrete and not self.categorical_actions:
+            action = action.argmax(-1)  # one-hot -> index
         obs, rewards, terminated, truncated, info = self.engine.step(action.detach().numpy())
         m = self.engine.n_envs
         out = self._output(obs, rewards, torch.from_numpy(terminated).reshape(m, 1),

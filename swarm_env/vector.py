@@ -101,9 +101,17 @@ from gymnasium.vector import VectorEnv
 
 from . import energy, metrics, proximity
 from .activation import copy_schedule, node_slot_error_m
-from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
+from .actuation import (
+    Commands,
+    DynamicDrive,
+    action_table,
+    commands_from_actions,
+    discrete_actions,
+    hold_backing_off,
+    make_motion,
+)
 from .channel import make_channel
-from .config import InactiveMode, SafetyFilter, SwarmConfig
+from .config import ActionType, InactiveMode, SafetyFilter, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
 from .observation import build_observations, obs_layout
@@ -122,7 +130,7 @@ from .sensors import (
 )
 from .world import SharedWorld, World
 
-__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "checked_actions",
+__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "checked_actions", "checked_indices",
            "checked_active_nodes", "copy_indices", "copy_seeds", "mask_indices", "require_running", "reset_request"]
 
 try:  # Gymnasium >= 1.1
@@ -259,19 +267,27 @@ class SwarmVectorEnv(VectorEnv):
         low, high = self.obs_layout.bounds
         self.robot_observation_space = gymnasium.spaces.Box(low=low, high=high, dtype=np.float32)
         """One robot's observation space (``SwarmEnv.observation_space(agent)``)."""
-        self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
-        """One robot's action space."""
         n = self.n_robots
+        self.discrete = config.control.action_type is ActionType.DISCRETE
+        """Each robot's action is an index into ``action_table`` (``action_type="discrete"``)."""
+        self.action_table = action_table(config) if self.discrete else None
+        """Discrete mode: the (K, 2) commands (forward speed m/s, turn rate rad/s) the indices name; else None."""
+        if self.discrete:
+            k = len(self.action_table)
+            self.robot_action_space = gymnasium.spaces.Discrete(k)
+            self.single_action_space = gymnasium.spaces.MultiDiscrete(np.full(n, k, dtype=np.int64))
+        else:
+            self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+            self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, 2), dtype=np.float32)
+        """One robot's action space; one copy's actions: (N, 2) floats, or (N,) indices in discrete mode."""
         self.single_observation_space = gymnasium.spaces.Box(
             low=np.tile(low, (n, 1)), high=np.tile(high, (n, 1)), dtype=np.float32
         )
         """One copy's observations: (N, obs_size)."""
-        self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, 2), dtype=np.float32)
-        """One copy's actions: (N, 2)."""
         self.observation_space = gymnasium.vector.utils.batch_space(self.single_observation_space, self.n_envs)
         """Every copy's observations: (M, N, obs_size)."""
         self.action_space = gymnasium.vector.utils.batch_space(self.single_action_space, self.n_envs)
-        """Every copy's actions: (M, N, 2)."""
+        """Every copy's actions: (M, N, 2), or (M, N) indices in discrete mode."""
 
         self._geometry = occlusion_geometry(config.arena)
         self._keep_out = self._obstacle_circles()
@@ -281,6 +297,8 @@ class SwarmVectorEnv(VectorEnv):
         """Each robot's (N,) physical and sensing parameters (:func:`swarm_env.robot_params`)."""
         self._row_params = self._robot_params.tile(m)
         """The same tiled over the copies, once: row m N + i is robot i of copy m."""
+        self._row_limits = np.stack([self._row_params.max_speed_mps, self._row_params.max_turn_rate_radps], axis=1)
+        """(M N, 2) each row's (max speed m/s, max turn rate rad/s): discrete mode's table over them is the action."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._energy_used_j = np.zeros(m * self.n_robots)
@@ -370,7 +388,8 @@ class SwarmVectorEnv(VectorEnv):
         return ResetResult(self.observations, self._reset_info(targets, deviation, min_separation))
 
     def step(self, actions: np.ndarray, active_nodes: np.ndarray | None = None) -> VectorStep:
-        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2).
+        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2), or (M, N)
+        integer indices into ``action_table`` in discrete mode.
 
         ``active_nodes`` (M, n_nodes) bool, if given, replaces the schedule: those nodes are
         active for this step's commands, and the observation after the step reports them (and
@@ -383,6 +402,8 @@ class SwarmVectorEnv(VectorEnv):
         """
         action_array = self._validate_actions(actions)
         external = None if active_nodes is None else self._validate_active_nodes(active_nodes)
+        if self.discrete:  # the actuation stage's lookup; from here on the continuous path
+            action_array = discrete_actions(action_array, self.action_table, self._row_limits)
         self._external_active = external
         safety = None
         if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
@@ -870,11 +891,14 @@ class SwarmVectorEnv(VectorEnv):
         return self._snap
 
     def _validate_actions(self, actions: Any) -> np.ndarray:
-        """(M N, 2) float64 actions, or ValueError naming the offending copies and robots."""
+        """(M N, 2) float64 actions ((M N,) intp indices in discrete mode), or ValueError naming
+        the offending copies and robots."""
         self._require_open()
         if self._snap is None:
             raise RuntimeError("call reset() first")
         require_running(self._ended)
+        if self.discrete:
+            return checked_indices(actions, self.n_envs, self.n_robots, len(self.action_table))
         return checked_actions(actions, self.n_envs, self.n_robots)
 
     def _validate_active_nodes(self, active_nodes: Any) -> np.ndarray:
@@ -996,6 +1020,27 @@ def checked_actions(actions: Any, n_envs: int, n_robots: int) -> np.ndarray:
         bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
         raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
     return stacked.reshape(-1, 2)
+
+
+def checked_indices(actions: Any, n_envs: int, n_robots: int, n_entries: int) -> np.ndarray:
+    """(M N,) intp discrete actions from (M, N) integer ``actions`` in [0, ``n_entries``), or
+    ValueError naming the offending (copy, robot) pairs and the allowed range (a float is refused,
+    even a whole one: an index is due)."""
+    shape = (n_envs, n_robots)
+    allowed = f"integer indices into the action table, 0..{n_entries - 1}"
+    try:
+        stacked = np.asarray(actions)
+    except (ValueError, TypeError) as error:
+        raise ValueError(f"actions must be an integer array of shape {shape} ({allowed}): {error}") from None
+    if stacked.dtype.kind not in "iu":
+        raise ValueError(f"actions must be {allowed} of shape (n_envs, n_robots) = {shape}, got dtype {stacked.dtype}")
+    if stacked.shape != shape:
+        raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots) = {shape} ({allowed})")
+    outside = (stacked < 0) | (stacked >= n_entries)
+    if outside.any():
+        bad = [(int(c), int(r), int(stacked[c, r])) for c, r in zip(*np.nonzero(outside))]
+        raise ValueError(f"actions must be {allowed}; out of range at (copy, robot, index) {bad[:10]}")
+    return stacked.reshape(-1).astype(np.intp, copy=False)
 
 
 def checked_active_nodes(active_nodes: Any, n_envs: int, n_nodes: int) -> np.ndarray:

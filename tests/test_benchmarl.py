@@ -45,7 +45,7 @@ def test_one_task_per_scenario_and_specs_from_the_batched_env():
     assert task.state_spec(env)["state"].shape == (env.engine.state_size,)
     assert task.action_spec(env)["robots", "action"].shape == (4, 2)
     assert not task.supports_discrete_actions()
-    with pytest.raises(ValueError, match="continuous actions only"):
+    with pytest.raises(ValueError, match="discrete actions asked for, but the config has action_type = 'continuous'"):
         task.get_env_fun(num_envs=1, continuous_actions=False, seed=0, device="cpu")
     with pytest.raises(ValueError, match="scenario = 'nowhere'"):
         task_for("nowhere")

@@ -179,3 +179,62 @@ def test_torchrl_discrete_specs_pass_check_env_specs(categorical):
     rollout = env.rollout(5)
     assert rollout["robots", "action"].shape == ((2, 5, 10) if categorical else (2, 5, 10, 15))
     env.close()
+
+
+# -- SB3 and RLlib: each robot slot a Discrete(K) ---------------------------------------------
+
+
+def _reference_run(config, seed, indices_per_step):
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=2)
+    venv.reset(seed=[s for s in seed])
+    return [venv.step(indices.reshape(2, -1)).observations.reshape(20, -1) for indices in indices_per_step]
+
+
+def test_sb3_adapter_slots_are_discrete_and_step_the_engine():
+    pytest.importorskip("stable_baselines3")
+    from training.sb3_adapter import SwarmVecEnv
+    from swarm_env.vector import copy_seeds
+
+    config = swarm_env.make_config("four_nodes_10", max_cycles=20, **DISCRETE)
+    venv = SwarmVecEnv(config, n_copies=2, seed=3)
+    assert venv.action_space == gymnasium.spaces.Discrete(15) and venv.num_envs == 20
+    venv.reset()
+    rng = np.random.default_rng(1)
+    steps = [rng.integers(0, 15, size=20) for _ in range(5)]
+    for indices, expected in zip(steps, _reference_run(config, copy_seeds(3, 2), steps)):
+        obs, *_ = venv.step(indices)
+        np.testing.assert_array_equal(obs, expected.astype(np.float32))
+    with pytest.raises(ValueError, match=r"actions must have shape \(20,\)"):
+        venv.step_async(np.zeros((20, 2)))
+    with pytest.raises(ValueError, match="residual and expert modes"):
+        SwarmVecEnv(config, n_copies=2, reference="potential-field", residual_scale=0.3)
+
+
+def test_sb3_ppo_learns_a_few_steps_on_discrete_slots():
+    pytest.importorskip("stable_baselines3")
+    from stable_baselines3 import PPO
+
+    from training.sb3_adapter import SwarmVecEnv
+
+    venv = SwarmVecEnv(swarm_env.make_config("one_node_4", max_cycles=10, **DISCRETE), n_copies=2, seed=0)
+    model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, n_epochs=1, seed=0, device="cpu")
+    model.learn(64)
+    action, _ = model.predict(venv.reset(), deterministic=True)
+    assert action.shape == (8,) and action.dtype.kind == "i" and ((action >= 0) & (action < 15)).all()
+
+
+def test_rllib_robots_vector_env_slots_are_discrete():
+    pytest.importorskip("ray")
+    from training.rllib_env import SwarmRobotsVectorEnv
+
+    config = swarm_env.make_config("four_nodes_10", max_cycles=20, **DISCRETE)
+    env = SwarmRobotsVectorEnv(config, n_copies=2)
+    assert env.single_action_space == gymnasium.spaces.Discrete(15)
+    env.reset(seed=[7] * 20)
+    rng = np.random.default_rng(2)
+    steps = [rng.integers(0, 15, size=20) for _ in range(4)]
+    for indices, expected in zip(steps, _reference_run(config, [7, 7], steps)):
+        obs, *_ = env.step(indices)
+        np.testing.assert_array_equal(obs, expected)
+    with pytest.raises(ValueError, match=r"0\.\.14"):
+        env.step(np.full(20, 99))

@@ -19,7 +19,11 @@ A task's ``config`` holds ``swarm_env`` config overrides by flat field name (``m
 ``SwarmConfig.to_dict()`` under ``"swarm_config"``, and the training env's engine under
 ``"physics"`` (``exact``, the default, or ``shared``; the evaluation env is always exact); no YAML file is needed (``get_task()`` without a config means the scenario's defaults).  Each env BenchMARL
 asks for is :func:`swarm_env.torchrl_env` with ``num_envs`` copies in one batch (the
-"vectorised" path of BenchMARL, like VMAS: no ``SerialEnv``), continuous actions only.  Specs:
+"vectorised" path of BenchMARL, like VMAS: no ``SerialEnv``).  The config's ``action_type`` decides
+the actions: ``continuous`` (the default) supports BenchMARL's continuous algorithms,
+``discrete`` (``Categorical`` indices into ``swarm_env.action_table``, as BenchMARL's VMAS tasks
+give them) its discrete ones (QMIX, VDN, IQL) and the discrete variants of MAPPO, IPPO, MASAC,
+ISAC: BenchMARL picks the variant from what the task supports.  Specs:
 one group ``"robots"``; observation ``("robots", "observation")``; infos
 ``("robots", "info", ...)`` (logged by BenchMARL); the global ``state`` (MAPPO's and MASAC's
 centralised critics take it); done flags per copy, which BenchMARL expands to the group.
@@ -37,6 +41,7 @@ from typing import Any
 
 import swarm_env
 from swarm_env import SCENARIOS
+from swarm_env.config import ActionType
 
 from .hyperparameters import PHYSICS_CHOICES, check_physics_available
 
@@ -92,10 +97,11 @@ class SwarmTaskClass(TaskClass):
         return swarm_env.make_config(self.scenario, config=base, **overrides)
 
     def get_env_fun(self, num_envs: int, continuous_actions: bool, seed: int | None, device: Any) -> Callable[[], EnvBase]:
-        if not continuous_actions:
-            raise ValueError(f"task {ENV_NAME}/{self.scenario}: the swarm has continuous actions only "
-                             "(set experiment prefer_continuous_actions: true, use a continuous-action algorithm)")
         config = self.swarm_config()
+        if continuous_actions != (config.control.action_type is ActionType.CONTINUOUS):
+            asked, has = ("continuous", "discrete") if continuous_actions else ("discrete", "continuous")
+            raise ValueError(f"task {ENV_NAME}/{self.scenario}: {asked} actions asked for, but the config has "
+                             f"action_type = {has!r} (set action_type={asked}, or use a {has}-action algorithm)")
         check_physics_available(self.physics)
         # BenchMARL builds the evaluation env first: seed it apart from the training copies.
         evaluation = self._built == 0
@@ -117,10 +123,10 @@ class SwarmTaskClass(TaskClass):
         return make
 
     def supports_continuous_actions(self) -> bool:
-        return True
+        return self.swarm_config().control.action_type is ActionType.CONTINUOUS
 
     def supports_discrete_actions(self) -> bool:
-        return False
+        return self.swarm_config().control.action_type is ActionType.DISCRETE
 
     def has_render(self, env: EnvBase) -> bool:
         return False

@@ -11,7 +11,8 @@ and the M copies step as one :class:`~swarm_env.SwarmVectorEnv` batch.
 Contract (the SB3 adapter's, in Gymnasium's vector form)
 --------------------------------------------------------
 ``num_envs = M N``; sub-environment ``m N + i`` is robot i of copy m.  Observations
-``(M N, obs_size)`` float32, actions ``(M N, 2)`` (clipped to [-1, 1]), rewards ``(M N,)``
+``(M N, obs_size)`` float32, actions ``(M N, 2)`` (clipped to [-1, 1]; with ``action_type="discrete"``
+``(M N,)`` integer indices, each sub-environment a ``Discrete(K)``), rewards ``(M N,)``
 float32 (each robot's own reward), ``terminated`` / ``truncated`` ``(M N,)``.  ``reset(seed=s)``
 seeds copy m with ``copy_seeds(s, M)[m]``; later episodes continue each copy's seed sequence.
 
@@ -91,7 +92,10 @@ class SwarmRobotsVectorEnv(VectorEnv):
             self._restart = False
             zeros = np.zeros(n_slots, dtype=bool)
             return obs.reshape(n_slots, -1), np.zeros(n_slots, dtype=np.float32), zeros, zeros.copy(), {}
-        actions = np.clip(np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n_robots, 2), -1.0, 1.0)
+        if self.engine.discrete:  # indices, checked by the engine
+            actions = np.asarray(actions).reshape(self.n_copies, self.n_robots)
+        else:
+            actions = np.clip(np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n_robots, 2), -1.0, 1.0)
         obs, rewards, terminated, truncated, info = self.engine.step(actions)
         ended = terminated | truncated
         infos: dict[str, Any] = {}

@@ -11,7 +11,8 @@ Layout
 fraction of the cost of M separate envs.  Every robot of every copy is one SB3 "environment"
 slot, so ``num_envs = M * N`` and one shared policy acts for all robots (parameter sharing).
 With one config, slot ``k * N + i`` is robot ``i`` of copy ``k``; observations are
-``(M * N, obs_size)`` float32, actions ``(M * N, 2)``.  ``get_attr`` reads the vector env's attribute for each copy
+``(M * N, obs_size)`` float32, actions ``(M * N, 2)`` (with ``action_type="discrete"`` each slot's
+action space is ``Discrete(K)`` and the actions are ``(M * N,)`` integer indices into the action table).  ``get_attr`` reads the vector env's attribute for each copy
 (the commands and arrays with a leading copy axis are split by copy).
 
 Mixed configs
@@ -222,6 +223,8 @@ class _CopyGroup:
         return self.gate.rows(parked, self.obs.reshape(-1, self.obs.shape[-1]), self.venv.obs_layout)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
+        if self.venv.discrete:  # indices, checked by the engine
+            return self._advance(np.asarray(actions).reshape(self.n_copies, self.n))
         actions = np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, 2)
         if self.residual_scale is not None:
             reference = self.reference_actions().reshape(-1, 2)
@@ -235,7 +238,8 @@ class _CopyGroup:
         return (*self._advance(expert), expert.reshape(-1, 2).astype(np.float32))
 
     def _advance(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
-        obs, rewards, terminated, truncated, info = self.venv.step(np.clip(actions, -1.0, 1.0))
+        obs, rewards, terminated, truncated, info = self.venv.step(
+            actions if self.venv.discrete else np.clip(actions, -1.0, 1.0))
         obs = obs.astype(np.float32)
         infos = self._robot_infos(info) if self.full_infos else [{} for _ in range(self.n_copies * self.n)]
         done = terminated | truncated
@@ -412,6 +416,13 @@ class SwarmVecEnv(VecEnv):
         agent = probes[0].possible_agents[0]
         observation_space = probes[0].observation_space(agent)
         action_space = probes[0].action_space(agent)
+        for probe, cfg in zip(probes, configs):
+            if probe.action_space(agent) != action_space:
+                raise ValueError(f"config of scenario {cfg.scenario!r} gives the action space {probe.action_space(agent)}, "
+                                 f"but {configs[0].scenario!r} gives {action_space}: one policy needs one action space")
+        if isinstance(action_space, gymnasium.spaces.Discrete) and reference is not None:
+            raise ValueError(f"reference = {reference!r} (residual and expert modes) needs continuous actions; "
+                             "this config has action_type='discrete'")
         robots = [probe.num_agents_total for probe in probes]
         for probe, cfg in zip(probes[1:], configs[1:]):
             if (probe.obs_layout.size, probe.obs_layout.names) != (self.obs_layout.size, self.obs_layout.names):
@@ -499,8 +510,9 @@ class SwarmVecEnv(VecEnv):
     def step_async(self, actions: np.ndarray) -> None:
         start = time.perf_counter()
         actions = np.asarray(actions)
-        if actions.shape != (self.num_envs, 2):
-            raise ValueError(f"actions must have shape ({self.num_envs}, 2), got {actions.shape}")
+        shape = (self.num_envs,) if isinstance(self.action_space, gymnasium.spaces.Discrete) else (self.num_envs, 2)
+        if actions.shape != shape:
+            raise ValueError(f"actions must have shape {shape}, got {actions.shape}")
         if self._remote:
             offset = 0
             for group, rows in zip(self._groups, self._group_rows):

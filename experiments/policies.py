@@ -39,7 +39,9 @@ and hand it to the recorder, :mod:`swarm_env.episodes`.
     any of the forms above with wrappers applied left to right (:data:`POLICY_SUFFIXES`):
     ``+cbf`` puts the control-barrier-function safety filter (:func:`swarm_env.safety.safe`,
     gains from the config's ``safety`` section) between the policy and the env, e.g.
-    ``potential-field+cbf`` or ``ppo:runs/shipped/best_model.zip+cbf``.  Every ``+`` outside a
+    ``potential-field+cbf`` or ``ppo:runs/shipped/best_model.zip+cbf``; ``+discrete`` maps each
+    command to the nearest row of the config's action table (:class:`DiscreteController`,
+    docs/actions.md), e.g. ``potential-field+discrete`` or ``potential-field+cbf+discrete``.  Every ``+`` outside a
     ``NAME[...]`` bracket starts a suffix, and only known suffixes are accepted (an unknown one
     is an error listing them).  A path that itself contains ``+`` writes it doubled: ``++`` is a
     literal ``+`` (``ppo:runs/a++b/model.zip+cbf`` loads ``runs/a+b/model.zip``, filtered).
@@ -60,7 +62,11 @@ from collections.abc import Callable, Sequence
 from importlib.metadata import EntryPoint, entry_points
 from typing import Any
 
+import numpy as np
+
 from swarm_env import SwarmConfig
+from swarm_env.actuation import action_table, nearest_entries
+from swarm_env.config import ActionType
 from swarm_env.env import SwarmEnv
 from swarm_env.episodes import EpisodeResult, record_episode, record_episodes
 
@@ -98,6 +104,7 @@ _registered: dict[str, PolicyLoader] = {}
 
 POLICY_SUFFIXES: dict[str, str] = {
     "cbf": "the control-barrier-function safety filter (swarm_env.safety.safe; gains: the config's safety section)",
+    "discrete": "each command mapped to the nearest row of the config's action table (swarm_env.action_table)",
 }
 """The wrappers a ``SPEC+SUFFIX`` may apply, by suffix, with what each does."""
 
@@ -149,7 +156,41 @@ def _apply_suffixes(controller: Any, suffixes: tuple[str, ...], env: SwarmEnv) -
             from swarm_env.safety import safe
 
             controller = safe(controller, env.obs_layout, env.config)
+        elif suffix == "discrete":
+            controller = DiscreteController(controller, env.config)
     return controller
+
+
+class DiscreteController:
+    """``controller`` with each robot's command replaced by the nearest row of the action table
+    (:func:`swarm_env.action_table`; nearest in fractions of the limits,
+    :func:`swarm_env.actuation.nearest_entries`), for all robots at once.  In a discrete env
+    (``action_type="discrete"``) it returns the (N,) indices; in a continuous one the rows
+    themselves as (N, 2) normalised actions, which the engine turns into the same commands."""
+
+    def __init__(self, controller: Any, config: SwarmConfig) -> None:
+        self.inner = controller
+        self.table = action_table(config)
+        """(K, 2) the commands, (forward speed m/s, turn rate rad/s)."""
+        self.limits = np.array([config.robot.max_speed_mps, config.robot.max_turn_rate_radps])
+        self.indices_out = config.control.action_type is ActionType.DISCRETE
+        """Return indices (a discrete env) rather than normalised table rows."""
+        self.name = f"{getattr(controller, 'name', type(controller).__name__)}+discrete"
+
+    @property
+    def rows_independent(self) -> bool:
+        """As the wrapped controller's: the mapping acts on each row alone."""
+        return bool(getattr(self.inner, "rows_independent", False))
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        self.inner.reset(n_robots, seed)
+
+    def reset_rows(self, rows: slice) -> None:
+        self.inner.reset_rows(rows)
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        indices = nearest_entries(self.inner.act(obs), self.table, self.limits)
+        return indices if self.indices_out else self.table[indices] / self.limits
 
 
 def register_loader(prefix: str, loader: PolicyLoader) -> None:

@@ -330,7 +330,7 @@ def _run_batch(
     for t in range(horizon):
         actions = np.asarray(controller.act(obs.reshape(m * n, -1)))
         active.append(venv.active_nodes)
-        obs, reward, terminated, truncated, info = venv.step(actions.reshape(m, n, 2))
+        obs, reward, terminated, truncated, info = venv.step(actions.reshape(m, n, *actions.shape[1:]))  # (M N,) indices in discrete mode
         commands.append(venv.commands.normalised.reshape(m, n, 2).copy())
         rewards.append(reward)
         teams.append(_team(info))

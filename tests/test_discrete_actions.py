@@ -181,6 +181,53 @@ def test_torchrl_discrete_specs_pass_check_env_specs(categorical):
     env.close()
 
 
+# -- the +discrete policy suffix (item 3) ----------------------------------------------------
+
+
+def test_discrete_suffix_chains_in_the_cbf_grammar():
+    from experiments.policies import join_suffixes, split_suffixes
+
+    assert split_suffixes("potential-field+cbf+discrete") == ("potential-field", ("cbf", "discrete"))
+    assert split_suffixes("potential-field[k_theta=0.4]+discrete") == ("potential-field[k_theta=0.4]", ("discrete",))
+    assert join_suffixes("ppo:runs/a+b/model.zip", "discrete") == "ppo:runs/a++b/model.zip+discrete"
+    with pytest.raises(ValueError, match=r"unknown suffix '\+discret'.*\+discrete"):
+        split_suffixes("potential-field+discret")
+
+
+def test_discrete_suffix_snaps_every_command_to_its_nearest_table_row():
+    from experiments.policies import make_policy
+
+    env = swarm_env.parallel_env("four_nodes_10", max_cycles=40)
+    plain, snapped = make_policy("potential-field", env), make_policy("potential-field+discrete", env)
+    table = swarm_env.action_table(env.config)
+    obs, _ = env.reset(seed=11)
+    plain.reset(10, seed=0)
+    snapped.reset(10, seed=0)
+    for _ in range(30):
+        batch = np.stack([obs[a] for a in env.agents])
+        continuous, rows = plain.act(batch), snapped.act(batch)
+        fractions = table / _limits(env.config)
+        # each output is a table row, and no row is nearer to the continuous command than it
+        distance = ((np.clip(continuous, -1, 1)[:, None, :] - fractions[None]) ** 2).sum(-1)
+        chosen = ((rows[:, None, :] - fractions[None]) ** 2).sum(-1).argmin(axis=1)
+        np.testing.assert_array_equal(rows, fractions[chosen])
+        np.testing.assert_allclose(distance[np.arange(10), chosen], distance.min(axis=1))
+        obs, *_ = env.step(dict(zip(env.agents, rows)))
+
+
+def test_discrete_suffix_in_a_discrete_env_gives_indices_and_the_same_episode():
+    from experiments.policies import run_episode, run_episodes
+
+    cont = swarm_env.make_config("four_nodes_10", max_cycles=50)
+    disc = cont.with_overrides(action_type="discrete")
+    a = run_episode(cont, "potential-field+discrete", seed=4)
+    b = run_episode(disc, "potential-field+discrete", seed=4)
+    np.testing.assert_array_equal(a.positions_m, b.positions_m)
+    np.testing.assert_array_equal(a.commands, b.commands)
+    batched = run_episodes(disc, "potential-field+discrete", [4, 5])  # the vector path takes (M N,) indices
+    np.testing.assert_array_equal(batched[0].positions_m, b.positions_m)
+
+
 # -- SB3 and RLlib: each robot slot a Discrete(K) ---------------------------------------------
 
 

@@ -10,8 +10,9 @@ Every backend writes the same run-folder records (:mod:`training.run_folder`): `
 - ``sb3`` (:mod:`training.train`): Stable-Baselines3 PPO on :class:`training.sb3_adapter.SwarmVecEnv`.
 - ``rllib`` (:mod:`training.rllib_backend`): RLlib PPO, one policy shared by every robot, several
   env runners, locally or on a Ray cluster (``--ray-address``).
-- ``benchmarl`` (:mod:`training.benchmarl_backend`): BenchMARL's MAPPO, IPPO, MASAC, ... on the
-  batched TorchRL env (:mod:`training.benchmarl_tasks`).
+- ``benchmarl`` (:mod:`training.benchmarl_backend`): BenchMARL's MAPPO, IPPO, MASAC, ... and the
+  value-based QMIX, VDN, IQL (discrete actions) on the batched TorchRL env
+  (:mod:`training.benchmarl_tasks`).
 
 The run folder follows the SB3 backend's rules (:class:`training.run_folder.RunFolder`): a
 non-empty ``--out`` is refused unless ``--overwrite``; every record and model is written
@@ -35,7 +36,7 @@ __all__ = ["ALGOS", "BACKENDS", "run_backend", "with_torch_threads"]
 BACKENDS = {
     "sb3": ("ppo",),
     "rllib": ("ppo",),
-    "benchmarl": ("mappo", "ippo", "masac", "isac", "maddpg", "iddpg"),
+    "benchmarl": ("mappo", "ippo", "masac", "isac", "maddpg", "iddpg", "qmix", "vdn", "iql"),
 }
 """Each backend's ``--algo`` choices."""
 

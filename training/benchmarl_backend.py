@@ -1,5 +1,5 @@
-"""``swarm-train --backend benchmarl``: BenchMARL's algorithms (MAPPO, IPPO, MASAC, ...) on the
-swarm's task family (:mod:`training.benchmarl_tasks`), and loading the trained policy back as a
+"""``swarm-train --backend benchmarl``: BenchMARL's algorithms (MAPPO, IPPO, MASAC, ..., and the
+value-based QMIX, VDN, IQL) on the swarm's task family (:mod:`training.benchmarl_tasks`), and loading the trained policy back as a
 controller (``swarm-eval --policy benchmarl:RUN_FOLDER``).
 
 Read :func:`train` top to bottom: env config (scenario + ``--set``) -> hyperparameters
@@ -9,6 +9,12 @@ Read :func:`train` top to bottom: env config (scenario + ``--set``) -> hyperpara
 ``Experiment`` on :func:`swarm_env.torchrl_env` with ``n_copies`` copies in one batch and the
 checkpoint-selection callback -> ``run`` -> the final policy (``policy.pt``), TensorBoard logs
 moved to ``tb/``, ``timing.yml``.
+
+Actions: the config's ``action_type`` decides, and BenchMARL runs the variant of the algorithm
+for it (``--set action_type=discrete`` makes MAPPO and IPPO the discrete ones, on
+``swarm_env.action_table``); the value-based algorithms (:data:`DISCRETE_ONLY`) have no
+continuous form, so for them a continuous config is switched to ``action_type=discrete`` (the
+run's ``config.yml`` records it).
 
 ``--timesteps`` counts robot-steps, as in every backend: BenchMARL's ``max_n_frames`` (steps of
 one copy) is ``timesteps / N``, rounded up to whole batches.
@@ -58,6 +64,7 @@ import numpy as np
 
 import swarm_env
 from swarm_env import SwarmEnv
+from swarm_env.config import ActionType, SwarmConfig
 from swarm_env.files import atomic_path
 
 from . import run_folder
@@ -66,7 +73,7 @@ from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check
                               read_table)
 from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
 
-__all__ = ["ALGORITHMS", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
+__all__ = ["ALGORITHMS", "DISCRETE_ONLY", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "benchmarl.yml"
 INSTALL_HINT = 'the BenchMARL backend needs the optional extra: pip install -c constraints.txt -e ".[benchmarl]"'
@@ -78,8 +85,14 @@ ALGORITHMS = {
     "isac": "IsacConfig",
     "maddpg": "MaddpgConfig",
     "iddpg": "IddpgConfig",
+    "qmix": "QmixConfig",
+    "vdn": "VdnConfig",
+    "iql": "IqlConfig",
 }
-"""``--algo`` names of the backend -> BenchMARL's algorithm config classes (continuous actions)."""
+"""``--algo`` names of the backend -> BenchMARL's algorithm config classes."""
+
+DISCRETE_ONLY = ("qmix", "vdn", "iql")
+"""The value-based algorithms: discrete actions only (the env is switched to ``action_type=discrete``)."""
 
 POLICY_MODULE = "policy.pt"
 """The final policy module of a run folder."""
@@ -200,6 +213,10 @@ def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") 
     t_start = time.perf_counter()
     torch.set_num_threads(max(1, args.torch_threads))
     config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    if args.algo in DISCRETE_ONLY and config.control.action_type is not ActionType.DISCRETE:
+        config = config.with_overrides(action_type="discrete")  # value-based: an index per robot
+        print(f"{prog}: {args.algo} is value-based: action_type = 'discrete' (swarm_env.action_table, "
+              f"{len(swarm_env.action_table(config))} commands)", flush=True)
     path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
     hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
     if args.n_envs is not None:
@@ -352,12 +369,18 @@ class BenchmarlController:
     ``n_robots`` is the trained robot count (the group the module acts on); ``block_rows``, the
     robot count of one episode (default ``n_robots``): each episode's rows are grouped on their
     own, so a batch of episodes puts every robot in the same position of a call of the same shape
-    as its episode alone.
+    as its episode alone.  A policy trained on discrete actions (``table``: the (K, 2) action
+    table it chose from, ``limits`` the (2,) speed and turn limits) gives the (N,) indices when
+    ``indices_out`` (a discrete env), else the rows as (N, 2) normalised actions.
     """
 
     def __init__(self, policy: Any, n_robots: int, obs_size: int, shared: bool, name: str,
-                 block_rows: int | None = None) -> None:
+                 block_rows: int | None = None, table: np.ndarray | None = None,
+                 limits: np.ndarray | None = None, indices_out: bool = False) -> None:
         self.policy = policy
+        self.table = table
+        self.limits = limits
+        self.indices_out = bool(indices_out)
         self.n_robots = int(n_robots)
         self.block_rows = self.n_robots if block_rows is None else int(block_rows)
         self.obs_size = int(obs_size)
@@ -402,6 +425,9 @@ class BenchmarlController:
         obs = np.ascontiguousarray(obs, dtype=np.float32)
         with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
             action = act_in_blocks(episode_actions, obs, self.block_rows)
+        if self.table is not None:  # Categorical indices, (rows, 1)
+            indices = action.reshape(-1).astype(np.int64)
+            return indices if self.indices_out else self.table[indices] / self.limits
         return np.clip(action.astype(np.float32), -1.0, 1.0)
 
 
@@ -446,4 +472,27 @@ def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
     policy.eval()
     return BenchmarlController(policy, int(record.get("trained_n_robots", env.num_agents_total)), env.obs_layout.size,
                                bool(record.get("share_policy_params", True)), name=f"benchmarl:{module_path}",
-                               block_rows=env.config.n_robots)
+                               block_rows=env.config.n_robots, **discrete_outputs(_trained_config(folder), env.config,
+                                                                                  module_path))
+
+
+def _trained_config(folder: Path) -> SwarmConfig | None:
+    """The run's env config (``config.yml``), or None for a module without its run folder."""
+    path = folder / "config.yml"
+    return SwarmConfig.from_yaml(path.read_text(), source=str(path)) if path.is_file() else None
+
+
+def discrete_outputs(trained: SwarmConfig | None, config: SwarmConfig, where: Any = "policy") -> dict[str, Any]:
+    """:class:`BenchmarlController`'s ``table``, ``limits`` and ``indices_out`` for a policy
+    trained on ``trained`` acting in an env of ``config``: nothing for continuous training;
+    else the trained action table, and indices when ``config`` is discrete too (then its table
+    must be the trained one: an index means a row).  PolicyLayoutError otherwise."""
+    if trained is None or trained.control.action_type is not ActionType.DISCRETE:
+        return {}
+    table = swarm_env.action_table(trained)
+    indices_out = config.control.action_type is ActionType.DISCRETE
+    if indices_out and not np.array_equal(swarm_env.action_table(config), table):
+        raise PolicyLayoutError(f"{where}: trained on an action table of {len(table)} rows that differs from this "
+                                "env's action_table; evaluate with the trained table (or a continuous env)")
+    limits = np.array([config.robot.max_speed_mps, config.robot.max_turn_rate_radps])
+    return {"table": table, "limits": limits, "indices_out": indices_out}

@@ -23,7 +23,7 @@ from benchmarl.experiment.callback import Callback
 from swarm_env import SwarmConfig
 from swarm_env.files import atomic_path
 
-from .benchmarl_backend import BEST_POLICY_MODULE, BenchmarlController
+from .benchmarl_backend import BEST_POLICY_MODULE, BenchmarlController, discrete_outputs
 from .run_folder import RunFolder
 from .selection import LOGGED_METRICS, Selection
 
@@ -77,7 +77,8 @@ class SelectionCallback(Callback):
             row = self.selection.evaluate(
                 timesteps,
                 lambda config: BenchmarlController(policy, self.config.n_robots, self.obs_size, self.shared,
-                                                   name="benchmarl", block_rows=config.n_robots),
+                                                   name="benchmarl", block_rows=config.n_robots,
+                                                   **discrete_outputs(self.config, config)),
                 "benchmarl", self._save_best)
         finally:
             policy.train(training)

@@ -240,6 +240,13 @@ BENCHMARL_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "algorithm.critic_coef": _WEIGHT,
     "algorithm.lmbda": _RULES["ppo.gae_lambda"],
     **{f"algorithm.{key}": _FLAG for key in ("share_param_critic", "use_tanh_normal", "minibatch_advantage")},
+    # the value-based family (qmix, vdn, iql) and its epsilon-greedy schedule
+    **{f"experiment.{key}": (_number(0.0, 1.0), "a number in [0, 1]") for key in (
+        "exploration_eps_init", "exploration_eps_end")},
+    "experiment.exploration_anneal_frames": (lambda v: v is None or _COUNT[0](v), "null or an integer >= 1"),
+    "algorithm.mixing_embed_dim": _COUNT,
+    "algorithm.delay_value": _FLAG,
+    "algorithm.loss_function": (lambda v: v in ("l1", "l2", "smooth_l1"), "one of l1, l2, smooth_l1"),
     **{key: _RULES[key] for key in EVAL_KEYS},
 }
 """What each hyperparameter of ``hyperparams/benchmarl.yml`` may be (``--backend benchmarl``;

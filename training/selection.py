@@ -108,7 +108,11 @@ def budget_controller(name: str | None, config: SwarmConfig) -> tuple[Any, str]:
 def reference_budget(config: SwarmConfig, name: str | None, seeds: list[int]) -> dict[str, Any]:
     """The budget of a checkpoint on ``config``: controller ``name``'s mean collisions,
     near-misses and deviation on ``seeds`` and :data:`DISTANCE_BUDGET_FACTOR` x its distance
-    (``source``: its name); :func:`no_budget` for a controller that is not registered."""
+    (``source``: its name); :func:`no_budget` for a controller that is not registered.  A
+    discrete-action config is measured with continuous actions: the budget is the reference
+    controller's own (its commands are continuous)."""
+    if config.control.action_type == "discrete":
+        config = config.with_overrides(action_type="continuous")
     controller, name = budget_controller(name, config)
     if controller is None:
         return no_budget()

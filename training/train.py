@@ -174,7 +174,8 @@ def build_parser() -> argparse.ArgumentParser:
         "algorithms); every backend writes the same run-folder records (training/backends.py)",
     )
     parser.add_argument("--algo", default="ppo", choices=ALGOS,
-                        help="learning algorithm: ppo (sb3, rllib); mappo, ippo, masac, isac, maddpg, iddpg (benchmarl)")
+                        help="learning algorithm: ppo (sb3, rllib); mappo, ippo, masac, isac, maddpg, iddpg, and the "
+                        "value-based qmix, vdn, iql (discrete actions) (benchmarl)")
     parser.add_argument("--timesteps", type=int, default=500_000, help="robot-steps to train (SB3 timesteps)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--n-envs", type=int, default=None, help="env copies (default: hyperparams n_copies)")

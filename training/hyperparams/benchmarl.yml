@@ -33,6 +33,9 @@ default:
     off_policy_n_optimizer_steps: 100
     off_policy_train_batch_size: 256
     off_policy_memory_size: 1000000
+    exploration_eps_init: 0.8    # epsilon-greedy of qmix, vdn, iql (and maddpg/iddpg's noise scale): first value (BenchMARL's default)
+    exploration_eps_end: 0.01    # ... after annealing (BenchMARL's default)
+    exploration_anneal_frames: null   # frames over which it falls linearly (null: BenchMARL's default, a third of max_n_frames)
     evaluation: true
     evaluation_interval: 64000   # frames (a multiple of the batch); and at the first iteration
     evaluation_episodes: 4       # copies of the batched evaluation env, one episode each
@@ -79,3 +82,16 @@ default:
     isac: {}
     maddpg: {}
     iddpg: {}
+    # The value-based family: discrete actions only (action_type=discrete is set for them; the
+    # table is swarm_env.action_table, docs/actions.md).  Off-policy: the experiment's off_policy_*
+    # keys and the exploration_* epsilon schedule apply.  BenchMARL's defaults, spelled out.
+    qmix:
+      mixing_embed_dim: 32       # width of the monotonic mixing network
+      delay_value: true          # a target network
+      loss_function: l2
+    vdn:
+      delay_value: true
+      loss_function: l2
+    iql:
+      delay_value: true
+      loss_function: l2

@@ -112,10 +112,11 @@ def vector_env(
     if isinstance(n_workers, bool) or not isinstance(n_workers, numbers.Integral) or n_workers < 1:
         raise ValueError(f"n_workers = {n_workers!r} is invalid: must be an integer >= 1 (1: no worker processes)")
     engine = SwarmVectorEnv if n_workers == 1 else _process_vector_env(int(n_workers))
-    return engine(
-        make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
-        autoreset_mode=autoreset_mode, physics=physics,
-    )
+    built = make_config(scenario, n_robots=n_robots, config=config, **overrides)
+    if n_workers > 1 and built.control.action_type == "discrete":
+        raise ValueError(f"n_workers = {n_workers}: worker processes take continuous actions only (their shared "
+                         "action buffer is (M, N, 2) floats); use n_workers=1 with action_type='discrete'")
+    return engine(built, n_envs=n_envs, autoreset_mode=autoreset_mode, physics=physics)
 
 
 def _process_vector_env(n_workers: int) -> Any:

@@ -109,8 +109,10 @@ def commands_from_actions(
 DEFAULT_SPEED_FRACTIONS = (0.0, 0.5, 1.0)
 """Forward speeds of the default action table, fractions of ``max_speed_mps`` (0.5: the paper
 controller's 0.10 m/s cruise)."""
-DEFAULT_TURN_FRACTIONS = (-1.0, -0.3, 0.0, 0.3, 1.0)
-"""Turn rates of the default action table, fractions of ``max_turn_rate_radps``."""
+DEFAULT_TURN_FRACTIONS = (-0.6, -0.2, 0.0, 0.2, 0.6)
+"""Turn rates of the default action table, fractions of ``max_turn_rate_radps``: of five 15-row
+grids the one that cost the potential-field controller least on tuning seeds 1000-1099
+(docs/actions.md)."""
 
 
 def default_action_fractions() -> np.ndarray:

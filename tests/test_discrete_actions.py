@@ -285,3 +285,8 @@ def test_rllib_robots_vector_env_slots_are_discrete():
         np.testing.assert_array_equal(obs, expected)
     with pytest.raises(ValueError, match=r"0\.\.14"):
         env.step(np.full(20, 99))
+
+
+def test_worker_processes_refuse_discrete_actions_clearly():
+    with pytest.raises(ValueError, match="n_workers = 2: worker processes take continuous actions only"):
+        swarm_env.vector_env("four_nodes_10", n_envs=2, n_workers=2, **DISCRETE)

@@ -82,3 +82,12 @@ def test_each_discrete_algorithm_trains_and_swarm_eval_evaluates_it(algo, extra,
     # the selection evaluated the same policy on the same seeds (2000, 2001) in the training config
     selected = yaml.safe_load((out / "evaluations.yml").read_text())["evaluations"][-1]
     assert selected["deviation_m"] == pytest.approx(deviations[0], rel=1e-12)
+
+
+@pytest.mark.parametrize("backend", ["sb3", "rllib"])
+def test_the_continuous_backends_refuse_a_discrete_config_before_training(backend, tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        train_cli.main(["--backend", backend, "--scenario", "one_node_4", "--timesteps", "64", "--out",
+                        str(tmp_path / backend), "--set", "action_type=discrete", "--no-progress"])
+    assert f"the {backend} backend of swarm-train trains continuous actions" in capsys.readouterr().err
+    assert not (tmp_path / backend).exists()

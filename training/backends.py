@@ -31,7 +31,7 @@ import sys
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["ALGOS", "BACKENDS", "run_backend", "with_torch_threads"]
+__all__ = ["ALGOS", "BACKENDS", "DISCRETE_HINT", "run_backend", "with_torch_threads"]
 
 BACKENDS = {
     "sb3": ("ppo",),
@@ -111,4 +111,12 @@ def run_backend(parser: argparse.ArgumentParser, args: argparse.Namespace, argv:
 def _check_config(args: Any) -> None:
     import swarm_env
 
-    swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    if args.backend == "rllib" and config.control.action_type == "discrete":
+        raise ValueError(DISCRETE_HINT.format(backend="rllib"))
+
+
+DISCRETE_HINT = ("--set action_type=discrete: the {backend} backend of swarm-train trains continuous actions (its "
+                 "policy settings and loader are Gaussian); train discrete actions with --backend benchmarl (qmix, vdn, "
+                 "iql, or mappo/ippo with action_type=discrete), or give the adapter's Discrete(K) slots to your own model")
+"""Why the sb3 and rllib backends refuse a discrete config (their adapters take one)."""

@@ -112,7 +112,7 @@ from swarm_env.config import parse_assignment
 from swarm_env.files import interrupts_held, write_failure
 
 from . import run_folder
-from .backends import ALGOS, BACKENDS, run_backend
+from .backends import ALGOS, BACKENDS, DISCRETE_HINT, run_backend
 from .hyperparameters import (HYPERPARAMS_FILE, PHYSICS_CHOICES, activations, check_physics_available, load_hyperparams,
                               residual_gate)
 from .run_folder import config_label
@@ -612,6 +612,8 @@ def main(argv: list[str] | None = None) -> int:
             hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
         except (ValueError, OSError) as exc:
             parser.error(str(exc))
+        if any(config.control.action_type == "discrete" for config in configs):
+            parser.error(DISCRETE_HINT.format(backend="sb3"))
         n_copies = args.n_envs if args.n_envs is not None else hp["n_copies"]
         try:
             check_physics_available(args.physics if args.physics is not None else hp.get("physics", "exact"))

@@ -59,7 +59,8 @@ Gymnasium's vector conventions
 ------------------------------
 :class:`SwarmVectorEnv` is a ``gymnasium.vector.VectorEnv`` whose sub-environments are the M
 copies: ``num_envs`` = M; ``single_observation_space`` is one copy's ``Box`` of shape
-(N, obs_size), ``single_action_space`` ``Box(-1, 1, (N, 2))``, ``observation_space`` and
+(N, obs_size), ``single_action_space`` ``Box(-1, 1, (N, 2))`` (``MultiDiscrete([K] * N)`` with
+``action_type="discrete"``: (M, N) integer indices into ``action_table``), ``observation_space`` and
 ``action_space`` their batched forms (M, N, ...); one robot's spaces are
 ``robot_observation_space`` and ``robot_action_space``.  It departs from Gymnasium where the
 swarm is multi-agent: rewards are per robot, (M, N), not (M,), and info holds per-robot

@@ -14,7 +14,7 @@ import swarm_env
 pytest.importorskip("benchmarl")
 
 from training import train as train_cli  # noqa: E402
-from training.benchmarl_backend import load_hyperparams  # noqa: E402
+from training.benchmarl_backend import HYPERPARAMS_FILE, load_hyperparams  # noqa: E402
 from training.benchmarl_tasks import task_for  # noqa: E402
 
 TINY = ["--scenario", "one_node_4", "--timesteps", "320", "--seed", "0", "--n-envs", "4", "--set", "max_cycles=20",
@@ -39,15 +39,9 @@ def test_the_task_supports_the_action_type_of_its_config():
 
 def test_the_table_holds_the_value_based_algorithms_and_checks_their_keys():
     for algo, key in (("qmix", "mixing_embed_dim"), ("vdn", "delay_value"), ("iql", "loss_function")):
-        assert key in load_hyperparams(train_cli_hyperparams(), "one_node_4", algo)["algorithm"]
+        assert key in load_hyperparams(HYPERPARAMS_FILE, "one_node_4", algo)["algorithm"]
     with pytest.raises(ValueError, match="algorithm.loss_function = 'l3' is invalid"):
-        load_hyperparams(train_cli_hyperparams(), "one_node_4", "qmix", [("algorithm.loss_function", "l3")])
-
-
-def train_cli_hyperparams():
-    from training.benchmarl_backend import HYPERPARAMS_FILE
-
-    return HYPERPARAMS_FILE
+        load_hyperparams(HYPERPARAMS_FILE, "one_node_4", "qmix", [("algorithm.loss_function", "l3")])
 
 
 @pytest.mark.parametrize(("algo", "extra"), [("qmix", OFF_POLICY), ("vdn", OFF_POLICY), ("iql", OFF_POLICY),

@@ -10,8 +10,9 @@ Every backend writes the same run-folder records (:mod:`training.run_folder`): `
 - ``sb3`` (:mod:`training.train`): Stable-Baselines3 PPO on :class:`training.sb3_adapter.SwarmVecEnv`.
 - ``rllib`` (:mod:`training.rllib_backend`): RLlib PPO, one policy shared by every robot, several
   env runners, locally or on a Ray cluster (``--ray-address``).
-- ``benchmarl`` (:mod:`training.benchmarl_backend`): BenchMARL's MAPPO, IPPO, MASAC, ... on the
-  batched TorchRL env (:mod:`training.benchmarl_tasks`).
+- ``benchmarl`` (:mod:`training.benchmarl_backend`): BenchMARL's MAPPO, IPPO, MASAC, ... and the
+  value-based QMIX, VDN, IQL (discrete actions) on the batched TorchRL env
+  (:mod:`training.benchmarl_tasks`).
 
 The run folder follows the SB3 backend's rules (:class:`training.run_folder.RunFolder`): a
 non-empty ``--out`` is refused unless ``--overwrite``; every record and model is written
@@ -30,12 +31,12 @@ import sys
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["ALGOS", "BACKENDS", "run_backend", "with_torch_threads"]
+__all__ = ["ALGOS", "BACKENDS", "DISCRETE_HINT", "run_backend", "with_torch_threads"]
 
 BACKENDS = {
     "sb3": ("ppo",),
     "rllib": ("ppo",),
-    "benchmarl": ("mappo", "ippo", "masac", "isac", "maddpg", "iddpg"),
+    "benchmarl": ("mappo", "ippo", "masac", "isac", "maddpg", "iddpg", "qmix", "vdn", "iql"),
 }
 """Each backend's ``--algo`` choices."""
 
@@ -110,4 +111,12 @@ def run_backend(parser: argparse.ArgumentParser, args: argparse.Namespace, argv:
 def _check_config(args: Any) -> None:
     import swarm_env
 
-    swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+    if args.backend == "rllib" and config.control.action_type == "discrete":
+        raise ValueError(DISCRETE_HINT.format(backend="rllib"))
+
+
+DISCRETE_HINT = ("--set action_type=discrete: the {backend} backend of swarm-train trains continuous actions (its "
+                 "policy settings and loader are Gaussian); train discrete actions with --backend benchmarl (qmix, vdn, "
+                 "iql, or mappo/ippo with action_type=discrete), or give the adapter's Discrete(K) slots to your own model")
+"""Why the sb3 and rllib backends refuse a discrete config (their adapters take one)."""

@@ -112,7 +112,7 @@ from swarm_env.config import parse_assignment
 from swarm_env.files import interrupts_held, write_failure
 
 from . import run_folder
-from .backends import ALGOS, BACKENDS, run_backend
+from .backends import ALGOS, BACKENDS, DISCRETE_HINT, run_backend
 from .hyperparameters import (HYPERPARAMS_FILE, PHYSICS_CHOICES, activations, check_physics_available, load_hyperparams,
                               residual_gate)
 from .run_folder import config_label
@@ -174,7 +174,8 @@ def build_parser() -> argparse.ArgumentParser:
         "algorithms); every backend writes the same run-folder records (training/backends.py)",
     )
     parser.add_argument("--algo", default="ppo", choices=ALGOS,
-                        help="learning algorithm: ppo (sb3, rllib); mappo, ippo, masac, isac, maddpg, iddpg (benchmarl)")
+                        help="learning algorithm: ppo (sb3, rllib); mappo, ippo, masac, isac, maddpg, iddpg, and the "
+                        "value-based qmix, vdn, iql (discrete actions) (benchmarl)")
     parser.add_argument("--timesteps", type=int, default=500_000, help="robot-steps to train (SB3 timesteps)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--n-envs", type=int, default=None, help="env copies (default: hyperparams n_copies)")
@@ -611,6 +612,8 @@ def main(argv: list[str] | None = None) -> int:
             hp = load_hyperparams(args.hyperparams, args.scenario, args.hp_overrides)
         except (ValueError, OSError) as exc:
             parser.error(str(exc))
+        if any(config.control.action_type == "discrete" for config in configs):
+            parser.error(DISCRETE_HINT.format(backend="sb3"))
         n_copies = args.n_envs if args.n_envs is not None else hp["n_copies"]
         try:
             check_physics_available(args.physics if args.physics is not None else hp.get("physics", "exact"))

@@ -48,28 +48,26 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
-import shlex
 import shutil
 import time
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 import swarm_env
-from swarm_env import SwarmEnv
 from swarm_env.files import atomic_path
 
 from . import run_folder
-from .backends import with_torch_threads
+from .benchmarl_policy import BEST_POLICY_MODULE, POLICY_MODULE, BenchmarlController, load_policy
+from .extras import require_extra
 from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, check_physics_available,
                               read_table)
-from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
+from .run_folder import RunFolder
+from .run_loop import PROG, RunSpec, resolved_args, with_torch_threads
 
-__all__ = ["ALGORITHMS", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
+__all__ = ["ALGORITHMS", "BEST_POLICY_MODULE", "HYPERPARAMS_FILE", "POLICY_MODULE", "BenchmarlBackend",
+           "BenchmarlController", "build_experiment", "frames_for", "load_hyperparams", "load_policy"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "benchmarl.yml"
-INSTALL_HINT = 'the BenchMARL backend needs the optional extra: pip install -c constraints.txt -e ".[benchmarl]"'
 
 ALGORITHMS = {
     "mappo": "MappoConfig",
@@ -80,20 +78,6 @@ ALGORITHMS = {
     "iddpg": "IddpgConfig",
 }
 """``--algo`` names of the backend -> BenchMARL's algorithm config classes (continuous actions)."""
-
-POLICY_MODULE = "policy.pt"
-"""The final policy module of a run folder."""
-BEST_POLICY_MODULE = "best_policy.pt"
-"""The best checkpoint's policy module (:mod:`training.benchmarl_callbacks` writes it)."""
-
-
-def _require() -> None:
-    try:
-        import benchmarl  # noqa: F401
-        import torchrl  # noqa: F401
-    except ImportError as exc:
-        raise SystemExit(f"swarm-train: {INSTALL_HINT} ({exc})") from None
-
 
 def load_hyperparams(path: str | Path, scenario: str, algo: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
     """The merged hyperparameters of one run: ``n_copies``, ``experiment``, ``model``,
@@ -192,126 +176,149 @@ def frames_for(timesteps: int, n_robots: int, frames_per_batch: int) -> int:
     return batches * frames_per_batch
 
 
-def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") -> dict[str, Any]:
-    """One BenchMARL run, top to bottom (see the module docstring); returns ``timing.yml``."""
-    _require()
-    import torch
+class BenchmarlBackend:
+    """The :class:`training.run_loop.Backend` of BenchMARL's algorithms."""
 
-    t_start = time.perf_counter()
-    torch.set_num_threads(max(1, args.torch_threads))
-    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
-    path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
-    hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
-    if args.n_envs is not None:
-        hp["n_copies"] = int(args.n_envs)
-    if getattr(args, "physics", None) is not None:
-        hp["physics"] = args.physics
-    check_physics_available(hp["physics"])
-    on_policy = args.algo in ("mappo", "ippo")
-    batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy else "off_policy_collected_frames_per_batch"])
-    if batch % int(hp["n_copies"]):
-        raise ValueError(f"frames per batch ({batch}) must be a multiple of the env copies ({hp['n_copies']}, n_copies "
-                         "or --n-envs)")
-    frames = frames_for(args.timesteps, config.n_robots, batch)
-    folder = run_folder.RunFolder(args.out, overwrite=args.overwrite)  # checked before anything is written
-    out = folder.path
+    name = "benchmarl"
 
-    # paths absolute (run_folder.recorded_path): the record names the same files from any directory
-    resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
-                "out": run_folder.recorded_path(args.out), "init_from": run_folder.recorded_path(args.init_from),
-                "hyperparams": run_folder.recorded_path(path), "n_envs": int(hp["n_copies"]), "physics": hp["physics"],
-                "update_threads": max(1, args.update_threads if getattr(args, "update_threads", None) is not None
-                                      else args.torch_threads), "n_robots": config.n_robots, "frames": frames}
-    run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
-    layout = swarm_env.obs_layout(config)
-    folder.write_yaml(run_folder.POLICY_FILE, {
-        **run_folder.policy_record(args.algo, layout, [config], None, None, None),
-        "backend": "benchmarl", "share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),
-    })
+    def require(self) -> None:
+        require_extra("the BenchMARL backend", "benchmarl", "benchmarl", "torchrl")
 
-    bm_folder = out / "benchmarl"
-    bm_folder.mkdir()
-    from .benchmarl_callbacks import SelectionCallback
+    def configure(self, args: argparse.Namespace) -> RunSpec:
+        config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+        path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
+        hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
+        if args.n_envs is not None:
+            hp["n_copies"] = int(args.n_envs)
+        if getattr(args, "physics", None) is not None:
+            hp["physics"] = args.physics
+        check_physics_available(hp["physics"])
+        on_policy = args.algo in ("mappo", "ippo")
+        batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy
+                                      else "off_policy_collected_frames_per_batch"])
+        if batch % int(hp["n_copies"]):
+            raise ValueError(f"frames per batch ({batch}) must be a multiple of the env copies ({hp['n_copies']}, "
+                             "n_copies or --n-envs)")
+        frames = frames_for(args.timesteps, config.n_robots, batch)
+        update_threads = max(1, args.update_threads if getattr(args, "update_threads", None) is not None
+                             else args.torch_threads)
+        resolved = resolved_args(args, hyperparams=run_folder.recorded_path(path), n_envs=int(hp["n_copies"]),
+                                 physics=hp["physics"], update_threads=update_threads, n_robots=config.n_robots,
+                                 frames=frames)
+        return RunSpec(args=args, configs=[config], hp=hp, resolved_args=resolved, algo=args.algo,
+                       policy_extra={"share_policy_params": bool(hp["experiment"].get("share_policy_params", True))})
 
-    selection = SelectionCallback(config, folder, hp["eval"], layout.size,
-                                  bool(hp["experiment"].get("share_policy_params", True)))
-    experiment = build_experiment(config, args.algo, hp, args.seed, frames, bm_folder, tensorboard=not args.no_tb,
-                                  callbacks=[selection])
-    env_timer = _EnvTimer(experiment)
-    eval_time = [0.0]  # BenchMARL's own evaluations
-    evaluate = experiment._evaluation_loop
+    def prepare(self, spec: RunSpec, folder: RunFolder) -> BenchmarlLearner:
+        return BenchmarlLearner(spec, folder)
 
-    def timed_evaluation() -> None:
-        start = time.perf_counter()
-        evaluate()
-        eval_time[0] += time.perf_counter() - start
 
-    experiment._evaluation_loop = timed_evaluation
-    # the learner's share of the loop: GAE and value targets (process_batch), gradient steps
-    learner_time = [0.0]
+class BenchmarlLearner:
+    """BenchMARL's ``Experiment`` of a run, with the selection callback and the timers of
+    ``timing.yml`` (BenchMARL's own evaluations, the learner's steps, the collector's env)."""
 
-    def timed(function: Any) -> Any:
-        def call(*args: Any, **kwargs: Any) -> Any:
+    saves_on_interrupt = False
+
+    def __init__(self, spec: RunSpec, folder: RunFolder) -> None:
+        from .benchmarl_callbacks import SelectionCallback
+
+        args, hp, config = spec.args, spec.hp, spec.configs[0]
+        self.args, self.hp, self.config = args, hp, config
+        bm_folder = folder.path / "benchmarl"
+        bm_folder.mkdir()
+        layout = swarm_env.obs_layout(config)
+        self.callback = SelectionCallback(config, folder, hp["eval"], layout.size,
+                                          bool(hp["experiment"].get("share_policy_params", True)))
+        self.experiment = experiment = build_experiment(
+            config, args.algo, hp, args.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
+            callbacks=[self.callback])
+        self.env_timer = _EnvTimer(experiment)
+        self.benchmarl_eval_s = 0.0  # BenchMARL's own evaluations
+        evaluate = experiment._evaluation_loop
+
+        def timed_evaluation() -> None:
             start = time.perf_counter()
-            try:
-                return function(*args, **kwargs)
-            finally:
-                learner_time[0] += time.perf_counter() - start
+            evaluate()
+            self.benchmarl_eval_s += time.perf_counter() - start
 
-        return call
+        experiment._evaluation_loop = timed_evaluation
+        # the learner's share of the loop: GAE and value targets (process_batch), gradient steps
+        self.learner_s = 0.0
 
-    update_threads = max(1, args.update_threads if getattr(args, "update_threads", None) is not None else args.torch_threads)
-    if update_threads != max(1, args.torch_threads):  # the learner's steps only; collection keeps --torch-threads
-        experiment._optimizer_loop = with_torch_threads(experiment._optimizer_loop, update_threads)
-        experiment.algorithm.process_batch = with_torch_threads(experiment.algorithm.process_batch, update_threads)
-    experiment._optimizer_loop = timed(experiment._optimizer_loop)
-    experiment.algorithm.process_batch = timed(experiment.algorithm.process_batch)
-    t_learn = time.perf_counter()
-    try:
-        experiment.run()
-    except KeyboardInterrupt:
-        folder.set_state("interrupted", int(experiment.total_frames) * config.n_robots)
-        raise
-    learn_wall = time.perf_counter() - t_learn
+        def timed(function: Any) -> Any:
+            def call(*args: Any, **kwargs: Any) -> Any:
+                start = time.perf_counter()
+                try:
+                    return function(*args, **kwargs)
+                finally:
+                    self.learner_s += time.perf_counter() - start
 
-    with atomic_path(out / POLICY_MODULE) as temporary:
-        torch.save(experiment.policy, temporary)
-    folder.record_saved(POLICY_MODULE)
-    _move_tensorboard(experiment, out)
-    env_steps = int(experiment.total_frames)
-    eval_time_s = eval_time[0] + selection.eval_time_s
-    timing = run_folder.timing_record(
-        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=eval_time_s, bc_time_s=0.0,
-        env_time_s=env_timer.collector_env_time_s(), reference_time_s=0.0, env_steps=env_steps,
-        agent_steps=env_steps * config.n_robots, n_copies=int(hp["n_copies"]), robots_per_copy=[config.n_robots],
-        workers=0, torch_threads=max(1, args.torch_threads),
-    )
-    timing["update_threads"] = update_threads
-    loop_s = max(learn_wall - eval_time_s, 1e-9)
-    timing.update(
-        backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),
-        benchmarl_eval_time_s=round(eval_time[0], 3), selection_eval_time_s=round(selection.eval_time_s, 3),
-        selection_evaluations=len(selection.selection.history),
-        mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None,
-        learner_time_s=round(learner_time[0], 3), learner_fraction=round(learner_time[0] / loop_s, 4),
-        env_steps_per_s_without_evaluations=round(env_steps / loop_s, 1),
-        definitions=run_folder.TIMING_DEFINITIONS + "; benchmarl: learner_time_s = time in the algorithm's "
-        "process_batch (GAE, value targets) and the gradient steps; the rest of the loop beside env_time_s and "
-        "learner_time_s is the collector's policy calls and TensorDict bookkeeping; eval_time_s = "
-        "benchmarl_eval_time_s (BenchMARL's own evaluations) + selection_eval_time_s (the checkpoint selection: "
-        "budget, evaluations, saving best_policy.pt)",
-    )
-    folder.write_yaml("timing.yml", timing)
-    folder.set_state("complete", timing["agent_steps"])
-    print(f"{prog}: BenchMARL {args.algo} {timing['agent_steps']} robot-steps ({env_steps} env-steps) in "
-          f"{learn_wall:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} "
-          f"robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, learner {100 * timing['learner_fraction']:.1f} "
-          f"%, evaluations {eval_time_s:.1f} s (BenchMARL's {eval_time[0]:.1f} s, selection {selection.eval_time_s:.1f} "
-          f"s); files in {out}", flush=True)
-    best = selection.selection.best_summary(prog)
-    if best:
-        print(best, flush=True)
-    return timing
+            return call
+
+        self.update_threads = update_threads = spec.resolved_args["update_threads"]
+        if update_threads != max(1, args.torch_threads):  # the learner's steps only; collection keeps --torch-threads
+            experiment._optimizer_loop = with_torch_threads(experiment._optimizer_loop, update_threads)
+            experiment.algorithm.process_batch = with_torch_threads(experiment.algorithm.process_batch, update_threads)
+        experiment._optimizer_loop = timed(experiment._optimizer_loop)
+        experiment.algorithm.process_batch = timed(experiment.algorithm.process_batch)
+
+    @property
+    def selection(self) -> Any:
+        return self.callback.selection
+
+    @property
+    def timesteps(self) -> int:
+        return int(self.experiment.total_frames) * self.config.n_robots
+
+    def learn(self, timesteps: int) -> None:
+        self.experiment.run()  # to the frames of the run (``timesteps`` rounded up to whole batches)
+
+    def save(self, folder: RunFolder) -> None:
+        import torch
+
+        with atomic_path(folder.path / POLICY_MODULE) as temporary:
+            torch.save(self.experiment.policy, temporary)
+        folder.record_saved(POLICY_MODULE)
+        _move_tensorboard(self.experiment, folder.path)
+
+    def timing(self, learn_wall_s: float, wall_s: float) -> dict[str, Any]:
+        experiment, config, selection_s = self.experiment, self.config, self.callback.eval_time_s
+        env_steps = int(experiment.total_frames)
+        eval_time_s = self.benchmarl_eval_s + selection_s
+        timing = run_folder.timing_record(
+            wall_s=wall_s, learn_wall_s=learn_wall_s, eval_time_s=eval_time_s, bc_time_s=0.0,
+            env_time_s=self.env_timer.collector_env_time_s(), reference_time_s=0.0, env_steps=env_steps,
+            agent_steps=env_steps * config.n_robots, n_copies=int(self.hp["n_copies"]),
+            robots_per_copy=[config.n_robots], workers=0, torch_threads=max(1, self.args.torch_threads),
+        )
+        timing["update_threads"] = self.update_threads
+        loop_s = max(learn_wall_s - eval_time_s, 1e-9)
+        timing.update(
+            backend="benchmarl", algo=self.args.algo, iterations=int(experiment.n_iters_performed),
+            benchmarl_eval_time_s=round(self.benchmarl_eval_s, 3), selection_eval_time_s=round(selection_s, 3),
+            selection_evaluations=len(self.selection.history),
+            mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None,
+            learner_time_s=round(self.learner_s, 3), learner_fraction=round(self.learner_s / loop_s, 4),
+            env_steps_per_s_without_evaluations=round(env_steps / loop_s, 1),
+            definitions=run_folder.TIMING_DEFINITIONS + "; benchmarl: learner_time_s = time in the algorithm's "
+            "process_batch (GAE, value targets) and the gradient steps; the rest of the loop beside env_time_s and "
+            "learner_time_s is the collector's policy calls and TensorDict bookkeeping; eval_time_s = "
+            "benchmarl_eval_time_s (BenchMARL's own evaluations) + selection_eval_time_s (the checkpoint selection: "
+            "budget, evaluations, saving best_policy.pt)",
+        )
+        return timing
+
+    def summary(self, timing: dict[str, Any], folder: RunFolder) -> list[str]:
+        selection_s = self.callback.eval_time_s
+        lines = [f"{PROG}: BenchMARL {self.args.algo} {timing['agent_steps']} robot-steps ({timing['env_steps']} "
+                 f"env-steps) in {timing['learn_wall_s']:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, "
+                 f"{timing['agent_steps_per_s']:.0f} robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, "
+                 f"learner {100 * timing['learner_fraction']:.1f} %, evaluations {timing['eval_time_s']:.1f} s "
+                 f"(BenchMARL's {self.benchmarl_eval_s:.1f} s, selection {selection_s:.1f} s); files in {folder.path}"]
+        best = self.selection.best_summary(PROG)
+        return lines + ([best] if best else [])
+
+    def close(self) -> None:
+        pass
 
 
 class _EnvTimer:
@@ -339,111 +346,3 @@ def _move_tensorboard(experiment: Any, out: Path) -> None:
         shutil.rmtree(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     shutil.move(str(source), str(target))
-
-
-# ------------------------------------------------------------------------------------------------
-# Loading a trained policy as a controller
-# ------------------------------------------------------------------------------------------------
-
-
-class BenchmarlController:
-    """A BenchMARL policy module behind the Controller interface (deterministic actions).
-
-    ``n_robots`` is the trained robot count (the group the module acts on); ``block_rows``, the
-    robot count of one episode (default ``n_robots``): each episode's rows are grouped on their
-    own, so a batch of episodes puts every robot in the same position of a call of the same shape
-    as its episode alone.
-    """
-
-    def __init__(self, policy: Any, n_robots: int, obs_size: int, shared: bool, name: str,
-                 block_rows: int | None = None) -> None:
-        self.policy = policy
-        self.n_robots = int(n_robots)
-        self.block_rows = self.n_robots if block_rows is None else int(block_rows)
-        self.obs_size = int(obs_size)
-        self.shared = bool(shared)
-        self.name = name
-
-    @property
-    def rows_independent(self) -> bool:
-        """Shared parameters act row by row, and :meth:`act` runs one group of ``n_robots`` rows
-        per call (fixed shapes), so the grouping of rows changes no action on any CPU."""
-        return self.shared
-
-    def reset(self, n_robots: int, seed: int | None = None) -> None:
-        if not self.shared and n_robots % self.n_robots:
-            raise PolicyLayoutError(
-                f"{self.name}: the policy has one network per robot of {self.n_robots} robots (share_policy_params: "
-                f"false); it cannot act for {n_robots} robots"
-            )
-
-    def act(self, obs: np.ndarray) -> np.ndarray:
-        import torch
-        from tensordict import TensorDict
-        from torchrl.envs.utils import ExplorationType, set_exploration_type
-
-        from swarm_env.torchrl import GROUP
-
-        from .policies import act_in_blocks
-
-        n = self.n_robots
-
-        def actions(rows: np.ndarray) -> np.ndarray:
-            td = TensorDict({GROUP: TensorDict({"observation": torch.from_numpy(rows.reshape(1, n, -1))},
-                                               batch_size=(1, n))}, batch_size=(1,))
-            return self.policy(td).get((GROUP, "action")).reshape(n, -1).numpy()
-
-        def episode_actions(rows: np.ndarray) -> np.ndarray:
-            return act_in_blocks(actions, rows, n)
-
-        # One group of the trained robot count per call, each episode's rows grouped on their own
-        # (padded with zero rows): torch's kernels round by shape, so a call on several groups at
-        # once would not give each group's actions bit for bit as alone on every CPU.
-        obs = np.ascontiguousarray(obs, dtype=np.float32)
-        with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
-            action = act_in_blocks(episode_actions, obs, self.block_rows)
-        return np.clip(action.astype(np.float32), -1.0, 1.0)
-
-
-def policy_module_file(path: str | Path) -> Path:
-    """The policy module ``path`` names: a run folder means its selected checkpoint,
-    ``best_policy.pt`` (the best evaluation), or ``policy.pt`` (the final policy) if the run
-    has no best one; a file must be one of the two.  FileNotFoundError if absent."""
-    path = Path(path)
-    if path.is_dir():
-        best = path / BEST_POLICY_MODULE
-        return best if best.is_file() else path / POLICY_MODULE
-    if path.name not in (POLICY_MODULE, BEST_POLICY_MODULE) and path.is_file():
-        raise FileNotFoundError(f"{str(path)!r} is not a BenchMARL policy module: give a run folder, or its "
-                                f"{BEST_POLICY_MODULE} or {POLICY_MODULE}")
-    return path
-
-
-def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
-    """The BenchMARL policy of run folder ``path`` as a controller for ``env``: its
-    ``best_policy.pt`` (the checkpoint selected on the selection seeds) if it has one, else its
-    ``policy.pt`` (the final policy); ``path`` may also name either file.  Declared as the
-    ``benchmarl`` entry point of ``swarm_env.policy_loaders``."""
-    try:
-        import torch
-    except ImportError as exc:
-        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
-    module_path = policy_module_file(path)
-    folder = module_path.parent
-    if not module_path.is_file():
-        raise FileNotFoundError(f"no BenchMARL policy at {str(module_path)!r} (a swarm-train --backend benchmarl run folder)")
-    record = run_folder.read_yaml(folder / run_folder.POLICY_FILE) if (folder / run_folder.POLICY_FILE).exists() else {}
-    if record.get("backend", "benchmarl") != "benchmarl":
-        raise PolicyLayoutError(f"{str(folder)!r} holds a {record.get('backend')!r} run, not a BenchMARL one")
-    check_model_belongs(module_path)  # saved by the run its status.yml records, unchanged since
-    check_layout(expected_layout(folder), env.obs_layout, module_path)
-    torch.set_num_threads(1)
-    try:
-        import benchmarl  # noqa: F401 - the pickled module's classes
-    except ImportError as exc:
-        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
-    policy = torch.load(module_path, weights_only=False, map_location="cpu")
-    policy.eval()
-    return BenchmarlController(policy, int(record.get("trained_n_robots", env.num_agents_total)), env.obs_layout.size,
-                               bool(record.get("share_policy_params", True)), name=f"benchmarl:{module_path}",
-                               block_rows=env.config.n_robots)

@@ -4,8 +4,8 @@ selection seeds, by the rule and records of the SB3 backend (:mod:`training.sele
 :class:`SelectionCallback` evaluates the current policy after the optimiser steps of a batch
 (``on_train_end``) once the robot-step count has reached the next multiple of
 ``eval.freq_timesteps`` (so evaluations fall on whole batches: the first batch end at or past
-each multiple), and after the last batch.  The policy acts as :func:`training.benchmarl_backend.
-load_policy` makes it act (:class:`~training.benchmarl_backend.BenchmarlController`:
+each multiple), and after the last batch.  The policy acts as :func:`training.benchmarl_policy.
+load_policy` makes it act (:class:`~training.benchmarl_policy.BenchmarlController`:
 ``ExplorationType.DETERMINISTIC``, eval mode, no gradients) on ``eval.episodes`` episodes of the
 training config from seeds ``eval.seed + k``, stepped together; the budget (the reference
 controller on the same seeds) is computed before the first evaluation.  The best checkpoint so
@@ -23,7 +23,7 @@ from benchmarl.experiment.callback import Callback
 from swarm_env import SwarmConfig
 from swarm_env.files import atomic_path
 
-from .benchmarl_backend import BEST_POLICY_MODULE, BenchmarlController
+from .benchmarl_policy import BEST_POLICY_MODULE, BenchmarlController
 from .run_folder import RunFolder
 from .selection import LOGGED_METRICS, Selection
 

@@ -62,7 +62,7 @@ class PeriodicCheckpoint(BaseCallback):
     ``every_s`` seconds of wall time or ``every_rollouts`` rollouts have passed since the last one
     (0 turns a rule off), and once when training starts (so a run killed at any time after that has
     a checkpoint to resume from).  ``extra()`` gives more files of the checkpoint (the state that
-    makes a resumed run bit-identical, :func:`training.train.capture_resume_state`).  Saving reads the model and the statistics only: it draws no
+    makes a resumed run bit-identical, :func:`training.sb3_backend.capture_resume_state`).  Saving reads the model and the statistics only: it draws no
     random numbers and changes no order of operations, so the weights do not depend on it.
     ``time_s`` is the wall time spent saving, ``saved`` the number of checkpoints."""
 

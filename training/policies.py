@@ -41,15 +41,7 @@ import numpy as np
 from swarm_env import SwarmEnv
 
 from .residual import ParkedGate, check_gate_reference, residual_actions
-from .run_folder import (
-    PolicyLayoutError,
-    check_layout,
-    check_model_belongs,
-    expected_layout,
-    model_file,
-    run_args,
-    stats_path_for,
-)
+from .run_folder import PolicyLayoutError, RunFolder, check_layout, model_file, stats_path_for
 
 __all__ = ["PPOController", "PolicyLoadError", "act_in_blocks", "frozen_normalizer", "load_normalizer", "load_policy"]
 
@@ -228,12 +220,13 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
 
     th.set_num_threads(1)
     model_path = model_file(path, selected=True)
-    folder = model_path.parent
+    records = RunFolder.read(model_path.parent)
+    records.require_backend("sb3", default="sb3")
     stats_path = stats_path_for(model_path)
-    check_model_belongs(model_path)
+    records.check_model(model_path)
     if stats_path.exists():
-        check_model_belongs(stats_path)
-    check_layout(expected_layout(folder), env.obs_layout, model_path)
+        records.check_model(stats_path)
+    check_layout(records.expected_layout(), env.obs_layout, model_path)
     try:
         model = PPO.load(model_path, device="cpu")
     except (zipfile.BadZipFile, EOFError, KeyError, ValueError, RuntimeError, pickle.UnpicklingError) as exc:
@@ -244,7 +237,7 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
             f"model {str(model_path)!r} takes observations of shape {model.observation_space.shape}, "
             f"the env gives ({env.obs_layout.size},)"
         )
-    args = run_args(folder)
+    args = records.args or {}
     reference = residual_scale = None
     if args.get("residual"):
         from baselines import make_controller

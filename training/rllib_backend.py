@@ -33,7 +33,6 @@ row alone, so any robot count with the same observation layout runs.
 from __future__ import annotations
 
 import argparse
-import shlex
 import time
 from collections import defaultdict
 from pathlib import Path
@@ -46,27 +45,19 @@ from swarm_env import SwarmEnv
 from swarm_env.files import atomic_directory
 
 from . import run_folder
+from .extras import require_extra
 from .hyperparameters import RLLIB_RULES, apply_overrides, check_hyperparams, read_table
 from .ray_cluster import init_ray, prepare_environment
-from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
+from .run_folder import RunFolder, check_layout
+from .run_loop import PROG, RunSpec, resolved_args
+from .selection import LOGGED_METRICS, Selection
 
-__all__ = ["HYPERPARAMS_FILE", "RLlibController", "build_config", "load_policy", "train"]
+__all__ = ["HYPERPARAMS_FILE", "RLlibBackend", "RLlibController", "build_config", "load_policy"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "rllib.yml"
-INSTALL_HINT = 'the RLlib backend needs the optional extra: pip install -c constraints.txt -e ".[rllib]"'
 ENV_NAME = "swarm_env_robots"
 """The name :func:`train` registers :func:`training.rllib_env.env_creator` under."""
 MODULE_PATH = ("checkpoint", "learner_group", "learner", "rl_module", "default_policy")
-
-
-def _require() -> None:
-    prepare_environment()  # read by Ray when it is imported: set before the first import
-    try:
-        import ray  # noqa: F401
-        import ray.rllib  # noqa: F401
-        import torch  # noqa: F401
-    except ImportError as exc:
-        raise SystemExit(f"swarm-train: {INSTALL_HINT} ({exc})") from None
 
 
 def load_hyperparams(path: str | Path, scenario: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
@@ -108,109 +99,144 @@ def build_config(config: swarm_env.SwarmConfig, hp: dict[str, Any], seed: int) -
     )
 
 
-def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") -> dict[str, Any]:
-    """One RLlib run, top to bottom (see the module docstring); returns ``timing.yml``."""
-    _require()
-    import ray
-    import torch
+class RLlibBackend:
+    """The :class:`training.run_loop.Backend` of RLlib PPO."""
 
-    t_start = time.perf_counter()
-    torch.set_num_threads(max(1, args.torch_threads))
-    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
-    path = args.hyperparams or HYPERPARAMS_FILE
-    hp = load_hyperparams(path, args.scenario, args.hp_overrides)
-    if args.env_runners is not None:
-        hp["env_runners"] = int(args.env_runners)
-    if args.n_envs is not None:
-        hp["copies_per_runner"] = int(args.n_envs)
-    folder = run_folder.RunFolder(args.out, overwrite=args.overwrite)  # checked before anything is written
-    out = folder.path
-    # paths absolute (run_folder.recorded_path): the record names the same files from any directory
-    resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
-                "out": run_folder.recorded_path(args.out), "init_from": run_folder.recorded_path(args.init_from),
-                "hyperparams": run_folder.recorded_path(path), "n_envs": hp["copies_per_runner"],
-                "env_runners": hp["env_runners"], "n_robots": config.n_robots}
-    run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
-    layout = swarm_env.obs_layout(config)
-    folder.write_yaml(run_folder.POLICY_FILE, {
-        **run_folder.policy_record("ppo", layout, [config], None, None, None), "backend": "rllib"})
+    name = "rllib"
 
-    started = init_ray(args.ray_address, num_cpus=None if args.ray_address else max(2, hp["env_runners"]))
-    writer = None
-    try:
-        algo = build_config(config, hp, args.seed).build_algo()
-        if not args.no_tb:
-            from torch.utils.tensorboard import SummaryWriter
+    def require(self) -> None:
+        prepare_environment()  # read by Ray when it is imported: set before the first import
+        require_extra("the RLlib backend", "rllib", "ray", "ray.rllib", "torch")
 
-            writer = SummaryWriter(str(out / "tb" / "rllib"))
-        history = []
+    def configure(self, args: argparse.Namespace) -> RunSpec:
+        config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+        path = args.hyperparams or HYPERPARAMS_FILE
+        hp = load_hyperparams(path, args.scenario, args.hp_overrides)
+        if args.env_runners is not None:
+            hp["env_runners"] = int(args.env_runners)
+        if args.n_envs is not None:
+            hp["copies_per_runner"] = int(args.n_envs)
+        resolved = resolved_args(args, hyperparams=run_folder.recorded_path(path), n_envs=hp["copies_per_runner"],
+                                 env_runners=hp["env_runners"], n_robots=config.n_robots)
+        return RunSpec(args=args, configs=[config], hp=hp, resolved_args=resolved, algo="ppo")
+
+    def prepare(self, spec: RunSpec, folder: RunFolder) -> RLlibLearner:
+        return RLlibLearner(spec, folder)
+
+
+class RLlibLearner:
+    """RLlib's PPO ``Algorithm`` of a run, on Ray (started here, or joined: ``--ray-address``).
+
+    The selection (:class:`training.selection.Selection`) scores the final policy once, after
+    training, and writes ``evaluations.yml`` in the format of every backend (its one row is the best).
+    """
+
+    saves_on_interrupt = False
+
+    def __init__(self, spec: RunSpec, folder: RunFolder) -> None:
+        import ray
+
+        self.args, self.hp, self.config, self.folder = spec.args, spec.hp, spec.configs[0], folder
+        self.sampled = 0
+        self.history: list[dict[str, Any]] = []
+        self.runners: list[dict[str, Any]] = []
+        self.eval_s = 0.0
+        self.algo = self.writer = None
+        self.selection = Selection([self.config], folder, self.hp["eval"], None)
+        self.started = init_ray(self.args.ray_address,
+                                num_cpus=None if self.args.ray_address else max(2, self.hp["env_runners"]))
+        self._ray = ray
+        try:
+            self.algo = build_config(self.config, self.hp, self.args.seed).build_algo()
+            if not self.args.no_tb:
+                from torch.utils.tensorboard import SummaryWriter
+
+                self.writer = SummaryWriter(str(folder.path / "tb" / "rllib"))
+        except BaseException:
+            self.close()
+            raise
+
+    @property
+    def timesteps(self) -> int:
+        return self.sampled
+
+    def learn(self, timesteps: int) -> None:
         t_learn = time.perf_counter()
-        sampled = 0
-        while sampled < args.timesteps:
-            try:
-                result = algo.train()
-            except KeyboardInterrupt:
-                folder.set_state("interrupted", sampled)
-                raise
-            sampled = int(result.get("num_env_steps_sampled_lifetime", result.get("env_runners", {}).get(
+        while self.sampled < timesteps:
+            result = self.algo.train()
+            self.sampled = int(result.get("num_env_steps_sampled_lifetime", result.get("env_runners", {}).get(
                 "num_env_steps_sampled_lifetime", 0)))
-            row = _row(result, sampled, time.perf_counter() - t_learn)
-            history.append(row)
-            if writer is not None:
+            row = _row(result, self.sampled, time.perf_counter() - t_learn)
+            self.history.append(row)
+            if self.writer is not None:
                 for key, value in row.items():
                     if key != "timesteps" and value is not None:
-                        writer.add_scalar(key, value, sampled)
-            if not args.no_progress:
-                print(f"{prog}: {sampled}/{args.timesteps} robot-steps, return {row.get('rollout/ep_rew_mean')}",
+                        self.writer.add_scalar(key, value, self.sampled)
+            if not self.args.no_progress:
+                print(f"{PROG}: {self.sampled}/{timesteps} robot-steps, return {row.get('rollout/ep_rew_mean')}",
                       flush=True)
-        learn_wall = time.perf_counter() - t_learn
-        with atomic_directory(out / "checkpoint") as temporary:
-            algo.save_to_path(str(temporary.resolve()))
-        folder.record_saved("checkpoint")
-        runners = _runner_stats(algo)
-        module = algo.get_module()
-        t_eval = time.perf_counter()
-        evaluation = _evaluate(config, RLlibController(module, name="rllib", block_rows=config.n_robots), hp["eval"])
-        eval_s = time.perf_counter() - t_eval
-        folder.write_yaml("evaluations.yml", {"evaluations": [{"timesteps": sampled, **evaluation}]})
-        if writer is not None:
-            for key, value in evaluation.items():
-                writer.add_scalar(f"eval/{key}", value, sampled)
-        algo.stop()
-    finally:
-        if writer is not None:
-            writer.close()
-        if started:
-            ray.shutdown()
 
-    env_steps = sampled // config.n_robots
-    sample_s = max((r["sample_s"] for r in runners), default=0.0)
-    timing = run_folder.timing_record(
-        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=0.0, bc_time_s=0.0,
-        env_time_s=sum(r["env_s"] for r in runners) / max(1, len(runners)), reference_time_s=0.0,
-        env_steps=env_steps, agent_steps=sampled, n_copies=hp["copies_per_runner"] * max(1, hp["env_runners"]),
-        robots_per_copy=[config.n_robots], workers=hp["env_runners"], torch_threads=max(1, args.torch_threads),
-    )
-    by_node: dict[str, int] = defaultdict(int)
-    for runner in runners:
-        by_node[runner["node_id"]] += runner["env_steps"]
-    timing.update(
-        backend="rllib", final_eval_time_s=round(eval_s, 3), iterations=len(history),
-        ray_address=args.ray_address or "local", env_runners=runners, env_steps_by_node=dict(by_node),
-        sampling_env_steps_per_s_per_runner=[r["env_steps_per_s"] for r in runners],
-        slowest_runner_sample_s=round(sample_s, 3),
-        definitions=run_folder.TIMING_DEFINITIONS + "; rllib: env_time_s = mean over the env runners of the time "
-        "inside the env's step/reset (they sample in parallel, beside the learner in the driver); env_runners[k]: "
-        "env-steps a runner sampled, its sample() time and rate",
-    )
-    folder.write_yaml("timing.yml", timing)
-    folder.set_state("complete", sampled)
-    print(f"{prog}: RLlib PPO {sampled} robot-steps ({env_steps} env-steps) in {learn_wall:.1f} s "
-          f"({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} robot-steps/s) with "
-          f"{hp['env_runners']} env runner(s) on {len(by_node)} node(s); sampling per runner "
-          f"{', '.join(f'{r:.0f}' for r in timing['sampling_env_steps_per_s_per_runner'])} env-steps/s; final "
-          f"deviation {evaluation['deviation_m']:.3f} m; files in {out}", flush=True)
-    return timing
+    def save(self, folder: RunFolder) -> None:
+        """The checkpoint, then the selection's evaluation of the final policy."""
+        with atomic_directory(folder.path / "checkpoint") as temporary:
+            self.algo.save_to_path(str(temporary.resolve()))
+        folder.record_saved("checkpoint")
+        self.runners = _runner_stats(self.algo)
+        module = self.algo.get_module()
+        t_eval = time.perf_counter()
+        self.selection.compute_budget()
+        row = self.selection.evaluate(
+            self.sampled, lambda config: RLlibController(module, name="rllib", block_rows=config.n_robots), "rllib",
+            lambda: None)  # the one evaluation is of checkpoint/, saved above
+        self.eval_s = time.perf_counter() - t_eval
+        if self.writer is not None:
+            for name in LOGGED_METRICS:
+                self.writer.add_scalar(f"eval/{name}", row[name], self.sampled)
+
+    def timing(self, learn_wall_s: float, wall_s: float) -> dict[str, Any]:
+        config, hp, runners = self.config, self.hp, self.runners
+        env_steps = self.sampled // config.n_robots
+        sample_s = max((r["sample_s"] for r in runners), default=0.0)
+        timing = run_folder.timing_record(
+            wall_s=wall_s, learn_wall_s=learn_wall_s, eval_time_s=0.0, bc_time_s=0.0,
+            env_time_s=sum(r["env_s"] for r in runners) / max(1, len(runners)), reference_time_s=0.0,
+            env_steps=env_steps, agent_steps=self.sampled, n_copies=hp["copies_per_runner"] * max(1, hp["env_runners"]),
+            robots_per_copy=[config.n_robots], workers=hp["env_runners"], torch_threads=max(1, self.args.torch_threads),
+        )
+        by_node: dict[str, int] = defaultdict(int)
+        for runner in runners:
+            by_node[runner["node_id"]] += runner["env_steps"]
+        timing.update(
+            backend="rllib", final_eval_time_s=round(self.eval_s, 3), iterations=len(self.history),
+            ray_address=self.args.ray_address or "local", env_runners=runners, env_steps_by_node=dict(by_node),
+            sampling_env_steps_per_s_per_runner=[r["env_steps_per_s"] for r in runners],
+            slowest_runner_sample_s=round(sample_s, 3),
+            definitions=run_folder.TIMING_DEFINITIONS + "; rllib: env_time_s = mean over the env runners of the time "
+            "inside the env's step/reset (they sample in parallel, beside the learner in the driver); env_runners[k]: "
+            "env-steps a runner sampled, its sample() time and rate; final_eval_time_s: the selection's budget and "
+            "evaluation of the final policy, after learn_wall_s",
+        )
+        return timing
+
+    def summary(self, timing: dict[str, Any], folder: RunFolder) -> list[str]:
+        best = self.selection.best_row()
+        return [f"{PROG}: RLlib PPO {self.sampled} robot-steps ({timing['env_steps']} env-steps) in "
+                f"{timing['learn_wall_s']:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, "
+                f"{timing['agent_steps_per_s']:.0f} robot-steps/s) with {self.hp['env_runners']} env runner(s) on "
+                f"{len(timing['env_steps_by_node'])} node(s); sampling per runner "
+                f"{', '.join(f'{r:.0f}' for r in timing['sampling_env_steps_per_s_per_runner'])} env-steps/s; final "
+                f"deviation {best['deviation_m']:.3f} m; files in {folder.path}"]
+
+    def close(self) -> None:
+        if self.algo is not None:
+            self.algo.stop()
+            self.algo = None
+        if self.writer is not None:
+            self.writer.close()
+            self.writer = None
+        if self.started:
+            self._ray.shutdown()
+            self.started = False
 
 
 def _row(result: dict[str, Any], sampled: int, elapsed_s: float) -> dict[str, Any]:
@@ -242,14 +268,6 @@ def _runner_stats(algo: Any) -> list[dict[str, Any]]:
     group = algo.env_runner_group
     stats = group.foreach_env_runner(lambda runner: runner.swarm_stats(), local_env_runner=group.num_remote_env_runners() == 0)
     return [s for s in stats if s is not None]
-
-
-def _evaluate(config: swarm_env.SwarmConfig, controller: Any, hp_eval: dict[str, Any]) -> dict[str, float]:
-    """Mean team metrics of ``controller`` on the evaluation seeds (stepped together)."""
-    from .selection import policy_scores
-
-    seeds = [int(hp_eval["seed"]) + k for k in range(int(hp_eval["episodes"]))]
-    return policy_scores(config, controller, seeds, "rllib")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -304,20 +322,19 @@ class RLlibController:
 def load_policy(path: str | Path, env: SwarmEnv) -> RLlibController:
     """The RLlib run folder ``path`` as a controller for ``env`` (declared as the ``rllib`` entry
     point of ``swarm_env.policy_loaders``); checks the observation layout."""
-    try:
-        import torch
-        from ray.rllib.core.rl_module.rl_module import RLModule
-    except ImportError as exc:
-        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
+    prepare_environment()  # read by Ray when it is imported: set before the first import
+    require_extra("the RLlib policy loader", "rllib", "torch", "ray.rllib.core.rl_module.rl_module")
+    import torch
+    from ray.rllib.core.rl_module.rl_module import RLModule
+
     folder = Path(path)
     module_dir = folder.joinpath(*MODULE_PATH)
     if not module_dir.is_dir():
         raise FileNotFoundError(f"no RLlib module at {str(module_dir)!r} (a swarm-train --backend rllib run folder)")
-    record = run_folder.read_yaml(folder / run_folder.POLICY_FILE)
-    if record.get("backend") != "rllib":
-        raise PolicyLayoutError(f"{str(folder)!r} holds a {record.get('backend', 'sb3')!r} run, not an RLlib one")
-    check_model_belongs(folder / MODULE_PATH[0])  # saved by the run its status.yml records, unchanged since
-    check_layout(expected_layout(folder), env.obs_layout, module_dir)
+    records = RunFolder.read(folder)
+    records.require_backend("rllib", default="sb3")
+    records.check_model(folder / MODULE_PATH[0])  # saved by the run its status.yml records, unchanged since
+    check_layout(records.expected_layout(), env.obs_layout, module_dir)
     torch.set_num_threads(1)
     module = RLModule.from_checkpoint(str(module_dir.resolve()))
     module.eval()

@@ -39,17 +39,16 @@ __all__ = [
     "PolicyLayoutError",
     "RunFolder",
     "RunFolderError",
+    "RunRecords",
     "check_model_belongs",
     "check_layout",
     "config_label",
-    "expected_layout",
     "layout_record",
     "mix_record",
     "model_file",
     "policy_record",
     "read_yaml",
     "recorded_path",
-    "run_args",
     "stored_path",
     "software_versions",
     "stats_path_for",
@@ -251,6 +250,12 @@ class RunFolder:
         self.mark_process()
         self.write_status()
 
+    @staticmethod
+    def read(path: str | os.PathLike[str]) -> RunRecords:
+        """The records of the run folder at ``path`` as a reader sees them (a loader, a warm
+        start, ``--resume``, the selection): :class:`RunRecords`, each record None when absent."""
+        return RunRecords.of(Path(path))
+
     def mark_process(self) -> None:
         """Record this process (pid, host) as the one writing the folder: ``--resume`` refuses a
         ``training`` run whose process is alive."""
@@ -259,10 +264,9 @@ class RunFolder:
         self.status.update(pid=os.getpid(), host=socket.gethostname())
 
     def _resumable_status(self) -> dict[str, Any]:
-        status_path = self.path / STATUS_FILE
-        if not status_path.is_file():
+        status = RunFolder.read(self.path).status
+        if status is None:
             raise RunFolderError(f"--resume {self.path}: no {STATUS_FILE} there, so no run to resume")
-        status = read_yaml(status_path)
         checkpoint = status.get("checkpoint")
         if status.get("state") not in ("interrupted", "complete"):
             if not checkpoint:
@@ -361,6 +365,65 @@ class RunFolder:
         self.write_status()
 
 
+class RunRecords:
+    """A run folder's records, read once (:meth:`RunFolder.read`): what every reader of a run
+    folder (the policy loaders, ``--init-from``, ``--resume``, the selection) takes from it.
+
+    Each record is None when its file is absent (folders of earlier releases lack some).
+    """
+
+    def __init__(self, path: Path, status: dict[str, Any] | None, args: dict[str, Any] | None,
+                 policy: dict[str, Any] | None, evaluations: dict[str, Any] | None) -> None:
+        self.path = path
+        """The run folder."""
+        self.status = status
+        """``status.yml``: state, step count, the sha256 of every saved model file."""
+        self.args = args
+        """``args.yml``: the resolved arguments."""
+        self.policy = policy
+        """``policy.yml``: observation layout, action semantics, ``backend``."""
+        self.evaluations = evaluations
+        """``evaluations.yml``: ``rule``, ``budget``, one row per evaluation."""
+
+    @classmethod
+    def of(cls, path: Path) -> RunRecords:
+        def record(name: str) -> dict[str, Any] | None:
+            return read_yaml(path / name) if (path / name).is_file() else None
+
+        return cls(path, record(STATUS_FILE), record("args.yml"), record(POLICY_FILE), record("evaluations.yml"))
+
+    @property
+    def backend(self) -> str | None:
+        """``policy.yml``'s ``backend`` (None: no record of it, a run of an earlier release)."""
+        return (self.policy or {}).get("backend")
+
+    def require_backend(self, name: str, default: str) -> None:
+        """PolicyLayoutError unless the run is of backend ``name`` (``default``: the backend a
+        folder without the record is taken for)."""
+        backend = self.backend or default
+        if backend != name:
+            raise PolicyLayoutError(f"{str(self.path)!r} holds a {backend!r} run, not a {name!r} one")
+
+    def check_model(self, model_path: Path) -> None:
+        """RunFolderError unless ``status.yml`` names ``model_path`` (a file or folder of this run)
+        with its current sha256 (:func:`check_model_belongs`; a folder without ``status.yml`` passes)."""
+        if self.status is not None:
+            check_model_belongs(model_path, self.status)
+
+    def expected_layout(self) -> dict[str, Any]:
+        """The :func:`layout_record` the run's model was trained on (``policy.yml``, or from ``config.yml``)."""
+        if self.policy is not None:
+            return self.policy["observation"]
+        config_file = self.path / "config.yml"
+        if not config_file.exists():
+            raise FileNotFoundError(
+                f"run folder {str(self.path)!r} has neither {POLICY_FILE} nor config.yml: cannot tell which "
+                "observation layout the model expects"
+            )
+        config = SwarmConfig.from_yaml(config_file.read_text(encoding="utf-8"), source=str(config_file))
+        return layout_record(obs_layout(config))
+
+
 def check_model_belongs(model_path: Path, status: dict[str, Any] | None = None) -> None:
     """Raise :class:`RunFolderError` unless the run folder's ``status.yml`` names ``model_path``
     (a model or statistics file) with its current sha256.
@@ -369,9 +432,9 @@ def check_model_belongs(model_path: Path, status: dict[str, Any] | None = None) 
     """
     folder = model_path.parent
     if status is None:
-        if not (folder / STATUS_FILE).is_file():
+        status = RunFolder.read(folder).status
+        if status is None:
             return
-        status = read_yaml(folder / STATUS_FILE)
     recorded = (status.get("files") or {}).get(model_path.name)
     if recorded is None:
         raise RunFolderError(
@@ -419,26 +482,6 @@ def stored_path(recorded: str | None, *fallback_dirs: Path) -> str | None:
         if candidate.exists():
             return str(candidate)
     return recorded
-
-
-def run_args(folder: Path) -> dict[str, Any]:
-    """The run folder's ``args.yml`` ({} for folders without one)."""
-    return read_yaml(folder / "args.yml") if (folder / "args.yml").exists() else {}
-
-
-def expected_layout(folder: Path) -> dict[str, Any]:
-    """The :func:`layout_record` a run folder's model was trained on (``policy.yml``, or from ``config.yml``)."""
-    record = folder / POLICY_FILE
-    if record.exists():
-        return read_yaml(record)["observation"]
-    config_file = folder / "config.yml"
-    if not config_file.exists():
-        raise FileNotFoundError(
-            f"run folder {str(folder)!r} has neither {POLICY_FILE} nor config.yml: cannot tell which "
-            "observation layout the model expects"
-        )
-    config = SwarmConfig.from_yaml(config_file.read_text(encoding="utf-8"), source=str(config_file))
-    return layout_record(obs_layout(config))
 
 
 def write_start_records(folder: RunFolder, config: SwarmConfig, args: dict[str, Any], command: str,

@@ -1,8 +1,10 @@
 """Checkpoint selection of ``swarm-train``, one definition for every backend: the evaluation
 episodes of a policy on the selection seeds, the reference controller's budget on the same
 seeds, the best-checkpoint rule and the ``evaluations.yml`` record.  It imports neither SB3 nor
-torch: the SB3 callback (:class:`training.callbacks.TeamEval`) and the BenchMARL one
-(:class:`training.benchmarl_backend.SelectionCallback`) hand it a controller of their policy.
+torch: the SB3 callback (:class:`training.callbacks.TeamEval`), the BenchMARL one
+(:class:`training.benchmarl_callbacks.SelectionCallback`) and the RLlib learner
+(:class:`training.rllib_backend.RLlibLearner`: the final policy only) hand it a controller of
+their policy.
 
 The best-checkpoint rule (:data:`BEST_RULE`, :func:`checkpoint_key`): first stay within the
 budget controller's safety events (near-misses + collisions per episode), then within its
@@ -23,7 +25,7 @@ from swarm_env import SwarmConfig
 from swarm_env.episodes import record_episodes
 from swarm_env.metrics import SCORED_METRICS
 
-from .run_folder import RunFolder, config_label, read_yaml
+from .run_folder import RunFolder, config_label
 
 __all__ = [
     "BEST_RULE",
@@ -183,10 +185,9 @@ class Selection:
     def restore(self) -> None:
         """Take the history, the best checkpoint's key and the budget from the run folder's
         ``evaluations.yml`` (a resumed run goes on judging against the same budget)."""
-        path = self.folder.path / EVALUATIONS_FILE
-        if not path.is_file():
+        record = RunFolder.read(self.folder.path).evaluations
+        if record is None:
             return
-        record = read_yaml(path)
         self.history = list(record.get("evaluations") or [])
         budget = record["budget"]
         self.budgets = [budget] if len(self.configs) == 1 else [budget[label] for label in self.labels]

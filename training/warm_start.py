@@ -17,16 +17,7 @@ import numpy as np
 
 from swarm_env import SwarmConfig
 
-from .run_folder import (
-    PolicyLayoutError,
-    RunFolderError,
-    check_layout,
-    check_model_belongs,
-    expected_layout,
-    model_file,
-    run_args,
-    stats_path_for,
-)
+from .run_folder import PolicyLayoutError, RunFolder, RunFolderError, check_layout, model_file, stats_path_for
 
 __all__ = ["WarmStart", "WarmStartError", "behaviour_clone", "check_warm_start", "warm_start"]
 
@@ -52,13 +43,15 @@ def check_warm_start(path: str, layout: Any, residual: bool, residual_scale: flo
     naming what does not match."""
     try:
         model_path = model_file(path)
-        check_model_belongs(model_path)
+        records = RunFolder.read(model_path.parent)
+        records.require_backend("sb3", default="sb3")
+        records.check_model(model_path)
         if stats_path_for(model_path).exists():
-            check_model_belongs(stats_path_for(model_path))
-        check_layout(expected_layout(model_path.parent), layout, model_path)
+            records.check_model(stats_path_for(model_path))
+        check_layout(records.expected_layout(), layout, model_path)
     except (PolicyLayoutError, RunFolderError, FileNotFoundError) as exc:
         raise WarmStartError(f"--init-from {path}: {exc}") from None
-    source = run_args(model_path.parent)
+    source = records.args or {}
     source_residual = bool(source.get("residual", False))
     mine = (bool(residual), reference if residual else None, residual_scale)
     theirs = (source_residual, source.get("reference") if source_residual else None,

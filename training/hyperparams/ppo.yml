@@ -2,7 +2,7 @@
 #
 # "default" applies to every scenario; a scenario's own key overrides it field by field
 # (nested mappings are merged).  Plain data only: activation functions are names looked up in
-# training.train.ACTIVATIONS, learning rate and clip range are constants (no schedules, no eval).
+# training.hyperparameters.activations, learning rate and clip range are constants (no schedules, no eval).
 # `swarm-train --hp ppo.n_steps=64` overrides one value for one run.
 #
 # Units: n_steps is per SB3 slot (one slot = one robot of one env copy), so one rollout holds

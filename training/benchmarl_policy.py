@@ -1,0 +1,131 @@
+"""Loading a ``swarm-train --backend benchmarl`` run as a controller (``swarm-eval --policy
+benchmarl:RUN_FOLDER``, the ``benchmarl`` entry point of ``swarm_env.policy_loaders``).
+
+:func:`load_policy`: a run folder means its ``best_policy.pt`` (the checkpoint the selection
+kept) if it has one, else its ``policy.pt`` (the final policy); either file may be named.  The
+policy acts deterministically (TorchRL's ``ExplorationType.DETERMINISTIC``: the distribution's
+mode, as BenchMARL's own evaluation does) and the observation layout is checked.  With shared
+policy parameters (the default) the robots' rows are independent, so any robot count with the
+same layout runs (rows are grouped N at a time, padded, one group per call of the network, so
+that its shapes never depend on how many episodes are batched); without sharing, the env must
+have the trained robot count.  Imports torch and BenchMARL only when a policy is loaded.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from swarm_env import SwarmEnv
+
+from .extras import require_extra
+from .run_folder import PolicyLayoutError, RunFolder, check_layout
+
+__all__ = ["BEST_POLICY_MODULE", "POLICY_MODULE", "BenchmarlController", "load_policy", "policy_module_file"]
+
+POLICY_MODULE = "policy.pt"
+"""The final policy module of a run folder."""
+BEST_POLICY_MODULE = "best_policy.pt"
+"""The best checkpoint's policy module (:mod:`training.benchmarl_callbacks` writes it)."""
+
+
+
+
+class BenchmarlController:
+    """A BenchMARL policy module behind the Controller interface (deterministic actions).
+
+    ``n_robots`` is the trained robot count (the group the module acts on); ``block_rows``, the
+    robot count of one episode (default ``n_robots``): each episode's rows are grouped on their
+    own, so a batch of episodes puts every robot in the same position of a call of the same shape
+    as its episode alone.
+    """
+
+    def __init__(self, policy: Any, n_robots: int, obs_size: int, shared: bool, name: str,
+                 block_rows: int | None = None) -> None:
+        self.policy = policy
+        self.n_robots = int(n_robots)
+        self.block_rows = self.n_robots if block_rows is None else int(block_rows)
+        self.obs_size = int(obs_size)
+        self.shared = bool(shared)
+        self.name = name
+
+    @property
+    def rows_independent(self) -> bool:
+        """Shared parameters act row by row, and :meth:`act` runs one group of ``n_robots`` rows
+        per call (fixed shapes), so the grouping of rows changes no action on any CPU."""
+        return self.shared
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        if not self.shared and n_robots % self.n_robots:
+            raise PolicyLayoutError(
+                f"{self.name}: the policy has one network per robot of {self.n_robots} robots (share_policy_params: "
+                f"false); it cannot act for {n_robots} robots"
+            )
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        import torch
+        from tensordict import TensorDict
+        from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+        from swarm_env.torchrl import GROUP
+
+        from .policies import act_in_blocks
+
+        n = self.n_robots
+
+        def actions(rows: np.ndarray) -> np.ndarray:
+            td = TensorDict({GROUP: TensorDict({"observation": torch.from_numpy(rows.reshape(1, n, -1))},
+                                               batch_size=(1, n))}, batch_size=(1,))
+            return self.policy(td).get((GROUP, "action")).reshape(n, -1).numpy()
+
+        def episode_actions(rows: np.ndarray) -> np.ndarray:
+            return act_in_blocks(actions, rows, n)
+
+        # One group of the trained robot count per call, each episode's rows grouped on their own
+        # (padded with zero rows): torch's kernels round by shape, so a call on several groups at
+        # once would not give each group's actions bit for bit as alone on every CPU.
+        obs = np.ascontiguousarray(obs, dtype=np.float32)
+        with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
+            action = act_in_blocks(episode_actions, obs, self.block_rows)
+        return np.clip(action.astype(np.float32), -1.0, 1.0)
+
+
+def policy_module_file(path: str | Path) -> Path:
+    """The policy module ``path`` names: a run folder means its selected checkpoint,
+    ``best_policy.pt`` (the best evaluation), or ``policy.pt`` (the final policy) if the run
+    has no best one; a file must be one of the two.  FileNotFoundError if absent."""
+    path = Path(path)
+    if path.is_dir():
+        best = path / BEST_POLICY_MODULE
+        return best if best.is_file() else path / POLICY_MODULE
+    if path.name not in (POLICY_MODULE, BEST_POLICY_MODULE) and path.is_file():
+        raise FileNotFoundError(f"{str(path)!r} is not a BenchMARL policy module: give a run folder, or its "
+                                f"{BEST_POLICY_MODULE} or {POLICY_MODULE}")
+    return path
+
+
+def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
+    """The BenchMARL policy of run folder ``path`` as a controller for ``env``: its
+    ``best_policy.pt`` (the checkpoint selected on the selection seeds) if it has one, else its
+    ``policy.pt`` (the final policy); ``path`` may also name either file.  Declared as the
+    ``benchmarl`` entry point of ``swarm_env.policy_loaders``."""
+    require_extra("the BenchMARL policy loader", "benchmarl", "torch")
+    import torch
+
+    module_path = policy_module_file(path)
+    if not module_path.is_file():
+        raise FileNotFoundError(f"no BenchMARL policy at {str(module_path)!r} (a swarm-train --backend benchmarl run folder)")
+    records = RunFolder.read(module_path.parent)
+    records.require_backend("benchmarl", default="benchmarl")
+    record = records.policy or {}
+    records.check_model(module_path)  # saved by the run its status.yml records, unchanged since
+    check_layout(records.expected_layout(), env.obs_layout, module_path)
+    torch.set_num_threads(1)
+    require_extra("the BenchMARL policy loader", "benchmarl", "benchmarl")  # the pickled module's classes
+    policy = torch.load(module_path, weights_only=False, map_location="cpu")
+    policy.eval()
+    return BenchmarlController(policy, int(record.get("trained_n_robots", env.num_agents_total)), env.obs_layout.size,
+                               bool(record.get("share_policy_params", True)), name=f"benchmarl:{module_path}",
+                               block_rows=env.config.n_robots)

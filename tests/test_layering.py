@@ -6,6 +6,9 @@ inside functions count too (a lazy import is still a dependency).
 (b) No import cycle between modules, inside a package or across packages, among the imports that
 run when a module is imported (module level, class bodies included; imports inside functions and
 under ``if TYPE_CHECKING:`` do not run then).
+(c) No import cycle either when the imports inside functions count too (a lazy import that closes
+a cycle is a dependency both ways: the two modules cannot be understood or moved apart); only the
+imports under ``if TYPE_CHECKING:``, which never run, are left out.
 
 ``from pkg import name`` depends on the module ``pkg.name`` when there is one, else on ``pkg``
 itself; the implicit import of a parent package (``pkg/__init__.py`` before ``pkg.sub``) is not
@@ -35,6 +38,8 @@ class Import:
     line: int
     at_import_time: bool
     """Runs when ``module`` is imported (module level or a class body, not under TYPE_CHECKING)."""
+    type_only: bool = False
+    """Under ``if TYPE_CHECKING:``: never runs."""
 
     def where(self, root: Path) -> str:
         kind = "" if self.at_import_time else ", inside a function or TYPE_CHECKING"
@@ -60,23 +65,23 @@ def _is_type_checking(test: ast.expr) -> bool:
 
 
 def _statements(tree: ast.Module):
-    """Every import node with whether it runs at import time."""
+    """Every import node with whether it runs at import time and whether it is type-only."""
 
-    def walk(node: ast.AST, at_import_time: bool):
+    def walk(node: ast.AST, at_import_time: bool, type_only: bool):
         for child in ast.iter_child_nodes(node):
             if isinstance(child, (ast.Import, ast.ImportFrom)):
-                yield child, at_import_time
+                yield child, at_import_time, type_only
             elif isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
-                yield from walk(child, False)
+                yield from walk(child, False, type_only)
             elif isinstance(child, ast.If) and _is_type_checking(child.test):
                 for stmt in child.body:
-                    yield from walk(ast.Module(body=[stmt], type_ignores=[]), False)
+                    yield from walk(ast.Module(body=[stmt], type_ignores=[]), False, True)
                 for stmt in child.orelse:
-                    yield from walk(ast.Module(body=[stmt], type_ignores=[]), at_import_time)
+                    yield from walk(ast.Module(body=[stmt], type_ignores=[]), at_import_time, type_only)
             else:
-                yield from walk(child, at_import_time)
+                yield from walk(child, at_import_time, type_only)
 
-    yield from walk(tree, True)
+    yield from walk(tree, True, False)
 
 
 def _base_of_relative(module: str, is_package: bool, level: int) -> str:
@@ -91,7 +96,7 @@ def find_imports(root: Path, modules: dict[str, Path]) -> list[Import]:
     found = []
     for module, path in modules.items():
         tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
-        for node, at_import_time in _statements(tree):
+        for node, at_import_time, type_only in _statements(tree):
             if isinstance(node, ast.Import):
                 targets = [alias.name for alias in node.names]
             else:
@@ -101,7 +106,7 @@ def find_imports(root: Path, modules: dict[str, Path]) -> list[Import]:
                     base = ".".join(part for part in (prefix, base) if part)
                 targets = [f"{base}.{a.name}" if f"{base}.{a.name}" in modules else base for a in node.names]
             for target in dict.fromkeys(targets):
-                found.append(Import(module, target, path, node.lineno, at_import_time))
+                found.append(Import(module, target, path, node.lineno, at_import_time, type_only))
     return found
 
 
@@ -123,11 +128,13 @@ def layering_violations(imports: list[Import], root: Path) -> list[str]:
     return problems
 
 
-def import_cycles(imports: list[Import], modules: dict[str, Path], root: Path) -> list[str]:
-    """(b): one line per cycle of import-time imports, naming each import on it."""
+def import_cycles(imports: list[Import], modules: dict[str, Path], root: Path, *, lazy: bool = False) -> list[str]:
+    """(b): one line per cycle of import-time imports, naming each import on it; with ``lazy``,
+    (c): of every import that can run (inside functions too, not under TYPE_CHECKING)."""
     edges: dict[str, dict[str, Import]] = {m: {} for m in modules}
     for imp in imports:
-        if imp.at_import_time and imp.target in modules and imp.target != imp.module:
+        counted = not imp.type_only if lazy else imp.at_import_time
+        if counted and imp.target in modules and imp.target != imp.module:
             edges[imp.module].setdefault(imp.target, imp)
     index: dict[str, int] = {}
     low: dict[str, int] = {}
@@ -219,6 +226,30 @@ def test_no_import_cycles(repo_imports):
     assert not problems, "\n".join(problems)
 
 
+KNOWN_LAZY_CYCLES = {
+    "import cycle: swarm_env.config imports swarm_env.formations (swarm_env/config.py:1169, inside a function or "
+    "TYPE_CHECKING); swarm_env.formations imports swarm_env.config (swarm_env/formations.py:23)",
+}
+"""Cycles through a function-level import that are known and owned elsewhere (the engine's): each
+entry is to be fixed and then removed here; the test fails on any other cycle, and on an entry
+that no longer is one (so the list only shrinks)."""
+
+
+def _without_lines(problem: str) -> str:
+    """A cycle's line without its line numbers (an edit elsewhere in the file moves them)."""
+    import re
+
+    return re.sub(r"\.py:\d+", ".py", problem)
+
+
+def test_no_import_cycles_through_functions(repo_imports):
+    modules, imports = repo_imports
+    found = {_without_lines(p) for p in import_cycles(imports, modules, REPO, lazy=True)}
+    known = {_without_lines(p) for p in KNOWN_LAZY_CYCLES}
+    assert not found - known, "import cycles (imports inside functions count):\n" + "\n".join(sorted(found - known))
+    assert not known - found, "KNOWN_LAZY_CYCLES lists cycles that are gone (remove them):\n" + "\n".join(known - found)
+
+
 # ----------------------------------------------------------------------------------------------
 # The checker itself, on a made-up tree
 # ----------------------------------------------------------------------------------------------
@@ -269,4 +300,25 @@ def test_checker_finds_cycles_inside_and_across_packages_but_not_lazy_ones(tmp_p
         "import cycle: baselines.x imports swarm_env.y (baselines/x.py:1); swarm_env.y imports baselines.x (swarm_env/y.py:1)",
         "import cycle: experiments.a imports experiments.b (experiments/a.py:1); "
         "experiments.b imports experiments.c (experiments/b.py:1); experiments.c imports experiments.a (experiments/c.py:1)",
+    ]
+
+
+def test_checker_with_lazy_imports_finds_function_level_cycles_but_not_type_only_ones(tmp_path):
+    modules = _tree(tmp_path, {
+        "training/lazy.py": "def f():\n    from . import eager\n",
+        "training/eager.py": "from .lazy import f\n",
+        "training/both_lazy.py": "class C:\n    def m(self):\n        import training.other\n",
+        "training/other.py": "def g():\n    from .both_lazy import C\n",
+        "training/typed.py": "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from .hinted import T\n",
+        "training/hinted.py": "from .typed import U\n",
+        "training/typed_lazy.py": "import typing\ndef f():\n    if typing.TYPE_CHECKING:\n        from .hinted2 import T\n",
+        "training/hinted2.py": "def g():\n    from .typed_lazy import f\n",
+    })
+    imports = find_imports(tmp_path, modules)
+    assert import_cycles(imports, modules, tmp_path) == []  # (b): none of them runs at import time both ways
+    assert sorted(import_cycles(imports, modules, tmp_path, lazy=True)) == [
+        "import cycle: training.both_lazy imports training.other (training/both_lazy.py:3, inside a function or "
+        "TYPE_CHECKING); training.other imports training.both_lazy (training/other.py:2, inside a function or TYPE_CHECKING)",
+        "import cycle: training.eager imports training.lazy (training/eager.py:1); training.lazy imports "
+        "training.eager (training/lazy.py:2, inside a function or TYPE_CHECKING)",
     ]

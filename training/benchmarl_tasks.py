@@ -38,16 +38,14 @@ from typing import Any
 import swarm_env
 from swarm_env import SCENARIOS
 
+from .extras import require_extra
 from .hyperparameters import PHYSICS_CHOICES, check_physics_available
 
-INSTALL_HINT = 'BenchMARL is an optional extra: pip install -c constraints.txt -e ".[benchmarl]"'
+require_extra("the BenchMARL task family", "benchmarl", "benchmarl.environments.common", "torchrl.data", "torchrl.envs")
 
-try:
-    from benchmarl.environments.common import Task, TaskClass
-    from torchrl.data import Composite
-    from torchrl.envs import EnvBase
-except ImportError as exc:  # pragma: no cover - the extra is missing
-    raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
+from benchmarl.environments.common import Task, TaskClass  # noqa: E402 - after the check of the extra
+from torchrl.data import Composite  # noqa: E402
+from torchrl.envs import EnvBase  # noqa: E402
 
 __all__ = ["ENV_NAME", "EVAL_SEED_OFFSET", "SwarmTask", "SwarmTaskClass", "task_for"]
 

@@ -15,10 +15,9 @@ from __future__ import annotations
 
 import os
 
-__all__ = ["INSTALL_HINT", "LOCAL", "init_ray", "prepare_environment"]
+__all__ = ["LOCAL", "init_ray", "prepare_environment"]
 
 LOCAL = "local"
-INSTALL_HINT = 'Ray is an optional extra: pip install -c constraints.txt -e ".[rllib]"'
 _ENVIRONMENT = {"RAY_USAGE_STATS_ENABLED": "0", "RAY_AUTH_MODE": "disabled", "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}
 
 
@@ -32,10 +31,10 @@ def init_ray(address: str | None, num_cpus: int | None = None) -> bool:
     """Start (``None``/``"local"``) or join (``"auto"``, ``"HOST:PORT"``) Ray; returns whether
     this call initialised Ray (False if this process already had it)."""
     prepare_environment()
-    try:
-        import ray
-    except ImportError as exc:
-        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
+    from .extras import require_extra
+
+    require_extra("Ray", "rllib", "ray")
+    import ray
     if ray.is_initialized():
         return False
     if address in (None, LOCAL):

@@ -1,46 +1,34 @@
 """``swarm-train --backend benchmarl``: BenchMARL's algorithms (MAPPO, IPPO, MASAC, ...) on the
-swarm's task family (:mod:`training.benchmarl_tasks`), and loading the trained policy back as a
-controller (``swarm-eval --policy benchmarl:RUN_FOLDER``).
+swarm's task family (:mod:`training.benchmarl_tasks`).  Loading a trained policy back as a
+controller is :mod:`training.benchmarl_policy` (re-exported here).
 
-Read :func:`train` top to bottom: env config (scenario + ``--set``) -> hyperparameters
-(``training/hyperparams/benchmarl.yml``: ``default`` merged with the scenario's key, then
-``--hp``; sections ``experiment``, ``model``, ``critic_model``, ``algorithms.<algo>``, ``eval``)
--> the run folder's start records (:mod:`training.run_folder`, as every backend) -> BenchMARL's
-``Experiment`` on :func:`swarm_env.torchrl_env` with ``n_copies`` copies in one batch and the
-checkpoint-selection callback -> ``run`` -> the final policy (``policy.pt``), TensorBoard logs
-moved to ``tb/``, ``timing.yml``.
+:class:`BenchmarlBackend` in the run loop of every backend (:mod:`training.run_loop`): env config
+(scenario + ``--set``) -> hyperparameters (``training/hyperparams/benchmarl.yml``: ``default``
+merged with the scenario's key, then ``--hp``; sections ``experiment``, ``model``,
+``critic_model``, ``algorithms.<algo>``, ``eval``) -> the run folder's start records (the loop's)
+-> BenchMARL's ``Experiment`` on :func:`swarm_env.torchrl_env` with ``n_copies`` copies in one
+batch and the checkpoint-selection callback -> ``run`` -> the final policy (``policy.pt``),
+TensorBoard logs moved to ``tb/``, ``timing.yml``.
 
 ``--timesteps`` counts robot-steps, as in every backend: BenchMARL's ``max_n_frames`` (steps of
 one copy) is ``timesteps / N``, rounded up to whole batches.
 
-Checkpoint selection is the SB3 backend's (:mod:`training.selection`, one definition for both;
+Checkpoint selection is every backend's (:mod:`training.selection`;
 :class:`training.benchmarl_callbacks.SelectionCallback`): every ``eval.freq_timesteps``
 robot-steps, rounded up to whole batches (the evaluation falls after the optimiser steps of the
 first batch at or past each multiple), and after the last batch, the current policy acts
-deterministically (as :func:`load_policy` makes it act) for ``eval.episodes`` episodes of the
-training config from seeds ``eval.seed + k`` (2000 on: the selection range); the row, the
-reference controller's budget on the same seeds and the key are SB3's, and the best policy so
-far is ``best_policy.pt``.  BenchMARL's own evaluation (``experiment.evaluation*``, its own
-seeds) runs beside it unchanged, for its TensorBoard curves only.
+deterministically (as :func:`training.benchmarl_policy.load_policy` makes it act) for
+``eval.episodes`` episodes of the training config from seeds ``eval.seed + k`` (2000 on: the
+selection range); the best policy so far is ``best_policy.pt``.  BenchMARL's own evaluation
+(``experiment.evaluation*``, its own seeds) runs beside it unchanged, for its TensorBoard curves.
 
-Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
-``status.yml`` (state; the sha256 of ``policy.pt`` and ``best_policy.pt``, checked by the
-loader), ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
-(observation layout; ``backend: benchmarl``), ``policy.pt`` (the final BenchMARL policy module,
-pickled whole with ``torch.save``), ``best_policy.pt`` (the module at the best evaluation),
-``evaluations.yml`` (SB3's format: rule, budget, one row per evaluation), ``benchmarl/``
-(BenchMARL's experiment folder: its checkpoint and ``config.pkl``), ``tb/`` (BenchMARL's
-TensorBoard scalars: collection, training, evaluation, timers, and the selection's
+Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only): the loop's
+records (``policy.yml`` with ``backend: benchmarl`` and ``share_policy_params``), ``policy.pt``
+(the final BenchMARL policy module, pickled whole with ``torch.save``), ``best_policy.pt`` (the
+module at the best evaluation), ``benchmarl/`` (BenchMARL's experiment folder: its checkpoint and
+``config.pkl``), ``tb/`` (BenchMARL's TensorBoard scalars and the selection's
 ``selection_<metric>``), ``timing.yml`` (``eval_time_s`` = BenchMARL's evaluations,
 ``benchmarl_eval_time_s``, + the selection's, ``selection_eval_time_s``).
-
-Loaded policies (:func:`load_policy`: a run folder means its ``best_policy.pt`` if it has one,
-else its ``policy.pt``; either file may be named) act deterministically (TorchRL's
-``ExplorationType.DETERMINISTIC``: the distribution's mode, as BenchMARL's own evaluation does)
-and check the observation layout.  With shared policy parameters (the default) the robots'
-rows are independent, so any robot count with the same layout runs (rows are grouped N at a
-time, padded, one group per call of the network, so that its shapes never depend on how many
-episodes are batched); without sharing, the env must have the trained robot count.
 """
 
 from __future__ import annotations

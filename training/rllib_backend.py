@@ -2,14 +2,14 @@
 several env runners, locally or on a Ray cluster; and loading the trained module back as a
 controller (``swarm-eval --policy rllib:RUN_FOLDER``).
 
-Read :func:`train` top to bottom: env config (scenario + ``--set``) -> hyperparameters
-(``training/hyperparams/rllib.yml``, ``default`` merged with the scenario's key, then ``--hp``)
--> the run folder's start records (as every backend) -> Ray (``--ray-address``: join that
-cluster; otherwise a local instance on loopback) -> ``PPOConfig`` on
+:class:`RLlibBackend` in the run loop of every backend (:mod:`training.run_loop`): env config
+(scenario + ``--set``) -> hyperparameters (``training/hyperparams/rllib.yml``, ``default`` merged
+with the scenario's key, then ``--hp``) -> the run folder's start records (the loop's) -> Ray
+(``--ray-address``: join that cluster; otherwise a local instance on loopback) -> ``PPOConfig`` on
 :class:`training.rllib_env.SwarmRobotsVectorEnv` (every robot a sub-environment of one vector
 env per runner, ``copies_per_runner`` copies stepped as one batch; the fast way to feed RLlib,
-see that module) -> ``train()`` until ``--timesteps`` robot-steps -> checkpoint, TensorBoard
-scalars, the team evaluation, ``timing.yml``.
+see that module) -> ``train()`` until ``--timesteps`` robot-steps -> checkpoint, the selection's
+evaluation of the final policy, TensorBoard scalars, ``timing.yml``.
 
 The code runs unchanged on a cluster: every node needs this package installed (the env
 runners import :mod:`training.rllib_env`); the env runners are Ray actors that Ray places
@@ -22,7 +22,8 @@ Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-on
 ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml`` (observation
 layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the module the loader
 reads is ``checkpoint/learner_group/learner/rl_module/default_policy``), ``evaluations.yml``
-(the team metrics of the final policy on ``eval.episodes`` seeds from ``eval.seed``), ``tb/``
+(:mod:`training.selection`'s format: rule, budget, one row, the final policy on ``eval.episodes``
+seeds from ``eval.seed``), ``tb/``
 (per-iteration returns, losses, throughput; the final evaluation under ``eval/``),
 ``timing.yml``.
 

@@ -104,6 +104,14 @@ def test_rllib_run_writes_the_common_records(rllib_run):
     assert len(timing["env_runners"]) == 1 and timing["env_runners"][0]["env_steps"] == timing["env_steps"]
     assert sum(timing["env_steps_by_node"].values()) == timing["env_steps"]
     assert yaml.safe_load((rllib_run / "policy.yml").read_text())["backend"] == "rllib"
+    # evaluations.yml in every backend's format (training.selection): rule, budget, the final policy's row, best
+    from training.selection import BEST_RULE, row_key
+
+    log = yaml.safe_load((rllib_run / "evaluations.yml").read_text())
+    assert log["rule"] == BEST_RULE and log["budget"]["source"] == "potential-field"
+    (row,) = log["evaluations"]
+    assert row["timesteps"] == timing["agent_steps"] and row["best"] is True
+    assert row_key(row)[2] == row["deviation_m"] >= 0.0
     from training.run_folder import check_model_belongs
 
     status = yaml.safe_load((rllib_run / "status.yml").read_text())

@@ -118,6 +118,7 @@ def test_swarm_train_writes_the_run_folder(run_dir):
     assert evaluations["evaluations"][-1]["best"] is True
     policy = yaml.safe_load((run_dir / "policy.yml").read_text())
     assert policy["observation"]["obs_size"] == swarm_env.parallel_env("one_node_4").obs_layout.size
+    assert policy["backend"] == "sb3"  # every backend's policy.yml names it (training.run_loop)
 
 
 def test_swarm_eval_scores_the_saved_model_as_its_episodes_in_process(run_dir, tmp_path):

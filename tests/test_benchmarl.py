@@ -142,7 +142,7 @@ def test_ippo_run_follows_the_run_folder_rules(tmp_path, capsys):
     assert [row["timesteps"] for row in yaml.safe_load((out / "evaluations.yml").read_text())["evaluations"]] == [320]
     check_model_belongs(out / "policy.pt")
     capsys.readouterr()
-    for extra, message in (([], "is not empty"), (["--resume"], "--resume is for --backend sb3 only")):
+    for extra, message in (([], "is not empty"), (["--resume"], "names no checkpoint to resume from")):
         with pytest.raises(SystemExit):
             train_cli.main([*args, *extra])
         assert message in capsys.readouterr().err

@@ -134,12 +134,12 @@ def test_rllib_hyperparameters_are_checked_key_by_key():
             load_hyperparams(HYPERPARAMS_FILE, "four_nodes_10", [override])
 
 
-def test_resume_is_refused_for_the_rllib_backend(tmp_path, capsys):
+def test_resume_of_a_folder_without_a_run_is_refused(tmp_path, capsys):
     from training import train as train_cli
 
     with pytest.raises(SystemExit):
         train_cli.main(["--backend", "rllib", "--resume", "--out", str(tmp_path / "run")])
-    assert "--resume is for --backend sb3 only" in capsys.readouterr().err
+    assert "no args.yml there, so no run to resume" in capsys.readouterr().err
 
 
 def test_swarm_eval_loads_the_rllib_run_deterministically(rllib_run, tmp_path, capsys):

@@ -10,9 +10,11 @@ of each name.
 
 Every backend runs in the same loop and writes the same records (:mod:`training.run_loop`);
 ``swarm-eval`` loads each kind of run folder through the ``swarm_env.policy_loaders`` entry
-points ``ppo:``, ``rllib:`` and ``benchmarl:``.  ``--resume`` is SB3-only: the rllib and
-benchmarl backends start a run afresh (Ctrl-C stops them with exit status 130, the state
-``interrupted`` and no checkpoint).  The heavy libraries are imported only by the backend that
+points ``ppo:``, ``rllib:`` and ``benchmarl:``.  Every backend saves periodic checkpoints
+(``--checkpoint-every``, ``--checkpoint-rollouts``) that ``--resume`` continues from; only SB3
+also saves one on Ctrl-C and resumes bit for bit (``--workers 0``); Ctrl-C stops the rllib and
+benchmarl backends with exit status 130 and the state ``interrupted``, their last periodic
+checkpoint kept.  The heavy libraries are imported only by the backend that
 runs; a missing extra is a :class:`training.extras.MissingExtraError`.
 """
 
@@ -33,6 +35,9 @@ BACKENDS = {
 """Each backend's ``--algo`` choices."""
 
 ALGOS = sorted({algo for algos in BACKENDS.values() for algo in algos})
+
+RESUMABLE = ("sb3", "rllib", "benchmarl")
+"""The backends with periodic checkpoints and ``--resume``."""
 
 SB3_ONLY = ("residual", "residual_scale", "bc_steps", "init_from", "mix", "workers")
 """Options only the SB3 backend implements (argparse ``dest`` names)."""
@@ -64,9 +69,9 @@ def check_backend_options(parser: argparse.ArgumentParser, args: argparse.Namesp
     used = [f"--{name.replace('_', '-')}" for name in SB3_ONLY if getattr(args, name) not in (None, False, 0, [])]
     if used:
         parser.error(f"{', '.join(used)}: only the sb3 backend has {'it' if len(used) == 1 else 'them'}")
-    if args.resume:
-        parser.error(f"--resume is for --backend sb3 only: the {args.backend} backend starts a run afresh "
-                     "(--overwrite replaces the run in a non-empty --out)")
+    if args.resume and args.backend not in RESUMABLE:
+        parser.error(f"--resume is for --backend {' and '.join(RESUMABLE)} only: the {args.backend} backend starts a run "
+                     "afresh (--overwrite replaces the run in a non-empty --out)")
     if args.env_runners is not None and (args.backend != "rllib" or args.env_runners < 0):
         parser.error("--env-runners: an integer >= 0, for --backend rllib only")
     if args.update_threads is not None and (args.backend == "rllib" or args.update_threads < 1):

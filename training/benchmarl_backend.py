@@ -22,7 +22,14 @@ deterministically (as :func:`training.benchmarl_policy.load_policy` makes it act
 selection range); the best policy so far is ``best_policy.pt``.  BenchMARL's own evaluation
 (``experiment.evaluation*``, its own seeds) runs beside it unchanged, for its TensorBoard curves.
 
-Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only): the loop's
+Periodic checkpoints (``--checkpoint-every`` seconds, ``--checkpoint-rollouts`` batches, and one
+before the first batch): ``checkpoints/<timesteps>/experiment.pt``, BenchMARL's
+``Experiment.state_dict()`` (networks, losses, collector, counters; the on-policy batch left out),
+by the run folder's rules (:meth:`training.run_folder.RunFolder.save_checkpoint_files`).
+``--resume`` loads it into a new experiment whose env copies start fresh episodes from a seed of
+their own (:func:`training.run_loop.resume_seed`): the resumed run goes on, not bit for bit.
+
+Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` from a periodic checkpoint): the loop's
 records (``policy.yml`` with ``backend: benchmarl`` and ``share_policy_params``), ``policy.pt``
 (the final BenchMARL policy module, pickled whole with ``torch.save``), ``best_policy.pt`` (the
 module at the best evaluation), ``benchmarl/`` (BenchMARL's experiment folder: its checkpoint and
@@ -50,12 +57,14 @@ from .extras import require_extra
 from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, check_physics_available,
                               read_table)
 from .run_folder import RunFolder
-from .run_loop import PROG, RunSpec, resolved_args, with_torch_threads
+from .run_loop import PROG, PeriodicSave, RunSpec, resolved_args, resume_seed, with_torch_threads
 
 __all__ = ["ALGORITHMS", "BEST_POLICY_MODULE", "HYPERPARAMS_FILE", "POLICY_MODULE", "BenchmarlBackend",
            "BenchmarlController", "build_experiment", "frames_for", "load_hyperparams", "load_policy"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "benchmarl.yml"
+CHECKPOINT_FILE = "experiment.pt"
+"""The file of a periodic checkpoint: BenchMARL's ``Experiment.state_dict()`` (``torch.save``)."""
 
 ALGORITHMS = {
     "mappo": "MappoConfig",
@@ -210,14 +219,16 @@ class BenchmarlLearner:
         from .benchmarl_callbacks import SelectionCallback
 
         args, hp, config = spec.args, spec.hp, spec.configs[0]
-        self.args, self.hp, self.config = args, hp, config
+        self.args, self.hp, self.config, self.folder = args, hp, config, folder
         bm_folder = folder.path / "benchmarl"
-        bm_folder.mkdir()
+        bm_folder.mkdir(exist_ok=args.resume)
         layout = swarm_env.obs_layout(config)
         self.callback = SelectionCallback(config, folder, hp["eval"], layout.size,
                                           bool(hp["experiment"].get("share_policy_params", True)))
+        # a resumed part collects fresh episodes from seeds of its own (its networks come from the checkpoint)
+        self.seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1) if args.resume else args.seed
         self.experiment = experiment = build_experiment(
-            config, args.algo, hp, args.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
+            config, args.algo, hp, self.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
             callbacks=[self.callback])
         self.env_timer = _EnvTimer(experiment)
         self.benchmarl_eval_s = 0.0  # BenchMARL's own evaluations
@@ -249,6 +260,51 @@ class BenchmarlLearner:
         experiment._optimizer_loop = timed(experiment._optimizer_loop)
         experiment.algorithm.process_batch = timed(experiment.algorithm.process_batch)
 
+        # periodic checkpoints: BenchMARL offers one after every batch (its counters updated),
+        # saved into the run folder by its rules when due by time or by batches
+        self.checkpoints = PeriodicSave(args.checkpoint_every, args.checkpoint_rollouts)
+        self.checkpoint_time_s = 0.0
+        experiment.config.checkpoint_interval = experiment.config.collected_frames_per_batch(experiment.on_policy)
+        experiment._save_experiment = self._offer_checkpoint
+        if args.resume:
+            self._resume(spec)
+        self.frames_at_start = int(experiment.total_frames)
+
+    def _resume(self, spec: RunSpec) -> None:
+        """Continue from the checkpoint ``status.yml`` names: the experiment's state (networks,
+        losses, collector, counters) and the selection's evaluations as they were then."""
+        import torch
+
+        folder, source = self.folder, self.folder.resume_from
+        self.experiment.load_state_dict(torch.load(source / CHECKPOINT_FILE, weights_only=False, map_location="cpu"))
+        saved_evaluations = source / "evaluations.yml"
+        if saved_evaluations.is_file():
+            folder.write_text("evaluations.yml", saved_evaluations.read_text(encoding="utf-8"))
+        else:
+            (folder.path / "evaluations.yml").unlink(missing_ok=True)
+        self.callback.restore()
+        folder.status["resumes"].append({"at_timesteps": folder.status["timesteps"], "seed": self.seed,
+                                         "exact": False, "command": spec.command})
+        folder.mark_process()
+        folder.set_state("training", folder.status["timesteps"])
+
+    def _offer_checkpoint(self) -> None:
+        """BenchMARL's ``_save_experiment`` after a batch: a checkpoint when one is due."""
+        experiment = self.experiment
+        last = experiment.n_iters_performed >= experiment.config.get_max_n_iters(experiment.on_policy)
+        if not last and self.checkpoints.due():  # the final policy.pt follows the last batch
+            self.save_checkpoint()
+
+    def save_checkpoint(self) -> None:
+        """``checkpoints/<timesteps>/experiment.pt`` (BenchMARL's state dict), atomically, named in ``status.yml``."""
+        import torch
+
+        start = time.perf_counter()
+        state = self.experiment.state_dict()
+        self.folder.save_checkpoint_files(self.timesteps, lambda temporary: torch.save(state, temporary / CHECKPOINT_FILE))
+        self.checkpoints.saved_now()
+        self.checkpoint_time_s += time.perf_counter() - start
+
     @property
     def selection(self) -> Any:
         return self.callback.selection
@@ -258,6 +314,8 @@ class BenchmarlLearner:
         return int(self.experiment.total_frames) * self.config.n_robots
 
     def learn(self, timesteps: int) -> None:
+        if not self.args.resume:  # a run killed at any time from now on has a checkpoint to resume from
+            self.save_checkpoint()
         self.experiment.run()  # to the frames of the run (``timesteps`` rounded up to whole batches)
 
     def save(self, folder: RunFolder) -> None:
@@ -270,15 +328,17 @@ class BenchmarlLearner:
 
     def timing(self, learn_wall_s: float, wall_s: float) -> dict[str, Any]:
         experiment, config, selection_s = self.experiment, self.config, self.callback.eval_time_s
-        env_steps = int(experiment.total_frames)
+        env_steps = int(experiment.total_frames) - self.frames_at_start  # this process's (a resumed run's part)
         eval_time_s = self.benchmarl_eval_s + selection_s
         timing = run_folder.timing_record(
             wall_s=wall_s, learn_wall_s=learn_wall_s, eval_time_s=eval_time_s, bc_time_s=0.0,
             env_time_s=self.env_timer.collector_env_time_s(), reference_time_s=0.0, env_steps=env_steps,
-            agent_steps=env_steps * config.n_robots, n_copies=int(self.hp["n_copies"]),
+            agent_steps=int(experiment.total_frames) * config.n_robots, n_copies=int(self.hp["n_copies"]),
             robots_per_copy=[config.n_robots], workers=0, torch_threads=max(1, self.args.torch_threads),
         )
         timing["update_threads"] = self.update_threads
+        timing["checkpoints"] = self.checkpoints.saved
+        timing["checkpoint_time_s"] = round(self.checkpoint_time_s, 4)
         loop_s = max(learn_wall_s - eval_time_s, 1e-9)
         timing.update(
             backend="benchmarl", algo=self.args.algo, iterations=int(experiment.n_iters_performed),

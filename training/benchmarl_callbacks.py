@@ -51,6 +51,11 @@ class SelectionCallback(Callback):
         # BenchMARL pickles its callbacks into benchmarl/.../config.pkl at set-up: not the experiment
         return {**self.__dict__, "experiment": None}
 
+    def restore(self) -> None:
+        """Take the evaluations so far from the run folder's ``evaluations.yml`` (a resumed run)."""
+        self.selection.restore()
+        self.last_eval = int(self.selection.history[-1]["timesteps"]) if self.selection.history else 0
+
     @property
     def eval_time_s(self) -> float:
         return self.selection.eval_time_s

@@ -38,7 +38,9 @@ def init_ray(address: str | None, num_cpus: int | None = None) -> bool:
     if ray.is_initialized():
         return False
     if address in (None, LOCAL):
-        ray.init(num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1", log_to_driver=False,
+        # address "local": a new instance even when another process's `ray start` cluster runs on
+        # this machine (ray.init() without an address would join that one)
+        ray.init(address=LOCAL, num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1", log_to_driver=False,
                  configure_logging=False)
     else:
         ray.init(address=address, log_to_driver=False, configure_logging=False)

@@ -17,7 +17,12 @@ on the cluster's nodes (one CPU each), the learner runs in the driver.  ``timing
 each env runner's node, its sampled env-steps and its sampling rate (``env_runners``) and the
 sum per node (``env_steps_by_node``).
 
-Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
+Periodic checkpoints (``--checkpoint-every`` seconds, ``--checkpoint-rollouts`` training
+iterations, and one before the first): ``checkpoints/<timesteps>/algorithm/``
+(``Algorithm.save_to_path``), by the run folder's rules; ``--resume`` restores the algorithm from
+it, with env runners seeded afresh (:func:`training.run_loop.resume_seed`; not bit for bit).
+
+Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` from a periodic checkpoint):
 ``status.yml`` (state; the sha256 of the checkpoint folder, checked by the loader),
 ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml`` (observation
 layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the module the loader
@@ -50,12 +55,14 @@ from .extras import require_extra
 from .hyperparameters import RLLIB_RULES, apply_overrides, check_hyperparams, read_table
 from .ray_cluster import init_ray, prepare_environment
 from .run_folder import RunFolder, check_layout
-from .run_loop import PROG, RunSpec, resolved_args
+from .run_loop import PROG, PeriodicSave, RunSpec, resolved_args, resume_seed
 from .selection import LOGGED_METRICS, Selection
 
 __all__ = ["HYPERPARAMS_FILE", "RLlibBackend", "RLlibController", "build_config", "load_policy"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "rllib.yml"
+CHECKPOINT_DIR = "algorithm"
+"""The folder of a periodic checkpoint (``checkpoints/<timesteps>/algorithm``): ``Algorithm.save_to_path``."""
 ENV_NAME = "swarm_env_robots"
 """The name :func:`train` registers :func:`training.rllib_env.env_creator` under."""
 MODULE_PATH = ("checkpoint", "learner_group", "learner", "rl_module", "default_policy")
@@ -138,7 +145,12 @@ class RLlibLearner:
         import ray
 
         self.args, self.hp, self.config, self.folder = spec.args, spec.hp, spec.configs[0], folder
-        self.sampled = 0
+        self.sampled = self.sampled_at_start = int(folder.status["timesteps"]) if self.args.resume else 0
+        self.lifetime_offset: int | None = 0 if not self.args.resume else None  # set by the first result
+        self.checkpoints = PeriodicSave(self.args.checkpoint_every, self.args.checkpoint_rollouts)
+        self.checkpoint_time_s = 0.0
+        # a resumed part samples fresh episodes from seeds of its own (its state comes from the checkpoint)
+        self.seed = resume_seed(self.args.seed, len(folder.status["resumes"]) + 1) if self.args.resume else self.args.seed
         self.history: list[dict[str, Any]] = []
         self.runners: list[dict[str, Any]] = []
         self.eval_s = 0.0
@@ -148,7 +160,9 @@ class RLlibLearner:
                                 num_cpus=None if self.args.ray_address else max(2, self.hp["env_runners"]))
         self._ray = ray
         try:
-            self.algo = build_config(self.config, self.hp, self.args.seed).build_algo()
+            self.algo = build_config(self.config, self.hp, self.seed).build_algo()
+            if self.args.resume:
+                self._resume(spec)
             if not self.args.no_tb:
                 from torch.utils.tensorboard import SummaryWriter
 
@@ -157,16 +171,41 @@ class RLlibLearner:
             self.close()
             raise
 
+    def _resume(self, spec: RunSpec) -> None:
+        """Continue from the checkpoint ``status.yml`` names (the whole ``Algorithm``: module,
+        optimiser, runners' connectors)."""
+        folder = self.folder
+        self.algo.restore_from_path(str((folder.resume_from / CHECKPOINT_DIR).resolve()))
+        folder.status["resumes"].append({"at_timesteps": folder.status["timesteps"], "seed": self.seed,
+                                         "exact": False, "command": spec.command})
+        folder.mark_process()
+        folder.set_state("training", folder.status["timesteps"])
+
     @property
     def timesteps(self) -> int:
         return self.sampled
 
+    def save_checkpoint(self) -> None:
+        """``checkpoints/<timesteps>/algorithm/`` (``Algorithm.save_to_path``), atomically, named in ``status.yml``."""
+        start = time.perf_counter()
+        self.folder.save_checkpoint_files(
+            self.sampled, lambda temporary: self.algo.save_to_path(str((temporary / CHECKPOINT_DIR).resolve())))
+        self.checkpoints.saved_now()
+        self.checkpoint_time_s += time.perf_counter() - start
+
     def learn(self, timesteps: int) -> None:
         t_learn = time.perf_counter()
+        if not self.args.resume:  # a run killed at any time from now on has a checkpoint to resume from
+            self.save_checkpoint()
         while self.sampled < timesteps:
             result = self.algo.train()
-            self.sampled = int(result.get("num_env_steps_sampled_lifetime", result.get("env_runners", {}).get(
+            lifetime = int(result.get("num_env_steps_sampled_lifetime", result.get("env_runners", {}).get(
                 "num_env_steps_sampled_lifetime", 0)))
+            if self.lifetime_offset is None:  # a restored Algorithm may count from the checkpoint's steps or from 0
+                self.lifetime_offset = self.sampled_at_start if lifetime <= self.sampled_at_start else 0
+            self.sampled = lifetime + self.lifetime_offset
+            if self.sampled < timesteps and self.checkpoints.due():
+                self.save_checkpoint()
             row = _row(result, self.sampled, time.perf_counter() - t_learn)
             self.history.append(row)
             if self.writer is not None:
@@ -196,7 +235,7 @@ class RLlibLearner:
 
     def timing(self, learn_wall_s: float, wall_s: float) -> dict[str, Any]:
         config, hp, runners = self.config, self.hp, self.runners
-        env_steps = self.sampled // config.n_robots
+        env_steps = (self.sampled - self.sampled_at_start) // config.n_robots  # this process's (a resumed run's part)
         sample_s = max((r["sample_s"] for r in runners), default=0.0)
         timing = run_folder.timing_record(
             wall_s=wall_s, learn_wall_s=learn_wall_s, eval_time_s=0.0, bc_time_s=0.0,
@@ -208,7 +247,7 @@ class RLlibLearner:
         for runner in runners:
             by_node[runner["node_id"]] += runner["env_steps"]
         timing.update(
-            backend="rllib", final_eval_time_s=round(self.eval_s, 3), iterations=len(self.history),
+            checkpoints=self.checkpoints.saved, checkpoint_time_s=round(self.checkpoint_time_s, 4), backend="rllib", final_eval_time_s=round(self.eval_s, 3), iterations=len(self.history),
             ray_address=self.args.ray_address or "local", env_runners=runners, env_steps_by_node=dict(by_node),
             sampling_env_steps_per_s_per_runner=[r["env_steps_per_s"] for r in runners],
             slowest_runner_sample_s=round(sample_s, 3),

@@ -268,14 +268,16 @@ class RunFolder:
         if status is None:
             raise RunFolderError(f"--resume {self.path}: no {STATUS_FILE} there, so no run to resume")
         checkpoint = status.get("checkpoint")
-        if status.get("state") not in ("interrupted", "complete"):
+        # a periodic checkpoint is the one to resume from; an SB3 run that ended (complete, or
+        # saved on Ctrl-C) dropped its record for the final model.zip
+        if status.get("state") not in ("interrupted", "complete") or checkpoint:
             if not checkpoint:
                 raise RunFolderError(
                     f"--resume {self.path}: the run is in state {status.get('state')!r} and recorded no checkpoint (it "
                     "is running, or it was killed before its first periodic checkpoint): nothing to resume from; use "
                     "--overwrite to start again"
                 )
-            if process_alive(status.get("pid"), status.get("host")):
+            if status.get("state") == "training" and process_alive(status.get("pid"), status.get("host")):
                 raise RunFolderError(
                     f"--resume {self.path}: the run is still training (process {status.get('pid')} on "
                     f"{status.get('host')}); stop it first"
@@ -284,13 +286,16 @@ class RunFolder:
             if not self.resume_from.is_dir() or sha256_of(self.resume_from) != checkpoint["sha256"]:
                 raise RunFolderError(f"--resume {self.path}: the checkpoint {checkpoint['path']} that {STATUS_FILE} "
                                      "names is missing or differs from what the run recorded")
+            # the run goes on from the checkpoint's step count (a run stopped later trained past it)
+            status["timesteps"] = int(checkpoint["timesteps"])
         else:
             self.resume_from = self.path
             for name in ("model.zip", "vecnormalize.pkl"):
                 if (self.path / name).exists() or name in status.get("files", {}):
                     check_model_belongs(self.path / name, status)
             if "model.zip" not in status.get("files", {}):
-                raise RunFolderError(f"--resume {self.path}: {STATUS_FILE} names no model.zip checkpoint")
+                raise RunFolderError(f"--resume {self.path}: {STATUS_FILE} names no checkpoint to resume from (no "
+                                     "model.zip, no periodic checkpoint)")
         self.removed_temporaries = remove_stale_temporaries(self.path)
         status.setdefault("resumes", [])
         return status
@@ -324,17 +329,26 @@ class RunFolder:
         then ``status.yml`` names it with its hash and the step count, then older checkpoints are
         removed.  A SIGKILL at any point leaves ``status.yml`` naming a complete checkpoint.  ``extra``:
         more files of the checkpoint by name (the SB3 backend's ``resume_state.pkl``)."""
-        name = f"{PERIODIC_DIR}/{int(timesteps):012d}"
-        with atomic_directory(self.path / name) as temporary:
+        def write(temporary: Path) -> None:
             buffer = io.BytesIO()  # SB3 leaves its file open when a write fails (a full disk)
             model.save(buffer)
             (temporary / "model.zip").write_bytes(buffer.getvalue())
             if vecnorm is not None:
                 vecnorm.save(str(temporary / "vecnormalize.pkl"))
-            if (self.path / "evaluations.yml").is_file():
-                shutil.copyfile(self.path / "evaluations.yml", temporary / "evaluations.yml")
             for extra_name, data in (extra or {}).items():
                 (temporary / extra_name).write_bytes(data)
+
+        return self.save_checkpoint_files(timesteps, write)
+
+    def save_checkpoint_files(self, timesteps: int, write: Any) -> Path:
+        """A periodic checkpoint of any backend, by the rules of :meth:`save_checkpoint`:
+        ``write(folder)`` puts the backend's files into the (temporary) checkpoint folder, which
+        also gets a copy of ``evaluations.yml``; then ``status.yml`` names it."""
+        name = f"{PERIODIC_DIR}/{int(timesteps):012d}"
+        with atomic_directory(self.path / name) as temporary:
+            write(temporary)
+            if (self.path / "evaluations.yml").is_file():
+                shutil.copyfile(self.path / "evaluations.yml", temporary / "evaluations.yml")
         self.status["checkpoint"] = {"path": name, "timesteps": int(timesteps), "sha256": sha256_of(self.path / name)}
         self.status["timesteps"] = int(timesteps)
         self.write_status()

@@ -31,13 +31,15 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, NoReturn, Protocol
 
+import numpy as np
+
 from swarm_env import SwarmConfig
 from swarm_env.files import interrupts_held
 
 from . import run_folder
 from .run_folder import RunFolder
 
-__all__ = ["PATH_ARGS", "PROG", "Backend", "Learner", "RunSpec", "policy_record", "resolved_args", "run", "stop",
+__all__ = ["PATH_ARGS", "PROG", "Backend", "Learner", "PeriodicSave", "RunSpec", "policy_record", "resolved_args", "resume_seed", "run", "stop",
            "with_torch_threads"]
 
 PROG = "swarm-train"
@@ -115,6 +117,27 @@ class Backend(Protocol):
         """Build the env and the learner on ``folder`` (the start records are written)."""
 
 
+class PeriodicSave:
+    """When a periodic checkpoint is due: ``every_s`` seconds of wall time or ``every_batches``
+    batches (rollouts) since the last one (0 turns a rule off)."""
+
+    def __init__(self, every_s: float, every_batches: int) -> None:
+        self.every_s, self.every_batches = float(every_s), int(every_batches)
+        self.saved, self.batches_since = 0, 0
+        self.last_saved = time.monotonic()
+
+    def due(self) -> bool:
+        """Called once per batch boundary: whether to save now."""
+        self.batches_since += 1
+        by_time = self.every_s > 0 and time.monotonic() - self.last_saved >= self.every_s
+        return by_time or (self.every_batches > 0 and self.batches_since >= self.every_batches)
+
+    def saved_now(self) -> None:
+        self.saved += 1
+        self.batches_since = 0
+        self.last_saved = time.monotonic()
+
+
 def stop(message: str, status: int = 2) -> NoReturn:
     """End the command with one line (no traceback): stderr, or stdout for status 0."""
     print(f"{PROG}: {message}", file=sys.stderr if status else sys.stdout, flush=True)
@@ -147,6 +170,12 @@ def resolved_args(args: argparse.Namespace, **resolved: Any) -> dict[str, Any]:
     record.update({key: run_folder.recorded_path(getattr(args, key)) for key in PATH_ARGS})
     record.update(resolved)
     return record
+
+
+def resume_seed(seed: int, segment: int) -> int:
+    """Seed of a run's ``segment``-th resumed part: its own stream of the run's seed, so a resumed
+    run does not replay the episodes it started with."""
+    return int(np.random.SeedSequence(int(seed), spawn_key=(0x5E5, segment)).generate_state(1)[0] % (2**31))
 
 
 def policy_record(backend: str, spec: RunSpec) -> dict[str, Any]:
@@ -210,8 +239,13 @@ def run(backend: Backend, spec: RunSpec, argv: list[str]) -> dict[str, Any]:
         if learner.saves_on_interrupt:
             stop(f"interrupted at {learner.timesteps} robot-steps; checkpoint saved in {folder.path} "
                  f"(continue with: {PROG} --resume --out {folder.path})", status=130)
+        checkpoint = folder.status.get("checkpoint")
+        if checkpoint:
+            stop(f"interrupted at {learner.timesteps} robot-steps; the {backend.name} backend saves no checkpoint on "
+                 f"Ctrl-C: continue from its last periodic one, at {checkpoint['timesteps']} robot-steps, with: {PROG} "
+                 f"--resume --out {folder.path}", status=130)
         stop(f"interrupted at {learner.timesteps} robot-steps; the {backend.name} backend saves no checkpoint on "
-             "Ctrl-C (--resume is sb3-only)", status=130)
+             "Ctrl-C, and it has no periodic one", status=130)
     for line in learner.summary(timing, folder):
         print(line, flush=True)
     return timing

@@ -19,7 +19,7 @@ from swarm_env import SwarmConfig
 from . import run_folder
 from .hyperparameters import activations, check_physics_available, load_hyperparams, residual_gate
 from .run_folder import RunFolder, config_label
-from .run_loop import PROG, RunSpec, resolved_args, stop
+from .run_loop import PROG, RunSpec, resolved_args, resume_seed, stop
 from .warm_start import WarmStartError, behaviour_clone, check_warm_start, warm_start
 
 __all__ = ["RESUME_STATE_FILE", "SB3Backend", "capture_resume_state", "training_configs"]
@@ -314,9 +314,3 @@ def restore_rng_states(states: dict[str, Any]) -> None:
     th.set_rng_state(states["torch"])
     np.random.set_state(states["numpy"])
     random.setstate(states["random"])
-
-
-def resume_seed(seed: int, segment: int) -> int:
-    """Seed of a run's ``segment``-th resumed part: its own stream of the run's seed, so a resumed
-    run does not replay the episodes it started with."""
-    return int(np.random.SeedSequence(int(seed), spawn_key=(0x5E5, segment)).generate_state(1)[0] % (2**31))

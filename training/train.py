@@ -32,7 +32,7 @@ from swarm_env.files import write_failure
 from swarm_env.scenarios import unknown_scenario_message
 
 from . import run_folder
-from .backends import ALGOS, BACKENDS, check_backend_options, make_backend
+from .backends import ALGOS, BACKENDS, RESUMABLE, check_backend_options, make_backend
 from .extras import MissingExtraError
 from .hyperparameters import HYPERPARAMS_FILE, PHYSICS_CHOICES
 from .run_loop import PATH_ARGS, PROG, run, stop
@@ -104,12 +104,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--overwrite", action="store_true", help="replace the run in a non-empty --out")
     parser.add_argument(
         "--checkpoint-every", type=float, default=CHECKPOINT_EVERY_S, metavar="SECONDS",
-        help=f"sb3: save a crash-safe checkpoint (checkpoints/ in --out) at the first rollout boundary after this many "
+        help=f"save a crash-safe checkpoint (checkpoints/ in --out) at the first rollout (batch) boundary after this many "
         f"seconds (default {CHECKPOINT_EVERY_S:g}; 0 = by --checkpoint-rollouts only), so a SIGKILL loses at most that much; "
         "--resume continues from it",
     )
     parser.add_argument("--checkpoint-rollouts", type=int, default=0, metavar="K",
-                        help="sb3: also save a checkpoint every K rollouts (default 0 = by time only)")
+                        help="also save a checkpoint every K rollouts (batches, rllib: training iterations; default 0 = by time only)")
     parser.add_argument("--residual", action="store_true", help="learn a residual on the reference controller")
     parser.add_argument("--residual-scale", type=float, default=None, help="bound of the residual (default: hyperparams)")
     parser.add_argument("--bc-steps", type=int, default=0, help="behaviour-cloning gradient steps before PPO")
@@ -154,7 +154,7 @@ for when the current directory does not have it: the directory holding the ``tra
 (their ``hyperparams: training/hyperparams/ppo.yml``), then the packaged hyperparameter folder."""
 
 RESUME_KEEPS = (
-    "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "mix", "residual", "residual_scale", "bc_steps", "init_from",
+    "backend", "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "mix", "residual", "residual_scale", "bc_steps", "init_from",
     "overrides", "hp_overrides", "hyperparams",
 )
 """Arguments a resumed run takes from its ``args.yml`` (giving a different one is an error)."""
@@ -198,19 +198,21 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.resume and args.overwrite:
             parser.error("--resume and --overwrite exclude each other")
+        if args.resume:
+            if args.backend not in RESUMABLE:  # as given, then as the run's args.yml says
+                check_backend_options(parser, args)
+            args = resumed_args(parser, args)
         if args.backend == "sb3":
             if args.algo != "ppo":
                 parser.error(f"--algo {args.algo} needs --backend benchmarl; the sb3 backend trains ppo")
-            if args.resume:
-                args = resumed_args(parser, args)
             if args.workers < 0:
                 parser.error("--workers must be >= 0")
-            if not (args.checkpoint_every >= 0 and np.isfinite(args.checkpoint_every)):
-                parser.error("--checkpoint-every must be a finite number of seconds >= 0")
-            if args.checkpoint_rollouts < 0:
-                parser.error("--checkpoint-rollouts must be >= 0")
         else:
             check_backend_options(parser, args)
+        if not (args.checkpoint_every >= 0 and np.isfinite(args.checkpoint_every)):
+            parser.error("--checkpoint-every must be a finite number of seconds >= 0")
+        if args.checkpoint_rollouts < 0:
+            parser.error("--checkpoint-rollouts must be >= 0")
         if args.timesteps < 1:
             parser.error("--timesteps must be >= 1")
         if args.n_envs is not None and args.n_envs < 1:

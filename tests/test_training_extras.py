@@ -58,7 +58,8 @@ def test_the_policy_loaders_raise_the_same_exception(monkeypatch, tmp_path):
     from training.rllib_backend import load_policy as load_rllib
 
     env = None  # the extra is checked before the env is looked at
-    monkeypatch.setitem(sys.modules, "ray", None)
+    # the loader's own module None (an import of it fails even when Ray was imported before)
+    monkeypatch.setitem(sys.modules, "ray.rllib.core.rl_module.rl_module", None)
     with pytest.raises(MissingExtraError, match=r"\[rllib\]"):
         load_rllib(tmp_path, env)
     monkeypatch.setitem(sys.modules, "torch", None)

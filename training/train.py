@@ -13,7 +13,7 @@ them from the run's ``args.yml``, :func:`resumed_args`), picks the backend
 loop (:func:`training.run_loop.run`), which writes the run folder.  Exit status: 0 done (or
 nothing left to resume), 2 a refused option or run folder, 130 Ctrl-C.  The variants, the run
 folder's files, the checkpoint selection and ``timing.yml`` are described in docs/training.md
-("The training command").
+("The training command, in detail").
 """
 
 from __future__ import annotations
@@ -98,8 +98,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--out", required=True, help="run folder (created; it must be empty, see --resume and --overwrite)")
     parser.add_argument(
         "--resume", action="store_true",
-        help="continue the interrupted (or finished) run in --out from its checkpoint: its arguments, step count, "
-        "optimizer state and normalisation statistics; --timesteps may raise the total (sb3 backend only)",
+        help="continue the interrupted (or finished) run in --out from its checkpoint: its arguments (the backend "
+        "too), step count, optimizer state and normalisation statistics; --timesteps may raise the total (sb3: also "
+        "from the model saved on Ctrl-C or at the end; rllib, benchmarl: from the last periodic checkpoint)",
     )
     parser.add_argument("--overwrite", action="store_true", help="replace the run in a non-empty --out")
     parser.add_argument(

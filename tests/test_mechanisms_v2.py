@@ -179,7 +179,7 @@ def test_the_v2_report_pairs_the_declared_cells_and_corrects_over_its_tests(tmp_
     path.write_text(TINY_V2)
     grid = v2.load_grid_v2(path)
     assert len(grid.cells()) == 5 and len(grid.declared_tests()) == 3
-    report = v2.run_grid_v2(grid, progress=False)
+    report = mechanisms.run_grid_v2(grid, progress=False)
     cells = {(c["schedule"], c["inactive_mode"]): c for c in report["cells"]}
     assert cells[("simultaneous", None)]["load"] == pytest.approx(14 / 3)
     assert cells[("simultaneous_equal_load", None)]["load"] == pytest.approx(cells[("alternating", "hold")]["load"])

@@ -1,14 +1,14 @@
 """``swarm-train --backend benchmarl``: BenchMARL's algorithms (MAPPO, IPPO, MASAC, ..., and the
-value-based QMIX, VDN, IQL) on the swarm's task family (:mod:`training.benchmarl_tasks`), and loading the trained policy back as a
-controller (``swarm-eval --policy benchmarl:RUN_FOLDER``).
+value-based QMIX, VDN, IQL) on the swarm's task family (:mod:`training.benchmarl_tasks`).  Loading a trained policy back as a
+controller is :mod:`training.benchmarl_policy` (re-exported here).
 
-Read :func:`train` top to bottom: env config (scenario + ``--set``) -> hyperparameters
-(``training/hyperparams/benchmarl.yml``: ``default`` merged with the scenario's key, then
-``--hp``; sections ``experiment``, ``model``, ``critic_model``, ``algorithms.<algo>``, ``eval``)
--> the run folder's start records (:mod:`training.run_folder`, as every backend) -> BenchMARL's
-``Experiment`` on :func:`swarm_env.torchrl_env` with ``n_copies`` copies in one batch and the
-checkpoint-selection callback -> ``run`` -> the final policy (``policy.pt``), TensorBoard logs
-moved to ``tb/``, ``timing.yml``.
+:class:`BenchmarlBackend` in the run loop of every backend (:mod:`training.run_loop`): env config
+(scenario + ``--set``) -> hyperparameters (``training/hyperparams/benchmarl.yml``: ``default``
+merged with the scenario's key, then ``--hp``; sections ``experiment``, ``model``,
+``critic_model``, ``algorithms.<algo>``, ``eval``) -> the run folder's start records (the loop's)
+-> BenchMARL's ``Experiment`` on :func:`swarm_env.torchrl_env` with ``n_copies`` copies in one
+batch and the checkpoint-selection callback -> ``run`` -> the final policy (``policy.pt``),
+TensorBoard logs moved to ``tb/``, ``timing.yml``.
 
 Actions: the config's ``action_type`` decides, and BenchMARL runs the variant of the algorithm
 for it (``--set action_type=discrete`` makes MAPPO and IPPO the discrete ones, on
@@ -19,34 +19,29 @@ run's ``config.yml`` records it).
 ``--timesteps`` counts robot-steps, as in every backend: BenchMARL's ``max_n_frames`` (steps of
 one copy) is ``timesteps / N``, rounded up to whole batches.
 
-Checkpoint selection is the SB3 backend's (:mod:`training.selection`, one definition for both;
+Checkpoint selection is every backend's (:mod:`training.selection`;
 :class:`training.benchmarl_callbacks.SelectionCallback`): every ``eval.freq_timesteps``
 robot-steps, rounded up to whole batches (the evaluation falls after the optimiser steps of the
 first batch at or past each multiple), and after the last batch, the current policy acts
-deterministically (as :func:`load_policy` makes it act) for ``eval.episodes`` episodes of the
-training config from seeds ``eval.seed + k`` (2000 on: the selection range); the row, the
-reference controller's budget on the same seeds and the key are SB3's, and the best policy so
-far is ``best_policy.pt``.  BenchMARL's own evaluation (``experiment.evaluation*``, its own
-seeds) runs beside it unchanged, for its TensorBoard curves only.
+deterministically (as :func:`training.benchmarl_policy.load_policy` makes it act) for
+``eval.episodes`` episodes of the training config from seeds ``eval.seed + k`` (2000 on: the
+selection range); the best policy so far is ``best_policy.pt``.  BenchMARL's own evaluation
+(``experiment.evaluation*``, its own seeds) runs beside it unchanged, for its TensorBoard curves.
 
-Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` is SB3-only):
-``status.yml`` (state; the sha256 of ``policy.pt`` and ``best_policy.pt``, checked by the
-loader), ``config.yml``, ``args.yml``, ``command.txt``, ``hyperparams.yml``, ``policy.yml``
-(observation layout; ``backend: benchmarl``), ``policy.pt`` (the final BenchMARL policy module,
-pickled whole with ``torch.save``), ``best_policy.pt`` (the module at the best evaluation),
-``evaluations.yml`` (SB3's format: rule, budget, one row per evaluation), ``benchmarl/``
-(BenchMARL's experiment folder: its checkpoint and ``config.pkl``), ``tb/`` (BenchMARL's
-TensorBoard scalars: collection, training, evaluation, timers, and the selection's
+Periodic checkpoints (``--checkpoint-every`` seconds, ``--checkpoint-rollouts`` batches, and one
+before the first batch): ``checkpoints/<timesteps>/experiment.pt``, BenchMARL's
+``Experiment.state_dict()`` (networks, losses, collector, counters; the on-policy batch left out),
+by the run folder's rules (:meth:`training.run_folder.RunFolder.save_checkpoint_files`).
+``--resume`` loads it into a new experiment whose env copies start fresh episodes from a seed of
+their own (:func:`training.run_loop.resume_seed`): the resumed run goes on, not bit for bit.
+
+Run folder (refused if not empty, unless ``--overwrite``; ``--resume`` from a periodic checkpoint): the loop's
+records (``policy.yml`` with ``backend: benchmarl`` and ``share_policy_params``), ``policy.pt``
+(the final BenchMARL policy module, pickled whole with ``torch.save``), ``best_policy.pt`` (the
+module at the best evaluation), ``benchmarl/`` (BenchMARL's experiment folder: its checkpoint and
+``config.pkl``), ``tb/`` (BenchMARL's TensorBoard scalars and the selection's
 ``selection_<metric>``), ``timing.yml`` (``eval_time_s`` = BenchMARL's evaluations,
 ``benchmarl_eval_time_s``, + the selection's, ``selection_eval_time_s``).
-
-Loaded policies (:func:`load_policy`: a run folder means its ``best_policy.pt`` if it has one,
-else its ``policy.pt``; either file may be named) act deterministically (TorchRL's
-``ExplorationType.DETERMINISTIC``: the distribution's mode, as BenchMARL's own evaluation does)
-and check the observation layout.  With shared policy parameters (the default) the robots'
-rows are independent, so any robot count with the same layout runs (rows are grouped N at a
-time, padded, one group per call of the network, so that its shapes never depend on how many
-episodes are batched); without sharing, the env must have the trained robot count.
 """
 
 from __future__ import annotations
@@ -54,29 +49,29 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
-import shlex
 import shutil
 import time
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 import swarm_env
-from swarm_env import SwarmEnv
-from swarm_env.config import ActionType, SwarmConfig
+from swarm_env.config import ActionType
 from swarm_env.files import atomic_path
 
 from . import run_folder
-from .backends import with_torch_threads
+from .benchmarl_policy import BEST_POLICY_MODULE, POLICY_MODULE, BenchmarlController, load_policy
+from .extras import require_extra
 from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, check_physics_available,
                               read_table)
-from .run_folder import PolicyLayoutError, check_layout, check_model_belongs, expected_layout
+from .run_folder import RunFolder
+from .run_loop import PROG, PeriodicSave, RunSpec, resolved_args, resume_seed, with_torch_threads
 
-__all__ = ["ALGORITHMS", "DISCRETE_ONLY", "HYPERPARAMS_FILE", "BenchmarlController", "load_hyperparams", "load_policy", "train"]
+__all__ = ["ALGORITHMS", "BEST_POLICY_MODULE", "DISCRETE_ONLY", "HYPERPARAMS_FILE", "POLICY_MODULE", "BenchmarlBackend",
+           "BenchmarlController", "build_experiment", "frames_for", "load_hyperparams", "load_policy"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "benchmarl.yml"
-INSTALL_HINT = 'the BenchMARL backend needs the optional extra: pip install -c constraints.txt -e ".[benchmarl]"'
+CHECKPOINT_FILE = "experiment.pt"
+"""The file of a periodic checkpoint: BenchMARL's ``Experiment.state_dict()`` (``torch.save``)."""
 
 ALGORITHMS = {
     "mappo": "MappoConfig",
@@ -93,20 +88,6 @@ ALGORITHMS = {
 
 DISCRETE_ONLY = ("qmix", "vdn", "iql")
 """The value-based algorithms: discrete actions only (the env is switched to ``action_type=discrete``)."""
-
-POLICY_MODULE = "policy.pt"
-"""The final policy module of a run folder."""
-BEST_POLICY_MODULE = "best_policy.pt"
-"""The best checkpoint's policy module (:mod:`training.benchmarl_callbacks` writes it)."""
-
-
-def _require() -> None:
-    try:
-        import benchmarl  # noqa: F401
-        import torchrl  # noqa: F401
-    except ImportError as exc:
-        raise SystemExit(f"swarm-train: {INSTALL_HINT} ({exc})") from None
-
 
 def load_hyperparams(path: str | Path, scenario: str, algo: str, overrides: list[tuple[str, Any]] = ()) -> dict[str, Any]:
     """The merged hyperparameters of one run: ``n_copies``, ``experiment``, ``model``,
@@ -205,130 +186,204 @@ def frames_for(timesteps: int, n_robots: int, frames_per_batch: int) -> int:
     return batches * frames_per_batch
 
 
-def train(args: argparse.Namespace, argv: list[str], prog: str = "swarm-train") -> dict[str, Any]:
-    """One BenchMARL run, top to bottom (see the module docstring); returns ``timing.yml``."""
-    _require()
-    import torch
+class BenchmarlBackend:
+    """The :class:`training.run_loop.Backend` of BenchMARL's algorithms."""
 
-    t_start = time.perf_counter()
-    torch.set_num_threads(max(1, args.torch_threads))
-    config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
-    if args.algo in DISCRETE_ONLY and config.control.action_type is not ActionType.DISCRETE:
-        config = config.with_overrides(action_type="discrete")  # value-based: an index per robot
-        print(f"{prog}: {args.algo} is value-based: action_type = 'discrete' (swarm_env.action_table, "
-              f"{len(swarm_env.action_table(config))} commands)", flush=True)
-    path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
-    hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
-    if args.n_envs is not None:
-        hp["n_copies"] = int(args.n_envs)
-    if getattr(args, "physics", None) is not None:
-        hp["physics"] = args.physics
-    check_physics_available(hp["physics"])
-    on_policy = args.algo in ("mappo", "ippo")
-    batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy else "off_policy_collected_frames_per_batch"])
-    if batch % int(hp["n_copies"]):
-        raise ValueError(f"frames per batch ({batch}) must be a multiple of the env copies ({hp['n_copies']}, n_copies "
-                         "or --n-envs)")
-    frames = frames_for(args.timesteps, config.n_robots, batch)
-    folder = run_folder.RunFolder(args.out, overwrite=args.overwrite)  # checked before anything is written
-    out = folder.path
+    name = "benchmarl"
 
-    # paths absolute (run_folder.recorded_path): the record names the same files from any directory
-    resolved = {**vars(args), "overrides": dict(args.overrides), "hp_overrides": dict(args.hp_overrides),
-                "out": run_folder.recorded_path(args.out), "init_from": run_folder.recorded_path(args.init_from),
-                "hyperparams": run_folder.recorded_path(path), "n_envs": int(hp["n_copies"]), "physics": hp["physics"],
-                "update_threads": max(1, args.update_threads if getattr(args, "update_threads", None) is not None
-                                      else args.torch_threads), "n_robots": config.n_robots, "frames": frames}
-    run_folder.write_start_records(folder, config, resolved, shlex.join([prog, *argv]), hp)
-    layout = swarm_env.obs_layout(config)
-    folder.write_yaml(run_folder.POLICY_FILE, {
-        **run_folder.policy_record(args.algo, layout, [config], None, None, None),
-        "backend": "benchmarl", "share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),
-    })
+    def require(self) -> None:
+        require_extra("the BenchMARL backend", "benchmarl", "benchmarl", "torchrl")
 
-    bm_folder = out / "benchmarl"
-    bm_folder.mkdir()
-    from .benchmarl_callbacks import SelectionCallback
+    def configure(self, args: argparse.Namespace) -> RunSpec:
+        config = swarm_env.make_config(args.scenario, n_robots=args.n_robots, **dict(args.overrides))
+        if args.algo in DISCRETE_ONLY and config.control.action_type is not ActionType.DISCRETE:
+            config = config.with_overrides(action_type="discrete")  # value-based: an index per robot
+            print(f"{PROG}: {args.algo} is value-based: action_type = 'discrete' (swarm_env.action_table, "
+                  f"{len(swarm_env.action_table(config))} commands)", flush=True)
+        path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
+        hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
+        if args.n_envs is not None:
+            hp["n_copies"] = int(args.n_envs)
+        if getattr(args, "physics", None) is not None:
+            hp["physics"] = args.physics
+        check_physics_available(hp["physics"])
+        on_policy = args.algo in ("mappo", "ippo")
+        batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy
+                                      else "off_policy_collected_frames_per_batch"])
+        if batch % int(hp["n_copies"]):
+            raise ValueError(f"frames per batch ({batch}) must be a multiple of the env copies ({hp['n_copies']}, "
+                             "n_copies or --n-envs)")
+        frames = frames_for(args.timesteps, config.n_robots, batch)
+        update_threads = max(1, args.update_threads if getattr(args, "update_threads", None) is not None
+                             else args.torch_threads)
+        resolved = resolved_args(args, hyperparams=run_folder.recorded_path(path), n_envs=int(hp["n_copies"]),
+                                 physics=hp["physics"], update_threads=update_threads, n_robots=config.n_robots,
+                                 frames=frames)
+        return RunSpec(args=args, configs=[config], hp=hp, resolved_args=resolved, algo=args.algo,
+                       policy_extra={"share_policy_params": bool(hp["experiment"].get("share_policy_params", True))})
 
-    selection = SelectionCallback(config, folder, hp["eval"], layout.size,
-                                  bool(hp["experiment"].get("share_policy_params", True)))
-    experiment = build_experiment(config, args.algo, hp, args.seed, frames, bm_folder, tensorboard=not args.no_tb,
-                                  callbacks=[selection])
-    env_timer = _EnvTimer(experiment)
-    eval_time = [0.0]  # BenchMARL's own evaluations
-    evaluate = experiment._evaluation_loop
+    def prepare(self, spec: RunSpec, folder: RunFolder) -> BenchmarlLearner:
+        return BenchmarlLearner(spec, folder)
 
-    def timed_evaluation() -> None:
-        start = time.perf_counter()
-        evaluate()
-        eval_time[0] += time.perf_counter() - start
 
-    experiment._evaluation_loop = timed_evaluation
-    # the learner's share of the loop: GAE and value targets (process_batch), gradient steps
-    learner_time = [0.0]
+class BenchmarlLearner:
+    """BenchMARL's ``Experiment`` of a run, with the selection callback and the timers of
+    ``timing.yml`` (BenchMARL's own evaluations, the learner's steps, the collector's env)."""
 
-    def timed(function: Any) -> Any:
-        def call(*args: Any, **kwargs: Any) -> Any:
+    saves_on_interrupt = False
+
+    def __init__(self, spec: RunSpec, folder: RunFolder) -> None:
+        from .benchmarl_callbacks import SelectionCallback
+
+        args, hp, config = spec.args, spec.hp, spec.configs[0]
+        self.args, self.hp, self.config, self.folder = args, hp, config, folder
+        bm_folder = folder.path / "benchmarl"
+        bm_folder.mkdir(exist_ok=args.resume)
+        layout = swarm_env.obs_layout(config)
+        self.callback = SelectionCallback(config, folder, hp["eval"], layout.size,
+                                          bool(hp["experiment"].get("share_policy_params", True)))
+        # a resumed part collects fresh episodes from seeds of its own (its networks come from the checkpoint)
+        self.seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1) if args.resume else args.seed
+        self.experiment = experiment = build_experiment(
+            config, args.algo, hp, self.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
+            callbacks=[self.callback])
+        self.env_timer = _EnvTimer(experiment)
+        self.benchmarl_eval_s = 0.0  # BenchMARL's own evaluations
+        evaluate = experiment._evaluation_loop
+
+        def timed_evaluation() -> None:
             start = time.perf_counter()
-            try:
-                return function(*args, **kwargs)
-            finally:
-                learner_time[0] += time.perf_counter() - start
+            evaluate()
+            self.benchmarl_eval_s += time.perf_counter() - start
 
-        return call
+        experiment._evaluation_loop = timed_evaluation
+        # the learner's share of the loop: GAE and value targets (process_batch), gradient steps
+        self.learner_s = 0.0
 
-    update_threads = max(1, args.update_threads if getattr(args, "update_threads", None) is not None else args.torch_threads)
-    if update_threads != max(1, args.torch_threads):  # the learner's steps only; collection keeps --torch-threads
-        experiment._optimizer_loop = with_torch_threads(experiment._optimizer_loop, update_threads)
-        experiment.algorithm.process_batch = with_torch_threads(experiment.algorithm.process_batch, update_threads)
-    experiment._optimizer_loop = timed(experiment._optimizer_loop)
-    experiment.algorithm.process_batch = timed(experiment.algorithm.process_batch)
-    t_learn = time.perf_counter()
-    try:
-        experiment.run()
-    except KeyboardInterrupt:
-        folder.set_state("interrupted", int(experiment.total_frames) * config.n_robots)
-        raise
-    learn_wall = time.perf_counter() - t_learn
+        def timed(function: Any) -> Any:
+            def call(*args: Any, **kwargs: Any) -> Any:
+                start = time.perf_counter()
+                try:
+                    return function(*args, **kwargs)
+                finally:
+                    self.learner_s += time.perf_counter() - start
 
-    with atomic_path(out / POLICY_MODULE) as temporary:
-        torch.save(experiment.policy, temporary)
-    folder.record_saved(POLICY_MODULE)
-    _move_tensorboard(experiment, out)
-    env_steps = int(experiment.total_frames)
-    eval_time_s = eval_time[0] + selection.eval_time_s
-    timing = run_folder.timing_record(
-        wall_s=time.perf_counter() - t_start, learn_wall_s=learn_wall, eval_time_s=eval_time_s, bc_time_s=0.0,
-        env_time_s=env_timer.collector_env_time_s(), reference_time_s=0.0, env_steps=env_steps,
-        agent_steps=env_steps * config.n_robots, n_copies=int(hp["n_copies"]), robots_per_copy=[config.n_robots],
-        workers=0, torch_threads=max(1, args.torch_threads),
-    )
-    timing["update_threads"] = update_threads
-    loop_s = max(learn_wall - eval_time_s, 1e-9)
-    timing.update(
-        backend="benchmarl", algo=args.algo, iterations=int(experiment.n_iters_performed),
-        benchmarl_eval_time_s=round(eval_time[0], 3), selection_eval_time_s=round(selection.eval_time_s, 3),
-        selection_evaluations=len(selection.selection.history),
-        mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None,
-        learner_time_s=round(learner_time[0], 3), learner_fraction=round(learner_time[0] / loop_s, 4),
-        env_steps_per_s_without_evaluations=round(env_steps / loop_s, 1),
-        definitions=run_folder.TIMING_DEFINITIONS + "; benchmarl: learner_time_s = time in the algorithm's "
-        "process_batch (GAE, value targets) and the gradient steps; the rest of the loop beside env_time_s and "
-        "learner_time_s is the collector's policy calls and TensorDict bookkeeping; eval_time_s = "
-        "benchmarl_eval_time_s (BenchMARL's own evaluations) + selection_eval_time_s (the checkpoint selection: "
-        "budget, evaluations, saving best_policy.pt)",
-    )
-    folder.write_yaml("timing.yml", timing)
-    folder.set_state("complete", timing["agent_steps"])
-    print(f"{prog}: BenchMARL {args.algo} {timing['agent_steps']} robot-steps ({env_steps} env-steps) in "
-          f"{learn_wall:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, {timing['agent_steps_per_s']:.0f} "
-          f"robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, learner {100 * timing['learner_fraction']:.1f} "
-          f"%, evaluations {eval_time_s:.1f} s (BenchMARL's {eval_time[0]:.1f} s, selection {selection.eval_time_s:.1f} "
-          f"s); files in {out}", flush=True)
-    best = selection.selection.best_summary(prog)
-    if best:
-        print(best, flush=True)
-    return timing
+            return call
+
+        self.update_threads = update_threads = spec.resolved_args["update_threads"]
+        if update_threads != max(1, args.torch_threads):  # the learner's steps only; collection keeps --torch-threads
+            experiment._optimizer_loop = with_torch_threads(experiment._optimizer_loop, update_threads)
+            experiment.algorithm.process_batch = with_torch_threads(experiment.algorithm.process_batch, update_threads)
+        experiment._optimizer_loop = timed(experiment._optimizer_loop)
+        experiment.algorithm.process_batch = timed(experiment.algorithm.process_batch)
+
+        # periodic checkpoints: BenchMARL offers one after every batch (its counters updated),
+        # saved into the run folder by its rules when due by time or by batches
+        self.checkpoints = PeriodicSave(args.checkpoint_every, args.checkpoint_rollouts)
+        self.checkpoint_time_s = 0.0
+        experiment.config.checkpoint_interval = experiment.config.collected_frames_per_batch(experiment.on_policy)
+        experiment._save_experiment = self._offer_checkpoint
+        if args.resume:
+            self._resume(spec)
+        self.frames_at_start = int(experiment.total_frames)
+
+    def _resume(self, spec: RunSpec) -> None:
+        """Continue from the checkpoint ``status.yml`` names: the experiment's state (networks,
+        losses, collector, counters) and the selection's evaluations as they were then."""
+        import torch
+
+        folder, source = self.folder, self.folder.resume_from
+        self.experiment.load_state_dict(torch.load(source / CHECKPOINT_FILE, weights_only=False, map_location="cpu"))
+        saved_evaluations = source / "evaluations.yml"
+        if saved_evaluations.is_file():
+            folder.write_text("evaluations.yml", saved_evaluations.read_text(encoding="utf-8"))
+        else:
+            (folder.path / "evaluations.yml").unlink(missing_ok=True)
+        self.callback.restore()
+        folder.status["resumes"].append({"at_timesteps": folder.status["timesteps"], "seed": self.seed,
+                                         "exact": False, "command": spec.command})
+        folder.mark_process()
+        folder.set_state("training", folder.status["timesteps"])
+
+    def _offer_checkpoint(self) -> None:
+        """BenchMARL's ``_save_experiment`` after a batch: a checkpoint when one is due."""
+        experiment = self.experiment
+        last = experiment.n_iters_performed >= experiment.config.get_max_n_iters(experiment.on_policy)
+        if not last and self.checkpoints.due():  # the final policy.pt follows the last batch
+            self.save_checkpoint()
+
+    def save_checkpoint(self) -> None:
+        """``checkpoints/<timesteps>/experiment.pt`` (BenchMARL's state dict), atomically, named in ``status.yml``."""
+        import torch
+
+        start = time.perf_counter()
+        state = self.experiment.state_dict()
+        self.folder.save_checkpoint_files(self.timesteps, lambda temporary: torch.save(state, temporary / CHECKPOINT_FILE))
+        self.checkpoints.saved_now()
+        self.checkpoint_time_s += time.perf_counter() - start
+
+    @property
+    def selection(self) -> Any:
+        return self.callback.selection
+
+    @property
+    def timesteps(self) -> int:
+        return int(self.experiment.total_frames) * self.config.n_robots
+
+    def learn(self, timesteps: int) -> None:
+        if not self.args.resume:  # a run killed at any time from now on has a checkpoint to resume from
+            self.save_checkpoint()
+        self.experiment.run()  # to the frames of the run (``timesteps`` rounded up to whole batches)
+
+    def save(self, folder: RunFolder) -> None:
+        import torch
+
+        with atomic_path(folder.path / POLICY_MODULE) as temporary:
+            torch.save(self.experiment.policy, temporary)
+        folder.record_saved(POLICY_MODULE)
+        _move_tensorboard(self.experiment, folder.path)
+
+    def timing(self, learn_wall_s: float, wall_s: float) -> dict[str, Any]:
+        experiment, config, selection_s = self.experiment, self.config, self.callback.eval_time_s
+        env_steps = int(experiment.total_frames) - self.frames_at_start  # this process's (a resumed run's part)
+        eval_time_s = self.benchmarl_eval_s + selection_s
+        timing = run_folder.timing_record(
+            wall_s=wall_s, learn_wall_s=learn_wall_s, eval_time_s=eval_time_s, bc_time_s=0.0,
+            env_time_s=self.env_timer.collector_env_time_s(), reference_time_s=0.0, env_steps=env_steps,
+            agent_steps=int(experiment.total_frames) * config.n_robots, n_copies=int(self.hp["n_copies"]),
+            robots_per_copy=[config.n_robots], workers=0, torch_threads=max(1, self.args.torch_threads),
+        )
+        timing["update_threads"] = self.update_threads
+        timing["checkpoints"] = self.checkpoints.saved
+        timing["checkpoint_time_s"] = round(self.checkpoint_time_s, 4)
+        loop_s = max(learn_wall_s - eval_time_s, 1e-9)
+        timing.update(
+            backend="benchmarl", algo=self.args.algo, iterations=int(experiment.n_iters_performed),
+            benchmarl_eval_time_s=round(self.benchmarl_eval_s, 3), selection_eval_time_s=round(selection_s, 3),
+            selection_evaluations=len(self.selection.history),
+            mean_return=float(experiment.mean_return) if experiment.mean_return is not None else None,
+            learner_time_s=round(self.learner_s, 3), learner_fraction=round(self.learner_s / loop_s, 4),
+            env_steps_per_s_without_evaluations=round(env_steps / loop_s, 1),
+            definitions=run_folder.TIMING_DEFINITIONS + "; benchmarl: learner_time_s = time in the algorithm's "
+            "process_batch (GAE, value targets) and the gradient steps; the rest of the loop beside env_time_s and "
+            "learner_time_s is the collector's policy calls and TensorDict bookkeeping; eval_time_s = "
+            "benchmarl_eval_time_s (BenchMARL's own evaluations) + selection_eval_time_s (the checkpoint selection: "
+            "budget, evaluations, saving best_policy.pt)",
+        )
+        return timing
+
+    def summary(self, timing: dict[str, Any], folder: RunFolder) -> list[str]:
+        selection_s = self.callback.eval_time_s
+        lines = [f"{PROG}: BenchMARL {self.args.algo} {timing['agent_steps']} robot-steps ({timing['env_steps']} "
+                 f"env-steps) in {timing['learn_wall_s']:.1f} s ({timing['env_steps_per_s']:.0f} env-steps/s, "
+                 f"{timing['agent_steps_per_s']:.0f} robot-steps/s); env share {100 * timing['env_fraction']:.1f} %, "
+                 f"learner {100 * timing['learner_fraction']:.1f} %, evaluations {timing['eval_time_s']:.1f} s "
+                 f"(BenchMARL's {self.benchmarl_eval_s:.1f} s, selection {selection_s:.1f} s); files in {folder.path}"]
+        best = self.selection.best_summary(PROG)
+        return lines + ([best] if best else [])
+
+    def close(self) -> None:
+        pass
 
 
 class _EnvTimer:
@@ -356,143 +411,3 @@ def _move_tensorboard(experiment: Any, out: Path) -> None:
         shutil.rmtree(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     shutil.move(str(source), str(target))
-
-
-# ------------------------------------------------------------------------------------------------
-# Loading a trained policy as a controller
-# ------------------------------------------------------------------------------------------------
-
-
-class BenchmarlController:
-    """A BenchMARL policy module behind the Controller interface (deterministic actions).
-
-    ``n_robots`` is the trained robot count (the group the module acts on); ``block_rows``, the
-    robot count of one episode (default ``n_robots``): each episode's rows are grouped on their
-    own, so a batch of episodes puts every robot in the same position of a call of the same shape
-    as its episode alone.  A policy trained on discrete actions (``table``: the (K, 2) action
-    table it chose from, ``limits`` the (2,) speed and turn limits) gives the (N,) indices when
-    ``indices_out`` (a discrete env), else the rows as (N, 2) normalised actions.
-    """
-
-    def __init__(self, policy: Any, n_robots: int, obs_size: int, shared: bool, name: str,
-                 block_rows: int | None = None, table: np.ndarray | None = None,
-                 limits: np.ndarray | None = None, indices_out: bool = False) -> None:
-        self.policy = policy
-        self.table = table
-        self.limits = limits
-        self.indices_out = bool(indices_out)
-        self.n_robots = int(n_robots)
-        self.block_rows = self.n_robots if block_rows is None else int(block_rows)
-        self.obs_size = int(obs_size)
-        self.shared = bool(shared)
-        self.name = name
-
-    @property
-    def rows_independent(self) -> bool:
-        """Shared parameters act row by row, and :meth:`act` runs one group of ``n_robots`` rows
-        per call (fixed shapes), so the grouping of rows changes no action on any CPU."""
-        return self.shared
-
-    def reset(self, n_robots: int, seed: int | None = None) -> None:
-        if not self.shared and n_robots % self.n_robots:
-            raise PolicyLayoutError(
-                f"{self.name}: the policy has one network per robot of {self.n_robots} robots (share_policy_params: "
-                f"false); it cannot act for {n_robots} robots"
-            )
-
-    def act(self, obs: np.ndarray) -> np.ndarray:
-        import torch
-        from tensordict import TensorDict
-        from torchrl.envs.utils import ExplorationType, set_exploration_type
-
-        from swarm_env.torchrl import GROUP
-
-        from .policies import act_in_blocks
-
-        n = self.n_robots
-
-        def actions(rows: np.ndarray) -> np.ndarray:
-            td = TensorDict({GROUP: TensorDict({"observation": torch.from_numpy(rows.reshape(1, n, -1))},
-                                               batch_size=(1, n))}, batch_size=(1,))
-            return self.policy(td).get((GROUP, "action")).reshape(n, -1).numpy()
-
-        def episode_actions(rows: np.ndarray) -> np.ndarray:
-            return act_in_blocks(actions, rows, n)
-
-        # One group of the trained robot count per call, each episode's rows grouped on their own
-        # (padded with zero rows): torch's kernels round by shape, so a call on several groups at
-        # once would not give each group's actions bit for bit as alone on every CPU.
-        obs = np.ascontiguousarray(obs, dtype=np.float32)
-        with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
-            action = act_in_blocks(episode_actions, obs, self.block_rows)
-        if self.table is not None:  # Categorical indices, (rows, 1)
-            indices = action.reshape(-1).astype(np.int64)
-            return indices if self.indices_out else self.table[indices] / self.limits
-        return np.clip(action.astype(np.float32), -1.0, 1.0)
-
-
-def policy_module_file(path: str | Path) -> Path:
-    """The policy module ``path`` names: a run folder means its selected checkpoint,
-    ``best_policy.pt`` (the best evaluation), or ``policy.pt`` (the final policy) if the run
-    has no best one; a file must be one of the two.  FileNotFoundError if absent."""
-    path = Path(path)
-    if path.is_dir():
-        best = path / BEST_POLICY_MODULE
-        return best if best.is_file() else path / POLICY_MODULE
-    if path.name not in (POLICY_MODULE, BEST_POLICY_MODULE) and path.is_file():
-        raise FileNotFoundError(f"{str(path)!r} is not a BenchMARL policy module: give a run folder, or its "
-                                f"{BEST_POLICY_MODULE} or {POLICY_MODULE}")
-    return path
-
-
-def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
-    """The BenchMARL policy of run folder ``path`` as a controller for ``env``: its
-    ``best_policy.pt`` (the checkpoint selected on the selection seeds) if it has one, else its
-    ``policy.pt`` (the final policy); ``path`` may also name either file.  Declared as the
-    ``benchmarl`` entry point of ``swarm_env.policy_loaders``."""
-    try:
-        import torch
-    except ImportError as exc:
-        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
-    module_path = policy_module_file(path)
-    folder = module_path.parent
-    if not module_path.is_file():
-        raise FileNotFoundError(f"no BenchMARL policy at {str(module_path)!r} (a swarm-train --backend benchmarl run folder)")
-    record = run_folder.read_yaml(folder / run_folder.POLICY_FILE) if (folder / run_folder.POLICY_FILE).exists() else {}
-    if record.get("backend", "benchmarl") != "benchmarl":
-        raise PolicyLayoutError(f"{str(folder)!r} holds a {record.get('backend')!r} run, not a BenchMARL one")
-    check_model_belongs(module_path)  # saved by the run its status.yml records, unchanged since
-    check_layout(expected_layout(folder), env.obs_layout, module_path)
-    torch.set_num_threads(1)
-    try:
-        import benchmarl  # noqa: F401 - the pickled module's classes
-    except ImportError as exc:
-        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
-    policy = torch.load(module_path, weights_only=False, map_location="cpu")
-    policy.eval()
-    return BenchmarlController(policy, int(record.get("trained_n_robots", env.num_agents_total)), env.obs_layout.size,
-                               bool(record.get("share_policy_params", True)), name=f"benchmarl:{module_path}",
-                               block_rows=env.config.n_robots, **discrete_outputs(_trained_config(folder), env.config,
-                                                                                  module_path))
-
-
-def _trained_config(folder: Path) -> SwarmConfig | None:
-    """The run's env config (``config.yml``), or None for a module without its run folder."""
-    path = folder / "config.yml"
-    return SwarmConfig.from_yaml(path.read_text(), source=str(path)) if path.is_file() else None
-
-
-def discrete_outputs(trained: SwarmConfig | None, config: SwarmConfig, where: Any = "policy") -> dict[str, Any]:
-    """:class:`BenchmarlController`'s ``table``, ``limits`` and ``indices_out`` for a policy
-    trained on ``trained`` acting in an env of ``config``: nothing for continuous training;
-    else the trained action table, and indices when ``config`` is discrete too (then its table
-    must be the trained one: an index means a row).  PolicyLayoutError otherwise."""
-    if trained is None or trained.control.action_type is not ActionType.DISCRETE:
-        return {}
-    table = swarm_env.action_table(trained)
-    indices_out = config.control.action_type is ActionType.DISCRETE
-    if indices_out and not np.array_equal(swarm_env.action_table(config), table):
-        raise PolicyLayoutError(f"{where}: trained on an action table of {len(table)} rows that differs from this "
-                                "env's action_table; evaluate with the trained table (or a continuous env)")
-    limits = np.array([config.robot.max_speed_mps, config.robot.max_turn_rate_radps])
-    return {"table": table, "limits": limits, "indices_out": indices_out}

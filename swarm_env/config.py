@@ -121,6 +121,13 @@ class SafetyFilter(str, enum.Enum):
     CBF = "cbf"
 
 
+class RewardPreset(str, enum.Enum):
+    """Which set of reward terms the env pays (``swarm_env.rewards``)."""
+
+    V1 = "v1"  #: formation shaping, deviation, distance, energy, near-miss, collision, success terms
+    V2 = "v2"  #: v1's terms plus settled, in-slot distance and final deviation (docs/training.md, "Reward v2")
+
+
 class RlsRate(str, enum.Enum):
     """How often the low level's RLS estimator (eq. 12) updates in the dynamic model."""
 
@@ -805,9 +812,20 @@ class RewardConfig:
     """Discount used in the potential-based shaping term, 1 (match the learner's gamma)."""
     success_bonus: float = 0.0
     """Reward given to every robot when the episode terminates on success, 1."""
+    reward_preset: RewardPreset = RewardPreset.V1
+    """Set of reward terms: ``v1`` (the terms above) or ``v2`` (also the three below), 1."""
+    settled_bonus: float = 0.5
+    """Reward per second a robot is settled: within ``convergence_tol_m`` of its slot, slower than ``settled_speed_mps`` (v2 only), 1/s."""
+    settled_speed_mps: float = 0.01
+    """Speed below which a robot inside the slot tolerance counts as still (v2 only), m/s."""
+    in_slot_distance_weight: float = 50.0
+    """Penalty per metre travelled while within ``convergence_tol_m`` of the slot, on top of ``distance_weight`` (v2 only), 1/m."""
+    final_deviation_weight: float = 100.0
+    """Penalty per metre of own slot distance on the step the episode ends (v2 only), 1/m."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
+        _coerce_enum(self, "reward_preset", RewardPreset)
         _non_negative(
             self,
             "formation_weight",
@@ -817,6 +835,10 @@ class RewardConfig:
             "near_miss_weight",
             "collision_weight",
             "success_bonus",
+            "settled_bonus",
+            "settled_speed_mps",
+            "in_slot_distance_weight",
+            "final_deviation_weight",
         )
         _probability(self, "team_mix", "shaping_gamma")
 

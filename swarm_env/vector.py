@@ -398,7 +398,7 @@ class SwarmVectorEnv(VectorEnv):
         before, self._snap = self._snap, self._sense(0, self.n_envs)
         measured = self._measure(before, self._snap)
         terminated, truncated = self._episode_end(measured.deviation_m)
-        terms, reward = self._reward(measured, terminated)
+        terms, reward = self._reward(measured, terminated, truncated)
         self._slot_distance = measured.slot_distance_m
         self._ended |= terminated | truncated
         info = self._info_arrays = self._info(terms, measured, safety)
@@ -493,8 +493,9 @@ class SwarmVectorEnv(VectorEnv):
             terminated = np.zeros(self.n_envs, dtype=bool)
         return terminated, self._step_count >= cfg.episode.max_cycles
 
-    def _reward(self, measured: _Measured, terminated: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
-        """The reward terms by name and the (M N,) total."""
+    def _reward(self, measured: _Measured, terminated: np.ndarray, truncated: np.ndarray
+                ) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """The reward terms by name and the (M N,) total; ``terminated`` and ``truncated`` (M,)."""
         cfg = self.config
         terms = reward_terms(
             cfg.reward,
@@ -506,6 +507,8 @@ class SwarmVectorEnv(VectorEnv):
             energy_j=measured.energy_j,
             success=terminated[self._copy_of_row],
             dt_s=cfg.physics.dt_s,
+            episode_end=(terminated | truncated)[self._copy_of_row],
+            slot_tolerance_m=cfg.metrics.convergence_tol_m,
         )
         return terms, total_reward(cfg.reward, terms, self.n_robots)
 

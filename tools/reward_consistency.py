@@ -3,7 +3,7 @@
 Usage::
 
     nice -n 10 python tools/reward_consistency.py --json docs/results/reward_consistency.json \\
-        [--seeds 1000:20] [--presets v1,v2] [--cache /tmp/reward_consistency.pkl]
+        [--markdown TABLE.md] [--seeds 1000:20] [--presets v1,v2] [--cache /tmp/reward_consistency.pkl]
 
 Per reward preset, every policy of :data:`POLICIES` (the controller's frontier settings, the
 study's ``frontier`` grid of ``potential-field`` and ``potential-field-cautious`` over cruise speed
@@ -22,7 +22,8 @@ on ``four_nodes_10`` from the tuning seeds (default 1000-1019).  Each policy get
 
 and the script reports Kendall's tau (``scipy.stats.kendalltau``, tau-b) between the order of the
 returns and the order of each score (the ranks of the lexicographic keys), over all policies, per
-preset, and whether ``zero``, ``random`` and the jittering controller score below the reference.
+preset, and whether ``zero``, ``random`` and the jittering controller score below the reference
+(``passes``: they do, and tau against ``budget_key`` is at least 0.8, the issue's goal).
 
 The episodes do not depend on the reward (it is not fed back to the scripted policies), so each
 preset's run is the same trajectories with different rewards.
@@ -168,11 +169,41 @@ def score_preset(rows: dict[str, dict[str, float]], returns: dict[str, float]) -
         "tau_selection": tau_of(ret, sel),
         "tau_budget": tau_of(ret, bud),
         "degenerate_below_reference": below,
-        "passes": bool(all(below.values()) and tau_of(ret, sel) >= 0.8),
+        # the issue's goal: the degenerate policies below the reference, tau >= 0.8 against its score
+        "passes": bool(all(below.values()) and tau_of(ret, bud) >= 0.8),
         "return_rank": dict(zip(names, rankdata(-np.asarray(ret)).tolist())),
         "selection_rank": dict(zip(names, key_ranks(sel).tolist())),
         "budget_rank": dict(zip(names, key_ranks(bud).tolist())),
     }
+
+
+def short_name(spec: str) -> str:
+    """``potential-field[cruise_speed_mps=0.1,clearance_m=0.09]`` -> ``pf 0.1/0.09`` (cautious: ``pfc``)."""
+    if "[" not in spec:
+        return spec
+    name, _, gains = spec.partition("[")
+    values = [item.partition("=")[2] for item in gains.rstrip("]").split(",")]
+    return f"{'pfc' if name.endswith('cautious') else 'pf'} {'/'.join(values)}"
+
+
+def markdown_table(out: dict[str, Any]) -> str:
+    """One row per policy: each preset's return and rank, the team means and both scores' ranks."""
+    presets = list(out["presets"])
+    first = out["presets"][presets[0]]
+    head = ["policy", *(f"return {p} (rank)" for p in presets), "deviation m", "distance m", "collisions",
+            "near-misses", "rank: deviation under distance budget", "rank: checkpoint key"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for spec in out["policies"]:
+        row = first["team_means"][spec]
+        cells = [short_name(spec)]
+        cells += [f"{out['presets'][p]['returns'][spec]:.2f} ({out['presets'][p]['return_rank'][spec]:g})" for p in presets]
+        cells += [f"{row['deviation_m']:.3f}", f"{row['distance_travelled_m']:.2f}", f"{row['collisions']:.2f}",
+                  f"{row['near_miss_events']:.2f}", f"{first['budget_rank'][spec]:g}", f"{first['selection_rank'][spec]:g}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    for name, label in (("tau_budget", "deviation under distance budget"), ("tau_selection", "checkpoint key")):
+        cells = [f"**Kendall's tau vs {label}**", *(f"**{out['presets'][p][name]:.3f}**" for p in presets)]
+        lines.append("| " + " | ".join(cells + [""] * (len(head) - len(cells))) + " |")
+    return "\n".join(lines) + "\n"
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -186,6 +217,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", default="1000:20", help="FIRST:COUNT of the tuning seeds (default 1000:20)")
     parser.add_argument("--presets", default="v1,v2", help="reward presets, comma-separated")
     parser.add_argument("--policies", default=None, help="comma-separated subset of the policies (default: all)")
+    parser.add_argument("--markdown", type=Path, help="write the table of every policy here")
     parser.add_argument("--cache", type=Path, help="pickle of the recorded episodes, reused on a rerun")
     args = parser.parse_args(argv)
     seeds = parse_seeds(args.seeds)
@@ -217,6 +249,8 @@ def main(argv: list[str] | None = None) -> int:
               f"{out['presets'][preset]['degenerate_below_reference']}")
     if args.json:
         args.json.write_text(json.dumps(out, indent=1) + "\n")
+    if args.markdown:
+        args.markdown.write_text(markdown_table(out))
     return 0
 
 

@@ -158,3 +158,51 @@ def test_v2_ranks_standing_still_and_the_jittering_controller_below_the_controll
                for spec in ("potential-field", "zero", "potential-field+noise0.3")}
     assert returns["zero"] < returns["potential-field"]
     assert returns["potential-field+noise0.3"] < returns["potential-field"]
+
+
+def test_settled_needs_a_speed_strictly_below_the_bound():
+    config = RewardConfig(reward_preset="v2", settled_speed_mps=0.01)
+    at_bound = config.settled_speed_mps * 0.1  # the path of a robot at exactly the speed bound for one step
+    terms = reward_terms(config, slot_distance_before_m=np.array([0.01, 0.01]), slot_distance_m=np.array([0.01, 0.01]),
+                         path_increment_m=np.array([at_bound, np.nextafter(at_bound, 0.0)]),
+                         near_miss_events=np.zeros(2), contacts=np.zeros(2), success=np.zeros(2, bool), dt_s=0.1,
+                         slot_tolerance_m=0.05)
+    np.testing.assert_array_equal(terms["settled"], [0.0, config.settled_bonus * 0.1])
+
+
+def test_the_engine_reads_the_metrics_tolerance_and_pays_the_final_term_on_success_too():
+    # a tolerance wider than the arena: every robot is in its slot, so standing still is settled, and
+    # the episode terminates on success at the first step, which ends it
+    config = swarm_env.scenario_config("four_nodes_10").with_overrides(
+        reward_preset="v2", convergence_tol_m=10.0, terminate_on_success=True)
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=2)
+    venv.reset(seed=[5, 6])
+    _, _, terminated, truncated, info = venv.step(np.zeros((2, config.n_robots, 2)))
+    assert terminated.all() and not truncated.any()
+    bonus = config.reward.settled_bonus * config.physics.dt_s
+    np.testing.assert_array_equal(info["reward_settled"], np.full((2, config.n_robots), bonus))
+    np.testing.assert_array_equal(info["reward_final_deviation"],
+                                  -config.reward.final_deviation_weight * info["slot_distance_m"])
+
+
+def _rollout(config: SwarmConfig, steps: int = 20) -> list:
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=2)
+    venv.reset(seed=[11, 12])
+    actions = np.random.default_rng(3).uniform(-1.0, 1.0, size=(steps, 2, config.n_robots, 2))
+    return [venv.step(a) for a in actions]
+
+
+def test_v1_episodes_are_bit_identical_whatever_the_v2_weights_and_v2_only_adds_terms():
+    base = swarm_env.scenario_config("four_nodes_10")
+    v1 = _rollout(base)
+    v1_other_weights = _rollout(base.with_overrides(settled_bonus=7.0, in_slot_distance_weight=3.0,
+                                                    final_deviation_weight=1.0, settled_speed_mps=0.2))
+    v2 = _rollout(base.with_overrides(reward_preset="v2"))
+    for one, other, new in zip(v1, v1_other_weights, v2):
+        np.testing.assert_array_equal(one.rewards, other.rewards)
+        assert list(one.info) == list(other.info)
+        np.testing.assert_array_equal(one.observations, new.observations)  # the reward does not steer the physics
+        for name in V1_TERMS:
+            np.testing.assert_array_equal(one.info[f"reward_{name}"], new.info[f"reward_{name}"])
+        added = sum(new.info[f"reward_{name}"] for name in ("settled", "in_slot_distance", "final_deviation"))
+        np.testing.assert_allclose(new.rewards, one.rewards + added, rtol=0, atol=1e-12)

@@ -447,7 +447,7 @@ class SwarmVectorEnv(VectorEnv):
             task_step = self._task_step(measured, success)
             terminated = success | checked_flags(self._task.terminated(task_step), self.n_envs)
             task_step = task_step._replace(terminated=terminated)
-        terms, reward = self._reward(measured, success, task_step)
+        terms, reward = self._reward(measured, success, terminated | truncated, task_step)
         self._slot_distance = measured.slot_distance_m
         self._ended |= terminated | truncated
         info = self._info_arrays = self._info(terms, measured, safety)
@@ -543,10 +543,11 @@ class SwarmVectorEnv(VectorEnv):
             terminated = np.zeros(self.n_envs, dtype=bool)
         return terminated, self._step_count >= cfg.episode.max_cycles
 
-    def _reward(self, measured: _Measured, success: np.ndarray, task_step: TaskStep | None = None
-                ) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    def _reward(self, measured: _Measured, success: np.ndarray, episode_end: np.ndarray,
+                task_step: TaskStep | None = None) -> tuple[dict[str, np.ndarray], np.ndarray]:
         """The reward terms by name and the (M N,) total: the engine's (``success``: (M,) the
-        copies that terminated on success), then the task's (``task_step``; None: no task)."""
+        copies that terminated on success; ``episode_end``: (M,) the copies whose episode ends
+        now, by any rule or the time limit), then the task's (``task_step``; None: no task)."""
         cfg = self.config
         terms = reward_terms(
             cfg.reward,
@@ -558,6 +559,8 @@ class SwarmVectorEnv(VectorEnv):
             energy_j=measured.energy_j,
             success=success[self._copy_of_row],
             dt_s=cfg.physics.dt_s,
+            episode_end=episode_end[self._copy_of_row],
+            slot_tolerance_m=cfg.metrics.convergence_tol_m,
         )
         if task_step is not None:
             names = self._task.reward_terms

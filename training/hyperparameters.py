@@ -18,6 +18,8 @@ from typing import Any
 
 import yaml
 
+from swarm_env.vector import PHYSICS_PATHS
+
 from .residual import ParkedGate
 
 __all__ = [
@@ -52,11 +54,14 @@ ACTIVATION_NAMES = ("tanh", "relu", "elu", "leaky_relu", "silu")
 """Names accepted for ``policy.activation_fn`` (mapped to ``torch.nn`` classes)."""
 
 
-PHYSICS_CHOICES = ("exact", "shared")
-"""Names accepted for ``physics`` (the training envs' engine): ``exact``, one pymunk space per env
-copy (the documented runs, bit for bit); ``shared``, the copies share pymunk spaces
-(``SwarmVectorEnv(..., physics="shared")``: faster at many copies, deterministic for a fixed seed
-and copy count, not bit-identical to ``exact``).  Evaluations always step the exact physics."""
+PHYSICS_CHOICES = PHYSICS_PATHS
+"""Names accepted for ``physics`` (the training envs' engine; the vector env's own list):
+``exact``, one pymunk space per env copy (the documented runs, bit for bit); ``shared``, the
+copies share pymunk spaces (``SwarmVectorEnv(..., physics="shared")``: faster at many copies,
+deterministic for a fixed seed and copy count, statistically the exact path's, not bit-identical);
+``shared_force``, shared spaces with a force drive instead of joints (faster still, but about
+30 % more robot contacts than ``exact``: docs/benchmarks.md, physics paths).  Evaluations always
+step the exact physics."""
 
 _PHYSICS = (lambda v: v in PHYSICS_CHOICES, f"one of {', '.join(PHYSICS_CHOICES)}")
 

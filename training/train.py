@@ -89,7 +89,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--physics", default=None, choices=PHYSICS_CHOICES,
         help="training envs' engine (sb3, benchmarl; default: hyperparams physics, exact): exact = one pymunk space "
         "per env copy, the documented runs bit for bit; shared = the copies share pymunk spaces, faster at many copies, "
-        "deterministic but not bit-identical to exact (evaluations always run exact)",
+        "deterministic but not bit-identical to exact; shared_force = shared spaces with a force drive, faster still, "
+        "about 30 %% more robot contacts than exact (evaluations always run exact)",
     )
     parser.add_argument(
         "--mix", action="append", default=[], metavar="SCENARIO[:N_ROBOTS]", type=parse_mix_entry,

@@ -64,7 +64,8 @@ from swarm_env.metrics import restricted_convergence_times
 
 from .configs import build_config
 from .jobs import Job, cache_name, run_jobs
-from .mechanisms_v2 import dry_run_text, dry_run_text_v1, grid_version, load_grid_v2
+from .mechanisms_v2 import (WITH_INACTIVE_ROBOTS, CellV2, MechanismsGridV2, cell_key, comparison_blocks,
+                             config_channel_load, dry_run_text, dry_run_text_v1, grid_version, load_grid_v2, regime)
 from .outputs import (
     add_report_arguments,
     check_report_arguments,
@@ -540,6 +541,58 @@ def main(argv: Sequence[str] | None = None) -> int:
     publish(format_markdown(report), report, args.json, args.markdown,
             (lambda: heat_maps(report, args.figures)) if args.figures else None)
     return 0
+
+
+def run_grid_v2(grid: MechanismsGridV2, workers: int = 1, progress: bool = True, cache_dir: Path | None = None) -> dict[str, Any]:
+    """Run every cell of ``grid`` and report the declared tests with Benjamini-Hochberg over them.
+
+    Cells run as v1's do (:func:`experiments.mechanisms.cell_numbers`, one job per cell over the
+    grid's seeds, cached by config in ``cache_dir``).  Each comparison's primary endpoints carry
+    ``p`` and ``bh`` (survives BH at the grid's q over every primary test of the grid); ``success``
+    (secondary) carries Newcombe's paired interval and no BH verdict."""
+    from .stats import benjamini_hochberg, bootstrap_mean_ci95, estimate, stat
+
+    cells = grid.cells()
+    jobs = []
+    for cell in cells:
+        job = Job(grid.config(cell), grid.policy, grid.seeds.start, None, len(grid.seeds))
+        jobs.append(CellJob(job, cell.horizon_s, None if cache_dir is None else str(cache_dir / cache_name(job))))
+    results = run_jobs(jobs, workers, progress=progress, desc="mechanisms v2 episodes", worker=cell_numbers,
+                       submit_first=lambda cell_job: cell_job.job.config.episode.max_cycles > 1000)
+    numbers = {cell_key(cell): result for cell, result in zip(cells, results)}
+    cell_blocks = []
+    for cell, result in zip(cells, results):
+        load = config_channel_load(grid.config(cell))
+        block = {**dataclasses.asdict(cell), "load": load, "regime": regime(load, grid.saturated_at, grid.near_saturated_at)}
+        block["metrics"] = {name: stat(result[name]) for name in (*grid.primary, "success")}
+        block["metrics"]["time_s"] = {**estimate(*bootstrap_mean_ci95(result["time_s"])), "n": len(result["time_s"]),
+                                      "interval": "percentile bootstrap"}
+        block["convergence"] = _convergence(result, cell.horizon_s)
+        block["packet_delivery_ratio"] = stat(result["packet_delivery_ratio"])
+        cell_blocks.append(block)
+    comparisons = []
+    for test in grid.declared_tests():
+        compared = CellV2(test.scenario, test.horizon_s, test.channel, test.compared, test.inactive_mode)
+        base_mode = test.inactive_mode if test.baseline in WITH_INACTIVE_ROBOTS else None
+        baseline = CellV2(test.scenario, test.horizon_s, test.channel, test.baseline, base_mode)
+        comparisons.append({**dataclasses.asdict(test),
+                            "difference": comparison_blocks(numbers[cell_key(compared)], numbers[cell_key(baseline)], grid.primary)})
+    family = [(c, name) for c in comparisons for name in grid.primary]
+    survives = benjamini_hochberg([c["difference"][name]["p"] for c, name in family], q=grid.q)
+    for (c, name), kept in zip(family, survives):
+        c["difference"][name]["bh"] = bool(kept)
+    return {
+        "grid": {"version": 2, "path": grid.path, "policy": grid.policy, "seeds": [grid.seeds.start, grid.seeds.stop - 1],
+                 "seed_range": seed_range_use(grid.seeds.start, grid.seeds.stop - 1),
+                 "groups": [{"scenario": s, "horizon_s": h, "channel": ch} for s, h, ch in grid.groups],
+                 "duty": grid.duty, "primary": list(grid.primary), "secondary": list(grid.secondary),
+                 "saturated_at": grid.saturated_at, "near_saturated_at": grid.near_saturated_at},
+        "multiplicity": {"method": "benjamini-hochberg", "q": grid.q, "tests": len(family), "survive": int(survives.sum())},
+        "cells": cell_blocks,
+        "comparisons": comparisons,
+        "episodes": len(cells) * len(grid.seeds),
+        "workers": workers,
+    }
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -31,7 +31,7 @@ swarm's load reaches ``near_saturated_at`` (:func:`load_grid_v2` checks it).
 ``swarm-eval mechanisms --grid experiments/grids/mechanisms_v2.yml --dry-run`` lists its cells
 with their loads, its declared tests and the machine hours they are estimated to take
 (:func:`dry_run_text`); the CLI does not run a v2 grid in this release.  The report's format is
-fixed before any result: :func:`run_grid_v2` (the declared tests with their p-values and
+fixed before any result: :func:`experiments.mechanisms.run_grid_v2` (the declared tests with their p-values and
 Benjamini-Hochberg over them, success with Newcombe's paired interval) and
 :func:`format_markdown_v2` (with v1's success fractions re-reported, :func:`v1_success_markdown`),
 tested on a tiny grid only.
@@ -500,60 +500,6 @@ def comparison_blocks(mine: dict[str, list[float]], base: dict[str, list[float]]
         blocks[name] = block
     blocks["success"] = paired_success_difference(mine["success"], base["success"])
     return blocks
-
-
-def run_grid_v2(grid: MechanismsGridV2, workers: int = 1, progress: bool = True, cache_dir: Path | None = None) -> dict[str, Any]:
-    """Run every cell of ``grid`` and report the declared tests with Benjamini-Hochberg over them.
-
-    Cells run as v1's do (:func:`experiments.mechanisms.cell_numbers`, one job per cell over the
-    grid's seeds, cached by config in ``cache_dir``).  Each comparison's primary endpoints carry
-    ``p`` and ``bh`` (survives BH at the grid's q over every primary test of the grid); ``success``
-    (secondary) carries Newcombe's paired interval and no BH verdict."""
-    from .jobs import Job, cache_name, run_jobs
-    from .mechanisms import CellJob, _convergence, cell_numbers
-    from .stats import benjamini_hochberg, bootstrap_mean_ci95, estimate, stat
-
-    cells = grid.cells()
-    jobs = []
-    for cell in cells:
-        job = Job(grid.config(cell), grid.policy, grid.seeds.start, None, len(grid.seeds))
-        jobs.append(CellJob(job, cell.horizon_s, None if cache_dir is None else str(cache_dir / cache_name(job))))
-    results = run_jobs(jobs, workers, progress=progress, desc="mechanisms v2 episodes", worker=cell_numbers,
-                       submit_first=lambda cell_job: cell_job.job.config.episode.max_cycles > 1000)
-    numbers = {cell_key(cell): result for cell, result in zip(cells, results)}
-    cell_blocks = []
-    for cell, result in zip(cells, results):
-        load = config_channel_load(grid.config(cell))
-        block = {**dataclasses.asdict(cell), "load": load, "regime": regime(load, grid.saturated_at, grid.near_saturated_at)}
-        block["metrics"] = {name: stat(result[name]) for name in (*grid.primary, "success")}
-        block["metrics"]["time_s"] = {**estimate(*bootstrap_mean_ci95(result["time_s"])), "n": len(result["time_s"]),
-                                      "interval": "percentile bootstrap"}
-        block["convergence"] = _convergence(result, cell.horizon_s)
-        block["packet_delivery_ratio"] = stat(result["packet_delivery_ratio"])
-        cell_blocks.append(block)
-    comparisons = []
-    for test in grid.declared_tests():
-        compared = CellV2(test.scenario, test.horizon_s, test.channel, test.compared, test.inactive_mode)
-        base_mode = test.inactive_mode if test.baseline in WITH_INACTIVE_ROBOTS else None
-        baseline = CellV2(test.scenario, test.horizon_s, test.channel, test.baseline, base_mode)
-        comparisons.append({**dataclasses.asdict(test),
-                            "difference": comparison_blocks(numbers[cell_key(compared)], numbers[cell_key(baseline)], grid.primary)})
-    family = [(c, name) for c in comparisons for name in grid.primary]
-    survives = benjamini_hochberg([c["difference"][name]["p"] for c, name in family], q=grid.q)
-    for (c, name), kept in zip(family, survives):
-        c["difference"][name]["bh"] = bool(kept)
-    return {
-        "grid": {"version": 2, "path": grid.path, "policy": grid.policy, "seeds": [grid.seeds.start, grid.seeds.stop - 1],
-                 "seed_range": seed_range_use(grid.seeds.start, grid.seeds.stop - 1),
-                 "groups": [{"scenario": s, "horizon_s": h, "channel": ch} for s, h, ch in grid.groups],
-                 "duty": grid.duty, "primary": list(grid.primary), "secondary": list(grid.secondary),
-                 "saturated_at": grid.saturated_at, "near_saturated_at": grid.near_saturated_at},
-        "multiplicity": {"method": "benjamini-hochberg", "q": grid.q, "tests": len(family), "survive": int(survives.sum())},
-        "cells": cell_blocks,
-        "comparisons": comparisons,
-        "episodes": len(cells) * len(grid.seeds),
-        "workers": workers,
-    }
 
 
 def _difference_cell(block: dict[str, Any], scale: float = 1.0) -> str:

@@ -12,8 +12,9 @@ Quick start::
 ``parallel_env(scenario=..., n_robots=..., **overrides)`` builds any named scenario (see
 ``swarm_env.SCENARIOS``) with any config field overridden by its flat name
 (``activation="simultaneous"``, ``noise=False``, ``max_cycles=300``).  ``env(...)`` gives the
-AEC form.  ``vector_env(n_envs=M, ...)`` runs M copies as one batch of arrays (training, sweeps;
-a Gymnasium vector env); ``torchrl_env(n_envs=M, ...)`` is that batch as a TorchRL ``EnvBase``
+AEC form.  ``action_type="discrete"`` makes every action an index into ``action_table(config)``
+(docs/actions.md).  ``vector_env(n_envs=M, ...)`` runs M copies as one batch of arrays
+(training, sweeps; a Gymnasium vector env); ``torchrl_env(n_envs=M, ...)`` is that batch as a TorchRL ``EnvBase``
 (optional extra ``torchrl``).
 ``register_task(name, cls)`` adds a task (extra reward terms, observation fields, a termination
 rule: :mod:`swarm_env.tasks`, docs/tasks.md), selected with ``task=name``.
@@ -30,6 +31,7 @@ import pettingzoo
 from pettingzoo.utils.conversions import parallel_to_aec_wrapper
 from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
+from .actuation import action_table
 from .config import RobotType, SwarmConfig
 from .env import ENV_NAME, SwarmEnv
 from .observation import ObsLayout, obs_layout
@@ -52,6 +54,7 @@ __all__ = [
     "Task",
     "TaskObservation",
     "TaskStep",
+    "action_table",
     "env",
     "known_task_names",
     "make_config",
@@ -119,10 +122,11 @@ def vector_env(
     if isinstance(n_workers, bool) or not isinstance(n_workers, numbers.Integral) or n_workers < 1:
         raise ValueError(f"n_workers = {n_workers!r} is invalid: must be an integer >= 1 (1: no worker processes)")
     engine = SwarmVectorEnv if n_workers == 1 else _process_vector_env(int(n_workers))
-    return engine(
-        make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
-        autoreset_mode=autoreset_mode, physics=physics,
-    )
+    built = make_config(scenario, n_robots=n_robots, config=config, **overrides)
+    if n_workers > 1 and built.control.action_type == "discrete":
+        raise ValueError(f"n_workers = {n_workers}: worker processes take continuous actions only (their shared "
+                         "action buffer is (M, N, 2) floats); use n_workers=1 with action_type='discrete'")
+    return engine(built, n_envs=n_envs, autoreset_mode=autoreset_mode, physics=physics)
 
 
 def _process_vector_env(n_workers: int) -> Any:
@@ -143,15 +147,18 @@ def torchrl_env(
     config: SwarmConfig | None = None,
     device: Any = "cpu",
     physics: str = "exact",
+    categorical_actions: bool = True,
     **overrides: Any,
 ) -> Any:
     """A TorchRL ``EnvBase`` over ``n_envs`` copies of the swarm (batch size ``[n_envs]``, one
     group ``"robots"`` of N agents, the global ``state``); see :mod:`swarm_env.torchrl`.
+    With ``action_type="discrete"`` the actions are ``Categorical`` indices, or ``OneHot`` vectors
+    with ``categorical_actions=False`` (TorchRL's VMAS convention).
     Needs the optional extra: ``pip install -c constraints.txt -e ".[torchrl]"``."""
     from .torchrl import SwarmTorchRLEnv
 
     return SwarmTorchRLEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
-                           device=device, physics=physics)
+                           device=device, physics=physics, categorical_actions=categorical_actions)
 
 
 class _CheckedAEC(parallel_to_aec_wrapper):

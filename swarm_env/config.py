@@ -123,6 +123,20 @@ class SafetyFilter(str, enum.Enum):
     CBF = "cbf"
 
 
+class ActionType(str, enum.Enum):
+    """What a robot's action is."""
+
+    CONTINUOUS = "continuous"  #: Box(-1, 1, (2,)): speed and turn rate as fractions of the limits
+    DISCRETE = "discrete"  #: Discrete(K): an index into the action table (``swarm_env.action_table``)
+
+
+class RewardPreset(str, enum.Enum):
+    """Which set of reward terms the env pays (``swarm_env.rewards``)."""
+
+    V1 = "v1"  #: formation shaping, deviation, distance, energy, near-miss, collision, success terms
+    V2 = "v2"  #: v1's terms plus settled, in-slot distance and final deviation (docs/training.md, "Reward v2")
+
+
 class RlsRate(str, enum.Enum):
     """How often the low level's RLS estimator (eq. 12) updates in the dynamic model."""
 
@@ -352,6 +366,41 @@ def _coerce_type_counts(node: Any) -> None:
         _fail("NodeSpec", "robot_types", value,
               f"the counts sum to {sum(count for _, count in pairs)}; they must sum to n_robots = {node.n_robots}")
     object.__setattr__(node, "robot_types", tuple(pairs))
+
+
+MAX_ACTION_TABLE_ROWS = 4096
+"""Most rows of ``action_table`` (a Q-network has one output per row)."""
+
+
+def _coerce_action_table(obj: Any) -> None:
+    """``action_table`` as a tuple of finite (speed, turn rate) float pairs, at most
+    ``MAX_ACTION_TABLE_ROWS`` of them, no row twice (the robot limits are checked by
+    :class:`SwarmConfig`, which knows the robot)."""
+    value = getattr(obj, "action_table")
+    try:
+        rows = tuple(tuple(float(v) for v in row) for row in value)
+    except (TypeError, ValueError):
+        rows = ((math.nan,),)
+    if not all(len(row) == 2 and all(math.isfinite(v) and abs(v) <= MAX_MAGNITUDE for v in row) for row in rows):
+        _fail(type(obj).__name__, "action_table", value,
+              "must be a sequence of finite (forward speed m/s, turn rate rad/s) pairs")
+    if len(rows) > MAX_ACTION_TABLE_ROWS:
+        _fail(type(obj).__name__, "action_table", f"<{len(rows)} rows>", f"must have at most {MAX_ACTION_TABLE_ROWS} rows")
+    if len(set(rows)) != len(rows):
+        twice = next(row for row in rows if rows.count(row) > 1)
+        _fail(type(obj).__name__, "action_table", value, f"lists the command {twice} twice (each index must mean its own command)")
+    object.__setattr__(obj, "action_table", rows)
+
+
+def _check_action_table(robot: RobotConfig, control: ControlConfig) -> None:
+    """Every row of ``action_table`` within the robot's limits: |speed| <= ``max_speed_mps``,
+    |turn rate| <= ``max_turn_rate_radps``."""
+    for k, (speed, turn) in enumerate(control.action_table):
+        if abs(speed) > robot.max_speed_mps or abs(turn) > robot.max_turn_rate_radps:
+            _fail("ControlConfig", "action_table", control.action_table,
+                  f"row {k} = ({speed:g} m/s, {turn:g} rad/s) exceeds the robot's limits: |speed| <= "
+                  f"max_speed_mps = {robot.max_speed_mps:g} m/s and |turn rate| <= max_turn_rate_radps = "
+                  f"{robot.max_turn_rate_radps:g} rad/s")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -921,9 +970,20 @@ class RewardConfig:
     """Discount used in the potential-based shaping term, 1 (match the learner's gamma)."""
     success_bonus: float = 0.0
     """Reward given to every robot when the episode terminates on success, 1."""
+    reward_preset: RewardPreset = RewardPreset.V1
+    """Set of reward terms: ``v1`` (the terms above) or ``v2`` (also the three below), 1."""
+    settled_bonus: float = 0.5
+    """Reward per second a robot is settled: within ``convergence_tol_m`` of its slot, slower than ``settled_speed_mps`` (v2 only), 1/s."""
+    settled_speed_mps: float = 0.01
+    """Speed below which a robot inside the slot tolerance counts as still (v2 only), m/s."""
+    in_slot_distance_weight: float = 50.0
+    """Penalty per metre travelled while within ``convergence_tol_m`` of the slot, on top of ``distance_weight`` (v2 only), 1/m."""
+    final_deviation_weight: float = 100.0
+    """Penalty per metre of own slot distance on the step the episode ends (v2 only), 1/m."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
+        _coerce_enum(self, "reward_preset", RewardPreset)
         _non_negative(
             self,
             "formation_weight",
@@ -933,6 +993,10 @@ class RewardConfig:
             "near_miss_weight",
             "collision_weight",
             "success_bonus",
+            "settled_bonus",
+            "settled_speed_mps",
+            "in_slot_distance_weight",
+            "final_deviation_weight",
         )
         _probability(self, "team_mix", "shaping_gamma")
 
@@ -1020,10 +1084,16 @@ class ControlConfig:
     """Lower projection bound of the RLS estimates, fraction of nominal, 1."""
     rls_param_max_frac: float = 2.0
     """Upper projection bound of the RLS estimates, fraction of nominal, 1."""
+    action_type: ActionType = ActionType.CONTINUOUS
+    """A robot's action: ``"continuous"`` (Box(2) fractions of the limits) or ``"discrete"`` (Discrete(K) index into ``action_table``)."""
+    action_table: tuple[tuple[float, float], ...] = ()
+    """Discrete mode's K commands as (forward speed m/s, turn rate rad/s) rows; empty: the default table (docs/actions.md)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_enum(self, "dynamics", Dynamics)
+        _coerce_enum(self, "action_type", ActionType)
+        _coerce_action_table(self)
         _coerce_enum(self, "low_level", LowLevel)
         _coerce_enum(self, "rls_rate", RlsRate)
         _probability(self, "param_uncertainty", "disturbance_frac")
@@ -1202,6 +1272,7 @@ class SwarmConfig:
             _fail("FormationConfig", "nodes", f"<{self.n_nodes} nodes>", f"hold {self.n_robots:,} robots; at most "
                   f"{MAX_ROBOTS:,} are allowed (one swarm's memory grows with N: about 19 kB per robot)")
         _check_inside_arena(self.arena, self.formation)
+        _check_action_table(self.robot, self.control)
         _check_substep_travel(self.robot, self.arena, self.physics)
         _check_robot_types(self)
 
@@ -1422,12 +1493,13 @@ def robot_type_names(config: Any) -> tuple[str, ...]:
 
 
 def _check_robot_types(config: Any) -> None:
-    """Every declared type valid (its sections' rules and the substep-travel bound), and every
-    type a node names declared."""
+    """Every declared type valid (its sections' rules, the substep-travel bound, the discrete
+    action table within its limits), and every type a node names declared."""
     for robot_type in config.robot.types:
         robot, *_ = robot_type_sections(config, robot_type)
         try:
             _check_substep_travel(robot, config.arena, config.physics)
+            _check_action_table(robot, config.control)
         except ValueError as exc:
             raise ValueError(f"robot type {robot_type.name!r} (RobotConfig.types): {exc}") from None
     known = robot_type_names(config)

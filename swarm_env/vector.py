@@ -69,7 +69,8 @@ Gymnasium's vector conventions
 ------------------------------
 :class:`SwarmVectorEnv` is a ``gymnasium.vector.VectorEnv`` whose sub-environments are the M
 copies: ``num_envs`` = M; ``single_observation_space`` is one copy's ``Box`` of shape
-(N, obs_size), ``single_action_space`` ``Box(-1, 1, (N, 2))``, ``observation_space`` and
+(N, obs_size), ``single_action_space`` ``Box(-1, 1, (N, 2))`` (``MultiDiscrete([K] * N)`` with
+``action_type="discrete"``: (M, N) integer indices into ``action_table``), ``observation_space`` and
 ``action_space`` their batched forms (M, N, ...); one robot's spaces are
 ``robot_observation_space`` and ``robot_action_space``.  It departs from Gymnasium where the
 swarm is multi-agent: rewards are per robot, (M, N), not (M,), and info holds per-robot
@@ -111,9 +112,17 @@ from gymnasium.vector import VectorEnv
 
 from . import energy, metrics, proximity
 from .activation import copy_schedule, node_slot_error_m
-from .actuation import Commands, DynamicDrive, commands_from_actions, hold_backing_off, make_motion
+from .actuation import (
+    Commands,
+    DynamicDrive,
+    action_table,
+    commands_from_actions,
+    discrete_actions,
+    hold_backing_off,
+    make_motion,
+)
 from .channel import make_channel
-from .config import InactiveMode, SafetyFilter, SwarmConfig, robot_type_names
+from .config import ActionType, InactiveMode, SafetyFilter, SwarmConfig, robot_type_names
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
 from .observation import build_observations, obs_layout
@@ -133,7 +142,7 @@ from .sensors import (
 )
 from .world import SharedWorld, World
 
-__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "checked_actions",
+__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "checked_actions", "checked_indices",
            "checked_active_nodes", "copy_indices", "copy_seeds", "mask_indices", "require_running", "reset_request"]
 
 try:  # Gymnasium >= 1.1
@@ -271,19 +280,27 @@ class SwarmVectorEnv(VectorEnv):
         low, high = self.obs_layout.bounds
         self.robot_observation_space = gymnasium.spaces.Box(low=low, high=high, dtype=np.float32)
         """One robot's observation space (``SwarmEnv.observation_space(agent)``)."""
-        self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
-        """One robot's action space."""
         n = self.n_robots
+        self.discrete = config.control.action_type is ActionType.DISCRETE
+        """Each robot's action is an index into ``action_table`` (``action_type="discrete"``)."""
+        self.action_table = action_table(config) if self.discrete else None
+        """Discrete mode: the (K, 2) commands (forward speed m/s, turn rate rad/s) the indices name; else None."""
+        if self.discrete:
+            k = len(self.action_table)
+            self.robot_action_space = gymnasium.spaces.Discrete(k)
+            self.single_action_space = gymnasium.spaces.MultiDiscrete(np.full(n, k, dtype=np.int64))
+        else:
+            self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+            self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, 2), dtype=np.float32)
+        """One robot's action space; one copy's actions: (N, 2) floats, or (N,) indices in discrete mode."""
         self.single_observation_space = gymnasium.spaces.Box(
             low=np.tile(low, (n, 1)), high=np.tile(high, (n, 1)), dtype=np.float32
         )
         """One copy's observations: (N, obs_size)."""
-        self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, 2), dtype=np.float32)
-        """One copy's actions: (N, 2)."""
         self.observation_space = gymnasium.vector.utils.batch_space(self.single_observation_space, self.n_envs)
         """Every copy's observations: (M, N, obs_size)."""
         self.action_space = gymnasium.vector.utils.batch_space(self.single_action_space, self.n_envs)
-        """Every copy's actions: (M, N, 2)."""
+        """Every copy's actions: (M, N, 2), or (M, N) indices in discrete mode."""
 
         self._geometry = occlusion_geometry(config.arena)
         self._keep_out = self._obstacle_circles()
@@ -293,13 +310,15 @@ class SwarmVectorEnv(VectorEnv):
         """Each robot's (N,) physical and sensing parameters (:func:`swarm_env.robot_params`)."""
         self._row_params = self._robot_params.tile(m)
         """The same tiled over the copies, once: row m N + i is robot i of copy m."""
+        self._row_limits = np.stack([self._row_params.max_speed_mps, self._row_params.max_turn_rate_radps], axis=1)
+        """(M N, 2) each row's (max speed m/s, max turn rate rad/s): discrete mode's table over them is the action."""
         self._spawn_pitch_diameter_m = 2.0 * float(self._robot_params.radius_m.max())
+        """Start cells fit the largest body (of several types), m (exactly ``diameter_m`` with one)."""
         observed = np.full(len(robot_type_names(config)), -1, dtype=np.intp)  # config type -> observed index
         for k, name in enumerate(self.obs_layout.robot_types):
             observed[robot_type_names(config).index(name)] = k
         self._row_observed_type = np.tile(observed[robot_type_of(config)], m)
         """Each row's type as an index into ``obs_layout.robot_types`` (-1 with a single type)."""
-        """Start cells fit the largest body (of several types), m (exactly ``diameter_m`` with one)."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._energy_used_j = np.zeros(m * self.n_robots)
@@ -392,7 +411,8 @@ class SwarmVectorEnv(VectorEnv):
         return ResetResult(self.observations, self._reset_info(targets, deviation, min_separation))
 
     def step(self, actions: np.ndarray, active_nodes: np.ndarray | None = None) -> VectorStep:
-        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2).
+        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2), or (M, N)
+        integer indices into ``action_table`` in discrete mode.
 
         ``active_nodes`` (M, n_nodes) bool, if given, replaces the schedule: those nodes are
         active for this step's commands, and the observation after the step reports them (and
@@ -408,9 +428,12 @@ class SwarmVectorEnv(VectorEnv):
         return self._step_checked(action_array, external)
 
     def _step_checked(self, action_array: np.ndarray, external: np.ndarray | None) -> VectorStep:
-        """:meth:`step` on arguments already checked: (M N, 2) finite float64 actions and (M,
-        n_nodes) bool active nodes or None, the env reset and no copy ended (``SwarmEnv`` checks
-        its per-agent dicts itself and comes in here, so one step checks its actions once)."""
+        """:meth:`step` on arguments already checked: (M N, 2) finite float64 actions (in
+        discrete mode (M N,) table indices) and (M, n_nodes) bool active nodes or None, the env
+        reset and no copy ended (``SwarmEnv`` checks its per-agent dicts itself and comes in
+        here, so one step checks its actions once)."""
+        if self.discrete:  # the actuation stage's lookup; from here on the continuous path
+            action_array = discrete_actions(action_array, self.action_table, self._row_limits)
         self._external_active = external
         safety = None
         if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
@@ -431,7 +454,7 @@ class SwarmVectorEnv(VectorEnv):
             task_step = self._task_step(measured, success)
             terminated = success | checked_flags(self._task.terminated(task_step), self.n_envs)
             task_step = task_step._replace(terminated=terminated)
-        terms, reward = self._reward(measured, success, task_step)
+        terms, reward = self._reward(measured, success, terminated | truncated, task_step)
         self._slot_distance = measured.slot_distance_m
         self._ended |= terminated | truncated
         info = self._info_arrays = self._info(terms, measured, safety)
@@ -527,10 +550,11 @@ class SwarmVectorEnv(VectorEnv):
             terminated = np.zeros(self.n_envs, dtype=bool)
         return terminated, self._step_count >= cfg.episode.max_cycles
 
-    def _reward(self, measured: _Measured, success: np.ndarray, task_step: TaskStep | None = None
-                ) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    def _reward(self, measured: _Measured, success: np.ndarray, episode_end: np.ndarray,
+                task_step: TaskStep | None = None) -> tuple[dict[str, np.ndarray], np.ndarray]:
         """The reward terms by name and the (M N,) total: the engine's (``success``: (M,) the
-        copies that terminated on success), then the task's (``task_step``; None: no task)."""
+        copies that terminated on success; ``episode_end``: (M,) the copies whose episode ends
+        now, by any rule or the time limit), then the task's (``task_step``; None: no task)."""
         cfg = self.config
         terms = reward_terms(
             cfg.reward,
@@ -542,6 +566,8 @@ class SwarmVectorEnv(VectorEnv):
             energy_j=measured.energy_j,
             success=success[self._copy_of_row],
             dt_s=cfg.physics.dt_s,
+            episode_end=episode_end[self._copy_of_row],
+            slot_tolerance_m=cfg.metrics.convergence_tol_m,
         )
         if task_step is not None:
             names = self._task.reward_terms
@@ -955,11 +981,14 @@ class SwarmVectorEnv(VectorEnv):
         return self._snap
 
     def _validate_actions(self, actions: Any) -> np.ndarray:
-        """(M N, 2) float64 actions, or ValueError naming the offending copies and robots."""
+        """(M N, 2) float64 actions ((M N,) intp indices in discrete mode), or ValueError naming
+        the offending copies and robots."""
         self._require_open()
         if self._snap is None:
             raise RuntimeError("call reset() first")
         require_running(self._ended)
+        if self.discrete:
+            return checked_indices(actions, self.n_envs, self.n_robots, len(self.action_table))
         return checked_actions(actions, self.n_envs, self.n_robots)
 
     def _validate_active_nodes(self, active_nodes: Any) -> np.ndarray:
@@ -1094,6 +1123,27 @@ def checked_actions(actions: Any, n_envs: int, n_robots: int) -> np.ndarray:
         bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
         raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
     return stacked.reshape(-1, 2)
+
+
+def checked_indices(actions: Any, n_envs: int, n_robots: int, n_entries: int) -> np.ndarray:
+    """(M N,) intp discrete actions from (M, N) integer ``actions`` in [0, ``n_entries``), or
+    ValueError naming the offending (copy, robot) pairs and the allowed range (a float is refused,
+    even a whole one: an index is due)."""
+    shape = (n_envs, n_robots)
+    allowed = f"integer indices into the action table, 0..{n_entries - 1}"
+    try:
+        stacked = np.asarray(actions)
+    except (ValueError, TypeError) as error:
+        raise ValueError(f"actions must be an integer array of shape {shape} ({allowed}): {error}") from None
+    if stacked.dtype.kind not in "iu":
+        raise ValueError(f"actions must be {allowed} of shape (n_envs, n_robots) = {shape}, got dtype {stacked.dtype}")
+    if stacked.shape != shape:
+        raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots) = {shape} ({allowed})")
+    outside = (stacked < 0) | (stacked >= n_entries)
+    if outside.any():
+        bad = [(int(c), int(r), int(stacked[c, r])) for c, r in zip(*np.nonzero(outside))]
+        raise ValueError(f"actions must be {allowed}; out of range at (copy, robot, index) {bad[:10]}")
+    return stacked.reshape(-1).astype(np.intp, copy=False)
 
 
 def checked_active_nodes(active_nodes: Any, n_envs: int, n_nodes: int) -> np.ndarray:

@@ -316,3 +316,10 @@ def test_the_render_draws_each_body_to_scale():
         Frame(positions_m=np.zeros((2, 2)), headings_rad=np.zeros(2), robot_radius_m=np.array([0.05, -1.0]),
               node_of_robot=np.zeros(2, int), active_nodes=np.zeros(1, bool), ghost_m=np.zeros((1, 2)),
               slots_m=np.zeros((2, 2)), links=np.zeros((0, 2), int), trails_m=np.zeros((0, 2, 2)), time_s=0.0, step=0)
+
+
+def test_an_explicit_action_table_must_fit_every_type():
+    base = swarm_env.make_config("one_node_4").with_overrides(action_type="discrete", action_table=[[0.15, 0.0], [0.0, 1.0]])
+    with pytest.raises(ValueError, match=r"robot type 'slow'.*row 0 = \(0.15 m/s"):
+        base.with_overrides(types=[{"name": "slow", "max_speed_mps": 0.1}])
+    assert base.with_overrides(types=[{"name": "fast", "max_speed_mps": 0.15}]).robot.types[0].name == "fast"

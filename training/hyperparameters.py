@@ -18,6 +18,8 @@ from typing import Any
 
 import yaml
 
+from swarm_env.vector import PHYSICS_PATHS
+
 from .residual import ParkedGate
 
 __all__ = [
@@ -52,11 +54,14 @@ ACTIVATION_NAMES = ("tanh", "relu", "elu", "leaky_relu", "silu")
 """Names accepted for ``policy.activation_fn`` (mapped to ``torch.nn`` classes)."""
 
 
-PHYSICS_CHOICES = ("exact", "shared")
-"""Names accepted for ``physics`` (the training envs' engine): ``exact``, one pymunk space per env
-copy (the documented runs, bit for bit); ``shared``, the copies share pymunk spaces
-(``SwarmVectorEnv(..., physics="shared")``: faster at many copies, deterministic for a fixed seed
-and copy count, not bit-identical to ``exact``).  Evaluations always step the exact physics."""
+PHYSICS_CHOICES = PHYSICS_PATHS
+"""Names accepted for ``physics`` (the training envs' engine; the vector env's own list):
+``exact``, one pymunk space per env copy (the documented runs, bit for bit); ``shared``, the
+copies share pymunk spaces (``SwarmVectorEnv(..., physics="shared")``: faster at many copies,
+deterministic for a fixed seed and copy count, statistically the exact path's, not bit-identical);
+``shared_force``, shared spaces with a force drive instead of joints (faster still, but about
+30 % more robot contacts than ``exact``: docs/benchmarks.md, physics paths).  Evaluations always
+step the exact physics."""
 
 _PHYSICS = (lambda v: v in PHYSICS_CHOICES, f"one of {', '.join(PHYSICS_CHOICES)}")
 
@@ -240,6 +245,13 @@ BENCHMARL_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "algorithm.critic_coef": _WEIGHT,
     "algorithm.lmbda": _RULES["ppo.gae_lambda"],
     **{f"algorithm.{key}": _FLAG for key in ("share_param_critic", "use_tanh_normal", "minibatch_advantage")},
+    # the value-based family (qmix, vdn, iql) and its epsilon-greedy schedule
+    **{f"experiment.{key}": (_number(0.0, 1.0), "a number in [0, 1]") for key in (
+        "exploration_eps_init", "exploration_eps_end")},
+    "experiment.exploration_anneal_frames": (lambda v: v is None or _COUNT[0](v), "null or an integer >= 1"),
+    "algorithm.mixing_embed_dim": _COUNT,
+    "algorithm.delay_value": _FLAG,
+    "algorithm.loss_function": (lambda v: v in ("l1", "l2", "smooth_l1"), "one of l1, l2, smooth_l1"),
     **{key: _RULES[key] for key in EVAL_KEYS},
 }
 """What each hyperparameter of ``hyperparams/benchmarl.yml`` may be (``--backend benchmarl``;

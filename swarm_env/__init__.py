@@ -32,7 +32,7 @@ from pettingzoo.utils.conversions import parallel_to_aec_wrapper
 from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
 from .actuation import action_table
-from .config import SwarmConfig
+from .config import RobotType, SwarmConfig
 from .env import ENV_NAME, SwarmEnv
 from .observation import ObsLayout, obs_layout
 from .robots import RobotParams, robot_params
@@ -47,6 +47,7 @@ __all__ = [
     "ObsField",
     "ObsLayout",
     "RobotParams",
+    "RobotType",
     "SwarmConfig",
     "SwarmEnv",
     "SwarmVectorEnv",

@@ -19,9 +19,19 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .config import MIN_POSITIVE, EnergyConfig, RadioConfig, RobotConfig, SensorConfig, SwarmConfig
+from .config import (
+    DEFAULT_ROBOT_TYPE,
+    MIN_POSITIVE,
+    EnergyConfig,
+    RadioConfig,
+    RobotConfig,
+    SensorConfig,
+    SwarmConfig,
+    robot_type_names,
+    robot_type_sections,
+)
 
-__all__ = ["RobotParams", "SensingParams", "robot_params", "uniform_robot_params"]
+__all__ = ["RobotParams", "SensingParams", "robot_params", "robot_type_of", "uniform_robot_params"]
 
 
 class SensingParams(NamedTuple):
@@ -36,10 +46,12 @@ class SensingParams(NamedTuple):
     """Longest valid IR reading, m."""
     comm_range_m: float | np.ndarray
     """Radio range as a receiver, m."""
+    ir_noise_frac: float | np.ndarray | None = None
+    """Standard deviation of the IR noise as a fraction of the range, 1 (None: the sensor config's)."""
 
     def rows(self, rows: slice) -> SensingParams:
         """The view of rows ``rows`` (floats stay floats)."""
-        return SensingParams(*(value if isinstance(value, float) else value[rows] for value in self))
+        return SensingParams(*(value if value is None or isinstance(value, float) else value[rows] for value in self))
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,10 +79,12 @@ class RobotParams:
     """Longest valid IR reading of the robot's sensor, m."""
     comm_range_m: np.ndarray
     """Radio range of the robot as a receiver: robots and its beacon farther away are not sensed, m."""
+    ir_noise_frac: np.ndarray
+    """Standard deviation of the robot's IR noise as a fraction of the range, 1."""
     active_tx_hz: np.ndarray
-    """Packet rate while the robot's node is active, Hz (not read yet: the radio stage uses ``radio_active_tx_hz``)."""
+    """Packet rate while the robot's node is active, Hz."""
     inactive_tx_hz: np.ndarray
-    """Packet rate while the robot's node is inactive, Hz (not read yet: the radio stage uses ``radio_inactive_tx_hz``)."""
+    """Packet rate while the robot's node is inactive, Hz."""
     battery_capacity_j: np.ndarray
     """Battery capacity at the start of an episode, J."""
 
@@ -82,7 +96,7 @@ class RobotParams:
                 raise ValueError(f"RobotParams.{field.name} must be a 1-D array over robots, got shape {values.shape}")
             if not np.isfinite(values).all():
                 raise ValueError(f"RobotParams.{field.name} must hold finite numbers")
-            lowest = 0.0 if field.name.endswith("_tx_hz") else MIN_POSITIVE
+            lowest = 0.0 if field.name.endswith("_tx_hz") or field.name == "ir_noise_frac" else MIN_POSITIVE
             if values.size and values.min() < lowest:
                 allowed = ">= 0" if lowest == 0.0 else f">= {MIN_POSITIVE:g}"
                 raise ValueError(f"RobotParams.{field.name} must be {allowed}, got a minimum of {values.min()!r}")
@@ -132,6 +146,15 @@ class RobotParams:
             object.__setattr__(self, "_sensing", cached)
         return cached
 
+    def tx_rates_hz(self) -> tuple[float | np.ndarray, float | np.ndarray]:
+        """The (active, inactive) packet rates the radio stage reads, Hz: floats where every
+        robot agrees (built once per instance, as :meth:`sensing`)."""
+        cached = self.__dict__.get("_tx_rates_hz")
+        if cached is None:
+            cached = (self.value("active_tx_hz"), self.value("inactive_tx_hz"))
+            object.__setattr__(self, "_tx_rates_hz", cached)
+        return cached
+
 
 def uniform_robot_params(
     robot: RobotConfig,
@@ -155,6 +178,7 @@ def uniform_robot_params(
         "ir_min_range_m": sensors.ir_min_range_m,
         "ir_max_range_m": sensors.ir_max_range_m,
         "comm_range_m": sensors.comm_range_m,
+        "ir_noise_frac": sensors.ir_noise_frac,
         "active_tx_hz": radio.radio_active_tx_hz,
         "inactive_tx_hz": radio.radio_inactive_tx_hz,
         "battery_capacity_j": energy.battery_capacity_j,
@@ -162,8 +186,27 @@ def uniform_robot_params(
     return RobotParams(**{name: np.full(int(n_robots), value, dtype=np.float64) for name, value in scalars.items()})
 
 
+def robot_type_of(config: SwarmConfig) -> np.ndarray:
+    """(N,) index of each robot's type in :func:`swarm_env.config.robot_type_names` (0: the base
+    robot): robot i has the type of slot i, slots node by node in the order of each node's
+    ``robot_types`` (a node without them holds base robots).  Pure: builds no env."""
+    index = {name: k for k, name in enumerate(robot_type_names(config))}
+    counts = [(index[name], count) for node in config.formation.nodes
+              for name, count in (node.robot_types or ((DEFAULT_ROBOT_TYPE, node.n_robots),))]
+    return np.repeat(np.array([k for k, _ in counts], dtype=np.intp), [count for _, count in counts])
+
+
 def robot_params(config: SwarmConfig) -> RobotParams:
-    """The (N,) parameter arrays of ``config``'s robots: today every robot is the config's one
-    robot (``robot``, the IR and radio ranges of ``sensors``, ``radio``'s packet rates and
-    ``energy``'s battery).  Pure: builds no env."""
-    return uniform_robot_params(config.robot, config.n_robots, config.sensors, config.radio, config.energy)
+    """The (N,) parameter arrays of ``config``'s robots, each robot its type's (:func:`robot_type_of`;
+    a type is the base robot of ``robot``, ``sensors``' IR and radio ranges, ``radio``'s packet
+    rates and ``energy``'s battery, with the changes its ``RobotType`` lists).  Pure: builds no env."""
+    if not config.robot.types:
+        return uniform_robot_params(config.robot, config.n_robots, config.sensors, config.radio, config.energy)
+    types = (None, *config.robot.types)
+    per_type = []
+    for robot_type in types:  # over the few types, not the robots
+        robot, sensors, radio, energy = robot_type_sections(config, robot_type)
+        per_type.append(uniform_robot_params(robot, 1, sensors, radio, energy))
+    of_robot = robot_type_of(config)
+    return RobotParams(**{name: np.concatenate([params.as_dict()[name] for params in per_type])[of_robot]
+                          for name in per_type[0].as_dict()})

@@ -122,12 +122,12 @@ from .actuation import (
     make_motion,
 )
 from .channel import make_channel
-from .config import ActionType, InactiveMode, SafetyFilter, SwarmConfig
+from .config import ActionType, InactiveMode, SafetyFilter, SwarmConfig, robot_type_names
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
-from .robots import robot_params
+from .robots import robot_params, robot_type_of
 from .rewards import reward_terms, total_reward
 from .safety import SafetyResult, cbf_filter, safety_info
 from .scenarios import scenario_config
@@ -312,6 +312,13 @@ class SwarmVectorEnv(VectorEnv):
         """The same tiled over the copies, once: row m N + i is robot i of copy m."""
         self._row_limits = np.stack([self._row_params.max_speed_mps, self._row_params.max_turn_rate_radps], axis=1)
         """(M N, 2) each row's (max speed m/s, max turn rate rad/s): discrete mode's table over them is the action."""
+        self._spawn_pitch_diameter_m = 2.0 * float(self._robot_params.radius_m.max())
+        """Start cells fit the largest body (of several types), m (exactly ``diameter_m`` with one)."""
+        observed = np.full(len(robot_type_names(config)), -1, dtype=np.intp)  # config type -> observed index
+        for k, name in enumerate(self.obs_layout.robot_types):
+            observed[robot_type_names(config).index(name)] = k
+        self._row_observed_type = np.tile(observed[robot_type_of(config)], m)
+        """Each row's type as an index into ``obs_layout.robot_types`` (-1 with a single type)."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._energy_used_j = np.zeros(m * self.n_robots)
@@ -805,7 +812,7 @@ class SwarmVectorEnv(VectorEnv):
         n = self.n_robots
         region = cfg.formation.spawn_region_m or (0.0, 0.0, cfg.arena.width_m, cfg.arena.height_m)
         positions = spawn_positions(
-            n, region, cfg.robot.diameter_m, cfg.formation.spawn_clearance_m, layout_rng, self._keep_out
+            n, region, self._spawn_pitch_diameter_m, cfg.formation.spawn_clearance_m, layout_rng, self._keep_out
         )
         headings = layout_rng.uniform(-np.pi, np.pi, size=n)
         self._formations[copy] = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
@@ -869,7 +876,7 @@ class SwarmVectorEnv(VectorEnv):
         radio = channel.radio_inputs(
             first, stop, dt_s=cfg.physics.dt_s, positions_m=positions, beacons_m=beacons, robot_active=active,
             active_nodes=active_nodes, copy_of_row=self._copy_of_row[rows], node=node, silent=silent,
-            step=steps, proximity=prox,
+            step=steps, proximity=prox, robot_tx_hz=self._tx_rates_hz(rows, whole),
         )
         # The nearest sensed candidates by fused range make the table (sensors.sensed_order).
         readings, table = sense_table(
@@ -900,10 +907,23 @@ class SwarmVectorEnv(VectorEnv):
             phase=phase,
             slot_offsets_m=offsets,
             same_node=same_node,
+            **(self._observed_types(rows, prox.neighbour_idx, readings.nbr_valid) if self.obs_layout.robot_types else {}),
         )
         if self._task is not None:  # the task's fields, after the engine's
             self._observe_task(obs, first, stop, positions, headings, slots)
         return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
+
+    def _observed_types(self, rows: slice, neighbour_idx: np.ndarray, listed: np.ndarray) -> dict[str, np.ndarray]:
+        """Rows ``rows``' own types and their listed neighbours' (-1 in empty slots), as indices
+        into ``obs_layout.robot_types``: every listed neighbour has been heard by radio (the table
+        is built from its packets), so its type is known."""
+        own = self._row_observed_type[rows]
+        return {"robot_type": own, "nbr_type": np.where(listed, own[neighbour_idx], -1)}
+
+    def _tx_rates_hz(self, rows: slice, whole: bool) -> tuple[float | np.ndarray, float | np.ndarray]:
+        """Each robot's (active, inactive) packet rate of rows ``rows``, Hz (a float where all agree)."""
+        rates = self._row_params.tx_rates_hz()
+        return rates if whole else tuple(hz if isinstance(hz, float) else hz[rows] for hz in rates)
 
     def _timed(
         self, time_s: np.ndarray, first: int, stop: int, lockstep: bool, node: np.ndarray

@@ -87,3 +87,22 @@ def test_atomic_writes_leave_the_old_file_or_the_new_one(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.json"]  # no temporary left
     atomic_write_text(target, "new")
     assert target.read_text() == "new" and oct(target.stat().st_mode & 0o777) != "0o600"
+
+
+def test_soak_with_everything_on_checks_the_arena_and_runs_batteries_empty():
+    report = soak.soak(400, n_envs=2, max_cycles=100, report_every=200, quiet=True, overrides=soak.EVERYTHING)
+    assert report["overrides"] == soak.EVERYTHING and report["resets"] == 2 * 2  # 200 steps per copy
+    assert report["non_finite"] == 0 and report["out_of_space"] == 0 and report["out_of_arena"] == 0
+    # 5 J at >= 0.2 W idle lasts at most 25 s: some robot-steps, not all, are spent empty
+    assert 0 < report["empty_battery_robot_steps"] < 400 * 10
+
+
+def test_soak_counts_robots_outside_the_arena(monkeypatch):
+    # a planted escape: positions shifted past the arena's width must be counted and fail the CLI
+    from swarm_env.vector import SwarmVectorEnv
+
+    true_positions = SwarmVectorEnv.positions_m.fget
+    monkeypatch.setattr(SwarmVectorEnv, "positions_m", property(lambda self: true_positions(self) + [100.0, 0.0]))
+    report = soak.soak(20, n_envs=2, max_cycles=10, report_every=10, quiet=True)
+    assert report["out_of_arena"] == 20 * 10  # every robot of every copy, every step
+    assert soak.main(["--steps", "4", "--n-envs", "2", "--report-every", "2"]) == 1

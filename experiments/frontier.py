@@ -60,7 +60,7 @@ from swarm_env.files import AtomicGroup
 from swarm_env.metrics import EPISODE_METRICS as REGISTRY
 
 from .configs import build_config
-from .jobs import EPISODE_METRICS, CachedJob, Job, cache_name, cached_numbers, run_jobs
+from .jobs import EPISODE_METRICS, CachedJob, Job, cache_entry_problem, cache_name, cached_numbers, run_jobs
 from .outputs import (
     add_report_arguments,
     check_report_arguments,
@@ -325,7 +325,8 @@ def run_frontier(study: FrontierStudy, episodes: int | None = None, workers: int
     settings = study.settings()
     chunks = [_chunks(config, setting.spec, seeds, cache_dir) for setting in settings]
     flat = [chunk for group in chunks for chunk in group]
-    from_cache = sum(1 for chunk in flat if chunk.cache is not None and Path(chunk.cache).is_file())
+    from_cache = sum(1 for chunk in flat if chunk.cache is not None  # sound entries only, as the workers read them
+                     and cache_entry_problem(chunk.cache, chunk.job.seeds)[0] is not None)
     started = time.perf_counter()
     results = iter(run_jobs(flat, workers, progress=progress, desc="frontier episodes", worker=cached_numbers))
     wall_s = time.perf_counter() - started

@@ -33,8 +33,9 @@ from swarm_env.metrics import SCORED_METRICS
 
 from .policies import run_episodes
 
-__all__ = ["EPISODE_METRICS", "CachedJob", "Job", "cache_name", "cached_numbers", "episode_numbers", "run_job",
-           "run_jobs", "split_jobs", "use_ray"]
+__all__ = ["EPISODE_METRICS", "CachedJob", "Job", "cache_entry_problem", "cache_name", "cached_numbers",
+           "episode_numbers", "numbers_sha256", "read_cache_entry", "run_job", "run_jobs", "split_jobs", "use_ray",
+           "write_cache_entry"]
 
 _ray_address: str | None = None
 """Where :func:`run_jobs` sends its jobs by default (:func:`use_ray`); None: the process pool."""
@@ -107,18 +108,65 @@ class CachedJob:
         return self.job.episodes
 
 
+def numbers_sha256(numbers: dict[str, Any]) -> str:
+    """sha256 of a cache entry's numbers (canonical JSON, keys sorted)."""
+    return hashlib.sha256(json.dumps(numbers, sort_keys=True).encode()).hexdigest()
+
+
+def write_cache_entry(path: str | Path, numbers: dict[str, Any]) -> None:
+    """Store ``numbers`` in cache file ``path`` with their sha256, atomically (a temporary file,
+    then a rename): a kill leaves the old entry, none, or the whole new one, never part of one."""
+    atomic_write_text(path, json.dumps({"sha256": numbers_sha256(numbers), "numbers": numbers}))
+
+
+def cache_entry_problem(path: str | Path, seeds: Sequence[int] | None = None) -> tuple[dict[str, Any] | None, str | None]:
+    """``(numbers, None)`` for a sound cache entry, ``(None, None)`` when there is none, and
+    ``(None, what is wrong)`` for one that must not be trusted: it does not parse, is not an
+    object ``{"sha256", "numbers"}`` (a hand-made entry or an older release's unchecked one),
+    its numbers do not hash to the stored sha256 (edited after they were stored), they are not
+    lists of numbers of one length, or they hold other ``seed`` values than ``seeds``."""
+    target = Path(path)
+    if not target.is_file():
+        return None, None
+    try:
+        entry = json.loads(target.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        return None, f"does not parse as JSON ({type(exc).__name__}: {exc})"
+    if not isinstance(entry, dict) or set(entry) != {"sha256", "numbers"} or not isinstance(entry["numbers"], dict):
+        return None, "is not a checked cache entry {\"sha256\": ..., \"numbers\": {...}}"
+    numbers = entry["numbers"]
+    if entry["sha256"] != numbers_sha256(numbers):
+        return None, "its numbers do not match the sha256 stored with them (changed after they were written)"
+    lengths = {len(v) if isinstance(v, list) else -1 for v in numbers.values()}
+    if not numbers or len(lengths) != 1 or -1 in lengths or not all(
+            isinstance(x, (int, float)) and not isinstance(x, bool) for v in numbers.values() for x in v):
+        return None, "its numbers are not lists of numbers of one length"
+    if seeds is not None and numbers.get("seed") != list(seeds):
+        return None, f"holds seeds {str(numbers.get('seed'))[:40]}, expected {list(seeds)[:3]}..."
+    return numbers, None
+
+
+def read_cache_entry(path: str | Path | None, seeds: Sequence[int] | None = None) -> dict[str, Any] | None:
+    """The numbers of a sound cache entry at ``path`` (:func:`cache_entry_problem`), or None (to
+    compute them again): absent, None, or not to be trusted (one line on stderr says why)."""
+    if path is None:
+        return None
+    numbers, problem = cache_entry_problem(path, seeds)
+    if problem is not None:
+        print(f"cache entry {path} {problem}: not used, computed again", file=sys.stderr, flush=True)
+    return numbers
+
+
 def cached_numbers(cached: CachedJob) -> dict[str, list[float]]:
-    """Worker: the :func:`episode_numbers` of a job, read from its cache file when one exists,
-    else run (and cached, atomically); a cache file whose seeds are not the job's is an error."""
+    """Worker: the :func:`episode_numbers` of a job, read from its cache file when it holds a sound
+    entry (:func:`read_cache_entry`: hash and seeds checked), else run and cached atomically."""
     job = cached.job
-    if cached.cache is not None and Path(cached.cache).is_file():
-        numbers = json.loads(Path(cached.cache).read_text())
-        if numbers.get("seed") != list(job.seeds):
-            raise RuntimeError(f"{cached.cache}: holds seeds {numbers.get('seed', [])[:3]}..., expected {job.seeds}")
+    numbers = read_cache_entry(cached.cache, job.seeds)
+    if numbers is not None:
         return numbers
     numbers = episode_numbers(run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps))
     if cached.cache is not None:
-        atomic_write_text(cached.cache, json.dumps(numbers))
+        write_cache_entry(cached.cache, numbers)
     return numbers
 
 

@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import math
 import sys
 import time
@@ -53,12 +52,12 @@ import numpy as np
 import yaml
 
 from swarm_env.config import SwarmConfig
-from swarm_env.files import AtomicGroup, atomic_write_text
+from swarm_env.files import AtomicGroup
 from swarm_env.metrics import EPISODE_METRICS as REGISTRY
 from swarm_env.metrics import restricted_convergence_times
 
 from .configs import build_config
-from .jobs import Job, cache_name, run_jobs
+from .jobs import Job, cache_entry_problem, cache_name, read_cache_entry, run_jobs, write_cache_entry
 from .outputs import (
     add_report_arguments,
     check_report_arguments,
@@ -253,7 +252,7 @@ class CellJob:
 def cell_numbers(cell_job: CellJob) -> dict[str, list[float]]:
     """Worker: per-episode numbers of a cell (:data:`METRICS`, the packet delivery ratio and the
     age of information), read from its cache file when one exists, else run and cached."""
-    cached = read_cache_entry(cell_job.cache)
+    cached = read_cache_entry(cell_job.cache)  # hash checked; a damaged entry is computed again
     if cached is not None:
         return cached
     job = cell_job.job
@@ -262,29 +261,8 @@ def cell_numbers(cell_job: CellJob) -> dict[str, list[float]]:
     numbers["packet_delivery_ratio"] = [s.packet_delivery_ratio for s in summaries]
     numbers["age_of_information_s"] = [s.age_of_information_s for s in summaries]
     if cell_job.cache is not None:
-        atomic_write_text(cell_job.cache, json.dumps({"sha256": _numbers_hash(numbers), "numbers": numbers}))
+        write_cache_entry(cell_job.cache, numbers)
     return numbers
-
-
-def _numbers_hash(numbers: dict[str, Any]) -> str:
-    import hashlib
-
-    return hashlib.sha256(json.dumps(numbers, sort_keys=True).encode()).hexdigest()
-
-
-def read_cache_entry(path: str | None) -> dict[str, list[float]] | None:
-    """A cell's cached numbers, or None (to compute them again) when ``path`` is None, absent,
-    does not parse, or holds numbers whose sha256 is not the one stored with them: entries are
-    written atomically, so only a damaged file (or an older release's unchecked entry) fails."""
-    if path is None or not Path(path).is_file():
-        return None
-    try:
-        entry = json.loads(Path(path).read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
-        return None
-    if not isinstance(entry, dict) or not isinstance(entry.get("numbers"), dict):
-        return None
-    return entry["numbers"] if entry.get("sha256") == _numbers_hash(entry["numbers"]) else None
 
 
 def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cache_dir: Path | None = None) -> dict[str, Any]:
@@ -296,7 +274,7 @@ def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cach
         job = Job(grid.config(cell), grid.policy, grid.seeds.start, None, len(grid.seeds))
         cache = None if cache_dir is None else str(cache_dir / cache_name(job))
         jobs.append(CellJob(job, cell.horizon_s, cache))
-    from_cache = sum(1 for cell_job in jobs if read_cache_entry(cell_job.cache) is not None)
+    from_cache = sum(1 for cell_job in jobs if cell_job.cache is not None and cache_entry_problem(cell_job.cache)[0] is not None)
     started = time.perf_counter()
     results = run_jobs(jobs, workers, progress=progress, desc="mechanism episodes", worker=cell_numbers,
                        submit_first=lambda cell_job: cell_job.job.config.episode.max_cycles > 1000)

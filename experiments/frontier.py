@@ -66,6 +66,7 @@ from .outputs import (
     check_report_arguments,
     clear_outputs,
     interruptible,
+    remove_stale_temporaries,
     publish,
     with_provenance,
 )
@@ -516,6 +517,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.markdown)
+    remove_stale_temporaries(args.figures, args.cache)  # what a SIGKILLed run left mid-write
     count = len(study.seeds) if args.episodes is None else args.episodes
     first = study.seeds.start
     print(f"{PROG}: {len(study.settings())} settings x {count} seeds {first}-{first + count - 1} "

@@ -63,6 +63,7 @@ from .outputs import (
     check_report_arguments,
     clear_outputs,
     interruptible,
+    remove_stale_temporaries,
     publish,
     with_provenance,
 )
@@ -492,6 +493,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.markdown)
+    remove_stale_temporaries(args.figures, args.cache)  # what a SIGKILLed run left mid-write
     print(f"{PROG}: {len(grid.cells())} cells x {len(grid.seeds)} seeds {grid.seeds.start}-{grid.seeds.stop - 1} "
           f"({seed_range_use(grid.seeds.start, grid.seeds.stop - 1)})", file=sys.stderr, flush=True)
     report = with_provenance(lambda: run_grid(grid, args.workers, progress=not args.no_progress, cache_dir=args.cache))

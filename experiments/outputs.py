@@ -39,6 +39,7 @@ __all__ = [
     "check_report_arguments",
     "check_run_args",
     "clear_outputs",
+    "remove_stale_temporaries",
     "interruptible",
     "write_output",
     "check_writable_dir",
@@ -96,11 +97,32 @@ def interruptible(prog: str) -> Callable[[Callable[..., int]], Callable[..., int
 
 
 def clear_outputs(*paths: str | Path | None) -> None:
-    """Remove the files a run is about to write (None entries are skipped): after an interrupted
-    or failed run no older output remains that could be taken for this run's."""
+    """Remove the files a run is about to write (None entries are skipped), and the temporaries
+    of their atomic writes that a SIGKILLed earlier run left beside them: after an interrupted or
+    failed run no older output remains that could be taken for this run's."""
+    from swarm_env.files import remove_temporaries_of
+
     for path in paths:
-        if path is not None and Path(path).is_file():
-            Path(path).unlink()
+        if path is not None:
+            remove_temporaries_of(path)
+            if Path(path).is_file():
+                Path(path).unlink()
+
+
+def remove_stale_temporaries(*directories: str | Path | None) -> list[Path]:
+    """Remove the temporaries of atomic writes (``.NAME.<random>.tmp<suffix>`` files, see
+    :func:`swarm_env.files.atomic_path`) that a SIGKILLed earlier run left in output or cache
+    folders it is about to write again (None entries and absent folders are skipped); the
+    finished files there are kept.  Returns what was removed.  One run per folder at a time: a
+    second run's temporaries in progress would be removed too."""
+    removed = []
+    for directory in directories:
+        if directory is not None and Path(directory).is_dir():
+            for stale in Path(directory).glob(".*.tmp*"):
+                if stale.is_file():
+                    stale.unlink(missing_ok=True)
+                    removed.append(stale)
+    return removed
 
 
 def write_output(path: str | Path, text: str) -> None:

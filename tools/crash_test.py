@@ -54,6 +54,7 @@ import numpy as np
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))  # this checkout's experiments package (the damage checks use it), as the commands do
 TINY = ["--scenario", "one_node_4", "--n-envs", "2", "--set", "max_cycles=40", "--hp", "ppo.n_steps=32",
         "--hp", "ppo.batch_size=64", "--hp", "ppo.n_epochs=2", "--hp", "eval.freq_timesteps=512",
         "--hp", "eval.episodes=1", "--no-progress", "--no-tb", "--checkpoint-rollouts", "1"]

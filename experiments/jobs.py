@@ -33,12 +33,16 @@ from swarm_env.metrics import SCORED_METRICS
 
 from .policies import run_episodes
 
-__all__ = ["EPISODE_METRICS", "CachedJob", "Job", "cache_entry_problem", "cache_name", "cached_numbers",
+__all__ = ["EPISODE_METRICS", "RAY_TASK_RETRIES", "CachedJob", "Job", "cache_entry_problem", "cache_name", "cached_numbers",
            "episode_numbers", "numbers_sha256", "read_cache_entry", "run_job", "run_jobs", "split_jobs", "use_ray",
            "write_cache_entry"]
 
 _ray_address: str | None = None
 """Where :func:`run_jobs` sends its jobs by default (:func:`use_ray`); None: the process pool."""
+RAY_TASK_RETRIES = 3
+"""How often Ray runs a task again whose worker process or node died (Ray's ``max_retries``): a
+lost node costs its jobs in progress a rerun elsewhere, not the sweep.  A job's own exception is
+not retried (``retry_exceptions=False``): it is deterministic and would fail again."""
 
 
 def use_ray(address: str | None) -> None:
@@ -265,13 +269,17 @@ def _call(worker: Callable[[Any], Any], job: Any) -> Any:
 
 def _run_on_ray(jobs: Sequence[Any], worker: Callable[[Any], Any], address: str, results: list[Any], sizes: list[int],
                 bar: Any, submit_first: Callable[[Any], bool] | None) -> None:
-    """Every job as a Ray task; results into ``results`` in job order."""
+    """Every job as a Ray task; results into ``results`` in job order.  A task whose node or worker
+    process dies is run again by Ray (:data:`RAY_TASK_RETRIES`; its result object, if lost with the
+    node, is rebuilt from its lineage): each job's result is taken once, from its one reference,
+    so a lost node neither drops a job nor counts one twice (every job is a pure function of its
+    inputs, so a rerun gives the same numbers; a cache entry is written atomically either way)."""
     from training.ray_cluster import init_ray
 
     init_ray(address)
     import ray
 
-    task = ray.remote(num_cpus=1)(_call)
+    task = ray.remote(num_cpus=1, max_retries=RAY_TASK_RETRIES, retry_exceptions=False)(_call)
     order = range(len(jobs))
     if submit_first is not None:
         order = sorted(order, key=lambda i: not submit_first(jobs[i]))

@@ -187,3 +187,206 @@ def test_a_node_is_accepted_exactly_when_its_slots_lie_in_the_arena(shape, n_rob
     assert fits
     formation = build_formation(config.formation.nodes, config.formation.assignment, np.zeros((n_robots, 2)))
     assert np.all(formation.slots(formation.beacons(0.0)) <= np.array([_ARENA_W, _ARENA_H]) + 1e-9)
+
+
+# -- run folders, resume records, cache entries ---------------------------------------------------
+# A damaged or edited record is refused with one error naming the file (a RunFolderError, a
+# ValueError), or, for a cache entry, computed again with one line naming it: never trusted.
+
+import json  # noqa: E402
+import os  # noqa: E402
+import shutil  # noqa: E402
+
+import yaml  # noqa: E402
+
+from experiments.jobs import CachedJob, Job, cache_entry_problem, cached_numbers, read_cache_entry, write_cache_entry  # noqa: E402
+from training import run_folder  # noqa: E402
+
+
+@st.composite
+def damaged_bytes(draw, original: bytes):
+    """``original`` truncated, with a byte replaced, a span deleted, or a span duplicated."""
+    kind = draw(st.integers(0, 3))
+    k = draw(st.integers(0, len(original) - 1))
+    if kind == 0:
+        return original[:k]
+    if kind == 1:
+        return original[:k] + bytes([draw(st.integers(0, 255))]) + original[k + 1:]
+    stop = draw(st.integers(k, min(len(original), k + 12)))
+    return original[:k] + original[stop:] if kind == 2 else original[:stop] + original[k:]
+
+
+_NUMBERS = {"seed": [5, 6], "deviation_m": [0.125, 0.5], "near_misses": [0.0, 3.0], "converged": [1.0, 0.0]}
+
+
+@st.composite
+def edited_entries(draw):
+    """A cache entry edited as JSON: a number, a key, a type, or the stored hash changed."""
+    entry = {"sha256": "", "numbers": {k: list(v) for k, v in _NUMBERS.items()}}
+    kind = draw(st.integers(0, 4))
+    key = draw(st.sampled_from(sorted(_NUMBERS)))
+    if kind == 0:
+        entry["numbers"][key][draw(st.integers(0, 1))] = draw(st.sampled_from([0.25, -1.0, 1e9, None, "x", True]))
+    elif kind == 1:
+        del entry["numbers"][key]
+    elif kind == 2:
+        entry["numbers"][key] = draw(st.sampled_from([[], [1.0], 3.0, "x", None, [[1.0], [2.0]]]))
+    elif kind == 3:
+        entry["extra"] = 1
+    from experiments.jobs import numbers_sha256
+
+    entry["sha256"] = numbers_sha256(entry["numbers"]) if kind in (2, 3) and draw(st.booleans()) else "0" * 64
+    return entry
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.data())
+def test_a_damaged_cache_entry_is_never_trusted(tmp_path_factory, data):
+    path = tmp_path_factory.mktemp("cache") / "entry.json"
+    write_cache_entry(path, _NUMBERS)
+    original = path.read_bytes()
+    if data.draw(st.booleans()):
+        path.write_bytes(data.draw(damaged_bytes(original)))
+    else:
+        path.write_text(json.dumps(data.draw(edited_entries())))
+    numbers, problem = cache_entry_problem(path, [5, 6])
+    if problem is None:  # only a change that leaves the numbers as stored is accepted (e.g. whitespace)
+        assert numbers == _NUMBERS
+    else:
+        assert numbers is None and problem.strip()
+
+
+def test_a_damaged_cache_entry_is_computed_again_with_one_line_naming_it(tmp_path, capsys):
+    job = Job(swarm_env.make_config("one_node_4", max_cycles=5), "potential-field", 7, None, 2)
+    path = tmp_path / "entry.json"
+    fresh = cached_numbers(CachedJob(job, str(path)))
+    assert read_cache_entry(str(path), job.seeds) == fresh  # a sound entry is read back
+    for damaged in (path.read_text()[:30], json.dumps(fresh), "[]"):  # half a file; no hash; not an entry
+        path.write_text(damaged)
+        capsys.readouterr()
+        assert cached_numbers(CachedJob(job, str(path))) == fresh
+        message = capsys.readouterr().err.strip().splitlines()
+        assert len(message) == 1 and str(path) in message[0] and "computed again" in message[0]
+        assert cache_entry_problem(path, job.seeds) == (fresh, None)  # rewritten whole
+    write_cache_entry(path, {**fresh, "seed": [1, 2]})  # sound, but another job's seeds
+    assert cache_entry_problem(path, job.seeds)[1].startswith("holds seeds [1, 2]")
+
+
+class _Saved:
+    """Stands in for a model or statistics object: ``save`` writes fixed bytes."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+
+    def save(self, target) -> None:
+        if hasattr(target, "write"):
+            target.write(self.data)
+        else:
+            Path(target).write_bytes(self.data)
+
+
+def _dead_pid() -> int:
+    pid = 2**22 - 1
+    while True:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return pid
+        except PermissionError:
+            pass
+        pid -= 1
+
+
+from pathlib import Path  # noqa: E402
+
+_PRISTINE: dict[str, Path] = {}
+
+
+def _checkpointed_run(tmp_path_factory) -> Path:
+    """A run folder as a SIGKILL leaves it after a periodic checkpoint at 64 robot-steps (made once,
+    copied per example): state training, status.yml naming checkpoints/000000000064 by hash."""
+    if "run" not in _PRISTINE:
+        folder = tmp_path_factory.mktemp("pristine") / "run"
+        run = run_folder.RunFolder(folder)
+        run_folder.write_start_records(run, swarm_env.make_config("one_node_4"), {"scenario": "one_node_4", "seed": 0,
+                                       "timesteps": 128, "out": str(folder)}, "swarm-train ...", {"ppo": {"n_steps": 32}})
+        run.save_checkpoint(_Saved(b"weights" * 20), _Saved(b"statistics"), 64, extra={"resume_state.pkl": b"state" * 9})
+        run.status["pid"] = _dead_pid()
+        run.write_status()
+        _PRISTINE["run"] = folder
+    copy = tmp_path_factory.mktemp("run") / "run"
+    shutil.copytree(_PRISTINE["run"], copy)
+    return copy
+
+
+def _resume_or_error(folder: Path):
+    try:
+        return run_folder.RunFolder(folder, resume=True).status, None
+    except ValueError as exc:
+        return None, str(exc)
+
+
+_RESUME_FIELDS = ("state", "timesteps", "checkpoint")
+"""What a resume continues from (the files it reads are checked by hash when read).  ``pid`` and
+``host`` only say whether the run may still be going: without them (a folder of a release before
+they were recorded) a resume goes ahead, junk in them is refused."""
+_JUNK_FIELDS = [None, "x", -1, 3, 64, 64.0, True, [], {}, {"path": "checkpoints/000000000064"},
+                {"path": "/etc", "sha256": "0" * 64, "timesteps": 64}, "interrupted", "complete"]
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.data())
+def test_a_damaged_or_edited_status_record_is_refused_naming_it(tmp_path_factory, data):
+    folder = _checkpointed_run(tmp_path_factory)
+    status_path = folder / "status.yml"
+    pristine = yaml.safe_load(status_path.read_text())
+    if data.draw(st.booleans()):
+        status_path.write_bytes(data.draw(damaged_bytes(status_path.read_bytes())))
+    else:
+        edited = dict(pristine)
+        field = data.draw(st.sampled_from([*_RESUME_FIELDS, "pid", "host", "files", "records", "resumes"]))
+        if data.draw(st.booleans()):
+            edited.pop(field)
+        else:
+            edited[field] = data.draw(st.sampled_from(_JUNK_FIELDS))
+        status_path.write_text(yaml.safe_dump(edited))
+    status, error = _resume_or_error(folder)
+    if error is not None:
+        assert str(folder) in error, error
+        return
+    assert {k: status.get(k) for k in _RESUME_FIELDS} == {k: pristine.get(k) for k in _RESUME_FIELDS}
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.sampled_from(["args.yml", "config.yml", "hyperparams.yml"]), st.data())
+def test_a_damaged_or_edited_start_record_is_refused_naming_it(tmp_path_factory, name, data):
+    folder = _checkpointed_run(tmp_path_factory)
+    original = (folder / name).read_bytes()
+    damaged = data.draw(damaged_bytes(original))
+    (folder / name).write_bytes(damaged)
+    try:
+        record = run_folder.read_yaml(folder / name)
+    except ValueError as exc:
+        assert str(folder / name) in str(exc), str(exc)
+        return
+    assert damaged == original and record == yaml.safe_load(original)
+
+
+@pytest.mark.parametrize("member", ["model.zip", "vecnormalize.pkl", "resume_state.pkl"])
+@pytest.mark.parametrize("damage", ["truncate", "flip", "delete", "extra file"])
+def test_a_damaged_checkpoint_is_refused_naming_it(tmp_path_factory, member, damage):
+    folder = _checkpointed_run(tmp_path_factory)
+    checkpoint = folder / "checkpoints" / "000000000064"
+    target = checkpoint / member
+    if damage == "truncate":
+        target.write_bytes(target.read_bytes()[:-3])
+    elif damage == "flip":
+        data = bytearray(target.read_bytes())
+        data[len(data) // 2] ^= 0x01
+        target.write_bytes(bytes(data))
+    elif damage == "delete":
+        target.unlink()
+    else:
+        (checkpoint / "notes.txt").write_text("x")
+    status, error = _resume_or_error(folder)
+    assert status is None and "checkpoints/000000000064" in error and "differs from what the run recorded" in error

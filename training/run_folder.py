@@ -167,10 +167,67 @@ def config_label(config: SwarmConfig) -> str:
     return f"{config.scenario}:{config.n_robots}"
 
 
+CHECKED_RECORDS = ("config.yml", "args.yml", "hyperparams.yml")
+"""Records a run writes once, at its start, whose sha256 ``status.yml`` keeps (``records``):
+:func:`read_yaml` refuses one changed after that (a resume must not take an edited or truncated
+``args.yml`` for the run's arguments)."""
+
+
 def read_yaml(path: Path) -> dict[str, Any]:
-    """A YAML record as a dict ({} for an empty file)."""
-    with open(path, encoding="utf-8") as handle:
-        return yaml.safe_load(handle) or {}
+    """A YAML record as a dict ({} for an empty file); :class:`RunFolderError` naming the file
+    (and the line) when it does not parse or is not a mapping, and for a :data:`CHECKED_RECORDS`
+    file whose sha256 differs from the one its folder's ``status.yml`` recorded."""
+    path = Path(path)
+    try:
+        with open(path, encoding="utf-8") as handle:
+            data = yaml.safe_load(handle)
+    except UnicodeDecodeError as exc:
+        raise RunFolderError(f"{path}: not a text file ({exc.reason} at byte {exc.start})") from exc
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f", line {mark.line + 1}" if mark is not None else ""
+        raise RunFolderError(f"{path}{where}: malformed YAML ({getattr(exc, 'problem', None) or exc})") from exc
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise RunFolderError(f"{path}: expected a mapping of fields, got a {type(data).__name__}")
+    if path.name in CHECKED_RECORDS and path.name != STATUS_FILE and (path.parent / STATUS_FILE).is_file():
+        recorded = (read_yaml(path.parent / STATUS_FILE).get("records") or {}).get(path.name)
+        if isinstance(recorded, str) and sha256_of(path) != recorded:
+            raise RunFolderError(f"{path}: changed after the run wrote it (its sha256 differs from the one "
+                                 f"{path.parent / STATUS_FILE} records); restore it, or start a new run")
+    return data
+
+
+def _check_status(status: dict[str, Any], path: Path) -> None:
+    """:class:`RunFolderError` naming ``path`` and the field for a ``status.yml`` whose fields a
+    resume reads are not what a run writes (a hand-edited or foreign file)."""
+    def bad(field: str, what: str) -> RunFolderError:
+        return RunFolderError(f"{path}: {field} = {status.get(field)!r} is invalid: {what}")
+
+    if status.get("state") not in ("training", "interrupted", "complete"):
+        raise bad("state", "must be one of training, interrupted, complete")
+    timesteps = status.get("timesteps", 0)
+    if isinstance(timesteps, bool) or not isinstance(timesteps, int) or timesteps < 0:
+        raise bad("timesteps", "must be an integer >= 0")
+    for field, kind in (("files", dict), ("records", dict), ("resumes", list)):
+        if status.get(field) is not None and not isinstance(status[field], kind):
+            raise bad(field, f"must be a {'mapping' if kind is dict else 'list'}")
+    for field in ("files", "records"):
+        if any(not isinstance(k, str) or not isinstance(v, str) for k, v in (status.get(field) or {}).items()):
+            raise bad(field, "must map file names to sha256 strings")
+    checkpoint = status.get("checkpoint")
+    if checkpoint is not None:
+        if not isinstance(checkpoint, dict) or not all(isinstance(checkpoint.get(k), str) for k in ("path", "sha256")):
+            raise bad("checkpoint", "must be a mapping with the path and sha256 of a checkpoint folder")
+        if Path(checkpoint["path"]).is_absolute() or ".." in Path(checkpoint["path"]).parts:
+            raise bad("checkpoint", "its path must lie inside the run folder")
+        if status.get("state") == "training" and checkpoint.get("timesteps") != timesteps:
+            raise bad("timesteps", f"differs from the checkpoint's timesteps = {checkpoint.get('timesteps')!r}")
+    if status.get("pid") is not None and (isinstance(status["pid"], bool) or not isinstance(status["pid"], int)):
+        raise bad("pid", "must be a process id (an integer)")
+    if status.get("host") is not None and not isinstance(status["host"], str):
+        raise bad("host", "must be a host name")
 
 
 def write_yaml(path: Path, data: Any) -> None:
@@ -263,6 +320,7 @@ class RunFolder:
         if not status_path.is_file():
             raise RunFolderError(f"--resume {self.path}: no {STATUS_FILE} there, so no run to resume")
         status = read_yaml(status_path)
+        _check_status(status, status_path)
         checkpoint = status.get("checkpoint")
         if status.get("state") not in ("interrupted", "complete"):
             if not checkpoint:
@@ -448,6 +506,8 @@ def write_start_records(folder: RunFolder, config: SwarmConfig, args: dict[str, 
     folder.write_yaml("args.yml", args)
     folder.write_text("command.txt", command + "\n")
     folder.write_yaml("hyperparams.yml", hp)
+    folder.status["records"] = {name: sha256_of(folder.path / name) for name in CHECKED_RECORDS}
+    folder.write_status()
 
 
 def policy_record(algo: str, layout: ObsLayout, configs: list[SwarmConfig], reference: str | None,

@@ -329,6 +329,8 @@ def crash_rerun(name: str, kills: int, seed: int, work: Path) -> dict[str, objec
             got = report_fingerprint(out) if code == 0 else {}
             print(f"{name} trial {trial}: exit {code}; differing: "
                   f"{sorted(k for k in {*expected, *got} if got.get(k) != expected.get(k))}; left {left}", flush=True)
+        with open(work / "progress.jsonl", "a") as handle:  # the row so far, for a run stopped before its end
+            handle.write(json.dumps({"trial": trial, **row, "trials": trial + 1}) + "\n")
     return row
 
 

@@ -117,6 +117,11 @@ def test_resume_works_from_another_working_directory_for_new_and_old_records(tmp
     # a run folder written before paths were recorded absolute: the packaged table relative to the
     # repository root, which is not the working directory here
     (out / "args.yml").write_text(yaml.safe_dump({**args, "hyperparams": "training/hyperparams/ppo.yml"}))
+    with pytest.raises(SystemExit):  # an args.yml edited after the run wrote it is refused ...
+        train_cli.main(["--resume", "--out", str(out), "--timesteps", "768", "--no-progress", "--no-tb"])
+    status = yaml.safe_load((out / "status.yml").read_text())
+    del status["records"]  # ... unless the folder predates the records' hashes, as an old one does
+    (out / "status.yml").write_text(yaml.safe_dump(status))
     train_cli.main(["--resume", "--out", str(out), "--timesteps", "768", "--no-progress", "--no-tb"])
     status = yaml.safe_load((out / "status.yml").read_text())
     assert status["timesteps"] == 768 and [r["at_timesteps"] for r in status["resumes"]] == [256, 512]

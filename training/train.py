@@ -556,7 +556,10 @@ def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> a
     saved_path = Path(args.out) / "args.yml"
     if not saved_path.is_file():
         _stop(f"--resume {args.out}: no args.yml there, so no run to resume")
-    saved = run_folder.read_yaml(saved_path)
+    try:
+        saved = run_folder.read_yaml(saved_path)  # malformed, or changed after the run wrote it
+    except run_folder.RunFolderError as exc:
+        _stop(f"--resume: {exc}")
     defaults = vars(parser.parse_args(["--out", args.out]))
     for key in RESUME_KEEPS:
         given, before = getattr(args, key), saved.get(key)

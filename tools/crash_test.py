@@ -283,7 +283,9 @@ def report_damage(folder: Path, figures_expected: dict[str, int]) -> list[str]:
         except Exception as exc:  # noqa: BLE001 - any failure to parse is what we count
             bad.append(f"{name} ({type(exc).__name__}: {str(exc)[:60]})")
     for directory, count in figures_expected.items():
-        present = len([p for p in (folder / directory).glob("*.png")]) if (folder / directory).is_dir() else 0
+        # pathlib's glob matches dot files too: the temporaries (counted above) are not figures
+        present = len([p for p in (folder / directory).glob("*.png") if not p.name.startswith(".")]) \
+            if (folder / directory).is_dir() else 0
         if present not in (0, count):
             bad.append(f"{directory}/ (a partial set: {present} of {count} figures)")
     return bad

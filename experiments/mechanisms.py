@@ -63,8 +63,8 @@ from .outputs import (
     check_report_arguments,
     clear_outputs,
     interruptible,
-    remove_stale_temporaries,
     publish,
+    remove_stale_temporaries,
     with_provenance,
 )
 from .policies import policy_spec_error, run_episodes

@@ -5,7 +5,6 @@ once and the process pool's numbers."""
 
 from __future__ import annotations
 
-import os
 import sys
 import threading
 import time

@@ -167,7 +167,10 @@ def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> a
     """``args`` completed from the run folder's ``args.yml``: what the run was keeps, what the
     command gave explicitly must agree with it; ``--timesteps`` (the new total) and the
     process options (workers, threads, progress, logging) come from the command."""
-    saved = run_folder.RunFolder.read(args.out).args
+    try:
+        saved = run_folder.RunFolder.read(args.out).args  # malformed, or changed after the run wrote it
+    except run_folder.RunFolderError as exc:
+        stop(f"--resume: {exc}")
     if saved is None:
         stop(f"--resume {args.out}: no args.yml there, so no run to resume")
     defaults = vars(parser.parse_args(["--out", args.out]))

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from . import tasks
+from .slots import shape_offsets
 
 # ----------------------------------------------------------------------------------------------
 # Enumerations (never stringly-typed switches)
@@ -1262,7 +1263,6 @@ def yaml_error_message(exc: Exception, source: str) -> str:
 def _check_inside_arena(arena: ArenaConfig, formation: FormationConfig) -> None:
     """The spawn region, every beacon, beacon waypoint and slot lie inside the arena, and every
     obstacle overlaps it."""
-    from .formations import slot_offsets  # formations imports this module
 
     def inside(x: float, y: float) -> bool:
         return 0.0 <= x <= arena.width_m and 0.0 <= y <= arena.height_m
@@ -1278,7 +1278,8 @@ def _check_inside_arena(arena: ArenaConfig, formation: FormationConfig) -> None:
             if not inside(*point):
                 _fail(f"FormationConfig.nodes[{k}]", "waypoints_m", node.waypoints_m,
                       f"every waypoint must lie inside {size}; {point} does not")
-        _check_slots_inside(arena, node, k, slot_offsets(node), size)
+        offsets = shape_offsets(node.shape.value, node.n_robots, node.spacing_m, node.rotation_rad, node.points_m)
+        _check_slots_inside(arena, node, k, offsets, size)
     for k, obstacle in enumerate(arena.obstacles):
         if not obstacle_overlaps_arena(obstacle, arena):
             _fail(f"ArenaConfig.obstacles[{k}]", "center_xy_m", obstacle.center_xy_m,

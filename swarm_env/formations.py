@@ -13,53 +13,20 @@ the initial positions; above 4,096 robots the Hungarian method runs in spatial b
 from __future__ import annotations
 
 import functools
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment
-from .config import Assignment, NodeSpec, Shape
+from .config import Assignment, NodeSpec
+from .slots import shape_offsets
 
 
 def slot_offsets(node: NodeSpec) -> np.ndarray:
-    """(n_robots, 2) slot offsets of one node from its ghost node, m.
-
-    Ring: equally spaced on a circle whose chord between neighbours is ``spacing_m``.  Triangle
-    and square: equally spaced along the perimeter (arc spacing ``spacing_m``), starting at the
-    top vertex, so 3 robots sit on the vertices of a triangle with side ``spacing_m``.  Line:
-    centred on the ghost node along x.  A single robot sits on the ghost node.
-    """
-    n = node.n_robots
-    if node.shape is Shape.POINTS:
-        offsets = np.asarray(node.points_m, dtype=np.float64).reshape(n, 2)
-    elif n == 1:
-        offsets = np.zeros((1, 2))
-    elif node.shape is Shape.RING:
-        radius = node.spacing_m / (2.0 * math.sin(math.pi / n))
-        angles = math.pi / 2 + 2 * math.pi * np.arange(n) / n
-        offsets = radius * np.stack([np.cos(angles), np.sin(angles)], axis=1)
-    elif node.shape is Shape.LINE:
-        offsets = np.stack([(np.arange(n) - (n - 1) / 2) * node.spacing_m, np.zeros(n)], axis=1)
-    else:
-        sides = 3 if node.shape is Shape.TRIANGLE else 4
-        offsets = _on_polygon(sides, n, node.spacing_m)
-    c, s = math.cos(node.rotation_rad), math.sin(node.rotation_rad)
-    return offsets @ np.array([[c, s], [-s, c]])
-
-
-def _on_polygon(sides: int, n: int, spacing_m: float) -> np.ndarray:
-    """n points equally spaced along a regular polygon's perimeter, perimeter = n * spacing."""
-    side_m = n * spacing_m / sides
-    circumradius = side_m / (2.0 * math.sin(math.pi / sides))
-    start = math.pi / 2 if sides == 3 else math.pi / 4 + math.pi / 2
-    vertex_angles = start + 2 * math.pi * np.arange(sides + 1) / sides
-    vertices = circumradius * np.stack([np.cos(vertex_angles), np.sin(vertex_angles)], axis=1)
-    arc = np.arange(n) * spacing_m / side_m  # position along the perimeter in units of sides
-    edge = np.minimum(arc.astype(int), sides - 1)
-    frac = (arc - edge)[:, None]
-    return vertices[edge] * (1 - frac) + vertices[edge + 1] * frac
+    """(n_robots, 2) slot offsets of one node from its ghost node, m (the geometry is
+    :func:`swarm_env.slots.shape_offsets`)."""
+    return shape_offsets(node.shape.value, node.n_robots, node.spacing_m, node.rotation_rad, node.points_m)
 
 
 @dataclass(frozen=True)

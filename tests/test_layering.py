@@ -226,28 +226,13 @@ def test_no_import_cycles(repo_imports):
     assert not problems, "\n".join(problems)
 
 
-KNOWN_LAZY_CYCLES = {
-    "import cycle: swarm_env.config imports swarm_env.formations (swarm_env/config.py:1169, inside a function or "
-    "TYPE_CHECKING); swarm_env.formations imports swarm_env.config (swarm_env/formations.py:23)",
-}
-"""Cycles through a function-level import that are known and owned elsewhere (the engine's): each
-entry is to be fixed and then removed here; the test fails on any other cycle, and on an entry
-that no longer is one (so the list only shrinks)."""
-
-
-def _without_lines(problem: str) -> str:
-    """A cycle's line without its line numbers (an edit elsewhere in the file moves them)."""
-    import re
-
-    return re.sub(r"\.py:\d+", ".py", problem)
-
-
 def test_no_import_cycles_through_functions(repo_imports):
+    """A function-level import does not excuse a cycle: the two modules still depend on each
+    other (the last one, config <-> formations, went when the slot geometry moved to
+    swarm_env/slots.py, below both)."""
     modules, imports = repo_imports
-    found = {_without_lines(p) for p in import_cycles(imports, modules, REPO, lazy=True)}
-    known = {_without_lines(p) for p in KNOWN_LAZY_CYCLES}
-    assert not found - known, "import cycles (imports inside functions count):\n" + "\n".join(sorted(found - known))
-    assert not known - found, "KNOWN_LAZY_CYCLES lists cycles that are gone (remove them):\n" + "\n".join(known - found)
+    problems = import_cycles(imports, modules, REPO, lazy=True)
+    assert not problems, "import cycles (imports inside functions count):\n" + "\n".join(sorted(problems))
 
 
 # ----------------------------------------------------------------------------------------------

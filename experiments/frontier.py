@@ -94,8 +94,8 @@ DEFAULT_STUDY = Path(__file__).parent / "grids" / "study.yml"
 METRICS = EPISODE_METRICS
 """The per-episode numbers of a setting with a mean and interval, by name (the study's ``test.metrics``)."""
 PLANES: dict[str, tuple[str, str]] = {
-    "deviation_vs_distance": ("distance_m", "deviation_m"),
-    "near_misses_vs_distance": ("distance_m", "near_misses"),
+    "deviation_vs_distance": (REGISTRY["distance_travelled_m"].key, REGISTRY["deviation_m"].key),
+    "near_misses_vs_distance": (REGISTRY["distance_travelled_m"].key, REGISTRY["near_miss_events"].key),
 }
 """Each plane's ``(x, y)`` metrics: both minimised; a point is ``(x mean, y mean)``."""
 GRID_FIELDS = ("cruise_speed_mps", "clearance_m")
@@ -425,8 +425,8 @@ def format_markdown(report: dict[str, Any]) -> str:
 
 
 _MARKERS = ("o", "s", "^", "D", "v", "P")
-_LABELS = {"distance_m": "team distance travelled (m)", "deviation_m": "final deviation (m)",
-           "near_misses": "near-miss events", "collisions": "collisions"}
+_LABELS = {metric.key: metric.label for metric in REGISTRY.values()}
+"""Axis titles by per-episode key: the registry's table labels."""
 
 
 def _error_bars(block: dict[str, Any]) -> list[list[float]]:

@@ -48,6 +48,7 @@ from typing import Any
 import yaml
 
 from swarm_env.config import SwarmConfig
+from swarm_env.metrics import EPISODE_METRICS as REGISTRY
 
 from .configs import build_config
 from .policies import policy_spec_error
@@ -65,8 +66,10 @@ SCHEDULES = ("simultaneous", "simultaneous_equal_load", "simultaneous_tdma", "al
 """The schedules of a v2 group: the baseline, the two controls, the two compared schedules."""
 WITH_INACTIVE_ROBOTS = ("alternating", "adaptive")
 """Schedules that have inactive robots (one cell per inactive mode); the others run once per group."""
-ENDPOINTS = ("time_s", "deviation_m", "distance_m", "near_misses", "energy_j")
-"""The primary endpoints that v2 must declare (``endpoints.primary``)."""
+ENDPOINTS = tuple(REGISTRY[name].key for name in (
+    "convergence_time_s", "deviation_m", "distance_travelled_m", "near_miss_events", "energy_j"))
+"""The primary endpoints that v2 must declare (``endpoints.primary``): the per-episode keys
+(:attr:`swarm_env.metrics.EpisodeMetric.key`) of these registry metrics."""
 
 
 # -- channel load ---------------------------------------------------------------------------

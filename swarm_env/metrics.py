@@ -63,7 +63,21 @@ Registry (:data:`EPISODE_METRICS`, :class:`EpisodeMetric`): every metric of the 
 output name, unit, table label, which way is better, its name in the experiments' per-episode
 numbers and the summary attribute it is read from.  The ``swarm-eval`` JSON, tables and CSV,
 checkpoint selection (:data:`SCORED_METRICS`), the TensorBoard scalars and the experiments take
-their names from it.  :func:`restricted_convergence_times` is the one definition of the
+their names from it.  Each metric has two spellings, both fields of its one registry entry, so
+they map 1:1 and are defined once (code never spells one from the other by hand):
+
+- :attr:`EpisodeMetric.name` (``near_miss_events``, ``distance_travelled_m``, ``success_rate``,
+  ``convergence_time_s``): the env's per-step infos (as ``team_<name>``, e.g.
+  ``team_near_miss_events``; :mod:`swarm_env.infos`), the training adapters' end-of-episode
+  ``infos[slot]["team"]``, the ``swarm-eval`` JSON and tables, ``evaluations.yml`` rows and
+  budget, the TensorBoard ``team/`` and ``eval/`` scalars;
+- :attr:`EpisodeMetric.key` (``near_misses``, ``distance_m``, ``success``, ``time_s``; the other
+  metrics' key is their name): the experiments' per-episode numbers and what is built on them:
+  the job cache, ``experiments/grids/study.yml`` (``test.metrics``, goals), ``study.json``,
+  ``frontier.json``, ``mechanisms.json`` and the v2 grids' endpoints.  The study reads
+  ``evaluations.yml`` rows by ``name`` and writes ``study.json`` by ``key`` of the same entry;
+- :attr:`EpisodeMetric.attribute` (``converged`` for ``success_rate``, else the name): the
+  :class:`EpisodeSummary` field, and the ``swarm-eval`` CSV columns.  :func:`restricted_convergence_times` is the one definition of the
 convergence time restricted to the horizon (a censored episode counts as the horizon).
 
 Across episodes (means with 95 % confidence intervals over seeds, censored convergence times,

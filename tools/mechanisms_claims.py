@@ -27,13 +27,12 @@ import numpy as np
 
 from experiments import stats as st
 from experiments.configs import build_config
-from experiments.mechanisms_v2 import config_channel_load, regime, v1_success_markdown, v1_success_rows
+from experiments.mechanisms_v2 import ENDPOINTS, config_channel_load, regime, v1_success_markdown, v1_success_rows
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_JSON = ROOT / "docs" / "results" / "mechanisms.json"
 Q = 0.05
-ENDPOINTS = ("time_s", "deviation_m", "distance_m", "near_misses", "energy_j")
-CLAIMED = ("time_s", "deviation_m", "distance_m", "near_misses")
+CLAIMED = ENDPOINTS[:4]  # every primary endpoint but the energy
 """The paper's four claims for alternation: faster, more accurate, less distance, fewer near-misses."""
 SCALE = {"deviation_m": 100.0}
 """Deviation is printed in cm."""

@@ -51,6 +51,7 @@ from experiments.policies import gains_spec, make_policy  # noqa: E402
 from swarm_env import SwarmConfig, scenario_config  # noqa: E402
 from swarm_env.env import SwarmEnv  # noqa: E402
 from swarm_env.episodes import EpisodeResult, record_episodes  # noqa: E402
+from swarm_env.metrics import EPISODE_METRICS as REGISTRY  # noqa: E402
 from training.selection import DISTANCE_BUDGET_FACTOR, checkpoint_key  # noqa: E402
 
 SCENARIO = "four_nodes_10"
@@ -125,8 +126,8 @@ def mean_return(episodes: list[EpisodeResult]) -> float:
 
 def team_means(episodes: list[EpisodeResult]) -> dict[str, float]:
     """The mean team metrics per episode that the selection rule reads."""
-    names = ("deviation_m", "distance_travelled_m", "collisions", "near_miss_events")
-    return {name: float(np.mean([getattr(e.summary, name) for e in episodes])) for name in names}
+    names = ("deviation_m", "distance_travelled_m", "collisions", "near_miss_events")  # SCORED_METRICS, in this JSON's order
+    return {name: float(np.mean([REGISTRY[name].value(e.summary) for e in episodes])) for name in names}
 
 
 def budget_of(reference: dict[str, float]) -> dict[str, float]:

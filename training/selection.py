@@ -23,7 +23,7 @@ import numpy as np
 import swarm_env
 from swarm_env import SwarmConfig
 from swarm_env.episodes import record_episodes
-from swarm_env.metrics import SCORED_METRICS
+from swarm_env.metrics import EPISODE_METRICS, SCORED_METRICS
 
 from .run_folder import RunFolder, config_label
 
@@ -81,7 +81,7 @@ def checkpoint_key(row: dict[str, float], budget: dict[str, float]) -> tuple[flo
 
 def _means(summaries: list[Any], names: tuple[str, ...]) -> dict[str, float]:
     """The mean of each named team metric over episode summaries, in the order named."""
-    return {name: float(np.mean([getattr(summary, name) for summary in summaries])) for name in names}
+    return {name: float(np.mean([EPISODE_METRICS[name].value(summary) for summary in summaries])) for name in names}
 
 
 def _summaries(config: SwarmConfig, controller: Any, seeds: list[int], label: str) -> list[Any]:

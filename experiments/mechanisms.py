@@ -90,6 +90,8 @@ PROG = "swarm-eval mechanisms"
 DEFAULT_GRID = Path(__file__).parent / "grids" / "mechanisms.yml"
 CELL_METRICS = ("deviation_m", "convergence_time_s", "success_rate", "distance_travelled_m", "energy_j", "near_miss_events")
 """The registry metrics (:data:`swarm_env.metrics.EPISODE_METRICS`) of a cell's per-episode numbers."""
+TIME_KEY = REGISTRY["convergence_time_s"].key
+"""The per-episode key of the restricted convergence time (a bootstrap interval, not a t one)."""
 METRICS: dict[str, str] = {REGISTRY[name].key: REGISTRY[name].short_description for name in CELL_METRICS}
 """The per-episode numbers of a cell, by name (the registry's ``key``; ``time_s`` restricted to the horizon)."""
 BASELINE = "simultaneous"
@@ -238,7 +240,7 @@ def episode_numbers(summaries: Sequence[Any], horizon_s: float) -> dict[str, lis
     """Per-episode values of :data:`METRICS` from episode summaries (floats; the convergence time
     restricted to the horizon)."""
     numbers = {REGISTRY[name].key: [float(REGISTRY[name].value(s)) for s in summaries] for name in CELL_METRICS}
-    numbers["time_s"] = restricted_convergence_times([s.convergence_time_s for s in summaries],
+    numbers[TIME_KEY] = restricted_convergence_times([s.convergence_time_s for s in summaries],
                                                      [s.converged for s in summaries], horizon_s).tolist()
     return numbers
 
@@ -314,8 +316,8 @@ def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cach
         block = dataclasses.asdict(cell)
         block["metrics"] = {name: stat(values) for name, values in numbers[cell.key].items()}
         # restricted times are bounded and skewed: a bootstrap interval, never below 0 s
-        block["metrics"]["time_s"] = {**estimate(*bootstrap_mean_ci95(numbers[cell.key]["time_s"])),
-                                      "n": len(numbers[cell.key]["time_s"]), "interval": "percentile bootstrap"}
+        block["metrics"][TIME_KEY] = {**estimate(*bootstrap_mean_ci95(numbers[cell.key][TIME_KEY])),
+                                      "n": len(numbers[cell.key][TIME_KEY]), "interval": "percentile bootstrap"}
         block["convergence"] = _convergence(numbers[cell.key], cell.horizon_s)
         block["packet_delivery_ratio"] = stat(result["packet_delivery_ratio"])
         block["age_of_information_s"] = stat(result["age_of_information_s"])
@@ -329,7 +331,7 @@ def run_grid(grid: MechanismsGrid, workers: int = 1, progress: bool = True, cach
         comparisons.append({
             **dataclasses.asdict(cell),
             "versus": BASELINE,
-            "difference": {name: (paired_bootstrap_difference if name == "time_s" else paired_difference)(mine[name], base[name])
+            "difference": {name: (paired_bootstrap_difference if name == TIME_KEY else paired_difference)(mine[name], base[name])
                            for name in METRICS},
         })
     return {
@@ -360,8 +362,8 @@ def _convergence(numbers: dict[str, list[float]], horizon_s: float) -> dict[str,
     at the horizon with success 0 is a censored episode)."""
     flags = [value > 0.5 for value in numbers["success"]]
     # the episode lasts max_cycles * dt_s, which can exceed the declared horizon by rounding
-    horizon = max([horizon_s, *numbers["time_s"]])
-    summary = censored_convergence(numbers["time_s"], flags, episode_length_s=horizon)
+    horizon = max([horizon_s, *numbers[TIME_KEY]])
+    summary = censored_convergence(numbers[TIME_KEY], flags, episode_length_s=horizon)
     return {
         "success_rate": {**estimate(summary["success_fraction"], summary["success_ci95_low"], summary["success_ci95_high"]),
                          "interval": "wilson", "n_converged": summary["n_converged"], "n_episodes": summary["n_episodes"]},
@@ -565,7 +567,7 @@ def run_grid_v2(grid: MechanismsGridV2, workers: int = 1, progress: bool = True,
         load = config_channel_load(grid.config(cell))
         block = {**dataclasses.asdict(cell), "load": load, "regime": regime(load, grid.saturated_at, grid.near_saturated_at)}
         block["metrics"] = {name: stat(result[name]) for name in (*grid.primary, "success")}
-        block["metrics"]["time_s"] = {**estimate(*bootstrap_mean_ci95(result["time_s"])), "n": len(result["time_s"]),
+        block["metrics"][TIME_KEY] = {**estimate(*bootstrap_mean_ci95(result[TIME_KEY])), "n": len(result[TIME_KEY]),
                                       "interval": "percentile bootstrap"}
         block["convergence"] = _convergence(result, cell.horizon_s)
         block["packet_delivery_ratio"] = stat(result["packet_delivery_ratio"])

@@ -493,7 +493,7 @@ def comparison_blocks(mine: dict[str, list[float]], base: dict[str, list[float]]
 
     blocks: dict[str, Any] = {}
     for name in primary:
-        if name == "time_s":
+        if name == REGISTRY["convergence_time_s"].key:  # restricted times: bootstrap, not t
             block = paired_bootstrap_difference(mine[name], base[name])
             block["p"] = paired_bootstrap_p_value(mine[name], base[name])
         else:

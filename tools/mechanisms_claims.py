@@ -28,6 +28,7 @@ import numpy as np
 from experiments import stats as st
 from experiments.configs import build_config
 from experiments.mechanisms_v2 import ENDPOINTS, config_channel_load, regime, v1_success_markdown, v1_success_rows
+from swarm_env.metrics import EPISODE_METRICS as REGISTRY
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_JSON = ROOT / "docs" / "results" / "mechanisms.json"
@@ -36,7 +37,8 @@ CLAIMED = ENDPOINTS[:4]  # every primary endpoint but the energy
 """The paper's four claims for alternation: faster, more accurate, less distance, fewer near-misses."""
 SCALE = {"deviation_m": 100.0}
 """Deviation is printed in cm."""
-UNIT = {"time_s": "s", "deviation_m": "cm", "distance_m": "m", "near_misses": "", "energy_j": "J", "success": ""}
+UNIT = {**{m.key: "" if m.unit in ("events", "fraction") else m.unit for m in REGISTRY.values()}, "deviation_m": "cm"}
+"""Printed unit by per-episode key: the registry's, counts and fractions bare, deviation in cm."""
 
 
 def all_tests(report: dict) -> list[dict]:

@@ -29,8 +29,9 @@ aspect ratio, the frame width is ``RenderConfig.width_px`` rounded up to a multi
 height is rounded up to a multiple of 16 too (video codecs need it).
 
 Importing this module does not import pygame; constructing a :class:`Renderer` does, and
-raises ``ImportError`` with the install hint ``pip install "swarm-env[render]"`` if pygame-ce is
-missing.
+raises :class:`swarm_env.extras.MissingExtraError` (an ``ImportError``) naming the optional
+extra ``[render]`` and its pip command if pygame-ce is missing; so does :func:`save_animation`
+without imageio (or imageio-ffmpeg, for .mp4).
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from swarm_env.config import ArenaConfig, ObstacleKind, RenderConfig
+from swarm_env.extras import require_extra
 from swarm_env.files import atomic_path
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -54,8 +56,6 @@ __all__ = ["Frame", "Renderer", "save_animation"]
 
 RenderMode = Literal["human", "rgb_array"]
 
-_INSTALL_HINT = 'rendering needs pygame-ce; install it with: pip install "swarm-env[render]"'
-_MP4_HINT = 'writing .mp4 needs imageio-ffmpeg; install it with: pip install "imageio[ffmpeg]"'
 _ANIMATION_SUFFIXES = (".gif", ".mp4")
 
 # ----------------------------------------------------------------------------------------------
@@ -220,10 +220,9 @@ def _import_pygame(mode: RenderMode) -> Any:
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     if mode == "rgb_array":
         os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
-    try:
-        import pygame
-    except ImportError as exc:
-        raise ImportError(_INSTALL_HINT) from exc
+    require_extra("rendering (pygame-ce)", "render", "pygame")
+    import pygame
+
     return pygame
 
 
@@ -588,18 +587,11 @@ def save_animation(frames: Sequence[np.ndarray], path: str | Path, fps: int) -> 
     if stack.dtype != np.uint8:
         raise ValueError(f"save_animation: frames must be uint8, got {stack.dtype}")
 
-    try:
-        import imageio.v3 as iio
-    except ImportError as exc:
-        raise ImportError(
-            'save_animation needs imageio; install it with: pip install "swarm-env[render]"'
-        ) from exc
+    require_extra("save_animation (imageio)", "render", "imageio.v3")
+    import imageio.v3 as iio
 
-    if suffix == ".mp4":
-        try:
-            import imageio_ffmpeg  # noqa: F401  (the FFMPEG plugin's backend)
-        except ImportError as exc:
-            raise ImportError(_MP4_HINT) from exc
+    if suffix == ".mp4":  # the FFMPEG plugin's backend
+        require_extra("writing .mp4 (imageio-ffmpeg)", "render", "imageio_ffmpeg")
     with atomic_path(path) as temporary:  # an interrupt leaves no empty or half-written file
         if suffix == ".gif":
             iio.imwrite(temporary, stack, plugin="pillow", extension=".gif", duration=1000.0 / fps, loop=0)

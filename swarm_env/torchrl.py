@@ -57,6 +57,7 @@ from typing import Any
 import numpy as np
 
 from .config import SwarmConfig
+from .extras import require_extra
 from .vector import SwarmVectorEnv
 
 __all__ = ["GROUP", "SwarmTorchRLEnv", "require_torchrl"]
@@ -64,17 +65,10 @@ __all__ = ["GROUP", "SwarmTorchRLEnv", "require_torchrl"]
 GROUP = "robots"
 """The agent group's name: every robot is one agent of this group."""
 
-INSTALL_HINT = 'the TorchRL face needs the optional extra: pip install -c constraints.txt -e ".[torchrl]"'
-
-
 def require_torchrl() -> None:
-    """ImportError with the install hint unless torch, tensordict and torchrl import."""
-    try:
-        import tensordict  # noqa: F401
-        import torch  # noqa: F401
-        import torchrl  # noqa: F401
-    except ImportError as exc:
-        raise ImportError(f"{INSTALL_HINT} ({exc})") from exc
+    """:class:`swarm_env.extras.MissingExtraError` (an ``ImportError`` naming the extra
+    ``[torchrl]`` and its pip command) unless tensordict, torch and torchrl import."""
+    require_extra("the TorchRL face", "torchrl", "tensordict", "torch", "torchrl")
 
 
 require_torchrl()

@@ -347,7 +347,7 @@ def test_import_does_not_import_pygame() -> None:
 
 def test_missing_pygame_raises_import_error_with_hint(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(sys.modules, "pygame", None)  # makes `import pygame` fail
-    with pytest.raises(ImportError, match=r'pip install "swarm-env\[render\]"'):
+    with pytest.raises(ImportError, match=r'optional extra \[render\]: pip install -c constraints.txt -e "\.\[render\]"'):
         Renderer(RenderConfig(), ARENA, "rgb_array")
 
 

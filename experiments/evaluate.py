@@ -17,53 +17,15 @@ that start with an option go to ``run``.  Every other command is registered by i
 (``register(subparsers)``, :data:`EXPERIMENTS`, :mod:`experiments.commands`) and parses its own
 arguments.
 
-Policy specs (``--policy``, repeatable; the label in the table, JSON and CSV is the spec as typed)
--------------------------------------------------------------------------------------------------
-``NAME``
-    a controller from ``baselines.REGISTRY`` (``zero``, ``random``, ``potential-field``, ...)
-``NAME[FIELD=VALUE,FIELD=VALUE...]``
-    the same controller with some of its gains changed, on top of its own defaults:
-    ``potential-field[cruise_speed_mps=0.08,clearance_m=0.15]``,
-    ``potential-field-cautious[clearance_m=0.09]`` (which keeps its ``caution_start_m = 0.35``).
-    Fields are those of the controller's gains dataclass (``PotentialFieldGains``, ...), values
-    are converted to the field's type (see :mod:`experiments.policies`)
-``PREFIX:PATH``
-    a trained policy, loaded by the loader registered for ``PREFIX`` (``ppo:PATH``; see
-    :mod:`experiments.policies`)
-``SPEC@FIELD=VALUE[,FIELD=VALUE...]``
-    the same policy with config overrides for this entry only, applied on top of
-    ``--activation`` and ``--set``: ``potential-field@activation=simultaneous`` is the paper's
-    baseline beside its method ``potential-field`` in one table.  Fields are the flat
-    ``SwarmConfig`` field names (``switch_interval_s``, ``noise``, ``max_cycles``, ...) plus
-    ``n_robots``; values are read as YAML (``false``, ``3.0``, ``[0, 2, 1, 3]``; the rules of
-    :func:`swarm_env.config.parse_assignment`, shared by every CLI).
-
-Seeds are paired: episode ``k`` of every policy uses seed ``--seed + k`` (same initial layout and
-sensor noise stream for every policy), so differences between policies can be read per seed:
-with two or more policies, every policy after the first gets its paired difference against the
-first (per seed, mean and 95 % interval, ``*`` / ``significant`` where it excludes 0) on every
-metric, printed as a second table and written under ``paired_differences`` in the JSON.
-
-``--seed`` defaults to 10000, the first seed of the reported test set: seed ranges are fixed in
-advance (:data:`experiments.seeds.SEED_RANGES`: 1000-1999 tuning, 2000-2999 model selection,
-10000 and up the reported test set), so a seed used to make a choice never reports its result.
-The JSON's ``seed_range`` says which range the run's seeds lie in.
-
-Metrics (definitions: ``swarm_env.metrics`` and the design notes, section 3): every figure is the
-mean over episodes with a two-sided 95 % Student-t interval; the success fraction has a Wilson
-interval (:mod:`experiments.stats`).  Deviation, optimal deviation and shape error are averaged over the last second of
-each episode.  Convergence times are censored data: the table and the JSON show the success
-fraction; beside it the Kaplan-Meier median time right-censored at the horizon with its 95 %
-interval (``km_median``, ``km_median_ci95``; ``>H`` in the table, ``null`` in the JSON where it
-lies beyond the horizon H), the mean over converged episodes only and the restricted mean that
-counts every censored episode at the horizon (the episode length), both with percentile
-bootstrap intervals (never below 0 s), and ``median`` (censored episodes counted at the horizon;
-only when more than half converged; equal to the Kaplan-Meier median then).  Paired
-differences of convergence times are of the restricted times, by paired bootstrap.  ``null`` in
-the JSON stands for a figure that does not exist (e.g. a mean time when no episode converged).
-
-Outputs are checked before any episode runs: an unknown policy or scenario, a bad override or an
-unwritable output path exits with status 2 and a message listing what is valid.
+Policy specs (``--policy``, repeatable): ``NAME`` (a controller of ``baselines.REGISTRY``),
+``NAME[FIELD=VALUE,...]`` (its gains changed), ``PREFIX:PATH`` (a trained policy, by its loader)
+and ``SPEC@FIELD=VALUE,...`` (config overrides for that entry only); :mod:`experiments.policies`.
+Episode ``k`` of every policy uses seed ``--seed + k`` (default 10000, the test range of
+:data:`experiments.seeds.SEED_RANGES`); with two or more policies each after the first gets its
+paired differences against the first.  Every figure is a mean with a 95 % interval
+(:mod:`experiments.stats`; metric names, units and labels: :data:`swarm_env.metrics.EPISODE_METRICS`).
+Bad input exits with status 2 before any episode runs.  The specs, the seeds and how each
+metric is summarised (censored convergence times included): docs/usage.md, "swarm-eval".
 
 This module is the CLI and its table, JSON and CSV; the machinery it shares with the other
 experiments lives beside it (:mod:`experiments.jobs`, :mod:`experiments.stats`,

@@ -31,7 +31,9 @@ __all__ = [
     "BEST_RULE",
     "DISTANCE_BUDGET_FACTOR",
     "EVALUATIONS_FILE",
+    "EVALUATION_OBSERVERS",
     "LOGGED_METRICS",
+    "SCORE_WEIGHTS",
     "Selection",
     "budget_controller",
     "checkpoint_key",
@@ -40,6 +42,7 @@ __all__ = [
     "policy_scores",
     "reference_budget",
     "row_key",
+    "selection_score",
 ]
 
 EVALUATIONS_FILE = "evaluations.yml"
@@ -63,6 +66,26 @@ _BUDGET_METRICS = (*_SAFETY_METRICS, *(name for name in SCORED_METRICS if name n
 """The budget's metrics in the order ``evaluations.yml`` writes them: the safety events first."""
 LOGGED_METRICS = (*_ROW_METRICS, "excess_safety_events", "excess_distance_m")
 """The figures of each evaluation row that go to TensorBoard (SB3 under ``eval/``, BenchMARL ``selection/``)."""
+
+
+SCORE_WEIGHTS = (1e6, 1e3, 1.0)
+"""Weights of :func:`selection_score`: per excess safety event (per episode), per metre of excess
+distance, per metre of end deviation."""
+
+EVALUATION_OBSERVERS: list[Callable[[dict[str, Any]], None]] = []
+"""Called with every evaluation row once ``evaluations.yml`` holds it, by every backend's
+:class:`Selection` (``swarm-tune`` reports it to its pruner there, and may raise to end the run)."""
+
+
+def selection_score(row: dict[str, Any]) -> float:
+    """One number (smaller is better) that orders evaluation rows as :data:`BEST_RULE` does, for
+    an optimiser that needs a scalar (``swarm-tune``): :data:`SCORE_WEIGHTS` x (excess safety
+    events, excess distance in m, end deviation in m).  It agrees with the rule's order while the
+    deviations stay below 1000 m and distance excesses differ by more than 1 mm; the near-miss
+    tie-break is left out."""
+    w_safety, w_distance, w_deviation = SCORE_WEIGHTS
+    return float(w_safety * row["excess_safety_events"] + w_distance * row["excess_distance_m"]
+                 + w_deviation * row["deviation_m"])
 
 
 def checkpoint_key(row: dict[str, float], budget: dict[str, float]) -> tuple[float, float, float, float]:
@@ -221,6 +244,8 @@ class Selection:
         self.history.append(row)
         self.folder.write_yaml(EVALUATIONS_FILE, {"rule": BEST_RULE, "budget": self.budget, "evaluations": self.history})
         self.eval_time_s += time.perf_counter() - start
+        for observer in tuple(EVALUATION_OBSERVERS):
+            observer(row)
         return row
 
     def best_row(self) -> dict[str, Any] | None:

@@ -128,6 +128,11 @@ def build_parser() -> argparse.ArgumentParser:
         type=assignment_type("--hp"), help="hyperparameter override, dotted key: ppo.n_steps=64",
     )
     parser.add_argument("--hyperparams", default=str(HYPERPARAMS_FILE), help="hyperparameter YAML file")
+    parser.add_argument(
+        "--tuned-from", default=None, metavar="SEARCH_DIR",
+        help="train with the values a swarm-tune search chose (SEARCH_DIR/best.yml, as --hp overrides before the "
+        "explicit --hp ones); args.yml records the folder and best.yml's sha256 (tuned_from_sha256)",
+    )
     parser.add_argument("--workers", type=int, default=0, help="env worker processes (0 = in this process)")
     parser.add_argument("--torch-threads", type=int, default=1, help="torch intra-op threads")
     parser.add_argument(
@@ -193,6 +198,27 @@ def _same_argument(key: str, given: Any, before: Any) -> bool:
     return given == before
 
 
+def apply_tuned(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """``--tuned-from``: best.yml's values put before the explicit ``--hp`` overrides, the folder
+    (absolute) and best.yml's sha256 (``tuned_from_sha256``) into ``args.yml``; a search of
+    another backend, algorithm or scenario is refused."""
+    from .tuning import best_hp_overrides, read_best
+
+    if args.resume:
+        parser.error("--tuned-from: a resumed run keeps the hyperparameters in its args.yml; leave --tuned-from out")
+    try:
+        best, digest = read_best(args.tuned_from)
+    except (ValueError, OSError) as exc:
+        parser.error(str(exc))
+    for key in ("backend", "algo", "scenario"):
+        if best.get(key) != getattr(args, key):
+            parser.error(f"--tuned-from {args.tuned_from}: its search tuned {key} {best.get(key)!r}, this run has "
+                         f"{getattr(args, key)!r}")
+    args.hp_overrides = [*best_hp_overrides(best), *args.hp_overrides]
+    args.tuned_from = str(Path(args.tuned_from).resolve())
+    args.tuned_from_sha256 = digest
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
@@ -204,6 +230,8 @@ def main(argv: list[str] | None = None) -> int:
             if args.backend not in RESUMABLE:  # as given, then as the run's args.yml says
                 check_backend_options(parser, args)
             args = resumed_args(parser, args)
+        if args.tuned_from is not None:
+            apply_tuned(parser, args)
         if args.backend == "sb3":
             if args.algo != "ppo":
                 parser.error(f"--algo {args.algo} needs --backend benchmarl; the sb3 backend trains ppo")

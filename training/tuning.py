@@ -1,0 +1,434 @@
+"""``swarm-tune``: a declared hyperparameter search (Optuna, as rl-zoo3 does) on the tuning seeds.
+
+Usage::
+
+    swarm-tune training/searches/ppo.yml --out runs/tune_ppo [--no-progress]
+
+The search file (YAML, committed before its results; :func:`load_search`) declares the method
+(``backend``, ``algo``, ``scenario``), the search space per hyperparameter (dotted ``--hp`` keys:
+``float`` with ``log``, ``int``, ``categorical``), the trial budget ``n_trials``, the sampler's
+seed, the pruner (``median``, ``successive_halving``, ``threshold`` or ``none``) and its
+settings, the robot-steps per trial and the evaluation: ``episodes`` from ``seed``, all inside
+the tuning range 1000-1999 (:data:`TUNING_SEEDS`; the selection and test ranges are refused).
+
+Each trial is one ``swarm-train`` run (the shared run loop) in ``OUT/trials/trial_NNNN``, with the
+trial's values as ``--hp`` overrides and the evaluation on the tuning seeds; every evaluation row
+of its checkpoint selection is reported to the pruner (:data:`training.selection.EVALUATION_OBSERVERS`)
+as the best :func:`training.selection.selection_score` so far, so tuning optimises what the
+selection scores.  The trial's value is its best checkpoint's score.  The study lives in
+``OUT/study.db`` (Optuna's RDB storage, SQLite): a killed or interrupted ``swarm-tune`` given the
+same ``--out`` marks the unfinished trial and runs the remaining ones, never repeating a finished
+one.  The sampler is ``TPESampler(seed=sampler.seed + k)`` for the trial after ``k`` finished ones,
+so a resumed search samples what the uninterrupted one would have.  At the end ``OUT/best.yml``
+(:func:`best_record`) holds the chosen values, the trial, its score, the search file's sha256 and
+the trial counts; ``swarm-train --tuned-from OUT`` trains with them and records where they came from.
+Exit status: 0 done, 2 a refused search file or folder, 130 Ctrl-C (resumable).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import math
+import shlex
+import sys
+from pathlib import Path
+from typing import Any, NoReturn
+
+import yaml
+
+from .run_folder import read_yaml, write_yaml
+
+__all__ = ["BEST_FILE", "PROG", "TUNING_SEEDS", "best_hp_overrides", "best_record", "hp_argument", "load_search",
+           "main", "read_best", "run_search"]
+
+PROG = "swarm-tune"
+
+TUNING_SEEDS = range(1000, 2000)
+"""The tuning range (issue 33; ``experiments/seeds.py`` lists every reserved range, which
+``training`` may not import): a search evaluates its trials on these seeds only."""
+
+BEST_FILE = "best.yml"
+STUDY_FILE = "study.db"
+TRIALS_DIR = "trials"
+
+PRUNERS = {
+    "none": {},
+    "median": {"n_startup_trials": int, "n_warmup_steps": int, "interval_steps": int, "n_min_trials": int},
+    "successive_halving": {"min_resource": int, "reduction_factor": int, "min_early_stopping_rate": int},
+    "threshold": {"lower": float, "upper": float, "n_warmup_steps": int},
+}
+"""Pruner names and the settings each takes (Optuna's arguments; steps count robot-steps)."""
+
+_TOP_KEYS = {"method", "backend", "algo", "scenario", "hyperparams", "train_args", "fixed", "trial_timesteps",
+             "train_seed", "n_trials", "sampler", "pruner", "evaluation", "space"}
+_REQUIRED = ("method", "backend", "scenario", "trial_timesteps", "n_trials", "sampler", "pruner", "evaluation", "space")
+_PARAM_KEYS = {"float": {"type", "low", "high", "log"}, "int": {"type", "low", "high", "log", "step"},
+               "categorical": {"type", "choices"}}
+
+
+class SearchFileError(ValueError):
+    """A search file that is not allowed; the message names the file and the field."""
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _is_number(value: Any) -> bool:
+    return (_is_int(value) or isinstance(value, float)) and math.isfinite(value)
+
+
+def _check_param(where: str, spec: Any) -> None:
+    """ValueError unless ``spec`` is one parameter of the search space."""
+    if not isinstance(spec, dict) or spec.get("type") not in _PARAM_KEYS:
+        raise SearchFileError(f"{where}: must be a mapping with type: float, int or categorical, got {spec!r}")
+    kind = spec["type"]
+    unknown = set(spec) - _PARAM_KEYS[kind]
+    if unknown:
+        raise SearchFileError(f"{where}: unknown keys {sorted(unknown)}; a {kind} takes {sorted(_PARAM_KEYS[kind])}")
+    if kind == "categorical":
+        choices = spec.get("choices")
+        if isinstance(choices, dict):  # named choices: the names are sampled, the values trained
+            ok = bool(choices) and all(isinstance(name, str) for name in choices)
+        else:
+            ok = isinstance(choices, list) and bool(choices) and all(
+                value is None or isinstance(value, (bool, int, float, str)) for value in choices)
+        if not ok:
+            raise SearchFileError(f"{where}.choices: must be a non-empty list of numbers, strings, booleans or "
+                                  f"nulls, or a mapping of names to values (lists, mappings), got {choices!r}")
+        return
+    check = _is_int if kind == "int" else _is_number
+    for bound in ("low", "high"):
+        if not check(spec.get(bound)):
+            raise SearchFileError(f"{where}.{bound}: must be {'an integer' if kind == 'int' else 'a number'}, "
+                                  f"got {spec.get(bound)!r}")
+    if not spec["low"] < spec["high"]:
+        raise SearchFileError(f"{where}: low ({spec['low']!r}) must be below high ({spec['high']!r})")
+    if not isinstance(spec.get("log", False), bool):
+        raise SearchFileError(f"{where}.log: must be true or false, got {spec['log']!r}")
+    if spec.get("log") and spec["low"] <= 0:
+        raise SearchFileError(f"{where}.low: a log scale needs low > 0, got {spec['low']!r}")
+    if "step" in spec and not (_is_int(spec["step"]) and spec["step"] >= 1):
+        raise SearchFileError(f"{where}.step: must be an integer >= 1, got {spec['step']!r}")
+
+
+def check_evaluation(where: str, evaluation: Any) -> range:
+    """The seeds of a search's ``evaluation`` (``{seed: INT, episodes: INT}``), which must lie in
+    :data:`TUNING_SEEDS`; SearchFileError naming the field otherwise."""
+    if not isinstance(evaluation, dict) or set(evaluation) - {"seed", "episodes"}:
+        raise SearchFileError(f"{where}: must be a mapping {{seed: INT, episodes: INT}}, got {evaluation!r}")
+    seed, episodes = evaluation.get("seed"), evaluation.get("episodes")
+    if not _is_int(episodes) or episodes < 1:
+        raise SearchFileError(f"{where}.episodes: must be an integer >= 1, got {episodes!r}")
+    if not _is_int(seed):
+        raise SearchFileError(f"{where}.seed: must be an integer, got {seed!r}")
+    seeds = range(seed, seed + episodes)
+    if seeds[0] < TUNING_SEEDS[0] or seeds[-1] > TUNING_SEEDS[-1]:
+        raise SearchFileError(
+            f"{where}: seeds {seeds[0]}-{seeds[-1]} leave the tuning range {TUNING_SEEDS[0]}-{TUNING_SEEDS[-1]}; a search "
+            "evaluates on the tuning seeds only (2000-2999 select checkpoints, 10000 and up are the reported test set)")
+    return seeds
+
+
+def load_search(path: str | Path) -> dict[str, Any]:
+    """The search file at ``path``, checked and completed with its defaults; SearchFileError
+    (a ValueError) naming the file and the field that is not allowed."""
+    path = Path(path)
+    try:
+        search = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise SearchFileError(f"{path}: not valid YAML: {exc}") from exc
+    if not isinstance(search, dict):
+        raise SearchFileError(f"{path}: a search file is a mapping of {sorted(_TOP_KEYS)}")
+    unknown = set(search) - _TOP_KEYS
+    if unknown:
+        raise SearchFileError(f"{path}: unknown fields {sorted(unknown)}; allowed: {sorted(_TOP_KEYS)}")
+    for key in _REQUIRED:
+        if key not in search:
+            raise SearchFileError(f"{path}: {key}: missing (required: {', '.join(_REQUIRED)})")
+    from .backends import BACKENDS
+
+    if search["backend"] not in BACKENDS:
+        raise SearchFileError(f"{path}: backend: {search['backend']!r} is not one of {', '.join(BACKENDS)}")
+    search.setdefault("algo", "ppo")
+    search.setdefault("hyperparams", None)
+    search.setdefault("train_args", [])
+    search.setdefault("fixed", {})
+    search.setdefault("train_seed", 0)
+    for key in ("trial_timesteps", "n_trials"):
+        if not (_is_int(search[key]) and search[key] >= 1):
+            raise SearchFileError(f"{path}: {key}: must be an integer >= 1, got {search[key]!r}")
+    if not _is_int(search["train_seed"]) or search["train_seed"] < 0:
+        raise SearchFileError(f"{path}: train_seed: must be an integer >= 0, got {search['train_seed']!r}")
+    if not (isinstance(search["train_args"], list) and all(isinstance(a, str) for a in search["train_args"])):
+        raise SearchFileError(f"{path}: train_args: must be a list of swarm-train arguments (strings)")
+    if not isinstance(search["fixed"], dict):
+        raise SearchFileError(f"{path}: fixed: must be a mapping of dotted hyperparameters to values")
+    sampler = search["sampler"]
+    if not (isinstance(sampler, dict) and set(sampler) <= {"seed", "n_startup_trials"} and _is_int(sampler.get("seed"))
+            and _is_int(sampler.get("n_startup_trials", 1)) and sampler.get("n_startup_trials", 1) >= 0):
+        raise SearchFileError(f"{path}: sampler: must be {{seed: INT, n_startup_trials: INT >= 0}} (TPE), got {sampler!r}")
+    pruner = search["pruner"]
+    if not (isinstance(pruner, dict) and pruner.get("name") in PRUNERS):
+        raise SearchFileError(f"{path}: pruner.name: must be one of {', '.join(PRUNERS)}, got {pruner!r}")
+    settings = PRUNERS[pruner["name"]]
+    for key, value in pruner.items():
+        if key == "name":
+            continue
+        if key not in settings:
+            raise SearchFileError(f"{path}: pruner.{key}: the {pruner['name']} pruner takes {sorted(settings) or 'no settings'}")
+        if not (_is_int(value) if settings[key] is int else _is_number(value)):
+            raise SearchFileError(f"{path}: pruner.{key}: must be {'an integer' if settings[key] is int else 'a number'}, "
+                                  f"got {value!r}")
+    check_evaluation(f"{path}: evaluation", search["evaluation"])
+    space = search["space"]
+    if not (isinstance(space, dict) and space):
+        raise SearchFileError(f"{path}: space: must be a non-empty mapping of dotted hyperparameters to their ranges")
+    for key, spec in space.items():
+        _check_param(f"{path}: space.{key}", spec)
+    for key in (*space, *search["fixed"]):
+        if str(key).startswith("eval.") and key != "eval.freq_timesteps":
+            raise SearchFileError(f"{path}: {key}: the evaluation seeds and episodes are the search's evaluation "
+                                  "field (budget_from may stay the hyperparameter file's)")
+    both = set(space) & set(search["fixed"])
+    if both:
+        raise SearchFileError(f"{path}: fixed: {sorted(both)} are also in space")
+    return search
+
+
+def sha256_file(path: str | Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def hp_argument(key: str, value: Any) -> str:
+    """``KEY=VALUE`` as ``swarm-train --hp`` reads it back (the value in YAML flow style)."""
+    text = yaml.safe_dump(value, default_flow_style=True, width=math.inf).splitlines()[0]
+    return f"{key}={text}"
+
+
+def _pruner(settings: dict[str, Any]) -> Any:
+    import optuna
+
+    name, kwargs = settings["name"], {k: v for k, v in settings.items() if k != "name"}
+    if name == "median":
+        return optuna.pruners.MedianPruner(**kwargs)
+    if name == "successive_halving":
+        return optuna.pruners.SuccessiveHalvingPruner(**kwargs)
+    if name == "threshold":
+        return optuna.pruners.ThresholdPruner(**kwargs)
+    return optuna.pruners.NopPruner()
+
+
+def _suggest(trial: Any, space: dict[str, Any]) -> dict[str, Any]:
+    """The trial's hyperparameter values (named categorical choices mapped to their values)."""
+    values = {}
+    for key, spec in space.items():
+        if spec["type"] == "float":
+            values[key] = trial.suggest_float(key, spec["low"], spec["high"], log=spec.get("log", False))
+        elif spec["type"] == "int":
+            values[key] = trial.suggest_int(key, spec["low"], spec["high"], step=spec.get("step", 1),
+                                            log=spec.get("log", False))
+        else:
+            choices = spec["choices"]
+            picked = trial.suggest_categorical(key, list(choices))
+            values[key] = choices[picked] if isinstance(choices, dict) else picked
+    return values
+
+
+def trial_argv(search: dict[str, Any], values: dict[str, Any], folder: Path, progress: bool) -> list[str]:
+    """The ``swarm-train`` arguments of one trial."""
+    argv = ["--backend", search["backend"], "--algo", search["algo"], "--scenario", search["scenario"],
+            "--timesteps", str(search["trial_timesteps"]), "--seed", str(search["train_seed"]), "--out", str(folder),
+            "--no-tb", *search["train_args"]]
+    if search["hyperparams"]:
+        argv += ["--hyperparams", str(search["hyperparams"])]
+    if not progress:
+        argv.append("--no-progress")
+    evaluation = search["evaluation"]
+    overrides = {**search["fixed"], **values, "eval.seed": evaluation["seed"], "eval.episodes": evaluation["episodes"]}
+    for key, value in overrides.items():
+        argv += ["--hp", hp_argument(key, value)]
+    return argv
+
+
+class _Interrupted(Exception):
+    pass
+
+
+def _run_trial(study: Any, search: dict[str, Any], out: Path, progress: bool) -> None:
+    """Ask for one trial, train it with ``swarm-train`` and tell the study how it ended."""
+    import optuna
+    from optuna.trial import TrialState
+
+    from . import selection, train
+
+    trial = study.ask()
+    values = _suggest(trial, search["space"])
+    folder = out / TRIALS_DIR / f"trial_{trial.number:04d}"
+    trial.set_user_attr("run_folder", str(folder.relative_to(out)))
+    best = [math.inf]
+
+    def report(row: dict[str, Any]) -> None:
+        best[0] = min(best[0], selection.selection_score(row))
+        trial.report(best[0], int(row["timesteps"]))
+        if trial.should_prune():
+            raise optuna.TrialPruned(f"pruned at {row['timesteps']} robot-steps, best score {best[0]:.4f}")
+
+    print(f"{PROG}: trial {trial.number}: " + " ".join(hp_argument(k, v) for k, v in values.items()), flush=True)
+    selection.EVALUATION_OBSERVERS.append(report)
+    try:
+        status = train.main(trial_argv(search, values, folder, progress))
+    except optuna.TrialPruned as exc:
+        study.tell(trial, state=TrialState.PRUNED)
+        print(f"{PROG}: trial {trial.number}: {exc}", flush=True)
+        return
+    except SystemExit as exc:
+        status = exc.code
+    except KeyboardInterrupt:
+        status = 130
+    finally:
+        selection.EVALUATION_OBSERVERS.remove(report)
+    if status == 130:
+        trial.set_user_attr("interrupted", True)
+        study.tell(trial, state=TrialState.FAIL)
+        raise _Interrupted
+    if status not in (0, None):
+        trial.set_user_attr("error", f"swarm-train exit status {status}")
+        study.tell(trial, state=TrialState.FAIL)
+        print(f"{PROG}: trial {trial.number}: swarm-train failed (exit status {status}); counted as failed", flush=True)
+        return
+    rows = (read_yaml(folder / selection.EVALUATIONS_FILE).get("evaluations") or [])
+    best_rows = [row for row in rows if row.get("best")]
+    if not best_rows:
+        trial.set_user_attr("error", "no evaluation")
+        study.tell(trial, state=TrialState.FAIL)
+        return
+    score = selection.selection_score(best_rows[-1])
+    trial.set_user_attr("best_timesteps", int(best_rows[-1]["timesteps"]))
+    study.tell(trial, score)
+    print(f"{PROG}: trial {trial.number}: score {score:.4f} (best checkpoint at {best_rows[-1]['timesteps']} robot-steps)",
+          flush=True)
+
+
+def _counts(study: Any) -> dict[str, int]:
+    from optuna.trial import TrialState
+
+    trials = study.get_trials(deepcopy=False)
+    interrupted = sum(t.state == TrialState.FAIL and t.user_attrs.get("interrupted", False) for t in trials)
+    return {"complete": sum(t.state == TrialState.COMPLETE for t in trials),
+            "pruned": sum(t.state == TrialState.PRUNED for t in trials),
+            "failed": sum(t.state == TrialState.FAIL for t in trials) - interrupted,
+            "interrupted": interrupted}
+
+
+def best_record(study: Any, search: dict[str, Any], search_path: Path, out: Path) -> dict[str, Any]:
+    """``best.yml``: the chosen values (the best complete trial's), where they came from and the
+    trial counts."""
+    best = study.best_trial
+    values = _suggest(best, search["space"])  # a FrozenTrial answers with its own params
+    fixed = {k: v for k, v in search["fixed"].items() if not str(k).startswith("eval.")}
+    hyperparams = {**fixed, **{k: v for k, v in values.items() if not k.startswith("eval.")}}
+    hp_line = shlex.join([arg for key, value in hyperparams.items() for arg in ("--hp", hp_argument(key, value))])
+    counts = _counts(study)
+    return {
+        "search": str(search_path), "search_sha256": sha256_file(search_path), "method": search["method"],
+        "backend": search["backend"], "algo": search["algo"], "scenario": search["scenario"],
+        "evaluation": dict(search["evaluation"]), "trial_timesteps": search["trial_timesteps"],
+        "n_trials": search["n_trials"], "trials": counts, "n_pruned": counts["pruned"],
+        "best_trial": best.number, "score": float(best.value), "objective": "training.selection.selection_score of the "
+        "trial's best checkpoint on the evaluation seeds (smaller is better)",
+        "run_folder": best.user_attrs.get("run_folder"), "params": dict(best.params), "hyperparams": hyperparams,
+        "hp_args": hp_line,
+        "command": shlex.join(["swarm-train", "--backend", search["backend"], "--algo", search["algo"], "--scenario",
+                               search["scenario"], "--tuned-from", str(out.resolve())]),
+    }
+
+
+def run_search(search_path: str | Path, out: str | Path, progress: bool = True) -> dict[str, Any]:
+    """Run (or resume) the search declared in ``search_path`` in the folder ``out``; returns
+    ``best.yml``.  Raises :class:`SearchFileError` for a bad file or a folder of another search,
+    KeyboardInterrupt when a trial was interrupted (the study resumes from ``out``)."""
+    import optuna
+    from optuna.trial import TrialState
+
+    search_path, out = Path(search_path), Path(out)
+    search = load_search(search_path)
+    digest = sha256_file(search_path)
+    out.mkdir(parents=True, exist_ok=True)
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    storage = f"sqlite:///{(out / STUDY_FILE).resolve()}"
+    study = optuna.create_study(study_name=search["method"], storage=storage, direction="minimize",
+                                pruner=_pruner(search["pruner"]), load_if_exists=True)
+    recorded = study.user_attrs.get("search_sha256")
+    if recorded is None:
+        study.set_user_attr("search_sha256", digest)
+        study.set_user_attr("search", str(search_path))
+    elif recorded != digest:
+        raise SearchFileError(f"--out {out}: its study is of a search file with sha256 {recorded[:12]}..., not "
+                              f"{search_path} ({digest[:12]}...): a declared search is not changed once it ran")
+    for trial in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):  # a killed swarm-tune's
+        optuna.trial.Trial(study, trial._trial_id).set_user_attr("interrupted", True)
+        study.tell(trial.number, state=TrialState.FAIL)
+    sampler = search["sampler"]
+    while True:
+        counts = _counts(study)
+        finished = counts["complete"] + counts["pruned"] + counts["failed"]
+        if finished >= search["n_trials"]:
+            break
+        # reseeded per finished count: a resumed search samples what the uninterrupted one would
+        study.sampler = optuna.samplers.TPESampler(seed=sampler["seed"] + finished,
+                                                   n_startup_trials=sampler.get("n_startup_trials", 10))
+        try:
+            _run_trial(study, search, out, progress)
+        except _Interrupted:
+            raise KeyboardInterrupt from None
+    if not study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)):
+        raise SearchFileError(f"{search_path}: none of its {search['n_trials']} trials completed (all pruned or failed)")
+    record = best_record(study, search, search_path, out)
+    write_yaml(out / BEST_FILE, record)
+    return record
+
+
+def read_best(folder: str | Path) -> tuple[dict[str, Any], str]:
+    """A search folder's ``best.yml`` and its sha256; ValueError naming the folder if missing."""
+    path = Path(folder) / BEST_FILE
+    if not path.is_file():
+        raise ValueError(f"--tuned-from {folder}: no {BEST_FILE} there (a finished swarm-tune --out folder has one)")
+    return read_yaml(path), sha256_file(path)
+
+
+def best_hp_overrides(best: dict[str, Any]) -> list[tuple[str, Any]]:
+    """``best.yml``'s chosen values as ``--hp`` overrides."""
+    return list((best.get("hyperparams") or {}).items())
+
+
+def stop(message: str, status: int = 2) -> NoReturn:
+    print(f"{PROG}: {message}", file=sys.stderr, flush=True)
+    raise SystemExit(status)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
+    parser.add_argument("search", help="the declared search file (YAML, e.g. training/searches/ppo.yml)")
+    parser.add_argument("--out", required=True, help="search folder: study.db, trials/, best.yml; the same --out resumes")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bars in the trials")
+    args = parser.parse_args(argv)
+    try:
+        import optuna  # noqa: F401
+    except ImportError:
+        stop("needs Optuna: pip install 'swarm-env[tune]'")
+    try:
+        record = run_search(args.search, args.out, progress=not args.no_progress)
+    except (SearchFileError, OSError) as exc:
+        stop(str(exc))
+    except KeyboardInterrupt:
+        stop(f"interrupted; continue with: {PROG} {shlex.quote(args.search)} --out {shlex.quote(args.out)}", status=130)
+    print(f"{PROG}: best trial {record['best_trial']} (score {record['score']:.4f}) of {record['n_trials']} "
+          f"({record['n_pruned']} pruned); {Path(args.out) / BEST_FILE}", flush=True)
+    print(f"{PROG}: {record['hp_args']}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

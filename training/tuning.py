@@ -340,8 +340,11 @@ def best_record(study: Any, search: dict[str, Any], search_path: Path, out: Path
         "trial's best checkpoint on the evaluation seeds (smaller is better)",
         "run_folder": best.user_attrs.get("run_folder"), "params": dict(best.params), "hyperparams": hyperparams,
         "hp_args": hp_line,
+        "train_args": list(search["train_args"]),
         "command": shlex.join(["swarm-train", "--backend", search["backend"], "--algo", search["algo"], "--scenario",
-                               search["scenario"], "--tuned-from", str(out.resolve())]),
+                               search["scenario"], *search["train_args"],
+                               *(["--hyperparams", str(search["hyperparams"])] if search["hyperparams"] else []),
+                               "--tuned-from", str(out.resolve())]),
     }
 
 

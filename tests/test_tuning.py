@@ -1,0 +1,234 @@
+"""``swarm-tune`` (training/tuning.py): a declared search of tiny trials runs, prunes, resumes
+without repeating finished trials, stays on the tuning seeds and writes ``best.yml``; the loader
+names the bad field; ``swarm-train --tuned-from`` trains with the chosen values and records them."""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import pytest
+import yaml
+
+pytest.importorskip("optuna")
+pytest.importorskip("stable_baselines3")
+
+import optuna  # noqa: E402
+from optuna.trial import TrialState  # noqa: E402
+
+from swarm_env.config import parse_assignment  # noqa: E402
+from training import selection, train, tuning  # noqa: E402
+
+TINY = {
+    "method": "tiny",
+    "backend": "sb3",
+    "scenario": "one_node_4",
+    "train_args": ["--set", "max_cycles=40", "--n-envs", "1"],
+    "trial_timesteps": 640,
+    "n_trials": 3,
+    "sampler": {"seed": 0, "n_startup_trials": 1},
+    "pruner": {"name": "none"},
+    "evaluation": {"seed": 1000, "episodes": 1},
+    "fixed": {"eval.freq_timesteps": 320, "ppo.n_epochs": 1, "ppo.n_steps": 40, "ppo.batch_size": 160},
+    "space": {
+        "ppo.learning_rate": {"type": "float", "low": 1.0e-5, "high": 1.0e-3, "log": True},
+        "policy.net_arch": {"type": "categorical", "choices": {"small": [16], "big": [32, 32]}},
+    },
+}
+
+
+def write_search(folder: Path, **changes) -> Path:
+    path = folder / "search.yml"
+    path.write_text(yaml.safe_dump({**TINY, **changes}, sort_keys=False))
+    return path
+
+
+def trials_of(out: Path) -> list:
+    study = optuna.load_study(study_name="tiny", storage=f"sqlite:///{out / tuning.STUDY_FILE}")
+    return study.get_trials(deepcopy=True)
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory):
+    """An uninterrupted 3-trial search: its folder and best.yml."""
+    folder = tmp_path_factory.mktemp("search")
+    path = write_search(folder)
+    out = folder / "out"
+    best = tuning.run_search(path, out, progress=False)
+    return path, out, best
+
+
+def test_best_yml_holds_the_best_trial_its_score_and_where_it_came_from(finished):
+    path, out, best = finished
+    assert best == yaml.safe_load((out / tuning.BEST_FILE).read_text())
+    trials = trials_of(out)
+    assert [t.state for t in trials] == [TrialState.COMPLETE] * 3
+    winner = min(trials, key=lambda t: t.value)
+    assert best["best_trial"] == winner.number and best["score"] == winner.value
+    # the score is the selection score of the trial's best checkpoint, read back from its records
+    rows = yaml.safe_load((out / best["run_folder"] / "evaluations.yml").read_text())["evaluations"]
+    assert best["score"] == selection.selection_score([r for r in rows if r["best"]][-1])
+    assert best["search_sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
+    assert (best["n_trials"], best["n_pruned"], best["trials"]) == (3, 0, {"complete": 3, "pruned": 0, "failed": 0,
+                                                                          "interrupted": 0})
+    # the chosen values: the fixed overrides and the trial's, named choices mapped to their values
+    arch = TINY["space"]["policy.net_arch"]["choices"][winner.params["policy.net_arch"]]
+    fixed = {k: v for k, v in TINY["fixed"].items() if not k.startswith("eval.")}  # the run keeps its own eval
+    assert best["hyperparams"] == {**fixed, "ppo.learning_rate": winner.params["ppo.learning_rate"],
+                                   "policy.net_arch": arch}
+    assert "eval.seed" not in best["hyperparams"]  # the tuning seeds do not travel to the run
+    # the --hp line reads back as the same values
+    words = best["hp_args"].replace("'", "").split(" ")
+    assert dict(parse_assignment(w) for w in words[1::2]) == best["hyperparams"]
+    # every trial was evaluated on the tuning seeds only
+    for trial in trials:
+        args = yaml.safe_load((out / trial.user_attrs["run_folder"] / "args.yml").read_text())
+        assert dict(args["hp_overrides"])["eval.seed"] == 1000 and dict(args["hp_overrides"])["eval.episodes"] == 1
+
+
+def test_the_selection_score_orders_as_the_best_checkpoint_rule():
+    rows = [{"excess_safety_events": s, "excess_distance_m": d, "deviation_m": v, "near_miss_events": 0.0}
+            for s, d, v in [(0, 0, 0.5), (0, 0, 0.2), (0, 0.3, 0.01), (1, 0, 0.0), (0, 2.0, 0.1), (2, 0, 0.0)]]
+    assert sorted(rows, key=selection.selection_score) == sorted(rows, key=selection.row_key)
+
+
+def test_a_forced_pruner_stops_every_trial_at_its_first_evaluation(tmp_path):
+    path = write_search(tmp_path, pruner={"name": "threshold", "upper": -1.0})  # every score is >= 0
+    with pytest.raises(tuning.SearchFileError, match="none of its 3 trials completed"):
+        tuning.run_search(path, tmp_path / "out", progress=False)
+    trials = trials_of(tmp_path / "out")
+    assert [t.state for t in trials] == [TrialState.PRUNED] * 3
+    for trial in trials:
+        assert list(trial.intermediate_values) == [320]  # reported at the first evaluation, then stopped
+        rows = yaml.safe_load((tmp_path / "out" / trial.user_attrs["run_folder"] / "evaluations.yml").read_text())
+        assert [r["timesteps"] for r in rows["evaluations"]] == [320]
+        assert trial.intermediate_values[320] == selection.selection_score(rows["evaluations"][0])
+    assert not (tmp_path / "out" / tuning.BEST_FILE).exists()
+
+
+class Killed(BaseException):
+    """Stands for SIGKILL: nothing after it runs, the trial stays RUNNING in the storage."""
+
+
+def test_a_killed_search_resumes_the_remaining_trials_and_samples_as_the_uninterrupted_one(tmp_path, monkeypatch,
+                                                                                            finished):
+    path = write_search(tmp_path)
+    out = tmp_path / "out"
+    real_main, calls = train.main, []
+
+    def killed_at_second(argv):
+        calls.append(argv)
+        if len(calls) == 2:
+            raise Killed
+        return real_main(argv)
+
+    monkeypatch.setattr(train, "main", killed_at_second)
+    with pytest.raises(Killed):
+        tuning.run_search(path, out, progress=False)
+    assert [t.state for t in trials_of(out)] == [TrialState.COMPLETE, TrialState.RUNNING]
+
+    monkeypatch.setattr(train, "main", lambda argv: calls.append(argv) or real_main(argv))
+    best = tuning.run_search(path, out, progress=False)
+    assert len(calls) == 4  # trial 0 was not trained again: two more trials after the killed one
+    trials = trials_of(out)
+    assert [t.state for t in trials] == [TrialState.COMPLETE, TrialState.FAIL, TrialState.COMPLETE, TrialState.COMPLETE]
+    assert trials[1].user_attrs["interrupted"] is True
+    assert best["trials"] == {"complete": 3, "pruned": 0, "failed": 0, "interrupted": 1}
+    # the finished trials are those of the uninterrupted search, values and scores
+    uninterrupted = trials_of(finished[1])
+    done = [t for t in trials if t.state == TrialState.COMPLETE]
+    assert [t.params for t in done] == [t.params for t in uninterrupted]
+    assert [t.value for t in done] == [t.value for t in uninterrupted]
+    assert best["hyperparams"] == finished[2]["hyperparams"]
+
+
+def test_ctrl_c_in_a_trial_marks_it_interrupted_and_ends_resumable(tmp_path, monkeypatch):
+    path = write_search(tmp_path, n_trials=1)
+
+    def interrupted(argv):
+        raise SystemExit(130)  # what swarm-train does on Ctrl-C
+
+    monkeypatch.setattr(train, "main", interrupted)
+    with pytest.raises(SystemExit) as exc:
+        tuning.main([str(path), "--out", str(tmp_path / "out")])
+    assert exc.value.code == 130
+    (trial,) = trials_of(tmp_path / "out")
+    assert trial.state == TrialState.FAIL and trial.user_attrs["interrupted"] is True
+
+
+def test_a_changed_search_file_is_refused_on_the_same_folder(tmp_path, monkeypatch):
+    monkeypatch.setattr(train, "main", lambda argv: (_ for _ in ()).throw(SystemExit(130)))
+    path = write_search(tmp_path, n_trials=1)
+    with pytest.raises(KeyboardInterrupt):
+        tuning.run_search(path, tmp_path / "out", progress=False)
+    path = write_search(tmp_path, n_trials=2)
+    with pytest.raises(tuning.SearchFileError, match="not changed once it ran"):
+        tuning.run_search(path, tmp_path / "out", progress=False)
+
+
+@pytest.mark.parametrize("evaluation, seeds", [({"seed": 2000, "episodes": 3}, "2000-2002"),
+                                               ({"seed": 1995, "episodes": 10}, "1995-2004"),
+                                               ({"seed": 999, "episodes": 2}, "999-1000"),
+                                               ({"seed": 10000, "episodes": 1}, "10000-10000")])
+def test_seeds_outside_the_tuning_range_are_refused(tmp_path, evaluation, seeds):
+    with pytest.raises(tuning.SearchFileError, match=f"evaluation: seeds {seeds} leave the tuning range 1000-1999"):
+        tuning.load_search(write_search(tmp_path, evaluation=evaluation))
+    assert tuning.check_evaluation("e", {"seed": 1990, "episodes": 10}) == range(1990, 2000)  # the edge is in
+
+
+@pytest.mark.parametrize("changes, field", [
+    ({"n_trials": 0}, "n_trials: must be an integer >= 1"),
+    ({"trial_timesteps": "1e6"}, "trial_timesteps: must be an integer"),
+    ({"backend": "keras"}, "backend: 'keras' is not one of"),
+    ({"pruner": {"name": "hyperband"}}, "pruner.name: must be one of"),
+    ({"pruner": {"name": "median", "min_resource": 3}}, "pruner.min_resource: the median pruner takes"),
+    ({"pruner": {"name": "median", "n_warmup_steps": 1.5}}, "pruner.n_warmup_steps: must be an integer"),
+    ({"sampler": {"seed": "zero"}}, "sampler: must be"),
+    ({"space": {"ppo.learning_rate": {"type": "float", "low": 1e-3, "high": 1e-5}}}, "space.ppo.learning_rate: low"),
+    ({"space": {"ppo.learning_rate": {"type": "float", "low": 0.0, "high": 1e-3, "log": True}}},
+     "space.ppo.learning_rate.low: a log scale needs low > 0"),
+    ({"space": {"ppo.n_epochs": {"type": "int", "low": 1.5, "high": 4}}}, "space.ppo.n_epochs.low: must be an integer"),
+    ({"space": {"ppo.batch_size": {"type": "categorical", "choices": [[1, 2]]}}}, "space.ppo.batch_size.choices"),
+    ({"space": {"ppo.batch_size": {"type": "uniform"}}}, "space.ppo.batch_size: must be a mapping with type"),
+    ({"space": {"ppo.batch_size": {"type": "int", "low": 1, "high": 9, "q": 2}}}, r"space.ppo.batch_size: unknown keys \['q'\]"),
+    ({"fixed": {"eval.seed": 2000}}, "eval.seed: the evaluation seeds and episodes are the search's evaluation"),
+    ({"fixed": {"ppo.learning_rate": 1e-4}}, r"fixed: \['ppo.learning_rate'\] are also in space"),
+    ({"evaluation": {"seed": 1000}}, "evaluation.episodes: must be an integer >= 1"),
+    ({"budget": 3}, r"unknown fields \['budget'\]"),
+])
+def test_the_loader_names_the_bad_field(tmp_path, changes, field):
+    with pytest.raises(tuning.SearchFileError, match=field):
+        tuning.load_search(write_search(tmp_path, **changes))
+
+
+def test_a_missing_field_is_named(tmp_path):
+    path = tmp_path / "search.yml"
+    path.write_text(yaml.safe_dump({k: v for k, v in TINY.items() if k != "space"}))
+    with pytest.raises(tuning.SearchFileError, match="space: missing"):
+        tuning.load_search(path)
+
+
+def test_the_packaged_ppo_search_loads_on_the_tuning_seeds():
+    search = tuning.load_search(Path(tuning.__file__).with_name("searches") / "ppo.yml")
+    assert search["backend"] == "sb3" and search["pruner"]["name"] == "median"
+    seeds = tuning.check_evaluation("e", search["evaluation"])
+    assert 1000 <= seeds[0] and seeds[-1] <= 1999
+
+
+def test_swarm_train_tuned_from_trains_with_the_chosen_values_and_records_them(finished, tmp_path):
+    _, out, best = finished
+    run = tmp_path / "run"
+    argv = ["--scenario", "one_node_4", "--set", "max_cycles=40", "--n-envs", "1", "--timesteps", "160", "--out",
+            str(run), "--no-progress", "--no-tb", "--hp", "eval.freq_timesteps=160", "--hp", "eval.episodes=1",
+            "--hp", "ppo.n_epochs=2", "--tuned-from", str(out)]
+    assert train.main(argv) == 0
+    args = yaml.safe_load((run / "args.yml").read_text())
+    assert args["tuned_from"] == str(out.resolve())
+    assert args["tuned_from_sha256"] == hashlib.sha256((out / tuning.BEST_FILE).read_bytes()).hexdigest()
+    hp = yaml.safe_load((run / "hyperparams.yml").read_text())
+    assert hp["ppo"]["learning_rate"] == best["hyperparams"]["ppo.learning_rate"]
+    assert hp["policy"]["net_arch"] == best["hyperparams"]["policy.net_arch"]
+    assert hp["ppo"]["n_epochs"] == 2  # an explicit --hp wins over the search's
+    assert hp["eval"]["seed"] == 2000  # the run selects on its own range, not the tuning seeds
+    with pytest.raises(SystemExit):
+        train.main([*argv[:-2], "--scenario", "four_nodes_10", "--overwrite", "--tuned-from", str(out)])

@@ -17,7 +17,7 @@ import optuna  # noqa: E402
 from optuna.trial import TrialState  # noqa: E402
 
 from swarm_env.config import parse_assignment  # noqa: E402
-from training import selection, train, tuning  # noqa: E402
+from training import selection, train, tuned, tuning  # noqa: E402
 
 TINY = {
     "method": "tiny",
@@ -60,7 +60,7 @@ def finished(tmp_path_factory):
 
 def test_best_yml_holds_the_best_trial_its_score_and_where_it_came_from(finished):
     path, out, best = finished
-    assert best == yaml.safe_load((out / tuning.BEST_FILE).read_text())
+    assert best == yaml.safe_load((out / tuned.BEST_FILE).read_text())
     trials = trials_of(out)
     assert [t.state for t in trials] == [TrialState.COMPLETE] * 3
     winner = min(trials, key=lambda t: t.value)
@@ -103,7 +103,7 @@ def test_a_forced_pruner_stops_every_trial_at_its_first_evaluation(tmp_path):
         rows = yaml.safe_load((tmp_path / "out" / trial.user_attrs["run_folder"] / "evaluations.yml").read_text())
         assert [r["timesteps"] for r in rows["evaluations"]] == [320]
         assert trial.intermediate_values[320] == selection.selection_score(rows["evaluations"][0])
-    assert not (tmp_path / "out" / tuning.BEST_FILE).exists()
+    assert not (tmp_path / "out" / tuned.BEST_FILE).exists()
 
 
 class Killed(BaseException):
@@ -224,7 +224,7 @@ def test_swarm_train_tuned_from_trains_with_the_chosen_values_and_records_them(f
     assert train.main(argv) == 0
     args = yaml.safe_load((run / "args.yml").read_text())
     assert args["tuned_from"] == str(out.resolve())
-    assert args["tuned_from_sha256"] == hashlib.sha256((out / tuning.BEST_FILE).read_bytes()).hexdigest()
+    assert args["tuned_from_sha256"] == hashlib.sha256((out / tuned.BEST_FILE).read_bytes()).hexdigest()
     hp = yaml.safe_load((run / "hyperparams.yml").read_text())
     assert hp["ppo"]["learning_rate"] == best["hyperparams"]["ppo.learning_rate"]
     assert hp["policy"]["net_arch"] == best["hyperparams"]["policy.net_arch"]

@@ -202,7 +202,7 @@ def apply_tuned(parser: argparse.ArgumentParser, args: argparse.Namespace) -> No
     """``--tuned-from``: best.yml's values put before the explicit ``--hp`` overrides, the folder
     (absolute) and best.yml's sha256 (``tuned_from_sha256``) into ``args.yml``; a search of
     another backend, algorithm or scenario is refused."""
-    from .tuning import best_hp_overrides, read_best
+    from .tuned import best_hp_overrides, read_best
 
     if args.resume:
         parser.error("--tuned-from: a resumed run keeps the hyperparameters in its args.yml; leave --tuned-from out")

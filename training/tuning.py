@@ -28,7 +28,6 @@ Exit status: 0 done, 2 a refused search file or folder, 130 Ctrl-C (resumable).
 from __future__ import annotations
 
 import argparse
-import hashlib
 import math
 import shlex
 import sys
@@ -38,9 +37,10 @@ from typing import Any, NoReturn
 import yaml
 
 from .run_folder import read_yaml, write_yaml
+from .tuned import BEST_FILE, sha256_file
 
-__all__ = ["BEST_FILE", "PROG", "TUNING_SEEDS", "best_hp_overrides", "best_record", "hp_argument", "load_search",
-           "main", "read_best", "run_search"]
+__all__ = ["PROG", "PRUNERS", "SearchFileError", "TUNING_SEEDS", "best_record", "check_evaluation", "hp_argument",
+           "load_search", "main", "run_search"]
 
 PROG = "swarm-tune"
 
@@ -48,7 +48,6 @@ TUNING_SEEDS = range(1000, 2000)
 """The tuning range (issue 33; ``experiments/seeds.py`` lists every reserved range, which
 ``training`` may not import): a search evaluates its trials on these seeds only."""
 
-BEST_FILE = "best.yml"
 STUDY_FILE = "study.db"
 TRIALS_DIR = "trials"
 
@@ -195,10 +194,6 @@ def load_search(path: str | Path) -> dict[str, Any]:
     if both:
         raise SearchFileError(f"{path}: fixed: {sorted(both)} are also in space")
     return search
-
-
-def sha256_file(path: str | Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def hp_argument(key: str, value: Any) -> str:
@@ -391,19 +386,6 @@ def run_search(search_path: str | Path, out: str | Path, progress: bool = True) 
     record = best_record(study, search, search_path, out)
     write_yaml(out / BEST_FILE, record)
     return record
-
-
-def read_best(folder: str | Path) -> tuple[dict[str, Any], str]:
-    """A search folder's ``best.yml`` and its sha256; ValueError naming the folder if missing."""
-    path = Path(folder) / BEST_FILE
-    if not path.is_file():
-        raise ValueError(f"--tuned-from {folder}: no {BEST_FILE} there (a finished swarm-tune --out folder has one)")
-    return read_yaml(path), sha256_file(path)
-
-
-def best_hp_overrides(best: dict[str, Any]) -> list[tuple[str, Any]]:
-    """``best.yml``'s chosen values as ``--hp`` overrides."""
-    return list((best.get("hyperparams") or {}).items())
 
 
 def stop(message: str, status: int = 2) -> NoReturn:

@@ -13,6 +13,7 @@ method: ppo
 backend: sb3
 algo: ppo
 scenario: four_nodes_10
+train_args: [--set, reward_preset=v2]   # the reward study v2 trains on (issue 33 item 1)
 train_seed: 0
 trial_timesteps: 2000000    # robot-steps per trial (10 evaluations)
 n_trials: 50
@@ -30,7 +31,7 @@ fixed:
   eval.freq_timesteps: 200000
 space:
   ppo.learning_rate: {type: float, low: 1.0e-5, high: 1.0e-3, log: true}
-  ppo.n_steps: {type: categorical, choices: [64, 128, 256, 512]}
+  ppo.n_steps: {type: categorical, choices: [128, 256, 512]}   # rollouts of 5,120-20,480 samples (x 40 slots): every batch size divides them
   ppo.batch_size: {type: categorical, choices: [640, 1280, 2560, 5120]}
   ppo.n_epochs: {type: categorical, choices: [5, 10, 20]}
   ppo.gae_lambda: {type: categorical, choices: [0.9, 0.95, 0.98]}

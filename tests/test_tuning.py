@@ -208,11 +208,37 @@ def test_a_missing_field_is_named(tmp_path):
         tuning.load_search(path)
 
 
-def test_the_packaged_ppo_search_loads_on_the_tuning_seeds():
-    search = tuning.load_search(Path(tuning.__file__).with_name("searches") / "ppo.yml")
-    assert search["backend"] == "sb3" and search["pruner"]["name"] == "median"
+def _ends_of(spec):
+    """The two ends of one parameter's range (categorical: first and last choice's value)."""
+    if spec["type"] == "categorical":
+        choices = spec["choices"]
+        values = list(choices.values()) if isinstance(choices, dict) else choices
+        return values[0], values[-1]
+    return spec["low"], spec["high"]
+
+
+@pytest.mark.parametrize("name, backend", [("ppo", "sb3"), ("mappo", "benchmarl"), ("ippo", "benchmarl")])
+def test_the_packaged_searches_stay_on_the_tuning_seeds_and_their_backend_takes_every_value(name, backend):
+    search = tuning.load_search(Path(tuning.__file__).with_name("searches") / f"{name}.yml")
+    assert (search["backend"], search["algo"], search["pruner"]["name"]) == (backend, name, "median")
     seeds = tuning.check_evaluation("e", search["evaluation"])
     assert 1000 <= seeds[0] and seeds[-1] <= 1999
+    for end in (0, 1):  # both ends of every range pass the backend's own hyperparameter checks
+        overrides = [*search["fixed"].items(), *((k, _ends_of(v)[end]) for k, v in search["space"].items())]
+        if backend == "sb3":
+            from training.hyperparameters import HYPERPARAMS_FILE, load_hyperparams
+
+            load_hyperparams(HYPERPARAMS_FILE, search["scenario"], overrides)
+        else:
+            import warnings
+
+            pytest.importorskip("benchmarl")
+            with warnings.catch_warnings():  # torchrl's import-time deprecation (test_benchmarl imports it at collection)
+                warnings.simplefilter("ignore", DeprecationWarning)
+                import benchmarl.algorithms  # noqa: F401
+            from training import benchmarl_backend
+
+            benchmarl_backend.load_hyperparams(benchmarl_backend.HYPERPARAMS_FILE, search["scenario"], name, overrides)
 
 
 def test_swarm_train_tuned_from_trains_with_the_chosen_values_and_records_them(finished, tmp_path):

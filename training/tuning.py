@@ -28,6 +28,7 @@ Exit status: 0 done, 2 a refused search file or folder, 130 Ctrl-C (resumable).
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import math
 import shlex
 import sys
@@ -399,9 +400,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", required=True, help="search folder: study.db, trials/, best.yml; the same --out resumes")
     parser.add_argument("--no-progress", action="store_true", help="no progress bars in the trials")
     args = parser.parse_args(argv)
-    try:
-        import optuna  # noqa: F401
-    except ImportError:
+    if importlib.util.find_spec("optuna") is None:
         stop("needs Optuna: pip install 'swarm-env[tune]'")
     try:
         record = run_search(args.search, args.out, progress=not args.no_progress)

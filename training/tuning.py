@@ -28,7 +28,6 @@ Exit status: 0 done, 2 a refused search file or folder, 130 Ctrl-C (resumable).
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import math
 import shlex
 import sys
@@ -37,6 +36,7 @@ from typing import Any, NoReturn
 
 import yaml
 
+from .extras import MissingExtraError, require_extra
 from .run_folder import read_yaml, write_yaml
 from .tuned import BEST_FILE, sha256_file
 
@@ -400,8 +400,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", required=True, help="search folder: study.db, trials/, best.yml; the same --out resumes")
     parser.add_argument("--no-progress", action="store_true", help="no progress bars in the trials")
     args = parser.parse_args(argv)
-    if importlib.util.find_spec("optuna") is None:
-        stop("needs Optuna: pip install 'swarm-env[tune]'")
+    try:
+        require_extra("swarm-tune", "tune", "optuna")
+    except MissingExtraError as exc:
+        stop(str(exc))
     try:
         record = run_search(args.search, args.out, progress=not args.no_progress)
     except (SearchFileError, OSError) as exc:

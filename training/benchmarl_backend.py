@@ -116,7 +116,7 @@ def _check_eval_section(section: dict[str, Any]) -> None:
 
     known = [key.partition(".")[2] for key in EVAL_KEYS]
     unknown = sorted(set(section) - set(known))
-    missing = [key for key in known if key not in section]
+    missing = [key for key in known if key not in section and key != "stop_rule"]  # stop_rule: optional, off
     if unknown or missing:
         raise ValueError(f"hyperparameter eval.{(unknown or missing)[0]}: {'unknown' if unknown else 'missing'} key of "
                          f"the eval section; keys: {', '.join(known)}")

@@ -68,6 +68,8 @@ class SelectionCallback(Callback):
         last_batch = experiment.n_iters_performed + 1 >= experiment.config.get_max_n_iters(experiment.on_policy)
         if timesteps // self.freq > self.last_eval // self.freq or (last_batch and timesteps != self.last_eval):
             self.evaluate(timesteps)
+            if not last_batch:  # the stopping rule (training/stopping.py) ends the experiment's loop here
+                self.selection.check_stop()
 
     def evaluate(self, timesteps: int) -> dict[str, Any]:
         """Score the experiment's current policy at ``timesteps`` robot-steps (a row of ``evaluations.yml``)."""

@@ -179,6 +179,7 @@ class TeamEval(BaseCallback):
     def _on_step(self) -> bool:
         if self.num_timesteps - self.last_eval >= self.freq:
             self.evaluate()
+            self.selection.check_stop()  # the stopping rule (training/stopping.py) ends learn() here
         return True
 
     def _on_training_end(self) -> None:

@@ -129,6 +129,16 @@ def _flag(value: Any) -> bool:
     return isinstance(value, bool)
 
 
+def _stop_rule(value: Any) -> bool:
+    from .stopping import parse_stop_rule
+
+    try:
+        parse_stop_rule(value)
+    except ValueError:
+        return False
+    return True
+
+
 _LAYER_SIZES = "a list of layer widths (integers 1..4096)"
 
 
@@ -173,10 +183,12 @@ _RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "eval.episodes": (_number(1, 100_000, integer=True), "an integer >= 1"),
     "eval.seed": (_number(0, 2**63 - 1, integer=True), "an integer >= 0"),
     "eval.budget_from": (lambda v: v is None or (isinstance(v, str) and bool(v)), "null or a controller name"),
+    "eval.stop_rule": (_stop_rule, "null or a mapping of min_timesteps (integer >= 0), window_fraction (in (0, 1)) "
+                       "and min_improvement (in [0, 1))"),
 }
 """What each hyperparameter may be (checked where present; the residual gate has its own check)."""
 
-EVAL_KEYS = ("eval.freq_timesteps", "eval.episodes", "eval.seed", "eval.budget_from")
+EVAL_KEYS = ("eval.freq_timesteps", "eval.episodes", "eval.seed", "eval.budget_from", "eval.stop_rule")
 """The checkpoint-selection hyperparameters (``eval`` section) of the sb3 and benchmarl backends."""
 
 _COUNT = (_number(1, 10_000_000, integer=True), "an integer >= 1")
@@ -214,6 +226,9 @@ RLLIB_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "runner.num_cpus_per_env_runner": (_number(0.0, 1024.0), "a number of CPUs >= 0"),
     "eval.episodes": _RULES["eval.episodes"],
     "eval.seed": _RULES["eval.seed"],
+    # RLlib's learner evaluates its final policy only: there is no curve for a stopping rule to read
+    "eval.stop_rule": (lambda v: v is None, "null (the rllib backend evaluates only its final policy; the stopping "
+                       "rule needs the sb3 or benchmarl backend's periodic evaluations)"),
 }
 """What each hyperparameter of ``hyperparams/rllib.yml`` may be (``--backend rllib``)."""
 

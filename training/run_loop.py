@@ -16,7 +16,10 @@ arguments, what ``policy.yml`` adds) and builds its learner on the run folder
 4. the final model (``learner.save``: saved atomically, its sha256 in ``status.yml``), also on
    Ctrl-C when the backend resumes (``learner.saves_on_interrupt``); ``timing.yml``
    (:func:`training.run_folder.timing_record` and the backend's own figures); the state
-   ``complete`` or ``interrupted``; the summary lines.
+   ``complete`` or ``interrupted``; the summary lines.  With ``eval.stop_rule``
+   (:mod:`training.stopping`) the selection ends ``learn`` early once the rule is met
+   (:class:`~training.stopping.StopRuleMet`): the run is ``complete``, and ``status.yml``'s
+   ``stop`` says why it stopped (``stop_rule`` with the window's figures, or ``cap``).
 
 Ctrl-C while learning ends the command with exit status 130 and one line.
 """
@@ -38,8 +41,9 @@ from swarm_env.files import interrupts_held
 
 from . import run_folder
 from .run_folder import RunFolder
+from .stopping import StopRule, StopRuleMet, parse_stop_rule
 
-__all__ = ["DISCRETE_HINT", "PATH_ARGS", "PROG", "Backend", "Learner", "PeriodicSave", "RunSpec", "policy_record", "resolved_args", "resume_seed", "run", "stop",
+__all__ = ["DISCRETE_HINT", "PATH_ARGS", "PROG", "Backend", "Learner", "PeriodicSave", "RunSpec", "policy_record", "resolved_args", "resume_seed", "run", "stop", "stop_rule_of",
            "with_torch_threads"]
 
 PROG = "swarm-train"
@@ -193,6 +197,11 @@ def policy_record(backend: str, spec: RunSpec) -> dict[str, Any]:
     return {**record, "backend": backend, **spec.policy_extra}
 
 
+def stop_rule_of(hp: dict[str, Any]) -> StopRule | None:
+    """The run's stopping rule (``eval.stop_rule``; None: off, the run trains to ``--timesteps``)."""
+    return parse_stop_rule((hp.get("eval") or {}).get("stop_rule"))
+
+
 def run(backend: Backend, spec: RunSpec, argv: list[str]) -> dict[str, Any]:
     """One training run of ``backend`` (see the module docstring); returns ``timing.yml``.
 
@@ -223,10 +232,15 @@ def run(backend: Backend, spec: RunSpec, argv: list[str]) -> dict[str, Any]:
                  f"give --timesteps above that to continue it", status=0)
         t_learn = time.perf_counter()
         interrupted = False
+        stop_record = None
         try:
             learner.learn(args.timesteps)
         except KeyboardInterrupt:
             interrupted = True
+        except StopRuleMet as met:  # the declared stopping rule (eval.stop_rule): a complete run
+            stop_record = met.verdict
+        if stop_record is None and stop_rule_of(spec.hp) is not None and not interrupted:
+            stop_record = {"reason": "cap", "at_timesteps": learner.timesteps, "rule": stop_rule_of(spec.hp).record()}
         learn_wall = time.perf_counter() - t_learn
         with interrupts_held():  # a second Ctrl-C must not leave half a checkpoint
             if interrupted and not learner.saves_on_interrupt:
@@ -236,6 +250,8 @@ def run(backend: Backend, spec: RunSpec, argv: list[str]) -> dict[str, Any]:
                 timing = learner.timing(learn_wall, time.perf_counter() - t_start)
                 folder.write_yaml("timing.yml", timing)
                 folder.status.pop("checkpoint", None)  # the final model is the checkpoint now
+                if stop_record is not None:  # why the run stopped (only runs with a stopping rule say)
+                    folder.status["stop"] = stop_record
                 folder.set_state("interrupted" if interrupted else "complete", learner.timesteps)
                 folder.remove_old_checkpoints()
     finally:

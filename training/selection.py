@@ -26,6 +26,7 @@ from swarm_env.episodes import record_episodes
 from swarm_env.metrics import SCORED_METRICS
 
 from .run_folder import RunFolder, config_label
+from .stopping import StopRuleMet, parse_stop_rule, stop_verdict
 
 __all__ = [
     "BEST_RULE",
@@ -164,7 +165,8 @@ class Selection:
     ``freq_timesteps`` is the caller's to schedule); the budget controller is
     ``eval.budget_from``, else ``reference``, else ``potential-field``.  :meth:`evaluate` scores a
     policy, marks the row ``best`` when its key is the smallest so far (then calls the backend's
-    ``save_best``) and rewrites ``evaluations.yml``.  ``eval_time_s`` is the time spent in the
+    ``save_best``) and rewrites ``evaluations.yml``; with ``eval.stop_rule`` set it then judges the
+    rows by :func:`training.stopping.stop_verdict` (``stop``; :meth:`check_stop` raises).  ``eval_time_s`` is the time spent in the
     budget and the evaluations (saving the best checkpoint included).
     """
 
@@ -180,6 +182,8 @@ class Selection:
         self.eval_time_s = 0.0
         self.budgets = [no_budget() for _ in configs]
         self.has_budget = False
+        self.stop_rule = parse_stop_rule(eval_hp.get("stop_rule"))
+        self.stop: dict[str, Any] | None = None  # the stopping rule's verdict once it stopped the run
 
     @property
     def budget(self) -> dict[str, Any]:
@@ -221,7 +225,16 @@ class Selection:
         self.history.append(row)
         self.folder.write_yaml(EVALUATIONS_FILE, {"rule": BEST_RULE, "budget": self.budget, "evaluations": self.history})
         self.eval_time_s += time.perf_counter() - start
+        if self.stop_rule is not None:
+            self.stop = stop_verdict([r["timesteps"] for r in self.history], [r["deviation_m"] for r in self.history],
+                                     self.stop_rule)
         return row
+
+    def check_stop(self) -> None:
+        """Raise :class:`training.stopping.StopRuleMet` if the stopping rule stopped the run at the
+        last evaluation (the backends call it once the row is logged)."""
+        if self.stop is not None:
+            raise StopRuleMet(self.stop)
 
     def best_row(self) -> dict[str, Any] | None:
         """The row of the best checkpoint (None before the first evaluation)."""

@@ -16,9 +16,10 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
+import swarm_env
 from swarm_env import SwarmConfig
 
-from .policies import PPOController, frozen_normalizer
+from .policies import PPOController, frozen_normalizer, memory_controller
 from .residual import ParkedGate
 from .run_folder import RunFolder
 from .sb3_adapter import iter_team_infos
@@ -137,8 +138,9 @@ class TeamEval(BaseCallback):
     shared with the BenchMARL backend)."""
 
     def __init__(self, configs: list[SwarmConfig], folder: RunFolder, hp: dict[str, Any], reference: str | None,
-                 residual_scale: float | None, gate: ParkedGate | None, vecnorm: Any) -> None:
+                 residual_scale: float | None, gate: ParkedGate | None, vecnorm: Any, memory: Any = None) -> None:
         super().__init__()
+        self.memory = memory  # training.memory.PolicyMemory (None: the MLP policy)
         self.selection = Selection(configs, folder, hp["eval"], reference)
         self.configs = configs
         self.folder = folder
@@ -194,6 +196,9 @@ class TeamEval(BaseCallback):
         reference = None
         if self.residual_scale is not None:
             reference, _ = budget_controller(self.reference, config)
+        if self.memory is not None and self.memory.kind != "none":
+            return memory_controller(self.model, self.memory, swarm_env.obs_layout(config).size, normalizer=stats,
+                                     block_rows=config.n_robots)
         return PPOController(self.model, normalizer=stats, reference=reference, residual_scale=self.residual_scale,
                              gate=self.gate, block_rows=config.n_robots)
 

@@ -168,6 +168,8 @@ _RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "policy.activation_fn": (lambda v: v in ACTIVATION_NAMES, f"one of {', '.join(ACTIVATION_NAMES)}"),
     "policy.log_std_init": (_number(-20.0, 5.0), "a number in [-20, 5]"),
     "policy.ortho_init": (_flag, "true or false"),
+    "policy.lstm_hidden_size": (_number(1, 4096, integer=True), "an integer in 1..4096 (--policy-memory lstm)"),
+    "policy.n_lstm_layers": (_number(1, 16, integer=True), "an integer in 1..16 (--policy-memory lstm)"),
     "normalize.norm_obs": (_flag, "true or false"),
     "normalize.norm_reward": (_flag, "true or false"),
     "normalize.clip_obs": (_number(0.0, 1e6, low_open=True), "a number > 0"),

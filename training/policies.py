@@ -21,7 +21,10 @@ means its ``best_model.zip``, the checkpoint the selection rule kept, else its f
    exactly as in training (:func:`training.residual.residual_actions`; with
    ``residual_gate_parked: true`` the robots that the reference has parked at their slots get
    no correction, unless a sensed neighbour is nearer than ``residual_gate_clearance_m``: see
-   :class:`~training.residual.ParkedGate`).
+   :class:`~training.residual.ParkedGate`);
+5. if the run has memory (``args.yml``: ``policy_memory``, :mod:`training.memory`), its state
+   per robot goes from step to step and is reset at every episode start: an LSTM's
+   (:class:`RecurrentPPOController`) or the last K observations (:class:`FrameStackController`).
 
 :func:`load_policy` is declared as the ``ppo`` entry point of the group ``swarm_env.policy_loaders``
 in ``pyproject.toml`` (so ``swarm-eval --policy ppo:runs/NAME/model.zip`` works; see
@@ -40,10 +43,12 @@ import numpy as np
 
 from swarm_env import SwarmEnv
 
+from .memory import parse_policy_memory
 from .residual import ParkedGate, check_gate_reference, residual_actions
 from .run_folder import PolicyLayoutError, RunFolder, check_layout, model_file, stats_path_for
 
-__all__ = ["PPOController", "PolicyLoadError", "act_in_blocks", "frozen_normalizer", "load_normalizer", "load_policy"]
+__all__ = ["FrameStackController", "PPOController", "PolicyLoadError", "RecurrentPPOController", "act_in_blocks",
+           "frozen_normalizer", "load_normalizer", "load_policy", "memory_controller"]
 
 
 def act_in_blocks(network: Callable[[np.ndarray], np.ndarray], rows: np.ndarray, block_rows: int) -> np.ndarray:
@@ -208,6 +213,99 @@ class PPOController:
         return np.clip(action, -1.0, 1.0).astype(np.float32)
 
 
+class RecurrentPPOController(PPOController):
+    """A ``--policy-memory lstm`` policy (sb3-contrib ``RecurrentPPO``, ``MlpLstmPolicy``) behind
+    the Controller interface: the actor's LSTM state of every row (robot) is carried from step
+    to step and zeroed by :meth:`reset` (the start of an episode).  The deterministic action is
+    what ``model.predict(obs, state, episode_start, deterministic=True)`` gives: the Gaussian's
+    mean after the LSTM and the actor's MLP.  With ``block_rows`` the state rides along the
+    observation rows through :func:`act_in_blocks`, so a batch of episodes acts as each alone.
+    No residual: ``swarm-train`` refuses ``--residual`` with memory."""
+
+    def __init__(self, model: Any, *, normalizer: Any = None, block_rows: int | None = None,
+                 name: str = "ppo-lstm") -> None:
+        super().__init__(model, normalizer=normalizer, block_rows=block_rows, name=name)
+        lstm = model.policy.lstm_actor
+        self.layers, self.units = int(lstm.num_layers), int(lstm.hidden_size)
+        self.state_size = self.layers * self.units
+        self.hidden: np.ndarray | None = None
+        """(rows, 2 state_size) float32: each row's LSTM hidden then cell state, layer by layer."""
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        self.hidden = np.zeros((n_robots, 2 * self.state_size), dtype=np.float32)
+
+    def _step(self, rows: np.ndarray) -> np.ndarray:
+        """One LSTM step on rows of [normalised observation, hidden, cell] -> [mean action, hidden, cell]."""
+        import torch as th
+
+        policy, count, size = self.model.policy, len(rows), self.state_size
+        rows = th.as_tensor(rows)
+
+        def layered(flat: th.Tensor) -> th.Tensor:  # (rows, layers*units) -> (layers, rows, units)
+            return flat.reshape(count, self.layers, self.units).transpose(0, 1).contiguous()
+
+        def flat(layered_state: th.Tensor) -> th.Tensor:
+            return layered_state.transpose(0, 1).reshape(count, size)
+
+        features = policy.extract_features(rows[:, :-2 * size], policy.pi_features_extractor)
+        output, (hidden, cell) = policy.lstm_actor(features.unsqueeze(0),
+                                                   (layered(rows[:, -2 * size:-size]), layered(rows[:, -size:])))
+        mean = policy.action_net(policy.mlp_extractor.forward_actor(output.squeeze(0)))
+        return th.cat([mean, flat(hidden), flat(cell)], dim=1).numpy()
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        import torch as th
+
+        obs = np.asarray(obs, dtype=np.float32)
+        if self.hidden is None or len(self.hidden) != len(obs):
+            self.reset(len(obs))
+        rows = np.concatenate([self.normalise(obs), self.hidden], axis=1)
+        with th.no_grad():
+            out = self._step(rows) if self.block_rows is None else act_in_blocks(self._step, rows, self.block_rows)
+        self.hidden = np.ascontiguousarray(out[:, -2 * self.state_size:], dtype=np.float32)
+        return np.clip(out[:, :-2 * self.state_size], -1.0, 1.0).astype(np.float32)
+
+
+class FrameStackController:
+    """A ``--policy-memory framestack:K`` policy: ``inner`` (a :class:`PPOController` of the
+    stacked input) acts on each row's last ``frames`` observations side by side, oldest first,
+    as SB3's ``VecFrameStack`` stacked them in training (zeros before the episode's first
+    observation; :meth:`reset` clears the stack)."""
+
+    def __init__(self, inner: PPOController, frames: int, obs_size: int) -> None:
+        if isinstance(frames, bool) or not isinstance(frames, int) or frames < 2:
+            raise ValueError(f"frames = {frames!r} is invalid: must be an integer >= 2")
+        self.inner, self.frames, self.obs_size = inner, frames, int(obs_size)
+        self.stack: np.ndarray | None = None
+        """(rows, frames obs_size) float32: the rows' last observations, the newest last."""
+        self.name = f"{inner.name}+framestack:{frames}"
+
+    @property
+    def rows_independent(self) -> bool:
+        return self.inner.rows_independent
+
+    def reset(self, n_robots: int, seed: int | None = None) -> None:
+        self.stack = np.zeros((n_robots, self.frames * self.obs_size), dtype=np.float32)
+        self.inner.reset(n_robots, seed)
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        obs = np.asarray(obs, dtype=np.float32)
+        if self.stack is None or len(self.stack) != len(obs):
+            self.reset(len(obs))
+        self.stack = np.concatenate([self.stack[:, self.obs_size:], obs], axis=1)
+        return self.inner.act(self.stack)
+
+
+def memory_controller(model: Any, memory: Any, obs_size: int, **kwargs: Any) -> Any:
+    """The controller of ``model`` for ``memory`` (:class:`training.memory.PolicyMemory`):
+    :class:`PPOController`, :class:`RecurrentPPOController` or a :class:`FrameStackController`
+    around a :class:`PPOController`; ``kwargs`` go to the PPO controller."""
+    if memory.kind == "lstm":
+        return RecurrentPPOController(model, **kwargs)
+    controller = PPOController(model, **kwargs)
+    return FrameStackController(controller, memory.frames, obs_size) if memory.kind == "framestack" else controller
+
+
 def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
     """The saved PPO model at ``path`` as a controller for ``env`` (see the module docstring).
 
@@ -227,23 +325,32 @@ def load_policy(path: str | Path, env: SwarmEnv) -> PPOController:
     if stats_path.exists():
         records.check_model(stats_path)
     check_layout(records.expected_layout(), env.obs_layout, model_path)
+    args = records.args or {}
+    memory = parse_policy_memory(args.get("policy_memory"))
+    algorithm = PPO
+    if memory.kind == "lstm":
+        from sb3_contrib import RecurrentPPO
+
+        algorithm = RecurrentPPO
     try:
-        model = PPO.load(model_path, device="cpu")
+        model = algorithm.load(model_path, device="cpu")
     except (zipfile.BadZipFile, EOFError, KeyError, ValueError, RuntimeError, pickle.UnpicklingError) as exc:
         raise PolicyLoadError(f"{model_path}: not a readable SB3 model archive (empty, truncated or another "
                               f"format): {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}") from None
-    if model.observation_space.shape != (env.obs_layout.size,):
+    if model.observation_space.shape != (memory.frames * env.obs_layout.size,):
         raise PolicyLayoutError(
             f"model {str(model_path)!r} takes observations of shape {model.observation_space.shape}, "
-            f"the env gives ({env.obs_layout.size},)"
+            f"the env gives ({env.obs_layout.size},)" + (f" x {memory.frames} frames" if memory.frames > 1 else "")
         )
-    args = records.args or {}
     reference = residual_scale = None
     if args.get("residual"):
         from baselines import make_controller
 
         reference = make_controller(args["reference"], env.obs_layout, env.config)
         residual_scale = float(args["residual_scale"])
+    if memory.kind != "none":  # trained without residual (swarm-train refuses it with memory)
+        return memory_controller(model, memory, env.obs_layout.size, normalizer=load_normalizer(stats_path),
+                                 block_rows=env.config.n_robots, name=f"ppo:{model_path}")
     return PPOController(
         model,
         normalizer=load_normalizer(stats_path),

@@ -18,11 +18,16 @@ from swarm_env import SwarmConfig
 
 from . import run_folder
 from .hyperparameters import activations, check_physics_available, load_hyperparams, residual_gate
+from .memory import parse_policy_memory
 from .run_folder import RunFolder, config_label
 from .run_loop import DISCRETE_HINT, PROG, RunSpec, resolved_args, resume_seed, stop
 from .warm_start import WarmStartError, behaviour_clone, check_warm_start, warm_start
 
 __all__ = ["RESUME_STATE_FILE", "SB3Backend", "capture_resume_state", "training_configs"]
+
+LSTM_POLICY_KEYS = ("lstm_hidden_size", "n_lstm_layers")
+"""The ``policy`` hyperparameters of ``--policy-memory lstm`` only (sb3-contrib's ``MlpLstmPolicy``:
+unset, its defaults, 256 units in 1 layer)."""
 
 RESUME_STATE_FILE = "resume_state.pkl"
 """File of a periodic checkpoint with the state that the model and statistics files leave out, so
@@ -86,6 +91,20 @@ class SB3Backend:
             stop("--bc-steps with --residual is pointless: the residual starts at zero already")
         if args.init_from and args.bc_steps:
             stop("--bc-steps with --init-from: the warm start would overwrite the cloned policy")
+        memory = parse_policy_memory(args.policy_memory)
+        if memory.kind != "none":
+            clashing = [flag for flag, on in (("--residual", args.residual), ("--bc-steps", args.bc_steps),
+                                              ("--init-from", args.init_from)) if on]
+            if clashing:  # each reads or writes the MLP policy's layers
+                stop(f"--policy-memory {memory} with {', '.join(clashing)}: the sb3 backend warm-starts, clones "
+                     "and adds residuals to the MLP policy only (--policy-memory none)")
+            if memory.kind == "lstm":
+                from .extras import require_extra
+
+                require_extra("--policy-memory lstm", "train", "sb3_contrib")
+        lstm_keys = sorted(set(hp["policy"]) & set(LSTM_POLICY_KEYS))
+        if lstm_keys and memory.kind != "lstm":
+            raise ValueError(f"policy.{lstm_keys[0]} is for --policy-memory lstm only (this run: {memory})")
         if args.residual or args.bc_steps:
             _require_registered(reference, f"reference controller {reference!r}", "--residual and --bc-steps need it")
         budget_from = hp["eval"].get("budget_from")
@@ -97,7 +116,8 @@ class SB3Backend:
             residual_gate_parked=gate is not None, residual_gate_clearance_m=None if gate is None else gate.clearance_m,
             n_robots=config.n_robots, physics=physics, update_threads=update_threads)
         return RunSpec(args=args, configs=configs, hp=hp, resolved_args=resolved, algo=args.algo,
-                       reference=reference if args.residual else None, residual_scale=residual_scale, gate=gate)
+                       reference=reference if args.residual else None, residual_scale=residual_scale, gate=gate,
+                       policy_extra={} if memory.kind == "none" else {"policy_memory": str(memory)})
 
     def prepare(self, spec: RunSpec, folder: RunFolder) -> SB3Learner:
         return SB3Learner(spec, folder)
@@ -152,6 +172,11 @@ class SB3Learner:
         if not args.resume and len(configs) > 1:
             folder.write_yaml("mix.yml", run_folder.mix_record(configs, venv.copy_config))
         env = monitor = VecMonitor(venv)
+        memory = parse_policy_memory(args.policy_memory)
+        if memory.kind == "framestack":  # before VecNormalize: the statistics are of the stacked input
+            from stable_baselines3.common.vec_env import VecFrameStack
+
+            env = VecFrameStack(env, memory.frames)
         self.env = env
         if exact is not None:
             monitor.episode_returns, monitor.episode_lengths, monitor.episode_count = exact["monitor"]
@@ -167,8 +192,13 @@ class SB3Learner:
 
         # -- the learner ------------------------------------------------------------------------------
         tensorboard_log = None if args.no_tb else str(folder.path / "tb")
+        algorithm, policy_class = PPO, "MlpPolicy"
+        if memory.kind == "lstm":
+            from sb3_contrib import RecurrentPPO
+
+            algorithm, policy_class = RecurrentPPO, "MlpLstmPolicy"
         if args.resume:  # policy, critic, log_std, Adam state and the step count, from the checkpoint
-            model = PPO.load(source / "model.zip", env=env, device="cpu", tensorboard_log=tensorboard_log,
+            model = algorithm.load(source / "model.zip", env=env, device="cpu", tensorboard_log=tensorboard_log,
                              verbose=args.verbose, print_system_info=False,
                              force_reset=exact is None)  # exact: go on from the checkpoint's last observations
         else:
@@ -176,8 +206,8 @@ class SB3Learner:
             policy_hp["activation_fn"] = activations()[policy_hp.get("activation_fn", "tanh")]
             if args.residual:
                 policy_hp["log_std_init"] = float(hp["residual"]["log_std_init"])
-            model = PPO(
-                "MlpPolicy", env, seed=args.seed, device="cpu", verbose=args.verbose, policy_kwargs=policy_hp,
+            model = algorithm(
+                policy_class, env, seed=args.seed, device="cpu", verbose=args.verbose, policy_kwargs=policy_hp,
                 tensorboard_log=tensorboard_log, **hp["ppo"],
             )
         self.model = model
@@ -204,7 +234,7 @@ class SB3Learner:
                   f"({bc_info['bc_time_s']:.1f} s)", flush=True)
 
         # -- callbacks: the selection, periodic checkpoints -------------------------------------------
-        self.evaluator = evaluator = TeamEval(configs, folder, hp, reference, residual_scale, gate, vecnorm)
+        self.evaluator = evaluator = TeamEval(configs, folder, hp, reference, residual_scale, gate, vecnorm, memory)
         if args.resume:
             if source != folder.path:  # the evaluations as they were at the checkpoint, not a later row
                 saved_evaluations = source / "evaluations.yml"

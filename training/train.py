@@ -70,6 +70,16 @@ def parse_mix_entry(text: str) -> str:
     return text
 
 
+def _policy_memory(text: str) -> str:
+    """``--policy-memory``, checked (:func:`training.memory.parse_policy_memory`), kept as text."""
+    from .memory import parse_policy_memory
+
+    try:
+        return str(parse_policy_memory(text))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from exc
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="four_nodes_10", choices=sorted(SCENARIOS))
@@ -116,6 +126,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--residual-scale", type=float, default=None, help="bound of the residual (default: hyperparams)")
     parser.add_argument("--bc-steps", type=int, default=0, help="behaviour-cloning gradient steps before PPO")
     parser.add_argument(
+        "--policy-memory", default="none", type=_policy_memory, metavar="{none,lstm,gru,framestack:K}",
+        help="policy with memory (training/memory.py): none (MLP, default); lstm (sb3: sb3-contrib RecurrentPPO; "
+        "benchmarl: an LSTM layer before the MLP); gru (benchmarl); framestack:K (sb3: the last K observations)",
+    )
+    parser.add_argument(
         "--init-from", default=None, metavar="PATH",
         help="warm start from a saved model (model.zip, best_model.zip or a run folder) and its normalisation statistics",
     )
@@ -157,7 +172,7 @@ for when the current directory does not have it: the directory holding the ``tra
 
 RESUME_KEEPS = (
     "backend", "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "mix", "residual", "residual_scale", "bc_steps", "init_from",
-    "overrides", "hp_overrides", "hyperparams",
+    "policy_memory", "overrides", "hp_overrides", "hyperparams",
 )
 """Arguments a resumed run takes from its ``args.yml`` (giving a different one is an error)."""
 
@@ -211,6 +226,12 @@ def main(argv: list[str] | None = None) -> int:
                 parser.error("--workers must be >= 0")
         else:
             check_backend_options(parser, args)
+        from .memory import check_memory_backend, parse_policy_memory
+
+        try:
+            check_memory_backend(parse_policy_memory(args.policy_memory), args.backend)
+        except ValueError as exc:
+            parser.error(str(exc))
         if not (args.checkpoint_every >= 0 and np.isfinite(args.checkpoint_every)):
             parser.error("--checkpoint-every must be a finite number of seconds >= 0")
         if args.checkpoint_rollouts < 0:

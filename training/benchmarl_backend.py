@@ -47,6 +47,7 @@ module at the best evaluation), ``benchmarl/`` (BenchMARL's experiment folder: i
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import math
 import shutil
@@ -63,6 +64,7 @@ from .benchmarl_policy import BEST_POLICY_MODULE, POLICY_MODULE, BenchmarlContro
 from .extras import require_extra
 from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, check_physics_available,
                               read_table)
+from .memory import parse_policy_memory
 from .run_folder import RunFolder
 from .run_loop import PROG, PeriodicSave, RunSpec, resolved_args, resume_seed, with_torch_threads
 
@@ -157,9 +159,30 @@ def _model_config(values: dict[str, Any], section: str) -> Any:
     return _set_fields(config, values, section)
 
 
+def _recurrent_model_config(values: dict[str, Any], memory: str) -> Any:
+    """The actor of ``--policy-memory gru|lstm``: BenchMARL's ``GruConfig`` / ``LstmConfig`` (its
+    packaged defaults: 128 units, 1 layer), whose own MLP after the recurrent layer takes the
+    ``model`` section's ``num_cells`` and ``activation`` (the MLP actor's)."""
+    from benchmarl.models.gru import GruConfig
+    from benchmarl.models.lstm import LstmConfig
+
+    from .hyperparameters import activations
+
+    values = dict(values)
+    config = (GruConfig if memory == "gru" else LstmConfig).get_from_yaml()
+    config.mlp_activation_class = activations()[values.pop("activation", "tanh")]
+    if "num_cells" in values:
+        config.mlp_num_cells = list(values.pop("num_cells"))
+    if values:
+        raise ValueError(f"hyperparameter model.{sorted(values)[0]}: --policy-memory {memory} takes model.num_cells and "
+                         "model.activation only (the MLP after the recurrent layer)")
+    return config
+
+
 def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any], seed: int, frames: int,
-                     save_folder: Path, tensorboard: bool, callbacks: list[Any] = ()) -> Any:
-    """BenchMARL's ``Experiment`` of one run (nothing run yet), with ``callbacks``."""
+                     save_folder: Path, tensorboard: bool, callbacks: list[Any] = (), memory: str = "none") -> Any:
+    """BenchMARL's ``Experiment`` of one run (nothing run yet), with ``callbacks``; ``memory``
+    (``--policy-memory``: none, gru, lstm) picks the actor (the critic stays an MLP)."""
     import benchmarl.algorithms as algorithms
     from benchmarl.experiment import Experiment, ExperimentConfig
 
@@ -173,11 +196,18 @@ def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any
     experiment_config.loggers = ["tensorboard"] if tensorboard else []
     experiment_config.save_folder = str(save_folder)
     algorithm_config = _set_fields(getattr(algorithms, ALGORITHMS[algo]).get_from_yaml(), hp["algorithm"], "algorithm")
-    return Experiment(
-        task=task, algorithm_config=algorithm_config, model_config=_model_config(hp["model"], "model"),
-        critic_model_config=_model_config(hp["critic_model"], "critic_model"), seed=int(seed), config=experiment_config,
-        callbacks=list(callbacks),
-    )
+    # BenchMARL wraps a recurrent actor's env in a second TransformedEnv (its RNN transforms):
+    # say that torchrl's default, unwrapping the nested one, is meant (else a FutureWarning)
+    from torchrl._utils import set_auto_unwrap_transformed_env
+
+    model_config = (_model_config(hp["model"], "model") if memory == "none"
+                    else _recurrent_model_config(hp["model"], memory))
+    with set_auto_unwrap_transformed_env(True) if memory != "none" else contextlib.nullcontext():
+        return Experiment(
+            task=task, algorithm_config=algorithm_config, model_config=model_config,
+            critic_model_config=_model_config(hp["critic_model"], "critic_model"), seed=int(seed),
+            config=experiment_config, callbacks=list(callbacks),
+        )
 
 
 def frames_for(timesteps: int, n_robots: int, frames_per_batch: int) -> int:
@@ -200,6 +230,10 @@ class BenchmarlBackend:
             config = config.with_overrides(action_type="discrete")  # value-based: an index per robot
             print(f"{PROG}: {args.algo} is value-based: action_type = 'discrete' (swarm_env.action_table, "
                   f"{len(swarm_env.action_table(config))} commands)", flush=True)
+        memory = str(parse_policy_memory(getattr(args, "policy_memory", None)))
+        if memory != "none" and args.algo not in ("mappo", "ippo"):
+            raise ValueError(f"--policy-memory {memory}: the benchmarl backend trains recurrent policies with mappo and "
+                             f"ippo (not {args.algo})")
         path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
         hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
         if args.n_envs is not None:
@@ -220,7 +254,8 @@ class BenchmarlBackend:
                                  physics=hp["physics"], update_threads=update_threads, n_robots=config.n_robots,
                                  frames=frames)
         return RunSpec(args=args, configs=[config], hp=hp, resolved_args=resolved, algo=args.algo,
-                       policy_extra={"share_policy_params": bool(hp["experiment"].get("share_policy_params", True))})
+                       policy_extra={"share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),
+                                     **({} if memory == "none" else {"policy_memory": memory})})
 
     def prepare(self, spec: RunSpec, folder: RunFolder) -> BenchmarlLearner:
         return BenchmarlLearner(spec, folder)
@@ -246,7 +281,7 @@ class BenchmarlLearner:
         self.seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1) if args.resume else args.seed
         self.experiment = experiment = build_experiment(
             config, args.algo, hp, self.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
-            callbacks=[self.callback])
+            callbacks=[self.callback], memory=str(parse_policy_memory(getattr(args, "policy_memory", None))))
         self.env_timer = _EnvTimer(experiment)
         self.benchmarl_eval_s = 0.0  # BenchMARL's own evaluations
         evaluate = experiment._evaluation_loop

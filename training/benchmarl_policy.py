@@ -8,7 +8,9 @@ mode, as BenchMARL's own evaluation does) and the observation layout is checked.
 policy parameters (the default) the robots' rows are independent, so any robot count with the
 same layout runs (rows are grouped N at a time, padded, one group per call of the network, so
 that its shapes never depend on how many episodes are batched); without sharing, the env must
-have the trained robot count.  Imports torch and BenchMARL only when a policy is loaded.
+have the trained robot count.  A recurrent policy (``--policy-memory gru|lstm``) carries
+each robot's state from step to step, zeroed at every episode start (:meth:`BenchmarlController.reset`).
+Imports torch and BenchMARL only when a policy is loaded.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from .extras import require_extra
 from .run_folder import PolicyLayoutError, RunFolder, check_layout
 
 __all__ = ["BEST_POLICY_MODULE", "POLICY_MODULE", "BenchmarlController", "discrete_outputs", "load_policy",
-           "policy_module_file"]
+           "policy_module_file", "recurrent_states"]
 
 POLICY_MODULE = "policy.pt"
 """The final policy module of a run folder."""
@@ -57,6 +59,11 @@ class BenchmarlController:
         self.obs_size = int(obs_size)
         self.shared = bool(shared)
         self.name = name
+        self.recurrent = recurrent_states(policy)
+        """The recurrent layers' state keys and (layers, units) shapes (empty: a feed-forward policy)."""
+        self.state_width = sum(layers * units for _, (layers, units) in self.recurrent)
+        self.hidden: np.ndarray | None = None
+        """(rows, state_width) float32: each row's recurrent state (zero at an episode start)."""
 
     @property
     def rows_independent(self) -> bool:
@@ -65,6 +72,7 @@ class BenchmarlController:
         return self.shared
 
     def reset(self, n_robots: int, seed: int | None = None) -> None:
+        self.hidden = np.zeros((n_robots, self.state_width), dtype=np.float32) if self.recurrent else None
         if not self.shared and n_robots % self.n_robots:
             raise PolicyLayoutError(
                 f"{self.name}: the policy has one network per robot of {self.n_robots} robots (share_policy_params: "
@@ -80,12 +88,25 @@ class BenchmarlController:
 
         from .policies import act_in_blocks
 
-        n = self.n_robots
+        n, width = self.n_robots, self.state_width
 
         def actions(rows: np.ndarray) -> np.ndarray:
-            td = TensorDict({GROUP: TensorDict({"observation": torch.from_numpy(rows.reshape(1, n, -1))},
-                                               batch_size=(1, n))}, batch_size=(1,))
-            return self.policy(td).get((GROUP, "action")).reshape(n, -1).numpy()
+            observation = rows[:, :rows.shape[1] - width]
+            group = {"observation": torch.from_numpy(np.ascontiguousarray(observation).reshape(1, n, -1))}
+            start = observation.shape[1]
+            for key, (layers, units) in self.recurrent:  # the state rides along the rows (act_in_blocks)
+                group[key[-1]] = torch.from_numpy(np.ascontiguousarray(rows[:, start:start + layers * units])
+                                                  .reshape(1, n, layers, units))
+                start += layers * units
+            td = TensorDict({GROUP: TensorDict(group, batch_size=(1, n))}, batch_size=(1,))
+            if self.recurrent:  # the controller zeroes the state at reset: no step is an init step
+                td.set("is_init", torch.zeros((1, 1), dtype=torch.bool))
+            out = self.policy(td)
+            action = out.get((GROUP, "action")).reshape(n, -1).numpy()
+            if not self.recurrent:
+                return action
+            states = [out.get(("next", *key)).reshape(n, -1).numpy() for key, _ in self.recurrent]
+            return np.concatenate([action.astype(np.float32), *states], axis=1)
 
         def episode_actions(rows: np.ndarray) -> np.ndarray:
             return act_in_blocks(actions, rows, n)
@@ -94,12 +115,39 @@ class BenchmarlController:
         # (padded with zero rows): torch's kernels round by shape, so a call on several groups at
         # once would not give each group's actions bit for bit as alone on every CPU.
         obs = np.ascontiguousarray(obs, dtype=np.float32)
+        if self.recurrent:
+            if self.hidden is None or len(self.hidden) != len(obs):
+                self.reset(len(obs))
+            obs = np.concatenate([obs, self.hidden], axis=1)
         with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
             action = act_in_blocks(episode_actions, obs, self.block_rows)
+        if self.recurrent:
+            self.hidden = np.ascontiguousarray(action[:, action.shape[1] - width:], dtype=np.float32)
+            action = action[:, :action.shape[1] - width]
         if self.table is not None:  # Categorical indices, (rows, 1)
             indices = action.reshape(-1).astype(np.int64)
             return indices if self.indices_out else self.table[indices] / self.limits
         return np.clip(action.astype(np.float32), -1.0, 1.0)
+
+
+def recurrent_states(policy: Any) -> list[tuple[tuple[str, str], tuple[int, int]]]:
+    """The state keys (group, name) and (layers, units) of ``policy``'s BenchMARL GRU and LSTM
+    layers (``--policy-memory gru|lstm``; an LSTM has a hidden and a cell state), in module order."""
+    modules = list(policy.modules()) if hasattr(policy, "modules") else []
+    names = {type(m).__name__ for m in modules}
+    if not names & {"Gru", "Lstm"}:
+        return []
+    from benchmarl.models.gru import Gru
+    from benchmarl.models.lstm import Lstm
+
+    states = []
+    for module in modules:
+        if isinstance(module, Gru):
+            states.append((tuple(module.hidden_state_name), (int(module.n_layers), int(module.hidden_size))))
+        elif isinstance(module, Lstm):
+            for key in (module.hidden_state_name_h, module.hidden_state_name_c):
+                states.append((tuple(key), (int(module.n_layers), int(module.hidden_size))))
+    return states
 
 
 def policy_module_file(path: str | Path) -> Path:

@@ -189,3 +189,32 @@ def test_a_tiny_sb3_run_with_the_rule_stops_on_a_plateau(tmp_path, monkeypatch):
     assert records.status["state"] == "complete" and records.status["timesteps"] == 256
     assert records.status["stop"]["reason"] == "stop_rule" and records.status["stop"]["improvement"] == 0.0
     assert (out / "model.zip").is_file()
+
+
+def test_a_tiny_benchmarl_run_with_the_rule_stops_on_a_plateau(tmp_path, monkeypatch):
+    pytest.importorskip("benchmarl")
+    from swarm_env.metrics import SCORED_METRICS
+    from training import selection
+    from training import train as train_cli
+    from training.benchmarl_backend import HYPERPARAMS_FILE
+
+    plateau = {**{name: 1.0 for name in SCORED_METRICS}, "deviation_m": 0.5, "min_separation_m": 1.0}
+    monkeypatch.setattr(selection, "policy_scores", lambda config, controller, seeds, label: dict(plateau))
+    table = yaml.safe_load(HYPERPARAMS_FILE.read_text())
+    table["default"]["eval"]["stop_rule"] = {"min_timesteps": 960, "window_fraction": 0.2, "min_improvement": 0.05}
+    hyperparams = tmp_path / "hp.yml"
+    hyperparams.write_text(yaml.safe_dump(table))
+    out = tmp_path / "run"
+    # batches of 80 frames x 4 robots = 320 robot-steps, an evaluation after each
+    assert train_cli.main([
+        "--backend", "benchmarl", "--algo", "mappo", "--scenario", "one_node_4", "--timesteps", "6400", "--seed", "0",
+        "--out", str(out), "--hyperparams", str(hyperparams), "--hp", "experiment.on_policy_collected_frames_per_batch=80",
+        "--hp", "experiment.on_policy_minibatch_size=40", "--hp", "experiment.on_policy_n_minibatch_iters=1",
+        "--hp", "experiment.evaluation=false", "--n-envs", "4", "--set", "max_cycles=20", "--no-progress", "--no-tb",
+        "--hp", "eval.freq_timesteps=320", "--hp", "eval.episodes=1"]) == 0
+    records = RunFolder.read(out)
+    # rows at 320, 640, 960: at 960 the window starts at 768, two rows before it, 0 % better: stop
+    assert [row["timesteps"] for row in records.evaluations["evaluations"]] == [320, 640, 960]
+    assert records.status["state"] == "complete" and records.status["timesteps"] == 960
+    assert records.status["stop"]["reason"] == "stop_rule"
+    assert (out / "policy.pt").is_file()

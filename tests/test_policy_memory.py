@@ -187,3 +187,16 @@ def test_the_loader_refuses_a_frame_stack_of_another_width(framestack_run, tmp_p
     (copy / "args.yml").write_text(yaml.safe_dump(args))
     with pytest.raises(PolicyLayoutError, match=r"x 2 frames"):
         load_policy(copy, env)
+
+
+
+def test_a_memory_run_resumes(tmp_path):
+    from training.run_folder import RunFolder
+
+    out = tmp_path / "run"
+    train_cli.main([*TRAIN, "--out", str(out), "--policy-memory", "framestack:2"])
+    train_cli.main(["--resume", "--out", str(out), "--timesteps", "512", "--no-progress", "--no-tb"])
+    records = RunFolder.read(out)
+    assert records.status["state"] == "complete" and records.status["timesteps"] == 512
+    assert records.args["policy_memory"] == "framestack:2"  # --resume kept the run's memory
+    assert records.status["resumes"][-1]["exact"] is False

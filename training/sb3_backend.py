@@ -154,7 +154,10 @@ class SB3Learner:
         seed = args.seed
         exact = None  # a checkpoint's full state (env copies, RNGs): the resumed run is the uninterrupted one
         if args.resume:
-            exact = load_resume_state(folder.resume_from, args.workers)
+            # a memory policy's collection state (LSTM states, frame stacks) is not in the checkpoint:
+            # its resume is not the uninterrupted run, so it starts fresh episodes as a final model's does
+            exact = (load_resume_state(folder.resume_from, args.workers)
+                     if parse_policy_memory(args.policy_memory).kind == "none" else None)
             # without it, a resumed segment starts fresh episodes from seeds of its own
             seed = None if exact is not None else resume_seed(args.seed, len(folder.status["resumes"]) + 1)
             folder.status["resumes"].append({"at_timesteps": folder.status["timesteps"], "seed": seed,

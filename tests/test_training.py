@@ -19,6 +19,7 @@ import swarm_env  # noqa: E402
 from stable_baselines3 import PPO  # noqa: E402
 from training import callbacks  # noqa: E402
 from training import hyperparameters  # noqa: E402
+from training import run_folder  # noqa: E402
 from training import train as train_cli  # noqa: E402
 from training import warm_start as warm  # noqa: E402
 from training.policies import load_policy  # noqa: E402
@@ -88,13 +89,22 @@ def test_the_final_evaluation_reaches_tensorboard(run_dir):
     assert scalars["eval/deviation_m"][-1][1] == pytest.approx(evaluations[-1]["deviation_m"], rel=1e-6)
 
 
+def _rewrite_args(folder: Path, args: dict) -> None:
+    """Write ``args.yml`` as a run of these arguments would have: status.yml records its sha256
+    (a record changed after the run wrote it is refused, so an edit must look like a run's own)."""
+    (folder / "args.yml").write_text(yaml.safe_dump(args))
+    status = yaml.safe_load((folder / "status.yml").read_text())
+    status.setdefault("records", {})["args.yml"] = run_folder.sha256_of(folder / "args.yml")
+    (folder / "status.yml").write_text(yaml.safe_dump(status))
+
+
 def _as_residual_run(run_dir: Path, tmp_path: Path, reference: str, scale: float) -> Path:
     """A copy of the tiny run folder whose args.yml says it learned a residual on ``reference``."""
     residual_dir = tmp_path / "residual"
     shutil.copytree(run_dir, residual_dir, ignore=shutil.ignore_patterns("tb"))
     args = yaml.safe_load((residual_dir / "args.yml").read_text())
     args.update(residual=True, reference=reference, residual_scale=scale)
-    (residual_dir / "args.yml").write_text(yaml.safe_dump(args))
+    _rewrite_args(residual_dir, args)
     return residual_dir
 
 
@@ -461,11 +471,9 @@ def test_gate_needs_a_reference_that_parks(run_dir, tmp_path):
     residual_dir = _as_residual_run(run_dir, tmp_path, "potential-field", 0.5)
     args = yaml.safe_load((residual_dir / "args.yml").read_text())
     env = swarm_env.parallel_env("one_node_4")
-    (residual_dir / "args.yml").write_text(yaml.safe_dump({**args, "residual_gate_parked": True}))
+    _rewrite_args(residual_dir, {**args, "residual_gate_parked": True})
     assert load_policy(str(residual_dir / "model.zip"), env).gate == ParkedGate(0.0)  # run folders from before the clearance
-    (residual_dir / "args.yml").write_text(
-        yaml.safe_dump({**args, "residual_gate_parked": True, "residual_gate_clearance_m": 0.25})
-    )
+    _rewrite_args(residual_dir, {**args, "residual_gate_parked": True, "residual_gate_clearance_m": 0.25})
     assert load_policy(str(residual_dir / "model.zip"), env).gate == ParkedGate(0.25)
 
 

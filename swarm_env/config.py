@@ -546,6 +546,8 @@ class SensorConfig:
     """Model the Sharp sensor's fold-back: a gap below the minimum reads as min^2 / gap."""
     ir_occlusion: bool = True
     """Block IR by robots, walls and obstacles on the line of sight."""
+    ir_static_rays: int = 0
+    """IR rangers reading the walls and obstacles, at K evenly spaced body-frame bearings 2 pi k / K (0 = none: no such observation field), 1."""
     rssi_ref_dbm: float = -59.0
     """RSSI at the 1 m reference distance (A in eq. 2), dBm; any finite value (0 dBm is a strong but real transmitter, about +40 dBm EIRP at 2.4 GHz, and robots invert RSSI with the same A, so A only moves links across ``radio_sensitivity_dbm``)."""
     rssi_path_loss_exp: float = 2.0
@@ -605,7 +607,7 @@ class SensorConfig:
         )
         _probability(self, "ir_dropout_prob", "ir_outlier_prob", "ir_crosstalk_per_emitter", "fusion_alpha")
         _positive_int(self, "n_neighbours")
-        _non_negative_int(self, "n_sensed_extra")
+        _non_negative_int(self, "n_sensed_extra", "ir_static_rays")
         _coerce_enum(self, "fusion", Fusion)
         _coerce_enum(self, "fusion_gate", FusionGate)
         if not isinstance(self.noise, bool):
@@ -1033,11 +1035,13 @@ class SafetyConfig:
     """Fraction of each pair's barrier a robot takes on (0.5: both robots filter), 1."""
     cbf_foldback_band_m: float = 0.0
     """Neighbour ranges up to this far above the IR fold point (2 r + ir_min_range_m) are taken at their nearer fold-back preimage, m (0 = as sensed)."""
+    cbf_static_safe_distance_m: float = 0.18
+    """Distance from the robot's centre each robot keeps from every wall or obstacle point its IR rays sense (``ir_static_rays`` > 0), m."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_enum(self, "safety_filter", SafetyFilter)
-        _positive(self, "cbf_safe_distance_m", "cbf_gamma_per_s", "cbf_share")
+        _positive(self, "cbf_safe_distance_m", "cbf_gamma_per_s", "cbf_share", "cbf_static_safe_distance_m")
         _non_negative(self, "cbf_lookahead_m", "cbf_foldback_band_m")
         if self.cbf_share > 1.0:
             _fail("SafetyConfig", "cbf_share", self.cbf_share, "must be in (0, 1]")

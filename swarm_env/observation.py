@@ -26,6 +26,7 @@ from .channel import channel_age_bound_s
 from .config import SwarmConfig
 from .formations import slot_offsets
 from .sensors import Readings
+from .static_ir import ray_bearings_rad
 from .tasks import ObsField, task_class
 
 # (name, bound kind, description): the kind selects the bounds in ObsLayout.bounds ("unit" [-1, 1],
@@ -57,8 +58,15 @@ _NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
 _RADIO_NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
     ("nbr_age_s", "age", "time since each neighbour's last packet, s (radio channels only)"),
 )
+_STATIC_RAY_FIELDS: tuple[tuple[str, str, str], ...] = (
+    ("static_range_m", "range", "IR range from the centre to the wall or obstacle surface along each static ray (bearing 2 pi k / K_s), m; 0 = no reading (ir_static_rays > 0 only)"),
+    ("static_valid", "flag", "1 if the static ray holds an in-band IR reading (ir_static_rays > 0 only)"),
+)
 _ALL_ENGINE_NAMES = frozenset(
-    name for name, _, _ in (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS)
+    name
+    for name, _, _ in (
+        *_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS, *_STATIC_RAY_FIELDS
+    )
 )
 """Every engine field name on any channel: a task field may take none of them."""
 
@@ -77,6 +85,8 @@ class ObsLayout:
     """Bound of the packet-age fields, s (the radio's expiry); None: the ideal channel, no age fields."""
     task_fields: tuple[ObsField, ...] = ()
     """The task's scalar fields (:mod:`swarm_env.tasks`), after the engine's; () for the default task."""
+    n_static_rays: int = 0
+    """K_s, the number of static IR rays (``SensorConfig.ir_static_rays``); 0: no static-ray fields."""
     slices: dict[str, slice] = field(init=False, repr=False)
     """Field name -> slice of the observation vector."""
 
@@ -89,6 +99,9 @@ class ObsLayout:
         for name, _, _ in self._neighbour_fields:
             slices[name] = slice(start, start + self.n_neighbours)
             start += self.n_neighbours
+        for name, _, _ in self._static_fields:
+            slices[name] = slice(start, start + self.n_static_rays)
+            start += self.n_static_rays
         for task_field in self.task_fields:
             if task_field.name in slices or task_field.name in _ALL_ENGINE_NAMES:
                 raise ValueError(f"task observation field {task_field.name!r} has the name of an engine field")
@@ -105,6 +118,10 @@ class ObsLayout:
         return _NEIGHBOUR_FIELDS if self.age_bound_s is None else _NEIGHBOUR_FIELDS + _RADIO_NEIGHBOUR_FIELDS
 
     @property
+    def _static_fields(self) -> tuple[tuple[str, str, str], ...]:
+        return _STATIC_RAY_FIELDS if self.n_static_rays > 0 else ()
+
+    @property
     def size(self) -> int:
         """Length of the observation vector."""
         return self.engine_size + len(self.task_fields)
@@ -112,7 +129,7 @@ class ObsLayout:
     @functools.cached_property
     def engine_size(self) -> int:
         """Length of the engine's part of the vector (the task's fields follow it)."""
-        return len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours
+        return len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours + len(self._static_fields) * self.n_static_rays
 
     @functools.cached_property
     def scalar_names(self) -> tuple[str, ...]:
@@ -123,6 +140,16 @@ class ObsLayout:
     def neighbour_names(self) -> tuple[str, ...]:
         """The per-neighbour blocks of K entries each, in vector order (after the scalars)."""
         return tuple(name for name, _, _ in self._neighbour_fields)
+
+    @functools.cached_property
+    def static_names(self) -> tuple[str, ...]:
+        """The per-ray blocks of K_s entries each, in vector order (after the neighbour blocks; () without rays)."""
+        return tuple(name for name, _, _ in self._static_fields)
+
+    @functools.cached_property
+    def static_bearings_rad(self) -> np.ndarray:
+        """(K_s,) body-frame bearing of each static ray, ``2 pi k / K_s`` wrapped to (-pi, pi], rad."""
+        return ray_bearings_rad(self.n_static_rays)
 
     @functools.cached_property
     def task_names(self) -> tuple[str, ...]:
@@ -137,14 +164,14 @@ class ObsLayout:
     @staticmethod
     def describe() -> dict[str, str]:
         """Field name -> one-line description (docs/observation.md is generated from it: tools/docs_tables.py)."""
-        fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS)
+        fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS, *_STATIC_RAY_FIELDS)
         return {name: text for name, _, text in fields}
 
     def get(self, obs: np.ndarray, name: str) -> np.ndarray:
         """The field ``name`` of a (..., size) observation array: (...,) or (..., K)."""
         if name not in self.slices:
             raise KeyError(f"unknown observation field {name!r}; fields: {', '.join(self.slices)}")
-        if name.startswith("nbr_"):
+        if name.startswith("nbr_") or name in self.static_names:
             return obs[..., self.slices[name]]
         return obs[..., self.slices[name].start]
 
@@ -160,7 +187,7 @@ class ObsLayout:
         }
         low = np.empty(self.size, dtype=np.float32)
         high = np.empty(self.size, dtype=np.float32)
-        for name, kind, _ in (*self._scalar_fields, *self._neighbour_fields):
+        for name, kind, _ in (*self._scalar_fields, *self._neighbour_fields, *self._static_fields):
             low[self.slices[name]], high[self.slices[name]] = limits[kind]
         for task_field in self.task_fields:
             low[self.slices[task_field.name]], high[self.slices[task_field.name]] = task_field.low, task_field.high
@@ -185,6 +212,7 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
         vector_bound_m=range_bound + largest_offset,
         age_bound_s=channel_age_bound_s(config.radio),
         task_fields=task_class(config.task.task).observation_fields,
+        n_static_rays=sensors.ir_static_rays,
     )
 
 
@@ -197,8 +225,12 @@ def build_observations(
     phase: float | np.ndarray,
     slot_offsets_m: np.ndarray,
     same_node: np.ndarray,
+    static_rays: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> np.ndarray:
     """(N, size) float32 observations, clipped into the layout's bounds.
+
+    ``static_rays`` is the (N, K_s) sensed ranges (m) and validity flags of the static IR rays
+    (:func:`swarm_env.static_ir.static_ir_readings`), given when the layout has them.
 
     ``phase`` is the activation timer's phase, one value for all robots or (N,) per robot.
 
@@ -249,5 +281,12 @@ def build_observations(
     n_scalars = len(layout.scalar_names)
     obs = np.empty((n, layout.size), dtype=np.float32)
     obs[:, :n_scalars] = np.array([scalars[name] for name in layout.scalar_names]).T
-    obs[:, n_scalars:layout.engine_size] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
+    n_neighbour_values = len(layout.neighbour_names) * layout.n_neighbours
+    obs[:, n_scalars:n_scalars + n_neighbour_values] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
+    if layout.n_static_rays:
+        if static_rays is None:
+            raise ValueError("build_observations: the layout has static IR rays (n_static_rays > 0) but static_rays is None")
+        ray_range, ray_valid = static_rays
+        obs[:, layout.slices["static_range_m"]] = np.minimum(ray_range, layout.range_bound_m)
+        obs[:, layout.slices["static_valid"]] = ray_valid
     return obs

@@ -29,6 +29,11 @@ candidates are enumerated at once for every robot and the cheapest feasible one 
 slack ``sigma`` that makes them feasible is found first (the least-violating solution,
 :func:`least_violation`) and the QP is solved with ``g_j + sigma``; the robot is reported
 relaxed.
+
+Walls and obstacles (opt-in, ``SensorConfig.ir_static_rays`` = K_s > 0): each static IR ray's
+reading is a still point at the sensed range and the ray's fixed bearing; it adds one constraint
+of the same form with ``D`` = ``cbf_static_safe_distance_m`` (from the robot's centre to the
+point) and share 1, so the QP has K + K_s barrier constraints.
 """
 
 from __future__ import annotations
@@ -41,7 +46,7 @@ import numpy as np
 from .config import RobotConfig, SafetyConfig, SensorConfig
 from .observation import ObsLayout
 
-__all__ = ["SAFETY_INFO_KEYS", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d"]
+__all__ = ["SAFETY_INFO_KEYS", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d", "static_barrier_constraints"]
 
 FEASIBLE_TOL = 1e-9
 """Slack allowed on a constraint when testing a candidate for feasibility (floating point), 1."""
@@ -149,17 +154,38 @@ def barrier_constraints(
     valid: np.ndarray,
     params: SafetyConfig,
     robot: RobotConfig,
+    *,
+    safe_distance_m: float | None = None,
+    share: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """(B, K, 2) rows ``G`` and (B, K) bounds ``g`` of the neighbour barriers ``G a <= g`` in
-    normalised actions, from the sensed ranges (B, K) m and bearings; invalid slots give ``0 <= 1``."""
+    normalised actions, from the sensed ranges (B, K) m and bearings; invalid slots give ``0 <= 1``.
+
+    ``safe_distance_m`` (m) and ``share`` (1) replace ``params``' neighbour values (a static point
+    keeps ``cbf_static_safe_distance_m`` and takes the whole barrier: it does not filter)."""
     look = params.cbf_lookahead_m
+    distance = params.cbf_safe_distance_m if safe_distance_m is None else safe_distance_m
     qx = range_m * bearing_cos - look
     qy = range_m * bearing_sin
-    barrier = qx**2 + qy**2 - (params.cbf_safe_distance_m + look) ** 2
+    barrier = qx**2 + qy**2 - (distance + look) ** 2
     rows = np.stack([2.0 * qx * robot.max_speed_mps, 2.0 * qy * look * robot.max_turn_rate_radps], axis=-1)
-    bound = params.cbf_share * params.cbf_gamma_per_s * barrier
+    bound = (params.cbf_share if share is None else share) * params.cbf_gamma_per_s * barrier
     on = valid > 0
     return np.where(on[..., None], rows, 0.0), np.where(on, bound, 1.0)
+
+
+def static_barrier_constraints(layout: ObsLayout, obs: np.ndarray, params: SafetyConfig, robot: RobotConfig
+                               ) -> tuple[np.ndarray, np.ndarray]:
+    """(B, K_s, 2) rows and (B, K_s) bounds of the barriers of the wall and obstacle points the
+    static IR rays sense (``static_range_m`` at the fixed bearings ``layout.static_bearings_rad``);
+    rays without a reading give ``0 <= 1``.  Each point is taken as still and kept at
+    ``cbf_static_safe_distance_m`` from the robot's centre, with the whole barrier (share 1)."""
+    bearings = layout.static_bearings_rad
+    ranges = layout.get(obs, "static_range_m").astype(np.float64)
+    return barrier_constraints(
+        ranges, np.broadcast_to(np.sin(bearings), ranges.shape), np.broadcast_to(np.cos(bearings), ranges.shape),
+        layout.get(obs, "static_valid"), params, robot, safe_distance_m=params.cbf_static_safe_distance_m, share=1.0,
+    )
 
 
 def foldback_safe_range_m(range_m: np.ndarray, band_m: float, robot: RobotConfig, sensors: SensorConfig) -> np.ndarray:
@@ -184,7 +210,8 @@ def cbf_filter(
     """Filter (B, 2) ``actions`` of the robots whose (B, obs_size) observations are ``obs``.
 
     The commands are clipped to [-1, 1] (what actuation does anyway), then each robot's QP keeps
-    the barrier of every sensed neighbour (see the module docstring).  ``robot`` and ``sensors``
+    the barrier of every sensed neighbour (see the module docstring), and of every wall or
+    obstacle point the static IR rays sense when the layout has them (``ir_static_rays`` > 0).  ``robot`` and ``sensors``
     are what every robot knows of itself: its size and speed limits, its IR ranger's band.
     """
     obs = np.asarray(obs)
@@ -198,6 +225,9 @@ def cbf_filter(
         params,
         robot,
     )
+    if layout.n_static_rays:  # opt-in: the sensed wall and obstacle points join the same QP
+        g_static, h_static = static_barrier_constraints(layout, obs, params, robot)
+        g_nbr, h_nbr = np.concatenate([g_nbr, g_static], axis=1), np.concatenate([h_nbr, h_static], axis=1)
     n = commanded.shape[0]
     # Only robots whose command breaks a barrier need the QP (most rows, most steps, do not).
     violated = np.flatnonzero((np.einsum("bkj,bj->bk", g_nbr, commanded) > h_nbr).any(axis=1))

@@ -132,6 +132,7 @@ from .rewards import reward_terms, total_reward
 from .safety import SafetyResult, cbf_filter, safety_info
 from .scenarios import scenario_config
 from .tasks import TaskObservation, TaskStep, checked_flags, checked_values, make_task
+from .static_ir import draw_static_ir_noise, ray_ranges_m, static_ir_readings, static_ir_seed_sequence, static_scene
 from .sensors import (
     Readings,
     SensorState,
@@ -303,6 +304,8 @@ class SwarmVectorEnv(VectorEnv):
         """Every copy's actions: (M, N, 2), or (M, N) indices in discrete mode."""
 
         self._geometry = occlusion_geometry(config.arena)
+        self._static_scene = static_scene(config.arena) if config.sensors.ir_static_rays else None
+        """The walls and obstacles the static IR rays read (None: no rays, ``ir_static_rays = 0``)."""
         self._keep_out = self._obstacle_circles()
         m = self.n_envs
         self._schedule = copy_schedule(config.activation, config.n_nodes, m)
@@ -327,6 +330,10 @@ class SwarmVectorEnv(VectorEnv):
         one ``reset_copies`` call places them all."""
         self._formations: list[Formation | None] = [None] * m
         self._sensor_rngs: list[np.random.Generator | None] = [None] * m
+        self._static_ir_rngs: list[np.random.Generator | None] = [None] * m
+        """Each copy's generator of the static IR rays' noise (a stream of its own; unused without rays)."""
+        self._static_contacts = np.zeros(m * self.n_robots, dtype=np.int64)
+        """(M N,) contacts with walls or obstacles begun in the last step, per robot."""
         self._motion = make_motion(config.control, config.robot, self.n_robots, config.physics, m, self._row_params)
         self._near_miss = metrics.NearMissTracker(
             m * self.n_robots, config.metrics.near_miss_m, config.metrics.near_miss_rearm_m
@@ -511,9 +518,12 @@ class SwarmVectorEnv(VectorEnv):
         near_miss = self._near_miss.update(prox.close_pairs, prox.close_dist_m, canonical=True)
         worlds = self._worlds
         if self._shared_world is not None:
-            contacts = self._shared_world.pop_contacts()[0]
+            contacts, static_contacts = self._shared_world.pop_contacts()
         else:
-            contacts = np.concatenate([world.pop_contacts()[0] for world in worlds]) if m > 1 else worlds[0].pop_contacts()[0]
+            popped = [world.pop_contacts() for world in worlds]
+            contacts = np.concatenate([p[0] for p in popped]) if m > 1 else popped[0][0]
+            static_contacts = np.concatenate([p[1] for p in popped]) if m > 1 else popped[0][1]
+        self._static_contacts = static_contacts
         # np.add.reduce is what ndarray.sum runs, without its Python-level wrapper
         team_near_miss = np.add.reduce(near_miss.reshape(m, n), axis=1) // 2  # a pair event counts for both robots
         team_collisions = np.add.reduce(contacts.reshape(m, n), axis=1) // 2
@@ -778,6 +788,12 @@ class SwarmVectorEnv(VectorEnv):
         return self._motion.drives
 
     @property
+    def static_contacts(self) -> np.ndarray:
+        """(M, N) contacts of each robot with walls or obstacles begun in the last step (0 after a
+        reset; not in the infos, which count robot-robot contacts)."""
+        return self._by_copy(self._static_contacts)
+
+    @property
     def commands(self) -> Commands:
         """The commands applied in the last step, rows copy by copy."""
         return self._commands
@@ -799,6 +815,8 @@ class SwarmVectorEnv(VectorEnv):
         layout_rng = np.random.Generator(np.random.PCG64(layout_seq))
         self._sensor_rngs[copy] = sensor_rng = np.random.Generator(np.random.PCG64(sensor_seq))
         self._channel.reset_copy(copy, sensor_seq)
+        if self._static_scene is not None:
+            self._static_ir_rngs[copy] = np.random.Generator(np.random.PCG64(static_ir_seed_sequence(sensor_seq)))
         control_rng = np.random.Generator(np.random.PCG64(control_seq))
 
         cfg = self.config
@@ -824,6 +842,7 @@ class SwarmVectorEnv(VectorEnv):
         self._node_of_row[rows] = self._formations[copy].node_of_robot
         self._offsets_m[rows] = self._formations[copy].offsets_m
         self._step_count[copy] = 0
+        self._static_contacts[rows] = 0
         used = self._energy_used_j.copy()  # never in place: the last step's infos hold the old array
         used[rows] = 0.0
         self._energy_used_j = used
@@ -892,6 +911,9 @@ class SwarmVectorEnv(VectorEnv):
         prox = dataclasses.replace(prox, neighbour_idx=table)
         readings = channel.sent_readings(readings, silent)
         same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
+        static_rays = None
+        if self._static_scene is not None:  # opt-in: IR rays to the walls and obstacles
+            static_rays = self._static_rays(first, stop, positions, headings, sensing)
         obs = build_observations(
             self.obs_layout,
             readings,
@@ -900,10 +922,21 @@ class SwarmVectorEnv(VectorEnv):
             phase=phase,
             slot_offsets_m=offsets,
             same_node=same_node,
+            static_rays=static_rays,
         )
         if self._task is not None:  # the task's fields, after the engine's
             self._observe_task(obs, first, stop, positions, headings, slots)
         return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
+
+    def _static_rays(self, first: int, stop: int, positions: np.ndarray, headings: np.ndarray, sensing: Any
+                     ) -> tuple[np.ndarray, np.ndarray]:
+        """(rows, K_s) sensed ranges and validity of the static IR rays of copies ``first .. stop - 1``."""
+        cfg = self.config.sensors
+        k = cfg.ir_static_rays
+        true_range = ray_ranges_m(self._static_scene, positions, headings, k)
+        noise = draw_static_ir_noise(self._static_ir_rngs[first:stop], self.n_robots, k) if cfg.noise else None
+        return static_ir_readings(cfg, true_range, noise, radius_m=sensing.radius_m,
+                                  ir_min_range_m=sensing.ir_min_range_m, ir_max_range_m=sensing.ir_max_range_m)
 
     def _timed(
         self, time_s: np.ndarray, first: int, stop: int, lockstep: bool, node: np.ndarray

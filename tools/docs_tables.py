@@ -37,7 +37,7 @@ def _layout_rows(layout: swarm_env.ObsLayout) -> list[str]:
     rows = ["| field | width | indices | low | high | meaning |", "|---|---|---|---|---|---|"]
     for name in layout.names:
         where = layout.slices[name]
-        width = "1" if name in layout.scalar_names else "K"
+        width = "1" if name in layout.scalar_names else "K_s" if name in layout.static_names else "K"
         rows.append(f"| `{name}` | {width} | {_slice_text(where)} | {_bound_text(low[where.start])} | "
                     f"{_bound_text(high[where.start])} | {text[name]} |")
     return rows
@@ -47,6 +47,7 @@ def observation_markdown() -> str:
     """docs/observation.md: the observation layout of the default scenario, ideal and shared channel."""
     ideal = swarm_env.obs_layout(swarm_env.make_config())
     shared = swarm_env.obs_layout(swarm_env.make_config(radio_mac="aloha"))
+    static = swarm_env.obs_layout(swarm_env.make_config(ir_static_rays=8))
     k = ideal.n_neighbours
     lines = [
         "# Observation reference",
@@ -72,6 +73,17 @@ def observation_markdown() -> str:
         "neighbour fields.",
         "",
         *_layout_rows(shared),
+        "",
+        "## Static IR rays (`ir_static_rays=K_s`, opt-in)",
+        "",
+        "With `ir_static_rays` = K_s > 0 two blocks of K_s entries follow the neighbour fields (before",
+        "a task's fields): ray k looks along the body-frame bearing `2 pi k / K_s` (wrapped to (-pi, pi];",
+        "`obs_layout.static_bearings_rad`), k = 0 straight ahead, and reads the IR range from the robot's",
+        "centre to the first wall or obstacle surface along it (`swarm_env.static_ir`, docs/safety.md).",
+        f"The ideal channel with K_s = {static.n_static_rays}:",
+        "",
+        *_layout_rows(static)[:2],
+        *_layout_rows(static)[2 + len(ideal.names):],
     ]
     return "\n".join(lines) + "\n"
 

@@ -65,9 +65,12 @@ Observation space
 | `nbr_same_node`                        | K     | {0, 1}         | neighbour in the own node                   |
 | `beacon_age_s` (shared channel only)   | 1     | [0, E]         | time since the beacon's last packet         |
 | `nbr_age_s` (shared channel only)      | K     | [0, E]         | time since each neighbour's last packet     |
+| `static_range_m` (``ir_static_rays``)  | K_s   | [0, R]         | IR range to the wall or obstacle along each static ray (0: none) |
+| `static_valid` (``ir_static_rays``)    | K_s   | {0, 1}         | the static ray holds an in-band reading     |
 
 R = 2 x ``comm_range_m`` (noisy RSSI can over-read), V = R + the largest slot offset, E =
-``radio_expire_s``.  A task (``task=...``, :mod:`swarm_env.tasks`, docs/tasks.md) appends its own
+``radio_expire_s``; K_s = ``ir_static_rays`` (0 by default: no static-ray fields; rays at the
+body-frame bearings 2 pi k / K_s, :mod:`swarm_env.static_ir`).  A task (``task=...``, :mod:`swarm_env.tasks`, docs/tasks.md) appends its own
 scalar fields after these, named in ``obs_layout``.  ``state()``
 (``state_space``) is the centralised-critic view: true positions (N x 2), heading cos/sin
 (N x 2) and ghost-node positions (n_nodes x 2), flattened.

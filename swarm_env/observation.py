@@ -13,6 +13,10 @@ are named in the layout like the others (``layout.task_names``).  Neighbour
 fields hold the K robots with the shortest sensed range (of the nearest few within radio range),
 shortest first; empty slots come last, zero with ``nbr_valid = 0``.  Ranges are fused RSSI/IR estimates (eq. 1) of centre distances; bearings are
 relative to the robot's heading (eq. 4), given as sine and cosine so they are continuous.
+With ``SensorConfig.ir_static_rays`` = K_s > 0 (opt-in) two blocks of K_s entries follow the
+neighbour fields: ``static_range_m`` and ``static_valid``, the IR rays to the walls and obstacles
+at the fixed body-frame bearings ``layout.static_bearings_rad`` (:mod:`swarm_env.static_ir`);
+they come back with shape ``(B, K_s)``.
 """
 
 from __future__ import annotations

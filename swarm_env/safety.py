@@ -46,7 +46,7 @@ import numpy as np
 from .config import RobotConfig, SafetyConfig, SensorConfig
 from .observation import ObsLayout
 
-__all__ = ["SAFETY_INFO_KEYS", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d", "static_barrier_constraints"]
+__all__ = ["SAFETY_INFO_KEYS", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d", "static_barrier_constraints", "binding_columns"]
 
 FEASIBLE_TOL = 1e-9
 """Slack allowed on a constraint when testing a candidate for feasibility (floating point), 1."""
@@ -188,6 +188,21 @@ def static_barrier_constraints(layout: ObsLayout, obs: np.ndarray, params: Safet
     )
 
 
+def binding_columns(g: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The constraints (B, m, 2), (B, m) with those no action in the box ``|a_i| <= 1`` can break
+    (``|G_0| + |G_1| <= g``) moved last and cut to the most any row has left: the same feasible set
+    and optimum, fewer columns for the QP's enumeration (its cost grows with m^3).
+
+    For the static rays this is their safety range: with the default gains a point straight
+    ahead binds only when closer than about 0.36 m."""
+    can_bind = np.abs(g).sum(-1) > h
+    width = int(can_bind.sum(axis=1).max(initial=0))
+    if width == g.shape[1]:
+        return g, h
+    order = np.argsort(~can_bind, axis=1, kind="stable")[:, :width]
+    return np.take_along_axis(g, order[..., None], axis=1), np.take_along_axis(h, order, axis=1)
+
+
 def foldback_safe_range_m(range_m: np.ndarray, band_m: float, robot: RobotConfig, sensors: SensorConfig) -> np.ndarray:
     """Sensed centre ranges (m) with the IR fold-back band read at its nearer preimage.
 
@@ -226,7 +241,7 @@ def cbf_filter(
         robot,
     )
     if layout.n_static_rays:  # opt-in: the sensed wall and obstacle points join the same QP
-        g_static, h_static = static_barrier_constraints(layout, obs, params, robot)
+        g_static, h_static = binding_columns(*static_barrier_constraints(layout, obs, params, robot))
         g_nbr, h_nbr = np.concatenate([g_nbr, g_static], axis=1), np.concatenate([h_nbr, h_static], axis=1)
     n = commanded.shape[0]
     # Only robots whose command breaks a barrier need the QP (most rows, most steps, do not).

@@ -374,3 +374,21 @@ def test_closed_loop_random_actions_touch_no_wall_with_ideal_rays() -> None:
 
     assert static_contacts(False) > 0
     assert static_contacts(True) == 0
+
+
+def test_binding_columns_keep_the_optimum() -> None:
+    """Dropping the constraints no action in the box can break changes no solution."""
+    from swarm_env.safety import binding_columns, solve_qp_2d
+
+    rng = np.random.default_rng(14)
+    g = rng.normal(size=(500, 8, 2))
+    h = np.where(rng.random((500, 8)) < 0.7, 10.0, rng.uniform(-0.5, 1.5, (500, 8)))  # 70 % out of the box's reach
+    u0 = rng.uniform(-1.5, 1.5, (500, 2))
+    g_cut, h_cut = binding_columns(g, h)
+    assert g_cut.shape[1] < 8
+    np.testing.assert_array_equal((np.abs(g).sum(-1) > h).sum(1), (np.abs(g_cut).sum(-1) > h_cut).sum(1))
+    box_g = np.broadcast_to(BOX_G, (500, 4, 2))
+    full = solve_qp_2d(u0, np.concatenate([g, box_g], 1), np.concatenate([h, np.ones((500, 4))], 1))
+    cut = solve_qp_2d(u0, np.concatenate([g_cut, box_g], 1), np.concatenate([h_cut, np.ones((500, 4))], 1))
+    np.testing.assert_array_equal(full[1], cut[1])
+    np.testing.assert_allclose(full[0][full[1]], cut[0][cut[1]], atol=1e-9)

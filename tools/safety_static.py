@@ -10,6 +10,7 @@ reset with that seed)::
 
     PYTHONPATH=$PWD python tools/safety_static.py --scenario four_nodes_10 --scenario obstacles \\
         --episodes 100 --seed 10600 --rays 8 --json static.json
+    PYTHONPATH=$PWD python tools/safety_static.py --table a.json b.json   # one table of several runs
 
 ``obstacles`` is ``four_nodes_10`` with :data:`OBSTACLES` (two circles beside the formation and
 two rotated boxes at its lower left and upper right, every slot at least 0.2 m from their surfaces).
@@ -102,7 +103,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--copies", type=int, default=20, help="episodes run at once as copies of one vector env")
     parser.add_argument("--no-unfiltered", action="store_true", help="skip the unfiltered variant")
     parser.add_argument("--json", type=Path)
+    parser.add_argument("--table", type=Path, nargs="+", help="only print the table of these --json outputs (episodes of equal keys joined)")
     args = parser.parse_args(argv)
+    if args.table:
+        joined: dict[str, dict] = {}
+        for path in args.table:
+            for key, r in json.loads(path.read_text())["results"].items():
+                into = joined.setdefault(key, {name: [] for name in r})
+                for name, values in r.items():
+                    into[name].extend(values)
+        print(table(joined))
+        return 0
     seeds = list(range(args.seed, args.seed + args.episodes))
     results: dict[str, dict] = {}
     for scenario in args.scenario or ["four_nodes_10"]:

@@ -67,11 +67,11 @@ def main() -> None:
     args = parser.parse_args()
     for copies in args.copies:
         r = measure(args.scenario, copies, args.steps, rays=args.rays)
+        print(f"{args.scenario} x{r['copies']:>3}: step {r['step_ms']:.3f} ms, filter {r['filter_ms']:.3f} ms, "
+              f"filter/step {r['ratio']:.2f}; actions changed {r['changed_frac']:.3f}, relaxed {r['relaxed_frac']:.4f}")
         if args.rays:
             print(f"  neighbours-only filter {r['plain_filter_ms']:.3f} ms on the same observations; "
                   f"with {args.rays} rays {r['filter_ms'] / r['plain_filter_ms']:.2f}x that")
-        print(f"{args.scenario} x{r['copies']:>3}: step {r['step_ms']:.3f} ms, filter {r['filter_ms']:.3f} ms, "
-              f"filter/step {r['ratio']:.2f}; actions changed {r['changed_frac']:.3f}, relaxed {r['relaxed_frac']:.4f}")
 
 
 if __name__ == "__main__":

@@ -392,3 +392,17 @@ def test_binding_columns_keep_the_optimum() -> None:
     cut = solve_qp_2d(u0, np.concatenate([g_cut, box_g], 1), np.concatenate([h_cut, np.ones((500, 4))], 1))
     np.testing.assert_array_equal(full[1], cut[1])
     np.testing.assert_allclose(full[0][full[1]], cut[0][cut[1]], atol=1e-9)
+
+
+def test_static_contacts_count_a_robot_driven_into_a_wall() -> None:
+    """Every robot drives straight on: those that reach a wall or the circle count a contact begun
+    (once per contact, not per step pressed), and a reset starts the count at zero."""
+    venv = swarm_env.vector_env("four_nodes_10", n_envs=2, obstacles=OBSTACLES, max_cycles=300, activation="simultaneous")
+    venv.reset(seed=[3, 4])
+    total = np.zeros((2, 10), dtype=np.int64)
+    for _ in range(150):  # 15 s at 0.2 m/s: 3 m, nearly every robot reaches a wall or an obstacle
+        venv.step(np.tile([1.0, 0.0], (2, 10, 1)))
+        total += venv.static_contacts
+    assert (total >= 1).mean() >= 0.8 and total.max() < 10
+    venv.reset(seed=[5, 6])
+    assert not venv.static_contacts.any()

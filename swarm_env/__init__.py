@@ -125,6 +125,9 @@ def vector_env(
     if n_workers > 1 and built.control.action_type == "discrete":
         raise ValueError(f"n_workers = {n_workers}: worker processes take continuous actions only (their shared "
                          "action buffer is (M, N, 2) floats); use n_workers=1 with action_type='discrete'")
+    if n_workers > 1 and built.control.message_dim:
+        raise ValueError(f"n_workers = {n_workers}: worker processes take (M, N, 2) actions only (their shared action "
+                         f"buffer has no message columns); use n_workers=1 with message_dim = {built.control.message_dim}")
     return engine(built, n_envs=n_envs, autoreset_mode=autoreset_mode, physics=physics)
 
 

@@ -348,6 +348,9 @@ def _coerce_points(obj: Any, name: str) -> None:
     object.__setattr__(obj, name, points)
 
 
+MAX_MESSAGE_DIM = 64
+"""Largest ``message_dim``: the observation grows by K (D + 1) values."""
+
 MAX_ACTION_TABLE_ROWS = 4096
 """Most rows of ``action_table`` (a Q-network has one output per row)."""
 
@@ -974,12 +977,20 @@ class ControlConfig:
     """A robot's action: ``"continuous"`` (Box(2) fractions of the limits) or ``"discrete"`` (Discrete(K) index into ``action_table``)."""
     action_table: tuple[tuple[float, float], ...] = ()
     """Discrete mode's K commands as (forward speed m/s, turn rate rad/s) rows; empty: the default table (docs/actions.md)."""
+    message_dim: int = 0
+    """D values in [-1, 1] each robot's action adds to send in its radio packets (continuous actions only); 0: no messages (docs/messages.md)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_enum(self, "dynamics", Dynamics)
         _coerce_enum(self, "action_type", ActionType)
         _coerce_action_table(self)
+        if not 0 <= self.message_dim <= MAX_MESSAGE_DIM:
+            _fail("ControlConfig", "message_dim", self.message_dim, f"must be an integer in 0..{MAX_MESSAGE_DIM}")
+        if self.message_dim and self.action_type is ActionType.DISCRETE:
+            _fail("ControlConfig", "message_dim", self.message_dim,
+                  "messages need action_type='continuous' (a discrete message alphabet is not implemented yet); "
+                  "set message_dim=0 or action_type='continuous'")
         _coerce_enum(self, "low_level", LowLevel)
         _coerce_enum(self, "rls_rate", RlsRate)
         _probability(self, "param_uncertainty", "disturbance_frac")

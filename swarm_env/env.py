@@ -339,22 +339,24 @@ class SwarmEnv(ParallelEnv):
         return dict(zip(self.possible_agents, self._engine.observations[0]))
 
     def check_action(self, agent: str, action: Any) -> None:
-        """ValueError naming ``agent`` unless ``action`` is a finite (2,) action, or in discrete
-        mode an integer index into the action table (state unchanged)."""
+        """ValueError naming ``agent`` unless ``action`` is a finite (2 + D,) action (D =
+        ``message_dim``), or in discrete mode an integer index into the action table (state unchanged)."""
         if self._engine.discrete:
             _check_index(agent, action, len(self._engine.action_table))
             return
+        shape = (self._engine.action_width,)
         try:
             array = np.asarray(action, dtype=np.float64)
         except (ValueError, TypeError):
-            raise ValueError(f"the action of {agent} must be a numeric array of shape (2,), got {action!r:.80}") from None
-        if array.shape != (2,):
-            raise ValueError(f"the action of {agent} must have shape (2,), got shape {array.shape}")
+            raise ValueError(f"the action of {agent} must be a numeric array of shape {shape}{self._width_note}, "
+                             f"got {action!r:.80}") from None
+        if array.shape != shape:
+            raise ValueError(f"the action of {agent} must have shape {shape}{self._width_note}, got shape {array.shape}")
         if not np.all(np.isfinite(array)):
             raise ValueError(f"the action of {agent} must be finite, got {array.tolist()}")
 
     def _validate_actions(self, actions: dict[str, Any]) -> np.ndarray:
-        """(N, 2) float64 actions in agent order, or ValueError naming the offending agents."""
+        """(N, 2 + D) float64 actions in agent order, or ValueError naming the offending agents."""
         if not isinstance(actions, dict):
             raise ValueError(f"actions must be a dict agent -> action, got {type(actions).__name__}")
         if len(actions) != len(self.agents) or actions.keys() != self._agent_set:
@@ -370,15 +372,22 @@ class SwarmEnv(ParallelEnv):
             stacked = np.asarray([actions[a] for a in self.possible_agents], dtype=np.float64)
         except (ValueError, TypeError):
             stacked = None
-        if stacked is None or stacked.shape != (len(self.possible_agents), 2):
-            bad = [a for a in self.possible_agents if np.shape(actions[a]) != (2,)]
-            raise ValueError(f"each action must have shape (2,); wrong shape for agents {bad}")
+        width = self._engine.action_width
+        if stacked is None or stacked.shape != (len(self.possible_agents), width):
+            bad = [a for a in self.possible_agents if np.shape(actions[a]) != (width,)]
+            raise ValueError(f"each action must have shape ({width},){self._width_note}; wrong shape for agents {bad}")
         if not np.isfinite(stacked).all():
             bad_rows = np.nonzero(~np.all(np.isfinite(stacked), axis=1))[0]
             raise ValueError(
                 f"actions must be finite; NaN or inf for agents {[self.possible_agents[i] for i in bad_rows]}"
             )
         return stacked
+
+    @property
+    def _width_note(self) -> str:
+        """What an action's values are, for the errors: empty without messages."""
+        d = self._engine.message_dim
+        return f" (2 motion values + message_dim = {d} message values)" if d else ""
 
     def _validate_indices(self, values: list[Any]) -> np.ndarray:
         """(N,) intp discrete actions from the agents' values in agent order, checked as one

@@ -57,8 +57,15 @@ _NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
 _RADIO_NEIGHBOUR_FIELDS: tuple[tuple[str, str, str], ...] = (
     ("nbr_age_s", "age", "time since each neighbour's last packet, s (radio channels only)"),
 )
+_MESSAGE_FIELDS: tuple[tuple[str, str, str], ...] = (
+    ("nbr_message", "unit", "last message received from each neighbour, D values in [-1, 1] (message_dim > 0 only)"),
+    ("nbr_message_age_s", "message_age", "time since that message was sent, s; the bound when none yet (message_dim > 0 only)"),
+)
+"""The message block (``message_dim`` D > 0): ``nbr_message`` is K D wide, slot-major (neighbour k's
+D values together), ``nbr_message_age_s`` K wide; after the neighbour fields, before a task's."""
 _ALL_ENGINE_NAMES = frozenset(
-    name for name, _, _ in (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS)
+    name for name, _, _ in (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS,
+                            *_MESSAGE_FIELDS)
 )
 """Every engine field name on any channel: a task field may take none of them."""
 
@@ -75,6 +82,10 @@ class ObsLayout:
     """Bound of the slot-vector components, m."""
     age_bound_s: float | None = None
     """Bound of the packet-age fields, s (the radio's expiry); None: the ideal channel, no age fields."""
+    message_dim: int = 0
+    """D, the values of one message (``message_dim``); 0: no message fields."""
+    message_age_bound_s: float = 1.0
+    """Bound of ``nbr_message_age_s``, s (``radio_expire_s``): the age of a slot with no message yet."""
     task_fields: tuple[ObsField, ...] = ()
     """The task's scalar fields (:mod:`swarm_env.tasks`), after the engine's; () for the default task."""
     slices: dict[str, slice] = field(init=False, repr=False)
@@ -88,6 +99,11 @@ class ObsLayout:
             start += 1
         for name, _, _ in self._neighbour_fields:
             slices[name] = slice(start, start + self.n_neighbours)
+            start += self.n_neighbours
+        if self.message_dim:
+            slices["nbr_message"] = slice(start, start + self.n_neighbours * self.message_dim)
+            start += self.n_neighbours * self.message_dim
+            slices["nbr_message_age_s"] = slice(start, start + self.n_neighbours)
             start += self.n_neighbours
         for task_field in self.task_fields:
             if task_field.name in slices or task_field.name in _ALL_ENGINE_NAMES:
@@ -112,7 +128,8 @@ class ObsLayout:
     @functools.cached_property
     def engine_size(self) -> int:
         """Length of the engine's part of the vector (the task's fields follow it)."""
-        return len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours
+        message_width = (self.message_dim + 1) * self.n_neighbours if self.message_dim else 0
+        return len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours + message_width
 
     @functools.cached_property
     def scalar_names(self) -> tuple[str, ...]:
@@ -123,6 +140,11 @@ class ObsLayout:
     def neighbour_names(self) -> tuple[str, ...]:
         """The per-neighbour blocks of K entries each, in vector order (after the scalars)."""
         return tuple(name for name, _, _ in self._neighbour_fields)
+
+    @functools.cached_property
+    def message_names(self) -> tuple[str, ...]:
+        """The message block's fields, in vector order (after the neighbours'); () without messages."""
+        return tuple(name for name, _, _ in _MESSAGE_FIELDS) if self.message_dim else ()
 
     @functools.cached_property
     def task_names(self) -> tuple[str, ...]:
@@ -137,13 +159,16 @@ class ObsLayout:
     @staticmethod
     def describe() -> dict[str, str]:
         """Field name -> one-line description (docs/observation.md is generated from it: tools/docs_tables.py)."""
-        fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS)
+        fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS, *_MESSAGE_FIELDS)
         return {name: text for name, _, text in fields}
 
     def get(self, obs: np.ndarray, name: str) -> np.ndarray:
-        """The field ``name`` of a (..., size) observation array: (...,) or (..., K)."""
+        """The field ``name`` of a (..., size) observation array: (...,), (..., K), or (..., K, D)
+        for ``nbr_message``."""
         if name not in self.slices:
             raise KeyError(f"unknown observation field {name!r}; fields: {', '.join(self.slices)}")
+        if name == "nbr_message":
+            return obs[..., self.slices[name]].reshape(*obs.shape[:-1], self.n_neighbours, self.message_dim)
         if name.startswith("nbr_"):
             return obs[..., self.slices[name]]
         return obs[..., self.slices[name].start]
@@ -157,10 +182,11 @@ class ObsLayout:
             "range": (0.0, self.range_bound_m),
             "vector": (-self.vector_bound_m, self.vector_bound_m),
             "age": (0.0, self.age_bound_s or 0.0),
+            "message_age": (0.0, self.message_age_bound_s),
         }
         low = np.empty(self.size, dtype=np.float32)
         high = np.empty(self.size, dtype=np.float32)
-        for name, kind, _ in (*self._scalar_fields, *self._neighbour_fields):
+        for name, kind, _ in (*self._scalar_fields, *self._neighbour_fields, *(_MESSAGE_FIELDS if self.message_dim else ())):
             low[self.slices[name]], high[self.slices[name]] = limits[kind]
         for task_field in self.task_fields:
             low[self.slices[task_field.name]], high[self.slices[task_field.name]] = task_field.low, task_field.high
@@ -174,7 +200,8 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
 
     Range fields are bounded by twice the radio range (fused readings may overshoot it), the
     slot vector by that plus the largest slot offset of any node, and the packet-age fields
-    (shared channel only) by the radio's expiry.  The task's fields (``config.task``) come last.
+    (shared channel only) by the radio's expiry, and so is the message age (``message_dim`` > 0).
+    The task's fields (``config.task``) come last.
     """
     sensors = config.sensors
     range_bound = 2.0 * sensors.comm_range_m
@@ -184,6 +211,8 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
         range_bound_m=range_bound,
         vector_bound_m=range_bound + largest_offset,
         age_bound_s=channel_age_bound_s(config.radio),
+        message_dim=config.control.message_dim,
+        message_age_bound_s=config.radio.radio_expire_s,
         task_fields=task_class(config.task.task).observation_fields,
     )
 
@@ -198,7 +227,8 @@ def build_observations(
     slot_offsets_m: np.ndarray,
     same_node: np.ndarray,
 ) -> np.ndarray:
-    """(N, size) float32 observations, clipped into the layout's bounds.
+    """(N, size) float32 observations, clipped into the layout's bounds; the message block
+    (``message_dim`` > 0) and the task's fields are left for the engine to write.
 
     ``phase`` is the activation timer's phase, one value for all robots or (N,) per robot.
 
@@ -249,5 +279,7 @@ def build_observations(
     n_scalars = len(layout.scalar_names)
     obs = np.empty((n, layout.size), dtype=np.float32)
     obs[:, :n_scalars] = np.array([scalars[name] for name in layout.scalar_names]).T
-    obs[:, n_scalars:layout.engine_size] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
+    neighbour_end = n_scalars + len(layout.neighbour_names) * layout.n_neighbours
+    obs[:, n_scalars:neighbour_end] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
+    # the message block (message_dim > 0) is the engine's to write: it knows what was sent
     return obs

@@ -22,6 +22,7 @@ wrapper)
 |--------------------------------------|----------------|---------|-------------------------------------------|
 | ``("robots", "observation")``        | (M, N, obs)    | float32 | each robot's observation (``obs_layout``, a task's fields included) |
 | ``("robots", "action")``             | (M, N, 2)      | float32 | forward speed, turn rate in [-1, 1]        |
+| ... with ``message_dim = D``         | (M, N, 2 + D)  | float32 | then the D message values in [-1, 1] (docs/messages.md) |
 | ... with ``action_type="discrete"``  | (M, N)         | int64   | ``Categorical(K)``: index into ``action_table`` |
 | ... and ``categorical_actions=False`` | (M, N, K)     | int64   | ``OneHot(K)``: the index one-hot encoded   |
 | ``("robots", "reward")``             | (M, N, 1)      | float32 | each robot's reward                        |
@@ -138,7 +139,7 @@ class SwarmTorchRLEnv(EnvBase):
             )
         self.observation_spec = observation
         if not self.engine.discrete:
-            action = Bounded(low=-1.0, high=1.0, shape=(m, n, 2), dtype=torch.float32, device=dev)
+            action = Bounded(low=-1.0, high=1.0, shape=(m, n, self.engine.action_width), dtype=torch.float32, device=dev)
         elif self.categorical_actions:
             action = Categorical(n=len(self.engine.action_table), shape=(m, n), dtype=torch.int64, device=dev)
         else:

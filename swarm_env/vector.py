@@ -125,6 +125,7 @@ from .channel import make_channel
 from .config import ActionType, InactiveMode, SafetyFilter, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
+from .messages import MessageHistory, history_steps, split_actions
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
 from .robots import robot_params
@@ -282,6 +283,8 @@ class SwarmVectorEnv(VectorEnv):
         """One robot's observation space (``SwarmEnv.observation_space(agent)``)."""
         n = self.n_robots
         self.discrete = config.control.action_type is ActionType.DISCRETE
+        self.message_dim = config.control.message_dim
+        """D, the message values after each robot's two motion values (``message_dim``; docs/messages.md)."""
         """Each robot's action is an index into ``action_table`` (``action_type="discrete"``)."""
         self.action_table = action_table(config) if self.discrete else None
         """Discrete mode: the (K, 2) commands (forward speed m/s, turn rate rad/s) the indices name; else None."""
@@ -290,9 +293,11 @@ class SwarmVectorEnv(VectorEnv):
             self.robot_action_space = gymnasium.spaces.Discrete(k)
             self.single_action_space = gymnasium.spaces.MultiDiscrete(np.full(n, k, dtype=np.int64))
         else:
-            self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
-            self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, 2), dtype=np.float32)
-        """One robot's action space; one copy's actions: (N, 2) floats, or (N,) indices in discrete mode."""
+            width = self.action_width
+            self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(width,), dtype=np.float32)
+            self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, width), dtype=np.float32)
+        """One robot's action space; one copy's actions: (N, 2 + D) floats (D = ``message_dim``), or (N,)
+        indices in discrete mode."""
         self.single_observation_space = gymnasium.spaces.Box(
             low=np.tile(low, (n, 1)), high=np.tile(high, (n, 1)), dtype=np.float32
         )
@@ -350,6 +355,16 @@ class SwarmVectorEnv(VectorEnv):
         """Every info key: name, dtype, per robot or per copy, what a reset writes (:mod:`swarm_env.infos`)."""
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
+        self._messages = None if not self.message_dim else MessageHistory(
+            m, self.n_robots, self.message_dim, history_steps(config.radio.radio_expire_s, config.physics.dt_s),
+            self.obs_layout.message_age_bound_s,
+        )
+        """The messages sent in each copy's last steps (``message_dim`` > 0), or None."""
+
+    @property
+    def action_width(self) -> int:
+        """Values of one robot's continuous action: 2 motion values, then ``message_dim`` message values."""
+        return 2 + self.message_dim
 
     # -- API -------------------------------------------------------------------------------
 
@@ -427,6 +442,9 @@ class SwarmVectorEnv(VectorEnv):
         here, so one step checks its actions once)."""
         if self.discrete:  # the actuation stage's lookup; from here on the continuous path
             action_array = discrete_actions(action_array, self.action_table, self._row_limits)
+        messages = None
+        if self._messages is not None:  # the messages ride in this step's packets (sent in _sense)
+            action_array, messages = split_actions(action_array)
         self._external_active = external
         safety = None
         if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
@@ -436,6 +454,8 @@ class SwarmVectorEnv(VectorEnv):
         commands = self._actuate(action_array, external)
         self._simulate(commands)
         self._step_count += 1
+        if messages is not None:
+            self._messages.send(messages, self._step_count)
         schedule = self._schedule  # an adaptive turn is decided on what the robots reported last
         schedule.update(self._step_count * self.config.physics.dt_s,
                         self._sensed_node_error() if schedule.reads_node_error else None)
@@ -824,6 +844,8 @@ class SwarmVectorEnv(VectorEnv):
         self._node_of_row[rows] = self._formations[copy].node_of_robot
         self._offsets_m[rows] = self._formations[copy].offsets_m
         self._step_count[copy] = 0
+        if self._messages is not None:
+            self._messages.reset_copies([copy])
         used = self._energy_used_j.copy()  # never in place: the last step's infos hold the old array
         used[rows] = 0.0
         self._energy_used_j = used
@@ -901,9 +923,22 @@ class SwarmVectorEnv(VectorEnv):
             slot_offsets_m=offsets,
             same_node=same_node,
         )
+        if self._messages is not None:  # what each robot heard from its table's neighbours
+            self._observe_messages(obs, first, stop, steps, prox.neighbour_idx, readings)
         if self._task is not None:  # the task's fields, after the engine's
             self._observe_task(obs, first, stop, positions, headings, slots)
         return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
+
+    def _observe_messages(self, obs: np.ndarray, first: int, stop: int, steps: np.ndarray, sender: np.ndarray,
+                          readings: Readings) -> None:
+        """Write ``nbr_message`` and ``nbr_message_age_s`` of copies ``first .. stop - 1`` into
+        ``obs`` (their rows): the messages their last decoded packets carried (:mod:`swarm_env.messages`)."""
+        layout = self.obs_layout
+        values, age_s = self._messages.received(
+            first, stop, steps, sender, readings.nbr_valid, readings.nbr_age_s, self.config.physics.dt_s
+        )
+        obs[:, layout.slices["nbr_message"]] = values.reshape(obs.shape[0], -1)
+        obs[:, layout.slices["nbr_message_age_s"]] = age_s
 
     def _timed(
         self, time_s: np.ndarray, first: int, stop: int, lockstep: bool, node: np.ndarray
@@ -969,7 +1004,7 @@ class SwarmVectorEnv(VectorEnv):
         require_running(self._ended)
         if self.discrete:
             return checked_indices(actions, self.n_envs, self.n_robots, len(self.action_table))
-        return checked_actions(actions, self.n_envs, self.n_robots)
+        return checked_actions(actions, self.n_envs, self.n_robots, self.action_width)
 
     def _validate_active_nodes(self, active_nodes: Any) -> np.ndarray:
         """(M, n_nodes) bool active nodes, or ValueError naming the shape or values allowed."""
@@ -1088,21 +1123,22 @@ def require_running(ended: np.ndarray) -> None:
         )
 
 
-def checked_actions(actions: Any, n_envs: int, n_robots: int) -> np.ndarray:
-    """(M N, 2) float64 actions from (M, N, 2) ``actions``, or ValueError naming the offending
-    copies and robots."""
-    shape = (n_envs, n_robots, 2)
+def checked_actions(actions: Any, n_envs: int, n_robots: int, width: int = 2) -> np.ndarray:
+    """(M N, W) float64 actions from (M, N, W) ``actions`` (W = ``width``: 2 motion values, then the
+    messages), or ValueError naming the offending copies and robots."""
+    shape = (n_envs, n_robots, width)
     try:
         stacked = np.asarray(actions, dtype=np.float64)
     except (ValueError, TypeError) as error:
         raise ValueError(f"actions must be a numeric array of shape {shape}: {error}") from None
     if stacked.shape != shape:
-        raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, 2) = {shape}")
+        detail = "2 motion values" if width == 2 else f"2 motion values + message_dim = {width - 2} message values"
+        raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, {width}) = {shape} ({detail})")
     finite = np.isfinite(stacked).all(axis=2)
     if not finite.all():
         bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
         raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
-    return stacked.reshape(-1, 2)
+    return stacked.reshape(-1, width)
 
 
 def checked_indices(actions: Any, n_envs: int, n_robots: int, n_entries: int) -> np.ndarray:

@@ -1,0 +1,87 @@
+"""Learned messages over the radio: what each robot last heard from each sensed neighbour.
+
+With ``message_dim = D > 0`` every robot's continuous action carries D values in [-1, 1] after
+its two motion values (clipped like them).  The message chosen in the action of step t rides in
+every packet the robot sends during step t's radio stage, so robot i knows robot j's message of
+step t exactly when i decoded a packet from j at step t.  Which packets are decoded is the
+channel's business (:mod:`swarm_env.radio`, :mod:`swarm_env.channel`): this module reads it from
+the sensing stage's packet ages, which record when each listed link was last heard.
+
+Why packet ages suffice: a link's age ``nbr_age_s`` is (step - the last step a packet of that
+sender was decoded) x dt, for every link in the neighbour table (a link unheard for
+``radio_expire_s`` leaves the table).  The last decoded packet carried the message the sender
+chose in that step, so the message a robot holds from neighbour j is j's message of step
+``t - age / dt``.  Each copy keeps the messages its robots sent in the last
+``floor(radio_expire_s / dt) + 1`` steps (:class:`MessageHistory`, a ring buffer), and one gather
+reads every (receiver, neighbour slot) pair: no per-packet work, no random number (a run with
+messages sees the same channel and sensor draws as one without).  On the ideal channel every age
+is 0: every listed link delivers every step.
+
+The observation's ``nbr_message`` (K, D) and ``nbr_message_age_s`` (K,): a slot with no message
+yet (padding, or a neighbour whose only decoded packets were sent at the reset, before any
+action) reads zeros and the age bound ``radio_expire_s``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["MessageHistory", "history_steps", "split_actions"]
+
+
+def history_steps(expire_s: float, dt_s: float) -> int:
+    """Steps of sent messages each copy keeps: one per packet age a tracked link can have,
+    0 .. floor(``expire_s`` / ``dt_s``) (the radio's own expiry test, with its tolerance)."""
+    return math.floor(expire_s / dt_s + 1e-9) + 1
+
+
+def split_actions(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(rows, 2) motion actions and (rows, D) float32 messages clipped to [-1, 1] of (rows, 2 + D) actions."""
+    return actions[:, :2], np.clip(actions[:, 2:], -1.0, 1.0).astype(np.float32)
+
+
+class MessageHistory:
+    """The messages each robot of M copies sent in the last H steps, and what the others heard of them."""
+
+    def __init__(self, n_copies: int, n_robots: int, message_dim: int, n_steps: int, age_bound_s: float) -> None:
+        self.n_robots = n_robots
+        self.message_dim = message_dim
+        self.n_steps = n_steps
+        """H, the steps kept (:func:`history_steps`)."""
+        self.age_bound_s = age_bound_s
+        """Age reported where no message has arrived, s."""
+        self.sent = np.zeros((n_copies, n_steps, n_robots, message_dim), dtype=np.float32)
+        """(M, H, N, D) the message robot i of copy m sent at step s, at [m, s % H, i]."""
+
+    def reset_copies(self, copies: list[int]) -> None:
+        """Forget the messages of ``copies`` (their episodes restart at step 0)."""
+        self.sent[copies] = 0.0
+
+    def send(self, messages: np.ndarray, step: np.ndarray) -> None:
+        """Record (M N, D) ``messages`` as sent at each copy's (M,) ``step``."""
+        copies = self.sent.shape[0]
+        self.sent[np.arange(copies), step % self.n_steps] = messages.reshape(copies, self.n_robots, self.message_dim)
+
+    def received(
+        self, first: int, stop: int, step: np.ndarray, sender: np.ndarray, valid: np.ndarray, age_s: np.ndarray,
+        dt_s: float,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(rows, K, D) the last message each robot of copies ``first .. stop - 1`` received from
+        each neighbour slot, and (rows, K) its age, s.
+
+        ``step`` (copies,) each copy's step count; ``sender`` (rows, K) the slot's robot as a row
+        counted from copy ``first``'s first robot (-1 = none); ``valid`` (rows, K) the slot holds
+        a sensed robot; ``age_s`` (rows, K) its packet age, s (0 on the ideal channel).
+        """
+        n, h = self.n_robots, self.n_steps
+        rows, k = sender.shape
+        row_step = np.repeat(step, n)[:, None]
+        sent_step = row_step - np.rint(age_s / dt_s).astype(np.int64)
+        has_message = valid & (sent_step >= 1)  # step 0 is the reset: no action, no message yet
+        safe_sender = np.maximum(sender, 0)
+        copy, robot = np.divmod(safe_sender, n)
+        flat = (copy * h + sent_step % h) * n + robot
+        values = self.sent[first:stop].reshape(-1, self.message_dim)[flat.reshape(-1)].reshape(rows, k, self.message_dim)
+        return np.where(has_message[:, :, None], values, np.float32(0.0)), np.where(has_message, age_s, self.age_bound_s)

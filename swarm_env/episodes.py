@@ -57,6 +57,7 @@ import numpy as np
 
 from swarm_env import SwarmConfig, metrics
 from swarm_env.env import SwarmEnv
+from swarm_env.messages import silent_messages
 from swarm_env.vector import SwarmVectorEnv
 
 __all__ = ["EpisodeResult", "record_episode", "record_episodes", "rows_independent"]
@@ -261,7 +262,7 @@ def _run(
 
     for _ in range(horizon):
         batch = np.stack([obs[a] for a in agents])
-        actions = np.asarray(controller.act(batch))
+        actions = silent_messages(np.asarray(controller.act(batch)), env.config.control.message_dim)
         active.append(env.active_nodes)
         obs, reward, terminations, truncations, infos = env.step(dict(zip(agents, actions)))
         commands.append(env.commands.normalised.copy())
@@ -330,7 +331,7 @@ def _run_batch(
     steps = np.full(m, horizon)
     running = np.ones(m, dtype=bool)
     for t in range(horizon):
-        actions = np.asarray(controller.act(obs.reshape(m * n, -1)))
+        actions = silent_messages(np.asarray(controller.act(obs.reshape(m * n, -1))), cfg.control.message_dim)
         active.append(venv.active_nodes)
         obs, reward, terminated, truncated, info = venv.step(actions.reshape(m, n, *actions.shape[1:]))  # (M N,) indices in discrete mode
         commands.append(venv.commands.normalised.reshape(m, n, 2).copy())

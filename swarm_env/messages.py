@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-__all__ = ["MessageHistory", "history_steps", "split_actions"]
+__all__ = ["MessageHistory", "history_steps", "silent_messages", "split_actions"]
 
 
 def history_steps(expire_s: float, dt_s: float) -> int:
@@ -42,6 +42,14 @@ def split_actions(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return actions[:, :2], np.clip(actions[:, 2:], -1.0, 1.0).astype(np.float32)
 
 
+def silent_messages(actions: np.ndarray, message_dim: int) -> np.ndarray:
+    """(rows, 2 + D) actions from a controller's: its (rows, 2) motion values get D zero messages
+    (a controller that does not talk, such as the reference ones, says 0); any other array as given."""
+    if message_dim and actions.ndim == 2 and actions.shape[1] == 2:
+        return np.concatenate([actions, np.zeros((actions.shape[0], message_dim))], axis=1)
+    return actions
+
+
 class MessageHistory:
     """The messages each robot of M copies sent in the last H steps, and what the others heard of them."""
 
@@ -49,20 +57,27 @@ class MessageHistory:
         self.n_robots = n_robots
         self.message_dim = message_dim
         self.n_steps = n_steps
-        """H, the steps kept (:func:`history_steps`)."""
+        """H, the steps kept (:func:`history_steps`; 1 on the ideal channel, where every age is 0)."""
         self.age_bound_s = age_bound_s
         """Age reported where no message has arrived, s."""
-        self.sent = np.zeros((n_copies, n_steps, n_robots, message_dim), dtype=np.float32)
-        """(M, H, N, D) the message robot i of copy m sent at step s, at [m, s % H, i]."""
+        self.sent = np.zeros((n_copies * n_robots, n_steps, message_dim), dtype=np.float32)
+        """(M N, H, D) the message robot row r sent at step s, at [r, s % H] (rows copy by copy)."""
+        self._rows = np.arange(n_copies * n_robots)
 
     def reset_copies(self, copies: list[int]) -> None:
         """Forget the messages of ``copies`` (their episodes restart at step 0)."""
-        self.sent[copies] = 0.0
+        n = self.n_robots
+        for copy in copies:
+            self.sent[copy * n : (copy + 1) * n] = 0.0
 
     def send(self, messages: np.ndarray, step: np.ndarray) -> None:
         """Record (M N, D) ``messages`` as sent at each copy's (M,) ``step``."""
-        copies = self.sent.shape[0]
-        self.sent[np.arange(copies), step % self.n_steps] = messages.reshape(copies, self.n_robots, self.message_dim)
+        if self.n_steps == 1:
+            self.sent[:, 0] = messages
+        elif (step == step[0]).all():  # the copies in lockstep: one slice
+            self.sent[:, int(step[0]) % self.n_steps] = messages
+        else:
+            self.sent[self._rows, np.repeat(step % self.n_steps, self.n_robots)] = messages
 
     def received(
         self, first: int, stop: int, step: np.ndarray, sender: np.ndarray, valid: np.ndarray, age_s: np.ndarray,
@@ -75,13 +90,16 @@ class MessageHistory:
         counted from copy ``first``'s first robot (-1 = none); ``valid`` (rows, K) the slot holds
         a sensed robot; ``age_s`` (rows, K) its packet age, s (0 on the ideal channel).
         """
-        n, h = self.n_robots, self.n_steps
+        n, h, d = self.n_robots, self.n_steps, self.message_dim
         rows, k = sender.shape
-        row_step = np.repeat(step, n)[:, None]
-        sent_step = row_step - np.rint(age_s / dt_s).astype(np.int64)
-        has_message = valid & (sent_step >= 1)  # step 0 is the reset: no action, no message yet
-        safe_sender = np.maximum(sender, 0)
-        copy, robot = np.divmod(safe_sender, n)
-        flat = (copy * h + sent_step % h) * n + robot
-        values = self.sent[first:stop].reshape(-1, self.message_dim)[flat.reshape(-1)].reshape(rows, k, self.message_dim)
+        block = self.sent[first * n : stop * n].reshape(-1, d)
+        # padding (-1) indexes the block's last rows: a valid index, masked below
+        if h == 1:  # the ideal channel: every listed link delivered this step's message
+            index = sender
+            has_message = valid & (np.repeat(step, n)[:, None] >= 1) if (step < 1).any() else valid
+        else:
+            sent_step = np.repeat(step, n)[:, None] - np.rint(age_s * (1.0 / dt_s)).astype(np.intp)
+            index = sender * h + sent_step % h
+            has_message = valid & (sent_step >= 1)  # step 0 is the reset: no action, no message yet
+        values = block[index.reshape(-1)].reshape(rows, k, d)
         return np.where(has_message[:, :, None], values, np.float32(0.0)), np.where(has_message, age_s, self.age_bound_s)

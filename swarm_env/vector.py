@@ -356,7 +356,8 @@ class SwarmVectorEnv(VectorEnv):
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
         self._messages = None if not self.message_dim else MessageHistory(
-            m, self.n_robots, self.message_dim, history_steps(config.radio.radio_expire_s, config.physics.dt_s),
+            m, self.n_robots, self.message_dim,
+            1 if self._channel.age_bound_s is None else history_steps(config.radio.radio_expire_s, config.physics.dt_s),
             self.obs_layout.message_age_bound_s,
         )
         """The messages sent in each copy's last steps (``message_dim`` > 0), or None."""

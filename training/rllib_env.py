@@ -95,7 +95,7 @@ class SwarmRobotsVectorEnv(VectorEnv):
         if self.engine.discrete:  # indices, checked by the engine
             actions = np.asarray(actions).reshape(self.n_copies, self.n_robots)
         else:
-            actions = np.clip(np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n_robots, 2), -1.0, 1.0)
+            actions = np.clip(np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n_robots, -1), -1.0, 1.0)
         obs, rewards, terminated, truncated, info = self.engine.step(actions)
         ended = terminated | truncated
         infos: dict[str, Any] = {}

@@ -225,12 +225,12 @@ class _CopyGroup:
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
         if self.venv.discrete:  # indices, checked by the engine
             return self._advance(np.asarray(actions).reshape(self.n_copies, self.n))
-        actions = np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, 2)
+        actions = np.asarray(actions, dtype=np.float64).reshape(self.n_copies, self.n, -1)  # 2 + message_dim values
         if self.residual_scale is not None:
             reference = self.reference_actions().reshape(-1, 2)
             parked = None if self.gate is None else self._gated_rows()
             actions = residual_actions(reference, actions.reshape(-1, 2), self.residual_scale, parked)
-        return self._advance(actions.reshape(self.n_copies, self.n, 2))
+        return self._advance(actions.reshape(self.n_copies, self.n, -1))
 
     def expert_step(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]], np.ndarray]:
         """Step every copy with the reference controller's actions; also return those actions."""
@@ -423,6 +423,9 @@ class SwarmVecEnv(VecEnv):
         if isinstance(action_space, gymnasium.spaces.Discrete) and reference is not None:
             raise ValueError(f"reference = {reference!r} (residual and expert modes) needs continuous actions; "
                              "this config has action_type='discrete'")
+        if action_space.shape != (2,) and reference is not None:
+            raise ValueError(f"reference = {reference!r} (residual and expert modes) acts on the 2 motion values; "
+                             f"this config's actions have {action_space.shape[0]} (message_dim > 0)")
         robots = [probe.num_agents_total for probe in probes]
         for probe, cfg in zip(probes[1:], configs[1:]):
             if (probe.obs_layout.size, probe.obs_layout.names) != (self.obs_layout.size, self.obs_layout.names):
@@ -510,7 +513,7 @@ class SwarmVecEnv(VecEnv):
     def step_async(self, actions: np.ndarray) -> None:
         start = time.perf_counter()
         actions = np.asarray(actions)
-        shape = (self.num_envs,) if isinstance(self.action_space, gymnasium.spaces.Discrete) else (self.num_envs, 2)
+        shape = (self.num_envs,) if isinstance(self.action_space, gymnasium.spaces.Discrete) else (self.num_envs, *self.action_space.shape)
         if actions.shape != shape:
             raise ValueError(f"actions must have shape {shape}, got {actions.shape}")
         if self._remote:

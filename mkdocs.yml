@@ -34,6 +34,7 @@ nav:
       - Observation: observation.md
       - Infos: infos.md
       - Configuration: config.md
+      - Messages over the radio: messages.md
       - Architecture: architecture.md
   - Results:
       - Results: results.md

@@ -25,7 +25,9 @@ Action space
 ``Box(-1, 1, (2,), float32)`` per robot; values outside are clipped.  With
 ``action_type="discrete"``, ``Discrete(K)`` per robot instead: an integer index into the K rows
 of ``swarm_env.action_table(config)`` ((forward speed m/s, turn rate rad/s); docs/actions.md),
-which then act as the continuous commands below.
+which then act as the continuous commands below.  With ``message_dim = D`` > 0 (continuous
+only), ``Box(-1, 1, (2 + D,))``: indices 2 .. 1 + D are a message that rides in the robot's
+radio packets (docs/messages.md).
 
 | index | meaning                     | maps to                                  |
 |-------|-----------------------------|------------------------------------------|
@@ -68,7 +70,8 @@ Observation space
 
 R = 2 x ``comm_range_m`` (noisy RSSI can over-read), V = R + the largest slot offset, E =
 ``radio_expire_s``.  A task (``task=...``, :mod:`swarm_env.tasks`, docs/tasks.md) appends its own
-scalar fields after these, named in ``obs_layout``.  ``state()``
+scalar fields after these, named in ``obs_layout``; with ``message_dim = D`` > 0,
+``nbr_message`` (K D) and ``nbr_message_age_s`` (K) come before them (docs/messages.md).  ``state()``
 (``state_space``) is the centralised-critic view: true positions (N x 2), heading cos/sin
 (N x 2) and ghost-node positions (n_nodes x 2), flattened.
 

@@ -55,13 +55,15 @@ class MessageHistory:
 
     def __init__(self, n_copies: int, n_robots: int, message_dim: int, n_steps: int, age_bound_s: float) -> None:
         self.n_robots = n_robots
+        self.n_copies = n_copies
         self.message_dim = message_dim
         self.n_steps = n_steps
         """H, the steps kept (:func:`history_steps`; 1 on the ideal channel, where every age is 0)."""
         self.age_bound_s = age_bound_s
         """Age reported where no message has arrived, s."""
-        self.sent = np.zeros((n_copies * n_robots, n_steps, message_dim), dtype=np.float32)
-        """(M N, H, D) the message robot row r sent at step s, at [r, s % H] (rows copy by copy)."""
+        self.sent = np.zeros((n_copies * n_robots + 1, n_steps, message_dim), dtype=np.float32)
+        """(M N + 1, H, D) the message robot row r sent at step s, at [r, s % H] (rows copy by copy);
+        the last row stays zero: the padding index -1 of a whole batch reads it, no mask needed."""
         self._rows = np.arange(n_copies * n_robots)
 
     def reset_copies(self, copies: list[int]) -> None:
@@ -72,34 +74,41 @@ class MessageHistory:
 
     def send(self, messages: np.ndarray, step: np.ndarray) -> None:
         """Record (M N, D) ``messages`` as sent at each copy's (M,) ``step``."""
+        sent = self.sent[:-1]
         if self.n_steps == 1:
-            self.sent[:, 0] = messages
+            sent[:, 0] = messages
         elif (step == step[0]).all():  # the copies in lockstep: one slice
-            self.sent[:, int(step[0]) % self.n_steps] = messages
+            sent[:, int(step[0]) % self.n_steps] = messages
         else:
-            self.sent[self._rows, np.repeat(step % self.n_steps, self.n_robots)] = messages
+            sent[self._rows, np.repeat(step % self.n_steps, self.n_robots)] = messages
 
     def received(
-        self, first: int, stop: int, step: np.ndarray, sender: np.ndarray, valid: np.ndarray, age_s: np.ndarray,
-        dt_s: float,
+        self, first: int, stop: int, step: int | np.ndarray, sender: np.ndarray, valid: np.ndarray,
+        age_s: np.ndarray, dt_s: float,
     ) -> tuple[np.ndarray, np.ndarray]:
         """(rows, K, D) the last message each robot of copies ``first .. stop - 1`` received from
         each neighbour slot, and (rows, K) its age, s.
 
-        ``step`` (copies,) each copy's step count; ``sender`` (rows, K) the slot's robot as a row
+        ``step`` (copies,) each copy's step count, or one int when they all are at the same step; ``sender`` (rows, K) the slot's robot as a row
         counted from copy ``first``'s first robot (-1 = none); ``valid`` (rows, K) the slot holds
-        a sensed robot; ``age_s`` (rows, K) its packet age, s (0 on the ideal channel).
+        a sensed robot (so ``sender`` >= 0); ``age_s`` (rows, K) its packet age, s (0 on the ideal
+        channel).
         """
         n, h, d = self.n_robots, self.n_steps, self.message_dim
         rows, k = sender.shape
-        block = self.sent[first * n : stop * n].reshape(-1, d)
-        # padding (-1) indexes the block's last rows: a valid index, masked below
+        whole = first == 0 and stop == self.n_copies
+        block = (self.sent if whole else self.sent[first * n : stop * n]).reshape(-1, d)
+        row_step = step if isinstance(step, (int, np.integer)) else np.repeat(step, n)[:, None]
         if h == 1:  # the ideal channel: every listed link delivered this step's message
-            index = sender
-            has_message = valid & (np.repeat(step, n)[:, None] >= 1) if (step < 1).any() else valid
+            index, sent_step = sender, row_step
         else:
-            sent_step = np.repeat(step, n)[:, None] - np.rint(age_s * (1.0 / dt_s)).astype(np.intp)
+            sent_step = row_step - np.rint(age_s * (1.0 / dt_s)).astype(np.intp)
             index = sender * h + sent_step % h
-            has_message = valid & (sent_step >= 1)  # step 0 is the reset: no action, no message yet
-        values = block[index.reshape(-1)].reshape(rows, k, d)
+        # A tracked link's packet is at most H - 1 steps old: once every copy is past step H,
+        # each valid slot holds a message of step >= 1 and padding reads the zero row.
+        if whole and np.min(step) >= h:
+            values = block[index.reshape(-1)].reshape(rows, k, d)
+            return values, np.where(valid, age_s, self.age_bound_s)
+        has_message = valid & (sent_step >= 1)  # step 0 is the reset: no action, no message yet
+        values = block[np.where(has_message, index, 0).reshape(-1)].reshape(rows, k, d)
         return np.where(has_message[:, :, None], values, np.float32(0.0)), np.where(has_message, age_s, self.age_bound_s)

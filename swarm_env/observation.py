@@ -7,7 +7,9 @@ by magic indices::
     rng = layout.get(obs_batch, "beacon_range_m")          # (B,)
     nbr = layout.get(obs_batch, "nbr_range_m")             # (B, K)
 
-Scalar fields come back with shape ``(B,)``, neighbour fields with shape ``(B, K)``.  A task
+Scalar fields come back with shape ``(B,)``, neighbour fields with shape ``(B, K)``, and
+``nbr_message`` (``message_dim`` D > 0: the messages heard, :mod:`swarm_env.messages`) with
+shape ``(B, K, D)``; the message block follows the neighbour fields.  A task
 (:mod:`swarm_env.tasks`, ``config.task``) appends its own scalar fields after the engine's; they
 are named in the layout like the others (``layout.task_names``).  Neighbour
 fields hold the K robots with the shortest sensed range (of the nearest few within radio range),

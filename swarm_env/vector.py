@@ -13,7 +13,7 @@ process (training, evaluation sweeps)::
 
     venv = swarm_env.vector_env(n_envs=8, scenario="four_nodes_10")
     obs, info = venv.reset(seed=0)                          # (M, N, obs_size) float32
-    obs, rewards, terminated, truncated, info = venv.step(actions)   # actions (M, N, 2)
+    obs, rewards, terminated, truncated, info = venv.step(actions)   # actions (M, N, 2 + message_dim)
     venv.reset(options={"reset_mask": terminated | truncated})       # start those copies again
 
 Contract
@@ -925,15 +925,16 @@ class SwarmVectorEnv(VectorEnv):
             same_node=same_node,
         )
         if self._messages is not None:  # what each robot heard from its table's neighbours
-            self._observe_messages(obs, first, stop, steps, prox.neighbour_idx, readings)
+            self._observe_messages(obs, first, stop, int(steps[0]) if lockstep else steps, prox.neighbour_idx, readings)
         if self._task is not None:  # the task's fields, after the engine's
             self._observe_task(obs, first, stop, positions, headings, slots)
         return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
 
-    def _observe_messages(self, obs: np.ndarray, first: int, stop: int, steps: np.ndarray, sender: np.ndarray,
+    def _observe_messages(self, obs: np.ndarray, first: int, stop: int, steps: int | np.ndarray, sender: np.ndarray,
                           readings: Readings) -> None:
-        """Write ``nbr_message`` and ``nbr_message_age_s`` of copies ``first .. stop - 1`` into
-        ``obs`` (their rows): the messages their last decoded packets carried (:mod:`swarm_env.messages`)."""
+        """Write ``nbr_message`` and ``nbr_message_age_s`` of copies ``first .. stop - 1`` (at
+        ``steps``: (copies,), or one int in lockstep) into ``obs`` (their rows): the messages
+        their last decoded packets carried (:mod:`swarm_env.messages`)."""
         layout = self.obs_layout
         values, age_s = self._messages.received(
             first, stop, steps, sender, readings.nbr_valid, readings.nbr_age_s, self.config.physics.dt_s

@@ -37,7 +37,7 @@ def _layout_rows(layout: swarm_env.ObsLayout) -> list[str]:
     rows = ["| field | width | indices | low | high | meaning |", "|---|---|---|---|---|---|"]
     for name in layout.names:
         where = layout.slices[name]
-        width = "1" if name in layout.scalar_names else "K"
+        width = "1" if name in layout.scalar_names else "K D" if name == "nbr_message" else "K"
         rows.append(f"| `{name}` | {width} | {_slice_text(where)} | {_bound_text(low[where.start])} | "
                     f"{_bound_text(high[where.start])} | {text[name]} |")
     return rows
@@ -72,6 +72,14 @@ def observation_markdown() -> str:
         "neighbour fields.",
         "",
         *_layout_rows(shared),
+        "",
+        "## Messages (`message_dim` = D > 0, here 4 on a shared channel)",
+        "",
+        "The message block follows the neighbour fields (and comes before a task's fields):",
+        "`nbr_message`, K D values slot-major (`obs_layout.get(obs, \"nbr_message\")` gives `(B, K, D)`), and",
+        "`nbr_message_age_s`, K values. The size grows by `(D + 1) K`. See [messages](messages.md).",
+        "",
+        *_layout_rows(swarm_env.obs_layout(swarm_env.make_config(radio_mac="aloha", message_dim=4))),
     ]
     return "\n".join(lines) + "\n"
 

@@ -98,17 +98,20 @@ class MessageHistory:
         rows, k = sender.shape
         whole = first == 0 and stop == self.n_copies
         block = (self.sent if whole else self.sent[first * n : stop * n]).reshape(-1, d)
-        row_step = step if isinstance(step, (int, np.integer)) else np.repeat(step, n)[:, None]
+        lockstep = isinstance(step, (int, np.integer))
+        row_step = step if lockstep else np.repeat(step, n)[:, None]
         if h == 1:  # the ideal channel: every listed link delivered this step's message
             index, sent_step = sender, row_step
         else:
-            sent_step = row_step - np.rint(age_s * (1.0 / dt_s)).astype(np.intp)
+            # ages are whole steps times dt (>= 0): adding 0.5 before the cast rounds them
+            sent_step = row_step - (age_s * (1.0 / dt_s) + 0.5).astype(np.intp)
             index = sender * h + sent_step % h
         # A tracked link's packet is at most H - 1 steps old: once every copy is past step H,
         # each valid slot holds a message of step >= 1 and padding reads the zero row.
-        if whole and np.min(step) >= h:
-            values = block[index.reshape(-1)].reshape(rows, k, d)
+        # (builtins on the lockstep int: np.min of a Python int costs more than the gather)
+        if whole and (step if lockstep else int(step.min())) >= h:
+            values = block.take(index.reshape(-1), axis=0).reshape(rows, k, d)
             return values, np.where(valid, age_s, self.age_bound_s)
         has_message = valid & (sent_step >= 1)  # step 0 is the reset: no action, no message yet
-        values = block[np.where(has_message, index, 0).reshape(-1)].reshape(rows, k, d)
+        values = block.take(np.where(has_message, index, 0).reshape(-1), axis=0).reshape(rows, k, d)
         return np.where(has_message[:, :, None], values, np.float32(0.0)), np.where(has_message, age_s, self.age_bound_s)

@@ -328,6 +328,9 @@ class ProcessVectorEnv(VectorEnv):
         if start_method not in START_METHODS:
             raise ValueError(f"start_method = {start_method!r} is invalid; allowed: {', '.join(START_METHODS)}")
         config = probe.config
+        if config.control.message_dim:  # the shared action buffer below is (M, N, 2) floats
+            raise ValueError(f"ProcessVectorEnv takes (M, N, 2) actions only: message_dim = {config.control.message_dim} "
+                             "needs the in-process SwarmVectorEnv (vector_env(n_workers=1))")
         config_data = config.to_dict()
         if SwarmConfig.from_dict(config_data) != config:  # pragma: no cover - a guard on to_dict
             raise ValueError("config does not survive to_dict/from_dict, so the workers would run another config")

@@ -93,6 +93,10 @@ def test_bad_configs_and_actions_are_refused_by_name():
         swarm_env.make_config("four_nodes_10", message_dim=2, action_type="discrete")
     with pytest.raises(ValueError, match="n_workers.*message_dim"):
         swarm_env.vector_env(n_envs=2, n_workers=2, scenario="four_nodes_10", message_dim=2)
+    from swarm_env.processes import ProcessVectorEnv
+
+    with pytest.raises(ValueError, match="ProcessVectorEnv.*message_dim = 2"):
+        ProcessVectorEnv(swarm_env.make_config("four_nodes_10", message_dim=2), n_envs=2, n_workers=2)
     env = swarm_env.parallel_env("four_nodes_10", message_dim=D)
     env.reset(seed=0)
     before = env.positions_m.copy()
@@ -109,10 +113,11 @@ def test_bad_configs_and_actions_are_refused_by_name():
         venv.step(np.zeros((2, 10, 2)))
 
 
-def test_pettingzoo_parallel_api_test_passes_with_messages():
-    from pettingzoo.test import parallel_api_test
+def test_pettingzoo_api_tests_pass_with_messages():
+    from pettingzoo.test import api_test, parallel_api_test
 
     parallel_api_test(swarm_env.parallel_env("four_nodes_10", message_dim=2, max_cycles=30), num_cycles=30)
+    api_test(swarm_env.env("four_nodes_10", message_dim=2, max_cycles=20), num_cycles=20)
 
 
 # -- delivery ---------------------------------------------------------------------------------

@@ -175,6 +175,9 @@ class DiscreteController:
         self.limits = np.array([config.robot.max_speed_mps, config.robot.max_turn_rate_radps])
         self.indices_out = config.control.action_type is ActionType.DISCRETE
         """Return indices (a discrete env) rather than normalised table rows."""
+        self.symbols = config.control.message_levels ** config.control.message_dim if self.indices_out else 1
+        """Message symbols per table row of a discrete env (index ``row S + symbol``): the
+        controller does not talk, so it sends symbol 0."""
         self.name = f"{getattr(controller, 'name', type(controller).__name__)}+discrete"
 
     @property
@@ -190,7 +193,7 @@ class DiscreteController:
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         indices = nearest_entries(self.inner.act(obs), self.table, self.limits)
-        return indices if self.indices_out else self.table[indices] / self.limits
+        return indices * self.symbols if self.indices_out else self.table[indices] / self.limits
 
 
 def register_loader(prefix: str, loader: PolicyLoader) -> None:

@@ -351,6 +351,10 @@ def _coerce_points(obj: Any, name: str) -> None:
 MAX_MESSAGE_DIM = 64
 """Largest ``message_dim``: the observation grows by K (D + 1) values."""
 
+MAX_MESSAGE_SYMBOLS = 256
+"""Largest discrete message alphabet (``message_levels ** message_dim``): one robot's Discrete(K S)
+action has K S entries, one output each in a Q-network."""
+
 MAX_ACTION_TABLE_ROWS = 4096
 """Most rows of ``action_table`` (a Q-network has one output per row)."""
 
@@ -978,7 +982,9 @@ class ControlConfig:
     action_table: tuple[tuple[float, float], ...] = ()
     """Discrete mode's K commands as (forward speed m/s, turn rate rad/s) rows; empty: the default table (docs/actions.md)."""
     message_dim: int = 0
-    """D values in [-1, 1] each robot's action adds to send in its radio packets (continuous actions only); 0: no messages (docs/messages.md)."""
+    """D message values in [-1, 1] each robot sends in its radio packets (continuous: D more action values; discrete: a symbol of the alphabet); 0: no messages (docs/messages.md)."""
+    message_levels: int = 2
+    """Discrete mode with messages: the levels of each message value, evenly spaced in [-1, 1]; the alphabet has levels ** message_dim symbols."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
@@ -987,10 +993,12 @@ class ControlConfig:
         _coerce_action_table(self)
         if not 0 <= self.message_dim <= MAX_MESSAGE_DIM:
             _fail("ControlConfig", "message_dim", self.message_dim, f"must be an integer in 0..{MAX_MESSAGE_DIM}")
-        if self.message_dim and self.action_type is ActionType.DISCRETE:
+        if not 2 <= self.message_levels <= MAX_MESSAGE_SYMBOLS:
+            _fail("ControlConfig", "message_levels", self.message_levels, f"must be an integer in 2..{MAX_MESSAGE_SYMBOLS}")
+        if self.action_type is ActionType.DISCRETE and self.message_levels ** self.message_dim > MAX_MESSAGE_SYMBOLS:
             _fail("ControlConfig", "message_dim", self.message_dim,
-                  "messages need action_type='continuous' (a discrete message alphabet is not implemented yet); "
-                  "set message_dim=0 or action_type='continuous'")
+                  f"with action_type='discrete' the alphabet has message_levels ** message_dim = "
+                  f"{self.message_levels} ** {self.message_dim} symbols; at most {MAX_MESSAGE_SYMBOLS} are allowed")
         _coerce_enum(self, "low_level", LowLevel)
         _coerce_enum(self, "rls_rate", RlsRate)
         _probability(self, "param_uncertainty", "disturbance_frac")

@@ -25,9 +25,10 @@ Action space
 ``Box(-1, 1, (2,), float32)`` per robot; values outside are clipped.  With
 ``action_type="discrete"``, ``Discrete(K)`` per robot instead: an integer index into the K rows
 of ``swarm_env.action_table(config)`` ((forward speed m/s, turn rate rad/s); docs/actions.md),
-which then act as the continuous commands below.  With ``message_dim = D`` > 0 (continuous
-only), ``Box(-1, 1, (2 + D,))``: indices 2 .. 1 + D are a message that rides in the robot's
-radio packets (docs/messages.md).
+which then act as the continuous commands below.  With ``message_dim = D`` > 0,
+``Box(-1, 1, (2 + D,))``: indices 2 .. 1 + D are a message that rides in the robot's radio
+packets (docs/messages.md); in discrete mode ``Discrete(K S)``, index ``row S + symbol`` of the
+S-symbol message alphabet.
 
 | index | meaning                     | maps to                                  |
 |-------|-----------------------------|------------------------------------------|
@@ -345,7 +346,7 @@ class SwarmEnv(ParallelEnv):
         """ValueError naming ``agent`` unless ``action`` is a finite (2 + D,) action (D =
         ``message_dim``), or in discrete mode an integer index into the action table (state unchanged)."""
         if self._engine.discrete:
-            _check_index(agent, action, len(self._engine.action_table))
+            _check_index(agent, action, self._engine.n_actions)
             return
         shape = (self._engine.action_width,)
         try:
@@ -395,7 +396,7 @@ class SwarmEnv(ParallelEnv):
     def _validate_indices(self, values: list[Any]) -> np.ndarray:
         """(N,) intp discrete actions from the agents' values in agent order, checked as one
         array; on a bad one, ValueError from :func:`_check_index` naming the first bad agent."""
-        n_entries = len(self._engine.action_table)
+        n_entries = self._engine.n_actions
         try:
             stacked = np.asarray(values)
         except (ValueError, TypeError):

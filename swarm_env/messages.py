@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-__all__ = ["MessageHistory", "history_steps", "silent_messages", "split_actions"]
+__all__ = ["MessageHistory", "history_steps", "message_codebook", "silent_messages", "split_actions", "split_indices"]
 
 
 def history_steps(expire_s: float, dt_s: float) -> int:
@@ -40,6 +40,22 @@ def history_steps(expire_s: float, dt_s: float) -> int:
 def split_actions(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(rows, 2) motion actions and (rows, D) float32 messages clipped to [-1, 1] of (rows, 2 + D) actions."""
     return actions[:, :2], np.clip(actions[:, 2:], -1.0, 1.0).astype(np.float32)
+
+
+def message_codebook(message_dim: int, levels: int) -> np.ndarray:
+    """(S, D) float32 the discrete message alphabet, S = ``levels ** message_dim``: row s holds the
+    base-``levels`` digits of s, most significant first, as evenly spaced values in [-1, 1]
+    (``levels`` = 2, D = 2: (-1, -1), (-1, 1), (1, -1), (1, 1))."""
+    values = np.linspace(-1.0, 1.0, levels)
+    digits = np.unravel_index(np.arange(levels**message_dim), (levels,) * message_dim)
+    return values[np.stack(digits, axis=1)].astype(np.float32).reshape(-1, message_dim)
+
+
+def split_indices(indices: np.ndarray, codebook: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(rows,) action-table rows and (rows, D) messages of (rows,) discrete indices ``row S + symbol``
+    (S = ``len(codebook)`` symbols per table row)."""
+    rows, symbols = np.divmod(indices, len(codebook))
+    return rows, codebook[symbols]
 
 
 def silent_messages(actions: np.ndarray, message_dim: int) -> np.ndarray:

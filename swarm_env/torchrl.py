@@ -22,7 +22,7 @@ wrapper)
 |--------------------------------------|----------------|---------|-------------------------------------------|
 | ``("robots", "observation")``        | (M, N, obs)    | float32 | each robot's observation (``obs_layout``, a task's fields included) |
 | ``("robots", "action")``             | (M, N, 2)      | float32 | forward speed, turn rate in [-1, 1]        |
-| ... with ``message_dim = D``         | (M, N, 2 + D)  | float32 | then the D message values in [-1, 1] (docs/messages.md) |
+| ... with ``message_dim = D``         | (M, N, 2 + D)  | float32 | then the D message values in [-1, 1] (docs/messages.md); discrete: ``Categorical(K S)`` |
 | ... with ``action_type="discrete"``  | (M, N)         | int64   | ``Categorical(K)``: index into ``action_table`` |
 | ... and ``categorical_actions=False`` | (M, N, K)     | int64   | ``OneHot(K)``: the index one-hot encoded   |
 | ``("robots", "reward")``             | (M, N, 1)      | float32 | each robot's reward                        |
@@ -141,9 +141,9 @@ class SwarmTorchRLEnv(EnvBase):
         if not self.engine.discrete:
             action = Bounded(low=-1.0, high=1.0, shape=(m, n, self.engine.action_width), dtype=torch.float32, device=dev)
         elif self.categorical_actions:
-            action = Categorical(n=len(self.engine.action_table), shape=(m, n), dtype=torch.int64, device=dev)
+            action = Categorical(n=self.engine.n_actions, shape=(m, n), dtype=torch.int64, device=dev)
         else:
-            k = len(self.engine.action_table)
+            k = self.engine.n_actions
             action = OneHot(n=k, shape=(m, n, k), dtype=torch.int64, device=dev)
         self.action_spec = Composite(
             {GROUP: Composite(action=action, shape=(m, n), device=dev)},

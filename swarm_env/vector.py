@@ -125,7 +125,7 @@ from .channel import make_channel
 from .config import ActionType, InactiveMode, SafetyFilter, SwarmConfig
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
-from .messages import MessageHistory, history_steps, split_actions
+from .messages import MessageHistory, history_steps, message_codebook, split_actions, split_indices
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
 from .robots import robot_params
@@ -288,8 +288,11 @@ class SwarmVectorEnv(VectorEnv):
         """Each robot's action is an index into ``action_table`` (``action_type="discrete"``)."""
         self.action_table = action_table(config) if self.discrete else None
         """Discrete mode: the (K, 2) commands (forward speed m/s, turn rate rad/s) the indices name; else None."""
+        self.message_codebook = (message_codebook(self.message_dim, config.control.message_levels)
+                                 if self.discrete and self.message_dim else None)
+        """Discrete mode with messages: the (S, D) alphabet (:func:`swarm_env.messages.message_codebook`); else None."""
         if self.discrete:
-            k = len(self.action_table)
+            k = self.n_actions
             self.robot_action_space = gymnasium.spaces.Discrete(k)
             self.single_action_space = gymnasium.spaces.MultiDiscrete(np.full(n, k, dtype=np.int64))
         else:
@@ -361,6 +364,12 @@ class SwarmVectorEnv(VectorEnv):
             self.obs_layout.message_age_bound_s,
         )
         """The messages sent in each copy's last steps (``message_dim`` > 0), or None."""
+
+    @property
+    def n_actions(self) -> int:
+        """Discrete mode: the entries of one robot's ``Discrete``, K table rows x S message symbols
+        (index ``row S + symbol``; S = 1 without messages)."""
+        return len(self.action_table) * (1 if self.message_codebook is None else len(self.message_codebook))
 
     @property
     def action_width(self) -> int:
@@ -441,10 +450,12 @@ class SwarmVectorEnv(VectorEnv):
         discrete mode (M N,) table indices) and (M, n_nodes) bool active nodes or None, the env
         reset and no copy ended (``SwarmEnv`` checks its per-agent dicts itself and comes in
         here, so one step checks its actions once)."""
+        messages = None
+        if self.message_codebook is not None:  # index = table row x S + message symbol
+            action_array, messages = split_indices(action_array, self.message_codebook)
         if self.discrete:  # the actuation stage's lookup; from here on the continuous path
             action_array = discrete_actions(action_array, self.action_table, self._row_limits)
-        messages = None
-        if self._messages is not None:  # the messages ride in this step's packets (sent in _sense)
+        elif self._messages is not None:  # the messages ride in this step's packets (sent in _sense)
             action_array, messages = split_actions(action_array)
         self._external_active = external
         safety = None
@@ -1005,7 +1016,7 @@ class SwarmVectorEnv(VectorEnv):
             raise RuntimeError("call reset() first")
         require_running(self._ended)
         if self.discrete:
-            return checked_indices(actions, self.n_envs, self.n_robots, len(self.action_table))
+            return checked_indices(actions, self.n_envs, self.n_robots, self.n_actions)
         return checked_actions(actions, self.n_envs, self.n_robots, self.action_width)
 
     def _validate_active_nodes(self, active_nodes: Any) -> np.ndarray:

@@ -89,8 +89,8 @@ def test_bad_configs_and_actions_are_refused_by_name():
         swarm_env.make_config("four_nodes_10", message_dim=-1)
     with pytest.raises(ValueError, match="message_dim"):
         swarm_env.make_config("four_nodes_10", message_dim=1.5)
-    with pytest.raises(ValueError, match="message_dim.*continuous"):
-        swarm_env.make_config("four_nodes_10", message_dim=2, action_type="discrete")
+    with pytest.raises(ValueError, match="message_levels"):
+        swarm_env.make_config("four_nodes_10", message_dim=2, message_levels=1)
     with pytest.raises(ValueError, match="n_workers.*message_dim"):
         swarm_env.vector_env(n_envs=2, n_workers=2, scenario="four_nodes_10", message_dim=2)
     from swarm_env.processes import ProcessVectorEnv
@@ -287,3 +287,59 @@ def test_the_default_engine_has_no_message_fields_and_two_action_values():
     assert "nbr_message" not in layout.names and layout.size == 12 + 5 * 6
     venv = swarm_env.vector_env(n_envs=1, config=config)
     assert venv.single_action_space.shape == (10, 2) and venv._messages is None
+
+
+# -- discrete actions with a message alphabet -------------------------------------------------
+
+
+def test_the_codebook_is_every_level_combination_most_significant_first():
+    from swarm_env.messages import message_codebook
+
+    np.testing.assert_array_equal(message_codebook(2, 2), [[-1, -1], [-1, 1], [1, -1], [1, 1]])
+    book = message_codebook(3, 3)
+    assert book.shape == (27, 3) and len({tuple(r) for r in book.tolist()}) == 27
+    np.testing.assert_array_equal(book[5], [-1, 0, 1])  # 5 = 0 * 9 + 1 * 3 + 2
+
+
+def test_a_discrete_index_is_a_table_row_and_a_message_symbol():
+    """index = row S + symbol: the motion is the row's, the message the symbol's codeword, and
+    the episode's motion equals the plain discrete env fed the rows."""
+    config = swarm_env.make_config("four_nodes_10", action_type="discrete", message_dim=2, message_levels=3)
+    talking = swarm_env.vector_env(n_envs=2, config=config)
+    plain = swarm_env.vector_env(n_envs=2, scenario="four_nodes_10", action_type="discrete")
+    assert talking.robot_action_space.n == 15 * 9 and talking.n_actions == 135
+    size = plain.obs_layout.size
+    obs_a, _ = plain.reset(seed=2)
+    obs_b, _ = talking.reset(seed=2)
+    rng = np.random.default_rng(5)
+    book = talking.message_codebook
+    for _ in range(6):
+        rows, symbols = rng.integers(0, 15, (2, 10)), rng.integers(0, 9, (2, 10))
+        obs_a, reward_a, *_ = plain.step(rows)
+        obs_b, reward_b, *_ = talking.step(rows * 9 + symbols)
+        np.testing.assert_array_equal(obs_a, obs_b[..., :size])
+        np.testing.assert_array_equal(reward_a, reward_b)
+        sender = talking.sensed_neighbours
+        expected = book[symbols[np.arange(2)[:, None, None], np.maximum(sender, 0)]]
+        expected[sender < 0] = 0
+        np.testing.assert_array_equal(talking.obs_layout.get(obs_b, "nbr_message"), expected)
+    env = swarm_env.parallel_env(config=config)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"robot_2 must be an integer index.*0\.\.134, got 135"):
+        env.step({a: (135 if a == "robot_2" else 0) for a in env.agents})
+    with pytest.raises(ValueError, match="message_levels \\*\\* message_dim"):
+        swarm_env.make_config("four_nodes_10", action_type="discrete", message_dim=9, message_levels=2)
+
+
+def test_the_plus_discrete_controller_sends_symbol_0_in_a_talking_discrete_env():
+    from baselines import make_controller
+    from experiments.policies import DiscreteController
+
+    config = swarm_env.make_config("four_nodes_10", action_type="discrete", message_dim=2)
+    venv = swarm_env.vector_env(n_envs=1, config=config)
+    obs, _ = venv.reset(seed=0)
+    inner = make_controller("potential-field", venv.obs_layout, config)
+    wrapped = DiscreteController(inner, config)
+    wrapped.reset(10)
+    indices = wrapped.act(obs[0])
+    assert (indices % 4 == 0).all() and (indices < venv.n_actions).all()

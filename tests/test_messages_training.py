@@ -69,3 +69,24 @@ def test_benchmarl_mappo_trains_a_few_steps_with_messages_and_evaluates(tmp_path
     report = tmp_path / "eval.json"
     assert evaluate.main(["--policy", f"benchmarl:{out}", "--scenario", "one_node_4", "--episodes", "1", "--workers", "1",
                           "--set", "max_cycles=20", "--set", f"message_dim={D}", "--json", str(report)]) == 0
+
+
+def test_benchmarl_qmix_trains_a_few_steps_on_the_message_alphabet_and_evaluates(tmp_path):
+    """QMIX on Discrete(15 x 4): 15 table rows x a 2-value binary alphabet."""
+    pytest.importorskip("benchmarl")
+    from experiments import evaluate
+    from training import train as train_cli
+
+    out = tmp_path / "qmix"
+    assert train_cli.main([
+        "--backend", "benchmarl", "--algo", "qmix", "--out", str(out), "--scenario", "one_node_4", "--timesteps", "320",
+        "--seed", "0", "--n-envs", "4", "--set", "max_cycles=20", "--set", "message_dim=2", "--no-progress", "--no-tb",
+        "--hp", "experiment.evaluation_episodes=2", "--hp", "experiment.evaluation_interval=80", "--hp", "eval.episodes=2",
+        "--hp", "experiment.off_policy_collected_frames_per_batch=80", "--hp", "experiment.off_policy_n_optimizer_steps=2",
+        "--hp", "experiment.off_policy_train_batch_size=16", "--hp", "experiment.off_policy_memory_size=1000"]) == 0
+    config = swarm_env.SwarmConfig.from_yaml((out / "config.yml").read_text())
+    assert config.control.action_type == "discrete" and config.control.message_dim == 2
+    report = tmp_path / "eval.json"
+    assert evaluate.main(["--policy", f"benchmarl:{out}", "--scenario", "one_node_4", "--episodes", "1", "--workers", "1",
+                          "--set", "max_cycles=20", "--set", "action_type=discrete", "--set", "message_dim=2",
+                          "--json", str(report)]) == 0

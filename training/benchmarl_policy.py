@@ -151,6 +151,10 @@ def discrete_outputs(trained: SwarmConfig | None, config: SwarmConfig, where: An
         return {}
     table = swarm_env.action_table(trained)
     indices_out = config.control.action_type is ActionType.DISCRETE
+    alphabet = (trained.control.message_dim, trained.control.message_levels) if trained.control.message_dim else None
+    if alphabet is not None and (not indices_out or (config.control.message_dim, config.control.message_levels) != alphabet):
+        raise PolicyLayoutError(f"{where}: trained on discrete actions with a message alphabet (message_dim, "
+                                f"message_levels) = {alphabet}; evaluate it in an env of the same action_type and alphabet")
     if indices_out and not np.array_equal(swarm_env.action_table(config), table):
         raise PolicyLayoutError(f"{where}: trained on an action table of {len(table)} rows that differs from this "
                                 "env's action_table; evaluate with the trained table (or a continuous env)")

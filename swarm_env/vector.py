@@ -283,9 +283,9 @@ class SwarmVectorEnv(VectorEnv):
         """One robot's observation space (``SwarmEnv.observation_space(agent)``)."""
         n = self.n_robots
         self.discrete = config.control.action_type is ActionType.DISCRETE
-        self.message_dim = config.control.message_dim
-        """D, the message values after each robot's two motion values (``message_dim``; docs/messages.md)."""
         """Each robot's action is an index into ``action_table`` (``action_type="discrete"``)."""
+        self.message_dim = config.control.message_dim
+        """D, the message values each robot sends in its packets (``message_dim``; docs/messages.md)."""
         self.action_table = action_table(config) if self.discrete else None
         """Discrete mode: the (K, 2) commands (forward speed m/s, turn rate rad/s) the indices name; else None."""
         self.message_codebook = (message_codebook(self.message_dim, config.control.message_levels)
@@ -429,8 +429,9 @@ class SwarmVectorEnv(VectorEnv):
         return ResetResult(self.observations, self._reset_info(targets, deviation, min_separation))
 
     def step(self, actions: np.ndarray, active_nodes: np.ndarray | None = None) -> VectorStep:
-        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2), or (M, N)
-        integer indices into ``action_table`` in discrete mode.
+        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2 + D) (D =
+        ``message_dim``), or (M, N) integer indices into ``action_table`` (x the message
+        alphabet's S symbols) in discrete mode.
 
         ``active_nodes`` (M, n_nodes) bool, if given, replaces the schedule: those nodes are
         active for this step's commands, and the observation after the step reports them (and
@@ -446,8 +447,8 @@ class SwarmVectorEnv(VectorEnv):
         return self._step_checked(action_array, external)
 
     def _step_checked(self, action_array: np.ndarray, external: np.ndarray | None) -> VectorStep:
-        """:meth:`step` on arguments already checked: (M N, 2) finite float64 actions (in
-        discrete mode (M N,) table indices) and (M, n_nodes) bool active nodes or None, the env
+        """:meth:`step` on arguments already checked: (M N, 2 + D) finite float64 actions (in
+        discrete mode (M N,) indices) and (M, n_nodes) bool active nodes or None, the env
         reset and no copy ended (``SwarmEnv`` checks its per-agent dicts itself and comes in
         here, so one step checks its actions once)."""
         messages = None

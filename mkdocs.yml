@@ -34,6 +34,8 @@ nav:
       - Observation: observation.md
       - Infos: infos.md
       - Configuration: config.md
+      - Discrete actions: actions.md
+      - Messages over the radio: messages.md
       - Architecture: architecture.md
   - Results:
       - Results: results.md

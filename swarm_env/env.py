@@ -25,7 +25,10 @@ Action space
 ``Box(-1, 1, (2,), float32)`` per robot; values outside are clipped.  With
 ``action_type="discrete"``, ``Discrete(K)`` per robot instead: an integer index into the K rows
 of ``swarm_env.action_table(config)`` ((forward speed m/s, turn rate rad/s); docs/actions.md),
-which then act as the continuous commands below.
+which then act as the continuous commands below.  With ``message_dim = D`` > 0,
+``Box(-1, 1, (2 + D,))``: indices 2 .. 1 + D are a message that rides in the robot's radio
+packets (docs/messages.md); in discrete mode ``Discrete(K S)``, index ``row S + symbol`` of the
+S-symbol message alphabet.
 
 | index | meaning                     | maps to                                  |
 |-------|-----------------------------|------------------------------------------|
@@ -71,7 +74,8 @@ Observation space
 R = 2 x ``comm_range_m`` (noisy RSSI can over-read), V = R + the largest slot offset, E =
 ``radio_expire_s``; K_s = ``ir_static_rays`` (0 by default: no static-ray fields; rays at the
 body-frame bearings 2 pi k / K_s, :mod:`swarm_env.static_ir`).  A task (``task=...``, :mod:`swarm_env.tasks`, docs/tasks.md) appends its own
-scalar fields after these, named in ``obs_layout``.  ``state()``
+scalar fields after these, named in ``obs_layout``; with ``message_dim = D`` > 0,
+``nbr_message`` (K D) and ``nbr_message_age_s`` (K) come before them (docs/messages.md).  ``state()``
 (``state_space``) is the centralised-critic view: true positions (N x 2), heading cos/sin
 (N x 2) and ghost-node positions (n_nodes x 2), flattened.
 
@@ -343,22 +347,24 @@ class SwarmEnv(ParallelEnv):
         return dict(zip(self.possible_agents, self._engine.observations[0]))
 
     def check_action(self, agent: str, action: Any) -> None:
-        """ValueError naming ``agent`` unless ``action`` is a finite (2,) action, or in discrete
-        mode an integer index into the action table (state unchanged)."""
+        """ValueError naming ``agent`` unless ``action`` is a finite (2 + D,) action (D =
+        ``message_dim``), or in discrete mode an integer index into the action table (state unchanged)."""
         if self._engine.discrete:
-            _check_index(agent, action, len(self._engine.action_table))
+            _check_index(agent, action, self._engine.n_actions)
             return
+        shape = (self._engine.action_width,)
         try:
             array = np.asarray(action, dtype=np.float64)
         except (ValueError, TypeError):
-            raise ValueError(f"the action of {agent} must be a numeric array of shape (2,), got {action!r:.80}") from None
-        if array.shape != (2,):
-            raise ValueError(f"the action of {agent} must have shape (2,), got shape {array.shape}")
+            raise ValueError(f"the action of {agent} must be a numeric array of shape {shape}{self._width_note}, "
+                             f"got {action!r:.80}") from None
+        if array.shape != shape:
+            raise ValueError(f"the action of {agent} must have shape {shape}{self._width_note}, got shape {array.shape}")
         if not np.all(np.isfinite(array)):
             raise ValueError(f"the action of {agent} must be finite, got {array.tolist()}")
 
     def _validate_actions(self, actions: dict[str, Any]) -> np.ndarray:
-        """(N, 2) float64 actions in agent order, or ValueError naming the offending agents."""
+        """(N, 2 + D) float64 actions in agent order, or ValueError naming the offending agents."""
         if not isinstance(actions, dict):
             raise ValueError(f"actions must be a dict agent -> action, got {type(actions).__name__}")
         if len(actions) != len(self.agents) or actions.keys() != self._agent_set:
@@ -374,9 +380,10 @@ class SwarmEnv(ParallelEnv):
             stacked = np.asarray([actions[a] for a in self.possible_agents], dtype=np.float64)
         except (ValueError, TypeError):
             stacked = None
-        if stacked is None or stacked.shape != (len(self.possible_agents), 2):
-            bad = [a for a in self.possible_agents if np.shape(actions[a]) != (2,)]
-            raise ValueError(f"each action must have shape (2,); wrong shape for agents {bad}")
+        width = self._engine.action_width
+        if stacked is None or stacked.shape != (len(self.possible_agents), width):
+            bad = [a for a in self.possible_agents if np.shape(actions[a]) != (width,)]
+            raise ValueError(f"each action must have shape ({width},){self._width_note}; wrong shape for agents {bad}")
         if not np.isfinite(stacked).all():
             bad_rows = np.nonzero(~np.all(np.isfinite(stacked), axis=1))[0]
             raise ValueError(
@@ -384,10 +391,16 @@ class SwarmEnv(ParallelEnv):
             )
         return stacked
 
+    @property
+    def _width_note(self) -> str:
+        """What an action's values are, for the errors: empty without messages."""
+        d = self._engine.message_dim
+        return f" (2 motion values + message_dim = {d} message values)" if d else ""
+
     def _validate_indices(self, values: list[Any]) -> np.ndarray:
         """(N,) intp discrete actions from the agents' values in agent order, checked as one
         array; on a bad one, ValueError from :func:`_check_index` naming the first bad agent."""
-        n_entries = len(self._engine.action_table)
+        n_entries = self._engine.n_actions
         try:
             stacked = np.asarray(values)
         except (ValueError, TypeError):

@@ -7,7 +7,9 @@ by magic indices::
     rng = layout.get(obs_batch, "beacon_range_m")          # (B,)
     nbr = layout.get(obs_batch, "nbr_range_m")             # (B, K)
 
-Scalar fields come back with shape ``(B,)``, neighbour fields with shape ``(B, K)``.  A task
+Scalar fields come back with shape ``(B,)``, neighbour fields with shape ``(B, K)``, and
+``nbr_message`` (``message_dim`` D > 0: the messages heard, :mod:`swarm_env.messages`) with
+shape ``(B, K, D)``; the message block follows the neighbour fields.  A task
 (:mod:`swarm_env.tasks`, ``config.task``) appends its own scalar fields after the engine's; they
 are named in the layout like the others (``layout.task_names``).  Neighbour
 fields hold the K robots with the shortest sensed range (of the nearest few within radio range),
@@ -67,10 +69,18 @@ _STATIC_RAY_FIELDS: tuple[tuple[str, str, str], ...] = (
     ("static_range_m", "range", "IR range from the centre to the wall or obstacle surface along each static ray (bearing 2 pi k / K_s), m; 0 = no reading (ir_static_rays > 0 only)"),
     ("static_valid", "flag", "1 if the static ray holds an in-band IR reading (ir_static_rays > 0 only)"),
 )
+_MESSAGE_FIELDS: tuple[tuple[str, str, str], ...] = (
+    ("nbr_message", "unit", "last message received from each neighbour, D values in [-1, 1] (message_dim > 0 only)"),
+    ("nbr_message_age_s", "message_age", "time since that message was sent, s; the bound when none yet (message_dim > 0 only)"),
+)
+"""The message block (``message_dim`` D > 0): ``nbr_message`` is K D wide, slot-major (neighbour k's
+D values together), ``nbr_message_age_s`` K wide; after the neighbour fields and the static rays,
+before a task's."""
 _ALL_ENGINE_NAMES = frozenset(
     name
     for name, _, _ in (
-        *_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS, *_STATIC_RAY_FIELDS
+        *_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS, *_STATIC_RAY_FIELDS,
+        *_MESSAGE_FIELDS,
     )
 )
 """Every engine field name on any channel: a task field may take none of them."""
@@ -88,6 +98,10 @@ class ObsLayout:
     """Bound of the slot-vector components, m."""
     age_bound_s: float | None = None
     """Bound of the packet-age fields, s (the radio's expiry); None: the ideal channel, no age fields."""
+    message_dim: int = 0
+    """D, the values of one message (``message_dim``); 0: no message fields."""
+    message_age_bound_s: float = 1.0
+    """Bound of ``nbr_message_age_s``, s (``radio_expire_s``): the age of a slot with no message yet."""
     task_fields: tuple[ObsField, ...] = ()
     """The task's scalar fields (:mod:`swarm_env.tasks`), after the engine's; () for the default task."""
     robot_types: tuple[str, ...] = ()
@@ -110,6 +124,11 @@ class ObsLayout:
         for name, _, _ in self._static_fields:
             slices[name] = slice(start, start + self.n_static_rays)
             start += self.n_static_rays
+        if self.message_dim:
+            slices["nbr_message"] = slice(start, start + self.n_neighbours * self.message_dim)
+            start += self.n_neighbours * self.message_dim
+            slices["nbr_message_age_s"] = slice(start, start + self.n_neighbours)
+            start += self.n_neighbours
         for task_field in self.task_fields:
             if task_field.name in slices or task_field.name in _ALL_ENGINE_NAMES:
                 raise ValueError(f"task observation field {task_field.name!r} has the name of an engine field")
@@ -140,7 +159,9 @@ class ObsLayout:
     @functools.cached_property
     def engine_size(self) -> int:
         """Length of the engine's part of the vector (the task's fields follow it)."""
-        return len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours + len(self._static_fields) * self.n_static_rays
+        message_width = (self.message_dim + 1) * self.n_neighbours if self.message_dim else 0
+        return (len(self._scalar_fields) + len(self._neighbour_fields) * self.n_neighbours
+                + len(self._static_fields) * self.n_static_rays + message_width)
 
     @functools.cached_property
     def scalar_names(self) -> tuple[str, ...]:
@@ -163,6 +184,11 @@ class ObsLayout:
         return ray_bearings_rad(self.n_static_rays)
 
     @functools.cached_property
+    def message_names(self) -> tuple[str, ...]:
+        """The message block's fields, in vector order (after the static rays'); () without messages."""
+        return tuple(name for name, _, _ in _MESSAGE_FIELDS) if self.message_dim else ()
+
+    @functools.cached_property
     def task_names(self) -> tuple[str, ...]:
         """The task's fields, in vector order (last)."""
         return tuple(f.name for f in self.task_fields)
@@ -175,13 +201,17 @@ class ObsLayout:
     @staticmethod
     def describe() -> dict[str, str]:
         """Field name -> one-line description (docs/observation.md is generated from it: tools/docs_tables.py)."""
-        fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS, *_STATIC_RAY_FIELDS)
+        fields = (*_SCALAR_FIELDS, *_RADIO_SCALAR_FIELDS, *_NEIGHBOUR_FIELDS, *_RADIO_NEIGHBOUR_FIELDS, *_STATIC_RAY_FIELDS,
+                  *_MESSAGE_FIELDS)
         return {name: text for name, _, text in fields}
 
     def get(self, obs: np.ndarray, name: str) -> np.ndarray:
-        """The field ``name`` of a (..., size) observation array: (...,) or (..., K)."""
+        """The field ``name`` of a (..., size) observation array: (...,), (..., K), or (..., K, D)
+        for ``nbr_message``."""
         if name not in self.slices:
             raise KeyError(f"unknown observation field {name!r}; fields: {', '.join(self.slices)}")
+        if name == "nbr_message":
+            return obs[..., self.slices[name]].reshape(*obs.shape[:-1], self.n_neighbours, self.message_dim)
         if name.startswith("nbr_") or name in self.static_names:
             return obs[..., self.slices[name]]
         return obs[..., self.slices[name].start]
@@ -195,10 +225,12 @@ class ObsLayout:
             "range": (0.0, self.range_bound_m),
             "vector": (-self.vector_bound_m, self.vector_bound_m),
             "age": (0.0, self.age_bound_s or 0.0),
+            "message_age": (0.0, self.message_age_bound_s),
         }
         low = np.empty(self.size, dtype=np.float32)
         high = np.empty(self.size, dtype=np.float32)
-        for name, kind, _ in (*self._scalar_fields, *self._neighbour_fields, *self._static_fields):
+        for name, kind, _ in (*self._scalar_fields, *self._neighbour_fields, *self._static_fields,
+                              *(_MESSAGE_FIELDS if self.message_dim else ())):
             low[self.slices[name]], high[self.slices[name]] = limits[kind]
         for task_field in self.task_fields:
             low[self.slices[task_field.name]], high[self.slices[task_field.name]] = task_field.low, task_field.high
@@ -212,7 +244,8 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
 
     Range fields are bounded by twice the radio range (fused readings may overshoot it), the
     slot vector by that plus the largest slot offset of any node, and the packet-age fields
-    (shared channel only) by the radio's expiry.  The task's fields (``config.task``) come last.
+    (shared channel only) by the radio's expiry, and so is the message age (``message_dim`` > 0).
+    The task's fields (``config.task``) come last.
     """
     sensors = config.sensors
     range_bound = 2.0 * sensors.comm_range_m
@@ -222,6 +255,8 @@ def obs_layout(config: SwarmConfig) -> ObsLayout:
         range_bound_m=range_bound,
         vector_bound_m=range_bound + largest_offset,
         age_bound_s=channel_age_bound_s(config.radio),
+        message_dim=config.control.message_dim,
+        message_age_bound_s=config.radio.radio_expire_s,
         task_fields=task_class(config.task.task).observation_fields,
         robot_types=observed_robot_types(config),
         n_static_rays=sensors.ir_static_rays,
@@ -249,7 +284,8 @@ def build_observations(
     nbr_type: np.ndarray | None = None,
     static_rays: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> np.ndarray:
-    """(N, size) float32 observations, clipped into the layout's bounds.
+    """(N, size) float32 observations, clipped into the layout's bounds; the message block
+    (``message_dim`` > 0) and the task's fields are left for the engine to write.
 
     ``static_rays`` is the (N, K_s) sensed ranges (m) and validity flags of the static IR rays
     (:func:`swarm_env.static_ir.static_ir_readings`), given when the layout has them.
@@ -316,4 +352,5 @@ def build_observations(
         ray_range, ray_valid = static_rays
         obs[:, layout.slices["static_range_m"]] = np.minimum(ray_range, layout.range_bound_m)
         obs[:, layout.slices["static_valid"]] = ray_valid
+    # the message block (message_dim > 0) is the engine's to write: it knows what was sent
     return obs

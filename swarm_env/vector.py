@@ -13,7 +13,7 @@ process (training, evaluation sweeps)::
 
     venv = swarm_env.vector_env(n_envs=8, scenario="four_nodes_10")
     obs, info = venv.reset(seed=0)                          # (M, N, obs_size) float32
-    obs, rewards, terminated, truncated, info = venv.step(actions)   # actions (M, N, 2)
+    obs, rewards, terminated, truncated, info = venv.step(actions)   # actions (M, N, 2 + message_dim)
     venv.reset(options={"reset_mask": terminated | truncated})       # start those copies again
 
 Contract
@@ -125,6 +125,7 @@ from .channel import make_channel
 from .config import ActionType, InactiveMode, SafetyFilter, SwarmConfig, robot_type_names
 from .formations import Formation, build_formation, spawn_positions
 from .infos import info_schema
+from .messages import MessageHistory, history_steps, message_codebook, split_actions, split_indices
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
 from .robots import robot_params, robot_type_of
@@ -284,16 +285,23 @@ class SwarmVectorEnv(VectorEnv):
         n = self.n_robots
         self.discrete = config.control.action_type is ActionType.DISCRETE
         """Each robot's action is an index into ``action_table`` (``action_type="discrete"``)."""
+        self.message_dim = config.control.message_dim
+        """D, the message values each robot sends in its packets (``message_dim``; docs/messages.md)."""
         self.action_table = action_table(config) if self.discrete else None
         """Discrete mode: the (K, 2) commands (forward speed m/s, turn rate rad/s) the indices name; else None."""
+        self.message_codebook = (message_codebook(self.message_dim, config.control.message_levels)
+                                 if self.discrete and self.message_dim else None)
+        """Discrete mode with messages: the (S, D) alphabet (:func:`swarm_env.messages.message_codebook`); else None."""
         if self.discrete:
-            k = len(self.action_table)
+            k = self.n_actions
             self.robot_action_space = gymnasium.spaces.Discrete(k)
             self.single_action_space = gymnasium.spaces.MultiDiscrete(np.full(n, k, dtype=np.int64))
         else:
-            self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
-            self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, 2), dtype=np.float32)
-        """One robot's action space; one copy's actions: (N, 2) floats, or (N,) indices in discrete mode."""
+            width = self.action_width
+            self.robot_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(width,), dtype=np.float32)
+            self.single_action_space = gymnasium.spaces.Box(-1.0, 1.0, shape=(n, width), dtype=np.float32)
+        """One robot's action space; one copy's actions: (N, 2 + D) floats (D = ``message_dim``), or (N,)
+        indices in discrete mode."""
         self.single_observation_space = gymnasium.spaces.Box(
             low=np.tile(low, (n, 1)), high=np.tile(high, (n, 1)), dtype=np.float32
         )
@@ -364,6 +372,23 @@ class SwarmVectorEnv(VectorEnv):
         """Every info key: name, dtype, per robot or per copy, what a reset writes (:mod:`swarm_env.infos`)."""
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
+        self._messages = None if not self.message_dim else MessageHistory(
+            m, self.n_robots, self.message_dim,
+            1 if self._channel.age_bound_s is None else history_steps(config.radio.radio_expire_s, config.physics.dt_s),
+            self.obs_layout.message_age_bound_s,
+        )
+        """The messages sent in each copy's last steps (``message_dim`` > 0), or None."""
+
+    @property
+    def n_actions(self) -> int:
+        """Discrete mode: the entries of one robot's ``Discrete``, K table rows x S message symbols
+        (index ``row S + symbol``; S = 1 without messages)."""
+        return len(self.action_table) * (1 if self.message_codebook is None else len(self.message_codebook))
+
+    @property
+    def action_width(self) -> int:
+        """Values of one robot's continuous action: 2 motion values, then ``message_dim`` message values."""
+        return 2 + self.message_dim
 
     # -- API -------------------------------------------------------------------------------
 
@@ -418,8 +443,9 @@ class SwarmVectorEnv(VectorEnv):
         return ResetResult(self.observations, self._reset_info(targets, deviation, min_separation))
 
     def step(self, actions: np.ndarray, active_nodes: np.ndarray | None = None) -> VectorStep:
-        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2), or (M, N)
-        integer indices into ``action_table`` in discrete mode.
+        """Advance every copy by one control period ``dt_s``; ``actions`` is (M, N, 2 + D) (D =
+        ``message_dim``), or (M, N) integer indices into ``action_table`` (x the message
+        alphabet's S symbols) in discrete mode.
 
         ``active_nodes`` (M, n_nodes) bool, if given, replaces the schedule: those nodes are
         active for this step's commands, and the observation after the step reports them (and
@@ -435,12 +461,17 @@ class SwarmVectorEnv(VectorEnv):
         return self._step_checked(action_array, external)
 
     def _step_checked(self, action_array: np.ndarray, external: np.ndarray | None) -> VectorStep:
-        """:meth:`step` on arguments already checked: (M N, 2) finite float64 actions (in
-        discrete mode (M N,) table indices) and (M, n_nodes) bool active nodes or None, the env
+        """:meth:`step` on arguments already checked: (M N, 2 + D) finite float64 actions (in
+        discrete mode (M N,) indices) and (M, n_nodes) bool active nodes or None, the env
         reset and no copy ended (``SwarmEnv`` checks its per-agent dicts itself and comes in
         here, so one step checks its actions once)."""
+        messages = None
+        if self.message_codebook is not None:  # index = table row x S + message symbol
+            action_array, messages = split_indices(action_array, self.message_codebook)
         if self.discrete:  # the actuation stage's lookup; from here on the continuous path
             action_array = discrete_actions(action_array, self.action_table, self._row_limits)
+        elif self._messages is not None:  # the messages ride in this step's packets (sent in _sense)
+            action_array, messages = split_actions(action_array)
         self._external_active = external
         safety = None
         if self.config.safety.safety_filter is SafetyFilter.CBF:  # opt-in: the actions made safe on what the robots sensed
@@ -450,6 +481,8 @@ class SwarmVectorEnv(VectorEnv):
         commands = self._actuate(action_array, external)
         self._simulate(commands)
         self._step_count += 1
+        if messages is not None:
+            self._messages.send(messages, self._step_count)
         schedule = self._schedule  # an adaptive turn is decided on what the robots reported last
         schedule.update(self._step_count * self.config.physics.dt_s,
                         self._sensed_node_error() if schedule.reads_node_error else None)
@@ -850,6 +883,8 @@ class SwarmVectorEnv(VectorEnv):
         self._offsets_m[rows] = self._formations[copy].offsets_m
         self._step_count[copy] = 0
         self._static_contacts[rows] = 0
+        if self._messages is not None:
+            self._messages.reset_copies([copy])
         used = self._energy_used_j.copy()  # never in place: the last step's infos hold the old array
         used[rows] = 0.0
         self._energy_used_j = used
@@ -932,6 +967,8 @@ class SwarmVectorEnv(VectorEnv):
             **(self._observed_types(rows, prox.neighbour_idx, readings.nbr_valid) if self.obs_layout.robot_types else {}),
             static_rays=static_rays,
         )
+        if self._messages is not None:  # what each robot heard from its table's neighbours
+            self._observe_messages(obs, first, stop, int(steps[0]) if lockstep else steps, prox.neighbour_idx, readings)
         if self._task is not None:  # the task's fields, after the engine's
             self._observe_task(obs, first, stop, positions, headings, slots)
         return _Snapshot(positions, headings, beacons, slots, active, active_nodes, prox, readings, obs)
@@ -957,6 +994,18 @@ class SwarmVectorEnv(VectorEnv):
         noise = draw_static_ir_noise(self._static_ir_rngs[first:stop], self.n_robots, k) if cfg.noise else None
         return static_ir_readings(cfg, true_range, noise, radius_m=sensing.radius_m,
                                   ir_min_range_m=sensing.ir_min_range_m, ir_max_range_m=sensing.ir_max_range_m)
+
+    def _observe_messages(self, obs: np.ndarray, first: int, stop: int, steps: int | np.ndarray, sender: np.ndarray,
+                          readings: Readings) -> None:
+        """Write ``nbr_message`` and ``nbr_message_age_s`` of copies ``first .. stop - 1`` (at
+        ``steps``: (copies,), or one int in lockstep) into ``obs`` (their rows): the messages
+        their last decoded packets carried (:mod:`swarm_env.messages`)."""
+        layout = self.obs_layout
+        values, age_s = self._messages.received(
+            first, stop, steps, sender, readings.nbr_valid, readings.nbr_age_s, self.config.physics.dt_s
+        )
+        obs[:, layout.slices["nbr_message"]] = values.reshape(obs.shape[0], -1)
+        obs[:, layout.slices["nbr_message_age_s"]] = age_s
 
     def _timed(
         self, time_s: np.ndarray, first: int, stop: int, lockstep: bool, node: np.ndarray
@@ -1021,8 +1070,8 @@ class SwarmVectorEnv(VectorEnv):
             raise RuntimeError("call reset() first")
         require_running(self._ended)
         if self.discrete:
-            return checked_indices(actions, self.n_envs, self.n_robots, len(self.action_table))
-        return checked_actions(actions, self.n_envs, self.n_robots)
+            return checked_indices(actions, self.n_envs, self.n_robots, self.n_actions)
+        return checked_actions(actions, self.n_envs, self.n_robots, self.action_width)
 
     def _validate_active_nodes(self, active_nodes: Any) -> np.ndarray:
         """(M, n_nodes) bool active nodes, or ValueError naming the shape or values allowed."""
@@ -1141,21 +1190,22 @@ def require_running(ended: np.ndarray) -> None:
         )
 
 
-def checked_actions(actions: Any, n_envs: int, n_robots: int) -> np.ndarray:
-    """(M N, 2) float64 actions from (M, N, 2) ``actions``, or ValueError naming the offending
-    copies and robots."""
-    shape = (n_envs, n_robots, 2)
+def checked_actions(actions: Any, n_envs: int, n_robots: int, width: int = 2) -> np.ndarray:
+    """(M N, W) float64 actions from (M, N, W) ``actions`` (W = ``width``: 2 motion values, then the
+    messages), or ValueError naming the offending copies and robots."""
+    shape = (n_envs, n_robots, width)
     try:
         stacked = np.asarray(actions, dtype=np.float64)
     except (ValueError, TypeError) as error:
         raise ValueError(f"actions must be a numeric array of shape {shape}: {error}") from None
     if stacked.shape != shape:
-        raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, 2) = {shape}")
+        detail = "2 motion values" if width == 2 else f"2 motion values + message_dim = {width - 2} message values"
+        raise ValueError(f"actions have shape {stacked.shape}; expected (n_envs, n_robots, {width}) = {shape} ({detail})")
     finite = np.isfinite(stacked).all(axis=2)
     if not finite.all():
         bad = [(int(c), int(r)) for c, r in zip(*np.nonzero(~finite))]
         raise ValueError(f"actions must be finite; NaN or inf for (copy, robot) {bad}")
-    return stacked.reshape(-1, 2)
+    return stacked.reshape(-1, width)
 
 
 def checked_indices(actions: Any, n_envs: int, n_robots: int, n_entries: int) -> np.ndarray:

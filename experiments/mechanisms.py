@@ -63,8 +63,9 @@ from swarm_env.metrics import restricted_convergence_times
 
 from .configs import build_config
 from .jobs import Job, cache_entry_problem, cache_name, read_cache_entry, run_jobs, write_cache_entry
-from .mechanisms_v2 import (WITH_INACTIVE_ROBOTS, CellV2, MechanismsGridV2, cell_key, comparison_blocks,
-                             config_channel_load, dry_run_text, dry_run_text_v1, grid_version, load_grid_v2, regime)
+from .mechanisms_v2 import (WITH_INACTIVE_ROBOTS, CellV2, MechanismsGridV2, cell_key, check_cell_configs,
+                             comparison_blocks, config_channel_load, dry_run_text, dry_run_text_v1, grid_version,
+                             load_grid_v2, regime)
 from .outputs import (
     add_report_arguments,
     check_report_arguments,
@@ -207,12 +208,7 @@ def load_grid(path: str | Path) -> MechanismsGrid:
         duties=duties,
         schedules=schedules,
     )
-    for cell in grid.cells():  # every config is valid before anything runs
-        try:
-            grid.config(cell)
-        except ValueError as exc:
-            raise ValueError(f"{where}: cell {cell}: {exc}") from exc
-    return grid
+    return check_cell_configs(grid, where)
 
 
 def restricted(grid: MechanismsGrid, only: Sequence[str]) -> MechanismsGrid:

@@ -292,7 +292,13 @@ def load_grid_v2(path: str | Path = DEFAULT_GRID_V2) -> MechanismsGridV2:
     if sorted(selected) != sorted(grid.groups):
         _fail(where, f"groups {sorted(grid.groups)} are not the candidates whose simultaneous load reaches "
                      f"near_saturated_at = {grid.near_saturated_at}: {sorted(selected)}")
-    for cell in grid.cells():  # every config is valid before anything runs
+    return check_cell_configs(grid, where)
+
+
+def check_cell_configs(grid: Any, where: str) -> Any:
+    """``grid`` (v1 or v2) once every cell's config is valid, before anything runs; else
+    ValueError naming the grid file and the cell."""
+    for cell in grid.cells():
         try:
             grid.config(cell)
         except ValueError as exc:

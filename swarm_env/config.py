@@ -457,6 +457,8 @@ class RobotType:
     """Standard deviation of the type's IR noise as a fraction of the range, 1 (None: ``sensors.ir_noise_frac``)."""
     comm_range_m: float | None = _inherited()
     """Radio range of the type as a receiver (RSSI sensing), m (None: ``sensors.comm_range_m``)."""
+    beacon_rx_range_m: float | None = _inherited()
+    """Range within which robots of the type hear their own beacon, m (0: never; None: ``sensors.beacon_rx_range_m``)."""
     radio_active_tx_hz: float | None = _inherited()
     """Packet rate while the robot's node is active, Hz (None: ``radio.radio_active_tx_hz``)."""
     radio_inactive_tx_hz: float | None = _inherited()
@@ -490,6 +492,7 @@ ROBOT_TYPE_SECTIONS: dict[str, str] = {
     "diameter_m": "robot", "mass_kg": "robot", "max_speed_mps": "robot", "max_turn_rate_radps": "robot",
     "max_drive_force_n": "robot", "max_drive_torque_nm": "robot",
     "ir_min_range_m": "sensors", "ir_max_range_m": "sensors", "ir_noise_frac": "sensors", "comm_range_m": "sensors",
+    "beacon_rx_range_m": "sensors",
     "radio_active_tx_hz": "radio", "radio_inactive_tx_hz": "radio", "battery_capacity_j": "energy",
 }
 """The section each :class:`RobotType` parameter changes (the field of the same name there)."""
@@ -644,6 +647,8 @@ class SensorConfig:
     """False gives ideal sensors: exact ranges, bearings and headings, no dropout."""
     comm_range_m: float = 2.0
     """Radio range: beacons and robots farther than this are not sensed, m."""
+    beacon_rx_range_m: float | None = field(default=None, metadata={OMIT_AT_DEFAULT: True})
+    """Range within which a robot hears its own beacon, m, on top of ``comm_range_m`` (None: the radio range alone; 0: it never does, and learns its slot only from its neighbours)."""
     n_neighbours: int = 6
     """Number of neighbours in each observation, those with the shortest fused range (padded, with a validity mask)."""
     n_sensed_extra: int = 3
@@ -724,6 +729,8 @@ class SensorConfig:
             "fusion_history_closing_mps",
         )
         _probability(self, "ir_dropout_prob", "ir_outlier_prob", "ir_crosstalk_per_emitter", "fusion_alpha")
+        if self.beacon_rx_range_m is not None:
+            _non_negative(self, "beacon_rx_range_m")
         _positive_int(self, "n_neighbours")
         _non_negative_int(self, "n_sensed_extra", "ir_static_rays")
         _coerce_enum(self, "fusion", Fusion)

@@ -48,6 +48,8 @@ class SensingParams(NamedTuple):
     """Radio range as a receiver, m."""
     ir_noise_frac: float | np.ndarray | None = None
     """Standard deviation of the IR noise as a fraction of the range, 1 (None: the sensor config's)."""
+    beacon_rx_range_m: float | np.ndarray | None = None
+    """Range within which the robot hears its own beacon, m (None: ``comm_range_m``)."""
 
     def rows(self, rows: slice) -> SensingParams:
         """The view of rows ``rows`` (floats stay floats)."""
@@ -81,6 +83,8 @@ class RobotParams:
     """Radio range of the robot as a receiver: robots and its beacon farther away are not sensed, m."""
     ir_noise_frac: np.ndarray
     """Standard deviation of the robot's IR noise as a fraction of the range, 1."""
+    beacon_rx_range_m: np.ndarray
+    """Range within which the robot hears its own beacon, m (0: never)."""
     active_tx_hz: np.ndarray
     """Packet rate while the robot's node is active, Hz."""
     inactive_tx_hz: np.ndarray
@@ -96,7 +100,7 @@ class RobotParams:
                 raise ValueError(f"RobotParams.{field.name} must be a 1-D array over robots, got shape {values.shape}")
             if not np.isfinite(values).all():
                 raise ValueError(f"RobotParams.{field.name} must hold finite numbers")
-            lowest = 0.0 if field.name.endswith("_tx_hz") or field.name == "ir_noise_frac" else MIN_POSITIVE
+            lowest = 0.0 if field.name.endswith("_tx_hz") or field.name in ("ir_noise_frac", "beacon_rx_range_m") else MIN_POSITIVE
             if values.size and values.min() < lowest:
                 allowed = ">= 0" if lowest == 0.0 else f">= {MIN_POSITIVE:g}"
                 raise ValueError(f"RobotParams.{field.name} must be {allowed}, got a minimum of {values.min()!r}")
@@ -179,6 +183,7 @@ def uniform_robot_params(
         "ir_max_range_m": sensors.ir_max_range_m,
         "comm_range_m": sensors.comm_range_m,
         "ir_noise_frac": sensors.ir_noise_frac,
+        "beacon_rx_range_m": sensors.comm_range_m if sensors.beacon_rx_range_m is None else sensors.beacon_rx_range_m,
         "active_tx_hz": radio.radio_active_tx_hz,
         "inactive_tx_hz": radio.radio_inactive_tx_hz,
         "battery_capacity_j": energy.battery_capacity_j,

@@ -7,6 +7,7 @@
 | `square_10`     | 10     | 4     | 4 beacons at the corners of a 1.2 m square, sub-formations of 3, 3, 2, 2 |
 | `dense_20`      | 20     | 4     | 4 rings of 5 robots (0.22 m apart) on a 0.7 m grid, spawned packed in the middle |
 | `moving_four_nodes_10` | 10 | 4  | `four_nodes_10` whose beacons circle the arena centre at 0.03 m/s |
+| `hidden_beacons_10` | 10 | 4 | `four_nodes_10` in which only the first robot of each node hears its beacon; the other 6 (type `unaware`) never do, and can find their slots only through their neighbours (learned messages: docs/messages.md) |
 
 ``scenario_config(name, n_robots=k)`` scales any preset: fewer robots are dealt out over the
 preset's nodes; more robots tile copies of the preset's formation on a grid, the arena grows to
@@ -24,6 +25,7 @@ from .config import (
     robot_count,
     ArenaConfig,
     Assignment,
+    RobotType,
     FormationConfig,
     NodeSpec,
     Shape,
@@ -109,12 +111,31 @@ def _moving_four_nodes_10() -> SwarmConfig:
     return dataclasses.replace(base, scenario="moving_four_nodes_10", formation=formation)
 
 
+UNAWARE_TYPE = "unaware"
+"""The robot type of ``hidden_beacons_10`` that never hears its beacon (``beacon_rx_range_m = 0``)."""
+
+
+def _hidden_beacons_10() -> SwarmConfig:
+    """Robots must share what others cannot sense: each node's first robot (slot order) hears
+    the node's beacon; its other robots are blind to it.  Fixed slot assignment, so every
+    robot knows which node it belongs to and which of its neighbours can tell it where the
+    beacon is; the centre node's one robot hears its own."""
+    base = _four_nodes_10()
+    nodes = tuple(node if node.n_robots == 1 else
+                  dataclasses.replace(node, robot_types=(("default", 1), (UNAWARE_TYPE, node.n_robots - 1)))
+                  for node in base.formation.nodes)
+    robot = dataclasses.replace(base.robot, types=(RobotType(name=UNAWARE_TYPE, beacon_rx_range_m=0.0),))
+    formation = dataclasses.replace(base.formation, nodes=nodes)
+    return dataclasses.replace(base, scenario="hidden_beacons_10", robot=robot, formation=formation)
+
+
 SCENARIOS: dict[str, Callable[[], SwarmConfig]] = {
     "one_node_4": _one_node_4,
     "four_nodes_10": _four_nodes_10,
     "square_10": _square_10,
     "dense_20": _dense_20,
     "moving_four_nodes_10": _moving_four_nodes_10,
+    "hidden_beacons_10": _hidden_beacons_10,
 }
 """Scenario presets by name."""
 
@@ -188,11 +209,24 @@ def _deal(total: int, capacities: list[int]) -> list[int]:
     return counts
 
 
+def _resize_types(robot_types: tuple[tuple[str, int], ...], n_robots: int) -> tuple[tuple[str, int], ...]:
+    """The types of a node's first ``n_robots`` slots (slot order); more slots take the last type."""
+    resized, left = [], n_robots
+    for name, count in robot_types:
+        if left:
+            resized.append((name, min(count, left)))
+            left -= resized[-1][1]
+    if left and resized:
+        resized[-1] = (resized[-1][0], resized[-1][1] + left)
+    return tuple(resized)
+
+
 def _resize(node: NodeSpec, n_robots: int) -> NodeSpec:
     if n_robots == node.n_robots:
         return node
+    types = {"robot_types": _resize_types(node.robot_types, n_robots)} if node.robot_types else {}
     if node.shape is Shape.POINTS:
         if n_robots < node.n_robots:
-            return dataclasses.replace(node, n_robots=n_robots, points_m=node.points_m[:n_robots])
-        return dataclasses.replace(node, n_robots=n_robots, shape=Shape.RING, points_m=())
-    return dataclasses.replace(node, n_robots=n_robots)
+            return dataclasses.replace(node, n_robots=n_robots, points_m=node.points_m[:n_robots], **types)
+        return dataclasses.replace(node, n_robots=n_robots, shape=Shape.RING, points_m=(), **types)
+    return dataclasses.replace(node, n_robots=n_robots, **types)

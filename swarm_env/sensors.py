@@ -1037,9 +1037,11 @@ def sight_links(
     beacon_m: np.ndarray,
     neighbour_idx: np.ndarray,
     comm_range_m: float | np.ndarray,
+    beacon_rx_range_m: float | np.ndarray | None = None,
 ) -> SightLinks:
     """The links of this step: neighbours as listed (the caller has applied the radio range),
-    the own beacon if within ``comm_range_m`` (a float, or (rows,) each robot's)."""
+    the own beacon if within ``comm_range_m`` and ``beacon_rx_range_m`` (floats, or (rows,) each
+    robot's; None: no receiver range of its own)."""
     origin = _as_complex(positions_m)
     nbr = np.asarray(neighbour_idx, dtype=np.intp)
     k = nbr.shape[1]
@@ -1052,6 +1054,9 @@ def sight_links(
     link = target - origin[:, None]
     dist = np.abs(link)
     beacon_valid = dist[:, k] <= comm_range_m
+    if beacon_rx_range_m is not None and not (isinstance(beacon_rx_range_m, float) and isinstance(comm_range_m, float)
+                                              and beacon_rx_range_m >= comm_range_m):
+        beacon_valid &= dist[:, k] <= beacon_rx_range_m
     valid = np.concatenate([nbr >= 0, beacon_valid[:, None]], axis=1)
     return SightLinks(origin, target, link, dist, valid, nbr, _link_columns(state, nbr))
 
@@ -1451,7 +1456,8 @@ def _sense_links(
         raise ValueError("sense: give either robots (each robot's SensingParams) or robot_radius_m, not both")
     if robots is None:
         robots = SensingParams(robot_radius_m, cfg.ir_min_range_m, cfg.ir_max_range_m, cfg.comm_range_m)
-    links = sight_links(state, positions, beacons, neighbour_idx, robots.comm_range_m)
+    beacon_rx_range_m = cfg.beacon_rx_range_m if robots.beacon_rx_range_m is None else robots.beacon_rx_range_m
+    links = sight_links(state, positions, beacons, neighbour_idx, robots.comm_range_m, beacon_rx_range_m)
     if not isinstance(step, (int, np.integer)):  # one count per copy
         step = np.repeat(np.asarray(step, dtype=np.int64), n)[:, None]
     channel = None if radio is None else _radio_table(cfg, state, links, radio, step)

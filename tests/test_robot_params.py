@@ -27,6 +27,7 @@ SCALARS = {
     "ir_max_range_m": lambda c: c.sensors.ir_max_range_m,
     "comm_range_m": lambda c: c.sensors.comm_range_m,
     "ir_noise_frac": lambda c: c.sensors.ir_noise_frac,
+    "beacon_rx_range_m": lambda c: c.sensors.comm_range_m if c.sensors.beacon_rx_range_m is None else c.sensors.beacon_rx_range_m,
     "active_tx_hz": lambda c: c.radio.radio_active_tx_hz,
     "inactive_tx_hz": lambda c: c.radio.radio_inactive_tx_hz,
     "battery_capacity_j": lambda c: c.energy.battery_capacity_j,
@@ -36,6 +37,7 @@ OVERRIDES = [
     {},
     {"diameter_m": 0.2, "mass_kg": 1.5, "max_speed_mps": 0.35},
     {"comm_range_m": 1.25, "ir_max_range_m": 0.6, "ir_min_range_m": 0.05, "battery_capacity_j": 50.0},
+    {"beacon_rx_range_m": 0.0},
     {"radio_active_tx_hz": 3.0, "radio_inactive_tx_hz": 0.0, "max_drive_torque_nm": 0.2},
 ]
 

@@ -172,9 +172,10 @@ def stage_tune(declaration: Declaration, out: Path, cells: Sequence[int]) -> Non
 
 def tuned_interval(declaration: Declaration, out: Path, cell: tuple[str, float, str]) -> float:
     done = _read(out / f"tune_{cell_name(cell)}.json")
-    if done is None or set(done) != {str(x) for x in declaration.intervals_s}:
+    declared = [str(x) for x in declaration.intervals_s]
+    if done is None or any(key not in done for key in declared):
         raise ValueError(f"{cell_name(cell)}: the tuning stage has not finished (run --stage tune)")
-    return float(min(done, key=lambda key: tuple(done[key]["objective"])))
+    return float(min(declared, key=lambda key: tuple(done[key]["objective"])))
 
 
 def stage_train(declaration: Declaration, out: Path, cells: Sequence[int], progress: bool) -> None:
@@ -212,9 +213,10 @@ def stage_select(declaration: Declaration, out: Path, cells: Sequence[int]) -> N
 
 def selected_period(declaration: Declaration, out: Path, cell: tuple[str, float, str]) -> float:
     done = _read(out / f"select_{cell_name(cell)}.json")
-    if done is None or set(done) != {str(x) for x in declaration.periods_s}:
+    declared = [str(x) for x in declaration.periods_s]
+    if done is None or any(key not in done for key in declared):
         raise ValueError(f"{cell_name(cell)}: the selection stage has not finished (run --stage select)")
-    return float(min(done, key=lambda key: tuple(done[key]["objective"])))
+    return float(min(declared, key=lambda key: tuple(done[key]["objective"])))
 
 
 def stage_test(declaration: Declaration, out: Path, cells: Sequence[int]) -> None:
@@ -254,8 +256,10 @@ def report(declaration: Declaration, out: Path) -> dict[str, Any]:
         tune = _read(out / f"tune_{cell_name(cell)}.json")
         select = _read(out / f"select_{cell_name(cell)}.json")
         block = {"scenario": cell[0], "horizon_s": cell[1], "channel": cell[2],
-                 "tuning": {k: {"time_s": v["objective"][0], "deviation_m": v["objective"][1]} for k, v in tune.items()},
-                 "selection": {k: {"time_s": v["objective"][0], "deviation_m": v["objective"][1]} for k, v in select.items()},
+                 "tuning": {k: {"time_s": tune[k]["objective"][0], "deviation_m": tune[k]["objective"][1]}
+                            for k in map(str, declaration.intervals_s)},
+                 "selection": {k: {"time_s": select[k]["objective"][0], "deviation_m": select[k]["objective"][1]}
+                               for k in map(str, declaration.periods_s)},
                  "switch_interval_s": tested["tuned_timer"]["switch_interval_s"],
                  "decision_period_s": tested["learned"]["decision_period_s"],
                  "schedules": {s: {"load": tested[s]["load"],

@@ -203,7 +203,12 @@ def test_declaration_cells_are_v2s_saturated_60s_groups():
         load = config_channel_load(grid.config(CellV2(scenario, horizon, channel, "simultaneous", None)))
         if horizon == 60.0 and load >= grid.saturated_at:
             saturated.append((scenario, horizon, channel))
-    assert list(declaration.cells) == saturated
+    # every cell is a saturated 60 s group, every scenario of those is in, on its fewest slots
+    assert set(declaration.cells) <= set(saturated)
+    assert {c[0] for c in declaration.cells} == {c[0] for c in saturated}
+    slots = {name: grid.channels[name]["radio_slots_per_step"] for name in grid.channels}
+    for scenario, _, channel in declaration.cells:
+        assert slots[channel] == min(slots[c] for s, _, c in saturated if s == scenario)
     assert declaration.seeds["test"] == range(10200, 10220) and declaration.seeds["tuning"].start >= 1000
     assert declaration.seeds["selection"].start >= 2000 and declaration.seeds["training"].stop <= 2000
     # the learned scheduler (one node at a time) and its baselines load the channel equally

@@ -40,6 +40,7 @@ nav:
   - Results:
       - Results: results.md
       - Mechanisms: mechanisms.md
+      - Learned schedules: schedules.md
       - Training: training.md
       - Benchmarks: benchmarks.md
       - Safety: safety.md

@@ -222,3 +222,15 @@ def test_a_bad_declaration_names_the_key(tmp_path):
     (tmp_path / "bad.yml").write_text(text)
     with pytest.raises(ValueError, match="objective"):
         load_declaration(tmp_path / "bad.yml")
+
+
+def test_the_example_trains_and_compares_in_seconds(capsys):
+    """examples/train_scheduler.py runs as documented (tiny settings) and compares its three schedules."""
+    import runpy
+    from pathlib import Path
+
+    example = runpy.run_path(str(Path(__file__).resolve().parents[1] / "examples" / "train_scheduler.py"))
+    final = example["main"](["--steps", "20", "--train-episodes", "2"])
+    assert set(final) == {"worst node first", "learned", "alternating timer"}
+    assert all(0.0 < value < 5.0 for value in final.values())
+    assert "learned weights" in capsys.readouterr().out

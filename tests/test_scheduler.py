@@ -73,6 +73,25 @@ def test_the_chosen_nodes_are_the_active_ones_in_the_step():
         assert (commands[~robot_active] <= scale + 1e-12).all()
 
 
+def test_the_parallel_env_takes_the_chosen_nodes_too():
+    """The same through ``SwarmEnv.step(actions, active_nodes=...)``: per-agent infos and observations."""
+    from swarm_env.env import SwarmEnv
+
+    env = SwarmEnv(saturated_config())
+    env.reset(seed=3)
+    rng = np.random.default_rng(4)
+    for _ in range(6):
+        mask = rng.random(4) < 0.5
+        obs, _, _, _, infos = env.step({a: rng.uniform(-1, 1, 2) for a in env.agents}, active_nodes=mask)
+        np.testing.assert_array_equal(env.active_nodes, mask)
+        for agent, node in zip(env.possible_agents, env.node_of_robot):
+            assert (env.obs_layout.get(obs[agent], "node_active") > 0.5) == mask[node]
+            if mask[node]:
+                assert infos[agent]["packets_sent"] == 1
+    with pytest.raises(ValueError, match="active_nodes"):
+        env.step({a: np.zeros(2) for a in env.agents}, active_nodes=[True, False])
+
+
 def test_run_scheduled_episodes_steps_with_what_the_scheduler_chose():
     choose, chosen = random_choice(3)
     run = run_scheduled_episodes(saturated_config(), [11, 12], choose, decision_period_s=0.5)

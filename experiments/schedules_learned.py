@@ -35,7 +35,7 @@ import numpy as np
 import yaml
 
 from swarm_env.config import SwarmConfig
-from training.scheduler import BanditScheduler, SchedulerSettings, run_scheduled_episodes, train_bandit, write_json_atomic
+from training.scheduler import FEATURES, BanditScheduler, SchedulerSettings, run_scheduled_episodes, train_bandit, write_json_atomic
 
 from .mechanisms import episode_numbers
 from .mechanisms_v2 import ENDPOINTS, CellV2, comparison_blocks, config_channel_load, load_grid_v2
@@ -262,6 +262,9 @@ def report(declaration: Declaration, out: Path) -> dict[str, Any]:
                                for k in map(str, declaration.periods_s)},
                  "switch_interval_s": tested["tuned_timer"]["switch_interval_s"],
                  "decision_period_s": tested["learned"]["decision_period_s"],
+                 "weights": dict(zip(FEATURES, BanditScheduler.load(
+                     out / f"scheduler_{cell_name(cell)}_{tested['learned']['decision_period_s']:g}s.json").bandit.mean.tolist())),
+                 "wall_s": {s: tested[s]["wall_s"] for s in SCHEDULES},
                  "schedules": {s: {"load": tested[s]["load"],
                                    "metrics": {m: stat(tested[s]["numbers"][m]) for m in (*declaration.primary, "success",
                                                                                          "packet_delivery_ratio")}}
@@ -313,6 +316,27 @@ def format_markdown(result: dict[str, Any]) -> str:
                          f"{m['time_s']['mean']:.1f} | {m['deviation_m']['mean'] * 100:.2f} | {m['distance_m']['mean']:.1f} | "
                          f"{m['near_misses']['mean']:.1f} | {m['energy_j']['mean']:.0f} | {m['success']['mean']:.2f} | "
                          f"{m['packet_delivery_ratio']['mean']:.3f} |")
+    seeds = result["seeds"]
+    lines += ["", f"Tuning (the timer's switching interval, seeds {seeds['tuning'][0]}-{seeds['tuning'][1]}) and selection "
+              f"(the learned scheduler's decision period, seeds {seeds['selection'][0]}-{seeds['selection'][1]}): mean "
+              "restricted convergence time, s / final deviation, cm; the chosen one in bold.", "",
+              "| cell | " + " | ".join(f"timer {k} s" for k in result["cells"][0]["tuning"]) + " | "
+              + " | ".join(f"learned {k} s" for k in result["cells"][0]["selection"]) + " |",
+              "|---|" + "---|" * (len(result["cells"][0]["tuning"]) + len(result["cells"][0]["selection"]))]
+    for cell in result["cells"]:
+        def entry(key: str, value: dict[str, float], chosen: float) -> str:
+            text = f"{value['time_s']:.1f} / {value['deviation_m'] * 100:.2f}"
+            return f"**{text}**" if float(key) == chosen else text
+        row = [entry(k, v, cell["switch_interval_s"]) for k, v in cell["tuning"].items()]
+        row += [entry(k, v, cell["decision_period_s"]) for k, v in cell["selection"].items()]
+        lines.append(f"| {cell['scenario']} {cell['horizon_s']:g} s {cell['channel']} | " + " | ".join(row) + " |")
+    names = list(result["cells"][0]["weights"])
+    lines += ["", "The learned weights (posterior mean; a node's score is features . weights; `bias` and "
+              "`delivery_ratio` are the same for every node of a copy, so they never change a choice):", "",
+              "| cell | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
+    for cell in result["cells"]:
+        lines.append(f"| {cell['scenario']} {cell['horizon_s']:g} s {cell['channel']} | "
+                     + " | ".join(f"{cell['weights'][n]:+.4f}" for n in names) + " |")
     return "\n".join(lines) + "\n"
 
 

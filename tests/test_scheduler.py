@@ -253,3 +253,47 @@ def test_the_example_trains_and_compares_in_seconds(capsys):
     assert set(final) == {"worst node first", "learned", "alternating timer"}
     assert all(0.0 < value < 5.0 for value in final.values())
     assert "learned weights" in capsys.readouterr().out
+
+
+def test_report_runs_the_declared_family_with_bh(tmp_path):
+    """On planted per-seed numbers: 1 cell x 3 tests x 5 endpoints = 15 tests; a large, steady
+    time advantage of the learned scheduler survives BH, a zero difference does not."""
+    from pathlib import Path
+
+    from experiments.schedules_learned import cell_name, format_markdown, report
+    from training.scheduler import write_json_atomic
+
+    text = DEFAULT_DECLARATION.read_text()
+    start = text.index("cells:\n")
+    stop = text.index("inactive_mode:")
+    text = text[:start] + "cells:\n  - {scenario: four_nodes_10, horizon_s: 60, channel: aloha3}\n" + text[stop:]
+    (tmp_path / "declaration.yml").write_text(text)
+    (tmp_path / "mechanisms_v2.yml").write_text(Path(load_grid_v2().path).read_text())  # v2's configs, beside it
+    declaration = load_declaration(tmp_path / "declaration.yml")
+    cell = declaration.cells[0]
+    rng = np.random.default_rng(0)
+    base = {"time_s": 50 + rng.normal(0, 2, 20), "deviation_m": 0.04 + rng.normal(0, 0.005, 20),
+            "distance_m": 11 + rng.normal(0, 1, 20), "near_misses": 12 + rng.normal(0, 2, 20),
+            "energy_j": 300 + rng.normal(0, 5, 20), "success": (rng.random(20) < 0.5).astype(float),
+            "packet_delivery_ratio": np.full(20, 0.05)}
+    numbers = {s: {k: v.tolist() for k, v in base.items()} for s in SCHEDULES}
+    numbers["learned"]["time_s"] = (np.array(base["time_s"]) - 10 + rng.normal(0, 0.5, 20)).tolist()
+    out = tmp_path / "out"
+    name = cell_name(cell)
+    entry = {"objective": [50.0, 0.04]}
+    write_json_atomic(out / f"tune_{name}.json", {str(x): entry for x in declaration.intervals_s})
+    write_json_atomic(out / f"select_{name}.json", {str(x): entry for x in declaration.periods_s})
+    tested = {s: {"numbers": numbers[s], "load": 2.79, "wall_s": 1.0} for s in SCHEDULES}
+    tested["learned"]["decision_period_s"] = declaration.periods_s[0]
+    tested["tuned_timer"]["switch_interval_s"] = declaration.intervals_s[0]
+    write_json_atomic(out / f"test_{name}.json", tested)
+    BanditScheduler(SchedulerSettings(decision_period_s=declaration.periods_s[0])).save(
+        out / f"scheduler_{name}_{declaration.periods_s[0]:g}s.json")
+    result = report(declaration, out)
+    assert result["multiplicity"]["tests"] == 15
+    time_tests = [c["difference"]["time_s"] for c in result["comparisons"]]
+    assert all(block["bh"] and block["mean"] < -8 for block in time_tests)
+    energy_tests = [c["difference"]["energy_j"] for c in result["comparisons"]]
+    assert not any(block["bh"] for block in energy_tests)  # identical numbers: difference 0
+    assert result["multiplicity"]["survive"] == 3
+    assert "learned - tuned_timer" in format_markdown(result)

@@ -265,7 +265,7 @@ def report(declaration: Declaration, out: Path) -> dict[str, Any]:
                  "weights": dict(zip(FEATURES, BanditScheduler.load(
                      out / f"scheduler_{cell_name(cell)}_{tested['learned']['decision_period_s']:g}s.json").bandit.mean.tolist())),
                  "wall_s": {s: tested[s]["wall_s"] for s in SCHEDULES},
-                 "schedules": {s: {"load": tested[s]["load"],
+                 "schedules": {s: {"load": tested[s]["load"], "per_seed": tested[s]["numbers"],
                                    "metrics": {m: stat(tested[s]["numbers"][m]) for m in (*declaration.primary, "success",
                                                                                          "packet_delivery_ratio")}}
                                for s in SCHEDULES}}

@@ -228,8 +228,11 @@ def test_declaration_cells_are_v2s_saturated_60s_groups():
     slots = {name: grid.channels[name]["radio_slots_per_step"] for name in grid.channels}
     for scenario, _, channel in declaration.cells:
         assert slots[channel] == min(slots[c] for s, _, c in saturated if s == scenario)
-    assert declaration.seeds["test"] == range(10200, 10220) and declaration.seeds["tuning"].start >= 1000
-    assert declaration.seeds["selection"].start >= 2000 and declaration.seeds["training"].stop <= 2000
+    from experiments.seeds import seed_range_use
+
+    uses = {name: seed_range_use(r.start, r.stop - 1) for name, r in declaration.seeds.items()}
+    assert uses == {"tuning": "tuning", "training": "tuning", "selection": "model selection", "test": "reported test set"}
+    assert declaration.seeds["test"] == range(10200, 10220)  # v2's test seeds
     # the learned scheduler (one node at a time) and its baselines load the channel equally
     for cell in declaration.cells:
         loads = {s: config_channel_load(cell_config(declaration, cell, s)) for s in SCHEDULES}

@@ -151,17 +151,19 @@ def torchrl_env(
     device: Any = "cpu",
     physics: str = "exact",
     categorical_actions: bool = True,
+    group_by: str = "all",
     **overrides: Any,
 ) -> Any:
     """A TorchRL ``EnvBase`` over ``n_envs`` copies of the swarm (batch size ``[n_envs]``, one
-    group ``"robots"`` of N agents, the global ``state``); see :mod:`swarm_env.torchrl`.
+    group ``"robots"`` of N agents, or with ``group_by="type"`` one group per robot type, the
+    global ``state``); see :mod:`swarm_env.torchrl`.
     With ``action_type="discrete"`` the actions are ``Categorical`` indices, or ``OneHot`` vectors
     with ``categorical_actions=False`` (TorchRL's VMAS convention).
     Needs the optional extra: ``pip install -c constraints.txt -e ".[torchrl]"``."""
     from .torchrl import SwarmTorchRLEnv
 
     return SwarmTorchRLEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
-                           device=device, physics=physics, categorical_actions=categorical_actions)
+                           device=device, physics=physics, categorical_actions=categorical_actions, group_by=group_by)
 
 
 class _CheckedAEC(parallel_to_aec_wrapper):

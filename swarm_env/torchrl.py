@@ -34,6 +34,17 @@ wrapper)
 Discrete actions follow TorchRL's VMAS wrapper: ``categorical_actions=True`` (its default, and
 BenchMARL's) gives a ``Categorical`` spec of integer indices, ``False`` a ``OneHot`` spec.
 
+Agent groups (``group_by``)
+---------------------------
+``group_by="all"`` (the default) is the table above: one group ``"robots"``.  ``group_by="type"``
+makes one group per robot type the swarm has (a config with ``robot.types``; group names are
+the type names in declaration order, ``"default"`` for the base robot), each holding its robots
+in slot order (:func:`agent_groups`): every group key of the table is then per group, e.g.
+``("big", "observation")`` of shape (M, n_big, obs) and ``("big", "action")`` (M, n_big, 2),
+so BenchMARL trains one policy per type (per-type policies; TorchRL's VMAS group convention).
+Every robot keeps the same observation layout (its type flags included), ``state`` and the
+done flags stay per copy.
+
 All robots of a copy end together, so the done flags are per copy (TorchRL's VMAS wrapper does
 the same; BenchMARL expands them to the group).  Reset infos carry the same keys as step infos
 (reward terms and event counts 0).
@@ -61,10 +72,38 @@ from .config import SwarmConfig
 from .extras import require_extra
 from .vector import SwarmVectorEnv
 
-__all__ = ["GROUP", "SwarmTorchRLEnv", "require_torchrl"]
+__all__ = ["GROUP", "GROUP_BY", "SwarmTorchRLEnv", "agent_groups", "require_torchrl"]
 
 GROUP = "robots"
 """The agent group's name: every robot is one agent of this group."""
+
+GROUP_BY = ("all", "type")
+"""How agents are grouped: ``all`` (one group :data:`GROUP`), ``type`` (one group per robot type)."""
+
+RESERVED_GROUP_NAMES = ("state", "info", "done", "terminated", "truncated", "next", "collector", "_reset")
+"""Keys beside the groups in the env's tensordicts (and BenchMARL's): no group may take one."""
+
+
+def agent_groups(config: SwarmConfig, group_by: str = "all") -> dict[str, np.ndarray]:
+    """Group name -> the (n_g,) int64 robot indices of its agents, in slot order.
+
+    ``all``: ``{"robots": [0 .. N-1]}``.  ``type``: one group per robot type the swarm holds,
+    named after it, in the config's declaration order (``"default"``, the base robot, first).
+    ValueError for another ``group_by`` or a type named like a key beside the groups."""
+    from .config import robot_type_names
+    from .robots import robot_type_of
+
+    if group_by not in GROUP_BY:
+        raise ValueError(f"group_by = {group_by!r} is invalid; must be one of {', '.join(GROUP_BY)}")
+    if group_by == "all":
+        return {GROUP: np.arange(config.n_robots, dtype=np.int64)}
+    names, type_of = robot_type_names(config), robot_type_of(config)
+    groups = {names[k]: np.flatnonzero(type_of == k).astype(np.int64) for k in np.unique(type_of).tolist()}
+    clash = sorted(set(groups) & set(RESERVED_GROUP_NAMES))
+    if clash:
+        raise ValueError(f"group_by = 'type': robot type {clash[0]!r} cannot name an agent group (reserved keys: "
+                         f"{', '.join(RESERVED_GROUP_NAMES)}); rename the type")
+    return groups
 
 def require_torchrl() -> None:
     """:class:`swarm_env.extras.MissingExtraError` (an ``ImportError`` naming the extra
@@ -86,9 +125,18 @@ class SwarmTorchRLEnv(EnvBase):
     batch_locked = True
 
     def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1, *, device: Any = "cpu",
-                 infos: bool = True, physics: str = "exact", categorical_actions: bool = True) -> None:
+                 infos: bool = True, physics: str = "exact", categorical_actions: bool = True,
+                 group_by: str = "all") -> None:
+        if group_by not in GROUP_BY:  # before building anything
+            raise ValueError(f"group_by = {group_by!r} is invalid; must be one of {', '.join(GROUP_BY)}")
         self.engine = SwarmVectorEnv(config, n_envs, physics=physics)  # checks config, n_envs and physics
+        groups = agent_groups(self.engine.config, group_by)
         m, n = self.engine.n_envs, self.engine.n_robots
+        self.group_by = group_by
+        """How the agents are grouped (:data:`GROUP_BY`)."""
+        self.groups = groups
+        """Group name -> its robots' indices (slot order); one group ``"robots"`` of all by default."""
+        self._whole = list(groups) == [GROUP]  # one group of every robot: the arrays pass as they are
         super().__init__(device=device, batch_size=torch.Size([m]))
         self.config = self.engine.config
         self.n_robots = n
@@ -106,48 +154,50 @@ class SwarmTorchRLEnv(EnvBase):
     # -- specs --------------------------------------------------------------------------------
 
     def _make_specs(self) -> None:
-        m, n = self.engine.n_envs, self.n_robots
+        m = self.engine.n_envs
         dev = self.device
         obs_space = self.engine.single_observation_space
-        low = torch.as_tensor(np.broadcast_to(obs_space.low, (m, *obs_space.shape)).copy())
-        high = torch.as_tensor(np.broadcast_to(obs_space.high, (m, *obs_space.shape)).copy())
-        group_obs = Composite(
-            observation=Bounded(low=low, high=high, shape=(m, n, obs_space.shape[-1]), dtype=torch.float32, device=dev),
-            shape=(m, n), device=dev,
-        )
+        low = np.broadcast_to(obs_space.low, (m, *obs_space.shape))
+        high = np.broadcast_to(obs_space.high, (m, *obs_space.shape))
         # The engine's info schema decides the keys and their group; every key is float32 here.
         self._robot_keys = [key.name for key in self.engine.info_schema if key.per_robot]
         self._team_keys = [key.name for key in self.engine.info_schema if not key.per_robot]
-        if self.infos:
-            group_obs["info"] = Composite(
-                {k: Unbounded(shape=(m, n), dtype=torch.float32, device=dev) for k in self._robot_keys},
+        observation = Composite(shape=(m,), device=dev)
+        actions = Composite(shape=(m,), device=dev)
+        rewards = Composite(shape=(m,), device=dev)
+        for name, robots in self.groups.items():
+            n = len(robots)
+            group_obs = Composite(
+                observation=Bounded(low=torch.as_tensor(low[:, robots].copy()), high=torch.as_tensor(high[:, robots].copy()),
+                                    shape=(m, n, obs_space.shape[-1]), dtype=torch.float32, device=dev),
                 shape=(m, n), device=dev,
             )
-        state_size = self.engine.state_size
-        observation = Composite({GROUP: group_obs}, shape=(m,), device=dev)
-        observation["state"] = Unbounded(shape=(m, state_size), dtype=torch.float32, device=dev)
+            if self.infos:
+                group_obs["info"] = Composite(
+                    {k: Unbounded(shape=(m, n), dtype=torch.float32, device=dev) for k in self._robot_keys},
+                    shape=(m, n), device=dev,
+                )
+            observation[name] = group_obs
+            if not self.engine.discrete:
+                action = Bounded(low=-1.0, high=1.0, shape=(m, n, self.engine.action_width), dtype=torch.float32,
+                                 device=dev)
+            elif self.categorical_actions:
+                action = Categorical(n=self.engine.n_actions, shape=(m, n), dtype=torch.int64, device=dev)
+            else:
+                k = self.engine.n_actions
+                action = OneHot(n=k, shape=(m, n, k), dtype=torch.int64, device=dev)
+            actions[name] = Composite(action=action, shape=(m, n), device=dev)
+            rewards[name] = Composite(reward=Unbounded(shape=(m, n, 1), dtype=torch.float32, device=dev), shape=(m, n),
+                                      device=dev)
+        observation["state"] = Unbounded(shape=(m, self.engine.state_size), dtype=torch.float32, device=dev)
         if self.infos:
             observation["info"] = Composite(
                 {k: Unbounded(shape=(m,), dtype=torch.float32, device=dev) for k in self._team_keys},
                 shape=(m,), device=dev,
             )
         self.observation_spec = observation
-        if not self.engine.discrete:
-            action = Bounded(low=-1.0, high=1.0, shape=(m, n, self.engine.action_width), dtype=torch.float32, device=dev)
-        elif self.categorical_actions:
-            action = Categorical(n=self.engine.n_actions, shape=(m, n), dtype=torch.int64, device=dev)
-        else:
-            k = self.engine.n_actions
-            action = OneHot(n=k, shape=(m, n, k), dtype=torch.int64, device=dev)
-        self.action_spec = Composite(
-            {GROUP: Composite(action=action, shape=(m, n), device=dev)},
-            shape=(m,), device=dev,
-        )
-        self.reward_spec = Composite(
-            {GROUP: Composite(reward=Unbounded(shape=(m, n, 1), dtype=torch.float32, device=dev), shape=(m, n),
-                              device=dev)},
-            shape=(m,), device=dev,
-        )
+        self.action_spec = actions
+        self.reward_spec = rewards
         flag = dict(n=2, shape=(m, 1), dtype=torch.bool, device=dev)
         self.done_spec = Composite(done=Categorical(**flag), terminated=Categorical(**flag),
                                    truncated=Categorical(**flag), shape=(m,), device=dev)
@@ -176,35 +226,56 @@ class SwarmTorchRLEnv(EnvBase):
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         start = time.perf_counter()
-        action = tensordict.get((GROUP, "action"))
-        if action.device != self._cpu:
-            action = action.cpu()
-        if self.engine.discrete and not self.categorical_actions:
-            action = action.argmax(-1)  # one-hot -> index
-        obs, rewards, terminated, truncated, info = self.engine.step(action.detach().numpy())
+        obs, rewards, terminated, truncated, info = self.engine.step(self._engine_actions(tensordict))
         m = self.engine.n_envs
         out = self._output(obs, rewards, torch.from_numpy(terminated).reshape(m, 1),
                            torch.from_numpy(truncated).reshape(m, 1), info)
         self.env_time_s += time.perf_counter() - start
         return out
 
+    def _engine_actions(self, tensordict: TensorDictBase) -> np.ndarray:
+        """The engine's (M, N, width) or (M, N) actions from each group's ``(group, "action")``."""
+        parts = {}
+        for name in self.groups:
+            action = tensordict.get((name, "action"))
+            if action.device != self._cpu:
+                action = action.cpu()
+            if self.engine.discrete and not self.categorical_actions:
+                action = action.argmax(-1)  # one-hot -> index
+            parts[name] = action.detach().numpy()
+        if self._whole:
+            return parts[GROUP]
+        first = next(iter(parts.values()))
+        merged = np.empty((self.engine.n_envs, self.n_robots, *first.shape[2:]), dtype=first.dtype)
+        for name, robots in self.groups.items():  # a few groups: one scatter each
+            merged[:, robots] = parts[name]
+        return merged
+
     def _output(self, obs: np.ndarray, rewards: np.ndarray | None, terminated: torch.Tensor, truncated: torch.Tensor,
                 info: dict[str, np.ndarray]) -> TensorDictBase:
         m, n = self.engine.n_envs, self.n_robots
-        group: dict[str, Any] = {"observation": torch.from_numpy(obs)}
-        if rewards is not None:
-            group["reward"] = torch.from_numpy(rewards.astype(np.float32)).reshape(m, n, 1)
-        if self.infos:
-            group["info"] = TensorDict(
-                {k: torch.from_numpy(info[k].astype(np.float32)) for k in self._robot_keys}, batch_size=(m, n),
-            )
-        source: dict[str, Any] = {
-            GROUP: TensorDict(group, batch_size=(m, n)),
+        whole = self._whole
+
+        def per_group(values: np.ndarray, robots: np.ndarray) -> torch.Tensor:
+            return torch.from_numpy(values if whole else values[:, robots])  # fancy indexing copies
+
+        rewards32 = None if rewards is None else rewards.astype(np.float32).reshape(m, n, 1)
+        robot_info = {k: info[k].astype(np.float32) for k in self._robot_keys} if self.infos else {}
+        source: dict[str, Any] = {}
+        for name, robots in self.groups.items():
+            group: dict[str, Any] = {"observation": per_group(obs, robots)}
+            if rewards32 is not None:
+                group["reward"] = per_group(rewards32, robots)
+            if self.infos:
+                group["info"] = TensorDict({k: per_group(v, robots) for k, v in robot_info.items()},
+                                           batch_size=(m, len(robots)))
+            source[name] = TensorDict(group, batch_size=(m, len(robots)))
+        source.update({
             "state": torch.from_numpy(self.engine.state()),
             "done": terminated | truncated,
             "terminated": terminated,
             "truncated": truncated,
-        }
+        })
         if self.infos:
             source["info"] = TensorDict(
                 {k: torch.from_numpy(info[k].astype(np.float32)) for k in self._team_keys}, batch_size=(m,),
@@ -223,5 +294,5 @@ class SwarmTorchRLEnv(EnvBase):
 
     @property
     def group_map(self) -> dict[str, list[str]]:
-        """The one agent group and its agents' names (``robot_0`` ...), as BenchMARL reads it."""
-        return {GROUP: [f"robot_{i}" for i in range(self.n_robots)]}
+        """Each agent group and its agents' names (``robot_<slot index>``), as BenchMARL reads it."""
+        return {name: [f"robot_{i}" for i in robots.tolist()] for name, robots in self.groups.items()}

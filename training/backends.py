@@ -77,6 +77,9 @@ def check_backend_options(parser: argparse.ArgumentParser, args: argparse.Namesp
         parser.error("--env-runners: an integer >= 0, for --backend rllib only")
     if args.update_threads is not None and (args.backend == "rllib" or args.update_threads < 1):
         parser.error("--update-threads: an integer >= 1, for --backend sb3 and benchmarl")
+    if getattr(args, "group_by", "all") != "all" and args.backend != "benchmarl":
+        parser.error(f"--group-by {args.group_by}: per-type policies are for --backend benchmarl; {args.backend} trains "
+                     "one shared policy (each robot's type is in its observation)")
     if args.physics is not None and args.backend == "rllib":
         parser.error("--physics is for --backend sb3 and benchmarl (the rllib env runners step the exact physics)")
     if args.ray_address is not None and args.backend != "rllib":

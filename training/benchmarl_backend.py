@@ -180,15 +180,20 @@ def _recurrent_model_config(values: dict[str, Any], memory: str) -> Any:
 
 
 def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any], seed: int, frames: int,
-                     save_folder: Path, tensorboard: bool, callbacks: list[Any] = (), memory: str = "none") -> Any:
+                     save_folder: Path, tensorboard: bool, callbacks: list[Any] = (), memory: str = "none",
+                     group_by: str = "all") -> Any:
     """BenchMARL's ``Experiment`` of one run (nothing run yet), with ``callbacks``; ``memory``
-    (``--policy-memory``: none, gru, lstm) picks the actor (the critic stays an MLP)."""
+    (``--policy-memory``: none, gru, lstm) picks the actor (the critic stays an MLP); ``group_by``
+    (``--group-by``: all, type) the agent groups, each with its own policy."""
     import benchmarl.algorithms as algorithms
     from benchmarl.experiment import Experiment, ExperimentConfig
 
     from .benchmarl_tasks import task_for
 
-    task = task_for(config.scenario, {"swarm_config": config.to_dict(), "physics": hp.get("physics", "exact")})
+    task_config = {"swarm_config": config.to_dict(), "physics": hp.get("physics", "exact")}
+    if group_by != "all":  # the default runs' task config as it always was
+        task_config["group_by"] = group_by
+    task = task_for(config.scenario, task_config)
     experiment_config = _set_fields(ExperimentConfig.get_from_yaml(), hp["experiment"], "experiment")
     experiment_config.on_policy_n_envs_per_worker = int(hp["n_copies"])
     experiment_config.off_policy_n_envs_per_worker = int(hp["n_copies"])
@@ -234,6 +239,13 @@ class BenchmarlBackend:
         if memory != "none" and args.algo not in ("mappo", "ippo"):
             raise ValueError(f"--policy-memory {memory}: the benchmarl backend trains recurrent policies with mappo and "
                              f"ippo (not {args.algo})")
+        group_by = str(getattr(args, "group_by", "all"))
+        if group_by != "all" and memory != "none":
+            raise ValueError(f"--group-by {group_by} with --policy-memory {memory}: per-type policies are feed-forward "
+                             "(the recurrent actor takes one group)")
+        from swarm_env.torchrl import agent_groups
+
+        agent_groups(config, group_by)  # a type that cannot name a group is refused before training
         path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
         hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
         if args.n_envs is not None:
@@ -255,7 +267,8 @@ class BenchmarlBackend:
                                  frames=frames)
         return RunSpec(args=args, configs=[config], hp=hp, resolved_args=resolved, algo=args.algo,
                        policy_extra={"share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),
-                                     **({} if memory == "none" else {"policy_memory": memory})})
+                                     **({} if memory == "none" else {"policy_memory": memory}),
+                                     **({} if group_by == "all" else {"group_by": group_by})})
 
     def prepare(self, spec: RunSpec, folder: RunFolder) -> BenchmarlLearner:
         return BenchmarlLearner(spec, folder)
@@ -275,13 +288,15 @@ class BenchmarlLearner:
         bm_folder = folder.path / "benchmarl"
         bm_folder.mkdir(exist_ok=args.resume)
         layout = swarm_env.obs_layout(config)
+        group_by = str(getattr(args, "group_by", "all"))
         self.callback = SelectionCallback(config, folder, hp["eval"], layout.size,
-                                          bool(hp["experiment"].get("share_policy_params", True)))
+                                          bool(hp["experiment"].get("share_policy_params", True)), group_by=group_by)
         # a resumed part collects fresh episodes from seeds of its own (its networks come from the checkpoint)
         self.seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1) if args.resume else args.seed
         self.experiment = experiment = build_experiment(
             config, args.algo, hp, self.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
-            callbacks=[self.callback], memory=str(parse_policy_memory(getattr(args, "policy_memory", None))))
+            callbacks=[self.callback], memory=str(parse_policy_memory(getattr(args, "policy_memory", None))),
+            group_by=group_by)
         self.env_timer = _EnvTimer(experiment)
         self.benchmarl_eval_s = 0.0  # BenchMARL's own evaluations
         evaluate = experiment._evaluation_loop

@@ -37,9 +37,13 @@ class SelectionCallback(Callback):
     """Periodic evaluation of a BenchMARL experiment's policy; keeps ``best_policy.pt``."""
 
     def __init__(self, config: SwarmConfig, folder: RunFolder, eval_hp: dict[str, Any], obs_size: int,
-                 shared: bool) -> None:
+                 shared: bool, group_by: str = "all") -> None:
+        from swarm_env.torchrl import agent_groups
+
         super().__init__()
         self.config = config
+        self.groups = None if group_by == "all" else agent_groups(config, group_by)
+        """The agent groups of per-type policies (None: one group of every robot)."""
         self.folder = folder
         self.freq = int(eval_hp["freq_timesteps"])
         self.obs_size = int(obs_size)
@@ -84,7 +88,7 @@ class SelectionCallback(Callback):
             row = self.selection.evaluate(
                 timesteps,
                 lambda config: BenchmarlController(policy, self.config.n_robots, self.obs_size, self.shared,
-                                                   name="benchmarl", block_rows=config.n_robots,
+                                                   name="benchmarl", block_rows=config.n_robots, groups=self.groups,
                                                    **discrete_outputs(self.config, config)),
                 "benchmarl", self._save_best)
         finally:

@@ -28,7 +28,7 @@ from .extras import require_extra
 from .run_folder import PolicyLayoutError, RunFolder, check_layout
 
 __all__ = ["BEST_POLICY_MODULE", "POLICY_MODULE", "BenchmarlController", "discrete_outputs", "load_policy",
-           "policy_module_file", "recurrent_states"]
+           "policy_groups", "policy_module_file", "recurrent_states"]
 
 POLICY_MODULE = "policy.pt"
 """The final policy module of a run folder."""
@@ -45,12 +45,24 @@ class BenchmarlController:
     as its episode alone.  A policy trained on discrete actions (``table``: the (K, 2) action
     table it chose from, ``limits`` the (2,) speed and turn limits) gives the (N,) indices when
     ``indices_out`` (a discrete env), else the rows as (N, 2) normalised actions.
+
+    ``groups`` (per-type policies, ``swarm-train --group-by type``): group name -> the robot
+    indices of its agents within an episode (:func:`swarm_env.torchrl.agent_groups`); each
+    episode's N rows are then split by group, each group's rows go to its own policy, and the
+    actions come back in slot order.  None: the one group ``"robots"`` of every robot.
     """
 
     def __init__(self, policy: Any, n_robots: int, obs_size: int, shared: bool, name: str,
                  block_rows: int | None = None, table: np.ndarray | None = None,
-                 limits: np.ndarray | None = None, indices_out: bool = False) -> None:
+                 limits: np.ndarray | None = None, indices_out: bool = False,
+                 groups: dict[str, np.ndarray] | None = None) -> None:
         self.policy = policy
+        self.groups = None if groups is None else {name: np.asarray(robots, dtype=np.int64) for name, robots in groups.items()}
+        if self.groups is not None:
+            covered = np.sort(np.concatenate(list(self.groups.values())))
+            if not np.array_equal(covered, np.arange(int(n_robots))):
+                raise ValueError(f"{name}: groups must hold each of the {int(n_robots)} robots once, got "
+                                 f"{ {k: v.tolist() for k, v in self.groups.items()} }")
         self.table = table
         self.limits = limits
         self.indices_out = bool(indices_out)
@@ -64,6 +76,9 @@ class BenchmarlController:
         self.state_width = sum(layers * units for _, (layers, units) in self.recurrent)
         self.hidden: np.ndarray | None = None
         """(rows, state_width) float32: each row's recurrent state (zero at an episode start)."""
+        if self.recurrent and self.groups is not None:
+            raise ValueError(f"{name}: a recurrent policy with agent groups is not supported (--group-by type trains "
+                             "feed-forward policies)")
 
     @property
     def rows_independent(self) -> bool:
@@ -73,6 +88,11 @@ class BenchmarlController:
 
     def reset(self, n_robots: int, seed: int | None = None) -> None:
         self.hidden = np.zeros((n_robots, self.state_width), dtype=np.float32) if self.recurrent else None
+        if self.groups is not None and n_robots % self.n_robots:
+            raise PolicyLayoutError(
+                f"{self.name}: the policy has one network per robot type ({', '.join(self.groups)}) over the "
+                f"{self.n_robots} slots it was trained on; it cannot act for {n_robots} robots"
+            )
         if not self.shared and n_robots % self.n_robots:
             raise PolicyLayoutError(
                 f"{self.name}: the policy has one network per robot of {self.n_robots} robots (share_policy_params: "
@@ -89,8 +109,25 @@ class BenchmarlController:
         from .policies import act_in_blocks
 
         n, width = self.n_robots, self.state_width
+        groups = self.groups
+
+        def grouped_actions(rows: np.ndarray) -> np.ndarray:
+            """One episode's N rows, each group's to its own policy, the actions back in slot order."""
+            td = TensorDict({name: TensorDict({"observation": torch.from_numpy(np.ascontiguousarray(rows[robots])
+                                                                                .reshape(1, len(robots), -1))},
+                                              batch_size=(1, len(robots)))
+                             for name, robots in groups.items()}, batch_size=(1,))
+            out = self.policy(td)
+            parts = {name: out.get((name, "action")).reshape(len(robots), -1).numpy() for name, robots in groups.items()}
+            first = next(iter(parts.values()))
+            action = np.empty((n, first.shape[1]), dtype=first.dtype)
+            for name, robots in groups.items():  # a few groups: one scatter each
+                action[robots] = parts[name]
+            return action
 
         def actions(rows: np.ndarray) -> np.ndarray:
+            if groups is not None:
+                return grouped_actions(rows)
             observation = rows[:, :rows.shape[1] - width]
             group = {"observation": torch.from_numpy(np.ascontiguousarray(observation).reshape(1, n, -1))}
             start = observation.shape[1]
@@ -182,12 +219,37 @@ def load_policy(path: str | Path, env: SwarmEnv) -> BenchmarlController:
     check_layout(records.expected_layout(), env.obs_layout, module_path)
     torch.set_num_threads(1)
     require_extra("the BenchMARL policy loader", "benchmarl", "benchmarl")  # the pickled module's classes
+    groups = policy_groups(record, records.config(), env.config, module_path)
     policy = torch.load(module_path, weights_only=False, map_location="cpu")
     policy.eval()
     return BenchmarlController(policy, int(record.get("trained_n_robots", env.num_agents_total)), env.obs_layout.size,
                                bool(record.get("share_policy_params", True)), name=f"benchmarl:{module_path}",
-                               block_rows=env.config.n_robots,
+                               block_rows=env.config.n_robots, groups=groups,
                                **discrete_outputs(records.config(), env.config, module_path))
+
+
+def policy_groups(record: dict[str, Any], trained: SwarmConfig | None, config: SwarmConfig,
+                  where: Any = "policy") -> dict[str, np.ndarray] | None:
+    """The agent groups of a policy whose ``policy.yml`` is ``record`` (trained on ``trained``),
+    acting in an env of ``config``: None for one group of every robot (``group_by`` absent or
+    ``all``); else the trained groups, which ``config`` must have too (the same types in the same
+    slots: each slot's robot goes to its type's network).  PolicyLayoutError otherwise."""
+    group_by = record.get("group_by", "all")
+    if group_by == "all":
+        return None
+    from swarm_env.torchrl import agent_groups
+
+    if trained is None:
+        raise PolicyLayoutError(f"{where}: policy.yml has group_by = {group_by!r} but the run has no config.yml")
+    groups = agent_groups(trained, group_by)
+    here = agent_groups(config, group_by)
+    if {k: v.tolist() for k, v in groups.items()} != {k: v.tolist() for k, v in here.items()}:
+        raise PolicyLayoutError(
+            f"{where}: trained with one policy per robot type, groups "
+            f"{ {k: v.tolist() for k, v in groups.items()} } (robot indices); this env's are "
+            f"{ {k: v.tolist() for k, v in here.items()} }: evaluate in a config with the same types in the same slots"
+        )
+    return groups
 
 
 def discrete_outputs(trained: SwarmConfig | None, config: SwarmConfig, where: Any = "policy") -> dict[str, Any]:

@@ -17,14 +17,17 @@
 A task's ``config`` holds ``swarm_env`` config overrides by flat field name (``max_cycles``,
 ``noise``, ``n_robots``, ``collision_weight``, ...; :func:`swarm_env.make_config`), or a whole
 ``SwarmConfig.to_dict()`` under ``"swarm_config"``, and the training env's engine under
-``"physics"`` (``exact``, the default, or ``shared``; the evaluation env is always exact); no YAML file is needed (``get_task()`` without a config means the scenario's defaults).  Each env BenchMARL
+``"physics"`` (``exact``, the default, or ``shared``; the evaluation env is always exact), and the
+agent groups under ``"group_by"``: ``all`` (the default, one group ``"robots"``, so one policy
+shared by every robot) or ``type`` (one group per robot type, named after it: BenchMARL trains
+one policy per type; :func:`swarm_env.torchrl.agent_groups`); no YAML file is needed (``get_task()`` without a config means the scenario's defaults).  Each env BenchMARL
 asks for is :func:`swarm_env.torchrl_env` with ``num_envs`` copies in one batch (the
 "vectorised" path of BenchMARL, like VMAS: no ``SerialEnv``).  The config's ``action_type`` decides
 the actions: ``continuous`` (the default) supports BenchMARL's continuous algorithms,
 ``discrete`` (``Categorical`` indices into ``swarm_env.action_table``, as BenchMARL's VMAS tasks
 give them) its discrete ones (QMIX, VDN, IQL) and the discrete variants of MAPPO, IPPO, MASAC,
 ISAC: BenchMARL picks the variant from what the task supports.  Specs:
-one group ``"robots"``; observation ``("robots", "observation")``; infos
+one group ``"robots"`` (or one per type); observation ``("robots", "observation")``; infos
 ``("robots", "info", ...)`` (logged by BenchMARL); the global ``state`` (MAPPO's and MASAC's
 centralised critics take it); done flags per copy, which BenchMARL expands to the group.
 
@@ -44,13 +47,15 @@ from swarm_env import SCENARIOS
 from swarm_env.config import ActionType
 
 from .extras import require_extra
-from .hyperparameters import PHYSICS_CHOICES, check_physics_available
+from .hyperparameters import GROUP_BY_CHOICES, PHYSICS_CHOICES, check_physics_available
 
 require_extra("the BenchMARL task family", "benchmarl", "benchmarl.environments.common", "torchrl.data", "torchrl.envs")
 
 from benchmarl.environments.common import Task, TaskClass  # noqa: E402 - after the check of the extra
 from torchrl.data import Composite  # noqa: E402
 from torchrl.envs import EnvBase  # noqa: E402
+
+from swarm_env.torchrl import agent_groups  # noqa: E402
 
 __all__ = ["ENV_NAME", "EVAL_SEED_OFFSET", "SwarmTask", "SwarmTaskClass", "task_for"]
 
@@ -82,6 +87,16 @@ class SwarmTaskClass(TaskClass):
                              f"must be one of {', '.join(PHYSICS_CHOICES)}")
         return physics
 
+    @property
+    def group_by(self) -> str:
+        """The agent groups, ``config["group_by"]``: ``all`` (default, one group of every robot) or
+        ``type`` (one group per robot type); ValueError for another value."""
+        group_by = self.config.get("group_by", "all")
+        if group_by not in GROUP_BY_CHOICES:
+            raise ValueError(f"task {ENV_NAME}/{self.scenario}: group_by = {group_by!r} is invalid; "
+                             f"must be one of {', '.join(GROUP_BY_CHOICES)}")
+        return group_by
+
     def swarm_config(self) -> swarm_env.SwarmConfig:
         """The env config of the task (checked: bad overrides raise ``ValueError`` naming the field).
 
@@ -90,6 +105,7 @@ class SwarmTaskClass(TaskClass):
         """
         overrides = copy.deepcopy(self.config)
         overrides.pop("physics", None)
+        overrides.pop("group_by", None)
         whole = overrides.pop("swarm_config", None)
         base = swarm_env.SwarmConfig.from_dict(whole) if whole is not None else None
         return swarm_env.make_config(self.scenario, config=base, **overrides)
@@ -106,6 +122,7 @@ class SwarmTaskClass(TaskClass):
         env_seed = None if seed is None else int(seed) + (EVAL_SEED_OFFSET if evaluation else 0)
         # the evaluation env steps the exact physics whatever the training env's engine
         physics = "exact" if evaluation else self.physics
+        group_by = self.group_by
         self._built += 1
 
         def make() -> EnvBase:
@@ -113,6 +130,8 @@ class SwarmTaskClass(TaskClass):
 
             # exact: the call as before the physics choice existed (the documented runs)
             extra = {} if physics == "exact" else {"physics": physics}
+            if group_by != "all":
+                extra["group_by"] = group_by
             env = SwarmTorchRLEnv(config, n_envs=num_envs, device=device, **extra)
             if env_seed is not None:
                 env.set_seed(env_seed)
@@ -198,4 +217,5 @@ def task_for(scenario: str, overrides: dict[str, Any] | None = None) -> SwarmTas
     task = SwarmTask[scenario.upper()].get_task(config=dict(overrides or {}))
     task.swarm_config()  # check the overrides now
     task.physics  # noqa: B018 - and the engine choice
+    agent_groups(task.swarm_config(), task.group_by)  # and the groups (a type may not name one)
     return task

@@ -25,6 +25,7 @@ from .residual import ParkedGate
 __all__ = [
     "ACTIVATION_NAMES",
     "BENCHMARL_RULES",
+    "GROUP_BY_CHOICES",
     "PHYSICS_CHOICES",
     "EVAL_KEYS",
     "HYPERPARAMS_FILE",
@@ -62,6 +63,10 @@ deterministic for a fixed seed and copy count, statistically the exact path's, n
 ``shared_force``, shared spaces with a force drive instead of joints (faster still, but about
 30 % more robot contacts than ``exact``: docs/benchmarks.md, physics paths).  Evaluations always
 step the exact physics."""
+GROUP_BY_CHOICES = ("all", "type")
+"""``swarm-train --group-by`` (benchmarl): one agent group of every robot (one shared policy), or
+one group per robot type (per-type policies); :data:`swarm_env.torchrl.GROUP_BY`."""
+
 
 _PHYSICS = (lambda v: v in PHYSICS_CHOICES, f"one of {', '.join(PHYSICS_CHOICES)}")
 

@@ -34,7 +34,7 @@ from swarm_env.scenarios import unknown_scenario_message
 from . import run_folder
 from .backends import ALGOS, BACKENDS, RESUMABLE, check_backend_options, make_backend
 from .extras import MissingExtraError
-from .hyperparameters import HYPERPARAMS_FILE, PHYSICS_CHOICES
+from .hyperparameters import GROUP_BY_CHOICES, HYPERPARAMS_FILE, PHYSICS_CHOICES
 from .run_loop import PATH_ARGS, PROG, run, stop
 from .sb3_backend import training_configs
 
@@ -101,6 +101,12 @@ def build_parser() -> argparse.ArgumentParser:
         "per env copy, the documented runs bit for bit; shared = the copies share pymunk spaces, faster at many copies, "
         "deterministic but not bit-identical to exact; shared_force = shared spaces with a force drive, faster still, "
         "about 30 %% more robot contacts than exact (evaluations always run exact)",
+    )
+    parser.add_argument(
+        "--group-by", default="all", choices=GROUP_BY_CHOICES,
+        help="agent groups of the benchmarl backend, each with its own policy: all = one group of every robot (one "
+        "policy shared by all, the default), type = one group per robot type of a config with robot.types "
+        "(per-type policies); sb3 and rllib train one shared policy with the type in the observation",
     )
     parser.add_argument(
         "--mix", action="append", default=[], metavar="SCENARIO[:N_ROBOTS]", type=parse_mix_entry,
@@ -177,7 +183,7 @@ for when the current directory does not have it: the directory holding the ``tra
 (their ``hyperparams: training/hyperparams/ppo.yml``), then the packaged hyperparameter folder."""
 
 RESUME_KEEPS = (
-    "backend", "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "mix", "residual", "residual_scale", "bc_steps", "init_from",
+    "backend", "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "group_by", "mix", "residual", "residual_scale", "bc_steps", "init_from",
     "policy_memory", "overrides", "hp_overrides", "hyperparams",
 )
 """Arguments a resumed run takes from its ``args.yml`` (giving a different one is an error)."""
@@ -198,6 +204,8 @@ def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> a
         given, before = getattr(args, key), saved.get(key)
         if key in PATH_ARGS:
             before = run_folder.stored_path(before, *OLD_RECORD_DIRS)
+        if key == "group_by" and before is None:  # a run recorded before --group-by existed
+            before = defaults[key]
         if key in ("overrides", "hp_overrides"):
             given, before = dict(given), dict(before or {})
             if given and given != before:
@@ -256,6 +264,9 @@ def main(argv: list[str] | None = None) -> int:
                 parser.error(f"--algo {args.algo} needs --backend benchmarl; the sb3 backend trains ppo")
             if args.workers < 0:
                 parser.error("--workers must be >= 0")
+            if args.group_by != "all":
+                parser.error(f"--group-by {args.group_by}: per-type policies are for --backend benchmarl; sb3 trains "
+                             "one shared policy (each robot's type is in its observation)")
         else:
             check_backend_options(parser, args)
         from .memory import check_memory_backend, parse_policy_memory

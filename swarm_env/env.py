@@ -264,8 +264,16 @@ class SwarmEnv(ParallelEnv):
             time_s=self.time_s,
             step=int(engine.step_count[0]),
             title=f"{self.config.scenario} | {self.config.activation.activation.value}",
+            **self._render_types(),
         )
         return self._renderer.draw(frame)
+
+    def _render_types(self) -> dict[str, Any]:
+        """The frame's ``type_names`` and ``robot_type`` with several robot types (the legend); none with one."""
+        names = self._engine.obs_layout.robot_types  # the types the swarm holds, when several
+        if not names:
+            return {}
+        return {"type_names": names, "robot_type": self._engine._row_observed_type[:self.num_agents_total]}
 
     def close(self) -> None:
         if self._renderer is not None:

@@ -20,8 +20,13 @@ slots               faint dot per slot, thin faint line from each robot to its s
 links               sensed robot pairs as thin green lines (the paper's communication links)
 ghost nodes         hollow diamond with a cross, in the node's colour (dimmed while inactive)
 robots              filled discs in the node's colour with a white heading tick; robots of an
-                    active node are saturated, outlined and haloed, inactive ones pale
+                    active node are saturated, outlined and haloed, inactive ones pale; each
+                    body drawn to scale (its own radius, robots of several types)
+type marks          robots of several types (``Frame.type_names``): each type after the first
+                    has a mark on its bodies (a dot, a ring, a bar, ...)
 text                time, step, title, active node(s) and a scale bar, above the arena
+type legend         with several types: a box in the arena's lower left corner naming each type
+                    beside a body of its size and mark (and its diameter)
 ==================  =============================================================================
 
 Coordinates: the world frame is in metres with y pointing up; the picture keeps the arena's
@@ -72,6 +77,9 @@ _LINK = (0, 175, 60)  #: sensed links (the paper's green lines)
 _TEXT = (30, 30, 30)
 _OUTLINE = (25, 25, 25)  #: outline of active robots
 _TICK = (255, 255, 255)  #: heading tick
+_TYPE_MARK = (20, 20, 20)  #: the mark of a robot's type on its body
+_LEGEND_BODY = (170, 170, 175)  #: a type's sample body in the legend
+_LEGEND_EDGE = (120, 120, 125)  #: the legend box's border
 
 #: Node colours: the tab10 palette without its green, so links stay unambiguous.
 _NODE_COLOURS: tuple[tuple[int, int, int], ...] = (
@@ -148,6 +156,10 @@ class Frame:
     """Env step count."""
     title: str = ""
     """Free text shown in the header, e.g. the scenario name and activation mode."""
+    type_names: tuple[str, ...] = ()
+    """Names of the robot types the legend shows (two or more; () or one name: no legend, no marks)."""
+    robot_type: np.ndarray | None = None
+    """Each robot's type as an index into ``type_names``, (N,) int; needed with two or more names."""
 
     def __post_init__(self) -> None:
         def put(name: str, value: Any) -> None:
@@ -209,6 +221,17 @@ class Frame:
         put("time_s", float(self.time_s))
         put("step", int(self.step))
         put("title", str(self.title))
+        names = tuple(str(name) for name in self.type_names)
+        put("type_names", names)
+        if len(names) > 1:
+            types = None if self.robot_type is None else np.asarray(self.robot_type)
+            if (types is None or types.shape != (n,) or not np.issubdtype(types.dtype, np.integer)
+                    or (n and (types.min() < 0 or types.max() >= len(names)))):
+                raise ValueError(f"Frame.robot_type must be ({n},) integers in [0, {len(names)}) with "
+                                 f"{len(names)} type_names, got {None if types is None else types.shape}")
+            put("robot_type", types.astype(int))
+        else:
+            put("robot_type", None)
 
     @property
     def n_robots(self) -> int:
@@ -322,6 +345,8 @@ class Renderer:
         canvas.blit(self._static, (0, 0))
         self._draw_dynamic(canvas, frame)
         self._draw_header(canvas, frame)
+        if len(frame.type_names) > 1:  # one type: the picture as it always was
+            self._draw_type_legend(canvas, frame)
 
         if self._mode == "human":
             pg = self._pg
@@ -496,6 +521,74 @@ class Renderer:
                 self._disc(surf, _mix(base, _FLOOR, _INACTIVE_FADE), centre, r_px)
                 tick = base
             pg.draw.line(surf, tick, centre, tip_px[i], tick_w)
+            if frame.robot_type is not None:
+                self._type_mark(surf, int(frame.robot_type[i]), centre, r_px)
+
+    def _type_mark(self, surf: Any, kind: int, centre: Sequence[float], r_px: float) -> None:
+        """The mark of type ``kind`` on a body of ``r_px`` pixels: none for the first type, then a
+        dot, a ring, a bar across, a square (repeating after five types)."""
+        pg = self._pg
+        kind %= 5
+        if kind == 0:
+            return
+        cx, cy = float(centre[0]), float(centre[1])
+        inner = max(1.5, 0.35 * r_px)
+        if kind == 1:
+            self._disc(surf, _TYPE_MARK, (cx, cy), inner)
+        elif kind == 2:
+            self._ring(surf, _TYPE_MARK, (cx, cy), max(2.0, 0.55 * r_px), max(1, int(round(r_px / 6))))
+        elif kind == 3:
+            pg.draw.line(surf, _TYPE_MARK, (cx, cy - 0.7 * r_px), (cx, cy + 0.7 * r_px), max(2, int(round(r_px / 4))))
+        else:
+            side = max(3, int(round(0.8 * r_px)))
+            pg.draw.rect(surf, _TYPE_MARK, pg.Rect(int(round(cx - side / 2)), int(round(cy - side / 2)), side, side))
+
+    # -- type legend: a box naming each type beside a body of its size ----------------------
+
+    def _draw_type_legend(self, surf: Any, frame: Frame) -> None:
+        if self._font is None:  # no font: the marks alone (as the header, skipped gracefully)
+            return
+        pg = self._pg
+        radius = frame.robot_radius_m
+        sizes = []
+        for k in range(len(frame.type_names)):  # a few types: one entry each
+            members = np.flatnonzero(frame.robot_type == k)
+            if isinstance(radius, np.ndarray):
+                sizes.append(float(radius[members[0]]) if members.size else math.nan)  # a type's robots share a size
+            else:
+                sizes.append(float(radius))
+        try:
+            labels = [self._font.render(f"{name}" + (f"  d = {200 * r:.0f} cm" if math.isfinite(r) else ""), True, _TEXT)
+                      for name, r in zip(frame.type_names, sizes)]
+        except Exception:  # a font that fails at render time: skip the legend
+            return
+        body_px = [max(3.0, r * self._scale) if math.isfinite(r) else 3.0 for r in sizes]
+        row_px = [max(label.get_height(), 2.0 * b) + 4 for label, b in zip(labels, body_px)]
+        swatch_px = 2.0 * max(body_px) + 6
+        width = int(round(6 + swatch_px + max(label.get_width() for label in labels) + 8))
+        height = int(round(sum(row_px) + 8))
+        left, top = self._legend_corner(frame, width, height)
+        box = pg.Rect(left, top, width, height)
+        pg.draw.rect(surf, _FLOOR, box)
+        pg.draw.rect(surf, _LEGEND_EDGE, box, 1)
+        y = float(top + 4)
+        for k, (label, b, row) in enumerate(zip(labels, body_px, row_px)):
+            centre = (left + 4 + swatch_px / 2.0, y + row / 2.0)
+            self._disc(surf, _LEGEND_BODY, centre, b)
+            self._type_mark(surf, k, centre, b)
+            surf.blit(label, (left + 6 + swatch_px, y + (row - label.get_height()) / 2.0))
+            y += row
+
+    def _legend_corner(self, frame: Frame, width: int, height: int) -> tuple[int, int]:
+        """(left, top) pixel of the legend box: the arena corner whose box covers the fewest robots
+        (lower left first on a tie), so the legend hides as little of the swarm as it can."""
+        (x0, y0), (x1, y1) = self.world_to_px(np.array([[0.0, 0.0], [self._arena.width_m, self._arena.height_m]]))
+        corners = [(x0 + 4, y0 - 4 - height), (x1 - 4 - width, y0 - 4 - height), (x0 + 4, y1 + 4), (x1 - 4 - width, y1 + 4)]
+        robots = self.world_to_px(frame.positions_m)
+        covered = [int(((robots[:, 0] >= x) & (robots[:, 0] <= x + width) & (robots[:, 1] >= y)
+                        & (robots[:, 1] <= y + height)).sum()) for x, y in corners]
+        x, y = corners[int(np.argmin(covered))]
+        return int(round(x)), int(round(y))
 
     # -- header: time, step, title, active node(s), scale bar ---------------------------
 

@@ -418,3 +418,73 @@ def test_rgb_array_defaults_to_the_dummy_video_driver(preset, expected) -> None:
     )
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == expected
+
+
+# -- robot types: marks and the legend -------------------------------------------------------
+
+
+def typed_frame(positions, type_names, robot_type, radii=RADIUS) -> Frame:
+    base = make_frame(positions)
+    return Frame(**{**{f: getattr(base, f) for f in base.__dataclass_fields__}, "robot_radius_m": radii,
+                    "type_names": type_names, "robot_type": robot_type})
+
+
+LEGEND_ROBOTS = [[2.6, 1.6], [2.8, 1.6], [3.0, 1.6]]  # upper right: the legend goes to the lower left
+
+
+def test_one_type_draws_the_picture_as_before(renderer: Renderer) -> None:
+    plain = renderer.draw(make_frame(LEGEND_ROBOTS))
+    one = renderer.draw(typed_frame(LEGEND_ROBOTS, ("default",), None))
+    assert np.array_equal(plain, one)
+
+
+def test_a_legend_names_the_types_only_when_there_are_several(renderer: Renderer) -> None:
+    plain = renderer.draw(make_frame(LEGEND_ROBOTS))
+    radii = np.array([RADIUS, 2 * RADIUS, RADIUS])
+    typed = renderer.draw(typed_frame(LEGEND_ROBOTS, ("default", "big"), np.array([0, 1, 0]), radii))
+    changed = np.any(plain != typed, axis=-1)
+    # the lower left corner holds the legend box: its border is drawn there and nowhere on the plain picture
+    (x0, y0), = renderer.world_to_px(np.array([[0.0, 0.0]]))
+    corner = changed[int(y0) - 60:int(y0), int(x0):int(x0) + 120]
+    assert corner.sum() > 300
+    assert colour_mask(typed, (120, 120, 125), tol=2)[int(y0) - 80:int(y0), int(x0):int(x0) + 200].sum() > 50
+    assert not colour_mask(plain, (120, 120, 125), tol=2)[int(y0) - 80:int(y0), int(x0):int(x0) + 200].any()
+    # the second type's body carries its mark (a dark dot at its centre), the first's does not
+    (bx, by), = renderer.world_to_px(np.array([LEGEND_ROBOTS[1]]))
+    assert colour_mask(typed, (20, 20, 20), tol=10)[int(by) - 2:int(by) + 3, int(bx) - 2:int(bx) + 3].sum() >= 9
+    (ax, ay), = renderer.world_to_px(np.array([LEGEND_ROBOTS[0]]))
+    assert not colour_mask(typed, (20, 20, 20), tol=10)[int(ay) - 2:int(ay) + 3, int(ax) - 2:int(ax) + 3].any()
+
+
+def test_the_legend_avoids_the_corner_the_robots_are_in(renderer: Renderer) -> None:
+    lower_left = [[0.2, 0.2], [0.35, 0.2], [0.5, 0.2]]
+    types = ("default", "big")
+    img = renderer.draw(typed_frame(lower_left, types, np.array([0, 1, 0])))
+    (x0, y0), (x1, _) = renderer.world_to_px(np.array([[0.0, 0.0], [ARENA.width_m, 0.0]]))
+    edge = colour_mask(img, (120, 120, 125), tol=2)
+    assert not edge[int(y0) - 80:int(y0), int(x0):int(x0) + 150].any()
+    assert edge[int(y0) - 80:int(y0), int(x1) - 250:int(x1)].sum() > 50  # the lower right instead
+
+
+def test_bad_robot_types_are_refused() -> None:
+    with pytest.raises(ValueError, match=r"Frame.robot_type must be \(3,\) integers in \[0, 2\)"):
+        typed_frame(LEGEND_ROBOTS, ("a", "b"), np.array([0, 2, 0]))
+    with pytest.raises(ValueError, match=r"Frame.robot_type must be \(3,\) integers"):
+        typed_frame(LEGEND_ROBOTS, ("a", "b"), None)
+
+
+def test_the_env_renders_its_types_with_a_legend_and_the_default_env_without() -> None:
+    import swarm_env
+
+    base = swarm_env.make_config("one_node_4")
+    typed = base.with_overrides(types=[{"name": "big", "diameter_m": 0.15}],
+                                formation={"nodes": [{"beacon_xy_m": [1.6, 1.0], "n_robots": 4,
+                                                      "robot_types": [["big", 2], ["default", 2]]}]})
+    images = []
+    for config in (base, typed):
+        env = swarm_env.parallel_env(config=config, render_mode="rgb_array")
+        env.reset(seed=0)
+        images.append(env.render())
+        env.close()
+    edge = [colour_mask(img, (120, 120, 125), tol=0) for img in images]
+    assert not edge[0].any() and edge[1].sum() > 100  # the legend box's border, with two types only

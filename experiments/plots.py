@@ -182,21 +182,34 @@ def _arena(ax, r: EpisodeResult) -> None:
     ax.grid(True, alpha=0.25)
 
 
+_TYPE_HATCHES = ("", "....", "////", "xxxx", "----")
+"""Each robot type's hatch on its bodies (first type plain), repeating after five types."""
+
+
 def _snapshot(ax, r: EpisodeResult, k: int, links: np.ndarray, title: str) -> None:
     positions, slots, ghosts = r.positions_m[k], r.slots_m[k], r.ghost_m[k]
-    radius = 0.5 * r.robot_diameter_m
+    radii = np.full(r.n_robots, 0.5 * r.robot_diameter_m) if r.robot_radius_m is None else r.robot_radius_m
+    several = len(r.type_names) > 1
     for i, j in links:
         ax.plot(*positions[[i, j]].T, color=_LINK_COLOUR, linewidth=0.8, alpha=0.8, zorder=1)
     for i in range(r.n_robots):
         colour = _rgb(r.node_of_robot[i])
         ax.plot(*np.stack([positions[i], slots[i]]).T, color=colour, linewidth=0.6, alpha=0.4, zorder=1)
+        radius = radii[i]  # each body to scale
         ax.add_patch(Circle(tuple(slots[i]), radius, fill=False, edgecolor=colour, linestyle=":", linewidth=0.8, zorder=2))
-        ax.add_patch(Circle(tuple(positions[i]), radius, facecolor=colour, edgecolor="k", linewidth=0.5, zorder=3))
+        hatch = {"hatch": _TYPE_HATCHES[int(r.robot_type[i]) % len(_TYPE_HATCHES)]} if several else {}
+        ax.add_patch(Circle(tuple(positions[i]), radius, facecolor=colour, edgecolor="k", linewidth=0.5, zorder=3, **hatch))
         tip = positions[i] + radius * np.array([np.cos(r.headings_rad[k, i]), np.sin(r.headings_rad[k, i])])
         ax.plot(*np.stack([positions[i], tip]).T, color="white", linewidth=1.2, zorder=4)
     for g in range(r.n_nodes):
         ax.plot(*ghosts[g], marker="D", markersize=8, markerfacecolor="none", markeredgecolor=_rgb(g), markeredgewidth=1.8, zorder=5)
         ax.plot(*ghosts[g], marker="+", markersize=8, color=_rgb(g), zorder=5)
+    if several:  # a legend naming each type, with its hatch and diameter
+        handles = [Circle((0, 0), 1, facecolor="0.8", edgecolor="k", linewidth=0.5,
+                          hatch=_TYPE_HATCHES[t % len(_TYPE_HATCHES)],
+                          label=f"{name} (d = {200 * radii[np.flatnonzero(r.robot_type == t)[0]]:.0f} cm)")
+                   for t, name in enumerate(r.type_names)]
+        ax.legend(handles=handles, fontsize=7, loc="best", title="robot types", title_fontsize=7)
     deviation = metrics.deviation_fixed(positions, slots)
     ax.set_title(f"{title}, t = {k * r.dt_s:.1f} s, deviation {100 * deviation:.1f} cm", fontsize=9)
     _arena(ax, r)

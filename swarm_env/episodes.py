@@ -56,8 +56,11 @@ from typing import Any
 import numpy as np
 
 from swarm_env import SwarmConfig, metrics
+from swarm_env.config import robot_type_names
 from swarm_env.env import SwarmEnv
 from swarm_env.messages import silent_messages
+from swarm_env.observation import observed_robot_types
+from swarm_env.robots import robot_params, robot_type_of
 from swarm_env.vector import SwarmVectorEnv
 
 __all__ = ["EpisodeResult", "record_episode", "record_episodes", "rows_independent"]
@@ -105,6 +108,12 @@ class EpisodeResult:
     """Robot body diameter, m."""
     frames: list[np.ndarray] | None = field(default=None, repr=False)
     """RGB frames (after reset and after every step) when ``record_frames=True``."""
+    robot_radius_m: np.ndarray | None = None
+    """(N,) each robot's body radius, m, for robots of several types (None: all ``robot_diameter_m / 2``)."""
+    type_names: tuple[str, ...] = ()
+    """The robot types of a swarm of several types (the observation's; () with one type)."""
+    robot_type: np.ndarray | None = None
+    """(N,) each robot's type as an index into ``type_names`` (None with one type)."""
 
     @property
     def n_steps(self) -> int:
@@ -432,4 +441,16 @@ def _result(
         convergence_tol_m=float(cfg.metrics.convergence_tol_m),
         robot_diameter_m=float(cfg.robot.diameter_m),
         frames=frames,
+        **_types_of(cfg),
     )
+
+
+def _types_of(cfg: SwarmConfig) -> dict[str, Any]:
+    """:class:`EpisodeResult`'s per-robot radii and types for a swarm of several types; none with one."""
+    names = observed_robot_types(cfg)
+    if not names:
+        return {}
+    lookup = np.full(len(robot_type_names(cfg)), -1, dtype=np.int64)  # config type -> observed index
+    lookup[[robot_type_names(cfg).index(name) for name in names]] = np.arange(len(names))
+    index = lookup[robot_type_of(cfg)]
+    return {"robot_radius_m": np.array(robot_params(cfg).radius_m), "type_names": names, "robot_type": index}

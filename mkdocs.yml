@@ -36,6 +36,7 @@ nav:
       - Configuration: config.md
       - Discrete actions: actions.md
       - Messages over the radio: messages.md
+      - Robot types: robot_types.md
       - Architecture: architecture.md
   - Results:
       - Results: results.md

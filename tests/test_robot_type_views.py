@@ -73,3 +73,21 @@ def test_the_positions_plot_draws_bodies_to_scale_with_a_legend_of_the_types(tmp
     assert [b.get_radius() for b in bodies] == [0.075, 0.055, 0.055, 0.04]
     assert [b.get_hatch() for b in bodies] == ["....", "", "", "////"]  # the first type plain
     assert {p.get_radius() for p in plain.patches if p.get_zorder() == 3} == {0.055}
+
+
+def test_the_docs_page_examples_are_what_the_code_does():
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "robot_types.md").read_text()
+    block = re.search(r"```yaml\n(.*?)```", text, re.S).group(1)
+    config = swarm_env.SwarmConfig.from_yaml(block)
+    assert config.robot.types == typed_config().robot.types
+    assert config.formation.nodes == typed_config().formation.nodes
+    np.testing.assert_array_equal(swarm_env.robot_params(config).radius_m, [0.075, 0.055, 0.055, 0.04])
+    assert "params.radius_m                           # [0.075, 0.055, 0.055, 0.04]" in text
+    pytest.importorskip("torchrl")
+    from swarm_env.torchrl import agent_groups
+
+    groups = {k: [f"robot_{i}" for i in v.tolist()] for k, v in agent_groups(config, "type").items()}
+    assert f"env.group_map   # {groups}" in text

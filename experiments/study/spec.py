@@ -32,15 +32,20 @@ team distance travelled (m)."""
 BACKENDS = ("sb3", "benchmarl", "rllib")
 """The ``swarm-train`` backends a method may name."""
 
+GROUP_BY = ("all", "type")
+"""A method's agent groups (``swarm-train --group-by``): one shared policy, or one per robot type (benchmarl)."""
+
 
 @dataclass(frozen=True)
 class Method:
-    """One learning method: the ``swarm-train`` backend, algorithm and residual switch."""
+    """One learning method: the ``swarm-train`` backend, algorithm, residual switch and agent groups."""
 
     name: str
     backend: str
     algo: str
     residual: bool = False
+    group_by: str = "all"
+    """``all``: one policy shared by every robot; ``type``: one policy per robot type (``--group-by type``)."""
 
 
 @dataclass(frozen=True)
@@ -81,6 +86,14 @@ class Study:
     bootstrap_reps: int
     frontier: FrontierStudy
     """The ``frontier`` section (:func:`experiments.frontier.frontier_section`: the same file, its checks)."""
+    hyperparams: Path | None = None
+    """``training.hyperparams``: the hyperparameter table every run trains with (``--hyperparams``;
+    relative to the study file), e.g. one holding the stopping rule; None: the backend's packaged one."""
+    by_type: bool = False
+    """``test.by_type``: the test metrics are also reported per robot type (declared; the report
+    does not compute them yet: :func:`experiments.study.report.make_report` gives the team's)."""
+    machine_hours: float | None = None
+    """``machine_hours``: the study's declared estimate of its total training time, h (None: not declared)."""
 
     @property
     def test_seeds(self) -> range:
@@ -113,9 +126,10 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
     try:
         training, selection, test = data["training"], data["selection"], data["test"]
         methods = tuple(
-            Method(name, str(m["backend"]), str(m["algo"]), bool(m.get("residual", False)))
+            Method(name, str(m["backend"]), str(m["algo"]), bool(m.get("residual", False)), str(m.get("group_by", "all")))
             for name, m in data["methods"].items()
         )
+        hyperparams = training.get("hyperparams")
         scenarios = {name: _named(name, block) for name, block in test["scenarios"].items()}
         tracks = tuple(Track(name, _named(name, t["train"]), tuple(str(x) for x in t["test"]))
                        for name, t in data["tracks"].items())
@@ -132,6 +146,9 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
             eligible_deviation_ratio=float(data["choice"]["eligible_deviation_ratio"]),
             bootstrap_reps=int(test["bootstrap_reps"]),
             frontier=frontier,
+            hyperparams=None if hyperparams is None else (Path(path).parent / str(hyperparams)).resolve(),
+            by_type=bool(test.get("by_type", False)),
+            machine_hours=None if data.get("machine_hours") is None else float(data["machine_hours"]),
         )
     except (KeyError, TypeError, AttributeError) as exc:
         raise ValueError(f"{path}: missing or malformed field {exc}") from None
@@ -146,6 +163,13 @@ def _check(study: Study, data: dict[str, Any], path: str | Path) -> None:
             raise ValueError(f"{path}: methods.{method.name}.backend {method.backend!r}; allowed: {', '.join(BACKENDS)}")
         if method.residual and method.backend != "sb3":
             raise ValueError(f"{path}: methods.{method.name}.residual is only supported by the sb3 backend")
+        if method.group_by not in GROUP_BY:
+            raise ValueError(f"{path}: methods.{method.name}.group_by {method.group_by!r}; allowed: {', '.join(GROUP_BY)}")
+        if method.group_by != "all" and method.backend != "benchmarl":
+            raise ValueError(f"{path}: methods.{method.name}.group_by {method.group_by!r} needs backend benchmarl "
+                             "(sb3 and rllib train one shared policy)")
+    if study.hyperparams is not None:
+        _check_hyperparams(study, path)
     test = data["test"]
     declared = {  # switches the file states and this package implements: a file may not claim another
         "test.metrics": (test.get("metrics"), list(METRICS)),
@@ -171,3 +195,39 @@ def _check(study: Study, data: dict[str, Any], path: str | Path) -> None:
         track.train.config()  # raises ValueError naming a bad override
     for scenario in study.test_scenarios.values():
         scenario.config()
+    if study.machine_hours is not None and not study.machine_hours > 0:
+        raise ValueError(f"{path}: machine_hours = {study.machine_hours!r}; must be a number of hours > 0")
+    for track in study.tracks:  # per-type policies act on the slots they trained on
+        for method in study.methods:
+            if method.group_by == "all":
+                continue
+            from swarm_env.torchrl import agent_groups
+
+            trained = {k: v.tolist() for k, v in agent_groups(track.train.config(), method.group_by).items()}
+            for name in track.test:
+                tested = {k: v.tolist() for k, v in agent_groups(study.test_scenarios[name].config(), method.group_by).items()}
+                if tested != trained:
+                    raise ValueError(f"{path}: tracks.{track.name}.test: {name} has other robot types in its slots "
+                                     f"({tested}) than the training config ({trained}); method {method.name} trains "
+                                     "one policy per type and cannot play it")
+
+
+def _check_hyperparams(study: Study, path: str | Path) -> None:
+    """``training.hyperparams`` loads for every method and track (its backend's checks), and
+    its stopping rule (``eval.stop_rule``), if any, parses."""
+    from training.stopping import parse_stop_rule
+
+    if not study.hyperparams.is_file():
+        raise ValueError(f"{path}: training.hyperparams {str(study.hyperparams)!r} is not a file")
+    for method in study.methods:
+        if method.backend != "benchmarl":
+            raise ValueError(f"{path}: training.hyperparams is a benchmarl table; methods.{method.name} has backend "
+                             f"{method.backend!r}")
+        from training.benchmarl_backend import load_hyperparams
+
+        for track in study.tracks:
+            try:
+                hp = load_hyperparams(study.hyperparams, track.train.scenario, method.algo)
+                parse_stop_rule(hp["eval"].get("stop_rule"))
+            except ValueError as exc:
+                raise ValueError(f"{path}: training.hyperparams, method {method.name}, track {track.name}: {exc}") from exc

@@ -40,6 +40,10 @@ def train_command(study: Study, track: Track, method: Method, seed: int, runs: s
     ]
     if method.residual:
         args.append("--residual")
+    if method.group_by != "all":
+        args += ["--group-by", method.group_by]
+    if study.hyperparams is not None:
+        args += ["--hyperparams", str(study.hyperparams)]
     return args
 
 

@@ -10,7 +10,10 @@ same layout runs (rows are grouped N at a time, padded, one group per call of th
 that its shapes never depend on how many episodes are batched); without sharing, the env must
 have the trained robot count.  A recurrent policy (``--policy-memory gru|lstm``) carries
 each robot's state from step to step, zeroed at every episode start (:meth:`BenchmarlController.reset`).
-Imports torch and BenchMARL only when a policy is loaded.
+Per-type policies (``policy.yml``'s ``group_by: type``, ``swarm-train --group-by type``) act on
+the slots they trained on: each episode's rows are split by the trained agent groups
+(:func:`policy_groups`), each group's to its own network, an env with other types in its slots
+refused.  Imports torch and BenchMARL only when a policy is loaded.
 """
 
 from __future__ import annotations

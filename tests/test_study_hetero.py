@@ -127,3 +127,26 @@ def test_a_bad_stop_rule_in_the_table_is_named(tmp_path):
     table.write_text(table.read_text().replace("window_fraction: 0.2", "window_fraction: 1.5"))
     with pytest.raises(ValueError, match=r"training.hyperparams, method mappo_shared, track hetero: .*window_fraction"):
         load_study(path)
+
+
+def test_the_runner_resumes_an_unfinished_run_from_its_checkpoint(tmp_path, capsys):
+    from experiments import study as study_mod
+    from experiments.study import run_folder
+
+    path = _study_file(tmp_path)
+    study = load_study(path)
+    runs = tmp_path / "runs"
+    track, method = study.track("hetero"), study.method("mappo_per_type")
+    states = {0: {"state": "training", "checkpoint": {"path": "checkpoints/640", "sha256": "0" * 64}},
+              1: {"state": "training"},  # killed before its first checkpoint
+              2: {"state": "complete"}}
+    for seed, status in states.items():
+        folder = run_folder(runs, track, method, seed)
+        folder.mkdir(parents=True)
+        (folder / "status.yml").write_text(yaml.safe_dump(status))
+    assert study_mod.main(["--study", str(path), "train", "--runs", str(runs), "--only", "mappo_per_type",
+                           "--dry-run"]) == 0
+    lines = {line.split("--seed ")[1].split()[0]: line for line in capsys.readouterr().out.splitlines()
+             if line.startswith("would run:")}
+    assert lines["0"].endswith("--resume") and lines["1"].endswith("--overwrite")
+    assert "2" not in lines and not lines["3"].endswith(("--resume", "--overwrite"))  # complete; not started

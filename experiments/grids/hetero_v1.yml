@@ -14,18 +14,20 @@
 # at least 20M robot-steps, then a run stops once its last 20 % of robot-steps improved its best
 # selection-seed deviation by less than 5 %; else at the cap below.
 #
-# Machine hours (declared up front): BenchMARL MAPPO (packaged hyperparameters: 32 copies, batches
-# of 6,400 frames = 64,000 robot-steps) on a hetero_10-like config (four_nodes_10 with hetero_10's
-# three types in its slots, reward v2) ran 3,400 robot-steps/s shared and 3,200 per type, learning
-# wall without evaluations, measured on this 2-core machine while other jobs shared it (so as a
-# ratio: per-type 1.06x the shared run's time; two rounds each, 128,000 robot-steps, command in
-# docs/robot_types.md). 10 runs x 20M..40M robot-steps at 3,200 robot-steps/s = 17..35 h of
-# training, plus the checkpoint evaluations (25 rows of 10 episodes per run at the cap) and the
-# test set (2 x 5 runs + the reference, 100 episodes each): about 40 machine hours at the cap.
+# Machine hours (declared up front), measured with tools/hetero_train_cost.py (BenchMARL MAPPO, the
+# packaged hyperparameters: 32 copies, batches of 6,400 frames = 64,000 robot-steps; four_nodes_10
+# with hetero_10's three types in its slots, reward v2; 128,000 robot-steps per run, learning wall
+# without evaluations) in four rounds on this 2-core machine while other jobs shared it: shared
+# 3,396 / 1,614 / 1,307 / 1,607 robot-steps/s, per type 1,826 / 1,304 / 1,133 / 1,210 (per-type /
+# shared time 1.86x, 1.24x, 1.15x, 1.33x: one optimiser pass per group). At the medians (1,610 and
+# 1,260 robot-steps/s): 5 x 40M / 1,610 + 5 x 40M / 1,260 = 79 h of training at the cap (39 h if
+# every run stops at 20M), plus the checkpoint evaluations (25 rows of 10 episodes per run at the
+# cap, about 7 h) and the test set (2 x 5 runs + the reference, 100 episodes each, about 3 h):
+# about 90 machine hours at the cap, 46 at the minimum; an idle machine (the first round) about half.
 
 reference: potential-field       # the paper's controller, default gains: every ratio is against it
 
-machine_hours: 40                # the estimate above, at the cap (every run to 40M robot-steps)
+machine_hours: 90                # the estimate above, at the cap (every run to 40M robot-steps)
 
 training:                        # every run, in every track
   robot_steps: 40000000          # the cap: 625 batches of 64,000 robot-steps (BenchMARL: 6,400 frames x 10 robots)

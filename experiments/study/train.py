@@ -15,7 +15,7 @@ import yaml
 
 from .spec import Method, Study, Track
 
-__all__ = ["PROG", "claimed", "run_folder", "run_state", "train_command", "train_runs"]
+__all__ = ["PROG", "claimed", "has_checkpoint", "run_folder", "run_state", "train_command", "train_runs"]
 
 PROG = "swarm-eval study"
 
@@ -47,12 +47,20 @@ def train_command(study: Study, track: Track, method: Method, seed: int, runs: s
     return args
 
 
+def _status(folder: Path) -> dict:
+    status = folder / "status.yml"
+    return (yaml.safe_load(status.read_text()) or {}) if status.is_file() else {}
+
+
 def run_state(folder: Path) -> str | None:
     """The state in a run folder's ``status.yml`` (``complete``, ``training``, ...), None if absent."""
-    status = folder / "status.yml"
-    if not status.is_file():
-        return None
-    return (yaml.safe_load(status.read_text()) or {}).get("state")
+    return _status(folder).get("state")
+
+
+def has_checkpoint(folder: Path) -> bool:
+    """Whether an unfinished run's ``status.yml`` names a periodic checkpoint to resume from."""
+    status = _status(folder)
+    return status.get("state") not in (None, "complete") and bool(status.get("checkpoint"))
 
 
 @contextlib.contextmanager
@@ -89,8 +97,10 @@ def train_runs(study: Study, runs: Path, only: Sequence[str], tracks: Sequence[s
                 print(f"{folder}: complete, skipped")
                 continue
             command = [python, "-m", "training.train", *train_command(study, track, method, seed, runs)]
-            if folder.exists() and any(folder.iterdir()):
-                command.append("--overwrite")  # an unfinished run starts again
+            if has_checkpoint(folder):
+                command.append("--resume")  # an unfinished run goes on from its last periodic checkpoint
+            elif folder.exists() and any(folder.iterdir()):
+                command.append("--overwrite")  # one killed before its first checkpoint starts again
             print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
             if dry_run:
                 continue

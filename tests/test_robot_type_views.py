@@ -91,3 +91,26 @@ def test_the_docs_page_examples_are_what_the_code_does():
 
     groups = {k: [f"robot_{i}" for i in v.tolist()] for k, v in agent_groups(config, "type").items()}
     assert f"env.group_map   # {groups}" in text
+
+
+def test_a_robot_that_sends_no_packets_is_never_listed_so_no_type_is_guessed():
+    # the small type never transmits (ALOHA, 0 Hz): its robots are in IR range of the others but never
+    # heard, so no robot lists them, and the listed neighbours' type flags are each one known type
+    small = dict(SMALL, radio_active_tx_hz=0.0, radio_inactive_tx_hz=0.0)
+    config = typed_config(activation="simultaneous", radio_mac="aloha").with_overrides(types=[BIG, small])
+    venv = swarm_env.SwarmVectorEnv(config, n_envs=1)
+    venv.reset(seed=6)
+    layout = venv.obs_layout
+    silent = 3  # the small robot's slot
+    heard_small = np.zeros(4, bool)
+    for _ in range(40):
+        obs = venv.step(np.zeros((1, 4, 2)))[0][0]
+        listed = layout.get(obs, "nbr_valid") > 0
+        flags = np.stack([layout.get(obs, f"nbr_type_{name}") for name in layout.robot_types], axis=-1)
+        assert (flags.sum(axis=-1) == listed).all()
+        assert not (venv.sensed_neighbours[0] == silent)[listed].any()
+        heard_small |= (layout.get(obs, "nbr_type_small") > 0).any(axis=1)
+    assert not heard_small.any()
+    positions = venv.positions_m[0]
+    gaps = np.linalg.norm(positions - positions[silent], axis=1)[:silent]
+    assert (gaps < config.sensors.ir_max_range_m).any()  # within IR range of someone all along

@@ -1,7 +1,12 @@
 """Who is near whom: one spatial query per step, shared by the sensors and the metrics.
 
 Small swarms use a dense distance matrix (cheaper than building a tree); larger ones use
-``scipy.spatial.cKDTree``, so the cost per robot stays flat as the swarm grows.
+``scipy.spatial.cKDTree``, so the cost per robot stays flat as the swarm grows.  Between the two
+(up to ``_COORD_DENSE_MAX_ROBOTS`` robots per copy, when the radio's pairs are not asked for) a
+dense matrix of squared distances by coordinates stands in for the per-copy trees: it does the
+tree's own arithmetic (candidates ranked by ``dx dx + dy dy``, their distance its square root,
+close pairs where it is at most the radius squared), so it gives the same numbers bit for bit,
+in one array pass per block of copies instead of a tree, a query and a pair search per copy.
 """
 
 from __future__ import annotations
@@ -19,6 +24,12 @@ _DENSE_MAX_ROBOTS = 48
 # Above this many robots the k-d tree is built the quick way (about twice as fast to build, as
 # fast to query); up to it, as ever, so that exact ties keep their order (bit for bit).
 _FAST_BUILD_MIN_ROBOTS = 4096
+# Up to this many robots per copy (above _DENSE_MAX_ROBOTS) the dense squared distances by
+# coordinates beat a k-d tree per copy: about 20 ns per robot pair against 4-5 us per robot
+# (measured with tools/ab_speed.py at N = 100; the break-even lies near 150).
+_COORD_DENSE_MAX_ROBOTS = 128
+# Robot pairs per block of copies in the coordinate-dense query: its temporaries stay in the cache.
+_COORD_DENSE_BLOCK_PAIRS = 1 << 17
 # Extra candidates beyond the listed neighbours that may block an IR line of sight.
 _EXTRA_OCCLUDERS = 4
 _NO_PAIRS = np.zeros((0, 2), dtype=np.intp)
@@ -86,6 +97,9 @@ def query(
             pairs, pair_dist = shifted_pairs[close], upper_dist[close]
             radio_pairs = _NO_PAIRS if radio is None else shifted_pairs[radio]
             order = order + copy_first.reshape(n_rows, 1)
+    elif n <= _COORD_DENSE_MAX_ROBOTS and interference_radius_m is None:
+        cand_dist, order, pairs, pair_dist = _coordinate_dense_query(batch, k_candidates, pair_radius_m)
+        radio_pairs = _NO_PAIRS
     else:
         per_copy = [_tree_query(copy_m, k_candidates, pair_radius_m, interference_radius_m) for copy_m in batch]
         if n_copies == 1:  # large swarms: no copies of (N, K) tables
@@ -131,6 +145,51 @@ def _tree_query(
         _NO_PAIRS if interference_radius_m is None else tree.query_pairs(interference_radius_m, output_type="ndarray").reshape(-1, 2)
     )
     return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist, radio_pairs
+
+
+def _coordinate_dense_query(
+    batch: np.ndarray, k_candidates: int, pair_radius_m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`_tree_query` of every copy of ``batch`` (M, N, 2), rows and pairs numbered copy by
+    copy (row ``m N + i``), from dense squared distances by coordinates.
+
+    The same numbers as the trees bit for bit: a tree ranks by the squared distance
+    ``dx dx + dy dy`` and reports its square root, and lists a pair when that square is at most
+    the radius squared; here the same operations in the same order.  (Exactly tied distances
+    could list in another order, as they may between two tree builds.)
+    """
+    n_copies, n = batch.shape[:2]
+    per_block = max(1, _COORD_DENSE_BLOCK_PAIRS // (n * n))
+    radius2 = pair_radius_m * pair_radius_m
+    upper_flat, upper_pairs = _upper_flat(n), _upper_pairs(n)
+    blocks = []
+    for first in range(0, n_copies, per_block):
+        block = batch[first : first + per_block]
+        copies = block.shape[0]
+        x, y = block[:, :, 0], block[:, :, 1]
+        dist2 = x[:, :, None] - x[:, None, :]
+        dist2 *= dist2
+        dy = y[:, :, None] - y[:, None, :]
+        dy *= dy
+        dist2 += dy
+        flat = dist2.reshape(copies, n * n)
+        close = flat[:, upper_flat] <= radius2
+        flat[:, :: n + 1] = np.inf  # never one's own neighbour
+        rows = copies * n
+        by_row = dist2.reshape(rows, n)
+        nearest = np.argpartition(by_row, k_candidates - 1, axis=1)[:, :k_candidates]
+        near_dist2 = by_row.take(nearest + row_starts(rows, n))
+        rank = near_dist2.argsort(axis=1, kind="stable")
+        ranked = rank + row_starts(rows, k_candidates)
+        order = nearest.take(ranked) + np.repeat(np.arange(first, first + copies) * n, n)[:, None]
+        shifted = upper_pairs + (np.arange(first, first + copies) * n)[:, None, None]
+        blocks.append((np.sqrt(near_dist2.take(ranked)), order, shifted[close]))
+    cand_dist = np.concatenate([b[0] for b in blocks]) if len(blocks) > 1 else blocks[0][0]
+    order = np.concatenate([b[1] for b in blocks]) if len(blocks) > 1 else blocks[0][1]
+    pairs = np.concatenate([b[2] for b in blocks]) if len(blocks) > 1 else blocks[0][2]
+    points = batch.reshape(-1, 2)
+    pair_dist = np.linalg.norm(points[pairs[:, 0]] - points[pairs[:, 1]], axis=1)
+    return cand_dist, order, pairs, pair_dist
 
 
 def _sorted_pairs(tree: cKDTree, radius_m: float) -> np.ndarray:

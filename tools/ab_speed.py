@@ -13,7 +13,8 @@ turns of ``--steps`` steps, alternating which goes first, and each turn's CPU ti
 within a turn, so the median of the per-turn ratios (new / base) is far steadier than rates
 measured minutes apart.  ``--work``: ``singleN`` (one PettingZoo env of N robots, MPE2's
 ``simple_formation_v2`` with as many agents in the same turns when N <= 100 and ``mpe2`` is
-installed) or ``vecM`` (``vector_env`` of M copies of 10 robots).  Random actions drawn
+installed) or ``vecM`` (``vector_env`` of M copies of ``--robots`` robots, 10 by default, on
+the ``--physics`` path, ``exact`` by default).  Random actions drawn
 beforehand; the scenario is ``four_nodes_10`` scaled to N.
 """
 
@@ -70,9 +71,10 @@ def env_stepper(env: Any, seed: int = 0) -> Callable[[], None]:
     return step
 
 
-def vector_stepper(package: Any, copies: int, robots: int = 10) -> Callable[[], None]:
+def vector_stepper(package: Any, copies: int, robots: int = 10, physics: str = "exact") -> Callable[[], None]:
     """One step of ``copies`` copies under a pool of random actions (ended copies reset first)."""
-    venv = package.vector_env("four_nodes_10", n_envs=copies, n_robots=robots)
+    extra = {} if physics == "exact" else {"physics": physics}  # a base from before the option takes the default
+    venv = package.vector_env("four_nodes_10", n_envs=copies, n_robots=robots, **extra)
     venv.reset(seed=0)
     pool = np.random.default_rng(0).uniform(-1.0, 1.0, (8, copies, robots, 2)).astype(np.float32)
     count = [0]
@@ -93,6 +95,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--work", default="single10", help="singleN or vecM")
     parser.add_argument("--rounds", type=int, default=30, help="turns of each version")
     parser.add_argument("--steps", type=int, default=20, help="steps per turn")
+    parser.add_argument("--robots", type=int, default=10, help="robots per copy of vecM")
+    parser.add_argument("--physics", default="exact", help="vector_env physics path of vecM (exact, shared, shared_force)")
     args = parser.parse_args(argv)
     match = re.fullmatch(r"(single|vec)(\d+)", args.work)
     if match is None or int(match.group(2)) < 1:
@@ -117,7 +121,7 @@ def main(argv: list[str] | None = None) -> None:
                         simple_formation_v2.parallel_env(N=size, continuous_actions=True, max_cycles=100)
                     )
         else:
-            steppers = {name: vector_stepper(p, size) for name, p in packages.items()}
+            steppers = {name: vector_stepper(p, size, args.robots, args.physics) for name, p in packages.items()}
         for step in steppers.values():  # warm-up: caches, first allocations
             for _ in range(3):
                 step()

@@ -1,0 +1,62 @@
+"""swarm_env.proximity: the coordinate-dense query (between the small dense matrix and the k-d
+trees) gives the per-copy trees' numbers bit for bit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from swarm_env import proximity
+
+FIELDS = ("neighbour_idx", "occluder_idx", "close_pairs", "close_dist_m", "nearest_dist_m", "radio_pairs")
+
+
+def _tree_result(monkeypatch, *args):
+    with monkeypatch.context() as patch:
+        patch.setattr(proximity, "_COORD_DENSE_MAX_ROBOTS", 0)  # every size above the small dense path: trees
+        return proximity.query(*args)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_coordinate_dense_query_equals_the_trees_bit_for_bit(monkeypatch, seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(proximity._DENSE_MAX_ROBOTS + 1, proximity._COORD_DENSE_MAX_ROBOTS + 1))
+    copies = int(rng.integers(1, 6))
+    scale = np.sqrt(n / 10)
+    positions = rng.uniform(0.0, 1.0, (copies, n, 2)) * [3.2 * scale, 2.0 * scale]
+    comm_range = rng.uniform(0.3, 2.0, copies * n) if seed % 2 else 1.2
+    args = (positions if copies > 1 else positions[0], 9, comm_range, 0.35)
+    dense, trees = proximity.query(*args), _tree_result(monkeypatch, *args)
+    assert dense.close_pairs.shape[0] > 0
+    for name in FIELDS:
+        got, want = getattr(dense, name), getattr(trees, name)
+        assert got.dtype == want.dtype and np.array_equal(got, want), name
+
+
+def test_coordinate_dense_blocks_number_rows_copy_by_copy(monkeypatch):
+    # Blocks of one copy each: the rows and pairs of copy m must still be m N + i.
+    monkeypatch.setattr(proximity, "_COORD_DENSE_BLOCK_PAIRS", 1)
+    rng = np.random.default_rng(7)
+    positions = rng.uniform(0.0, 6.0, (3, 60, 2))
+    batch = proximity.query(positions, 9, 1.5, 0.4)
+    for m in range(3):
+        alone = proximity.query(positions[m], 9, 1.5, 0.4)
+        rows = slice(m * 60, (m + 1) * 60)
+        assert np.array_equal(batch.occluder_idx[rows] - m * 60, alone.occluder_idx)
+        assert np.array_equal(np.where(batch.neighbour_idx[rows] >= 0, batch.neighbour_idx[rows] - m * 60, -1),
+                              alone.neighbour_idx)
+        mine = batch.close_pairs[:, 0] // 60 == m
+        assert np.array_equal(batch.close_pairs[mine] - m * 60, alone.close_pairs)
+        assert np.array_equal(batch.close_dist_m[mine], alone.close_dist_m)
+
+
+def test_close_pairs_and_candidates_in_closed_form():
+    # Robots on a line 0.1 m apart, plus jitter far below the spacing: robot i's nearest are i +- 1.
+    n = 60
+    x = np.arange(n) * 0.1 + np.random.default_rng(0).uniform(0, 1e-6, n)
+    positions = np.stack([x, np.zeros(n)], axis=1)
+    prox = proximity.query(positions, 4, 10.0, 0.15)
+    assert np.array_equal(prox.close_pairs, np.stack([np.arange(n - 1), np.arange(1, n)], axis=1))
+    assert np.allclose(prox.close_dist_m, 0.1, atol=2e-6)
+    assert set(prox.neighbour_idx[30, :2]) == {29, 31}
+    assert np.allclose(prox.nearest_dist_m, 0.1, atol=2e-6)

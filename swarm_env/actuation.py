@@ -52,7 +52,7 @@ from .lowlevel import (
     draw_true_parameters,
 )
 from .robots import RobotParams
-from .world import BodyState, SharedWorld, World
+from .world import BodyState, SharedWorld, World, WorldBatch
 
 
 @dataclass(frozen=True)
@@ -359,6 +359,8 @@ class KinematicMotion:
 
     def __init__(self, n_copies: int) -> None:
         self.drives: tuple[DynamicDrive | None, ...] = (None,) * n_copies
+        self._batch = WorldBatch()
+        """The worlds' substep arithmetic in one array (bit for bit each world's own)."""
 
     def reset_copy(self, copy: int, rng: np.random.Generator) -> tuple[None, None]:
         return None, None
@@ -373,8 +375,7 @@ class KinematicMotion:
         if len(worlds) == 1:  # no row slicing on the single env's hot path
             worlds[0].substep_kinematic(speed, turn)
             return
-        for world, copy_rows in zip(worlds, rows):
-            world.substep_kinematic(speed[copy_rows], turn[copy_rows])
+        self._batch.substep_kinematic(worlds, speed, turn)
 
     def substep_shared(
         self, world: SharedWorld, commands: Commands, rows: Sequence[slice], step_count: np.ndarray, index: int

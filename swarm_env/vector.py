@@ -142,7 +142,7 @@ from .sensors import (
     sense_table,
     stack_sensor_states,
 )
-from .world import SharedWorld, World
+from .world import SharedWorld, World, WorldBatch
 
 __all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "checked_actions", "checked_indices",
            "checked_active_nodes", "copy_indices", "copy_seeds", "mask_indices", "require_running", "reset_request"]
@@ -336,6 +336,8 @@ class SwarmVectorEnv(VectorEnv):
         """Energy each robot has used since its copy's reset, J."""
         self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
         self._worlds: list[World | None] = [None] * m
+        self._world_reads = WorldBatch(drives=False)
+        """Reads every copy's world in one stacked array (``physics="exact"``)."""
         self._shared_world = None if physics == "exact" else SharedWorld(
             config.robot, config.arena, config.physics, config.control.dynamics, m, self.n_robots,
             params=self._row_params, drive="force" if physics == "shared_force" else "joints",
@@ -905,6 +907,8 @@ class SwarmVectorEnv(VectorEnv):
             positions, headings = self._shared_world.read_pose(first, stop)
         elif stop - first == 1:
             positions, headings = self._worlds[first].read_pose()
+        elif whole:  # every copy: one stacked read (the same numbers as copy by copy)
+            positions, headings = self._world_reads.read_pose(self._worlds)
         else:
             poses = [self._worlds[copy].read_pose() for copy in range(first, stop)]
             positions = np.concatenate([pose[0] for pose in poses])

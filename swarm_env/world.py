@@ -38,6 +38,7 @@ same in free motion, slipperier in contact (see :class:`SharedWorld`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -269,8 +270,13 @@ class World(_SpaceDriver):
             self.space, self._params, self._dynamics, positions_m, headings_rad, self._masses_kg, moments_kgm2
         )
 
+    _layout_serial = 0
+    """Counts row layouts made by any :class:`World` (a :class:`WorldBatch` rebuilds when it moves)."""
+
     def _init_batch(self) -> None:
         """Locate robot and control rows in pymunk's native body order (checked, not assumed)."""
+        World._layout_serial += 1
+        self._layout_version = World._layout_serial
         ids = self._ids_buffer
         ids.clear()
         pmb.get_space_bodies(self.space, pmb.BodyFields.BODY_ID, ids)
@@ -303,6 +309,8 @@ class World(_SpaceDriver):
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
         self._make_buffers()
+        World._layout_serial += 1  # new buffers: a batch holding this world must rebind them
+        self._layout_version = World._layout_serial
 
     # -- contact events --------------------------------------------------------------------
 
@@ -324,6 +332,93 @@ class World(_SpaceDriver):
         return robot, static
 
     # -- reading and driving ---------------------------------------------------------------
+
+class WorldBatch:
+    """The kinematic substep of many :class:`World` s (one copy each, ``physics="exact"``) with
+    its arithmetic done once for all of them.
+
+    Each world still reads, writes and steps its own space (one ``pymunk.batch`` read, one write
+    and one ``space.step`` per world and substep, as alone); what is shared is the numpy around
+    them: the headings, their cosine and sine and the control bodies' velocities are computed in
+    one array over every world's rows instead of a dozen small calls per world.  The operations
+    are elementwise and the same, so every world's numbers are bit for bit its own substep's
+    (:meth:`World.substep_kinematic`).  The worlds' write buffers are bound to row blocks of one
+    array, filled in place.  A world's reset (a new row layout) or a new world rebuilds the
+    batch's row maps on the next substep.
+    """
+
+    def __init__(self, drives: bool = True) -> None:
+        """``drives``: this batch drives the worlds (:meth:`substep_kinematic`) and binds their
+        write buffers; False: it only reads them (:meth:`read_pose`), leaving the buffers alone
+        (one driving batch per set of worlds)."""
+        self.drives = bool(drives)
+        self._worlds: tuple[World, ...] = ()
+        self._serial = -1
+        self._versions: tuple[int, ...] = ()
+
+    def __getstate__(self) -> dict:
+        return {"drives": self.drives}  # row maps and buffer bindings are rebuilt on first use after a load
+
+    def __setstate__(self, state: dict) -> None:
+        self.__init__(state["drives"])
+
+    def _bind(self, worlds: Sequence[World]) -> None:
+        """Row maps of ``worlds`` in one stacked array (and, when driving, their write buffers
+        bound to row blocks of one array)."""
+        sizes = [world._n_bodies for world in worlds]
+        starts = np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp)
+        if self.drives:
+            self._write_values = np.zeros((int(starts[-1]), 3))
+            for world, first, stop in zip(worlds, starts[:-1], starts[1:]):
+                world._write_values = self._write_values[first:stop]
+                world._write_buffer.set_float_buf(world._write_values.reshape(-1))
+
+        def rows_of(name: str) -> np.ndarray:
+            return np.concatenate([np.arange(world._n_bodies)[getattr(world, name)] + first
+                                   for world, first in zip(worlds, starts[:-1])]).astype(np.intp)
+
+        self._robot_rows = rows_of("_robot_rows")
+        self._control_rows = rows_of("_control_rows")
+        self._lead_s = worlds[0]._lead_s
+        self._substep_s = worlds[0]._physics.substep_s
+        self._worlds = tuple(worlds)
+        self._versions = tuple(world._layout_version for world in worlds)
+
+    def _ready(self, worlds: Sequence[World]) -> None:
+        if self._serial == World._layout_serial and len(worlds) == len(self._worlds):
+            return
+        if (len(worlds) != len(self._worlds) or any(a is not b for a, b in zip(worlds, self._worlds))
+                or tuple(world._layout_version for world in worlds) != self._versions):
+            self._bind(worlds)
+        self._serial = World._layout_serial
+
+    def read_pose(self, worlds: Sequence[World]) -> tuple[np.ndarray, np.ndarray]:
+        """Every world's :meth:`World.read_pose`, stacked world by world (the same numbers)."""
+        self._ready(worlds)
+        robots = np.concatenate([world._read_all() for world in worlds])[self._robot_rows]
+        lead = self._lead_s
+        return robots[:, 1:3] + lead * robots[:, 3:5], robots[:, 0] + lead * robots[:, 5]
+
+    def substep_kinematic(self, worlds: Sequence[World], speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
+        """:meth:`World.substep_kinematic` of every world, ``speed_mps`` and ``turn_rate_radps``
+        their rows stacked world by world (the worlds' robots in order)."""
+        if not self.drives:
+            raise RuntimeError("WorldBatch(drives=False) only reads its worlds")
+        self._ready(worlds)
+        reads = np.concatenate([world._read_all() for world in worlds])
+        robots = reads[self._robot_rows]
+        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
+        velocities = self._write_values
+        velocities[:] = reads[:, 3:6]  # dynamic rows keep their own velocities
+        control = self._control_rows
+        velocities[control, 0] = speed_mps * np.cos(headings)
+        velocities[control, 1] = speed_mps * np.sin(headings)
+        velocities[control, 2] = turn_rate_radps
+        substep_s = self._substep_s
+        for world in worlds:
+            pmb.set_space_bodies(world.space, _VELOCITY_FIELDS, world._write_buffer)
+            world.space.step(substep_s)
+
 
 def _add_arena_shapes(space: pymunk.Space, arena: ArenaConfig, origin: tuple[float, float] | None) -> None:
     """Add the arena's walls and obstacles to ``space``, its origin moved to ``origin`` (m)."""

@@ -59,6 +59,16 @@ _STATE_FIELDS = (
 )
 _VELOCITY_FIELDS = pmb.BodyFields.VELOCITY | pmb.BodyFields.ANGULAR_VELOCITY
 _FORCE_FIELDS = pmb.BodyFields.FORCE | pmb.BodyFields.TORQUE
+
+try:  # pymunk.batch's own body iterators, called without its per-call wrappers (see _SpaceDriver)
+    from pymunk._chipmunk import ffi as _ffi
+    from pymunk._chipmunk import lib as _lib
+
+    _GET_BODIES = _ffi.addressof(_lib, "pmSpaceBodyGetIteratorFuncBatched")
+    _SET_BODIES = _ffi.addressof(_lib, "pmSpaceBodySetIteratorFuncBatched")
+    _DIRECT_BATCH = hasattr(pmb.Buffer, "_float_arr") and hasattr(pmb.Buffer, "_int_arr")
+except (ImportError, AttributeError):  # another pymunk layout: the public pymunk.batch calls
+    _DIRECT_BATCH = False
 # Coulomb limit of the wheels' sideways grip: mu * g with mu ~ 0.8 (rubber on floor).
 _LATERAL_GRIP_MPS2 = 0.8 * 9.81
 
@@ -108,11 +118,52 @@ class _SpaceDriver:
     def _check_ready(self) -> None:
         """Raise if the space cannot be stepped yet (a subclass's check; none here)."""
 
+    # pymunk.batch.get_space_bodies / set_space_bodies build a pmBatchedData struct, read an enum
+    # flag's value and wrap the result in a new buffer on every call: about 10 us of Python per
+    # read and 5 per write, against well under 1 us for pymunk's C iteration over a copy's 20
+    # bodies.  With _DIRECT_BATCH the structs are built once per buffer, the C iterator is called
+    # as pymunk.batch calls it, and the read view is kept while pymunk's array stays in place.
+    _BATCH_IO = ("_read_data", "_read_array", "_read_view", "_write_data")
+    """Attributes of the direct batch calls (cffi objects and views: rebuilt, never pickled)."""
+
+    def _reset_batch_io(self) -> None:
+        """Forget the direct batch calls' structs and view (new buffers)."""
+        self._read_data = None
+        self._read_array = None
+        self._read_view = None
+        self._write_data: dict[pmb.BodyFields, Any] = {}
+
     def _read_all(self) -> np.ndarray:
-        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order."""
-        self._buffer.clear()
-        pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
-        return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
+        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order (a view of the
+        read buffer, overwritten by the next read)."""
+        if not _DIRECT_BATCH:
+            self._buffer.clear()
+            pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
+            return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
+        if self._read_data is None:
+            self._read_data = _batched_data(self._buffer, _STATE_FIELDS)
+        floats = self._buffer._float_arr
+        floats.num = 0  # Buffer.clear()
+        _lib.cpSpaceEachBody(self.space._space, _GET_BODIES, self._read_data)
+        view = self._read_view
+        if view is None or floats.arr != self._read_array or floats.num != view.size:  # pymunk moved or grew it
+            self._read_array = floats.arr
+            view = self._read_view = np.frombuffer(_ffi.buffer(floats.arr, 8 * floats.num), dtype=np.float64)
+        return view.reshape(self._n_bodies, 6)
+
+    def _write_bodies(self, fields: pmb.BodyFields) -> None:
+        """``pymunk.batch.set_space_bodies(space, fields, write buffer)``."""
+        if not _DIRECT_BATCH:
+            pmb.set_space_bodies(self.space, fields, self._write_buffer)
+            return
+        data = self._write_data.get(fields)
+        if data is None:
+            data = self._write_data[fields] = _batched_data(self._write_buffer, fields)
+        floats = self._write_buffer._float_arr
+        count = floats.num
+        floats.num = 0  # the iterator reads from the start (as set_space_bodies)
+        _lib.cpSpaceEachBody(self.space._space, _SET_BODIES, data)
+        floats.num = count
 
     def read_state(self) -> BodyState:
         """Positions, headings and velocities of all robots, after the move pymunk has pending
@@ -152,7 +203,7 @@ class _SpaceDriver:
         velocities[control, 0] = speed_mps * np.cos(headings)
         velocities[control, 1] = speed_mps * np.sin(headings)
         velocities[control, 2] = turn_rate_radps
-        pmb.set_space_bodies(self.space, _VELOCITY_FIELDS, self._write_buffer)
+        self._write_bodies(_VELOCITY_FIELDS)
         self.space.step(self._physics.substep_s)
 
     def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
@@ -172,7 +223,7 @@ class _SpaceDriver:
         forces[robots, 0] = cos_h * force_n - sin_h * grip
         forces[robots, 1] = sin_h * force_n + cos_h * grip
         forces[robots, 2] = torque_nm
-        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
+        self._write_bodies(_FORCE_FIELDS)
         self.space.step(self._physics.substep_s)
 
 
@@ -299,11 +350,12 @@ class World(_SpaceDriver):
         self._write_values = np.zeros((getattr(self, "_n_bodies", 0), 3))
         if self._write_values.size:
             self._write_buffer.set_float_buf(self._write_values.reshape(-1))
+        self._reset_batch_io()
 
     def __getstate__(self) -> dict:
         state = self.__dict__.copy()
-        for name in ("_buffer", "_ids_buffer", "_write_buffer"):  # cffi buffers do not pickle; rebuilt on load
-            del state[name]
+        for name in ("_buffer", "_ids_buffer", "_write_buffer", *self._BATCH_IO):  # cffi objects do not pickle; rebuilt on load
+            state.pop(name, None)
         return state
 
     def __setstate__(self, state: dict) -> None:
@@ -416,8 +468,30 @@ class WorldBatch:
         velocities[control, 2] = turn_rate_radps
         substep_s = self._substep_s
         for world in worlds:
-            pmb.set_space_bodies(world.space, _VELOCITY_FIELDS, world._write_buffer)
+            world._write_bodies(_VELOCITY_FIELDS)
             world.space.step(substep_s)
+
+
+def _batched_data(buffer: pmb.Buffer, fields: pmb.BodyFields) -> Any:
+    """The ``pmBatchedData`` struct that ``pymunk.batch`` builds per call, for ``buffer`` and
+    ``fields``, built once (it points at the buffer's arrays, which stay for its lifetime)."""
+    data = _ffi.new("pmBatchedData *")
+    data.fields = fields.value
+    data.floatArray = buffer._float_arr
+    data.intArray = buffer._int_arr
+    return data
+
+
+def _direct_batch_works() -> bool:
+    """Whether this pymunk's batch struct builds as :func:`_batched_data` expects (once, at import)."""
+    try:
+        _batched_data(pmb.Buffer(), _STATE_FIELDS)
+    except (AttributeError, TypeError, KeyError):  # cffi names a changed struct field so
+        return False
+    return True
+
+
+_DIRECT_BATCH = _DIRECT_BATCH and _direct_batch_works()
 
 
 def _add_arena_shapes(space: pymunk.Space, arena: ArenaConfig, origin: tuple[float, float] | None) -> None:
@@ -862,11 +936,12 @@ class _SharedSpace(_SpaceDriver):
         self._write_values = np.zeros((self._n_bodies, 3))
         if self._write_values.size:
             self._write_buffer.set_float_buf(self._write_values.reshape(-1))
+        self._reset_batch_io()
 
     def __getstate__(self) -> dict:
         state = self.__dict__.copy()
-        for name in ("_buffer", "_ids_buffer", "_write_buffer"):  # cffi buffers do not pickle; rebuilt on load
-            del state[name]
+        for name in ("_buffer", "_ids_buffer", "_write_buffer", *self._BATCH_IO):  # cffi objects do not pickle; rebuilt on load
+            state.pop(name, None)
         return state
 
     def __setstate__(self, state: dict) -> None:
@@ -913,7 +988,7 @@ class _SharedSpace(_SpaceDriver):
         forces[rows, 0] = force_x * scale
         forces[rows, 1] = force_y * scale
         forces[rows, 2] = torque
-        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
+        self._write_bodies(_FORCE_FIELDS)
         self.space.step(self._physics.substep_s)
 
     def _local_xy(self, rows: np.ndarray) -> np.ndarray:

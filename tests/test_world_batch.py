@@ -65,3 +65,21 @@ def test_a_pickled_batch_rebinds_its_worlds_and_continues_the_same():
 def test_a_reading_batch_refuses_to_drive():
     with pytest.raises(RuntimeError, match="only reads"):
         WorldBatch(drives=False).substep_kinematic(_worlds(1, 0), np.zeros(N), np.zeros(N))
+
+
+def test_direct_batch_calls_give_the_public_pymunk_batch_numbers(monkeypatch):
+    from swarm_env import world as world_module
+
+    assert world_module._DIRECT_BATCH  # this pymunk supports them (else the public calls run)
+    direct, public = _worlds(2, 9), _worlds(2, 9)
+    speed, turn = np.linspace(-0.3, 0.3, N), np.linspace(-2, 2, N)
+    for _ in range(12):
+        for world in direct:
+            world.substep_kinematic(speed, turn)
+        with monkeypatch.context() as patch:
+            patch.setattr(world_module, "_DIRECT_BATCH", False)
+            for world in public:
+                world.substep_kinematic(speed, turn)
+            public_state = _states(public)
+        assert np.array_equal(_states(direct), public_state)
+    assert np.array_equal(direct[0].read_state().positions_m, public[0].read_state().positions_m)

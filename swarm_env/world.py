@@ -204,7 +204,7 @@ class _SpaceDriver:
         velocities[control, 1] = speed_mps * np.sin(headings)
         velocities[control, 2] = turn_rate_radps
         self._write_bodies(_VELOCITY_FIELDS)
-        self.space.step(self._physics.substep_s)
+        _step_space(self.space, self._physics.substep_s)
 
     def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
         """Apply forward force and torque per robot, plus lateral wheel grip, for one substep.
@@ -224,7 +224,7 @@ class _SpaceDriver:
         forces[robots, 1] = sin_h * force_n + cos_h * grip
         forces[robots, 2] = torque_nm
         self._write_bodies(_FORCE_FIELDS)
-        self.space.step(self._physics.substep_s)
+        _step_space(self.space, self._physics.substep_s)
 
 
 
@@ -469,7 +469,7 @@ class WorldBatch:
         substep_s = self._substep_s
         for world in worlds:
             world._write_bodies(_VELOCITY_FIELDS)
-            world.space.step(substep_s)
+            _step_space(world.space, substep_s)
 
 
 def _batched_data(buffer: pmb.Buffer, fields: pmb.BodyFields) -> Any:
@@ -482,10 +482,47 @@ def _batched_data(buffer: pmb.Buffer, fields: pmb.BodyFields) -> Any:
     return data
 
 
+def _step_space(space: pymunk.Space, dt_s: float) -> None:
+    """``space.step(dt_s)``, without pymunk's Python bookkeeping around its C step when none is due.
+
+    ``Space.step`` checks newly added bodies, runs the C step with the space locked, then adds
+    and removes what callbacks deferred and runs post-step callbacks: about 2 us of Python per
+    call, paid per copy and substep on the exact path, where nothing is ever deferred (the
+    contact callbacks only count).  When anything is pending before the step, or with threading,
+    it is ``space.step`` itself; work deferred during the step is done afterwards as it does.
+    """
+    if (not _DIRECT_BATCH or space.threaded or space._bodies_to_check or space._add_later or space._remove_later
+            or space._post_step_callbacks):
+        space.step(dt_s)
+        return
+    space._locked = True
+    try:
+        _lib.cpSpaceStep(space._space, dt_s)
+        space._removed_shapes.clear()
+    finally:
+        space._locked = False
+    if space._add_later or space._remove_later or space._post_step_callbacks:  # deferred by a callback
+        space.add(*space._add_later)
+        space._add_later.clear()
+        removed = set()
+        while space._remove_later:
+            item, _ = space._remove_later.popitem()
+            if item not in removed:
+                removed.add(item)
+                space._remove(item)
+        for key in space._post_step_callbacks:
+            space._post_step_callbacks[key](space)
+        space._post_step_callbacks.clear()
+
+
 def _direct_batch_works() -> bool:
     """Whether this pymunk's batch struct builds as :func:`_batched_data` expects (once, at import)."""
     try:
         _batched_data(pmb.Buffer(), _STATE_FIELDS)
+        space = pymunk.Space()
+        for name in ("_bodies_to_check", "_add_later", "_remove_later", "_post_step_callbacks", "_removed_shapes",
+                     "_locked", "_space", "_remove", "threaded"):
+            getattr(space, name)
     except (AttributeError, TypeError, KeyError):  # cffi names a changed struct field so
         return False
     return True
@@ -989,7 +1026,7 @@ class _SharedSpace(_SpaceDriver):
         forces[rows, 1] = force_y * scale
         forces[rows, 2] = torque
         self._write_bodies(_FORCE_FIELDS)
-        self.space.step(self._physics.substep_s)
+        _step_space(self.space, self._physics.substep_s)
 
     def _local_xy(self, rows: np.ndarray) -> np.ndarray:
         # x - origin is exact (Sterbenz) for a robot inside its region: the frame change adds no error.

@@ -59,6 +59,7 @@ STAGES: dict[str, tuple[str, ...]] = {
         "swarm_env.world:SharedWorld.read_pose",
         "swarm_env.world:_SpaceDriver.read_state",
         "swarm_env.world:_SpaceDriver.read_pose",
+        "swarm_env.world:WorldBatch.read_pose",
     ),
     "schedule": ("swarm_env.vector:SwarmVectorEnv._timed",),
     "proximity": ("swarm_env.proximity:query",),

@@ -44,6 +44,7 @@ from typing import Any
 import numpy as np
 import pymunk
 import pymunk.batch as pmb
+import pymunk.space as _pymunk_space
 
 from .config import ArenaConfig, Dynamics, ObstacleKind, PhysicsConfig, RobotConfig
 from .robots import RobotParams, uniform_robot_params
@@ -497,7 +498,9 @@ def _step_space(space: pymunk.Space, dt_s: float) -> None:
         return
     space._locked = True
     try:
-        _lib.cpSpaceStep(space._space, dt_s)
+        # through pymunk.space's own name for the library, as Space.step calls it (the benchmark's
+        # C-step clock, swarm_env.bench.pymunk_step_clock, swaps that name for a timing proxy)
+        _pymunk_space.lib.cpSpaceStep(space._space, dt_s)
         space._removed_shapes.clear()
     finally:
         space._locked = False
@@ -523,6 +526,7 @@ def _direct_batch_works() -> bool:
         for name in ("_bodies_to_check", "_add_later", "_remove_later", "_post_step_callbacks", "_removed_shapes",
                      "_locked", "_space", "_remove", "threaded"):
             getattr(space, name)
+        _pymunk_space.lib.cpSpaceStep
     except (AttributeError, TypeError, KeyError):  # cffi names a changed struct field so
         return False
     return True

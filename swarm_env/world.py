@@ -38,11 +38,13 @@ same in free motion, slipperier in contact (see :class:`SharedWorld`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 import pymunk
 import pymunk.batch as pmb
+import pymunk.space as _pymunk_space
 
 from .config import ArenaConfig, Dynamics, ObstacleKind, PhysicsConfig, RobotConfig
 from .robots import RobotParams, uniform_robot_params
@@ -58,6 +60,16 @@ _STATE_FIELDS = (
 )
 _VELOCITY_FIELDS = pmb.BodyFields.VELOCITY | pmb.BodyFields.ANGULAR_VELOCITY
 _FORCE_FIELDS = pmb.BodyFields.FORCE | pmb.BodyFields.TORQUE
+
+try:  # pymunk.batch's own body iterators, called without its per-call wrappers (see _SpaceDriver)
+    from pymunk._chipmunk import ffi as _ffi
+    from pymunk._chipmunk import lib as _lib
+
+    _GET_BODIES = _ffi.addressof(_lib, "pmSpaceBodyGetIteratorFuncBatched")
+    _SET_BODIES = _ffi.addressof(_lib, "pmSpaceBodySetIteratorFuncBatched")
+    _DIRECT_BATCH = hasattr(pmb.Buffer, "_float_arr") and hasattr(pmb.Buffer, "_int_arr")
+except (ImportError, AttributeError):  # another pymunk layout: the public pymunk.batch calls
+    _DIRECT_BATCH = False
 # Coulomb limit of the wheels' sideways grip: mu * g with mu ~ 0.8 (rubber on floor).
 _LATERAL_GRIP_MPS2 = 0.8 * 9.81
 
@@ -107,11 +119,52 @@ class _SpaceDriver:
     def _check_ready(self) -> None:
         """Raise if the space cannot be stepped yet (a subclass's check; none here)."""
 
+    # pymunk.batch.get_space_bodies / set_space_bodies build a pmBatchedData struct, read an enum
+    # flag's value and wrap the result in a new buffer on every call: about 10 us of Python per
+    # read and 5 per write, against well under 1 us for pymunk's C iteration over a copy's 20
+    # bodies.  With _DIRECT_BATCH the structs are built once per buffer, the C iterator is called
+    # as pymunk.batch calls it, and the read view is kept while pymunk's array stays in place.
+    _BATCH_IO = ("_read_data", "_read_array", "_read_view", "_write_data")
+    """Attributes of the direct batch calls (cffi objects and views: rebuilt, never pickled)."""
+
+    def _reset_batch_io(self) -> None:
+        """Forget the direct batch calls' structs and view (new buffers)."""
+        self._read_data = None
+        self._read_array = None
+        self._read_view = None
+        self._write_data: dict[pmb.BodyFields, Any] = {}
+
     def _read_all(self) -> np.ndarray:
-        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order."""
-        self._buffer.clear()
-        pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
-        return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
+        """(n_bodies, 6) rows of angle, x, y, vx, vy, omega in native body order (a view of the
+        read buffer, overwritten by the next read)."""
+        if not _DIRECT_BATCH:
+            self._buffer.clear()
+            pmb.get_space_bodies(self.space, _STATE_FIELDS, self._buffer)
+            return np.frombuffer(self._buffer.float_buf(), dtype=np.float64).reshape(self._n_bodies, 6)
+        if self._read_data is None:
+            self._read_data = _batched_data(self._buffer, _STATE_FIELDS)
+        floats = self._buffer._float_arr
+        floats.num = 0  # Buffer.clear()
+        _lib.cpSpaceEachBody(self.space._space, _GET_BODIES, self._read_data)
+        view = self._read_view
+        if view is None or floats.arr != self._read_array or floats.num != view.size:  # pymunk moved or grew it
+            self._read_array = floats.arr
+            view = self._read_view = np.frombuffer(_ffi.buffer(floats.arr, 8 * floats.num), dtype=np.float64)
+        return view.reshape(self._n_bodies, 6)
+
+    def _write_bodies(self, fields: pmb.BodyFields) -> None:
+        """``pymunk.batch.set_space_bodies(space, fields, write buffer)``."""
+        if not _DIRECT_BATCH:
+            pmb.set_space_bodies(self.space, fields, self._write_buffer)
+            return
+        data = self._write_data.get(fields)
+        if data is None:
+            data = self._write_data[fields] = _batched_data(self._write_buffer, fields)
+        floats = self._write_buffer._float_arr
+        count = floats.num
+        floats.num = 0  # the iterator reads from the start (as set_space_bodies)
+        _lib.cpSpaceEachBody(self.space._space, _SET_BODIES, data)
+        floats.num = count
 
     def read_state(self) -> BodyState:
         """Positions, headings and velocities of all robots, after the move pymunk has pending
@@ -151,8 +204,8 @@ class _SpaceDriver:
         velocities[control, 0] = speed_mps * np.cos(headings)
         velocities[control, 1] = speed_mps * np.sin(headings)
         velocities[control, 2] = turn_rate_radps
-        pmb.set_space_bodies(self.space, _VELOCITY_FIELDS, self._write_buffer)
-        self.space.step(self._physics.substep_s)
+        self._write_bodies(_VELOCITY_FIELDS)
+        _step_space(self.space, self._physics.substep_s)
 
     def substep_dynamic(self, force_n: np.ndarray, torque_nm: np.ndarray, body: BodyState) -> None:
         """Apply forward force and torque per robot, plus lateral wheel grip, for one substep.
@@ -171,8 +224,8 @@ class _SpaceDriver:
         forces[robots, 0] = cos_h * force_n - sin_h * grip
         forces[robots, 1] = sin_h * force_n + cos_h * grip
         forces[robots, 2] = torque_nm
-        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
-        self.space.step(self._physics.substep_s)
+        self._write_bodies(_FORCE_FIELDS)
+        _step_space(self.space, self._physics.substep_s)
 
 
 
@@ -269,8 +322,13 @@ class World(_SpaceDriver):
             self.space, self._params, self._dynamics, positions_m, headings_rad, self._masses_kg, moments_kgm2
         )
 
+    _layout_serial = 0
+    """Counts row layouts made by any :class:`World` (a :class:`WorldBatch` rebuilds when it moves)."""
+
     def _init_batch(self) -> None:
         """Locate robot and control rows in pymunk's native body order (checked, not assumed)."""
+        World._layout_serial += 1
+        self._layout_version = World._layout_serial
         ids = self._ids_buffer
         ids.clear()
         pmb.get_space_bodies(self.space, pmb.BodyFields.BODY_ID, ids)
@@ -293,16 +351,19 @@ class World(_SpaceDriver):
         self._write_values = np.zeros((getattr(self, "_n_bodies", 0), 3))
         if self._write_values.size:
             self._write_buffer.set_float_buf(self._write_values.reshape(-1))
+        self._reset_batch_io()
 
     def __getstate__(self) -> dict:
         state = self.__dict__.copy()
-        for name in ("_buffer", "_ids_buffer", "_write_buffer"):  # cffi buffers do not pickle; rebuilt on load
-            del state[name]
+        for name in ("_buffer", "_ids_buffer", "_write_buffer", *self._BATCH_IO):  # cffi objects do not pickle; rebuilt on load
+            state.pop(name, None)
         return state
 
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
         self._make_buffers()
+        World._layout_serial += 1  # new buffers: a batch holding this world must rebind them
+        self._layout_version = World._layout_serial
 
     # -- contact events --------------------------------------------------------------------
 
@@ -324,6 +385,155 @@ class World(_SpaceDriver):
         return robot, static
 
     # -- reading and driving ---------------------------------------------------------------
+
+class WorldBatch:
+    """The kinematic substep of many :class:`World` s (one copy each, ``physics="exact"``) with
+    its arithmetic done once for all of them.
+
+    Each world still reads, writes and steps its own space (one ``pymunk.batch`` read, one write
+    and one ``space.step`` per world and substep, as alone); what is shared is the numpy around
+    them: the headings, their cosine and sine and the control bodies' velocities are computed in
+    one array over every world's rows instead of a dozen small calls per world.  The operations
+    are elementwise and the same, so every world's numbers are bit for bit its own substep's
+    (:meth:`World.substep_kinematic`).  The worlds' write buffers are bound to row blocks of one
+    array, filled in place.  A world's reset (a new row layout) or a new world rebuilds the
+    batch's row maps on the next substep.
+    """
+
+    def __init__(self, drives: bool = True) -> None:
+        """``drives``: this batch drives the worlds (:meth:`substep_kinematic`) and binds their
+        write buffers; False: it only reads them (:meth:`read_pose`), leaving the buffers alone
+        (one driving batch per set of worlds)."""
+        self.drives = bool(drives)
+        self._worlds: tuple[World, ...] = ()
+        self._serial = -1
+        self._versions: tuple[int, ...] = ()
+
+    def __getstate__(self) -> dict:
+        return {"drives": self.drives}  # row maps and buffer bindings are rebuilt on first use after a load
+
+    def __setstate__(self, state: dict) -> None:
+        self.__init__(state["drives"])
+
+    def _bind(self, worlds: Sequence[World]) -> None:
+        """Row maps of ``worlds`` in one stacked array (and, when driving, their write buffers
+        bound to row blocks of one array)."""
+        sizes = [world._n_bodies for world in worlds]
+        starts = np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp)
+        if self.drives:
+            self._write_values = np.zeros((int(starts[-1]), 3))
+            for world, first, stop in zip(worlds, starts[:-1], starts[1:]):
+                world._write_values = self._write_values[first:stop]
+                world._write_buffer.set_float_buf(world._write_values.reshape(-1))
+
+        def rows_of(name: str) -> np.ndarray:
+            return np.concatenate([np.arange(world._n_bodies)[getattr(world, name)] + first
+                                   for world, first in zip(worlds, starts[:-1])]).astype(np.intp)
+
+        self._robot_rows = rows_of("_robot_rows")
+        self._control_rows = rows_of("_control_rows")
+        self._lead_s = worlds[0]._lead_s
+        self._substep_s = worlds[0]._physics.substep_s
+        self._worlds = tuple(worlds)
+        self._versions = tuple(world._layout_version for world in worlds)
+
+    def _ready(self, worlds: Sequence[World]) -> None:
+        if self._serial == World._layout_serial and len(worlds) == len(self._worlds):
+            return
+        if (len(worlds) != len(self._worlds) or any(a is not b for a, b in zip(worlds, self._worlds))
+                or tuple(world._layout_version for world in worlds) != self._versions):
+            self._bind(worlds)
+        self._serial = World._layout_serial
+
+    def read_pose(self, worlds: Sequence[World]) -> tuple[np.ndarray, np.ndarray]:
+        """Every world's :meth:`World.read_pose`, stacked world by world (the same numbers)."""
+        self._ready(worlds)
+        robots = np.concatenate([world._read_all() for world in worlds])[self._robot_rows]
+        lead = self._lead_s
+        return robots[:, 1:3] + lead * robots[:, 3:5], robots[:, 0] + lead * robots[:, 5]
+
+    def substep_kinematic(self, worlds: Sequence[World], speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
+        """:meth:`World.substep_kinematic` of every world, ``speed_mps`` and ``turn_rate_radps``
+        their rows stacked world by world (the worlds' robots in order)."""
+        if not self.drives:
+            raise RuntimeError("WorldBatch(drives=False) only reads its worlds")
+        self._ready(worlds)
+        reads = np.concatenate([world._read_all() for world in worlds])
+        robots = reads[self._robot_rows]
+        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
+        velocities = self._write_values
+        velocities[:] = reads[:, 3:6]  # dynamic rows keep their own velocities
+        control = self._control_rows
+        velocities[control, 0] = speed_mps * np.cos(headings)
+        velocities[control, 1] = speed_mps * np.sin(headings)
+        velocities[control, 2] = turn_rate_radps
+        substep_s = self._substep_s
+        for world in worlds:
+            world._write_bodies(_VELOCITY_FIELDS)
+            _step_space(world.space, substep_s)
+
+
+def _batched_data(buffer: pmb.Buffer, fields: pmb.BodyFields) -> Any:
+    """The ``pmBatchedData`` struct that ``pymunk.batch`` builds per call, for ``buffer`` and
+    ``fields``, built once (it points at the buffer's arrays, which stay for its lifetime)."""
+    data = _ffi.new("pmBatchedData *")
+    data.fields = fields.value
+    data.floatArray = buffer._float_arr
+    data.intArray = buffer._int_arr
+    return data
+
+
+def _step_space(space: pymunk.Space, dt_s: float) -> None:
+    """``space.step(dt_s)``, without pymunk's Python bookkeeping around its C step when none is due.
+
+    ``Space.step`` checks newly added bodies, runs the C step with the space locked, then adds
+    and removes what callbacks deferred and runs post-step callbacks: about 2 us of Python per
+    call, paid per copy and substep on the exact path, where nothing is ever deferred (the
+    contact callbacks only count).  When anything is pending before the step, or with threading,
+    it is ``space.step`` itself; work deferred during the step is done afterwards as it does.
+    """
+    if (not _DIRECT_BATCH or space.threaded or space._bodies_to_check or space._add_later or space._remove_later
+            or space._post_step_callbacks):
+        space.step(dt_s)
+        return
+    space._locked = True
+    try:
+        # through pymunk.space's own name for the library, as Space.step calls it (the benchmark's
+        # C-step clock, swarm_env.bench.pymunk_step_clock, swaps that name for a timing proxy)
+        _pymunk_space.lib.cpSpaceStep(space._space, dt_s)
+        space._removed_shapes.clear()
+    finally:
+        space._locked = False
+    if space._add_later or space._remove_later or space._post_step_callbacks:  # deferred by a callback
+        space.add(*space._add_later)
+        space._add_later.clear()
+        removed = set()
+        while space._remove_later:
+            item, _ = space._remove_later.popitem()
+            if item not in removed:
+                removed.add(item)
+                space._remove(item)
+        for key in space._post_step_callbacks:
+            space._post_step_callbacks[key](space)
+        space._post_step_callbacks.clear()
+
+
+def _direct_batch_works() -> bool:
+    """Whether this pymunk's batch struct builds as :func:`_batched_data` expects (once, at import)."""
+    try:
+        _batched_data(pmb.Buffer(), _STATE_FIELDS)
+        space = pymunk.Space()
+        for name in ("_bodies_to_check", "_add_later", "_remove_later", "_post_step_callbacks", "_removed_shapes",
+                     "_locked", "_space", "_remove", "threaded"):
+            getattr(space, name)
+        _pymunk_space.lib.cpSpaceStep
+    except (AttributeError, TypeError, KeyError):  # cffi names a changed struct field so
+        return False
+    return True
+
+
+_DIRECT_BATCH = _DIRECT_BATCH and _direct_batch_works()
+
 
 def _add_arena_shapes(space: pymunk.Space, arena: ArenaConfig, origin: tuple[float, float] | None) -> None:
     """Add the arena's walls and obstacles to ``space``, its origin moved to ``origin`` (m)."""
@@ -767,11 +977,12 @@ class _SharedSpace(_SpaceDriver):
         self._write_values = np.zeros((self._n_bodies, 3))
         if self._write_values.size:
             self._write_buffer.set_float_buf(self._write_values.reshape(-1))
+        self._reset_batch_io()
 
     def __getstate__(self) -> dict:
         state = self.__dict__.copy()
-        for name in ("_buffer", "_ids_buffer", "_write_buffer"):  # cffi buffers do not pickle; rebuilt on load
-            del state[name]
+        for name in ("_buffer", "_ids_buffer", "_write_buffer", *self._BATCH_IO):  # cffi objects do not pickle; rebuilt on load
+            state.pop(name, None)
         return state
 
     def __setstate__(self, state: dict) -> None:
@@ -818,8 +1029,8 @@ class _SharedSpace(_SpaceDriver):
         forces[rows, 0] = force_x * scale
         forces[rows, 1] = force_y * scale
         forces[rows, 2] = torque
-        pmb.set_space_bodies(self.space, _FORCE_FIELDS, self._write_buffer)
-        self.space.step(self._physics.substep_s)
+        self._write_bodies(_FORCE_FIELDS)
+        _step_space(self.space, self._physics.substep_s)
 
     def _local_xy(self, rows: np.ndarray) -> np.ndarray:
         # x - origin is exact (Sterbenz) for a robot inside its region: the frame change adds no error.

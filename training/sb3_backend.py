@@ -23,7 +23,7 @@ from .run_folder import RunFolder, config_label
 from .run_loop import DISCRETE_HINT, PROG, RunSpec, resolved_args, resume_seed, stop
 from .warm_start import WarmStartError, behaviour_clone, check_warm_start, warm_start
 
-__all__ = ["RESUME_STATE_FILE", "SB3Backend", "capture_resume_state", "training_configs"]
+__all__ = ["BC_PREFIX", "RESUME_STATE_FILE", "SB3Backend", "capture_resume_state", "training_configs"]
 
 LSTM_POLICY_KEYS = ("lstm_hidden_size", "n_lstm_layers")
 """The ``policy`` hyperparameters of ``--policy-memory lstm`` only (sb3-contrib's ``MlpLstmPolicy``:
@@ -32,6 +32,8 @@ unset, its defaults, 256 units in 1 layer)."""
 RESUME_STATE_FILE = "resume_state.pkl"
 """File of a periodic checkpoint with the state that the model and statistics files leave out, so
 that ``--resume`` continues bit for bit (:func:`capture_resume_state`)."""
+BC_PREFIX = "bc_"
+"""Prefix of the behaviour-cloned policy a ``--bc-steps`` run saves before PPO (``bc_model.zip``, ``bc_vecnormalize.pkl``)."""
 
 
 def training_configs(args: argparse.Namespace) -> list[SwarmConfig]:
@@ -232,6 +234,8 @@ class SB3Learner:
             self.bc_info = bc_info = behaviour_clone(model, vecnorm, configs, n_copies, reference, args.bc_steps, hp,
                                                      args.seed, args.workers)
             folder.write_yaml("bc.yml", bc_info)
+            # the cloned policy as PPO starts from it: what a study's warm start is checked against
+            folder.save_model(model, vecnorm, prefix=BC_PREFIX)
             print(f"{PROG}: behaviour cloning on {bc_info['samples']} expert samples, {args.bc_steps} steps: "
                   f"action MSE {bc_info['action_mse_first']:.4f} -> {bc_info['action_mse_last']:.4f} "
                   f"({bc_info['bc_time_s']:.1f} s)", flush=True)

@@ -2,13 +2,16 @@
 
     swarm-eval study train  [--study experiments/grids/study.yml] --runs DIR [--only METHOD]
                             [--track TRACK] [--python PYTHON] [--dry-run]
+    swarm-eval study run    --spec experiments/grids/study_v2.yml --runs DIR [--commit] [--max-hours H]
+                            [--only METHOD] [--track TRACK] [--ablation] [--dry-run]
     swarm-eval study report [--study ...] --runs DIR --cache DIR [--frontier FRONTIER.json] \\
                             --json study.json --markdown study.md --figures DIR [--workers 2]
     swarm-eval study ship   --report study.json --to runs/shipped [--overwrite]
 
 The study lives in a YAML file committed before any of its results (:data:`DEFAULT_STUDY`).
 Its pieces: :mod:`.spec` (the file, read and checked by :func:`load_study`), :mod:`.train` (the
-runs, one ``swarm-train`` process each), :mod:`.report` (the choice on the selection seeds, then
+runs, one ``swarm-train`` process each), :mod:`.runner` (the runs across sessions: each finished
+run's records into the study folder atomically, committed one by one), :mod:`.report` (the choice on the selection seeds, then
 the test set once), :mod:`.render` (markdown and figures from the report's JSON), :mod:`.ship`
 (the chosen run folder, copied) and :mod:`.cli`.  How the study runs, step by step:
 docs/training.md, "The study's pipeline".
@@ -35,11 +38,32 @@ from .report import (
     worse,
 )
 from .ship import SHIP_LEFT_OUT, ship_run
-from .spec import DEFAULT_STUDY, METRICS, SCORED, Method, NamedConfig, Study, Track, load_study
+from .runner import RUN_RECORD, PlannedRun, commit_run, planned_runs, publish_run, run_study, waiting_on
+from .spec import (
+    DEFAULT_STUDY,
+    DEFAULT_STUDY_V2,
+    METRICS,
+    SCORED,
+    Method,
+    NamedConfig,
+    Study,
+    Track,
+    ablation_study,
+    load_study,
+)
 from .train import claimed, run_folder, run_state, train_command, train_runs
 
 __all__ = [
     "DEFAULT_STUDY",
+    "DEFAULT_STUDY_V2",
+    "RUN_RECORD",
+    "PlannedRun",
+    "ablation_study",
+    "commit_run",
+    "planned_runs",
+    "publish_run",
+    "run_study",
+    "waiting_on",
     "METRICS",
     "SB3_MODEL",
     "SCORED",

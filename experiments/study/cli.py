@@ -1,4 +1,4 @@
-"""``swarm-eval study``'s command line: ``train``, ``report`` and ``ship`` (usage and the study's
+"""``swarm-eval study``'s command line: ``train``, ``run``, ``report`` and ``ship`` (usage and the study's
 pipeline: docs/training.md, "The study's pipeline")."""
 
 from __future__ import annotations
@@ -21,7 +21,8 @@ from ..outputs import (
 from .render import figures, format_markdown
 from .report import complete_runs, make_report
 from .ship import ship_run
-from .spec import DEFAULT_STUDY, load_study
+from .runner import run_study
+from .spec import DEFAULT_STUDY, ablation_study, load_study
 from .train import PROG, train_runs
 
 __all__ = ["main", "register"]
@@ -42,6 +43,21 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument("--track", action="append", default=[], metavar="TRACK", help="only this track (repeatable)")
     tr.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
     tr.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
+    rn = sub.add_parser("run", help="train the study's unfinished runs one by one, each finished run's records "
+                        "written into the study folder atomically (and committed with --commit); resumable across sessions")
+    rn.add_argument("--spec", type=Path, default=None, help="the study YAML (default: --study)")
+    rn.add_argument("--runs", type=Path, required=True, help="the study folder (TRACK/METHOD/seed_S; runs train in RUNS/.work)")
+    rn.add_argument("--only", action="append", default=[], metavar="METHOD", help="only this method (repeatable)")
+    rn.add_argument("--track", action="append", default=[], metavar="TRACK", help="only this track (repeatable)")
+    rn.add_argument("--ablation", action="store_true", help="run the study's declared ablation (its factorial cells) "
+                    "instead of its methods")
+    rn.add_argument("--commit", action="store_true", help="git add + git commit each finished run's folder, one "
+                    "commit per run naming it")
+    rn.add_argument("--max-hours", type=float, default=None, metavar="H", help="stop between runs once H hours have "
+                    "passed, or when the next run would not fit in what is left (its method's longest run so far)")
+    rn.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
+    rn.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
+    rn.add_argument("--no-progress", action="store_true", help="no progress bars")
     rp = sub.add_parser("report", help="choose on the selection seeds, then test every run once")
     rp.add_argument("--runs", type=Path, required=True, help="folder of the run folders (TRACK/METHOD/seed_S)")
     rp.add_argument("--frontier", type=Path, help="the JSON of swarm-eval frontier (places the methods against it)")
@@ -64,7 +80,19 @@ def main(argv: Sequence[str] | None = None) -> int:
             rep = json.loads(args.report.read_text())
             print(f"{PROG}: shipped {rep['shipped_run']} to {ship_run(rep, args.to, args.overwrite)}")
             return 0
-        study = load_study(args.study)
+        study = load_study(args.spec if getattr(args, "spec", None) is not None else args.study)
+        if args.command == "run":
+            if args.max_hours is not None and args.max_hours <= 0:
+                raise ValueError(f"--max-hours {args.max_hours:g}: must be > 0 (hours)")
+            if args.ablation:
+                study = ablation_study(study)
+            for name in args.only:
+                study.method(name)
+            for name in args.track:
+                study.track(name)
+            return run_study(study, args.runs, only=args.only, tracks=args.track, python=args.python,
+                             commit=args.commit, max_hours=args.max_hours, dry_run=args.dry_run,
+                             progress=not args.no_progress)
         if args.command == "train":
             for name in args.only:
                 study.method(name)

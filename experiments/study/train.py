@@ -27,11 +27,13 @@ def run_folder(runs: str | Path, track: Track, method: Method, seed: int) -> Pat
 
 def train_command(study: Study, track: Track, method: Method, seed: int, runs: str | Path) -> list[str]:
     """The ``swarm-train`` arguments of one run (without the program): the study's budget, the
-    track's config and the seed, and the selection seeds as the evaluation hyperparameters."""
+    track's config and the seed, and the selection seeds as the evaluation hyperparameters; then
+    the method's own switches (residual; study v2: the method's ``--set``, behaviour cloning,
+    memory, tuned values, ``--hp`` and the study's stop rule)."""
     args = [
         "--backend", method.backend, "--algo", method.algo, "--scenario", track.train.scenario,
         *[part for field, value in track.train.overrides for part in ("--set", f"{field}={value}")],
-        "--timesteps", str(study.robot_steps), "--seed", str(seed),
+        "--timesteps", str(study.budget(method)), "--seed", str(seed),
         "--out", str(run_folder(runs, track, method, seed)),
         "--hp", f"eval.freq_timesteps={study.eval_every_robot_steps}",
         "--hp", f"eval.episodes={len(study.selection_seeds)}",
@@ -40,7 +42,23 @@ def train_command(study: Study, track: Track, method: Method, seed: int, runs: s
     ]
     if method.residual:
         args.append("--residual")
+    args += [part for field, value in method.overrides for part in ("--set", f"{field}={value}")]
+    if method.bc_steps:
+        args += ["--bc-steps", str(method.bc_steps)]
+    if method.policy_memory != "none":
+        args += ["--policy-memory", method.policy_memory]
+    if method.tuned_from is not None:
+        args += ["--tuned-from", method.tuned_from]
+    args += [part for key, value in method.hp for part in ("--hp", f"{key}={_yaml_value(value)}")]
+    rule = study.method_stop_rule(method)
+    if rule is not None:
+        args += ["--hp", f"eval.stop_rule={_yaml_value(rule)}"]
     return args
+
+
+def _yaml_value(value: object) -> str:
+    """``value`` as the one-line YAML that ``--hp KEY=VALUE`` reads back (:func:`swarm_env.config.parse_assignment`)."""
+    return yaml.safe_dump(value, default_flow_style=True, width=10_000).strip().removesuffix("...").strip()
 
 
 def run_state(folder: Path) -> str | None:

@@ -76,6 +76,39 @@ def test_ablation_is_the_declared_factorial():
     assert args[args.index("--timesteps") + 1] == str(v1.robot_steps)
 
 
+def _method_block(goals, worse=(), beyond=None):
+    block = {"goals_met": list(goals), "worse": list(worse)}
+    if beyond is not None:
+        block["beyond_frontier"] = beyond
+    return block
+
+
+def test_endpoints_read_the_best_method_and_any_method_beyond_the_frontier():
+    from experiments.study.report import endpoints_met
+
+    study = load_study(DEFAULT_STUDY_V2)
+    track = study.track("ideal")
+    all_goals = list(study.goal)
+    both = {"deviation_vs_distance": True, "near_misses_vs_distance": True}
+    one = {"deviation_vs_distance": True, "near_misses_vs_distance": False}
+    block = {"best_method": "ppo", "test": {
+        "four_nodes_10": {"methods": {"ppo": _method_block(all_goals, beyond=one),
+                                      "mappo": _method_block(all_goals[:1], beyond=both)}},
+        "dense_20": {"methods": {"ppo": _method_block([], worse=["collisions"]), "mappo": _method_block([])}},
+    }}
+    assert endpoints_met(study, track, block) == {"goal_ratios": True, "no_worse_zero_shot": False,
+                                                  "beyond_frontier_both_planes": True}
+    block["best_method"] = "mappo"  # the goals and the zero-shot check are the best method's
+    assert endpoints_met(study, track, block)["goal_ratios"] is False
+    assert endpoints_met(study, track, block)["no_worse_zero_shot"] is True
+    for method in block["test"]["four_nodes_10"]["methods"].values():
+        method["beyond_frontier"] = one  # beyond on one plane only is not enough
+    assert endpoints_met(study, track, block)["beyond_frontier_both_planes"] is False
+    for method in block["test"]["four_nodes_10"]["methods"].values():
+        del method["beyond_frontier"]  # no frontier report: undecided, not False
+    assert endpoints_met(study, track, block)["beyond_frontier_both_planes"] is None
+
+
 @pytest.mark.parametrize(
     ("edit", "field"),
     [
@@ -109,11 +142,11 @@ TINY_HP = {"n_copies": 2, "ppo.n_steps": 32, "ppo.batch_size": 64, "ppo.n_epochs
 
 def _tiny_v2(tmp_path: Path, methods: dict, seeds: list[int]) -> Path:
     """Study v2 cut to one_node_4 episodes of 40 steps, 512 robot-steps per run, one selection
-    episode, no tuned values (no search has run) and no stop rule."""
+    episode, no tuned values (no search has run), the stop rule from 256 (128 warm) robot-steps."""
     data = yaml.safe_load(DEFAULT_STUDY_V2.read_text())
     data["methods"] = methods
     data["training"].update(robot_steps=512, seeds=seeds, eval_every_robot_steps=256)
-    del data["training"]["stop_rule"]
+    data["training"]["stop_rule"]["min_timesteps"] = {"from_scratch": 256, "warm_start": 128}
     del data["ablation"]
     data["selection"]["seeds"] = {"first": 2000, "count": 1}
     data["tracks"] = {"only": {"train": {"scenario": "one_node_4", "set": {"max_cycles": 40, "reward_preset": "v2"}},
@@ -225,6 +258,9 @@ def test_runner_commits_each_finished_run_and_resumes_by_skipping_it(tmp_path, c
     assert not any("/checkpoints/" in name or "/tb/" in name or ".work" in name for name in committed)
     record = yaml.safe_load((first / RUN_RECORD).read_text())
     assert record["run"] == "only/ppo/seed_0" and record["timesteps"] == 512
+    # the study's stop rule reached the run (--hp eval.stop_rule=...), with the from-scratch minimum
+    stop = yaml.safe_load((first / "status.yml").read_text())["stop"]
+    assert stop["rule"] == {"min_timesteps": 256, "window_fraction": 0.2, "min_improvement": 0.05}
     assert set(record["files"]) >= {"evaluations.yml", "status.yml", "best_model.zip", "args.yml"}
     assert record["files"]["best_model.zip"] == yaml.safe_load((first / "status.yml").read_text())["files"]["best_model.zip"]
     assert (runs / ".gitignore").read_text() == GITIGNORE

@@ -115,10 +115,15 @@ def apply_overrides(hp: dict[str, Any], overrides: list[tuple[str, Any]] = ()) -
             if not isinstance(node.get(key), dict):
                 raise ValueError(f"--hp {dotted}: {key!r} is not a section; sections: {sorted(k for k, v in node.items() if isinstance(v, dict))}")
             node = node[key]
-        if leaf not in node:
+        if leaf not in node and dotted not in OPTIONAL_KEYS:
             raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
         node[leaf] = value
     return hp
+
+
+OPTIONAL_KEYS = ("eval.stop_rule",)
+"""Dotted keys that ``--hp`` may set though the packaged tables leave them out (absent = off, so
+a run without them records the hyperparameters it always did): the study's stop rule."""
 
 
 def _number(low: float, high: float, *, low_open: bool = False, integer: bool = False) -> Callable[[Any], bool]:

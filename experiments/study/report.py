@@ -24,7 +24,7 @@ from ..stats import iqm_ci95, mean_ci95_band, paired_difference, stat
 from .spec import METRICS, SCORED, Method, NamedConfig, Study
 from .train import PROG, run_folder, run_state
 
-__all__ = ["SB3_MODEL", "choose", "complete_runs", "episodes_job", "goals_met", "kept_row", "learning_curves",
+__all__ = ["SB3_MODEL", "choose", "complete_runs", "endpoints_met", "episodes_job", "goals_met", "kept_row", "learning_curves",
            "make_report", "policy_spec", "ratio", "read_evaluations", "run_hashes", "timing", "worse"]
 
 SB3_MODEL = "best_model.zip"
@@ -251,6 +251,8 @@ def make_report(study: Study, runs: Path, cache_dir: Path | None, workers: int, 
             "curves": learning_curves(track_folders),
             "timing": timing(track_folders),
         }
+        if study.endpoints:
+            tracks[track.name]["endpoints"] = endpoints_met(study, track, tracks[track.name])
     return {
         "study": {
             "reference": study.reference,
@@ -270,6 +272,25 @@ def make_report(study: Study, runs: Path, cache_dir: Path | None, workers: int, 
         "shipped_run": tracks[study.tracks[0].name]["best_run"],
         "shipped_model_files": run_hashes(Path(tracks[study.tracks[0].name]["best_run"])),
     }
+
+
+def endpoints_met(study: Study, track: Any, block: dict[str, Any]) -> dict[str, bool | None]:
+    """The study's declared endpoints (``test.endpoints``, :data:`.spec.ENDPOINTS`) for a track's
+    report ``block``: the best method's goals all met on the track's first test scenario; the
+    best method no worse beyond doubt on ``test.zero_shot``; some method's IQM point beyond the
+    controller's frontier on both planes of the first test scenario (None without a frontier)."""
+    best, test = block["best_method"], block["test"]
+    first = test[track.test[0]]["methods"]
+    out: dict[str, bool | None] = {}
+    if "goal_ratios" in study.endpoints:
+        out["goal_ratios"] = set(first[best]["goals_met"]) == set(study.goal)
+    if "no_worse_zero_shot" in study.endpoints:
+        out["no_worse_zero_shot"] = test[study.zero_shot]["methods"][best]["worse"] == []
+    if "beyond_frontier_both_planes" in study.endpoints:
+        placed = [m["beyond_frontier"] for m in first.values() if "beyond_frontier" in m]
+        out["beyond_frontier_both_planes"] = (any(all(p.get(plane, False) for plane in PLANES) for p in placed)
+                                              if placed else None)
+    return out
 
 
 def learning_curves(folders: dict[str, dict[int, Path]]) -> dict[str, Any]:

@@ -113,6 +113,8 @@ class Study:
     by ``from_scratch`` / ``warm_start`` (robot-steps); None: every run trains to its budget."""
     endpoints: tuple[str, ...] = ()
     """``test.endpoints`` (study v2): the declared endpoints, names from :data:`ENDPOINTS`."""
+    zero_shot: str | None = None
+    """``test.zero_shot`` (study v2): the test scenario no track trains on, of the ``no_worse_zero_shot`` endpoint."""
     ablation: dict[str, Any] | None = None
     """The ``ablation`` section (study v2): the factorial run when the goal is not met (:func:`ablation_study`)."""
     path: str = ""
@@ -243,6 +245,7 @@ def load_study(path: str | Path = DEFAULT_STUDY) -> Study:
             frontier=frontier,
             stop_rule=_stop_rule(training.get("stop_rule"), path),
             endpoints=tuple(str(e) for e in test.get("endpoints") or ()),
+            zero_shot=None if test.get("zero_shot") is None else str(test["zero_shot"]),
             ablation=data.get("ablation"),
             path=str(path),
         )
@@ -294,9 +297,9 @@ def _check(study: Study, data: dict[str, Any], path: str | Path) -> None:
     unknown = [e for e in study.endpoints if e not in ENDPOINTS]
     if unknown:
         raise ValueError(f"{path}: test.endpoints has unknown endpoint(s) {unknown}; allowed: {', '.join(ENDPOINTS)}")
-    if "no_worse_zero_shot" in study.endpoints and test.get("zero_shot") not in study.test_scenarios:
-        raise ValueError(f"{path}: test.zero_shot = {test.get('zero_shot')!r} must name a test scenario "
-                         f"({', '.join(study.test_scenarios)}) when test.endpoints has no_worse_zero_shot")
+    if "no_worse_zero_shot" in study.endpoints and not all(study.zero_shot in t.test for t in study.tracks):
+        raise ValueError(f"{path}: test.zero_shot = {study.zero_shot!r} must name a test scenario of every track "
+                         f"({', '.join(study.tracks[0].test)}) when test.endpoints has no_worse_zero_shot")
     if study.ablation is not None:
         ablation_study(study)  # raises ValueError naming a bad ablation field
 

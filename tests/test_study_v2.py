@@ -351,7 +351,19 @@ def test_max_hours_stops_before_a_run_its_method_has_not_time_for(tmp_path, caps
     _fake_finished_run(work)
     publish_run(work, run_folder(runs, study.track("only"), study.method("ppo"), 0), {"wall_s": 7200.0})
     assert run_study(study, runs, max_hours=1.0, progress=False, python="/nonexistent") == 0
-    assert "its method's longest run took 2.00 h, 1.00 h are left" in capsys.readouterr().out
+    assert "the longest finished run of its method (else of the study) took 2.00 h, 1.00 h are left" in (
+        capsys.readouterr().out)
+
+
+def test_max_hours_reads_another_methods_run_when_its_own_has_none(tmp_path, capsys):
+    spec = _tiny_v2(tmp_path, {"a": {"backend": "sb3", "algo": "ppo"}, "b": {"backend": "sb3", "algo": "ppo"}}, [0])
+    study = load_study(spec)
+    runs = tmp_path / "runs"
+    work = tmp_path / "w"
+    _fake_finished_run(work)
+    publish_run(work, run_folder(runs, study.track("only"), study.method("a"), 0), {"wall_s": 5400.0})
+    assert run_study(study, runs, max_hours=1.0, progress=False, python="/nonexistent") == 0
+    assert "stopping before only/b/seed_0" in capsys.readouterr().out
 
 
 def test_planned_runs_go_seed_by_seed_over_the_methods():
@@ -369,3 +381,42 @@ def test_max_hours_must_be_positive(tmp_path, capsys):
 
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(pytest.main([__file__, "-q"]))
+
+
+# -- tools/study_hours.py ---------------------------------------------------------------------------
+
+
+def _study_hours():
+    import importlib.util
+
+    path = Path(__file__).resolve().parent.parent / "tools" / "study_hours.py"
+    spec = importlib.util.spec_from_file_location("study_hours", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_study_hours_add_up_the_declared_runs_in_closed_form():
+    """With every method at 100 CPU s per million robot-steps, 10 s per evaluation and 36 s of
+    start-up, a run of S robot-steps evaluated every E costs (S/1e6 x 100 + ceil(S/E) x 10 + 36) s."""
+    tool = _study_hours()
+    study = load_study(DEFAULT_STUDY_V2)
+    rate = {"loop_cpu_s_per_mstep": 100.0, "eval_cpu_s": 10.0, "rest_cpu_s": 36.0}
+    assert tool.run_hours(rate, 2_000_000, 1_000_000) == pytest.approx((200 + 20 + 36) / 3600)
+    result = tool.estimate(study, {m.name: rate for m in study.methods})
+    seeds, every = len(study.train_seeds), study.eval_every_robot_steps
+
+    def hours(steps):
+        return (steps / 1e6 * 100 + -(-steps // every) * 10 + 36) / 3600 * seeds
+
+    by_method = {row["method"]: row for row in result["methods"]}
+    assert by_method["ppo"]["hours_at_min"] == round(hours(20_480_000), 1)
+    assert by_method["bc_ppo"]["hours_at_min"] == round(hours(5_120_000), 1)  # a warm start may stop sooner
+    assert by_method["mappo"]["hours_at_cap"] == round(hours(study.robot_steps), 1)
+    cells = ablation_study(study)
+    assert result["ablation_hours"] == round(sum(tool.run_hours(rate, cells.budget(m), cells.eval_every_robot_steps)
+                                                 for m in cells.methods) * len(cells.train_seeds), 1)
+    # each declared search: n_trials trials of trial_timesteps, unpruned
+    search = yaml.safe_load((Path(__file__).resolve().parent.parent / "training" / "searches" / "ppo.yml").read_text())
+    trial = tool.run_hours(rate, search["trial_timesteps"], search["fixed"]["eval.freq_timesteps"])
+    assert result["search_hours_upper"]["ppo.yml"] == round(trial * search["n_trials"], 1)

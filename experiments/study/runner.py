@@ -19,8 +19,9 @@ committed, so the runner keeps two folders:
 A run is finished when its study folder holds :data:`RUN_RECORD`; the runner skips those and
 starts (or resumes) the others in the study's order (:func:`planned_runs`: seed by seed, every
 method at each seed).  ``--max-hours H`` stops between runs: before a run it stops when ``H``
-hours have passed since it started, or when the longest earlier run of the same method (its
-:data:`RUN_RECORD` wall time) would not fit in what is left, so a session's end never cuts a run.
+hours have passed since it started, or when the longest finished run of the same method (its
+:data:`RUN_RECORD` wall time; with none yet, the longest of the study) would not fit in what is
+left, so a session's end does not cut a run.
 """
 
 from __future__ import annotations
@@ -144,10 +145,15 @@ def _recorded_wall_s(target: Path) -> float | None:
     return (yaml.safe_load(record.read_text()) or {}).get("wall_s")
 
 
-def _longest_wall_s(study_folder: Path, run: PlannedRun, seeds: Sequence[int]) -> float | None:
-    """The longest recorded wall time of ``run``'s method at other seeds (None: none finished yet)."""
-    times = [t for s in seeds if (t := _recorded_wall_s(run_folder(study_folder, run.track, run.method, s))) is not None]
-    return max(times) if times else None
+def _longest_wall_s(study_folder: Path, run: PlannedRun, runs: Sequence[PlannedRun]) -> float | None:
+    """The longest recorded wall time of a finished run of ``run``'s method; with none finished
+    yet, of any finished run of the study (None: nothing finished)."""
+    def longest(chosen: Sequence[PlannedRun]) -> float | None:
+        times = [t for r in chosen if (t := _recorded_wall_s(run_folder(study_folder, r.track, r.method, r.seed))) is not None]
+        return max(times) if times else None
+
+    same = longest([r for r in runs if r.method == run.method and r.track == run.track])
+    return same if same is not None else longest(runs)
 
 
 def _command_for(study: Study, run: PlannedRun, work_root: Path, python: str, progress: bool) -> list[str]:
@@ -204,9 +210,10 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
                 continue
             if max_hours is not None:
                 left_s = max_hours * 3600.0 - (clock() - start)
-                longest = _longest_wall_s(study_folder, run, study.train_seeds)
+                longest = _longest_wall_s(study_folder, run, runs)
                 if left_s <= 0 or (longest is not None and longest > left_s):
-                    why = "the time is up" if left_s <= 0 else (f"its method's longest run took {longest / 3600:.2f} h, "
+                    why = "the time is up" if left_s <= 0 else (f"the longest finished run of its method (else of the "
+                                                               f"study) took {longest / 3600:.2f} h, "
                                                                f"{left_s / 3600:.2f} h are left")
                     print(f"{PROG} run: --max-hours {max_hours:g}: stopping before {run.name} ({why})", flush=True)
                     return 0

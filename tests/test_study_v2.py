@@ -53,6 +53,29 @@ def test_study_v2_declares_the_issue_33_protocol():
     assert not study.method("residual").from_scratch and study.method("ppo").from_scratch
 
 
+def test_every_declared_command_is_one_swarm_train_accepts():
+    """The study's and the ablation's commands parse with swarm-train's own parser, and carry
+    each method's switches (a misspelt flag would only fail hours into a session)."""
+    from training import train as train_cli
+
+    study = load_study(DEFAULT_STUDY_V2)
+    parser = train_cli.build_parser()
+    for part in (study, ablation_study(study)):
+        for run in planned_runs(part)[: len(part.methods)]:
+            args = parser.parse_args(train_command(part, run.track, run.method, run.seed, "R"))
+            assert args.bc_steps == run.method.bc_steps and args.residual == run.method.residual
+            assert (args.policy_memory or "none") == run.method.policy_memory
+            assert args.tuned_from == run.method.tuned_from and args.timesteps == part.budget(run.method)
+            assert dict(args.overrides)["reward_preset"] == dict(run.track.train.overrides + run.method.overrides)["reward_preset"]
+
+
+def test_commit_outside_a_git_repository_is_refused_before_any_run(tmp_path, capsys):
+    spec = _tiny_v2(tmp_path, {"ppo": {"backend": "sb3", "algo": "ppo"}}, [0])
+    with pytest.raises(SystemExit):
+        study_mod.main(["run", "--spec", str(spec), "--runs", str(tmp_path / "runs"), "--commit", "--python", "/nonexistent"])
+    assert "is not inside a git repository" in capsys.readouterr().err
+
+
 def test_study_v1_is_unchanged_by_the_v2_fields():
     study = load_study(DEFAULT_STUDY)
     assert study.stop_rule is None and study.ablation is None and study.endpoints == ()
@@ -420,3 +443,16 @@ def test_study_hours_add_up_the_declared_runs_in_closed_form():
     search = yaml.safe_load((Path(__file__).resolve().parent.parent / "training" / "searches" / "ppo.yml").read_text())
     trial = tool.run_hours(rate, search["trial_timesteps"], search["fixed"]["eval.freq_timesteps"])
     assert result["search_hours_upper"]["ppo.yml"] == round(trial * search["n_trials"], 1)
+
+
+def test_hp_may_add_the_stop_rule_but_no_other_missing_key():
+    """The packaged tables leave ``eval.stop_rule`` out (off); the study's runs add it with --hp."""
+    from training.hyperparameters import apply_overrides
+
+    rule = {"min_timesteps": 20_480_000, "window_fraction": 0.2, "min_improvement": 0.05}
+    hp = apply_overrides({"eval": {"episodes": 3}}, [("eval.stop_rule", rule)])
+    assert hp["eval"] == {"episodes": 3, "stop_rule": rule}
+    with pytest.raises(ValueError, match="unknown key 'stop_rules'"):
+        apply_overrides({"eval": {"episodes": 3}}, [("eval.stop_rules", rule)])
+    with pytest.raises(ValueError, match="unknown key 'stop_rule'"):
+        apply_overrides({"ppo": {"n_steps": 3}}, [("ppo.stop_rule", rule)])

@@ -186,6 +186,11 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
     start = clock()
     runs = planned_runs(study, only, tracks)
     study_folder.mkdir(parents=True, exist_ok=True)
+    if commit and not dry_run:
+        try:
+            _git(study_folder, "rev-parse", "--show-toplevel")
+        except RuntimeError as exc:
+            raise ValueError(f"--commit: {study_folder} is not inside a git repository ({exc})") from None
     work_root = study_folder / WORK
     ignore = study_folder / ".gitignore"
     if not ignore.is_file():

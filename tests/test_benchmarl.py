@@ -162,6 +162,8 @@ def test_ippo_run_follows_the_run_folder_rules(tmp_path, capsys):
 @pytest.mark.parametrize(("extra", "message"), [
     (["--algo", "ppo"], "benchmarl backend offers mappo"),
     (["--algo", "mappo", "--residual"], "--residual: only the sb3 backend"),
+    (["--algo", "masac", "--bc-steps", "5"], "--bc-steps: the benchmarl backend clones the controller into a feed-forward"),
+    (["--algo", "mappo", "--bc-steps", "5", "--policy-memory", "gru"], "(not mappo, --policy-memory gru"),
     (["--algo", "mappo", "--hp", "experiment.nope=1"], "unknown key 'nope'"),
     (["--algo", "mappo", "--set", "max_cycles=-3"], "max_cycles"),
     (["--algo", "mappo", "--hp", "experiment.lr=2.0"], "experiment.lr = 2.0 is invalid: must be a number in (0, 1]"),

@@ -135,7 +135,7 @@ def test_endpoints_read_the_best_method_and_any_method_beyond_the_frontier():
 @pytest.mark.parametrize(
     ("edit", "field"),
     [
-        (lambda d: d["methods"]["mappo"].update(bc_steps=100), "methods.mappo.bc_steps"),
+        (lambda d: d["methods"]["mappo"].update(bc_steps=100, policy_memory="gru"), "methods.mappo.bc_steps"),
         (lambda d: d["methods"]["residual"].update(bc_steps=100), "methods.residual.bc_steps"),
         (lambda d: d["methods"]["ppo"].update(policy_memory="gru"), "methods.ppo.policy_memory"),
         (lambda d: d["methods"]["ppo"].update(bc_step=100), "methods.ppo has unknown key"),
@@ -200,6 +200,47 @@ def test_bc_then_ppo_trains_and_its_first_policy_imitates_the_controller(tmp_pat
     cloned = _sb3_actions(bc_run, "bc_", obs)
     mse_cloned = float(np.mean((cloned - expert) ** 2))
     mse_still = float(np.mean(expert**2))  # a policy that never moves
+    assert mse_cloned < 0.25 * mse_still, (mse_cloned, mse_still)
+
+
+TINY_BENCHMARL_HP = {"n_copies": 4, "experiment.on_policy_collected_frames_per_batch": 80,
+                     "experiment.on_policy_minibatch_size": 40, "experiment.on_policy_n_minibatch_iters": 1,
+                     "experiment.evaluation": False}
+"""Batches of 80 frames x 4 robots = 320 robot-steps, two minibatches of one epoch each."""
+
+
+def test_bc_then_mappo_trains_and_its_clone_imitates_the_controller(tmp_path):
+    """BenchMARL: the cloned actor (``bc_policy.pt``, saved before the first batch) acts like the
+    controller on its own observations, as the SB3 clone does; MAPPO then fine-tunes it."""
+    import warnings
+
+    import torch
+
+    from training.benchmarl_policy import BenchmarlController
+
+    pytest.importorskip("benchmarl")
+    with warnings.catch_warnings():  # torchrl's deprecations on its first import (as test_benchmarl's collection)
+        warnings.simplefilter("ignore", DeprecationWarning)
+        import benchmarl.experiment  # noqa: F401
+
+    methods = {"bc_mappo": {"backend": "benchmarl", "algo": "mappo", "bc_steps": 300, "hp": TINY_BENCHMARL_HP}}
+    path = _tiny_v2(tmp_path, methods, [0])
+    data = yaml.safe_load(path.read_text())
+    data["training"].update(robot_steps=640, eval_every_robot_steps=320)
+    path.write_text(yaml.safe_dump(data))
+    study = load_study(path)
+    runs = tmp_path / "runs"
+    assert study_mod.main(["run", "--spec", str(path), "--runs", str(runs), "--no-progress"]) == 0
+    run = run_folder(runs, study.track("only"), study.method("bc_mappo"), 0)
+    assert (run / RUN_RECORD).is_file() and (run / "bc_policy.pt").is_file() and (run / "best_policy.pt").is_file()
+    bc = yaml.safe_load((run / "bc.yml").read_text())
+    assert bc["steps"] == 300 and bc["action_mse_last"] < bc["action_mse_first"]
+    config = study.track("only").train.config()
+    obs, expert = _expert_pairs(config, seed=77, steps=40)
+    policy = torch.load(run / "bc_policy.pt", weights_only=False, map_location="cpu")
+    cloned = BenchmarlController(policy, config.n_robots, obs.shape[1], True, "bc").act(obs)
+    mse_cloned = float(np.mean((cloned - expert) ** 2))
+    mse_still = float(np.mean(expert**2))
     assert mse_cloned < 0.25 * mse_still, (mse_cloned, mse_still)
 
 
@@ -456,3 +497,11 @@ def test_hp_may_add_the_stop_rule_but_no_other_missing_key():
         apply_overrides({"eval": {"episodes": 3}}, [("eval.stop_rules", rule)])
     with pytest.raises(ValueError, match="unknown key 'stop_rule'"):
         apply_overrides({"ppo": {"n_steps": 3}}, [("ppo.stop_rule", rule)])
+
+
+def test_rllib_has_no_behaviour_cloning(tmp_path, capsys):
+    from training import train as train_cli
+
+    with pytest.raises(SystemExit):
+        train_cli.main(["--backend", "rllib", "--bc-steps", "5", "--out", str(tmp_path / "run")])
+    assert "--bc-steps: only the sb3 backend has it (--bc-steps: sb3 and benchmarl)" in capsys.readouterr().err

@@ -4,7 +4,7 @@ from short runs of its own methods on this machine.
 Usage::
 
     nice -n 10 python tools/study_hours.py [--spec experiments/grids/study_v2.yml] [--timesteps 256000] \\
-        [--json out/study_hours.json]
+        [--json out/study_hours.json] [--reuse earlier.json]
 
 Each method of the study runs once for ``--timesteps`` robot-steps with the study's own arguments
 (its track, reward, memory, warm start; the declared defaults in place of tuned values, which do
@@ -138,10 +138,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timesteps", type=int, default=256_000)
     parser.add_argument("--only", action="append", default=[], metavar="METHOD")
     parser.add_argument("--json", type=Path, default=None)
+    parser.add_argument("--reuse", type=Path, default=None, metavar="JSON",
+                        help="an earlier --json: keep its methods' rates, measure only the others")
     args = parser.parse_args(argv)
     study = load_study(args.spec)
+    rates = json.loads(args.reuse.read_text())["rates"] if args.reuse is not None else {}
     methods = [study.method(name) for name in args.only] if args.only else list(study.methods)
-    rates = {}
+    methods = [m for m in methods if m.name not in rates]
     with tempfile.TemporaryDirectory(prefix="study_hours_") as tmp:
         for method in methods:
             rates[method.name] = rate = measure(study, method, args.timesteps, Path(tmp))

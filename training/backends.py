@@ -41,7 +41,10 @@ RESUMABLE = ("sb3", "rllib", "benchmarl")
 """The backends with periodic checkpoints and ``--resume``."""
 
 SB3_ONLY = ("residual", "residual_scale", "bc_steps", "init_from", "mix", "workers")
-"""Options only the SB3 backend implements (argparse ``dest`` names)."""
+"""Options only the SB3 backend implements (argparse ``dest`` names), but for :data:`SB3_AND_BENCHMARL`."""
+
+SB3_AND_BENCHMARL = ("bc_steps",)
+"""Options of :data:`SB3_ONLY` that the benchmarl backend implements too (behaviour cloning of mappo and ippo actors)."""
 
 
 def make_backend(name: str) -> Any:
@@ -67,9 +70,11 @@ def check_backend_options(parser: argparse.ArgumentParser, args: argparse.Namesp
     if algo is None or algo not in BACKENDS[args.backend]:
         parser.error(f"--algo {args.algo}: the {args.backend} backend offers {', '.join(BACKENDS[args.backend])}"
                      + (" (choose one with --algo)" if args.backend == "benchmarl" else ""))
-    used = [f"--{name.replace('_', '-')}" for name in SB3_ONLY if getattr(args, name) not in (None, False, 0, [])]
+    used = [f"--{name.replace('_', '-')}" for name in SB3_ONLY if getattr(args, name) not in (None, False, 0, [])
+            and not (name in SB3_AND_BENCHMARL and args.backend == "benchmarl")]
     if used:
-        parser.error(f"{', '.join(used)}: only the sb3 backend has {'it' if len(used) == 1 else 'them'}")
+        parser.error(f"{', '.join(used)}: only the sb3 backend has {'it' if len(used) == 1 else 'them'}"
+                     + (" (--bc-steps: sb3 and benchmarl)" if "--bc-steps" in used else ""))
     if args.resume and args.backend not in RESUMABLE:
         parser.error(f"--resume is for --backend {' and '.join(RESUMABLE)} only: the {args.backend} backend starts a run "
                      "afresh (--overwrite replaces the run in a non-empty --out)")

@@ -71,6 +71,11 @@ from .run_loop import PROG, PeriodicSave, RunSpec, resolved_args, resume_seed, w
 __all__ = ["ALGORITHMS", "BEST_POLICY_MODULE", "DISCRETE_ONLY", "HYPERPARAMS_FILE", "POLICY_MODULE", "BenchmarlBackend",
            "BenchmarlController", "build_experiment", "frames_for", "load_hyperparams", "load_policy"]
 
+BC_POLICY_MODULE = "bc_policy.pt"
+"""The actor behaviour cloning made (``--bc-steps``), saved before the first batch."""
+BC_REFERENCE = "potential-field"
+"""The controller ``--bc-steps`` clones (the sb3 backend's default ``reference``)."""
+
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "benchmarl.yml"
 CHECKPOINT_FILE = "experiment.pt"
 """The file of a periodic checkpoint: BenchMARL's ``Experiment.state_dict()`` (``torch.save``)."""
@@ -231,6 +236,11 @@ class BenchmarlBackend:
             print(f"{PROG}: {args.algo} is value-based: action_type = 'discrete' (swarm_env.action_table, "
                   f"{len(swarm_env.action_table(config))} commands)", flush=True)
         memory = str(parse_policy_memory(getattr(args, "policy_memory", None)))
+        if getattr(args, "bc_steps", 0) and (args.algo not in ("mappo", "ippo") or memory != "none"
+                                             or config.control.action_type is ActionType.DISCRETE):
+            raise ValueError(f"--bc-steps: the benchmarl backend clones the controller into a feed-forward mappo or ippo "
+                             f"actor with continuous actions (not {args.algo}, --policy-memory {memory}, "
+                             f"action_type {config.control.action_type.value})")
         if memory != "none" and args.algo not in ("mappo", "ippo"):
             raise ValueError(f"--policy-memory {memory}: the benchmarl backend trains recurrent policies with mappo and "
                              f"ippo (not {args.algo})")
@@ -320,7 +330,26 @@ class BenchmarlLearner:
         experiment._save_experiment = self._offer_checkpoint
         if args.resume:
             self._resume(spec)
+        elif getattr(args, "bc_steps", 0):
+            self._behaviour_clone(args.bc_steps)
         self.frames_at_start = int(experiment.total_frames)
+
+    def _behaviour_clone(self, steps: int) -> None:
+        """Clone the reference controller into the actor before the first batch
+        (:func:`training.warm_start.behaviour_clone_benchmarl`): ``bc.yml`` and the clone as
+        ``bc_policy.pt`` (the policy MAPPO/IPPO fine-tunes from)."""
+        import torch
+
+        from .warm_start import behaviour_clone_benchmarl
+
+        info = behaviour_clone_benchmarl(self.experiment.policy, self.config, int(self.hp["n_copies"]), BC_REFERENCE,
+                                         steps, self.args.seed)
+        self.folder.write_yaml("bc.yml", info)
+        with atomic_path(self.folder.path / BC_POLICY_MODULE) as temporary:
+            torch.save(self.experiment.policy, temporary)
+        self.folder.record_saved(BC_POLICY_MODULE)
+        print(f"{PROG}: behaviour cloning on {info['samples']} expert samples, {steps} steps: action MSE "
+              f"{info['action_mse_first']:.4f} -> {info['action_mse_last']:.4f} ({info['bc_time_s']:.1f} s)", flush=True)
 
     def _resume(self, spec: RunSpec) -> None:
         """Continue from the checkpoint ``status.yml`` names: the experiment's state (networks,

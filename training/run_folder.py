@@ -65,11 +65,12 @@ RUN_FILES = (
     "config.yml", "args.yml", "command.txt", "hyperparams.yml", POLICY_FILE, "mix.yml", "evaluations.yml",
     "timing.yml", "bc.yml", STATUS_FILE, "model.zip", "vecnormalize.pkl", "best_model.zip", "best_vecnormalize.pkl",
     "tb", "policy.pt", "best_policy.pt", "benchmarl", "checkpoint", "checkpoints", "bc_model.zip", "bc_vecnormalize.pkl",
+    "bc_policy.pt",
 )
 """Everything a run of any backend writes into its folder (``--overwrite`` removes these and
 nothing else): SB3's models and statistics (``bc_model.zip``: the policy behaviour cloning made,
 before PPO) and its periodic ``checkpoints/``; BenchMARL's ``policy.pt``,
-``best_policy.pt`` and ``benchmarl/``; RLlib's ``checkpoint/``.  A temporary file of one of them that a
+``best_policy.pt``, ``bc_policy.pt`` (its clone) and ``benchmarl/``; RLlib's ``checkpoint/``.  A temporary file of one of them that a
 SIGKILL left behind (``.model.zip.<random>.tmp.zip``, :func:`swarm_env.files.atomic_path`) counts as
 the run's too."""
 PERIODIC_DIR = "checkpoints"

@@ -1,5 +1,6 @@
 """Ways to start PPO other than from scratch: fine-tuning a saved model (``--init-from``) and
-behaviour cloning of the reference controller (``--bc-steps``).
+behaviour cloning of the reference controller (``--bc-steps``: :func:`behaviour_clone` for SB3's
+PPO, :func:`behaviour_clone_benchmarl` for BenchMARL's mappo and ippo actors).
 
 Both raise :class:`WarmStartError` (a ``ValueError``) with a message naming what does not fit;
 the trainer turns it into a one-line exit.
@@ -19,7 +20,8 @@ from swarm_env import SwarmConfig
 
 from .run_folder import PolicyLayoutError, RunFolder, RunFolderError, check_layout, model_file, stats_path_for
 
-__all__ = ["WarmStart", "WarmStartError", "behaviour_clone", "check_warm_start", "warm_start"]
+__all__ = ["BENCHMARL_BC", "WarmStart", "WarmStartError", "behaviour_clone", "behaviour_clone_benchmarl",
+           "check_warm_start", "expert_rollout", "warm_start"]
 
 
 class WarmStartError(ValueError):
@@ -88,6 +90,99 @@ def warm_start(model: Any, vecnorm: Any, source: WarmStart) -> None:
         vecnorm.obs_rms, vecnorm.ret_rms = saved.obs_rms, saved.ret_rms
 
 
+def expert_rollout(configs: list[SwarmConfig], n_copies: int, reference: str, episodes_per_copy: int, seed: int,
+                   workers: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The reference controller's own episodes, ``episodes_per_copy`` per env copy (copies seeded
+    from ``seed``): raw observations (rows: step-major, then copy, then robot), its actions
+    (float32, clipped to [-1, 1]), and per step the (copies x robots) rewards and done flags."""
+    from .sb3_adapter import SwarmVecEnv
+
+    expert_env = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference, workers=workers)
+    obs = expert_env.reset()
+    horizon = int(episodes_per_copy) * max(c.episode.max_cycles for c in configs)
+    obs_buf, act_buf, rew_buf, done_buf = [], [], [], []
+    for _ in range(horizon):
+        next_obs, rewards, dones, infos, actions = expert_env.expert_step()
+        obs_buf.append(obs)
+        act_buf.append(actions)
+        rew_buf.append(rewards)
+        done_buf.append(dones)
+        obs = next_obs
+    expert_env.close()
+    return (np.concatenate(obs_buf), np.concatenate(act_buf).astype(np.float32), np.asarray(rew_buf),
+            np.asarray(done_buf))
+
+
+BENCHMARL_BC = {"episodes_per_copy": 1, "batch_size": 512, "learning_rate": 1.0e-3, "scale_init": 0.22}
+"""Behaviour cloning of a BenchMARL actor (:func:`behaviour_clone_benchmarl`): expert episodes per
+env copy, robot rows per Adam step, the step size, and the action-noise scale the actor's
+``scale`` output is fitted to (about exp(-1.5), as the sb3 backend's ``bc.log_std_init``)."""
+
+
+def behaviour_clone_benchmarl(policy: Any, config: SwarmConfig, n_copies: int, reference: str, steps: int,
+                              seed: int, settings: dict[str, Any] = BENCHMARL_BC) -> dict[str, Any]:
+    """Warm-start a feed-forward BenchMARL actor (``policy``, an ``Experiment.policy`` of mappo or
+    ippo) on the reference controller; returns the ``bc.yml`` record.
+
+    Rolls out the reference on ``episodes_per_copy`` episodes per copy (seed ``seed + 1``), then
+    ``steps`` Adam steps on the MSE between the actor's deterministic action (the TanhNormal's
+    mode, as the policy acts in evaluation) and the expert's, plus the MSE of its ``scale`` output
+    to ``scale_init`` (so fine-tuning starts with small noise around the clone).  Only the actor
+    learns: BenchMARL's critic (MAPPO's sees the global state) starts as initialised.
+    """
+    import torch as th
+    from tensordict import TensorDict
+    from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+    from swarm_env.torchrl import GROUP
+
+    start = time.perf_counter()
+    raw_obs, actions, _, _ = expert_rollout([config], n_copies, reference, int(settings["episodes_per_copy"]), seed + 1)
+    collect_s = time.perf_counter() - start
+    n = config.n_robots
+    obs_t = th.as_tensor(raw_obs.astype(np.float32)).reshape(-1, n, raw_obs.shape[-1])  # one episode step per group
+    act_t = th.as_tensor(actions).reshape(-1, n, actions.shape[-1])
+    params = [p for p in policy.parameters() if p.requires_grad]
+    optimiser = th.optim.Adam(params, lr=float(settings["learning_rate"]))
+    rng = np.random.default_rng(seed)
+    groups = max(1, int(settings["batch_size"]) // n)
+    scale_init = float(settings["scale_init"])
+
+    def forward(index: Any) -> tuple[Any, Any]:
+        td = TensorDict({GROUP: TensorDict({"observation": obs_t[index]}, batch_size=(len(index), n))},
+                        batch_size=(len(index),))
+        with set_exploration_type(ExplorationType.DETERMINISTIC):
+            out = policy(td)
+        return out.get((GROUP, "action")), out.get((GROUP, "scale"))
+
+    losses = []
+    for _ in range(steps):
+        index = th.as_tensor(rng.integers(0, len(obs_t), size=groups))
+        action, scale = forward(index)
+        action_loss = th.nn.functional.mse_loss(action, act_t[index])
+        loss = action_loss + th.nn.functional.mse_loss(scale, th.full_like(scale, scale_init))
+        optimiser.zero_grad()
+        loss.backward()
+        optimiser.step()
+        losses.append(action_loss.item())
+    with th.no_grad():
+        index = th.arange(min(len(obs_t), max(1, 4096 // n)))
+        action, scale = forward(index)
+        final_action_mse = float(th.nn.functional.mse_loss(action, act_t[index]))
+    return {
+        "reference": reference,
+        "samples": int(len(raw_obs)),
+        "steps": int(steps),
+        "action_mse_first": losses[0] if losses else float("nan"),
+        "action_mse_last": losses[-1] if losses else float("nan"),
+        "action_mse_final_4096": final_action_mse,
+        "scale_mean_final": float(scale.mean()),
+        "collect_s": round(collect_s, 3),
+        "bc_time_s": round(time.perf_counter() - start, 3),
+        "settings": dict(settings),
+    }
+
+
 def behaviour_clone(model: Any, vecnorm: Any, configs: list[SwarmConfig], n_copies: int, reference: str,
                     steps: int, hp: dict[str, Any], seed: int, workers: int = 0) -> dict[str, Any]:
     """Warm-start ``model``'s policy on the reference controller; returns the ``bc.yml`` record.
@@ -101,27 +196,12 @@ def behaviour_clone(model: Any, vecnorm: Any, configs: list[SwarmConfig], n_copi
     """
     import torch as th
 
-    from .sb3_adapter import SwarmVecEnv
-
     start = time.perf_counter()
     bc = hp["bc"]
     gamma = float(hp["ppo"]["gamma"])
-    expert_env = SwarmVecEnv(configs, n_copies, seed=seed + 1, reference=reference, workers=workers)
-    obs = expert_env.reset()
-    horizon = int(bc["episodes_per_copy"]) * max(c.episode.max_cycles for c in configs)
-    obs_buf, act_buf, rew_buf, done_buf = [], [], [], []
-    for _ in range(horizon):
-        next_obs, rewards, dones, infos, actions = expert_env.expert_step()
-        obs_buf.append(obs)
-        act_buf.append(actions)
-        rew_buf.append(rewards)
-        done_buf.append(dones)
-        obs = next_obs
-    expert_env.close()
+    raw_obs, actions, rewards, dones = expert_rollout(configs, n_copies, reference, int(bc["episodes_per_copy"]),
+                                                      seed + 1, workers)
     collect_s = time.perf_counter() - start
-    raw_obs = np.concatenate(obs_buf)
-    actions = np.concatenate(act_buf).astype(np.float32)
-    rewards, dones = np.asarray(rew_buf), np.asarray(done_buf)
     returns = np.zeros_like(rewards, dtype=np.float64)
     running = np.zeros(rewards.shape[1])
     for t in range(len(rewards) - 1, -1, -1):

@@ -61,8 +61,8 @@ tracks:                          # the ideal channel only (issue 33's goal is on
 # for a 1.92M-step budget and are part of the protocol issue 33 found at fault; a 20M+ run on them
 # would cost as much as the searches and could not tell a bad method from a badly set one.  The
 # searches use the tuning seeds only, so waiting costs machine hours, not seeds.  The SB3 methods
-# (ppo, ppo_framestack4, bc_ppo, residual) share the PPO search (one learner; a search per variant
-# would triple its cost): its values were found for the feed-forward policy from scratch.
+# (ppo, ppo_framestack4, bc_ppo, residual) share the PPO search, bc_mappo the MAPPO one (one
+# learner each; a search per variant would multiply their cost): the values were found from scratch.
 methods:                         # swarm-train arguments of each method (beyond scenario, budget, seed, stop rule)
   mappo:    {backend: benchmarl, algo: mappo, tuned_from: runs/tune_mappo}   # centralised critic on state()
   ippo:     {backend: benchmarl, algo: ippo, tuned_from: runs/tune_ippo}     # critic on the robot's own observation
@@ -75,10 +75,13 @@ methods:                         # swarm-train arguments of each method (beyond 
     bc_steps: 5000               # Adam steps on the MSE to the controller's actions (and its returns for the critic)
     tuned_from: runs/tune_ppo
     hp: {bc.episodes_per_copy: 4}  # expert data: 4 episodes x 4 copies x 600 steps x 10 robots = 96,000 samples
+  bc_mappo:                      # behaviour cloning of the controller into MAPPO's actor, then MAPPO (issue 33 item 3)
+    backend: benchmarl
+    algo: mappo
+    bc_steps: 5000               # Adam steps on the MSE of the actor's deterministic action to the controller's
+    tuned_from: runs/tune_mappo  # (training/warm_start.py BENCHMARL_BC: 1 episode x 32 copies = 192,000 samples;
+                                 # the critic is not cloned: BenchMARL's MAPPO critic reads the global state)
   residual: {backend: sb3, algo: ppo, residual: true, tuned_from: runs/tune_ppo}   # PPO residual on the controller (bound 0.3)
-  # BC then MAPPO (BenchMARL): not in this study.  The BenchMARL backend has no behaviour-cloning
-  # step (--bc-steps is sb3 only, training/backends.py SB3_ONLY); it would need an expert rollout
-  # in BenchMARL's batched env and a loss on its actor's loc, not built yet.  A later study adds it.
   # "Memory where it helps": ppo and ppo_framestack4 are both rows; the choice on the selection
   # seeds picks between them like between any methods.  BenchMARL's GRU is in the ablation only.
 

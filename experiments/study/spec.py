@@ -262,9 +262,11 @@ def _check(study: Study, data: dict[str, Any], path: str | Path) -> None:
             raise ValueError(f"{path}: methods.{method.name}.backend {method.backend!r}; allowed: {', '.join(BACKENDS)}")
         if method.residual and method.backend != "sb3":
             raise ValueError(f"{path}: methods.{method.name}.residual is only supported by the sb3 backend")
-        if method.bc_steps and (method.backend != "sb3" or method.residual):
-            raise ValueError(f"{path}: methods.{method.name}.bc_steps: behaviour cloning is only supported by the sb3 "
-                             "backend without residual (a residual starts as the controller already)")
+        if method.bc_steps and (method.residual or method.backend == "rllib" or (
+                method.backend == "benchmarl" and (method.algo not in ("mappo", "ippo") or method.policy_memory != "none"))):
+            raise ValueError(f"{path}: methods.{method.name}.bc_steps: behaviour cloning is supported by the sb3 backend "
+                             "without residual (a residual starts as the controller already) and by benchmarl's "
+                             "feed-forward mappo and ippo")
         try:
             check_memory_backend(parse_policy_memory(method.policy_memory), method.backend)
         except ValueError as exc:

@@ -10,17 +10,18 @@
 #
 # MACHINE HOURS, up front (core-hours: CPU seconds of one short swarm-train run per method, 128,000
 # robot-steps with one 20-episode evaluation, the declared defaults for the tuned values; measured
-# on this 2-core machine on 2026-12-25 02:40-03:00 UTC under a load of 16-27 from other sessions,
+# on this 2-core machine on 2026-12-25 02:40-03:18 UTC under a load of 13-27 from other sessions,
 # so +-40 %: two methods with the same PPO loop measured 121 and 195 CPU s per million
-# robot-steps; `nice -n 10 python tools/study_hours.py --timesteps 128000`, docs/results/study_v2_hours.json):
-#   the 30 runs of the study:   21.9 h if every run stops at its minimum, 57.7 h if every run goes to the cap
+# robot-steps; `nice -n 10 python tools/study_hours.py --timesteps 128000` (bc_mappo added at 03:12 with
+# --reuse of the first JSON), docs/results/study_v2_hours.json):
+#   the 35 runs of the study:   22.5 h if every run stops at its minimum, 62.6 h if every run goes to the cap
 #                               (per run at the cap: mappo 1.1, ippo 1.7, ppo 2.3, ppo_framestack4 2.7,
-#                               bc_ppo 1.5, residual 2.3 h)
+#                               bc_ppo 1.5, bc_mappo 1.0, residual 2.3 h)
 #   the 3 searches it waits on:  20.4 h at most (ppo 7.1, mappo 5.8, ippo 7.5; 50 unpruned trials of 2M each)
 #   the ablation, if run:        17.4 h (24 runs)
-#   total:                       42 to 78 core-hours without the ablation, 60 to 96 with it; two
-#                                runners (one per core) halve the wall time: 21 to 48 h, in
-#                                sessions of 3 h (--max-hours 2.5 each): 9 to 20; then the frontier
+#   total:                       43 to 83 core-hours without the ablation, 60 to 100 with it; two
+#                                runners (one per core) halve the wall time: 21 to 50 h, in
+#                                sessions of 3 h (--max-hours 2.5 each): 9 to 21; then the frontier
 #                                (v1: 935 s) and the report.
 #
 # Seed ranges (experiments/seeds.py): tuning 1000-1999 (the swarm-tune searches only), selection

@@ -61,3 +61,67 @@ def blocked_assignment(points: np.ndarray, targets: np.ndarray, block: int = ASS
         pending.append((point_idx[point_order[:half]], target_idx[target_order[:half]]))
         pending.append((point_idx[point_order[half:]], target_idx[target_order[half:]]))
     return target_of
+
+
+ANY_TYPE = -1
+"""A target's type index where it takes a point of any type (a slot of type ``"any"``)."""
+
+
+def _assign_block(points: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """(P,) the target of each point for equal counts: exact up to ``DENSE_ASSIGNMENT_MAX_POINTS``,
+    blockwise above."""
+    if points.shape[0] > DENSE_ASSIGNMENT_MAX_POINTS:
+        return blocked_assignment(points, targets)
+    dx = points[:, None, 0] - targets[None, :, 0]
+    dy = points[:, None, 1] - targets[None, :, 1]
+    _, cols = linear_sum_assignment(np.sqrt(dx * dx + dy * dy))
+    return cols
+
+
+def typed_assignment(points: np.ndarray, targets: np.ndarray, point_type: np.ndarray, target_type: np.ndarray) -> np.ndarray:
+    """(N,) the target assigned to each point, minimising the total distance with every point
+    on a target of its own type or of :data:`ANY_TYPE`.
+
+    ``points`` and ``targets`` are (N, 2); ``point_type`` (N,) type indices >= 0 and
+    ``target_type`` (N,) the type each target asks for (``ANY_TYPE``: any).  The caller
+    guarantees a feasible assignment (at most as many targets ask for a type as points have it;
+    :class:`swarm_env.config.SwarmConfig` checks).  Every target typed: one assignment per type
+    block (each block exact as :func:`_assign_block`), which is the joint optimum since no
+    point may cross blocks.  Some of any type, up to ``DENSE_ASSIGNMENT_MAX_POINTS``: one exact
+    assignment with the forbidden pairs at infinite cost.  Above: the typed targets first, type
+    by type (each point of the type a candidate), then the targets of any type among the points
+    left, each stage optimal on its own but not jointly.
+    """
+    points = np.asarray(points, dtype=np.float64)
+    targets = np.asarray(targets, dtype=np.float64)
+    point_type = np.asarray(point_type, dtype=np.intp)
+    target_type = np.asarray(target_type, dtype=np.intp)
+    n = points.shape[0]
+    if points.shape != targets.shape or points.ndim != 2 or point_type.shape != (n,) or target_type.shape != (n,):
+        raise ValueError(f"typed_assignment: points {points.shape}, targets {targets.shape} must be (N, 2) and "
+                         f"point_type {point_type.shape}, target_type {target_type.shape} (N,)")
+    target_of = np.empty(n, dtype=np.intp)
+    untyped = target_type == ANY_TYPE
+    if not untyped.any():
+        for kind in np.unique(target_type).tolist():  # a few types: one block each
+            rows, cols = np.flatnonzero(point_type == kind), np.flatnonzero(target_type == kind)
+            if rows.size != cols.size:
+                raise ValueError(f"typed_assignment: {cols.size} targets ask for type {kind} but {rows.size} points have it")
+            target_of[rows] = cols[_assign_block(points[rows], targets[cols])]
+        return target_of
+    if n <= DENSE_ASSIGNMENT_MAX_POINTS:
+        dx = points[:, None, 0] - targets[None, :, 0]
+        dy = points[:, None, 1] - targets[None, :, 1]
+        allowed = untyped[None, :] | (target_type[None, :] == point_type[:, None])
+        _, cols = linear_sum_assignment(np.where(allowed, np.sqrt(dx * dx + dy * dy), np.inf))
+        return cols
+    free = np.ones(n, dtype=bool)
+    for kind in np.unique(target_type[~untyped]).tolist():
+        rows, cols = np.flatnonzero(point_type == kind), np.flatnonzero(target_type == kind)
+        cost = np.linalg.norm(points[rows][:, None, :] - targets[cols][None, :, :], axis=2)
+        chosen, slot = linear_sum_assignment(cost)  # rectangular: each typed target gets a point
+        target_of[rows[chosen]] = cols[slot]
+        free[rows[chosen]] = False
+    rows, cols = np.flatnonzero(free), np.flatnonzero(untyped)
+    target_of[rows] = cols[_assign_block(points[rows], targets[cols])]
+    return target_of

@@ -368,6 +368,18 @@ def _coerce_type_counts(node: Any) -> None:
               f"the counts sum to {sum(count for _, count in pairs)}; they must sum to n_robots = {node.n_robots}")
     object.__setattr__(node, "robot_types", tuple(pairs))
 
+
+def _coerce_slot_types(node: Any) -> None:
+    """``node.slot_types`` as a tuple of names, one per slot (``n_robots`` of them) or none."""
+    value = node.slot_types
+    names = _sequence(node, "slot_types", f"type names, one per slot (or {ANY_SLOT_TYPE!r})")
+    if any(not isinstance(name, str) or not name for name in names):
+        _fail("NodeSpec", "slot_types", value, f"must be a sequence of type names, one per slot (or {ANY_SLOT_TYPE!r})")
+    if names and isinstance(node.n_robots, int) and len(names) != node.n_robots:
+        _fail("NodeSpec", "slot_types", value,
+              f"lists {len(names)} slot types; it must list one per slot, n_robots = {node.n_robots}")
+    object.__setattr__(node, "slot_types", tuple(names))
+
 MAX_MESSAGE_DIM = 64
 """Largest ``message_dim``: the observation grows by K (D + 1) values."""
 
@@ -418,6 +430,9 @@ def _check_action_table(robot: RobotConfig, control: ControlConfig) -> None:
 DEFAULT_ROBOT_TYPE = "default"
 """Name of the robot type that the sections ``robot``, ``sensors``, ``radio`` and ``energy``
 describe: the robots of every node without ``robot_types``."""
+
+ANY_SLOT_TYPE = "any"
+"""A ``NodeSpec.slot_types`` entry for a slot that takes a robot of any type (not a type name)."""
 
 OMIT_AT_DEFAULT = "omit_at_default"
 """Field metadata key: :meth:`SwarmConfig.to_dict` leaves the field out while it holds its
@@ -470,6 +485,9 @@ class RobotType:
         if self.name == DEFAULT_ROBOT_TYPE:
             _fail("RobotType", "name", self.name,
                   f"{DEFAULT_ROBOT_TYPE!r} is the base robot (sections robot, sensors, radio, energy); choose another name")
+        if self.name == ANY_SLOT_TYPE:
+            _fail("RobotType", "name", self.name,
+                  f"{ANY_SLOT_TYPE!r} marks a slot of NodeSpec.slot_types that takes any type; choose another name")
         for name in ROBOT_TYPE_SECTIONS:
             value = getattr(self, name)
             if value is None:
@@ -880,10 +898,13 @@ class NodeSpec:
     """Return to the start after the last waypoint and repeat."""
     robot_types: tuple[tuple[str, int], ...] = field(default=(), metadata={OMIT_AT_DEFAULT: True})
     """The node's robots by type: (type name, count) pairs in slot order, counts summing to ``n_robots`` (empty = all of type ``"default"``)."""
+    slot_types: tuple[str, ...] = field(default=(), metadata={OMIT_AT_DEFAULT: True})
+    """The type each slot asks for, one name per slot (``"any"``: no requirement); assignment puts only robots of that type there (empty = every slot takes any type)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_type_counts(self)
+        _coerce_slot_types(self)
         _coerce_point(self, "beacon_xy_m")
         _coerce_enum(self, "shape", Shape)
         _positive_int(self, "n_robots")
@@ -1532,6 +1553,34 @@ def _check_robot_types(config: Any) -> None:
                 _fail(f"FormationConfig.nodes[{k}]", "robot_types", node.robot_types,
                       f"unknown robot type {name!r}{did_you_mean(name, known)}; known types: {', '.join(known)} "
                       "(declare types in robot.types)")
+    _check_slot_types(config, known)
+
+
+def _check_slot_types(config: Any, known: tuple[str, ...]) -> None:
+    """Every slot type a node asks for declared; enough robots of each type for the slots that
+    ask for it; with index assignment (robot k in slot k) every typed slot's robot of its type."""
+    if not any(node.slot_types for node in config.formation.nodes):
+        return
+    for k, node in enumerate(config.formation.nodes):
+        for name in node.slot_types:
+            if name != ANY_SLOT_TYPE and name not in known:
+                _fail(f"FormationConfig.nodes[{k}]", "slot_types", node.slot_types,
+                      f"unknown robot type {name!r}{did_you_mean(name, (*known, ANY_SLOT_TYPE))}; known types: "
+                      f"{', '.join(known)} (declare types in robot.types), or {ANY_SLOT_TYPE!r} for a slot of any type")
+    robots = [name for node in config.formation.nodes
+              for name, count in (node.robot_types or ((DEFAULT_ROBOT_TYPE, node.n_robots),)) for _ in range(count)]
+    slots = [name for node in config.formation.nodes for name in (node.slot_types or (ANY_SLOT_TYPE,) * node.n_robots)]
+    for name in known:
+        asked, held = slots.count(name), robots.count(name)
+        if asked > held:
+            _fail("FormationConfig", "nodes", f"<slot_types of {config.n_nodes} nodes>",
+                  f"{asked} slots ask for robot type {name!r} but the nodes' robot_types hold only {held} robots of it")
+    if config.formation.assignment is Assignment.INDEX:
+        for slot, (asked, robot) in enumerate(zip(slots, robots)):
+            if asked not in (ANY_SLOT_TYPE, robot):
+                _fail("FormationConfig", "assignment", config.formation.assignment.value,
+                      f"'index' puts robot {slot} (type {robot!r}) in slot {slot}, which asks for type {asked!r}; "
+                      "list robot_types in the slots' order or use assignment 'hungarian'")
 
 
 def _field_owners() -> dict[str, str]:

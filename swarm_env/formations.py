@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment
+from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment, typed_assignment
 from .config import Assignment, NodeSpec
 from .slots import shape_offsets
 
@@ -99,6 +99,9 @@ class Formation:
     """(N,) node index of each robot (the node of its slot)."""
     offsets_m: np.ndarray
     """(N, 2) each robot's slot offset from its node's ghost node, m."""
+    slot_type_of_robot: np.ndarray | None = None
+    """(N,) the type index each robot's slot asks for (``assignment.ANY_TYPE``: any), or None
+    when no slot asks for a type."""
 
     @property
     def n_nodes(self) -> int:
@@ -115,12 +118,31 @@ class Formation:
 
 
 def build_formation(
-    nodes: tuple[NodeSpec, ...], assignment: Assignment, initial_positions_m: np.ndarray
+    nodes: tuple[NodeSpec, ...],
+    assignment: Assignment,
+    initial_positions_m: np.ndarray,
+    robot_type: np.ndarray | None = None,
+    slot_type: np.ndarray | None = None,
 ) -> Formation:
-    """Lay out slots and assign the robots at their initial positions to them."""
+    """Lay out slots and assign the robots at their initial positions to them.
+
+    ``slot_type`` (N,) is the type index each slot asks for (``assignment.ANY_TYPE``: any;
+    None: no slot asks) and ``robot_type`` (N,) each robot's: the Hungarian method then puts
+    every robot on a slot of its type or of any type (:func:`swarm_env.assignment.typed_assignment`).
+    """
     offsets = np.concatenate([slot_offsets(node) for node in nodes])
     node_of_slot = np.repeat(np.arange(len(nodes)), [node.n_robots for node in nodes])
     paths = beacon_paths(nodes)
+    if slot_type is not None:
+        if robot_type is None:
+            raise ValueError("build_formation: slot_type needs robot_type (each robot's type index)")
+        if assignment is Assignment.HUNGARIAN:
+            slots0 = paths.positions(0.0)[node_of_slot] + offsets
+            slot_of_robot = typed_assignment(initial_positions_m, slots0, robot_type, slot_type)
+        else:  # the config checked that robot k has the type slot k asks for
+            slot_of_robot = np.arange(len(offsets))
+        return Formation(paths=paths, node_of_robot=node_of_slot[slot_of_robot], offsets_m=offsets[slot_of_robot],
+                         slot_type_of_robot=np.asarray(slot_type)[slot_of_robot])
     if assignment is Assignment.HUNGARIAN:
         slots0 = paths.positions(0.0)[node_of_slot] + offsets
         if len(offsets) > DENSE_ASSIGNMENT_MAX_POINTS:  # the N x N matrix would take minutes and GBs

@@ -96,11 +96,14 @@ from scipy.optimize import linear_sum_assignment
 from scipy.spatial import cKDTree
 from scipy.spatial.distance import cdist
 
-from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment
+from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment, typed_assignment
 
 __all__ = [
     "EPISODE_METRICS",
     "SCORED_METRICS",
+    "episode_metrics",
+    "type_pairs",
+    "typed_episode_metrics",
     "EpisodeMetric",
     "restricted_convergence_times",
     "formation_tracking_error_series",
@@ -228,13 +231,27 @@ def deviation_fixed(positions_m: np.ndarray, slots_m: np.ndarray) -> float:
     return float(slot_distances(positions_m, slots_m).mean())
 
 
-def deviation_optimal(positions_m: np.ndarray, slots_m: np.ndarray) -> float:
-    """Mean robot-slot distance under the assignment that minimises the total distance, m."""
+def deviation_optimal(
+    positions_m: np.ndarray, slots_m: np.ndarray, robot_type: np.ndarray | None = None, slot_type: np.ndarray | None = None
+) -> float:
+    """Mean robot-slot distance under the assignment that minimises the total distance, m.
+
+    With ``slot_type`` (N,), the type index slot ``i`` (row ``i`` of ``slots_m``) asks for
+    (``assignment.ANY_TYPE``: any), and ``robot_type`` (N,) each robot's, only assignments that
+    put every robot on a slot of its type count (:func:`swarm_env.assignment.typed_assignment`).
+    """
     positions, slots = _matched_points(positions_m, slots_m)
-    return _optimal_mean_distance(positions, slots)
+    return _optimal_mean_distance(positions, slots, robot_type, slot_type)
 
 
-def _optimal_mean_distance(positions: np.ndarray, slots: np.ndarray) -> float:
+def _optimal_mean_distance(
+    positions: np.ndarray, slots: np.ndarray, robot_type: np.ndarray | None = None, slot_type: np.ndarray | None = None
+) -> float:
+    if slot_type is not None:
+        if robot_type is None:
+            raise ValueError("deviation_optimal: slot_type needs robot_type (each robot's type index)")
+        gap = positions - slots[typed_assignment(positions, slots, robot_type, slot_type)]
+        return float(np.sqrt(gap[:, 0] * gap[:, 0] + gap[:, 1] * gap[:, 1]).mean())
     if positions.shape[0] > DENSE_ASSIGNMENT_MAX_POINTS:  # no N x N matrix (see the module docstring)
         return float(np.linalg.norm(positions - slots[blocked_assignment(positions, slots)], axis=1).mean())
     cost = cdist(positions, slots)
@@ -417,11 +434,14 @@ def deviation_series(positions_t: np.ndarray, slots_t: np.ndarray) -> np.ndarray
     return np.linalg.norm(positions - slots, axis=2).mean(axis=1)
 
 
-def deviation_optimal_series(positions_t: np.ndarray, slots_t: np.ndarray) -> np.ndarray:
-    """Optimal-assignment (Hungarian) deviation at every sample, m, shape (T,)."""
+def deviation_optimal_series(
+    positions_t: np.ndarray, slots_t: np.ndarray, robot_type: np.ndarray | None = None, slot_type: np.ndarray | None = None
+) -> np.ndarray:
+    """Optimal-assignment (Hungarian) deviation at every sample, m, shape (T,) (typed slots:
+    :func:`deviation_optimal`)."""
     positions, slots = _matched_trajectories(positions_t, slots_t)
     # linear_sum_assignment has no batched form: one call per sample (not per robot)
-    return np.array([_optimal_mean_distance(p, s) for p, s in zip(positions, slots)])
+    return np.array([_optimal_mean_distance(p, s, robot_type, slot_type) for p, s in zip(positions, slots)])
 
 
 def shape_error_series(positions_t: np.ndarray, slots_t: np.ndarray) -> np.ndarray:
@@ -513,6 +533,12 @@ class EpisodeSummary:
     """Packets heard over packets sent on the robots' listed links, whole episode (1 on the ideal channel)."""
     age_of_information_s: float = 0.0
     """Mean over steps of the team's mean packet age in the neighbour tables, s (0 on the ideal channel)."""
+    by_type: tuple[tuple[str, float], ...] = ()
+    """The metrics by robot type (:func:`typed_episode_metrics`) as (name, value) pairs; () with one type."""
+
+    def typed(self) -> dict[str, float]:
+        """:attr:`by_type` as a dict by metric name."""
+        return dict(self.by_type)
 
 
 @dataclass(frozen=True)
@@ -539,9 +565,13 @@ class EpisodeMetric:
     """A shorter line where an output uses one (the mechanisms JSON); None: :attr:`description`."""
     digits: int = 3
     """Decimals of its means in the experiments' markdown tables (frontier, mechanisms)."""
+    by_type: bool = False
+    """A metric by robot type (:func:`typed_episode_metrics`): read from :attr:`EpisodeSummary.by_type`."""
 
     def value(self, summary: EpisodeSummary) -> float | int | bool:
         """The metric's value in one episode summary (as the summary holds it)."""
+        if self.by_type:
+            return summary.typed()[self.name]
         return getattr(summary, self.attribute)
 
     @property
@@ -582,6 +612,41 @@ EPISODE_METRICS: dict[str, EpisodeMetric] = {metric.name: metric for metric in (
 """Every episode metric, by :attr:`EpisodeMetric.name`, in the order of the :class:`EpisodeSummary`
 fields: the one list that the ``swarm-eval`` JSON and tables, checkpoint selection, the TensorBoard
 scalars and the experiments (study, frontier, mechanisms) take their names and labels from."""
+
+def type_pairs(type_names: Sequence[str]) -> list[tuple[int, int]]:
+    """The unordered pairs (a, b), a <= b, of indices into ``type_names``, in the order of the
+    contacts-by-type-pair metrics."""
+    count = len(type_names)
+    return [(a, b) for a in range(count) for b in range(a, count)]
+
+
+def typed_episode_metrics(type_names: Sequence[str]) -> dict[str, EpisodeMetric]:
+    """The episode metrics by robot type of a swarm of the types ``type_names`` (the observed
+    types, :attr:`swarm_env.ObsLayout.robot_types`): ``collisions_type_A_B``, the robot-robot
+    contacts begun between a robot of type A and one of type B (A before B in ``type_names``;
+    their sum is ``collisions``), and ``energy_j_type_A``, the energy the robots of type A used,
+    J (their sum is ``energy_j``).  Empty for one type, so a homogeneous swarm's metrics are
+    :data:`EPISODE_METRICS` alone."""
+    if len(type_names) < 2:
+        return {}
+    metrics = []
+    for a, b in type_pairs(type_names):
+        name = f"collisions_type_{type_names[a]}_{type_names[b]}"
+        metrics.append(EpisodeMetric(
+            name, "by_type", "events", f"collisions {type_names[a]}-{type_names[b]} (contacts)", "lower", name,
+            f"robot-robot contacts between types {type_names[a]} and {type_names[b]}", digits=2, by_type=True))
+    for kind in type_names:
+        name = f"energy_j_type_{kind}"
+        metrics.append(EpisodeMetric(name, "by_type", "J", f"energy, type {kind} (J)", "lower", name,
+                                     f"energy of the robots of type {kind}, J", digits=1, by_type=True))
+    return {metric.name: metric for metric in metrics}
+
+
+def episode_metrics(type_names: Sequence[str] = ()) -> dict[str, EpisodeMetric]:
+    """Every episode metric of a swarm of the types ``type_names``: :data:`EPISODE_METRICS`, then
+    with two types or more :func:`typed_episode_metrics` (the registry of the evaluation's outputs)."""
+    return {**EPISODE_METRICS, **typed_episode_metrics(type_names)}
+
 
 SCORED_METRICS: tuple[str, ...] = ("deviation_m", "near_miss_events", "collisions", "distance_travelled_m")
 """The four figures every learned policy is judged on (names of :data:`EPISODE_METRICS`, smaller is
@@ -636,7 +701,12 @@ class EpisodeLedger:
         dt_s: float,
         tol_m: float,
         final_window_s: float = 1.0,
+        robot_type: np.ndarray | None = None,
+        type_names: Sequence[str] = (),
     ) -> None:
+        """``robot_type`` (N,) is each robot's index into ``type_names``, the swarm's types (two or
+        more: the summaries hold the metrics by type, :func:`typed_episode_metrics`; the types
+        the slots of each episode ask for are given to :meth:`start`)."""
         if not dt_s > 0 or not tol_m > 0 or not final_window_s >= 0:
             raise ValueError(f"need dt_s > 0, tol_m > 0 and final_window_s >= 0, got {dt_s}, {tol_m}, {final_window_s}")
         m, n = int(n_copies), int(n_robots)
@@ -658,6 +728,18 @@ class EpisodeLedger:
         self._packets_received = np.zeros(m, dtype=np.int64)
         self._packets_offered = np.zeros(m, dtype=np.int64)
         self._age_sum_s = np.zeros(m)
+        self.type_names = tuple(type_names) if len(type_names) > 1 else ()
+        """The swarm's robot types when there are several, else () (no metrics by type)."""
+        self._robot_type = None if robot_type is None else np.asarray(robot_type, dtype=np.intp)
+        self._slot_type: list[np.ndarray | None] = [None] * m
+        """Each copy's (N,) type index that its robots' slots ask for (None: no typed slots)."""
+        t = len(self.type_names)
+        self._pair_code = np.zeros((t, t), dtype=np.intp)
+        """(type a, type b) -> the pair's index in :func:`type_pairs`."""
+        for k, (a, b) in enumerate(type_pairs(self.type_names)):
+            self._pair_code[a, b] = self._pair_code[b, a] = k
+        self._type_pair_contacts = np.zeros((m, t * (t + 1) // 2), dtype=np.int64)
+        self._type_energy_j = np.zeros((m, t))
 
     def start(
         self,
@@ -666,9 +748,11 @@ class EpisodeLedger:
         slots_m: np.ndarray,
         slot_distance_m: np.ndarray,
         nearest_m: np.ndarray,
+        slot_type: Sequence[np.ndarray | None] | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Begin new episodes of ``copies`` from sample 0: their (c, N, 2) positions and slots,
-        (c, N) slot distances and nearest-robot distances.  Returns the (c,) deviation and
+        (c, N) slot distances and nearest-robot distances, and (with typed slots) each copy's
+        (N,) type index that each robot's slot asks for.  Returns the (c,) deviation and
         minimum separation of sample 0."""
         index = np.asarray(copies, dtype=np.intp).reshape(-1)
         n = self.n_robots
@@ -687,6 +771,10 @@ class EpisodeLedger:
         self._packets_received[index] = 0
         self._packets_offered[index] = 0
         self._age_sum_s[index] = 0.0
+        self._type_pair_contacts[index] = 0
+        self._type_energy_j[index] = 0.0
+        for row, copy in enumerate(index.tolist()):
+            self._slot_type[copy] = None if slot_type is None else slot_type[row]
         return deviation, separation
 
     def record(
@@ -703,13 +791,20 @@ class EpisodeLedger:
         packets_received: np.ndarray | int = 0,
         packets_offered: np.ndarray | int = 0,
         age_of_information_s: np.ndarray | float = 0.0,
+        contact_pairs: np.ndarray | None = None,
+        robot_energy_j: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Add one step of every copy: (M, N, 2) positions and slots; (M, N) slot distances,
         path increments and nearest-robot distances; (M,) team near-miss events and collisions
         begun in the step (rows of M N robots copy by copy are fine as well); (M,) the team's
         energy used, packets heard and sent on listed links, and mean packet age in the step.
+        With several types (:attr:`type_names`): ``contact_pairs`` (P, 2), the rows (of M N,
+        copy by copy) of each robot-robot contact begun in the step, and ``robot_energy_j``
+        (M N,) each robot's energy used in the step, J.
         Returns the step's (M,) deviation and minimum separation."""
         m, n = self.n_copies, self.n_robots
+        if self.type_names:
+            self._record_by_type(contact_pairs, robot_energy_j)
         self._path_m += np.asarray(path_increment_m).reshape(m, n)
         self._near_miss += near_miss_events
         self._collisions += collisions
@@ -724,6 +819,29 @@ class EpisodeLedger:
         np.minimum(self._min_separation_m, separation, out=self._min_separation_m)
         self._recent.append((np.asarray(positions_m).reshape(m, n, 2), np.asarray(slots_m).reshape(m, n, 2), deviation))
         return deviation, separation
+
+    def _record_by_type(self, contact_pairs: np.ndarray | None, robot_energy_j: np.ndarray | None) -> None:
+        """Add one step's contacts by type pair and energy by type of every copy."""
+        m, n, t = self.n_copies, self.n_robots, len(self.type_names)
+        if self._robot_type is None or contact_pairs is None or robot_energy_j is None:
+            raise ValueError("EpisodeLedger.record: a swarm of several types needs robot_type at construction and "
+                             "contact_pairs and robot_energy_j every step")
+        pairs = self._type_pair_contacts.shape[1]
+        if len(contact_pairs):
+            rows = np.asarray(contact_pairs, dtype=np.intp)
+            kinds = self._robot_type[rows % n]
+            code = (rows[:, 0] // n) * pairs + self._pair_code[kinds[:, 0], kinds[:, 1]]
+            self._type_pair_contacts += np.bincount(code, minlength=m * pairs).reshape(m, pairs)
+        code = np.arange(m).repeat(n) * t + np.tile(self._robot_type, m)
+        energy = np.asarray(robot_energy_j, dtype=np.float64).reshape(-1)
+        self._type_energy_j += np.bincount(code, weights=energy, minlength=m * t).reshape(m, t)
+
+    def _by_type(self, copy: int) -> tuple[tuple[str, float], ...]:
+        """Copy ``copy``'s metrics by type, in the order of :func:`typed_episode_metrics`."""
+        if not self.type_names:
+            return ()
+        values = [*self._type_pair_contacts[copy].tolist(), *self._type_energy_j[copy].tolist()]
+        return tuple(zip(typed_episode_metrics(self.type_names), (float(v) for v in values)))
 
     def _deviation_and_separation(
         self, slot_distance_m: np.ndarray, nearest_m: np.ndarray, copies: int
@@ -765,7 +883,8 @@ class EpisodeLedger:
         time_s = (last_unsettled + 1) * self.dt_s if converged else math.nan
         return EpisodeSummary(
             deviation_m=float(deviation.mean()),
-            deviation_opt_m=float(deviation_optimal_series(positions, slots).mean()),
+            deviation_opt_m=float(deviation_optimal_series(
+                positions, slots, self._robot_type, self._slot_type[copy]).mean()),
             shape_error_m=float(shape_error_series(positions, slots).mean()),
             convergence_time_s=time_s,
             converged=converged,
@@ -779,6 +898,7 @@ class EpisodeLedger:
                 float(self._packets_received[copy] / self._packets_offered[copy]) if self._packets_offered[copy] else 1.0
             ),
             age_of_information_s=float(self._age_sum_s[copy] / (samples - 1)) if samples > 1 else 0.0,
+            by_type=self._by_type(copy),
         )
 
 

@@ -19,7 +19,9 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .assignment import ANY_TYPE
 from .config import (
+    ANY_SLOT_TYPE,
     DEFAULT_ROBOT_TYPE,
     MIN_POSITIVE,
     EnergyConfig,
@@ -31,7 +33,7 @@ from .config import (
     robot_type_sections,
 )
 
-__all__ = ["RobotParams", "SensingParams", "robot_params", "robot_type_of", "uniform_robot_params"]
+__all__ = ["RobotParams", "SensingParams", "robot_params", "robot_type_of", "slot_type_of", "uniform_robot_params"]
 
 
 class SensingParams(NamedTuple):
@@ -194,6 +196,18 @@ def robot_type_of(config: SwarmConfig) -> np.ndarray:
     counts = [(index[name], count) for node in config.formation.nodes
               for name, count in (node.robot_types or ((DEFAULT_ROBOT_TYPE, node.n_robots),))]
     return np.repeat(np.array([k for k, _ in counts], dtype=np.intp), [count for _, count in counts])
+
+
+def slot_type_of(config: SwarmConfig) -> np.ndarray | None:
+    """(N,) index in :func:`swarm_env.config.robot_type_names` of the type each slot asks for
+    (slots node by node, as ``NodeSpec.slot_types`` lists them; :data:`swarm_env.assignment.ANY_TYPE`
+    where a slot takes any type), or None when no node lists slot types.  Pure: builds no env."""
+    if not any(node.slot_types for node in config.formation.nodes):
+        return None
+    index = {name: k for k, name in enumerate(robot_type_names(config))}
+    index[ANY_SLOT_TYPE] = ANY_TYPE
+    return np.array([index[name] for node in config.formation.nodes  # once per config, not per step
+                     for name in (node.slot_types or (ANY_SLOT_TYPE,) * node.n_robots)], dtype=np.intp)
 
 
 def robot_params(config: SwarmConfig) -> RobotParams:

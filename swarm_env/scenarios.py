@@ -7,6 +7,8 @@
 | `square_10`     | 10     | 4     | 4 beacons at the corners of a 1.2 m square, sub-formations of 3, 3, 2, 2 |
 | `dense_20`      | 20     | 4     | 4 rings of 5 robots (0.22 m apart) on a 0.7 m grid, spawned packed in the middle |
 | `moving_four_nodes_10` | 10 | 4  | `four_nodes_10` whose beacons circle the arena centre at 0.03 m/s |
+| `hetero_10`     | 10     | 4     | `four_nodes_10` with three robot types and typed slots: large slow robots on the three outer corners, small fast ones inside, a long-range sensing leader in the centre node (Hungarian within each type) |
+| `hetero_dense_20` | 20   | 4     | `dense_20` with two large slow robots and three small fast ones per ring: the large ones on two non-adjacent slots of each ring, the small ones on the slots of any type |
 
 ``scenario_config(name, n_robots=k)`` scales any preset: fewer robots are dealt out over the
 preset's nodes; more robots tile copies of the preset's formation on a grid, the arena grows to
@@ -20,12 +22,14 @@ import math
 from collections.abc import Callable
 
 from .config import (
+    ANY_SLOT_TYPE,
     did_you_mean,
     robot_count,
     ArenaConfig,
     Assignment,
     FormationConfig,
     NodeSpec,
+    RobotType,
     Shape,
     SwarmConfig,
 )
@@ -109,12 +113,60 @@ def _moving_four_nodes_10() -> SwarmConfig:
     return dataclasses.replace(base, scenario="moving_four_nodes_10", formation=formation)
 
 
+HETERO_TYPES: tuple[RobotType, ...] = (
+    # Large and slow: twice the base mass, a wider body, a slower drive, a larger battery.
+    RobotType(name="large", diameter_m=0.16, mass_kg=0.5, max_speed_mps=0.12, max_turn_rate_radps=2.0,
+              max_drive_force_n=3.0, max_drive_torque_nm=0.08, battery_capacity_j=26000.0),
+    # Small and fast: a third of the base mass, a narrow body, a faster drive, a smaller battery.
+    RobotType(name="small", diameter_m=0.09, mass_kg=0.15, max_speed_mps=0.26, max_turn_rate_radps=5.0,
+              max_drive_force_n=1.2, max_drive_torque_nm=0.03, battery_capacity_j=8000.0),
+    # The leader: the base body with a long-range, low-noise IR ring and a long radio range.
+    RobotType(name="leader", ir_max_range_m=1.5, ir_noise_frac=0.015, comm_range_m=3.0),
+)
+"""The robot types of the heterogeneous presets (``hetero_10`` uses all three, ``hetero_dense_20``
+``large`` and ``small``)."""
+
+
+def _typed(node: NodeSpec, slot_types: tuple[str, ...]) -> NodeSpec:
+    """``node`` with slot types ``slot_types`` and robots of those types in the same order (a
+    slot of type ``"any"`` holds a ``"small"`` robot)."""
+    kinds = tuple("small" if kind == ANY_SLOT_TYPE else kind for kind in slot_types)
+    counts: list[list] = []
+    for kind in kinds:  # runs of one type, in slot order
+        if counts and counts[-1][0] == kind:
+            counts[-1][1] += 1
+        else:
+            counts.append([kind, 1])
+    return dataclasses.replace(node, robot_types=tuple((kind, count) for kind, count in counts), slot_types=slot_types)
+
+
+def _hetero_10() -> SwarmConfig:
+    base = _four_nodes_10()
+    # Lattice corners of the large triangle: slot 0 of node 0, slot 1 of node 1, slot 2 of node 2.
+    slot_types = (("large", "small", "small"), ("small", "large", "small"), ("small", "small", "large"), ("leader",))
+    nodes = tuple(_typed(node, kinds) for node, kinds in zip(base.formation.nodes, slot_types))
+    formation = dataclasses.replace(base.formation, nodes=nodes, assignment=Assignment.HUNGARIAN)
+    robot = dataclasses.replace(base.robot, types=HETERO_TYPES)
+    return dataclasses.replace(base, scenario="hetero_10", robot=robot, formation=formation)
+
+
+def _hetero_dense_20() -> SwarmConfig:
+    base = _dense_20()
+    kinds = ("large", ANY_SLOT_TYPE, "large", ANY_SLOT_TYPE, ANY_SLOT_TYPE)
+    nodes = tuple(_typed(node, kinds) for node in base.formation.nodes)
+    formation = dataclasses.replace(base.formation, nodes=nodes, assignment=Assignment.HUNGARIAN)
+    robot = dataclasses.replace(base.robot, types=HETERO_TYPES[:2])
+    return dataclasses.replace(base, scenario="hetero_dense_20", robot=robot, formation=formation)
+
+
 SCENARIOS: dict[str, Callable[[], SwarmConfig]] = {
     "one_node_4": _one_node_4,
     "four_nodes_10": _four_nodes_10,
     "square_10": _square_10,
     "dense_20": _dense_20,
     "moving_four_nodes_10": _moving_four_nodes_10,
+    "hetero_10": _hetero_10,
+    "hetero_dense_20": _hetero_dense_20,
 }
 """Scenario presets by name."""
 
@@ -188,8 +240,24 @@ def _deal(total: int, capacities: list[int]) -> list[int]:
     return counts
 
 
+def _first_types(counts: tuple[tuple[str, int], ...], n_robots: int) -> tuple[tuple[str, int], ...]:
+    """(type, count) pairs of the first ``n_robots`` robots of ``counts`` (slot order)."""
+    kept, left = [], n_robots
+    for kind, count in counts:
+        if left > 0:
+            kept.append((kind, min(count, left)))
+            left -= count
+    return tuple(kept)
+
+
 def _resize(node: NodeSpec, n_robots: int) -> NodeSpec:
     if n_robots == node.n_robots:
+        return node
+    if n_robots < node.n_robots and (node.robot_types or node.slot_types):
+        # the first n_robots robots and slots keep their types (fewer robots: the node keeps its first slots)
+        node = dataclasses.replace(node, n_robots=n_robots, robot_types=_first_types(node.robot_types, n_robots),
+                                   slot_types=node.slot_types[:n_robots],
+                                   points_m=node.points_m[:n_robots] if node.shape is Shape.POINTS else node.points_m)
         return node
     if node.shape is Shape.POINTS:
         if n_robots < node.n_robots:

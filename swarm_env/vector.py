@@ -128,7 +128,7 @@ from .infos import info_schema
 from .messages import MessageHistory, history_steps, message_codebook, split_actions, split_indices
 from .observation import build_observations, obs_layout
 from .proximity import Proximity
-from .robots import robot_params, robot_type_of
+from .robots import robot_params, robot_type_of, slot_type_of
 from .rewards import reward_terms, total_reward
 from .safety import SafetyResult, cbf_filter, safety_info
 from .scenarios import scenario_config
@@ -330,6 +330,14 @@ class SwarmVectorEnv(VectorEnv):
             observed[robot_type_names(config).index(name)] = k
         self._row_observed_type = np.tile(observed[robot_type_of(config)], m)
         """Each row's type as an index into ``obs_layout.robot_types`` (-1 with a single type)."""
+        self._observed_of_type = observed
+        """Declared type index (:func:`robot_type_names`) -> index into ``obs_layout.robot_types``."""
+        self._robot_type = robot_type_of(config)
+        """(N,) each robot's declared type index (the typed assignment's)."""
+        self._slot_type = slot_type_of(config)
+        """(N,) the declared type index each slot asks for (ANY_TYPE: any), or None (no typed slots)."""
+        self._by_type = len(self.obs_layout.robot_types) > 1
+        """Several types: the worlds log contact pairs and the ledger keeps the metrics by type."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
         self._energy_used_j = np.zeros(m * self.n_robots)
@@ -354,8 +362,11 @@ class SwarmVectorEnv(VectorEnv):
             m * self.n_robots, config.metrics.near_miss_m, config.metrics.near_miss_rearm_m
         )
         self._ledger = metrics.EpisodeLedger(
-            m, self.n_robots, config.n_nodes, config.physics.dt_s, config.metrics.convergence_tol_m
+            m, self.n_robots, config.n_nodes, config.physics.dt_s, config.metrics.convergence_tol_m,
+            **({"robot_type": observed[self._robot_type], "type_names": self.obs_layout.robot_types} if self._by_type else {}),
         )
+        if self._by_type and self._shared_world is not None:
+            self._shared_world.log_contact_pairs()
         self._snap: _Snapshot | None = None
         self._ended = np.ones(m, dtype=bool)
         self._step_count = np.zeros(m, dtype=np.int64)
@@ -576,13 +587,22 @@ class SwarmVectorEnv(VectorEnv):
         self._energy_used_j = self._energy_used_j + step_energy
         received, offered, delivery = self._channel.team_delivery(readings, m, n)
         age = self._channel.team_age_s(readings, m)
+        by_type = {"contact_pairs": self._contact_pairs(), "robot_energy_j": step_energy} if self._by_type else {}
         deviation, min_separation = self._ledger.record(
             snap.positions_m, snap.slots_m, slot_distance, path_increment, team_near_miss, team_collisions,
             prox.nearest_dist_m, energy_j=np.add.reduce(step_energy.reshape(m, n), axis=1), packets_received=received,
-            packets_offered=offered, age_of_information_s=age,
+            packets_offered=offered, age_of_information_s=age, **by_type,
         )
         return _Measured(slot_distance, path_increment, near_miss, contacts, team_near_miss, team_collisions,
                          deviation, min_separation, step_energy, delivery, age)
+
+    def _contact_pairs(self) -> np.ndarray:
+        """(P, 2) the rows (copy by copy) of the robot-robot contacts begun in the step (several types)."""
+        if self._shared_world is not None:
+            return self._shared_world.pop_contact_pairs()
+        n = self.n_robots
+        pairs = [world.pop_contact_pairs() + copy * n for copy, world in enumerate(self._worlds)]
+        return np.concatenate(pairs) if len(pairs) > 1 else pairs[0]
 
     def _episode_end(self, deviation_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(M,) terminated (success, when enabled) and truncated (time limit) flags."""
@@ -688,9 +708,13 @@ class SwarmVectorEnv(VectorEnv):
         n = self.n_robots
         snap = self._snap
         rows = slice(None) if len(copies) == self.n_envs else copy_rows(copies, n)
+        slot_type = None
+        if self._by_type and self._slot_type is not None:  # the slots' types as the ledger's robot types index them
+            asked = [self._formations[copy].slot_type_of_robot for copy in copies]
+            slot_type = [np.where(kinds < 0, kinds, self._observed_of_type[kinds]) for kinds in asked]
         return self._ledger.start(
             copies, snap.positions_m[rows], snap.slots_m[rows], self._slot_distance[rows],
-            snap.proximity.nearest_dist_m[rows],
+            snap.proximity.nearest_dist_m[rows], slot_type=slot_type,
         )
 
     def _reset_info(self, copies: list[int], deviation_m: np.ndarray, min_separation_m: np.ndarray) -> dict[str, np.ndarray]:
@@ -866,16 +890,19 @@ class SwarmVectorEnv(VectorEnv):
             n, region, self._spawn_pitch_diameter_m, cfg.formation.spawn_clearance_m, layout_rng, self._keep_out
         )
         headings = layout_rng.uniform(-np.pi, np.pi, size=n)
-        self._formations[copy] = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions)
+        self._formations[copy] = build_formation(cfg.formation.nodes, cfg.formation.assignment, positions,
+                                                 self._robot_type, self._slot_type)
         masses, moments = self._motion.reset_copy(copy, control_rng)
         world = self._worlds[copy]
         if self._shared_world is not None:  # placed with the other reset copies by reset()
             self._pending_starts[copy] = (positions, headings, masses, moments)
         elif world is None:
-            self._worlds[copy] = World(
+            self._worlds[copy] = world = World(
                 cfg.robot, cfg.arena, cfg.physics, cfg.control.dynamics, positions, headings, masses, moments,
                 params=self._row_params.rows(self._rows[copy]),
             )
+            if self._by_type:
+                world.log_contact_pairs()
         else:
             world.reset(positions, headings, masses, moments)
         rows = self._rows[copy]

@@ -215,6 +215,9 @@ class World(_SpaceDriver):
         """Physical robot-robot contacts begun since the last ``pop_contacts``, per robot."""
         self.static_contacts = np.zeros(self.n_robots, dtype=np.int64)
         """Contacts with walls or obstacles begun since the last ``pop_contacts``, per robot."""
+        self._pair_log: list[tuple[int, int]] | None = None
+        """The (row, row) of each robot-robot contact begun since the last ``pop_contact_pairs``
+        (None: not logged; :meth:`log_contact_pairs` turns it on for contacts by type pair)."""
 
         space = pymunk.Space()
         space.solver_mode = pymunk.SolverMode.BASELINE
@@ -255,6 +258,8 @@ class World(_SpaceDriver):
         self._add_robots(positions_m, headings_rad, moments)
         self.robot_contacts[:] = 0
         self.static_contacts[:] = 0
+        if self._pair_log is not None:
+            self._pair_log.clear()
         self._init_batch()
 
     # -- construction ----------------------------------------------------------------------
@@ -310,6 +315,18 @@ class World(_SpaceDriver):
         shape_a, shape_b = arbiter.shapes
         self.robot_contacts[shape_a.robot_index] += 1
         self.robot_contacts[shape_b.robot_index] += 1
+        if self._pair_log is not None:
+            self._pair_log.append((shape_a.robot_index, shape_b.robot_index))
+
+    def log_contact_pairs(self) -> None:
+        """Log which two robots each robot-robot contact begun joins (:meth:`pop_contact_pairs`)."""
+        if self._pair_log is None:
+            self._pair_log = []
+
+    def pop_contact_pairs(self) -> np.ndarray:
+        """(P, 2) the robots of each robot-robot contact begun since the last call, and clear
+        (empty unless :meth:`log_contact_pairs` was called)."""
+        return _popped_pairs(self._pair_log)
 
     def _on_static_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         for shape in arbiter.shapes:
@@ -528,6 +545,8 @@ class SharedWorld:
         self.origins_m = np.concatenate([block.origins_m for block in self._blocks])
         """(M, 2) where each copy's arena origin lies in its space, m."""
         self._block_rows = [slice(b.first * self.n_robots, b.stop * self.n_robots) for b in self._blocks]
+        self._pair_log: list[tuple[int, int]] | None = None
+        """The rows of each robot-robot contact begun, shared with the blocks (None: not logged)."""
 
     @property
     def spaces(self) -> tuple[pymunk.Space, ...]:
@@ -559,6 +578,18 @@ class SharedWorld:
                     None if masses_kg is None else [masses_kg[k] for k in mine],
                     None if moments_kgm2 is None else [moments_kgm2[k] for k in mine],
                 )
+
+    def log_contact_pairs(self) -> None:
+        """Log which two rows each robot-robot contact begun joins (:meth:`pop_contact_pairs`)."""
+        if self._pair_log is None:
+            self._pair_log = []
+            for block in self._blocks:
+                block.pair_log = self._pair_log
+
+    def pop_contact_pairs(self) -> np.ndarray:
+        """(P, 2) the (global) rows of each robot-robot contact begun since the last call, and
+        clear (empty unless :meth:`log_contact_pairs` was called)."""
+        return _popped_pairs(self._pair_log)
 
     def pop_contacts(self) -> tuple[np.ndarray, np.ndarray]:
         """Return and clear the per-row (M N,) (robot-robot, robot-static) contact counts."""
@@ -642,6 +673,8 @@ class _SharedSpace(_SpaceDriver):
         self._robot_contacts = robot_contacts
         self._static_contacts = static_contacts
         """The world's (M N,) contact counters (shared, counted in place by global row)."""
+        self.pair_log: list[tuple[int, int]] | None = None
+        """The world's log of robot-robot contact rows (shared; None: not logged)."""
         self.origins_m = region_origins(arena, n_copies)
         """(copies, 2) where each copy's arena origin lies in the space, m."""
         self._origin_of_row = np.repeat(self.origins_m, self.n_robots, axis=0)
@@ -788,6 +821,8 @@ class _SharedSpace(_SpaceDriver):
         shape_a, shape_b = arbiter.shapes
         self._robot_contacts[shape_a.robot_index] += 1
         self._robot_contacts[shape_b.robot_index] += 1
+        if self.pair_log is not None:
+            self.pair_log.append((shape_a.robot_index, shape_b.robot_index))
 
     def _on_static_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         for shape in arbiter.shapes:
@@ -850,3 +885,12 @@ def region_origins(arena: ArenaConfig, n_copies: int) -> np.ndarray:
     columns = int(np.ceil(np.sqrt(n_copies)))
     index = np.arange(n_copies)
     return np.stack([(index % columns) * pitch_x, (index // columns) * pitch_y], axis=1).astype(np.float64)
+
+
+def _popped_pairs(log: list[tuple[int, int]] | None) -> np.ndarray:
+    """(P, 2) int64 rows of a contact-pair log, which is then emptied in place (it is shared)."""
+    if not log:
+        return np.zeros((0, 2), dtype=np.int64)
+    pairs = np.array(log, dtype=np.int64)
+    log.clear()
+    return pairs

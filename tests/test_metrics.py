@@ -525,7 +525,8 @@ def test_registry_names_every_summary_field_once_in_field_order():
 
     from swarm_env.metrics import EPISODE_METRICS, SCORED_METRICS, EpisodeSummary
 
-    assert [m.attribute for m in EPISODE_METRICS.values()] == [f.name for f in fields(EpisodeSummary)]
+    # by_type holds the metrics by robot type (typed_episode_metrics), present only with several types
+    assert [m.attribute for m in EPISODE_METRICS.values()] == [f.name for f in fields(EpisodeSummary) if f.name != "by_type"]
     assert all(name == m.name for name, m in EPISODE_METRICS.items())
     assert len({m.key for m in EPISODE_METRICS.values()}) == len(EPISODE_METRICS)
     assert {m.better for m in EPISODE_METRICS.values()} <= {"lower", "higher"}

@@ -18,9 +18,11 @@ from .perception import (
     Hysteresis,
     MotionMapping,
     PerRobotState,
+    RowLimits,
     Sensed,
     build_front_end,
     desired_distance_m,
+    type_table,
     unpack,
 )
 
@@ -77,6 +79,10 @@ class FrontEndController:
         self.desired_m = desired_distance_m(config)
         """``th``: the formation spacing, m (see :func:`~baselines.perception.desired_distance_m`)."""
         self.odometry, self.tracker, self.neighbours = build_front_end(layout, config, self.gains)
+        self.types = type_table(layout, config)
+        """Each observed robot type's body and limits (None: one type, the config's robot)."""
+        self.limits: RowLimits | None = None
+        """The latest observation rows' bodies and limits from their types (None: one type)."""
         self.parked = Hysteresis()
         self.last: dict[str, np.ndarray] = {}
         """The previous step's internals (diagnostics)."""
@@ -126,10 +132,20 @@ class FrontEndController:
         if obs.shape[0] != self._n:
             self.reset(obs.shape[0])
         sensed = unpack(self.layout, obs)
-        moved = self.odometry.update(sensed)
+        self.limits = self.row_limits(sensed)
+        moved = self.odometry.update(sensed, self.limits)
         slot, beacon, known = self.tracker.update(sensed, moved)
-        obstacles = self.neighbours.update(sensed, moved)
+        obstacles = self.neighbours.update(sensed, moved, self.limits)
         return self._control(sensed, slot, beacon, known, obstacles)
+
+    def row_limits(self, sensed: Sensed) -> RowLimits | None:
+        """Each row's body and limits from its type flags (several types), else None."""
+        return None if self.types is None else self.types.rows(sensed)
+
+    def pair_excess_m(self) -> float | np.ndarray:
+        """What a clearance or influence distance between a robot and each listed neighbour
+        grows by over the base pair's, ``r_i + r_j - 2 r_base``: (N, K), m (0.0 with one type)."""
+        return 0.0 if self.limits is None else self.limits.pair_excess_m()
 
     def _control(
         self, s: Sensed, slot: np.ndarray, beacon: np.ndarray, known: np.ndarray, obstacles: np.ndarray

@@ -121,9 +121,11 @@ class BehaviorBasedController(FrontEndController):
         total = g.goal_gain * to_goal
 
         # avoid-robot: linear inside the sphere of influence, saturated inside the margin.
-        ranges = self.neighbours.interpret(s)
+        ranges = self.neighbours.interpret(s, limits=self.limits)
         influence = g.avoid_influence_frac * self.desired_m
         margin = min(g.avoid_margin_m, 0.999 * influence)
+        if self.limits is not None:  # pairs of other sizes: sphere and margin grow with r_i + r_j
+            influence, margin = influence + self.pair_excess_m(), margin + self.pair_excess_m()
         inside = s.nbr_valid & (ranges < influence)
         mag = np.where(ranges <= margin, g.avoid_max, (influence - ranges) / (influence - margin))
         mag = np.where(inside, mag, 0.0)
@@ -153,7 +155,7 @@ class BehaviorBasedController(FrontEndController):
         desired = np.arctan2(total[:, 1], total[:, 0])
         heading, forward_free, self.side = avoid_heading(obstacles, desired, self.side, g.clearance_m, g.lookahead_m)
         drive = ~parked & (known | np.any(s.nbr_valid, axis=1))
-        actions = self.mapping.actions(heading, drive)
+        actions = self.mapping.for_rows(self.limits).actions(heading, drive)
         actions[:, 0] = np.where(forward_free, actions[:, 0], 0.0)
         self.last = {"vector": total, "heading": heading, "forward_free": forward_free, "parked": parked, "slot": slot}
         return actions

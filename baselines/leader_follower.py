@@ -88,7 +88,11 @@ class LeaderFollowerController(FrontEndController):
     ) -> np.ndarray:
         g = self.gains
         hc, hs = s.heading_cos, s.heading_sin
-
+        limits = self.limits
+        # Several types: each robot's own limits, and the cruise speed scaled to its speed limit.
+        max_speed_mps = self.max_speed_mps if limits is None else limits.max_speed_mps
+        max_turn_radps = self.max_turn_radps if limits is None else limits.max_turn_radps
+        cruise_mps = g.cruise_speed_mps if limits is None else g.cruise_speed_mps * limits.speed_scale
         # Off-axis point relative to the virtual leader, arena frame: q = -beacon + d_off e_h.
         beacon_w = rotate(beacon, hc, hs)
         heading_w = stack_last(hc, hs)
@@ -112,11 +116,11 @@ class LeaderFollowerController(FrontEndController):
         no_bearing = (np.hypot(*self.tracker.offset_world_m.T) < g.min_offset_m) | (l < 1e-3)
         q_dot = np.where(no_bearing[:, None], g.separation_gain_per_s * (offset - q), q_dot)
         speed = np.hypot(q_dot[:, 0], q_dot[:, 1])
-        q_dot = q_dot * np.minimum(1.0, g.cruise_speed_mps / np.maximum(speed, 1e-9))[:, None]
+        q_dot = q_dot * np.minimum(1.0, cruise_mps / np.maximum(speed, 1e-9))[:, None]
         # No slot estimate yet: head for the neighbours' centroid at cruise speed.
         centroid = rotate(np.sum(nbr_vectors(s), axis=1), hc, hs)
         cn = np.hypot(centroid[:, 0], centroid[:, 1])
-        q_dot = np.where(known[:, None], q_dot, g.cruise_speed_mps * centroid / np.maximum(cn, 1e-9)[:, None])
+        q_dot = np.where(known[:, None], q_dot, _column(cruise_mps) * centroid / np.maximum(cn, 1e-9)[:, None])
 
         # Feedback linearisation of the off-axis point: v along the heading, omega from the side.
         q_body = rotate(q_dot, hc, -hs)
@@ -127,17 +131,22 @@ class LeaderFollowerController(FrontEndController):
         heading, forward_free, self.side = avoid_heading(obstacles, desired, self.side, g.clearance_m, g.lookahead_m)
         deflected = np.abs(np.angle(np.exp(1j * (heading - desired)))) > 1e-9
         # Deflected by the guard: steer towards the free heading at the commanded speed.
-        omega = np.where(deflected, np.sign(heading) * np.abs(np.minimum(speed, g.cruise_speed_mps)) / g.off_axis_m, omega)
-        v = np.where(deflected, np.minimum(speed, g.cruise_speed_mps) * np.cos(heading), v)
+        omega = np.where(deflected, np.sign(heading) * np.abs(np.minimum(speed, cruise_mps)) / g.off_axis_m, omega)
+        v = np.where(deflected, np.minimum(speed, cruise_mps) * np.cos(heading), v)
         # No reverse: a target behind makes the robot turn on the spot towards it.
         behind = v < 0.0
-        omega = np.where(behind, np.sign(np.where(heading == 0.0, 1.0, heading)) * self.max_turn_radps, omega)
-        v = np.where(forward_free, clamp(v, 0.0, g.cruise_speed_mps), 0.0)
+        omega = np.where(behind, np.sign(np.where(heading == 0.0, 1.0, heading)) * max_turn_radps, omega)
+        v = np.where(forward_free, clamp(v, 0.0, cruise_mps), 0.0)
 
         dist = np.hypot(slot[:, 0], slot[:, 1])
         parked = self.parked.update(np.where(known, dist, np.inf), g.park_in_m, g.park_out_m)
         drive = ~parked & (known | np.any(s.nbr_valid, axis=1))
-        turn = clamp(omega / self.max_turn_radps, -g.turn_limit_frac, g.turn_limit_frac)
-        actions = stack_last(np.where(drive, v / self.max_speed_mps, 0.0), np.where(drive, turn, 0.0))
+        turn = clamp(omega / max_turn_radps, -g.turn_limit_frac, g.turn_limit_frac)
+        actions = stack_last(np.where(drive, v / max_speed_mps, 0.0), np.where(drive, turn, 0.0))
         self.last = {"q_dot": q_dot, "heading": heading, "forward_free": forward_free, "parked": parked, "slot": slot}
         return clamp(actions, -1.0, 1.0).astype(np.float32)
+
+
+def _column(values: float | np.ndarray) -> float | np.ndarray:
+    """A per-row value as a column against (N, 2) arrays (a float stays a float)."""
+    return values[:, None] if isinstance(values, np.ndarray) else values

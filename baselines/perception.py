@@ -28,11 +28,12 @@ from __future__ import annotations
 import copy
 import math
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import Any, ClassVar, NamedTuple
 
 import numpy as np
 
 from swarm_env import ObsLayout, SwarmConfig
+from swarm_env.config import DEFAULT_ROBOT_TYPE, robot_type_sections
 from swarm_env.formations import slot_offsets
 
 
@@ -134,6 +135,100 @@ class Sensed:
     """(N, K) bool: the neighbour entry holds a sensed robot."""
     nbr_same_node: np.ndarray
     """(N, K) bool: the neighbour is in the own node."""
+    own_type: np.ndarray | None = None
+    """(N,) the robot's type, an index into ``layout.robot_types`` (None: one type, no type fields)."""
+    nbr_type: np.ndarray | None = None
+    """(N, K) each listed neighbour's type, as ``own_type`` (-1: unknown, heard by IR only, or empty)."""
+
+
+class RowLimits(NamedTuple):
+    """Each observation row's body and limits, from its type (a swarm of several types): what
+    the controllers scale their clearances and gains by.  The gains are set for the base robot:
+    a clearance between two robots is the gain's plus ``r_i + r_j - 2 r_base`` (so it is
+    ``r_i + r_j`` plus the base pair's margin), and speeds in m/s scale by ``v_max,i / v_max,base``."""
+
+    radius_m: np.ndarray
+    """(N,) the robot's body radius, m."""
+    nbr_radius_m: np.ndarray
+    """(N, K) each listed neighbour's radius, m (the largest type's where its type is unknown)."""
+    largest_radius_m: float
+    """The largest body radius of the swarm's types (a neighbour of unknown type), m."""
+    base_radius_m: float
+    """The base robot's radius, m: the gains' clearances are set for two of these."""
+    max_speed_mps: np.ndarray
+    """(N,) the speed a normalised command of 1 gives the robot, m/s."""
+    max_turn_radps: np.ndarray
+    """(N,) the turn rate a normalised command of 1 gives the robot, rad/s."""
+    ir_min_m: np.ndarray
+    """(N,) the shortest valid IR reading of the robot's sensor (its fold point as a gap), m."""
+    speed_scale: np.ndarray
+    """(N,) the robot's speed limit over the base robot's, 1."""
+
+    def pair_excess_m(self) -> np.ndarray:
+        """(N, K) ``r_i + r_j - 2 r_base`` for each listed neighbour, m."""
+        return self.radius_m[:, None] + self.nbr_radius_m - 2.0 * self.base_radius_m
+
+    def unknown_excess_m(self) -> np.ndarray:
+        """(N, 1) the same for a neighbour of unknown type (taken as the largest), m."""
+        return (self.radius_m + self.largest_radius_m - 2.0 * self.base_radius_m)[:, None]
+
+
+@dataclass(frozen=True)
+class TypeTable:
+    """Each observed robot type's body and limits (index = ``layout.robot_types``), as the
+    config declares them; :meth:`rows` reads every observation row's (its type flags)."""
+
+    radius_m: np.ndarray
+    """(T,) body radius of each type, m."""
+    max_speed_mps: np.ndarray
+    """(T,) speed limit of each type, m/s."""
+    max_turn_radps: np.ndarray
+    """(T,) turn-rate limit of each type, rad/s."""
+    ir_min_m: np.ndarray
+    """(T,) shortest valid IR reading of each type's sensor, m."""
+    base_radius_m: float
+    """The base robot's radius, m."""
+    base_max_speed_mps: float
+    """The base robot's speed limit, m/s."""
+
+    def rows(self, s: Sensed) -> RowLimits:
+        """Every row's limits from ``s.own_type`` and ``s.nbr_type``."""
+        own = s.own_type
+        largest = float(self.radius_m.max())
+        nbr_radius = np.where(s.nbr_type >= 0, self.radius_m[np.maximum(s.nbr_type, 0)], largest)
+        return RowLimits(
+            radius_m=self.radius_m[own], nbr_radius_m=nbr_radius, largest_radius_m=largest,
+            base_radius_m=self.base_radius_m, max_speed_mps=self.max_speed_mps[own],
+            max_turn_radps=self.max_turn_radps[own], ir_min_m=self.ir_min_m[own],
+            speed_scale=self.max_speed_mps[own] / self.base_max_speed_mps,
+        )
+
+
+def type_table(layout: ObsLayout, config: SwarmConfig) -> TypeTable | None:
+    """The :class:`TypeTable` of the observed types, or None for a swarm of one type (the
+    controllers then use the config's one robot, exactly as before types existed)."""
+    if not layout.robot_types:
+        return None
+    declared = {t.name: t for t in config.robot.types}
+    sections = [robot_type_sections(config, None if name == DEFAULT_ROBOT_TYPE else declared[name])
+                for name in layout.robot_types]  # a few types
+    return TypeTable(
+        radius_m=np.array([robot.radius_m for robot, *_ in sections]),
+        max_speed_mps=np.array([robot.max_speed_mps for robot, *_ in sections]),
+        max_turn_radps=np.array([robot.max_turn_rate_radps for robot, *_ in sections]),
+        ir_min_m=np.array([sensors.ir_min_range_m for _, sensors, *_ in sections]),
+        base_radius_m=config.robot.radius_m,
+        base_max_speed_mps=config.robot.max_speed_mps,
+    )
+
+
+def _read_types(layout: ObsLayout, o: np.ndarray, nbr_valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(N,) own and (N, K) neighbour type indices from the ``type_*`` flags (-1: none set)."""
+    own = np.stack([layout.get(o, f"type_{name}") for name in layout.robot_types], axis=-1) > 0.5
+    nbr = np.stack([layout.get(o, f"nbr_type_{name}") for name in layout.robot_types], axis=-1) > 0.5
+    own_type = np.where(own.any(axis=-1), np.argmax(own, axis=-1), 0)
+    nbr_type = np.where(nbr.any(axis=-1) & nbr_valid, np.argmax(nbr, axis=-1), -1)
+    return own_type, nbr_type
 
 
 def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
@@ -163,6 +258,7 @@ def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
     nvalid = nvalid & nok
     nc = np.where(nok, nc / np.where(nok, nn, 1.0), 0.0)
     ns = np.where(nok, ns / np.where(nok, nn, 1.0), 0.0)
+    own_type, nbr_type = _read_types(layout, o, nvalid) if layout.robot_types else (None, None)
     return Sensed(
         heading_cos=hc,
         heading_sin=hs,
@@ -175,6 +271,8 @@ def unpack(layout: ObsLayout, obs: np.ndarray) -> Sensed:
         nbr_sin=ns,
         nbr_valid=nvalid,
         nbr_same_node=nvalid & (get(o, "nbr_same_node") > 0.5),
+        own_type=own_type,
+        nbr_type=nbr_type,
     )
 
 
@@ -208,8 +306,10 @@ class Odometry(PerRobotState):
 
     state_names = ("_prev_cos", "_prev_sin", "_started")
 
-    def __init__(self, step_m_per_unit: float) -> None:
+    def __init__(self, step_m_per_unit: float, dt_s: float = 0.0) -> None:
         self.step_m_per_unit = step_m_per_unit
+        self.dt_s = dt_s
+        """Control period, s (a row's step per unit command is its own speed limit times it)."""
         self.reset(0)
 
     def reset(self, n_robots: int) -> None:
@@ -217,8 +317,9 @@ class Odometry(PerRobotState):
         self._prev_sin = np.zeros(n_robots)
         self._started = np.zeros(n_robots, dtype=bool)
 
-    def update(self, s: Sensed) -> np.ndarray:
-        """(N, 2) arena-frame displacement since the previous observation, m."""
+    def update(self, s: Sensed, limits: RowLimits | None = None) -> np.ndarray:
+        """(N, 2) arena-frame displacement since the previous observation, m (``limits``: each
+        row's own speed limit, several types)."""
         hc, hs = s.heading_cos, s.heading_sin
         pc = np.where(self._started, self._prev_cos, hc)
         ps = np.where(self._started, self._prev_sin, hs)
@@ -228,7 +329,8 @@ class Odometry(PerRobotState):
         mc = np.where(ok, mc / np.where(ok, mn, 1.0), hc)
         ms = np.where(ok, ms / np.where(ok, mn, 1.0), hs)
         self._prev_cos, self._prev_sin = hc, hs
-        speed = np.where(self._started, s.speed_applied, 0.0) * self.step_m_per_unit
+        step_m_per_unit = self.step_m_per_unit if limits is None else limits.max_speed_mps * self.dt_s
+        speed = np.where(self._started, s.speed_applied, 0.0) * step_m_per_unit
         self._started = np.ones_like(self._started)
         return speed[:, None] * stack_last(mc, ms)
 
@@ -302,10 +404,11 @@ def nbr_vectors(s: Sensed) -> np.ndarray:
     return stack_last(r * s.nbr_cos, r * s.nbr_sin)
 
 
-def repulsion(s: Sensed, gain: float, influence_m: float, ranges_m: np.ndarray | None = None) -> np.ndarray:
+def repulsion(s: Sensed, gain: float, influence_m: float | np.ndarray, ranges_m: np.ndarray | None = None) -> np.ndarray:
     """(N, 2) eq. (6) with a linear ramp: ``gain (1 - r / d_inf)`` away from neighbours within ``d_inf``.
 
-    ``ranges_m`` (N, K) replaces the sensed ranges (e.g. fold-back-aware ones).
+    ``ranges_m`` (N, K) replaces the sensed ranges (e.g. fold-back-aware ones); ``influence_m``
+    is one distance or (N, K) one per neighbour (pairs of other sizes), m.
     """
     r = s.nbr_range_m if ranges_m is None else ranges_m
     close = s.nbr_valid & (r < influence_m)
@@ -325,10 +428,14 @@ class Obstacles:
     """(N, M) sine of each point's bearing."""
     valid: np.ndarray
     """(N, M) bool: the entry holds a point."""
+    excess_m: np.ndarray | None = None
+    """(N, M) how much larger the pair of robot and point is than two base robots,
+    ``r_i + r_j - 2 r_base``, m: added to the clearance (None: one type, nothing added)."""
 
     def rows(self, index: np.ndarray) -> Obstacles:
         """The obstacles of some robots only."""
-        return Obstacles(self.range_m[index], self.cos[index], self.sin[index], self.valid[index])
+        excess = None if self.excess_m is None else self.excess_m[index]
+        return Obstacles(self.range_m[index], self.cos[index], self.sin[index], self.valid[index], excess)
 
 
 class CloseRangeMemory(PerRobotState):
@@ -383,39 +490,60 @@ class CloseRangeMemory(PerRobotState):
         self.age = np.zeros((n_robots, self.size), dtype=np.int64)
         self.ok = np.zeros((n_robots, self.size), dtype=bool)
 
-    def interpret(self, s: Sensed, front: bool = False) -> np.ndarray:
+    def _fold(self, limits: RowLimits | None) -> tuple[float | np.ndarray, float | np.ndarray]:
+        """(centre distance minus IR gap, shortest valid gap) of each listed neighbour: the
+        config's ``2 r`` and ``ir_min`` with one type, else (N, K) ``r_i + r_j`` and (N, 1) the
+        robot's own sensor's minimum, m."""
+        if limits is None:
+            return self.fold_m, self.ir_min_m
+        return limits.radius_m[:, None] + limits.nbr_radius_m, limits.ir_min_m[:, None]
+
+    def interpret(self, s: Sensed, front: bool = False, limits: RowLimits | None = None) -> np.ndarray:
         """(N, K) neighbour ranges with the fold-back band read at its nearer preimage, m.
 
         With ``front``, neighbours within ``front_cone_rad`` of straight ahead use the wider
-        ``front_band_m`` (the robot never drives at a neighbour that might be close).
+        ``front_band_m`` (the robot never drives at a neighbour that might be close).  With
+        ``limits`` (several types) the fold point of each pair is ``r_i + r_j + ir_min_i``.
         """
         z = s.nbr_range_m
         width = self.band_m
         if front and self.front_band_m > self.band_m:
             width = np.where(s.nbr_cos > math.cos(self.front_cone_rad), self.front_band_m, self.band_m)
-        band = s.nbr_valid & (z >= self.fold_point_m) & (z <= self.fold_point_m + width)
-        pre = self.fold_m + self.ir_min_m**2 / np.maximum(z - self.fold_m, 1e-6)
+        fold_m, ir_min_m = self._fold(limits)
+        fold_point_m = self.fold_point_m if limits is None else fold_m + ir_min_m
+        band = s.nbr_valid & (z >= fold_point_m) & (z <= fold_point_m + width)
+        pre = fold_m + ir_min_m**2 / np.maximum(z - fold_m, 1e-6)
         return np.where(band, np.minimum(z, pre), z)
 
-    def update(self, s: Sensed, displacement_m: np.ndarray) -> Obstacles:
-        """This step's neighbours (fold-aware ranges) plus the remembered close points."""
+    def update(self, s: Sensed, displacement_m: np.ndarray, limits: RowLimits | None = None) -> Obstacles:
+        """This step's neighbours (fold-aware ranges) plus the remembered close points (with
+        ``limits``, several types: each point's pair excess over two base robots, a remembered
+        point taken as a robot of the largest type)."""
         n, k = s.nbr_range_m.shape
         if self.points_m.shape[0] != n:
             self.reset(n)
-        r = np.where(s.nbr_valid, self.interpret(s, front=True), np.inf)
+        r = np.where(s.nbr_valid, self.interpret(s, front=True, limits=limits), np.inf)
+        excess = None if limits is None else limits.pair_excess_m()
         if self.size == 0:
-            return Obstacles(range_m=r, cos=s.nbr_cos, sin=s.nbr_sin, valid=s.nbr_valid)
+            return Obstacles(range_m=r, cos=s.nbr_cos, sin=s.nbr_sin, valid=s.nbr_valid, excess_m=excess)
         hc, hs = s.heading_cos, s.heading_sin
         rows = np.arange(n)[:, None]
         rr = np.where(s.nbr_valid, r, 0.0)
         bx, by = rr * s.nbr_cos, rr * s.nbr_sin
         world = stack_last(hc[:, None] * bx - hs[:, None] * by, hs[:, None] * bx + hc[:, None] * by)
-        close = s.nbr_valid & (r <= self.fold_point_m + self.band_m)
+        if limits is None:
+            fold_point_m, keep_m = self.fold_point_m, self.keep_m
+        else:
+            fold_m, ir_min_m = self._fold(limits)
+            fold_point_m = fold_m + ir_min_m
+            # a remembered point may be a robot of any type: kept out to the largest pair's band
+            keep_m = (limits.radius_m + limits.largest_radius_m)[:, None] + ir_min_m + self.band_m
+        close = s.nbr_valid & (r <= fold_point_m + self.band_m)
 
         pts = self.points_m - displacement_m[:, None, :]
         age = self.age + 1
         dist = np.hypot(pts[..., 0], pts[..., 1])
-        ok = self.ok & (dist <= self.keep_m) & (age <= self.hold_steps)
+        ok = self.ok & (dist <= keep_m) & (age <= self.hold_steps)
         # Remembered points that a new close reading lands on are replaced by it.
         gap = np.hypot(pts[:, :, None, 0] - world[:, None, :, 0], pts[:, :, None, 1] - world[:, None, :, 1])
         ok = ok & ~np.any(close[:, None, :] & (gap < self.merge_m), axis=2)
@@ -441,6 +569,8 @@ class CloseRangeMemory(PerRobotState):
             cos=np.concatenate([s.nbr_cos, np.where(use, mx / ms, 0.0)], axis=1),
             sin=np.concatenate([s.nbr_sin, np.where(use, my / ms, 0.0)], axis=1),
             valid=np.concatenate([s.nbr_valid, use], axis=1),
+            excess_m=None if excess is None else np.concatenate(
+                [excess, np.broadcast_to(limits.unknown_excess_m(), use.shape)], axis=1),
         )
 
 
@@ -461,10 +591,14 @@ def _blocked(obstacles: Obstacles, cos_h: np.ndarray, sin_h: np.ndarray, clearan
     o = obstacles
     valid = o.valid
     columns = valid.any(axis=0)
+    excess = o.excess_m
     if not columns.all():  # slots empty in every row block nothing: skip them
         valid, ranges, cos_o, sin_o = valid[:, columns], o.range_m[:, columns], o.cos[:, columns], o.sin[:, columns]
+        excess = None if excess is None else excess[:, columns]
     else:
         ranges, cos_o, sin_o = o.range_m, o.cos, o.sin
+    if excess is not None:  # several types: r_i + r_j plus the base pair's margin, per point
+        clearance_m = (clearance_m + excess)[:, None, :]
     r = np.where(valid, ranges, np.inf)[:, None, :]
     r0 = np.where(valid, ranges, 0.0)[:, None, :]
     cos_a = cos_h[:, :, None] * cos_o[:, None, :] + sin_h[:, :, None] * sin_o[:, None, :]
@@ -586,8 +720,15 @@ class MotionMapping:
     """Largest turn-rate command, fraction of the limit, 1."""
     dt_s: float
     """Control period, s."""
-    max_turn_radps: float
-    """Turn-rate limit, rad/s."""
+    max_turn_radps: float | np.ndarray
+    """Turn-rate limit, rad/s (or (N,) each robot's, several types)."""
+
+    def for_rows(self, limits: RowLimits | None) -> MotionMapping:
+        """This mapping with each row's own turn-rate limit (``limits``; None: unchanged)."""
+        if limits is None:
+            return self
+        return MotionMapping(self.k_theta, self.turn_in_place_rad, self.cruise_frac, self.turn_limit_frac,
+                             self.dt_s, limits.max_turn_radps)
 
     def actions(self, heading_error_rad: np.ndarray, drive: np.ndarray) -> np.ndarray:
         """(N, 2) float32 actions: eq. (9) turn rate; cruise speed where ``drive`` and aligned."""
@@ -602,7 +743,7 @@ def build_front_end(layout: ObsLayout, config: SwarmConfig, g: Any) -> tuple[Odo
     """The shared front end from a gains object with the ``tracker_*``, ``fold_band_m``,
     ``front_*`` and ``memory_*`` fields (see :class:`baselines.potential_field.PotentialFieldGains`)."""
     robot, sensors, dt = config.robot, config.sensors, config.physics.dt_s
-    odometry = Odometry(robot.max_speed_mps * dt)
+    odometry = Odometry(robot.max_speed_mps * dt, dt)
     slots = SlotTracker(g.tracker_weight, g.tracker_gate_m, g.tracker_reacquire_steps)
     fold_m = 2.0 * robot.radius_m
     # The fold-back rules are part of knowing one's IR ranger: off for a sensor without it.

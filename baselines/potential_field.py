@@ -198,7 +198,8 @@ class PotentialFieldController(FrontEndController):
             self.reset(obs.shape[0])
         g = self.gains
         sensed = unpack(self.layout, obs)
-        moved = self.odometry.update(sensed)
+        self.limits = self.row_limits(sensed)
+        moved = self.odometry.update(sensed, self.limits)
         velocity = self.beacon_velocity.update(sensed, moved)
         ff = g.feedforward_gain * velocity
         ff = np.where((np.hypot(ff[:, 0], ff[:, 1]) >= max(g.feedforward_deadband_mps, 1e-12))[:, None], ff, 0.0)
@@ -208,7 +209,7 @@ class PotentialFieldController(FrontEndController):
         # The slot moves with the beacon: relative to the robot it moves by the robot's
         # displacement minus its own (the tracker otherwise lags a moving slot).
         slot, beacon, known = self.tracker.update(sensed, moved - ff * self.config.physics.dt_s)
-        obstacles = self.neighbours.update(sensed, moved)
+        obstacles = self.neighbours.update(sensed, moved, self.limits)
         return self._control(sensed, slot, beacon, known, obstacles)
 
     def _control(
@@ -224,7 +225,10 @@ class PotentialFieldController(FrontEndController):
         # section 4: proportional attraction to the ghost slot.
         force = force + g.ghost_gain_per_m * slot
         # eq. (6): repulsion within the influence distance.
-        force = force + repulsion(s, g.repulsion_gain, g.influence_frac * self.desired_m, self.neighbours.interpret(s))
+        influence_m = g.influence_frac * self.desired_m
+        if self.limits is not None:  # pairs of other sizes: the influence grows with r_i + r_j
+            influence_m = influence_m + self.pair_excess_m()
+        force = force + repulsion(s, g.repulsion_gain, influence_m, self.neighbours.interpret(s, limits=self.limits))
         # section 3: formation rule around th for same-node neighbours, with a hysteretic band.
         th = self.desired_m
         relevant = s.nbr_same_node & (s.nbr_range_m < th * (1.0 + g.formation_reach_frac))
@@ -244,7 +248,7 @@ class PotentialFieldController(FrontEndController):
         parked = self.parked.update(np.where(known, dist, np.inf), g.park_in_m, g.park_out_m)
         heading, forward_free, self.side = avoid_heading(obstacles, desired, self.side, g.clearance_m, g.lookahead_m)
         drive = ~parked & (known | np.any(s.nbr_valid, axis=1))
-        actions = self.mapping.actions(heading, drive)
+        actions = self.mapping.for_rows(self.limits).actions(heading, drive)
         if g.feedforward_gain > 0.0:
             actions = self._feed_forward(actions, s, heading, drive, slot)
         # Never advance along a blocked heading: turn (on the spot) instead.
@@ -263,15 +267,15 @@ class PotentialFieldController(FrontEndController):
         """Actions for the commanded velocity ``V = s_fb u(heading) + v_ff / a`` (module docstring),
         plus ``k_park slot`` for parked robots, where the feed-forward is non-zero; the others
         keep ``actions`` unchanged."""
-        m = self.mapping
-        robot = self.config.robot
-        ff = rotate(self.feedforward_world_mps, s.heading_cos, -s.heading_sin) / robot.max_speed_mps
+        m = self.mapping.for_rows(self.limits)
+        max_speed_mps = self.config.robot.max_speed_mps if self.limits is None else self.limits.max_speed_mps[:, None]
+        ff = rotate(self.feedforward_world_mps, s.heading_cos, -s.heading_sin) / max_speed_mps
         ff = ff / self._actuation[:, None]
         # The feedback's intended speed, also while it turns in place (that must not become a
         # feed-forward-only heading): the mapping's cruise speed where it drives.
         fb = np.where(drive, m.cruise_frac, 0.0)
         # A parked robot would otherwise keep whatever lag it parked with (up to park_out_m).
-        park = np.where(drive, 0.0, self.gains.feedforward_park_gain_per_s / robot.max_speed_mps)[:, None] * slot
+        park = np.where(drive[:, None], 0.0, self.gains.feedforward_park_gain_per_s / max_speed_mps) * slot
         vx = fb * np.cos(heading) + ff[:, 0] + park[:, 0]
         vy = fb * np.sin(heading) + ff[:, 1] + park[:, 1]
         err = np.arctan2(vy, vx)

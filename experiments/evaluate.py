@@ -186,8 +186,12 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
         "min_separation_m": {**stat(separations), "min": finite_or_none(min(separations))},
     }
     # every registry metric, in its order: mean and t-interval unless it has a block of its own
-    return {name: special[name] if name in special else stat([metric.value(x) for x in s])
-            for name, metric in EPISODE_METRICS.items()}
+    blocks = {name: special[name] if name in special else stat([metric.value(x) for x in s])
+              for name, metric in EPISODE_METRICS.items()}
+    # a swarm of several robot types: its metrics by type after them (swarm_env.metrics.typed_episode_metrics)
+    for name in s[0].typed():
+        blocks[name] = stat([x.typed()[name] for x in s])
+    return blocks
 
 
 # ----------------------------------------------------------------------------------------------

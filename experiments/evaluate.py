@@ -267,6 +267,10 @@ def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
                 text = f"{block['n_converged']}/{block['n_episodes']} = {text}"
             row.append(text)
         rows.append(row)
+    # the metrics by robot type (several types; swarm_env.metrics.typed_episode_metrics), where every column has them
+    for name in aggregates[labels[0]]:
+        if name not in EPISODE_METRICS and all(name in aggregates[label] for label in labels):
+            rows.append([name, *(_cell(aggregates[label][name]["mean"], aggregates[label][name]["ci95"]) for label in labels)])
     widths = [max(len(r[c]) for r in rows) for c in range(len(rows[0]))]
     lines = ["  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))

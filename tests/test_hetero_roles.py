@@ -313,3 +313,19 @@ def test_one_type_controllers_keep_the_config_robot():
     assert type_table(env.obs_layout, config) is None and controller.limits is None
     assert unpack(env.obs_layout, np.stack([obs[a] for a in env.agents])).own_type is None
     env.close()
+
+
+def test_swarm_eval_reports_the_metrics_by_type_only_for_several_types():
+    from experiments.evaluate import PolicyEntry, aggregate, evaluate, format_table
+
+    entry = PolicyEntry(label="potential-field", policy="potential-field")
+    typed = typed_episode_metrics(("large", "small", "leader"))
+    for scenario, expected in (("hetero_10", list(typed)), ("four_nodes_10", [])):
+        results = evaluate([entry], scenario, episodes=2, seed=1000, overrides=[("max_cycles", 30)], progress=False)
+        block = aggregate(results["potential-field"])
+        assert [name for name in block if name not in EPISODE_METRICS] == expected
+        table = format_table({"potential-field": block})
+        assert all(name in table for name in expected) and ("collisions_type_" in table) == bool(expected)
+        if expected:  # the mean over episodes of each episode's value
+            values = [r.summary.typed()["energy_j_type_small"] for r in results["potential-field"]]
+            assert block["energy_j_type_small"]["mean"] == pytest.approx(np.mean(values))

@@ -216,9 +216,10 @@ def test_ledger_counts_contacts_by_type_pair_and_energy_by_type():
     assert metric.value(ledger.summary(1)) == 64.0 and metric.unit == "J"
 
 
-def test_metrics_by_type_add_up_to_the_team_metrics():
+@pytest.mark.parametrize("physics", ["exact", "shared"])
+def test_metrics_by_type_add_up_to_the_team_metrics(physics):
     config = swarm_env.make_config("hetero_dense_20").with_overrides(max_cycles=120)
-    env = swarm_env.SwarmVectorEnv(config, n_envs=2)
+    env = swarm_env.SwarmVectorEnv(config, n_envs=2, physics=physics)
     env.reset(seed=[7, 8])
     rng = np.random.default_rng(0)
     for _ in range(120):

@@ -7,7 +7,9 @@ beacons either stay put or move along waypoints at constant speed.
 
 Robot-to-slot assignment is fixed at reset (``Assignment.INDEX`` or ``Assignment.HUNGARIAN`` on
 the initial positions; above 4,096 robots the Hungarian method runs in spatial blocks, see
-:mod:`swarm_env.assignment`); a robot belongs to the node of its slot.
+:mod:`swarm_env.assignment`); a robot belongs to the node of its slot.  Slots that ask for a
+robot type (``NodeSpec.slot_types``) take only robots of that type: the Hungarian method then
+runs within each type (:func:`swarm_env.assignment.typed_assignment`).
 """
 
 from __future__ import annotations

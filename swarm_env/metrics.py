@@ -51,6 +51,12 @@ inter-node stability           population standard deviation over time (``ddof=0
                                inter-node distance, averaged over node pairs, m; 0 for one node.
                                Computed over the samples given: pass ``positions_t[k:]`` to leave
                                out the transient before sample ``k``
+by type (several types only)   ``collisions_type_A_B``: robot-robot contacts begun between a
+                               robot of type A and one of type B; ``energy_j_type_A``: the
+                               energy of the robots of type A, J (:func:`typed_episode_metrics`;
+                               they sum to ``collisions`` and ``energy_j``).  With typed slots
+                               the optimal deviation ``D*`` minimises over the permutations that
+                               keep every robot on a slot of its type
 =============================  =================================================================
 
 Episode summary (:class:`EpisodeLedger`, streaming; fed by the engine): the end-of-episode deviation, optimal deviation and

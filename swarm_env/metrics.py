@@ -745,7 +745,8 @@ class EpisodeLedger:
         for k, (a, b) in enumerate(type_pairs(self.type_names)):
             self._pair_code[a, b] = self._pair_code[b, a] = k
         self._type_pair_contacts = np.zeros((m, t * (t + 1) // 2), dtype=np.int64)
-        self._type_energy_j = np.zeros((m, t))
+        self._robot_energy_j = np.zeros((m, n) if t else (m, 0))
+        """Each robot's energy since its copy's start, J (summed by type in :meth:`summary`)."""
 
     def start(
         self,
@@ -778,7 +779,7 @@ class EpisodeLedger:
         self._packets_offered[index] = 0
         self._age_sum_s[index] = 0.0
         self._type_pair_contacts[index] = 0
-        self._type_energy_j[index] = 0.0
+        self._robot_energy_j[index] = 0.0
         for row, copy in enumerate(index.tolist()):
             self._slot_type[copy] = None if slot_type is None else slot_type[row]
         return deviation, separation
@@ -828,7 +829,7 @@ class EpisodeLedger:
 
     def _record_by_type(self, contact_pairs: np.ndarray | None, robot_energy_j: np.ndarray | None) -> None:
         """Add one step's contacts by type pair and energy by type of every copy."""
-        m, n, t = self.n_copies, self.n_robots, len(self.type_names)
+        m, n = self.n_copies, self.n_robots
         if self._robot_type is None or contact_pairs is None or robot_energy_j is None:
             raise ValueError("EpisodeLedger.record: a swarm of several types needs robot_type at construction and "
                              "contact_pairs and robot_energy_j every step")
@@ -838,15 +839,14 @@ class EpisodeLedger:
             kinds = self._robot_type[rows % n]
             code = (rows[:, 0] // n) * pairs + self._pair_code[kinds[:, 0], kinds[:, 1]]
             self._type_pair_contacts += np.bincount(code, minlength=m * pairs).reshape(m, pairs)
-        code = np.arange(m).repeat(n) * t + np.tile(self._robot_type, m)
-        energy = np.asarray(robot_energy_j, dtype=np.float64).reshape(-1)
-        self._type_energy_j += np.bincount(code, weights=energy, minlength=m * t).reshape(m, t)
+        self._robot_energy_j += np.asarray(robot_energy_j, dtype=np.float64).reshape(m, n)
 
     def _by_type(self, copy: int) -> tuple[tuple[str, float], ...]:
         """Copy ``copy``'s metrics by type, in the order of :func:`typed_episode_metrics`."""
         if not self.type_names:
             return ()
-        values = [*self._type_pair_contacts[copy].tolist(), *self._type_energy_j[copy].tolist()]
+        energy = np.bincount(self._robot_type, weights=self._robot_energy_j[copy], minlength=len(self.type_names))
+        values = [*self._type_pair_contacts[copy].tolist(), *energy.tolist()]
         return tuple(zip(typed_episode_metrics(self.type_names), (float(v) for v in values)))
 
     def _deviation_and_separation(

@@ -600,9 +600,11 @@ class SwarmVectorEnv(VectorEnv):
         """(P, 2) the rows (copy by copy) of the robot-robot contacts begun in the step (several types)."""
         if self._shared_world is not None:
             return self._shared_world.pop_contact_pairs()
+        if self.n_envs == 1:
+            return self._worlds[0].pop_contact_pairs()
         n = self.n_robots
-        pairs = [world.pop_contact_pairs() + copy * n for copy, world in enumerate(self._worlds)]
-        return np.concatenate(pairs) if len(pairs) > 1 else pairs[0]
+        pairs = [world.pop_contact_pairs() for world in self._worlds]
+        return np.concatenate([p + copy * n for copy, p in enumerate(pairs) if len(p)] or [pairs[0]])
 
     def _episode_end(self, deviation_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(M,) terminated (success, when enabled) and truncated (time limit) flags."""

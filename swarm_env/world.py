@@ -887,10 +887,14 @@ def region_origins(arena: ArenaConfig, n_copies: int) -> np.ndarray:
     return np.stack([(index % columns) * pitch_x, (index // columns) * pitch_y], axis=1).astype(np.float64)
 
 
+_NO_PAIRS = np.zeros((0, 2), dtype=np.int64)
+_NO_PAIRS.flags.writeable = False  # shared by every step without a contact
+
+
 def _popped_pairs(log: list[tuple[int, int]] | None) -> np.ndarray:
     """(P, 2) int64 rows of a contact-pair log, which is then emptied in place (it is shared)."""
     if not log:
-        return np.zeros((0, 2), dtype=np.int64)
+        return _NO_PAIRS
     pairs = np.array(log, dtype=np.int64)
     log.clear()
     return pairs

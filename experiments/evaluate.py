@@ -186,8 +186,12 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
         "min_separation_m": {**stat(separations), "min": finite_or_none(min(separations))},
     }
     # every registry metric, in its order: mean and t-interval unless it has a block of its own
-    return {name: special[name] if name in special else stat([metric.value(x) for x in s])
-            for name, metric in EPISODE_METRICS.items()}
+    blocks = {name: special[name] if name in special else stat([metric.value(x) for x in s])
+              for name, metric in EPISODE_METRICS.items()}
+    # a swarm of several robot types: its metrics by type after them (swarm_env.metrics.typed_episode_metrics)
+    for name in s[0].typed():
+        blocks[name] = stat([x.typed()[name] for x in s])
+    return blocks
 
 
 # ----------------------------------------------------------------------------------------------
@@ -263,6 +267,10 @@ def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
                 text = f"{block['n_converged']}/{block['n_episodes']} = {text}"
             row.append(text)
         rows.append(row)
+    # the metrics by robot type (several types; swarm_env.metrics.typed_episode_metrics), where every column has them
+    for name in aggregates[labels[0]]:
+        if name not in EPISODE_METRICS and all(name in aggregates[label] for label in labels):
+            rows.append([name, *(_cell(aggregates[label][name]["mean"], aggregates[label][name]["ci95"]) for label in labels)])
     widths = [max(len(r[c]) for r in rows) for c in range(len(rows[0]))]
     lines = ["  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))

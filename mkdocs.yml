@@ -36,10 +36,12 @@ nav:
       - Configuration: config.md
       - Discrete actions: actions.md
       - Messages over the radio: messages.md
+      - Robot types: robot_types.md
       - Architecture: architecture.md
   - Results:
       - Results: results.md
       - Mechanisms: mechanisms.md
+      - Learned schedules: schedules.md
       - Training: training.md
       - Benchmarks: benchmarks.md
       - Safety: safety.md

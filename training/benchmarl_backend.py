@@ -71,6 +71,11 @@ from .run_loop import PROG, PeriodicSave, RunSpec, resolved_args, resume_seed, w
 __all__ = ["ALGORITHMS", "BEST_POLICY_MODULE", "DISCRETE_ONLY", "HYPERPARAMS_FILE", "POLICY_MODULE", "BenchmarlBackend",
            "BenchmarlController", "build_experiment", "frames_for", "load_hyperparams", "load_policy"]
 
+BC_POLICY_MODULE = "bc_policy.pt"
+"""The actor behaviour cloning made (``--bc-steps``), saved before the first batch."""
+BC_REFERENCE = "potential-field"
+"""The controller ``--bc-steps`` clones (the sb3 backend's default ``reference``)."""
+
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "benchmarl.yml"
 CHECKPOINT_FILE = "experiment.pt"
 """The file of a periodic checkpoint: BenchMARL's ``Experiment.state_dict()`` (``torch.save``)."""
@@ -180,15 +185,20 @@ def _recurrent_model_config(values: dict[str, Any], memory: str) -> Any:
 
 
 def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any], seed: int, frames: int,
-                     save_folder: Path, tensorboard: bool, callbacks: list[Any] = (), memory: str = "none") -> Any:
+                     save_folder: Path, tensorboard: bool, callbacks: list[Any] = (), memory: str = "none",
+                     group_by: str = "all") -> Any:
     """BenchMARL's ``Experiment`` of one run (nothing run yet), with ``callbacks``; ``memory``
-    (``--policy-memory``: none, gru, lstm) picks the actor (the critic stays an MLP)."""
+    (``--policy-memory``: none, gru, lstm) picks the actor (the critic stays an MLP); ``group_by``
+    (``--group-by``: all, type) the agent groups, each with its own policy."""
     import benchmarl.algorithms as algorithms
     from benchmarl.experiment import Experiment, ExperimentConfig
 
     from .benchmarl_tasks import task_for
 
-    task = task_for(config.scenario, {"swarm_config": config.to_dict(), "physics": hp.get("physics", "exact")})
+    task_config = {"swarm_config": config.to_dict(), "physics": hp.get("physics", "exact")}
+    if group_by != "all":  # the default runs' task config as it always was
+        task_config["group_by"] = group_by
+    task = task_for(config.scenario, task_config)
     experiment_config = _set_fields(ExperimentConfig.get_from_yaml(), hp["experiment"], "experiment")
     experiment_config.on_policy_n_envs_per_worker = int(hp["n_copies"])
     experiment_config.off_policy_n_envs_per_worker = int(hp["n_copies"])
@@ -231,9 +241,21 @@ class BenchmarlBackend:
             print(f"{PROG}: {args.algo} is value-based: action_type = 'discrete' (swarm_env.action_table, "
                   f"{len(swarm_env.action_table(config))} commands)", flush=True)
         memory = str(parse_policy_memory(getattr(args, "policy_memory", None)))
+        if getattr(args, "bc_steps", 0) and (args.algo not in ("mappo", "ippo") or memory != "none"
+                                             or config.control.action_type is ActionType.DISCRETE):
+            raise ValueError(f"--bc-steps: the benchmarl backend clones the controller into a feed-forward mappo or ippo "
+                             f"actor with continuous actions (not {args.algo}, --policy-memory {memory}, "
+                             f"action_type {config.control.action_type.value})")
         if memory != "none" and args.algo not in ("mappo", "ippo"):
             raise ValueError(f"--policy-memory {memory}: the benchmarl backend trains recurrent policies with mappo and "
                              f"ippo (not {args.algo})")
+        group_by = str(getattr(args, "group_by", "all"))
+        if group_by != "all" and memory != "none":
+            raise ValueError(f"--group-by {group_by} with --policy-memory {memory}: per-type policies are feed-forward "
+                             "(the recurrent actor takes one group)")
+        from swarm_env.torchrl import agent_groups
+
+        agent_groups(config, group_by)  # a type that cannot name a group is refused before training
         path = args.hyperparams if args.hyperparams else HYPERPARAMS_FILE
         hp = load_hyperparams(path, args.scenario, args.algo, args.hp_overrides)
         if args.n_envs is not None:
@@ -255,7 +277,8 @@ class BenchmarlBackend:
                                  frames=frames)
         return RunSpec(args=args, configs=[config], hp=hp, resolved_args=resolved, algo=args.algo,
                        policy_extra={"share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),
-                                     **({} if memory == "none" else {"policy_memory": memory})})
+                                     **({} if memory == "none" else {"policy_memory": memory}),
+                                     **({} if group_by == "all" else {"group_by": group_by})})
 
     def prepare(self, spec: RunSpec, folder: RunFolder) -> BenchmarlLearner:
         return BenchmarlLearner(spec, folder)
@@ -275,13 +298,15 @@ class BenchmarlLearner:
         bm_folder = folder.path / "benchmarl"
         bm_folder.mkdir(exist_ok=args.resume)
         layout = swarm_env.obs_layout(config)
+        group_by = str(getattr(args, "group_by", "all"))
         self.callback = SelectionCallback(config, folder, hp["eval"], layout.size,
-                                          bool(hp["experiment"].get("share_policy_params", True)))
+                                          bool(hp["experiment"].get("share_policy_params", True)), group_by=group_by)
         # a resumed part collects fresh episodes from seeds of its own (its networks come from the checkpoint)
         self.seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1) if args.resume else args.seed
         self.experiment = experiment = build_experiment(
             config, args.algo, hp, self.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
-            callbacks=[self.callback], memory=str(parse_policy_memory(getattr(args, "policy_memory", None))))
+            callbacks=[self.callback], memory=str(parse_policy_memory(getattr(args, "policy_memory", None))),
+            group_by=group_by)
         self.env_timer = _EnvTimer(experiment)
         self.benchmarl_eval_s = 0.0  # BenchMARL's own evaluations
         evaluate = experiment._evaluation_loop
@@ -320,7 +345,26 @@ class BenchmarlLearner:
         experiment._save_experiment = self._offer_checkpoint
         if args.resume:
             self._resume(spec)
+        elif getattr(args, "bc_steps", 0):
+            self._behaviour_clone(args.bc_steps)
         self.frames_at_start = int(experiment.total_frames)
+
+    def _behaviour_clone(self, steps: int) -> None:
+        """Clone the reference controller into the actor before the first batch
+        (:func:`training.warm_start.behaviour_clone_benchmarl`): ``bc.yml`` and the clone as
+        ``bc_policy.pt`` (the policy MAPPO/IPPO fine-tunes from)."""
+        import torch
+
+        from .warm_start import behaviour_clone_benchmarl
+
+        info = behaviour_clone_benchmarl(self.experiment.policy, self.config, int(self.hp["n_copies"]), BC_REFERENCE,
+                                         steps, self.args.seed)
+        self.folder.write_yaml("bc.yml", info)
+        with atomic_path(self.folder.path / BC_POLICY_MODULE) as temporary:
+            torch.save(self.experiment.policy, temporary)
+        self.folder.record_saved(BC_POLICY_MODULE)
+        print(f"{PROG}: behaviour cloning on {info['samples']} expert samples, {steps} steps: action MSE "
+              f"{info['action_mse_first']:.4f} -> {info['action_mse_last']:.4f} ({info['bc_time_s']:.1f} s)", flush=True)
 
     def _resume(self, spec: RunSpec) -> None:
         """Continue from the checkpoint ``status.yml`` names: the experiment's state (networks,

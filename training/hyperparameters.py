@@ -25,6 +25,7 @@ from .residual import ParkedGate
 __all__ = [
     "ACTIVATION_NAMES",
     "BENCHMARL_RULES",
+    "GROUP_BY_CHOICES",
     "PHYSICS_CHOICES",
     "EVAL_KEYS",
     "HYPERPARAMS_FILE",
@@ -62,6 +63,10 @@ deterministic for a fixed seed and copy count, statistically the exact path's, n
 ``shared_force``, shared spaces with a force drive instead of joints (faster still, but about
 30 % more robot contacts than ``exact``: docs/benchmarks.md, physics paths).  Evaluations always
 step the exact physics."""
+GROUP_BY_CHOICES = ("all", "type")
+"""``swarm-train --group-by`` (benchmarl): one agent group of every robot (one shared policy), or
+one group per robot type (per-type policies); :data:`swarm_env.torchrl.GROUP_BY`."""
+
 
 _PHYSICS = (lambda v: v in PHYSICS_CHOICES, f"one of {', '.join(PHYSICS_CHOICES)}")
 
@@ -115,10 +120,15 @@ def apply_overrides(hp: dict[str, Any], overrides: list[tuple[str, Any]] = ()) -
             if not isinstance(node.get(key), dict):
                 raise ValueError(f"--hp {dotted}: {key!r} is not a section; sections: {sorted(k for k, v in node.items() if isinstance(v, dict))}")
             node = node[key]
-        if leaf not in node:
+        if leaf not in node and dotted not in OPTIONAL_KEYS:
             raise ValueError(f"--hp {dotted}: unknown key {leaf!r}; known here: {sorted(node)}")
         node[leaf] = value
     return hp
+
+
+OPTIONAL_KEYS = ("eval.stop_rule",)
+"""Dotted keys that ``--hp`` may set though the packaged tables leave them out (absent = off, so
+a run without them records the hyperparameters it always did): the study's stop rule."""
 
 
 def _number(low: float, high: float, *, low_open: bool = False, integer: bool = False) -> Callable[[Any], bool]:

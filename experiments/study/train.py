@@ -15,7 +15,7 @@ import yaml
 
 from .spec import Method, Study, Track
 
-__all__ = ["PROG", "claimed", "run_folder", "run_state", "train_command", "train_runs"]
+__all__ = ["PROG", "claimed", "has_checkpoint", "run_folder", "run_state", "train_command", "train_runs"]
 
 PROG = "swarm-eval study"
 
@@ -27,11 +27,13 @@ def run_folder(runs: str | Path, track: Track, method: Method, seed: int) -> Pat
 
 def train_command(study: Study, track: Track, method: Method, seed: int, runs: str | Path) -> list[str]:
     """The ``swarm-train`` arguments of one run (without the program): the study's budget, the
-    track's config and the seed, and the selection seeds as the evaluation hyperparameters."""
+    track's config and the seed, and the selection seeds as the evaluation hyperparameters; then
+    the method's own switches (residual; study v2: the method's ``--set``, behaviour cloning,
+    memory, tuned values, ``--hp`` and the study's stop rule)."""
     args = [
         "--backend", method.backend, "--algo", method.algo, "--scenario", track.train.scenario,
         *[part for field, value in track.train.overrides for part in ("--set", f"{field}={value}")],
-        "--timesteps", str(study.robot_steps), "--seed", str(seed),
+        "--timesteps", str(study.budget(method)), "--seed", str(seed),
         "--out", str(run_folder(runs, track, method, seed)),
         "--hp", f"eval.freq_timesteps={study.eval_every_robot_steps}",
         "--hp", f"eval.episodes={len(study.selection_seeds)}",
@@ -40,15 +42,43 @@ def train_command(study: Study, track: Track, method: Method, seed: int, runs: s
     ]
     if method.residual:
         args.append("--residual")
+    if method.group_by != "all":
+        args += ["--group-by", method.group_by]
+    if study.hyperparams is not None:
+        args += ["--hyperparams", str(study.hyperparams)]
+    args += [part for field, value in method.overrides for part in ("--set", f"{field}={value}")]
+    if method.bc_steps:
+        args += ["--bc-steps", str(method.bc_steps)]
+    if method.policy_memory != "none":
+        args += ["--policy-memory", method.policy_memory]
+    if method.tuned_from is not None:
+        args += ["--tuned-from", method.tuned_from]
+    args += [part for key, value in method.hp for part in ("--hp", f"{key}={_yaml_value(value)}")]
+    rule = study.method_stop_rule(method)
+    if rule is not None:
+        args += ["--hp", f"eval.stop_rule={_yaml_value(rule)}"]
     return args
+
+
+def _yaml_value(value: object) -> str:
+    """``value`` as the one-line YAML that ``--hp KEY=VALUE`` reads back (:func:`swarm_env.config.parse_assignment`)."""
+    return yaml.safe_dump(value, default_flow_style=True, width=10_000).strip().removesuffix("...").strip()
+
+
+def _status(folder: Path) -> dict:
+    status = folder / "status.yml"
+    return (yaml.safe_load(status.read_text()) or {}) if status.is_file() else {}
 
 
 def run_state(folder: Path) -> str | None:
     """The state in a run folder's ``status.yml`` (``complete``, ``training``, ...), None if absent."""
-    status = folder / "status.yml"
-    if not status.is_file():
-        return None
-    return (yaml.safe_load(status.read_text()) or {}).get("state")
+    return _status(folder).get("state")
+
+
+def has_checkpoint(folder: Path) -> bool:
+    """Whether an unfinished run's ``status.yml`` names a periodic checkpoint to resume from."""
+    status = _status(folder)
+    return status.get("state") not in (None, "complete") and bool(status.get("checkpoint"))
 
 
 @contextlib.contextmanager
@@ -85,8 +115,10 @@ def train_runs(study: Study, runs: Path, only: Sequence[str], tracks: Sequence[s
                 print(f"{folder}: complete, skipped")
                 continue
             command = [python, "-m", "training.train", *train_command(study, track, method, seed, runs)]
-            if folder.exists() and any(folder.iterdir()):
-                command.append("--overwrite")  # an unfinished run starts again
+            if has_checkpoint(folder):
+                command.append("--resume")  # an unfinished run goes on from its last periodic checkpoint
+            elif folder.exists() and any(folder.iterdir()):
+                command.append("--overwrite")  # one killed before its first checkpoint starts again
             print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
             if dry_run:
                 continue

@@ -37,6 +37,7 @@ from swarm_env.env import SwarmEnv
 from swarm_env.lowlevel import PlantParameters
 from swarm_env.scenarios import scenario_config
 
+from ..policies import make_policy
 from .references import FORMATION_PATH_RADIUS_M, REFERENCES
 
 __all__ = [
@@ -254,10 +255,17 @@ def _estimate_ratio(theta_hat: np.ndarray, plant: PlantParameters) -> list[float
 
 
 def resolve_formation_controller(requested: str) -> str:
-    """The formation controller actually used: ``potential-field`` if registered, else ``pursuit``."""
+    """The formation controller actually used: ``pursuit``, or a scripted controller's spec
+    (``potential-field``, ``potential-field@tuned``, ``NAME[FIELD=VALUE,...]``) if its controller is
+    registered, else ``pursuit``."""
     if requested == "pursuit":
         return "pursuit"
-    return requested if requested in REGISTRY else "pursuit"
+    return requested if scripted_name(requested) in REGISTRY else "pursuit"
+
+
+def scripted_name(spec: str) -> str:
+    """The controller name of a scripted spec: the text before any ``@`` preset or ``[`` gains."""
+    return spec.split("[", 1)[0].split("@", 1)[0]
 
 
 def run_formation(
@@ -305,7 +313,7 @@ def run_formation(
         pursuit.reset()
         policy: Callable[[dict[str, np.ndarray]], np.ndarray] = lambda _obs: pursuit.act(env)  # noqa: E731
     else:
-        controller = make_controller(name, env.obs_layout, config)
+        controller = make_controller(name, env.obs_layout, config) if name in REGISTRY else make_policy(name, env)
         gains = getattr(controller, "gains", None)
         if feedforward_gain is not None:
             if not hasattr(gains, "feedforward_gain"):

@@ -1,16 +1,18 @@
 """A declared Optuna search for the ``potential-field@tuned`` gains (issue 31 item 5), tuning seeds only.
 
-The study (declared here, before any result): TPE (seed 0) over :data:`SEARCH_SPACE`, a fixed
+The study (declared here, before any result; v1, 60 trials over 13 fields on 40 + 40 episodes and
+3 tracking seeds per trial, was stopped after one trial: on the loaded machine a trial took
+minutes of wall time): TPE (seed 0) over :data:`SEARCH_SPACE`, a fixed
 budget of :data:`N_TRIALS` trials (the first two enqueued: the default gains and the default gains
 at the full cruise speed), a median pruner on the staged loss, and every episode on the tuning
 seeds 1000-1999 (:data:`EVAL_SEEDS`, :data:`TRACK_SEEDS`).  Each trial is scored in stages, the
 loss reported after each (the pruner compares trials at the same stage):
 
 0. ``potential-field[gains]`` on ``four_nodes_10``, default noise, seeds 1000-1015;
-1. the same on 1016-1039 (the loss now over all 40);
-2. ``+cbf`` (default filter gains) on the same 40 seeds;
+1. the same on 1016-1031 (the loss now over all 32);
+2. ``+cbf`` (default filter gains) on the same 32 seeds;
 3. the moving formation (``moving_four_nodes_10``, dynamic model, adaptive low level, u = 0.2,
-   d = 0.3, alternating, 60 s scored over 30-60 s as ``swarm-tracking``), seeds 1000-1002.
+   d = 0.3, alternating, 60 s scored over 30-60 s as ``swarm-tracking``), seeds 1000-1001.
 
 Loss (:func:`loss`; lower is better): the goals of item 5 as penalties with a margin
 (``10 max(0, 0.95 - settled) + 100 max(0, deviation - 0.025 m)``), then the contacts
@@ -36,26 +38,24 @@ from typing import Any
 
 import numpy as np
 
-STUDY_NAME = "potential-field-tuned-v1"
-N_TRIALS = 60
+STUDY_NAME = "potential-field-tuned-v2"
+N_TRIALS = 40
 """The trial budget (the enqueued start points included; trials abandoned by a killed worker are not counted).
 
 Run with two worker processes on one storage (each: the loop below), nice -n 10."""
 SAMPLER_SEED = 0
-EVAL_SEEDS = (tuple(range(1000, 1016)), tuple(range(1016, 1040)))
+EVAL_SEEDS = (tuple(range(1000, 1016)), tuple(range(1016, 1032)))
 """``four_nodes_10`` seeds of stage 0 and stage 1 (tuning range)."""
-TRACK_SEEDS = (1000, 1001, 1002)
+TRACK_SEEDS = (1000, 1001)
 """Moving-formation seeds of stage 3 (tuning range)."""
 SEARCH_SPACE: dict[str, tuple[float, float, bool]] = {
     "cruise_speed_mps": (0.08, 0.20, False),
     "park_in_m": (0.008, 0.03, False),
     "park_gap_m": (0.005, 0.04, False),  # park_out_m = park_in_m + park_gap_m
     "k_theta": (0.3, 1.0, False),
-    "beacon_gain": (0.1, 0.6, False),
     "ghost_gain_per_m": (1.0, 6.0, True),
     "repulsion_gain": (0.3, 3.0, True),
     "influence_frac": (0.5, 1.0, False),
-    "formation_gain_per_m": (0.3, 3.0, True),
     "clearance_m": (0.10, 0.15, False),
     "lookahead_m": (0.02, 0.10, False),
     "tracker_weight": (0.1, 0.6, False),
@@ -144,8 +144,8 @@ def objective(trial: Any) -> float:
 
 
 DEFAULT_START = {
-    "cruise_speed_mps": 0.10, "park_in_m": 0.02, "park_gap_m": 0.02, "k_theta": 0.5, "beacon_gain": 0.3,
-    "ghost_gain_per_m": 2.0, "repulsion_gain": 1.0, "influence_frac": 0.8, "formation_gain_per_m": 1.0,
+    "cruise_speed_mps": 0.10, "park_in_m": 0.02, "park_gap_m": 0.02, "k_theta": 0.5,
+    "ghost_gain_per_m": 2.0, "repulsion_gain": 1.0, "influence_frac": 0.8,
     "clearance_m": 0.12, "lookahead_m": 0.05, "tracker_weight": 0.3, "feedforward_park_gain_per_s": 0.5, "caution": False,
 }
 """The default gains as a point of the search space (enqueued first), and again at cruise 0.2 m/s."""

@@ -161,6 +161,15 @@ class BeaconVelocityEstimator(PerRobotState):
         return self.velocity_world_mps.copy()
 
 
+GAIN_PRESETS: dict[str, dict[str, float]] = {
+    "tuned": {},
+}
+"""Named gain settings of ``potential-field`` (policy spec ``potential-field@NAME``): the fields
+each one changes from the defaults (the defaults stay the paper's gains).  ``tuned``: the declared
+search of tools/tune_potential_field.py on the tuning seeds 1000-1999 (record and test results:
+docs/potential_field.md, "The tuned setting")."""
+
+
 class PotentialFieldController(FrontEndController):
     """The paper's potential-field formation controller; decentralised and vectorised.
 
@@ -171,6 +180,7 @@ class PotentialFieldController(FrontEndController):
 
     name = "potential-field"
     gains_class = PotentialFieldGains
+    gain_presets = GAIN_PRESETS
     gains: PotentialFieldGains
 
     def _build(self) -> None:
@@ -289,6 +299,7 @@ class CautiousPotentialFieldController(PotentialFieldController):
     learning; the three values were set before any evaluation of it."""
 
     name = "potential-field-cautious"
+    gain_presets: dict[str, dict[str, float]] = {}  # potential-field's presets are not this controller's: its defaults differ
 
     @classmethod
     def default_gains(cls) -> PotentialFieldGains:

@@ -18,7 +18,8 @@ that start with an option go to ``run``.  Every other command is registered by i
 arguments.
 
 Policy specs (``--policy``, repeatable): ``NAME`` (a controller of ``baselines.REGISTRY``),
-``NAME[FIELD=VALUE,...]`` (its gains changed), ``PREFIX:PATH`` (a trained policy, by its loader)
+``NAME[FIELD=VALUE,...]`` (its gains changed), ``NAME@PRESET`` (a named gain setting, e.g.
+``potential-field@tuned``), ``PREFIX:PATH`` (a trained policy, by its loader)
 and ``SPEC@FIELD=VALUE,...`` (config overrides for that entry only); :mod:`experiments.policies`.
 Episode ``k`` of every policy uses seed ``--seed + k`` (default 10000, the test range of
 :data:`experiments.seeds.SEED_RANGES`); with two or more policies each after the first gets its
@@ -36,6 +37,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import re
 import shlex
 import sys
 from collections.abc import Sequence
@@ -108,12 +110,17 @@ class PolicyEntry:
     """Config overrides for this entry, in the order given."""
 
 
+_OVERRIDES_START = re.compile(r"\s*[A-Za-z_][A-Za-z0-9_.]*\s*=")
+"""What follows an ``@`` that starts config overrides (``FIELD=``), not a gain preset's name."""
+
+
 def parse_policy(text: str) -> PolicyEntry:
     """Parse ``SPEC[@FIELD=VALUE[,FIELD=VALUE...]]`` (see the module docstring)."""
     text = text.strip()
     policy, overrides = text, ()
     at = text.rfind("@")
-    if at >= 0 and "=" in text[at + 1 :]:
+    # "@FIELD=VALUE,..." are overrides; "@PRESET" or "@PRESET[FIELD=VALUE]" names a gain preset
+    if at >= 0 and _OVERRIDES_START.match(text[at + 1 :]):
         policy = text[:at]
         overrides = parse_assignments(text[at + 1 :])
     if not policy:

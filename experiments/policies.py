@@ -17,6 +17,12 @@
     episodes of ``potential-field`` bit for bit.  Only controllers with gains take the form
     (``zero`` and ``random`` have none); :func:`gains_spec` writes it, :func:`policy_gains`
     reads it.
+``NAME@PRESET``, ``NAME@PRESET[FIELD=VALUE,...]``
+    the controller with a named gain setting (its factory's ``gain_presets``, e.g.
+    ``potential-field@tuned``: baselines.potential_field.GAIN_PRESETS), and with some of those
+    gains changed in turn; an unknown preset is an error listing the known ones
+    (:func:`preset_gains`).  ``swarm-eval``'s ``SPEC@FIELD=VALUE`` config overrides still apply
+    after it (``potential-field@tuned@activation=simultaneous``).
 ``PREFIX:PATH``
     a trained policy: the loader registered for ``PREFIX`` builds it, ``loader(PATH, env)``,
     returning an object with the :class:`baselines.base.Controller` interface.  Loaders come
@@ -76,12 +82,14 @@ __all__ = [
     "LOADER_GROUP",
     "PolicyLoader",
     "POLICY_SUFFIXES",
+    "gain_presets",
     "gains_spec",
     "join_suffixes",
     "loader_prefixes",
     "make_policy",
     "policy_forms",
     "policy_gains",
+    "preset_gains",
     "policy_load_error",
     "policy_loader",
     "policy_spec_error",
@@ -247,7 +255,9 @@ def policy_forms() -> str:
     """Human-readable list of the valid policy specs (for error messages and --help)."""
     names = ", ".join(sorted(_registry()))
     hooks = ", ".join(f"{p}:PATH" for p in loader_prefixes())
-    return (f"a controller name ({names}), one with gains changed (NAME[FIELD=VALUE,...]) "
+    presets = ", ".join(f"{name}@{preset}" for name in sorted(_registry()) for preset in sorted(gain_presets(name)))
+    return (f"a controller name ({names}), one with gains changed (NAME[FIELD=VALUE,...]), "
+            f"a named gain preset ({presets or 'none'}; NAME@PRESET[FIELD=VALUE,...] changes some of its gains) "
             f"or a trained policy ({hooks})")
 
 
@@ -301,10 +311,41 @@ def _gain_value(where: str, field: str, hint: Any, value: Any) -> Any:
     raise ValueError(f"{where}: {field} = {value!r} is invalid: expected {expected} ({hint.__name__})")
 
 
+def _preset_form(spec: str) -> bool:
+    """Whether ``spec`` is meant as ``NAME@PRESET`` (optionally followed by ``[...]``): an ``@``
+    with no ``PREFIX:`` and no ``[`` before it."""
+    at = spec.find("@")
+    return at >= 0 and ":" not in spec[:at] and "[" not in spec[:at]
+
+
+def gain_presets(name: str) -> dict[str, dict[str, Any]]:
+    """The named gain settings of controller ``name`` (its factory's ``gain_presets``: preset ->
+    the fields it changes), empty if it has none or is not registered."""
+    return dict(getattr(_registry().get(name), "gain_presets", None) or {})
+
+
+def preset_gains(name: str, preset: str) -> Any:
+    """The gains of ``NAME@PRESET``: controller ``name``'s ``default_gains()`` with the preset's
+    fields replaced; ``ValueError`` naming the preset and listing the known ones."""
+    registry = _registry()
+    gained = ", ".join(_gained_names())
+    if name not in registry:
+        raise ValueError(f"unknown controller {name!r} in '{name}@{preset}'; controllers with gains: {gained}")
+    make_defaults = getattr(registry[name], "default_gains", None)
+    if not callable(make_defaults):
+        raise ValueError(f"controller {name!r} has no gains, so no preset '{name}@{preset}'; controllers with gains: {gained}")
+    presets = gain_presets(name)
+    if preset not in presets:
+        known = ", ".join(f"{name}@{key}" for key in sorted(presets)) or "none"
+        raise ValueError(f"unknown gain preset {preset!r} of {name}; known presets: {known}")
+    return dataclasses.replace(make_defaults(), **presets[preset])
+
+
 def policy_gains(spec: str) -> tuple[str, Any] | None:
-    """For a ``NAME[FIELD=VALUE,...]`` spec, the controller name and the gains it runs with: the
-    controller's ``default_gains()`` with the given fields replaced (``dataclasses.replace``, so
-    the gains dataclass checks the result); None for every other form of spec.
+    """For a ``NAME[FIELD=VALUE,...]``, ``NAME@PRESET`` or ``NAME@PRESET[FIELD=VALUE,...]`` spec,
+    the controller name and the gains it runs with: the controller's ``default_gains()`` (or the
+    preset's gains, :func:`preset_gains`) with the given fields replaced (``dataclasses.replace``,
+    so the gains dataclass checks the result); None for every other form of spec.
 
     Raises a one-line ``ValueError`` naming the spec and, where it is at fault, the field, with
     what is allowed: an unknown controller or one without gains (the controllers with gains are
@@ -314,10 +355,13 @@ def policy_gains(spec: str) -> tuple[str, Any] | None:
     if not isinstance(spec, str):
         return None
     split = _split_gains_spec(spec)
-    if split is None:
+    if split is None and not _preset_form(spec):
         return None
-    name, body = split
+    name, body = split if split is not None else (spec.strip(), None)
     where = f"policy spec {spec!r}"
+    preset = None
+    if _preset_form(name):
+        name, _, preset = (part.strip() for part in name.partition("@"))
     registry = _registry()
     gained = ", ".join(_gained_names())
     if name not in registry:
@@ -325,7 +369,12 @@ def policy_gains(spec: str) -> tuple[str, Any] | None:
     make_defaults = getattr(registry[name], "default_gains", None)
     if not callable(make_defaults):
         raise ValueError(f"{where}: controller {name!r} has no gains to change; controllers with gains: {gained}")
-    defaults = make_defaults()
+    try:
+        defaults = make_defaults() if preset is None else preset_gains(name, preset)
+    except ValueError as exc:
+        raise ValueError(f"{where}: {exc}") from exc
+    if body is None:
+        return name, defaults
     gains_class = type(defaults)
     hints = typing.get_type_hints(gains_class)
     fields = [f.name for f in dataclasses.fields(gains_class)]
@@ -394,7 +443,8 @@ def policy_spec_error(spec: str) -> str | None:
         validate_policy_spec(spec)
     except (ValueError, FileNotFoundError) as exc:
         # a NAME[...] error already lists what its controller or field allows
-        return str(exc) if "valid" in str(exc) or _bracket_form(spec) else f"{exc}; valid policies: {policy_forms()}"
+        listed = "valid" in str(exc) or _bracket_form(spec) or _preset_form(spec)
+        return str(exc) if listed else f"{exc}; valid policies: {policy_forms()}"
     return None
 
 

@@ -18,13 +18,15 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from baselines import REGISTRY
 from baselines.tracking import OuterGains
 from swarm_env.config import RlsRate
 
 from ..jobs import use_ray
 from ..seeds import first_seed, seed_ranges_help
 from ..outputs import check_run_args, check_writable_file, clear_outputs, interruptible, to_json_text, write_output
-from .episodes import DEFAULT_GAINS, SOFT_GAINS, Settings
+from ..policies import policy_spec_error
+from .episodes import DEFAULT_GAINS, SOFT_GAINS, Settings, scripted_name
 from .grid import DISTURBANCES, LOW_LEVELS, PROG, TRAJECTORIES, UNCERTAINTIES, TrackingGrid, format_table, run_experiment
 
 __all__ = ["main"]
@@ -89,8 +91,9 @@ def _parser() -> argparse.ArgumentParser:
                    help=f"formation episode (default {d.formation_duration_s:g} s)")
     p.add_argument("--formation-settle-s", type=float, default=d.formation_settle_s,
                    help=f"formation settling window (default {d.formation_settle_s:g} s)")
-    p.add_argument("--formation-controller", choices=["potential-field", "pursuit"], default=d.formation_controller,
-                   help="potential-field (the paper's, falls back to pursuit if not registered) or pursuit")
+    p.add_argument("--formation-controller", default=d.formation_controller,
+                   help="potential-field (the paper's, falls back to pursuit if not registered), a scripted "
+                        "controller's spec (e.g. potential-field@tuned, potential-field[cruise_speed_mps=0.2]) or pursuit")
     p.add_argument("--rls-rate", choices=[r.value for r in RlsRate], default=d.rls_rate.value,
                    help=f"when the RLS estimates update (default {d.rls_rate.value}: once per env step)")
     p.add_argument("--no-extras", action="store_true", help="skip the kinematic and soft-gain rows")
@@ -104,6 +107,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     check_run_args(parser, args)
+    if args.formation_controller != "pursuit":
+        problem = policy_spec_error(args.formation_controller)
+        if problem is None and scripted_name(args.formation_controller) not in REGISTRY:
+            problem = f"{args.formation_controller!r} is not a scripted controller"
+        if problem:
+            parser.error(f"--formation-controller: {problem}")
     if args.formation_episodes < 1:
         parser.error(f"--formation-episodes {args.formation_episodes}: must be >= 1")
     if not (0 <= args.settle_s < args.duration_s and 0 <= args.formation_settle_s < args.formation_duration_s):

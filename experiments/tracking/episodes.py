@@ -50,6 +50,7 @@ __all__ = [
     "resolve_formation_controller",
     "run_formation",
     "run_single",
+    "scripted_name",
     "single_robot_config",
 ]
 

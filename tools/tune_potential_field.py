@@ -42,7 +42,8 @@ STUDY_NAME = "potential-field-tuned-v2"
 N_TRIALS = 40
 """The trial budget (the enqueued start points included; trials abandoned by a killed worker are not counted).
 
-Run with two worker processes on one storage (each: the loop below), nice -n 10."""
+Run with two worker processes on one storage (``--worker 0`` and ``--worker 1``; each: the loop
+below), nice -n 10.  Trial 3 repeats trial 2: both workers first ran with sampler seed 0."""
 SAMPLER_SEED = 0
 EVAL_SEEDS = (tuple(range(1000, 1016)), tuple(range(1016, 1032)))
 """``four_nodes_10`` seeds of stage 0 and stage 1 (tuning range)."""
@@ -151,10 +152,11 @@ DEFAULT_START = {
 """The default gains as a point of the search space (enqueued first), and again at cruise 0.2 m/s."""
 
 
-def study(storage: str) -> Any:
+def study(storage: str, worker: int = 0) -> Any:
     import optuna
 
-    sampler = optuna.samplers.TPESampler(seed=SAMPLER_SEED, n_startup_trials=12)
+    # one seed per worker: two samplers of one seed would propose the same trials
+    sampler = optuna.samplers.TPESampler(seed=SAMPLER_SEED + worker, n_startup_trials=12)
     pruner = optuna.pruners.MedianPruner(n_startup_trials=8, n_warmup_steps=0)
     s = optuna.create_study(study_name=STUDY_NAME, storage=storage, sampler=sampler, pruner=pruner,
                             direction="minimize", load_if_exists=True)
@@ -177,7 +179,7 @@ def record(s: Any) -> dict[str, Any]:
     complete = [t for t in s.trials if t.state == optuna.trial.TrialState.COMPLETE]
     best = min(complete, key=lambda t: t.value) if complete else None
     return {
-        "study": STUDY_NAME, "sampler": f"TPE seed {SAMPLER_SEED}, 12 startup trials",
+        "study": STUDY_NAME, "sampler": f"TPE seed {SAMPLER_SEED} (+ worker index), 12 startup trials",
         "pruner": "median, 8 startup trials, after each stage", "budget_trials": N_TRIALS,
         "eval_seeds": [min(EVAL_SEEDS[0]), max(EVAL_SEEDS[-1])], "track_seeds": list(TRACK_SEEDS),
         "search_space": {k: list(v) for k, v in SEARCH_SPACE.items()} | {"caution_start_m": [0.2, 0.4, False]},
@@ -195,13 +197,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--storage", required=True, help="sqlite file of the study (outside the repository)")
     parser.add_argument("--report", help="write the search record (JSON) and stop")
+    parser.add_argument("--worker", type=int, default=0, help="worker index K of this process: its sampler's seed is 0 + K")
     args = parser.parse_args(argv)
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     path = Path(args.storage)
     path.parent.mkdir(parents=True, exist_ok=True)
-    s = study(f"sqlite:///{path.resolve()}")
+    s = study(f"sqlite:///{path.resolve()}", args.worker)
     if args.report:
         Path(args.report).write_text(json.dumps(record(s), indent=1, default=float) + "\n")
         return 0

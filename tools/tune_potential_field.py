@@ -43,7 +43,9 @@ N_TRIALS = 40
 """The trial budget (the enqueued start points included; trials abandoned by a killed worker are not counted).
 
 Run with two worker processes on one storage (``--worker 0`` and ``--worker 1``; each: the loop
-below), nice -n 10.  Trial 3 repeats trial 2: both workers first ran with sampler seed 0."""
+below), nice -n 10.  Trial 3 repeats trial 2: both workers first ran with sampler seed 0.  After
+trial 3 three hand-picked points were enqueued (:data:`ENQUEUED_LATER`, from probes on seeds
+1000-1023: the cruise speed dominates settling)."""
 SAMPLER_SEED = 0
 EVAL_SEEDS = (tuple(range(1000, 1016)), tuple(range(1016, 1032)))
 """``four_nodes_10`` seeds of stage 0 and stage 1 (tuning range)."""
@@ -150,6 +152,14 @@ DEFAULT_START = {
     "clearance_m": 0.12, "lookahead_m": 0.05, "tracker_weight": 0.3, "feedforward_park_gain_per_s": 0.5, "caution": False,
 }
 """The default gains as a point of the search space (enqueued first), and again at cruise 0.2 m/s."""
+
+
+ENQUEUED_LATER = (
+    {"cruise_speed_mps": 0.20, "k_theta": 0.8},
+    {"cruise_speed_mps": 0.20, "ghost_gain_per_m": 4.0, "feedforward_park_gain_per_s": 1.5, "tracker_weight": 0.4},
+    {"cruise_speed_mps": 0.20, "park_in_m": 0.015, "park_gap_m": 0.015},
+)
+"""Changes to :data:`DEFAULT_START` enqueued by hand after trial 3 (``study.enqueue_trial``)."""
 
 
 def study(storage: str, worker: int = 0) -> Any:

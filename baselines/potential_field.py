@@ -162,7 +162,12 @@ class BeaconVelocityEstimator(PerRobotState):
 
 
 GAIN_PRESETS: dict[str, dict[str, float]] = {
-    "tuned": {},
+    # trial 25 of the study potential-field-tuned-v2, rounded to 3 significant digits
+    "tuned": {
+        "cruise_speed_mps": 0.198, "park_in_m": 0.0152, "park_out_m": 0.0325, "k_theta": 0.365,
+        "ghost_gain_per_m": 2.39, "repulsion_gain": 1.26, "influence_frac": 0.825, "clearance_m": 0.113,
+        "lookahead_m": 0.0499, "tracker_weight": 0.297, "feedforward_park_gain_per_s": 1.14,
+    },
 }
 """Named gain settings of ``potential-field`` (policy spec ``potential-field@NAME``): the fields
 each one changes from the defaults (the defaults stay the paper's gains).  ``tuned``: the declared

@@ -15,6 +15,8 @@ Not here: what an episode is (:mod:`swarm_env.episodes`) or how a policy spec be
 
 from __future__ import annotations
 
+import dataclasses
+import enum
 import hashlib
 import json
 import signal
@@ -34,6 +36,7 @@ from swarm_env.metrics import SCORED_METRICS
 from .policies import run_episodes
 
 __all__ = ["EPISODE_METRICS", "RAY_TASK_RETRIES", "CachedJob", "Job", "cache_entry_problem", "cache_name", "cached_numbers",
+           "config_key_fields", "KEY_IGNORED_SECTIONS",
            "episode_numbers", "numbers_sha256", "read_cache_entry", "run_job", "run_jobs", "split_jobs", "use_ray",
            "write_cache_entry"]
 
@@ -72,12 +75,48 @@ class Job:
         return range(self.seed, self.seed + self.episodes)
 
 
+KEY_IGNORED_SECTIONS = ("render",)
+"""Config sections that cannot change an episode's numbers (frame size, trail length, frame rate),
+left out of :func:`config_key_fields`."""
+
+
+def _field_default(f: dataclasses.Field) -> Any:
+    return f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
+
+
+def _sparse(value: Any) -> Any:
+    """``value`` as plain data with every dataclass field that holds its declared default left out
+    (recursively, also inside lists of node specs and robot types): the smallest set of fields
+    from which the dataclass rebuilds itself, so the same value whatever fields were added since."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _sparse(getattr(value, f.name)) for f in dataclasses.fields(value)
+                if getattr(value, f.name) != _field_default(f)}
+    if isinstance(value, enum.Enum):
+        return value.value
+    if isinstance(value, (tuple, list)):
+        return [_sparse(v) for v in value]
+    return value
+
+
+def config_key_fields(config: SwarmConfig) -> dict[str, Any]:
+    """The fields of ``config`` that a cache key hashes: those that differ from their declared
+    defaults (a config is rebuilt from them alone: ``SwarmConfig`` with the others at their
+    defaults), without :data:`KEY_IGNORED_SECTIONS`.  A field added to the config later, at its
+    default, leaves every key unchanged; changing a field's value changes the key."""
+    fields = _sparse(config)
+    for section in KEY_IGNORED_SECTIONS:
+        fields.pop(section, None)
+    return fields
+
+
 def cache_name(job: Job, extra: Any = None) -> str:
-    """File name of a job's cached numbers: a hash of everything the numbers depend on (the full
-    config, the policy, the seeds, and ``extra``, e.g. the hashes of a trained model's files), so a
-    changed grid or a retrained model never reads a stale file.  Keyed by inputs, not by code:
-    clear a cache after changing a controller or the env."""
-    parts: list[Any] = [job.config.to_dict(), job.policy, job.seed, job.episodes]
+    """File name of a job's cached numbers: a hash of everything the numbers depend on (the
+    config's fields that differ from their defaults, :func:`config_key_fields`; the policy, the
+    seeds, and ``extra``, e.g. the hashes of a trained model's files), so a changed grid or a
+    retrained model never reads a stale file, and a new config field at its default re-runs
+    nothing.  Keyed by inputs, not by code: clear a cache after changing a controller, the env
+    or a field's default value."""
+    parts: list[Any] = [config_key_fields(job.config), job.policy, job.seed, job.episodes]
     if extra is not None:
         parts.append(extra)
     text = json.dumps(parts, sort_keys=True)

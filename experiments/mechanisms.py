@@ -7,7 +7,13 @@ modes, transmit duties and schedules, with paired differences against simultaneo
 
 ``--dry-run`` loads and checks a grid, lists its cells with their channel load, a v2 grid's
 declared tests (:mod:`experiments.mechanisms_v2`), and the machine hours it is estimated to take,
-and runs nothing.  A v2 grid (``version: 2``) is declared and checked; this release does not run it.
+and runs nothing.  A v2 grid (``version: 2``) runs as declared (:func:`run_grid_v2`: no ``--only``,
+``--seed`` or ``--figures``), its report by :func:`experiments.mechanisms_v2.format_markdown_v2`:
+
+    swarm-eval mechanisms --grid experiments/grids/mechanisms_v2.yml --workers 2 --cache DIR \\
+                          --json docs/results/mechanisms_v2.json --markdown docs/results/mechanisms_v2.md
+
+``--ray-address`` (``local``, ``auto`` or ``HOST:PORT``) runs the cells as Ray tasks instead.
 
 The grid (axes, scenarios, seeds) lives in a YAML file committed before its results
 (:data:`DEFAULT_GRID`).  Every cell runs the grid's policy on the same seeds, so two cells of a
@@ -45,7 +51,9 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import math
+import resource
 import sys
 import time
 from collections.abc import Sequence
@@ -62,10 +70,10 @@ from swarm_env.metrics import EPISODE_METRICS as REGISTRY
 from swarm_env.metrics import restricted_convergence_times
 
 from .configs import build_config
-from .jobs import Job, cache_entry_problem, cache_name, read_cache_entry, run_jobs, write_cache_entry
+from .jobs import Job, cache_entry_problem, cache_name, read_cache_entry, run_jobs, use_ray, write_cache_entry
 from .mechanisms_v2 import (WITH_INACTIVE_ROBOTS, CellV2, MechanismsGridV2, cell_key, check_cell_configs,
-                             comparison_blocks, config_channel_load, dry_run_text, dry_run_text_v1, grid_version,
-                             load_grid_v2, regime)
+                             comparison_blocks, config_channel_load, dry_run_text, dry_run_text_v1, format_markdown_v2,
+                             grid_version, load_grid_v2, regime)
 from .outputs import (
     add_report_arguments,
     check_report_arguments,
@@ -89,6 +97,8 @@ from .stats import (
 
 PROG = "swarm-eval mechanisms"
 DEFAULT_GRID = Path(__file__).parent / "grids" / "mechanisms.yml"
+V1_JSON = Path(__file__).resolve().parents[1] / "docs" / "results" / "mechanisms.json"
+"""v1's published report, whose success fractions the v2 report re-reports with Newcombe's interval."""
 CELL_METRICS = ("deviation_m", "convergence_time_s", "success_rate", "distance_travelled_m", "energy_j", "near_miss_events")
 """The registry metrics (:data:`swarm_env.metrics.EPISODE_METRICS`) of a cell's per-episode numbers."""
 TIME_KEY = REGISTRY["convergence_time_s"].key
@@ -482,7 +492,10 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--dry-run", action="store_true",
                         help="load and check the grid, list its cells with their channel load (and a v2 grid's declared "
                         "tests), estimate its machine hours with --workers workers, and run nothing")
-    add_report_arguments(parser, figures="the heat maps", cache="each cell's numbers")
+    add_report_arguments(parser, figures="the heat maps (v1 grids)", cache="each cell's numbers")
+    parser.add_argument("--ray-address", default=None, metavar="ADDRESS",
+                        help="run the cells as Ray tasks: 'local' (a Ray instance on loopback), 'auto' or HOST:PORT "
+                        "(a cluster whose nodes have this package installed); the numbers do not change")
     return parser
 
 
@@ -495,12 +508,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         check_report_arguments(args)
         if grid_version(args.grid) == 2:
             grid_v2 = load_grid_v2(args.grid)
-            if not args.dry_run:
-                raise ValueError(f"--grid {args.grid}: a v2 grid is declared, not yet run by this release; use --dry-run")
             if args.only or args.seed is not None:
                 raise ValueError("--only and --seed apply to v1 grids; a v2 grid runs as declared")
-            sys.stdout.write(dry_run_text(grid_v2, args.workers))
-            return 0
+            if args.figures:
+                raise ValueError("--figures applies to v1 grids; a v2 grid's report is its JSON and markdown")
+            if args.dry_run:
+                sys.stdout.write(dry_run_text(grid_v2, args.workers))
+                return 0
+            return _run_v2(grid_v2, args)
         grid = restricted(load_grid(args.grid), args.only)
         if args.seed is not None:
             if args.seed < 0:
@@ -515,9 +530,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     remove_stale_temporaries(args.figures, args.cache)  # what a SIGKILLed run left mid-write
     print(f"{PROG}: {len(grid.cells())} cells x {len(grid.seeds)} seeds {grid.seeds.start}-{grid.seeds.stop - 1} "
           f"({seed_range_use(grid.seeds.start, grid.seeds.stop - 1)})", file=sys.stderr, flush=True)
+    use_ray(args.ray_address)
     report = with_provenance(lambda: run_grid(grid, args.workers, progress=not args.no_progress, cache_dir=args.cache))
     publish(format_markdown(report), report, args.json, args.markdown,
             (lambda: heat_maps(report, args.figures)) if args.figures else None)
+    return 0
+
+
+def _run_v2(grid: MechanismsGridV2, args: argparse.Namespace) -> int:
+    """Run a v2 grid as declared and write its JSON and markdown, each atomically; the markdown
+    re-reports v1's success fractions (:data:`V1_JSON`) with Newcombe's interval."""
+    clear_outputs(args.json, args.markdown)
+    remove_stale_temporaries(args.cache)  # what a SIGKILLed run left mid-write
+    print(f"{PROG}: grid v2 {grid.path}: {len(grid.cells())} cells x {len(grid.seeds)} seeds {grid.seeds.start}-"
+          f"{grid.seeds.stop - 1} ({seed_range_use(grid.seeds.start, grid.seeds.stop - 1)}), "
+          f"{len(grid.declared_tests()) * len(grid.primary)} declared tests", file=sys.stderr, flush=True)
+    use_ray(args.ray_address)
+    report = with_provenance(lambda: run_grid_v2(grid, args.workers, progress=not args.no_progress, cache_dir=args.cache))
+    v1_report = json.loads(V1_JSON.read_text()) if V1_JSON.is_file() else None
+    publish(format_markdown_v2(report, v1_report), report, args.json, args.markdown)
     return 0
 
 
@@ -535,8 +566,11 @@ def run_grid_v2(grid: MechanismsGridV2, workers: int = 1, progress: bool = True,
     for cell in cells:
         job = Job(grid.config(cell), grid.policy, grid.seeds.start, None, len(grid.seeds))
         jobs.append(CellJob(job, cell.horizon_s, None if cache_dir is None else str(cache_dir / cache_name(job))))
+    from_cache = sum(1 for cell_job in jobs if cell_job.cache is not None and cache_entry_problem(cell_job.cache)[0] is not None)
+    started, cpu_started = time.perf_counter(), _cpu_s()
     results = run_jobs(jobs, workers, progress=progress, desc="mechanisms v2 episodes", worker=cell_numbers,
                        submit_first=lambda cell_job: cell_job.job.config.episode.max_cycles > 1000)
+    wall_s, cpu_s = time.perf_counter() - started, _cpu_s() - cpu_started
     numbers = {cell_key(cell): result for cell, result in zip(cells, results)}
     cell_blocks = []
     for cell, result in zip(cells, results):
@@ -570,7 +604,17 @@ def run_grid_v2(grid: MechanismsGridV2, workers: int = 1, progress: bool = True,
         "comparisons": comparisons,
         "episodes": len(cells) * len(grid.seeds),
         "workers": workers,
+        "wall_s": round(wall_s, 1),
+        "cpu_s": round(cpu_s, 1),
+        "cells_from_cache": from_cache,
     }
+
+
+def _cpu_s() -> float:
+    """CPU seconds of this process and of its finished child processes (the pool's workers are
+    counted once the pool has shut down; Ray's workers are not counted), s."""
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

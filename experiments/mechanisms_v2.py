@@ -30,11 +30,12 @@ swarm's load reaches ``near_saturated_at`` (:func:`load_grid_v2` checks it).
 
 ``swarm-eval mechanisms --grid experiments/grids/mechanisms_v2.yml --dry-run`` lists its cells
 with their loads, its declared tests and the machine hours they are estimated to take
-(:func:`dry_run_text`); the CLI does not run a v2 grid in this release.  The report's format is
-fixed before any result: :func:`experiments.mechanisms.run_grid_v2` (the declared tests with their p-values and
-Benjamini-Hochberg over them, success with Newcombe's paired interval) and
-:func:`format_markdown_v2` (with v1's success fractions re-reported, :func:`v1_success_markdown`),
-tested on a tiny grid only.
+(:func:`dry_run_text`); without ``--dry-run`` it runs the grid (``--workers``, ``--cache DIR`` to
+resume a killed run, ``--ray-address``) and writes ``--json`` and ``--markdown`` atomically.  The
+report's format was fixed before any result: :func:`experiments.mechanisms.run_grid_v2` (the
+declared tests with their p-values and Benjamini-Hochberg over them, success with Newcombe's
+paired interval) and :func:`format_markdown_v2` (with v1's success fractions re-reported,
+:func:`v1_success_markdown`).
 """
 
 from __future__ import annotations
@@ -538,6 +539,10 @@ def format_markdown_v2(report: dict[str, Any], v1_report: dict[str, Any] | None 
         f"{report['multiplicity']['tests']} declared tests ({report['multiplicity']['survive']} survive).  "
         "Deviation in cm.",
     ]
+    if "wall_s" in report:
+        lines += ["", f"{len(report['cells'])} cells, {report['episodes']} episodes in {report['wall_s']:.0f} s of wall time "
+                  f"and {report['cpu_s']:.0f} CPU-s with {report['workers']} worker(s) ({report['cells_from_cache']} of "
+                  f"{len(report['cells'])} cells read from the cache of an earlier, interrupted run)."]
     header = "| compared - baseline | inactive mode | " + " | ".join(primary) + " | success |"
     rule = "|---|---|" + "---|" * (len(primary) + 1)
     for group in grid["groups"]:

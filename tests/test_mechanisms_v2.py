@@ -100,11 +100,12 @@ def test_dry_run_lists_cells_loads_tests_and_hours(capsys):
     assert "715 tests under Benjamini-Hochberg, q = 0.05" in out and "h of wall time with 2 worker(s)" in out
 
 
-def test_a_v2_grid_is_not_run_for_results(capsys):
-    with pytest.raises(SystemExit) as exit_info:
-        swarm_eval(["mechanisms", "--grid", str(v2.DEFAULT_GRID_V2)])
-    assert exit_info.value.code == 2
-    assert "use --dry-run" in capsys.readouterr().err
+def test_a_v2_grid_refuses_the_v1_only_options(capsys):
+    for extra in (["--only", "four_nodes_10:60"], ["--seed", "10300"], ["--figures", "figs"]):
+        with pytest.raises(SystemExit) as exit_info:
+            swarm_eval(["mechanisms", "--grid", str(v2.DEFAULT_GRID_V2), *extra])
+        assert exit_info.value.code == 2
+        assert "a v2 grid" in capsys.readouterr().err
 
 
 def test_paired_table_is_recovered_from_a_t_interval_of_flags():
@@ -200,3 +201,25 @@ def test_the_v2_report_pairs_the_declared_cells_and_corrects_over_its_tests(tmp_
     text = v2.format_markdown_v2(report, json.loads(V1_JSON.read_text()))
     assert "## four_nodes_10 0.5 s, aloha3" in text and "| alternating - simultaneous_equal_load | hold |" in text
     assert "## Grid v1's success fractions with an interval for paired proportions" in text
+
+
+def test_the_cli_runs_a_v2_grid_writes_its_report_and_resumes_from_the_cache(tmp_path, capsys):
+    path = tmp_path / "tiny_v2.yml"
+    path.write_text(TINY_V2)
+    out_json, out_md, cache = tmp_path / "v2.json", tmp_path / "v2.md", tmp_path / "cache"
+    argv = ["mechanisms", "--grid", str(path), "--cache", str(cache), "--json", str(out_json), "--markdown", str(out_md),
+            "--no-progress"]
+    assert swarm_eval(argv) == 0
+    report = json.loads(out_json.read_text())
+    assert report["grid"]["version"] == 2 and report["cells_from_cache"] == 0 and len(report["cells"]) == 5
+    assert report["multiplicity"]["tests"] == 15 and report["provenance"]["source_sha256_16"]
+    assert report["wall_s"] > 0 and report["cpu_s"] > 0
+    # the markdown is the formatter's text of the JSON written beside it, v1's success section included
+    assert out_md.read_text() == v2.format_markdown_v2(report, json.loads(V1_JSON.read_text()))
+    assert len(list(cache.glob("*.json"))) == 5
+    # a second run reads every cell from the cache and gives the same numbers
+    assert swarm_eval(argv) == 0
+    again = json.loads(out_json.read_text())
+    assert again["cells_from_cache"] == 5
+    assert again["comparisons"] == report["comparisons"] and again["cells"] == report["cells"]
+    assert "5 of 5 cells read from the cache" in out_md.read_text()

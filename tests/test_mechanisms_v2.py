@@ -223,3 +223,27 @@ def test_the_cli_runs_a_v2_grid_writes_its_report_and_resumes_from_the_cache(tmp
     assert again["cells_from_cache"] == 5
     assert again["comparisons"] == report["comparisons"] and again["cells"] == report["cells"]
     assert "5 of 5 cells read from the cache" in out_md.read_text()
+    # the claims tool reads the v2 JSON: its counts are the report's
+    tool = _claims_tool()
+    capsys.readouterr()
+    assert tool.main(["--v2", str(out_json)]) == 0
+    out = capsys.readouterr().out
+    assert (f"15 tests (3 comparisons x 5 primary endpoints), seeds 1000-1002, n = 3 paired seeds per cell" in out
+            and f"{report['multiplicity']['survive']} survive Benjamini-Hochberg (q = 0.05)" in out)
+    assert "four_nodes_10 0.5 s, aloha3, hold: fewer packets better" in out
+
+
+def _claims_tool():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("mechanisms_claims", ROOT / "tools" / "mechanisms_claims.py")
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    return tool
+
+
+def test_a_v2_verdict_needs_bh_and_smaller_is_better():
+    tool = _claims_tool()
+    assert tool.verdict({"mean": -2.0, "bh": True}) == "better"
+    assert tool.verdict({"mean": 3.0, "bh": True}) == "worse"
+    assert tool.verdict({"mean": -2.0, "bh": False, "significant": True}) == "no BH difference"

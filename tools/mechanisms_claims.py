@@ -3,6 +3,11 @@ grid v1 of the mechanisms experiment, printed from docs/results/mechanisms.json 
 
     PYTHONPATH=. python tools/mechanisms_claims.py [--json docs/results/mechanisms.json]
     PYTHONPATH=. python tools/mechanisms_claims.py --success-markdown docs/results/mechanisms_v1_success.md
+    PYTHONPATH=. python tools/mechanisms_claims.py --v2 [docs/results/mechanisms_v2.json]
+
+``--v2`` prints the figures the claims quote from grid v2 instead (blocks V0-V9, see
+:func:`v2_main`): there every test and its BH verdict come from the JSON, as declared in
+experiments/grids/mechanisms_v2.yml before the run (BH over its 715 tests, q = 0.05).
 
 Each line names its cells (scenario, horizon, channel, inactive transmit duty, inactive mode,
 schedule - simultaneous), n seeds, the mean difference and its 95 % interval, ``*`` when the
@@ -32,6 +37,7 @@ from swarm_env.metrics import EPISODE_METRICS as REGISTRY
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_JSON = ROOT / "docs" / "results" / "mechanisms.json"
+DEFAULT_V2_JSON = ROOT / "docs" / "results" / "mechanisms_v2.json"
 Q = 0.05
 CLAIMED = ENDPOINTS[:4]  # every primary endpoint but the energy
 """The paper's four claims for alternation: faster, more accurate, less distance, fewer near-misses."""
@@ -106,7 +112,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--json", type=Path, default=DEFAULT_JSON)
     parser.add_argument("--success-markdown", type=Path, help="write v1's success differences with Newcombe intervals here")
+    parser.add_argument("--v2", type=Path, nargs="?", const=DEFAULT_V2_JSON, metavar="JSON",
+                        help=f"print grid v2's claim figures from its JSON (default {DEFAULT_V2_JSON.relative_to(ROOT)})")
     args = parser.parse_args(argv)
+    if args.v2 is not None:
+        return v2_main(json.loads(args.v2.read_text()))
     report = json.loads(args.json.read_text())
     if args.success_markdown:
         args.success_markdown.write_text(v1_success_markdown(report))
@@ -210,6 +220,150 @@ def main(argv=None) -> int:
                   f"KM median {median} [{ends[0]}, {ends[1]}], deviation {cell['metrics']['deviation_m']['mean'] * 100:.1f} cm, "
                   f"distance {cell['metrics']['distance_m']['mean']:.1f} m, near-misses {cell['metrics']['near_misses']['mean']:.1f}, "
                   f"delivery {cell['packet_delivery_ratio']['mean']:.3f}")
+    return 0
+
+
+# -- grid v2 --------------------------------------------------------------------------------
+
+EQUAL = "simultaneous_equal_load"
+"""The simultaneous swarm at the alternating swarm's mean packet rate (grid v2's control)."""
+
+
+def v2_group_name(group: dict) -> str:
+    return f"{group['scenario']} {group['horizon_s']:g} s, {group['channel']}"
+
+
+def v2_tests(report: dict, **where) -> list[dict]:
+    """The declared tests of a v2 report matching ``where`` (keys of a comparison)."""
+    return [c for c in report["comparisons"] if all(c.get(k) == v for k, v in where.items())]
+
+
+def v2_test_name(comp: dict) -> str:
+    mode = f" ({comp['inactive_mode']})" if comp["inactive_mode"] else ""
+    return f"{v2_group_name(comp)}: {comp['compared']}{mode} - {comp['baseline']}"
+
+
+def v2_value_text(block: dict, metric: str) -> str:
+    """``metric mean [low, high] unit n=20 * BH p=...`` of one declared test's endpoint."""
+    scale = SCALE.get(metric, 1.0)
+    low, high = block["ci95"]
+    marks = ("*" if block["significant"] else "") + (" BH" if block.get("bh") else "")
+    p = f", p = {block['p']:.2g}" if "p" in block else ""
+    text = f"{metric} {block['mean'] * scale:+.2f} [{low * scale:.2f}, {high * scale:.2f}] {UNIT.get(metric, '')} n={block['n']}"
+    return (text + (f" {marks.strip()}" if marks else "") + p).replace("  ", " ")
+
+
+def verdict(block: dict) -> str:
+    """``better`` / ``worse`` when the test survives BH (smaller is better on every primary
+    endpoint), else ``no BH difference``."""
+    if not block.get("bh"):
+        return "no BH difference"
+    return "better" if block["mean"] < 0 else "worse"
+
+
+def v2_main(report: dict) -> int:
+    """The figures the v2 claims quote, by block:
+
+    V0 the family (declared tests, how many survive BH; per kind of test), V1 each group's loads
+    and delivery, V2 turn-taking or fewer packets, per group, inactive mode and endpoint:
+    ``fewer packets`` is equal load - simultaneous, ``turns at equal load`` is alternating -
+    equal load, each ``better``/``worse`` only when it survives BH; V3 v1's comparison replicated
+    (alternating - simultaneous: the four claims and energy per cell), V4 the ``dense_20`` 60 s
+    cells, V5 adaptive - equal load, V6 alternating - TDMA, V7 success (secondary, Newcombe),
+    V8 convergence of each cell, V9 the run's cost."""
+    grid, mult = report["grid"], report["multiplicity"]
+    primary = grid["primary"]
+    n_tests = mult["tests"]
+    blocks = [(c, m, c["difference"][m]) for c in report["comparisons"] for m in primary]
+    p = np.array([b["p"] for _, _, b in blocks])
+    print(f"V0 the family (declared): {n_tests} tests ({len(report['comparisons'])} comparisons x {len(primary)} primary endpoints), "
+          f"seeds {grid['seeds'][0]}-{grid['seeds'][1]}, n = {grid['seeds'][1] - grid['seeds'][0] + 1} paired seeds per cell")
+    print(f"    {sum(b['significant'] for _, _, b in blocks)} with a 95 % interval excluding 0; {mult['survive']} survive "
+          f"Benjamini-Hochberg (q = {mult['q']:g}); {int(np.sum(p <= mult['q'] / n_tests))} survive Bonferroni")
+    kinds = list(dict.fromkeys((c["compared"], c["baseline"]) for c in report["comparisons"]))
+    for compared, baseline in kinds:
+        mine = [(c, m, b) for c, m, b in blocks if (c["compared"], c["baseline"]) == (compared, baseline)]
+        print(f"    {compared} - {baseline}: {len(mine)} tests, {sum(b['bh'] for _, _, b in mine)} survive BH "
+              f"({sum(b['bh'] and b['mean'] < 0 for _, _, b in mine)} better, {sum(b['bh'] and b['mean'] > 0 for _, _, b in mine)} worse)")
+    cells = {(c["scenario"], c["horizon_s"], c["channel"], c["schedule"], c["inactive_mode"]): c for c in report["cells"]}
+    print("V1 channel load (transmitters per slot in range) and packet delivery of each group's cells")
+    for group in grid["groups"]:
+        key = (group["scenario"], group["horizon_s"], group["channel"])
+        parts = []
+        for (sc, h, ch, schedule, mode), cell in cells.items():
+            if (sc, h, ch) == key:
+                name = schedule + (f" {mode}" if mode else "")
+                parts.append(f"{name} {cell['load']:.2f} {cell['regime']}, delivery {cell['packet_delivery_ratio']['mean']:.3f}")
+        print(f"    {v2_group_name(group)}: " + "; ".join(parts))
+    modes = list(dict.fromkeys(c["inactive_mode"] for c in report["comparisons"] if c["inactive_mode"]))
+    print("V2 turn-taking or fewer packets? per group: fewer packets = equal load - simultaneous; "
+          "turns = alternating - equal load (per inactive mode); better/worse only where BH survives")
+    summary = {}
+    for group in grid["groups"]:
+        where = {k: group[k] for k in ("scenario", "horizon_s", "channel")}
+        fewer = v2_tests(report, compared=EQUAL, baseline="simultaneous", **where)[0]
+        print(f"  {v2_group_name(group)}")
+        for metric in primary:
+            print(f"    fewer packets: {v2_value_text(fewer['difference'][metric], metric)} -> {verdict(fewer['difference'][metric])}")
+        for mode in modes:
+            turns = v2_tests(report, compared="alternating", baseline=EQUAL, inactive_mode=mode, **where)[0]
+            for metric in primary:
+                print(f"    turns ({mode}): {v2_value_text(turns['difference'][metric], metric)} -> {verdict(turns['difference'][metric])}")
+            summary[(v2_group_name(group), mode)] = (
+                [m for m in primary if verdict(fewer["difference"][m]) == "better"],
+                [m for m in primary if verdict(fewer["difference"][m]) == "worse"],
+                [m for m in primary if verdict(turns["difference"][m]) == "better"],
+                [m for m in primary if verdict(turns["difference"][m]) == "worse"])
+    print("  summary (endpoints surviving BH): fewer packets better / worse; turns at equal load better / worse")
+    for (group, mode), (fb, fw, tb, tw) in summary.items():
+        print(f"    {group}, {mode}: fewer packets better {fb or '-'}, worse {fw or '-'}; turns better {tb or '-'}, worse {tw or '-'}")
+    print("V3 v1's comparison replicated: alternating - simultaneous; the four claims (faster, more accurate, less "
+          "distance, fewer near-misses) each better and surviving BH, and energy")
+    replicated = 0
+    rows = v2_tests(report, compared="alternating", baseline="simultaneous")
+    for comp in rows:
+        ok = [verdict(comp["difference"][m]) == "better" for m in CLAIMED]
+        replicated += all(ok)
+        values = "; ".join(v2_value_text(comp["difference"][m], m) for m in primary)
+        print(f"    {v2_test_name(comp)}: four claims {ok}, energy {verdict(comp['difference']['energy_j'])}: {values}")
+    print(f"    all four claims better (BH): {replicated} of {len(rows)} cells; on the saturated groups (simultaneous load "
+          f">= {grid['saturated_at']:g}): " + str(sum(
+              all(verdict(c["difference"][m]) == "better" for m in CLAIMED) for c in rows
+              if cells[(c["scenario"], c["horizon_s"], c["channel"], "simultaneous", None)]["regime"] == "saturated"))
+          + " of " + str(sum(cells[(c["scenario"], c["horizon_s"], c["channel"], "simultaneous", None)]["regime"] == "saturated"
+                             for c in rows)))
+    print("V4 dense_20 60 s: alternating - simultaneous and alternating - equal load, per channel and inactive mode")
+    for comp in [c for c in report["comparisons"] if c["scenario"] == "dense_20" and c["compared"] == "alternating"
+                 and c["baseline"] in ("simultaneous", EQUAL)]:
+        print(f"    {v2_test_name(comp)}: " + "; ".join(v2_value_text(comp["difference"][m], m) for m in primary))
+    for title, compared, baseline in (("V5 the adaptive schedule at equal load", "adaptive", EQUAL),
+                                      ("V6 the swarm takes turns against the channel taking turns", "alternating", "simultaneous_tdma")):
+        print(f"{title}: {compared} - {baseline}")
+        for comp in v2_tests(report, compared=compared, baseline=baseline):
+            print(f"    {v2_test_name(comp)}: " + "; ".join(v2_value_text(comp["difference"][m], m) for m in primary))
+    print("V7 success (secondary, not in the family): settled fraction difference with Newcombe's paired interval")
+    for comp in report["comparisons"]:
+        block = comp["difference"]["success"]
+        table = block.get("table", {})
+        print(f"    {v2_test_name(comp)}: {block['mean']:+.2f} [{block['ci95'][0]:.2f}, {block['ci95'][1]:.2f}]"
+              f"{'*' if block['significant'] else ''} (both {table.get('both')}, compared only {table.get('first_only')}, "
+              f"baseline only {table.get('second_only')}, neither {table.get('neither')})")
+    print("V8 convergence of each cell: settled (Wilson 95 %), Kaplan-Meier median (s, 95 %), means of the endpoints")
+    for cell in report["cells"]:
+        rate, km = cell["convergence"]["success_rate"], cell["convergence"]["km_median_s"]
+        median = "beyond the horizon" if km["median"] is None else f"{km['median']:.1f}"
+        ends = ["beyond" if x is None else f"{x:.1f}" for x in km["ci95"]]
+        means = cell["metrics"]
+        print(f"    {cell['scenario']} {cell['horizon_s']:g} s, {cell['channel']}, {cell['schedule']}"
+              f"{' ' + cell['inactive_mode'] if cell['inactive_mode'] else ''}: settled {rate['n_converged']}/{rate['n_episodes']} "
+              f"[{rate['ci95'][0]:.2f}, {rate['ci95'][1]:.2f}], KM median {median} [{ends[0]}, {ends[1]}], "
+              f"time {means['time_s']['mean']:.1f} s, deviation {means['deviation_m']['mean'] * 100:.1f} cm, "
+              f"distance {means['distance_m']['mean']:.1f} m, near-misses {means['near_misses']['mean']:.1f}, "
+              f"energy {means['energy_j']['mean']:.0f} J, delivery {cell['packet_delivery_ratio']['mean']:.3f}")
+    print(f"V9 cost: {len(report['cells'])} cells, {report['episodes']} episodes, {report.get('wall_s', float('nan')):.0f} s of wall "
+          f"time, {report.get('cpu_s', float('nan')):.0f} CPU-s with {report['workers']} worker(s), "
+          f"{report.get('cells_from_cache', 0)} cells read from the cache of an interrupted run; "
+          f"sources changed during the run: {report.get('sources_changed_during_run') or 'none'}")
     return 0
 
 

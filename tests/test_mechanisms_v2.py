@@ -247,3 +247,16 @@ def test_a_v2_verdict_needs_bh_and_smaller_is_better():
     assert tool.verdict({"mean": -2.0, "bh": True}) == "better"
     assert tool.verdict({"mean": 3.0, "bh": True}) == "worse"
     assert tool.verdict({"mean": -2.0, "bh": False, "significant": True}) == "no BH difference"
+
+
+def test_the_published_v2_report_is_its_json_formatted_and_counts_its_declared_family():
+    report = json.loads((ROOT / "docs" / "results" / "mechanisms_v2.json").read_text())
+    page = (ROOT / "docs" / "results" / "mechanisms_v2.md").read_text()
+    assert page == v2.format_markdown_v2(report, json.loads(V1_JSON.read_text()))
+    grid = v2.load_grid_v2()
+    assert report["grid"]["seeds"] == [grid.seeds.start, grid.seeds.stop - 1] and len(report["cells"]) == len(grid.cells())
+    # BH over exactly the declared family, recomputed from the stored p-values
+    p = [c["difference"][m]["p"] for c in report["comparisons"] for m in grid.primary]
+    assert len(p) == report["multiplicity"]["tests"] == 715
+    assert report["multiplicity"]["survive"] == int(st.benjamini_hochberg(p, q=grid.q).sum())
+    assert not report["sources_changed_during_run"]

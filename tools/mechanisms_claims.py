@@ -285,6 +285,10 @@ def v2_main(report: dict) -> int:
         mine = [(c, m, b) for c, m, b in blocks if (c["compared"], c["baseline"]) == (compared, baseline)]
         print(f"    {compared} - {baseline}: {len(mine)} tests, {sum(b['bh'] for _, _, b in mine)} survive BH "
               f"({sum(b['bh'] and b['mean'] < 0 for _, _, b in mine)} better, {sum(b['bh'] and b['mean'] > 0 for _, _, b in mine)} worse)")
+        for metric in primary:
+            by_metric = [b for _, m, b in mine if m == metric]
+            print(f"        {metric}: {sum(b['bh'] and b['mean'] < 0 for b in by_metric)} better, "
+                  f"{sum(b['bh'] and b['mean'] > 0 for b in by_metric)} worse (BH) of {len(by_metric)}")
     cells = {(c["scenario"], c["horizon_s"], c["channel"], c["schedule"], c["inactive_mode"]): c for c in report["cells"]}
     print("V1 channel load (transmitters per slot in range) and packet delivery of each group's cells")
     for group in grid["groups"]:
@@ -360,6 +364,26 @@ def v2_main(report: dict) -> int:
               f"time {means['time_s']['mean']:.1f} s, deviation {means['deviation_m']['mean'] * 100:.1f} cm, "
               f"distance {means['distance_m']['mean']:.1f} m, near-misses {means['near_misses']['mean']:.1f}, "
               f"energy {means['energy_j']['mean']:.0f} J, delivery {cell['packet_delivery_ratio']['mean']:.3f}")
+    print("V10 markdown rows quoted by docs/results.md and docs/mechanisms.md: the saturated groups (simultaneous load "
+          f">= {grid['saturated_at']:g}), mean [95 %] and BH per endpoint")
+    print("| group | test | " + " | ".join(primary) + " |")
+    for group in grid["groups"]:
+        where = {k: group[k] for k in ("scenario", "horizon_s", "channel")}
+        if cells[(*where.values(), "simultaneous", None)]["regime"] != "saturated":
+            continue
+        rows = [("fewer packets: equal load - simultaneous", v2_tests(report, compared=EQUAL, baseline="simultaneous", **where)[0])]
+        rows += [(f"turns: alternating ({mode}) - equal load", v2_tests(report, compared="alternating", baseline=EQUAL,
+                                                                        inactive_mode=mode, **where)[0]) for mode in modes]
+        rows += [(f"v1's: alternating ({mode}) - simultaneous", v2_tests(report, compared="alternating", baseline="simultaneous",
+                                                                         inactive_mode=mode, **where)[0]) for mode in modes]
+        for label, comp in rows:
+            values = []
+            for metric in primary:
+                block, scale = comp["difference"][metric], SCALE.get(metric, 1.0)
+                digits = 0 if metric == "energy_j" else 1
+                values.append(f"{block['mean'] * scale:+.{digits}f} [{block['ci95'][0] * scale:.{digits}f}, "
+                              f"{block['ci95'][1] * scale:.{digits}f}]{' BH' if block['bh'] else ''}")
+            print(f"| {v2_group_name(group)} | {label} | " + " | ".join(values) + " |")
     print(f"V9 cost: {len(report['cells'])} cells, {report['episodes']} episodes, {report.get('wall_s', float('nan')):.0f} s of wall "
           f"time, {report.get('cpu_s', float('nan')):.0f} CPU-s with {report['workers']} worker(s), "
           f"{report.get('cells_from_cache', 0)} cells read from the cache of an interrupted run; "

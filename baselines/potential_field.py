@@ -161,6 +161,20 @@ class BeaconVelocityEstimator(PerRobotState):
         return self.velocity_world_mps.copy()
 
 
+GAIN_PRESETS: dict[str, dict[str, float]] = {
+    # trial 25 of the study potential-field-tuned-v2, rounded to 3 significant digits
+    "tuned": {
+        "cruise_speed_mps": 0.198, "park_in_m": 0.0152, "park_out_m": 0.0325, "k_theta": 0.365,
+        "ghost_gain_per_m": 2.39, "repulsion_gain": 1.26, "influence_frac": 0.825, "clearance_m": 0.113,
+        "lookahead_m": 0.0499, "tracker_weight": 0.297, "feedforward_park_gain_per_s": 1.14,
+    },
+}
+"""Named gain settings of ``potential-field`` (policy spec ``potential-field@NAME``): the fields
+each one changes from the defaults (the defaults stay the paper's gains).  ``tuned``: the declared
+search of tools/tune_potential_field.py on the tuning seeds 1000-1999 (record and test results:
+docs/potential_field.md, "The tuned setting")."""
+
+
 class PotentialFieldController(FrontEndController):
     """The paper's potential-field formation controller; decentralised and vectorised.
 
@@ -171,6 +185,7 @@ class PotentialFieldController(FrontEndController):
 
     name = "potential-field"
     gains_class = PotentialFieldGains
+    gain_presets = GAIN_PRESETS
     gains: PotentialFieldGains
 
     def _build(self) -> None:
@@ -293,6 +308,7 @@ class CautiousPotentialFieldController(PotentialFieldController):
     learning; the three values were set before any evaluation of it."""
 
     name = "potential-field-cautious"
+    gain_presets: dict[str, dict[str, float]] = {}  # potential-field's presets are not this controller's: its defaults differ
 
     @classmethod
     def default_gains(cls) -> PotentialFieldGains:

@@ -59,10 +59,10 @@ from .stats import newcombe_paired_ci95
 DEFAULT_GRID_V2 = Path(__file__).parent / "grids" / "mechanisms_v2.yml"
 ACTIVE_TX_HZ = 10.0
 """Packet rate of an active robot, Hz (v1's)."""
-CPU_S_PER_ROBOT_STEP = 78.0 / (20 * 3000 * 10)
-"""CPU seconds per robot and step of an episode, from v1's 300 s cells (78 CPU-s for 20 episodes
-of 3,000 steps with 10 robots, 2 workers on this 2-core machine under load): the cost model of
-:func:`estimated_hours`."""
+CPU_S_PER_ROBOT_STEP = 1201.9 / 32_400_000
+"""CPU seconds per robot and step of an episode, measured by grid v2's own run (1,201.9 CPU-s for
+its 1,980 episodes, 32.4 M robot-steps: ``cpu_s`` in docs/results/mechanisms_v2.json; 37 CPU-us;
+v1's run on the engine of its day took 130): the cost model of :func:`estimated_hours`."""
 SCHEDULES = ("simultaneous", "simultaneous_equal_load", "simultaneous_tdma", "alternating", "adaptive")
 """The schedules of a v2 group: the baseline, the two controls, the two compared schedules."""
 WITH_INACTIVE_ROBOTS = ("alternating", "adaptive")
@@ -388,7 +388,7 @@ def dry_run_text(grid: MechanismsGridV2, workers: int = 2) -> str:
               f"endpoints = {len(tests) * len(grid.primary)} tests under Benjamini-Hochberg, q = {grid.q:g}"
               f" (secondary, not in the family: {', '.join(grid.secondary) or 'none'})",
               f"estimated {estimated_hours(grid, workers):.2f} h of wall time with {workers} worker(s) "
-              f"({estimated_hours(grid, 1):.2f} CPU-h at {CPU_S_PER_ROBOT_STEP * 1e6:.0f} CPU-us per robot-step, v1's rate)"]
+              f"({estimated_hours(grid, 1):.2f} CPU-h at {CPU_S_PER_ROBOT_STEP * 1e6:.0f} CPU-us per robot-step, grid v2's measured rate)"]
     return "\n".join(lines) + "\n"
 
 

@@ -26,15 +26,18 @@ GRID = """\
 policy: potential-field
 seeds: {first: 1000, count: 2}
 scenarios:
-  - {scenario: one_node_4, horizon_s: 1.5}
+  - {scenario: one_node_4, horizon_s: 1.0}
 channels:
   ideal: {radio_mac: ideal}
   aloha3: {radio_mac: aloha, radio_slots_per_step: 3}
 inactive_modes:
   scale0.25: {inactive_mode: scale, inactive_command_scale: 0.25}
 inactive_tx_duty: [1.0]
-schedules: [alternating, simultaneous]
+schedules: [simultaneous]
 """
+"""Two cells, two episodes of 10 steps each: one job for each node (the jobs' cost is not the point)."""
+OBJECT_STORE_BYTES = 75 * 1024 * 1024
+"""Each node's object store: Ray's smallest (the results are a few numbers)."""
 
 
 def doomed_or_not(item: tuple[str, str, int, mechanisms.CellJob]) -> dict[str, list[float]]:
@@ -47,7 +50,7 @@ def doomed_or_not(item: tuple[str, str, int, mechanisms.CellJob]) -> dict[str, l
     (Path(markers) / f"{index}_{node}_{uuid.uuid4().hex[:8]}").touch()
     if node == doomed:
         time.sleep(600)  # ended by the node's death
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 60
     while not any(doomed in p.name for p in Path(markers).iterdir()) and time.monotonic() < deadline:
         time.sleep(0.05)
     return mechanisms.cell_numbers(cell_job)
@@ -66,15 +69,20 @@ def _cell_jobs(tmp_path: Path) -> list[mechanisms.CellJob]:
 
 @pytest.fixture()
 def two_nodes():
-    """A head node (1 CPU) and a worker node (2 CPUs) on loopback; both stopped afterwards."""
+    """A head node and a worker node (1 CPU each, the smallest object store) on loopback; both
+    stopped afterwards."""
     cluster = cluster_utils.Cluster(initialize_head=True, connect=False, enable_token_auth=False,
                                     head_node_args={"num_cpus": 1, "include_dashboard": False,
+                                                    "include_log_monitor": False,  # log_to_driver is off anyway
+                                                    "no_monitor": True,  # no autoscaler: the nodes are fixed
                                                     "node_ip_address": "127.0.0.1",
+                                                    "object_store_memory": OBJECT_STORE_BYTES,
                                                     # a dead node is noticed in about a second, not 30 s
                                                     "_system_config": {"health_check_initial_delay_ms": 0,
                                                                        "health_check_period_ms": 300,
                                                                        "health_check_failure_threshold": 3}})
-    worker = cluster.add_node(num_cpus=2, node_ip_address="127.0.0.1")
+    worker = cluster.add_node(num_cpus=1, node_ip_address="127.0.0.1", object_store_memory=OBJECT_STORE_BYTES,
+                              include_log_monitor=False)
     cluster.wait_for_nodes()
     ray.init(address=cluster.address, log_to_driver=False, configure_logging=False)
     try:
@@ -106,7 +114,10 @@ def test_a_sweep_whose_worker_node_dies_completes_each_job_once_with_the_pools_n
     finally:
         sweep_over.set()
         killer.join()
-    pool = run_jobs(cell_jobs, workers=2, progress=False, worker=mechanisms.cell_numbers)  # spawn processes
+    # the process pool's numbers are one process's (tests/test_ray_sweeps.py, tests/test_evaluate.py):
+    # computed here, without starting a pool
+    pool = run_jobs(cell_jobs, workers=1, progress=False, worker=mechanisms.cell_numbers)
+    assert len(cell_jobs) == 2 and pool[0] != pool[1]  # two distinct results: a swapped or repeated one shows
     assert on_ray == pool  # every job once, in job order, with the process pool's numbers
     started = [p.name.split("_") for p in markers.iterdir()]
     lost = {int(index) for index, node, _ in started if node == worker.node_id}

@@ -248,6 +248,26 @@ def test_train_dry_run_lists_only_missing_runs(tmp_path, capsys):
     assert "seed_0" in out and "seed_2" in out
 
 
+def test_train_resumes_an_sb3_run_from_its_checkpoint_and_starts_any_other_unfinished_run_again(tmp_path, capsys):
+    path = _tiny_study(tmp_path)
+    data = yaml.safe_load(path.read_text())
+    data["methods"]["bm"] = {"backend": "benchmarl", "algo": "mappo"}
+    data["training"]["seeds"] = [0]
+    path.write_text(yaml.safe_dump(data))
+    study = load_study(path)
+    runs = tmp_path / "runs"
+    checkpointed = {"state": "training", "timesteps": 256, "checkpoint": {"path": "checkpoints/256", "sha256": "ab"}}
+    for name, status in [("still", checkpointed), ("same", {"state": "training", "timesteps": 0}), ("bm", checkpointed)]:
+        folder = run_folder(runs, study.track("only"), study.method(name), 0)
+        folder.mkdir(parents=True)
+        (folder / "status.yml").write_text(yaml.safe_dump(status))
+    assert study_mod.main(["--study", str(path), "train", "--runs", str(runs), "--dry-run"]) == 0
+    lines = {line.split("--out ")[1].split()[0].split("/")[-2]: line for line in capsys.readouterr().out.splitlines()}
+    assert "--resume" in lines["still"] and "--overwrite" not in lines["still"]  # SB3 resumes bit for bit
+    assert "--overwrite" in lines["same"] and "--resume" not in lines["same"]  # killed before its first checkpoint
+    assert "--overwrite" in lines["bm"] and "--resume" not in lines["bm"]  # BenchMARL's resume is not bit for bit
+
+
 def _recording_python(tmp_path: Path) -> tuple[Path, Path]:
     """An 'interpreter' that logs its arguments (the run it was asked for) and exits 0."""
     log = tmp_path / "ran.txt"

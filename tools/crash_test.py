@@ -4,8 +4,13 @@ Usage::
 
     python tools/crash_test.py --kills 20 --seed 0 [--timesteps 2048] [--work /tmp/crash]
     python tools/crash_test.py --command eval --command mechanisms --command frontier --kills 20 --seed 0
+    python tools/crash_test.py --command benchmarl --command rllib --command study --kills 10 --seed 0
 
-``--command`` (repeatable; default ``train``): ``train`` (below), ``eval`` (``swarm-eval`` with
+``--command`` (repeatable; default ``train``): ``train`` (below), ``benchmarl`` and ``rllib``
+(``swarm-train`` on those backends, resumed from their last periodic checkpoint, not bit for bit:
+below), ``study`` (``swarm-eval study train`` on a tiny study: one SB3 method, two seeds; run
+again after the kill, it resumes each SB3 run from its checkpoint, bit for bit, and starts a run
+without one again; its run folders are compared as ``train``'s), ``eval`` (``swarm-eval`` with
 ``--json``, ``--csv``, ``--plots`` and ``--gif``: two controllers, 2 episodes of ``one_node_4``),
 ``mechanisms`` (``swarm-eval mechanisms --cache`` on an 8-cell grid of ``one_node_4``, 1.5 s
 episodes, 2 seeds; with ``--json``, ``--markdown``, ``--figures``) and ``frontier`` (``swarm-eval
@@ -32,6 +37,19 @@ object's identity), ``evaluations.yml`` without its timing fields, the other rec
 (``status.yml``, ``timing.yml`` and ``tb/`` are per process and skipped).  It also counts, after
 each kill, the files that do not parse (YAML, zip, pickle) and the temporaries left behind, and
 after the resume any temporaries still there.  Prints one table row per command (markdown).
+
+For ``benchmarl`` and ``rllib`` (tiny runs: :data:`BACKEND_TINY`), whose resume is documented as
+not bit for bit, each trial's process group is killed at ``t ~ U(0, T)`` and the run continued
+with ``--resume`` when its ``status.yml`` names a checkpoint, else started again with
+``--overwrite``.  Its final policy then plays :data:`FINAL_EVAL_SEEDS` (20 episodes on the
+selection range) and its mean end deviation is compared with the reference run's 95 %
+Student-t interval (:func:`experiments.stats.mean_ci95`): ``identical`` (every episode's
+deviation equal to the reference's, bit for bit), ``within interval`` or ``outside interval``.
+After each kill it counts files that do not parse (YAML, JSON, torch, pickle) and a checkpoint
+that ``status.yml`` names but whose folder does not hash to its record; after the resume,
+anything of these left, temporaries included.  ``study`` and these kill the command's whole
+process group (the command in a session of its own), as a preempted job or a dead machine loses
+every process; ``train`` and the ``swarm-eval`` commands kill the command's own process.
 """
 
 from __future__ import annotations
@@ -58,6 +76,28 @@ sys.path.insert(0, str(ROOT))  # this checkout's experiments package (the damage
 TINY = ["--scenario", "one_node_4", "--n-envs", "2", "--set", "max_cycles=40", "--hp", "ppo.n_steps=32",
         "--hp", "ppo.batch_size=64", "--hp", "ppo.n_epochs=2", "--hp", "eval.freq_timesteps=512",
         "--hp", "eval.episodes=1", "--no-progress", "--no-tb", "--checkpoint-rollouts", "1"]
+BACKEND_TINY = {
+    "benchmarl": ["--backend", "benchmarl", "--algo", "mappo", "--scenario", "one_node_4", "--n-envs", "4", "--set",
+                  "max_cycles=20", "--hp", "experiment.on_policy_collected_frames_per_batch=80", "--hp",
+                  "experiment.on_policy_minibatch_size=40", "--hp", "experiment.on_policy_n_minibatch_iters=1", "--hp",
+                  "experiment.evaluation=false", "--hp", "eval.freq_timesteps=960", "--hp", "eval.episodes=1",
+                  "--no-progress", "--no-tb", "--checkpoint-every", "0", "--checkpoint-rollouts", "1"],
+    "rllib": ["--backend", "rllib", "--scenario", "one_node_4", "--n-envs", "2", "--set", "max_cycles=20", "--hp",
+              "ppo.train_batch_size_per_learner=160", "--hp", "ppo.minibatch_size=80", "--hp", "ppo.num_epochs=1", "--hp",
+              "eval.episodes=1", "--env-runners", "0", "--no-progress", "--no-tb", "--checkpoint-every", "0",
+              "--checkpoint-rollouts", "1"],
+}
+"""The tiny runs of the backends that resume, but not bit for bit (module docstring): BenchMARL
+MAPPO in batches of 80 frames x 4 robots = 320 robot-steps, an evaluation every 960; RLlib PPO in
+iterations of 160 robot-steps sampled by the driver (no env-runner actors); a checkpoint after
+every batch or iteration."""
+DEFAULT_TIMESTEPS = {"sb3": 2048, "benchmarl": 3200, "rllib": 1600}
+"""Robot-steps of each backend's run when ``--timesteps`` is not given (10 batches / iterations
+for benchmarl and rllib)."""
+FINAL_EVAL_SEEDS = range(2000, 2020)
+"""Episodes on which the final policies of benchmarl and rllib runs are compared (model
+selection range): 20 seeds, one end deviation each."""
+LOADER_PREFIX = {"sb3": "ppo", "benchmarl": "benchmarl", "rllib": "rllib"}
 SKIPPED = {"status.yml", "timing.yml", "tb", "command.txt"}
 """Per-process records: pids, resumes, wall times, the command line."""
 MODEL_MEMBERS = ("policy.pth", "policy.optimizer.pth", "pytorch_variables.pth")
@@ -67,8 +107,9 @@ def _env() -> dict[str, str]:
     return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
 
 
-def train_command(out: Path, timesteps: int, *extra: str) -> list[str]:
-    return [sys.executable, "-m", "training.train", *TINY, "--timesteps", str(timesteps), "--out", str(out), *extra]
+def train_command(out: Path, timesteps: int, *extra: str, backend: str = "sb3") -> list[str]:
+    tiny = TINY if backend == "sb3" else BACKEND_TINY[backend]
+    return [sys.executable, "-m", "training.train", *tiny, "--timesteps", str(timesteps), "--out", str(out), *extra]
 
 
 def run(command: list[str], log: Path, cwd: Path | None = None) -> int:
@@ -132,15 +173,22 @@ def damaged_files(folder: Path) -> list[str]:
     return bad
 
 
-def kill_after(command: list[str], seconds: float, log: Path, cwd: Path | None = None) -> bool:
-    """Start ``command``, SIGKILL it after ``seconds``; False if it ended by itself first."""
+def kill_after(command: list[str], seconds: float, log: Path, cwd: Path | None = None, group: bool = False) -> bool:
+    """Start ``command``, SIGKILL it after ``seconds``; False if it ended by itself first.  With
+    ``group``, the command runs in a session of its own and the kill goes to every process in it
+    (its ``swarm-train`` children, Ray's local processes), as when a job is preempted or its
+    machine dies; otherwise to the command's process alone."""
     with open(log, "a") as handle:
-        process = subprocess.Popen(command, env=_env(), stdout=handle, stderr=subprocess.STDOUT, cwd=cwd)
+        process = subprocess.Popen(command, env=_env(), stdout=handle, stderr=subprocess.STDOUT, cwd=cwd,
+                                   start_new_session=group)
     try:
         process.wait(timeout=seconds)
         return False
     except subprocess.TimeoutExpired:
-        process.send_signal(signal.SIGKILL)
+        if group:
+            os.killpg(process.pid, signal.SIGKILL)
+        else:
+            process.send_signal(signal.SIGKILL)
         process.wait()
         return True
 
@@ -180,6 +228,211 @@ def crash_train(kills: int, seed: int, timesteps: int, work: Path) -> dict[str, 
             got = fingerprint(out) if code == 0 else {}
             print(f"trial {trial}: exit {code}; differing: "
                   f"{sorted(k for k in expected if got.get(k) != expected[k])}; damage {damage}; left {left}", flush=True)
+    return row
+
+
+# -- benchmarl and rllib: resumed, not bit for bit -----------------------------------------------
+
+def final_deviations(out: Path, backend: str) -> list[float]:
+    """The end deviation (m) of the run's final policy on each of :data:`FINAL_EVAL_SEEDS`, on the
+    run's own config (deterministic actions)."""
+    from experiments.policies import run_episodes
+    from swarm_env.metrics import EPISODE_METRICS
+    from training.run_folder import RunFolder
+
+    results = run_episodes(RunFolder.read(out).config(), f"{LOADER_PREFIX[backend]}:{out}", list(FINAL_EVAL_SEEDS))
+    return [float(EPISODE_METRICS["deviation_m"].value(r.summary)) for r in results]
+
+
+def backend_damage(folder: Path) -> list[str]:
+    """Files of a benchmarl or rllib run folder that do not parse (YAML, JSON, torch, pickle), a
+    checkpoint that ``status.yml`` names whose folder does not hash to its record (the one thing
+    ``--resume`` trusts), and temporaries (``(temporary)``)."""
+    import torch
+
+    from training.run_folder import sha256_of
+
+    bad = []
+    for path in sorted(folder.rglob("*")):
+        name = path.relative_to(folder).as_posix()
+        if ".tmp" in path.name:
+            bad.append(f"{name} (temporary)")
+            continue
+        if path.is_dir() or name.startswith("tb"):
+            continue
+        try:
+            if path.suffix == ".yml":
+                yaml.safe_load(path.read_text())
+            elif path.suffix == ".json":
+                json.loads(path.read_text())
+            elif path.suffix == ".pt":
+                torch.load(path, map_location="cpu", weights_only=False)
+            elif path.suffix == ".pkl":
+                with open(path, "rb") as handle:
+                    pickle.load(handle)
+        except Exception as exc:  # noqa: BLE001 - any failure to parse is what we count
+            bad.append(f"{name} ({type(exc).__name__})")
+    try:
+        checkpoint = (yaml.safe_load((folder / "status.yml").read_text()) or {}).get("checkpoint")
+    except (OSError, yaml.YAMLError):
+        checkpoint = None  # a status.yml that does not parse is counted above
+    if checkpoint and sha256_of(folder / checkpoint["path"]) != checkpoint["sha256"]:
+        bad.append(f"{checkpoint['path']} (differs from the sha256 status.yml records)")
+    return bad
+
+
+def recorded_checkpoint(folder: Path) -> bool:
+    """Whether the run folder's ``status.yml`` names a periodic checkpoint (what ``--resume`` needs)."""
+    try:
+        return bool((yaml.safe_load((folder / "status.yml").read_text()) or {}).get("checkpoint"))
+    except (OSError, yaml.YAMLError, AttributeError):
+        return False
+
+
+def crash_backend(backend: str, kills: int, seed: int, timesteps: int, work: Path) -> dict[str, object]:
+    """Trials of a benchmarl or rllib run killed at ``U(0, T)`` (its process group) and resumed;
+    their final policies compared with the reference's on :data:`FINAL_EVAL_SEEDS`."""
+    from experiments.stats import mean_ci95
+
+    work = work / backend
+    work.mkdir(parents=True, exist_ok=True)
+    reference = work / "reference"
+    shutil.rmtree(reference, ignore_errors=True)
+    start = time.monotonic()
+    log = work / "reference.log"
+    log.unlink(missing_ok=True)
+    assert run(train_command(reference, timesteps, backend=backend), log) == 0, log.read_text()
+    wall = time.monotonic() - start
+    expected = final_deviations(reference, backend)
+    mean, low, high = mean_ci95(expected)
+    print(f"{backend} reference: {wall:.1f} s; final deviation {mean:.4f} m, 95 % interval [{low:.4f}, {high:.4f}] "
+          f"over seeds {FINAL_EVAL_SEEDS.start}-{FINAL_EVAL_SEEDS.stop - 1}", flush=True)
+    rng = np.random.Generator(np.random.PCG64(seed))
+    row = {"trials": kills, "kills": 0, "resumes": 0, "restarts": 0, "identical": 0, "within interval": 0,
+           "outside interval": 0, "damaged after kill": 0, "left after resume": 0, "wall_s": round(wall, 1),
+           "reference deviation_m": f"{mean:.4f} [{low:.4f}, {high:.4f}]", "trial means": []}
+    for trial in range(kills):
+        out = work / f"trial_{trial}"
+        shutil.rmtree(out, ignore_errors=True)
+        log = work / f"trial_{trial}.log"
+        log.unlink(missing_ok=True)
+        code = 0
+        if kill_after(train_command(out, timesteps, backend=backend), float(rng.uniform(0.0, wall)), log, group=True):
+            row["kills"] += 1
+            damage = backend_damage(out) if out.is_dir() else []
+            row["damaged after kill"] += sum(1 for d in damage if "(temporary)" not in d)
+            if any("(temporary)" not in d for d in damage):
+                print(f"{backend} trial {trial}: damaged after the kill: {damage}", flush=True)
+            # killed before its first checkpoint, --resume would refuse (and cost a Ray or torch start to say
+            # so): started again with --overwrite, as swarm-eval study train decides (continue_flag)
+            if recorded_checkpoint(out):
+                code = run(train_command(out, timesteps, "--resume", backend=backend), log)
+                row["resumes"] += 1
+            else:
+                row["restarts"] += 1
+                code = run(train_command(out, timesteps, "--overwrite", backend=backend), log)
+        left = backend_damage(out)
+        row["left after resume"] += len(left)
+        if code != 0:
+            row["outside interval"] += 1
+            print(f"{backend} trial {trial}: exit {code}; left {left}", flush=True)
+            continue
+        got = final_deviations(out, backend)
+        trial_mean = float(np.mean(got))
+        row["trial means"].append(round(trial_mean, 4))
+        if got == expected:
+            row["identical"] += 1
+        elif low <= trial_mean <= high:
+            row["within interval"] += 1
+        else:
+            row["outside interval"] += 1
+            print(f"{backend} trial {trial}: final deviation {trial_mean:.4f} m outside [{low:.4f}, {high:.4f}]", flush=True)
+        if left:
+            print(f"{backend} trial {trial}: left after the resume: {left}", flush=True)
+        with open(work / "progress.jsonl", "a") as handle:  # the row so far, for a run stopped before its end
+            handle.write(json.dumps({"trial": trial, **row, "trials": trial + 1}) + "\n")
+    return row
+
+
+# -- swarm-eval study train: rerun the same command ----------------------------------------------
+
+def tiny_study(work: Path) -> Path:
+    """The declared study cut down to one track (``one_node_4``, 40-step episodes), one method
+    (SB3 PPO), two training seeds, 4,096 robot-steps each (two rollouts of 4 copies x 128 steps x
+    4 robots), an evaluation every 2,048 on one selection seed."""
+    from experiments.frontier import DEFAULT_STUDY
+
+    data = yaml.safe_load(DEFAULT_STUDY.read_text())
+    data["methods"] = {"ppo": {"backend": "sb3", "algo": "ppo"}}
+    data["training"].update(seeds=[0, 1], robot_steps=4096, eval_every_robot_steps=2048)
+    data["selection"]["seeds"] = {"first": 2000, "count": 1}
+    data["test"]["scenarios"] = {"short": {"scenario": "one_node_4", "set": {"max_cycles": 40}}}
+    data["tracks"] = {"only": {"train": {"scenario": "one_node_4", "set": {"max_cycles": 40}}, "test": ["short"]}}
+    path = work / "study.yml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def study_fingerprint(runs: Path) -> dict[str, str]:
+    """:func:`fingerprint` of every run folder under ``runs`` (``TRACK/METHOD/seed_S``), keyed by its path."""
+    return {f"{folder.relative_to(runs).as_posix()}/{name}": digest
+            for folder in sorted(runs.glob("*/*/seed_*")) if folder.is_dir()
+            for name, digest in fingerprint(folder).items()}
+
+
+def study_damage(runs: Path) -> list[str]:
+    """:func:`damaged_files` of every run folder under ``runs``, keyed by its path."""
+    return [f"{folder.relative_to(runs).as_posix()}/{d}" for folder in sorted(runs.glob("*/*/seed_*")) if folder.is_dir()
+            for d in damaged_files(folder)]
+
+
+def crash_study(kills: int, seed: int, work: Path) -> dict[str, object]:
+    """Trials of ``swarm-eval study train`` killed at ``U(0, T)`` (its process group: the study
+    and the ``swarm-train`` it runs) and run again with the same command; every run folder
+    compared with the uninterrupted study's as :func:`crash_train` compares one."""
+    work = work / "study"
+    work.mkdir(parents=True, exist_ok=True)
+    command = [sys.executable, "-m", "experiments.evaluate", "study", "--study", str(tiny_study(work)), "train",
+               "--runs", "runs"]
+    reference = work / "reference"
+    shutil.rmtree(reference, ignore_errors=True)
+    reference.mkdir()
+    start = time.monotonic()
+    log = reference / "run.log"
+    assert run(command, log, cwd=reference) == 0, log.read_text()
+    wall = time.monotonic() - start
+    expected = study_fingerprint(reference / "runs")
+    rng = np.random.Generator(np.random.PCG64(seed))
+    row = {"trials": kills, "kills": 0, "reruns": 0, "runs resumed": 0, "runs restarted": 0, "identical": 0, "differing": 0,
+           "damaged after kill": 0, "left after rerun": 0, "wall_s": round(wall, 1)}
+    for trial in range(kills):
+        out = work / f"trial_{trial}"
+        shutil.rmtree(out, ignore_errors=True)
+        out.mkdir()
+        log = out / "run.log"
+        code = 0
+        if kill_after(command, float(rng.uniform(0.0, wall)), log, cwd=out, group=True):
+            row["kills"] += 1
+            damage = study_damage(out / "runs")
+            row["damaged after kill"] += sum(1 for d in damage if "(temporary)" not in d)
+            if any("(temporary)" not in d for d in damage):
+                print(f"study trial {trial}: damaged after the kill: {damage}", flush=True)
+            code = run(command, log, cwd=out)
+            row["reruns"] += 1
+        # the rerun's "running: ..." lines (the killed run's found empty folders, so named no flag)
+        lines = [line for line in log.read_text().splitlines() if line.startswith("running: ")]
+        row["runs resumed"] += sum(1 for line in lines if line.endswith(" --resume"))
+        row["runs restarted"] += sum(1 for line in lines if line.endswith(" --overwrite"))
+        left = study_damage(out / "runs")
+        row["left after rerun"] += len(left)
+        same = code == 0 and study_fingerprint(out / "runs") == expected
+        row["identical" if same else "differing"] += 1
+        if not same or left:
+            got = study_fingerprint(out / "runs") if code == 0 else {}
+            print(f"study trial {trial}: exit {code}; differing: "
+                  f"{sorted(k for k in {*expected, *got} if got.get(k) != expected.get(k))}; left {left}", flush=True)
+        with open(work / "progress.jsonl", "a") as handle:
+            handle.write(json.dumps({"trial": trial, **row, "trials": trial + 1}) + "\n")
     return row
 
 
@@ -336,7 +589,12 @@ def crash_rerun(name: str, kills: int, seed: int, work: Path) -> dict[str, objec
     return row
 
 
+BACKEND_LABELS = {
+    "benchmarl": "swarm-train benchmarl mappo one_node_4 (batches of 320 robot-steps)",
+    "rllib": "swarm-train rllib ppo one_node_4 (iterations of 160 robot-steps)",
+}
 ROW_LABELS = {
+    "study": "swarm-eval study train (1 method x 2 seeds x 4096 robot-steps, one_node_4)",
     "eval": "swarm-eval --json --csv --plots --gif (2 controllers x 2 episodes, one_node_4)",
     "mechanisms": "swarm-eval mechanisms --cache (8 cells x 2 seeds, one_node_4 1.5 s)",
     "frontier": "swarm-eval frontier --cache (2 settings x 3 episodes, one_node_4)",
@@ -345,28 +603,36 @@ ROW_LABELS = {
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--command", action="append", choices=["train", *ROW_LABELS], default=None,
+    parser.add_argument("--command", action="append", choices=["train", *BACKEND_LABELS, *ROW_LABELS], default=None,
                         help="what to kill (repeatable; default train)")
     parser.add_argument("--kills", type=int, default=10, help="trials per command (each kills the run once, if it still runs)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the kill moments")
-    parser.add_argument("--timesteps", type=int, default=2048, help="robot-steps of the swarm-train run")
+    parser.add_argument("--timesteps", type=int, default=None,
+                        help="robot-steps of the swarm-train run (default: 2048 sb3, 3200 benchmarl, 1600 rllib)")
     parser.add_argument("--work", default="/tmp/crash_test", help="scratch folder")
     args = parser.parse_args()
     rows = {}
     for name in args.command or ["train"]:
         if name == "train":
-            rows[f"swarm-train sb3 one_node_4 {args.timesteps} steps"] = crash_train(args.kills, args.seed, args.timesteps,
-                                                                                  Path(args.work))
+            timesteps = args.timesteps or DEFAULT_TIMESTEPS["sb3"]
+            rows[f"swarm-train sb3 one_node_4 {timesteps} steps"] = crash_train(args.kills, args.seed, timesteps,
+                                                                             Path(args.work))
+        elif name in BACKEND_LABELS:
+            timesteps = args.timesteps or DEFAULT_TIMESTEPS[name]
+            rows[f"{BACKEND_LABELS[name]}, {timesteps} steps"] = crash_backend(name, args.kills, args.seed, timesteps,
+                                                                             Path(args.work))
+        elif name == "study":
+            rows[ROW_LABELS[name]] = crash_study(args.kills, args.seed, Path(args.work))
         else:
             rows[ROW_LABELS[name]] = crash_rerun(name, args.kills, args.seed, Path(args.work))
         label, row = list(rows.items())[-1]
         print(f"done: {label}: {row}", flush=True)
-    first = next(iter(rows.values()))
-    print("| command | " + " | ".join(first) + " |")
-    print("|---" * (len(first) + 1) + "|")
-    for label, row in rows.items():
+    for label, row in rows.items():  # one table per row shape (the backends not bit for bit have interval columns)
+        print("| command | " + " | ".join(row) + " |")
+        print("|---" * (len(row) + 1) + "|")
         print(f"| {label} | " + " | ".join(str(v) for v in row.values()) + " |")
-    return 0 if all(row["differing"] == 0 and row["damaged after kill"] == 0 and row["left after resume"] == 0
+    return 0 if all(row.get("differing", 0) == 0 and row.get("outside interval", 0) == 0 and row["damaged after kill"] == 0
+                    and row.get("left after resume", 0) == 0 and row.get("left after rerun", 0) == 0
                     for row in rows.values()) else 1
 
 

@@ -15,7 +15,7 @@ import yaml
 
 from .spec import Method, Study, Track
 
-__all__ = ["PROG", "claimed", "run_folder", "run_state", "train_command", "train_runs"]
+__all__ = ["PROG", "claimed", "continue_flag", "run_folder", "run_state", "train_command", "train_runs"]
 
 PROG = "swarm-eval study"
 
@@ -49,6 +49,19 @@ def run_state(folder: Path) -> str | None:
     if not status.is_file():
         return None
     return (yaml.safe_load(status.read_text()) or {}).get("state")
+
+
+def continue_flag(folder: Path, method: Method) -> str:
+    """How an unfinished run in ``folder`` goes on: ``--resume`` from the periodic checkpoint its
+    ``status.yml`` names when the backend resumes bit for bit (SB3: the run ends as an
+    uninterrupted one would), else ``--overwrite`` (started again: BenchMARL's and RLlib's resumes
+    are not bit for bit, and the study's numbers must not depend on where a run was stopped)."""
+    status = folder / "status.yml"
+    try:
+        checkpoint = (yaml.safe_load(status.read_text()) or {}).get("checkpoint") if status.is_file() else None
+    except (yaml.YAMLError, AttributeError, UnicodeDecodeError):
+        checkpoint = None  # swarm-train --resume would refuse it: start again
+    return "--resume" if method.backend == "sb3" and checkpoint else "--overwrite"
 
 
 @contextlib.contextmanager
@@ -86,7 +99,7 @@ def train_runs(study: Study, runs: Path, only: Sequence[str], tracks: Sequence[s
                 continue
             command = [python, "-m", "training.train", *train_command(study, track, method, seed, runs)]
             if folder.exists() and any(folder.iterdir()):
-                command.append("--overwrite")  # an unfinished run starts again
+                command.append(continue_flag(folder, method))
             print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
             if dry_run:
                 continue

@@ -47,7 +47,11 @@ Student-t interval (:func:`experiments.stats.mean_ci95`): ``identical`` (every e
 deviation equal to the reference's, bit for bit), ``within interval`` or ``outside interval``.
 After each kill it counts files that do not parse (YAML, JSON, torch, pickle) and a checkpoint
 that ``status.yml`` names but whose folder does not hash to its record; after the resume,
-anything of these left, temporaries included.  ``study`` and these kill the command's whole
+anything of these left, temporaries included.  In these and ``study`` the kill moment is
+``u W`` with ``u ~ U(0, 1)`` (seeded) and ``W`` the wall time of the latest run that was not
+killed (the reference's at first): on a machine whose load changes, ``W`` follows the runs' own
+length (a reference run under a load spike once put 14 of 15 moments after their runs' end).
+``study`` and these kill the command's whole
 process group (the command in a session of its own), as a preempted job or a dead machine loses
 every process; ``train`` and the ``swarm-eval`` commands kill the command's own process.
 """
@@ -281,6 +285,24 @@ def backend_damage(folder: Path) -> list[str]:
     return bad
 
 
+RAY_START_TIMEOUT = "The current node timed out during startup"
+"""Ray's error when its local node does not start within its fixed 30 s (a loaded machine)."""
+
+
+def run_starting_ray(command: list[str], log: Path, row: dict[str, object]) -> int:
+    """:func:`run`, run again (up to 3 times, counted in ``row["ray start retries"]``) when it
+    failed because Ray's local node did not start in time: nothing was trained then."""
+    for _ in range(3):
+        before = log.stat().st_size if log.exists() else 0
+        code = run(command, log)
+        with open(log, "rb") as handle:
+            handle.seek(before)
+            if code == 0 or RAY_START_TIMEOUT.encode() not in handle.read():
+                return code
+        row["ray start retries"] = int(row.get("ray start retries", 0)) + 1
+    return code
+
+
 def recorded_checkpoint(folder: Path) -> bool:
     """Whether the run folder's ``status.yml`` names a periodic checkpoint (what ``--resume`` needs)."""
     try:
@@ -301,23 +323,29 @@ def crash_backend(backend: str, kills: int, seed: int, timesteps: int, work: Pat
     start = time.monotonic()
     log = work / "reference.log"
     log.unlink(missing_ok=True)
-    assert run(train_command(reference, timesteps, backend=backend), log) == 0, log.read_text()
+    assert run_starting_ray(train_command(reference, timesteps, backend=backend), log, {}) == 0, log.read_text()
     wall = time.monotonic() - start
     expected = final_deviations(reference, backend)
     mean, low, high = mean_ci95(expected)
     print(f"{backend} reference: {wall:.1f} s; final deviation {mean:.4f} m, 95 % interval [{low:.4f}, {high:.4f}] "
           f"over seeds {FINAL_EVAL_SEEDS.start}-{FINAL_EVAL_SEEDS.stop - 1}", flush=True)
     rng = np.random.Generator(np.random.PCG64(seed))
+    window = wall  # the latest uninterrupted run's wall time (module docstring)
     row = {"trials": kills, "kills": 0, "resumes": 0, "restarts": 0, "identical": 0, "within interval": 0,
            "outside interval": 0, "damaged after kill": 0, "left after resume": 0, "wall_s": round(wall, 1),
-           "reference deviation_m": f"{mean:.4f} [{low:.4f}, {high:.4f}]", "trial means": []}
+           "ray start retries": 0, "reference deviation_m": f"{mean:.4f} [{low:.4f}, {high:.4f}]", "trial means": []}
     for trial in range(kills):
         out = work / f"trial_{trial}"
         shutil.rmtree(out, ignore_errors=True)
         log = work / f"trial_{trial}.log"
         log.unlink(missing_ok=True)
         code = 0
-        if kill_after(train_command(out, timesteps, backend=backend), float(rng.uniform(0.0, wall)), log, group=True):
+        started = time.monotonic()
+        killed = kill_after(train_command(out, timesteps, backend=backend), float(rng.uniform(0.0, 1.0)) * window, log,
+                            group=True)
+        if not killed:
+            window = time.monotonic() - started
+        else:
             row["kills"] += 1
             damage = backend_damage(out) if out.is_dir() else []
             row["damaged after kill"] += sum(1 for d in damage if "(temporary)" not in d)
@@ -326,11 +354,11 @@ def crash_backend(backend: str, kills: int, seed: int, timesteps: int, work: Pat
             # killed before its first checkpoint, --resume would refuse (and cost a Ray or torch start to say
             # so): started again with --overwrite, as swarm-eval study train decides (continue_flag)
             if recorded_checkpoint(out):
-                code = run(train_command(out, timesteps, "--resume", backend=backend), log)
+                code = run_starting_ray(train_command(out, timesteps, "--resume", backend=backend), log, row)
                 row["resumes"] += 1
             else:
                 row["restarts"] += 1
-                code = run(train_command(out, timesteps, "--overwrite", backend=backend), log)
+                code = run_starting_ray(train_command(out, timesteps, "--overwrite", backend=backend), log, row)
         left = backend_damage(out)
         row["left after resume"] += len(left)
         if code != 0:
@@ -403,6 +431,7 @@ def crash_study(kills: int, seed: int, work: Path) -> dict[str, object]:
     wall = time.monotonic() - start
     expected = study_fingerprint(reference / "runs")
     rng = np.random.Generator(np.random.PCG64(seed))
+    window = wall  # the latest uninterrupted run's wall time (module docstring)
     row = {"trials": kills, "kills": 0, "reruns": 0, "runs resumed": 0, "runs restarted": 0, "identical": 0, "differing": 0,
            "damaged after kill": 0, "left after rerun": 0, "wall_s": round(wall, 1)}
     for trial in range(kills):
@@ -411,7 +440,11 @@ def crash_study(kills: int, seed: int, work: Path) -> dict[str, object]:
         out.mkdir()
         log = out / "run.log"
         code = 0
-        if kill_after(command, float(rng.uniform(0.0, wall)), log, cwd=out, group=True):
+        started = time.monotonic()
+        killed = kill_after(command, float(rng.uniform(0.0, 1.0)) * window, log, cwd=out, group=True)
+        if not killed:
+            window = time.monotonic() - started
+        else:
             row["kills"] += 1
             damage = study_damage(out / "runs")
             row["damaged after kill"] += sum(1 for d in damage if "(temporary)" not in d)

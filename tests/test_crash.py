@@ -102,6 +102,25 @@ def test_a_new_run_refuses_a_folder_with_foreign_dotfiles_but_not_run_temporarie
     assert sorted(p.name for p in out.iterdir()) == ["status.yml"]
 
 
+def test_overwrite_refuses_a_run_whose_process_is_alive_and_takes_one_whose_process_died(tmp_path):
+    import socket
+
+    out = tmp_path / "run"
+    out.mkdir()
+    alive = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        (out / "status.yml").write_text(yaml.safe_dump({"state": "training", "pid": alive.pid,
+                                                        "host": socket.gethostname()}))
+        with pytest.raises(RunFolderError, match=f"still training \\(process {alive.pid}"):
+            RunFolder(out, overwrite=True)
+        assert (out / "status.yml").exists()  # refused before anything was removed
+    finally:
+        alive.kill()
+        alive.wait()
+    RunFolder(out, overwrite=True)  # the process is gone: the folder is the run's to replace
+    assert yaml.safe_load((out / "status.yml").read_text())["pid"] == os.getpid()
+
+
 def _weights(folder: Path) -> bytes:
     import zipfile
 

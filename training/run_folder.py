@@ -293,6 +293,8 @@ class RunFolder:
                 f"--out {self.path} is not empty (it holds {', '.join(entries[:6])}{', ...' if len(entries) > 6 else ''}): "
                 "pass --resume to continue the run in it, or --overwrite to replace it"
             )
+        if entries:
+            self._refuse_a_live_run()
         foreign = [name for name in entries if name not in RUN_FILES and not is_run_temporary(name)]
         if foreign:
             raise RunFolderError(
@@ -307,6 +309,22 @@ class RunFolder:
                                        "files": {}, "resumes": [], "software": software_versions()}
         self.mark_process()
         self.write_status()
+
+    def _refuse_a_live_run(self) -> None:
+        """``--overwrite`` of a run still training in a process alive on this host (a study rerun
+        while a killed study's ``swarm-train`` child goes on, say) would delete the files it writes."""
+        import socket
+
+        try:
+            status = yaml.safe_load((self.path / STATUS_FILE).read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, yaml.YAMLError):
+            return  # no readable record: nothing says a run is alive
+        if not isinstance(status, dict) or status.get("state") != "training" or status.get("host") != socket.gethostname():
+            return
+        pid = status.get("pid")
+        if isinstance(pid, int) and not isinstance(pid, bool) and process_alive(pid, status.get("host")):
+            raise RunFolderError(f"--out {self.path}: the run in it is still training (process {pid} on "
+                                 f"{status.get('host')}); stop it first, --overwrite would delete the files it writes")
 
     @staticmethod
     def read(path: str | os.PathLike[str]) -> RunRecords:

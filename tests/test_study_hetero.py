@@ -129,24 +129,49 @@ def test_a_bad_stop_rule_in_the_table_is_named(tmp_path):
         load_study(path)
 
 
-def test_the_runner_resumes_an_unfinished_run_from_its_checkpoint(tmp_path, capsys):
-    from experiments import study as study_mod
+def _plant_states(root, study, states):
     from experiments.study import run_folder
 
-    path = _study_file(tmp_path)
-    study = load_study(path)
-    runs = tmp_path / "runs"
     track, method = study.track("hetero"), study.method("mappo_per_type")
-    states = {0: {"state": "training", "checkpoint": {"path": "checkpoints/640", "sha256": "0" * 64}},
-              1: {"state": "training"},  # killed before its first checkpoint
-              2: {"state": "complete"}}
     for seed, status in states.items():
-        folder = run_folder(runs, track, method, seed)
+        folder = run_folder(root, track, method, seed)
         folder.mkdir(parents=True)
         (folder / "status.yml").write_text(yaml.safe_dump(status))
+
+
+def _planned(capsys) -> dict[str, str]:
+    return {line.split("--seed ")[1].split()[0]: line for line in capsys.readouterr().out.splitlines()
+            if line.startswith("would run:")}
+
+
+CHECKPOINTED = {"state": "training", "checkpoint": {"path": "checkpoints/640", "sha256": "0" * 64}}
+
+
+def test_study_run_resumes_an_unfinished_benchmarl_run_from_its_checkpoint(tmp_path, capsys):
+    # the long studies' runner (swarm-eval study run): a run goes on from its periodic checkpoint
+    # (not bit for bit on BenchMARL: docs/training.md), one killed before it starts again
+    from experiments import study as study_mod
+
+    path = _study_file(tmp_path)
+    runs = tmp_path / "runs"
+    _plant_states(runs / ".work", load_study(path), {0: CHECKPOINTED, 1: {"state": "training"}})
+    assert study_mod.main(["--study", str(path), "run", "--runs", str(runs), "--only", "mappo_per_type", "--dry-run"]) == 0
+    lines = _planned(capsys)
+    assert lines["0"].endswith("--resume") and lines["1"].endswith("--overwrite")
+    assert not lines["2"].endswith(("--resume", "--overwrite"))  # not started
+
+
+def test_study_train_starts_an_unfinished_benchmarl_run_again(tmp_path, capsys):
+    # v1's swarm-eval study train resumes only what resumes bit for bit (SB3), so its numbers do
+    # not depend on where a run was stopped
+    from experiments import study as study_mod
+
+    path = _study_file(tmp_path)
+    runs = tmp_path / "runs"
+    _plant_states(runs, load_study(path), {0: CHECKPOINTED, 1: {"state": "training"}, 2: {"state": "complete"}})
     assert study_mod.main(["--study", str(path), "train", "--runs", str(runs), "--only", "mappo_per_type",
                            "--dry-run"]) == 0
-    lines = {line.split("--seed ")[1].split()[0]: line for line in capsys.readouterr().out.splitlines()
-             if line.startswith("would run:")}
-    assert lines["0"].endswith("--resume") and lines["1"].endswith("--overwrite")
+    lines = _planned(capsys)
+    assert lines["0"].endswith("--overwrite") and lines["1"].endswith("--overwrite")
     assert "2" not in lines and not lines["3"].endswith(("--resume", "--overwrite"))  # complete; not started
+

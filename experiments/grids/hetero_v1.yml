@@ -1,4 +1,4 @@
-# The heterogeneous learned study (swarm-eval study --study experiments/grids/hetero_v1.yml): MAPPO
+# The heterogeneous learned study (swarm-eval study --study experiments/grids/hetero_v1.yml run ...): MAPPO
 # with one policy shared by every robot against MAPPO with one policy per robot type (BenchMARL
 # agent groups, swarm-train --group-by type), on hetero_10 (three robot types in typed slots).
 # Declared before any of its results were computed; nothing below is changed after a result is

@@ -14,7 +14,9 @@ committed, so the runner keeps two folders:
   and ``git commit``s that one folder, with a message naming the run, as soon as it is written;
 - the **work folder** ``RUNS/.work/...`` (ignored by git: :data:`GITIGNORE`): the run while it
   trains, with its crash-safe checkpoints; a run interrupted on this machine continues from
-  them (``swarm-train --resume``), one lost with its machine starts again.
+  them (``swarm-train --resume``: bit for bit on SB3, not on BenchMARL or RLlib, whose resumed
+  runs end within their evaluation's interval, docs/robustness.md; a run of hours is not started
+  again for that), one lost with its machine starts again.
 
 A run is finished when its study folder holds :data:`RUN_RECORD`; the runner skips those and
 starts (or resumes) the others in the study's order (:func:`planned_runs`: seed by seed, every

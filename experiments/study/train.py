@@ -15,7 +15,7 @@ import yaml
 
 from .spec import Method, Study, Track
 
-__all__ = ["PROG", "claimed", "has_checkpoint", "run_folder", "run_state", "train_command", "train_runs"]
+__all__ = ["PROG", "claimed", "continue_flag", "run_folder", "run_state", "train_command", "train_runs"]
 
 PROG = "swarm-eval study"
 
@@ -75,10 +75,16 @@ def run_state(folder: Path) -> str | None:
     return _status(folder).get("state")
 
 
-def has_checkpoint(folder: Path) -> bool:
-    """Whether an unfinished run's ``status.yml`` names a periodic checkpoint to resume from."""
-    status = _status(folder)
-    return status.get("state") not in (None, "complete") and bool(status.get("checkpoint"))
+def continue_flag(folder: Path, method: Method) -> str:
+    """How an unfinished run in ``folder`` goes on: ``--resume`` from the periodic checkpoint its
+    ``status.yml`` names when the backend resumes bit for bit (SB3: the run ends as an
+    uninterrupted one would), else ``--overwrite`` (started again: BenchMARL's and RLlib's resumes
+    are not bit for bit, and the study's numbers must not depend on where a run was stopped)."""
+    try:
+        checkpoint = _status(folder).get("checkpoint")
+    except (yaml.YAMLError, AttributeError, UnicodeDecodeError):
+        checkpoint = None  # swarm-train --resume would refuse it: start again
+    return "--resume" if method.backend == "sb3" and checkpoint else "--overwrite"
 
 
 @contextlib.contextmanager
@@ -115,10 +121,8 @@ def train_runs(study: Study, runs: Path, only: Sequence[str], tracks: Sequence[s
                 print(f"{folder}: complete, skipped")
                 continue
             command = [python, "-m", "training.train", *train_command(study, track, method, seed, runs)]
-            if has_checkpoint(folder):
-                command.append("--resume")  # an unfinished run goes on from its last periodic checkpoint
-            elif folder.exists() and any(folder.iterdir()):
-                command.append("--overwrite")  # one killed before its first checkpoint starts again
+            if folder.exists() and any(folder.iterdir()):
+                command.append(continue_flag(folder, method))
             print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
             if dry_run:
                 continue

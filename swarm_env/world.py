@@ -195,15 +195,8 @@ class _SpaceDriver:
     def substep_kinematic(self, speed_mps: np.ndarray, turn_rate_radps: np.ndarray) -> None:
         """Drive the control bodies at the commanded unicycle velocities for one substep."""
         self._check_ready()
-        rows = self._read_all()
-        robots = rows[self._robot_rows]
-        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
-        velocities = self._write_values
-        velocities[:] = rows[:, 3:6]  # dynamic rows keep their own velocities
-        control = self._control_rows
-        velocities[control, 0] = speed_mps * np.cos(headings)
-        velocities[control, 1] = speed_mps * np.sin(headings)
-        velocities[control, 2] = turn_rate_radps
+        _control_velocities(self._read_all(), self._robot_rows, self._control_rows, self._lead_s,
+                            speed_mps, turn_rate_radps, out=self._write_values)
         self._write_bodies(_VELOCITY_FIELDS)
         _step_space(self.space, self._physics.substep_s)
 
@@ -476,18 +469,28 @@ class WorldBatch:
             raise RuntimeError("WorldBatch(drives=False) only reads its worlds")
         self._ready(worlds)
         reads = np.concatenate([world._read_all() for world in worlds])
-        robots = reads[self._robot_rows]
-        headings = robots[:, 0] + self._lead_s * robots[:, 5]  # the heading while the new velocity acts
-        velocities = self._write_values
-        velocities[:] = reads[:, 3:6]  # dynamic rows keep their own velocities
-        control = self._control_rows
-        velocities[control, 0] = speed_mps * np.cos(headings)
-        velocities[control, 1] = speed_mps * np.sin(headings)
-        velocities[control, 2] = turn_rate_radps
+        _control_velocities(reads, self._robot_rows, self._control_rows, self._lead_s, speed_mps, turn_rate_radps,
+                            out=self._write_values)
         substep_s = self._substep_s
         for world in worlds:
             world._write_bodies(_VELOCITY_FIELDS)
             _step_space(world.space, substep_s)
+
+
+def _control_velocities(rows: np.ndarray, robot_rows: Any, control_rows: Any, lead_s: float,
+                        speed_mps: np.ndarray, turn_rate_radps: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """The body velocities of one substep, written into ``out`` (bodies, 3): the unicycle command
+    on the control bodies (``control_rows``), along each robot's heading as it will be while the
+    new velocity acts (the read heading plus ``lead_s`` of its turn rate; ``rows`` as read: angle,
+    x, y, vx, vy, angular velocity, ``robot_rows`` the robots' rows); every other body keeps the
+    velocity it was read with."""
+    robots = rows[robot_rows]
+    headings = robots[:, 0] + lead_s * robots[:, 5]
+    out[:] = rows[:, 3:6]
+    out[control_rows, 0] = speed_mps * np.cos(headings)
+    out[control_rows, 1] = speed_mps * np.sin(headings)
+    out[control_rows, 2] = turn_rate_radps
+    return out
 
 
 def _batched_data(buffer: pmb.Buffer, fields: pmb.BodyFields) -> Any:

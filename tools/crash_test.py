@@ -152,26 +152,45 @@ def fingerprint(folder: Path) -> dict[str, str]:
     return out
 
 
-def damaged_files(folder: Path) -> list[str]:
-    """Files that do not parse, and temporaries (``.NAME.<random>.tmp...``) left in the folder."""
+def _read_yaml(path: Path) -> None:
+    yaml.safe_load(path.read_text())
+
+
+def _read_zip(path: Path) -> None:
+    with zipfile.ZipFile(path) as archive:
+        if archive.testzip() is not None:
+            raise ValueError("bad member")
+
+
+def _read_pickle(path: Path) -> None:
+    with open(path, "rb") as handle:
+        pickle.load(handle)
+
+
+def _read_torch(path: Path) -> None:
+    import torch
+
+    torch.load(path, map_location="cpu", weights_only=False)
+
+
+READERS = {".yml": _read_yaml, ".zip": _read_zip, ".pkl": _read_pickle, ".json": lambda path: json.loads(path.read_text()),
+           ".pt": _read_torch}
+"""How each kind of output file is parsed to tell whether a kill left it damaged."""
+
+
+def damaged_files(folder: Path, suffixes: tuple[str, ...] = (".yml", ".zip", ".pkl")) -> list[str]:
+    """Files with one of ``suffixes`` that do not parse (:data:`READERS`), and temporaries
+    (``.NAME.<random>.tmp...``) left in the folder."""
     bad = []
     for path in sorted(folder.rglob("*")):
         name = path.relative_to(folder).as_posix()
         if ".tmp" in path.name:
             bad.append(f"{name} (temporary)")
             continue
-        if path.is_dir() or name.startswith("tb"):
+        if path.is_dir() or name.startswith("tb") or path.suffix not in suffixes:
             continue
         try:
-            if path.suffix == ".yml":
-                yaml.safe_load(path.read_text())
-            elif path.suffix == ".zip":
-                with zipfile.ZipFile(path) as archive:
-                    if archive.testzip() is not None:
-                        raise ValueError("bad member")
-            elif path.suffix == ".pkl":
-                with open(path, "rb") as handle:
-                    pickle.load(handle)
+            READERS[path.suffix](path)
         except Exception as exc:  # noqa: BLE001 - any failure to parse is what we count
             bad.append(f"{name} ({type(exc).__name__})")
     return bad
@@ -252,30 +271,9 @@ def backend_damage(folder: Path) -> list[str]:
     """Files of a benchmarl or rllib run folder that do not parse (YAML, JSON, torch, pickle), a
     checkpoint that ``status.yml`` names whose folder does not hash to its record (the one thing
     ``--resume`` trusts), and temporaries (``(temporary)``)."""
-    import torch
-
     from training.run_folder import sha256_of
 
-    bad = []
-    for path in sorted(folder.rglob("*")):
-        name = path.relative_to(folder).as_posix()
-        if ".tmp" in path.name:
-            bad.append(f"{name} (temporary)")
-            continue
-        if path.is_dir() or name.startswith("tb"):
-            continue
-        try:
-            if path.suffix == ".yml":
-                yaml.safe_load(path.read_text())
-            elif path.suffix == ".json":
-                json.loads(path.read_text())
-            elif path.suffix == ".pt":
-                torch.load(path, map_location="cpu", weights_only=False)
-            elif path.suffix == ".pkl":
-                with open(path, "rb") as handle:
-                    pickle.load(handle)
-        except Exception as exc:  # noqa: BLE001 - any failure to parse is what we count
-            bad.append(f"{name} ({type(exc).__name__})")
+    bad = damaged_files(folder, (".yml", ".json", ".pt", ".pkl"))
     try:
         checkpoint = (yaml.safe_load((folder / "status.yml").read_text()) or {}).get("checkpoint")
     except (OSError, yaml.YAMLError):

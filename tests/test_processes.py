@@ -5,6 +5,7 @@ from __future__ import annotations
 import gc
 import os
 import pickle
+import signal
 import subprocess
 import sys
 import textwrap
@@ -198,8 +199,11 @@ def test_a_ctrl_c_leaves_the_workers_running_and_interpreter_exit_stops_them_and
         """
     )
     env = dict(os.environ, PYTHONPATH=str(REPO))
+    # Ctrl-C's default action even where this suite runs with SIGINT ignored (a job started in
+    # the background by a non-interactive shell inherits SIG_IGN, and Python then never raises
+    # KeyboardInterrupt: the script would step forever)
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=60, cwd=REPO,
-                          start_new_session=True)
+                          start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert done.returncode == 0, done.stderr
     name, *numbers = done.stdout.split()
     pids, interrupted, stepped_on = numbers[:2], numbers[2:6], numbers[6:]

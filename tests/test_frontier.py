@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -110,17 +111,7 @@ def test_the_declared_study_has_thirty_settings_on_the_test_seeds():
         assert gains.caution_start_m == (0.35 if s.controller == "potential-field-cautious" else 0.0)
 
 
-STUDY = """\
-reference: potential-field
-test:
-  seeds: {first: 10000, count: 3}
-frontier:
-  scenario: one_node_4
-  set: {max_cycles: 30}
-  controllers: [potential-field]
-  cruise_speed_mps: [0.06, 0.16]
-  clearance_m: [0.12]
-"""
+STUDY = (Path(__file__).parent / "data" / "tiny_frontier.yml").read_text()
 
 
 @pytest.mark.parametrize(

@@ -4,26 +4,15 @@ are the differences of the cells' own numbers, a cache that resumes, and clear e
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
 from experiments import mechanisms
 from experiments.evaluate import main as swarm_eval
 
-TINY = """\
-policy: potential-field
-seeds: {first: 1000, count: 2}
-scenarios:
-  - {scenario: one_node_4, horizon_s: 1.5}
-channels:
-  ideal: {radio_mac: ideal}
-  aloha3: {radio_mac: aloha, radio_slots_per_step: 3}
-inactive_modes:
-  scale0.25: {inactive_mode: scale, inactive_command_scale: 0.25}
-  hold: {inactive_mode: hold}
-inactive_tx_duty: [1.0, 0.25]
-schedules: [alternating, simultaneous]
-"""
+TINY = (Path(__file__).parent / "data" / "tiny_mechanisms.yml").read_text()
+"""A tiny grid: 8 cells, 16 episodes of 15 steps."""
 
 
 @pytest.fixture()

@@ -469,32 +469,9 @@ def crash_study(kills: int, seed: int, work: Path) -> dict[str, object]:
 
 # -- swarm-eval, mechanisms, frontier: rerun the same command -----------------------------------
 
-MECHANISMS_GRID = """\
-policy: potential-field
-seeds: {first: 1000, count: 2}
-scenarios:
-  - {scenario: one_node_4, horizon_s: 1.5}
-channels:
-  ideal: {radio_mac: ideal}
-  aloha3: {radio_mac: aloha, radio_slots_per_step: 3}
-inactive_modes:
-  scale0.25: {inactive_mode: scale, inactive_command_scale: 0.25}
-  hold: {inactive_mode: hold}
-inactive_tx_duty: [1.0, 0.25]
-schedules: [alternating, simultaneous]
-"""
+MECHANISMS_GRID = (ROOT / "tests" / "data" / "tiny_mechanisms.yml").read_text()
 """The tiny grid of ``tests/test_mechanisms_cli.py``: 8 cells, 16 episodes of 15 steps."""
-FRONTIER_STUDY = """\
-reference: potential-field
-test:
-  seeds: {first: 10000, count: 3}
-frontier:
-  scenario: one_node_4
-  set: {max_cycles: 30}
-  controllers: [potential-field]
-  cruise_speed_mps: [0.06, 0.16]
-  clearance_m: [0.12]
-"""
+FRONTIER_STUDY = (ROOT / "tests" / "data" / "tiny_frontier.yml").read_text()
 """The tiny study of ``tests/test_frontier.py``: 2 settings, 3 episodes each of 30 steps."""
 REPORT_RUN_FIELDS = ("provenance", "sources_changed_during_run", "wall_s", "cells_from_cache", "chunks_from_cache")
 """JSON fields that describe the run, not its numbers (see the module docstring)."""

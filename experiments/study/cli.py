@@ -55,6 +55,9 @@ def _parser() -> argparse.ArgumentParser:
                     "commit per run naming it")
     rn.add_argument("--max-hours", type=float, default=None, metavar="H", help="stop between runs once H hours have "
                     "passed, or when the next run would not fit in what is left (its method's longest run so far)")
+    rn.add_argument("--carry-over", action="store_true", help="with --max-hours: start a run whenever time is left; "
+                    "when the hours are up, interrupt it and keep (with --commit: commit) its checkpoint in "
+                    "RUNS/_unfinished, so the next session, on any machine, resumes it")
     rn.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
     rn.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     rn.add_argument("--no-progress", action="store_true", help="no progress bars")
@@ -84,6 +87,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "run":
             if args.max_hours is not None and args.max_hours <= 0:
                 raise ValueError(f"--max-hours {args.max_hours:g}: must be > 0 (hours)")
+            if args.carry_over and args.max_hours is None:
+                raise ValueError("--carry-over needs --max-hours H (the hours after which the running run is carried over)")
             if args.ablation:
                 study = ablation_study(study)
             for name in args.only:
@@ -91,7 +96,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             for name in args.track:
                 study.track(name)
             return run_study(study, args.runs, only=args.only, tracks=args.track, python=args.python,
-                             commit=args.commit, max_hours=args.max_hours, dry_run=args.dry_run,
+                             commit=args.commit, max_hours=args.max_hours, carry_over=args.carry_over,
+                             dry_run=args.dry_run,
                              progress=not args.no_progress)
         if args.command == "train":
             for name in args.only:

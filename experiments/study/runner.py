@@ -24,6 +24,17 @@ method at each seed).  ``--max-hours H`` stops between runs: before a run it sto
 hours have passed since it started, or when the longest finished run of the same method (its
 :data:`RUN_RECORD` wall time; with none yet, the longest of the study) would not fit in what is
 left, so a session's end does not cut a run.
+
+A run longer than a session would then never start, or one cut by the session's end would be
+lost with its machine.  ``--carry-over`` (with ``--max-hours``) carries runs across sessions
+instead: a run starts whenever time is left, and when the hours are up the runner interrupts it
+(SIGINT to its process group, as Ctrl-C: SB3 saves a checkpoint, BenchMARL and RLlib keep their
+last periodic one; SIGKILL after :data:`GRACE_S`) and copies its resumable state, the work
+folder without its logs, to ``RUNS/_unfinished/TRACK/METHOD/seed_S`` (:data:`UNFINISHED`; with
+``--commit`` committed at once, so it survives the machine).  The next invocation, on any
+machine, puts it back in the work folder when the work folder has none and resumes it
+(``swarm-train --resume``, bit for bit on SB3); the run's finished record then names its parts
+(``parts``, ``carried_wall_s``) and its commit removes the carried copy.
 """
 
 from __future__ import annotations
@@ -33,6 +44,7 @@ import os
 import platform
 import shlex
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -49,8 +61,8 @@ from swarm_env.files import atomic_directory, atomic_write_text
 from .spec import Method, Study, Track
 from .train import PROG, claimed, run_folder, run_state, train_command
 
-__all__ = ["GITIGNORE", "LEFT_OUT", "RUN_RECORD", "PlannedRun", "commit_run", "planned_runs", "publish_run",
-           "run_study", "waiting_on"]
+__all__ = ["CARRY_RECORD", "GITIGNORE", "LEFT_OUT", "RUN_RECORD", "UNFINISHED", "PlannedRun", "carry_run",
+           "commit_run", "planned_runs", "publish_run", "restore_run", "run_study", "waiting_on"]
 
 RUN_RECORD = "run.yml"
 """The runner's record in a finished run's study folder; its presence marks the run finished."""
@@ -60,6 +72,14 @@ WORK = ".work"
 """The study folder's subfolder where runs train (not committed)."""
 GITIGNORE = f"/{WORK}/\n.*.lock\n"
 """The study folder's ``.gitignore``: the work folder and the run locks stay out of git."""
+UNFINISHED = "_unfinished"
+"""The study folder's subfolder of runs carried over to the next session (``--carry-over``; committed)."""
+CARRY_RECORD = "carry.yml"
+"""The runner's record in a carried run: the wall time and host of each part so far."""
+CARRY_LEFT_OUT = ("tb",)
+"""What a carried run leaves out of its work folder: the logs (the checkpoints are what it carries)."""
+GRACE_S = 120.0
+"""Seconds an interrupted run gets to save its checkpoint and stop before the runner kills it."""
 
 
 @dataclass(frozen=True)
@@ -120,6 +140,54 @@ def publish_run(work: Path, target: Path, record: dict[str, Any]) -> Path:
     return target
 
 
+def carry_run(work: Path, target: Path, wall_s: float) -> Path:
+    """Copy the interrupted run in ``work`` to ``target`` atomically, for the next session (module
+    docstring): without :data:`CARRY_LEFT_OUT` and the temporaries a kill left, its ``status.yml``
+    marked ``interrupted`` without the stopped process (a machine that reads it cannot tell that
+    the process is gone), and :data:`CARRY_RECORD` with this part's ``wall_s`` added to the
+    earlier parts'.  ValueError (nothing written) when ``work`` holds no checkpoint to resume from."""
+    from training.run_folder import is_run_temporary
+
+    if run_state(work) not in ("training", "interrupted") or not _has_checkpoint(work):
+        raise ValueError(f"{work}: the run has no checkpoint to resume from (state {run_state(work)!r}); "
+                         "nothing to carry over, the next session starts it again")
+    earlier = yaml.safe_load((work / CARRY_RECORD).read_text()) if (work / CARRY_RECORD).is_file() else None
+    parts = list((earlier or {}).get("parts", []))
+    parts.append({"wall_s": round(wall_s, 1), "host": platform.node(),
+                  "stopped_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")})
+
+    def left_out(directory: str, names: list[str]) -> set[str]:
+        top = Path(directory) == work
+        return {n for n in names if (top and n in CARRY_LEFT_OUT) or is_run_temporary(n)
+                or (n.startswith(".") and ".tmp" in n)}
+
+    with atomic_directory(target) as temporary:
+        shutil.copytree(work, temporary, ignore=left_out, dirs_exist_ok=True)
+        status = yaml.safe_load((temporary / "status.yml").read_text()) or {}
+        status["state"] = "interrupted"
+        status.pop("pid", None)
+        status.pop("host", None)
+        atomic_write_text(temporary / "status.yml", yaml.safe_dump(status, sort_keys=False))
+        atomic_write_text(temporary / CARRY_RECORD, yaml.safe_dump({"parts": parts}, sort_keys=False))
+    return target
+
+
+def restore_run(carried: Path, work: Path) -> bool:
+    """Put the carried run ``carried`` back as the work folder ``work`` when ``work`` holds no run
+    (a new machine, or a cleaned work folder); True when it did.  A work folder that holds a run
+    is newer than or equal to the carried copy taken from it, so it is kept."""
+    if not (carried / "status.yml").is_file() or (work / "status.yml").is_file():
+        return False
+    with atomic_directory(work) as temporary:
+        shutil.copytree(carried, temporary, dirs_exist_ok=True)
+    return True
+
+
+def _carried_parts(work: Path) -> list[dict[str, Any]]:
+    record = work / CARRY_RECORD
+    return list((yaml.safe_load(record.read_text()) or {}).get("parts", [])) if record.is_file() else []
+
+
 def _git(repo: Path, *args: str) -> str:
     done = subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True)
     if done.returncode != 0:
@@ -133,7 +201,11 @@ def commit_run(paths: Sequence[Path], message: str) -> bool:
     first = Path(paths[0]).resolve()
     repo = Path(_git(first if first.is_dir() else first.parent, "rev-parse", "--show-toplevel").strip())
     names = [os.path.relpath(Path(p).resolve(), repo) for p in paths]
-    _git(repo, "add", "--", *names)
+    # a path gone from the disk goes in only if git tracks it (its removal is then committed)
+    names = [n for n in names if (repo / n).exists() or _git(repo, "ls-files", "--", n).strip()]
+    if not names:
+        return False
+    _git(repo, "add", "-A", "--", *names)  # -A: a path removed (a carried run, finished now) is committed removed
     if not _git(repo, "status", "--porcelain", "--", *names).strip():
         return False
     _git(repo, "commit", "-q", "-m", message, "--", *names)
@@ -178,21 +250,66 @@ def _has_checkpoint(folder: Path) -> bool:
     return bool(status.get("checkpoint")) or (folder / "model.zip").is_file()
 
 
+def _train(command: list[str], deadline_s: float | None) -> tuple[int, bool]:
+    """Run the ``swarm-train`` ``command`` in a process group of its own; with ``deadline_s``,
+    interrupt it then (SIGINT to the group, SIGKILL after :data:`GRACE_S`).  Returns its exit
+    status and whether the deadline interrupted it."""
+    child = subprocess.Popen(command, start_new_session=True)
+    try:
+        return child.wait(timeout=deadline_s), False
+    except subprocess.TimeoutExpired:
+        pass
+    except BaseException:  # Ctrl-C of the runner: the run stops with it (its group does not see the terminal's)
+        _stop_group(child)
+        raise
+    _stop_group(child)
+    return child.returncode, True
+
+
+def _stop_group(child: subprocess.Popen) -> None:
+    for sig, wait_s in ((signal.SIGINT, GRACE_S), (signal.SIGKILL, None)):
+        try:
+            os.killpg(child.pid, sig)
+        except ProcessLookupError:
+            pass
+        try:
+            child.wait(timeout=wait_s)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
+def _check_committable(study_folder: Path) -> None:
+    """ValueError unless ``study_folder`` lies in a git repository that does not ignore it
+    (``--commit`` would fail after the first run otherwise)."""
+    try:
+        repo = _git(study_folder, "rev-parse", "--show-toplevel").strip()
+    except RuntimeError as exc:
+        raise ValueError(f"--commit: {study_folder} is not inside a git repository ({exc})") from None
+    probe = os.path.relpath((study_folder / RUN_RECORD).resolve(), repo)
+    ignored = subprocess.run(["git", "-C", repo, "check-ignore", "-q", "--", probe], capture_output=True)
+    if ignored.returncode == 0:
+        raise ValueError(f"--commit: git ignores {study_folder} (git check-ignore {probe}); add a rule such as "
+                         f"'!/{os.path.relpath(study_folder.resolve(), repo)}/' to {repo}/.gitignore, or choose "
+                         "another --runs")
+
+
 def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tracks: Sequence[str] = (),
               python: str = sys.executable, commit: bool = False, max_hours: float | None = None,
-              dry_run: bool = False, progress: bool = True, clock: Callable[[], float] = time.monotonic) -> int:
+              carry_over: bool = False, dry_run: bool = False, progress: bool = True,
+              clock: Callable[[], float] = time.monotonic) -> int:
     """Train the study's unfinished runs one by one into ``study_folder`` (module docstring);
-    returns the exit status (0 also when ``max_hours`` stopped it between runs)."""
+    returns the exit status (0 also when ``max_hours`` stopped it between runs, or stopped and
+    carried a run over with ``carry_over``)."""
     from tqdm import tqdm
 
+    if carry_over and max_hours is None:
+        raise ValueError("--carry-over needs --max-hours (the time after which a run is carried over)")
     start = clock()
     runs = planned_runs(study, only, tracks)
     study_folder.mkdir(parents=True, exist_ok=True)
     if commit and not dry_run:
-        try:
-            _git(study_folder, "rev-parse", "--show-toplevel")
-        except RuntimeError as exc:
-            raise ValueError(f"--commit: {study_folder} is not inside a git repository ({exc})") from None
+        _check_committable(study_folder)
     work_root = study_folder / WORK
     ignore = study_folder / ".gitignore"
     if not ignore.is_file():
@@ -215,28 +332,48 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
             if reason is not None:
                 print(f"{target}: {reason}; skipped", flush=True)
                 continue
+            left_s = None
             if max_hours is not None:
                 left_s = max_hours * 3600.0 - (clock() - start)
                 longest = _longest_wall_s(study_folder, run, runs)
-                if left_s <= 0 or (longest is not None and longest > left_s):
+                if left_s <= 0 or (not carry_over and longest is not None and longest > left_s):
                     why = "the time is up" if left_s <= 0 else (f"the longest finished run of its method (else of the "
                                                                f"study) took {longest / 3600:.2f} h, "
                                                                f"{left_s / 3600:.2f} h are left")
                     print(f"{PROG} run: --max-hours {max_hours:g}: stopping before {run.name} ({why})", flush=True)
                     return 0
             work = run_folder(work_root, run.track, run.method, run.seed)
+            carried = run_folder(study_folder / UNFINISHED, run.track, run.method, run.seed)
             with claimed(work) if not dry_run else _held() as mine:
                 if not mine:
                     print(f"{work}: in progress in another process, skipped", flush=True)
                     continue
+                if not dry_run and restore_run(carried, work):
+                    print(f"{work}: carried over from an earlier session ({carried}), resumed", flush=True)
                 if run_state(work) != "complete":
                     command = _command_for(study, run, work_root, python, progress)
                     print(("would run: " if dry_run else "running: ") + shlex.join(command), flush=True)
                     if dry_run:
                         continue
                     began = time.time()
-                    status = subprocess.call(command)
+                    status, cut = _train(command, left_s if carry_over else None)
                     wall_s = time.time() - began
+                    if cut:
+                        print(f"{PROG} run: --max-hours {max_hours:g}: the time is up; {run.name} interrupted at "
+                              f"{(yaml.safe_load((work / 'status.yml').read_text()) or {}).get('timesteps', 0)} "
+                              "robot-steps", flush=True)
+                        try:
+                            carry_run(work, carried, wall_s)
+                        except ValueError as exc:
+                            print(f"{PROG} run: {exc}", flush=True)
+                            return 0
+                        if commit:
+                            commit_run([carried, ignore], f"{label} run {run.name}: carried over to the next session "
+                                       f"(at {(yaml.safe_load((carried / 'status.yml').read_text()) or {}).get('timesteps', 0)}"
+                                       " robot-steps)")
+                        print(f"{carried}: carried over and {'committed' if commit else 'written'}; the next "
+                              f"invocation resumes it", flush=True)
+                        return 0
                     if status != 0 or run_state(work) != "complete":
                         print(f"{PROG} run: {run.name} ended with exit status {status} (state {run_state(work)!r}); "
                               "stopping", file=sys.stderr, flush=True)
@@ -246,18 +383,26 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
                     command, wall_s = (saved.read_text().strip() if saved.is_file() else None), None
                 if dry_run:
                     continue
+                last_wall_s = round(wall_s, 1) if wall_s is not None else _timing_wall_s(work)
+                parts = _carried_parts(work)
+                carried_s = round(sum(p["wall_s"] for p in parts), 1)
                 record = {
                     "run": run.name, "study": study.path, "study_sha256": study_sha,
                     "command": shlex.join(command) if isinstance(command, list) else command,
-                    "wall_s": round(wall_s, 1) if wall_s is not None else _timing_wall_s(work),
+                    "wall_s": (round(last_wall_s + carried_s, 1) if last_wall_s is not None else None),
                     "host": platform.node(), "finished_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
                     "timesteps": int((yaml.safe_load((work / "status.yml").read_text()) or {}).get("timesteps", 0)),
                 }
+                if parts:  # carried over from earlier sessions: wall_s adds up every part
+                    record.update(parts=len(parts) + 1, carried_wall_s=carried_s)
                 publish_run(work, target, record)
                 shutil.rmtree(work, ignore_errors=True)  # published: the checkpoints are not needed any more
+            was_carried = carried.exists()
+            if was_carried:
+                shutil.rmtree(carried)  # finished: the carried copy goes (and, with --commit, from git too)
             if commit:
-                commit_run([target, ignore], f"{label} run {run.name}: finished ({record['timesteps']} robot-steps, "
-                           f"{record['wall_s']} s)")
+                commit_run([target, ignore, *([carried] if was_carried else [])],
+                           f"{label} run {run.name}: finished ({record['timesteps']} robot-steps, {record['wall_s']} s)")
             print(f"{target}: finished and {'committed' if commit else 'written'}", flush=True)
             bar.update(1)
     finally:

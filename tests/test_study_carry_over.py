@@ -1,0 +1,223 @@
+"""``swarm-eval study run --carry-over``: a run longer than a session is interrupted when the
+hours are up, its checkpoint carried over (committed) and resumed by the next invocation on any
+machine (experiments/study/runner.py's module docstring).
+
+The training process is a stand-in for ``swarm-train`` (a script that writes a run folder with a
+checkpoint the way :class:`training.run_folder.RunFolder` does, then waits for Ctrl-C), so the
+runner's part is pinned without training: the signal reaching the process group, what the
+carried copy holds, that ``swarm-train --resume``'s own check accepts it on another host, and
+the records of the finished run."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from experiments import study as study_mod
+from experiments.study import DEFAULT_STUDY_V2, RUN_RECORD, load_study, run_folder
+from experiments.study.runner import CARRY_RECORD, UNFINISHED, carry_run, restore_run, run_study
+# A stand-in for ``python -m training.train ARGS``: with --resume it checks the folder as
+# swarm-train does (RunFolder(resume=True)) and completes the run; else it starts one with a
+# checkpoint at 64 robot-steps, writes ``started`` beside it and waits for SIGINT (then state
+# ``interrupted``, exit 130, as swarm-train's Ctrl-C).
+FAKE_TRAIN = r'''
+import os, signal, socket, sys, time
+from pathlib import Path
+import yaml
+from training.run_folder import RunFolder, sha256_of
+
+args = sys.argv[1:]
+out = Path(args[args.index("--out") + 1])
+log = Path(os.environ["FAKE_LOG"])
+with open(log, "a") as handle:
+    handle.write(" ".join(args) + "\n")
+if "--resume" in args:
+    folder = RunFolder(out, resume=True)          # refuses a folder swarm-train could not resume
+    status = folder.status
+    status.update(state="complete", timesteps=512)
+    status.pop("checkpoint", None)
+    (out / "evaluations.yml").write_text("evaluations: []\n")
+    (out / "status.yml").write_text(yaml.safe_dump(status))
+    sys.exit(0)
+out.mkdir(parents=True, exist_ok=True)
+checkpoint = out / "checkpoints" / "000000000064"
+checkpoint.mkdir(parents=True)
+(checkpoint / "experiment.pt").write_bytes(b"weights")
+(out / "tb").mkdir()
+(out / "tb" / "events").write_text("log")
+(out / ".status.yml.abc.tmp").write_text("half")  # what a kill during an atomic write leaves
+status = {"state": "training", "run_id": "r", "timesteps": 64, "files": {}, "resumes": [],
+          "pid": os.getpid(), "host": socket.gethostname(),
+          "checkpoint": {"path": "checkpoints/000000000064", "timesteps": 64, "sha256": sha256_of(checkpoint)}}
+(out / "status.yml").write_text(yaml.safe_dump(status))
+
+def interrupted(signum, frame):
+    status["state"] = "interrupted"
+    (out / "status.yml").write_text(yaml.safe_dump(status))
+    sys.exit(130)
+
+signal.signal(signal.SIGINT, interrupted)
+(out.parent / "started").write_text(str(os.getpid()))
+while True:
+    time.sleep(0.05)
+'''
+
+
+def _git_repo(path: Path) -> Path:
+    path.mkdir(parents=True)
+    for args in (["init", "-q"], ["config", "user.email", "t@example.com"], ["config", "user.name", "t"],
+                 ["commit", "-q", "--allow-empty", "-m", "root"]):
+        subprocess.run(["git", "-C", str(path), *args], check=True, capture_output=True)
+    return path
+
+
+def _git(repo: Path, *args: str) -> str:
+    return subprocess.run(["git", "-C", str(repo), *args], check=True, capture_output=True, text=True).stdout
+
+
+def _fake_python(tmp_path: Path) -> Path:
+    script = tmp_path / "fake_train.py"
+    script.write_text(FAKE_TRAIN)
+    python = tmp_path / "python"
+    repo_root = Path(__file__).resolve().parents[1]
+    # the runner calls PYTHON -m training.train ARGS: drop "-m training.train", run the stand-in
+    python.write_text(f"#!/bin/sh\nshift 2\nPYTHONPATH={repo_root} exec {sys.executable} {script} \"$@\"\n")
+    python.chmod(0o755)
+    return python
+
+
+def _tiny_study(tmp_path: Path) -> Path:
+    data = yaml.safe_load(DEFAULT_STUDY_V2.read_text())
+    data["methods"] = {"mappo": {"backend": "benchmarl", "algo": "mappo"}}
+    data["training"].update(robot_steps=512, seeds=[0], eval_every_robot_steps=256)
+    data["training"]["stop_rule"]["min_timesteps"] = {"from_scratch": 256, "warm_start": 128}
+    del data["ablation"]
+    data["selection"]["seeds"] = {"first": 2000, "count": 1}
+    data["tracks"] = {"only": {"train": {"scenario": "one_node_4", "set": {"max_cycles": 40}}, "test": ["dense_20"]}}
+    path = tmp_path / "study_tiny.yml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_a_run_cut_by_the_hours_is_carried_over_committed_and_resumed_on_another_machine(tmp_path, capsys,
+                                                                                       monkeypatch):
+    repo = _git_repo(tmp_path / "repo")
+    study = load_study(_tiny_study(tmp_path))
+    runs = repo / "runs" / "tiny"
+    python = _fake_python(tmp_path)
+    log = tmp_path / "calls.log"
+    monkeypatch.setenv("FAKE_LOG", str(log))
+    run = (study.track("only"), study.method("mappo"), 0)
+    work, carried, target = (run_folder(root, *run) for root in (runs / ".work", runs / UNFINISHED, runs))
+
+    # the session has 8 s (the stand-in is up in about 1): the run is still training then, so it is
+    # interrupted and carried over
+    began = time.monotonic()
+    assert run_study(study, runs, commit=True, max_hours=8.0 / 3600, carry_over=True, python=str(python),
+                     progress=False) == 0
+    assert time.monotonic() - began < 60  # SIGINT stopped it: no wait for the SIGKILL grace
+    out = capsys.readouterr().out
+    assert "the time is up; only/mappo/seed_0 interrupted at 64 robot-steps" in out
+    assert "carried over and committed" in out
+    assert not (target / RUN_RECORD).exists()
+    status = yaml.safe_load((carried / "status.yml").read_text())
+    assert status["state"] == "interrupted" and "pid" not in status and "host" not in status
+    assert status["checkpoint"]["timesteps"] == 64
+    assert (carried / "checkpoints" / "000000000064" / "experiment.pt").read_bytes() == b"weights"
+    assert not (carried / "tb").exists() and not (carried / ".status.yml.abc.tmp").exists()
+    parts = yaml.safe_load((carried / CARRY_RECORD).read_text())["parts"]
+    assert len(parts) == 1 and 7.0 <= parts[0]["wall_s"] < 60
+    assert _git(repo, "log", "-1", "--format=%s").startswith(
+        "study study_tiny run only/mappo/seed_0: carried over to the next session (at 64 robot-steps)")
+    committed = set(_git(repo, "ls-tree", "-r", "--name-only", "HEAD").splitlines())
+    rel = f"runs/tiny/{UNFINISHED}/only/mappo/seed_0"
+    assert {f"{rel}/status.yml", f"{rel}/{CARRY_RECORD}", f"{rel}/checkpoints/000000000064/experiment.pt"} <= committed
+    assert not any(".work" in name for name in committed)
+
+    # a new machine: only what is committed survives (no work folder); a record of a process on
+    # another host would count as alive, which is why the carried copy names none
+    import shutil
+
+    shutil.rmtree(runs / ".work")
+    assert study_mod.main(["run", "--spec", str(study.path), "--runs", str(runs), "--commit", "--max-hours", "1",
+                           "--carry-over", "--python", str(python), "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    assert "carried over from an earlier session" in out
+    calls = log.read_text().splitlines()
+    assert len(calls) == 2 and "--resume" not in calls[0] and "--resume" in calls[1]
+    record = yaml.safe_load((target / RUN_RECORD).read_text())
+    assert record["parts"] == 2 and record["carried_wall_s"] == parts[0]["wall_s"]
+    assert record["wall_s"] >= record["carried_wall_s"] and record["timesteps"] == 512
+    assert not carried.exists()
+    committed = set(_git(repo, "ls-tree", "-r", "--name-only", "HEAD").splitlines())
+    assert f"runs/tiny/only/mappo/seed_0/{RUN_RECORD}" in committed
+    assert not any(UNFINISHED in name for name in committed)  # the carried copy left git with its run
+    assert _git(repo, "log", "-1", "--format=%s").startswith("study study_tiny run only/mappo/seed_0: finished")
+
+
+def test_without_carry_over_max_hours_still_lets_the_run_finish(tmp_path, capsys, monkeypatch):
+    """The old rule: --max-hours alone never interrupts a run it started."""
+    study = load_study(_tiny_study(tmp_path))
+    runs = tmp_path / "runs"
+    fast = tmp_path / "python"
+    fast.write_text("#!/bin/sh\nexit 7\n")  # ends at once; its exit status comes back
+    fast.chmod(0o755)
+    assert run_study(study, runs, max_hours=1.0, python=str(fast), progress=False) == 7
+    assert not (runs / UNFINISHED).exists()
+
+
+def test_carry_over_needs_max_hours(tmp_path, capsys):
+    spec = _tiny_study(tmp_path)
+    with pytest.raises(SystemExit):
+        study_mod.main(["run", "--spec", str(spec), "--runs", str(tmp_path / "runs"), "--carry-over"])
+    assert "--carry-over needs --max-hours" in capsys.readouterr().err
+    with pytest.raises(ValueError, match="--carry-over needs --max-hours"):
+        run_study(load_study(spec), tmp_path / "runs", carry_over=True)
+
+
+def test_a_run_without_a_checkpoint_is_not_carried(tmp_path):
+    work = tmp_path / "work"
+    work.mkdir()
+    (work / "status.yml").write_text(yaml.safe_dump({"state": "training", "timesteps": 0}))
+    with pytest.raises(ValueError, match="no checkpoint to resume from"):
+        carry_run(work, tmp_path / "carried", 1.0)
+    assert not (tmp_path / "carried").exists()
+
+
+def test_restore_keeps_a_work_folder_that_holds_a_run(tmp_path):
+    carried, work = tmp_path / "carried", tmp_path / "work"
+    for folder, timesteps in ((carried, 64), (work, 128)):
+        folder.mkdir()
+        (folder / "status.yml").write_text(yaml.safe_dump({"state": "interrupted", "timesteps": timesteps}))
+    assert not restore_run(carried, work)
+    assert yaml.safe_load((work / "status.yml").read_text())["timesteps"] == 128
+    (work / "status.yml").unlink()
+    assert restore_run(carried, work)
+    assert yaml.safe_load((work / "status.yml").read_text())["timesteps"] == 64
+
+
+def test_commit_refuses_a_study_folder_git_ignores(tmp_path):
+    repo = _git_repo(tmp_path / "repo")
+    (repo / ".gitignore").write_text("/runs/*\n")
+    study = load_study(_tiny_study(tmp_path))
+    with pytest.raises(ValueError, match=r"git ignores .*runs/tiny.*'!/runs/tiny/'"):
+        run_study(study, repo / "runs" / "tiny", commit=True, python="/nonexistent", progress=False)
+    assert not (repo / "runs" / "tiny" / ".work").exists()
+
+
+def test_the_declared_study_folders_are_committable():
+    """The folders the declared studies and searches name for their runs are not git-ignored
+    (their --commit would fail at the first finished run)."""
+    root = Path(__file__).resolve().parents[1]
+    if not (root / ".git").exists():
+        pytest.skip("not a git checkout")
+    folders = ["runs/study_v2", "runs/study_v2_ablation", "runs/hetero_v1", "runs/communication",
+               "runs/tune_mappo", "runs/tune_ppo", "runs/tune_ippo"]
+    for folder in folders:
+        probe = subprocess.run(["git", "-C", str(root), "check-ignore", "-q", "--", f"{folder}/run.yml"])
+        assert probe.returncode == 1, f"{folder} is git-ignored"

@@ -142,6 +142,32 @@ def test_a_killed_search_resumes_the_remaining_trials_and_samples_as_the_uninter
     assert best["hyperparams"] == finished[2]["hyperparams"]
 
 
+def test_max_hours_stops_between_trials_and_the_same_out_resumes(tmp_path, monkeypatch, capsys, finished):
+    """A clock that says an hour passed per look: with 2.5 h the search trains trial 0, then trial
+    1 (1.5 h left, and the longest trial so far took seconds), then stops before trial 2 (the time
+    is up): exit status 0, nothing interrupted; the same --out then runs only trial 2, and the
+    finished trials are the uninterrupted search's."""
+    path = write_search(tmp_path)
+    out = tmp_path / "out"
+    hours = iter(range(100))
+    assert tuning.run_search(path, out, progress=False, max_hours=2.5, clock=lambda: 3600.0 * next(hours)) is None
+    assert "stopping before trial 2 (the time is up); 2 of 3 trials finished" in capsys.readouterr().out
+    trials = trials_of(out)
+    assert [t.state for t in trials] == [TrialState.COMPLETE, TrialState.COMPLETE]
+    assert all(0 < t.user_attrs["wall_s"] < 3600 for t in trials)
+    # a trial longer than what is left is not started (the longest trial took 2 h here)
+    monkeypatch.setattr(tuning, "_longest_trial_s", lambda study, out: 7200.0)
+    assert tuning.run_search(path, out, progress=False, max_hours=1.0) is None
+    assert "the longest trial so far took 2.00 h, 1.00 h are left" in capsys.readouterr().out
+    monkeypatch.undo()
+    best = tuning.run_search(path, out, progress=False)
+    done = trials_of(out)
+    assert len(done) == 3 and [t.params for t in done] == [t.params for t in trials_of(finished[1])]
+    assert best["trials"] == {"complete": 3, "pruned": 0, "failed": 0, "interrupted": 0}
+    with pytest.raises(tuning.SearchFileError, match="--max-hours 0: must be > 0"):
+        tuning.run_search(path, out, progress=False, max_hours=0)
+
+
 def test_ctrl_c_in_a_trial_marks_it_interrupted_and_ends_resumable(tmp_path, monkeypatch):
     path = write_search(tmp_path, n_trials=1)
 

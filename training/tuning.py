@@ -2,7 +2,7 @@
 
 Usage::
 
-    swarm-tune training/searches/ppo.yml --out runs/tune_ppo [--no-progress]
+    swarm-tune training/searches/ppo.yml --out runs/tune_ppo [--max-hours H] [--no-progress]
 
 The search file (YAML, committed before its results; :func:`load_search`) declares the method
 (``backend``, ``algo``, ``scenario``), the search space per hyperparameter (dotted ``--hp`` keys:
@@ -22,7 +22,11 @@ one.  The sampler is ``TPESampler(seed=sampler.seed + k)`` for the trial after `
 so a resumed search samples what the uninterrupted one would have.  At the end ``OUT/best.yml``
 (:func:`best_record`) holds the chosen values, the trial, its score, the search file's sha256 and
 the trial counts; ``swarm-train --tuned-from OUT`` trains with them and records where they came from.
-Exit status: 0 done, 2 a refused search file or folder, 130 Ctrl-C (resumable).
+``--max-hours H`` stops between trials (exit status 0, resumable as above): before a trial, when
+``H`` hours have passed or the longest trial so far (its ``wall_s``, else its ``timing.yml``)
+would not fit in what is left, so a session's end does not cut a trial and throw its hours away.
+Exit status: 0 done (or stopped by ``--max-hours``), 2 a refused search file or folder, 130 Ctrl-C
+(resumable).
 """
 
 from __future__ import annotations
@@ -31,6 +35,8 @@ import argparse
 import math
 import shlex
 import sys
+import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -273,18 +279,22 @@ def _run_trial(study: Any, search: dict[str, Any], out: Path, progress: bool) ->
 
     print(f"{PROG}: trial {trial.number}: " + " ".join(hp_argument(k, v) for k, v in values.items()), flush=True)
     selection.EVALUATION_OBSERVERS.append(report)
+    began, pruned = time.monotonic(), None
     try:
         status = train.main(trial_argv(search, values, folder, progress))
     except optuna.TrialPruned as exc:
-        study.tell(trial, state=TrialState.PRUNED)
-        print(f"{PROG}: trial {trial.number}: {exc}", flush=True)
-        return
+        status, pruned = None, exc
     except SystemExit as exc:
         status = exc.code
     except KeyboardInterrupt:
         status = 130
     finally:
         selection.EVALUATION_OBSERVERS.remove(report)
+    trial.set_user_attr("wall_s", round(time.monotonic() - began, 1))  # what --max-hours plans with
+    if pruned is not None:
+        study.tell(trial, state=TrialState.PRUNED)
+        print(f"{PROG}: trial {trial.number}: {pruned}", flush=True)
+        return
     if status == 130:
         trial.set_user_attr("interrupted", True)
         study.tell(trial, state=TrialState.FAIL)
@@ -344,13 +354,34 @@ def best_record(study: Any, search: dict[str, Any], search_path: Path, out: Path
     }
 
 
-def run_search(search_path: str | Path, out: str | Path, progress: bool = True) -> dict[str, Any]:
+def _longest_trial_s(study: Any, out: Path) -> float | None:
+    """The longest wall time of a finished (complete or pruned) trial: its ``wall_s``, else its
+    ``timing.yml`` (a trial of a search started before ``wall_s`` was recorded); None if none."""
+    from optuna.trial import TrialState
+
+    times = []
+    for trial in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.PRUNED)):
+        wall_s = trial.user_attrs.get("wall_s")
+        timing = out / str(trial.user_attrs.get("run_folder", "")) / "timing.yml"
+        if wall_s is None and trial.user_attrs.get("run_folder") and timing.is_file():
+            wall_s = read_yaml(timing).get("wall_time_s")
+        if isinstance(wall_s, (int, float)):
+            times.append(float(wall_s))
+    return max(times) if times else None
+
+
+def run_search(search_path: str | Path, out: str | Path, progress: bool = True, max_hours: float | None = None,
+               clock: Callable[[], float] = time.monotonic) -> dict[str, Any] | None:
     """Run (or resume) the search declared in ``search_path`` in the folder ``out``; returns
-    ``best.yml``.  Raises :class:`SearchFileError` for a bad file or a folder of another search,
+    ``best.yml``, or None when ``max_hours`` stopped it between trials (module docstring).
+    Raises :class:`SearchFileError` for a bad file or a folder of another search,
     KeyboardInterrupt when a trial was interrupted (the study resumes from ``out``)."""
     import optuna
     from optuna.trial import TrialState
 
+    start = clock()
+    if max_hours is not None and not max_hours > 0:
+        raise SearchFileError(f"--max-hours {max_hours:g}: must be > 0 (hours)")
     search_path, out = Path(search_path), Path(out)
     search = load_search(search_path)
     digest = sha256_file(search_path)
@@ -375,6 +406,15 @@ def run_search(search_path: str | Path, out: str | Path, progress: bool = True) 
         finished = counts["complete"] + counts["pruned"] + counts["failed"]
         if finished >= search["n_trials"]:
             break
+        if max_hours is not None:
+            left_s = max_hours * 3600.0 - (clock() - start)
+            longest = _longest_trial_s(study, out)
+            if left_s <= 0 or (longest is not None and longest > left_s):
+                why = "the time is up" if left_s <= 0 else (f"the longest trial so far took {longest / 3600:.2f} h, "
+                                                           f"{left_s / 3600:.2f} h are left")
+                print(f"{PROG}: --max-hours {max_hours:g}: stopping before trial {len(study.trials)} ({why}); "
+                      f"{finished} of {search['n_trials']} trials finished; the same --out resumes", flush=True)
+                return None
         # reseeded per finished count: a resumed search samples what the uninterrupted one would
         study.sampler = optuna.samplers.TPESampler(seed=sampler["seed"] + finished,
                                                    n_startup_trials=sampler.get("n_startup_trials", 10))
@@ -398,6 +438,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     parser.add_argument("search", help="the declared search file (YAML, e.g. training/searches/ppo.yml)")
     parser.add_argument("--out", required=True, help="search folder: study.db, trials/, best.yml; the same --out resumes")
+    parser.add_argument("--max-hours", type=float, default=None, metavar="H", help="stop between trials once H hours "
+                        "have passed, or when the next trial would not fit in what is left (the longest trial so far)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bars in the trials")
     args = parser.parse_args(argv)
     try:
@@ -405,11 +447,13 @@ def main(argv: list[str] | None = None) -> int:
     except MissingExtraError as exc:
         stop(str(exc))
     try:
-        record = run_search(args.search, args.out, progress=not args.no_progress)
+        record = run_search(args.search, args.out, progress=not args.no_progress, max_hours=args.max_hours)
     except (SearchFileError, OSError) as exc:
         stop(str(exc))
     except KeyboardInterrupt:
         stop(f"interrupted; continue with: {PROG} {shlex.quote(args.search)} --out {shlex.quote(args.out)}", status=130)
+    if record is None:
+        return 0
     print(f"{PROG}: best trial {record['best_trial']} (score {record['score']:.4f}) of {record['n_trials']} "
           f"({record['n_pruned']} pruned); {Path(args.out) / BEST_FILE}", flush=True)
     print(f"{PROG}: {record['hp_args']}", flush=True)

@@ -157,6 +157,25 @@ comparisons:                     # the declared tests; each on each primary endp
     the difference of the two tracks' means over runs, 5 against 5 and unpaired (different training
     seeds train different policies), its 95 % percentile bootstrap interval over runs
     (experiments.stats) and its two-sided bootstrap p-value
+  computed:                      # how each declared test is computed, exactly (declared before any result, as
+                                 # the rest of this section: experiments/study/communication_report.py)
+    per_run: mean over the run's 100 test episodes of the endpoint (one number per training seed)
+    difference: compared - baseline, of the plain means over the 5 runs of each track (every primary
+                endpoint is smaller-is-better, so a negative difference favours compared)
+    interval: >-
+      95 % percentile bootstrap of that difference, the runs of each track resampled with replacement
+      independently of the other's (scipy.stats.bootstrap, paired=False), test.bootstrap_reps resamples
+      from np.random.default_rng(experiments.stats.BOOTSTRAP_SEED)
+    p_value: >-
+      two-sided: 2 x min(share of resampled differences <= 0, share >= 0), at most 1, from the same
+      resamples (experiments.stats.unpaired_bootstrap_difference); every run of both tracks equal gives
+      1 when the difference is 0, else 0
+    better: a test "favours compared" when it survives BH with a negative difference, "favours baseline"
+            when it survives BH with a positive one; otherwise no difference is claimed
+  tiers:                         # a tier is run when every run of its tracks is complete; the tests of a tier
+    first: [ideal_alt_msg0, ideal_alt_msg4, aloha3_alt_msg0, aloha3_alt_msg4]    # not run are not computed
+    second: [aloha20_alt_msg0, aloha20_alt_msg4, ideal_sim_msg0, ideal_sim_msg4,  # (and leave the family)
+             aloha3_sim_msg0, aloha3_sim_msg4, aloha20_sim_msg0, aloha20_sim_msg4]
   first_tier:                    # answered as soon as the first four tracks have run
     - {compared: ideal_alt_msg4, baseline: ideal_alt_msg0}      # does a message help where nothing is lost?
     - {compared: aloha3_alt_msg4, baseline: aloha3_alt_msg0}    # ... on the saturated channel?
@@ -170,6 +189,19 @@ comparisons:                     # the declared tests; each on each primary endp
     - {compared: aloha20_alt_msg4, baseline: aloha20_sim_msg4}  # ... at low load?
   benefit_of_communication:      # the figure: msg0 - msg4 of deviation_opt_m (IQM, bootstrap interval) against each
     x: channel load              # track's channel load (ideal at 0), one line per schedule
+    endpoint: deviation_opt_m    # the figure's y; the report gives the benefit on every primary endpoint too
+    statistic: >-
+      IQM over the 5 msg0 runs minus IQM over the 5 msg4 runs of the same channel and schedule (positive:
+      the message helps; the IQM is scipy.stats.trim_mean(x, 0.25), with 5 runs the mean of the middle 3),
+      95 % percentile bootstrap, each track's runs resampled independently, test.bootstrap_reps resamples
+      from np.random.default_rng(experiments.stats.IQM_BOOTSTRAP_SEED); descriptive, not in the family
+    loads:                       # the x of each channel and schedule, transmitters per slot within the interference
+      ideal_alt: 0.0             # range (experiments.mechanisms_v2.config_channel_load; the ideal channel at 0);
+      aloha20_alt: 0.42          # the report computes them from the tracks' configs and refuses a file whose
+      aloha3_alt: 2.79           # stated loads differ from them by more than 0.005
+      ideal_sim: 0.0
+      aloha20_sim: 0.70
+      aloha3_sim: 4.67
   multiplicity:
     method: benjamini-hochberg   # experiments.stats.benjamini_hochberg, q = 0.05, over every declared test of the tiers run
     q: 0.05                      # (first tier alone: 3 x 4 = 12 tests; both tiers: 9 x 4 = 36)
@@ -177,6 +209,10 @@ comparisons:                     # the declared tests; each on each primary endp
     a difference is claimed only where it survives BH; "alternating activation helps talking robots"
     needs aloha3_alt_msg4 better than aloha3_sim_msg4 on deviation_opt_m, surviving BH, and no
     endpoint worse
+  verdict_rule:                  # the same rule, spelled out for the code: "yes" when the test of compared
+    compared: aloha3_alt_msg4    # aloha3_alt_msg4 against baseline aloha3_sim_msg4 favours compared on
+    baseline: aloha3_sim_msg4    # deviation_opt_m (BH) and favours baseline on no primary endpoint (BH); "no"
+    endpoint: deviation_opt_m    # otherwise; "not run" while the second tier is not
 
 frontier:                        # the reference's trade-off on the task (ideal channel), on the test seeds above
   scenario: hidden_beacons_10

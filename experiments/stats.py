@@ -36,6 +36,9 @@ from a reported symmetric interval, for tests whose raw data are no longer at ha
 Across training seeds (one score per training run, a handful of runs) the aggregate is the
 interquartile mean with a stratified-bootstrap 95 % interval, the method of Agarwal et al.
 (2021), "Deep RL at the edge of the statistical precipice" (rliable's method, :func:`iqm_ci95`).
+Two groups of runs trained apart (different policies: nothing pairs them) are compared by
+:func:`unpaired_bootstrap_difference`: the difference of their means or IQMs with a percentile
+bootstrap that resamples each group on its own, and its two-sided bootstrap p-value.
 
 Not here: what is measured within one episode (:mod:`swarm_env.metrics`).
 """
@@ -78,6 +81,7 @@ __all__ = [
     "paired_success_difference",
     "restricted_median",
     "stat",
+    "unpaired_bootstrap_difference",
     "wilson_ci95",
 ]
 
@@ -540,3 +544,51 @@ def p_value_from_interval(mean: float, low: float, high: float, n: int, distribu
     if standard_error == 0.0:
         return 1.0 if mean == 0.0 else 0.0
     return float(2.0 * dist.sf(abs(mean) / standard_error))
+
+
+def _iqm_along(x: np.ndarray, axis: int = -1) -> np.ndarray:
+    """The interquartile mean along ``axis`` (:func:`iqm_ci95`'s, ``trim_mean(x, 0.25)``)."""
+    return trim_mean(x, 0.25, axis=axis)
+
+
+UNPAIRED_STATISTICS = {"mean": np.mean, "iqm": _iqm_along}
+"""The statistics :func:`unpaired_bootstrap_difference` takes the difference of."""
+
+
+def unpaired_bootstrap_difference(a: Sequence[float], b: Sequence[float], statistic: str = "mean",
+                                  reps: int = BOOTSTRAP_RESAMPLES, seed: int = BOOTSTRAP_SEED) -> dict[str, Any]:
+    """``statistic(a) - statistic(b)`` of two groups that nothing pairs (one value per training run
+    of two tracks), with a 95 % percentile bootstrap interval that resamples each group with
+    replacement on its own (``scipy.stats.bootstrap``, ``paired=False``, ``reps`` resamples from
+    ``np.random.default_rng(seed)``) and the two-sided bootstrap p-value of "the difference is 0"
+    from the same resamples: ``2 min(share <= 0, share >= 0)``, at most 1.  ``statistic`` is
+    ``"mean"`` or ``"iqm"`` (:data:`UNPAIRED_STATISTICS`).  Every value of both groups equal
+    leaves nothing to resample: the interval is the difference itself and ``p`` is 1 for a
+    difference of 0, else 0.
+
+    Returns ``{"mean", "ci95": [low, high], "n": [len(a), len(b)], "p", "significant",
+    "statistic", "method"}``; ``mean`` is the difference (the key :func:`stat` uses), and
+    ``significant`` whether the interval excludes 0."""
+    if statistic not in UNPAIRED_STATISTICS:
+        raise ValueError(f"unpaired_bootstrap_difference: statistic {statistic!r}; allowed: {', '.join(UNPAIRED_STATISTICS)}")
+    first, second = np.asarray(a, dtype=float).reshape(-1), np.asarray(b, dtype=float).reshape(-1)
+    if first.size == 0 or second.size == 0 or not (np.isfinite(first).all() and np.isfinite(second).all()):
+        raise ValueError(f"unpaired_bootstrap_difference: need two non-empty groups of finite values, got "
+                         f"{first.tolist()} and {second.tolist()}")
+    if isinstance(reps, bool) or not isinstance(reps, int) or reps < 1:
+        raise ValueError(f"unpaired_bootstrap_difference: reps = {reps!r} must be an integer >= 1 (resamples)")
+    function = UNPAIRED_STATISTICS[statistic]
+    difference = float(function(first) - function(second))
+    if np.ptp(first) == 0.0 and np.ptp(second) == 0.0:
+        low = high = difference
+        p = 1.0 if difference == 0.0 else 0.0
+    else:
+        result = bootstrap((first, second), lambda x, y, axis=-1: function(x, axis=axis) - function(y, axis=axis),
+                           n_resamples=reps, confidence_level=0.95, method="percentile", paired=False, vectorized=True,
+                           rng=np.random.default_rng(seed))
+        low, high = float(result.confidence_interval.low), float(result.confidence_interval.high)
+        resampled = np.asarray(result.bootstrap_distribution)
+        p = float(min(1.0, 2.0 * min(np.mean(resampled <= 0.0), np.mean(resampled >= 0.0))))
+    return {"mean": difference, "ci95": [low, high], "n": [int(first.size), int(second.size)], "p": p,
+            "significant": bool(low > 0 or high < 0), "statistic": statistic,
+            "method": "unpaired percentile bootstrap, each group resampled on its own"}

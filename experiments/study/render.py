@@ -13,7 +13,44 @@ from swarm_env.files import AtomicGroup
 from ..frontier import frontier_figures
 from .spec import METRICS
 
-__all__ = ["figures", "format_markdown"]
+__all__ = ["by_type_markdown", "figures", "format_markdown"]
+
+
+def _interval_text(block: dict[str, Any] | None, digits: int, signed: bool = False) -> str:
+    """``mean [low, high]`` of a :func:`experiments.stats.stat`-shaped block (``n/a`` for None)."""
+    if block is None or block.get("mean") is None:
+        return "n/a"
+    low, high = block["ci95"]
+    sign = "+" if signed else ""
+    ends = "n/a" if low is None or high is None else f"{low:{sign}.{digits}f}, {high:{sign}.{digits}f}"
+    return f"{block['mean']:{sign}.{digits}f} [{ends}]"
+
+
+def _digits(key: str) -> int:
+    """Decimals of a by-type row: deviations in m to the mm, energy to 0.1 J, the rest 2."""
+    return 3 if key.startswith("deviation") else 1 if key.startswith("energy") else 2
+
+
+def by_type_markdown(block: dict[str, Any], reference: str) -> list[str]:
+    """The lines of a test scenario's table by robot type (:func:`.report.by_type_block`): a row
+    per metric; the reference's mean over episodes, each method's IQM over runs, each later
+    method minus the first (IQM, unpaired bootstrap over runs; ``*`` the interval excludes 0)."""
+    methods = list(block["methods"])
+    later = list(block["difference"])
+    head = ["metric", f"{reference} (mean over episodes)", *(f"{m} (IQM over runs)" for m in methods),
+            *(f"{m} - {block['difference_to']}" for m in later)]
+    lines = ["By robot type: settled fraction and deviation of the team, then deviation (m) of each type, contacts "
+             "of each type pair and energy (J) of each type; 95 % intervals (the reference: t over episodes; the "
+             "methods: bootstrap over runs).", "", "| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
+    for key in block["metrics"]:
+        digits = _digits(key)
+        cells = [_interval_text(block["reference"][key], digits),
+                 *(_interval_text(block["methods"][m]["iqm"][key], digits) for m in methods)]
+        for m in later:
+            d = block["difference"][m][key]
+            cells.append(_interval_text(d, digits, signed=True) + ("*" if d is not None and d["significant"] else ""))
+        lines.append(f"| {key} | " + " | ".join(cells) + " |")
+    return [*lines, ""]
 
 
 def _ratio_text(block: dict[str, Any] | None) -> str:
@@ -66,6 +103,8 @@ def format_markdown(rep: dict[str, Any]) -> str:
                         cells.append(f"{d['mean']:+.3g} [{low:+.3g}, {high:+.3g}]" + ("*" if d.get("significant") else ""))
                     lines.append(f"| {name} | {seed} | " + " | ".join(cells) + " |")
             lines.append("")
+            if "by_type" in block:
+                lines += by_type_markdown(block["by_type"], rep["study"]["reference"])
         lines += ["### Training cost", "", "| method | runs | wall time per run (s) | env-steps/s |", "|---|---|---|---|"]
         for name, t in track["timing"].items():
             wall = "n/a" if t["wall_s"] is None else f"{t['wall_s']:.0f}"

@@ -20,11 +20,12 @@ from training.selection import row_key
 from ..frontier import PLANES, beyond_frontier, frontier_points
 from ..jobs import CachedJob, Job, cache_name, cached_numbers, run_jobs
 from ..seeds import seed_range_use
-from ..stats import iqm_ci95, mean_ci95_band, paired_difference, stat
+from ..stats import IQM_BOOTSTRAP_SEED, iqm_ci95, mean_ci95_band, paired_difference, stat, unpaired_bootstrap_difference
+from .numbers import by_type_keys, cached_full_numbers, full_episodes_job
 from .spec import METRICS, SCORED, Method, NamedConfig, Study
 from .train import PROG, run_folder, run_state
 
-__all__ = ["SB3_MODEL", "choose", "complete_runs", "endpoints_met", "episodes_job", "goals_met", "kept_row", "learning_curves",
+__all__ = ["SB3_MODEL", "by_type_block", "choose", "complete_runs", "endpoints_met", "episodes_job", "goals_met", "kept_row", "learning_curves",
            "make_report", "policy_spec", "ratio", "read_evaluations", "run_hashes", "timing", "worse"]
 
 SB3_MODEL = "best_model.zip"
@@ -112,9 +113,12 @@ def _model_hashes(spec: str) -> Any:
     return run_hashes(path if path.is_dir() else path.parent)
 
 
-def episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None) -> CachedJob:
+def episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None, full: bool = False) -> CachedJob:
     """All of ``seeds`` for one policy in one job, cached by config, policy, seeds and the model's
-    file hashes (a retrained run never reads a stale file)."""
+    file hashes (a retrained run never reads a stale file); ``full``: every metric and the
+    metrics by type (:func:`.numbers.full_episodes_job`, run by :func:`.numbers.cached_full_numbers`)."""
+    if full:
+        return full_episodes_job(config, spec, seeds, cache_dir, model=_model_hashes(spec))
     job = Job(config, spec, seeds.start, None, len(seeds))
     cache = None if cache_dir is None else str(cache_dir / cache_name(job, extra=_model_hashes(spec)))
     return CachedJob(job, cache)
@@ -186,7 +190,42 @@ def _scenario_block(study: Study, numbers: dict[str, dict[int, dict[str, list[fl
         if frontier is not None:
             method_block["beyond_frontier"] = _beyond(frontier, iqm_means)
         block["methods"][name] = method_block
+    if study.by_type:
+        block["by_type"] = by_type_block(numbers, reference, study.bootstrap_reps)
     return block
+
+
+def by_type_block(numbers: dict[str, dict[int, dict[str, list[float]]]], reference: dict[str, list[float]],
+                  reps: int) -> dict[str, Any]:
+    """A test scenario's metrics by robot type (``test.by_type``; :func:`.numbers.by_type_keys`:
+    settled fraction, the team's deviation, the deviation of each type, contacts of each type pair,
+    energy of each type), from every run's per-episode :func:`.numbers.full_numbers`:
+
+    - ``reference``: the reference's mean over the test episodes with its t-interval (:func:`stat`);
+    - ``methods.NAME.runs.SEED``: each run's mean over the test episodes; ``methods.NAME.iqm``:
+      the IQM over runs with its 95 % bootstrap interval over runs (:func:`iqm_ci95`; None where a
+      run has no finite value);
+    - ``difference.NAME``: for each method after the first, its IQM minus the first method's, with
+      the unpaired percentile bootstrap over the two methods' runs
+      (:func:`experiments.stats.unpaired_bootstrap_difference`, ``"iqm"``; hetero_v1: per-type
+      minus shared; an interval that excludes 0 is a difference).
+
+    Units: settled fraction 0-1, deviations m, contacts per episode, energy J."""
+    keys = by_type_keys(reference)
+    out: dict[str, Any] = {"metrics": keys, "reference": {k: stat(reference[k]) for k in keys}, "methods": {}, "difference": {}}
+    run_means: dict[str, dict[str, list[float]]] = {}
+    for name, by_seed in numbers.items():
+        runs = {seed: {k: float(np.mean(values[k])) for k in keys} for seed, values in by_seed.items()}
+        run_means[name] = {k: [r[k] for r in runs.values()] for k in keys}
+        out["methods"][name] = {"runs": runs, "iqm": {k: _iqm_block(run_means[name][k], reps) for k in keys}}
+    names = list(numbers)
+    for name in names[1:]:
+        out["difference"][name] = {
+            k: (unpaired_bootstrap_difference(run_means[name][k], run_means[names[0]][k], "iqm", reps, IQM_BOOTSTRAP_SEED)
+                if all(math.isfinite(v) for v in run_means[name][k] + run_means[names[0]][k]) else None)
+            for k in keys}
+    out["difference_to"] = names[0] if len(names) > 1 else None
+    return out
 
 
 def _beyond(frontier: dict[str, Any], iqm_means: dict[str, Any]) -> dict[str, bool]:
@@ -216,18 +255,20 @@ def make_report(study: Study, runs: Path, cache_dir: Path | None, workers: int, 
     track's test scenarios."""
     folders = complete_runs(study, runs)
     jobs, keys = [], []
+    full = study.by_type  # the test episodes' metrics by type too (the selection's choice reads the scored four)
     for track in study.tracks:
-        jobs.append(episodes_job(track.train.config(), study.reference, study.selection_seeds, cache_dir))
+        jobs.append(episodes_job(track.train.config(), study.reference, study.selection_seeds, cache_dir, full))
         keys.append((track.name, "selection", "reference", None))
         for name in track.test:
             config = study.test_scenarios[name].config()
-            jobs.append(episodes_job(config, study.reference, study.test_seeds, cache_dir))
+            jobs.append(episodes_job(config, study.reference, study.test_seeds, cache_dir, full))
             keys.append((track.name, name, "reference", None))
             for method in study.methods:
                 for seed, folder in folders[track.name][method.name].items():
-                    jobs.append(episodes_job(config, policy_spec(method, folder), study.test_seeds, cache_dir))
+                    jobs.append(episodes_job(config, policy_spec(method, folder), study.test_seeds, cache_dir, full))
                     keys.append((track.name, name, method.name, seed))
-    results = run_jobs(jobs, workers, progress=progress, desc="study episodes", worker=cached_numbers)
+    results = run_jobs(jobs, workers, progress=progress, desc="study episodes",
+                       worker=cached_full_numbers if full else cached_numbers)
     by_key = dict(zip(keys, results))
     tracks = {}
     for track in study.tracks:

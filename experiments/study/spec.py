@@ -117,8 +117,9 @@ class Study:
     """``training.hyperparams``: the hyperparameter table every run trains with (``--hyperparams``;
     relative to the study file), e.g. one holding the stopping rule; None: the backend's packaged one."""
     by_type: bool = False
-    """``test.by_type``: the test metrics are also reported per robot type (declared; the report
-    does not compute them yet: :func:`experiments.study.report.make_report` gives the team's)."""
+    """``test.by_type``: the test metrics are also reported per robot type (settled fraction, the
+    team's and each type's deviation, contacts by type pair, energy by type:
+    :func:`experiments.study.report.by_type_block`)."""
     machine_hours: float | None = None
     """``machine_hours``: the study's declared estimate of its total training time, h (None: not declared)."""
     stop_rule: dict[str, Any] | None = None

@@ -579,16 +579,19 @@ def unpaired_bootstrap_difference(a: Sequence[float], b: Sequence[float], statis
         raise ValueError(f"unpaired_bootstrap_difference: reps = {reps!r} must be an integer >= 1 (resamples)")
     function = UNPAIRED_STATISTICS[statistic]
     difference = float(function(first) - function(second))
+    sizes = [int(first.size), int(second.size)]
     if np.ptp(first) == 0.0 and np.ptp(second) == 0.0:
         low = high = difference
         p = 1.0 if difference == 0.0 else 0.0
     else:
+        # a group of one value resamples to itself; scipy wants two values a group, and two copies resample the same
+        first, second = (np.repeat(g, 2) if g.size == 1 else g for g in (first, second))
         result = bootstrap((first, second), lambda x, y, axis=-1: function(x, axis=axis) - function(y, axis=axis),
                            n_resamples=reps, confidence_level=0.95, method="percentile", paired=False, vectorized=True,
                            rng=np.random.default_rng(seed))
         low, high = float(result.confidence_interval.low), float(result.confidence_interval.high)
         resampled = np.asarray(result.bootstrap_distribution)
         p = float(min(1.0, 2.0 * min(np.mean(resampled <= 0.0), np.mean(resampled >= 0.0))))
-    return {"mean": difference, "ci95": [low, high], "n": [int(first.size), int(second.size)], "p": p,
+    return {"mean": difference, "ci95": [low, high], "n": sizes, "p": p,
             "significant": bool(low > 0 or high < 0), "statistic": statistic,
             "method": "unpaired percentile bootstrap, each group resampled on its own"}

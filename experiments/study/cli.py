@@ -18,6 +18,14 @@ from ..outputs import (
     publish,
     with_provenance,
 )
+from .communication_report import (
+    communication_figures,
+    declares_comparisons,
+    format_communication_markdown,
+    load_plan,
+    make_communication_report,
+    tier_status,
+)
 from .render import figures, format_markdown
 from .report import complete_runs, make_report
 from .ship import ship_run
@@ -58,7 +66,8 @@ def _parser() -> argparse.ArgumentParser:
     rn.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
     rn.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     rn.add_argument("--no-progress", action="store_true", help="no progress bars")
-    rp = sub.add_parser("report", help="choose on the selection seeds, then test every run once")
+    rp = sub.add_parser("report", help="choose on the selection seeds, then test every run once (a study file with a "
+                        "comparisons section, the communication study: its declared tests over the tiers run)")
     rp.add_argument("--runs", type=Path, required=True, help="folder of the run folders (TRACK/METHOD/seed_S)")
     rp.add_argument("--frontier", type=Path, help="the JSON of swarm-eval frontier (places the methods against it)")
     add_report_arguments(rp, figures="the learning curves and frontier figures", cache="each job's episode numbers")
@@ -101,10 +110,26 @@ def main(argv: Sequence[str] | None = None) -> int:
             return train_runs(study, args.runs, args.only, args.track, args.python, args.dry_run)
         check_report_arguments(args)
         frontier = json.loads(args.frontier.read_text()) if args.frontier is not None else None
-        complete_runs(study, args.runs)
+        communication = declares_comparisons(study)  # the communication study: its declared tests, tier by tier
+        if communication:
+            if frontier is not None:
+                raise ValueError("--frontier: the communication study's report places no method against a frontier")
+            tiers = tier_status(study, load_plan(study), args.runs)
+            if not any(status["run"] for status in tiers.values()):
+                first = next(iter(tiers))
+                raise ValueError(f"runs not complete (run `{PROG} run` first): no tier has run; tier {first} misses "
+                                 f"{', '.join(tiers[first]['missing'])}")
+        else:
+            complete_runs(study, args.runs)
     except (ValueError, OSError) as exc:
         parser.error(str(exc))
     clear_outputs(args.json, args.markdown)
+    if communication:
+        rep = with_provenance(lambda: make_communication_report(study, args.runs, args.cache, args.workers, not args.no_progress))
+        rep["command"] = shlex.join(["swarm-eval", "study", *argv])
+        publish(format_communication_markdown(rep), rep, args.json, args.markdown,
+                (lambda: communication_figures(rep, args.figures)) if args.figures else None)
+        return 0
     rep = with_provenance(lambda: make_report(study, args.runs, args.cache, args.workers, not args.no_progress, frontier))
     rep["command"] = shlex.join(["swarm-eval", "study", *argv])
     publish(format_markdown(rep), rep, args.json, args.markdown,

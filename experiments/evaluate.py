@@ -50,7 +50,7 @@ from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import atomic_path
-from swarm_env.metrics import EPISODE_METRICS, EpisodeSummary, restricted_convergence_times
+from swarm_env.metrics import EPISODE_METRICS, EpisodeMetric, EpisodeSummary, episode_metrics, restricted_convergence_times
 
 from .commands import SuggestingParser, add_command, command_main, did_you_mean
 from .configs import build_config, parse_assignments
@@ -87,6 +87,7 @@ __all__ = [
     "main",
     "paired_differences",
     "parse_policy",
+    "csv_metrics",
     "write_csv",
 ]
 
@@ -351,14 +352,25 @@ def format_differences(differences: dict[str, Any]) -> str:
 _CSV_FIELDS = ["policy", "episode", "seed", "steps", "duration_s", *[m.attribute for m in EPISODE_METRICS.values()]]
 
 
+def csv_metrics(results: dict[str, list[EpisodeResult]]) -> list[EpisodeMetric]:
+    """The metrics of the CSV's columns: the registry's (:data:`EPISODE_METRICS`), then for a swarm
+    of several types its metrics by type (:func:`swarm_env.metrics.episode_metrics`: contacts by
+    type pair, energy by type), so a homogeneous swarm's CSV is what it was."""
+    type_names = next((tuple(r.type_names) for episodes in results.values() for r in episodes), ())
+    return list(episode_metrics(type_names).values())
+
+
 def write_csv(path: str | Path, results: dict[str, list[EpisodeResult]]) -> None:
-    """One row per policy x episode: the episode's :class:`EpisodeSummary` fields, in the registry's order (atomically)."""
+    """One row per policy x episode: the episode's :class:`EpisodeSummary` fields, in the registry's
+    order, then with several robot types the metrics by type (columns ``collisions_type_A_B``,
+    ``energy_j_type_A``: :func:`csv_metrics`), atomically."""
+    columns = csv_metrics(results)
     with atomic_path(path) as temporary, open(temporary, "w", newline="") as handle:
         writer = csv.writer(handle)
-        writer.writerow(_CSV_FIELDS)
+        writer.writerow([*_CSV_FIELDS[:5], *(m.name if m.by_type else m.attribute for m in columns)])
         for label, episodes in results.items():
             for k, r in enumerate(episodes):
-                values = [m.value(r.summary) for m in EPISODE_METRICS.values()]
+                values = [m.value(r.summary) for m in columns]
                 writer.writerow([label, k, r.seed, r.n_steps, r.duration_s, *values])
 
 

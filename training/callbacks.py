@@ -26,7 +26,7 @@ from .sb3_adapter import iter_team_infos
 from .selection import BEST_RULE, DISTANCE_BUDGET_FACTOR, LOGGED_METRICS, Selection, budget_controller, checkpoint_key
 
 __all__ = ["BEST_RULE", "DISTANCE_BUDGET_FACTOR", "PeriodicCheckpoint", "TeamEval", "TeamMetrics", "TqdmProgress", "UpdateThreads",
-           "checkpoint_key"]
+           "checkpoint_key", "team_means"]
 
 
 class UpdateThreads(BaseCallback):
@@ -118,8 +118,20 @@ class TqdmProgress(BaseCallback):
         self.bar.close()
 
 
+def team_means(teams: list[dict[str, Any]]) -> dict[str, float]:
+    """The mean of each team metric over the episodes of ``teams`` (``infos[...]["team"]`` dicts)
+    that report it, in the order the metrics first appear: with robot types the metrics by type
+    (``collisions_type_A_B``, ``energy_j_type_A``) come after the team's, and a mix of configs
+    averages each over the episodes of the configs that have it."""
+    keys = list(dict.fromkeys(key for team in teams for key in team))
+    return {key: float(np.mean([team[key] for team in teams if key in team])) for key in keys}
+
+
 class TeamMetrics(BaseCallback):
-    """Logs the team metrics of training episodes (``infos[...]["team"]``) under ``team/``."""
+    """Logs the team metrics of training episodes (``infos[...]["team"]``) under ``team/``: the
+    registry's (:data:`training.sb3_adapter.TEAM_METRICS`) and, with robot types, the metrics by
+    type (``team/collisions_type_A_B``, ``team/energy_j_type_A``), each the mean over the
+    rollout's finished episodes (:func:`team_means`)."""
 
     def _on_rollout_start(self) -> None:
         self.teams: list[dict[str, Any]] = []
@@ -129,9 +141,8 @@ class TeamMetrics(BaseCallback):
         return True
 
     def _on_rollout_end(self) -> None:
-        if self.teams:
-            for key in self.teams[0]:
-                self.logger.record(f"team/{key}", float(np.mean([t[key] for t in self.teams])))
+        for key, value in team_means(self.teams).items():
+            self.logger.record(f"team/{key}", value)
 
 class TeamEval(BaseCallback):
     """Periodic team evaluation; keeps the best checkpoint (rule: :mod:`training.selection`,

@@ -120,7 +120,9 @@ __all__ = ["TEAM_METRICS", "SwarmVecEnv", "iter_team_infos", "vector_engine"]
 
 TEAM_METRICS = (*SCORED_METRICS, "min_separation_m")
 """The registry metrics (:data:`swarm_env.metrics.EPISODE_METRICS`) of ``infos[slot]["team"]``, the
-``team/`` TensorBoard scalars of ``swarm-train``: those of an ``evaluations.yml`` row."""
+``team/`` TensorBoard scalars of ``swarm-train``: those of an ``evaluations.yml`` row.  A swarm of
+several robot types adds its metrics by type (:func:`swarm_env.metrics.typed_episode_metrics`:
+``collisions_type_A_B``, ``energy_j_type_A``) after ``length``."""
 
 
 def vector_engine(config: SwarmConfig, n_copies: int, physics: str = "exact") -> SwarmVectorEnv:
@@ -252,6 +254,7 @@ class _CopyGroup:
             slots[0]["team"] = {
                 **{name: METRIC_REGISTRY[name].value(summary) for name in TEAM_METRICS},
                 "length": self.venv.step_count[copy].item(),
+                **summary.typed(),  # several robot types: contacts by type pair, energy by type (none with one type)
             }
         if ended:
             obs = self._start(ended, [None] * len(ended))

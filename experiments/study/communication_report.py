@@ -374,7 +374,7 @@ def format_communication_markdown(rep: dict[str, Any]) -> str:
                      + f" | {len(track['goals_met'])} of {len(study['goal'])} |")
         lines.append(f"| reference on {name} | | " + " | ".join(_cell_text(track["reference"][k], _digits(k)) for k in keys) + " | |")
     benefit = rep["benefit"]
-    lines += ["", f"## Benefit of communication: IQM(msg0) - IQM(msg4) (positive: the message helps), unpaired bootstrap over runs",
+    lines += ["", "## Benefit of communication: IQM(msg0) - IQM(msg4) (positive: the message helps), unpaired bootstrap over runs",
               "", "| channel, schedule | load | " + " | ".join(endpoints) + " |", "|---|---|" + "---|" * len(endpoints)]
     for cell, entry in sorted(benefit["cells"].items(), key=lambda kv: (kv[1]["schedule"], kv[1]["load"])):
         lines.append(f"| {cell} | {entry['load']:.2f} | " + " | ".join(_cell_text(entry["endpoints"][e], _digits(e), signed=True)

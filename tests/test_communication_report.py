@@ -59,6 +59,7 @@ def _edited(tmp_path: Path, edit) -> Path:
      r"first_tier: aloha3_sim_msg4 - ideal_alt_msg4: 'aloha3_sim_msg4' is not a track of tier first"),
     (lambda d: d["comparisons"]["endpoints"].append("speed"), r"endpoints \['speed'\] are not per-episode keys"),
     (lambda d: d["comparisons"]["verdict_rule"].update(baseline="ideal_sim_msg4"), r"verdict_rule must name a declared test"),
+    (lambda d: d["methods"].update(ippo={"backend": "benchmarl", "algo": "ippo"}), r"tracks of one method; the study has 2"),
 ])
 def test_a_bad_plan_is_named(tmp_path, edit, message):
     with pytest.raises(ValueError, match=message):

@@ -7,12 +7,15 @@
     swarm-eval study report [--study ...] --runs DIR --cache DIR [--frontier FRONTIER.json] \\
                             --json study.json --markdown study.md --figures DIR [--workers 2]
     swarm-eval study ship   --report study.json --to runs/shipped [--overwrite]
+    swarm-eval study --study experiments/grids/communication.yml report --runs DIR ...   (its declared tests)
 
 The study lives in a YAML file committed before any of its results (:data:`DEFAULT_STUDY`).
 Its pieces: :mod:`.spec` (the file, read and checked by :func:`load_study`), :mod:`.train` (the
 runs, one ``swarm-train`` process each), :mod:`.runner` (the runs across sessions: each finished
 run's records into the study folder atomically, committed one by one), :mod:`.report` (the choice on the selection seeds, then
-the test set once), :mod:`.render` (markdown and figures from the report's JSON), :mod:`.ship`
+the test set once; with ``test.by_type`` the metrics by robot type, from :mod:`.numbers`),
+:mod:`.communication_report` (a study file with a ``comparisons`` section: the communication
+study's declared tests, tier by tier), :mod:`.render` (markdown and figures from the report's JSON), :mod:`.ship`
 (the chosen run folder, copied) and :mod:`.cli`.  How the study runs, step by step:
 docs/training.md, "The study's pipeline".
 """
@@ -20,6 +23,7 @@ docs/training.md, "The study's pipeline".
 from __future__ import annotations
 
 from .cli import main, register
+from .communication_report import communication_figures, format_communication_markdown, make_communication_report
 from .render import figures, format_markdown
 from .report import (
     SB3_MODEL,
@@ -74,6 +78,9 @@ __all__ = [
     "Track",
     "choose",
     "claimed",
+    "communication_figures",
+    "format_communication_markdown",
+    "make_communication_report",
     "complete_runs",
     "episodes_job",
     "figures",

@@ -110,12 +110,15 @@ def _cell_name(track: str) -> tuple[str, int]:
 
 
 def load_plan(study: Study) -> CommunicationPlan:
-    """The study file's ``comparisons`` section, checked: endpoints are per-episode keys of the
+    """The study file's ``comparisons`` section, checked: the study has one method, endpoints are per-episode keys of the
     registry, the tiers hold every track once, the tests name tracks of their tier or an earlier
     one, each channel and schedule has a msg0 and a message track whose configs differ only in
     ``message_dim``, and every declared load is the computed one (:data:`LOAD_TOLERANCE`).
     ValueError naming ``comparisons.FIELD`` otherwise."""
     where = f"{study.path}: comparisons"
+    if len(study.methods) != 1:
+        raise ValueError(f"{where}: the tests compare tracks of one method; the study has {len(study.methods)} "
+                         f"({', '.join(m.name for m in study.methods)})")
     data = yaml.safe_load(Path(study.path).read_text()) or {}
     block = data.get("comparisons") if isinstance(data, dict) else None
     if not isinstance(block, dict):

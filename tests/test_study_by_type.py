@@ -125,6 +125,8 @@ def test_the_hetero_report_gives_each_method_its_metrics_by_type(tmp_path, monke
         reference = block["reference"][key]["mean"]
         same = block["methods"]["same"]["iqm"][key]
         assert same["mean"] == pytest.approx(reference, rel=1e-12, abs=1e-15) and same["ci95"][0] == same["ci95"][1]
+        same_ratio = block["methods"]["same"]["iqm_ratio"][key]
+        assert same_ratio is None if reference == 0 else same_ratio["mean"] == pytest.approx(1.0, rel=1e-12)
         still = block["methods"]["still"]["iqm"][key]["mean"]
         difference = block["difference"]["same"][key]
         assert difference["mean"] == pytest.approx(reference - still, abs=1e-12)

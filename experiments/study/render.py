@@ -31,21 +31,29 @@ def _digits(key: str) -> int:
     return 3 if key.startswith("deviation") else 1 if key.startswith("energy") else 2
 
 
+def _ratio_suffix(method: dict[str, Any], key: str) -> str:
+    """`` (x0.85)``: the method's IQM ratio to the reference (nothing where it is undefined)."""
+    block = method.get("iqm_ratio", {}).get(key)
+    return "" if block is None else f" (x{block['mean']:.2f})"
+
+
 def by_type_markdown(block: dict[str, Any], reference: str) -> list[str]:
     """The lines of a test scenario's table by robot type (:func:`.report.by_type_block`): a row
     per metric; the reference's mean over episodes, each method's IQM over runs, each later
-    method minus the first (IQM, unpaired bootstrap over runs; ``*`` the interval excludes 0)."""
+    method minus the first (IQM, unpaired bootstrap over runs; ``*`` the interval excludes 0); a
+    method's IQM ratio to the reference after its IQM, ``(xR)``, where the reference's mean is not 0."""
     methods = list(block["methods"])
     later = list(block["difference"])
     head = ["metric", f"{reference} (mean over episodes)", *(f"{m} (IQM over runs)" for m in methods),
             *(f"{m} - {block['difference_to']}" for m in later)]
     lines = ["By robot type: settled fraction and deviation of the team, then deviation (m) of each type, contacts "
              "of each type pair and energy (J) of each type; 95 % intervals (the reference: t over episodes; the "
-             "methods: bootstrap over runs).", "", "| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
+             "methods: bootstrap over runs); (xR): the IQM ratio to the reference.", "", "| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for key in block["metrics"]:
         digits = _digits(key)
         cells = [_interval_text(block["reference"][key], digits),
-                 *(_interval_text(block["methods"][m]["iqm"][key], digits) for m in methods)]
+                 *(_interval_text(block["methods"][m]["iqm"][key], digits) + _ratio_suffix(block["methods"][m], key)
+                   for m in methods)]
         for m in later:
             d = block["difference"][m][key]
             cells.append(_interval_text(d, digits, signed=True) + ("*" if d is not None and d["significant"] else ""))

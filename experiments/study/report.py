@@ -204,7 +204,8 @@ def by_type_block(numbers: dict[str, dict[int, dict[str, list[float]]]], referen
     - ``reference``: the reference's mean over the test episodes with its t-interval (:func:`stat`);
     - ``methods.NAME.runs.SEED``: each run's mean over the test episodes; ``methods.NAME.iqm``:
       the IQM over runs with its 95 % bootstrap interval over runs (:func:`iqm_ci95`; None where a
-      run has no finite value);
+      run has no finite value); ``methods.NAME.iqm_ratio``: the same of each run's mean over the
+      reference's (None where the reference's mean is 0: a ratio to nothing is undefined);
     - ``difference.NAME``: for each method after the first, its IQM minus the first method's, with
       the unpaired percentile bootstrap over the two methods' runs
       (:func:`experiments.stats.unpaired_bootstrap_difference`, ``"iqm"``; hetero_v1: per-type
@@ -217,7 +218,9 @@ def by_type_block(numbers: dict[str, dict[int, dict[str, list[float]]]], referen
     for name, by_seed in numbers.items():
         runs = {seed: {k: float(np.mean(values[k])) for k in keys} for seed, values in by_seed.items()}
         run_means[name] = {k: [r[k] for r in runs.values()] for k in keys}
-        out["methods"][name] = {"runs": runs, "iqm": {k: _iqm_block(run_means[name][k], reps) for k in keys}}
+        ratios = {k: [ratio(v, float(np.mean(reference[k]))) for v in run_means[name][k]] for k in keys}
+        out["methods"][name] = {"runs": runs, "iqm": {k: _iqm_block(run_means[name][k], reps) for k in keys},
+                                "iqm_ratio": {k: _iqm_block(ratios[k], reps) for k in keys}}
     names = list(numbers)
     for name in names[1:]:
         out["difference"][name] = {

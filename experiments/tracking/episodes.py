@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from baselines import REGISTRY, make_controller
+from baselines.potential_field import BeaconVelocityEstimator
 from baselines.tracking import OuterGains, SlotPursuit, kanayama, normalised_actions
 from swarm_env import metrics
 from swarm_env.config import (
@@ -44,6 +45,7 @@ __all__ = [
     "DEFAULT_GAINS",
     "ESTIMATES",
     "FORMATION_SCENARIO",
+    "OracleSlotVelocity",
     "SOFT_GAINS",
     "Settings",
     "formation_config",
@@ -255,6 +257,20 @@ def _estimate_ratio(theta_hat: np.ndarray, plant: PlantParameters) -> list[float
     return (theta_hat / truth).reshape(-1).tolist()
 
 
+class OracleSlotVelocity(BeaconVelocityEstimator):
+    """The error budget's ideal slot-velocity estimator: returns ``truth_mps`` ((N, 2) world
+    frame, m/s), which the episode loop sets from the env's true slots before every step.  An
+    ablation only: no robot senses this."""
+
+    def __init__(self, n_robots: int) -> None:
+        super().__init__(alpha=1.0, beta=0.0, gate_m=math.inf, reacquire_steps=1, dt_s=1.0, max_mps=math.inf)
+        self.truth_mps = np.zeros((n_robots, 2))
+
+    def update(self, s: Any, displacement_m: np.ndarray) -> np.ndarray:
+        self.velocity_world_mps = np.array(self.truth_mps, dtype=np.float64)
+        return self.velocity_world_mps.copy()
+
+
 def resolve_formation_controller(requested: str) -> str:
     """The formation controller actually used: ``pursuit``, or a scripted controller's spec
     (``potential-field``, ``potential-field@tuned``, ``NAME[FIELD=VALUE,...]``) if its controller is
@@ -282,6 +298,8 @@ def run_formation(
     inactive_mode: str | None = None,
     feedforward_gain: float | None = None,
     static_beacons: bool = False,
+    config_overrides: dict[str, Any] | None = None,
+    oracle_feedforward: bool = False,
     record: bool = False,
 ) -> dict[str, Any]:
     """One episode of the moving formation; scores of :func:`swarm_env.metrics.formation_tracking_error_series`.
@@ -290,9 +308,15 @@ def run_formation(
     ``inactive_mode`` (default: the preset's) select the variant; ``feedforward_gain`` (default:
     the controller's) replaces the scripted controller's ``feedforward_gain`` (0: without the
     slot-velocity feed-forward, the controller as it was before it); ``static_beacons`` see
-    :func:`formation_config`.  The scripted controller is reset with ``(n_robots, seed)``,
-    as the episode recorder resets it (:mod:`swarm_env.episodes`).  With ``record``: ``time_s``
-    (T+1,) and ``error_m_t`` (T+1,).
+    :func:`formation_config`.  ``config_overrides`` are flat config fields applied on top (for
+    the error budget's ablations, e.g. ``noise=False``, ``inactive_command_scale=1.0``).
+    ``oracle_feedforward`` (an ablation, not a controller) feeds a controller that has a
+    slot-velocity estimator (``beacon_velocity``) the true slot velocity instead of its estimate
+    (:class:`OracleSlotVelocity`).  The scripted controller is reset with ``(n_robots, seed)``,
+    as the episode recorder resets it (:mod:`swarm_env.episodes`).  For such a controller the
+    result also holds ``slot_velocity_error_mps``: the mean over the robots and the steps after
+    the settling window of the norm of (estimated - true) slot velocity.  With ``record``:
+    ``time_s`` (T+1,) and ``error_m_t`` (T+1,).
     """
     config = formation_config(
         dynamics=dynamics,
@@ -305,6 +329,8 @@ def run_formation(
         static_beacons=static_beacons,
         rls_rate=settings.rls_rate,
     )
+    if config_overrides:
+        config = config.with_overrides(**config_overrides)
     env = SwarmEnv(config)
     name = resolve_formation_controller(controller or settings.formation_controller)
     agents = env.possible_agents
@@ -322,22 +348,42 @@ def run_formation(
             controller = type(controller)(env.obs_layout, config, dataclasses.replace(gains, feedforward_gain=feedforward_gain))
             gains = controller.gains
         used_gain = getattr(gains, "feedforward_gain", None)
+        if oracle_feedforward:
+            if not isinstance(getattr(controller, "beacon_velocity", None), BeaconVelocityEstimator):
+                raise ValueError(f"oracle_feedforward: controller {name!r} has no slot-velocity estimator")
+            controller.beacon_velocity = OracleSlotVelocity(config.n_robots)
         controller.reset(config.n_robots, seed)
         policy = lambda o: controller.act(np.stack([o[a] for a in agents]))  # noqa: E731
+    estimator = None if name == "pursuit" else getattr(controller, "beacon_velocity", None)
+    dt = config.physics.dt_s
     positions, slots = [env.positions_m], [env.slots_m]
+    velocity_error: list[float] = []
     while env.agents:
+        # The true slot velocity over the last step (a backward difference: the oracle is one
+        # step late at the 12-gon's corners, 3 mm/s for one period).
+        truth = (slots[-1] - slots[-2]) / dt if len(slots) > 1 else np.zeros_like(slots[-1])
+        if isinstance(estimator, OracleSlotVelocity):
+            estimator.truth_mps = truth
         actions = np.asarray(policy(obs))
+        if isinstance(estimator, BeaconVelocityEstimator):
+            miss = estimator.velocity_world_mps - truth
+            velocity_error.append(float(np.mean(np.hypot(miss[:, 0], miss[:, 1]))))
         obs, *_ = env.step(dict(zip(agents, actions)))
         positions.append(env.positions_m)
         slots.append(env.slots_m)
     env.close()
     error_t = metrics.formation_tracking_error_series(np.asarray(positions), np.asarray(slots))
-    result = _score(error_t, FORMATION_PATH_RADIUS_M, config.physics.dt_s, settings.formation_settle_s)
+    result = _score(error_t, FORMATION_PATH_RADIUS_M, dt, settings.formation_settle_s)
+    if velocity_error:
+        # velocity_error[k] is the estimate acting at step k (time k dt)
+        result["slot_velocity_error_mps"] = float(np.mean(velocity_error[int(math.ceil(settings.formation_settle_s / dt - 1e-9)):]))
     result["controller"] = name
     result["activation"] = config.activation.activation.value
     result["inactive_mode"] = config.activation.inactive_mode.value
     result["feedforward_gain"] = None if name == "pursuit" else used_gain
     result["beacons"] = "static" if static_beacons else "moving"
+    result["oracle_feedforward"] = oracle_feedforward
+    result["config_overrides"] = dict(config_overrides or {})
     if record:
         result.update(time_s=np.arange(error_t.size) * config.physics.dt_s, error_m_t=error_t)
     return result

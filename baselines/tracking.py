@@ -36,6 +36,7 @@ import numpy as np
 
 from swarm_env.config import RobotConfig, SwarmConfig
 from swarm_env.env import SwarmEnv
+from swarm_env.robots import RobotParams, robot_params
 
 __all__ = ["OuterGains", "RefState", "SlotPursuit", "kanayama", "normalised_actions"]
 
@@ -107,8 +108,12 @@ def kanayama(
     return v, omega
 
 
-def normalised_actions(v_mps: np.ndarray, omega_radps: np.ndarray, robot: RobotConfig) -> np.ndarray:
-    """(N, 2) float32 actions in [-1, 1] for commanded speeds and turn rates."""
+def normalised_actions(v_mps: np.ndarray, omega_radps: np.ndarray, robot: RobotConfig | RobotParams) -> np.ndarray:
+    """(N, 2) float32 actions in [-1, 1] for commanded speeds (m/s) and turn rates (rad/s).
+
+    ``robot``: the base robot (one ``max_speed_mps``, ``max_turn_rate_radps`` for all), or
+    :func:`swarm_env.robot_params`' per-robot arrays ((N,) limits: each robot's own).
+    """
     actions = np.stack(
         [np.asarray(v_mps) / robot.max_speed_mps, np.asarray(omega_radps) / robot.max_turn_rate_radps], axis=-1
     )
@@ -125,6 +130,11 @@ class SlotPursuit:
     (0.2 m, less than the formation spacing, so it is 0 in formation), a push of ``k_r (1 -
     d / clear_m)`` m/s away from it, turned 45 degrees to the right so that two robots meeting
     head-on pass each other instead of pushing forever.
+
+    Per robot (:func:`swarm_env.robot_params`, so a heterogeneous swarm is served too): ``|u|``
+    is also capped at the robot's own ``max_speed_mps``, the actions are normalised by its own
+    limits, and a pair's ``clear_m`` grows by ``r_i + r_j - 2 r_base`` (``r_base`` the base
+    robot's radius; 0 between two base robots, so a homogeneous swarm is unchanged).
     """
 
     name = "pursuit"
@@ -139,6 +149,11 @@ class SlotPursuit:
         clear_m: float = 0.2,
     ) -> None:
         self.robot = config.robot
+        self.params = robot_params(config)
+        radius_m = self.params.radius_m
+        # A pair's clearance grows with its bodies beyond two base robots' (0 with one type).
+        self._clear_excess_m = radius_m[:, None] + radius_m[None, :] - 2.0 * (0.5 * config.robot.diameter_m)
+        self._u_max_mps = np.minimum(u_max, self.params.max_speed_mps)
         self.dt_s = config.physics.dt_s
         self.k_p, self.k_alpha, self.u_max = k_p, k_alpha, u_max
         self.k_r, self.clear_m = k_r, clear_m
@@ -154,17 +169,18 @@ class SlotPursuit:
         positions = env.positions_m
         u = velocity + self.k_p * (slots - positions) + self._repulsion(positions)
         norm = np.linalg.norm(u, axis=1)
-        u = u * np.minimum(1.0, self.u_max / np.maximum(norm, 1e-12))[:, None]
+        u = u * np.minimum(1.0, self._u_max_mps / np.maximum(norm, 1e-12))[:, None]
         heading = env.headings_rad
         alpha = np.angle(np.exp(1j * (np.arctan2(u[:, 1], u[:, 0]) - heading)))
         v = np.linalg.norm(u, axis=1) * np.cos(alpha)
-        return normalised_actions(v, self.k_alpha * alpha, self.robot)
+        return normalised_actions(v, self.k_alpha * alpha, self.params)
 
     def _repulsion(self, positions: np.ndarray) -> np.ndarray:
         away = positions[:, None, :] - positions[None, :, :]  # (N, N, 2): from j to i
         distance = np.linalg.norm(away, axis=2)
         np.fill_diagonal(distance, np.inf)
-        weight = self.k_r * np.clip(1.0 - distance / self.clear_m, 0.0, None) / np.maximum(distance, 1e-9)
+        clear_m = self.clear_m + self._clear_excess_m
+        weight = self.k_r * np.clip(1.0 - distance / clear_m, 0.0, None) / np.maximum(distance, 1e-9)
         push = (weight[:, :, None] * away).sum(axis=1)
         c = s = math.sqrt(0.5)  # rotate by -45 degrees: keep to the right
         return np.stack([c * push[:, 0] + s * push[:, 1], -s * push[:, 0] + c * push[:, 1]], axis=1)

@@ -18,6 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from swarm_env.config import SwarmConfig
+
 from .base import FrontEndController, steering
 from .perception import (
     FrontEndGains,
@@ -83,6 +85,8 @@ class PotentialFieldGains(FrontEndGains):
     """While parked on a moving slot (feed-forward on) the robot also closes its slot estimate at this rate, 1/s."""
     feedforward_compensate_inactive: bool = True
     """Divide the feed-forward by ``inactive_command_scale`` while the own node is inactive in ``inactive_mode="scale"``."""
+    feedforward_known_speed: bool = False
+    """Rescale the estimated slot velocity to the beacons' known speed (the config's ``beacon_speed_mps``, one for all nodes): only its direction is estimated (not in the paper; off by default)."""
 
     def __post_init__(self) -> None:
         if self.caution_start_m < 0.0 or (self.caution_start_m > 0.0 and not 0.0 <= self.caution_stop_m < self.caution_start_m):
@@ -161,6 +165,25 @@ class BeaconVelocityEstimator(PerRobotState):
         return self.velocity_world_mps.copy()
 
 
+def known_beacon_speed_mps(config: SwarmConfig) -> float:
+    """The one speed of ``config``'s beacons, m/s (0 for static ones); ``ValueError`` if the
+    nodes' beacons move at different speeds (``feedforward_known_speed`` needs one)."""
+    speeds = sorted({node.beacon_speed_mps if node.waypoints_m else 0.0 for node in config.formation.nodes})
+    if len(speeds) != 1:
+        raise ValueError(
+            f"PotentialFieldGains.feedforward_known_speed: the beacons move at {speeds} m/s; it needs one speed for all nodes"
+        )
+    return speeds[0]
+
+
+def to_known_speed(velocity_mps: np.ndarray, speed_mps: float, min_estimate_mps: float) -> np.ndarray:
+    """(N, 2) ``velocity_mps`` rescaled to ``speed_mps`` along its own direction, m/s; rows whose
+    estimated speed is below ``min_estimate_mps`` (no direction to trust yet) become 0."""
+    norm = np.hypot(velocity_mps[:, 0], velocity_mps[:, 1])
+    scale = np.where(norm >= max(min_estimate_mps, 1e-12), speed_mps / np.maximum(norm, 1e-12), 0.0)
+    return velocity_mps * scale[:, None]
+
+
 GAIN_PRESETS: dict[str, dict[str, float]] = {
     # trial 25 of the study potential-field-tuned-v2, rounded to 3 significant digits
     "tuned": {
@@ -201,6 +224,7 @@ class PotentialFieldController(FrontEndController):
         # feed-forward divides by it so that the robot is still carried at the slot's speed.
         scaled = activation.inactive_mode.value == "scale" and g.feedforward_compensate_inactive
         self._inactive_factor = float(activation.inactive_command_scale) if scaled else 1.0
+        self._known_speed_mps = known_beacon_speed_mps(config) if g.feedforward_known_speed else None
         self.feedforward_world_mps = np.zeros((0, 2))
         """(N, 2) the latest step's feed-forward velocity, world frame, m/s (0 inside the dead band)."""
 
@@ -216,6 +240,8 @@ class PotentialFieldController(FrontEndController):
         self.limits = self.row_limits(sensed)
         moved = self.odometry.update(sensed, self.limits)
         velocity = self.beacon_velocity.update(sensed, moved)
+        if self._known_speed_mps is not None:
+            velocity = to_known_speed(velocity, self._known_speed_mps, g.feedforward_deadband_mps)
         ff = g.feedforward_gain * velocity
         ff = np.where((np.hypot(ff[:, 0], ff[:, 1]) >= max(g.feedforward_deadband_mps, 1e-12))[:, None], ff, 0.0)
         self.feedforward_world_mps = ff

@@ -22,7 +22,8 @@ row                        what changes
 ========================== =====================================================================
 
 Every episode's scores (and ``slot_velocity_error_mps``, the estimate's mean error after the
-settling window) are checkpointed atomically in ``--out`` after each episode; a rerun with the
+settling window, ``sensed_slot_error_m`` and ``filtered_slot_error_m``, the RMS error of the
+observed and of the tracker's slot vector, where the episode recorded them) are checkpointed atomically in ``--out`` after each episode; a rerun with the
 same ``--out`` skips the episodes already there.  The summary (mean and 95 % t-interval per
 row and controller) is printed and stored under ``rows``.  Seeds: ``--seed`` (default 1000, the
 tuning range) + 0 .. ``--episodes`` - 1.
@@ -87,8 +88,9 @@ def summarise(episodes: dict[str, dict[str, Any]], controllers: Sequence[str], r
                 "controller": controller, "row": row, "error_pct": stat(errors), "error_pct_per_seed": errors,
                 "within_5pct": float(np.mean([e < 5.0 for e in errors])), "seeds": list(seeds),
             }
-            if all("slot_velocity_error_mps" in r for r in done):
-                summary["slot_velocity_error_mps"] = stat([r["slot_velocity_error_mps"] for r in done])
+            for name in ("slot_velocity_error_mps", "sensed_slot_error_m", "filtered_slot_error_m"):
+                if all(name in r for r in done):
+                    summary[name] = stat([r[name] for r in done])
             out.append(summary)
     return out
 
@@ -142,6 +144,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         e = summary["error_pct"]
         v = summary.get("slot_velocity_error_mps")
         extra = "" if v is None else f"   slot-velocity error {100 * v['mean']:.2f} cm/s"
+        for name, label in (("sensed_slot_error_m", "sensed slot"), ("filtered_slot_error_m", "filtered slot")):
+            if name in summary:
+                extra += f"   {label} {100 * summary[name]['mean']:.2f} cm"
         print(f"{summary['controller']:<28} {summary['row']:<22} {e['mean']:6.2f} [{e['ci95'][0]:.2f}, {e['ci95'][1]:.2f}] %{extra}")
     return 0
 

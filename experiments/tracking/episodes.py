@@ -271,6 +271,23 @@ class OracleSlotVelocity(BeaconVelocityEstimator):
         return self.velocity_world_mps.copy()
 
 
+def _slot_errors_sq(env: SwarmEnv, obs: np.ndarray, filtered_world_m: np.ndarray) -> tuple[float, float]:
+    """Mean squared error, m^2, over the robots that sense their beacon, of the observation's
+    slot vector (``slot_body_*``, body frame) and of a controller's filtered one (robot to slot,
+    world frame), against the true vector; nan when no robot senses its beacon."""
+    layout = env.obs_layout
+    valid = np.asarray(layout.get(obs, "beacon_valid"), dtype=np.float64) > 0.5
+    if not np.any(valid):
+        return math.nan, math.nan
+    true_world = env.slots_m - env.positions_m
+    c, s = np.cos(env.headings_rad), np.sin(env.headings_rad)
+    true_body = np.stack([c * true_world[:, 0] + s * true_world[:, 1], -s * true_world[:, 0] + c * true_world[:, 1]], axis=1)
+    sensed_body = np.stack([layout.get(obs, "slot_body_x_m"), layout.get(obs, "slot_body_y_m")], axis=1)
+    sensed = np.sum((sensed_body - true_body) ** 2, axis=1)[valid]
+    filtered = np.sum((filtered_world_m - true_world) ** 2, axis=1)[valid]
+    return float(np.mean(sensed)), float(np.mean(filtered))
+
+
 def resolve_formation_controller(requested: str) -> str:
     """The formation controller actually used: ``pursuit``, or a scripted controller's spec
     (``potential-field``, ``potential-field@tuned``, ``NAME[FIELD=VALUE,...]``) if its controller is
@@ -315,7 +332,10 @@ def run_formation(
     (:class:`OracleSlotVelocity`).  The scripted controller is reset with ``(n_robots, seed)``,
     as the episode recorder resets it (:mod:`swarm_env.episodes`).  For such a controller the
     result also holds ``slot_velocity_error_mps``: the mean over the robots and the steps after
-    the settling window of the norm of (estimated - true) slot velocity.  With ``record``:
+    the settling window of the norm of (estimated - true) slot velocity; for one with a slot
+    tracker (``tracker``) ``sensed_slot_error_m`` and ``filtered_slot_error_m``: the RMS error
+    of the observed slot vector and of the tracker's filtered one over the same steps and the
+    robots that sense their beacon (:func:`_slot_errors_sq`).  With ``record``:
     ``time_s`` (T+1,) and ``error_m_t`` (T+1,).
     """
     config = formation_config(
@@ -356,8 +376,11 @@ def run_formation(
         policy = lambda o: controller.act(np.stack([o[a] for a in agents]))  # noqa: E731
     estimator = None if name == "pursuit" else getattr(controller, "beacon_velocity", None)
     dt = config.physics.dt_s
+    tracker = None if name == "pursuit" else getattr(controller, "tracker", None)
     positions, slots = [env.positions_m], [env.slots_m]
     velocity_error: list[float] = []
+    sensed_slot_sq: list[float] = []
+    filtered_slot_sq: list[float] = []
     while env.agents:
         # The true slot velocity over the last step (a backward difference: the oracle is one
         # step late at the 12-gon's corners, 3 mm/s for one period).
@@ -368,15 +391,22 @@ def run_formation(
         if isinstance(estimator, BeaconVelocityEstimator):
             miss = estimator.velocity_world_mps - truth
             velocity_error.append(float(np.mean(np.hypot(miss[:, 0], miss[:, 1]))))
+        if tracker is not None:
+            sensed, filtered = _slot_errors_sq(env, np.stack([obs[a] for a in agents]), tracker.slot_world_m)
+            sensed_slot_sq.append(sensed)
+            filtered_slot_sq.append(filtered)
         obs, *_ = env.step(dict(zip(agents, actions)))
         positions.append(env.positions_m)
         slots.append(env.slots_m)
     env.close()
     error_t = metrics.formation_tracking_error_series(np.asarray(positions), np.asarray(slots))
     result = _score(error_t, FORMATION_PATH_RADIUS_M, dt, settings.formation_settle_s)
+    first = int(math.ceil(settings.formation_settle_s / dt - 1e-9))  # entry k: the step at time k dt
     if velocity_error:
-        # velocity_error[k] is the estimate acting at step k (time k dt)
-        result["slot_velocity_error_mps"] = float(np.mean(velocity_error[int(math.ceil(settings.formation_settle_s / dt - 1e-9)):]))
+        result["slot_velocity_error_mps"] = float(np.mean(velocity_error[first:]))
+    if sensed_slot_sq:
+        result["sensed_slot_error_m"] = float(np.sqrt(np.nanmean(sensed_slot_sq[first:])))
+        result["filtered_slot_error_m"] = float(np.sqrt(np.nanmean(filtered_slot_sq[first:])))
     result["controller"] = name
     result["activation"] = config.activation.activation.value
     result["inactive_mode"] = config.activation.inactive_mode.value

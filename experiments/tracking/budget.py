@@ -17,6 +17,7 @@ row                        what changes
 ``oracle_noise_off``       ``oracle`` and ``noise_off``
 ``oracle_simultaneous``    ``oracle`` and ``simultaneous``
 ``oracle_sim_noise_off``   all three: what is left is the controller's own structure
+``sim_noise_off``          ``simultaneous`` and ``noise_off``: only the estimator's own error left
 ``static_noise_off``       ``static`` and ``noise_off``
 ``static_sim_noise_off``   ``static``, ``simultaneous`` and ``noise_off``
 ========================== =====================================================================
@@ -64,6 +65,7 @@ ABLATIONS: dict[str, dict[str, Any]] = {
     "oracle_noise_off": {"oracle_feedforward": True, "config_overrides": {"noise": False}},
     "oracle_simultaneous": {"oracle_feedforward": True, "activation": "simultaneous"},
     "oracle_sim_noise_off": {"oracle_feedforward": True, "activation": "simultaneous", "config_overrides": {"noise": False}},
+    "sim_noise_off": {"activation": "simultaneous", "config_overrides": {"noise": False}},
     "static_noise_off": {"static_beacons": True, "config_overrides": {"noise": False}},
     "static_sim_noise_off": {"static_beacons": True, "activation": "simultaneous", "config_overrides": {"noise": False}},
 }

@@ -85,6 +85,8 @@ class PotentialFieldGains(FrontEndGains):
     """While parked on a moving slot (feed-forward on) the robot also closes its slot estimate at this rate, 1/s."""
     feedforward_compensate_inactive: bool = True
     """Divide the feed-forward by ``inactive_command_scale`` while the own node is inactive in ``inactive_mode="scale"``."""
+    feedforward_compensate_turn: bool = False
+    """Where the feed-forward acts, also divide the turn command by the actuation factor (an inactive robot then turns at full rate to follow its slot; not in the paper; off by default)."""
     feedforward_known_speed: bool = False
     """Rescale the estimated slot velocity to the beacons' known speed (the config's ``beacon_speed_mps``, one for all nodes): only its direction is estimated (not in the paper; off by default)."""
 
@@ -322,6 +324,8 @@ class PotentialFieldController(FrontEndController):
         err = np.arctan2(vy, vx)
         speed = np.where(np.abs(err) < m.turn_in_place_rad, np.hypot(vx, vy), 0.0)
         turn = clamp(m.k_theta * err / (m.dt_s * m.max_turn_radps), -m.turn_limit_frac, m.turn_limit_frac)
+        if self.gains.feedforward_compensate_turn:
+            turn = turn / self._actuation
         moving = (ff[:, 0] != 0.0) | (ff[:, 1] != 0.0)
         out = clamp(stack_last(speed, turn), -1.0, 1.0).astype(np.float32)
         return np.where(moving[:, None], out, actions)

@@ -15,6 +15,8 @@ extra rows and the seeds are defined in docs/lowlevel.md, "The tracking experime
 
 Modules: :mod:`.references` (the reference trajectories and their characteristic lengths),
 :mod:`.episodes` (configs and one episode of each kind, with its score), :mod:`.grid` (the jobs of
-the grid, their aggregation into rows, the table) and :mod:`.cli` (``swarm-tracking``).  The outer
+the grid, their aggregation into rows, the table), :mod:`.cli` (``swarm-tracking``), :mod:`.budget`
+(the moving formation's error budget, by ablation) and :mod:`.tune` (the declared search for a
+moving-formation setting).  The outer
 laws are controllers: :mod:`baselines.tracking`.  Jobs run through :mod:`experiments.jobs`.
 """

@@ -14,6 +14,12 @@ length"; tune only on seeds 1000-1999).  Everything here is on tuning seeds:
   same for both), reported with the paired difference.  Only then is it measured, once, on the
   test seeds 10610-10629 with ``swarm-tracking``.
 
+**Stage 2** (``--stage 2``, declared after stage 1's points had run, before it ran): the
+turn-rate compensation of inactive robots (``feedforward_compensate_turn``, added after the
+error budget showed inactive robots at half the error) on top of stage 1's final setting, on the
+same search seeds; kept if its loss is lower, then checked on seeds 1010-1029 against stage 1's
+final setting (paired).
+
 Each episode is checkpointed atomically in ``--out``; a rerun resumes.
 """
 
@@ -81,8 +87,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run (or resume) the search and the check; returns the exit status."""
     parser = argparse.ArgumentParser(prog="python -m experiments.tracking.tune", description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True, help="JSON checkpoint and record (resumed if it exists)")
+    parser.add_argument("--stage", type=int, choices=(1, 2), default=1, help="1: the search and check; 2: stage 2 (needs stage 1's record)")
     args = parser.parse_args(argv)
     document: dict[str, Any] = json.loads(args.out.read_text()) if args.out.exists() else {}
+    if args.stage == 2:
+        return _stage_2(document, args.out)
     incumbent: dict[str, Any] = {}
     best = float(np.mean(_errors(document, args.out, spec(incumbent), SEARCH_SEEDS)))
     trail = [{"dimension": "start", "spec": spec(incumbent), "loss": best}]
@@ -109,6 +118,30 @@ def main(argv: Sequence[str] | None = None) -> int:
     check = document["record"]["check"]
     print(f"final {final}\ncheck seeds {CHECK_SEEDS[0]}-{CHECK_SEEDS[-1]}: start {check['start']['mean']:.2f} % "
           f"final {check['final']['mean']:.2f} % {check['final']['ci95']}, paired {check['final_minus_start']}")
+    return 0
+
+
+STAGE_2 = {"feedforward_compensate_turn": True}
+"""Stage 2's change on top of stage 1's final setting."""
+
+
+def _stage_2(document: dict[str, Any], path: Path) -> int:
+    if "record" not in document:
+        raise SystemExit("stage 2 needs stage 1's record in --out: run stage 1 first")
+    stage_1 = document["record"]["final_changes"]
+    before, after = spec(stage_1), spec({**stage_1, **STAGE_2})
+    loss_before = float(np.mean(_errors(document, path, before, SEARCH_SEEDS)))
+    loss_after = float(np.mean(_errors(document, path, after, SEARCH_SEEDS)))
+    final = after if loss_after < loss_before else before
+    before_errors = _errors(document, path, before, CHECK_SEEDS)
+    final_errors = _errors(document, path, final, CHECK_SEEDS)
+    document["stage_2"] = {
+        "search": {before: loss_before, after: loss_after}, "final": final,
+        "check": {"stage_1": stat(before_errors), "final": stat(final_errors),
+                  "final_minus_stage_1": paired_difference(final_errors, before_errors)},
+    }
+    atomic_write_text(path, json.dumps(document, indent=1, sort_keys=True))
+    print(f"stage 2: {before} {loss_before:.2f} -> {after} {loss_after:.2f}; final {final}; check {document['stage_2']['check']}")
     return 0
 
 

@@ -70,3 +70,15 @@ def test_budget_summarises_every_row_and_resumes_without_rerunning(tmp_path, mon
     assert budget.main(argv) == 0
     with pytest.raises(SystemExit):
         budget.main(["--out", str(out), "--rows", "nonsense"])
+
+
+def test_budget_file_collects_several_runs_of_one_window(tmp_path):
+    out = tmp_path / "budget.json"
+    common = ["--out", str(out), "--rows", "base", "--episodes", "1", "--duration-s", "2", "--settle-s", "1"]
+    assert budget.main(common) == 0
+    assert budget.main([*common, "--controllers", "potential-field"]) == 0
+    doc = json.loads(out.read_text())
+    assert [r["controller"] for r in doc["rows"]] == ["potential-field@tuned", "potential-field"]
+    assert len(doc["meta"]["commands"]) == 2
+    with pytest.raises(SystemExit):  # another window would mix two experiments in one file
+        budget.main(["--out", str(out), "--rows", "base", "--episodes", "1", "--duration-s", "3", "--settle-s", "1"])

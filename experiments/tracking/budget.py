@@ -123,8 +123,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     seeds = list(range(args.seed, args.seed + args.episodes))
     document: dict[str, Any] = json.loads(args.out.read_text()) if args.out.exists() else {}
     episodes: dict[str, dict[str, Any]] = document.get("episodes", {})
+    meta = document.get("meta", {})
+    if meta and (meta.get("duration_s"), meta.get("settle_s")) != (args.duration_s, args.settle_s):
+        parser.error(f"--out {args.out} holds {meta.get('duration_s')} s episodes scored after {meta.get('settle_s')} s: "
+                     "use another file for other windows")
+    # Every controller in the file is summarised, not only this run's (several runs may fill one file).
+    summarised = list(dict.fromkeys([key.split("|")[0] for key in episodes] + controllers))
     settings = Settings(formation_duration_s=args.duration_s, formation_settle_s=args.settle_s)
     todo = [(c, r, s) for c in controllers for r in rows for s in seeds if _key(c, r, s) not in episodes]
+    command = shlex.join([PROG, *(sys.argv[1:] if argv is None else argv)])
+    commands = list(meta.get("commands", [])) + ([command] if todo else [])  # the runs that added episodes
     start = time.time()
     for k, (controller, row, seed) in enumerate(todo, 1):
         t0 = time.process_time()
@@ -132,17 +140,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         result["cpu_s"] = time.process_time() - t0
         episodes[_key(controller, row, seed)] = result
         document.update(
-            meta={"command": shlex.join([PROG, *(sys.argv[1:] if argv is None else argv)]),
+            meta={"commands": commands,
                   "seeds": f"{seeds[0]}-{seeds[-1]} ({seed_range_use(seeds[0], seeds[-1])})",
                   "cell": "moving_four_nodes_10, u = 0.2, d = 0.3, adaptive low level",
                   "duration_s": args.duration_s, "settle_s": args.settle_s},
             episodes=episodes,
-            rows=summarise(episodes, controllers, list(ABLATIONS), seeds),
+            rows=summarise(episodes, summarised, list(ABLATIONS), seeds),
         )
         atomic_write_text(args.out, json.dumps(document, indent=1, sort_keys=True))
         print(f"[{k}/{len(todo)}] {controller} {row} seed {seed}: {result['error_pct']:.2f} % "
               f"({time.time() - start:.0f} s)", flush=True)
-    for summary in summarise(episodes, controllers, list(ABLATIONS), seeds):
+    document["rows"] = summarise(episodes, summarised, list(ABLATIONS), seeds)
+    if episodes:
+        atomic_write_text(args.out, json.dumps(document, indent=1, sort_keys=True))
+    for summary in document["rows"]:
         e = summary["error_pct"]
         v = summary.get("slot_velocity_error_mps")
         extra = "" if v is None else f"   slot-velocity error {100 * v['mean']:.2f} cm/s"

@@ -131,7 +131,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     summarised = list(dict.fromkeys([key.split("|")[0] for key in episodes] + controllers))
     settings = Settings(formation_duration_s=args.duration_s, formation_settle_s=args.settle_s)
     todo = [(c, r, s) for c in controllers for r in rows for s in seeds if _key(c, r, s) not in episodes]
-    command = shlex.join([PROG, *(sys.argv[1:] if argv is None else argv)])
+    command = f"{PROG} {shlex.join(sys.argv[1:] if argv is None else list(argv))}"
     commands = list(meta.get("commands", [])) + ([command] if todo else [])  # the runs that added episodes
     start = time.time()
     for k, (controller, row, seed) in enumerate(todo, 1):

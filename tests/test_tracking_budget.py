@@ -82,3 +82,48 @@ def test_budget_file_collects_several_runs_of_one_window(tmp_path):
     assert len(doc["meta"]["commands"]) == 2
     with pytest.raises(SystemExit):  # another window would mix two experiments in one file
         budget.main(["--out", str(out), "--rows", "base", "--episodes", "1", "--duration-s", "3", "--settle-s", "1"])
+
+
+def _lockstep(scenario: str, variant: dict, steps: int, noise: bool = False):
+    """Actions of the tuned controller and of it with ``variant``, on one observation stream
+    (the env driven by the first); the controllers' state is built from observations only."""
+    from baselines.potential_field import PotentialFieldController
+    from experiments.policies import preset_gains
+    from swarm_env.env import SwarmEnv
+
+    config = scenario_config(scenario).with_overrides(noise=noise)
+    env = SwarmEnv(config)
+    gains = preset_gains("potential-field", "tuned")
+    plain = PotentialFieldController(env.obs_layout, config, gains)
+    other = PotentialFieldController(env.obs_layout, config, dataclasses.replace(gains, **variant))
+    obs, _ = env.reset(seed=1000)
+    plain.reset(config.n_robots, 1000)
+    other.reset(config.n_robots, 1000)
+    for _ in range(steps):
+        rows = np.stack([obs[a] for a in env.possible_agents])
+        a, b = plain.act(rows), other.act(rows)
+        active = np.asarray(env.obs_layout.get(rows, "node_active")) > 0.5
+        yield a, b, active, plain.feedforward_world_mps
+        obs, *_ = env.step(dict(zip(env.possible_agents, a)))
+
+
+def test_known_speed_on_static_beacons_is_the_controller_without_feed_forward():
+    # Static beacons have a known speed of 0: the feed-forward is then exactly off, even where
+    # the noisy estimate passes the dead band (as it does for the plain controller here).
+    off = list(_lockstep("four_nodes_10", {"feedforward_gain": 0.0}, 300, noise=True))
+    known = list(_lockstep("four_nodes_10", {"feedforward_known_speed": True}, 300, noise=True))
+    for (_, b_off, _, _), (_, b_known, _, _) in zip(off, known):
+        np.testing.assert_array_equal(b_off, b_known)
+    assert any(np.any(ff != 0.0) for _, _, _, ff in known)
+
+
+def test_turn_compensation_divides_inactive_robots_turns_only():
+    seen_inactive = False
+    for a, b, active, ff in _lockstep("moving_four_nodes_10", {"feedforward_compensate_turn": True}, 80):
+        carried = np.hypot(ff[:, 0], ff[:, 1]) > 0
+        np.testing.assert_array_equal(a[:, 0], b[:, 0])  # speeds unchanged
+        np.testing.assert_array_equal(a[active | ~carried], b[active | ~carried])
+        rows = ~active & carried
+        np.testing.assert_allclose(b[rows, 1], np.clip(a[rows, 1] / 0.25, -1.0, 1.0), rtol=1e-6, atol=1e-7)
+        seen_inactive |= bool(np.any(rows & (np.abs(a[:, 1]) > 1e-3)))
+    assert seen_inactive

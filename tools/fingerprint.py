@@ -114,6 +114,11 @@ ENV_CASES = {
         "random",
         30,
     ),
+    # Above 128 robots per copy the proximity stage builds a k-d tree per copy (below it, dense
+    # distances): these rows keep the tree path and the radio's interference pairs from it checked.
+    "kdtree_150": ("four_nodes_10", {"n_robots": 150}, "random", 6),
+    "kdtree_150_aloha": ("four_nodes_10", {"n_robots": 150, "radio_mac": "aloha", "radio_slots_per_step": 10},
+                         "random", 6),
 }
 
 
@@ -168,6 +173,9 @@ def vector_part() -> dict[str, str]:
         ("four_nodes_10", "four_nodes_10", {"max_cycles": 30}),
         ("dynamic", "four_nodes_10", {"max_cycles": 20, "dynamics": "dynamic", "disturbance_frac": 0.3}),
         ("success", "one_node_4", {"max_cycles": 60, "terminate_on_success": True, "convergence_tol_m": 0.6}),
+        # copies of more than 128 robots: one k-d tree per copy, rows numbered copy by copy
+        ("kdtree_150_aloha", "four_nodes_10", {"max_cycles": 8, "n_robots": 150, "radio_mac": "aloha",
+                                               "radio_slots_per_step": 10}),
     ):
         venv = swarm_env.vector_env(scenario, n_envs=5, **overrides)
         rng = np.random.default_rng(7)

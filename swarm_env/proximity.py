@@ -159,21 +159,28 @@ def _coordinate_dense_query(
     could list in another order, as they may between two tree builds.)
     """
     n_copies, n = batch.shape[:2]
-    per_block = max(1, _COORD_DENSE_BLOCK_PAIRS // (n * n))
+    per_block = min(n_copies, max(1, _COORD_DENSE_BLOCK_PAIRS // (n * n)))
     radius2 = pair_radius_m * pair_radius_m
-    upper_flat, upper_pairs = _upper_flat(n), _upper_pairs(n)
+    xs, ys = np.ascontiguousarray(batch[:, :, 0]), np.ascontiguousarray(batch[:, :, 1])
+    dist2_buf, dy_buf = _scratch_squares(per_block, n)  # reused: fresh temporaries each block cost page faults
     blocks = []
     for first in range(0, n_copies, per_block):
-        block = batch[first : first + per_block]
-        copies = block.shape[0]
-        x, y = block[:, :, 0], block[:, :, 1]
-        dist2 = x[:, :, None] - x[:, None, :]
-        dist2 *= dist2
-        dy = y[:, :, None] - y[:, None, :]
-        dy *= dy
+        copies = min(per_block, n_copies - first)
+        x, y = xs[first : first + copies], ys[first : first + copies]
+        dist2, dy = dist2_buf[:copies], dy_buf[:copies]
+        np.subtract(x[:, :, None], x[:, None, :], out=dist2)
+        np.multiply(dist2, dist2, out=dist2)
+        np.subtract(y[:, :, None], y[:, None, :], out=dy)
+        np.multiply(dy, dy, out=dy)
         dist2 += dy
+        # close pairs i < j in row-major (copy, i, j) order, the order of the upper-triangle list
+        close_flat = np.flatnonzero(dist2 <= radius2)
+        within = close_flat % (n * n)
+        pair_i, pair_j = within // n, within % n
+        upper = pair_j > pair_i
+        copy_first = (close_flat[upper] // (n * n) + first) * n
+        close_pairs = np.stack([pair_i[upper] + copy_first, pair_j[upper] + copy_first], axis=1)
         flat = dist2.reshape(copies, n * n)
-        close = flat[:, upper_flat] <= radius2
         flat[:, :: n + 1] = np.inf  # never one's own neighbour
         rows = copies * n
         by_row = dist2.reshape(rows, n)
@@ -181,15 +188,22 @@ def _coordinate_dense_query(
         near_dist2 = by_row.take(nearest + row_starts(rows, n))
         rank = near_dist2.argsort(axis=1, kind="stable")
         ranked = rank + row_starts(rows, k_candidates)
-        order = nearest.take(ranked) + np.repeat(np.arange(first, first + copies) * n, n)[:, None]
-        shifted = upper_pairs + (np.arange(first, first + copies) * n)[:, None, None]
-        blocks.append((np.sqrt(near_dist2.take(ranked)), order, shifted[close]))
+        order = nearest.take(ranked)
+        order += _copy_first_rows(copies, n).reshape(rows, 1) + first * n
+        blocks.append((np.sqrt(near_dist2.take(ranked)), order, close_pairs))
     cand_dist = np.concatenate([b[0] for b in blocks]) if len(blocks) > 1 else blocks[0][0]
     order = np.concatenate([b[1] for b in blocks]) if len(blocks) > 1 else blocks[0][1]
     pairs = np.concatenate([b[2] for b in blocks]) if len(blocks) > 1 else blocks[0][2]
     points = batch.reshape(-1, 2)
     pair_dist = np.linalg.norm(points[pairs[:, 0]] - points[pairs[:, 1]], axis=1)
     return cand_dist, order, pairs, pair_dist
+
+
+@functools.lru_cache(maxsize=4)
+def _scratch_squares(copies: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Two (copies, n, n) float64 scratch arrays of :func:`_coordinate_dense_query`, kept per
+    shape (overwritten on every call; nothing returned from the query points into them)."""
+    return np.empty((copies, n, n)), np.empty((copies, n, n))
 
 
 def _sorted_pairs(tree: cKDTree, radius_m: float) -> np.ndarray:

@@ -71,10 +71,11 @@ def env_stepper(env: Any, seed: int = 0) -> Callable[[], None]:
     return step
 
 
-def vector_stepper(package: Any, copies: int, robots: int = 10, physics: str = "exact") -> Callable[[], None]:
+def vector_stepper(package: Any, copies: int, robots: int = 10, physics: str = "exact",
+                   overrides: dict | None = None) -> Callable[[], None]:
     """One step of ``copies`` copies under a pool of random actions (ended copies reset first)."""
     extra = {} if physics == "exact" else {"physics": physics}  # a base from before the option takes the default
-    venv = package.vector_env("four_nodes_10", n_envs=copies, n_robots=robots, **extra)
+    venv = package.vector_env("four_nodes_10", n_envs=copies, n_robots=robots, **extra, **(overrides or {}))
     venv.reset(seed=0)
     pool = np.random.default_rng(0).uniform(-1.0, 1.0, (8, copies, robots, 2)).astype(np.float32)
     count = [0]
@@ -97,6 +98,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--steps", type=int, default=20, help="steps per turn")
     parser.add_argument("--robots", type=int, default=10, help="robots per copy of vecM")
     parser.add_argument("--physics", default="exact", help="vector_env physics path of vecM (exact, shared, shared_force)")
+    parser.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                        help="a config override of both versions' envs (YAML value), e.g. radio_mac=aloha; repeatable")
     args = parser.parse_args(argv)
     match = re.fullmatch(r"(single|vec)(\d+)", args.work)
     if match is None or int(match.group(2)) < 1:
@@ -104,13 +107,21 @@ def main(argv: list[str] | None = None) -> None:
     if args.rounds < 2 or args.steps < 1:
         raise SystemExit("--rounds must be >= 2 and --steps >= 1")
     import swarm_env
+    import yaml
+
+    overrides = {}
+    for item in args.set:
+        field, sep, value = item.partition("=")
+        if not sep or not field:
+            raise SystemExit(f"--set {item!r} is invalid: expected FIELD=VALUE")
+        overrides[field] = yaml.safe_load(value)
 
     with tempfile.TemporaryDirectory() as scratch:
         base = load_base(args.base.resolve(), Path(scratch))
         kind, size = match.group(1), int(match.group(2))
         packages = {"base": base, "new": swarm_env}
         if kind == "single":
-            steppers = {name: env_stepper(p.parallel_env("four_nodes_10", n_robots=size)) for name, p in packages.items()}
+            steppers = {name: env_stepper(p.parallel_env("four_nodes_10", n_robots=size, **overrides)) for name, p in packages.items()}
             if size <= 100:
                 try:
                     from mpe2 import simple_formation_v2
@@ -121,7 +132,7 @@ def main(argv: list[str] | None = None) -> None:
                         simple_formation_v2.parallel_env(N=size, continuous_actions=True, max_cycles=100)
                     )
         else:
-            steppers = {name: vector_stepper(p, size, args.robots, args.physics) for name, p in packages.items()}
+            steppers = {name: vector_stepper(p, size, args.robots, args.physics, overrides) for name, p in packages.items()}
         for step in steppers.values():  # warm-up: caches, first allocations
             for _ in range(3):
                 step()

@@ -120,7 +120,7 @@ class SharedChannel(Channel):
             robot_pairs=proximity.radio_pairs,
             robot_beacon_pairs=robot_beacon_pairs(
                 positions_m.reshape(copies, -1, 2), beacons_m.reshape(copies, n_nodes, 2),
-                self.config.radio_interference_range_m,
+                self.config.radio_interference_range_m, proximity.trees,
             ),
             robot_tx_hz=robot_tx_hz,
         )

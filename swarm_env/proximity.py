@@ -55,6 +55,10 @@ class Proximity:
     radio_pairs: np.ndarray = field(default_factory=lambda: _NO_PAIRS)
     """(Q, 2) robot pairs i < j within the radio's interference range, in no particular order
     (empty unless the query was given ``interference_radius_m``)."""
+    trees: tuple[cKDTree, ...] = ()
+    """Each copy's k-d tree of the positions where the query built trees (more than
+    ``_COORD_DENSE_MAX_ROBOTS`` robots, or the radio's pairs asked for), else empty: for the
+    radio's robot-beacon search, which would otherwise build them again."""
 
 
 def query(
@@ -75,6 +79,7 @@ def query(
     """
     batch = np.ascontiguousarray(positions_m, dtype=np.float64).reshape(-1, *positions_m.shape[-2:])
     n_copies, n = batch.shape[:2]
+    trees: tuple[cKDTree, ...] = ()
     n_rows = n_copies * n
     k_candidates = min(n - 1, n_neighbours + _EXTRA_OCCLUDERS)
     if n <= _DENSE_MAX_ROBOTS:
@@ -102,8 +107,9 @@ def query(
         radio_pairs = _NO_PAIRS
     else:
         per_copy = [_tree_query(copy_m, k_candidates, pair_radius_m, interference_radius_m) for copy_m in batch]
+        trees = tuple(c[5] for c in per_copy)
         if n_copies == 1:  # large swarms: no copies of (N, K) tables
-            cand_dist, order, pairs, pair_dist, radio_pairs = per_copy[0]
+            cand_dist, order, pairs, pair_dist, radio_pairs = per_copy[0][:5]
         else:
             cand_dist = np.concatenate([c[0] for c in per_copy])
             order = np.concatenate([c[1] + m * n for m, c in enumerate(per_copy)])
@@ -126,14 +132,15 @@ def query(
         close_dist_m=pair_dist,
         nearest_dist_m=nearest,
         radio_pairs=radio_pairs,
+        trees=trees,
     )
 
 
 def _tree_query(
     positions_m: np.ndarray, k_candidates: int, pair_radius_m: float, interference_radius_m: float | None
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, cKDTree]:
     """k-d tree version for one copy: candidate distances and indices, close pairs and their
-    distances, and the pairs within the interference radius."""
+    distances, the pairs within the interference radius, and the tree."""
     if positions_m.shape[0] > _FAST_BUILD_MIN_ROBOTS:  # same neighbours; ties may come in another order
         tree = cKDTree(positions_m, balanced_tree=False, compact_nodes=False)
     else:
@@ -144,7 +151,7 @@ def _tree_query(
     radio_pairs = (
         _NO_PAIRS if interference_radius_m is None else tree.query_pairs(interference_radius_m, output_type="ndarray").reshape(-1, 2)
     )
-    return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist, radio_pairs
+    return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist, radio_pairs, tree
 
 
 def _coordinate_dense_query(

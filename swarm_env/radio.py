@@ -259,9 +259,13 @@ finds the beacons within range first (the robots' count grows with the beacons' 
 formations, so the dense table grows as N^2)."""
 
 
-def robot_beacon_pairs(positions_m: np.ndarray, beacons_m: np.ndarray, reach_m: float) -> np.ndarray:
+def robot_beacon_pairs(
+    positions_m: np.ndarray, beacons_m: np.ndarray, reach_m: float, robot_trees: Sequence[cKDTree] = ()
+) -> np.ndarray:
     """(Q, 2) the (robot row, beacon index) pairs with centre distance <= ``reach_m``, for M
     copies: ``positions_m`` (M, N, 2), ``beacons_m`` (M, B, 2); rows count M N, beacons M B.
+    ``robot_trees``: each copy's k-d tree of ``positions_m[m]`` if the caller has them (the
+    proximity query's), else empty.
 
     The distance is ``sqrt(dx^2 + dy^2)`` in every case (the k-d tree only shortlists pairs), so
     the pairs do not depend on which way they were found.  Order: unspecified.
@@ -280,8 +284,11 @@ def robot_beacon_pairs(positions_m: np.ndarray, beacons_m: np.ndarray, reach_m: 
     shortlist_m = reach_m * (1.0 + 1e-9) + 1e-12
     for copy in range(copies):
         # the quick build: the shortlist's order does not matter
-        robots = cKDTree(positions_m[copy], balanced_tree=False, compact_nodes=False)
-        beacons = cKDTree(beacons_m[copy], balanced_tree=False, compact_nodes=False)
+        if robot_trees:
+            robots = robot_trees[copy]
+        else:
+            robots = cKDTree(positions_m[copy], balanced_tree=False, compact_nodes=False)
+        beacons = _beacon_tree(beacons_m[copy])
         close = robots.sparse_distance_matrix(beacons, shortlist_m, output_type="ndarray")
         robot, beacon = close["i"].astype(np.intp), close["j"].astype(np.intp)
         gap_x = positions_m[copy, robot, 0] - beacons_m[copy, beacon, 0]
@@ -289,6 +296,24 @@ def robot_beacon_pairs(positions_m: np.ndarray, beacons_m: np.ndarray, reach_m: 
         keep = np.sqrt(gap_x * gap_x + gap_y * gap_y) <= reach_m
         found.append(np.stack([robot[keep] + copy * n, beacon[keep] + copy * n_beacons], axis=1))
     return np.concatenate(found)
+
+
+_BEACON_TREES: dict[bytes, cKDTree] = {}
+"""The last few beacon layouts' k-d trees by the layouts' bytes (the beacons of a fixed
+formation stand still, and the copies of a vector env share them)."""
+_BEACON_TREES_KEPT = 8
+
+
+def _beacon_tree(beacons_m: np.ndarray) -> cKDTree:
+    """A k-d tree of the (B, 2) ``beacons_m``, built the quick way (the shortlist's order does
+    not matter), reused while the same layout comes back."""
+    key = np.ascontiguousarray(beacons_m, dtype=np.float64).tobytes()
+    tree = _BEACON_TREES.get(key)
+    if tree is None:
+        if len(_BEACON_TREES) >= _BEACON_TREES_KEPT:
+            _BEACON_TREES.pop(next(iter(_BEACON_TREES)))
+        tree = _BEACON_TREES[key] = cKDTree(beacons_m, balanced_tree=False, compact_nodes=False)
+    return tree
 
 
 def aloha_delivery_ratio(slots: int, contenders: int) -> float:

@@ -154,6 +154,20 @@ def test_robot_beacon_pairs_from_the_tree_equal_the_dense_table():
     small = radio.robot_beacon_pairs(positions[:, :50], beacons[:, :4], 2.0)  # the dense way
     copy, robot, beacon = np.nonzero(dist[:, :50, :4] <= 2.0)
     assert sorted(map(tuple, small.tolist())) == sorted(zip((copy * 50 + robot).tolist(), (copy * 4 + beacon).tolist()))
+    # with the proximity query's trees of the robots (balanced, unlike the radio's own): the same pairs
+    from swarm_env import proximity
+
+    prox = proximity.query(positions, 6, 2.0, 0.17, interference_radius_m=2.0)
+    assert len(prox.trees) == 2 and all(np.array_equal(t.data, p) for t, p in zip(prox.trees, positions))
+    reused = radio.robot_beacon_pairs(positions, beacons, 2.0, prox.trees)
+    assert sorted(map(tuple, reused.tolist())) == sorted(map(tuple, expected.tolist()))
+    moved = beacons.copy()
+    moved[1, 5] += 0.5  # a new layout of copy 1's beacons: a new beacon tree, not the cached one
+    dist = np.linalg.norm(positions[:, :, None, :] - moved[:, None, :, :], axis=3)
+    copy, robot, beacon = np.nonzero(dist <= 2.0)
+    again = radio.robot_beacon_pairs(positions, moved, 2.0, prox.trees)
+    assert sorted(map(tuple, again.tolist())) != sorted(map(tuple, reused.tolist()))  # the move mattered
+    assert sorted(map(tuple, again.tolist())) == sorted(zip((copy * 600 + robot).tolist(), (copy * 200 + beacon).tolist()))
 
 
 def test_blocked_assignment_is_a_permutation_and_exact_within_one_block():

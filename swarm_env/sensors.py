@@ -594,12 +594,17 @@ def _slot_columns(state: SensorState, local_idx: np.ndarray, listed: np.ndarray)
     # Unlisted entries probe for -2, which no slot holds (free slots hold -1).
     probe = np.where(listed, local_idx, -2).astype(partner.dtype)
     match = probe[:, :, None] == partner[:, None, :]
-    slot = match.argmax(axis=2)
-    held = np.take_along_axis(match, slot[:, :, None], axis=2)[:, :, 0]
+    # A partner holds at most one slot of a row: the hits, in (row, link) order, name each held
+    # link's slot (cheaper than an argmax and a gather over the short slot axis).
+    held_link, held_slot = np.divmod(np.flatnonzero(match), partner.shape[1])
+    slot = np.zeros((rows, k), dtype=np.intp)
+    slot.reshape(-1)[held_link] = held_slot
+    held = np.zeros((rows, k), dtype=bool)
+    held.reshape(-1)[held_link] = True
     state.link_clock += 1
     now = state.link_clock[:, None]
-    held_row, held_col = np.nonzero(held)
-    state.link_listed[held_row, slot[held_row, held_col]] = now[held_row, 0]
+    held_row = held_link // k
+    state.link_listed[held_row, held_slot] = now[held_row, 0]
     new = listed & ~held
     if new.any():
         new_rows = np.flatnonzero(new.any(axis=1))

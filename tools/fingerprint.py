@@ -119,6 +119,9 @@ ENV_CASES = {
     "kdtree_150": ("four_nodes_10", {"n_robots": 150}, "random", 6),
     "kdtree_150_aloha": ("four_nodes_10", {"n_robots": 150, "radio_mac": "aloha", "radio_slots_per_step": 10},
                          "random", 6),
+    # Above 4,096 robots: sparse link tables (slots, counter-based shadowing) and the quick-built tree.
+    "sparse_5000_aloha": ("four_nodes_10", {"n_robots": 5000, "radio_mac": "aloha", "radio_slots_per_step": 10},
+                          "random", 3),
 }
 
 

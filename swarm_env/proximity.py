@@ -2,8 +2,7 @@
 
 Small swarms use a dense distance matrix (cheaper than building a tree); larger ones use
 ``scipy.spatial.cKDTree``, so the cost per robot stays flat as the swarm grows.  Between the two
-(up to ``_COORD_DENSE_MAX_ROBOTS`` robots per copy, when the radio's pairs are not asked for) a
-dense matrix of squared distances by coordinates stands in for the per-copy trees: it does the
+(up to ``_COORD_DENSE_MAX_ROBOTS`` robots per copy) a dense matrix of squared distances by coordinates stands in for the per-copy trees: it does the
 tree's own arithmetic (candidates ranked by ``dx dx + dy dy``, their distance its square root,
 close pairs where it is at most the radius squared), so it gives the same numbers bit for bit,
 in one array pass per block of copies instead of a tree, a query and a pair search per copy.
@@ -57,8 +56,8 @@ class Proximity:
     (empty unless the query was given ``interference_radius_m``)."""
     trees: tuple[cKDTree, ...] = ()
     """Each copy's k-d tree of the positions where the query built trees (more than
-    ``_COORD_DENSE_MAX_ROBOTS`` robots, or the radio's pairs asked for), else empty: for the
-    radio's robot-beacon search, which would otherwise build them again."""
+    ``_COORD_DENSE_MAX_ROBOTS`` robots per copy), else empty: for the radio's robot-beacon
+    search, which would otherwise build them again."""
 
 
 def query(
@@ -102,9 +101,10 @@ def query(
             pairs, pair_dist = shifted_pairs[close], upper_dist[close]
             radio_pairs = _NO_PAIRS if radio is None else shifted_pairs[radio]
             order = order + copy_first.reshape(n_rows, 1)
-    elif n <= _COORD_DENSE_MAX_ROBOTS and interference_radius_m is None:
-        cand_dist, order, pairs, pair_dist = _coordinate_dense_query(batch, k_candidates, pair_radius_m)
-        radio_pairs = _NO_PAIRS
+    elif n <= _COORD_DENSE_MAX_ROBOTS:
+        cand_dist, order, pairs, pair_dist, radio_pairs = _coordinate_dense_query(
+            batch, k_candidates, pair_radius_m, interference_radius_m
+        )
     else:
         per_copy = [_tree_query(copy_m, k_candidates, pair_radius_m, interference_radius_m) for copy_m in batch]
         trees = tuple(c[5] for c in per_copy)
@@ -155,22 +155,25 @@ def _tree_query(
 
 
 def _coordinate_dense_query(
-    batch: np.ndarray, k_candidates: int, pair_radius_m: float
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    batch: np.ndarray, k_candidates: int, pair_radius_m: float, interference_radius_m: float | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """:func:`_tree_query` of every copy of ``batch`` (M, N, 2), rows and pairs numbered copy by
     copy (row ``m N + i``), from dense squared distances by coordinates.
 
     The same numbers as the trees bit for bit: a tree ranks by the squared distance
     ``dx dx + dy dy`` and reports its square root, and lists a pair when that square is at most
     the radius squared; here the same operations in the same order.  (Exactly tied distances
-    could list in another order, as they may between two tree builds.)
+    could list in another order, as they may between two tree builds.)  The pairs within
+    ``interference_radius_m`` (if given) are the trees' too, in another order (sorted by row
+    here; the radio only counts them).
     """
     n_copies, n = batch.shape[:2]
     per_block = min(n_copies, max(1, _COORD_DENSE_BLOCK_PAIRS // (n * n)))
     radius2 = pair_radius_m * pair_radius_m
     xs, ys = np.ascontiguousarray(batch[:, :, 0]), np.ascontiguousarray(batch[:, :, 1])
     dist2_buf, dy_buf = _scratch_squares(per_block, n)  # reused: fresh temporaries each block cost page faults
-    blocks = []
+    interference2 = None if interference_radius_m is None else interference_radius_m * interference_radius_m
+    blocks, radio_blocks = [], []
     for first in range(0, n_copies, per_block):
         copies = min(per_block, n_copies - first)
         x, y = xs[first : first + copies], ys[first : first + copies]
@@ -180,13 +183,9 @@ def _coordinate_dense_query(
         np.subtract(y[:, :, None], y[:, None, :], out=dy)
         np.multiply(dy, dy, out=dy)
         dist2 += dy
-        # close pairs i < j in row-major (copy, i, j) order, the order of the upper-triangle list
-        close_flat = np.flatnonzero(dist2 <= radius2)
-        within = close_flat % (n * n)
-        pair_i, pair_j = within // n, within % n
-        upper = pair_j > pair_i
-        copy_first = (close_flat[upper] // (n * n) + first) * n
-        close_pairs = np.stack([pair_i[upper] + copy_first, pair_j[upper] + copy_first], axis=1)
+        close_pairs = _upper_pairs_within(dist2, radius2, first * n)
+        if interference2 is not None:
+            radio_blocks.append(_upper_pairs_within(dist2, interference2, first * n))
         flat = dist2.reshape(copies, n * n)
         flat[:, :: n + 1] = np.inf  # never one's own neighbour
         rows = copies * n
@@ -203,7 +202,21 @@ def _coordinate_dense_query(
     pairs = np.concatenate([b[2] for b in blocks]) if len(blocks) > 1 else blocks[0][2]
     points = batch.reshape(-1, 2)
     pair_dist = np.linalg.norm(points[pairs[:, 0]] - points[pairs[:, 1]], axis=1)
-    return cand_dist, order, pairs, pair_dist
+    radio_pairs = _NO_PAIRS if not radio_blocks else np.concatenate(radio_blocks)
+    return cand_dist, order, pairs, pair_dist, radio_pairs
+
+
+def _upper_pairs_within(dist2: np.ndarray, radius2: float, first_row: int) -> np.ndarray:
+    """(P, 2) rows i < j of the copies of ``dist2`` (copies, n, n; squared distances, its
+    diagonal still 0) with ``dist2 <= radius2``, in row-major (copy, i, j) order (the order of
+    the upper-triangle list), rows counted from ``first_row``."""
+    n = dist2.shape[1]
+    flat = np.flatnonzero(dist2 <= radius2)
+    within = flat % (n * n)
+    pair_i, pair_j = within // n, within % n
+    upper = pair_j > pair_i
+    copy_first = flat[upper] // (n * n) * n + first_row
+    return np.stack([pair_i[upper] + copy_first, pair_j[upper] + copy_first], axis=1)
 
 
 @functools.lru_cache(maxsize=4)

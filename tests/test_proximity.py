@@ -33,6 +33,32 @@ def test_coordinate_dense_query_equals_the_trees_bit_for_bit(monkeypatch, seed):
         assert got.dtype == want.dtype and np.array_equal(got, want), name
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_coordinate_dense_radio_pairs_are_the_trees_pairs(monkeypatch, seed):
+    # With the radio's interference pairs asked for: every other field bit for bit, and the
+    # same set of pairs (the trees list them in their own order; the radio only counts them).
+    # Blocks of two copies, so that rows of later blocks are numbered from their copy.
+    monkeypatch.setattr(proximity, "_COORD_DENSE_BLOCK_PAIRS", 2 * proximity._COORD_DENSE_MAX_ROBOTS ** 2)
+    rng = np.random.default_rng(10 + seed)
+    n = int(rng.integers(proximity._DENSE_MAX_ROBOTS + 1, proximity._COORD_DENSE_MAX_ROBOTS + 1))
+    copies = int(rng.integers(1, 6))
+    positions = rng.uniform(0.0, 1.0, (copies, n, 2)) * [8.0, 4.0]
+    if seed == 3:  # a lattice: many pairs exactly at the interference radius (2 m = 20 steps of 0.1)
+        positions = np.round(positions * 10) / 10
+    args = (positions if copies > 1 else positions[0], 9, 1.2, 0.35, 2.0)
+    dense, trees = proximity.query(*args), _tree_result(monkeypatch, *args)
+    for name in FIELDS[:-1] if seed < 3 else ("close_pairs", "close_dist_m", "nearest_dist_m"):
+        got, want = getattr(dense, name), getattr(trees, name)
+        assert got.dtype == want.dtype and np.array_equal(got, want), name
+    got, want = (sorted(map(tuple, q.radio_pairs.tolist())) for q in (dense, trees))
+    assert got == want and len(got) > copies * n  # many pairs within 2 m
+    # closed form, as a tree tests a pair: its squared distance dx dx + dy dy against the radius squared
+    gap = positions.reshape(-1, n, 2)[:, :, None] - positions.reshape(-1, n, 2)[:, None]
+    copy, i, j = np.nonzero(gap[..., 0] * gap[..., 0] + gap[..., 1] * gap[..., 1] <= 4.0)
+    assert got == sorted(zip((copy * n + i)[i < j].tolist(), (copy * n + j)[i < j].tolist()))
+    assert not dense.trees and len(trees.trees) == copies  # the dense path builds no tree
+
+
 def test_coordinate_dense_blocks_number_rows_copy_by_copy(monkeypatch):
     # Blocks of one copy each: the rows and pairs of copy m must still be m N + i.
     monkeypatch.setattr(proximity, "_COORD_DENSE_BLOCK_PAIRS", 1)

@@ -179,15 +179,20 @@ def vector_part() -> dict[str, str]:
         # copies of more than 128 robots: one k-d tree per copy, rows numbered copy by copy
         ("kdtree_150_aloha", "four_nodes_10", {"max_cycles": 8, "n_robots": 150, "radio_mac": "aloha",
                                                "radio_slots_per_step": 10}),
+        # more copies than one sensing block holds (12 of 100 robots): the radio's pairs split by block
+        ("blocks_100_aloha", "four_nodes_10", {"n_envs": 14, "steps": 12, "max_cycles": 8, "n_robots": 100,
+                                               "radio_mac": "aloha", "radio_slots_per_step": 10}),
     ):
-        venv = swarm_env.vector_env(scenario, n_envs=5, **overrides)
+        overrides = dict(overrides)
+        n_envs, steps = overrides.pop("n_envs", 5), overrides.pop("steps", 75)
+        venv = swarm_env.vector_env(scenario, n_envs=n_envs, **overrides)
         rng = np.random.default_rng(7)
         h = Hasher()
         obs = venv.reset(seed=5)
         obs = obs[0] if isinstance(obs, tuple) else obs
         h.add(obs)
-        for t in range(75):
-            actions = rng.uniform(-1, 1, size=(5, venv.n_robots, 2))
+        for t in range(steps):
+            actions = rng.uniform(-1, 1, size=(n_envs, venv.n_robots, 2))
             obs, rew, term, trunc, info = venv.step(actions)
             h.add([obs, rew, term, trunc, {k: np.asarray(v) for k, v in _kept(info).items() if not k.startswith("_")}])
             h.add(venv.state())

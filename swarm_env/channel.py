@@ -108,6 +108,15 @@ class SharedChannel(Channel):
         (active, inactive) packet rates, Hz, floats or (rows,) each robot's (None: the config's)."""
         copies = stop - first
         n_nodes = active_nodes.shape[1]
+        beacon_pairs = robot_beacon_pairs(
+            positions_m.reshape(copies, -1, 2), beacons_m.reshape(copies, n_nodes, 2),
+            self.config.radio_interference_range_m, proximity.trees,
+        )
+        # Both lists come copy by copy in copy order (the query's and robot_beacon_pairs'), so a
+        # block of copies is a slice of each: where each copy's entries start.
+        copy_first_rows = np.arange(copies + 1) * (positions_m.shape[0] // copies)
+        pair_starts = (np.searchsorted(proximity.radio_pairs[:, 0], copy_first_rows),
+                       np.searchsorted(beacon_pairs[:, 0], copy_first_rows))
         return RadioInputs(
             config=self.config,
             rngs=self.rngs[first:stop],
@@ -118,11 +127,9 @@ class SharedChannel(Channel):
             silent=silent,
             step=step,
             robot_pairs=proximity.radio_pairs,
-            robot_beacon_pairs=robot_beacon_pairs(
-                positions_m.reshape(copies, -1, 2), beacons_m.reshape(copies, n_nodes, 2),
-                self.config.radio_interference_range_m, proximity.trees,
-            ),
+            robot_beacon_pairs=beacon_pairs,
             robot_tx_hz=robot_tx_hz,
+            pair_starts=pair_starts,
         )
 
     def sent_readings(self, readings: Readings, silent: np.ndarray | None) -> Readings:

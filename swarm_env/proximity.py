@@ -52,8 +52,9 @@ class Proximity:
     nearest_dist_m: np.ndarray
     """(N,) distance from each robot to its nearest other robot, m (inf if alone)."""
     radio_pairs: np.ndarray = field(default_factory=lambda: _NO_PAIRS)
-    """(Q, 2) robot pairs i < j within the radio's interference range, in no particular order
-    (empty unless the query was given ``interference_radius_m``)."""
+    """(Q, 2) robot pairs i < j within the radio's interference range, copy by copy in copy
+    order, in no particular order within a copy (empty unless the query was given
+    ``interference_radius_m``)."""
     trees: tuple[cKDTree, ...] = ()
     """Each copy's k-d tree of the positions where the query built trees (more than
     ``_COORD_DENSE_MAX_ROBOTS`` robots per copy), else empty: for the radio's robot-beacon

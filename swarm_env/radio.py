@@ -268,17 +268,24 @@ def robot_beacon_pairs(
     proximity query's), else empty.
 
     The distance is ``sqrt(dx^2 + dy^2)`` in every case (the k-d tree only shortlists pairs), so
-    the pairs do not depend on which way they were found.  Order: unspecified.
+    the pairs do not depend on which way they were found.  Order: copy by copy (copies
+    ascending), unspecified within a copy.
     """
     copies, n = positions_m.shape[:2]
     n_beacons = beacons_m.shape[1]
     if n * n_beacons <= _DENSE_BEACON_PAIRS:
-        # x and y apart: a broadcast over a trailing axis of 2 costs several times more
-        gap_x = positions_m[..., 0].reshape(copies, n, 1) - beacons_m[..., 0].reshape(copies, 1, n_beacons)
-        gap_y = positions_m[..., 1].reshape(copies, n, 1) - beacons_m[..., 1].reshape(copies, 1, n_beacons)
-        near = (np.sqrt(gap_x * gap_x + gap_y * gap_y) <= reach_m).reshape(copies * n, n_beacons)
-        robot, beacon = np.nonzero(near)
-        return np.stack([robot, beacon + robot // n * n_beacons], axis=1)
+        # x and y apart (a broadcast over a trailing axis of 2 costs several times more), in place
+        # from contiguous columns, and one flat nonzero: the same sqrt(dx dx + dy dy) <= reach
+        gap_x = (np.ascontiguousarray(positions_m[..., 0]).reshape(copies, n, 1)
+                 - np.ascontiguousarray(beacons_m[..., 0]).reshape(copies, 1, n_beacons))
+        gap_x *= gap_x
+        gap_y = (np.ascontiguousarray(positions_m[..., 1]).reshape(copies, n, 1)
+                 - np.ascontiguousarray(beacons_m[..., 1]).reshape(copies, 1, n_beacons))
+        gap_y *= gap_y
+        gap_x += gap_y
+        near = np.flatnonzero(np.sqrt(gap_x, out=gap_x) <= reach_m)  # (robot row, beacon) row-major
+        robot = near // n_beacons
+        return np.stack([robot, near - robot * n_beacons + robot // n * n_beacons], axis=1)
     found = []
     # a margin far above rounding: the exact test below decides
     shortlist_m = reach_m * (1.0 + 1e-9) + 1e-12
@@ -347,6 +354,10 @@ class RadioInputs(NamedTuple):
     (:func:`robot_beacon_pairs`)."""
     robot_tx_hz: tuple[float | np.ndarray, float | np.ndarray] | None = None
     """Packet rates of active and inactive robots, Hz: floats, or (M N,) each robot's (None: ``config``'s)."""
+    pair_starts: tuple[np.ndarray, np.ndarray] | None = None
+    """(M + 1,) where each copy's entries start in ``robot_pairs`` and in ``robot_beacon_pairs``
+    (and where they end), when both lists hold their copies' pairs copy by copy in copy order;
+    None: :meth:`copies` finds a block's pairs by a mask."""
 
     def copies(self, first: int, stop: int, n_robots: int) -> RadioInputs:
         """The inputs of copies ``first .. stop - 1`` alone (rows, beacons and pairs local to them)."""
@@ -354,9 +365,17 @@ class RadioInputs(NamedTuple):
         n_beacons = self.beacon_active.size // n_copies
         start, end = first * n_robots, stop * n_robots
         pairs = self.robot_pairs
-        inside = (pairs[:, 0] >= start) & (pairs[:, 0] < end)  # a pair never spans two copies
         beacon_pairs = self.robot_beacon_pairs
-        beacon_inside = (beacon_pairs[:, 0] >= start) & (beacon_pairs[:, 0] < end)  # a robot's beacons are its copy's
+        pair_starts = self.pair_starts
+        if pair_starts is None:
+            inside = (pairs[:, 0] >= start) & (pairs[:, 0] < end)  # a pair never spans two copies
+            beacon_inside = (beacon_pairs[:, 0] >= start) & (beacon_pairs[:, 0] < end)  # a robot's beacons are its copy's
+        else:  # the same entries in the same order: the lists hold them copy by copy
+            robot_starts, beacon_starts = pair_starts
+            inside = slice(robot_starts[first], robot_starts[stop])
+            beacon_inside = slice(beacon_starts[first], beacon_starts[stop])
+            pair_starts = (robot_starts[first : stop + 1] - robot_starts[first],
+                           beacon_starts[first : stop + 1] - beacon_starts[first])
         return self._replace(
             rngs=self.rngs[first:stop],
             robot_active=self.robot_active[start:end],
@@ -369,6 +388,7 @@ class RadioInputs(NamedTuple):
             robot_tx_hz=None if self.robot_tx_hz is None else tuple(
                 hz if isinstance(hz, float) else hz[start:end] for hz in self.robot_tx_hz
             ),
+            pair_starts=pair_starts,
         )
 
     @property

@@ -365,3 +365,37 @@ def test_a_simultaneous_swarm_meets_more_ir_crosstalk():
             fractions.append(env.readings.nbr_ir_read[env.readings.nbr_valid > 0].mean())
         read_fraction[schedule] = np.mean(fractions)
     assert read_fraction["simultaneous"] < read_fraction["alternating"] - 0.1, read_fraction
+
+
+def test_a_block_of_copies_gets_the_same_pairs_from_the_starts_as_from_masks():
+    # Pairs listed copy by copy (unordered within a copy, as the trees give them): a block's
+    # slices by pair_starts are its masked pairs, entry for entry; copies 1 and 4 have none.
+    rng = np.random.default_rng(2)
+    copies, n, n_beacons = 6, 30, 4
+    robot_pairs, beacon_pairs = [], []
+    for copy in range(copies):
+        count = 0 if copy in (1, 4) else int(rng.integers(5, 40))
+        i = rng.integers(0, n - 1, count)
+        robot_pairs.append(np.stack([i, rng.integers(i + 1, n)], axis=1) + copy * n)
+        beacon_pairs.append(np.stack([rng.integers(0, n, count) + copy * n, rng.integers(0, n_beacons, count)
+                                      + copy * n_beacons], axis=1))
+    robot_pairs, beacon_pairs = np.concatenate(robot_pairs), np.concatenate(beacon_pairs)
+    first_rows = np.arange(copies + 1) * n
+    inputs = radio.RadioInputs(
+        config=RadioConfig(radio_mac="aloha"), rngs=[np.random.default_rng(c) for c in range(copies)], dt_s=0.1,
+        robot_active=np.ones(copies * n, bool), beacon_active=np.ones(copies * n_beacons, bool),
+        own_beacon=np.repeat(np.arange(copies) * n_beacons, n), silent=None, step=np.zeros(copies, np.int64),
+        robot_pairs=robot_pairs, robot_beacon_pairs=beacon_pairs,
+    )
+    sliced = inputs._replace(pair_starts=(np.searchsorted(robot_pairs[:, 0], first_rows),
+                                          np.searchsorted(beacon_pairs[:, 0], first_rows)))
+    for first, stop in ((0, 6), (0, 2), (1, 2), (2, 5), (4, 6), (5, 6)):
+        masked, block = inputs.copies(first, stop, n), sliced.copies(first, stop, n)
+        assert np.array_equal(block.robot_pairs, masked.robot_pairs)
+        assert np.array_equal(block.robot_beacon_pairs, masked.robot_beacon_pairs)
+        assert block.robot_pairs.size == 0 or block.robot_pairs.min() >= 0 and block.robot_pairs.max() < (stop - first) * n
+        # a block of the block: its starts were carried along
+        if stop - first > 1:
+            inner, inner_masked = block.copies(1, stop - first, n), masked.copies(1, stop - first, n)
+            assert np.array_equal(inner.robot_pairs, inner_masked.robot_pairs)
+            assert np.array_equal(inner.robot_beacon_pairs, inner_masked.robot_beacon_pairs)

@@ -113,10 +113,12 @@ class SharedChannel(Channel):
             self.config.radio_interference_range_m, proximity.trees,
         )
         # Both lists come copy by copy in copy order (the query's and robot_beacon_pairs'), so a
-        # block of copies is a slice of each: where each copy's entries start.
-        copy_first_rows = np.arange(copies + 1) * (positions_m.shape[0] // copies)
-        pair_starts = (np.searchsorted(proximity.radio_pairs[:, 0], copy_first_rows),
-                       np.searchsorted(beacon_pairs[:, 0], copy_first_rows))
+        # block of copies is a slice of each: where each copy's entries start (one copy is never split).
+        pair_starts = None
+        if copies > 1:
+            copy_first_rows = np.arange(copies + 1) * (positions_m.shape[0] // copies)
+            pair_starts = (np.searchsorted(proximity.radio_pairs[:, 0], copy_first_rows),
+                           np.searchsorted(beacon_pairs[:, 0], copy_first_rows))
         return RadioInputs(
             config=self.config,
             rngs=self.rngs[first:stop],

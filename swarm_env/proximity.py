@@ -2,8 +2,7 @@
 
 Small swarms use a dense distance matrix (cheaper than building a tree); larger ones use
 ``scipy.spatial.cKDTree``, so the cost per robot stays flat as the swarm grows.  Between the two
-(up to ``_COORD_DENSE_MAX_ROBOTS`` robots per copy, when the radio's pairs are not asked for) a
-dense matrix of squared distances by coordinates stands in for the per-copy trees: it does the
+(up to ``_COORD_DENSE_MAX_ROBOTS`` robots per copy) a dense matrix of squared distances by coordinates stands in for the per-copy trees: it does the
 tree's own arithmetic (candidates ranked by ``dx dx + dy dy``, their distance its square root,
 close pairs where it is at most the radius squared), so it gives the same numbers bit for bit,
 in one array pass per block of copies instead of a tree, a query and a pair search per copy.
@@ -53,8 +52,13 @@ class Proximity:
     nearest_dist_m: np.ndarray
     """(N,) distance from each robot to its nearest other robot, m (inf if alone)."""
     radio_pairs: np.ndarray = field(default_factory=lambda: _NO_PAIRS)
-    """(Q, 2) robot pairs i < j within the radio's interference range, in no particular order
-    (empty unless the query was given ``interference_radius_m``)."""
+    """(Q, 2) robot pairs i < j within the radio's interference range, copy by copy in copy
+    order, in no particular order within a copy (empty unless the query was given
+    ``interference_radius_m``)."""
+    trees: tuple[cKDTree, ...] = ()
+    """Each copy's k-d tree of the positions where the query built trees (more than
+    ``_COORD_DENSE_MAX_ROBOTS`` robots per copy), else empty: for the radio's robot-beacon
+    search, which would otherwise build them again."""
 
 
 def query(
@@ -75,6 +79,7 @@ def query(
     """
     batch = np.ascontiguousarray(positions_m, dtype=np.float64).reshape(-1, *positions_m.shape[-2:])
     n_copies, n = batch.shape[:2]
+    trees: tuple[cKDTree, ...] = ()
     n_rows = n_copies * n
     k_candidates = min(n - 1, n_neighbours + _EXTRA_OCCLUDERS)
     if n <= _DENSE_MAX_ROBOTS:
@@ -97,13 +102,15 @@ def query(
             pairs, pair_dist = shifted_pairs[close], upper_dist[close]
             radio_pairs = _NO_PAIRS if radio is None else shifted_pairs[radio]
             order = order + copy_first.reshape(n_rows, 1)
-    elif n <= _COORD_DENSE_MAX_ROBOTS and interference_radius_m is None:
-        cand_dist, order, pairs, pair_dist = _coordinate_dense_query(batch, k_candidates, pair_radius_m)
-        radio_pairs = _NO_PAIRS
+    elif n <= _COORD_DENSE_MAX_ROBOTS:
+        cand_dist, order, pairs, pair_dist, radio_pairs = _coordinate_dense_query(
+            batch, k_candidates, pair_radius_m, interference_radius_m
+        )
     else:
         per_copy = [_tree_query(copy_m, k_candidates, pair_radius_m, interference_radius_m) for copy_m in batch]
+        trees = tuple(c[5] for c in per_copy)
         if n_copies == 1:  # large swarms: no copies of (N, K) tables
-            cand_dist, order, pairs, pair_dist, radio_pairs = per_copy[0]
+            cand_dist, order, pairs, pair_dist, radio_pairs = per_copy[0][:5]
         else:
             cand_dist = np.concatenate([c[0] for c in per_copy])
             order = np.concatenate([c[1] + m * n for m, c in enumerate(per_copy)])
@@ -126,14 +133,15 @@ def query(
         close_dist_m=pair_dist,
         nearest_dist_m=nearest,
         radio_pairs=radio_pairs,
+        trees=trees,
     )
 
 
 def _tree_query(
     positions_m: np.ndarray, k_candidates: int, pair_radius_m: float, interference_radius_m: float | None
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, cKDTree]:
     """k-d tree version for one copy: candidate distances and indices, close pairs and their
-    distances, and the pairs within the interference radius."""
+    distances, the pairs within the interference radius, and the tree."""
     if positions_m.shape[0] > _FAST_BUILD_MIN_ROBOTS:  # same neighbours; ties may come in another order
         tree = cKDTree(positions_m, balanced_tree=False, compact_nodes=False)
     else:
@@ -144,36 +152,42 @@ def _tree_query(
     radio_pairs = (
         _NO_PAIRS if interference_radius_m is None else tree.query_pairs(interference_radius_m, output_type="ndarray").reshape(-1, 2)
     )
-    return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist, radio_pairs
+    return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist, radio_pairs, tree
 
 
 def _coordinate_dense_query(
-    batch: np.ndarray, k_candidates: int, pair_radius_m: float
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    batch: np.ndarray, k_candidates: int, pair_radius_m: float, interference_radius_m: float | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """:func:`_tree_query` of every copy of ``batch`` (M, N, 2), rows and pairs numbered copy by
     copy (row ``m N + i``), from dense squared distances by coordinates.
 
     The same numbers as the trees bit for bit: a tree ranks by the squared distance
     ``dx dx + dy dy`` and reports its square root, and lists a pair when that square is at most
     the radius squared; here the same operations in the same order.  (Exactly tied distances
-    could list in another order, as they may between two tree builds.)
+    could list in another order, as they may between two tree builds.)  The pairs within
+    ``interference_radius_m`` (if given) are the trees' too, in another order (sorted by row
+    here; the radio only counts them).
     """
     n_copies, n = batch.shape[:2]
-    per_block = max(1, _COORD_DENSE_BLOCK_PAIRS // (n * n))
+    per_block = min(n_copies, max(1, _COORD_DENSE_BLOCK_PAIRS // (n * n)))
     radius2 = pair_radius_m * pair_radius_m
-    upper_flat, upper_pairs = _upper_flat(n), _upper_pairs(n)
-    blocks = []
+    xs, ys = np.ascontiguousarray(batch[:, :, 0]), np.ascontiguousarray(batch[:, :, 1])
+    dist2_buf, dy_buf = _scratch_squares(per_block, n)  # reused: fresh temporaries each block cost page faults
+    interference2 = None if interference_radius_m is None else interference_radius_m * interference_radius_m
+    blocks, radio_blocks = [], []
     for first in range(0, n_copies, per_block):
-        block = batch[first : first + per_block]
-        copies = block.shape[0]
-        x, y = block[:, :, 0], block[:, :, 1]
-        dist2 = x[:, :, None] - x[:, None, :]
-        dist2 *= dist2
-        dy = y[:, :, None] - y[:, None, :]
-        dy *= dy
+        copies = min(per_block, n_copies - first)
+        x, y = xs[first : first + copies], ys[first : first + copies]
+        dist2, dy = dist2_buf[:copies], dy_buf[:copies]
+        np.subtract(x[:, :, None], x[:, None, :], out=dist2)
+        np.multiply(dist2, dist2, out=dist2)
+        np.subtract(y[:, :, None], y[:, None, :], out=dy)
+        np.multiply(dy, dy, out=dy)
         dist2 += dy
+        close_pairs = _upper_pairs_within(dist2, radius2, first * n)
+        if interference2 is not None:
+            radio_blocks.append(_upper_pairs_within(dist2, interference2, first * n))
         flat = dist2.reshape(copies, n * n)
-        close = flat[:, upper_flat] <= radius2
         flat[:, :: n + 1] = np.inf  # never one's own neighbour
         rows = copies * n
         by_row = dist2.reshape(rows, n)
@@ -181,15 +195,36 @@ def _coordinate_dense_query(
         near_dist2 = by_row.take(nearest + row_starts(rows, n))
         rank = near_dist2.argsort(axis=1, kind="stable")
         ranked = rank + row_starts(rows, k_candidates)
-        order = nearest.take(ranked) + np.repeat(np.arange(first, first + copies) * n, n)[:, None]
-        shifted = upper_pairs + (np.arange(first, first + copies) * n)[:, None, None]
-        blocks.append((np.sqrt(near_dist2.take(ranked)), order, shifted[close]))
+        order = nearest.take(ranked)
+        order += _copy_first_rows(copies, n).reshape(rows, 1) + first * n
+        blocks.append((np.sqrt(near_dist2.take(ranked)), order, close_pairs))
     cand_dist = np.concatenate([b[0] for b in blocks]) if len(blocks) > 1 else blocks[0][0]
     order = np.concatenate([b[1] for b in blocks]) if len(blocks) > 1 else blocks[0][1]
     pairs = np.concatenate([b[2] for b in blocks]) if len(blocks) > 1 else blocks[0][2]
     points = batch.reshape(-1, 2)
     pair_dist = np.linalg.norm(points[pairs[:, 0]] - points[pairs[:, 1]], axis=1)
-    return cand_dist, order, pairs, pair_dist
+    radio_pairs = _NO_PAIRS if not radio_blocks else np.concatenate(radio_blocks)
+    return cand_dist, order, pairs, pair_dist, radio_pairs
+
+
+def _upper_pairs_within(dist2: np.ndarray, radius2: float, first_row: int) -> np.ndarray:
+    """(P, 2) rows i < j of the copies of ``dist2`` (copies, n, n; squared distances, its
+    diagonal still 0) with ``dist2 <= radius2``, in row-major (copy, i, j) order (the order of
+    the upper-triangle list), rows counted from ``first_row``."""
+    n = dist2.shape[1]
+    flat = np.flatnonzero(dist2 <= radius2)
+    within = flat % (n * n)
+    pair_i, pair_j = within // n, within % n
+    upper = pair_j > pair_i
+    copy_first = flat[upper] // (n * n) * n + first_row
+    return np.stack([pair_i[upper] + copy_first, pair_j[upper] + copy_first], axis=1)
+
+
+@functools.lru_cache(maxsize=4)
+def _scratch_squares(copies: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Two (copies, n, n) float64 scratch arrays of :func:`_coordinate_dense_query`, kept per
+    shape (overwritten on every call; nothing returned from the query points into them)."""
+    return np.empty((copies, n, n)), np.empty((copies, n, n))
 
 
 def _sorted_pairs(tree: cKDTree, radius_m: float) -> np.ndarray:

@@ -85,6 +85,9 @@ def check_backend_options(parser: argparse.ArgumentParser, args: argparse.Namesp
     if getattr(args, "group_by", "all") != "all" and args.backend != "benchmarl":
         parser.error(f"--group-by {args.group_by}: per-type policies are for --backend benchmarl; {args.backend} trains "
                      "one shared policy (each robot's type is in its observation)")
+    for option in ("fast_tanh", "fast_loop"):
+        if getattr(args, option, False) and args.backend == "rllib":
+            parser.error(f"--{option.replace('_', '-')} is for --backend sb3 and benchmarl (RLlib builds its own networks)")
     if args.physics is not None and args.backend == "rllib":
         parser.error("--physics is for --backend sb3 and benchmarl (the rllib env runners step the exact physics)")
     if args.ray_address is not None and args.backend != "rllib":

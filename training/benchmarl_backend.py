@@ -152,7 +152,9 @@ def _set_fields(config: Any, values: dict[str, Any], section: str) -> Any:
     return config
 
 
-def _model_config(values: dict[str, Any], section: str) -> Any:
+def _model_config(values: dict[str, Any], section: str, fast_tanh: bool = False) -> Any:
+    """BenchMARL's ``MlpConfig`` of a ``model``/``critic_model`` section; ``fast_tanh`` (``--fast-tanh``)
+    makes a tanh activation :class:`training.fast_ops.FastTanh` (not bit-identical to ``nn.Tanh``)."""
     from benchmarl.models.mlp import MlpConfig
 
     from .hyperparameters import activations
@@ -161,6 +163,10 @@ def _model_config(values: dict[str, Any], section: str) -> Any:
     activation = values.pop("activation", "tanh")  # checked by BENCHMARL_RULES
     config = MlpConfig.get_from_yaml()
     config.activation_class = activations()[activation]
+    if fast_tanh and config.activation_class is activations()["tanh"]:
+        from .fast_ops import FastTanh
+
+        config.activation_class = FastTanh
     return _set_fields(config, values, section)
 
 
@@ -186,10 +192,14 @@ def _recurrent_model_config(values: dict[str, Any], memory: str) -> Any:
 
 def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any], seed: int, frames: int,
                      save_folder: Path, tensorboard: bool, callbacks: list[Any] = (), memory: str = "none",
-                     group_by: str = "all") -> Any:
+                     group_by: str = "all", fast_tanh: bool = False) -> Any:
     """BenchMARL's ``Experiment`` of one run (nothing run yet), with ``callbacks``; ``memory``
     (``--policy-memory``: none, gru, lstm) picks the actor (the critic stays an MLP); ``group_by``
-    (``--group-by``: all, type) the agent groups, each with its own policy."""
+    (``--group-by``: all, type) the agent groups, each with its own policy; ``fast_tanh``
+    (``--fast-tanh``) the MLPs' tanh kernel (:mod:`training.fast_ops`).
+
+    A feed-forward on-policy run (mappo, ippo) keeps only the keys its loss reads in the batch it
+    samples minibatches from (:func:`slim_on_policy_batch`): the same numbers, fewer copies."""
     import benchmarl.algorithms as algorithms
     from benchmarl.experiment import Experiment, ExperimentConfig
 
@@ -210,14 +220,49 @@ def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any
     # say that torchrl's default, unwrapping the nested one, is meant (else a FutureWarning)
     from torchrl._utils import set_auto_unwrap_transformed_env
 
-    model_config = (_model_config(hp["model"], "model") if memory == "none"
+    model_config = (_model_config(hp["model"], "model", fast_tanh) if memory == "none"
                     else _recurrent_model_config(hp["model"], memory))
     with set_auto_unwrap_transformed_env(True) if memory != "none" else contextlib.nullcontext():
-        return Experiment(
+        experiment = Experiment(
             task=task, algorithm_config=algorithm_config, model_config=model_config,
-            critic_model_config=_model_config(hp["critic_model"], "critic_model"), seed=int(seed),
+            critic_model_config=_model_config(hp["critic_model"], "critic_model", fast_tanh), seed=int(seed),
             config=experiment_config, callbacks=list(callbacks),
         )
+    if algo in ON_POLICY and memory == "none":
+        experiment.algorithm.process_batch = slim_on_policy_batch(experiment.algorithm.process_batch, experiment.losses)
+    return experiment
+
+
+ON_POLICY = ("mappo", "ippo")
+"""The on-policy algorithms: one collected batch, ``on_policy_n_minibatch_iters`` epochs of minibatches over it."""
+
+
+def loss_keys(loss: Any) -> list[Any]:
+    """The keys a PPO loss reads from a batch whose advantage and value target are computed
+    (``process_batch``): the actor's and the critic's inputs, action, old log-probability,
+    advantage, value target and old value (PPO's clipped value loss)."""
+    keys = [*loss.actor_network.in_keys, *loss.critic_network.in_keys]
+    tensor_keys = loss.tensor_keys
+    keys += [tensor_keys.action, tensor_keys.sample_log_prob, tensor_keys.advantage, tensor_keys.value_target,
+             tensor_keys.value]
+    return list(dict.fromkeys(keys))
+
+
+def slim_on_policy_batch(process_batch: Any, losses: dict[str, Any]) -> Any:
+    """``process_batch`` (GAE, value targets) followed by a ``select`` of :func:`loss_keys`.
+
+    Why: BenchMARL extends the replay buffer with the whole batch (the ``next`` step, every info
+    field, the logits) and each of the 40 minibatches gathers every key: 14 % of MAPPO's gradient
+    steps at the study's sizes.  The loss reads the same values and the sampler draws the same
+    indices (it sees only the batch size), so the run's numbers do not change."""
+
+    def call(group: str, batch: Any) -> Any:
+        processed = process_batch(group, batch)
+        present = set(processed.keys(True, True))
+        keys = [key for key in loss_keys(losses[group]) if key in present]
+        return processed.select(*keys)
+
+    return call
 
 
 def frames_for(timesteps: int, n_robots: int, frames_per_batch: int) -> int:
@@ -306,7 +351,7 @@ class BenchmarlLearner:
         self.experiment = experiment = build_experiment(
             config, args.algo, hp, self.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
             callbacks=[self.callback], memory=str(parse_policy_memory(getattr(args, "policy_memory", None))),
-            group_by=group_by)
+            group_by=group_by, fast_tanh=bool(getattr(args, "fast_tanh", False)))
         self.env_timer = _EnvTimer(experiment)
         self.benchmarl_eval_s = 0.0  # BenchMARL's own evaluations
         evaluate = experiment._evaluation_loop

@@ -43,7 +43,7 @@ from . import run_folder
 from .run_folder import RunFolder
 from .stopping import StopRule, StopRuleMet, parse_stop_rule
 
-__all__ = ["DISCRETE_HINT", "PATH_ARGS", "PROG", "Backend", "Learner", "PeriodicSave", "RunSpec", "policy_record", "resolved_args", "resume_seed", "run", "stop", "stop_rule_of",
+__all__ = ["DISCRETE_HINT", "FAST_LOOP_COPIES", "PATH_ARGS", "apply_fast_loop", "PROG", "Backend", "Learner", "PeriodicSave", "RunSpec", "policy_record", "resolved_args", "resume_seed", "run", "stop", "stop_rule_of",
            "with_torch_threads"]
 
 PROG = "swarm-train"
@@ -145,6 +145,27 @@ class PeriodicSave:
         self.saved += 1
         self.batches_since = 0
         self.last_saved = time.monotonic()
+
+
+FAST_LOOP_COPIES = {"benchmarl": 128, "sb3": 32}
+"""``--fast-loop``'s env copies per backend (docs/benchmarks.md, "Training loops": more copies
+spread the per-step inference and glue; BenchMARL's 6,400-frame batch is then 50 steps of each copy)."""
+
+FAST_LOOP_PHYSICS = "shared"
+"""``--fast-loop``'s engine: the copies share pymunk spaces (deterministic, not the exact path's numbers)."""
+
+
+def apply_fast_loop(args: argparse.Namespace) -> None:
+    """``--fast-loop``: ``--fast-tanh``, ``--physics shared`` and :data:`FAST_LOOP_COPIES` copies,
+    each only where the command left it unset (ValueError-free: the backends check the values);
+    the learner's hyperparameters (lr, batch and minibatch sizes, epochs, networks) stay."""
+    if not getattr(args, "fast_loop", False):
+        return
+    args.fast_tanh = True
+    if args.physics is None:
+        args.physics = FAST_LOOP_PHYSICS
+    if args.n_envs is None and args.backend in FAST_LOOP_COPIES:
+        args.n_envs = FAST_LOOP_COPIES[args.backend]
 
 
 def stop(message: str, status: int = 2) -> NoReturn:

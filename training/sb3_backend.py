@@ -209,6 +209,10 @@ class SB3Learner:
         else:
             policy_hp = dict(hp["policy"])
             policy_hp["activation_fn"] = activations()[policy_hp.get("activation_fn", "tanh")]
+            if getattr(args, "fast_tanh", False) and policy_hp["activation_fn"] is activations()["tanh"]:
+                from .fast_ops import FastTanh  # --fast-tanh: the same function, a faster kernel (not bit-identical)
+
+                policy_hp["activation_fn"] = FastTanh
             if args.residual:
                 policy_hp["log_std_init"] = float(hp["residual"]["log_std_init"])
             model = algorithm(

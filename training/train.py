@@ -35,7 +35,7 @@ from . import run_folder
 from .backends import ALGOS, BACKENDS, RESUMABLE, check_backend_options, make_backend
 from .extras import MissingExtraError
 from .hyperparameters import GROUP_BY_CHOICES, HYPERPARAMS_FILE, PHYSICS_CHOICES
-from .run_loop import PATH_ARGS, PROG, run, stop
+from .run_loop import FAST_LOOP_COPIES, PATH_ARGS, PROG, apply_fast_loop, run, stop
 from .sb3_backend import training_configs
 
 __all__ = ["PROG", "build_parser", "main", "resumed_args", "training_configs"]
@@ -163,6 +163,18 @@ def build_parser() -> argparse.ArgumentParser:
         "collection keeps --torch-threads. Thread counts can change the floating-point sums: a run reproduces "
         "with the same counts",
     )
+    parser.add_argument(
+        "--fast-tanh", action="store_true",
+        help="sb3, benchmarl: the networks' tanh as training.fast_ops.FastTanh (2 sigmoid(2x) - 1, about 3x faster on "
+        "CPU; within 2.4e-7 of torch.tanh, so not bit-identical: off by default)",
+    )
+    parser.add_argument(
+        "--fast-loop", action="store_true",
+        help="sb3, benchmarl: the fastest measured training loop at the declared learner hyperparameters "
+        "(docs/benchmarks.md, Training loops): --fast-tanh, --physics shared and --n-envs "
+        + ", ".join(f"{copies} ({name})" for name, copies in FAST_LOOP_COPIES.items())
+        + ", each unless given; a run's numbers differ from the default loop's",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--no-tb", action="store_true", help="no TensorBoard logs")
     parser.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (1 prints the logger table)")
@@ -184,7 +196,7 @@ for when the current directory does not have it: the directory holding the ``tra
 
 RESUME_KEEPS = (
     "backend", "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "group_by", "mix", "residual", "residual_scale", "bc_steps", "init_from",
-    "policy_memory", "overrides", "hp_overrides", "hyperparams",
+    "policy_memory", "overrides", "hp_overrides", "hyperparams", "fast_tanh", "fast_loop",
 )
 """Arguments a resumed run takes from its ``args.yml`` (giving a different one is an error)."""
 
@@ -204,7 +216,7 @@ def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> a
         given, before = getattr(args, key), saved.get(key)
         if key in PATH_ARGS:
             before = run_folder.stored_path(before, *OLD_RECORD_DIRS)
-        if key == "group_by" and before is None:  # a run recorded before --group-by existed
+        if key in ("group_by", "fast_tanh", "fast_loop") and before is None:  # a run recorded before the option existed
             before = defaults[key]
         if key in ("overrides", "hp_overrides"):
             given, before = dict(given), dict(before or {})
@@ -285,6 +297,7 @@ def main(argv: list[str] | None = None) -> int:
             parser.error("--n-envs must be >= 1")
         if args.update_threads is not None and args.update_threads < 1:
             parser.error("--update-threads must be >= 1")
+        apply_fast_loop(args)
         backend = make_backend(args.backend)
         try:
             backend.require()

@@ -221,8 +221,38 @@ def markdown(rows: list[dict]) -> str:
 # ------------------------------------------------------------------------------------------------
 
 
-def sb3_update_seconds(copies: int, threads: int, repeats: int) -> tuple[float, int]:
-    """Best wall time of PPO's ``train()`` (n_epochs over one rollout of ``ppo.yml``'s
+BOUND_ALGOS = ("sb3", "mappo", "ippo")
+BOUND_VARIANTS = ("fast-tanh", "unslimmed")
+"""``--bound`` entries ``ALGO`` or ``ALGO+VARIANT``: ``fast-tanh`` (the networks as ``--fast-tanh``
+builds them), ``unslimmed`` (benchmarl: the whole collected batch in the minibatch buffer, as
+before the loss-keys selection of :func:`training.benchmarl_backend.slim_on_policy_batch`)."""
+
+
+def parse_bound_entry(entry: str) -> tuple[str, set[str]]:
+    """``ALGO[+VARIANT...]`` -> (algo, variants); ValueError naming an unknown part."""
+    algo, *variants = entry.split("+")
+    if algo not in BOUND_ALGOS:
+        raise ValueError(f"--bound {entry!r}: unknown algorithm {algo!r}; allowed: {', '.join(BOUND_ALGOS)}")
+    unknown = [name for name in variants if name not in BOUND_VARIANTS or (name == "unslimmed" and algo == "sb3")]
+    if unknown:
+        raise ValueError(f"--bound {entry!r}: unknown variant {unknown[0]!r}; allowed: {', '.join(BOUND_VARIANTS)} "
+                         "(unslimmed: mappo and ippo)")
+    return algo, set(variants)
+
+
+def _timed(function: Any, repeats: int) -> tuple[float, float]:
+    """Best wall and best CPU seconds (this process) of ``repeats`` calls of ``function``."""
+    walls, cpus = [], []
+    for _ in range(repeats):
+        cpu, start = time.process_time(), time.perf_counter()
+        function()
+        walls.append(time.perf_counter() - start)
+        cpus.append(time.process_time() - cpu)
+    return min(walls), min(cpus)
+
+
+def sb3_update_seconds(copies: int, threads: int, repeats: int, fast_tanh: bool = False) -> tuple[float, float, int]:
+    """Best wall and CPU time of PPO's ``train()`` (n_epochs over one rollout of ``ppo.yml``'s
     four_nodes_10 hyperparameters, ``copies`` env copies) and the env-steps that rollout holds."""
     import torch
     from stable_baselines3 import PPO
@@ -238,21 +268,22 @@ def sb3_update_seconds(copies: int, threads: int, repeats: int) -> tuple[float, 
     env = VecNormalize(VecMonitor(SwarmVecEnv(swarm_env.make_config("four_nodes_10"), copies, seed=0)),
                        gamma=float(hp["ppo"]["gamma"]), **hp["normalize"])
     policy = dict(hp["policy"], activation_fn=activations()[hp["policy"]["activation_fn"]])
+    if fast_tanh:
+        from training.fast_ops import FastTanh
+
+        policy["activation_fn"] = FastTanh
     model = PPO("MlpPolicy", env, seed=0, device="cpu", policy_kwargs=policy, **hp["ppo"])
     model._setup_learn(10**9, None)
     model.set_logger(configure_logger(0, None, "", True))
     model.collect_rollouts(model.env, model._init_callback(None), model.rollout_buffer, model.n_steps)
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        model.train()
-        times.append(time.perf_counter() - start)
+    wall, cpu = _timed(model.train, repeats)
     env.close()
-    return min(times), model.n_steps * copies
+    return wall, cpu, model.n_steps * copies
 
 
-def benchmarl_update_seconds(algo: str, copies: int, threads: int, repeats: int) -> tuple[float, int]:
-    """Best wall time of one batch's gradient steps (``on_policy_n_minibatch_iters`` x the
+def benchmarl_update_seconds(algo: str, copies: int, threads: int, repeats: int, fast_tanh: bool = False,
+                             unslimmed: bool = False) -> tuple[float, float, int]:
+    """Best wall and CPU time of one batch's gradient steps (``on_policy_n_minibatch_iters`` x the
     minibatches of ``benchmarl.yml``'s batch) and the env-steps (frames) of that batch."""
     import torch
 
@@ -265,37 +296,47 @@ def benchmarl_update_seconds(algo: str, copies: int, threads: int, repeats: int)
     frames = int(hp["experiment"]["on_policy_collected_frames_per_batch"])
     with tempfile.TemporaryDirectory(prefix="train_bound_") as folder:
         experiment = backend.build_experiment(swarm_env.make_config("four_nodes_10"), algo, hp, 0, frames, Path(folder),
-                                              tensorboard=False)
+                                              tensorboard=False, fast_tanh=fast_tanh)
+        if unslimmed:  # the algorithm's own process_batch: the whole batch goes to the buffer
+            del experiment.algorithm.process_batch
         group = next(iter(experiment.train_group_map))
         batch = next(iter(experiment.collector)).detach()
         batch = experiment.algorithm.process_batch(group, batch.exclude(*experiment._get_excluded_keys(group)))
         experiment.replay_buffers[group].extend(batch.reshape(-1))
         config = experiment.config
         steps = config.n_optimizer_steps(True) * -(-config.train_batch_size(True) // config.train_minibatch_size(True))
-        times = []
-        for _ in range(repeats):
-            start = time.perf_counter()
+        def one_batch() -> None:
             for _ in range(steps):
                 experiment._optimizer_loop(group)
-            times.append(time.perf_counter() - start)
+
+        one_batch()  # warm-up: the first steps allocate
+        wall, cpu = _timed(one_batch, repeats)
         experiment.collector.shutdown()
-    return min(times), frames
+    return wall, cpu, frames
 
 
-def bound_rows(algos: list[str], threads: list[int], repeats: int) -> list[dict]:
-    """The update-alone rate (env-steps per second of gradient steps) of each algorithm and
-    thread count, best of ``repeats``; thread counts alternate within each algorithm."""
+def bound_rows(entries: list[str], threads: list[int], repeats: int, rounds: int = 1) -> list[dict]:
+    """The update-alone rate (env-steps per second of gradient steps, by wall and by CPU time)
+    of each entry (:func:`parse_bound_entry`) and thread count, best of ``repeats``; the entries
+    and thread counts alternate within each of ``rounds`` rounds, so a change of load reaches
+    them alike."""
     rows = []
-    for algo in algos:
-        for count in threads:
-            load = os.getloadavg()[0]
-            if algo == "sb3":
-                seconds, steps = sb3_update_seconds(4, count, repeats)
-            else:
-                seconds, steps = benchmarl_update_seconds(algo, 32, count, repeats)
-            rows.append({"algo": algo, "torch_threads": count, "update_s": round(seconds, 3), "env_steps": steps,
-                         "update_bound_env_steps_per_s": round(steps / seconds, 1), "load_1min_before": round(load, 2)})
-            print(f"| {algo} | {count} | {load:.1f} | {steps:,} | {seconds:.2f} | {steps / seconds:,.0f} |", flush=True)
+    for round_index in range(rounds):
+        for entry in entries:
+            algo, variants = parse_bound_entry(entry)
+            for count in threads:
+                load = os.getloadavg()[0]
+                if algo == "sb3":
+                    wall, cpu, steps = sb3_update_seconds(4, count, repeats, fast_tanh="fast-tanh" in variants)
+                else:
+                    wall, cpu, steps = benchmarl_update_seconds(algo, 32, count, repeats, "fast-tanh" in variants,
+                                                                "unslimmed" in variants)
+                rows.append({"entry": entry, "algo": algo, "round": round_index, "torch_threads": count,
+                             "update_s": round(wall, 3), "update_cpu_s": round(cpu, 3), "env_steps": steps,
+                             "update_bound_env_steps_per_s": round(steps / wall, 1),
+                             "update_bound_env_steps_per_cpu_s": round(steps / cpu, 1), "load_1min_before": round(load, 2)})
+                print(f"| {entry} | {round_index} | {count} | {load:.1f} | {steps:,} | {wall:.2f} | {cpu:.2f} | "
+                      f"{steps / wall:,.0f} | {steps / cpu:,.0f} |", flush=True)
     return rows
 
 
@@ -314,16 +355,23 @@ def main(argv: list[str] | None = None) -> int:
                         f"NAME of {', '.join(ENTRIES)} (default all)")
     parser.add_argument("--breakdown", action="store_true",
                         help="time the loop's parts (env, inference, glue, update) in-process instead of timing.yml alone")
-    parser.add_argument("--bound", nargs="+", metavar="ALGO", choices=("sb3", "mappo", "ippo"),
+    parser.add_argument("--bound", nargs="+", metavar="ALGO[+VARIANT]",
                         help="instead: time the update alone (best of --repeats) for these of sb3, mappo, ippo at the "
-                        "declared hyperparameters, the bound they set on the whole loop")
+                        "declared hyperparameters, the bound they set on the whole loop; +fast-tanh: the --fast-tanh "
+                        "networks; +unslimmed (mappo, ippo): the whole batch in the minibatch buffer")
+    parser.add_argument("--rounds", type=int, default=1, help="--bound: rounds over the entries (default 1)")
     parser.add_argument("--threads", nargs="+", type=int, default=[1], help="torch threads for --bound (default 1)")
     parser.add_argument("--json", type=Path, help="also write the rows here")
     args = parser.parse_args(argv)
     if args.bound:
-        print("| algo | torch threads | load before | env-steps per batch | update (s, best) | update alone, env-steps/s |\n"
-              "|---|---|---|---|---|---|", flush=True)
-        rows = bound_rows(args.bound, args.threads, max(1, args.repeats))
+        for entry in args.bound:
+            try:
+                parse_bound_entry(entry)
+            except ValueError as exc:
+                parser.error(str(exc))
+        print("| entry | round | torch threads | load before | env-steps per batch | update wall (s, best) | update CPU (s, "
+              "best) | update alone, env-steps/s (wall) | (CPU) |\n|---|---|---|---|---|---|---|---|---|", flush=True)
+        rows = bound_rows(args.bound, args.threads, max(1, args.repeats), max(1, args.rounds))
         if args.json is not None:
             atomic_write_text(args.json, json.dumps({"bound": rows}, indent=2) + "\n")
         return 0

@@ -202,3 +202,23 @@ def test_bound_entries_name_an_algorithm_and_its_variants():
         tool.parse_bound_entry("sb3+unslimmed")
     with pytest.raises(ValueError, match="unknown algorithm 'ppo'"):
         tool.parse_bound_entry("ppo")
+
+
+def test_cpu_breakdown_parts_add_up_to_the_loop_less_the_evaluations():
+    tool = _throughput_tool()
+    row = tool.cpu_breakdown(6000, {"learn": 5.0, "eval": 1.0, "env": 1.0, "inference": 0.5, "update": 2.0, "gae": 0.1})
+    assert row["loop_cpu_s"] == 4.0 and row["glue_cpu_s"] == 0.5  # 4 - 1 - 0.5 - 2
+    assert sum(row[f"{part}_cpu_fraction"] for part in tool.CPU_PARTS) == pytest.approx(1.0)
+    assert (row["env_steps_per_cpu_s_loop"], row["env_steps_per_cpu_s_update"], row["env_steps_per_cpu_s_env"]) == (
+        1500.0, 3000.0, 6000.0)
+
+
+def test_stopwatch_leaves_out_calls_made_inside_the_excluded_part():
+    tool = _throughput_tool()
+    watch = tool._Stopwatch()
+    step = watch.wrap("env", lambda: sum(range(20_000)), unless="eval")
+    evaluation = watch.wrap("eval", lambda: [step() for _ in range(3)])
+    step()
+    evaluation()
+    assert watch.calls == {"env": 1, "eval": 1}  # the three steps inside the evaluation are not the loop's env
+    assert set(watch.cpu_seconds) == {"env", "eval"} and all(value >= 0 for value in watch.cpu_seconds.values())

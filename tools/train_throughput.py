@@ -98,40 +98,81 @@ buffers, GAE, callbacks, logging), gradient steps (the update: n_epochs x miniba
 
 
 class _Stopwatch:
-    """Seconds accumulated per name by the wrapped callables (not re-entrant per name)."""
+    """Wall and CPU seconds (this thread's: torch runs one intra-op thread here) accumulated per
+    name by the wrapped callables (not re-entrant per name).  A callable wrapped with
+    ``unless=NAME`` is not counted while ``NAME`` runs (the env steps of the evaluations)."""
 
     def __init__(self) -> None:
         self.seconds: dict[str, float] = {}
+        self.cpu_seconds: dict[str, float] = {}
         self.calls: dict[str, int] = {}
+        self.running: set[str] = set()
 
-    def wrap(self, name: str, function: Any) -> Any:
+    def wrap(self, name: str, function: Any, unless: str | None = None) -> Any:
         def timed(*args: Any, **kwargs: Any) -> Any:
-            start = time.perf_counter()
+            if unless in self.running or name in self.running:
+                return function(*args, **kwargs)
+            self.running.add(name)
+            start, cpu = time.perf_counter(), time.thread_time()
             try:
                 return function(*args, **kwargs)
             finally:
+                self.running.discard(name)
                 self.seconds[name] = self.seconds.get(name, 0.0) + time.perf_counter() - start
+                self.cpu_seconds[name] = self.cpu_seconds.get(name, 0.0) + time.thread_time() - cpu
                 self.calls[name] = self.calls.get(name, 0) + 1
 
         return timed
 
 
+def _patch_common(watch: _Stopwatch) -> None:
+    """CPU timers of both backends: the learner's ``learn`` (``learn``), the checkpoint
+    selection's evaluations (``eval``), BenchMARL's own evaluations (``eval``)."""
+    import training.train as train
+    from training.selection import Selection
+
+    Selection.evaluate = watch.wrap("eval", Selection.evaluate)
+    make_backend = train.make_backend
+
+    def make_timed(name: str) -> Any:
+        backend = make_backend(name)
+        prepare = backend.prepare
+
+        def prepare_timed(spec: Any, folder: Any) -> Any:
+            learner = prepare(spec, folder)
+            learner.learn = watch.wrap("learn", learner.learn)
+            return learner
+
+        backend.prepare = prepare_timed
+        return backend
+
+    train.make_backend = make_timed
+
+
 def _patch_sb3(watch: _Stopwatch) -> None:
     """Class-level timers on SB3's collection, policy forward (only collection calls it), GAE and
-    update: the run itself is unchanged."""
+    update, and the CPU time inside the env copies: the run itself is unchanged."""
     from stable_baselines3 import PPO
     from stable_baselines3.common.buffers import RolloutBuffer
     from stable_baselines3.common.policies import ActorCriticPolicy
 
+    from training.sb3_adapter import SwarmVecEnv
+
     PPO.train = watch.wrap("update", PPO.train)
-    ActorCriticPolicy.forward = watch.wrap("inference", ActorCriticPolicy.forward)
+    ActorCriticPolicy.forward = watch.wrap("inference", ActorCriticPolicy.forward, unless="eval")
     RolloutBuffer.compute_returns_and_advantage = watch.wrap("gae", RolloutBuffer.compute_returns_and_advantage)
+    SwarmVecEnv.step_wait = watch.wrap("env", SwarmVecEnv.step_wait, unless="eval")
+    SwarmVecEnv.reset = watch.wrap("env", SwarmVecEnv.reset, unless="eval")
 
 
 def _patch_benchmarl(watch: _Stopwatch) -> None:
-    """Timers on the experiment's collector policy, GAE (``process_batch``) and optimiser steps."""
+    """Timers on the experiment's collector policy, GAE (``process_batch``), optimiser steps,
+    BenchMARL's evaluations and the training env's steps (CPU time)."""
     import training.benchmarl_backend as backend
+    from swarm_env.torchrl import SwarmTorchRLEnv
 
+    SwarmTorchRLEnv._step = watch.wrap("env", SwarmTorchRLEnv._step, unless="eval")
+    SwarmTorchRLEnv._reset = watch.wrap("env", SwarmTorchRLEnv._reset, unless="eval")
     build = backend.build_experiment
 
     def build_timed(*args: Any, **kwargs: Any) -> Any:
@@ -140,6 +181,7 @@ def _patch_benchmarl(watch: _Stopwatch) -> None:
         collector._wrapped_policy_maybe_compiled = watch.wrap("inference", collector._wrapped_policy)
         experiment.algorithm.process_batch = watch.wrap("gae", experiment.algorithm.process_batch)
         experiment._optimizer_loop = watch.wrap("update", experiment._optimizer_loop)
+        experiment._evaluation_loop = watch.wrap("eval", experiment._evaluation_loop)
         return experiment
 
     backend.build_experiment = build_timed
@@ -151,10 +193,29 @@ def profile_entry(arguments: list[str], out: Path) -> dict:
 
     watch = _Stopwatch()
     backend = arguments[arguments.index("--backend") + 1]
+    _patch_common(watch)
     (_patch_sb3 if backend == "sb3" else _patch_benchmarl)(watch)
     swarm_train([*arguments, "--out", str(out)])
     timing = yaml.safe_load((out / "timing.yml").read_text())
-    return breakdown(timing, watch.seconds)
+    return {**breakdown(timing, watch.seconds), **cpu_breakdown(timing["env_steps"], watch.cpu_seconds)}
+
+
+CPU_PARTS = ("env", "inference", "glue", "update")
+
+
+def cpu_breakdown(env_steps: int, cpu: dict[str, float]) -> dict:
+    """The loop's CPU seconds (``learn`` less the evaluations) per :data:`CPU_PARTS` and the loop's
+    rate per CPU second: what one core would do with nothing else on it (CPU time hardly moves
+    with the load, wall time does; caches shared with other jobs still slow it a little)."""
+    loop = cpu.get("learn", 0.0) - cpu.get("eval", 0.0)
+    env, inference, update = cpu.get("env", 0.0), cpu.get("inference", 0.0), cpu.get("update", 0.0)
+    parts = {"env": env, "inference": inference, "glue": loop - env - inference - update, "update": update}
+    return {"loop_cpu_s": round(loop, 3), **{f"{name}_cpu_s": round(value, 3) for name, value in parts.items()},
+            **{f"{name}_cpu_fraction": round(value / max(loop, 1e-9), 4) for name, value in parts.items()},
+            "gae_cpu_s": round(cpu.get("gae", 0.0), 3),
+            "env_steps_per_cpu_s_loop": round(env_steps / max(loop, 1e-9), 1),
+            "env_steps_per_cpu_s_update": round(env_steps / max(update, 1e-9), 1),
+            "env_steps_per_cpu_s_env": round(env_steps / max(env, 1e-9), 1)}
 
 
 def breakdown(timing: dict, seconds: dict[str, float]) -> dict:
@@ -194,15 +255,19 @@ def profile_in_subprocess(name: str, timesteps: int, seed: int, scratch: Path) -
 
 def breakdown_markdown(rows: list[dict]) -> str:
     lines = ["| entry | seed | load before/after | copies | threads (collection/update) | env-steps/s, loop (whole) | env | inference | glue "
-             "(of which GAE) | update | update alone, env-steps/s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "(of which GAE) | update | update alone, env-steps/s | CPU: env-steps per CPU-s of the loop | CPU shares env/inference/glue/update | "
+             "CPU: update alone, env-steps per CPU-s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
+        cpu = (f"{r['env_steps_per_cpu_s_loop']:.0f} | " + "/".join(f"{100 * r[f'{part}_cpu_fraction']:.0f}"
+                                                                     for part in CPU_PARTS)
+               + f" % | {r['env_steps_per_cpu_s_update']:.0f}") if "loop_cpu_s" in r else "- | - | -"
         lines.append(
             f"| {r['entry']} | {r['seed']} | {r['load_1min_before']:.1f}/{r['load_1min_after']:.1f} | {r['n_copies']} | "
             f"{r['torch_threads']}/{r.get('update_threads', r['torch_threads'])} | {r['env_steps_per_s_loop']:.0f} ({r['env_steps_per_s_whole']:.0f}) | "
             f"{100 * r['env_fraction']:.0f} % | {100 * r['inference_fraction']:.0f} % | "
             f"{100 * r['glue_fraction']:.0f} % ({100 * r['gae_s'] / r['loop_s']:.0f} %) | "
-            f"{100 * r['update_fraction']:.0f} % | {r['update_bound_env_steps_per_s']:.0f} |")
+            f"{100 * r['update_fraction']:.0f} % | {r['update_bound_env_steps_per_s']:.0f} | {cpu} |")
     return "\n".join(lines)
 
 

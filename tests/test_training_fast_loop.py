@@ -222,3 +222,18 @@ def test_stopwatch_leaves_out_calls_made_inside_the_excluded_part():
     evaluation()
     assert watch.calls == {"env": 1, "eval": 1}  # the three steps inside the evaluation are not the loop's env
     assert set(watch.cpu_seconds) == {"env", "eval"} and all(value >= 0 for value in watch.cpu_seconds.values())
+
+
+def test_append_session_keeps_what_the_file_holds(tmp_path):
+    import json
+
+    tool = _throughput_tool()
+    path = tmp_path / "throughput.json"
+    path.write_text(json.dumps({"timesteps": 256000, "rows": [{"entry": "sb3"}]}))
+    tool.append_session(path, {"when": "a", "rows": [1]})
+    tool.append_session(path, {"when": "b", "rows": [2]})
+    record = json.loads(path.read_text())
+    assert record["rows"] == [{"entry": "sb3"}] and record["timesteps"] == 256000
+    assert [session["when"] for session in record["sessions"]] == ["a", "b"]
+    tool.append_session(tmp_path / "new.json", {"when": "c"})
+    assert json.loads((tmp_path / "new.json").read_text()) == {"sessions": [{"when": "c"}]}

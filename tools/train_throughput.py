@@ -427,7 +427,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rounds", type=int, default=1, help="--bound: rounds over the entries (default 1)")
     parser.add_argument("--threads", nargs="+", type=int, default=[1], help="torch threads for --bound (default 1)")
     parser.add_argument("--json", type=Path, help="also write the rows here")
+    parser.add_argument("--append-to", type=Path, metavar="JSON",
+                        help="also add this session (when, command, load, rows) to the file's 'sessions' list, keeping "
+                        "what the file holds (docs/results/train_throughput.json)")
     args = parser.parse_args(argv)
+    session_start = {"when": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+                     "command": shlex.join(["python", "tools/train_throughput.py", *argv]),
+                     "load_1min_at_start": round(os.getloadavg()[0], 2), "cpu_count": os.cpu_count()}
     if args.bound:
         for entry in args.bound:
             try:
@@ -439,6 +445,8 @@ def main(argv: list[str] | None = None) -> int:
         rows = bound_rows(args.bound, args.threads, max(1, args.repeats), max(1, args.rounds))
         if args.json is not None:
             atomic_write_text(args.json, json.dumps({"bound": rows}, indent=2) + "\n")
+        if args.append_to is not None:
+            append_session(args.append_to, {**session_start, "kind": "bound", "rows": rows})
         return 0
     if args.timesteps <= 0 or args.repeats <= 0:
         parser.error("--timesteps and --repeats must be positive")
@@ -461,7 +469,19 @@ def main(argv: list[str] | None = None) -> int:
     if args.json is not None:
         atomic_write_text(args.json, json.dumps({"timesteps": args.timesteps, "breakdown": args.breakdown,
                                                  "rows": rows}, indent=2) + "\n")
+    if args.append_to is not None:
+        append_session(args.append_to, {**session_start, "kind": "breakdown" if args.breakdown else "loop",
+                                        "timesteps": args.timesteps, "rows": rows,
+                                        "load_1min_at_end": round(os.getloadavg()[0], 2)})
     return 0
+
+
+def append_session(path: Path, session: dict) -> None:
+    """Add ``session`` to the ``sessions`` list of the JSON file ``path`` (created if missing),
+    keeping every other key and earlier session; written atomically."""
+    record = json.loads(path.read_text()) if path.is_file() else {}
+    record.setdefault("sessions", []).append(session)
+    atomic_write_text(path, json.dumps(record, indent=1) + "\n")
 
 
 if __name__ == "__main__":

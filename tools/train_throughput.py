@@ -380,6 +380,65 @@ def benchmarl_update_seconds(algo: str, copies: int, threads: int, repeats: int,
     return wall, cpu, frames
 
 
+UPDATE_PARTS = {
+    "sampling": ("replay_buffers.py", "sample"),
+    "loss_forward": ("objectives/ppo.py", "forward"),
+    "backward": ("", "run_backward"),
+    "adam": ("optim/adam.py", "adam"),
+    "grad_clip": ("experiment.py", "_grad_clip"),
+}
+"""``--update-profile`` parts: (file suffix, function name) of the outermost call of each part
+inside BenchMARL's ``_optimizer_loop``: minibatch sampling, the loss's forward (actor, critic,
+PPO terms and their TensorDict bookkeeping), the two backward passes, Adam, gradient clipping."""
+
+
+def update_profile(algo: str, fast_tanh: bool = False) -> dict:
+    """CPU-time split (cProfile with a thread-time clock, so its own overhead is in the figures)
+    of one batch's gradient steps of ``algo`` at ``benchmarl.yml``'s four_nodes_10 sizes, 32 copies."""
+    import cProfile
+    import pstats
+
+    import torch
+
+    import swarm_env
+    from training import benchmarl_backend as backend
+
+    torch.set_num_threads(1)
+    hp = backend.load_hyperparams(backend.HYPERPARAMS_FILE, "four_nodes_10", algo)
+    frames = int(hp["experiment"]["on_policy_collected_frames_per_batch"])
+    with tempfile.TemporaryDirectory(prefix="train_profile_") as folder:
+        experiment = backend.build_experiment(swarm_env.make_config("four_nodes_10"), algo, hp, 0, frames, Path(folder),
+                                              tensorboard=False, fast_tanh=fast_tanh)
+        group = next(iter(experiment.train_group_map))
+        batch = next(iter(experiment.collector)).detach()
+        cpu = time.thread_time()
+        batch = experiment.algorithm.process_batch(group, batch.exclude(*experiment._get_excluded_keys(group)))
+        gae = time.thread_time() - cpu
+        experiment.replay_buffers[group].extend(batch.reshape(-1))
+        config = experiment.config
+        steps = config.n_optimizer_steps(True) * -(-config.train_batch_size(True) // config.train_minibatch_size(True))
+        for _ in range(4):
+            experiment._optimizer_loop(group)
+        profiler = cProfile.Profile(timer=time.thread_time)
+        profiler.enable()
+        for _ in range(steps):
+            experiment._optimizer_loop(group)
+        profiler.disable()
+        experiment.collector.shutdown()
+    stats = pstats.Stats(profiler).stats
+    total = sum(entry[2] for entry in stats.values())  # own times add up to the whole
+
+    def outermost(suffix: str, name: str) -> float:
+        return max([entry[3] for (path, _, function), entry in stats.items()
+                    if function.endswith(name) or (name == "run_backward" and name in function)
+                    if path.endswith(suffix) or not suffix] or [0.0])
+
+    parts = {name: outermost(*where) for name, where in UPDATE_PARTS.items()}
+    parts["rest"] = total - sum(parts.values())
+    return {"algo": algo, "fast_tanh": fast_tanh, "gradient_steps": steps, "update_cpu_s": round(total, 3),
+            "gae_cpu_s": round(gae, 3), **{f"{name}_fraction": round(value / total, 3) for name, value in parts.items()}}
+
+
 def bound_rows(entries: list[str], threads: list[int], repeats: int, rounds: int = 1) -> list[dict]:
     """The update-alone rate (env-steps per second of gradient steps, by wall and by CPU time)
     of each entry (:func:`parse_bound_entry`) and thread count, best of ``repeats``; the entries
@@ -425,6 +484,8 @@ def main(argv: list[str] | None = None) -> int:
                         "declared hyperparameters, the bound they set on the whole loop; +fast-tanh: the --fast-tanh "
                         "networks; +unslimmed (mappo, ippo): the whole batch in the minibatch buffer")
     parser.add_argument("--rounds", type=int, default=1, help="--bound: rounds over the entries (default 1)")
+    parser.add_argument("--update-profile", nargs="+", metavar="ALGO[+fast-tanh]",
+                        help="instead: where one batch's gradient steps of mappo / ippo go (cProfile, CPU time)")
     parser.add_argument("--threads", nargs="+", type=int, default=[1], help="torch threads for --bound (default 1)")
     parser.add_argument("--json", type=Path, help="also write the rows here")
     parser.add_argument("--append-to", type=Path, metavar="JSON",
@@ -434,6 +495,20 @@ def main(argv: list[str] | None = None) -> int:
     session_start = {"when": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
                      "command": shlex.join(["python", "tools/train_throughput.py", *argv]),
                      "load_1min_at_start": round(os.getloadavg()[0], 2), "cpu_count": os.cpu_count()}
+    if args.update_profile:
+        rows = []
+        for entry in args.update_profile:
+            try:
+                algo, variants = parse_bound_entry(entry)
+            except ValueError as exc:
+                parser.error(str(exc))
+            if algo == "sb3":
+                parser.error("--update-profile: mappo or ippo (BenchMARL's gradient steps)")
+            rows.append(update_profile(algo, "fast-tanh" in variants))
+            print(json.dumps(rows[-1]), flush=True)
+        if args.append_to is not None:
+            append_session(args.append_to, {**session_start, "kind": "update_profile", "rows": rows})
+        return 0
     if args.bound:
         for entry in args.bound:
             try:
@@ -481,7 +556,7 @@ def append_session(path: Path, session: dict) -> None:
     keeping every other key and earlier session; written atomically."""
     record = json.loads(path.read_text()) if path.is_file() else {}
     record.setdefault("sessions", []).append(session)
-    atomic_write_text(path, json.dumps(record, indent=1) + "\n")
+    atomic_write_text(path, json.dumps(record, indent=2) + "\n")
 
 
 if __name__ == "__main__":

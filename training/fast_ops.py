@@ -1,10 +1,11 @@
 """Faster CPU kernels for the learners' small MLPs, opt-in (``swarm-train --fast-tanh``).
 
-Why: on this project's CPUs torch's own ``tanh`` kernel costs about 6 ns per float (its
-vectorised SLEEF path), ten times its ``sigmoid``; it was a quarter of BenchMARL MAPPO's
-gradient steps at the study's 64x64 tanh networks (docs/benchmarks.md, "Training loops").
-:class:`FastTanh` computes the same function as ``2 sigmoid(2x) - 1`` in place and takes
-torch's own ``tanh_backward`` for the gradient, about 3x faster.  It is not bit-identical to
+Why: on this project's CPUs (AVX-512 EPYC, torch 2.13) torch's own ``tanh`` kernel takes about
+15x the time of its ``sigmoid`` on the same tensor, and the study's 64x64 tanh networks call it
+on 16,000 x 64 floats twice per actor forward.  :class:`FastTanh` computes the same function as
+``2 sigmoid(2x) - 1`` in place and takes torch's own ``tanh_backward`` for the gradient, 4.5x
+faster than ``torch.tanh`` (docs/benchmarks.md, "Training loops", with the command); it sped
+MAPPO's gradient steps by 0.99-1.17x (median 1.07x) and SB3's loop by 1.13-1.16x.  It is not bit-identical to
 ``torch.tanh`` (within 2.4e-7 absolute, a float32 rounding or two), so a run with it trains
 other weights than one without: it is off by default and ``args.yml`` records it
 (``fast_tanh``).

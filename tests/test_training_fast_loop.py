@@ -120,6 +120,12 @@ def test_sb3_fast_tanh_run_builds_fast_tanh_networks_and_records_it(tmp_path):
     assert kinds.count("FastTanh") == 4 and "Tanh" not in kinds  # two hidden layers each of actor and critic
     with zipfile.ZipFile(out / "model.zip") as archive:
         assert "policy.pth" in archive.namelist()
+    # --resume takes the run's --fast-tanh from its args.yml (the networks' kernel is part of the run)
+    parser = train_cli.build_parser()
+    resumed = train_cli.resumed_args(parser, parser.parse_args(["--resume", "--out", str(out)]))
+    assert resumed.fast_tanh is True and resumed.fast_loop is False
+    with pytest.raises(SystemExit):  # a different kernel is a different run
+        train_cli.resumed_args(parser, parser.parse_args(["--resume", "--out", str(out), "--fast-loop"]))
 
 
 # -- BenchMARL: the loss-keys selection and --fast-loop ------------------------------------------

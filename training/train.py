@@ -165,8 +165,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument(
         "--fast-tanh", action="store_true",
-        help="sb3, benchmarl: the networks' tanh as training.fast_ops.FastTanh (2 sigmoid(2x) - 1, about 3x faster on "
-        "CPU; within 2.4e-7 of torch.tanh, so not bit-identical: off by default)",
+        help="sb3, benchmarl: the networks' tanh as training.fast_ops.FastTanh (2 sigmoid(2x) - 1, 3-4.5x faster than "
+        "torch.tanh on this project's CPUs; within 2.4e-7 of torch.tanh, so not bit-identical: off by default)",
     )
     parser.add_argument(
         "--fast-loop", action="store_true",

@@ -1180,6 +1180,12 @@ class ControlConfig:
             )
 
 
+CBF_PRESETS: dict[str, dict[str, Any]] = {
+    "settle": {},
+}
+"""Named settings of the CBF filter (``SafetyConfig.cbf_preset``, the spec suffix ``+cbf@NAME``): name -> the fields it sets."""
+
+
 @dataclass(frozen=True)
 class SafetyConfig:
     """The control-barrier-function safety filter (swarm_env/safety.py, docs/safety.md); off by default."""
@@ -1198,14 +1204,40 @@ class SafetyConfig:
     """Neighbour ranges up to this far above the IR fold point (2 r + ir_min_range_m) are taken at their nearer fold-back preimage, m (0 = as sensed)."""
     cbf_static_safe_distance_m: float = 0.18
     """Distance from the robot's centre each robot keeps from every wall or obstacle point its IR rays sense (``ir_static_rays`` > 0), m."""
+    cbf_pair_radii: bool = False
+    """Keep ``r_i + r_j + cbf_radius_margin_m`` from each neighbour (each pair's radii, from the type flags when the swarm has types) instead of ``cbf_safe_distance_m``."""
+    cbf_radius_margin_m: float = 0.03
+    """Surface-to-surface gap kept from each neighbour when ``cbf_pair_radii``, m."""
+    cbf_deadlock_turn: float = 0.0
+    """Right-hand turn (fraction of the turn-rate limit) added to the command of a robot the filter blocks, before its QP is solved again, 1 (0 = off)."""
+    cbf_deadlock_ratio: float = 0.25
+    """A robot counts as blocked when the filter leaves less than this fraction of its commanded forward speed (of at least 0.1 of the limit), 1."""
+    cbf_preset: str = ""
+    """A named filter setting (:data:`CBF_PRESETS`) whose values replace the fields it names ("" = none)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_enum(self, "safety_filter", SafetyFilter)
         _positive(self, "cbf_safe_distance_m", "cbf_gamma_per_s", "cbf_share", "cbf_static_safe_distance_m")
-        _non_negative(self, "cbf_lookahead_m", "cbf_foldback_band_m")
+        _non_negative(self, "cbf_lookahead_m", "cbf_foldback_band_m", "cbf_radius_margin_m", "cbf_deadlock_turn", "cbf_deadlock_ratio")
         if self.cbf_share > 1.0:
             _fail("SafetyConfig", "cbf_share", self.cbf_share, "must be in (0, 1]")
+        if self.cbf_deadlock_turn > 1.0:
+            _fail("SafetyConfig", "cbf_deadlock_turn", self.cbf_deadlock_turn, "must be in [0, 1] (a fraction of the turn-rate limit)")
+        if self.cbf_deadlock_ratio > 1.0:
+            _fail("SafetyConfig", "cbf_deadlock_ratio", self.cbf_deadlock_ratio, "must be in [0, 1]")
+        if not isinstance(self.cbf_preset, str):
+            _fail("SafetyConfig", "cbf_preset", self.cbf_preset, f"must be a str: '' or one of {', '.join(sorted(CBF_PRESETS))}")
+        if self.cbf_preset:
+            if self.cbf_preset not in CBF_PRESETS:
+                _fail("SafetyConfig", "cbf_preset", self.cbf_preset, f"unknown preset; known: {', '.join(sorted(CBF_PRESETS))} (or '' for none)")
+            defaults = SafetyConfig()
+            for name, value in CBF_PRESETS[self.cbf_preset].items():
+                # a field the preset names may be left at its default (the preset sets it) or equal the preset's value
+                if getattr(self, name) != getattr(defaults, name) and getattr(self, name) != value:
+                    _fail("SafetyConfig", name, getattr(self, name),
+                          f"conflicts with cbf_preset={self.cbf_preset!r}, which sets it to {value!r} (drop one of the two)")
+                object.__setattr__(self, name, value)
 
 
 @dataclass(frozen=True)

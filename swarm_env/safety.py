@@ -38,15 +38,16 @@ point) and share 1, so the QP has K + K_s barrier constraints.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from typing import Any, NamedTuple
 
 import numpy as np
 
-from .config import RobotConfig, SafetyConfig, SensorConfig
+from .config import CBF_PRESETS, DEFAULT_ROBOT_TYPE, RobotConfig, SafetyConfig, SensorConfig
 from .observation import ObsLayout
 
-__all__ = ["SAFETY_INFO_KEYS", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d", "static_barrier_constraints", "binding_columns"]
+__all__ = ["CBF_PRESETS", "SAFETY_INFO_KEYS", "TypeBodies", "blocked_rows", "pair_safe_distance_m", "type_bodies", "with_preset", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d", "static_barrier_constraints", "binding_columns"]
 
 FEASIBLE_TOL = 1e-9
 """Slack allowed on a constraint when testing a candidate for feasibility (floating point), 1."""
@@ -155,20 +156,26 @@ def barrier_constraints(
     params: SafetyConfig,
     robot: RobotConfig,
     *,
-    safe_distance_m: float | None = None,
+    safe_distance_m: float | np.ndarray | None = None,
     share: float | None = None,
+    max_speed_mps: np.ndarray | None = None,
+    max_turn_radps: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """(B, K, 2) rows ``G`` and (B, K) bounds ``g`` of the neighbour barriers ``G a <= g`` in
     normalised actions, from the sensed ranges (B, K) m and bearings; invalid slots give ``0 <= 1``.
 
-    ``safe_distance_m`` (m) and ``share`` (1) replace ``params``' neighbour values (a static point
-    keeps ``cbf_static_safe_distance_m`` and takes the whole barrier: it does not filter)."""
+    ``safe_distance_m`` (m; a float or (B, K) per pair) and ``share`` (1) replace ``params``'
+    neighbour values (a static point keeps ``cbf_static_safe_distance_m`` and takes the whole
+    barrier: it does not filter); ``max_speed_mps`` and ``max_turn_radps`` (B,) replace
+    ``robot``'s limits row by row (a swarm of several types)."""
     look = params.cbf_lookahead_m
     distance = params.cbf_safe_distance_m if safe_distance_m is None else safe_distance_m
     qx = range_m * bearing_cos - look
     qy = range_m * bearing_sin
     barrier = qx**2 + qy**2 - (distance + look) ** 2
-    rows = np.stack([2.0 * qx * robot.max_speed_mps, 2.0 * qy * look * robot.max_turn_rate_radps], axis=-1)
+    speed = robot.max_speed_mps if max_speed_mps is None else max_speed_mps[:, None]
+    turn = robot.max_turn_rate_radps if max_turn_radps is None else max_turn_radps[:, None]
+    rows = np.stack([2.0 * qx * speed, 2.0 * qy * look * turn], axis=-1)
     bound = (params.cbf_share if share is None else share) * params.cbf_gamma_per_s * barrier
     on = valid > 0
     return np.where(on[..., None], rows, 0.0), np.where(on, bound, 1.0)
@@ -219,6 +226,87 @@ def foldback_safe_range_m(range_m: np.ndarray, band_m: float, robot: RobotConfig
     return np.where((range_m >= fold) & (range_m <= fold + band_m), np.minimum(range_m, preimage), range_m)
 
 
+class TypeBodies(NamedTuple):
+    """Each observed robot type's body and limits (index = ``layout.robot_types``)."""
+
+    radius_m: np.ndarray
+    """(T,) body radius of each type, m."""
+    max_speed_mps: np.ndarray
+    """(T,) speed limit of each type (a normalised forward command of 1), m/s."""
+    max_turn_radps: np.ndarray
+    """(T,) turn-rate limit of each type (a normalised turn command of 1), rad/s."""
+
+
+def type_bodies(layout: ObsLayout, robot: RobotConfig) -> TypeBodies | None:
+    """The bodies of the types ``layout`` observes, from ``robot`` (the base robot, its ``types``
+    declared); None for a swarm of one type (no type flags: every robot is ``robot``)."""
+    if not layout.robot_types:
+        return None
+    declared = {t.name: t for t in robot.types}
+    base = dataclasses.replace(robot, types=())
+    bodies = []
+    for name in layout.robot_types:  # over the few types, not the robots
+        if name != DEFAULT_ROBOT_TYPE and name not in declared:
+            raise ValueError(f"robot type {name!r} of the observation is not declared in RobotConfig.types "
+                             f"(declared: {', '.join(sorted(declared)) or 'none'})")
+        bodies.append(base if name == DEFAULT_ROBOT_TYPE else dataclasses.replace(base, **declared[name].changes("robot")))
+    return TypeBodies(np.array([b.radius_m for b in bodies]), np.array([b.max_speed_mps for b in bodies]),
+                      np.array([b.max_turn_rate_radps for b in bodies]))
+
+
+def _row_types(layout: ObsLayout, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(B,) own and (B, K) neighbour type indices from the ``type_*`` flags (neighbour -1: no flag
+    set, e.g. an invalid slot or a robot whose packets have not told its type)."""
+    own = np.stack([layout.get(obs, f"type_{name}") for name in layout.robot_types], axis=-1) > 0.5
+    nbr = np.stack([layout.get(obs, f"nbr_type_{name}") for name in layout.robot_types], axis=-1) > 0.5
+    own_type = np.where(own.any(axis=-1), np.argmax(own, axis=-1), 0)
+    nbr_type = np.where(nbr.any(axis=-1) & (layout.get(obs, "nbr_valid") > 0), np.argmax(nbr, axis=-1), -1)
+    return own_type, nbr_type
+
+
+def pair_safe_distance_m(params: SafetyConfig, own_radius_m: float | np.ndarray, nbr_radius_m: float | np.ndarray) -> float | np.ndarray:
+    """The ``D`` of each robot's barrier with each neighbour, m: ``cbf_safe_distance_m`` (the
+    centre-to-centre distance kept: the barrier keeps the point ``l`` ahead of the axle at
+    ``D + l``), or with ``cbf_pair_radii`` ``r_i + r_j + cbf_radius_margin_m - l``: the point ahead
+    is kept at the pair's radii plus the margin (the Robotarium's barrier on the projected point),
+    so the centres stay at least ``r_i + r_j + margin - l`` apart, ``+ l`` straight ahead (own
+    radius (B,) or a float, neighbours' (B, K) or a float)."""
+    if not params.cbf_pair_radii:
+        return params.cbf_safe_distance_m
+    own = own_radius_m[:, None] if isinstance(own_radius_m, np.ndarray) else own_radius_m
+    return own + nbr_radius_m + params.cbf_radius_margin_m - params.cbf_lookahead_m
+
+
+def blocked_rows(commanded: np.ndarray, filtered: np.ndarray, ratio: float, min_forward: float = 0.1) -> np.ndarray:
+    """(B,) bool: the robots whose command drives (``|a_0| >= min_forward``) but whose filtered
+    action keeps less than ``ratio`` of that forward speed (B, 2 normalised actions): the
+    braking that deadlocks two robots meeting head-on."""
+    forward = commanded[:, 0]
+    return (np.abs(forward) >= min_forward) & (filtered[:, 0] * np.sign(forward) < ratio * np.abs(forward))
+
+
+def _solve_rows(u0: np.ndarray, g_nbr: np.ndarray, h_nbr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The filtered actions (R, 2) of commands ``u0`` (R, 2) under the barrier rows (R, m, 2), (R, m)
+    and the box, and (R,) whether each had to relax (infeasible: least common slack, then the QP)."""
+    k = g_nbr.shape[1]
+    g_all = np.concatenate([g_nbr, np.broadcast_to(_BOX_G, (u0.shape[0], 4, 2))], axis=1)
+    h_all = np.concatenate([h_nbr, np.ones((u0.shape[0], 4))], axis=1)
+    u, solved = solve_qp_2d(u0, g_all, h_all)
+    if not solved.all():  # rare: relax those robots' barriers by their least common slack and solve again
+        stuck = np.flatnonzero(~solved)
+        sigma = np.maximum(least_violation(g_all[stuck, :k], h_all[stuck, :k]), 0.0)
+        # plus a hair, so that the vertex the slack defines passes the feasibility test
+        h_all[stuck, :k] += (sigma + 1e-9 * (1.0 + sigma))[:, None]
+        u[stuck] = solve_qp_2d(u0[stuck], g_all[stuck], h_all[stuck])[0]
+    return np.minimum(np.maximum(u, -1.0), 1.0), ~solved
+
+
+def with_preset(params: SafetyConfig, preset: str) -> SafetyConfig:
+    """``params`` with the named filter setting (:data:`CBF_PRESETS`) applied; ValueError listing
+    the known presets for an unknown name."""
+    return dataclasses.replace(params, cbf_preset=preset)
+
+
 def cbf_filter(
     layout: ObsLayout, obs: np.ndarray, actions: np.ndarray, params: SafetyConfig, robot: RobotConfig, sensors: SensorConfig
 ) -> SafetyResult:
@@ -227,11 +315,24 @@ def cbf_filter(
     The commands are clipped to [-1, 1] (what actuation does anyway), then each robot's QP keeps
     the barrier of every sensed neighbour (see the module docstring), and of every wall or
     obstacle point the static IR rays sense when the layout has them (``ir_static_rays`` > 0).  ``robot`` and ``sensors``
-    are what every robot knows of itself: its size and speed limits, its IR ranger's band.
+    are what every robot knows of itself: its size and speed limits, its IR ranger's band (in a
+    swarm of several types, ``robot.types`` and the observation's type flags give each robot's
+    own limits and, with ``cbf_pair_radii``, each neighbour's radius).  With
+    ``cbf_deadlock_turn`` > 0 a robot the QP blocks (:func:`blocked_rows`) gets that right-hand
+    turn added to its command and its QP solved again (Wang, Ames, Egerstedt 2017, section VI).
     """
     obs = np.asarray(obs)
     commanded = np.minimum(np.maximum(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0), 1.0)
     ranges = layout.get(obs, "nbr_range_m").astype(np.float64)
+    bodies = type_bodies(layout, robot)
+    if bodies is None:
+        own_radius, nbr_radius, speed, turn = robot.radius_m, robot.radius_m, None, None
+    else:
+        own_type, nbr_type = _row_types(layout, obs)
+        own_radius = bodies.radius_m[own_type]
+        # a neighbour of unknown type is taken as the largest
+        nbr_radius = np.where(nbr_type >= 0, bodies.radius_m[np.maximum(nbr_type, 0)], bodies.radius_m.max())
+        speed, turn = bodies.max_speed_mps[own_type], bodies.max_turn_radps[own_type]
     g_nbr, h_nbr = barrier_constraints(
         foldback_safe_range_m(ranges, params.cbf_foldback_band_m, robot, sensors),
         layout.get(obs, "nbr_bearing_sin").astype(np.float64),
@@ -239,6 +340,9 @@ def cbf_filter(
         layout.get(obs, "nbr_valid"),
         params,
         robot,
+        safe_distance_m=pair_safe_distance_m(params, own_radius, nbr_radius),
+        max_speed_mps=speed,
+        max_turn_radps=turn,
     )
     if layout.n_static_rays:  # opt-in: the sensed wall and obstacle points join the same QP
         g_static, h_static = binding_columns(*static_barrier_constraints(layout, obs, params, robot))
@@ -250,18 +354,15 @@ def cbf_filter(
     relaxed = np.zeros(n, dtype=bool)
     if violated.size:
         u0 = commanded[violated]
-        g_all = np.concatenate([g_nbr[violated], np.broadcast_to(_BOX_G, (violated.size, 4, 2))], axis=1)
-        h_all = np.concatenate([h_nbr[violated], np.ones((violated.size, 4))], axis=1)
-        u, solved = solve_qp_2d(u0, g_all, h_all)
-        if not solved.all():  # rare: relax those robots' barriers by their least common slack and solve again
-            stuck = np.flatnonzero(~solved)
-            k = g_nbr.shape[1]
-            sigma = np.maximum(least_violation(g_all[stuck, :k], h_all[stuck, :k]), 0.0)
-            # plus a hair, so that the vertex the slack defines passes the feasibility test
-            h_all[stuck, :k] += (sigma + 1e-9 * (1.0 + sigma))[:, None]
-            u[stuck] = solve_qp_2d(u0[stuck], g_all[stuck], h_all[stuck])[0]
-            relaxed[violated[stuck]] = True
-        filtered[violated] = np.minimum(np.maximum(u, -1.0), 1.0)
+        u, relaxed_rows = _solve_rows(u0, g_nbr[violated], h_nbr[violated])
+        if params.cbf_deadlock_turn > 0:  # opt-in: break the head-on deadlock by a turn to the right
+            blocked = np.flatnonzero(blocked_rows(u0, u, params.cbf_deadlock_ratio))
+            if blocked.size:
+                biased = u0[blocked].copy()
+                biased[:, 1] = np.maximum(biased[:, 1] - params.cbf_deadlock_turn, -1.0)
+                u[blocked], relaxed_rows[blocked] = _solve_rows(biased, g_nbr[violated[blocked]], h_nbr[violated[blocked]])
+        filtered[violated] = u
+        relaxed[violated] = relaxed_rows
     correction = np.sqrt(((filtered - commanded) ** 2).sum(-1))
     return SafetyResult(filtered.astype(np.float32), correction, relaxed)
 

@@ -45,7 +45,9 @@ and hand it to the recorder, :mod:`swarm_env.episodes`.
     any of the forms above with wrappers applied left to right (:data:`POLICY_SUFFIXES`):
     ``+cbf`` puts the control-barrier-function safety filter (:func:`swarm_env.safety.safe`,
     gains from the config's ``safety`` section) between the policy and the env, e.g.
-    ``potential-field+cbf`` or ``ppo:runs/shipped/best_model.zip+cbf``; ``+discrete`` maps each
+    ``potential-field+cbf`` or ``ppo:runs/shipped/best_model.zip+cbf``; ``+cbf@PRESET`` takes a
+    named filter setting instead (:data:`swarm_env.safety.CBF_PRESETS`, e.g. ``+cbf@settle``:
+    the config's safety section with the preset's fields, as ``--set cbf_preset=settle``); ``+discrete`` maps each
     command to the nearest row of the config's action table (:class:`DiscreteController`,
     docs/actions.md), e.g. ``potential-field+discrete`` or ``potential-field+cbf+discrete``.  Every ``+`` outside a
     ``NAME[...]`` bracket starts a suffix, and only known suffixes are accepted (an unknown one
@@ -111,7 +113,8 @@ _registered: dict[str, PolicyLoader] = {}
 
 
 POLICY_SUFFIXES: dict[str, str] = {
-    "cbf": "the control-barrier-function safety filter (swarm_env.safety.safe; gains: the config's safety section)",
+    "cbf": "the control-barrier-function safety filter (swarm_env.safety.safe; gains: the config's safety section; "
+           "+cbf@PRESET: a named filter setting, swarm_env.safety.CBF_PRESETS)",
     "discrete": "each command mapped to the nearest row of the config's action table (swarm_env.action_table)",
 }
 """The wrappers a ``SPEC+SUFFIX`` may apply, by suffix, with what each does."""
@@ -136,12 +139,27 @@ def split_suffixes(spec: str) -> tuple[str, tuple[str, ...]]:
     suffixes = tuple(part.replace(_LITERAL_PLUS, "+") for part in parts[1:])
     known = ", ".join(f"+{name} ({text})" for name, text in POLICY_SUFFIXES.items())
     for suffix in suffixes:
-        if suffix not in POLICY_SUFFIXES:
+        name, at, preset = suffix.partition("@")
+        if name not in POLICY_SUFFIXES:
             raise ValueError(f"policy spec {spec!r}: unknown suffix '+{suffix}'; known suffixes: {known} "
                              f"(write a literal '+' in a path as '++')")
+        if at:
+            _check_suffix_preset(spec, name, preset)
     if suffixes and not base:
         raise ValueError(f"policy spec {spec!r} names no policy before '+{suffixes[0]}'")
     return base, suffixes
+
+
+def _check_suffix_preset(spec: str, name: str, preset: str) -> None:
+    """``ValueError`` unless ``+NAME@PRESET`` names a known preset of a suffix that has them
+    (``+cbf@PRESET``: :data:`swarm_env.safety.CBF_PRESETS`)."""
+    from swarm_env.safety import CBF_PRESETS
+
+    if name != "cbf":
+        raise ValueError(f"policy spec {spec!r}: suffix '+{name}' takes no preset ('+{name}@{preset}'); only +cbf@PRESET does")
+    if preset not in CBF_PRESETS:
+        raise ValueError(f"policy spec {spec!r}: unknown filter preset '+cbf@{preset}'; known: "
+                         f"{', '.join(f'+cbf@{key}' for key in sorted(CBF_PRESETS))}")
 
 
 def join_suffixes(base: str, *suffixes: str) -> str:
@@ -160,10 +178,12 @@ def join_suffixes(base: str, *suffixes: str) -> str:
 def _apply_suffixes(controller: Any, suffixes: tuple[str, ...], env: SwarmEnv) -> Any:
     """``controller`` wrapped by each suffix in turn (left to right)."""
     for suffix in suffixes:
-        if suffix == "cbf":
-            from swarm_env.safety import safe
+        name, _, preset = suffix.partition("@")
+        if name == "cbf":
+            from swarm_env.safety import safe, with_preset
 
-            controller = safe(controller, env.obs_layout, env.config)
+            params = with_preset(env.config.safety, preset) if preset else None
+            controller = safe(controller, env.obs_layout, env.config, params)
         elif suffix == "discrete":
             controller = DiscreteController(controller, env.config)
     return controller

@@ -1181,7 +1181,7 @@ class ControlConfig:
 
 
 CBF_PRESETS: dict[str, dict[str, Any]] = {
-    "settle": {},
+    "settle": {"cbf_pair_radii": True, "cbf_lookahead_m": 0.03, "cbf_radius_margin_m": 0.03, "cbf_deadlock_turn": 0.3},
 }
 """Named settings of the CBF filter (``SafetyConfig.cbf_preset``, the spec suffix ``+cbf@NAME``): name -> the fields it sets."""
 
@@ -1209,7 +1209,7 @@ class SafetyConfig:
     cbf_radius_margin_m: float = 0.03
     """Surface-to-surface gap kept from each neighbour when ``cbf_pair_radii``, m."""
     cbf_deadlock_turn: float = 0.0
-    """Right-hand turn (fraction of the turn-rate limit) added to the command of a robot the filter blocks, before its QP is solved again, 1 (0 = off)."""
+    """Least right-hand turn (fraction of the turn-rate limit) a robot the filter blocks is commanded, before its QP is solved again, 1 (0 = off)."""
     cbf_deadlock_ratio: float = 0.25
     """A robot counts as blocked when the filter leaves less than this fraction of its commanded forward speed (of at least 0.1 of the limit), 1."""
     cbf_preset: str = ""

@@ -359,7 +359,9 @@ def cbf_filter(
             blocked = np.flatnonzero(blocked_rows(u0, u, params.cbf_deadlock_ratio))
             if blocked.size:
                 biased = u0[blocked].copy()
-                biased[:, 1] = np.maximum(biased[:, 1] - params.cbf_deadlock_turn, -1.0)
+                # at least this right turn, whatever the policy's own turn: a policy that steers
+                # back at its goal (through the neighbour) would otherwise cancel an added bias
+                biased[:, 1] = np.minimum(biased[:, 1], -params.cbf_deadlock_turn)
                 u[blocked], relaxed_rows[blocked] = _solve_rows(biased, g_nbr[violated[blocked]], h_nbr[violated[blocked]])
         filtered[violated] = u
         relaxed[violated] = relaxed_rows

@@ -1181,7 +1181,9 @@ class ControlConfig:
 
 
 CBF_PRESETS: dict[str, dict[str, Any]] = {
-    "settle": {"cbf_pair_radii": True, "cbf_lookahead_m": 0.03, "cbf_radius_margin_m": 0.03, "cbf_deadlock_turn": 0.3},
+    # tuned on seeds 1000-1049 (docs/safety.md, "The settle preset"): the most settled episodes of
+    # potential-field and potential-field@tuned in the declared grid
+    "settle": {"cbf_pair_radii": True, "cbf_lookahead_m": 0.045, "cbf_radius_margin_m": 0.02, "cbf_deadlock_turn": 0.5},
 }
 """Named settings of the CBF filter (``SafetyConfig.cbf_preset``, the spec suffix ``+cbf@NAME``): name -> the fields it sets."""
 

@@ -30,6 +30,18 @@ slack ``sigma`` that makes them feasible is found first (the least-violating sol
 :func:`least_violation`) and the QP is solved with ``g_j + sigma``; the robot is reported
 relaxed.
 
+Settling (opt-in, ``cbf_pair_radii`` and ``cbf_deadlock_turn``; the ``settle`` preset,
+:data:`CBF_PRESETS`).  With ``cbf_pair_radii`` the barrier keeps the *projected point* at the
+pair's radii plus a margin from the neighbour's centre, ``|q_j| >= r_i + r_j + m`` (the
+Robotarium's barrier on the projected point; each pair's radii from the type flags in a swarm of
+several types): the centres stay ``r_i + r_j + m - l`` apart (``+ l`` straight ahead), and a
+robot fits between two neighbours parked in slots 0.30 m apart, which the fixed ``D = 0.16 m``
+(``D + l`` on the point) forbids.  With ``cbf_deadlock_turn`` = T > 0 a robot the QP brakes to
+less than ``cbf_deadlock_ratio`` of its commanded forward speed (:func:`blocked_rows`) is
+commanded a right turn of at least T and its QP solved again: two robots meeting head-on
+(whose rows have no turn component, so the QP only brakes) pass each other on the right
+(Wang, Ames, Egerstedt 2017, section VI).
+
 Walls and obstacles (opt-in, ``SensorConfig.ir_static_rays`` = K_s > 0): each static IR ray's
 reading is a still point at the sensed range and the ray's fixed bearing; it adds one constraint
 of the same form with ``D`` = ``cbf_static_safe_distance_m`` (from the robot's centre to the

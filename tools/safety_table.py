@@ -3,7 +3,7 @@
 Reads one or more JSON files of ``swarm-eval`` (policies with and without ``+cbf``), prints a
 Markdown table (one row per policy: contacts, near-misses, the true minimum separation,
 settled fraction, final deviation, convergence time, team distance) and writes a figure of
-contacts per episode against deviation, an arrow from each policy to its filtered variant::
+contacts per episode against deviation, an arrow from each policy to each of its filtered variants (``+cbf``, ``+cbf@PRESET``)::
 
     PYTHONPATH=$PWD python tools/safety_table.py unfiltered.json filtered.json --figure docs/results/safety_contacts.png
 """
@@ -55,19 +55,25 @@ def figure(policies: dict[str, dict], path: str) -> None:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    # each filtered variant: "+cbf" (the config's gains) and "+cbf@PRESET" (a named setting)
+    variants = sorted({label[label.index("+cbf"):] for label in policies if "+cbf" in label})
+    markers = dict(zip(variants, ["s", "^", "D", "v"]))
+    colours = dict(zip(variants, ["tab:blue", "tab:green", "tab:purple", "tab:orange"]))
     for label, r in policies.items():
-        if label.endswith("+cbf"):
+        if "+cbf" in label:
             continue
         x0, y0 = r["deviation_m"]["mean"], r["collisions"]["mean"]
         ax.plot(x0, y0, "o", color="tab:red")
         ax.annotate(label, (x0, y0), textcoords="offset points", xytext=(4, 4), fontsize=8)
-        filtered = policies.get(f"{label}+cbf")
-        if filtered is not None:
-            x1, y1 = filtered["deviation_m"]["mean"], filtered["collisions"]["mean"]
-            ax.plot(x1, y1, "s", color="tab:blue")
-            ax.annotate("", (x1, y1), (x0, y0), arrowprops={"arrowstyle": "->", "color": "0.5"})
+        for variant in variants:
+            filtered = policies.get(f"{label}{variant}")
+            if filtered is not None:
+                x1, y1 = filtered["deviation_m"]["mean"], filtered["collisions"]["mean"]
+                ax.plot(x1, y1, markers[variant], color=colours[variant])
+                ax.annotate("", (x1, y1), (x0, y0), arrowprops={"arrowstyle": "->", "color": "0.5"})
     ax.plot([], [], "o", color="tab:red", label="policy")
-    ax.plot([], [], "s", color="tab:blue", label="policy +cbf")
+    for variant in variants:
+        ax.plot([], [], markers[variant], color=colours[variant], label=f"policy {variant}")
     ax.set_xlabel("final deviation from the slots, mean over episodes (m)")
     ax.set_ylabel("contacts per episode")
     ax.set_yscale("symlog", linthresh=0.1)

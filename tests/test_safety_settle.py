@@ -174,3 +174,21 @@ def test_default_gains_unchanged_by_the_new_fields() -> None:
     explicit = dataclasses.replace(legacy, cbf_pair_radii=False, cbf_deadlock_turn=0.0)
     np.testing.assert_array_equal(out.actions, cbf_filter(LAYOUT, obs, actions, explicit, ROBOT, CONFIG.sensors).actions)
     assert safe(object(), LAYOUT, CONFIG).params == legacy
+
+
+def test_env_option_with_the_preset_matches_the_preset_suffix() -> None:
+    from swarm_env.episodes import record_episode
+
+    cfg_off = CONFIG.with_overrides(max_cycles=60)
+    cfg_on = CONFIG.with_overrides(max_cycles=60, safety_filter="cbf", cbf_preset="settle")
+    env_off, env_on = swarm_env.SwarmEnv(cfg_off), swarm_env.SwarmEnv(cfg_on)
+    by_suffix = make_policy("potential-field@tuned+cbf@settle", env_off)
+    plain = make_policy("potential-field@tuned", env_on)
+    a = record_episode(cfg_off, by_suffix, 12, label="suffix", env=env_off)
+    b = record_episode(cfg_on, plain, 12, label="option", env=env_on)
+    np.testing.assert_array_equal(a.positions_m, b.positions_m)
+    # and the preset filters differently from the default gains (it is not a no-op)
+    legacy = record_episode(cfg_off, make_policy("potential-field@tuned+cbf", env_off), 12, label="legacy", env=env_off)
+    assert not np.array_equal(a.positions_m, legacy.positions_m)
+    env_off.close()
+    env_on.close()

@@ -147,6 +147,11 @@ class ObsLayout:
         return fields + tuple((f"nbr_type_{name}", "flag", f"1 if the neighbour is of type {name!r} (its packets tell)")
                               for name in self.robot_types)
 
+    @functools.cached_property
+    def first_column(self) -> dict[str, int]:
+        """Field name -> index of its first column in the observation vector."""
+        return {name: piece.start for name, piece in self.slices.items()}
+
     @property
     def _static_fields(self) -> tuple[tuple[str, str, str], ...]:
         return _STATIC_RAY_FIELDS if self.n_static_rays > 0 else ()
@@ -299,6 +304,12 @@ def build_observations(
     *sensed* heading, so magnetometer error shows up in the slot estimate as it would on a robot.
     """
     n = readings.heading_rad.shape[0]
+    obs = np.empty((n, layout.size), dtype=np.float32)
+    # Every field is written straight into its columns (ufuncs with ``out=`` there run in
+    # float64 and round once into float32, as a cast of the float64 result would): no stacked
+    # float64 copy of the fields.  Fields not in the layout (the radio's ages on the ideal
+    # channel) are skipped.
+    column, block = layout.first_column, layout.slices
     sin_h, cos_h = np.sin(readings.heading_rad), np.cos(readings.heading_rad)
     # Invalid links carry 0 in every reading (see `Readings`), so their sines are already 0;
     # cosines and the slot vector need the mask.  Masks multiply: cheaper than np.where.
@@ -312,40 +323,32 @@ def build_observations(
     # the cast to float32 gives the same values as after it (rounding is monotone).
     bound = layout.vector_bound_m
     sin_b = np.sin(readings.beacon_bearing_rad)
-    slot_x = np.maximum(np.minimum((beacon_range * cos_b + cos_h * off_x + sin_h * off_y) * beacon_mask, bound), -bound)
-    slot_y = np.maximum(np.minimum((beacon_range * sin_b - sin_h * off_x + cos_h * off_y) * beacon_mask, bound), -bound)
-    scalars = {
-        "heading_sin": sin_h,
-        "heading_cos": cos_h,
-        "command_speed": commands_normalised[:, 0],
-        "command_turn": commands_normalised[:, 1],
-        "node_active": active_robot,
-        "activation_phase": np.full(n, phase),
-        "beacon_range_m": np.minimum(beacon_range, layout.range_bound_m),
-        "beacon_bearing_sin": sin_b,
-        "beacon_bearing_cos": cos_b,
-        "beacon_valid": beacon_valid,
-        "slot_body_x_m": slot_x,
-        "slot_body_y_m": slot_y,
-        "beacon_age_s": readings.beacon_age_s,
-    }
+    np.maximum(np.minimum((beacon_range * cos_b + cos_h * off_x + sin_h * off_y) * beacon_mask, bound), -bound,
+               out=obs[:, column["slot_body_x_m"]])
+    np.maximum(np.minimum((beacon_range * sin_b - sin_h * off_x + cos_h * off_y) * beacon_mask, bound), -bound,
+               out=obs[:, column["slot_body_y_m"]])
+    obs[:, column["heading_sin"]] = sin_h
+    obs[:, column["heading_cos"]] = cos_h
+    obs[:, column["command_speed"]] = commands_normalised[:, 0]
+    obs[:, column["command_turn"]] = commands_normalised[:, 1]
+    obs[:, column["node_active"]] = active_robot
+    obs[:, column["activation_phase"]] = phase
+    np.minimum(beacon_range, layout.range_bound_m, out=obs[:, column["beacon_range_m"]])
+    obs[:, column["beacon_bearing_sin"]] = sin_b
+    obs[:, column["beacon_bearing_cos"]] = cos_b
+    obs[:, column["beacon_valid"]] = beacon_valid
     valid = readings.nbr_valid
-    neighbours = {
-        "nbr_range_m": np.minimum(readings.nbr_range_m, layout.range_bound_m),
-        "nbr_bearing_sin": np.sin(readings.nbr_bearing_rad),
-        "nbr_bearing_cos": np.cos(readings.nbr_bearing_rad) * valid,
-        "nbr_valid": valid,
-        "nbr_same_node": same_node & valid,
-        "nbr_age_s": readings.nbr_age_s,
-    }
+    np.minimum(readings.nbr_range_m, layout.range_bound_m, out=obs[:, block["nbr_range_m"]])
+    np.sin(readings.nbr_bearing_rad, out=obs[:, block["nbr_bearing_sin"]])
+    np.multiply(np.cos(readings.nbr_bearing_rad), valid, out=obs[:, block["nbr_bearing_cos"]])
+    obs[:, block["nbr_valid"]] = valid
+    obs[:, block["nbr_same_node"]] = same_node & valid
+    if "beacon_age_s" in column:  # the radio's fields
+        obs[:, column["beacon_age_s"]] = readings.beacon_age_s
+        obs[:, block["nbr_age_s"]] = readings.nbr_age_s
     for k, name in enumerate(layout.robot_types):  # a few types: one flag pass each
-        scalars[f"type_{name}"] = robot_type == k
-        neighbours[f"nbr_type_{name}"] = nbr_type == k
-    n_scalars = len(layout.scalar_names)
-    obs = np.empty((n, layout.size), dtype=np.float32)
-    obs[:, :n_scalars] = np.array([scalars[name] for name in layout.scalar_names]).T
-    n_neighbour_values = len(layout.neighbour_names) * layout.n_neighbours
-    obs[:, n_scalars:n_scalars + n_neighbour_values] = np.concatenate([neighbours[name] for name in layout.neighbour_names], axis=1)
+        obs[:, column[f"type_{name}"]] = robot_type == k
+        obs[:, block[f"nbr_type_{name}"]] = nbr_type == k
     if layout.n_static_rays:
         if static_rays is None:
             raise ValueError("build_observations: the layout has static IR rays (n_static_rays > 0) but static_rays is None")

@@ -390,6 +390,8 @@ class NearMissTracker:
         # close, so re-armed like an unlisted pair)
         stays_disarmed = was_disarmed & (dist <= self.rearm_m)
         self._disarmed = codes[new_event | stays_disarmed]
+        if not new_event.any():  # the usual step: pairs close, none newly (bincount would give these zeros)
+            return np.zeros(self.n_robots, dtype=np.int64)
         event_codes = codes[new_event]
         self._total_events += int(event_codes.size)
         robots = np.concatenate((event_codes // self.n_robots, event_codes % self.n_robots))

@@ -100,7 +100,6 @@ For one robot's spaces use ``robot_observation_space`` / ``robot_action_space``.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
@@ -983,7 +982,9 @@ class SwarmVectorEnv(VectorEnv):
             radio=radio,
             ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
         )
-        prox = dataclasses.replace(prox, neighbour_idx=table)
+        # the table replaces the candidates (the constructor: a third of dataclasses.replace's cost)
+        prox = Proximity(table, prox.occluder_idx, prox.close_pairs, prox.close_dist_m, prox.nearest_dist_m,
+                         prox.radio_pairs)
         readings = channel.sent_readings(readings, silent)
         same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
         static_rays = None
@@ -1053,7 +1054,8 @@ class SwarmVectorEnv(VectorEnv):
         override the schedule.
         """
         paths = self._formations[first].paths
-        copy = self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
+        one_copy = stop - first == 1
+        copy = None if one_copy else self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
         if lockstep:
             now_s = float(time_s[0])
             nodes_m = paths.positions(now_s)
@@ -1064,10 +1066,10 @@ class SwarmVectorEnv(VectorEnv):
             own_beacon = beacons[copy, node]
         active_nodes = self._schedule.active(time_s, first, stop)
         phase_of_copy = self._schedule.phase(time_s, first, stop)
-        phase = phase_of_copy[0] if stop - first == 1 else np.repeat(phase_of_copy, self.n_robots)
+        phase = phase_of_copy[0] if one_copy else np.repeat(phase_of_copy, self.n_robots)
         if self._external_active is not None:
             active_nodes = self._external_active[first:stop]
-        active = active_nodes[0][node] if stop - first == 1 else active_nodes[copy, node]
+        active = active_nodes[0][node] if one_copy else active_nodes[copy, node]
         return beacons, own_beacon, active, active_nodes, phase
 
     def _sensed_node_error(self) -> np.ndarray:

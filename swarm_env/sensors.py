@@ -916,9 +916,10 @@ def _line_of_sight_blocked(
         if considered is None or link.size < _COMPACT_MIN_LINKS:
             robot_rel = origin[occluder_idx] - origin[:, None]
             radius = robot_radius_m[occluder_idx][:, None, :] if per_robot else robot_radius_m
-            blocked = _blocked_by_robots(
+            # np.logical_or.reduce is what ndarray.any runs, without its Python-level wrapper
+            blocked = np.logical_or.reduce(_blocked_by_robots(
                 link[:, :, None], link_len2[:, :, None], robot_rel[:, None, :], radius
-            ).any(axis=2)
+            ), axis=2)
         else:  # only the considered links (about half: the rest is out of band or dropped)
             flat = np.flatnonzero(considered)
             row = flat // link.shape[1]
@@ -1591,7 +1592,7 @@ def _bearings(links: _LinkReadings) -> np.ndarray:
     relative = np.arctan2(link.imag, link.real) - links.true_heading[:, None]  # np.angle's arithmetic, without its wrapper
     if links.bearing_noise is not None:
         relative = relative + links.bearing_noise
-    return wrap_angle(relative) * links.valid.astype(np.float64)
+    return wrap_angle(relative) * links.valid  # the bool mask multiplies as 0.0 / 1.0
 
 
 def _readings(links: _LinkReadings) -> Readings:

@@ -382,6 +382,8 @@ class SwarmVectorEnv(VectorEnv):
         self.info_schema = info_schema(config.reward, safety_filter=config.safety.safety_filter is SafetyFilter.CBF,
                                        task_terms=() if self._task is None else self._task.reward_terms)
         """Every info key: name, dtype, per robot or per copy, what a reset writes (:mod:`swarm_env.infos`)."""
+        self._info_layout = tuple((key.name, key.per_robot) for key in self.info_schema)
+        """The schema's (name, per robot) pairs, read by every step's :meth:`_info`."""
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
         self._messages = None if not self.message_dim else MessageHistory(
@@ -676,7 +678,7 @@ class SwarmVectorEnv(VectorEnv):
         """The step's info arrays in schema order: per robot (M, N), per copy (M,); the safety
         filter's keys when it ran (``safety``)."""
         shape = (self.n_envs, self.n_robots)
-        values = {f"reward_{name}": value for name, value in terms.items()}
+        values = {_REWARD_INFO_NAME[name]: value for name, value in terms.items()}
         values.update(
             slot_distance_m=measured.slot_distance_m, near_miss_events=measured.near_miss_events,
             contacts=measured.contacts, team_deviation_m=measured.deviation_m,
@@ -688,8 +690,7 @@ class SwarmVectorEnv(VectorEnv):
             values.update(safety_info(safety, shape))
         if len(values) != len(self.info_schema):  # a key computed here but not declared in swarm_env.infos
             raise RuntimeError(f"info keys {sorted(set(values) - set(self.info_keys))} are not in the info schema")
-        return {key.name: values[key.name].reshape(shape) if key.per_robot else values[key.name]
-                for key in self.info_schema}
+        return {name: values[name].reshape(shape) if per_robot else values[name] for name, per_robot in self._info_layout}
 
     def _packet_energy_info(self, delivery: np.ndarray, age_s: np.ndarray) -> dict[str, np.ndarray]:
         """The radio and energy keys of an info, per robot (rows copy by copy) and per copy
@@ -1119,6 +1120,17 @@ class SwarmVectorEnv(VectorEnv):
             for o in self.config.arena.obstacles
         ]
         return np.asarray(circles, dtype=np.float64).reshape(-1, 3)
+
+
+class _RewardInfoNames(dict):
+    """Reward term name -> its info key ``reward_<name>``, each built once (read every step)."""
+
+    def __missing__(self, name: str) -> str:
+        key = self[name] = f"reward_{name}"
+        return key
+
+
+_REWARD_INFO_NAME = _RewardInfoNames()
 
 
 def _wrapped(angles_rad: np.ndarray) -> np.ndarray:

@@ -48,6 +48,8 @@ class CopySchedule(Protocol):
     """Number of nodes."""
     reads_node_error: bool
     """Whether :meth:`update` needs the nodes' sensed slot error (None is passed otherwise)."""
+    updates: bool
+    """Whether :meth:`update` changes anything (False: the engine skips the call)."""
 
     def reset(self, copies: Sequence[int]) -> None:
         """Start the episodes of ``copies`` at time 0."""
@@ -141,6 +143,7 @@ class TimerSchedule:
     copy's nodes follow from its own time."""
 
     reads_node_error = False
+    updates = False
 
     def __init__(self, timer: BatchedTimer) -> None:
         self.timer = timer
@@ -178,6 +181,7 @@ class AdaptiveSchedule:
     """
 
     reads_node_error = True
+    updates = True
 
     def __init__(self, config: ActivationConfig, n_nodes: int, n_copies: int) -> None:
         self.n_nodes = n_nodes

@@ -498,8 +498,9 @@ class SwarmVectorEnv(VectorEnv):
         if messages is not None:
             self._messages.send(messages, self._step_count)
         schedule = self._schedule  # an adaptive turn is decided on what the robots reported last
-        schedule.update(self._step_count * self.config.physics.dt_s,
-                        self._sensed_node_error() if schedule.reads_node_error else None)
+        if schedule.updates:  # (a timer's update does nothing: no time array for it)
+            schedule.update(self._step_count * self.config.physics.dt_s,
+                            self._sensed_node_error() if schedule.reads_node_error else None)
         before, self._snap = self._snap, self._sense(0, self.n_envs)
         measured = self._measure(before, self._snap)
         terminated, truncated = self._episode_end(measured.deviation_m)

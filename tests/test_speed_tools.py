@@ -1,0 +1,49 @@
+"""tools/instruction_count.py sorts callgrind's function lines by where they run, and
+tools/arithmetic_floor.py times the step and its three floors on arrays of the step's shapes."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _load(name: str):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize(("line", "label"), [
+    (" 59,222,100 ( 5.48%)  ???:ufunc_generic_fastcall [/venv/site-packages/numpy/_core/_multiarray_umath.so]",
+     "numpy dispatch, allocation, indexing"),
+    (" 6,092,997 ( 0.56%)  ???:DOUBLE_multiply_X86_V3 [/venv/site-packages/numpy/_core/_multiarray_umath.so]",
+     "numpy inner loops and copies"),
+    (" 22,111,147 ( 2.05%)  /tmp/Python-3.11.7/Python/ceval.c:_PyEval_EvalFrameDefault [/lib/libpython3.11.so.1.0]",
+     "Python interpreter and objects"),
+    (" 7,458,800 ( 0.69%)  /project/Munk2D/include/chipmunk/cpVect.h:applyImpulse", "pymunk (C)"),
+    (" 6,836,397 ( 0.63%)  ./math/../sysdeps/ieee754/dbl-64/e_atan2.c:__ieee754_atan2_fma [/lib/libm.so.6]",
+     "libm (transcendentals)"),
+    (" 3,536,139 ( 0.33%)  ???:random_standard_normal [/venv/site-packages/numpy/random/_generator.so]", "random draws"),
+    (" 9,163,821 ( 0.85%)  ./malloc/./malloc/malloc.c:_int_free [/lib/libc.so.6]", "malloc and free"),
+    (" 6,639,160 ( 0.61%)  ./string/../sysdeps/x86_64/multiarch/strcmp-avx2.S:__strcmp_avx2 [/lib/libc.so.6]", "other"),
+])
+def test_instruction_categories(line, label):
+    assert _load("instruction_count").category(line) == label
+
+
+def test_instruction_count_refuses_a_bad_workload():
+    with pytest.raises(SystemExit, match="--work"):
+        _load("instruction_count").main(["--work", "triple10"])
+
+
+def test_arithmetic_floor_times_the_step_and_its_three_floors(capsys):
+    _load("arithmetic_floor").main(["--copies", "2", "--turns", "1"])
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split("  ")[0] for line in lines] == [
+        "whole step", "sensor noise draws", "transcendental ufuncs", "stable argsorts"]
+    assert all(float(line.split()[-4]) >= 0.0 for line in lines)  # microseconds per copy-step

@@ -3,9 +3,9 @@
 On a shared machine CPU time per step moves by tens of per cent with the load, so savings of a
 few per cent hide in the noise of even alternating turns (``tools/ab_speed.py``).  The number of
 instructions a step executes does not depend on the load.  Each checkout runs the workload once
-under callgrind (``PYTHONHASHSEED=0``); the counters are zeroed when the set-up and a few
-warm-up steps are done (at a call of ``os.getpid``) and dumped after ``--steps`` more steps (at
-``os.getppid``), so the dump holds the steps alone.  Usage::
+under callgrind (``PYTHONHASHSEED=0``), which collects only inside ``operator.call`` (its
+``--toggle-collect``): the counted steps run through it, the set-up and a few warm-up steps do
+not, so the profile holds the steps alone.  Usage::
 
     PYTHONPATH=. python tools/instruction_count.py --work single10 --steps 300 --base /tmp/base
     PYTHONPATH=. python tools/instruction_count.py --work vec256 --steps 12 --base /tmp/base --breakdown
@@ -33,7 +33,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 WORKLOAD = r"""
-import os
+import operator
 import sys
 import numpy as np
 import swarm_env
@@ -43,25 +43,26 @@ if work.startswith("single"):
     env.reset(seed=0)
     rng = np.random.default_rng(0)
     pool = [{a: rng.uniform(-1, 1, 2).astype(np.float32) for a in env.possible_agents} for _ in range(16)]
-    for i in range(20 + steps):
-        if i == 20:
-            os.getpid()  # callgrind zeroes its counters here
+    def step(i):
         if not env.agents:
             env.reset(seed=i)
         env.step(pool[i % 16])
+    warm_up = 20
 else:
     copies = int(work[3:])
     extra = {} if physics == "exact" else {"physics": physics}
     venv = swarm_env.vector_env("four_nodes_10", n_envs=copies, **extra)
     venv.reset(seed=0)
     pool = np.random.default_rng(0).uniform(-1, 1, (8, copies, 10, 2))
-    for i in range(3 + steps):
-        if i == 3:
-            os.getpid()  # callgrind zeroes its counters here
+    def step(i):
         if venv.ended.any():
             venv.reset(copies=np.flatnonzero(venv.ended))
         venv.step(pool[i % 8])
-os.getppid()  # and dumps them here
+    warm_up = 3
+for i in range(warm_up):
+    step(i)
+for i in range(warm_up, warm_up + steps):
+    operator.call(step, i)  # callgrind collects inside operator.call only
 """
 
 CATEGORIES = (  # first match wins; matched against callgrind_annotate's "file:function [object]"
@@ -79,15 +80,12 @@ CATEGORIES = (  # first match wins; matched against callgrind_annotate's "file:f
 def callgrind(checkout: Path, work: str, physics: str, steps: int, out_file: Path) -> int:
     """Instructions of ``steps`` steps of the workload; their profile is left in ``out_file``."""
     env = {**os.environ, "PYTHONHASHSEED": "0", "PYTHONPATH": str(checkout)}
-    whole = out_file.with_suffix(".whole")
-    command = ["valgrind", "--tool=callgrind", "--zero-before=os_getpid", "--dump-before=os_getppid",
-               f"--callgrind-out-file={whole}", sys.executable, "-c", WORKLOAD, work, physics, str(steps)]
+    command = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--toggle-collect=_operator_call",
+               f"--callgrind-out-file={out_file}", sys.executable, "-c", WORKLOAD, work, physics, str(steps)]
     result = subprocess.run(command, env=env, capture_output=True, text=True, check=False)
-    dump = Path(f"{whole}.1")  # the dump at os.getppid: the steps alone
-    match = re.search(r"^summary: (\d+)", dump.read_text(), flags=re.M) if dump.is_file() else None
-    if result.returncode != 0 or match is None:
+    match = re.search(r"Collected : (\d+)", result.stderr)
+    if result.returncode != 0 or match is None or int(match.group(1)) == 0:
         raise SystemExit(f"callgrind failed for {checkout} ({work}, {steps} steps):\n{result.stderr[-2000:]}")
-    dump.replace(out_file)
     return int(match.group(1))
 
 

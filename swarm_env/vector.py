@@ -100,7 +100,6 @@ For one robot's spaces use ``robot_observation_space`` / ``robot_action_space``.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
@@ -383,6 +382,8 @@ class SwarmVectorEnv(VectorEnv):
         self.info_schema = info_schema(config.reward, safety_filter=config.safety.safety_filter is SafetyFilter.CBF,
                                        task_terms=() if self._task is None else self._task.reward_terms)
         """Every info key: name, dtype, per robot or per copy, what a reset writes (:mod:`swarm_env.infos`)."""
+        self._info_layout = tuple((key.name, key.per_robot) for key in self.info_schema)
+        """The schema's (name, per robot) pairs, read by every step's :meth:`_info`."""
         self._info_arrays: dict[str, np.ndarray] | None = None
         """The latest info (step or reset), which reset infos start from."""
         self._messages = None if not self.message_dim else MessageHistory(
@@ -497,8 +498,9 @@ class SwarmVectorEnv(VectorEnv):
         if messages is not None:
             self._messages.send(messages, self._step_count)
         schedule = self._schedule  # an adaptive turn is decided on what the robots reported last
-        schedule.update(self._step_count * self.config.physics.dt_s,
-                        self._sensed_node_error() if schedule.reads_node_error else None)
+        if schedule.updates:  # (a timer's update does nothing: no time array for it)
+            schedule.update(self._step_count * self.config.physics.dt_s,
+                            self._sensed_node_error() if schedule.reads_node_error else None)
         before, self._snap = self._snap, self._sense(0, self.n_envs)
         measured = self._measure(before, self._snap)
         terminated, truncated = self._episode_end(measured.deviation_m)
@@ -677,7 +679,7 @@ class SwarmVectorEnv(VectorEnv):
         """The step's info arrays in schema order: per robot (M, N), per copy (M,); the safety
         filter's keys when it ran (``safety``)."""
         shape = (self.n_envs, self.n_robots)
-        values = {f"reward_{name}": value for name, value in terms.items()}
+        values = {_REWARD_INFO_NAME[name]: value for name, value in terms.items()}
         values.update(
             slot_distance_m=measured.slot_distance_m, near_miss_events=measured.near_miss_events,
             contacts=measured.contacts, team_deviation_m=measured.deviation_m,
@@ -689,8 +691,7 @@ class SwarmVectorEnv(VectorEnv):
             values.update(safety_info(safety, shape))
         if len(values) != len(self.info_schema):  # a key computed here but not declared in swarm_env.infos
             raise RuntimeError(f"info keys {sorted(set(values) - set(self.info_keys))} are not in the info schema")
-        return {key.name: values[key.name].reshape(shape) if key.per_robot else values[key.name]
-                for key in self.info_schema}
+        return {name: values[name].reshape(shape) if per_robot else values[name] for name, per_robot in self._info_layout}
 
     def _packet_energy_info(self, delivery: np.ndarray, age_s: np.ndarray) -> dict[str, np.ndarray]:
         """The radio and energy keys of an info, per robot (rows copy by copy) and per copy
@@ -983,7 +984,9 @@ class SwarmVectorEnv(VectorEnv):
             radio=radio,
             ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
         )
-        prox = dataclasses.replace(prox, neighbour_idx=table)
+        # the table replaces the candidates (the constructor: a third of dataclasses.replace's cost)
+        prox = Proximity(table, prox.occluder_idx, prox.close_pairs, prox.close_dist_m, prox.nearest_dist_m,
+                         prox.radio_pairs)
         readings = channel.sent_readings(readings, silent)
         same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
         static_rays = None
@@ -1053,7 +1056,8 @@ class SwarmVectorEnv(VectorEnv):
         override the schedule.
         """
         paths = self._formations[first].paths
-        copy = self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
+        one_copy = stop - first == 1
+        copy = None if one_copy else self._copy_of_row[first * self.n_robots : stop * self.n_robots] - first
         if lockstep:
             now_s = float(time_s[0])
             nodes_m = paths.positions(now_s)
@@ -1064,10 +1068,10 @@ class SwarmVectorEnv(VectorEnv):
             own_beacon = beacons[copy, node]
         active_nodes = self._schedule.active(time_s, first, stop)
         phase_of_copy = self._schedule.phase(time_s, first, stop)
-        phase = phase_of_copy[0] if stop - first == 1 else np.repeat(phase_of_copy, self.n_robots)
+        phase = phase_of_copy[0] if one_copy else np.repeat(phase_of_copy, self.n_robots)
         if self._external_active is not None:
             active_nodes = self._external_active[first:stop]
-        active = active_nodes[0][node] if stop - first == 1 else active_nodes[copy, node]
+        active = active_nodes[0][node] if one_copy else active_nodes[copy, node]
         return beacons, own_beacon, active, active_nodes, phase
 
     def _sensed_node_error(self) -> np.ndarray:
@@ -1117,6 +1121,17 @@ class SwarmVectorEnv(VectorEnv):
             for o in self.config.arena.obstacles
         ]
         return np.asarray(circles, dtype=np.float64).reshape(-1, 3)
+
+
+class _RewardInfoNames(dict):
+    """Reward term name -> its info key ``reward_<name>``, each built once (read every step)."""
+
+    def __missing__(self, name: str) -> str:
+        key = self[name] = f"reward_{name}"
+        return key
+
+
+_REWARD_INFO_NAME = _RewardInfoNames()
 
 
 def _wrapped(angles_rad: np.ndarray) -> np.ndarray:

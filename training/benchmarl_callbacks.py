@@ -11,7 +11,9 @@ training config from seeds ``eval.seed + k``, stepped together; the budget (the 
 controller on the same seeds) is computed before the first evaluation.  The best checkpoint so
 far is ``best_policy.pt`` (the policy module, written atomically, its sha256 in ``status.yml``);
 every evaluation is a row of ``evaluations.yml`` and goes to TensorBoard as
-``selection/<metric>`` at BenchMARL's iteration.  Imports BenchMARL.
+``selection/<metric>`` at BenchMARL's iteration (:func:`training.selection.logged_scalars`: with
+several robot types also ``selection/energy_j``, ``selection/collisions_type_A_B`` and
+``selection/energy_j_type_A``).  Imports BenchMARL.
 """
 
 from __future__ import annotations
@@ -25,12 +27,9 @@ from swarm_env.files import atomic_path
 
 from .benchmarl_policy import BEST_POLICY_MODULE, BenchmarlController, discrete_outputs
 from .run_folder import RunFolder
-from .selection import LOGGED_METRICS, Selection
+from .selection import Selection, logged_scalars
 
 __all__ = ["SelectionCallback"]
-
-LOGGED = LOGGED_METRICS
-"""The metrics of each evaluation row that go to TensorBoard (SB3 logs the same under ``eval/``)."""
 
 
 class SelectionCallback(Callback):
@@ -93,7 +92,8 @@ class SelectionCallback(Callback):
                 "benchmarl", self._save_best)
         finally:
             policy.train(training)
-        experiment.logger.log({f"selection/{name}": row[name] for name in LOGGED}, step=experiment.n_iters_performed)
+        experiment.logger.log({f"selection/{name}": value for name, value in logged_scalars(row).items()},
+                              step=experiment.n_iters_performed)
         return row
 
     def _save_best(self) -> None:

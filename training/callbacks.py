@@ -13,7 +13,6 @@ from __future__ import annotations
 import time
 from typing import Any
 
-import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
 import swarm_env
@@ -23,7 +22,7 @@ from .policies import PPOController, frozen_normalizer, memory_controller
 from .residual import ParkedGate
 from .run_folder import RunFolder
 from .sb3_adapter import iter_team_infos
-from .selection import BEST_RULE, DISTANCE_BUDGET_FACTOR, LOGGED_METRICS, Selection, budget_controller, checkpoint_key
+from .selection import BEST_RULE, DISTANCE_BUDGET_FACTOR, Selection, budget_controller, checkpoint_key, logged_scalars, team_means
 
 __all__ = ["BEST_RULE", "DISTANCE_BUDGET_FACTOR", "PeriodicCheckpoint", "TeamEval", "TeamMetrics", "TqdmProgress", "UpdateThreads",
            "checkpoint_key", "team_means"]
@@ -118,20 +117,11 @@ class TqdmProgress(BaseCallback):
         self.bar.close()
 
 
-def team_means(teams: list[dict[str, Any]]) -> dict[str, float]:
-    """The mean of each team metric over the episodes of ``teams`` (``infos[...]["team"]`` dicts)
-    that report it, in the order the metrics first appear: with robot types the metrics by type
-    (``collisions_type_A_B``, ``energy_j_type_A``) come after the team's, and a mix of configs
-    averages each over the episodes of the configs that have it."""
-    keys = list(dict.fromkeys(key for team in teams for key in team))
-    return {key: float(np.mean([team[key] for team in teams if key in team])) for key in keys}
-
-
 class TeamMetrics(BaseCallback):
     """Logs the team metrics of training episodes (``infos[...]["team"]``) under ``team/``: the
     registry's (:data:`training.sb3_adapter.TEAM_METRICS`) and, with robot types, the metrics by
     type (``team/collisions_type_A_B``, ``team/energy_j_type_A``), each the mean over the
-    rollout's finished episodes (:func:`team_means`)."""
+    rollout's finished episodes (:func:`training.selection.team_means`)."""
 
     def _on_rollout_start(self) -> None:
         self.teams: list[dict[str, Any]] = []
@@ -218,5 +208,5 @@ class TeamEval(BaseCallback):
         stats = frozen_normalizer(self.vecnorm)
         row = self.selection.evaluate(self.num_timesteps, lambda config: self._controller(config, stats), "ppo",
                                       lambda: self.folder.save_model(self.model, self.vecnorm, prefix="best_"))
-        for name in LOGGED_METRICS:
-            self.logger.record(f"eval/{name}", row[name])
+        for name, value in logged_scalars(row).items():  # with robot types, the row's values by type too
+            self.logger.record(f"eval/{name}", value)

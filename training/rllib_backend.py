@@ -29,7 +29,8 @@ layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the mo
 reads is ``checkpoint/learner_group/learner/rl_module/default_policy``), ``evaluations.yml``
 (:mod:`training.selection`'s format: rule, budget, one row, the final policy on ``eval.episodes``
 seeds from ``eval.seed``), ``tb/``
-(per-iteration returns, losses, throughput; the final evaluation under ``eval/``),
+(per-iteration returns, losses, throughput; the final evaluation under ``eval/``, with several
+robot types its values by type too: :func:`log_evaluation`),
 ``timing.yml``.
 
 Loaded policies act deterministically (the Gaussian's mean, clipped to [-1, 1]) on each robot's
@@ -56,9 +57,9 @@ from .hyperparameters import RLLIB_RULES, apply_overrides, check_hyperparams, re
 from .ray_cluster import init_ray, prepare_environment
 from .run_folder import RunFolder, check_layout
 from .run_loop import DISCRETE_HINT, PROG, PeriodicSave, RunSpec, resolved_args, resume_seed
-from .selection import LOGGED_METRICS, Selection
+from .selection import Selection, logged_scalars
 
-__all__ = ["HYPERPARAMS_FILE", "RLlibBackend", "RLlibController", "build_config", "load_policy"]
+__all__ = ["HYPERPARAMS_FILE", "RLlibBackend", "RLlibController", "build_config", "load_policy", "log_evaluation"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "rllib.yml"
 CHECKPOINT_DIR = "algorithm"
@@ -232,8 +233,7 @@ class RLlibLearner:
             lambda: None)  # the one evaluation is of checkpoint/, saved above
         self.eval_s = time.perf_counter() - t_eval
         if self.writer is not None:
-            for name in LOGGED_METRICS:
-                self.writer.add_scalar(f"eval/{name}", row[name], self.sampled)
+            log_evaluation(self.writer, row, self.sampled)
 
     def timing(self, learn_wall_s: float, wall_s: float) -> dict[str, Any]:
         config, hp, runners = self.config, self.hp, self.runners
@@ -279,6 +279,14 @@ class RLlibLearner:
         if self.started:
             self._ray.shutdown()
             self.started = False
+
+
+def log_evaluation(writer: Any, row: dict[str, Any], timesteps: int) -> None:
+    """The selection's evaluation ``row`` as ``eval/<name>`` scalars at ``timesteps`` robot-steps
+    (``writer``: a TensorBoard ``SummaryWriter``), the names SB3's ``eval/`` uses
+    (:func:`training.selection.logged_scalars`: with several robot types its values by type too)."""
+    for name, value in logged_scalars(row).items():
+        writer.add_scalar(f"eval/{name}", value, timesteps)
 
 
 def _row(result: dict[str, Any], sampled: int, elapsed_s: float) -> dict[str, Any]:

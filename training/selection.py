@@ -31,19 +31,23 @@ from .stopping import StopRuleMet, parse_stop_rule, stop_verdict
 __all__ = [
     "BEST_RULE",
     "DISTANCE_BUDGET_FACTOR",
+    "ENERGY_TOTAL",
     "EVALUATIONS_FILE",
     "EVALUATION_OBSERVERS",
     "LOGGED_METRICS",
     "SCORE_WEIGHTS",
     "Selection",
     "budget_controller",
+    "by_type_fields",
     "checkpoint_key",
     "evaluation_row",
+    "logged_scalars",
     "no_budget",
     "policy_scores",
     "reference_budget",
     "row_key",
     "selection_score",
+    "team_means",
 ]
 
 EVALUATIONS_FILE = "evaluations.yml"
@@ -66,7 +70,16 @@ _SAFETY_METRICS = ("collisions", "near_miss_events")
 _BUDGET_METRICS = (*_SAFETY_METRICS, *(name for name in SCORED_METRICS if name not in _SAFETY_METRICS))
 """The budget's metrics in the order ``evaluations.yml`` writes them: the safety events first."""
 LOGGED_METRICS = (*_ROW_METRICS, "excess_safety_events", "excess_distance_m")
-"""The figures of each evaluation row that go to TensorBoard (SB3 under ``eval/``, BenchMARL ``selection/``)."""
+"""The figures of each evaluation row that go to TensorBoard (SB3 and RLlib under ``eval/``, BenchMARL
+``selection/``); with several robot types its values by type follow (:func:`logged_scalars`)."""
+_SCORE_FIELDS = (*_ROW_METRICS, "min_separation_m")
+"""The fields of :func:`policy_scores` for every config; a config of several robot types adds its by-type block."""
+_PLAIN_ROW_FIELDS = frozenset(("timesteps", *_SCORE_FIELDS, "excess_safety_events", "excess_distance_m", "per_config",
+                               "best"))
+"""The fields of an ``evaluations.yml`` row of a homogeneous swarm: any other field is a value by type."""
+ENERGY_TOTAL = "energy_j"
+"""The team's energy, J: in the by-type block of a row, the total its ``energy_j_type_A`` sum to
+(``collisions``, the total of ``collisions_type_A_B``, is a row metric anyway)."""
 
 
 SCORE_WEIGHTS = (1e6, 1e3, 1.0)
@@ -106,6 +119,40 @@ def checkpoint_key(row: dict[str, float], budget: dict[str, float]) -> tuple[flo
 def _means(summaries: list[Any], names: tuple[str, ...]) -> dict[str, float]:
     """The mean of each named team metric over episode summaries, in the order named."""
     return {name: float(np.mean([EPISODE_METRICS[name].value(summary) for summary in summaries])) for name in names}
+
+
+def team_means(teams: list[dict[str, Any]]) -> dict[str, float]:
+    """The mean of each team metric over the episodes of ``teams`` (``infos[...]["team"]`` dicts,
+    or one score per config of a mix) that report it, in the order the metrics first appear: with
+    robot types the metrics by type (``collisions_type_A_B``, ``energy_j_type_A``) come after the
+    team's, and a mix of configs averages each over the episodes of the configs that have it."""
+    keys = list(dict.fromkeys(key for team in teams for key in team))
+    return {key: float(np.mean([team[key] for team in teams if key in team])) for key in keys}
+
+
+def _by_type_means(summaries: list[Any]) -> dict[str, float]:
+    """With several robot types: :data:`ENERGY_TOTAL`, then the mean per episode of each metric by
+    type (:func:`swarm_env.metrics.typed_episode_metrics`: ``collisions_type_A_B``,
+    ``energy_j_type_A``); empty with one type (the episodes' summaries hold none)."""
+    names = list(summaries[0].typed()) if summaries else []
+    if not names:
+        return {}
+    return {ENERGY_TOTAL: float(np.mean([EPISODE_METRICS[ENERGY_TOTAL].value(s) for s in summaries])),
+            **{name: float(np.mean([s.typed()[name] for s in summaries])) for name in names}}
+
+
+def by_type_fields(row: dict[str, Any]) -> list[str]:
+    """The fields of an ``evaluations.yml`` row that are values by robot type (its by-type block,
+    :func:`policy_scores`), in the row's order; empty for a homogeneous swarm."""
+    return [name for name in row if name not in _PLAIN_ROW_FIELDS]
+
+
+def logged_scalars(row: dict[str, Any]) -> dict[str, float]:
+    """The figures of an evaluation row that every backend logs, by name (the caller adds its
+    prefix: ``eval/``, BenchMARL ``selection/``): :data:`LOGGED_METRICS`, then with several robot
+    types the row's by-type block (:func:`by_type_fields`), under the names SB3's ``team/``
+    scalars of the training episodes use."""
+    return {name: row[name] for name in (*LOGGED_METRICS, *by_type_fields(row))}
 
 
 def _summaries(config: SwarmConfig, controller: Any, seeds: list[int], label: str) -> list[Any]:
@@ -148,18 +195,23 @@ def reference_budget(config: SwarmConfig, name: str | None, seeds: list[int]) ->
 
 
 def policy_scores(config: SwarmConfig, controller: Any, seeds: list[int], label: str) -> dict[str, float]:
-    """Mean team metrics of a policy's (deterministic) ``controller`` on ``config``'s ``seeds``."""
+    """Mean team metrics of a policy's (deterministic) ``controller`` on ``config``'s ``seeds``;
+    with several robot types then the by-type block: the team's energy (J) and the means of the
+    metrics by type, which sum to ``collisions`` and that energy (:func:`_by_type_means`)."""
     summaries = _summaries(config, controller, seeds, label)
     return {
         **_means(summaries, _ROW_METRICS),
         "min_separation_m": float(np.min([s.min_separation_m for s in summaries])),
+        **_by_type_means(summaries),
     }
 
 
 def evaluation_row(timesteps: int, scores: list[dict[str, float]], budgets: list[dict[str, Any]],
                    labels: list[str]) -> tuple[dict[str, Any], tuple]:
     """The ``evaluations.yml`` row of one evaluation (without ``best``) and its key: a mix is
-    scored by its summed excesses over the configs' own budgets and mean deviation."""
+    scored by its summed excesses over the configs' own budgets and mean deviation.  The scores'
+    by-type blocks (several robot types) follow the excesses, each averaged over the configs that
+    have it (:func:`team_means`); a homogeneous swarm's row has none."""
     keys = [checkpoint_key(score, budget) for score, budget in zip(scores, budgets)]
     row: dict[str, Any] = {"timesteps": int(timesteps)}
     for name in _ROW_METRICS:
@@ -168,6 +220,8 @@ def evaluation_row(timesteps: int, scores: list[dict[str, float]], budgets: list
     key = (round(sum(k[0] for k in keys), 9), round(sum(k[1] for k in keys), 9), row["deviation_m"],
            row["near_miss_events"])
     row["excess_safety_events"], row["excess_distance_m"] = key[0], key[1]
+    row.update(team_means([{name: value for name, value in score.items() if name not in _SCORE_FIELDS}
+                           for score in scores]))
     if len(scores) > 1:
         row["per_config"] = {
             label: {**score, "excess_safety_events": k[0], "excess_distance_m": k[1]}

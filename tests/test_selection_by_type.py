@@ -184,3 +184,20 @@ def test_benchmarl_on_a_homogeneous_swarm_writes_and_logs_none(tmp_path):
     rows, scalars = _benchmarl_run(tmp_path, "one_node_4", 4)
     assert [list(row) for row in rows] == [[*PLAIN_ROW, "best"]] * 2
     assert list(_selection_scalars(scalars)) == list(LOGGED_METRICS)
+
+
+def test_sb3_logs_the_evaluations_values_by_type_under_eval(tmp_path):
+    """SB3's ``eval/`` scalars of the selection take their names from the same list (``logged_scalars``)."""
+    pytest.importorskip("stable_baselines3")
+    from training import train as train_cli
+
+    out = tmp_path / "ppo"
+    assert train_cli.main(["--backend", "sb3", "--scenario", "hetero_10", "--timesteps", "320", "--n-envs", "1",
+                           "--hp", "ppo.n_steps=32", "--hp", "ppo.batch_size=32", "--hp", "eval.episodes=2",
+                           "--set", "max_cycles=20", "--no-progress", "--out", str(out)]) == 0
+    (row,) = yaml.safe_load((out / selection.EVALUATIONS_FILE).read_text())["evaluations"]
+    check_sums(row)
+    logged = {tag[len("eval/"):]: values for tag, values in tb_scalars(out / "tb").items() if tag.startswith("eval/")}
+    assert sorted(logged) == sorted([*LOGGED_METRICS, *BY_TYPE])  # SB3's logger writes its keys sorted
+    assert {name: values for name, values in logged.items() if name in BY_TYPE} == {
+        name: [(320, pytest.approx(row[name], rel=1e-6))] for name in BY_TYPE}

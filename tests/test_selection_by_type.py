@@ -86,7 +86,7 @@ def test_a_mix_averages_each_value_by_type_over_the_configs_that_have_it():
     typed_b = {**plain, ENERGY_TOTAL: 30.0, "collisions_type_a_b": 2.0, "energy_j_type_a": 30.0}
     row, _ = evaluation_row(5, [typed_a, plain, typed_b], [no_budget()] * 3, ["a", "p", "b"])
     assert row["collisions"] == pytest.approx(8.0 / 3.0)  # the team's metrics over all three
-    assert {name: row[name] for name in by_type_fields(row) if name != "per_config"} == {
+    assert {name: row[name] for name in by_type_fields(row)} == {
         ENERGY_TOTAL: 20.0, "collisions_type_a_b": 3.0, "energy_j_type_a": 20.0}
     assert by_type_fields(row) == [ENERGY_TOTAL, "collisions_type_a_b", "energy_j_type_a"]
     assert "energy_j_type_a" not in row["per_config"]["p"] and row["per_config"]["b"]["collisions_type_a_b"] == 2.0

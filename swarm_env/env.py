@@ -450,24 +450,55 @@ def _check_index(agent: str, action: Any, n_entries: int) -> None:
         raise ValueError(f"the action of {agent} must be {allowed}, got {int(array)}")
 
 
+SPARSE_MIN_ROBOTS = 64
+"""From this many robots on, a per-robot key's values are written only into the dicts of the
+robots whose value differs (bit for bit) from robot 0's, which the template already holds:
+below it the numpy comparison costs more than writing every dict."""
+
+SPARSE_MAX_FRACTION = 0.25
+"""A key is written sparsely when at most this fraction of the robots differ from robot 0 (more:
+the per-index writes cost more than writing every dict from one ``tolist``)."""
+
+
 def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[InfoKey, ...]) -> dict[str, dict[str, Any]]:
     """Per-agent info dicts of copy 0 of a vector-env step's ``info``, keys in ``schema``
     order: each robot's own values of the per-robot keys and its copy's of the per-copy keys,
     as Python numbers.
 
-    Cheap at 10,000 robots: one ``tolist`` per key, every dict a copy of one template holding
-    the per-copy values, then each per-robot key written column by column."""
+    Cheap at 10,000 robots: every dict is a copy of one template holding the per-copy values and
+    robot 0's value of each per-robot key; a per-robot key is then written column by column
+    (one ``tolist``) into every dict, or, with many robots and few of them differing from robot
+    0 (a key constant over the swarm, or events such as contacts), only into those robots' dicts."""
     names, copy_keys, robot_keys = _schema_names(schema)
-    template = dict.fromkeys(names)  # schema order; the per-robot values are written below
+    columns = [info[name][0] for name in robot_keys]
+    template = dict.fromkeys(names)  # schema order
     for name in copy_keys:
         template[name] = info[name][0].item()
+    n_agents = len(agents)
+    sparse = n_agents >= SPARSE_MIN_ROBOTS
+    if sparse:
+        for name, column in zip(robot_keys, columns):
+            template[name] = column[0].item()
     copy_template = template.copy
     infos = {agent: copy_template() for agent in agents}
     dicts = list(infos.values())
-    for name in robot_keys:
-        for agent_info, value in zip(dicts, info[name][0].tolist()):
+    for name, column in zip(robot_keys, columns):
+        if sparse:
+            differing = _differing_from_first(column)
+            if differing.size <= SPARSE_MAX_FRACTION * n_agents:
+                for index, value in zip(differing.tolist(), column[differing].tolist()):
+                    dicts[index][name] = value
+                continue
+        for agent_info, value in zip(dicts, column.tolist()):
             agent_info[name] = value
     return infos
+
+
+def _differing_from_first(column: np.ndarray) -> np.ndarray:
+    """Indices of the entries of the (N,) ``column`` whose bits differ from entry 0's (so -0.0
+    differs from 0.0 and a NaN equals a NaN of the same bits)."""
+    bits = column.view(np.int64) if column.dtype == np.float64 else column
+    return np.flatnonzero(bits != bits[0])
 
 
 @functools.lru_cache(maxsize=8)

@@ -484,21 +484,24 @@ def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[I
     dicts = list(infos.values())
     for name, column in zip(robot_keys, columns):
         if sparse:
-            differing = _differing_from_first(column)
-            if differing.size <= SPARSE_MAX_FRACTION * n_agents:
-                for index, value in zip(differing.tolist(), column[differing].tolist()):
-                    dicts[index][name] = value
+            differs = _differs_from_first(column)
+            n_differing = np.count_nonzero(differs)
+            if n_differing <= SPARSE_MAX_FRACTION * n_agents:
+                if n_differing:
+                    differing = np.flatnonzero(differs)
+                    for index, value in zip(differing.tolist(), column[differing].tolist()):
+                        dicts[index][name] = value
                 continue
         for agent_info, value in zip(dicts, column.tolist()):
             agent_info[name] = value
     return infos
 
 
-def _differing_from_first(column: np.ndarray) -> np.ndarray:
-    """Indices of the entries of the (N,) ``column`` whose bits differ from entry 0's (so -0.0
-    differs from 0.0 and a NaN equals a NaN of the same bits)."""
+def _differs_from_first(column: np.ndarray) -> np.ndarray:
+    """(N,) bool: which entries of the (N,) ``column`` have other bits than entry 0 (so -0.0
+    differs from 0.0, and a NaN equals a NaN of the same bits)."""
     bits = column.view(np.int64) if column.dtype == np.float64 else column
-    return np.flatnonzero(bits != bits[0])
+    return bits != bits[0]
 
 
 @functools.lru_cache(maxsize=8)

@@ -59,8 +59,8 @@ def run_and_compare(env: swarm_env.SwarmEnv, steps: int, seed: int) -> list[str]
         assert_identical_infos(infos, reference_infos(agents, arrays, schema))
         for key in schema:
             if key.per_robot:
-                differing = env_module._differing_from_first(arrays[key.name][0])
-                if differing.size <= env_module.SPARSE_MAX_FRACTION * len(agents):
+                n_differing = np.count_nonzero(env_module._differs_from_first(arrays[key.name][0]))
+                if n_differing <= env_module.SPARSE_MAX_FRACTION * len(agents):
                     sparse_keys.add(key.name)
         if not env.agents:
             env.reset(seed=seed + 1)

@@ -500,7 +500,7 @@ def _agent_infos(agents: list[str], info: dict[str, np.ndarray], schema: tuple[I
 def _differs_from_first(column: np.ndarray) -> np.ndarray:
     """(N,) bool: which entries of the (N,) ``column`` have other bits than entry 0 (so -0.0
     differs from 0.0, and a NaN equals a NaN of the same bits)."""
-    bits = column.view(np.int64) if column.dtype == np.float64 else column
+    bits = column.view(f"i{column.dtype.itemsize}") if column.dtype.kind == "f" else column
     return bits != bits[0]
 
 

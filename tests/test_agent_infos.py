@@ -140,3 +140,16 @@ def test_the_comparison_catches_a_planted_change(change):
     assert_identical_infos(infos, expected)
     with pytest.raises(AssertionError):
         assert_identical_infos(plant(infos, change), expected)
+
+
+def test_differs_from_first_compares_every_float_width_by_bits():
+    """A signed zero differs from zero and a NaN equals a NaN of the same bits, in float32 as in
+    float64 (a float32 -0.0 compared by value would be written as the template's 0.0)."""
+    from swarm_env.env import _differs_from_first
+
+    for dtype in (np.float32, np.float64):
+        column = np.array([0.0, -0.0, 0.0, 1.0], dtype=dtype)
+        assert _differs_from_first(column).tolist() == [False, True, False, True]
+        nan = np.array([np.nan, np.nan, 0.0], dtype=dtype)
+        assert _differs_from_first(nan).tolist() == [False, False, True]
+    assert _differs_from_first(np.array([3, 3, 4])).tolist() == [False, False, True]

@@ -152,6 +152,16 @@ class ObsLayout:
         """Field name -> index of its first column in the observation vector."""
         return {name: piece.start for name, piece in self.slices.items()}
 
+    @functools.cached_property
+    def type_columns(self) -> tuple[slice, slice]:
+        """The columns of every ``type_NAME`` flag and of every ``nbr_type_NAME`` block, in type
+        order: each set is adjacent (the last scalars, the last neighbour blocks)."""
+        if not self.robot_types:
+            raise ValueError("ObsLayout.type_columns: the layout has no robot types (robot_types is empty)")
+        first, last = self.robot_types[0], self.robot_types[-1]
+        return (slice(self.slices[f"type_{first}"].start, self.slices[f"type_{last}"].stop),
+                slice(self.slices[f"nbr_type_{first}"].start, self.slices[f"nbr_type_{last}"].stop))
+
     @property
     def _static_fields(self) -> tuple[tuple[str, str, str], ...]:
         return _STATIC_RAY_FIELDS if self.n_static_rays > 0 else ()
@@ -346,9 +356,12 @@ def build_observations(
     if "beacon_age_s" in column:  # the radio's fields
         obs[:, column["beacon_age_s"]] = readings.beacon_age_s
         obs[:, block["nbr_age_s"]] = readings.nbr_age_s
-    for k, name in enumerate(layout.robot_types):  # a few types: one flag pass each
-        obs[:, column[f"type_{name}"]] = robot_type == k
-        obs[:, block[f"nbr_type_{name}"]] = nbr_type == k
+    if layout.robot_types:  # all types' flags in one pass each: their columns are adjacent
+        own_columns, nbr_columns = layout.type_columns
+        kinds = np.arange(len(layout.robot_types))
+        np.equal(robot_type[:, None], kinds, out=obs[:, own_columns])
+        # (N, T K) columns type by type, each a block of K: a view of obs as (N, T, K)
+        np.equal(nbr_type[:, None, :], kinds[:, None], out=obs[:, nbr_columns].reshape(n, len(kinds), -1))
     if layout.n_static_rays:
         if static_rays is None:
             raise ValueError("build_observations: the layout has static IR rays (n_static_rays > 0) but static_rays is None")

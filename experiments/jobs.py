@@ -200,14 +200,16 @@ def read_cache_entry(path: str | Path | None, seeds: Sequence[int] | None = None
     return numbers
 
 
-def cached_numbers(cached: CachedJob) -> dict[str, list[float]]:
-    """Worker: the :func:`episode_numbers` of a job, read from its cache file when it holds a sound
-    entry (:func:`read_cache_entry`: hash and seeds checked), else run and cached atomically."""
+def cached_numbers(cached: CachedJob, numbers_of: Callable[[Any], dict[str, list[float]]] | None = None
+                   ) -> dict[str, list[float]]:
+    """Worker: the ``numbers_of`` (default :func:`episode_numbers`) of a job's episodes, read from
+    its cache file when it holds a sound entry (:func:`read_cache_entry`: hash and seeds checked),
+    else run and cached atomically."""
     job = cached.job
     numbers = read_cache_entry(cached.cache, job.seeds)
     if numbers is not None:
         return numbers
-    numbers = episode_numbers(run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps))
+    numbers = (numbers_of or episode_numbers)(run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps))
     if cached.cache is not None:
         write_cache_entry(cached.cache, numbers)
     return numbers

@@ -2,13 +2,15 @@
 
 Nothing here calls the code under test to compute an expected value: the layouts are plain
 configs, and :func:`observation_rows` writes observation fields by name so that a controller
-test states its input geometry directly (body frame: x forward, y left).
+test states its input geometry directly (body frame: x forward, y left); :func:`tb_scalars`
+reads a run's TensorBoard scalars.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -86,3 +88,16 @@ def pursuit_actions(positions_m: np.ndarray, headings_rad: np.ndarray) -> np.nda
     bearing = np.arctan2(to_other[..., 1], to_other[..., 0]) - headings_rad
     turn = np.clip(2 * np.angle(np.exp(1j * bearing)), -1, 1)
     return np.stack([np.ones_like(turn), turn], axis=-1)
+
+
+def tb_scalars(folder: Path) -> dict[str, list[tuple[int, float]]]:
+    """Every scalar in the TensorBoard event files under ``folder``: tag -> [(step, value)]."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    scalars: dict[str, list[tuple[int, float]]] = {}
+    for events in sorted(folder.rglob("events.out.tfevents.*")):
+        accumulator = EventAccumulator(str(events.parent))
+        accumulator.Reload()
+        for tag in accumulator.Tags()["scalars"]:
+            scalars.setdefault(tag, []).extend((e.step, e.value) for e in accumulator.Scalars(tag))
+    return scalars

@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 from experiments.configs import build_config
+from helpers import tb_scalars
 from swarm_env.episodes import record_episodes
 from swarm_env.metrics import typed_episode_metrics
 from training import selection
@@ -143,19 +144,6 @@ def _benchmarl_run(tmp_path: Path, scenario: str, n_robots: int) -> tuple[list[d
     rows = yaml.safe_load((out / selection.EVALUATIONS_FILE).read_text())["evaluations"]
     assert [row["timesteps"] for row in rows] == [batch, 2 * batch]
     return rows, tb_scalars(out / "tb")
-
-
-def tb_scalars(folder: Path) -> dict[str, list[tuple[int, float]]]:
-    """Every scalar in the TensorBoard event files under ``folder``: tag -> [(step, value)]."""
-    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
-
-    scalars: dict[str, list[tuple[int, float]]] = {}
-    for events in sorted(folder.rglob("events.out.tfevents.*")):
-        accumulator = EventAccumulator(str(events.parent))
-        accumulator.Reload()
-        for tag in accumulator.Tags()["scalars"]:
-            scalars.setdefault(tag, []).extend((e.step, e.value) for e in accumulator.Scalars(tag))
-    return scalars
 
 
 def _selection_scalars(scalars: dict[str, list[tuple[int, float]]]) -> dict[str, list[tuple[int, float]]]:

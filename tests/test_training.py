@@ -16,6 +16,7 @@ pytest.importorskip("stable_baselines3")
 pytest.importorskip("torch")
 
 import swarm_env  # noqa: E402
+from helpers import tb_scalars  # noqa: E402
 from stable_baselines3 import PPO  # noqa: E402
 from training import callbacks  # noqa: E402
 from training import hyperparameters  # noqa: E402
@@ -66,19 +67,6 @@ def run_dir(tmp_path_factory) -> Path:
     assert "env-steps/s" in result.stdout and "env share" in result.stdout
     assert "512/512" in result.stderr  # the tqdm progress bar ran to the end
     return out
-
-
-def tb_scalars(folder: Path) -> dict[str, list[tuple[int, float]]]:
-    """Every scalar in the TensorBoard event files under ``folder``: tag -> [(step, value)]."""
-    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
-
-    scalars: dict[str, list[tuple[int, float]]] = {}
-    for events in sorted(folder.rglob("events.out.tfevents.*")):
-        accumulator = EventAccumulator(str(events.parent))
-        accumulator.Reload()
-        for tag in accumulator.Tags()["scalars"]:
-            scalars.setdefault(tag, []).extend((e.step, e.value) for e in accumulator.Scalars(tag))
-    return scalars
 
 
 def test_the_final_evaluation_reaches_tensorboard(run_dir):

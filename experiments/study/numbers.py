@@ -20,8 +20,7 @@ import numpy as np
 from swarm_env.config import SwarmConfig
 from swarm_env.metrics import episode_metrics, restricted_convergence_times
 
-from ..jobs import CachedJob, Job, cache_name, episode_numbers, read_cache_entry, write_cache_entry
-from ..policies import run_episodes
+from ..jobs import CachedJob, Job, cache_name, cached_numbers, episode_numbers
 
 __all__ = ["FINAL_WINDOW_S", "FULL_NUMBERS", "cached_full_numbers", "deviation_by_type", "deviation_type_key",
            "by_type_keys", "final_window_samples", "full_episodes_job", "full_numbers", "settled_key", "TYPED_PREFIXES"]
@@ -112,14 +111,7 @@ def full_episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: P
 def cached_full_numbers(cached: CachedJob) -> dict[str, list[float]]:
     """Worker: a job's :func:`full_numbers`, from its cache file when it holds a sound entry, else
     run and cached atomically (:func:`experiments.jobs.cached_numbers`, with these numbers)."""
-    job = cached.job
-    numbers = read_cache_entry(cached.cache, job.seeds)
-    if numbers is not None:
-        return numbers
-    numbers = full_numbers(run_episodes(job.config, job.policy, job.seeds, max_steps=job.max_steps))
-    if cached.cache is not None:
-        write_cache_entry(cached.cache, numbers)
-    return numbers
+    return cached_numbers(cached, full_numbers)
 
 
 TYPED_PREFIXES = ("deviation_m_type_", "collisions_type_", "energy_j_type_")

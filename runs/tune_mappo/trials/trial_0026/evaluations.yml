@@ -1,0 +1,30 @@
+rule: 'best = lexicographically smallest (excess, distance_excess, deviation_m, near_miss_events),
+  excess = max(0, collisions - budget.collisions) + max(0, near_miss_events - budget.near_miss_events),
+  distance_excess = max(0, distance_travelled_m - budget.distance_travelled_m), all
+  means per episode over the eval seeds; budget = the reference controller on the
+  same seeds (distance: 1.2 x its distance travelled)'
+budget:
+  collisions: 8.5
+  near_miss_events: 9.6
+  deviation_m: 0.034439097657067874
+  distance_travelled_m: 13.386794486629922
+  source: potential-field
+evaluations:
+- timesteps: 256000
+  deviation_m: 0.41578880908374094
+  near_miss_events: 11.4
+  collisions: 21.1
+  distance_travelled_m: 7.716386506020468
+  min_separation_m: 0.10834319158648986
+  excess_safety_events: 14.4
+  excess_distance_m: 0.0
+  best: true
+- timesteps: 448000
+  deviation_m: 0.6991490477272381
+  near_miss_events: 1.9
+  collisions: 0.9
+  distance_travelled_m: 5.718953165269392
+  min_separation_m: 0.10877067955293261
+  excess_safety_events: 0.0
+  excess_distance_m: 0.0
+  best: true

@@ -101,3 +101,14 @@ def tb_scalars(folder: Path) -> dict[str, list[tuple[int, float]]]:
         for tag in accumulator.Tags()["scalars"]:
             scalars.setdefault(tag, []).extend((e.step, e.value) for e in accumulator.Scalars(tag))
     return scalars
+
+
+def git_repo(path: Path) -> Path:
+    """A new git repository at ``path`` with one empty commit and a committer (for the runners' --commit)."""
+    import subprocess
+
+    path.mkdir(parents=True)
+    for args in (["init", "-q"], ["config", "user.email", "t@example.com"], ["config", "user.name", "t"],
+                 ["commit", "-q", "--allow-empty", "-m", "root"]):
+        subprocess.run(["git", "-C", str(path), *args], check=True, capture_output=True)
+    return path

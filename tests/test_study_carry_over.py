@@ -19,6 +19,7 @@ import pytest
 import yaml
 
 from experiments import study as study_mod
+from helpers import git_repo
 from experiments.study import DEFAULT_STUDY_V2, RUN_RECORD, load_study, run_folder
 from experiments.study.runner import CARRY_RECORD, UNFINISHED, carry_run, restore_run, run_study
 # A stand-in for ``python -m training.train ARGS``: with --resume it checks the folder as
@@ -68,14 +69,6 @@ while True:
 '''
 
 
-def _git_repo(path: Path) -> Path:
-    path.mkdir(parents=True)
-    for args in (["init", "-q"], ["config", "user.email", "t@example.com"], ["config", "user.name", "t"],
-                 ["commit", "-q", "--allow-empty", "-m", "root"]):
-        subprocess.run(["git", "-C", str(path), *args], check=True, capture_output=True)
-    return path
-
-
 def _git(repo: Path, *args: str) -> str:
     return subprocess.run(["git", "-C", str(repo), *args], check=True, capture_output=True, text=True).stdout
 
@@ -106,7 +99,7 @@ def _tiny_study(tmp_path: Path) -> Path:
 
 def test_a_run_cut_by_the_hours_is_carried_over_committed_and_resumed_on_another_machine(tmp_path, capsys,
                                                                                        monkeypatch):
-    repo = _git_repo(tmp_path / "repo")
+    repo = git_repo(tmp_path / "repo")
     study = load_study(_tiny_study(tmp_path))
     runs = repo / "runs" / "tiny"
     python = _fake_python(tmp_path)
@@ -202,7 +195,7 @@ def test_restore_keeps_a_work_folder_that_holds_a_run(tmp_path):
 
 
 def test_commit_refuses_a_study_folder_git_ignores(tmp_path):
-    repo = _git_repo(tmp_path / "repo")
+    repo = git_repo(tmp_path / "repo")
     (repo / ".gitignore").write_text("/runs/*\n")
     study = load_study(_tiny_study(tmp_path))
     with pytest.raises(ValueError, match=r"git ignores .*runs/tiny.*'!/runs/tiny/'"):

@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 from experiments import study as study_mod
+from helpers import git_repo
 from experiments.seeds import seed_range_use
 from experiments.study import (
     DEFAULT_STUDY,
@@ -279,14 +280,6 @@ def _sb3_actions(folder: Path, prefix: str, obs: np.ndarray) -> np.ndarray:
 # -- the runner ----------------------------------------------------------------------------------
 
 
-def _git_repo(path: Path) -> Path:
-    path.mkdir(parents=True)
-    for args in (["init", "-q"], ["config", "user.email", "t@example.com"], ["config", "user.name", "t"],
-                 ["commit", "-q", "--allow-empty", "-m", "root"]):
-        subprocess.run(["git", "-C", str(path), *args], check=True, capture_output=True)
-    return path
-
-
 def _git_log(repo: Path) -> list[str]:
     return subprocess.run(["git", "-C", str(repo), "log", "--format=%s"], check=True, capture_output=True,
                           text=True).stdout.splitlines()
@@ -302,7 +295,7 @@ def test_runner_commits_each_finished_run_and_resumes_by_skipping_it(tmp_path, c
     """A 2-run study: the first invocation's --max-hours runs out after the first run (a clock
     that says an hour passed per look), so it stops cleanly between runs with one commit; the
     second invocation skips the finished run and trains only the other, in a commit of its own."""
-    repo = _git_repo(tmp_path / "repo")
+    repo = git_repo(tmp_path / "repo")
     spec = _tiny_v2(tmp_path, {"ppo": {"backend": "sb3", "algo": "ppo", "hp": TINY_HP}}, [0, 1])
     study = load_study(spec)
     runs = repo / "runs" / "study_tiny"
@@ -374,7 +367,7 @@ def test_publish_copies_a_finished_run_without_its_checkpoints_and_hashes_every_
 def test_a_run_published_but_not_committed_is_committed_by_the_next_invocation(tmp_path, capsys):
     """A session that ended between writing a run's folder and committing it: the next one
     commits it without training it again."""
-    repo = _git_repo(tmp_path / "repo")
+    repo = git_repo(tmp_path / "repo")
     spec = _tiny_v2(tmp_path, {"ppo": {"backend": "sb3", "algo": "ppo"}}, [0])
     study = load_study(spec)
     runs = repo / "runs"

@@ -339,6 +339,8 @@ class SwarmVectorEnv(VectorEnv):
         """Several types: the worlds log contact pairs and the ledger keeps the metrics by type."""
         self._external_active: np.ndarray | None = None
         """(M, n_nodes) active nodes given to the last step(), or None (the schedule decides)."""
+        self._mask_sensed = np.zeros(m, dtype=bool)
+        """(M,) copies whose last observation reports active nodes given to step(), not the schedule's."""
         self._energy_used_j = np.zeros(m * self.n_robots)
         """Energy each robot has used since its copy's reset, J."""
         self._seed_sequences: list[np.random.SeedSequence | None] = [None] * m
@@ -541,6 +543,10 @@ class SwarmVectorEnv(VectorEnv):
         active nodes replace them)."""
         cfg = self.config
         snap = self._snap
+        if external is None and self._mask_sensed.any():
+            # The last observation reports the mask the previous step was given; without a new
+            # one the schedule decides this step's commands (at the clock of that observation).
+            external = self._schedule.active(self._step_count * cfg.physics.dt_s, 0, self.n_envs)
         active = snap.active if external is None else external[self._copy_of_row, self._node_of_row]
         backing_off = None
         if cfg.activation.inactive_mode is InactiveMode.HOLD:
@@ -948,6 +954,7 @@ class SwarmVectorEnv(VectorEnv):
         beacons, own_beacon, active, active_nodes, phase = self._timed(
             steps * cfg.physics.dt_s, first, stop, lockstep, node
         )
+        self._mask_sensed[first:stop] = self._external_active is not None
         slots = own_beacon + offsets
         sensing = self._row_params.sensing() if whole else self._row_params.sensing().rows(rows)
         # Sense the nearest few more than the table holds; their fused ranges pick the table.

@@ -27,3 +27,26 @@ def test_node_active_reports_the_mask_applied_in_the_step(activation, mac):
         np.testing.assert_array_equal(venv.active_nodes, mask)
         commands = np.abs(venv.commands.normalised.reshape(2, venv.n_robots, 2))
         assert (commands[~applied] <= scale + 1e-12).all()
+
+
+@pytest.mark.parametrize("activation", ["alternating", "simultaneous"])  # timers: the same in both envs
+def test_a_step_without_a_mask_after_a_masked_one_follows_the_schedule(activation):
+    """``active_nodes=None`` lets the schedule decide that very step's commands, even though
+    the observation it acts on still reports the previous step's mask (the inverse of the
+    schedule here, so applying the old mask again would scale the wrong robots)."""
+    config = swarm_env.make_config("four_nodes_10").with_overrides(activation=activation)
+    masked, plain = (swarm_env.SwarmVectorEnv(config, n_envs=2) for _ in range(2))
+    for venv in (masked, plain):
+        venv.reset(seed=[3, 4])
+    rng = np.random.default_rng(7)
+    scale = config.activation.inactive_command_scale
+    for t in range(5):
+        actions = rng.uniform(-1, 1, (2, masked.n_robots, 2))
+        scheduled = plain.active_nodes
+        masked.step(actions, active_nodes=~scheduled if t % 2 == 0 else None)
+        plain.step(actions)
+        if t % 2 == 1:  # the unmasked step after a masked one: the schedule's active nodes act
+            applied = np.take_along_axis(scheduled, masked.node_of_robot, axis=1)
+            commands = np.abs(masked.commands.normalised.reshape(2, masked.n_robots, 2))
+            assert (commands[~applied] <= scale + 1e-12).all()
+            np.testing.assert_array_equal(commands[applied], np.abs(plain.commands.normalised.reshape(2, -1, 2))[applied])

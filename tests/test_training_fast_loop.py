@@ -30,6 +30,12 @@ TINY_BENCHMARL = ["--backend", "benchmarl", "--algo", "mappo", "--scenario", "on
 # -- FastTanh -----------------------------------------------------------------------------------
 
 
+# The bound on |fast_tanh - tanh|: a few float32 roundings of values up to 1 (2.4e-7 on this
+# project's CPU); eight of them, so that another CPU's sigmoid and tanh kernels (scalar, AVX2,
+# AVX-512: their own last-bit errors) pass too, while a wrong formula errs by 1e-2 or more.
+TANH_BOUND = 8 * torch.finfo(torch.float32).eps
+
+
 def _inputs() -> torch.Tensor:
     generator = torch.Generator().manual_seed(5)
     return torch.cat([torch.randn(20_000, generator=generator) * scale for scale in (1e-6, 1e-2, 0.5, 2.0, 8.0, 40.0)])
@@ -37,9 +43,9 @@ def _inputs() -> torch.Tensor:
 
 def test_fast_tanh_is_tanh_within_float32_rounding():
     x = _inputs()
-    assert (fast_tanh(x) - torch.tanh(x)).abs().max().item() <= 2.4e-7
+    assert (fast_tanh(x) - torch.tanh(x)).abs().max().item() <= TANH_BOUND
     exact = torch.tanh(x.double())
-    assert (fast_tanh(x).double() - exact).abs().max().item() <= 2.4e-7
+    assert (fast_tanh(x).double() - exact).abs().max().item() <= TANH_BOUND
     assert fast_tanh(torch.tensor([0.0, float("inf"), -float("inf")])).tolist() == [0.0, 1.0, -1.0]
     assert fast_tanh(torch.tensor([1e4, -1e4])).tolist() == [1.0, -1.0]  # saturates, no NaN
 
@@ -49,29 +55,33 @@ def test_fast_tanh_gradient_is_one_minus_its_square():
     grad_out = torch.linspace(-3.0, 3.0, x.numel())
     (grad,) = torch.autograd.grad(fast_tanh(x), x, grad_out)
     y = fast_tanh(x.detach())
-    assert torch.equal(grad, grad_out * (1 - y * y)) or (grad - grad_out * (1 - y * y)).abs().max() <= 1e-6
+    assert torch.equal(grad, grad_out * (1 - y * y)) or (grad - grad_out * (1 - y * y)).abs().max() <= 3 * TANH_BOUND
     (reference,) = torch.autograd.grad(torch.tanh(x), x, grad_out)
-    assert (grad - reference).abs().max().item() <= 3 * 2 * 2.4e-7 * 1.0001  # |d(1 - y^2)| <= 2 |dy|, |grad_out| <= 3
+    assert (grad - reference).abs().max().item() <= 3 * 2 * TANH_BOUND  # |d(1 - y^2)| <= 2 |dy|, |grad_out| <= 3
 
 
 def test_fast_tanh_runs_under_vmap_and_leaves_its_input_alone():
-    x = torch.randn(3, 5, 4)
+    x = torch.randn(3, 5, 4, generator=torch.Generator().manual_seed(3))
     before = x.clone()
-    assert torch.allclose(torch.vmap(fast_tanh)(x), torch.tanh(x), atol=2.4e-7, rtol=0)
+    assert torch.allclose(torch.vmap(fast_tanh)(x), torch.tanh(x), atol=TANH_BOUND, rtol=0)
     assert torch.equal(x, before)
 
 
 def test_swap_tanh_replaces_every_tanh_module_and_keeps_the_weights():
     net = torch.nn.Sequential(torch.nn.Linear(3, 4), torch.nn.Tanh(), torch.nn.Sequential(torch.nn.Linear(4, 4),
                                                                                           torch.nn.Tanh()), torch.nn.ReLU())
+    generator = torch.Generator().manual_seed(11)
+    with torch.no_grad():  # weights of at most 0.5: a tanh's rounding moves the output by at most 2 x its own
+        for parameter in net.parameters():
+            parameter.copy_(torch.rand(parameter.shape, generator=generator) - 0.5)
     state = {key: value.clone() for key, value in net.state_dict().items()}
-    x = torch.randn(7, 3)
+    x = torch.randn(7, 3, generator=generator)
     before = net(x)
     assert swap_tanh(net) == 2
     assert [type(module).__name__ for module in net.modules()].count("FastTanh") == 2
     assert not any(isinstance(module, torch.nn.Tanh) for module in net.modules())
     assert all(torch.equal(state[key], value) for key, value in net.state_dict().items())
-    assert (net(x) - before).abs().max().item() <= 1e-6
+    assert (net(x) - before).abs().max().item() <= 4 * TANH_BOUND
     assert list(FastTanh().parameters()) == []
 
 

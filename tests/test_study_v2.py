@@ -24,7 +24,8 @@ from experiments.study import (
     run_folder,
     train_command,
 )
-from experiments.study.runner import GITIGNORE, commit_run, planned_runs, publish_run, run_study
+from experiments.study.runner import GITIGNORE, planned_runs, publish_run, run_study
+from training.commits import commit_paths
 from training.stopping import parse_stop_rule
 
 # -- the declared file ---------------------------------------------------------------------------
@@ -382,7 +383,7 @@ def test_a_run_published_but_not_committed_is_committed_by_the_next_invocation(t
     assert run_study(study, runs, commit=True, python=str(python), progress=False) == 0
     assert "committed now" in capsys.readouterr().out
     assert _git_log(repo)[0] == "study study_tiny run only/ppo/seed_0: finished (records)"
-    assert not commit_run([runs], "again")  # nothing new: no empty commit
+    assert not commit_paths([runs], "again")  # nothing new: no empty commit
 
 
 def test_a_method_whose_search_has_not_run_waits(tmp_path, capsys):

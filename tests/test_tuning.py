@@ -284,3 +284,55 @@ def test_swarm_train_tuned_from_trains_with_the_chosen_values_and_records_them(f
     assert hp["eval"]["seed"] == 2000  # the run selects on its own range, not the tuning seeds
     with pytest.raises(SystemExit):
         train.main([*argv[:-2], "--scenario", "four_nodes_10", "--overwrite", "--tuned-from", str(out)])
+
+
+def test_commit_commits_each_finished_trial_and_best_yml_and_leaves_the_models_out(tmp_path, finished):
+    """``--commit``: one commit per finished trial (study.db and the trial's records, no model),
+    then best.yml; a search folder that git ignores is refused before any trial runs."""
+    import subprocess
+
+    from helpers import git_repo
+
+    def git(*args):
+        return subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True, check=True).stdout
+
+    repo = git_repo(tmp_path / "repo")
+    path = write_search(tmp_path)
+    out = repo / "runs" / "tune_tiny"
+    (repo / "staged.txt").write_text("not mine")
+    git("add", "staged.txt")  # something else staged: it stays out of the search's commits
+    best = tuning.run_search(path, out, progress=False, commit=True)
+    subjects = git("log", "--format=%s").splitlines()[:4]
+    scores = [f"{t.value:.4f}" for t in trials_of(out)]
+    assert subjects == [f"search tiny: finished, best trial {best['best_trial']} (score {best['score']:.4f}): best.yml",
+                        *(f"search tiny: trial {k} finished, score {scores[k]} (records)" for k in (2, 1, 0))]
+    committed = set(git("ls-tree", "-r", "--name-only", "HEAD").splitlines())
+    assert {"runs/tune_tiny/study.db", "runs/tune_tiny/best.yml", "runs/tune_tiny/.gitignore",
+            "runs/tune_tiny/trials/trial_0000/evaluations.yml", "runs/tune_tiny/trials/trial_0002/args.yml"} <= committed
+    assert (out / "trials" / "trial_0000" / "model.zip").is_file()
+    assert not any(name.endswith((".zip", ".pt", ".pkl")) for name in committed)
+    assert "staged.txt" not in committed and git("diff", "--cached", "--name-only").split() == ["staged.txt"]
+    assert best["hyperparams"] == finished[2]["hyperparams"]  # committing changes nothing in the search
+    # an ignored folder: refused, naming the rule to add, before anything runs
+    (repo / ".gitignore").write_text("/ignored/\n")
+    with pytest.raises(tuning.SearchFileError, match=r"git ignores .*ignored.*'!/ignored/tune/' .*another --out"):
+        tuning.run_search(path, repo / "ignored" / "tune", progress=False, commit=True)
+    assert not (repo / "ignored" / "tune" / tuning.STUDY_FILE).exists()
+
+
+def test_commit_on_resume_first_commits_what_an_earlier_session_finished(tmp_path):
+    import subprocess
+
+    from helpers import git_repo
+
+    repo = git_repo(tmp_path / "repo")
+    path = write_search(tmp_path, n_trials=2)
+    out = repo / "tune"
+    hours = iter(range(100))  # one hour per look: trial 0 runs, then the time is up
+    assert tuning.run_search(path, out, progress=False, max_hours=1.5, clock=lambda: 3600.0 * next(hours)) is None
+    tuning.run_search(path, out, progress=False, commit=True)
+    log = subprocess.run(["git", "-C", str(repo), "log", "--format=%s", "--name-only"], capture_output=True,
+                         text=True, check=True).stdout
+    earlier = log[log.index("search tiny: trials finished earlier (records)"):log.index("root")]
+    assert "tune/trials/trial_0000/evaluations.yml" in earlier and "trial_0001" not in earlier
+    assert log.index("trial 1 finished") < log.index("trials finished earlier")  # newest first

@@ -2,7 +2,7 @@
 
 Usage::
 
-    swarm-tune training/searches/ppo.yml --out runs/tune_ppo [--max-hours H] [--no-progress]
+    swarm-tune training/searches/ppo.yml --out runs/tune_ppo [--max-hours H] [--commit] [--no-progress]
 
 The search file (YAML, committed before its results; :func:`load_search`) declares the method
 (``backend``, ``algo``, ``scenario``), the search space per hyperparameter (dotted ``--hp`` keys:
@@ -25,6 +25,10 @@ the trial counts; ``swarm-train --tuned-from OUT`` trains with them and records 
 ``--max-hours H`` stops between trials (exit status 0, resumable as above): before a trial, when
 ``H`` hours have passed or the longest trial so far (its ``wall_s``, else its ``timing.yml``)
 would not fit in what is left, so a session's end does not cut a trial and throw its hours away.
+``--commit`` commits, as each trial finishes, ``study.db`` and that trial's records (its folder
+less what ``OUT/.gitignore`` leaves out: the models and BenchMARL's folders), at the end
+``best.yml``, and at the start whatever an earlier session finished but did not commit, so a
+search spans sessions and machines (:mod:`training.commits`; ``OUT`` must not be git-ignored).
 Exit status: 0 done (or stopped by ``--max-hours``), 2 a refused search file or folder, 130 Ctrl-C
 (resumable).
 """
@@ -42,6 +46,9 @@ from typing import Any, NoReturn
 
 import yaml
 
+from swarm_env.files import atomic_write_text
+
+from .commits import CommitError, check_committable, commit_paths
 from .extras import MissingExtraError, require_extra
 from .run_folder import read_yaml, write_yaml
 from .tuned import BEST_FILE, sha256_file
@@ -57,6 +64,15 @@ TUNING_SEEDS = range(1000, 2000)
 
 STUDY_FILE = "study.db"
 TRIALS_DIR = "trials"
+GITIGNORE = """# written by swarm-tune: a search's result is study.db and best.yml, and each finished trial's
+# records (evaluations, args, timing); not the trials' models nor BenchMARL's experiment folders
+trials/*/benchmarl/
+trials/*/checkpoints/
+trials/*/*.zip
+trials/*/*.pt
+trials/*/*.pkl
+"""
+"""``OUT/.gitignore`` (written when missing): what ``--commit`` leaves out of a trial's folder."""
 
 PRUNERS = {
     "none": {},
@@ -370,12 +386,31 @@ def _longest_trial_s(study: Any, out: Path) -> float | None:
     return max(times) if times else None
 
 
+def _finished_folders(study: Any, out: Path) -> list[Path]:
+    """The folders of the trials that finished (complete, pruned or failed; not interrupted)."""
+    from optuna.trial import TrialState
+
+    states = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)
+    return [out / str(t.user_attrs["run_folder"]) for t in study.get_trials(deepcopy=False, states=states)
+            if t.user_attrs.get("run_folder") and not t.user_attrs.get("interrupted", False)
+            and (out / str(t.user_attrs["run_folder"])).is_dir()]
+
+
+def _trial_outcome(trial: Any) -> str:
+    """How a finished trial ended, for its commit message."""
+    if trial.value is not None:
+        return f"score {trial.value:.4f}"
+    return str(trial.state.name.lower()) + (f" ({trial.user_attrs['error']})" if trial.user_attrs.get("error") else "")
+
+
 def run_search(search_path: str | Path, out: str | Path, progress: bool = True, max_hours: float | None = None,
-               clock: Callable[[], float] = time.monotonic) -> dict[str, Any] | None:
+               commit: bool = False, clock: Callable[[], float] = time.monotonic) -> dict[str, Any] | None:
     """Run (or resume) the search declared in ``search_path`` in the folder ``out``; returns
     ``best.yml``, or None when ``max_hours`` stopped it between trials (module docstring).
-    Raises :class:`SearchFileError` for a bad file or a folder of another search,
-    KeyboardInterrupt when a trial was interrupted (the study resumes from ``out``)."""
+    With ``commit`` each finished trial's records are committed as it finishes.
+    Raises :class:`SearchFileError` for a bad file, a folder of another search or (``commit``)
+    one outside a repository or ignored by it, :class:`training.commits.CommitError` when a
+    commit fails, KeyboardInterrupt when a trial was interrupted (the study resumes from ``out``)."""
     import optuna
     from optuna.trial import TrialState
 
@@ -386,6 +421,14 @@ def run_search(search_path: str | Path, out: str | Path, progress: bool = True, 
     search = load_search(search_path)
     digest = sha256_file(search_path)
     out.mkdir(parents=True, exist_ok=True)
+    if commit:
+        try:
+            check_committable(out, STUDY_FILE, "--out")
+        except ValueError as exc:
+            raise SearchFileError(str(exc)) from None
+    ignore = out / ".gitignore"
+    if not ignore.is_file():
+        atomic_write_text(ignore, GITIGNORE)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     storage = f"sqlite:///{(out / STUDY_FILE).resolve()}"
     study = optuna.create_study(study_name=search["method"], storage=storage, direction="minimize",
@@ -400,6 +443,10 @@ def run_search(search_path: str | Path, out: str | Path, progress: bool = True, 
     for trial in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):  # a killed swarm-tune's
         optuna.trial.Trial(study, trial._trial_id).set_user_attr("interrupted", True)
         study.tell(trial.number, state=TrialState.FAIL)
+    label = f"search {search['method']}"
+    records = [out / STUDY_FILE, ignore]
+    if commit and commit_paths([*records, *_finished_folders(study, out)], f"{label}: trials finished earlier (records)"):
+        print(f"{PROG}: committed the trials an earlier session finished", flush=True)
     sampler = search["sampler"]
     while True:
         counts = _counts(study)
@@ -422,10 +469,17 @@ def run_search(search_path: str | Path, out: str | Path, progress: bool = True, 
             _run_trial(study, search, out, progress)
         except _Interrupted:
             raise KeyboardInterrupt from None
+        if commit:
+            trial = study.get_trials(deepcopy=False)[-1]
+            commit_paths([*records, out / str(trial.user_attrs["run_folder"])],
+                         f"{label}: trial {trial.number} finished, {_trial_outcome(trial)} (records)")
     if not study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)):
         raise SearchFileError(f"{search_path}: none of its {search['n_trials']} trials completed (all pruned or failed)")
     record = best_record(study, search, search_path, out)
     write_yaml(out / BEST_FILE, record)
+    if commit:
+        commit_paths([*records, out / BEST_FILE], f"{label}: finished, best trial {record['best_trial']} "
+                     f"(score {record['score']:.4f}): {BEST_FILE}")
     return record
 
 
@@ -440,6 +494,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", required=True, help="search folder: study.db, trials/, best.yml; the same --out resumes")
     parser.add_argument("--max-hours", type=float, default=None, metavar="H", help="stop between trials once H hours "
                         "have passed, or when the next trial would not fit in what is left (the longest trial so far)")
+    parser.add_argument("--commit", action="store_true", help="git-commit study.db and each finished trial's "
+                        "records as it finishes, and best.yml at the end (--out must not be git-ignored)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bars in the trials")
     args = parser.parse_args(argv)
     try:
@@ -447,8 +503,9 @@ def main(argv: list[str] | None = None) -> int:
     except MissingExtraError as exc:
         stop(str(exc))
     try:
-        record = run_search(args.search, args.out, progress=not args.no_progress, max_hours=args.max_hours)
-    except (SearchFileError, OSError) as exc:
+        record = run_search(args.search, args.out, progress=not args.no_progress, max_hours=args.max_hours,
+                            commit=args.commit)
+    except (SearchFileError, OSError, CommitError) as exc:
         stop(str(exc))
     except KeyboardInterrupt:
         stop(f"interrupted; continue with: {PROG} {shlex.quote(args.search)} --out {shlex.quote(args.out)}", status=130)

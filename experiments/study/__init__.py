@@ -42,7 +42,7 @@ from .report import (
     worse,
 )
 from .ship import SHIP_LEFT_OUT, ship_run
-from .runner import RUN_RECORD, PlannedRun, commit_run, planned_runs, publish_run, run_study, waiting_on
+from .runner import RUN_RECORD, PlannedRun, planned_runs, publish_run, run_study, waiting_on
 from .spec import (
     DEFAULT_STUDY,
     DEFAULT_STUDY_V2,
@@ -63,7 +63,6 @@ __all__ = [
     "RUN_RECORD",
     "PlannedRun",
     "ablation_study",
-    "commit_run",
     "planned_runs",
     "publish_run",
     "run_study",

@@ -57,12 +57,13 @@ from typing import Any
 import yaml
 
 from swarm_env.files import atomic_directory, atomic_write_text
+from training.commits import check_committable, commit_paths
 
 from .spec import Method, Study, Track
 from .train import PROG, claimed, run_folder, run_state, train_command
 
 __all__ = ["CARRY_RECORD", "GITIGNORE", "LEFT_OUT", "RUN_RECORD", "UNFINISHED", "PlannedRun", "carry_run",
-           "commit_run", "planned_runs", "publish_run", "restore_run", "run_study", "waiting_on"]
+           "planned_runs", "publish_run", "restore_run", "run_study", "waiting_on"]
 
 RUN_RECORD = "run.yml"
 """The runner's record in a finished run's study folder; its presence marks the run finished."""
@@ -188,30 +189,6 @@ def _carried_parts(work: Path) -> list[dict[str, Any]]:
     return list((yaml.safe_load(record.read_text()) or {}).get("parts", [])) if record.is_file() else []
 
 
-def _git(repo: Path, *args: str) -> str:
-    done = subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True)
-    if done.returncode != 0:
-        raise RuntimeError(f"git {' '.join(args)} in {repo} failed ({done.returncode}): {done.stderr.strip()}")
-    return done.stdout
-
-
-def commit_run(paths: Sequence[Path], message: str) -> bool:
-    """``git add`` and ``git commit`` exactly ``paths`` (nothing else staged goes in) in the
-    repository holding them; False when they hold nothing new to commit."""
-    first = Path(paths[0]).resolve()
-    repo = Path(_git(first if first.is_dir() else first.parent, "rev-parse", "--show-toplevel").strip())
-    names = [os.path.relpath(Path(p).resolve(), repo) for p in paths]
-    # a path gone from the disk goes in only if git tracks it (its removal is then committed)
-    names = [n for n in names if (repo / n).exists() or _git(repo, "ls-files", "--", n).strip()]
-    if not names:
-        return False
-    _git(repo, "add", "-A", "--", *names)  # -A: a path removed (a carried run, finished now) is committed removed
-    if not _git(repo, "status", "--porcelain", "--", *names).strip():
-        return False
-    _git(repo, "commit", "-q", "-m", message, "--", *names)
-    return True
-
-
 def _recorded_wall_s(target: Path) -> float | None:
     record = target / RUN_RECORD
     if not record.is_file():
@@ -279,21 +256,6 @@ def _stop_group(child: subprocess.Popen) -> None:
             continue
 
 
-def _check_committable(study_folder: Path) -> None:
-    """ValueError unless ``study_folder`` lies in a git repository that does not ignore it
-    (``--commit`` would fail after the first run otherwise)."""
-    try:
-        repo = _git(study_folder, "rev-parse", "--show-toplevel").strip()
-    except RuntimeError as exc:
-        raise ValueError(f"--commit: {study_folder} is not inside a git repository ({exc})") from None
-    probe = os.path.relpath((study_folder / RUN_RECORD).resolve(), repo)
-    ignored = subprocess.run(["git", "-C", repo, "check-ignore", "-q", "--", probe], capture_output=True)
-    if ignored.returncode == 0:
-        raise ValueError(f"--commit: git ignores {study_folder} (git check-ignore {probe}); add a rule such as "
-                         f"'!/{os.path.relpath(study_folder.resolve(), repo)}/' to {repo}/.gitignore, or choose "
-                         "another --runs")
-
-
 def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tracks: Sequence[str] = (),
               python: str = sys.executable, commit: bool = False, max_hours: float | None = None,
               carry_over: bool = False, dry_run: bool = False, progress: bool = True,
@@ -309,7 +271,7 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
     runs = planned_runs(study, only, tracks)
     study_folder.mkdir(parents=True, exist_ok=True)
     if commit and not dry_run:
-        _check_committable(study_folder)
+        check_committable(study_folder, RUN_RECORD, "--runs")
     work_root = study_folder / WORK
     ignore = study_folder / ".gitignore"
     if not ignore.is_file():
@@ -323,7 +285,7 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
         for run in runs:
             target = run_folder(study_folder, run.track, run.method, run.seed)
             if (target / RUN_RECORD).is_file():
-                if commit and not dry_run and commit_run([target, ignore], f"{label} run {run.name}: finished (records)"):
+                if commit and not dry_run and commit_paths([target, ignore], f"{label} run {run.name}: finished (records)"):
                     print(f"{target}: finished in an earlier session, committed now", flush=True)
                 else:
                     print(f"{target}: finished, skipped", flush=True)
@@ -368,7 +330,7 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
                             print(f"{PROG} run: {exc}", flush=True)
                             return 0
                         if commit:
-                            commit_run([carried, ignore], f"{label} run {run.name}: carried over to the next session "
+                            commit_paths([carried, ignore], f"{label} run {run.name}: carried over to the next session "
                                        f"(at {(yaml.safe_load((carried / 'status.yml').read_text()) or {}).get('timesteps', 0)}"
                                        " robot-steps)")
                         print(f"{carried}: carried over and {'committed' if commit else 'written'}; the next "
@@ -401,7 +363,7 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
             if was_carried:
                 shutil.rmtree(carried)  # finished: the carried copy goes (and, with --commit, from git too)
             if commit:
-                commit_run([target, ignore, *([carried] if was_carried else [])],
+                commit_paths([target, ignore, *([carried] if was_carried else [])],
                            f"{label} run {run.name}: finished ({record['timesteps']} robot-steps, {record['wall_s']} s)")
             print(f"{target}: finished and {'committed' if commit else 'written'}", flush=True)
             bar.update(1)

@@ -50,7 +50,8 @@ from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import atomic_path
-from swarm_env.metrics import EPISODE_METRICS, EpisodeMetric, EpisodeSummary, episode_metrics, restricted_convergence_times
+from swarm_env.metrics import (EPISODE_METRICS, EpisodeMetric, EpisodeSummary, episode_metrics,
+                               restricted_convergence_times, typed_episode_metrics)
 
 from .commands import SuggestingParser, add_command, command_main, did_you_mean
 from .configs import build_config, parse_assignments
@@ -75,6 +76,7 @@ from .stats import (
     paired_difference,
     restricted_median,
     stat,
+    wilson_ci95,
 )
 
 __all__ = [
@@ -196,10 +198,20 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
     # every registry metric, in its order: mean and t-interval unless it has a block of its own
     blocks = {name: special[name] if name in special else stat([metric.value(x) for x in s])
               for name, metric in EPISODE_METRICS.items()}
-    # a swarm of several robot types: its metrics by type after them (swarm_env.metrics.typed_episode_metrics)
-    for name in s[0].typed():
-        blocks[name] = stat([x.typed()[name] for x in s])
+    # a swarm of several robot types: its metrics by type after them (swarm_env.metrics.typed_episode_metrics);
+    # a type's settled fraction gets the team's Wilson block
+    for name, metric in typed_episode_metrics(results[0].type_names).items():
+        values = [x.typed()[name] for x in s]
+        blocks[name] = _settled_block(values) if metric.unit == "fraction" else stat(values)
     return blocks
+
+
+def _settled_block(flags: Sequence[float]) -> dict[str, Any]:
+    """A settled fraction over episodes (flags 0 / 1): mean and Wilson 95 % interval, with the
+    counts, as the aggregate's ``success_rate``."""
+    n, k = len(flags), int(round(sum(flags)))
+    low, high = wilson_ci95(k, n)
+    return {**estimate(k / n, low, high), "interval": "wilson", "n_converged": k, "n_episodes": n}
 
 
 # ----------------------------------------------------------------------------------------------

@@ -54,7 +54,11 @@ inter-node stability           population standard deviation over time (``ddof=0
 by type (several types only)   ``collisions_type_A_B``: robot-robot contacts begun between a
                                robot of type A and one of type B; ``energy_j_type_A``: the
                                energy of the robots of type A, J (:func:`typed_episode_metrics`;
-                               they sum to ``collisions`` and ``energy_j``).  With typed slots
+                               they sum to ``collisions`` and ``energy_j``);
+                               ``success_rate_type_A``: whether the robots of type A settled,
+                               the convergence rule above applied to the deviation of type A
+                               (:func:`group_deviation`: ``D`` over A's robots only), so the
+                               group of every robot gives ``success_rate``.  With typed slots
                                the optimal deviation ``D*`` minimises over the permutations that
                                keep every robot on a slot of its type
 =============================  =================================================================
@@ -108,6 +112,7 @@ __all__ = [
     "EPISODE_METRICS",
     "SCORED_METRICS",
     "episode_metrics",
+    "group_deviation",
     "type_pairs",
     "typed_episode_metrics",
     "EpisodeMetric",
@@ -235,6 +240,38 @@ def slot_distances(positions_m: np.ndarray, slots_m: np.ndarray) -> np.ndarray:
 def deviation_fixed(positions_m: np.ndarray, slots_m: np.ndarray) -> float:
     """Mean distance of the robots to their own slots, m (the paper's deviation)."""
     return float(slot_distances(positions_m, slots_m).mean())
+
+
+def group_deviation(slot_distance_m: np.ndarray, group_members: Sequence[np.ndarray]) -> np.ndarray:
+    """(M, G) deviation of each robot group, m: ``D`` restricted to the group, the mean over the
+    group's robots of their slot distances (the same reduction as the team's ``D``, so a group of
+    every robot in index order gives the team's deviation of C-ordered rows bit for bit).
+
+    ``slot_distance_m``: (M, N) slot distances ``e_i`` of M copies, m; ``group_members``: G index
+    arrays into the N robots (each group's robots, in index order).  An empty group gets nan
+    (never settled)."""
+    distances = np.asarray(slot_distance_m)
+    out = np.empty((distances.shape[0], len(group_members)))
+    for column, members in enumerate(group_members):  # a loop over the few groups (robot types)
+        with np.errstate(invalid="ignore"):  # an empty group: 0 / 0 = nan, said above
+            # C order as the team's (M, N) rows: fancy indexing gives F order, whose sums round otherwise
+            out[:, column] = np.add.reduce(np.ascontiguousarray(distances[:, members]), axis=1) / len(members)
+    return out
+
+
+def unsettled_through(last_unsettled: np.ndarray | int, deviation: np.ndarray, tol_m: float,
+                      sample: np.ndarray | int) -> np.ndarray:
+    """The streaming form of :func:`convergence_time`: the index of the last sample not below
+    ``tol_m`` after sample ``sample`` of deviation ``deviation`` (m), given the index before it
+    (-1: none yet).  A sample at or above the tolerance (or nan) unsettles the episode up to it.
+    Any shape that broadcasts (the team's (M,), the groups' (M, G) with ``sample`` (M, 1))."""
+    return np.where(deviation < tol_m, last_unsettled, sample)
+
+
+def settled_at_end(last_unsettled: np.ndarray | int, samples: np.ndarray | int) -> np.ndarray:
+    """Whether an episode of ``samples`` samples settled (:func:`convergence_time`'s converged
+    flag): its last sample is below the tolerance, given :func:`unsettled_through`'s index."""
+    return np.asarray(last_unsettled) != np.asarray(samples) - 1
 
 
 def deviation_optimal(
@@ -632,8 +669,10 @@ def typed_episode_metrics(type_names: Sequence[str]) -> dict[str, EpisodeMetric]
     """The episode metrics by robot type of a swarm of the types ``type_names`` (the observed
     types, :attr:`swarm_env.ObsLayout.robot_types`): ``collisions_type_A_B``, the robot-robot
     contacts begun between a robot of type A and one of type B (A before B in ``type_names``;
-    their sum is ``collisions``), and ``energy_j_type_A``, the energy the robots of type A used,
-    J (their sum is ``energy_j``).  Empty for one type, so a homogeneous swarm's metrics are
+    their sum is ``collisions``), ``energy_j_type_A``, the energy the robots of type A used,
+    J (their sum is ``energy_j``), and ``success_rate_type_A`` (key ``success_type_A``), whether
+    the robots of type A settled: ``success_rate``'s rule on their own deviation
+    (:func:`group_deviation`).  Empty for one type, so a homogeneous swarm's metrics are
     :data:`EPISODE_METRICS` alone."""
     if len(type_names) < 2:
         return {}
@@ -647,6 +686,12 @@ def typed_episode_metrics(type_names: Sequence[str]) -> dict[str, EpisodeMetric]
         name = f"energy_j_type_{kind}"
         metrics.append(EpisodeMetric(name, "by_type", "J", f"energy, type {kind} (J)", "lower", name,
                                      f"energy of the robots of type {kind}, J", digits=1, by_type=True))
+    team_success = EPISODE_METRICS["success_rate"]
+    for kind in type_names:
+        metrics.append(EpisodeMetric(
+            f"{team_success.name}_type_{kind}", "by_type", team_success.unit, f"{team_success.label}, type {kind}",
+            team_success.better, f"{team_success.key}_type_{kind}",
+            f"fraction of episodes in which the robots of type {kind} settled", digits=team_success.digits, by_type=True))
     return {metric.name: metric for metric in metrics}
 
 
@@ -749,6 +794,11 @@ class EpisodeLedger:
         self._type_pair_contacts = np.zeros((m, t * (t + 1) // 2), dtype=np.int64)
         self._robot_energy_j = np.zeros((m, n) if t else (m, 0))
         """Each robot's energy since its copy's start, J (summed by type in :meth:`summary`)."""
+        self._type_members = ([np.flatnonzero(self._robot_type == k) for k in range(t)]
+                              if t and self._robot_type is not None else [])
+        """Each type's robot indices (the groups of :func:`group_deviation`)."""
+        self._last_unsettled_by_type = np.full((m, t), -1, dtype=np.int64)
+        """The team's ``_last_unsettled`` of each type's own deviation (its settled flag)."""
 
     def start(
         self,
@@ -771,7 +821,10 @@ class EpisodeLedger:
         for row, copy in enumerate(index.tolist()):
             self._first[copy] = (positions[row].copy(), slots[row].copy(), float(deviation[row]))
         self._samples[index] = 1
-        self._last_unsettled[index] = np.where(deviation < self.tol_m, -1, 0)
+        self._last_unsettled[index] = unsettled_through(-1, deviation, self.tol_m, 0)
+        if self._type_members:
+            by_type = group_deviation(np.asarray(slot_distance_m).reshape(index.size, n), self._type_members)
+            self._last_unsettled_by_type[index] = unsettled_through(-1, by_type, self.tol_m, 0)
         self._path_m[index] = 0.0
         self._near_miss[index] = 0
         self._collisions[index] = 0
@@ -813,7 +866,7 @@ class EpisodeLedger:
         Returns the step's (M,) deviation and minimum separation."""
         m, n = self.n_copies, self.n_robots
         if self.type_names:
-            self._record_by_type(contact_pairs, robot_energy_j)
+            self._record_by_type(contact_pairs, robot_energy_j, slot_distance_m)
         self._path_m += np.asarray(path_increment_m).reshape(m, n)
         self._near_miss += near_miss_events
         self._collisions += collisions
@@ -822,15 +875,16 @@ class EpisodeLedger:
         self._packets_offered += packets_offered
         self._age_sum_s += age_of_information_s
         deviation, separation = self._deviation_and_separation(slot_distance_m, nearest_m, m)
-        # a sample at or above the tolerance (or nan) unsettles the episode up to it
-        self._last_unsettled = np.where(deviation < self.tol_m, self._last_unsettled, self._samples)
+        self._last_unsettled = unsettled_through(self._last_unsettled, deviation, self.tol_m, self._samples)
         self._samples += 1
         np.minimum(self._min_separation_m, separation, out=self._min_separation_m)
         self._recent.append((np.asarray(positions_m).reshape(m, n, 2), np.asarray(slots_m).reshape(m, n, 2), deviation))
         return deviation, separation
 
-    def _record_by_type(self, contact_pairs: np.ndarray | None, robot_energy_j: np.ndarray | None) -> None:
-        """Add one step's contacts by type pair and energy by type of every copy."""
+    def _record_by_type(self, contact_pairs: np.ndarray | None, robot_energy_j: np.ndarray | None,
+                        slot_distance_m: np.ndarray) -> None:
+        """Add one step's contacts by type pair, energy by type and each type's deviation (its
+        settled bookkeeping, before :meth:`record` counts the sample) of every copy."""
         m, n = self.n_copies, self.n_robots
         if self._robot_type is None or contact_pairs is None or robot_energy_j is None:
             raise ValueError("EpisodeLedger.record: a swarm of several types needs robot_type at construction and "
@@ -842,13 +896,17 @@ class EpisodeLedger:
             code = (rows[:, 0] // n) * pairs + self._pair_code[kinds[:, 0], kinds[:, 1]]
             self._type_pair_contacts += np.bincount(code, minlength=m * pairs).reshape(m, pairs)
         self._robot_energy_j += np.asarray(robot_energy_j, dtype=np.float64).reshape(m, n)
+        by_type = group_deviation(np.asarray(slot_distance_m).reshape(m, n), self._type_members)
+        self._last_unsettled_by_type = unsettled_through(self._last_unsettled_by_type, by_type, self.tol_m,
+                                                         self._samples[:, np.newaxis])
 
     def _by_type(self, copy: int) -> tuple[tuple[str, float], ...]:
         """Copy ``copy``'s metrics by type, in the order of :func:`typed_episode_metrics`."""
         if not self.type_names:
             return ()
         energy = np.bincount(self._robot_type, weights=self._robot_energy_j[copy], minlength=len(self.type_names))
-        values = [*self._type_pair_contacts[copy].tolist(), *energy.tolist()]
+        settled = settled_at_end(self._last_unsettled_by_type[copy], self._samples[copy])
+        values = [*self._type_pair_contacts[copy].tolist(), *energy.tolist(), *settled.astype(float).tolist()]
         return tuple(zip(typed_episode_metrics(self.type_names), (float(v) for v in values)))
 
     def _deviation_and_separation(
@@ -887,7 +945,7 @@ class EpisodeLedger:
             raise ValueError(f"copy {copy} has no episode: start() it first")
         positions, slots, deviation = self._final_window(copy)
         last_unsettled = int(self._last_unsettled[copy])
-        converged = last_unsettled != samples - 1
+        converged = bool(settled_at_end(last_unsettled, samples))
         time_s = (last_unsettled + 1) * self.dt_s if converged else math.nan
         return EpisodeSummary(
             deviation_m=float(deviation.mean()),

@@ -33,8 +33,8 @@ def test_the_csv_of_a_typed_swarm_has_the_metrics_by_type_and_they_add_up(tmp_pa
     write_csv(tmp_path / "typed.csv", results)
     header, rows = _rows(tmp_path / "typed.csv")
     typed = list(typed_episode_metrics(kinds))
-    assert header == [*_CSV_FIELDS, *typed]  # the team's columns as ever, then contacts by type pair, energy by type
-    assert len(typed) == 6 + 3 and len(rows) == 4
+    assert header == [*_CSV_FIELDS, *typed]  # the team's columns as ever, then contacts by type pair, energy, settled by type
+    assert len(typed) == 6 + 3 + 3 and len(rows) == 4  # 6 type pairs, then energy and settled flag of 3 types
     for row in rows:
         contacts = sum(int(float(row[name])) for name in typed if name.startswith("collisions_type_"))
         assert contacts == int(row["collisions"])

@@ -1,6 +1,6 @@
 """The paper's controller on the heterogeneous presets beside their homogeneous versions:
-settled fraction, deviation, contacts (by type pair) and energy (by type), on the test seeds
-10500-10599 (issue 35 item 6).
+settled fraction (of the team, then of each type), deviation, contacts (by type pair) and energy
+(by type), on the test seeds 10500-10599 (issue 35 item 6).
 
 Usage::
 
@@ -63,7 +63,7 @@ def _cell(block: dict[str, Any], name: str) -> str:
     """``mean [low, high]`` of one aggregate entry (the settled fraction as k/n too)."""
     entry = block[name]
     mean, (low, high) = entry["mean"], entry["ci95"]
-    if name == "success_rate":
+    if name == "success_rate" or name.startswith("success_rate_type_"):
         return f"{entry['n_converged']}/{entry['n_episodes']} = {mean:.2f} [{low:.2f}, {high:.2f}]"
     digits = 3 if name.startswith("deviation") else 1 if name.startswith("energy") else 2
     return f"{mean:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]"
@@ -81,7 +81,8 @@ def markdown(results: dict[str, dict[str, Any]], episodes: int, seed: int, polic
         hetero = columns[-1]
         lines += [f"## {hetero} beside {columns[0]}", "", "| metric | " + " | ".join(columns) + " |",
                   "|---|" + "---|" * len(columns)]
-        names = [*HEADLINE, *(name for name in results[hetero] if name.startswith(("collisions_type_", "energy_j_type_")))]
+        names = [*HEADLINE, *(name for name in results[hetero]
+                              if name.startswith(("collisions_type_", "energy_j_type_", "success_rate_type_")))]
         for name in names:
             cells = [_cell(results[column], name) if name in results[column] else "-" for column in columns]
             lines.append(f"| {name} | " + " | ".join(cells) + " |")

@@ -336,7 +336,7 @@ class BenchmarlLearner:
     saves_on_interrupt = False
 
     def __init__(self, spec: RunSpec, folder: RunFolder) -> None:
-        from .benchmarl_callbacks import SelectionCallback
+        from .benchmarl_callbacks import EpisodesByType, SelectionCallback
 
         args, hp, config = spec.args, spec.hp, spec.configs[0]
         self.args, self.hp, self.config, self.folder = args, hp, config, folder
@@ -346,11 +346,13 @@ class BenchmarlLearner:
         group_by = str(getattr(args, "group_by", "all"))
         self.callback = SelectionCallback(config, folder, hp["eval"], layout.size,
                                           bool(hp["experiment"].get("share_policy_params", True)), group_by=group_by)
+        # several robot types: the training episodes' metrics by type too (one type: the callbacks as ever)
+        callbacks = [self.callback, *([EpisodesByType()] if len(layout.robot_types) > 1 else [])]
         # a resumed part collects fresh episodes from seeds of its own (its networks come from the checkpoint)
         self.seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1) if args.resume else args.seed
         self.experiment = experiment = build_experiment(
             config, args.algo, hp, self.seed, spec.resolved_args["frames"], bm_folder, tensorboard=not args.no_tb,
-            callbacks=[self.callback], memory=str(parse_policy_memory(getattr(args, "policy_memory", None))),
+            callbacks=callbacks, memory=str(parse_policy_memory(getattr(args, "policy_memory", None))),
             group_by=group_by, fast_tanh=bool(getattr(args, "fast_tanh", False)))
         self.env_timer = _EnvTimer(experiment)
         self.benchmarl_eval_s = 0.0  # BenchMARL's own evaluations

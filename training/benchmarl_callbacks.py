@@ -13,7 +13,13 @@ far is ``best_policy.pt`` (the policy module, written atomically, its sha256 in 
 every evaluation is a row of ``evaluations.yml`` and goes to TensorBoard as
 ``selection/<metric>`` at BenchMARL's iteration (:func:`training.selection.logged_scalars`: with
 several robot types also ``selection/energy_j``, ``selection/collisions_type_A_B`` and
-``selection/energy_j_type_A``).  Imports BenchMARL.
+``selection/energy_j_type_A``).
+
+:class:`EpisodesByType` (a swarm of several robot types only) logs the training episodes'
+metrics by type after each collected batch, as SB3's ``team/`` scalars
+(:class:`training.callbacks.TeamMetrics`): ``team/collisions_type_A_B``, ``team/energy_j_type_A``
+and ``team/success_rate_type_A``, the means over the batch's finished episodes (BenchMARL's
+TensorBoard logger writes the tag ``team_<name>``).  Imports BenchMARL.
 """
 
 from __future__ import annotations
@@ -27,9 +33,42 @@ from swarm_env.files import atomic_path
 
 from .benchmarl_policy import BEST_POLICY_MODULE, BenchmarlController, discrete_outputs
 from .run_folder import RunFolder
-from .selection import Selection, logged_scalars
+from .selection import Selection, logged_scalars, team_means
 
-__all__ = ["SelectionCallback"]
+__all__ = ["EpisodesByType", "SelectionCallback"]
+
+
+def collector_env(experiment: Any) -> Any:
+    """The :class:`swarm_env.torchrl.SwarmTorchRLEnv` under the training collector's transforms
+    (None if the collector has no such env)."""
+    env = getattr(getattr(experiment, "collector", None), "env", None)
+    while env is not None and not hasattr(env, "episodes_by_type"):
+        env = getattr(env, "base_env", None)
+    return env
+
+
+class EpisodesByType(Callback):
+    """Logs the training episodes' metrics by robot type as ``team/<name>`` after each batch (see
+    the module docstring); add it only for a swarm of several types."""
+
+    def __getstate__(self) -> dict[str, Any]:
+        # BenchMARL pickles its callbacks into benchmarl/.../config.pkl at set-up: not the experiment
+        return {**self.__dict__, "experiment": None}
+
+    def on_setup(self) -> None:
+        env = collector_env(self.experiment)
+        if env is not None:
+            env.episodes_by_type = []  # the env keeps each finished episode's metrics by type from now on
+
+    def on_batch_collected(self, batch: Any) -> None:
+        env = collector_env(self.experiment)
+        teams = [] if env is None or env.episodes_by_type is None else env.episodes_by_type
+        if env is not None:
+            env.episodes_by_type = []
+        means = team_means(teams)
+        if means:
+            self.experiment.logger.log({f"team/{name}": value for name, value in means.items()},
+                                       step=self.experiment.n_iters_performed)
 
 
 class SelectionCallback(Callback):

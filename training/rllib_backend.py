@@ -29,8 +29,9 @@ layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the mo
 reads is ``checkpoint/learner_group/learner/rl_module/default_policy``), ``evaluations.yml``
 (:mod:`training.selection`'s format: rule, budget, one row, the final policy on ``eval.episodes``
 seeds from ``eval.seed``), ``tb/``
-(per-iteration returns, losses, throughput; the final evaluation under ``eval/``, with several
-robot types its values by type too: :func:`log_evaluation`),
+(per-iteration returns, losses, throughput; with several robot types the training episodes'
+metrics by type under ``team/``, the names of SB3's: :func:`log_training_episodes`; the final
+evaluation under ``eval/``, with several robot types its values by type too: :func:`log_evaluation`),
 ``timing.yml``.
 
 Loaded policies act deterministically (the Gaussian's mean, clipped to [-1, 1]) on each robot's
@@ -57,9 +58,10 @@ from .hyperparameters import RLLIB_RULES, apply_overrides, check_hyperparams, re
 from .ray_cluster import init_ray, prepare_environment
 from .run_folder import RunFolder, check_layout
 from .run_loop import DISCRETE_HINT, PROG, PeriodicSave, RunSpec, resolved_args, resume_seed
-from .selection import Selection, logged_scalars
+from .selection import Selection, logged_scalars, team_means
 
-__all__ = ["HYPERPARAMS_FILE", "RLlibBackend", "RLlibController", "build_config", "load_policy", "log_evaluation"]
+__all__ = ["HYPERPARAMS_FILE", "RLlibBackend", "RLlibController", "build_config", "load_policy", "log_evaluation",
+           "log_training_episodes"]
 
 HYPERPARAMS_FILE = Path(__file__).with_name("hyperparams") / "rllib.yml"
 CHECKPOINT_DIR = "algorithm"
@@ -159,6 +161,8 @@ class RLlibLearner:
         self.eval_s = 0.0
         self.algo = self.writer = None
         self.selection = Selection([self.config], folder, self.hp["eval"], None)
+        self.several_types = len(swarm_env.obs_layout(self.config).robot_types) > 1
+        """Whether the training episodes' metrics by type are logged (:func:`log_training_episodes`)."""
         self.started = init_ray(self.args.ray_address,
                                 num_cpus=None if self.args.ray_address else max(2, self.hp["env_runners"]))
         self._ray = ray
@@ -211,10 +215,12 @@ class RLlibLearner:
                 self.save_checkpoint()
             row = _row(result, self.sampled, time.perf_counter() - t_learn)
             self.history.append(row)
+            teams = _episodes_by_type(self.algo) if self.several_types else []
             if self.writer is not None:
                 for key, value in row.items():
                     if key != "timesteps" and value is not None:
                         self.writer.add_scalar(key, value, self.sampled)
+                log_training_episodes(self.writer, teams, self.sampled)
             if not self.args.no_progress:
                 print(f"{PROG}: {self.sampled}/{timesteps} robot-steps, return {row.get('rollout/ep_rew_mean')}",
                       flush=True)
@@ -287,6 +293,25 @@ def log_evaluation(writer: Any, row: dict[str, Any], timesteps: int) -> None:
     (:func:`training.selection.logged_scalars`: with several robot types its values by type too)."""
     for name, value in logged_scalars(row).items():
         writer.add_scalar(f"eval/{name}", value, timesteps)
+
+
+def log_training_episodes(writer: Any, teams: list[dict[str, float]], timesteps: int) -> None:
+    """The metrics by robot type of the training episodes of one ``train()`` iteration, ``teams``
+    (one dict per episode, :meth:`swarm_env.metrics.EpisodeSummary.typed`), as their means
+    ``team/<name>`` at ``timesteps`` robot-steps: SB3's ``team/`` names
+    (:class:`training.callbacks.TeamMetrics`, :func:`training.selection.team_means`).  Nothing
+    for an iteration that ended no episode, or a swarm of one type (``teams`` empty)."""
+    for name, value in team_means(teams).items():
+        writer.add_scalar(f"team/{name}", value, timesteps)
+
+
+def _episodes_by_type(algo: Any) -> list[dict[str, float]]:
+    """The metrics by type of the episodes the env runners ended since the last call (each runner
+    empties its env's list: :meth:`training.rllib_runner.SwarmEnvRunner.swarm_episodes_by_type`)."""
+    group = algo.env_runner_group
+    kept = group.foreach_env_runner(lambda runner: runner.swarm_episodes_by_type(),
+                                    local_env_runner=group.num_remote_env_runners() == 0)
+    return [team for runner in kept for team in runner]
 
 
 def _row(result: dict[str, Any], sampled: int, elapsed_s: float) -> dict[str, Any]:

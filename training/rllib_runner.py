@@ -37,6 +37,16 @@ class SwarmEnvRunner(SingleAgentEnvRunner):
         self._swarm_steps += sum(len(episode) for episode in episodes)
         return episodes
 
+    def swarm_episodes_by_type(self) -> list[dict[str, float]]:
+        """The metrics by robot type of the episodes this runner's env ended since the last call
+        (:attr:`training.rllib_env.SwarmRobotsVectorEnv.episodes_by_type`; empty with one type)."""
+        env = getattr(self.env, "unwrapped", None)
+        kept = getattr(env, "episodes_by_type", None)
+        if not kept:
+            return []
+        env.episodes_by_type = []
+        return kept
+
     def swarm_stats(self) -> dict[str, Any]:
         """This runner's node, process, and the robot-steps / env-steps it sampled so far."""
         import ray

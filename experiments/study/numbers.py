@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from swarm_env import obs_layout
 from swarm_env.config import SwarmConfig
 from swarm_env.metrics import episode_metrics, restricted_convergence_times
 
@@ -31,6 +32,9 @@ FINAL_WINDOW_S = 1.0
 FULL_NUMBERS = "full-numbers-1"
 """What a cache name of :func:`full_episodes_job` hashes beside the job: its numbers are
 :func:`full_numbers`' (a change of what they hold gets a new tag)."""
+TYPED_NUMBERS = "typed-numbers-2"
+"""What a cache name of :func:`full_episodes_job` on a swarm of several robot types hashes too:
+its numbers by type (2: with each type's settled flag), so a homogeneous job keeps its entry."""
 
 
 def deviation_type_key(type_name: str) -> str:
@@ -102,9 +106,13 @@ def full_numbers(results: Sequence[Any]) -> dict[str, list[float]]:
 
 def full_episodes_job(config: SwarmConfig, spec: str, seeds: range, cache_dir: Path | None, model: Any = None) -> CachedJob:
     """All of ``seeds`` for one policy in one job, its :func:`full_numbers` cached by config,
-    policy, seeds, the model's file hashes ``model`` and :data:`FULL_NUMBERS`."""
+    policy, seeds, the model's file hashes ``model`` and :data:`FULL_NUMBERS` (with several robot
+    types :data:`TYPED_NUMBERS` too)."""
     job = Job(config, spec, seeds.start, None, len(seeds))
-    cache = None if cache_dir is None else str(cache_dir / cache_name(job, extra={"model": model, "numbers": FULL_NUMBERS}))
+    extra = {"model": model, "numbers": FULL_NUMBERS}
+    if len(obs_layout(config).robot_types) > 1:
+        extra["typed_numbers"] = TYPED_NUMBERS
+    cache = None if cache_dir is None else str(cache_dir / cache_name(job, extra=extra))
     return CachedJob(job, cache)
 
 
@@ -114,9 +122,10 @@ def cached_full_numbers(cached: CachedJob) -> dict[str, list[float]]:
     return cached_numbers(cached, full_numbers)
 
 
-TYPED_PREFIXES = ("deviation_m_type_", "collisions_type_", "energy_j_type_")
-"""The per-episode keys by robot type, in the order the reports list them: deviation of each
-type, contacts of each type pair, energy of each type."""
+TYPED_PREFIXES = (f"{settled_key()}_type_", "deviation_m_type_", "collisions_type_", "energy_j_type_")
+"""The per-episode keys by robot type, in the order the reports list them: the settled flag of
+each type (``success_type_A``, the registry's ``success_rate_type_A``), deviation of each type,
+contacts of each type pair, energy of each type."""
 
 
 def by_type_keys(numbers: dict[str, list[float]]) -> list[str]:

@@ -46,7 +46,7 @@ def by_type_markdown(block: dict[str, Any], reference: str) -> list[str]:
     later = list(block["difference"])
     head = ["metric", f"{reference} (mean over episodes)", *(f"{m} (IQM over runs)" for m in methods),
             *(f"{m} - {block['difference_to']}" for m in later)]
-    lines = ["By robot type: settled fraction and deviation of the team, then deviation (m) of each type, contacts "
+    lines = ["By robot type: settled fraction and deviation of the team, then settled fraction and deviation (m) of each type, contacts "
              "of each type pair and energy (J) of each type; 95 % intervals (the reference: t over episodes; the "
              "methods: bootstrap over runs); (xR): the IQM ratio to the reference.", "", "| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for key in block["metrics"]:

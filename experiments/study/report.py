@@ -198,7 +198,7 @@ def _scenario_block(study: Study, numbers: dict[str, dict[int, dict[str, list[fl
 def by_type_block(numbers: dict[str, dict[int, dict[str, list[float]]]], reference: dict[str, list[float]],
                   reps: int) -> dict[str, Any]:
     """A test scenario's metrics by robot type (``test.by_type``; :func:`.numbers.by_type_keys`:
-    settled fraction, the team's deviation, the deviation of each type, contacts of each type pair,
+    settled fraction, the team's deviation, the settled fraction of each type, the deviation of each type, contacts of each type pair,
     energy of each type), from every run's per-episode :func:`.numbers.full_numbers`:
 
     - ``reference``: the reference's mean over the test episodes with its t-interval (:func:`stat`);

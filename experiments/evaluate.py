@@ -50,8 +50,7 @@ from swarm_env.scenarios import unknown_scenario_message
 from swarm_env.config import parse_assignment
 from swarm_env.episodes import EpisodeResult
 from swarm_env.files import atomic_path
-from swarm_env.metrics import (EPISODE_METRICS, EpisodeMetric, EpisodeSummary, episode_metrics,
-                               restricted_convergence_times, typed_episode_metrics)
+from swarm_env.metrics import EPISODE_METRICS, EpisodeMetric, EpisodeSummary, episode_metrics, restricted_convergence_times
 
 from .commands import SuggestingParser, add_command, command_main, did_you_mean
 from .configs import build_config, parse_assignments
@@ -200,9 +199,10 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
               for name, metric in EPISODE_METRICS.items()}
     # a swarm of several robot types: its metrics by type after them (swarm_env.metrics.typed_episode_metrics);
     # a type's settled fraction gets the team's Wilson block
-    for name, metric in typed_episode_metrics(results[0].type_names).items():
+    settled = f"{EPISODE_METRICS['success_rate'].name}_type_"
+    for name in s[0].typed():
         values = [x.typed()[name] for x in s]
-        blocks[name] = _settled_block(values) if metric.unit == "fraction" else stat(values)
+        blocks[name] = _settled_block(values) if name.startswith(settled) else stat(values)
     return blocks
 
 
@@ -375,7 +375,7 @@ def csv_metrics(results: dict[str, list[EpisodeResult]]) -> list[EpisodeMetric]:
 def write_csv(path: str | Path, results: dict[str, list[EpisodeResult]]) -> None:
     """One row per policy x episode: the episode's :class:`EpisodeSummary` fields, in the registry's
     order, then with several robot types the metrics by type (columns ``collisions_type_A_B``,
-    ``energy_j_type_A``: :func:`csv_metrics`), atomically."""
+    ``energy_j_type_A``, ``success_rate_type_A``: :func:`csv_metrics`), atomically."""
     columns = csv_metrics(results)
     with atomic_path(path) as temporary, open(temporary, "w", newline="") as handle:
         writer = csv.writer(handle)

@@ -209,9 +209,11 @@ def test_ledger_counts_contacts_by_type_pair_and_energy_by_type():
                       contact_pairs=pairs, robot_energy_j=energy)
     first, second = (ledger.summary(c).typed() for c in (0, 1))
     assert first == {"collisions_type_a_a": 2.0, "collisions_type_a_b": 2.0, "collisions_type_b_b": 0.0,
-                     "energy_j_type_a": 6.0, "energy_j_type_b": 8.0}
+                     "energy_j_type_a": 6.0, "energy_j_type_b": 8.0,
+                     "success_rate_type_a": 1.0, "success_rate_type_b": 1.0}  # every robot on its slot: settled
     assert second == {"collisions_type_a_a": 0.0, "collisions_type_a_b": 6.0, "collisions_type_b_b": 0.0,
-                      "energy_j_type_a": 48.0, "energy_j_type_b": 64.0}
+                      "energy_j_type_a": 48.0, "energy_j_type_b": 64.0,
+                      "success_rate_type_a": 1.0, "success_rate_type_b": 1.0}
     metric = typed_episode_metrics(("a", "b"))["energy_j_type_b"]
     assert metric.value(ledger.summary(1)) == 64.0 and metric.unit == "J"
 

@@ -2,7 +2,8 @@
 robot types an ``evaluations.yml`` row carries the team's energy and the metrics by type
 (``collisions_type_A_B``, ``energy_j_type_A``), whose sums are the row's ``collisions`` and
 ``energy_j``; BenchMARL logs them as ``selection/<name>`` scalars and RLlib as ``eval/<name>``,
-the names of SB3's ``team/`` scalars.  A homogeneous swarm's rows and scalars keep their fields."""
+the names of SB3's ``team/`` scalars, and BenchMARL logs its training episodes' metrics by type
+under ``team/`` as SB3 does.  A homogeneous swarm's rows and scalars keep their fields."""
 
 from __future__ import annotations
 
@@ -166,12 +167,23 @@ def test_benchmarl_on_hetero_10_writes_and_logs_the_values_by_type(tmp_path):
         contacts = sum(at_step[name] for name in BY_TYPE if name.startswith("collisions_type_"))
         assert contacts == pytest.approx(at_step["collisions"], abs=1e-5)
         assert sum(at_step[f"energy_j_type_{kind}"] for kind in KINDS) == pytest.approx(at_step[ENERGY_TOTAL], rel=1e-5)
+    # the training episodes' metrics by type, SB3's team/ names (the logger writes team/x as team_x): each batch of
+    # 20 steps of 2 copies ends both copies' episodes (max_cycles 20), so a mean over 2 episodes at iterations 0 and 1
+    team = {tag[len("team_"):]: values for tag, values in scalars.items() if tag.startswith("team_")}
+    assert list(team) == list(typed_episode_metrics(KINDS))
+    for name, values in team.items():
+        assert [step for step, _ in values] == [0, 1]
+        if name.startswith("success_rate_type_"):
+            assert all(value in (0.0, 0.5, 1.0) for _, value in values)
+        if name.startswith("energy_j_type_"):
+            assert all(value > 0.0 for _, value in values)
 
 
 def test_benchmarl_on_a_homogeneous_swarm_writes_and_logs_none(tmp_path):
     rows, scalars = _benchmarl_run(tmp_path, "one_node_4", 4)
     assert [list(row) for row in rows] == [[*PLAIN_ROW, "best"]] * 2
     assert list(_selection_scalars(scalars)) == list(LOGGED_METRICS)
+    assert not any(tag.startswith("team_") for tag in scalars)  # no training episodes' metrics by type
 
 
 def test_sb3_logs_the_evaluations_values_by_type_under_eval(tmp_path):

@@ -65,7 +65,9 @@ def test_full_numbers_by_type_add_up_to_the_team(tmp_path):
         assert energy == pytest.approx(numbers["energy_j"][k], rel=1e-12)
         assert deviation == pytest.approx(numbers["deviation_m"][k], rel=1e-12)  # each robot on its own slot
         assert numbers["success"][k] == numbers["converged"][k]
-    assert by_type_keys(numbers) == ["success", "deviation_m", *(f"deviation_m_type_{n}" for n in kinds),
+    assert all(set(numbers[f"success_type_{name}"]) <= {0.0, 1.0} for name in kinds)  # each type's settled flag
+    assert by_type_keys(numbers) == ["success", "deviation_m", *(f"success_type_{n}" for n in kinds),
+                                     *(f"deviation_m_type_{n}" for n in kinds),
                                      *(k for k in numbers if k.startswith("collisions_type_")),
                                      *(f"energy_j_type_{n}" for n in kinds)]
     # one type: no keys by type
@@ -118,7 +120,8 @@ def test_the_hetero_report_gives_each_method_its_metrics_by_type(tmp_path, monke
     rep = study_mod.make_report(study, runs, cache, workers=1, progress=False, frontier=None)
     block = rep["tracks"]["hetero"]["test"]["short"]["by_type"]
     kinds = ("large", "small", "leader")
-    assert block["metrics"][:5] == ["success", "deviation_m", *(f"deviation_m_type_{k}" for k in kinds)]
+    assert block["metrics"][:8] == ["success", "deviation_m", *(f"success_type_{k}" for k in kinds),
+                                    *(f"deviation_m_type_{k}" for k in kinds)]
     assert sum(k.startswith("collisions_type_") for k in block["metrics"]) == 6  # the 3 x 4 / 2 type pairs
     assert block["difference_to"] == "still" and list(block["difference"]) == ["same"]
     for key in block["metrics"]:
@@ -133,13 +136,14 @@ def test_the_hetero_report_gives_each_method_its_metrics_by_type(tmp_path, monke
         assert difference["p"] == (1.0 if difference["mean"] == 0.0 else 0.0)  # identical runs: nothing to resample
     # the zero controller never settles and spends less than the one that drives to the slots
     still_runs = block["methods"]["still"]["runs"]
-    assert all(run["success"] == 0.0 for run in still_runs.values())
+    assert all(run[key] == 0.0 for run in still_runs.values() for key in ("success", *(f"success_type_{k}" for k in kinds)))
     assert all(run[f"energy_j_type_{k}"] < block["reference"][f"energy_j_type_{k}"]["mean"]
                for run in still_runs.values() for k in kinds)
     # the team's figures as before, beside
     assert set(rep["tracks"]["hetero"]["test"]["short"]["methods"]["same"]["iqm_means"]) == set(study_mod.METRICS)
     text = study_mod.format_markdown(rep)
     assert "By robot type" in text and "| energy_j_type_leader |" in text and "same - still" in text
+    assert "| success_type_leader |" in text
 
 
 def test_a_study_without_types_reports_no_block_by_type():

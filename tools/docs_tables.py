@@ -121,6 +121,13 @@ def infos_markdown() -> str:
         reset = "0" if key.on_reset == "zero" else "measured"
         note = " (safety filter on only)" if key.name in safety else ""
         lines.append(f"| `{key.name}` | `{np.dtype(key.dtype).name}` | {per} | {reset} | {key.meaning}{note} |")
+    lines += [
+        "",
+        "The metrics by robot type of a swarm of several types (contacts by type pair, energy and settled",
+        "flag by type) are no step infos: they are end-of-episode figures of the episode ledger",
+        "(`EpisodeSummary.typed()`), in the training adapters' end-of-episode `team` dict and the",
+        "TensorBoard `team/` scalars; [Robot types](robot_types.md#metrics-by-type) lists where each is logged.",
+    ]
     return "\n".join(lines) + "\n"
 
 

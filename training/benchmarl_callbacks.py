@@ -13,7 +13,7 @@ far is ``best_policy.pt`` (the policy module, written atomically, its sha256 in 
 every evaluation is a row of ``evaluations.yml`` and goes to TensorBoard as
 ``selection/<metric>`` at BenchMARL's iteration (:func:`training.selection.logged_scalars`: with
 several robot types also ``selection/energy_j``, ``selection/collisions_type_A_B`` and
-``selection/energy_j_type_A``).
+``selection/energy_j_type_A``, ``selection/success_rate_type_A``).
 
 :class:`EpisodesByType` (a swarm of several robot types only) logs the training episodes'
 metrics by type after each collected batch, as SB3's ``team/`` scalars
@@ -41,8 +41,11 @@ __all__ = ["EpisodesByType", "SelectionCallback"]
 def collector_env(experiment: Any) -> Any:
     """The :class:`swarm_env.torchrl.SwarmTorchRLEnv` under the training collector's transforms
     (None if the collector has no such env)."""
+    from swarm_env.torchrl import SwarmTorchRLEnv
+
     env = getattr(getattr(experiment, "collector", None), "env", None)
-    while env is not None and not hasattr(env, "episodes_by_type"):
+    # not hasattr: a TransformedEnv reads its base env's attributes, but setting one sets its own
+    while env is not None and not isinstance(env, SwarmTorchRLEnv):
         env = getattr(env, "base_env", None)
     return env
 

@@ -120,7 +120,7 @@ class TqdmProgress(BaseCallback):
 class TeamMetrics(BaseCallback):
     """Logs the team metrics of training episodes (``infos[...]["team"]``) under ``team/``: the
     registry's (:data:`training.sb3_adapter.TEAM_METRICS`) and, with robot types, the metrics by
-    type (``team/collisions_type_A_B``, ``team/energy_j_type_A``), each the mean over the
+    type (``team/collisions_type_A_B``, ``team/energy_j_type_A``, ``team/success_rate_type_A``), each the mean over the
     rollout's finished episodes (:func:`training.selection.team_means`)."""
 
     def _on_rollout_start(self) -> None:

@@ -122,7 +122,7 @@ TEAM_METRICS = (*SCORED_METRICS, "min_separation_m")
 """The registry metrics (:data:`swarm_env.metrics.EPISODE_METRICS`) of ``infos[slot]["team"]``, the
 ``team/`` TensorBoard scalars of ``swarm-train``: those of an ``evaluations.yml`` row.  A swarm of
 several robot types adds its metrics by type (:func:`swarm_env.metrics.typed_episode_metrics`:
-``collisions_type_A_B``, ``energy_j_type_A``) after ``length``."""
+``collisions_type_A_B``, ``energy_j_type_A``, ``success_rate_type_A``) after ``length``."""
 
 
 def vector_engine(config: SwarmConfig, n_copies: int, physics: str = "exact") -> SwarmVectorEnv:

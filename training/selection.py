@@ -124,7 +124,7 @@ def _means(summaries: list[Any], names: tuple[str, ...]) -> dict[str, float]:
 def team_means(teams: list[dict[str, Any]]) -> dict[str, float]:
     """The mean of each team metric over the episodes of ``teams`` (``infos[...]["team"]`` dicts,
     or one score per config of a mix) that report it, in the order the metrics first appear: with
-    robot types the metrics by type (``collisions_type_A_B``, ``energy_j_type_A``) come after the
+    robot types the metrics by type (``collisions_type_A_B``, ``energy_j_type_A``, ``success_rate_type_A``) come after the
     team's, and a mix of configs averages each over the episodes of the configs that have it."""
     keys = list(dict.fromkeys(key for team in teams for key in team))
     return {key: float(np.mean([team[key] for team in teams if key in team])) for key in keys}
@@ -133,7 +133,7 @@ def team_means(teams: list[dict[str, Any]]) -> dict[str, float]:
 def _by_type_means(summaries: list[Any]) -> dict[str, float]:
     """With several robot types: :data:`ENERGY_TOTAL`, then the mean per episode of each metric by
     type (:func:`swarm_env.metrics.typed_episode_metrics`: ``collisions_type_A_B``,
-    ``energy_j_type_A``); empty with one type (the episodes' summaries hold none)."""
+    ``energy_j_type_A``, ``success_rate_type_A``); empty with one type (the episodes' summaries hold none)."""
     names = list(summaries[0].typed()) if summaries else []
     if not names:
         return {}

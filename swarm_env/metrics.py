@@ -113,6 +113,8 @@ __all__ = [
     "SCORED_METRICS",
     "episode_metrics",
     "group_deviation",
+    "settled_at_end",
+    "unsettled_through",
     "type_pairs",
     "typed_episode_metrics",
     "EpisodeMetric",

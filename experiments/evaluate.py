@@ -272,6 +272,12 @@ def _km_cell(block: dict[str, Any]) -> str:
             f"[{beyond if low is None else _num(low)}, {beyond if high is None else _num(high)}]")
 
 
+def _typed_cell(block: dict[str, Any]) -> str:
+    """A table cell of a metric by type: ``mean [low, high]``, a settled fraction as ``k/n = ...`` (as the team's)."""
+    text = _cell(block["mean"], block["ci95"])
+    return f"{block['n_converged']}/{block['n_episodes']} = {text}" if "n_converged" in block else text
+
+
 def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
     """Plain-text table: one row per metric, one column per policy, ``mean [95 % CI]``."""
     labels = list(aggregates)
@@ -290,7 +296,7 @@ def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
     # the metrics by robot type (several types; swarm_env.metrics.typed_episode_metrics), where every column has them
     for name in aggregates[labels[0]]:
         if name not in EPISODE_METRICS and all(name in aggregates[label] for label in labels):
-            rows.append([name, *(_cell(aggregates[label][name]["mean"], aggregates[label][name]["ci95"]) for label in labels)])
+            rows.append([name, *(_typed_cell(aggregates[label][name]) for label in labels)])
     widths = [max(len(r[c]) for r in rows) for c in range(len(rows[0]))]
     lines = ["  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))

@@ -17,7 +17,7 @@ import pytest
 
 import swarm_env
 from experiments.configs import build_config
-from experiments.evaluate import aggregate
+from experiments.evaluate import aggregate, format_table
 from experiments.policies import run_episodes
 from experiments.study.numbers import by_type_keys, full_numbers
 from swarm_env.metrics import (EPISODE_METRICS, EpisodeLedger, group_deviation, settled_at_end, typed_episode_metrics,
@@ -112,6 +112,10 @@ def test_every_output_by_type_carries_each_types_settled_fraction():
         assert entry["interval"] == "wilson" and entry["n_episodes"] == 3
         assert entry["n_converged"] == sum(flags[kind]) and entry["mean"] == pytest.approx(sum(flags[kind]) / 3)
     assert set(block["success_rate"]) == set(block[f"success_rate_type_{kinds[0]}"])
+    table = format_table({"pf": block}).splitlines()
+    for kind in kinds:  # the table's row, with the counts as the team's row has them
+        (row,) = [line for line in table if line.startswith(f"success_rate_type_{kind} ")]
+        assert f" {sum(flags[kind]):.0f}/3 = " in row
     # the study's per-episode numbers and its table by type: each type's settled flag after the team's two rows
     numbers = full_numbers(results)
     assert [numbers[f"success_type_{kind}"] for kind in kinds] == [flags[kind] for kind in kinds]

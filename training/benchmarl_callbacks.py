@@ -39,11 +39,13 @@ __all__ = ["EpisodesByType", "SelectionCallback"]
 
 
 def collector_env(experiment: Any) -> Any:
-    """The :class:`swarm_env.torchrl.SwarmTorchRLEnv` under the training collector's transforms
-    (None if the collector has no such env)."""
+    """The :class:`swarm_env.torchrl.SwarmTorchRLEnv` under the transforms of the env the training
+    episodes run in: the collector's, or BenchMARL's ``rollout_env`` when it collects with
+    gradients (None if there is no such env)."""
     from swarm_env.torchrl import SwarmTorchRLEnv
 
-    env = getattr(getattr(experiment, "collector", None), "env", None)
+    collector = getattr(experiment, "collector", None)
+    env = getattr(collector, "env", None) if collector is not None else getattr(experiment, "rollout_env", None)
     # not hasattr: a TransformedEnv reads its base env's attributes, but setting one sets its own
     while env is not None and not isinstance(env, SwarmTorchRLEnv):
         env = getattr(env, "base_env", None)

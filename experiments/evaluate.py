@@ -75,6 +75,7 @@ from .stats import (
     paired_difference,
     restricted_median,
     stat,
+    wilson_ci95,
 )
 
 __all__ = [
@@ -196,10 +197,21 @@ def aggregate(results: Sequence[EpisodeResult]) -> dict[str, Any]:
     # every registry metric, in its order: mean and t-interval unless it has a block of its own
     blocks = {name: special[name] if name in special else stat([metric.value(x) for x in s])
               for name, metric in EPISODE_METRICS.items()}
-    # a swarm of several robot types: its metrics by type after them (swarm_env.metrics.typed_episode_metrics)
+    # a swarm of several robot types: its metrics by type after them (swarm_env.metrics.typed_episode_metrics);
+    # a type's settled fraction gets the team's Wilson block
+    settled = f"{EPISODE_METRICS['success_rate'].name}_type_"
     for name in s[0].typed():
-        blocks[name] = stat([x.typed()[name] for x in s])
+        values = [x.typed()[name] for x in s]
+        blocks[name] = _settled_block(values) if name.startswith(settled) else stat(values)
     return blocks
+
+
+def _settled_block(flags: Sequence[float]) -> dict[str, Any]:
+    """A settled fraction over episodes (flags 0 / 1): mean and Wilson 95 % interval, with the
+    counts, as the aggregate's ``success_rate``."""
+    n, k = len(flags), int(round(sum(flags)))
+    low, high = wilson_ci95(k, n)
+    return {**estimate(k / n, low, high), "interval": "wilson", "n_converged": k, "n_episodes": n}
 
 
 # ----------------------------------------------------------------------------------------------
@@ -260,6 +272,12 @@ def _km_cell(block: dict[str, Any]) -> str:
             f"[{beyond if low is None else _num(low)}, {beyond if high is None else _num(high)}]")
 
 
+def _typed_cell(block: dict[str, Any]) -> str:
+    """A table cell of a metric by type: ``mean [low, high]``, a settled fraction as ``k/n = ...`` (as the team's)."""
+    text = _cell(block["mean"], block["ci95"])
+    return f"{block['n_converged']}/{block['n_episodes']} = {text}" if "n_converged" in block else text
+
+
 def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
     """Plain-text table: one row per metric, one column per policy, ``mean [95 % CI]``."""
     labels = list(aggregates)
@@ -278,7 +296,7 @@ def format_table(aggregates: dict[str, dict[str, Any]]) -> str:
     # the metrics by robot type (several types; swarm_env.metrics.typed_episode_metrics), where every column has them
     for name in aggregates[labels[0]]:
         if name not in EPISODE_METRICS and all(name in aggregates[label] for label in labels):
-            rows.append([name, *(_cell(aggregates[label][name]["mean"], aggregates[label][name]["ci95"]) for label in labels)])
+            rows.append([name, *(_typed_cell(aggregates[label][name]) for label in labels)])
     widths = [max(len(r[c]) for r in rows) for c in range(len(rows[0]))]
     lines = ["  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))
@@ -363,7 +381,7 @@ def csv_metrics(results: dict[str, list[EpisodeResult]]) -> list[EpisodeMetric]:
 def write_csv(path: str | Path, results: dict[str, list[EpisodeResult]]) -> None:
     """One row per policy x episode: the episode's :class:`EpisodeSummary` fields, in the registry's
     order, then with several robot types the metrics by type (columns ``collisions_type_A_B``,
-    ``energy_j_type_A``: :func:`csv_metrics`), atomically."""
+    ``energy_j_type_A``, ``success_rate_type_A``: :func:`csv_metrics`), atomically."""
     columns = csv_metrics(results)
     with atomic_path(path) as temporary, open(temporary, "w", newline="") as handle:
         writer = csv.writer(handle)

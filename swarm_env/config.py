@@ -1214,14 +1214,19 @@ class SafetyConfig:
     """Least right-hand turn (fraction of the turn-rate limit) a robot the filter blocks is commanded, before its QP is solved again, 1 (0 = off)."""
     cbf_deadlock_ratio: float = 0.25
     """A robot counts as blocked when the filter leaves less than this fraction of its commanded forward speed (of at least 0.1 of the limit), 1."""
+    cbf_speed_weight: float = 1.0
+    """Weight of a change of the forward command against a change of the turn command in the QP's cost, 1 (1 = the least Euclidean change; above 1 the robot steers along the barrier rather than braking)."""
+    cbf_slot_relax_m: float = 0.0
+    """With ``cbf_pair_radii``: the margin shrinks in proportion to the sensed distance to the own slot below this distance (to 0 at the slot), m (0 = off)."""
     cbf_preset: str = ""
     """A named filter setting (:data:`CBF_PRESETS`) whose values replace the fields it names ("" = none)."""
 
     def __post_init__(self) -> None:
         _normalise_scalars(self)
         _coerce_enum(self, "safety_filter", SafetyFilter)
-        _positive(self, "cbf_safe_distance_m", "cbf_gamma_per_s", "cbf_share", "cbf_static_safe_distance_m")
-        _non_negative(self, "cbf_lookahead_m", "cbf_foldback_band_m", "cbf_radius_margin_m", "cbf_deadlock_turn", "cbf_deadlock_ratio")
+        _positive(self, "cbf_safe_distance_m", "cbf_gamma_per_s", "cbf_share", "cbf_static_safe_distance_m", "cbf_speed_weight")
+        _non_negative(self, "cbf_lookahead_m", "cbf_foldback_band_m", "cbf_radius_margin_m", "cbf_deadlock_turn", "cbf_deadlock_ratio",
+                      "cbf_slot_relax_m")
         if self.cbf_share > 1.0:
             _fail("SafetyConfig", "cbf_share", self.cbf_share, "must be in (0, 1]")
         if self.cbf_deadlock_turn > 1.0:
@@ -1240,6 +1245,9 @@ class SafetyConfig:
                     _fail("SafetyConfig", name, getattr(self, name),
                           f"conflicts with cbf_preset={self.cbf_preset!r}, which sets it to {value!r} (drop one of the two)")
                 object.__setattr__(self, name, value)
+        if self.cbf_slot_relax_m > 0 and not self.cbf_pair_radii:
+            _fail("SafetyConfig", "cbf_slot_relax_m", self.cbf_slot_relax_m,
+                  "needs cbf_pair_radii=true (it shrinks the pair-radii margin); set it or leave cbf_slot_relax_m at 0")
 
 
 @dataclass(frozen=True)

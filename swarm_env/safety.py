@@ -59,7 +59,7 @@ import numpy as np
 from .config import CBF_PRESETS, DEFAULT_ROBOT_TYPE, RobotConfig, SafetyConfig, SensorConfig
 from .observation import ObsLayout
 
-__all__ = ["CBF_PRESETS", "SAFETY_INFO_KEYS", "TypeBodies", "blocked_rows", "pair_safe_distance_m", "type_bodies", "with_preset", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d", "static_barrier_constraints", "binding_columns"]
+__all__ = ["CBF_PRESETS", "SAFETY_INFO_KEYS", "TypeBodies", "blocked_rows", "pair_safe_distance_m", "slot_margin_scale", "type_bodies", "with_preset", "SafetyResult", "SafeController", "barrier_constraints", "cbf_filter", "foldback_safe_range_m", "least_violation", "safe", "solve_qp_2d", "static_barrier_constraints", "binding_columns"]
 
 FEASIBLE_TOL = 1e-9
 """Slack allowed on a constraint when testing a candidate for feasibility (floating point), 1."""
@@ -276,17 +276,30 @@ def _row_types(layout: ObsLayout, obs: np.ndarray) -> tuple[np.ndarray, np.ndarr
     return own_type, nbr_type
 
 
-def pair_safe_distance_m(params: SafetyConfig, own_radius_m: float | np.ndarray, nbr_radius_m: float | np.ndarray) -> float | np.ndarray:
+def pair_safe_distance_m(params: SafetyConfig, own_radius_m: float | np.ndarray, nbr_radius_m: float | np.ndarray,
+                         margin_scale: np.ndarray | None = None) -> float | np.ndarray:
     """The ``D`` of each robot's barrier with each neighbour, m: ``cbf_safe_distance_m`` (the
     centre-to-centre distance kept: the barrier keeps the point ``l`` ahead of the axle at
     ``D + l``), or with ``cbf_pair_radii`` ``r_i + r_j + cbf_radius_margin_m - l``: the point ahead
     is kept at the pair's radii plus the margin (the Robotarium's barrier on the projected point),
     so the centres stay at least ``r_i + r_j + margin - l`` apart, ``+ l`` straight ahead (own
-    radius (B,) or a float, neighbours' (B, K) or a float)."""
+    radius (B,) or a float, neighbours' (B, K) or a float).  ``margin_scale`` (B,) in [0, 1], with
+    ``cbf_pair_radii``: each robot's margin times it (:func:`slot_margin_scale`; None = 1)."""
     if not params.cbf_pair_radii:
         return params.cbf_safe_distance_m
     own = own_radius_m[:, None] if isinstance(own_radius_m, np.ndarray) else own_radius_m
-    return own + nbr_radius_m + params.cbf_radius_margin_m - params.cbf_lookahead_m
+    margin = params.cbf_radius_margin_m if margin_scale is None else params.cbf_radius_margin_m * margin_scale[:, None]
+    return own + nbr_radius_m + margin - params.cbf_lookahead_m
+
+
+def slot_margin_scale(slot_distance_m: np.ndarray, beacon_valid: np.ndarray, relax_m: float) -> np.ndarray:
+    """(B,) the factor in [0, 1] of each robot's pair-radii margin: its sensed distance to its own
+    slot (B,) m over ``relax_m`` (m), capped at 1, and 1 where the robot has no slot estimate
+    (``beacon_valid`` (B,) 0: its slot vector reads 0, which is not "at the slot").  Monotone
+    non-decreasing in the distance: a robot settling into its slot lets its neighbours nearer, a
+    robot on its way keeps the full margin."""
+    scale = np.minimum(slot_distance_m / relax_m, 1.0)
+    return np.where(beacon_valid > 0, scale, 1.0)
 
 
 def blocked_rows(commanded: np.ndarray, filtered: np.ndarray, ratio: float, min_forward: float = 0.1) -> np.ndarray:
@@ -297,19 +310,30 @@ def blocked_rows(commanded: np.ndarray, filtered: np.ndarray, ratio: float, min_
     return (np.abs(forward) >= min_forward) & (filtered[:, 0] * np.sign(forward) < ratio * np.abs(forward))
 
 
-def _solve_rows(u0: np.ndarray, g_nbr: np.ndarray, h_nbr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _solve_rows(u0: np.ndarray, g_nbr: np.ndarray, h_nbr: np.ndarray, speed_weight: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """The filtered actions (R, 2) of commands ``u0`` (R, 2) under the barrier rows (R, m, 2), (R, m)
-    and the box, and (R,) whether each had to relax (infeasible: least common slack, then the QP)."""
+    and the box, and (R,) whether each had to relax (infeasible: least common slack, then the QP).
+
+    ``speed_weight`` w: the cost is ``w (a_0 - u0_0)^2 + (a_1 - u0_1)^2``, solved as the plain QP in
+    the coordinates ``(sqrt(w) a_0, a_1)`` (the constraints' first column divided by sqrt(w)); the
+    least common slack does not depend on the coordinates, so it is found in the plain ones."""
     k = g_nbr.shape[1]
     g_all = np.concatenate([g_nbr, np.broadcast_to(_BOX_G, (u0.shape[0], 4, 2))], axis=1)
     h_all = np.concatenate([h_nbr, np.ones((u0.shape[0], 4))], axis=1)
-    u, solved = solve_qp_2d(u0, g_all, h_all)
+    if speed_weight != 1.0:  # opt-in; w = 1 keeps the plain QP's arithmetic bit for bit
+        stretch = np.array([np.sqrt(speed_weight), 1.0])
+        g_qp, u_qp = g_all / stretch, u0 * stretch
+    else:
+        stretch, g_qp, u_qp = None, g_all, u0
+    u, solved = solve_qp_2d(u_qp, g_qp, h_all)
     if not solved.all():  # rare: relax those robots' barriers by their least common slack and solve again
         stuck = np.flatnonzero(~solved)
         sigma = np.maximum(least_violation(g_all[stuck, :k], h_all[stuck, :k]), 0.0)
         # plus a hair, so that the vertex the slack defines passes the feasibility test
         h_all[stuck, :k] += (sigma + 1e-9 * (1.0 + sigma))[:, None]
-        u[stuck] = solve_qp_2d(u0[stuck], g_all[stuck], h_all[stuck])[0]
+        u[stuck] = solve_qp_2d(u_qp[stuck], g_qp[stuck], h_all[stuck])[0]
+    if stretch is not None:
+        u = u / stretch
     return np.minimum(np.maximum(u, -1.0), 1.0), ~solved
 
 
@@ -345,6 +369,10 @@ def cbf_filter(
         # a neighbour of unknown type is taken as the largest
         nbr_radius = np.where(nbr_type >= 0, bodies.radius_m[np.maximum(nbr_type, 0)], bodies.radius_m.max())
         speed, turn = bodies.max_speed_mps[own_type], bodies.max_turn_radps[own_type]
+    margin_scale = None
+    if params.cbf_slot_relax_m > 0:  # opt-in: the margin shrinks as the robot settles into its slot
+        slot_distance = np.hypot(layout.get(obs, "slot_body_x_m").astype(np.float64), layout.get(obs, "slot_body_y_m").astype(np.float64))
+        margin_scale = slot_margin_scale(slot_distance, layout.get(obs, "beacon_valid"), params.cbf_slot_relax_m)
     g_nbr, h_nbr = barrier_constraints(
         foldback_safe_range_m(ranges, params.cbf_foldback_band_m, robot, sensors),
         layout.get(obs, "nbr_bearing_sin").astype(np.float64),
@@ -352,7 +380,7 @@ def cbf_filter(
         layout.get(obs, "nbr_valid"),
         params,
         robot,
-        safe_distance_m=pair_safe_distance_m(params, own_radius, nbr_radius),
+        safe_distance_m=pair_safe_distance_m(params, own_radius, nbr_radius, margin_scale),
         max_speed_mps=speed,
         max_turn_radps=turn,
     )
@@ -366,7 +394,7 @@ def cbf_filter(
     relaxed = np.zeros(n, dtype=bool)
     if violated.size:
         u0 = commanded[violated]
-        u, relaxed_rows = _solve_rows(u0, g_nbr[violated], h_nbr[violated])
+        u, relaxed_rows = _solve_rows(u0, g_nbr[violated], h_nbr[violated], params.cbf_speed_weight)
         if params.cbf_deadlock_turn > 0:  # opt-in: break the head-on deadlock by a turn to the right
             blocked = np.flatnonzero(blocked_rows(u0, u, params.cbf_deadlock_ratio))
             if blocked.size:
@@ -374,7 +402,8 @@ def cbf_filter(
                 # at least this right turn, whatever the policy's own turn: a policy that steers
                 # back at its goal (through the neighbour) would otherwise cancel an added bias
                 biased[:, 1] = np.minimum(biased[:, 1], -params.cbf_deadlock_turn)
-                u[blocked], relaxed_rows[blocked] = _solve_rows(biased, g_nbr[violated[blocked]], h_nbr[violated[blocked]])
+                u[blocked], relaxed_rows[blocked] = _solve_rows(biased, g_nbr[violated[blocked]], h_nbr[violated[blocked]],
+                                                                 params.cbf_speed_weight)
         filtered[violated] = u
         relaxed[violated] = relaxed_rows
     correction = np.sqrt(((filtered - commanded) ** 2).sum(-1))

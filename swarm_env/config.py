@@ -1184,6 +1184,11 @@ CBF_PRESETS: dict[str, dict[str, Any]] = {
     # tuned on seeds 1000-1049 (docs/safety.md, "The settle preset"): the most settled episodes of
     # potential-field and potential-field@tuned in the declared grid
     "settle": {"cbf_pair_radii": True, "cbf_lookahead_m": 0.045, "cbf_radius_margin_m": 0.02, "cbf_deadlock_turn": 0.5},
+    # settle with the QP preferring to steer (speed weight 16), chosen on seeds 1000-1049 by the rule
+    # declared in docs/safety.md ("The settle2 preset"): the smallest largest deviation / time ratio
+    # among the grid's settings with at most settle's total contacts
+    "settle2": {"cbf_pair_radii": True, "cbf_lookahead_m": 0.045, "cbf_radius_margin_m": 0.02, "cbf_deadlock_turn": 0.5,
+                "cbf_speed_weight": 16.0},
 }
 """Named settings of the CBF filter (``SafetyConfig.cbf_preset``, the spec suffix ``+cbf@NAME``): name -> the fields it sets."""
 

@@ -163,3 +163,18 @@ def test_old_settings_keep_their_values_and_their_filter() -> None:
         near_one = cbf_filter(LAYOUT, obs, actions, dataclasses.replace(params, cbf_speed_weight=1.0 + 1e-12), ROBOT, CONFIG.sensors)
         np.testing.assert_allclose(out.actions, near_one.actions, atol=1e-6)
         assert (out.correction > 0).sum() > 50
+
+
+def test_settle2_is_settle_with_the_speed_weight_and_validates() -> None:
+    settle2 = SafetyConfig(cbf_preset="settle2")
+    assert CBF_PRESETS["settle2"] == {**CBF_PRESETS["settle"], "cbf_speed_weight": 16.0}
+    assert dataclasses.replace(settle2, cbf_preset="", cbf_speed_weight=1.0) == dataclasses.replace(SETTLE, cbf_preset="")
+    # every preset's values pass the field checks when set by hand (a preset cannot smuggle a bad value)
+    for name, fields in CBF_PRESETS.items():
+        assert dataclasses.replace(SafetyConfig(**fields), cbf_preset=name) == SafetyConfig(cbf_preset=name)
+    with pytest.raises(ValueError, match="cbf_speed_weight.*conflicts with cbf_preset='settle2'"):
+        SafetyConfig(cbf_preset="settle2", cbf_speed_weight=4.0)
+    from experiments.policies import make_policy
+    env = swarm_env.SwarmEnv(CONFIG)
+    assert make_policy("potential-field+cbf@settle2", env).params == settle2
+    env.close()

@@ -72,7 +72,9 @@ def table(out: Path, names: list[str]) -> tuple[str, str | None]:
     plain = json.loads((out / "unfiltered.json").read_text())["policies"]
     base = {p: _numbers(plain[p]) for p in POLICIES}
     rows, scores = [], {}
-    header = "| setting | " + " | ".join(f"{p} contacts | {p} deviation (m) | {p} KM median (s)" for p in POLICIES) + " | largest ratio |"
+    short = {"potential-field": "PF", "potential-field@tuned": "PF@tuned", "ppo:runs/shipped": "model"}
+    header = "| setting | " + " | ".join(f"{short.get(p, p)} contacts | {short.get(p, p)} deviation (m) | {short.get(p, p)} KM median (s)"
+                                       for p in POLICIES) + " | largest ratio |"
     rows.append(header)
     rows.append("|---" * (2 + 3 * len(POLICIES)) + "|")
     rows.append("| (unfiltered) | " + " | ".join(f"{c:.2f} | {d:.4f} | {t:.1f}" for c, d, t in base.values()) + " | |")
@@ -93,8 +95,10 @@ def table(out: Path, names: list[str]) -> tuple[str, str | None]:
     chosen = None
     if reference in results:
         ref = results[reference]
-        strict = [n for n, v in results.items() if all(v[p][0] <= ref[p][0] for p in POLICIES)]
-        total = [n for n, v in results.items() if sum(v[p][0] for p in POLICIES) <= sum(ref[p][0] for p in POLICIES)]
+        # the base is the reference, not a candidate (else it always passes its own contact test)
+        others = {n: v for n, v in results.items() if n != reference}
+        strict = [n for n, v in others.items() if all(v[p][0] <= ref[p][0] for p in POLICIES)]
+        total = [n for n, v in others.items() if sum(v[p][0] for p in POLICIES) <= sum(ref[p][0] for p in POLICIES)]
         pool = strict or total
         chosen = min(pool, key=lambda n: scores[n]) if pool else None
     return "\n".join(rows), chosen

@@ -42,6 +42,12 @@ commanded a right turn of at least T and its QP solved again: two robots meeting
 (whose rows have no turn component, so the QP only brakes) pass each other on the right
 (Wang, Ames, Egerstedt 2017, section VI).
 
+Passing (opt-in, the ``settle2`` preset).  ``cbf_speed_weight`` = w > 1 weighs a change of the
+forward command w times a change of the turn in the QP's cost, so a robot steers along a barrier
+rather than braking (the plain QP in the coordinates ``(sqrt(w) a_0, a_1)``).  ``cbf_slot_relax_m``
+= S > 0 (with ``cbf_pair_radii``) scales the margin by ``min(1, e / S)``, e the sensed distance to
+the own slot (:func:`slot_margin_scale`).
+
 Walls and obstacles (opt-in, ``SensorConfig.ir_static_rays`` = K_s > 0): each static IR ray's
 reading is a still point at the sensed range and the ray's fixed bearing; it adds one constraint
 of the same form with ``D`` = ``cbf_static_safe_distance_m`` (from the robot's centre to the

@@ -64,12 +64,14 @@ def _head_on(params: SafetyConfig, steps: int = 400, dt: float = 0.05) -> tuple[
     return pose, closest, path
 
 
-def test_head_on_pair_passes_on_the_right_and_keeps_its_barrier() -> None:
-    pose, closest, path = _head_on(SETTLE)
+@pytest.mark.parametrize("preset", ["settle", "settle2"])
+def test_head_on_pair_passes_on_the_right_and_keeps_its_barrier(preset: str) -> None:
+    params = SafetyConfig(cbf_preset=preset)
+    pose, closest, path = _head_on(params)
     goal = np.array([[1.0, 0.0], [0.0, 0.0]])
     assert np.hypot(*(pose[:, :2] - goal).T).max() < 0.05, "both robots reach the other's start"
     # the barrier on the projected point keeps the centres at least r_i + r_j + margin - l apart
-    floor = 2 * ROBOT.radius_m + SETTLE.cbf_radius_margin_m - SETTLE.cbf_lookahead_m
+    floor = 2 * ROBOT.radius_m + params.cbf_radius_margin_m - params.cbf_lookahead_m
     assert closest >= floor - 0.005
     assert closest > 2 * ROBOT.radius_m  # no contact
     # right-hand traffic: where robot 0 (driving +x) passes robot 1 it is on its right (y < 0)

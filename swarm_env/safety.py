@@ -199,17 +199,20 @@ def barrier_constraints(
     return np.where(on[..., None], rows, 0.0), np.where(on, bound, 1.0)
 
 
-def static_barrier_constraints(layout: ObsLayout, obs: np.ndarray, params: SafetyConfig, robot: RobotConfig
+def static_barrier_constraints(layout: ObsLayout, obs: np.ndarray, params: SafetyConfig, robot: RobotConfig, *,
+                               max_speed_mps: np.ndarray | None = None, max_turn_radps: np.ndarray | None = None
                                ) -> tuple[np.ndarray, np.ndarray]:
     """(B, K_s, 2) rows and (B, K_s) bounds of the barriers of the wall and obstacle points the
     static IR rays sense (``static_range_m`` at the fixed bearings ``layout.static_bearings_rad``);
     rays without a reading give ``0 <= 1``.  Each point is taken as still and kept at
-    ``cbf_static_safe_distance_m`` from the robot's centre, with the whole barrier (share 1)."""
+    ``cbf_static_safe_distance_m`` from the robot's centre, with the whole barrier (share 1);
+    ``max_speed_mps`` and ``max_turn_radps`` (B,) are each row's own limits (several types)."""
     bearings = layout.static_bearings_rad
     ranges = layout.get(obs, "static_range_m").astype(np.float64)
     return barrier_constraints(
         ranges, np.broadcast_to(np.sin(bearings), ranges.shape), np.broadcast_to(np.cos(bearings), ranges.shape),
         layout.get(obs, "static_valid"), params, robot, safe_distance_m=params.cbf_static_safe_distance_m, share=1.0,
+        max_speed_mps=max_speed_mps, max_turn_radps=max_turn_radps,
     )
 
 
@@ -228,19 +231,23 @@ def binding_columns(g: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return np.take_along_axis(g, order[..., None], axis=1), np.take_along_axis(h, order, axis=1)
 
 
-def foldback_safe_range_m(range_m: np.ndarray, band_m: float, robot: RobotConfig, sensors: SensorConfig) -> np.ndarray:
+def foldback_safe_range_m(range_m: np.ndarray, band_m: float, robot: RobotConfig, sensors: SensorConfig, *,
+                          bodies_m: np.ndarray | None = None, ir_min_range_m: np.ndarray | None = None) -> np.ndarray:
     """Sensed centre ranges (m) with the IR fold-back band read at its nearer preimage.
 
-    Below the fold point ``d_f = 2 r + ir_min`` the IR gap reading ``min^2 / gap`` reads *far*,
-    so a reading ``z`` in ``[d_f, d_f + band_m]`` may come from ``2 r + ir_min^2 / (z - 2 r)``
-    (nearer); the barrier takes the nearer one.  ``band_m = 0`` leaves the ranges as they are.
+    Below the fold point ``d_f = r_i + r_j + ir_min`` the IR gap reading ``min^2 / gap`` reads
+    *far*, so a reading ``z`` in ``[d_f, d_f + band_m]`` may come from ``r_i + r_j + ir_min^2 /
+    (z - r_i - r_j)`` (nearer); the barrier takes the nearer one.  ``band_m = 0`` leaves the
+    ranges as they are.  ``bodies_m`` (B, K) ``r_i + r_j`` per pair and ``ir_min_range_m`` (B,)
+    each receiver's own sensor replace ``robot``'s diameter and ``sensors``' minimum (several types).
     """
     if band_m <= 0 or not sensors.ir_foldback:
         return range_m
-    body = 2.0 * robot.radius_m
-    fold = body + sensors.ir_min_range_m
+    body = 2.0 * robot.radius_m if bodies_m is None else bodies_m
+    ir_min = sensors.ir_min_range_m if ir_min_range_m is None else ir_min_range_m[:, None]
+    fold = body + ir_min
     gap = np.maximum(range_m - body, 1e-9)
-    preimage = body + sensors.ir_min_range_m**2 / gap
+    preimage = body + ir_min**2 / gap
     return np.where((range_m >= fold) & (range_m <= fold + band_m), np.minimum(range_m, preimage), range_m)
 
 
@@ -253,23 +260,28 @@ class TypeBodies(NamedTuple):
     """(T,) speed limit of each type (a normalised forward command of 1), m/s."""
     max_turn_radps: np.ndarray
     """(T,) turn-rate limit of each type (a normalised turn command of 1), rad/s."""
+    ir_min_range_m: np.ndarray
+    """(T,) shortest valid IR reading of each type's sensor (where its fold-back starts), m."""
 
 
-def type_bodies(layout: ObsLayout, robot: RobotConfig) -> TypeBodies | None:
+def type_bodies(layout: ObsLayout, robot: RobotConfig, sensors: SensorConfig) -> TypeBodies | None:
     """The bodies of the types ``layout`` observes, from ``robot`` (the base robot, its ``types``
-    declared); None for a swarm of one type (no type flags: every robot is ``robot``)."""
+    declared) and ``sensors`` (the base sensors); None for a swarm of one type (no type flags:
+    every robot is ``robot``)."""
     if not layout.robot_types:
         return None
     declared = {t.name: t for t in robot.types}
     base = dataclasses.replace(robot, types=())
-    bodies = []
+    bodies, ir_min = [], []
     for name in layout.robot_types:  # over the few types, not the robots
         if name != DEFAULT_ROBOT_TYPE and name not in declared:
             raise ValueError(f"robot type {name!r} of the observation is not declared in RobotConfig.types "
                              f"(declared: {', '.join(sorted(declared)) or 'none'})")
-        bodies.append(base if name == DEFAULT_ROBOT_TYPE else dataclasses.replace(base, **declared[name].changes("robot")))
+        own = declared.get(name) if name != DEFAULT_ROBOT_TYPE else None
+        bodies.append(base if own is None else dataclasses.replace(base, **own.changes("robot")))
+        ir_min.append(sensors.ir_min_range_m if own is None else own.changes("sensors").get("ir_min_range_m", sensors.ir_min_range_m))
     return TypeBodies(np.array([b.radius_m for b in bodies]), np.array([b.max_speed_mps for b in bodies]),
-                      np.array([b.max_turn_rate_radps for b in bodies]))
+                      np.array([b.max_turn_rate_radps for b in bodies]), np.array(ir_min, dtype=np.float64))
 
 
 def _row_types(layout: ObsLayout, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -366,7 +378,8 @@ def cbf_filter(
     obs = np.asarray(obs)
     commanded = np.minimum(np.maximum(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0), 1.0)
     ranges = layout.get(obs, "nbr_range_m").astype(np.float64)
-    bodies = type_bodies(layout, robot)
+    bodies = type_bodies(layout, robot, sensors)
+    pair_bodies_m = ir_min = None  # one type: robot's diameter and sensors' minimum
     if bodies is None:
         own_radius, nbr_radius, speed, turn = robot.radius_m, robot.radius_m, None, None
     else:
@@ -375,12 +388,13 @@ def cbf_filter(
         # a neighbour of unknown type is taken as the largest
         nbr_radius = np.where(nbr_type >= 0, bodies.radius_m[np.maximum(nbr_type, 0)], bodies.radius_m.max())
         speed, turn = bodies.max_speed_mps[own_type], bodies.max_turn_radps[own_type]
+        pair_bodies_m, ir_min = own_radius[:, None] + nbr_radius, bodies.ir_min_range_m[own_type]
     margin_scale = None
     if params.cbf_slot_relax_m > 0:  # opt-in: the margin shrinks as the robot settles into its slot
         slot_distance = np.hypot(layout.get(obs, "slot_body_x_m").astype(np.float64), layout.get(obs, "slot_body_y_m").astype(np.float64))
         margin_scale = slot_margin_scale(slot_distance, layout.get(obs, "beacon_valid"), params.cbf_slot_relax_m)
     g_nbr, h_nbr = barrier_constraints(
-        foldback_safe_range_m(ranges, params.cbf_foldback_band_m, robot, sensors),
+        foldback_safe_range_m(ranges, params.cbf_foldback_band_m, robot, sensors, bodies_m=pair_bodies_m, ir_min_range_m=ir_min),
         layout.get(obs, "nbr_bearing_sin").astype(np.float64),
         layout.get(obs, "nbr_bearing_cos").astype(np.float64),
         layout.get(obs, "nbr_valid"),
@@ -391,7 +405,8 @@ def cbf_filter(
         max_turn_radps=turn,
     )
     if layout.n_static_rays:  # opt-in: the sensed wall and obstacle points join the same QP
-        g_static, h_static = binding_columns(*static_barrier_constraints(layout, obs, params, robot))
+        g_static, h_static = binding_columns(*static_barrier_constraints(layout, obs, params, robot, max_speed_mps=speed,
+                                                                         max_turn_radps=turn))
         g_nbr, h_nbr = np.concatenate([g_nbr, g_static], axis=1), np.concatenate([h_nbr, h_static], axis=1)
     n = commanded.shape[0]
     # Only robots whose command breaks a barrier need the QP (most rows, most steps, do not).

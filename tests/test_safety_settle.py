@@ -194,3 +194,44 @@ def test_env_option_with_the_preset_matches_the_preset_suffix() -> None:
     assert not np.array_equal(a.positions_m, legacy.positions_m)
     env_off.close()
     env_on.close()
+
+
+def test_typed_swarm_walls_use_the_own_types_limits_and_the_foldback_the_pairs_bodies() -> None:
+    """Several types: the wall barrier's row scales with the robot's own speed limit (as the
+    neighbour barriers do), and the fold-back band is read with the pair's radii r_i + r_j and
+    the receiver's own IR minimum (the sensors' geometry), in closed form."""
+    from swarm_env.safety import foldback_safe_range_m
+
+    config = swarm_env.make_config("one_node_4", ir_static_rays=4).with_overrides(
+        types=[{"name": "big", "diameter_m": 0.16, "max_speed_mps": 0.12, "ir_min_range_m": 0.06}],
+        formation={"nodes": [{"beacon_xy_m": [1.6, 1.0], "n_robots": 4, "robot_types": [["big", 1], ["default", 3]]}]},
+    )
+    layout = obs_layout(config)
+    k = layout.n_neighbours
+    params = SafetyConfig()
+    look = params.cbf_lookahead_m
+    # the big robot, a wall point straight ahead at 0.3 m, no neighbour: the barrier binds at 0.12 m/s
+    obs = np.zeros((1, layout.size), dtype=np.float32)
+    obs[0, layout.slices["type_big"]] = 1.0
+    obs[0, layout.slices["static_range_m"].start] = 0.3
+    obs[0, layout.slices["static_valid"].start] = 1.0
+    out = cbf_filter(layout, obs, np.array([[1.0, 0.0]]), params, config.robot, config.sensors)
+    h = params.cbf_gamma_per_s * ((0.3 - look) ** 2 - (params.cbf_static_safe_distance_m + look) ** 2)
+    assert out.actions[0, 0] == pytest.approx(h / (2 * (0.3 - look) * 0.12), rel=1e-5)  # the big type's 0.12 m/s
+    # the fold-back band: a base neighbour read 5 cm above this pair's fold point r_i + r_j + ir_min
+    pair = 0.08 + ROBOT.radius_m
+    z = pair + 0.06 + 0.05
+    nearer = pair + 0.06**2 / (z - pair)
+    got = foldback_safe_range_m(np.array([[z]]), 0.2, ROBOT, config.sensors, bodies_m=np.array([[pair]]),
+                                ir_min_range_m=np.array([0.06]))
+    assert got[0, 0] == pytest.approx(nearer)
+    ranges, valid = np.zeros((1, k)), np.zeros((1, k))
+    ranges[0, 0], valid[0, 0] = z, 1.0
+    nbr = _observations(layout, ranges, np.zeros((1, k)), valid)
+    nbr[0, layout.slices["type_big"]] = 1.0
+    nbr[0, layout.slices["nbr_type_default"].start] = 1.0
+    filtered = cbf_filter(layout, nbr, np.array([[1.0, 0.0]]), dataclasses.replace(params, cbf_foldback_band_m=0.2),
+                          config.robot, config.sensors)
+    q = nearer - look
+    h_pair = params.cbf_share * params.cbf_gamma_per_s * (q**2 - (params.cbf_safe_distance_m + look) ** 2)
+    assert filtered.actions[0, 0] == pytest.approx(h_pair / (2 * q * 0.12), rel=1e-5)

@@ -336,3 +336,23 @@ def test_commit_on_resume_first_commits_what_an_earlier_session_finished(tmp_pat
     earlier = log[log.index("search tiny: trials finished earlier (records)"):log.index("root")]
     assert "tune/trials/trial_0000/evaluations.yml" in earlier and "trial_0001" not in earlier
     assert log.index("trial 1 finished") < log.index("trials finished earlier")  # newest first
+
+
+def test_a_commit_waits_for_another_gits_index_lock(tmp_path):
+    """Another git holding the index lock for a moment does not fail the commit (git itself does
+    not wait): the commit goes in once the lock is gone."""
+    import subprocess
+    import threading
+
+    from helpers import git_repo
+    from training.commits import commit_paths
+
+    repo = git_repo(tmp_path / "repo")
+    record = repo / "record.yml"
+    record.write_text("a: 1\n")
+    lock = repo / ".git" / "index.lock"
+    lock.write_text("")
+    threading.Timer(1.2, lock.unlink).start()  # the other git finishes after 1.2 s
+    assert commit_paths([record], "records")
+    log = subprocess.run(["git", "-C", str(repo), "log", "--format=%s"], capture_output=True, text=True, check=True)
+    assert log.stdout.splitlines()[0] == "records"

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import os
 import subprocess
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -20,9 +21,21 @@ class CommitError(RuntimeError):
     """A git call that failed; the message holds the command and git's own message."""
 
 
+LOCK_RETRIES = 20
+"""Tries of a git call that finds the index locked by another git (a developer's, in the same
+clone), LOCK_WAIT_S apart: git does not wait for the lock itself, and a search or study must not
+stop over a moment's contention."""
+LOCK_WAIT_S = 0.5
+
+
 def git(repo: Path, *args: str) -> str:
-    """``git -C repo ARGS``'s output; :class:`CommitError` with git's message when it fails."""
-    done = subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True)
+    """``git -C repo ARGS``'s output; :class:`CommitError` with git's message when it fails
+    (after :data:`LOCK_RETRIES` tries if another git holds the index lock)."""
+    for _ in range(LOCK_RETRIES):
+        done = subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True)
+        if done.returncode == 0 or "index.lock" not in done.stderr:
+            break
+        time.sleep(LOCK_WAIT_S)
     if done.returncode != 0:
         raise CommitError(f"git {' '.join(args)} in {repo} failed ({done.returncode}): {done.stderr.strip()}")
     return done.stdout

@@ -139,15 +139,17 @@ class SharedChannel(Channel):
 
     def team_delivery(self, readings: Readings, n_copies: int, n_robots: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(M,) packets heard and sent on the listed links, and their ratio (1 with none sent)."""
-        received = readings.packets_received.reshape(n_copies, n_robots).sum(axis=1)
-        offered = readings.packets_offered.reshape(n_copies, n_robots).sum(axis=1)
+        # np.add.reduce: ndarray.sum's own reduction, without its Python wrapper
+        received = np.add.reduce(readings.packets_received.reshape(n_copies, n_robots), axis=1)
+        offered = np.add.reduce(readings.packets_offered.reshape(n_copies, n_robots), axis=1)
         return received, offered, np.where(offered > 0, received / np.maximum(offered, 1), 1.0)
 
     def team_age_s(self, readings: Readings, n_copies: int) -> np.ndarray:
         """(M,) mean packet age over the links in the robots' tables, s."""
         m = n_copies
-        total = readings.nbr_age_s.reshape(m, -1).sum(axis=1) + readings.beacon_age_s.reshape(m, -1).sum(axis=1)
-        count = readings.nbr_valid.reshape(m, -1).sum(axis=1) + readings.beacon_valid.reshape(m, -1).sum(axis=1)
+        add = np.add.reduce  # ndarray.sum's own reduction, without its Python wrapper
+        total = add(readings.nbr_age_s.reshape(m, -1), axis=1) + add(readings.beacon_age_s.reshape(m, -1), axis=1)
+        count = add(readings.nbr_valid.reshape(m, -1), axis=1) + add(readings.beacon_valid.reshape(m, -1), axis=1)
         return total / np.maximum(count, 1)
 
 

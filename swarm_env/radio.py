@@ -158,14 +158,14 @@ def transmit(
     count = np.add.accumulate(owned, axis=1, dtype=np.intp)  # 1, 2, ... along each copy's owned packets
     n_owned = count[:, -1:]
     # rotate the order by one place per step: in an over-full frame each packet gets its turn
-    rank = (count + (np.reshape(step, (-1, 1)) - 1)) % np.maximum(n_owned, 1)
+    rank = (count + (np.asarray(step).reshape(-1, 1) - 1)) % np.maximum(n_owned, 1)
     in_frame = np.minimum(n_owned, slots)  # owned packets sent this step
     free = slots - in_frame  # slots left to the inactive nodes, per copy
     uniform = np.concatenate([noise.beacon_slot.reshape(n_copies, -1), noise.robot_slot.reshape(n_copies, -1)], axis=1)
     shared = (in_frame + uniform * free).astype(np.intp)  # the inactive packets' slots: in_frame .. S - 1
     slot = np.where(owned, rank, shared) % slots  # (the slot of a packet that waits is never used)
     robot_slot, beacon_slot = slot[:, n_beacons:].reshape(-1), slot[:, :n_beacons].reshape(-1)
-    if (n_owned < slots).all():  # the usual frame: nobody waits
+    if np.logical_and.reduce(n_owned < slots, axis=None):  # the usual frame: nobody waits (ndarray.all, unwrapped)
         return Transmissions(robot_tx, robot_slot, beacon_tx, beacon_slot)
     # waiting: owned packets past the frame's end, and inactive ones when no slot is left
     waits = np.where(owned, rank >= slots, on_channel & (free == 0))
@@ -198,33 +198,32 @@ def deliver(
     """
     rows, k = neighbour_idx.shape
     slots = cfg.radio_slots_per_step
-    reach = cfg.radio_interference_range_m
-    # Transmitters heard in each (receiver, slot): robots by pair, in both directions.
-    a, b = robot_pairs[:, 0], robot_pairs[:, 1]
-    index = [a * slots + tx.robot_slot[b], b * slots + tx.robot_slot[a]]
-    weight = [tx.robot_tx[b], tx.robot_tx[a]]
-    receiver_base = _receiver_base(rows, slots)
-    if cfg.radio_beacons_share_channel:
-        near_robot, near_beacon = robot_beacon_pairs[:, 0], robot_beacon_pairs[:, 1]
-        index.append(near_robot * slots + tx.beacon_slot[near_beacon])
-        weight.append(tx.beacon_tx[near_beacon])
-    counts = np.bincount(np.concatenate(index), np.concatenate(weight).astype(np.float64), minlength=rows * slots)
+    shares = cfg.radio_beacons_share_channel
+    # Every transmitter by one index: the robots' rows, then rows + each beacon's index.
+    sent = np.concatenate([tx.robot_tx, tx.beacon_tx])
+    slot_of = np.concatenate([tx.robot_slot, tx.beacon_slot])
+    # Transmitters heard in each (receiver, slot), from the (receiver row, transmitter) pairs in
+    # interference range: the robot pairs in both directions, the beacons when they share the
+    # channel, and each robot with itself twice (half duplex: its own packet outweighs the
+    # sender's own subtraction below, so nothing it hears in its sending slot gets through).
+    beacon_shift, pair_shift = _beacon_shifts(rows)
+    heard_by = [robot_pairs, robot_pairs[:, ::-1], _self_pairs_twice(rows)]
+    if shares:
+        heard_by.append(robot_beacon_pairs + pair_shift)
+    receiver, transmitter = np.concatenate(heard_by).T
+    # (bool weights: the counts are sums of ones, exact in any order)
+    counts = np.bincount(receiver * slots + slot_of[transmitter], sent[transmitter], minlength=rows * slots)
 
-    # Each link's sender among the robots, then the beacons.  Padding (-1) indexes the last
-    # beacon: a valid index, and link_valid masks it out.
-    sender = np.concatenate([neighbour_idx, own_beacon[:, None] + rows], axis=1)
-    sender_tx = np.concatenate([tx.robot_tx, tx.beacon_tx])[sender]
-    sender_slot = np.concatenate([tx.robot_slot, tx.beacon_slot])[sender]
-    offered = link_valid & sender_tx
+    # Each link's sender.  Padding (-1) indexes the last beacon: a valid index, and link_valid
+    # masks it out.
+    sender = np.concatenate([neighbour_idx, own_beacon[:, None] + beacon_shift], axis=1)
+    offered = link_valid & sent[sender]
     # The sender itself is among the counted transmitters when it is within the interference range.
-    heard_in_slot = counts[receiver_base + sender_slot] - (link_dist_m <= reach)
-    if not cfg.radio_beacons_share_channel:  # the beacon's channel is its own: no collision
+    heard_in_slot = counts[_receiver_base(rows, slots) + slot_of[sender]] - (link_dist_m <= cfg.radio_interference_range_m)
+    if not shares:  # the beacon's channel is its own: no collision, no half duplex
         heard_in_slot[:, k] = 0.0
-    half_duplex = tx.robot_tx[:, None] & (tx.robot_slot[:, None] == sender_slot)
-    if not cfg.radio_beacons_share_channel:
-        half_duplex[:, k] = False
     budget = 1.0 / (1.0 + np.exp((cfg.radio_sensitivity_dbm - link_rssi_dbm) / cfg.radio_sensitivity_width_db))
-    heard = offered & (heard_in_slot <= 0.0) & ~half_duplex & (noise.link < budget)
+    heard = offered & (heard_in_slot <= 0.0) & (noise.link < budget)
     return RadioStep(
         heard=heard,
         packets_sent=tx.robot_tx.astype(np.int64),
@@ -242,6 +241,25 @@ def _tdma_tables(n_copies: int, n_beacons: int, n_robots: int, shares: bool) -> 
     no_beacons.flags.writeable = False
     on_channel.flags.writeable = False
     return no_beacons, on_channel
+
+
+@functools.lru_cache(maxsize=32)
+def _self_pairs_twice(rows: int) -> np.ndarray:
+    """(2 rows, 2) each robot row paired with itself, twice over (read-only, cached per shape)."""
+    pairs = np.repeat(np.arange(rows), 2)[:, None].repeat(2, axis=1)
+    pairs.flags.writeable = False
+    return pairs
+
+
+@functools.lru_cache(maxsize=32)
+def _beacon_shifts(rows: int) -> tuple[np.ndarray, np.ndarray]:
+    """``rows`` as a 0-d array and (0, ``rows``): what turns a beacon index into a transmitter index,
+    for a link and for a (robot row, beacon) pair (read-only, cached per shape; numpy takes an
+    array operand faster than a Python int, with the same result)."""
+    shifts = np.array(rows), np.array([0, rows])
+    for shift in shifts:
+        shift.flags.writeable = False
+    return shifts
 
 
 @functools.lru_cache(maxsize=32)
@@ -274,18 +292,16 @@ def robot_beacon_pairs(
     copies, n = positions_m.shape[:2]
     n_beacons = beacons_m.shape[1]
     if n * n_beacons <= _DENSE_BEACON_PAIRS:
-        # x and y apart (a broadcast over a trailing axis of 2 costs several times more), in place
-        # from contiguous columns, and one flat nonzero: the same sqrt(dx dx + dy dy) <= reach
-        gap_x = (np.ascontiguousarray(positions_m[..., 0]).reshape(copies, n, 1)
-                 - np.ascontiguousarray(beacons_m[..., 0]).reshape(copies, 1, n_beacons))
-        gap_x *= gap_x
-        gap_y = (np.ascontiguousarray(positions_m[..., 1]).reshape(copies, n, 1)
-                 - np.ascontiguousarray(beacons_m[..., 1]).reshape(copies, 1, n_beacons))
-        gap_y *= gap_y
-        gap_x += gap_y
-        near = np.flatnonzero(np.sqrt(gap_x, out=gap_x) <= reach_m)  # (robot row, beacon) row-major
-        robot = near // n_beacons
-        return np.stack([robot, near - robot * n_beacons + robot // n * n_beacons], axis=1)
+        # every distance: one broadcast over (copies, N, B, x/y), and the same sqrt(dx dx + dy dy) <= reach
+        gap = positions_m.reshape(copies, n, 1, 2) - beacons_m.reshape(copies, 1, n_beacons, 2)
+        gap *= gap
+        squared = gap[..., 0] + gap[..., 1]
+        near = np.sqrt(squared, out=squared) <= reach_m
+        # (robot row, beacon of its copy), row-major: np.argwhere's pairs without its wrappers
+        pairs = np.array(near.reshape(copies * n, n_beacons).nonzero()).T
+        if copies > 1:  # the beacon's index among all copies' beacons
+            pairs[:, 1] += pairs[:, 0] // n * n_beacons
+        return pairs
     found = []
     # a margin far above rounding: the exact test below decides
     shortlist_m = reach_m * (1.0 + 1e-9) + 1e-12

@@ -399,3 +399,75 @@ def test_a_block_of_copies_gets_the_same_pairs_from_the_starts_as_from_masks():
             inner, inner_masked = block.copies(1, stop - first, n), masked.copies(1, stop - first, n)
             assert np.array_equal(inner.robot_pairs, inner_masked.robot_pairs)
             assert np.array_equal(inner.robot_beacon_pairs, inner_masked.robot_beacon_pairs)
+
+
+def _deliver_by_definition(cfg, tx, noise, *, dist_rr, dist_rb, neighbour_idx, own_beacon, link_dist, link_rssi,
+                           link_valid):
+    """The module docstring's loss rules link by link over dense (receiver, transmitter) tables:
+    collision with another transmitter in range, half duplex, the link budget."""
+    rows, k = neighbour_idx.shape
+    reach = cfg.radio_interference_range_m
+    shares = cfg.radio_beacons_share_channel
+    sent = np.concatenate([tx.robot_tx, tx.beacon_tx])
+    slot_of = np.concatenate([tx.robot_slot, tx.beacon_slot])
+    near = np.concatenate([dist_rr <= reach, (dist_rb <= reach) & shares], axis=1)  # (rows, rows + B)
+    np.fill_diagonal(near[:, :rows], False)
+    sender = np.concatenate([neighbour_idx, own_beacon[:, None] + rows], axis=1)
+    heard = np.zeros(sender.shape, bool)
+    for column in range(k + 1):  # a reference: a loop over the K + 1 link columns is fine here
+        s = sender[:, column]
+        others = near & sent & (slot_of == slot_of[s][:, None])
+        others[np.arange(rows), s] = False  # the sender is not its own collision
+        collided = others.any(axis=1)
+        half_duplex = tx.robot_tx & (tx.robot_slot == slot_of[s])
+        if column == k and not shares:
+            collided = half_duplex = np.zeros(rows, bool)
+        budget = 1.0 / (1.0 + np.exp((cfg.radio_sensitivity_dbm - link_rssi[:, column]) / cfg.radio_sensitivity_width_db))
+        heard[:, column] = link_valid[:, column] & sent[s] & ~collided & ~half_duplex & (noise.link[:, column] < budget)
+    return heard
+
+
+@pytest.mark.parametrize("mac", ["aloha", "tdma"])
+@pytest.mark.parametrize("shares", [True, False])
+@pytest.mark.parametrize("seed", range(6))
+def test_delivery_equals_the_loss_rules_link_by_link(mac, shares, seed):
+    # Random copies of robots and beacons in a 5 x 3 m area (some pairs beyond the 2 m
+    # interference range), random listed links: the pair-counting delivery (and its pairs from
+    # robot_beacon_pairs) must equal the rules applied one link at a time.
+    rng = np.random.default_rng(seed)
+    copies, n, n_beacons, k = 3, int(rng.integers(2, 12)), 4, 5
+    cfg = RadioConfig(radio_mac=mac, radio_slots_per_step=int(rng.integers(2, 8)), radio_beacons_share_channel=shares,
+                      radio_active_tx_hz=8.0, radio_inactive_tx_hz=6.0)
+    rows = copies * n
+    positions = rng.uniform((0, 0), (5, 3), (copies, n, 2))
+    beacons = rng.uniform((0, 0), (5, 3), (copies, n_beacons, 2))
+    flat = positions.reshape(rows, 2)
+    copy_of = np.arange(rows) // n
+    dist_rr = np.sqrt(((flat[:, None] - flat[None]) ** 2).sum(-1))
+    dist_rr[copy_of[:, None] != copy_of[None]] = np.inf  # copies do not hear each other
+    all_beacons = beacons.reshape(-1, 2)
+    dist_rb = np.sqrt(((flat[:, None] - all_beacons[None]) ** 2).sum(-1))
+    dist_rb[copy_of[:, None] != np.arange(copies * n_beacons)[None] // n_beacons] = np.inf
+    upper = np.triu(dist_rr <= cfg.radio_interference_range_m, 1)
+    robot_pairs = np.argwhere(upper)
+    beacon_pairs = radio.robot_beacon_pairs(positions, beacons, cfg.radio_interference_range_m)
+    assert np.array_equal(beacon_pairs, np.argwhere(dist_rb <= cfg.radio_interference_range_m))
+    neighbour_idx = np.where(rng.random((rows, k)) < 0.8, copy_of[:, None] * n + rng.integers(0, n, (rows, k)), -1)
+    neighbour_idx[neighbour_idx == np.arange(rows)[:, None]] = -1
+    own_beacon = copy_of * n_beacons + rng.integers(0, n_beacons, rows)
+    link_dist = np.concatenate([np.take_along_axis(dist_rr, np.maximum(neighbour_idx, 0), 1),
+                                dist_rb[np.arange(rows), own_beacon][:, None]], axis=1)
+    link_valid = np.concatenate([neighbour_idx >= 0, np.ones((rows, 1), bool)], axis=1)
+    link_rssi = rng.uniform(-95, -60, link_dist.shape)
+    noise = radio.draw_radio_noise([np.random.default_rng([seed, c]) for c in range(copies)], n, n_beacons, k + 1)
+    tx = radio.transmit(cfg, noise, dt_s=0.1, robot_active=rng.random(rows) < 0.4,
+                        beacon_active=rng.random(copies * n_beacons) < 0.4, silent=rng.random(rows) < 0.1,
+                        n_copies=copies, step=rng.integers(0, 50, copies))
+    step = radio.deliver(cfg, tx, noise, link_valid=link_valid, link_dist_m=link_dist, link_rssi_dbm=link_rssi,
+                         neighbour_idx=neighbour_idx, own_beacon=own_beacon, robot_pairs=robot_pairs,
+                         robot_beacon_pairs=beacon_pairs)
+    expected = _deliver_by_definition(cfg, tx, noise, dist_rr=dist_rr, dist_rb=dist_rb, neighbour_idx=neighbour_idx,
+                                      own_beacon=own_beacon, link_dist=link_dist, link_rssi=link_rssi,
+                                      link_valid=link_valid)
+    assert np.array_equal(step.heard, expected)
+    assert 0 < expected.sum() < expected.size  # some links heard, some lost

@@ -13,7 +13,8 @@ not, so the profile holds the steps alone.  Usage::
 ``--work``: ``single10`` (one ``parallel_env()`` of ``four_nodes_10``, random actions) or
 ``vecM`` (``vector_env`` of M copies of 10 robots on ``--physics``, ``shared_force`` by
 default).  ``--base`` (repeatable) adds checkouts (folders holding ``swarm_env/``) to compare
-with this one.  ``--breakdown`` sorts each step's instructions by where they run (numpy's
+with this one.  ``--config FIELD=VALUE`` (repeatable) overrides the env's config, e.g.
+``--config radio_mac=tdma`` for the shared radio channel.  ``--breakdown`` sorts each step's instructions by where they run (numpy's
 dispatch and allocation, the Python interpreter, numpy's inner loops, libm, pymunk, ...), from
 ``callgrind_annotate``'s per-function counts.  Needs ``valgrind`` (with ``callgrind_annotate``);
 a run takes 50-100 times the workload's own time.
@@ -22,6 +23,7 @@ a run takes 50-100 times the workload's own time.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import re
 import shutil
@@ -30,6 +32,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import yaml
+
 ROOT = Path(__file__).resolve().parent.parent
 
 WORKLOAD = r"""
@@ -37,9 +41,11 @@ import operator
 import sys
 import numpy as np
 import swarm_env
+import json
 work, physics, steps = sys.argv[1], sys.argv[2], int(sys.argv[3])
+overrides = json.loads(sys.argv[4])
 if work.startswith("single"):
-    env = swarm_env.parallel_env("four_nodes_10", n_robots=int(work[6:]))
+    env = swarm_env.parallel_env("four_nodes_10", n_robots=int(work[6:]), **overrides)
     env.reset(seed=0)
     rng = np.random.default_rng(0)
     pool = [{a: rng.uniform(-1, 1, 2).astype(np.float32) for a in env.possible_agents} for _ in range(16)]
@@ -51,7 +57,7 @@ if work.startswith("single"):
 else:
     copies = int(work[3:])
     extra = {} if physics == "exact" else {"physics": physics}
-    venv = swarm_env.vector_env("four_nodes_10", n_envs=copies, **extra)
+    venv = swarm_env.vector_env("four_nodes_10", n_envs=copies, **extra, **overrides)
     venv.reset(seed=0)
     pool = np.random.default_rng(0).uniform(-1, 1, (8, copies, 10, 2))
     def step(i):
@@ -77,11 +83,12 @@ CATEGORIES = (  # first match wins; matched against callgrind_annotate's "file:f
 )
 
 
-def callgrind(checkout: Path, work: str, physics: str, steps: int, out_file: Path) -> int:
+def callgrind(checkout: Path, work: str, physics: str, steps: int, out_file: Path, overrides: dict) -> int:
     """Instructions of ``steps`` steps of the workload; their profile is left in ``out_file``."""
     env = {**os.environ, "PYTHONHASHSEED": "0", "PYTHONPATH": str(checkout)}
     command = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--toggle-collect=_operator_call",
-               f"--callgrind-out-file={out_file}", sys.executable, "-c", WORKLOAD, work, physics, str(steps)]
+               f"--callgrind-out-file={out_file}", sys.executable, "-c", WORKLOAD, work, physics, str(steps),
+               json.dumps(overrides)]
     result = subprocess.run(command, env=env, capture_output=True, text=True, check=False)
     match = re.search(r"Collected : (\d+)", result.stderr)
     if result.returncode != 0 or match is None or int(match.group(1)) == 0:
@@ -115,10 +122,18 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--physics", default="shared_force", help="vector_env physics path of vecM")
     parser.add_argument("--steps", type=int, default=300, help="steps counted")
     parser.add_argument("--base", type=Path, action="append", default=[], help="a checkout to compare with (repeatable)")
+    parser.add_argument("--config", action="append", default=[], metavar="FIELD=VALUE",
+                        help="a config override of the env (repeatable), e.g. radio_mac=tdma")
     parser.add_argument("--breakdown", action="store_true", help="instructions per step by where they run")
     args = parser.parse_args(argv)
     if not re.fullmatch(r"single\d+|vec\d+", args.work):
         raise SystemExit(f"--work {args.work!r} is invalid: single10 or vecM")
+    overrides = {}
+    for item in args.config:
+        field, sep, value = item.partition("=")
+        if not sep or not field:
+            raise SystemExit(f"--config {item!r} is invalid: expected FIELD=VALUE")
+        overrides[field] = yaml.safe_load(value)
     if args.steps < 1:
         raise SystemExit("--steps must be >= 1")
     if shutil.which("valgrind") is None or (args.breakdown and shutil.which("callgrind_annotate") is None):
@@ -131,8 +146,9 @@ def main(argv: list[str] | None = None) -> None:
     with tempfile.TemporaryDirectory() as scratch:
         for name, path in checkouts.items():
             profile = Path(scratch) / f"{len(per_step)}.out"
-            per_step[name] = callgrind(path, args.work, args.physics, args.steps, profile) / args.steps
-            print(f"{name}: {per_step[name]:,.0f} instructions per step ({args.work}, {args.steps} steps)")
+            per_step[name] = callgrind(path, args.work, args.physics, args.steps, profile, overrides) / args.steps
+            print(f"{name}: {per_step[name]:,.0f} instructions per step ({args.work}, {args.steps} steps"
+                  f"{''.join(f', {item}' for item in args.config)})")
             if args.breakdown:
                 shares = by_category(profile)
                 total = sum(shares.values())

@@ -47,3 +47,17 @@ def test_arithmetic_floor_times_the_step_and_its_three_floors(capsys):
     assert [line.split("  ")[0] for line in lines] == [
         "whole step", "sensor noise draws", "transcendental ufuncs", "stable argsorts"]
     assert all(float(line.split()[-4]) >= 0.0 for line in lines)  # microseconds per copy-step
+
+
+def test_instruction_count_workload_imports_the_checkout_it_names(tmp_path):
+    # `python -c` puts the working folder first on sys.path: run from this repository, a base
+    # checkout's workload would import this repository's swarm_env unless it runs in the checkout.
+    import subprocess
+    import sys
+
+    (tmp_path / "swarm_env").mkdir()
+    (tmp_path / "swarm_env" / "__init__.py").write_text("")
+    found = subprocess.run([sys.executable, "-c", "import swarm_env; print(swarm_env.__file__)"],
+                           **_load("instruction_count").checkout_process(tmp_path), capture_output=True, text=True,
+                           check=True).stdout
+    assert Path(found.strip()).resolve() == (tmp_path / "swarm_env" / "__init__.py").resolve()

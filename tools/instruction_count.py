@@ -85,15 +85,21 @@ CATEGORIES = (  # first match wins; matched against callgrind_annotate's "file:f
 
 def callgrind(checkout: Path, work: str, physics: str, steps: int, out_file: Path, overrides: dict) -> int:
     """Instructions of ``steps`` steps of the workload; their profile is left in ``out_file``."""
-    env = {**os.environ, "PYTHONHASHSEED": "0", "PYTHONPATH": str(checkout)}
     command = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--toggle-collect=_operator_call",
                f"--callgrind-out-file={out_file}", sys.executable, "-c", WORKLOAD, work, physics, str(steps),
                json.dumps(overrides)]
-    result = subprocess.run(command, env=env, capture_output=True, text=True, check=False)
+    result = subprocess.run(command, **checkout_process(checkout), capture_output=True, text=True, check=False)
     match = re.search(r"Collected : (\d+)", result.stderr)
     if result.returncode != 0 or match is None or int(match.group(1)) == 0:
         raise SystemExit(f"callgrind failed for {checkout} ({work}, {steps} steps):\n{result.stderr[-2000:]}")
     return int(match.group(1))
+
+
+def checkout_process(checkout: Path) -> dict:
+    """The environment and working folder of a ``python -c`` workload that imports ``checkout``'s
+    ``swarm_env``: ``-c`` puts the working folder first on ``sys.path`` (before ``PYTHONPATH``),
+    so the workload runs inside the checkout, or every checkout would count the caller's code."""
+    return {"env": {**os.environ, "PYTHONHASHSEED": "0", "PYTHONPATH": str(checkout)}, "cwd": str(checkout)}
 
 
 def by_category(profile: Path) -> dict[str, int]:

@@ -210,7 +210,7 @@ def deliver(
     heard_by = [robot_pairs, robot_pairs[:, ::-1], _self_pairs_twice(rows)]
     if shares:
         heard_by.append(robot_beacon_pairs + pair_shift)
-    receiver, transmitter = np.concatenate(heard_by).T
+    receiver, transmitter = np.concatenate([pairs.T for pairs in heard_by], axis=1)  # two contiguous rows
     # (bool weights: the counts are sums of ones, exact in any order)
     counts = np.bincount(receiver * slots + slot_of[transmitter], sent[transmitter], minlength=rows * slots)
 
@@ -292,16 +292,20 @@ def robot_beacon_pairs(
     copies, n = positions_m.shape[:2]
     n_beacons = beacons_m.shape[1]
     if n * n_beacons <= _DENSE_BEACON_PAIRS:
-        # every distance: one broadcast over (copies, N, B, x/y), and the same sqrt(dx dx + dy dy) <= reach
-        gap = positions_m.reshape(copies, n, 1, 2) - beacons_m.reshape(copies, 1, n_beacons, 2)
-        gap *= gap
-        squared = gap[..., 0] + gap[..., 1]
-        near = np.sqrt(squared, out=squared) <= reach_m
-        # (robot row, beacon of its copy), row-major: np.argwhere's pairs without its wrappers
-        pairs = np.array(near.reshape(copies * n, n_beacons).nonzero()).T
+        # x and y apart (a broadcast over a trailing axis of 2 costs several times more), in place
+        # from contiguous columns: the same sqrt(dx dx + dy dy) <= reach
+        gap_x = (np.ascontiguousarray(positions_m[..., 0]).reshape(copies, n, 1)
+                 - np.ascontiguousarray(beacons_m[..., 0]).reshape(copies, 1, n_beacons))
+        gap_x *= gap_x
+        gap_y = (np.ascontiguousarray(positions_m[..., 1]).reshape(copies, n, 1)
+                 - np.ascontiguousarray(beacons_m[..., 1]).reshape(copies, 1, n_beacons))
+        gap_y *= gap_y
+        gap_x += gap_y
+        near = (np.sqrt(gap_x, out=gap_x) <= reach_m).reshape(-1).nonzero()[0]  # np.flatnonzero, unwrapped
+        robot, beacon = np.divmod(near, n_beacons)  # (robot row, beacon of its copy), row-major
         if copies > 1:  # the beacon's index among all copies' beacons
-            pairs[:, 1] += pairs[:, 0] // n * n_beacons
-        return pairs
+            beacon += robot // n * n_beacons
+        return np.array((robot, beacon)).T
     found = []
     # a margin far above rounding: the exact test below decides
     shortlist_m = reach_m * (1.0 + 1e-9) + 1e-12

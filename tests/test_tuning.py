@@ -356,3 +356,16 @@ def test_a_commit_waits_for_another_gits_index_lock(tmp_path):
     assert commit_paths([record], "records")
     log = subprocess.run(["git", "-C", str(repo), "log", "--format=%s"], capture_output=True, text=True, check=True)
     assert log.stdout.splitlines()[0] == "records"
+
+
+def test_a_pruned_trials_commit_says_pruned(tmp_path):
+    study = optuna.create_study(direction="minimize")
+    trial = study.ask()
+    trial.report(0.5, 10)
+    study.tell(trial, state=TrialState.PRUNED)
+    failed = study.ask()
+    failed.set_user_attr("error", "swarm-train exit status 1")
+    study.tell(failed, state=TrialState.FAIL)
+    study.add_trial(optuna.trial.create_trial(params={}, distributions={}, value=0.25))
+    outcomes = [tuning._trial_outcome(t) for t in study.get_trials()]
+    assert outcomes == ["pruned, best score 0.5000", "failed (swarm-train exit status 1)", "score 0.2500"]

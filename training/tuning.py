@@ -397,10 +397,15 @@ def _finished_folders(study: Any, out: Path) -> list[Path]:
 
 
 def _trial_outcome(trial: Any) -> str:
-    """How a finished trial ended, for its commit message."""
-    if trial.value is not None:
+    """How a finished trial ended, for its commit message (a pruned trial's value is Optuna's
+    last reported one: its best score when it was pruned)."""
+    from optuna.trial import TrialState
+
+    if trial.state == TrialState.COMPLETE:
         return f"score {trial.value:.4f}"
-    return str(trial.state.name.lower()) + (f" ({trial.user_attrs['error']})" if trial.user_attrs.get("error") else "")
+    if trial.state == TrialState.PRUNED:
+        return "pruned" + (f", best score {trial.value:.4f}" if trial.value is not None else "")
+    return "failed" + (f" ({trial.user_attrs['error']})" if trial.user_attrs.get("error") else "")
 
 
 def run_search(search_path: str | Path, out: str | Path, progress: bool = True, max_hours: float | None = None,

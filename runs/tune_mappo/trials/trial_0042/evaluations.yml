@@ -1,0 +1,30 @@
+rule: 'best = lexicographically smallest (excess, distance_excess, deviation_m, near_miss_events),
+  excess = max(0, collisions - budget.collisions) + max(0, near_miss_events - budget.near_miss_events),
+  distance_excess = max(0, distance_travelled_m - budget.distance_travelled_m), all
+  means per episode over the eval seeds; budget = the reference controller on the
+  same seeds (distance: 1.2 x its distance travelled)'
+budget:
+  collisions: 8.5
+  near_miss_events: 9.6
+  deviation_m: 0.034439097657067874
+  distance_travelled_m: 13.386794486629922
+  source: potential-field
+evaluations:
+- timesteps: 256000
+  deviation_m: 0.510078242416795
+  near_miss_events: 3.4
+  collisions: 4.1
+  distance_travelled_m: 7.977115809589503
+  min_separation_m: 0.10818367991691565
+  excess_safety_events: 0.0
+  excess_distance_m: 0.0
+  best: true
+- timesteps: 448000
+  deviation_m: 0.4163687347169106
+  near_miss_events: 5.6
+  collisions: 10.8
+  distance_travelled_m: 9.546109024359676
+  min_separation_m: 0.10723138714094271
+  excess_safety_events: 2.3
+  excess_distance_m: 0.0
+  best: false

@@ -751,13 +751,18 @@ def kalman_update(
     moved since; an estimate older than the filter's own memory would only bias the first
     readings of a link that comes back into view.)
     """
-    predicted = variance + process_var * steps_since_update
-    continuing = steps_since_update <= _kalman_memory_steps(process_var, meas_var)
+    # The step counts (integers) in float64 once: both uses below would each cast them again
+    # (the same exact conversion), through numpy's buffered loop.
+    steps = np.asarray(steps_since_update, dtype=np.float64)
+    predicted = variance + process_var * steps
+    continuing = steps <= _kalman_memory_steps(process_var, meas_var)
     # R where the filter continues, 0 where it restarts: 1 - that / (P + that) is P / (P + R)
     # or exactly 1, and a never-seen link gives R / inf = 0, with no inf / inf evaluated.
     continuing_r = meas_var * continuing
-    gain = 1.0 - continuing_r / (predicted + continuing_r)
-    new_estimate = estimate + gain * (measurement - estimate)
+    gain = np.add(predicted, continuing_r, out=predicted)  # the temporaries reused: the same operations in order
+    np.subtract(1.0, np.divide(continuing_r, gain, out=gain), out=gain)
+    new_estimate = np.subtract(measurement, estimate)
+    new_estimate = np.add(estimate, np.multiply(gain, new_estimate, out=new_estimate), out=new_estimate)
     # (1 - K) P equals K R; the latter also gives P = R on restart, where P may be inf.
     return new_estimate, gain * meas_var, gain
 
@@ -836,14 +841,16 @@ def _blocked_by_any_robot(
     per_candidate = isinstance(radius_m, np.ndarray)
     across_limit = None if per_candidate else (radius_m * radius_m) * link_len2
     blocked = np.zeros(link.shape, dtype=bool)
-    test, across_sq = np.empty(link.shape, dtype=bool), np.empty(link.shape)
+    # One set of (L,) buffers for every rank: the product and the tests.
+    test, hit, across_sq = np.empty(link.shape, dtype=bool), np.empty(link.shape, dtype=bool), np.empty(link.shape)
+    product = np.empty(link.shape, dtype=np.complex128)
+    along, across = product.real, product.imag
     for rank, candidates in enumerate(rel_by_candidate):
         if per_candidate:
-            radius = radius_m[rank][row]
+            radius = radius_m[rank].take(row)
             across_limit = (radius * radius) * link_len2
-        product = link_conj * candidates[row]
-        along, across = product.real, product.imag
-        hit = along > 0.0
+        np.multiply(link_conj, candidates.take(row), out=product)
+        np.greater(along, 0.0, out=hit)
         hit &= np.less(along, along_limit, out=test)
         hit &= np.less(np.multiply(across, across, out=across_sq), across_limit, out=test)
         blocked |= hit
@@ -919,8 +926,8 @@ def _line_of_sight_blocked(
         # _blocked_by_robots).
         per_robot = isinstance(robot_radius_m, np.ndarray)
         if considered is None or link.size < _COMPACT_MIN_LINKS:
-            robot_rel = origin[occluder_idx] - origin[:, None]
-            radius = robot_radius_m[occluder_idx][:, None, :] if per_robot else robot_radius_m
+            robot_rel = origin.take(occluder_idx) - origin[:, None]
+            radius = robot_radius_m.take(occluder_idx)[:, None, :] if per_robot else robot_radius_m
             # np.logical_or.reduce is what ndarray.any runs, without its Python-level wrapper
             blocked = np.logical_or.reduce(_blocked_by_robots(
                 link[:, :, None], link_len2[:, :, None], robot_rel[:, None, :], radius
@@ -930,8 +937,8 @@ def _line_of_sight_blocked(
             row = flat // link.shape[1]
             blocked = np.zeros(link.shape, dtype=bool)
             blocked.reshape(-1)[flat] = _blocked_by_any_robot(
-                link.reshape(-1)[flat], link_len2.reshape(-1)[flat], origin[occluder_idx.T] - origin, row,
-                robot_radius_m[occluder_idx.T] if per_robot else robot_radius_m,
+                link.take(flat), link_len2.take(flat), origin.take(occluder_idx.T) - origin, row,
+                robot_radius_m.take(occluder_idx.T) if per_robot else robot_radius_m,
             )
     else:
         blocked = np.zeros(link.shape, dtype=bool)
@@ -981,7 +988,7 @@ def _link_surface_offsets_m(radius_m: float | np.ndarray, neighbour_idx: np.ndar
     if not isinstance(radius_m, np.ndarray):
         return _surface_offsets_m(k, radius_m)
     own = radius_m[:, None]
-    return np.concatenate([own + radius_m[neighbour_idx], own], axis=1)  # padding: masked later
+    return np.concatenate([own + radius_m.take(neighbour_idx), own], axis=1)  # padding: masked later
 
 
 def _column(values: float | np.ndarray) -> float | np.ndarray:
@@ -1056,7 +1063,7 @@ def sight_links(
     # invalid links read 0, but with the sign of their (masked) bearing, which must not depend
     # on the batch.
     nbr_rows = nbr if n_copies == 1 else np.where(nbr >= 0, nbr, state._copy_start + (n - 1))
-    target = np.concatenate([origin[nbr_rows], _as_complex(beacon_m)[:, None]], axis=1)
+    target = np.concatenate([origin.take(nbr_rows), _as_complex(beacon_m)[:, None]], axis=1)
     link = target - origin[:, None]
     dist = np.abs(link)
     beacon_valid = dist[:, k] <= comm_range_m
@@ -1124,14 +1131,14 @@ def filtered_rssi(
     read = flat if tracked is None else state._row_offset + np.where(tracked, target_col, state._scratch_col)
     if mean_rssi_dbm is None:
         mean_rssi_dbm = path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
-        mean_rssi_dbm = mean_rssi_dbm + state.shadowing_db.reshape(-1)[read]
+        mean_rssi_dbm = mean_rssi_dbm + state.shadowing_db.take(read)
     rssi = mean_rssi_dbm + cfg.rssi_fading_db * fading
     estimates = state.rssi_estimate_dbm.reshape(-1)
     variances = state.rssi_variance_db2.reshape(-1)
     last_step = state.last_update_step.reshape(-1)
     # A step counter that went backwards (a caller bug) must not make a variance negative.
-    unseen_steps = np.maximum(step - last_step[read], 0)
-    prior_estimate, prior_variance = estimates[read], variances[read]
+    unseen_steps = np.maximum(step - last_step.take(read), 0)
+    prior_estimate, prior_variance = estimates.take(read), variances.take(read)
     estimate, variance, _ = kalman_update(
         prior_estimate, prior_variance, rssi, unseen_steps, cfg.kalman_process_var_db2, cfg.kalman_meas_var_db2
     )
@@ -1222,7 +1229,7 @@ def crosstalk_emitters(
     link's own target (a beacon link counts them all).  Robots beyond the sensed list are not
     counted, and the line of sight is not checked."""
     k = links.neighbour_idx.shape[1]
-    in_view = links.valid[:, :k] & (true_gap_m[:, :k] <= ir_max_range_m) & ir_emitting[links.neighbour_idx]
+    in_view = links.valid[:, :k] & (true_gap_m[:, :k] <= ir_max_range_m) & ir_emitting.take(links.neighbour_idx)
     total = row_counts(in_view)[:, None]
     return total - np.concatenate([in_view, np.zeros((in_view.shape[0], 1), bool)], axis=1)
 
@@ -1258,8 +1265,8 @@ def gate_ir(
     if cfg.fusion_gate is FusionGate.HISTORY:
         cols = links.columns
         flat = state._row_offset + np.where(ir_read, cols, state._scratch_col)  # unread links write to scratch
-        previous_m = state.ir_last_m.reshape(-1)[flat]
-        elapsed_s = (step - state.ir_last_step.reshape(-1)[flat]) * dt_s
+        previous_m = state.ir_last_m.take(flat)
+        elapsed_s = (step - state.ir_last_step.take(flat)) * dt_s
         # Both readings have about this one's noise; the closing term covers how far they may differ.
         bound = sigma * np.sqrt(2.0 * ir_var) + cfg.fusion_history_closing_mps * elapsed_s
         agrees = (elapsed_s <= cfg.fusion_history_s) & (np.abs(ir_range - previous_m) <= bound)
@@ -1367,7 +1374,7 @@ def sense_table(
         # The bearings while the block is in the cache; the link vectors need not be joined.
         if table.bearing is None:
             table = table._replace(bearing=_bearings(table), link=None, bearing_noise=None)
-        blocks.append((table, np.where(index >= 0, index + first * n, -1)))
+        blocks.append((table, _local_index(index, -first * n)))
     tables = [table for table, _ in blocks]
     joined = _LinkReadings(
         **{name: None if getattr(tables[0], name) is None else np.concatenate([getattr(t, name) for t in tables])
@@ -1392,8 +1399,7 @@ def _block_inputs(inputs: dict[str, object], first: int, stop: int, n_robots: in
         if block.get(name) is not None:
             block[name] = np.asarray(block[name])[start:end]
     for name in _INDEX_INPUTS:
-        index = np.asarray(block[name])[start:end]
-        block[name] = np.where(index >= 0, index - start, -1)
+        block[name] = _local_index(np.asarray(block[name])[start:end], start)
     step = block["step"]
     if not isinstance(step, (int, np.integer)):
         block["step"] = np.asarray(step)[first:stop]
@@ -1404,6 +1410,12 @@ def _block_inputs(inputs: dict[str, object], first: int, stop: int, n_robots: in
     if robots is not None:
         block["robots"] = robots.rows(slice(start, end))  # type: ignore[attr-defined]
     return block
+
+
+def _local_index(index: np.ndarray, start: int) -> np.ndarray:
+    """Row indices (-1 = padding) counted from row ``start`` (padding stays -1; from row 0 they
+    are already so: no pass)."""
+    return np.where(index >= 0, index - start, -1) if start else index
 
 
 def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> tuple[_LinkReadings, np.ndarray]:
@@ -1525,9 +1537,9 @@ def _radio_table(
     target_col = links.columns
     flat = state._row_offset + np.where(links.valid, target_col, state._scratch_col)
     mean_rssi = path_loss_rssi_dbm(links.dist_m, cfg.rssi_ref_dbm, cfg.rssi_path_loss_exp)
-    mean_rssi = mean_rssi + state.shadowing_db.reshape(-1)[flat]
+    mean_rssi = mean_rssi + state.shadowing_db.take(flat)
     channel = hear(radio, link_valid=links.valid, link_dist_m=links.dist_m, link_rssi_dbm=mean_rssi, neighbour_idx=nbr)
-    last_heard = state.last_update_step.reshape(-1)[flat]
+    last_heard = state.last_update_step.take(flat)
     unheard_steps = np.where(channel.heard, 0, step - last_heard)
     tracked = links.valid & (unheard_steps <= radio.expire_steps + 1e-9)
     if not cfg.noise:  # no Kalman filter records the packets: note them here

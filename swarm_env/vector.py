@@ -995,7 +995,7 @@ class SwarmVectorEnv(VectorEnv):
         prox = Proximity(table, prox.occluder_idx, prox.close_pairs, prox.close_dist_m, prox.nearest_dist_m,
                          prox.radio_pairs)
         readings = channel.sent_readings(readings, silent)
-        same_node = node[prox.neighbour_idx] == node[:, None]  # padding masked later
+        same_node = node.take(prox.neighbour_idx) == node[:, None]  # padding masked later
         static_rays = None
         if self._static_scene is not None:  # opt-in: IR rays to the walls and obstacles
             static_rays = self._static_rays(first, stop, positions, headings, sensing)
@@ -1021,7 +1021,7 @@ class SwarmVectorEnv(VectorEnv):
         into ``obs_layout.robot_types``: every listed neighbour has been heard by radio (the table
         is built from its packets), so its type is known."""
         own = self._row_observed_type[rows]
-        return {"robot_type": own, "nbr_type": np.where(listed, own[neighbour_idx], -1)}
+        return {"robot_type": own, "nbr_type": np.where(listed, own.take(neighbour_idx), -1)}
 
     def _tx_rates_hz(self, rows: slice, whole: bool) -> tuple[float | np.ndarray, float | np.ndarray]:
         """Each robot's (active, inactive) packet rate of rows ``rows``, Hz (a float where all agree)."""
@@ -1069,7 +1069,7 @@ class SwarmVectorEnv(VectorEnv):
             now_s = float(time_s[0])
             nodes_m = paths.positions(now_s)
             beacons = nodes_m[None] if time_s.size == 1 else np.repeat(nodes_m[None], time_s.size, axis=0)
-            own_beacon = nodes_m[node]
+            own_beacon = nodes_m.take(node, axis=0)
         else:
             beacons = np.stack([paths.positions(t) for t in time_s.tolist()])
             own_beacon = beacons[copy, node]

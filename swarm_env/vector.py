@@ -639,9 +639,9 @@ class SwarmVectorEnv(VectorEnv):
             near_miss_events=measured.near_miss_events,
             contacts=measured.contacts,
             energy_j=measured.energy_j,
-            success=success[self._copy_of_row],
+            success=success.take(self._copy_of_row),
             dt_s=cfg.physics.dt_s,
-            episode_end=episode_end[self._copy_of_row],
+            episode_end=episode_end.take(self._copy_of_row),
             slot_tolerance_m=cfg.metrics.convergence_tol_m,
         )
         if task_step is not None:

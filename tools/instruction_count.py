@@ -82,7 +82,9 @@ def callgrind(checkout: Path, work: str, physics: str, steps: int, out_file: Pat
     env = {**os.environ, "PYTHONHASHSEED": "0", "PYTHONPATH": str(checkout)}
     command = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--toggle-collect=_operator_call",
                f"--callgrind-out-file={out_file}", sys.executable, "-c", WORKLOAD, work, physics, str(steps)]
-    result = subprocess.run(command, env=env, capture_output=True, text=True, check=False)
+    # cwd: `python -c` puts the working directory first on sys.path, ahead of PYTHONPATH, so from
+    # another checkout's root it would import that checkout's swarm_env instead of this one.
+    result = subprocess.run(command, env=env, cwd=checkout, capture_output=True, text=True, check=False)
     match = re.search(r"Collected : (\d+)", result.stderr)
     if result.returncode != 0 or match is None or int(match.group(1)) == 0:
         raise SystemExit(f"callgrind failed for {checkout} ({work}, {steps} steps):\n{result.stderr[-2000:]}")

@@ -1426,7 +1426,9 @@ def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> t
     k = width - 1
     if links.fused.size < _COMPACT_MIN_LINKS:  # a small batch: one gather costs more than wrapping 3 columns
         links = links._replace(bearing=_bearings(links), link=None, bearing_noise=None)
-    key = np.where(links.valid[:, :k], links.fused[:, :k], np.inf)
+    # The key over every column (the beacon's is never read): np.where on the whole contiguous
+    # arrays runs one loop, on their first K columns one buffered pass per row (about 3x slower).
+    key = np.where(links.valid, links.fused, np.inf)[:, :k]
     order = key.argsort(axis=1, kind="stable")[:, :n_neighbours]
     # Flat positions in the (rows, K + 1) link arrays: the kept neighbours, then the beacon.
     row_start = row_starts(rows, width)

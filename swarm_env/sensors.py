@@ -1608,7 +1608,9 @@ def _link_readings(
 def _bearings(links: _LinkReadings) -> np.ndarray:
     """Eq. (4) per link, wrapped, 0 (signed as the wrapped bearing) where invalid."""
     link = links.link
-    relative = np.arctan2(link.imag, link.real) - links.true_heading[:, None]  # np.angle's arithmetic, without its wrapper
+    # np.angle's arithmetic, without its wrapper; on contiguous copies of the parts, because numpy's
+    # arctan2 takes about 4x as long on the strided views (the same results, bit for bit)
+    relative = np.arctan2(np.ascontiguousarray(link.imag), np.ascontiguousarray(link.real)) - links.true_heading[:, None]
     if links.bearing_noise is not None:
         relative = relative + links.bearing_noise
     return wrap_angle(relative) * links.valid  # the bool mask multiplies as 0.0 / 1.0

@@ -759,10 +759,8 @@ def kalman_update(
     # R where the filter continues, 0 where it restarts: 1 - that / (P + that) is P / (P + R)
     # or exactly 1, and a never-seen link gives R / inf = 0, with no inf / inf evaluated.
     continuing_r = meas_var * continuing
-    gain = np.add(predicted, continuing_r, out=predicted)  # the temporaries reused: the same operations in order
-    np.subtract(1.0, np.divide(continuing_r, gain, out=gain), out=gain)
-    new_estimate = np.subtract(measurement, estimate)
-    new_estimate = np.add(estimate, np.multiply(gain, new_estimate, out=new_estimate), out=new_estimate)
+    gain = 1.0 - continuing_r / (predicted + continuing_r)
+    new_estimate = estimate + gain * (measurement - estimate)
     # (1 - K) P equals K R; the latter also gives P = R on restart, where P may be inf.
     return new_estimate, gain * meas_var, gain
 

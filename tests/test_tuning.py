@@ -302,9 +302,10 @@ def test_commit_commits_each_finished_trial_and_best_yml_and_leaves_the_models_o
     (repo / "staged.txt").write_text("not mine")
     git("add", "staged.txt")  # something else staged: it stays out of the search's commits
     best = tuning.run_search(path, out, progress=False, commit=True)
-    subjects = git("log", "--format=%s").splitlines()[:4]
+    subjects = git("log", "--format=%s").splitlines()
+    assert subjects[4:] == ["root"]  # a new search: nothing "finished earlier" to commit
     scores = [f"{t.value:.4f}" for t in trials_of(out)]
-    assert subjects == [f"search tiny: finished, best trial {best['best_trial']} (score {best['score']:.4f}): best.yml",
+    assert subjects[:4] == [f"search tiny: finished, best trial {best['best_trial']} (score {best['score']:.4f}): best.yml",
                         *(f"search tiny: trial {k} finished, score {scores[k]} (records)" for k in (2, 1, 0))]
     committed = set(git("ls-tree", "-r", "--name-only", "HEAD").splitlines())
     assert {"runs/tune_tiny/study.db", "runs/tune_tiny/best.yml", "runs/tune_tiny/.gitignore",

@@ -450,7 +450,8 @@ def run_search(search_path: str | Path, out: str | Path, progress: bool = True, 
         study.tell(trial.number, state=TrialState.FAIL)
     label = f"search {search['method']}"
     records = [out / STUDY_FILE, ignore]
-    if commit and commit_paths([*records, *_finished_folders(study, out)], f"{label}: trials finished earlier (records)"):
+    earlier = _finished_folders(study, out) if commit else []
+    if earlier and commit_paths([*records, *earlier], f"{label}: trials finished earlier (records)"):
         print(f"{PROG}: committed the trials an earlier session finished", flush=True)
     sampler = search["sampler"]
     while True:

@@ -67,3 +67,24 @@ def test_a_run_stopped_after_a_checkpoint_resumes_from_it_and_finishes(tmp_path,
     with pytest.raises(SystemExit) as again:  # complete, no checkpoint left: nothing to resume
         train_cli.main(resumed)
     assert again.value.code == 2 and "names no checkpoint to resume from" in capsys.readouterr().err
+
+
+def test_the_tensorboard_folder_moves_only_after_its_writers_are_closed(tmp_path):
+    """BenchMARL's ``Logger.finish`` leaves TensorBoard's writers open; their thread flushing into
+    the folder after it moved to ``tb/benchmarl`` failed there (a race seen under load).  The move
+    closes them first, so every event is in the moved folder."""
+    from types import SimpleNamespace
+
+    from torchrl.record.loggers.tensorboard import TensorboardLogger
+
+    from training.benchmarl_backend import _move_tensorboard
+
+    folder = tmp_path / "benchmarl" / "exp"
+    logger = TensorboardLogger(exp_name="exp", log_dir=str(folder))
+    logger.log_scalar("counters_total_frames", 80.0, step=1)
+    experiment = SimpleNamespace(folder_name=str(folder.parent), name="exp", logger=SimpleNamespace(loggers=[logger]))
+    _move_tensorboard(experiment, tmp_path / "run")
+    assert logger.experiment.all_writers is None  # closed: no thread left writing
+    (events,) = (tmp_path / "run" / "tb" / "benchmarl").rglob("events.out.tfevents.*")
+    assert b"counters_total_frames" in events.read_bytes()
+    assert not folder.parent.joinpath("exp").exists()

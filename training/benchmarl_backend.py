@@ -527,11 +527,23 @@ class _EnvTimer:
         return float(sum(env.env_time_s for env in self.envs))
 
 
+def _close_tensorboard(experiment: Any) -> None:
+    """Flush and close the TensorBoard writers of BenchMARL's loggers (its ``Logger.finish`` closes
+    only wandb's): a writer's thread still flushing into a moved folder would fail there."""
+    from torchrl.record.loggers.tensorboard import TensorboardLogger
+
+    for logger in getattr(experiment.logger, "loggers", []):
+        if isinstance(logger, TensorboardLogger):
+            logger.experiment.close()
+
+
 def _move_tensorboard(experiment: Any, out: Path) -> None:
-    """BenchMARL's TensorBoard folder (``<experiment folder>/<name>``) -> ``out/tb/benchmarl``."""
+    """BenchMARL's TensorBoard folder (``<experiment folder>/<name>``) -> ``out/tb/benchmarl``,
+    once its writers are closed."""
     source = Path(experiment.folder_name) / experiment.name
     if not source.is_dir():
         return
+    _close_tensorboard(experiment)
     target = out / "tb" / "benchmarl"
     if target.exists():
         shutil.rmtree(target)

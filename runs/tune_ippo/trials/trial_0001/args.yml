@@ -1,0 +1,52 @@
+scenario: four_nodes_10
+backend: benchmarl
+algo: ippo
+timesteps: 2000000
+seed: 0
+n_envs: 32
+n_robots: 10
+physics: exact
+group_by: all
+mix: []
+out: /work/main/runs/tune_ippo/trials/trial_0001
+resume: false
+overwrite: false
+checkpoint_every: 60.0
+checkpoint_rollouts: 0
+residual: false
+residual_scale: null
+bc_steps: 0
+policy_memory: none
+init_from: null
+overrides:
+  reward_preset: v2
+hp_overrides:
+  eval.freq_timesteps: 200000
+  experiment.lr: 6.82407842709883e-05
+  experiment.on_policy_minibatch_size: 400
+  experiment.on_policy_n_minibatch_iters: 20
+  experiment.clip_grad_val: 2.0
+  algorithm.lmbda: 0.95
+  algorithm.clip_epsilon: 0.1
+  algorithm.entropy_coef: 6.955392321661601e-08
+  model.num_cells:
+  - 256
+  - 256
+  critic_model.num_cells:
+  - 64
+  - 64
+  eval.seed: 1000
+  eval.episodes: 10
+hyperparams: /work/wt/search2/training/hyperparams/benchmarl.yml
+tuned_from: null
+workers: 0
+torch_threads: 1
+update_threads: 1
+fast_tanh: false
+fast_loop: false
+no_progress: false
+no_tb: true
+verbose: 0
+env_runners: null
+ray_address: null
+frames: 204800

@@ -11,6 +11,7 @@ import dataclasses
 import math
 import re
 
+import gymnasium
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, example, given, settings
@@ -48,21 +49,32 @@ def overrides(draw):
     return {name: draw(field_values(name)) for name in names}
 
 
+def _random_action(space, rng: np.random.Generator):
+    """A uniform action of ``space``: an index of a Discrete one, else a point of the Box (any
+    width: 2 motion values plus ``message_dim`` message values)."""
+    if isinstance(space, gymnasium.spaces.Discrete):
+        return int(rng.integers(space.n))
+    return rng.uniform(space.low, space.high)
+
+
 def _run_briefly(env, rng, steps: int = 12) -> None:
     obs, _ = env.reset(seed=int(rng.integers(1000)))
     space = env.observation_space(env.possible_agents[0])
+    action_space = env.action_space(env.possible_agents[0])
     for _ in range(steps):
         assert all(space.contains(o) for o in obs.values()), "observation outside its space"
         state = env.state()
         assert np.all(np.isfinite(state)) and env.state_space.contains(state), "state outside state_space"
         if not env.agents:
             break
-        obs, rewards, *_ = env.step({a: rng.uniform(-1, 1, 2) for a in env.agents})
+        obs, rewards, *_ = env.step({a: _random_action(action_space, rng) for a in env.agents})
         assert all(math.isfinite(r) for r in rewards.values()), "non-finite reward"
 
 
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(overrides(), st.sampled_from(["four_nodes_10", "one_node_4", "dense_20"]))
+@example({"message_dim": 1}, "four_nodes_10")  # found by CI on 2026-12-25: actions wider than 2
+@example({"action_type": "discrete"}, "one_node_4")
 def test_any_config_gets_a_clear_error_or_runs_validly(changes, scenario):
     try:
         env = swarm_env.parallel_env(scenario, **changes)

@@ -107,14 +107,12 @@ def main(argv: list[str] | None = None) -> None:
     if args.rounds < 2 or args.steps < 1:
         raise SystemExit("--rounds must be >= 2 and --steps >= 1")
     import swarm_env
-    import yaml
+    from swarm_env.config import parse_assignment  # the one reading of KEY=VALUE
 
-    overrides = {}
-    for item in args.set:
-        field, sep, value = item.partition("=")
-        if not sep or not field:
-            raise SystemExit(f"--set {item!r} is invalid: expected FIELD=VALUE")
-        overrides[field] = yaml.safe_load(value)
+    try:
+        overrides = dict(parse_assignment(item) for item in args.set)
+    except ValueError as exc:
+        raise SystemExit(f"--set: {exc}") from None
 
     with tempfile.TemporaryDirectory() as scratch:
         base = load_base(args.base.resolve(), Path(scratch))

@@ -32,7 +32,6 @@ import sys
 import tempfile
 from pathlib import Path
 
-import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -134,12 +133,12 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     if not re.fullmatch(r"single\d+|vec\d+", args.work):
         raise SystemExit(f"--work {args.work!r} is invalid: single10 or vecM")
-    overrides = {}
-    for item in args.config:
-        field, sep, value = item.partition("=")
-        if not sep or not field:
-            raise SystemExit(f"--config {item!r} is invalid: expected FIELD=VALUE")
-        overrides[field] = yaml.safe_load(value)
+    from swarm_env.config import parse_assignment  # the one reading of KEY=VALUE
+
+    try:
+        overrides = dict(parse_assignment(item) for item in args.config)
+    except ValueError as exc:
+        raise SystemExit(f"--config: {exc}") from None
     if args.steps < 1:
         raise SystemExit("--steps must be >= 1")
     if shutil.which("valgrind") is None or (args.breakdown and shutil.which("callgrind_annotate") is None):

@@ -370,3 +370,52 @@ def test_a_pruned_trials_commit_says_pruned(tmp_path):
     study.add_trial(optuna.trial.create_trial(params={}, distributions={}, value=0.25))
     outcomes = [tuning._trial_outcome(t) for t in study.get_trials()]
     assert outcomes == ["pruned, best score 0.5000", "failed (swarm-train exit status 1)", "score 0.2500"]
+
+
+def test_the_command_that_started_a_tuned_run_resumes_it_and_a_changed_search_or_table_is_refused(finished, tmp_path):
+    """``--resume`` given the starting command again (``--tuned-from`` included, as ``swarm-eval
+    study run`` gives it) continues the run; another ``best.yml``, ``--tuned-from`` on an untuned
+    run, and a hyperparameter file edited since the start are each refused."""
+    import shutil
+
+    _, out, best = finished
+    run, table = tmp_path / "run", tmp_path / "table.yml"
+    shutil.copy(Path(train.HYPERPARAMS_FILE), table)
+    argv = ["--scenario", "one_node_4", "--set", "max_cycles=40", "--n-envs", "1", "--timesteps", "160", "--out",
+            str(run), "--no-progress", "--no-tb", "--hp", "eval.freq_timesteps=160", "--hp", "eval.episodes=1",
+            "--hyperparams", str(table), "--tuned-from", str(out)]
+    assert train.main(argv) == 0
+    resume = [*argv, "--resume"]
+    resume[resume.index("--timesteps") + 1] = "320"
+    assert train.main(resume) == 0
+    assert yaml.safe_load((run / "status.yml").read_text())["timesteps"] == 320
+    hp = yaml.safe_load((run / "hyperparams.yml").read_text())
+    assert hp["ppo"]["learning_rate"] == best["hyperparams"]["ppo.learning_rate"]
+    resume[resume.index("--timesteps") + 1] = "480"
+    other = tmp_path / "other"
+    shutil.copytree(out, other)
+    (other / tuned.BEST_FILE).write_text((out / tuned.BEST_FILE).read_text() + "# edited\n")
+    with pytest.raises(SystemExit, match="2"):
+        train.main([*resume[:resume.index("--tuned-from")], "--tuned-from", str(other), "--resume"])
+    table.write_text(table.read_text().replace("gamma: 0.99", "gamma: 0.9", 1))
+    with pytest.raises(SystemExit, match="2"):  # the edited table: refused, naming the key
+        train.main(resume)
+    assert yaml.safe_load((run / "status.yml").read_text())["timesteps"] == 320  # left as it was
+    untuned = tmp_path / "untuned"
+    plain = [a.replace(str(run), str(untuned)) for a in argv[:argv.index("--hyperparams")]]
+    assert train.main(plain) == 0
+    with pytest.raises(SystemExit, match="2"):
+        train.main([*plain, "--tuned-from", str(out), "--resume"])
+
+
+def test_a_packaged_table_recorded_by_another_checkout_is_this_installations_file(tmp_path):
+    """A resumed run whose ``args.yml`` names the packaged table of a checkout or machine that is
+    gone reads this package's file of that name (``run`` then checks the values); other paths stay."""
+    packaged = Path(train.HYPERPARAMS_FILE)
+    gone = f"/gone/checkout/training/hyperparams/{packaged.name}"
+    assert train._packaged_table(gone) == str(packaged.parent / packaged.name)
+    assert train._packaged_table("/gone/checkout/mine/ppo.yml") == "/gone/checkout/mine/ppo.yml"
+    assert train._packaged_table("/gone/checkout/training/hyperparams/absent.yml").startswith("/gone")
+    here = tmp_path / "ppo.yml"
+    here.write_text("{}")
+    assert train._packaged_table(str(here)) == str(here) and train._packaged_table(None) is None

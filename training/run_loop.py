@@ -202,6 +202,23 @@ def resolved_args(args: argparse.Namespace, **resolved: Any) -> dict[str, Any]:
     return record
 
 
+def _changed_hyperparams(folder: RunFolder, hp: dict[str, Any]) -> list[str]:
+    """The dotted keys at which ``hp`` (as YAML reads it back) differs from the run's ``hyperparams.yml``."""
+    import yaml
+
+    def flat(table: Any, prefix: str = "") -> dict[str, Any]:
+        if not isinstance(table, dict):
+            return {prefix.rstrip("."): table}
+        return {k: v for key, value in table.items() for k, v in flat(value, f"{prefix}{key}.").items()}
+
+    recorded_path = folder.path / "hyperparams.yml"
+    if not recorded_path.is_file():  # a run from before the record: nothing to check against
+        return []
+    recorded = flat(run_folder.read_yaml(recorded_path))
+    now = flat(yaml.safe_load(yaml.safe_dump(hp)))
+    return sorted(key for key in recorded.keys() | now.keys() if recorded.get(key) != now.get(key))
+
+
 def resume_seed(seed: int, segment: int) -> int:
     """Seed of a run's ``segment``-th resumed part: its own stream of the run's seed, so a resumed
     run does not replay the episodes it started with."""
@@ -239,6 +256,13 @@ def run(backend: Backend, spec: RunSpec, argv: list[str]) -> dict[str, Any]:
     except run_folder.RunFolderError as exc:
         stop(str(exc))
     if args.resume:
+        try:
+            changed = _changed_hyperparams(folder, spec.hp)
+        except run_folder.RunFolderError as exc:
+            stop(str(exc))
+        if changed:
+            stop(f"--resume {folder.path}: the hyperparameters come out other than the run's hyperparams.yml "
+                 f"({', '.join(changed)}); was its --hyperparams file edited? resume with the file the run started with")
         if args.timesteps <= folder.status["timesteps"]:  # before the folder's state changes
             stop(f"--resume {folder.path}: the run is at {folder.status['timesteps']} robot-steps already; "
                  f"give --timesteps above that to continue it", status=0)

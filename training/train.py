@@ -212,10 +212,15 @@ def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> a
     if saved is None:
         stop(f"--resume {args.out}: no args.yml there, so no run to resume")
     defaults = vars(parser.parse_args(["--out", args.out]))
+    if args.tuned_from is not None:  # the command that started the run, given again
+        args.hp_overrides = [*_tuned_hp_of_resumed(args.tuned_from, saved), *args.hp_overrides]
+        args.tuned_from = None  # the run's args.yml keeps its tuned_from and tuned_from_sha256
     for key in RESUME_KEEPS:
         given, before = getattr(args, key), saved.get(key)
         if key in PATH_ARGS:
             before = run_folder.stored_path(before, *OLD_RECORD_DIRS)
+        if key == "hyperparams":
+            before = _packaged_table(before)
         if key in ("group_by", "fast_tanh", "fast_loop") and before is None:  # a run recorded before the option existed
             before = defaults[key]
         if key in ("overrides", "hp_overrides"):
@@ -228,6 +233,37 @@ def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> a
     if args.timesteps == defaults["timesteps"]:
         args.timesteps = saved["timesteps"]
     return args
+
+
+def _packaged_table(recorded: str | None) -> str | None:
+    """A run's hyperparameter file as this installation has it: a packaged table that another
+    checkout or machine recorded (an absolute ``.../training/hyperparams/NAME.yml`` that is gone)
+    is this package's file of that name; ``run`` then checks that the run's hyperparameters come
+    out as its ``hyperparams.yml`` recorded them, so a changed table is refused, not used."""
+    if recorded is None or Path(recorded).exists():
+        return recorded
+    path = Path(recorded)
+    packaged = HYPERPARAMS_FILE.parent / path.name
+    return str(packaged) if path.parent.parts[-2:] == ("training", "hyperparams") and packaged.is_file() else recorded
+
+
+def _tuned_hp_of_resumed(tuned_from: str, saved: dict[str, Any]) -> list[tuple[str, Any]]:
+    """``--tuned-from`` given to ``--resume``: the search's values as ``--hp`` overrides, so that the
+    command which started a run resumes it as it is; refused when the run was not tuned, or when
+    that ``best.yml`` is not the one the run started with (``tuned_from_sha256``)."""
+    from .tuned import best_hp_overrides, read_best
+
+    if saved.get("tuned_from") is None:
+        stop(f"--resume: --tuned-from {tuned_from}: the run was not started with --tuned-from; leave it out")
+    try:
+        best, digest = read_best(tuned_from)
+    except (ValueError, OSError) as exc:
+        stop(f"--resume: {exc}")
+    if digest != saved.get("tuned_from_sha256"):
+        stop(f"--resume: --tuned-from {tuned_from}: its best.yml (sha256 {digest[:12]}) is not the one the run started "
+             f"with ({saved.get('tuned_from')}, sha256 {str(saved.get('tuned_from_sha256'))[:12]}); a resumed run keeps "
+             "its hyperparameters: leave --tuned-from out")
+    return best_hp_overrides(best)
 
 
 def _same_argument(key: str, given: Any, before: Any) -> bool:
@@ -243,8 +279,6 @@ def apply_tuned(parser: argparse.ArgumentParser, args: argparse.Namespace) -> No
     another backend, algorithm or scenario is refused."""
     from .tuned import best_hp_overrides, read_best
 
-    if args.resume:
-        parser.error("--tuned-from: a resumed run keeps the hyperparameters in its args.yml; leave --tuned-from out")
     try:
         best, digest = read_best(args.tuned_from)
     except (ValueError, OSError) as exc:

@@ -111,7 +111,9 @@ from .assignment import DENSE_ASSIGNMENT_MAX_POINTS, blocked_assignment, typed_a
 __all__ = [
     "EPISODE_METRICS",
     "SCORED_METRICS",
+    "TEAM_METRICS",
     "episode_metrics",
+    "episode_team",
     "group_deviation",
     "settled_at_end",
     "unsettled_through",
@@ -707,6 +709,24 @@ SCORED_METRICS: tuple[str, ...] = ("deviation_m", "near_miss_events", "collision
 """The four figures every learned policy is judged on (names of :data:`EPISODE_METRICS`, smaller is
 better for each): the ``evaluations.yml`` rows and best-checkpoint rule of ``swarm-train``, its
 TensorBoard ``eval/`` scalars, and the per-episode numbers of the study and the frontier."""
+
+TEAM_METRICS: tuple[str, ...] = (*SCORED_METRICS, "min_separation_m")
+"""The registry metrics of a training episode's team figures (:func:`episode_team`): those of an
+``evaluations.yml`` row."""
+
+
+def episode_team(summary: EpisodeSummary, length: int) -> dict[str, float | int | bool]:
+    """One finished episode's team figures, the one definition of the training adapters'
+    end-of-episode ``infos[slot]["team"]`` and of the ``team/`` TensorBoard scalars of every
+    ``swarm-train`` backend (SB3, RLlib, BenchMARL): :data:`TEAM_METRICS` as the summary holds
+    them (m, events, counts), ``length`` (the episode's steps), then with several robot types
+    the metrics by type (:meth:`EpisodeSummary.typed`: contacts by type pair, energy in J and
+    settled flag by type)."""
+    return {
+        **{name: EPISODE_METRICS[name].value(summary) for name in TEAM_METRICS},
+        "length": length,
+        **summary.typed(),  # several robot types: contacts by type pair, energy by type (none with one type)
+    }
 
 
 def restricted_convergence_times(

@@ -149,11 +149,11 @@ class SwarmTorchRLEnv(EnvBase):
         self._cpu = torch.device("cpu")
         self.env_time_s = 0.0
         """Wall time spent in the engine's ``reset`` and ``step`` (and building the outputs), s."""
-        self.episodes_by_type: list[dict[str, float]] | None = None
+        self.episode_teams: list[dict[str, float | int | bool]] | None = None
         """None (the default): nothing kept.  A list (set by a consumer, BenchMARL's training
-        logger): with several robot types every episode that ends in a step appends its metrics
-        by type (:meth:`swarm_env.metrics.EpisodeSummary.typed`); the consumer empties it."""
-        self._several_types = len(self.obs_layout.robot_types) > 1
+        logger): every episode that ends in a step appends its team figures
+        (:meth:`swarm_env.SwarmVectorEnv.episode_teams`: the team totals, ``length`` and with
+        several robot types the metrics by type); the consumer empties it."""
         self._make_specs()
 
     # -- specs --------------------------------------------------------------------------------
@@ -233,9 +233,9 @@ class SwarmTorchRLEnv(EnvBase):
         start = time.perf_counter()
         obs, rewards, terminated, truncated, info = self.engine.step(self._engine_actions(tensordict))
         m = self.engine.n_envs
-        if self.episodes_by_type is not None and self._several_types:
+        if self.episode_teams is not None:
             ended = np.flatnonzero(terminated | truncated).tolist()  # read before TorchRL's reset of them
-            self.episodes_by_type.extend(summary.typed() for summary in self.engine.episode_summaries(ended))
+            self.episode_teams.extend(self.engine.episode_teams(ended))
         out = self._output(obs, rewards, torch.from_numpy(terminated).reshape(m, 1),
                            torch.from_numpy(truncated).reshape(m, 1), info)
         self.env_time_s += time.perf_counter() - start

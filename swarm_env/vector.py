@@ -762,6 +762,14 @@ class SwarmVectorEnv(VectorEnv):
         targets = range(self.n_envs) if copies is None else copy_indices(copies, self.n_envs)
         return [self._ledger.summary(copy) for copy in targets]
 
+    def episode_teams(self, copies: Sequence[int] | None = None) -> list[dict[str, float | int | bool]]:
+        """The team figures of each copy's episode so far (:func:`swarm_env.metrics.episode_team`:
+        its summary and its length in steps; default: every copy), what the training backends log
+        under ``team/``; read them after the step that ended an episode, before its reset."""
+        targets = list(range(self.n_envs)) if copies is None else copy_indices(copies, self.n_envs)
+        return [metrics.episode_team(summary, int(self._step_count[copy]))
+                for copy, summary in zip(targets, self.episode_summaries(targets))]
+
     def state(self) -> np.ndarray:
         """(M, state_size) float32: true positions, heading cos/sin and ghost positions per copy."""
         snap = self._require_snapshot()

@@ -8,6 +8,7 @@ under ``team/`` as SB3 does.  A homogeneous swarm's rows and scalars keep their 
 from __future__ import annotations
 
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -16,7 +17,7 @@ import yaml
 from experiments.configs import build_config
 from helpers import tb_scalars
 from swarm_env.episodes import record_episodes
-from swarm_env.metrics import typed_episode_metrics
+from swarm_env.metrics import TEAM_METRICS, typed_episode_metrics
 from training import selection
 from training.selection import (ENERGY_TOTAL, LOGGED_METRICS, by_type_fields, evaluation_row, logged_scalars,
                                 no_budget, policy_scores)
@@ -167,23 +168,82 @@ def test_benchmarl_on_hetero_10_writes_and_logs_the_values_by_type(tmp_path):
         contacts = sum(at_step[name] for name in BY_TYPE if name.startswith("collisions_type_"))
         assert contacts == pytest.approx(at_step["collisions"], abs=1e-5)
         assert sum(at_step[f"energy_j_type_{kind}"] for kind in KINDS) == pytest.approx(at_step[ENERGY_TOTAL], rel=1e-5)
-    # the training episodes' metrics by type, SB3's team/ names (the logger writes team/x as team_x): each batch of
-    # 20 steps of 2 copies ends both copies' episodes (max_cycles 20), so a mean over 2 episodes at iterations 0 and 1
-    team = {tag[len("team_"):]: values for tag, values in scalars.items() if tag.startswith("team_")}
-    assert list(team) == list(typed_episode_metrics(KINDS))
+    # the training episodes' team figures and metrics by type, SB3's team/ scalars (the logger writes team/x as
+    # team_x): each batch of 20 steps of 2 copies ends both copies' episodes (max_cycles 20), so a mean over 2
+    # episodes at iterations 0 and 1
+    team = _team_scalars(scalars)
+    assert list(team) == [*TEAM_METRICS, "length", *typed_episode_metrics(KINDS)]
     for name, values in team.items():
         assert [step for step, _ in values] == [0, 1]
         if name.startswith("success_rate_type_"):
             assert all(value in (0.0, 0.5, 1.0) for _, value in values)
         if name.startswith("energy_j_type_"):
             assert all(value > 0.0 for _, value in values)
+    assert [value for _, value in team["length"]] == [20, 20]
+    for step in range(2):  # the team's collisions are the ledger's, whose contacts by type pair add up to them
+        contacts = sum(values[step][1] for name, values in team.items() if name.startswith("collisions_type_"))
+        assert team["collisions"][step][1] == pytest.approx(contacts, abs=1e-5)
 
 
 def test_benchmarl_on_a_homogeneous_swarm_writes_and_logs_none(tmp_path):
     rows, scalars = _benchmarl_run(tmp_path, "one_node_4", 4)
     assert [list(row) for row in rows] == [[*PLAIN_ROW, "best"]] * 2
     assert list(_selection_scalars(scalars)) == list(LOGGED_METRICS)
-    assert not any(tag.startswith("team_") for tag in scalars)  # no training episodes' metrics by type
+    team = _team_scalars(scalars)  # the training episodes' team figures, nothing by type
+    assert list(team) == [*TEAM_METRICS, "length"]
+    assert all([step for step, _ in values] == [0, 1] for values in team.values())
+    assert [value for _, value in team["length"]] == [20, 20]
+    assert all(value > 0.0 for _, value in team["distance_travelled_m"] + team["min_separation_m"])
+
+
+def _team_scalars(scalars: dict[str, list[tuple[int, float]]]) -> dict[str, list[tuple[int, float]]]:
+    """The training episodes' scalars by name (BenchMARL's TensorBoard logger writes ``team/x`` as ``team_x``)."""
+    return {tag[len("team_"):]: values for tag, values in scalars.items() if tag.startswith("team_")}
+
+
+def test_benchmarls_callback_logs_the_means_of_the_collector_envs_episode_teams():
+    """:class:`training.benchmarl_callbacks.TrainingEpisodes` on a stand-in experiment: after a batch it
+    logs the means of the team figures the collector's TorchRL env kept, the ledger's, and empties them."""
+    pytest.importorskip("benchmarl")
+    import swarm_env
+    from training.benchmarl_callbacks import TrainingEpisodes
+
+    class Logger:
+        def __init__(self) -> None:
+            self.logged: list[tuple[dict[str, float], int]] = []
+
+        def log(self, values: dict[str, float], step: int) -> None:
+            self.logged.append((values, step))
+
+    torch = pytest.importorskip("torch")
+    cycles, seed = 20, 3
+    config = build_config("hetero_10", [("max_cycles", cycles)])
+    actions = OppositeDrives().act(np.zeros((2 * config.n_robots, 1))).reshape(2, config.n_robots, 2)
+    env = swarm_env.torchrl_env(n_envs=2, config=config)
+    callback = TrainingEpisodes()
+    callback.experiment = SimpleNamespace(collector=SimpleNamespace(env=env), logger=Logger(), n_iters_performed=3)
+    callback.on_setup()
+    env.set_seed(seed)
+    env.rollout(cycles, policy=lambda td: td.set(("robots", "action"), torch.from_numpy(actions)),
+                break_when_any_done=False)  # both copies' episodes end
+    callback.on_batch_collected(None)
+    [(values, step)] = callback.experiment.logger.logged
+    assert step == 3 and env.episode_teams == []
+    assert list(values) == [f"team/{name}" for name in (*TEAM_METRICS, "length", *typed_episode_metrics(KINDS))]
+    # the same episodes on the engine itself: the logged values are the means of its ledger's
+    engine = swarm_env.SwarmVectorEnv(config, 2)
+    engine.reset(seed=seed)
+    for _ in range(cycles):
+        engine.step(actions)
+    summaries = engine.episode_summaries()
+    assert sum(summary.collisions for summary in summaries) > 0  # the drives make contacts
+    for name in ("collisions", "near_miss_events", "deviation_m", "distance_travelled_m"):
+        assert values[f"team/{name}"] == pytest.approx(np.mean([getattr(summary, name) for summary in summaries]))
+    assert values["team/length"] == cycles
+    check_sums({**{name[len("team/"):]: value for name, value in values.items()},
+                ENERGY_TOTAL: float(np.mean([summary.energy_j for summary in summaries]))})
+    callback.on_batch_collected(None)  # a batch that ended no episode logs nothing
+    assert len(callback.experiment.logger.logged) == 1
 
 
 def test_sb3_logs_the_evaluations_values_by_type_under_eval(tmp_path):

@@ -20,8 +20,8 @@ from experiments.configs import build_config
 from experiments.evaluate import aggregate, format_table
 from experiments.policies import run_episodes
 from experiments.study.numbers import by_type_keys, full_numbers
-from swarm_env.metrics import (EPISODE_METRICS, EpisodeLedger, group_deviation, settled_at_end, typed_episode_metrics,
-                               unsettled_through)
+from swarm_env.metrics import (EPISODE_METRICS, TEAM_METRICS, EpisodeLedger, group_deviation, settled_at_end,
+                               typed_episode_metrics, unsettled_through)
 
 TOL_M = 0.05
 """The ledger's tolerance in these tests, m."""
@@ -140,25 +140,88 @@ def _end_episodes(env, cycles: int) -> None:
         env.step(np.zeros((env.num_envs, 2), dtype=np.float32))
 
 
-def test_the_rllib_env_keeps_each_ended_episodes_metrics_by_type_until_the_runner_takes_them():
+def test_the_rllib_env_keeps_each_ended_episodes_team_figures_until_the_runner_takes_them():
     from training.rllib_env import SwarmRobotsVectorEnv
 
     config = swarm_env.make_config("hetero_10", max_cycles=4)
     env = SwarmRobotsVectorEnv(config, n_copies=2)
     _end_episodes(env, 4)
-    kept = list(env.episodes_by_type)
-    assert kept == [summary.typed() for summary in env.engine.episode_summaries()]  # one per copy, read at the end
-    assert list(kept[0]) == list(typed_episode_metrics(("large", "small", "leader")))
+    kept = list(env.episode_teams)
+    assert kept == env.engine.episode_teams()  # one per copy, read at the end
+    assert list(kept[0]) == [*TEAM_METRICS, "length", *typed_episode_metrics(("large", "small", "leader"))]
+    assert [team["length"] for team in kept] == [4, 4]
     pytest.importorskip("ray.rllib")
     from training.rllib_runner import SwarmEnvRunner
 
-    runner = SimpleNamespace(env=env)  # what swarm_episodes_by_type reads of the runner
-    assert SwarmEnvRunner.swarm_episodes_by_type(runner) == kept
-    assert SwarmEnvRunner.swarm_episodes_by_type(runner) == [] and env.episodes_by_type == []  # taken once
-    # one type: nothing kept
+    runner = SimpleNamespace(env=env)  # what swarm_episode_teams reads of the runner
+    assert SwarmEnvRunner.swarm_episode_teams(runner) == kept
+    assert SwarmEnvRunner.swarm_episode_teams(runner) == [] and env.episode_teams == []  # taken once
+    # one type: the team totals alone
     plain = SwarmRobotsVectorEnv(swarm_env.make_config("one_node_4", max_cycles=3), n_copies=1)
     _end_episodes(plain, 3)
-    assert plain.episodes_by_type is None and SwarmEnvRunner.swarm_episodes_by_type(SimpleNamespace(env=plain)) == []
+    assert [list(team) for team in SwarmEnvRunner.swarm_episode_teams(SimpleNamespace(env=plain))] == [
+        [*TEAM_METRICS, "length"]]
+
+
+class _OppositeDrives:
+    """Even robots drive full reverse, odd ones full forward: the robots run into each other."""
+
+    def actions(self, n_copies: int, n_robots: int) -> np.ndarray:
+        actions = np.zeros((n_copies, n_robots, 2), dtype=np.float32)
+        actions[:, :, 0] = 1.0
+        actions[:, ::2, 0] = -1.0
+        return actions
+
+
+def _ledger_free_collisions(config, n_copies: int, seed: int, cycles: int) -> np.ndarray:
+    """Each copy's collisions of one episode, summed from the engine's per-step ``team_collisions``
+    infos (the step counter, not the episode ledger that :func:`episode_team` reads)."""
+    engine = swarm_env.SwarmVectorEnv(config, n_copies)
+    engine.reset(seed=seed)
+    total = np.zeros(n_copies)
+    for _ in range(cycles):
+        total += engine.step(_OppositeDrives().actions(n_copies, engine.n_robots))[4]["team_collisions"]
+    return total
+
+
+@pytest.mark.parametrize("scenario", ["hetero_10", "four_nodes_10"])
+def test_every_backends_training_episodes_carry_sb3s_team_figures(scenario):
+    """The RLlib env and the TorchRL env (BenchMARL's) keep, for the same seed and actions, the very
+    dicts SB3's adapter puts in ``infos[slot]["team"]``, whose collisions are the per-step count's."""
+    pytest.importorskip("stable_baselines3")
+    torch = pytest.importorskip("torch")
+    pytest.importorskip("torchrl")
+    from training.rllib_env import SwarmRobotsVectorEnv
+    from training.sb3_adapter import SwarmVecEnv
+
+    cycles, copies, seed = 20, 2, 3
+    config = build_config(scenario, [("max_cycles", cycles)])
+    n = config.n_robots
+    actions = _OppositeDrives().actions(copies, n)
+    sb3 = SwarmVecEnv(config, n_copies=copies, seed=seed)
+    sb3.reset()
+    sb3_teams = []
+    for _ in range(cycles):
+        sb3_teams += [info["team"] for info in sb3.step(actions.reshape(copies * n, 2))[3] if "team" in info]
+    sb3.close()
+    rllib = SwarmRobotsVectorEnv(config, n_copies=copies)
+    rllib.reset(seed=seed)
+    for _ in range(cycles):
+        rllib.step(actions.reshape(copies * n, 2))
+    torchrl = swarm_env.torchrl_env(n_envs=copies, config=config)
+    torchrl.set_seed(seed)
+    torchrl.episode_teams = []
+
+    def drive(td):
+        td.set(("robots", "action"), torch.from_numpy(actions))
+        return td
+
+    torchrl.rollout(cycles, policy=drive, break_when_any_done=False)
+    assert len(sb3_teams) == copies
+    assert rllib.episode_teams == sb3_teams and torchrl.episode_teams == sb3_teams
+    assert [team["collisions"] for team in sb3_teams] == _ledger_free_collisions(config, copies, seed, cycles).tolist()
+    assert sum(team["collisions"] for team in sb3_teams) > 0  # the drives make contacts: a real comparison
+    assert all(team["length"] == cycles and team["distance_travelled_m"] > 0.0 for team in sb3_teams)
 
 
 class _Writer:
@@ -181,20 +244,20 @@ def test_rllib_logs_the_means_of_the_training_episodes_by_type_under_team():
     assert writer.scalars == {}
 
 
-def test_the_torchrl_env_keeps_the_metrics_by_type_only_when_asked():
+def test_the_torchrl_env_keeps_the_team_figures_only_when_asked():
     pytest.importorskip("torchrl")
     config = swarm_env.make_config("hetero_10", max_cycles=4)
     env = swarm_env.torchrl_env(n_envs=2, config=config)
     env.rollout(4, break_when_any_done=False)
-    assert env.episodes_by_type is None  # the default: nothing kept
-    env.episodes_by_type = []
+    assert env.episode_teams is None  # the default: nothing kept
+    env.episode_teams = []
     env.rollout(8, break_when_any_done=False)  # two episodes of each copy end
-    assert len(env.episodes_by_type) == 4
-    assert list(env.episodes_by_type[0]) == list(typed_episode_metrics(("large", "small", "leader")))
+    assert len(env.episode_teams) == 4
+    assert list(env.episode_teams[0]) == [*TEAM_METRICS, "length", *typed_episode_metrics(("large", "small", "leader"))]
     plain = swarm_env.torchrl_env(n_envs=1, config=swarm_env.make_config("one_node_4", max_cycles=2))
-    plain.episodes_by_type = []
+    plain.episode_teams = []
     plain.rollout(2, break_when_any_done=False)
-    assert plain.episodes_by_type == []  # one type: nothing by type
+    assert [list(team) for team in plain.episode_teams] == [[*TEAM_METRICS, "length"]]  # one type: nothing by type
 
 
 RLLIB_TINY = ["--hp", "ppo.train_batch_size_per_learner=160", "--hp", "ppo.minibatch_size=80", "--hp", "ppo.num_epochs=1",
@@ -203,7 +266,7 @@ RLLIB_TINY = ["--hp", "ppo.train_batch_size_per_learner=160", "--hp", "ppo.minib
 iteration, so the second and the third iterations end episodes."""
 
 
-def test_a_tiny_rllib_run_on_hetero_10_logs_the_training_episodes_by_type(tmp_path):
+def test_a_tiny_rllib_run_on_hetero_10_logs_the_training_episodes_team_figures_and_by_type(tmp_path):
     pytest.importorskip("ray.rllib")
     from helpers import tb_scalars
 
@@ -215,8 +278,16 @@ def test_a_tiny_rllib_run_on_hetero_10_logs_the_training_episodes_by_type(tmp_pa
     assert result.returncode == 0, result.stderr[-3000:]
     scalars = tb_scalars(out / "tb")
     team = {tag[len("team/"):]: values for tag, values in scalars.items() if tag.startswith("team/")}
-    assert list(team) == list(typed_episode_metrics(("large", "small", "leader")))
+    kinds = ("large", "small", "leader")
+    assert list(team) == [*TEAM_METRICS, "length", *typed_episode_metrics(kinds)]  # SB3's team/ scalars
+    steps = [step for step, _ in team["collisions"]]
+    assert 1 <= len(steps) <= 2 and set(steps) <= {320, 480}
     for name, values in team.items():
-        assert 1 <= len(values) <= 2 and all(step in (320, 480) for step, _ in values)
+        assert [step for step, _ in values] == steps
         if name.startswith("success_rate_type_"):
             assert all(value in (0.0, 0.5, 1.0) for _, value in values)  # a mean over the iteration's two episodes
+    assert all(value == 10 for _, value in team["length"])  # max_cycles
+    for k in range(len(steps)):  # the team's collisions are the ledger's, whose contacts by type pair add up to them
+        contacts = sum(values[k][1] for name, values in team.items() if name.startswith("collisions_type_"))
+        assert team["collisions"][k][1] == pytest.approx(contacts, abs=1e-5)
+        assert team["deviation_m"][k][1] > 0.0 and team["distance_travelled_m"][k][1] > 0.0

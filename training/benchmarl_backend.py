@@ -336,7 +336,7 @@ class BenchmarlLearner:
     saves_on_interrupt = False
 
     def __init__(self, spec: RunSpec, folder: RunFolder) -> None:
-        from .benchmarl_callbacks import EpisodesByType, SelectionCallback
+        from .benchmarl_callbacks import SelectionCallback, TrainingEpisodes
 
         args, hp, config = spec.args, spec.hp, spec.configs[0]
         self.args, self.hp, self.config, self.folder = args, hp, config, folder
@@ -346,8 +346,8 @@ class BenchmarlLearner:
         group_by = str(getattr(args, "group_by", "all"))
         self.callback = SelectionCallback(config, folder, hp["eval"], layout.size,
                                           bool(hp["experiment"].get("share_policy_params", True)), group_by=group_by)
-        # several robot types: the training episodes' metrics by type too (one type: the callbacks as ever)
-        callbacks = [self.callback, *([EpisodesByType()] if len(layout.robot_types) > 1 else [])]
+        # the training episodes' team figures under team/, as SB3's (with several robot types by type too)
+        callbacks = [self.callback, TrainingEpisodes()]
         # a resumed part collects fresh episodes from seeds of its own (its networks come from the checkpoint)
         self.seed = resume_seed(args.seed, len(folder.status["resumes"]) + 1) if args.resume else args.seed
         self.experiment = experiment = build_experiment(

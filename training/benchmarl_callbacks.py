@@ -15,10 +15,12 @@ every evaluation is a row of ``evaluations.yml`` and goes to TensorBoard as
 several robot types also ``selection/energy_j``, ``selection/collisions_type_A_B`` and
 ``selection/energy_j_type_A``, ``selection/success_rate_type_A``).
 
-:class:`EpisodesByType` (a swarm of several robot types only) logs the training episodes'
-metrics by type after each collected batch, as SB3's ``team/`` scalars
-(:class:`training.callbacks.TeamMetrics`): ``team/collisions_type_A_B``, ``team/energy_j_type_A``
-and ``team/success_rate_type_A``, the means over the batch's finished episodes (BenchMARL's
+:class:`TrainingEpisodes` logs the training episodes' team figures after each collected batch,
+SB3's ``team/`` scalars (:class:`training.callbacks.TeamMetrics`) by the same definition
+(:func:`swarm_env.metrics.episode_team`): ``team/deviation_m``, ``team/near_miss_events``,
+``team/collisions``, ``team/distance_travelled_m``, ``team/min_separation_m``, ``team/length`` and
+with several robot types ``team/collisions_type_A_B``, ``team/energy_j_type_A`` and
+``team/success_rate_type_A``, the means over the batch's finished episodes (BenchMARL's
 TensorBoard logger writes the tag ``team_<name>``).  Imports BenchMARL.
 """
 
@@ -35,7 +37,7 @@ from .benchmarl_policy import BEST_POLICY_MODULE, BenchmarlController, discrete_
 from .run_folder import RunFolder
 from .selection import Selection, logged_scalars, team_means
 
-__all__ = ["EpisodesByType", "SelectionCallback"]
+__all__ = ["SelectionCallback", "TrainingEpisodes"]
 
 
 def collector_env(experiment: Any) -> Any:
@@ -52,9 +54,9 @@ def collector_env(experiment: Any) -> Any:
     return env
 
 
-class EpisodesByType(Callback):
-    """Logs the training episodes' metrics by robot type as ``team/<name>`` after each batch (see
-    the module docstring); add it only for a swarm of several types."""
+class TrainingEpisodes(Callback):
+    """Logs the training episodes' team figures as ``team/<name>`` after each batch (see the
+    module docstring)."""
 
     def __getstate__(self) -> dict[str, Any]:
         # BenchMARL pickles its callbacks into benchmarl/.../config.pkl at set-up: not the experiment
@@ -63,13 +65,13 @@ class EpisodesByType(Callback):
     def on_setup(self) -> None:
         env = collector_env(self.experiment)
         if env is not None:
-            env.episodes_by_type = []  # the env keeps each finished episode's metrics by type from now on
+            env.episode_teams = []  # the env keeps each finished episode's team figures from now on
 
     def on_batch_collected(self, batch: Any) -> None:
         env = collector_env(self.experiment)
-        teams = [] if env is None or env.episodes_by_type is None else env.episodes_by_type
+        teams = [] if env is None or env.episode_teams is None else env.episode_teams
         if env is not None:
-            env.episodes_by_type = []
+            env.episode_teams = []
         means = team_means(teams)
         if means:
             self.experiment.logger.log({f"team/{name}": value for name, value in means.items()},

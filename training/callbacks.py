@@ -118,8 +118,9 @@ class TqdmProgress(BaseCallback):
 
 
 class TeamMetrics(BaseCallback):
-    """Logs the team metrics of training episodes (``infos[...]["team"]``) under ``team/``: the
-    registry's (:data:`training.sb3_adapter.TEAM_METRICS`) and, with robot types, the metrics by
+    """Logs the team metrics of training episodes (``infos[...]["team"]``,
+    :func:`swarm_env.metrics.episode_team`, the definition RLlib and BenchMARL log too) under
+    ``team/``: the registry's (:data:`swarm_env.metrics.TEAM_METRICS`), ``length`` and, with robot types, the metrics by
     type (``team/collisions_type_A_B``, ``team/energy_j_type_A``, ``team/success_rate_type_A``), each the mean over the
     rollout's finished episodes (:func:`training.selection.team_means`)."""
 

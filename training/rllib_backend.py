@@ -29,8 +29,8 @@ layout; ``backend: rllib``), ``checkpoint/`` (``Algorithm.save_to_path``; the mo
 reads is ``checkpoint/learner_group/learner/rl_module/default_policy``), ``evaluations.yml``
 (:mod:`training.selection`'s format: rule, budget, one row, the final policy on ``eval.episodes``
 seeds from ``eval.seed``), ``tb/``
-(per-iteration returns, losses, throughput; with several robot types the training episodes'
-metrics by type under ``team/``, the names of SB3's: :func:`log_training_episodes`; the final
+(per-iteration returns, losses, throughput; the training episodes' team figures under ``team/``,
+SB3's names and definition, with several robot types also by type: :func:`log_training_episodes`; the final
 evaluation under ``eval/``, with several robot types its values by type too: :func:`log_evaluation`),
 ``timing.yml``.
 
@@ -161,8 +161,6 @@ class RLlibLearner:
         self.eval_s = 0.0
         self.algo = self.writer = None
         self.selection = Selection([self.config], folder, self.hp["eval"], None)
-        self.several_types = len(swarm_env.obs_layout(self.config).robot_types) > 1
-        """Whether the training episodes' metrics by type are logged (:func:`log_training_episodes`)."""
         self.started = init_ray(self.args.ray_address,
                                 num_cpus=None if self.args.ray_address else max(2, self.hp["env_runners"]))
         self._ray = ray
@@ -215,7 +213,7 @@ class RLlibLearner:
                 self.save_checkpoint()
             row = _row(result, self.sampled, time.perf_counter() - t_learn)
             self.history.append(row)
-            teams = _episodes_by_type(self.algo) if self.several_types else []
+            teams = _episode_teams(self.algo)
             if self.writer is not None:
                 for key, value in row.items():
                     if key != "timesteps" and value is not None:
@@ -296,20 +294,20 @@ def log_evaluation(writer: Any, row: dict[str, Any], timesteps: int) -> None:
 
 
 def log_training_episodes(writer: Any, teams: list[dict[str, float]], timesteps: int) -> None:
-    """The metrics by robot type of the training episodes of one ``train()`` iteration, ``teams``
-    (one dict per episode, :meth:`swarm_env.metrics.EpisodeSummary.typed`), as their means
-    ``team/<name>`` at ``timesteps`` robot-steps: SB3's ``team/`` names
-    (:class:`training.callbacks.TeamMetrics`, :func:`training.selection.team_means`).  Nothing
-    for an iteration that ended no episode, or a swarm of one type (``teams`` empty)."""
+    """The team figures of the training episodes of one ``train()`` iteration, ``teams`` (one dict
+    per episode, :func:`swarm_env.metrics.episode_team`: the team totals, ``length``, with several
+    robot types the metrics by type), as their means ``team/<name>`` at ``timesteps`` robot-steps:
+    SB3's ``team/`` scalars (:class:`training.callbacks.TeamMetrics`,
+    :func:`training.selection.team_means`).  Nothing for an iteration that ended no episode."""
     for name, value in team_means(teams).items():
         writer.add_scalar(f"team/{name}", value, timesteps)
 
 
-def _episodes_by_type(algo: Any) -> list[dict[str, float]]:
-    """The metrics by type of the episodes the env runners ended since the last call (each runner
-    empties its env's list: :meth:`training.rllib_runner.SwarmEnvRunner.swarm_episodes_by_type`)."""
+def _episode_teams(algo: Any) -> list[dict[str, float]]:
+    """The team figures of the episodes the env runners ended since the last call (each runner
+    empties its env's list: :meth:`training.rllib_runner.SwarmEnvRunner.swarm_episode_teams`)."""
     group = algo.env_runner_group
-    kept = group.foreach_env_runner(lambda runner: runner.swarm_episodes_by_type(),
+    kept = group.foreach_env_runner(lambda runner: runner.swarm_episode_teams(),
                                     local_env_runner=group.num_remote_env_runners() == 0)
     return [team for runner in kept for team in runner]
 

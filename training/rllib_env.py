@@ -68,10 +68,11 @@ class SwarmRobotsVectorEnv(VectorEnv):
         """The last step ended the copies' episodes: the next step resets them (NEXT_STEP)."""
         self.env_time_s = 0.0
         """Wall time inside ``reset`` and ``step``, s."""
-        self.episodes_by_type: list[dict[str, float]] | None = [] if len(self.obs_layout.robot_types) > 1 else None
-        """With several robot types: the metrics by type of each episode ended since the env
-        runner last emptied it (:meth:`training.rllib_runner.SwarmEnvRunner.swarm_episodes_by_type`);
-        None with one type."""
+        self.episode_teams: list[dict[str, float | int | bool]] = []
+        """The team figures (:meth:`swarm_env.SwarmVectorEnv.episode_teams`: team totals, ``length``,
+        with several robot types the metrics by type) of each episode ended since the env runner
+        last emptied it (:meth:`training.rllib_runner.SwarmEnvRunner.swarm_episode_teams`): one
+        small dict per copy and episode."""
 
     def reset(self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
         start = time.perf_counter()
@@ -110,8 +111,7 @@ class SwarmRobotsVectorEnv(VectorEnv):
             for key in TEAM_KEYS:
                 infos[key] = np.repeat(info[key], self.n_robots)
                 infos[f"_{key}"] = np.ones(n_slots, dtype=bool)
-            if self.episodes_by_type is not None:  # every copy ends (lockstep), read before the next step's reset
-                self.episodes_by_type.extend(summary.typed() for summary in self.engine.episode_summaries())
+            self.episode_teams.extend(self.engine.episode_teams())  # every copy ends (lockstep), read before the next step's reset
         return (obs.reshape(n_slots, -1), rewards.reshape(-1).astype(np.float32),
                 np.repeat(terminated, self.n_robots), np.repeat(truncated, self.n_robots), infos)
 

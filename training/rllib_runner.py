@@ -37,14 +37,14 @@ class SwarmEnvRunner(SingleAgentEnvRunner):
         self._swarm_steps += sum(len(episode) for episode in episodes)
         return episodes
 
-    def swarm_episodes_by_type(self) -> list[dict[str, float]]:
-        """The metrics by robot type of the episodes this runner's env ended since the last call
-        (:attr:`training.rllib_env.SwarmRobotsVectorEnv.episodes_by_type`; empty with one type)."""
+    def swarm_episode_teams(self) -> list[dict[str, float]]:
+        """The team figures of the episodes this runner's env ended since the last call
+        (:attr:`training.rllib_env.SwarmRobotsVectorEnv.episode_teams`), taken once."""
         env = getattr(self.env, "unwrapped", None)
-        kept = getattr(env, "episodes_by_type", None)
+        kept = getattr(env, "episode_teams", None)
         if not kept:
             return []
-        env.episodes_by_type = []
+        env.episode_teams = []
         return kept
 
     def swarm_stats(self) -> dict[str, Any]:

@@ -46,7 +46,7 @@ terminates on success).  At the end of a copy's episode all its N slots get ``do
 value at the time limit); the copy is reset at once and the returned observation is the first
 of the next episode.  The first slot of the copy also gets ``infos[slot]["team"]``: the
 episode's team metrics from the engine's episode ledger (:class:`swarm_env.metrics.EpisodeLedger`;
-:data:`TEAM_METRICS`: ``deviation_m`` = mean over the last second of the fixed-assignment
+:func:`swarm_env.metrics.episode_team`, the dict every backend logs under ``team/``; :data:`TEAM_METRICS`: ``deviation_m`` = mean over the last second of the fixed-assignment
 deviation, ``near_miss_events``, ``collisions``, ``distance_travelled_m``, ``min_separation_m``,
 and ``length`` in steps).  Wrap the adapter in SB3's ``VecMonitor`` for the per-slot ``episode``
 returns and lengths (``rollout/ep_rew_mean``), as ``swarm-train`` does.  Other steps have empty
@@ -108,8 +108,7 @@ from swarm_env import SwarmConfig, SwarmEnv, SwarmVectorEnv
 from swarm_env.actuation import Commands
 from swarm_env.episodes import rows_independent
 from swarm_env.files import interrupts_deferred
-from swarm_env.metrics import EPISODE_METRICS as METRIC_REGISTRY
-from swarm_env.metrics import SCORED_METRICS
+from swarm_env.metrics import TEAM_METRICS
 from swarm_env.vector import copy_seeds
 
 from .hyperparameters import check_physics_available
@@ -118,11 +117,9 @@ from .workers import RemoteGroup
 
 __all__ = ["TEAM_METRICS", "SwarmVecEnv", "iter_team_infos", "vector_engine"]
 
-TEAM_METRICS = (*SCORED_METRICS, "min_separation_m")
-"""The registry metrics (:data:`swarm_env.metrics.EPISODE_METRICS`) of ``infos[slot]["team"]``, the
-``team/`` TensorBoard scalars of ``swarm-train``: those of an ``evaluations.yml`` row.  A swarm of
-several robot types adds its metrics by type (:func:`swarm_env.metrics.typed_episode_metrics`:
-``collisions_type_A_B``, ``energy_j_type_A``, ``success_rate_type_A``) after ``length``."""
+# TEAM_METRICS (re-exported): the registry metrics of ``infos[slot]["team"]``, the ``team/``
+# TensorBoard scalars of every swarm-train backend; the dict is swarm_env.metrics.episode_team's
+# (SwarmVectorEnv.episode_teams), which adds ``length`` and, with several robot types, the metrics by type.
 
 
 def vector_engine(config: SwarmConfig, n_copies: int, physics: str = "exact") -> SwarmVectorEnv:
@@ -246,16 +243,12 @@ class _CopyGroup:
         infos = self._robot_infos(info) if self.full_infos else [{} for _ in range(self.n_copies * self.n)]
         done = terminated | truncated
         ended = np.flatnonzero(done).tolist()
-        for copy, summary in zip(ended, self.venv.episode_summaries(ended)):
+        for copy, team in zip(ended, self.venv.episode_teams(ended)):
             slots = infos[copy * self.n : (copy + 1) * self.n]
             for i, slot in enumerate(slots):
                 slot["terminal_observation"] = obs[copy, i]
                 slot["TimeLimit.truncated"] = bool(truncated[copy] and not terminated[copy])
-            slots[0]["team"] = {
-                **{name: METRIC_REGISTRY[name].value(summary) for name in TEAM_METRICS},
-                "length": self.venv.step_count[copy].item(),
-                **summary.typed(),  # several robot types: contacts by type pair, energy by type (none with one type)
-            }
+            slots[0]["team"] = team  # the one definition of every backend's team/ scalars
         if ended:
             obs = self._start(ended, [None] * len(ended))
         else:

@@ -86,6 +86,7 @@ __all__ = [
     "POLICY_SUFFIXES",
     "gain_presets",
     "gains_spec",
+    "is_scripted",
     "join_suffixes",
     "loader_prefixes",
     "make_policy",
@@ -433,6 +434,15 @@ def gains_spec(name: str, **fields: Any) -> str:
     spec = f"{name}[{','.join(f'{key}={_gain_text(value)}' for key, value in fields.items())}]"
     policy_gains(spec)
     return spec
+
+
+def is_scripted(spec: str) -> bool:
+    """Whether ``spec`` names a scripted controller of :data:`baselines.REGISTRY` (by name, or its
+    ``NAME[...]`` / ``NAME@PRESET`` gains form, with any ``+SUFFIX``) rather than a saved model.
+    The scripted controllers read no message field of the observation and send no message
+    (``message_dim`` > 0: :func:`swarm_env.messages.silent_messages`)."""
+    base, _ = split_suffixes(spec)
+    return isinstance(base, str) and (base in _registry() or policy_gains(base) is not None)
 
 
 def validate_policy_spec(spec: str) -> None:

@@ -240,3 +240,55 @@ def test_the_command_refuses_a_study_whose_first_tier_has_not_run(tmp_path, caps
     with pytest.raises(SystemExit):
         study_mod.main(["--study", str(path), "report", "--runs", str(tmp_path / "runs")])
     assert "no tier has run; tier first misses" in capsys.readouterr().err
+
+
+def test_the_reference_runs_once_per_config_it_can_tell_apart_with_the_same_numbers(tmp_path, monkeypatch):
+    """The scripted reference reads no message: a ``_msg4`` track shares its ``_msg0`` twin's
+    reference episodes.  The first tier's four tracks take two reference jobs (one per channel)
+    instead of four, and the report is the one made from the reference run on every track's own
+    config (the earlier rule), number for number."""
+    from experiments.policies import is_scripted
+    from experiments.study import communication_report as module
+    from experiments.study.numbers import cached_full_numbers, full_episodes_job
+
+    path = _tiny_study(tmp_path)
+    study = load_study(path)
+    runs = tmp_path / "runs"
+    for name in FIRST:
+        for seed in study.train_seeds:
+            _fake_run(run_folder(runs, study.track(name), study.method("mappo"), seed))
+    monkeypatch.setattr(study_report, "policy_spec", lambda method, folder: "zero")  # the runs: not the reference
+    ran: list = []
+    real_run_jobs = module.run_jobs
+
+    def counting_run_jobs(jobs, *args, **kwargs):
+        ran.extend(jobs)
+        return real_run_jobs(jobs, *args, **kwargs)
+
+    monkeypatch.setattr(module, "run_jobs", counting_run_jobs)
+    rep = module.make_communication_report(study, runs, None, 1, False)
+    reference_jobs = [job.job for job in ran if job.job.policy == study.reference]
+    assert [job.config.control.message_dim for job in reference_jobs] == [0, 0]  # ideal_alt, aloha3_alt: each msg0's
+    assert len(ran) == 2 + len(FIRST) * len(study.train_seeds)
+    # the earlier rule: the reference on every track's own test config
+    own = {}
+    for name in FIRST:
+        (scenario,) = study.track(name).test
+        config = study.test_scenarios[scenario].config()
+        own[name] = cached_full_numbers(full_episodes_job(config, study.reference, study.test_seeds, None))
+    assert own["ideal_alt_msg4"] == own["ideal_alt_msg0"] and own["aloha3_alt_msg4"] == own["aloha3_alt_msg0"]
+    assert own["ideal_alt_msg0"] != own["aloha3_alt_msg0"]  # the channel does change the reference's episodes
+    runs_numbers = {name: {seed: cached_full_numbers(full_episodes_job(
+        study.test_scenarios[study.track(name).test[0]].config(), "zero", study.test_seeds, None))
+        for seed in study.train_seeds} for name in FIRST}
+    plan = load_plan(study)
+    before = communication_report(study, plan, {name: {"reference": own[name], "runs": runs_numbers[name]} for name in FIRST},
+                                  module.tier_status(study, plan, runs))
+    assert json.dumps(rep, sort_keys=True) == json.dumps(before, sort_keys=True)
+    for name in FIRST:
+        assert rep["tracks"][name]["reference"] == before["tracks"][name]["reference"]
+    # a saved model may read the messages: its configs stay apart
+    assert not is_scripted("sb3:/no/such/model.zip") and is_scripted("potential-field+cbf")
+    msg4 = study.test_scenarios[study.track("ideal_alt_msg4").test[0]].config()
+    assert module.reference_play_config("sb3:/no/such/model.zip", msg4) is msg4
+    assert module.reference_play_config("potential-field", msg4).control.message_dim == 0

@@ -11,7 +11,8 @@ Everything it computes was declared in the file's ``comparisons`` section before
 - each **track**: per run, the mean over its test episodes of every endpoint (primary and
   secondary); per track their IQM over runs with the bootstrap interval
   (:func:`experiments.stats.iqm_ci95`), the reference's mean over the same episodes, and the
-  IQM ratio to it on ``test.goal``'s metrics;
+  IQM ratio to it on ``test.goal``'s metrics (the reference is run once per config it can tell
+  apart, :func:`reference_play_config`: a ``_msg4`` track shares its ``_msg0`` twin's episodes);
 - the **benefit** of each channel and schedule: IQM(msg0 runs) - IQM(msg4 runs), positive when
   the message helps, with the unpaired bootstrap over runs
   (:func:`experiments.stats.unpaired_bootstrap_difference`, ``"iqm"``, seed
@@ -41,10 +42,12 @@ from typing import Any
 import numpy as np
 import yaml
 
+from swarm_env.config import ControlConfig, SwarmConfig
 from swarm_env.metrics import episode_metrics
 
 from ..jobs import run_jobs
 from ..mechanisms_v2 import config_channel_load
+from ..policies import is_scripted
 from ..seeds import seed_range_use
 from ..stats import BOOTSTRAP_SEED, IQM_BOOTSTRAP_SEED, benjamini_hochberg, iqm_ci95, stat, unpaired_bootstrap_difference
 from . import report as study_report
@@ -54,7 +57,7 @@ from .train import run_folder, run_state
 
 __all__ = ["LOAD_TOLERANCE", "CommunicationPlan", "DeclaredTest", "communication_figures", "communication_report",
            "declares_comparisons", "format_communication_markdown", "load_plan", "make_communication_report",
-           "tier_status"]
+           "reference_play_config", "tier_status"]
 
 LOAD_TOLERANCE = 0.005
 """How far a declared load may be from the computed one, transmitters per slot (the file states two decimals)."""
@@ -290,7 +293,8 @@ def _verdict(plan: CommunicationPlan, tests: list[dict[str, Any]]) -> dict[str, 
 
 def make_communication_report(study: Study, runs: Path, cache_dir: Path | None, workers: int, progress: bool) -> dict[str, Any]:
     """Run every finished track's test episodes (each run's kept model and the reference, on the
-    track's test scenario and the test seeds; cached) and make :func:`communication_report`."""
+    track's test scenario and the test seeds; cached; the reference once per
+    :func:`reference_play_config`) and make :func:`communication_report`."""
     plan = load_plan(study)
     tiers = tier_status(study, plan, runs)
     if not any(status["run"] for status in tiers.values()):
@@ -298,26 +302,43 @@ def make_communication_report(study: Study, runs: Path, cache_dir: Path | None, 
         raise ValueError(f"no tier of {study.path} has run: tier {first} misses {', '.join(tiers[first]['missing'])} "
                          "(run `swarm-eval study run` first)")
     jobs, keys = [], []
+    reference_job: dict[SwarmConfig, int] = {}  # reference_play_config -> the index of its one job
     for name in (t for tier, status in tiers.items() if status["run"] for t in plan.tiers[tier]):
         track = study.track(name)
         (scenario,) = track.test
         config = study.test_scenarios[scenario].config()
-        jobs.append(full_episodes_job(config, study.reference, study.test_seeds, cache_dir))
-        keys.append((name, None))
+        played = reference_play_config(study.reference, config)
+        if played not in reference_job:  # the first track of these episodes runs them, on its own config
+            reference_job[played] = len(jobs)
+            jobs.append(full_episodes_job(config, study.reference, study.test_seeds, cache_dir))
+        keys.append((name, None, reference_job[played]))
         for method in study.methods:
             for seed in study.train_seeds:
                 spec = study_report.policy_spec(method, run_folder(runs, track, method, seed))
+                keys.append((name, seed, len(jobs)))
                 jobs.append(full_episodes_job(config, spec, study.test_seeds, cache_dir, model=study_report._model_hashes(spec)))
-                keys.append((name, seed))
     results = run_jobs(jobs, workers, progress=progress, desc="communication episodes", worker=cached_full_numbers)
     numbers: dict[str, dict[str, Any]] = {}
-    for (name, seed), result in zip(keys, results):
+    for name, seed, job in keys:
         entry = numbers.setdefault(name, {"reference": None, "runs": {}})
         if seed is None:
-            entry["reference"] = result
+            entry["reference"] = results[job]
         else:
-            entry["runs"][seed] = result
+            entry["runs"][seed] = results[job]
     return communication_report(study, plan, numbers, tiers)
+
+
+def reference_play_config(spec: str, config: SwarmConfig) -> SwarmConfig:
+    """The part of ``config`` that the episodes of the reference ``spec`` can depend on, as a
+    config (tracks whose test configs give the same one share one run of the reference): for a
+    scripted controller (:func:`experiments.policies.is_scripted`), which reads no message and
+    sends none, ``config`` with the message fields (``message_dim``, ``message_levels``) at their
+    defaults, so a track ``_msg4`` shares the reference episodes of its ``_msg0`` twin (the same
+    numbers, tested); for any other policy ``config`` itself."""
+    if not is_scripted(spec):
+        return config
+    silent = ControlConfig()
+    return config.with_overrides(message_dim=silent.message_dim, message_levels=silent.message_levels)
 
 
 # -- text and figure -------------------------------------------------------------------------

@@ -1,5 +1,6 @@
-"""tools/instruction_count.py sorts callgrind's function lines by where they run, and
-tools/arithmetic_floor.py times the step and its three floors on arrays of the step's shapes."""
+"""tools/instruction_count.py sorts callgrind's function lines by where they run,
+tools/arithmetic_floor.py times the step and its three floors on arrays of the step's shapes, and
+tools/fingerprint.py's --compare tells identical, differing and new rows apart."""
 
 from __future__ import annotations
 
@@ -61,3 +62,28 @@ def test_instruction_count_workload_imports_the_checkout_it_names(tmp_path):
                            **_load("instruction_count").checkout_process(tmp_path), capture_output=True, text=True,
                            check=True).stdout
     assert Path(found.strip()).resolve() == (tmp_path / "swarm_env" / "__init__.py").resolve()
+
+
+def test_fingerprint_compare_names_differing_and_new_rows(tmp_path, monkeypatch, capsys):
+    """Stub parts stand for the real ones (each run of which takes minutes): a row the baseline
+    lacks is new (not a difference), a changed hash fails the comparison."""
+    import json
+    import sys
+
+    fingerprint = _load("fingerprint")
+    baseline = tmp_path / "base.json"
+    baseline.write_text(json.dumps({"vector/kept": "aaa", "vector/changed": "bbb", "env/skipped": "ccc"}))
+    argv = ["fingerprint.py", "--skip", "env,adapter,cli,train", "--out", str(tmp_path / "out.json"),
+            "--compare", str(baseline)]
+    monkeypatch.setattr(sys, "argv", argv)
+    monkeypatch.setattr(fingerprint, "vector_part", lambda: {"vector/kept": "aaa", "vector/changed": "bbb",
+                                                             "vector/added": "ddd"})
+    assert fingerprint.main() == 0
+    out = capsys.readouterr().out
+    assert f"new (not in {baseline}): vector/added" in out and "2 of 2 identical, 1 new" in out
+    assert "not computed: env/skipped" in out and "DIFFERS" not in out
+    assert json.loads((tmp_path / "out.json").read_text())["vector/added"] == "ddd"
+    monkeypatch.setattr(fingerprint, "vector_part", lambda: {"vector/kept": "aaa", "vector/changed": "eee"})
+    assert fingerprint.main() == 1
+    out = capsys.readouterr().out
+    assert "DIFFERS vector/changed: bbb -> eee" in out and "1 of 2 identical" in out and "new" not in out

@@ -6,7 +6,8 @@ Usage::
     python tools/fingerprint.py --out /tmp/after.json --compare /tmp/before.json
 
 Each entry hashes (sha256) the numbers one public path produces: env trajectories through the
-PettingZoo API (observations, rewards, infos, ``state()``), the vector env with partial resets,
+PettingZoo API (observations, rewards, infos, ``state()``), the vector env with partial resets
+(also on the shared physics paths, ``physics="shared"`` and ``"shared_force"``, and at 256 copies),
 the SB3 adapter's data stream (residual, gate, mixed configs, auto-resets), the JSON of the
 evaluation CLIs (provenance and timings removed) and a short ``swarm-train`` run's weights and
 evaluation log.  Only public entry points are used (console scripts, ``swarm_env.*``,
@@ -182,9 +183,18 @@ def vector_part() -> dict[str, str]:
         # more copies than one sensing block holds (12 of 100 robots): the radio's pairs split by block
         ("blocks_100_aloha", "four_nodes_10", {"n_envs": 14, "steps": 12, "max_cycles": 8, "n_robots": 100,
                                                "radio_mac": "aloha", "radio_slots_per_step": 10}),
+        # the shared pymunk spaces (physics="shared": joints; "shared_force": one bounded force), with
+        # copies reset mid-episode (a third of them every 6 steps) beside the ends at max_cycles
+        ("shared", "four_nodes_10", {"physics": "shared", "n_envs": 16, "steps": 40, "max_cycles": 15,
+                                     "partial_every": 6}),
+        ("shared_force", "four_nodes_10", {"physics": "shared_force", "n_envs": 16, "steps": 40, "max_cycles": 15,
+                                           "partial_every": 6}),
+        # more copies than any other row (256 of 10 robots) on the exact path, a few steps
+        ("exact_256", "four_nodes_10", {"n_envs": 256, "steps": 8, "max_cycles": 5, "partial_every": 3}),
     ):
         overrides = dict(overrides)
         n_envs, steps = overrides.pop("n_envs", 5), overrides.pop("steps", 75)
+        partial_every = overrides.pop("partial_every", 0)  # 0: copies restart only when their episode ends
         venv = swarm_env.vector_env(scenario, n_envs=n_envs, **overrides)
         rng = np.random.default_rng(7)
         h = Hasher()
@@ -196,7 +206,10 @@ def vector_part() -> dict[str, str]:
             obs, rew, term, trunc, info = venv.step(actions)
             h.add([obs, rew, term, trunc, {k: np.asarray(v) for k, v in _kept(info).items() if not k.startswith("_")}])
             h.add(venv.state())
-            ended = np.flatnonzero(term | trunc)
+            ended = term | trunc
+            if partial_every and t % partial_every == partial_every - 1:
+                ended[t % 3 :: 3] = True  # a third of the copies restart mid-episode
+            ended = np.flatnonzero(ended)
             if ended.size:
                 again = venv.reset(copies=ended)
                 again = again[0] if isinstance(again, tuple) else again
@@ -366,11 +379,15 @@ def main() -> int:
         old = json.loads(args.compare.read_text())
         differ = sorted(k for k in result if k in old and old[k] != result[k])
         missing = sorted(set(old) - set(result))
+        new = sorted(set(result) - set(old))  # rows the baseline has no hash for: nothing to compare
         for key in differ:
             print(f"DIFFERS {key}: {old[key]} -> {result[key]}")
         if missing:
             print(f"not computed: {', '.join(missing)}")
-        print(f"{len(result) - len(differ)} of {len(result)} identical")
+        if new:
+            print(f"new (not in {args.compare}): {', '.join(new)}")
+        compared = len(result) - len(new)
+        print(f"{compared - len(differ)} of {compared} identical" + (f", {len(new)} new" if new else ""))
         return 1 if differ else 0
     return 0
 

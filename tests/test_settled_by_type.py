@@ -146,6 +146,9 @@ def test_the_rllib_env_keeps_each_ended_episodes_team_figures_until_the_runner_t
     config = swarm_env.make_config("hetero_10", max_cycles=4)
     env = SwarmRobotsVectorEnv(config, n_copies=2)
     _end_episodes(env, 4)
+    assert env.episode_teams is None  # not asked for: nothing kept (an env stepped outside swarm-train)
+    env.episode_teams = []  # as SwarmEnvRunner.sample sets it
+    _end_episodes(env, 4)
     kept = list(env.episode_teams)
     assert kept == env.engine.episode_teams()  # one per copy, read at the end
     assert list(kept[0]) == [*TEAM_METRICS, "length", *typed_episode_metrics(("large", "small", "leader"))]
@@ -158,6 +161,7 @@ def test_the_rllib_env_keeps_each_ended_episodes_team_figures_until_the_runner_t
     assert SwarmEnvRunner.swarm_episode_teams(runner) == [] and env.episode_teams == []  # taken once
     # one type: the team totals alone
     plain = SwarmRobotsVectorEnv(swarm_env.make_config("one_node_4", max_cycles=3), n_copies=1)
+    plain.episode_teams = []
     _end_episodes(plain, 3)
     assert [list(team) for team in SwarmEnvRunner.swarm_episode_teams(SimpleNamespace(env=plain))] == [
         [*TEAM_METRICS, "length"]]
@@ -206,6 +210,8 @@ def test_every_backends_training_episodes_carry_sb3s_team_figures(scenario):
     sb3.close()
     rllib = SwarmRobotsVectorEnv(config, n_copies=copies)
     rllib.reset(seed=seed)
+    assert rllib.episode_teams is None  # nothing kept until a consumer (the env runner) asks
+    rllib.episode_teams = []
     for _ in range(cycles):
         rllib.step(actions.reshape(copies * n, 2))
     torchrl = swarm_env.torchrl_env(n_envs=copies, config=config)

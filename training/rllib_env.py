@@ -68,11 +68,12 @@ class SwarmRobotsVectorEnv(VectorEnv):
         """The last step ended the copies' episodes: the next step resets them (NEXT_STEP)."""
         self.env_time_s = 0.0
         """Wall time inside ``reset`` and ``step``, s."""
-        self.episode_teams: list[dict[str, float | int | bool]] = []
-        """The team figures (:meth:`swarm_env.SwarmVectorEnv.episode_teams`: team totals, ``length``,
-        with several robot types the metrics by type) of each episode ended since the env runner
-        last emptied it (:meth:`training.rllib_runner.SwarmEnvRunner.swarm_episode_teams`): one
-        small dict per copy and episode."""
+        self.episode_teams: list[dict[str, float | int | bool]] | None = None
+        """None (the default): nothing kept, so an env stepped outside ``swarm-train`` does not
+        grow a list.  A list (set by the consumer, :class:`training.rllib_runner.SwarmEnvRunner`,
+        before it samples): the team figures (:meth:`swarm_env.SwarmVectorEnv.episode_teams`: team
+        totals, ``length``, with several robot types the metrics by type) of each episode ended
+        since the runner last emptied it (``swarm_episode_teams``): one small dict per copy and episode."""
 
     def reset(self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
         start = time.perf_counter()
@@ -111,7 +112,8 @@ class SwarmRobotsVectorEnv(VectorEnv):
             for key in TEAM_KEYS:
                 infos[key] = np.repeat(info[key], self.n_robots)
                 infos[f"_{key}"] = np.ones(n_slots, dtype=bool)
-            self.episode_teams.extend(self.engine.episode_teams())  # every copy ends (lockstep), read before the next step's reset
+            if self.episode_teams is not None:  # every copy ends (lockstep), read before the next step's reset
+                self.episode_teams.extend(self.engine.episode_teams())
         return (obs.reshape(n_slots, -1), rewards.reshape(-1).astype(np.float32),
                 np.repeat(terminated, self.n_robots), np.repeat(truncated, self.n_robots), infos)
 

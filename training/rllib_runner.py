@@ -30,6 +30,8 @@ class SwarmEnvRunner(SingleAgentEnvRunner):
     def sample(self, *args: Any, **kwargs: Any) -> Any:
         start = time.perf_counter()
         env = getattr(self.env, "unwrapped", None)
+        if getattr(env, "episode_teams", []) is None:  # the swarm env keeps its episodes' team figures from now on
+            env.episode_teams = []
         env_before = getattr(env, "env_time_s", 0.0)
         episodes = super().sample(*args, **kwargs)
         self._swarm_sample_s += time.perf_counter() - start

@@ -302,6 +302,10 @@ def _kernel_table(
         robots = S.SensingParams(robot_radius_m, cfg.ir_min_range_m, cfg.ir_max_range_m, cfg.comm_range_m)
     beacon_rx_range_m = cfg.beacon_rx_range_m if robots.beacon_rx_range_m is None else robots.beacon_rx_range_m
     links = S.sight_links(state, positions, beacons, neighbour_idx, robots.comm_range_m, beacon_rx_range_m)
+    if PARTS_CPU_S:  # the links' abs alone (sight_links computes it), for the floor
+        start = time.process_time()
+        np.abs(links.link)
+        ABS_CPU_S[0] += time.process_time() - start
     if isinstance(step, (int, np.integer)):
         step_rows = np.full(rows, step, dtype=np.int64)
     else:
@@ -342,6 +346,7 @@ def _kernel_table(
     return table._replace(bearing=S._bearings(table), link=None, bearing_noise=None), index
 
 
+ABS_CPU_S = [0.0]
 KERNEL_BLOCKS = [0]
 """Blocks sensed by the kernel so far (the rest took the numpy path)."""
 
@@ -426,10 +431,16 @@ def _digest(parts: Any, digest: Any) -> None:
 
 
 def env_hash(engine: str, copies: int, steps: int, physics: str, seed: int) -> str:
-    """sha256 of the observations, rewards, terminations, truncations and infos of ``steps`` steps."""
-    step, digest = stepper(engine, copies, physics, seed), hashlib.sha256()
-    for _ in range(steps):
-        _digest(step(), digest)
+    """sha256 of the observations, rewards, terminations, truncations and infos of ``steps`` steps;
+    every 7th step a random quarter of the copies is reset first (so the copies' step counts differ)."""
+    venv = swarm_env.vector_env("four_nodes_10", n_envs=copies, physics=physics)
+    ENGINE[0] = engine
+    digest, rng = hashlib.sha256(), np.random.default_rng(seed)
+    _digest(venv.reset(seed=seed), digest)
+    for step in range(1, steps + 1):
+        if step % 7 == 0:
+            _digest(venv.reset(copies=np.flatnonzero(rng.random(copies) < 0.25)), digest)
+        _digest(venv.step(rng.uniform(-1.0, 1.0, (copies, venv.n_robots, 2)).astype(np.float32)), digest)
     return digest.hexdigest()
 
 
@@ -517,8 +528,41 @@ def check(args: argparse.Namespace) -> None:
         print(f"{args.copies} copies, {physics}, {args.steps} steps, seed {args.seed}: {verdict} "
               f"(numpy {hashes['numpy'][:16]}, kernel {hashes['kernel'][:16]})")
     compared, differing = random_block_check(args.batches, args.seed)
-    print(f"random inputs: {args.batches} batches of 1,280 robots, {compared:,} robot readings compared "
-          f"(every field), {differing} differ (readings, table indices or state entries)")
+    robots = args.batches * 1280
+    print(f"random inputs: {args.batches} batches of 1,280 robots ({robots:,} robots, {robots * 10:,} sensed links; "
+          f"{compared:,} (robot, field) rows of the readings compared): {differing} differ "
+          f"(readings, table indices or state entries)")
+
+
+PARTS_CPU_S: dict[str, float] = {}
+"""CPU time of the kernel path's parts (wrapped in ``speed``), s."""
+FLOOR_PARTS = ("draw_sensor_noise", "_bearings", "wrap_angle", "path_loss_rssi_dbm", "rssi_distance_m", "abs")
+
+
+def _timed(name: str, function: Any) -> Any:
+    def timed(*args: Any, **kwargs: Any) -> Any:
+        if ENGINE[0] != "kernel":
+            return function(*args, **kwargs)
+        start = time.process_time()
+        result = function(*args, **kwargs)
+        PARTS_CPU_S[name] = PARTS_CPU_S.get(name, 0.0) + time.process_time() - start
+        return result
+    return timed
+
+
+def _wrap_parts() -> None:
+    """Time the kernel path's parts: the kernels, and what stays in numpy (the floor)."""
+    for name in ("draw_sensor_noise", "_bearings", "path_loss_rssi_dbm", "rssi_distance_m", "sight_links"):
+        setattr(S, name, _timed(name, getattr(S, name)))
+    bearings = S._bearings
+    heading_wrap = _timed("wrap_angle", S.wrap_angle)
+    S.wrap_angle = lambda angle: heading_wrap(angle) if angle.ndim == 1 else S_wrap(angle)  # the heading's wrap
+    globals()["kalman_links"] = _timed("kalman_links (kernel)", kalman_links)
+    globals()["ir_fuse_table"] = _timed("ir_fuse_table (kernel)", ir_fuse_table)
+    del bearings
+
+
+S_wrap = S.wrap_angle
 
 
 def speed(args: argparse.Namespace) -> None:
@@ -528,6 +572,8 @@ def speed(args: argparse.Namespace) -> None:
             step()
     for key in STAGE_CPU_S:
         STAGE_CPU_S[key] = 0.0
+    if args.parts:
+        _wrap_parts()
     times: dict[str, list[float]] = {name: [] for name in steppers}
     for turn in range(args.turns):
         for name in (list(steppers) if turn % 2 == 0 else list(reversed(steppers))):
@@ -545,20 +591,33 @@ def speed(args: argparse.Namespace) -> None:
           f"numpy {min(times['numpy']) * 1e6:,.0f}, kernel {min(times['kernel']) * 1e6:,.0f}")
     print(f"sense_table, us per copy-step (CPU, all turns): numpy {stage['numpy']:.1f}, kernel {stage['kernel']:.1f} "
           f"({stage['kernel'] / stage['numpy']:.3f})")
+    if args.parts:
+        parts = {name: value / copy_steps * 1e6 for name, value in PARTS_CPU_S.items()}
+        print("kernel path's parts, us per copy-step: " + ", ".join(f"{k} {v:.2f}" for k, v in parts.items()))
+        # what numpy must keep: the draws, the bearings (arctan2 and their wrap), the heading's wrap, eq. 2's exp,
+        # the path loss's log10 and the links' abs (timed alone on the same arrays: see _abs_cpu_s)
+        floor = sum(parts.get(name, 0.0) for name in FLOOR_PARTS) + ABS_CPU_S[0] / copy_steps * 1e6
+        step_numpy = statistics.median(times["numpy"]) / args.copies * 1e6
+        bound = step_numpy / (step_numpy - (stage["numpy"] - floor))
+        print(f"floor (numpy's share that a kernel cannot take bit for bit): {floor:.1f} us per copy-step; "
+              f"whole numpy step {step_numpy:.1f}: with everything else in sensing free, at most {bound:.2f}x")
 
 
 def compile_time(args: argparse.Namespace) -> None:
     """First step with an empty cache (the kernels compile) and with the cache (they load)."""
     with tempfile.TemporaryDirectory() as cache:
-        code = ("import time, sys; sys.argv = ['x']; t = time.perf_counter(); import tools.numba_sensing as m; "
-                "t1 = time.perf_counter(); s = m.stepper('kernel', 8, 'shared_force'); t2 = time.perf_counter(); "
-                "s(); t3 = time.perf_counter(); print(f'{t1 - t:.2f} {t3 - t2:.2f}')")
+        # the env's construction and reset (which senses) on numpy, then on the kernel: the difference is the JIT
+        code = ("import time; t = time.perf_counter(); import tools.numba_sensing as m; t1 = time.perf_counter(); "
+                "m.stepper('numpy', 8, 'shared_force')(); t2 = time.perf_counter(); "
+                "m.stepper('kernel', 8, 'shared_force')(); t3 = time.perf_counter(); "
+                "print(f'{t1 - t:.2f} {(t3 - t2) - (t2 - t1):.2f}')")
         env = {**os.environ, "NUMBA_CACHE_DIR": cache, "PYTHONPATH": str(Path(__file__).resolve().parent.parent)}
         for label in ("cold cache", "warm cache"):
             out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True,
                                  cwd=Path(__file__).resolve().parent.parent)
             imported, first = out.stdout.split()
-            print(f"{label}: import {imported} s, first kernel step (8 copies) {first} s")
+            print(f"{label}: import {imported} s; first reset and step on the kernel, less the same on numpy "
+                  f"(8 copies): {first} s")
 
 
 def main(argv: Sequence[str] | None = None) -> None:
@@ -575,6 +634,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     p.add_argument("--physics", default="shared_force")
     p.add_argument("--turns", type=int, default=40)
     p.add_argument("--steps", type=int, default=3)
+    p.add_argument("--parts", action="store_true", help="also time the kernel path's parts, and the floor")
     sub.add_parser("compile", help="JIT compile time with a cold and a warm cache")
     args = parser.parse_args(argv)
     {"check": check, "speed": speed, "compile": compile_time}[args.command](args)

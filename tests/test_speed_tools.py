@@ -1,5 +1,6 @@
 """tools/instruction_count.py sorts callgrind's function lines by where they run, and
-tools/arithmetic_floor.py times the step and its three floors on arrays of the step's shapes."""
+tools/arithmetic_floor.py times the step and its three floors on arrays of the step's shapes;
+tools/numba_sensing.py's kernel reads what the numpy path reads (skipped without numba)."""
 
 from __future__ import annotations
 
@@ -61,3 +62,25 @@ def test_instruction_count_workload_imports_the_checkout_it_names(tmp_path):
                            **_load("instruction_count").checkout_process(tmp_path), capture_output=True, text=True,
                            check=True).stdout
     assert Path(found.strip()).resolve() == (tmp_path / "swarm_env" / "__init__.py").resolve()
+
+
+def test_numba_sensing_kernel_reads_what_the_numpy_path_reads(monkeypatch):
+    """The kernel of tools/numba_sensing.py (not part of the library: numba is no dependency)
+    gives the numpy path's readings, table and state bit for bit, on random inputs and on
+    the vector env; it matches numpy's complex product as this CPU rounds it, so bit for bit
+    holds on any CPU."""
+    pytest.importorskip("numba")
+    import sys
+
+    import swarm_env.vector
+
+    monkeypatch.syspath_prepend(str(ROOT / "tools"))  # numba's cache finds its kernels' module by name
+    monkeypatch.delitem(sys.modules, "numba_sensing", raising=False)
+    import numba_sensing as tool
+
+    monkeypatch.setattr(swarm_env.vector, "sense_table", tool._dispatch)
+    compared, differing = tool.random_block_check(2, seed=5)
+    assert compared == 2 * 1280 * 20 and differing == 0  # 20 fields of 2 batches of 1,280 robots
+    before = tool.KERNEL_BLOCKS[0]
+    assert tool.env_hash("kernel", 3, 8, "shared_force", 1) == tool.env_hash("numpy", 3, 8, "shared_force", 1)
+    assert tool.KERNEL_BLOCKS[0] > before  # the kernel did sense

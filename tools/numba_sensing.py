@@ -27,6 +27,7 @@ turns of CPU time (as tools/ab_speed.py), and times ``sense_table`` inside them.
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import os
 import statistics
@@ -132,7 +133,8 @@ def ir_fuse_table(
     ``params`` holds, in order: radius, IR band low and high, noise fraction, dropout and
     outlier probabilities, gate sigma, history window s, closing speed m/s, dt s, the fixed
     alpha, ln(10)^2 / (10 n)^2, shadowing^2, the end margin, the shortest link^2 and gap;
-    ``flags``: fold-back, occlusion, gate on, history gate, inverse-variance fusion.
+    ``flags``: fold-back, occlusion, gate on, history gate, inverse-variance fusion, and whether
+    numpy's complex product rounds as two fused multiply-adds (:func:`numpy_product_is_fused`).
     Returns the table's (rows, n_table + 1) link, bearing noise, fused, valid, IR entered, IR
     read, IR range, RSSI range and alpha, and its (rows, n_table) indices.
     """
@@ -143,6 +145,7 @@ def ir_fuse_table(
     closing, dt_s, fixed_alpha, log_scale2 = params[8], params[9], params[10], params[11]
     shadow2, end_margin, min_len2, min_gap = params[12], params[13], params[14], params[15]
     foldback, occlusion, gate, history, inverse_variance = flags[0], flags[1], flags[2], flags[3], flags[4]
+    fused_product = flags[5]
     low2 = low**2
     span = high - low
     radius2 = radius * radius
@@ -195,8 +198,12 @@ def ir_fuse_table(
                     if o < 0:
                         o = copy_last_row[r]
                     br, bi = origin[o].real - origin_x, origin[o].imag - origin_y
-                    along = _fma(ar, br, -(ai * bi))  # numpy's complex product (FMA loops)
-                    across = _fma(ar, bi, ai * br)
+                    if fused_product:  # numpy's complex product in its FMA loops
+                        along = _fma(ar, br, -(ai * bi))
+                        across = _fma(ar, bi, ai * br)
+                    else:  # ... and in its plain one
+                        along = ar * br - ai * bi
+                        across = ar * bi + ai * br
                     # bitwise, not short-circuit: unpredictable branches cost more than the tests
                     blocked |= (along > 0.0) & (along < along_limit) & (across * across < across_limit)
                 ok = not blocked
@@ -258,6 +265,33 @@ def ir_fuse_table(
             if t < n_table:
                 t_index[r, t] = candidates[r, j] if valid[r, j] else -1
     return t_link, t_noise, t_fused, t_valid, t_entered, t_read, t_ir, t_rssi, t_alpha, t_index
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _fused_conj_products(a, b):
+    out = np.empty(a.size, dtype=np.complex128)
+    for i in range(a.size):
+        ar, ai, br, bi = a[i].real, -a[i].imag, b[i].real, b[i].imag
+        out[i] = complex(_fma(ar, br, -(ai * bi)), _fma(ar, bi, ai * br))
+    return out
+
+
+@functools.lru_cache(maxsize=1)
+def numpy_product_is_fused() -> bool:
+    """Whether numpy's complex product ``conj(a) * b`` rounds as two fused multiply-adds on this
+    CPU (its AVX2 / AVX-512 loops), as the kernel's then does; else as plain products and sums.
+    Decided on 4,096 random pairs (the two roundings differ in about a quarter of them)."""
+    rng = np.random.default_rng(0)
+    a = rng.normal(size=4096) + 1j * rng.normal(size=4096)
+    b = rng.normal(size=4096) + 1j * rng.normal(size=4096)
+    expected = np.conj(a) * b
+    fused = _fused_conj_products(a, b)
+    if np.array_equal(fused.view(np.float64), expected.view(np.float64)):
+        return True
+    plain = (a.real * b.real - (-a.imag) * b.imag) + 1j * (a.real * b.imag + (-a.imag) * b.real)
+    if np.array_equal(plain.view(np.float64), expected.view(np.float64)):
+        return False
+    raise SystemExit("numpy's complex product here is neither the fused nor the plain rounding: the kernel cannot match it")
 
 
 def _kernel_supports(cfg: Any, state: Any, inputs: dict[str, object]) -> bool:
@@ -327,7 +361,7 @@ def _kernel_table(
         S._MIN_LINK_LEN2_M2, S.MIN_IR_GAP_M,
     ], dtype=np.float64)
     flags = (cfg.ir_foldback, cfg.ir_occlusion, bool(cfg.fusion_gate_sigma > 0),
-             cfg.fusion_gate is S.FusionGate.HISTORY, cfg.fusion is S.Fusion.INVERSE_VARIANCE)
+             cfg.fusion_gate is S.FusionGate.HISTORY, cfg.fusion is S.Fusion.INVERSE_VARIANCE, numpy_product_is_fused())
     occluders = np.asarray(occluder_idx, dtype=np.intp).reshape(rows, -1)
     t_link, t_noise, fused, valid, entered, read, ir_range, rssi, alpha, index = ir_fuse_table(
         rssi_range, variance, links.dist_m, links.link, links.origin, links.valid, links.columns, state._scratch_col,
@@ -394,7 +428,9 @@ def _dispatch(*args: Any, **kwargs: Any) -> Any:
     return result
 
 
-vector_module.sense_table = _dispatch
+def install() -> None:
+    """Route the vector envs' sense_table through :func:`_dispatch` (the numpy path while ENGINE is numpy)."""
+    vector_module.sense_table = _dispatch
 
 
 def stepper(engine: str, copies: int, physics: str, seed: int = 0) -> Any:
@@ -460,13 +496,13 @@ def random_block_check(batches: int, seed: int) -> tuple[int, int]:
             captured.append((cfg, state, n_neighbours, inputs))
         return NUMPY_SENSE_TABLE(cfg, state, rng, n_neighbours, **inputs)
 
-    vector_module.sense_table = capture
+    installed, vector_module.sense_table = vector_module.sense_table, capture
     try:
         venv = swarm_env.vector_env("four_nodes_10", n_envs=128, physics="shared_force")
         venv.reset(seed=seed)
         venv.step(np.zeros((128, venv.n_robots, 2), np.float32))
     finally:
-        vector_module.sense_table = _dispatch
+        vector_module.sense_table = installed
     cfg, state0, n_neighbours, inputs0 = captured[0]
     rng = np.random.default_rng(seed)
     n, copies = state0.n_robots, state0.n_copies
@@ -575,22 +611,28 @@ def speed(args: argparse.Namespace) -> None:
     if args.parts:
         _wrap_parts()
     times: dict[str, list[float]] = {name: [] for name in steppers}
+    stage_times: dict[str, list[float]] = {name: [] for name in steppers}
     for turn in range(args.turns):
         for name in (list(steppers) if turn % 2 == 0 else list(reversed(steppers))):
+            stage_before = STAGE_CPU_S[name]
             start = time.process_time()
             for _ in range(args.steps):
                 steppers[name]()
             times[name].append((time.process_time() - start) / args.steps)
+            stage_times[name].append((STAGE_CPU_S[name] - stage_before) / args.steps)
     ratios = [k / n for k, n in zip(times["kernel"], times["numpy"])]
     low, _, high = statistics.quantiles(ratios, n=4)
+    stage_ratios = [k / n for k, n in zip(stage_times["kernel"], stage_times["numpy"])]
+    stage_low, _, stage_high = statistics.quantiles(stage_ratios, n=4)
     copy_steps = args.turns * args.steps * args.copies
-    stage = {name: STAGE_CPU_S[name] / copy_steps * 1e6 for name in STAGE_CPU_S}
+    # medians over the turns, us per copy-step (a burst of load in one turn does not carry)
+    stage = {name: statistics.median(values) / args.copies * 1e6 for name, values in stage_times.items()}
     print(f"{args.copies} copies, {args.physics}: kernel / numpy CPU time per step, median {statistics.median(ratios):.3f} "
           f"[quartiles {low:.3f}, {high:.3f}] over {args.turns} turns of {args.steps} steps "
           f"(whole step {1 / statistics.median(ratios):.2f}x faster); best us per step: "
           f"numpy {min(times['numpy']) * 1e6:,.0f}, kernel {min(times['kernel']) * 1e6:,.0f}")
-    print(f"sense_table, us per copy-step (CPU, all turns): numpy {stage['numpy']:.1f}, kernel {stage['kernel']:.1f} "
-          f"({stage['kernel'] / stage['numpy']:.3f})")
+    print(f"sense_table, us per copy-step (CPU, median turn): numpy {stage['numpy']:.1f}, kernel {stage['kernel']:.1f}; "
+          f"kernel / numpy median {statistics.median(stage_ratios):.3f} [quartiles {stage_low:.3f}, {stage_high:.3f}]")
     if args.parts:
         parts = {name: value / copy_steps * 1e6 for name, value in PARTS_CPU_S.items()}
         print("kernel path's parts, us per copy-step: " + ", ".join(f"{k} {v:.2f}" for k, v in parts.items()))
@@ -637,6 +679,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     p.add_argument("--parts", action="store_true", help="also time the kernel path's parts, and the floor")
     sub.add_parser("compile", help="JIT compile time with a cold and a warm cache")
     args = parser.parse_args(argv)
+    install()
     {"check": check, "speed": speed, "compile": compile_time}[args.command](args)
 
 

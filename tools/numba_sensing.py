@@ -587,18 +587,15 @@ def _timed(name: str, function: Any) -> Any:
 
 
 def _wrap_parts() -> None:
-    """Time the kernel path's parts: the kernels, and what stays in numpy (the floor)."""
+    """Time the kernel path's parts: the kernels, and what stays in numpy (the floor).  The
+    wrappers pass the numpy path's calls through untimed (a call's overhead each)."""
     for name in ("draw_sensor_noise", "_bearings", "path_loss_rssi_dbm", "rssi_distance_m", "sight_links"):
         setattr(S, name, _timed(name, getattr(S, name)))
-    bearings = S._bearings
-    heading_wrap = _timed("wrap_angle", S.wrap_angle)
-    S.wrap_angle = lambda angle: heading_wrap(angle) if angle.ndim == 1 else S_wrap(angle)  # the heading's wrap
+    wrap, heading_wrap = S.wrap_angle, _timed("wrap_angle", S.wrap_angle)
+    # "wrap_angle" is the heading's wrap alone: the bearings' (2-D) is part of _bearings
+    S.wrap_angle = lambda angle: heading_wrap(angle) if angle.ndim == 1 else wrap(angle)
     globals()["kalman_links"] = _timed("kalman_links (kernel)", kalman_links)
     globals()["ir_fuse_table"] = _timed("ir_fuse_table (kernel)", ir_fuse_table)
-    del bearings
-
-
-S_wrap = S.wrap_angle
 
 
 def speed(args: argparse.Namespace) -> None:

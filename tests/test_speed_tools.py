@@ -1,6 +1,7 @@
 """tools/instruction_count.py sorts callgrind's function lines by where they run,
-tools/arithmetic_floor.py times the step and its three floors on arrays of the step's shapes, and
-tools/fingerprint.py's --compare tells identical, differing and new rows apart."""
+tools/arithmetic_floor.py times the step and its three floors on arrays of the step's shapes,
+tools/fingerprint.py's --compare tells identical, differing and new rows apart, and
+tools/numba_sensing.py's kernel reads what the numpy path reads (skipped without numba)."""
 
 from __future__ import annotations
 
@@ -87,3 +88,25 @@ def test_fingerprint_compare_names_differing_and_new_rows(tmp_path, monkeypatch,
     assert fingerprint.main() == 1
     out = capsys.readouterr().out
     assert "DIFFERS vector/changed: bbb -> eee" in out and "1 of 2 identical" in out and "new" not in out
+
+
+def test_numba_sensing_kernel_reads_what_the_numpy_path_reads(monkeypatch):
+    """The kernel of tools/numba_sensing.py (not part of the library: numba is no dependency)
+    gives the numpy path's readings, table and state bit for bit, on random inputs and on
+    the vector env; it matches numpy's complex product as this CPU rounds it, so bit for bit
+    holds on any CPU."""
+    pytest.importorskip("numba")
+    import sys
+
+    import swarm_env.vector
+
+    monkeypatch.syspath_prepend(str(ROOT / "tools"))  # numba's cache finds its kernels' module by name
+    monkeypatch.delitem(sys.modules, "numba_sensing", raising=False)
+    import numba_sensing as tool
+
+    monkeypatch.setattr(swarm_env.vector, "sense_table", tool._dispatch)
+    compared, differing = tool.random_block_check(2, seed=5)
+    assert compared == 2 * 1280 * 20 and differing == 0  # 20 fields of 2 batches of 1,280 robots
+    before = tool.KERNEL_BLOCKS[0]
+    assert tool.env_hash("kernel", 3, 8, "shared_force", 1) == tool.env_hash("numpy", 3, 8, "shared_force", 1)
+    assert tool.KERNEL_BLOCKS[0] > before  # the kernel did sense

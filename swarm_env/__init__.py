@@ -106,6 +106,7 @@ def vector_env(
     config: SwarmConfig | None = None,
     autoreset_mode: str = "disabled",
     physics: str = "exact",
+    sensing: str = "exact",
     n_workers: int = 1,
     **overrides: Any,
 ) -> SwarmVectorEnv:
@@ -116,7 +117,9 @@ def vector_env(
     A ``gymnasium.vector.VectorEnv``; ``autoreset_mode="same_step"`` restarts ended copies
     within ``step``.  ``physics="shared"`` steps the copies side by side in shared pymunk spaces
     (faster for many copies, equal to the exact path up to the last bits; see
-    :mod:`swarm_env.vector`).  ``n_workers=W > 1`` steps the copies in W worker processes, W
+    :mod:`swarm_env.vector`).  ``sensing="fast"`` draws every copy's sensor noise from one
+    generator and wraps angles by arithmetic (faster; copy m is then no longer ``parallel_env``
+    with its seed; see :mod:`swarm_env.vector`; with ``n_workers`` each worker's group has its own stream).  ``n_workers=W > 1`` steps the copies in W worker processes, W
     groups at once, with the same API and numbers (a :class:`~swarm_env.processes.ProcessVectorEnv`).
     """
     if isinstance(n_workers, bool) or not isinstance(n_workers, numbers.Integral) or n_workers < 1:
@@ -129,7 +132,7 @@ def vector_env(
     if n_workers > 1 and built.control.message_dim:
         raise ValueError(f"n_workers = {n_workers}: worker processes take (M, N, 2) actions only (their shared action "
                          f"buffer has no message columns); use n_workers=1 with message_dim = {built.control.message_dim}")
-    return engine(built, n_envs=n_envs, autoreset_mode=autoreset_mode, physics=physics)
+    return engine(built, n_envs=n_envs, autoreset_mode=autoreset_mode, physics=physics, sensing=sensing)
 
 
 def _process_vector_env(n_workers: int) -> Any:
@@ -150,6 +153,7 @@ def torchrl_env(
     config: SwarmConfig | None = None,
     device: Any = "cpu",
     physics: str = "exact",
+    sensing: str = "exact",
     categorical_actions: bool = True,
     group_by: str = "all",
     **overrides: Any,
@@ -163,7 +167,7 @@ def torchrl_env(
     from .torchrl import SwarmTorchRLEnv
 
     return SwarmTorchRLEnv(make_config(scenario, n_robots=n_robots, config=config, **overrides), n_envs=n_envs,
-                           device=device, physics=physics, categorical_actions=categorical_actions, group_by=group_by)
+                           device=device, physics=physics, sensing=sensing, categorical_actions=categorical_actions, group_by=group_by)
 
 
 class _CheckedAEC(parallel_to_aec_wrapper):

@@ -298,6 +298,7 @@ def build_observations(
     robot_type: np.ndarray | None = None,
     nbr_type: np.ndarray | None = None,
     static_rays: tuple[np.ndarray, np.ndarray] | None = None,
+    fast_trig: bool = False,
 ) -> np.ndarray:
     """(N, size) float32 observations, clipped into the layout's bounds; the message block
     (``message_dim`` > 0) and the task's fields are left for the engine to write.
@@ -312,6 +313,9 @@ def build_observations(
     ``slot_offsets_m`` are the slots' offsets from the beacon in the arena frame (part of the
     formation definition every robot knows); they are rotated into the body frame with the
     *sensed* heading, so magnetometer error shows up in the slot estimate as it would on a robot.
+
+    ``fast_trig`` (the vector env's ``sensing="fast"``): the sines and cosines of the heading and
+    bearings in float32 (a few float32 roundings apart from the default's float64 ones).
     """
     n = readings.heading_rad.shape[0]
     obs = np.empty((n, layout.size), dtype=np.float32)
@@ -320,19 +324,24 @@ def build_observations(
     # float64 copy of the fields.  Fields not in the layout (the radio's ages on the ideal
     # channel) are skipped.
     column, block = layout.first_column, layout.slices
-    sin_h, cos_h = np.sin(readings.heading_rad), np.cos(readings.heading_rad)
+    # numpy's float32 sin and cos run SIMD loops (about 0.5 ns an element), its float64 ones
+    # call libm per element (11-15 ns here): the opt-in path takes float32, the observation's type
+    angle = _as_float32 if fast_trig else _unchanged
+    heading = angle(readings.heading_rad)
+    sin_h, cos_h = np.sin(heading), np.cos(heading)
     # Invalid links carry 0 in every reading (see `Readings`), so their sines are already 0;
     # cosines and the slot vector need the mask.  Masks multiply: cheaper than np.where.
     beacon_valid = readings.beacon_valid
     beacon_mask = beacon_valid.astype(np.float64)
-    cos_b = np.cos(readings.beacon_bearing_rad) * beacon_mask
+    beacon_bearing = angle(readings.beacon_bearing_rad)
+    cos_b = np.cos(beacon_bearing) * beacon_mask
     beacon_range = readings.beacon_range_m
     off_x, off_y = slot_offsets_m[:, 0], slot_offsets_m[:, 1]
     # Only ranges and the slot vector can leave their bounds (noisy RSSI over-reads); the sines,
     # cosines, flags, phase and clipped commands are in range by construction.  Clipping before
     # the cast to float32 gives the same values as after it (rounding is monotone).
     bound = layout.vector_bound_m
-    sin_b = np.sin(readings.beacon_bearing_rad)
+    sin_b = np.sin(beacon_bearing)
     np.maximum(np.minimum((beacon_range * cos_b + cos_h * off_x + sin_h * off_y) * beacon_mask, bound), -bound,
                out=obs[:, column["slot_body_x_m"]])
     np.maximum(np.minimum((beacon_range * sin_b - sin_h * off_x + cos_h * off_y) * beacon_mask, bound), -bound,
@@ -349,8 +358,9 @@ def build_observations(
     obs[:, column["beacon_valid"]] = beacon_valid
     valid = readings.nbr_valid
     np.minimum(readings.nbr_range_m, layout.range_bound_m, out=obs[:, block["nbr_range_m"]])
-    np.sin(readings.nbr_bearing_rad, out=obs[:, block["nbr_bearing_sin"]])
-    np.multiply(np.cos(readings.nbr_bearing_rad), valid, out=obs[:, block["nbr_bearing_cos"]])
+    nbr_bearing = angle(readings.nbr_bearing_rad)
+    np.sin(nbr_bearing, out=obs[:, block["nbr_bearing_sin"]])
+    np.multiply(np.cos(nbr_bearing), valid, out=obs[:, block["nbr_bearing_cos"]])
     obs[:, block["nbr_valid"]] = valid
     obs[:, block["nbr_same_node"]] = same_node & valid
     if "beacon_age_s" in column:  # the radio's fields
@@ -370,3 +380,13 @@ def build_observations(
         obs[:, layout.slices["static_valid"]] = ray_valid
     # the message block (message_dim > 0) is the engine's to write: it knows what was sent
     return obs
+
+
+def _as_float32(values: np.ndarray) -> np.ndarray:
+    """``values`` rounded to float32 (``fast_trig``: numpy's SIMD sin and cos loops)."""
+    return values.astype(np.float32)
+
+
+def _unchanged(values: np.ndarray) -> np.ndarray:
+    """``values`` as they are (the default: float64 sin and cos)."""
+    return values

@@ -102,7 +102,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -705,6 +705,15 @@ def wrap_angle(angle_rad: np.ndarray) -> np.ndarray:
     return np.arctan2(np.sin(angle_rad), np.cos(angle_rad))
 
 
+_TWO_PI = 2.0 * math.pi
+
+
+def wrap_angle_fast(angle_rad: np.ndarray) -> np.ndarray:
+    """Angles wrapped to (-pi, pi] by arithmetic, rad: :func:`wrap_angle` up to rounding (the
+    ``sensing="fast"`` path; 2-3 ns an element against about 50 for the three transcendentals)."""
+    return angle_rad - _TWO_PI * np.ceil((angle_rad - math.pi) / _TWO_PI)
+
+
 def path_loss_rssi_dbm(distance_m: np.ndarray, ref_dbm: float, path_loss_exp: float) -> np.ndarray:
     """Noise-free log-distance RSSI ``A - 10 n log10(d)`` (d clamped to ``MIN_RSSI_DISTANCE_M``)."""
     return ref_dbm - 10.0 * path_loss_exp * np.log10(np.maximum(distance_m, MIN_RSSI_DISTANCE_M))
@@ -1093,6 +1102,16 @@ def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_link
     return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], heading)
 
 
+def draw_shared_sensor_noise(rng: np.random.Generator, n_rows: int, n_links: int) -> SensorNoise:
+    """One step's draws for ``n_rows`` robots of any number of copies from one generator, in two
+    calls (the ``sensing="fast"`` path): laid out as :func:`draw_sensor_noise` lays out one env's,
+    so no copy needs a call or a transposing copy of its own."""
+    n_normal = 3 * n_rows * n_links
+    normal = rng.standard_normal(n_normal + n_rows)
+    planes, uniform = normal[:n_normal].reshape(3, n_rows, n_links), rng.random((3, n_rows, n_links))
+    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], normal[n_normal:])
+
+
 def _link_columns(state: SensorState, neighbour_idx: np.ndarray) -> np.ndarray:
     """(rows, K + 1) column of each link in the state's link tables: the listed neighbours (rows
     of the batch, as columns of their copy; in sparse tables their slots, which this assigns:
@@ -1359,19 +1378,22 @@ def sense_table(
     rngs = (rng,) if isinstance(rng, np.random.Generator) else tuple(rng)
     n, n_copies = state.n_robots, state.n_copies
     per_block = max(1, SENSE_BLOCK_ROWS // n)
-    if n_copies <= per_block or len(rngs) != n_copies:  # (a mismatch raises in _sense_links)
+    fast = bool(inputs.get("fast", False))
+    if n_copies <= per_block or len(rngs) != (1 if fast else n_copies):  # (a mismatch raises in _sense_links)
         links = _sense_links(cfg, state, rngs, **inputs)  # type: ignore[arg-type]
-        table, index = _table(links, np.asarray(inputs["neighbour_idx"]), n_neighbours)
-        return _readings(table), index
+        table, index = _table(links, np.asarray(inputs["neighbour_idx"]), n_neighbours, fast)
+        return _readings(table, fast), index
     blocks = []
     for first in range(0, n_copies, per_block):
         stop = min(n_copies, first + per_block)
         block_inputs = _block_inputs(inputs, first, stop, n)
-        links = _sense_links(cfg, state.copies(first, stop), rngs[first:stop], **block_inputs)  # type: ignore[arg-type]
-        table, index = _table(links, block_inputs["neighbour_idx"], n_neighbours)
+        # the fast path's blocks draw one after the other from its one generator
+        block_rngs = rngs if fast else rngs[first:stop]
+        links = _sense_links(cfg, state.copies(first, stop), block_rngs, **block_inputs)  # type: ignore[arg-type]
+        table, index = _table(links, block_inputs["neighbour_idx"], n_neighbours, fast)
         # The bearings while the block is in the cache; the link vectors need not be joined.
         if table.bearing is None:
-            table = table._replace(bearing=_bearings(table), link=None, bearing_noise=None)
+            table = table._replace(bearing=_bearings(table, fast), link=None, bearing_noise=None)
         blocks.append((table, _local_index(index, -first * n)))
     tables = [table for table, _ in blocks]
     joined = _LinkReadings(
@@ -1416,14 +1438,15 @@ def _local_index(index: np.ndarray, start: int) -> np.ndarray:
     return np.where(index >= 0, index - start, -1) if start else index
 
 
-def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int) -> tuple[_LinkReadings, np.ndarray]:
+def _table(links: _LinkReadings, candidates: np.ndarray, n_neighbours: int, fast: bool = False
+           ) -> tuple[_LinkReadings, np.ndarray]:
     """The links of the table (the ``n_neighbours`` valid candidates with the shortest fused
     range, nearest first, then the beacon), and their indices (-1 = padding): see
     :func:`sensed_order`, whose stable sort this is."""
     rows, width = links.fused.shape
     k = width - 1
     if links.fused.size < _COMPACT_MIN_LINKS:  # a small batch: one gather costs more than wrapping 3 columns
-        links = links._replace(bearing=_bearings(links), link=None, bearing_noise=None)
+        links = links._replace(bearing=_bearings(links, fast), link=None, bearing_noise=None)
     # The key over every column (the beacon's is never read): np.where on the whole contiguous
     # arrays runs one loop, on their first K columns one buffered pass per row (about 3x slower).
     key = np.where(links.valid, links.fused, np.inf)[:, :k]
@@ -1457,6 +1480,7 @@ def _sense_links(
     radio: RadioInputs | None = None,
     ir_emitting: np.ndarray | None = None,
     robots: SensingParams | None = None,
+    fast: bool = False,
 ) -> _LinkReadings:
     """What :func:`sense` reads, per link in the order listed (one (rows, K + 1) array per field)."""
     positions = np.ascontiguousarray(positions_m, dtype=np.float64)
@@ -1465,10 +1489,10 @@ def _sense_links(
     rows, k = np.shape(neighbour_idx)
     n, n_copies = state.n_robots, state.n_copies
     rngs = (rng,) if isinstance(rng, np.random.Generator) else tuple(rng)
-    if positions.shape[0] != rows or n * n_copies != rows or len(rngs) != n_copies:
+    if positions.shape[0] != rows or n * n_copies != rows or len(rngs) != (1 if fast else n_copies):
         raise ValueError(
             f"sense: {positions.shape[0]} positions, {rows} neighbour rows, {len(rngs)} generators and "
-            f"a state of {n_copies} copies of {n} robots must agree"
+            f"a state of {n_copies} copies of {n} robots must agree (fast: one generator for all copies)"
         )
     if (robot_radius_m is None) == (robots is None):
         raise ValueError("sense: give either robots (each robot's SensingParams) or robot_radius_m, not both")
@@ -1481,10 +1505,11 @@ def _sense_links(
     channel = None if radio is None else _radio_table(cfg, state, links, radio, step)
     if channel is not None:
         links = links._replace(valid=channel.tracked)
+    wrap = wrap_angle_fast if fast else wrap_angle
     if not cfg.noise:
-        return _ideal_readings(cfg, heading, links.link, links.dist_m, links.valid, channel)
+        return _ideal_readings(cfg, heading, links.link, links.dist_m, links.valid, channel, wrap)
 
-    noise = draw_sensor_noise(rngs, n, k + 1)
+    noise = draw_shared_sensor_noise(rngs[0], rows, k + 1) if fast else draw_sensor_noise(rngs, n, k + 1)
     if channel is None:
         rssi_range, rssi_var = filtered_rssi(cfg, state, links, links.valid, noise.fading, step)
     else:
@@ -1509,7 +1534,7 @@ def _sense_links(
     if state._has_bias:
         sensed_heading += _copies_heading_bias_rad(state, positions)
     return _link_readings(
-        (wrap_angle(sensed_heading), heading), fused, (links.link, cfg.bearing_noise_rad * noise.bearing), links.valid,
+        (wrap(sensed_heading), heading), fused, (links.link, cfg.bearing_noise_rad * noise.bearing), links.valid,
         (ir_ok, ir_read, ir_range), rssi_range, alpha, channel,
     )
 
@@ -1603,21 +1628,21 @@ def _link_readings(
     return _LinkReadings(*heading, *bearing, fused, valid, ir_ok, ir_read, ir_range, rssi_range, alpha, ages, packets)
 
 
-def _bearings(links: _LinkReadings) -> np.ndarray:
-    """Eq. (4) per link, wrapped, 0 (signed as the wrapped bearing) where invalid."""
+def _bearings(links: _LinkReadings, fast: bool = False) -> np.ndarray:
+    """Eq. (4) per link, wrapped (by arithmetic if ``fast``), 0 (signed as the wrapped bearing) where invalid."""
     link = links.link
     # np.angle's arithmetic, without its wrapper; on contiguous copies of the parts, because numpy's
     # arctan2 takes about 4x as long on the strided views (the same results, bit for bit)
     relative = np.arctan2(np.ascontiguousarray(link.imag), np.ascontiguousarray(link.real)) - links.true_heading[:, None]
     if links.bearing_noise is not None:
         relative = relative + links.bearing_noise
-    return wrap_angle(relative) * links.valid  # the bool mask multiplies as 0.0 / 1.0
+    return (wrap_angle_fast if fast else wrap_angle)(relative) * links.valid  # the bool mask multiplies as 0.0 / 1.0
 
 
-def _readings(links: _LinkReadings) -> Readings:
+def _readings(links: _LinkReadings, fast: bool = False) -> Readings:
     """Readings from the (rows, K + 1) link arrays: neighbours, then the beacon."""
     k = links.fused.shape[1] - 1
-    bearing = _bearings(links) if links.bearing is None else links.bearing
+    bearing = _bearings(links, fast) if links.bearing is None else links.bearing
     return Readings(
         heading_rad=links.heading,
         beacon_range_m=links.fused[:, k],
@@ -1649,6 +1674,7 @@ def _ideal_readings(
     dist: np.ndarray,
     link_valid: np.ndarray,
     channel: _RadioTable | None = None,
+    wrap: Callable[[np.ndarray], np.ndarray] = wrap_angle,
 ) -> _LinkReadings:
     """Readings of ideal sensors (``noise=False``): exact, and no random number drawn."""
     valid = link_valid.astype(np.float64)
@@ -1656,7 +1682,7 @@ def _ideal_readings(
     # Both sources are exact, so any weight gives the same fused range; report a neutral one.
     alpha = (cfg.fusion_alpha if cfg.fusion is Fusion.FIXED else 0.5) * valid
     return _link_readings(
-        (wrap_angle(heading), heading), exact, (link, None), link_valid, (link_valid, link_valid, exact), exact, alpha,
+        (wrap(heading), heading), exact, (link, None), link_valid, (link_valid, link_valid, exact), exact, alpha,
         channel,
     )
 

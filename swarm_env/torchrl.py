@@ -125,11 +125,11 @@ class SwarmTorchRLEnv(EnvBase):
     batch_locked = True
 
     def __init__(self, config: SwarmConfig | None = None, n_envs: int = 1, *, device: Any = "cpu",
-                 infos: bool = True, physics: str = "exact", categorical_actions: bool = True,
+                 infos: bool = True, physics: str = "exact", sensing: str = "exact", categorical_actions: bool = True,
                  group_by: str = "all") -> None:
         if group_by not in GROUP_BY:  # before building anything
             raise ValueError(f"group_by = {group_by!r} is invalid; must be one of {', '.join(GROUP_BY)}")
-        self.engine = SwarmVectorEnv(config, n_envs, physics=physics)  # checks config, n_envs and physics
+        self.engine = SwarmVectorEnv(config, n_envs, physics=physics, sensing=sensing)  # checks config, n_envs, physics, sensing
         groups = agent_groups(self.engine.config, group_by)
         m, n = self.engine.n_envs, self.engine.n_robots
         self.group_by = group_by

@@ -143,7 +143,7 @@ from .sensors import (
 )
 from .world import SharedWorld, World, WorldBatch
 
-__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SwarmVectorEnv", "VectorStep", "checked_actions", "checked_indices",
+__all__ = ["AUTORESET_MODES", "PHYSICS_PATHS", "ResetResult", "SENSING_PATHS", "SwarmVectorEnv", "VectorStep", "checked_actions", "checked_indices",
            "checked_active_nodes", "copy_indices", "copy_seeds", "mask_indices", "require_running", "reset_request"]
 
 try:  # Gymnasium >= 1.1
@@ -156,6 +156,11 @@ AUTORESET_MODES = ("disabled", "same_step")
 
 PHYSICS_PATHS = ("exact", "shared", "shared_force")
 """The ``physics`` values of :class:`SwarmVectorEnv`: one pymunk space per copy, or shared spaces."""
+
+SENSING_PATHS = ("exact", "fast")
+"""The ``sensing`` values of :class:`SwarmVectorEnv`: each copy's own noise stream and numpy's
+float64 trigonometry (bit for bit one env's), or one stream for all copies and cheaper angle
+arithmetic (see the module docstring)."""
 
 
 def copy_seeds(seed: int | None, n_copies: int) -> list[int | None]:
@@ -254,7 +259,7 @@ class SwarmVectorEnv(VectorEnv):
 
     def __init__(
         self, config: SwarmConfig | None = None, n_envs: int = 1, *, autoreset_mode: Any = "disabled",
-        physics: str = "exact",
+        physics: str = "exact", sensing: str = "exact",
     ) -> None:
         if config is None:
             config = scenario_config()
@@ -264,11 +269,23 @@ class SwarmVectorEnv(VectorEnv):
             raise ValueError(f"n_envs = {n_envs!r} is invalid: must be an integer >= 1")
         if not isinstance(physics, str) or physics not in PHYSICS_PATHS:
             raise ValueError(f"physics = {physics!r} is invalid; allowed: {', '.join(map(repr, PHYSICS_PATHS))}")
+        if not isinstance(sensing, str) or sensing not in SENSING_PATHS:
+            raise ValueError(f"sensing = {sensing!r} is invalid; allowed: {', '.join(map(repr, SENSING_PATHS))}")
         self.config = config
         self.n_envs = int(n_envs)
         self.physics = physics
         """``"exact"`` (one pymunk space per copy), ``"shared"`` (copies side by side) or ``"shared_force"``
         (side by side, driven by bounded forces); see the module docstring."""
+        self.sensing = sensing
+        """``"exact"`` (copy m draws its sensor noise from its own generator, as one env does) or
+        ``"fast"`` (one draw for all copies, arithmetic angle wraps, float32 sines and cosines in
+        the observation); see the module docstring."""
+        self._fast_sensing = sensing == "fast"
+        self._noise_rng: np.random.Generator | None = None
+        """``sensing="fast"``: the one generator of every copy's per-step sensor noise (seeded at
+        each reset of all copies from their sensor seed sequences; a partial reset continues it)."""
+        self._noise_entropy: list[np.ndarray | None] = [None] * int(n_envs)
+        """``sensing="fast"``: each copy's words for the shared noise generator's seed, from its last reset."""
         self.n_robots = config.n_robots
         self._channel = make_channel(config.radio, int(n_envs))
         """The radio channel strategy (:mod:`swarm_env.channel`): ideal or shared."""
@@ -427,6 +444,9 @@ class SwarmVectorEnv(VectorEnv):
         m = self.n_envs
         targets, seeds = reset_request(seed, options, copies, m, started=self._snap is not None)
         fresh = [self._reset_copy(copy, copy_seed) for copy, copy_seed in zip(targets, seeds)]
+        if self._fast_sensing and len(targets) == m:  # a partial reset continues the stream
+            self._noise_rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(
+                np.concatenate(self._noise_entropy).tolist())))
         if self._shared_world is not None:
             starts = [self._pending_starts.pop(copy) for copy in targets]
             self._shared_world.reset_copies(
@@ -898,6 +918,8 @@ class SwarmVectorEnv(VectorEnv):
         layout_rng = np.random.Generator(np.random.PCG64(layout_seq))
         self._sensor_rngs[copy] = sensor_rng = np.random.Generator(np.random.PCG64(sensor_seq))
         self._channel.reset_copy(copy, sensor_seq)
+        if self._fast_sensing:  # a pure function of the copy's sequence: its generator's draws do not move
+            self._noise_entropy[copy] = sensor_seq.generate_state(4)
         if self._static_scene is not None:
             self._static_ir_rngs[copy] = np.random.Generator(np.random.PCG64(static_ir_seed_sequence(sensor_seq)))
         control_rng = np.random.Generator(np.random.PCG64(control_seq))
@@ -985,7 +1007,7 @@ class SwarmVectorEnv(VectorEnv):
         readings, table = sense_table(
             cfg.sensors,
             self._sensor_state if whole else self._sensor_state.copies(first, stop),
-            self._sensor_rngs[first:stop],
+            self._noise_rng if self._fast_sensing else self._sensor_rngs[first:stop],
             cfg.sensors.n_neighbours,
             positions_m=positions,
             headings_rad=headings,
@@ -998,6 +1020,7 @@ class SwarmVectorEnv(VectorEnv):
             dt_s=cfg.physics.dt_s,
             radio=radio,
             ir_emitting=active if silent is None else active & ~silent,  # a flat battery's emitter is off
+            **({"fast": True} if self._fast_sensing else {}),
         )
         # the table replaces the candidates (the constructor: a third of dataclasses.replace's cost)
         prox = Proximity(table, prox.occluder_idx, prox.close_pairs, prox.close_dist_m, prox.nearest_dist_m,
@@ -1017,6 +1040,7 @@ class SwarmVectorEnv(VectorEnv):
             same_node=same_node,
             **(self._observed_types(rows, prox.neighbour_idx, readings.nbr_valid) if self.obs_layout.robot_types else {}),
             static_rays=static_rays,
+            **({"fast_trig": True} if self._fast_sensing else {}),
         )
         if self._messages is not None:  # what each robot heard from its table's neighbours
             self._observe_messages(obs, first, stop, int(steps[0]) if lockstep else steps, prox.neighbour_idx, readings)

@@ -1103,13 +1103,31 @@ def draw_sensor_noise(rngs: Sequence[np.random.Generator], n_robots: int, n_link
 
 
 def draw_shared_sensor_noise(rng: np.random.Generator, n_rows: int, n_links: int) -> SensorNoise:
-    """One step's draws for ``n_rows`` robots of any number of copies from one generator, in two
-    calls (the ``sensing="fast"`` path): laid out as :func:`draw_sensor_noise` lays out one env's,
-    so no copy needs a call or a transposing copy of its own."""
-    n_normal = 3 * n_rows * n_links
-    normal = rng.standard_normal(n_normal + n_rows)
-    planes, uniform = normal[:n_normal].reshape(3, n_rows, n_links), rng.random((3, n_rows, n_links))
-    return SensorNoise(planes[0], planes[1], planes[2], uniform[0], uniform[1], uniform[2], normal[n_normal:])
+    """One step's draws for ``n_rows`` robots of any number of copies from one generator in one
+    call (the ``sensing="fast"`` path), float32: the uniforms as drawn, the normals by
+    :func:`box_muller_normals` from more of them.  No copy needs a call or a transposing copy of
+    its own."""
+    n_plane = 3 * n_rows * n_links
+    n_normal = n_plane + n_rows
+    half = (n_normal + 1) // 2
+    uniform = rng.random(n_plane + 2 * half, dtype=np.float32)
+    planes = uniform[:n_plane].reshape(3, n_rows, n_links)
+    normal = box_muller_normals(uniform[n_plane:].reshape(2, half))
+    links = normal[:n_plane].reshape(3, n_rows, n_links)
+    return SensorNoise(links[0], links[1], links[2], planes[0], planes[1], planes[2], normal[n_plane:n_normal])
+
+
+def box_muller_normals(uniform: np.ndarray) -> np.ndarray:
+    """(2 H,) standard normals from (2, H) float32 uniforms in [0, 1) by the Box-Muller transform,
+    float32.  numpy's float32 ``log``, ``sin`` and ``cos`` are SIMD loops: 3-4x faster than its
+    float64 ziggurat (``standard_normal``) here.  The float32 uniforms cut the tails at
+    ``sqrt(-2 ln 2^-24)`` = 5.77 (probability 8e-9 beyond)."""
+    radius = np.sqrt(np.float32(-2.0) * np.log(np.float32(1.0) - uniform[0]))  # 1 - u in (0, 1]: log finite
+    angle = np.float32(2.0 * math.pi) * uniform[1]
+    normal = np.empty(uniform.shape, dtype=np.float32)
+    np.multiply(radius, np.cos(angle), out=normal[0])
+    np.multiply(radius, np.sin(angle), out=normal[1])
+    return normal.reshape(-1)
 
 
 def _link_columns(state: SensorState, neighbour_idx: np.ndarray) -> np.ndarray:

@@ -65,6 +65,35 @@ Physics paths
   their intervals; docs/benchmarks.md, "Physics paths").  About half ``"shared"``'s physics
   cost.  Use it where throughput matters more than matching the exact path's contact counts.
 
+Sensing paths
+-------------
+``SwarmVectorEnv(config, M, sensing=...)`` (also ``vector_env(..., sensing=...)`` and
+``torchrl_env(..., sensing=...)``; any other value is a ValueError naming ``sensing``), with
+any physics path:
+
+- ``"exact"`` (default): copy m draws its sensor noise from its own generator, exactly what one
+  env draws, and the angles go through numpy's float64 trigonometry.  The contract above holds
+  bit for bit (with ``physics="exact"``).
+- ``"fast"``: the per-step noise of all copies comes from one generator per vector env, in one
+  draw per sensing block (``sensors.SENSE_BLOCK_ROWS`` robots; the blocks draw in order), float32
+  uniforms and Box-Muller normals from them (``sensors.draw_shared_sensor_noise``; tails cut at
+  5.77 sigma); the bearings' and the heading's wraps are arithmetic
+  (``sensors.wrap_angle_fast``, equal to rounding) and the observation's sines and cosines
+  float32 (numpy's SIMD loops).  The generator is seeded at every reset of all M copies from the
+  copies' sensor seed sequences (``SeedSequence`` of their ``generate_state(4)`` words, so the
+  copies' own draws at reset do not move); a partial reset does not reseed it: the reset copies'
+  first readings and every later step continue the one stream.  Deterministic: the same seeds,
+  the same M and the same calls (steps, partial resets) give the same numbers bit for bit, in
+  any process (tested); with ``n_workers`` each worker's group has a stream of its own, so the
+  numbers depend on the worker count too.  Not copy m of ``parallel_env`` with its seed: a
+  copy's noise depends on M, on its place in the batch and on the other copies' resets (two
+  copies with one seed read different noise).  Without noise (``noise=False``) it is the exact
+  path to float32 rounding.  Over many seeds the statistics agree with the exact path's (tested:
+  the potential-field controller's deviation, settled fraction and collisions over 32 tuning
+  seeds).  Use it where throughput matters (training); keep ``"exact"`` for documented numbers
+  and per-seed comparisons.  Per-copy draws left on it: the static IR rays' noise
+  (``ir_static_rays`` > 0) and the shared radio channel's own draws stay per copy.
+
 Gymnasium's vector conventions
 ------------------------------
 :class:`SwarmVectorEnv` is a ``gymnasium.vector.VectorEnv`` whose sub-environments are the M

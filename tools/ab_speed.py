@@ -14,7 +14,8 @@ within a turn, so the median of the per-turn ratios (new / base) is far steadier
 measured minutes apart.  ``--work``: ``singleN`` (one PettingZoo env of N robots, MPE2's
 ``simple_formation_v2`` with as many agents in the same turns when N <= 100 and ``mpe2`` is
 installed) or ``vecM`` (``vector_env`` of M copies of ``--robots`` robots, 10 by default, on
-the ``--physics`` path, ``exact`` by default).  Random actions drawn
+the ``--physics`` path, ``exact`` by default; ``--sensing fast`` puts this checkout's envs on
+that sensing path, the base's keep their default).  Random actions drawn
 beforehand; the scenario is ``four_nodes_10`` scaled to N.
 """
 
@@ -72,9 +73,11 @@ def env_stepper(env: Any, seed: int = 0) -> Callable[[], None]:
 
 
 def vector_stepper(package: Any, copies: int, robots: int = 10, physics: str = "exact",
-                   overrides: dict | None = None) -> Callable[[], None]:
+                   overrides: dict | None = None, sensing: str = "exact") -> Callable[[], None]:
     """One step of ``copies`` copies under a pool of random actions (ended copies reset first)."""
     extra = {} if physics == "exact" else {"physics": physics}  # a base from before the option takes the default
+    if sensing != "exact":
+        extra["sensing"] = sensing
     venv = package.vector_env("four_nodes_10", n_envs=copies, n_robots=robots, **extra, **(overrides or {}))
     venv.reset(seed=0)
     pool = np.random.default_rng(0).uniform(-1.0, 1.0, (8, copies, robots, 2)).astype(np.float32)
@@ -98,6 +101,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--steps", type=int, default=20, help="steps per turn")
     parser.add_argument("--robots", type=int, default=10, help="robots per copy of vecM")
     parser.add_argument("--physics", default="exact", help="vector_env physics path of vecM (exact, shared, shared_force)")
+    parser.add_argument("--sensing", default="exact",
+                        help="vector_env sensing path of this checkout's vecM (exact, fast); the base keeps its default")
     parser.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                         help="a config override of both versions' envs (YAML value), e.g. radio_mac=aloha; repeatable")
     args = parser.parse_args(argv)
@@ -130,7 +135,9 @@ def main(argv: list[str] | None = None) -> None:
                         simple_formation_v2.parallel_env(N=size, continuous_actions=True, max_cycles=100)
                     )
         else:
-            steppers = {name: vector_stepper(p, size, args.robots, args.physics, overrides) for name, p in packages.items()}
+            steppers = {name: vector_stepper(p, size, args.robots, args.physics, overrides,
+                                             args.sensing if name == "new" else "exact")
+                        for name, p in packages.items()}
         for step in steppers.values():  # warm-up: caches, first allocations
             for _ in range(3):
                 step()

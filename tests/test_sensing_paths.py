@@ -204,8 +204,12 @@ def test_the_shared_draw_fills_every_field_from_one_stream():
     assert fields.pop("heading").shape == (30,)
     for name, values in fields.items():
         assert values.shape == (30, 8), name
-    for name in ("dropout", "outlier", "outlier_value"):
-        assert 0 <= noise._asdict()[name].min() and noise._asdict()[name].max() < 1, name
+    for name in ("dropout", "outlier", "outlier_value"):  # uniform on [0, 1): dropouts and outliers at their rates
+        values = noise._asdict()[name]
+        assert 0 <= values.min() and values.max() < 1, name
+        assert stats.kstest(values.reshape(-1), "uniform").pvalue > 1e-3, name
+    for name in ("fading", "ir", "bearing"):
+        assert stats.kstest(noise._asdict()[name].reshape(-1), "norm").pvalue > 1e-3, name
     flat = np.concatenate([v.reshape(-1) for v in noise])
     assert np.unique(flat).size > 0.99 * flat.size  # no field repeats another's numbers
     again = draw_shared_sensor_noise(np.random.default_rng(2), 30, 8)

@@ -26,8 +26,9 @@ env of M copies of N robots against VMAS's ``navigation`` scenario with N agents
 (``num_envs``) on the CPU, torch on one thread, random actions drawn beforehand, env-steps/s
 summed over the copies (when ``vmas`` is installed: the ``bench`` extra).  Where
 :func:`swarm_env.vector_env` accepts ``physics="shared"`` (copies sharing pymunk spaces), both
-physics paths are timed (and ``shared_force`` where accepted), the default (``exact``) first.  Each scaling row names its targets
-(:data:`TARGETS`) and whether each physics path meets them.
+engines of :data:`ENGINE_MODES` are timed (every physics path, then ``shared_force`` with
+``sensing="fast"``), the default (``exact``) first.  Each scaling row names its targets
+(:data:`TARGETS`) and whether each engine meets them.
 
 ``--large N ...`` (default :data:`DEFAULT_LARGE`; nothing after it = off) times one env of N
 robots with the process's resident memory after it is built and stepped; a size the config
@@ -74,8 +75,14 @@ DEFAULT_LARGE = (1000, 10000)
 PHYSICS_MODES = ("exact", "shared", "shared_force")
 """The vector env's physics paths: ``exact`` (the default: one pymunk space per copy),
 ``shared`` (``physics="shared"``: copies sharing pymunk spaces) and ``shared_force`` (shared
-spaces, robots driven by bounded forces instead of joints), timed where the keyword exists (a
-value the engine refuses gives ``<mode>_refused``)."""
+spaces, robots driven by bounded forces instead of joints)."""
+ENGINE_MODES: dict[str, dict[str, str]] = {
+    **{mode: ({} if mode == "exact" else {"physics": mode}) for mode in PHYSICS_MODES},
+    "shared_force_fast": {"physics": "shared_force", "sensing": "fast"},
+}
+"""The vector env's engines timed in the scaling rows, each the keywords of ``vector_env``: the
+physics paths, then the fastest opt-in engine (``shared_force`` with ``sensing="fast"``); each is
+timed where the engine accepts its keywords (a refused one gives ``<mode>_refused``)."""
 VMAS_SCENARIO = "navigation"
 """VMAS's peer scenario: N agents driving to goals, with collisions and lidar (its defaults)."""
 TARGETS: dict[str, dict[Any, dict[str, float]]] = {
@@ -382,7 +389,7 @@ def run_scaling(
     """One row per (robots, copies) point: the vector env on each physics path the installed
     engine has (``shared`` where :func:`shared_physics_refusal` is None), then VMAS at the same point if installed."""
     refusal = shared_physics_refusal()
-    modes = PHYSICS_MODES if refusal is None else PHYSICS_MODES[:1]
+    modes = tuple(ENGINE_MODES) if refusal is None else PHYSICS_MODES[:1]
     if refusal is not None:
         print(f"vector env: physics='shared' not timed ({refusal})", flush=True)
     rows = []
@@ -393,8 +400,7 @@ def run_scaling(
         for mode in modes:
             prefix = "" if mode == "exact" else f"{mode}_"
             try:  # the default path gets no keyword: it is what every caller runs
-                venv = vector_env("four_nodes_10", n_envs=n_envs, n_robots=n_robots,
-                                  **({} if mode == "exact" else {"physics": mode}))
+                venv = vector_env("four_nodes_10", n_envs=n_envs, n_robots=n_robots, **ENGINE_MODES[mode])
             except ValueError as error:
                 row[f"{prefix}refused"] = f"{type(error).__name__}: {error}"
                 continue

@@ -54,8 +54,9 @@ def test_scaling_rows_time_each_physics_path_and_vmas_at_the_same_point(tmp_path
     assert row["agent_steps_per_s"] == pytest.approx(3 * row["env_steps_per_s"], rel=1e-3)
     assert 0 < row["pymunk_c_step_fraction"] <= 1
     if bench.shared_physics_refusal() is None:
-        assert row["physics_modes"] == ["exact", "shared", "shared_force"]
+        assert row["physics_modes"] == ["exact", "shared", "shared_force", "shared_force_fast"]
         assert "shared_force_env_steps_per_s" in row or "shared_force_refused" in row
+        assert row["shared_force_fast_env_steps_per_s"] > 0  # shared_force with sensing="fast"
         assert "shared_env_steps_per_s" in row or "shared_refused" in row
     else:  # the engine has no shared path yet: the row says so and times the default path only
         assert row["physics_modes"] == ["exact"] and row["shared_refused"]

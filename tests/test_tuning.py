@@ -419,3 +419,21 @@ def test_a_packaged_table_recorded_by_another_checkout_is_this_installations_fil
     here = tmp_path / "ppo.yml"
     here.write_text("{}")
     assert train._packaged_table(str(here)) == str(here) and train._packaged_table(None) is None
+
+
+def test_a_resume_check_reads_the_runs_own_keys_so_a_key_added_later_is_no_change(tmp_path):
+    """``run``'s resume check: a key of the run's hyperparams.yml that comes out otherwise (or is
+    gone) is a change; a key only the current tables have (a later release's, defaulting to the
+    old behaviour, as ``physics`` and ``sensing`` were added) is not."""
+    from types import SimpleNamespace
+
+    from training import run_loop
+
+    (tmp_path / "hyperparams.yml").write_text("ppo: {learning_rate: 0.001, n_epochs: 10}\nn_copies: 4\n")
+    folder = SimpleNamespace(path=tmp_path)
+    same = {"ppo": {"learning_rate": 0.001, "n_epochs": 10}, "n_copies": 4}
+    assert run_loop._changed_hyperparams(folder, same) == []
+    assert run_loop._changed_hyperparams(folder, {**same, "sensing": "exact"}) == []
+    assert run_loop._changed_hyperparams(folder, {**same, "ppo": {"learning_rate": 0.002, "n_epochs": 10}}) == [
+        "ppo.learning_rate"]
+    assert run_loop._changed_hyperparams(folder, {"ppo": {"learning_rate": 0.001}, "n_copies": 4}) == ["ppo.n_epochs"]

@@ -202,8 +202,13 @@ def resolved_args(args: argparse.Namespace, **resolved: Any) -> dict[str, Any]:
     return record
 
 
+_MISSING = object()
+
+
 def _changed_hyperparams(folder: RunFolder, hp: dict[str, Any]) -> list[str]:
-    """The dotted keys at which ``hp`` (as YAML reads it back) differs from the run's ``hyperparams.yml``."""
+    """The dotted keys of the run's ``hyperparams.yml`` at which ``hp`` (as YAML reads it back)
+    differs from it.  A key only ``hp`` has is one a later release added to the packaged tables,
+    whose value keeps what the run did (every added key defaults to the old behaviour): not a change."""
     import yaml
 
     def flat(table: Any, prefix: str = "") -> dict[str, Any]:
@@ -216,7 +221,7 @@ def _changed_hyperparams(folder: RunFolder, hp: dict[str, Any]) -> list[str]:
         return []
     recorded = flat(run_folder.read_yaml(recorded_path))
     now = flat(yaml.safe_load(yaml.safe_dump(hp)))
-    return sorted(key for key in recorded.keys() | now.keys() if recorded.get(key) != now.get(key))
+    return sorted(key for key in recorded if recorded[key] != now.get(key, _MISSING))
 
 
 def resume_seed(seed: int, segment: int) -> int:

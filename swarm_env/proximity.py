@@ -11,6 +11,7 @@ in one array pass per block of copies instead of a tree, a query and a pair sear
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -147,12 +148,44 @@ def _tree_query(
     else:
         tree = cKDTree(positions_m)
     cand_dist, order = tree.query(positions_m, k=k_candidates + 1)
-    pairs = _sorted_pairs(tree, pair_radius_m)
+    cand_dist, order = cand_dist[:, 1:], order[:, 1:].astype(np.intp)
+    pairs = _close_pairs_among_candidates(positions_m, cand_dist, order, pair_radius_m)
+    if pairs is None:  # some robot has more robots within the radius than candidates
+        pairs = _sorted_pairs(tree, pair_radius_m)
     pair_dist = np.linalg.norm(positions_m[pairs[:, 0]] - positions_m[pairs[:, 1]], axis=1)
     radio_pairs = (
         _NO_PAIRS if interference_radius_m is None else tree.query_pairs(interference_radius_m, output_type="ndarray").reshape(-1, 2)
     )
-    return cand_dist[:, 1:], order[:, 1:].astype(np.intp), pairs, pair_dist, radio_pairs, tree
+    return cand_dist, order, pairs, pair_dist, radio_pairs, tree
+
+
+def _close_pairs_among_candidates(
+    positions_m: np.ndarray, cand_dist: np.ndarray, order: np.ndarray, radius_m: float
+) -> np.ndarray | None:
+    """:func:`_sorted_pairs` of one copy's tree, read off its nearest-neighbour query instead of a
+    second tree search: the pairs i < j within ``radius_m``, sorted by (i, j).  None when the
+    candidates may not hold them all (a robot's farthest candidate within the radius).
+
+    ``cand_dist`` and ``order`` (N, C) are each robot's C nearest others (distances, m, nearest
+    first).  Where every robot's farthest candidate lies beyond the radius, each robot's
+    partners within it are among its candidates, so every pair is in its lower robot's row.
+    The test is the tree's own, ``dx dx + dy dy <= r r`` (its squared distance, from 0, in
+    that order), so the pairs are the same; ``cand_dist <= sqrt(r r)`` only preselects them
+    (the square root is monotone: it keeps every pair the test keeps)."""
+    radius2 = radius_m * radius_m
+    bound = math.sqrt(radius2)
+    if cand_dist.shape[1] == 0 or not cand_dist[:, -1].min() > bound:
+        return None
+    row, rank = np.nonzero(cand_dist <= bound)
+    other = order[row, rank]
+    lower = other > row
+    row, other = row[lower], other[lower]
+    step = positions_m[row] - positions_m[other]
+    dx, dy = step[:, 0], step[:, 1]
+    within = dx * dx + dy * dy <= radius2
+    row, other = row[within], other[within]
+    by_pair = np.lexsort((other, row))
+    return np.stack([row[by_pair], other[by_pair]], axis=1)
 
 
 def _coordinate_dense_query(

@@ -148,9 +148,12 @@ def _tree_query(
     else:
         tree = cKDTree(positions_m)
     cand_dist, order = tree.query(positions_m, k=k_candidates + 1)
+    # Each robot is its own nearest, unless another one stands exactly on it (then the
+    # candidates may lack that one: its pair comes from the tree's own search).
+    alone = np.array_equal(order[:, 0], np.arange(order.shape[0]))
     cand_dist, order = cand_dist[:, 1:], order[:, 1:].astype(np.intp)
-    pairs = _close_pairs_among_candidates(positions_m, cand_dist, order, pair_radius_m)
-    if pairs is None:  # some robot has more robots within the radius than candidates
+    pairs = _close_pairs_among_candidates(positions_m, cand_dist, order, pair_radius_m) if alone else None
+    if pairs is None:  # a robot with more robots within the radius than candidates, or coincident ones
         pairs = _sorted_pairs(tree, pair_radius_m)
     pair_dist = np.linalg.norm(positions_m[pairs[:, 0]] - positions_m[pairs[:, 1]], axis=1)
     radio_pairs = (
@@ -171,7 +174,8 @@ def _close_pairs_among_candidates(
     partners within it are among its candidates, so every pair is in its lower robot's row.
     The test is the tree's own, ``dx dx + dy dy <= r r`` (its squared distance, from 0, in
     that order), so the pairs are the same; ``cand_dist <= sqrt(r r)`` only preselects them
-    (the square root is monotone: it keeps every pair the test keeps)."""
+    (the square root is monotone: it keeps every pair the test keeps).  The candidates must
+    leave out the robot itself (the caller checks that no two robots coincide)."""
     radius2 = radius_m * radius_m
     bound = math.sqrt(radius2)
     if cand_dist.shape[1] == 0 or not cand_dist[:, -1].min() > bound:

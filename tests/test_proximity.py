@@ -86,3 +86,25 @@ def test_close_pairs_and_candidates_in_closed_form():
     assert np.allclose(prox.close_dist_m, 0.1, atol=2e-6)
     assert set(prox.neighbour_idx[30, :2]) == {29, 31}
     assert np.allclose(prox.nearest_dist_m, 0.1, atol=2e-6)
+
+
+@pytest.mark.parametrize("layout", ["scattered", "crowded", "coincident"])
+def test_tree_close_pairs_are_every_pair_within_the_radius(layout):
+    # The k-d tree path (more than 128 robots) reads its close pairs off the nearest-neighbour
+    # candidates; a crowd with more robots within the radius than candidates, or two robots on
+    # the same spot (not each other's first candidate), need the tree's own pair search.  Every
+    # layout must give all pairs i < j with dx dx + dy dy <= r r, sorted, and their distances.
+    rng = np.random.default_rng(5)
+    n, radius = 400, 0.3
+    positions = rng.uniform(0.0, 12.0, (n, 2))
+    if layout == "crowded":
+        positions[:40] = rng.uniform(0.0, 0.2, (40, 2))  # 40 robots within 0.3 m of each other
+    if layout == "coincident":
+        positions[200:240] = positions[:40]  # 40 robots doubled
+    prox = proximity.query(positions, 6, 2.0, radius)
+    gap = positions[:, None] - positions[None]
+    i, j = np.nonzero(gap[..., 0] * gap[..., 0] + gap[..., 1] * gap[..., 1] <= radius * radius)
+    want = np.stack([i[i < j], j[i < j]], axis=1)
+    assert len(want) > (780 if layout == "crowded" else 10)
+    assert prox.close_pairs.dtype == np.intp and np.array_equal(prox.close_pairs, want)
+    assert np.array_equal(prox.close_dist_m, np.linalg.norm(positions[want[:, 0]] - positions[want[:, 1]], axis=1))

@@ -18,6 +18,12 @@ with this one.  ``--config FIELD=VALUE`` (repeatable) overrides the env's config
 dispatch and allocation, the Python interpreter, numpy's inner loops, libm, pymunk, ...), from
 ``callgrind_annotate``'s per-function counts.  Needs ``valgrind`` (with ``callgrind_annotate``);
 a run takes 50-100 times the workload's own time.
+
+``--frozen-heap`` freezes Python's garbage-collector heap after the warm-up (``gc.collect();
+gc.freeze()``).  A large swarm's set-up leaves hundreds of thousands of collector-tracked objects
+(pymunk's bodies, shapes and joints) whose first full collection comes some tens of steps after
+a reset; without the flag it may land in one checkout's counted steps and not the other's (about
+10 % of four counted steps at 1,000 robots), which says nothing about the code compared.
 """
 
 from __future__ import annotations
@@ -43,6 +49,7 @@ import swarm_env
 import json
 work, physics, steps = sys.argv[1], sys.argv[2], int(sys.argv[3])
 overrides = json.loads(sys.argv[4])
+frozen_heap = len(sys.argv) > 5 and sys.argv[5] == "frozen"
 if work.startswith("single"):
     env = swarm_env.parallel_env("four_nodes_10", n_robots=int(work[6:]), **overrides)
     env.reset(seed=0)
@@ -66,6 +73,10 @@ else:
     warm_up = 3
 for i in range(warm_up):
     step(i)
+if frozen_heap:  # no full collection of the set-up's objects can land in the counted steps
+    import gc
+    gc.collect()
+    gc.freeze()
 for i in range(warm_up, warm_up + steps):
     operator.call(step, i)  # callgrind collects inside operator.call only
 """
@@ -82,11 +93,13 @@ CATEGORIES = (  # first match wins; matched against callgrind_annotate's "file:f
 )
 
 
-def callgrind(checkout: Path, work: str, physics: str, steps: int, out_file: Path, overrides: dict) -> int:
-    """Instructions of ``steps`` steps of the workload; their profile is left in ``out_file``."""
+def callgrind(checkout: Path, work: str, physics: str, steps: int, out_file: Path, overrides: dict,
+              frozen_heap: bool = False) -> int:
+    """Instructions of ``steps`` steps of the workload; their profile is left in ``out_file``.
+    ``frozen_heap``: the collector's heap is frozen after the warm-up (``gc.freeze``)."""
     command = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--toggle-collect=_operator_call",
                f"--callgrind-out-file={out_file}", sys.executable, "-c", WORKLOAD, work, physics, str(steps),
-               json.dumps(overrides)]
+               json.dumps(overrides), "frozen" if frozen_heap else "live"]
     result = subprocess.run(command, **checkout_process(checkout), capture_output=True, text=True, check=False)
     match = re.search(r"Collected : (\d+)", result.stderr)
     if result.returncode != 0 or match is None or int(match.group(1)) == 0:
@@ -130,6 +143,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--config", action="append", default=[], metavar="FIELD=VALUE",
                         help="a config override of the env (repeatable), e.g. radio_mac=tdma")
     parser.add_argument("--breakdown", action="store_true", help="instructions per step by where they run")
+    parser.add_argument("--frozen-heap", action="store_true",
+                        help="freeze the garbage collector's heap after the warm-up (large swarms: see the docstring)")
     args = parser.parse_args(argv)
     if not re.fullmatch(r"single\d+|vec\d+", args.work):
         raise SystemExit(f"--work {args.work!r} is invalid: single10 or vecM")
@@ -151,7 +166,8 @@ def main(argv: list[str] | None = None) -> None:
     with tempfile.TemporaryDirectory() as scratch:
         for name, path in checkouts.items():
             profile = Path(scratch) / f"{len(per_step)}.out"
-            per_step[name] = callgrind(path, args.work, args.physics, args.steps, profile, overrides) / args.steps
+            per_step[name] = callgrind(path, args.work, args.physics, args.steps, profile, overrides,
+                                       args.frozen_heap) / args.steps
             print(f"{name}: {per_step[name]:,.0f} instructions per step ({args.work}, {args.steps} steps"
                   f"{''.join(f', {item}' for item in args.config)})")
             if args.breakdown:

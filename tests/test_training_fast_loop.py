@@ -89,7 +89,8 @@ def test_swap_tanh_replaces_every_tanh_module_and_keeps_the_weights():
 
 
 def _namespace(**given) -> argparse.Namespace:
-    values = {"fast_loop": True, "fast_tanh": False, "physics": None, "n_envs": None, "backend": "benchmarl", **given}
+    values = {"fast_loop": True, "fast_tanh": False, "physics": None, "sensing": None, "n_envs": None, "backend": "benchmarl",
+              **given}
     return argparse.Namespace(**values)
 
 
@@ -97,13 +98,16 @@ def _namespace(**given) -> argparse.Namespace:
 def test_fast_loop_fills_only_what_the_command_left_unset(backend):
     args = _namespace(backend=backend)
     apply_fast_loop(args)
-    assert (args.fast_tanh, args.physics, args.n_envs) == (True, "shared", FAST_LOOP_COPIES[backend])
-    given = _namespace(backend=backend, physics="exact", n_envs=8)
+    assert (args.fast_tanh, args.physics, args.sensing, args.n_envs) == (True, "shared", "fast", FAST_LOOP_COPIES[backend])
+    given = _namespace(backend=backend, physics="exact", sensing="exact", n_envs=8)
     apply_fast_loop(given)
-    assert (given.fast_tanh, given.physics, given.n_envs) == (True, "exact", 8)
+    assert (given.fast_tanh, given.physics, given.sensing, given.n_envs) == (True, "exact", "exact", 8)
+    only_sensing = _namespace(backend=backend, sensing="exact")  # each default filled on its own
+    apply_fast_loop(only_sensing)
+    assert (only_sensing.physics, only_sensing.sensing) == ("shared", "exact")
     off = _namespace(backend=backend, fast_loop=False)
     apply_fast_loop(off)
-    assert (off.fast_tanh, off.physics, off.n_envs) == (False, None, None)
+    assert (off.fast_tanh, off.physics, off.sensing, off.n_envs) == (False, None, None, None)
 
 
 @pytest.mark.parametrize("option", ["--fast-tanh", "--fast-loop"])
@@ -125,6 +129,7 @@ def test_sb3_fast_tanh_run_builds_fast_tanh_networks_and_records_it(tmp_path):
                            "--out", str(out)]) == 0
     args = yaml.safe_load((out / "args.yml").read_text())
     assert args["fast_tanh"] is True and args["fast_loop"] is False and args["physics"] == "exact"
+    assert args["sensing"] == "exact"  # --fast-tanh alone leaves the sensing as it was
     model = PPO.load(out / "model.zip", device="cpu")
     kinds = [type(module).__name__ for module in model.policy.modules()]
     assert kinds.count("FastTanh") == 4 and "Tanh" not in kinds  # two hidden layers each of actor and critic
@@ -185,6 +190,7 @@ def test_benchmarl_fast_loop_run_records_its_choices_and_loads_as_a_controller(t
                            "--timesteps", "1024", "--out", str(out)]) == 0
     args = yaml.safe_load((out / "args.yml").read_text())
     assert (args["fast_loop"], args["fast_tanh"], args["physics"], args["n_envs"]) == (True, True, "shared", 128)
+    assert args["sensing"] == "fast"
     policy = torch.load(out / "policy.pt", weights_only=False, map_location="cpu")
     kinds = [type(module).__name__ for module in policy.modules()]
     assert kinds.count("FastTanh") == 2 and "Tanh" not in kinds

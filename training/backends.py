@@ -90,6 +90,8 @@ def check_backend_options(parser: argparse.ArgumentParser, args: argparse.Namesp
             parser.error(f"--{option.replace('_', '-')} is for --backend sb3 and benchmarl (RLlib builds its own networks)")
     if args.physics is not None and args.backend == "rllib":
         parser.error("--physics is for --backend sb3 and benchmarl (the rllib env runners step the exact physics)")
+    if args.sensing is not None and args.backend == "rllib":
+        parser.error("--sensing is for --backend sb3 and benchmarl (the rllib env runners sense exactly)")
     if args.ray_address is not None and args.backend != "rllib":
         parser.error("--ray-address is for --backend rllib (sweeps take it in swarm-eval and the experiment CLIs)")
     if args.hyperparams == str(HYPERPARAMS_FILE):

@@ -63,7 +63,7 @@ from . import run_folder
 from .benchmarl_policy import BEST_POLICY_MODULE, POLICY_MODULE, BenchmarlController, load_policy
 from .extras import require_extra
 from .hyperparameters import (BENCHMARL_RULES, EVAL_KEYS, apply_overrides, check_hyperparams, check_physics_available,
-                              read_table)
+                              check_sensing_available, read_table)
 from .memory import parse_policy_memory
 from .run_folder import RunFolder
 from .run_loop import PROG, PeriodicSave, RunSpec, resolved_args, resume_seed, with_torch_threads
@@ -206,6 +206,8 @@ def build_experiment(config: swarm_env.SwarmConfig, algo: str, hp: dict[str, Any
     from .benchmarl_tasks import task_for
 
     task_config = {"swarm_config": config.to_dict(), "physics": hp.get("physics", "exact")}
+    if hp.get("sensing", "exact") != "exact":  # the default runs' task config as it always was
+        task_config["sensing"] = hp["sensing"]
     if group_by != "all":  # the default runs' task config as it always was
         task_config["group_by"] = group_by
     task = task_for(config.scenario, task_config)
@@ -308,6 +310,10 @@ class BenchmarlBackend:
         if getattr(args, "physics", None) is not None:
             hp["physics"] = args.physics
         check_physics_available(hp["physics"])
+        if getattr(args, "sensing", None) is not None:
+            hp["sensing"] = args.sensing
+        sensing = str(hp.get("sensing", "exact"))  # a --hyperparams table written before the key existed: exact
+        check_sensing_available(sensing)
         on_policy = args.algo in ("mappo", "ippo")
         batch = int(hp["experiment"]["on_policy_collected_frames_per_batch" if on_policy
                                       else "off_policy_collected_frames_per_batch"])
@@ -318,7 +324,7 @@ class BenchmarlBackend:
         update_threads = max(1, args.update_threads if getattr(args, "update_threads", None) is not None
                              else args.torch_threads)
         resolved = resolved_args(args, hyperparams=run_folder.recorded_path(path), n_envs=int(hp["n_copies"]),
-                                 physics=hp["physics"], update_threads=update_threads, n_robots=config.n_robots,
+                                 physics=hp["physics"], sensing=sensing, update_threads=update_threads, n_robots=config.n_robots,
                                  frames=frames)
         return RunSpec(args=args, configs=[config], hp=hp, resolved_args=resolved, algo=args.algo,
                        policy_extra={"share_policy_params": bool(hp["experiment"].get("share_policy_params", True)),

@@ -17,7 +17,9 @@
 A task's ``config`` holds ``swarm_env`` config overrides by flat field name (``max_cycles``,
 ``noise``, ``n_robots``, ``collision_weight``, ...; :func:`swarm_env.make_config`), or a whole
 ``SwarmConfig.to_dict()`` under ``"swarm_config"``, and the training env's engine under
-``"physics"`` (``exact``, the default, or ``shared``; the evaluation env is always exact), and the
+``"physics"`` (``exact``, the default, or ``shared``; the evaluation env is always exact), its
+sensing path under ``"sensing"`` (``exact``, the default, or ``fast``; the evaluation env always
+senses exactly), and the
 agent groups under ``"group_by"``: ``all`` (the default, one group ``"robots"``, so one policy
 shared by every robot) or ``type`` (one group per robot type, named after it: BenchMARL trains
 one policy per type; :func:`swarm_env.torchrl.agent_groups`); no YAML file is needed (``get_task()`` without a config means the scenario's defaults).  Each env BenchMARL
@@ -47,7 +49,8 @@ from swarm_env import SCENARIOS
 from swarm_env.config import ActionType
 
 from .extras import require_extra
-from .hyperparameters import GROUP_BY_CHOICES, PHYSICS_CHOICES, check_physics_available
+from .hyperparameters import (GROUP_BY_CHOICES, PHYSICS_CHOICES, SENSING_CHOICES, check_physics_available,
+                              check_sensing_available)
 
 require_extra("the BenchMARL task family", "benchmarl", "benchmarl.environments.common", "torchrl.data", "torchrl.envs")
 
@@ -88,6 +91,16 @@ class SwarmTaskClass(TaskClass):
         return physics
 
     @property
+    def sensing(self) -> str:
+        """The training env's sensing path, ``config["sensing"]``: ``exact`` (default) or ``fast``
+        (:data:`training.hyperparameters.SENSING_CHOICES`); ValueError for another value."""
+        sensing = self.config.get("sensing", "exact")
+        if sensing not in SENSING_CHOICES:
+            raise ValueError(f"task {ENV_NAME}/{self.scenario}: sensing = {sensing!r} is invalid; "
+                             f"must be one of {', '.join(SENSING_CHOICES)}")
+        return sensing
+
+    @property
     def group_by(self) -> str:
         """The agent groups, ``config["group_by"]``: ``all`` (default, one group of every robot) or
         ``type`` (one group per robot type); ValueError for another value."""
@@ -105,6 +118,7 @@ class SwarmTaskClass(TaskClass):
         """
         overrides = copy.deepcopy(self.config)
         overrides.pop("physics", None)
+        overrides.pop("sensing", None)
         overrides.pop("group_by", None)
         whole = overrides.pop("swarm_config", None)
         base = swarm_env.SwarmConfig.from_dict(whole) if whole is not None else None
@@ -117,11 +131,13 @@ class SwarmTaskClass(TaskClass):
             raise ValueError(f"task {ENV_NAME}/{self.scenario}: {asked} actions asked for, but the config has "
                              f"action_type = {has!r} (set action_type={asked}, or use a {has}-action algorithm)")
         check_physics_available(self.physics)
+        check_sensing_available(self.sensing)
         # BenchMARL builds the evaluation env first: seed it apart from the training copies.
         evaluation = self._built == 0
         env_seed = None if seed is None else int(seed) + (EVAL_SEED_OFFSET if evaluation else 0)
         # the evaluation env steps the exact physics whatever the training env's engine
         physics = "exact" if evaluation else self.physics
+        sensing = "exact" if evaluation else self.sensing  # and senses exactly
         group_by = self.group_by
         self._built += 1
 
@@ -130,6 +146,8 @@ class SwarmTaskClass(TaskClass):
 
             # exact: the call as before the physics choice existed (the documented runs)
             extra = {} if physics == "exact" else {"physics": physics}
+            if sensing != "exact":
+                extra["sensing"] = sensing
             if group_by != "all":
                 extra["group_by"] = group_by
             env = SwarmTorchRLEnv(config, n_envs=num_envs, device=device, **extra)
@@ -217,5 +235,6 @@ def task_for(scenario: str, overrides: dict[str, Any] | None = None) -> SwarmTas
     task = SwarmTask[scenario.upper()].get_task(config=dict(overrides or {}))
     task.swarm_config()  # check the overrides now
     task.physics  # noqa: B018 - and the engine choice
+    task.sensing  # noqa: B018 - and the sensing path
     agent_groups(task.swarm_config(), task.group_by)  # and the groups (a type may not name one)
     return task

@@ -18,7 +18,7 @@ from typing import Any
 
 import yaml
 
-from swarm_env.vector import PHYSICS_PATHS
+from swarm_env.vector import PHYSICS_PATHS, SENSING_PATHS
 
 from .residual import ParkedGate
 
@@ -27,6 +27,7 @@ __all__ = [
     "BENCHMARL_RULES",
     "GROUP_BY_CHOICES",
     "PHYSICS_CHOICES",
+    "SENSING_CHOICES",
     "EVAL_KEYS",
     "HYPERPARAMS_FILE",
     "RLLIB_RULES",
@@ -34,6 +35,7 @@ __all__ = [
     "apply_overrides",
     "check_hyperparams",
     "check_physics_available",
+    "check_sensing_available",
     "deep_merge",
     "load_hyperparams",
     "read_table",
@@ -63,6 +65,13 @@ deterministic for a fixed seed and copy count, statistically the exact path's, n
 ``shared_force``, shared spaces with a force drive instead of joints (faster still, but about
 30 % more robot contacts than ``exact``: docs/benchmarks.md, physics paths).  Evaluations always
 step the exact physics."""
+SENSING_CHOICES = SENSING_PATHS
+"""Names accepted for ``sensing`` (the training envs' sensing path; the vector env's own list):
+``exact``, each copy draws its own sensor noise with numpy's float64 trigonometry (the documented
+runs, bit for bit); ``fast``, one noise stream per vector env, float32 Box-Muller normals and
+arithmetic angle wraps (``SwarmVectorEnv(..., sensing="fast")``: cheaper sensing, deterministic
+for a fixed seed and copy count, statistically the exact path's, not bit-identical).  Evaluations
+and the checkpoint selection always sense exactly."""
 GROUP_BY_CHOICES = ("all", "type")
 """``swarm-train --group-by`` (benchmarl): one agent group of every robot (one shared policy), or
 one group per robot type (per-type policies); :data:`swarm_env.torchrl.GROUP_BY`."""
@@ -81,6 +90,21 @@ def check_physics_available(physics: str) -> None:
     if physics != "exact" and "physics" not in inspect.signature(SwarmVectorEnv).parameters:
         raise ValueError(f"physics = {physics!r} is not available: this swarm_env.SwarmVectorEnv has only the exact "
                          "physics (no physics= argument)")
+
+
+_SENSING = (lambda v: v in SENSING_CHOICES, f"one of {', '.join(SENSING_CHOICES)}")
+
+
+def check_sensing_available(sensing: str) -> None:
+    """ValueError unless ``sensing`` is a :data:`~training.hyperparameters.SENSING_CHOICES` name that
+    this :class:`swarm_env.SwarmVectorEnv` offers (``exact`` always; ``fast`` needs its ``sensing=``)."""
+    if sensing not in SENSING_CHOICES:
+        raise ValueError(f"sensing = {sensing!r} is invalid: must be one of {', '.join(SENSING_CHOICES)}")
+    from swarm_env import SwarmVectorEnv
+
+    if sensing != "exact" and "sensing" not in inspect.signature(SwarmVectorEnv).parameters:
+        raise ValueError(f"sensing = {sensing!r} is not available: this swarm_env.SwarmVectorEnv has only the exact "
+                         "sensing (no sensing= argument)")
 
 
 def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
@@ -168,6 +192,7 @@ def _net_arch(value: Any) -> bool:
 _RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "n_copies": (_number(1, 4096, integer=True), "an integer in 1..4096"),
     "physics": _PHYSICS,
+    "sensing": _SENSING,
     "reference": (lambda v: isinstance(v, str) and bool(v), "a controller name (baselines.REGISTRY)"),
     "ppo.n_steps": (_number(1, 1_000_000, integer=True), "an integer >= 1"),
     "ppo.batch_size": (_number(1, 10_000_000, integer=True), "an integer >= 1"),
@@ -252,6 +277,7 @@ RLLIB_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
 BENCHMARL_RULES: dict[str, tuple[Callable[[Any], bool], str]] = {
     "n_copies": _COPIES,
     "physics": _PHYSICS,
+    "sensing": _SENSING,
     **{f"experiment.{key}": _DEVICE for key in ("sampling_device", "train_device", "buffer_device")},
     **{f"experiment.{key}": _FLAG for key in (
         "share_policy_params", "prefer_continuous_actions", "clip_grad_norm", "evaluation", "evaluation_static",

@@ -154,16 +154,23 @@ spread the per-step inference and glue; BenchMARL's 6,400-frame batch is then 50
 FAST_LOOP_PHYSICS = "shared"
 """``--fast-loop``'s engine: the copies share pymunk spaces (deterministic, not the exact path's numbers)."""
 
+FAST_LOOP_SENSING = "fast"
+"""``--fast-loop``'s sensing path: one noise stream per vector env, float32 angles (deterministic,
+not the exact path's numbers; ``swarm_env.vector``, "Sensing paths")."""
+
 
 def apply_fast_loop(args: argparse.Namespace) -> None:
-    """``--fast-loop``: ``--fast-tanh``, ``--physics shared`` and :data:`FAST_LOOP_COPIES` copies,
-    each only where the command left it unset (ValueError-free: the backends check the values);
-    the learner's hyperparameters (lr, batch and minibatch sizes, epochs, networks) stay."""
+    """``--fast-loop``: ``--fast-tanh``, ``--physics shared``, ``--sensing fast`` and
+    :data:`FAST_LOOP_COPIES` copies, each only where the command left it unset (ValueError-free:
+    the backends check the values); the learner's hyperparameters (lr, batch and minibatch sizes,
+    epochs, networks) stay."""
     if not getattr(args, "fast_loop", False):
         return
     args.fast_tanh = True
     if args.physics is None:
         args.physics = FAST_LOOP_PHYSICS
+    if args.sensing is None:
+        args.sensing = FAST_LOOP_SENSING
     if args.n_envs is None and args.backend in FAST_LOOP_COPIES:
         args.n_envs = FAST_LOOP_COPIES[args.backend]
 
@@ -202,6 +209,11 @@ def resolved_args(args: argparse.Namespace, **resolved: Any) -> dict[str, Any]:
     return record
 
 
+HP_KEYS_ADDED_LATER = {"sensing": "exact"}
+"""Hyperparameters the packaged tables gained after runs were recorded, with the value those runs
+had: a ``hyperparams.yml`` without the key resumes as if it held that value."""
+
+
 def _changed_hyperparams(folder: RunFolder, hp: dict[str, Any]) -> list[str]:
     """The dotted keys at which ``hp`` (as YAML reads it back) differs from the run's ``hyperparams.yml``."""
     import yaml
@@ -215,6 +227,8 @@ def _changed_hyperparams(folder: RunFolder, hp: dict[str, Any]) -> list[str]:
     if not recorded_path.is_file():  # a run from before the record: nothing to check against
         return []
     recorded = flat(run_folder.read_yaml(recorded_path))
+    # a key a table gained later: a run recorded before it had its default
+    recorded = {**{key: value for key, value in HP_KEYS_ADDED_LATER.items() if key in hp}, **recorded}
     now = flat(yaml.safe_load(yaml.safe_dump(hp)))
     return sorted(key for key in recorded.keys() | now.keys() if recorded.get(key) != now.get(key))
 

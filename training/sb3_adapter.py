@@ -75,7 +75,10 @@ Physics
 ``physics="exact"`` (default) steps each copy in its own pymunk space: the documented runs, bit
 for bit.  ``physics="shared"`` asks :class:`swarm_env.SwarmVectorEnv` for its shared path, in
 which a process's copies share pymunk spaces (faster at many copies; deterministic for a fixed
-seed, copy count and number of workers; not bit-identical to ``exact``).
+seed, copy count and number of workers; not bit-identical to ``exact``).  ``sensing="fast"``
+likewise asks for its fast sensing path (one noise stream per vector env, so per worker: the
+numbers depend on the worker count too; float32 angles); ``sensing="exact"`` (default) is each
+copy's own noise, bit for bit.
 
 Workers
 -------
@@ -111,7 +114,7 @@ from swarm_env.files import interrupts_deferred
 from swarm_env.metrics import TEAM_METRICS
 from swarm_env.vector import copy_seeds
 
-from .hyperparameters import check_physics_available
+from .hyperparameters import check_physics_available, check_sensing_available
 from .residual import ParkedGate, check_gate_reference, residual_actions
 from .workers import RemoteGroup
 
@@ -122,14 +125,16 @@ __all__ = ["TEAM_METRICS", "SwarmVecEnv", "iter_team_infos", "vector_engine"]
 # (SwarmVectorEnv.episode_teams), which adds ``length`` and, with several robot types, the metrics by type.
 
 
-def vector_engine(config: SwarmConfig, n_copies: int, physics: str = "exact") -> SwarmVectorEnv:
-    """The copies' engine: ``physics="exact"`` is the plain ``SwarmVectorEnv(config, n_copies)``
-    (the documented runs, bit for bit); ``"shared"`` is passed on as ``physics="shared"``
-    (:data:`training.hyperparameters.PHYSICS_CHOICES`); ValueError if this engine lacks it."""
-    if physics == "exact":
-        return SwarmVectorEnv(config, n_copies)
+def vector_engine(config: SwarmConfig, n_copies: int, physics: str = "exact", sensing: str = "exact") -> SwarmVectorEnv:
+    """The copies' engine: ``physics="exact"`` and ``sensing="exact"`` is the plain
+    ``SwarmVectorEnv(config, n_copies)`` (the documented runs, bit for bit); another physics
+    (:data:`training.hyperparameters.PHYSICS_CHOICES`) or sensing path
+    (:data:`training.hyperparameters.SENSING_CHOICES`) is passed on as ``physics=`` / ``sensing=``;
+    ValueError if this engine lacks it."""
     check_physics_available(physics)
-    return SwarmVectorEnv(config, n_copies, physics=physics)
+    check_sensing_available(sensing)
+    extra = {**({} if physics == "exact" else {"physics": physics}), **({} if sensing == "exact" else {"sensing": sensing})}
+    return SwarmVectorEnv(config, n_copies, **extra)
 
 
 def _controller_seed(copy_seed: int | None, episode: int) -> int | None:
@@ -152,9 +157,10 @@ class _CopyGroup:
         gate: ParkedGate | None,
         full_infos: bool,
         physics: str = "exact",
+        sensing: str = "exact",
     ) -> None:
         cfg = SwarmConfig.from_dict(config)
-        self.venv = vector_engine(cfg, n_copies, physics)
+        self.venv = vector_engine(cfg, n_copies, physics, sensing)
         self.n_copies, self.n = n_copies, cfg.n_robots
         self.residual_scale = residual_scale
         self.gate = gate
@@ -295,9 +301,11 @@ class _GroupChain:
         gate: ParkedGate | None,
         full_infos: bool,
         physics: str = "exact",
+        sensing: str = "exact",
     ) -> None:
         self.groups = [
-            _CopyGroup(config, size, reference, residual_scale, gate, full_infos, physics) for config, size in parts
+            _CopyGroup(config, size, reference, residual_scale, gate, full_infos, physics, sensing)
+            for config, size in parts
         ]
         self.sizes = [group.n_copies for group in self.groups]
         self.rows = np.cumsum([0] + [group.n_copies * group.n for group in self.groups])
@@ -377,6 +385,7 @@ class SwarmVecEnv(VecEnv):
         full_infos: bool = False,
         start_method: str = "forkserver",
         physics: str = "exact",
+        sensing: str = "exact",
     ) -> None:
         configs = [config] if isinstance(config, SwarmConfig) else list(config)
         if not configs or not all(isinstance(c, SwarmConfig) for c in configs):
@@ -393,6 +402,7 @@ class SwarmVecEnv(VecEnv):
             if not residual_scale > 0:
                 raise ValueError(f"residual_scale = {residual_scale!r} is invalid: must be > 0")
         check_physics_available(physics)
+        check_sensing_available(sensing)
         if residual_gate is not None:
             if not isinstance(residual_gate, ParkedGate):
                 raise ValueError(f"residual_gate = {residual_gate!r:.100} is invalid: must be a ParkedGate or None")
@@ -407,6 +417,8 @@ class SwarmVecEnv(VecEnv):
         self.residual_gate = residual_gate
         self.physics = physics
         """The copies' engine: ``exact`` (one pymunk space per copy) or ``shared`` (one for all)."""
+        self.sensing = sensing
+        """The copies' sensing path: ``exact`` (each copy's own noise) or ``fast`` (one stream per group)."""
         probes = [SwarmEnv(c) for c in configs]
         self.obs_layout = probes[0].obs_layout
         agent = probes[0].possible_agents[0]
@@ -450,13 +462,14 @@ class SwarmVecEnv(VecEnv):
         self._group_rows = [int(sum(self.copy_n_robots[k] for k in copies)) for copies in worker_copies]
         self._groups: list[Any]
         if workers == 0:
-            self._groups = [_GroupChain(parts[0], reference, residual_scale, residual_gate, full_infos, physics)]
+            self._groups = [_GroupChain(parts[0], reference, residual_scale, residual_gate, full_infos, physics, sensing)]
             self._remote = False
         else:
             context = mp.get_context(start_method)
             with interrupts_deferred():  # a Ctrl-C while a worker starts waits until it has started
                 self._groups = [
-                    RemoteGroup(_GroupChain, (part, reference, residual_scale, residual_gate, full_infos, physics), context)
+                    RemoteGroup(_GroupChain, (part, reference, residual_scale, residual_gate, full_infos, physics, sensing),
+                                context)
                     for part in parts
                 ]
             for group in self._groups:

@@ -17,7 +17,7 @@ import swarm_env
 from swarm_env import SwarmConfig
 
 from . import run_folder
-from .hyperparameters import activations, check_physics_available, load_hyperparams, residual_gate
+from .hyperparameters import activations, check_physics_available, check_sensing_available, load_hyperparams, residual_gate
 from .memory import parse_policy_memory
 from .run_folder import RunFolder, config_label
 from .run_loop import DISCRETE_HINT, PROG, RunSpec, resolved_args, resume_seed, stop
@@ -81,6 +81,11 @@ class SB3Backend:
             check_physics_available(physics)
         except ValueError as exc:
             raise ValueError(f"--physics / hyperparameter physics: {exc}") from exc
+        sensing = str(args.sensing if args.sensing is not None else hp.get("sensing", "exact"))
+        try:
+            check_sensing_available(sensing)
+        except ValueError as exc:
+            raise ValueError(f"--sensing / hyperparameter sensing: {exc}") from exc
         if n_copies < len(configs):
             raise ValueError(f"{n_copies} env copies (--n-envs) are fewer than the {len(configs)} configs of --scenario "
                              "and --mix: each needs one copy at least")
@@ -116,7 +121,7 @@ class SB3Backend:
         resolved = resolved_args(
             args, n_envs=n_copies, reference=reference, residual_scale=residual_scale,
             residual_gate_parked=gate is not None, residual_gate_clearance_m=None if gate is None else gate.clearance_m,
-            n_robots=config.n_robots, physics=physics, update_threads=update_threads)
+            n_robots=config.n_robots, physics=physics, sensing=sensing, update_threads=update_threads)
         return RunSpec(args=args, configs=configs, hp=hp, resolved_args=resolved, algo=args.algo,
                        reference=reference if args.residual else None, residual_scale=residual_scale, gate=gate,
                        policy_extra={} if memory.kind == "none" else {"policy_memory": str(memory)})
@@ -141,6 +146,7 @@ class SB3Learner:
         args, hp, configs = spec.args, spec.hp, spec.configs
         resolved = spec.resolved_args
         n_copies, physics, update_threads = resolved["n_envs"], resolved["physics"], resolved["update_threads"]
+        sensing = resolved["sensing"]
         reference, residual_scale, gate = resolved["reference"], spec.residual_scale, spec.gate
         norm = hp.get("normalize")
         self.folder, self.args = folder, args
@@ -172,7 +178,8 @@ class SB3Learner:
             venv = exact["venv"]
         else:
             venv = SwarmVecEnv(configs, n_copies, seed=seed, reference=reference if args.residual else None,
-                               residual_scale=residual_scale, residual_gate=gate, workers=args.workers, physics=physics)
+                               residual_scale=residual_scale, residual_gate=gate, workers=args.workers, physics=physics,
+                               sensing=sensing)
         self.venv = venv
         if not args.resume and len(configs) > 1:
             folder.write_yaml("mix.yml", run_folder.mix_record(configs, venv.copy_config))

@@ -34,7 +34,7 @@ from swarm_env.scenarios import unknown_scenario_message
 from . import run_folder
 from .backends import ALGOS, BACKENDS, RESUMABLE, check_backend_options, make_backend
 from .extras import MissingExtraError
-from .hyperparameters import GROUP_BY_CHOICES, HYPERPARAMS_FILE, PHYSICS_CHOICES
+from .hyperparameters import GROUP_BY_CHOICES, HYPERPARAMS_FILE, PHYSICS_CHOICES, SENSING_CHOICES
 from .run_loop import FAST_LOOP_COPIES, PATH_ARGS, PROG, apply_fast_loop, run, stop
 from .sb3_backend import training_configs
 
@@ -101,6 +101,13 @@ def build_parser() -> argparse.ArgumentParser:
         "per env copy, the documented runs bit for bit; shared = the copies share pymunk spaces, faster at many copies, "
         "deterministic but not bit-identical to exact; shared_force = shared spaces with a force drive, faster still, "
         "about 30 %% more robot contacts than exact (evaluations always run exact)",
+    )
+    parser.add_argument(
+        "--sensing", default=None, choices=SENSING_CHOICES,
+        help="training envs' sensing path (sb3, benchmarl; default: hyperparams sensing, exact): exact = each env copy "
+        "draws its own sensor noise, the documented runs bit for bit; fast = one noise stream per vector env, float32 "
+        "normals and angles, cheaper sensing, deterministic but not bit-identical to exact (evaluations and the "
+        "checkpoint selection always sense exactly)",
     )
     parser.add_argument(
         "--group-by", default="all", choices=GROUP_BY_CHOICES,
@@ -171,7 +178,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--fast-loop", action="store_true",
         help="sb3, benchmarl: the fastest measured training loop at the declared learner hyperparameters "
-        "(docs/benchmarks.md, Training loops): --fast-tanh, --physics shared and --n-envs "
+        "(docs/benchmarks.md, Training loops): --fast-tanh, --physics shared, --sensing fast and --n-envs "
         + ", ".join(f"{copies} ({name})" for name, copies in FAST_LOOP_COPIES.items())
         + ", each unless given; a run's numbers differ from the default loop's",
     )
@@ -195,7 +202,7 @@ for when the current directory does not have it: the directory holding the ``tra
 (their ``hyperparams: training/hyperparams/ppo.yml``), then the packaged hyperparameter folder."""
 
 RESUME_KEEPS = (
-    "backend", "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "group_by", "mix", "residual", "residual_scale", "bc_steps", "init_from",
+    "backend", "scenario", "algo", "seed", "n_envs", "n_robots", "physics", "sensing", "group_by", "mix", "residual", "residual_scale", "bc_steps", "init_from",
     "policy_memory", "overrides", "hp_overrides", "hyperparams", "fast_tanh", "fast_loop",
 )
 """Arguments a resumed run takes from its ``args.yml`` (giving a different one is an error)."""
@@ -223,6 +230,8 @@ def resumed_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> a
             before = _packaged_table(before)
         if key in ("group_by", "fast_tanh", "fast_loop") and before is None:  # a run recorded before the option existed
             before = defaults[key]
+        if key == "sensing" and before is None and args.backend != "rllib":  # recorded before --sensing existed:
+            before = "exact"  # it sensed exactly, --fast-loop too (rllib has no --sensing: it stays unset)
         if key in ("overrides", "hp_overrides"):
             given, before = dict(given), dict(before or {})
             if given and given != before:

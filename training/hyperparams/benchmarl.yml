@@ -16,6 +16,7 @@
 default:
   n_copies: 32                   # env copies in one batched env (on_policy/off_policy_n_envs_per_worker)
   physics: exact                 # training env's engine (--physics): exact = one pymunk space per copy (the documented runs); shared = copies share pymunk spaces (faster at many copies, not bit-identical)
+  sensing: exact                 # training envs' sensing path (--sensing): exact = each copy's own noise stream, float64 angles (the documented runs); fast = one noise stream per vector env, float32 angles (cheaper, not bit-identical)
   experiment:
     sampling_device: cpu
     train_device: cpu

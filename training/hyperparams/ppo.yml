@@ -11,6 +11,7 @@
 default:
   n_copies: 4                # env copies (--n-envs)
   physics: exact             # training envs' engine (--physics): exact = one pymunk space per copy (the documented runs); shared = copies share pymunk spaces (faster at many copies, not bit-identical)
+  sensing: exact             # training envs' sensing path (--sensing): exact = each copy's own noise stream, float64 angles (the documented runs); fast = one noise stream per vector env, float32 angles (cheaper, not bit-identical)
   reference: potential-field # controller for --residual and --bc-steps (baselines.REGISTRY name)
   ppo:
     n_steps: 128

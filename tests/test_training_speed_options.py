@@ -1,9 +1,11 @@
 """The training loop's speed options: the engine choice ``physics`` (hyperparameter and
-``swarm-train --physics``), ``--update-threads``, and the breakdown arithmetic of
+``swarm-train --physics``), the sensing path ``sensing`` (hyperparameter and ``swarm-train
+--sensing``), ``--update-threads``, and the breakdown arithmetic of
 ``tools/train_throughput.py``.  The defaults must leave the documented runs as they were."""
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import zipfile
 from pathlib import Path
@@ -82,8 +84,102 @@ def test_bad_physics_values_are_refused_naming_the_field(capsys):
     assert "invalid choice: 'fast'" in capsys.readouterr().err
 
 
+# -- sensing ------------------------------------------------------------------------------------
+
+
+@pytest.fixture
+def engine_sensing(monkeypatch) -> list[tuple[int, str]]:
+    """(copies, sensing) of every SwarmVectorEnv built in this process from now on."""
+    built: list[tuple[int, str]] = []
+    init = swarm_env.SwarmVectorEnv.__init__
+
+    @functools.wraps(init)  # its signature stays readable (the training code asks it for sensing=)
+    def recording(self, *args, **kwargs):
+        init(self, *args, **kwargs)
+        built.append((self.n_envs, self.sensing))
+
+    monkeypatch.setattr(swarm_env.SwarmVectorEnv, "__init__", recording)
+    return built
+
+
+@pytest.mark.parametrize("workers", [0, 1])
+def test_fast_sensing_reaches_the_sb3_engine(workers):
+    default = SwarmVecEnv(_cfg(), 3, seed=9)
+    assert default.get_attr("sensing") == ["exact"] * default.num_envs  # one slot per robot of each copy
+    default.close()
+    venv = SwarmVecEnv(_cfg(), 3, seed=9, sensing="fast", workers=workers)
+    assert venv.sensing == "fast" and venv.get_attr("sensing") == ["fast"] * venv.num_envs  # asked of the engines
+    fast = _rollout(venv, 12)
+    assert fast.tobytes() == _rollout(SwarmVecEnv(_cfg(), 3, seed=9, sensing="fast"), 12).tobytes()
+    # another noise stream: other observations than the exact path's (the noise is on in one_node_4)
+    assert not np.array_equal(fast, _rollout(SwarmVecEnv(_cfg(), 3, seed=9), 12))
+
+
+def test_fast_sensing_without_noise_is_the_exact_path_to_float32_rounding():
+    exact = _rollout(SwarmVecEnv(_cfg(noise=False), 3, seed=9), 12)
+    np.testing.assert_allclose(_rollout(SwarmVecEnv(_cfg(noise=False), 3, seed=9, sensing="fast"), 12), exact, atol=1e-5)
+
+
+def test_bad_sensing_values_are_refused_naming_the_field(capsys):
+    with pytest.raises(ValueError, match=r"sensing = 'slow' is invalid: must be one of exact, fast"):
+        SwarmVecEnv(_cfg(), 2, sensing="slow")
+    with pytest.raises(ValueError, match=r"sensing = 'slow' is invalid: must be one of exact, fast"):
+        hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "one_node_4", [("sensing", "slow")])
+    assert hyperparameters.load_hyperparams(hyperparameters.HYPERPARAMS_FILE, "four_nodes_10")["sensing"] == "exact"
+    with pytest.raises(SystemExit):
+        train_cli.main(["--out", "unused", "--sensing", "slow"])
+    assert "argument --sensing: invalid choice: 'slow'" in capsys.readouterr().err
+
+
+def test_an_sb3_fast_sensing_run_trains_on_it_evaluates_exact_and_resumes_with_it(tmp_path, engine_sensing):
+    out = tmp_path / "fast"
+    assert train_cli.main([*TINY_SB3, "--out", str(out), "--sensing", "fast", "--hp", "eval.freq_timesteps=128"]) == 0
+    # the training copies' engine (one group of 2 copies) senses fast; every evaluation env exactly
+    assert engine_sensing.count((2, "fast")) == 1 and [s for _, s in engine_sensing].count("fast") == 1
+    assert len(engine_sensing) > 1
+    args = yaml.safe_load((out / "args.yml").read_text())
+    assert args["sensing"] == "fast" and yaml.safe_load((out / "hyperparams.yml").read_text())["sensing"] == "exact"
+    parser = train_cli.build_parser()
+    assert train_cli.resumed_args(parser, parser.parse_args(["--resume", "--out", str(out)])).sensing == "fast"
+    with pytest.raises(SystemExit):  # another sensing path is another run
+        train_cli.resumed_args(parser, parser.parse_args(["--resume", "--out", str(out), "--sensing", "exact"]))
+    assert train_cli.main(["--resume", "--out", str(out), "--timesteps", "512", "--no-progress", "--no-tb"]) == 0
+    assert yaml.safe_load((out / "status.yml").read_text())["timesteps"] >= 512
+
+
+def _as_recorded_before_sensing(out: Path, **args_changes) -> None:
+    """Rewrite a run's args.yml and hyperparams.yml as a run from before --sensing existed wrote
+    them (no ``sensing`` key), with ``args_changes``, and re-record their sha256 in status.yml."""
+    from training import run_folder
+
+    for name, changes in (("args.yml", args_changes), ("hyperparams.yml", {})):
+        record = yaml.safe_load((out / name).read_text())
+        record.pop("sensing")
+        record.update(changes)
+        (out / name).write_text(yaml.safe_dump(record, sort_keys=False))
+    status = yaml.safe_load((out / "status.yml").read_text())
+    status["records"] = {name: run_folder.sha256_of(out / name) for name in run_folder.CHECKED_RECORDS}
+    (out / "status.yml").write_text(yaml.safe_dump(status, sort_keys=False))
+
+
+def test_a_run_recorded_before_sensing_existed_resumes_exact_even_with_fast_loop(tmp_path, engine_sensing):
+    out = tmp_path / "old"
+    assert train_cli.main([*TINY_SB3, "--out", str(out), "--fast-tanh"]) == 0
+    _as_recorded_before_sensing(out, fast_loop=True)  # a --fast-loop run from before: it sensed exactly
+    parser = train_cli.build_parser()
+    resumed = train_cli.resumed_args(parser, parser.parse_args(["--resume", "--out", str(out)]))
+    assert (resumed.sensing, resumed.fast_loop, resumed.physics) == ("exact", True, "exact")
+    with pytest.raises(SystemExit):
+        train_cli.resumed_args(parser, parser.parse_args(["--resume", "--out", str(out), "--sensing", "fast"]))
+    engine_sensing.clear()
+    assert train_cli.main(["--resume", "--out", str(out), "--timesteps", "512", "--no-progress", "--no-tb"]) == 0
+    assert all(sensing == "exact" for _, sensing in engine_sensing)
+
+
 @pytest.mark.parametrize(("extra", "message"), [
     (["--backend", "rllib", "--physics", "shared"], "--physics is for --backend sb3 and benchmarl"),
+    (["--backend", "rllib", "--sensing", "fast"], "--sensing is for --backend sb3 and benchmarl"),
+    (["--backend", "rllib", "--sensing", "exact"], "--sensing is for --backend sb3 and benchmarl"),
     (["--backend", "rllib", "--update-threads", "2"], "--update-threads: an integer >= 1, for --backend sb3 and benchmarl"),
     (["--update-threads", "0"], "--update-threads must be >= 1"),
     (["--backend", "benchmarl", "--algo", "mappo", "--update-threads", "0"], "--update-threads: an integer >= 1"),
@@ -167,7 +263,22 @@ def test_benchmarl_task_builds_the_training_env_with_its_physics_and_evaluates_e
         task_for("one_node_4", {"physics": "fast"})
 
 
-def test_benchmarl_run_records_physics_and_update_threads(tmp_path, monkeypatch):
+def test_benchmarl_task_builds_the_training_env_with_its_sensing_and_evaluates_exact():
+    pytest.importorskip("benchmarl")
+    from training.benchmarl_tasks import task_for
+
+    task = task_for("one_node_4", {"max_cycles": 20, "sensing": "fast", "physics": "shared"})
+    assert task.swarm_config().episode.max_cycles == 20  # sensing is no env config field
+    evaluation = task.get_env_fun(num_envs=2, continuous_actions=True, seed=0, device="cpu")()
+    training = task.get_env_fun(num_envs=3, continuous_actions=True, seed=0, device="cpu")()
+    assert (evaluation.engine.sensing, training.engine.sensing) == ("exact", "fast")
+    assert (evaluation.engine.physics, training.engine.physics) == ("exact", "shared")
+    assert task_for("one_node_4").sensing == "exact"
+    with pytest.raises(ValueError, match="sensing = 'slow' is invalid; must be one of exact, fast"):
+        task_for("one_node_4", {"sensing": "slow"})
+
+
+def test_benchmarl_run_records_physics_sensing_and_update_threads(tmp_path, monkeypatch, engine_sensing):
     pytest.importorskip("benchmarl")
     from benchmarl.experiment import Experiment
 
@@ -185,11 +296,14 @@ def test_benchmarl_run_records_physics_and_update_threads(tmp_path, monkeypatch)
         "--out", str(out), "--n-envs", "4", "--set", "max_cycles=20", "--no-progress", "--no-tb",
         "--hp", "experiment.on_policy_collected_frames_per_batch=80", "--hp", "experiment.on_policy_minibatch_size=40",
         "--hp", "experiment.on_policy_n_minibatch_iters=1", "--hp", "eval.episodes=1",
-        "--physics", "shared", "--update-threads", "2"]) == 0
+        "--physics", "shared", "--sensing", "fast", "--update-threads", "2"]) == 0
     assert seen == {2} and torch.get_num_threads() == 1
     args = yaml.safe_load((out / "args.yml").read_text())
     timing = yaml.safe_load((out / "timing.yml").read_text())
-    assert args["physics"] == "shared" and timing["update_threads"] == 2
+    assert args["physics"] == "shared" and args["sensing"] == "fast" and timing["update_threads"] == 2
+    # BenchMARL's training env (4 copies) senses fast; its evaluation env and the selection's exactly
+    assert (4, "fast") in engine_sensing and [s for _, s in engine_sensing].count("fast") == 1
+    assert any(sensing == "exact" for _, sensing in engine_sensing)
 
 
 # -- tools/train_throughput.py --------------------------------------------------------------------

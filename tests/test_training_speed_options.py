@@ -154,7 +154,7 @@ def _as_recorded_before_sensing(out: Path, **args_changes) -> None:
 
     for name, changes in (("args.yml", args_changes), ("hyperparams.yml", {})):
         record = yaml.safe_load((out / name).read_text())
-        record.pop("sensing")
+        record.pop("sensing", None)
         record.update(changes)
         (out / name).write_text(yaml.safe_dump(record, sort_keys=False))
     status = yaml.safe_load((out / "status.yml").read_text())
@@ -174,6 +174,8 @@ def test_a_run_recorded_before_sensing_existed_resumes_exact_even_with_fast_loop
     engine_sensing.clear()
     assert train_cli.main(["--resume", "--out", str(out), "--timesteps", "512", "--no-progress", "--no-tb"]) == 0
     assert all(sensing == "exact" for _, sensing in engine_sensing)
+    _as_recorded_before_sensing(out, backend="rllib", fast_loop=False)  # rllib has no --sensing: it stays unset
+    assert train_cli.resumed_args(parser, parser.parse_args(["--resume", "--out", str(out)])).sensing is None
 
 
 @pytest.mark.parametrize(("extra", "message"), [

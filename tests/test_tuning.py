@@ -421,10 +421,11 @@ def test_a_packaged_table_recorded_by_another_checkout_is_this_installations_fil
     assert train._packaged_table(str(here)) == str(here) and train._packaged_table(None) is None
 
 
-def test_a_resume_check_reads_the_runs_own_keys_so_a_key_added_later_is_no_change(tmp_path):
+def test_the_resume_check_reads_a_key_the_tables_gained_later_as_its_old_value(tmp_path):
     """``run``'s resume check: a key of the run's hyperparams.yml that comes out otherwise (or is
-    gone) is a change; a key only the current tables have (a later release's, defaulting to the
-    old behaviour, as ``physics`` and ``sensing`` were added) is not."""
+    gone) is a change; a key the tables gained after the run was recorded (``physics``,
+    ``sensing``: :data:`training.run_loop.HP_KEYS_ADDED_LATER`) is read as the value runs had
+    then, so only another value is a change; any other new key is one."""
     from types import SimpleNamespace
 
     from training import run_loop
@@ -433,7 +434,9 @@ def test_a_resume_check_reads_the_runs_own_keys_so_a_key_added_later_is_no_chang
     folder = SimpleNamespace(path=tmp_path)
     same = {"ppo": {"learning_rate": 0.001, "n_epochs": 10}, "n_copies": 4}
     assert run_loop._changed_hyperparams(folder, same) == []
-    assert run_loop._changed_hyperparams(folder, {**same, "sensing": "exact"}) == []
+    assert run_loop._changed_hyperparams(folder, {**same, "sensing": "exact", "physics": "exact"}) == []
+    assert run_loop._changed_hyperparams(folder, {**same, "sensing": "fast"}) == ["sensing"]
+    assert run_loop._changed_hyperparams(folder, {**same, "unheard_of": 1}) == ["unheard_of"]
     assert run_loop._changed_hyperparams(folder, {**same, "ppo": {"learning_rate": 0.002, "n_epochs": 10}}) == [
         "ppo.learning_rate"]
     assert run_loop._changed_hyperparams(folder, {"ppo": {"learning_rate": 0.001}, "n_copies": 4}) == ["ppo.n_epochs"]

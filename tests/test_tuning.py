@@ -437,6 +437,7 @@ def test_the_resume_check_reads_a_key_the_tables_gained_later_as_its_old_value(t
     assert run_loop._changed_hyperparams(folder, {**same, "sensing": "exact", "physics": "exact"}) == []
     assert run_loop._changed_hyperparams(folder, {**same, "sensing": "fast"}) == ["sensing"]
     assert run_loop._changed_hyperparams(folder, {**same, "unheard_of": 1}) == ["unheard_of"]
+    assert run_loop._changed_hyperparams(folder, {**same, "env_runners": 2}) == []  # a process option's, from the command
     assert run_loop._changed_hyperparams(folder, {**same, "ppo": {"learning_rate": 0.002, "n_epochs": 10}}) == [
         "ppo.learning_rate"]
     assert run_loop._changed_hyperparams(folder, {"ppo": {"learning_rate": 0.001}, "n_copies": 4}) == ["ppo.n_epochs"]

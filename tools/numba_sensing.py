@@ -48,7 +48,8 @@ try:
     from numba.core import types
     from numba.extending import intrinsic
 except ImportError:
-    raise SystemExit("numba is not installed (pip install numba==0.68.0, in a venv of its own)") from None
+    raise SystemExit("numba is not installed: this tool needs numba 0.68.0, in a venv of its own (docs/benchmarks.md, "
+                     "the compiled-kernel section, says how)") from None
 
 import swarm_env  # noqa: E402
 import swarm_env.vector as vector_module  # noqa: E402

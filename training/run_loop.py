@@ -213,12 +213,15 @@ HP_KEYS_ADDED_LATER = {"physics": "exact", "sensing": "exact"}
 """Hyperparameters the packaged tables gained after runs were recorded, with the value those runs
 had: a ``hyperparams.yml`` without the key resumes as if it held that value.  Any other key the
 run's record lacks is a change (add a key here when a table gains it)."""
+PROCESS_HP_KEYS = ("env_runners",)
+"""Hyperparameters that a command's process options set (``--env-runners``), which a resumed run
+takes from its command, not from its records: the resume check leaves them out."""
 
 
 def _changed_hyperparams(folder: RunFolder, hp: dict[str, Any]) -> list[str]:
     """The dotted keys at which ``hp`` (as YAML reads it back) differs from the run's
     ``hyperparams.yml``, a key of :data:`HP_KEYS_ADDED_LATER` that the record lacks read as its
-    value there."""
+    value there, the keys of :data:`PROCESS_HP_KEYS` left out."""
     import yaml
 
     def flat(table: Any, prefix: str = "") -> dict[str, Any]:
@@ -233,7 +236,8 @@ def _changed_hyperparams(folder: RunFolder, hp: dict[str, Any]) -> list[str]:
     # a key a table gained later: a run recorded before it had its default
     recorded = {**{key: value for key, value in HP_KEYS_ADDED_LATER.items() if key in hp}, **recorded}
     now = flat(yaml.safe_load(yaml.safe_dump(hp)))
-    return sorted(key for key in recorded.keys() | now.keys() if recorded.get(key) != now.get(key))
+    return sorted(key for key in recorded.keys() | now.keys()
+                  if key not in PROCESS_HP_KEYS and recorded.get(key) != now.get(key))
 
 
 def resume_seed(seed: int, segment: int) -> int:

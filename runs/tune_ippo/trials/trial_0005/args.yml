@@ -1,0 +1,52 @@
+scenario: four_nodes_10
+backend: benchmarl
+algo: ippo
+timesteps: 2000000
+seed: 0
+n_envs: 32
+n_robots: 10
+physics: exact
+group_by: all
+mix: []
+out: /work/main/runs/tune_ippo/trials/trial_0005
+resume: false
+overwrite: false
+checkpoint_every: 60.0
+checkpoint_rollouts: 0
+residual: false
+residual_scale: null
+bc_steps: 0
+policy_memory: none
+init_from: null
+overrides:
+  reward_preset: v2
+hp_overrides:
+  eval.freq_timesteps: 200000
+  experiment.lr: 2.7796258518939362e-05
+  experiment.on_policy_minibatch_size: 1600
+  experiment.on_policy_n_minibatch_iters: 10
+  experiment.clip_grad_val: 2.0
+  algorithm.lmbda: 0.98
+  algorithm.clip_epsilon: 0.2
+  algorithm.entropy_coef: 5.925533438972394e-05
+  model.num_cells:
+  - 256
+  - 256
+  critic_model.num_cells:
+  - 256
+  - 256
+  eval.seed: 1000
+  eval.episodes: 10
+hyperparams: /work/wt/search/training/hyperparams/benchmarl.yml
+tuned_from: null
+workers: 0
+torch_threads: 1
+update_threads: 1
+fast_tanh: false
+fast_loop: false
+no_progress: true
+no_tb: true
+verbose: 0
+env_runners: null
+ray_address: null
+frames: 204800

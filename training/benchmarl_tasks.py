@@ -84,21 +84,21 @@ class SwarmTaskClass(TaskClass):
     def physics(self) -> str:
         """The training env's engine, ``config["physics"]``: ``exact`` (default) or ``shared``
         (:data:`training.hyperparameters.PHYSICS_CHOICES`); ValueError for another value."""
-        physics = self.config.get("physics", "exact")
-        if physics not in PHYSICS_CHOICES:
-            raise ValueError(f"task {ENV_NAME}/{self.scenario}: physics = {physics!r} is invalid; "
-                             f"must be one of {', '.join(PHYSICS_CHOICES)}")
-        return physics
+        return self._engine_choice("physics", PHYSICS_CHOICES)
 
     @property
     def sensing(self) -> str:
         """The training env's sensing path, ``config["sensing"]``: ``exact`` (default) or ``fast``
         (:data:`training.hyperparameters.SENSING_CHOICES`); ValueError for another value."""
-        sensing = self.config.get("sensing", "exact")
-        if sensing not in SENSING_CHOICES:
-            raise ValueError(f"task {ENV_NAME}/{self.scenario}: sensing = {sensing!r} is invalid; "
-                             f"must be one of {', '.join(SENSING_CHOICES)}")
-        return sensing
+        return self._engine_choice("sensing", SENSING_CHOICES)
+
+    def _engine_choice(self, key: str, choices: tuple[str, ...]) -> str:
+        """``config[key]`` (default ``exact``) if one of ``choices``, else a ValueError naming the task and key."""
+        value = self.config.get(key, "exact")
+        if value not in choices:
+            raise ValueError(f"task {ENV_NAME}/{self.scenario}: {key} = {value!r} is invalid; "
+                             f"must be one of {', '.join(choices)}")
+        return value
 
     @property
     def group_by(self) -> str:

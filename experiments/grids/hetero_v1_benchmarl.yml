@@ -23,6 +23,7 @@
 default:
   n_copies: 32                   # env copies in one batched env (on_policy/off_policy_n_envs_per_worker)
   physics: exact                 # training env's engine (--physics): exact = one pymunk space per copy (the documented runs); shared = copies share pymunk spaces (faster at many copies, not bit-identical)
+  sensing: exact                 # training envs' sensing path (--sensing; added 2026-12-25 with the packaged table's, before any run of this study): exact = each copy's own noise stream
   experiment:
     sampling_device: cpu
     train_device: cpu

@@ -146,3 +146,12 @@ def test_hours_left_rounds_down_and_until_is_the_next_such_time():
     assert campaign.deadline_of("12:00", now) - now.timestamp() == 23 * 3600
     with pytest.raises(ValueError, match="HH:MM"):
         campaign.deadline_of("25:00", now)
+
+
+def test_a_command_missing_from_path_is_refused_before_anything_starts(tmp_path):
+    record = tmp_path / "record.txt"
+    plan = _plan(tmp_path, [_item("study", record, 0.0),
+                            {"name": "search", "command": ["swarm-no-such-command", "--x"]}])
+    with pytest.raises(ValueError, match=r"not found on PATH: search \('swarm-no-such-command'\)"):
+        campaign.run_campaign(plan, time.time() + 3600, 2, tmp_path / "logs", poll_s=0.05, echo=lambda line: None)
+    assert not record.exists()  # the item whose command exists did not start either

@@ -33,6 +33,7 @@ import dataclasses
 import datetime as dt
 import os
 import shlex
+import shutil
 import signal
 import subprocess
 import sys
@@ -139,6 +140,10 @@ def run_campaign(plan: Plan, deadline_s: float, lanes: int, logs: Path, *, dry_r
     item failed.  ``dry_run`` prints what the first round would start and starts nothing."""
     if lanes < 1:
         raise ValueError(f"--lanes must be >= 1, got {lanes}")
+    missing = [f"{item.name} ({item.command[0]!r})" for item in plan.items if shutil.which(item.command[0]) is None]
+    if missing:  # else each would "fail" at once with status 127 and the campaign end with nothing run
+        raise ValueError(f"command(s) not found on PATH: {', '.join(missing)} (activate the environment that "
+                         "installs swarm-env, or name the command by its path)")
     logs.mkdir(parents=True, exist_ok=True)
     running: dict[int, _Launch] = {}
     failed: set[str] = set()

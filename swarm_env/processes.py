@@ -60,7 +60,7 @@ from .vector import (
     reset_request,
 )
 
-__all__ = ["START_METHODS", "ProcessVectorEnv"]
+__all__ = ["START_METHODS", "AnsweredPipe", "ProcessVectorEnv"]
 
 START_METHODS = ("forkserver", "spawn")
 """The ``multiprocessing`` start methods allowed (``"fork"`` is not: torch is not fork-safe)."""
@@ -233,6 +233,46 @@ class WorkerTraceback(Exception):
         return f"in the worker process:\n{self.args[0]}"
 
 
+class AnsweredPipe:
+    """The parent's end of a worker's pipe, on which every command is answered once, safe to stop.
+
+    A message goes whole or not at all: a Ctrl-C raised inside a pipe write or read would leave
+    half a message in the pipe (the next read finds a bad length where a header should be), and one
+    raised between a read and the count of answers owed leaves the next :meth:`drain` waiting for
+    an answer that never comes. So a write or read and its count are one step, with Ctrl-C
+    delivered right after it; the answers an interrupted caller left are stale, and are dropped
+    before the next command goes. (:class:`ProcessVectorEnv`'s workers and the SB3 adapter's
+    ``training.workers.RemoteGroup`` both talk through it.)
+    """
+
+    def __init__(self, connection: Any, unanswered: int = 0) -> None:
+        self.connection = connection
+        """A ``multiprocessing`` connection to the worker."""
+        self.unanswered = unanswered
+        """Commands sent and not yet answered (more than one only when a Ctrl-C stopped the caller
+        between a send and its receive)."""
+
+    def send(self, message: Any) -> None:
+        """Drop the stale answers, then send ``message`` (a command the worker answers once)."""
+        self.drain()
+        with interrupts_deferred():
+            self.connection.send(message)
+            self.unanswered += 1
+
+    def receive(self) -> Any:
+        """The answer to the oldest unanswered command (waits for it)."""
+        with interrupts_deferred():
+            answer = self.connection.recv()
+            self.unanswered -= 1
+        return answer
+
+    def drain(self) -> None:
+        """Wait for the answers an interrupted caller left (they are stale) and drop them: until
+        they are in, the worker may still be running those commands."""
+        while self.unanswered > 0:
+            self.receive()
+
+
 class _Worker:
     """One worker process, its pipe and its copies."""
 
@@ -245,36 +285,27 @@ class _Worker:
                                        name=f"swarm-env-worker-{index}")
         self.process.start()
         worker_end.close()
-        self.unanswered = 1  # it answers once it has built its env
-        """Commands sent and not yet answered (more than one only when a Ctrl-C stopped the caller
-        between a send and its receive)."""
+        self.pipe = AnsweredPipe(self.connection, unanswered=1)  # it answers once it has built its env
 
     def send(self, command: str, data: Any = None) -> None:
-        self.drain()
-        # A message goes whole or not at all: a Ctrl-C raised inside a pipe write (or read, below)
-        # would leave half a message in the pipe, and the next read would find a bad length where
-        # a header should be.  It is delivered right after, with the count of answers owed exact.
-        with interrupts_deferred():
-            try:
-                self.connection.send((command, data))
-            except OSError:
-                raise self.died() from None
-            self.unanswered += 1
+        try:
+            self.pipe.send((command, data))
+        except (EOFError, OSError):
+            raise self.died() from None
 
     def receive(self) -> tuple:
-        with interrupts_deferred():
-            try:
-                answer = self.connection.recv()
-            except (EOFError, OSError):
-                raise self.died() from None
-            self.unanswered -= 1
-        return answer
+        try:
+            return self.pipe.receive()
+        except (EOFError, OSError):
+            raise self.died() from None
 
     def drain(self) -> None:
-        """Wait for the answers an interrupted caller left (they are stale) and drop them: until
-        they are in, the worker may still be writing its rows."""
-        while self.unanswered > 0:
-            self.receive()
+        """Wait for the answers an interrupted caller left and drop them: until they are in, the
+        worker may still be writing its rows."""
+        try:
+            self.pipe.drain()
+        except (EOFError, OSError):
+            raise self.died() from None
 
     def died(self) -> RuntimeError:
         self.process.join(timeout=1)

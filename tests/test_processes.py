@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import swarm_env
-from swarm_env.processes import ProcessVectorEnv, WorkerTraceback
+from swarm_env.processes import AnsweredPipe, ProcessVectorEnv, WorkerTraceback
 from swarm_env.vector import SwarmVectorEnv
 
 REPO = Path(__file__).resolve().parents[1]
@@ -229,3 +229,49 @@ def test_one_worker_is_the_in_process_env_and_fork_is_refused():
         ProcessVectorEnv(swarm_env.make_config(), n_envs=2, n_workers=2, start_method="fork")
     with pytest.raises(ValueError, match="autoreset_mode = 'next_step' is not supported"):
         swarm_env.vector_env(n_envs=2, n_workers=2, autoreset_mode="next_step")
+
+
+class _CtrlCAfterEach:
+    """A connection on which a Ctrl-C arrives the moment each send or recv has completed."""
+
+    def __init__(self, connection) -> None:
+        self.connection = connection
+
+    def send(self, message) -> None:
+        self.connection.send(message)
+        signal.raise_signal(signal.SIGINT)
+
+    def recv(self):
+        answer = self.connection.recv()
+        signal.raise_signal(signal.SIGINT)
+        return answer
+
+
+def test_a_ctrl_c_at_the_end_of_a_pipe_write_or_read_leaves_the_count_of_answers_owed_exact():
+    # Raised between the read and the count, it left the count one too high: the next command's
+    # drain then waited forever for an answer (swarm-train --workers 1 hung after a Ctrl-C).
+    import multiprocessing
+
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)  # the suite may run with it ignored
+    parent, worker_end = multiprocessing.Pipe()
+    try:
+        pipe = AnsweredPipe(_CtrlCAfterEach(parent))
+        with pytest.raises(KeyboardInterrupt):
+            pipe.send(("step", 1))
+        assert pipe.unanswered == 1 and worker_end.recv() == ("step", 1)  # sent whole, and counted
+        worker_end.send(("ok", "first"))
+        with pytest.raises(KeyboardInterrupt):
+            pipe.receive()
+        assert pipe.unanswered == 0  # read, and counted
+        pipe.connection = parent  # no more Ctrl-C
+        pipe.send(("step", 2))  # a caller stopped here, before its receive, leaves an answer owed
+        assert worker_end.recv() == ("step", 2)
+        worker_end.send(("ok", "stale"))
+        pipe.send(("step", 3))  # drops the stale answer first
+        assert worker_end.recv() == ("step", 3) and not parent.poll() and pipe.unanswered == 1
+        worker_end.send(("ok", "third"))
+        assert pipe.receive() == ("ok", "third") and pipe.unanswered == 0
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        parent.close()
+        worker_end.close()

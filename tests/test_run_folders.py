@@ -195,15 +195,25 @@ def _interrupt_after(command: list[str], ready: callable, timeout_s: float = 120
     The command gets Ctrl-C's default action even where this suite runs with SIGINT ignored (a
     background job of a non-interactive shell inherits it ignored, and Python keeps it so): there
     the commands would otherwise run to the end and exit with 0."""
+    # PYTHONFAULTHANDLER: a command that does not exit is killed with SIGABRT, on which every
+    # Python process of its group prints each thread's stack (so a hang names where it waits, and
+    # leaves no process behind to fail a later test).
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                               start_new_session=True,
+                               start_new_session=True, env={**os.environ, "PYTHONFAULTHANDLER": "1"},
                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.time() + timeout_s
-    while not ready() and time.time() < deadline and process.poll() is None:
+    started = time.time()
+    while not ready() and time.time() < started + timeout_s and process.poll() is None:
         time.sleep(0.2)
+    became_ready_s = time.time() - started if ready() else None
     if process.poll() is None:
         os.killpg(process.pid, signal.SIGINT)
-    out, err = process.communicate(timeout=timeout_s)
+    try:
+        out, err = process.communicate(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGABRT)
+        out, err = process.communicate()
+        pytest.fail(f"{Path(command[0]).name} still ran {timeout_s:.0f} s after Ctrl-C (ready after "
+                    f"{became_ready_s} s); the stacks of its processes:\n{err[-12000:]}")
     return subprocess.CompletedProcess(command, process.returncode, out, err)
 
 

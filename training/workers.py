@@ -14,6 +14,8 @@ import traceback
 from collections.abc import Callable
 from typing import Any
 
+from swarm_env.processes import AnsweredPipe
+
 __all__ = ["RemoteGroup"]
 
 
@@ -54,7 +56,10 @@ def _worker(remote, parent_remote, make_group: Callable[..., Any], group_args: t
 
 class RemoteGroup:
     """A copy group built by ``make_group(*group_args)`` in a worker process, driven through a pipe
-    (``make_group`` must be a module-level callable, so that it pickles)."""
+    (``make_group`` must be a module-level callable, so that it pickles).  The pipe is an
+    :class:`~swarm_env.processes.AnsweredPipe`: a Ctrl-C at any moment of a command leaves it in
+    step (it once left the count of answers owed one too high, and the checkpoint after the
+    Ctrl-C waited forever for an answer that never came)."""
 
     def __init__(self, make_group: Callable[..., Any], group_args: tuple, context: Any) -> None:
         self.remote, work_remote = context.Pipe()
@@ -62,33 +67,21 @@ class RemoteGroup:
         self.process.start()
         work_remote.close()
         self.closed = False
-        self._unanswered = 0
-        """Commands sent and not yet answered (more than one only when a caller was interrupted
-        between a send and its receive: Ctrl-C during a step)."""
+        self.pipe = AnsweredPipe(self.remote, unanswered=1)  # the worker answers once it has built its group
 
     def wait_ready(self) -> None:
-        self._unanswered = 1  # the worker answers once it has built its group
         self.receive()
 
     def send(self, command: str, data: Any = None) -> None:
         """Send a command; every command is answered once (see :meth:`receive`)."""
-        if self._unanswered:  # an interrupted caller left answers in the pipe: they are stale
-            self._drain()
-        self.remote.send((command, data))
-        self._unanswered += 1
+        self.pipe.send((command, data))
 
     def receive(self) -> Any:
         """The answer to the oldest unanswered command."""
-        status, result = self.remote.recv()
-        self._unanswered -= 1
+        status, result = self.pipe.receive()
         if status == "error":
             raise RuntimeError(f"swarm env worker failed:\n{result}")
         return result
-
-    def _drain(self) -> None:
-        while self._unanswered:
-            self.remote.recv()
-            self._unanswered -= 1
 
     def call(self, command: str, data: Any = None) -> Any:
         self.send(command, data)

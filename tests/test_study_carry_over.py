@@ -214,3 +214,82 @@ def test_the_declared_study_folders_are_committable():
     for folder in folders:
         probe = subprocess.run(["git", "-C", str(root), "check-ignore", "-q", "--", f"{folder}/run.yml"])
         assert probe.returncode == 1, f"{folder} is git-ignored"
+
+
+def test_a_training_run_is_snapshotted_and_committed_while_it_trains_and_a_lost_machine_resumes_from_it(
+        tmp_path, capsys, monkeypatch):
+    """--carry-over with --snapshot-every: the carried copy is taken (and committed) while the run
+    trains, before the hours are up; a machine lost right after it (no carry at the end) costs
+    nothing committed, and the next invocation resumes from the snapshot."""
+    repo = git_repo(tmp_path / "repo")
+    study = load_study(_tiny_study(tmp_path))
+    runs = repo / "runs" / "tiny"
+    python = _fake_python(tmp_path)
+    log = tmp_path / "calls.log"
+    monkeypatch.setenv("FAKE_LOG", str(log))
+    run = (study.track("only"), study.method("mappo"), 0)
+    work, carried, target = (run_folder(root, *run) for root in (runs / ".work", runs / UNFINISHED, runs))
+
+    assert run_study(study, runs, commit=True, max_hours=8.0 / 3600, carry_over=True, snapshot_every_s=3.0,
+                     python=str(python), progress=False) == 0
+    out = capsys.readouterr().out
+    assert "snapshot of the training run (checkpoint at 64 robot-steps), committed" in out
+    subjects = _git(repo, "log", "--format=%s").splitlines()
+    snapshots = [s for s in subjects if s == "study study_tiny run only/mappo/seed_0: snapshot while training "
+                                             "(checkpoint at 64 robot-steps)"]
+    assert 1 <= len(snapshots) <= 2  # at 3 s and 6 s of an 8 s session
+    assert subjects[0].startswith("study study_tiny run only/mappo/seed_0: carried over")  # the carry comes last
+    # the first snapshot's commit holds a copy the next machine can resume: interrupted, no process named
+    first = _git(repo, "log", "--format=%H", "--grep", "snapshot while training").split()[-1]
+    rel = f"runs/tiny/{UNFINISHED}/only/mappo/seed_0"
+    status = yaml.safe_load(_git(repo, "show", f"{first}:{rel}/status.yml"))
+    assert status["state"] == "interrupted" and "pid" not in status and status["checkpoint"]["timesteps"] == 64
+    parts = yaml.safe_load(_git(repo, "show", f"{first}:{rel}/{CARRY_RECORD}"))["parts"]
+    assert len(parts) == 1 and 2.5 <= parts[0]["wall_s"] < 8.0  # the part so far, not the session's
+    assert _git(repo, "show", f"{first}:{rel}/checkpoints/000000000064/experiment.pt") == "weights"
+
+    # the machine is lost after that snapshot: the repository is rolled back to it, the work folder gone
+    _git(repo, "reset", "--hard", first)
+    import shutil
+
+    shutil.rmtree(runs / ".work")
+    assert run_study(study, runs, commit=True, max_hours=1.0, carry_over=True, python=str(python), progress=False) == 0
+    assert "carried over from an earlier session" in capsys.readouterr().out
+    assert "--resume" in log.read_text().splitlines()[-1]
+    record = yaml.safe_load((target / RUN_RECORD).read_text())
+    assert record["parts"] == 2 and record["carried_wall_s"] == parts[0]["wall_s"] and not carried.exists()
+
+
+def test_a_snapshot_keeps_the_last_good_copy_when_the_folder_keeps_changing(tmp_path, monkeypatch):
+    from experiments.study import runner
+
+    work, target = tmp_path / "work", tmp_path / "carried"
+    (work / "checkpoints" / "000000000064").mkdir(parents=True)
+    (work / "checkpoints" / "000000000064" / "experiment.pt").write_bytes(b"weights")
+    (work / "status.yml").write_text(yaml.safe_dump({"state": "training", "timesteps": 64, "pid": 1,
+                                                     "checkpoint": {"path": "checkpoints/000000000064"}}))
+    snapshot = runner.snapshot_run(work, target, 5.0)
+    assert snapshot == target and yaml.safe_load((target / "status.yml").read_text())["state"] == "interrupted"
+    assert yaml.safe_load((target / CARRY_RECORD).read_text())["parts"][0]["wall_s"] == 5.0
+    # the trainer writes during every copy: no snapshot, the earlier one stays as it was
+    copy_files = runner._copy_for_carrying
+
+    def busy(work_, destination, wall_s):
+        copy_files(work_, destination, wall_s)
+        (work / "evaluations.yml").write_text(f"evaluations: [{destination.name}]\n")  # a new file, each copy
+
+    monkeypatch.setattr(runner, "_copy_for_carrying", busy)
+    with pytest.raises(ValueError, match=r"changed during each of 3 copies; no snapshot taken"):
+        runner.snapshot_run(work, target, 9.0)
+    assert yaml.safe_load((target / CARRY_RECORD).read_text())["parts"][0]["wall_s"] == 5.0
+    assert not (target / "evaluations.yml").exists()
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporary folder left
+
+
+def test_snapshot_every_must_be_a_finite_number_of_seconds(tmp_path, capsys):
+    spec = _tiny_study(tmp_path)
+    with pytest.raises(SystemExit):
+        study_mod.main(["run", "--spec", str(spec), "--runs", str(tmp_path / "runs"), "--max-hours", "1",
+                        "--carry-over", "--snapshot-every", "-5"])
+    assert "--snapshot-every -5.0: must be a finite number of seconds >= 0" in capsys.readouterr().err
+    assert not (tmp_path / "runs").exists()

@@ -29,7 +29,7 @@ from .communication_report import (
 from .render import figures, format_markdown
 from .report import complete_runs, make_report
 from .ship import ship_run
-from .runner import run_study
+from .runner import SNAPSHOT_EVERY_S, run_study
 from .spec import DEFAULT_STUDY, ablation_study, load_study
 from .train import PROG, train_runs
 
@@ -66,6 +66,9 @@ def _parser() -> argparse.ArgumentParser:
     rn.add_argument("--carry-over", action="store_true", help="with --max-hours: start a run whenever time is left; "
                     "when the hours are up, interrupt it and keep (with --commit: commit) its checkpoint in "
                     "RUNS/_unfinished, so the next session, on any machine, resumes it")
+    rn.add_argument("--snapshot-every", type=float, default=SNAPSHOT_EVERY_S, metavar="SECONDS", help="with "
+                    "--carry-over: also keep (with --commit: commit) the training run's resumable state in RUNS/_unfinished "
+                    f"every SECONDS while it trains, so a machine lost mid-session loses little (default {SNAPSHOT_EVERY_S:g}; 0: never)")
     rn.add_argument("--python", default=sys.executable, help="interpreter that runs swarm-train (default: this one)")
     rn.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     rn.add_argument("--no-progress", action="store_true", help="no progress bars")
@@ -106,7 +109,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 study.track(name)
             return run_study(study, args.runs, only=args.only, tracks=args.track, python=args.python,
                              commit=args.commit, max_hours=args.max_hours, carry_over=args.carry_over,
-                             dry_run=args.dry_run,
+                             snapshot_every_s=args.snapshot_every, dry_run=args.dry_run,
                              progress=not args.no_progress)
         if args.command == "train":
             for name in args.only:

@@ -35,11 +35,19 @@ folder without its logs, to ``RUNS/_unfinished/TRACK/METHOD/seed_S`` (:data:`UNF
 machine, puts it back in the work folder when the work folder has none and resumes it
 (``swarm-train --resume``, bit for bit on SB3); the run's finished record then names its parts
 (``parts``, ``carried_wall_s``) and its commit removes the carried copy.
+
+A machine can also go away in the middle of a session, before the hours are up.  So with
+``--carry-over`` the runner also *snapshots* the run while it trains, every ``--snapshot-every``
+seconds (:data:`SNAPSHOT_EVERY_S` by default): the same carried copy, taken without stopping the
+process (:func:`snapshot_run`), and committed with ``--commit``.  A lost machine then costs at most
+that long of a run, plus the time back to its last periodic checkpoint; the next invocation
+resumes from the snapshot as from any carried copy.
 """
 
 from __future__ import annotations
 
 import hashlib
+import math
 import os
 import platform
 import shlex
@@ -62,8 +70,8 @@ from training.commits import check_committable, commit_paths
 from .spec import Method, Study, Track
 from .train import PROG, claimed, run_folder, run_state, train_command
 
-__all__ = ["CARRY_RECORD", "GITIGNORE", "LEFT_OUT", "RUN_RECORD", "UNFINISHED", "PlannedRun", "carry_run",
-           "planned_runs", "publish_run", "restore_run", "run_study", "waiting_on"]
+__all__ = ["CARRY_RECORD", "GITIGNORE", "LEFT_OUT", "RUN_RECORD", "SNAPSHOT_EVERY_S", "UNFINISHED", "PlannedRun",
+           "carry_run", "planned_runs", "publish_run", "restore_run", "run_study", "snapshot_run", "waiting_on"]
 
 RUN_RECORD = "run.yml"
 """The runner's record in a finished run's study folder; its presence marks the run finished."""
@@ -81,6 +89,11 @@ CARRY_LEFT_OUT = ("tb",)
 """What a carried run leaves out of its work folder: the logs (the checkpoints are what it carries)."""
 GRACE_S = 120.0
 """Seconds an interrupted run gets to save its checkpoint and stop before the runner kills it."""
+SNAPSHOT_EVERY_S = 3600.0
+"""Default seconds between snapshots of a training run under ``--carry-over``: at most a third of
+a 3-hour session lost with a machine, for about 1.6 MB committed per snapshot (a BenchMARL run)."""
+SNAPSHOT_TRIES = 3
+"""Copies :func:`snapshot_run` makes before it gives up on a run folder that keeps changing."""
 
 
 @dataclass(frozen=True)
@@ -147,8 +160,61 @@ def carry_run(work: Path, target: Path, wall_s: float) -> Path:
     marked ``interrupted`` without the stopped process (a machine that reads it cannot tell that
     the process is gone), and :data:`CARRY_RECORD` with this part's ``wall_s`` added to the
     earlier parts'.  ValueError (nothing written) when ``work`` holds no checkpoint to resume from."""
+    with atomic_directory(target) as temporary:
+        _copy_for_carrying(work, temporary, wall_s)
+    return target
+
+
+class _Changed(Exception):
+    """The run folder changed while :func:`snapshot_run` copied it."""
+
+
+def snapshot_run(work: Path, target: Path, wall_s: float) -> Path:
+    """:func:`carry_run` of a run that is still training (``wall_s``: this part's time so far):
+    the copy replaces ``target`` only when no file it copies changed while it was made (names,
+    sizes and modification times listed before and after), so it is the folder as a kill at one
+    instant would leave it, which ``swarm-train --resume`` accepts; tried :data:`SNAPSHOT_TRIES`
+    times.  ValueError, ``target`` left as it was, when the run has no checkpoint yet or its folder
+    changed during every copy."""
+    for _ in range(SNAPSHOT_TRIES):
+        try:
+            with atomic_directory(target) as temporary:
+                before = _listing(work)
+                _copy_for_carrying(work, temporary, wall_s)
+                if _listing(work) != before:
+                    raise _Changed
+            return target
+        except _Changed:
+            continue
+    raise ValueError(f"{work}: the run folder changed during each of {SNAPSHOT_TRIES} copies; no snapshot taken")
+
+
+def _carried(work: Path, directory: str, names: list[str]) -> set[str]:
+    """``shutil.copytree``'s ignore rule of a carried copy: the logs and the temporaries a kill left."""
     from training.run_folder import is_run_temporary
 
+    top = Path(directory) == work
+    return {n for n in names if (top and n in CARRY_LEFT_OUT) or is_run_temporary(n) or (n.startswith(".") and ".tmp" in n)}
+
+
+def _listing(work: Path) -> list[tuple[str, int, int]]:
+    """Path, size and modification time (ns) of every file a carried copy of ``work`` holds."""
+    found = []
+    for directory, folders, files in os.walk(work):
+        skipped = _carried(work, directory, [*folders, *files])
+        folders[:] = sorted(f for f in folders if f not in skipped)
+        for name in sorted(f for f in files if f not in skipped):
+            path = Path(directory, name)
+            try:
+                info = path.stat()
+            except FileNotFoundError:  # removed since the walk listed it (an older checkpoint)
+                continue
+            found.append((str(path.relative_to(work)), info.st_size, info.st_mtime_ns))
+    return found
+
+
+def _copy_for_carrying(work: Path, destination: Path, wall_s: float) -> None:
+    """Fill ``destination`` with the carried copy of ``work`` (:func:`carry_run`)."""
     if run_state(work) not in ("training", "interrupted") or not _has_checkpoint(work):
         raise ValueError(f"{work}: the run has no checkpoint to resume from (state {run_state(work)!r}); "
                          "nothing to carry over, the next session starts it again")
@@ -156,21 +222,16 @@ def carry_run(work: Path, target: Path, wall_s: float) -> Path:
     parts = list((earlier or {}).get("parts", []))
     parts.append({"wall_s": round(wall_s, 1), "host": platform.node(),
                   "stopped_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")})
-
-    def left_out(directory: str, names: list[str]) -> set[str]:
-        top = Path(directory) == work
-        return {n for n in names if (top and n in CARRY_LEFT_OUT) or is_run_temporary(n)
-                or (n.startswith(".") and ".tmp" in n)}
-
-    with atomic_directory(target) as temporary:
-        shutil.copytree(work, temporary, ignore=left_out, dirs_exist_ok=True)
-        status = yaml.safe_load((temporary / "status.yml").read_text()) or {}
-        status["state"] = "interrupted"
-        status.pop("pid", None)
-        status.pop("host", None)
-        atomic_write_text(temporary / "status.yml", yaml.safe_dump(status, sort_keys=False))
-        atomic_write_text(temporary / CARRY_RECORD, yaml.safe_dump({"parts": parts}, sort_keys=False))
-    return target
+    try:
+        shutil.copytree(work, destination, ignore=lambda d, names: _carried(work, d, names), dirs_exist_ok=True)
+    except shutil.Error as exc:  # a file removed while copying (an older checkpoint): the folder changed
+        raise _Changed from exc
+    status = yaml.safe_load((destination / "status.yml").read_text()) or {}
+    status["state"] = "interrupted"
+    status.pop("pid", None)
+    status.pop("host", None)
+    atomic_write_text(destination / "status.yml", yaml.safe_dump(status, sort_keys=False))
+    atomic_write_text(destination / CARRY_RECORD, yaml.safe_dump({"parts": parts}, sort_keys=False))
 
 
 def restore_run(carried: Path, work: Path) -> bool:
@@ -227,15 +288,26 @@ def _has_checkpoint(folder: Path) -> bool:
     return bool(status.get("checkpoint")) or (folder / "model.zip").is_file()
 
 
-def _train(command: list[str], deadline_s: float | None) -> tuple[int, bool]:
+def _train(command: list[str], deadline_s: float | None, snapshot_every_s: float | None = None,
+           snapshot: Callable[[float], None] | None = None) -> tuple[int, bool]:
     """Run the ``swarm-train`` ``command`` in a process group of its own; with ``deadline_s``,
-    interrupt it then (SIGINT to the group, SIGKILL after :data:`GRACE_S`).  Returns its exit
-    status and whether the deadline interrupted it."""
+    interrupt it then (SIGINT to the group, SIGKILL after :data:`GRACE_S`); with ``snapshot``,
+    call it every ``snapshot_every_s`` seconds while the process runs, with the seconds so far.
+    Returns its exit status and whether the deadline interrupted it."""
     child = subprocess.Popen(command, start_new_session=True)
+    began = time.monotonic()
     try:
-        return child.wait(timeout=deadline_s), False
-    except subprocess.TimeoutExpired:
-        pass
+        while True:
+            left_s = None if deadline_s is None else deadline_s - (time.monotonic() - began)
+            wait_s = left_s
+            if snapshot is not None and snapshot_every_s:
+                wait_s = snapshot_every_s if left_s is None else min(left_s, snapshot_every_s)
+            try:
+                return child.wait(timeout=None if wait_s is None else max(wait_s, 0.0)), False
+            except subprocess.TimeoutExpired:
+                if left_s is not None and time.monotonic() - began >= deadline_s:
+                    break
+                snapshot(time.monotonic() - began)
     except BaseException:  # Ctrl-C of the runner: the run stops with it (its group does not see the terminal's)
         _stop_group(child)
         raise
@@ -258,15 +330,18 @@ def _stop_group(child: subprocess.Popen) -> None:
 
 def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tracks: Sequence[str] = (),
               python: str = sys.executable, commit: bool = False, max_hours: float | None = None,
-              carry_over: bool = False, dry_run: bool = False, progress: bool = True,
-              clock: Callable[[], float] = time.monotonic) -> int:
+              carry_over: bool = False, snapshot_every_s: float = SNAPSHOT_EVERY_S, dry_run: bool = False,
+              progress: bool = True, clock: Callable[[], float] = time.monotonic) -> int:
     """Train the study's unfinished runs one by one into ``study_folder`` (module docstring);
     returns the exit status (0 also when ``max_hours`` stopped it between runs, or stopped and
-    carried a run over with ``carry_over``)."""
+    carried a run over with ``carry_over``).  With ``carry_over``, a training run is snapshotted
+    every ``snapshot_every_s`` seconds (0: never)."""
     from tqdm import tqdm
 
     if carry_over and max_hours is None:
         raise ValueError("--carry-over needs --max-hours (the time after which a run is carried over)")
+    if not (snapshot_every_s >= 0 and math.isfinite(snapshot_every_s)):
+        raise ValueError(f"--snapshot-every {snapshot_every_s!r}: must be a finite number of seconds >= 0 (0: no snapshots)")
     start = clock()
     runs = planned_runs(study, only, tracks)
     study_folder.mkdir(parents=True, exist_ok=True)
@@ -318,7 +393,9 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
                     if dry_run:
                         continue
                     began = time.time()
-                    status, cut = _train(command, left_s if carry_over else None)
+                    take = _snapshots(work, carried, run.name, label, [carried, ignore] if commit else None)
+                    status, cut = _train(command, left_s if carry_over else None,
+                                         snapshot_every_s if carry_over else None, take if carry_over else None)
                     wall_s = time.time() - began
                     if cut:
                         print(f"{PROG} run: --max-hours {max_hours:g}: the time is up; {run.name} interrupted at "
@@ -370,6 +447,25 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
     finally:
         bar.close()
     return 0
+
+
+def _snapshots(work: Path, carried: Path, name: str, label: str,
+               commit: list[Path] | None) -> Callable[[float], None]:
+    """The snapshot of run ``name`` that :func:`_train` takes while it trains: :func:`snapshot_run`
+    into ``carried``, then (``commit``: the paths to commit) its commit."""
+    def take(wall_s: float) -> None:
+        try:
+            snapshot_run(work, carried, wall_s)
+        except ValueError as exc:
+            print(f"{PROG} run: {exc}", flush=True)
+            return
+        steps = ((yaml.safe_load((carried / "status.yml").read_text()) or {}).get("checkpoint") or {}).get("timesteps", 0)
+        if commit is not None:
+            commit_paths(commit, f"{label} run {name}: snapshot while training (checkpoint at {steps} robot-steps)")
+        print(f"{carried}: snapshot of the training run (checkpoint at {steps} robot-steps), "
+              f"{'committed' if commit is not None else 'written'}", flush=True)
+
+    return take
 
 
 def _timing_wall_s(work: Path) -> float | None:

@@ -97,16 +97,19 @@ def _tiny_study(tmp_path: Path) -> Path:
     return path
 
 
-def test_a_run_cut_by_the_hours_is_carried_over_committed_and_resumed_on_another_machine(tmp_path, capsys,
-                                                                                       monkeypatch):
+def _setting(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> tuple[Path, object, Path, Path, Path]:
+    """A git repository, the tiny study, its study folder in the repository, the stand-in's
+    interpreter and the log of its calls."""
     repo = git_repo(tmp_path / "repo")
-    study = load_study(_tiny_study(tmp_path))
-    runs = repo / "runs" / "tiny"
-    python = _fake_python(tmp_path)
     log = tmp_path / "calls.log"
     monkeypatch.setenv("FAKE_LOG", str(log))
-    run = (study.track("only"), study.method("mappo"), 0)
-    work, carried, target = (run_folder(root, *run) for root in (runs / ".work", runs / UNFINISHED, runs))
+    return repo, load_study(_tiny_study(tmp_path)), repo / "runs" / "tiny", _fake_python(tmp_path), log
+
+
+def test_a_run_cut_by_the_hours_is_carried_over_committed_and_resumed_on_another_machine(tmp_path, capsys,
+                                                                                       monkeypatch):
+    repo, study, runs, python, log = _setting(tmp_path, monkeypatch)
+    carried, target = (run_folder(root, study.track("only"), study.method("mappo"), 0) for root in (runs / UNFINISHED, runs))
 
     # the session has 8 s (the stand-in is up in about 1): the run is still training then, so it is
     # interrupted and carried over
@@ -221,14 +224,8 @@ def test_a_training_run_is_snapshotted_and_committed_while_it_trains_and_a_lost_
     """--carry-over with --snapshot-every: the carried copy is taken (and committed) while the run
     trains, before the hours are up; a machine lost right after it (no carry at the end) costs
     nothing committed, and the next invocation resumes from the snapshot."""
-    repo = git_repo(tmp_path / "repo")
-    study = load_study(_tiny_study(tmp_path))
-    runs = repo / "runs" / "tiny"
-    python = _fake_python(tmp_path)
-    log = tmp_path / "calls.log"
-    monkeypatch.setenv("FAKE_LOG", str(log))
-    run = (study.track("only"), study.method("mappo"), 0)
-    work, carried, target = (run_folder(root, *run) for root in (runs / ".work", runs / UNFINISHED, runs))
+    repo, study, runs, python, log = _setting(tmp_path, monkeypatch)
+    carried, target = (run_folder(root, study.track("only"), study.method("mappo"), 0) for root in (runs / UNFINISHED, runs))
 
     assert run_study(study, runs, commit=True, max_hours=8.0 / 3600, carry_over=True, snapshot_every_s=3.0,
                      python=str(python), progress=False) == 0

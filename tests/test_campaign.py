@@ -155,3 +155,55 @@ def test_a_command_missing_from_path_is_refused_before_anything_starts(tmp_path)
     with pytest.raises(ValueError, match=r"not found on PATH: search \('swarm-no-such-command'\)"):
         campaign.run_campaign(plan, time.time() + 3600, 2, tmp_path / "logs", poll_s=0.05, echo=lambda line: None)
     assert not record.exists()  # the item whose command exists did not start either
+
+
+def test_status_reads_each_search_and_study_from_its_folder(tmp_path, capsys):
+    optuna = pytest.importorskip("optuna")
+    from optuna.trial import TrialState, create_trial
+
+    from experiments.study import DEFAULT_STUDY_V2
+
+    # a search folder: 2 complete trials, 1 pruned, 1 interrupted (not counted), 1 running
+    search = ROOT / "training" / "searches" / "ppo.yml"
+    out = tmp_path / "tune"
+    out.mkdir()
+    study = optuna.create_study(study_name=yaml.safe_load(search.read_text())["method"],
+                                storage=f"sqlite:///{out / 'study.db'}", direction="minimize")
+    for state, value, attrs in ((TrialState.COMPLETE, 0.5, {"wall_s": 1800.0}), (TrialState.COMPLETE, 0.2, {"wall_s": 900.0}),
+                                (TrialState.PRUNED, None, {"wall_s": 900.0}),
+                                (TrialState.FAIL, None, {"wall_s": 3600.0, "interrupted": True})):
+        study.add_trial(create_trial(state=state, value=value, user_attrs=attrs))
+    study.ask()  # a trial running now
+    # a study of 2 runs (one method, seeds 0 and 1): one finished, one carried over
+    data = yaml.safe_load(DEFAULT_STUDY_V2.read_text())
+    data["methods"] = {"mappo": {"backend": "benchmarl", "algo": "mappo"}}
+    data["training"]["seeds"] = [0, 1]
+    del data["ablation"]
+    data["tracks"] = {"only": {"train": {"scenario": "one_node_4"}, "test": ["dense_20"]}}
+    spec = tmp_path / "study.yml"
+    spec.write_text(yaml.safe_dump(data))
+    runs = tmp_path / "runs"
+    (runs / "only" / "mappo" / "seed_0").mkdir(parents=True)
+    (runs / "only" / "mappo" / "seed_0" / "run.yml").write_text(yaml.safe_dump({"timesteps": 512000, "wall_s": 5400.0}))
+    carried = runs / "_unfinished" / "only" / "mappo" / "seed_1"
+    carried.mkdir(parents=True)
+    (carried / "status.yml").write_text(yaml.safe_dump({"state": "interrupted", "timesteps": 70000,
+                                                        "checkpoint": {"timesteps": 64000}}))
+    (carried / "carry.yml").write_text(yaml.safe_dump({"parts": [{"wall_s": 1800.0}, {"wall_s": 900.0}]}))
+    plan = tmp_path / "plan.yml"
+    plan.write_text(yaml.safe_dump({"items": [
+        {"name": "tune", "command": f"swarm-tune {search} --out {out} --commit"},
+        {"name": "study", "command": f"swarm-eval study run --spec {spec} --runs {runs} --commit --carry-over"},
+        {"name": "other", "command": "python -c pass"}]}))
+    assert campaign.main([str(plan), "--status"]) == 0
+    printed = capsys.readouterr().out
+    assert "| tune | 3 of 50 | 2 / 1 / 0 | 1 | 1 | 1, 0.2000 | 1.00 |" in printed
+    assert "| study | 2 | 1 | 1: only/mappo/seed_1 (64,000) | 0 | 0 | 2.25 |" in printed
+    assert "study, finished: only/mappo/seed_0 (512,000 robot-steps, 1.5 h)" in printed
+    assert "not read (neither a swarm-tune nor a swarm-eval study run command): other" in printed
+
+
+def test_until_is_required_unless_status_is_asked(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        campaign.main([str(ROOT / "experiments" / "campaign.yml")])
+    assert "--until HH:MM is required (or --status)" in capsys.readouterr().err

@@ -3,6 +3,8 @@
 Usage::
 
     python tools/campaign.py experiments/campaign.yml --until 13:30 [--lanes 2] [--logs DIR] [--dry-run]
+    python tools/campaign.py experiments/campaign.yml --status
+
 
 The plan (YAML, :func:`load_plan`) lists the long runs in order of priority, each a command that
 takes ``--max-hours H`` and stops by itself within them, committing what it finished:
@@ -24,6 +26,10 @@ idle.  No item starts with less than ``min_hours`` left.  The children run under
 process group of its own; Ctrl-C or SIGTERM of the campaign sends them SIGINT (they checkpoint
 and carry their runs over, as at their own deadline) and waits for them.  Each launch writes its
 output to ``LOGS/HHMMSS_<item>.log``; the campaign prints a line per launch and per end.
+
+``--status`` prints, instead, where each item stands, read from what its folder holds (a search's
+``study.db`` and ``best.yml``, a study's run records and carried copies: what is committed), as
+Markdown tables (:func:`status_tables`).
 """
 
 from __future__ import annotations
@@ -105,6 +111,59 @@ def load_plan(path: str | Path) -> Plan:
         if isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0:
             raise ValueError(f"{path}: {key} must be a number >= 0, got {value!r}")
     return Plan(tuple(items), **rules)
+
+
+def _option(command: Sequence[str], flag: str) -> str | None:
+    return command[command.index(flag) + 1] if flag in command[:-1] else None
+
+
+def status_tables(plan: Plan) -> str:
+    """Markdown tables of where the plan's searches (``swarm-tune SEARCH --out DIR``) and studies
+    (``swarm-eval study run --spec SPEC --runs DIR``) stand: per search its finished trials
+    (:func:`training.tuning.search_progress`), per study its runs by state, robot-steps and hours
+    (:func:`experiments.study.runner.study_progress`).  Other items are listed as not read."""
+    from experiments.study import load_study
+    from experiments.study.runner import study_progress
+    from training.tuning import search_progress
+
+    searches, studies, other = [], [], []
+    for item in plan.items:
+        command = list(item.command)
+        if command[0] == "swarm-tune" and len(command) > 1 and _option(command, "--out"):
+            searches.append((item.name, search_progress(command[1], _option(command, "--out"))))
+        elif command[:3] == ["swarm-eval", "study", "run"] and _option(command, "--spec") and _option(command, "--runs"):
+            rows = study_progress(load_study(_option(command, "--spec")), Path(_option(command, "--runs")))
+            studies.append((item.name, rows))
+        else:
+            other.append(item.name)
+    lines = []
+    if searches:
+        lines += ["| search | finished of the budget | complete / pruned / failed | interrupted (not counted) | running | "
+                  "best trial, score | hours of the finished trials |", "|---|---|---|---|---|---|---|"]
+        for name, p in searches:
+            finished = p["complete"] + p["pruned"] + p["failed"]
+            best = f"{p['best_trial']}, {p['best_score']:.4f}" if p["best_trial"] is not None else "-"
+            lines.append(f"| {name}{' (done)' if p['done'] else ''} | {finished} of {p['n_trials']} | {p['complete']} / "
+                         f"{p['pruned']} / {p['failed']} | {p['interrupted']} | {p['running']} | {best} | {p['wall_h']:.2f} |")
+        lines.append("")
+    if studies:
+        lines += ["| study | runs | finished | carried (robot-steps of the checkpoint) | waiting on a search | not started | "
+                  "hours of the finished and carried runs |", "|---|---|---|---|---|---|---|"]
+        for name, rows in studies:
+            by = {state: [r for r in rows if r["state"] == state] for state in ("finished", "carried", "waiting", "not started")}
+            carried = ", ".join(f"{r['run']} ({r['timesteps']:,})" for r in by["carried"]) or "-"
+            hours = sum(r["wall_h"] or 0.0 for r in rows)
+            lines.append(f"| {name} | {len(rows)} | {len(by['finished'])} | {len(by['carried'])}: {carried} | "
+                         f"{len(by['waiting'])} | {len(by['not started'])} | {hours:.2f} |")
+        lines.append("")
+        for name, rows in studies:
+            done = [r for r in rows if r["state"] == "finished"]
+            if done:
+                lines.append(f"{name}, finished: " + ", ".join(f"{r['run']} ({r['timesteps']:,} robot-steps, {r['wall_h']} h)"
+                                                             for r in done))
+    if other:
+        lines.append(f"not read (neither a swarm-tune nor a swarm-eval study run command): {', '.join(other)}")
+    return "\n".join(lines).rstrip() + "\n"
 
 
 def hours_left(deadline_s: float, now_s: float) -> float:
@@ -240,14 +299,21 @@ def deadline_of(until: str, now: dt.datetime) -> float:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     parser.add_argument("plan", help="the plan YAML (e.g. experiments/campaign.yml)")
-    parser.add_argument("--until", required=True, metavar="HH:MM", help="the deadline, local time (the session's end "
+    parser.add_argument("--until", metavar="HH:MM", help="the deadline, local time (the session's end "
                         "less the time the final checks need)")
+    parser.add_argument("--status", action="store_true", help="print where each item stands (its folder's records), "
+                        "start nothing")
     parser.add_argument("--lanes", type=int, default=os.cpu_count() or 1, help="items at once (default: the cores)")
     parser.add_argument("--logs", default="runs/campaign_logs", help="folder of the items' output (default: %(default)s)")
     parser.add_argument("--dry-run", action="store_true", help="print what would start first, start nothing")
     args = parser.parse_args(argv)
+    if not args.status and args.until is None:
+        parser.error("--until HH:MM is required (or --status)")
     try:
         plan = load_plan(args.plan)
+        if args.status:
+            print(status_tables(plan), end="")
+            return 0
         deadline = deadline_of(args.until, dt.datetime.now())
         return run_campaign(plan, deadline, args.lanes, Path(args.logs), dry_run=args.dry_run)
     except ValueError as exc:

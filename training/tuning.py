@@ -386,6 +386,36 @@ def _longest_trial_s(study: Any, out: Path) -> float | None:
     return max(times) if times else None
 
 
+def search_progress(search_path: str | Path, out: str | Path) -> dict[str, Any]:
+    """Where the search of ``search_path`` in the folder ``out`` stands, read from its own records
+    (``OUT/study.db``, ``OUT/best.yml``): its trial budget, the finished trials by state (the
+    interrupted ones apart: they do not count), whether a trial is running, the best complete
+    trial and the wall time of the finished trials.  A search not started yet has no trials."""
+    import optuna
+    from optuna.trial import TrialState
+
+    search = load_search(search_path)
+    out = Path(out)
+    progress: dict[str, Any] = {"search": str(search_path), "out": str(out), "n_trials": search["n_trials"],
+                                "complete": 0, "pruned": 0, "failed": 0, "interrupted": 0, "running": 0,
+                                "best_trial": None, "best_score": None, "wall_h": 0.0, "done": (out / BEST_FILE).is_file()}
+    if not (out / STUDY_FILE).is_file():
+        return progress
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    study = optuna.load_study(study_name=search["method"], storage=f"sqlite:///{(out / STUDY_FILE).resolve()}")
+    trials = study.get_trials(deepcopy=False)
+    progress.update(_counts(study), running=sum(t.state == TrialState.RUNNING for t in trials))
+    complete = [t for t in trials if t.state == TrialState.COMPLETE]
+    if complete:
+        best = min(complete, key=lambda t: t.value)
+        progress.update(best_trial=best.number, best_score=round(float(best.value), 4))
+    finished = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)
+    wall_s = sum(float(t.user_attrs.get("wall_s") or 0.0) for t in trials
+                 if t.state in finished and not t.user_attrs.get("interrupted", False))
+    progress["wall_h"] = round(wall_s / 3600.0, 2)
+    return progress
+
+
 def _finished_folders(study: Any, out: Path) -> list[Path]:
     """The folders of the trials that finished (complete, pruned or failed; not interrupted)."""
     from optuna.trial import TrialState

@@ -71,7 +71,8 @@ from .spec import Method, Study, Track
 from .train import PROG, claimed, run_folder, run_state, train_command
 
 __all__ = ["CARRY_RECORD", "GITIGNORE", "LEFT_OUT", "RUN_RECORD", "SNAPSHOT_EVERY_S", "UNFINISHED", "PlannedRun",
-           "carry_run", "planned_runs", "publish_run", "restore_run", "run_study", "snapshot_run", "waiting_on"]
+           "carry_run", "planned_runs", "publish_run", "restore_run", "run_study", "snapshot_run", "study_progress",
+           "waiting_on"]
 
 RUN_RECORD = "run.yml"
 """The runner's record in a finished run's study folder; its presence marks the run finished."""
@@ -447,6 +448,31 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
     finally:
         bar.close()
     return 0
+
+
+def study_progress(study: Study, study_folder: Path) -> list[dict[str, Any]]:
+    """Where each declared run of ``study`` in ``study_folder`` stands, in the order they train,
+    read from the folder alone: ``finished`` (its :data:`RUN_RECORD`: robot-steps, wall time),
+    ``carried`` (its copy in :data:`UNFINISHED`: the robot-steps of its checkpoint, the wall time
+    of its parts), ``waiting`` (on its hyperparameter search, with the reason) or ``not started``.
+    A run training on this machine has a work folder beside; what is committed is what counts."""
+    rows = []
+    for run in planned_runs(study):
+        target = run_folder(study_folder, run.track, run.method, run.seed)
+        carried = run_folder(study_folder / UNFINISHED, run.track, run.method, run.seed)
+        row: dict[str, Any] = {"run": run.name, "state": "not started", "timesteps": None, "wall_h": None, "why": None}
+        if (target / RUN_RECORD).is_file():
+            record = yaml.safe_load((target / RUN_RECORD).read_text()) or {}
+            row.update(state="finished", timesteps=record.get("timesteps"),
+                       wall_h=round(float(record["wall_s"]) / 3600.0, 2) if record.get("wall_s") is not None else None)
+        elif (carried / "status.yml").is_file():
+            status = yaml.safe_load((carried / "status.yml").read_text()) or {}
+            row.update(state="carried", timesteps=(status.get("checkpoint") or {}).get("timesteps", status.get("timesteps")),
+                       wall_h=round(sum(p["wall_s"] for p in _carried_parts(carried)) / 3600.0, 2))
+        elif (reason := waiting_on(run.method)) is not None:
+            row.update(state="waiting", why=reason)
+        rows.append(row)
+    return rows
 
 
 def _snapshots(work: Path, carried: Path, name: str, label: str,

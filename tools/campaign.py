@@ -5,7 +5,6 @@ Usage::
     python tools/campaign.py experiments/campaign.yml --until 13:30 [--lanes 2] [--logs DIR] [--dry-run]
     python tools/campaign.py experiments/campaign.yml --status
 
-
 The plan (YAML, :func:`load_plan`) lists the long runs in order of priority, each a command that
 takes ``--max-hours H`` and stops by itself within them, committing what it finished:
 ``swarm-tune ... --commit`` (between trials) and ``swarm-eval study run ... --commit

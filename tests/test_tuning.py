@@ -182,6 +182,36 @@ def test_ctrl_c_in_a_trial_marks_it_interrupted_and_ends_resumable(tmp_path, mon
     assert trial.state == TrialState.FAIL and trial.user_attrs["interrupted"] is True
 
 
+def test_commit_on_resume_commits_the_records_of_an_interrupted_trial_and_leaves_no_stray_file(tmp_path, monkeypatch):
+    import subprocess
+
+    from helpers import git_repo
+
+    repo = git_repo(tmp_path / "repo")
+    path = write_search(tmp_path, n_trials=1)
+    out = repo / "tune"
+    real_main = train.main
+
+    def interrupted(argv):
+        real_main([*argv[: argv.index("--timesteps") + 1], "64", *argv[argv.index("--timesteps") + 2 :]])
+        raise SystemExit(130)  # Ctrl-C after the trial wrote its records
+
+    monkeypatch.setattr(train, "main", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        tuning.run_search(path, out, progress=False, commit=True)
+    monkeypatch.setattr(train, "main", real_main)
+    tuning.run_search(path, out, progress=False, commit=True)
+    git = lambda *args: subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True, check=True).stdout
+    subjects = git("log", "--format=%s").splitlines()
+    message = "search tiny: the records of trials an earlier session left interrupted (not counted; their values are tried again)"
+    assert message in subjects
+    committed = git("show", "--name-only", "--format=", f"HEAD~{subjects.index(message)}")
+    assert "tune/trials/trial_0000/args.yml" in committed.split()
+    assert git("status", "--porcelain", "--", "tune") == ""  # nothing of the search left untracked
+    trials = trials_of(out)
+    assert [t.state for t in trials] == [TrialState.FAIL, TrialState.COMPLETE] and trials[0].params == trials[1].params
+
+
 def test_a_changed_search_file_is_refused_on_the_same_folder(tmp_path, monkeypatch):
     monkeypatch.setattr(train, "main", lambda argv: (_ for _ in ()).throw(SystemExit(130)))
     path = write_search(tmp_path, n_trials=1)

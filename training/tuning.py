@@ -426,6 +426,17 @@ def _finished_folders(study: Any, out: Path) -> list[Path]:
             and (out / str(t.user_attrs["run_folder"])).is_dir()]
 
 
+def _interrupted_folders(study: Any, out: Path) -> list[Path]:
+    """The folders of the trials a killed or stopped ``swarm-tune`` left interrupted, where this
+    machine still has them: their records up to the interruption (so that the folders the study
+    names are in git, and a checkout's ``git status`` shows none of them as stray files)."""
+    from optuna.trial import TrialState
+
+    return [out / str(t.user_attrs["run_folder"]) for t in study.get_trials(deepcopy=False, states=(TrialState.FAIL,))
+            if t.user_attrs.get("run_folder") and t.user_attrs.get("interrupted", False)
+            and (out / str(t.user_attrs["run_folder"])).is_dir()]
+
+
 def _trial_outcome(trial: Any) -> str:
     """How a finished trial ended, for its commit message (a pruned trial's value is Optuna's
     last reported one: its best score when it was pruned)."""
@@ -483,6 +494,10 @@ def run_search(search_path: str | Path, out: str | Path, progress: bool = True, 
     earlier = _finished_folders(study, out) if commit else []
     if earlier and commit_paths([*records, *earlier], f"{label}: trials finished earlier (records)"):
         print(f"{PROG}: committed the trials an earlier session finished", flush=True)
+    left = _interrupted_folders(study, out) if commit else []
+    if left and commit_paths([*records, *left], f"{label}: the records of trials an earlier session left interrupted "
+                                                 "(not counted; their values are tried again)"):
+        print(f"{PROG}: committed the records of the trials an earlier session left interrupted", flush=True)
     sampler = search["sampler"]
     while True:
         counts = _counts(study)

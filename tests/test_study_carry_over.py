@@ -149,7 +149,7 @@ def test_a_run_cut_by_the_hours_is_carried_over_committed_and_resumed_on_another
     record = yaml.safe_load((target / RUN_RECORD).read_text())
     assert record["parts"] == 2 and record["carried_wall_s"] == parts[0]["wall_s"]
     assert record["wall_s"] >= record["carried_wall_s"] and record["timesteps"] == 512
-    assert not carried.exists()
+    assert not (runs / UNFINISHED).exists()  # the carried copy and the folders it was in
     committed = set(_git(repo, "ls-tree", "-r", "--name-only", "HEAD").splitlines())
     assert f"runs/tiny/only/mappo/seed_0/{RUN_RECORD}" in committed
     assert not any(UNFINISHED in name for name in committed)  # the carried copy left git with its run

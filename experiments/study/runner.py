@@ -440,6 +440,7 @@ def run_study(study: Study, study_folder: Path, *, only: Sequence[str] = (), tra
             was_carried = carried.exists()
             if was_carried:
                 shutil.rmtree(carried)  # finished: the carried copy goes (and, with --commit, from git too)
+                _remove_empty_parents(carried, study_folder / UNFINISHED)
             if commit:
                 commit_paths([target, ignore, *([carried] if was_carried else [])],
                            f"{label} run {run.name}: finished ({record['timesteps']} robot-steps, {record['wall_s']} s)")
@@ -482,7 +483,7 @@ def _snapshots(work: Path, carried: Path, name: str, label: str,
     def take(wall_s: float) -> None:
         try:
             snapshot_run(work, carried, wall_s)
-        except ValueError as exc:
+        except (ValueError, OSError) as exc:  # no snapshot this time; the run goes on either way
             print(f"{PROG} run: {exc}", flush=True)
             return
         steps = ((yaml.safe_load((carried / "status.yml").read_text()) or {}).get("checkpoint") or {}).get("timesteps", 0)
@@ -492,6 +493,17 @@ def _snapshots(work: Path, carried: Path, name: str, label: str,
               f"{'committed' if commit is not None else 'written'}", flush=True)
 
     return take
+
+
+def _remove_empty_parents(folder: Path, top: Path) -> None:
+    """Remove the folders above ``folder`` up to ``top`` (included) that are left empty."""
+    for parent in folder.parents:
+        if top not in (parent, *parent.parents):
+            return
+        try:
+            parent.rmdir()
+        except OSError:  # not empty
+            return
 
 
 def _timing_wall_s(work: Path) -> float | None:

@@ -290,3 +290,16 @@ def test_snapshot_every_must_be_a_finite_number_of_seconds(tmp_path, capsys):
                         "--carry-over", "--snapshot-every", "-5"])
     assert "--snapshot-every -5.0: must be a finite number of seconds >= 0" in capsys.readouterr().err
     assert not (tmp_path / "runs").exists()
+
+
+def test_a_snapshot_that_fails_is_skipped_and_said_never_raised(tmp_path, monkeypatch, capsys):
+    """A snapshot is a safety copy: a file-system error while taking it must not stop the run."""
+    from experiments.study import runner
+
+    def failing(work, target, wall_s):
+        raise FileNotFoundError(2, "No such file or directory", str(target))
+
+    monkeypatch.setattr(runner, "snapshot_run", failing)
+    take = runner._snapshots(tmp_path / "work", tmp_path / "carried", "only/mappo/seed_0", "study tiny", None)
+    take(60.0)  # no exception
+    assert "No such file or directory" in capsys.readouterr().out

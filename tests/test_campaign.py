@@ -190,6 +190,9 @@ def test_status_reads_each_search_and_study_from_its_folder(tmp_path, capsys):
     (carried / "status.yml").write_text(yaml.safe_dump({"state": "interrupted", "timesteps": 70000,
                                                         "checkpoint": {"timesteps": 64000}}))
     (carried / "carry.yml").write_text(yaml.safe_dump({"parts": [{"wall_s": 1800.0}, {"wall_s": 900.0}]}))
+    work = runs / ".work" / "only" / "mappo" / "seed_1"  # resumed on this machine, further on
+    work.mkdir(parents=True)
+    (work / "status.yml").write_text(yaml.safe_dump({"state": "training", "timesteps": 128000}))
     plan = tmp_path / "plan.yml"
     plan.write_text(yaml.safe_dump({"items": [
         {"name": "tune", "command": f"swarm-tune {search} --out {out} --commit"},
@@ -198,7 +201,7 @@ def test_status_reads_each_search_and_study_from_its_folder(tmp_path, capsys):
     assert campaign.main([str(plan), "--status"]) == 0
     printed = capsys.readouterr().out
     assert "| tune | 3 of 50 | 2 / 1 / 0 | 1 | 1 | 1, 0.2000 | 1.00 |" in printed
-    assert "| study | 2 | 1 | 1: only/mappo/seed_1 (64,000) | 0 | 0 | 2.25 |" in printed
+    assert "| study | 2 | 1 | 1: only/mappo/seed_1 (64,000) | 0 | 0 | 2.25 | only/mappo/seed_1 (128,000) |" in printed
     assert "study, finished: only/mappo/seed_0 (512,000 robot-steps, 1.5 h)" in printed
     assert "not read (neither a swarm-tune nor a swarm-eval study run command): other" in printed
 

@@ -147,13 +147,15 @@ def status_tables(plan: Plan) -> str:
         lines.append("")
     if studies:
         lines += ["| study | runs | finished | carried (robot-steps of the checkpoint) | waiting on a search | not started | "
-                  "hours of the finished and carried runs |", "|---|---|---|---|---|---|---|"]
+                  "hours of the finished and carried runs | on this machine, not committed (robot-steps) |",
+                  "|---|---|---|---|---|---|---|---|"]
         for name, rows in studies:
             by = {state: [r for r in rows if r["state"] == state] for state in ("finished", "carried", "waiting", "not started")}
             carried = ", ".join(f"{r['run']} ({r['timesteps']:,})" for r in by["carried"]) or "-"
+            here = ", ".join(f"{r['run']} ({r['here']:,})" for r in rows if r["here"] is not None) or "-"
             hours = sum(r["wall_h"] or 0.0 for r in rows)
             lines.append(f"| {name} | {len(rows)} | {len(by['finished'])} | {len(by['carried'])}: {carried} | "
-                         f"{len(by['waiting'])} | {len(by['not started'])} | {hours:.2f} |")
+                         f"{len(by['waiting'])} | {len(by['not started'])} | {hours:.2f} | {here} |")
         lines.append("")
         for name, rows in studies:
             done = [r for r in rows if r["state"] == "finished"]

@@ -455,13 +455,18 @@ def study_progress(study: Study, study_folder: Path) -> list[dict[str, Any]]:
     """Where each declared run of ``study`` in ``study_folder`` stands, in the order they train,
     read from the folder alone: ``finished`` (its :data:`RUN_RECORD`: robot-steps, wall time),
     ``carried`` (its copy in :data:`UNFINISHED`: the robot-steps of its checkpoint, the wall time
-    of its parts), ``waiting`` (on its hyperparameter search, with the reason) or ``not started``.
-    A run training on this machine has a work folder beside; what is committed is what counts."""
+    of its parts), ``waiting`` (on its hyperparameter search, with the reason) or ``not started``;
+    and, beside, ``here``: the robot-steps of an unfinished run's work folder on this machine (it
+    trains, or it was stopped here), which is not committed and goes with the machine."""
     rows = []
     for run in planned_runs(study):
         target = run_folder(study_folder, run.track, run.method, run.seed)
         carried = run_folder(study_folder / UNFINISHED, run.track, run.method, run.seed)
-        row: dict[str, Any] = {"run": run.name, "state": "not started", "timesteps": None, "wall_h": None, "why": None}
+        work = run_folder(study_folder / WORK, run.track, run.method, run.seed)
+        row: dict[str, Any] = {"run": run.name, "state": "not started", "timesteps": None, "wall_h": None, "why": None,
+                               "here": None}
+        if run_state(work) in ("training", "interrupted"):
+            row["here"] = (yaml.safe_load((work / "status.yml").read_text()) or {}).get("timesteps")
         if (target / RUN_RECORD).is_file():
             record = yaml.safe_load((target / RUN_RECORD).read_text()) or {}
             row.update(state="finished", timesteps=record.get("timesteps"),

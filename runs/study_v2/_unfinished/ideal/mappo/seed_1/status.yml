@@ -1,9 +1,25 @@
 state: interrupted
 run_id: ed92a7a621794fe8b0e593b364400191
-timesteps: 3712000
+timesteps: 18304000
 files:
-  best_policy.pt: dca818f8644c08b7361fae178f0be144460e887565fcf0b8051c032d52cdfd66
-resumes: []
+  best_policy.pt: 889ef1df6c937d9995381ed8a6ff6e859c0c2dcb1517cc885f778885a9a8cc57
+resumes:
+- at_timesteps: 3712000
+  seed: 471973168
+  exact: false
+  command: 'swarm-train --backend benchmarl --algo mappo --scenario four_nodes_10
+    --set reward_preset=v2 --timesteps 40960000 --seed 1 --out runs/study_v2/.work/ideal/mappo/seed_1
+    --hp eval.freq_timesteps=1280000 --hp eval.episodes=20 --hp eval.seed=2000 --no-progress
+    --tuned-from runs/tune_mappo --hp ''eval.stop_rule={min_improvement: 0.05, min_timesteps:
+    20480000, window_fraction: 0.2}'' --resume'
+- at_timesteps: 9856000
+  seed: 674480773
+  exact: false
+  command: 'swarm-train --backend benchmarl --algo mappo --scenario four_nodes_10
+    --set reward_preset=v2 --timesteps 40960000 --seed 1 --out runs/study_v2/.work/ideal/mappo/seed_1
+    --hp eval.freq_timesteps=1280000 --hp eval.episodes=20 --hp eval.seed=2000 --no-progress
+    --tuned-from runs/tune_mappo --hp ''eval.stop_rule={min_improvement: 0.05, min_timesteps:
+    20480000, window_fraction: 0.2}'' --resume'
 software:
   python: 3.11.7
   machine: x86_64
@@ -20,6 +36,6 @@ records:
   args.yml: 65075ec500b2b5909df1ac53c3a19b158cf174ce871a662fd81c02c29b5749af
   hyperparams.yml: 8811ecd39dd750e52ce5d56a82c44571eb3c0f97409cbad239213265920dc77a
 checkpoint:
-  path: checkpoints/000003712000
-  timesteps: 3712000
-  sha256: 1bd7a5b28b72de0a9f82f270f9ccb5081f060ef7fc958174e4d7f1ec9e209baf
+  path: checkpoints/000018304000
+  timesteps: 18304000
+  sha256: fb5560a6c4f922335a4174c49b5abe069b1871524685a86c37e48642dd65aee5

@@ -136,3 +136,21 @@ evaluations:
   excess_safety_events: 0.0
   excess_distance_m: 7.130822904
   best: false
+- timesteps: 19200000
+  deviation_m: 0.27967296259856145
+  near_miss_events: 3.4
+  collisions: 3.0
+  distance_travelled_m: 18.636474394703292
+  min_separation_m: 0.10670946823146274
+  excess_safety_events: 0.0
+  excess_distance_m: 6.982509763
+  best: false
+- timesteps: 20480000
+  deviation_m: 0.2758122679219651
+  near_miss_events: 3.05
+  collisions: 2.65
+  distance_travelled_m: 19.04639683608747
+  min_separation_m: 0.10531325630740143
+  excess_safety_events: 0.0
+  excess_distance_m: 7.392432204
+  best: false

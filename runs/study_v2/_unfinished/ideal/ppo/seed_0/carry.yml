@@ -1,4 +1,4 @@
 parts:
-- wall_s: 3600.0
+- wall_s: 3961.2
   host: vm
-  stopped_utc: '2026-12-25T17:43:42Z'
+  stopped_utc: '2026-12-25T17:49:44Z'
